@@ -1,0 +1,2 @@
+add_subdirectory(tofcli)
+add_subdirectory(workbench)

@@ -1,0 +1,9 @@
+# tofcli: the headless commands. Links only tof_core.
+add_executable(tofcli
+  main.cpp
+  cli_common.cpp
+  synth_command.cpp
+  recording_commands.cpp
+  demo_command.cpp
+)
+target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs)

@@ -1,0 +1,40 @@
+#include "app/tofcli/cli_common.h"
+
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <mutex>
+
+namespace tofcli {
+
+tof::ProgressSink stderrProgress(bool quiet) {
+  if (quiet) return {};
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  auto mutex = std::make_shared<std::mutex>();
+  return [tty, mutex](long done, long total, const std::string& what) {
+    std::lock_guard<std::mutex> lock(*mutex);
+    const int pct = total > 0 ? static_cast<int>(100 * done / total) : 0;
+    std::fprintf(stderr, tty ? "\r[%3d%%] %s\033[K" : "[%3d%%] %s\n", pct, what.c_str());
+    if (tty && done >= total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+}
+
+void addThreadsOption(CLI::App* cmd, int& threads) {
+  cmd->add_option("--threads", threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+}
+
+struct ThreadLimit::Impl {
+  std::unique_ptr<tbb::global_control> control;
+};
+
+ThreadLimit::ThreadLimit(int threads) : impl_(new Impl) {
+  if (threads > 0)
+    impl_->control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                           static_cast<size_t>(threads));
+}
+
+ThreadLimit::~ThreadLimit() = default;
+
+}  // namespace tofcli

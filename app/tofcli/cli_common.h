@@ -1,0 +1,32 @@
+#pragma once
+// Shared pieces of tofcli's subcommands.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "core/task/progress.h"
+
+namespace tofcli {
+
+/// Progress on stderr as one self-overwriting line (plain lines when stderr is not a terminal).
+tof::ProgressSink stderrProgress(bool quiet);
+
+/// Adds --threads to a subcommand; the value limits TBB's worker count when the command runs.
+void addThreadsOption(CLI::App* cmd, int& threads);
+
+/// Holds TBB's thread limit while a command runs (0: all cores).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads);
+  ~ThreadLimit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+void registerSynth(CLI::App& app);
+void registerRecordingCommands(CLI::App& app);
+void registerDemo(CLI::App& app);
+
+}  // namespace tofcli

@@ -1,0 +1,30 @@
+// tofcli: ToF Workbench without a display. Every subcommand has --help.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app/tofcli/cli_common.h"
+#include "core/error/errors.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects)", "tofcli"};
+  app.set_version_flag("--version", std::string("tofcli 0.1.0"));
+  app.require_subcommand(1);
+  tofcli::registerSynth(app);
+  tofcli::registerRecordingCommands(app);
+  tofcli::registerDemo(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tof::CancelledError&) {
+    std::fprintf(stderr, "tofcli: cancelled; nothing was written\n");
+    return 130;
+  } catch (const tof::Error& e) {
+    std::fprintf(stderr, "tofcli: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tofcli: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,70 @@
+// tofcli synth: writes a synthetic recording with ground truth.
+#include <chrono>
+#include <cstdio>
+#include <regex>
+
+#include "app/tofcli/cli_common.h"
+#include "core/error/errors.h"
+#include "core/synth/generator.h"
+
+namespace tofcli {
+
+void registerSynth(CLI::App& app) {
+  struct Options {
+    std::string out, kind = "object-mix", board = "8x6", depth = "float32";
+    int frames = 30, threads = 0;
+    std::uint64_t seed = 1;
+    double squareMm = 40, intervalMs = 100;
+    bool overwrite = false, noNoise = false, quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("synth", "Render a synthetic ToF + colour recording with ground-truth labels");
+  cmd->footer(
+      "Scene kinds:\n"
+      "  object-views   one object (7 categories x 4 instances) at the table centre, yaw in 45-degree steps\n"
+      "  object-mix     two or three objects at random places and yaws\n"
+      "  checkerboard   a calibration board at varied poses (--board, --square)\n"
+      "The rig is the built-in SR4000-like ToF camera with two 640x480 colour cameras.\n"
+      "Output is recording format v1; the same settings and seed always give the same files.");
+  cmd->add_option("-o,--out", opt->out, "Recording folder to create")->required();
+  cmd->add_option("-k,--kind", opt->kind, "Scene kind")
+      ->check(CLI::IsMember({"object-views", "object-mix", "checkerboard"}))
+      ->capture_default_str();
+  cmd->add_option("-n,--frames", opt->frames, "Number of frames")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("-s,--seed", opt->seed, "Random seed (same seed, same recording)")->capture_default_str();
+  cmd->add_option("--board", opt->board, "Checkerboard inner corners, COLSxROWS")->capture_default_str();
+  cmd->add_option("--square", opt->squareMm, "Checkerboard square size in mm")->check(CLI::Range(5.0, 200.0))->capture_default_str();
+  cmd->add_option("--depth-encoding", opt->depth, "float32 (lossless TIFF, metres) or mm16 (16-bit PNG, millimetres)")
+      ->check(CLI::IsMember({"float32", "mm16"}))
+      ->capture_default_str();
+  cmd->add_option("--interval-ms", opt->intervalMs, "ToF frame period in ms")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--no-noise", opt->noNoise, "Exact depths and colours (no sensor noise)");
+  cmd->add_flag("--overwrite", opt->overwrite, "Replace an existing recording at --out");
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
+  addThreadsOption(cmd, opt->threads);
+  cmd->callback([opt] {
+    tof::synth::SynthSettings s;
+    s.kind = tof::synth::parseSceneKind(opt->kind);
+    s.frames = opt->frames;
+    s.seed = opt->seed;
+    s.frameIntervalS = opt->intervalMs / 1000.0;
+    std::smatch m;
+    if (!std::regex_match(opt->board, m, std::regex(R"((\d+)[xX](\d+))")))
+      throw tof::InvalidArgumentError("--board must look like 8x6 (inner corners COLSxROWS), not '" + opt->board + "'");
+    s.board.innerCols = std::stoi(m[1]);
+    s.board.innerRows = std::stoi(m[2]);
+    s.board.square = opt->squareMm / 1000.0;
+    s.depthEncoding = opt->depth == "mm16" ? tof::DepthEncoding::Uint16PngMm : tof::DepthEncoding::Float32Tiff;
+    s.tof.noise = !opt->noNoise;
+    ThreadLimit limit(opt->threads);
+    tof::JobControl job;
+    job.progress = stderrProgress(opt->quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    tof::synth::writeSyntheticRecording(s, opt->out, job, opt->overwrite);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("wrote %d frames (%s, seed %llu) to %s in %.1f s\n", s.frames, opt->kind.c_str(),
+                static_cast<unsigned long long>(s.seed), opt->out.c_str(), secs);
+  });
+}
+
+}  // namespace tofcli

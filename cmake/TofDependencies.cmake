@@ -1,0 +1,32 @@
+# Finds every third-party dependency, in the order ../shared/docs/platform.md found to work
+# on Debian 12: Qt6 first, MPI before VTK, PCL with VTK switched off (its VTK pulls Qt5),
+# then VTK with non-Qt modules only. Nothing here may bring in Qt5.
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters)
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK OFF)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent
+  Charts Svg LinguistTools)
+
+find_package(MPI REQUIRED COMPONENTS C)
+set(TOF_VTK_MODULES CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2
+  InteractionStyle RenderingFreeType RenderingAnnotation FiltersSources)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${TOF_VTK_MODULES})
+set(TOF_VTK_TARGETS "")
+foreach(m IN LISTS TOF_VTK_MODULES)
+  list(APPEND TOF_VTK_TARGETS VTK::${m})
+endforeach()
+
+if(TOF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  find_package(benchmark QUIET)
+endif()

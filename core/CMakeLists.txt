@@ -1,0 +1,29 @@
+# tof_core: all computation and file formats. No Qt, no rendering (see architecture.md).
+add_library(tof_core STATIC
+  error/errors.h
+  task/progress.cpp
+  camera/camera_model.cpp
+  camera/rig.cpp
+  io/atomic_file.cpp
+  io/detail/json_file.cpp
+  io/image_io.cpp
+  io/frame.cpp
+  io/recording.cpp
+  labels/class_table.cpp
+  labels/class_table_json.cpp
+  project/project.cpp
+  imaging/colour_map.cpp
+  geometry/point_cloud.cpp
+  registration/colour_lookup.cpp
+  synth/scene.cpp
+  synth/objects.cpp
+  synth/synthetic_rig.cpp
+  synth/renderer.cpp
+  synth/generator.cpp
+  synth/demo_project.cpp
+)
+target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tof_core
+  PUBLIC Eigen3::Eigen opencv_core
+  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

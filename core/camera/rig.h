@@ -1,0 +1,30 @@
+#pragma once
+// The rig: the ToF camera (the reference frame) plus one or two colour cameras.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera_model.h"
+
+namespace tof {
+
+struct ColourCamera {
+  CameraModel camera;
+  /// Maps points from the ToF camera frame into this colour camera's frame (x_c = T * x_tof).
+  Eigen::Isometry3d colourFromTof = Eigen::Isometry3d::Identity();
+};
+
+struct Rig {
+  std::string name;
+  CameraModel tof;
+  std::vector<ColourCamera> colour;
+
+  /// Throws InvalidArgumentError (naming `where`) if any camera or pose is unusable.
+  void validate(const std::string& where) const;
+};
+
+/// Rig calibration file (JSON, versioned). Writes atomically.
+Rig readRig(const std::string& path);
+void writeRig(const Rig& rig, const std::string& path);
+
+}  // namespace tof

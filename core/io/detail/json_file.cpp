@@ -1,0 +1,69 @@
+#include "core/io/detail/json_file.h"
+
+#include "core/error/errors.h"
+#include "core/io/atomic_file.h"
+
+namespace tof::detail {
+
+nlohmann::json readJsonFile(const std::string& path) {
+  const std::string text = readFileBytes(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error; turn it into a line number for the user.
+    size_t line = 1;
+    for (size_t i = 0; i < text.size() && i + 1 < e.byte; ++i)
+      if (text[i] == '\n') ++line;
+    throw BadInputError(path, "not valid JSON (line " + std::to_string(line) + ")");
+  }
+}
+
+int checkFormat(const nlohmann::json& j, const std::string& format, int newestVersion,
+                const std::string& path) {
+  if (!j.is_object()) throw BadInputError(path, "expected a JSON object at the top level");
+  const auto f = j.find("format");
+  if (f == j.end() || !f->is_string() || f->get<std::string>() != format)
+    throw UnsupportedFormatError(path, "not a '" + format + "' file (its \"format\" field is " +
+                                           (f == j.end() ? std::string("missing") : f->dump()) + ")");
+  const auto v = j.find("version");
+  if (v == j.end() || !v->is_number_integer())
+    throw BadInputError(path, "missing or non-integer \"version\"");
+  const int version = v->get<int>();
+  if (version > newestVersion)
+    throw UnsupportedFormatError(path, "written by a newer ToF Workbench (" + format + " version " +
+                                           std::to_string(version) + "; this build reads up to " +
+                                           std::to_string(newestVersion) + ")");
+  if (version < 1) throw BadInputError(path, "invalid version " + std::to_string(version));
+  return version;
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& j) {
+  writeFileAtomic(path, j.dump(2) + "\n");
+}
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw BadInputError(path, std::string("missing field \"") + key + "\"");
+  return *it;
+}
+
+double numberField(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto& v = field(j, key, path);
+  if (!v.is_number()) throw BadInputError(path, std::string("field \"") + key + "\" is not a number");
+  return v.get<double>();
+}
+
+int intField(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto& v = field(j, key, path);
+  if (!v.is_number_integer())
+    throw BadInputError(path, std::string("field \"") + key + "\" is not an integer");
+  return v.get<int>();
+}
+
+std::string stringField(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto& v = field(j, key, path);
+  if (!v.is_string()) throw BadInputError(path, std::string("field \"") + key + "\" is not a string");
+  return v.get<std::string>();
+}
+
+}  // namespace tof::detail

@@ -1,0 +1,25 @@
+#pragma once
+// Core-internal: JSON files with a format name and version, read and written one way.
+// Not a public header (nlohmann stays out of the API).
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace tof::detail {
+
+/// Parses a JSON file; throws FileNotFoundError / BadInputError naming the file and the line.
+nlohmann::json readJsonFile(const std::string& path);
+
+/// Checks "format" and "version": UnsupportedFormatError for another format or a newer version.
+int checkFormat(const nlohmann::json& j, const std::string& format, int newestVersion,
+                const std::string& path);
+
+/// Pretty-printed, written atomically.
+void writeJsonFile(const std::string& path, const nlohmann::json& j);
+
+/// Field access with messages that name the file and the field.
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& path);
+double numberField(const nlohmann::json& j, const char* key, const std::string& path);
+int intField(const nlohmann::json& j, const char* key, const std::string& path);
+std::string stringField(const nlohmann::json& j, const char* key, const std::string& path);
+
+}  // namespace tof::detail

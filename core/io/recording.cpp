@@ -1,0 +1,276 @@
+#include "core/io/recording.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <random>
+#include <sstream>
+
+#include "core/error/errors.h"
+#include "core/io/detail/json_file.h"
+#include "core/io/image_io.h"
+#include "core/labels/class_table_json.h"
+
+namespace fs = std::filesystem;
+
+namespace tof {
+namespace {
+
+constexpr const char* kFormat = "tofworkbench.recording";
+constexpr int kVersion = 1;
+constexpr const char* kManifest = "recording.json";
+constexpr const char* kCalibration = "calibration.json";
+
+const char* depthExtension(DepthEncoding e) { return e == DepthEncoding::Float32Tiff ? ".tiff" : ".png"; }
+const char* colourExtension(ColourEncoding e) { return e == ColourEncoding::Png ? ".png" : ".jpg"; }
+std::string colourFolder(size_t camera) { return "colour" + std::to_string(camera); }
+
+std::string path(const std::string& folder, const std::string& sub, int index, const char* ext) {
+  return (fs::path(folder) / sub / frameFileName(index, ext)).string();
+}
+
+cv::Mat depthToMillimetres(const cv::Mat& depth) {
+  cv::Mat mm(depth.size(), CV_16UC1);
+  for (int y = 0; y < depth.rows; ++y) {
+    const float* in = depth.ptr<float>(y);
+    auto* out = mm.ptr<std::uint16_t>(y);
+    for (int x = 0; x < depth.cols; ++x) {
+      const double v = std::round(static_cast<double>(in[x]) * 1000.0);
+      out[x] = (std::isfinite(in[x]) && v >= 1 && v <= 65535) ? static_cast<std::uint16_t>(v) : 0;
+    }
+  }
+  return mm;
+}
+
+cv::Mat millimetresToDepth(const cv::Mat& mm) {
+  cv::Mat depth(mm.size(), CV_32FC1);
+  for (int y = 0; y < mm.rows; ++y) {
+    const auto* in = mm.ptr<std::uint16_t>(y);
+    float* out = depth.ptr<float>(y);
+    for (int x = 0; x < mm.cols; ++x) out[x] = in[x] == 0 ? NAN : static_cast<float>(in[x]) / 1000.0f;
+  }
+  return depth;
+}
+
+std::string depthEncodingName(DepthEncoding e) {
+  return e == DepthEncoding::Float32Tiff ? "float32_tiff" : "uint16_png_mm";
+}
+
+std::string randomSuffix() {
+  std::mt19937_64 rng{std::random_device{}()};
+  std::ostringstream s;
+  s << std::hex << rng();
+  return s.str();
+}
+
+void checkSize(const cv::Mat& m, int w, int h, int type, const std::string& what, int frame) {
+  if (m.cols != w || m.rows != h || m.type() != type)
+    throw InvalidArgumentError("frame " + std::to_string(frame) + ": " + what + " is " + std::to_string(m.cols) +
+                               "x" + std::to_string(m.rows) + " " + describeImageType(m.type()) +
+                               ", the recording expects " + std::to_string(w) + "x" + std::to_string(h) + " " +
+                               describeImageType(type));
+}
+
+}  // namespace
+
+std::string recordingManifestName() { return kManifest; }
+
+std::string frameFileName(int index, const char* extension) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d%s", index, extension);
+  return name;
+}
+
+// ---------------------------------------------------------------------------- reader
+
+RecordingReader::RecordingReader(const std::string& folder) : folder_(folder) {
+  if (!fs::is_directory(folder)) throw FileNotFoundError(folder, "recording folder not found");
+  const std::string manifest = (fs::path(folder) / kManifest).string();
+  if (!fs::exists(manifest))
+    throw FileNotFoundError(manifest, "not a ToF Workbench recording (no " + std::string(kManifest) + ")");
+  const nlohmann::json j = detail::readJsonFile(manifest);
+  detail::checkFormat(j, kFormat, kVersion, manifest);
+
+  info_.name = j.value("name", fs::path(folder).filename().string());
+  info_.description = j.value("description", std::string());
+  const std::string enc = detail::stringField(j, "depth_encoding", manifest);
+  if (enc == "float32_tiff")
+    info_.depthEncoding = DepthEncoding::Float32Tiff;
+  else if (enc == "uint16_png_mm")
+    info_.depthEncoding = DepthEncoding::Uint16PngMm;
+  else
+    throw UnsupportedFormatError(manifest, "unknown depth_encoding '" + enc + "'");
+  const std::string cenc = j.value("colour_encoding", std::string("png"));
+  if (cenc != "png" && cenc != "jpeg") throw UnsupportedFormatError(manifest, "unknown colour_encoding '" + cenc + "'");
+  info_.colourEncoding = cenc == "png" ? ColourEncoding::Png : ColourEncoding::Jpeg;
+  info_.hasConfidence = j.value("has_confidence", false);
+  info_.hasGroundTruth = j.value("has_ground_truth", false);
+  if (j.contains("classes")) info_.classes = detail::classTableFromJson(j["classes"], manifest);
+
+  const std::string calibration = (fs::path(folder) / detail::stringField(j, "calibration", manifest)).string();
+  if (!fs::exists(calibration))
+    throw FileNotFoundError(calibration, "the recording's calibration is missing (named in " + manifest + ")");
+  info_.rig = readRig(calibration);
+
+  const auto& frames = detail::field(j, "frames", manifest);
+  if (!frames.is_array()) throw BadInputError(manifest, "\"frames\" must be an array");
+  const size_t streams = 1 + info_.rig.colour.size();
+  index_.reserve(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const auto& f = frames[i];
+    if (!f.is_array() || f.size() != streams)
+      throw BadInputError(manifest, "frame " + std::to_string(i) + " needs " + std::to_string(streams) +
+                                        " timestamps (ToF, then each colour camera)");
+    FrameIndexEntry e;
+    for (size_t s = 0; s < streams; ++s) {
+      if (!f[s].is_number_integer()) throw BadInputError(manifest, "frame " + std::to_string(i) + ": timestamp is not an integer");
+      if (s == 0)
+        e.tofTimestampNs = f[s].get<std::int64_t>();
+      else
+        e.colourTimestampNs.push_back(f[s].get<std::int64_t>());
+    }
+    if (!index_.empty() && e.tofTimestampNs < index_.back().tofTimestampNs)
+      throw BadInputError(manifest, "frame " + std::to_string(i) + ": ToF timestamp goes back in time");
+    index_.push_back(std::move(e));
+  }
+  if (j.contains("frame_count") && j["frame_count"] != frames.size())
+    throw BadInputError(manifest, "\"frame_count\" says " + j["frame_count"].dump() + " but " +
+                                      std::to_string(frames.size()) + " frames are listed");
+}
+
+const FrameIndexEntry& RecordingReader::indexEntry(int i) const {
+  if (i < 0 || i >= frameCount())
+    throw InvalidArgumentError("frame " + std::to_string(i) + " is outside the recording's 0.." +
+                               std::to_string(frameCount() - 1));
+  return index_[static_cast<size_t>(i)];
+}
+
+Frame RecordingReader::readFrame(int i) const {
+  const FrameIndexEntry& e = indexEntry(i);
+  const CameraModel& tof = info_.rig.tof;
+  const int w = tof.width(), h = tof.height();
+  Frame f;
+  f.tofTimestampNs = e.tofTimestampNs;
+  f.colourTimestampNs = e.colourTimestampNs;
+  const std::string depthPath = path(folder_, "depth", i, depthExtension(info_.depthEncoding));
+  if (info_.depthEncoding == DepthEncoding::Float32Tiff)
+    f.depth = readImageChecked(depthPath, {w, h, CV_32FC1, "depth"});
+  else
+    f.depth = millimetresToDepth(readImageChecked(depthPath, {w, h, CV_16UC1, "depth"}));
+  f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
+  if (info_.hasConfidence)
+    f.confidence = readImageChecked(path(folder_, "confidence", i, ".png"), {w, h, CV_16UC1, "confidence"});
+  for (size_t c = 0; c < info_.rig.colour.size(); ++c) {
+    const CameraModel& cam = info_.rig.colour[c].camera;
+    f.colour.push_back(readImageChecked(path(folder_, colourFolder(c), i, colourExtension(info_.colourEncoding)),
+                                        {cam.width(), cam.height(), CV_8UC3, "colour"}));
+  }
+  if (info_.hasGroundTruth)
+    f.groundTruth = readImageChecked(path(folder_, "ground_truth", i, ".png"), {w, h, CV_16UC1, "ground-truth label"});
+  return f;
+}
+
+// ---------------------------------------------------------------------------- writer
+
+RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, bool overwrite)
+    : folder_(folder), info_(std::move(info)), overwrite_(overwrite) {
+  info_.rig.validate(folder);
+  if (fs::exists(folder)) {
+    if (!overwrite) throw WriteError(folder, "already exists (choose another folder or allow overwriting)");
+    if (!fs::exists(fs::path(folder) / kManifest))
+      throw WriteError(folder, "exists and is not a recording; refusing to overwrite it");
+  }
+  const fs::path target = fs::absolute(folder);
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  staging_ = (target.parent_path() / ("." + target.filename().string() + ".partial-" + randomSuffix())).string();
+  std::vector<std::string> subs = {"depth", "amplitude"};
+  if (info_.hasConfidence) subs.push_back("confidence");
+  if (info_.hasGroundTruth) subs.push_back("ground_truth");
+  for (size_t c = 0; c < info_.rig.colour.size(); ++c) subs.push_back(colourFolder(c));
+  for (const auto& s : subs) {
+    fs::create_directories(fs::path(staging_) / s, ec);
+    if (ec) {
+      fs::remove_all(staging_);
+      throw WriteError(staging_, "cannot create folder: " + ec.message());
+    }
+  }
+}
+
+RecordingWriter::~RecordingWriter() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void RecordingWriter::addFrame(const Frame& f) {
+  if (committed_) throw InvalidArgumentError("recording " + folder_ + " is already committed");
+  const int i = frameCount();
+  const int w = info_.rig.tof.width(), h = info_.rig.tof.height();
+  checkSize(f.depth, w, h, CV_32FC1, "depth", i);
+  checkSize(f.amplitude, w, h, CV_16UC1, "amplitude", i);
+  if (info_.hasConfidence) checkSize(f.confidence, w, h, CV_16UC1, "confidence", i);
+  if (info_.hasGroundTruth) checkSize(f.groundTruth, w, h, CV_16UC1, "ground truth", i);
+  if (f.colour.size() != info_.rig.colour.size() || f.colourTimestampNs.size() != info_.rig.colour.size())
+    throw InvalidArgumentError("frame " + std::to_string(i) + " has " + std::to_string(f.colour.size()) +
+                               " colour images, the rig has " + std::to_string(info_.rig.colour.size()) +
+                               " colour cameras");
+  for (size_t c = 0; c < f.colour.size(); ++c) {
+    const auto& cam = info_.rig.colour[c].camera;
+    checkSize(f.colour[c], cam.width(), cam.height(), CV_8UC3, "colour image " + std::to_string(c), i);
+  }
+  if (!index_.empty() && f.tofTimestampNs < index_.back().tofTimestampNs)
+    throw InvalidArgumentError("frame " + std::to_string(i) + ": ToF timestamp goes back in time");
+
+  const std::string depthPath = path(staging_, "depth", i, depthExtension(info_.depthEncoding));
+  writeImageAtomic(depthPath, info_.depthEncoding == DepthEncoding::Float32Tiff ? f.depth : depthToMillimetres(f.depth));
+  writeImageAtomic(path(staging_, "amplitude", i, ".png"), f.amplitude);
+  if (info_.hasConfidence) writeImageAtomic(path(staging_, "confidence", i, ".png"), f.confidence);
+  if (info_.hasGroundTruth) writeImageAtomic(path(staging_, "ground_truth", i, ".png"), f.groundTruth);
+  for (size_t c = 0; c < f.colour.size(); ++c)
+    writeImageAtomic(path(staging_, colourFolder(c), i, colourExtension(info_.colourEncoding)), f.colour[c]);
+  index_.push_back({f.tofTimestampNs, f.colourTimestampNs});
+}
+
+void RecordingWriter::commit() {
+  if (committed_) return;
+  writeRig(info_.rig, (fs::path(staging_) / kCalibration).string());
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto& e : index_) {
+    nlohmann::json row = nlohmann::json::array({e.tofTimestampNs});
+    for (auto t : e.colourTimestampNs) row.push_back(t);
+    frames.push_back(row);
+  }
+  nlohmann::json j = {{"format", kFormat},
+                      {"version", kVersion},
+                      {"name", info_.name},
+                      {"description", info_.description},
+                      {"calibration", kCalibration},
+                      {"depth_encoding", depthEncodingName(info_.depthEncoding)},
+                      {"colour_encoding", info_.colourEncoding == ColourEncoding::Png ? "png" : "jpeg"},
+                      {"has_confidence", info_.hasConfidence},
+                      {"has_ground_truth", info_.hasGroundTruth},
+                      {"classes", detail::classTableToJson(info_.classes)},
+                      {"frame_count", index_.size()},
+                      {"frames", frames}};
+  detail::writeJsonFile((fs::path(staging_) / kManifest).string(), j);
+
+  std::error_code ec;
+  std::string old;
+  if (fs::exists(folder_)) {
+    old = staging_ + ".old";
+    fs::rename(folder_, old, ec);
+    if (ec) throw WriteError(folder_, "cannot move the existing recording aside: " + ec.message());
+  }
+  fs::rename(staging_, folder_, ec);
+  if (ec) {
+    if (!old.empty()) fs::rename(old, folder_);
+    throw WriteError(folder_, "cannot move the new recording into place: " + ec.message());
+  }
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+}  // namespace tof

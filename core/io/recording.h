@@ -1,0 +1,90 @@
+#pragma once
+// Recording format v1: a folder holding a manifest (recording.json), the rig calibration
+// (calibration.json) and one image per stream and frame. See docs in README "Recording
+// format v1". Reading is lazy: opening reads only the manifest and calibration.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/camera/rig.h"
+#include "core/io/frame.h"
+#include "core/labels/class_table.h"
+
+namespace tof {
+
+enum class DepthEncoding {
+  Float32Tiff,  ///< depth/NNNNNN.tiff, 32-bit float metres, NaN invalid (lossless)
+  Uint16PngMm,  ///< depth/NNNNNN.png, 16-bit millimetres, 0 invalid (as most sensors write)
+};
+
+enum class ColourEncoding { Png, Jpeg };
+
+/// Everything about a recording except its frames.
+struct RecordingInfo {
+  std::string name;
+  std::string description;
+  Rig rig;
+  DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
+  ColourEncoding colourEncoding = ColourEncoding::Png;
+  bool hasConfidence = false;
+  bool hasGroundTruth = false;
+  ClassTable classes;  ///< the classes of the ground truth, if any
+};
+
+/// Per-frame entry of the index.
+struct FrameIndexEntry {
+  std::int64_t tofTimestampNs = 0;
+  std::vector<std::int64_t> colourTimestampNs;
+};
+
+class RecordingReader {
+ public:
+  /// Reads the manifest and calibration of the recording folder. Throws FileNotFoundError,
+  /// BadInputError or UnsupportedFormatError naming the file and the problem.
+  explicit RecordingReader(const std::string& folder);
+
+  const std::string& folder() const { return folder_; }
+  const RecordingInfo& info() const { return info_; }
+  const Rig& rig() const { return info_.rig; }
+  int frameCount() const { return static_cast<int>(index_.size()); }
+  const FrameIndexEntry& indexEntry(int i) const;
+
+  /// Loads frame i from disk, checking every image's size and type. Safe to call from several
+  /// threads at once.
+  Frame readFrame(int i) const;
+
+ private:
+  std::string folder_;
+  RecordingInfo info_;
+  std::vector<FrameIndexEntry> index_;
+};
+
+/// Writes a recording into a hidden sibling folder and moves it into place on commit(), so a
+/// crash or cancel never leaves a half-written recording where a reader would look.
+class RecordingWriter {
+ public:
+  /// Throws WriteError if `folder` exists and `overwrite` is false, or if it cannot be created.
+  RecordingWriter(const std::string& folder, RecordingInfo info, bool overwrite = false);
+  ~RecordingWriter();  ///< discards everything if commit() was not called
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  /// Checks the frame against the rig (sizes, types, one colour image per colour camera).
+  void addFrame(const Frame& frame);
+  int frameCount() const { return static_cast<int>(index_.size()); }
+  /// Writes manifest and calibration, then moves the folder into place.
+  void commit();
+
+ private:
+  std::string folder_, staging_;
+  RecordingInfo info_;
+  bool overwrite_ = false, committed_ = false;
+  std::vector<FrameIndexEntry> index_;
+};
+
+/// File names inside a recording folder, for tools and tests.
+std::string recordingManifestName();
+std::string frameFileName(int index, const char* extension);
+
+}  // namespace tof

@@ -1,0 +1,36 @@
+#include "core/labels/class_table.h"
+
+#include <algorithm>
+
+#include "core/error/errors.h"
+
+namespace tof {
+
+void ClassTable::add(const ClassInfo& c) {
+  if (c.id == kUnlabelled) throw InvalidArgumentError("class id 0 is reserved for unlabelled pixels");
+  if (c.name.empty()) throw InvalidArgumentError("a class needs a name");
+  if (find(c.id)) throw InvalidArgumentError("class id " + std::to_string(c.id) + " is used twice");
+  if (idOf(c.name)) throw InvalidArgumentError("class name '" + c.name + "' is used twice");
+  classes_.push_back(c);
+}
+
+std::uint16_t ClassTable::add(const std::string& name, Rgb colour) {
+  std::uint16_t next = 1;
+  for (const auto& c : classes_) next = std::max<std::uint16_t>(next, static_cast<std::uint16_t>(c.id + 1));
+  add(ClassInfo{next, name, colour});
+  return next;
+}
+
+const ClassInfo* ClassTable::find(std::uint16_t id) const {
+  for (const auto& c : classes_)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+std::optional<std::uint16_t> ClassTable::idOf(const std::string& name) const {
+  for (const auto& c : classes_)
+    if (c.name == name) return c.id;
+  return std::nullopt;
+}
+
+}  // namespace tof

@@ -1,0 +1,96 @@
+#include "core/project/project.h"
+
+#include <filesystem>
+
+#include "core/error/errors.h"
+#include "core/io/detail/json_file.h"
+#include "core/io/image_io.h"
+#include "core/io/recording.h"
+#include "core/labels/class_table_json.h"
+
+namespace fs = std::filesystem;
+
+namespace tof {
+namespace {
+
+constexpr const char* kFormat = "tofworkbench.project";
+constexpr int kVersion = 1;
+
+std::string labelPath(const Project& p, const std::string& recordingId, int frame) {
+  return (fs::path(p.folder) / "labels" / recordingId / frameFileName(frame, ".png")).string();
+}
+
+bool isValidId(const std::string& id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (char c : id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return id != "." && id != "..";
+}
+
+}  // namespace
+
+std::string Project::recordingPath(const ProjectRecording& r) const {
+  const fs::path p(r.path);
+  return p.is_absolute() ? p.string() : (fs::path(folder) / p).lexically_normal().string();
+}
+
+const ProjectRecording* Project::findRecording(const std::string& id) const {
+  for (const auto& r : recordings)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
+std::string projectManifestPath(const std::string& folder) { return (fs::path(folder) / "project.json").string(); }
+
+Project loadProject(const std::string& folder) {
+  const std::string manifest = projectManifestPath(folder);
+  if (!fs::exists(manifest)) throw FileNotFoundError(manifest, "not a ToF Workbench project (no project.json)");
+  const nlohmann::json j = detail::readJsonFile(manifest);
+  detail::checkFormat(j, kFormat, kVersion, manifest);
+  Project p;
+  p.folder = folder;
+  p.name = j.value("name", fs::path(folder).filename().string());
+  const auto& recs = j.value("recordings", nlohmann::json::array());
+  if (!recs.is_array()) throw BadInputError(manifest, "\"recordings\" must be an array");
+  for (const auto& r : recs) {
+    ProjectRecording pr{detail::stringField(r, "id", manifest), detail::stringField(r, "path", manifest)};
+    if (!isValidId(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' is not a valid name");
+    if (p.findRecording(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' appears twice");
+    p.recordings.push_back(pr);
+  }
+  if (j.contains("classes")) p.classes = detail::classTableFromJson(j["classes"], manifest);
+  return p;
+}
+
+void saveProject(const Project& p) {
+  if (p.folder.empty()) throw InvalidArgumentError("a project needs a folder before it can be saved");
+  nlohmann::json recs = nlohmann::json::array();
+  for (const auto& r : p.recordings) {
+    if (!isValidId(r.id)) throw InvalidArgumentError("recording id '" + r.id + "' is not a valid name");
+    recs.push_back({{"id", r.id}, {"path", r.path}});
+  }
+  const nlohmann::json j = {{"format", kFormat},   {"version", kVersion}, {"name", p.name},
+                            {"recordings", recs}, {"classes", detail::classTableToJson(p.classes)}};
+  std::error_code ec;
+  fs::create_directories(p.folder, ec);
+  if (ec) throw WriteError(p.folder, "cannot create project folder: " + ec.message());
+  detail::writeJsonFile(projectManifestPath(p.folder), j);
+}
+
+cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, int width, int height) {
+  const std::string path = labelPath(p, recordingId, frame);
+  if (!fs::exists(path)) return cv::Mat::zeros(height, width, CV_16UC1);
+  return readImageChecked(path, {width, height, CV_16UC1, "label"});
+}
+
+void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels) {
+  if (labels.type() != CV_16UC1) throw InvalidArgumentError("label images are 16-bit, one channel");
+  if (!p.findRecording(recordingId)) throw InvalidArgumentError("project has no recording '" + recordingId + "'");
+  const std::string path = labelPath(p, recordingId, frame);
+  std::error_code ec;
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  if (ec) throw WriteError(path, "cannot create label folder: " + ec.message());
+  writeImageAtomic(path, labels);
+}
+
+}  // namespace tof

@@ -1,0 +1,41 @@
+#pragma once
+// A project: a folder with a versioned manifest (project.json) tying recordings, the class
+// table and per-frame label images together. Every write is atomic.
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "core/labels/class_table.h"
+
+namespace tof {
+
+struct ProjectRecording {
+  std::string id;    ///< short name, unique in the project; names the label folder
+  std::string path;  ///< recording folder, relative to the project folder (or absolute)
+};
+
+struct Project {
+  std::string folder;  ///< where project.json lives (not stored in the file)
+  std::string name;
+  std::vector<ProjectRecording> recordings;
+  ClassTable classes;
+
+  /// Absolute path of a recording of this project.
+  std::string recordingPath(const ProjectRecording& r) const;
+  const ProjectRecording* findRecording(const std::string& id) const;
+};
+
+std::string projectManifestPath(const std::string& folder);
+
+/// Reads project.json from `folder`; throws FileNotFoundError / BadInputError /
+/// UnsupportedFormatError (a newer version) naming the file.
+Project loadProject(const std::string& folder);
+/// Writes project.json atomically (creates the folder if needed).
+void saveProject(const Project& project);
+
+/// Label image of one frame on the depth grid (CV_16UC1, 0 = unlabelled). A frame nobody has
+/// painted yet gives an all-zero image of the given size.
+cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, int width, int height);
+void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels);
+
+}  // namespace tof

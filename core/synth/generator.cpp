@@ -1,0 +1,191 @@
+#include "core/synth/generator.h"
+
+#include <cmath>
+#include <random>
+
+#include "core/error/errors.h"
+#include "core/synth/synthetic_rig.h"
+
+namespace tof::synth {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// One generator per frame, so frame k does not depend on how many frames came before.
+std::mt19937_64 frameRng(const SynthSettings& s, int index) {
+  std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32),
+                    static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(s.kind)};
+  return std::mt19937_64(seq);
+}
+
+double uniform(std::mt19937_64& rng, double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(rng);
+}
+
+/// A camera at `position` looking at `target`, image y pointing down (world z is up).
+Isometry3d lookAt(const Vector3d& position, const Vector3d& target) {
+  const Vector3d z = (target - position).normalized();
+  const Vector3d x = z.cross(Vector3d::UnitZ()).normalized();
+  const Vector3d y = z.cross(x);
+  Isometry3d T = Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = position;
+  return T;
+}
+
+/// The ToF camera above the table's near edge looking down at the objects, as on a robot's
+/// pan-tilt head: 0.9 to 1.3 m away, 35 to 50 degrees down, a little to either side.
+Isometry3d tabletopCamera(std::mt19937_64& rng) {
+  const double distance = uniform(rng, 0.9, 1.3);
+  const double elevation = uniform(rng, 35, 50) * kDeg;
+  const double azimuth = uniform(rng, -12, 12) * kDeg;
+  const Vector3d target(uniform(rng, -0.03, 0.03), uniform(rng, -0.02, 0.04), 0.05);
+  const Vector3d offset(std::sin(azimuth) * std::cos(elevation), -std::cos(azimuth) * std::cos(elevation),
+                        std::sin(elevation));
+  return lookAt(target + distance * offset, target);
+}
+
+/// For checkerboard scenes the rig stands 0.45 m above the table looking across the room.
+Isometry3d checkerboardCamera() { return lookAt(Vector3d(0, -0.9, 0.45), Vector3d(0, 1.0, 0.35)); }
+
+}  // namespace
+
+std::string sceneKindName(SceneKind k) {
+  switch (k) {
+    case SceneKind::ObjectViews: return "object-views";
+    case SceneKind::ObjectMix: return "object-mix";
+    case SceneKind::Checkerboard: return "checkerboard";
+  }
+  return "?";
+}
+
+SceneKind parseSceneKind(const std::string& name) {
+  for (SceneKind k : {SceneKind::ObjectViews, SceneKind::ObjectMix, SceneKind::Checkerboard})
+    if (sceneKindName(k) == name) return k;
+  throw InvalidArgumentError("unknown scene kind '" + name + "' (object-views, object-mix or checkerboard)");
+}
+
+void SynthSettings::validate() const {
+  if (frames < 1 || frames > 100000) throw InvalidArgumentError("frames must be between 1 and 100000");
+  if (!(frameIntervalS > 0)) throw InvalidArgumentError("the frame interval must be positive");
+  if (kind == SceneKind::Checkerboard &&
+      (board.innerCols < 2 || board.innerRows < 2 || !(board.square > 0.005) || board.square > 0.2))
+    throw InvalidArgumentError("the board needs at least 2x2 inner corners and squares of 5 to 200 mm");
+  if (tof.supersampling < 1 || tof.supersampling > 9) throw InvalidArgumentError("ToF supersampling must be 1..9");
+}
+
+Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index) {
+  std::mt19937_64 rng = frameRng(s, index);
+  const double bw = (s.board.innerCols - 1) * s.board.square, bh = (s.board.innerRows - 1) * s.board.square;
+  // Distance, then a place in the ToF field of view (normalised image coordinates), then tilt.
+  const double z = uniform(rng, 0.55, 1.4);
+  const double u = uniform(rng, -0.22, 0.22), v = uniform(rng, -0.17, 0.17);
+  const double tiltX = uniform(rng, -35, 35) * kDeg, tiltY = uniform(rng, -35, 35) * kDeg;
+  const double roll = uniform(rng, -20, 20) * kDeg;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(tiltY, Vector3d::UnitY()) * Eigen::AngleAxisd(tiltX, Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(roll, Vector3d::UnitZ()))
+                                .toRotationMatrix();
+  Isometry3d T = Isometry3d::Identity();
+  T.linear() = R;
+  // Place the board centre on the chosen ray; the board frame's origin is its first inner corner.
+  T.translation() = Vector3d(u * z, v * z, z) - R * Vector3d(0.5 * bw, 0.5 * bh, 0);
+  return T;
+}
+
+Scene makeScene(const SynthSettings& s, int index) {
+  std::mt19937_64 rng = frameRng(s, index);
+  Scene scene;
+  addRoom(scene);
+  switch (s.kind) {
+    case SceneKind::ObjectViews: {
+      // Category fastest, then instance, with the yaw walking through the eight 45-degree steps.
+      const auto cat = static_cast<Category>(index % kCategoryCount);
+      const int instance = (index / kCategoryCount) % kInstancesPerCategory;
+      const int yawStep = (index / (kCategoryCount * kInstancesPerCategory) + index) % 8;
+      scene.worldFromTof = tabletopCamera(rng);
+      scene.objects.push_back(makeObject(cat, instance, uniform(rng, -0.02, 0.02), uniform(rng, -0.02, 0.02),
+                                         yawStep * 45 * kDeg));
+      break;
+    }
+    case SceneKind::ObjectMix: {
+      scene.worldFromTof = tabletopCamera(rng);
+      const int count = std::uniform_int_distribution<int>(2, 3)(rng);
+      std::vector<std::pair<Vector3d, double>> placed;  // (position, footprint radius)
+      for (int k = 0, attempts = 0; k < count && attempts < 200; ++attempts) {
+        const auto cat = static_cast<Category>(std::uniform_int_distribution<int>(0, kCategoryCount - 1)(rng));
+        const int instance = std::uniform_int_distribution<int>(0, kInstancesPerCategory - 1)(rng);
+        const Vector3d p(uniform(rng, -0.28, 0.28), uniform(rng, -0.18, 0.22), 0);
+        const double r = footprintRadius(cat, instance);
+        bool free = true;
+        for (const auto& [q, rq] : placed) free = free && (p - q).norm() > r + rq + 0.02;
+        const double yaw = uniform(rng, 0, 2 * M_PI);
+        if (!free) continue;
+        placed.emplace_back(p, r);
+        scene.objects.push_back(makeObject(cat, instance, p.x(), p.y(), yaw));
+        ++k;
+      }
+      break;
+    }
+    case SceneKind::Checkerboard: {
+      scene.worldFromTof = checkerboardCamera();
+      scene.objects.push_back(makeCheckerboard(s.board, scene.worldFromTof * tofFromBoard(s, index)));
+      break;
+    }
+  }
+  return scene;
+}
+
+RecordingInfo synthRecordingInfo(const SynthSettings& s) {
+  RecordingInfo info;
+  info.name = "synthetic " + sceneKindName(s.kind);
+  info.description = "Generated by ToF Workbench's synthetic rig: scene kind " + sceneKindName(s.kind) + ", seed " +
+                     std::to_string(s.seed) + ", " + std::to_string(s.frames) + " frames.";
+  info.rig = syntheticRig();
+  info.depthEncoding = s.depthEncoding;
+  info.hasConfidence = true;
+  info.hasGroundTruth = true;
+  info.classes = s.kind == SceneKind::Checkerboard ? checkerboardClasses() : tabletopClasses();
+  return info;
+}
+
+Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index) {
+  const Scene scene = makeScene(s, index);
+  const std::uint64_t seed = s.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index);
+  ToFImages tof = renderer.renderToF(scene, seed);
+  Frame f;
+  f.depth = tof.depth;
+  f.amplitude = tof.amplitude;
+  f.confidence = tof.confidence;
+  // Rays that left the scene (none do in a closed room) count as background.
+  tof.labels.setTo(kBackgroundClass, tof.labels == 0);
+  f.groundTruth = tof.labels;
+  const auto t0 = static_cast<std::int64_t>(std::llround(index * s.frameIntervalS * 1e9));
+  f.tofTimestampNs = t0;
+  for (size_t c = 0; c < renderer.rig().colour.size(); ++c) {
+    f.colour.push_back(renderer.renderColour(scene, c, seed));
+    // Colour cameras are triggered a few milliseconds after the ToF exposure.
+    f.colourTimestampNs.push_back(t0 + static_cast<std::int64_t>(3000000 + 2000000 * c));
+  }
+  return f;
+}
+
+void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, const JobControl& job,
+                             bool overwrite) {
+  s.validate();
+  RecordingInfo info = synthRecordingInfo(s);
+  const Renderer renderer(info.rig, s.tof);
+  RecordingWriter writer(folder, info, overwrite);
+  for (int i = 0; i < s.frames; ++i) {
+    job.checkCancelled();
+    writer.addFrame(renderFrame(renderer, s, i));
+    job.report(i + 1, s.frames, "rendering frame " + std::to_string(i + 1) + " of " + std::to_string(s.frames));
+  }
+  writer.commit();
+}
+
+}  // namespace tof::synth

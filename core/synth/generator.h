@@ -1,0 +1,51 @@
+#pragma once
+// Synthetic recordings with ground truth: the default data of the workbench and the truth the
+// tests measure against. Every frame is a pure function of (settings, frame index).
+#include <cstdint>
+#include <string>
+
+#include "core/io/recording.h"
+#include "core/synth/objects.h"
+#include "core/synth/renderer.h"
+#include "core/task/progress.h"
+
+namespace tof::synth {
+
+enum class SceneKind {
+  ObjectViews,   ///< one object at the table centre, categories x instances x 45-degree yaw steps
+  ObjectMix,     ///< two or three objects at random places and yaws
+  Checkerboard,  ///< a calibration board at varied poses in front of the rig
+};
+
+std::string sceneKindName(SceneKind k);      ///< "object-views", "object-mix", "checkerboard"
+SceneKind parseSceneKind(const std::string& name);  ///< throws InvalidArgumentError
+
+struct SynthSettings {
+  SceneKind kind = SceneKind::ObjectMix;
+  int frames = 30;
+  std::uint64_t seed = 1;
+  double frameIntervalS = 0.1;   ///< ToF frame period
+  BoardSpec board;               ///< checkerboard scenes
+  DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
+  ToFSimulation tof;
+
+  void validate() const;  ///< throws InvalidArgumentError
+};
+
+/// The scene of frame `index` (camera pose included).
+Scene makeScene(const SynthSettings& s, int index);
+
+/// Checkerboard scenes: the board's pose in the ToF camera frame for frame `index`.
+Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index);
+
+/// Everything a recording of these settings holds besides its frames.
+RecordingInfo synthRecordingInfo(const SynthSettings& s);
+
+/// Renders frame `index` with the renderer's rig (ground truth included).
+Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index);
+
+/// Generates and writes a whole recording (atomically: nothing at `folder` until it is done).
+void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, const JobControl& job = {},
+                             bool overwrite = false);
+
+}  // namespace tof::synth
