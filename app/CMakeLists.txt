@@ -1,2 +1,3 @@
 add_subdirectory(tofcli)
 add_subdirectory(workbench)
+add_subdirectory(tofworkbench)

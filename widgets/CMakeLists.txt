@@ -1,0 +1,18 @@
+# tof_widgets: Qt6 widgets over tof_core, and the VTK 3D view (VTK stays in its .cpp).
+set(CMAKE_AUTOMOC ON)
+add_library(tof_widgets STATIC
+  common/image_convert.cpp
+  common/task_runner.h
+  common/task_runner.cpp
+  views/frame_image_view.h
+  views/frame_image_view.cpp
+  views/point_cloud_view.h
+  views/point_cloud_view.cpp
+  browser/frame_browser.h
+  browser/frame_browser.cpp
+)
+target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
+target_link_libraries(tof_widgets
+  PUBLIC tof_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
+  PRIVATE tof_warnings Qt6::OpenGL ${TOF_VTK_TARGETS})
+vtk_module_autoinit(TARGETS tof_widgets MODULES ${TOF_VTK_TARGETS})

@@ -1,0 +1,19 @@
+# The workbench's window and startup, as a library so GUI tests drive the real thing.
+set(CMAKE_AUTOMOC ON)
+add_library(tof_workbench_app STATIC
+  main_window.h
+  main_window.cpp
+  startup.h
+  startup.cpp
+)
+target_link_libraries(tof_workbench_app PUBLIC tof_widgets PRIVATE tof_warnings)
+
+# Every user-visible string goes through tr(); lupdate scans app and widgets sources
+# (cmake --build . --target update_translations), lrelease embeds the .qm under :/i18n.
+file(GLOB_RECURSE TOF_TR_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/app/workbench/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.cpp)
+qt_add_translations(tof_workbench_app
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/tofworkbench_de.ts
+  SOURCES ${TOF_TR_SOURCES}
+  RESOURCE_PREFIX "/i18n"
+  LUPDATE_OPTIONS -no-obsolete -locations none)

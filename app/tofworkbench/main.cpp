@@ -1,0 +1,49 @@
+// tofworkbench: the desktop workbench.
+#include <QApplication>
+#include <cstdio>
+#include <cstdlib>
+
+#include "app/workbench/startup.h"
+#include "widgets/views/point_cloud_view.h"
+
+namespace {
+
+bool haveDisplay() {
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  if (platform && *platform) return true;  // the user chose a platform (offscreen, xcb, ...)
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (w && *w);
+}
+
+bool wantsHelpOnly(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!haveDisplay() && !wantsHelpOnly(argc, argv)) {
+    std::fprintf(stderr,
+                 "tofworkbench: no display found (DISPLAY is not set).\n"
+                 "  To run the workbench on a machine without a screen, start it under Xvfb:\n"
+                 "    xvfb-run -a -s \"-screen 0 1600x1000x24\" tofworkbench --demo --screenshot demo.png\n"
+                 "  or use the headless tools: tofcli demo, tofcli synth, tofcli info (tofcli --help).\n");
+    return 2;
+  }
+  if (!haveDisplay()) qputenv("QT_QPA_PLATFORM", "offscreen");  // --help needs no screen
+  tof::widgets::setDefaultSurfaceFormatForVtk();  // before the QApplication exists
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("ToF Workbench");
+  QApplication::setOrganizationName("ToF Workbench");
+  QApplication::setApplicationVersion("0.1.0");
+  tof::workbench::installTranslations(app);
+  tof::workbench::StartupOptions options;
+  int exitCode = 0;
+  if (!tof::workbench::parseStartup(app, options, exitCode)) return exitCode;
+  return tof::workbench::runWorkbench(app, options);
+}

@@ -1,0 +1,420 @@
+#include "app/workbench/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QSaveFile>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <cmath>
+#include <filesystem>
+
+#include "core/error/errors.h"
+#include "core/geometry/point_cloud.h"
+#include "core/imaging/colour_map.h"
+#include "core/io/recording.h"
+#include "core/project/project.h"
+#include "core/registration/colour_lookup.h"
+#include "core/synth/demo_project.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/common/image_convert.h"
+#include "widgets/common/task_runner.h"
+#include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
+
+namespace tof::workbench {
+namespace {
+
+bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::ColourRight; }
+
+QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  tasks_ = new widgets::TaskRunner(this);
+  buildViews();
+  buildActions();
+  updateTitle();
+  resize(1400, 860);
+}
+
+MainWindow::~MainWindow() = default;
+
+int MainWindow::currentFrame() const { return browser_->currentFrame(); }
+int MainWindow::frameCount() const { return browser_->frameCount(); }
+
+void MainWindow::buildViews() {
+  imageView_ = new widgets::FrameImageView(this);
+  cloudView_ = new widgets::PointCloudView(this);
+
+  // 2D side: a small toolbar over the image.
+  auto* left = new QWidget(this);
+  auto* leftBar = new QToolBar(left);
+  streamBox_ = new QComboBox(left);
+  streamBox_->addItem(tr("Depth"), static_cast<int>(Stream::Depth));
+  streamBox_->addItem(tr("Amplitude"), static_cast<int>(Stream::Amplitude));
+  streamBox_->addItem(tr("Confidence"), static_cast<int>(Stream::Confidence));
+  streamBox_->addItem(tr("Colour (left camera)"), static_cast<int>(Stream::ColourLeft));
+  streamBox_->addItem(tr("Colour (right camera)"), static_cast<int>(Stream::ColourRight));
+  streamBox_->addItem(tr("Colour on depth grid"), static_cast<int>(Stream::RegisteredColour));
+  streamBox_->addItem(tr("Ground truth"), static_cast<int>(Stream::GroundTruth));
+  streamBox_->setToolTip(tr("Which stream the 2D view shows"));
+  leftBar->addWidget(new QLabel(tr("Show "), left));
+  leftBar->addWidget(streamBox_);
+  leftBar->addSeparator();
+  autoWindow_ = new QCheckBox(tr("Auto window"), left);
+  autoWindow_->setChecked(true);
+  autoWindow_->setToolTip(tr("Window depth and amplitude to the 1st..99th percentile of each frame"));
+  lowBox_ = new QDoubleSpinBox(left);
+  highBox_ = new QDoubleSpinBox(left);
+  for (QDoubleSpinBox* b : {lowBox_, highBox_}) {
+    b->setRange(-1e6, 1e6);
+    b->setDecimals(3);
+    b->setKeyboardTracking(false);
+  }
+  lowBox_->setToolTip(tr("Value shown at the bottom of the colour scale (depth in metres)"));
+  highBox_->setToolTip(tr("Value shown at the top of the colour scale (depth in metres)"));
+  leftBar->addWidget(autoWindow_);
+  leftBar->addWidget(new QLabel(tr(" from "), left));
+  leftBar->addWidget(lowBox_);
+  leftBar->addWidget(new QLabel(tr(" to "), left));
+  leftBar->addWidget(highBox_);
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 0, 0);
+  leftLayout->setSpacing(0);
+  leftLayout->addWidget(leftBar);
+  leftLayout->addWidget(imageView_, 1);
+
+  auto* right = new QWidget(this);
+  auto* rightBar = new QToolBar(right);
+  colouringBox_ = new QComboBox(right);
+  colouringBox_->addItem(tr("Colour"), static_cast<int>(CloudColouring::RegisteredColour));
+  colouringBox_->addItem(tr("Depth"), static_cast<int>(CloudColouring::Depth));
+  colouringBox_->addItem(tr("Amplitude"), static_cast<int>(CloudColouring::Amplitude));
+  colouringBox_->addItem(tr("Ground truth"), static_cast<int>(CloudColouring::GroundTruth));
+  colouringBox_->setToolTip(tr("How the 3D view colours its points"));
+  rightBar->addWidget(new QLabel(tr("Colour points by "), right));
+  rightBar->addWidget(colouringBox_);
+  QAction* resetView = rightBar->addAction(tr("Reset view"));
+  resetView->setToolTip(tr("Look from the ToF camera (R)"));
+  connect(resetView, &QAction::triggered, cloudView_, &widgets::PointCloudView::resetCamera);
+  auto* rightLayout = new QVBoxLayout(right);
+  rightLayout->setContentsMargins(0, 0, 0, 0);
+  rightLayout->setSpacing(0);
+  rightLayout->addWidget(rightBar);
+  rightLayout->addWidget(cloudView_, 1);
+
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->addWidget(left);
+  split->addWidget(right);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  setCentralWidget(split);
+
+  browser_ = new widgets::FrameBrowser(this);
+  auto* dock = new QDockWidget(tr("Frames"), this);
+  dock->setObjectName("framesDock");
+  dock->setWidget(browser_);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  resizeDocks({dock}, {220}, Qt::Horizontal);
+
+  frameLabel_ = new QLabel(this);
+  hoverLabel_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  statusBar()->addWidget(hoverLabel_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(frameLabel_);
+
+  connect(browser_, &widgets::FrameBrowser::currentFrameChanged, this, &MainWindow::showFrame);
+  connect(imageView_, &widgets::FrameImageView::pixelHovered, this, &MainWindow::onHover);
+  connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh2D(true); });
+  connect(colouringBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh3D(); });
+  connect(autoWindow_, &QCheckBox::toggled, this, [this](bool on) { if (on) refresh2D(true); });
+  for (QDoubleSpinBox* b : {lowBox_, highBox_})
+    connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
+      if (lowBox_->signalsBlocked()) return;
+      autoWindow_->setChecked(false);
+      refresh2D(false);
+    });
+  connect(tasks_, &widgets::TaskRunner::started, this, [this](const QString& title) {
+    progress_->setRange(0, 0);
+    progress_->setFormat(title);
+    progress_->show();
+    statusBar()->showMessage(title);
+  });
+  connect(tasks_, &widgets::TaskRunner::progress, this, [this](long done, long total, const QString& what) {
+    progress_->setRange(0, static_cast<int>(total));
+    progress_->setValue(static_cast<int>(done));
+    statusBar()->showMessage(what);
+  });
+  connect(tasks_, &widgets::TaskRunner::finished, this, [this] {
+    progress_->hide();
+    statusBar()->clearMessage();
+  });
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open Project or Recording..."), this, &MainWindow::openDialog);
+  open->setShortcut(QKeySequence::Open);
+  QAction* demo = file->addAction(tr("Open &Demo Project"), this, &MainWindow::openDemo);
+  demo->setShortcut(QKeySequence(tr("Ctrl+D")));
+  file->addSeparator();
+  QAction* shot = file->addAction(tr("Save &Screenshot..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), "tofworkbench.png", tr("PNG images (*.png)"));
+    if (!f.isEmpty() && !saveScreenshot(f)) showError(tr("Screenshot"), tr("Could not write %1").arg(f));
+  });
+  shot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const Stream streams[] = {Stream::Depth, Stream::Amplitude, Stream::Confidence, Stream::ColourLeft,
+                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth};
+  for (int i = 0; i < 7; ++i) {
+    QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
+    a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+  }
+  view->addSeparator();
+  QAction* fit = view->addAction(tr("&Fit Image"), imageView_, &widgets::FrameImageView::resetZoom);
+  fit->setShortcut(QKeySequence(tr("F")));
+  QAction* reset3d = view->addAction(tr("&Reset 3D View"), cloudView_, &widgets::PointCloudView::resetCamera);
+  reset3d->setShortcut(QKeySequence(tr("Ctrl+R")));
+
+  QMenu* frame = menuBar()->addMenu(tr("F&rame"));
+  QToolBar* nav = addToolBar(tr("Navigation"));
+  nav->setObjectName("navigationToolbar");
+  struct Nav {
+    QString text;
+    QKeySequence key;
+    void (widgets::FrameBrowser::*slot)();
+  };
+  const Nav navs[] = {{tr("First Frame"), QKeySequence(Qt::Key_Home), &widgets::FrameBrowser::first},
+                      {tr("Previous Frame"), QKeySequence(Qt::Key_PageUp), &widgets::FrameBrowser::previous},
+                      {tr("Next Frame"), QKeySequence(Qt::Key_PageDown), &widgets::FrameBrowser::next},
+                      {tr("Last Frame"), QKeySequence(Qt::Key_End), &widgets::FrameBrowser::last}};
+  for (const Nav& n : navs) {
+    QAction* a = frame->addAction(n.text, browser_, n.slot);
+    a->setShortcut(n.key);
+    a->setToolTip(QString("%1 (%2)").arg(n.text, n.key.toString(QKeySequence::NativeText)));
+    nav->addAction(a);
+  }
+  nav->addSeparator();
+  nav->addAction(open);
+  nav->addAction(demo);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About ToF Workbench"), this, [this] {
+    QMessageBox::about(this, tr("About ToF Workbench"),
+                       tr("<b>ToF Workbench</b> 0.1<p>Label Time-of-Flight and colour recordings, calibrate the rig "
+                          "and train per-pixel random forests.</p>"));
+  });
+}
+
+void MainWindow::updateTitle() {
+  QString t = tr("ToF Workbench");
+  if (project_) t = QString("%1 - %2").arg(fromStd(project_->name), t);
+  if (recording_) t = QString("%1 [%2]").arg(t, fromStd(recording_->info().name));
+  setWindowTitle(t);
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  lastError_ = message;
+  statusBar()->showMessage(message, 10000);
+  Q_EMIT openFailed(message);
+  // Under test and screenshot runs there is nobody to click the box away.
+  if (!qApp->property("tof_no_dialogs").toBool()) QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::openDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Project or Recording Folder"));
+  if (!dir.isEmpty()) openPath(dir);
+}
+
+bool MainWindow::openPath(const QString& path) {
+  namespace fs = std::filesystem;
+  const std::string p = path.toStdString();
+  try {
+    std::unique_ptr<Project> project;
+    std::string recordingFolder = p;
+    if (fs::exists(projectManifestPath(p))) {
+      project = std::make_unique<Project>(loadProject(p));
+      if (project->recordings.empty()) throw BadInputError(projectManifestPath(p), "the project has no recordings");
+      recordingFolder = project->recordingPath(project->recordings.front());
+    } else if (!fs::exists(fs::path(p) / recordingManifestName())) {
+      throw FileNotFoundError(p, "neither a project (project.json) nor a recording (recording.json)");
+    }
+    auto reader = std::make_unique<RecordingReader>(recordingFolder);
+    if (reader->frameCount() == 0) throw BadInputError(recordingFolder, "the recording has no frames");
+    Frame first = reader->readFrame(0);  // fail here, before anything on screen changes
+    project_ = std::move(project);
+    recording_ = std::move(reader);
+    frame_.reset();
+    browser_->setRecording(recording_.get());
+    colouringBox_->setEnabled(true);
+    updateTitle();
+    browser_->setCurrentFrame(0);
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    return true;
+  } catch (const Error& e) {
+    showError(tr("Cannot open"), fromStd(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::openDemo() {
+  const std::string folder = synth::defaultDemoFolder();
+  tasks_->run(
+      tr("Preparing the demo project"), [folder](const JobControl& job) { synth::ensureDemoProject(folder, job); },
+      [this, folder] { openPath(fromStd(folder)); },
+      [this](const QString& error) { showError(tr("Demo project"), error); });
+}
+
+void MainWindow::showFrame(int index) {
+  if (!recording_) return;
+  try {
+    frame_ = std::make_unique<Frame>(recording_->readFrame(index));
+  } catch (const Error& e) {
+    showError(tr("Cannot read frame"), fromStd(e.what()));
+    return;
+  }
+  points_ = backProject(frame_->depth, recording_->rig().tof);
+  registeredColour_.release();
+  if (!frame_->colour.empty()) {
+    cv::Mat valid;
+    lookUpColour(points_, recording_->rig().colour[0], frame_->colour[0], registeredColour_, valid);
+  }
+  frameLabel_->setText(tr("Frame %1 / %2   valid depth %3 %")
+                           .arg(index)
+                           .arg(recording_->frameCount())
+                           .arg(100.0 * countValidDepth(frame_->depth) / static_cast<double>(frame_->depth.total()), 0, 'f', 1));
+  refresh2D(autoWindow_->isChecked());
+  refresh3D();
+  Q_EMIT frameShown(index);
+}
+
+void MainWindow::setStream(Stream s) { streamBox_->setCurrentIndex(streamBox_->findData(static_cast<int>(s))); }
+
+void MainWindow::setCloudColouring(CloudColouring c) {
+  colouringBox_->setCurrentIndex(colouringBox_->findData(static_cast<int>(c)));
+}
+
+void MainWindow::refresh2D(bool recomputeWindow) {
+  if (!frame_) return;
+  const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
+  const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence;
+  for (QWidget* w : {static_cast<QWidget*>(autoWindow_), static_cast<QWidget*>(lowBox_), static_cast<QWidget*>(highBox_)})
+    w->setEnabled(windowed);
+  const cv::Mat* source = stream == Stream::Depth ? &frame_->depth
+                          : stream == Stream::Amplitude ? &frame_->amplitude
+                                                        : &frame_->confidence;
+  DisplayWindow win{lowBox_->value(), highBox_->value()};
+  if (windowed && recomputeWindow && !source->empty()) {
+    win = percentileWindow(*source, 1, 99);
+    lowBox_->blockSignals(true);
+    highBox_->blockSignals(true);
+    lowBox_->setDecimals(stream == Stream::Depth ? 3 : 0);
+    highBox_->setDecimals(stream == Stream::Depth ? 3 : 0);
+    lowBox_->setValue(win.low);
+    highBox_->setValue(win.high);
+    lowBox_->blockSignals(false);
+    highBox_->blockSignals(false);
+  }
+  cv::Mat picture;
+  switch (stream) {
+    case Stream::Depth: picture = renderDepth(frame_->depth, win); break;
+    case Stream::Amplitude: picture = renderGrey(frame_->amplitude, win); break;
+    case Stream::Confidence:
+      if (!frame_->confidence.empty()) picture = renderGrey(frame_->confidence, win);
+      break;
+    case Stream::ColourLeft:
+      if (!frame_->colour.empty()) picture = frame_->colour[0];
+      break;
+    case Stream::ColourRight:
+      if (frame_->colour.size() > 1) picture = frame_->colour[1];
+      break;
+    case Stream::RegisteredColour: picture = registeredColour_; break;
+    case Stream::GroundTruth:
+      if (!frame_->groundTruth.empty()) picture = renderLabels(frame_->groundTruth, recording_->info().classes);
+      break;
+  }
+  if (picture.empty()) statusBar()->showMessage(tr("This recording has no such stream"), 4000);
+  imageView_->setImage(widgets::toQImage(picture));
+}
+
+void MainWindow::refresh3D() {
+  if (!frame_) return;
+  const auto mode = static_cast<CloudColouring>(colouringBox_->currentData().toInt());
+  cv::Mat colours;
+  switch (mode) {
+    case CloudColouring::RegisteredColour:
+      colours = registeredColour_.empty() ? renderDepth(frame_->depth, percentileWindow(frame_->depth)) : registeredColour_;
+      break;
+    case CloudColouring::Depth: colours = renderDepth(frame_->depth, percentileWindow(frame_->depth)); break;
+    case CloudColouring::Amplitude: colours = renderGrey(frame_->amplitude, percentileWindow(frame_->amplitude)); break;
+    case CloudColouring::GroundTruth:
+      colours = frame_->groundTruth.empty() ? cv::Mat() : renderLabels(frame_->groundTruth, recording_->info().classes);
+      break;
+  }
+  cloudView_->setCloud(points_, colours);
+}
+
+void MainWindow::onHover(QPoint pixel) {
+  const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
+  if (!frame_ || pixel.x() < 0) {
+    hoverLabel_->clear();
+    imageView_->setMarker(QPoint(-1, -1));
+    cloudView_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+    return;
+  }
+  imageView_->setMarker(pixel);
+  if (!onToFGrid(stream)) {
+    const cv::Mat& img = frame_->colour[stream == Stream::ColourLeft ? 0 : 1];
+    const cv::Vec3b c = img.at<cv::Vec3b>(pixel.y(), pixel.x());
+    hoverLabel_->setText(tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]));
+    cloudView_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+    return;
+  }
+  const float d = frame_->depth.at<float>(pixel.y(), pixel.x());
+  const int a = frame_->amplitude.at<std::uint16_t>(pixel.y(), pixel.x());
+  const cv::Vec3f p = points_.at<cv::Vec3f>(pixel.y(), pixel.x());
+  QString text = tr("pixel (%1, %2)  amplitude %3").arg(pixel.x()).arg(pixel.y()).arg(a);
+  if (std::isfinite(d))
+    text += tr("  depth %1 m  point (%2, %3, %4) m").arg(d, 0, 'f', 3).arg(p[0], 0, 'f', 3).arg(p[1], 0, 'f', 3).arg(p[2], 0, 'f', 3);
+  else
+    text += tr("  depth invalid");
+  if (!frame_->groundTruth.empty()) {
+    if (const ClassInfo* c = recording_->info().classes.find(frame_->groundTruth.at<std::uint16_t>(pixel.y(), pixel.x())))
+      text += tr("  class %1").arg(fromStd(c->name));
+  }
+  hoverLabel_->setText(text);
+  cloudView_->setMarker(p);
+}
+
+bool MainWindow::saveScreenshot(const QString& file) {
+  QSaveFile out(file);  // atomic: the PNG appears whole or not at all
+  if (!out.open(QIODevice::WriteOnly)) return false;
+  if (!grab().save(&out, "PNG")) {
+    out.cancelWriting();
+    return false;
+  }
+  return out.commit();
+}
+
+}  // namespace tof::workbench

@@ -1,0 +1,98 @@
+#pragma once
+// The workbench's main window: frame browser, 2D view of one stream, 3D view of the cloud,
+// linked cursor between them, menus, toolbars and status bar.
+#include <QMainWindow>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QLabel;
+class QProgressBar;
+class QToolButton;
+
+namespace tof {
+struct Project;
+class RecordingReader;
+struct Frame;
+}  // namespace tof
+
+namespace tof::widgets {
+class FrameBrowser;
+class FrameImageView;
+class PointCloudView;
+class TaskRunner;
+}  // namespace tof::widgets
+
+namespace tof::workbench {
+
+/// What the 2D view shows.
+enum class Stream { Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth };
+/// How the 3D view colours its points.
+enum class CloudColouring { RegisteredColour, Depth, Amplitude, GroundTruth };
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Opens a project folder (project.json) or a recording folder (recording.json). Errors are
+  /// shown to the user (and returned false); the current data stays as it was.
+  bool openPath(const QString& path);
+  /// Generates the demo project if needed (in the background) and opens it.
+  void openDemo();
+
+  void setStream(Stream s);
+  void setCloudColouring(CloudColouring c);
+  /// Renders the whole window into a PNG.
+  bool saveScreenshot(const QString& file);
+
+  int currentFrame() const;
+  int frameCount() const;
+  widgets::FrameImageView* imageView() const { return imageView_; }
+  widgets::PointCloudView* cloudView() const { return cloudView_; }
+  widgets::FrameBrowser* frameBrowser() const { return browser_; }
+  QString lastError() const { return lastError_; }
+
+ Q_SIGNALS:
+  /// A frame has been loaded and both views updated.
+  void frameShown(int index);
+  /// Opening something failed; the message says what and where.
+  void openFailed(const QString& message);
+
+ private:
+  void buildActions();
+  void buildViews();
+  void showFrame(int index);
+  void refresh2D(bool recomputeWindow);
+  void refresh3D();
+  void onHover(QPoint pixel);
+  void showError(const QString& title, const QString& message);
+  void openDialog();
+  void updateTitle();
+
+  widgets::FrameBrowser* browser_ = nullptr;
+  widgets::FrameImageView* imageView_ = nullptr;
+  widgets::PointCloudView* cloudView_ = nullptr;
+  widgets::TaskRunner* tasks_ = nullptr;
+  QComboBox* streamBox_ = nullptr;
+  QComboBox* colouringBox_ = nullptr;
+  QDoubleSpinBox* lowBox_ = nullptr;
+  QDoubleSpinBox* highBox_ = nullptr;
+  QCheckBox* autoWindow_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QLabel* hoverLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+
+  std::unique_ptr<Project> project_;
+  std::unique_ptr<RecordingReader> recording_;
+  std::unique_ptr<Frame> frame_;
+  cv::Mat points_;            // organized cloud of the current frame (ToF frame)
+  cv::Mat registeredColour_;  // colour of the left camera on the ToF grid
+  QString lastError_;
+};
+
+}  // namespace tof::workbench

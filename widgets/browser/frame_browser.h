@@ -1,0 +1,48 @@
+#pragma once
+// Frame browser: a list of a recording's frames (index and timestamps, from the index only,
+// so it scales to long recordings) and a slider, kept in step.
+#include <QWidget>
+
+class QListView;
+class QSlider;
+class QLabel;
+
+namespace tof {
+class RecordingReader;
+}
+
+namespace tof::widgets {
+
+class FrameListModel;
+
+class FrameBrowser : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit FrameBrowser(QWidget* parent = nullptr);
+  ~FrameBrowser() override;
+
+  /// The reader must outlive the browser's use of it (until the next setRecording).
+  void setRecording(const RecordingReader* reader);
+  int currentFrame() const { return current_; }
+  int frameCount() const;
+
+ public Q_SLOTS:
+  void setCurrentFrame(int index);
+  void next();
+  void previous();
+  void first();
+  void last();
+
+ Q_SIGNALS:
+  void currentFrameChanged(int index);
+
+ private:
+  FrameListModel* model_;
+  QListView* list_;
+  QSlider* slider_;
+  QLabel* label_;
+  int current_ = -1;
+};
+
+}  // namespace tof::widgets

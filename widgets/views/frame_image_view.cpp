@@ -1,0 +1,120 @@
+#include "widgets/views/frame_image_view.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+namespace tof::widgets {
+
+FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setMinimumSize(200, 160);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setToolTip(tr("Wheel: zoom, drag: pan, double-click: fit"));
+}
+
+void FrameImageView::setImage(const QImage& image) {
+  const bool sizeChanged = image.size() != image_.size();
+  image_ = image;
+  if (sizeChanged) resetZoom();
+  update();
+}
+
+void FrameImageView::setMarker(QPoint pixel) {
+  marker_ = pixel;
+  update();
+}
+
+void FrameImageView::resetZoom() {
+  zoom_ = 1.0;
+  pan_ = {0, 0};
+  update();
+}
+
+double FrameImageView::baseScale() const {
+  if (image_.isNull()) return 1.0;
+  return std::min(width() / static_cast<double>(image_.width()), height() / static_cast<double>(image_.height()));
+}
+
+QPointF FrameImageView::imageToWidget(const QPointF& pixel) const {
+  const double s = baseScale() * zoom_;
+  const QPointF origin(0.5 * (width() - image_.width() * s) + pan_.x(), 0.5 * (height() - image_.height() * s) + pan_.y());
+  // Pixel centres sit at integer coordinates (OpenCV's convention): pixel 0 spans [-0.5, 0.5).
+  return origin + (pixel + QPointF(0.5, 0.5)) * s;
+}
+
+QPoint FrameImageView::widgetToImage(const QPointF& p) const {
+  const double s = baseScale() * zoom_;
+  const QPointF origin(0.5 * (width() - image_.width() * s) + pan_.x(), 0.5 * (height() - image_.height() * s) + pan_.y());
+  const QPointF q = (p - origin) / s;
+  return {static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))};
+}
+
+void FrameImageView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(24, 26, 30));
+  if (image_.isNull()) {
+    painter.setPen(QColor(160, 160, 160));
+    painter.drawText(rect(), Qt::AlignCenter, tr("No frame"));
+    return;
+  }
+  const QPointF topLeft = imageToWidget(QPointF(-0.5, -0.5));
+  const QPointF bottomRight = imageToWidget(QPointF(image_.width() - 0.5, image_.height() - 0.5));
+  // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
+  painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  if (marker_.x() >= 0 && marker_.y() >= 0) {
+    const QPointF c = imageToWidget(QPointF(marker_));
+    const double s = std::max(4.0, baseScale() * zoom_);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(255, 40, 150), 1.5));
+    painter.drawRect(QRectF(c - QPointF(s / 2, s / 2), QSizeF(s, s)));
+    painter.drawLine(c + QPointF(-3 * s, 0), c + QPointF(-s, 0));
+    painter.drawLine(c + QPointF(s, 0), c + QPointF(3 * s, 0));
+    painter.drawLine(c + QPointF(0, -3 * s), c + QPointF(0, -s));
+    painter.drawLine(c + QPointF(0, s), c + QPointF(0, 3 * s));
+  }
+}
+
+void FrameImageView::wheelEvent(QWheelEvent* e) {
+  if (image_.isNull()) return;
+  const double factor = std::pow(1.0015, e->angleDelta().y());
+  const double newZoom = std::clamp(zoom_ * factor, 0.25, 64.0);
+  // Keep the point under the cursor fixed while zooming.
+  const QPointF p = e->position();
+  const QPointF centre(0.5 * width(), 0.5 * height());
+  pan_ = p - centre - (p - centre - pan_) * (newZoom / zoom_);
+  zoom_ = newZoom;
+  update();
+}
+
+void FrameImageView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
+    dragging_ = true;
+    dragStart_ = e->position() - pan_;
+    setCursor(Qt::ClosedHandCursor);
+  }
+}
+
+void FrameImageView::mouseMoveEvent(QMouseEvent* e) {
+  if (dragging_) {
+    pan_ = e->position() - dragStart_;
+    update();
+  }
+  const QPoint px = widgetToImage(e->position());
+  const bool inside = !image_.isNull() && px.x() >= 0 && px.y() >= 0 && px.x() < image_.width() && px.y() < image_.height();
+  Q_EMIT pixelHovered(inside ? px : QPoint(-1, -1));
+}
+
+void FrameImageView::mouseReleaseEvent(QMouseEvent*) {
+  dragging_ = false;
+  unsetCursor();
+}
+
+void FrameImageView::leaveEvent(QEvent*) { Q_EMIT pixelHovered(QPoint(-1, -1)); }
+
+void FrameImageView::mouseDoubleClickEvent(QMouseEvent*) { resetZoom(); }
+
+}  // namespace tof::widgets

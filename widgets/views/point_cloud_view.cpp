@@ -1,0 +1,249 @@
+// vtk_glew.h must come before any Qt or GL header (platform.md).
+#include <vtk_glew.h>
+
+#include "widgets/views/point_cloud_view.h"
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkOpenGLState.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace tof::widgets {
+
+struct PointCloudView::Impl {
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkGenericRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkSphereSource> markerSource;
+  vtkNew<vtkPolyDataMapper> markerMapper;
+  vtkNew<vtkActor> marker;
+  bool initialised = false;
+  bool cameraSet = false;
+  int points = 0;
+};
+
+void setDefaultSurfaceFormatForVtk() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 2);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  f.setAlphaBufferSize(8);
+  f.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(f);
+}
+
+PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent), d_(new Impl) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(200, 160);
+  d_->window->SetOwnContext(false);
+  d_->window->SetFrameBlitModeToNoBlit();
+  d_->window->SetMultiSamples(0);
+  d_->window->AddRenderer(d_->renderer);
+  d_->window->SetInteractor(d_->interactor);
+  d_->interactor->SetRenderWindow(d_->window);
+  d_->interactor->EnableRenderOff();  // Qt decides when to paint
+  d_->interactor->SetInteractorStyle(d_->style);
+  d_->renderer->SetBackground(0.08, 0.09, 0.11);
+  d_->renderer->SetBackground2(0.22, 0.24, 0.28);
+  d_->renderer->GradientBackgroundOn();
+
+  d_->mapper->SetInputData(d_->cloud);
+  d_->mapper->SetScalarModeToUsePointData();
+  d_->actor->SetMapper(d_->mapper);
+  d_->actor->GetProperty()->SetPointSize(3);
+  d_->actor->GetProperty()->SetLighting(false);
+  d_->renderer->AddActor(d_->actor);
+
+  d_->markerSource->SetRadius(0.012);
+  d_->markerSource->SetThetaResolution(16);
+  d_->markerSource->SetPhiResolution(12);
+  d_->markerMapper->SetInputConnection(d_->markerSource->GetOutputPort());
+  d_->marker->SetMapper(d_->markerMapper);
+  d_->marker->GetProperty()->SetColor(1.0, 0.15, 0.6);
+  d_->marker->VisibilityOff();
+  d_->renderer->AddActor(d_->marker);
+}
+
+PointCloudView::~PointCloudView() {
+  // VTK releases its GL resources in the widget's context.
+  makeCurrent();
+  d_->window->Finalize();
+  doneCurrent();
+}
+
+int PointCloudView::pointCount() const { return d_->points; }
+
+void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetName("colour");
+  vtkNew<vtkCellArray> verts;
+  const bool haveColours = colours.size() == points.size() && colours.type() == CV_8UC3;
+  for (int y = 0; y < points.rows; ++y) {
+    const auto* p = points.ptr<cv::Vec3f>(y);
+    const auto* c = haveColours ? colours.ptr<cv::Vec3b>(y) : nullptr;
+    for (int x = 0; x < points.cols; ++x) {
+      if (!std::isfinite(p[x][2])) continue;
+      const vtkIdType id = pts->InsertNextPoint(p[x][0], p[x][1], p[x][2]);
+      const unsigned char v[3] = {c ? c[x][2] : static_cast<unsigned char>(200), c ? c[x][1] : static_cast<unsigned char>(200),
+                                  c ? c[x][0] : static_cast<unsigned char>(200)};
+      rgb->InsertNextTypedTuple(v);
+      verts->InsertNextCell(1, &id);
+    }
+  }
+  d_->points = static_cast<int>(pts->GetNumberOfPoints());
+  d_->cloud->SetPoints(pts);
+  d_->cloud->SetVerts(verts);
+  d_->cloud->GetPointData()->SetScalars(rgb);
+  d_->cloud->Modified();
+  if (!d_->cameraSet && d_->points > 0) resetCamera();
+  update();
+}
+
+void PointCloudView::setMarker(const cv::Vec3f& point) {
+  if (!std::isfinite(point[2])) {
+    d_->marker->VisibilityOff();
+  } else {
+    d_->markerSource->SetCenter(point[0], point[1], point[2]);
+    d_->marker->VisibilityOn();
+  }
+  update();
+}
+
+void PointCloudView::setPointSize(float pixels) {
+  d_->actor->GetProperty()->SetPointSize(pixels);
+  update();
+}
+
+void PointCloudView::resetCamera() {
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  // The ToF frame: x right, y down, z forward. Start behind the sensor, looking along +z.
+  cam->SetPosition(0, 0, -0.25);
+  cam->SetFocalPoint(0, 0, 1);
+  cam->SetViewUp(0, -1, 0);
+  d_->renderer->ResetCamera();
+  d_->renderer->ResetCameraClippingRange();
+  d_->cameraSet = d_->points > 0;
+  update();
+}
+
+void PointCloudView::initializeGL() {
+  d_->window->SetMapped(true);
+  d_->window->SetIsCurrent(true);
+  d_->window->OpenGLInitContext();
+  d_->window->SetReadyForRendering(true);
+  d_->initialised = true;
+  const qreal r = devicePixelRatioF();
+  const int w = static_cast<int>(width() * r), h = static_cast<int>(height() * r);
+  d_->window->SetSize(w, h);
+  d_->interactor->SetSize(w, h);
+}
+
+void PointCloudView::resizeGL(int w, int h) {
+  const qreal r = devicePixelRatioF();
+  const int pw = static_cast<int>(w * r), ph = static_cast<int>(h * r);
+  d_->window->SetSize(pw, ph);
+  d_->interactor->SetSize(pw, ph);
+  d_->interactor->ConfigureEvent();
+}
+
+void PointCloudView::paintGL() {
+  if (!d_->initialised) return;
+  vtkOpenGLState* state = d_->window->GetState();
+  state->Reset();
+  d_->window->SetIsCurrent(true);
+  d_->window->Render();
+  const int* size = d_->window->GetSize();
+  state->PushFramebufferBindings();
+  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  d_->window->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT,
+                                     GL_NEAREST);
+  state->PopFramebufferBindings();
+}
+
+namespace {
+
+void forward(vtkGenericRenderWindowInteractor* iren, QWidget* w, const QPointF& pos, Qt::KeyboardModifiers mods,
+             unsigned long event, int repeat = 0) {
+  const qreal r = w->devicePixelRatioF();
+  iren->SetEventInformationFlipY(static_cast<int>(pos.x() * r), static_cast<int>(pos.y() * r),
+                                 (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
+  iren->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
+  iren->InvokeEvent(event, nullptr);
+}
+
+}  // namespace
+
+void PointCloudView::mousePressEvent(QMouseEvent* e) {
+  unsigned long ev = 0;
+  switch (e->button()) {
+    case Qt::LeftButton: ev = vtkCommand::LeftButtonPressEvent; break;
+    case Qt::MiddleButton: ev = vtkCommand::MiddleButtonPressEvent; break;
+    case Qt::RightButton: ev = vtkCommand::RightButtonPressEvent; break;
+    default: return;
+  }
+  forward(d_->interactor, this, e->position(), e->modifiers(), ev, e->type() == QEvent::MouseButtonDblClick ? 1 : 0);
+  update();
+}
+
+void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
+  unsigned long ev = 0;
+  switch (e->button()) {
+    case Qt::LeftButton: ev = vtkCommand::LeftButtonReleaseEvent; break;
+    case Qt::MiddleButton: ev = vtkCommand::MiddleButtonReleaseEvent; break;
+    case Qt::RightButton: ev = vtkCommand::RightButtonReleaseEvent; break;
+    default: return;
+  }
+  forward(d_->interactor, this, e->position(), e->modifiers(), ev);
+  update();
+}
+
+void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
+  forward(d_->interactor, this, e->position(), e->modifiers(), vtkCommand::MouseMoveEvent);
+  if (e->buttons() != Qt::NoButton) update();
+}
+
+void PointCloudView::wheelEvent(QWheelEvent* e) {
+  const int delta = e->angleDelta().y();
+  if (delta == 0) return;
+  forward(d_->interactor, this, e->position(), e->modifiers(),
+          delta > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent);
+  update();
+}
+
+void PointCloudView::keyPressEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_R) {
+    resetCamera();
+    return;
+  }
+  QOpenGLWidget::keyPressEvent(e);
+}
+
+}  // namespace tof::widgets
