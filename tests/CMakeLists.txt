@@ -1,0 +1,41 @@
+# Tests: GoogleTest for core, QtTest under Xvfb for the GUI, shell tests for the command lines.
+include(GoogleTest)
+find_program(TOF_XVFB_RUN xvfb-run REQUIRED)
+set(TOF_XVFB ${TOF_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+set(TOF_SCREENSHOT_DIR ${CMAKE_BINARY_DIR}/screenshots)
+
+add_library(tof_test_support STATIC support/test_support.cpp)
+target_include_directories(tof_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tof_test_support PRIVATE TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tof_test_support PUBLIC GTest::gtest PRIVATE tof_warnings)
+
+add_executable(tof_core_tests
+  core/camera/camera_model_test.cpp
+  core/camera/rig_io_test.cpp
+  core/io/recording_test.cpp
+  core/io/bad_input_test.cpp
+  core/project/project_test.cpp
+  core/imaging/colour_map_test.cpp
+  core/synth/synth_test.cpp
+  core/synth/checkerboard_test.cpp
+)
+target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
+  opencv_calib3d opencv_imgproc opencv_imgcodecs)
+gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+set(CMAKE_AUTOMOC ON)
+add_executable(tof_workbench_gui_tests app/workbench_gui_test.cpp)
+target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+add_test(NAME workbench_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workbench_gui_tests>)
+set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
+
+add_test(NAME tofcli_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_test.sh $<TARGET_FILE:tofcli>)
+set_tests_properties(tofcli_commands PROPERTIES LABELS cli)
+
+add_test(NAME tofworkbench_command_line
+  COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/tofworkbench_test.sh $<TARGET_FILE:tofworkbench> ${TOF_SCREENSHOT_DIR})
+set_tests_properties(tofworkbench_command_line PROPERTIES LABELS gui TIMEOUT 300)
+
+add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
+  $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> $<TARGET_FILE:tof_workbench_gui_tests> $<TARGET_FILE:tof_core_tests>)

@@ -1,4 +1,331 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
+<context>
+    <name>startup</name>
+    <message>
+        <source>ToF Workbench: label Time-of-Flight and colour recordings and train per-pixel random forests.</source>
+        <translation>ToF Workbench: Time-of-Flight- und Farbaufnahmen annotieren und pixelweise Random Forests trainieren.</translation>
+    </message>
+    <message>
+        <source>Project or recording folder to open.</source>
+        <translation>Zu öffnender Projekt- oder Aufnahmeordner.</translation>
+    </message>
+    <message>
+        <source>Open the demo project (generated on first use).</source>
+        <translation>Das Demoprojekt öffnen (wird beim ersten Mal erzeugt).</translation>
+    </message>
+    <message>
+        <source>Render the main window to &lt;file&gt; (PNG) and exit.</source>
+        <translation>Das Hauptfenster als &lt;file&gt; (PNG) speichern und beenden.</translation>
+    </message>
+    <message>
+        <source>Frame to show first.</source>
+        <translation>Zuerst angezeigtes Bild.</translation>
+    </message>
+    <message>
+        <source>2D stream: depth, amplitude, confidence, colour0, colour1, registered, ground-truth.</source>
+        <translation>2D-Datenstrom: depth, amplitude, confidence, colour0, colour1, registered, ground-truth.</translation>
+    </message>
+    <message>
+        <source>3D colouring: colour, depth, amplitude, ground-truth.</source>
+        <translation>3D-Einfärbung: colour, depth, amplitude, ground-truth.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::FrameBrowser</name>
+    <message>
+        <source>Frame %1   %2 s</source>
+        <translation>Bild %1   %2 s</translation>
+    </message>
+    <message>
+        <source>ToF timestamp: %1 ns</source>
+        <translation>ToF-Zeitstempel: %1 ns</translation>
+    </message>
+    <message>
+        <source>Colour %1: %2 ns (%3 ms after ToF)</source>
+        <translation>Farbe %1: %2 ns (%3 ms nach ToF)</translation>
+    </message>
+    <message>
+        <source>Scrub through the recording</source>
+        <translation>Durch die Aufnahme blättern</translation>
+    </message>
+    <message>
+        <source>No recording</source>
+        <translation>Keine Aufnahme</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s)</source>
+        <translation><numerusform>%n Bild</numerusform><numerusform>%n Bilder</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::FrameImageView</name>
+    <message>
+        <source>Wheel: zoom, drag: pan, double-click: fit</source>
+        <translation>Mausrad: zoomen, Ziehen: verschieben, Doppelklick: einpassen</translation>
+    </message>
+    <message>
+        <source>No frame</source>
+        <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::TaskRunner</name>
+    <message>
+        <source>Another job is still running; wait for it or cancel it.</source>
+        <translation>Eine andere Aufgabe läuft noch; warten Sie oder brechen Sie sie ab.</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was changed.</source>
+        <translation>Abgebrochen; nichts wurde verändert.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::MainWindow</name>
+    <message>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message>
+        <source>Colour (left camera)</source>
+        <translation>Farbe (linke Kamera)</translation>
+    </message>
+    <message>
+        <source>Colour (right camera)</source>
+        <translation>Farbe (rechte Kamera)</translation>
+    </message>
+    <message>
+        <source>Colour on depth grid</source>
+        <translation>Farbe auf dem Tiefenraster</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Referenzlabels</translation>
+    </message>
+    <message>
+        <source>Which stream the 2D view shows</source>
+        <translation>Welchen Datenstrom die 2D-Ansicht zeigt</translation>
+    </message>
+    <message>
+        <source>Show </source>
+        <translation>Zeige </translation>
+    </message>
+    <message>
+        <source>Auto window</source>
+        <translation>Auto-Fenster</translation>
+    </message>
+    <message>
+        <source>Window depth and amplitude to the 1st..99th percentile of each frame</source>
+        <translation>Tiefe und Amplitude auf das 1.–99. Perzentil jedes Bildes fenstern</translation>
+    </message>
+    <message>
+        <source>Value shown at the bottom of the colour scale (depth in metres)</source>
+        <translation>Wert am unteren Ende der Farbskala (Tiefe in Metern)</translation>
+    </message>
+    <message>
+        <source>Value shown at the top of the colour scale (depth in metres)</source>
+        <translation>Wert am oberen Ende der Farbskala (Tiefe in Metern)</translation>
+    </message>
+    <message>
+        <source> from </source>
+        <translation> von </translation>
+    </message>
+    <message>
+        <source> to </source>
+        <translation> bis </translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>How the 3D view colours its points</source>
+        <translation>Wie die 3D-Ansicht ihre Punkte einfärbt</translation>
+    </message>
+    <message>
+        <source>Colour points by </source>
+        <translation>Punkte einfärben nach </translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Look from the ToF camera (R)</source>
+        <translation>Aus Sicht der ToF-Kamera (R)</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open Project or Recording...</source>
+        <translation>Projekt oder Aufnahme ö&amp;ffnen...</translation>
+    </message>
+    <message>
+        <source>Open &amp;Demo Project</source>
+        <translation>&amp;Demoprojekt öffnen</translation>
+    </message>
+    <message>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <source>Save &amp;Screenshot...</source>
+        <translation>&amp;Bildschirmfoto speichern...</translation>
+    </message>
+    <message>
+        <source>Save Screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Screenshot</source>
+        <translation>Bildschirmfoto</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Ctrl+Shift+S</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Fit Image</source>
+        <translation>Bild &amp;einpassen</translation>
+    </message>
+    <message>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3D View</source>
+        <translation>3D-Ansicht &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Ctrl+R</source>
+        <translation>Ctrl+R</translation>
+    </message>
+    <message>
+        <source>F&amp;rame</source>
+        <translation>B&amp;ild</translation>
+    </message>
+    <message>
+        <source>Navigation</source>
+        <translation>Navigation</translation>
+    </message>
+    <message>
+        <source>First Frame</source>
+        <translation>Erstes Bild</translation>
+    </message>
+    <message>
+        <source>Previous Frame</source>
+        <translation>Vorheriges Bild</translation>
+    </message>
+    <message>
+        <source>Next Frame</source>
+        <translation>Nächstes Bild</translation>
+    </message>
+    <message>
+        <source>Last Frame</source>
+        <translation>Letztes Bild</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About ToF Workbench</source>
+        <translation>&amp;Über ToF Workbench</translation>
+    </message>
+    <message>
+        <source>About ToF Workbench</source>
+        <translation>Über ToF Workbench</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;ToF Workbench&lt;/b&gt; 0.1&lt;p&gt;Label Time-of-Flight and colour recordings, calibrate the rig and train per-pixel random forests.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;ToF Workbench&lt;/b&gt; 0.1&lt;p&gt;Time-of-Flight- und Farbaufnahmen annotieren, das Kamerasystem kalibrieren und pixelweise Random Forests trainieren.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>ToF Workbench</source>
+        <translation>ToF Workbench</translation>
+    </message>
+    <message>
+        <source>Open Project or Recording Folder</source>
+        <translation>Projekt- oder Aufnahmeordner öffnen</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>Preparing the demo project</source>
+        <translation>Demoprojekt wird vorbereitet</translation>
+    </message>
+    <message>
+        <source>Demo project</source>
+        <translation>Demoprojekt</translation>
+    </message>
+    <message>
+        <source>Cannot read frame</source>
+        <translation>Bild kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2   valid depth %3 %</source>
+        <translation>Bild %1 / %2   gültige Tiefe %3 %</translation>
+    </message>
+    <message>
+        <source>This recording has no such stream</source>
+        <translation>Diese Aufnahme hat keinen solchen Datenstrom</translation>
+    </message>
+    <message>
+        <source>colour pixel (%1, %2)  RGB %3 %4 %5</source>
+        <translation>Farbpixel (%1, %2)  RGB %3 %4 %5</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)  amplitude %3</source>
+        <translation>Pixel (%1, %2)  Amplitude %3</translation>
+    </message>
+    <message>
+        <source>  depth %1 m  point (%2, %3, %4) m</source>
+        <translation>  Tiefe %1 m  Punkt (%2, %3, %4) m</translation>
+    </message>
+    <message>
+        <source>  depth invalid</source>
+        <translation>  Tiefe ungültig</translation>
+    </message>
+    <message>
+        <source>  class %1</source>
+        <translation>  Klasse %1</translation>
+    </message>
+</context>
 </TS>

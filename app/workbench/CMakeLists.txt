@@ -6,7 +6,9 @@ add_library(tof_workbench_app STATIC
   startup.h
   startup.cpp
 )
-target_link_libraries(tof_workbench_app PUBLIC tof_widgets PRIVATE tof_warnings)
+target_link_libraries(tof_workbench_app PUBLIC tof_widgets Qt6::Svg PRIVATE tof_warnings)
+qt_add_resources(tof_workbench_app "tof_workbench_resources"
+  PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources FILES ${PROJECT_SOURCE_DIR}/resources/icons/tofworkbench.svg)
 
 # Every user-visible string goes through tr(); lupdate scans app and widgets sources
 # (cmake --build . --target update_translations), lrelease embeds the .qm under :/i18n.

@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -47,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildViews();
   buildActions();
   updateTitle();
+  setWindowIcon(QIcon(":/icons/tofworkbench.svg"));
   resize(1400, 860);
 }
 
@@ -121,6 +123,7 @@ void MainWindow::buildViews() {
   split->addWidget(right);
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
+  split->setSizes({600, 600});
   setCentralWidget(split);
 
   browser_ = new widgets::FrameBrowser(this);
@@ -132,7 +135,9 @@ void MainWindow::buildViews() {
   resizeDocks({dock}, {220}, Qt::Horizontal);
 
   frameLabel_ = new QLabel(this);
+  frameLabel_->setObjectName("frameLabel");
   hoverLabel_ = new QLabel(this);
+  hoverLabel_->setObjectName("hoverLabel");
   progress_ = new QProgressBar(this);
   progress_->setMaximumWidth(220);
   progress_->hide();

@@ -1,5 +1,7 @@
 #include "core/camera/camera_model.h"
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <utility>
 
@@ -36,18 +38,29 @@ Eigen::Vector2d CameraModel::distortNormalised(const Eigen::Vector2d& xn) const 
 
 Eigen::Vector2d CameraModel::undistortNormalised(const Eigen::Vector2d& xd) const {
   if (d_.isZero()) return xd;
-  const auto& c = d_.coeffs;
+  // Newton's method on distort(x) = xd, with a numerical Jacobian and step halving. Plain
+  // fixed-point iteration (cv::undistortPoints' scheme) converges slowly for strong rational
+  // models such as the Azure Kinect's; Newton reaches 1e-12 in a handful of steps.
   Eigen::Vector2d x = xd;
-  // Fixed-point iteration (the scheme of cv::undistortPoints); 20 rounds reach 1e-12 for
-  // the distortion magnitudes of real lenses inside the image.
-  for (int i = 0; i < 20; ++i) {
-    const double r2 = x.squaredNorm(), r4 = r2 * r2, r6 = r4 * r2;
-    const double icdist = (1 + c[5] * r2 + c[6] * r4 + c[7] * r6) / (1 + c[0] * r2 + c[1] * r4 + c[4] * r6);
-    const double dx = 2 * c[2] * x.x() * x.y() + c[3] * (r2 + 2 * x.x() * x.x());
-    const double dy = c[2] * (r2 + 2 * x.y() * x.y()) + 2 * c[3] * x.x() * x.y();
-    Eigen::Vector2d next((xd.x() - dx) * icdist, (xd.y() - dy) * icdist);
-    if ((next - x).squaredNorm() < 1e-24) return next;
-    x = next;
+  Eigen::Vector2d r = distortNormalised(x) - xd;
+  for (int i = 0; i < 30 && r.squaredNorm() > 1e-26; ++i) {
+    constexpr double h = 1e-7;
+    Eigen::Matrix2d J;
+    J.col(0) = (distortNormalised(x + Eigen::Vector2d(h, 0)) - distortNormalised(x - Eigen::Vector2d(h, 0))) / (2 * h);
+    J.col(1) = (distortNormalised(x + Eigen::Vector2d(0, h)) - distortNormalised(x - Eigen::Vector2d(0, h))) / (2 * h);
+    if (std::abs(J.determinant()) < 1e-12) break;
+    Eigen::Vector2d step = J.inverse() * r;
+    bool improved = false;
+    for (int k = 0; k < 20 && !improved; ++k, step *= 0.5) {
+      const Eigen::Vector2d next = x - step;
+      const Eigen::Vector2d rn = distortNormalised(next) - xd;
+      if (rn.squaredNorm() < r.squaredNorm()) {
+        x = next;
+        r = rn;
+        improved = true;
+      }
+    }
+    if (!improved) break;  // at the precision limit
   }
   return x;
 }

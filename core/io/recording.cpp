@@ -184,6 +184,7 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   const fs::path target = fs::absolute(folder);
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
+  if (ec) throw WriteError(target.parent_path().string(), "cannot create folder: " + ec.message());
   staging_ = (target.parent_path() / ("." + target.filename().string() + ".partial-" + randomSuffix())).string();
   std::vector<std::string> subs = {"depth", "amplitude"};
   if (info_.hasConfidence) subs.push_back("confidence");
@@ -192,7 +193,8 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   for (const auto& s : subs) {
     fs::create_directories(fs::path(staging_) / s, ec);
     if (ec) {
-      fs::remove_all(staging_);
+      std::error_code ignored;
+      fs::remove_all(staging_, ignored);
       throw WriteError(staging_, "cannot create folder: " + ec.message());
     }
   }

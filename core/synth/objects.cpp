@@ -106,7 +106,7 @@ double footprintRadius(Category c, int instance) {
   switch (c) {
     case Category::Cup: return 0.055 * s;
     case Category::Apple: return 0.045 * s;
-    case Category::Bin: return 0.11 * s;
+    case Category::Bin: return 0.075 * s;
     case Category::Book: return 0.135 * s;
     case Category::Mouse: return 0.065 * s;
     case Category::Puncher: return 0.085 * s;
@@ -145,7 +145,7 @@ Object makeObject(Category c, int instance, double x, double y, double yaw) {
     }
     case Category::Bin: {
       const Vector3d body[4] = {rgb(90, 90, 95), rgb(30, 30, 35), rgb(40, 110, 60), rgb(160, 160, 170)};
-      const double r = 0.105 * s, h = 0.26 * s;
+      const double r = 0.07 * s, h = 0.15 * s;
       parts.push_back(tube(pose, r, h, r - 0.003, 0.004,
                            mat(body[instance], 0.45, Texture::Checker, body[instance] * 0.6, 0.3, 0.012)));
       break;
@@ -194,7 +194,7 @@ void addRoom(Scene& scene) {
   Object table;
   table.classId = kBackgroundClass;
   table.parts.push_back(box(Isometry3d::Identity(), at(0, 0, -0.02), Vector3d(0.8, 0.5, 0.02),
-                            mat(rgb(170, 125, 80), 0.65, Texture::Wood, rgb(120, 80, 45), 0.55, 0.06)));
+                            mat(rgb(170, 125, 80), 0.65, Texture::Wood, rgb(135, 92, 55), 0.58, 0.03)));
   finaliseBounds(table);
   scene.objects.push_back(table);
 

@@ -93,7 +93,8 @@ ToFImages Renderer::renderToF(const Scene& scene, std::uint64_t seed) const {
           if (s == n / 2) label = hit.classId;
           const double radial = hit.t * r.norm();
           const double cosIncidence = std::abs(hit.normal.dot((R * r).normalized()));
-          const double a = sim_.amplitudeAt1m * hit.nir * cosIncidence / (radial * radial);
+          const double offAxis = std::pow(1.0 / r.norm(), sim_.illuminationFalloff);
+          const double a = sim_.amplitudeAt1m * hit.nir * cosIncidence * offAxis / (radial * radial);
           phasor += std::polar(a, phasePerMetre * radial);
         }
         double amplitude = std::abs(phasor) / n;
@@ -122,12 +123,46 @@ ToFImages Renderer::renderToF(const Scene& scene, std::uint64_t seed) const {
 cv::Mat Renderer::renderColour(const Scene& scene, size_t index, std::uint64_t seed) const {
   const ColourCamera& cc = rig_.colour.at(index);
   const int w = cc.camera.width(), h = cc.camera.height();
-  cv::Mat img(h, w, CV_8UC3);
   // Colour camera in the world: world <- ToF <- colour.
   const Eigen::Isometry3d worldFromColour = scene.worldFromTof * cc.colourFromTof.inverse();
   const Eigen::Matrix3d R = worldFromColour.linear();
   const Vector3d origin = worldFromColour.translation();
   const auto& rays = rays_->colour[index];
+
+  // Sub-pixel rays by bilinear interpolation of the per-pixel table: the lens model is smooth
+  // at this scale (error far below 1e-4 px), and it saves an undistortion per sample.
+  auto rayAt = [&](double u, double v) {
+    const int x0 = std::clamp(static_cast<int>(std::floor(u)), 0, w - 2), y0 = std::clamp(static_cast<int>(std::floor(v)), 0, h - 2);
+    const double fx = u - x0, fy = v - y0;
+    const size_t i = static_cast<size_t>(y0) * w + x0;
+    return ((1 - fx) * (1 - fy)) * rays[i] + (fx * (1 - fy)) * rays[i + 1] + ((1 - fx) * fy) * rays[i + w] +
+           (fx * fy) * rays[i + w + 1];
+  };
+  auto shade = [&](const Vector3d& rayCam, Hit& hit, int& object) {
+    object = -1;
+    if (!castRay(scene, origin, R * rayCam, hit)) return Vector3d(0.02, 0.02, 0.03);
+    object = hit.objectIndex;
+    const double diffuse = std::max(0.0, hit.normal.dot(scene.lightDirection));
+    return Vector3d(hit.rgb * (0.38 + 0.62 * diffuse));
+  };
+
+  // Pass 1: one ray through each pixel centre.
+  std::vector<Vector3d> colour(static_cast<size_t>(w) * h);
+  std::vector<int> object(colour.size());
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rowRange) {
+    Hit hit;
+    for (int y = rowRange.begin(); y != rowRange.end(); ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t pix = static_cast<size_t>(y) * w + x;
+        colour[pix] = shade(rays[pix], hit, object[pix]);
+      }
+  });
+
+  // Pass 2: a camera integrates light over each pixel's area. Where a pixel differs from a
+  // neighbour (object or texture edges) average a 3x3 grid of rays over the pixel instead, so
+  // edges and checkerboard corners are anti-aliased as in a real image.
+  cv::Mat img(h, w, CV_8UC3);
+  const double noise = sim_.noise ? 0.008 : 0.0;
   const std::uint64_t cameraSeed = mix(seed + 1000003ull * (index + 1));
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rowRange) {
     Hit hit;
@@ -135,13 +170,22 @@ cv::Mat Renderer::renderColour(const Scene& scene, size_t index, std::uint64_t s
       auto* row = img.ptr<std::uint8_t>(y);
       for (int x = 0; x < w; ++x) {
         const size_t pix = static_cast<size_t>(y) * w + x;
-        const Vector3d d = R * rays[pix];
-        Vector3d c(0.02, 0.02, 0.03);
-        if (castRay(scene, origin, d, hit)) {
-          const double diffuse = std::max(0.0, hit.normal.dot(scene.lightDirection));
-          c = hit.rgb * (0.38 + 0.62 * diffuse);
+        bool edge = false;
+        for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const size_t n = static_cast<size_t>(ny) * w + nx;
+          edge = edge || object[n] != object[pix] || (colour[n] - colour[pix]).cwiseAbs().sum() > 0.1;
         }
-        const double noise = sim_.noise ? 0.008 : 0.0;
+        Vector3d c = colour[pix];
+        if (edge) {
+          c = Vector3d::Zero();
+          int unused = 0;
+          for (int sy = -1; sy <= 1; ++sy)
+            for (int sx = -1; sx <= 1; ++sx)
+              c += (sx == 0 && sy == 0) ? colour[pix] : shade(rayAt(x + sx / 3.0, y + sy / 3.0), hit, unused);
+          c /= 9.0;
+        }
         for (int k = 0; k < 3; ++k) {
           const double v = c[2 - k] + noise * gaussian(cameraSeed, pix, static_cast<std::uint64_t>(k));
           row[3 * x + k] = toByte(v);  // BGR

@@ -15,7 +15,8 @@ struct ToFSimulation {
   double modulationHz = 30e6;        ///< SR4000 default: 5 m non-ambiguity range
   double amplitudeAt1m = 20000;      ///< returned amplitude for albedo 1, normal incidence, 1 m
   double noiseAtReference = 0.004;   ///< depth sigma (m) for albedo 0.8 at 1.3 m (SR4000 tests)
-  double invalidBelowAmplitude = 250;///< the sensor flags pixels this dark as invalid (NaN depth)
+  double invalidBelowAmplitude = 600;///< the sensor flags pixels this dark as invalid (NaN depth)
+  double illuminationFalloff = 3;    ///< LED light falls as cos^n of the angle off the optical axis
   double amplitudeNoise = 0.01;      ///< relative amplitude noise (one sigma)
   bool noise = true;                 ///< off: exact depths, for tests of the geometry
 };

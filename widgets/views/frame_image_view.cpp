@@ -10,6 +10,7 @@ namespace tof::widgets {
 
 FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent) {
   setMouseTracking(true);
+  setFocusPolicy(Qt::ClickFocus);
   setMinimumSize(200, 160);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setToolTip(tr("Wheel: zoom, drag: pan, double-click: fit"));

@@ -26,7 +26,9 @@
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace tof::widgets {
 
@@ -44,6 +46,7 @@ struct PointCloudView::Impl {
   bool initialised = false;
   bool cameraSet = false;
   int points = 0;
+  double medianDepth = 1.0;  // where the camera orbits: the middle of the cloud
 };
 
 void setDefaultSurfaceFormatForVtk() {
@@ -119,6 +122,13 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
     }
   }
   d_->points = static_cast<int>(pts->GetNumberOfPoints());
+  if (d_->points > 0) {
+    std::vector<float> z;
+    z.reserve(static_cast<size_t>(d_->points));
+    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) z.push_back(static_cast<float>(pts->GetPoint(i)[2]));
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
+    d_->medianDepth = z[z.size() / 2];
+  }
   d_->cloud->SetPoints(pts);
   d_->cloud->SetVerts(verts);
   d_->cloud->GetPointData()->SetScalars(rgb);
@@ -144,11 +154,12 @@ void PointCloudView::setPointSize(float pixels) {
 
 void PointCloudView::resetCamera() {
   vtkCamera* cam = d_->renderer->GetActiveCamera();
-  // The ToF frame: x right, y down, z forward. Start behind the sensor, looking along +z.
-  cam->SetPosition(0, 0, -0.25);
-  cam->SetFocalPoint(0, 0, 1);
+  // The ToF frame: x right, y down, z forward. Look as the sensor does, from a little behind
+  // it with about its field of view, and orbit about the middle of the cloud.
+  cam->SetPosition(0, 0, -0.15);
+  cam->SetFocalPoint(0, 0, d_->medianDepth);
   cam->SetViewUp(0, -1, 0);
-  d_->renderer->ResetCamera();
+  cam->SetViewAngle(40);
   d_->renderer->ResetCameraClippingRange();
   d_->cameraSet = d_->points > 0;
   update();

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# tofcli as a user meets it: help on every subcommand, reproducible synth output, and clear
+# errors with non-zero exit codes. Usage: tofcli_test.sh path/to/tofcli
+set -u
+CLI="$1"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+
+check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
+for sub in synth info validate render demo; do
+  check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
+done
+
+check "synth writes a recording" '"$CLI" synth -o "$T/a" -n 3 -s 5 -q > /dev/null'
+check "same seed, same bytes" '"$CLI" synth -o "$T/b" -n 3 -s 5 -q > /dev/null && diff -r "$T/a" "$T/b"'
+check "other seed, other bytes" '"$CLI" synth -o "$T/c" -n 3 -s 6 -q > /dev/null && ! diff -rq "$T/a" "$T/c" > /dev/null'
+check "validate a good recording" '"$CLI" validate -q "$T/a" | grep -q "3 of 3 frames readable"'
+check "info names the rig" '"$CLI" info "$T/a" | grep -q "176x144"'
+check "render a depth picture" '"$CLI" render "$T/a" -f 2 --stream depth -o "$T/d.png" > /dev/null && test -s "$T/d.png"'
+
+"$CLI" info "$T/missing" 2> "$T/err.txt"; rc=$?
+check "missing recording: exit 1" '[ $rc -eq 1 ]'
+check "missing recording: names it" 'grep -q "$T/missing" "$T/err.txt" && grep -q "not found" "$T/err.txt"'
+
+"$CLI" synth -o "$T/a" -n 1 -q 2> "$T/err.txt"; rc=$?
+check "no silent overwrite" '[ $rc -eq 1 ] && grep -q "already exists" "$T/err.txt"'
+
+"$CLI" synth -o "$T/x" --board 8by6 -k checkerboard -q 2> "$T/err.txt"; rc=$?
+check "bad --board is explained" '[ $rc -ne 0 ] && grep -q -- "--board" "$T/err.txt" && [ ! -e "$T/x" ]'
+
+head -c 100 "$T/a/colour0/000001.png" > "$T/trunc" && mv "$T/trunc" "$T/a/colour0/000001.png"
+"$CLI" validate -q "$T/a" > "$T/out.txt"; rc=$?
+check "validate finds a truncated image" '[ $rc -ne 0 ] && grep -q "colour0/000001.png" "$T/out.txt" && grep -q "2 of 3" "$T/out.txt"'
+
+exit $fail

@@ -1,0 +1,195 @@
+// The workbench under Xvfb, driven through its real widgets with real mouse and key events:
+// the demo opens, the 2D view shows the frame, the 3D view draws the cloud, the cursor is
+// linked, and bad paths leave everything as it was. Screenshots land in the build tree.
+#include <QApplication>
+#include <QDir>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTranslator>
+#include <QtTest/QtTest>
+#include <cmath>
+
+#include "app/workbench/main_window.h"
+#include "app/workbench/startup.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
+
+using tof::workbench::MainWindow;
+using tof::workbench::Stream;
+
+namespace {
+
+/// Pixels of a rendered 3D view that differ clearly from the background gradient (whose colour
+/// depends only on the row, so the leftmost pixel of each row is the reference).
+double drawnFraction(const QImage& img) {
+  long drawn = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    const QColor ref = img.pixelColor(1, y);
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c = img.pixelColor(x, y);
+      if (std::abs(c.red() - ref.red()) + std::abs(c.green() - ref.green()) + std::abs(c.blue() - ref.blue()) > 45) ++drawn;
+    }
+  }
+  return static_cast<double>(drawn) / (img.width() * img.height());
+}
+
+QString screenshotPath(const QString& name) {
+  QDir().mkpath(TOF_SCREENSHOT_DIR);
+  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
+}
+
+}  // namespace
+
+class WorkbenchGuiTest : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase();
+  void demoShowsTheFrameIn2DAnd3D();
+  void hoverLinksThe2DAnd3DCursor();
+  void streamsSwitchBetweenToFAndColour();
+  void keysStepThroughFrames();
+  void dragging3DViewRotatesIt();
+  void badPathLeavesTheCurrentRecordingOpen();
+  void germanTranslationIsCompiledIn();
+  void cleanupTestCase();
+
+ private:
+  QTemporaryDir demoDir_;
+  MainWindow* window_ = nullptr;
+};
+
+void WorkbenchGuiTest::initTestCase() {
+  QVERIFY(demoDir_.isValid());
+  qputenv("TOFWORKBENCH_DEMO_DIR", demoDir_.filePath("demo").toUtf8());
+  qApp->setProperty("tof_no_dialogs", true);
+  window_ = new MainWindow;
+  window_->resize(1400, 860);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  window_->openDemo();
+  QVERIFY2(shown.wait(180000), "the demo project did not open");
+  QTest::qWait(300);
+}
+
+void WorkbenchGuiTest::demoShowsTheFrameIn2DAnd3D() {
+  window_->setStream(Stream::Depth);
+  auto* view = window_->imageView();
+  QCOMPARE(view->image().size(), QSize(176, 144));
+  // What the widget drew at a pixel's place is that pixel of the depth picture.
+  const QImage drawn = view->grab().toImage();
+  for (const QPoint& px : {QPoint(88, 72), QPoint(20, 120), QPoint(150, 30)}) {
+    const QPointF at = view->imageToWidget(QPointF(px));
+    const QColor want = view->image().pixelColor(px), got = drawn.pixelColor(at.toPoint() * drawn.devicePixelRatio());
+    QVERIFY2(std::abs(want.red() - got.red()) + std::abs(want.green() - got.green()) + std::abs(want.blue() - got.blue()) < 12,
+             qPrintable(QString("pixel %1,%2").arg(px.x()).arg(px.y())));
+  }
+  auto* cloud = window_->cloudView();
+  QVERIFY2(cloud->pointCount() > 176 * 144 * 8 / 10, qPrintable(QString::number(cloud->pointCount())));
+  const QImage rendered = cloud->grabFramebuffer();
+  const double fraction = drawnFraction(rendered);
+  QVERIFY2(fraction > 0.03, qPrintable(QString("only %1 of the 3D view differs from the background").arg(fraction)));
+  QVERIFY(rendered.save(screenshotPath("cloud_view.png")));
+  QVERIFY(window_->saveScreenshot(screenshotPath("main_window_demo.png")));
+}
+
+void WorkbenchGuiTest::hoverLinksThe2DAnd3DCursor() {
+  window_->setStream(Stream::Depth);
+  auto* view = window_->imageView();
+  const QImage before = window_->cloudView()->grabFramebuffer();
+  QTest::mouseMove(view, view->imageToWidget(QPointF(88, 72)).toPoint());
+  QTest::qWait(100);
+  auto* hover = window_->findChild<QLabel*>("hoverLabel");
+  QVERIFY(hover);
+  QVERIFY2(hover->text().contains("pixel (88, 72)"), qPrintable(hover->text()));
+  QVERIFY2(hover->text().contains(" m "), qPrintable(hover->text()));  // depth and 3D point in metres
+  // The marker appears in the 3D view.
+  const QImage after = window_->cloudView()->grabFramebuffer();
+  QVERIFY(before != after);
+  QVERIFY(window_->saveScreenshot(screenshotPath("main_window_hover.png")));
+}
+
+void WorkbenchGuiTest::streamsSwitchBetweenToFAndColour() {
+  window_->setStream(Stream::ColourLeft);
+  QCOMPARE(window_->imageView()->image().size(), QSize(640, 480));
+  window_->setStream(Stream::ColourRight);
+  QCOMPARE(window_->imageView()->image().size(), QSize(640, 480));
+  window_->setStream(Stream::GroundTruth);
+  QCOMPARE(window_->imageView()->image().size(), QSize(176, 144));
+  window_->setStream(Stream::RegisteredColour);
+  QCOMPARE(window_->imageView()->image().size(), QSize(176, 144));
+  QVERIFY(window_->saveScreenshot(screenshotPath("main_window_registered.png")));
+  window_->setStream(Stream::Depth);
+}
+
+void WorkbenchGuiTest::keysStepThroughFrames() {
+  // Xvfb has no window manager to activate the window; do what one would.
+  QApplication::setActiveWindow(window_);
+  QTest::qWait(50);
+  window_->frameBrowser()->setCurrentFrame(0);
+  // Keys go where a user's would: to the 2D view after a click on it.
+  auto* view = window_->imageView();
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->rect().center());
+  QVERIFY(view->hasFocus());
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  QTest::keyClick(view, Qt::Key_PageDown);
+  QCOMPARE(window_->currentFrame(), 1);
+  QTest::keyClick(view, Qt::Key_End);
+  QCOMPARE(window_->currentFrame(), window_->frameCount() - 1);
+  QTest::keyClick(view, Qt::Key_Home);
+  QCOMPARE(window_->currentFrame(), 0);
+  QCOMPARE(shown.count(), 3);
+}
+
+void WorkbenchGuiTest::dragging3DViewRotatesIt() {
+  auto* cloud = window_->cloudView();
+  const QImage before = cloud->grabFramebuffer();
+  const QPoint c(cloud->width() / 2, cloud->height() / 2);
+  auto send = [&](QEvent::Type t, QPoint p, Qt::MouseButtons held) {
+    QMouseEvent e(t, QPointF(p), cloud->mapToGlobal(QPointF(p)), Qt::LeftButton, held, Qt::NoModifier);
+    QApplication::sendEvent(cloud, &e);
+  };
+  send(QEvent::MouseButtonPress, c, Qt::LeftButton);
+  for (int i = 1; i <= 10; ++i) send(QEvent::MouseMove, c + QPoint(8 * i, 3 * i), Qt::LeftButton);
+  send(QEvent::MouseButtonRelease, c + QPoint(80, 30), Qt::NoButton);
+  QTest::qWait(100);
+  const QImage after = cloud->grabFramebuffer();
+  QVERIFY(before != after);
+  QVERIFY(drawnFraction(after) > 0.01);
+  cloud->resetCamera();
+}
+
+void WorkbenchGuiTest::badPathLeavesTheCurrentRecordingOpen() {
+  window_->frameBrowser()->setCurrentFrame(2);
+  const int frames = window_->frameCount();
+  const QImage shown = window_->imageView()->image();
+  QSignalSpy failed(window_, &MainWindow::openFailed);
+  QVERIFY(!window_->openPath("/nonexistent/recording"));
+  QCOMPARE(failed.count(), 1);
+  QVERIFY2(window_->lastError().contains("/nonexistent/recording"), qPrintable(window_->lastError()));
+  QCOMPARE(window_->frameCount(), frames);
+  QCOMPARE(window_->currentFrame(), 2);
+  QCOMPARE(window_->imageView()->image(), shown);
+}
+
+void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
+  QTranslator de;
+  QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
+  QCOMPARE(de.translate("tof::workbench::MainWindow", "&File"), QString("&Datei"));
+  QCOMPARE(de.translate("tof::workbench::MainWindow", "Depth"), QString("Tiefe"));
+}
+
+void WorkbenchGuiTest::cleanupTestCase() { delete window_; }
+
+int main(int argc, char** argv) {
+  tof::widgets::setDefaultSurfaceFormatForVtk();
+  QApplication app(argc, argv);
+  WorkbenchGuiTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "workbench_gui_test.moc"

@@ -1,0 +1,150 @@
+// Recording format v1: what is written reads back exactly, and writing is all-or-nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+
+#include "core/error/errors.h"
+#include "core/io/recording.h"
+#include "core/synth/generator.h"
+#include "core/synth/synthetic_rig.h"
+#include "tests/support/test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace tof {
+namespace {
+
+/// Bitwise equality, NaNs included (NaN != NaN as floats, but the bits must match).
+bool sameBits(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), a.cols * a.elemSize()) != 0) return false;
+  return true;
+}
+
+synth::SynthSettings smallSettings(DepthEncoding enc) {
+  synth::SynthSettings s;
+  s.kind = synth::SceneKind::ObjectMix;
+  s.frames = 3;
+  s.seed = 42;
+  s.depthEncoding = enc;
+  return s;
+}
+
+TEST(Recording, SynthOutputReloadsBitIdentically) {
+  test::TempDir dir;
+  const auto s = smallSettings(DepthEncoding::Float32Tiff);
+  synth::writeSyntheticRecording(s, dir.str("rec"));
+  const RecordingReader reader(dir.str("rec"));
+  ASSERT_EQ(reader.frameCount(), 3);
+  EXPECT_EQ(reader.info().classes, synth::tabletopClasses());
+  const synth::Renderer renderer(synth::syntheticRig(), s.tof);
+  for (int i = 0; i < 3; ++i) {
+    const Frame truth = synth::renderFrame(renderer, s, i);
+    const Frame back = reader.readFrame(i);
+    EXPECT_TRUE(sameBits(truth.depth, back.depth)) << "frame " << i;
+    EXPECT_TRUE(sameBits(truth.amplitude, back.amplitude)) << "frame " << i;
+    EXPECT_TRUE(sameBits(truth.confidence, back.confidence)) << "frame " << i;
+    EXPECT_TRUE(sameBits(truth.groundTruth, back.groundTruth)) << "frame " << i;
+    ASSERT_EQ(back.colour.size(), 2u);
+    for (int c = 0; c < 2; ++c) EXPECT_TRUE(sameBits(truth.colour[c], back.colour[c])) << "frame " << i << " colour " << c;
+    EXPECT_EQ(truth.tofTimestampNs, back.tofTimestampNs);
+    EXPECT_EQ(truth.colourTimestampNs, back.colourTimestampNs);
+  }
+}
+
+TEST(Recording, RewritingAReadRecordingGivesTheSameBytes) {
+  for (auto enc : {DepthEncoding::Float32Tiff, DepthEncoding::Uint16PngMm}) {
+    test::TempDir dir;
+    synth::writeSyntheticRecording(smallSettings(enc), dir.str("a"));
+    const RecordingReader a(dir.str("a"));
+    {
+      RecordingWriter w(dir.str("b"), a.info());
+      for (int i = 0; i < a.frameCount(); ++i) w.addFrame(a.readFrame(i));
+      w.commit();
+    }
+    const auto files = test::listFiles(dir.path() / "a");
+    ASSERT_EQ(files, test::listFiles(dir.path() / "b"));
+    for (const auto& f : files)
+      EXPECT_EQ(test::fileBytes(dir.path() / "a" / f), test::fileBytes(dir.path() / "b" / f)) << f;
+  }
+}
+
+TEST(Recording, MillimetreDepthRoundsToTheMillimetreAndKeepsInvalid) {
+  test::TempDir dir;
+  RecordingInfo info;
+  info.rig = synth::syntheticRig();
+  info.rig.colour.clear();
+  info.depthEncoding = DepthEncoding::Uint16PngMm;
+  Frame f;
+  f.depth = cv::Mat(144, 176, CV_32FC1, cv::Scalar(1.2344f));
+  f.depth.at<float>(3, 4) = NAN;
+  f.depth.at<float>(5, 6) = 70.0f;  // beyond 65.535 m: cannot be stored, becomes invalid
+  f.amplitude = cv::Mat(144, 176, CV_16UC1, cv::Scalar(1000));
+  {
+    RecordingWriter w(dir.str("rec"), info);
+    w.addFrame(f);
+    w.commit();
+  }
+  const Frame back = RecordingReader(dir.str("rec")).readFrame(0);
+  EXPECT_FLOAT_EQ(back.depth.at<float>(0, 0), 1.234f);
+  EXPECT_TRUE(std::isnan(back.depth.at<float>(3, 4)));
+  EXPECT_TRUE(std::isnan(back.depth.at<float>(5, 6)));
+}
+
+TEST(Recording, UncommittedWriterLeavesNothingBehind) {
+  test::TempDir dir;
+  {
+    RecordingWriter w(dir.str("rec"), synth::synthRecordingInfo(smallSettings(DepthEncoding::Float32Tiff)));
+    const synth::Renderer r(synth::syntheticRig());
+    w.addFrame(synth::renderFrame(r, smallSettings(DepthEncoding::Float32Tiff), 0));
+    // destroyed without commit(), as when a job is cancelled or fails half-way
+  }
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "left: " << test::listFiles(dir.path()).size() << " files";
+}
+
+TEST(Recording, CancelledGenerationWritesNothing) {
+  test::TempDir dir;
+  CancelToken cancel;
+  JobControl job;
+  job.cancel = &cancel;
+  job.progress = [&](long done, long, const std::string&) { if (done == 2) cancel.cancel(); };
+  auto s = smallSettings(DepthEncoding::Float32Tiff);
+  s.frames = 5;
+  EXPECT_THROW(synth::writeSyntheticRecording(s, dir.str("rec"), job), CancelledError);
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+TEST(Recording, WriterRefusesToOverwriteUnlessAsked) {
+  test::TempDir dir;
+  const auto s = smallSettings(DepthEncoding::Float32Tiff);
+  synth::writeSyntheticRecording(s, dir.str("rec"));
+  EXPECT_THROW(synth::writeSyntheticRecording(s, dir.str("rec")), WriteError);
+  auto s2 = s;
+  s2.frames = 1;
+  synth::writeSyntheticRecording(s2, dir.str("rec"), {}, /*overwrite=*/true);
+  EXPECT_EQ(RecordingReader(dir.str("rec")).frameCount(), 1);
+  // A folder that is not a recording is never replaced.
+  fs::create_directories(dir.path() / "photos");
+  EXPECT_THROW(synth::writeSyntheticRecording(s2, dir.str("photos"), {}, true), WriteError);
+}
+
+TEST(Recording, WriterRejectsFramesThatDoNotMatchTheRig) {
+  test::TempDir dir;
+  RecordingInfo info = synth::synthRecordingInfo(smallSettings(DepthEncoding::Float32Tiff));
+  RecordingWriter w(dir.str("rec"), info);
+  const synth::Renderer r(synth::syntheticRig());
+  Frame f = synth::renderFrame(r, smallSettings(DepthEncoding::Float32Tiff), 0);
+  Frame small = f;
+  small.depth = cv::Mat(100, 100, CV_32FC1, cv::Scalar(1.0f));
+  EXPECT_THROW(w.addFrame(small), InvalidArgumentError);
+  Frame oneColour = f;
+  oneColour.colour.pop_back();
+  EXPECT_THROW(w.addFrame(oneColour), InvalidArgumentError);
+  EXPECT_NO_THROW(w.addFrame(f));
+}
+
+}  // namespace
+}  // namespace tof

@@ -1,0 +1,71 @@
+// Project manifest and label images: round trips and atomic writes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+
+#include "core/error/errors.h"
+#include "core/project/project.h"
+#include "core/synth/demo_project.h"
+#include "core/synth/objects.h"
+#include "tests/support/test_support.h"
+
+namespace tof {
+namespace {
+
+TEST(Project, ManifestRoundTrip) {
+  test::TempDir dir;
+  Project p;
+  p.folder = dir.str("proj");
+  p.name = "bench";
+  p.recordings = {{"tabletop", "recordings/tabletop"}, {"boards", "/abs/boards"}};
+  p.classes = synth::tabletopClasses();
+  saveProject(p);
+  const Project q = loadProject(p.folder);
+  EXPECT_EQ(q.name, "bench");
+  ASSERT_EQ(q.recordings.size(), 2u);
+  EXPECT_EQ(q.recordings[0].id, "tabletop");
+  EXPECT_EQ(q.recordingPath(q.recordings[0]), (std::filesystem::path(p.folder) / "recordings/tabletop").string());
+  EXPECT_EQ(q.recordingPath(q.recordings[1]), "/abs/boards");
+  EXPECT_EQ(q.classes, p.classes);
+  EXPECT_EQ(test::listFiles(p.folder), std::vector<std::string>{"project.json"});
+}
+
+TEST(Project, LabelsRoundTripAndUnpaintedFramesAreZero) {
+  test::TempDir dir;
+  Project p;
+  p.folder = dir.str();
+  p.recordings = {{"r1", "r1"}};
+  saveProject(p);
+  cv::Mat labels(144, 176, CV_16UC1, cv::Scalar(0));
+  labels(cv::Rect(10, 20, 30, 40)).setTo(3);
+  labels.at<std::uint16_t>(0, 0) = 65535;
+  saveLabels(p, "r1", 7, labels);
+  const cv::Mat back = loadLabels(p, "r1", 7, 176, 144);
+  EXPECT_EQ(cv::countNonZero(back != labels), 0);
+  EXPECT_EQ(cv::countNonZero(loadLabels(p, "r1", 8, 176, 144)), 0);
+  EXPECT_THROW(saveLabels(p, "unknown", 0, labels), InvalidArgumentError);
+  EXPECT_THROW(loadLabels(p, "r1", 7, 100, 100), BadInputError);  // wrong size on disk
+}
+
+TEST(Project, DuplicateRecordingIdsAreRejected) {
+  test::TempDir dir;
+  std::ofstream(dir.str("project.json")) << R"({"format": "tofworkbench.project", "version": 1,
+    "recordings": [{"id": "a", "path": "x"}, {"id": "a", "path": "y"}]})";
+  EXPECT_THROW(loadProject(dir.str()), BadInputError);
+}
+
+TEST(Project, DemoProjectIsCreatedOnceAndReused) {
+  test::TempDir dir;
+  const std::string folder = dir.str("demo");
+  synth::ensureDemoProject(folder);
+  const Project p = loadProject(folder);
+  EXPECT_EQ(p.recordings.size(), 2u);
+  const auto stamp = std::filesystem::last_write_time(projectManifestPath(folder));
+  synth::ensureDemoProject(folder);  // complete: left alone
+  EXPECT_EQ(stamp, std::filesystem::last_write_time(projectManifestPath(folder)));
+}
+
+}  // namespace
+}  // namespace tof
