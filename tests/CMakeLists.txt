@@ -39,3 +39,6 @@ set_tests_properties(tofworkbench_command_line PROPERTIES LABELS gui TIMEOUT 300
 
 add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
   $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> $<TARGET_FILE:tof_workbench_gui_tests> $<TARGET_FILE:tof_core_tests>)
+
+add_test(NAME german_translation_complete
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/translations_complete_test.sh ${PROJECT_SOURCE_DIR}/translations/tofworkbench_de.ts)

@@ -56,7 +56,10 @@
     </message>
     <message numerus="yes">
         <source>%n frame(s)</source>
-        <translation><numerusform>%n Bild</numerusform><numerusform>%n Bilder</numerusform></translation>
+        <translation>
+            <numerusform>%n Bild</numerusform>
+            <numerusform>%n Bilder</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -134,14 +137,6 @@
     <message>
         <source>Value shown at the top of the colour scale (depth in metres)</source>
         <translation>Wert am oberen Ende der Farbskala (Tiefe in Metern)</translation>
-    </message>
-    <message>
-        <source> from </source>
-        <translation> von </translation>
-    </message>
-    <message>
-        <source> to </source>
-        <translation> bis </translation>
     </message>
     <message>
         <source>Colour</source>
@@ -326,6 +321,14 @@
     <message>
         <source>  class %1</source>
         <translation>  Klasse %1</translation>
+    </message>
+    <message>
+        <source>Recording of the project to show</source>
+        <translation>Anzuzeigende Aufnahme des Projekts</translation>
+    </message>
+    <message>
+        <source>Cannot open recording</source>
+        <translation>Aufnahme kann nicht geöffnet werden</translation>
     </message>
 </context>
 </TS>

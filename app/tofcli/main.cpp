@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; usage mistakes exit 2, as for most command-line tools.
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : (dynamic_cast<const CLI::RuntimeError*>(&e) ? rc : 2);
   } catch (const tof::CancelledError&) {
     std::fprintf(stderr, "tofcli: cancelled; nothing was written\n");
     return 130;

@@ -1,12 +1,14 @@
 // tofcli info / validate / render: look into a recording without the GUI.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
+#include "core/project/project.h"
 
 namespace tofcli {
 namespace {
@@ -19,7 +21,26 @@ void printCamera(const tof::CameraModel& c) {
               c.verticalFovDeg(), d[0], d[1], d[2], d[3], d[4]);
 }
 
+void recordingInfo(const std::string& folder);
+
 void info(const std::string& folder) {
+  if (!std::filesystem::exists(tof::projectManifestPath(folder))) {
+    recordingInfo(folder);
+    return;
+  }
+  const tof::Project p = tof::loadProject(folder);
+  std::printf("project    %s\n", folder.c_str());
+  std::printf("name       %s\n", p.name.c_str());
+  std::printf("classes   ");
+  for (const auto& c : p.classes.classes()) std::printf(" %u:%s", c.id, c.name.c_str());
+  std::printf("\n");
+  for (const auto& r : p.recordings) {
+    std::printf("\n[%s]\n", r.id.c_str());
+    recordingInfo(p.recordingPath(r));
+  }
+}
+
+void recordingInfo(const std::string& folder) {
   const tof::RecordingReader r(folder);
   const auto& i = r.info();
   std::printf("recording  %s\n", folder.c_str());
@@ -89,8 +110,8 @@ void render(const std::string& folder, int frame, const std::string& stream, con
 
 void registerRecordingCommands(CLI::App& app) {
   auto folder = std::make_shared<std::string>();
-  CLI::App* infoCmd = app.add_subcommand("info", "Print a recording's frames, streams, rig and classes");
-  infoCmd->add_option("recording", *folder, "Recording folder (format v1)")->required();
+  CLI::App* infoCmd = app.add_subcommand("info", "Print a recording's (or each recording of a project's) frames, streams, rig and classes");
+  infoCmd->add_option("folder", *folder, "Recording folder (format v1) or project folder")->required();
   infoCmd->callback([folder] { info(*folder); });
 
   auto quiet = std::make_shared<bool>(false);

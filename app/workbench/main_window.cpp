@@ -76,12 +76,14 @@ void MainWindow::buildViews() {
   leftBar->addWidget(new QLabel(tr("Show "), left));
   leftBar->addWidget(streamBox_);
   leftBar->addSeparator();
+  streamBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   autoWindow_ = new QCheckBox(tr("Auto window"), left);
   autoWindow_->setChecked(true);
   autoWindow_->setToolTip(tr("Window depth and amplitude to the 1st..99th percentile of each frame"));
   lowBox_ = new QDoubleSpinBox(left);
   highBox_ = new QDoubleSpinBox(left);
   for (QDoubleSpinBox* b : {lowBox_, highBox_}) {
+    b->setMaximumWidth(95);
     b->setRange(-1e6, 1e6);
     b->setDecimals(3);
     b->setKeyboardTracking(false);
@@ -89,9 +91,8 @@ void MainWindow::buildViews() {
   lowBox_->setToolTip(tr("Value shown at the bottom of the colour scale (depth in metres)"));
   highBox_->setToolTip(tr("Value shown at the top of the colour scale (depth in metres)"));
   leftBar->addWidget(autoWindow_);
-  leftBar->addWidget(new QLabel(tr(" from "), left));
   leftBar->addWidget(lowBox_);
-  leftBar->addWidget(new QLabel(tr(" to "), left));
+  leftBar->addWidget(new QLabel(QStringLiteral(" \u2013 "), left));
   leftBar->addWidget(highBox_);
   auto* leftLayout = new QVBoxLayout(left);
   leftLayout->setContentsMargins(0, 0, 0, 0);
@@ -221,6 +222,14 @@ void MainWindow::buildActions() {
     nav->addAction(a);
   }
   nav->addSeparator();
+  recordingBox_ = new QComboBox(nav);
+  recordingBox_->setObjectName("recordingChooser");
+  recordingBox_->setToolTip(tr("Recording of the project to show"));
+  recordingBox_->setMinimumContentsLength(12);
+  connect(recordingBox_, qOverload<int>(&QComboBox::activated), this, &MainWindow::selectRecording);
+  recordingAction_ = nav->addWidget(recordingBox_);
+  recordingAction_->setVisible(false);
+  nav->addSeparator();
   nav->addAction(open);
   nav->addAction(demo);
 
@@ -256,31 +265,61 @@ bool MainWindow::openPath(const QString& path) {
   namespace fs = std::filesystem;
   const std::string p = path.toStdString();
   try {
-    std::unique_ptr<Project> project;
-    std::string recordingFolder = p;
     if (fs::exists(projectManifestPath(p))) {
-      project = std::make_unique<Project>(loadProject(p));
+      auto project = std::make_unique<Project>(loadProject(p));
       if (project->recordings.empty()) throw BadInputError(projectManifestPath(p), "the project has no recordings");
-      recordingFolder = project->recordingPath(project->recordings.front());
-    } else if (!fs::exists(fs::path(p) / recordingManifestName())) {
+      auto reader = openRecordingChecked(project->recordingPath(project->recordings.front()));
+      project_ = std::move(project);
+      showRecording(std::move(reader));
+    } else if (fs::exists(fs::path(p) / recordingManifestName())) {
+      auto reader = openRecordingChecked(p);
+      project_.reset();
+      showRecording(std::move(reader));
+    } else {
       throw FileNotFoundError(p, "neither a project (project.json) nor a recording (recording.json)");
     }
-    auto reader = std::make_unique<RecordingReader>(recordingFolder);
-    if (reader->frameCount() == 0) throw BadInputError(recordingFolder, "the recording has no frames");
-    Frame first = reader->readFrame(0);  // fail here, before anything on screen changes
-    project_ = std::move(project);
-    recording_ = std::move(reader);
-    frame_.reset();
-    browser_->setRecording(recording_.get());
-    colouringBox_->setEnabled(true);
-    updateTitle();
-    browser_->setCurrentFrame(0);
-    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
-    return true;
   } catch (const Error& e) {
     showError(tr("Cannot open"), fromStd(e.what()));
     return false;
   }
+  // The recording chooser lists the project's recordings (hidden for a lone recording).
+  recordingBox_->blockSignals(true);
+  recordingBox_->clear();
+  if (project_)
+    for (const auto& r : project_->recordings) recordingBox_->addItem(fromStd(r.id));
+  recordingBox_->blockSignals(false);
+  recordingAction_->setVisible(project_ && project_->recordings.size() > 1);
+  statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+  return true;
+}
+
+std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::string& folder) {
+  auto reader = std::make_unique<RecordingReader>(folder);
+  if (reader->frameCount() == 0) throw BadInputError(folder, "the recording has no frames");
+  (void)reader->readFrame(0);  // fail here, before anything on screen changes
+  return reader;
+}
+
+void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
+  recording_ = std::move(reader);
+  frame_.reset();
+  browser_->setRecording(recording_.get());
+  updateTitle();
+  browser_->setCurrentFrame(0);
+}
+
+bool MainWindow::selectRecording(int index) {
+  if (!project_ || index < 0 || index >= static_cast<int>(project_->recordings.size())) return false;
+  try {
+    showRecording(openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(index)])));
+  } catch (const Error& e) {
+    showError(tr("Cannot open recording"), fromStd(e.what()));
+    return false;
+  }
+  recordingBox_->blockSignals(true);
+  recordingBox_->setCurrentIndex(index);
+  recordingBox_->blockSignals(false);
+  return true;
 }
 
 void MainWindow::openDemo() {
@@ -296,6 +335,7 @@ void MainWindow::showFrame(int index) {
   try {
     frame_ = std::make_unique<Frame>(recording_->readFrame(index));
   } catch (const Error& e) {
+    // The views keep the last good frame; the message names the broken file.
     showError(tr("Cannot read frame"), fromStd(e.what()));
     return;
   }
@@ -389,6 +429,7 @@ void MainWindow::onHover(QPoint pixel) {
     return;
   }
   imageView_->setMarker(pixel);
+  statusBar()->clearMessage();  // a passing message would hide the readout
   if (!onToFGrid(stream)) {
     const cv::Mat& img = frame_->colour[stream == Stream::ColourLeft ? 0 : 1];
     const cv::Vec3b c = img.at<cv::Vec3b>(pixel.y(), pixel.x());

@@ -3,8 +3,10 @@
 // linked cursor between them, menus, toolbars and status bar.
 #include <QMainWindow>
 #include <memory>
+#include <string>
 #include <opencv2/core/mat.hpp>
 
+class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QCheckBox;
@@ -44,6 +46,8 @@ class MainWindow : public QMainWindow {
   bool openPath(const QString& path);
   /// Generates the demo project if needed (in the background) and opens it.
   void openDemo();
+  /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
+  bool selectRecording(int index);
 
   void setStream(Stream s);
   void setCloudColouring(CloudColouring c);
@@ -66,6 +70,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildViews();
+  std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
+  void showRecording(std::unique_ptr<RecordingReader> reader);
   void showFrame(int index);
   void refresh2D(bool recomputeWindow);
   void refresh3D();
@@ -80,6 +86,8 @@ class MainWindow : public QMainWindow {
   widgets::TaskRunner* tasks_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
+  QComboBox* recordingBox_ = nullptr;
+  QAction* recordingAction_ = nullptr;
   QDoubleSpinBox* lowBox_ = nullptr;
   QDoubleSpinBox* highBox_ = nullptr;
   QCheckBox* autoWindow_ = nullptr;

@@ -20,6 +20,10 @@ check "validate a good recording" '"$CLI" validate -q "$T/a" | grep -q "3 of 3 f
 check "info names the rig" '"$CLI" info "$T/a" | grep -q "176x144"'
 check "render a depth picture" '"$CLI" render "$T/a" -f 2 --stream depth -o "$T/d.png" > /dev/null && test -s "$T/d.png"'
 
+check "demo project, then info on it" '"$CLI" demo -q -d "$T/demo" > /dev/null && "$CLI" info "$T/demo" | grep -q "\[calibration\]"'
+"$CLI" > /dev/null 2>&1; rc=$?
+check "no subcommand: usage error, exit 2" '[ $rc -eq 2 ]'
+
 "$CLI" info "$T/missing" 2> "$T/err.txt"; rc=$?
 check "missing recording: exit 1" '[ $rc -eq 1 ]'
 check "missing recording: names it" 'grep -q "$T/missing" "$T/err.txt" && grep -q "not found" "$T/err.txt"'

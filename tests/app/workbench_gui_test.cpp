@@ -2,6 +2,8 @@
 // the demo opens, the 2D view shows the frame, the 3D view draws the cloud, the cursor is
 // linked, and bad paths leave everything as it was. Screenshots land in the build tree.
 #include <QApplication>
+#include <QComboBox>
+#include <QFile>
 #include <QDir>
 #include <QLabel>
 #include <QMouseEvent>
@@ -54,6 +56,8 @@ class WorkbenchGuiTest : public QObject {
   void keysStepThroughFrames();
   void dragging3DViewRotatesIt();
   void badPathLeavesTheCurrentRecordingOpen();
+  void recordingChooserShowsTheCalibrationRecording();
+  void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -174,6 +178,48 @@ void WorkbenchGuiTest::badPathLeavesTheCurrentRecordingOpen() {
   QCOMPARE(window_->frameCount(), frames);
   QCOMPARE(window_->currentFrame(), 2);
   QCOMPARE(window_->imageView()->image(), shown);
+}
+
+void WorkbenchGuiTest::recordingChooserShowsTheCalibrationRecording() {
+  auto* chooser = window_->findChild<QComboBox*>("recordingChooser");
+  QVERIFY(chooser);
+  QCOMPARE(chooser->count(), 2);
+  QCOMPARE(chooser->itemText(1), QString("calibration"));
+  QVERIFY(window_->selectRecording(1));
+  QCOMPARE(window_->frameCount(), 12);
+  QCOMPARE(chooser->currentIndex(), 1);
+  window_->setStream(Stream::ColourLeft);
+  QVERIFY(window_->saveScreenshot(screenshotPath("main_window_checkerboard.png")));
+  QVERIFY(window_->selectRecording(0));
+  QCOMPARE(window_->frameCount(), 20);
+  window_->setStream(Stream::Depth);
+}
+
+void WorkbenchGuiTest::brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile() {
+  // A copy of the demo's table-top recording whose frame 1 depth image is cut short.
+  QTemporaryDir dir;
+  const QString copy = dir.filePath("rec");
+  const QString source = demoDir_.filePath("demo/recordings/tabletop");
+  QDir().mkpath(copy);
+  for (const QString& sub : QDir(source).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QDir().mkpath(copy + "/" + sub);
+    for (const QString& f : QDir(source + "/" + sub).entryList(QDir::Files)) QFile::copy(source + "/" + sub + "/" + f, copy + "/" + sub + "/" + f);
+  }
+  for (const QString& f : QDir(source).entryList(QDir::Files)) QFile::copy(source + "/" + f, copy + "/" + f);
+  QFile depth(copy + "/depth/000001.tiff");
+  QVERIFY(depth.open(QIODevice::ReadWrite));
+  QVERIFY(depth.resize(depth.size() / 4));
+  depth.close();
+
+  QVERIFY(window_->openPath(copy));
+  const QImage frame0 = window_->imageView()->image();
+  QSignalSpy failed(window_, &MainWindow::openFailed);
+  window_->frameBrowser()->setCurrentFrame(1);
+  QCOMPARE(failed.count(), 1);
+  QVERIFY2(window_->lastError().contains("depth/000001.tiff"), qPrintable(window_->lastError()));
+  QCOMPARE(window_->imageView()->image(), frame0);
+  // Reopen the demo for whatever runs next.
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
