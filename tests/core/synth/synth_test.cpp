@@ -29,45 +29,35 @@ Material flat(Vector3d rgb, double nir) {
   return m;
 }
 
-/// A plane through `point` with normal `normal`, in a scene whose world frame is the ToF frame.
-Object plane(const Vector3d& point, const Vector3d& normal, Material m) {
-  Object o;
-  o.classId = kWallClass;
+/// An object of one part: `shape` placed at `pose` with `size`.
+Object singlePart(std::uint16_t classId, Shape shape, const Eigen::Isometry3d& pose, const Vector3d& size, Material m) {
   Part p;
-  p.shape = Shape::Plane;
-  p.worldFromLocal = Eigen::Isometry3d::Identity();
-  p.worldFromLocal.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), normal).toRotationMatrix();
-  p.worldFromLocal.translation() = point;
+  p.shape = shape;
+  p.worldFromLocal = pose;
+  p.size = size;
   p.material = m;
+  Object o;
+  o.classId = classId;
   o.parts.push_back(p);
   finaliseBounds(o);
   return o;
+}
+
+/// A plane through `point` with normal `normal`, in a scene whose world frame is the ToF frame.
+Object plane(const Vector3d& point, const Vector3d& normal, Material m) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), normal).toRotationMatrix();
+  pose.translation() = point;
+  return singlePart(kWallClass, Shape::Plane, pose, Vector3d::Zero(), m);
 }
 
 Object sphere(const Vector3d& centre, double radius, Material m) {
-  Object o;
-  o.classId = kShapeClass;
-  Part p;
-  p.shape = Shape::Ellipsoid;
-  p.worldFromLocal = Eigen::Isometry3d(Eigen::Translation3d(centre));
-  p.size = Vector3d::Constant(radius);
-  p.material = m;
-  o.parts.push_back(p);
-  finaliseBounds(o);
-  return o;
+  return singlePart(kShapeClass, Shape::Ellipsoid, Eigen::Isometry3d(Eigen::Translation3d(centre)),
+                    Vector3d::Constant(radius), m);
 }
 
 Object box(const Vector3d& centre, const Vector3d& half, Material m) {
-  Object o;
-  o.classId = kShapeClass;
-  Part p;
-  p.shape = Shape::Box;
-  p.worldFromLocal = Eigen::Isometry3d(Eigen::Translation3d(centre));
-  p.size = half;
-  p.material = m;
-  o.parts.push_back(p);
-  finaliseBounds(o);
-  return o;
+  return singlePart(kShapeClass, Shape::Box, Eigen::Isometry3d(Eigen::Translation3d(centre)), half, m);
 }
 
 ToFSimulation exact(int supersampling = 1) {
