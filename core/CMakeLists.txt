@@ -15,6 +15,9 @@ add_library(tof_core STATIC
   imaging/colour_map.cpp
   geometry/point_cloud.cpp
   registration/colour_lookup.cpp
+  calib/checkerboard.cpp
+  calib/calibration.cpp
+  calib/rig_adjustment.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp
@@ -25,5 +28,5 @@ add_library(tof_core STATIC
 target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

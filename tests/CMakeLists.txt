@@ -18,6 +18,7 @@ add_executable(tof_core_tests
   core/imaging/colour_map_test.cpp
   core/synth/synth_test.cpp
   core/synth/checkerboard_test.cpp
+  core/calib/rig_calibration_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs)

@@ -11,7 +11,7 @@ namespace tofcli {
 
 void registerSynth(CLI::App& app) {
   struct Options {
-    std::string out, kind = "object-mix", board = "8x6", depth = "float32";
+    std::string out, kind = "object-mix", board = "9x6", depth = "float32";
     int frames = 30, threads = 0;
     std::uint64_t seed = 1;
     double squareMm = 40, intervalMs = 100;
@@ -50,7 +50,7 @@ void registerSynth(CLI::App& app) {
     s.frameIntervalS = opt->intervalMs / 1000.0;
     std::smatch m;
     if (!std::regex_match(opt->board, m, std::regex(R"((\d+)[xX](\d+))")))
-      throw tof::InvalidArgumentError("--board must look like 8x6 (inner corners COLSxROWS), not '" + opt->board + "'");
+      throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + opt->board + "'");
     s.board.innerCols = std::stoi(m[1]);
     s.board.innerRows = std::stoi(m[2]);
     s.board.square = opt->squareMm / 1000.0;

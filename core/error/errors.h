@@ -48,6 +48,12 @@ class InvalidArgumentError : public Error {
   using Error::Error;
 };
 
+/// Calibration cannot be done with the data given; the message says what to change.
+class CalibrationError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A long job was cancelled by its caller; whatever it was writing was discarded.
 class CancelledError : public Error {
  public:

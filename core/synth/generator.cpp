@@ -82,9 +82,12 @@ void SynthSettings::validate() const {
 Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index) {
   std::mt19937_64 rng = frameRng(s, index);
   const double bw = (s.board.innerCols - 1) * s.board.square, bh = (s.board.innerRows - 1) * s.board.square;
-  // Distance, then a place in the ToF field of view (normalised image coordinates), then tilt.
-  const double z = uniform(rng, 0.55, 1.4);
-  const double u = uniform(rng, -0.22, 0.22), v = uniform(rng, -0.17, 0.17);
+  // Distance, then a place in the ToF field of view (normalised image coordinates) that keeps
+  // most of the board inside the ToF image, as someone calibrating a ToF camera holds it.
+  const double z = uniform(rng, 0.7, 1.3);
+  const double halfW = 0.5 * bw + s.board.square + s.board.margin, halfH = 0.5 * bh + s.board.square + s.board.margin;
+  const double maxU = std::max(0.0, 0.36 - 0.8 * halfW / z), maxV = std::max(0.0, 0.29 - 0.8 * halfH / z);
+  const double u = uniform(rng, -maxU, maxU), v = uniform(rng, -maxV, maxV);
   const double tiltX = uniform(rng, -35, 35) * kDeg, tiltY = uniform(rng, -35, 35) * kDeg;
   const double roll = uniform(rng, -20, 20) * kDeg;
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(tiltY, Vector3d::UnitY()) * Eigen::AngleAxisd(tiltX, Vector3d::UnitX()) *

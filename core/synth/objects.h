@@ -34,7 +34,7 @@ Object makeObject(Category c, int instance, double x, double y, double yaw);
 void addRoom(Scene& scene);
 
 struct BoardSpec {
-  int innerCols = 8, innerRows = 6;  ///< inner corners
+  int innerCols = 9, innerRows = 6;  ///< inner corners; odd x even, so no view is ambiguous
   double square = 0.04;              ///< metres
   double margin = 0.03;              ///< white border beyond the outer squares
 };

@@ -18,7 +18,7 @@ namespace {
 TEST(SynthCheckerboard, OpenCVFindsTheCornersWhereTheGroundTruthProjectsThem) {
   SynthSettings s;
   s.kind = SceneKind::Checkerboard;
-  s.board = BoardSpec{8, 6, 0.04, 0.03};
+  s.board = BoardSpec{9, 6, 0.04, 0.03};
   const Rig rig = syntheticRig();
   const Renderer renderer(rig, s.tof);
   std::vector<cv::Point3d> object;

@@ -1,0 +1,338 @@
+#include "core/calib/calibration.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/calib/rig_adjustment.h"
+#include "core/error/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/recording.h"
+
+namespace tof::calib {
+namespace {
+
+cv::Mat cameraMatrix(const CameraModel& c) {
+  const auto& k = c.intrinsics();
+  return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+}
+
+cv::Mat distCoeffs(const CameraModel& c) {
+  const size_t n = c.distortion().isRational() ? 8 : 5;
+  cv::Mat d(1, static_cast<int>(n), CV_64F);
+  for (size_t i = 0; i < n; ++i) d.at<double>(0, static_cast<int>(i)) = c.distortion().coeffs[i];
+  return d;
+}
+
+Eigen::Isometry3d poseFrom(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Eigen::Matrix3d Re;
+  Eigen::Vector3d te;
+  cv::cv2eigen(R, Re);
+  cv::cv2eigen(tvec.reshape(1, 3), te);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Re;
+  T.translation() = te;
+  return T;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// Angle at b between b->a and b->c.
+double angleAt(cv::Point2f a, cv::Point2f b, cv::Point2f c) {
+  const cv::Point2f u = a - b, v = c - b;
+  return std::acos(std::clamp(u.dot(v) / (std::hypot(u.x, u.y) * std::hypot(v.x, v.y)), -1.0f, 1.0f));
+}
+
+Coverage coverageOf(const std::vector<std::vector<cv::Point2f>>& views, cv::Size size, const CheckerboardSpec& spec) {
+  Coverage cov;
+  if (views.empty()) return cov;
+  // ROS camera_calibration's measures and ranges: x, y, size and skew of each view, and how
+  // much of each range the views span.
+  std::vector<double> xs, ys, sizes, skews;
+  std::vector<bool> cells(100, false);
+  for (const auto& c : views) {
+    const cv::Point2f ul = c.front(), ur = c[static_cast<size_t>(spec.cols - 1)], dl = c[c.size() - static_cast<size_t>(spec.cols)],
+                      dr = c.back();
+    std::vector<cv::Point2f> quad = {ul, ur, dr, dl};
+    const double area = std::abs(cv::contourArea(quad));
+    cv::Point2f mean(0, 0);
+    for (const auto& p : c) {
+      mean += p;
+      const int gx = std::clamp(static_cast<int>(10 * p.x / size.width), 0, 9), gy = std::clamp(static_cast<int>(10 * p.y / size.height), 0, 9);
+      cells[static_cast<size_t>(gy * 10 + gx)] = true;
+    }
+    mean /= static_cast<float>(c.size());
+    const double border = std::sqrt(area);
+    xs.push_back(std::clamp((mean.x - border / 2) / (size.width - border), 0.0, 1.0));
+    ys.push_back(std::clamp((mean.y - border / 2) / (size.height - border), 0.0, 1.0));
+    sizes.push_back(std::sqrt(area / (size.width * static_cast<double>(size.height))));
+    skews.push_back(std::min(1.0, 2.0 * std::abs(M_PI / 2 - angleAt(ul, ur, dr))));
+  }
+  auto span = [](const std::vector<double>& v, double range) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return std::min(1.0, (*hi - *lo) / range);
+  };
+  cov.x = span(xs, 0.7);
+  cov.y = span(ys, 0.7);
+  cov.size = span(sizes, 0.4);
+  cov.skew = span(skews, 0.5);
+  cov.gridFraction = std::count(cells.begin(), cells.end(), true) / 100.0;
+  return cov;
+}
+
+std::string joinFailures(const std::vector<BoardDetection>& views, const std::vector<std::string>& names) {
+  std::ostringstream s;
+  int shown = 0;
+  for (size_t i = 0; i < views.size() && shown < 3; ++i)
+    if (!views[i].found) {
+      s << (shown++ ? "; " : " (") << names[i] << ": " << views[i].failure;
+    }
+  if (shown) s << (shown < static_cast<int>(views.size()) ? ", ...)" : ")");
+  return s.str();
+}
+
+}  // namespace
+
+IntrinsicsResult calibrateIntrinsics(const std::string& cameraName, const std::vector<BoardDetection>& views,
+                                     const std::vector<std::string>& viewNames, const CheckerboardSpec& spec,
+                                     const IntrinsicsOptions& options, const std::vector<bool>& excluded) {
+  spec.validate();
+  if (viewNames.size() != views.size()) throw InvalidArgumentError("calibrateIntrinsics: one name per view");
+  IntrinsicsResult result;
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> image;
+  std::vector<size_t> used;
+  cv::Size size;
+  for (size_t i = 0; i < views.size(); ++i) {
+    ViewResult v;
+    v.name = viewNames[i];
+    const bool skip = i < excluded.size() && excluded[i];
+    if (views[i].found && !skip) {
+      if (size.area() == 0) size = views[i].imageSize;
+      if (views[i].imageSize != size)
+        throw CalibrationError(cameraName + ": view " + viewNames[i] + " is " + std::to_string(views[i].imageSize.width) + "x" +
+                               std::to_string(views[i].imageSize.height) + " but the others are " +
+                               std::to_string(size.width) + "x" + std::to_string(size.height) +
+                               "; all views of one camera must have one size");
+      v.used = true;
+      object.push_back(spec.objectPoints());
+      image.push_back(views[i].corners);
+      used.push_back(i);
+    }
+    result.views.push_back(v);
+  }
+  if (static_cast<int>(used.size()) < options.minViews)
+    throw CalibrationError(cameraName + ": the board was found in " + std::to_string(used.size()) + " of " +
+                           std::to_string(views.size()) + " views, at least " + std::to_string(options.minViews) +
+                           " are needed" + joinFailures(views, viewNames) +
+                           ". Check the board size, and show the whole board in more views.");
+
+  int flags = 0;
+  if (options.model == DistortionModel::Rational) flags |= cv::CALIB_RATIONAL_MODEL;
+  if (options.fixPrincipalPoint) flags |= cv::CALIB_FIX_PRINCIPAL_POINT;
+  if (options.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
+  if (options.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
+  cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D, stdIntr, stdExtr, perView;
+  std::vector<cv::Mat> rvecs, tvecs;
+  try {
+    result.rmsError = cv::calibrateCamera(object, image, size, K, D, rvecs, tvecs, stdIntr, stdExtr, perView, flags,
+                                          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  } catch (const cv::Exception& e) {
+    throw CalibrationError(cameraName + ": OpenCV could not calibrate (" + e.err +
+                           "); vary the board's distance and tilt across the views");
+  }
+
+  // Degenerate sets: every board seen at (nearly) the same tilt leaves focal length and
+  // distortion undetermined.
+  double widest = 0;
+  for (size_t a = 0; a < rvecs.size(); ++a)
+    for (size_t b = a + 1; b < rvecs.size(); ++b) {
+      const Eigen::Vector3d na = poseFrom(rvecs[a], tvecs[a]).linear().col(2), nb = poseFrom(rvecs[b], tvecs[b]).linear().col(2);
+      widest = std::max(widest, std::acos(std::clamp(na.dot(nb), -1.0, 1.0)) * 180 / M_PI);
+    }
+  if (widest < 5)
+    throw CalibrationError(cameraName + ": tilt the board more; all " + std::to_string(used.size()) +
+                           " views are within " + std::to_string(static_cast<int>(std::ceil(widest))) +
+                           " degrees of each other");
+
+  Intrinsics k{K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2)};
+  Distortion dist;
+  for (int i = 0; i < std::min(8, D.cols * D.rows); ++i) dist.coeffs[static_cast<size_t>(i)] = D.at<double>(i);
+  result.camera = CameraModel(cameraName, size.width, size.height, k, dist);
+  const int nStd = options.model == DistortionModel::Rational ? 12 : 9;
+  for (int i = 0; i < nStd && i < stdIntr.rows; ++i) result.stdDeviations.push_back(stdIntr.at<double>(i));
+
+  std::vector<double> rms;
+  for (size_t u = 0; u < used.size(); ++u) {
+    ViewResult& v = result.views[used[u]];
+    std::vector<cv::Point2f> projected;
+    cv::projectPoints(object[u], rvecs[u], tvecs[u], K, D, projected);
+    double sum = 0;
+    for (size_t c = 0; c < projected.size(); ++c) {
+      const double e = cv::norm(projected[c] - image[u][c]);
+      v.cornerErrors.push_back(e);
+      sum += e * e;
+    }
+    v.rmsError = std::sqrt(sum / static_cast<double>(projected.size()));
+    v.cameraFromBoard = poseFrom(rvecs[u], tvecs[u]);
+    rms.push_back(v.rmsError);
+  }
+  const double typical = median(rms);
+  for (size_t u : used) result.views[u].outlier = result.views[u].rmsError > options.outlierFactor * typical;
+  result.coverage = coverageOf(image, size, spec);
+  return result;
+}
+
+StereoResult calibrateStereo(const std::vector<BoardDetection>& cam1, const std::vector<BoardDetection>& cam2,
+                             const CameraModel& model1, const CameraModel& model2, const CheckerboardSpec& spec,
+                             const std::vector<bool>& excluded) {
+  if (cam1.size() != cam2.size()) throw InvalidArgumentError("calibrateStereo: both cameras need the same views");
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> img1, img2;
+  for (size_t i = 0; i < cam1.size(); ++i) {
+    if (!cam1[i].found || !cam2[i].found || (i < excluded.size() && excluded[i])) continue;
+    object.push_back(spec.objectPoints());
+    img1.push_back(cam1[i].corners);
+    img2.push_back(cam2[i].corners);
+  }
+  if (object.size() < 3)
+    throw CalibrationError("cameras '" + model1.name() + "' and '" + model2.name() + "' both saw the board in only " +
+                           std::to_string(object.size()) + " views; at least 3 are needed for their relative pose");
+  cv::Mat K1 = cameraMatrix(model1), D1 = distCoeffs(model1), K2 = cameraMatrix(model2), D2 = distCoeffs(model2);
+  cv::Mat R, T, E, F, perView;
+  StereoResult r;
+  try {
+    // The images of the two cameras differ in size; OpenCV uses the size only for initial
+    // guesses, which CALIB_FIX_INTRINSIC does not need.
+    r.rmsError = cv::stereoCalibrate(object, img1, img2, K1, D1, K2, D2, cv::Size(model1.width(), model1.height()), R, T,
+                                     E, F, perView, cv::CALIB_FIX_INTRINSIC,
+                                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  } catch (const cv::Exception& e) {
+    throw CalibrationError("stereo calibration of '" + model1.name() + "' and '" + model2.name() + "' failed: " + e.err);
+  }
+  cv::Mat rvec;
+  cv::Rodrigues(R, rvec);
+  r.colourFromTof = poseFrom(rvec, T);
+  r.viewsUsed = static_cast<int>(object.size());
+
+  for (int i = 0; i < perView.rows; ++i) r.viewErrors.push_back(0.5 * (perView.at<double>(i, 0) + perView.at<double>(i, 1)));
+  return r;
+}
+
+RigCalibration calibrateRig(const std::string& recordingFolder, const CheckerboardSpec& spec,
+                            const IntrinsicsOptions& options, const JobControl& job) {
+  spec.validate();
+  const RecordingReader reader(recordingFolder);
+  const int n = reader.frameCount();
+  const size_t colourCount = reader.rig().colour.size();
+  RigCalibration out;
+  out.tofDetections.resize(static_cast<size_t>(n));
+  out.colourDetections.assign(colourCount, std::vector<BoardDetection>(static_cast<size_t>(n)));
+  std::atomic<long> done{0};
+  const long total = static_cast<long>(n) * static_cast<long>(1 + colourCount);
+  std::atomic<bool> cancelled{false};
+  // Detection dominates the run time; the frames are independent.
+  tbb::parallel_for(0, n, [&](int i) {
+    if (cancelled || (job.cancel && job.cancel->isCancelled())) {
+      cancelled = true;
+      return;
+    }
+    const Frame f = reader.readFrame(i);
+    out.tofDetections[static_cast<size_t>(i)] = detectCheckerboard(f.amplitude, spec);
+    job.report(++done, total, "finding the board in frame " + std::to_string(i));
+    for (size_t c = 0; c < colourCount; ++c) {
+      out.colourDetections[c][static_cast<size_t>(i)] = detectCheckerboard(f.colour[c], spec);
+      job.report(++done, total, "finding the board in frame " + std::to_string(i));
+    }
+  });
+  job.checkCancelled();
+  if (cancelled) throw CancelledError();
+
+  std::vector<std::string> names;
+  for (int i = 0; i < n; ++i) names.push_back("frame " + std::to_string(i));
+  out.rig = reader.rig();
+  out.rig.name = reader.rig().name + " (calibrated)";
+  // Calibrate once; if asked, leave the flagged views out and calibrate again.
+  auto calibrateCamera = [&](const std::string& name, const std::vector<BoardDetection>& views, std::vector<bool>& excluded) {
+    IntrinsicsResult r = calibrateIntrinsics(name, views, names, spec, options);
+    excluded.assign(views.size(), false);
+    if (!options.rejectOutliers) return r;
+    bool any = false;
+    for (size_t i = 0; i < r.views.size(); ++i) any |= excluded[i] = r.views[i].outlier;
+    if (!any) return r;
+    IntrinsicsResult again = calibrateIntrinsics(name, views, names, spec, options, excluded);
+    for (size_t i = 0; i < again.views.size(); ++i) again.views[i].outlier = excluded[i];  // keep the flags visible
+    return again;
+  };
+  std::vector<bool> tofExcluded;
+  std::vector<std::vector<bool>> colourExcluded;
+  out.tof = calibrateCamera(reader.rig().tof.name(), out.tofDetections, tofExcluded);
+  out.rig.tof = out.tof.camera;
+  for (size_t c = 0; c < colourCount; ++c) {
+    job.checkCancelled();
+    std::vector<bool> excluded;
+    out.colour.push_back(calibrateCamera(reader.rig().colour[c].camera.name(), out.colourDetections[c], excluded));
+    for (size_t i = 0; i < excluded.size(); ++i) excluded[i] = excluded[i] || tofExcluded[i];
+    out.stereo.push_back(calibrateStereo(out.tofDetections, out.colourDetections[c], out.tof.camera, out.colour[c].camera,
+                                         spec, excluded));
+    out.rig.colour[c].camera = out.colour[c].camera;
+    out.rig.colour[c].colourFromTof = out.stereo[c].colourFromTof;
+    colourExcluded.push_back(excluded);
+  }
+  if (options.jointRefinement) {
+    job.checkCancelled();
+    std::vector<std::vector<BoardDetection>> all = {out.tofDetections};
+    std::vector<std::vector<bool>> excl = {tofExcluded};
+    for (size_t c = 0; c < colourCount; ++c) {
+      all.push_back(out.colourDetections[c]);
+      excl.push_back(colourExcluded[c]);
+    }
+    const RigAdjustmentResult joint = adjustRig(out.rig, all, excl, spec, options.model == DistortionModel::Rational);
+    out.rig.tof = joint.rig.tof;
+    out.rig.colour = joint.rig.colour;
+    out.jointRmsError = joint.rmsError;
+  }
+  return out;
+}
+
+void writeOpenCvYaml(const CameraModel& camera, const std::string& path) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "camera_name" << camera.name();
+  fs << "image_width" << camera.width() << "image_height" << camera.height();
+  fs << "camera_matrix" << cameraMatrix(camera);
+  fs << "distortion_coefficients" << distCoeffs(camera);
+  writeFileAtomic(path, fs.releaseAndGetString());
+}
+
+void writeRosCameraInfo(const CameraModel& camera, const std::string& path) {
+  const auto& k = camera.intrinsics();
+  const bool rational = camera.distortion().isRational();
+  std::ostringstream s;
+  s.precision(10);
+  s << "image_width: " << camera.width() << "\nimage_height: " << camera.height() << "\ncamera_name: " << camera.name()
+    << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << k.fx << ", 0, " << k.cx << ", 0, " << k.fy << ", " << k.cy
+    << ", 0, 0, 1]\ndistortion_model: " << (rational ? "rational_polynomial" : "plumb_bob")
+    << "\ndistortion_coefficients:\n  rows: 1\n  cols: " << (rational ? 8 : 5) << "\n  data: [";
+  for (int i = 0; i < (rational ? 8 : 5); ++i) s << (i ? ", " : "") << camera.distortion().coeffs[static_cast<size_t>(i)];
+  s << "]\nrectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+    << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << k.fx << ", 0, " << k.cx << ", 0, 0, " << k.fy << ", " << k.cy
+    << ", 0, 0, 0, 1, 0]\n";
+  writeFileAtomic(path, s.str());
+}
+
+}  // namespace tof::calib
