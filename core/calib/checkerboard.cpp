@@ -39,6 +39,37 @@ cv::Mat normaliseForDetection(const cv::Mat& image, double lowPercentile, double
   return out;
 }
 
+namespace {
+
+/// Mean grey value in a small patch.
+double patchMean(const cv::Mat& grey, cv::Point2f at, float radius) {
+  const cv::Rect r(cv::Point(static_cast<int>(at.x - radius), static_cast<int>(at.y - radius)),
+                   cv::Size(static_cast<int>(2 * radius) + 1, static_cast<int>(2 * radius) + 1));
+  const cv::Rect clipped = r & cv::Rect(0, 0, grey.cols, grey.rows);
+  return clipped.area() > 0 ? cv::mean(grey(clipped))[0] : 128.0;
+}
+
+/// One ordering for every camera that sees the board. Detectors may start from either end (a
+/// 180-degree relabelling). On boards with an even number of squares one way and odd the
+/// other (9x6 inner corners = 10x7 squares) the square outside the first corner is dark at
+/// one end and light at the other, which fixes the order from the board itself; on symmetric
+/// boards the first corner is taken nearer the image's top-left.
+void orderCorners(std::vector<cv::Point2f>& corners, const cv::Mat& grey, const CheckerboardSpec& spec) {
+  const bool asymmetric = ((spec.cols + 1) % 2) != ((spec.rows + 1) % 2);
+  if (asymmetric) {
+    const size_t cols = static_cast<size_t>(spec.cols);
+    const cv::Point2f c0 = corners[0], along = corners[1] - c0, down = corners[cols] - c0;
+    const float radius = 0.15f * std::min(std::hypot(along.x, along.y), std::hypot(down.x, down.y));
+    const double outside = patchMean(grey, c0 - 0.5f * (along + down), radius);
+    const double beside = patchMean(grey, c0 + 0.5f * (along - down), radius);  // its neighbour in the first row
+    if (outside > beside) std::reverse(corners.begin(), corners.end());  // start at the dark-cornered end
+  } else if (corners.front().x + corners.front().y > corners.back().x + corners.back().y) {
+    std::reverse(corners.begin(), corners.end());
+  }
+}
+
+}  // namespace
+
 BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& spec, const DetectionOptions& options) {
   spec.validate();
   BoardDetection d;
@@ -53,27 +84,24 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
   if (scale > 1) cv::resize(grey, grey, cv::Size(), scale, scale, cv::INTER_CUBIC);
   const cv::Size pattern(spec.cols, spec.rows);
   std::vector<cv::Point2f> corners;
-  if (cv::findChessboardCornersSB(grey, pattern, corners,
+  if (options.sectorBased &&
+      cv::findChessboardCornersSB(grey, pattern, corners,
                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
     d.method = "sector-based";
   } else if (cv::findChessboardCorners(grey, pattern, corners,
                                        cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
-    const int win = std::max(3, 2 * scale + 1);
-    cv::cornerSubPix(grey, corners, cv::Size(win, win), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 40, 0.01));
+    const int half = std::max(2, options.subPixHalfWindow);
+    cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 1e-4));
     d.method = "classic + subpixel";
   } else {
     d.failure = "no " + std::to_string(spec.cols) + "x" + std::to_string(spec.rows) +
                 " board found (is all of it in view, and the corner count right?)";
     return d;
   }
+  orderCorners(corners, grey, spec);
   // Back to the original pixel grid: resize maps pixel centres as x' = (x + 0.5) s - 0.5.
   for (auto& c : corners) c = (c + cv::Point2f(0.5f, 0.5f)) / static_cast<float>(scale) - cv::Point2f(0.5f, 0.5f);
-  // One ordering for every camera: the first corner is the one nearer the image's top-left.
-  // (Odd x even boards are unambiguous; for even x even or odd x odd boards this keeps views
-  // from nearby cameras consistent.)
-  if (corners.front().x + corners.front().y > corners.back().x + corners.back().y)
-    std::reverse(corners.begin(), corners.end());
   d.found = true;
   d.corners = std::move(corners);
   return d;

@@ -24,6 +24,12 @@ struct DetectionOptions {
   /// Enlarge small images until their shorter side reaches this many pixels (ToF: 176x144 is
   /// upsampled 4x); the detectors need several pixels per square.
   int minDetectionSide = 480;
+  /// Try OpenCV's sector-based detector first (most robust, sub-pixel by itself); off: only the
+  /// classic detector with cornerSubPix, as OpenCV's calibration sample does it.
+  bool sectorBased = true;
+  /// Half the side of cornerSubPix's search window for the classic detector, in detection
+  /// pixels (OpenCV's calibration sample uses 11, a 23x23 window).
+  int subPixHalfWindow = 11;
 };
 
 /// The outcome for one view: the corners in the original image's pixel coordinates (OpenCV
