@@ -18,6 +18,7 @@ add_library(tof_core STATIC
   calib/checkerboard.cpp
   calib/calibration.cpp
   calib/rig_adjustment.cpp
+  calib/calibration_report.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

@@ -28,5 +28,6 @@ class ThreadLimit {
 void registerSynth(CLI::App& app);
 void registerRecordingCommands(CLI::App& app);
 void registerDemo(CLI::App& app);
+void registerCalibrate(CLI::App& app);
 
 }  // namespace tofcli

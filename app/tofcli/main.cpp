@@ -6,12 +6,13 @@
 #include "core/error/errors.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects)", "tofcli"};
+  CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration)", "tofcli"};
   app.set_version_flag("--version", std::string("tofcli 0.1.0"));
   app.require_subcommand(1);
   tofcli::registerSynth(app);
   tofcli::registerRecordingCommands(app);
   tofcli::registerDemo(app);
+  tofcli::registerCalibrate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -95,14 +95,24 @@ Coverage coverageOf(const std::vector<std::vector<cv::Point2f>>& views, cv::Size
   return cov;
 }
 
+/// The reasons views failed, each with how many views and the first one: " (3 views, e.g.
+/// frame 0: no 9x6 board found ...; 1 view, frame 7: found 9x6 corners inside a bigger board)".
 std::string joinFailures(const std::vector<BoardDetection>& views, const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, std::pair<int, std::string>>> reasons;  // reason -> (count, first view)
+  for (size_t i = 0; i < views.size(); ++i) {
+    if (views[i].found) continue;
+    auto it = std::find_if(reasons.begin(), reasons.end(), [&](const auto& r) { return r.first == views[i].failure; });
+    if (it == reasons.end())
+      reasons.push_back({views[i].failure, {1, names[i]}});
+    else
+      ++it->second.first;
+  }
   std::ostringstream s;
-  int shown = 0;
-  for (size_t i = 0; i < views.size() && shown < 3; ++i)
-    if (!views[i].found) {
-      s << (shown++ ? "; " : " (") << names[i] << ": " << views[i].failure;
-    }
-  if (shown) s << (shown < static_cast<int>(views.size()) ? ", ...)" : ")");
+  for (size_t k = 0; k < reasons.size(); ++k) {
+    const auto& [reason, seen] = reasons[k];
+    s << (k ? "; " : " (") << seen.first << (seen.first == 1 ? " view, " : " views, e.g. ") << seen.second << ": " << reason;
+  }
+  if (!reasons.empty()) s << ")";
   return s.str();
 }
 

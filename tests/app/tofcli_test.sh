@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth info validate render demo; do
+for sub in synth info validate render demo calibrate; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -33,6 +33,13 @@ check "no silent overwrite" '[ $rc -eq 1 ] && grep -q "already exists" "$T/err.t
 
 "$CLI" synth -o "$T/x" --board 8by6 -k checkerboard -q 2> "$T/err.txt"; rc=$?
 check "bad --board is explained" '[ $rc -ne 0 ] && grep -q -- "--board" "$T/err.txt" && [ ! -e "$T/x" ]'
+
+"$CLI" synth -k checkerboard -n 3 -o "$T/boards" -q > /dev/null
+echo keep > "$T/rig.json"
+"$CLI" calibrate "$T/boards" -o "$T/rig.json" -q > /dev/null 2> "$T/err.txt"; rc=$?
+check "calibrate with too few views: exit 1, says why" '[ $rc -eq 1 ] && grep -q "found in" "$T/err.txt"'
+check "calibrate failure keeps the old rig file" '[ "$(cat "$T/rig.json")" = keep ]'
+check "calibrate needs a recording or --images" '! "$CLI" calibrate -o "$T/x.json" 2> /dev/null'
 
 head -c 100 "$T/a/colour0/000001.png" > "$T/trunc" && mv "$T/trunc" "$T/a/colour0/000001.png"
 "$CLI" validate -q "$T/a" > "$T/out.txt"; rc=$?

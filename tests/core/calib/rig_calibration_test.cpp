@@ -15,31 +15,6 @@
 namespace tof::calib {
 namespace {
 
-class SyntheticRigCalibration : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new test::TempDir;
-    synth::SynthSettings s;
-    s.kind = synth::SceneKind::Checkerboard;
-    s.frames = 30;
-    s.seed = 21;
-    synth::writeSyntheticRecording(s, dir_->str("boards"));
-    spec_ = CheckerboardSpec{s.board.innerCols, s.board.innerRows, s.board.square};
-    result_ = new RigCalibration(calibrateRig(dir_->str("boards"), spec_, IntrinsicsOptions{}));
-  }
-  static void TearDownTestSuite() {
-    delete result_;
-    delete dir_;
-  }
-  static test::TempDir* dir_;
-  static CheckerboardSpec spec_;
-  static RigCalibration* result_;
-};
-test::TempDir* SyntheticRigCalibration::dir_ = nullptr;
-CheckerboardSpec SyntheticRigCalibration::spec_;
-RigCalibration* SyntheticRigCalibration::result_ = nullptr;
-
-/// Focal lengths within 0.5 %, principal point within `ppTolerance` pixels.
 void expectIntrinsicsClose(const CameraModel& got, const CameraModel& truth, double ppTolerance = 1.0) {
   const auto &g = got.intrinsics(), &t = truth.intrinsics();
   std::printf("%-6s fx %.2f (truth %.2f, %+.3f %%)  fy %.2f (%.2f)  cx %.2f (%.2f)  cy %.2f (%.2f)\n", truth.name().c_str(), g.fx,
@@ -50,7 +25,7 @@ void expectIntrinsicsClose(const CameraModel& got, const CameraModel& truth, dou
   EXPECT_NEAR(g.cy, t.cy, ppTolerance) << truth.name();
 }
 
-TEST_F(SyntheticRigCalibration, ToFIntrinsicsFromAmplitudeImages) {
+void checkToFIntrinsics(const RigCalibration* result_) {
   int found = 0;
   for (const auto& d : result_->tofDetections) found += d.found;
   std::printf("ToF: board found in %d of %zu amplitude images, RMS %.3f px\n", found, result_->tofDetections.size(),
@@ -65,7 +40,7 @@ TEST_F(SyntheticRigCalibration, ToFIntrinsicsFromAmplitudeImages) {
   expectIntrinsicsClose(result_->rig.tof, synth::syntheticRig().tof);
 }
 
-TEST_F(SyntheticRigCalibration, ColourIntrinsics) {
+void checkColourIntrinsics(const RigCalibration* result_) {
   const Rig truth = synth::syntheticRig();
   for (size_t c = 0; c < truth.colour.size(); ++c) {
     std::printf("%s: RMS %.3f px, views:", truth.colour[c].camera.name().c_str(), result_->colour[c].rmsError);
@@ -76,7 +51,7 @@ TEST_F(SyntheticRigCalibration, ColourIntrinsics) {
   }
 }
 
-TEST_F(SyntheticRigCalibration, ToFToColourPoses) {
+void checkPoses(const RigCalibration* result_) {
   const Rig truth = synth::syntheticRig();
   for (size_t c = 0; c < truth.colour.size(); ++c) {
     const Eigen::Isometry3d& got = result_->rig.colour[c].colourFromTof;
@@ -90,7 +65,7 @@ TEST_F(SyntheticRigCalibration, ToFToColourPoses) {
   }
 }
 
-TEST_F(SyntheticRigCalibration, EvidenceIsComplete) {
+void checkEvidence(const RigCalibration* result_, const CheckerboardSpec& spec_) {
   const IntrinsicsResult& t = result_->tof;
   EXPECT_EQ(t.stdDeviations.size(), 9u);
   EXPECT_GT(t.stdDeviations[0], 0);
@@ -101,6 +76,35 @@ TEST_F(SyntheticRigCalibration, EvidenceIsComplete) {
   }
   EXPECT_GT(t.coverage.gridFraction, 0.3);
   EXPECT_GT(t.coverage.skew, 0.3);
+}
+
+// One test, one calibration: the run takes most of a minute on two cores, and every check
+// below looks at the same result.
+TEST(SyntheticRigCalibration, RecoversTheRigFromItsCheckerboardRecording) {
+  test::TempDir dir;
+  synth::SynthSettings s;
+  s.kind = synth::SceneKind::Checkerboard;
+  s.frames = 30;
+  s.seed = 21;
+  synth::writeSyntheticRecording(s, dir.str("boards"));
+  const CheckerboardSpec spec{s.board.innerCols, s.board.innerRows, s.board.square};
+  const RigCalibration result = calibrateRig(dir.str("boards"), spec, IntrinsicsOptions{});
+  {
+    SCOPED_TRACE("ToF intrinsics from 176x144 amplitude images");
+    checkToFIntrinsics(&result);
+  }
+  {
+    SCOPED_TRACE("colour intrinsics");
+    checkColourIntrinsics(&result);
+  }
+  {
+    SCOPED_TRACE("ToF-to-colour poses");
+    checkPoses(&result);
+  }
+  {
+    SCOPED_TRACE("evidence");
+    checkEvidence(&result, spec);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,149 @@
+// tofcli calibrate: the rig from a checkerboard recording, or one camera from image files.
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+
+#include "app/tofcli/cli_common.h"
+#include "core/calib/calibration.h"
+#include "core/calib/calibration_report.h"
+#include "core/error/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace tofcli {
+namespace {
+
+struct Options {
+  std::string recording, out, exportDir, report, board = "9x6", model = "5";
+  std::vector<std::string> images;
+  double squareMm = 40;
+  bool fixPrincipalPoint = false, fixAspect = false, zeroTangent = false, keepOutliers = false, noJoint = false,
+       classic = false, quiet = false;
+  int threads = 0;
+};
+
+tof::calib::CheckerboardSpec parseBoard(const Options& o) {
+  std::smatch m;
+  if (!std::regex_match(o.board, m, std::regex(R"((\d+)[xX](\d+))")))
+    throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + o.board + "'");
+  tof::calib::CheckerboardSpec spec{std::stoi(m[1]), std::stoi(m[2]), o.squareMm / 1000.0};
+  spec.validate();
+  return spec;
+}
+
+tof::calib::IntrinsicsOptions intrinsicsOptions(const Options& o) {
+  tof::calib::IntrinsicsOptions io;
+  io.model = o.model == "rational" ? tof::calib::DistortionModel::Rational : tof::calib::DistortionModel::FiveCoefficient;
+  io.fixPrincipalPoint = o.fixPrincipalPoint;
+  io.fixAspectRatio = o.fixAspect;
+  io.zeroTangential = o.zeroTangent;
+  io.rejectOutliers = !o.keepOutliers;
+  io.jointRefinement = !o.noJoint;
+  return io;
+}
+
+void exportCameras(const tof::Rig& rig, const std::string& dir) {
+  if (dir.empty()) return;
+  fs::create_directories(dir);
+  std::vector<const tof::CameraModel*> cams = {&rig.tof};
+  for (const auto& c : rig.colour) cams.push_back(&c.camera);
+  for (const auto* c : cams) {
+    tof::calib::writeOpenCvYaml(*c, (fs::path(dir) / (c->name() + "_opencv.yml")).string());
+    tof::calib::writeRosCameraInfo(*c, (fs::path(dir) / (c->name() + "_camera_info.yaml")).string());
+  }
+  std::printf("exported OpenCV and ROS camera_info YAML of %zu cameras to %s\n", cams.size(), dir.c_str());
+}
+
+void calibrateRecording(const Options& o) {
+  const auto spec = parseBoard(o);
+  tof::JobControl job;
+  job.progress = stderrProgress(o.quiet);
+  const tof::calib::RigCalibration c = tof::calib::calibrateRig(o.recording, spec, intrinsicsOptions(o), job);
+  std::printf("%s", tof::calib::summariseCalibration(c).c_str());
+  // Everything is computed before anything is written; each file is written atomically.
+  if (!o.report.empty()) tof::calib::writeCalibrationReport(c, spec, o.report);
+  exportCameras(c.rig, o.exportDir);
+  tof::writeRig(c.rig, o.out);
+  std::printf("wrote the rig to %s\n", o.out.c_str());
+}
+
+void calibrateImages(const Options& o) {
+  const auto spec = parseBoard(o);
+  tof::calib::DetectionOptions det;
+  det.sectorBased = !o.classic;
+  std::vector<tof::calib::BoardDetection> views;
+  std::vector<std::string> names;
+  for (const auto& f : o.images) {
+    const cv::Mat img = cv::imread(f, cv::IMREAD_UNCHANGED);
+    if (img.empty()) throw tof::BadInputError(f, "not a readable image");
+    views.push_back(tof::calib::detectCheckerboard(img, spec, det));
+    names.push_back(fs::path(f).filename().string());
+    if (!views.back().found) std::printf("%s: %s\n", names.back().c_str(), views.back().failure.c_str());
+  }
+  tof::calib::IntrinsicsResult r = tof::calib::calibrateIntrinsics("camera", views, names, spec, intrinsicsOptions(o));
+  std::vector<bool> excluded;
+  for (const auto& v : r.views) excluded.push_back(v.outlier && !o.keepOutliers);
+  for (const auto& v : r.views)
+    std::printf("  %-16s %s%s\n", v.name.c_str(), v.used ? (std::to_string(v.rmsError).substr(0, 5) + " px").c_str() : "not found",
+                v.outlier ? "  OUTLIER" : "");
+  const bool reject = std::find(excluded.begin(), excluded.end(), true) != excluded.end();
+  if (reject) r = tof::calib::calibrateIntrinsics("camera", views, names, spec, intrinsicsOptions(o), excluded);
+  const auto& k = r.camera.intrinsics();
+  std::printf("camera %dx%d: fx %.3f fy %.3f cx %.3f cy %.3f, RMS %.4f px%s\n", r.camera.width(), r.camera.height(), k.fx,
+              k.fy, k.cx, k.cy, r.rmsError, reject ? " (outliers left out)" : "");
+  if (fs::path(o.out).extension() == ".json") {
+    tof::Rig rig;
+    rig.name = "camera from " + std::to_string(views.size()) + " images";
+    rig.tof = r.camera;
+    tof::writeRig(rig, o.out);
+  } else {
+    tof::calib::writeOpenCvYaml(r.camera, o.out);
+  }
+  std::printf("wrote %s\n", o.out.c_str());
+}
+
+}  // namespace
+
+void registerCalibrate(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate the rig from a checkerboard recording, or one camera from images");
+  cmd->footer(
+      "With a recording: every camera's intrinsics (the ToF camera from its amplitude images), each colour\n"
+      "camera's pose relative to the ToF camera, then a joint refinement of all of them; writes the rig JSON.\n"
+      "With --images: one camera's intrinsics; writes OpenCV YAML (or a rig JSON if -o ends in .json).\n"
+      "Outlier views (error over 3x the median view's) are flagged and left out unless --keep-outliers.\n"
+      "Nothing is written unless calibration succeeds; an existing output file is replaced atomically.");
+  cmd->add_option("recording", o->recording, "Checkerboard recording folder (format v1)");
+  cmd->add_option("--images", o->images, "Calibrate one camera from these image files instead");
+  cmd->add_option("-o,--out", o->out, "Rig JSON (recording) or OpenCV YAML / rig JSON (--images) to write")->required();
+  cmd->add_option("--board", o->board, "Inner corners, COLSxROWS")->capture_default_str();
+  cmd->add_option("--square", o->squareMm, "Square size in mm")->check(CLI::Range(1.0, 500.0))->capture_default_str();
+  cmd->add_option("--model", o->model, "Distortion model: 5 (k1 k2 p1 p2 k3) or rational (8 coefficients)")
+      ->check(CLI::IsMember({"5", "rational"}))
+      ->capture_default_str();
+  cmd->add_flag("--fix-principal-point", o->fixPrincipalPoint, "Keep the principal point at the image centre");
+  cmd->add_flag("--fix-aspect", o->fixAspect, "Force fx = fy");
+  cmd->add_flag("--zero-tangential", o->zeroTangent, "Force p1 = p2 = 0");
+  cmd->add_flag("--keep-outliers", o->keepOutliers, "Flag outlier views but keep them in the calibration");
+  cmd->add_flag("--no-joint", o->noJoint, "Skip the joint refinement of all cameras (recording only)");
+  cmd->add_flag("--classic", o->classic, "Use only OpenCV's classic detector (--images; as OpenCV's sample does)");
+  cmd->add_option("--export-dir", o->exportDir, "Also write OpenCV and ROS camera_info YAML per camera here");
+  cmd->add_option("--report", o->report, "Write the full evidence (per-view and per-corner errors ...) as JSON");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    // Output folders first, so a typo fails now and not after minutes of calibration.
+    for (const std::string& f : {o->out, o->report})
+      if (!f.empty() && !fs::path(f).parent_path().empty()) fs::create_directories(fs::path(f).parent_path());
+    if (o->recording.empty() == o->images.empty())
+      throw tof::InvalidArgumentError("give either a recording folder or --images, not both or neither");
+    if (!o->images.empty())
+      calibrateImages(*o);
+    else
+      calibrateRecording(*o);
+  });
+}
+
+}  // namespace tofcli
