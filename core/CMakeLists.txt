@@ -14,7 +14,7 @@ add_library(tof_core STATIC
   project/project.cpp
   imaging/colour_map.cpp
   geometry/point_cloud.cpp
-  registration/colour_lookup.cpp
+  registration/registration.cpp
   calib/checkerboard.cpp
   calib/calibration.cpp
   calib/rig_adjustment.cpp

@@ -26,7 +26,7 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
-#include "core/registration/colour_lookup.h"
+#include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/common/image_convert.h"
@@ -341,9 +341,9 @@ void MainWindow::showFrame(int index) {
   }
   points_ = backProject(frame_->depth, recording_->rig().tof);
   registeredColour_.release();
-  if (!frame_->colour.empty()) {
-    cv::Mat valid;
-    lookUpColour(points_, recording_->rig().colour[0], frame_->colour[0], registeredColour_, valid);
+  if (!frame_->colour.empty() && frame_->colour.size() == recording_->rig().colour.size()) {
+    // Colour from the left camera, hidden pixels filled from the right one (the second seed).
+    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour, OcclusionMethod::ScanOrder, 0).colour;
   }
   frameLabel_->setText(tr("Frame %1 / %2   valid depth %3 %")
                            .arg(index)

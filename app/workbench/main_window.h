@@ -99,7 +99,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RecordingReader> recording_;
   std::unique_ptr<Frame> frame_;
   cv::Mat points_;            // organized cloud of the current frame (ToF frame)
-  cv::Mat registeredColour_;  // colour of the left camera on the ToF grid
+  cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
   QString lastError_;
 };
 

@@ -1,0 +1,176 @@
+#include "core/registration/registration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error/errors.h"
+
+namespace tof {
+namespace {
+
+/// Radius (colour pixels) over which one ToF point is splatted: half the spacing of
+/// neighbouring ToF points in the colour image, rounded (`cover`: rounded up, so that splats
+/// leave no holes), at least one pixel.
+int splatRadius(const ColourProjection& p, bool cover) {
+  std::vector<float> d;
+  for (int y = 0; y < p.uv.rows; y += 4)
+    for (int x = 1; x < p.uv.cols; x += 4) {
+      const cv::Vec2f a = p.uv.at<cv::Vec2f>(y, x - 1), b = p.uv.at<cv::Vec2f>(y, x);
+      if (std::isfinite(a[0]) && std::isfinite(b[0])) d.push_back(static_cast<float>(cv::norm(a - b)));
+    }
+  if (d.empty()) return 1;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  const double half = 0.5 * d[d.size() / 2];
+  return std::max(1, static_cast<int>(cover ? std::ceil(half) : std::lround(half)));
+}
+
+/// The nearest depth (and the index of its ToF pixel) over each colour pixel.
+void zBuffer(const ColourProjection& p, const CameraModel& cam, int radius, cv::Mat& z, cv::Mat& owner) {
+  z.create(cam.height(), cam.width(), CV_32FC1);
+  z.setTo(std::numeric_limits<float>::infinity());
+  owner.create(cam.height(), cam.width(), CV_32SC1);
+  owner.setTo(-1);
+  for (int y = 0; y < p.uv.rows; ++y)
+    for (int x = 0; x < p.uv.cols; ++x) {
+      if (!p.inImage.at<std::uint8_t>(y, x)) continue;
+      const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
+      const float d = p.depth.at<float>(y, x);
+      const int u0 = static_cast<int>(std::lround(uv[0])), v0 = static_cast<int>(std::lround(uv[1]));
+      for (int v = std::max(0, v0 - radius); v <= std::min(cam.height() - 1, v0 + radius); ++v)
+        for (int u = std::max(0, u0 - radius); u <= std::min(cam.width() - 1, u0 + radius); ++u)
+          if (d < z.at<float>(v, u)) {
+            z.at<float>(v, u) = d;
+            owner.at<int>(v, u) = y * p.uv.cols + x;
+          }
+    }
+}
+
+}  // namespace
+
+bool isLeftOfToF(const ColourCamera& camera) { return camera.colourFromTof.inverse().translation().x() < 0; }
+
+ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& camera) {
+  if (points.type() != CV_32FC3) throw InvalidArgumentError("projectIntoColour needs a CV_32FC3 organized cloud");
+  ColourProjection p;
+  p.uv.create(points.size(), CV_32FC2);
+  p.depth.create(points.size(), CV_32FC1);
+  p.inImage = cv::Mat::zeros(points.size(), CV_8UC1);
+  for (int y = 0; y < points.rows; ++y)
+    for (int x = 0; x < points.cols; ++x) {
+      const cv::Vec3f q = points.at<cv::Vec3f>(y, x);
+      p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(NAN, NAN);
+      p.depth.at<float>(y, x) = NAN;
+      if (!std::isfinite(q[2])) continue;
+      // Equations 1-3 of the seed, with the lens distortion of the colour camera.
+      const Eigen::Vector3d pc = camera.colourFromTof * Eigen::Vector3d(q[0], q[1], q[2]);
+      Eigen::Vector2d px;
+      if (!camera.camera.project(pc, px)) continue;
+      p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(px.x()), static_cast<float>(px.y()));
+      p.depth.at<float>(y, x) = static_cast<float>(pc.z());
+      if (camera.camera.contains(px)) p.inImage.at<std::uint8_t>(y, x) = 255;
+    }
+  return p;
+}
+
+cv::Mat detectOcclusion(const ColourProjection& p, const ColourCamera& camera, OcclusionMethod method,
+                        bool cameraIsLeftOfToF, double toleranceColourPx, double depthTolerance) {
+  cv::Mat occluded = cv::Mat::zeros(p.uv.size(), CV_8UC1);
+  if (method == OcclusionMethod::None) return occluded;
+  if (method == OcclusionMethod::ScanOrder) {
+    // A camera left of the ToF camera sees near things shifted right: scanning a ToF row left
+    // to right, the colour column normally grows; where it falls back behind the furthest
+    // column reached so far, the colour camera's view there is blocked by what came before.
+    // For a camera on the right, scan right to left with the column decreasing.
+    const int w = p.uv.cols;
+    const float sign = cameraIsLeftOfToF ? 1.0f : -1.0f;  // scan so that the colour column grows
+    for (int y = 0; y < p.uv.rows; ++y) {
+      // `reached` is the furthest column seen so far, `halfStep` half the column step there.
+      // Inside a hidden band its far end is the occluder's true edge, which lies up to half a
+      // step beyond the occluder's last pixel; continuous surfaces never run back at all.
+      float reached = -std::numeric_limits<float>::infinity(), halfStep = 0, previous = NAN;
+      bool inBand = false;
+      for (int i = 0; i < w; ++i) {
+        const int x = cameraIsLeftOfToF ? i : w - 1 - i;
+        const float u = sign * p.uv.at<cv::Vec2f>(y, x)[0];
+        if (!std::isfinite(u)) {
+          previous = NAN;
+          continue;
+        }
+        inBand = u < reached + (inBand ? halfStep : 0.0f) - static_cast<float>(toleranceColourPx);
+        if (inBand) {
+          if (p.inImage.at<std::uint8_t>(y, x)) occluded.at<std::uint8_t>(y, x) = 255;
+        } else {
+          halfStep = std::isfinite(previous) && u > previous ? 0.5f * std::min(u - previous, 8.0f) : 0.0f;
+          reached = std::max(reached, u);
+        }
+        previous = u;
+      }
+    }
+    return occluded;
+  }
+  cv::Mat z, owner;
+  zBuffer(p, camera.camera, splatRadius(p, false), z, owner);
+  for (int y = 0; y < p.uv.rows; ++y)
+    for (int x = 0; x < p.uv.cols; ++x) {
+      if (!p.inImage.at<std::uint8_t>(y, x)) continue;
+      const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
+      const float d = p.depth.at<float>(y, x);
+      const float nearest = z.at<float>(static_cast<int>(std::lround(uv[1])), static_cast<int>(std::lround(uv[0])));
+      if (d > nearest * (1 + depthTolerance) + 0.01f) occluded.at<std::uint8_t>(y, x) = 255;
+    }
+  return occluded;
+}
+
+RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
+                                OcclusionMethod method, size_t main) {
+  if (colourImages.size() != rig.colour.size())
+    throw InvalidArgumentError("registerColour: one colour image per colour camera of the rig");
+  if (main >= rig.colour.size()) throw InvalidArgumentError("registerColour: the rig has no colour camera " + std::to_string(main));
+  RegisteredColour out;
+  out.colour = cv::Mat::zeros(points.size(), CV_8UC3);
+  out.valid = cv::Mat::zeros(points.size(), CV_8UC1);
+  out.source = cv::Mat::zeros(points.size(), CV_8UC1);
+  out.occluded = cv::Mat::zeros(points.size(), CV_8UC1);
+  // Main camera first, then the others fill what is still empty.
+  std::vector<size_t> order = {main};
+  for (size_t c = 0; c < rig.colour.size(); ++c)
+    if (c != main) order.push_back(c);
+  for (size_t c : order) {
+    const ColourCamera& cam = rig.colour[c];
+    const cv::Mat& img = colourImages[c];
+    if (img.type() != CV_8UC3 || img.cols != cam.camera.width() || img.rows != cam.camera.height())
+      throw InvalidArgumentError("colour image " + std::to_string(c) + " does not match camera '" + cam.camera.name() + "'");
+    const ColourProjection p = projectIntoColour(points, cam);
+    const cv::Mat occ = detectOcclusion(p, cam, method, isLeftOfToF(cam));
+    for (int y = 0; y < points.rows; ++y)
+      for (int x = 0; x < points.cols; ++x) {
+        if (occ.at<std::uint8_t>(y, x)) out.occluded.at<std::uint8_t>(y, x) |= static_cast<std::uint8_t>(1u << c);
+        if (out.valid.at<std::uint8_t>(y, x) || !p.inImage.at<std::uint8_t>(y, x) || occ.at<std::uint8_t>(y, x)) continue;
+        const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
+        out.colour.at<cv::Vec3b>(y, x) = img.at<cv::Vec3b>(static_cast<int>(std::lround(uv[1])), static_cast<int>(std::lround(uv[0])));
+        out.valid.at<std::uint8_t>(y, x) = 255;
+        out.source.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(1 + c);
+      }
+  }
+  return out;
+}
+
+void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const ColourCamera& camera, cv::Mat& depthOut,
+                        cv::Mat& labelsOut) {
+  if (!labels.empty() && (labels.type() != CV_16UC1 || labels.size() != points.size()))
+    throw InvalidArgumentError("mapOntoColourImage: labels must be CV_16UC1 on the ToF grid");
+  const ColourProjection p = projectIntoColour(points, camera);
+  cv::Mat z, owner;
+  zBuffer(p, camera.camera, splatRadius(p, true), z, owner);
+  depthOut.create(z.size(), CV_32FC1);
+  labelsOut = cv::Mat::zeros(z.size(), CV_16UC1);
+  for (int v = 0; v < z.rows; ++v)
+    for (int u = 0; u < z.cols; ++u) {
+      const int o = owner.at<int>(v, u);
+      depthOut.at<float>(v, u) = o < 0 ? NAN : z.at<float>(v, u);
+      if (o >= 0 && !labels.empty()) labelsOut.at<std::uint16_t>(v, u) = labels.at<std::uint16_t>(o / points.cols, o % points.cols);
+    }
+}
+
+}  // namespace tof
