@@ -33,6 +33,173 @@
     </message>
 </context>
 <context>
+    <name>tof::widgets::CalibrationPanel</name>
+    <message>
+        <source>Board and model</source>
+        <translation>Brett und Modell</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row of the board</source>
+        <translation>Innere Ecken entlang einer Zeile des Bretts</translation>
+    </message>
+    <message>
+        <source>Inner corners along a column of the board</source>
+        <translation>Innere Ecken entlang einer Spalte des Bretts</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>5 coefficients (k1 k2 p1 p2 k3)</source>
+        <translation>5 Koeffizienten (k1 k2 p1 p2 k3)</translation>
+    </message>
+    <message>
+        <source>Rational (8 coefficients)</source>
+        <translation>Rational (8 Koeffizienten)</translation>
+    </message>
+    <message>
+        <source>Fix principal point at the image centre</source>
+        <translation>Hauptpunkt in der Bildmitte festhalten</translation>
+    </message>
+    <message>
+        <source>Fix aspect ratio (fx = fy)</source>
+        <translation>Seitenverhältnis festhalten (fx = fy)</translation>
+    </message>
+    <message>
+        <source>Inner corners</source>
+        <translation>Innere Ecken</translation>
+    </message>
+    <message>
+        <source>Square</source>
+        <translation>Feld</translation>
+    </message>
+    <message>
+        <source>Distortion</source>
+        <translation>Verzeichnung</translation>
+    </message>
+    <message>
+        <source>Find Boards and Calibrate</source>
+        <translation>Bretter suchen und kalibrieren</translation>
+    </message>
+    <message>
+        <source>Save Rig...</source>
+        <translation>Kamerasystem speichern...</translation>
+    </message>
+    <message>
+        <source>Choose a checkerboard recording.</source>
+        <translation>Wählen Sie eine Schachbrett-Aufnahme.</translation>
+    </message>
+    <message>
+        <source>Camera whose results are shown</source>
+        <translation>Kamera, deren Ergebnisse gezeigt werden</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>± 1 sigma</source>
+        <translation>± 1 Sigma</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Abdeckung</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Skew</source>
+        <translation>Schräge</translation>
+    </message>
+    <message>
+        <source>How much of each range the views span (as ROS camera_calibration shows it)</source>
+        <translation>Wie viel jedes Bereichs die Ansichten abdecken (wie ROS camera_calibration es zeigt)</translation>
+    </message>
+    <message>
+        <source>Reprojection error per view (click a bar to reject or restore the view)</source>
+        <translation>Rückprojektionsfehler je Ansicht (Balken anklicken, um die Ansicht zu verwerfen oder zurückzuholen)</translation>
+    </message>
+    <message>
+        <source>Save Calibrated Rig</source>
+        <translation>Kalibriertes Kamerasystem speichern</translation>
+    </message>
+    <message>
+        <source>Rig calibration (*.json)</source>
+        <translation>Kalibrierung des Kamerasystems (*.json)</translation>
+    </message>
+    <message>
+        <source>Recording: %1</source>
+        <translation>Aufnahme: %1</translation>
+    </message>
+    <message>
+        <source>No checkerboard recording chosen.</source>
+        <translation>Keine Schachbrett-Aufnahme gewählt.</translation>
+    </message>
+    <message>
+        <source>Finding the board</source>
+        <translation>Brett wird gesucht</translation>
+    </message>
+    <message>
+        <source>Calibrating</source>
+        <translation>Kalibrierung läuft</translation>
+    </message>
+    <message>
+        <source>%1: RMS %2 px from %3 views
+</source>
+        <translation>%1: RMS %2 px aus %3 Ansichten
+</translation>
+    </message>
+    <message>
+        <source>%1 sits at (%2, %3, %4) mm from the ToF camera
+</source>
+        <translation>%1 sitzt bei (%2, %3, %4) mm von der ToF-Kamera
+</translation>
+    </message>
+    <message>
+        <source>Joint refinement: RMS %1 px</source>
+        <translation>Gemeinsame Verfeinerung: RMS %1 px</translation>
+    </message>
+    <message>
+        <source>used</source>
+        <translation>verwendet</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>RMS error (px)</source>
+        <translation>RMS-Fehler (px)</translation>
+    </message>
+    <message>
+        <source>View %1</source>
+        <translation>Ansicht %1</translation>
+    </message>
+    <message>
+        <source>Saved the rig to %1</source>
+        <translation>Kamerasystem nach %1 gespeichert</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::FrameBrowser</name>
     <message>
         <source>Frame %1   %2 s</source>
@@ -56,10 +223,7 @@
     </message>
     <message numerus="yes">
         <source>%n frame(s)</source>
-        <translation>
-            <numerusform>%n Bild</numerusform>
-            <numerusform>%n Bilder</numerusform>
-        </translation>
+        <translation><numerusform>%n Bild</numerusform><numerusform>%n Bilder</numerusform></translation>
     </message>
 </context>
 <context>
@@ -329,6 +493,26 @@
     <message>
         <source>Cannot open recording</source>
         <translation>Aufnahme kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate Rig...</source>
+        <translation>Kamerasystem &amp;kalibrieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Calibrate the ToF and colour cameras from the checkerboard recording shown</source>
+        <translation>ToF- und Farbkameras aus der gezeigten Schachbrett-Aufnahme kalibrieren</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
     </message>
 </context>
 </TS>

@@ -10,9 +10,11 @@ add_library(tof_widgets STATIC
   views/point_cloud_view.cpp
   browser/frame_browser.h
   browser/frame_browser.cpp
+  calibration/calibration_panel.h
+  calibration/calibration_panel.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets
   PUBLIC tof_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
-  PRIVATE tof_warnings Qt6::OpenGL ${TOF_VTK_TARGETS})
+  PRIVATE tof_warnings Qt6::OpenGL Qt6::Charts ${TOF_VTK_TARGETS})
 vtk_module_autoinit(TARGETS tof_widgets MODULES ${TOF_VTK_TARGETS})

@@ -29,6 +29,7 @@
 #include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/calibration/calibration_panel.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
@@ -233,6 +234,11 @@ void MainWindow::buildActions() {
   nav->addAction(open);
   nav->addAction(demo);
 
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  QAction* calibrate = tools->addAction(tr("&Calibrate Rig..."), this, &MainWindow::openCalibration);
+  calibrate->setShortcut(QKeySequence(tr("Ctrl+K")));
+  calibrate->setToolTip(tr("Calibrate the ToF and colour cameras from the checkerboard recording shown"));
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ToF Workbench"), this, [this] {
     QMessageBox::about(this, tr("About ToF Workbench"),
@@ -328,6 +334,19 @@ void MainWindow::openDemo() {
       tr("Preparing the demo project"), [folder](const JobControl& job) { synth::ensureDemoProject(folder, job); },
       [this, folder] { openPath(fromStd(folder)); },
       [this](const QString& error) { showError(tr("Demo project"), error); });
+}
+
+void MainWindow::openCalibration() {
+  if (!calibration_) {
+    calibration_ = new widgets::CalibrationPanel(this);
+    calibrationDock_ = new QDockWidget(tr("Calibration"), this);
+    calibrationDock_->setObjectName("calibrationDock");
+    calibrationDock_->setWidget(calibration_);
+    addDockWidget(Qt::BottomDockWidgetArea, calibrationDock_);
+  }
+  if (recording_) calibration_->setRecording(fromStd(recording_->folder()));
+  calibrationDock_->show();
+  calibrationDock_->raise();
 }
 
 void MainWindow::showFrame(int index) {

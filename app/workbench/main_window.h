@@ -25,6 +25,7 @@ class FrameBrowser;
 class FrameImageView;
 class PointCloudView;
 class TaskRunner;
+class CalibrationPanel;
 }  // namespace tof::widgets
 
 namespace tof::workbench {
@@ -46,6 +47,9 @@ class MainWindow : public QMainWindow {
   bool openPath(const QString& path);
   /// Generates the demo project if needed (in the background) and opens it.
   void openDemo();
+  /// Opens the calibration workspace on the recording shown now.
+  void openCalibration();
+  widgets::CalibrationPanel* calibrationPanel() const { return calibration_; }
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 
@@ -84,6 +88,8 @@ class MainWindow : public QMainWindow {
   widgets::FrameImageView* imageView_ = nullptr;
   widgets::PointCloudView* cloudView_ = nullptr;
   widgets::TaskRunner* tasks_ = nullptr;
+  widgets::CalibrationPanel* calibration_ = nullptr;
+  class QDockWidget* calibrationDock_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;

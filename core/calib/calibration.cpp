@@ -244,17 +244,17 @@ StereoResult calibrateStereo(const std::vector<BoardDetection>& cam1, const std:
   return r;
 }
 
-RigCalibration calibrateRig(const std::string& recordingFolder, const CheckerboardSpec& spec,
-                            const IntrinsicsOptions& options, const JobControl& job) {
+RigDetections detectBoards(const std::string& recordingFolder, const CheckerboardSpec& spec, const JobControl& job) {
   spec.validate();
   const RecordingReader reader(recordingFolder);
   const int n = reader.frameCount();
-  const size_t colourCount = reader.rig().colour.size();
-  RigCalibration out;
-  out.tofDetections.resize(static_cast<size_t>(n));
-  out.colourDetections.assign(colourCount, std::vector<BoardDetection>(static_cast<size_t>(n)));
+  const size_t cameras = 1 + reader.rig().colour.size();
+  RigDetections out;
+  out.rig = reader.rig();
+  out.cameras.assign(cameras, std::vector<BoardDetection>(static_cast<size_t>(n)));
+  for (int i = 0; i < n; ++i) out.viewNames.push_back("frame " + std::to_string(i));
   std::atomic<long> done{0};
-  const long total = static_cast<long>(n) * static_cast<long>(1 + colourCount);
+  const long total = static_cast<long>(n) * static_cast<long>(cameras);
   std::atomic<bool> cancelled{false};
   // Detection dominates the run time; the frames are independent.
   tbb::parallel_for(0, n, [&](int i) {
@@ -263,61 +263,81 @@ RigCalibration calibrateRig(const std::string& recordingFolder, const Checkerboa
       return;
     }
     const Frame f = reader.readFrame(i);
-    out.tofDetections[static_cast<size_t>(i)] = detectCheckerboard(f.amplitude, spec);
-    job.report(++done, total, "finding the board in frame " + std::to_string(i));
-    for (size_t c = 0; c < colourCount; ++c) {
-      out.colourDetections[c][static_cast<size_t>(i)] = detectCheckerboard(f.colour[c], spec);
+    for (size_t c = 0; c < cameras; ++c) {
+      out.cameras[c][static_cast<size_t>(i)] = detectCheckerboard(c == 0 ? f.amplitude : f.colour[c - 1], spec);
       job.report(++done, total, "finding the board in frame " + std::to_string(i));
     }
   });
   job.checkCancelled();
   if (cancelled) throw CancelledError();
+  return out;
+}
 
-  std::vector<std::string> names;
-  for (int i = 0; i < n; ++i) names.push_back("frame " + std::to_string(i));
-  out.rig = reader.rig();
-  out.rig.name = reader.rig().name + " (calibrated)";
-  // Calibrate once; if asked, leave the flagged views out and calibrate again.
-  auto calibrateCamera = [&](const std::string& name, const std::vector<BoardDetection>& views, std::vector<bool>& excluded) {
-    IntrinsicsResult r = calibrateIntrinsics(name, views, names, spec, options);
-    excluded.assign(views.size(), false);
-    if (!options.rejectOutliers) return r;
-    bool any = false;
-    for (size_t i = 0; i < r.views.size(); ++i) any |= excluded[i] = r.views[i].outlier;
-    if (!any) return r;
-    IntrinsicsResult again = calibrateIntrinsics(name, views, names, spec, options, excluded);
-    for (size_t i = 0; i < again.views.size(); ++i) again.views[i].outlier = excluded[i];  // keep the flags visible
-    return again;
+RigCalibration calibrateFromDetections(const RigDetections& d, const CheckerboardSpec& spec,
+                                       const IntrinsicsOptions& options, const std::vector<std::vector<bool>>& userExcluded,
+                                       const JobControl& job) {
+  const size_t colourCount = d.rig.colour.size();
+  if (d.cameras.size() != 1 + colourCount) throw InvalidArgumentError("calibrateFromDetections: one detection list per camera");
+  RigCalibration out;
+  out.tofDetections = d.cameras[0];
+  out.colourDetections.assign(d.cameras.begin() + 1, d.cameras.end());
+  out.rig = d.rig;
+  out.rig.name = d.rig.name + " (calibrated)";
+  auto userOut = [&](size_t camera) {
+    std::vector<bool> e(d.viewNames.size(), false);
+    if (camera < userExcluded.size())
+      for (size_t i = 0; i < e.size() && i < userExcluded[camera].size(); ++i) e[i] = userExcluded[camera][i];
+    return e;
   };
-  std::vector<bool> tofExcluded;
-  std::vector<std::vector<bool>> colourExcluded;
-  out.tof = calibrateCamera(reader.rig().tof.name(), out.tofDetections, tofExcluded);
+  // Calibrate once without the views the user rejected; if asked, leave the flagged outliers
+  // out too and calibrate again.
+  auto calibrateCamera = [&](size_t camera, const std::string& name) {
+    std::vector<bool> excluded = userOut(camera);
+    IntrinsicsResult r = calibrateIntrinsics(name, d.cameras[camera], d.viewNames, spec, options, excluded);
+    if (options.rejectOutliers) {
+      bool any = false;
+      for (size_t i = 0; i < r.views.size(); ++i)
+        if (r.views[i].outlier) any = excluded[i] = true;
+      if (any) {
+        IntrinsicsResult again = calibrateIntrinsics(name, d.cameras[camera], d.viewNames, spec, options, excluded);
+        // Keep the flags and the errors that earned them visible.
+        for (size_t i = 0; i < again.views.size(); ++i)
+          if (r.views[i].outlier) {
+            again.views[i].outlier = true;
+            again.views[i].rmsError = r.views[i].rmsError;
+            again.views[i].cornerErrors = r.views[i].cornerErrors;
+          }
+        r = again;
+      }
+    }
+    out.excluded.push_back(excluded);
+    return r;
+  };
+  out.tof = calibrateCamera(0, d.rig.tof.name());
   out.rig.tof = out.tof.camera;
   for (size_t c = 0; c < colourCount; ++c) {
     job.checkCancelled();
-    std::vector<bool> excluded;
-    out.colour.push_back(calibrateCamera(reader.rig().colour[c].camera.name(), out.colourDetections[c], excluded));
-    for (size_t i = 0; i < excluded.size(); ++i) excluded[i] = excluded[i] || tofExcluded[i];
+    out.colour.push_back(calibrateCamera(c + 1, d.rig.colour[c].camera.name()));
+    std::vector<bool> either = out.excluded[c + 1];
+    for (size_t i = 0; i < either.size(); ++i) either[i] = either[i] || out.excluded[0][i];
     out.stereo.push_back(calibrateStereo(out.tofDetections, out.colourDetections[c], out.tof.camera, out.colour[c].camera,
-                                         spec, excluded));
+                                         spec, either));
     out.rig.colour[c].camera = out.colour[c].camera;
     out.rig.colour[c].colourFromTof = out.stereo[c].colourFromTof;
-    colourExcluded.push_back(excluded);
   }
   if (options.jointRefinement) {
     job.checkCancelled();
-    std::vector<std::vector<BoardDetection>> all = {out.tofDetections};
-    std::vector<std::vector<bool>> excl = {tofExcluded};
-    for (size_t c = 0; c < colourCount; ++c) {
-      all.push_back(out.colourDetections[c]);
-      excl.push_back(colourExcluded[c]);
-    }
-    const RigAdjustmentResult joint = adjustRig(out.rig, all, excl, spec, options.model == DistortionModel::Rational);
+    const RigAdjustmentResult joint = adjustRig(out.rig, d.cameras, out.excluded, spec, options.model == DistortionModel::Rational);
     out.rig.tof = joint.rig.tof;
     out.rig.colour = joint.rig.colour;
     out.jointRmsError = joint.rmsError;
   }
   return out;
+}
+
+RigCalibration calibrateRig(const std::string& recordingFolder, const CheckerboardSpec& spec,
+                            const IntrinsicsOptions& options, const JobControl& job) {
+  return calibrateFromDetections(detectBoards(recordingFolder, spec, job), spec, options, {}, job);
 }
 
 void writeOpenCvYaml(const CameraModel& camera, const std::string& path) {

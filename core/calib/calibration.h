@@ -87,10 +87,29 @@ struct RigCalibration {
   std::vector<StereoResult> stereo;  ///< one per colour camera, before joint refinement
   std::vector<BoardDetection> tofDetections;
   std::vector<std::vector<BoardDetection>> colourDetections;
+  /// Per camera (ToF first) and view: left out, by the user or as a flagged outlier.
+  std::vector<std::vector<bool>> excluded;
 };
 
+/// The board found (or not) in every view of every camera of a checkerboard recording.
+struct RigDetections {
+  Rig rig;                                          ///< the recording's own (nominal) rig
+  std::vector<std::vector<BoardDetection>> cameras;  ///< [camera][view], ToF first
+  std::vector<std::string> viewNames;
+};
+
+/// Finds the board in every frame: in the ToF amplitude image and in each colour image.
+RigDetections detectBoards(const std::string& recordingFolder, const CheckerboardSpec& spec, const JobControl& job = {});
+
+/// Calibrates from detections, leaving out what `userExcluded[camera][view]` rejects: fast
+/// enough to run again each time the user rejects or restores a view.
+RigCalibration calibrateFromDetections(const RigDetections& detections, const CheckerboardSpec& spec,
+                                       const IntrinsicsOptions& options,
+                                       const std::vector<std::vector<bool>>& userExcluded = {}, const JobControl& job = {});
+
 /// The whole rig from a checkerboard recording: the ToF camera from its amplitude images,
-/// each colour camera from its images, then each colour camera's pose.
+/// each colour camera from its images, then each colour camera's pose (detectBoards, then
+/// calibrateFromDetections).
 RigCalibration calibrateRig(const std::string& recordingFolder, const CheckerboardSpec& spec,
                             const IntrinsicsOptions& options, const JobControl& job = {});
 

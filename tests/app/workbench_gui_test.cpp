@@ -16,6 +16,10 @@
 #include "app/workbench/main_window.h"
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/calibration/calibration_panel.h"
+#include "core/calib/calibration.h"
+#include <QChartView>
+#include <QTableWidget>
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
@@ -58,6 +62,7 @@ class WorkbenchGuiTest : public QObject {
   void badPathLeavesTheCurrentRecordingOpen();
   void recordingChooserShowsTheCalibrationRecording();
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
+  void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -220,6 +225,34 @@ void WorkbenchGuiTest::brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile() {
   QCOMPARE(window_->imageView()->image(), frame0);
   // Reopen the demo for whatever runs next.
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
+  QVERIFY(window_->selectRecording(1));  // the demo's checkerboard recording
+  window_->openCalibration();
+  auto* panel = window_->calibrationPanel();
+  QVERIFY(panel);
+  QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
+  panel->run();
+  QVERIFY2(done.wait(240000), "calibration did not finish");
+  QVERIFY2(done.takeFirst().at(0).toBool(), "calibration failed");
+  // The ToF camera's focal length, recovered from the demo's 12 views (truth: fx 221).
+  const double fx = panel->parameterTable()->item(0, 1)->text().toDouble();
+  QVERIFY2(std::abs(fx - 221.0) < 0.01 * 221.0, qPrintable(QString::number(fx)));
+  QCOMPARE(panel->viewImage()->image().size(), QSize(176, 144));
+  QTest::qWait(200);
+  QVERIFY(window_->saveScreenshot(screenshotPath("calibration_workspace.png")));
+  // Click the bar of view 3: that view is rejected and the rig calibrated again without it.
+  const QPoint bar = panel->barPosition(3);
+  QTest::mouseClick(panel->errorChart()->viewport(), Qt::LeftButton, Qt::NoModifier, bar);
+  QVERIFY2(done.wait(240000), "recalibration did not finish");
+  QVERIFY(done.takeFirst().at(0).toBool());
+  QVERIFY(panel->result()->excluded[0][3]);
+  QVERIFY(!panel->result()->tof.views[3].used);
+  QTemporaryDir dir;
+  QVERIFY(panel->saveRig(dir.filePath("rig.json")));
+  QVERIFY(QFile::exists(dir.filePath("rig.json")));
+  QVERIFY(window_->selectRecording(0));
 }
 
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {

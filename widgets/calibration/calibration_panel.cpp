@@ -1,0 +1,358 @@
+#include "widgets/calibration/calibration_panel.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStackedBarSeries>
+#include <QTableWidget>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "core/calib/calibration.h"
+#include "core/error/errors.h"
+#include "core/imaging/colour_map.h"
+#include "core/io/recording.h"
+#include "widgets/common/image_convert.h"
+#include "widgets/common/task_runner.h"
+#include "widgets/views/frame_image_view.h"
+
+namespace tof::widgets {
+namespace {
+
+const calib::IntrinsicsResult& cameraResult(const calib::RigCalibration& r, int camera) {
+  return camera == 0 ? r.tof : r.colour[static_cast<size_t>(camera - 1)];
+}
+
+const CameraModel& finalCamera(const calib::RigCalibration& r, int camera) {
+  return camera == 0 ? r.rig.tof : r.rig.colour[static_cast<size_t>(camera - 1)].camera;
+}
+
+}  // namespace
+
+CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(new TaskRunner(this)) {
+  auto* settings = new QGroupBox(tr("Board and model"), this);
+  cols_ = new QSpinBox(settings);
+  rows_ = new QSpinBox(settings);
+  cols_->setRange(2, 40);
+  rows_->setRange(2, 40);
+  cols_->setValue(9);
+  rows_->setValue(6);
+  cols_->setToolTip(tr("Inner corners along a row of the board"));
+  rows_->setToolTip(tr("Inner corners along a column of the board"));
+  square_ = new QDoubleSpinBox(settings);
+  square_->setRange(1, 500);
+  square_->setValue(40);
+  square_->setSuffix(tr(" mm"));
+  model_ = new QComboBox(settings);
+  model_->addItem(tr("5 coefficients (k1 k2 p1 p2 k3)"));
+  model_->addItem(tr("Rational (8 coefficients)"));
+  fixPrincipal_ = new QCheckBox(tr("Fix principal point at the image centre"), settings);
+  fixAspect_ = new QCheckBox(tr("Fix aspect ratio (fx = fy)"), settings);
+  auto* form = new QFormLayout(settings);
+  form->addRow(tr("Inner corners"), [&] {
+    auto* w = new QWidget(settings);
+    auto* h = new QHBoxLayout(w);
+    h->setContentsMargins(0, 0, 0, 0);
+    h->addWidget(cols_);
+    h->addWidget(new QLabel(QStringLiteral("\u00d7"), w));
+    h->addWidget(rows_);
+    return w;
+  }());
+  form->addRow(tr("Square"), square_);
+  form->addRow(tr("Distortion"), model_);
+  form->addRow(fixPrincipal_);
+  form->addRow(fixAspect_);
+  runButton_ = new QPushButton(tr("Find Boards and Calibrate"), this);
+  saveButton_ = new QPushButton(tr("Save Rig..."), this);
+  saveButton_->setEnabled(false);
+  status_ = new QLabel(tr("Choose a checkerboard recording."), this);
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  camera_ = new QComboBox(this);
+  camera_->setToolTip(tr("Camera whose results are shown"));
+  table_ = new QTableWidget(0, 3, this);
+  table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("\u00b1 1 sigma")});
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->hide();
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  auto* coverageBox = new QGroupBox(tr("Coverage"), this);
+  auto* coverageLayout = new QFormLayout(coverageBox);
+  const QString names[4] = {tr("X"), tr("Y"), tr("Size"), tr("Skew")};
+  for (int i = 0; i < 4; ++i) {
+    coverage_[i] = new QProgressBar(coverageBox);
+    coverage_[i]->setRange(0, 100);
+    coverageLayout->addRow(names[i], coverage_[i]);
+  }
+  coverageBox->setToolTip(tr("How much of each range the views span (as ROS camera_calibration shows it)"));
+
+  chart_ = new QChartView(new QChart(), this);
+  chart_->setRenderHint(QPainter::Antialiasing);
+  chart_->setMinimumHeight(220);
+  chart_->chart()->setTitle(tr("Reprojection error per view (click a bar to reject or restore the view)"));
+  chart_->chart()->legend()->setAlignment(Qt::AlignBottom);
+  image_ = new FrameImageView(this);
+  image_->setMinimumSize(260, 200);
+
+  auto* left = new QVBoxLayout;
+  left->addWidget(settings);
+  left->addWidget(runButton_);
+  left->addWidget(saveButton_);
+  left->addWidget(status_, 1);
+  auto* middle = new QVBoxLayout;
+  middle->addWidget(camera_);
+  middle->addWidget(table_, 1);
+  middle->addWidget(coverageBox);
+  auto* right = new QVBoxLayout;
+  right->addWidget(chart_, 1);
+  right->addWidget(image_, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left, 2);
+  layout->addLayout(middle, 2);
+  layout->addLayout(right, 3);
+
+  connect(runButton_, &QPushButton::clicked, this, &CalibrationPanel::run);
+  connect(saveButton_, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save Calibrated Rig"), "rig.json", tr("Rig calibration (*.json)"));
+    if (!f.isEmpty()) saveRig(f);
+  });
+  connect(camera_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh(); });
+  connect(tasks_, &TaskRunner::progress, this, [this](long done, long total, const QString& what) {
+    status_->setText(QString("%1 (%2 / %3)").arg(what).arg(done).arg(total));
+  });
+}
+
+CalibrationPanel::~CalibrationPanel() = default;
+
+void CalibrationPanel::setRecording(const QString& folder) {
+  recording_ = folder;
+  detections_.reset();
+  result_.reset();
+  rejected_.clear();
+  status_->setText(tr("Recording: %1").arg(folder));
+  saveButton_->setEnabled(false);
+}
+
+int CalibrationPanel::shownCamera() const { return std::max(0, camera_->currentIndex()); }
+void CalibrationPanel::showCamera(int camera) { camera_->setCurrentIndex(camera); }
+
+void CalibrationPanel::run() {
+  if (recording_.isEmpty()) {
+    Q_EMIT calibrated(false, tr("No checkerboard recording chosen."));
+    return;
+  }
+  const calib::CheckerboardSpec spec{cols_->value(), rows_->value(), square_->value() / 1000.0};
+  const std::string folder = recording_.toStdString();
+  auto detections = std::make_shared<calib::RigDetections>();
+  runButton_->setEnabled(false);
+  tasks_->run(
+      tr("Finding the board"), [detections, folder, spec](const JobControl& job) { *detections = calib::detectBoards(folder, spec, job); },
+      [this, detections] {
+        detections_ = detections;
+        rejected_.assign(detections_->cameras.size(), std::vector<bool>(detections_->viewNames.size(), false));
+        camera_->blockSignals(true);
+        camera_->clear();
+        camera_->addItem(QString::fromStdString(detections_->rig.tof.name()));
+        for (const auto& c : detections_->rig.colour) camera_->addItem(QString::fromStdString(c.camera.name()));
+        camera_->blockSignals(false);
+        calibrate();
+      },
+      [this](const QString& error) {
+        runButton_->setEnabled(true);
+        status_->setText(error);
+        Q_EMIT calibrated(false, error);
+      });
+}
+
+void CalibrationPanel::calibrate() {
+  if (!detections_) return;
+  calib::IntrinsicsOptions opt;
+  opt.model = model_->currentIndex() == 1 ? calib::DistortionModel::Rational : calib::DistortionModel::FiveCoefficient;
+  opt.fixPrincipalPoint = fixPrincipal_->isChecked();
+  opt.fixAspectRatio = fixAspect_->isChecked();
+  const calib::CheckerboardSpec spec{cols_->value(), rows_->value(), square_->value() / 1000.0};
+  auto detections = detections_;
+  auto rejected = rejected_;
+  auto result = std::make_shared<calib::RigCalibration>();
+  runButton_->setEnabled(false);
+  tasks_->run(
+      tr("Calibrating"),
+      [detections, spec, opt, rejected, result](const JobControl& job) {
+        *result = calib::calibrateFromDetections(*detections, spec, opt, rejected, job);
+      },
+      [this, result] {
+        result_ = std::make_unique<calib::RigCalibration>(*result);
+        runButton_->setEnabled(true);
+        saveButton_->setEnabled(true);
+        status_->setText(summary());
+        refresh();
+        Q_EMIT calibrated(true, {});
+      },
+      [this](const QString& error) {
+        // The previous result stays as it was.
+        runButton_->setEnabled(true);
+        status_->setText(error);
+        Q_EMIT calibrated(false, error);
+      });
+}
+
+void CalibrationPanel::toggleView(int camera, int view) {
+  if (!detections_ || camera < 0 || camera >= static_cast<int>(rejected_.size()) || view < 0 ||
+      view >= static_cast<int>(rejected_[static_cast<size_t>(camera)].size()) || tasks_->isBusy())
+    return;
+  auto&& flag = rejected_[static_cast<size_t>(camera)][static_cast<size_t>(view)];
+  flag = !flag;
+  view_ = view;
+  calibrate();
+}
+
+QString CalibrationPanel::summary() const {
+  if (!result_) return {};
+  QString s;
+  for (int c = 0; c < static_cast<int>(rejected_.size()); ++c) {
+    const auto& r = cameraResult(*result_, c);
+    int used = 0;
+    for (const auto& v : r.views) used += v.used;
+    s += tr("%1: RMS %2 px from %3 views\n").arg(QString::fromStdString(finalCamera(*result_, c).name())).arg(r.rmsError, 0, 'f', 3).arg(used);
+  }
+  for (size_t c = 0; c < result_->rig.colour.size(); ++c) {
+    const Eigen::Vector3d centre = result_->rig.colour[c].colourFromTof.inverse().translation() * 1000;
+    s += tr("%1 sits at (%2, %3, %4) mm from the ToF camera\n")
+             .arg(QString::fromStdString(result_->rig.colour[c].camera.name()))
+             .arg(centre.x(), 0, 'f', 1)
+             .arg(centre.y(), 0, 'f', 1)
+             .arg(centre.z(), 0, 'f', 1);
+  }
+  if (result_->jointRmsError > 0) s += tr("Joint refinement: RMS %1 px").arg(result_->jointRmsError, 0, 'f', 3);
+  return s;
+}
+
+void CalibrationPanel::refresh() {
+  if (!result_) return;
+  const int c = shownCamera();
+  const auto& r = cameraResult(*result_, c);
+  const CameraModel& cam = finalCamera(*result_, c);
+  // Parameters of the final (jointly refined) rig, with the one-camera uncertainties.
+  const auto& k = cam.intrinsics();
+  const auto& d = cam.distortion().coeffs;
+  const QStringList names = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
+  const double values[12] = {k.fx, k.fy, k.cx, k.cy, d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]};
+  const int n = cam.distortion().isRational() ? 12 : 9;
+  table_->setRowCount(n);
+  for (int i = 0; i < n; ++i) {
+    table_->setItem(i, 0, new QTableWidgetItem(names[i]));
+    table_->setItem(i, 1, new QTableWidgetItem(QString::number(values[i], 'g', 7)));
+    const double sd = i < static_cast<int>(r.stdDeviations.size()) ? r.stdDeviations[static_cast<size_t>(i)] : NAN;
+    table_->setItem(i, 2, new QTableWidgetItem(std::isfinite(sd) ? QString::number(sd, 'g', 3) : QString("-")));
+  }
+  const double cov[4] = {r.coverage.x, r.coverage.y, r.coverage.size, r.coverage.skew};
+  for (int i = 0; i < 4; ++i) coverage_[i]->setValue(static_cast<int>(std::lround(100 * cov[i])));
+
+  // Per-view errors: used views blue, flagged outliers red, views the user rejected grey.
+  QChart* chart = chart_->chart();
+  chart->removeAllSeries();
+  for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+  series_ = new QStackedBarSeries(chart);
+  auto* used = new QBarSet(tr("used"));
+  auto* outlier = new QBarSet(tr("outlier"));
+  auto* rejected = new QBarSet(tr("rejected"));
+  used->setColor(QColor(60, 120, 220));
+  outlier->setColor(QColor(220, 50, 50));
+  rejected->setColor(QColor(160, 160, 160));
+  QStringList categories;
+  for (size_t v = 0; v < r.views.size(); ++v) {
+    const auto& view = r.views[v];
+    const bool userRejected = rejected_[static_cast<size_t>(c)][v];
+    const double e = view.rmsError;
+    *used << (view.used && !view.outlier ? e : 0);
+    *outlier << (view.outlier ? std::max(e, 0.02) : 0);
+    *rejected << (userRejected ? 0.05 : 0);  // a stub so the bar can be clicked to restore it
+    categories << QString::number(v);
+  }
+  series_->append(used);
+  series_->append(outlier);
+  series_->append(rejected);
+  chart->addSeries(series_);
+  auto* x = new QBarCategoryAxis(chart);
+  x->append(categories);
+  auto* y = new QValueAxis(chart);
+  y->setTitleText(tr("RMS error (px)"));
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series_->attachAxis(x);
+  series_->attachAxis(y);
+  for (QBarSet* set : series_->barSets())
+    connect(set, &QBarSet::clicked, this, [this](int index) { toggleView(shownCamera(), index); });
+  showView(view_ >= 0 ? view_ : 0);
+}
+
+QPoint CalibrationPanel::barPosition(int view) const {
+  if (!series_ || !result_) return {};
+  const auto& r = cameraResult(*result_, shownCamera());
+  const double e = view < static_cast<int>(r.views.size()) ? std::max(r.views[static_cast<size_t>(view)].rmsError, 0.05) : 0.05;
+  const QPointF inChart = chart_->chart()->mapToPosition(QPointF(view, 0.5 * e), series_);
+  return chart_->mapFromScene(chart_->chart()->mapToScene(inChart));
+}
+
+void CalibrationPanel::showView(int view) {
+  if (!result_ || recording_.isEmpty()) return;
+  const int c = shownCamera();
+  const auto& dets = c == 0 ? result_->tofDetections : result_->colourDetections[static_cast<size_t>(c - 1)];
+  if (view < 0 || view >= static_cast<int>(dets.size())) return;
+  try {
+    const RecordingReader reader(recording_.toStdString());
+    const Frame f = reader.readFrame(view);
+    const cv::Mat picture = c == 0 ? renderGrey(f.amplitude, percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
+    QImage img = toQImage(picture).convertToFormat(QImage::Format_RGB32);
+    // Detected corners, first one larger, rows joined, as OpenCV draws them.
+    const auto& det = dets[static_cast<size_t>(view)];
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    const double s = std::max(1.0, img.width() / 300.0);
+    for (size_t i = 0; i < det.corners.size(); ++i) {
+      const QPointF q(det.corners[i].x + 0.5, det.corners[i].y + 0.5);
+      p.setPen(QPen(QColor::fromHsv(static_cast<int>(300 * i / det.corners.size()), 255, 255), 1.2 * s));
+      if (i > 0 && i % static_cast<size_t>(cols_->value()) != 0)
+        p.drawLine(QPointF(det.corners[i - 1].x + 0.5, det.corners[i - 1].y + 0.5), q);
+      p.drawEllipse(q, (i == 0 ? 4 : 2) * s, (i == 0 ? 4 : 2) * s);
+    }
+    if (!det.found) {
+      p.setPen(QColor(255, 80, 80));
+      p.drawText(img.rect().adjusted(4, 4, -4, -4), Qt::AlignTop | Qt::TextWordWrap, QString::fromStdString(det.failure));
+    }
+    image_->setImage(img);
+    image_->setToolTip(tr("View %1").arg(view));
+  } catch (const Error& e) {
+    status_->setText(QString::fromStdString(e.what()));
+  }
+}
+
+bool CalibrationPanel::saveRig(const QString& file) {
+  if (!result_) return false;
+  try {
+    writeRig(result_->rig, file.toStdString());
+    status_->setText(tr("Saved the rig to %1").arg(file));
+    return true;
+  } catch (const Error& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+}  // namespace tof::widgets

@@ -1,0 +1,91 @@
+#pragma once
+// The calibration workspace: find the board in a checkerboard recording, calibrate the rig,
+// and judge the result the way OpenCV's and ROS's tools let one: per-view errors (click a bar
+// to reject or restore that view and recalibrate), coverage bars, parameters with their
+// uncertainties, and each view with its detected corners.
+#include <QWidget>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QComboBox;
+class QSpinBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QPushButton;
+class QLabel;
+class QTableWidget;
+class QProgressBar;
+
+class QChartView;
+class QStackedBarSeries;
+
+namespace tof::calib {
+struct RigDetections;
+struct RigCalibration;
+}  // namespace tof::calib
+
+namespace tof::widgets {
+
+class FrameImageView;
+class TaskRunner;
+
+class CalibrationPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CalibrationPanel(QWidget* parent = nullptr);
+  ~CalibrationPanel() override;
+
+  /// The checkerboard recording to calibrate from.
+  void setRecording(const QString& folder);
+  /// Finds the boards (in the background) and calibrates.
+  void run();
+  /// Rejects (or restores) a view of a camera and calibrates again.
+  void toggleView(int camera, int view);
+  /// Writes the calibrated rig (versioned JSON, atomic). False with a message on failure.
+  bool saveRig(const QString& file);
+
+  const calib::RigCalibration* result() const { return result_.get(); }
+  int shownCamera() const;
+  void showCamera(int camera);
+  QChartView* errorChart() const { return chart_; }
+  /// Where (in errorChart()'s viewport) the bar of a view is.
+  QPoint barPosition(int view) const;
+  QTableWidget* parameterTable() const { return table_; }
+  FrameImageView* viewImage() const { return image_; }
+
+ Q_SIGNALS:
+  /// A calibration finished (or failed: then `ok` is false and `message` says why).
+  void calibrated(bool ok, const QString& message);
+
+ private:
+  void calibrate();
+  void refresh();
+  void showView(int view);
+  QString summary() const;
+
+  QString recording_;
+  QSpinBox* cols_;
+  QSpinBox* rows_;
+  QDoubleSpinBox* square_;
+  QComboBox* model_;
+  QCheckBox* fixPrincipal_;
+  QCheckBox* fixAspect_;
+  QPushButton* runButton_;
+  QPushButton* saveButton_;
+  QLabel* status_;
+  QComboBox* camera_;
+  QTableWidget* table_;
+  QProgressBar* coverage_[4];
+  QChartView* chart_;
+  QStackedBarSeries* series_ = nullptr;
+  FrameImageView* image_;
+  TaskRunner* tasks_;
+  std::shared_ptr<calib::RigDetections> detections_;
+  std::unique_ptr<calib::RigCalibration> result_;
+  std::vector<std::vector<bool>> rejected_;  ///< the user's rejections [camera][view]
+  int view_ = -1;
+};
+
+}  // namespace tof::widgets
