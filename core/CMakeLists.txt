@@ -19,6 +19,7 @@ add_library(tof_core STATIC
   calib/calibration.cpp
   calib/rig_adjustment.cpp
   calib/calibration_report.cpp
+  calib/depth_check.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

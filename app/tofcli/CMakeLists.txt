@@ -6,5 +6,6 @@ add_executable(tofcli
   recording_commands.cpp
   demo_command.cpp
   calibrate_command.cpp
+  depth_check_command.cpp
 )
 target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs)

@@ -29,5 +29,6 @@ void registerSynth(CLI::App& app);
 void registerRecordingCommands(CLI::App& app);
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
+void registerDepthCheck(CLI::App& app);
 
 }  // namespace tofcli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tofcli::registerRecordingCommands(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
+  tofcli::registerDepthCheck(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -80,6 +80,23 @@ void Rig::validate(const std::string& where) const {
   }
 }
 
+void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction) {
+  if (correction.empty()) return;
+  if (depth.type() != CV_32FC1) throw InvalidArgumentError("depth correction needs CV_32FC1 depth");
+  for (int y = 0; y < depth.rows; ++y) {
+    float* d = depth.ptr<float>(y);
+    for (int x = 0; x < depth.cols; ++x) {
+      if (!std::isfinite(d[x])) continue;
+      double c = 0, zk = 1;
+      for (double k : correction) {
+        c += k * zk;
+        zk *= d[x];
+      }
+      d[x] = static_cast<float>(d[x] - c);
+    }
+  }
+}
+
 Rig readRig(const std::string& path) {
   const nlohmann::json j = detail::readJsonFile(path);
   detail::checkFormat(j, kRigFormat, kRigVersion, path);
@@ -89,6 +106,14 @@ Rig readRig(const std::string& path) {
   const auto& colour = j.value("colour", nlohmann::json::array());
   if (!colour.is_array()) throw BadInputError(path, "\"colour\" must be an array");
   if (colour.size() > 2) throw BadInputError(path, "a rig has at most two colour cameras");
+  if (j.contains("tof_depth_correction")) {
+    const auto& c = j["tof_depth_correction"];
+    if (!c.is_array() || c.size() > 8) throw BadInputError(path, "\"tof_depth_correction\" must be an array of at most 8 numbers");
+    for (const auto& k : c) {
+      if (!k.is_number()) throw BadInputError(path, "\"tof_depth_correction\" holds a non-number");
+      rig.tofDepthCorrection.push_back(k.get<double>());
+    }
+  }
   for (const auto& c : colour) {
     ColourCamera cc;
     cc.camera = cameraFromJson(detail::field(c, "camera", path), path);
@@ -103,8 +128,9 @@ void writeRig(const Rig& rig, const std::string& path) {
   nlohmann::json colour = nlohmann::json::array();
   for (const auto& c : rig.colour)
     colour.push_back({{"camera", cameraToJson(c.camera)}, {"colour_from_tof", poseToJson(c.colourFromTof)}});
-  const nlohmann::json j = {{"format", kRigFormat}, {"version", kRigVersion}, {"name", rig.name},
-                            {"tof", cameraToJson(rig.tof)}, {"colour", colour}};
+  nlohmann::json j = {{"format", kRigFormat}, {"version", kRigVersion}, {"name", rig.name},
+                      {"tof", cameraToJson(rig.tof)}, {"colour", colour}};
+  if (!rig.tofDepthCorrection.empty()) j["tof_depth_correction"] = rig.tofDepthCorrection;
   detail::writeJsonFile(path, j);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The rig: the ToF camera (the reference frame) plus one or two colour cameras.
 #include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,16 @@ struct Rig {
   std::string name;
   CameraModel tof;
   std::vector<ColourCamera> colour;
+  /// Distance-dependent ToF depth correction c0 + c1 z + c2 z^2 ... (metres, z = measured
+  /// depth) subtracted from every depth; empty: none. See calib/depth_check.h.
+  std::vector<double> tofDepthCorrection;
 
   /// Throws InvalidArgumentError (naming `where`) if any camera or pose is unusable.
   void validate(const std::string& where) const;
 };
+
+/// Subtracts the rig's depth correction from a CV_32FC1 depth image in place.
+void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction);
 
 /// Rig calibration file (JSON, versioned). Writes atomically.
 Rig readRig(const std::string& path);

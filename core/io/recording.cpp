@@ -158,6 +158,7 @@ Frame RecordingReader::readFrame(int i) const {
     f.depth = readImageChecked(depthPath, {w, h, CV_32FC1, "depth"});
   else
     f.depth = millimetresToDepth(readImageChecked(depthPath, {w, h, CV_16UC1, "depth"}));
+  applyDepthCorrection(f.depth, info_.rig.tofDepthCorrection);  // the calibration's, if it has one
   f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
   if (info_.hasConfidence)
     f.confidence = readImageChecked(path(folder_, "confidence", i, ".png"), {w, h, CV_16UC1, "confidence"});

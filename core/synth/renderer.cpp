@@ -101,6 +101,9 @@ ToFImages Renderer::renderToF(const Scene& scene, std::uint64_t seed) const {
         double phase = std::arg(phasor);
         if (phase < 0) phase += 2 * M_PI;
         double radial = phase / phasePerMetre;
+        double systematic = 0;
+        for (size_t k = 0; k < sim_.systematicError.size(); ++k) systematic += sim_.systematicError[k] * std::pow(radial, static_cast<double>(k));
+        radial += systematic;
         const double sigma = sim_.noiseAtReference * referenceAmplitude / std::max(amplitude, 1.0);
         if (sim_.noise) {
           amplitude = amplitude * (1 + sim_.amplitudeNoise * gaussian(seed, pix, 0)) + 8.0 * gaussian(seed, pix, 1);

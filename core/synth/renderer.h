@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "core/camera/rig.h"
 #include "core/synth/scene.h"
@@ -19,6 +20,9 @@ struct ToFSimulation {
   double illuminationFalloff = 3;    ///< LED light falls as cos^n of the angle off the optical axis
   double amplitudeNoise = 0.01;      ///< relative amplitude noise (one sigma)
   bool noise = true;                 ///< off: exact depths, for tests of the geometry
+  /// A systematic distance error as real ToF cameras have (the SR4000's "wiggling"): the range
+  /// reads e0 + e1 r + e2 r^2 ... metres too long at true range r. Empty: none.
+  std::vector<double> systematicError;
 };
 
 struct ToFImages {
