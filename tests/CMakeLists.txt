@@ -23,6 +23,7 @@ add_executable(tof_core_tests
   core/calib/calibration_bad_input_test.cpp
   core/calib/depth_check_test.cpp
   core/registration/registration_test.cpp
+  core/registration/azure_kinect_registration_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs)
