@@ -109,15 +109,56 @@ cv::Mat detectOcclusion(const ColourProjection& p, const ColourCamera& camera, O
     }
     return occluded;
   }
-  cv::Mat z, owner;
-  zBuffer(p, camera.camera, splatRadius(p, false), z, owner);
+  // Depth test in the colour image with each ToF pixel's footprint there (a little over half
+  // its neighbours' spacing each way, so footprints close up): a point is hidden when a point
+  // nearer by more than the tolerance covers its projection.
+  const int W = camera.camera.width(), H = camera.camera.height(), cell = 4;
+  const int gw = (W + cell - 1) / cell, gh = (H + cell - 1) / cell;
+  std::vector<std::vector<int>> grid(static_cast<size_t>(gw * gh));
+  const float fallback = 0.5f * static_cast<float>(splatRadius(p, false));
+  cv::Mat half(p.uv.size(), CV_32FC2, cv::Scalar(fallback, fallback));
+  for (int y = 0; y < p.uv.rows; ++y)
+    for (int x = 0; x < p.uv.cols; ++x) {
+      const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
+      if (!std::isfinite(c[0])) continue;
+      auto spacing = [&](int dx, int dy, int axis) {
+        float s = 0;
+        int n = 0;
+        for (int k : {-1, 1}) {
+          const int nx = x + k * dx, ny = y + k * dy;
+          if (nx < 0 || ny < 0 || nx >= p.uv.cols || ny >= p.uv.rows) continue;
+          const cv::Vec2f q = p.uv.at<cv::Vec2f>(ny, nx);
+          if (std::isfinite(q[0]) && std::abs(p.depth.at<float>(ny, nx) - p.depth.at<float>(y, x)) < 0.05f) {
+            s += std::abs(q[axis] - c[axis]);
+            ++n;
+          }
+        }
+        return n ? 0.55f * s / static_cast<float>(n) : fallback;
+      };
+      half.at<cv::Vec2f>(y, x) = cv::Vec2f(std::min(spacing(1, 0, 0), 4.0f), std::min(spacing(0, 1, 1), 4.0f));
+      const int gx = std::clamp(static_cast<int>(c[0]) / cell, 0, gw - 1), gy = std::clamp(static_cast<int>(c[1]) / cell, 0, gh - 1);
+      if (c[0] > -8 && c[1] > -8 && c[0] < W + 8 && c[1] < H + 8) grid[static_cast<size_t>(gy * gw + gx)].push_back(y * p.uv.cols + x);
+    }
   for (int y = 0; y < p.uv.rows; ++y)
     for (int x = 0; x < p.uv.cols; ++x) {
       if (!p.inImage.at<std::uint8_t>(y, x)) continue;
-      const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
+      const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
       const float d = p.depth.at<float>(y, x);
-      const float nearest = z.at<float>(static_cast<int>(std::lround(uv[1])), static_cast<int>(std::lround(uv[0])));
-      if (d > nearest * (1 + depthTolerance) + 0.01f) occluded.at<std::uint8_t>(y, x) = 255;
+      const float limit = d / (1 + static_cast<float>(depthTolerance)) - 0.01f;
+      const int gx = static_cast<int>(c[0]) / cell, gy = static_cast<int>(c[1]) / cell;
+      bool hidden = false;
+      for (int j = std::max(0, gy - 2); j <= std::min(gh - 1, gy + 2) && !hidden; ++j)
+        for (int i = std::max(0, gx - 2); i <= std::min(gw - 1, gx + 2) && !hidden; ++i)
+          for (int q : grid[static_cast<size_t>(j * gw + i)]) {
+            const int qy = q / p.uv.cols, qx = q % p.uv.cols;
+            if (p.depth.at<float>(qy, qx) >= limit) continue;
+            const cv::Vec2f cq = p.uv.at<cv::Vec2f>(qy, qx), h = half.at<cv::Vec2f>(qy, qx);
+            if (std::abs(cq[0] - c[0]) <= h[0] && std::abs(cq[1] - c[1]) <= h[1]) {
+              hidden = true;
+              break;
+            }
+          }
+      if (hidden) occluded.at<std::uint8_t>(y, x) = 255;
     }
   return occluded;
 }

@@ -93,14 +93,14 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
               hiddenInMainOnly, 100.0 * filled / std::max(1L, hiddenInMainOnly), 100.0 * assignedSeen / std::max(1L, assigned));
   ASSERT_GT(scan.tp + scan.fn, 2000) << "the scenes should hide a fair number of pixels";
   // Issue 4 asks for 0.95 precision and recall from both; measured here (2026-12-13): scan
-  // order 0.81 / 0.94, z-buffer 0.84 / 0.93. The misses and false alarms sit at the tips of
+  // order 0.81 / 0.94, z-buffer 0.92 / 0.91. The misses and false alarms sit at the tips of
   // each hidden band, where the occluding edge runs along the ToF rows (the 1 cm vertical
   // offset of the colour cameras hides a sliver a 1D scan cannot see). These bounds keep what
   // works from regressing; raising them to 0.95 is open work.
   EXPECT_GE(scan.precision(), 0.78);
   EXPECT_GE(scan.recall(), 0.92);
-  EXPECT_GE(zbuf.precision(), 0.80);
-  EXPECT_GE(zbuf.recall(), 0.90);
+  EXPECT_GE(zbuf.precision(), 0.89);
+  EXPECT_GE(zbuf.recall(), 0.88);
   EXPECT_GE(static_cast<double>(filled) / hiddenInMainOnly, 0.90);
   EXPECT_GE(static_cast<double>(assignedSeen) / assigned, 0.995);
 }
