@@ -198,6 +198,14 @@
         <source>Saved the rig to %1</source>
         <translation>Kamerasystem nach %1 gespeichert</translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop the running step; the last result stays</source>
+        <translation>Den laufenden Schritt anhalten; das letzte Ergebnis bleibt</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::FrameBrowser</name>
@@ -513,6 +521,18 @@
     <message>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Depth edges</source>
+        <translation>Tiefenkanten</translation>
+    </message>
+    <message>
+        <source>Draw the depth image&apos;s edges on the colour image: with a good calibration they follow the outlines</source>
+        <translation>Die Kanten des Tiefenbilds auf das Farbbild zeichnen: bei guter Kalibrierung folgen sie den Umrissen</translation>
+    </message>
+    <message>
+        <source>Blend the registered colour (right) with the depth picture (left)</source>
+        <translation>Die registrierte Farbe (rechts) mit dem Tiefenbild (links) überblenden</translation>
     </message>
 </context>
 </TS>

@@ -14,12 +14,14 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QSaveFile>
+#include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
 #include <filesystem>
+#include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
@@ -91,10 +93,21 @@ void MainWindow::buildViews() {
   }
   lowBox_->setToolTip(tr("Value shown at the bottom of the colour scale (depth in metres)"));
   highBox_->setToolTip(tr("Value shown at the top of the colour scale (depth in metres)"));
-  leftBar->addWidget(autoWindow_);
-  leftBar->addWidget(lowBox_);
-  leftBar->addWidget(new QLabel(QStringLiteral(" \u2013 "), left));
-  leftBar->addWidget(highBox_);
+  windowActions_ = {leftBar->addWidget(autoWindow_), leftBar->addWidget(lowBox_),
+                    leftBar->addWidget(new QLabel(QStringLiteral(" \u2013 "), left)), leftBar->addWidget(highBox_)};
+  edgesBox_ = new QCheckBox(tr("Depth edges"), left);
+  edgesBox_->setObjectName("depthEdges");
+  edgesBox_->setToolTip(tr("Draw the depth image's edges on the colour image: with a good calibration they follow the outlines"));
+  edgesAction_ = leftBar->addWidget(edgesBox_);
+  blendSlider_ = new QSlider(Qt::Horizontal, left);
+  blendSlider_->setObjectName("colourDepthBlend");
+  blendSlider_->setRange(0, 100);
+  blendSlider_->setValue(100);
+  blendSlider_->setMaximumWidth(140);
+  blendSlider_->setToolTip(tr("Blend the registered colour (right) with the depth picture (left)"));
+  blendAction_ = leftBar->addWidget(blendSlider_);
+  connect(edgesBox_, &QCheckBox::toggled, this, [this] { refresh2D(false); });
+  connect(blendSlider_, &QSlider::valueChanged, this, [this] { refresh2D(false); });
   auto* leftLayout = new QVBoxLayout(left);
   leftLayout->setContentsMargins(0, 0, 0, 0);
   leftLayout->setSpacing(0);
@@ -149,7 +162,10 @@ void MainWindow::buildViews() {
 
   connect(browser_, &widgets::FrameBrowser::currentFrameChanged, this, &MainWindow::showFrame);
   connect(imageView_, &widgets::FrameImageView::pixelHovered, this, &MainWindow::onHover);
-  connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh2D(true); });
+  connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    onHover(QPoint(-1, -1));  // a cursor in one stream's pixels means nothing in another's
+    refresh2D(true);
+  });
   connect(colouringBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh3D(); });
   connect(autoWindow_, &QCheckBox::toggled, this, [this](bool on) { if (on) refresh2D(true); });
   for (QDoubleSpinBox* b : {lowBox_, highBox_})
@@ -383,8 +399,10 @@ void MainWindow::refresh2D(bool recomputeWindow) {
   if (!frame_) return;
   const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
   const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence;
-  for (QWidget* w : {static_cast<QWidget*>(autoWindow_), static_cast<QWidget*>(lowBox_), static_cast<QWidget*>(highBox_)})
-    w->setEnabled(windowed);
+  // Only the controls that apply to this stream take toolbar space.
+  for (QAction* a : windowActions_) a->setVisible(windowed);
+  edgesAction_->setVisible(stream == Stream::ColourLeft || stream == Stream::ColourRight);
+  blendAction_->setVisible(stream == Stream::RegisteredColour);
   const cv::Mat* source = stream == Stream::Depth ? &frame_->depth
                           : stream == Stream::Amplitude ? &frame_->amplitude
                                                         : &frame_->confidence;
@@ -408,12 +426,26 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       if (!frame_->confidence.empty()) picture = renderGrey(frame_->confidence, win);
       break;
     case Stream::ColourLeft:
-      if (!frame_->colour.empty()) picture = frame_->colour[0];
+    case Stream::ColourRight: {
+      const size_t c = stream == Stream::ColourLeft ? 0 : 1;
+      if (c >= frame_->colour.size()) break;
+      picture = frame_->colour[c];
+      if (edgesBox_->isChecked() && c < recording_->rig().colour.size()) {
+        picture = picture.clone();
+        picture.setTo(cv::Scalar(255, 0, 255), depthEdgesOnColour(points_, recording_->rig().colour[c]));
+      }
       break;
-    case Stream::ColourRight:
-      if (frame_->colour.size() > 1) picture = frame_->colour[1];
+    }
+    case Stream::RegisteredColour:
+      if (registeredColour_.empty()) break;
+      picture = registeredColour_;
+      if (blendSlider_->value() < 100) {
+        const double a = blendSlider_->value() / 100.0;
+        cv::Mat blended;  // a new image: `picture` shares registeredColour_'s pixels
+        cv::addWeighted(registeredColour_, a, renderDepth(frame_->depth, percentileWindow(frame_->depth)), 1 - a, 0, blended);
+        picture = blended;
+      }
       break;
-    case Stream::RegisteredColour: picture = registeredColour_; break;
     case Stream::GroundTruth:
       if (!frame_->groundTruth.empty()) picture = renderLabels(frame_->groundTruth, recording_->info().classes);
       break;

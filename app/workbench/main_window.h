@@ -4,10 +4,13 @@
 #include <QMainWindow>
 #include <memory>
 #include <string>
+#include <vector>
 #include <opencv2/core/mat.hpp>
 
 class QAction;
 class QComboBox;
+class QDockWidget;
+class QSlider;
 class QDoubleSpinBox;
 class QCheckBox;
 class QLabel;
@@ -89,7 +92,7 @@ class MainWindow : public QMainWindow {
   widgets::PointCloudView* cloudView_ = nullptr;
   widgets::TaskRunner* tasks_ = nullptr;
   widgets::CalibrationPanel* calibration_ = nullptr;
-  class QDockWidget* calibrationDock_ = nullptr;
+  QDockWidget* calibrationDock_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;
@@ -97,6 +100,11 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* lowBox_ = nullptr;
   QDoubleSpinBox* highBox_ = nullptr;
   QCheckBox* autoWindow_ = nullptr;
+  std::vector<QAction*> windowActions_;  // auto window, low, high: for depth, amplitude, confidence
+  QCheckBox* edgesBox_ = nullptr;        // registration check: depth edges over colour
+  QAction* edgesAction_ = nullptr;
+  QSlider* blendSlider_ = nullptr;  // registration check: colour over depth
+  QAction* blendAction_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* hoverLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -214,4 +214,18 @@ void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const Colo
     }
 }
 
+cv::Mat depthEdgesOnColour(const cv::Mat& points, const ColourCamera& camera, double jump) {
+  cv::Mat depth, labels;
+  mapOntoColourImage(points, cv::Mat(), camera, depth, labels);
+  cv::Mat edges = cv::Mat::zeros(depth.size(), CV_8UC1);
+  const float j = static_cast<float>(jump);
+  for (int v = 0; v + 1 < depth.rows; ++v)
+    for (int u = 0; u + 1 < depth.cols; ++u) {
+      const float a = depth.at<float>(v, u), r = depth.at<float>(v, u + 1), b = depth.at<float>(v + 1, u);
+      if (!std::isfinite(a)) continue;
+      if ((std::isfinite(r) && std::abs(r - a) > j) || (std::isfinite(b) && std::abs(b - a) > j)) edges.at<std::uint8_t>(v, u) = 255;
+    }
+  return edges;
+}
+
 }  // namespace tof

@@ -48,6 +48,12 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
 void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const ColourCamera& camera, cv::Mat& depthOut,
                         cv::Mat& labelsOut);
 
+/// Depth discontinuities (neighbouring depths differing by more than `jump` metres) of the
+/// depth drawn onto colour camera `camera`'s image: CV_8UC1, 255 on an edge. Lay it over the
+/// colour image to check a registration: with a good calibration the lines follow the
+/// colour image's own object outlines.
+cv::Mat depthEdgesOnColour(const cv::Mat& points, const ColourCamera& camera, double jump = 0.05);
+
 /// Whether a colour camera sits left (-x) of the ToF camera in the ToF frame.
 bool isLeftOfToF(const ColourCamera& camera);
 

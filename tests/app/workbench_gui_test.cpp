@@ -2,7 +2,9 @@
 // the demo opens, the 2D view shows the frame, the 3D view draws the cloud, the cursor is
 // linked, and bad paths leave everything as it was. Screenshots land in the build tree.
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QSlider>
 #include <QFile>
 #include <QDir>
 #include <QLabel>
@@ -62,6 +64,7 @@ class WorkbenchGuiTest : public QObject {
   void badPathLeavesTheCurrentRecordingOpen();
   void recordingChooserShowsTheCalibrationRecording();
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
+  void registrationCheckDrawsDepthEdgesAndBlends();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
@@ -225,6 +228,38 @@ void WorkbenchGuiTest::brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile() {
   QCOMPARE(window_->imageView()->image(), frame0);
   // Reopen the demo for whatever runs next.
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {
+  window_->setStream(Stream::ColourLeft);
+  auto* edges = window_->findChild<QCheckBox*>("depthEdges");
+  QVERIFY(edges);
+  QTest::qWait(50);  // the toolbar lays out the controls of the new stream
+  QVERIFY(edges->isVisible());
+  auto magenta = [](const QImage& img) {
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) n += img.pixel(x, y) == qRgb(255, 0, 255);
+    return n;
+  };
+  const int before = magenta(window_->imageView()->image());
+  QTest::mouseClick(edges, Qt::LeftButton, Qt::NoModifier, QPoint(8, edges->height() / 2));
+  QVERIFY(edges->isChecked());
+  const int after = magenta(window_->imageView()->image());
+  QVERIFY2(after > before + 200, qPrintable(QString("%1 edge pixels").arg(after - before)));
+  QVERIFY(window_->saveScreenshot(screenshotPath("registration_check_edges.png")));
+  edges->setChecked(false);
+
+  window_->setStream(Stream::RegisteredColour);
+  QTest::qWait(50);
+  auto* blend = window_->findChild<QSlider*>("colourDepthBlend");
+  QVERIFY(blend && blend->isVisible());
+  const QImage colourOnly = window_->imageView()->image();
+  blend->setValue(40);
+  QVERIFY(window_->imageView()->image() != colourOnly);
+  blend->setValue(100);
+  QCOMPARE(window_->imageView()->image(), colourOnly);
+  window_->setStream(Stream::Depth);
 }
 
 void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {

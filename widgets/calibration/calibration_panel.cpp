@@ -81,6 +81,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   runButton_ = new QPushButton(tr("Find Boards and Calibrate"), this);
   saveButton_ = new QPushButton(tr("Save Rig..."), this);
   saveButton_->setEnabled(false);
+  cancelButton_ = new QPushButton(tr("Cancel"), this);
+  cancelButton_->setEnabled(false);
+  cancelButton_->setToolTip(tr("Stop the running step; the last result stays"));
   status_ = new QLabel(tr("Choose a checkerboard recording."), this);
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -114,6 +117,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   left->addWidget(settings);
   left->addWidget(runButton_);
   left->addWidget(saveButton_);
+  left->addWidget(cancelButton_);
   left->addWidget(status_, 1);
   auto* middle = new QVBoxLayout;
   middle->addWidget(camera_);
@@ -128,6 +132,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   layout->addLayout(right, 3);
 
   connect(runButton_, &QPushButton::clicked, this, &CalibrationPanel::run);
+  connect(cancelButton_, &QPushButton::clicked, tasks_, &TaskRunner::cancel);
+  connect(tasks_, &TaskRunner::started, this, [this] { cancelButton_->setEnabled(true); });
+  connect(tasks_, &TaskRunner::finished, this, [this] { cancelButton_->setEnabled(false); });
   connect(saveButton_, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save Calibrated Rig"), "rig.json", tr("Rig calibration (*.json)"));
     if (!f.isEmpty()) saveRig(f);

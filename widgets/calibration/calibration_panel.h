@@ -74,6 +74,7 @@ class CalibrationPanel : public QWidget {
   QCheckBox* fixAspect_;
   QPushButton* runButton_;
   QPushButton* saveButton_;
+  QPushButton* cancelButton_;
   QLabel* status_;
   QComboBox* camera_;
   QTableWidget* table_;

@@ -44,16 +44,11 @@ Rig azureKinectRig(bool factoryPose) {
 /// Median distance (colour pixels) from depth discontinuities drawn onto the colour image to
 /// the nearest edge of the colour image itself.
 double medianChamfer(const cv::Mat& depthMetres, const Rig& rig, const cv::Mat& colourEdgeDistance) {
-  cv::Mat onColour, labels;
-  mapOntoColourImage(backProject(depthMetres, rig.tof), cv::Mat(), rig.colour[0], onColour, labels);
+  const cv::Mat edges = depthEdgesOnColour(backProject(depthMetres, rig.tof), rig.colour[0], 0.05);
   std::vector<float> d;
-  for (int v = 1; v < onColour.rows - 1; ++v)
-    for (int u = 1; u < onColour.cols - 1; ++u) {
-      const float a = onColour.at<float>(v, u), r = onColour.at<float>(v, u + 1), b = onColour.at<float>(v + 1, u);
-      if (!std::isfinite(a)) continue;
-      const bool edge = (std::isfinite(r) && std::abs(r - a) > 0.05f) || (std::isfinite(b) && std::abs(b - a) > 0.05f);
-      if (edge) d.push_back(colourEdgeDistance.at<float>(v, u));
-    }
+  for (int v = 0; v < edges.rows; ++v)
+    for (int u = 0; u < edges.cols; ++u)
+      if (edges.at<std::uint8_t>(v, u)) d.push_back(colourEdgeDistance.at<float>(v, u));
   if (d.empty()) return 1e9;
   std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
   return d[d.size() / 2];
