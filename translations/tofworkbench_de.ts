@@ -206,6 +206,10 @@
         <source>Stop the running step; the last result stays</source>
         <translation>Den laufenden Schritt anhalten; das letzte Ergebnis bleibt</translation>
     </message>
+    <message>
+        <source>The cameras (ToF orange, colour blue and green) and the board in every view; the shown view in yellow</source>
+        <translation>Die Kameras (ToF orange, Farbe blau und grün) und das Brett in jeder Ansicht; die gezeigte Ansicht gelb</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::FrameBrowser</name>

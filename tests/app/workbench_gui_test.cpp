@@ -276,6 +276,8 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY2(std::abs(fx - 221.0) < 0.01 * 221.0, qPrintable(QString::number(fx)));
   QCOMPARE(panel->viewImage()->image().size(), QSize(176, 144));
   QTest::qWait(200);
+  // The 3D rig view draws the frusta and boards.
+  QVERIFY(drawnFraction(panel->rigView()->grabFramebuffer()) > 0.005);
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_workspace.png")));
   // Click the bar of view 3: that view is rejected and the rig calibrated again without it.
   const QPoint bar = panel->barPosition(3);

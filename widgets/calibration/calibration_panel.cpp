@@ -31,6 +31,7 @@
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
 
 namespace tof::widgets {
 namespace {
@@ -112,6 +113,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   chart_->chart()->legend()->setAlignment(Qt::AlignBottom);
   image_ = new FrameImageView(this);
   image_->setMinimumSize(260, 200);
+  rig3d_ = new PointCloudView(this);
+  rig3d_->setMinimumSize(260, 200);
+  rig3d_->setToolTip(tr("The cameras (ToF orange, colour blue and green) and the board in every view; the shown view in yellow"));
 
   auto* left = new QVBoxLayout;
   left->addWidget(settings);
@@ -125,7 +129,10 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   middle->addWidget(coverageBox);
   auto* right = new QVBoxLayout;
   right->addWidget(chart_, 1);
-  right->addWidget(image_, 1);
+  auto* pictures = new QHBoxLayout;
+  pictures->addWidget(image_, 1);
+  pictures->addWidget(rig3d_, 1);
+  right->addLayout(pictures, 1);
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 2);
   layout->addLayout(middle, 2);
@@ -309,6 +316,63 @@ void CalibrationPanel::refresh() {
   showView(view_ >= 0 ? view_ : 0);
 }
 
+void CalibrationPanel::drawRig() {
+  if (!result_) return;
+  std::vector<cv::Vec3f> from, to;
+  std::vector<cv::Vec3b> colour;
+  auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, cv::Vec3b c) {
+    from.emplace_back(static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(a.z()));
+    to.emplace_back(static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z()));
+    colour.push_back(c);
+  };
+  // Each camera as a frustum 10 cm deep, in the ToF frame.
+  auto frustum = [&](const CameraModel& cam, const Eigen::Isometry3d& tofFromCamera, cv::Vec3b c) {
+    const Eigen::Vector3d o = tofFromCamera.translation();
+    std::vector<Eigen::Vector3d> corners;
+    for (const auto& px : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(cam.width() - 0.5, -0.5),
+                           Eigen::Vector2d(cam.width() - 0.5, cam.height() - 0.5), Eigen::Vector2d(-0.5, cam.height() - 0.5)})
+      corners.push_back(tofFromCamera * (cam.ray(px) * 0.1));
+    for (size_t i = 0; i < 4; ++i) {
+      add(o, corners[i], c);
+      add(corners[i], corners[(i + 1) % 4], c);
+    }
+  };
+  frustum(result_->rig.tof, Eigen::Isometry3d::Identity(), cv::Vec3b(0, 140, 255));
+  const cv::Vec3b colours[2] = {cv::Vec3b(255, 160, 40), cv::Vec3b(80, 220, 80)};
+  for (size_t c = 0; c < result_->rig.colour.size(); ++c)
+    frustum(result_->rig.colour[c].camera, result_->rig.colour[c].colourFromTof.inverse(), colours[c % 2]);
+  // The board of every view, from the ToF camera's pose estimate or else a colour camera's.
+  const int cols = cols_->value(), rows = rows_->value();
+  const double sq = square_->value() / 1000.0;
+  for (size_t v = 0; v < result_->tof.views.size(); ++v) {
+    const Eigen::Isometry3d* pose = nullptr;
+    Eigen::Isometry3d fromColour;
+    if (result_->tof.views[v].used) {
+      pose = &result_->tof.views[v].cameraFromBoard;
+    } else {
+      for (size_t c = 0; c < result_->colour.size() && !pose; ++c)
+        if (result_->colour[c].views[v].used) {
+          fromColour = result_->rig.colour[c].colourFromTof.inverse() * result_->colour[c].views[v].cameraFromBoard;
+          pose = &fromColour;
+        }
+    }
+    if (!pose) continue;
+    const cv::Vec3b c = static_cast<int>(v) == view_ ? cv::Vec3b(0, 230, 255) : cv::Vec3b(170, 170, 170);
+    const Eigen::Vector3d q[4] = {*pose * Eigen::Vector3d(0, 0, 0), *pose * Eigen::Vector3d((cols - 1) * sq, 0, 0),
+                                  *pose * Eigen::Vector3d((cols - 1) * sq, (rows - 1) * sq, 0), *pose * Eigen::Vector3d(0, (rows - 1) * sq, 0)};
+    for (int i = 0; i < 4; ++i) add(q[i], q[(i + 1) % 4], c);
+    add(q[0], q[2], c);  // a diagonal, so tilt reads at a glance
+  }
+  const bool first = !rigShown_;
+  rig3d_->setLines(from, to, colour);
+  if (first) {
+    rig3d_->resetCamera();
+    rig3d_->orbit(-35, 30);  // from above and to the side, so depth reads
+    rig3d_->fitAll();
+    rigShown_ = true;
+  }
+}
+
 QPoint CalibrationPanel::barPosition(int view) const {
   if (!series_ || !result_) return {};
   const auto& r = cameraResult(*result_, shownCamera());
@@ -319,6 +383,8 @@ QPoint CalibrationPanel::barPosition(int view) const {
 
 void CalibrationPanel::showView(int view) {
   if (!result_ || recording_.isEmpty()) return;
+  view_ = view;
+  drawRig();
   const int c = shownCamera();
   const auto& dets = c == 0 ? result_->tofDetections : result_->colourDetections[static_cast<size_t>(c - 1)];
   if (view < 0 || view >= static_cast<int>(dets.size())) return;

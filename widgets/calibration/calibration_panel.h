@@ -28,6 +28,7 @@ struct RigCalibration;
 namespace tof::widgets {
 
 class FrameImageView;
+class PointCloudView;
 class TaskRunner;
 
 class CalibrationPanel : public QWidget {
@@ -54,6 +55,7 @@ class CalibrationPanel : public QWidget {
   QPoint barPosition(int view) const;
   QTableWidget* parameterTable() const { return table_; }
   FrameImageView* viewImage() const { return image_; }
+  PointCloudView* rigView() const { return rig3d_; }
 
  Q_SIGNALS:
   /// A calibration finished (or failed: then `ok` is false and `message` says why).
@@ -63,6 +65,7 @@ class CalibrationPanel : public QWidget {
   void calibrate();
   void refresh();
   void showView(int view);
+  void drawRig();
   QString summary() const;
 
   QString recording_;
@@ -82,11 +85,13 @@ class CalibrationPanel : public QWidget {
   QChartView* chart_;
   QStackedBarSeries* series_ = nullptr;
   FrameImageView* image_;
+  PointCloudView* rig3d_;
   TaskRunner* tasks_;
   std::shared_ptr<calib::RigDetections> detections_;
   std::unique_ptr<calib::RigCalibration> result_;
   std::vector<std::vector<bool>> rejected_;  ///< the user's rejections [camera][view]
   int view_ = -1;
+  bool rigShown_ = false;
 };
 
 }  // namespace tof::widgets

@@ -7,6 +7,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -40,6 +41,9 @@ struct PointCloudView::Impl {
   vtkNew<vtkPolyData> cloud;
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPolyDataMapper> linesMapper;
+  vtkNew<vtkActor> linesActor;
   vtkNew<vtkSphereSource> markerSource;
   vtkNew<vtkPolyDataMapper> markerMapper;
   vtkNew<vtkActor> marker;
@@ -82,6 +86,13 @@ PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent), d_(new 
   d_->actor->GetProperty()->SetPointSize(3);
   d_->actor->GetProperty()->SetLighting(false);
   d_->renderer->AddActor(d_->actor);
+
+  d_->linesMapper->SetInputData(d_->lines);
+  d_->linesMapper->SetScalarModeToUseCellData();
+  d_->linesActor->SetMapper(d_->linesMapper);
+  d_->linesActor->GetProperty()->SetLineWidth(2);
+  d_->linesActor->GetProperty()->SetLighting(false);
+  d_->renderer->AddActor(d_->linesActor);
 
   d_->markerSource->SetRadius(0.012);
   d_->markerSource->SetThetaResolution(16);
@@ -137,6 +148,33 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   update();
 }
 
+void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to,
+                              const std::vector<cv::Vec3b>& colours) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  std::vector<float> z;
+  for (size_t i = 0; i < from.size() && i < to.size(); ++i) {
+    const vtkIdType ids[2] = {pts->InsertNextPoint(from[i][0], from[i][1], from[i][2]),
+                              pts->InsertNextPoint(to[i][0], to[i][1], to[i][2])};
+    cells->InsertNextCell(2, ids);
+    const cv::Vec3b c = i < colours.size() ? colours[i] : cv::Vec3b(255, 255, 255);
+    const unsigned char v[3] = {c[2], c[1], c[0]};
+    rgb->InsertNextTypedTuple(v);
+    z.push_back(from[i][2]);
+  }
+  d_->lines->SetPoints(pts);
+  d_->lines->SetLines(cells);
+  d_->lines->GetCellData()->SetScalars(rgb);
+  d_->lines->Modified();
+  if (d_->points == 0 && !z.empty()) {
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
+    d_->medianDepth = std::max(0.3f, z[z.size() / 2]);  // where resetCamera() will look
+  }
+  update();
+}
+
 void PointCloudView::setMarker(const cv::Vec3f& point) {
   if (!std::isfinite(point[2])) {
     d_->marker->VisibilityOff();
@@ -149,6 +187,21 @@ void PointCloudView::setMarker(const cv::Vec3f& point) {
 
 void PointCloudView::setPointSize(float pixels) {
   d_->actor->GetProperty()->SetPointSize(pixels);
+  update();
+}
+
+void PointCloudView::orbit(double azimuthDeg, double elevationDeg) {
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  cam->Azimuth(azimuthDeg);
+  cam->Elevation(elevationDeg);
+  cam->OrthogonalizeViewUp();
+  d_->renderer->ResetCameraClippingRange();
+  update();
+}
+
+void PointCloudView::fitAll() {
+  d_->renderer->ResetCamera();
+  d_->renderer->ResetCameraClippingRange();
   update();
 }
 

@@ -5,6 +5,7 @@
 #include <QOpenGLWidget>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 namespace tof::widgets {
 
@@ -17,11 +18,18 @@ class PointCloudView : public QOpenGLWidget {
 
   /// points: CV_32FC3 in the ToF frame (NaN: no point); colours: CV_8UC3 BGR of the same size.
   void setCloud(const cv::Mat& points, const cv::Mat& colours);
+  /// Line segments drawn with the cloud (camera frusta, board outlines ...), in the same frame;
+  /// `colours` BGR, one per segment. Replaces earlier lines.
+  void setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to, const std::vector<cv::Vec3b>& colours);
   /// Marks a 3D point (the linked cursor); a NaN point hides the marker.
   void setMarker(const cv::Vec3f& point);
   /// Looks from the ToF camera's own viewpoint, the cloud in full view.
   void resetCamera();
   void setPointSize(float pixels);
+  /// Turns the camera about the focal point (degrees): to see a rig or a cloud from the side.
+  void orbit(double azimuthDeg, double elevationDeg);
+  /// Moves the camera back along its view direction until everything drawn is in view.
+  void fitAll();
 
   int pointCount() const;
 
