@@ -210,6 +210,54 @@
         <source>The cameras (ToF orange, colour blue and green) and the board in every view; the shown view in yellow</source>
         <translation>Die Kameras (ToF orange, Farbe blau und grün) und das Brett in jeder Ansicht; die gezeigte Ansicht gelb</translation>
     </message>
+    <message>
+        <source>Check ToF Depth</source>
+        <translation>ToF-Tiefe prüfen</translation>
+    </message>
+    <message>
+        <source>Compare the ToF depths on the boards with the planes the colour camera sees, and fit a correction</source>
+        <translation>Die ToF-Tiefen auf den Brettern mit den Ebenen vergleichen, die die Farbkamera sieht, und eine Korrektur anpassen</translation>
+    </message>
+    <message>
+        <source>Export OpenCV and ROS YAML...</source>
+        <translation>OpenCV- und ROS-YAML exportieren...</translation>
+    </message>
+    <message>
+        <source>One OpenCV FileStorage file and one ROS camera_info file per camera</source>
+        <translation>Je Kamera eine OpenCV-FileStorage-Datei und eine ROS-camera_info-Datei</translation>
+    </message>
+    <message>
+        <source>Export Camera YAML Files</source>
+        <translation>YAML-Dateien der Kameras exportieren</translation>
+    </message>
+    <message>
+        <source>Checking ToF depth</source>
+        <translation>ToF-Tiefe wird geprüft</translation>
+    </message>
+    <message>
+        <source>ToF depth on the boards (%1 views): mean %2 mm, RMS %3 mm; with the fitted correction %4 mm, RMS %5 mm
+</source>
+        <translation>ToF-Tiefe auf den Brettern (%1 Ansichten): Mittel %2 mm, RMS %3 mm; mit der angepassten Korrektur %4 mm, RMS %5 mm
+</translation>
+    </message>
+    <message>
+        <source>  %1 m: %2 mm
+</source>
+        <translation>  %1 m: %2 mm
+</translation>
+    </message>
+    <message>
+        <source>Save Rig stores the correction.</source>
+        <translation>„Kamerasystem speichern“ speichert die Korrektur.</translation>
+    </message>
+    <message>
+        <source>Mean ToF depth minus board plane per pixel: blue reads short, red long (+-2 cm)</source>
+        <translation>Mittlere ToF-Tiefe minus Brettebene je Pixel: blau zu kurz, rot zu lang (±2 cm)</translation>
+    </message>
+    <message>
+        <source>Exported %1 cameras to %2</source>
+        <translation>%1 Kameras nach %2 exportiert</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::FrameBrowser</name>

@@ -20,6 +20,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "core/calib/calibration.h"
+#include "core/calib/depth_check.h"
 #include <QChartView>
 #include <QTableWidget>
 #include "widgets/views/frame_image_view.h"
@@ -286,9 +287,22 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY(done.takeFirst().at(0).toBool());
   QVERIFY(panel->result()->excluded[0][3]);
   QVERIFY(!panel->result()->tof.views[3].used);
+  // The depth check runs on the calibrated rig and its correction goes into the saved rig.
+  panel->checkDepth();
+  QVERIFY2(done.wait(240000), "depth check did not finish");
+  QVERIFY(done.takeFirst().at(0).toBool());
+  QVERIFY(panel->depthCheck());
+  QVERIFY2(std::abs(panel->depthCheck()->meanBefore) < 0.003,  // the demo's ToF has no distance error
+           qPrintable(QString::number(panel->depthCheck()->meanBefore)));
+  QVERIFY(window_->saveScreenshot(screenshotPath("calibration_depth_check.png")));
   QTemporaryDir dir;
   QVERIFY(panel->saveRig(dir.filePath("rig.json")));
-  QVERIFY(QFile::exists(dir.filePath("rig.json")));
+  QFile saved(dir.filePath("rig.json"));
+  QVERIFY(saved.open(QIODevice::ReadOnly));
+  QVERIFY(saved.readAll().contains("tof_depth_correction"));
+  QVERIFY(panel->exportYaml(dir.path()));
+  QVERIFY(QFile::exists(dir.filePath("tof_opencv.yml")));
+  QVERIFY(QFile::exists(dir.filePath("right_camera_info.yaml")));
   QVERIFY(window_->selectRecording(0));
 }
 

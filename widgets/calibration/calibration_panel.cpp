@@ -25,6 +25,7 @@
 #include <cmath>
 
 #include "core/calib/calibration.h"
+#include "core/calib/depth_check.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
@@ -82,6 +83,12 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   runButton_ = new QPushButton(tr("Find Boards and Calibrate"), this);
   saveButton_ = new QPushButton(tr("Save Rig..."), this);
   saveButton_->setEnabled(false);
+  depthButton_ = new QPushButton(tr("Check ToF Depth"), this);
+  depthButton_->setEnabled(false);
+  depthButton_->setToolTip(tr("Compare the ToF depths on the boards with the planes the colour camera sees, and fit a correction"));
+  exportButton_ = new QPushButton(tr("Export OpenCV and ROS YAML..."), this);
+  exportButton_->setEnabled(false);
+  exportButton_->setToolTip(tr("One OpenCV FileStorage file and one ROS camera_info file per camera"));
   cancelButton_ = new QPushButton(tr("Cancel"), this);
   cancelButton_->setEnabled(false);
   cancelButton_->setToolTip(tr("Stop the running step; the last result stays"));
@@ -120,7 +127,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   auto* left = new QVBoxLayout;
   left->addWidget(settings);
   left->addWidget(runButton_);
+  left->addWidget(depthButton_);
   left->addWidget(saveButton_);
+  left->addWidget(exportButton_);
   left->addWidget(cancelButton_);
   left->addWidget(status_, 1);
   auto* middle = new QVBoxLayout;
@@ -140,6 +149,11 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
 
   connect(runButton_, &QPushButton::clicked, this, &CalibrationPanel::run);
   connect(cancelButton_, &QPushButton::clicked, tasks_, &TaskRunner::cancel);
+  connect(depthButton_, &QPushButton::clicked, this, &CalibrationPanel::checkDepth);
+  connect(exportButton_, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Camera YAML Files"));
+    if (!dir.isEmpty()) exportYaml(dir);
+  });
   connect(tasks_, &TaskRunner::started, this, [this] { cancelButton_->setEnabled(true); });
   connect(tasks_, &TaskRunner::finished, this, [this] { cancelButton_->setEnabled(false); });
   connect(saveButton_, &QPushButton::clicked, this, [this] {
@@ -214,6 +228,9 @@ void CalibrationPanel::calibrate() {
         result_ = std::make_unique<calib::RigCalibration>(*result);
         runButton_->setEnabled(true);
         saveButton_->setEnabled(true);
+        exportButton_->setEnabled(true);
+        depthButton_->setEnabled(!result_->rig.colour.empty());
+        depthCheck_.reset();  // belongs to the previous calibration
         status_->setText(summary());
         refresh();
         Q_EMIT calibrated(true, {});
@@ -416,10 +433,61 @@ void CalibrationPanel::showView(int view) {
   }
 }
 
+void CalibrationPanel::checkDepth() {
+  if (!result_ || result_->rig.colour.empty() || tasks_->isBusy()) return;
+  const calib::CheckerboardSpec spec{cols_->value(), rows_->value(), square_->value() / 1000.0};
+  const std::string folder = recording_.toStdString();
+  const Rig rig = result_->rig;
+  auto check = std::make_shared<calib::DepthCheckResult>();
+  tasks_->run(
+      tr("Checking ToF depth"), [folder, rig, spec, check](const JobControl& job) { *check = calib::checkToFDepth(folder, rig, spec, 2, 0, job); },
+      [this, check] {
+        depthCheck_ = std::make_unique<calib::DepthCheckResult>(*check);
+        QString text = tr("ToF depth on the boards (%1 views): mean %2 mm, RMS %3 mm; with the fitted correction %4 mm, RMS %5 mm\n")
+                           .arg(check->views)
+                           .arg(1000 * check->meanBefore, 0, 'f', 1)
+                           .arg(1000 * check->rmsBefore, 0, 'f', 1)
+                           .arg(1000 * check->meanAfter, 0, 'f', 1)
+                           .arg(1000 * check->rmsAfter, 0, 'f', 1);
+        for (const auto& b : check->bins)
+          text += tr("  %1 m: %2 mm\n").arg(b.distance, 0, 'f', 2).arg(1000 * b.meanOffset, 0, 'f', 1);
+        text += tr("Save Rig stores the correction.");
+        status_->setText(text);
+        // The per-pixel mean residual, blue short to red long over +-2 cm.
+        image_->setImage(toQImage(renderDepth(check->meanResidual, {-0.02, 0.02}, cv::Vec3b(40, 40, 40))));
+        image_->setToolTip(tr("Mean ToF depth minus board plane per pixel: blue reads short, red long (+-2 cm)"));
+        Q_EMIT calibrated(true, {});
+      },
+      [this](const QString& error) {
+        status_->setText(error);
+        Q_EMIT calibrated(false, error);
+      });
+}
+
+bool CalibrationPanel::exportYaml(const QString& folder) {
+  if (!result_) return false;
+  try {
+    std::vector<const CameraModel*> cams = {&result_->rig.tof};
+    for (const auto& c : result_->rig.colour) cams.push_back(&c.camera);
+    for (const CameraModel* c : cams) {
+      const std::string base = (folder + "/" + QString::fromStdString(c->name())).toStdString();
+      calib::writeOpenCvYaml(*c, base + "_opencv.yml");
+      calib::writeRosCameraInfo(*c, base + "_camera_info.yaml");
+    }
+    status_->setText(tr("Exported %1 cameras to %2").arg(cams.size()).arg(folder));
+    return true;
+  } catch (const Error& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
 bool CalibrationPanel::saveRig(const QString& file) {
   if (!result_) return false;
   try {
-    writeRig(result_->rig, file.toStdString());
+    Rig rig = result_->rig;
+    if (depthCheck_) rig.tofDepthCorrection = depthCheck_->correction;
+    writeRig(rig, file.toStdString());
     status_->setText(tr("Saved the rig to %1").arg(file));
     return true;
   } catch (const Error& e) {

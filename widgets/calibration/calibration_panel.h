@@ -3,6 +3,7 @@
 // and judge the result the way OpenCV's and ROS's tools let one: per-view errors (click a bar
 // to reject or restore that view and recalibrate), coverage bars, parameters with their
 // uncertainties, and each view with its detected corners.
+#include <QImage>
 #include <QWidget>
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ class QStackedBarSeries;
 namespace tof::calib {
 struct RigDetections;
 struct RigCalibration;
+struct DepthCheckResult;
 }  // namespace tof::calib
 
 namespace tof::widgets {
@@ -44,8 +46,15 @@ class CalibrationPanel : public QWidget {
   void run();
   /// Rejects (or restores) a view of a camera and calibrates again.
   void toggleView(int camera, int view);
+  /// Compares ToF depth with the boards' planes under the calibrated rig (in the background),
+  /// shows the per-pixel residual and the offset per distance, and keeps the fitted correction
+  /// for Save Rig.
+  void checkDepth();
+  const calib::DepthCheckResult* depthCheck() const { return depthCheck_.get(); }
   /// Writes the calibrated rig (versioned JSON, atomic). False with a message on failure.
   bool saveRig(const QString& file);
+  /// Writes OpenCV FileStorage and ROS camera_info YAML of every camera into a folder.
+  bool exportYaml(const QString& folder);
 
   const calib::RigCalibration* result() const { return result_.get(); }
   int shownCamera() const;
@@ -78,6 +87,8 @@ class CalibrationPanel : public QWidget {
   QPushButton* runButton_;
   QPushButton* saveButton_;
   QPushButton* cancelButton_;
+  QPushButton* depthButton_;
+  QPushButton* exportButton_;
   QLabel* status_;
   QComboBox* camera_;
   QTableWidget* table_;
@@ -89,6 +100,7 @@ class CalibrationPanel : public QWidget {
   TaskRunner* tasks_;
   std::shared_ptr<calib::RigDetections> detections_;
   std::unique_ptr<calib::RigCalibration> result_;
+  std::unique_ptr<calib::DepthCheckResult> depthCheck_;
   std::vector<std::vector<bool>> rejected_;  ///< the user's rejections [camera][view]
   int view_ = -1;
   bool rigShown_ = false;
