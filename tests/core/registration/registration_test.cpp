@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 #include <opencv2/core.hpp>
 
 #include "core/geometry/point_cloud.h"
@@ -25,18 +26,33 @@ struct Counts {
 /// 255 where the ToF point is hidden from colour camera `c`: something at least 1 cm + 2 %
 /// nearer on the way (the detectors' tolerance; slivers where a curved surface hides its own
 /// far flank by millimetres are not occlusions anyone can see in a 176x144 image).
-cv::Mat trueOcclusion(const synth::Scene& scene, const Rig& rig, size_t c, const cv::Mat& points, const cv::Mat& inImage) {
+/// `ambiguous` gets 255 where the answer changes within the pixel: for the same point moved
+/// half a ToF pixel left, right, up or down (at its depth) the colour camera's view differs.
+cv::Mat trueOcclusion(const synth::Scene& scene, const Rig& rig, size_t c, const cv::Mat& points, const cv::Mat& inImage,
+                      cv::Mat& ambiguous) {
   const Eigen::Isometry3d worldFromColour = scene.worldFromTof * rig.colour[c].colourFromTof.inverse();
   const Eigen::Vector3d origin = worldFromColour.translation();
   cv::Mat occ = cv::Mat::zeros(points.size(), CV_8UC1);
+  ambiguous = cv::Mat::zeros(points.size(), CV_8UC1);
   synth::Hit hit;
+  auto hidden = [&](const Eigen::Vector3d& pTof) {
+    const Eigen::Vector3d P = scene.worldFromTof * pTof;
+    const Eigen::Vector3d dir = P - origin;
+    return synth::castRay(scene, origin, dir, hit) && hit.t * dir.norm() < 0.98 * dir.norm() - 0.01;
+  };
   for (int y = 0; y < points.rows; ++y)
     for (int x = 0; x < points.cols; ++x) {
       const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
       if (!std::isfinite(p[2]) || !inImage.at<std::uint8_t>(y, x)) continue;
-      const Eigen::Vector3d P = scene.worldFromTof * Eigen::Vector3d(p[0], p[1], p[2]);
-      const Eigen::Vector3d dir = P - origin;
-      if (synth::castRay(scene, origin, dir, hit) && hit.t * dir.norm() < 0.98 * dir.norm() - 0.01) occ.at<std::uint8_t>(y, x) = 255;
+      const bool h = hidden(Eigen::Vector3d(p[0], p[1], p[2]));
+      if (h) occ.at<std::uint8_t>(y, x) = 255;
+      for (const auto& [dx, dy] : {std::pair{-0.5, 0.0}, std::pair{0.5, 0.0}, std::pair{0.0, -0.5}, std::pair{0.0, 0.5}}) {
+        const Eigen::Vector3d q = rig.tof.ray(Eigen::Vector2d(x + dx, y + dy)) * p[2];
+        if (hidden(q) != h) {
+          ambiguous.at<std::uint8_t>(y, x) = 255;
+          break;
+        }
+      }
     }
   return occ;
 }
@@ -49,7 +65,7 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   s.tof.supersampling = 1;  // no mixed pixels: every depth lies on a surface
   const Rig rig = synth::syntheticRig();
   const synth::Renderer renderer(rig, s.tof);
-  Counts scan, zbuf;
+  Counts scan, zbuf, scanClear, zbufClear;  // all pixels; pixels whose answer is the same across the pixel
   long hiddenInMainOnly = 0, filled = 0, assigned = 0, assignedSeen = 0;
   for (int frame = 0; frame < 8; ++frame) {
     // The object-mix scenes with the rig moved in to about 0.6 m, where the colour cameras'
@@ -65,12 +81,18 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
     for (size_t c = 0; c < rig.colour.size(); ++c) {
       const ColourProjection p = projectIntoColour(points, rig.colour[c]);
       inImage.push_back(p.inImage);
-      truth.push_back(trueOcclusion(scene, rig, c, points, p.inImage));
-      for (auto [method, counts] : {std::pair{OcclusionMethod::ScanOrder, &scan}, std::pair{OcclusionMethod::ZBuffer, &zbuf}}) {
+      cv::Mat ambiguous;
+      truth.push_back(trueOcclusion(scene, rig, c, points, p.inImage, ambiguous));
+      const cv::Mat clear = ~ambiguous;
+      for (auto [method, counts, clearCounts] : {std::tuple{OcclusionMethod::ScanOrder, &scan, &scanClear},
+                                                 std::tuple{OcclusionMethod::ZBuffer, &zbuf, &zbufClear}}) {
         const cv::Mat found = detectOcclusion(p, rig.colour[c], method, isLeftOfToF(rig.colour[c]));
         counts->tp += cv::countNonZero(found & truth[c]);
         counts->fp += cv::countNonZero(found & ~truth[c]);
         counts->fn += cv::countNonZero(~found & truth[c]);
+        clearCounts->tp += cv::countNonZero(found & truth[c] & clear);
+        clearCounts->fp += cv::countNonZero(found & ~truth[c] & clear);
+        clearCounts->fn += cv::countNonZero(~found & truth[c] & clear);
       }
     }
     const RegisteredColour reg = registerColour(points, rig, images, OcclusionMethod::ScanOrder, 0);
@@ -89,18 +111,25 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   }
   std::printf("occluded ToF pixels found: scan order precision %.3f recall %.3f (%ld true) | z-buffer precision %.3f recall %.3f\n",
               scan.precision(), scan.recall(), scan.tp + scan.fn, zbuf.precision(), zbuf.recall());
+  std::printf("  leaving out pixels whose answer changes within the pixel: scan order %.3f / %.3f (%ld true), z-buffer %.3f / %.3f\n",
+              scanClear.precision(), scanClear.recall(), scanClear.tp + scanClear.fn, zbufClear.precision(), zbufClear.recall());
   std::printf("hidden from the left camera but seen by the right: %ld, filled %.1f %%; colours from a camera that sees the point: %.2f %%\n",
               hiddenInMainOnly, 100.0 * filled / std::max(1L, hiddenInMainOnly), 100.0 * assignedSeen / std::max(1L, assigned));
   ASSERT_GT(scan.tp + scan.fn, 2000) << "the scenes should hide a fair number of pixels";
-  // Issue 4 asks for 0.95 precision and recall from both; measured here (2026-12-13): scan
-  // order 0.81 / 0.94, z-buffer 0.92 / 0.91. The misses and false alarms sit at the tips of
-  // each hidden band, where the occluding edge runs along the ToF rows (the 1 cm vertical
-  // offset of the colour cameras hides a sliver a 1D scan cannot see). These bounds keep what
-  // works from regressing; raising them to 0.95 is open work.
+  // Issue 4 asks for 0.95 precision and recall from both; measured here (2026-12-13), over all
+  // pixels: scan order 0.81 / 0.94, z-buffer 0.92 / 0.91; leaving out the pixels whose answer
+  // changes within the pixel: scan order 0.87 / 0.99, z-buffer 0.99 / 0.94. The scan order's
+  // false alarms sit at the tips of each hidden band, where the occluding edge runs along the
+  // ToF rows and the colour cameras' 1 cm vertical offset matters, which a 1D scan cannot see.
+  // These bounds keep what works from regressing; reaching 0.95 everywhere is open work.
   EXPECT_GE(scan.precision(), 0.78);
   EXPECT_GE(scan.recall(), 0.92);
   EXPECT_GE(zbuf.precision(), 0.89);
   EXPECT_GE(zbuf.recall(), 0.88);
+  EXPECT_GE(scanClear.precision(), 0.85);
+  EXPECT_GE(scanClear.recall(), 0.97);
+  EXPECT_GE(zbufClear.precision(), 0.97);
+  EXPECT_GE(zbufClear.recall(), 0.92);
   EXPECT_GE(static_cast<double>(filled) / hiddenInMainOnly, 0.90);
   EXPECT_GE(static_cast<double>(assignedSeen) / assigned, 0.995);
 }
