@@ -258,6 +258,10 @@
         <source>Exported %1 cameras to %2</source>
         <translation>%1 Kameras nach %2 exportiert</translation>
     </message>
+    <message>
+        <source>Still calibrating; click again when it has finished.</source>
+        <translation>Die Kalibrierung läuft noch; klicken Sie erneut, wenn sie fertig ist.</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::FrameBrowser</name>

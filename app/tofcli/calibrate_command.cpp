@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
 
 #include "app/tofcli/cli_common.h"
 #include "core/calib/calibration.h"
@@ -22,15 +21,6 @@ struct Options {
        classic = false, quiet = false;
   int threads = 0;
 };
-
-tof::calib::CheckerboardSpec parseBoard(const Options& o) {
-  std::smatch m;
-  if (!std::regex_match(o.board, m, std::regex(R"((\d+)[xX](\d+))")))
-    throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + o.board + "'");
-  tof::calib::CheckerboardSpec spec{std::stoi(m[1]), std::stoi(m[2]), o.squareMm / 1000.0};
-  spec.validate();
-  return spec;
-}
 
 tof::calib::IntrinsicsOptions intrinsicsOptions(const Options& o) {
   tof::calib::IntrinsicsOptions io;
@@ -56,7 +46,7 @@ void exportCameras(const tof::Rig& rig, const std::string& dir) {
 }
 
 void calibrateRecording(const Options& o) {
-  const auto spec = parseBoard(o);
+  const auto spec = parseBoard(o.board, o.squareMm);
   tof::JobControl job;
   job.progress = stderrProgress(o.quiet);
   const tof::calib::RigCalibration c = tof::calib::calibrateRig(o.recording, spec, intrinsicsOptions(o), job);
@@ -69,7 +59,7 @@ void calibrateRecording(const Options& o) {
 }
 
 void calibrateImages(const Options& o) {
-  const auto spec = parseBoard(o);
+  const auto spec = parseBoard(o.board, o.squareMm);
   tof::calib::DetectionOptions det;
   det.sectorBased = !o.classic;
   std::vector<tof::calib::BoardDetection> views;

@@ -5,6 +5,9 @@
 
 #include <cstdio>
 #include <mutex>
+#include <regex>
+
+#include "core/error/errors.h"
 
 namespace tofcli {
 
@@ -19,6 +22,15 @@ tof::ProgressSink stderrProgress(bool quiet) {
     if (tty && done >= total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
+}
+
+tof::calib::CheckerboardSpec parseBoard(const std::string& board, double squareMm) {
+  std::smatch m;
+  if (!std::regex_match(board, m, std::regex(R"((\d+)[xX](\d+))")))
+    throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + board + "'");
+  tof::calib::CheckerboardSpec spec{std::stoi(m[1]), std::stoi(m[2]), squareMm / 1000.0};
+  spec.validate();
+  return spec;
 }
 
 void addThreadsOption(CLI::App* cmd, int& threads) {

@@ -4,12 +4,16 @@
 #include <memory>
 #include <string>
 
+#include "core/calib/checkerboard.h"
 #include "core/task/progress.h"
 
 namespace tofcli {
 
 /// Progress on stderr as one self-overwriting line (plain lines when stderr is not a terminal).
 tof::ProgressSink stderrProgress(bool quiet);
+
+/// Parses --board (inner corners "COLSxROWS") and --square (mm) into a validated board spec.
+tof::calib::CheckerboardSpec parseBoard(const std::string& board, double squareMm);
 
 /// Adds --threads to a subcommand; the value limits TBB's worker count when the command runs.
 void addThreadsOption(CLI::App* cmd, int& threads);

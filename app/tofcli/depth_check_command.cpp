@@ -2,7 +2,6 @@
 // distance-dependent correction.
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 #include "app/tofcli/cli_common.h"
 #include "core/calib/depth_check.h"
@@ -37,10 +36,7 @@ void registerDepthCheck(CLI::App& app) {
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
-    std::smatch m;
-    if (!std::regex_match(o->board, m, std::regex(R"((\d+)[xX](\d+))")))
-      throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + o->board + "'");
-    const tof::calib::CheckerboardSpec spec{std::stoi(m[1]), std::stoi(m[2]), o->squareMm / 1000.0};
+    const tof::calib::CheckerboardSpec spec = parseBoard(o->board, o->squareMm);
     tof::Rig rig = tof::readRig(o->rig.empty() ? o->recording + "/calibration.json" : o->rig);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);

@@ -1,7 +1,6 @@
 // tofcli synth: writes a synthetic recording with ground truth.
 #include <chrono>
 #include <cstdio>
-#include <regex>
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
@@ -48,12 +47,10 @@ void registerSynth(CLI::App& app) {
     s.frames = opt->frames;
     s.seed = opt->seed;
     s.frameIntervalS = opt->intervalMs / 1000.0;
-    std::smatch m;
-    if (!std::regex_match(opt->board, m, std::regex(R"((\d+)[xX](\d+))")))
-      throw tof::InvalidArgumentError("--board must look like 9x6 (inner corners COLSxROWS), not '" + opt->board + "'");
-    s.board.innerCols = std::stoi(m[1]);
-    s.board.innerRows = std::stoi(m[2]);
-    s.board.square = opt->squareMm / 1000.0;
+    const tof::calib::CheckerboardSpec board = parseBoard(opt->board, opt->squareMm);
+    s.board.innerCols = board.cols;
+    s.board.innerRows = board.rows;
+    s.board.square = board.square;
     s.depthEncoding = opt->depth == "mm16" ? tof::DepthEncoding::Uint16PngMm : tof::DepthEncoding::Float32Tiff;
     s.tof.noise = !opt->noNoise;
     ThreadLimit limit(opt->threads);

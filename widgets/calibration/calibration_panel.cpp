@@ -245,8 +245,12 @@ void CalibrationPanel::calibrate() {
 
 void CalibrationPanel::toggleView(int camera, int view) {
   if (!detections_ || camera < 0 || camera >= static_cast<int>(rejected_.size()) || view < 0 ||
-      view >= static_cast<int>(rejected_[static_cast<size_t>(camera)].size()) || tasks_->isBusy())
+      view >= static_cast<int>(rejected_[static_cast<size_t>(camera)].size()))
     return;
+  if (tasks_->isBusy()) {
+    status_->setText(tr("Still calibrating; click again when it has finished."));
+    return;
+  }
   auto&& flag = rejected_[static_cast<size_t>(camera)][static_cast<size_t>(view)];
   flag = !flag;
   view_ = view;

@@ -3,7 +3,6 @@
 // and judge the result the way OpenCV's and ROS's tools let one: per-view errors (click a bar
 // to reject or restore that view and recalibrate), coverage bars, parameters with their
 // uncertainties, and each view with its detected corners.
-#include <QImage>
 #include <QWidget>
 #include <memory>
 #include <string>
