@@ -10,7 +10,7 @@ PACKAGES=(
   libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri mesa-utils
+  xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core
 )
 
 missing=()
