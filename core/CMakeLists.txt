@@ -20,6 +20,7 @@ add_library(tof_core STATIC
   calib/rig_adjustment.cpp
   calib/calibration_report.cpp
   calib/depth_check.cpp
+  forest/forest.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

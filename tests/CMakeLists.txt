@@ -24,9 +24,10 @@ add_executable(tof_core_tests
   core/calib/depth_check_test.cpp
   core/registration/registration_test.cpp
   core/registration/azure_kinect_registration_test.cpp
+  core/forest/forest_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
-  opencv_calib3d opencv_imgproc opencv_imgcodecs)
+  opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)
 gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 set(CMAKE_AUTOMOC ON)

@@ -1,0 +1,76 @@
+#pragma once
+// The random forest engine (the first seed, Stückler & Behnke): K trees, each grown on a
+// random fraction of the examples, every node choosing the best of a number of random
+// candidate features and thresholds by information gain, examples weighted by the inverse
+// frequency of their class. The posterior of an example is the mean of the leaf distributions
+// it reaches. This file holds the tabular mode (a node tests one column of a feature matrix),
+// which the per-pixel features of a later step feed as well.
+#include <cstdint>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "core/task/progress.h"
+
+namespace tof::forest {
+
+struct ForestSettings {
+  int trees = 5;                  ///< K (the seed: 5)
+  int maxDepth = 10;              ///< the seed: 10
+  double sampleFraction = 0.25;   ///< of the training examples drawn for each tree (the seed: 25 %)
+  int candidateFeatures = 400;    ///< node functions tried per node (the seed: 400); capped at the column count
+  int thresholds = 5;             ///< thresholds tried per candidate (the seed: 5)
+  int minSamplesLeaf = 1;         ///< a split leaving fewer examples on a side is not taken
+  bool balanceClasses = true;     ///< weight each example by 1 / (frequency of its class)
+  std::uint64_t seed = 1;         ///< same seed and data, same forest, bit for bit
+
+  /// Throws InvalidArgumentError naming the setting that is out of range.
+  void validate() const;
+};
+
+/// Examples as rows of a CV_32FC1 matrix, labels 0..classes-1.
+struct TabularData {
+  cv::Mat features;
+  std::vector<int> labels;
+  int classes = 0;
+
+  void validate() const;  ///< sizes, label range, every class present (InvalidArgumentError)
+};
+
+struct Node {
+  int feature = -1;       ///< -1: a leaf
+  float threshold = 0;    ///< go left if value < threshold
+  int left = -1, right = -1;
+  int leaf = -1;          ///< index of the leaf distribution
+};
+
+struct Tree {
+  std::vector<Node> nodes;                 ///< nodes[0] is the root
+  std::vector<std::vector<float>> leaves;  ///< class distributions (weighted, normalised)
+  int depth = 0;
+};
+
+class RandomForest {
+ public:
+  /// Trains on `data` with `settings`; trees grow in parallel, progress is reported per tree
+  /// and cancellation checked inside the node loop.
+  static RandomForest train(const TabularData& data, const ForestSettings& settings, const JobControl& job = {});
+
+  int classes() const { return classes_; }
+  int featureCount() const { return features_; }
+  const std::vector<Tree>& trees() const { return trees_; }
+
+  /// Posterior (CV_32FC1, rows x classes) of every row of a CV_32FC1 feature matrix.
+  cv::Mat predict(const cv::Mat& features) const;
+  /// Most likely class of every row.
+  std::vector<int> classify(const cv::Mat& features) const;
+
+ private:
+  int classes_ = 0, features_ = 0;
+  std::vector<Tree> trees_;
+};
+
+/// Fraction of rows whose most likely class is their label.
+double accuracy(const std::vector<int>& predicted, const std::vector<int>& labels);
+
+}  // namespace tof::forest

@@ -1,0 +1,156 @@
+// The forest engine in tabular mode: it learns what it should (against OpenCV's RTrees on the
+// same data, same trees and depth, in the same run), is reproducible bit for bit whatever the
+// thread count, balances rare classes, and refuses impossible settings before any work.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/ml.hpp>
+#include <random>
+
+#include "core/error/errors.h"
+#include "core/forest/forest.h"
+
+namespace tof::forest {
+namespace {
+
+/// Three interleaved spiral arms in the first two columns plus `noise` uninformative columns.
+TabularData spirals(int n, int noise, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> jitter(0, 0.08f);
+  std::uniform_real_distribution<float> u(0, 1);
+  TabularData d;
+  d.classes = 3;
+  d.features.create(n, 2 + noise, CV_32FC1);
+  for (int i = 0; i < n; ++i) {
+    const int c = i % 3;
+    const float t = u(rng) * 3.0f;
+    const float a = t * 2.0f + c * 2.094f;
+    d.features.at<float>(i, 0) = t * std::cos(a) + jitter(rng);
+    d.features.at<float>(i, 1) = t * std::sin(a) + jitter(rng);
+    for (int k = 0; k < noise; ++k) d.features.at<float>(i, 2 + k) = u(rng);
+    d.labels.push_back(c);
+  }
+  return d;
+}
+
+TEST(Forest, LearnsSpiralsAtLeastAsWellAsOpenCVsRandomTrees) {
+  const TabularData train = spirals(20000, 8, 1), test = spirals(5000, 8, 2);
+  ForestSettings s;  // the seed's configuration: 5 trees, depth 10, 25 % per tree
+  s.candidateFeatures = 10;
+  s.thresholds = 10;
+  const RandomForest f = RandomForest::train(train, s);
+  const double ours = accuracy(f.classify(test.features), test.labels);
+
+  auto rt = cv::ml::RTrees::create();
+  rt->setMaxDepth(10);
+  rt->setMinSampleCount(2);
+  rt->setActiveVarCount(4);
+  rt->setCalculateVarImportance(false);
+  rt->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, 5, 0));
+  rt->train(cv::ml::TrainData::create(train.features, cv::ml::ROW_SAMPLE, cv::Mat(train.labels, true)));
+  cv::Mat out;
+  rt->predict(test.features, out);
+  std::vector<int> theirs(static_cast<size_t>(out.rows));
+  for (int i = 0; i < out.rows; ++i) theirs[static_cast<size_t>(i)] = static_cast<int>(std::lround(out.at<float>(i)));
+  const double peer = accuracy(theirs, test.labels);
+  std::printf("held-out accuracy on three spirals: ours %.3f, OpenCV RTrees %.3f (5 trees, depth 10)\n", ours, peer);
+  EXPECT_GT(ours, 0.85);
+  EXPECT_GE(ours, peer - 0.02);
+}
+
+TEST(Forest, SameSeedSameForestWhateverTheThreadCount) {
+  const TabularData d = spirals(6000, 4, 3);
+  ForestSettings s;
+  s.seed = 77;
+  auto trainWith = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+    return RandomForest::train(d, s);
+  };
+  const RandomForest a = trainWith(1), b = trainWith(2);
+  ASSERT_EQ(a.trees().size(), b.trees().size());
+  for (size_t t = 0; t < a.trees().size(); ++t) {
+    const auto &ta = a.trees()[t], &tb = b.trees()[t];
+    ASSERT_EQ(ta.nodes.size(), tb.nodes.size()) << "tree " << t;
+    for (size_t n = 0; n < ta.nodes.size(); ++n) {
+      EXPECT_EQ(ta.nodes[n].feature, tb.nodes[n].feature);
+      EXPECT_EQ(ta.nodes[n].threshold, tb.nodes[n].threshold);
+    }
+    EXPECT_EQ(ta.leaves, tb.leaves);
+  }
+  EXPECT_EQ(cv::norm(a.predict(d.features), b.predict(d.features), cv::NORM_INF), 0.0);
+  ForestSettings other = s;
+  other.seed = 78;
+  EXPECT_GT(cv::norm(a.predict(d.features), RandomForest::train(d, other).predict(d.features), cv::NORM_L1), 0.0);
+}
+
+TEST(Forest, ClassBalancingFindsTheRareClass) {
+  // 97 % of the examples are class 0; class 1 lives in a small corner of the feature space.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0, 1);
+  TabularData d;
+  d.classes = 2;
+  d.features.create(20000, 2, CV_32FC1);
+  for (int i = 0; i < d.features.rows; ++i) {
+    const bool rare = i % 33 == 0;
+    d.features.at<float>(i, 0) = rare ? 0.8f + 0.25f * u(rng) : u(rng);
+    d.features.at<float>(i, 1) = rare ? 0.8f + 0.25f * u(rng) : u(rng);
+    d.labels.push_back(rare ? 1 : 0);
+  }
+  auto rareRecall = [&](bool balance) {
+    ForestSettings s;
+    s.maxDepth = 3;
+    s.balanceClasses = balance;
+    const RandomForest f = RandomForest::train(d, s);
+    const auto p = f.classify(d.features);
+    int found = 0, total = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+      if (d.labels[i] == 1) {
+        ++total;
+        found += p[i] == 1;
+      }
+    return static_cast<double>(found) / total;
+  };
+  const double with = rareRecall(true), without = rareRecall(false);
+  std::printf("rare-class recall at depth 3: balanced %.3f, unbalanced %.3f\n", with, without);
+  EXPECT_GT(with, 0.9);
+  EXPECT_GT(with, without);
+}
+
+TEST(Forest, ImpossibleSettingsAndDataAreRefusedBeforeTraining) {
+  const TabularData d = spirals(300, 0, 4);
+  auto message = [&](ForestSettings s, TabularData data) {
+    try {
+      RandomForest::train(data, s);
+    } catch (const InvalidArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  ForestSettings depth0;
+  depth0.maxDepth = 0;
+  EXPECT_NE(message(depth0, d).find("maximum depth"), std::string::npos);
+  ForestSettings fraction;
+  fraction.sampleFraction = 1.5;
+  EXPECT_NE(message(fraction, d).find("sample fraction"), std::string::npos);
+  TabularData missing = d;
+  missing.classes = 4;  // class 3 has no examples
+  EXPECT_NE(message(ForestSettings{}, missing).find("class 3 has no examples"), std::string::npos);
+  TabularData short_ = d;
+  short_.labels.pop_back();
+  EXPECT_NE(message(ForestSettings{}, short_).find("labels for"), std::string::npos);
+}
+
+TEST(Forest, CancellingStopsTraining) {
+  const TabularData d = spirals(20000, 8, 6);
+  CancelToken cancel;
+  cancel.cancel();
+  JobControl job;
+  job.cancel = &cancel;
+  EXPECT_THROW(RandomForest::train(d, ForestSettings{}, job), CancelledError);
+}
+
+}  // namespace
+}  // namespace tof::forest
