@@ -9,6 +9,7 @@ add_library(tof_core STATIC
   io/image_io.cpp
   io/frame.cpp
   io/recording.cpp
+  io/npy.cpp
   labels/class_table.cpp
   labels/class_table_json.cpp
   project/project.cpp

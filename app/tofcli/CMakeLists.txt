@@ -7,5 +7,6 @@ add_executable(tofcli
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp
+  forest_bench_command.cpp
 )
-target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs)
+target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs opencv_ml)

@@ -34,5 +34,6 @@ void registerRecordingCommands(CLI::App& app);
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
+void registerForestBench(CLI::App& app);
 
 }  // namespace tofcli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
   tofcli::registerDepthCheck(app);
+  tofcli::registerForestBench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

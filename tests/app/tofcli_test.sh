@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth info validate render demo calibrate depth-check; do
+for sub in synth info validate render demo calibrate depth-check forest-bench; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -40,6 +40,7 @@ echo keep > "$T/rig.json"
 check "calibrate with too few views: exit 1, says why" '[ $rc -eq 1 ] && grep -q "found in" "$T/err.txt"'
 check "calibrate failure keeps the old rig file" '[ "$(cat "$T/rig.json")" = keep ]'
 check "depth-check on the true rig prints offsets" '"$CLI" synth -k checkerboard -n 4 -o "$T/b4" -q > /dev/null && "$CLI" depth-check "$T/b4" -q --heatmap "$T/heat.png" -o "$T/rig-corrected.json" | grep -q "RMS" && test -s "$T/heat.png" && grep -q tof_depth_correction "$T/rig-corrected.json"'
+check "forest-bench runs and writes .npy" '"$CLI" forest-bench --rows 2000 --test-rows 500 --cols 12 --repeats 1 --out "$T/fb" | grep -q "held-out accuracy" && test -s "$T/fb/train_x.npy"'
 check "calibrate needs a recording or --images" '! "$CLI" calibrate -o "$T/x.json" 2> /dev/null'
 
 head -c 100 "$T/a/colour0/000001.png" > "$T/trunc" && mv "$T/trunc" "$T/a/colour0/000001.png"

@@ -1,0 +1,24 @@
+#pragma once
+// NumPy .npy files (format 1.0, little-endian, C order): how features, labels and posteriors
+// leave the workbench for outside tools and come back.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+namespace tof {
+
+/// Writes a CV_32FC1 matrix (rows x cols) or, for `shape3` = {H, W, C}, a CV_32FC(C) image as
+/// float32 H x W x C. Atomic.
+void writeNpy(const std::string& path, const cv::Mat& matrix);
+/// int32 vector.
+void writeNpy(const std::string& path, const std::vector<std::int32_t>& values);
+
+/// Reads a 2D float32 array into a CV_32FC1 matrix; throws BadInputError naming the file for
+/// another dtype, Fortran order, a truncated file or a broken header.
+cv::Mat readNpyFloatMatrix(const std::string& path);
+/// Reads a 1D int32 or int64 array.
+std::vector<std::int32_t> readNpyIntVector(const std::string& path);
+
+}  // namespace tof
