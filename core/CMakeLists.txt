@@ -18,6 +18,7 @@ add_library(tof_core STATIC
   registration/registration.cpp
   calib/checkerboard.cpp
   calib/calibration.cpp
+  calib/detail/opencv_camera.cpp
   calib/rig_adjustment.cpp
   calib/calibration_report.cpp
   calib/depth_check.cpp

@@ -35,14 +35,8 @@ tof::calib::IntrinsicsOptions intrinsicsOptions(const Options& o) {
 
 void exportCameras(const tof::Rig& rig, const std::string& dir) {
   if (dir.empty()) return;
-  fs::create_directories(dir);
-  std::vector<const tof::CameraModel*> cams = {&rig.tof};
-  for (const auto& c : rig.colour) cams.push_back(&c.camera);
-  for (const auto* c : cams) {
-    tof::calib::writeOpenCvYaml(*c, (fs::path(dir) / (c->name() + "_opencv.yml")).string());
-    tof::calib::writeRosCameraInfo(*c, (fs::path(dir) / (c->name() + "_camera_info.yaml")).string());
-  }
-  std::printf("exported OpenCV and ROS camera_info YAML of %zu cameras to %s\n", cams.size(), dir.c_str());
+  const int n = tof::calib::exportCameraYaml(rig, dir);
+  std::printf("exported OpenCV and ROS camera_info YAML of %d cameras to %s\n", n, dir.c_str());
 }
 
 void calibrateRecording(const Options& o) {

@@ -6,13 +6,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/calib/detail/opencv_camera.h"
 #include "core/calib/rig_adjustment.h"
 #include "core/error/errors.h"
 #include "core/io/atomic_file.h"
@@ -21,30 +22,9 @@
 namespace tof::calib {
 namespace {
 
-cv::Mat cameraMatrix(const CameraModel& c) {
-  const auto& k = c.intrinsics();
-  return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-}
-
-cv::Mat distCoeffs(const CameraModel& c) {
-  const size_t n = c.distortion().isRational() ? 8 : 5;
-  cv::Mat d(1, static_cast<int>(n), CV_64F);
-  for (size_t i = 0; i < n; ++i) d.at<double>(0, static_cast<int>(i)) = c.distortion().coeffs[i];
-  return d;
-}
-
-Eigen::Isometry3d poseFrom(const cv::Mat& rvec, const cv::Mat& tvec) {
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Eigen::Matrix3d Re;
-  Eigen::Vector3d te;
-  cv::cv2eigen(R, Re);
-  cv::cv2eigen(tvec.reshape(1, 3), te);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Re;
-  T.translation() = te;
-  return T;
-}
+using detail::cameraMatrix;
+using detail::distCoeffs;
+using detail::poseFromRodrigues;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -172,7 +152,7 @@ IntrinsicsResult calibrateIntrinsics(const std::string& cameraName, const std::v
   double widest = 0;
   for (size_t a = 0; a < rvecs.size(); ++a)
     for (size_t b = a + 1; b < rvecs.size(); ++b) {
-      const Eigen::Vector3d na = poseFrom(rvecs[a], tvecs[a]).linear().col(2), nb = poseFrom(rvecs[b], tvecs[b]).linear().col(2);
+      const Eigen::Vector3d na = poseFromRodrigues(rvecs[a], tvecs[a]).linear().col(2), nb = poseFromRodrigues(rvecs[b], tvecs[b]).linear().col(2);
       widest = std::max(widest, std::acos(std::clamp(na.dot(nb), -1.0, 1.0)) * 180 / M_PI);
     }
   if (widest < 5)
@@ -199,7 +179,7 @@ IntrinsicsResult calibrateIntrinsics(const std::string& cameraName, const std::v
       sum += e * e;
     }
     v.rmsError = std::sqrt(sum / static_cast<double>(projected.size()));
-    v.cameraFromBoard = poseFrom(rvecs[u], tvecs[u]);
+    v.cameraFromBoard = poseFromRodrigues(rvecs[u], tvecs[u]);
     rms.push_back(v.rmsError);
   }
   const double typical = median(rms);
@@ -237,7 +217,7 @@ StereoResult calibrateStereo(const std::vector<BoardDetection>& cam1, const std:
   }
   cv::Mat rvec;
   cv::Rodrigues(R, rvec);
-  r.colourFromTof = poseFrom(rvec, T);
+  r.colourFromTof = poseFromRodrigues(rvec, T);
   r.viewsUsed = static_cast<int>(object.size());
 
   for (int i = 0; i < perView.rows; ++i) r.viewErrors.push_back(0.5 * (perView.at<double>(i, 0) + perView.at<double>(i, 1)));
@@ -363,6 +343,20 @@ void writeRosCameraInfo(const CameraModel& camera, const std::string& path) {
     << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << k.fx << ", 0, " << k.cx << ", 0, 0, " << k.fy << ", " << k.cy
     << ", 0, 0, 0, 1, 0]\n";
   writeFileAtomic(path, s.str());
+}
+
+int exportCameraYaml(const Rig& rig, const std::string& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw WriteError(folder, "cannot create folder: " + ec.message());
+  std::vector<const CameraModel*> cams = {&rig.tof};
+  for (const auto& c : rig.colour) cams.push_back(&c.camera);
+  for (const CameraModel* c : cams) {
+    const std::filesystem::path base = std::filesystem::path(folder) / c->name();
+    writeOpenCvYaml(*c, base.string() + "_opencv.yml");
+    writeRosCameraInfo(*c, base.string() + "_camera_info.yaml");
+  }
+  return static_cast<int>(cams.size());
 }
 
 }  // namespace tof::calib

@@ -115,7 +115,10 @@ RigCalibration calibrateRig(const std::string& recordingFolder, const Checkerboa
 
 /// OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image size) of one camera.
 void writeOpenCvYaml(const CameraModel& camera, const std::string& path);
-/// ROS camera_info YAML of one camera; `colourFromTof` gives the rectification-free projection.
+/// ROS camera_info YAML of one camera (no rectification: R = identity, P = [K | 0]).
 void writeRosCameraInfo(const CameraModel& camera, const std::string& path);
+/// Both files for every camera of the rig into `folder` (created if needed) as
+/// NAME_opencv.yml and NAME_camera_info.yaml; returns how many cameras were written.
+int exportCameraYaml(const Rig& rig, const std::string& folder);
 
 }  // namespace tof::calib

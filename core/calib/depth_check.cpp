@@ -4,27 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/calib/detail/opencv_camera.h"
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
 #include "core/io/recording.h"
 
 namespace tof::calib {
-namespace {
-
-double polynomial(const std::vector<double>& c, double z) {
-  double v = 0, zk = 1;
-  for (double k : c) {
-    v += k * zk;
-    zk *= z;
-  }
-  return v;
-}
-
-}  // namespace
-
 DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& rig, const CheckerboardSpec& spec, int degree,
                                size_t colourCamera, const JobControl& job) {
   spec.validate();
@@ -32,9 +19,6 @@ DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& ri
   if (colourCamera >= rig.colour.size()) throw InvalidArgumentError("the rig has no colour camera " + std::to_string(colourCamera));
   const RecordingReader reader(recordingFolder);
   const ColourCamera& cc = rig.colour[colourCamera];
-  const auto& k = cc.camera.intrinsics();
-  const cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-  const cv::Mat D(1, 8, CV_64F, const_cast<double*>(cc.camera.distortion().coeffs.data()));
   const cv::Mat rays = rayMap(rig.tof);
   const Eigen::Isometry3d tofFromColour = cc.colourFromTof.inverse();
 
@@ -51,19 +35,13 @@ DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& ri
       for (int y = 0; y < f.depth.rows; ++y)
         for (int x = 0; x < f.depth.cols; ++x) {
           float& d = f.depth.at<float>(y, x);
-          if (std::isfinite(d)) d = static_cast<float>(d + polynomial(reader.rig().tofDepthCorrection, d));
+          if (std::isfinite(d)) d = static_cast<float>(d + depthCorrectionAt(reader.rig().tofDepthCorrection, d));
         }
     }
     const BoardDetection det = detectCheckerboard(f.colour[colourCamera], spec);
     if (!det.found) continue;
-    cv::Mat rvec, tvec, R;
-    if (!cv::solvePnP(spec.objectPoints(), det.corners, K, D, rvec, tvec)) continue;
-    cv::Rodrigues(rvec, R);
-    Eigen::Isometry3d colourFromBoard = Eigen::Isometry3d::Identity();
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) colourFromBoard.linear()(r, c) = R.at<double>(r, c);
-      colourFromBoard.translation()(r) = tvec.at<double>(r);
-    }
+    Eigen::Isometry3d colourFromBoard;
+    if (!detail::boardPose(det.corners, cc.camera, spec, colourFromBoard)) continue;
     const Eigen::Isometry3d tofFromBoard = tofFromColour * colourFromBoard;
     const Eigen::Vector3d n = tofFromBoard.linear().col(2), p0 = tofFromBoard.translation();
     // The inner-corner rectangle of the board, projected into the ToF image, shrunk by a pixel
@@ -131,7 +109,7 @@ DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& ri
   // Weighted statistics, as the fit: what a bright, low-noise pixel shows.
   double sb = 0, sa = 0, mb = 0, ma = 0, n = 0;
   for (size_t i = 0; i < measured.size(); ++i) {
-    const double after = residual[i] - polynomial(out.correction, measured[i]);
+    const double after = residual[i] - depthCorrectionAt(out.correction, measured[i]);
     sb += weight[i] * residual[i] * residual[i];
     sa += weight[i] * after * after;
     mb += weight[i] * residual[i];

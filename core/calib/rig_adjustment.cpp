@@ -4,9 +4,8 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
+#include "core/calib/detail/opencv_camera.h"
 #include "core/error/errors.h"
 
 namespace tof::calib {
@@ -87,19 +86,8 @@ RigAdjustmentResult adjustRig(const Rig& initial, const std::vector<std::vector<
                         excluded[static_cast<size_t>(c)][static_cast<size_t>(v)];
       if (!d.found || skip) continue;
       if (viewIndex[static_cast<size_t>(v)] < 0) {
-        const CameraModel& m = *models[static_cast<size_t>(c)];
-        const auto& k = m.intrinsics();
-        cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-        cv::Mat D(1, 8, CV_64F, const_cast<double*>(m.distortion().coeffs.data()));
-        cv::Mat rvec, tvec;
-        cv::solvePnP(object, d.corners, K, D, rvec, tvec);
-        cv::Mat R;
-        cv::Rodrigues(rvec, R);
-        Isometry3d camFromBoard = Isometry3d::Identity();
-        Matrix3d Re;
-        cv::cv2eigen(R, Re);
-        camFromBoard.linear() = Re;
-        camFromBoard.translation() = Vector3d(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+        Isometry3d camFromBoard;
+        if (!detail::boardPose(d.corners, *models[static_cast<size_t>(c)], spec, camFromBoard)) continue;
         const Isometry3d tofFromCam = c == 0 ? Isometry3d::Identity() : initial.colour[static_cast<size_t>(c - 1)].colourFromTof.inverse();
         viewIndex[static_cast<size_t>(v)] = static_cast<int>(tofFromBoard.size());
         tofFromBoard.push_back(tofFromCam * camFromBoard);

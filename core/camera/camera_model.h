@@ -15,11 +15,6 @@ struct Intrinsics {
 /// k4..k6 are zero for the 5-coefficient model; nonzero they make it the rational model.
 struct Distortion {
   std::array<double, 8> coeffs{};  ///< k1 k2 p1 p2 k3 k4 k5 k6
-  double& k1() { return coeffs[0]; }
-  double& k2() { return coeffs[1]; }
-  double& p1() { return coeffs[2]; }
-  double& p2() { return coeffs[3]; }
-  double& k3() { return coeffs[4]; }
   bool isRational() const { return coeffs[5] != 0 || coeffs[6] != 0 || coeffs[7] != 0; }
   bool isZero() const;
 };

@@ -80,20 +80,22 @@ void Rig::validate(const std::string& where) const {
   }
 }
 
+double depthCorrectionAt(const std::vector<double>& correction, double z) {
+  double c = 0, zk = 1;
+  for (double k : correction) {
+    c += k * zk;
+    zk *= z;
+  }
+  return c;
+}
+
 void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction) {
   if (correction.empty()) return;
   if (depth.type() != CV_32FC1) throw InvalidArgumentError("depth correction needs CV_32FC1 depth");
   for (int y = 0; y < depth.rows; ++y) {
     float* d = depth.ptr<float>(y);
-    for (int x = 0; x < depth.cols; ++x) {
-      if (!std::isfinite(d[x])) continue;
-      double c = 0, zk = 1;
-      for (double k : correction) {
-        c += k * zk;
-        zk *= d[x];
-      }
-      d[x] = static_cast<float>(d[x] - c);
-    }
+    for (int x = 0; x < depth.cols; ++x)
+      if (std::isfinite(d[x])) d[x] = static_cast<float>(d[x] - depthCorrectionAt(correction, d[x]));
   }
 }
 

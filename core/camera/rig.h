@@ -27,6 +27,8 @@ struct Rig {
   void validate(const std::string& where) const;
 };
 
+/// The correction c0 + c1 z + c2 z^2 ... at measured depth z (metres).
+double depthCorrectionAt(const std::vector<double>& correction, double z);
 /// Subtracts the rig's depth correction from a CV_32FC1 depth image in place.
 void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction);
 

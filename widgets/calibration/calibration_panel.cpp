@@ -170,6 +170,7 @@ CalibrationPanel::~CalibrationPanel() = default;
 
 void CalibrationPanel::setRecording(const QString& folder) {
   recording_ = folder;
+  reader_.reset();
   detections_.reset();
   result_.reset();
   rejected_.clear();
@@ -410,8 +411,8 @@ void CalibrationPanel::showView(int view) {
   const auto& dets = c == 0 ? result_->tofDetections : result_->colourDetections[static_cast<size_t>(c - 1)];
   if (view < 0 || view >= static_cast<int>(dets.size())) return;
   try {
-    const RecordingReader reader(recording_.toStdString());
-    const Frame f = reader.readFrame(view);
+    if (!reader_) reader_ = std::make_unique<RecordingReader>(recording_.toStdString());  // index read once
+    const Frame f = reader_->readFrame(view);
     const cv::Mat picture = c == 0 ? renderGrey(f.amplitude, percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
     QImage img = toQImage(picture).convertToFormat(QImage::Format_RGB32);
     // Detected corners, first one larger, rows joined, as OpenCV draws them.
@@ -471,14 +472,8 @@ void CalibrationPanel::checkDepth() {
 bool CalibrationPanel::exportYaml(const QString& folder) {
   if (!result_) return false;
   try {
-    std::vector<const CameraModel*> cams = {&result_->rig.tof};
-    for (const auto& c : result_->rig.colour) cams.push_back(&c.camera);
-    for (const CameraModel* c : cams) {
-      const std::string base = (folder + "/" + QString::fromStdString(c->name())).toStdString();
-      calib::writeOpenCvYaml(*c, base + "_opencv.yml");
-      calib::writeRosCameraInfo(*c, base + "_camera_info.yaml");
-    }
-    status_->setText(tr("Exported %1 cameras to %2").arg(cams.size()).arg(folder));
+    const int n = calib::exportCameraYaml(result_->rig, folder.toStdString());
+    status_->setText(tr("Exported %1 cameras to %2").arg(n).arg(folder));
     return true;
   } catch (const Error& e) {
     status_->setText(QString::fromStdString(e.what()));

@@ -20,6 +20,10 @@ class QProgressBar;
 class QChartView;
 class QStackedBarSeries;
 
+namespace tof {
+class RecordingReader;
+}
+
 namespace tof::calib {
 struct RigDetections;
 struct RigCalibration;
@@ -77,6 +81,7 @@ class CalibrationPanel : public QWidget {
   QString summary() const;
 
   QString recording_;
+  std::unique_ptr<RecordingReader> reader_;  ///< for showing views; opened on first use
   QSpinBox* cols_;
   QSpinBox* rows_;
   QDoubleSpinBox* square_;

@@ -185,11 +185,6 @@ void PointCloudView::setMarker(const cv::Vec3f& point) {
   update();
 }
 
-void PointCloudView::setPointSize(float pixels) {
-  d_->actor->GetProperty()->SetPointSize(pixels);
-  update();
-}
-
 void PointCloudView::orbit(double azimuthDeg, double elevationDeg) {
   vtkCamera* cam = d_->renderer->GetActiveCamera();
   cam->Azimuth(azimuthDeg);

@@ -25,7 +25,6 @@ class PointCloudView : public QOpenGLWidget {
   void setMarker(const cv::Vec3f& point);
   /// Looks from the ToF camera's own viewpoint, the cloud in full view.
   void resetCamera();
-  void setPointSize(float pixels);
   /// Turns the camera about the focal point (degrees): to see a rig or a cloud from the side.
   void orbit(double azimuthDeg, double elevationDeg);
   /// Moves the camera back along its view direction until everything drawn is in view.
