@@ -10,11 +10,17 @@ add_library(tof_core STATIC
   io/frame.cpp
   io/recording.cpp
   io/npy.cpp
+  io/digest.cpp
   labels/class_table.cpp
   labels/class_table_json.cpp
   project/project.cpp
   imaging/colour_map.cpp
   geometry/point_cloud.cpp
+  geometry/surface.cpp
+  geometry/fpfh.cpp
+  preprocess/preprocess.cpp
+  features/feature_spec.cpp
+  features/frame_features.cpp
   registration/registration.cpp
   calib/checkerboard.cpp
   calib/calibration.cpp
@@ -23,6 +29,9 @@ add_library(tof_core STATIC
   calib/calibration_report.cpp
   calib/depth_check.cpp
   forest/forest.cpp
+  forest/pixel_forest.cpp
+  forest/model_file.cpp
+  evaluation/metrics.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp
@@ -33,5 +42,9 @@ add_library(tof_core STATIC
 target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
+  ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+# PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
+target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(tof_core PRIVATE ${PCL_DEFINITIONS})
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

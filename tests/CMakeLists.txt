@@ -26,6 +26,9 @@ add_executable(tof_core_tests
   core/registration/registration_test.cpp
   core/registration/azure_kinect_registration_test.cpp
   core/forest/forest_test.cpp
+  core/geometry/surface_test.cpp
+  core/features/pixel_forest_test.cpp
+  core/evaluation/metrics_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)

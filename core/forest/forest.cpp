@@ -219,6 +219,52 @@ std::vector<int> RandomForest::classify(const cv::Mat& features) const {
   return out;
 }
 
+std::vector<int> RandomForest::compactFeatures() {
+  std::vector<int> newIndex(static_cast<size_t>(features_), -1), original;
+  for (Tree& t : trees_)
+    for (Node& n : t.nodes) {
+      if (n.feature < 0) continue;
+      int& k = newIndex[static_cast<size_t>(n.feature)];
+      if (k < 0) {
+        k = static_cast<int>(original.size());
+        original.push_back(n.feature);
+      }
+      n.feature = k;
+    }
+  features_ = static_cast<int>(original.size());
+  return original;
+}
+
+RandomForest RandomForest::fromTrees(int classes, int features, std::vector<Tree> trees) {
+  if (classes < 2) throw InvalidArgumentError("a forest needs at least two classes");
+  if (trees.empty()) throw InvalidArgumentError("a forest needs at least one tree");
+  for (size_t ti = 0; ti < trees.size(); ++ti) {
+    const Tree& t = trees[ti];
+    const std::string where = "tree " + std::to_string(ti) + ": ";
+    if (t.nodes.empty()) throw InvalidArgumentError(where + "no nodes");
+    const int n = static_cast<int>(t.nodes.size());
+    for (int i = 0; i < n; ++i) {
+      const Node& node = t.nodes[static_cast<size_t>(i)];
+      if (node.feature < 0) {
+        if (node.leaf < 0 || node.leaf >= static_cast<int>(t.leaves.size()))
+          throw InvalidArgumentError(where + "node " + std::to_string(i) + " refers to a missing leaf");
+      } else {
+        if (node.feature >= features) throw InvalidArgumentError(where + "node " + std::to_string(i) + " reads a missing feature");
+        // Children come after their parent in storage order, which also rules out cycles.
+        if (node.left <= i || node.right <= i || node.left >= n || node.right >= n)
+          throw InvalidArgumentError(where + "node " + std::to_string(i) + " has invalid children");
+      }
+    }
+    for (const auto& leaf : t.leaves)
+      if (static_cast<int>(leaf.size()) != classes) throw InvalidArgumentError(where + "a leaf has the wrong number of classes");
+  }
+  RandomForest f;
+  f.classes_ = classes;
+  f.features_ = features;
+  f.trees_ = std::move(trees);
+  return f;
+}
+
 double accuracy(const std::vector<int>& predicted, const std::vector<int>& labels) {
   if (predicted.size() != labels.size() || labels.empty()) throw InvalidArgumentError("accuracy: sizes differ or are zero");
   size_t right = 0;

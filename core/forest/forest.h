@@ -65,10 +65,37 @@ class RandomForest {
   /// Most likely class of every row.
   std::vector<int> classify(const cv::Mat& features) const;
 
+  /// Adds the posterior of one example to out[0..classes) (mean over trees), reading feature
+  /// values on demand: only the features on the example's paths are computed.
+  template <class ValueOf>
+  void accumulatePosterior(ValueOf&& valueOf, float* out) const {
+    const float scale = 1.0f / static_cast<float>(trees_.size());
+    for (const Tree& t : trees_) {
+      int n = 0;
+      while (t.nodes[static_cast<size_t>(n)].feature >= 0) {
+        const Node& node = t.nodes[static_cast<size_t>(n)];
+        n = valueOf(node.feature) < node.threshold ? node.left : node.right;
+      }
+      const auto& leaf = t.leaves[static_cast<size_t>(t.nodes[static_cast<size_t>(n)].leaf)];
+      for (int c = 0; c < classes_; ++c) out[c] += scale * leaf[static_cast<size_t>(c)];
+    }
+  }
+
+  /// Renumbers the features the trees use as 0..k-1 and returns, for each new number, the
+  /// original column: a model then stores only the features it needs.
+  std::vector<int> compactFeatures();
+
+  /// A forest from stored trees; throws InvalidArgumentError if a node or leaf index is out of
+  /// range, a tree has a cycle, or a leaf's size differs from `classes`.
+  static RandomForest fromTrees(int classes, int features, std::vector<Tree> trees);
+
  private:
   int classes_ = 0, features_ = 0;
   std::vector<Tree> trees_;
 };
+
+/// A NaN feature value is never below a threshold: it always goes right, in training and in
+/// prediction alike, so missing measurements need no special value.
 
 /// Fraction of rows whose most likely class is their label.
 double accuracy(const std::vector<int>& predicted, const std::vector<int>& labels);

@@ -3,6 +3,8 @@
 #include "core/error/errors.h"
 #include "core/io/atomic_file.h"
 
+#include "core/io/digest.h"
+
 namespace tof::detail {
 
 nlohmann::json readJsonFile(const std::string& path) {
@@ -39,6 +41,11 @@ int checkFormat(const nlohmann::json& j, const std::string& format, int newestVe
 
 void writeJsonFile(const std::string& path, const nlohmann::json& j) {
   writeFileAtomic(path, j.dump(2) + "\n");
+}
+
+std::string contentDigest(const nlohmann::json& content) {
+  const std::string text = content.dump();
+  return hex64(fnv1a(text.data(), text.size()));
 }
 
 const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& path) {

@@ -1,0 +1,79 @@
+#pragma once
+// What a per-pixel forest looks at (the first seed, IV-C/D), as plain data saved inside every
+// model: feature groups (kind + selection radius), the surface neighbourhood, subsampling, and
+// the pool of random node functions the trees choose their splits from.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry/surface.h"
+
+namespace tof::features {
+
+enum class FeatureKind : std::uint8_t {
+  Texture,          ///< CIELab at query points on the surface plane, offsets in metres (depth-normalised)
+  StandardTexture,  ///< CIELab at image-plane offsets in colour pixels (the seed's unnormalised baseline)
+  Shape,            ///< curvature and moment invariants at 3D query points, offsets in metres
+  Fpfh,             ///< FPFH bins at 3D query points, and chi-squared between two FPFHs
+};
+
+enum class Function : std::uint8_t {
+  Value, Abs,                               // unary, at p
+  Sum, Difference, Product,                 // binary, p and q
+  AbsSum, AbsDifference, AbsProduct,
+  ChiSquared,                               // FPFH(p) vs FPFH(q)
+};
+
+struct FeatureGroup {
+  FeatureKind kind = FeatureKind::Texture;
+  /// Selection radius r_sel: metres, or for StandardTexture half the patch side in colour pixels
+  /// (8: the seed's 16 x 16 patch).
+  double radius = 0.1;
+  double share = 1;  ///< relative part of the pool drawn from this group
+};
+
+struct FeatureSpec {
+  std::vector<FeatureGroup> groups;
+  SurfaceSettings surface;     ///< neighbourhood of normals, curvature and moment invariants
+  double fpfhRadius = 0.07;    ///< metres
+  int subsampling = 2;         ///< pixels are classified on every n-th row and column
+  int poolSize = 2000;         ///< random node functions drawn once; each node tries a subset
+  std::uint64_t seed = 1;      ///< draws the pool
+  int textureCamera = 0;       ///< colour camera of the rig whose image the texture features read
+
+  void validate() const;  ///< InvalidArgumentError naming the setting
+  bool uses(FeatureKind k) const;
+  /// "texture 0.1 m + shape 0.07 m", for tables and model cards.
+  std::string describe() const;
+};
+
+/// Number of channels of a kind: 3 (L, a, b), 4 (curvature, I1, I2, I3) or 33 FPFH bins.
+int channelCount(FeatureKind kind);
+const char* kindName(FeatureKind kind);
+const char* functionName(Function f);
+FeatureKind kindFromName(const std::string& name);  ///< InvalidArgumentError for an unknown one
+Function functionFromName(const std::string& name);
+
+/// One node function: a channel read at one or two query offsets, combined by `fn`.
+struct NodeFunction {
+  FeatureKind kind = FeatureKind::Texture;
+  std::uint8_t channel = 0;
+  Function fn = Function::Value;
+  float p[3] = {0, 0, 0};  ///< offsets: metres (Texture: in the surface plane, z unused), pixels (StandardTexture)
+  float q[3] = {0, 0, 0};
+  bool binary() const { return fn != Function::Value && fn != Function::Abs; }
+  bool operator==(const NodeFunction& o) const;
+};
+
+/// Draws spec.poolSize node functions from the groups (reproducible from spec.seed).
+std::vector<NodeFunction> drawPool(const FeatureSpec& spec);
+
+/// "texture L: |p - q|, p=(0.01,-0.02) q=(...)" for inspection.
+std::string describe(const NodeFunction& f);
+
+/// Named configurations: the rows of the seed's Table I ("standard-texture", "texture-0.025",
+/// "texture-0.1", "depth-0.07", "texture-depth-0.025", "texture-depth-0.1") and "all".
+FeatureSpec presetSpec(const std::string& name);
+std::vector<std::string> presetNames();
+
+}  // namespace tof::features

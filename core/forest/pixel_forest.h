@@ -1,0 +1,65 @@
+#pragma once
+// The per-pixel forest of the first seed: node functions over depth and colour features
+// (core/features), trained with the forest engine on the labelled pixels of a set of frames,
+// applied to every pixel of the subsampling grid of a frame.
+//
+// Training draws a pool of FeatureSpec::poolSize random node functions, evaluates them at every
+// training pixel once, and lets each node choose the best of ForestSettings::candidateFeatures
+// of them (the seed draws fresh functions per node; a pool several times larger than the
+// candidate count keeps that randomness and makes retraining on new labels cheap). The model
+// keeps only the functions its trees use; prediction evaluates those on demand.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/features/frame_features.h"
+#include "core/forest/forest.h"
+#include "core/labels/class_table.h"
+
+namespace tof::forest {
+
+struct Provenance {
+  std::string createdUtc;        ///< ISO 8601
+  std::string software;          ///< "tofworkbench <version>"
+  std::string dataDigest;        ///< FNV-1a 64 of the training labels and feature matrix (hex)
+  long trainingPixels = 0;
+  int trainingFrames = 0;
+  double trainingSeconds = 0;    ///< features + forest
+  std::vector<std::string> sources;        ///< recordings (and frames) trained on
+  std::map<std::string, double> heldOut;   ///< metrics on held-out frames, if any
+};
+
+struct PixelModel {
+  features::FeatureSpec spec;
+  PreprocessSettings preprocess;
+  ForestSettings forestSettings;
+  ClassTable classes;  ///< the forest's classes in output order (index c = classes()[c])
+  std::vector<features::NodeFunction> functions;  ///< the ones the trees read (feature k = functions[k])
+  RandomForest forest;
+  Provenance provenance;
+
+  int classCount() const { return static_cast<int>(classes.size()); }
+};
+
+/// Trains on the labelled pixels (label images are CV_16UC1 class ids on the depth grid, 0 =
+/// unlabelled) of the subsampling grid. `classes` names the ids; the model's classes are those
+/// that occur in the labels. Fails before any work with InvalidArgumentError when a label image
+/// does not match its frame, a label has no class, fewer than two classes have examples, or no
+/// labelled pixel has valid depth.
+PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
+                           const ClassTable& classes, const features::FeatureSpec& spec,
+                           const PreprocessSettings& preprocess, const ForestSettings& settings, const JobControl& job = {});
+
+struct PixelPrediction {
+  cv::Mat label;      ///< CV_16UC1 class ids on the ToF grid, 0 where there is no valid depth
+  cv::Mat posterior;  ///< CV_32FC(C), probabilities per class (zeros where label is 0)
+  cv::Mat entropy;    ///< CV_32FC1 bits, NaN where label is 0
+  int classified = 0; ///< grid pixels evaluated
+};
+
+/// Posterior at every grid pixel with valid depth; other pixels of the grid's cells take the
+/// value of the cell's grid pixel (so the output has the ToF resolution). All cores.
+PixelPrediction predictFrame(const PixelModel& model, const features::FrameFeatures& frame);
+
+}  // namespace tof::forest

@@ -1,0 +1,17 @@
+#pragma once
+// Fast Point Feature Histograms (Rusu et al.; the first seed, IV-C-4) of an organized cloud,
+// computed by PCL on a regular pixel grid (every `step`-th pixel in both directions).
+#include <opencv2/core/mat.hpp>
+
+#include "core/task/progress.h"
+
+namespace tof {
+
+constexpr int kFpfhBins = 33;  ///< 3 angular features x 11 bins, each group summing to 100 (PCL's convention)
+
+/// `points` CV_32FC3 and `normals` CV_32FC3 of one size (NaN where invalid). Returns a CV_32FC1
+/// matrix with one row per grid pixel (row-major over the grid of ceil(H/step) x ceil(W/step))
+/// and kFpfhBins columns, NaN rows where the pixel has no point or normal.
+cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
+
+}  // namespace tof

@@ -1,0 +1,46 @@
+#pragma once
+// Local surface geometry of every pixel of an organized cloud (the first seed, IV-B/C): the
+// normal (eigenvector of the smallest eigenvalue of the neighbourhood covariance, flipped
+// towards the viewpoint), curvature (smallest eigenvalue over their sum), the 3D moment
+// invariants I1, I2, I3, and the shortest rotation from the image plane onto the surface.
+//
+// Two neighbourhoods: Exact takes the points within a sphere of radius r around the pixel's
+// point (an organized search over a window sized from depth, so no kd-tree is needed);
+// IntegralImage sums first and second moments over the same window with integral images in
+// constant time per pixel, ignoring the sphere (faster, rougher at depth discontinuities).
+#include <opencv2/core/mat.hpp>
+
+#include "core/camera/camera_model.h"
+
+namespace tof {
+
+enum class Neighbourhood { Exact, IntegralImage };
+
+struct SurfaceSettings {
+  double radius = 0.07;  ///< metres
+  Neighbourhood neighbourhood = Neighbourhood::Exact;
+  int minNeighbours = 5;  ///< fewer points than this: no normal (NaN)
+  int maxWindowHalf = 30; ///< pixels; caps the window for very near points
+
+  void validate() const;  ///< InvalidArgumentError naming the setting
+};
+
+struct SurfaceGeometry {
+  cv::Mat normals;     ///< CV_32FC3, unit, pointing towards the camera; NaN where unknown
+  cv::Mat shape;       ///< CV_32FC4: curvature, I1, I2, I3 (of the covariance, m^2, m^4, m^6); NaN where unknown
+  cv::Mat rotation;    ///< CV_32FC(9): row-major R (image plane -> surface) per pixel; NaN where unknown
+  int withoutNormal = 0;  ///< valid points whose neighbourhood was too small
+};
+
+/// `points` is an organized cloud (CV_32FC3, NaN invalid) seen by `camera` (the window half
+/// size at depth z is radius * fx / z). Runs on all cores.
+SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& settings);
+
+/// The shortest rotation taking the image-plane normal (0, 0, -1) onto `normal` (the seed's
+/// equation 1 in camera coordinates: no roll about the line of sight).
+void rotationOntoSurface(const float normal[3], float R[9]);
+
+/// Median angle (degrees) between the normals of two geometries where both are known.
+double medianNormalAngleDeg(const cv::Mat& normalsA, const cv::Mat& normalsB);
+
+}  // namespace tof

@@ -1,0 +1,116 @@
+#include "core/preprocess/preprocess.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/error/errors.h"
+#include "core/geometry/point_cloud.h"
+
+namespace tof {
+
+void PreprocessSettings::validate() const {
+  if (amplitudeFilter && !(minAmplitude >= 0)) throw InvalidArgumentError("the minimum amplitude must be 0 or more");
+  if (medianFilter && medianSize != 3 && medianSize != 5)
+    throw InvalidArgumentError("the median filter size must be 3 or 5, not " + std::to_string(medianSize));
+  if (jumpEdgeFilter && !(jumpEdgeAngleDeg > 0 && jumpEdgeAngleDeg < 90))
+    throw InvalidArgumentError("the jump-edge angle must be between 0 and 90 degrees, not " + std::to_string(jumpEdgeAngleDeg));
+}
+
+bool PreprocessSettings::operator==(const PreprocessSettings& o) const {
+  return amplitudeFilter == o.amplitudeFilter && minAmplitude == o.minAmplitude && medianFilter == o.medianFilter &&
+         medianSize == o.medianSize && jumpEdgeFilter == o.jumpEdgeFilter && jumpEdgeAngleDeg == o.jumpEdgeAngleDeg;
+}
+
+namespace {
+
+/// Median of the valid values in a size x size window (invalid pixels stay invalid).
+cv::Mat medianValid(const cv::Mat& depth, int size) {
+  cv::Mat out = depth.clone();
+  const int h = size / 2;
+  std::vector<float> window;
+  window.reserve(static_cast<size_t>(size * size));
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x) {
+      if (!std::isfinite(depth.at<float>(y, x))) continue;
+      window.clear();
+      for (int dy = -h; dy <= h; ++dy)
+        for (int dx = -h; dx <= h; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if (yy < 0 || xx < 0 || yy >= depth.rows || xx >= depth.cols) continue;
+          const float v = depth.at<float>(yy, xx);
+          if (std::isfinite(v)) window.push_back(v);
+        }
+      auto mid = window.begin() + static_cast<std::ptrdiff_t>(window.size() / 2);
+      std::nth_element(window.begin(), mid, window.end());
+      out.at<float>(y, x) = *mid;
+    }
+  return out;
+}
+
+}  // namespace
+
+PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude, const CameraModel& camera,
+                                 const PreprocessSettings& s) {
+  s.validate();
+  if (depth.type() != CV_32FC1) throw InvalidArgumentError("preprocessing needs CV_32FC1 depth in metres");
+  if (!amplitude.empty() && (amplitude.size() != depth.size() || amplitude.type() != CV_16UC1))
+    throw InvalidArgumentError("the amplitude image (" + std::to_string(amplitude.cols) + "x" + std::to_string(amplitude.rows) +
+                               ") does not match the depth image (" + std::to_string(depth.cols) + "x" +
+                               std::to_string(depth.rows) + ")");
+  PreprocessResult r;
+  r.removed = cv::Mat(depth.size(), CV_8UC1, cv::Scalar(static_cast<int>(Removed::Kept)));
+  cv::Mat d = depth.clone();
+  for (int y = 0; y < d.rows; ++y)
+    for (int x = 0; x < d.cols; ++x) {
+      float& v = d.at<float>(y, x);
+      if (!std::isfinite(v) || v <= 0) {
+        v = NAN;
+        r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::NoDepth);
+      } else if (s.amplitudeFilter && !amplitude.empty() && amplitude.at<std::uint16_t>(y, x) < s.minAmplitude) {
+        v = NAN;
+        r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::LowAmplitude);
+        ++r.lowAmplitude;
+      }
+    }
+  if (s.medianFilter) d = medianValid(d, s.medianSize);
+
+  if (s.jumpEdgeFilter) {
+    // Jump edges (May et al.): the angle at p between its line of sight and the segment to a
+    // neighbour q. Points on a surface seen at any sensible angle make this large; the spurious
+    // points between a foreground and a background surface lie along the ray, making it small.
+    const cv::Mat points = backProject(d, camera);
+    const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0);
+    cv::Mat out = d.clone();
+    for (int y = 0; y < d.rows; ++y)
+      for (int x = 0; x < d.cols; ++x) {
+        const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+        if (!std::isfinite(p[2])) continue;
+        const double pn = cv::norm(p);
+        bool edge = false;
+        for (int dy = -1; dy <= 1 && !edge; ++dy)
+          for (int dx = -1; dx <= 1 && !edge; ++dx) {
+            const int yy = y + dy, xx = x + dx;
+            if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
+            const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
+            if (!std::isfinite(q[2])) continue;
+            const cv::Vec3f pq = q - p;
+            const double len = cv::norm(pq);
+            if (len <= 0) continue;
+            const double c = std::abs(static_cast<double>(p.dot(pq))) / (pn * len);
+            edge = c > cosLimit;
+          }
+        if (edge) {
+          out.at<float>(y, x) = NAN;
+          r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::JumpEdge);
+          ++r.jumpEdges;
+        }
+      }
+    d = out;
+  }
+  r.depth = d;
+  return r;
+}
+
+}  // namespace tof

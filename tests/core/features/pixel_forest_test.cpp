@@ -1,0 +1,219 @@
+// The per-pixel forest end to end on frames of the synthetic rig (core/synth: tabletop scenes
+// with ground truth): node functions evaluate where they should, a forest trained on some frames
+// segments held-out ones, the model file round-trips bit for bit and rejects damage, and bad
+// training input is refused before any work.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error/errors.h"
+#include "core/evaluation/metrics.h"
+#include "core/features/frame_features.h"
+#include "core/forest/model_file.h"
+#include "core/forest/pixel_forest.h"
+#include "core/synth/generator.h"
+#include "core/synth/synthetic_rig.h"
+#include "tests/support/test_support.h"
+
+namespace tof {
+namespace {
+
+using features::FeatureSpec;
+using features::FrameFeatures;
+
+struct Data {
+  Rig rig;
+  std::vector<Frame> frames;
+};
+
+const Data& objectMix() {
+  static const Data d = [] {
+    Data out;
+    out.rig = synth::syntheticRig();
+    synth::Renderer renderer(out.rig);
+    synth::SynthSettings s;
+    s.kind = synth::SceneKind::ObjectMix;
+    s.seed = 3;
+    for (int i = 0; i < 10; ++i) out.frames.push_back(synth::renderFrame(renderer, s, i));
+    return out;
+  }();
+  return d;
+}
+
+std::vector<FrameFeatures> prepare(const FeatureSpec& spec, int begin, int end) {
+  std::vector<FrameFeatures> out;
+  for (int i = begin; i < end; ++i)
+    out.push_back(features::prepareFrame(objectMix().frames[static_cast<size_t>(i)], objectMix().rig, spec, PreprocessSettings{}));
+  return out;
+}
+
+std::vector<cv::Mat> truth(int begin, int end) {
+  std::vector<cv::Mat> out;
+  for (int i = begin; i < end; ++i) out.push_back(objectMix().frames[static_cast<size_t>(i)].groundTruth);
+  return out;
+}
+
+forest::ForestSettings quickForest() {
+  forest::ForestSettings f;
+  f.trees = 5;
+  f.maxDepth = 12;
+  f.sampleFraction = 0.5;
+  f.candidateFeatures = 200;
+  return f;
+}
+
+TEST(NodeFunctions, TextureAtZeroOffsetIsTheColourWhereThePixelLands) {
+  FeatureSpec spec = features::presetSpec("texture-0.1");
+  const FrameFeatures ff = prepare(spec, 0, 1)[0];
+  features::NodeFunction f;
+  f.kind = features::FeatureKind::Texture;
+  f.fn = features::Function::Value;
+  int checked = 0;
+  for (int y = 10; y < ff.height(); y += 13)
+    for (int x = 10; x < ff.width(); x += 13) {
+      const cv::Vec2f c = ff.texturePixel.at<cv::Vec2f>(y, x);
+      if (!std::isfinite(c[0]) || !std::isfinite(ff.surface.rotation.ptr<float>(y)[9 * x])) continue;
+      const cv::Vec3f lab = ff.lab.at<cv::Vec3f>(static_cast<int>(std::lround(c[1])), static_cast<int>(std::lround(c[0])));
+      for (int ch = 0; ch < 3; ++ch) {
+        f.channel = static_cast<std::uint8_t>(ch);
+        EXPECT_FLOAT_EQ(features::evaluate(f, ff, x, y), lab[ch]);
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 50);
+  // A query far off the surface lands outside the colour image: NaN, never a made-up value.
+  f.p[0] = 50.0f;
+  EXPECT_TRUE(std::isnan(features::evaluate(f, ff, ff.width() / 2, ff.height() / 2)));
+}
+
+TEST(NodeFunctions, ShapeAtZeroOffsetIsThePixelsOwnCurvature) {
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  const FrameFeatures ff = prepare(spec, 0, 1)[0];
+  features::NodeFunction f;
+  f.kind = features::FeatureKind::Shape;
+  int checked = 0;
+  for (int y = 5; y < ff.height(); y += 11)
+    for (int x = 5; x < ff.width(); x += 11) {
+      if (!std::isfinite(ff.surface.rotation.ptr<float>(y)[9 * x])) continue;
+      EXPECT_FLOAT_EQ(features::evaluate(f, ff, x, y), ff.surface.shape.at<cv::Vec4f>(y, x)[0]);
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
+  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 600;
+  const auto train = prepare(spec, 0, 7), test = prepare(spec, 7, 10);
+  const auto labels = truth(0, 7), testLabels = truth(7, 10);
+  const forest::PixelModel model =
+      forest::trainPixelModel(train, labels, objectMix().rig.colour.empty() ? ClassTable{} : synth::tabletopClasses(), spec,
+                              PreprocessSettings{}, quickForest());
+  EXPECT_GE(model.classCount(), 4);
+  EXPECT_LE(static_cast<int>(model.functions.size()), spec.poolSize);
+
+  evaluation::ConfusionMatrix trainCm(model.classes), testCm(model.classes);
+  for (size_t i = 0; i < train.size(); ++i) trainCm.add(labels[i], forest::predictFrame(model, train[i]).label);
+  for (size_t i = 0; i < test.size(); ++i) testCm.add(testLabels[i], forest::predictFrame(model, test[i]).label);
+  const auto trainM = evaluation::computeMetrics(trainCm), testM = evaluation::computeMetrics(testCm);
+  std::printf("%s\ntrain: global %.3f avg %.3f | held out: global %.3f avg %.3f, w/o bg %.3f %.3f\n",
+              evaluation::formatMetrics(testCm, testM).c_str(), trainM.globalAccuracy, trainM.averageAccuracy,
+              testM.globalAccuracy, testM.averageAccuracy, testM.globalAccuracyNoBackground,
+              testM.averageAccuracyNoBackground);
+  // The labelled pixels are mostly learnt, and unseen frames are segmented far above chance:
+  // background (room and table) is about 96 % of the pixels, so "all background" would score
+  // 0.96 with and 0 without it; guessing among the object classes ~1/6. Measured: 0.987, 0.72.
+  EXPECT_GT(trainM.globalAccuracy, 0.99);
+  EXPECT_GT(testM.globalAccuracy, 0.975);
+  EXPECT_GT(testM.globalAccuracyNoBackground, 0.55);
+}
+
+TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
+  test::TempDir dir;
+  FeatureSpec spec = features::presetSpec("texture-depth-0.025");
+  spec.poolSize = 200;
+  const auto frames = prepare(spec, 0, 2);
+  forest::ForestSettings fs = quickForest();
+  fs.trees = 2;
+  fs.maxDepth = 6;
+  forest::PixelModel model = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  model.provenance.sources = {"synthetic object-mix seed 3, frames 0-1"};
+  const std::string path = dir.str("model.tofforest");
+  forest::writePixelModel(model, path);
+  const forest::PixelModel back = forest::readPixelModel(path);
+  EXPECT_EQ(back.classes, model.classes);
+  EXPECT_EQ(back.functions, model.functions);
+  EXPECT_EQ(back.provenance.dataDigest, model.provenance.dataDigest);
+  EXPECT_EQ(back.provenance.sources, model.provenance.sources);
+  const auto a = forest::predictFrame(model, frames[1]), b = forest::predictFrame(back, frames[1]);
+  EXPECT_EQ(cv::norm(a.posterior, b.posterior, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::countNonZero(a.label != b.label), 0);
+
+  // Truncated: does not parse. Edited: the digest no longer matches.
+  const std::string bytes = test::fileBytes(path);
+  std::ofstream(dir.str("truncated.tofforest"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_THROW(forest::readPixelModel(dir.str("truncated.tofforest")), BadInputError);
+  std::string edited = bytes;
+  const size_t at = edited.find("\"threshold\": [");
+  ASSERT_NE(at, std::string::npos);
+  const size_t digit = edited.find_first_of("123456789", at + 14);
+  edited[digit] = edited[digit] == '9' ? '8' : static_cast<char>(edited[digit] + 1);
+  std::ofstream(dir.str("edited.tofforest"), std::ios::binary) << edited;
+  try {
+    forest::readPixelModel(dir.str("edited.tofforest"));
+    FAIL() << "an edited model was accepted";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("digest"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(forest::readPixelModel(dir.str("missing.tofforest")), FileNotFoundError);
+}
+
+TEST(PixelForest, SameSeedSameModelAndCancelledTrainingThrows) {
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  spec.poolSize = 100;
+  const auto frames = prepare(spec, 0, 2);
+  forest::ForestSettings fs = quickForest();
+  fs.trees = 3;
+  fs.maxDepth = 6;
+  const auto a = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  const auto b = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  EXPECT_EQ(a.functions, b.functions);
+  EXPECT_EQ(cv::norm(forest::predictFrame(a, frames[0]).posterior, forest::predictFrame(b, frames[0]).posterior, cv::NORM_INF), 0.0);
+  CancelToken cancel;
+  cancel.cancel();
+  EXPECT_THROW(forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs,
+                                       JobControl{{}, &cancel}),
+               CancelledError);
+}
+
+TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  spec.poolSize = 50;
+  const auto frames = prepare(spec, 0, 1);
+  const ClassTable classes = synth::tabletopClasses();
+  auto expectMessage = [&](const std::vector<cv::Mat>& labels, const forest::ForestSettings& fs, const std::string& part) {
+    try {
+      forest::trainPixelModel(frames, labels, classes, spec, PreprocessSettings{}, fs);
+      FAIL() << "accepted; expected: " << part;
+    } catch (const InvalidArgumentError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  expectMessage({cv::Mat(10, 10, CV_16UC1, cv::Scalar(1))}, quickForest(), "does not match");
+  expectMessage({cv::Mat(frames[0].height(), frames[0].width(), CV_16UC1, cv::Scalar(1))}, quickForest(), "at least two classes");
+  expectMessage({cv::Mat(frames[0].height(), frames[0].width(), CV_16UC1, cv::Scalar(77))}, quickForest(), "not in the class table");
+  forest::ForestSettings bad = quickForest();
+  bad.maxDepth = 0;
+  expectMessage(truth(0, 1), bad, "depth");
+  bad = quickForest();
+  bad.sampleFraction = 1.5;
+  expectMessage(truth(0, 1), bad, "fraction");
+  spec.surface.radius = 0;
+  expectMessage(truth(0, 1), quickForest(), "radius");
+}
+
+}  // namespace
+}  // namespace tof

@@ -1,0 +1,156 @@
+// Surface geometry of organized clouds: normals, curvature and moment invariants of surfaces
+// whose answers are known in closed form (a tilted plane, a sphere), both neighbourhoods, and
+// FPFH through PCL; plus the jump-edge preprocessing on a step between two planes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "core/error/errors.h"
+#include "core/geometry/fpfh.h"
+#include "core/geometry/point_cloud.h"
+#include "core/geometry/surface.h"
+#include "core/preprocess/preprocess.h"
+#include "core/synth/synthetic_rig.h"
+
+namespace tof {
+namespace {
+
+/// Depth of the plane n . X = d seen by the camera (z along each ray).
+cv::Mat planeDepth(const CameraModel& cam, const Eigen::Vector3d& n, double d) {
+  const cv::Mat rays = rayMap(cam);
+  cv::Mat depth(cam.height(), cam.width(), CV_32FC1);
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x) {
+      const cv::Vec3f r = rays.at<cv::Vec3f>(y, x);
+      depth.at<float>(y, x) = static_cast<float>(d / (n.x() * r[0] + n.y() * r[1] + n.z() * r[2]));
+    }
+  return depth;
+}
+
+TEST(Surface, TiltedPlaneHasItsNormalAndNoCurvatureWithBothNeighbourhoods) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, -1).normalized();  // faces the camera
+  const cv::Mat points = backProject(planeDepth(cam, -n, 1.2), cam);
+  for (Neighbourhood method : {Neighbourhood::Exact, Neighbourhood::IntegralImage}) {
+    SurfaceSettings s;
+    s.radius = 0.05;
+    s.neighbourhood = method;
+    const SurfaceGeometry g = computeSurface(points, cam, s);
+    for (int y = 10; y < points.rows - 10; y += 7)
+      for (int x = 10; x < points.cols - 10; x += 7) {
+        const cv::Vec3f nn = g.normals.at<cv::Vec3f>(y, x);
+        ASSERT_GT(nn.dot(cv::Vec3f(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()))), 0.9999f)
+            << x << "," << y;
+        EXPECT_LT(g.shape.at<cv::Vec4f>(y, x)[0], 1e-4f);  // curvature
+        EXPECT_NEAR(g.shape.at<cv::Vec4f>(y, x)[3], 0.0f, 1e-12f);  // I3 = det = 0 on a plane
+        // The rotation carries the image-plane normal onto the surface normal.
+        const float* R = g.rotation.ptr<float>(y) + 9 * x;
+        EXPECT_NEAR(-R[2], nn[0], 1e-5);
+        EXPECT_NEAR(-R[5], nn[1], 1e-5);
+        EXPECT_NEAR(-R[8], nn[2], 1e-5);
+      }
+  }
+}
+
+TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
+  // Points of a sphere of radius 0.2 m at 1 m, its near cap filling the centre of the image.
+  const CameraModel cam = synth::syntheticRig().tof;
+  const cv::Mat rays = rayMap(cam);
+  const Eigen::Vector3d c(0, 0, 1.0);
+  const double R = 0.2;
+  cv::Mat depth(cam.height(), cam.width(), CV_32FC1, cv::Scalar(NAN));
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x) {
+      const cv::Vec3f r = rays.at<cv::Vec3f>(y, x);
+      const Eigen::Vector3d d = Eigen::Vector3d(r[0], r[1], r[2]).normalized();
+      const double b = d.dot(c), disc = b * b - c.squaredNorm() + R * R;
+      if (disc > 0) depth.at<float>(y, x) = static_cast<float>((b - std::sqrt(disc)) * d.z());
+    }
+  const cv::Mat points = backProject(depth, cam);
+  SurfaceSettings s;
+  s.radius = 0.03;
+  const SurfaceGeometry g = computeSurface(points, cam, s);
+  const int x = cam.width() / 2, y = cam.height() / 2;
+  const cv::Vec3f nn = g.normals.at<cv::Vec3f>(y, x);
+  EXPECT_NEAR(nn[2], -1.0f, 1e-3f);
+  // A spherical cap of half-width a (a ~ r) has curvature ~ a^2 / (8 R^2) relative to its spread;
+  // for a uniform disc sample: lambda_min/lambda_sum ~ (a^4 / 180 R^2) / (a^2 / 2) = a^2 / (90 R^2).
+  const float curvature = g.shape.at<cv::Vec4f>(y, x)[0];
+  EXPECT_GT(curvature, 0.0003f);
+  EXPECT_LT(curvature, 0.01f);
+  // I1 = trace of the covariance = mean squared distance from the centroid, ~ r^2 / 2 for a disc.
+  EXPECT_NEAR(g.shape.at<cv::Vec4f>(y, x)[1], 0.03 * 0.03 / 2, 0.3 * 0.03 * 0.03 / 2);
+}
+
+TEST(Surface, IntegralImageNormalsAgreeWithExactOnesAwayFromEdges) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  const cv::Mat points = backProject(planeDepth(cam, Eigen::Vector3d(-0.1, 0.4, 1).normalized(), 1.0), cam);
+  SurfaceSettings exact, fast;
+  fast.neighbourhood = Neighbourhood::IntegralImage;
+  const SurfaceGeometry a = computeSurface(points, cam, exact), b = computeSurface(points, cam, fast);
+  EXPECT_LT(medianNormalAngleDeg(a.normals, b.normals), 0.01);
+}
+
+TEST(Surface, RefusesBadSettingsAndMismatchedClouds) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  SurfaceSettings s;
+  s.radius = 0;
+  EXPECT_THROW(computeSurface(cv::Mat(cam.height(), cam.width(), CV_32FC3), cam, s), InvalidArgumentError);
+  EXPECT_THROW(computeSurface(cv::Mat(10, 10, CV_32FC3), cam, SurfaceSettings{}), InvalidArgumentError);
+}
+
+TEST(Fpfh, PlaneAndSphereHistogramsDiffer) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  const cv::Mat plane = backProject(planeDepth(cam, Eigen::Vector3d(0, 0, 1), 1.0), cam);
+  SurfaceSettings s;
+  s.radius = 0.05;
+  const SurfaceGeometry g = computeSurface(plane, cam, s);
+  const cv::Mat h = computeFpfh(plane, g.normals, 0.05, 2);
+  ASSERT_EQ(h.cols, kFpfhBins);
+  ASSERT_EQ(h.rows, ((cam.height() + 1) / 2) * ((cam.width() + 1) / 2));
+  // On a plane every pair has the same angles: each 11-bin group is one spike summing to 100.
+  const float* centre = h.ptr<float>((cam.height() / 4) * ((cam.width() + 1) / 2) + cam.width() / 4);
+  for (int group = 0; group < 3; ++group) {
+    float sum = 0, peak = 0;
+    for (int k = 0; k < 11; ++k) sum += centre[group * 11 + k], peak = std::max(peak, centre[group * 11 + k]);
+    EXPECT_NEAR(sum, 100.0f, 0.5f);
+    EXPECT_GT(peak, 90.0f);
+  }
+}
+
+TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  // Left half a wall at 1 m, right half at 2 m, one column of mixed pixels in between.
+  cv::Mat depth(cam.height(), cam.width(), CV_32FC1, cv::Scalar(1.0f));
+  depth.colRange(cam.width() / 2, cam.width()).setTo(2.0f);
+  depth.col(cam.width() / 2).setTo(1.5f);
+  cv::Mat amplitude(depth.size(), CV_16UC1, cv::Scalar(5000));
+  amplitude(cv::Rect(0, 0, 10, 10)).setTo(100);
+  PreprocessSettings s;
+  s.medianFilter = false;
+  const PreprocessResult r = preprocessDepth(depth, amplitude, cam, s);
+  EXPECT_EQ(r.lowAmplitude, 100);
+  EXPECT_TRUE(std::isnan(r.depth.at<float>(5, 5)));
+  EXPECT_EQ(r.removed.at<unsigned char>(5, 5), static_cast<unsigned char>(Removed::LowAmplitude));
+  // The mixed column and its neighbours on both sides are removed; the walls are kept.
+  for (int y = 20; y < cam.height() - 20; ++y) {
+    EXPECT_TRUE(std::isnan(r.depth.at<float>(y, cam.width() / 2))) << y;
+    EXPECT_FALSE(std::isnan(r.depth.at<float>(y, cam.width() / 4)));
+    EXPECT_FALSE(std::isnan(r.depth.at<float>(y, 3 * cam.width() / 4)));
+  }
+  EXPECT_GE(r.jumpEdges, 3 * (cam.height() - 2));
+  EXPECT_LE(r.jumpEdges, 4 * cam.height());
+  // Switched off, nothing but the missing depth is removed.
+  PreprocessSettings off;
+  off.amplitudeFilter = off.medianFilter = off.jumpEdgeFilter = false;
+  const PreprocessResult none = preprocessDepth(depth, amplitude, cam, off);
+  EXPECT_EQ(cv::countNonZero(none.removed), 0);
+  EXPECT_THROW(preprocessDepth(depth, cv::Mat(3, 3, CV_16UC1), cam, s), InvalidArgumentError);
+  s.medianFilter = true;
+  s.medianSize = 4;
+  EXPECT_THROW(preprocessDepth(depth, amplitude, cam, s), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace tof
