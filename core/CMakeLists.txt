@@ -11,6 +11,7 @@ add_library(tof_core STATIC
   io/recording.cpp
   io/npy.cpp
   io/digest.cpp
+  io/indexed_png.cpp
   labels/class_table.cpp
   labels/class_table_json.cpp
   project/project.cpp
@@ -21,6 +22,7 @@ add_library(tof_core STATIC
   preprocess/preprocess.cpp
   features/feature_spec.cpp
   features/frame_features.cpp
+  features/recording_features.cpp
   registration/registration.cpp
   calib/checkerboard.cpp
   calib/calibration.cpp
@@ -42,7 +44,7 @@ add_library(tof_core STATIC
 target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
+  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG
   ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
 # PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
 target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

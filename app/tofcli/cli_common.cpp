@@ -33,6 +33,26 @@ tof::calib::CheckerboardSpec parseBoard(const std::string& board, double squareM
   return spec;
 }
 
+std::vector<int> parseFrameList(const std::string& text) {
+  std::vector<int> frames;
+  if (text.empty()) return frames;
+  std::smatch m;
+  const std::regex item(R"((\d+)(?:-(\d+))?)");
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!std::regex_match(part, m, item))
+      throw tof::InvalidArgumentError("--frames takes a list like 0-9,15 (not '" + text + "')");
+    const int a = std::stoi(m[1]), b = m[2].matched ? std::stoi(m[2]) : a;
+    if (b < a) throw tof::InvalidArgumentError("--frames: range " + part + " runs backwards");
+    for (int i = a; i <= b; ++i) frames.push_back(i);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return frames;
+}
+
 void addThreadsOption(CLI::App* cmd, int& threads) {
   cmd->add_option("--threads", threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/calib/checkerboard.h"
 #include "core/task/progress.h"
@@ -14,6 +15,9 @@ tof::ProgressSink stderrProgress(bool quiet);
 
 /// Parses --board (inner corners "COLSxROWS") and --square (mm) into a validated board spec.
 tof::calib::CheckerboardSpec parseBoard(const std::string& board, double squareMm);
+
+/// Parses a frame list like "0-9,15,20-22" (empty: all frames).
+std::vector<int> parseFrameList(const std::string& text);
 
 /// Adds --threads to a subcommand; the value limits TBB's worker count when the command runs.
 void addThreadsOption(CLI::App* cmd, int& threads);
@@ -35,5 +39,6 @@ void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
 void registerForestBench(CLI::App& app);
+void registerForestCommands(CLI::App& app);  // train, predict, evaluate, features
 
 }  // namespace tofcli

@@ -6,7 +6,7 @@
 #include "core/error/errors.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration)", "tofcli"};
+  CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration, forests)", "tofcli"};
   app.set_version_flag("--version", std::string("tofcli 0.1.0"));
   app.require_subcommand(1);
   tofcli::registerSynth(app);
@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   tofcli::registerCalibrate(app);
   tofcli::registerDepthCheck(app);
   tofcli::registerForestBench(app);
+  tofcli::registerForestCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

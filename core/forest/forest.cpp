@@ -181,7 +181,8 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
     b.idx.assign(all.begin(), all.begin() + take);
     b.grow(0, take, 0);
     forest.trees_[static_cast<size_t>(t)] = std::move(b.tree);
-    job.report(++done, s.trees, "trained tree " + std::to_string(done.load()) + " of " + std::to_string(s.trees));
+    const long finished = ++done;
+    job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
   });
   return forest;
 }

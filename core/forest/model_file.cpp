@@ -1,5 +1,7 @@
 #include "core/forest/model_file.h"
 
+#include <cmath>
+
 #include "core/error/errors.h"
 #include "core/io/detail/json_file.h"
 #include "core/labels/class_table_json.h"
@@ -23,25 +25,76 @@ json specToJson(const features::FeatureSpec& s) {
           {"seed", s.seed}, {"textureCamera", s.textureCamera}};
 }
 
-features::FeatureSpec specFromJson(const json& j, const std::string& path) {
-  using detail::field;
-  features::FeatureSpec s;
-  for (const json& g : field(j, "groups", path))
-    s.groups.push_back({features::kindFromName(detail::stringField(g, "kind", path)), detail::numberField(g, "radius", path),
-                        detail::numberField(g, "share", path)});
-  const json& sf = field(j, "surface", path);
-  s.surface.radius = detail::numberField(sf, "radius", path);
-  const std::string n = detail::stringField(sf, "neighbourhood", path);
-  if (n != "exact" && n != "integral-image") throw BadInputError(path, "unknown surface neighbourhood '" + n + "'");
-  s.surface.neighbourhood = n == "exact" ? Neighbourhood::Exact : Neighbourhood::IntegralImage;
-  s.surface.minNeighbours = detail::intField(sf, "minNeighbours", path);
-  s.surface.maxWindowHalf = detail::intField(sf, "maxWindowHalf", path);
-  s.fpfhRadius = detail::numberField(j, "fpfhRadius", path);
-  s.subsampling = detail::intField(j, "subsampling", path);
-  s.poolSize = detail::intField(j, "poolSize", path);
-  s.seed = field(j, "seed", path).get<std::uint64_t>();
-  s.textureCamera = detail::intField(j, "textureCamera", path);
-  return s;
+// Readers fill `out` from whatever fields are present (settings files may leave any out; model
+// files are complete because the writer always writes every field).
+template <class T>
+void readIf(const json& j, const char* key, T& out, const std::string& path) {
+  const auto it = j.find(key);
+  if (it == j.end()) return;
+  try {
+    out = it->get<T>();
+  } catch (const json::exception&) {
+    throw BadInputError(path, std::string("field \"") + key + "\" has the wrong type");
+  }
+}
+
+void specFromJson(const json& j, features::FeatureSpec& s, const std::string& path) {
+  if (j.contains("groups")) {
+    s.groups.clear();
+    for (const json& g : j["groups"]) {
+      features::FeatureGroup fg;
+      fg.kind = features::kindFromName(detail::stringField(g, "kind", path));
+      fg.radius = detail::numberField(g, "radius", path);
+      readIf(g, "share", fg.share, path);
+      s.groups.push_back(fg);
+    }
+  }
+  if (j.contains("surface")) {
+    const json& sf = j["surface"];
+    readIf(sf, "radius", s.surface.radius, path);
+    std::string n = neighbourhoodName(s.surface.neighbourhood);
+    readIf(sf, "neighbourhood", n, path);
+    if (n != "exact" && n != "integral-image") throw BadInputError(path, "unknown surface neighbourhood '" + n + "' (exact, integral-image)");
+    s.surface.neighbourhood = n == "exact" ? Neighbourhood::Exact : Neighbourhood::IntegralImage;
+    readIf(sf, "minNeighbours", s.surface.minNeighbours, path);
+    readIf(sf, "maxWindowHalf", s.surface.maxWindowHalf, path);
+  }
+  readIf(j, "fpfhRadius", s.fpfhRadius, path);
+  readIf(j, "subsampling", s.subsampling, path);
+  readIf(j, "poolSize", s.poolSize, path);
+  readIf(j, "seed", s.seed, path);
+  readIf(j, "textureCamera", s.textureCamera, path);
+}
+
+json preprocessToJson(const PreprocessSettings& pp) {
+  return {{"amplitudeFilter", pp.amplitudeFilter}, {"minAmplitude", pp.minAmplitude}, {"medianFilter", pp.medianFilter},
+          {"medianSize", pp.medianSize}, {"jumpEdgeFilter", pp.jumpEdgeFilter}, {"jumpEdgeAngleDeg", pp.jumpEdgeAngleDeg}};
+}
+
+void preprocessFromJson(const json& j, PreprocessSettings& pp, const std::string& path) {
+  readIf(j, "amplitudeFilter", pp.amplitudeFilter, path);
+  readIf(j, "minAmplitude", pp.minAmplitude, path);
+  readIf(j, "medianFilter", pp.medianFilter, path);
+  readIf(j, "medianSize", pp.medianSize, path);
+  readIf(j, "jumpEdgeFilter", pp.jumpEdgeFilter, path);
+  readIf(j, "jumpEdgeAngleDeg", pp.jumpEdgeAngleDeg, path);
+}
+
+json forestToJson(const ForestSettings& fs) {
+  return {{"trees", fs.trees}, {"maxDepth", fs.maxDepth}, {"sampleFraction", fs.sampleFraction},
+          {"candidateFeatures", fs.candidateFeatures}, {"thresholds", fs.thresholds}, {"minSamplesLeaf", fs.minSamplesLeaf},
+          {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed}};
+}
+
+void forestFromJson(const json& j, ForestSettings& fs, const std::string& path) {
+  readIf(j, "trees", fs.trees, path);
+  readIf(j, "maxDepth", fs.maxDepth, path);
+  readIf(j, "sampleFraction", fs.sampleFraction, path);
+  readIf(j, "candidateFeatures", fs.candidateFeatures, path);
+  readIf(j, "thresholds", fs.thresholds, path);
+  readIf(j, "minSamplesLeaf", fs.minSamplesLeaf, path);
+  readIf(j, "balanceClasses", fs.balanceClasses, path);
+  readIf(j, "seed", fs.seed, path);
 }
 
 json functionToJson(const features::NodeFunction& f) {
@@ -97,33 +150,54 @@ Tree treeFromJson(const json& j, const std::string& path) {
 }
 
 json contentToJson(const PixelModel& m) {
-  const PreprocessSettings& pp = m.preprocess;
-  const ForestSettings& fs = m.forestSettings;
   json functions = json::array();
   for (const auto& f : m.functions) functions.push_back(functionToJson(f));
   json trees = json::array();
   for (const Tree& t : m.forest.trees()) trees.push_back(treeToJson(t));
   const Provenance& p = m.provenance;
+  json heldOut = json::object();  // a figure that does not exist (NaN: no pixel of the kind) is left out
+  for (const auto& [key, value] : p.heldOut)
+    if (std::isfinite(value)) heldOut[key] = value;
   return {
       {"classes", detail::classTableToJson(m.classes)},
       {"features", specToJson(m.spec)},
-      {"preprocess",
-       {{"amplitudeFilter", pp.amplitudeFilter}, {"minAmplitude", pp.minAmplitude}, {"medianFilter", pp.medianFilter},
-        {"medianSize", pp.medianSize}, {"jumpEdgeFilter", pp.jumpEdgeFilter}, {"jumpEdgeAngleDeg", pp.jumpEdgeAngleDeg}}},
-      {"forest",
-       {{"trees", fs.trees}, {"maxDepth", fs.maxDepth}, {"sampleFraction", fs.sampleFraction},
-        {"candidateFeatures", fs.candidateFeatures}, {"thresholds", fs.thresholds}, {"minSamplesLeaf", fs.minSamplesLeaf},
-        {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed}}},
+      {"preprocess", preprocessToJson(m.preprocess)},
+      {"forest", forestToJson(m.forestSettings)},
       {"provenance",
        {{"created", p.createdUtc}, {"software", p.software}, {"dataDigest", p.dataDigest}, {"trainingPixels", p.trainingPixels},
         {"trainingFrames", p.trainingFrames}, {"trainingSeconds", p.trainingSeconds}, {"sources", p.sources},
-        {"heldOut", p.heldOut}}},
+        {"heldOut", heldOut}}},
       {"nodeFunctions", functions},
       {"trees", trees},
   };
 }
 
 }  // namespace
+
+TrainingSettings readTrainingSettings(const std::string& path) {
+  const json j = detail::readJsonFile(path);
+  if (!j.is_object()) throw BadInputError(path, "expected a JSON object with \"features\", \"preprocess\" and \"forest\"");
+  for (const auto& [key, value] : j.items())
+    if (key != "features" && key != "preprocess" && key != "forest" && key != "format" && key != "version")
+      throw BadInputError(path, "unknown section \"" + key + "\" (expected features, preprocess, forest)");
+  TrainingSettings s;
+  try {
+    if (j.contains("features")) specFromJson(j["features"], s.features, path);
+    if (j.contains("preprocess")) preprocessFromJson(j["preprocess"], s.preprocess, path);
+    if (j.contains("forest")) forestFromJson(j["forest"], s.forest, path);
+    s.features.validate();
+    s.preprocess.validate();
+    s.forest.validate();
+  } catch (const InvalidArgumentError& e) {
+    throw BadInputError(path, e.what());
+  }
+  return s;
+}
+
+void writeTrainingSettings(const TrainingSettings& s, const std::string& path) {
+  detail::writeJsonFile(path, {{"format", "tofworkbench.training-settings"}, {"version", 1}, {"features", specToJson(s.features)},
+                               {"preprocess", preprocessToJson(s.preprocess)}, {"forest", forestToJson(s.forest)}});
+}
 
 void writePixelModel(const PixelModel& m, const std::string& path) {
   json content = contentToJson(m);
@@ -140,23 +214,9 @@ PixelModel readPixelModel(const std::string& path) {
   try {
     PixelModel m;
     m.classes = detail::classTableFromJson(detail::field(c, "classes", path), path);
-    m.spec = specFromJson(detail::field(c, "features", path), path);
-    const json& pp = detail::field(c, "preprocess", path);
-    m.preprocess.amplitudeFilter = detail::field(pp, "amplitudeFilter", path).get<bool>();
-    m.preprocess.minAmplitude = detail::numberField(pp, "minAmplitude", path);
-    m.preprocess.medianFilter = detail::field(pp, "medianFilter", path).get<bool>();
-    m.preprocess.medianSize = detail::intField(pp, "medianSize", path);
-    m.preprocess.jumpEdgeFilter = detail::field(pp, "jumpEdgeFilter", path).get<bool>();
-    m.preprocess.jumpEdgeAngleDeg = detail::numberField(pp, "jumpEdgeAngleDeg", path);
-    const json& fs = detail::field(c, "forest", path);
-    m.forestSettings.trees = detail::intField(fs, "trees", path);
-    m.forestSettings.maxDepth = detail::intField(fs, "maxDepth", path);
-    m.forestSettings.sampleFraction = detail::numberField(fs, "sampleFraction", path);
-    m.forestSettings.candidateFeatures = detail::intField(fs, "candidateFeatures", path);
-    m.forestSettings.thresholds = detail::intField(fs, "thresholds", path);
-    m.forestSettings.minSamplesLeaf = detail::intField(fs, "minSamplesLeaf", path);
-    m.forestSettings.balanceClasses = detail::field(fs, "balanceClasses", path).get<bool>();
-    m.forestSettings.seed = detail::field(fs, "seed", path).get<std::uint64_t>();
+    specFromJson(detail::field(c, "features", path), m.spec, path);
+    preprocessFromJson(detail::field(c, "preprocess", path), m.preprocess, path);
+    forestFromJson(detail::field(c, "forest", path), m.forestSettings, path);
     const json& p = detail::field(c, "provenance", path);
     m.provenance.createdUtc = detail::stringField(p, "created", path);
     m.provenance.software = detail::stringField(p, "software", path);

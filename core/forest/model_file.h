@@ -9,6 +9,17 @@
 
 namespace tof::forest {
 
+/// What training is told: features, preprocessing and forest. The settings file a user passes to
+/// `tofcli train --settings` has these three sections ("features", "preprocess", "forest") with
+/// the same fields as a model file; any section or field left out keeps its default.
+struct TrainingSettings {
+  features::FeatureSpec features = features::presetSpec("texture-depth-0.1");
+  PreprocessSettings preprocess;
+  ForestSettings forest;
+};
+TrainingSettings readTrainingSettings(const std::string& path);
+void writeTrainingSettings(const TrainingSettings& settings, const std::string& path);
+
 void writePixelModel(const PixelModel& model, const std::string& path);
 /// Throws FileNotFoundError, BadInputError (naming the file and what is wrong) or
 /// UnsupportedFormatError (another format, a newer version).

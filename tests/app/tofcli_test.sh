@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth info validate render demo calibrate depth-check forest-bench; do
+for sub in synth info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -42,6 +42,27 @@ check "calibrate failure keeps the old rig file" '[ "$(cat "$T/rig.json")" = kee
 check "depth-check on the true rig prints offsets" '"$CLI" synth -k checkerboard -n 4 -o "$T/b4" -q > /dev/null && "$CLI" depth-check "$T/b4" -q --heatmap "$T/heat.png" -o "$T/rig-corrected.json" | grep -q "RMS" && test -s "$T/heat.png" && grep -q tof_depth_correction "$T/rig-corrected.json"'
 check "forest-bench runs and writes .npy" '"$CLI" forest-bench --rows 2000 --test-rows 500 --cols 12 --repeats 1 --out "$T/fb" | grep -q "held-out accuracy" && test -s "$T/fb/train_x.npy"'
 check "calibrate needs a recording or --images" '! "$CLI" calibrate -o "$T/x.json" 2> /dev/null'
+
+# The per-pixel forest from the command line (synthetic object-mix frames with ground truth).
+"$CLI" synth -k object-mix -n 6 -s 9 -o "$T/mix" -q > /dev/null
+check "train writes a model and reports held-out accuracy" '"$CLI" train "$T/mix" --frames 0-3 --holdout-every 4 --pool 200 --candidates 100 --trees 3 -q -o "$T/m.tofforest" > "$T/train.txt" && grep -q "held out (1 frames)" "$T/train.txt" && grep -q "w/o background" "$T/train.txt" && test -s "$T/m.tofforest"'
+check "predict writes indexed label PNGs, posteriors and entropy" '"$CLI" predict "$T/m.tofforest" "$T/mix" --frames 4-5 -q -o "$T/pred" > /dev/null && file "$T/pred/labels/000005.png" | grep -q "colormap" && head -c 80 "$T/pred/posteriors/000004.npy" | grep -q "(144, 176, " && test -s "$T/pred/entropy/000004.npy" && grep -q background "$T/pred/classes.json"'
+"$CLI" predict "$T/m.tofforest" "$T/mix" --frames 4 -q -o "$T/pred" > /dev/null 2> "$T/err.txt"; rc=$?
+check "predict does not overwrite silently" '[ $rc -eq 1 ] && grep -q -- "--overwrite" "$T/err.txt"'
+check "evaluate prints the accuracy table and writes JSON and CSV" '"$CLI" evaluate "$T/m.tofforest" "$T/mix" --frames 4-5 -q --json "$T/ev.json" --csv "$T/ev.csv" | grep -q "confusion" && grep -q globalAccuracyNoBackground "$T/ev.json" && head -1 "$T/ev.csv" | grep -q "truth"'
+check "features dumps a matrix with its labels" '"$CLI" features "$T/mix" --frames 0 --pool 30 -q -o "$T/feat" | grep -q "x 30 node functions" && head -c 80 "$T/feat/features.npy" | grep -q ", 30)" && test -s "$T/feat/labels.npy" && grep -q columns "$T/feat/columns.json"'
+"$CLI" train "$T/mix" --depth 0 -q -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
+check "train refuses depth 0 before any work, writes nothing" '[ $rc -eq 1 ] && grep -q "depth" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
+"$CLI" train "$T/mix" --fraction 1.5 -q -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
+check "train refuses a fraction over 1" '[ $rc -eq 1 ] && grep -q "fraction" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
+"$CLI" train "$T/mix" -q -o "$T/no/such/dir/m.tofforest" 2> "$T/err.txt"; rc=$?
+check "train checks the output folder first" '[ $rc -eq 1 ] && grep -q "does not exist" "$T/err.txt"'
+head -c 3000 "$T/m.tofforest" > "$T/cut.tofforest"
+"$CLI" predict "$T/cut.tofforest" "$T/mix" -q -o "$T/p2" 2> "$T/err.txt"; rc=$?
+check "a truncated model is refused by name" '[ $rc -eq 1 ] && grep -q "cut.tofforest" "$T/err.txt" && [ ! -e "$T/p2" ]'
+echo '{"forest": {"trees": "five"}}' > "$T/settings.json"
+"$CLI" train "$T/mix" --settings "$T/settings.json" -q -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
+check "a bad settings file names the field" '[ $rc -eq 1 ] && grep -q "trees" "$T/err.txt" && grep -q "settings.json" "$T/err.txt"'
 
 head -c 100 "$T/a/colour0/000001.png" > "$T/trunc" && mv "$T/trunc" "$T/a/colour0/000001.png"
 "$CLI" validate -q "$T/a" > "$T/out.txt"; rc=$?

@@ -1,0 +1,344 @@
+// tofcli train / predict / evaluate / features: the per-pixel forest of the first seed on
+// recordings and projects, without the GUI.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/tofcli/cli_common.h"
+#include "core/error/errors.h"
+#include "core/evaluation/metrics.h"
+#include "core/features/recording_features.h"
+#include "core/forest/model_file.h"
+#include "core/io/atomic_file.h"
+#include "core/io/indexed_png.h"
+#include "core/io/npy.h"
+
+namespace tofcli {
+namespace {
+
+namespace fs = std::filesystem;
+using tof::forest::TrainingSettings;
+
+/// Training settings: a preset or a settings file, then any flag given on top.
+struct SettingsOptions {
+  std::string preset = "texture-depth-0.1", settingsFile, neighbourhood;
+  int trees = -1, depth = -1, candidates = -1, thresholds = -1, minLeaf = -1, pool = -1, subsampling = -1;
+  double fraction = -1;
+  long long seed = -1;
+  bool noBalance = false;
+
+  void add(CLI::App* cmd) {
+    std::string presets;
+    for (const auto& n : tof::features::presetNames()) presets += (presets.empty() ? "" : ", ") + n;
+    cmd->add_option("--features", preset, "Feature preset: " + presets)->capture_default_str();
+    cmd->add_option("--settings", settingsFile, "Training settings JSON (sections features, preprocess, forest; overrides --features)");
+    cmd->add_option("--trees", trees, "Trees (default 5)");
+    cmd->add_option("--depth", depth, "Maximum depth (default 10)");
+    cmd->add_option("--fraction", fraction, "Fraction of training pixels per tree (default 0.25)");
+    cmd->add_option("--candidates", candidates, "Node functions tried per node (default 400)");
+    cmd->add_option("--thresholds", thresholds, "Thresholds tried per node function (default 5)");
+    cmd->add_option("--min-leaf", minLeaf, "Minimum pixels per leaf (default 1)");
+    cmd->add_option("--pool", pool, "Random node functions drawn for the trees to choose from (default 2000)");
+    cmd->add_option("--subsampling", subsampling, "Classify every n-th pixel in both directions (default 2)");
+    cmd->add_option("--neighbourhood", neighbourhood, "Surface neighbourhood: exact (sphere) or integral-image (fast)");
+    cmd->add_option("--seed", seed, "Seed of the pool and the forest (default 1)");
+    cmd->add_flag("--no-balance", noBalance, "Do not weight pixels by inverse class frequency");
+  }
+
+  TrainingSettings resolve() const {
+    TrainingSettings s;
+    if (!settingsFile.empty()) {
+      s = tof::forest::readTrainingSettings(settingsFile);
+    } else {
+      s.features = tof::features::presetSpec(preset);
+    }
+    if (trees >= 0) s.forest.trees = trees;
+    if (depth >= 0) s.forest.maxDepth = depth;
+    if (fraction >= 0) s.forest.sampleFraction = fraction;
+    if (candidates >= 0) s.forest.candidateFeatures = candidates;
+    if (thresholds >= 0) s.forest.thresholds = thresholds;
+    if (minLeaf >= 0) s.forest.minSamplesLeaf = minLeaf;
+    if (pool >= 0) s.features.poolSize = pool;
+    if (subsampling >= 0) s.features.subsampling = subsampling;
+    if (seed >= 0) s.forest.seed = s.features.seed = static_cast<std::uint64_t>(seed);
+    if (noBalance) s.forest.balanceClasses = false;
+    if (!neighbourhood.empty()) {
+      if (neighbourhood == "exact") s.features.surface.neighbourhood = tof::Neighbourhood::Exact;
+      else if (neighbourhood == "integral-image") s.features.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
+      else throw tof::InvalidArgumentError("--neighbourhood is exact or integral-image, not '" + neighbourhood + "'");
+    }
+    s.features.validate();
+    s.preprocess.validate();
+    s.forest.validate();
+    return s;
+  }
+};
+
+/// Fails early (before any work) if `path` cannot be created: its folder must exist and be writable.
+void checkWritable(const std::string& path) {
+  const fs::path parent = fs::absolute(path).parent_path();
+  if (!fs::is_directory(parent)) throw tof::WriteError(path, "its folder " + parent.string() + " does not exist");
+  if (::access(parent.c_str(), W_OK) != 0) throw tof::WriteError(path, "its folder " + parent.string() + " is not writable");
+}
+
+tof::features::LabelledFrames loadAll(const std::vector<std::string>& inputs, const std::vector<int>& frames,
+                                      const tof::features::FeatureSpec& spec, const tof::PreprocessSettings& pre,
+                                      const tof::JobControl& job) {
+  tof::features::LabelledFrames all;
+  for (const auto& in : inputs) tof::features::appendLabelled(all, tof::features::prepareLabelled(in, frames, spec, pre, job));
+  return all;
+}
+
+tof::evaluation::ConfusionMatrix evaluateOn(const tof::forest::PixelModel& model, const tof::features::LabelledFrames& data) {
+  tof::evaluation::ConfusionMatrix cm(model.classes);
+  for (size_t i = 0; i < data.features.size(); ++i)
+    cm.add(data.labels[i], tof::forest::predictFrame(model, data.features[i]).label);
+  return cm;
+}
+
+void registerTrain(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out, frames;
+    SettingsOptions settings;
+    int holdoutEvery = 0, threads = 0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a per-pixel forest on labelled recordings or projects");
+  cmd->footer(
+      "Inputs are recording folders (trained on their ground truth) or project folders (on the painted labels).\n"
+      "The model file holds the forest, the feature and preprocessing settings, the classes and provenance;\n"
+      "`tofcli predict` needs only it and a recording. Nothing is written if training fails or is cancelled.\n"
+      "Example: tofcli train views/ --features texture-depth-0.1 --holdout-every 4 -o views.tofforest");
+  cmd->add_option("inputs", o->inputs, "Recording or project folders")->required();
+  cmd->add_option("-o,--out", o->out, "Model file to write")->required();
+  cmd->add_option("--frames", o->frames, "Frames to use from each input, e.g. 0-99,120 (default: all)");
+  cmd->add_option("--holdout-every", o->holdoutEvery, "Hold out every n-th frame and report accuracy on it (0: none)")
+      ->check(CLI::Range(0, 100000));
+  o->settings.add(cmd);
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    const TrainingSettings s = o->settings.resolve();
+    checkWritable(o->out);
+    tof::JobControl job;
+    job.progress = stderrProgress(o->quiet);
+    const auto start = std::chrono::steady_clock::now();
+    tof::features::LabelledFrames data = loadAll(o->inputs, parseFrameList(o->frames), s.features, s.preprocess, job);
+    tof::features::LabelledFrames held;
+    if (o->holdoutEvery > 0) {
+      tof::features::LabelledFrames kept;
+      kept.classes = held.classes = data.classes;
+      kept.sources = data.sources;
+      for (size_t i = 0; i < data.features.size(); ++i) {
+        auto& dst = (static_cast<int>(i) % o->holdoutEvery == o->holdoutEvery - 1) ? held : kept;
+        dst.features.push_back(std::move(data.features[i]));
+        dst.labels.push_back(std::move(data.labels[i]));
+      }
+      if (kept.features.empty()) throw tof::InvalidArgumentError("--holdout-every leaves no frame to train on");
+      data = std::move(kept);
+    }
+    const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    tof::forest::PixelModel model =
+        tof::forest::trainPixelModel(data.features, data.labels, data.classes, s.features, s.preprocess, s.forest, job);
+    model.provenance.software = "tofworkbench 0.1.0 (tofcli train)";
+    model.provenance.sources = data.sources;
+    model.provenance.trainingSeconds += prepared;
+    std::printf("trained %d trees on %ld pixels of %d frames, %d classes, %zu node functions used, %.1f s\n", s.forest.trees,
+                model.provenance.trainingPixels, model.provenance.trainingFrames, model.classCount(), model.functions.size(),
+                model.provenance.trainingSeconds);
+    if (!held.features.empty()) {
+      const auto cm = evaluateOn(model, held);
+      const auto m = tof::evaluation::computeMetrics(cm);
+      model.provenance.heldOut = {{"frames", static_cast<double>(held.features.size())},
+                                  {"globalAccuracy", m.globalAccuracy},
+                                  {"averageAccuracy", m.averageAccuracy},
+                                  {"globalAccuracyNoBackground", m.globalAccuracyNoBackground},
+                                  {"averageAccuracyNoBackground", m.averageAccuracyNoBackground},
+                                  {"meanIou", m.meanIou}};
+      std::printf("held out (%zu frames):\n%s", held.features.size(), tof::evaluation::formatMetrics(cm, m).c_str());
+    }
+    tof::forest::writePixelModel(model, o->out);
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+void registerPredict(CLI::App& app) {
+  struct Options {
+    std::string model, recording, out, frames;
+    bool noPosteriors = false, overwrite = false, quiet = false;
+    int threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("predict", "Segment a recording with a trained model");
+  cmd->footer(
+      "Writes, per frame NNNNNN: labels/NNNNNN.png (indexed PNG: pixel value = class id, palette = class colours),\n"
+      "posteriors/NNNNNN.npy (float32 H x W x C, channel order in classes.json) and entropy/NNNNNN.npy (float32\n"
+      "H x W, bits; NaN where depth is invalid). The output folder appears only when every frame is done.");
+  cmd->add_option("model", o->model, "Model file from tofcli train")->required()->check(CLI::ExistingFile);
+  cmd->add_option("recording", o->recording, "Recording folder")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder")->required();
+  cmd->add_option("--frames", o->frames, "Frames, e.g. 0-9 (default: all)");
+  cmd->add_flag("--no-posteriors", o->noPosteriors, "Write labels and entropy only");
+  cmd->add_flag("--overwrite", o->overwrite, "Replace an existing output folder");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    const tof::forest::PixelModel model = tof::forest::readPixelModel(o->model);
+    if (fs::exists(o->out) && !o->overwrite) throw tof::WriteError(o->out, "exists; pass --overwrite to replace it");
+    checkWritable(fs::absolute(o->out).string());
+    const tof::RecordingReader reader(o->recording);
+    tof::JobControl job;
+    job.progress = stderrProgress(o->quiet);
+    std::vector<int> frames = parseFrameList(o->frames);
+    if (frames.empty())
+      for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(i);
+    const fs::path out = fs::absolute(o->out);
+    const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".partial");
+    fs::remove_all(staging);
+    try {
+      for (const char* sub : {"labels", "posteriors", "entropy"}) fs::create_directories(staging / sub);
+      const std::vector<tof::Rgb> palette = tof::paletteOf(model.classes);
+      double seconds = 0;
+      for (size_t k = 0; k < frames.size(); ++k) {
+        job.checkCancelled();
+        const tof::features::PreparedFrames p = tof::features::prepareRecording(reader, {frames[k]}, model.spec, model.preprocess);
+        const auto t0 = std::chrono::steady_clock::now();
+        const tof::forest::PixelPrediction pred = tof::forest::predictFrame(model, p.features[0]);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        char name[32];
+        std::snprintf(name, sizeof name, "%06d", frames[k]);
+        tof::writeIndexedPng((staging / "labels" / (std::string(name) + ".png")).string(), pred.label, palette);
+        if (!o->noPosteriors) tof::writeNpy((staging / "posteriors" / (std::string(name) + ".npy")).string(), pred.posterior);
+        tof::writeNpy((staging / "entropy" / (std::string(name) + ".npy")).string(), pred.entropy);
+        job.report(static_cast<long>(k + 1), static_cast<long>(frames.size()), "predicting frame " + std::string(name));
+      }
+      nlohmann::json classes = nlohmann::json::array();
+      for (const tof::ClassInfo& c : model.classes.classes())
+        classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
+      tof::writeFileAtomic((staging / "classes.json").string(),
+                           nlohmann::json({{"posteriorChannels", classes}, {"model", o->model}, {"recording", o->recording},
+                                           {"frames", frames}})
+                                   .dump(2) +
+                               "\n");
+      if (fs::exists(out)) fs::remove_all(out);
+      fs::rename(staging, out);
+      std::printf("segmented %zu frames into %s (forest %.1f ms per frame)\n", frames.size(), o->out.c_str(),
+                  1000 * seconds / static_cast<double>(frames.size()));
+    } catch (...) {
+      std::error_code ec;
+      fs::remove_all(staging, ec);
+      throw;
+    }
+  });
+}
+
+void registerEvaluate(CLI::App& app) {
+  struct Options {
+    std::string model, frames, json, csv;
+    std::vector<std::string> inputs;
+    int threads = 0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "Accuracy of a model on labelled recordings or projects");
+  cmd->footer("Prints global and class-average accuracy with and without background, per-class accuracy and IoU,\n"
+              "and the confusion matrix, over every labelled pixel with valid depth.");
+  cmd->add_option("model", o->model, "Model file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("inputs", o->inputs, "Recording (ground truth) or project (painted labels) folders")->required();
+  cmd->add_option("--frames", o->frames, "Frames, e.g. 0-9 (default: all)");
+  cmd->add_option("--json", o->json, "Also write the figures as JSON");
+  cmd->add_option("--csv", o->csv, "Also write the confusion matrix as CSV");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    const tof::forest::PixelModel model = tof::forest::readPixelModel(o->model);
+    for (const auto& p : {o->json, o->csv})
+      if (!p.empty()) checkWritable(p);
+    tof::JobControl job;
+    job.progress = stderrProgress(o->quiet);
+    const auto data = loadAll(o->inputs, parseFrameList(o->frames), model.spec, model.preprocess, job);
+    const auto cm = evaluateOn(model, data);
+    const auto m = tof::evaluation::computeMetrics(cm);
+    std::printf("%zu frames\n%s", data.features.size(), tof::evaluation::formatMetrics(cm, m).c_str());
+    if (!o->json.empty()) tof::evaluation::writeMetricsJson(o->json, cm, m);
+    if (!o->csv.empty()) tof::evaluation::writeConfusionCsv(o->csv, cm);
+  });
+}
+
+void registerFeatures(CLI::App& app) {
+  struct Options {
+    std::string recording, out, frames;
+    SettingsOptions settings;
+    bool allPixels = false, quiet = false;
+    int threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("features", "Dump the per-pixel feature matrix of frames as .npy for outside tools");
+  cmd->footer(
+      "Writes features.npy (float32, one row per pixel of the subsampling grid, one column per node function of\n"
+      "the pool; NaN where a query falls off the data), labels.npy (int32 class ids, 0 unlabelled), frame.npy,\n"
+      "x.npy, y.npy (int32, where each row comes from) and columns.json (what each column computes).");
+  cmd->add_option("recording", o->recording, "Recording folder")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder (created)")->required();
+  cmd->add_option("--frames", o->frames, "Frames, e.g. 0-9 (default: all)");
+  cmd->add_flag("--all-pixels", o->allPixels, "Every grid pixel with valid depth, not only labelled ones");
+  o->settings.add(cmd);
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    const TrainingSettings s = o->settings.resolve();
+    const tof::RecordingReader reader(o->recording);
+    tof::JobControl job;
+    job.progress = stderrProgress(o->quiet);
+    const auto p = tof::features::prepareRecording(reader, parseFrameList(o->frames), s.features, s.preprocess, job);
+    std::vector<cv::Mat> labels = p.groundTruth;
+    for (auto& l : labels)
+      if (l.empty()) l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+    const tof::features::PixelSet pixels =
+        tof::features::gridPixels(p.features, s.features.subsampling, o->allPixels ? nullptr : &labels);
+    if (pixels.size() == 0)
+      throw tof::InvalidArgumentError("no " + std::string(o->allPixels ? "valid" : "labelled") +
+                                      " pixel in the chosen frames (use --all-pixels for unlabelled recordings)");
+    const auto pool = tof::features::drawPool(s.features);
+    const cv::Mat m = tof::features::featureMatrix(pool, p.features, pixels, job);
+    fs::create_directories(o->out);
+    std::vector<std::int32_t> lab, frame, xs, ys;
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      lab.push_back(labels[static_cast<size_t>(pixels.frame[i])].at<std::uint16_t>(pixels.y[i], pixels.x[i]));
+      frame.push_back(p.index[static_cast<size_t>(pixels.frame[i])]);
+      xs.push_back(pixels.x[i]);
+      ys.push_back(pixels.y[i]);
+    }
+    const fs::path out(o->out);
+    tof::writeNpy((out / "features.npy").string(), m);
+    tof::writeNpy((out / "labels.npy").string(), lab);
+    tof::writeNpy((out / "frame.npy").string(), frame);
+    tof::writeNpy((out / "x.npy").string(), xs);
+    tof::writeNpy((out / "y.npy").string(), ys);
+    nlohmann::json cols = nlohmann::json::array();
+    for (const auto& f : pool) cols.push_back(tof::features::describe(f));
+    tof::writeFileAtomic((out / "columns.json").string(),
+                         nlohmann::json({{"features", s.features.describe()}, {"columns", cols}}).dump(1) + "\n");
+    std::printf("%d pixels x %d node functions (%s) -> %s\n", m.rows, m.cols, s.features.describe().c_str(), o->out.c_str());
+  });
+}
+
+}  // namespace
+
+void registerForestCommands(CLI::App& app) {
+  registerTrain(app);
+  registerPredict(app);
+  registerEvaluate(app);
+  registerFeatures(app);
+}
+
+}  // namespace tofcli

@@ -1,0 +1,116 @@
+#include "core/features/recording_features.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <numeric>
+#include <string>
+
+#include "core/error/errors.h"
+#include "core/project/project.h"
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+
+namespace tof::features {
+
+PreparedFrames prepareRecording(const RecordingReader& reader, const std::vector<int>& frames, const FeatureSpec& spec,
+                                const PreprocessSettings& preprocess, const JobControl& job) {
+  spec.validate();
+  preprocess.validate();
+  PreparedFrames out;
+  out.index = frames;
+  if (out.index.empty()) {
+    out.index.resize(static_cast<size_t>(reader.frameCount()));
+    std::iota(out.index.begin(), out.index.end(), 0);
+  }
+  for (int i : out.index)
+    if (i < 0 || i >= reader.frameCount())
+      throw InvalidArgumentError("frame " + std::to_string(i) + " is outside " + reader.folder() + " (" +
+                                 std::to_string(reader.frameCount()) + " frames)");
+  const size_t n = out.index.size();
+  out.features.resize(n);
+  out.groundTruth.resize(n);
+  std::atomic<long> done{0};
+  tbb::parallel_for(size_t(0), n, [&](size_t k) {
+    job.checkCancelled();
+    const Frame f = reader.readFrame(out.index[k]);
+    if (countValidDepth(f.depth) == 0)
+      throw InvalidArgumentError("frame " + std::to_string(out.index[k]) + " of " + reader.folder() + " has no valid depth");
+    out.features[k] = prepareFrame(f, reader.rig(), spec, preprocess, job);
+    out.groundTruth[k] = f.groundTruth;
+    job.report(++done, static_cast<long>(n), "preparing frames");
+  });
+  return out;
+}
+
+std::string describeFrames(const std::vector<int>& frames) {
+  std::string s;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    s += (s.empty() ? "" : ",") + std::to_string(frames[i]) + (j > i ? "-" + std::to_string(frames[j]) : "");
+    i = j + 1;
+  }
+  return s;
+}
+
+LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>& frames, const FeatureSpec& spec,
+                               const PreprocessSettings& preprocess, const JobControl& job) {
+  LabelledFrames out;
+  if (std::filesystem::exists(projectManifestPath(input))) {
+    const Project project = loadProject(input);
+    out.classes = project.classes;
+    for (const ProjectRecording& r : project.recordings) {
+      const RecordingReader reader(project.recordingPath(r));
+      std::vector<int> chosen, candidates = frames;
+      if (candidates.empty())
+        for (int i = 0; i < reader.frameCount(); ++i) candidates.push_back(i);
+      std::vector<cv::Mat> labels;
+      for (int i : candidates) {
+        if (i < 0 || i >= reader.frameCount()) continue;
+        cv::Mat l = loadLabels(project, r.id, i, reader.rig().tof.width(), reader.rig().tof.height());
+        if (cv::countNonZero(l) == 0) continue;
+        chosen.push_back(i);
+        labels.push_back(l);
+      }
+      if (chosen.empty()) continue;
+      PreparedFrames p = prepareRecording(reader, chosen, spec, preprocess, job);
+      for (auto& f : p.features) out.features.push_back(std::move(f));
+      for (auto& l : labels) out.labels.push_back(std::move(l));
+      out.sources.push_back(reader.folder() + " frames " + describeFrames(chosen) + " (painted labels)");
+    }
+    if (out.features.empty())
+      throw InvalidArgumentError("project " + input + " has no painted labels" +
+                                 (frames.empty() ? std::string() : " in frames " + describeFrames(frames)));
+    return out;
+  }
+  const RecordingReader reader(input);
+  PreparedFrames p = prepareRecording(reader, frames, spec, preprocess, job);
+  for (size_t k = 0; k < p.index.size(); ++k)
+    if (p.groundTruth[k].empty())
+      throw InvalidArgumentError("frame " + std::to_string(p.index[k]) + " of " + input +
+                                 " has no ground truth; paint labels in a project to train on it");
+  out.features = std::move(p.features);
+  out.labels = std::move(p.groundTruth);
+  out.classes = reader.info().classes;
+  out.sources.push_back(reader.folder() + " frames " + describeFrames(p.index) + " (ground truth)");
+  return out;
+}
+
+void appendLabelled(LabelledFrames& all, LabelledFrames&& more) {
+  for (const ClassInfo& c : more.classes.classes()) {
+    const ClassInfo* have = all.classes.find(c.id);
+    if (!have) {
+      all.classes.add(c);
+    } else if (have->name != c.name) {
+      throw InvalidArgumentError("class " + std::to_string(c.id) + " is '" + have->name + "' in one input and '" + c.name +
+                                 "' in another; the inputs must share one class table");
+    }
+  }
+  for (auto& f : more.features) all.features.push_back(std::move(f));
+  for (auto& l : more.labels) all.labels.push_back(std::move(l));
+  for (auto& s : more.sources) all.sources.push_back(std::move(s));
+}
+
+}  // namespace tof::features
