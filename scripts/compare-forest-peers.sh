@@ -20,12 +20,13 @@ d = sys.argv[1]
 X, y = np.load(d + "/train_x.npy"), np.load(d + "/train_y.npy")
 Xt, yt = np.load(d + "/test_x.npy"), np.load(d + "/test_y.npy")
 best_fit = best_pred = 1e9
+accs = []
 for r in range(3):
     rf = RandomForestClassifier(n_estimators=5, max_depth=10, max_samples=0.25, bootstrap=True,
                                 max_features="sqrt", n_jobs=2, random_state=r)
     t0 = time.perf_counter(); rf.fit(X, y); best_fit = min(best_fit, time.perf_counter() - t0)
     t0 = time.perf_counter(); p = rf.predict(Xt); best_pred = min(best_pred, time.perf_counter() - t0)
-    acc = float((p == yt).mean())
-print("scikit-learn   train %.3f s  predict %.1f ms (%.3f us/row)  held-out accuracy %.4f"
-      % (best_fit, 1000 * best_pred, 1e6 * best_pred / len(yt), acc))
+    accs.append(float((p == yt).mean()))
+print("scikit-learn   train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f"
+      % (best_fit, 1000 * best_pred, 1e6 * best_pred / len(yt), sum(accs) / len(accs)))
 PY

@@ -47,6 +47,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 void registerForestBench(CLI::App& app) {
   struct Options {
     int rows = 200000, testRows = 40000, cols = 100, classes = 8, threads = 2, repeats = 3;
+    bool noOpenCv = false;
     std::string out;
     tof::forest::ForestSettings forest;
   };
@@ -65,6 +66,8 @@ void registerForestBench(CLI::App& app) {
   cmd->add_option("--candidates", o->forest.candidateFeatures, "Candidate columns per node")->capture_default_str();
   cmd->add_option("--thresholds", o->forest.thresholds, "Thresholds per candidate")->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Runs to take the best of")->check(CLI::Range(1, 50))->capture_default_str();
+  cmd->add_option("--seed", o->forest.seed, "Forest seed")->capture_default_str();
+  cmd->add_flag("--no-opencv", o->noOpenCv, "Skip OpenCV RTrees (time only this engine)");
   cmd->add_option("--out", o->out, "Folder for the .npy files");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
@@ -77,22 +80,27 @@ void registerForestBench(CLI::App& app) {
       tof::writeNpy(o->out + "/test_x.npy", test.features);
       tof::writeNpy(o->out + "/test_y.npy", std::vector<std::int32_t>(test.labels.begin(), test.labels.end()));
     }
+    // Best time of the repeats; accuracy is the mean over them, each with its own seed (one
+    // forest of 5 trees varies by a few points from seed to seed).
     double bestTrain = 1e9, bestPredict = 1e9, acc = 0;
     for (int r = 0; r < o->repeats; ++r) {
+      tof::forest::ForestSettings settings = o->forest;
+      settings.seed = o->forest.seed + static_cast<std::uint64_t>(r);
       auto t0 = std::chrono::steady_clock::now();
-      const auto f = tof::forest::RandomForest::train(train, o->forest);
+      const auto f = tof::forest::RandomForest::train(train, settings);
       bestTrain = std::min(bestTrain, seconds(t0));
       t0 = std::chrono::steady_clock::now();
       const auto p = f.classify(test.features);
       bestPredict = std::min(bestPredict, seconds(t0));
-      acc = tof::forest::accuracy(p, test.labels);
+      acc += tof::forest::accuracy(p, test.labels) / o->repeats;
     }
     std::printf("data: %d x %d float32, %d classes, %d held out; %d trees, depth %d, %.0f %% per tree, %d threads\n", o->rows,
                 o->cols, o->classes, o->testRows, o->forest.trees, o->forest.maxDepth, 100 * o->forest.sampleFraction, o->threads);
-    std::printf("tof forest     train %.3f s  predict %.1f ms (%.3f us/row)  held-out accuracy %.4f\n", bestTrain,
+    std::printf("tof forest     train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f\n", bestTrain,
                 1000 * bestPredict, 1e6 * bestPredict / o->testRows, acc);
+    if (o->noOpenCv) return;
     // OpenCV's RTrees: same trees and depth, same candidate count; it always bootstraps all rows.
-    double cvTrain = 1e9, cvPredict = 1e9, cvAcc = 0;
+    double cvTrain = 1e9, cvPredict = 1e9, cvAcc = 0;  // RTrees is seeded by OpenCV's global RNG, which advances
     for (int r = 0; r < o->repeats; ++r) {
       auto rt = cv::ml::RTrees::create();
       rt->setMaxDepth(o->forest.maxDepth);
@@ -108,9 +116,9 @@ void registerForestBench(CLI::App& app) {
       cvPredict = std::min(cvPredict, seconds(t0));
       int right = 0;
       for (int i = 0; i < out.rows; ++i) right += static_cast<int>(std::lround(out.at<float>(i))) == test.labels[static_cast<size_t>(i)];
-      cvAcc = static_cast<double>(right) / out.rows;
+      cvAcc += static_cast<double>(right) / out.rows / o->repeats;
     }
-    std::printf("opencv rtrees  train %.3f s  predict %.1f ms (%.3f us/row)  held-out accuracy %.4f\n", cvTrain, 1000 * cvPredict,
+    std::printf("opencv rtrees  train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f\n", cvTrain, 1000 * cvPredict,
                 1e6 * cvPredict / o->testRows, cvAcc);
   });
 }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <numeric>
+#include <opencv2/core.hpp>
 #include <random>
 
 #include "core/error/errors.h"
@@ -27,6 +28,7 @@ double entropy(const std::vector<double>& h, double total) {
 
 struct Builder {
   const TabularData& data;
+  const cv::Mat& columns;  ///< the features transposed: one row per feature, so a node's values of one feature are close in memory
   const ForestSettings& s;
   const std::vector<double>& classWeight;
   const JobControl& job;
@@ -49,7 +51,8 @@ struct Builder {
     job.checkCancelled();
     tree.depth = std::max(tree.depth, depth);
     const int C = data.classes;
-    std::vector<double> hist(static_cast<size_t>(C), 0.0);
+    const auto Cs = static_cast<size_t>(C);
+    std::vector<double> hist(Cs, 0.0);
     double total = 0;
     for (int i = begin; i < end; ++i) {
       const int l = data.labels[static_cast<size_t>(idx[static_cast<size_t>(i)])];
@@ -60,6 +63,8 @@ struct Builder {
     const bool pure = std::count_if(hist.begin(), hist.end(), [](double v) { return v > 0; }) <= 1;
     if (depth >= s.maxDepth || pure || n < 2 * s.minSamplesLeaf) return makeLeaf(hist, total);
 
+    // idx[begin, end) is in storage order (sorted at the root, kept by the stable partition
+    // below), so the reads of each feature row run forwards through memory.
     const double parentEntropy = entropy(hist, total);
     const int cols = data.features.cols;
     std::vector<int> candidates(static_cast<size_t>(cols));
@@ -68,63 +73,95 @@ struct Builder {
     for (int k = 0; k < tries; ++k)  // partial Fisher-Yates: the first `tries` are a random subset
       std::swap(candidates[static_cast<size_t>(k)], candidates[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, cols - 1 - k)(rng))]);
 
+    // Per-node weights and labels in visiting order, read once for all candidates.
+    std::vector<int> label(static_cast<size_t>(n));
+    std::vector<float> value(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) label[static_cast<size_t>(i)] = data.labels[static_cast<size_t>(idx[static_cast<size_t>(begin + i)])];
+
     double bestGain = 1e-12;
     int bestFeature = -1;
     float bestThreshold = 0;
     std::vector<float> thresholds(static_cast<size_t>(s.thresholds));
-    std::vector<double> left(static_cast<size_t>(s.thresholds) * static_cast<size_t>(C));
-    std::vector<double> leftTotal(static_cast<size_t>(s.thresholds));
-    std::vector<int> leftCount(static_cast<size_t>(s.thresholds));
-    std::uniform_int_distribution<int> pick(begin, end - 1);
+    // bins[b]: examples with exactly b thresholds at or below their value (b = T also takes NaN,
+    // which goes right of every threshold); the left side of threshold k is bins 0..k.
+    std::vector<double> bins(static_cast<size_t>(s.thresholds + 1) * Cs);
+    std::vector<int> binCount(static_cast<size_t>(s.thresholds + 1));
+    std::vector<double> l(Cs), r(Cs);
+    std::uniform_int_distribution<int> pick(0, n - 1);
     for (int k = 0; k < tries; ++k) {
       const int f = candidates[static_cast<size_t>(k)];
+      const float* col = columns.ptr<float>(f);
+      for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
       // Thresholds: the feature's value at randomly chosen examples of this node.
-      for (auto& t : thresholds) t = data.features.at<float>(idx[static_cast<size_t>(pick(rng))], f);
-      std::fill(left.begin(), left.end(), 0.0);
-      std::fill(leftTotal.begin(), leftTotal.end(), 0.0);
-      std::fill(leftCount.begin(), leftCount.end(), 0);
-      for (int i = begin; i < end; ++i) {
-        const int row = idx[static_cast<size_t>(i)];
-        const float v = data.features.at<float>(row, f);
-        const int l = data.labels[static_cast<size_t>(row)];
-        const double w = classWeight[static_cast<size_t>(l)];
-        for (size_t t = 0; t < thresholds.size(); ++t)
-          if (v < thresholds[t]) {
-            left[t * static_cast<size_t>(C) + static_cast<size_t>(l)] += w;
-            leftTotal[t] += w;
-            ++leftCount[t];
-          }
+      for (auto& t : thresholds) t = value[static_cast<size_t>(pick(rng))];
+      // A threshold drawn from a missing (NaN) value would split nothing: keep the finite ones, sorted.
+      const int T = static_cast<int>(std::remove_if(thresholds.begin(), thresholds.end(), [](float t) { return t != t; }) -
+                                     thresholds.begin());
+      std::sort(thresholds.begin(), thresholds.begin() + T);
+      std::fill(bins.begin(), bins.end(), 0.0);
+      std::fill(binCount.begin(), binCount.end(), 0);
+      for (int i = 0; i < n; ++i) {
+        const float v = value[static_cast<size_t>(i)];
+        int b = 0;
+        for (int t = 0; t < T; ++t) b += !(v < thresholds[static_cast<size_t>(t)]);  // NaN: right of every threshold
+        const int lab = label[static_cast<size_t>(i)];
+        bins[static_cast<size_t>(b) * Cs + static_cast<size_t>(lab)] += classWeight[static_cast<size_t>(lab)];
+        ++binCount[static_cast<size_t>(b)];
       }
-      for (size_t t = 0; t < thresholds.size(); ++t) {
-        if (leftCount[t] < s.minSamplesLeaf || n - leftCount[t] < s.minSamplesLeaf) continue;
-        std::vector<double> l(left.begin() + static_cast<std::ptrdiff_t>(t * static_cast<size_t>(C)),
-                              left.begin() + static_cast<std::ptrdiff_t>((t + 1) * static_cast<size_t>(C)));
-        std::vector<double> r(static_cast<size_t>(C));
-        for (int c = 0; c < C; ++c) r[static_cast<size_t>(c)] = hist[static_cast<size_t>(c)] - l[static_cast<size_t>(c)];
-        const double wl = leftTotal[t], wr = total - wl;
+      std::fill(l.begin(), l.end(), 0.0);
+      double wl = 0;
+      int nl = 0;
+      for (int t = 0; t < T; ++t) {
+        for (size_t c = 0; c < Cs; ++c) {
+          l[c] += bins[static_cast<size_t>(t) * Cs + c];
+          wl += bins[static_cast<size_t>(t) * Cs + c];
+        }
+        nl += binCount[static_cast<size_t>(t)];
+        if (t + 1 < T && thresholds[static_cast<size_t>(t)] == thresholds[static_cast<size_t>(t + 1)]) continue;
+        if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
+        for (size_t c = 0; c < Cs; ++c) r[c] = hist[c] - l[c];
+        const double wr = total - wl;
         const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
         if (gain > bestGain) {
           bestGain = gain;
           bestFeature = f;
-          bestThreshold = thresholds[t];
+          bestThreshold = thresholds[static_cast<size_t>(t)];
         }
       }
     }
     if (bestFeature < 0) return makeLeaf(hist, total);
 
-    const auto mid = std::partition(idx.begin() + begin, idx.begin() + end, [&](int row) {
-      return data.features.at<float>(row, bestFeature) < bestThreshold;
-    });
+    const float* col = columns.ptr<float>(bestFeature);
+    const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, [&](int row) { return col[row] < bestThreshold; });
     const int split = static_cast<int>(mid - idx.begin());
     const int self = static_cast<int>(tree.nodes.size());
     tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1});
-    const int l = grow(begin, split, depth + 1);
-    const int r = grow(split, end, depth + 1);
-    tree.nodes[static_cast<size_t>(self)].left = l;
-    tree.nodes[static_cast<size_t>(self)].right = r;
+    const int left = grow(begin, split, depth + 1);
+    const int right = grow(split, end, depth + 1);
+    tree.nodes[static_cast<size_t>(self)].left = left;
+    tree.nodes[static_cast<size_t>(self)].right = right;
     return self;
   }
 };
+
+/// The features transposed (one row per feature), in blocks on all cores.
+cv::Mat transposeParallel(const cv::Mat& m) {
+  cv::Mat t(m.cols, m.rows, CV_32FC1);
+  constexpr int kBlock = 64;
+  tbb::parallel_for(tbb::blocked_range<int>(0, (m.rows + kBlock - 1) / kBlock), [&](const tbb::blocked_range<int>& r) {
+    for (int b = r.begin(); b != r.end(); ++b) {
+      const int r0 = b * kBlock, r1 = std::min(m.rows, r0 + kBlock);
+      for (int c0 = 0; c0 < m.cols; c0 += kBlock) {
+        const int c1 = std::min(m.cols, c0 + kBlock);
+        for (int i = r0; i < r1; ++i) {
+          const float* src = m.ptr<float>(i);
+          for (int j = c0; j < c1; ++j) t.ptr<float>(j)[i] = src[j];
+        }
+      }
+    }
+  });
+  return t;
+}
 
 }  // namespace
 
@@ -166,12 +203,13 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
   forest.classes_ = data.classes;
   forest.features_ = data.features.cols;
   forest.trees_.resize(static_cast<size_t>(s.trees));
+  const cv::Mat columns = transposeParallel(data.features);
   std::atomic<long> done{0};
   tbb::parallel_for(0, s.trees, [&](int t) {
     // One generator per tree, seeded from (seed, tree): the forest does not depend on which
     // thread grew which tree, so training is reproducible bit for bit.
     std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), static_cast<std::uint32_t>(t)};
-    Builder b{data, s, weight, job, std::mt19937_64(seq), {}, {}};
+    Builder b{data, columns, s, weight, job, std::mt19937_64(seq), {}, {}};
     const int n = data.features.rows;
     std::vector<int> all(static_cast<size_t>(n));
     std::iota(all.begin(), all.end(), 0);
@@ -179,31 +217,73 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
     for (int k = 0; k < take; ++k)
       std::swap(all[static_cast<size_t>(k)], all[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, n - 1 - k)(b.rng))]);
     b.idx.assign(all.begin(), all.begin() + take);
+    std::sort(b.idx.begin(), b.idx.end());
     b.grow(0, take, 0);
     forest.trees_[static_cast<size_t>(t)] = std::move(b.tree);
     const long finished = ++done;
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
   });
+  forest.flatten();
   return forest;
+}
+
+void RandomForest::flatten() {
+  flat_ = Flat{};
+  const float scale = 1.0f / static_cast<float>(trees_.size());
+  for (const Tree& t : trees_) {
+    const int base = static_cast<int>(flat_.feature.size());
+    flat_.treeStart.push_back(base);
+    flat_.treeDepth.push_back(t.depth);
+    for (size_t i = 0; i < t.nodes.size(); ++i) {
+      const Node& n = t.nodes[i];
+      const int self = base + static_cast<int>(i);
+      if (n.feature < 0) {
+        flat_.feature.push_back(0);
+        flat_.threshold.push_back(NAN);
+        flat_.child.push_back(self), flat_.child.push_back(self);
+        flat_.leafOffset.push_back(static_cast<int>(flat_.leafValues.size()));
+        for (float v : t.leaves[static_cast<size_t>(n.leaf)]) flat_.leafValues.push_back(scale * v);
+      } else {
+        flat_.feature.push_back(n.feature);
+        flat_.threshold.push_back(n.threshold);
+        flat_.child.push_back(base + n.left), flat_.child.push_back(base + n.right);
+        flat_.leafOffset.push_back(-1);
+      }
+    }
+  }
 }
 
 cv::Mat RandomForest::predict(const cv::Mat& features) const {
   if (features.type() != CV_32FC1 || features.cols != features_)
     throw InvalidArgumentError("prediction needs a CV_32FC1 matrix with " + std::to_string(features_) + " columns");
   cv::Mat post = cv::Mat::zeros(features.rows, classes_, CV_32FC1);
-  const float scale = 1.0f / static_cast<float>(trees_.size());
-  tbb::parallel_for(tbb::blocked_range<int>(0, features.rows, 256), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i != r.end(); ++i) {
-      const float* row = features.ptr<float>(i);
-      float* out = post.ptr<float>(i);
-      for (const Tree& t : trees_) {
-        int n = 0;
-        while (t.nodes[static_cast<size_t>(n)].feature >= 0) {
-          const Node& node = t.nodes[static_cast<size_t>(n)];
-          n = row[node.feature] < node.threshold ? node.left : node.right;
+  const Flat& f = flat_;
+  constexpr int kBatch = 64;  // independent traversals interleaved: their memory reads overlap
+  tbb::parallel_for(tbb::blocked_range<int>(0, features.rows, 1024), [&](const tbb::blocked_range<int>& r) {
+    int node[kBatch];
+    const float* rows[kBatch];
+    for (int b0 = r.begin(); b0 < r.end(); b0 += kBatch) {
+      const int nb = std::min(kBatch, r.end() - b0);
+      for (int k = 0; k < nb; ++k) rows[k] = features.ptr<float>(b0 + k);
+      // Rows are read at scattered columns; fetching the next batch's rows whole while this one
+      // is traversed hides the memory latency that otherwise dominates.
+      const int next = b0 + kBatch, nextEnd = std::min(r.end(), next + kBatch);
+      for (int i = next; i < nextEnd; ++i) {
+        const char* p = reinterpret_cast<const char*>(features.ptr<float>(i));
+        for (size_t off = 0; off < features.step[0]; off += 64) __builtin_prefetch(p + off);
+      }
+      for (size_t t = 0; t < f.treeStart.size(); ++t) {
+        for (int k = 0; k < nb; ++k) node[k] = f.treeStart[t];
+        for (int d = 0; d < f.treeDepth[t]; ++d)
+          for (int k = 0; k < nb; ++k) {
+            const int n = node[k];
+            node[k] = f.child[static_cast<size_t>(2 * n + !(rows[k][f.feature[static_cast<size_t>(n)]] < f.threshold[static_cast<size_t>(n)]))];
+          }
+        for (int k = 0; k < nb; ++k) {
+          const float* leaf = &f.leafValues[static_cast<size_t>(f.leafOffset[static_cast<size_t>(node[k])])];
+          float* out = post.ptr<float>(b0 + k);
+          for (int c = 0; c < classes_; ++c) out[c] += leaf[c];
         }
-        const auto& leaf = t.leaves[static_cast<size_t>(t.nodes[static_cast<size_t>(n)].leaf)];
-        for (int c = 0; c < classes_; ++c) out[c] += scale * leaf[static_cast<size_t>(c)];
       }
     }
   });
@@ -233,6 +313,7 @@ std::vector<int> RandomForest::compactFeatures() {
       n.feature = k;
     }
   features_ = static_cast<int>(original.size());
+  flatten();
   return original;
 }
 
@@ -263,6 +344,7 @@ RandomForest RandomForest::fromTrees(int classes, int features, std::vector<Tree
   f.classes_ = classes;
   f.features_ = features;
   f.trees_ = std::move(trees);
+  f.flatten();
   return f;
 }
 

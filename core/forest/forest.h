@@ -90,8 +90,20 @@ class RandomForest {
   static RandomForest fromTrees(int classes, int features, std::vector<Tree> trees);
 
  private:
+  /// All trees in flat arrays for batch prediction: leaves point to themselves with a NaN
+  /// threshold (never taken), so every example takes exactly `depth` branch-free steps.
+  struct Flat {
+    std::vector<int> treeStart, treeDepth;
+    std::vector<int> feature, child;  ///< child[2n] left, child[2n + 1] right
+    std::vector<float> threshold;
+    std::vector<int> leafOffset;      ///< into leafValues (already divided by the tree count)
+    std::vector<float> leafValues;
+  };
+  void flatten();
+
   int classes_ = 0, features_ = 0;
   std::vector<Tree> trees_;
+  Flat flat_;
 };
 
 /// A NaN feature value is never below a threshold: it always goes right, in training and in

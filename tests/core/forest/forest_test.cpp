@@ -152,5 +152,35 @@ TEST(Forest, CancellingStopsTraining) {
   EXPECT_THROW(RandomForest::train(d, ForestSettings{}, job), CancelledError);
 }
 
+TEST(Forest, MissingValuesGoRightAndNeverBecomeThresholds) {
+  // Column 0 is missing (NaN) for class 1 and a uniform value for class 0; column 1 is noise.
+  // Per-pixel features are NaN where a query falls off the data, so this case is the common one.
+  TabularData d;
+  d.classes = 2;
+  d.features.create(4000, 2, CV_32FC1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (int i = 0; i < d.features.rows; ++i) {
+    const int c = i % 2;
+    d.features.at<float>(i, 0) = c == 1 ? NAN : u(rng);
+    d.features.at<float>(i, 1) = u(rng);
+    d.labels.push_back(c);
+  }
+  ForestSettings s;
+  s.trees = 3;
+  s.maxDepth = 4;
+  s.candidateFeatures = 2;
+  const RandomForest f = RandomForest::train(d, s);
+  for (const Tree& t : f.trees())
+    for (const Node& n : t.nodes)
+      if (n.feature >= 0) {
+        EXPECT_TRUE(std::isfinite(n.threshold));
+      }
+  // Thresholds come from class-0 values, so each split peels off the class-0 values below it;
+  // the few above every drawn threshold stay with the NaNs (measured 0.981). If missing values
+  // went either way, accuracy would fall towards 0.5.
+  EXPECT_GT(accuracy(f.classify(d.features), d.labels), 0.95);
+}
+
 }  // namespace
 }  // namespace tof::forest
