@@ -19,6 +19,7 @@ add_library(tof_core STATIC
   geometry/point_cloud.cpp
   geometry/surface.cpp
   geometry/fpfh.cpp
+  geometry/pcl_reference.cpp
   preprocess/preprocess.cpp
   features/feature_spec.cpp
   features/frame_features.cpp

@@ -39,6 +39,7 @@ void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
 void registerForestBench(CLI::App& app);
-void registerForestCommands(CLI::App& app);  // train, predict, evaluate, features
+void registerForestCommands(CLI::App& app);
+void registerBench(CLI::App& app);  // train, predict, evaluate, features
 
 }  // namespace tofcli

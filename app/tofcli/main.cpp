@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   tofcli::registerDepthCheck(app);
   tofcli::registerForestBench(app);
   tofcli::registerForestCommands(app);
+  tofcli::registerBench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,7 +26,7 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   ff.surface = computeSurface(ff.points, rig.tof, spec.surface);
   if (spec.uses(FeatureKind::Fpfh)) {
     ff.fpfhStep = spec.subsampling;
-    ff.fpfh = computeFpfh(ff.points, ff.surface.normals, spec.fpfhRadius, ff.fpfhStep, job);
+    ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job);
   }
   if (spec.uses(FeatureKind::Texture) || spec.uses(FeatureKind::StandardTexture)) {
     const cv::Mat* image = nullptr;

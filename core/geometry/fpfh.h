@@ -1,8 +1,13 @@
 #pragma once
-// Fast Point Feature Histograms (Rusu et al.; the first seed, IV-C-4) of an organized cloud,
-// computed by PCL on a regular pixel grid (every `step`-th pixel in both directions).
+// Fast Point Feature Histograms (Rusu et al.; the first seed, IV-C-4) of an organized cloud on
+// a regular pixel grid (every `step`-th pixel in both directions). computeFpfh finds each
+// point's radius neighbours by an organized search (a window sized from depth, then the 3D
+// distance) and otherwise follows PCL's FPFHEstimation step for step (pair features, 11 bins
+// per angle, SPFH weighted by inverse squared distance, each third normalised to 100), so its
+// histograms match PCL's; computeFpfhPcl runs PCL itself (kd-tree search) as the reference.
 #include <opencv2/core/mat.hpp>
 
+#include "core/camera/camera_model.h"
 #include "core/task/progress.h"
 
 namespace tof {
@@ -12,6 +17,9 @@ constexpr int kFpfhBins = 33;  ///< 3 angular features x 11 bins, each group sum
 /// `points` CV_32FC3 and `normals` CV_32FC3 of one size (NaN where invalid). Returns a CV_32FC1
 /// matrix with one row per grid pixel (row-major over the grid of ceil(H/step) x ceil(W/step))
 /// and kFpfhBins columns, NaN rows where the pixel has no point or normal.
-cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
+/// `camera` sees `points` (it sizes the search window). All cores.
+cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int step,
+                    const JobControl& job = {});
+cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
 
 }  // namespace tof

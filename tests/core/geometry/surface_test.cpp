@@ -8,6 +8,8 @@
 
 #include "core/error/errors.h"
 #include "core/geometry/fpfh.h"
+#include "core/geometry/pcl_reference.h"
+#include "core/synth/generator.h"
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/surface.h"
 #include "core/preprocess/preprocess.h"
@@ -106,7 +108,7 @@ TEST(Fpfh, PlaneAndSphereHistogramsDiffer) {
   SurfaceSettings s;
   s.radius = 0.05;
   const SurfaceGeometry g = computeSurface(plane, cam, s);
-  const cv::Mat h = computeFpfh(plane, g.normals, 0.05, 2);
+  const cv::Mat h = computeFpfh(plane, g.normals, cam, 0.05, 2);
   ASSERT_EQ(h.cols, kFpfhBins);
   ASSERT_EQ(h.rows, ((cam.height() + 1) / 2) * ((cam.width() + 1) / 2));
   // On a plane every pair has the same angles: each 11-bin group is one spike summing to 100.
@@ -117,6 +119,47 @@ TEST(Fpfh, PlaneAndSphereHistogramsDiffer) {
     EXPECT_NEAR(sum, 100.0f, 0.5f);
     EXPECT_GT(peak, 90.0f);
   }
+}
+
+/// The ToF cloud of a synthetic tabletop frame (core/synth object-mix, seed 2, frame 0).
+cv::Mat tabletopCloud(CameraModel& cam) {
+  const Rig rig = synth::syntheticRig();
+  cam = rig.tof;
+  synth::Renderer renderer(rig);
+  synth::SynthSettings s;
+  s.seed = 2;
+  return backProject(synth::renderFrame(renderer, s, 0).depth, rig.tof);
+}
+
+TEST(Surface, ExactNeighbourhoodGivesPclsKdTreeNormalsOnARealisticFrame) {
+  CameraModel cam;
+  const cv::Mat points = tabletopCloud(cam);
+  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{});
+  const cv::Mat pcl = pclNormals(points, PclNormalMethod::KdTreeRadius, 0.07);
+  // Same sphere, same PCA: the same normals (float rounding only).
+  EXPECT_LT(medianNormalAngleDeg(g.normals, pcl), 0.01);
+  SurfaceSettings fast;
+  fast.neighbourhood = Neighbourhood::IntegralImage;
+  // The box window mixes surfaces at depth edges; away from them it agrees (measured 0.98 deg).
+  EXPECT_LT(medianNormalAngleDeg(g.normals, computeSurface(points, cam, fast).normals), 2.0);
+}
+
+TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
+  CameraModel cam;
+  const cv::Mat points = tabletopCloud(cam);
+  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{});
+  const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, 2), pcl = computeFpfhPcl(points, g.normals, 0.07, 2);
+  ASSERT_EQ(ours.size(), pcl.size());
+  double worst = 0;
+  int rows = 0;
+  for (int i = 0; i < ours.rows; ++i) {
+    ASSERT_EQ(std::isfinite(ours.at<float>(i, 0)), std::isfinite(pcl.at<float>(i, 0))) << i;
+    if (!std::isfinite(ours.at<float>(i, 0))) continue;
+    worst = std::max(worst, cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1));
+    ++rows;
+  }
+  EXPECT_GT(rows, 5000);
+  EXPECT_LT(worst, 0.5);  // of 300 (three histograms of 100): float rounding and points on the sphere's boundary
 }
 
 TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {

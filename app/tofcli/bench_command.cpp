@@ -1,0 +1,222 @@
+// tofcli bench: the per-pixel pipeline's speed, each figure beside its peer in the same run
+// (PCL's normal and FPFH estimators), on frames of the synthetic rig. Medians of --repeats.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <random>
+
+#include "app/tofcli/cli_common.h"
+#include "core/error/errors.h"
+#include "core/features/frame_features.h"
+#include "core/forest/pixel_forest.h"
+#include "core/geometry/fpfh.h"
+#include "core/geometry/pcl_reference.h"
+#include "core/geometry/point_cloud.h"
+#include "core/geometry/surface.h"
+#include "core/synth/generator.h"
+#include "core/synth/synthetic_rig.h"
+
+namespace tofcli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double medianMs(int repeats, const std::function<void()>& fn) {
+  std::vector<double> t;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    fn();
+    t.push_back(1000 * std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
+  return t[t.size() / 2];
+}
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// Every `step`-th pixel of an organized cloud and the camera that sees it.
+void subsample(const cv::Mat& points, const tof::CameraModel& cam, int step, cv::Mat& out, tof::CameraModel& outCam) {
+  out.create((points.rows + step - 1) / step, (points.cols + step - 1) / step, CV_32FC3);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) out.at<cv::Vec3f>(y, x) = points.at<cv::Vec3f>(y * step, x * step);
+  const auto& k = cam.intrinsics();
+  outCam = tof::CameraModel(cam.name(), out.cols, out.rows, {k.fx / step, k.fy / step, k.cx / step, k.cy / step}, cam.distortion());
+}
+
+std::vector<tof::Frame> renderFrames(const tof::Rig& rig, tof::synth::SceneKind kind, int n, std::uint64_t seed) {
+  tof::synth::Renderer renderer(rig);
+  tof::synth::SynthSettings s;
+  s.kind = kind;
+  s.seed = seed;
+  s.frames = n;
+  std::vector<tof::Frame> frames;
+  for (int i = 0; i < n; ++i) frames.push_back(tof::synth::renderFrame(renderer, s, i));
+  return frames;
+}
+
+std::vector<tof::features::FrameFeatures> prepareAll(const std::vector<tof::Frame>& frames, const tof::Rig& rig,
+                                                     const tof::features::FeatureSpec& spec) {
+  std::vector<tof::features::FrameFeatures> out;
+  for (const auto& f : frames) out.push_back(tof::features::prepareFrame(f, rig, spec, tof::PreprocessSettings{}));
+  return out;
+}
+
+std::vector<cv::Mat> truthOf(const std::vector<tof::Frame>& frames) {
+  std::vector<cv::Mat> out;
+  for (const auto& f : frames) out.push_back(f.groundTruth);
+  return out;
+}
+
+void benchGeometry(int repeats) {
+  const tof::Rig rig = tof::synth::syntheticRig();
+  const tof::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
+  const cv::Mat full = tof::backProject(frame.depth, rig.tof);
+  std::printf("\n== geometry per frame (object-mix frame, table at about 1 m), radius 0.07 m\n");
+  std::printf("%-10s %-42s %9s  %s\n", "cloud", "method", "ms", "median normal angle to exact");
+  for (int step : {1, 2}) {
+    cv::Mat pts;
+    tof::CameraModel cam;
+    subsample(full, rig.tof, step, pts, cam);
+    const std::string size = std::to_string(pts.cols) + "x" + std::to_string(pts.rows);
+    tof::SurfaceSettings exact, fast;
+    fast.neighbourhood = tof::Neighbourhood::IntegralImage;
+    tof::SurfaceGeometry ge, gf;
+    const double te = medianMs(repeats, [&] { ge = tof::computeSurface(pts, cam, exact); });
+    const double tf = medianMs(repeats, [&] { gf = tof::computeSurface(pts, cam, fast); });
+    cv::Mat nk, ni;
+    const double tk = medianMs(std::max(1, repeats / 2), [&] { nk = tof::pclNormals(pts, tof::PclNormalMethod::KdTreeRadius, 0.07); });
+    const double ti = medianMs(repeats, [&] { ni = tof::pclNormals(pts, tof::PclNormalMethod::IntegralImage, 0.07); });
+    std::printf("%-10s %-42s %9.2f  -\n", size.c_str(), "ours exact sphere: normals+curv+I1..I3+R", te);
+    std::printf("%-10s %-42s %9.2f  %.2f deg\n", size.c_str(), "ours integral image: normals+curv+I1..I3+R", tf,
+                tof::medianNormalAngleDeg(ge.normals, gf.normals));
+    std::printf("%-10s %-42s %9.2f  %.2f deg   (ours exact is %.1fx faster)\n", size.c_str(), "PCL NormalEstimationOMP kd-tree (normals)",
+                tk, tof::medianNormalAngleDeg(ge.normals, nk), tk / te);
+    std::printf("%-10s %-42s %9.2f  %.2f deg   (time ratio PCL / ours integral %.2f; PCL's gives normals only)\n", size.c_str(),
+                "PCL IntegralImageNormalEstimation (normals)", ti, tof::medianNormalAngleDeg(ge.normals, ni), ti / tf);
+  }
+  tof::SurfaceGeometry g = tof::computeSurface(full, rig.tof, {});
+  for (int step : {1, 2}) {
+    cv::Mat ours, pcl;
+    const double to = medianMs(repeats, [&] { ours = tof::computeFpfh(full, g.normals, rig.tof, 0.07, step); });
+    const double tp = medianMs(std::max(1, repeats / 2), [&] { pcl = tof::computeFpfhPcl(full, g.normals, 0.07, step); });
+    double diff = 0;
+    int rows = 0;
+    for (int i = 0; i < ours.rows; ++i)
+      if (std::isfinite(ours.at<float>(i, 0)) && std::isfinite(pcl.at<float>(i, 0))) diff += cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1), ++rows;
+    const std::string size = std::to_string((full.cols + step - 1) / step) + "x" + std::to_string((full.rows + step - 1) / step);
+    std::printf("%-10s %-42s %9.2f  (%.1fx faster than PCL; mean L1 difference %.3f of 300)\n", size.c_str(), "ours FPFH 0.07 m, organized search", to,
+                tp / to, rows ? diff / rows : 0.0);
+    std::printf("%-10s %-42s %9.2f\n", size.c_str(), "PCL FPFHEstimationOMP 0.07 m (kd-tree)", tp);
+  }
+}
+
+void benchPredict(int repeats) {
+  std::printf("\n== prediction per frame, the seed's forest (5 trees, depth 10, 400 candidates), subsampling 2\n");
+  for (bool large : {false, true}) {
+    tof::Rig rig = tof::synth::syntheticRig();
+    if (large) rig.tof = tof::CameraModel("tof-640", 640, 480, rig.colour[0].camera.intrinsics(), {});
+    const auto frames = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 4, 21);
+    tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+    spec.groups.pop_back();  // no FPFH: the whole-frame figure excludes it, as the issue asks
+    spec.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
+    const auto prepared = prepareAll(frames, rig, spec);
+    const std::vector<tof::features::FrameFeatures> train(prepared.begin(), prepared.begin() + 3);
+    const std::vector<cv::Mat> truth = truthOf(std::vector<tof::Frame>(frames.begin(), frames.begin() + 3));
+    const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+    const double forest = medianMs(repeats, [&] { tof::forest::predictFrame(model, prepared[3]); });
+    const double prep = medianMs(repeats, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::PreprocessSettings{}); });
+    const std::string size = std::to_string(rig.tof.width()) + "x" + std::to_string(rig.tof.height());
+    std::printf("%-8s forest on ready features %7.2f ms | preprocessing + geometry + Lab %7.2f ms | whole frame %7.2f ms\n",
+                size.c_str(), forest, prep, forest + prep);
+  }
+}
+
+void benchRetrain(int repeats) {
+  std::printf("\n== interactive retraining: labelled pixels of 3 frames -> new model (features of the frames cached)\n");
+  const tof::Rig rig = tof::synth::syntheticRig();
+  const auto frames = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 3, 31);
+  tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+  spec.subsampling = 1;
+  spec.poolSize = 2000;
+  const auto prepared = prepareAll(frames, rig, spec);
+  for (int n : {5000, 10000, 20000}) {
+    // A random n of the ground-truth pixels stand for the painted strokes.
+    std::vector<cv::Mat> labels;
+    std::mt19937 rng(static_cast<unsigned>(n));
+    std::vector<std::array<int, 3>> all;
+    for (size_t f = 0; f < frames.size(); ++f)
+      for (int y = 0; y < frames[f].groundTruth.rows; ++y)
+        for (int x = 0; x < frames[f].groundTruth.cols; ++x)
+          if (frames[f].groundTruth.at<std::uint16_t>(y, x) && std::isfinite(prepared[f].points.at<cv::Vec3f>(y, x)[2]))
+            all.push_back({static_cast<int>(f), x, y});
+    std::shuffle(all.begin(), all.end(), rng);
+    for (const auto& f : frames) labels.push_back(cv::Mat::zeros(f.groundTruth.size(), CV_16UC1));
+    for (int i = 0; i < n && i < static_cast<int>(all.size()); ++i) {
+      const auto& p = all[static_cast<size_t>(i)];
+      labels[static_cast<size_t>(p[0])].at<std::uint16_t>(p[2], p[1]) = frames[static_cast<size_t>(p[0])].groundTruth.at<std::uint16_t>(p[2], p[1]);
+    }
+    for (int pool : {2000, 400}) {
+      spec.poolSize = pool;
+      const double t = medianMs(repeats, [&] {
+        tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+      });
+      std::printf("%6d pixels, pool %4d: %7.1f ms\n", n, pool, t);
+    }
+  }
+}
+
+void benchTrain(int frames) {
+  std::printf("\n== training the seed's configuration on %d object-view frames (texture 0.1 m + depth 0.07 m)\n", frames);
+  const tof::Rig rig = tof::synth::syntheticRig();
+  const auto f = renderFrames(rig, tof::synth::SceneKind::ObjectViews, frames, 1);
+  tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 800;
+  const double cpu0 = cpuSeconds();
+  const auto t0 = Clock::now();
+  const auto prepared = prepareAll(f, rig, spec);
+  const double prepS = std::chrono::duration<double>(Clock::now() - t0).count();
+  const auto model = tof::forest::trainPixelModel(prepared, truthOf(f), tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpu = cpuSeconds() - cpu0;
+  std::printf("frames prepared in %.1f s, features + forest %.1f s (%ld pixels); total %.1f s wall, %.1f s CPU: %.2f cores busy\n",
+              prepS, model.provenance.trainingSeconds, model.provenance.trainingPixels, wall, cpu, cpu / wall);
+}
+
+}  // namespace
+
+void registerBench(CLI::App& app) {
+  struct Options {
+    std::string section = "all";
+    int repeats = 5, threads = 2, trainFrames = 224;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time the per-pixel pipeline beside PCL on synthetic frames");
+  cmd->footer("Sections: geometry (normals, curvature, invariants, FPFH vs PCL), predict (one frame), retrain\n"
+              "(interactive: labelled pixels to a new model), train (the seed's set), all. Medians of --repeats.");
+  cmd->add_option("section", o->section, "geometry, predict, retrain, train or all")
+      ->check(CLI::IsMember({"geometry", "predict", "retrain", "train", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "Repeats per figure")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--train-frames", o->trainFrames, "Object-view frames for the train section")->check(CLI::Range(2, 5000))->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    std::printf("tofcli bench, %d threads\n", o->threads);
+    const bool all = o->section == "all";
+    if (all || o->section == "geometry") benchGeometry(o->repeats);
+    if (all || o->section == "predict") benchPredict(o->repeats);
+    if (all || o->section == "retrain") benchRetrain(o->repeats);
+    if (all || o->section == "train") benchTrain(o->trainFrames);
+  });
+}
+
+}  // namespace tofcli
