@@ -2,6 +2,7 @@
 add_library(tof_core STATIC
   error/errors.h
   task/progress.cpp
+  task/allocator.cpp
   camera/camera_model.cpp
   camera/rig.cpp
   io/atomic_file.cpp

@@ -18,6 +18,7 @@
 #include "core/geometry/pcl_reference.h"
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/surface.h"
+#include "core/preprocess/preprocess.h"
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
 
@@ -131,12 +132,20 @@ void benchPredict(int repeats) {
     const auto prepared = prepareAll(frames, rig, spec);
     const std::vector<tof::features::FrameFeatures> train(prepared.begin(), prepared.begin() + 3);
     const std::vector<cv::Mat> truth = truthOf(std::vector<tof::Frame>(frames.begin(), frames.begin() + 3));
+    spec.poolSize = 800;
     const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
     const double forest = medianMs(repeats, [&] { tof::forest::predictFrame(model, prepared[3]); });
     const double prep = medianMs(repeats, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::PreprocessSettings{}); });
     const std::string size = std::to_string(rig.tof.width()) + "x" + std::to_string(rig.tof.height());
     std::printf("%-8s forest on ready features %7.2f ms | preprocessing + geometry + Lab %7.2f ms | whole frame %7.2f ms\n",
                 size.c_str(), forest, prep, forest + prep);
+    tof::PreprocessResult pre;
+    cv::Mat pts;
+    const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
+    const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
+    const double tSurf = medianMs(repeats, [&] { tof::computeSurface(pts, rig.tof, spec.surface); });
+    std::printf("         of which: preprocessing %.2f ms, back-projection %.2f ms, surface (integral image) %.2f ms, the rest "
+                "(CIELab, packing) %.2f ms\n", tPre, tBack, tSurf, prep - tPre - tBack - tSurf);
   }
 }
 

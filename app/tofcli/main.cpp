@@ -4,8 +4,10 @@
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
+#include "core/task/allocator.h"
 
 int main(int argc, char** argv) {
+  tof::keepFreedFrameBuffers();
   CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration, forests)", "tofcli"};
   app.set_version_flag("--version", std::string("tofcli 0.1.0"));
   app.require_subcommand(1);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "app/workbench/startup.h"
+#include "core/task/allocator.h"
 #include "widgets/views/point_cloud_view.h"
 
 namespace {
@@ -27,6 +28,7 @@ bool wantsHelpOnly(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tof::keepFreedFrameBuffers();
   if (!haveDisplay() && !wantsHelpOnly(argc, argv)) {
     std::fprintf(stderr,
                  "tofworkbench: no display found (DISPLAY is not set).\n"

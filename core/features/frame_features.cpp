@@ -50,104 +50,124 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
       throw InvalidArgumentError("texture features need a colour camera in the rig (there are " +
                                  std::to_string(rig.colour.size()) + ") or a colour image registered on the depth grid");
     }
-    cv::Mat f32;
-    image->convertTo(f32, CV_32FC3, 1.0 / 255.0);
-    cv::cvtColor(f32, ff.lab, cv::COLOR_BGR2Lab);
+    // 8-bit CIELab (OpenCV's table-driven conversion: L * 255/100, a + 128, b + 128), then the
+    // channels in their own units: L 0..100, a and b about -128..127 (steps of 0.4 in L).
+    cv::Mat lab8;
+    cv::cvtColor(*image, lab8, cv::COLOR_BGR2Lab);
+    ff.lab.create(lab8.size(), CV_32FC3);
+    for (int y = 0; y < lab8.rows; ++y) {
+      const auto* s = lab8.ptr<cv::Vec3b>(y);
+      auto* d = ff.lab.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < lab8.cols; ++x)
+        d[x] = cv::Vec3f(s[x][0] * (100.0f / 255.0f), static_cast<float>(s[x][1]) - 128.0f, static_cast<float>(s[x][2]) - 128.0f);
+    }
     const Eigen::Matrix3d R = pose.rotation();
     for (int r = 0; r < 3; ++r) {
       ff.textureT[r] = static_cast<float>(pose.translation()[r]);
       for (int c = 0; c < 3; ++c) ff.textureR[r * 3 + c] = static_cast<float>(R(r, c));
     }
-    ff.texturePixel.create(ff.points.size(), CV_32FC2);
-    for (int y = 0; y < ff.points.rows; ++y)
-      for (int x = 0; x < ff.points.cols; ++x) {
-        const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
-        Eigen::Vector2d px;
-        const bool ok = std::isfinite(p[2]) && ff.textureCamera.project(pose * Eigen::Vector3d(p[0], p[1], p[2]), px) &&
-                        ff.textureCamera.contains(px);
-        ff.texturePixel.at<cv::Vec2f>(y, x) = ok ? cv::Vec2f(static_cast<float>(px.x()), static_cast<float>(px.y()))
-                                                 : cv::Vec2f(NAN, NAN);
-      }
   }
+  // Everything a query needs per pixel, packed.
+  ff.tofProjector = FastProjector::of(ff.tof);
+  const bool texture = !ff.lab.empty();
+  if (texture) {
+    ff.textureProjector = FastProjector::of(ff.textureCamera);
+    ff.texturePixel.create(ff.points.size(), CV_32FC2);
+  }
+  ff.geometry.resize(ff.points.total());
+  for (int y = 0; y < ff.points.rows; ++y)
+    for (int x = 0; x < ff.points.cols; ++x) {
+      PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.points.cols + x)];
+      const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
+      const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
+      for (int i = 0; i < 3; ++i) g.P[i] = p[i];
+      for (int i = 0; i < 9; ++i) g.R[i] = R[i];
+      for (int r = 0; r < 3; ++r) {
+        const float* T = ff.textureR + 3 * r;
+        g.Pc[r] = T[0] * p[0] + T[1] * p[1] + T[2] * p[2] + ff.textureT[r];
+        for (int col = 0; col < 2; ++col) g.M[2 * r + col] = T[0] * R[col] + T[1] * R[3 + col] + T[2] * R[6 + col];
+      }
+      if (texture) {
+        float u = NAN, v = NAN;
+        const bool inside = ff.textureProjector.project(g.Pc[0], g.Pc[1], g.Pc[2], u, v) && u > -0.5f && v > -0.5f &&
+                            u < static_cast<float>(ff.textureProjector.width) - 0.5f &&
+                            v < static_cast<float>(ff.textureProjector.height) - 0.5f;
+        ff.texturePixel.at<cv::Vec2f>(y, x) = inside ? cv::Vec2f(u, v) : cv::Vec2f(NAN, NAN);
+      }
+    }
   return ff;
 }
 
 namespace {
 
-inline void rotate(const float* R, const float o[3], float out[3]) {
-  out[0] = R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
-  out[1] = R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
-  out[2] = R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
-}
-
 /// CIELab channel at colour pixel (u, v) (nearest), NaN outside.
-inline float labAt(const FrameFeatures& ff, double u, double v, int channel) {
-  const int x = static_cast<int>(std::lround(u)), y = static_cast<int>(std::lround(v));
-  if (!(x >= 0 && y >= 0 && x < ff.lab.cols && y < ff.lab.rows)) return NAN;
-  return ff.lab.ptr<float>(y)[3 * x + channel];
-}
-
-/// Texture value at the query offset o (metres, on the surface plane) of pixel (x, y).
-float textureQuery(const FrameFeatures& ff, int x, int y, const float o[3], int channel) {
-  const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
-  if (!std::isfinite(R[0])) return NAN;
-  const cv::Vec3f P = ff.points.at<cv::Vec3f>(y, x);
-  float d[3];
-  rotate(R, o, d);
-  const float q[3] = {P[0] + d[0], P[1] + d[1], P[2] + d[2]};
-  float c[3];
-  rotate(ff.textureR, q, c);
-  Eigen::Vector2d px;
-  if (!ff.textureCamera.project(Eigen::Vector3d(c[0] + ff.textureT[0], c[1] + ff.textureT[1], c[2] + ff.textureT[2]), px))
+inline float labAt(const FrameFeatures& ff, float u, float v, int channel) {
+  if (!(u > -0.5f && v > -0.5f && u < static_cast<float>(ff.lab.cols) - 0.5f && v < static_cast<float>(ff.lab.rows) - 0.5f))
     return NAN;
-  return labAt(ff, px.x(), px.y(), channel);
+  return ff.lab.ptr<float>(static_cast<int>(v + 0.5f))[3 * static_cast<int>(u + 0.5f) + channel];
 }
 
-float standardTextureQuery(const FrameFeatures& ff, int x, int y, const float o[3], int channel) {
+/// Texture value at the query offset o (metres, on the surface plane) of the pixel with geometry g.
+inline float textureQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {
+  const float* M = g.M;
+  const float X = g.Pc[0] + M[0] * o[0] + M[1] * o[1], Y = g.Pc[1] + M[2] * o[0] + M[3] * o[1],
+              Z = g.Pc[2] + M[4] * o[0] + M[5] * o[1];
+  float u, v;
+  if (!ff.textureProjector.project(X, Y, Z, u, v)) return NAN;  // NaN geometry fails here too
+  return labAt(ff, u, v, channel);
+}
+
+inline float standardTextureQuery(const FrameFeatures& ff, int x, int y, const float o[3], int channel) {
   const cv::Vec2f c = ff.texturePixel.at<cv::Vec2f>(y, x);
-  if (!std::isfinite(c[0])) return NAN;
-  return labAt(ff, c[0] + o[0], c[1] + o[1], channel);
+  return labAt(ff, c[0] + o[0], c[1] + o[1], channel);  // NaN projection: comparisons fail, NaN
 }
 
 /// The pixel whose 3D point is nearest the query point: the query is projected into the ToF
 /// image and the 3 x 3 pixels (or grid cells) around the projection are compared in 3D.
-bool nearestPixel(const FrameFeatures& ff, int x, int y, const float o[3], int step, int& bx, int& by) {
-  const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
-  if (!std::isfinite(R[0])) return false;
-  const cv::Vec3f P = ff.points.at<cv::Vec3f>(y, x);
-  float d[3];
-  rotate(R, o, d);
-  const cv::Vec3f q(P[0] + d[0], P[1] + d[1], P[2] + d[2]);
-  Eigen::Vector2d px;
-  if (!ff.tof.project(Eigen::Vector3d(q[0], q[1], q[2]), px)) return false;
-  const int gx = static_cast<int>(std::lround(px.x() / step)), gy = static_cast<int>(std::lround(px.y() / step));
+/// Returns its index in the ToF grid, or -1.
+inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
+  const float* R = g.R;
+  const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
+  const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
+  const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
+  float u, v;
+  if (!ff.tofProjector.project(qx, qy, qz, u, v)) return -1;
+  const int W = ff.tofProjector.width, H = ff.tofProjector.height;
+  const float inv = 1.0f / static_cast<float>(step);
+  const int gx = static_cast<int>(std::floor(u * inv + 0.5f)), gy = static_cast<int>(std::floor(v * inv + 0.5f));
   float best = INFINITY;
-  for (int dy = -1; dy <= 1; ++dy)
+  int bestIndex = -1;
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int cy = (gy + dy) * step;
+    if (cy < 0 || cy >= H) continue;
     for (int dx = -1; dx <= 1; ++dx) {
-      const int cx = (gx + dx) * step, cy = (gy + dy) * step;
-      if (cx < 0 || cy < 0 || cx >= ff.points.cols || cy >= ff.points.rows) continue;
-      const cv::Vec3f v = ff.points.at<cv::Vec3f>(cy, cx) - q;
-      const float dist = v.dot(v);  // NaN for invalid points: never below best
-      if (dist < best) best = dist, bx = cx, by = cy;
+      const int cx = (gx + dx) * step;
+      if (cx < 0 || cx >= W) continue;
+      const int i = cy * W + cx;
+      const float* p = ff.geometry[static_cast<size_t>(i)].P;
+      const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
+      const float d = ex * ex + ey * ey + ez * ez;  // NaN for invalid points: never below best
+      if (d < best) best = d, bestIndex = i;
     }
-  return std::isfinite(best);
+  }
+  return bestIndex;
 }
 
-float shapeQuery(const FrameFeatures& ff, int x, int y, const float o[3], int channel) {
-  int bx = 0, by = 0;
-  if (!nearestPixel(ff, x, y, o, 1, bx, by)) return NAN;
-  return ff.surface.shape.ptr<float>(by)[4 * bx + channel];
+inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {
+  const int i = nearestPixel(ff, g, o, 1);
+  return i < 0 ? NAN : reinterpret_cast<const float*>(ff.surface.shape.data)[4 * i + channel];
 }
 
-const float* fpfhQuery(const FrameFeatures& ff, int x, int y, const float o[3]) {
-  int bx = 0, by = 0;
-  if (!nearestPixel(ff, x, y, o, ff.fpfhStep, bx, by)) return nullptr;
-  const int gw = (ff.points.cols + ff.fpfhStep - 1) / ff.fpfhStep;
-  const float* h = ff.fpfh.ptr<float>((by / ff.fpfhStep) * gw + bx / ff.fpfhStep);
+inline const float* fpfhQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
+  const int i = nearestPixel(ff, g, o, ff.fpfhStep);
+  if (i < 0) return nullptr;
+  const int W = ff.tofProjector.width, step = ff.fpfhStep;
+  const int gw = (W + step - 1) / step;
+  const float* h = ff.fpfh.ptr<float>(((i / W) / step) * gw + (i % W) / step);
   return std::isfinite(h[0]) ? h : nullptr;
 }
 
-float combine(Function fn, float a, float b) {
+inline float combine(Function fn, float a, float b) {
   switch (fn) {
     case Function::Value: return a;
     case Function::Abs: return std::abs(a);
@@ -165,24 +185,25 @@ float combine(Function fn, float a, float b) {
 }  // namespace
 
 float evaluate(const NodeFunction& f, const FrameFeatures& ff, int x, int y) {
+  const PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.tofProjector.width + x)];
   switch (f.kind) {
     case FeatureKind::Texture: {
-      const float a = textureQuery(ff, x, y, f.p, f.channel);
-      return f.binary() ? combine(f.fn, a, textureQuery(ff, x, y, f.q, f.channel)) : combine(f.fn, a, 0);
+      const float a = textureQuery(ff, g, f.p, f.channel);
+      return f.binary() ? combine(f.fn, a, textureQuery(ff, g, f.q, f.channel)) : combine(f.fn, a, 0);
     }
     case FeatureKind::StandardTexture: {
       const float a = standardTextureQuery(ff, x, y, f.p, f.channel);
       return f.binary() ? combine(f.fn, a, standardTextureQuery(ff, x, y, f.q, f.channel)) : combine(f.fn, a, 0);
     }
     case FeatureKind::Shape: {
-      const float a = shapeQuery(ff, x, y, f.p, f.channel);
-      return f.binary() ? combine(f.fn, a, shapeQuery(ff, x, y, f.q, f.channel)) : combine(f.fn, a, 0);
+      const float a = shapeQuery(ff, g, f.p, f.channel);
+      return f.binary() ? combine(f.fn, a, shapeQuery(ff, g, f.q, f.channel)) : combine(f.fn, a, 0);
     }
     case FeatureKind::Fpfh: {
-      const float* hp = fpfhQuery(ff, x, y, f.p);
+      const float* hp = fpfhQuery(ff, g, f.p);
       if (!hp) return NAN;
       if (!f.binary()) return combine(f.fn, hp[f.channel], 0);
-      const float* hq = fpfhQuery(ff, x, y, f.q);
+      const float* hq = fpfhQuery(ff, g, f.q);
       if (!hq) return NAN;
       if (f.fn != Function::ChiSquared) return combine(f.fn, hp[f.channel], hq[f.channel]);
       float chi = 0;

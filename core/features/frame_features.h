@@ -13,6 +13,55 @@
 
 namespace tof::features {
 
+/// A camera's projection in float, inline: the node functions' inner loop projects millions of
+/// query points. Same model as CameraModel::project (OpenCV's 8-coefficient distortion).
+struct FastProjector {
+  float fx = 1, fy = 1, cx = 0, cy = 0;
+  float k[8] = {};
+  bool distorted = false;
+  int width = 0, height = 0;
+
+  static FastProjector of(const CameraModel& c) {
+    FastProjector p;
+    p.fx = static_cast<float>(c.intrinsics().fx), p.fy = static_cast<float>(c.intrinsics().fy);
+    p.cx = static_cast<float>(c.intrinsics().cx), p.cy = static_cast<float>(c.intrinsics().cy);
+    for (int i = 0; i < 8; ++i) p.k[i] = static_cast<float>(c.distortion().coeffs[static_cast<size_t>(i)]);
+    p.distorted = !c.distortion().isZero();
+    p.width = c.width(), p.height = c.height();
+    return p;
+  }
+  /// Pixel coordinates of a point in this camera's frame; false behind the camera.
+  bool project(float X, float Y, float Z, float& u, float& v) const {
+    if (!(Z > 1e-6f)) return false;  // also false for NaN
+    float x = X / Z, y = Y / Z;
+    if (distorted) {
+      const float r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+      const float radial = (1 + k[0] * r2 + k[1] * r4 + k[4] * r6) / (1 + k[5] * r2 + k[6] * r4 + k[7] * r6);
+      const float xd = x * radial + 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
+      const float yd = y * radial + k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
+      x = xd, y = yd;
+    }
+    u = fx * x + cx, v = fy * y + cy;
+    return true;
+  }
+  /// The nearest pixel inside the image.
+  bool pixel(float X, float Y, float Z, int& px, int& py) const {
+    float u, v;
+    if (!project(X, Y, Z, u, v)) return false;
+    if (!(u > -0.5f && v > -0.5f && u < static_cast<float>(width) - 0.5f && v < static_cast<float>(height) - 0.5f)) return false;
+    px = static_cast<int>(u + 0.5f), py = static_cast<int>(v + 0.5f);  // non-negative: truncation rounds
+    return true;
+  }
+};
+
+/// What the node functions read at one ToF pixel, in one place (one or two cache lines).
+struct PixelGeometry {
+  float P[3];   ///< the point (ToF frame); NaN if invalid
+  float R[9];   ///< image plane -> surface rotation (row-major); NaN if the pixel has no normal
+  float Pc[3];  ///< the point in the texture camera's frame
+  float M[6];   ///< texture-from-ToF rotation times R, first two columns (row-major 3x2): surface-plane offsets -> texture camera
+};
+
 struct FrameFeatures {
   CameraModel tof;
   cv::Mat removed;   ///< CV_8UC1 Removed value per ToF pixel (from preprocessing)
@@ -26,6 +75,8 @@ struct FrameFeatures {
   float textureR[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< texture-camera-from-ToF rotation (row-major)
   float textureT[3] = {0, 0, 0};
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
+  FastProjector tofProjector, textureProjector;
+  std::vector<PixelGeometry> geometry;  ///< row-major over the ToF grid
 
   int width() const { return points.cols; }
   int height() const { return points.rows; }

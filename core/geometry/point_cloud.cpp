@@ -1,6 +1,9 @@
 #include "core/geometry/point_cloud.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "core/error/errors.h"
 
@@ -18,13 +21,34 @@ cv::Mat rayMap(const CameraModel& camera) {
   return rays;
 }
 
+namespace {
+
+/// Ray maps of the cameras seen so far: every pixel's ray needs an iterative undistortion, and a
+/// recording's frames share one camera. Keyed by everything that shapes the rays.
+const cv::Mat& cachedRays(const CameraModel& camera) {
+  using Key = std::tuple<int, int, double, double, double, double, std::array<double, 8>>;
+  static std::mutex mutex;
+  static std::map<Key, cv::Mat> cache;
+  const auto& k = camera.intrinsics();
+  const Key key{camera.width(), camera.height(), k.fx, k.fy, k.cx, k.cy, camera.distortion().coeffs};
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    if (cache.size() > 16) cache.clear();  // a long session with many cameras: start over
+    it = cache.emplace(key, rayMap(camera)).first;
+  }
+  return it->second;
+}
+
+}  // namespace
+
 cv::Mat backProject(const cv::Mat& depth, const CameraModel& camera) {
   if (depth.type() != CV_32FC1) throw InvalidArgumentError("backProject needs CV_32FC1 depth in metres");
   if (depth.cols != camera.width() || depth.rows != camera.height())
     throw InvalidArgumentError("depth image is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
                                " but camera '" + camera.name() + "' is " + std::to_string(camera.width()) + "x" +
                                std::to_string(camera.height()));
-  const cv::Mat rays = rayMap(camera);
+  const cv::Mat rays = cachedRays(camera);  // shared, never modified
   cv::Mat points(depth.size(), CV_32FC3);
   for (int y = 0; y < depth.rows; ++y) {
     const float* d = depth.ptr<float>(y);

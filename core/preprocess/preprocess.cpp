@@ -1,9 +1,12 @@
 #include "core/preprocess/preprocess.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
-#include <vector>
 
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
@@ -25,27 +28,25 @@ bool PreprocessSettings::operator==(const PreprocessSettings& o) const {
 
 namespace {
 
-/// Median of the valid values in a size x size window (invalid pixels stay invalid).
+/// Median of the valid values in a size x size window (invalid pixels stay invalid). Rows in parallel.
 cv::Mat medianValid(const cv::Mat& depth, int size) {
   cv::Mat out = depth.clone();
   const int h = size / 2;
-  std::vector<float> window;
-  window.reserve(static_cast<size_t>(size * size));
-  for (int y = 0; y < depth.rows; ++y)
-    for (int x = 0; x < depth.cols; ++x) {
-      if (!std::isfinite(depth.at<float>(y, x))) continue;
-      window.clear();
-      for (int dy = -h; dy <= h; ++dy)
-        for (int dx = -h; dx <= h; ++dx) {
-          const int yy = y + dy, xx = x + dx;
-          if (yy < 0 || xx < 0 || yy >= depth.rows || xx >= depth.cols) continue;
-          const float v = depth.at<float>(yy, xx);
-          if (std::isfinite(v)) window.push_back(v);
+  tbb::parallel_for(tbb::blocked_range<int>(0, depth.rows, 8), [&](const tbb::blocked_range<int>& rows) {
+    float window[25];
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < depth.cols; ++x) {
+        if (!std::isfinite(depth.at<float>(y, x))) continue;
+        int n = 0;
+        for (int yy = std::max(0, y - h); yy <= std::min(depth.rows - 1, y + h); ++yy) {
+          const float* row = depth.ptr<float>(yy);
+          for (int xx = std::max(0, x - h); xx <= std::min(depth.cols - 1, x + h); ++xx)
+            if (std::isfinite(row[xx])) window[n++] = row[xx];
         }
-      auto mid = window.begin() + static_cast<std::ptrdiff_t>(window.size() / 2);
-      std::nth_element(window.begin(), mid, window.end());
-      out.at<float>(y, x) = *mid;
-    }
+        std::nth_element(window, window + n / 2, window + n);
+        out.at<float>(y, x) = window[n / 2];
+      }
+  });
   return out;
 }
 
@@ -83,30 +84,35 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
     const cv::Mat points = backProject(d, camera);
     const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0);
     cv::Mat out = d.clone();
-    for (int y = 0; y < d.rows; ++y)
-      for (int x = 0; x < d.cols; ++x) {
-        const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
-        if (!std::isfinite(p[2])) continue;
-        const double pn = cv::norm(p);
-        bool edge = false;
-        for (int dy = -1; dy <= 1 && !edge; ++dy)
-          for (int dx = -1; dx <= 1 && !edge; ++dx) {
-            const int yy = y + dy, xx = x + dx;
-            if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
-            const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
-            if (!std::isfinite(q[2])) continue;
-            const cv::Vec3f pq = q - p;
-            const double len = cv::norm(pq);
-            if (len <= 0) continue;
-            const double c = std::abs(static_cast<double>(p.dot(pq))) / (pn * len);
-            edge = c > cosLimit;
+    std::atomic<int> edges{0};
+    tbb::parallel_for(tbb::blocked_range<int>(0, d.rows, 8), [&](const tbb::blocked_range<int>& rows) {
+      int local = 0;
+      for (int y = rows.begin(); y != rows.end(); ++y)
+        for (int x = 0; x < d.cols; ++x) {
+          const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+          if (!std::isfinite(p[2])) continue;
+          const double pn = cv::norm(p);
+          bool edge = false;
+          for (int dy = -1; dy <= 1 && !edge; ++dy)
+            for (int dx = -1; dx <= 1 && !edge; ++dx) {
+              const int yy = y + dy, xx = x + dx;
+              if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
+              const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
+              if (!std::isfinite(q[2])) continue;
+              const cv::Vec3f pq = q - p;
+              const double len = cv::norm(pq);
+              if (len <= 0) continue;
+              edge = std::abs(static_cast<double>(p.dot(pq))) / (pn * len) > cosLimit;
+            }
+          if (edge) {
+            out.at<float>(y, x) = NAN;
+            r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::JumpEdge);
+            ++local;
           }
-        if (edge) {
-          out.at<float>(y, x) = NAN;
-          r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::JumpEdge);
-          ++r.jumpEdges;
         }
-      }
+      edges += local;
+    });
+    r.jumpEdges = edges;
     d = out;
   }
   r.depth = d;
