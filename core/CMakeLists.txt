@@ -36,6 +36,7 @@ add_library(tof_core STATIC
   forest/pixel_forest.cpp
   forest/model_file.cpp
   evaluation/metrics.cpp
+  experiments/seed_experiment.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

@@ -40,6 +40,7 @@ void registerCalibrate(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
 void registerForestBench(CLI::App& app);
 void registerForestCommands(CLI::App& app);
-void registerBench(CLI::App& app);  // train, predict, evaluate, features
+void registerBench(CLI::App& app);
+void registerExperiment(CLI::App& app);  // train, predict, evaluate, features
 
 }  // namespace tofcli

@@ -28,7 +28,7 @@ struct SettingsOptions {
   int trees = -1, depth = -1, candidates = -1, thresholds = -1, minLeaf = -1, pool = -1, subsampling = -1;
   double fraction = -1;
   long long seed = -1;
-  bool noBalance = false;
+  bool noBalance = false, breadthFirst = false;
 
   void add(CLI::App* cmd) {
     std::string presets;
@@ -46,6 +46,7 @@ struct SettingsOptions {
     cmd->add_option("--neighbourhood", neighbourhood, "Surface neighbourhood: exact (sphere) or integral-image (fast)");
     cmd->add_option("--seed", seed, "Seed of the pool and the forest (default 1)");
     cmd->add_flag("--no-balance", noBalance, "Do not weight pixels by inverse class frequency");
+    cmd->add_flag("--breadth-first", breadthFirst, "Split all nodes of one depth before the next (default: depth first)");
   }
 
   TrainingSettings resolve() const {
@@ -65,6 +66,7 @@ struct SettingsOptions {
     if (subsampling >= 0) s.features.subsampling = subsampling;
     if (seed >= 0) s.forest.seed = s.features.seed = static_cast<std::uint64_t>(seed);
     if (noBalance) s.forest.balanceClasses = false;
+    if (breadthFirst) s.forest.growth = tof::forest::Growth::BreadthFirst;
     if (!neighbourhood.empty()) {
       if (neighbourhood == "exact") s.features.surface.neighbourhood = tof::Neighbourhood::Exact;
       else if (neighbourhood == "integral-image") s.features.surface.neighbourhood = tof::Neighbourhood::IntegralImage;

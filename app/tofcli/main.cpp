@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   tofcli::registerForestBench(app);
   tofcli::registerForestCommands(app);
   tofcli::registerBench(app);
+  tofcli::registerExperiment(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,6 +15,7 @@ void registerSynth(CLI::App& app) {
     std::uint64_t seed = 1;
     double squareMm = 40, intervalMs = 100;
     bool overwrite = false, noNoise = false, quiet = false;
+    std::vector<double> distance{0.9, 1.3};
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("synth", "Render a synthetic ToF + colour recording with ground-truth labels");
@@ -37,6 +38,10 @@ void registerSynth(CLI::App& app) {
       ->check(CLI::IsMember({"float32", "mm16"}))
       ->capture_default_str();
   cmd->add_option("--interval-ms", opt->intervalMs, "ToF frame period in ms")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--camera-distance", opt->distance, "Tabletop scenes: rig-to-table distance range in m, MIN,MAX")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
   cmd->add_flag("--no-noise", opt->noNoise, "Exact depths and colours (no sensor noise)");
   cmd->add_flag("--overwrite", opt->overwrite, "Replace an existing recording at --out");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
@@ -53,6 +58,8 @@ void registerSynth(CLI::App& app) {
     s.board.square = board.square;
     s.depthEncoding = opt->depth == "mm16" ? tof::DepthEncoding::Uint16PngMm : tof::DepthEncoding::Float32Tiff;
     s.tof.noise = !opt->noNoise;
+    s.cameraDistanceMin = opt->distance[0];
+    s.cameraDistanceMax = opt->distance[1];
     ThreadLimit limit(opt->threads);
     tof::JobControl job;
     job.progress = stderrProgress(opt->quiet);

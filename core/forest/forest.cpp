@@ -46,8 +46,10 @@ struct Builder {
     return static_cast<int>(tree.nodes.size() - 1);
   }
 
-  /// Grows the subtree over idx[begin, end) depth-first; returns its node index.
-  int grow(int begin, int end, int depth) {
+  /// Makes the node for idx[begin, end): a leaf, or a split whose children are still to be made
+  /// (their ranges are returned in `split`). Returns the node's index.
+  int makeNode(int begin, int end, int depth, int& split) {
+    split = -1;
     job.checkCancelled();
     tree.depth = std::max(tree.depth, depth);
     const int C = data.classes;
@@ -133,14 +135,37 @@ struct Builder {
 
     const float* col = columns.ptr<float>(bestFeature);
     const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, [&](int row) { return col[row] < bestThreshold; });
-    const int split = static_cast<int>(mid - idx.begin());
-    const int self = static_cast<int>(tree.nodes.size());
+    split = static_cast<int>(mid - idx.begin());
     tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1});
-    const int left = grow(begin, split, depth + 1);
-    const int right = grow(split, end, depth + 1);
+    return static_cast<int>(tree.nodes.size() - 1);
+  }
+
+  /// Depth-first: the left subtree is finished before the right one starts.
+  int growDepthFirst(int begin, int end, int depth) {
+    int split = -1;
+    const int self = makeNode(begin, end, depth, split);
+    if (split < 0) return self;
+    const int left = growDepthFirst(begin, split, depth + 1);
+    const int right = growDepthFirst(split, end, depth + 1);
     tree.nodes[static_cast<size_t>(self)].left = left;
     tree.nodes[static_cast<size_t>(self)].right = right;
     return self;
+  }
+
+  /// Breadth-first: every node of one depth before any of the next.
+  void growBreadthFirst(int begin, int end) {
+    struct Pending { int begin, end, depth, parent; bool left; };
+    std::vector<Pending> queue{{begin, end, 0, -1, false}};
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const Pending p = queue[q];
+      int split = -1;
+      const int self = makeNode(p.begin, p.end, p.depth, split);
+      if (p.parent >= 0) (p.left ? tree.nodes[static_cast<size_t>(p.parent)].left : tree.nodes[static_cast<size_t>(p.parent)].right) = self;
+      if (split >= 0) {
+        queue.push_back({p.begin, split, p.depth + 1, self, true});
+        queue.push_back({split, p.end, p.depth + 1, self, false});
+      }
+    }
   }
 };
 
@@ -218,7 +243,8 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
       std::swap(all[static_cast<size_t>(k)], all[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, n - 1 - k)(b.rng))]);
     b.idx.assign(all.begin(), all.begin() + take);
     std::sort(b.idx.begin(), b.idx.end());
-    b.grow(0, take, 0);
+    if (s.growth == Growth::BreadthFirst) b.growBreadthFirst(0, take);
+    else b.growDepthFirst(0, take, 0);
     forest.trees_[static_cast<size_t>(t)] = std::move(b.tree);
     const long finished = ++done;
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));

@@ -14,6 +14,8 @@
 
 namespace tof::forest {
 
+enum class Growth { DepthFirst, BreadthFirst };
+
 struct ForestSettings {
   int trees = 5;                  ///< K (the seed: 5)
   int maxDepth = 10;              ///< the seed: 10
@@ -22,6 +24,7 @@ struct ForestSettings {
   int thresholds = 5;             ///< thresholds tried per candidate (the seed: 5)
   int minSamplesLeaf = 1;         ///< a split leaving fewer examples on a side is not taken
   bool balanceClasses = true;     ///< weight each example by 1 / (frequency of its class)
+  Growth growth = Growth::DepthFirst;  ///< order nodes are split in (each reproducible; the trees differ)
   std::uint64_t seed = 1;         ///< same seed and data, same forest, bit for bit
 
   /// Throws InvalidArgumentError naming the setting that is out of range.

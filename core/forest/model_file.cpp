@@ -83,7 +83,8 @@ void preprocessFromJson(const json& j, PreprocessSettings& pp, const std::string
 json forestToJson(const ForestSettings& fs) {
   return {{"trees", fs.trees}, {"maxDepth", fs.maxDepth}, {"sampleFraction", fs.sampleFraction},
           {"candidateFeatures", fs.candidateFeatures}, {"thresholds", fs.thresholds}, {"minSamplesLeaf", fs.minSamplesLeaf},
-          {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed}};
+          {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed},
+          {"growth", fs.growth == Growth::DepthFirst ? "depth-first" : "breadth-first"}};
 }
 
 void forestFromJson(const json& j, ForestSettings& fs, const std::string& path) {
@@ -95,6 +96,11 @@ void forestFromJson(const json& j, ForestSettings& fs, const std::string& path) 
   readIf(j, "minSamplesLeaf", fs.minSamplesLeaf, path);
   readIf(j, "balanceClasses", fs.balanceClasses, path);
   readIf(j, "seed", fs.seed, path);
+  std::string growth = fs.growth == Growth::DepthFirst ? "depth-first" : "breadth-first";
+  readIf(j, "growth", growth, path);
+  if (growth != "depth-first" && growth != "breadth-first")
+    throw BadInputError(path, "unknown growth '" + growth + "' (depth-first, breadth-first)");
+  fs.growth = growth == "depth-first" ? Growth::DepthFirst : Growth::BreadthFirst;
 }
 
 json functionToJson(const features::NodeFunction& f) {

@@ -40,8 +40,8 @@ Isometry3d lookAt(const Vector3d& position, const Vector3d& target) {
 
 /// The ToF camera above the table's near edge looking down at the objects, as on a robot's
 /// pan-tilt head: 0.9 to 1.3 m away, 35 to 50 degrees down, a little to either side.
-Isometry3d tabletopCamera(std::mt19937_64& rng) {
-  const double distance = uniform(rng, 0.9, 1.3);
+Isometry3d tabletopCamera(std::mt19937_64& rng, double minDistance, double maxDistance) {
+  const double distance = uniform(rng, minDistance, maxDistance);
   const double elevation = uniform(rng, 35, 50) * kDeg;
   const double azimuth = uniform(rng, -12, 12) * kDeg;
   const Vector3d target(uniform(rng, -0.03, 0.03), uniform(rng, -0.02, 0.04), 0.05);
@@ -76,6 +76,8 @@ void SynthSettings::validate() const {
   if (kind == SceneKind::Checkerboard &&
       (board.innerCols < 2 || board.innerRows < 2 || !(board.square > 0.005) || board.square > 0.2))
     throw InvalidArgumentError("the board needs at least 2x2 inner corners and squares of 5 to 200 mm");
+  if (!(cameraDistanceMin >= 0.4 && cameraDistanceMax <= 5 && cameraDistanceMin <= cameraDistanceMax))
+    throw InvalidArgumentError("the camera distance range must lie within 0.4..5 m with min <= max");
   if (tof.supersampling < 1 || tof.supersampling > 9) throw InvalidArgumentError("ToF supersampling must be 1..9");
 }
 
@@ -110,13 +112,13 @@ Scene makeScene(const SynthSettings& s, int index) {
       const auto cat = static_cast<Category>(index % kCategoryCount);
       const int instance = (index / kCategoryCount) % kInstancesPerCategory;
       const int yawStep = (index / (kCategoryCount * kInstancesPerCategory) + index) % 8;
-      scene.worldFromTof = tabletopCamera(rng);
+      scene.worldFromTof = tabletopCamera(rng, s.cameraDistanceMin, s.cameraDistanceMax);
       scene.objects.push_back(makeObject(cat, instance, uniform(rng, -0.02, 0.02), uniform(rng, -0.02, 0.02),
                                          yawStep * 45 * kDeg));
       break;
     }
     case SceneKind::ObjectMix: {
-      scene.worldFromTof = tabletopCamera(rng);
+      scene.worldFromTof = tabletopCamera(rng, s.cameraDistanceMin, s.cameraDistanceMax);
       const int count = std::uniform_int_distribution<int>(2, 3)(rng);
       std::vector<std::pair<Vector3d, double>> placed;  // (position, footprint radius)
       for (int k = 0, attempts = 0; k < count && attempts < 200; ++attempts) {

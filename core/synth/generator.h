@@ -25,6 +25,8 @@ struct SynthSettings {
   int frames = 30;
   std::uint64_t seed = 1;
   double frameIntervalS = 0.1;   ///< ToF frame period
+  double cameraDistanceMin = 0.9;  ///< tabletop scenes: the rig's distance to the table centre (m), drawn per frame
+  double cameraDistanceMax = 1.3;
   BoardSpec board;               ///< checkerboard scenes
   DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
   ToFSimulation tof;

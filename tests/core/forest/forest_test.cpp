@@ -182,5 +182,30 @@ TEST(Forest, MissingValuesGoRightAndNeverBecomeThresholds) {
   EXPECT_GT(accuracy(f.classify(d.features), d.labels), 0.95);
 }
 
+TEST(Forest, BreadthFirstGrowthLearnsAsWellAndStoresNodesLevelByLevel) {
+  const TabularData train = spirals(6000, 4, 5), test = spirals(2000, 4, 6);
+  ForestSettings s;
+  s.trees = 4;
+  s.maxDepth = 9;
+  s.candidateFeatures = 6;
+  const RandomForest depthFirst = RandomForest::train(train, s);
+  s.growth = Growth::BreadthFirst;
+  const RandomForest breadthFirst = RandomForest::train(train, s), again = RandomForest::train(train, s);
+  const double a = accuracy(depthFirst.classify(test.features), test.labels);
+  const double b = accuracy(breadthFirst.classify(test.features), test.labels);
+  EXPECT_NEAR(a, b, 0.03) << "depth-first " << a << ", breadth-first " << b;
+  EXPECT_EQ(cv::norm(breadthFirst.predict(test.features), again.predict(test.features), cv::NORM_INF), 0.0);
+  // Level order: a node's depth never decreases along storage order.
+  for (const Tree& t : breadthFirst.trees()) {
+    std::vector<int> depth(t.nodes.size(), 0);
+    int last = 0;
+    for (size_t i = 0; i < t.nodes.size(); ++i) {
+      EXPECT_GE(depth[i], last);
+      last = depth[i];
+      if (t.nodes[i].feature >= 0) depth[static_cast<size_t>(t.nodes[i].left)] = depth[static_cast<size_t>(t.nodes[i].right)] = depth[i] + 1;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tof::forest

@@ -1,0 +1,65 @@
+// tofcli experiment seed1: the first seed's Tables I and II and the scale test, regenerated on
+// the synthetic rig.
+#include <cstdio>
+#include <fstream>
+
+#include "app/tofcli/cli_common.h"
+#include "core/error/errors.h"
+#include "core/experiments/seed_experiment.h"
+#include "core/io/atomic_file.h"
+
+namespace tofcli {
+
+void registerExperiment(CLI::App& app) {
+  struct Options {
+    std::string name, out;
+    tof::experiments::SeedExperimentSettings s;
+    bool quick = false, noScale = false, quiet = false;
+    int threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("experiment", "Reproduce a seed paper's experiment on synthetic data");
+  cmd->footer(
+      "seed1: Stuckler & Behnke's Tables I (held-out object views) and II (object-mix), six feature\n"
+      "configurations with and without background, and a scale test (train near, test far). The full run renders\n"
+      "and prepares about 480 frames and trains 36 forests: about half an hour and 15 GB of memory on 2 cores.\n"
+      "--quick runs a small version (minutes) to check the machinery, not to report figures.");
+  cmd->add_option("name", o->name, "Experiment: seed1")->required()->check(CLI::IsMember({"seed1"}));
+  cmd->add_option("-o,--out", o->out, "Write the tables as Markdown here");
+  cmd->add_option("--object-views", o->s.objectViewFrames, "Object-view frames")->check(CLI::Range(8, 5000))->capture_default_str();
+  cmd->add_option("--object-mix", o->s.objectMixFrames, "Object-mix frames")->check(CLI::Range(1, 5000))->capture_default_str();
+  cmd->add_option("--pool", o->s.poolSize, "Node functions drawn per model")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--seed", o->s.seed, "Scenes and models")->capture_default_str();
+  cmd->add_flag("--no-scale-test", o->noScale, "Skip the scale test");
+  cmd->add_flag("--quick", o->quick, "A small run: 112 views, 8 mix frames, two configurations, small forests");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  addThreadsOption(cmd, o->threads);
+  cmd->callback([o] {
+    ThreadLimit limit(o->threads);
+    auto& s = o->s;
+    if (o->quick) {
+      s.objectViewFrames = 112, s.objectMixFrames = 8, s.scaleFrames = 28, s.poolSize = 200;
+      s.forest.candidateFeatures = 100;
+      s.presets = {"standard-texture", "texture-0.1"};
+    }
+    s.scaleTest = !o->noScale;
+    if (!o->out.empty()) {
+      std::ofstream probe(o->out + ".probe");
+      if (!probe) throw tof::WriteError(o->out, "cannot write there");
+      probe.close();
+      std::remove((o->out + ".probe").c_str());
+    }
+    tof::JobControl job;
+    job.progress = stderrProgress(o->quiet);
+    const auto report = tof::experiments::runSeedExperiment(s, job);
+    std::string command = "tofcli experiment seed1";
+    if (o->quick) command += " --quick";
+    if (o->noScale) command += " --no-scale-test";
+    if (!o->out.empty()) command += " -o " + o->out;
+    const std::string md = report.markdown(s, command);
+    std::printf("%s", md.c_str());
+    if (!o->out.empty()) tof::writeFileAtomic(o->out, md);
+  });
+}
+
+}  // namespace tofcli
