@@ -287,7 +287,10 @@
     </message>
     <message numerus="yes">
         <source>%n frame(s)</source>
-        <translation><numerusform>%n Bild</numerusform><numerusform>%n Bilder</numerusform></translation>
+        <translation>
+            <numerusform>%n Bild</numerusform>
+            <numerusform>%n Bilder</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -299,6 +302,57 @@
     <message>
         <source>No frame</source>
         <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::PreprocessPanel</name>
+    <message>
+        <source>Amplitude at least</source>
+        <translation>Amplitude mindestens</translation>
+    </message>
+    <message>
+        <source>Drop measurements whose returned amplitude is this low: too noisy, or beyond the unambiguous range</source>
+        <translation>Messungen mit so geringer Amplitude verwerfen: zu verrauscht oder jenseits des Eindeutigkeitsbereichs</translation>
+    </message>
+    <message>
+        <source>Median filter</source>
+        <translation>Medianfilter</translation>
+    </message>
+    <message>
+        <source>Median of the valid depths around each pixel, against noise before jump-edge detection</source>
+        <translation>Median der gültigen Tiefen um jedes Pixel, gegen Rauschen vor der Sprungkantenerkennung</translation>
+    </message>
+    <message>
+        <source>3 x 3</source>
+        <translation>3 x 3</translation>
+    </message>
+    <message>
+        <source>5 x 5</source>
+        <translation>5 x 5</translation>
+    </message>
+    <message>
+        <source>Jump edges below</source>
+        <translation>Sprungkanten unter</translation>
+    </message>
+    <message>
+        <source>Remove points that lie almost along the line of sight of a neighbour: the mixed pixels between a foreground and a background surface</source>
+        <translation>Punkte entfernen, die fast auf der Sichtlinie eines Nachbarn liegen: die Mischpixel zwischen Vorder- und Hintergrundfläche</translation>
+    </message>
+    <message>
+        <source> deg</source>
+        <translation> Grad</translation>
+    </message>
+    <message>
+        <source>Show the preprocessed cloud in 3D</source>
+        <translation>Vorverarbeitete Punktwolke in 3D zeigen</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#0040a0&apos;&gt;&amp;#9632;&lt;/span&gt; low amplitude &amp;nbsp; &lt;span style=&apos;color:#ffd700&apos;&gt;&amp;#9632;&lt;/span&gt; jump edge &amp;nbsp; &lt;span style=&apos;color:#ff00ff&apos;&gt;&amp;#9632;&lt;/span&gt; no depth</source>
+        <translation>&lt;span style=&apos;color:#0040a0&apos;&gt;&amp;#9632;&lt;/span&gt; geringe Amplitude &amp;nbsp; &lt;span style=&apos;color:#ffd700&apos;&gt;&amp;#9632;&lt;/span&gt; Sprungkante &amp;nbsp; &lt;span style=&apos;color:#ff00ff&apos;&gt;&amp;#9632;&lt;/span&gt; keine Tiefe</translation>
+    </message>
+    <message>
+        <source>Of %1 valid pixels: %2 below the amplitude threshold, %3 jump edges removed.</source>
+        <translation>Von %1 gültigen Pixeln: %2 unter der Amplitudenschwelle, %3 Sprungkanten entfernt.</translation>
     </message>
 </context>
 <context>
@@ -589,6 +643,38 @@
     <message>
         <source>Blend the registered colour (right) with the depth picture (left)</source>
         <translation>Die registrierte Farbe (rechts) mit dem Tiefenbild (links) überblenden</translation>
+    </message>
+    <message>
+        <source>Preprocessed depth</source>
+        <translation>Vorverarbeitete Tiefe</translation>
+    </message>
+    <message>
+        <source>Preprocessing</source>
+        <translation>Vorverarbeitung</translation>
+    </message>
+    <message>
+        <source>&amp;Preprocessing...</source>
+        <translation>&amp;Vorverarbeitung...</translation>
+    </message>
+    <message>
+        <source>Ctrl+P</source>
+        <translation>Ctrl+P</translation>
+    </message>
+    <message>
+        <source>Amplitude threshold, median filter and jump-edge removal, as the forests see the depth</source>
+        <translation>Amplitudenschwelle, Medianfilter und Sprungkantenentfernung, so wie die Wälder die Tiefe sehen</translation>
+    </message>
+    <message>
+        <source>Preprocessing: %1</source>
+        <translation>Vorverarbeitung: %1</translation>
+    </message>
+    <message>
+        <source>  removed: low amplitude</source>
+        <translation>  entfernt: geringe Amplitude</translation>
+    </message>
+    <message>
+        <source>  removed: jump edge</source>
+        <translation>  entfernt: Sprungkante</translation>
     </message>
 </context>
 </TS>

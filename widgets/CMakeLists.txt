@@ -12,6 +12,8 @@ add_library(tof_widgets STATIC
   browser/frame_browser.cpp
   calibration/calibration_panel.h
   calibration/calibration_panel.cpp
+  preprocess/preprocess_panel.h
+  preprocess/preprocess_panel.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets

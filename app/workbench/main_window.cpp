@@ -27,12 +27,14 @@
 #include "core/geometry/point_cloud.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
+#include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
 #include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "widgets/common/image_convert.h"
+#include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -75,6 +77,7 @@ void MainWindow::buildViews() {
   streamBox_->addItem(tr("Colour (right camera)"), static_cast<int>(Stream::ColourRight));
   streamBox_->addItem(tr("Colour on depth grid"), static_cast<int>(Stream::RegisteredColour));
   streamBox_->addItem(tr("Ground truth"), static_cast<int>(Stream::GroundTruth));
+  streamBox_->addItem(tr("Preprocessed depth"), static_cast<int>(Stream::PreprocessedDepth));
   streamBox_->setToolTip(tr("Which stream the 2D view shows"));
   leftBar->addWidget(new QLabel(tr("Show "), left));
   leftBar->addWidget(streamBox_);
@@ -164,7 +167,19 @@ void MainWindow::buildViews() {
   connect(imageView_, &widgets::FrameImageView::pixelHovered, this, &MainWindow::onHover);
   connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     onHover(QPoint(-1, -1));  // a cursor in one stream's pixels means nothing in another's
+    if (static_cast<Stream>(streamBox_->currentData().toInt()) == Stream::PreprocessedDepth) openPreprocessing();
     refresh2D(true);
+  });
+  preprocessPanel_ = new widgets::PreprocessPanel(this);
+  preprocessDock_ = new QDockWidget(tr("Preprocessing"), this);
+  preprocessDock_->setObjectName("preprocessDock");
+  preprocessDock_->setWidget(preprocessPanel_);
+  addDockWidget(Qt::LeftDockWidgetArea, preprocessDock_);
+  preprocessDock_->hide();
+  connect(preprocessPanel_, &widgets::PreprocessPanel::settingsChanged, this, [this] {
+    recomputePreprocessing();
+    refresh2D(false);
+    refresh3D();
   });
   connect(colouringBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh3D(); });
   connect(autoWindow_, &QCheckBox::toggled, this, [this](bool on) { if (on) refresh2D(true); });
@@ -208,9 +223,9 @@ void MainWindow::buildActions() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  const Stream streams[] = {Stream::Depth, Stream::Amplitude, Stream::Confidence, Stream::ColourLeft,
-                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth};
-  for (int i = 0; i < 7; ++i) {
+  const Stream streams[] = {Stream::Depth,       Stream::Amplitude,        Stream::Confidence,  Stream::ColourLeft,
+                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth, Stream::PreprocessedDepth};
+  for (int i = 0; i < 8; ++i) {
     QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
     a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
   }
@@ -254,6 +269,12 @@ void MainWindow::buildActions() {
   QAction* calibrate = tools->addAction(tr("&Calibrate Rig..."), this, &MainWindow::openCalibration);
   calibrate->setShortcut(QKeySequence(tr("Ctrl+K")));
   calibrate->setToolTip(tr("Calibrate the ToF and colour cameras from the checkerboard recording shown"));
+  QAction* pre = tools->addAction(tr("&Preprocessing..."), this, [this] {
+    openPreprocessing();
+    setStream(Stream::PreprocessedDepth);
+  });
+  pre->setShortcut(QKeySequence(tr("Ctrl+P")));
+  pre->setToolTip(tr("Amplitude threshold, median filter and jump-edge removal, as the forests see the depth"));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ToF Workbench"), this, [this] {
@@ -365,6 +386,25 @@ void MainWindow::openCalibration() {
   calibrationDock_->raise();
 }
 
+void MainWindow::openPreprocessing() {
+  preprocessDock_->show();
+  preprocessDock_->raise();
+}
+
+void MainWindow::recomputePreprocessing() {
+  preprocessedDepth_.release(), removed_.release(), preprocessedPoints_.release();
+  if (!frame_) return;
+  try {
+    const PreprocessResult r = preprocessDepth(frame_->depth, frame_->amplitude, recording_->rig().tof, preprocessPanel_->settings());
+    preprocessedDepth_ = r.depth;
+    removed_ = r.removed;
+    preprocessedPoints_ = backProject(r.depth, recording_->rig().tof);
+    preprocessPanel_->setResult(r, countValidDepth(frame_->depth));
+  } catch (const Error& e) {
+    statusBar()->showMessage(tr("Preprocessing: %1").arg(fromStd(e.what())), 8000);
+  }
+}
+
 void MainWindow::showFrame(int index) {
   if (!recording_) return;
   try {
@@ -384,6 +424,7 @@ void MainWindow::showFrame(int index) {
                            .arg(index)
                            .arg(recording_->frameCount())
                            .arg(100.0 * countValidDepth(frame_->depth) / static_cast<double>(frame_->depth.total()), 0, 'f', 1));
+  recomputePreprocessing();
   refresh2D(autoWindow_->isChecked());
   refresh3D();
   Q_EMIT frameShown(index);
@@ -398,21 +439,24 @@ void MainWindow::setCloudColouring(CloudColouring c) {
 void MainWindow::refresh2D(bool recomputeWindow) {
   if (!frame_) return;
   const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
-  const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence;
+  const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence ||
+                        stream == Stream::PreprocessedDepth;
   // Only the controls that apply to this stream take toolbar space.
   for (QAction* a : windowActions_) a->setVisible(windowed);
   edgesAction_->setVisible(stream == Stream::ColourLeft || stream == Stream::ColourRight);
   blendAction_->setVisible(stream == Stream::RegisteredColour);
-  const cv::Mat* source = stream == Stream::Depth ? &frame_->depth
-                          : stream == Stream::Amplitude ? &frame_->amplitude
-                                                        : &frame_->confidence;
+  const cv::Mat* source = stream == Stream::Depth               ? &frame_->depth
+                          : stream == Stream::PreprocessedDepth ? &preprocessedDepth_
+                          : stream == Stream::Amplitude         ? &frame_->amplitude
+                                                                : &frame_->confidence;
   DisplayWindow win{lowBox_->value(), highBox_->value()};
   if (windowed && recomputeWindow && !source->empty()) {
     win = percentileWindow(*source, 1, 99);
     lowBox_->blockSignals(true);
     highBox_->blockSignals(true);
-    lowBox_->setDecimals(stream == Stream::Depth ? 3 : 0);
-    highBox_->setDecimals(stream == Stream::Depth ? 3 : 0);
+    const bool metres = stream == Stream::Depth || stream == Stream::PreprocessedDepth;
+    lowBox_->setDecimals(metres ? 3 : 0);
+    highBox_->setDecimals(metres ? 3 : 0);
     lowBox_->setValue(win.low);
     highBox_->setValue(win.high);
     lowBox_->blockSignals(false);
@@ -449,6 +493,16 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     case Stream::GroundTruth:
       if (!frame_->groundTruth.empty()) picture = renderLabels(frame_->groundTruth, recording_->info().classes);
       break;
+    case Stream::PreprocessedDepth:
+      if (preprocessedDepth_.empty()) break;
+      // Kept pixels in the depth colours, removed ones in the colour of the step that removed them.
+      picture = renderDepth(preprocessedDepth_, win);
+      for (int y = 0; y < picture.rows; ++y)
+        for (int x = 0; x < picture.cols; ++x) {
+          const auto why = static_cast<Removed>(removed_.at<unsigned char>(y, x));
+          if (why != Removed::Kept) picture.at<cv::Vec3b>(y, x) = widgets::removedColour(why);
+        }
+      break;
   }
   if (picture.empty()) statusBar()->showMessage(tr("This recording has no such stream"), 4000);
   imageView_->setImage(widgets::toQImage(picture));
@@ -468,7 +522,8 @@ void MainWindow::refresh3D() {
       colours = frame_->groundTruth.empty() ? cv::Mat() : renderLabels(frame_->groundTruth, recording_->info().classes);
       break;
   }
-  cloudView_->setCloud(points_, colours);
+  const bool preprocessed = preprocessPanel_->showIn3D() && !preprocessedPoints_.empty();
+  cloudView_->setCloud(preprocessed ? preprocessedPoints_ : points_, colours);
 }
 
 void MainWindow::onHover(QPoint pixel) {
@@ -496,6 +551,13 @@ void MainWindow::onHover(QPoint pixel) {
     text += tr("  depth %1 m  point (%2, %3, %4) m").arg(d, 0, 'f', 3).arg(p[0], 0, 'f', 3).arg(p[1], 0, 'f', 3).arg(p[2], 0, 'f', 3);
   else
     text += tr("  depth invalid");
+  if (stream == Stream::PreprocessedDepth && !removed_.empty()) {
+    switch (static_cast<Removed>(removed_.at<unsigned char>(pixel.y(), pixel.x()))) {
+      case Removed::LowAmplitude: text += tr("  removed: low amplitude"); break;
+      case Removed::JumpEdge: text += tr("  removed: jump edge"); break;
+      default: break;
+    }
+  }
   if (!frame_->groundTruth.empty()) {
     if (const ClassInfo* c = recording_->info().classes.find(frame_->groundTruth.at<std::uint16_t>(pixel.y(), pixel.x())))
       text += tr("  class %1").arg(fromStd(c->name));

@@ -29,12 +29,13 @@ class FrameImageView;
 class PointCloudView;
 class TaskRunner;
 class CalibrationPanel;
+class PreprocessPanel;
 }  // namespace tof::widgets
 
 namespace tof::workbench {
 
 /// What the 2D view shows.
-enum class Stream { Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth };
+enum class Stream { Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth, PreprocessedDepth };
 /// How the 3D view colours its points.
 enum class CloudColouring { RegisteredColour, Depth, Amplitude, GroundTruth };
 
@@ -53,6 +54,9 @@ class MainWindow : public QMainWindow {
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
   widgets::CalibrationPanel* calibrationPanel() const { return calibration_; }
+  /// Shows the preprocessing steps (amplitude, median, jump edges) and their result.
+  void openPreprocessing();
+  widgets::PreprocessPanel* preprocessPanel() const { return preprocessPanel_; }
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 
@@ -82,6 +86,7 @@ class MainWindow : public QMainWindow {
   void showFrame(int index);
   void refresh2D(bool recomputeWindow);
   void refresh3D();
+  void recomputePreprocessing();
   void onHover(QPoint pixel);
   void showError(const QString& title, const QString& message);
   void openDialog();
@@ -93,6 +98,8 @@ class MainWindow : public QMainWindow {
   widgets::TaskRunner* tasks_ = nullptr;
   widgets::CalibrationPanel* calibration_ = nullptr;
   QDockWidget* calibrationDock_ = nullptr;
+  widgets::PreprocessPanel* preprocessPanel_ = nullptr;
+  QDockWidget* preprocessDock_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;
@@ -114,6 +121,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Frame> frame_;
   cv::Mat points_;            // organized cloud of the current frame (ToF frame)
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
+  cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps
   QString lastError_;
 };
 

@@ -3,6 +3,8 @@
 // linked, and bad paths leave everything as it was. Screenshots land in the build tree.
 #include <QApplication>
 #include <QCheckBox>
+#include <QDockWidget>
+#include <QRegularExpression>
 #include <QComboBox>
 #include <QSlider>
 #include <QFile>
@@ -67,6 +69,7 @@ class WorkbenchGuiTest : public QObject {
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
   void registrationCheckDrawsDepthEdgesAndBlends();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
+  void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -304,6 +307,46 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY(QFile::exists(dir.filePath("tof_opencv.yml")));
   QVERIFY(QFile::exists(dir.filePath("right_camera_info.yaml")));
   QVERIFY(window_->selectRecording(0));
+}
+
+void WorkbenchGuiTest::preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove() {
+  window_->selectRecording(0);  // the tabletop recording: objects in front of a table and a wall
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  window_->setStream(Stream::PreprocessedDepth);
+  QTest::qWait(50);
+  auto* dock = window_->findChild<QDockWidget*>("preprocessDock");
+  QVERIFY(dock && dock->isVisible());
+  auto* jumps = window_->findChild<QCheckBox*>("jumpEdgeFilter");
+  auto* summary = window_->findChild<QLabel*>("preprocessSummary");
+  QVERIFY(jumps && summary && jumps->isChecked());
+  const QRgb yellow = qRgb(255, 215, 0);
+  auto count = [](const QImage& img, QRgb c) {
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) n += img.pixel(x, y) == c;
+    return n;
+  };
+  // Object outlines against the table and the wall give jump edges; they are drawn yellow.
+  const int withJumps = count(window_->imageView()->image(), yellow);
+  QVERIFY2(withJumps > 30, qPrintable(QString("%1 jump-edge pixels; %2").arg(withJumps).arg(summary->text())));
+  QVERIFY2(summary->text().contains(QString("%1 jump edges").arg(withJumps)), qPrintable(summary->text()));
+  QVERIFY(window_->saveScreenshot(screenshotPath("preprocessing.png")));
+  // Switched off with a real click, the step removes nothing and the picture says so.
+  QTest::mouseClick(jumps, Qt::LeftButton, Qt::NoModifier, QPoint(8, jumps->height() / 2));
+  QVERIFY(!jumps->isChecked());
+  QCOMPARE(count(window_->imageView()->image(), yellow), 0);
+  QVERIFY2(summary->text().contains(" 0 jump edges"), qPrintable(summary->text()));
+  // In 3D the preprocessed cloud loses exactly the removed points.
+  auto* in3d = window_->findChild<QCheckBox*>("preprocessIn3D");
+  QVERIFY(in3d);
+  const int all = window_->cloudView()->pointCount();
+  jumps->setChecked(true);
+  in3d->setChecked(true);
+  const int lowAmplitude = QRegularExpression("(\\d+) below").match(summary->text()).captured(1).toInt();
+  QCOMPARE(window_->cloudView()->pointCount(), all - withJumps - lowAmplitude);
+  in3d->setChecked(false);
+  QCOMPARE(window_->cloudView()->pointCount(), all);
+  window_->setStream(Stream::Depth);
 }
 
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
