@@ -25,6 +25,7 @@ add_library(tof_core STATIC
   features/feature_spec.cpp
   features/frame_features.cpp
   features/recording_features.cpp
+  features/feature_cache.cpp
   registration/registration.cpp
   calib/checkerboard.cpp
   calib/calibration.cpp

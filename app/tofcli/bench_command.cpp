@@ -12,6 +12,7 @@
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
+#include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "core/geometry/fpfh.h"
@@ -178,7 +179,28 @@ void benchRetrain(int repeats) {
       const double t = medianMs(repeats, [&] {
         tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
       });
-      std::printf("%6d pixels, pool %4d: %7.1f ms\n", n, pool, t);
+      // The GUI's path: earlier strokes' features cached, a new stroke of 500 pixels added.
+      double incremental = 0;
+      {
+        std::vector<cv::Mat> before = labels;
+        int removed = 0;
+        for (int i = n - 1; i >= 0 && removed < 500; --i, ++removed) {
+          const auto& p = all[static_cast<size_t>(i)];
+          before[static_cast<size_t>(p[0])].at<std::uint16_t>(p[2], p[1]) = 0;
+        }
+        std::vector<double> times;
+        for (int r = 0; r < repeats; ++r) {
+          tof::features::FeatureCache cache(spec);
+          tof::forest::trainPixelModel(prepared, before, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {}, {}, &cache);
+          times.push_back(medianMs(1, [&] {
+            tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {}, {}, &cache);
+          }));
+        }
+        std::sort(times.begin(), times.end());
+        incremental = times[times.size() / 2];
+      }
+      std::printf("%6d pixels, pool %4d: from scratch %7.1f ms, after a 500-pixel stroke (features cached) %7.1f ms\n", n, pool, t,
+                  incremental);
     }
   }
 }

@@ -30,12 +30,13 @@ std::string nowUtc() {
 
 PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
                            const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
-                           const ForestSettings& settings, const JobControl& job) {
+                           const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache) {
   const auto start = std::chrono::steady_clock::now();
   settings.validate();
   spec.validate();
   preprocess.validate();
   if (frames.empty()) throw InvalidArgumentError("training needs at least one frame");
+  if (cache && !cache->serves(spec)) throw InvalidArgumentError("the feature cache was made for other feature settings");
   const features::PixelSet pixels = features::gridPixels(frames, spec.subsampling, &labels);
 
   // Classes that occur, in the order of the class table.
@@ -59,7 +60,7 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
                                std::to_string(model.classes.size()) + (have.empty() ? "" : ":" + have));
   }
 
-  const std::vector<features::NodeFunction> pool = features::drawPool(spec);
+  const std::vector<features::NodeFunction> pool = cache ? cache->pool() : features::drawPool(spec);
   TabularData data;
   data.classes = static_cast<int>(model.classes.size());
   data.labels.reserve(pixels.size());
@@ -68,7 +69,7 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
   JobControl featureJob{job.progress ? ProgressSink([&](long d, long t, const std::string&) { job.report(d, t, "computing features"); })
                                      : ProgressSink(),
                         job.cancel};
-  data.features = features::featureMatrix(pool, frames, pixels, featureJob);
+  data.features = cache ? cache->rows(frames, pixels, featureJob) : features::featureMatrix(pool, frames, pixels, featureJob);
 
   model.spec = spec;
   model.preprocess = preprocess;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/forest.h"
 #include "core/labels/class_table.h"
@@ -47,9 +48,12 @@ struct PixelModel {
 /// that occur in the labels. Fails before any work with InvalidArgumentError when a label image
 /// does not match its frame, a label has no class, fewer than two classes have examples, or no
 /// labelled pixel has valid depth.
+/// With a `cache` (made for `spec` and these frames) only pixels it has not seen are evaluated:
+/// the interactive path, where each stroke adds a few hundred pixels to thousands.
 PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
                            const ClassTable& classes, const features::FeatureSpec& spec,
-                           const PreprocessSettings& preprocess, const ForestSettings& settings, const JobControl& job = {});
+                           const PreprocessSettings& preprocess, const ForestSettings& settings, const JobControl& job = {},
+                           features::FeatureCache* cache = nullptr);
 
 struct PixelPrediction {
   cv::Mat label;      ///< CV_16UC1 class ids on the ToF grid, 0 where there is no valid depth

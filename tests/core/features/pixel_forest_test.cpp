@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/core.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
+#include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
@@ -213,6 +215,43 @@ TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
   expectMessage(truth(0, 1), bad, "fraction");
   spec.surface.radius = 0;
   expectMessage(truth(0, 1), quickForest(), "radius");
+}
+
+TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
+  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 40;
+  const auto frames = prepare(spec, 0, 2);
+  const auto labels = truth(0, 2);
+  features::PixelSet some = features::gridPixels(frames, 2, &labels), fewer;
+  for (size_t i = 0; i < some.size(); i += 3) fewer.add(some.frame[i], some.x[i], some.y[i]);
+  features::FeatureCache cache(spec);
+  const cv::Mat first = cache.rows(frames, fewer);
+  EXPECT_EQ(cache.cachedPixels(), fewer.size());
+  const cv::Mat direct = features::featureMatrix(cache.pool(), frames, some);
+  const cv::Mat all = cache.rows(frames, some);  // two thirds new
+  EXPECT_EQ(cache.cachedPixels(), some.size());
+  // Byte for byte what a fresh evaluation gives (NaN included).
+  ASSERT_EQ(all.size(), direct.size());
+  EXPECT_EQ(std::memcmp(all.data, direct.data, all.total() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(first.data, direct.row(0).data, first.cols * sizeof(float)), 0);
+  // A dropped frame is recomputed on demand, to the same values.
+  cache.dropFrame(1);
+  EXPECT_LT(cache.cachedPixels(), some.size());
+  const cv::Mat again = cache.rows(frames, some);
+  EXPECT_EQ(std::memcmp(again.data, direct.data, again.total() * sizeof(float)), 0);
+  // Training through the cache gives the model training without it gives.
+  forest::ForestSettings fs = quickForest();
+  fs.trees = 2;
+  fs.maxDepth = 5;
+  fs.candidateFeatures = 20;
+  const auto viaCache = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs, {}, &cache);
+  const auto plain = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  EXPECT_EQ(viaCache.functions, plain.functions);
+  EXPECT_EQ(viaCache.provenance.dataDigest, plain.provenance.dataDigest);
+  FeatureSpec other = spec;
+  other.seed = 99;
+  EXPECT_THROW(forest::trainPixelModel(frames, labels, synth::tabletopClasses(), other, PreprocessSettings{}, fs, {}, &cache),
+               InvalidArgumentError);
 }
 
 }  // namespace
