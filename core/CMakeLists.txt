@@ -15,6 +15,7 @@ add_library(tof_core STATIC
   io/indexed_png.cpp
   labels/class_table.cpp
   labels/class_table_json.cpp
+  labels/label_edit.cpp
   project/project.cpp
   imaging/colour_map.cpp
   geometry/point_cloud.cpp

@@ -1,0 +1,103 @@
+#include "core/labels/label_edit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/error/errors.h"
+
+namespace tof {
+namespace {
+
+void requireLabels(const cv::Mat& labels) {
+  if (labels.empty() || labels.type() != CV_16UC1) throw InvalidArgumentError("a label image must be a non-empty CV_16UC1 image");
+}
+
+void set(cv::Mat& labels, int index, std::uint16_t value, LabelEdit& e) {
+  std::uint16_t& v = reinterpret_cast<std::uint16_t*>(labels.data)[index];
+  if (v == value) return;
+  e.pixels.push_back(index);
+  e.before.push_back(v);
+  e.after.push_back(value);
+  v = value;
+}
+
+}  // namespace
+
+LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int radius, std::uint16_t value) {
+  requireLabels(labels);
+  if (!labels.isContinuous()) throw InvalidArgumentError("a label image must be continuous");
+  if (radius < 0) throw InvalidArgumentError("the brush radius must not be negative");
+  LabelEdit e;
+  cv::Mat done = cv::Mat::zeros(labels.size(), CV_8UC1);  // each pixel recorded once per stroke
+  auto dab = [&](cv::Point c) {
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        if (dx * dx + dy * dy > radius * radius + radius) continue;  // a round brush
+        const int x = c.x + dx, y = c.y + dy;
+        if (x < 0 || y < 0 || x >= labels.cols || y >= labels.rows || done.at<unsigned char>(y, x)) continue;
+        done.at<unsigned char>(y, x) = 1;
+        set(labels, y * labels.cols + x, value, e);
+      }
+  };
+  for (size_t i = 0; i < path.size(); ++i) {
+    const cv::Point a = path[i], b = i + 1 < path.size() ? path[i + 1] : path[i];
+    const int steps = std::max(1, std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
+    for (int s = 0; s <= steps; ++s)
+      dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
+                    static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
+  }
+  return e;
+}
+
+LabelEdit surfaceFill(cv::Mat& labels, const cv::Mat& points, cv::Point seed, double tolerance, std::uint16_t value, int maxPixels) {
+  requireLabels(labels);
+  if (points.type() != CV_32FC3 || points.size() != labels.size())
+    throw InvalidArgumentError("the fill needs the organized cloud of the label image's grid");
+  if (!(tolerance > 0)) throw InvalidArgumentError("the fill tolerance must be positive");
+  LabelEdit e;
+  if (seed.x < 0 || seed.y < 0 || seed.x >= labels.cols || seed.y >= labels.rows) return e;
+  if (!std::isfinite(points.at<cv::Vec3f>(seed)[2])) return e;  // no depth here: nothing to follow
+  const float tol2 = static_cast<float>(tolerance * tolerance);
+  cv::Mat seen = cv::Mat::zeros(labels.size(), CV_8UC1);
+  std::deque<cv::Point> queue{seed};
+  seen.at<unsigned char>(seed) = 1;
+  int filled = 0;
+  while (!queue.empty() && filled < maxPixels) {
+    const cv::Point p = queue.front();
+    queue.pop_front();
+    set(labels, p.y * labels.cols + p.x, value, e);
+    ++filled;
+    const cv::Vec3f a = points.at<cv::Vec3f>(p);
+    const cv::Point next[4] = {{p.x + 1, p.y}, {p.x - 1, p.y}, {p.x, p.y + 1}, {p.x, p.y - 1}};
+    for (const cv::Point& q : next) {
+      if (q.x < 0 || q.y < 0 || q.x >= labels.cols || q.y >= labels.rows || seen.at<unsigned char>(q)) continue;
+      const cv::Vec3f d = points.at<cv::Vec3f>(q) - a;
+      if (!(d.dot(d) < tol2)) continue;  // NaN (no depth) stops the fill too
+      seen.at<unsigned char>(q) = 1;
+      queue.push_back(q);
+    }
+  }
+  return e;
+}
+
+void applyEdit(cv::Mat& labels, const LabelEdit& e, bool undo) {
+  requireLabels(labels);
+  auto* v = reinterpret_cast<std::uint16_t*>(labels.data);
+  const auto n = static_cast<int>(labels.total());
+  for (size_t i = 0; i < e.pixels.size(); ++i) {
+    if (e.pixels[i] < 0 || e.pixels[i] >= n) throw InvalidArgumentError("the edit does not fit this label image");
+    v[e.pixels[i]] = undo ? e.before[i] : e.after[i];
+  }
+}
+
+LabelEdit remapLabels(cv::Mat& labels, const std::vector<std::uint16_t>& from, std::uint16_t to) {
+  requireLabels(labels);
+  LabelEdit e;
+  const auto* v = reinterpret_cast<const std::uint16_t*>(labels.data);
+  for (int i = 0; i < static_cast<int>(labels.total()); ++i)
+    if (std::find(from.begin(), from.end(), v[i]) != from.end()) set(labels, i, to, e);
+  return e;
+}
+
+}  // namespace tof

@@ -1,0 +1,36 @@
+#pragma once
+// Edits of a label image as records: which pixels changed, from what, to what. The GUI's undo
+// stack holds them; applying or reverting one restores the image exactly.
+#include <cstdint>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+namespace tof {
+
+struct LabelEdit {
+  int frame = -1;
+  std::vector<int> pixels;              ///< row-major indices on the label image
+  std::vector<std::uint16_t> before, after;
+  bool empty() const { return pixels.empty(); }
+};
+
+/// Paints a round brush of `radius` pixels (0: one pixel) along the polyline `path` with
+/// `value` (kUnlabelled erases). Only pixels that change are recorded. Throws
+/// InvalidArgumentError for a label image that is not CV_16UC1.
+LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int radius, std::uint16_t value);
+
+/// Fills the surface around `seed` with `value`: the region grows to 4-neighbours whose 3D
+/// points are closer than `tolerance` metres to their neighbour's, so it stops at depth
+/// discontinuities (object outlines) rather than at colour or label borders. `points` is the
+/// organized cloud (CV_32FC3) of the label image's grid. At most `maxPixels` change.
+LabelEdit surfaceFill(cv::Mat& labels, const cv::Mat& points, cv::Point seed, double tolerance, std::uint16_t value,
+                      int maxPixels = 1 << 30);
+
+/// Sets every pixel of `edit` to its `after` value (or `before`, when undoing).
+void applyEdit(cv::Mat& labels, const LabelEdit& edit, bool undo = false);
+
+/// A class merge or deletion as an edit: every pixel with a label in `from` becomes `to`.
+LabelEdit remapLabels(cv::Mat& labels, const std::vector<std::uint16_t>& from, std::uint16_t to);
+
+}  // namespace tof
