@@ -305,6 +305,169 @@
     </message>
 </context>
 <context>
+    <name>tof::widgets::LabelPanel</name>
+    <message>
+        <source>The class painted (keys 1-9)</source>
+        <translation>Die gemalte Klasse (Tasten 1-9)</translation>
+    </message>
+    <message>
+        <source>Tool</source>
+        <translation>Werkzeug</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <source>Paint the chosen class (B)</source>
+        <translation>Die gewählte Klasse malen (B)</translation>
+    </message>
+    <message>
+        <source>Eraser</source>
+        <translation>Radierer</translation>
+    </message>
+    <message>
+        <source>Remove labels (E)</source>
+        <translation>Labels entfernen (E)</translation>
+    </message>
+    <message>
+        <source>Surface fill</source>
+        <translation>Flächenfüllung</translation>
+    </message>
+    <message>
+        <source>Fill the surface under the click with the class, up to depth discontinuities (G)</source>
+        <translation>Die Fläche unter dem Klick bis zu Tiefensprüngen mit der Klasse füllen (G)</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Brush radius in ToF pixels ([ and ] change it)</source>
+        <translation>Pinselradius in ToF-Pixeln ([ und ] ändern ihn)</translation>
+    </message>
+    <message>
+        <source>Brush radius</source>
+        <translation>Pinselradius</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>The fill continues to a neighbour whose 3D point is closer than this</source>
+        <translation>Die Füllung geht zu einem Nachbarn weiter, dessen 3D-Punkt näher als dies liegt</translation>
+    </message>
+    <message>
+        <source>Fill tolerance</source>
+        <translation>Fülltoleranz</translation>
+    </message>
+    <message>
+        <source>Label opacity</source>
+        <translation>Deckkraft der Labels</translation>
+    </message>
+    <message>
+        <source>Show the forest&apos;s prediction</source>
+        <translation>Vorhersage des Waldes zeigen</translation>
+    </message>
+    <message>
+        <source>Forest</source>
+        <translation>Wald</translation>
+    </message>
+    <message>
+        <source>Which features the trees may use: colour texture on the surface plane (radius in m), the unnormalised image patch, shape (curvature, moment invariants, FPFH)</source>
+        <translation>Welche Merkmale die Bäume nutzen dürfen: Farbtextur in der Oberflächenebene (Radius in m), das unnormierte Bildfenster, Form (Krümmung, Momentinvarianten, FPFH)</translation>
+    </message>
+    <message>
+        <source>Features</source>
+        <translation>Merkmale</translation>
+    </message>
+    <message>
+        <source>Trees</source>
+        <translation>Bäume</translation>
+    </message>
+    <message>
+        <source>More trees: smoother posteriors, slower (the seed: 5)</source>
+        <translation>Mehr Bäume: glattere A-posteriori-Verteilungen, langsamer (Vorlage: 5)</translation>
+    </message>
+    <message>
+        <source>Maximum depth</source>
+        <translation>Maximale Tiefe</translation>
+    </message>
+    <message>
+        <source>Deeper trees fit finer detail and overfit sooner (the seed: 10)</source>
+        <translation>Tiefere Bäume lernen feinere Details und überanpassen früher (Vorlage: 10)</translation>
+    </message>
+    <message>
+        <source>Fraction of the labelled pixels each tree is trained on (the seed: 0.25)</source>
+        <translation>Anteil der gelabelten Pixel, auf dem jeder Baum trainiert wird (Vorlage: 0,25)</translation>
+    </message>
+    <message>
+        <source>Pixels per tree</source>
+        <translation>Pixel pro Baum</translation>
+    </message>
+    <message>
+        <source>Functions per node</source>
+        <translation>Funktionen pro Knoten</translation>
+    </message>
+    <message>
+        <source>Random node functions tried at each split (the seed: 400)</source>
+        <translation>Zufällige Knotenfunktionen, die an jeder Teilung probiert werden (Vorlage: 400)</translation>
+    </message>
+    <message>
+        <source>Thresholds per function</source>
+        <translation>Schwellen pro Funktion</translation>
+    </message>
+    <message>
+        <source>Random thresholds tried per function (the seed: 5)</source>
+        <translation>Zufällige Schwellen pro Funktion (Vorlage: 5)</translation>
+    </message>
+    <message>
+        <source>Function pool</source>
+        <translation>Funktionsvorrat</translation>
+    </message>
+    <message>
+        <source>Node functions drawn once and evaluated for every labelled pixel; each node tries some of them</source>
+        <translation>Einmal gezogene Knotenfunktionen, für jedes gelabelte Pixel ausgewertet; jeder Knoten probiert einige davon</translation>
+    </message>
+    <message>
+        <source>Pixels per leaf</source>
+        <translation>Pixel pro Blatt</translation>
+    </message>
+    <message>
+        <source>A split leaving fewer pixels on a side is not made</source>
+        <translation>Eine Teilung, die auf einer Seite weniger Pixel lässt, wird nicht gemacht</translation>
+    </message>
+    <message>
+        <source>Subsampling</source>
+        <translation>Unterabtastung</translation>
+    </message>
+    <message>
+        <source>Classify every n-th pixel in each direction (the seed: 2)</source>
+        <translation>Jedes n-te Pixel in jeder Richtung klassifizieren (Vorlage: 2)</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Trainieren</translation>
+    </message>
+    <message>
+        <source>Train a forest on every labelled pixel of this recording and predict the frame shown (T)</source>
+        <translation>Einen Wald auf allen gelabelten Pixeln dieser Aufnahme trainieren und das gezeigte Bild vorhersagen (T)</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Live</translation>
+    </message>
+    <message>
+        <source>Retrain after every stroke, in the background</source>
+        <translation>Nach jedem Strich im Hintergrund neu trainieren</translation>
+    </message>
+    <message>
+        <source>Training...</source>
+        <translation>Training...</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::PreprocessPanel</name>
     <message>
         <source>Amplitude at least</source>
@@ -675,6 +838,106 @@
     <message>
         <source>  removed: jump edge</source>
         <translation>  entfernt: Sprungkante</translation>
+    </message>
+    <message>
+        <source>Labels and Forest</source>
+        <translation>Labels und Wald</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Label and Train...</source>
+        <translation>&amp;Labeln und Trainieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+L</source>
+        <translation>Ctrl+L</translation>
+    </message>
+    <message>
+        <source>Paint classes on the frames and train a per-pixel forest on them</source>
+        <translation>Klassen auf die Bilder malen und darauf einen pixelweisen Wald trainieren</translation>
+    </message>
+    <message>
+        <source>The labels of this frame cannot be read; see the status bar.</source>
+        <translation>Die Labels dieses Bildes sind nicht lesbar; siehe Statusleiste.</translation>
+    </message>
+    <message>
+        <source>Labels belong to a project: open a project (or the demo) to paint.</source>
+        <translation>Labels gehören zu einem Projekt: zum Malen ein Projekt (oder die Demo) öffnen.</translation>
+    </message>
+    <message>
+        <source>Choose a class to paint first</source>
+        <translation>Erst eine Klasse zum Malen wählen</translation>
+    </message>
+    <message>
+        <source>Nothing to fill here (no depth, or already this class)</source>
+        <translation>Hier gibt es nichts zu füllen (keine Tiefe oder schon diese Klasse)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Erase %n pixel(s)</source>
+        <translation><numerusform>%n Pixel radieren</numerusform><numerusform>%n Pixel radieren</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %n pixel(s)</source>
+        <translation><numerusform>%n Pixel labeln</numerusform><numerusform>%n Pixel labeln</numerusform></translation>
+    </message>
+    <message>
+        <source>Labels not saved: %1</source>
+        <translation>Labels nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Changed the labels of frame %1</source>
+        <translation>Labels von Bild %1 geändert</translation>
+    </message>
+    <message>
+        <source>Undo failed: %1</source>
+        <translation>Rückgängig fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Open a project to train on its labels.</source>
+        <translation>Ein Projekt öffnen, um auf seinen Labels zu trainieren.</translation>
+    </message>
+    <message>
+        <source>Cannot read the labels: %1</source>
+        <translation>Labels nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <source>Paint at least two classes to train (%1 so far).</source>
+        <translation>Zum Trainieren mindestens zwei Klassen malen (bisher %1).</translation>
+    </message>
+    <message>
+        <source>Training the forest</source>
+        <translation>Der Wald wird trainiert</translation>
+    </message>
+    <message>
+        <source>Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.</source>
+        <translation>Trainiert auf %1 Pixeln aus %2 Bild(ern) in %3 ms; %4 Klassen.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>Training fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Predicting</source>
+        <translation>Vorhersage</translation>
+    </message>
+    <message>
+        <source>Prediction failed: %1</source>
+        <translation>Vorhersage fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Labels of this frame cannot be read (%1); painting is off so nothing overwrites them</source>
+        <translation>Die Labels dieses Bildes sind nicht lesbar (%1); Malen ist aus, damit nichts sie überschreibt</translation>
     </message>
 </context>
 </TS>

@@ -14,6 +14,8 @@ add_library(tof_widgets STATIC
   calibration/calibration_panel.cpp
   preprocess/preprocess_panel.h
   preprocess/preprocess_panel.cpp
+  labelling/label_panel.h
+  labelling/label_panel.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QAbstractButton>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
@@ -17,14 +18,24 @@
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
+#include <QUndoCommand>
+#include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <set>
 #include <filesystem>
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/features/feature_cache.h"
+#include "core/features/frame_features.h"
+#include "core/forest/pixel_forest.h"
 #include "core/geometry/point_cloud.h"
+#include "core/labels/label_edit.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
@@ -34,6 +45,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "widgets/common/image_convert.h"
+#include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
@@ -46,10 +58,48 @@ bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::Colour
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
+/// One label edit on the undo stack. The edit is already applied when pushed, so the first
+/// redo() does nothing.
+class LabelCommand : public QUndoCommand {
+ public:
+  LabelCommand(MainWindow* w, int recording, LabelEdit e, const QString& text)
+      : QUndoCommand(text), window_(w), recording_(recording), edit_(std::move(e)) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    window_->applyLabelEdit(recording_, edit_, false);
+  }
+  void undo() override { window_->applyLabelEdit(recording_, edit_, true); }
+
+ private:
+  MainWindow* window_;
+  int recording_;
+  LabelEdit edit_;
+  bool first_ = true;
+};
+
 }  // namespace
+
+/// What retraining keeps: the features of every frame labelled so far (in the order they were
+/// first labelled, which the feature cache's keys refer to) and the cache itself.
+struct MainWindow::Training {
+  features::FeatureSpec spec;
+  PreprocessSettings preprocess;
+  std::string recording;
+  std::vector<int> frameOrder;
+  std::vector<features::FrameFeatures> frames;
+  std::unique_ptr<features::FeatureCache> cache;
+};
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tasks_ = new widgets::TaskRunner(this);
+  undo_ = new QUndoStack(this);
+  liveTimer_ = new QTimer(this);
+  liveTimer_->setSingleShot(true);
+  liveTimer_->setInterval(150);  // debounce: a burst of strokes trains once
+  connect(liveTimer_, &QTimer::timeout, this, &MainWindow::train);
   buildViews();
   buildActions();
   updateTitle();
@@ -57,7 +107,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1400, 860);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // Docks report hiding while the window is torn down; nothing may be refreshed then.
+  for (QDockWidget* d : {labelDock_, preprocessDock_, calibrationDock_})
+    if (d) disconnect(d, nullptr, this, nullptr);
+  tasks_->cancel();
+}
 
 int MainWindow::currentFrame() const { return browser_->currentFrame(); }
 int MainWindow::frameCount() const { return browser_->frameCount(); }
@@ -176,6 +231,24 @@ void MainWindow::buildViews() {
   preprocessDock_->setWidget(preprocessPanel_);
   addDockWidget(Qt::LeftDockWidgetArea, preprocessDock_);
   preprocessDock_->hide();
+  labelPanel_ = new widgets::LabelPanel(this);
+  labelDock_ = new QDockWidget(tr("Labels and Forest"), this);
+  labelDock_->setObjectName("labelDock");
+  labelDock_->setWidget(labelPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, labelDock_);
+  labelDock_->hide();
+  connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {
+    updatePaintMode();
+    refresh2D(false);
+  });
+  connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &MainWindow::updatePaintMode);
+  connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] { refresh2D(false); });
+  connect(labelPanel_, &widgets::LabelPanel::trainRequested, this, &MainWindow::train);
+  connect(labelPanel_, &widgets::LabelPanel::liveToggled, this, [this](bool on) {
+    if (on) liveTimer_->start();
+  });
+  connect(imageView_, &widgets::FrameImageView::strokePoint, this, &MainWindow::onStrokePoint);
+  connect(imageView_, &widgets::FrameImageView::strokeFinished, this, &MainWindow::onStrokeFinished);
   connect(preprocessPanel_, &widgets::PreprocessPanel::settingsChanged, this, [this] {
     recomputePreprocessing();
     refresh2D(false);
@@ -221,6 +294,16 @@ void MainWindow::buildActions() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z))) redoKeys.prepend(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+  redo->setShortcuts(redoKeys);
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   const Stream streams[] = {Stream::Depth,       Stream::Amplitude,        Stream::Confidence,  Stream::ColourLeft,
@@ -275,6 +358,34 @@ void MainWindow::buildActions() {
   });
   pre->setShortcut(QKeySequence(tr("Ctrl+P")));
   pre->setToolTip(tr("Amplitude threshold, median filter and jump-edge removal, as the forests see the depth"));
+  QAction* label = tools->addAction(tr("&Label and Train..."), this, &MainWindow::openLabelling);
+  label->setShortcut(QKeySequence(tr("Ctrl+L")));
+  label->setToolTip(tr("Paint classes on the frames and train a per-pixel forest on them"));
+  // Painting keys act while the label panel is open: 1-9 choose a class, [ ] the brush size,
+  // B / E / G the tool, T trains.
+  for (int k = 0; k < 9; ++k) {
+    auto* a = new QAction(this);
+    a->setShortcut(QKeySequence(Qt::Key_1 + k));
+    connect(a, &QAction::triggered, this, [this, k] {
+      if (labelDock_->isVisible()) labelPanel_->chooseClassRow(k);
+    });
+    addAction(a);
+  }
+  auto key = [this](QKeySequence seq, std::function<void()> fn) {
+    auto* a = new QAction(this);
+    a->setShortcut(seq);
+    connect(a, &QAction::triggered, this, [this, fn] {
+      if (labelDock_->isVisible()) fn();
+    });
+    addAction(a);
+  };
+  key(QKeySequence(Qt::Key_BracketLeft), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() - 1); });
+  key(QKeySequence(Qt::Key_BracketRight), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() + 1); });
+  key(QKeySequence(Qt::Key_T), [this] { train(); });
+  for (auto [k, name] : {std::pair{Qt::Key_B, "brushTool"}, std::pair{Qt::Key_E, "eraserTool"}, std::pair{Qt::Key_G, "fillTool"}})
+    key(QKeySequence(k), [this, n = QString(name)] {
+      if (auto* b = labelPanel_->findChild<QAbstractButton*>(n)) b->click();
+    });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ToF Workbench"), this, [this] {
@@ -313,10 +424,16 @@ bool MainWindow::openPath(const QString& path) {
       if (project->recordings.empty()) throw BadInputError(projectManifestPath(p), "the project has no recordings");
       auto reader = openRecordingChecked(project->recordingPath(project->recordings.front()));
       project_ = std::move(project);
+      recordingIndex_ = 0;
+      undo_->clear();
+      labelPanel_->setClasses(project_->classes);
       showRecording(std::move(reader));
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
       project_.reset();
+      recordingIndex_ = 0;
+      undo_->clear();
+      labelPanel_->setClasses(reader->info().classes);
       showRecording(std::move(reader));
     } else {
       throw FileNotFoundError(p, "neither a project (project.json) nor a recording (recording.json)");
@@ -354,7 +471,9 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
 bool MainWindow::selectRecording(int index) {
   if (!project_ || index < 0 || index >= static_cast<int>(project_->recordings.size())) return false;
   try {
-    showRecording(openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(index)])));
+    auto reader = openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(index)]));
+    recordingIndex_ = index;
+    showRecording(std::move(reader));
   } catch (const Error& e) {
     showError(tr("Cannot open recording"), fromStd(e.what()));
     return false;
@@ -405,6 +524,246 @@ void MainWindow::recomputePreprocessing() {
   }
 }
 
+std::string MainWindow::recordingId() const {
+  if (!project_ || recordingIndex_ < 0 || recordingIndex_ >= static_cast<int>(project_->recordings.size())) return {};
+  return project_->recordings[static_cast<size_t>(recordingIndex_)].id;
+}
+
+cv::Mat MainWindow::prediction() const {
+  return predictionRecording_ == recordingIndex_ && predictionFrame_ == currentFrame() ? prediction_ : cv::Mat();
+}
+
+void MainWindow::openLabelling() {
+  labelDock_->show();
+  labelDock_->raise();
+  updatePaintMode();
+}
+
+void MainWindow::updatePaintMode() {
+  const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
+  const bool canPaint = project_ && labelsReadable_;
+  labelPanel_->setEnabledForPainting(canPaint, project_ ? tr("The labels of this frame cannot be read; see the status bar.")
+                                                        : tr("Labels belong to a project: open a project (or the demo) to paint."));
+  imageView_->setPaintMode(labelDock_->isVisible() && canPaint && onToFGrid(stream));
+  imageView_->setBrushRadius(labelPanel_->tool() == widgets::LabelTool::Fill ? 0 : labelPanel_->brushRadius());
+}
+
+void MainWindow::onStrokePoint(QPoint pixel, bool first) {
+  if (labels_.empty() || !labelsReadable_) return;
+  const widgets::LabelTool tool = labelPanel_->tool();
+  const std::uint16_t value = tool == widgets::LabelTool::Eraser ? kUnlabelled : labelPanel_->currentClass();
+  if (tool != widgets::LabelTool::Eraser && value == kUnlabelled) {
+    statusBar()->showMessage(tr("Choose a class to paint first"), 4000);
+    return;
+  }
+  const cv::Point p(pixel.x(), pixel.y());
+  if (tool == widgets::LabelTool::Fill) {
+    if (!first) return;
+    LabelEdit e = surfaceFill(labels_, points_, p, labelPanel_->fillToleranceM(), value);
+    e.frame = currentFrame();
+    if (e.empty()) {
+      statusBar()->showMessage(tr("Nothing to fill here (no depth, or already this class)"), 4000);
+      return;
+    }
+    pushEdit(std::move(e));
+    return;
+  }
+  if (first || !stroke_) {
+    stroke_ = std::make_unique<LabelEdit>();
+    stroke_->frame = currentFrame();
+    strokePath_ = {p};
+  }
+  const std::vector<cv::Point> segment = {strokePath_.back(), p};
+  strokePath_.push_back(p);
+  const LabelEdit part = paintStroke(labels_, segment, labelPanel_->brushRadius(), value);
+  stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
+  stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
+  stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
+  refresh2D(false);
+}
+
+void MainWindow::onStrokeFinished() {
+  if (!stroke_) return;
+  LabelEdit e = std::move(*stroke_);
+  stroke_.reset();
+  if (!e.empty()) pushEdit(std::move(e));
+}
+
+void MainWindow::pushEdit(LabelEdit edit) {
+  const QString what = labelPanel_->tool() == widgets::LabelTool::Eraser ? tr("Erase %n pixel(s)", "", static_cast<int>(edit.pixels.size()))
+                                                                         : tr("Label %n pixel(s)", "", static_cast<int>(edit.pixels.size()));
+  undo_->push(new LabelCommand(this, recordingIndex_, std::move(edit), what));
+  saveFrameLabels();
+  refresh2D(false);
+  if (labelPanel_->liveTraining()) liveTimer_->start();
+}
+
+void MainWindow::saveFrameLabels() {
+  if (!project_ || labels_.empty()) return;
+  try {
+    saveLabels(*project_, recordingId(), currentFrame(), labels_);
+  } catch (const Error& e) {
+    // The labels stay in memory (and on the undo stack); the next edit tries again.
+    statusBar()->showMessage(tr("Labels not saved: %1").arg(fromStd(e.what())), 15000);
+    lastError_ = fromStd(e.what());
+  }
+}
+
+void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
+  if (!project_ || recording < 0 || recording >= static_cast<int>(project_->recordings.size())) return;
+  if (recording == recordingIndex_ && edit.frame == currentFrame() && !labels_.empty()) {
+    applyEdit(labels_, edit, undo);
+    saveFrameLabels();
+    refresh2D(false);
+  } else {
+    try {
+      const std::string id = project_->recordings[static_cast<size_t>(recording)].id;
+      const RecordingReader reader(project_->recordingPath(project_->recordings[static_cast<size_t>(recording)]));
+      cv::Mat l = loadLabels(*project_, id, edit.frame, reader.rig().tof.width(), reader.rig().tof.height());
+      applyEdit(l, edit, undo);
+      saveLabels(*project_, id, edit.frame, l);
+      statusBar()->showMessage(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
+    } catch (const Error& e) {
+      statusBar()->showMessage(tr("Undo failed: %1").arg(fromStd(e.what())), 15000);
+    }
+  }
+  if (labelPanel_->liveTraining()) liveTimer_->start();
+}
+
+void MainWindow::train() {
+  if (!project_ || !recording_) {
+    labelPanel_->setStatus(tr("Open a project to train on its labels."));
+    return;
+  }
+  if (tasks_->isBusy()) {
+    // One job at a time: a newer request replaces a running training (Live mode) or waits.
+    pendingTrain_ = true;
+    if (labelPanel_->liveTraining()) tasks_->cancel();
+    return;
+  }
+  // Every labelled frame of the recording, labels copied now (the worker never sees labels_).
+  std::vector<std::pair<int, cv::Mat>> labelled;
+  std::set<std::uint16_t> present;
+  try {
+    for (int i = 0; i < recording_->frameCount(); ++i) {
+      cv::Mat l = i == currentFrame() && !labels_.empty()
+                      ? labels_.clone()
+                      : loadLabels(*project_, recordingId(), i, recording_->rig().tof.width(), recording_->rig().tof.height());
+      if (cv::countNonZero(l) == 0) continue;
+      for (int y = 0; y < l.rows; ++y)
+        for (int x = 0; x < l.cols; ++x)
+          if (const auto v = l.at<std::uint16_t>(y, x)) present.insert(v);
+      labelled.emplace_back(i, l);
+    }
+  } catch (const Error& e) {
+    labelPanel_->setStatus(tr("Cannot read the labels: %1").arg(fromStd(e.what())));
+    return;
+  }
+  if (present.size() < 2) {
+    labelPanel_->setStatus(tr("Paint at least two classes to train (%1 so far).").arg(present.size()));
+    Q_EMIT trainingFinished(false);
+    return;
+  }
+  const features::FeatureSpec spec = labelPanel_->featureSpec();
+  const forest::ForestSettings settings = labelPanel_->forestSettings();
+  const PreprocessSettings pre = preprocessPanel_->settings();
+  const std::string folder = recording_->folder();
+  if (!training_ || training_->recording != folder || !training_->cache || !training_->cache->serves(spec) ||
+      !(training_->preprocess == pre)) {
+    training_ = std::make_shared<Training>();
+    training_->spec = spec;
+    training_->preprocess = pre;
+    training_->recording = folder;
+    training_->cache = std::make_unique<features::FeatureCache>(spec);
+  }
+  struct Result {
+    std::shared_ptr<forest::PixelModel> model;
+    cv::Mat prediction;
+    double ms = 0;
+  };
+  auto result = std::make_shared<Result>();
+  auto state = training_;
+  const ClassTable classes = project_->classes;
+  const int shown = currentFrame(), recordingIndex = recordingIndex_;
+  labelPanel_->setTraining(true);
+  tasks_->run(
+      tr("Training the forest"),
+      [state, labelled, classes, spec, settings, pre, folder, shown, result](const JobControl& job) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const RecordingReader reader(folder);
+        for (const auto& [frame, l] : labelled)
+          if (std::find(state->frameOrder.begin(), state->frameOrder.end(), frame) == state->frameOrder.end()) {
+            state->frames.push_back(features::prepareFrame(reader.readFrame(frame), reader.rig(), spec, pre, job));
+            state->frameOrder.push_back(frame);
+          }
+        std::vector<cv::Mat> aligned;
+        for (int frame : state->frameOrder) {
+          cv::Mat l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+          for (const auto& [f, lab] : labelled)
+            if (f == frame) l = lab;
+          aligned.push_back(l);
+        }
+        result->model = std::make_shared<forest::PixelModel>(
+            forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, job, state->cache.get()));
+        const auto at = std::find(state->frameOrder.begin(), state->frameOrder.end(), shown);
+        const features::FrameFeatures shownFeatures =
+            at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())]
+                                          : features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
+        result->prediction = forest::predictFrame(*result->model, shownFeatures).label;
+        result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      [this, result, shown, recordingIndex] {
+        labelPanel_->setTraining(false);
+        model_ = result->model;
+        prediction_ = result->prediction;
+        predictionFrame_ = shown;
+        predictionRecording_ = recordingIndex;
+        labelPanel_->setStatus(tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
+                                   .arg(model_->provenance.trainingPixels)
+                                   .arg(model_->provenance.trainingFrames)
+                                   .arg(result->ms, 0, 'f', 0)
+                                   .arg(model_->classCount()));
+        refresh2D(false);
+        Q_EMIT trainingFinished(true);
+        if (pendingTrain_) {
+          pendingTrain_ = false;
+          train();
+        }
+      },
+      [this](const QString& error) {
+        labelPanel_->setTraining(false);
+        if (pendingTrain_) {  // cancelled for a newer request
+          pendingTrain_ = false;
+          train();
+          return;
+        }
+        labelPanel_->setStatus(tr("Training failed: %1").arg(error));
+        Q_EMIT trainingFinished(false);
+      });
+}
+
+void MainWindow::predictShownFrame() {
+  if (!model_ || !recording_ || tasks_->isBusy()) return;
+  auto model = model_;
+  auto out = std::make_shared<cv::Mat>();
+  const std::string folder = recording_->folder();
+  const int frame = currentFrame(), recordingIndex = recordingIndex_;
+  tasks_->run(
+      tr("Predicting"),
+      [model, out, folder, frame](const JobControl& job) {
+        const RecordingReader reader(folder);
+        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job))
+                   .label;
+      },
+      [this, out, frame, recordingIndex] {
+        prediction_ = *out;
+        predictionFrame_ = frame;
+        predictionRecording_ = recordingIndex;
+        refresh2D(false);
+      },
+      [this](const QString& error) { statusBar()->showMessage(tr("Prediction failed: %1").arg(error), 8000); });
+}
+
 void MainWindow::showFrame(int index) {
   if (!recording_) return;
   try {
@@ -425,8 +784,22 @@ void MainWindow::showFrame(int index) {
                            .arg(recording_->frameCount())
                            .arg(100.0 * countValidDepth(frame_->depth) / static_cast<double>(frame_->depth.total()), 0, 'f', 1));
   recomputePreprocessing();
+  labels_.release();
+  labelsReadable_ = false;
+  if (project_) {
+    try {
+      labels_ = loadLabels(*project_, recordingId(), index, frame_->depth.cols, frame_->depth.rows);
+      labelsReadable_ = true;
+    } catch (const Error& e) {
+      statusBar()->showMessage(tr("Labels of this frame cannot be read (%1); painting is off so nothing overwrites them")
+                                   .arg(fromStd(e.what())), 15000);
+    }
+  }
+  updatePaintMode();
   refresh2D(autoWindow_->isChecked());
   refresh3D();
+  if (model_ && labelDock_->isVisible() && !(predictionRecording_ == recordingIndex_ && predictionFrame_ == index))
+    predictShownFrame();
   Q_EMIT frameShown(index);
 }
 
@@ -505,6 +878,27 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       break;
   }
   if (picture.empty()) statusBar()->showMessage(tr("This recording has no such stream"), 4000);
+  // Labels and the forest's prediction over any picture on the ToF grid.
+  if (labelDock_->isVisible() && onToFGrid(stream) && !picture.empty() && picture.type() == CV_8UC3 && !labels_.empty() &&
+      picture.size() == labels_.size()) {
+    const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
+    std::vector<cv::Vec3b> lut(65536, cv::Vec3b(0, 0, 0));
+    for (const ClassInfo& ci : classes.classes()) lut[ci.id] = cv::Vec3b(ci.colour.b, ci.colour.g, ci.colour.r);
+    const double a = labelPanel_->labelOpacity();
+    const cv::Mat pred = prediction();
+    cv::Mat out = picture.clone();
+    for (int y = 0; y < out.rows; ++y)
+      for (int x = 0; x < out.cols; ++x) {
+        cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
+        const std::uint16_t l = labels_.at<std::uint16_t>(y, x);
+        const std::uint16_t p = pred.empty() || !labelPanel_->showPrediction() ? 0 : pred.at<std::uint16_t>(y, x);
+        const double w = l ? a : p ? 0.5 * a : 0.0;
+        if (w <= 0) continue;
+        const cv::Vec3b c = lut[l ? l : p];
+        for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(std::lround((1 - w) * px[k] + w * c[k]));
+      }
+    picture = out;
+  }
   imageView_->setImage(widgets::toQImage(picture));
 }
 

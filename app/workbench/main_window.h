@@ -16,6 +16,8 @@ class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QToolButton;
+class QTimer;
+class QUndoStack;
 
 namespace tof {
 struct Project;
@@ -30,7 +32,15 @@ class PointCloudView;
 class TaskRunner;
 class CalibrationPanel;
 class PreprocessPanel;
+class LabelPanel;
 }  // namespace tof::widgets
+
+namespace tof {
+struct LabelEdit;
+namespace forest {
+struct PixelModel;
+}
+}  // namespace tof
 
 namespace tof::workbench {
 
@@ -57,6 +67,18 @@ class MainWindow : public QMainWindow {
   /// Shows the preprocessing steps (amplitude, median, jump edges) and their result.
   void openPreprocessing();
   widgets::PreprocessPanel* preprocessPanel() const { return preprocessPanel_; }
+  /// Painting labels and training forests on the project's recording shown (Tools > Label).
+  void openLabelling();
+  widgets::LabelPanel* labelPanel() const { return labelPanel_; }
+  /// Label image of the frame shown (CV_16UC1 on the ToF grid); empty without a project.
+  const cv::Mat& labels() const { return labels_; }
+  /// The forest's most likely class at each pixel of the frame shown; empty before training.
+  cv::Mat prediction() const;
+  QUndoStack* undoStack() const { return undo_; }
+  /// Trains a forest on every labelled pixel of the recording shown, in the background.
+  void train();
+  /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
+  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 
@@ -77,6 +99,8 @@ class MainWindow : public QMainWindow {
   void frameShown(int index);
   /// Opening something failed; the message says what and where.
   void openFailed(const QString& message);
+  /// A forest has been trained (or training failed: `ok` false) and the frame shown predicted.
+  void trainingFinished(bool ok);
 
  private:
   void buildActions();
@@ -87,6 +111,13 @@ class MainWindow : public QMainWindow {
   void refresh2D(bool recomputeWindow);
   void refresh3D();
   void recomputePreprocessing();
+  void onStrokePoint(QPoint pixel, bool first);
+  void onStrokeFinished();
+  void pushEdit(LabelEdit edit);
+  void saveFrameLabels();
+  void updatePaintMode();
+  void predictShownFrame();
+  std::string recordingId() const;
   void onHover(QPoint pixel);
   void showError(const QString& title, const QString& message);
   void openDialog();
@@ -100,6 +131,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* calibrationDock_ = nullptr;
   widgets::PreprocessPanel* preprocessPanel_ = nullptr;
   QDockWidget* preprocessDock_ = nullptr;
+  widgets::LabelPanel* labelPanel_ = nullptr;
+  QDockWidget* labelDock_ = nullptr;
+  QUndoStack* undo_ = nullptr;
+  QTimer* liveTimer_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;
@@ -122,6 +157,17 @@ class MainWindow : public QMainWindow {
   cv::Mat points_;            // organized cloud of the current frame (ToF frame)
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps
+  int recordingIndex_ = 0;       // which of the project's recordings is shown
+  cv::Mat labels_;               // painted labels of the frame shown
+  bool labelsReadable_ = false;  // false: the label file is damaged; painting would overwrite it
+  std::vector<cv::Point> strokePath_;
+  std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
+  struct Training;
+  std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
+  std::shared_ptr<const forest::PixelModel> model_;
+  cv::Mat prediction_;
+  int predictionRecording_ = -1, predictionFrame_ = -1;
+  bool pendingTrain_ = false;
   QString lastError_;
 };
 

@@ -2,6 +2,7 @@
 // the demo opens, the 2D view shows the frame, the 3D view draws the cloud, the cursor is
 // linked, and bad paths leave everything as it was. Screenshots land in the build tree.
 #include <QApplication>
+#include <map>
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QRegularExpression>
@@ -11,7 +12,11 @@
 #include <QDir>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QUndoStack>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <QTemporaryDir>
 #include <QTranslator>
 #include <QtTest/QtTest>
@@ -25,6 +30,9 @@
 #include "core/calib/depth_check.h"
 #include <QChartView>
 #include <QTableWidget>
+#include "core/io/recording.h"
+#include "core/project/project.h"
+#include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
@@ -70,6 +78,7 @@ class WorkbenchGuiTest : public QObject {
   void registrationCheckDrawsDepthEdgesAndBlends();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
+  void paintTwoClassesTrainAndUndo();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -347,6 +356,89 @@ void WorkbenchGuiTest::preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove() {
   in3d->setChecked(false);
   QCOMPARE(window_->cloudView()->pointCount(), all);
   window_->setStream(Stream::Depth);
+}
+
+void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
+  // The demo's tabletop recording, frame 0; its ground truth says where background and the
+  // object are, so the strokes land on the right surfaces.
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(0);
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(50);
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const cv::Mat truth = reader.readFrame(0).groundTruth;
+  QVERIFY(!truth.empty());
+  // The object class with most pixels, and a pixel deep inside it.
+  std::map<int, int> area;
+  for (int y = 0; y < truth.rows; ++y)
+    for (int x = 0; x < truth.cols; ++x) ++area[truth.at<std::uint16_t>(y, x)];
+  int object = 0;
+  for (const auto& [id, n] : area)
+    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  QVERIFY(object > 1);
+  cv::Mat inside = truth == object, dist;
+  cv::distanceTransform(inside, dist, cv::DIST_L2, 3);
+  cv::Point deepest;
+  cv::minMaxLoc(dist, nullptr, nullptr, nullptr, &deepest);
+  auto rowOf = [&](int id) {
+    for (size_t i = 0; i < project.classes.size(); ++i)
+      if (project.classes.classes()[i].id == id) return static_cast<int>(i);
+    return -1;
+  };
+  auto* panel = window_->labelPanel();
+  auto* view = window_->imageView();
+  QVERIFY(view->paintMode());
+  auto drag = [&](std::vector<QPoint> pixels) {
+    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(pixels.front())).toPoint());
+    for (const QPoint& p : pixels) QTest::mouseMove(view, view->imageToWidget(QPointF(p)).toPoint());
+    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(pixels.back())).toPoint());
+  };
+  // Background: a stroke along the table near the bottom of the frame (key 1 picks the first class).
+  panel->chooseClassRow(rowOf(1));
+  drag({QPoint(20, 134), QPoint(60, 136), QPoint(100, 134), QPoint(150, 136)});
+  // The object: a short stroke at its centre (the digit key of its row, typed over the view).
+  QApplication::setActiveWindow(window_);
+  QTest::qWait(20);
+  QTest::keyClick(view, static_cast<Qt::Key>(Qt::Key_1 + rowOf(object)));
+  QCOMPARE(static_cast<int>(panel->currentClass()), object);
+  const cv::Mat beforeObject = window_->labels().clone();
+  drag({QPoint(deepest.x - 1, deepest.y), QPoint(deepest.x + 1, deepest.y)});
+  const cv::Mat painted = window_->labels().clone();
+  QVERIFY(cv::countNonZero(painted == 1) > 100);
+  QVERIFY(cv::countNonZero(painted == object) > 5);
+  QCOMPARE(window_->undoStack()->count(), 2);
+  // Saved as they were painted.
+  const cv::Mat onDisk = tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows);
+  QCOMPARE(cv::countNonZero(onDisk != painted), 0);
+
+  // Train with a real click; the forest predicts the frame and the overlay shows it.
+  const QImage beforeTraining = view->image();
+  QSignalSpy trained(window_, &MainWindow::trainingFinished);
+  QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
+  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY2(trained.front().front().toBool(), qPrintable(panel->findChild<QLabel*>("trainStatus")->text()));
+  const cv::Mat predicted = window_->prediction();
+  QVERIFY(!predicted.empty());
+  QVERIFY(view->image() != beforeTraining);
+  int right = 0, total = 0;
+  for (int y = 0; y < painted.rows; ++y)
+    for (int x = 0; x < painted.cols; ++x)
+      if (const auto l = painted.at<std::uint16_t>(y, x)) {
+        ++total;
+        right += predicted.at<std::uint16_t>(y, x) == l;
+      }
+  QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
+  QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
+
+  // Undo takes the object stroke back exactly, redo brings it again, on screen and on disk.
+  QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(cv::countNonZero(window_->labels() != beforeObject), 0);
+  QCOMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
+  QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
+  window_->labelPanel()->parentWidget()->hide();
 }
 
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {

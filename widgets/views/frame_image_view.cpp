@@ -1,5 +1,6 @@
 #include "widgets/views/frame_image_view.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -66,7 +67,13 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
   painter.drawImage(QRectF(topLeft, bottomRight), image_);
-  if (marker_.x() >= 0 && marker_.y() >= 0) {
+  if (paintMode_ && marker_.x() >= 0) {  // the brush outline instead of the crosshair
+    const double r = (brushRadius_ + 0.5) * baseScale() * zoom_;
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(255, 255, 255), 1.2));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(imageToWidget(QPointF(marker_)), r, r);
+  } else if (marker_.x() >= 0 && marker_.y() >= 0) {
     const QPointF c = imageToWidget(QPointF(marker_));
     const double s = std::max(4.0, baseScale() * zoom_);
     painter.setRenderHint(QPainter::Antialiasing);
@@ -91,7 +98,26 @@ void FrameImageView::wheelEvent(QWheelEvent* e) {
   update();
 }
 
+void FrameImageView::setPaintMode(bool on) {
+  paintMode_ = on;
+  stroking_ = false;
+  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+  update();
+}
+
+void FrameImageView::setBrushRadius(int pixels) {
+  brushRadius_ = std::max(0, pixels);
+  update();
+}
+
 void FrameImageView::mousePressEvent(QMouseEvent* e) {
+  const bool paint = paintMode_ && e->button() == Qt::LeftButton && !spaceHeld_;
+  if (paint) {
+    stroking_ = true;
+    const QPoint px = widgetToImage(e->position());
+    Q_EMIT strokePoint(px, true);
+    return;
+  }
   if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
     dragging_ = true;
     dragStart_ = e->position() - pan_;
@@ -105,13 +131,36 @@ void FrameImageView::mouseMoveEvent(QMouseEvent* e) {
     update();
   }
   const QPoint px = widgetToImage(e->position());
+  if (stroking_) Q_EMIT strokePoint(px, false);
   const bool inside = !image_.isNull() && px.x() >= 0 && px.y() >= 0 && px.x() < image_.width() && px.y() < image_.height();
   Q_EMIT pixelHovered(inside ? px : QPoint(-1, -1));
 }
 
 void FrameImageView::mouseReleaseEvent(QMouseEvent*) {
+  if (stroking_) {
+    stroking_ = false;
+    Q_EMIT strokeFinished();
+  }
   dragging_ = false;
-  unsetCursor();
+  setCursor(paintMode_ ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+void FrameImageView::keyPressEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+    spaceHeld_ = true;
+    setCursor(Qt::OpenHandCursor);
+    return;
+  }
+  QWidget::keyPressEvent(e);
+}
+
+void FrameImageView::keyReleaseEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+    spaceHeld_ = false;
+    setCursor(paintMode_ ? Qt::CrossCursor : Qt::ArrowCursor);
+    return;
+  }
+  QWidget::keyReleaseEvent(e);
 }
 
 void FrameImageView::leaveEvent(QEvent*) { Q_EMIT pixelHovered(QPoint(-1, -1)); }

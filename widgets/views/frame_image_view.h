@@ -24,9 +24,19 @@ class FrameImageView : public QWidget {
   QPoint widgetToImage(const QPointF& p) const;
   QPointF imageToWidget(const QPointF& pixel) const;
 
+  /// Painting: the left button draws strokes (strokePoint / strokeFinished) instead of panning;
+  /// the middle button, or the left one with Space held, still pans. A circle of
+  /// `brushRadius` image pixels follows the cursor.
+  void setPaintMode(bool on);
+  bool paintMode() const { return paintMode_; }
+  void setBrushRadius(int pixels);
+
  Q_SIGNALS:
   /// The pixel under the mouse, or (-1, -1) when the mouse leaves the image.
   void pixelHovered(QPoint pixel);
+  /// A point of a stroke in image pixels; `first` starts a new stroke.
+  void strokePoint(QPoint pixel, bool first);
+  void strokeFinished();
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -36,6 +46,8 @@ class FrameImageView : public QWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void leaveEvent(QEvent*) override;
   void mouseDoubleClickEvent(QMouseEvent*) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void keyReleaseEvent(QKeyEvent* e) override;
 
  private:
   double baseScale() const;
@@ -45,6 +57,8 @@ class FrameImageView : public QWidget {
   QPointF pan_{0, 0};
   QPointF dragStart_;
   bool dragging_ = false;
+  bool paintMode_ = false, stroking_ = false, spaceHeld_ = false;
+  int brushRadius_ = 2;
 };
 
 }  // namespace tof::widgets

@@ -1,0 +1,204 @@
+#include "widgets/labelling/label_panel.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPixmap>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace tof::widgets {
+
+LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  disabledWhy_ = new QLabel(this);
+  disabledWhy_->setWordWrap(true);
+  disabledWhy_->hide();
+  layout->addWidget(disabledWhy_);
+
+  classes_ = new QListWidget(this);
+  classes_->setObjectName("classList");
+  classes_->setToolTip(tr("The class painted (keys 1-9)"));
+  classes_->setMaximumHeight(150);
+  layout->addWidget(classes_);
+
+  auto* toolBox = new QGroupBox(tr("Tool"), this);
+  auto* toolForm = new QFormLayout(toolBox);
+  auto* toolRow = new QWidget(toolBox);
+  auto* toolLayout = new QHBoxLayout(toolRow);
+  toolLayout->setContentsMargins(0, 0, 0, 0);
+  tools_ = new QButtonGroup(this);
+  struct T {
+    LabelTool tool;
+    QString text, name, tip;
+  };
+  for (const T& t : {T{LabelTool::Brush, tr("Brush"), "brushTool", tr("Paint the chosen class (B)")},
+                     T{LabelTool::Eraser, tr("Eraser"), "eraserTool", tr("Remove labels (E)")},
+                     T{LabelTool::Fill, tr("Surface fill"), "fillTool",
+                       tr("Fill the surface under the click with the class, up to depth discontinuities (G)")}}) {
+    auto* b = new QRadioButton(t.text, toolRow);
+    b->setObjectName(t.name);
+    b->setToolTip(t.tip);
+    tools_->addButton(b, static_cast<int>(t.tool));
+    toolLayout->addWidget(b);
+  }
+  tools_->button(0)->setChecked(true);
+  toolForm->addRow(toolRow);
+  brush_ = new QSpinBox(toolBox);
+  brush_->setObjectName("brushRadius");
+  brush_->setRange(0, 40);
+  brush_->setValue(2);
+  brush_->setSuffix(tr(" px"));
+  brush_->setToolTip(tr("Brush radius in ToF pixels ([ and ] change it)"));
+  toolForm->addRow(tr("Brush radius"), brush_);
+  tolerance_ = new QDoubleSpinBox(toolBox);
+  tolerance_->setObjectName("fillTolerance");
+  tolerance_->setRange(1, 200);
+  tolerance_->setValue(15);
+  tolerance_->setSuffix(tr(" mm"));
+  tolerance_->setToolTip(tr("The fill continues to a neighbour whose 3D point is closer than this"));
+  toolForm->addRow(tr("Fill tolerance"), tolerance_);
+  opacity_ = new QSlider(Qt::Horizontal, toolBox);
+  opacity_->setObjectName("labelOpacity");
+  opacity_->setRange(0, 100);
+  opacity_->setValue(70);
+  toolForm->addRow(tr("Label opacity"), opacity_);
+  prediction_ = new QCheckBox(tr("Show the forest's prediction"), toolBox);
+  prediction_->setObjectName("showPrediction");
+  prediction_->setChecked(true);
+  toolForm->addRow(prediction_);
+  layout->addWidget(toolBox);
+
+  auto* forestBox = new QGroupBox(tr("Forest"), this);
+  auto* form = new QFormLayout(forestBox);
+  preset_ = new QComboBox(forestBox);
+  preset_->setObjectName("featurePreset");
+  for (const auto& n : features::presetNames()) preset_->addItem(QString::fromStdString(n));
+  preset_->setCurrentText("texture-depth-0.1");
+  preset_->setToolTip(tr("Which features the trees may use: colour texture on the surface plane (radius in m), the "
+                         "unnormalised image patch, shape (curvature, moment invariants, FPFH)"));
+  form->addRow(tr("Features"), preset_);
+  auto spin = [&](const char* name, int lo, int hi, int value, const QString& label, const QString& tip) {
+    auto* s = new QSpinBox(forestBox);
+    s->setObjectName(name);
+    s->setRange(lo, hi);
+    s->setValue(value);
+    s->setToolTip(tip);
+    form->addRow(label, s);
+    return s;
+  };
+  trees_ = spin("forestTrees", 1, 100, 5, tr("Trees"), tr("More trees: smoother posteriors, slower (the seed: 5)"));
+  depth_ = spin("forestDepth", 1, 30, 10, tr("Maximum depth"), tr("Deeper trees fit finer detail and overfit sooner (the seed: 10)"));
+  fraction_ = new QDoubleSpinBox(forestBox);
+  fraction_->setObjectName("forestFraction");
+  fraction_->setRange(0.01, 1);
+  fraction_->setSingleStep(0.05);
+  fraction_->setValue(0.25);
+  fraction_->setToolTip(tr("Fraction of the labelled pixels each tree is trained on (the seed: 0.25)"));
+  form->addRow(tr("Pixels per tree"), fraction_);
+  candidates_ = spin("forestCandidates", 1, 5000, 400, tr("Functions per node"),
+                     tr("Random node functions tried at each split (the seed: 400)"));
+  thresholds_ = spin("forestThresholds", 1, 100, 5, tr("Thresholds per function"), tr("Random thresholds tried per function (the seed: 5)"));
+  pool_ = spin("forestPool", 1, 20000, 800, tr("Function pool"),
+               tr("Node functions drawn once and evaluated for every labelled pixel; each node tries some of them"));
+  minLeaf_ = spin("forestMinLeaf", 1, 1000, 1, tr("Pixels per leaf"), tr("A split leaving fewer pixels on a side is not made"));
+  subsampling_ = spin("forestSubsampling", 1, 8, 2, tr("Subsampling"), tr("Classify every n-th pixel in each direction (the seed: 2)"));
+  layout->addWidget(forestBox);
+
+  auto* trainRow = new QWidget(this);
+  auto* trainLayout = new QHBoxLayout(trainRow);
+  trainLayout->setContentsMargins(0, 0, 0, 0);
+  train_ = new QPushButton(tr("Train"), trainRow);
+  train_->setObjectName("trainButton");
+  train_->setToolTip(tr("Train a forest on every labelled pixel of this recording and predict the frame shown (T)"));
+  live_ = new QCheckBox(tr("Live"), trainRow);
+  live_->setObjectName("liveTraining");
+  live_->setToolTip(tr("Retrain after every stroke, in the background"));
+  trainLayout->addWidget(train_, 1);
+  trainLayout->addWidget(live_);
+  layout->addWidget(trainRow);
+  status_ = new QLabel(this);
+  status_->setObjectName("trainStatus");
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+  layout->addStretch(1);
+
+  connect(tools_, &QButtonGroup::idClicked, this, &LabelPanel::toolChanged);
+  connect(opacity_, &QSlider::valueChanged, this, &LabelPanel::displayChanged);
+  connect(prediction_, &QCheckBox::toggled, this, &LabelPanel::displayChanged);
+  connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, &LabelPanel::toolChanged);
+  connect(train_, &QPushButton::clicked, this, &LabelPanel::trainRequested);
+  connect(live_, &QCheckBox::toggled, this, &LabelPanel::liveToggled);
+}
+
+void LabelPanel::setClasses(const ClassTable& classes) {
+  const std::uint16_t keep = currentClass();
+  classes_->clear();
+  int row = 0;
+  for (const ClassInfo& c : classes.classes()) {
+    QPixmap swatch(14, 14);
+    swatch.fill(QColor(c.colour.r, c.colour.g, c.colour.b));
+    auto* item = new QListWidgetItem(QIcon(swatch), QString("%1  %2").arg(++row).arg(QString::fromStdString(c.name)), classes_);
+    item->setData(Qt::UserRole, c.id);
+  }
+  for (int i = 0; i < classes_->count(); ++i)
+    if (classes_->item(i)->data(Qt::UserRole).toInt() == keep) classes_->setCurrentRow(i);
+  if (classes_->currentRow() < 0 && classes_->count() > 0) classes_->setCurrentRow(0);
+}
+
+std::uint16_t LabelPanel::currentClass() const {
+  const QListWidgetItem* item = classes_->currentItem();
+  return item ? static_cast<std::uint16_t>(item->data(Qt::UserRole).toInt()) : 0;
+}
+
+void LabelPanel::chooseClassRow(int row) {
+  if (row >= 0 && row < classes_->count()) classes_->setCurrentRow(row);
+}
+
+LabelTool LabelPanel::tool() const { return static_cast<LabelTool>(tools_->checkedId()); }
+int LabelPanel::brushRadius() const { return brush_->value(); }
+void LabelPanel::setBrushRadius(int r) { brush_->setValue(r); }
+double LabelPanel::fillToleranceM() const { return tolerance_->value() / 1000.0; }
+double LabelPanel::labelOpacity() const { return opacity_->value() / 100.0; }
+bool LabelPanel::showPrediction() const { return prediction_->isChecked(); }
+bool LabelPanel::liveTraining() const { return live_->isChecked(); }
+
+features::FeatureSpec LabelPanel::featureSpec() const {
+  features::FeatureSpec s = features::presetSpec(preset_->currentText().toStdString());
+  s.poolSize = pool_->value();
+  s.subsampling = subsampling_->value();
+  return s;
+}
+
+forest::ForestSettings LabelPanel::forestSettings() const {
+  forest::ForestSettings f;
+  f.trees = trees_->value();
+  f.maxDepth = depth_->value();
+  f.sampleFraction = fraction_->value();
+  f.candidateFeatures = candidates_->value();
+  f.thresholds = thresholds_->value();
+  f.minSamplesLeaf = minLeaf_->value();
+  return f;
+}
+
+void LabelPanel::setEnabledForPainting(bool on, const QString& why) {
+  for (QWidget* w : findChildren<QWidget*>())
+    if (w != disabledWhy_) w->setEnabled(on);
+  disabledWhy_->setText(why);
+  disabledWhy_->setVisible(!on);
+}
+
+void LabelPanel::setStatus(const QString& text) { status_->setText(text); }
+
+void LabelPanel::setTraining(bool running) { train_->setText(running ? tr("Training...") : tr("Train")); }
+
+}  // namespace tof::widgets

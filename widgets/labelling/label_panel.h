@@ -1,0 +1,71 @@
+#pragma once
+// Painting and training controls: the classes, the tool (brush, eraser, surface fill) and its
+// size, how labels and predictions are overlaid, the forest's settings, Train and Live.
+#include <QWidget>
+
+#include "core/features/feature_spec.h"
+#include "core/forest/forest.h"
+#include "core/labels/class_table.h"
+
+class QButtonGroup;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace tof::widgets {
+
+enum class LabelTool { Brush, Eraser, Fill };
+
+class LabelPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit LabelPanel(QWidget* parent = nullptr);
+
+  void setClasses(const ClassTable& classes);
+  /// The class painted, 0 if none is chosen.
+  std::uint16_t currentClass() const;
+  /// Chooses the class at list row `row` (keys 1..9).
+  void chooseClassRow(int row);
+  LabelTool tool() const;
+  int brushRadius() const;
+  void setBrushRadius(int r);
+  double fillToleranceM() const;
+  double labelOpacity() const;  ///< 0..1
+  bool showPrediction() const;
+  bool liveTraining() const;
+  features::FeatureSpec featureSpec() const;
+  forest::ForestSettings forestSettings() const;
+  void setEnabledForPainting(bool on, const QString& why);
+  void setStatus(const QString& text);
+  void setTraining(bool running);
+
+ Q_SIGNALS:
+  void toolChanged();
+  void displayChanged();
+  void trainRequested();
+  void liveToggled(bool on);
+
+ private:
+  QListWidget* classes_ = nullptr;
+  QButtonGroup* tools_ = nullptr;
+  QSpinBox* brush_ = nullptr;
+  QDoubleSpinBox* tolerance_ = nullptr;
+  QSlider* opacity_ = nullptr;
+  QCheckBox* prediction_ = nullptr;
+  QComboBox* preset_ = nullptr;
+  QSpinBox *trees_ = nullptr, *depth_ = nullptr, *candidates_ = nullptr, *thresholds_ = nullptr, *pool_ = nullptr,
+           *subsampling_ = nullptr, *minLeaf_ = nullptr;
+  QDoubleSpinBox* fraction_ = nullptr;
+  QPushButton* train_ = nullptr;
+  QCheckBox* live_ = nullptr;
+  QLabel* status_ = nullptr;
+  QLabel* disabledWhy_ = nullptr;
+};
+
+}  // namespace tof::widgets
