@@ -37,6 +37,7 @@ add_library(tof_core STATIC
   forest/forest.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp
+  forest/model_card.cpp
   evaluation/metrics.cpp
   experiments/seed_experiment.cpp
   synth/scene.cpp

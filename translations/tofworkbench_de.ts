@@ -885,11 +885,17 @@
     </message>
     <message numerus="yes">
         <source>Erase %n pixel(s)</source>
-        <translation><numerusform>%n Pixel radieren</numerusform><numerusform>%n Pixel radieren</numerusform></translation>
+        <translation>
+            <numerusform>%n Pixel radieren</numerusform>
+            <numerusform>%n Pixel radieren</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Label %n pixel(s)</source>
-        <translation><numerusform>%n Pixel labeln</numerusform><numerusform>%n Pixel labeln</numerusform></translation>
+        <translation>
+            <numerusform>%n Pixel labeln</numerusform>
+            <numerusform>%n Pixel labeln</numerusform>
+        </translation>
     </message>
     <message>
         <source>Labels not saved: %1</source>
@@ -938,6 +944,42 @@
     <message>
         <source>Labels of this frame cannot be read (%1); painting is off so nothing overwrites them</source>
         <translation>Die Labels dieses Bildes sind nicht lesbar (%1); Malen ist aus, damit nichts sie überschreibt</translation>
+    </message>
+    <message>
+        <source>Forest uncertainty</source>
+        <translation>Unsicherheit des Waldes</translation>
+    </message>
+    <message>
+        <source>&amp;Export Model...</source>
+        <translation>Modell &amp;exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Model</source>
+        <translation>Modell exportieren</translation>
+    </message>
+    <message>
+        <source>ToF Workbench models (*.tofforest)</source>
+        <translation>ToF-Workbench-Modelle (*.tofforest)</translation>
+    </message>
+    <message>
+        <source>Save the trained forest as a model file for tofcli predict, with a Markdown model card</source>
+        <translation>Den trainierten Wald als Modelldatei für tofcli predict speichern, mit einer Modellkarte in Markdown</translation>
+    </message>
+    <message>
+        <source>Export model</source>
+        <translation>Modell exportieren</translation>
+    </message>
+    <message>
+        <source>Train a forest first (Labels and Forest panel).</source>
+        <translation>Erst einen Wald trainieren (Bereich Labels und Wald).</translation>
+    </message>
+    <message>
+        <source>Wrote %1 and its model card</source>
+        <translation>%1 und seine Modellkarte geschrieben</translation>
+    </message>
+    <message>
+        <source>  forest: %1 (entropy %2 bits)</source>
+        <translation>  Wald: %1 (Entropie %2 Bit)</translation>
     </message>
 </context>
 </TS>

@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
 #include "core/features/recording_features.h"
+#include "core/forest/model_card.h"
 #include "core/forest/model_file.h"
 #include "core/io/atomic_file.h"
 #include "core/io/indexed_png.h"
@@ -104,7 +106,7 @@ tof::evaluation::ConfusionMatrix evaluateOn(const tof::forest::PixelModel& model
 void registerTrain(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
-    std::string out, frames;
+    std::string out, frames, card;
     SettingsOptions settings;
     int holdoutEvery = 0, threads = 0;
     bool quiet = false;
@@ -121,6 +123,7 @@ void registerTrain(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "Frames to use from each input, e.g. 0-99,120 (default: all)");
   cmd->add_option("--holdout-every", o->holdoutEvery, "Hold out every n-th frame and report accuracy on it (0: none)")
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--card", o->card, "Also write a model card (Markdown: classes, settings, data digest, held-out figures)");
   o->settings.add(cmd);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   addThreadsOption(cmd, o->threads);
@@ -128,6 +131,7 @@ void registerTrain(CLI::App& app) {
     ThreadLimit limit(o->threads);
     const TrainingSettings s = o->settings.resolve();
     checkWritable(o->out);
+    if (!o->card.empty()) checkWritable(o->card);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     const auto start = std::chrono::steady_clock::now();
@@ -154,8 +158,10 @@ void registerTrain(CLI::App& app) {
     std::printf("trained %d trees on %ld pixels of %d frames, %d classes, %zu node functions used, %.1f s\n", s.forest.trees,
                 model.provenance.trainingPixels, model.provenance.trainingFrames, model.classCount(), model.functions.size(),
                 model.provenance.trainingSeconds);
+    std::unique_ptr<tof::evaluation::ConfusionMatrix> heldCm;
     if (!held.features.empty()) {
       const auto cm = evaluateOn(model, held);
+      heldCm = std::make_unique<tof::evaluation::ConfusionMatrix>(cm);
       const auto m = tof::evaluation::computeMetrics(cm);
       model.provenance.heldOut = {{"frames", static_cast<double>(held.features.size())},
                                   {"globalAccuracy", m.globalAccuracy},
@@ -167,6 +173,10 @@ void registerTrain(CLI::App& app) {
     }
     tof::forest::writePixelModel(model, o->out);
     std::printf("wrote %s\n", o->out.c_str());
+    if (!o->card.empty()) {
+      tof::writeFileAtomic(o->card, tof::forest::modelCardMarkdown(model, fs::path(o->out).filename().string(), heldCm.get()));
+      std::printf("wrote %s\n", o->card.c_str());
+    }
   });
 }
 

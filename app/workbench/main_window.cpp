@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <set>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -33,7 +34,10 @@
 #include "core/error/errors.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
+#include "core/forest/model_card.h"
+#include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
+#include "core/io/atomic_file.h"
 #include "core/geometry/point_cloud.h"
 #include "core/labels/label_edit.h"
 #include "core/imaging/colour_map.h"
@@ -133,6 +137,7 @@ void MainWindow::buildViews() {
   streamBox_->addItem(tr("Colour on depth grid"), static_cast<int>(Stream::RegisteredColour));
   streamBox_->addItem(tr("Ground truth"), static_cast<int>(Stream::GroundTruth));
   streamBox_->addItem(tr("Preprocessed depth"), static_cast<int>(Stream::PreprocessedDepth));
+  streamBox_->addItem(tr("Forest uncertainty"), static_cast<int>(Stream::Uncertainty));
   streamBox_->setToolTip(tr("Which stream the 2D view shows"));
   leftBar->addWidget(new QLabel(tr("Show "), left));
   leftBar->addWidget(streamBox_);
@@ -286,6 +291,11 @@ void MainWindow::buildActions() {
   QAction* demo = file->addAction(tr("Open &Demo Project"), this, &MainWindow::openDemo);
   demo->setShortcut(QKeySequence(tr("Ctrl+D")));
   file->addSeparator();
+  QAction* exportModelAction = file->addAction(tr("&Export Model..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export Model"), "model.tofforest", tr("ToF Workbench models (*.tofforest)"));
+    if (!f.isEmpty()) exportModel(f);
+  });
+  exportModelAction->setToolTip(tr("Save the trained forest as a model file for tofcli predict, with a Markdown model card"));
   QAction* shot = file->addAction(tr("Save &Screenshot..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), "tofworkbench.png", tr("PNG images (*.png)"));
     if (!f.isEmpty() && !saveScreenshot(f)) showError(tr("Screenshot"), tr("Could not write %1").arg(f));
@@ -307,8 +317,9 @@ void MainWindow::buildActions() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   const Stream streams[] = {Stream::Depth,       Stream::Amplitude,        Stream::Confidence,  Stream::ColourLeft,
-                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth, Stream::PreprocessedDepth};
-  for (int i = 0; i < 8; ++i) {
+                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth, Stream::PreprocessedDepth,
+                            Stream::Uncertainty};
+  for (int i = 0; i < 9; ++i) {
     QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
     a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
   }
@@ -678,7 +689,7 @@ void MainWindow::train() {
   }
   struct Result {
     std::shared_ptr<forest::PixelModel> model;
-    cv::Mat prediction;
+    forest::PixelPrediction prediction;
     double ms = 0;
   };
   auto result = std::make_shared<Result>();
@@ -709,13 +720,15 @@ void MainWindow::train() {
         const features::FrameFeatures shownFeatures =
             at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())]
                                           : features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
-        result->prediction = forest::predictFrame(*result->model, shownFeatures).label;
+        result->prediction = forest::predictFrame(*result->model, shownFeatures);
         result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       },
       [this, result, shown, recordingIndex] {
         labelPanel_->setTraining(false);
         model_ = result->model;
-        prediction_ = result->prediction;
+        prediction_ = result->prediction.label;
+        posterior_ = result->prediction.posterior;
+        entropy_ = result->prediction.entropy;
         predictionFrame_ = shown;
         predictionRecording_ = recordingIndex;
         labelPanel_->setStatus(tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
@@ -742,21 +755,42 @@ void MainWindow::train() {
       });
 }
 
+bool MainWindow::exportModel(const QString& path) {
+  if (!model_) {
+    showError(tr("Export model"), tr("Train a forest first (Labels and Forest panel)."));
+    return false;
+  }
+  try {
+    const std::string file = path.toStdString();
+    forest::PixelModel m = *model_;
+    m.provenance.software = "tofworkbench 0.1.0";
+    if (m.provenance.sources.empty() && recording_) m.provenance.sources.push_back(recording_->folder() + " (painted labels)");
+    forest::writePixelModel(m, file);
+    writeFileAtomic(file + ".md", forest::modelCardMarkdown(m, QFileInfo(path).fileName().toStdString()));
+    statusBar()->showMessage(tr("Wrote %1 and its model card").arg(path), 8000);
+    return true;
+  } catch (const Error& e) {
+    showError(tr("Export model"), fromStd(e.what()));
+    return false;
+  }
+}
+
 void MainWindow::predictShownFrame() {
   if (!model_ || !recording_ || tasks_->isBusy()) return;
   auto model = model_;
-  auto out = std::make_shared<cv::Mat>();
+  auto out = std::make_shared<forest::PixelPrediction>();
   const std::string folder = recording_->folder();
   const int frame = currentFrame(), recordingIndex = recordingIndex_;
   tasks_->run(
       tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
         const RecordingReader reader(folder);
-        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job))
-                   .label;
+        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job));
       },
       [this, out, frame, recordingIndex] {
-        prediction_ = *out;
+        prediction_ = out->label;
+        posterior_ = out->posterior;
+        entropy_ = out->entropy;
         predictionFrame_ = frame;
         predictionRecording_ = recordingIndex;
         refresh2D(false);
@@ -866,6 +900,11 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     case Stream::GroundTruth:
       if (!frame_->groundTruth.empty()) picture = renderLabels(frame_->groundTruth, recording_->info().classes);
       break;
+    case Stream::Uncertainty:
+      // Entropy of the posterior: 0 bits (sure) blue to log2(classes) bits (no idea) red.
+      if (!prediction().empty() && model_)
+        picture = renderDepth(entropy_, {0.0, std::log2(std::max(2, model_->classCount()))}, cv::Vec3b(40, 40, 40));
+      break;
     case Stream::PreprocessedDepth:
       if (preprocessedDepth_.empty()) break;
       // Kept pixels in the depth colours, removed ones in the colour of the step that removed them.
@@ -885,7 +924,7 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     std::vector<cv::Vec3b> lut(65536, cv::Vec3b(0, 0, 0));
     for (const ClassInfo& ci : classes.classes()) lut[ci.id] = cv::Vec3b(ci.colour.b, ci.colour.g, ci.colour.r);
     const double a = labelPanel_->labelOpacity();
-    const cv::Mat pred = prediction();
+    const cv::Mat pred = stream == Stream::Uncertainty ? cv::Mat() : prediction();  // the map itself is the forest's view
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
@@ -945,6 +984,17 @@ void MainWindow::onHover(QPoint pixel) {
     text += tr("  depth %1 m  point (%2, %3, %4) m").arg(d, 0, 'f', 3).arg(p[0], 0, 'f', 3).arg(p[1], 0, 'f', 3).arg(p[2], 0, 'f', 3);
   else
     text += tr("  depth invalid");
+  if (!prediction().empty() && model_ && !posterior_.empty()) {
+    // The forest's posterior at the pixel, most likely classes first.
+    const float* post = posterior_.ptr<float>(pixel.y()) + static_cast<size_t>(model_->classCount()) * pixel.x();
+    std::vector<int> order(static_cast<size_t>(model_->classCount()));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int i, int j) { return post[i] > post[j]; });
+    QString best;
+    for (size_t k = 0; k < std::min<size_t>(3, order.size()) && post[order[k]] > 0; ++k)
+      best += QString("%1%2 %3").arg(k ? ", " : "").arg(fromStd(model_->classes.classes()[static_cast<size_t>(order[k])].name)).arg(post[order[k]], 0, 'f', 2);
+    if (!best.isEmpty()) text += tr("  forest: %1 (entropy %2 bits)").arg(best).arg(entropy_.at<float>(pixel.y(), pixel.x()), 0, 'f', 2);
+  }
   if (stream == Stream::PreprocessedDepth && !removed_.empty()) {
     switch (static_cast<Removed>(removed_.at<unsigned char>(pixel.y(), pixel.x()))) {
       case Removed::LowAmplitude: text += tr("  removed: low amplitude"); break;

@@ -45,7 +45,10 @@ struct PixelModel;
 namespace tof::workbench {
 
 /// What the 2D view shows.
-enum class Stream { Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth, PreprocessedDepth };
+enum class Stream {
+  Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth, PreprocessedDepth,
+  Uncertainty  ///< entropy of the forest's posterior (bits)
+};
 /// How the 3D view colours its points.
 enum class CloudColouring { RegisteredColour, Depth, Amplitude, GroundTruth };
 
@@ -77,6 +80,9 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack() const { return undo_; }
   /// Trains a forest on every labelled pixel of the recording shown, in the background.
   void train();
+  /// Writes the last trained model (and a Markdown model card beside it, same name + .md).
+  /// False, with a message, if there is no model or the file cannot be written.
+  bool exportModel(const QString& path);
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
   void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
@@ -165,7 +171,7 @@ class MainWindow : public QMainWindow {
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
   std::shared_ptr<const forest::PixelModel> model_;
-  cv::Mat prediction_;
+  cv::Mat prediction_, posterior_, entropy_;
   int predictionRecording_ = -1, predictionFrame_ = -1;
   bool pendingTrain_ = false;
   QString lastError_;

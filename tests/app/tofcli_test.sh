@@ -45,7 +45,8 @@ check "calibrate needs a recording or --images" '! "$CLI" calibrate -o "$T/x.jso
 
 # The per-pixel forest from the command line (synthetic object-mix frames with ground truth).
 "$CLI" synth -k object-mix -n 6 -s 9 -o "$T/mix" -q > /dev/null
-check "train writes a model and reports held-out accuracy" '"$CLI" train "$T/mix" --frames 0-3 --holdout-every 4 --pool 200 --candidates 100 --trees 3 -q -o "$T/m.tofforest" > "$T/train.txt" && grep -q "held out (1 frames)" "$T/train.txt" && grep -q "w/o background" "$T/train.txt" && test -s "$T/m.tofforest"'
+check "train writes a model and reports held-out accuracy" '"$CLI" train "$T/mix" --frames 0-3 --holdout-every 4 --pool 200 --candidates 100 --trees 3 -q -o "$T/m.tofforest" --card "$T/card.md" > "$T/train.txt" && grep -q "held out (1 frames)" "$T/train.txt" && grep -q "w/o background" "$T/train.txt" && test -s "$T/m.tofforest"'
+check "the model card names classes, digest and the confusion matrix" 'grep -q "| background |" "$T/card.md" && grep -q "data digest" "$T/card.md" && grep -q "Confusion" "$T/card.md"'
 check "predict writes indexed label PNGs, posteriors and entropy" '"$CLI" predict "$T/m.tofforest" "$T/mix" --frames 4-5 -q -o "$T/pred" > /dev/null && file "$T/pred/labels/000005.png" | grep -q "colormap" && head -c 80 "$T/pred/posteriors/000004.npy" | grep -q "(144, 176, " && test -s "$T/pred/entropy/000004.npy" && grep -q background "$T/pred/classes.json"'
 "$CLI" predict "$T/m.tofforest" "$T/mix" --frames 4 -q -o "$T/pred" > /dev/null 2> "$T/err.txt"; rc=$?
 check "predict does not overwrite silently" '[ $rc -eq 1 ] && grep -q -- "--overwrite" "$T/err.txt"'

@@ -30,6 +30,7 @@
 #include "core/calib/depth_check.h"
 #include <QChartView>
 #include <QTableWidget>
+#include "core/forest/model_file.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
 #include "widgets/labelling/label_panel.h"
@@ -431,6 +432,22 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
       }
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
+  // Where the forest is unsure: the entropy map, and the posterior of the pixel under the cursor.
+  window_->setStream(Stream::Uncertainty);
+  QCOMPARE(view->image().size(), QSize(176, 144));
+  QTest::mouseMove(view, view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint());
+  auto* hover = window_->findChild<QLabel*>("hoverLabel");
+  QVERIFY2(hover->text().contains("forest: "), qPrintable(hover->text()));
+  QVERIFY(window_->saveScreenshot(screenshotPath("forest_uncertainty.png")));
+  window_->setStream(Stream::Depth);
+  // The model leaves the workbench as a file tofcli reads, with a model card.
+  const QString modelPath = demoDir_.filePath("painted.tofforest");
+  QVERIFY(window_->exportModel(modelPath));
+  const tof::forest::PixelModel exported = tof::forest::readPixelModel(modelPath.toStdString());
+  QCOMPARE(static_cast<int>(exported.classes.size()), 2);
+  QFile card(modelPath + ".md");
+  QVERIFY(card.open(QIODevice::ReadOnly));
+  QVERIFY(card.readAll().contains("## Classes"));
 
   // Undo takes the object stroke back exactly, redo brings it again, on screen and on disk.
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);

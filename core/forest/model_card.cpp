@@ -1,0 +1,73 @@
+#include "core/forest/model_card.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace tof::forest {
+
+std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile, const evaluation::ConfusionMatrix* ev) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(3);
+  const Provenance& p = m.provenance;
+  o << "# Model card: " << modelFile << "\n\n"
+    << "A per-pixel random forest (Stückler & Behnke) for ToF + colour frames, written by " << (p.software.empty() ? "ToF Workbench" : p.software)
+    << " on " << p.createdUtc << ". Apply it with `tofcli predict " << modelFile << " RECORDING -o OUT`.\n\n"
+    << "## Classes\n\n| index | id | name | colour |\n|---|---|---|---|\n";
+  for (size_t i = 0; i < m.classes.size(); ++i) {
+    const ClassInfo& c = m.classes.classes()[i];
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c.colour.r, c.colour.g, c.colour.b);
+    o << "| " << i << " | " << c.id << " | " << c.name << " | " << hex << " |\n";
+  }
+  const ForestSettings& f = m.forestSettings;
+  o << "\n## Features and forest\n\n"
+    << "- features: " << m.spec.describe() << "; surface neighbourhood " << m.spec.surface.radius << " m ("
+    << (m.spec.surface.neighbourhood == Neighbourhood::Exact ? "exact sphere" : "integral image") << "), subsampling "
+    << m.spec.subsampling << ", pool of " << m.spec.poolSize << " node functions (seed " << m.spec.seed << "), "
+    << m.functions.size() << " used by the trees\n"
+    << "- preprocessing: amplitude " << (m.preprocess.amplitudeFilter ? ">= " + std::to_string(static_cast<int>(m.preprocess.minAmplitude)) : "off")
+    << ", median " << (m.preprocess.medianFilter ? std::to_string(m.preprocess.medianSize) + "x" + std::to_string(m.preprocess.medianSize) : "off")
+    << ", jump edges " << (m.preprocess.jumpEdgeFilter ? "< " + std::to_string(m.preprocess.jumpEdgeAngleDeg) + " deg" : "off") << "\n"
+    << "- forest: " << f.trees << " trees, depth " << f.maxDepth << ", " << 100 * f.sampleFraction << " % of the pixels per tree, "
+    << f.candidateFeatures << " functions and " << f.thresholds << " thresholds per node, at least " << f.minSamplesLeaf
+    << " pixel(s) per leaf, " << (f.balanceClasses ? "inverse-frequency class weights" : "unweighted") << ", "
+    << (f.growth == Growth::DepthFirst ? "depth first" : "breadth first") << ", seed " << f.seed << "\n\n"
+    << "## Training data\n\n"
+    << "- " << p.trainingPixels << " labelled pixels from " << p.trainingFrames << " frame(s), " << p.trainingSeconds << " s\n"
+    << "- data digest (FNV-1a 64 of labels and feature matrix): `" << p.dataDigest << "`\n";
+  for (const auto& s : p.sources) o << "- source: " << s << "\n";
+  if (!p.heldOut.empty()) {
+    o << "\n## Held-out frames\n\n| figure | value |\n|---|---|\n";
+    for (const auto& [k, v] : p.heldOut) o << "| " << k << " | " << v << " |\n";
+  }
+  if (ev) {
+    const evaluation::Metrics r = evaluation::computeMetrics(*ev);
+    auto fmt = [](double v) {
+      std::ostringstream s;
+      if (std::isfinite(v)) s << std::fixed << std::setprecision(3) << v;
+      else s << "-";
+      return s.str();
+    };
+    o << "\n## Evaluation\n\n" << r.pixels << " pixels.\n\n| | global | class average |\n|---|---|---|\n"
+      << "| with background | " << fmt(r.globalAccuracy) << " | " << fmt(r.averageAccuracy) << " |\n"
+      << "| without background | " << fmt(r.globalAccuracyNoBackground) << " | " << fmt(r.averageAccuracyNoBackground) << " |\n\n"
+      << "| class | accuracy | IoU |\n|---|---|---|\n";
+    for (int c = 0; c < ev->size(); ++c)
+      o << "| " << ev->classes().classes()[static_cast<size_t>(c)].name << " | " << fmt(r.classAccuracy[static_cast<size_t>(c)]) << " | "
+        << fmt(r.iou[static_cast<size_t>(c)]) << " |\n";
+    o << "\nConfusion (rows: truth, columns: predicted)\n\n| |";
+    for (const ClassInfo& c : ev->classes().classes()) o << " " << c.name << " |";
+    o << "\n|---|";
+    for (int c = 0; c < ev->size(); ++c) o << "---|";
+    o << "\n";
+    for (int t = 0; t < ev->size(); ++t) {
+      o << "| " << ev->classes().classes()[static_cast<size_t>(t)].name << " |";
+      for (int q = 0; q < ev->size(); ++q) o << " " << ev->at(t, q) << " |";
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace tof::forest
