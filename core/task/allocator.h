@@ -5,7 +5,8 @@ namespace tof {
 /// Frame-sized buffers (tens of MB at 640x480) are allocated and freed for every frame. By
 /// default glibc serves them with fresh mmap'ed pages and returns them on free, so each frame
 /// pays for tens of thousands of page faults (measured: a quarter of the time of preparing a
-/// 640x480 frame on this machine). This keeps freed blocks up to 32 MB (glibc's limit) in the heap for reuse.
+/// 640x480 frame on this machine). This serves blocks up to 256 MB from the heap, keeps freed ones there and grows the heap in 256 MB steps
+/// of address space (measured: preparing a 640x480 frame 195 -> 70 ms).
 /// Call once at the start of main(); it does nothing where glibc's mallopt is not available.
 void keepFreedFrameBuffers();
 
