@@ -80,6 +80,7 @@ class WorkbenchGuiTest : public QObject {
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void paintTwoClassesTrainAndUndo();
+  void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -455,6 +456,45 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QCOMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
+  window_->labelPanel()->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(1);
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(50);
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const std::string id = project.recordings[0].id;
+  // The recording's label folder replaced by a file: nothing can be written there (as a
+  // read-only disk would do, also for root, who ignores permissions).
+  const QString folder = demoDir_.filePath("demo/labels/" + QString::fromStdString(id));
+  QVERIFY(QDir(folder).exists() ? QDir().rename(folder, folder + ".aside") : true);
+  QFile blocker(folder);
+  QVERIFY(blocker.open(QIODevice::WriteOnly));
+  blocker.close();
+  auto* view = window_->imageView();
+  auto stroke = [&](QPoint a, QPoint b) {
+    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
+    QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
+    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
+  };
+  window_->labelPanel()->chooseClassRow(0);
+  stroke(QPoint(20, 130), QPoint(60, 130));
+  const int painted = cv::countNonZero(window_->labels());
+  QVERIFY(painted > 40);
+  QVERIFY2(window_->lastError().contains("labels"), qPrintable(window_->lastError()));  // says where it failed
+  // The folder is back: the next edit saves everything painted, the earlier stroke included.
+  QVERIFY(QFile::remove(folder));
+  QVERIFY(QDir(folder + ".aside").exists() ? QDir().rename(folder + ".aside", folder) : true);
+  stroke(QPoint(20, 138), QPoint(60, 138));
+  const cv::Mat saved = tof::loadLabels(project, id, 1, 176, 144);
+  QCOMPARE(cv::countNonZero(saved != window_->labels()), 0);
+  QVERIFY(cv::countNonZero(saved) > painted);
+  window_->undoStack()->undo();
+  window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
   window_->labelPanel()->parentWidget()->hide();
 }
 
