@@ -56,3 +56,7 @@ add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_q
 
 add_test(NAME german_translation_complete
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/translations_complete_test.sh ${PROJECT_SOURCE_DIR}/translations/tofworkbench_de.ts)
+
+# Benchmarks: built with the tests, run by hand (they print figures; nothing is asserted on time).
+add_executable(tof_workbench_latency bench/workbench_latency.cpp)
+target_link_libraries(tof_workbench_latency PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_core)

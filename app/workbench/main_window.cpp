@@ -13,11 +13,13 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProgressBar>
 #include <QSaveFile>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QThreadPool>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoCommand>
@@ -100,9 +102,11 @@ struct MainWindow::Training {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tasks_ = new widgets::TaskRunner(this);
   undo_ = new QUndoStack(this);
+  labelWriter_ = new QThreadPool(this);
+  labelWriter_->setMaxThreadCount(1);
   liveTimer_ = new QTimer(this);
   liveTimer_->setSingleShot(true);
-  liveTimer_->setInterval(150);  // debounce: a burst of strokes trains once
+  liveTimer_->setInterval(60);  // debounce: a burst of strokes trains once
   connect(liveTimer_, &QTimer::timeout, this, &MainWindow::train);
   buildViews();
   buildActions();
@@ -116,6 +120,7 @@ MainWindow::~MainWindow() {
   for (QDockWidget* d : {labelDock_, preprocessDock_, calibrationDock_})
     if (d) disconnect(d, nullptr, this, nullptr);
   tasks_->cancel();
+  labelWriter_->waitForDone();  // every painted label reaches the disk before the window goes
 }
 
 int MainWindow::currentFrame() const { return browser_->currentFrame(); }
@@ -267,20 +272,32 @@ void MainWindow::buildViews() {
       autoWindow_->setChecked(false);
       refresh2D(false);
     });
-  connect(tasks_, &widgets::TaskRunner::started, this, [this](const QString& title) {
+  // Short jobs (a Live retraining) come and go without touching the status bar; the progress
+  // bar appears when a job has run for 400 ms.
+  auto* progressDelay = new QTimer(this);
+  progressDelay->setSingleShot(true);
+  progressDelay->setInterval(400);
+  connect(progressDelay, &QTimer::timeout, this, [this] {
+    if (!tasks_->isBusy()) return;
+    progress_->show();
+    statusBar()->showMessage(progress_->format());
+  });
+  connect(tasks_, &widgets::TaskRunner::started, this, [this, progressDelay](const QString& title) {
     progress_->setRange(0, 0);
     progress_->setFormat(title);
-    progress_->show();
-    statusBar()->showMessage(title);
+    progressDelay->start();
   });
   connect(tasks_, &widgets::TaskRunner::progress, this, [this](long done, long total, const QString& what) {
     progress_->setRange(0, static_cast<int>(total));
     progress_->setValue(static_cast<int>(done));
-    statusBar()->showMessage(what);
+    if (progress_->isVisible()) statusBar()->showMessage(what);
   });
-  connect(tasks_, &widgets::TaskRunner::finished, this, [this] {
-    progress_->hide();
-    statusBar()->clearMessage();
+  connect(tasks_, &widgets::TaskRunner::finished, this, [this, progressDelay] {
+    progressDelay->stop();
+    if (progress_->isVisible()) {
+      progress_->hide();
+      statusBar()->clearMessage();
+    }
   });
 }
 
@@ -472,6 +489,8 @@ std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::str
 }
 
 void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
+  labelWriter_->waitForDone();
+  labelCache_.clear();
   recording_ = std::move(reader);
   frame_.reset();
   browser_->setRecording(recording_.get());
@@ -609,15 +628,38 @@ void MainWindow::pushEdit(LabelEdit edit) {
   if (labelPanel_->liveTraining()) liveTimer_->start();
 }
 
+cv::Mat MainWindow::labelsOf(int frame) {
+  auto it = labelCache_.find(frame);
+  if (it == labelCache_.end())
+    it = labelCache_.emplace(frame, loadLabels(*project_, recordingId(), frame, recording_->rig().tof.width(),
+                                              recording_->rig().tof.height())).first;
+  return it->second;
+}
+
+void MainWindow::saveLabelsInBackground(int frame, const cv::Mat& labels) {
+  // PNG encoding and fsync stay off the GUI thread; one writer thread keeps the order of edits.
+  const Project project = *project_;
+  const std::string id = recordingId();
+  const cv::Mat copy = labels.clone();
+  QPointer<MainWindow> self(this);
+  labelWriter_->start([project, id, frame, copy, self] {
+    try {
+      saveLabels(project, id, frame, copy);
+    } catch (const Error& e) {
+      // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
+      const QString message = fromStd(e.what());
+      QMetaObject::invokeMethod(qApp, [self, message] {
+        if (!self) return;
+        self->statusBar()->showMessage(tr("Labels not saved: %1").arg(message), 15000);
+        self->lastError_ = message;
+      }, Qt::QueuedConnection);
+    }
+  });
+}
+
 void MainWindow::saveFrameLabels() {
   if (!project_ || labels_.empty()) return;
-  try {
-    saveLabels(*project_, recordingId(), currentFrame(), labels_);
-  } catch (const Error& e) {
-    // The labels stay in memory (and on the undo stack); the next edit tries again.
-    statusBar()->showMessage(tr("Labels not saved: %1").arg(fromStd(e.what())), 15000);
-    lastError_ = fromStd(e.what());
-  }
+  saveLabelsInBackground(currentFrame(), labels_);
 }
 
 void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
@@ -628,11 +670,18 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
     refresh2D(false);
   } else {
     try {
-      const std::string id = project_->recordings[static_cast<size_t>(recording)].id;
-      const RecordingReader reader(project_->recordingPath(project_->recordings[static_cast<size_t>(recording)]));
-      cv::Mat l = loadLabels(*project_, id, edit.frame, reader.rig().tof.width(), reader.rig().tof.height());
-      applyEdit(l, edit, undo);
-      saveLabels(*project_, id, edit.frame, l);
+      if (recording == recordingIndex_) {  // another frame of this recording: its cached labels
+        cv::Mat l = labelsOf(edit.frame);
+        applyEdit(l, edit, undo);
+        saveLabelsInBackground(edit.frame, l);
+      } else {
+        labelWriter_->waitForDone();
+        const std::string id = project_->recordings[static_cast<size_t>(recording)].id;
+        const RecordingReader reader(project_->recordingPath(project_->recordings[static_cast<size_t>(recording)]));
+        cv::Mat l = loadLabels(*project_, id, edit.frame, reader.rig().tof.width(), reader.rig().tof.height());
+        applyEdit(l, edit, undo);
+        saveLabels(*project_, id, edit.frame, l);
+      }
       statusBar()->showMessage(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
     } catch (const Error& e) {
       statusBar()->showMessage(tr("Undo failed: %1").arg(fromStd(e.what())), 15000);
@@ -640,6 +689,8 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
   }
   if (labelPanel_->liveTraining()) liveTimer_->start();
 }
+
+bool MainWindow::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
 
 void MainWindow::train() {
   if (!project_ || !recording_) {
@@ -657,13 +708,12 @@ void MainWindow::train() {
   std::set<std::uint16_t> present;
   try {
     for (int i = 0; i < recording_->frameCount(); ++i) {
-      cv::Mat l = i == currentFrame() && !labels_.empty()
-                      ? labels_.clone()
-                      : loadLabels(*project_, recordingId(), i, recording_->rig().tof.width(), recording_->rig().tof.height());
-      if (cv::countNonZero(l) == 0) continue;
-      for (int y = 0; y < l.rows; ++y)
-        for (int x = 0; x < l.cols; ++x)
-          if (const auto v = l.at<std::uint16_t>(y, x)) present.insert(v);
+      const cv::Mat cached = labelsOf(i);  // read from the project once, then from memory
+      if (cv::countNonZero(cached) == 0) continue;
+      const cv::Mat l = cached.clone();    // the worker's own copy
+      const auto* v = reinterpret_cast<const std::uint16_t*>(l.data);
+      for (size_t k = 0; k < l.total(); ++k)
+        if (v[k] && present.size() < 2) present.insert(v[k]);
       labelled.emplace_back(i, l);
     }
   } catch (const Error& e) {
@@ -822,7 +872,7 @@ void MainWindow::showFrame(int index) {
   labelsReadable_ = false;
   if (project_) {
     try {
-      labels_ = loadLabels(*project_, recordingId(), index, frame_->depth.cols, frame_->depth.rows);
+      labels_ = labelsOf(index);
       labelsReadable_ = true;
     } catch (const Error& e) {
       statusBar()->showMessage(tr("Labels of this frame cannot be read (%1); painting is off so nothing overwrites them")

@@ -2,6 +2,7 @@
 // The workbench's main window: frame browser, 2D view of one stream, 3D view of the cloud,
 // linked cursor between them, menus, toolbars and status bar.
 #include <QMainWindow>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QToolButton;
+class QThreadPool;
 class QTimer;
 class QUndoStack;
 
@@ -80,6 +82,8 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack() const { return undo_; }
   /// Trains a forest on every labelled pixel of the recording shown, in the background.
   void train();
+  /// A training is running, queued, or about to start (Live mode's debounce).
+  bool isTraining() const;
   /// Writes the last trained model (and a Markdown model card beside it, same name + .md).
   /// False, with a message, if there is no model or the file cannot be written.
   bool exportModel(const QString& path);
@@ -121,6 +125,7 @@ class MainWindow : public QMainWindow {
   void onStrokeFinished();
   void pushEdit(LabelEdit edit);
   void saveFrameLabels();
+  void saveLabelsInBackground(int frame, const cv::Mat& labels);
   void updatePaintMode();
   void predictShownFrame();
   std::string recordingId() const;
@@ -164,7 +169,10 @@ class MainWindow : public QMainWindow {
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps
   int recordingIndex_ = 0;       // which of the project's recordings is shown
-  cv::Mat labels_;               // painted labels of the frame shown
+  cv::Mat labels_;               // painted labels of the frame shown (shares its pixels with labelCache_)
+  std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
+  QThreadPool* labelWriter_ = nullptr; // one thread: label files are written in the order they were edited
+  cv::Mat labelsOf(int frame);   // from the cache, read from the project on first use
   bool labelsReadable_ = false;  // false: the label file is damaged; painting would overwrite it
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished

@@ -411,9 +411,8 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QVERIFY(cv::countNonZero(painted == 1) > 100);
   QVERIFY(cv::countNonZero(painted == object) > 5);
   QCOMPARE(window_->undoStack()->count(), 2);
-  // Saved as they were painted.
-  const cv::Mat onDisk = tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows);
-  QCOMPARE(cv::countNonZero(onDisk != painted), 0);
+  // Saved as they were painted (by the label writer thread, so within moments).
+  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != painted), 0);
 
   // Train with a real click; the forest predicts the frame and the overlay shows it.
   const QImage beforeTraining = view->image();
@@ -453,7 +452,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   // Undo takes the object stroke back exactly, redo brings it again, on screen and on disk.
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != beforeObject), 0);
-  QCOMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
+  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
   window_->labelPanel()->parentWidget()->hide();
@@ -484,14 +483,13 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   stroke(QPoint(20, 130), QPoint(60, 130));
   const int painted = cv::countNonZero(window_->labels());
   QVERIFY(painted > 40);
-  QVERIFY2(window_->lastError().contains("labels"), qPrintable(window_->lastError()));  // says where it failed
+  QTRY_VERIFY2(window_->lastError().contains("labels"), qPrintable(window_->lastError()));  // says where it failed
   // The folder is back: the next edit saves everything painted, the earlier stroke included.
   QVERIFY(QFile::remove(folder));
   QVERIFY(QDir(folder + ".aside").exists() ? QDir().rename(folder + ".aside", folder) : true);
   stroke(QPoint(20, 138), QPoint(60, 138));
-  const cv::Mat saved = tof::loadLabels(project, id, 1, 176, 144);
-  QCOMPARE(cv::countNonZero(saved != window_->labels()), 0);
-  QVERIFY(cv::countNonZero(saved) > painted);
+  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, id, 1, 176, 144) != window_->labels()), 0);
+  QVERIFY(cv::countNonZero(tof::loadLabels(project, id, 1, 176, 144)) > painted);
   window_->undoStack()->undo();
   window_->undoStack()->undo();
   QCOMPARE(cv::countNonZero(window_->labels()), 0);

@@ -1,5 +1,9 @@
 #include "widgets/common/task_runner.h"
 
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+
 #include "core/error/errors.h"
 
 namespace tof::widgets {
@@ -26,7 +30,13 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
   QPointer<TaskRunner> self(this);
   JobControl control;
   control.cancel = cancel_.get();
-  control.progress = [self](long d, long t, const std::string& what) {
+  // At most ten progress updates a second reach the GUI: each one repaints the window, which
+  // costs far more than the report (with software OpenGL, tens of milliseconds).
+  auto lastSent = std::make_shared<std::atomic<std::int64_t>>(0);
+  control.progress = [self, lastSent](long d, long t, const std::string& what) {
+    const std::int64_t now = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    std::int64_t before = lastSent->load();
+    if (d < t && (now - before < 100 || !lastSent->compare_exchange_strong(before, now))) return;
     const QString text = QString::fromStdString(what);
     QMetaObject::invokeMethod(
         self.data(), [self, d, t, text] { if (self) Q_EMIT self->progress(d, t, text); }, Qt::QueuedConnection);

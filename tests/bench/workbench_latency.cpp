@@ -1,0 +1,159 @@
+// The workbench's interactive loop, timed through the real window: strokes are painted with
+// mouse events on the 2D view in Live mode, and each is timed from the release of the button to
+// the moment the retrained forest's prediction is on screen (stroke committed -> features ready
+// -> forest retrained -> posterior of the visible frame drawn). A 2 ms heartbeat timer on the
+// GUI thread records the longest gap between its ticks: how long the GUI was ever blocked.
+//
+// A benchmark, not a test: it prints figures and asserts nothing about time. Run it with
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/ci/tests/tof_workbench_latency
+#include <QApplication>
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+#include <opencv2/core.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/workbench/main_window.h"
+#include "core/io/recording.h"
+#include "core/project/project.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/labelling/label_panel.h"
+#include "widgets/views/frame_image_view.h"
+
+using tof::workbench::MainWindow;
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  app.setProperty("tof_no_dialogs", true);
+  QTemporaryDir dir;
+  qputenv("TOFWORKBENCH_DEMO_DIR", dir.filePath("demo").toUtf8());
+  MainWindow w;
+  w.resize(1400, 860);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  {
+    QSignalSpy shown(&w, &MainWindow::frameShown);
+    w.openDemo();
+    if (!shown.wait(300000)) return 1;
+  }
+  w.selectRecording(0);
+  w.setStream(tof::workbench::Stream::Depth);
+  w.openLabelling();
+  auto* panel = w.labelPanel();
+  panel->findChild<QCheckBox*>("liveTraining")->setChecked(true);
+  const tof::Project project = tof::loadProject(dir.filePath("demo").toStdString());
+  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+
+  // Heartbeat: the longest gap between 2 ms ticks is the longest time the GUI thread was busy.
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, worst = 0;
+  bool measuring = false;
+  const char* phase = "";
+  std::map<std::string, int> stalls;  // gaps over 30 ms by what the GUI thread was doing
+  QTimer heartbeat;
+  heartbeat.setInterval(2);
+  QObject::connect(&heartbeat, &QTimer::timeout, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    if (measuring) {
+      worst = std::max(worst, now - last);
+      if (now - last > 30000000) ++stalls[phase];
+    }
+    last = now;
+  });
+  heartbeat.start();
+
+  auto* view = w.imageView();
+  std::vector<std::pair<int, double>> samples;  // (labelled pixels, ms)
+  int labelledBefore = 0;                       // on the frames painted earlier
+  constexpr int kMaxLabelled = 20000;
+  panel->setBrushRadius(4);
+  for (int frame = 0; frame < 3; ++frame) {
+    w.frameBrowser()->setCurrentFrame(frame);
+    QTest::qWait(100);
+    const cv::Mat truth = reader.readFrame(frame).groundTruth;
+    // Strokes along rows, each over one class of the ground truth: where the user would paint.
+    // Rows through objects first (a user labels the objects and some background around them,
+    // then adds more), every 9th row.
+    std::vector<int> rows;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int y = 8; y < truth.rows - 8; y += 9) {
+        bool object = false;
+        for (int x = 0; x < truth.cols; ++x) object = object || truth.at<std::uint16_t>(y, x) > 1;
+        if (object == (pass == 0)) rows.push_back(y);
+      }
+    for (int y : rows) {
+      if (labelledBefore + cv::countNonZero(w.labels()) >= kMaxLabelled) break;
+      int x0 = 6;
+      while (x0 < truth.cols - 12) {
+        const std::uint16_t c = truth.at<std::uint16_t>(y, x0);
+        int x1 = x0;
+        while (x1 < truth.cols - 6 && truth.at<std::uint16_t>(y, x1) == c && x1 - x0 < 40) ++x1;
+        if (c != 0 && x1 - x0 >= 6) {
+          int row = 0;
+          for (size_t i = 0; i < project.classes.size(); ++i)
+            if (project.classes.classes()[i].id == c) row = static_cast<int>(i);
+          panel->chooseClassRow(row);
+          QSignalSpy trained(&w, &MainWindow::trainingFinished);
+          last = clock.nsecsElapsed();
+          measuring = true;
+          phase = "press";
+          QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(x0 + 2, y)).toPoint());
+          phase = "move";
+          QTest::mouseMove(view, view->imageToWidget(QPointF((x0 + x1) / 2, y)).toPoint());
+          QTest::mouseMove(view, view->imageToWidget(QPointF(x1 - 3, y)).toPoint());
+          QElapsedTimer t;
+          t.start();
+          phase = "release";
+          QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(x1 - 3, y)).toPoint());
+          phase = "event loop while training";
+          // Until the prediction that includes this stroke is drawn (a training started before
+          // the stroke may finish first; Live mode then runs one more).
+          bool ok = true;
+          do ok = trained.wait(60000);
+          while (ok && w.isTraining());
+          if (!ok) break;
+          if (!trained.back().front().toBool()) {  // e.g. only one class painted yet: nothing trained
+            measuring = false;
+            x0 = x1 + 1;
+            continue;
+          }
+          samples.emplace_back(labelledBefore + cv::countNonZero(w.labels()), static_cast<double>(t.nsecsElapsed()) / 1e6);
+          measuring = false;
+        }
+        x0 = x1 + 1;
+      }
+    }
+    labelledBefore += cv::countNonZero(w.labels());
+  }
+  // Labelled pixels at each sample: count from the saved labels (all frames).
+  int labelled = 0;
+  for (int f = 0; f < reader.frameCount(); ++f)
+    labelled += cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, f, 176, 144));
+  std::vector<double> ms;
+  for (const auto& s : samples) ms.push_back(s.second);
+  std::sort(ms.begin(), ms.end());
+  if (ms.empty()) return 1;
+  std::printf("%zu strokes in Live mode on 176x144 frames, %d labelled pixels at the end (3 frames)\n", ms.size(), labelled);
+  std::printf("stroke released -> retrained prediction drawn: median %.0f ms, 90th percentile %.0f ms, max %.0f ms\n",
+              ms[ms.size() / 2], ms[ms.size() * 9 / 10], ms.back());
+  for (auto [lo, hi] : {std::pair{0, 5000}, std::pair{5000, 10000}, std::pair{10000, 20001}}) {
+    std::vector<double> bin;
+    for (const auto& s : samples)
+      if (s.first >= lo && s.first < hi) bin.push_back(s.second);
+    std::sort(bin.begin(), bin.end());
+    if (!bin.empty())
+      std::printf("  %5d-%5d labelled pixels: %3zu strokes, median %.0f ms\n", lo, hi - 1, bin.size(), bin[bin.size() / 2]);
+  }
+  std::printf("longest GUI-thread stall while strokes were painted and trained: %.1f ms\n", static_cast<double>(worst) / 1e6);
+  for (const auto& [what, n] : stalls) std::printf("  gaps over 30 ms during %s: %d\n", what.c_str(), n);
+  std::printf("(the prediction is drawn when the training job completes; Live mode debounces strokes by 60 ms)\n");
+  return 0;
+}
