@@ -24,6 +24,12 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   ff.points = backProject(pr.depth, rig.tof);
   job.checkCancelled();
   ff.surface = computeSurface(ff.points, rig.tof, spec.surface);
+  const int valid = countValidDepth(pr.depth);
+  if (valid > 0 && ff.surface.withoutNormal > valid / 2)
+    throw InvalidArgumentError("the surface radius of " + std::to_string(spec.surface.radius * 1000) + " mm finds fewer than " +
+                               std::to_string(spec.surface.minNeighbours) + " neighbours for " +
+                               std::to_string(ff.surface.withoutNormal) + " of " + std::to_string(valid) +
+                               " valid pixels; at this depth it needs to span several pixels (try 0.02 m or more)");
   if (spec.uses(FeatureKind::Fpfh)) {
     ff.fpfhStep = spec.subsampling;
     ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job);

@@ -215,6 +215,15 @@ TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
   expectMessage(truth(0, 1), bad, "fraction");
   spec.surface.radius = 0;
   expectMessage(truth(0, 1), quickForest(), "radius");
+  // A radius too small to reach any neighbour is refused while the frame is prepared.
+  FeatureSpec tiny = features::presetSpec("depth-0.07");
+  tiny.surface.radius = 0.001;
+  try {
+    features::prepareFrame(objectMix().frames[0], objectMix().rig, tiny, PreprocessSettings{});
+    FAIL() << "a 1 mm surface radius was accepted";
+  } catch (const InvalidArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("neighbours"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
