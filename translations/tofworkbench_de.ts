@@ -466,6 +466,66 @@
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
+    <message>
+        <source>Add...</source>
+        <translation>Hinzufügen...</translation>
+    </message>
+    <message>
+        <source>A new class</source>
+        <translation>Eine neue Klasse</translation>
+    </message>
+    <message>
+        <source>Rename...</source>
+        <translation>Umbenennen...</translation>
+    </message>
+    <message>
+        <source>Rename the chosen class</source>
+        <translation>Die gewählte Klasse umbenennen</translation>
+    </message>
+    <message>
+        <source>Colour...</source>
+        <translation>Farbe...</translation>
+    </message>
+    <message>
+        <source>Change the chosen class&apos;s colour</source>
+        <translation>Die Farbe der gewählten Klasse ändern</translation>
+    </message>
+    <message>
+        <source>Merge/Delete...</source>
+        <translation>Zusammenführen/Löschen...</translation>
+    </message>
+    <message>
+        <source>Relabel every pixel of the chosen class as another class, or as unlabelled (delete)</source>
+        <translation>Jedes Pixel der gewählten Klasse einer anderen Klasse zuordnen oder als ungelabelt markieren (löschen)</translation>
+    </message>
+    <message>
+        <source>Add Class</source>
+        <translation>Klasse hinzufügen</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rename Class</source>
+        <translation>Klasse umbenennen</translation>
+    </message>
+    <message>
+        <source>Class Colour</source>
+        <translation>Klassenfarbe</translation>
+    </message>
+    <message>
+        <source>(none: delete the class, its pixels become unlabelled)</source>
+        <translation>(keine: Klasse löschen, ihre Pixel werden ungelabelt)</translation>
+    </message>
+    <message>
+        <source>Merge or Delete Class</source>
+        <translation>Klasse zusammenführen oder löschen</translation>
+    </message>
+    <message>
+        <source>Relabel every pixel of &apos;%1&apos; as:</source>
+        <translation>Jedes Pixel von &apos;%1&apos; umlabeln als:</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PreprocessPanel</name>
@@ -980,6 +1040,58 @@
     <message>
         <source>  forest: %1 (entropy %2 bits)</source>
         <translation>  Wald: %1 (Entropie %2 Bit)</translation>
+    </message>
+    <message>
+        <source>Classes not saved: %1</source>
+        <translation>Klassen nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>The forest was trained with class &apos;%1&apos;, which has changed; train again.</source>
+        <translation>Der Wald wurde mit der Klasse &apos;%1&apos; trainiert, die sich geändert hat; bitte neu trainieren.</translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation>Klassen</translation>
+    </message>
+    <message>
+        <source>Add class</source>
+        <translation>Klasse hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add class %1</source>
+        <translation>Klasse %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Rename class</source>
+        <translation>Klasse umbenennen</translation>
+    </message>
+    <message>
+        <source>Rename class to %1</source>
+        <translation>Klasse in %1 umbenennen</translation>
+    </message>
+    <message>
+        <source>Class colour</source>
+        <translation>Klassenfarbe</translation>
+    </message>
+    <message>
+        <source>Recolour class</source>
+        <translation>Klasse umfärben</translation>
+    </message>
+    <message>
+        <source>Merge classes</source>
+        <translation>Klassen zusammenführen</translation>
+    </message>
+    <message>
+        <source>Choose two different classes of the project.</source>
+        <translation>Zwei verschiedene Klassen des Projekts wählen.</translation>
+    </message>
+    <message>
+        <source>Delete class %1</source>
+        <translation>Klasse %1 löschen</translation>
+    </message>
+    <message>
+        <source>Merge class %1</source>
+        <translation>Klasse %1 zusammenführen</translation>
     </message>
 </context>
 </TS>

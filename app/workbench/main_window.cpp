@@ -86,6 +86,31 @@ class LabelCommand : public QUndoCommand {
   bool first_ = true;
 };
 
+/// A class edit: the table before and after, and the label edits it made on every frame.
+class ClassCommand : public QUndoCommand {
+ public:
+  ClassCommand(MainWindow* w, ClassTable before, ClassTable after, std::vector<std::pair<int, LabelEdit>> edits, const QString& text)
+      : QUndoCommand(text), window_(w), before_(std::move(before)), after_(std::move(after)), edits_(std::move(edits)) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    for (const auto& [recording, e] : edits_) window_->applyLabelEdit(recording, e, false);
+    window_->setClassTable(after_);
+  }
+  void undo() override {
+    window_->setClassTable(before_);
+    for (const auto& [recording, e] : edits_) window_->applyLabelEdit(recording, e, true);
+  }
+
+ private:
+  MainWindow* window_;
+  ClassTable before_, after_;
+  std::vector<std::pair<int, LabelEdit>> edits_;
+  bool first_ = true;
+};
+
 }  // namespace
 
 /// What retraining keeps: the features of every frame labelled so far (in the order they were
@@ -254,6 +279,14 @@ void MainWindow::buildViews() {
   connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &MainWindow::updatePaintMode);
   connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] { refresh2D(false); });
   connect(labelPanel_, &widgets::LabelPanel::trainRequested, this, &MainWindow::train);
+  connect(labelPanel_, &widgets::LabelPanel::addClassRequested, this, [this](const QString& name) {
+    // A colour far from the others: golden-angle steps round the hue circle.
+    const int n = project_ ? static_cast<int>(project_->classes.size()) : 0;
+    addClass(name, QColor::fromHsv((n * 137) % 360, 200, 230));
+  });
+  connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &MainWindow::renameClass);
+  connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &MainWindow::recolourClass);
+  connect(labelPanel_, &widgets::LabelPanel::mergeClassRequested, this, &MainWindow::mergeClass);
   connect(labelPanel_, &widgets::LabelPanel::liveToggled, this, [this](bool on) {
     if (on) liveTimer_->start();
   });
@@ -688,6 +721,118 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
     }
   }
   if (labelPanel_->liveTraining()) liveTimer_->start();
+}
+
+void MainWindow::setClassTable(const ClassTable& classes) {
+  if (!project_) return;
+  project_->classes = classes;
+  try {
+    saveProject(*project_);
+  } catch (const Error& e) {
+    statusBar()->showMessage(tr("Classes not saved: %1").arg(fromStd(e.what())), 15000);
+    lastError_ = fromStd(e.what());
+  }
+  labelPanel_->setClasses(classes);
+  // A model that predicts a class the project no longer has would show it under a wrong name.
+  if (model_) {
+    for (const ClassInfo& c : model_->classes.classes()) {
+      const ClassInfo* now = classes.find(c.id);
+      if (!now || now->name != c.name) {
+        labelPanel_->setStatus(tr("The forest was trained with class '%1', which has changed; train again.").arg(fromStd(c.name)));
+        model_.reset();
+        prediction_.release();
+        predictionFrame_ = -1;
+        break;
+      }
+    }
+  }
+  refresh2D(false);
+}
+
+bool MainWindow::changeClasses(const ClassTable& table, const QString& what, std::uint16_t from, std::uint16_t into, bool remap) {
+  std::vector<std::pair<int, LabelEdit>> edits;
+  if (remap) {
+    try {
+      labelWriter_->waitForDone();
+      for (int r = 0; r < static_cast<int>(project_->recordings.size()); ++r) {
+        const ProjectRecording& rec = project_->recordings[static_cast<size_t>(r)];
+        const RecordingReader reader(project_->recordingPath(rec));
+        for (int f = 0; f < reader.frameCount(); ++f) {
+          cv::Mat l = r == recordingIndex_ ? labelsOf(f)
+                                           : loadLabels(*project_, rec.id, f, reader.rig().tof.width(), reader.rig().tof.height());
+          LabelEdit e = remapLabels(l, {from}, into);
+          if (e.empty()) continue;
+          e.frame = f;
+          if (r == recordingIndex_)
+            saveLabelsInBackground(f, l);
+          else
+            saveLabels(*project_, rec.id, f, l);
+          edits.emplace_back(r, std::move(e));
+        }
+      }
+    } catch (const Error& e) {
+      // Put back what was changed so far, then say what failed.
+      for (auto it = edits.rbegin(); it != edits.rend(); ++it) applyLabelEdit(it->first, it->second, true);
+      showError(tr("Classes"), fromStd(e.what()));
+      return false;
+    }
+  }
+  const ClassTable before = project_->classes;
+  setClassTable(table);
+  undo_->push(new ClassCommand(this, before, table, std::move(edits), what));
+  refresh2D(false);
+  return true;
+}
+
+bool MainWindow::addClass(const QString& name, const QColor& colour) {
+  if (!project_) return false;
+  ClassTable t = project_->classes;
+  try {
+    t.add(name.toStdString(), Rgb{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
+                                  static_cast<std::uint8_t>(colour.blue())});
+  } catch (const Error& e) {
+    showError(tr("Add class"), fromStd(e.what()));
+    return false;
+  }
+  return changeClasses(t, tr("Add class %1").arg(name));
+}
+
+bool MainWindow::renameClass(std::uint16_t id, const QString& name) {
+  if (!project_) return false;
+  ClassTable t = project_->classes;
+  try {
+    t.rename(id, name.toStdString());
+  } catch (const Error& e) {
+    showError(tr("Rename class"), fromStd(e.what()));
+    return false;
+  }
+  return changeClasses(t, tr("Rename class to %1").arg(name));
+}
+
+bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) {
+  if (!project_) return false;
+  ClassTable t = project_->classes;
+  try {
+    t.recolour(id, Rgb{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
+                       static_cast<std::uint8_t>(colour.blue())});
+  } catch (const Error& e) {
+    showError(tr("Class colour"), fromStd(e.what()));
+    return false;
+  }
+  return changeClasses(t, tr("Recolour class"));
+}
+
+bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) {
+  if (!project_) return false;
+  ClassTable t = project_->classes;
+  const ClassInfo* source = t.find(from);
+  if (!source || from == into || (into != kUnlabelled && !t.find(into))) {
+    showError(tr("Merge classes"), tr("Choose two different classes of the project."));
+    return false;
+  }
+  const QString name = fromStd(source->name);
+  t.remove(from);
+  return changeClasses(t, into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name), from, into, true);
 }
 
 bool MainWindow::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }

@@ -22,6 +22,7 @@ class QTimer;
 class QUndoStack;
 
 namespace tof {
+class ClassTable;
 struct Project;
 class RecordingReader;
 struct Frame;
@@ -89,6 +90,14 @@ class MainWindow : public QMainWindow {
   bool exportModel(const QString& path);
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
   void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
+  /// Class edits, each one undoable step; merging (or deleting, `into` 0) relabels the pixels of
+  /// every frame of every recording of the project. False, with a message, if refused.
+  bool addClass(const QString& name, const QColor& colour);
+  bool renameClass(std::uint16_t id, const QString& name);
+  bool recolourClass(std::uint16_t id, const QColor& colour);
+  bool mergeClass(std::uint16_t from, std::uint16_t into);
+  /// Makes `classes` the project's table (saved in project.json) and shows it.
+  void setClassTable(const ClassTable& classes);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 
@@ -124,6 +133,7 @@ class MainWindow : public QMainWindow {
   void onStrokePoint(QPoint pixel, bool first);
   void onStrokeFinished();
   void pushEdit(LabelEdit edit);
+  bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
   void updatePaintMode();

@@ -33,4 +33,37 @@ std::optional<std::uint16_t> ClassTable::idOf(const std::string& name) const {
   return std::nullopt;
 }
 
+namespace {
+std::string unknown(std::uint16_t id) { return "there is no class with id " + std::to_string(id); }
+}  // namespace
+
+void ClassTable::rename(std::uint16_t id, const std::string& name) {
+  auto it = std::find_if(classes_.begin(), classes_.end(), [&](const ClassInfo& c) { return c.id == id; });
+  if (it == classes_.end()) throw InvalidArgumentError(unknown(id));
+  if (name.empty()) throw InvalidArgumentError("a class needs a name");
+  const auto other = idOf(name);
+  if (other && *other != id) throw InvalidArgumentError("class name '" + name + "' is used twice");
+  it->name = name;
+}
+
+void ClassTable::recolour(std::uint16_t id, Rgb colour) {
+  auto it = std::find_if(classes_.begin(), classes_.end(), [&](const ClassInfo& c) { return c.id == id; });
+  if (it == classes_.end()) throw InvalidArgumentError(unknown(id));
+  it->colour = colour;
+}
+
+void ClassTable::remove(std::uint16_t id) {
+  auto it = std::find_if(classes_.begin(), classes_.end(), [&](const ClassInfo& c) { return c.id == id; });
+  if (it == classes_.end()) throw InvalidArgumentError(unknown(id));
+  classes_.erase(it);
+}
+
+void ClassTable::move(std::uint16_t id, size_t index) {
+  auto it = std::find_if(classes_.begin(), classes_.end(), [&](const ClassInfo& c) { return c.id == id; });
+  if (it == classes_.end()) throw InvalidArgumentError(unknown(id));
+  const ClassInfo c = *it;
+  classes_.erase(it);
+  classes_.insert(classes_.begin() + static_cast<std::ptrdiff_t>(std::min(index, classes_.size())), c);
+}
+
 }  // namespace tof

@@ -35,6 +35,12 @@ class ClassTable {
   std::uint16_t add(const std::string& name, Rgb colour);
 
   const ClassInfo* find(std::uint16_t id) const;
+  /// Edits; each throws InvalidArgumentError for an unknown id, an empty or duplicate name.
+  void rename(std::uint16_t id, const std::string& name);
+  void recolour(std::uint16_t id, Rgb colour);
+  void remove(std::uint16_t id);
+  /// Moves a class to position `index` (its id, and so every label, stays).
+  void move(std::uint16_t id, size_t index);
   std::optional<std::uint16_t> idOf(const std::string& name) const;
 
   bool operator==(const ClassTable& o) const { return classes_ == o.classes_; }

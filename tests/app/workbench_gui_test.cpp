@@ -81,6 +81,7 @@ class WorkbenchGuiTest : public QObject {
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void paintTwoClassesTrainAndUndo();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
+  void classesAreAddedMergedDeletedAndUndone();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -492,6 +493,58 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   QVERIFY(cv::countNonZero(tof::loadLabels(project, id, 1, 176, 144)) > painted);
   window_->undoStack()->undo();
   window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  window_->labelPanel()->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(2);
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(50);
+  const QString folder = demoDir_.filePath("demo");
+  auto projectNow = [&] { return tof::loadProject(folder.toStdString()); };
+  const tof::ClassTable original = projectNow().classes;
+  const int undoBase = window_->undoStack()->index();
+  // A new class, saved in project.json, painted like any other.
+  QVERIFY(window_->addClass("mug", QColor(200, 120, 40)));
+  const auto mug = projectNow().classes.idOf("mug");
+  QVERIFY(mug.has_value());
+  auto* view = window_->imageView();
+  auto stroke = [&](int row, QPoint a, QPoint b) {
+    window_->labelPanel()->chooseClassRow(row);
+    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
+    QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
+    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
+  };
+  stroke(static_cast<int>(original.size()), QPoint(30, 120), QPoint(70, 120));  // mug, the last row
+  stroke(1, QPoint(30, 132), QPoint(70, 132));                                   // cup (id 2)
+  const cv::Mat painted = window_->labels().clone();
+  const int mugPixels = cv::countNonZero(painted == *mug), cupPixels = cv::countNonZero(painted == 2);
+  QVERIFY(mugPixels > 40 && cupPixels > 40);
+  // Merged into cup: every mug pixel becomes cup, on screen and on disk; the class is gone.
+  QVERIFY(window_->mergeClass(*mug, 2));
+  QCOMPARE(cv::countNonZero(window_->labels() == 2), mugPixels + cupPixels);
+  QVERIFY(!projectNow().classes.idOf("mug"));
+  const tof::Project p = projectNow();
+  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(p, p.recordings[0].id, 2, 176, 144) == 2), mugPixels + cupPixels);
+  // Undo brings the class and its pixels back exactly.
+  window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
+  QVERIFY(projectNow().classes.idOf("mug").has_value());
+  // Deleting the class the shown forest predicts drops the forest and says why.
+  const auto bin = projectNow().classes.idOf("bin");
+  QVERIFY(bin.has_value());
+  QVERIFY(window_->mergeClass(*bin, 0));
+  QVERIFY2(window_->labelPanel()->findChild<QLabel*>("trainStatus")->text().contains("train again"),
+           qPrintable(window_->labelPanel()->findChild<QLabel*>("trainStatus")->text()));
+  QVERIFY(window_->prediction().empty());
+  QVERIFY(window_->renameClass(2, "teacup"));
+  QVERIFY(!window_->renameClass(2, "background"));  // names stay unique
+  // Undoing everything restores the project's classes and the frame's labels.
+  window_->undoStack()->setIndex(undoBase);
+  QVERIFY(projectNow().classes == original);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   window_->labelPanel()->parentWidget()->hide();
 }

@@ -2,7 +2,10 @@
 
 #include <QButtonGroup>
 #include <QCheckBox>
+#include <QColorDialog>
 #include <QComboBox>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -30,6 +33,54 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   classes_->setToolTip(tr("The class painted (keys 1-9)"));
   classes_->setMaximumHeight(150);
   layout->addWidget(classes_);
+  auto* classButtons = new QWidget(this);
+  auto* classRow = new QHBoxLayout(classButtons);
+  classRow->setContentsMargins(0, 0, 0, 0);
+  auto button = [&](const QString& text, const char* name, const QString& tip) {
+    auto* b = new QPushButton(text, classButtons);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    classRow->addWidget(b);
+    return b;
+  };
+  QPushButton* add = button(tr("Add..."), "addClass", tr("A new class"));
+  QPushButton* rename = button(tr("Rename..."), "renameClass", tr("Rename the chosen class"));
+  QPushButton* colour = button(tr("Colour..."), "recolourClass", tr("Change the chosen class's colour"));
+  QPushButton* merge = button(tr("Merge/Delete..."), "mergeClass",
+                              tr("Relabel every pixel of the chosen class as another class, or as unlabelled (delete)"));
+  layout->addWidget(classButtons);
+  connect(add, &QPushButton::clicked, this, [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Add Class"), tr("Name:"), QLineEdit::Normal, QString(), &ok).trimmed();
+    if (ok && !name.isEmpty()) Q_EMIT addClassRequested(name);
+  });
+  connect(rename, &QPushButton::clicked, this, [this] {
+    const ClassInfo* c = table_.find(currentClass());
+    if (!c) return;
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Rename Class"), tr("Name:"), QLineEdit::Normal,
+                                               QString::fromStdString(c->name), &ok).trimmed();
+    if (ok && !name.isEmpty()) Q_EMIT renameClassRequested(c->id, name);
+  });
+  connect(colour, &QPushButton::clicked, this, [this] {
+    const ClassInfo* c = table_.find(currentClass());
+    if (!c) return;
+    const QColor chosen = QColorDialog::getColor(QColor(c->colour.r, c->colour.g, c->colour.b), this, tr("Class Colour"));
+    if (chosen.isValid()) Q_EMIT recolourClassRequested(c->id, chosen);
+  });
+  connect(merge, &QPushButton::clicked, this, [this] {
+    const ClassInfo* c = table_.find(currentClass());
+    if (!c) return;
+    QStringList targets{tr("(none: delete the class, its pixels become unlabelled)")};
+    std::vector<std::uint16_t> ids{0};
+    for (const ClassInfo& o : table_.classes())
+      if (o.id != c->id) targets << QString::fromStdString(o.name), ids.push_back(o.id);
+    bool ok = false;
+    const QString into = QInputDialog::getItem(this, tr("Merge or Delete Class"),
+                                               tr("Relabel every pixel of '%1' as:").arg(QString::fromStdString(c->name)), targets, 0,
+                                               false, &ok);
+    if (ok) Q_EMIT mergeClassRequested(c->id, ids[static_cast<size_t>(targets.indexOf(into))]);
+  });
 
   auto* toolBox = new QGroupBox(tr("Tool"), this);
   auto* toolForm = new QFormLayout(toolBox);
@@ -141,6 +192,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void LabelPanel::setClasses(const ClassTable& classes) {
+  table_ = classes;
   const std::uint16_t keep = currentClass();
   classes_->clear();
   int row = 0;

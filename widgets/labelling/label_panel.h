@@ -50,9 +50,17 @@ class LabelPanel : public QWidget {
   void displayChanged();
   void trainRequested();
   void liveToggled(bool on);
+  /// Class edits asked for through the buttons next to the list (names and colours chosen in
+  /// dialogs); the window carries them out, as undoable edits.
+  void addClassRequested(const QString& name);
+  void renameClassRequested(std::uint16_t id, const QString& name);
+  void recolourClassRequested(std::uint16_t id, const QColor& colour);
+  /// `into` 0 deletes the class (its pixels become unlabelled).
+  void mergeClassRequested(std::uint16_t from, std::uint16_t into);
 
  private:
   QListWidget* classes_ = nullptr;
+  ClassTable table_;
   QButtonGroup* tools_ = nullptr;
   QSpinBox* brush_ = nullptr;
   QDoubleSpinBox* tolerance_ = nullptr;
