@@ -526,6 +526,14 @@
         <source>Relabel every pixel of &apos;%1&apos; as:</source>
         <translation>Jedes Pixel von &apos;%1&apos; umlabeln als:</translation>
     </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Every model trained in this project, kept in its models folder: choose one to show its prediction again</source>
+        <translation>Jedes in diesem Projekt trainierte Modell, im Ordner models aufbewahrt: eines wählen, um seine Vorhersage wieder zu zeigen</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PreprocessPanel</name>
@@ -1092,6 +1100,26 @@
     <message>
         <source>Merge class %1</source>
         <translation>Klasse %1 zusammenführen</translation>
+    </message>
+    <message>
+        <source>%1: %2 pixels, %3 classes, %4 ms%5</source>
+        <translation>%1: %2 Pixel, %3 Klassen, %4 ms%5</translation>
+    </message>
+    <message>
+        <source> (live)</source>
+        <translation> (live)</translation>
+    </message>
+    <message>
+        <source>Model not kept in the project: %1</source>
+        <translation>Modell nicht im Projekt aufbewahrt: %1</translation>
+    </message>
+    <message>
+        <source>Restore model</source>
+        <translation>Modell wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Restored %1</source>
+        <translation>%1 wiederhergestellt</translation>
     </message>
 </context>
 </TS>

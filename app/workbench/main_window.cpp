@@ -5,6 +5,7 @@
 #include <QAbstractButton>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -132,7 +133,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   liveTimer_ = new QTimer(this);
   liveTimer_->setSingleShot(true);
   liveTimer_->setInterval(60);  // debounce: a burst of strokes trains once
-  connect(liveTimer_, &QTimer::timeout, this, &MainWindow::train);
+  connect(liveTimer_, &QTimer::timeout, this, [this] {
+    liveRun_ = true;
+    train();
+  });
   buildViews();
   buildActions();
   updateTitle();
@@ -287,6 +291,7 @@ void MainWindow::buildViews() {
   connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &MainWindow::renameClass);
   connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &MainWindow::recolourClass);
   connect(labelPanel_, &widgets::LabelPanel::mergeClassRequested, this, &MainWindow::mergeClass);
+  connect(labelPanel_, &widgets::LabelPanel::historyChosen, this, &MainWindow::restoreModel);
   connect(labelPanel_, &widgets::LabelPanel::liveToggled, this, [this](bool on) {
     if (on) liveTimer_->start();
   });
@@ -488,6 +493,7 @@ bool MainWindow::openPath(const QString& path) {
       recordingIndex_ = 0;
       undo_->clear();
       labelPanel_->setClasses(project_->classes);
+      loadHistory();
       showRecording(std::move(reader));
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
@@ -835,6 +841,93 @@ bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) {
   return changeClasses(t, into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name), from, into, true);
 }
 
+void MainWindow::loadHistory() {
+  namespace fs = std::filesystem;
+  history_.clear();
+  historyIndex_ = -1;
+  model_.reset();
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(project_->folder) / "models", ec))
+    if (e.path().extension() == ".tofforest") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());  // names start with the time of training
+  for (const auto& f : files)
+    history_.push_back({f, nullptr, fromStd(fs::path(f).stem().string()), fs::path(f).stem().string().find("-live") != std::string::npos});
+  showHistory();
+}
+
+void MainWindow::showHistory() {
+  QStringList entries;
+  for (const auto& h : history_) entries << h.label;
+  labelPanel_->setHistory(entries, historyIndex_);
+}
+
+void MainWindow::addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live) {
+  if (!project_) return;
+  namespace fs = std::filesystem;
+  const QString stamp = QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss-zzz");
+  const std::string file =
+      (fs::path(project_->folder) / "models" / (stamp.toStdString() + (live ? "-live" : "") + ".tofforest")).string();
+  const QString label = tr("%1: %2 pixels, %3 classes, %4 ms%5")
+                            .arg(QDateTime::currentDateTime().toString("HH:mm:ss"))
+                            .arg(model->provenance.trainingPixels)
+                            .arg(model->classCount())
+                            .arg(ms, 0, 'f', 0)
+                            .arg(live ? tr(" (live)") : QString());
+  history_.push_back({file, model, label, live});
+  historyIndex_ = static_cast<int>(history_.size()) - 1;
+  // Live mode trains after every stroke: of its models only the newest ten stay on disk.
+  std::vector<std::string> drop;
+  int liveCount = 0;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+    if (it->live && ++liveCount > 10) drop.push_back(it->file);
+  if (!drop.empty()) {
+    history_.erase(std::remove_if(history_.begin(), history_.end(),
+                                  [&](const HistoryEntry& h) { return std::find(drop.begin(), drop.end(), h.file) != drop.end(); }),
+                   history_.end());
+    historyIndex_ = static_cast<int>(history_.size()) - 1;
+  }
+  showHistory();
+  // Written by the label writer thread: off the GUI thread, in order, finished before closing.
+  forest::PixelModel copy = *model;
+  copy.provenance.software = "tofworkbench 0.1.0";
+  QPointer<MainWindow> self(this);
+  labelWriter_->start([copy, file, drop, self] {
+    try {
+      std::filesystem::create_directories(std::filesystem::path(file).parent_path());
+      forest::writePixelModel(copy, file);
+      for (const auto& f : drop) std::filesystem::remove(f);
+    } catch (const std::exception& e) {
+      const QString message = QString::fromStdString(e.what());
+      QMetaObject::invokeMethod(qApp, [self, message] {
+        if (self) self->statusBar()->showMessage(tr("Model not kept in the project: %1").arg(message), 15000);
+      }, Qt::QueuedConnection);
+    }
+  });
+}
+
+bool MainWindow::restoreModel(int index) {
+  if (index < 0 || index >= static_cast<int>(history_.size())) return false;
+  HistoryEntry& h = history_[static_cast<size_t>(index)];
+  try {
+    if (!h.model) {
+      labelWriter_->waitForDone();
+      h.model = std::make_shared<forest::PixelModel>(forest::readPixelModel(h.file));
+    }
+  } catch (const Error& e) {
+    showError(tr("Restore model"), fromStd(e.what()));
+    showHistory();
+    return false;
+  }
+  model_ = h.model;
+  historyIndex_ = index;
+  showHistory();
+  predictionFrame_ = -1;
+  labelPanel_->setStatus(tr("Restored %1").arg(h.label));
+  predictShownFrame();
+  return true;
+}
+
 bool MainWindow::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
 
 void MainWindow::train() {
@@ -931,6 +1024,8 @@ void MainWindow::train() {
                                    .arg(model_->provenance.trainingFrames)
                                    .arg(result->ms, 0, 'f', 0)
                                    .arg(model_->classCount()));
+        addToHistory(model_, result->ms, liveRun_);
+        liveRun_ = false;
         refresh2D(false);
         Q_EMIT trainingFinished(true);
         if (pendingTrain_) {

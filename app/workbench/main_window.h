@@ -96,6 +96,11 @@ class MainWindow : public QMainWindow {
   bool renameClass(std::uint16_t id, const QString& name);
   bool recolourClass(std::uint16_t id, const QColor& colour);
   bool mergeClass(std::uint16_t from, std::uint16_t into);
+  /// Models trained in this project (kept in its models/ folder), oldest first; restoring one
+  /// shows its prediction again. Live mode keeps its newest 10 models, Train keeps every one.
+  int modelHistorySize() const { return static_cast<int>(history_.size()); }
+  bool restoreModel(int index);
+  const forest::PixelModel* currentModel() const { return model_.get(); }
   /// Makes `classes` the project's table (saved in project.json) and shows it.
   void setClassTable(const ClassTable& classes);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
@@ -192,6 +197,18 @@ class MainWindow : public QMainWindow {
   cv::Mat prediction_, posterior_, entropy_;
   int predictionRecording_ = -1, predictionFrame_ = -1;
   bool pendingTrain_ = false;
+  bool liveRun_ = false;  // the running training was started by Live mode
+  struct HistoryEntry {
+    std::string file;                                  // in the project's models/ folder
+    std::shared_ptr<const forest::PixelModel> model;   // null until restored (read from file)
+    QString label;
+    bool live = false;
+  };
+  std::vector<HistoryEntry> history_;
+  int historyIndex_ = -1;
+  void loadHistory();
+  void addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live);
+  void showHistory();
   QString lastError_;
 };
 

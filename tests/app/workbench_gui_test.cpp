@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <opencv2/core.hpp>
@@ -449,6 +450,18 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QFile card(modelPath + ".md");
   QVERIFY(card.open(QIODevice::ReadOnly));
   QVERIFY(card.readAll().contains("## Classes"));
+  // Retraining with other settings keeps the earlier model; it can be brought back.
+  const int kept = window_->modelHistorySize();
+  QVERIFY(kept >= 1);
+  panel->findChild<QSpinBox*>("forestTrees")->setValue(2);
+  QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
+  QVERIFY(trained.wait(120000));
+  QCOMPARE(window_->modelHistorySize(), kept + 1);
+  QCOMPARE(window_->currentModel()->forestSettings.trees, 2);
+  QVERIFY(window_->restoreModel(kept - 1));
+  QCOMPARE(window_->currentModel()->forestSettings.trees, 5);
+  QTRY_COMPARE(QDir(demoDir_.filePath("demo/models")).entryList({"*.tofforest"}).size(), kept + 1);
+  panel->findChild<QSpinBox*>("forestTrees")->setValue(5);
 
   // Undo takes the object stroke back exactly, redo brings it again, on screen and on disk.
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);

@@ -181,6 +181,16 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   status_->setObjectName("trainStatus");
   status_->setWordWrap(true);
   layout->addWidget(status_);
+  auto* historyRow = new QWidget(this);
+  auto* historyLayout = new QHBoxLayout(historyRow);
+  historyLayout->setContentsMargins(0, 0, 0, 0);
+  historyLayout->addWidget(new QLabel(tr("Model"), historyRow));
+  history_ = new QComboBox(historyRow);
+  history_->setObjectName("modelHistory");
+  history_->setToolTip(tr("Every model trained in this project, kept in its models folder: choose one to show its prediction again"));
+  historyLayout->addWidget(history_, 1);
+  layout->addWidget(historyRow);
+  connect(history_, qOverload<int>(&QComboBox::activated), this, &LabelPanel::historyChosen);
   layout->addStretch(1);
 
   connect(tools_, &QButtonGroup::idClicked, this, &LabelPanel::toolChanged);
@@ -250,6 +260,13 @@ void LabelPanel::setEnabledForPainting(bool on, const QString& why) {
 }
 
 void LabelPanel::setStatus(const QString& text) { status_->setText(text); }
+
+void LabelPanel::setHistory(const QStringList& entries, int current) {
+  const QSignalBlocker block(history_);
+  history_->clear();
+  history_->addItems(entries);
+  history_->setCurrentIndex(current);
+}
 
 void LabelPanel::setTraining(bool running) { train_->setText(running ? tr("Training...") : tr("Train")); }
 

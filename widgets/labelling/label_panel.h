@@ -44,6 +44,8 @@ class LabelPanel : public QWidget {
   void setEnabledForPainting(bool on, const QString& why);
   void setStatus(const QString& text);
   void setTraining(bool running);
+  /// The models trained so far, newest last; choosing one asks for it to be restored.
+  void setHistory(const QStringList& entries, int current);
 
  Q_SIGNALS:
   void toolChanged();
@@ -57,6 +59,7 @@ class LabelPanel : public QWidget {
   void recolourClassRequested(std::uint16_t id, const QColor& colour);
   /// `into` 0 deletes the class (its pixels become unlabelled).
   void mergeClassRequested(std::uint16_t from, std::uint16_t into);
+  void historyChosen(int index);
 
  private:
   QListWidget* classes_ = nullptr;
@@ -73,6 +76,7 @@ class LabelPanel : public QWidget {
   QPushButton* train_ = nullptr;
   QCheckBox* live_ = nullptr;
   QLabel* status_ = nullptr;
+  QComboBox* history_ = nullptr;
   QLabel* disabledWhy_ = nullptr;
 };
 
