@@ -1121,5 +1121,9 @@
         <source>Restored %1</source>
         <translation>%1 wiederhergestellt</translation>
     </message>
+    <message>
+        <source>A training finished for data that has changed since; it was dropped. %1</source>
+        <translation>Ein Training für inzwischen geänderte Daten ist fertig geworden; es wurde verworfen. %1</translation>
+    </message>
 </context>
 </TS>

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <utility>
 #include <filesystem>
 #include <opencv2/core.hpp>
 
@@ -332,6 +333,14 @@ void MainWindow::buildViews() {
   });
   connect(tasks_, &widgets::TaskRunner::finished, this, [this, progressDelay] {
     progressDelay->stop();
+    // A training asked for while any job ran (a prediction, the demo, another training) starts
+    // now, after that job's own result has been handled.
+    if (pendingTrain_)
+      QTimer::singleShot(0, this, [this] {
+        if (!pendingTrain_ || tasks_->isBusy()) return;
+        pendingTrain_ = false;
+        train();
+      });
     if (progress_->isVisible()) {
       progress_->hide();
       statusBar()->clearMessage();
@@ -500,6 +509,10 @@ bool MainWindow::openPath(const QString& path) {
       project_.reset();
       recordingIndex_ = 0;
       undo_->clear();
+      model_.reset();
+      history_.clear();
+      historyIndex_ = -1;
+      showHistory();
       labelPanel_->setClasses(reader->info().classes);
       showRecording(std::move(reader));
     } else {
@@ -527,9 +540,31 @@ std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::str
   return reader;
 }
 
+void MainWindow::clearPrediction() {
+  prediction_.release();
+  posterior_.release();
+  entropy_.release();
+  predictionFrame_ = predictionRecording_ = -1;
+}
+
+bool MainWindow::modelFitsClasses(const forest::PixelModel& m, QString* why) const {
+  if (!project_) return false;
+  for (const ClassInfo& c : m.classes.classes()) {
+    const ClassInfo* now = project_->classes.find(c.id);
+    if (!now || now->name != c.name) {
+      if (why) *why = tr("The forest was trained with class '%1', which has changed; train again.").arg(fromStd(c.name));
+      return false;
+    }
+  }
+  return true;
+}
+
 void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
+  onStrokeFinished();  // a stroke belongs to the frame it was painted on
   labelWriter_->waitForDone();
   labelCache_.clear();
+  clearPrediction();
+  ++generation_;
   recording_ = std::move(reader);
   frame_.reset();
   browser_->setRecording(recording_.get());
@@ -739,18 +774,13 @@ void MainWindow::setClassTable(const ClassTable& classes) {
     lastError_ = fromStd(e.what());
   }
   labelPanel_->setClasses(classes);
+  ++generation_;  // a training or prediction under way was made with the old classes
   // A model that predicts a class the project no longer has would show it under a wrong name.
-  if (model_) {
-    for (const ClassInfo& c : model_->classes.classes()) {
-      const ClassInfo* now = classes.find(c.id);
-      if (!now || now->name != c.name) {
-        labelPanel_->setStatus(tr("The forest was trained with class '%1', which has changed; train again.").arg(fromStd(c.name)));
-        model_.reset();
-        prediction_.release();
-        predictionFrame_ = -1;
-        break;
-      }
-    }
+  QString why;
+  if (model_ && !modelFitsClasses(*model_, &why)) {
+    labelPanel_->setStatus(why);
+    model_.reset();
+    clearPrediction();
   }
   refresh2D(false);
 }
@@ -919,10 +949,16 @@ bool MainWindow::restoreModel(int index) {
     showHistory();
     return false;
   }
+  QString why;
+  if (!modelFitsClasses(*h.model, &why)) {
+    showError(tr("Restore model"), why);
+    showHistory();
+    return false;
+  }
   model_ = h.model;
   historyIndex_ = index;
   showHistory();
-  predictionFrame_ = -1;
+  clearPrediction();
   labelPanel_->setStatus(tr("Restored %1").arg(h.label));
   predictShownFrame();
   return true;
@@ -931,6 +967,7 @@ bool MainWindow::restoreModel(int index) {
 bool MainWindow::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
 
 void MainWindow::train() {
+  const bool live = std::exchange(liveRun_, false);
   if (!project_ || !recording_) {
     labelPanel_->setStatus(tr("Open a project to train on its labels."));
     return;
@@ -938,6 +975,7 @@ void MainWindow::train() {
   if (tasks_->isBusy()) {
     // One job at a time: a newer request replaces a running training (Live mode) or waits.
     pendingTrain_ = true;
+    liveRun_ = live;
     if (labelPanel_->liveTraining()) tasks_->cancel();
     return;
   }
@@ -983,7 +1021,7 @@ void MainWindow::train() {
   auto result = std::make_shared<Result>();
   auto state = training_;
   const ClassTable classes = project_->classes;
-  const int shown = currentFrame(), recordingIndex = recordingIndex_;
+  const int shown = currentFrame(), recordingIndex = recordingIndex_, generation = generation_;
   labelPanel_->setTraining(true);
   tasks_->run(
       tr("Training the forest"),
@@ -1005,14 +1043,25 @@ void MainWindow::train() {
         result->model = std::make_shared<forest::PixelModel>(
             forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, job, state->cache.get()));
         const auto at = std::find(state->frameOrder.begin(), state->frameOrder.end(), shown);
-        const features::FrameFeatures shownFeatures =
-            at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())]
-                                          : features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
-        result->prediction = forest::predictFrame(*result->model, shownFeatures);
+        try {  // a frame that cannot be prepared (no depth, no colour) must not cost the model
+          const features::FrameFeatures shownFeatures =
+              at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())]
+                                            : features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
+          result->prediction = forest::predictFrame(*result->model, shownFeatures);
+        } catch (const InvalidArgumentError&) {
+          result->prediction = {};
+        }
         result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       },
-      [this, result, shown, recordingIndex] {
+      [this, result, shown, recordingIndex, generation, live] {
         labelPanel_->setTraining(false);
+        // Another project, recording or class table since the job started: the model no longer belongs here.
+        QString why;
+        if (generation != generation_ || !modelFitsClasses(*result->model, &why)) {
+          labelPanel_->setStatus(tr("A training finished for data that has changed since; it was dropped. %1").arg(why));
+          Q_EMIT trainingFinished(false);
+          return;
+        }
         model_ = result->model;
         prediction_ = result->prediction.label;
         posterior_ = result->prediction.posterior;
@@ -1024,22 +1073,13 @@ void MainWindow::train() {
                                    .arg(model_->provenance.trainingFrames)
                                    .arg(result->ms, 0, 'f', 0)
                                    .arg(model_->classCount()));
-        addToHistory(model_, result->ms, liveRun_);
-        liveRun_ = false;
+        addToHistory(model_, result->ms, live);
         refresh2D(false);
         Q_EMIT trainingFinished(true);
-        if (pendingTrain_) {
-          pendingTrain_ = false;
-          train();
-        }
       },
       [this](const QString& error) {
         labelPanel_->setTraining(false);
-        if (pendingTrain_) {  // cancelled for a newer request
-          pendingTrain_ = false;
-          train();
-          return;
-        }
+        if (pendingTrain_) return;  // cancelled for a newer request, which starts when the runner is free
         labelPanel_->setStatus(tr("Training failed: %1").arg(error));
         Q_EMIT trainingFinished(false);
       });
@@ -1070,14 +1110,18 @@ void MainWindow::predictShownFrame() {
   auto model = model_;
   auto out = std::make_shared<forest::PixelPrediction>();
   const std::string folder = recording_->folder();
-  const int frame = currentFrame(), recordingIndex = recordingIndex_;
+  const int frame = currentFrame(), recordingIndex = recordingIndex_, generation = generation_;
   tasks_->run(
       tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
         const RecordingReader reader(folder);
         *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job));
       },
-      [this, out, frame, recordingIndex] {
+      [this, out, frame, recordingIndex, generation, model] {
+        if (model != model_ || generation != generation_) {  // another model was chosen meanwhile
+          if (model_ && labelDock_->isVisible()) QTimer::singleShot(0, this, &MainWindow::predictShownFrame);
+          return;
+        }
         prediction_ = out->label;
         posterior_ = out->posterior;
         entropy_ = out->entropy;
@@ -1090,6 +1134,7 @@ void MainWindow::predictShownFrame() {
 
 void MainWindow::showFrame(int index) {
   if (!recording_) return;
+  onStrokeFinished();  // PageDown during a drag: the stroke so far stays with its own frame
   try {
     frame_ = std::make_unique<Frame>(recording_->readFrame(index));
   } catch (const Error& e) {
@@ -1192,7 +1237,7 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       break;
     case Stream::Uncertainty:
       // Entropy of the posterior: 0 bits (sure) blue to log2(classes) bits (no idea) red.
-      if (!prediction().empty() && model_)
+      if (!prediction().empty() && model_ && !entropy_.empty())
         picture = renderDepth(entropy_, {0.0, std::log2(std::max(2, model_->classCount()))}, cv::Vec3b(40, 40, 40));
       break;
     case Stream::PreprocessedDepth:
@@ -1214,7 +1259,8 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     std::vector<cv::Vec3b> lut(65536, cv::Vec3b(0, 0, 0));
     for (const ClassInfo& ci : classes.classes()) lut[ci.id] = cv::Vec3b(ci.colour.b, ci.colour.g, ci.colour.r);
     const double a = labelPanel_->labelOpacity();
-    const cv::Mat pred = stream == Stream::Uncertainty ? cv::Mat() : prediction();  // the map itself is the forest's view
+    cv::Mat pred = stream == Stream::Uncertainty ? cv::Mat() : prediction();  // the map itself is the forest's view
+    if (pred.size() != labels_.size()) pred.release();
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
@@ -1274,7 +1320,8 @@ void MainWindow::onHover(QPoint pixel) {
     text += tr("  depth %1 m  point (%2, %3, %4) m").arg(d, 0, 'f', 3).arg(p[0], 0, 'f', 3).arg(p[1], 0, 'f', 3).arg(p[2], 0, 'f', 3);
   else
     text += tr("  depth invalid");
-  if (!prediction().empty() && model_ && !posterior_.empty()) {
+  if (!prediction().empty() && model_ && !posterior_.empty() && posterior_.channels() == model_->classCount() &&
+      pixel.x() < posterior_.cols && pixel.y() < posterior_.rows) {
     // The forest's posterior at the pixel, most likely classes first.
     const float* post = posterior_.ptr<float>(pixel.y()) + static_cast<size_t>(model_->classCount()) * pixel.x();
     std::vector<int> order(static_cast<size_t>(model_->classCount()));

@@ -197,7 +197,10 @@ class MainWindow : public QMainWindow {
   cv::Mat prediction_, posterior_, entropy_;
   int predictionRecording_ = -1, predictionFrame_ = -1;
   bool pendingTrain_ = false;
-  bool liveRun_ = false;  // the running training was started by Live mode
+  bool liveRun_ = false;  // the training about to start was asked for by Live mode
+  int generation_ = 0;    // bumped when the project, recording or classes change: older results are dropped
+  void clearPrediction();
+  bool modelFitsClasses(const forest::PixelModel& m, QString* why) const;
   struct HistoryEntry {
     std::string file;                                  // in the project's models/ folder
     std::shared_ptr<const forest::PixelModel> model;   // null until restored (read from file)

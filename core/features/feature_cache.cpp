@@ -18,6 +18,7 @@ bool sameSpec(const FeatureSpec& a, const FeatureSpec& b) {
       return false;
   return a.poolSize == b.poolSize && a.seed == b.seed && a.subsampling == b.subsampling && a.fpfhRadius == b.fpfhRadius &&
          a.surface.radius == b.surface.radius && a.surface.neighbourhood == b.surface.neighbourhood &&
+         a.surface.minNeighbours == b.surface.minNeighbours && a.surface.maxWindowHalf == b.surface.maxWindowHalf &&
          a.textureCamera == b.textureCamera;
 }
 
@@ -35,11 +36,12 @@ cv::Mat FeatureCache::rows(const std::vector<FrameFeatures>& frames, const Pixel
     return (static_cast<std::uint64_t>(pixels.frame[i]) << 32) | static_cast<std::uint32_t>(pixels.y[i] * w + pixels.x[i]);
   };
   // The pixels not seen before get rows at the end of the store, computed in parallel.
+  for (size_t i = 0; i < pixels.size(); ++i)  // before any key is added
+    if (pixels.frame[i] < 0 || pixels.frame[i] >= static_cast<int>(frames.size()))
+      throw InvalidArgumentError("a pixel refers to a frame outside the list");
   PixelSet fresh;
   std::vector<std::int64_t> rowOf(pixels.size());
   for (size_t i = 0; i < pixels.size(); ++i) {
-    if (pixels.frame[i] < 0 || pixels.frame[i] >= static_cast<int>(frames.size()))
-      throw InvalidArgumentError("a pixel refers to a frame outside the list");
     const auto [it, added] = index_.emplace(keyOf(i), static_cast<std::int64_t>(values_.size() / std::max<size_t>(1, F) + fresh.size()));
     if (added) fresh.add(pixels.frame[i], pixels.x[i], pixels.y[i]);
     rowOf[i] = it->second;

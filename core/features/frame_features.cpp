@@ -25,7 +25,8 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   job.checkCancelled();
   ff.surface = computeSurface(ff.points, rig.tof, spec.surface);
   const int valid = countValidDepth(pr.depth);
-  if (valid > 0 && ff.surface.withoutNormal > valid / 2)
+  // Judged only on frames with enough points for the fraction to mean something.
+  if (valid >= 200 && ff.surface.withoutNormal > valid / 2)
     throw InvalidArgumentError("the surface radius of " + std::to_string(spec.surface.radius * 1000) + " mm finds fewer than " +
                                std::to_string(spec.surface.minNeighbours) + " neighbours for " +
                                std::to_string(ff.surface.withoutNormal) + " of " + std::to_string(valid) +
@@ -139,6 +140,10 @@ inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const f
   float u, v;
   if (!ff.tofProjector.project(qx, qy, qz, u, v)) return -1;
   const int W = ff.tofProjector.width, H = ff.tofProjector.height;
+  // Far outside the image (or not finite, near the camera plane): no pixel, and no float-to-int
+  // conversion of an out-of-range value.
+  if (!(u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step)))
+    return -1;
   const float inv = 1.0f / static_cast<float>(step);
   const int gx = static_cast<int>(std::floor(u * inv + 0.5f)), gy = static_cast<int>(std::floor(v * inv + 0.5f));
   float best = INFINITY;

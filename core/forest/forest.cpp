@@ -365,6 +365,17 @@ RandomForest RandomForest::fromTrees(int classes, int features, std::vector<Tree
     }
     for (const auto& leaf : t.leaves)
       if (static_cast<int>(leaf.size()) != classes) throw InvalidArgumentError(where + "a leaf has the wrong number of classes");
+    // The depth batched prediction walks is measured, not taken from the stored value.
+    std::vector<int> depth(static_cast<size_t>(n), 0);
+    int deepest = 0;
+    for (int i = 0; i < n; ++i) {
+      const Node& node = t.nodes[static_cast<size_t>(i)];
+      deepest = std::max(deepest, depth[static_cast<size_t>(i)]);
+      if (node.feature < 0) continue;
+      for (int child : {node.left, node.right})
+        depth[static_cast<size_t>(child)] = std::max(depth[static_cast<size_t>(child)], depth[static_cast<size_t>(i)] + 1);
+    }
+    trees[ti].depth = deepest;
   }
   RandomForest f;
   f.classes_ = classes;
