@@ -1125,5 +1125,17 @@
         <source>A training finished for data that has changed since; it was dropped. %1</source>
         <translation>Ein Training für inzwischen geänderte Daten ist fertig geworden; es wurde verworfen. %1</translation>
     </message>
+    <message>
+        <source>Forest: probability of the chosen class</source>
+        <translation>Wald: Wahrscheinlichkeit der gewählten Klasse</translation>
+    </message>
+    <message>
+        <source>Forest margin</source>
+        <translation>Abstand des Waldes</translation>
+    </message>
+    <message>
+        <source>The forest does not know the class chosen in the Labels panel</source>
+        <translation>Der Wald kennt die im Bereich Labels gewählte Klasse nicht</translation>
+    </message>
 </context>
 </TS>

@@ -173,6 +173,8 @@ void MainWindow::buildViews() {
   streamBox_->addItem(tr("Ground truth"), static_cast<int>(Stream::GroundTruth));
   streamBox_->addItem(tr("Preprocessed depth"), static_cast<int>(Stream::PreprocessedDepth));
   streamBox_->addItem(tr("Forest uncertainty"), static_cast<int>(Stream::Uncertainty));
+  streamBox_->addItem(tr("Forest: probability of the chosen class"), static_cast<int>(Stream::ClassProbability));
+  streamBox_->addItem(tr("Forest margin"), static_cast<int>(Stream::Margin));
   streamBox_->setToolTip(tr("Which stream the 2D view shows"));
   leftBar->addWidget(new QLabel(tr("Show "), left));
   leftBar->addWidget(streamBox_);
@@ -383,7 +385,7 @@ void MainWindow::buildActions() {
   const Stream streams[] = {Stream::Depth,       Stream::Amplitude,        Stream::Confidence,  Stream::ColourLeft,
                             Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth, Stream::PreprocessedDepth,
                             Stream::Uncertainty};
-  for (int i = 0; i < 9; ++i) {
+  for (int i = 0; i < 9; ++i) {  // Alt+1..9; the forest's other maps are in the stream list
     QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
     a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
   }
@@ -794,6 +796,8 @@ bool MainWindow::changeClasses(const ClassTable& table, const QString& what, std
         const ProjectRecording& rec = project_->recordings[static_cast<size_t>(r)];
         const RecordingReader reader(project_->recordingPath(rec));
         for (int f = 0; f < reader.frameCount(); ++f) {
+          const bool cached = r == recordingIndex_ && labelCache_.count(f);
+          if (!cached && !hasLabels(*project_, rec.id, f)) continue;  // nothing painted there
           cv::Mat l = r == recordingIndex_ ? labelsOf(f)
                                            : loadLabels(*project_, rec.id, f, reader.rig().tof.width(), reader.rig().tof.height());
           LabelEdit e = remapLabels(l, {from}, into);
@@ -984,6 +988,8 @@ void MainWindow::train() {
   std::set<std::uint16_t> present;
   try {
     for (int i = 0; i < recording_->frameCount(); ++i) {
+      // Frames never painted are skipped without reading (or caching) anything.
+      if (!labelCache_.count(i) && !hasLabels(*project_, recordingId(), i)) continue;
       const cv::Mat cached = labelsOf(i);  // read from the project once, then from memory
       if (cv::countNonZero(cached) == 0) continue;
       const cv::Mat l = cached.clone();    // the worker's own copy
@@ -1240,6 +1246,35 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       if (!prediction().empty() && model_ && !entropy_.empty())
         picture = renderDepth(entropy_, {0.0, std::log2(std::max(2, model_->classCount()))}, cv::Vec3b(40, 40, 40));
       break;
+    case Stream::ClassProbability:
+    case Stream::Margin: {
+      if (prediction().empty() || !model_ || posterior_.empty() || posterior_.channels() != model_->classCount()) break;
+      const int C = model_->classCount();
+      int chosen = -1;
+      for (int k = 0; k < C; ++k)
+        if (model_->classes.classes()[static_cast<size_t>(k)].id == labelPanel_->currentClass()) chosen = k;
+      if (stream == Stream::ClassProbability && chosen < 0) {
+        statusBar()->showMessage(tr("The forest does not know the class chosen in the Labels panel"), 4000);
+        break;
+      }
+      cv::Mat value(posterior_.size(), CV_32FC1, cv::Scalar(NAN));
+      for (int y = 0; y < value.rows; ++y)
+        for (int x = 0; x < value.cols; ++x) {
+          if (prediction_.at<std::uint16_t>(y, x) == 0) continue;  // not classified (no depth)
+          const float* p = posterior_.ptr<float>(y) + static_cast<size_t>(C) * x;
+          if (stream == Stream::ClassProbability) {
+            value.at<float>(y, x) = p[chosen];
+          } else {
+            float a = 0, b = 0;
+            for (int k = 0; k < C; ++k)
+              if (p[k] > a) b = a, a = p[k];
+              else if (p[k] > b) b = p[k];
+            value.at<float>(y, x) = a - b;
+          }
+        }
+      picture = renderDepth(value, {0.0, 1.0}, cv::Vec3b(40, 40, 40));
+      break;
+    }
     case Stream::PreprocessedDepth:
       if (preprocessedDepth_.empty()) break;
       // Kept pixels in the depth colours, removed ones in the colour of the step that removed them.
@@ -1259,7 +1294,8 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     std::vector<cv::Vec3b> lut(65536, cv::Vec3b(0, 0, 0));
     for (const ClassInfo& ci : classes.classes()) lut[ci.id] = cv::Vec3b(ci.colour.b, ci.colour.g, ci.colour.r);
     const double a = labelPanel_->labelOpacity();
-    cv::Mat pred = stream == Stream::Uncertainty ? cv::Mat() : prediction();  // the map itself is the forest's view
+    const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
+    cv::Mat pred = forestMap ? cv::Mat() : prediction();  // the map itself is the forest's view
     if (pred.size() != labels_.size()) pred.release();
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)

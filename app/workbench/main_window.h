@@ -50,7 +50,9 @@ namespace tof::workbench {
 /// What the 2D view shows.
 enum class Stream {
   Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth, PreprocessedDepth,
-  Uncertainty  ///< entropy of the forest's posterior (bits)
+  Uncertainty,       ///< entropy of the forest's posterior (bits)
+  ClassProbability,  ///< the forest's probability of the class chosen in the Labels panel
+  Margin             ///< the two most likely classes' probabilities apart (small: unsure)
 };
 /// How the 3D view colours its points.
 enum class CloudColouring { RegisteredColour, Depth, Amplitude, GroundTruth };

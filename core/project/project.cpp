@@ -83,6 +83,10 @@ cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, 
   return readImageChecked(path, {width, height, CV_16UC1, "label"});
 }
 
+bool hasLabels(const Project& p, const std::string& recordingId, int frame) {
+  return fs::exists(labelPath(p, recordingId, frame));
+}
+
 void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels) {
   if (labels.type() != CV_16UC1) throw InvalidArgumentError("label images are 16-bit, one channel");
   if (!p.findRecording(recordingId)) throw InvalidArgumentError("project has no recording '" + recordingId + "'");

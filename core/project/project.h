@@ -36,6 +36,8 @@ void saveProject(const Project& project);
 /// Label image of one frame on the depth grid (CV_16UC1, 0 = unlabelled). A frame nobody has
 /// painted yet gives an all-zero image of the given size.
 cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, int width, int height);
+/// Whether anything was ever painted on this frame (a label file exists).
+bool hasLabels(const Project& p, const std::string& recordingId, int frame);
 void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels);
 
 }  // namespace tof

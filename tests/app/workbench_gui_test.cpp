@@ -441,6 +441,19 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   QVERIFY2(hover->text().contains("forest: "), qPrintable(hover->text()));
   QVERIFY(window_->saveScreenshot(screenshotPath("forest_uncertainty.png")));
+  // The probability of the chosen class is high where it was painted, and the margin map shows.
+  panel->chooseClassRow(rowOf(object));
+  panel->findChild<QSlider*>("labelOpacity")->setValue(0);  // the map alone, no painted strokes over it
+  window_->setStream(Stream::ClassProbability);
+  const QImage probability = view->image();
+  QCOMPARE(probability.size(), QSize(176, 144));
+  // Turbo colours: red near 1 (the object's centre), blue near 0 (the painted table).
+  const QColor hot = probability.pixelColor(deepest.x, deepest.y), cold = probability.pixelColor(60, 135);
+  QVERIFY2(hot.red() > hot.blue() && cold.blue() > cold.red(),
+           qPrintable(QString("object %1, table %2").arg(hot.name(), cold.name())));
+  window_->setStream(Stream::Margin);
+  QVERIFY(view->image() != probability);
+  panel->findChild<QSlider*>("labelOpacity")->setValue(70);
   window_->setStream(Stream::Depth);
   // The model leaves the workbench as a file tofcli reads, with a model card.
   const QString modelPath = demoDir_.filePath("painted.tofforest");

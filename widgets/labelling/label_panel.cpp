@@ -194,6 +194,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch(1);
 
   connect(tools_, &QButtonGroup::idClicked, this, &LabelPanel::toolChanged);
+  connect(classes_, &QListWidget::currentRowChanged, this, &LabelPanel::displayChanged);  // the class probability map follows
   connect(opacity_, &QSlider::valueChanged, this, &LabelPanel::displayChanged);
   connect(prediction_, &QCheckBox::toggled, this, &LabelPanel::displayChanged);
   connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, &LabelPanel::toolChanged);
