@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 #include <regex>
 
@@ -51,6 +52,12 @@ std::vector<int> parseFrameList(const std::string& text) {
     start = comma + 1;
   }
   return frames;
+}
+
+void checkWritable(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(parent)) throw tof::WriteError(path, "its folder " + parent.string() + " does not exist");
+  if (::access(parent.c_str(), W_OK) != 0) throw tof::WriteError(path, "its folder " + parent.string() + " is not writable");
 }
 
 void addThreadsOption(CLI::App* cmd, int& threads) {

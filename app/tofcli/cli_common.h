@@ -19,6 +19,10 @@ tof::calib::CheckerboardSpec parseBoard(const std::string& board, double squareM
 /// Parses a frame list like "0-9,15,20-22" (empty: all frames).
 std::vector<int> parseFrameList(const std::string& text);
 
+/// Fails early, before any work, if `path` cannot be created: its folder must exist and be
+/// writable (WriteError naming the path).
+void checkWritable(const std::string& path);
+
 /// Adds --threads to a subcommand; the value limits TBB's worker count when the command runs.
 void addThreadsOption(CLI::App* cmd, int& threads);
 

@@ -1,10 +1,8 @@
 // tofcli experiment seed1: the first seed's Tables I and II and the scale test, regenerated on
 // the synthetic rig.
 #include <cstdio>
-#include <fstream>
 
 #include "app/tofcli/cli_common.h"
-#include "core/error/errors.h"
 #include "core/experiments/seed_experiment.h"
 #include "core/io/atomic_file.h"
 
@@ -43,12 +41,7 @@ void registerExperiment(CLI::App& app) {
       s.presets = {"standard-texture", "texture-0.1"};
     }
     s.scaleTest = !o->noScale;
-    if (!o->out.empty()) {
-      std::ofstream probe(o->out + ".probe");
-      if (!probe) throw tof::WriteError(o->out, "cannot write there");
-      probe.close();
-      std::remove((o->out + ".probe").c_str());
-    }
+    if (!o->out.empty()) checkWritable(o->out);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     const auto report = tof::experiments::runSeedExperiment(s, job);

@@ -1,6 +1,5 @@
 // tofcli train / predict / evaluate / features: the per-pixel forest of the first seed on
 // recordings and projects, without the GUI.
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -80,13 +79,6 @@ struct SettingsOptions {
     return s;
   }
 };
-
-/// Fails early (before any work) if `path` cannot be created: its folder must exist and be writable.
-void checkWritable(const std::string& path) {
-  const fs::path parent = fs::absolute(path).parent_path();
-  if (!fs::is_directory(parent)) throw tof::WriteError(path, "its folder " + parent.string() + " does not exist");
-  if (::access(parent.c_str(), W_OK) != 0) throw tof::WriteError(path, "its folder " + parent.string() + " is not writable");
-}
 
 tof::features::LabelledFrames loadAll(const std::vector<std::string>& inputs, const std::vector<int>& frames,
                                       const tof::features::FeatureSpec& spec, const tof::PreprocessSettings& pre,
