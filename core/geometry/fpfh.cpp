@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error/errors.h"
+#include "core/geometry/surface.h"
 
 namespace tof {
 
@@ -112,7 +113,7 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
       ok[i] = std::isfinite(a[2]) && std::isfinite(b[0]);
     }
   const float r2 = static_cast<float>(radius * radius);
-  const double fxGrid = camera.intrinsics().fx / step;
+  const double fxGrid = camera.intrinsics().fx / step, fyGrid = camera.intrinsics().fy / step;
   // Radius neighbours of every grid point (itself included, as PCL's search returns it).
   std::vector<std::vector<int>> neighbours(static_cast<size_t>(n));
   std::vector<std::vector<float>> dist2(static_cast<size_t>(n));
@@ -120,11 +121,13 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
     for (int i = range.begin(); i != range.end(); ++i) {
       if (!ok[static_cast<size_t>(i)]) continue;
       const int gx = i % gw, gy = i / gw;
-      const int h = std::clamp(static_cast<int>(std::ceil(radius * fxGrid / p[static_cast<size_t>(i)].z())), 1, 64);
+      int hx = 1, hy = 1;
+      const Eigen::Vector3f& q = p[static_cast<size_t>(i)];
+      sphereWindow(radius, fxGrid, fyGrid, q.x(), q.y(), q.z(), 64, hx, hy);
       auto& nb = neighbours[static_cast<size_t>(i)];
       auto& d2 = dist2[static_cast<size_t>(i)];
-      for (int y = std::max(0, gy - h); y <= std::min(gh - 1, gy + h); ++y)
-        for (int x = std::max(0, gx - h); x <= std::min(gw - 1, gx + h); ++x) {
+      for (int y = std::max(0, gy - hy); y <= std::min(gh - 1, gy + hy); ++y)
+        for (int x = std::max(0, gx - hx); x <= std::min(gw - 1, gx + hx); ++x) {
           const int j = y * gw + x;
           if (!ok[static_cast<size_t>(j)]) continue;
           const float d = (p[static_cast<size_t>(j)] - p[static_cast<size_t>(i)]).squaredNorm();

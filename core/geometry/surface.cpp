@@ -77,11 +77,17 @@ void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::
   rotationOntoSurface(normal.val, R);
 }
 
-int windowHalf(double radius, double fx, double z, int cap) {
-  return std::clamp(static_cast<int>(std::ceil(radius * fx / z)), 1, cap);
-}
-
 }  // namespace
+
+void sphereWindow(double radius, double fx, double fy, double X, double Y, double Z, int cap, int& halfX, int& halfY) {
+  if (!(Z > radius)) {
+    halfX = halfY = cap;
+    return;
+  }
+  const double k = radius / (Z - radius);
+  halfX = std::clamp(static_cast<int>(std::ceil(fx * k * std::sqrt(1 + (X / Z) * (X / Z)))), 1, cap);
+  halfY = std::clamp(static_cast<int>(std::ceil(fy * k * std::sqrt(1 + (Y / Z) * (Y / Z)))), 1, cap);
+}
 
 SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& s) {
   s.validate();
@@ -95,7 +101,7 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   g.shape.create(H, W, CV_32FC4);
   g.rotation.create(H, W, CV_32FC(9));
   for (cv::Mat* m : {&g.normals, &g.shape, &g.rotation}) m->reshape(1).setTo(NAN);
-  const double fx = camera.intrinsics().fx;
+  const double fx = camera.intrinsics().fx, fy = camera.intrinsics().fy;
   const double r2 = s.radius * s.radius;
 
   // Integral images of the moments, relative to the cloud's mean point.
@@ -135,8 +141,9 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
       for (int x = 0; x < W; ++x) {
         const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
         if (!std::isfinite(p[2])) continue;
-        const int h = windowHalf(s.radius, fx, p[2], s.maxWindowHalf);
-        const int x0 = std::max(0, x - h), x1 = std::min(W - 1, x + h), y0 = std::max(0, y - h), y1 = std::min(H - 1, y + h);
+        int hx = 1, hy = 1;
+        sphereWindow(s.radius, fx, fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
+        const int x0 = std::max(0, x - hx), x1 = std::min(W - 1, x + hx), y0 = std::max(0, y - hy), y1 = std::min(H - 1, y + hy);
         Moments m;
         if (s.neighbourhood == Neighbourhood::IntegralImage) {
           const auto& a = integral[static_cast<size_t>(y0 * (W + 1) + x0)];

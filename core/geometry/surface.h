@@ -40,6 +40,12 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
 /// equation 1 in camera coordinates: no roll about the line of sight).
 void rotationOntoSurface(const float normal[3], float R[9]);
 
+/// Half sizes (pixels) of the image window that holds every point within `radius` of the 3D
+/// point (X, Y, Z) for a pinhole of focal lengths fx, fy: a displacement d (|d| <= r) moves the
+/// projection by at most f r sqrt(1 + (X/Z)^2) / (Z - r) horizontally (Cauchy-Schwarz), likewise
+/// vertically. Capped at `cap` (and at `cap` when the sphere reaches the camera).
+void sphereWindow(double radius, double fx, double fy, double X, double Y, double Z, int cap, int& halfX, int& halfY);
+
 /// Median angle (degrees) between the normals of two geometries where both are known.
 double medianNormalAngleDeg(const cv::Mat& normalsA, const cv::Mat& normalsB);
 
