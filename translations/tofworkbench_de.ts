@@ -1137,5 +1137,9 @@
         <source>The forest does not know the class chosen in the Labels panel</source>
         <translation>Der Wald kennt die im Bereich Labels gewählte Klasse nicht</translation>
     </message>
+    <message>
+        <source>Forest prediction</source>
+        <translation>Vorhersage des Waldes</translation>
+    </message>
 </context>
 </TS>

@@ -221,6 +221,8 @@ void MainWindow::buildViews() {
   colouringBox_->addItem(tr("Depth"), static_cast<int>(CloudColouring::Depth));
   colouringBox_->addItem(tr("Amplitude"), static_cast<int>(CloudColouring::Amplitude));
   colouringBox_->addItem(tr("Ground truth"), static_cast<int>(CloudColouring::GroundTruth));
+  colouringBox_->addItem(tr("Forest prediction"), static_cast<int>(CloudColouring::Prediction));
+  colouringBox_->addItem(tr("Forest uncertainty"), static_cast<int>(CloudColouring::Uncertainty));
   colouringBox_->setToolTip(tr("How the 3D view colours its points"));
   rightBar->addWidget(new QLabel(tr("Colour points by "), right));
   rightBar->addWidget(colouringBox_);
@@ -1081,6 +1083,7 @@ void MainWindow::train() {
                                    .arg(model_->classCount()));
         addToHistory(model_, result->ms, live);
         refresh2D(false);
+        refresh3D();
         Q_EMIT trainingFinished(true);
       },
       [this](const QString& error) {
@@ -1134,6 +1137,7 @@ void MainWindow::predictShownFrame() {
         predictionFrame_ = frame;
         predictionRecording_ = recordingIndex;
         refresh2D(false);
+        refresh3D();
       },
       [this](const QString& error) { statusBar()->showMessage(tr("Prediction failed: %1").arg(error), 8000); });
 }
@@ -1326,6 +1330,18 @@ void MainWindow::refresh3D() {
     case CloudColouring::GroundTruth:
       colours = frame_->groundTruth.empty() ? cv::Mat() : renderLabels(frame_->groundTruth, recording_->info().classes);
       break;
+    case CloudColouring::Prediction:
+    case CloudColouring::Uncertainty: {
+      const cv::Mat pred = prediction();
+      if (pred.empty() || pred.size() != frame_->depth.size() || !model_) {
+        colours = cv::Mat(frame_->depth.size(), CV_8UC3, cv::Scalar(128, 128, 128));  // no forest for this frame yet
+        break;
+      }
+      colours = mode == CloudColouring::Prediction
+                    ? renderLabels(pred, project_ ? project_->classes : recording_->info().classes)
+                    : renderDepth(entropy_, {0.0, std::log2(std::max(2, model_->classCount()))}, cv::Vec3b(128, 128, 128));
+      break;
+    }
   }
   const bool preprocessed = preprocessPanel_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : points_, colours);

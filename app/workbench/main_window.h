@@ -55,7 +55,11 @@ enum class Stream {
   Margin             ///< the two most likely classes' probabilities apart (small: unsure)
 };
 /// How the 3D view colours its points.
-enum class CloudColouring { RegisteredColour, Depth, Amplitude, GroundTruth };
+enum class CloudColouring {
+  RegisteredColour, Depth, Amplitude, GroundTruth,
+  Prediction,   ///< the forest's most likely class (grey where there is no prediction)
+  Uncertainty   ///< the forest's posterior entropy
+};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT

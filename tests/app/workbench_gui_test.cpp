@@ -434,6 +434,12 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
       }
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
+  // The 3D view coloured by the prediction differs from the plain colour cloud.
+  const QImage colourCloud = window_->cloudView()->grabFramebuffer();
+  window_->setCloudColouring(tof::workbench::CloudColouring::Prediction);
+  QVERIFY(window_->cloudView()->grabFramebuffer() != colourCloud);
+  QVERIFY(window_->cloudView()->grabFramebuffer().save(screenshotPath("cloud_prediction.png")));
+  window_->setCloudColouring(tof::workbench::CloudColouring::RegisteredColour);
   // Where the forest is unsure: the entropy map, and the posterior of the pixel under the cursor.
   window_->setStream(Stream::Uncertainty);
   QCOMPARE(view->image().size(), QSize(176, 144));
