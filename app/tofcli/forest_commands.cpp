@@ -88,13 +88,6 @@ tof::features::LabelledFrames loadAll(const std::vector<std::string>& inputs, co
   return all;
 }
 
-tof::evaluation::ConfusionMatrix evaluateOn(const tof::forest::PixelModel& model, const tof::features::LabelledFrames& data) {
-  tof::evaluation::ConfusionMatrix cm(model.classes);
-  for (size_t i = 0; i < data.features.size(); ++i)
-    cm.add(data.labels[i], tof::forest::predictFrame(model, data.features[i]).label);
-  return cm;
-}
-
 void registerTrain(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
@@ -152,7 +145,7 @@ void registerTrain(CLI::App& app) {
                 model.provenance.trainingSeconds);
     std::unique_ptr<tof::evaluation::ConfusionMatrix> heldCm;
     if (!held.features.empty()) {
-      const auto cm = evaluateOn(model, held);
+      const auto cm = tof::forest::confusionOn(model, held.features, held.labels);
       heldCm = std::make_unique<tof::evaluation::ConfusionMatrix>(cm);
       const auto m = tof::evaluation::computeMetrics(cm);
       model.provenance.heldOut = {{"frames", static_cast<double>(held.features.size())},
@@ -269,7 +262,7 @@ void registerEvaluate(CLI::App& app) {
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     const auto data = loadAll(o->inputs, parseFrameList(o->frames), model.spec, model.preprocess, job);
-    const auto cm = evaluateOn(model, data);
+    const auto cm = tof::forest::confusionOn(model, data.features, data.labels);
     const auto m = tof::evaluation::computeMetrics(cm);
     std::printf("%zu frames\n%s", data.features.size(), tof::evaluation::formatMetrics(cm, m).c_str());
     if (!o->json.empty()) tof::evaluation::writeMetricsJson(o->json, cm, m);

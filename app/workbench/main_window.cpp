@@ -1295,22 +1295,22 @@ void MainWindow::refresh2D(bool recomputeWindow) {
   if (labelDock_->isVisible() && onToFGrid(stream) && !picture.empty() && picture.type() == CV_8UC3 && !labels_.empty() &&
       picture.size() == labels_.size()) {
     const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
-    std::vector<cv::Vec3b> lut(65536, cv::Vec3b(0, 0, 0));
-    for (const ClassInfo& ci : classes.classes()) lut[ci.id] = cv::Vec3b(ci.colour.b, ci.colour.g, ci.colour.r);
     const double a = labelPanel_->labelOpacity();
     const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
-    cv::Mat pred = forestMap ? cv::Mat() : prediction();  // the map itself is the forest's view
+    cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : prediction();  // a forest map is the forest's view itself
     if (pred.size() != labels_.size()) pred.release();
+    // Painted labels where there are any, the prediction (at half the opacity) elsewhere.
+    cv::Mat shown = labels_.clone();
+    if (!pred.empty()) pred.copyTo(shown, labels_ == kUnlabelled);
+    const cv::Mat colours = renderLabels(shown, classes);
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
-        cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
-        const std::uint16_t l = labels_.at<std::uint16_t>(y, x);
-        const std::uint16_t p = pred.empty() || !labelPanel_->showPrediction() ? 0 : pred.at<std::uint16_t>(y, x);
-        const double w = l ? a : p ? 0.5 * a : 0.0;
+        const double w = labels_.at<std::uint16_t>(y, x) ? a : shown.at<std::uint16_t>(y, x) ? 0.5 * a : 0.0;
         if (w <= 0) continue;
-        const cv::Vec3b c = lut[l ? l : p];
-        for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(std::lround((1 - w) * px[k] + w * c[k]));
+        cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
+        const cv::Vec3b col = colours.at<cv::Vec3b>(y, x);
+        for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(std::lround((1 - w) * px[k] + w * col[k]));
       }
     picture = out;
   }

@@ -62,9 +62,7 @@ std::vector<cv::Mat> withoutBackground(const std::vector<cv::Mat>& truth, std::u
 }
 
 Accuracies measure(const forest::PixelModel& m, const FrameSet& test) {
-  evaluation::ConfusionMatrix cm(m.classes);
-  for (size_t i = 0; i < test.features.size(); ++i) cm.add(test.truth[i], forest::predictFrame(m, test.features[i]).label);
-  const evaluation::Metrics r = evaluation::computeMetrics(cm);
+  const evaluation::Metrics r = evaluation::computeMetrics(forest::confusionOn(m, test.features, test.truth));
   // A model trained without background does not have it in its class table, so background
   // pixels are skipped: its figures are over object pixels, as the seed's "w/o backgr." columns.
   return {r.globalAccuracy, r.averageAccuracy};

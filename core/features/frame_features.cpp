@@ -35,6 +35,7 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     ff.fpfhStep = spec.subsampling;
     ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job);
   }
+  float textureR[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, textureT[3] = {0, 0, 0};  // texture camera from ToF
   if (spec.uses(FeatureKind::Texture) || spec.uses(FeatureKind::StandardTexture)) {
     const cv::Mat* image = nullptr;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -70,8 +71,8 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     }
     const Eigen::Matrix3d R = pose.rotation();
     for (int r = 0; r < 3; ++r) {
-      ff.textureT[r] = static_cast<float>(pose.translation()[r]);
-      for (int c = 0; c < 3; ++c) ff.textureR[r * 3 + c] = static_cast<float>(R(r, c));
+      textureT[r] = static_cast<float>(pose.translation()[r]);
+      for (int c = 0; c < 3; ++c) textureR[r * 3 + c] = static_cast<float>(R(r, c));
     }
   }
   // Everything a query needs per pixel, packed.
@@ -90,8 +91,8 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
       for (int i = 0; i < 3; ++i) g.P[i] = p[i];
       for (int i = 0; i < 9; ++i) g.R[i] = R[i];
       for (int r = 0; r < 3; ++r) {
-        const float* T = ff.textureR + 3 * r;
-        g.Pc[r] = T[0] * p[0] + T[1] * p[1] + T[2] * p[2] + ff.textureT[r];
+        const float* T = textureR + 3 * r;
+        g.Pc[r] = T[0] * p[0] + T[1] * p[1] + T[2] * p[2] + textureT[r];
         for (int col = 0; col < 2; ++col) g.M[2 * r + col] = T[0] * R[col] + T[1] * R[3 + col] + T[2] * R[6 + col];
       }
       if (texture) {

@@ -72,8 +72,6 @@ struct FrameFeatures {
   // Texture: CIELab (L 0..100, a, b) of the texture camera and where each ToF point lands in it.
   cv::Mat lab;                ///< CV_32FC3; empty if no texture group
   CameraModel textureCamera;
-  float textureR[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< texture-camera-from-ToF rotation (row-major)
-  float textureT[3] = {0, 0, 0};
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
   FastProjector tofProjector, textureProjector;
   std::vector<PixelGeometry> geometry;  ///< row-major over the ToF grid

@@ -88,6 +88,14 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
   return model;
 }
 
+evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vector<features::FrameFeatures>& frames,
+                                        const std::vector<cv::Mat>& truth) {
+  if (frames.size() != truth.size()) throw InvalidArgumentError("one ground-truth image per frame is needed");
+  evaluation::ConfusionMatrix cm(model.classes);
+  for (size_t i = 0; i < frames.size(); ++i) cm.add(truth[i], predictFrame(model, frames[i]).label);
+  return cm;
+}
+
 PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff) {
   const int C = m.classCount(), W = ff.width(), H = ff.height(), step = m.spec.subsampling;
   if (static_cast<int>(m.functions.size()) != m.forest.featureCount())

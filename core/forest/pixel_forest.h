@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/evaluation/metrics.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/forest.h"
@@ -61,6 +62,11 @@ struct PixelPrediction {
   cv::Mat entropy;    ///< CV_32FC1 bits, NaN where label is 0
   int classified = 0; ///< grid pixels evaluated
 };
+
+/// The confusion of `model` over labelled frames (truth: CV_16UC1 class ids, 0 unlabelled; pixels
+/// of classes the model does not know are counted as skipped).
+evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vector<features::FrameFeatures>& frames,
+                                        const std::vector<cv::Mat>& truth);
 
 /// Posterior at every grid pixel with valid depth; other pixels of the grid's cells take the
 /// value of the cell's grid pixel (so the output has the ToF resolution). All cores.
