@@ -17,6 +17,10 @@ add_library(tof_core STATIC
   labels/class_table_json.cpp
   labels/label_edit.cpp
   project/project.cpp
+  importers/import_plan.cpp
+  importers/detail/file_layout.cpp
+  importers/detail/intrinsics_files.cpp
+  importers/detail/pcd_frames.cpp
   imaging/colour_map.cpp
   geometry/point_cloud.cpp
   geometry/surface.cpp
@@ -51,7 +55,7 @@ target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG
-  ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+  ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
 # PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
 target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tof_core PRIVATE ${PCL_DEFINITIONS})

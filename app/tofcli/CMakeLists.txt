@@ -4,6 +4,7 @@ add_executable(tofcli
   cli_common.cpp
   synth_command.cpp
   recording_commands.cpp
+  import_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

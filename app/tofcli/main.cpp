@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tofcli::registerSynth(app);
   tofcli::registerRecordingCommands(app);
+  tofcli::registerImport(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
   tofcli::registerDepthCheck(app);

@@ -53,7 +53,7 @@ void recordingInfo(const std::string& folder) {
   }
   std::printf("depth      %s\n", i.depthEncoding == tof::DepthEncoding::Float32Tiff ? "32-bit float TIFF, metres"
                                                                                     : "16-bit PNG, millimetres");
-  std::printf("streams    depth, amplitude%s%s, %zu colour\n", i.hasConfidence ? ", confidence" : "",
+  std::printf("streams    depth%s%s%s, %zu colour\n", i.hasAmplitude ? ", amplitude" : "", i.hasConfidence ? ", confidence" : "",
               i.hasGroundTruth ? ", ground truth" : "", i.rig.colour.size());
   std::printf("rig        %s\n", i.rig.name.c_str());
   printCamera(i.rig.tof);
@@ -93,6 +93,7 @@ void render(const std::string& folder, int frame, const std::string& stream, con
   if (stream == "depth") {
     img = tof::renderDepth(f.depth, tof::percentileWindow(f.depth));
   } else if (stream == "amplitude") {
+    if (f.amplitude.empty()) throw tof::BadInputError(folder, "this recording has no amplitude stream");
     img = tof::renderGrey(f.amplitude, tof::percentileWindow(f.amplitude));
   } else if (stream == "ground-truth") {
     if (f.groundTruth.empty()) throw tof::BadInputError(folder, "this recording has no ground truth");

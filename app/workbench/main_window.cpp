@@ -1217,7 +1217,9 @@ void MainWindow::refresh2D(bool recomputeWindow) {
   cv::Mat picture;
   switch (stream) {
     case Stream::Depth: picture = renderDepth(frame_->depth, win); break;
-    case Stream::Amplitude: picture = renderGrey(frame_->amplitude, win); break;
+    case Stream::Amplitude:
+      if (!frame_->amplitude.empty()) picture = renderGrey(frame_->amplitude, win);
+      break;
     case Stream::Confidence:
       if (!frame_->confidence.empty()) picture = renderGrey(frame_->confidence, win);
       break;
@@ -1326,7 +1328,9 @@ void MainWindow::refresh3D() {
       colours = registeredColour_.empty() ? renderDepth(frame_->depth, percentileWindow(frame_->depth)) : registeredColour_;
       break;
     case CloudColouring::Depth: colours = renderDepth(frame_->depth, percentileWindow(frame_->depth)); break;
-    case CloudColouring::Amplitude: colours = renderGrey(frame_->amplitude, percentileWindow(frame_->amplitude)); break;
+    case CloudColouring::Amplitude:
+      if (!frame_->amplitude.empty()) colours = renderGrey(frame_->amplitude, percentileWindow(frame_->amplitude));
+      break;
     case CloudColouring::GroundTruth:
       colours = frame_->groundTruth.empty() ? cv::Mat() : renderLabels(frame_->groundTruth, recording_->info().classes);
       break;

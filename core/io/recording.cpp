@@ -104,6 +104,7 @@ RecordingReader::RecordingReader(const std::string& folder) : folder_(folder) {
   const std::string cenc = j.value("colour_encoding", std::string("png"));
   if (cenc != "png" && cenc != "jpeg") throw UnsupportedFormatError(manifest, "unknown colour_encoding '" + cenc + "'");
   info_.colourEncoding = cenc == "png" ? ColourEncoding::Png : ColourEncoding::Jpeg;
+  info_.hasAmplitude = j.value("has_amplitude", true);
   info_.hasConfidence = j.value("has_confidence", false);
   info_.hasGroundTruth = j.value("has_ground_truth", false);
   if (j.contains("classes")) info_.classes = detail::classTableFromJson(j["classes"], manifest);
@@ -159,7 +160,8 @@ Frame RecordingReader::readFrame(int i) const {
   else
     f.depth = millimetresToDepth(readImageChecked(depthPath, {w, h, CV_16UC1, "depth"}));
   applyDepthCorrection(f.depth, info_.rig.tofDepthCorrection);  // the calibration's, if it has one
-  f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
+  if (info_.hasAmplitude)
+    f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
   if (info_.hasConfidence)
     f.confidence = readImageChecked(path(folder_, "confidence", i, ".png"), {w, h, CV_16UC1, "confidence"});
   for (size_t c = 0; c < info_.rig.colour.size(); ++c) {
@@ -187,7 +189,8 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create folder: " + ec.message());
   staging_ = (target.parent_path() / ("." + target.filename().string() + ".partial-" + randomSuffix())).string();
-  std::vector<std::string> subs = {"depth", "amplitude"};
+  std::vector<std::string> subs = {"depth"};
+  if (info_.hasAmplitude) subs.push_back("amplitude");
   if (info_.hasConfidence) subs.push_back("confidence");
   if (info_.hasGroundTruth) subs.push_back("ground_truth");
   for (size_t c = 0; c < info_.rig.colour.size(); ++c) subs.push_back(colourFolder(c));
@@ -213,7 +216,7 @@ void RecordingWriter::addFrame(const Frame& f) {
   const int i = frameCount();
   const int w = info_.rig.tof.width(), h = info_.rig.tof.height();
   checkSize(f.depth, w, h, CV_32FC1, "depth", i);
-  checkSize(f.amplitude, w, h, CV_16UC1, "amplitude", i);
+  if (info_.hasAmplitude) checkSize(f.amplitude, w, h, CV_16UC1, "amplitude", i);
   if (info_.hasConfidence) checkSize(f.confidence, w, h, CV_16UC1, "confidence", i);
   if (info_.hasGroundTruth) checkSize(f.groundTruth, w, h, CV_16UC1, "ground truth", i);
   if (f.colour.size() != info_.rig.colour.size() || f.colourTimestampNs.size() != info_.rig.colour.size())
@@ -229,7 +232,7 @@ void RecordingWriter::addFrame(const Frame& f) {
 
   const std::string depthPath = path(staging_, "depth", i, depthExtension(info_.depthEncoding));
   writeImageAtomic(depthPath, info_.depthEncoding == DepthEncoding::Float32Tiff ? f.depth : depthToMillimetres(f.depth));
-  writeImageAtomic(path(staging_, "amplitude", i, ".png"), f.amplitude);
+  if (info_.hasAmplitude) writeImageAtomic(path(staging_, "amplitude", i, ".png"), f.amplitude);
   if (info_.hasConfidence) writeImageAtomic(path(staging_, "confidence", i, ".png"), f.confidence);
   if (info_.hasGroundTruth) writeImageAtomic(path(staging_, "ground_truth", i, ".png"), f.groundTruth);
   for (size_t c = 0; c < f.colour.size(); ++c)
@@ -253,6 +256,7 @@ void RecordingWriter::commit() {
                       {"calibration", kCalibration},
                       {"depth_encoding", depthEncodingName(info_.depthEncoding)},
                       {"colour_encoding", info_.colourEncoding == ColourEncoding::Png ? "png" : "jpeg"},
+                      {"has_amplitude", info_.hasAmplitude},
                       {"has_confidence", info_.hasConfidence},
                       {"has_ground_truth", info_.hasGroundTruth},
                       {"classes", detail::classTableToJson(info_.classes)},

@@ -27,6 +27,7 @@ struct RecordingInfo {
   Rig rig;
   DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
   ColourEncoding colourEncoding = ColourEncoding::Png;
+  bool hasAmplitude = true;  ///< false for RGB-D sensors and datasets without amplitude / IR
   bool hasConfidence = false;
   bool hasGroundTruth = false;
   ClassTable classes;  ///< the classes of the ground truth, if any

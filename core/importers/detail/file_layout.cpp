@@ -1,0 +1,172 @@
+#include "core/importers/detail/file_layout.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace tof::importers {
+
+bool naturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      std::string da = a.substr(i, ie - i), db = b.substr(j, je - j);
+      da.erase(0, std::min(da.find_first_not_of('0'), da.size()));
+      db.erase(0, std::min(db.find_first_not_of('0'), db.size()));
+      if (da.size() != db.size()) return da.size() < db.size();
+      if (da != db) return da < db;
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+namespace {
+
+// Matches a name against a pattern with at most one '*'; sets `star` to what it matched.
+bool globMatch(const std::string& name, const std::string& pattern, std::string& star) {
+  const size_t p = pattern.find('*');
+  if (p == std::string::npos) {
+    star.clear();
+    return name == pattern;
+  }
+  const std::string pre = pattern.substr(0, p), post = pattern.substr(p + 1);
+  if (name.size() < pre.size() + post.size()) return false;
+  if (name.compare(0, pre.size(), pre) != 0) return false;
+  if (name.compare(name.size() - post.size(), post.size(), post) != 0) return false;
+  star = name.substr(pre.size(), name.size() - pre.size() - post.size());
+  return true;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> matchFiles(const std::string& folder, const std::string& pattern,
+                                              const std::vector<std::string>& exclude) {
+  std::map<std::string, std::string> out;
+  const fs::path rel(pattern);
+  const fs::path dir = fs::path(folder) / rel.parent_path();
+  const std::string namePattern = rel.filename().string();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return out;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file(ec)) continue;
+    const std::string name = entry.path().filename().string();
+    std::string key, ignored;
+    if (!globMatch(name, namePattern, key)) continue;
+    bool excluded = false;
+    for (const auto& x : exclude) excluded = excluded || globMatch(name, fs::path(x).filename().string(), ignored);
+    if (!excluded) out[key] = entry.path().string();
+  }
+  return out;
+}
+
+std::vector<std::string> sortedKeys(const std::map<std::string, std::string>& files) {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : files) keys.push_back(k);
+  std::sort(keys.begin(), keys.end(), naturalLess);
+  return keys;
+}
+
+std::optional<std::int64_t> timestampFromName(const std::string& key) {
+  // PCL grabbers: frame_20121214T142255.814212
+  const size_t t = key.find('T');
+  if (t != std::string::npos && t >= 8 && key.size() >= t + 7) {
+    const std::string date = key.substr(t - 8, 8), time = key.substr(t + 1, 6);
+    if (std::all_of(date.begin(), date.end(), ::isdigit) && std::all_of(time.begin(), time.end(), ::isdigit)) {
+      std::tm tm{};
+      tm.tm_year = std::stoi(date.substr(0, 4)) - 1900;
+      tm.tm_mon = std::stoi(date.substr(4, 2)) - 1;
+      tm.tm_mday = std::stoi(date.substr(6, 2));
+      tm.tm_hour = std::stoi(time.substr(0, 2));
+      tm.tm_min = std::stoi(time.substr(2, 2));
+      tm.tm_sec = std::stoi(time.substr(4, 2));
+      std::int64_t ns = static_cast<std::int64_t>(timegm(&tm)) * 1000000000LL;
+      size_t f = t + 7;
+      if (f < key.size() && key[f] == '.') {
+        std::string frac;
+        for (size_t k = f + 1; k < key.size() && std::isdigit(static_cast<unsigned char>(key[k])); ++k) frac += key[k];
+        if (!frac.empty()) ns += static_cast<std::int64_t>(std::llround(std::stod("0." + frac) * 1e9));
+      }
+      return ns;
+    }
+  }
+  // TUM and friends: seconds since the epoch with a fraction, the whole key.
+  if (!key.empty() && key.find('.') != std::string::npos &&
+      std::all_of(key.begin(), key.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; }) &&
+      std::count(key.begin(), key.end(), '.') == 1 && key.find('.') >= 6) {
+    const size_t dot = key.find('.');
+    std::string frac = key.substr(dot + 1);
+    frac.resize(9, '0');
+    return std::stoll(key.substr(0, dot)) * 1000000000LL + std::stoll(frac);
+  }
+  return std::nullopt;
+}
+
+std::vector<TimedFile> readTimedList(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw FileNotFoundError(path, "cannot open the list file");
+  std::vector<TimedFile> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream s(line);
+    TimedFile f;
+    f.line = number;
+    if (!(s >> f.seconds >> f.path) || !std::isfinite(f.seconds))
+      throw BadInputError(path + ":" + std::to_string(number), "expected \"timestamp file\", found \"" + line + "\"");
+    if (!out.empty() && f.seconds < out.back().seconds)
+      throw BadInputError(path + ":" + std::to_string(number),
+                          "timestamps go back in time (" + std::to_string(f.seconds) + " after " +
+                              std::to_string(out.back().seconds) + ")");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::vector<std::pair<size_t, size_t>> associateByTime(const std::vector<TimedFile>& a,
+                                                       const std::vector<TimedFile>& b, double maxGapS) {
+  // Candidate pairs within the gap (both lists are sorted by time), then greedy by gap.
+  struct Candidate {
+    double gap;
+    size_t i, j;
+  };
+  std::vector<Candidate> cands;
+  size_t lo = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    while (lo < b.size() && b[lo].seconds < a[i].seconds - maxGapS) ++lo;
+    for (size_t j = lo; j < b.size() && b[j].seconds <= a[i].seconds + maxGapS; ++j)
+      cands.push_back({std::abs(a[i].seconds - b[j].seconds), i, j});
+  }
+  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.gap < y.gap; });
+  std::vector<char> usedA(a.size(), 0), usedB(b.size(), 0);
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (const auto& c : cands) {
+    if (usedA[c.i] || usedB[c.j]) continue;
+    usedA[c.i] = usedB[c.j] = 1;
+    pairs.emplace_back(c.i, c.j);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+}  // namespace tof::importers

@@ -1,0 +1,170 @@
+#include "core/importers/detail/intrinsics_files.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "core/error/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/detail/json_file.h"
+
+namespace tof::importers {
+namespace {
+
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+// The SDK's mode table: the sensor image is binned to `binned`, then cropped at `crop`.
+struct AzureMode {
+  int width, height, binnedW, binnedH, cropX, cropY;
+  const char* name;
+};
+const AzureMode kDepthModes[] = {{320, 288, 512, 512, 96, 90, "NFOV 2x2 binned"},
+                                 {640, 576, 1024, 1024, 192, 180, "NFOV unbinned"},
+                                 {512, 512, 512, 512, 0, 0, "WFOV 2x2 binned"},
+                                 {1024, 1024, 1024, 1024, 0, 0, "WFOV unbinned / passive IR"}};
+const AzureMode kColourModes[] = {{1280, 720, 1280, 960, 0, 120, "720P"},     {1920, 1080, 1920, 1440, 0, 180, "1080P"},
+                                  {2560, 1440, 2560, 1920, 0, 240, "1440P"},  {2048, 1536, 2048, 1536, 0, 0, "1536P"},
+                                  {3840, 2160, 3840, 2880, 0, 360, "2160P"},  {4096, 3072, 4096, 3072, 0, 0, "3072P"}};
+
+const AzureMode* findMode(int w, int h, bool depth) {
+  if (depth) {
+    for (const auto& m : kDepthModes)
+      if (m.width == w && m.height == h) return &m;
+  } else {
+    for (const auto& m : kColourModes)
+      if (m.width == w && m.height == h) return &m;
+  }
+  return nullptr;
+}
+
+CameraModel azureCamera(const nlohmann::json& cam, int w, int h, bool depth, const std::string& path) {
+  const auto& p = detail::field(detail::field(cam, "Intrinsics", path), "ModelParameters", path);
+  if (!p.is_array() || p.size() < 14) throw BadInputError(path, "Azure Kinect camera has fewer than 14 model parameters");
+  std::vector<double> v;
+  for (const auto& x : p) v.push_back(x.get<double>());
+  // k4a_calibration_intrinsic_parameters_t: cx cy fx fy k1..k6 codx cody p2 p1
+  Distortion d;
+  d.coeffs = {v[4], v[5], v[13], v[12], v[6], v[7], v[8], v[9]};
+  return CameraModel(depth ? "tof" : "colour", w, h, azureModeIntrinsics(v[0], v[1], v[2], v[3], w, h, depth), d);
+}
+
+IntrinsicsFile readAzure(const nlohmann::json& j, const std::string& path, int dw, int dh, int cw, int ch) {
+  const auto& cams = detail::field(detail::field(j, "CalibrationInformation", path), "Cameras", path);
+  const nlohmann::json *depthCam = nullptr, *colourCam = nullptr;
+  for (const auto& c : cams) {
+    const std::string purpose = c.value("Purpose", std::string());
+    if (purpose == "CALIBRATION_CameraPurposeDepth") depthCam = &c;
+    if (purpose == "CALIBRATION_CameraPurposePhotoVideo") colourCam = &c;
+  }
+  if (!depthCam) throw BadInputError(path, "Azure Kinect calibration has no depth camera");
+  const AzureMode* dm = findMode(dw, dh, true);
+  if (!dm)
+    throw BadInputError(path, "depth images are " + sizeText(dw, dh) +
+                                  ": not an Azure Kinect depth mode (320x288, 640x576, 512x512, 1024x1024)");
+  IntrinsicsFile out;
+  out.depth = azureCamera(*depthCam, dw, dh, true, path);
+  out.description = std::string("Azure Kinect factory calibration (depth ") + dm->name;
+  if (colourCam && cw > 0) {
+    const AzureMode* cm = findMode(cw, ch, false);
+    if (!cm) throw BadInputError(path, "colour images are " + sizeText(cw, ch) + ": not an Azure Kinect colour mode");
+    ColourCamera c;
+    c.camera = azureCamera(*colourCam, cw, ch, false, path);
+    // The colour camera's Rt maps depth-camera points into the colour camera (metres):
+    // x_colour = R x_depth + t. Checked on the pyk4a frame: depth edges fall on colour edges.
+    const auto& rt = detail::field(*colourCam, "Rt", path);
+    const auto& R = detail::field(rt, "Rotation", path);
+    const auto& t = detail::field(rt, "Translation", path);
+    if (R.size() != 9 || t.size() != 3) throw BadInputError(path, "Azure Kinect colour camera Rt is malformed");
+    Eigen::Matrix3d rot;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) rot(r, k) = R[static_cast<size_t>(r * 3 + k)].get<double>();
+    c.colourFromTof.linear() = rot;
+    c.colourFromTof.translation() = Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
+    out.colour = c;
+    out.description += std::string(", colour ") + cm->name;
+  }
+  out.description += ")";
+  return out;
+}
+
+IntrinsicsFile readOpen3d(const nlohmann::json& j, const std::string& path) {
+  const int w = detail::intField(j, "width", path), h = detail::intField(j, "height", path);
+  const auto& m = detail::field(j, "intrinsic_matrix", path);
+  if (!m.is_array() || m.size() != 9) throw BadInputError(path, "\"intrinsic_matrix\" must hold 9 numbers");
+  // Column-major (Eigen's layout, as Open3D writes it): fx at 0, fy at 4, cx at 6, cy at 7.
+  IntrinsicsFile out;
+  out.depth = CameraModel("tof", w, h, {m[0].get<double>(), m[4].get<double>(), m[6].get<double>(), m[7].get<double>()});
+  out.description = "Open3D camera intrinsics";
+  return out;
+}
+
+double xmlNumber(const std::string& block, const std::string& tag, const std::string& path) {
+  const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
+  std::smatch m;
+  if (!std::regex_search(block, m, re)) throw BadInputError(path, "no <" + tag + "> in the intrinsics XML");
+  return std::stod(m[1]);
+}
+
+IntrinsicsFile readPclXml(const std::string& text, const std::string& path, int dw, int dh) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex("<depth>([\\s\\S]*?)</depth>")))
+    throw BadInputError(path, "PCL grabber XML has no <depth> block");
+  const std::string depth = m[1];
+  IntrinsicsFile out;
+  out.depth = CameraModel("tof", dw, dh,
+                          {xmlNumber(depth, "focal_length_x", path), xmlNumber(depth, "focal_length_y", path),
+                           xmlNumber(depth, "principal_point_x", path), xmlNumber(depth, "principal_point_y", path)});
+  if (depth.find("z_multiplication_factor") != std::string::npos)
+    out.metresPerUnit = xmlNumber(depth, "z_multiplication_factor", path);
+  out.description = "PCL grabber intrinsics XML";
+  return out;
+}
+
+IntrinsicsFile readMatrixText(const std::string& text, const std::string& path, int dw, int dh) {
+  std::istringstream s(text);
+  std::vector<double> v;
+  double x;
+  while (s >> x) v.push_back(x);
+  if (v.size() != 9 || v[1] != 0 || v[3] != 0 || v[6] != 0 || v[7] != 0 || v[8] != 1)
+    throw UnsupportedFormatError(path, "not a recognised intrinsics file (Open3D JSON, Azure Kinect calibration.json, "
+                                       "PCL grabber XML, ToF Workbench calibration.json or a 3x3 K matrix as text)");
+  IntrinsicsFile out;
+  out.depth = CameraModel("tof", dw, dh, {v[0], v[4], v[2], v[5]});
+  out.description = "3x3 camera matrix";
+  return out;
+}
+
+}  // namespace
+
+Intrinsics azureModeIntrinsics(double cx, double cy, double fx, double fy, int width, int height, bool depthCamera) {
+  const AzureMode* m = findMode(width, height, depthCamera);
+  if (!m) throw InvalidArgumentError(sizeText(width, height) + " is not an Azure Kinect camera mode");
+  // Normalised, 0-cornered parameters: scale to the binned size, shift by the crop and by half
+  // a pixel to OpenCV's centre-of-pixel convention.
+  return {fx * m->binnedW, fy * m->binnedH, cx * m->binnedW - m->cropX - 0.5, cy * m->binnedH - m->cropY - 0.5};
+}
+
+IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int cw, int ch) {
+  const std::string text = readFileBytes(path);
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') {
+    const nlohmann::json j = detail::readJsonFile(path);
+    if (j.contains("CalibrationInformation")) return readAzure(j, path, dw, dh, cw, ch);
+    if (j.contains("intrinsic_matrix")) return readOpen3d(j, path);
+    if (j.value("format", std::string()) == "tofworkbench.rig") {
+      const Rig rig = readRig(path);
+      IntrinsicsFile out;
+      out.depth = rig.tof;
+      if (!rig.colour.empty()) out.colour = rig.colour[0];
+      out.description = "ToF Workbench calibration";
+      return out;
+    }
+    throw UnsupportedFormatError(path, "a JSON file, but neither Open3D intrinsics, an Azure Kinect calibration nor a "
+                                       "ToF Workbench calibration");
+  }
+  if (text.find("<depth>") != std::string::npos) return readPclXml(text, path, dw, dh);
+  return readMatrixText(text, path, dw, dh);
+}
+
+}  // namespace tof::importers

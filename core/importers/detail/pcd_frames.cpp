@@ -1,0 +1,211 @@
+#include "core/importers/detail/pcd_frames.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/error/errors.h"
+
+namespace tof::importers {
+
+PcdHeader checkPcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileNotFoundError(path, "cannot open the PCD file");
+  PcdHeader h;
+  std::vector<int> sizes, counts;
+  std::vector<std::string> fields;
+  std::string line;
+  bool sawData = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::string key;
+    s >> key;
+    if (key == "FIELDS") {
+      for (std::string f; s >> f;) fields.push_back(f);
+    } else if (key == "SIZE") {
+      for (int v; s >> v;) sizes.push_back(v);
+    } else if (key == "COUNT") {
+      for (int v; s >> v;) counts.push_back(v);
+    } else if (key == "WIDTH") {
+      s >> h.width;
+    } else if (key == "HEIGHT") {
+      s >> h.height;
+    } else if (key == "POINTS") {
+      s >> h.points;
+    } else if (key == "DATA") {
+      s >> h.data;
+      sawData = true;
+      break;
+    } else if (key != "VERSION" && key != "TYPE" && key != "VIEWPOINT") {
+      throw BadInputError(path, "not a PCD file (unexpected header line \"" + line.substr(0, 40) + "\")");
+    }
+  }
+  if (!sawData) throw BadInputError(path, "PCD header has no DATA line (truncated or not a PCD file)");
+  if (fields.empty() || sizes.size() != fields.size())
+    throw BadInputError(path, "PCD header: FIELDS and SIZE do not list the same number of entries");
+  if (counts.empty()) counts.assign(fields.size(), 1);
+  if (counts.size() != fields.size()) throw BadInputError(path, "PCD header: COUNT does not match FIELDS");
+  if (h.width <= 0 || h.height <= 0) throw BadInputError(path, "PCD header: WIDTH and HEIGHT must be positive");
+  if (h.points != static_cast<long>(h.width) * h.height)
+    throw BadInputError(path, "PCD header says POINTS " + std::to_string(h.points) + " but WIDTH x HEIGHT is " +
+                                  std::to_string(static_cast<long>(h.width) * h.height));
+  long pointBytes = 0;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    pointBytes += static_cast<long>(sizes[i]) * counts[i];
+    if (fields[i] == "rgb" || fields[i] == "rgba") h.hasRgb = true;
+    if (fields[i] == "intensity") h.hasIntensity = true;
+  }
+  const long headerEnd = static_cast<long>(in.tellg());
+  const long fileSize = static_cast<long>(std::filesystem::file_size(path));
+  const long expected = h.points * pointBytes;
+  if (h.data == "binary") {
+    if (fileSize - headerEnd < expected)
+      throw BadInputError(path, "truncated: the header promises " + std::to_string(h.points) + " points (" +
+                                    std::to_string(expected) + " bytes), the file holds " +
+                                    std::to_string(fileSize - headerEnd));
+  } else if (h.data == "binary_compressed") {
+    std::uint32_t sizesLzf[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(sizesLzf), sizeof sizesLzf);
+    if (!in) throw BadInputError(path, "truncated: no compressed block after the header");
+    if (sizesLzf[1] != static_cast<std::uint32_t>(expected))
+      throw BadInputError(path, "the compressed block unpacks to " + std::to_string(sizesLzf[1]) + " bytes, the header's " +
+                                    std::to_string(h.points) + " points need " + std::to_string(expected));
+    if (fileSize - headerEnd - 8 < static_cast<long>(sizesLzf[0]))
+      throw BadInputError(path, "truncated: the compressed block has " + std::to_string(fileSize - headerEnd - 8) +
+                                    " of its " + std::to_string(sizesLzf[0]) + " bytes");
+  } else if (h.data == "ascii") {
+    long lines = 0;
+    for (std::string l; std::getline(in, l);)
+      if (!l.empty() && l != "\r") ++lines;
+    if (lines < h.points)
+      throw BadInputError(path, "truncated: " + std::to_string(lines) + " of " + std::to_string(h.points) + " points");
+  } else {
+    throw UnsupportedFormatError(path, "PCD DATA \"" + h.data + "\" (expected ascii, binary or binary_compressed)");
+  }
+  return h;
+}
+
+namespace {
+
+const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& c, const char* name) {
+  for (const auto& f : c.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+float readFloat(const std::uint8_t* p, const pcl::PCLPointField& f) {
+  switch (f.datatype) {
+    case pcl::PCLPointField::FLOAT32: {
+      float v;
+      std::memcpy(&v, p + f.offset, 4);
+      return v;
+    }
+    case pcl::PCLPointField::FLOAT64: {
+      double v;
+      std::memcpy(&v, p + f.offset, 8);
+      return static_cast<float>(v);
+    }
+    case pcl::PCLPointField::UINT16: {
+      std::uint16_t v;
+      std::memcpy(&v, p + f.offset, 2);
+      return v;
+    }
+    case pcl::PCLPointField::UINT8: return p[f.offset];
+    default: return NAN;
+  }
+}
+
+}  // namespace
+
+PcdFrame loadPcdFrame(const std::string& path) {
+  const PcdHeader h = checkPcd(path);
+  if (h.height <= 1)
+    throw BadInputError(path, "the cloud is not organized (HEIGHT 1): it has no image grid to make a depth image from");
+  pcl::PCLPointCloud2 cloud;
+  pcl::PCDReader reader;
+  if (reader.read(path, cloud) < 0) throw BadInputError(path, "PCL could not read the cloud (corrupt data)");
+  const auto *fx = findField(cloud, "x"), *fy = findField(cloud, "y"), *fz = findField(cloud, "z");
+  if (!fx || !fy || !fz) throw BadInputError(path, "the cloud has no x, y, z fields");
+  const pcl::PCLPointField* rgb = findField(cloud, "rgb");
+  if (!rgb) rgb = findField(cloud, "rgba");
+  const pcl::PCLPointField* intensity = findField(cloud, "intensity");
+  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  PcdFrame out;
+  out.points.create(H, W, CV_32FC3);
+  out.depth.create(H, W, CV_32FC1);
+  if (rgb) out.colour.create(H, W, CV_8UC3);
+  std::vector<float> inten;
+  if (intensity) inten.resize(static_cast<size_t>(W) * H);
+  float maxIntensity = 0;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const std::uint8_t* p = cloud.data.data() + static_cast<size_t>(v) * cloud.row_step + static_cast<size_t>(u) * cloud.point_step;
+      const float x = readFloat(p, *fx), y = readFloat(p, *fy), z = readFloat(p, *fz);
+      const bool ok = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && z > 0;
+      out.points.at<cv::Vec3f>(v, u) = ok ? cv::Vec3f(x, y, z) : cv::Vec3f(NAN, NAN, NAN);
+      out.depth.at<float>(v, u) = ok ? z : NAN;
+      if (rgb) {
+        std::uint32_t packed;  // PCL packs 0x00RRGGBB into the bits of a float or uint32
+        std::memcpy(&packed, p + rgb->offset, 4);
+        out.colour.at<cv::Vec3b>(v, u) = cv::Vec3b(packed & 0xff, (packed >> 8) & 0xff, (packed >> 16) & 0xff);
+      }
+      if (intensity) {
+        const float a = readFloat(p, *intensity);
+        inten[static_cast<size_t>(v) * W + u] = a;
+        if (std::isfinite(a)) maxIntensity = std::max(maxIntensity, a);
+      }
+    }
+  }
+  if (intensity) {
+    // Intensity in [0, 1] (most drivers) is stretched to 16 bits; larger values are kept as they are.
+    const float scale = maxIntensity <= 1.0f ? 65535.0f : 1.0f;
+    out.amplitude.create(H, W, CV_16UC1);
+    for (int i = 0; i < W * H; ++i) {
+      const float a = inten[static_cast<size_t>(i)] * scale;
+      out.amplitude.at<std::uint16_t>(i / W, i % W) =
+          std::isfinite(a) ? static_cast<std::uint16_t>(std::clamp(a, 0.0f, 65535.0f) + 0.5f) : 0;
+    }
+  }
+  return out;
+}
+
+Intrinsics fitPinhole(const cv::Mat& points, double& rmsPx) {
+  // Two independent 2-parameter fits: u = fx a + cx with a = x/z, v = fy b + cy with b = y/z.
+  Eigen::Matrix2d Au = Eigen::Matrix2d::Zero(), Av = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d bu = Eigen::Vector2d::Zero(), bv = Eigen::Vector2d::Zero();
+  long n = 0;
+  for (int v = 0; v < points.rows; ++v)
+    for (int u = 0; u < points.cols; ++u) {
+      const cv::Vec3f p = points.at<cv::Vec3f>(v, u);
+      if (!std::isfinite(p[2]) || p[2] <= 0) continue;
+      const double a = p[0] / p[2], b = p[1] / p[2];
+      Au += Eigen::Vector2d(a, 1) * Eigen::RowVector2d(a, 1);
+      bu += Eigen::Vector2d(a, 1) * u;
+      Av += Eigen::Vector2d(b, 1) * Eigen::RowVector2d(b, 1);
+      bv += Eigen::Vector2d(b, 1) * v;
+      ++n;
+    }
+  if (n < 100) throw InvalidArgumentError("fewer than 100 valid points: cannot recover the camera from the cloud");
+  const Eigen::Vector2d su = Au.ldlt().solve(bu), sv = Av.ldlt().solve(bv);
+  double sq = 0;
+  for (int v = 0; v < points.rows; ++v)
+    for (int u = 0; u < points.cols; ++u) {
+      const cv::Vec3f p = points.at<cv::Vec3f>(v, u);
+      if (!std::isfinite(p[2]) || p[2] <= 0) continue;
+      const double du = su[0] * p[0] / p[2] + su[1] - u, dv = sv[0] * p[1] / p[2] + sv[1] - v;
+      sq += du * du + dv * dv;
+    }
+  rmsPx = std::sqrt(sq / static_cast<double>(n));
+  return {su[0], sv[0], su[1], sv[1]};
+}
+
+}  // namespace tof::importers
