@@ -544,14 +544,17 @@ void formatCameras(ImportPlan& plan, int w, int h, int cw, int ch, std::optional
     ColourCamera c;
     c.camera = CameraModel("colour", cw, ch, {5.1885790117450188e+02, 5.1946961112127485e+02, 3.2558244941119034e+02,
                                               2.5373616633400465e+02}, dc);
-    // The toolbox's depth-to-colour rotation (stored for its own axis conventions; as a proper
-    // rotation it is the listed matrix) and translation t = (t_x, t_y, t_z) in metres.
+    // The toolbox's rotation R and translation t (metres) map colour-camera points into the
+    // depth camera for its own axis conventions; as x_colour = T x_depth ours is their inverse.
+    // Checked on the NYU sample frame: depth edges land on colour edges (tests/core/importers).
     Eigen::Matrix3d R;
     R << 9.9997798940829263e-01, 5.0518419386157446e-03, 4.3011152014118693e-03, -5.0359919480810989e-03,
         9.9998051861143999e-01, -3.6879781309514218e-03, -4.3196624923060242e-03, 3.6662365748484798e-03,
         9.9998394948385538e-01;
-    c.colourFromTof.linear() = R;
-    c.colourFromTof.translation() = Eigen::Vector3d(2.5031875059141302e-02, 6.6238747008330102e-04, -2.9342312935846411e-04);
+    Eigen::Isometry3d depthFromColour = Eigen::Isometry3d::Identity();
+    depthFromColour.linear() = R;
+    depthFromColour.translation() = Eigen::Vector3d(2.5031875059141302e-02, 6.6238747008330102e-04, -2.9342312935846411e-04);
+    c.colourFromTof = depthFromColour.inverse();
     colour = c;
     plan.intrinsicsSource = "NYU Depth v2 toolbox calibration (camera_params.m)";
     plan.colourRegisteredToDepth = false;

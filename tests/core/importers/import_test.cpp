@@ -1,0 +1,478 @@
+// Importing real recordings from ../shared/data (each test names the files it uses), and the
+// bad input an import must refuse without leaving anything behind.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error/errors.h"
+#include "core/geometry/point_cloud.h"
+#include "core/importers/detail/pcd_frames.h"
+#include "core/importers/import_plan.h"
+#include "core/io/recording.h"
+#include "core/registration/registration.h"
+#include "tests/support/test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace tof {
+namespace {
+
+struct DepthStats {
+  double min = 0, median = 0, max = 0, validFraction = 0;
+};
+
+DepthStats stats(const cv::Mat& depth) {
+  std::vector<float> v;
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x)
+      if (std::isfinite(depth.at<float>(y, x))) v.push_back(depth.at<float>(y, x));
+  DepthStats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  s.median = v[v.size() / 2];
+  s.validFraction = static_cast<double>(v.size()) / depth.total();
+  return s;
+}
+
+void copyFile(const std::string& from, const std::string& to) {
+  fs::create_directories(fs::path(to).parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+// ---------------------------------------------------------------- PCL's Kinect frames
+
+// pcl_testdata/grabber_sequences: tiff/*_depth.tiff (mm) + pclzf/*.xml intrinsics must give
+// PCL's own clouds pcd/*.pcd (PCL's test_grabbers.cpp asserts EXPECT_FLOAT_EQ; the data's
+// README measured 1.5e-7 m).
+TEST(Import, PclKinectTiffsGiveThePointsOfPclsClouds) {
+  std::string tiffs, xml, pcdDir;
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/tiff", tiffs);
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pclzf/frame_20121214T142255.814212.xml", xml);
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pcd", pcdDir);
+  ImportOptions o;
+  o.depthPattern = "*_depth.tiff";
+  o.colourPattern = "*_rgb.tiff";
+  o.intrinsicsFile = xml;
+  const ImportPlan plan = planImport(tiffs, o);
+  ASSERT_EQ(plan.frames.size(), 3u);
+  EXPECT_EQ(plan.format, "images");
+  EXPECT_DOUBLE_EQ(plan.info.rig.tof.intrinsics().fx, 525.0);
+  EXPECT_DOUBLE_EQ(plan.info.rig.tof.intrinsics().cx, 320.0);
+  EXPECT_DOUBLE_EQ(plan.depth.metresPerUnit, 0.001);  // z_multiplication_factor
+  // Timestamps from the names: frame_20121214T142255.814212 -> ...142256.068683.
+  EXPECT_EQ(plan.frames[1].tofTimestampNs - plan.frames[0].tofTimestampNs, 254471000);
+  double worst = 0;
+  long compared = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Frame f = loadImportedFrame(plan, i);
+    const cv::Mat points = backProject(f.depth, plan.info.rig.tof);
+    const std::string pcd = (fs::path(pcdDir) / (plan.frames[static_cast<size_t>(i)].key + ".pcd")).string();
+    const importers::PcdFrame ref = importers::loadPcdFrame(pcd);
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const cv::Vec3f a = points.at<cv::Vec3f>(v, u), b = ref.points.at<cv::Vec3f>(v, u);
+        ASSERT_EQ(std::isfinite(a[2]), std::isfinite(b[2])) << "validity differs at " << u << "," << v;
+        if (!std::isfinite(a[2])) continue;
+        worst = std::max(worst, static_cast<double>(cv::norm(a - b)));
+        ++compared;
+      }
+    EXPECT_EQ(f.colour[0].size(), cv::Size(640, 480));
+  }
+  std::printf("PCL grabber frames: %ld points, largest distance to PCL's cloud %.3g m\n", compared, worst);
+  EXPECT_GT(compared, 3 * 250000);
+  EXPECT_LT(worst, 1e-5);
+}
+
+// pcl_testdata/grabber_sequences/pcd: the organized cloud alone gives the camera back
+// (fx = fy = 525, cx = 320, cy = 240 per the data's README) and z as depth.
+TEST(Import, OrganizedPcdRecoversIntrinsicsAndDepth) {
+  std::string pcdDir, tiff;
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pcd", pcdDir);
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/tiff/frame_20121214T142255.814212_depth.tiff", tiff);
+  const ImportPlan plan = planImport(pcdDir);
+  EXPECT_EQ(plan.format, "pcd");
+  ASSERT_EQ(plan.frames.size(), 3u);
+  const Intrinsics k = plan.info.rig.tof.intrinsics();
+  EXPECT_NEAR(k.fx, 525.0, 1e-3);
+  EXPECT_NEAR(k.fy, 525.0, 1e-3);
+  EXPECT_NEAR(k.cx, 320.0, 1e-3);
+  EXPECT_NEAR(k.cy, 240.0, 1e-3);
+  ASSERT_EQ(plan.info.rig.colour.size(), 1u);  // XYZRGBA: colour on the depth grid
+  const Frame f = loadImportedFrame(plan, 0);
+  const cv::Mat mm = cv::imread(tiff, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(mm.type(), CV_16UC1);
+  double worst = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const std::uint16_t d = mm.at<std::uint16_t>(v, u);
+      const float z = f.depth.at<float>(v, u);
+      ASSERT_EQ(d != 0, std::isfinite(z));
+      if (d) worst = std::max(worst, std::abs(z - d * 0.001));
+    }
+  EXPECT_LT(worst, 1e-6);
+}
+
+// ------------------------------------------------------------------------ Azure Kinect
+
+// azure_kinect_pyk4a: derived_frames/{depth,ir,color}_01 + calibration.json; expected values
+// from derived_intrinsics.txt (the SDK's mode-specific formulas) and README.txt.
+TEST(Import, AzureKinectFrameLoadsWithFactoryCalibration) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/calibration.json", folder);
+  folder = fs::path(folder).parent_path().string();
+  const ImportPlan plan = planImport(folder);
+  EXPECT_EQ(plan.format, "azure-kinect");
+  ASSERT_EQ(plan.frames.size(), 1u);
+  const CameraModel& d = plan.info.rig.tof;
+  EXPECT_EQ(d.width(), 640);
+  EXPECT_EQ(d.height(), 576);
+  EXPECT_NEAR(d.intrinsics().fx, 504.6076, 1e-3);
+  EXPECT_NEAR(d.intrinsics().fy, 504.7325, 1e-3);
+  EXPECT_NEAR(d.intrinsics().cx, 332.7811, 1e-3);
+  EXPECT_NEAR(d.intrinsics().cy, 348.8297, 1e-3);
+  EXPECT_NEAR(d.distortion().coeffs[0], 0.54794, 1e-5);   // k1
+  EXPECT_NEAR(d.distortion().coeffs[2], 2.0558e-5, 1e-8); // p1
+  ASSERT_EQ(plan.info.rig.colour.size(), 1u);
+  const ColourCamera& c = plan.info.rig.colour[0];
+  EXPECT_NEAR(c.camera.intrinsics().fx, 611.7953, 1e-3);
+  EXPECT_NEAR(c.camera.intrinsics().cy, 365.8529, 1e-3);
+  EXPECT_NEAR(c.colourFromTof.translation().x(), -0.032083, 1e-6);
+  EXPECT_NEAR(c.colourFromTof.translation().y(), -0.0022054, 1e-6);
+  EXPECT_NEAR(c.colourFromTof.translation().z(), 0.0038837, 1e-6);
+  EXPECT_NEAR(c.colourFromTof.linear()(1, 2), 0.0861603, 1e-6);
+  EXPECT_FALSE(plan.colourRegisteredToDepth);
+  const Frame f = loadImportedFrame(plan, 0);
+  ASSERT_FALSE(f.amplitude.empty());  // IR = active brightness = the ToF amplitude
+  EXPECT_EQ(f.amplitude.size(), cv::Size(640, 576));
+  const DepthStats s = stats(f.depth);
+  EXPECT_NEAR(s.validFraction, 0.765, 0.005);
+  EXPECT_NEAR(s.median, 1.491, 0.002);
+  EXPECT_NEAR(s.max, 3.690, 0.001);
+
+  // Imported into format v1 and read back: the same frame, the same rig.
+  test::TempDir dir;
+  importRecording(plan, dir.str("azure"));
+  const RecordingReader r(dir.str("azure"));
+  ASSERT_EQ(r.frameCount(), 1);
+  EXPECT_TRUE(r.info().hasAmplitude);
+  EXPECT_NEAR(r.rig().colour[0].colourFromTof.translation().x(), -0.032083, 1e-6);
+  const Frame back = r.readFrame(0);
+  EXPECT_EQ(cv::norm(back.amplitude, f.amplitude, cv::NORM_INF), 0.0);
+  cv::Mat a = back.depth.clone(), b = f.depth.clone();
+  a.setTo(-1, a != a);
+  b.setTo(-1, b != b);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+// ------------------------------------------------------------- TUM, NYU, SUN frames
+
+// open3d_rgbd_samples/other_formats/TUM_{depth,color}.png; the data's README: depth/5000,
+// 1.46..9.33 m, median 2.42 m, 81 % valid.
+TEST(Import, TumFrameHasDepthsInMetresAtOneFiveThousandth) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/other_formats/TUM_depth.png", folder);
+  folder = fs::path(folder).parent_path().string();
+  // A TUM sequence around the real frame: rgb.txt / depth.txt with jittered timestamps.
+  test::TempDir dir;
+  std::string rgb = "# timestamp filename\n", depth = "# timestamp filename\n";
+  const double t0 = 1305031102.175304;
+  for (int i = 0; i < 6; ++i) {
+    const std::string n = std::to_string(i);
+    copyFile(folder + "/TUM_depth.png", dir.str("depth/" + n + ".png"));
+    copyFile(folder + "/TUM_color.png", dir.str("rgb/" + n + ".png"));
+    char line[128];
+    std::snprintf(line, sizeof line, "%.6f depth/%d.png\n", t0 + i * 0.033 + 0.004, i);
+    depth += line;
+    // Colour frame 4 is 30 ms late: beyond the 20 ms default gap.
+    std::snprintf(line, sizeof line, "%.6f rgb/%d.png\n", t0 + i * 0.033 + (i == 4 ? 0.030 : 0.0), i);
+    rgb += line;
+  }
+  writeText(dir.str("depth.txt"), depth);
+  writeText(dir.str("rgb.txt"), rgb);
+  const ImportPlan plan = planImport(dir.str());
+  EXPECT_EQ(plan.format, "tum");
+  EXPECT_EQ(plan.frames.size(), 5u);
+  ASSERT_FALSE(plan.notes.empty());
+  EXPECT_NE(plan.notes[0].find("1 of 6 depth"), std::string::npos) << plan.notes[0];
+  EXPECT_EQ(plan.frames[0].colourTimestampNs - plan.frames[0].tofTimestampNs, -4000000);
+  ImportOptions wide;
+  wide.maxTimeGapS = 0.040;
+  EXPECT_EQ(planImport(dir.str(), wide).frames.size(), 6u);
+  const DepthStats s = stats(loadImportedFrame(plan, 0).depth);
+  EXPECT_NEAR(s.min, 1.46, 0.01);
+  EXPECT_NEAR(s.max, 9.33, 0.01);
+  EXPECT_NEAR(s.median, 2.42, 0.01);
+  EXPECT_NEAR(s.validFraction, 0.81, 0.01);
+}
+
+// open3d_rgbd_samples/other_formats/NYU_depth.pgm (raw disparity, little-endian PGM) and
+// NYU_color.ppm; README: 351.3 / (1092.5 - raw) -> 1.39..6.69 m, median 3.27 m, 92.8 % valid.
+TEST(Import, NyuRawFrameDecodesDisparityToMetres) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/other_formats/NYU_depth.pgm", folder);
+  folder = fs::path(folder).parent_path().string();
+  ImportOptions o;
+  o.format = "nyu";
+  o.depthPattern = "NYU_depth.pgm";
+  o.colourPattern = "NYU_color.ppm";
+  const ImportPlan plan = planImport(folder, o);
+  const Frame f = loadImportedFrame(plan, 0);
+  const DepthStats s = stats(f.depth);
+  EXPECT_NEAR(s.min, 1.39, 0.01);
+  EXPECT_NEAR(s.max, 6.69, 0.01);
+  EXPECT_NEAR(s.median, 3.27, 0.01);
+  EXPECT_NEAR(s.validFraction, 0.928, 0.001);
+  EXPECT_FALSE(plan.colourRegisteredToDepth);
+  EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 582.62, 0.01);
+
+  // The toolbox's pose (its R, t inverted into x_colour = T x_depth) must put depth edges on
+  // colour edges better than the identity or the toolbox's R, t taken literally.
+  const cv::Mat points = backProject(f.depth, plan.info.rig.tof);
+  cv::Mat grey, edges, distance;
+  cv::cvtColor(f.colour[0], grey, cv::COLOR_BGR2GRAY);
+  cv::Canny(grey, edges, 50, 150);
+  cv::distanceTransform(255 - edges, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  auto chamfer = [&](const ColourCamera& cam) {
+    const cv::Mat e = depthEdgesOnColour(points, cam, 0.1);
+    std::vector<float> d;
+    for (int v = 0; v < e.rows; ++v)
+      for (int u = 0; u < e.cols; ++u)
+        if (e.at<std::uint8_t>(v, u)) d.push_back(distance.at<float>(v, u));
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+    return d.empty() ? 1e9 : d[d.size() / 2];
+  };
+  const ColourCamera toolbox = plan.info.rig.colour[0];
+  ColourCamera identity = toolbox, literal = toolbox;
+  identity.colourFromTof = Eigen::Isometry3d::Identity();
+  literal.colourFromTof = toolbox.colourFromTof.inverse();
+  const double a = chamfer(toolbox), b = chamfer(identity), c = chamfer(literal);
+  std::printf("NYU median depth-edge to colour-edge distance: toolbox pose %.2f px, identity %.2f, R t literally %.2f\n", a, b, c);
+  EXPECT_LT(a, b);
+  EXPECT_LT(a, c);
+}
+
+// open3d_rgbd_samples/other_formats/SUN_depth.png (bit-rotated mm) and SUN_color.jpg; README:
+// 1.057..9.87 m, median 2.72 m, 82 % valid.
+TEST(Import, SunFrameUndoesTheBitRotation) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/other_formats/SUN_depth.png", folder);
+  folder = fs::path(folder).parent_path().string();
+  ImportOptions o;
+  o.format = "sun";
+  o.depthPattern = "SUN_depth.png";
+  o.colourPattern = "SUN_color.jpg";
+  const DepthStats s = stats(loadImportedFrame(planImport(folder, o), 0).depth);
+  EXPECT_NEAR(s.min, 1.057, 0.002);
+  EXPECT_NEAR(s.max, 9.87, 0.01);
+  EXPECT_NEAR(s.median, 2.72, 0.01);
+  EXPECT_NEAR(s.validFraction, 0.82, 0.01);
+}
+
+// open3d_rgbd_samples/redwood_icl_synthetic: rgbd.match pairs 5 frames; depth in mm, 0.955..2.70 m.
+TEST(Import, RedwoodSequenceIsPairedByItsMatchFile) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/rgbd.match", folder);
+  folder = fs::path(folder).parent_path().string();
+  const ImportPlan plan = planImport(folder);
+  ASSERT_EQ(plan.frames.size(), 5u);
+  EXPECT_EQ(fs::path(plan.frames[3].colour).filename(), "00003.jpg");
+  double lo = 1e9, hi = 0;
+  for (int i = 0; i < 5; ++i) {
+    const DepthStats s = stats(loadImportedFrame(plan, i).depth);
+    lo = std::min(lo, s.min);
+    hi = std::max(hi, s.max);
+  }
+  EXPECT_NEAR(lo, 0.955, 0.002);
+  EXPECT_NEAR(hi, 2.70, 0.01);
+}
+
+// ---------------------------------------------------------------------- Washington
+
+// washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1: *_depth.png, *.png and the
+// dataset's *_mask.png foreground masks become ground truth "background" / "apple".
+TEST(Import, WashingtonObjectFramesLoadWithTheirMasks) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
+  const ImportPlan plan = planImport(folder);
+  EXPECT_EQ(plan.format, "washington");
+  ASSERT_EQ(plan.frames.size(), 2u);
+  ASSERT_TRUE(plan.info.hasGroundTruth);
+  const auto apple = plan.info.classes.idOf("apple"), background = plan.info.classes.idOf("background");
+  ASSERT_TRUE(apple && background);
+  EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 570.3, 1e-9);
+  for (int i = 0; i < 2; ++i) {
+    const Frame f = loadImportedFrame(plan, i);
+    const cv::Mat mask = cv::imread(plan.frames[static_cast<size_t>(i)].labels, cv::IMREAD_GRAYSCALE);
+    EXPECT_EQ(cv::countNonZero(f.groundTruth == *apple), cv::countNonZero(mask));
+    EXPECT_EQ(cv::countNonZero(f.groundTruth == *background), static_cast<int>(mask.total()) - cv::countNonZero(mask));
+    EXPECT_GT(cv::countNonZero(mask), 500);
+  }
+}
+
+// A class file names label values; values it marks "unlabelled" become 0.
+TEST(Import, LabelImagesMapValuesThroughAClassFile) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
+  test::TempDir dir;
+  writeText(dir.str("classes.txt"), "# value name\n0 unlabelled\n1 fruit\n");
+  ImportOptions o;
+  o.classFile = dir.str("classes.txt");
+  const ImportPlan plan = planImport(folder, o);
+  ASSERT_EQ(plan.info.classes.size(), 1u);
+  const Frame f = loadImportedFrame(plan, 0);
+  EXPECT_EQ(cv::countNonZero(f.groundTruth == 1), cv::countNonZero(cv::imread(plan.frames[0].labels, cv::IMREAD_GRAYSCALE)));
+  writeText(dir.str("missing.txt"), "1 fruit\n");
+  o.classFile = dir.str("missing.txt");
+  const ImportPlan bad = planImport(folder, o);
+  try {
+    loadImportedFrame(bad, 0);
+    FAIL() << "label value 0 has no class";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("label value 0"), std::string::npos) << e.what();
+  }
+}
+
+// ---------------------------------------------------------------------- bad input
+
+// Builds a small image-folder recording from the Redwood frames to break in various ways.
+std::string redwoodCopy(const test::TempDir& dir, const std::string& redwood, int frames = 3) {
+  for (int i = 0; i < frames; ++i) {
+    char n[16];
+    std::snprintf(n, sizeof n, "%05d", i);
+    copyFile(redwood + "/depth/" + n + ".png", dir.str(std::string("src/depth/") + n + ".png"));
+    copyFile(redwood + "/color/" + n + ".jpg", dir.str(std::string("src/color/") + n + ".jpg"));
+  }
+  return dir.str("src");
+}
+
+template <class E>
+std::string expectThrow(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an exception";
+  return {};
+}
+
+TEST(ImportBadInput, TruncatedDepthPngNamesTheFileAndWritesNothing) {
+  std::string redwood;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/depth/00000.png", redwood);
+  redwood = fs::path(redwood).parent_path().parent_path().string();
+  test::TempDir dir;
+  const std::string src = redwoodCopy(dir, redwood);
+  const std::string victim = src + "/depth/00002.png";
+  fs::resize_file(victim, fs::file_size(victim) / 2);
+  const ImportPlan plan = planImport(src);  // the plan reads only the first frame
+  const std::string msg = expectThrow<BadInputError>([&] { importRecording(plan, dir.str("out")); });
+  EXPECT_NE(msg.find("00002.png"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(dir.str("out")));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".out.partial"), std::string::npos) << "staging left behind";
+}
+
+TEST(ImportBadInput, MismatchedImageSizesWithinOneRecording) {
+  std::string redwood;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/depth/00000.png", redwood);
+  redwood = fs::path(redwood).parent_path().parent_path().string();
+  test::TempDir dir;
+  const std::string src = redwoodCopy(dir, redwood);
+  cv::Mat d = cv::imread(src + "/depth/00001.png", cv::IMREAD_UNCHANGED);
+  cv::imwrite(src + "/depth/00001.png", d(cv::Rect(0, 0, 320, 240)).clone());
+  const ImportPlan plan = planImport(src);
+  const std::string msg = expectThrow<BadInputError>([&] { importRecording(plan, dir.str("out")); });
+  EXPECT_NE(msg.find("00001.png"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mismatched image sizes"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(dir.str("out")));
+}
+
+TEST(ImportBadInput, TumTimestampsOutOfOrderNameTheLine) {
+  test::TempDir dir;
+  writeText(dir.str("depth.txt"), "1.000 depth/0.png\n0.900 depth/1.png\n");
+  writeText(dir.str("rgb.txt"), "1.000 rgb/0.png\n");
+  const std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str()); });
+  EXPECT_NE(msg.find("depth.txt:2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("back in time"), std::string::npos) << msg;
+}
+
+TEST(ImportBadInput, FolderWithNoRecognisableFormat) {
+  test::TempDir dir;
+  writeText(dir.str("notes.txt"), "hello\n");
+  const std::string msg = expectThrow<UnsupportedFormatError>([&] { planImport(dir.str()); });
+  EXPECT_NE(msg.find("no recognisable recording"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(dir.str()), std::string::npos) << msg;
+}
+
+TEST(ImportBadInput, MissingListedFileIsNamed) {
+  test::TempDir dir;
+  writeText(dir.str("depth.txt"), "1.000 depth/0.png\n");
+  writeText(dir.str("rgb.txt"), "1.000 rgb/0.png\n");
+  const std::string msg = expectThrow<FileNotFoundError>([&] { planImport(dir.str()); });
+  EXPECT_NE(msg.find("depth/0.png"), std::string::npos) << msg;
+}
+
+// pcl_testdata/milk_cartoon_all_small_clorox.pcd (binary_compressed), cut short and with a
+// header that lies about its point count.
+TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
+  std::string pcd;
+  TOF_REQUIRE_SHARED_DATA("pcl_testdata/milk_cartoon_all_small_clorox.pcd", pcd);
+  test::TempDir dir;
+  const std::string cut = dir.str("cut/cloud.pcd");
+  copyFile(pcd, cut);
+  fs::resize_file(cut, fs::file_size(cut) - 5000);
+  std::string msg = expectThrow<BadInputError>([&] { planImport(cut); });
+  EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cloud.pcd"), std::string::npos) << msg;
+
+  std::string bytes = test::fileBytes(pcd);
+  const size_t at = bytes.find("POINTS 307200");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 13, "POINTS 407200");
+  const std::string liar = dir.str("liar/cloud.pcd");
+  fs::create_directories(fs::path(liar).parent_path());
+  std::ofstream(liar, std::ios::binary) << bytes;
+  msg = expectThrow<BadInputError>([&] { planImport(liar); });
+  EXPECT_NE(msg.find("POINTS 407200"), std::string::npos) << msg;
+}
+
+TEST(ImportBadInput, UnwritableTargetFailsBeforeAnyWork) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/calibration.json", folder);
+  const ImportPlan plan = planImport(fs::path(folder).parent_path().string());
+  test::TempDir dir;
+  writeText(dir.str("blocker"), "a file where the output's parent folder should be\n");
+  EXPECT_THROW(importRecording(plan, dir.str("blocker/out")), WriteError);
+  EXPECT_EQ(test::listFiles(dir.path()).size(), 1u);
+}
+
+TEST(ImportBadInput, CancelLeavesNothingBehind) {
+  std::string redwood;
+  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/rgbd.match", redwood);
+  const ImportPlan plan = planImport(fs::path(redwood).parent_path().string());
+  test::TempDir dir;
+  CancelToken cancel;
+  JobControl job{[&](long done, long, const std::string&) {
+                   if (done == 2) cancel.cancel();
+                 },
+                 &cancel};
+  EXPECT_THROW(importRecording(plan, dir.str("out"), false, job), CancelledError);
+  EXPECT_TRUE(test::listFiles(dir.path()).empty());
+}
+
+}  // namespace
+}  // namespace tof
