@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
+for sub in synth import info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -21,6 +21,21 @@ check "info names the rig" '"$CLI" info "$T/a" | grep -q "176x144"'
 check "render a depth picture" '"$CLI" render "$T/a" -f 2 --stream depth -o "$T/d.png" > /dev/null && test -s "$T/d.png"'
 
 check "demo project, then info on it" '"$CLI" demo -q -d "$T/demo" > /dev/null && "$CLI" info "$T/demo" | grep -q "\[calibration\]"'
+# import: an image-sequence folder made from a synthetic recording (float TIFF depth in metres).
+mkdir -p "$T/seq"
+cp -r "$T/a/depth" "$T/a/colour0" "$T/seq/"
+check "import --dry-run writes nothing" '"$CLI" import "$T/seq" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 --dry-run > "$T/plan.txt" && grep -q "frames:      3" "$T/plan.txt" && [ ! -e "$T/imported" ]'
+check "import writes a recording info can read" '"$CLI" import "$T/seq" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 -o "$T/imported" -q > /dev/null && "$CLI" info "$T/imported" | grep -q "frames     3"'
+mkdir -p "$T/empty"; echo hi > "$T/empty/readme.txt"
+"$CLI" import "$T/empty" -o "$T/nothing" 2> "$T/err.txt"; rc=$?
+check "import of an unrecognisable folder: exit 1, names it" '[ $rc -eq 1 ] && grep -q "no recognisable recording" "$T/err.txt" && grep -q "$T/empty" "$T/err.txt" && [ ! -e "$T/nothing" ]'
+"$CLI" import "$T/seq" --format kinect9 2> "$T/err.txt"; rc=$?
+check "import with an unknown format lists the known ones" '[ $rc -eq 1 ] && grep -q "known: auto, tum" "$T/err.txt"'
+DATA="$(dirname "$0")/../../../shared/data"
+if [ -d "$DATA/azure_kinect_pyk4a" ]; then  # the real Azure Kinect frame, when the data is here
+  check "import azure-kinect (shared data)" '"$CLI" import "$DATA/azure_kinect_pyk4a" --dry-run | grep -q "fx 504.61  fy 504.73  cx 332.78  cy 348.83"'
+fi
+
 "$CLI" > /dev/null 2>&1; rc=$?
 check "no subcommand: usage error, exit 2" '[ $rc -eq 2 ]'
 
