@@ -18,6 +18,7 @@ add_library(tof_core STATIC
   labels/label_edit.cpp
   project/project.cpp
   importers/import_plan.cpp
+  exporters/cloud_export.cpp
   importers/detail/file_layout.cpp
   importers/detail/intrinsics_files.cpp
   importers/detail/pcd_frames.cpp

@@ -17,6 +17,7 @@ add_executable(tof_core_tests
   core/io/npy_test.cpp
   core/io/indexed_png_test.cpp
   core/importers/import_test.cpp
+  core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp
   core/labels/label_edit_test.cpp
   core/imaging/colour_map_test.cpp

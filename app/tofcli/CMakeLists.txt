@@ -5,6 +5,7 @@ add_executable(tofcli
   synth_command.cpp
   recording_commands.cpp
   import_command.cpp
+  export_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

@@ -40,6 +40,7 @@ class ThreadLimit {
 void registerSynth(CLI::App& app);
 void registerRecordingCommands(CLI::App& app);
 void registerImport(CLI::App& app);
+void registerExport(CLI::App& app);
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerDepthCheck(CLI::App& app);

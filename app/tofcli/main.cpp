@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tofcli::registerSynth(app);
   tofcli::registerRecordingCommands(app);
   tofcli::registerImport(app);
+  tofcli::registerExport(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
   tofcli::registerDepthCheck(app);

@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth import info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
+for sub in synth import export info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -31,6 +31,13 @@ mkdir -p "$T/empty"; echo hi > "$T/empty/readme.txt"
 check "import of an unrecognisable folder: exit 1, names it" '[ $rc -eq 1 ] && grep -q "no recognisable recording" "$T/err.txt" && grep -q "$T/empty" "$T/err.txt" && [ ! -e "$T/nothing" ]'
 "$CLI" import "$T/seq" --format kinect9 2> "$T/err.txt"; rc=$?
 check "import with an unknown format lists the known ones" '[ $rc -eq 1 ] && grep -q "known: auto, tum" "$T/err.txt"'
+check "export a frame as PLY with ground-truth labels" '"$CLI" export "$T/a" -f 1 --cloud "$T/f1.ply" | grep -q "ground-truth labels" && head -c 400 "$T/f1.ply" | grep -q "property ushort label"'
+mkdir -p "$T/pcd"
+check "export an organized PCD, import it back: 176x144" '"$CLI" export "$T/a" -f 1 --cloud "$T/pcd/f1.pcd" > /dev/null && "$CLI" import "$T/pcd" --dry-run | grep -q "depth:       176x144"'
+check "export a frame's images" '"$CLI" export "$T/a" -f 2 --images "$T/img" > /dev/null && test -s "$T/img/000002_depth_mm.png" && test -s "$T/img/000002_labels.png"'
+check "export frames as a new recording" '"$CLI" export "$T/a" --recording "$T/sub" --frames 0,2 -q > /dev/null && "$CLI" info "$T/sub" | grep -q "frames     2"'
+"$CLI" export "$T/a" --cloud "$T/f.xyz" 2> "$T/err.txt"; rc=$?
+check "export to an unknown cloud format: exit 1, says so" '[ $rc -eq 1 ] && grep -q ".ply or .pcd" "$T/err.txt" && [ ! -e "$T/f.xyz" ]'
 DATA="$(dirname "$0")/../../../shared/data"
 if [ -d "$DATA/azure_kinect_pyk4a" ]; then  # the real Azure Kinect frame, when the data is here
   check "import azure-kinect (shared data)" '"$CLI" import "$DATA/azure_kinect_pyk4a" --dry-run | grep -q "fx 504.61  fy 504.73  cx 332.78  cy 348.83"'
