@@ -10,6 +10,7 @@ add_library(tof_core STATIC
   io/image_io.cpp
   io/frame.cpp
   io/recording.cpp
+  io/frame_cache.cpp
   io/npy.cpp
   io/digest.cpp
   io/indexed_png.cpp

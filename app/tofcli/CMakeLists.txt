@@ -12,6 +12,7 @@ add_executable(tofcli
   forest_bench_command.cpp
   forest_commands.cpp
   bench_command.cpp
+  recording_bench.cpp
   experiment_command.cpp
 )
 target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs opencv_ml nlohmann_json::nlohmann_json)

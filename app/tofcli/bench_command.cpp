@@ -11,6 +11,7 @@
 #include <random>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/recording_bench.h"
 #include "core/error/errors.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
@@ -227,17 +228,23 @@ void benchTrain(int frames) {
 void registerBench(CLI::App& app) {
   struct Options {
     std::string section = "all";
-    int repeats = 5, threads = 2, trainFrames = 224;
+    int repeats = 5, threads = 2, trainFrames = 224, recordingFrames = 20000;
+    double memoryMiB = 2048;
+    std::string recordingFolder;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the per-pixel pipeline beside PCL on synthetic frames");
   cmd->footer("Sections: geometry (normals, curvature, invariants, FPFH vs PCL), predict (one frame), retrain\n"
-              "(interactive: labelled pixels to a new model), train (the seed's set), all. Medians of --repeats.");
-  cmd->add_option("section", o->section, "geometry, predict, retrain, train or all")
-      ->check(CLI::IsMember({"geometry", "predict", "retrain", "train", "all"}))
+              "(interactive: labelled pixels to a new model), train (the seed's set), recording (open and browse a\n"
+              "long generated recording through the frame cache; not part of all), all. Medians of --repeats.");
+  cmd->add_option("section", o->section, "geometry, predict, retrain, train, recording or all")
+      ->check(CLI::IsMember({"geometry", "predict", "retrain", "train", "recording", "all"}))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Repeats per figure")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--train-frames", o->trainFrames, "Object-view frames for the train section")->check(CLI::Range(2, 5000))->capture_default_str();
+  cmd->add_option("--recording-frames", o->recordingFrames, "Frames of the generated recording")->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--memory-mib", o->memoryMiB, "Resident memory limit for the recording section (the frame cache gets what is left)")->check(CLI::Range(16.0, 1e6))->capture_default_str();
+  cmd->add_option("--recording-folder", o->recordingFolder, "Generate the recording here and keep it (default: a temporary folder)");
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
@@ -247,6 +254,8 @@ void registerBench(CLI::App& app) {
     if (all || o->section == "predict") benchPredict(o->repeats);
     if (all || o->section == "retrain") benchRetrain(o->repeats);
     if (all || o->section == "train") benchTrain(o->trainFrames);
+    if (o->section == "recording")
+      benchRecording(o->recordingFrames, static_cast<std::size_t>(o->memoryMiB * 1048576.0), o->recordingFolder);
   });
 }
 

@@ -775,11 +775,10 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   std::optional<double> fileScale;
   if (fitted) {
     plan.info.rig.tof = *fitted;
-    if (cw > 0) plan.info.rig.colour = {ColourCamera{CameraModel("colour", cw, ch, fitted->intrinsics()), {}}};
+    if (cw > 0) plan.info.rig.colour = {ColourCamera{CameraModel("colour", cw, ch, fitted->intrinsics()), Eigen::Isometry3d::Identity()}};
     plan.info.rig.name = plan.info.name;
-    if (opt.intrinsics || !opt.intrinsicsFile.empty()) {
-      planCameras(plan, opt, folder, w, h, cw, ch, fileScale);
-    }
+    if (opt.intrinsics || !opt.intrinsicsFile.empty()) planCameras(plan, opt, folder, w, h, cw, ch, fileScale);
+    plan.info.rig.validate(plan.source);
   } else {
     planCameras(plan, opt, folder, w, h, cw, ch, fileScale);
   }

@@ -1,5 +1,9 @@
 #include "core/task/allocator.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>  // defines __GLIBC__ where glibc is the C library
 
 #if defined(__GLIBC__)
@@ -16,6 +20,21 @@ void keepFreedFrameBuffers() {
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
   mallopt(M_TOP_PAD, 256 * 1024 * 1024);
 #endif
+}
+
+std::size_t residentBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long pages = 0, resident = 0;
+  const int n = std::fscanf(f, "%lu %lu", &pages, &resident);
+  std::fclose(f);
+  return n == 2 ? static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
+}
+
+std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline) {
+  const std::size_t floor = std::size_t(64) << 20;
+  const double usable = 0.85 * static_cast<double>(processLimit) - static_cast<double>(baseline);
+  return std::max(floor, usable > 0 ? static_cast<std::size_t>(usable) : std::size_t(0));
 }
 
 }  // namespace tof

@@ -1,5 +1,7 @@
 #pragma once
 // Process-wide memory tuning for programs that process frame after frame.
+#include <cstddef>
+
 namespace tof {
 
 /// Frame-sized buffers (tens of MB at 640x480) are allocated and freed for every frame. By
@@ -9,5 +11,14 @@ namespace tof {
 /// of address space (measured: preparing a 640x480 frame 195 -> 70 ms).
 /// Call once at the start of main(); it does nothing where glibc's mallopt is not available.
 void keepFreedFrameBuffers();
+
+/// The process's resident memory now, in bytes (Linux /proc/self/statm; 0 where unknown).
+std::size_t residentBytes();
+
+/// How much a frame cache may hold so that the whole process stays under `processLimit`
+/// bytes of resident memory: the limit less what the process holds already (`baseline`) and
+/// less 15 % for decoding buffers and the allocator's slack (measured: 118 MiB at a 1 GiB
+/// cache). At least 64 MiB.
+std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline);
 
 }  // namespace tof
