@@ -10,6 +10,8 @@ add_library(tof_widgets STATIC
   views/point_cloud_view.cpp
   browser/frame_browser.h
   browser/frame_browser.cpp
+  browser/timeline_strip.h
+  browser/timeline_strip.cpp
   calibration/calibration_panel.h
   calibration/calibration_panel.cpp
   preprocess/preprocess_panel.h

@@ -11,12 +11,14 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPointer>
 #include <QProgressBar>
 #include <QSaveFile>
+#include <QSettings>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -42,6 +44,7 @@
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
 #include "core/io/atomic_file.h"
+#include "core/io/frame_cache.h"
 #include "core/geometry/point_cloud.h"
 #include "core/labels/label_edit.h"
 #include "core/imaging/colour_map.h"
@@ -50,7 +53,9 @@
 #include "core/project/project.h"
 #include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
+#include "core/task/allocator.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/browser/timeline_strip.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/labelling/label_panel.h"
@@ -127,6 +132,9 @@ struct MainWindow::Training {
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  memoryLimitBytes_ = static_cast<std::size_t>(
+                          std::clamp(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB", 2048).toInt(), 256, 1 << 20))
+                      << 20;
   tasks_ = new widgets::TaskRunner(this);
   undo_ = new QUndoStack(this);
   labelWriter_ = new QThreadPool(this);
@@ -153,7 +161,7 @@ MainWindow::~MainWindow() {
   labelWriter_->waitForDone();  // every painted label reaches the disk before the window goes
 }
 
-int MainWindow::currentFrame() const { return browser_->currentFrame(); }
+int MainWindow::currentFrame() const { return shownFrame_; }
 int MainWindow::frameCount() const { return browser_->frameCount(); }
 
 void MainWindow::buildViews() {
@@ -262,6 +270,20 @@ void MainWindow::buildViews() {
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(frameLabel_);
 
+  timeline_ = new widgets::TimelineStrip(this);
+  timeline_->setObjectName("timeline");
+  auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+  timelineDock->setObjectName("timelineDock");
+  timelineDock->setWidget(timeline_);
+  timelineDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
+  connect(timeline_, &widgets::TimelineStrip::frameRequested, browser_, &widgets::FrameBrowser::setCurrentFrame);
+  connect(timeline_, &widgets::TimelineStrip::scrubbingChanged, this, [this](bool scrubbing) {
+    if (!scrubbing && pendingFrame_ >= 0) showFrame(browser_->currentFrame());
+  });
+  connect(browser_, &widgets::FrameBrowser::scrubbingChanged, this, [this](bool scrubbing) {
+    if (!scrubbing && pendingFrame_ >= 0) showFrame(browser_->currentFrame());
+  });
   connect(browser_, &widgets::FrameBrowser::currentFrameChanged, this, &MainWindow::showFrame);
   connect(imageView_, &widgets::FrameImageView::pixelHovered, this, &MainWindow::onHover);
   connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -396,6 +418,15 @@ void MainWindow::buildActions() {
   fit->setShortcut(QKeySequence(tr("F")));
   QAction* reset3d = view->addAction(tr("&Reset 3D View"), cloudView_, &widgets::PointCloudView::resetCamera);
   reset3d->setShortcut(QKeySequence(tr("Ctrl+R")));
+  view->addSeparator();
+  view->addAction(tr("Frame &Memory Limit..."), this, [this] {
+    bool ok = false;
+    const int mib = QInputDialog::getInt(this, tr("Frame memory limit"),
+                                         tr("Resident memory the workbench stays under while it keeps frames of the\n"
+                                            "recording in memory for fast browsing (MiB):"),
+                                         memoryLimitMiB(), 256, 1 << 20, 256, &ok);
+    if (ok) setMemoryLimitMiB(mib);
+  });
 
   QMenu* frame = menuBar()->addMenu(tr("F&rame"));
   QToolBar* nav = addToolBar(tr("Navigation"));
@@ -569,9 +600,25 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
   labelCache_.clear();
   clearPrediction();
   ++generation_;
-  recording_ = std::move(reader);
   frame_.reset();
+  shownFrame_ = pendingFrame_ = -1;
+  timeline_->setRecording(nullptr);  // nothing may read through the old reader from here on
+  browser_->setRecording(nullptr);
+  frameCache_.reset();
+  recording_ = std::move(reader);
+  frameCache_ = std::make_unique<FrameCache>(*recording_, frameCacheBudget(memoryLimitBytes_, residentBytes()));
+  QPointer<MainWindow> self(this);
+  const RecordingReader* shownReader = recording_.get();
+  frameCache_->setReadyCallback([self, shownReader](int index, bool) {
+    // On the loader's thread: show it on the GUI thread, if still wanted.
+    QMetaObject::invokeMethod(
+        self, [self, shownReader, index] {
+          if (self && self->recording_.get() == shownReader && self->pendingFrame_ == index) self->showFrame(index);
+        },
+        Qt::QueuedConnection);
+  });
   browser_->setRecording(recording_.get());
+  timeline_->setRecording(recording_.get());
   updateTitle();
   browser_->setCurrentFrame(0);
 }
@@ -1142,16 +1189,44 @@ void MainWindow::predictShownFrame() {
       [this](const QString& error) { statusBar()->showMessage(tr("Prediction failed: %1").arg(error), 8000); });
 }
 
+int MainWindow::memoryLimitMiB() const { return static_cast<int>(memoryLimitBytes_ >> 20); }
+
+void MainWindow::setMemoryLimitMiB(int mib) {
+  mib = std::clamp(mib, 256, 1 << 20);
+  memoryLimitBytes_ = static_cast<std::size_t>(mib) << 20;
+  QSettings("ToFWorkbench", "tofworkbench").setValue("frames/memoryLimitMiB", mib);
+  if (frameCache_) {
+    // What the process holds besides the cached frames is the baseline.
+    const std::size_t cached = frameCache_->stats().residentBytes, now = residentBytes();
+    frameCache_->setLimitBytes(frameCacheBudget(memoryLimitBytes_, now > cached ? now - cached : 0));
+  }
+  statusBar()->showMessage(tr("Frames kept in memory: up to %1 MiB in all").arg(mib), 5000);
+}
+
 void MainWindow::showFrame(int index) {
-  if (!recording_) return;
+  if (!recording_ || !frameCache_) return;
   onStrokeFinished();  // PageDown during a drag: the stroke so far stays with its own frame
+  std::shared_ptr<const Frame> next;
+  const bool scrubbing = browser_->isScrubbing() || timeline_->isScrubbing();
   try {
-    frame_ = std::make_unique<Frame>(recording_->readFrame(index));
+    // While scrubbing, never wait for the disk: show what is loaded, the rest when it arrives.
+    next = scrubbing ? frameCache_->tryGet(index) : frameCache_->get(index);
   } catch (const Error& e) {
     // The views keep the last good frame; the message names the broken file.
+    pendingFrame_ = -1;
     showError(tr("Cannot read frame"), fromStd(e.what()));
     return;
   }
+  if (!next) {
+    pendingFrame_ = index;
+    frameLabel_->setText(tr("Frame %1 / %2   loading...").arg(index).arg(recording_->frameCount()));
+    timeline_->setCurrentFrame(index);
+    return;
+  }
+  pendingFrame_ = -1;
+  frame_ = std::move(next);
+  shownFrame_ = index;
+  timeline_->setCurrentFrame(index);
   points_ = backProject(frame_->depth, recording_->rig().tof);
   registeredColour_.release();
   if (!frame_->colour.empty() && frame_->colour.size() == recording_->rig().colour.size()) {

@@ -25,11 +25,13 @@ namespace tof {
 class ClassTable;
 struct Project;
 class RecordingReader;
+class FrameCache;
 struct Frame;
 }  // namespace tof
 
 namespace tof::widgets {
 class FrameBrowser;
+class TimelineStrip;
 class FrameImageView;
 class PointCloudView;
 class TaskRunner;
@@ -122,6 +124,10 @@ class MainWindow : public QMainWindow {
   widgets::FrameImageView* imageView() const { return imageView_; }
   widgets::PointCloudView* cloudView() const { return cloudView_; }
   widgets::FrameBrowser* frameBrowser() const { return browser_; }
+  widgets::TimelineStrip* timeline() const { return timeline_; }
+  /// Resident memory the frame cache keeps the workbench under (default 2 GiB, remembered).
+  void setMemoryLimitMiB(int mib);
+  int memoryLimitMiB() const;
   QString lastError() const { return lastError_; }
 
  Q_SIGNALS:
@@ -156,6 +162,7 @@ class MainWindow : public QMainWindow {
   void updateTitle();
 
   widgets::FrameBrowser* browser_ = nullptr;
+  widgets::TimelineStrip* timeline_ = nullptr;
   widgets::FrameImageView* imageView_ = nullptr;
   widgets::PointCloudView* cloudView_ = nullptr;
   widgets::TaskRunner* tasks_ = nullptr;
@@ -185,7 +192,11 @@ class MainWindow : public QMainWindow {
 
   std::unique_ptr<Project> project_;
   std::unique_ptr<RecordingReader> recording_;
-  std::unique_ptr<Frame> frame_;
+  std::unique_ptr<FrameCache> frameCache_;  // after recording_: destroyed before the reader it reads
+  std::shared_ptr<const Frame> frame_;
+  int shownFrame_ = -1;    // the frame whose data is on screen (the browser may be ahead while scrubbing)
+  int pendingFrame_ = -1;  // asked for while scrubbing, loading in the background
+  std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
   cv::Mat points_;            // organized cloud of the current frame (ToF frame)
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps

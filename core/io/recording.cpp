@@ -147,6 +147,17 @@ const FrameIndexEntry& RecordingReader::indexEntry(int i) const {
   return index_[static_cast<size_t>(i)];
 }
 
+cv::Mat RecordingReader::readDepth(int i) const {
+  (void)indexEntry(i);
+  const int w = info_.rig.tof.width(), h = info_.rig.tof.height();
+  const std::string depthPath = path(folder_, "depth", i, depthExtension(info_.depthEncoding));
+  cv::Mat depth = info_.depthEncoding == DepthEncoding::Float32Tiff
+                      ? readImageChecked(depthPath, {w, h, CV_32FC1, "depth"})
+                      : millimetresToDepth(readImageChecked(depthPath, {w, h, CV_16UC1, "depth"}));
+  applyDepthCorrection(depth, info_.rig.tofDepthCorrection);  // the calibration's, if it has one
+  return depth;
+}
+
 Frame RecordingReader::readFrame(int i) const {
   const FrameIndexEntry& e = indexEntry(i);
   const CameraModel& tof = info_.rig.tof;
@@ -154,12 +165,7 @@ Frame RecordingReader::readFrame(int i) const {
   Frame f;
   f.tofTimestampNs = e.tofTimestampNs;
   f.colourTimestampNs = e.colourTimestampNs;
-  const std::string depthPath = path(folder_, "depth", i, depthExtension(info_.depthEncoding));
-  if (info_.depthEncoding == DepthEncoding::Float32Tiff)
-    f.depth = readImageChecked(depthPath, {w, h, CV_32FC1, "depth"});
-  else
-    f.depth = millimetresToDepth(readImageChecked(depthPath, {w, h, CV_16UC1, "depth"}));
-  applyDepthCorrection(f.depth, info_.rig.tofDepthCorrection);  // the calibration's, if it has one
+  f.depth = readDepth(i);
   if (info_.hasAmplitude)
     f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
   if (info_.hasConfidence)

@@ -54,6 +54,9 @@ class RecordingReader {
   /// Loads frame i from disk, checking every image's size and type. Safe to call from several
   /// threads at once.
   Frame readFrame(int i) const;
+  /// Only frame i's depth (metres, the calibration's depth correction applied): for thumbnails
+  /// and overviews that need nothing else.
+  cv::Mat readDepth(int i) const;
 
  private:
   std::string folder_;

@@ -26,6 +26,7 @@
 #include "app/workbench/main_window.h"
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/browser/timeline_strip.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "core/calib/calibration.h"
 #include "core/calib/depth_check.h"
@@ -77,6 +78,7 @@ class WorkbenchGuiTest : public QObject {
   void badPathLeavesTheCurrentRecordingOpen();
   void recordingChooserShowsTheCalibrationRecording();
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
+  void timelineShowsThumbnailsAndScrubs();
   void registrationCheckDrawsDepthEdgesAndBlends();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
@@ -245,6 +247,48 @@ void WorkbenchGuiTest::brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile() {
   QCOMPARE(window_->imageView()->image(), frame0);
   // Reopen the demo for whatever runs next.
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {
+  auto* timeline = window_->timeline();
+  QVERIFY(timeline->isVisible());
+  const int n = window_->frameCount();
+  QVERIFY(n > 5);
+  // Every slot the strip has room for gets its thumbnail, loaded in the background.
+  QTRY_VERIFY_WITH_TIMEOUT(timeline->loadedThumbnails() >= timeline->thumbnailFrames().size(), 10000);
+  QVERIFY(timeline->thumbnailFrames().size() >= 3);
+  QCOMPARE(timeline->thumbnailFrames().front(), 0);
+  QCOMPARE(timeline->thumbnailFrames().back(), n - 1);
+  const QImage strip = timeline->grab().toImage();
+  int coloured = 0;  // thumbnail pixels that are not the grey placeholder
+  for (int x = 0; x < strip.width(); x += 3)
+    for (int y = 4; y < strip.height() - 20; y += 3) coloured += strip.pixelColor(x, y) != QColor(60, 60, 60);
+  QVERIFY2(coloured > strip.width() * (strip.height() - 24) / 9 / 2, qPrintable(QString::number(coloured)));
+
+  // Press at three quarters, drag to the middle, release: the frame under the cursor is shown.
+  auto send = [&](QEvent::Type type, int x, Qt::MouseButtons buttons) {
+    const QPointF at(x, timeline->height() / 2.0);
+    QMouseEvent e(type, at, timeline->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
+    QApplication::sendEvent(timeline, &e);
+  };
+  auto frameAt = [&](int x) { return static_cast<int>(std::lround((x - 4.0) / (timeline->width() - 8.0) * (n - 1))); };
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  const int x0 = timeline->width() * 3 / 4, x1 = timeline->width() / 2;
+  send(QEvent::MouseButtonPress, x0, Qt::LeftButton);
+  QVERIFY(timeline->isScrubbing());
+  for (int x = x0; x >= x1; x -= 20) {
+    send(QEvent::MouseMove, x, Qt::LeftButton);
+    QTest::qWait(5);
+  }
+  send(QEvent::MouseButtonRelease, x1, Qt::NoButton);
+  QVERIFY(!timeline->isScrubbing());
+  QTRY_COMPARE(window_->currentFrame(), frameAt(x1));
+  QVERIFY(shown.count() >= 1);
+  QCOMPARE(window_->frameBrowser()->currentFrame(), frameAt(x1));
+  auto* details = window_->frameBrowser()->findChild<QLabel*>("frameDetails");
+  QVERIFY(details && details->text().contains("ms from ToF"));
+  QVERIFY(window_->saveScreenshot(screenshotPath("timeline.png")));
+  window_->frameBrowser()->setCurrentFrame(0);
 }
 
 void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {

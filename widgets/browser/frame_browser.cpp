@@ -54,22 +54,33 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent), model_(new FrameL
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setToolTip(tr("Scrub through the recording"));
   label_ = new QLabel(tr("No recording"), this);
+  details_ = new QLabel(this);
+  details_->setObjectName("frameDetails");
+  details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  details_->setWordWrap(true);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(label_);
   layout->addWidget(list_, 1);
   layout->addWidget(slider_);
+  layout->addWidget(details_);
   connect(slider_, &QSlider::valueChanged, this, &FrameBrowser::setCurrentFrame);
+  connect(slider_, &QSlider::sliderPressed, this, [this] { Q_EMIT scrubbingChanged(true); });
+  connect(slider_, &QSlider::sliderReleased, this, [this] { Q_EMIT scrubbingChanged(false); });
   connect(list_->selectionModel(), &QItemSelectionModel::currentChanged, this,
           [this](const QModelIndex& idx) { if (idx.isValid()) setCurrentFrame(idx.row()); });
 }
 
 FrameBrowser::~FrameBrowser() = default;
 
+bool FrameBrowser::isScrubbing() const { return slider_->isSliderDown(); }
+
 int FrameBrowser::frameCount() const { return model_->rowCount(); }
 
 void FrameBrowser::setRecording(const RecordingReader* reader) {
   current_ = -1;
+  reader_ = reader;
+  details_->clear();
   model_->setRecording(reader);
   const int n = frameCount();
   slider_->blockSignals(true);
@@ -94,6 +105,12 @@ void FrameBrowser::setCurrentFrame(int index) {
   list_->selectionModel()->setCurrentIndex(mi, QItemSelectionModel::ClearAndSelect);
   list_->selectionModel()->blockSignals(false);
   list_->scrollTo(mi);
+  // Each stream's time and how far the colour images are from the ToF exposure.
+  const auto& e = reader_->indexEntry(index);
+  QString text = tr("ToF %1 s").arg((e.tofTimestampNs - reader_->indexEntry(0).tofTimestampNs) * 1e-9, 0, 'f', 4);
+  for (size_t c = 0; c < e.colourTimestampNs.size(); ++c)
+    text += "\n" + tr("colour %1: %2 ms from ToF").arg(c).arg((e.colourTimestampNs[c] - e.tofTimestampNs) * 1e-6, 0, 'f', 2);
+  details_->setText(text);
   Q_EMIT currentFrameChanged(index);
 }
 

@@ -25,6 +25,8 @@ class FrameBrowser : public QWidget {
   /// The reader must outlive the browser's use of it (until the next setRecording).
   void setRecording(const RecordingReader* reader);
   int currentFrame() const { return current_; }
+  /// True while the slider is being dragged.
+  bool isScrubbing() const;
   int frameCount() const;
 
  public Q_SLOTS:
@@ -36,13 +38,16 @@ class FrameBrowser : public QWidget {
 
  Q_SIGNALS:
   void currentFrameChanged(int index);
+  void scrubbingChanged(bool scrubbing);
 
  private:
   FrameListModel* model_;
   QListView* list_;
   QSlider* slider_;
   QLabel* label_;
+  QLabel* details_;  // the current frame's stream timestamps
   int current_ = -1;
+  const RecordingReader* reader_ = nullptr;
 };
 
 }  // namespace tof::widgets

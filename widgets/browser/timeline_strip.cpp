@@ -1,0 +1,179 @@
+#include "widgets/browser/timeline_strip.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPointer>
+#include <QSet>
+#include <QThreadPool>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error/errors.h"
+#include "core/imaging/colour_map.h"
+#include "core/io/recording.h"
+#include "widgets/common/image_convert.h"
+
+namespace tof::widgets {
+namespace {
+constexpr int kAxisHeight = 18;  // the time labels under the thumbnails
+constexpr int kMargin = 4;
+}  // namespace
+
+TimelineStrip::TimelineStrip(QWidget* parent)
+    : QWidget(parent), pool_(std::make_unique<QThreadPool>()), generation_(std::make_shared<int>(0)) {
+  pool_->setMaxThreadCount(1);  // thumbnails never compete with the frame loader for both cores
+  setMinimumHeight(64);
+  setMouseTracking(false);
+  setToolTip(tr("Timeline: click or drag to move through the recording"));
+  setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+TimelineStrip::~TimelineStrip() {
+  pool_->clear();
+  pool_->waitForDone();
+}
+
+void TimelineStrip::setRecording(const RecordingReader* reader) {
+  pool_->clear();
+  pool_->waitForDone();  // no job may read through the old reader after this
+  ++*generation_;
+  reader_ = reader;
+  frames_ = reader ? reader->frameCount() : 0;
+  current_ = -1;
+  thumbs_.clear();
+  pending_.clear();
+  requestThumbnails();
+  update();
+}
+
+void TimelineStrip::setCurrentFrame(int index) {
+  if (index == current_) return;
+  current_ = index;
+  update();
+}
+
+int TimelineStrip::slotCount() const {
+  if (!reader_ || frames_ == 0) return 0;
+  const CameraModel& c = reader_->rig().tof;
+  const int h = std::max(8, height() - kAxisHeight - 2 * kMargin);
+  const int w = std::max(8, static_cast<int>(std::lround(h * static_cast<double>(c.width()) / c.height())));
+  return std::clamp((width() - 2 * kMargin) / (w + 2), 1, frames_);
+}
+
+QRect TimelineStrip::thumbRect(int slot) const {
+  const int n = slotCount();
+  const double w = (width() - 2.0 * kMargin) / n;
+  return QRect(static_cast<int>(kMargin + slot * w) + 1, kMargin, static_cast<int>(w) - 2, height() - kAxisHeight - 2 * kMargin);
+}
+
+QVector<int> TimelineStrip::thumbnailFrames() const {
+  QVector<int> out;
+  const int n = slotCount();
+  for (int s = 0; s < n; ++s) out.push_back(n == 1 ? 0 : static_cast<int>(std::lround(s * (frames_ - 1.0) / (n - 1))));
+  return out;
+}
+
+int TimelineStrip::frameAt(int x) const {
+  if (frames_ <= 1) return 0;
+  const double t = (x - kMargin) / std::max(1.0, width() - 2.0 * kMargin);
+  return std::clamp(static_cast<int>(std::lround(t * (frames_ - 1))), 0, frames_ - 1);
+}
+
+int TimelineStrip::xOf(int frame) const {
+  if (frames_ <= 1) return kMargin;
+  return kMargin + static_cast<int>(std::lround(frame * (width() - 2.0 * kMargin) / (frames_ - 1)));
+}
+
+void TimelineStrip::requestThumbnails() {
+  if (!reader_) return;
+  const RecordingReader* reader = reader_;
+  const int generation = *generation_;
+  const QSize size = thumbRect(0).size();
+  if (size.width() < 4 || size.height() < 4) return;
+  for (int f : thumbnailFrames()) {
+    if (thumbs_.contains(f) || pending_.contains(f)) continue;
+    pending_.insert(f);
+    QPointer<TimelineStrip> self(this);
+    pool_->start([self, reader, f, size, generation, gen = generation_] {
+      QImage img;
+      try {
+        const cv::Mat depth = reader->readDepth(f);
+        cv::Mat small;
+        cv::resize(renderDepth(depth, percentileWindow(depth)), small, cv::Size(size.width(), size.height()), 0, 0,
+                   cv::INTER_AREA);
+        img = toQImage(small);
+      } catch (const std::exception&) {
+        img = QImage(size, QImage::Format_RGB32);
+        img.fill(QColor(120, 30, 30));  // a frame that cannot be read shows red
+      }
+      QMetaObject::invokeMethod(
+          self, [self, f, img, generation, gen] {
+            if (!self || *gen != generation) return;
+            self->pending_.remove(f);
+            self->thumbs_.insert(f, img);
+            self->update();
+          },
+          Qt::QueuedConnection);
+    });
+  }
+}
+
+void TimelineStrip::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().window());
+  if (!reader_ || frames_ == 0) {
+    p.drawText(rect(), Qt::AlignCenter, tr("No recording"));
+    return;
+  }
+  const QVector<int> frames = thumbnailFrames();
+  for (int s = 0; s < frames.size(); ++s) {
+    const QRect r = thumbRect(s);
+    const auto it = thumbs_.constFind(frames[s]);
+    if (it != thumbs_.constEnd())
+      p.drawImage(r, *it);
+    else
+      p.fillRect(r, QColor(60, 60, 60));
+  }
+  // Time axis: the first frame's time is 0.
+  const double t0 = reader_->indexEntry(0).tofTimestampNs * 1e-9;
+  const double span = reader_->indexEntry(frames_ - 1).tofTimestampNs * 1e-9 - t0;
+  p.setPen(palette().text().color());
+  const int y = height() - kAxisHeight + 13;
+  const int labels = std::max(2, width() / 120);
+  for (int k = 0; k < labels; ++k) {
+    const int f = static_cast<int>(std::lround(k * (frames_ - 1.0) / (labels - 1)));
+    const double t = reader_->indexEntry(f).tofTimestampNs * 1e-9 - t0;
+    const QString text = span >= 600 ? QString("%1:%2").arg(static_cast<int>(t) / 60).arg(static_cast<int>(t) % 60, 2, 10, QChar('0'))
+                                     : QString::number(t, 'f', span < 10 ? 2 : 1) + " s";
+    const int x = std::clamp(xOf(f) - 20, 0, width() - 50);
+    p.drawText(x, y, text);
+  }
+  if (current_ >= 0) {
+    const int x = xOf(current_);
+    p.setPen(QPen(QColor(255, 200, 0), 2));
+    p.drawLine(x, 0, x, height() - kAxisHeight);
+  }
+}
+
+void TimelineStrip::mousePressEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton || frames_ == 0) return;
+  scrubbing_ = true;
+  Q_EMIT scrubbingChanged(true);
+  Q_EMIT frameRequested(frameAt(e->pos().x()));
+}
+
+void TimelineStrip::mouseMoveEvent(QMouseEvent* e) {
+  if (scrubbing_) Q_EMIT frameRequested(frameAt(e->pos().x()));
+}
+
+void TimelineStrip::mouseReleaseEvent(QMouseEvent* e) {
+  if (!scrubbing_) return;
+  scrubbing_ = false;
+  Q_EMIT scrubbingChanged(false);
+  Q_EMIT frameRequested(frameAt(e->pos().x()));
+}
+
+void TimelineStrip::resizeEvent(QResizeEvent*) { requestThumbnails(); }
+
+}  // namespace tof::widgets
