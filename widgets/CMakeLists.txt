@@ -12,6 +12,8 @@ add_library(tof_widgets STATIC
   browser/frame_browser.cpp
   browser/timeline_strip.h
   browser/timeline_strip.cpp
+  importing/import_dialog.h
+  importing/import_dialog.cpp
   calibration/calibration_panel.h
   calibration/calibration_panel.cpp
   preprocess/preprocess_panel.h

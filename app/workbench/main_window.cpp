@@ -57,6 +57,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/calibration/calibration_panel.h"
+#include "widgets/importing/import_dialog.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -379,6 +380,9 @@ void MainWindow::buildActions() {
   QAction* open = file->addAction(tr("&Open Project or Recording..."), this, &MainWindow::openDialog);
   open->setShortcut(QKeySequence::Open);
   QAction* demo = file->addAction(tr("Open &Demo Project"), this, &MainWindow::openDemo);
+  QAction* importAction = file->addAction(tr("&Import Recording..."), this, [this] { openImport(); });
+  importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
+  importAction->setToolTip(tr("Import a recording from a sensor's or dataset's files (TUM, image folders, Azure Kinect, PCD, NYU, SUN, Washington)"));
   demo->setShortcut(QKeySequence(tr("Ctrl+D")));
   file->addSeparator();
   QAction* exportModelAction = file->addAction(tr("&Export Model..."), this, [this] {
@@ -566,6 +570,44 @@ bool MainWindow::openPath(const QString& path) {
   recordingAction_->setVisible(project_ && project_->recordings.size() > 1);
   statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
   return true;
+}
+
+void MainWindow::openImport(const QString& source) {
+  const QString target = project_ ? fromStd((std::filesystem::path(project_->folder) / "recordings").string()) : QString();
+  auto* dialog = new widgets::ImportDialog(target, project_ != nullptr, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &widgets::ImportDialog::importFinished, this, [this, dialog](bool ok) {
+    if (ok) addImportedRecording(dialog->importedFolder(), dialog->addToProject());
+  });
+  if (!source.isEmpty()) dialog->setSource(source);
+  dialog->open();
+}
+
+bool MainWindow::addImportedRecording(const QString& folder, bool toProject) {
+  namespace fs = std::filesystem;
+  if (!toProject || !project_) return openPath(folder);
+  try {
+    auto reader = openRecordingChecked(folder.toStdString());
+    Project updated = *project_;
+    ProjectRecording r;
+    std::string id = fs::path(folder.toStdString()).filename().string();
+    for (int k = 2; updated.findRecording(id); ++k) id = fs::path(folder.toStdString()).filename().string() + "-" + std::to_string(k);
+    r.id = id;
+    const fs::path rel = fs::path(folder.toStdString()).lexically_relative(fs::absolute(project_->folder));
+    r.path = !rel.empty() && *rel.begin() != ".." ? rel.string() : folder.toStdString();
+    updated.recordings.push_back(r);
+    saveProject(updated);  // atomic: the project on disk has it, or stays as it was
+    *project_ = std::move(updated);
+  } catch (const Error& e) {
+    showError(tr("Cannot add the imported recording"), fromStd(e.what()));
+    return false;
+  }
+  recordingBox_->blockSignals(true);
+  recordingBox_->clear();
+  for (const auto& rec : project_->recordings) recordingBox_->addItem(fromStd(rec.id));
+  recordingBox_->blockSignals(false);
+  recordingAction_->setVisible(project_->recordings.size() > 1);
+  return selectRecording(static_cast<int>(project_->recordings.size()) - 1);
 }
 
 std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::string& folder) {

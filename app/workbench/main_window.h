@@ -77,6 +77,10 @@ class MainWindow : public QMainWindow {
   void openDemo();
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
+  /// File > Import Recording: the import dialog, inspecting `source` if one is given.
+  void openImport(const QString& source = {});
+  /// After an import: adds the recording to the open project (and shows it) or opens it alone.
+  bool addImportedRecording(const QString& folder, bool toProject);
   widgets::CalibrationPanel* calibrationPanel() const { return calibration_; }
   /// Shows the preprocessing steps (amplitude, median, jump edges) and their result.
   void openPreprocessing();

@@ -85,7 +85,7 @@ cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& c) {
 const std::vector<ImportFormatInfo>& importFormats() {
   static const std::vector<ImportFormatInfo> formats = {
       {"tum", "TUM RGB-D sequence: rgb.txt and depth.txt, depth PNG in 1/5000 m, pairs by nearest timestamp"},
-      {"images", "image-sequence folders: 16-bit depth PNG/TIFF (mm unless --depth-scale), optional amplitude/IR, "
+      {"images", "image-sequence folders: 16-bit depth PNG/TIFF (mm unless a depth scale is given), optional amplitude/IR, "
                  "colour PNG/JPEG and label images, matched by name pattern or index (Redwood rgbd.match too)"},
       {"azure-kinect", "Azure Kinect frames (depth_*.png, ir_*.png, color_*.jpg) with the device's calibration.json"},
       {"pcd", "organized PCD clouds (XYZ, XYZRGB(A), XYZI) through PCL: depth image and intrinsics from the cloud"},
@@ -385,7 +385,7 @@ void pairFrames(ImportPlan& plan, const Layout& l, bool byIndex, double fps) {
   }
   if (!named && !plan.frames.empty())
     plan.notes.push_back("the file names hold no timestamps: frames are " + std::to_string(1000.0 / fps).substr(0, 5) +
-                         " ms apart (--fps)");
+                         " ms apart (set the frame rate to change it)");
 }
 
 Layout findLayout(const std::string& folder, const std::string& format, const ImportOptions& opt) {
@@ -434,7 +434,7 @@ bool planFromMatchFile(ImportPlan& plan, const std::string& folder, double fps) 
     f.tofTimestampNs = f.colourTimestampNs = secondsToNs(static_cast<double>(plan.frames.size()) / fps);
     plan.frames.push_back(std::move(f));
   }
-  plan.notes.push_back("frames paired by rgbd.match; " + std::to_string(1000.0 / fps).substr(0, 5) + " ms apart (--fps)");
+  plan.notes.push_back("frames paired by rgbd.match; " + std::to_string(1000.0 / fps).substr(0, 5) + " ms apart (set the frame rate to change it)");
   return true;
 }
 
@@ -516,8 +516,8 @@ CameraModel defaultCamera(int w, int h, ImportPlan& plan) {
   // PrimeSense / Kinect v1 defaults at 640x480 (Open3D's camera_primesense.json), scaled.
   const double s = w / 640.0;
   plan.intrinsicsSource = "assumed: PrimeSense defaults (fx = fy = 525 px at 640x480, centred); the source has "
-                          "no intrinsics (give --intrinsics)";
-  plan.notes.push_back("no intrinsics in the source: assuming PrimeSense defaults, give --intrinsics for your sensor");
+                          "no intrinsics (give the sensor's intrinsics)";
+  plan.notes.push_back("no intrinsics in the source: assuming PrimeSense defaults; give your sensor's intrinsics");
   return CameraModel("tof", w, h, {525.0 * s, 525.0 * s, (w - 1) / 2.0, (h - 1) / 2.0});
 }
 
@@ -566,7 +566,7 @@ void formatCameras(ImportPlan& plan, int w, int h, int cw, int ch, std::optional
   } else if (plan.format == "tum" && w == 640 && h == 480) {
     depth = CameraModel("tof", w, h, {525.0, 525.0, 319.5, 239.5});
     plan.intrinsicsSource = "TUM RGB-D default for registered depth (fx = fy = 525, cx = 319.5, cy = 239.5; "
-                            "give --intrinsics for the fr1/fr2/fr3 calibrations)";
+                            "give an intrinsics file for the fr1/fr2/fr3 calibrations)";
   }
 }
 
@@ -598,7 +598,7 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
   }
   if (opt.intrinsics) {
     depth = CameraModel("tof", w, h, *opt.intrinsics);
-    plan.intrinsicsSource = "given on the command line";
+    plan.intrinsicsSource = "given by the user";
   }
   if (!depth) depth = defaultCamera(w, h, plan);
   plan.info.rig.tof = CameraModel("tof", w, h, depth->intrinsics(), depth->distortion());
@@ -635,7 +635,7 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
 
 ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   if (!fs::exists(source)) throw FileNotFoundError(source, "nothing to import here: no such file or folder");
-  if (!(opt.framesPerSecond > 0)) throw InvalidArgumentError("--fps must be positive");
+  if (!(opt.framesPerSecond > 0)) throw InvalidArgumentError("the frame rate must be positive");
   if (!(opt.maxTimeGapS >= 0)) throw InvalidArgumentError("the maximum time gap must be 0 or more");
   if (opt.depthScale && !(*opt.depthScale > 0)) throw InvalidArgumentError("the depth scale must be positive");
   ImportPlan plan;
@@ -705,7 +705,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
     if (l.depth.files.empty())
       throw UnsupportedFormatError(source, "no recognisable recording here: no depth images (looked for depth/*.png, "
                                            "*_depth.png, depth_*.png, ...; formats: tum, images, azure-kinect, pcd, nyu, "
-                                           "sun, washington; set --depth to a file pattern such as \"*_d.png\")");
+                                           "sun, washington; give the depth files as a pattern such as \"*_d.png\")");
     if (plan.format == "nyu" && l.depth.pattern == "d-*.pgm" && !opt.matchByIndex)
       planNyuTimes(plan, l, opt);
     else
@@ -785,7 +785,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   if (fileScale && plan.depth.coding == DepthCoding::Linear) plan.depth.metresPerUnit = *fileScale;
   if (opt.depthScale) {
     if (plan.depth.coding != DepthCoding::Linear)
-      throw InvalidArgumentError("--depth-scale applies to linear depth images; the " + plan.format +
+      throw InvalidArgumentError("a depth scale applies to linear depth images; the " + plan.format +
                                  " format encodes depth its own way");
     plan.depth.metresPerUnit = *opt.depthScale;
   }

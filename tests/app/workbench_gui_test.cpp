@@ -27,6 +27,10 @@
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
+#include "widgets/importing/import_dialog.h"
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <opencv2/imgcodecs.hpp>
 #include "widgets/calibration/calibration_panel.h"
 #include "core/calib/calibration.h"
 #include "core/calib/depth_check.h"
@@ -85,6 +89,7 @@ class WorkbenchGuiTest : public QObject {
   void paintTwoClassesTrainAndUndo();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void classesAreAddedMergedDeletedAndUndone();
+  void importDialogPreviewsThenImportsIntoTheProject();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -623,6 +628,63 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   QVERIFY(projectNow().classes == original);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   window_->labelPanel()->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
+  // An image-sequence folder as RGB-D tools write it: depth/*.png in mm, color/*.png, made from
+  // three frames of the demo's table-top recording.
+  QTemporaryDir dir;
+  const std::string src = dir.filePath("sequence").toStdString();
+  {
+    const tof::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
+    QDir().mkpath(dir.filePath("sequence/depth"));
+    QDir().mkpath(dir.filePath("sequence/color"));
+    for (int i = 0; i < 3; ++i) {
+      const tof::Frame f = demo.readFrame(i);
+      cv::Mat mm;
+      f.depth.convertTo(mm, CV_16U, 1000.0);
+      mm.setTo(0, f.depth != f.depth);
+      char name[32];
+      std::snprintf(name, sizeof name, "%05d.png", i);
+      QVERIFY(cv::imwrite(src + "/depth/" + name, mm));
+      QVERIFY(cv::imwrite(src + "/color/" + name, f.colour[0]));
+    }
+  }
+  const size_t recordingsBefore = tof::loadProject(demoDir_.filePath("demo").toStdString()).recordings.size();
+  window_->openImport(QString::fromStdString(src));
+  auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
+  QVERIFY(dialog);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  QVERIFY2(dialog->planText().contains("frames:      3"), qPrintable(dialog->planText()));
+  QVERIFY2(dialog->planText().contains("assumed: PrimeSense"), qPrintable(dialog->planText()));
+  QVERIFY(!dialog->findChild<QLabel*>("importDepthPreview")->pixmap().isNull());
+  QVERIFY(!dialog->findChild<QLabel*>("importColourPreview")->pixmap().isNull());
+  // The user gives the SR4000-like intrinsics of the demo: the plan says so before writing.
+  auto* intrinsics = dialog->findChildren<QLineEdit*>().at(7);
+  intrinsics->setText("220,220,87.5,71.5");
+  QSignalSpy inspected(dialog, &tof::widgets::ImportDialog::inspected);
+  dialog->inspect();
+  QVERIFY(inspected.wait(10000));
+  QVERIFY2(dialog->planText().contains("fx 220.00") && dialog->planText().contains("given by the user"),
+           qPrintable(dialog->planText()));
+  QVERIFY(!QFileInfo::exists(dialog->target()));  // nothing written yet
+  QVERIFY(dialog->grab().save(screenshotPath("import_dialog.png")));
+  QSignalSpy finished(dialog, &tof::widgets::ImportDialog::importFinished);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("importButton"), Qt::LeftButton);
+  QVERIFY2(finished.count() > 0 || finished.wait(20000),
+           qPrintable(dialog->findChild<QPlainTextEdit*>("importReport")->toPlainText()));
+  QCOMPARE(finished.first().first().toBool(), true);
+  // Added to the project on disk and shown.
+  const tof::Project after = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  QCOMPARE(after.recordings.size(), recordingsBefore + 1);
+  QCOMPARE(window_->frameCount(), 3);
+  QCOMPARE(window_->imageView()->image().size(), QSize(176, 144));
+  QVERIFY(window_->saveScreenshot(screenshotPath("main_window_imported.png")));
+  // Leave the demo as it was for what runs next.
+  tof::Project restored = after;
+  restored.recordings.pop_back();
+  tof::saveProject(restored);
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
