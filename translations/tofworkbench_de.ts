@@ -292,6 +292,14 @@
             <numerusform>%n Bilder</numerusform>
         </translation>
     </message>
+    <message>
+        <source>ToF %1 s</source>
+        <translation>ToF %1 s</translation>
+    </message>
+    <message>
+        <source>colour %1: %2 ms from ToF</source>
+        <translation>Farbe %1: %2 ms nach ToF</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::FrameImageView</name>
@@ -302,6 +310,223 @@
     <message>
         <source>No frame</source>
         <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::ImportDialog</name>
+    <message>
+        <source>Import Recording</source>
+        <translation>Aufnahme importieren</translation>
+    </message>
+    <message>
+        <source>Folder of a recording (TUM, image folders, Azure Kinect, NYU, SUN, ...) or a PCD file</source>
+        <translation>Ordner einer Aufnahme (TUM, Bildordner, Azure Kinect, NYU, SUN, ...) oder eine PCD-Datei</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>Ordner...</translation>
+    </message>
+    <message>
+        <source>PCD File...</source>
+        <translation>PCD-Datei...</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>How to read it (leave empty to detect)</source>
+        <translation>Wie sie gelesen wird (leer lassen zum Erkennen)</translation>
+    </message>
+    <message>
+        <source>Detect automatically</source>
+        <translation>Automatisch erkennen</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>detected</source>
+        <translation>erkannt</translation>
+    </message>
+    <message>
+        <source>Depth files</source>
+        <translation>Tiefendateien</translation>
+    </message>
+    <message>
+        <source>A file pattern; &apos;*&apos; marks the part that names the frame, e.g. depth/*.png or *_depth.png</source>
+        <translation>Ein Dateimuster; &apos;*&apos; steht für den Teil, der das Bild benennt, z. B. depth/*.png oder *_depth.png</translation>
+    </message>
+    <message>
+        <source>Colour files</source>
+        <translation>Farbdateien</translation>
+    </message>
+    <message>
+        <source>e.g. rgb/*.png or *_color.jpg</source>
+        <translation>z. B. rgb/*.png oder *_color.jpg</translation>
+    </message>
+    <message>
+        <source>Amplitude / IR files</source>
+        <translation>Amplituden-/IR-Dateien</translation>
+    </message>
+    <message>
+        <source>e.g. ir/*.png</source>
+        <translation>z. B. ir/*.png</translation>
+    </message>
+    <message>
+        <source>Label images</source>
+        <translation>Labelbilder</translation>
+    </message>
+    <message>
+        <source>Palette PNG or 8/16-bit class indices, e.g. labels/*.png</source>
+        <translation>Paletten-PNG oder 8/16-Bit-Klassenindizes, z. B. labels/*.png</translation>
+    </message>
+    <message>
+        <source>Class names</source>
+        <translation>Klassennamen</translation>
+    </message>
+    <message>
+        <source>JSON {&quot;255&quot;: &quot;apple&quot;} or lines &quot;255 apple&quot;; a name &apos;unlabelled&apos; maps to no label</source>
+        <translation>JSON {&quot;255&quot;: &quot;apple&quot;} oder Zeilen &quot;255 apple&quot;; der Name &apos;unlabelled&apos; bedeutet kein Label</translation>
+    </message>
+    <message>
+        <source>Intrinsics file</source>
+        <translation>Datei mit Intrinsik</translation>
+    </message>
+    <message>
+        <source>Open3D JSON, Azure Kinect calibration.json, PCL grabber XML, a 3x3 K matrix or a ToF Workbench calibration</source>
+        <translation>Open3D-JSON, Azure-Kinect-calibration.json, PCL-Grabber-XML, eine 3x3-K-Matrix oder eine ToF-Workbench-Kalibrierung</translation>
+    </message>
+    <message>
+        <source>fx, fy, cx, cy</source>
+        <translation>fx, fy, cx, cy</translation>
+    </message>
+    <message>
+        <source>The depth camera&apos;s intrinsics in pixels, overriding everything else</source>
+        <translation>Die Intrinsik der Tiefenkamera in Pixeln; hat Vorrang vor allem anderen</translation>
+    </message>
+    <message>
+        <source>format&apos;s own</source>
+        <translation>des Formats</translation>
+    </message>
+    <message>
+        <source>Metres per unit of a 16-bit depth image (0.001 for millimetres, 0.0002 for TUM)</source>
+        <translation>Meter pro Einheit eines 16-Bit-Tiefenbilds (0,001 für Millimeter, 0,0002 für TUM)</translation>
+    </message>
+    <message>
+        <source>Depth scale (m per unit)</source>
+        <translation>Tiefenskala (m pro Einheit)</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>TUM: the largest time between a depth and a colour image that still pairs them</source>
+        <translation>TUM: der größte Abstand zwischen Tiefen- und Farbbild, der sie noch paart</translation>
+    </message>
+    <message>
+        <source>Largest time gap</source>
+        <translation>Größter Zeitabstand</translation>
+    </message>
+    <message>
+        <source>Frame rate for the timestamps of sources that have none</source>
+        <translation>Bildrate für die Zeitstempel von Quellen ohne Zeitstempel</translation>
+    </message>
+    <message>
+        <source>Frames per second</source>
+        <translation>Bilder pro Sekunde</translation>
+    </message>
+    <message>
+        <source>Pair streams by position, not by name</source>
+        <translation>Ströme nach Position paaren, nicht nach Namen</translation>
+    </message>
+    <message>
+        <source>Choose a source: what is found appears here before anything is written.</source>
+        <translation>Wählen Sie eine Quelle: Was gefunden wird, erscheint hier, bevor etwas geschrieben wird.</translation>
+    </message>
+    <message>
+        <source>...</source>
+        <translation>...</translation>
+    </message>
+    <message>
+        <source>Write to</source>
+        <translation>Schreiben nach</translation>
+    </message>
+    <message>
+        <source>Add to the open project</source>
+        <translation>Zum geöffneten Projekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Inspect</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <source>Recording folder to import</source>
+        <translation>Zu importierender Aufnahmeordner</translation>
+    </message>
+    <message>
+        <source>Organized PCD cloud</source>
+        <translation>Organisierte PCD-Punktwolke</translation>
+    </message>
+    <message>
+        <source>PCD clouds (*.pcd)</source>
+        <translation>PCD-Punktwolken (*.pcd)</translation>
+    </message>
+    <message>
+        <source>New recording folder</source>
+        <translation>Neuer Aufnahmeordner</translation>
+    </message>
+    <message>
+        <source>fx, fy, cx, cy: give four numbers separated by commas, e.g. 525,525,319.5,239.5</source>
+        <translation>fx, fy, cx, cy: vier Zahlen mit Kommas getrennt angeben, z. B. 525,525,319.5,239.5</translation>
+    </message>
+    <message>
+        <source>Looking at %1 ...</source>
+        <translation>Sehe %1 an ...</translation>
+    </message>
+    <message>
+        <source>Inspecting</source>
+        <translation>Prüfe</translation>
+    </message>
+    <message>
+        <source>first frame: %1 % of the depth pixels valid</source>
+        <translation>erstes Bild: %1 % der Tiefenpixel gültig</translation>
+    </message>
+    <message>
+        <source>Cannot import this:
+%1</source>
+        <translation>Das lässt sich nicht importieren:
+%1</translation>
+    </message>
+    <message>
+        <source>
+Choose where to write the recording.</source>
+        <translation>
+Wählen Sie, wohin die Aufnahme geschrieben wird.</translation>
+    </message>
+    <message>
+        <source>
+%1 exists already: choose a new folder.</source>
+        <translation>
+%1 gibt es schon: Wählen Sie einen neuen Ordner.</translation>
+    </message>
+    <message>
+        <source>Importing</source>
+        <translation>Importiere</translation>
+    </message>
+    <message>
+        <source>
+The import stopped, nothing was written:
+%1</source>
+        <translation>
+Der Import wurde abgebrochen, nichts wurde geschrieben:
+%1</translation>
     </message>
 </context>
 <context>
@@ -595,6 +820,17 @@
     <message>
         <source>Cancelled; nothing was changed.</source>
         <translation>Abgebrochen; nichts wurde verändert.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::TimelineStrip</name>
+    <message>
+        <source>Timeline: click or drag to move through the recording</source>
+        <translation>Zeitleiste: Klicken oder ziehen, um sich durch die Aufnahme zu bewegen</translation>
+    </message>
+    <message>
+        <source>No recording</source>
+        <translation>Keine Aufnahme</translation>
     </message>
 </context>
 <context>
@@ -1140,6 +1376,48 @@
     <message>
         <source>Forest prediction</source>
         <translation>Vorhersage des Waldes</translation>
+    </message>
+    <message>
+        <source>Timeline</source>
+        <translation>Zeitleiste</translation>
+    </message>
+    <message>
+        <source>&amp;Import Recording...</source>
+        <translation>Aufnahme &amp;importieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect, PCD, NYU, SUN, Washington)</source>
+        <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure Kinect, PCD, NYU, SUN, Washington)</translation>
+    </message>
+    <message>
+        <source>Frame &amp;Memory Limit...</source>
+        <translation>&amp;Speichergrenze für Bilder...</translation>
+    </message>
+    <message>
+        <source>Frame memory limit</source>
+        <translation>Speichergrenze für Bilder</translation>
+    </message>
+    <message>
+        <source>Resident memory the workbench stays under while it keeps frames of the
+recording in memory for fast browsing (MiB):</source>
+        <translation>Arbeitsspeicher, unter dem die Workbench bleibt, während sie Bilder der
+Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
+    </message>
+    <message>
+        <source>Cannot add the imported recording</source>
+        <translation>Die importierte Aufnahme lässt sich nicht hinzufügen</translation>
+    </message>
+    <message>
+        <source>Frames kept in memory: up to %1 MiB in all</source>
+        <translation>Bilder im Speicher: insgesamt bis zu %1 MiB</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2   loading...</source>
+        <translation>Bild %1 / %2   wird geladen...</translation>
     </message>
 </context>
 </TS>
