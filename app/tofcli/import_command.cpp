@@ -11,10 +11,10 @@ namespace {
 
 struct ImportArgs {
   std::string source, out, format = "auto", intrinsicsFile, intrinsics, classFile, name;
-  std::string depth, amplitude, colour, labels;
+  std::string depth, amplitude, confidence, colour, labels;
   double maxGapMs = 20, depthScale = 0, fps = 30;
   int maxFrames = 0;
-  bool byIndex = false, dryRun = false, overwrite = false, quiet = false;
+  bool byIndex = false, radial = false, dryRun = false, overwrite = false, quiet = false;
 };
 
 tof::Intrinsics parseIntrinsics(const std::string& text) {
@@ -34,6 +34,8 @@ void run(const ImportArgs& a) {
   if (a.depthScale > 0) o.depthScale = a.depthScale;
   o.depthPattern = a.depth;
   o.amplitudePattern = a.amplitude;
+  o.confidencePattern = a.confidence;
+  o.radialDistance = a.radial;
   o.colourPattern = a.colour;
   o.labelPattern = a.labels;
   o.matchByIndex = a.byIndex;
@@ -72,6 +74,8 @@ void registerImport(CLI::App& app) {
   cmd->add_option("--depth-scale", a->depthScale, "metres per unit of 16-bit depth (default: the format's, mm for images)");
   cmd->add_option("--depth", a->depth, "image folders: depth file pattern, '*' marks the frame part (\"depth/*.png\")");
   cmd->add_option("--amplitude", a->amplitude, "amplitude / IR file pattern");
+  cmd->add_option("--confidence", a->confidence, "confidence file pattern (ToF cameras that write one)");
+  cmd->add_flag("--radial", a->radial, "depth images hold distance along each pixel's ray (SwissRanger, pmd), not z");
   cmd->add_option("--colour,--color", a->colour, "colour file pattern");
   cmd->add_option("--labels", a->labels, "label image pattern (palette PNG or 8/16-bit class indices)");
   cmd->add_option("--classes", a->classFile, "class names of label values: JSON {\"255\": \"apple\"} or lines \"255 apple\"");

@@ -147,6 +147,7 @@ std::string detectFormat(const std::string& source) {
 // One stream's candidate file patterns, most specific first.
 struct StreamPatterns {
   std::vector<std::string> depth, amplitude, colour, labels;
+  std::vector<std::string> confidence = {"confidence/*.png", "conf/*.png", "*_confidence.png", "*_conf.png", "confidence_*.png"};
 };
 
 StreamPatterns defaultPatterns(const std::string& format) {
@@ -167,7 +168,7 @@ StreamPatterns defaultPatterns(const std::string& format) {
 // not take "x_depth.png").
 std::vector<std::string> claimedPatterns(const StreamPatterns& p) {
   std::vector<std::string> all;
-  for (const auto* v : {&p.depth, &p.amplitude, &p.labels})
+  for (const auto* v : {&p.depth, &p.amplitude, &p.labels, &p.confidence})
     for (const auto& s : *v)
       if (s.find('*') != std::string::npos && s.front() == '*') all.push_back(s);
   all.push_back("*_loc.txt");
@@ -324,7 +325,7 @@ void planLabels(ImportPlan& plan, const ImportOptions& opt, const std::string& d
 // ------------------------------------------------------------------------ frame pairing
 
 struct Layout {
-  StreamFiles depth, amplitude, colour, labels;
+  StreamFiles depth, amplitude, confidence, colour, labels;
 };
 
 void pairFrames(ImportPlan& plan, const Layout& l, bool byIndex, double fps) {
@@ -334,8 +335,9 @@ void pairFrames(ImportPlan& plan, const Layout& l, bool byIndex, double fps) {
     for (const auto& k : sortedKeys(files)) v.push_back(files.at(k));
     return v;
   };
-  const auto amp = byOrder(l.amplitude.files), col = byOrder(l.colour.files), lab = byOrder(l.labels.files);
-  size_t missingColour = 0, missingAmp = 0, missingLabels = 0;
+  const auto amp = byOrder(l.amplitude.files), col = byOrder(l.colour.files), lab = byOrder(l.labels.files),
+             conf = byOrder(l.confidence.files);
+  size_t missingColour = 0, missingAmp = 0, missingLabels = 0, missingConf = 0;
   for (size_t i = 0; i < keys.size(); ++i) {
     ImportFrameSource f;
     f.key = keys[i];
@@ -351,6 +353,7 @@ void pairFrames(ImportPlan& plan, const Layout& l, bool byIndex, double fps) {
       return {};
     };
     f.amplitude = pick(l.amplitude, amp, missingAmp);
+    f.confidence = pick(l.confidence, conf, missingConf);
     f.colour = pick(l.colour, col, missingColour);
     f.labels = pick(l.labels, lab, missingLabels);
     plan.frames.push_back(std::move(f));
@@ -365,9 +368,10 @@ void pairFrames(ImportPlan& plan, const Layout& l, bool byIndex, double fps) {
   drop(missingColour, "colour", &ImportFrameSource::colour);
   drop(missingAmp, "amplitude", &ImportFrameSource::amplitude);
   drop(missingLabels, "label", &ImportFrameSource::labels);
+  drop(missingConf, "confidence", &ImportFrameSource::confidence);
   if (byIndex) {
     const size_t n = plan.frames.size();
-    for (const auto* s : {&amp, &col, &lab})
+    for (const auto* s : {&amp, &col, &lab, &conf})
       if (!s->empty() && s->size() != n)
         plan.notes.push_back("matched by index: " + std::to_string(s->size()) + " files against " + std::to_string(n) +
                              " depth images; the surplus is ignored");
@@ -394,19 +398,24 @@ Layout findLayout(const std::string& folder, const std::string& format, const Im
   if (!opt.amplitudePattern.empty()) p.amplitude = userPatterns(opt.amplitudePattern);
   if (!opt.colourPattern.empty()) p.colour = userPatterns(opt.colourPattern);
   if (!opt.labelPattern.empty()) p.labels = userPatterns(opt.labelPattern);
+  if (!opt.confidencePattern.empty()) p.confidence = userPatterns(opt.confidencePattern);
   const auto exclude = claimedPatterns(p);
   Layout l;
   l.depth = pickStream(folder, p.depth, {}, nullptr, false);
   if (l.depth.files.empty()) return l;
   l.amplitude = pickStream(folder, p.amplitude, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
+  l.confidence = pickStream(folder, p.confidence, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
   std::vector<std::string> notColour = exclude;
   if (!l.amplitude.pattern.empty()) notColour.push_back(l.amplitude.pattern);
+  if (!l.confidence.pattern.empty()) notColour.push_back(l.confidence.pattern);
   l.colour = pickStream(folder, p.colour, notColour, &l.depth.files, opt.matchByIndex);
   l.labels = pickStream(folder, p.labels, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
   if (!opt.amplitudePattern.empty() && l.amplitude.files.empty())
     throw BadInputError(folder, "no amplitude images match \"" + opt.amplitudePattern + "\"");
   if (!opt.colourPattern.empty() && l.colour.files.empty())
     throw BadInputError(folder, "no colour images match \"" + opt.colourPattern + "\"");
+  if (!opt.confidencePattern.empty() && l.confidence.files.empty())
+    throw BadInputError(folder, "no confidence images match \"" + opt.confidencePattern + "\"");
   if (!opt.labelPattern.empty() && l.labels.files.empty())
     throw BadInputError(folder, "no label images match \"" + opt.labelPattern + "\"");
   return l;
@@ -721,7 +730,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
 
   // ---- every file there?
   for (const auto& f : plan.frames)
-    for (const std::string* p : {&f.depth, &f.amplitude, &f.colour, &f.labels, &f.cloud})
+    for (const std::string* p : {&f.depth, &f.amplitude, &f.confidence, &f.colour, &f.labels, &f.cloud})
       if (!p->empty() && !fs::is_regular_file(*p)) throw FileNotFoundError(*p, "listed for frame " + f.key + " but missing");
 
   // ---- the first frame gives the sizes; streams and depth convention
@@ -762,6 +771,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
       ch = c.rows;
     }
     plan.info.hasAmplitude = !first.amplitude.empty();
+    plan.info.hasConfidence = !first.confidence.empty();
     if (plan.format == "nyu")
       plan.depth = {DepthCoding::NyuDisparity, 0};
     else if (plan.format == "sun")
@@ -789,6 +799,9 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
                                  " format encodes depth its own way");
     plan.depth.metresPerUnit = *opt.depthScale;
   }
+  plan.radialDistance = opt.radialDistance;
+  if (opt.radialDistance && plan.format == "pcd")
+    throw InvalidArgumentError("radial distance applies to depth images; a cloud's z is already depth");
   for (const auto& f : plan.frames)
     if (!f.labels.empty()) {
       planLabels(plan, opt, plan.format == "washington" ? objectName : std::string());
@@ -837,14 +850,29 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
   } else {
     f.depth = decodeDepth(raw, plan.depth);
   }
-  if (plan.info.hasAmplitude) {
-    if (s.amplitude.empty()) throw BadInputError(s.depth, "has no amplitude image, the first frame had one");
-    cv::Mat a = readImageChecked(s.amplitude, {0, 0, -1, "amplitude"});
+  if (plan.radialDistance) {
+    // Distance along the ray to z: divide by the length of the ray through the pixel (z = 1).
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float& d = f.depth.at<float>(y, x);
+        if (std::isfinite(d)) d = static_cast<float>(d / tof.ray(Eigen::Vector2d(x, y)).norm());
+      }
+  }
+  auto grey16 = [&](const std::string& path, const char* what) {
+    cv::Mat a = readImageChecked(path, {0, 0, -1, what});
     if (a.type() == CV_8UC1) a.convertTo(a, CV_16U, 257.0);
     if (a.type() != CV_16UC1)
-      throw BadInputError(s.amplitude, "amplitude image is " + describeImageType(a.type()) + "; expected 8 or 16-bit grey");
-    checkGrid(a, s.amplitude, "amplitude image");
-    f.amplitude = a;
+      throw BadInputError(path, std::string(what) + " image is " + describeImageType(a.type()) + "; expected 8 or 16-bit grey");
+    checkGrid(a, path, what);
+    return a;
+  };
+  if (plan.info.hasAmplitude) {
+    if (s.amplitude.empty()) throw BadInputError(s.depth, "has no amplitude image, the first frame had one");
+    f.amplitude = grey16(s.amplitude, "amplitude");
+  }
+  if (plan.info.hasConfidence) {
+    if (s.confidence.empty()) throw BadInputError(s.depth, "has no confidence image, the first frame had one");
+    f.confidence = grey16(s.confidence, "confidence");
   }
   if (!plan.info.rig.colour.empty()) {
     const CameraModel& cam = plan.info.rig.colour[0].camera;
@@ -907,7 +935,9 @@ std::string describePlan(const ImportPlan& plan) {
   s << "intrinsics:  fx " << t.intrinsics().fx << "  fy " << t.intrinsics().fy << "  cx " << t.intrinsics().cx << "  cy "
     << t.intrinsics().cy << (t.distortion().isZero() ? "" : "  (with distortion)") << "\n";
   s << "             " << plan.intrinsicsSource << "\n";
-  s << "amplitude:   " << (plan.info.hasAmplitude ? "yes" : "none") << "\n";
+  if (plan.radialDistance) s << "             distances along each pixel's ray, converted to z\n";
+  s << "amplitude:   " << (plan.info.hasAmplitude ? "yes" : "none") << (plan.info.hasConfidence ? ", confidence: yes" : "")
+    << "\n";
   if (plan.info.rig.colour.empty()) {
     s << "colour:      none\n";
   } else {

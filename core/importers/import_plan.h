@@ -52,7 +52,10 @@ struct ImportOptions {
   std::optional<double> depthScale;
   /// Image folders: file patterns relative to the source folder; one '*' stands for the part
   /// of the name that identifies the frame ("depth/*.png", "*_depth.png"). Empty: detected.
-  std::string depthPattern, amplitudePattern, colourPattern, labelPattern;
+  std::string depthPattern, amplitudePattern, confidencePattern, colourPattern, labelPattern;
+  /// The depth images hold distances along each pixel's ray (what SwissRanger and pmd cameras
+  /// call "distance"), not z: converted to z = d / |ray| with the camera's intrinsics.
+  bool radialDistance = false;
   /// Pair streams by the name part '*' matched (default) or by position after sorting.
   bool matchByIndex = false;
   /// A file with intrinsics (Open3D camera JSON, Azure Kinect calibration.json, PCL grabber
@@ -71,7 +74,7 @@ struct ImportOptions {
 /// Where one frame's data comes from.
 struct ImportFrameSource {
   std::string key;  ///< what identifies the frame in the source (a name part, a timestamp)
-  std::string depth, amplitude, colour, labels, cloud;
+  std::string depth, amplitude, confidence, colour, labels, cloud;
   std::int64_t tofTimestampNs = 0, colourTimestampNs = 0;
 };
 
@@ -88,6 +91,7 @@ struct ImportPlan {
   std::map<int, std::uint16_t> labelClass;
   /// Colour is stored in another camera's frame (NYU raw): not on the depth grid.
   bool colourRegisteredToDepth = true;
+  bool radialDistance = false;  ///< see ImportOptions
 };
 
 /// Looks at `source` and builds the plan. Reads file lists, text indices, calibration files

@@ -660,7 +660,7 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   QVERIFY(!dialog->findChild<QLabel*>("importDepthPreview")->pixmap().isNull());
   QVERIFY(!dialog->findChild<QLabel*>("importColourPreview")->pixmap().isNull());
   // The user gives the SR4000-like intrinsics of the demo: the plan says so before writing.
-  auto* intrinsics = dialog->findChildren<QLineEdit*>().at(7);
+  auto* intrinsics = dialog->findChild<QLineEdit*>("importIntrinsics");
   intrinsics->setText("220,220,87.5,71.5");
   QSignalSpy inspected(dialog, &tof::widgets::ImportDialog::inspected);
   dialog->inspect();

@@ -81,10 +81,12 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
   depthPattern_ = pattern(tr("Depth files"), tr("A file pattern; '*' marks the part that names the frame, e.g. depth/*.png or *_depth.png"));
   colourPattern_ = pattern(tr("Colour files"), tr("e.g. rgb/*.png or *_color.jpg"));
   amplitudePattern_ = pattern(tr("Amplitude / IR files"), tr("e.g. ir/*.png"));
+  confidencePattern_ = pattern(tr("Confidence files"), tr("e.g. confidence/*.png, for ToF cameras that write one"));
   labelPattern_ = pattern(tr("Label images"), tr("Palette PNG or 8/16-bit class indices, e.g. labels/*.png"));
   classFile_ = pattern(tr("Class names"), tr("JSON {\"255\": \"apple\"} or lines \"255 apple\"; a name 'unlabelled' maps to no label"));
   intrinsicsFile_ = pattern(tr("Intrinsics file"), tr("Open3D JSON, Azure Kinect calibration.json, PCL grabber XML, a 3x3 K matrix or a ToF Workbench calibration"));
   intrinsics_ = pattern(tr("fx, fy, cx, cy"), tr("The depth camera's intrinsics in pixels, overriding everything else"));
+  intrinsics_->setObjectName("importIntrinsics");
   depthScale_ = new QDoubleSpinBox(options);
   depthScale_->setDecimals(7);
   depthScale_->setRange(0, 10);
@@ -105,6 +107,8 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
   form->addRow(tr("Frames per second"), fps_);
   byIndex_ = new QCheckBox(tr("Pair streams by position, not by name"), options);
   form->addRow(QString(), byIndex_);
+  radial_ = new QCheckBox(tr("Depth is distance along each pixel's ray (SwissRanger, pmd), not z"), options);
+  form->addRow(QString(), radial_);
   layout->addWidget(options);
 
   auto* found = new QHBoxLayout;
@@ -179,8 +183,10 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
     progress_->setValue(static_cast<int>(done));
   });
   // Any change of how to read the source invalidates what was inspected.
-  for (QLineEdit* e : {depthPattern_, colourPattern_, amplitudePattern_, labelPattern_, classFile_, intrinsicsFile_, intrinsics_})
+  for (QLineEdit* e : {depthPattern_, colourPattern_, amplitudePattern_, confidencePattern_, labelPattern_, classFile_,
+                       intrinsicsFile_, intrinsics_})
     connect(e, &QLineEdit::editingFinished, this, &ImportDialog::inspect);
+  for (QCheckBox* b : {byIndex_, radial_}) connect(b, &QCheckBox::toggled, this, &ImportDialog::inspect);
   connect(format_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ImportDialog::inspect);
   resize(900, 720);
 }
@@ -206,6 +212,8 @@ ImportOptions ImportDialog::options() const {
   o.depthPattern = depthPattern_->text().trimmed().toStdString();
   o.colourPattern = colourPattern_->text().trimmed().toStdString();
   o.amplitudePattern = amplitudePattern_->text().trimmed().toStdString();
+  o.confidencePattern = confidencePattern_->text().trimmed().toStdString();
+  o.radialDistance = radial_->isChecked();
   o.labelPattern = labelPattern_->text().trimmed().toStdString();
   o.classFile = classFile_->text().trimmed().toStdString();
   o.intrinsicsFile = intrinsicsFile_->text().trimmed().toStdString();
@@ -226,8 +234,9 @@ void ImportDialog::showError(const QString& message) {
 
 QString ImportDialog::currentKey() const {
   QStringList k = {source(), format_->currentData().toString(), QString::number(depthScale_->value(), 'g', 12),
-                   QString::number(maxGapMs_->value()), QString::number(fps_->value()), byIndex_->isChecked() ? "1" : "0"};
-  for (const QLineEdit* e : {depthPattern_, colourPattern_, amplitudePattern_, labelPattern_, classFile_, intrinsicsFile_, intrinsics_})
+                   QString::number(maxGapMs_->value()), QString::number(fps_->value()), byIndex_->isChecked() ? "1" : "0", radial_->isChecked() ? "1" : "0"};
+  for (const QLineEdit* e : {depthPattern_, colourPattern_, amplitudePattern_, confidencePattern_, labelPattern_, classFile_,
+                             intrinsicsFile_, intrinsics_})
     k << e->text().trimmed();
   return k.join('\x1f');
 }

@@ -58,9 +58,9 @@ class ImportDialog : public QDialog {
 
   QLineEdit* source_;
   QComboBox* format_;
-  QLineEdit *depthPattern_, *colourPattern_, *amplitudePattern_, *labelPattern_, *classFile_, *intrinsicsFile_, *intrinsics_;
+  QLineEdit *depthPattern_, *colourPattern_, *amplitudePattern_, *confidencePattern_, *labelPattern_, *classFile_, *intrinsicsFile_, *intrinsics_;
   QDoubleSpinBox *depthScale_, *maxGapMs_, *fps_;
-  QCheckBox* byIndex_;
+  QCheckBox *byIndex_, *radial_;
   QPlainTextEdit* report_;
   QLabel *depthPreview_, *colourPreview_;
   QLineEdit* target_;

@@ -70,7 +70,9 @@ std::map<std::string, std::string> matchFiles(const std::string& folder, const s
     std::string key, ignored;
     if (!globMatch(name, namePattern, key)) continue;
     bool excluded = false;
-    for (const auto& x : exclude) excluded = excluded || globMatch(name, fs::path(x).filename().string(), ignored);
+    for (const auto& x : exclude)  // another stream's pattern claims files of its own folder only
+      excluded = excluded || (fs::path(x).parent_path() == rel.parent_path() &&
+                              globMatch(name, fs::path(x).filename().string(), ignored));
     if (!excluded) out[key] = entry.path().string();
   }
   return out;

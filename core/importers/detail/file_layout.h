@@ -13,7 +13,7 @@ bool naturalLess(const std::string& a, const std::string& b);
 
 /// Files under `folder` matching `pattern` (relative, may contain one sub-folder level such as
 /// "depth/*.png"; one '*' matches any run of characters without '/'). Maps what '*' matched to
-/// the path. Files whose names match one of `exclude` patterns are skipped.
+/// the path. Files matching one of the `exclude` patterns (in the same folder) are skipped.
 std::map<std::string, std::string> matchFiles(const std::string& folder, const std::string& pattern,
                                               const std::vector<std::string>& exclude = {});
 

@@ -476,3 +476,45 @@ TEST(ImportBadInput, CancelLeavesNothingBehind) {
 
 }  // namespace
 }  // namespace tof
+
+namespace tof {
+namespace {
+
+// A SwissRanger-style export: distance along each ray (16-bit mm) of a wall at z = 1.5 m,
+// amplitude and confidence images. With --radial the import gives z back everywhere.
+TEST(Import, RadialDistanceImagesBecomeDepth) {
+  test::TempDir dir;
+  const CameraModel cam("tof", 176, 144, {220.0, 220.0, 87.5, 71.5});
+  cv::Mat dist(144, 176, CV_16UC1), amp(144, 176, CV_16UC1, cv::Scalar(3000)), conf(144, 176, CV_16UC1, cv::Scalar(7));
+  for (int v = 0; v < 144; ++v)
+    for (int u = 0; u < 176; ++u)
+      dist.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround(1500.0 * cam.ray(Eigen::Vector2d(u, v)).norm()));
+  fs::create_directories(dir.str("sr/distance"));
+  fs::create_directories(dir.str("sr/amplitude"));
+  fs::create_directories(dir.str("sr/confidence"));
+  for (int i = 0; i < 2; ++i) {
+    const std::string n = std::to_string(i) + ".png";
+    cv::imwrite(dir.str("sr/distance/" + n), dist);
+    cv::imwrite(dir.str("sr/amplitude/" + n), amp);
+    cv::imwrite(dir.str("sr/confidence/" + n), conf);
+  }
+  ImportOptions o;
+  o.depthPattern = "distance/*.png";
+  o.intrinsics = cam.intrinsics();
+  o.radialDistance = true;
+  const ImportPlan plan = planImport(dir.str("sr"), o);
+  EXPECT_TRUE(plan.info.hasAmplitude);
+  EXPECT_TRUE(plan.info.hasConfidence);
+  const Frame f = loadImportedFrame(plan, 1);
+  double worst = 0;
+  for (int v = 0; v < 144; ++v)
+    for (int u = 0; u < 176; ++u) worst = std::max(worst, std::abs(f.depth.at<float>(v, u) - 1.5));
+  EXPECT_LT(worst, 0.0006);  // the mm rounding of the distance
+  EXPECT_EQ(f.confidence.at<std::uint16_t>(10, 10), 7);
+  o.radialDistance = false;  // read as z, the corners are 10 cm too far
+  const Frame z = loadImportedFrame(planImport(dir.str("sr"), o), 0);
+  EXPECT_GT(z.depth.at<float>(0, 0), 1.58);
+}
+
+}  // namespace
+}  // namespace tof
