@@ -528,6 +528,18 @@ The import stopped, nothing was written:
 Der Import wurde abgebrochen, nichts wurde geschrieben:
 %1</translation>
     </message>
+    <message>
+        <source>Confidence files</source>
+        <translation>Konfidenzdateien</translation>
+    </message>
+    <message>
+        <source>e.g. confidence/*.png, for ToF cameras that write one</source>
+        <translation>z. B. confidence/*.png, für ToF-Kameras, die eine schreiben</translation>
+    </message>
+    <message>
+        <source>Depth is distance along each pixel&apos;s ray (SwissRanger, pmd), not z</source>
+        <translation>Tiefe ist die Entfernung entlang des Sehstrahls jedes Pixels (SwissRanger, pmd), nicht z</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::LabelPanel</name>
@@ -1418,6 +1430,26 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Frame %1 / %2   loading...</source>
         <translation>Bild %1 / %2   wird geladen...</translation>
+    </message>
+    <message>
+        <source>Export Frame &amp;Cloud...</source>
+        <translation>&amp;Punktwolke des Bildes exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Frame Cloud</source>
+        <translation>Punktwolke des Bildes exportieren</translation>
+    </message>
+    <message>
+        <source>Point clouds (*.ply *.pcd)</source>
+        <translation>Punktwolken (*.ply *.pcd)</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 points)</source>
+        <translation>%1 geschrieben (%2 Punkte)</translation>
+    </message>
+    <message>
+        <source>Export frame cloud</source>
+        <translation>Punktwolke exportieren</translation>
     </message>
 </context>
 </TS>

@@ -38,6 +38,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/exporters/cloud_export.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/model_card.h"
@@ -390,6 +391,11 @@ void MainWindow::buildActions() {
     if (!f.isEmpty()) exportModel(f);
   });
   exportModelAction->setToolTip(tr("Save the trained forest as a model file for tofcli predict, with a Markdown model card"));
+  file->addAction(tr("Export Frame &Cloud..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export Frame Cloud"), QString("frame%1.ply").arg(currentFrame()),
+                                                   tr("Point clouds (*.ply *.pcd)"));
+    if (!f.isEmpty()) exportFrameCloud(f);
+  });
   QAction* shot = file->addAction(tr("Save &Screenshot..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), "tofworkbench.png", tr("PNG images (*.png)"));
     if (!f.isEmpty() && !saveScreenshot(f)) showError(tr("Screenshot"), tr("Could not write %1").arg(f));
@@ -1199,6 +1205,33 @@ bool MainWindow::exportModel(const QString& path) {
     return true;
   } catch (const Error& e) {
     showError(tr("Export model"), fromStd(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportFrameCloud(const QString& path) {
+  if (!frame_) return false;
+  try {
+    CloudFields fields;
+    fields.points = points_;
+    fields.colour = registeredColour_;
+    const cv::Mat predicted = prediction();
+    if (!predicted.empty() && model_) {
+      fields.labels = predicted;
+      if (posterior_.size() == predicted.size()) {
+        fields.posterior = posterior_;
+        for (const auto& c : model_->classes.classes()) fields.classNames.push_back(c.name);
+      }
+    } else if (!labels_.empty() && cv::countNonZero(labels_) > 0) {
+      fields.labels = labels_;
+    } else {
+      fields.labels = frame_->groundTruth;
+    }
+    const long n = writeCloud(path.toStdString(), fields);
+    statusBar()->showMessage(tr("Wrote %1 (%2 points)").arg(path).arg(n), 8000);
+    return true;
+  } catch (const Error& e) {
+    showError(tr("Export frame cloud"), fromStd(e.what()));
     return false;
   }
 }

@@ -100,6 +100,10 @@ class MainWindow : public QMainWindow {
   /// Writes the last trained model (and a Markdown model card beside it, same name + .md).
   /// False, with a message, if there is no model or the file cannot be written.
   bool exportModel(const QString& path);
+  /// File > Export Frame Cloud: the shown frame's cloud as .ply or .pcd with the registered
+  /// colour, labels (the forest's prediction if one is shown, else painted, else ground truth)
+  /// and the posterior per class when there is a prediction.
+  bool exportFrameCloud(const QString& path);
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
   void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
   /// Class edits, each one undoable step; merging (or deleting, `into` 0) relabels the pixels of

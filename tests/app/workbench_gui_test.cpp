@@ -293,6 +293,16 @@ void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {
   auto* details = window_->frameBrowser()->findChild<QLabel*>("frameDetails");
   QVERIFY(details && details->text().contains("ms from ToF"));
   QVERIFY(window_->saveScreenshot(screenshotPath("timeline.png")));
+  // The shown frame's cloud, exported: an organized PCD of the ToF grid, a PLY of its valid points.
+  QTemporaryDir out;
+  QVERIFY(window_->exportFrameCloud(out.filePath("frame.pcd")));
+  QVERIFY(window_->exportFrameCloud(out.filePath("frame.ply")));
+  QFile pcd(out.filePath("frame.pcd"));
+  QVERIFY(pcd.open(QIODevice::ReadOnly));
+  const QByteArray head = pcd.read(400);
+  QVERIFY2(head.contains("WIDTH 176\nHEIGHT 144") && head.contains("FIELDS x y z rgb label"), head.constData());
+  QVERIFY(!window_->exportFrameCloud(out.filePath("frame.xyz")));  // refused, says why
+  QVERIFY(window_->lastError().contains(".ply or .pcd"));
   window_->frameBrowser()->setCurrentFrame(0);
 }
 
