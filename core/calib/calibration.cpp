@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -16,6 +19,7 @@
 #include "core/calib/detail/opencv_camera.h"
 #include "core/calib/rig_adjustment.h"
 #include "core/error/errors.h"
+#include "core/io/image_io.h"
 #include "core/io/atomic_file.h"
 #include "core/io/recording.h"
 
@@ -250,6 +254,76 @@ RigDetections detectBoards(const std::string& recordingFolder, const Checkerboar
   });
   job.checkCancelled();
   if (cancelled) throw CancelledError();
+  return out;
+}
+
+RigDetections detectBoardsInImages(const std::vector<std::vector<std::string>>& images, const CheckerboardSpec& spec,
+                                   const JobControl& job) {
+  spec.validate();
+  if (images.empty() || images[0].empty()) throw InvalidArgumentError("no images to calibrate from");
+  for (size_t c = 1; c < images.size(); ++c)
+    if (images[c].size() != images[0].size())
+      throw InvalidArgumentError("camera " + std::to_string(c + 1) + " has " + std::to_string(images[c].size()) +
+                                 " images, camera 1 has " + std::to_string(images[0].size()) +
+                                 ": give each camera the same views, in the same order");
+  const size_t cameras = images.size(), n = images[0].size();
+  RigDetections out;
+  out.cameras.assign(cameras, std::vector<BoardDetection>(n));
+  for (const auto& f : images[0]) out.viewNames.push_back(std::filesystem::path(f).filename().string());
+  std::vector<cv::Size> sizes(cameras);
+  std::atomic<long> done{0};
+  const long total = static_cast<long>(n * cameras);
+  std::mutex sizeMutex;
+  std::exception_ptr failure;
+  tbb::parallel_for(size_t(0), n * cameras, [&](size_t k) {
+    const size_t c = k / n, i = k % n;
+    if (job.cancel && job.cancel->isCancelled()) return;
+    try {
+      const cv::Mat img = readImageChecked(images[c][i], {0, 0, -1, "calibration"});
+      {
+        std::lock_guard<std::mutex> lock(sizeMutex);
+        if (sizes[c].empty()) sizes[c] = img.size();
+      }
+      out.cameras[c][i] = detectCheckerboard(img, spec);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(sizeMutex);
+      if (!failure) failure = std::current_exception();
+    }
+    job.report(++done, total, "finding the board in " + std::filesystem::path(images[c][i]).filename().string());
+  });
+  job.checkCancelled();
+  if (failure) std::rethrow_exception(failure);
+  // Every image of a camera must have that camera's size (the first one read sets it).
+  for (size_t c = 0; c < cameras; ++c) {
+    const cv::Size first = out.cameras[c][0].imageSize;
+    for (size_t i = 0; i < n; ++i)
+      if (out.cameras[c][i].imageSize != first)
+        throw BadInputError(images[c][i], "is " + std::to_string(out.cameras[c][i].imageSize.width) + "x" +
+                                              std::to_string(out.cameras[c][i].imageSize.height) + ", the camera's other images are " +
+                                              std::to_string(first.width) + "x" + std::to_string(first.height) +
+                                              ": one camera's images must all have one size");
+  }
+  // Nominal cameras: a 60-degree guess, centred; the calibration replaces it.
+  auto nameOf = [&](size_t c) {
+    std::string prefix = std::filesystem::path(images[c][0]).stem().string();
+    for (const auto& f : images[c]) {
+      const std::string stem = std::filesystem::path(f).stem().string();
+      size_t k = 0;
+      while (k < prefix.size() && k < stem.size() && prefix[k] == stem[k]) ++k;
+      prefix.resize(k);
+    }
+    while (!prefix.empty() && (std::isdigit(static_cast<unsigned char>(prefix.back())) || prefix.back() == '_' || prefix.back() == '-'))
+      prefix.pop_back();
+    return prefix.empty() ? "camera" + std::to_string(c + 1) : prefix;
+  };
+  auto nominal = [&](size_t c) {
+    const cv::Size sz = out.cameras[c][0].imageSize;
+    const double f = 0.5 * sz.width / std::tan(30.0 * M_PI / 180.0);
+    return CameraModel(nameOf(c), sz.width, sz.height, {f, f, (sz.width - 1) / 2.0, (sz.height - 1) / 2.0});
+  };
+  out.rig.name = "cameras from " + std::to_string(n) + " views";
+  out.rig.tof = nominal(0);
+  for (size_t c = 1; c < cameras; ++c) out.rig.colour.push_back(ColourCamera{nominal(c), Eigen::Isometry3d::Identity()});
   return out;
 }
 

@@ -101,6 +101,15 @@ struct RigDetections {
 /// Finds the board in every frame: in the ToF amplitude image and in each colour image.
 RigDetections detectBoards(const std::string& recordingFolder, const CheckerboardSpec& spec, const JobControl& job = {});
 
+/// Finds the board in image files, one list per camera, the views paired by position (camera
+/// 0 is the reference: its pose is the identity, the others get a pose from it): calibrating
+/// cameras from image folders, a stereo pair for instance. Cameras are named by their files'
+/// common prefix ("left", "right"). Throws InvalidArgumentError for empty or unequal lists,
+/// BadInputError naming the file for an unreadable image or one whose size differs from the
+/// camera's first image.
+RigDetections detectBoardsInImages(const std::vector<std::vector<std::string>>& imagesPerCamera,
+                                   const CheckerboardSpec& spec, const JobControl& job = {});
+
 /// Calibrates from detections, leaving out what `userExcluded[camera][view]` rejects: fast
 /// enough to run again each time the user rejects or restores a view.
 RigCalibration calibrateFromDetections(const RigDetections& detections, const CheckerboardSpec& spec,

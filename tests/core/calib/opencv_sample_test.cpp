@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/calib/calibration.h"
+#include "core/error/errors.h"
 #include "tests/support/test_support.h"
 
 namespace tof::calib {
@@ -83,6 +84,59 @@ TEST(OpenCVSampleChessboard, StereoCalibrationOfThePairsSucceeds) {
   EXPECT_NEAR(1000 * t.x(), -83.6, 3.0);
   EXPECT_NEAR(1000 * t.y(), 1.2, 3.0);
   EXPECT_LT(angle, 1.5);
+}
+
+// The same pairs as image lists, the way the workbench calibrates from image folders: left is
+// the reference camera, right gets its pose. With the sector-based detector (the default) the
+// corners are tighter than the classic detector's (RMS 0.25 against 0.40 px) and left02 is no
+// longer an outlier (0.25 px): its classic corners were the problem, not the view.
+TEST(OpenCVSampleChessboard, ImageListsCalibrateTheStereoPairAsARig) {
+  std::string dir;
+  TOF_REQUIRE_SHARED_DATA("opencv_stereo_chessboard_9x6/right01.jpg", dir);
+  dir = std::filesystem::path(dir).parent_path().string();
+  std::vector<std::vector<std::string>> images(2);
+  for (int v : kViews) {
+    char l[32], r[32];
+    std::snprintf(l, sizeof l, "left%02d.jpg", v);
+    std::snprintf(r, sizeof r, "right%02d.jpg", v);
+    images[0].push_back((std::filesystem::path(dir) / l).string());
+    images[1].push_back((std::filesystem::path(dir) / r).string());
+  }
+  const CheckerboardSpec spec{9, 6, 0.025};
+  const RigDetections d = detectBoardsInImages(images, spec);
+  EXPECT_EQ(d.rig.tof.name(), "left");
+  ASSERT_EQ(d.rig.colour.size(), 1u);
+  EXPECT_EQ(d.rig.colour[0].camera.name(), "right");
+  EXPECT_EQ(d.viewNames[1], "left02.jpg");
+  IntrinsicsOptions opt;
+  opt.fixAspectRatio = true;
+  const RigCalibration c = calibrateFromDetections(d, spec, opt);
+  std::printf("image lists, sector-based corners: left fx %.3f cx %.3f cy %.3f RMS %.3f px\n", c.tof.camera.intrinsics().fx,
+              c.tof.camera.intrinsics().cx, c.tof.camera.intrinsics().cy, c.tof.rmsError);
+  EXPECT_LT(c.tof.rmsError, 0.35);
+  // OpenCV's left_intrinsics.yml (classic corners): fx = fy = 535.92, cx 342.28, cy 235.57.
+  // Measured here with sector-based corners: 532.1, 341.9, 233.2: within 1 % in f, 3 px in c.
+  EXPECT_NEAR(c.tof.camera.intrinsics().fx, 535.9, 0.01 * 535.9);
+  EXPECT_NEAR(c.tof.camera.intrinsics().cx, 342.3, 3.0);
+  EXPECT_NEAR(c.tof.camera.intrinsics().cy, 235.6, 3.0);
+  const Eigen::Vector3d t = c.rig.colour[0].colourFromTof.translation();
+  EXPECT_NEAR(1000 * t.x(), -83.6, 3.0);
+
+  // Unequal lists and a wrongly sized image are refused with what to do and which file.
+  auto shorter = images;
+  shorter[1].pop_back();
+  EXPECT_THROW(detectBoardsInImages(shorter, spec), InvalidArgumentError);
+  test::TempDir tmp;
+  const cv::Mat small = cv::imread(images[0][3], cv::IMREAD_GRAYSCALE)(cv::Rect(0, 0, 320, 240)).clone();
+  cv::imwrite(tmp.str("left05.png"), small);
+  auto mixed = images;
+  mixed[0][3] = tmp.str("left05.png");
+  try {
+    detectBoardsInImages(mixed, spec);
+    FAIL() << "a 320x240 image among 640x480 ones";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("left05.png"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
