@@ -274,11 +274,11 @@ void MainWindow::buildViews() {
 
   timeline_ = new widgets::TimelineStrip(this);
   timeline_->setObjectName("timeline");
-  auto* timelineDock = new QDockWidget(tr("Timeline"), this);
-  timelineDock->setObjectName("timelineDock");
-  timelineDock->setWidget(timeline_);
-  timelineDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
-  addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
+  timelineDock_ = new QDockWidget(tr("Timeline"), this);
+  timelineDock_->setObjectName("timelineDock");
+  timelineDock_->setWidget(timeline_);
+  timelineDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
   connect(timeline_, &widgets::TimelineStrip::frameRequested, browser_, &widgets::FrameBrowser::setCurrentFrame);
   connect(timeline_, &widgets::TimelineStrip::scrubbingChanged, this, [this](bool scrubbing) {
     if (!scrubbing && pendingFrame_ >= 0) showFrame(browser_->currentFrame());
@@ -702,6 +702,7 @@ void MainWindow::openCalibration() {
     calibrationDock_->setObjectName("calibrationDock");
     calibrationDock_->setWidget(calibration_);
     addDockWidget(Qt::BottomDockWidgetArea, calibrationDock_);
+    splitDockWidget(timelineDock_, calibrationDock_, Qt::Vertical);  // the timeline stays a strip across the window
   }
   if (recording_) calibration_->setRecording(fromStd(recording_->folder()));
   calibrationDock_->show();

@@ -171,6 +171,7 @@ class MainWindow : public QMainWindow {
 
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
+  QDockWidget* timelineDock_ = nullptr;
   widgets::FrameImageView* imageView_ = nullptr;
   widgets::PointCloudView* cloudView_ = nullptr;
   widgets::TaskRunner* tasks_ = nullptr;

@@ -14,6 +14,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <opencv2/core.hpp>
@@ -85,6 +86,7 @@ class WorkbenchGuiTest : public QObject {
   void timelineShowsThumbnailsAndScrubs();
   void registrationCheckDrawsDepthEdgesAndBlends();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
+  void calibrationFromImageFilesOfAStereoPair();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void paintTwoClassesTrainAndUndo();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
@@ -379,6 +381,39 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY(QFile::exists(dir.filePath("tof_opencv.yml")));
   QVERIFY(QFile::exists(dir.filePath("right_camera_info.yaml")));
   QVERIFY(window_->selectRecording(0));
+}
+
+void WorkbenchGuiTest::calibrationFromImageFilesOfAStereoPair() {
+  // ../shared/data/opencv_stereo_chessboard_9x6: OpenCV's 13 left/right sample pairs, 9x6, 25 mm.
+  const QDir data(QStringLiteral(QT_TESTCASE_SOURCEDIR "/../../shared/data/opencv_stereo_chessboard_9x6"));
+  if (!data.exists("left01.jpg")) QSKIP("needs ../shared/data/opencv_stereo_chessboard_9x6 (absent here)");
+  QStringList files;
+  for (const QString& f : data.entryList({"left*.jpg", "right*.jpg"}, QDir::Files)) files << data.filePath(f);
+  const auto cameras = tof::widgets::CalibrationPanel::splitByCamera(files);
+  QCOMPARE(cameras.size(), size_t(2));
+  QCOMPARE(cameras[0].size(), 13);
+  QVERIFY(cameras[0][1].endsWith("left02.jpg") && cameras[1][1].endsWith("right02.jpg"));
+  window_->openCalibration();
+  auto* panel = window_->calibrationPanel();
+  panel->findChild<QSpinBox*>("boardColumns")->setValue(9);
+  panel->findChild<QSpinBox*>("boardRows")->setValue(6);
+  panel->findChild<QDoubleSpinBox*>("squareSize")->setValue(25);
+  panel->setImages(cameras[0], cameras[1]);
+  QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
+  panel->run();
+  QVERIFY2(done.wait(240000), "calibration did not finish");
+  QVERIFY2(done.takeFirst().at(0).toBool(), "calibration failed");
+  // Within 1 % of OpenCV's own left_intrinsics.yml (fx 535.9); the pair's baseline 83.6 mm.
+  const double fx = panel->parameterTable()->item(0, 1)->text().toDouble();
+  QVERIFY2(std::abs(fx - 535.9) < 0.01 * 535.9, qPrintable(QString::number(fx)));
+  const double tx = panel->result()->rig.colour[0].colourFromTof.translation().x();
+  QVERIFY2(std::abs(1000 * tx + 83.6) < 3.0, qPrintable(QString::number(1000 * tx)));
+  panel->showCamera(1);
+  QCOMPARE(panel->viewImage()->image().size(), QSize(640, 480));
+  QTest::qWait(200);
+  QVERIFY(window_->saveScreenshot(screenshotPath("calibration_images.png")));
+  panel->setRecording(QString());
+  panel->showCamera(0);
 }
 
 void WorkbenchGuiTest::preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove() {

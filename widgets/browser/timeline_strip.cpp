@@ -18,6 +18,7 @@ namespace tof::widgets {
 namespace {
 constexpr int kAxisHeight = 18;  // the time labels under the thumbnails
 constexpr int kMargin = 4;
+constexpr int kMaxThumbHeight = 90;  // a tall dock does not make one giant thumbnail
 }  // namespace
 
 TimelineStrip::TimelineStrip(QWidget* parent)
@@ -56,7 +57,7 @@ void TimelineStrip::setCurrentFrame(int index) {
 int TimelineStrip::slotCount() const {
   if (!reader_ || frames_ == 0) return 0;
   const CameraModel& c = reader_->rig().tof;
-  const int h = std::max(8, height() - kAxisHeight - 2 * kMargin);
+  const int h = std::clamp(height() - kAxisHeight - 2 * kMargin, 8, kMaxThumbHeight);
   const int w = std::max(8, static_cast<int>(std::lround(h * static_cast<double>(c.width()) / c.height())));
   return std::clamp((width() - 2 * kMargin) / (w + 2), 1, frames_);
 }
@@ -64,7 +65,8 @@ int TimelineStrip::slotCount() const {
 QRect TimelineStrip::thumbRect(int slot) const {
   const int n = slotCount();
   const double w = (width() - 2.0 * kMargin) / n;
-  return QRect(static_cast<int>(kMargin + slot * w) + 1, kMargin, static_cast<int>(w) - 2, height() - kAxisHeight - 2 * kMargin);
+  return QRect(static_cast<int>(kMargin + slot * w) + 1, kMargin, static_cast<int>(w) - 2,
+               std::min(kMaxThumbHeight, height() - kAxisHeight - 2 * kMargin));
 }
 
 QVector<int> TimelineStrip::thumbnailFrames() const {
@@ -139,7 +141,7 @@ void TimelineStrip::paintEvent(QPaintEvent*) {
   const double t0 = reader_->indexEntry(0).tofTimestampNs * 1e-9;
   const double span = reader_->indexEntry(frames_ - 1).tofTimestampNs * 1e-9 - t0;
   p.setPen(palette().text().color());
-  const int y = height() - kAxisHeight + 13;
+  const int y = thumbRect(0).bottom() + 15;
   const int labels = std::max(2, width() / 120);
   for (int k = 0; k < labels; ++k) {
     const int f = static_cast<int>(std::lround(k * (frames_ - 1.0) / (labels - 1)));
@@ -152,7 +154,7 @@ void TimelineStrip::paintEvent(QPaintEvent*) {
   if (current_ >= 0) {
     const int x = xOf(current_);
     p.setPen(QPen(QColor(255, 200, 0), 2));
-    p.drawLine(x, 0, x, height() - kAxisHeight);
+    p.drawLine(x, 0, x, thumbRect(0).bottom() + 2);
   }
 }
 

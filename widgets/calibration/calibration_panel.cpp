@@ -5,9 +5,11 @@
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
+#include <QCollator>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -22,12 +24,16 @@
 #include <QTableWidget>
 #include <QValueAxis>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "core/calib/calibration.h"
 #include "core/calib/depth_check.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
+#include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_runner.h"
@@ -50,7 +56,9 @@ const CameraModel& finalCamera(const calib::RigCalibration& r, int camera) {
 CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(new TaskRunner(this)) {
   auto* settings = new QGroupBox(tr("Board and model"), this);
   cols_ = new QSpinBox(settings);
+  cols_->setObjectName("boardColumns");
   rows_ = new QSpinBox(settings);
+  rows_->setObjectName("boardRows");
   cols_->setRange(2, 40);
   rows_->setRange(2, 40);
   cols_->setValue(9);
@@ -58,6 +66,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   cols_->setToolTip(tr("Inner corners along a row of the board"));
   rows_->setToolTip(tr("Inner corners along a column of the board"));
   square_ = new QDoubleSpinBox(settings);
+  square_->setObjectName("squareSize");
   square_->setRange(1, 500);
   square_->setValue(40);
   square_->setSuffix(tr(" mm"));
@@ -81,6 +90,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   form->addRow(fixPrincipal_);
   form->addRow(fixAspect_);
   runButton_ = new QPushButton(tr("Find Boards and Calibrate"), this);
+  imagesButton_ = new QPushButton(tr("Calibrate from Images..."), this);
+  imagesButton_->setToolTip(tr("Calibrate one camera, or a stereo pair, from image files (select both cameras' files, "
+                               "e.g. left*.jpg and right*.jpg, to calibrate the pair)"));
   saveButton_ = new QPushButton(tr("Save Rig..."), this);
   saveButton_->setEnabled(false);
   depthButton_ = new QPushButton(tr("Check ToF Depth"), this);
@@ -127,6 +139,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   auto* left = new QVBoxLayout;
   left->addWidget(settings);
   left->addWidget(runButton_);
+  left->addWidget(imagesButton_);
   left->addWidget(depthButton_);
   left->addWidget(saveButton_);
   left->addWidget(exportButton_);
@@ -148,6 +161,14 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   layout->addLayout(right, 3);
 
   connect(runButton_, &QPushButton::clicked, this, &CalibrationPanel::run);
+  connect(imagesButton_, &QPushButton::clicked, this, [this] {
+    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Checkerboard images"), QString(),
+                                                            tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm)"));
+    if (files.isEmpty()) return;
+    const auto cameras = splitByCamera(files);
+    setImages(cameras[0], cameras.size() > 1 ? cameras[1] : QStringList());
+    run();
+  });
   connect(cancelButton_, &QPushButton::clicked, tasks_, &TaskRunner::cancel);
   connect(depthButton_, &QPushButton::clicked, this, &CalibrationPanel::checkDepth);
   connect(exportButton_, &QPushButton::clicked, this, [this] {
@@ -170,6 +191,7 @@ CalibrationPanel::~CalibrationPanel() = default;
 
 void CalibrationPanel::setRecording(const QString& folder) {
   recording_ = folder;
+  images_.clear();
   reader_.reset();
   detections_.reset();
   result_.reset();
@@ -178,20 +200,61 @@ void CalibrationPanel::setRecording(const QString& folder) {
   saveButton_->setEnabled(false);
 }
 
+void CalibrationPanel::setImages(const QStringList& camera1, const QStringList& camera2) {
+  recording_.clear();
+  reader_.reset();
+  images_.clear();
+  for (const QStringList* list : {&camera1, &camera2}) {
+    if (list->isEmpty()) continue;
+    std::vector<std::string> files;
+    for (const QString& f : *list) files.push_back(f.toStdString());
+    images_.push_back(std::move(files));
+  }
+  detections_.reset();
+  result_.reset();
+  rejected_.clear();
+  status_->setText(camera2.isEmpty() ? tr("%n image(s) of one camera", nullptr, static_cast<int>(camera1.size()))
+                                     : tr("%n view(s) of a stereo pair", nullptr, static_cast<int>(camera1.size())));
+  saveButton_->setEnabled(false);
+}
+
+std::vector<QStringList> CalibrationPanel::splitByCamera(const QStringList& files) {
+  // The name without its trailing digits names the camera: left01 -> left.
+  std::map<QString, QStringList> groups;
+  for (const QString& f : files) {
+    QString stem = QFileInfo(f).completeBaseName();
+    while (!stem.isEmpty() && (stem.back().isDigit() || stem.back() == '_' || stem.back() == '-')) stem.chop(1);
+    groups[stem].push_back(f);
+  }
+  QCollator natural;
+  natural.setNumericMode(true);
+  auto sorted = [&](QStringList l) {
+    std::sort(l.begin(), l.end(), [&](const QString& a, const QString& b) { return natural.compare(a, b) < 0; });
+    return l;
+  };
+  if (groups.size() == 2 && groups.begin()->second.size() == std::next(groups.begin())->second.size())
+    return {sorted(groups.begin()->second), sorted(std::next(groups.begin())->second)};
+  return {sorted(files)};
+}
+
 int CalibrationPanel::shownCamera() const { return std::max(0, camera_->currentIndex()); }
 void CalibrationPanel::showCamera(int camera) { camera_->setCurrentIndex(camera); }
 
 void CalibrationPanel::run() {
-  if (recording_.isEmpty()) {
-    Q_EMIT calibrated(false, tr("No checkerboard recording chosen."));
+  if (recording_.isEmpty() && images_.empty()) {
+    Q_EMIT calibrated(false, tr("No checkerboard recording or images chosen."));
     return;
   }
   const calib::CheckerboardSpec spec{cols_->value(), rows_->value(), square_->value() / 1000.0};
   const std::string folder = recording_.toStdString();
+  const auto images = images_;
   auto detections = std::make_shared<calib::RigDetections>();
   runButton_->setEnabled(false);
   tasks_->run(
-      tr("Finding the board"), [detections, folder, spec](const JobControl& job) { *detections = calib::detectBoards(folder, spec, job); },
+      tr("Finding the board"),
+      [detections, folder, images, spec](const JobControl& job) {
+        *detections = images.empty() ? calib::detectBoards(folder, spec, job) : calib::detectBoardsInImages(images, spec, job);
+      },
       [this, detections] {
         detections_ = detections;
         rejected_.assign(detections_->cameras.size(), std::vector<bool>(detections_->viewNames.size(), false));
@@ -230,7 +293,7 @@ void CalibrationPanel::calibrate() {
         runButton_->setEnabled(true);
         saveButton_->setEnabled(true);
         exportButton_->setEnabled(true);
-        depthButton_->setEnabled(!result_->rig.colour.empty());
+        depthButton_->setEnabled(!result_->rig.colour.empty() && images_.empty());  // images carry no ToF depth
         depthCheck_.reset();  // belongs to the previous calibration
         status_->setText(summary());
         refresh();
@@ -269,11 +332,14 @@ QString CalibrationPanel::summary() const {
   }
   for (size_t c = 0; c < result_->rig.colour.size(); ++c) {
     const Eigen::Vector3d centre = result_->rig.colour[c].colourFromTof.inverse().translation() * 1000;
-    s += tr("%1 sits at (%2, %3, %4) mm from the ToF camera\n")
+    // Image mode: the reference is the first list's camera ("left"), not a ToF camera.
+    const QString reference = images_.empty() ? tr("the ToF camera") : QString::fromStdString(result_->rig.tof.name());
+    s += tr("%1 sits at (%2, %3, %4) mm from %5\n")
              .arg(QString::fromStdString(result_->rig.colour[c].camera.name()))
              .arg(centre.x(), 0, 'f', 1)
              .arg(centre.y(), 0, 'f', 1)
-             .arg(centre.z(), 0, 'f', 1);
+             .arg(centre.z(), 0, 'f', 1)
+             .arg(reference);
   }
   if (result_->jointRmsError > 0) s += tr("Joint refinement: RMS %1 px").arg(result_->jointRmsError, 0, 'f', 3);
   return s;
@@ -404,16 +470,23 @@ QPoint CalibrationPanel::barPosition(int view) const {
 }
 
 void CalibrationPanel::showView(int view) {
-  if (!result_ || recording_.isEmpty()) return;
+  if (!result_ || (recording_.isEmpty() && images_.empty())) return;
   view_ = view;
   drawRig();
   const int c = shownCamera();
   const auto& dets = c == 0 ? result_->tofDetections : result_->colourDetections[static_cast<size_t>(c - 1)];
   if (view < 0 || view >= static_cast<int>(dets.size())) return;
   try {
-    if (!reader_) reader_ = std::make_unique<RecordingReader>(recording_.toStdString());  // index read once
-    const Frame f = reader_->readFrame(view);
-    const cv::Mat picture = c == 0 ? renderGrey(f.amplitude, percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
+    cv::Mat picture;
+    if (!images_.empty()) {
+      const cv::Mat img = readImageChecked(images_[static_cast<size_t>(c)][static_cast<size_t>(view)], {0, 0, -1, "calibration"});
+      picture = img.depth() == CV_16U ? renderGrey(img, percentileWindow(img)) : img;
+      if (picture.channels() == 1) cv::cvtColor(picture, picture, cv::COLOR_GRAY2BGR);
+    } else {
+      if (!reader_) reader_ = std::make_unique<RecordingReader>(recording_.toStdString());  // index read once
+      const Frame f = reader_->readFrame(view);
+      picture = c == 0 ? renderGrey(f.amplitude, percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
+    }
     QImage img = toQImage(picture).convertToFormat(QImage::Format_RGB32);
     // Detected corners, first one larger, rows joined, as OpenCV draws them.
     const auto& det = dets[static_cast<size_t>(view)];

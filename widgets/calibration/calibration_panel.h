@@ -45,6 +45,12 @@ class CalibrationPanel : public QWidget {
 
   /// The checkerboard recording to calibrate from.
   void setRecording(const QString& folder);
+  /// Or image files: one list per camera (the first is the reference camera; a second list
+  /// makes a stereo pair whose pose is calibrated too), views paired by position.
+  void setImages(const QStringList& camera1, const QStringList& camera2 = {});
+  /// Splits a selection of files into cameras by name ("left01.jpg ... right01.jpg" -> two
+  /// lists of equal length), else one list; each sorted naturally.
+  static std::vector<QStringList> splitByCamera(const QStringList& files);
   /// Finds the boards (in the background) and calibrates.
   void run();
   /// Rejects (or restores) a view of a camera and calibrates again.
@@ -81,6 +87,7 @@ class CalibrationPanel : public QWidget {
   QString summary() const;
 
   QString recording_;
+  std::vector<std::vector<std::string>> images_;  ///< image mode: files per camera
   std::unique_ptr<RecordingReader> reader_;  ///< for showing views; opened on first use
   QSpinBox* cols_;
   QSpinBox* rows_;
@@ -89,6 +96,7 @@ class CalibrationPanel : public QWidget {
   QCheckBox* fixPrincipal_;
   QCheckBox* fixAspect_;
   QPushButton* runButton_;
+  QPushButton* imagesButton_;
   QPushButton* saveButton_;
   QPushButton* cancelButton_;
   QPushButton* depthButton_;
