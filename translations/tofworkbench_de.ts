@@ -147,10 +147,6 @@
         <translation>Aufnahme: %1</translation>
     </message>
     <message>
-        <source>No checkerboard recording chosen.</source>
-        <translation>Keine Schachbrett-Aufnahme gewählt.</translation>
-    </message>
-    <message>
         <source>Finding the board</source>
         <translation>Brett wird gesucht</translation>
     </message>
@@ -162,12 +158,6 @@
         <source>%1: RMS %2 px from %3 views
 </source>
         <translation>%1: RMS %2 px aus %3 Ansichten
-</translation>
-    </message>
-    <message>
-        <source>%1 sits at (%2, %3, %4) mm from the ToF camera
-</source>
-        <translation>%1 sitzt bei (%2, %3, %4) mm von der ToF-Kamera
 </translation>
     </message>
     <message>
@@ -261,6 +251,58 @@
     <message>
         <source>Still calibrating; click again when it has finished.</source>
         <translation>Die Kalibrierung läuft noch; klicken Sie erneut, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>Calibrate from Images...</source>
+        <translation>Aus Bildern kalibrieren...</translation>
+    </message>
+    <message>
+        <source>Calibrate one camera, or a stereo pair, from image files (select both cameras&apos; files, e.g. left*.jpg and right*.jpg, to calibrate the pair)</source>
+        <translation>Eine Kamera oder ein Stereopaar aus Bilddateien kalibrieren (für das Paar die Dateien beider Kameras wählen, z. B. left*.jpg und right*.jpg)</translation>
+    </message>
+    <message>
+        <source>Use for the Project&apos;s Recordings</source>
+        <translation>Für die Aufnahmen des Projekts verwenden</translation>
+    </message>
+    <message>
+        <source>Replace the calibration of every recording of this rig in the project (same camera sizes) with this one; each recording keeps its previous calibration as calibration.previous.json</source>
+        <translation>Die Kalibrierung jeder Aufnahme dieses Rigs im Projekt (gleiche Kameragrößen) durch diese ersetzen; jede Aufnahme behält die vorige als calibration.previous.json</translation>
+    </message>
+    <message>
+        <source>Checkerboard images</source>
+        <translation>Schachbrettbilder</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm)</source>
+        <translation>Bilder (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n image(s) of one camera</source>
+        <translation>
+            <numerusform>%n Bild einer Kamera</numerusform>
+            <numerusform>%n Bilder einer Kamera</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) of a stereo pair</source>
+        <translation>
+            <numerusform>%n Ansicht eines Stereopaars</numerusform>
+            <numerusform>%n Ansichten eines Stereopaars</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No checkerboard recording or images chosen.</source>
+        <translation>Keine Schachbrettaufnahme und keine Bilder gewählt.</translation>
+    </message>
+    <message>
+        <source>the ToF camera</source>
+        <translation>der ToF-Kamera</translation>
+    </message>
+    <message>
+        <source>%1 sits at (%2, %3, %4) mm from %5
+</source>
+        <translation>%1 sitzt bei (%2, %3, %4) mm von %5
+</translation>
     </message>
 </context>
 <context>
@@ -1450,6 +1492,21 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Export frame cloud</source>
         <translation>Punktwolke exportieren</translation>
+    </message>
+    <message>
+        <source>Cannot reopen the recording</source>
+        <translation>Die Aufnahme lässt sich nicht wieder öffnen</translation>
+    </message>
+    <message numerus="yes">
+        <source>The calibration is used by %n recording(s)</source>
+        <translation>
+            <numerusform>Die Kalibrierung gilt für %n Aufnahme</numerusform>
+            <numerusform>Die Kalibrierung gilt für %n Aufnahmen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; left alone (other cameras): %1</source>
+        <translation>; unverändert (andere Kameras): %1</translation>
     </message>
 </context>
 </TS>

@@ -1,12 +1,14 @@
 // tofcli calibrate: the rig from a checkerboard recording, or one camera from image files.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/tofcli/cli_common.h"
 #include "core/calib/calibration.h"
 #include "core/calib/calibration_report.h"
 #include "core/error/errors.h"
+#include "core/io/recording.h"
 
 namespace fs = std::filesystem;
 
@@ -88,6 +90,20 @@ void calibrateImages(const Options& o) {
 }
 
 }  // namespace
+
+void registerApplyRig(CLI::App& app) {
+  auto rigFile = std::make_shared<std::string>();
+  auto recordings = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand("apply-rig", "Use a calibrated rig for recordings of the same rig (the previous "
+                                                  "calibration is kept as calibration.previous.json)");
+  cmd->add_option("rig", *rigFile, "rig JSON written by tofcli calibrate or the workbench")->required();
+  cmd->add_option("recordings", *recordings, "recording folders")->required();
+  cmd->callback([rigFile, recordings] {
+    const tof::Rig rig = tof::readRig(*rigFile);
+    for (const auto& r : *recordings) tof::applyRigToRecording(rig, r);  // each checked: matching cameras
+    std::printf("%zu recording(s) now use %s\n", recordings->size(), rigFile->c_str());
+  });
+}
 
 void registerCalibrate(CLI::App& app) {
   auto o = std::make_shared<Options>();

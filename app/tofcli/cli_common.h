@@ -43,6 +43,7 @@ void registerImport(CLI::App& app);
 void registerExport(CLI::App& app);
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
+void registerApplyRig(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
 void registerForestBench(CLI::App& app);
 void registerForestCommands(CLI::App& app);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tofcli::registerExport(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
+  tofcli::registerApplyRig(app);
   tofcli::registerDepthCheck(app);
   tofcli::registerForestBench(app);
   tofcli::registerForestCommands(app);

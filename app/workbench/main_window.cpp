@@ -616,6 +616,37 @@ bool MainWindow::addImportedRecording(const QString& folder, bool toProject) {
   return selectRecording(static_cast<int>(project_->recordings.size()) - 1);
 }
 
+int MainWindow::applyRigToProject(const Rig& rig) {
+  if (!recording_) return 0;
+  std::vector<std::string> folders;
+  if (project_)
+    for (const auto& r : project_->recordings) folders.push_back(project_->recordingPath(r));
+  else
+    folders.push_back(recording_->folder());
+  int applied = 0;
+  QStringList skipped;
+  for (const auto& f : folders) {
+    try {
+      applyRigToRecording(rig, f);
+      ++applied;
+    } catch (const Error& e) {
+      skipped << fromStd(e.what());  // another rig's recording: left as it was
+    }
+  }
+  // Show the recording again: registration and 3D now use the new calibration.
+  const int frame = std::max(0, currentFrame());
+  try {
+    showRecording(openRecordingChecked(recording_->folder()));
+    browser_->setCurrentFrame(frame);
+  } catch (const Error& e) {
+    showError(tr("Cannot reopen the recording"), fromStd(e.what()));
+  }
+  QString message = tr("The calibration is used by %n recording(s)", nullptr, applied);
+  if (!skipped.isEmpty()) message += tr("; left alone (other cameras): %1").arg(skipped.join("; "));
+  statusBar()->showMessage(message, 15000);
+  return applied;
+}
+
 std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::string& folder) {
   auto reader = std::make_unique<RecordingReader>(folder);
   if (reader->frameCount() == 0) throw BadInputError(folder, "the recording has no frames");
@@ -698,6 +729,7 @@ void MainWindow::openDemo() {
 void MainWindow::openCalibration() {
   if (!calibration_) {
     calibration_ = new widgets::CalibrationPanel(this);
+    connect(calibration_, &widgets::CalibrationPanel::applyRigRequested, this, [this](const Rig& rig) { applyRigToProject(rig); });
     calibrationDock_ = new QDockWidget(tr("Calibration"), this);
     calibrationDock_->setObjectName("calibrationDock");
     calibrationDock_->setWidget(calibration_);

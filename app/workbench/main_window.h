@@ -26,6 +26,7 @@ class ClassTable;
 struct Project;
 class RecordingReader;
 class FrameCache;
+struct Rig;
 struct Frame;
 }  // namespace tof
 
@@ -81,6 +82,9 @@ class MainWindow : public QMainWindow {
   void openImport(const QString& source = {});
   /// After an import: adds the recording to the open project (and shows it) or opens it alone.
   bool addImportedRecording(const QString& folder, bool toProject);
+  /// Replaces the calibration of the project's recordings whose cameras match `rig` (or of the
+  /// recording shown, without a project) and shows the recording again; returns how many took it.
+  int applyRigToProject(const tof::Rig& rig);
   widgets::CalibrationPanel* calibrationPanel() const { return calibration_; }
   /// Shows the preprocessing steps (amplitude, median, jump edges) and their result.
   void openPreprocessing();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/detail/json_file.h"
 #include "core/io/image_io.h"
 #include "core/labels/class_table_json.h"
@@ -284,6 +285,26 @@ void RecordingWriter::commit() {
   }
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
+}
+
+void applyRigToRecording(const Rig& rig, const std::string& folder) {
+  rig.validate(folder);
+  const RecordingReader reader(folder);  // a readable recording, and its present calibration
+  const Rig& now = reader.rig();
+  auto size = [](const CameraModel& c) { return std::to_string(c.width()) + "x" + std::to_string(c.height()); };
+  if (now.tof.width() != rig.tof.width() || now.tof.height() != rig.tof.height())
+    throw InvalidArgumentError(folder + ": its ToF images are " + size(now.tof) + ", the calibration's ToF camera " + size(rig.tof));
+  if (now.colour.size() != rig.colour.size())
+    throw InvalidArgumentError(folder + ": it has " + std::to_string(now.colour.size()) + " colour cameras, the calibration " +
+                               std::to_string(rig.colour.size()));
+  for (size_t c = 0; c < rig.colour.size(); ++c)
+    if (now.colour[c].camera.width() != rig.colour[c].camera.width() || now.colour[c].camera.height() != rig.colour[c].camera.height())
+      throw InvalidArgumentError(folder + ": its colour camera " + std::to_string(c) + " is " + size(now.colour[c].camera) +
+                                 ", the calibration's " + size(rig.colour[c].camera));
+  const std::string manifest = (fs::path(folder) / kManifest).string();
+  const fs::path calibration = fs::path(folder) / detail::stringField(detail::readJsonFile(manifest), "calibration", manifest);
+  writeFileAtomic((fs::path(folder) / "calibration.previous.json").string(), readFileBytes(calibration.string()));
+  writeRig(rig, calibration.string());
 }
 
 }  // namespace tof

@@ -87,6 +87,12 @@ class RecordingWriter {
   std::vector<FrameIndexEntry> index_;
 };
 
+/// Replaces a recording's calibration with `rig` (a calibration made from a checkerboard
+/// recording of the same rig). The cameras must match: the ToF image size, the number of colour
+/// cameras and their image sizes (InvalidArgumentError saying which differs). The previous
+/// calibration is kept as calibration.previous.json; both files are written atomically.
+void applyRigToRecording(const Rig& rig, const std::string& folder);
+
 /// File names inside a recording folder, for tools and tests.
 std::string recordingManifestName();
 std::string frameFileName(int index, const char* extension);

@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth import export info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
+for sub in synth import export apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -38,6 +38,10 @@ check "export a frame's images" '"$CLI" export "$T/a" -f 2 --images "$T/img" > /
 check "export frames as a new recording" '"$CLI" export "$T/a" --recording "$T/sub" --frames 0,2 -q > /dev/null && "$CLI" info "$T/sub" | grep -q "frames     2"'
 "$CLI" export "$T/a" --cloud "$T/f.xyz" 2> "$T/err.txt"; rc=$?
 check "export to an unknown cloud format: exit 1, says so" '[ $rc -eq 1 ] && grep -q ".ply or .pcd" "$T/err.txt" && [ ! -e "$T/f.xyz" ]'
+cp "$T/a/calibration.json" "$T/rig-copy.json"
+check "apply-rig keeps the previous calibration" '"$CLI" apply-rig "$T/rig-copy.json" "$T/sub" > /dev/null && test -s "$T/sub/calibration.previous.json"'
+"$CLI" apply-rig "$T/rig-copy.json" "$T/imported" 2> "$T/err.txt"; rc=$?
+check "apply-rig refuses another rig's recording" '[ $rc -eq 1 ] && grep -q "colour cameras" "$T/err.txt" && [ ! -e "$T/imported/calibration.previous.json" ]'
 DATA="$(dirname "$0")/../../../shared/data"
 if [ -d "$DATA/azure_kinect_pyk4a" ]; then  # the real Azure Kinect frame, when the data is here
   check "import azure-kinect (shared data)" '"$CLI" import "$DATA/azure_kinect_pyk4a" --dry-run | grep -q "fx 504.61  fy 504.73  cx 332.78  cy 348.83"'

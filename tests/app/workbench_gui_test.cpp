@@ -14,6 +14,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QUndoStack>
@@ -38,6 +39,7 @@
 #include <QChartView>
 #include <QTableWidget>
 #include "core/forest/model_file.h"
+#include "core/camera/rig.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
 #include "widgets/labelling/label_panel.h"
@@ -380,6 +382,19 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY(panel->exportYaml(dir.path()));
   QVERIFY(QFile::exists(dir.filePath("tof_opencv.yml")));
   QVERIFY(QFile::exists(dir.filePath("right_camera_info.yaml")));
+  // The calibrated rig used for the project's recordings (both are of the demo's rig); each
+  // keeps its previous calibration, which the test puts back for what runs next.
+  QTest::mouseClick(panel->findChild<QPushButton*>("applyRig"), Qt::LeftButton);
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  for (const auto& r : project.recordings) {
+    const QString folder = QString::fromStdString(project.recordingPath(r));
+    QVERIFY2(QFile::exists(folder + "/calibration.previous.json"), qPrintable(folder));
+    const tof::Rig applied = tof::readRig((folder + "/calibration.json").toStdString());
+    QVERIFY(std::abs(applied.tof.intrinsics().fx - panel->result()->rig.tof.intrinsics().fx) < 1e-6);
+    QVERIFY(QFile::remove(folder + "/calibration.json"));
+    QVERIFY(QFile::rename(folder + "/calibration.previous.json", folder + "/calibration.json"));
+  }
+  QVERIFY2(window_->statusBar()->currentMessage().contains("2 recording"), qPrintable(window_->statusBar()->currentMessage()));
   QVERIFY(window_->selectRecording(0));
 }
 

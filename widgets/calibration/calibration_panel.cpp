@@ -30,6 +30,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/calib/calibration.h"
+#include "core/camera/rig.h"
 #include "core/calib/depth_check.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
@@ -95,6 +96,11 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
                                "e.g. left*.jpg and right*.jpg, to calibrate the pair)"));
   saveButton_ = new QPushButton(tr("Save Rig..."), this);
   saveButton_->setEnabled(false);
+  applyButton_ = new QPushButton(tr("Use for the Project's Recordings"), this);
+  applyButton_->setObjectName("applyRig");
+  applyButton_->setEnabled(false);
+  applyButton_->setToolTip(tr("Replace the calibration of every recording of this rig in the project (same camera sizes) with "
+                              "this one; each recording keeps its previous calibration as calibration.previous.json"));
   depthButton_ = new QPushButton(tr("Check ToF Depth"), this);
   depthButton_->setEnabled(false);
   depthButton_->setToolTip(tr("Compare the ToF depths on the boards with the planes the colour camera sees, and fit a correction"));
@@ -142,6 +148,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   left->addWidget(imagesButton_);
   left->addWidget(depthButton_);
   left->addWidget(saveButton_);
+  left->addWidget(applyButton_);
   left->addWidget(exportButton_);
   left->addWidget(cancelButton_);
   left->addWidget(status_, 1);
@@ -177,6 +184,10 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   });
   connect(tasks_, &TaskRunner::started, this, [this] { cancelButton_->setEnabled(true); });
   connect(tasks_, &TaskRunner::finished, this, [this] { cancelButton_->setEnabled(false); });
+  connect(applyButton_, &QPushButton::clicked, this, [this] {
+    Rig rig;
+    if (calibratedRig(rig)) Q_EMIT applyRigRequested(rig);
+  });
   connect(saveButton_, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save Calibrated Rig"), "rig.json", tr("Rig calibration (*.json)"));
     if (!f.isEmpty()) saveRig(f);
@@ -198,6 +209,7 @@ void CalibrationPanel::setRecording(const QString& folder) {
   rejected_.clear();
   status_->setText(tr("Recording: %1").arg(folder));
   saveButton_->setEnabled(false);
+  applyButton_->setEnabled(false);
 }
 
 void CalibrationPanel::setImages(const QStringList& camera1, const QStringList& camera2) {
@@ -216,6 +228,7 @@ void CalibrationPanel::setImages(const QStringList& camera1, const QStringList& 
   status_->setText(camera2.isEmpty() ? tr("%n image(s) of one camera", nullptr, static_cast<int>(camera1.size()))
                                      : tr("%n view(s) of a stereo pair", nullptr, static_cast<int>(camera1.size())));
   saveButton_->setEnabled(false);
+  applyButton_->setEnabled(false);
 }
 
 std::vector<QStringList> CalibrationPanel::splitByCamera(const QStringList& files) {
@@ -292,6 +305,7 @@ void CalibrationPanel::calibrate() {
         result_ = std::make_unique<calib::RigCalibration>(*result);
         runButton_->setEnabled(true);
         saveButton_->setEnabled(true);
+        applyButton_->setEnabled(images_.empty());  // a rig from image files is not a ToF rig's
         exportButton_->setEnabled(true);
         depthButton_->setEnabled(!result_->rig.colour.empty() && images_.empty());  // images carry no ToF depth
         depthCheck_.reset();  // belongs to the previous calibration
@@ -554,11 +568,18 @@ bool CalibrationPanel::exportYaml(const QString& folder) {
   }
 }
 
+bool CalibrationPanel::calibratedRig(Rig& out) const {
+  if (!result_) return false;
+  out = result_->rig;
+  if (depthCheck_) out.tofDepthCorrection = depthCheck_->correction;
+  return true;
+}
+
 bool CalibrationPanel::saveRig(const QString& file) {
   if (!result_) return false;
   try {
-    Rig rig = result_->rig;
-    if (depthCheck_) rig.tofDepthCorrection = depthCheck_->correction;
+    Rig rig;
+    calibratedRig(rig);
     writeRig(rig, file.toStdString());
     status_->setText(tr("Saved the rig to %1").arg(file));
     return true;

@@ -22,6 +22,7 @@ class QStackedBarSeries;
 
 namespace tof {
 class RecordingReader;
+struct Rig;
 }
 
 namespace tof::calib {
@@ -64,6 +65,8 @@ class CalibrationPanel : public QWidget {
   bool saveRig(const QString& file);
   /// Writes OpenCV FileStorage and ROS camera_info YAML of every camera into a folder.
   bool exportYaml(const QString& folder);
+  /// The calibrated rig as Save Rig writes it (the depth correction included), for applying.
+  bool calibratedRig(tof::Rig& out) const;
 
   const calib::RigCalibration* result() const { return result_.get(); }
   int shownCamera() const;
@@ -78,6 +81,9 @@ class CalibrationPanel : public QWidget {
  Q_SIGNALS:
   /// A calibration finished (or failed: then `ok` is false and `message` says why).
   void calibrated(bool ok, const QString& message);
+  /// The user asked to use the calibrated rig (with the depth correction, if checked) for the
+  /// recordings of the open project.
+  void applyRigRequested(const tof::Rig& rig);
 
  private:
   void calibrate();
@@ -98,6 +104,7 @@ class CalibrationPanel : public QWidget {
   QPushButton* runButton_;
   QPushButton* imagesButton_;
   QPushButton* saveButton_;
+  QPushButton* applyButton_;
   QPushButton* cancelButton_;
   QPushButton* depthButton_;
   QPushButton* exportButton_;

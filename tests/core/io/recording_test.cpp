@@ -148,3 +148,37 @@ TEST(Recording, WriterRejectsFramesThatDoNotMatchTheRig) {
 
 }  // namespace
 }  // namespace tof
+
+namespace tof {
+namespace {
+
+// A calibration from a checkerboard recording applied to a recording of the same rig: frames
+// then map with it; the old one is kept; a rig of other cameras is refused, nothing changed.
+TEST(Recording, ApplyRigReplacesTheCalibrationAndKeepsThePrevious) {
+  test::TempDir dir;
+  synth::SynthSettings s;
+  s.frames = 2;
+  synth::writeSyntheticRecording(s, dir.str("rec"));
+  const std::string before = test::fileBytes(dir.str("rec/calibration.json"));
+  Rig rig = RecordingReader(dir.str("rec")).rig();
+  const Intrinsics k = rig.tof.intrinsics();
+  rig.tof = CameraModel(rig.tof.name(), rig.tof.width(), rig.tof.height(), {k.fx + 1.5, k.fy + 1.5, k.cx, k.cy},
+                        rig.tof.distortion());
+  applyRigToRecording(rig, dir.str("rec"));
+  EXPECT_DOUBLE_EQ(RecordingReader(dir.str("rec")).rig().tof.intrinsics().fx, k.fx + 1.5);
+  EXPECT_EQ(test::fileBytes(dir.str("rec/calibration.previous.json")), before);
+
+  Rig other = rig;
+  other.colour.pop_back();
+  const std::string now = test::fileBytes(dir.str("rec/calibration.json"));
+  try {
+    applyRigToRecording(other, dir.str("rec"));
+    FAIL() << "a rig with one colour camera fits no two-camera recording";
+  } catch (const InvalidArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("colour cameras"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::fileBytes(dir.str("rec/calibration.json")), now);
+}
+
+}  // namespace
+}  // namespace tof
