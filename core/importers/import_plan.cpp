@@ -591,8 +591,9 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
                                               fs::path(folder) / "intrinsics.txt",
                                               fs::path(folder) / "camera_intrinsics.json"};
     for (const auto& c : candidates)
-      if (fs::is_regular_file(c) && (plan.format != "images" || c.filename() != "calibration.json" ||
-                                     fileContains(c.string(), "CalibrationInformation"))) {
+      // A calibration.json counts if it is a sensor's or ours, not any JSON of that name.
+      if (fs::is_regular_file(c) && (c.filename() != "calibration.json" || fileContains(c.string(), "CalibrationInformation") ||
+                                     fileContains(c.string(), "tofworkbench.rig"))) {
         file = c.string();
         break;
       }

@@ -93,7 +93,12 @@ void TimelineStrip::requestThumbnails() {
   const int generation = *generation_;
   const QSize size = thumbRect(0).size();
   if (size.width() < 4 || size.height() < 4) return;
-  for (int f : thumbnailFrames()) {
+  const QVector<int> wanted = thumbnailFrames();
+  if (thumbs_.size() > 4 * wanted.size()) {  // resizing back and forth must not pile thumbnails up
+    const QSet<int> keep(wanted.begin(), wanted.end());
+    for (auto it = thumbs_.begin(); it != thumbs_.end();) it = keep.contains(it.key()) ? std::next(it) : thumbs_.erase(it);
+  }
+  for (int f : wanted) {
     if (thumbs_.contains(f) || pending_.contains(f)) continue;
     pending_.insert(f);
     QPointer<TimelineStrip> self(this);

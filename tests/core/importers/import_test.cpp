@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
+#include "core/exporters/cloud_export.h"
 #include "core/geometry/point_cloud.h"
 #include "core/importers/detail/pcd_frames.h"
 #include "core/importers/import_plan.h"
@@ -348,13 +349,23 @@ TEST(Import, LabelImagesMapValuesThroughAClassFile) {
 
 // ---------------------------------------------------------------------- bad input
 
-// Builds a small image-folder recording from the Redwood frames to break in various ways.
-std::string redwoodCopy(const test::TempDir& dir, const std::string& redwood, int frames = 3) {
+// The bad-input tests break a small generated image-sequence folder (no shared data needed):
+// src/depth/0000N.png (16-bit mm, a slanted wall with a box) and src/color/0000N.png.
+std::string generatedSequence(const test::TempDir& dir, int frames = 3) {
+  fs::create_directories(dir.str("src/depth"));
+  fs::create_directories(dir.str("src/color"));
   for (int i = 0; i < frames; ++i) {
+    cv::Mat mm(120, 160, CV_16UC1), colour(120, 160, CV_8UC3);
+    for (int v = 0; v < mm.rows; ++v)
+      for (int u = 0; u < mm.cols; ++u) {
+        const bool box = std::abs(u - 60 - 10 * i) < 20 && std::abs(v - 60) < 25;
+        mm.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(box ? 900 : 1500 + 3 * u);
+        colour.at<cv::Vec3b>(v, u) = box ? cv::Vec3b(20, 30, 200) : cv::Vec3b(static_cast<uchar>(u), 120, static_cast<uchar>(v));
+      }
     char n[16];
-    std::snprintf(n, sizeof n, "%05d", i);
-    copyFile(redwood + "/depth/" + n + ".png", dir.str(std::string("src/depth/") + n + ".png"));
-    copyFile(redwood + "/color/" + n + ".jpg", dir.str(std::string("src/color/") + n + ".jpg"));
+    std::snprintf(n, sizeof n, "%05d.png", i);
+    cv::imwrite(dir.str(std::string("src/depth/") + n), mm);
+    cv::imwrite(dir.str(std::string("src/color/") + n), colour);
   }
   return dir.str("src");
 }
@@ -371,11 +382,8 @@ std::string expectThrow(const std::function<void()>& f) {
 }
 
 TEST(ImportBadInput, TruncatedDepthPngNamesTheFileAndWritesNothing) {
-  std::string redwood;
-  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/depth/00000.png", redwood);
-  redwood = fs::path(redwood).parent_path().parent_path().string();
   test::TempDir dir;
-  const std::string src = redwoodCopy(dir, redwood);
+  const std::string src = generatedSequence(dir);
   const std::string victim = src + "/depth/00002.png";
   fs::resize_file(victim, fs::file_size(victim) / 2);
   const ImportPlan plan = planImport(src);  // the plan reads only the first frame
@@ -387,13 +395,10 @@ TEST(ImportBadInput, TruncatedDepthPngNamesTheFileAndWritesNothing) {
 }
 
 TEST(ImportBadInput, MismatchedImageSizesWithinOneRecording) {
-  std::string redwood;
-  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/depth/00000.png", redwood);
-  redwood = fs::path(redwood).parent_path().parent_path().string();
   test::TempDir dir;
-  const std::string src = redwoodCopy(dir, redwood);
+  const std::string src = generatedSequence(dir);
   cv::Mat d = cv::imread(src + "/depth/00001.png", cv::IMREAD_UNCHANGED);
-  cv::imwrite(src + "/depth/00001.png", d(cv::Rect(0, 0, 320, 240)).clone());
+  cv::imwrite(src + "/depth/00001.png", d(cv::Rect(0, 0, 80, 60)).clone());
   const ImportPlan plan = planImport(src);
   const std::string msg = expectThrow<BadInputError>([&] { importRecording(plan, dir.str("out")); });
   EXPECT_NE(msg.find("00001.png"), std::string::npos) << msg;
@@ -426,12 +431,9 @@ TEST(ImportBadInput, MissingListedFileIsNamed) {
   EXPECT_NE(msg.find("depth/0.png"), std::string::npos) << msg;
 }
 
-// pcl_testdata/milk_cartoon_all_small_clorox.pcd (binary_compressed), cut short and with a
-// header that lies about its point count.
-TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
-  std::string pcd;
-  TOF_REQUIRE_SHARED_DATA("pcl_testdata/milk_cartoon_all_small_clorox.pcd", pcd);
-  test::TempDir dir;
+// A PCD cut short and one whose header lies about its point count: a binary cloud written
+// here, and PCL's binary_compressed pcl_testdata/milk_cartoon_all_small_clorox.pcd when present.
+void expectTruncatedAndLyingPcdRefused(const std::string& pcd, const test::TempDir& dir) {
   const std::string cut = dir.str("cut/cloud.pcd");
   copyFile(pcd, cut);
   fs::resize_file(cut, fs::file_size(cut) - 5000);
@@ -450,21 +452,35 @@ TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
   EXPECT_NE(msg.find("POINTS 407200"), std::string::npos) << msg;
 }
 
-TEST(ImportBadInput, UnwritableTargetFailsBeforeAnyWork) {
-  std::string folder;
-  TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/calibration.json", folder);
-  const ImportPlan plan = planImport(fs::path(folder).parent_path().string());
+TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
   test::TempDir dir;
+  {
+    const CameraModel cam("tof", 640, 480, {525.0, 525.0, 319.5, 239.5});
+    cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(1.2f));
+    CloudFields f;
+    f.points = backProject(depth, cam);
+    writeCloud(dir.str("written.pcd"), f);
+  }
+  expectTruncatedAndLyingPcdRefused(dir.str("written.pcd"), dir);
+  const std::string shared = test::sharedDataDir();
+  const std::string milk = shared + "/pcl_testdata/milk_cartoon_all_small_clorox.pcd";
+  if (!shared.empty() && fs::exists(milk)) {
+    test::TempDir dir2;
+    expectTruncatedAndLyingPcdRefused(milk, dir2);
+  }
+}
+
+TEST(ImportBadInput, UnwritableTargetFailsBeforeAnyWork) {
+  test::TempDir src, dir;
+  const ImportPlan plan = planImport(generatedSequence(src));
   writeText(dir.str("blocker"), "a file where the output's parent folder should be\n");
   EXPECT_THROW(importRecording(plan, dir.str("blocker/out")), WriteError);
   EXPECT_EQ(test::listFiles(dir.path()).size(), 1u);
 }
 
 TEST(ImportBadInput, CancelLeavesNothingBehind) {
-  std::string redwood;
-  TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/rgbd.match", redwood);
-  const ImportPlan plan = planImport(fs::path(redwood).parent_path().string());
-  test::TempDir dir;
+  test::TempDir src, dir;
+  const ImportPlan plan = planImport(generatedSequence(src, 5));
   CancelToken cancel;
   JobControl job{[&](long done, long, const std::string&) {
                    if (done == 2) cancel.cancel();
