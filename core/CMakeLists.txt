@@ -44,6 +44,7 @@ add_library(tof_core STATIC
   forest/pixel_forest.cpp
   forest/model_file.cpp
   forest/model_card.cpp
+  forest/label_next.cpp
   evaluation/metrics.cpp
   experiments/seed_experiment.cpp
   synth/scene.cpp

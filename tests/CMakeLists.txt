@@ -31,6 +31,7 @@ add_executable(tof_core_tests
   core/registration/registration_test.cpp
   core/registration/azure_kinect_registration_test.cpp
   core/forest/forest_test.cpp
+  core/forest/label_next_test.cpp
   core/geometry/surface_test.cpp
   core/features/pixel_forest_test.cpp
   core/evaluation/metrics_test.cpp

@@ -813,6 +813,26 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Every model trained in this project, kept in its models folder: choose one to show its prediction again</source>
         <translation>Jedes in diesem Projekt trainierte Modell, im Ordner models aufbewahrt: eines wählen, um seine Vorhersage wieder zu zeigen</translation>
     </message>
+    <message>
+        <source>Label next: trained forests rank the recording&apos;s frames here, most uncertain first.</source>
+        <translation>Als Nächstes labeln: Trainierte Wälder ordnen hier die Bilder der Aufnahme, die unsichersten zuerst.</translation>
+    </message>
+    <message>
+        <source>Frames where the forest is least sure (mean entropy of its posterior): painting there teaches it most. Double-click or Enter goes to the frame.</source>
+        <translation>Bilder, bei denen der Wald am unsichersten ist (mittlere Entropie seiner A-posteriori-Verteilung): Dort zu malen lehrt ihn am meisten. Doppelklick oder Enter springt zum Bild.</translation>
+    </message>
+    <message>
+        <source>Frame %1   %2 bits   %3 % unsure</source>
+        <translation>Bild %1   %2 Bit   %3 % unsicher</translation>
+    </message>
+    <message>
+        <source>Most uncertain around pixels %1..%2, %3..%4 (%5 bits)</source>
+        <translation>Am unsichersten um die Pixel %1..%2, %3..%4 (%5 Bit)</translation>
+    </message>
+    <message>
+        <source>Label next: %1 of %2 frames ranked, most uncertain first</source>
+        <translation>Als Nächstes labeln: %1 von %2 Bildern geordnet, die unsichersten zuerst</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PreprocessPanel</name>
@@ -1507,6 +1527,26 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>; left alone (other cameras): %1</source>
         <translation>; unverändert (andere Kameras): %1</translation>
+    </message>
+    <message>
+        <source>Frame %1: the forest is least sure around pixels %2..%3, %4..%5</source>
+        <translation>Bild %1: Der Wald ist um die Pixel %2..%3, %4..%5 am unsichersten</translation>
+    </message>
+    <message>
+        <source>Label next: train a forest to rank this recording&apos;s frames.</source>
+        <translation>Als Nächstes labeln: Trainieren Sie einen Wald, um die Bilder dieser Aufnahme zu ordnen.</translation>
+    </message>
+    <message>
+        <source>Label next: ranking the frames...</source>
+        <translation>Als Nächstes labeln: ordne die Bilder...</translation>
+    </message>
+    <message>
+        <source>Ranking frames</source>
+        <translation>Ordne Bilder</translation>
+    </message>
+    <message>
+        <source>Label next: %1</source>
+        <translation>Als Nächstes labeln: %1</translation>
     </message>
 </context>
 </TS>

@@ -42,6 +42,7 @@
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/model_card.h"
+#include "core/forest/label_next.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
 #include "core/io/atomic_file.h"
@@ -148,6 +149,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     liveRun_ = true;
     train();
   });
+  rankTasks_ = new widgets::TaskRunner(this);
+  rankTimer_ = new QTimer(this);
+  rankTimer_->setSingleShot(true);
+  rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
+  connect(rankTimer_, &QTimer::timeout, this, &MainWindow::rankFramesForLabelling);
   buildViews();
   buildActions();
   updateTitle();
@@ -321,6 +327,12 @@ void MainWindow::buildViews() {
   connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &MainWindow::recolourClass);
   connect(labelPanel_, &widgets::LabelPanel::mergeClassRequested, this, &MainWindow::mergeClass);
   connect(labelPanel_, &widgets::LabelPanel::historyChosen, this, &MainWindow::restoreModel);
+  connect(labelPanel_, &widgets::LabelPanel::labelNextChosen, this, [this](int frame, const QRect& region) {
+    browser_->setCurrentFrame(frame);
+    statusBar()->showMessage(tr("Frame %1: the forest is least sure around pixels %2..%3, %4..%5")
+                                 .arg(frame).arg(region.left()).arg(region.right()).arg(region.top()).arg(region.bottom()),
+                             10000);
+  });
   connect(labelPanel_, &widgets::LabelPanel::liveToggled, this, [this](bool on) {
     if (on) liveTimer_->start();
   });
@@ -681,6 +693,8 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
   ++generation_;
   frame_.reset();
   shownFrame_ = pendingFrame_ = -1;
+  rankTasks_->cancel();
+  labelPanel_->setLabelNext({}, 0, tr("Label next: train a forest to rank this recording's frames."));
   timeline_->setRecording(nullptr);  // nothing may read through the old reader from here on
   browser_->setRecording(nullptr);
   frameCache_.reset();
@@ -1095,13 +1109,48 @@ bool MainWindow::restoreModel(int index) {
   clearPrediction();
   labelPanel_->setStatus(tr("Restored %1").arg(h.label));
   predictShownFrame();
+  rankTimer_->start();
   return true;
 }
 
 bool MainWindow::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
 
+void MainWindow::rankFramesForLabelling() {
+  if (!model_ || !recording_) return;
+  if (tasks_->isBusy() || liveTimer_->isActive() || pendingTrain_) {
+    rankTimer_->start();  // training first: both cores go to it
+    return;
+  }
+  if (rankTasks_->isBusy()) {
+    rankTasks_->cancel();  // ranking for an older forest
+    rankTimer_->start();
+    return;
+  }
+  auto model = model_;
+  const std::string folder = recording_->folder();
+  const int frames = recording_->frameCount(), generation = generation_;
+  const RecordingReader* shown = recording_.get();
+  auto ranked = std::make_shared<std::vector<forest::FrameUncertainty>>();
+  labelPanel_->setLabelNext({}, frames, tr("Label next: ranking the frames..."));
+  rankTasks_->run(
+      tr("Ranking frames"),
+      [model, folder, ranked](const JobControl& job) {
+        const RecordingReader reader(folder);
+        *ranked = forest::rankFramesForLabelling(*model, reader, {}, 200, 16, job);
+      },
+      [this, ranked, frames, generation, shown, model] {
+        if (generation != generation_ || recording_.get() != shown || model != model_) return;  // stale
+        labelPanel_->setLabelNext(*ranked, frames);
+        Q_EMIT framesRanked();
+      },
+      [this](const QString& error) {
+        if (error != widgets::TaskRunner::tr("Cancelled; nothing was changed.")) labelPanel_->setLabelNext({}, 0, tr("Label next: %1").arg(error));
+      });
+}
+
 void MainWindow::train() {
   const bool live = std::exchange(liveRun_, false);
+  rankTasks_->cancel();  // a newer forest is coming
   if (!project_ || !recording_) {
     labelPanel_->setStatus(tr("Open a project to train on its labels."));
     return;
@@ -1212,6 +1261,7 @@ void MainWindow::train() {
         addToHistory(model_, result->ms, live);
         refresh2D(false);
         refresh3D();
+        rankTimer_->start();  // "label next" for the new forest, once training is quiet
         Q_EMIT trainingFinished(true);
       },
       [this](const QString& error) {

@@ -149,6 +149,8 @@ class MainWindow : public QMainWindow {
   void openFailed(const QString& message);
   /// A forest has been trained (or training failed: `ok` false) and the frame shown predicted.
   void trainingFinished(bool ok);
+  /// "Label next" has ranked the recording's frames for the current forest.
+  void framesRanked();
 
  private:
   void buildActions();
@@ -187,6 +189,9 @@ class MainWindow : public QMainWindow {
   QDockWidget* labelDock_ = nullptr;
   QUndoStack* undo_ = nullptr;
   QTimer* liveTimer_ = nullptr;
+  QTimer* rankTimer_ = nullptr;           // "label next" ranks after training has been quiet a moment
+  widgets::TaskRunner* rankTasks_ = nullptr;  // its own runner: ranking never holds up training
+  void rankFramesForLabelling();
   QComboBox* streamBox_ = nullptr;
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;

@@ -31,6 +31,7 @@
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/importing/import_dialog.h"
 #include <QLineEdit>
+#include <QListWidget>
 #include <QPlainTextEdit>
 #include <opencv2/imgcodecs.hpp>
 #include "widgets/calibration/calibration_panel.h"
@@ -91,6 +92,7 @@ class WorkbenchGuiTest : public QObject {
   void calibrationFromImageFilesOfAStereoPair();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void paintTwoClassesTrainAndUndo();
+  void labelNextRanksTheFramesAndGoesToOne();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void classesAreAddedMergedDeletedAndUndone();
   void importDialogPreviewsThenImportsIntoTheProject();
@@ -598,6 +600,35 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
   window_->labelPanel()->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
+  // After the training of the test before: the recording's frames ranked in the background.
+  QVERIFY(window_->currentModel());
+  auto* list = window_->findChild<QListWidget*>("labelNext");
+  QVERIFY(list);
+  if (list->count() == 0) {
+    QSignalSpy ranked(window_, &MainWindow::framesRanked);
+    QVERIFY2(ranked.wait(60000), "ranking did not finish");
+  }
+  QCOMPARE(list->count(), window_->frameCount());
+  // Most uncertain first: the bits column never grows down the list.
+  const QRegularExpression bits(R"(([0-9.]+) bits)");
+  double previous = 1e9;
+  for (int i = 0; i < list->count(); ++i) {
+    const auto m = bits.match(list->item(i)->text());
+    QVERIFY2(m.hasMatch(), qPrintable(list->item(i)->text()));
+    QVERIFY(m.captured(1).toDouble() <= previous + 1e-9);
+    previous = m.captured(1).toDouble();
+  }
+  const int target = list->item(0)->data(Qt::UserRole).toInt();
+  window_->openLabelling();
+  QTRY_VERIFY(list->isVisible());
+  QVERIFY(window_->saveScreenshot(screenshotPath("label_next.png")));
+  list->setCurrentRow(0);
+  Q_EMIT list->itemActivated(list->item(0));
+  QTRY_COMPARE(window_->currentFrame(), target);
+  window_->frameBrowser()->setCurrentFrame(0);
 }
 
 void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {

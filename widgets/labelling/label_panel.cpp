@@ -191,7 +191,18 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   historyLayout->addWidget(history_, 1);
   layout->addWidget(historyRow);
   connect(history_, qOverload<int>(&QComboBox::activated), this, &LabelPanel::historyChosen);
-  layout->addStretch(1);
+  labelNextNote_ = new QLabel(tr("Label next: trained forests rank the recording's frames here, most uncertain first."), this);
+  labelNextNote_->setWordWrap(true);
+  layout->addWidget(labelNextNote_);
+  labelNext_ = new QListWidget(this);
+  labelNext_->setObjectName("labelNext");
+  labelNext_->setToolTip(tr("Frames where the forest is least sure (mean entropy of its posterior): painting there teaches it "
+                            "most. Double-click or Enter goes to the frame."));
+  labelNext_->setMinimumHeight(90);
+  layout->addWidget(labelNext_, 1);
+  connect(labelNext_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    Q_EMIT labelNextChosen(item->data(Qt::UserRole).toInt(), item->data(Qt::UserRole + 1).toRect());
+  });
 
   connect(tools_, &QButtonGroup::idClicked, this, &LabelPanel::toolChanged);
   connect(classes_, &QListWidget::currentRowChanged, this, &LabelPanel::displayChanged);  // the class probability map follows
@@ -254,8 +265,8 @@ forest::ForestSettings LabelPanel::forestSettings() const {
 }
 
 void LabelPanel::setEnabledForPainting(bool on, const QString& why) {
-  for (QWidget* w : findChildren<QWidget*>())
-    if (w != disabledWhy_) w->setEnabled(on);
+  for (QWidget* w : findChildren<QWidget*>())  // "label next" stays usable for moving around
+    if (w != disabledWhy_ && w != labelNext_ && !labelNext_->isAncestorOf(w)) w->setEnabled(on);
   disabledWhy_->setText(why);
   disabledWhy_->setVisible(!on);
 }
@@ -267,6 +278,25 @@ void LabelPanel::setHistory(const QStringList& entries, int current) {
   history_->clear();
   history_->addItems(entries);
   history_->setCurrentIndex(current);
+}
+
+void LabelPanel::setLabelNext(const std::vector<forest::FrameUncertainty>& ranked, int framesInRecording, const QString& note) {
+  labelNext_->clear();
+  for (const auto& u : ranked) {
+    auto* item = new QListWidgetItem(tr("Frame %1   %2 bits   %3 % unsure").arg(u.frame, 5).arg(u.meanEntropyBits, 0, 'f', 3)
+                                         .arg(100 * u.unsureFraction, 0, 'f', 1));
+    const QRect region(u.worstRegion.x, u.worstRegion.y, u.worstRegion.width, u.worstRegion.height);
+    item->setData(Qt::UserRole, u.frame);
+    item->setData(Qt::UserRole + 1, region);
+    item->setToolTip(tr("Most uncertain around pixels %1..%2, %3..%4 (%5 bits)")
+                         .arg(region.left()).arg(region.right()).arg(region.top()).arg(region.bottom())
+                         .arg(u.worstRegionBits, 0, 'f', 3));
+    labelNext_->addItem(item);
+  }
+  if (!note.isEmpty())
+    labelNextNote_->setText(note);
+  else if (!ranked.empty())
+    labelNextNote_->setText(tr("Label next: %1 of %2 frames ranked, most uncertain first").arg(ranked.size()).arg(framesInRecording));
 }
 
 void LabelPanel::setTraining(bool running) { train_->setText(running ? tr("Training...") : tr("Train")); }

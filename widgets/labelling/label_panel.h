@@ -1,10 +1,13 @@
 #pragma once
 // Painting and training controls: the classes, the tool (brush, eraser, surface fill) and its
 // size, how labels and predictions are overlaid, the forest's settings, Train and Live.
+#include <QRect>
 #include <QWidget>
+#include <vector>
 
 #include "core/features/feature_spec.h"
 #include "core/forest/forest.h"
+#include "core/forest/label_next.h"
 #include "core/labels/class_table.h"
 
 class QButtonGroup;
@@ -46,6 +49,10 @@ class LabelPanel : public QWidget {
   void setTraining(bool running);
   /// The models trained so far, newest last; choosing one asks for it to be restored.
   void setHistory(const QStringList& entries, int current);
+  /// "Label next": frames ranked by the forest's uncertainty, most uncertain first, out of
+  /// `framesInRecording`; an empty list with a note while nothing is ranked.
+  void setLabelNext(const std::vector<forest::FrameUncertainty>& ranked, int framesInRecording, const QString& note = {});
+  QListWidget* labelNextList() const { return labelNext_; }
 
  Q_SIGNALS:
   void toolChanged();
@@ -60,6 +67,8 @@ class LabelPanel : public QWidget {
   /// `into` 0 deletes the class (its pixels become unlabelled).
   void mergeClassRequested(std::uint16_t from, std::uint16_t into);
   void historyChosen(int index);
+  /// A "label next" entry was activated: go to the frame, whose most uncertain block is `region`.
+  void labelNextChosen(int frame, const QRect& region);
 
  private:
   QListWidget* classes_ = nullptr;
@@ -77,6 +86,8 @@ class LabelPanel : public QWidget {
   QCheckBox* live_ = nullptr;
   QLabel* status_ = nullptr;
   QComboBox* history_ = nullptr;
+  QLabel* labelNextNote_ = nullptr;
+  QListWidget* labelNext_ = nullptr;
   QLabel* disabledWhy_ = nullptr;
 };
 
