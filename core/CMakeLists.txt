@@ -18,6 +18,7 @@ add_library(tof_core STATIC
   labels/class_table_json.cpp
   labels/label_edit.cpp
   project/project.cpp
+  project/label_export.cpp
   importers/import_plan.cpp
   exporters/cloud_export.cpp
   importers/detail/file_layout.cpp
@@ -45,6 +46,7 @@ add_library(tof_core STATIC
   forest/model_file.cpp
   forest/model_card.cpp
   forest/label_next.cpp
+  forest/batch_predict.cpp
   evaluation/metrics.cpp
   experiments/seed_experiment.cpp
   synth/scene.cpp

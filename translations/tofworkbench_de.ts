@@ -1548,5 +1548,71 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>Label next: %1</source>
         <translation>Als Nächstes labeln: %1</translation>
     </message>
+    <message>
+        <source>Export &amp;Predictions...</source>
+        <translation>&amp;Vorhersagen exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Predictions (a new folder)</source>
+        <translation>Vorhersagen exportieren (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>The forest&apos;s labels, posteriors and uncertainty for every frame of the recording</source>
+        <translation>Labels, A-posteriori-Wahrscheinlichkeiten und Unsicherheit des Waldes für jedes Bild der Aufnahme</translation>
+    </message>
+    <message>
+        <source>Export &amp;Labels...</source>
+        <translation>&amp;Labels exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Labels (a new folder)</source>
+        <translation>Labels exportieren (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>The painted labels of the recording as palette PNGs with a class file</source>
+        <translation>Die gemalten Labels der Aufnahme als Paletten-PNGs mit einer Klassendatei</translation>
+    </message>
+    <message>
+        <source>Export predictions</source>
+        <translation>Vorhersagen exportieren</translation>
+    </message>
+    <message>
+        <source>Busy: export again when the running job has finished</source>
+        <translation>Beschäftigt: Exportieren Sie erneut, wenn die laufende Arbeit fertig ist</translation>
+    </message>
+    <message>
+        <source>busy</source>
+        <translation>beschäftigt</translation>
+    </message>
+    <message>
+        <source>Exporting predictions</source>
+        <translation>Exportiere Vorhersagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote the predictions of %n frame(s) to %1</source>
+        <translation>
+            <numerusform>Die Vorhersage von %n Bild nach %1 geschrieben</numerusform>
+            <numerusform>Die Vorhersagen von %n Bildern nach %1 geschrieben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export labels</source>
+        <translation>Labels exportieren</translation>
+    </message>
+    <message>
+        <source>Open a project: labels are painted into projects.</source>
+        <translation>Öffnen Sie ein Projekt: Labels werden in Projekte gemalt.</translation>
+    </message>
+    <message>
+        <source>Exporting labels</source>
+        <translation>Exportiere Labels</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote the labels of %n frame(s) to %1</source>
+        <translation>
+            <numerusform>Die Labels von %n Bild nach %1 geschrieben</numerusform>
+            <numerusform>Die Labels von %n Bildern nach %1 geschrieben</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

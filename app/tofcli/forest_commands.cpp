@@ -11,6 +11,7 @@
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
 #include "core/features/recording_features.h"
+#include "core/forest/batch_predict.h"
 #include "core/forest/model_card.h"
 #include "core/forest/model_file.h"
 #include "core/io/atomic_file.h"
@@ -196,43 +197,13 @@ void registerPredict(CLI::App& app) {
     std::vector<int> frames = parseFrameList(o->frames);
     if (frames.empty())
       for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(i);
-    const fs::path out = fs::absolute(o->out);
-    const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".partial");
-    fs::remove_all(staging);
-    try {
-      for (const char* sub : {"labels", "posteriors", "entropy"}) fs::create_directories(staging / sub);
-      const std::vector<tof::Rgb> palette = tof::paletteOf(model.classes);
-      double seconds = 0;
-      for (size_t k = 0; k < frames.size(); ++k) {
-        job.checkCancelled();
-        const tof::features::PreparedFrames p = tof::features::prepareRecording(reader, {frames[k]}, model.spec, model.preprocess);
-        const auto t0 = std::chrono::steady_clock::now();
-        const tof::forest::PixelPrediction pred = tof::forest::predictFrame(model, p.features[0]);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        char name[32];
-        std::snprintf(name, sizeof name, "%06d", frames[k]);
-        tof::writeIndexedPng((staging / "labels" / (std::string(name) + ".png")).string(), pred.label, palette);
-        if (!o->noPosteriors) tof::writeNpy((staging / "posteriors" / (std::string(name) + ".npy")).string(), pred.posterior);
-        tof::writeNpy((staging / "entropy" / (std::string(name) + ".npy")).string(), pred.entropy);
-        job.report(static_cast<long>(k + 1), static_cast<long>(frames.size()), "predicting frame " + std::string(name));
-      }
-      nlohmann::json classes = nlohmann::json::array();
-      for (const tof::ClassInfo& c : model.classes.classes())
-        classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
-      tof::writeFileAtomic((staging / "classes.json").string(),
-                           nlohmann::json({{"posteriorChannels", classes}, {"model", o->model}, {"recording", o->recording},
-                                           {"frames", frames}})
-                                   .dump(2) +
-                               "\n");
-      if (fs::exists(out)) fs::remove_all(out);
-      fs::rename(staging, out);
-      std::printf("segmented %zu frames into %s (forest %.1f ms per frame)\n", frames.size(), o->out.c_str(),
-                  1000 * seconds / static_cast<double>(frames.size()));
-    } catch (...) {
-      std::error_code ec;
-      fs::remove_all(staging, ec);
-      throw;
-    }
+    tof::forest::BatchPredictOptions options;
+    options.frames = frames;
+    options.posteriors = !o->noPosteriors;
+    options.overwrite = o->overwrite;
+    options.modelName = o->model;
+    const tof::forest::BatchPredictResult r = tof::forest::predictRecording(model, reader, o->out, options, job);
+    std::printf("segmented %d frames into %s (forest %.1f ms per frame)\n", r.frames, o->out.c_str(), r.forestMsPerFrame);
   });
 }
 

@@ -42,6 +42,7 @@
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/model_card.h"
+#include "core/forest/batch_predict.h"
 #include "core/forest/label_next.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
@@ -52,6 +53,7 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
+#include "core/project/label_export.h"
 #include "core/project/project.h"
 #include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
@@ -403,6 +405,14 @@ void MainWindow::buildActions() {
     if (!f.isEmpty()) exportModel(f);
   });
   exportModelAction->setToolTip(tr("Save the trained forest as a model file for tofcli predict, with a Markdown model card"));
+  file->addAction(tr("Export &Predictions..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export Predictions (a new folder)"), "predictions");
+    if (!f.isEmpty()) exportPredictions(f);
+  })->setToolTip(tr("The forest's labels, posteriors and uncertainty for every frame of the recording"));
+  file->addAction(tr("Export &Labels..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export Labels (a new folder)"), "labels");
+    if (!f.isEmpty()) exportLabels(f);
+  })->setToolTip(tr("The painted labels of the recording as palette PNGs with a class file"));
   file->addAction(tr("Export Frame &Cloud..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Export Frame Cloud"), QString("frame%1.ply").arg(currentFrame()),
                                                    tr("Point clouds (*.ply *.pcd)"));
@@ -1317,6 +1327,69 @@ bool MainWindow::exportFrameCloud(const QString& path) {
     showError(tr("Export frame cloud"), fromStd(e.what()));
     return false;
   }
+}
+
+void MainWindow::exportPredictions(const QString& folder) {
+  if (!model_ || !recording_) {
+    showError(tr("Export predictions"), tr("Train a forest first (Labels and Forest panel)."));
+    Q_EMIT exportFinished(false, lastError_);
+    return;
+  }
+  if (tasks_->isBusy()) {
+    statusBar()->showMessage(tr("Busy: export again when the running job has finished"), 8000);
+    Q_EMIT exportFinished(false, tr("busy"));
+    return;
+  }
+  auto model = model_;
+  const std::string recording = recording_->folder(), out = folder.toStdString();
+  auto frames = std::make_shared<int>(0);
+  tasks_->run(
+      tr("Exporting predictions"),
+      [model, recording, out, frames](const JobControl& job) {
+        const RecordingReader reader(recording);
+        forest::BatchPredictOptions options;
+        options.modelName = "workbench model of " + model->provenance.createdUtc;
+        *frames = forest::predictRecording(*model, reader, out, options, job).frames;
+      },
+      [this, folder, frames] {
+        const QString message = tr("Wrote the predictions of %n frame(s) to %1", nullptr, *frames).arg(folder);
+        statusBar()->showMessage(message, 10000);
+        Q_EMIT exportFinished(true, message);
+      },
+      [this](const QString& error) {
+        showError(tr("Export predictions"), error);
+        Q_EMIT exportFinished(false, error);
+      });
+}
+
+void MainWindow::exportLabels(const QString& folder) {
+  if (!project_ || !recording_) {
+    showError(tr("Export labels"), tr("Open a project: labels are painted into projects."));
+    Q_EMIT exportFinished(false, lastError_);
+    return;
+  }
+  if (tasks_->isBusy()) {
+    statusBar()->showMessage(tr("Busy: export again when the running job has finished"), 8000);
+    Q_EMIT exportFinished(false, tr("busy"));
+    return;
+  }
+  labelWriter_->waitForDone();  // every stroke on disk first
+  const Project project = *project_;
+  const std::string id = recordingId(), out = folder.toStdString();
+  const int n = recording_->frameCount(), w = recording_->rig().tof.width(), h = recording_->rig().tof.height();
+  auto written = std::make_shared<int>(0);
+  tasks_->run(
+      tr("Exporting labels"),
+      [project, id, out, n, w, h, written](const JobControl& job) { *written = exportLabelImages(project, id, n, w, h, out, false, job); },
+      [this, folder, written] {
+        const QString message = tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder);
+        statusBar()->showMessage(message, 10000);
+        Q_EMIT exportFinished(true, message);
+      },
+      [this](const QString& error) {
+        showError(tr("Export labels"), error);
+        Q_EMIT exportFinished(false, error);
+      });
 }
 
 void MainWindow::predictShownFrame() {

@@ -108,6 +108,11 @@ class MainWindow : public QMainWindow {
   /// colour, labels (the forest's prediction if one is shown, else painted, else ground truth)
   /// and the posterior per class when there is a prediction.
   bool exportFrameCloud(const QString& path);
+  /// File > Export Predictions: the current forest over every frame of the recording, in the
+  /// background with progress and cancel (labels PNG, posteriors and entropy .npy, classes.json).
+  void exportPredictions(const QString& folder);
+  /// File > Export Labels: the painted labels of the recording as palette PNGs and a class file.
+  void exportLabels(const QString& folder);
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
   void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
   /// Class edits, each one undoable step; merging (or deleting, `into` 0) relabels the pixels of
@@ -151,6 +156,8 @@ class MainWindow : public QMainWindow {
   void trainingFinished(bool ok);
   /// "Label next" has ranked the recording's frames for the current forest.
   void framesRanked();
+  /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
+  void exportFinished(bool ok, const QString& message);
 
  private:
   void buildActions();

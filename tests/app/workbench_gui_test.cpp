@@ -629,6 +629,26 @@ void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
   Q_EMIT list->itemActivated(list->item(0));
   QTRY_COMPARE(window_->currentFrame(), target);
   window_->frameBrowser()->setCurrentFrame(0);
+
+  // The forest's predictions for the whole recording, and the painted labels, exported.
+  QTemporaryDir out;
+  QSignalSpy exported(window_, &MainWindow::exportFinished);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 30000);  // the new frame's prediction first
+  window_->exportPredictions(out.filePath("predictions"));
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 120000);
+  QVERIFY2(exported.takeFirst().at(0).toBool(), qPrintable(window_->lastError()));
+  QCOMPARE(QDir(out.filePath("predictions/labels")).entryList(QDir::Files).size(), window_->frameCount());
+  QCOMPARE(QDir(out.filePath("predictions/posteriors")).entryList(QDir::Files).size(), window_->frameCount());
+  QVERIFY(QFile::exists(out.filePath("predictions/classes.json")));
+  window_->exportLabels(out.filePath("labels"));
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 30000);
+  QVERIFY2(exported.takeFirst().at(0).toBool(), qPrintable(window_->lastError()));
+  QVERIFY(QFile::exists(out.filePath("labels/labels/000000.png")));  // painted in the test before
+  QVERIFY(QFile::exists(out.filePath("labels/classes.json")));
+  window_->exportLabels(out.filePath("labels"));  // exists: refused, named, nothing changed
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 30000);
+  QVERIFY(!exported.takeFirst().at(0).toBool());
+  QVERIFY(window_->lastError().contains("exists"));
 }
 
 void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {

@@ -6,6 +6,8 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/io/indexed_png.h"
+#include "core/project/label_export.h"
 #include "core/project/project.h"
 #include "core/synth/demo_project.h"
 #include "core/synth/objects.h"
@@ -47,6 +49,34 @@ TEST(Project, LabelsRoundTripAndUnpaintedFramesAreZero) {
   EXPECT_EQ(cv::countNonZero(loadLabels(p, "r1", 8, 176, 144)), 0);
   EXPECT_THROW(saveLabels(p, "unknown", 0, labels), InvalidArgumentError);
   EXPECT_THROW(loadLabels(p, "r1", 7, 100, 100), BadInputError);  // wrong size on disk
+}
+
+// Painted labels leave the project as palette PNGs (value = class id) with a class file; frames
+// nobody painted are left out; an existing folder is not replaced unless asked.
+TEST(Project, LabelImagesExportAsPalettePngsWithTheirClasses) {
+  test::TempDir dir;
+  Project p;
+  p.folder = dir.str("proj");
+  p.recordings = {{"r1", "r1"}};
+  p.classes = synth::tabletopClasses();
+  saveProject(p);
+  cv::Mat a(144, 176, CV_16UC1, cv::Scalar(0)), b = a.clone();
+  a(cv::Rect(10, 20, 30, 40)).setTo(2);
+  b(cv::Rect(50, 60, 5, 5)).setTo(1);
+  saveLabels(p, "r1", 0, a);
+  saveLabels(p, "r1", 3, b);
+  saveLabels(p, "r1", 4, cv::Mat(144, 176, CV_16UC1, cv::Scalar(0)));  // painted, then erased
+  EXPECT_EQ(exportLabelImages(p, "r1", 6, 176, 144, dir.str("out")), 2);
+  EXPECT_EQ(test::listFiles(dir.str("out")), (std::vector<std::string>{"classes.json", "labels/000000.png", "labels/000003.png"}));
+  const IndexedImage back = readIndexedPng(dir.str("out/labels/000003.png"));
+  cv::Mat back16;
+  back.indices.convertTo(back16, CV_16U);
+  EXPECT_EQ(cv::countNonZero(back16 != b), 0);
+  EXPECT_EQ(back.palette.at(2), p.classes.find(2)->colour);
+  EXPECT_NE(test::fileBytes(dir.str("out/classes.json")).find(p.classes.find(2)->name), std::string::npos);
+  EXPECT_THROW(exportLabelImages(p, "r1", 6, 176, 144, dir.str("out")), WriteError);
+  EXPECT_EQ(exportLabelImages(p, "r1", 1, 176, 144, dir.str("out"), true), 1);
+  EXPECT_EQ(test::listFiles(dir.str("out")).size(), 2u);
 }
 
 TEST(Project, DuplicateRecordingIdsAreRejected) {
