@@ -835,6 +835,17 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::widgets::PosteriorBars</name>
+    <message>
+        <source>The forest&apos;s posterior at the pixel under the cursor: one bar per class</source>
+        <translation>Die A-posteriori-Verteilung des Waldes am Pixel unter dem Mauszeiger: ein Balken pro Klasse</translation>
+    </message>
+    <message>
+        <source>Hover a pixel with a prediction to see its posterior</source>
+        <translation>Zeigen Sie auf ein Pixel mit Vorhersage, um seine A-posteriori-Verteilung zu sehen</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::PreprocessPanel</name>
     <message>
         <source>Amplitude at least</source>
@@ -1613,6 +1624,10 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
             <numerusform>Die Labels von %n Bild nach %1 geschrieben</numerusform>
             <numerusform>Die Labels von %n Bildern nach %1 geschrieben</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)</source>
+        <translation>Pixel (%1, %2)</translation>
     </message>
 </context>
 </TS>

@@ -20,6 +20,8 @@ add_library(tof_widgets STATIC
   preprocess/preprocess_panel.cpp
   labelling/label_panel.h
   labelling/label_panel.cpp
+  labelling/posterior_bars.h
+  labelling/posterior_bars.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets

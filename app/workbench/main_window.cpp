@@ -1675,9 +1675,10 @@ void MainWindow::onHover(QPoint pixel) {
     return;
   }
   const float d = frame_->depth.at<float>(pixel.y(), pixel.x());
-  const int a = frame_->amplitude.at<std::uint16_t>(pixel.y(), pixel.x());
   const cv::Vec3f p = points_.at<cv::Vec3f>(pixel.y(), pixel.x());
-  QString text = tr("pixel (%1, %2)  amplitude %3").arg(pixel.x()).arg(pixel.y()).arg(a);
+  QString text = frame_->amplitude.empty()  // RGB-D recordings have none
+                     ? tr("pixel (%1, %2)").arg(pixel.x()).arg(pixel.y())
+                     : tr("pixel (%1, %2)  amplitude %3").arg(pixel.x()).arg(pixel.y()).arg(frame_->amplitude.at<std::uint16_t>(pixel.y(), pixel.x()));
   if (std::isfinite(d))
     text += tr("  depth %1 m  point (%2, %3, %4) m").arg(d, 0, 'f', 3).arg(p[0], 0, 'f', 3).arg(p[1], 0, 'f', 3).arg(p[2], 0, 'f', 3);
   else
@@ -1693,6 +1694,9 @@ void MainWindow::onHover(QPoint pixel) {
     for (size_t k = 0; k < std::min<size_t>(3, order.size()) && post[order[k]] > 0; ++k)
       best += QString("%1%2 %3").arg(k ? ", " : "").arg(fromStd(model_->classes.classes()[static_cast<size_t>(order[k])].name)).arg(post[order[k]], 0, 'f', 2);
     if (!best.isEmpty()) text += tr("  forest: %1 (entropy %2 bits)").arg(best).arg(entropy_.at<float>(pixel.y(), pixel.x()), 0, 'f', 2);
+    labelPanel_->setHoverPosterior(std::vector<float>(post, post + model_->classCount()), model_->classes.classes());
+  } else {
+    labelPanel_->setHoverPosterior({}, {});
   }
   if (stream == Stream::PreprocessedDepth && !removed_.empty()) {
     switch (static_cast<Removed>(removed_.at<unsigned char>(pixel.y(), pixel.x()))) {

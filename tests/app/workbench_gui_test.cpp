@@ -30,6 +30,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/importing/import_dialog.h"
+#include "widgets/labelling/posterior_bars.h"
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPlainTextEdit>
@@ -557,6 +558,14 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QTest::mouseMove(view, view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint());
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   QVERIFY2(hover->text().contains("forest: "), qPrintable(hover->text()));
+  // The bar chart holds the pixel's whole posterior: one bar per class, summing to one.
+  auto* bars = window_->findChild<tof::widgets::PosteriorBars*>("posteriorBars");
+  QVERIFY(bars && bars->isVisible());
+  QCOMPARE(static_cast<int>(bars->probabilities().size()), window_->currentModel()->classCount());
+  double sum = 0;
+  for (float v : bars->probabilities()) sum += v;
+  QVERIFY2(std::abs(sum - 1.0) < 1e-3, qPrintable(QString::number(sum)));
+  QVERIFY(bars->grab().save(screenshotPath("posterior_bars.png")));
   QVERIFY(window_->saveScreenshot(screenshotPath("forest_uncertainty.png")));
   // The probability of the chosen class is high where it was painted, and the margin map shows.
   panel->chooseClassRow(rowOf(object));

@@ -1,5 +1,7 @@
 #include "widgets/labelling/label_panel.h"
 
+#include "widgets/labelling/posterior_bars.h"
+
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QColorDialog>
@@ -191,6 +193,9 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   historyLayout->addWidget(history_, 1);
   layout->addWidget(historyRow);
   connect(history_, qOverload<int>(&QComboBox::activated), this, &LabelPanel::historyChosen);
+  posteriorBars_ = new PosteriorBars(this);
+  posteriorBars_->setObjectName("posteriorBars");
+  layout->addWidget(posteriorBars_);
   labelNextNote_ = new QLabel(tr("Label next: trained forests rank the recording's frames here, most uncertain first."), this);
   labelNextNote_->setWordWrap(true);
   layout->addWidget(labelNextNote_);
@@ -297,6 +302,10 @@ void LabelPanel::setLabelNext(const std::vector<forest::FrameUncertainty>& ranke
     labelNextNote_->setText(note);
   else if (!ranked.empty())
     labelNextNote_->setText(tr("Label next: %1 of %2 frames ranked, most uncertain first").arg(ranked.size()).arg(framesInRecording));
+}
+
+void LabelPanel::setHoverPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes) {
+  posteriorBars_->setPosterior(probabilities, classes);
 }
 
 void LabelPanel::setTraining(bool running) { train_->setText(running ? tr("Training...") : tr("Train")); }

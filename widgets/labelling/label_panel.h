@@ -53,6 +53,9 @@ class LabelPanel : public QWidget {
   /// `framesInRecording`; an empty list with a note while nothing is ranked.
   void setLabelNext(const std::vector<forest::FrameUncertainty>& ranked, int framesInRecording, const QString& note = {});
   QListWidget* labelNextList() const { return labelNext_; }
+  /// The posterior under the cursor as bars (empty clears them).
+  void setHoverPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes);
+  class PosteriorBars* posteriorBars() const { return posteriorBars_; }
 
  Q_SIGNALS:
   void toolChanged();
@@ -87,6 +90,7 @@ class LabelPanel : public QWidget {
   QLabel* status_ = nullptr;
   QComboBox* history_ = nullptr;
   QLabel* labelNextNote_ = nullptr;
+  class PosteriorBars* posteriorBars_ = nullptr;
   QListWidget* labelNext_ = nullptr;
   QLabel* disabledWhy_ = nullptr;
 };
