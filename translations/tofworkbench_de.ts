@@ -1629,5 +1629,13 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>pixel (%1, %2)</source>
         <translation>Pixel (%1, %2)</translation>
     </message>
+    <message>
+        <source>, out-of-bag %1 %</source>
+        <translation>, Out-of-Bag %1 %</translation>
+    </message>
+    <message>
+        <source> Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).</source>
+        <translation> Out-of-Bag-Genauigkeit %1 % (Klassenmittel %2 %; optimistisch: benachbarte Pixel ähneln sich).</translation>
+    </message>
 </context>
 </TS>

@@ -1061,7 +1061,10 @@ void MainWindow::addToHistory(std::shared_ptr<const forest::PixelModel> model, d
                             .arg(model->provenance.trainingPixels)
                             .arg(model->classCount())
                             .arg(ms, 0, 'f', 0)
-                            .arg(live ? tr(" (live)") : QString());
+                            .arg((std::isfinite(model->provenance.oobAccuracy)
+                                      ? tr(", out-of-bag %1 %").arg(100 * model->provenance.oobAccuracy, 0, 'f', 1)
+                                      : QString()) +
+                                 (live ? tr(" (live)") : QString()));
   history_.push_back({file, model, label, live});
   historyIndex_ = static_cast<int>(history_.size()) - 1;
   // Live mode trains after every stroke: of its models only the newest ten stay on disk.
@@ -1263,11 +1266,16 @@ void MainWindow::train() {
         entropy_ = result->prediction.entropy;
         predictionFrame_ = shown;
         predictionRecording_ = recordingIndex;
-        labelPanel_->setStatus(tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
-                                   .arg(model_->provenance.trainingPixels)
-                                   .arg(model_->provenance.trainingFrames)
-                                   .arg(result->ms, 0, 'f', 0)
-                                   .arg(model_->classCount()));
+        QString trained = tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
+                              .arg(model_->provenance.trainingPixels)
+                              .arg(model_->provenance.trainingFrames)
+                              .arg(result->ms, 0, 'f', 0)
+                              .arg(model_->classCount());
+        if (std::isfinite(model_->provenance.oobAccuracy))
+          trained += tr(" Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).")
+                         .arg(100 * model_->provenance.oobAccuracy, 0, 'f', 1)
+                         .arg(100 * model_->provenance.oobClassAverage, 0, 'f', 1);
+        labelPanel_->setStatus(trained);
         addToHistory(model_, result->ms, live);
         refresh2D(false);
         refresh3D();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <random>
@@ -230,6 +231,7 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
   forest.trees_.resize(static_cast<size_t>(s.trees));
   const cv::Mat columns = transposeParallel(data.features);
   std::atomic<long> done{0};
+  std::vector<std::vector<char>> inBag(static_cast<size_t>(s.trees));
   tbb::parallel_for(0, s.trees, [&](int t) {
     // One generator per tree, seeded from (seed, tree): the forest does not depend on which
     // thread grew which tree, so training is reproducible bit for bit.
@@ -243,6 +245,9 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
       std::swap(all[static_cast<size_t>(k)], all[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, n - 1 - k)(b.rng))]);
     b.idx.assign(all.begin(), all.begin() + take);
     std::sort(b.idx.begin(), b.idx.end());
+    auto& bag = inBag[static_cast<size_t>(t)];
+    bag.assign(static_cast<size_t>(n), 0);
+    for (int i : b.idx) bag[static_cast<size_t>(i)] = 1;
     if (s.growth == Growth::BreadthFirst) b.growBreadthFirst(0, take);
     else b.growDepthFirst(0, take, 0);
     forest.trees_[static_cast<size_t>(t)] = std::move(b.tree);
@@ -250,7 +255,56 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
   });
   forest.flatten();
+  forest.computeOutOfBag(data, inBag);
   return forest;
+}
+
+void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<std::vector<char>>& inBag) {
+  const int n = data.features.rows, C = classes_;
+  std::vector<long> right(static_cast<size_t>(C), 0), seen(static_cast<size_t>(C), 0);
+  std::mutex merge;
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 2048), [&](const tbb::blocked_range<int>& r) {
+    std::vector<long> localRight(static_cast<size_t>(C), 0), localSeen(static_cast<size_t>(C), 0);
+    std::vector<float> votes(static_cast<size_t>(C));
+    for (int i = r.begin(); i < r.end(); ++i) {
+      std::fill(votes.begin(), votes.end(), 0.0f);
+      bool any = false;
+      const float* row = data.features.ptr<float>(i);
+      for (size_t t = 0; t < trees_.size(); ++t) {
+        if (inBag[t][static_cast<size_t>(i)]) continue;
+        const Tree& tree = trees_[t];
+        int k = 0;
+        while (tree.nodes[static_cast<size_t>(k)].feature >= 0) {
+          const Node& node = tree.nodes[static_cast<size_t>(k)];
+          k = row[node.feature] < node.threshold ? node.left : node.right;  // NaN goes right
+        }
+        const auto& leaf = tree.leaves[static_cast<size_t>(tree.nodes[static_cast<size_t>(k)].leaf)];
+        for (int c = 0; c < C; ++c) votes[static_cast<size_t>(c)] += leaf[static_cast<size_t>(c)];
+        any = true;
+      }
+      if (!any) continue;
+      const int label = data.labels[static_cast<size_t>(i)];
+      ++localSeen[static_cast<size_t>(label)];
+      localRight[static_cast<size_t>(label)] += std::max_element(votes.begin(), votes.end()) - votes.begin() == label;
+    }
+    std::lock_guard<std::mutex> lock(merge);
+    for (int c = 0; c < C; ++c) {
+      right[static_cast<size_t>(c)] += localRight[static_cast<size_t>(c)];
+      seen[static_cast<size_t>(c)] += localSeen[static_cast<size_t>(c)];
+    }
+  });
+  long allRight = 0, allSeen = 0, classes = 0;
+  double average = 0;
+  for (int c = 0; c < C; ++c) {
+    allRight += right[static_cast<size_t>(c)];
+    allSeen += seen[static_cast<size_t>(c)];
+    if (seen[static_cast<size_t>(c)]) {
+      average += static_cast<double>(right[static_cast<size_t>(c)]) / static_cast<double>(seen[static_cast<size_t>(c)]);
+      ++classes;
+    }
+  }
+  oobAccuracy_ = allSeen ? static_cast<double>(allRight) / static_cast<double>(allSeen) : NAN;
+  oobClassAverage_ = classes ? average / static_cast<double>(classes) : NAN;
 }
 
 void RandomForest::flatten() {

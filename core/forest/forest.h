@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <cmath>
 #include <vector>
 
 #include "core/task/progress.h"
@@ -61,6 +62,11 @@ class RandomForest {
 
   int classes() const { return classes_; }
   int featureCount() const { return features_; }
+  /// Out-of-bag estimates from training: each training example classified by the trees that
+  /// did not draw it (NaN for a forest read from a file, or when every example was drawn by
+  /// every tree). Optimistic for pixels: neighbours of an out-of-bag pixel were in the bag.
+  double oobAccuracy() const { return oobAccuracy_; }
+  double oobClassAverage() const { return oobClassAverage_; }
   const std::vector<Tree>& trees() const { return trees_; }
 
   /// Posterior (CV_32FC1, rows x classes) of every row of a CV_32FC1 feature matrix.
@@ -103,8 +109,10 @@ class RandomForest {
     std::vector<float> leafValues;
   };
   void flatten();
+  void computeOutOfBag(const TabularData& data, const std::vector<std::vector<char>>& inBag);
 
   int classes_ = 0, features_ = 0;
+  double oobAccuracy_ = NAN, oobClassAverage_ = NAN;
   std::vector<Tree> trees_;
   Flat flat_;
 };

@@ -37,6 +37,9 @@ std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile,
     << "- " << p.trainingPixels << " labelled pixels from " << p.trainingFrames << " frame(s), " << p.trainingSeconds << " s\n"
     << "- data digest (FNV-1a 64 of labels and feature matrix): `" << p.dataDigest << "`\n";
   for (const auto& s : p.sources) o << "- source: " << s << "\n";
+  if (std::isfinite(p.oobAccuracy))
+    o << "- out-of-bag accuracy of the training pixels: " << p.oobAccuracy << " (class average " << p.oobClassAverage
+      << "; optimistic: neighbouring pixels are alike)\n";
   if (!p.heldOut.empty()) {
     o << "\n## Held-out frames\n\n| figure | value |\n|---|---|\n";
     for (const auto& [k, v] : p.heldOut) o << "| " << k << " | " << v << " |\n";

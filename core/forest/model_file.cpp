@@ -164,6 +164,9 @@ json contentToJson(const PixelModel& m) {
   json heldOut = json::object();  // a figure that does not exist (NaN: no pixel of the kind) is left out
   for (const auto& [key, value] : p.heldOut)
     if (std::isfinite(value)) heldOut[key] = value;
+  json outOfBag = json::object();
+  if (std::isfinite(p.oobAccuracy)) outOfBag["accuracy"] = p.oobAccuracy;
+  if (std::isfinite(p.oobClassAverage)) outOfBag["classAverage"] = p.oobClassAverage;
   return {
       {"classes", detail::classTableToJson(m.classes)},
       {"features", specToJson(m.spec)},
@@ -172,7 +175,7 @@ json contentToJson(const PixelModel& m) {
       {"provenance",
        {{"created", p.createdUtc}, {"software", p.software}, {"dataDigest", p.dataDigest}, {"trainingPixels", p.trainingPixels},
         {"trainingFrames", p.trainingFrames}, {"trainingSeconds", p.trainingSeconds}, {"sources", p.sources},
-        {"heldOut", heldOut}}},
+        {"heldOut", heldOut}, {"outOfBag", outOfBag}}},
       {"nodeFunctions", functions},
       {"trees", trees},
   };
@@ -232,6 +235,11 @@ PixelModel readPixelModel(const std::string& path) {
     m.provenance.trainingSeconds = detail::numberField(p, "trainingSeconds", path);
     m.provenance.sources = detail::field(p, "sources", path).get<std::vector<std::string>>();
     m.provenance.heldOut = detail::field(p, "heldOut", path).get<std::map<std::string, double>>();
+    if (p.contains("outOfBag")) {  // optional: models written before it existed have none
+      const json& oob = p["outOfBag"];
+      m.provenance.oobAccuracy = oob.value("accuracy", static_cast<double>(NAN));
+      m.provenance.oobClassAverage = oob.value("classAverage", static_cast<double>(NAN));
+    }
     for (const json& f : detail::field(c, "nodeFunctions", path)) m.functions.push_back(functionFromJson(f, path));
     std::vector<Tree> trees;
     for (const json& t : detail::field(c, "trees", path)) trees.push_back(treeFromJson(t, path));

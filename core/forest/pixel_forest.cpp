@@ -85,6 +85,8 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
   const std::uint64_t h = fnv1a(data.labels.data(), data.labels.size() * sizeof(int));
   p.dataDigest = hex64(fnv1a(data.features.data, data.features.total() * sizeof(float), h));
   p.trainingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  p.oobAccuracy = model.forest.oobAccuracy();
+  p.oobClassAverage = model.forest.oobClassAverage();
   return model;
 }
 

@@ -8,6 +8,7 @@
 // of them (the seed draws fresh functions per node; a pool several times larger than the
 // candidate count keeps that randomness and makes retraining on new labels cheap). The model
 // keeps only the functions its trees use; prediction evaluates those on demand.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -30,6 +31,9 @@ struct Provenance {
   double trainingSeconds = 0;    ///< features + forest
   std::vector<std::string> sources;        ///< recordings (and frames) trained on
   std::map<std::string, double> heldOut;   ///< metrics on held-out frames, if any
+  /// Out-of-bag accuracy of the training pixels (NaN if unknown): optimistic, since an
+  /// out-of-bag pixel's neighbours were in the bag, but available without held-out frames.
+  double oobAccuracy = NAN, oobClassAverage = NAN;
 };
 
 struct PixelModel {

@@ -558,6 +558,12 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QTest::mouseMove(view, view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint());
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   QVERIFY2(hover->text().contains("forest: "), qPrintable(hover->text()));
+  // Training reports the out-of-bag accuracy of the painted pixels.
+  QVERIFY(std::isfinite(window_->currentModel()->provenance.oobAccuracy));
+  QVERIFY(window_->currentModel()->provenance.oobAccuracy > 0.5);
+  QVERIFY2(panel->findChild<QLabel*>("trainStatus")->text().contains("Out-of-bag accuracy") ||
+               panel->findChild<QLabel*>("trainStatus")->text().contains("Restored"),
+           qPrintable(panel->findChild<QLabel*>("trainStatus")->text()));
   // The bar chart holds the pixel's whole posterior: one bar per class, summing to one.
   auto* bars = window_->findChild<tof::widgets::PosteriorBars*>("posteriorBars");
   QVERIFY(bars && bars->isVisible());

@@ -59,6 +59,11 @@ TEST(Forest, LearnsSpiralsAtLeastAsWellAsOpenCVsRandomTrees) {
   std::printf("held-out accuracy on three spirals: ours %.3f, OpenCV RTrees %.3f (5 trees, depth 10)\n", ours, peer);
   EXPECT_GT(ours, 0.85);
   EXPECT_GE(ours, peer - 0.02);
+  // Independent draws: the out-of-bag estimate from training agrees with the held-out figure
+  // (each example is out of bag for 1 - 0.25 of the trees, so its OOB vote uses ~4 of 5 trees).
+  std::printf("out-of-bag accuracy %.3f (class average %.3f) vs held-out %.3f\n", f.oobAccuracy(), f.oobClassAverage(), ours);
+  EXPECT_NEAR(f.oobAccuracy(), ours, 0.03);
+  EXPECT_NEAR(f.oobClassAverage(), ours, 0.03);
 }
 
 TEST(Forest, SameSeedSameForestWhateverTheThreadCount) {
