@@ -306,6 +306,89 @@
     </message>
 </context>
 <context>
+    <name>tof::widgets::EvaluationPanel</name>
+    <message>
+        <source>Evaluate</source>
+        <translation>Auswerten</translation>
+    </message>
+    <message>
+        <source>Predict every frame with ground truth that has no painted labels with both models and compare</source>
+        <translation>Jedes Bild mit Ground Truth ohne gemalte Labels mit beiden Modellen vorhersagen und vergleichen</translation>
+    </message>
+    <message>
+        <source>Choose two models of the project and evaluate them on its ground truth.</source>
+        <translation>Wählen Sie zwei Modelle des Projekts und werten Sie sie auf seiner Ground Truth aus.</translation>
+    </message>
+    <message>
+        <source>Model A</source>
+        <translation>Modell A</translation>
+    </message>
+    <message>
+        <source>Model B</source>
+        <translation>Modell B</translation>
+    </message>
+    <message>
+        <source>B - A (points)</source>
+        <translation>B - A (Punkte)</translation>
+    </message>
+    <message>
+        <source>Confusion matrix: rows are the true class, columns the predicted one, in % of the row</source>
+        <translation>Konfusionsmatrix: Zeilen sind die wahre Klasse, Spalten die vorhergesagte, in % der Zeile</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Confusion of A (true rows, predicted columns)</source>
+        <translation>Konfusion von A (wahre Zeilen, vorhergesagte Spalten)</translation>
+    </message>
+    <message>
+        <source>Confusion of B</source>
+        <translation>Konfusion von B</translation>
+    </message>
+    <message>
+        <source>Train a forest first: the project keeps every model it trains.</source>
+        <translation>Trainieren Sie zuerst einen Wald: Das Projekt behält jedes trainierte Modell.</translation>
+    </message>
+    <message>
+        <source>%1 pixels</source>
+        <translation>%1 Pixel</translation>
+    </message>
+    <message>
+        <source>Global accuracy</source>
+        <translation>Globale Genauigkeit</translation>
+    </message>
+    <message>
+        <source>Class-average accuracy</source>
+        <translation>Klassengemittelte Genauigkeit</translation>
+    </message>
+    <message>
+        <source>Global accuracy without background</source>
+        <translation>Globale Genauigkeit ohne Hintergrund</translation>
+    </message>
+    <message>
+        <source>Class-average accuracy without background</source>
+        <translation>Klassengemittelte Genauigkeit ohne Hintergrund</translation>
+    </message>
+    <message>
+        <source>Mean IoU</source>
+        <translation>Mittlere IoU</translation>
+    </message>
+    <message>
+        <source>%1: accuracy</source>
+        <translation>%1: Genauigkeit</translation>
+    </message>
+    <message>
+        <source>%1: IoU</source>
+        <translation>%1: IoU</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::FrameBrowser</name>
     <message>
         <source>Frame %1   %2 s</source>
@@ -1636,6 +1719,53 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source> Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).</source>
         <translation> Out-of-Bag-Genauigkeit %1 % (Klassenmittel %2 %; optimistisch: benachbarte Pixel ähneln sich).</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate Models...</source>
+        <translation>Modelle &amp;auswerten...</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Two of the project&apos;s models side by side on the ground-truth frames nobody painted</source>
+        <translation>Zwei Modelle des Projekts nebeneinander auf den Ground-Truth-Bildern, die niemand bemalt hat</translation>
+    </message>
+    <message>
+        <source>Evaluation</source>
+        <translation>Auswertung</translation>
+    </message>
+    <message>
+        <source>Choose models of the project&apos;s history (train one first).</source>
+        <translation>Wählen Sie Modelle aus dem Verlauf des Projekts (trainieren Sie zuerst eines).</translation>
+    </message>
+    <message>
+        <source>This recording has no ground truth to evaluate on; choose one that has.</source>
+        <translation>Diese Aufnahme hat keine Ground Truth zum Auswerten; wählen Sie eine mit Ground Truth.</translation>
+    </message>
+    <message>
+        <source>Busy: evaluate again when the running job has finished.</source>
+        <translation>Beschäftigt: Werten Sie erneut aus, wenn die laufende Arbeit fertig ist.</translation>
+    </message>
+    <message>
+        <source>Every frame carries painted labels: no frame is left that the models were not trained on.</source>
+        <translation>Jedes Bild trägt gemalte Labels: Es bleibt kein Bild, auf dem die Modelle nicht trainiert wurden.</translation>
+    </message>
+    <message>
+        <source>Evaluating models</source>
+        <translation>Werte Modelle aus</translation>
+    </message>
+    <message numerus="yes">
+        <source>On %n ground-truth frame(s) without painted labels (%1 pixels).</source>
+        <translation>
+            <numerusform>Auf %n Ground-Truth-Bild ohne gemalte Labels (%1 Pixel).</numerusform>
+            <numerusform>Auf %n Ground-Truth-Bildern ohne gemalte Labels (%1 Pixel).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Evaluation failed: %1</source>
+        <translation>Auswertung fehlgeschlagen: %1</translation>
     </message>
 </context>
 </TS>

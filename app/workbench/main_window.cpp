@@ -38,6 +38,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/evaluation/metrics.h"
 #include "core/exporters/cloud_export.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
@@ -61,6 +62,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/calibration/calibration_panel.h"
+#include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/importing/import_dialog.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/labelling/label_panel.h"
@@ -503,6 +505,9 @@ void MainWindow::buildActions() {
   QAction* label = tools->addAction(tr("&Label and Train..."), this, &MainWindow::openLabelling);
   label->setShortcut(QKeySequence(tr("Ctrl+L")));
   label->setToolTip(tr("Paint classes on the frames and train a per-pixel forest on them"));
+  QAction* evaluate = tools->addAction(tr("&Evaluate Models..."), this, &MainWindow::openEvaluation);
+  evaluate->setShortcut(QKeySequence(tr("Ctrl+E")));
+  evaluate->setToolTip(tr("Two of the project's models side by side on the ground-truth frames nobody painted"));
   // Painting keys act while the label panel is open: 1-9 choose a class, [ ] the brush size,
   // B / E / G the tool, T trains.
   for (int k = 0; k < 9; ++k) {
@@ -791,6 +796,89 @@ std::string MainWindow::recordingId() const {
 
 cv::Mat MainWindow::prediction() const {
   return predictionRecording_ == recordingIndex_ && predictionFrame_ == currentFrame() ? prediction_ : cv::Mat();
+}
+
+void MainWindow::openEvaluation() {
+  if (!evaluation_) {
+    evaluation_ = new widgets::EvaluationPanel(this);
+    evaluationDock_ = new QDockWidget(tr("Evaluation"), this);
+    evaluationDock_->setObjectName("evaluationDock");
+    evaluationDock_->setWidget(evaluation_);
+    addDockWidget(Qt::BottomDockWidgetArea, evaluationDock_);
+    splitDockWidget(timelineDock_, evaluationDock_, Qt::Vertical);
+    connect(evaluation_, &widgets::EvaluationPanel::evaluateRequested, this, &MainWindow::evaluateModels);
+  }
+  QStringList names;
+  for (const auto& h : history_) names << h.label;
+  const int n = static_cast<int>(names.size());
+  evaluation_->setModels(names, std::max(0, n - 2), std::max(0, n - 1));  // the two newest
+  evaluationDock_->show();
+  evaluationDock_->raise();
+}
+
+void MainWindow::evaluateModels(int a, int b) {
+  if (!evaluation_) openEvaluation();
+  const int n = static_cast<int>(history_.size());
+  if (!project_ || !recording_ || a < 0 || a >= n || b >= n) {
+    evaluation_->showMessage(tr("Choose models of the project's history (train one first)."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  if (!recording_->info().hasGroundTruth) {
+    evaluation_->showMessage(tr("This recording has no ground truth to evaluate on; choose one that has."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  if (tasks_->isBusy()) {
+    evaluation_->showMessage(tr("Busy: evaluate again when the running job has finished."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  // Frames with ground truth that nobody painted: the models were not trained on them.
+  labelWriter_->waitForDone();
+  std::vector<int> frames;
+  for (int i = 0; i < recording_->frameCount(); ++i)
+    if (!labelCache_.count(i) ? !hasLabels(*project_, recordingId(), i) : cv::countNonZero(labelCache_.at(i)) == 0)
+      frames.push_back(i);
+  if (frames.empty()) {
+    evaluation_->showMessage(tr("Every frame carries painted labels: no frame is left that the models were not trained on."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  struct Job {
+    std::string file;
+    std::shared_ptr<const forest::PixelModel> model;
+  };
+  std::vector<Job> jobs = {{history_[static_cast<size_t>(a)].file, history_[static_cast<size_t>(a)].model}};
+  if (b >= 0 && b != a) jobs.push_back({history_[static_cast<size_t>(b)].file, history_[static_cast<size_t>(b)].model});
+  const std::string folder = recording_->folder();
+  auto results = std::make_shared<std::vector<evaluation::ConfusionMatrix>>();
+  tasks_->run(
+      tr("Evaluating models"),
+      [jobs, folder, frames, results](const JobControl& job) {
+        const RecordingReader reader(folder);
+        for (size_t m = 0; m < jobs.size(); ++m) {
+          const auto model = jobs[m].model ? jobs[m].model : std::make_shared<const forest::PixelModel>(forest::readPixelModel(jobs[m].file));
+          evaluation::ConfusionMatrix cm(model->classes);
+          for (size_t k = 0; k < frames.size(); ++k) {
+            job.checkCancelled();
+            job.report(static_cast<long>(m * frames.size() + k), static_cast<long>(jobs.size() * frames.size()), "evaluating");
+            const Frame f = reader.readFrame(frames[k]);
+            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), model->spec, model->preprocess, job)).label);
+          }
+          results->push_back(std::move(cm));
+        }
+      },
+      [this, results, frames] {
+        evaluation_->showResults(results->at(0), results->size() > 1 ? &results->at(1) : nullptr,
+                                 tr("On %n ground-truth frame(s) without painted labels (%1 pixels).", nullptr, static_cast<int>(frames.size()))
+                                     .arg(results->at(0).total()));
+        Q_EMIT evaluated(true);
+      },
+      [this](const QString& error) {
+        evaluation_->showMessage(tr("Evaluation failed: %1").arg(error));
+        Q_EMIT evaluated(false);
+      });
 }
 
 void MainWindow::openLabelling() {

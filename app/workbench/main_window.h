@@ -39,6 +39,7 @@ class TaskRunner;
 class CalibrationPanel;
 class PreprocessPanel;
 class LabelPanel;
+class EvaluationPanel;
 }  // namespace tof::widgets
 
 namespace tof {
@@ -91,6 +92,12 @@ class MainWindow : public QMainWindow {
   widgets::PreprocessPanel* preprocessPanel() const { return preprocessPanel_; }
   /// Painting labels and training forests on the project's recording shown (Tools > Label).
   void openLabelling();
+  /// Tools > Evaluate Models: two of the project's models side by side on the recording's
+  /// ground-truth frames that carry no painted labels.
+  void openEvaluation();
+  /// Evaluates history entries `a` and `b` (b < 0: only a) in the background; emits evaluated().
+  void evaluateModels(int a, int b);
+  widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
   widgets::LabelPanel* labelPanel() const { return labelPanel_; }
   /// Label image of the frame shown (CV_16UC1 on the ToF grid); empty without a project.
   const cv::Mat& labels() const { return labels_; }
@@ -156,6 +163,8 @@ class MainWindow : public QMainWindow {
   void trainingFinished(bool ok);
   /// "Label next" has ranked the recording's frames for the current forest.
   void framesRanked();
+  /// An evaluation of models finished (`ok` false: the panel says why).
+  void evaluated(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 
@@ -194,6 +203,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* preprocessDock_ = nullptr;
   widgets::LabelPanel* labelPanel_ = nullptr;
   QDockWidget* labelDock_ = nullptr;
+  widgets::EvaluationPanel* evaluation_ = nullptr;
+  QDockWidget* evaluationDock_ = nullptr;
   QUndoStack* undo_ = nullptr;
   QTimer* liveTimer_ = nullptr;
   QTimer* rankTimer_ = nullptr;           // "label next" ranks after training has been quiet a moment

@@ -29,6 +29,10 @@
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
+#include "widgets/evaluation/evaluation_panel.h"
+#include "core/evaluation/metrics.h"
+#include "core/features/frame_features.h"
+#include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
 #include "widgets/labelling/posterior_bars.h"
 #include <QLineEdit>
@@ -94,6 +98,7 @@ class WorkbenchGuiTest : public QObject {
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
   void paintTwoClassesTrainAndUndo();
   void labelNextRanksTheFramesAndGoesToOne();
+  void evaluationComparesModelsOnFramesNobodyPainted();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void classesAreAddedMergedDeletedAndUndone();
   void importDialogPreviewsThenImportsIntoTheProject();
@@ -664,6 +669,47 @@ void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
   QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 30000);
   QVERIFY(!exported.takeFirst().at(0).toBool());
   QVERIFY(window_->lastError().contains("exists"));
+}
+
+void WorkbenchGuiTest::evaluationComparesModelsOnFramesNobodyPainted() {
+  QVERIFY(window_->currentModel());
+  window_->openEvaluation();
+  auto* panel = window_->evaluationPanel();
+  QVERIFY(panel && panel->isVisible());
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 30000);
+  QSignalSpy done(window_, &MainWindow::evaluated);
+  QVERIFY(panel->modelA() >= 0 && panel->modelB() >= panel->modelA());  // preselected: the two newest
+  // The model shown (the history's current entry) alone, to check its figures against core's.
+  const int shownModel = window_->findChild<QComboBox*>("modelHistory")->currentIndex();
+  const int a = shownModel, b = shownModel;
+  window_->evaluateModels(a, b);
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 120000);
+  QVERIFY(done.takeFirst().at(0).toBool());
+  // The panel's global accuracy of B is the core's on the same frames (ground truth, unpainted).
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  tof::evaluation::ConfusionMatrix cm(window_->currentModel()->classes);
+  for (int i = 0; i < reader.frameCount(); ++i) {
+    if (tof::hasLabels(project, project.recordings[0].id, i)) continue;
+    const tof::Frame f = reader.readFrame(i);
+    cm.add(f.groundTruth, tof::forest::predictFrame(*window_->currentModel(),
+                                                    tof::features::prepareFrame(f, reader.rig(), window_->currentModel()->spec,
+                                                                                window_->currentModel()->preprocess)).label);
+  }
+  const double expected = 100 * tof::evaluation::computeMetrics(cm).globalAccuracy;
+  const QString shown = panel->figures()->item(0, a == b ? 0 : 1)->text();
+  QVERIFY2(std::abs(shown.section(' ', 0, 0).toDouble() - expected) < 0.06, qPrintable(shown + " vs " + QString::number(expected)));
+  QCOMPARE(panel->confusion(0)->rowCount(), window_->currentModel()->classCount());
+  // The two newest models side by side, with B - A in points.
+  const int newest = window_->findChild<QComboBox*>("modelHistory")->count() - 1;
+  QVERIFY2(newest >= 1, "the painting test trains more than one model");
+  window_->evaluateModels(newest - 1, newest);
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 120000);
+  QVERIFY(done.takeFirst().at(0).toBool());
+  QVERIFY(panel->figures()->item(0, 1)->text().endsWith("%"));
+  QVERIFY(!panel->figures()->item(0, 2)->text().isEmpty());
+  QCOMPARE(panel->confusion(1)->rowCount(), panel->confusion(0)->rowCount());
+  QVERIFY(window_->saveScreenshot(screenshotPath("evaluation.png")));
 }
 
 void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
