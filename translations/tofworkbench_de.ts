@@ -916,6 +916,14 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Label next: %1 of %2 frames ranked, most uncertain first</source>
         <translation>Als Nächstes labeln: %1 von %2 Bildern geordnet, die unsichersten zuerst</translation>
     </message>
+    <message>
+        <source>Move the chosen class up the list (its id and labels stay)</source>
+        <translation>Die gewählte Klasse in der Liste nach oben schieben (ihre Id und Labels bleiben)</translation>
+    </message>
+    <message>
+        <source>Move the chosen class down the list</source>
+        <translation>Die gewählte Klasse in der Liste nach unten schieben</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>
@@ -1766,6 +1774,10 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Evaluation failed: %1</source>
         <translation>Auswertung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Move class</source>
+        <translation>Klasse verschieben</translation>
     </message>
 </context>
 </TS>

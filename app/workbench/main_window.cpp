@@ -330,6 +330,9 @@ void MainWindow::buildViews() {
   connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &MainWindow::renameClass);
   connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &MainWindow::recolourClass);
   connect(labelPanel_, &widgets::LabelPanel::mergeClassRequested, this, &MainWindow::mergeClass);
+  connect(labelPanel_, &widgets::LabelPanel::moveClassRequested, this, [this](std::uint16_t id, int index) {
+    if (moveClass(id, index)) labelPanel_->chooseClassRow(index);  // the moved class stays chosen
+  });
   connect(labelPanel_, &widgets::LabelPanel::historyChosen, this, &MainWindow::restoreModel);
   connect(labelPanel_, &widgets::LabelPanel::labelNextChosen, this, [this](int frame, const QRect& region) {
     browser_->setCurrentFrame(frame);
@@ -1102,6 +1105,18 @@ bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) {
     return false;
   }
   return changeClasses(t, tr("Recolour class"));
+}
+
+bool MainWindow::moveClass(std::uint16_t id, int index) {
+  if (!project_ || index < 0) return false;
+  ClassTable t = project_->classes;
+  try {
+    t.move(id, static_cast<size_t>(index));
+  } catch (const Error& e) {
+    showError(tr("Move class"), fromStd(e.what()));
+    return false;
+  }
+  return changeClasses(t, tr("Move class"));
 }
 
 bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) {

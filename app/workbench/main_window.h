@@ -127,6 +127,8 @@ class MainWindow : public QMainWindow {
   bool addClass(const QString& name, const QColor& colour);
   bool renameClass(std::uint16_t id, const QString& name);
   bool recolourClass(std::uint16_t id, const QColor& colour);
+  /// Moves a class to position `index` of the list (undoable; ids and labels stay).
+  bool moveClass(std::uint16_t id, int index);
   bool mergeClass(std::uint16_t from, std::uint16_t into);
   /// Models trained in this project (kept in its models/ folder), oldest first; restoring one
   /// shows its prediction again. Live mode keeps its newest 10 models, Train keeps every one.

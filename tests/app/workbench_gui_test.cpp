@@ -795,6 +795,12 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   QVERIFY(window_->prediction().empty());
   QVERIFY(window_->renameClass(2, "teacup"));
   QVERIFY(!window_->renameClass(2, "background"));  // names stay unique
+  // The arrow button moves the chosen class up the list; its id (and every label) stays.
+  window_->labelPanel()->chooseClassRow(2);
+  const std::uint16_t third = projectNow().classes.classes()[2].id;
+  QTest::mouseClick(window_->labelPanel()->findChild<QPushButton*>("classUp"), Qt::LeftButton);
+  QCOMPARE(projectNow().classes.classes()[1].id, third);
+  QCOMPARE(window_->labelPanel()->currentClass(), third);
   // Undoing everything restores the project's classes and the frame's labels.
   window_->undoStack()->setIndex(undoBase);
   QVERIFY(projectNow().classes == original);

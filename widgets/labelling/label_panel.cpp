@@ -50,7 +50,17 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   QPushButton* colour = button(tr("Colour..."), "recolourClass", tr("Change the chosen class's colour"));
   QPushButton* merge = button(tr("Merge/Delete..."), "mergeClass",
                               tr("Relabel every pixel of the chosen class as another class, or as unlabelled (delete)"));
+  QPushButton* up = button(QStringLiteral("\u25b2"), "classUp", tr("Move the chosen class up the list (its id and labels stay)"));
+  QPushButton* down = button(QStringLiteral("\u25bc"), "classDown", tr("Move the chosen class down the list"));
+  for (QPushButton* b : {up, down}) b->setMaximumWidth(32);
   layout->addWidget(classButtons);
+  auto move = [this](int by) {
+    const int row = classes_->currentRow(), to = row + by;
+    if (row < 0 || to < 0 || to >= classes_->count()) return;
+    Q_EMIT moveClassRequested(currentClass(), to);
+  };
+  connect(up, &QPushButton::clicked, this, [move] { move(-1); });
+  connect(down, &QPushButton::clicked, this, [move] { move(1); });
   connect(add, &QPushButton::clicked, this, [this] {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Add Class"), tr("Name:"), QLineEdit::Normal, QString(), &ok).trimmed();

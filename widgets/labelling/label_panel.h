@@ -69,6 +69,8 @@ class LabelPanel : public QWidget {
   void recolourClassRequested(std::uint16_t id, const QColor& colour);
   /// `into` 0 deletes the class (its pixels become unlabelled).
   void mergeClassRequested(std::uint16_t from, std::uint16_t into);
+  /// Move the class to list position `index` (keys 1-9 follow the order; ids and labels stay).
+  void moveClassRequested(std::uint16_t id, int index);
   void historyChosen(int index);
   /// A "label next" entry was activated: go to the frame, whose most uncertain block is `region`.
   void labelNextChosen(int frame, const QRect& region);
