@@ -26,16 +26,6 @@ struct ExportArgs {
   int threads = 0;
 };
 
-cv::Mat millimetres(const cv::Mat& depth) {
-  cv::Mat mm(depth.size(), CV_16UC1);
-  for (int y = 0; y < depth.rows; ++y)
-    for (int x = 0; x < depth.cols; ++x) {
-      const float d = depth.at<float>(y, x);
-      mm.at<std::uint16_t>(y, x) = std::isfinite(d) && d > 0 && d < 65.535f ? static_cast<std::uint16_t>(d * 1000.0f + 0.5f) : 0;
-    }
-  return mm;
-}
-
 void exportFrame(const ExportArgs& a) {
   const tof::RecordingReader reader(a.recording);
   const tof::Frame f = reader.readFrame(a.frame);
@@ -70,7 +60,7 @@ void exportFrame(const ExportArgs& a) {
     std::snprintf(stem, sizeof stem, "%06d", a.frame);
     const std::string s(stem);
     tof::writeImageAtomic((dir / (s + "_depth.tiff")).string(), f.depth);
-    tof::writeImageAtomic((dir / (s + "_depth_mm.png")).string(), millimetres(f.depth));
+    tof::writeImageAtomic((dir / (s + "_depth_mm.png")).string(), tof::depthToMillimetres(f.depth));
     if (!f.amplitude.empty()) tof::writeImageAtomic((dir / (s + "_amplitude.png")).string(), f.amplitude);
     for (size_t c = 0; c < f.colour.size(); ++c)
       tof::writeImageAtomic((dir / (s + "_colour" + std::to_string(c) + ".png")).string(), f.colour[c]);

@@ -323,9 +323,8 @@ void MainWindow::buildViews() {
   connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] { refresh2D(false); });
   connect(labelPanel_, &widgets::LabelPanel::trainRequested, this, &MainWindow::train);
   connect(labelPanel_, &widgets::LabelPanel::addClassRequested, this, [this](const QString& name) {
-    // A colour far from the others: golden-angle steps round the hue circle.
-    const int n = project_ ? static_cast<int>(project_->classes.size()) : 0;
-    addClass(name, QColor::fromHsv((n * 137) % 360, 200, 230));
+    const Rgb c = distinctClassColour(project_ ? project_->classes.size() : 0);  // far from the others' colours
+    addClass(name, QColor(c.r, c.g, c.b));
   });
   connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &MainWindow::renameClass);
   connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &MainWindow::recolourClass);

@@ -110,21 +110,6 @@ bool fileContains(const std::string& path, const std::string& text) {
   return readFileBytes(path).find(text) != std::string::npos;
 }
 
-Rgb distinctColour(size_t i) {
-  // Golden-angle hues: neighbours in the list look different.
-  const double h = std::fmod(i * 137.508, 360.0) / 60.0, s = 0.75, v = 0.9;
-  const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
-  double r = 0, g = 0, b = 0;
-  if (h < 1) r = c, g = x;
-  else if (h < 2) r = x, g = c;
-  else if (h < 3) g = c, b = x;
-  else if (h < 4) g = x, b = c;
-  else if (h < 5) r = x, b = c;
-  else r = c, b = x;
-  auto u8 = [](double t) { return static_cast<std::uint8_t>(std::lround(t * 255)); };
-  return {u8(r + m), u8(g + m), u8(b + m)};
-}
-
 std::string detectFormat(const std::string& source) {
   if (fs::is_regular_file(source)) {
     if (fs::path(source).extension() == ".pcd") return "pcd";
@@ -311,7 +296,7 @@ void planLabels(ImportPlan& plan, const ImportOptions& opt, const std::string& d
       continue;
     }
     const Rgb colour = static_cast<size_t>(value) < palette.size() ? palette[static_cast<size_t>(value)]
-                                                                   : distinctColour(next - 1u);
+                                                                   : distinctClassColour(next - 1u);
     if (auto existing = plan.info.classes.idOf(name)) {
       plan.labelClass[value] = *existing;  // two values, one class
       continue;

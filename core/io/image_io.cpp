@@ -1,5 +1,6 @@
 #include "core/io/image_io.h"
 
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
@@ -45,6 +46,19 @@ cv::Mat readImageChecked(const std::string& path, const ImageExpectation& expect
     throw BadInputError(path, expect.role + " image is " + describeImageType(img.type()) + ", expected " +
                                   describeImageType(expect.type));
   return img;
+}
+
+cv::Mat depthToMillimetres(const cv::Mat& depth) {
+  cv::Mat mm(depth.size(), CV_16UC1);
+  for (int y = 0; y < depth.rows; ++y) {
+    const float* in = depth.ptr<float>(y);
+    auto* out = mm.ptr<std::uint16_t>(y);
+    for (int x = 0; x < depth.cols; ++x) {
+      const double v = std::round(static_cast<double>(in[x]) * 1000.0);
+      out[x] = (std::isfinite(in[x]) && v >= 1 && v <= 65535) ? static_cast<std::uint16_t>(v) : 0;
+    }
+  }
+  return mm;
 }
 
 void writeImageAtomic(const std::string& path, const cv::Mat& image) {

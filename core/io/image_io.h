@@ -20,6 +20,10 @@ cv::Mat readImageChecked(const std::string& path, const ImageExpectation& expect
 /// Encodes by the file's extension (.png, .tiff, .jpg) and writes atomically.
 void writeImageAtomic(const std::string& path, const cv::Mat& image);
 
+/// Depth in metres (CV_32FC1, NaN invalid) as the 16-bit millimetres most sensors write
+/// (0 where invalid or beyond 65.535 m).
+cv::Mat depthToMillimetres(const cv::Mat& depth);
+
 /// "16-bit unsigned, 1 channel" and the like, for messages.
 std::string describeImageType(int type);
 

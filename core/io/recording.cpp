@@ -31,19 +31,6 @@ std::string path(const std::string& folder, const std::string& sub, int index, c
   return (fs::path(folder) / sub / frameFileName(index, ext)).string();
 }
 
-cv::Mat depthToMillimetres(const cv::Mat& depth) {
-  cv::Mat mm(depth.size(), CV_16UC1);
-  for (int y = 0; y < depth.rows; ++y) {
-    const float* in = depth.ptr<float>(y);
-    auto* out = mm.ptr<std::uint16_t>(y);
-    for (int x = 0; x < depth.cols; ++x) {
-      const double v = std::round(static_cast<double>(in[x]) * 1000.0);
-      out[x] = (std::isfinite(in[x]) && v >= 1 && v <= 65535) ? static_cast<std::uint16_t>(v) : 0;
-    }
-  }
-  return mm;
-}
-
 cv::Mat millimetresToDepth(const cv::Mat& mm) {
   cv::Mat depth(mm.size(), CV_32FC1);
   for (int y = 0; y < mm.rows; ++y) {

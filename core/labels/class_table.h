@@ -20,6 +20,9 @@ struct ClassInfo {
   bool operator==(const ClassInfo& o) const { return id == o.id && name == o.name && colour == o.colour; }
 };
 
+/// A colour for the i-th class that differs from its neighbours' (golden-angle hue steps).
+Rgb distinctClassColour(size_t index);
+
 /// Label value meaning "no label painted here".
 constexpr std::uint16_t kUnlabelled = 0;
 
