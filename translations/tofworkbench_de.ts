@@ -924,6 +924,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Move the chosen class down the list</source>
         <translation>Die gewählte Klasse in der Liste nach unten schieben</translation>
     </message>
+    <message>
+        <source>Untick to hide this class&apos;s labels and predicted pixels in the overlay</source>
+        <translation>Abwählen, um die Labels und vorhergesagten Pixel dieser Klasse in der Überlagerung auszublenden</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>

@@ -1721,11 +1721,13 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     cv::Mat shown = labels_.clone();
     if (!pred.empty()) pred.copyTo(shown, labels_ == kUnlabelled);
     const cv::Mat colours = renderLabels(shown, classes);
+    const std::set<std::uint16_t>& hidden = labelPanel_->hiddenClasses();
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
-        const double w = labels_.at<std::uint16_t>(y, x) ? a : shown.at<std::uint16_t>(y, x) ? 0.5 * a : 0.0;
-        if (w <= 0) continue;
+        const std::uint16_t id = shown.at<std::uint16_t>(y, x);
+        const double w = labels_.at<std::uint16_t>(y, x) ? a : id ? 0.5 * a : 0.0;
+        if (w <= 0 || hidden.count(id)) continue;
         cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
         const cv::Vec3b col = colours.at<cv::Vec3b>(y, x);
         for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(std::lround((1 - w) * px[k] + w * col[k]));

@@ -530,6 +530,15 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QVERIFY(cv::countNonZero(painted == 1) > 100);
   QVERIFY(cv::countNonZero(painted == object) > 5);
   QCOMPARE(window_->undoStack()->count(), 2);
+  // Unticking the object class hides its strokes in the overlay; ticking shows them again.
+  const QPoint at(deepest.x, deepest.y);
+  const QColor withStroke = view->image().pixelColor(at);
+  panel->setClassVisible(static_cast<std::uint16_t>(object), false);
+  QVERIFY(panel->hiddenClasses().count(static_cast<std::uint16_t>(object)));
+  const QColor hiddenStroke = view->image().pixelColor(at);
+  QVERIFY(hiddenStroke != withStroke);
+  panel->setClassVisible(static_cast<std::uint16_t>(object), true);
+  QCOMPARE(view->image().pixelColor(at), withStroke);
   // Saved as they were painted (by the label writer thread, so within moments).
   QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != painted), 0);
 

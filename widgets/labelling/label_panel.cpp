@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QSignalBlocker>
 #include <QPixmap>
 #include <QPushButton>
 #include <QRadioButton>
@@ -221,6 +222,16 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
 
   connect(tools_, &QButtonGroup::idClicked, this, &LabelPanel::toolChanged);
   connect(classes_, &QListWidget::currentRowChanged, this, &LabelPanel::displayChanged);  // the class probability map follows
+  connect(classes_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    const auto id = static_cast<std::uint16_t>(item->data(Qt::UserRole).toInt());
+    const bool hide = item->checkState() != Qt::Checked;
+    if (hide == (hidden_.count(id) > 0)) return;
+    if (hide)
+      hidden_.insert(id);
+    else
+      hidden_.erase(id);
+    Q_EMIT displayChanged();
+  });
   connect(opacity_, &QSlider::valueChanged, this, &LabelPanel::displayChanged);
   connect(prediction_, &QCheckBox::toggled, this, &LabelPanel::displayChanged);
   connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, &LabelPanel::toolChanged);
@@ -231,6 +242,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
 void LabelPanel::setClasses(const ClassTable& classes) {
   table_ = classes;
   const std::uint16_t keep = currentClass();
+  const QSignalBlocker block(classes_);  // rebuilding the list is no visibility change
   classes_->clear();
   int row = 0;
   for (const ClassInfo& c : classes.classes()) {
@@ -238,10 +250,18 @@ void LabelPanel::setClasses(const ClassTable& classes) {
     swatch.fill(QColor(c.colour.r, c.colour.g, c.colour.b));
     auto* item = new QListWidgetItem(QIcon(swatch), QString("%1  %2").arg(++row).arg(QString::fromStdString(c.name)), classes_);
     item->setData(Qt::UserRole, c.id);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(hidden_.count(c.id) ? Qt::Unchecked : Qt::Checked);
+    item->setToolTip(tr("Untick to hide this class's labels and predicted pixels in the overlay"));
   }
   for (int i = 0; i < classes_->count(); ++i)
     if (classes_->item(i)->data(Qt::UserRole).toInt() == keep) classes_->setCurrentRow(i);
   if (classes_->currentRow() < 0 && classes_->count() > 0) classes_->setCurrentRow(0);
+}
+
+void LabelPanel::setClassVisible(std::uint16_t id, bool visible) {
+  for (int i = 0; i < classes_->count(); ++i)
+    if (classes_->item(i)->data(Qt::UserRole).toInt() == id) classes_->item(i)->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
 }
 
 std::uint16_t LabelPanel::currentClass() const {

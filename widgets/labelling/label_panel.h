@@ -3,6 +3,7 @@
 // size, how labels and predictions are overlaid, the forest's settings, Train and Live.
 #include <QRect>
 #include <QWidget>
+#include <set>
 #include <vector>
 
 #include "core/features/feature_spec.h"
@@ -33,6 +34,9 @@ class LabelPanel : public QWidget {
   void setClasses(const ClassTable& classes);
   /// The class painted, 0 if none is chosen.
   std::uint16_t currentClass() const;
+  /// Classes whose labels and predicted pixels the overlay leaves out (unticked in the list).
+  const std::set<std::uint16_t>& hiddenClasses() const { return hidden_; }
+  void setClassVisible(std::uint16_t id, bool visible);
   /// Chooses the class at list row `row` (keys 1..9).
   void chooseClassRow(int row);
   LabelTool tool() const;
@@ -78,6 +82,7 @@ class LabelPanel : public QWidget {
  private:
   QListWidget* classes_ = nullptr;
   ClassTable table_;
+  std::set<std::uint16_t> hidden_;
   QButtonGroup* tools_ = nullptr;
   QSpinBox* brush_ = nullptr;
   QDoubleSpinBox* tolerance_ = nullptr;
