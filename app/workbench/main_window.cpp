@@ -320,7 +320,10 @@ void MainWindow::buildViews() {
     refresh2D(false);
   });
   connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &MainWindow::updatePaintMode);
-  connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] { refresh2D(false); });
+  connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] {
+    refresh2D(false);
+    if (static_cast<CloudColouring>(colouringBox_->currentData().toInt()) == CloudColouring::Prediction) refresh3D();
+  });
   connect(labelPanel_, &widgets::LabelPanel::trainRequested, this, &MainWindow::train);
   connect(labelPanel_, &widgets::LabelPanel::addClassRequested, this, [this](const QString& name) {
     const Rgb c = distinctClassColour(project_ ? project_->classes.size() : 0);  // far from the others' colours
@@ -1762,6 +1765,8 @@ void MainWindow::refresh3D() {
       colours = mode == CloudColouring::Prediction
                     ? renderLabels(pred, project_ ? project_->classes : recording_->info().classes)
                     : renderDepth(entropy_, {0.0, std::log2(std::max(2, model_->classCount()))}, cv::Vec3b(128, 128, 128));
+      if (mode == CloudColouring::Prediction)  // classes unticked in the Labels panel stay grey here too
+        for (std::uint16_t id : labelPanel_->hiddenClasses()) colours.setTo(cv::Scalar(128, 128, 128), pred == id);
       break;
     }
   }

@@ -565,6 +565,11 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   window_->setCloudColouring(tof::workbench::CloudColouring::Prediction);
   QVERIFY(window_->cloudView()->grabFramebuffer() != colourCloud);
   QVERIFY(window_->cloudView()->grabFramebuffer().save(screenshotPath("cloud_prediction.png")));
+  // Hiding the object class greys its predicted points in 3D as well.
+  const QImage predictionCloud = window_->cloudView()->grabFramebuffer();
+  panel->setClassVisible(static_cast<std::uint16_t>(object), false);
+  QVERIFY(window_->cloudView()->grabFramebuffer() != predictionCloud);
+  panel->setClassVisible(static_cast<std::uint16_t>(object), true);
   window_->setCloudColouring(tof::workbench::CloudColouring::RegisteredColour);
   // Where the forest is unsure: the entropy map, and the posterior of the pixel under the cursor.
   window_->setStream(Stream::Uncertainty);
