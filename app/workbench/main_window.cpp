@@ -1071,54 +1071,39 @@ bool MainWindow::changeClasses(const ClassTable& table, const QString& what, std
   return true;
 }
 
-bool MainWindow::addClass(const QString& name, const QColor& colour) {
+bool MainWindow::editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit) {
   if (!project_) return false;
   ClassTable t = project_->classes;
   try {
-    t.add(name.toStdString(), Rgb{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
-                                  static_cast<std::uint8_t>(colour.blue())});
+    edit(t);  // on a copy: a refused edit changes nothing
   } catch (const Error& e) {
-    showError(tr("Add class"), fromStd(e.what()));
+    showError(title, fromStd(e.what()));
     return false;
   }
-  return changeClasses(t, tr("Add class %1").arg(name));
+  return changeClasses(t, undoText);
+}
+
+namespace {
+Rgb rgbOf(const QColor& c) {
+  return {static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()), static_cast<std::uint8_t>(c.blue())};
+}
+}  // namespace
+
+bool MainWindow::addClass(const QString& name, const QColor& colour) {
+  return editClasses(tr("Add class"), tr("Add class %1").arg(name), [&](ClassTable& t) { t.add(name.toStdString(), rgbOf(colour)); });
 }
 
 bool MainWindow::renameClass(std::uint16_t id, const QString& name) {
-  if (!project_) return false;
-  ClassTable t = project_->classes;
-  try {
-    t.rename(id, name.toStdString());
-  } catch (const Error& e) {
-    showError(tr("Rename class"), fromStd(e.what()));
-    return false;
-  }
-  return changeClasses(t, tr("Rename class to %1").arg(name));
+  return editClasses(tr("Rename class"), tr("Rename class to %1").arg(name), [&](ClassTable& t) { t.rename(id, name.toStdString()); });
 }
 
 bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) {
-  if (!project_) return false;
-  ClassTable t = project_->classes;
-  try {
-    t.recolour(id, Rgb{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
-                       static_cast<std::uint8_t>(colour.blue())});
-  } catch (const Error& e) {
-    showError(tr("Class colour"), fromStd(e.what()));
-    return false;
-  }
-  return changeClasses(t, tr("Recolour class"));
+  return editClasses(tr("Class colour"), tr("Recolour class"), [&](ClassTable& t) { t.recolour(id, rgbOf(colour)); });
 }
 
 bool MainWindow::moveClass(std::uint16_t id, int index) {
-  if (!project_ || index < 0) return false;
-  ClassTable t = project_->classes;
-  try {
-    t.move(id, static_cast<size_t>(index));
-  } catch (const Error& e) {
-    showError(tr("Move class"), fromStd(e.what()));
-    return false;
-  }
-  return changeClasses(t, tr("Move class"));
+  if (index < 0) return false;
+  return editClasses(tr("Move class"), tr("Move class"), [&](ClassTable& t) { t.move(id, static_cast<size_t>(index)); });
 }
 
 bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) {

@@ -3,6 +3,7 @@
 // linked cursor between them, menus, toolbars and status bar.
 #include <QMainWindow>
 #include <map>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -183,6 +184,9 @@ class MainWindow : public QMainWindow {
   void onStrokeFinished();
   void pushEdit(LabelEdit edit);
   bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
+  /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
+  /// undoable change; a refused edit is shown under `title` and changes nothing.
+  bool editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
   void updatePaintMode();

@@ -111,22 +111,28 @@ void FrameCache::queueAroundLocked(int i) {
   }
 }
 
+std::shared_ptr<const Frame> FrameCache::lookupLocked(int i) {
+  // Neighbours are queued either way; a missing frame goes to the front, before them.
+  queueAroundLocked(i);
+  std::shared_ptr<const Frame> f;
+  if (auto it = entries_.find(i); it != entries_.end()) {
+    ++stats_.hits;
+    touchLocked(i);
+    f = it->second.frame;
+  } else {
+    ++stats_.misses;
+    queue_.push_front(i);
+  }
+  wake_.notify_all();
+  return f;
+}
+
 std::shared_ptr<const Frame> FrameCache::get(int i) {
   (void)reader_.indexEntry(i);  // range check with the reader's message
   std::unique_lock<std::mutex> lock(mutex_);
-  if (entries_.count(i)) {
-    ++stats_.hits;
-    touchLocked(i);
-    queueAroundLocked(i);
-    wake_.notify_all();
-    return entries_.at(i).frame;
-  }
-  ++stats_.misses;
-  queueAroundLocked(i);
-  queue_.push_front(i);
+  if (auto hit = lookupLocked(i)) return hit;
   blocking_ = i;
   if (failedIndex_ == i) failedIndex_ = -1;
-  wake_.notify_all();
   loaded_.wait(lock, [&] { return entries_.count(i) > 0 || failedIndex_ == i; });
   if (blocking_ == i) blocking_ = -1;
   if (!entries_.count(i)) {
@@ -140,19 +146,9 @@ std::shared_ptr<const Frame> FrameCache::get(int i) {
 std::shared_ptr<const Frame> FrameCache::tryGet(int i) {
   (void)reader_.indexEntry(i);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (entries_.count(i)) {
-    ++stats_.hits;
-    touchLocked(i);
-    queueAroundLocked(i);
-    wake_.notify_all();
-    return entries_.at(i).frame;
-  }
-  ++stats_.misses;
-  queueAroundLocked(i);
-  queue_.push_front(i);  // the frame itself first, then its neighbours
-  wanted_ = i;
-  wake_.notify_all();
-  return nullptr;
+  auto hit = lookupLocked(i);
+  if (!hit) wanted_ = i;
+  return hit;
 }
 
 void FrameCache::run() {

@@ -73,6 +73,8 @@ class FrameCache {
   void evictLocked(int keep);
   void touchLocked(int i);
   void queueAroundLocked(int i);
+  /// The cached frame i (a hit), or null with i queued first (a miss); neighbours queued.
+  std::shared_ptr<const Frame> lookupLocked(int i);
   void run();
 
   const RecordingReader& reader_;
