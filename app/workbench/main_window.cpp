@@ -1560,7 +1560,7 @@ void MainWindow::showFrame(int index) {
   registeredColour_.release();
   if (!frame_->colour.empty() && frame_->colour.size() == recording_->rig().colour.size()) {
     // Colour from the left camera, hidden pixels filled from the right one (the second seed).
-    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour, OcclusionMethod::ScanOrder, 0).colour;
+    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour).colour;
   }
   frameLabel_->setText(tr("Frame %1 / %2   valid depth %3 %")
                            .arg(index)
@@ -1634,7 +1634,7 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       picture = frame_->colour[c];
       if (edgesBox_->isChecked() && c < recording_->rig().colour.size()) {
         picture = picture.clone();
-        picture.setTo(cv::Scalar(255, 0, 255), depthEdgesOnColour(points_, recording_->rig().colour[c]));
+        picture.setTo(cv::Scalar(255, 0, 255), depthEdgesOnColour(points_, recording_->rig().tof, recording_->rig().colour[c]));
       }
       break;
     }

@@ -1,6 +1,7 @@
 #include "core/registration/registration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -9,46 +10,163 @@
 namespace tof {
 namespace {
 
-/// Radius (colour pixels) over which one ToF point is splatted: half the spacing of
-/// neighbouring ToF points in the colour image, rounded (`cover`: rounded up, so that splats
-/// leave no holes), at least one pixel.
-int splatRadius(const ColourProjection& p, bool cover) {
-  std::vector<float> d;
-  for (int y = 0; y < p.uv.rows; y += 4)
-    for (int x = 1; x < p.uv.cols; x += 4) {
-      const cv::Vec2f a = p.uv.at<cv::Vec2f>(y, x - 1), b = p.uv.at<cv::Vec2f>(y, x);
-      if (std::isfinite(a[0]) && std::isfinite(b[0])) d.push_back(static_cast<float>(cv::norm(a - b)));
+/// Largest depth step (metres) between neighbouring ToF pixels on one surface.
+inline float continuity(float depth) { return std::max(0.01f, 0.025f * depth); }
+
+/// A z-buffer in the colour image: triangles drawn with their depth interpolated
+/// (perspective-correct, through 1/z), the nearest kept with the index of its ToF pixel.
+class ColourZBuffer {
+ public:
+  ColourZBuffer(const ColourCamera& camera, cv::Mat& z, cv::Mat& owner) : camera_(camera), z_(z), owner_(owner) {
+    z_.create(camera.camera.height(), camera.camera.width(), CV_32FC1);
+    z_.setTo(std::numeric_limits<float>::infinity());
+    owner_.create(z_.size(), CV_32SC1);
+    owner_.setTo(-1);
+  }
+
+  /// Four points (ToF frame) in order around a planar-ish patch; false when one cannot be projected.
+  bool drawQuad(const Eigen::Vector3d (&q)[4], int ownerIndex) {
+    Eigen::Vector2d c[4];
+    double z[4];
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d pc = camera_.colourFromTof * q[k];
+      if (!camera_.camera.project(pc, c[k])) return false;
+      z[k] = pc.z();
     }
-  if (d.empty()) return 1;
-  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-  const double half = 0.5 * d[d.size() / 2];
-  return std::max(1, static_cast<int>(cover ? std::ceil(half) : std::lround(half)));
+    drawTriangle(c[0], c[1], c[2], z[0], z[1], z[2], ownerIndex);
+    drawTriangle(c[0], c[2], c[3], z[0], z[2], z[3], ownerIndex);
+    return true;
+  }
+
+ private:
+  void drawTriangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, double za, double zb,
+                    double zc, int ownerIndex) {
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area) < 1e-9) return;
+    const double u0 = std::min({a.x(), b.x(), c.x()}), u1 = std::max({a.x(), b.x(), c.x()});
+    const double v0 = std::min({a.y(), b.y(), c.y()}), v1 = std::max({a.y(), b.y(), c.y()});
+    if (u1 - u0 > 256 || v1 - v0 > 256) return;  // a point at the edge of the view, thrown wide
+    auto edge = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, double u, double v) {
+      return (q.x() - p.x()) * (v - p.y()) - (q.y() - p.y()) * (u - p.x());
+    };
+    const double slack = -1e-6 * std::abs(area);  // shared edges belong to both triangles: no cracks
+    for (int v = std::max(0, static_cast<int>(std::ceil(v0))); v <= std::min(z_.rows - 1, static_cast<int>(std::floor(v1))); ++v)
+      for (int u = std::max(0, static_cast<int>(std::ceil(u0))); u <= std::min(z_.cols - 1, static_cast<int>(std::floor(u1))); ++u) {
+        const double wa = edge(b, c, u, v) / area, wb = edge(c, a, u, v) / area, wc = edge(a, b, u, v) / area;
+        if (wa * std::abs(area) < slack || wb * std::abs(area) < slack || wc * std::abs(area) < slack) continue;
+        const float depth = static_cast<float>(1.0 / (wa / za + wb / zb + wc / zc));
+        if (depth < z_.at<float>(v, u)) {
+          z_.at<float>(v, u) = depth;
+          owner_.at<int>(v, u) = ownerIndex;
+        }
+      }
+  }
+
+  const ColourCamera& camera_;
+  cv::Mat& z_;
+  cv::Mat& owner_;
+};
+
+/// The ToF surface drawn into the colour image, nearest first: every valid pixel's square
+/// (corners half a pixel each way), each corner at the mean depth of the pixels around it on
+/// the same surface, so neighbours share corners exactly and close up (at their own depths,
+/// a millimetre's parallax opens cracks a tenth of a pixel wide); a silhouette ends half a
+/// ToF pixel past its last point, which is where the true edge lies on average. With
+/// `wallDepth` > 0, each depth step between neighbours also gets the wall the ToF camera
+/// cannot see behind it (from the near pixel's edge back along the ToF rays, at most
+/// `wallDepth` metres): the unseen side of a solid object, which a camera beside the ToF
+/// camera does see and which hides what lies behind.
+/// `z` (CV_32FC1, +inf where nothing lands) is the depth in the colour camera's frame,
+/// `owner` (CV_32SC1, -1 where none) the index y * width + x of the ToF pixel drawn there
+/// (for a wall, its near pixel).
+void rasteriseFootprints(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double wallDepth,
+                         cv::Mat& z, cv::Mat& owner) {
+  const int w = points.cols, h = points.rows;
+  // Rays through the ToF pixel corners, distortion removed once for the whole grid.
+  std::vector<Eigen::Vector3d> ray(static_cast<size_t>((w + 1) * (h + 1)));
+  for (int y = 0; y <= h; ++y)
+    for (int x = 0; x <= w; ++x) ray[static_cast<size_t>(y * (w + 1) + x)] = tof.ray(Eigen::Vector2d(x - 0.5, y - 0.5));
+  auto depthAt = [&](int x, int y) { return points.at<cv::Vec3f>(y, x)[2]; };
+  auto valid = [&](int x, int y) { const float d = depthAt(x, y); return std::isfinite(d) && d > 0; };
+  // The 3D corner k (0 top left, then clockwise) of pixel (x, y) on its own surface.
+  const int dx[4] = {0, 1, 1, 0}, dy[4] = {0, 0, 1, 1};
+  auto corner = [&](int x, int y, int k) {
+    const int cx = x + dx[k], cy = y + dy[k];
+    const float own = depthAt(x, y);
+    double sum = 0;
+    int n = 0;
+    for (int ny = std::max(0, cy - 1); ny <= std::min(h - 1, cy); ++ny)
+      for (int nx = std::max(0, cx - 1); nx <= std::min(w - 1, cx); ++nx)
+        if (valid(nx, ny) && std::abs(depthAt(nx, ny) - own) <= continuity(own)) {
+          sum += depthAt(nx, ny);
+          ++n;
+        }
+    return Eigen::Vector3d(ray[static_cast<size_t>(cy * (w + 1) + cx)] * (sum / n));
+  };
+  ColourZBuffer buffer(camera, z, owner);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!valid(x, y)) continue;
+      const Eigen::Vector3d square[4] = {corner(x, y, 0), corner(x, y, 1), corner(x, y, 2), corner(x, y, 3)};
+      buffer.drawQuad(square, y * w + x);
+      if (wallDepth <= 0) continue;
+      // Right and lower neighbours: the shared edge is corners 1-2 / 3-2 of this pixel and
+      // 0-3 / 0-1 of the neighbour.
+      for (const auto& [nx, ny, a, b, na, nb] : {std::array<int, 6>{x + 1, y, 1, 2, 0, 3}, std::array<int, 6>{x, y + 1, 3, 2, 0, 1}}) {
+        if (nx >= w || ny >= h || !valid(nx, ny) || std::abs(depthAt(nx, ny) - depthAt(x, y)) <= continuity(std::min(depthAt(x, y), depthAt(nx, ny))))
+          continue;
+        // Near edge first; the far edge comes forward to at most `wallDepth` behind it.
+        const bool own = depthAt(x, y) < depthAt(nx, ny);
+        Eigen::Vector3d wall[4] = {corner(x, y, a), corner(x, y, b), corner(nx, ny, nb), corner(nx, ny, na)};
+        if (!own) {
+          std::swap(wall[0], wall[3]);
+          std::swap(wall[1], wall[2]);
+        }
+        for (int k : {2, 3})
+          if (wall[k].z() > wall[3 - k].z() + wallDepth) wall[k] *= (wall[3 - k].z() + wallDepth) / wall[k].z();
+        buffer.drawQuad(wall, own ? y * w + x : ny * w + nx);
+      }
+    }
 }
 
-/// The nearest depth (and the index of its ToF pixel) over each colour pixel.
-void zBuffer(const ColourProjection& p, const CameraModel& cam, int radius, cv::Mat& z, cv::Mat& owner) {
-  z.create(cam.height(), cam.width(), CV_32FC1);
-  z.setTo(std::numeric_limits<float>::infinity());
-  owner.create(cam.height(), cam.width(), CV_32SC1);
-  owner.setTo(-1);
-  for (int y = 0; y < p.uv.rows; ++y)
-    for (int x = 0; x < p.uv.cols; ++x) {
-      if (!p.inImage.at<std::uint8_t>(y, x)) continue;
-      const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
-      const float d = p.depth.at<float>(y, x);
-      const int u0 = static_cast<int>(std::lround(uv[0])), v0 = static_cast<int>(std::lround(uv[1]));
-      for (int v = std::max(0, v0 - radius); v <= std::min(cam.height() - 1, v0 + radius); ++v)
-        for (int u = std::max(0, u0 - radius); u <= std::min(cam.width() - 1, u0 + radius); ++u)
-          if (d < z.at<float>(v, u)) {
-            z.at<float>(v, u) = d;
-            owner.at<int>(v, u) = y * p.uv.cols + x;
-          }
-    }
+/// The seed's scan order along epipolar lines. From a ToF pixel's point P the line of sight
+/// to the colour camera's centre C runs, in the ToF image, along P's epipolar line towards the
+/// side the colour camera sits on; the seed scans ToF rows because its cameras sit beside the
+/// ToF camera, and a rig whose cameras also sit a little above or below tilts those lines.
+/// Walking the line in half-pixel steps, P is hidden where a ToF point passed on the way lies
+/// in front of the line of sight (nearer to the ToF camera than the sight line at that pixel):
+/// that point then lands beyond P in the colour image, the order of the colour positions
+/// along the line breaks, and it is the nearer of the two that the colour camera sees. Each
+/// pass is the pixel nearest the step, so an occluder reaches half a pixel past its last point.
+bool hiddenAlongEpipolarLine(const cv::Mat& points, const CameraModel& tof, const Eigen::Vector3d& C, int x, int y,
+                             double nearest, double depthTolerance, double occluderDepth) {
+  const cv::Vec3f q = points.at<cv::Vec3f>(y, x);
+  const Eigen::Vector3d P(q[0], q[1], q[2]), D = C - P;
+  const double length = D.norm();
+  if (length <= 0) return false;
+  const Intrinsics& k = tof.intrinsics();
+  // Along the sight line X(s) = P + s D, near P (a few per cent of the way) is the surface
+  // P lies on; an occluder must be nearer to the colour camera by the tolerance and a centimetre.
+  double s = depthTolerance + 0.01 / length;
+  for (int steps = 0; steps < 4 * (points.cols + points.rows); ++steps) {
+    const Eigen::Vector3d X = P + s * D;
+    if (X.z() < nearest || X.z() <= 0) return false;  // nothing in the frame is that near
+    Eigen::Vector2d px;
+    if (!tof.project(X, px) || !tof.contains(px)) return false;
+    const int qx = static_cast<int>(std::lround(px.x())), qy = static_cast<int>(std::lround(px.y()));
+    const float d = points.at<cv::Vec3f>(qy, qx)[2];
+    if ((qx != x || qy != y) && std::isfinite(d) && d < X.z() * (1 - 0.25 * depthTolerance) && X.z() - d < occluderDepth) return true;
+    // Next step: half a pixel further in the image (pinhole derivative of the projection).
+    const double du = k.fx * (D.x() * X.z() - X.x() * D.z()) / (X.z() * X.z());
+    const double dv = k.fy * (D.y() * X.z() - X.y() * D.z()) / (X.z() * X.z());
+    const double speed = std::max(std::abs(du), std::abs(dv));
+    if (speed < 1e-9) return false;  // the line of sight is the ToF ray itself
+    s += 0.5 / speed;
+  }
+  return false;
 }
 
 }  // namespace
-
-bool isLeftOfToF(const ColourCamera& camera) { return camera.colourFromTof.inverse().translation().x() < 0; }
 
 ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& camera) {
   if (points.type() != CV_32FC3) throw InvalidArgumentError("projectIntoColour needs a CV_32FC3 organized cloud");
@@ -73,92 +191,47 @@ ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& ca
   return p;
 }
 
-cv::Mat detectOcclusion(const ColourProjection& p, const ColourCamera& camera, OcclusionMethod method,
-                        bool cameraIsLeftOfToF, double toleranceColourPx, double depthTolerance) {
+cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const ColourProjection& p,
+                        const ColourCamera& camera, OcclusionMethod method, double depthTolerance, double occluderDepth) {
+  if (points.type() != CV_32FC3 || p.uv.size() != points.size())
+    throw InvalidArgumentError("detectOcclusion needs the organized cloud the projection was made from");
+  if (!(occluderDepth > 0)) throw InvalidArgumentError("detectOcclusion: the occluder depth must be positive (metres)");
   cv::Mat occluded = cv::Mat::zeros(p.uv.size(), CV_8UC1);
   if (method == OcclusionMethod::None) return occluded;
   if (method == OcclusionMethod::ScanOrder) {
-    // A camera left of the ToF camera sees near things shifted right: scanning a ToF row left
-    // to right, the colour column normally grows; where it falls back behind the furthest
-    // column reached so far, the colour camera's view there is blocked by what came before.
-    // For a camera on the right, scan right to left with the column decreasing.
-    const int w = p.uv.cols;
-    const float sign = cameraIsLeftOfToF ? 1.0f : -1.0f;  // scan so that the colour column grows
-    for (int y = 0; y < p.uv.rows; ++y) {
-      // `reached` is the furthest column seen so far, `halfStep` half the column step there.
-      // Inside a hidden band its far end is the occluder's true edge, which lies up to half a
-      // step beyond the occluder's last pixel; continuous surfaces never run back at all.
-      float reached = -std::numeric_limits<float>::infinity(), halfStep = 0, previous = NAN;
-      bool inBand = false;
-      for (int i = 0; i < w; ++i) {
-        const int x = cameraIsLeftOfToF ? i : w - 1 - i;
-        const float u = sign * p.uv.at<cv::Vec2f>(y, x)[0];
-        if (!std::isfinite(u)) {
-          previous = NAN;
-          continue;
-        }
-        inBand = u < reached + (inBand ? halfStep : 0.0f) - static_cast<float>(toleranceColourPx);
-        if (inBand) {
-          if (p.inImage.at<std::uint8_t>(y, x)) occluded.at<std::uint8_t>(y, x) = 255;
-        } else {
-          halfStep = std::isfinite(previous) && u > previous ? 0.5f * std::min(u - previous, 8.0f) : 0.0f;
-          reached = std::max(reached, u);
-        }
-        previous = u;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int y = 0; y < points.rows; ++y)
+      for (int x = 0; x < points.cols; ++x) {
+        const float d = points.at<cv::Vec3f>(y, x)[2];
+        if (std::isfinite(d) && d > 0) nearest = std::min(nearest, static_cast<double>(d));
       }
-    }
+    const Eigen::Vector3d C = camera.colourFromTof.inverse().translation();  // the colour camera's centre
+    for (int y = 0; y < points.rows; ++y)
+      for (int x = 0; x < points.cols; ++x)
+        if (p.inImage.at<std::uint8_t>(y, x) && hiddenAlongEpipolarLine(points, tof, C, x, y, nearest, depthTolerance, occluderDepth))
+          occluded.at<std::uint8_t>(y, x) = 255;
     return occluded;
   }
-  // Depth test in the colour image with each ToF pixel's footprint there (a little over half
-  // its neighbours' spacing each way, so footprints close up): a point is hidden when a point
-  // nearer by more than the tolerance covers its projection.
-  const int W = camera.camera.width(), H = camera.camera.height(), cell = 4;
-  const int gw = (W + cell - 1) / cell, gh = (H + cell - 1) / cell;
-  std::vector<std::vector<int>> grid(static_cast<size_t>(gw * gh));
-  const float fallback = 0.5f * static_cast<float>(splatRadius(p, false));
-  cv::Mat half(p.uv.size(), CV_32FC2, cv::Scalar(fallback, fallback));
-  for (int y = 0; y < p.uv.rows; ++y)
-    for (int x = 0; x < p.uv.cols; ++x) {
-      const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
-      if (!std::isfinite(c[0])) continue;
-      auto spacing = [&](int dx, int dy, int axis) {
-        float s = 0;
-        int n = 0;
-        for (int k : {-1, 1}) {
-          const int nx = x + k * dx, ny = y + k * dy;
-          if (nx < 0 || ny < 0 || nx >= p.uv.cols || ny >= p.uv.rows) continue;
-          const cv::Vec2f q = p.uv.at<cv::Vec2f>(ny, nx);
-          if (std::isfinite(q[0]) && std::abs(p.depth.at<float>(ny, nx) - p.depth.at<float>(y, x)) < 0.05f) {
-            s += std::abs(q[axis] - c[axis]);
-            ++n;
-          }
-        }
-        return n ? 0.55f * s / static_cast<float>(n) : fallback;
-      };
-      half.at<cv::Vec2f>(y, x) = cv::Vec2f(std::min(spacing(1, 0, 0), 4.0f), std::min(spacing(0, 1, 1), 4.0f));
-      const int gx = std::clamp(static_cast<int>(c[0]) / cell, 0, gw - 1), gy = std::clamp(static_cast<int>(c[1]) / cell, 0, gh - 1);
-      if (c[0] > -8 && c[1] > -8 && c[0] < W + 8 && c[1] < H + 8) grid[static_cast<size_t>(gy * gw + gx)].push_back(y * p.uv.cols + x);
-    }
+  // Z-buffer: every point's footprint drawn into the colour image, nearest kept; a point is
+  // hidden where what covers its own projection is nearer by the tolerance and a centimetre.
+  cv::Mat z, owner;
+  rasteriseFootprints(points, tof, camera, occluderDepth, z, owner);
   for (int y = 0; y < p.uv.rows; ++y)
     for (int x = 0; x < p.uv.cols; ++x) {
       if (!p.inImage.at<std::uint8_t>(y, x)) continue;
       const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
-      const float d = p.depth.at<float>(y, x);
-      const float limit = d / (1 + static_cast<float>(depthTolerance)) - 0.01f;
-      const int gx = static_cast<int>(c[0]) / cell, gy = static_cast<int>(c[1]) / cell;
-      bool hidden = false;
-      for (int j = std::max(0, gy - 2); j <= std::min(gh - 1, gy + 2) && !hidden; ++j)
-        for (int i = std::max(0, gx - 2); i <= std::min(gw - 1, gx + 2) && !hidden; ++i)
-          for (int q : grid[static_cast<size_t>(j * gw + i)]) {
-            const int qy = q / p.uv.cols, qx = q % p.uv.cols;
-            if (p.depth.at<float>(qy, qx) >= limit) continue;
-            const cv::Vec2f cq = p.uv.at<cv::Vec2f>(qy, qx), h = half.at<cv::Vec2f>(qy, qx);
-            if (std::abs(cq[0] - c[0]) <= h[0] && std::abs(cq[1] - c[1]) <= h[1]) {
-              hidden = true;
-              break;
-            }
-          }
-      if (hidden) occluded.at<std::uint8_t>(y, x) = 255;
+      // Coverage at the projection itself, between the four colour pixels around it
+      // (bilinear weights): hidden when most of it is nearer than the point.
+      const float limit = p.depth.at<float>(y, x) / (1 + static_cast<float>(depthTolerance)) - 0.01f;
+      const int u0 = static_cast<int>(std::floor(c[0])), v0 = static_cast<int>(std::floor(c[1]));
+      const float fu = c[0] - static_cast<float>(u0), fv = c[1] - static_cast<float>(v0);
+      float nearer = 0;
+      for (int j = 0; j <= 1; ++j)
+        for (int i = 0; i <= 1; ++i) {
+          const int u = std::clamp(u0 + i, 0, z.cols - 1), v = std::clamp(v0 + j, 0, z.rows - 1);
+          if (z.at<float>(v, u) < limit) nearer += (i ? fu : 1 - fu) * (j ? fv : 1 - fv);
+        }
+      if (nearer > 0.5f) occluded.at<std::uint8_t>(y, x) = 255;
     }
   return occluded;
 }
@@ -183,7 +256,7 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
     if (img.type() != CV_8UC3 || img.cols != cam.camera.width() || img.rows != cam.camera.height())
       throw InvalidArgumentError("colour image " + std::to_string(c) + " does not match camera '" + cam.camera.name() + "'");
     const ColourProjection p = projectIntoColour(points, cam);
-    const cv::Mat occ = detectOcclusion(p, cam, method, isLeftOfToF(cam));
+    const cv::Mat occ = detectOcclusion(points, rig.tof, p, cam, method);
     for (int y = 0; y < points.rows; ++y)
       for (int x = 0; x < points.cols; ++x) {
         if (occ.at<std::uint8_t>(y, x)) out.occluded.at<std::uint8_t>(y, x) |= static_cast<std::uint8_t>(1u << c);
@@ -197,13 +270,13 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
   return out;
 }
 
-void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const ColourCamera& camera, cv::Mat& depthOut,
-                        cv::Mat& labelsOut) {
+void mapOntoColourImage(const cv::Mat& points, const CameraModel& tof, const cv::Mat& labels, const ColourCamera& camera,
+                        cv::Mat& depthOut, cv::Mat& labelsOut) {
+  if (points.type() != CV_32FC3) throw InvalidArgumentError("mapOntoColourImage needs a CV_32FC3 organized cloud");
   if (!labels.empty() && (labels.type() != CV_16UC1 || labels.size() != points.size()))
     throw InvalidArgumentError("mapOntoColourImage: labels must be CV_16UC1 on the ToF grid");
-  const ColourProjection p = projectIntoColour(points, camera);
   cv::Mat z, owner;
-  zBuffer(p, camera.camera, splatRadius(p, true), z, owner);
+  rasteriseFootprints(points, tof, camera, kOccluderDepth, z, owner);
   depthOut.create(z.size(), CV_32FC1);
   labelsOut = cv::Mat::zeros(z.size(), CV_16UC1);
   for (int v = 0; v < z.rows; ++v)
@@ -214,9 +287,12 @@ void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const Colo
     }
 }
 
-cv::Mat depthEdgesOnColour(const cv::Mat& points, const ColourCamera& camera, double jump) {
-  cv::Mat depth, labels;
-  mapOntoColourImage(points, cv::Mat(), camera, depth, labels);
+cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump) {
+  if (points.type() != CV_32FC3) throw InvalidArgumentError("depthEdgesOnColour needs a CV_32FC3 organized cloud");
+  // Without the unseen walls: their depth runs smoothly from the near surface to the far one,
+  // which would leave no step to find on the sides the colour camera sees.
+  cv::Mat depth, owner;
+  rasteriseFootprints(points, tof, camera, 0, depth, owner);
   cv::Mat edges = cv::Mat::zeros(depth.size(), CV_8UC1);
   const float j = static_cast<float>(jump);
   for (int v = 0; v + 1 < depth.rows; ++v)

@@ -10,9 +10,10 @@
 namespace tof {
 
 enum class OcclusionMethod {
-  ScanOrder,  ///< the seed's algorithm: along each ToF row the colour column must keep moving
-              ///< away from the ToF camera's side; where it runs back, the pixel is hidden
-  ZBuffer,    ///< splat every point into the colour image, keep the nearest; farther ones are hidden
+  ScanOrder,  ///< the seed's algorithm: along each epipolar line (the ToF rows when the cameras sit
+              ///< exactly beside each other) the colour positions keep their order; a pixel that
+              ///< something earlier on its line overtakes in the colour image is hidden
+  ZBuffer,    ///< every pixel's footprint drawn into the colour image, nearest kept; farther ones are hidden
   None,
 };
 
@@ -25,10 +26,21 @@ struct ColourProjection {
 
 ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& camera);
 
+/// How far (metres) the unseen body of an object is taken to reach behind its silhouette in
+/// the ToF image. The ToF camera cannot see behind an object, but a colour camera beside it
+/// sees past its flank: with no depth there (a thin shell) a detector misses what the flank
+/// hides; with unlimited depth (a solid prism to the background) it invents matter behind
+/// spheres and the rims of open containers. 5 cm is the scale of the table-top objects the
+/// seeds work with; on the synthetic rig it balances the two (docs/registration.md has the sweep).
+inline constexpr double kOccluderDepth = 0.05;
+
 /// CV_8UC1, 255 where a ToF pixel projects inside the image but the colour camera sees
-/// something else there. `cameraIsLeftOfToF` sets the scan direction of ScanOrder.
-cv::Mat detectOcclusion(const ColourProjection& p, const ColourCamera& camera, OcclusionMethod method,
-                        bool cameraIsLeftOfToF, double toleranceColourPx = 0.25, double depthTolerance = 0.02);
+/// something else there: something nearer to the colour camera by `depthTolerance` (relative)
+/// and a centimetre, so a surface never hides itself. `points` is the organized cloud `p` was
+/// projected from, `tof` the camera it was taken with; `occluderDepth` as kOccluderDepth.
+cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const ColourProjection& p,
+                        const ColourCamera& camera, OcclusionMethod method, double depthTolerance = 0.02,
+                        double occluderDepth = kOccluderDepth);
 
 struct RegisteredColour {
   cv::Mat colour;    ///< CV_8UC3 BGR on the ToF grid
@@ -38,23 +50,24 @@ struct RegisteredColour {
 };
 
 /// Colour for every ToF pixel from camera `main` where it sees the point, else from the
-/// other colour camera where that one does (the seed's compensation).
+/// other colour camera where that one does (the seed's compensation). The z-buffer is the
+/// default: it misses fewer hidden pixels than the scan order (recall 0.96 against 0.90 on
+/// the synthetic rig), and a missed one gets a wrong colour, a false alarm only another camera's.
 RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
-                                OcclusionMethod method = OcclusionMethod::ScanOrder, size_t main = 0);
+                                OcclusionMethod method = OcclusionMethod::ZBuffer, size_t main = 0);
 
 /// The reverse mapping: the nearest ToF point's depth (CV_32FC1, NaN where none) and label
 /// (CV_16UC1, 0 where none) at every pixel of colour camera `camera`, each point splatted over
-/// its footprint in the colour image.
-void mapOntoColourImage(const cv::Mat& points, const cv::Mat& labels, const ColourCamera& camera, cv::Mat& depthOut,
-                        cv::Mat& labelsOut);
+/// its footprint in the colour image (the ToF pixel's square at its depth, so footprints of a
+/// continuous surface close up and a silhouette ends half a ToF pixel past its last point).
+/// The unseen flank behind a silhouette (kOccluderDepth deep) takes the near object's label.
+void mapOntoColourImage(const cv::Mat& points, const CameraModel& tof, const cv::Mat& labels, const ColourCamera& camera,
+                        cv::Mat& depthOut, cv::Mat& labelsOut);
 
 /// Depth discontinuities (neighbouring depths differing by more than `jump` metres) of the
 /// depth drawn onto colour camera `camera`'s image: CV_8UC1, 255 on an edge. Lay it over the
 /// colour image to check a registration: with a good calibration the lines follow the
 /// colour image's own object outlines.
-cv::Mat depthEdgesOnColour(const cv::Mat& points, const ColourCamera& camera, double jump = 0.05);
-
-/// Whether a colour camera sits left (-x) of the ToF camera in the ToF frame.
-bool isLeftOfToF(const ColourCamera& camera);
+cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump = 0.05);
 
 }  // namespace tof
