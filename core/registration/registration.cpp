@@ -295,12 +295,30 @@ cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const 
   rasteriseFootprints(points, tof, camera, 0, depth, owner);
   cv::Mat edges = cv::Mat::zeros(depth.size(), CV_8UC1);
   const float j = static_cast<float>(jump);
-  for (int v = 0; v + 1 < depth.rows; ++v)
-    for (int u = 0; u + 1 < depth.cols; ++u) {
-      const float a = depth.at<float>(v, u), r = depth.at<float>(v, u + 1), b = depth.at<float>(v + 1, u);
-      if (!std::isfinite(a)) continue;
-      if ((std::isfinite(r) && std::abs(r - a) > j) || (std::isfinite(b) && std::abs(b - a) > j)) edges.at<std::uint8_t>(v, u) = 255;
+  // Each pixel against the next drawn pixel to its right and below. Between an object and what
+  // lies behind it the colour camera often sees a strip the ToF camera could not (a hole in
+  // the drawing); across a strip of up to `bridge` pixels the step still counts, on the near side.
+  const int bridge = 6;
+  auto mark = [&](int u, int v, int du, int dv) {
+    const float a = depth.at<float>(v, u);
+    for (int k = 1; k <= bridge; ++k) {
+      const int uu = u + k * du, vv = v + k * dv;
+      if (uu >= depth.cols || vv >= depth.rows) return;
+      const float b = depth.at<float>(vv, uu);
+      if (!std::isfinite(b)) continue;
+      if (std::abs(b - a) > j) {
+        if (a < b) edges.at<std::uint8_t>(v, u) = 255;
+        else edges.at<std::uint8_t>(vv, uu) = 255;
+      }
+      return;
     }
+  };
+  for (int v = 0; v < depth.rows; ++v)
+    for (int u = 0; u < depth.cols; ++u)
+      if (std::isfinite(depth.at<float>(v, u))) {
+        mark(u, v, 1, 0);
+        mark(u, v, 0, 1);
+      }
   return edges;
 }
 

@@ -64,10 +64,10 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
 void mapOntoColourImage(const cv::Mat& points, const CameraModel& tof, const cv::Mat& labels, const ColourCamera& camera,
                         cv::Mat& depthOut, cv::Mat& labelsOut);
 
-/// Depth discontinuities (neighbouring depths differing by more than `jump` metres) of the
+/// Depth discontinuities (neighbouring depths differing by more than `jump` metres, marked on the near side) of the
 /// depth drawn onto colour camera `camera`'s image: CV_8UC1, 255 on an edge. Lay it over the
 /// colour image to check a registration: with a good calibration the lines follow the
 /// colour image's own object outlines.
-cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump = 0.05);
+cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump = 0.03);
 
 }  // namespace tof
