@@ -928,6 +928,34 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Untick to hide this class&apos;s labels and predicted pixels in the overlay</source>
         <translation>Abwählen, um die Labels und vorhergesagten Pixel dieser Klasse in der Überlagerung auszublenden</translation>
     </message>
+    <message>
+        <source>Polygon</source>
+        <translation>Polygon</translation>
+    </message>
+    <message>
+        <source>Click the corners; click the first corner again or press Enter to fill, Esc to cancel (P)</source>
+        <translation>Ecken anklicken; erneut auf die erste Ecke klicken oder Eingabe drücken füllt, Esc bricht ab (P)</translation>
+    </message>
+    <message>
+        <source>pixels</source>
+        <translation>Pixel</translation>
+    </message>
+    <message>
+        <source>cm on the surface</source>
+        <translation>cm auf der Oberfläche</translation>
+    </message>
+    <message>
+        <source>Pixels: the same size in the image at any distance. Centimetres: a ball of that radius around the point under the brush, the same size in the scene near or far, which leaves what lies behind an object&apos;s edge alone</source>
+        <translation>Pixel: im Bild bei jeder Entfernung gleich groß. Zentimeter: eine Kugel dieses Radius um den Punkt unter dem Pinsel, in der Szene nah wie fern gleich groß; was hinter der Kante eines Objekts liegt, bleibt unberührt</translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>Brush radius in centimetres on the surface ([ and ] change it)</source>
+        <translation>Pinselradius in Zentimetern auf der Oberfläche ([ und ] ändern ihn)</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>
@@ -1782,6 +1810,21 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Move class</source>
         <translation>Klasse verschieben</translation>
+    </message>
+    <message numerus="yes">
+        <source>Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel</source>
+        <translation>
+            <numerusform>Polygon: %n Ecke; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
+            <numerusform>Polygon: %n Ecken; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A polygon needs at least three corners</source>
+        <translation>Ein Polygon braucht mindestens drei Ecken</translation>
+    </message>
+    <message>
+        <source>The polygon holds no pixel of another class</source>
+        <translation>Das Polygon enthält kein Pixel einer anderen Klasse</translation>
     </message>
 </context>
 </TS>

@@ -534,7 +534,11 @@ void MainWindow::buildActions() {
   key(QKeySequence(Qt::Key_BracketLeft), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() - 1); });
   key(QKeySequence(Qt::Key_BracketRight), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() + 1); });
   key(QKeySequence(Qt::Key_T), [this] { train(); });
-  for (auto [k, name] : {std::pair{Qt::Key_B, "brushTool"}, std::pair{Qt::Key_E, "eraserTool"}, std::pair{Qt::Key_G, "fillTool"}})
+  key(QKeySequence(Qt::Key_Return), [this] { closePolygon(); });
+  key(QKeySequence(Qt::Key_Enter), [this] { closePolygon(); });
+  key(QKeySequence(Qt::Key_Escape), [this] { cancelPolygon(); });
+  for (auto [k, name] : {std::pair{Qt::Key_B, "brushTool"}, std::pair{Qt::Key_E, "eraserTool"}, std::pair{Qt::Key_G, "fillTool"},
+                         std::pair{Qt::Key_P, "polygonTool"}})
     key(QKeySequence(k), [this, n = QString(name)] {
       if (auto* b = labelPanel_->findChild<QAbstractButton*>(n)) b->click();
     });
@@ -898,7 +902,11 @@ void MainWindow::updatePaintMode() {
   labelPanel_->setEnabledForPainting(canPaint, project_ ? tr("The labels of this frame cannot be read; see the status bar.")
                                                         : tr("Labels belong to a project: open a project (or the demo) to paint."));
   imageView_->setPaintMode(labelDock_->isVisible() && canPaint && onToFGrid(stream));
-  imageView_->setBrushRadius(labelPanel_->tool() == widgets::LabelTool::Fill ? 0 : labelPanel_->brushRadius());
+  const widgets::LabelTool tool = labelPanel_->tool();
+  if (tool != widgets::LabelTool::Polygon) cancelPolygon();
+  // A brush in centimetres gets its outline from the depth under the cursor (onHover).
+  const bool pointTool = tool == widgets::LabelTool::Fill || tool == widgets::LabelTool::Polygon;
+  if (pointTool || labelPanel_->brushRadiusMetres() <= 0) imageView_->setBrushRadius(pointTool ? 0 : labelPanel_->brushRadius());
 }
 
 void MainWindow::onStrokePoint(QPoint pixel, bool first) {
@@ -910,6 +918,20 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
     return;
   }
   const cv::Point p(pixel.x(), pixel.y());
+  if (tool == widgets::LabelTool::Polygon) {
+    if (!first || p.x < 0 || p.y < 0 || p.x >= labels_.cols || p.y >= labels_.rows) return;
+    // A click on (or next to) the first corner closes the polygon.
+    if (polygon_.size() >= 3 && std::abs(p.x - polygon_.front().x()) <= 1 && std::abs(p.y - polygon_.front().y()) <= 1) {
+      closePolygon();
+      return;
+    }
+    polygon_.push_back(pixel);
+    imageView_->setPolygon(polygon_);
+    statusBar()->showMessage(tr("Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel", "",
+                                static_cast<int>(polygon_.size())),
+                             6000);
+    return;
+  }
   if (tool == widgets::LabelTool::Fill) {
     if (!first) return;
     LabelEdit e = surfaceFill(labels_, points_, p, labelPanel_->fillToleranceM(), value);
@@ -928,11 +950,41 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
   }
   const std::vector<cv::Point> segment = {strokePath_.back(), p};
   strokePath_.push_back(p);
-  const LabelEdit part = paintStroke(labels_, segment, labelPanel_->brushRadius(), value);
+  const double metres = labelPanel_->brushRadiusMetres();
+  const LabelEdit part = metres > 0 ? paintSurfaceStroke(labels_, points_, segment, metres, value)
+                                    : paintStroke(labels_, segment, labelPanel_->brushRadius(), value);
   stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
   stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
   stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
   refresh2D(false);
+}
+
+void MainWindow::closePolygon() {
+  if (polygon_.isEmpty()) return;
+  if (polygon_.size() < 3 || labels_.empty() || !labelsReadable_) {
+    statusBar()->showMessage(tr("A polygon needs at least three corners"), 4000);
+    return;
+  }
+  const std::uint16_t value = labelPanel_->currentClass();
+  if (value == kUnlabelled) {
+    statusBar()->showMessage(tr("Choose a class to paint first"), 4000);
+    return;
+  }
+  std::vector<cv::Point> corners;
+  for (const QPoint& c : polygon_) corners.emplace_back(c.x(), c.y());
+  cancelPolygon();
+  LabelEdit e = fillPolygon(labels_, corners, value);
+  e.frame = currentFrame();
+  if (e.empty()) {
+    statusBar()->showMessage(tr("The polygon holds no pixel of another class"), 4000);
+    return;
+  }
+  pushEdit(std::move(e));
+}
+
+void MainWindow::cancelPolygon() {
+  polygon_.clear();
+  imageView_->setPolygon(polygon_);
 }
 
 void MainWindow::onStrokeFinished() {
@@ -1535,6 +1587,7 @@ void MainWindow::setMemoryLimitMiB(int mib) {
 void MainWindow::showFrame(int index) {
   if (!recording_ || !frameCache_) return;
   onStrokeFinished();  // PageDown during a drag: the stroke so far stays with its own frame
+  cancelPolygon();     // its corners belong to the frame they were clicked on
   std::shared_ptr<const Frame> next;
   const bool scrubbing = browser_->isScrubbing() || timeline_->isScrubbing();
   try {
@@ -1768,7 +1821,11 @@ void MainWindow::onHover(QPoint pixel) {
     return;
   }
   imageView_->setMarker(pixel);
-  statusBar()->clearMessage();  // a passing message would hide the readout
+  if (const double metres = labelPanel_->brushRadiusMetres(); metres > 0 && imageView_->paintMode() && onToFGrid(stream) &&
+                                                               labelPanel_->tool() != widgets::LabelTool::Fill &&
+                                                               labelPanel_->tool() != widgets::LabelTool::Polygon)
+    imageView_->setBrushRadius(std::max(0, surfaceBrushPixels(points_, cv::Point(pixel.x(), pixel.y()), metres)));
+  if (polygon_.isEmpty()) statusBar()->clearMessage();  // a passing message would hide the readout
   if (!onToFGrid(stream)) {
     const cv::Mat& img = frame_->colour[stream == Stream::ColourLeft ? 0 : 1];
     const cv::Vec3b c = img.at<cv::Vec3b>(pixel.y(), pixel.x());

@@ -182,6 +182,9 @@ class MainWindow : public QMainWindow {
   void recomputePreprocessing();
   void onStrokePoint(QPoint pixel, bool first);
   void onStrokeFinished();
+  /// Fills the polygon drawn so far with the chosen class (one undo step), or says why not.
+  void closePolygon();
+  void cancelPolygon();
   void pushEdit(LabelEdit edit);
   bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
   /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
@@ -250,6 +253,7 @@ class MainWindow : public QMainWindow {
   bool labelsReadable_ = false;  // false: the label file is damaged; painting would overwrite it
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
+  QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
   std::shared_ptr<const forest::PixelModel> model_;

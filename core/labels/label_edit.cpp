@@ -4,6 +4,9 @@
 #include <cmath>
 #include <deque>
 
+#include <opencv2/imgproc.hpp>
+#include <string>
+
 #include "core/error/errors.h"
 
 namespace tof {
@@ -47,6 +50,90 @@ LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int r
       dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
                     static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
   }
+  return e;
+}
+
+namespace {
+
+void requireCloud(const cv::Mat& labels, const cv::Mat& points, const char* what) {
+  if (points.type() != CV_32FC3 || points.size() != labels.size())
+    throw InvalidArgumentError(std::string(what) + " needs the organized cloud of the label image's grid");
+}
+
+/// Pixels the metric radius spans at `c` (pinhole estimate from the neighbouring points).
+double pixelsPerMetre(const cv::Mat& points, cv::Point c) {
+  const cv::Vec3f p = points.at<cv::Vec3f>(c);
+  double sum = 0;
+  int n = 0;
+  for (const cv::Point q : {cv::Point(c.x + 1, c.y), cv::Point(c.x - 1, c.y), cv::Point(c.x, c.y + 1), cv::Point(c.x, c.y - 1)}) {
+    if (q.x < 0 || q.y < 0 || q.x >= points.cols || q.y >= points.rows) continue;
+    const cv::Vec3f r = points.at<cv::Vec3f>(q);
+    if (!std::isfinite(r[2]) || std::abs(r[2] - p[2]) > 0.02f * p[2]) continue;
+    // Lateral spacing of neighbouring rays at this depth (not along the surface, so that a
+    // slanted surface does not shrink the window).
+    const double lateral = std::hypot(r[0] / r[2] - p[0] / p[2], r[1] / r[2] - p[1] / p[2]) * p[2];
+    if (lateral > 0) {
+      sum += 1.0 / lateral;
+      ++n;
+    }
+  }
+  return n ? sum / n : 0;
+}
+
+}  // namespace
+
+LabelEdit paintSurfaceStroke(cv::Mat& labels, const cv::Mat& points, const std::vector<cv::Point>& path, double radiusMetres,
+                             std::uint16_t value) {
+  requireLabels(labels);
+  requireCloud(labels, points, "a brush in metres");
+  if (!(radiusMetres > 0) || radiusMetres > 10) throw InvalidArgumentError("the brush radius in metres must be in (0, 10]");
+  LabelEdit e;
+  cv::Mat done = cv::Mat::zeros(labels.size(), CV_8UC1);
+  const float r2 = static_cast<float>(radiusMetres * radiusMetres);
+  auto dab = [&](cv::Point c) {
+    if (c.x < 0 || c.y < 0 || c.x >= labels.cols || c.y >= labels.rows) return;
+    const cv::Vec3f centre = points.at<cv::Vec3f>(c);
+    if (!std::isfinite(centre[2])) return;
+    const double ppm = pixelsPerMetre(points, c);
+    // The window the ball can reach in the image (at most half the image each way).
+    const int reach = std::min(std::max(labels.cols, labels.rows) / 2, static_cast<int>(std::ceil(radiusMetres * (ppm > 0 ? ppm : 0) * 1.5)) + 1);
+    for (int y = std::max(0, c.y - reach); y <= std::min(labels.rows - 1, c.y + reach); ++y)
+      for (int x = std::max(0, c.x - reach); x <= std::min(labels.cols - 1, c.x + reach); ++x) {
+        if (done.at<unsigned char>(y, x)) continue;
+        const cv::Vec3f d = points.at<cv::Vec3f>(y, x) - centre;
+        if (!(d.dot(d) <= r2)) continue;  // NaN: no depth, not painted
+        done.at<unsigned char>(y, x) = 1;
+        set(labels, y * labels.cols + x, value, e);
+      }
+  };
+  for (size_t i = 0; i < path.size(); ++i) {
+    const cv::Point a = path[i], b = i + 1 < path.size() ? path[i + 1] : path[i];
+    const int steps = std::max(1, std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
+    for (int s = 0; s <= steps; ++s)
+      dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
+                    static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
+  }
+  return e;
+}
+
+int surfaceBrushPixels(const cv::Mat& points, cv::Point pixel, double radiusMetres) {
+  if (points.type() != CV_32FC3 || pixel.x < 0 || pixel.y < 0 || pixel.x >= points.cols || pixel.y >= points.rows) return -1;
+  if (!std::isfinite(points.at<cv::Vec3f>(pixel)[2])) return -1;
+  const double ppm = pixelsPerMetre(points, pixel);
+  return ppm > 0 ? static_cast<int>(std::lround(radiusMetres * ppm)) : -1;
+}
+
+LabelEdit fillPolygon(cv::Mat& labels, const std::vector<cv::Point>& vertices, std::uint16_t value) {
+  requireLabels(labels);
+  if (vertices.size() < 3) throw InvalidArgumentError("a polygon needs at least three corners");
+  cv::Mat inside = cv::Mat::zeros(labels.size(), CV_8UC1);
+  const std::vector<std::vector<cv::Point>> polygons{vertices};
+  cv::fillPoly(inside, polygons, cv::Scalar(255));
+  cv::polylines(inside, polygons, true, cv::Scalar(255));  // the outline itself belongs to it
+  LabelEdit e;
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (inside.at<unsigned char>(y, x)) set(labels, y * labels.cols + x, value, e);
   return e;
 }
 

@@ -20,6 +20,23 @@ struct LabelEdit {
 /// InvalidArgumentError for a label image that is not CV_16UC1.
 LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int radius, std::uint16_t value);
 
+/// Paints a brush of `radiusMetres` on the surface along `path`: at each point of the path
+/// (with depth), every pixel whose 3D point lies within that distance of the point under the
+/// brush. The brush keeps its size in the scene at any distance, and stops at depth
+/// discontinuities as a ball would (a stroke along an object's edge leaves the table behind it
+/// alone). Points of the path without depth paint nothing. `points` is the organized cloud
+/// (CV_32FC3) of the label image's grid.
+LabelEdit paintSurfaceStroke(cv::Mat& labels, const cv::Mat& points, const std::vector<cv::Point>& path, double radiusMetres,
+                             std::uint16_t value);
+
+/// The brush radius in pixels that `radiusMetres` spans at `pixel` of the cloud (for drawing
+/// the brush outline), or -1 where there is no depth.
+int surfaceBrushPixels(const cv::Mat& points, cv::Point pixel, double radiusMetres);
+
+/// Fills the closed polygon `vertices` (pixel centres, at least three) with `value`, its
+/// outline included.
+LabelEdit fillPolygon(cv::Mat& labels, const std::vector<cv::Point>& vertices, std::uint16_t value);
+
 /// Fills the surface around `seed` with `value`: the region grows to 4-neighbours whose 3D
 /// points are closer than `tolerance` metres to their neighbour's, so it stops at depth
 /// discontinuities (object outlines) rather than at colour or label borders. `points` is the

@@ -31,6 +31,7 @@
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "core/evaluation/metrics.h"
+#include "core/geometry/point_cloud.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
@@ -101,6 +102,7 @@ class WorkbenchGuiTest : public QObject {
   void evaluationComparesModelsOnFramesNobodyPainted();
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void classesAreAddedMergedDeletedAndUndone();
+  void polygonFillAndBrushInCentimetres();
   void importDialogPreviewsThenImportsIntoTheProject();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
@@ -820,6 +822,82 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   QVERIFY(projectNow().classes == original);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   window_->labelPanel()->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(3);
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(50);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  auto* panel = window_->labelPanel();
+  auto* view = window_->imageView();
+  const int undoBase = window_->undoStack()->index();
+  auto click = [&](QPoint px) { QTest::mouseClick(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint()); };
+  // The polygon tool (key P over the view): four corner clicks, then the first corner again.
+  QApplication::setActiveWindow(window_);
+  QTest::qWait(20);
+  QTest::keyClick(view, Qt::Key_P);
+  QCOMPARE(panel->tool(), tof::widgets::LabelTool::Polygon);
+  panel->chooseClassRow(0);
+  for (const QPoint c : {QPoint(40, 40), QPoint(80, 40), QPoint(80, 70), QPoint(40, 70)}) click(c);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);  // nothing before it is closed
+  QTest::mouseMove(view, view->imageToWidget(QPointF(60, 80)).toPoint());
+  QVERIFY(window_->saveScreenshot(screenshotPath("polygon_tool.png")));
+  click(QPoint(41, 40));  // next to the first corner closes it
+  const std::uint16_t first = panel->currentClass();
+  QCOMPARE(cv::countNonZero(window_->labels() == first), 41 * 31);  // corners at pixel centres, outline included
+  QCOMPARE(window_->undoStack()->index(), undoBase + 1);
+  // Esc drops a polygon being drawn; Enter closes one.
+  click(QPoint(100, 20));
+  click(QPoint(120, 20));
+  QTest::keyClick(view, Qt::Key_Escape);
+  click(QPoint(100, 100));
+  click(QPoint(120, 100));
+  click(QPoint(110, 120));
+  QTest::keyClick(view, Qt::Key_Return);
+  QCOMPARE(window_->undoStack()->index(), undoBase + 2);
+  QCOMPARE(window_->labels().at<std::uint16_t>(20, 110), 0);  // the dropped one painted nothing
+  QCOMPARE(window_->labels().at<std::uint16_t>(105, 110), first);
+  window_->undoStack()->setIndex(undoBase);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+
+  // The brush in centimetres: a dab paints the pixels whose 3D points lie within 3 cm of the
+  // point under it (all of those and no other), so fewer pixels far away than near.
+  QTest::mouseClick(panel->findChild<QAbstractButton*>("brushTool"), Qt::LeftButton);
+  auto* unit = panel->findChild<QComboBox*>("brushUnit");
+  unit->setCurrentIndex(1);
+  panel->setBrushRadius(3);
+  QCOMPARE(panel->brushRadiusMetres(), 0.03);
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const cv::Mat points = tof::backProject(reader.readFrame(3).depth, reader.rig().tof);
+  auto dab = [&](QPoint px) {
+    const cv::Mat before = window_->labels().clone();
+    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint());
+    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint());
+    const cv::Mat changed = window_->labels() != before;
+    const cv::Vec3f centre = points.at<cv::Vec3f>(px.y(), px.x());
+    int inBall = 0, wrong = 0;
+    for (int y = 0; y < points.rows; ++y)
+      for (int x = 0; x < points.cols; ++x) {
+        const cv::Vec3f d = points.at<cv::Vec3f>(y, x) - centre;
+        const bool inside = d.dot(d) <= 0.03f * 0.03f;
+        inBall += inside;
+        wrong += inside != (changed.at<std::uint8_t>(y, x) != 0);
+      }
+    return std::pair{cv::countNonZero(changed), wrong + (inBall == 0)};
+  };
+  const auto [nearPixels, nearWrong] = dab(QPoint(30, 135));
+  const auto [farPixels, farWrong] = dab(QPoint(30, 25));
+  QCOMPARE(nearWrong, 0);
+  QCOMPARE(farWrong, 0);
+  QVERIFY2(nearPixels > 2 * farPixels && farPixels > 10, qPrintable(QString("near %1 px, far %2 px").arg(nearPixels).arg(farPixels)));
+  unit->setCurrentIndex(0);
+  window_->undoStack()->setIndex(undoBase);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  panel->parentWidget()->hide();
 }
 
 void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {

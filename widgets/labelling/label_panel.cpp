@@ -108,7 +108,9 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   for (const T& t : {T{LabelTool::Brush, tr("Brush"), "brushTool", tr("Paint the chosen class (B)")},
                      T{LabelTool::Eraser, tr("Eraser"), "eraserTool", tr("Remove labels (E)")},
                      T{LabelTool::Fill, tr("Surface fill"), "fillTool",
-                       tr("Fill the surface under the click with the class, up to depth discontinuities (G)")}}) {
+                       tr("Fill the surface under the click with the class, up to depth discontinuities (G)")},
+                     T{LabelTool::Polygon, tr("Polygon"), "polygonTool",
+                       tr("Click the corners; click the first corner again or press Enter to fill, Esc to cancel (P)")}}) {
     auto* b = new QRadioButton(t.text, toolRow);
     b->setObjectName(t.name);
     b->setToolTip(t.tip);
@@ -123,7 +125,28 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   brush_->setValue(2);
   brush_->setSuffix(tr(" px"));
   brush_->setToolTip(tr("Brush radius in ToF pixels ([ and ] change it)"));
-  toolForm->addRow(tr("Brush radius"), brush_);
+  brushUnit_ = new QComboBox(toolBox);
+  brushUnit_->setObjectName("brushUnit");
+  brushUnit_->addItem(tr("pixels"));
+  brushUnit_->addItem(tr("cm on the surface"));
+  brushUnit_->setToolTip(tr("Pixels: the same size in the image at any distance. Centimetres: a ball of that radius "
+                            "around the point under the brush, the same size in the scene near or far, which "
+                            "leaves what lies behind an object's edge alone"));
+  connect(brushUnit_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int unit) {
+    const QSignalBlocker block(brush_);
+    brush_->setRange(unit ? 1 : 0, unit ? 50 : 40);
+    brush_->setValue(unit ? 3 : 2);
+    brush_->setSuffix(unit ? tr(" cm") : tr(" px"));
+    brush_->setToolTip(unit ? tr("Brush radius in centimetres on the surface ([ and ] change it)")
+                            : tr("Brush radius in ToF pixels ([ and ] change it)"));
+    Q_EMIT toolChanged();
+  });
+  auto* brushRow = new QWidget(toolBox);
+  auto* brushLayout = new QHBoxLayout(brushRow);
+  brushLayout->setContentsMargins(0, 0, 0, 0);
+  brushLayout->addWidget(brush_, 1);
+  brushLayout->addWidget(brushUnit_);
+  toolForm->addRow(tr("Brush radius"), brushRow);
   tolerance_ = new QDoubleSpinBox(toolBox);
   tolerance_->setObjectName("fillTolerance");
   tolerance_->setRange(1, 200);
@@ -276,6 +299,7 @@ void LabelPanel::chooseClassRow(int row) {
 LabelTool LabelPanel::tool() const { return static_cast<LabelTool>(tools_->checkedId()); }
 int LabelPanel::brushRadius() const { return brush_->value(); }
 void LabelPanel::setBrushRadius(int r) { brush_->setValue(r); }
+double LabelPanel::brushRadiusMetres() const { return brushUnit_->currentIndex() == 1 ? brush_->value() / 100.0 : 0.0; }
 double LabelPanel::fillToleranceM() const { return tolerance_->value() / 1000.0; }
 double LabelPanel::labelOpacity() const { return opacity_->value() / 100.0; }
 bool LabelPanel::showPrediction() const { return prediction_->isChecked(); }

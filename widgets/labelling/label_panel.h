@@ -23,7 +23,7 @@ class QSpinBox;
 
 namespace tof::widgets {
 
-enum class LabelTool { Brush, Eraser, Fill };
+enum class LabelTool { Brush, Eraser, Fill, Polygon };
 
 class LabelPanel : public QWidget {
   Q_OBJECT
@@ -40,8 +40,11 @@ class LabelPanel : public QWidget {
   /// Chooses the class at list row `row` (keys 1..9).
   void chooseClassRow(int row);
   LabelTool tool() const;
+  /// The brush size in its unit (pixels, or centimetres on the surface); [ and ] step it.
   int brushRadius() const;
   void setBrushRadius(int r);
+  /// The brush radius in metres when it is measured on the surface, 0 when in pixels.
+  double brushRadiusMetres() const;
   double fillToleranceM() const;
   double labelOpacity() const;  ///< 0..1
   bool showPrediction() const;
@@ -85,6 +88,7 @@ class LabelPanel : public QWidget {
   std::set<std::uint16_t> hidden_;
   QButtonGroup* tools_ = nullptr;
   QSpinBox* brush_ = nullptr;
+  QComboBox* brushUnit_ = nullptr;
   QDoubleSpinBox* tolerance_ = nullptr;
   QSlider* opacity_ = nullptr;
   QCheckBox* prediction_ = nullptr;

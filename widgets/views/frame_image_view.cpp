@@ -1,5 +1,7 @@
 #include "widgets/views/frame_image_view.h"
 
+#include <QPolygonF>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -67,6 +69,23 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
   painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  if (!polygon_.isEmpty()) {
+    // The polygon so far, and the edge it would close with to the cursor.
+    painter.setRenderHint(QPainter::Antialiasing);
+    QPolygonF corners;
+    for (const QPoint& c : polygon_) corners << imageToWidget(QPointF(c));
+    painter.setPen(QPen(QColor(255, 255, 255), 1.5));
+    painter.drawPolyline(corners);
+    if (marker_.x() >= 0) {
+      painter.setPen(QPen(QColor(255, 255, 255), 1, Qt::DashLine));
+      painter.drawLine(corners.back(), imageToWidget(QPointF(marker_)));
+      painter.drawLine(imageToWidget(QPointF(marker_)), corners.front());
+    }
+    painter.setBrush(QColor(255, 255, 255));
+    painter.setPen(Qt::NoPen);
+    for (const QPointF& c : corners) painter.drawEllipse(c, 2.5, 2.5);
+    painter.setBrush(Qt::NoBrush);
+  }
   if (paintMode_ && marker_.x() >= 0) {  // the brush outline instead of the crosshair
     const double r = (brushRadius_ + 0.5) * baseScale() * zoom_;
     painter.setRenderHint(QPainter::Antialiasing);
@@ -107,6 +126,11 @@ void FrameImageView::setPaintMode(bool on) {
 
 void FrameImageView::setBrushRadius(int pixels) {
   brushRadius_ = std::max(0, pixels);
+  update();
+}
+
+void FrameImageView::setPolygon(const QVector<QPoint>& corners) {
+  polygon_ = corners;
   update();
 }
 

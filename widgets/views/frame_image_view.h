@@ -3,6 +3,7 @@
 // widget, with wheel zoom about the cursor, drag to pan, and a hover cursor in image pixels.
 #include <QImage>
 #include <QPoint>
+#include <QVector>
 #include <QWidget>
 
 namespace tof::widgets {
@@ -30,6 +31,8 @@ class FrameImageView : public QWidget {
   void setPaintMode(bool on);
   bool paintMode() const { return paintMode_; }
   void setBrushRadius(int pixels);
+  /// The corners of a polygon being drawn (image pixels), outlined over the image; empty hides it.
+  void setPolygon(const QVector<QPoint>& corners);
 
  Q_SIGNALS:
   /// The pixel under the mouse, or (-1, -1) when the mouse leaves the image.
@@ -59,6 +62,7 @@ class FrameImageView : public QWidget {
   bool dragging_ = false;
   bool paintMode_ = false, stroking_ = false, spaceHeld_ = false;
   int brushRadius_ = 2;
+  QVector<QPoint> polygon_;
 };
 
 }  // namespace tof::widgets

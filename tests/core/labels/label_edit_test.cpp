@@ -2,6 +2,7 @@
 // stops at depth discontinuities, class remapping is one undoable edit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
@@ -51,6 +52,65 @@ TEST(LabelEdit, SurfaceFillStopsWhereDepthJumps) {
   EXPECT_TRUE(surfaceFill(labels, points, {5, 5}, 0.01, 5).empty());
   cv::Mat fresh(points.size(), CV_16UC1, cv::Scalar(0));
   EXPECT_EQ(surfaceFill(fresh, points, {40, 20}, 0.01, 6, 100).pixels.size(), 100u);
+}
+
+/// A pinhole cloud (f = 200 px, centre of the image) of a plane at `far` metres with a nearer
+/// block at `near` metres over columns [blockFrom, width).
+cv::Mat pinholeCloud(int w, int h, float far, float near, int blockFrom) {
+  cv::Mat points(h, w, CV_32FC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float z = x >= blockFrom ? near : far;
+      points.at<cv::Vec3f>(y, x) = cv::Vec3f((x - w / 2.0f) / 200 * z, (y - h / 2.0f) / 200 * z, z);
+    }
+  return points;
+}
+
+TEST(LabelEdit, MetricBrushKeepsItsSizeInTheSceneAndStopsAtDepthSteps) {
+  // 5 cm at 1 m with f = 200 px is 10 px: a disc of about pi 10^2 = 314 pixels; at 2 m half
+  // the radius, a quarter of the pixels.
+  for (const float z : {1.0f, 2.0f}) {
+    const cv::Mat points = pinholeCloud(120, 100, z, z, 1000);
+    cv::Mat labels(points.size(), CV_16UC1, cv::Scalar(0));
+    const LabelEdit e = paintSurfaceStroke(labels, points, {{60, 50}}, 0.05, 2);
+    const double expected = M_PI * std::pow(0.05 * 200 / z, 2);
+    EXPECT_NEAR(static_cast<double>(e.pixels.size()), expected, 0.06 * expected) << z;
+    EXPECT_EQ(surfaceBrushPixels(points, {60, 50}, 0.05), static_cast<int>(std::lround(10 / z)));
+  }
+  // Next to a block 20 cm nearer, a stroke on the far plane leaves the block alone.
+  const cv::Mat points = pinholeCloud(120, 100, 1.0f, 0.8f, 64);
+  cv::Mat labels(points.size(), CV_16UC1, cv::Scalar(0));
+  const LabelEdit e = paintSurfaceStroke(labels, points, {{60, 20}, {60, 80}}, 0.05, 3);
+  EXPECT_EQ(cv::countNonZero(labels.colRange(64, 120)), 0);
+  EXPECT_EQ(labels.at<std::uint16_t>(50, 63), 3);
+  EXPECT_EQ(labels.at<std::uint16_t>(50, 51), 3);  // 9 px = 4.5 cm from the stroke
+  EXPECT_EQ(labels.at<std::uint16_t>(50, 48), 0);  // 12 px = 6 cm
+  applyEdit(labels, e, true);
+  EXPECT_EQ(cv::countNonZero(labels), 0);
+  // No depth under the brush: nothing painted; bad radius or cloud refused.
+  cv::Mat holes(points.size(), CV_32FC3, cv::Scalar(NAN, NAN, NAN));
+  EXPECT_TRUE(paintSurfaceStroke(labels, holes, {{10, 10}}, 0.05, 1).empty());
+  EXPECT_EQ(surfaceBrushPixels(holes, {10, 10}, 0.05), -1);
+  EXPECT_THROW(paintSurfaceStroke(labels, points, {{10, 10}}, 0, 1), InvalidArgumentError);
+  EXPECT_THROW(paintSurfaceStroke(labels, cv::Mat(3, 3, CV_32FC3), {{1, 1}}, 0.05, 1), InvalidArgumentError);
+}
+
+TEST(LabelEdit, PolygonFillsItsInsideAndOutline) {
+  cv::Mat labels(50, 60, CV_16UC1, cv::Scalar(0));
+  labels.at<std::uint16_t>(20, 20) = 5;
+  const cv::Mat original = labels.clone();
+  // A 21 x 11 rectangle given by its corners, outline included: 231 pixels.
+  const LabelEdit e = fillPolygon(labels, {{10, 10}, {30, 10}, {30, 20}, {10, 20}}, 2);
+  EXPECT_EQ(cv::countNonZero(labels == 2), 21 * 11);
+  EXPECT_EQ(e.pixels.size(), 21u * 11u);
+  EXPECT_EQ(labels.at<std::uint16_t>(21, 20), 0);
+  applyEdit(labels, e, true);
+  EXPECT_EQ(cv::countNonZero(labels != original), 0);
+  // A triangle: half the 20 x 20 square, give or take the outline.
+  cv::Mat tri(50, 60, CV_16UC1, cv::Scalar(0));
+  fillPolygon(tri, {{0, 0}, {20, 0}, {0, 20}}, 1);
+  EXPECT_NEAR(cv::countNonZero(tri), 231, 25);
+  EXPECT_THROW(fillPolygon(tri, {{0, 0}, {20, 0}}, 1), InvalidArgumentError);
 }
 
 TEST(LabelEdit, RemapIsOneUndoableEdit) {
