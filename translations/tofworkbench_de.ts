@@ -956,6 +956,14 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Brush radius in centimetres on the surface ([ and ] change it)</source>
         <translation>Pinselradius in Zentimetern auf der Oberfläche ([ und ] ändern ihn)</translation>
     </message>
+    <message>
+        <source>How strongly the chosen class is drawn, as a share of the label opacity (a large background class can be drawn faintly while small objects stand out)</source>
+        <translation>Wie kräftig die gewählte Klasse gezeichnet wird, als Anteil der Label-Deckkraft (eine große Hintergrundklasse kann blass bleiben, während kleine Objekte hervortreten)</translation>
+    </message>
+    <message>
+        <source>Chosen class</source>
+        <translation>Gewählte Klasse</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>

@@ -1767,7 +1767,7 @@ void MainWindow::refresh2D(bool recomputeWindow) {
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
         const std::uint16_t id = shown.at<std::uint16_t>(y, x);
-        const double w = labels_.at<std::uint16_t>(y, x) ? a : id ? 0.5 * a : 0.0;
+        const double w = (labels_.at<std::uint16_t>(y, x) ? a : id ? 0.5 * a : 0.0) * labelPanel_->classOpacity(id);
         if (w <= 0 || hidden.count(id)) continue;
         cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
         const cv::Vec3b col = colours.at<cv::Vec3b>(y, x);

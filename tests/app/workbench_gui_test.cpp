@@ -849,6 +849,26 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   const std::uint16_t first = panel->currentClass();
   QCOMPARE(cv::countNonZero(window_->labels() == first), 41 * 31);  // corners at pixel centres, outline included
   QCOMPARE(window_->undoStack()->index(), undoBase + 1);
+  // The chosen class's opacity: 0 draws the picture alone (as hiding the class does), a half
+  // lies between, 1 as before.
+  const QPoint inPolygon(60, 55);
+  const QColor full = view->image().pixelColor(inPolygon);
+  panel->setClassOpacity(first, 0.0);
+  const QColor none = view->image().pixelColor(inPolygon);
+  panel->setClassOpacity(first, 1.0);
+  panel->setClassVisible(first, false);
+  QCOMPARE(view->image().pixelColor(inPolygon), none);
+  panel->setClassVisible(first, true);
+  QCOMPARE(view->image().pixelColor(inPolygon), full);
+  panel->setClassOpacity(first, 0.5);
+  const QColor half = view->image().pixelColor(inPolygon);
+  auto between = [](int a, int m, int b) { return (a - m) * (m - b) > 0; };
+  QVERIFY2(between(full.red(), half.red(), none.red()) || between(full.green(), half.green(), none.green()) ||
+               between(full.blue(), half.blue(), none.blue()),
+           qPrintable(QString("%1 %2 %3").arg(full.name(), half.name(), none.name())));
+  QCOMPARE(panel->classOpacity(first), 0.5);
+  panel->setClassOpacity(first, 1.0);
+  QCOMPARE(view->image().pixelColor(inPolygon), full);
   // Esc drops a polygon being drawn; Enter closes one.
   click(QPoint(100, 20));
   click(QPoint(120, 20));

@@ -20,6 +20,8 @@
 #include <QRadioButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <algorithm>
+#include <cmath>
 #include <QVBoxLayout>
 
 namespace tof::widgets {
@@ -159,6 +161,13 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   opacity_->setRange(0, 100);
   opacity_->setValue(70);
   toolForm->addRow(tr("Label opacity"), opacity_);
+  classOpacity_ = new QSlider(Qt::Horizontal, toolBox);
+  classOpacity_->setObjectName("classOpacity");
+  classOpacity_->setRange(0, 100);
+  classOpacity_->setValue(100);
+  classOpacity_->setToolTip(tr("How strongly the chosen class is drawn, as a share of the label opacity (a large "
+                               "background class can be drawn faintly while small objects stand out)"));
+  toolForm->addRow(tr("Chosen class"), classOpacity_);
   prediction_ = new QCheckBox(tr("Show the forest's prediction"), toolBox);
   prediction_->setObjectName("showPrediction");
   prediction_->setChecked(true);
@@ -256,6 +265,19 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
     Q_EMIT displayChanged();
   });
   connect(opacity_, &QSlider::valueChanged, this, &LabelPanel::displayChanged);
+  connect(classOpacity_, &QSlider::valueChanged, this, [this](int percent) {
+    if (const std::uint16_t id = currentClass()) {
+      if (percent == 100)
+        classOpacityById_.erase(id);
+      else
+        classOpacityById_[id] = percent / 100.0;
+      Q_EMIT displayChanged();
+    }
+  });
+  connect(classes_, &QListWidget::currentRowChanged, this, [this] {
+    const QSignalBlocker block(classOpacity_);  // showing the chosen class's value is no change
+    classOpacity_->setValue(static_cast<int>(std::lround(100 * classOpacity(currentClass()))));
+  });
   connect(prediction_, &QCheckBox::toggled, this, &LabelPanel::displayChanged);
   connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, &LabelPanel::toolChanged);
   connect(train_, &QPushButton::clicked, this, &LabelPanel::trainRequested);
@@ -302,6 +324,15 @@ void LabelPanel::setBrushRadius(int r) { brush_->setValue(r); }
 double LabelPanel::brushRadiusMetres() const { return brushUnit_->currentIndex() == 1 ? brush_->value() / 100.0 : 0.0; }
 double LabelPanel::fillToleranceM() const { return tolerance_->value() / 1000.0; }
 double LabelPanel::labelOpacity() const { return opacity_->value() / 100.0; }
+double LabelPanel::classOpacity(std::uint16_t id) const {
+  const auto it = classOpacityById_.find(id);
+  return it == classOpacityById_.end() ? 1.0 : it->second;
+}
+void LabelPanel::setClassOpacity(std::uint16_t id, double opacity) {
+  for (int i = 0; i < classes_->count(); ++i)
+    if (classes_->item(i)->data(Qt::UserRole).toInt() == id) classes_->setCurrentRow(i);
+  if (currentClass() == id) classOpacity_->setValue(static_cast<int>(std::lround(100 * std::clamp(opacity, 0.0, 1.0))));
+}
 bool LabelPanel::showPrediction() const { return prediction_->isChecked(); }
 bool LabelPanel::liveTraining() const { return live_->isChecked(); }
 

@@ -3,6 +3,7 @@
 // size, how labels and predictions are overlaid, the forest's settings, Train and Live.
 #include <QRect>
 #include <QWidget>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -47,6 +48,10 @@ class LabelPanel : public QWidget {
   double brushRadiusMetres() const;
   double fillToleranceM() const;
   double labelOpacity() const;  ///< 0..1
+  /// A class's share of the label opacity (0..1, 1 unless the user lowered it).
+  double classOpacity(std::uint16_t id) const;
+  /// Chooses the class and sets its share (as the "Chosen class" slider does).
+  void setClassOpacity(std::uint16_t id, double opacity);
   bool showPrediction() const;
   bool liveTraining() const;
   features::FeatureSpec featureSpec() const;
@@ -91,6 +96,8 @@ class LabelPanel : public QWidget {
   QComboBox* brushUnit_ = nullptr;
   QDoubleSpinBox* tolerance_ = nullptr;
   QSlider* opacity_ = nullptr;
+  QSlider* classOpacity_ = nullptr;
+  std::map<std::uint16_t, double> classOpacityById_;
   QCheckBox* prediction_ = nullptr;
   QComboBox* preset_ = nullptr;
   QSpinBox *trees_ = nullptr, *depth_ = nullptr, *candidates_ = nullptr, *thresholds_ = nullptr, *pool_ = nullptr,
