@@ -137,6 +137,25 @@ LabelEdit fillPolygon(cv::Mat& labels, const std::vector<cv::Point>& vertices, s
   return e;
 }
 
+LabelEdit labelThroughOwners(cv::Mat& labels, const cv::Mat& owners, const cv::Mat& mask, std::uint16_t value) {
+  requireLabels(labels);
+  if (owners.type() != CV_32SC1 || mask.type() != CV_8UC1 || owners.size() != mask.size())
+    throw InvalidArgumentError("painting through another image needs its pixel owners (CV_32SC1) and a mask of the same size");
+  const int n = static_cast<int>(labels.total());
+  std::vector<char> done(static_cast<size_t>(n), 0);
+  LabelEdit e;
+  for (int v = 0; v < mask.rows; ++v) {
+    const unsigned char* m = mask.ptr<unsigned char>(v);
+    const int* o = owners.ptr<int>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      if (!m[u] || o[u] < 0 || o[u] >= n || done[static_cast<size_t>(o[u])]) continue;
+      done[static_cast<size_t>(o[u])] = 1;
+      set(labels, o[u], value, e);
+    }
+  }
+  return e;
+}
+
 LabelEdit surfaceFill(cv::Mat& labels, const cv::Mat& points, cv::Point seed, double tolerance, std::uint16_t value, int maxPixels) {
   requireLabels(labels);
   if (points.type() != CV_32FC3 || points.size() != labels.size())

@@ -37,6 +37,12 @@ int surfaceBrushPixels(const cv::Mat& points, cv::Point pixel, double radiusMetr
 /// outline included.
 LabelEdit fillPolygon(cv::Mat& labels, const std::vector<cv::Point>& vertices, std::uint16_t value);
 
+/// Labels with `value` every pixel of the label image that shows under `mask` on another
+/// image: `owners` (CV_32SC1, as tofPixelsOnColour gives) holds for each pixel of that image
+/// the row-major index of its label pixel, -1 for none; `mask` (CV_8UC1, same size) is what
+/// was painted there. A label pixel is labelled once however many of its pixels were painted.
+LabelEdit labelThroughOwners(cv::Mat& labels, const cv::Mat& owners, const cv::Mat& mask, std::uint16_t value);
+
 /// Fills the surface around `seed` with `value`: the region grows to 4-neighbours whose 3D
 /// points are closer than `tolerance` metres to their neighbour's, so it stops at depth
 /// discontinuities (object outlines) rather than at colour or label borders. `points` is the

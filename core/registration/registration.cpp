@@ -287,6 +287,13 @@ void mapOntoColourImage(const cv::Mat& points, const CameraModel& tof, const cv:
     }
 }
 
+cv::Mat tofPixelsOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera) {
+  if (points.type() != CV_32FC3) throw InvalidArgumentError("tofPixelsOnColour needs a CV_32FC3 organized cloud");
+  cv::Mat z, owner;
+  rasteriseFootprints(points, tof, camera, kOccluderDepth, z, owner);
+  return owner;
+}
+
 cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump) {
   if (points.type() != CV_32FC3) throw InvalidArgumentError("depthEdgesOnColour needs a CV_32FC3 organized cloud");
   // Without the unseen walls: their depth runs smoothly from the near surface to the far one,

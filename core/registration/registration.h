@@ -64,6 +64,11 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
 void mapOntoColourImage(const cv::Mat& points, const CameraModel& tof, const cv::Mat& labels, const ColourCamera& camera,
                         cv::Mat& depthOut, cv::Mat& labelsOut);
 
+/// Which ToF pixel each pixel of colour camera `camera` shows (the same footprints as
+/// mapOntoColourImage): CV_32SC1, y * width + x of the ToF pixel, -1 where none. Painting on the
+/// colour image lands on these pixels of the label image.
+cv::Mat tofPixelsOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera);
+
 /// Depth discontinuities (neighbouring depths differing by more than `jump` metres, marked on the near side) of the
 /// depth drawn onto colour camera `camera`'s image: CV_8UC1, 255 on an edge. Lay it over the
 /// colour image to check a registration: with a good calibration the lines follow the

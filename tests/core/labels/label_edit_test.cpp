@@ -113,6 +113,21 @@ TEST(LabelEdit, PolygonFillsItsInsideAndOutline) {
   EXPECT_THROW(fillPolygon(tri, {{0, 0}, {20, 0}}, 1), InvalidArgumentError);
 }
 
+TEST(LabelEdit, PaintingThroughOwnersLabelsEachShownPixelOnce) {
+  // A 4x2 "colour image" showing a 2x1 label image: left half label pixel 0, right half pixel
+  // 1, one pixel showing nothing.
+  const cv::Mat owners = (cv::Mat_<int>(2, 4) << 0, 0, 1, 1, 0, -1, 1, 1);
+  cv::Mat labels(1, 2, CV_16UC1, cv::Scalar(0));
+  cv::Mat mask = (cv::Mat_<std::uint8_t>(2, 4) << 255, 255, 0, 0, 0, 255, 0, 0);
+  const LabelEdit e = labelThroughOwners(labels, owners, mask, 3);
+  EXPECT_EQ(e.pixels.size(), 1u);
+  EXPECT_EQ(labels.at<std::uint16_t>(0, 0), 3);
+  EXPECT_EQ(labels.at<std::uint16_t>(0, 1), 0);
+  applyEdit(labels, e, true);
+  EXPECT_EQ(cv::countNonZero(labels), 0);
+  EXPECT_THROW(labelThroughOwners(labels, owners, cv::Mat(3, 3, CV_8UC1), 3), InvalidArgumentError);
+}
+
 TEST(LabelEdit, RemapIsOneUndoableEdit) {
   cv::Mat labels = (cv::Mat_<std::uint16_t>(2, 3) << 1, 2, 3, 3, 2, 0);
   const cv::Mat original = labels.clone();

@@ -6,10 +6,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <tuple>
 #include <opencv2/core.hpp>
 
 #include "core/geometry/point_cloud.h"
+#include "core/labels/label_edit.h"
 #include "core/registration/registration.h"
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
@@ -172,6 +174,52 @@ TEST(Registration, DepthAndLabelsReachTheColourImage) {
     }
   ASSERT_GT(checked, 200);
   EXPECT_GT(agree / double(checked), 0.9);  // splat borders spill about a ToF pixel at object edges
+}
+
+// Painting on the colour image: every colour pixel where the colour camera sees the largest
+// object (by ray casting the scene), painted, must label that object's ToF pixels and little else.
+TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
+  synth::SynthSettings s;
+  s.tof.noise = false;
+  const Rig rig = synth::syntheticRig();
+  const synth::Renderer renderer(rig, s.tof);
+  const Frame f = synth::renderFrame(renderer, s, 2);
+  const cv::Mat points = backProject(f.depth, rig.tof);
+  const cv::Mat owners = tofPixelsOnColour(points, rig.tof, rig.colour[0]);
+  ASSERT_EQ(owners.size(), cv::Size(640, 480));
+  const synth::Scene scene = synth::makeScene(s, 2);
+  const Eigen::Isometry3d worldFromColour = scene.worldFromTof * rig.colour[0].colourFromTof.inverse();
+  cv::Mat seen(480, 640, CV_16UC1, cv::Scalar(0));
+  synth::Hit hit;
+  std::map<int, int> area;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3d ray = worldFromColour.linear() * rig.colour[0].camera.ray(Eigen::Vector2d(u, v));
+      if (synth::castRay(scene, worldFromColour.translation(), ray, hit)) {
+        seen.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(hit.classId);
+        if (hit.classId > synth::kBackgroundClass) ++area[hit.classId];
+      }
+    }
+  ASSERT_FALSE(area.empty());
+  int object = area.begin()->first;
+  for (const auto& [id, n] : area)
+    if (n > area[object]) object = id;
+  cv::Mat labels(points.size(), CV_16UC1, cv::Scalar(0));
+  const LabelEdit e = labelThroughOwners(labels, owners, seen == object, 7);
+  const int labelled = cv::countNonZero(labels == 7);
+  ASSERT_GT(labelled, 50);
+  EXPECT_EQ(static_cast<int>(e.pixels.size()), labelled);
+  const int right = cv::countNonZero((labels == 7) & (f.groundTruth == object));
+  // ToF pixels of the object the colour camera sees: those owning a colour pixel.
+  cv::Mat shown = cv::Mat::zeros(points.size(), CV_8UC1);
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u)
+      if (const int o = owners.at<int>(v, u); o >= 0) shown.at<std::uint8_t>(o / points.cols, o % points.cols) = 255;
+  const int objectShown = cv::countNonZero(shown & (f.groundTruth == object));
+  std::printf("painted the colour pixels of object %d: %d ToF pixels labelled, %.1f %% of them the object, %.1f %% of its %d shown pixels\n",
+              object, labelled, 100.0 * right / labelled, 100.0 * right / objectShown, objectShown);
+  EXPECT_GT(static_cast<double>(right) / labelled, 0.9);  // a footprint's border spills about a ToF pixel
+  EXPECT_GT(static_cast<double>(right) / objectShown, 0.95);
 }
 
 }  // namespace
