@@ -36,6 +36,7 @@
 #include <utility>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
@@ -300,8 +301,10 @@ void MainWindow::buildViews() {
   connect(imageView_, &widgets::FrameImageView::pixelHovered, this, &MainWindow::onHover);
   connect(streamBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     onHover(QPoint(-1, -1));  // a cursor in one stream's pixels means nothing in another's
+    cancelPolygon();          // and a polygon's corners too
     if (static_cast<Stream>(streamBox_->currentData().toInt()) == Stream::PreprocessedDepth) openPreprocessing();
     refresh2D(true);
+    updatePaintMode();
   });
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   preprocessDock_ = new QDockWidget(tr("Preprocessing"), this);
@@ -901,12 +904,45 @@ void MainWindow::updatePaintMode() {
   const bool canPaint = project_ && labelsReadable_;
   labelPanel_->setEnabledForPainting(canPaint, project_ ? tr("The labels of this frame cannot be read; see the status bar.")
                                                         : tr("Labels belong to a project: open a project (or the demo) to paint."));
-  imageView_->setPaintMode(labelDock_->isVisible() && canPaint && onToFGrid(stream));
+  imageView_->setPaintMode(labelDock_->isVisible() && canPaint && (onToFGrid(stream) || paintedColourCamera() >= 0));
   const widgets::LabelTool tool = labelPanel_->tool();
   if (tool != widgets::LabelTool::Polygon) cancelPolygon();
   // A brush in centimetres gets its outline from the depth under the cursor (onHover).
   const bool pointTool = tool == widgets::LabelTool::Fill || tool == widgets::LabelTool::Polygon;
-  if (pointTool || labelPanel_->brushRadiusMetres() <= 0) imageView_->setBrushRadius(pointTool ? 0 : labelPanel_->brushRadius());
+  if (pointTool || labelPanel_->brushRadiusMetres() <= 0)
+    imageView_->setBrushRadius(pointTool ? 0 : static_cast<int>(std::lround(labelPanel_->brushRadius() * viewPixelsPerToFPixel())));
+}
+
+int MainWindow::paintedColourCamera() const {
+  const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
+  if (onToFGrid(stream) || !frame_ || !recording_) return -1;
+  const int c = stream == Stream::ColourLeft ? 0 : 1;
+  const bool ok = static_cast<size_t>(c) < recording_->rig().colour.size() && static_cast<size_t>(c) < frame_->colour.size() &&
+                  !frame_->colour[static_cast<size_t>(c)].empty();
+  return ok ? c : -1;
+}
+
+double MainWindow::viewPixelsPerToFPixel() const {
+  const int c = paintedColourCamera();
+  if (c < 0) return 1.0;
+  // A ToF pixel's footprint on the colour image, about the ratio of the focal lengths.
+  return recording_->rig().colour[static_cast<size_t>(c)].camera.intrinsics().fx / recording_->rig().tof.intrinsics().fx;
+}
+
+const cv::Mat& MainWindow::colourOwners(int camera) {
+  if (static_cast<size_t>(camera) >= colourOwners_.size()) colourOwners_.resize(static_cast<size_t>(camera) + 1);
+  cv::Mat& owners = colourOwners_[static_cast<size_t>(camera)];
+  if (owners.empty()) owners = tofPixelsOnColour(points_, recording_->rig().tof, recording_->rig().colour[static_cast<size_t>(camera)]);
+  return owners;
+}
+
+cv::Point MainWindow::tofPixelUnder(QPoint viewPixel) {
+  const int c = paintedColourCamera();
+  if (c < 0) return cv::Point(viewPixel.x(), viewPixel.y());
+  const cv::Mat& owners = colourOwners(c);
+  if (viewPixel.x() < 0 || viewPixel.y() < 0 || viewPixel.x() >= owners.cols || viewPixel.y() >= owners.rows) return cv::Point(-1, -1);
+  const int o = owners.at<int>(viewPixel.y(), viewPixel.x());
+  return o < 0 ? cv::Point(-1, -1) : cv::Point(o % points_.cols, o / points_.cols);
 }
 
 void MainWindow::onStrokePoint(QPoint pixel, bool first) {
@@ -918,8 +954,10 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
     return;
   }
   const cv::Point p(pixel.x(), pixel.y());
+  const int colourCamera = paintedColourCamera();  // painting on a colour image: labels land on the ToF pixels shown
+  const cv::Size viewSize = colourCamera < 0 ? labels_.size() : colourOwners(colourCamera).size();
   if (tool == widgets::LabelTool::Polygon) {
-    if (!first || p.x < 0 || p.y < 0 || p.x >= labels_.cols || p.y >= labels_.rows) return;
+    if (!first || p.x < 0 || p.y < 0 || p.x >= viewSize.width || p.y >= viewSize.height) return;
     // A click on (or next to) the first corner closes the polygon.
     if (polygon_.size() >= 3 && std::abs(p.x - polygon_.front().x()) <= 1 && std::abs(p.y - polygon_.front().y()) <= 1) {
       closePolygon();
@@ -934,7 +972,7 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
   }
   if (tool == widgets::LabelTool::Fill) {
     if (!first) return;
-    LabelEdit e = surfaceFill(labels_, points_, p, labelPanel_->fillToleranceM(), value);
+    LabelEdit e = surfaceFill(labels_, points_, tofPixelUnder(pixel), labelPanel_->fillToleranceM(), value);
     e.frame = currentFrame();
     if (e.empty()) {
       statusBar()->showMessage(tr("Nothing to fill here (no depth, or already this class)"), 4000);
@@ -951,8 +989,25 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
   const std::vector<cv::Point> segment = {strokePath_.back(), p};
   strokePath_.push_back(p);
   const double metres = labelPanel_->brushRadiusMetres();
-  const LabelEdit part = metres > 0 ? paintSurfaceStroke(labels_, points_, segment, metres, value)
-                                    : paintStroke(labels_, segment, labelPanel_->brushRadius(), value);
+  LabelEdit part;
+  if (colourCamera < 0) {
+    part = metres > 0 ? paintSurfaceStroke(labels_, points_, segment, metres, value)
+                      : paintStroke(labels_, segment, labelPanel_->brushRadius(), value);
+  } else if (metres > 0) {
+    // The ball brush around the points the colour pixels show.
+    std::vector<cv::Point> onTof;
+    for (const cv::Point& q : segment)
+      if (const cv::Point t = tofPixelUnder(QPoint(q.x, q.y)); t.x >= 0) onTof.push_back(t);
+    if (!onTof.empty()) part = paintSurfaceStroke(labels_, points_, onTof, metres, value);
+  } else {
+    // The brush drawn on the colour image, at the size it has on the ToF grid.
+    const cv::Mat& owners = colourOwners(colourCamera);
+    cv::Mat mask = cv::Mat::zeros(owners.size(), CV_8UC1);
+    const int r = static_cast<int>(std::lround((labelPanel_->brushRadius() + 0.5) * viewPixelsPerToFPixel()));
+    cv::line(mask, segment.front(), segment.back(), cv::Scalar(255), 2 * r + 1);
+    cv::circle(mask, segment.back(), r, cv::Scalar(255), cv::FILLED);
+    part = labelThroughOwners(labels_, owners, mask, value);
+  }
   stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
   stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
   stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
@@ -973,7 +1028,15 @@ void MainWindow::closePolygon() {
   std::vector<cv::Point> corners;
   for (const QPoint& c : polygon_) corners.emplace_back(c.x(), c.y());
   cancelPolygon();
-  LabelEdit e = fillPolygon(labels_, corners, value);
+  LabelEdit e;
+  if (const int camera = paintedColourCamera(); camera >= 0) {
+    const cv::Mat& owners = colourOwners(camera);
+    cv::Mat shape(owners.size(), CV_16UC1, cv::Scalar(0));
+    fillPolygon(shape, corners, 1);
+    e = labelThroughOwners(labels_, owners, shape != 0, value);
+  } else {
+    e = fillPolygon(labels_, corners, value);
+  }
   e.frame = currentFrame();
   if (e.empty()) {
     statusBar()->showMessage(tr("The polygon holds no pixel of another class"), 4000);
@@ -1610,6 +1673,7 @@ void MainWindow::showFrame(int index) {
   shownFrame_ = index;
   timeline_->setCurrentFrame(index);
   points_ = backProject(frame_->depth, recording_->rig().tof);
+  colourOwners_.assign(recording_->rig().colour.size(), cv::Mat());
   registeredColour_.release();
   if (!frame_->colour.empty() && frame_->colour.size() == recording_->rig().colour.size()) {
     // Colour from the left camera, hidden pixels filled from the right one (the second seed).
@@ -1751,23 +1815,36 @@ void MainWindow::refresh2D(bool recomputeWindow) {
   }
   if (picture.empty()) statusBar()->showMessage(tr("This recording has no such stream"), 4000);
   // Labels and the forest's prediction over any picture on the ToF grid.
-  if (labelDock_->isVisible() && onToFGrid(stream) && !picture.empty() && picture.type() == CV_8UC3 && !labels_.empty() &&
-      picture.size() == labels_.size()) {
+  const int colourCamera = paintedColourCamera();
+  if (labelDock_->isVisible() && (onToFGrid(stream) || colourCamera >= 0) && !picture.empty() && picture.type() == CV_8UC3 &&
+      !labels_.empty() && picture.size() == (colourCamera >= 0 ? colourOwners(colourCamera).size() : labels_.size())) {
     const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
     const double a = labelPanel_->labelOpacity();
     const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
     cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : prediction();  // a forest map is the forest's view itself
     if (pred.size() != labels_.size()) pred.release();
-    // Painted labels where there are any, the prediction (at half the opacity) elsewhere.
-    cv::Mat shown = labels_.clone();
+    // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on
+    // a colour image, those of the ToF pixel each colour pixel shows.
+    cv::Mat painted = labels_, shown = labels_.clone();
     if (!pred.empty()) pred.copyTo(shown, labels_ == kUnlabelled);
+    if (colourCamera >= 0) {
+      const cv::Mat& owners = colourOwners(colourCamera);
+      cv::Mat p2 = cv::Mat::zeros(owners.size(), CV_16UC1), s2 = cv::Mat::zeros(owners.size(), CV_16UC1);
+      for (int v = 0; v < owners.rows; ++v)
+        for (int u = 0; u < owners.cols; ++u)
+          if (const int o = owners.at<int>(v, u); o >= 0) {
+            p2.at<std::uint16_t>(v, u) = reinterpret_cast<const std::uint16_t*>(labels_.data)[o];
+            s2.at<std::uint16_t>(v, u) = reinterpret_cast<const std::uint16_t*>(shown.data)[o];
+          }
+      painted = p2, shown = s2;
+    }
     const cv::Mat colours = renderLabels(shown, classes);
     const std::set<std::uint16_t>& hidden = labelPanel_->hiddenClasses();
     cv::Mat out = picture.clone();
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
         const std::uint16_t id = shown.at<std::uint16_t>(y, x);
-        const double w = (labels_.at<std::uint16_t>(y, x) ? a : id ? 0.5 * a : 0.0) * labelPanel_->classOpacity(id);
+        const double w = (painted.at<std::uint16_t>(y, x) ? a : id ? 0.5 * a : 0.0) * labelPanel_->classOpacity(id);
         if (w <= 0 || hidden.count(id)) continue;
         cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
         const cv::Vec3b col = colours.at<cv::Vec3b>(y, x);
@@ -1821,10 +1898,12 @@ void MainWindow::onHover(QPoint pixel) {
     return;
   }
   imageView_->setMarker(pixel);
-  if (const double metres = labelPanel_->brushRadiusMetres(); metres > 0 && imageView_->paintMode() && onToFGrid(stream) &&
+  if (const double metres = labelPanel_->brushRadiusMetres(); metres > 0 && imageView_->paintMode() &&
                                                                labelPanel_->tool() != widgets::LabelTool::Fill &&
-                                                               labelPanel_->tool() != widgets::LabelTool::Polygon)
-    imageView_->setBrushRadius(std::max(0, surfaceBrushPixels(points_, cv::Point(pixel.x(), pixel.y()), metres)));
+                                                               labelPanel_->tool() != widgets::LabelTool::Polygon) {
+    const int onTof = surfaceBrushPixels(points_, tofPixelUnder(pixel), metres);
+    imageView_->setBrushRadius(std::max(0, static_cast<int>(std::lround(onTof * viewPixelsPerToFPixel()))));
+  }
   if (polygon_.isEmpty()) statusBar()->clearMessage();  // a passing message would hide the readout
   if (!onToFGrid(stream)) {
     const cv::Mat& img = frame_->colour[stream == Stream::ColourLeft ? 0 : 1];

@@ -185,6 +185,15 @@ class MainWindow : public QMainWindow {
   /// Fills the polygon drawn so far with the chosen class (one undo step), or says why not.
   void closePolygon();
   void cancelPolygon();
+  /// The colour camera whose image the 2D view shows and can be painted on, -1 on the ToF grid
+  /// (or a colour image without its camera).
+  int paintedColourCamera() const;
+  /// Image pixels of the 2D view per ToF pixel (1 on the ToF grid).
+  double viewPixelsPerToFPixel() const;
+  /// Which ToF pixel each pixel of colour camera `camera` shows, for the shown frame (cached).
+  const cv::Mat& colourOwners(int camera);
+  /// The ToF pixel under a pixel of the 2D view, (-1, -1) where none.
+  cv::Point tofPixelUnder(QPoint viewPixel);
   void pushEdit(LabelEdit edit);
   bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
   /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
@@ -254,6 +263,7 @@ class MainWindow : public QMainWindow {
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
+  std::vector<cv::Mat> colourOwners_;  // per colour camera: the ToF pixel each colour pixel shows (lazily)
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
   std::shared_ptr<const forest::PixelModel> model_;

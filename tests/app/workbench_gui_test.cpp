@@ -32,6 +32,7 @@
 #include "widgets/evaluation/evaluation_panel.h"
 #include "core/evaluation/metrics.h"
 #include "core/geometry/point_cloud.h"
+#include "core/registration/registration.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
@@ -103,6 +104,7 @@ class WorkbenchGuiTest : public QObject {
   void labelsThatCannotBeSavedAreKeptAndSavedLater();
   void classesAreAddedMergedDeletedAndUndone();
   void polygonFillAndBrushInCentimetres();
+  void paintingOnTheColourImageLabelsTheToFPixelsItShows();
   void importDialogPreviewsThenImportsIntoTheProject();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
@@ -917,6 +919,66 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   unit->setCurrentIndex(0);
   window_->undoStack()->setIndex(undoBase);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  panel->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(4);
+  window_->setStream(Stream::ColourLeft);
+  window_->openLabelling();
+  QTest::qWait(50);
+  auto* panel = window_->labelPanel();
+  auto* view = window_->imageView();
+  QVERIFY2(view->paintMode(), "the colour image of a calibrated rig can be painted on");
+  QCOMPARE(view->image().width(), 640);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  // Where the colour camera shows the frame's largest object, deep inside it.
+  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const tof::Frame f = reader.readFrame(4);
+  const cv::Mat owners = tof::tofPixelsOnColour(tof::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
+  std::map<int, int> area;
+  for (int y = 0; y < f.groundTruth.rows; ++y)
+    for (int x = 0; x < f.groundTruth.cols; ++x) ++area[f.groundTruth.at<std::uint16_t>(y, x)];
+  int object = 0;
+  for (const auto& [id, n] : area)
+    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  QVERIFY(object > 1);
+  cv::Mat onColour(owners.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < owners.rows; ++v)
+    for (int u = 0; u < owners.cols; ++u)
+      if (const int o = owners.at<int>(v, u); o >= 0 && f.groundTruth.at<std::uint16_t>(o / f.depth.cols, o % f.depth.cols) == object)
+        onColour.at<std::uint8_t>(v, u) = 255;
+  cv::Mat dist;
+  cv::distanceTransform(onColour, dist, cv::DIST_L2, 3);
+  cv::Point deepest;
+  double depthInside = 0;
+  cv::minMaxLoc(dist, nullptr, &depthInside, nullptr, &deepest);
+  QVERIFY2(depthInside > 12, "the object should be a dozen colour pixels across");
+  // A short brush stroke there (2 ToF pixels, about 5 colour pixels of radius).
+  QTest::mouseClick(panel->findChild<QAbstractButton*>("brushTool"), Qt::LeftButton);
+  panel->setBrushRadius(2);
+  panel->chooseClassRow(1);
+  const std::uint16_t painted = panel->currentClass();
+  const QColor before = view->image().pixelColor(deepest.x, deepest.y);
+  const QPoint a(deepest.x - 3, deepest.y), b(deepest.x + 3, deepest.y);
+  QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
+  QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
+  QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
+  const cv::Mat labels = window_->labels();
+  const int labelled = cv::countNonZero(labels == painted);
+  const int onObject = cv::countNonZero((labels == painted) & (f.groundTruth == object));
+  QVERIFY2(labelled >= 5 && onObject == labelled,
+           qPrintable(QString("%1 ToF pixels labelled, %2 on the object").arg(labelled).arg(onObject)));
+  const int o = owners.at<int>(deepest.y, deepest.x);
+  QCOMPARE(labels.at<std::uint16_t>(o / labels.cols, o % labels.cols), painted);
+  QVERIFY(view->image().pixelColor(deepest.x, deepest.y) != before);  // the label is drawn on the colour image
+  QVERIFY(window_->saveScreenshot(screenshotPath("paint_on_colour.png")));
+  window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  QCOMPARE(view->image().pixelColor(deepest.x, deepest.y), before);
+  window_->setStream(Stream::Depth);
   panel->parentWidget()->hide();
 }
 
