@@ -1834,5 +1834,17 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>The polygon holds no pixel of another class</source>
         <translation>Das Polygon enthält kein Pixel einer anderen Klasse</translation>
     </message>
+    <message>
+        <source>Paint</source>
+        <translation>Malen</translation>
+    </message>
+    <message>
+        <source>Paint labels on the points with the left button, with the tool and class of the Labels panel (Ctrl+left still turns the view); needs the Labels panel open</source>
+        <translation>Mit der linken Taste Labels auf die Punkte malen, mit Werkzeug und Klasse der Label-Leiste (Strg+links dreht die Ansicht weiterhin); die Label-Leiste muss offen sein</translation>
+    </message>
+    <message>
+        <source>The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill</source>
+        <translation>Das Polygon-Werkzeug zeichnet in der 2D-Ansicht; in 3D Pinsel, Radierer oder Füllen verwenden</translation>
+    </message>
 </context>
 </TS>

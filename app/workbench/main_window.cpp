@@ -247,6 +247,12 @@ void MainWindow::buildViews() {
   colouringBox_->setToolTip(tr("How the 3D view colours its points"));
   rightBar->addWidget(new QLabel(tr("Colour points by "), right));
   rightBar->addWidget(colouringBox_);
+  paint3D_ = rightBar->addAction(tr("Paint"));
+  paint3D_->setObjectName("paint3D");
+  paint3D_->setCheckable(true);
+  paint3D_->setEnabled(false);
+  paint3D_->setToolTip(tr("Paint labels on the points with the left button, with the tool and class of the Labels panel "
+                          "(Ctrl+left still turns the view); needs the Labels panel open"));
   QAction* resetView = rightBar->addAction(tr("Reset view"));
   resetView->setToolTip(tr("Look from the ToF camera (R)"));
   connect(resetView, &QAction::triggered, cloudView_, &widgets::PointCloudView::resetCamera);
@@ -321,6 +327,7 @@ void MainWindow::buildViews() {
   connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {
     updatePaintMode();
     refresh2D(false);
+    refresh3D();
   });
   connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &MainWindow::updatePaintMode);
   connect(labelPanel_, &widgets::LabelPanel::displayChanged, this, [this] {
@@ -350,6 +357,9 @@ void MainWindow::buildViews() {
   });
   connect(imageView_, &widgets::FrameImageView::strokePoint, this, &MainWindow::onStrokePoint);
   connect(imageView_, &widgets::FrameImageView::strokeFinished, this, &MainWindow::onStrokeFinished);
+  connect(cloudView_, &widgets::PointCloudView::pointPicked, this, &MainWindow::onPointPicked);
+  connect(cloudView_, &widgets::PointCloudView::pickFinished, this, &MainWindow::onStrokeFinished);
+  connect(paint3D_, &QAction::toggled, this, &MainWindow::updatePaintMode);
   connect(preprocessPanel_, &widgets::PreprocessPanel::settingsChanged, this, [this] {
     recomputePreprocessing();
     refresh2D(false);
@@ -905,6 +915,8 @@ void MainWindow::updatePaintMode() {
   labelPanel_->setEnabledForPainting(canPaint, project_ ? tr("The labels of this frame cannot be read; see the status bar.")
                                                         : tr("Labels belong to a project: open a project (or the demo) to paint."));
   imageView_->setPaintMode(labelDock_->isVisible() && canPaint && (onToFGrid(stream) || paintedColourCamera() >= 0));
+  paint3D_->setEnabled(labelDock_->isVisible() && canPaint);
+  cloudView_->setPaintMode(paint3D_->isEnabled() && paint3D_->isChecked());
   const widgets::LabelTool tool = labelPanel_->tool();
   if (tool != widgets::LabelTool::Polygon) cancelPolygon();
   // A brush in centimetres gets its outline from the depth under the cursor (onHover).
@@ -945,7 +957,18 @@ cv::Point MainWindow::tofPixelUnder(QPoint viewPixel) {
   return o < 0 ? cv::Point(-1, -1) : cv::Point(o % points_.cols, o / points_.cols);
 }
 
-void MainWindow::onStrokePoint(QPoint pixel, bool first) {
+void MainWindow::onStrokePoint(QPoint pixel, bool first) { strokeAt(pixel, first, paintedColourCamera()); }
+
+void MainWindow::onPointPicked(QPoint tofPixel, bool first) {
+  if (labelPanel_->tool() == widgets::LabelTool::Polygon) {
+    if (first) statusBar()->showMessage(tr("The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill"), 5000);
+    return;
+  }
+  strokeAt(tofPixel, first, -1);
+  refresh3D();
+}
+
+void MainWindow::strokeAt(QPoint pixel, bool first, int colourCamera) {
   if (labels_.empty() || !labelsReadable_) return;
   const widgets::LabelTool tool = labelPanel_->tool();
   const std::uint16_t value = tool == widgets::LabelTool::Eraser ? kUnlabelled : labelPanel_->currentClass();
@@ -954,7 +977,8 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
     return;
   }
   const cv::Point p(pixel.x(), pixel.y());
-  const int colourCamera = paintedColourCamera();  // painting on a colour image: labels land on the ToF pixels shown
+  // On a colour image (colourCamera >= 0) labels land on the ToF pixels shown there.
+  auto onTofGrid = [&](QPoint q) { return colourCamera < 0 ? cv::Point(q.x(), q.y()) : tofPixelUnder(q); };
   const cv::Size viewSize = colourCamera < 0 ? labels_.size() : colourOwners(colourCamera).size();
   if (tool == widgets::LabelTool::Polygon) {
     if (!first || p.x < 0 || p.y < 0 || p.x >= viewSize.width || p.y >= viewSize.height) return;
@@ -972,7 +996,7 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
   }
   if (tool == widgets::LabelTool::Fill) {
     if (!first) return;
-    LabelEdit e = surfaceFill(labels_, points_, tofPixelUnder(pixel), labelPanel_->fillToleranceM(), value);
+    LabelEdit e = surfaceFill(labels_, points_, onTofGrid(pixel), labelPanel_->fillToleranceM(), value);
     e.frame = currentFrame();
     if (e.empty()) {
       statusBar()->showMessage(tr("Nothing to fill here (no depth, or already this class)"), 4000);
@@ -997,7 +1021,7 @@ void MainWindow::onStrokePoint(QPoint pixel, bool first) {
     // The ball brush around the points the colour pixels show.
     std::vector<cv::Point> onTof;
     for (const cv::Point& q : segment)
-      if (const cv::Point t = tofPixelUnder(QPoint(q.x, q.y)); t.x >= 0) onTof.push_back(t);
+      if (const cv::Point t = onTofGrid(QPoint(q.x, q.y)); t.x >= 0) onTof.push_back(t);
     if (!onTof.empty()) part = paintSurfaceStroke(labels_, points_, onTof, metres, value);
   } else {
     // The brush drawn on the colour image, at the size it has on the ToF grid.
@@ -1063,6 +1087,7 @@ void MainWindow::pushEdit(LabelEdit edit) {
   undo_->push(new LabelCommand(this, recordingIndex_, std::move(edit), what));
   saveFrameLabels();
   refresh2D(false);
+  refresh3D();
   if (labelPanel_->liveTraining()) liveTimer_->start();
 }
 
@@ -1106,6 +1131,7 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
     applyEdit(labels_, edit, undo);
     saveFrameLabels();
     refresh2D(false);
+    refresh3D();
   } else {
     try {
       if (recording == recordingIndex_) {  // another frame of this recording: its cached labels
@@ -1884,6 +1910,22 @@ void MainWindow::refresh3D() {
         for (std::uint16_t id : labelPanel_->hiddenClasses()) colours.setTo(cv::Scalar(128, 128, 128), pred == id);
       break;
     }
+  }
+  // With the Labels panel open, painted labels over whatever the points are coloured by, as in 2D.
+  if (labelDock_->isVisible() && !labels_.empty() && colours.size() == labels_.size() && colours.type() == CV_8UC3 &&
+      mode != CloudColouring::GroundTruth && mode != CloudColouring::Prediction) {
+    const cv::Mat painted = renderLabels(labels_, project_ ? project_->classes : recording_->info().classes);
+    colours = colours.clone();
+    const double a = labelPanel_->labelOpacity();
+    for (int y = 0; y < colours.rows; ++y)
+      for (int x = 0; x < colours.cols; ++x) {
+        const std::uint16_t id = labels_.at<std::uint16_t>(y, x);
+        if (!id || labelPanel_->hiddenClasses().count(id)) continue;
+        const double w = a * labelPanel_->classOpacity(id);
+        cv::Vec3b& c = colours.at<cv::Vec3b>(y, x);
+        const cv::Vec3b l = painted.at<cv::Vec3b>(y, x);
+        for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>(std::lround((1 - w) * c[k] + w * l[k]));
+      }
   }
   const bool preprocessed = preprocessPanel_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : points_, colours);

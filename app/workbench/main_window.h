@@ -182,6 +182,11 @@ class MainWindow : public QMainWindow {
   void recomputePreprocessing();
   void onStrokePoint(QPoint pixel, bool first);
   void onStrokeFinished();
+  /// A point picked in the 3D view's paint mode: the Labels panel's tool at its ToF pixel.
+  void onPointPicked(QPoint tofPixel, bool first);
+  /// One point of a stroke (or a click of the fill and polygon tools) at `pixel` of the 2D
+  /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
+  void strokeAt(QPoint pixel, bool first, int colourCamera);
   /// Fills the polygon drawn so far with the chosen class (one undo step), or says why not.
   void closePolygon();
   void cancelPolygon();
@@ -263,7 +268,8 @@ class MainWindow : public QMainWindow {
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
-  std::vector<cv::Mat> colourOwners_;  // per colour camera: the ToF pixel each colour pixel shows (lazily)
+  std::vector<cv::Mat> colourOwners_;
+  QAction* paint3D_ = nullptr;         // the 3D view's paint toggle  // per colour camera: the ToF pixel each colour pixel shows (lazily)
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
   std::shared_ptr<const forest::PixelModel> model_;

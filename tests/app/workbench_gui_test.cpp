@@ -32,6 +32,7 @@
 #include "widgets/evaluation/evaluation_panel.h"
 #include "core/evaluation/metrics.h"
 #include "core/geometry/point_cloud.h"
+#include "core/labels/label_edit.h"
 #include "core/registration/registration.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
@@ -105,6 +106,7 @@ class WorkbenchGuiTest : public QObject {
   void classesAreAddedMergedDeletedAndUndone();
   void polygonFillAndBrushInCentimetres();
   void paintingOnTheColourImageLabelsTheToFPixelsItShows();
+  void paintingInThe3DViewLabelsThePickedPoints();
   void importDialogPreviewsThenImportsIntoTheProject();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
@@ -980,6 +982,62 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(view->image().pixelColor(deepest.x, deepest.y), before);
   window_->setStream(Stream::Depth);
   panel->parentWidget()->hide();
+}
+
+void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
+  QVERIFY(window_->selectRecording(0));
+  window_->frameBrowser()->setCurrentFrame(5);
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(50);
+  auto* panel = window_->labelPanel();
+  auto* cloud = window_->findChild<tof::widgets::PointCloudView*>();
+  QVERIFY(cloud);
+  auto* paint = window_->findChild<QAction*>("paint3D");
+  QVERIFY(paint && paint->isEnabled());
+  paint->setChecked(true);
+  QVERIFY(cloud->paintMode());
+  cloud->resetCamera();
+  cloud->orbit(20, 10);  // from the side, as a user turns it to reach a flank
+  QTest::qWait(50);
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  QTest::mouseClick(panel->findChild<QAbstractButton*>("brushTool"), Qt::LeftButton);
+  panel->findChild<QComboBox*>("brushUnit")->setCurrentIndex(0);
+  panel->setBrushRadius(1);
+  panel->chooseClassRow(0);
+  const std::uint16_t cls = panel->currentClass();
+  // A drag across three points of the table in front of the objects, where they appear.
+  std::vector<QPoint> targets = {QPoint(80, 110), QPoint(90, 110), QPoint(100, 110)};
+  std::vector<QPoint> at;
+  for (const QPoint& t : targets) {
+    const QPointF w = cloud->widgetPositionOf(t);
+    QVERIFY2(std::isfinite(w.x()) && cloud->rect().contains(w.toPoint()), qPrintable(QString("%1 %2").arg(w.x()).arg(w.y())));
+    QCOMPARE(cloud->pixelAt(w), t);  // the visible point there is that pixel's
+    at.push_back(w.toPoint());
+  }
+  const int undoBefore = window_->undoStack()->index();
+  QTest::mousePress(cloud, Qt::LeftButton, {}, at[0]);
+  for (const QPoint& p : at) QTest::mouseMove(cloud, p);
+  QTest::mouseRelease(cloud, Qt::LeftButton, {}, at.back());
+  QCOMPARE(window_->undoStack()->index(), undoBefore + 1);  // one stroke, one undo step
+  // The same as the 2D brush along the picked pixels.
+  cv::Mat expected(window_->labels().size(), CV_16UC1, cv::Scalar(0));
+  std::vector<cv::Point> path;
+  for (const QPoint& p : at) {
+    const QPoint px = cloud->pixelAt(QPointF(p));
+    path.emplace_back(px.x(), px.y());
+  }
+  tof::paintStroke(expected, path, 1, cls);
+  QCOMPARE(cv::countNonZero(window_->labels() != expected), 0);
+  for (const QPoint& t : targets) QCOMPARE(window_->labels().at<std::uint16_t>(t.y(), t.x()), cls);
+  QVERIFY(window_->saveScreenshot(screenshotPath("paint_in_3d.png")));
+  window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  paint->setChecked(false);
+  QVERIFY(!cloud->paintMode());
+  cloud->resetCamera();
+  panel->parentWidget()->hide();
+  QVERIFY(!paint->isEnabled());
 }
 
 void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {

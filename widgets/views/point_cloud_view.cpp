@@ -11,6 +11,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointData.h>
@@ -47,6 +48,8 @@ struct PointCloudView::Impl {
   vtkNew<vtkSphereSource> markerSource;
   vtkNew<vtkPolyDataMapper> markerMapper;
   vtkNew<vtkActor> marker;
+  cv::Mat organized;  // the cloud as given (grid pixels), for picking
+  bool paintMode = false, picking = false, picked = false;
   bool initialised = false;
   bool cameraSet = false;
   int points = 0;
@@ -133,6 +136,7 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
     }
   }
   d_->points = static_cast<int>(pts->GetNumberOfPoints());
+  d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
   if (d_->points > 0) {
     std::vector<float> z;
     z.reserve(static_cast<size_t>(d_->points));
@@ -249,6 +253,27 @@ void PointCloudView::paintGL() {
 
 namespace {
 
+/// World -> widget pixels (top-left origin) of the renderer's camera, for a widget of w x h.
+struct ScreenProjection {
+  double m[16];
+  double w, h;
+  ScreenProjection(vtkRenderer* renderer, double width, double height) : w(width), h(height) {
+    vtkMatrix4x4* c = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(width / std::max(1.0, height), -1, 1);
+    for (int i = 0; i < 16; ++i) m[i] = c->GetElement(i / 4, i % 4);
+  }
+  /// False behind the camera; `depth` grows away from it.
+  bool operator()(const cv::Vec3f& p, double& x, double& y, double& depth) const {
+    const double X = p[0], Y = p[1], Z = p[2];
+    const double cw = m[12] * X + m[13] * Y + m[14] * Z + m[15];
+    if (!(cw > 1e-9)) return false;
+    const double nx = (m[0] * X + m[1] * Y + m[2] * Z + m[3]) / cw, ny = (m[4] * X + m[5] * Y + m[6] * Z + m[7]) / cw;
+    x = 0.5 * (nx + 1) * w;
+    y = 0.5 * (1 - ny) * h;
+    depth = cw;
+    return true;
+  }
+};
+
 void forward(vtkGenericRenderWindowInteractor* iren, QWidget* w, const QPointF& pos, Qt::KeyboardModifiers mods,
              unsigned long event, int repeat = 0) {
   const qreal r = w->devicePixelRatioF();
@@ -260,7 +285,68 @@ void forward(vtkGenericRenderWindowInteractor* iren, QWidget* w, const QPointF& 
 
 }  // namespace
 
+void PointCloudView::setPaintMode(bool on) {
+  d_->paintMode = on;
+  d_->picking = false;
+  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+bool PointCloudView::paintMode() const { return d_->paintMode; }
+
+QPoint PointCloudView::pixelAt(const QPointF& pos, double radius) const {
+  const cv::Mat& pts = d_->organized;
+  if (pts.empty()) return QPoint(-1, -1);
+  const ScreenProjection project(d_->renderer, width(), height());
+  struct Candidate {
+    int index;
+    double x, y, depth, d2;
+  };
+  std::vector<Candidate> near;
+  const double reach = radius + 3;  // a little wider, for the visibility test
+  for (int i = 0; i < static_cast<int>(pts.total()); ++i) {
+    const cv::Vec3f p = reinterpret_cast<const cv::Vec3f*>(pts.data)[i];
+    double x, y, depth;
+    if (!std::isfinite(p[2]) || !project(p, x, y, depth)) continue;
+    const double d2 = (x - pos.x()) * (x - pos.x()) + (y - pos.y()) * (y - pos.y());
+    if (d2 <= reach * reach) near.push_back({i, x, y, depth, d2});
+  }
+  int best = -1;
+  for (size_t a = 0; a < near.size(); ++a) {
+    const Candidate& c = near[a];
+    if (c.d2 > radius * radius || (best >= 0 && c.d2 >= near[static_cast<size_t>(best)].d2)) continue;
+    bool hidden = false;
+    for (const Candidate& o : near)
+      if ((o.x - c.x) * (o.x - c.x) + (o.y - c.y) * (o.y - c.y) <= 2.5 * 2.5 && o.depth < c.depth - std::max(0.02, 0.02 * c.depth)) {
+        hidden = true;
+        break;
+      }
+    if (!hidden) best = static_cast<int>(a);
+  }
+  if (best < 0) return QPoint(-1, -1);
+  const int i = near[static_cast<size_t>(best)].index;
+  return QPoint(i % pts.cols, i / pts.cols);
+}
+
+QPointF PointCloudView::widgetPositionOf(QPoint pixel) const {
+  const cv::Mat& pts = d_->organized;
+  if (pts.empty() || pixel.x() < 0 || pixel.y() < 0 || pixel.x() >= pts.cols || pixel.y() >= pts.rows) return QPointF(NAN, NAN);
+  double x, y, depth;
+  const cv::Vec3f p = pts.at<cv::Vec3f>(pixel.y(), pixel.x());
+  if (!std::isfinite(p[2]) || !ScreenProjection(d_->renderer, width(), height())(p, x, y, depth)) return QPointF(NAN, NAN);
+  return QPointF(x, y);
+}
+
 void PointCloudView::mousePressEvent(QMouseEvent* e) {
+  if (d_->paintMode && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::ControlModifier)) {
+    d_->picking = true;
+    d_->picked = false;
+    const QPoint p = pixelAt(e->position());
+    if (p.x() >= 0) {
+      Q_EMIT pointPicked(p, true);
+      d_->picked = true;
+    }
+    return;
+  }
   unsigned long ev = 0;
   switch (e->button()) {
     case Qt::LeftButton: ev = vtkCommand::LeftButtonPressEvent; break;
@@ -273,6 +359,11 @@ void PointCloudView::mousePressEvent(QMouseEvent* e) {
 }
 
 void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
+  if (d_->picking && e->button() == Qt::LeftButton) {
+    d_->picking = false;
+    if (d_->picked) Q_EMIT pickFinished();
+    return;
+  }
   unsigned long ev = 0;
   switch (e->button()) {
     case Qt::LeftButton: ev = vtkCommand::LeftButtonReleaseEvent; break;
@@ -285,6 +376,14 @@ void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
+  if (d_->picking) {
+    const QPoint p = pixelAt(e->position());
+    if (p.x() >= 0) {
+      Q_EMIT pointPicked(p, !d_->picked);
+      d_->picked = true;
+    }
+    return;
+  }
   forward(d_->interactor, this, e->position(), e->modifiers(), vtkCommand::MouseMoveEvent);
   if (e->buttons() != Qt::NoButton) update();
 }

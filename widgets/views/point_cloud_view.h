@@ -3,6 +3,8 @@
 // ../shared/docs/platform.md). Shows an organized point cloud with per-point colours and a
 // marker for the linked cursor. VTK types stay inside the .cpp.
 #include <QOpenGLWidget>
+#include <QPoint>
+#include <QPointF>
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <vector>
@@ -31,6 +33,23 @@ class PointCloudView : public QOpenGLWidget {
   void fitAll();
 
   int pointCount() const;
+
+  /// Painting: the left button picks points (pointPicked while dragging, then pickFinished)
+  /// instead of turning the view; Ctrl+left still turns it, middle and right pan and zoom.
+  void setPaintMode(bool on);
+  bool paintMode() const;
+  /// The grid pixel (row-major position in the organized cloud) of the visible point nearest
+  /// `widgetPos`, within `radius` widget pixels; (-1, -1) if there is none. A point counts as
+  /// visible when no point drawn next to it on screen is nearer the camera by 2 cm and 2 %.
+  QPoint pixelAt(const QPointF& widgetPos, double radius = 6) const;
+  /// Where the point of grid pixel `pixel` appears in the widget; NaN if it has no point or is
+  /// behind the camera.
+  QPointF widgetPositionOf(QPoint pixel) const;
+
+ Q_SIGNALS:
+  /// A point picked in paint mode; `first` starts a new stroke.
+  void pointPicked(QPoint pixel, bool first);
+  void pickFinished();
 
  protected:
   void initializeGL() override;
