@@ -3,6 +3,7 @@ add_library(tof_core STATIC
   error/errors.h
   task/progress.cpp
   task/allocator.cpp
+  task/thread_priority.cpp
   camera/camera_model.cpp
   camera/rig.cpp
   io/atomic_file.cpp

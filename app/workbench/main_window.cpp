@@ -52,6 +52,7 @@
 #include "core/io/frame_cache.h"
 #include "core/geometry/point_cloud.h"
 #include "core/labels/label_edit.h"
+#include "core/task/thread_priority.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
@@ -140,6 +141,7 @@ struct MainWindow::Training {
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  runParallelWorkersInTheBackground();  // training and prediction give way to the GUI thread
   memoryLimitBytes_ = static_cast<std::size_t>(
                           std::clamp(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB", 2048).toInt(), 256, 1 << 20))
                       << 20;
@@ -359,7 +361,10 @@ void MainWindow::buildViews() {
   connect(imageView_, &widgets::FrameImageView::strokeFinished, this, &MainWindow::onStrokeFinished);
   connect(cloudView_, &widgets::PointCloudView::pointPicked, this, &MainWindow::onPointPicked);
   connect(cloudView_, &widgets::PointCloudView::pickFinished, this, &MainWindow::onStrokeFinished);
-  connect(paint3D_, &QAction::toggled, this, &MainWindow::updatePaintMode);
+  connect(paint3D_, &QAction::toggled, this, [this] {
+    updatePaintMode();
+    refresh3D();  // the labels appear on the points, or go
+  });
   connect(preprocessPanel_, &widgets::PreprocessPanel::settingsChanged, this, [this] {
     recomputePreprocessing();
     refresh2D(false);
@@ -968,6 +973,13 @@ void MainWindow::onPointPicked(QPoint tofPixel, bool first) {
   refresh3D();
 }
 
+bool MainWindow::cloudShowsForest() const {
+  const auto mode = static_cast<CloudColouring>(colouringBox_->currentData().toInt());
+  return mode == CloudColouring::Prediction || mode == CloudColouring::Uncertainty;
+}
+
+bool MainWindow::cloudShowsLabels() const { return labelDock_->isVisible() && paint3D_->isChecked(); }
+
 void MainWindow::strokeAt(QPoint pixel, bool first, int colourCamera) {
   if (labels_.empty() || !labelsReadable_) return;
   const widgets::LabelTool tool = labelPanel_->tool();
@@ -1087,7 +1099,7 @@ void MainWindow::pushEdit(LabelEdit edit) {
   undo_->push(new LabelCommand(this, recordingIndex_, std::move(edit), what));
   saveFrameLabels();
   refresh2D(false);
-  refresh3D();
+  if (cloudShowsLabels()) refresh3D();
   if (labelPanel_->liveTraining()) liveTimer_->start();
 }
 
@@ -1131,7 +1143,7 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
     applyEdit(labels_, edit, undo);
     saveFrameLabels();
     refresh2D(false);
-    refresh3D();
+    if (cloudShowsLabels()) refresh3D();
   } else {
     try {
       if (recording == recordingIndex_) {  // another frame of this recording: its cached labels
@@ -1509,7 +1521,7 @@ void MainWindow::train() {
         labelPanel_->setStatus(trained);
         addToHistory(model_, result->ms, live);
         refresh2D(false);
-        refresh3D();
+        if (cloudShowsForest()) refresh3D();  // a 3D render costs a frame or two on software GL: only when it changes
         rankTimer_->start();  // "label next" for the new forest, once training is quiet
         Q_EMIT trainingFinished(true);
       },
@@ -1654,7 +1666,7 @@ void MainWindow::predictShownFrame() {
         predictionFrame_ = frame;
         predictionRecording_ = recordingIndex;
         refresh2D(false);
-        refresh3D();
+        if (cloudShowsForest()) refresh3D();
       },
       [this](const QString& error) { statusBar()->showMessage(tr("Prediction failed: %1").arg(error), 8000); });
 }
@@ -1911,8 +1923,8 @@ void MainWindow::refresh3D() {
       break;
     }
   }
-  // With the Labels panel open, painted labels over whatever the points are coloured by, as in 2D.
-  if (labelDock_->isVisible() && !labels_.empty() && colours.size() == labels_.size() && colours.type() == CV_8UC3 &&
+  // While painting in 3D, the painted labels over whatever the points are coloured by, as in 2D.
+  if (cloudShowsLabels() && !labels_.empty() && colours.size() == labels_.size() && colours.type() == CV_8UC3 &&
       mode != CloudColouring::GroundTruth && mode != CloudColouring::Prediction) {
     const cv::Mat painted = renderLabels(labels_, project_ ? project_->classes : recording_->info().classes);
     colours = colours.clone();
@@ -1990,7 +2002,9 @@ void MainWindow::onHover(QPoint pixel) {
       text += tr("  class %1").arg(fromStd(c->name));
   }
   hoverLabel_->setText(text);
-  cloudView_->setMarker(p);
+  // Each marker move re-renders the 3D view (milliseconds on software OpenGL); while a stroke
+  // is painted the 2D view has the user's eye, and the marker catches up at the next hover.
+  if (!stroke_) cloudView_->setMarker(p);
 }
 
 bool MainWindow::saveScreenshot(const QString& file) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/error/errors.h"
+#include "core/task/thread_priority.h"
 
 namespace tof::widgets {
 
@@ -43,6 +44,7 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
   };
   auto token = cancel_;  // keeps the token alive as long as the worker runs
   QFuture<QString> future = QtConcurrent::run([job, control, token]() -> QString {
+    lowerThisThreadPriority();  // the GUI thread comes first (pool threads only ever run jobs)
     try {
       job(control);
       return {};
