@@ -93,6 +93,7 @@ void registerTrain(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
     std::string out, frames, card;
+    std::vector<std::string> classes;
     SettingsOptions settings;
     int holdoutEvery = 0, threads = 0;
     bool quiet = false;
@@ -110,6 +111,10 @@ void registerTrain(CLI::App& app) {
   cmd->add_option("--holdout-every", o->holdoutEvery, "Hold out every n-th frame and report accuracy on it (0: none)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--card", o->card, "Also write a model card (Markdown: classes, settings, data digest, held-out figures)");
+  cmd->add_option("--classes", o->classes,
+                  "Train exactly these classes, in this order (names, comma-separated); other labels are left out. "
+                  "Each must have labelled pixels in the training frames")
+      ->delimiter(',');
   o->settings.add(cmd);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   addThreadsOption(cmd, o->threads);
@@ -134,6 +139,10 @@ void registerTrain(CLI::App& app) {
       }
       if (kept.features.empty()) throw tof::InvalidArgumentError("--holdout-every leaves no frame to train on");
       data = std::move(kept);
+    }
+    if (!o->classes.empty()) {
+      tof::features::restrictToClasses(data, o->classes, s.features.subsampling, true);
+      if (!held.features.empty()) tof::features::restrictToClasses(held, o->classes, s.features.subsampling, false);
     }
     const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     tof::forest::PixelModel model =

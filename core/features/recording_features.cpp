@@ -3,6 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
 
@@ -96,6 +98,47 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
   out.classes = reader.info().classes;
   out.sources.push_back(reader.folder() + " frames " + describeFrames(p.index) + " (ground truth)");
   return out;
+}
+
+void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& names, int subsampling, bool requireExamples) {
+  if (subsampling < 1) throw InvalidArgumentError("subsampling must be at least 1");
+  ClassTable kept;
+  for (const std::string& name : names) {
+    const auto id = data.classes.idOf(name);
+    if (!id) {
+      std::string have;
+      for (const ClassInfo& c : data.classes.classes()) have += (have.empty() ? "" : ", ") + c.name;
+      throw InvalidArgumentError("there is no class '" + name + "'; the labelled data has: " + have);
+    }
+    if (kept.find(*id)) throw InvalidArgumentError("class '" + name + "' is listed twice");
+    kept.add(*data.classes.find(*id));
+  }
+  if (kept.size() < 2) throw InvalidArgumentError("a forest needs at least two classes to tell apart; " + std::to_string(kept.size()) + " listed");
+  if (requireExamples) {
+    std::map<std::uint16_t, long> examples;
+    for (size_t f = 0; f < data.labels.size(); ++f) {
+      const cv::Mat& l = data.labels[f];
+      const cv::Mat& pts = data.features[f].points;
+      for (int y = 0; y < l.rows; y += subsampling)
+        for (int x = 0; x < l.cols; x += subsampling)
+          if (const std::uint16_t id = l.at<std::uint16_t>(y, x); id && std::isfinite(pts.at<cv::Vec3f>(y, x)[2])) ++examples[id];
+    }
+    for (const ClassInfo& c : kept.classes())
+      if (!examples.count(c.id))
+        throw InvalidArgumentError("class '" + c.name + "' has no labelled pixel with valid depth in the " +
+                                   std::to_string(data.labels.size()) + " training frame(s) (at subsampling " +
+                                   std::to_string(subsampling) + "); label some, or leave it out of the class list");
+  }
+  for (cv::Mat& l : data.labels) {
+    cv::Mat own = l.clone();  // frames may share label buffers with a cache
+    for (int y = 0; y < own.rows; ++y) {
+      auto* row = own.ptr<std::uint16_t>(y);
+      for (int x = 0; x < own.cols; ++x)
+        if (row[x] && !kept.find(row[x])) row[x] = 0;
+    }
+    l = own;
+  }
+  data.classes = kept;
 }
 
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more) {

@@ -39,6 +39,13 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
 /// Appends `more` to `all`; the class tables must agree on every id they share.
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more);
 
+/// Keeps the classes named in `names`, in that order (the model's class order), and makes every
+/// other label unlabelled. Throws InvalidArgumentError before anything changes for a name not in
+/// the class table (listing the names it has), for fewer than two names, and, with
+/// `requireExamples`, for a class without a labelled pixel of valid depth on the subsampling
+/// grid of `subsampling`: there would be nothing to learn it from.
+void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& names, int subsampling, bool requireExamples);
+
 /// "0-9,15" style description of frame numbers.
 std::string describeFrames(const std::vector<int>& frames);
 

@@ -78,6 +78,14 @@ check "predict writes indexed label PNGs, posteriors and entropy" '"$CLI" predic
 check "predict does not overwrite silently" '[ $rc -eq 1 ] && grep -q -- "--overwrite" "$T/err.txt"'
 check "evaluate prints the accuracy table and writes JSON and CSV" '"$CLI" evaluate "$T/m.tofforest" "$T/mix" --frames 4-5 -q --json "$T/ev.json" --csv "$T/ev.csv" | grep -q "confusion" && grep -q globalAccuracyNoBackground "$T/ev.json" && head -1 "$T/ev.csv" | grep -q "truth"'
 check "features dumps a matrix with its labels" '"$CLI" features "$T/mix" --frames 0 --pool 30 -q -o "$T/feat" | grep -q "x 30 node functions" && head -c 80 "$T/feat/features.npy" | grep -q ", 30)" && test -s "$T/feat/labels.npy" && grep -q columns "$T/feat/columns.json"'
+# An explicit class list: the model has exactly those, in that order; a listed class with no
+# labelled pixel in the training frames (frames 0-1 of this seed show no apple) or an unknown
+# name is refused before training, naming it.
+check "train --classes keeps those classes in that order" '"$CLI" train "$T/mix" --frames 0-1 --pool 100 --candidates 50 --trees 2 -q --classes "stapler,background,bin" -o "$T/c.tofforest" > /dev/null && "$CLI" predict "$T/c.tofforest" "$T/mix" --frames 0 -q -o "$T/cpred" > /dev/null && python3 -c "import json,sys; c=json.load(open(sys.argv[1]))[\"posteriorChannels\"]; sys.exit([x[\"name\"] for x in c] != [\"stapler\", \"background\", \"bin\"])" "$T/cpred/classes.json"'
+"$CLI" train "$T/mix" --frames 0-1 --pool 100 --candidates 50 --trees 2 -q --classes "background,apple" -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
+check "train --classes refuses a class with no examples, writes nothing" '[ $rc -eq 1 ] && grep -q "class .apple. has no labelled pixel" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
+"$CLI" train "$T/mix" --frames 0-1 -q --classes "background,teapot" -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
+check "train --classes names an unknown class and lists the known ones" '[ $rc -eq 1 ] && grep -q "no class .teapot.; the labelled data has: background, cup" "$T/err.txt"'
 "$CLI" train "$T/mix" --depth 0 -q -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
 check "train refuses depth 0 before any work, writes nothing" '[ $rc -eq 1 ] && grep -q "depth" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
 "$CLI" train "$T/mix" --fraction 1.5 -q -o "$T/bad.tofforest" 2> "$T/err.txt"; rc=$?
