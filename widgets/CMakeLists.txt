@@ -8,6 +8,7 @@ add_library(tof_widgets STATIC
   views/frame_image_view.cpp
   views/point_cloud_view.h
   views/point_cloud_view.cpp
+  views/point_cloud_render_window.cpp
   browser/frame_browser.h
   browser/frame_browser.cpp
   browser/timeline_strip.h

@@ -1,6 +1,7 @@
 #include "app/workbench/main_window.h"
 
 #include <QAction>
+#include <QPainter>
 #include <QApplication>
 #include <QAbstractButton>
 #include <QCheckBox>
@@ -2010,7 +2011,14 @@ void MainWindow::onHover(QPoint pixel) {
 bool MainWindow::saveScreenshot(const QString& file) {
   QSaveFile out(file);  // atomic: the PNG appears whole or not at all
   if (!out.open(QIODevice::WriteOnly)) return false;
-  if (!grab().save(&out, "PNG")) {
+  // The 3D views are native OpenGL windows, which a widget grab leaves blank: draw what they show.
+  QPixmap shot = grab();
+  {
+    QPainter painter(&shot);
+    for (widgets::PointCloudView* v : findChildren<widgets::PointCloudView*>())
+      if (v->isVisible()) painter.drawImage(QRect(v->mapTo(this, QPoint(0, 0)), v->size()), v->grabFramebuffer());
+  }
+  if (!shot.save(&out, "PNG")) {
     out.cancelWriting();
     return false;
   }

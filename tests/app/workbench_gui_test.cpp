@@ -23,6 +23,7 @@
 #include <QTemporaryDir>
 #include <QTranslator>
 #include <QtTest/QtTest>
+#include <QWindow>
 #include <cmath>
 
 #include "app/workbench/main_window.h"
@@ -203,9 +204,11 @@ void WorkbenchGuiTest::dragging3DViewRotatesIt() {
   auto* cloud = window_->cloudView();
   const QImage before = cloud->grabFramebuffer();
   const QPoint c(cloud->width() / 2, cloud->height() / 2);
+  // Into the view's native window, where a user's drag lands.
+  QWindow* surface = cloud->renderWindow();
   auto send = [&](QEvent::Type t, QPoint p, Qt::MouseButtons held) {
     QMouseEvent e(t, QPointF(p), cloud->mapToGlobal(QPointF(p)), Qt::LeftButton, held, Qt::NoModifier);
-    QApplication::sendEvent(cloud, &e);
+    QApplication::sendEvent(surface, &e);
   };
   send(QEvent::MouseButtonPress, c, Qt::LeftButton);
   for (int i = 1; i <= 10; ++i) send(QEvent::MouseMove, c + QPoint(8 * i, 3 * i), Qt::LeftButton);
@@ -1016,9 +1019,12 @@ void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
     at.push_back(w.toPoint());
   }
   const int undoBefore = window_->undoStack()->index();
-  QTest::mousePress(cloud, Qt::LeftButton, {}, at[0]);
-  for (const QPoint& p : at) QTest::mouseMove(cloud, p);
-  QTest::mouseRelease(cloud, Qt::LeftButton, {}, at.back());
+  // Into the view's native window, where a user's clicks land.
+  QWindow* surface = cloud->renderWindow();
+  QVERIFY(surface && surface->isExposed());
+  QTest::mousePress(surface, Qt::LeftButton, {}, at[0]);
+  for (const QPoint& p : at) QTest::mouseMove(surface, p);
+  QTest::mouseRelease(surface, Qt::LeftButton, {}, at.back());
   QCOMPARE(window_->undoStack()->index(), undoBefore + 1);  // one stroke, one undo step
   // The same as the 2D brush along the picked pixels.
   cv::Mat expected(window_->labels().size(), CV_16UC1, cv::Scalar(0));

@@ -2,6 +2,7 @@
 #include <vtk_glew.h>
 
 #include "widgets/views/point_cloud_view.h"
+#include "widgets/views/point_cloud_render_window.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -27,6 +28,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -35,6 +37,7 @@
 namespace tof::widgets {
 
 struct PointCloudView::Impl {
+  std::unique_ptr<RenderSurface> gl;  // its window is owned by the container widget
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkGenericRenderWindowInteractor> interactor;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -68,9 +71,15 @@ void setDefaultSurfaceFormatForVtk() {
   QSurfaceFormat::setDefaultFormat(f);
 }
 
-PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent), d_(new Impl) {
+PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(new Impl) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 160);
+  d_->gl = std::make_unique<RenderSurface>(this);
+  QWidget* container = QWidget::createWindowContainer(d_->gl->window(), this);
+  container->setFocusPolicy(Qt::StrongFocus);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container);
   d_->window->SetOwnContext(false);
   d_->window->SetFrameBlitModeToNoBlit();
   d_->window->SetMultiSamples(0);
@@ -108,10 +117,26 @@ PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent), d_(new 
 }
 
 PointCloudView::~PointCloudView() {
-  // VTK releases its GL resources in the widget's context.
-  makeCurrent();
-  d_->window->Finalize();
-  doneCurrent();
+  // VTK releases its GL resources in the window's context.
+  if (d_->initialised) {
+    d_->gl->makeCurrent();
+    d_->window->Finalize();
+    d_->gl->doneCurrent();
+  }
+}
+
+void PointCloudView::redraw() { d_->gl->redraw(); }
+
+QWindow* PointCloudView::renderWindow() const { return d_->gl->window(); }
+
+QImage PointCloudView::grabFramebuffer() {
+  if (!d_->initialised) return QImage();
+  d_->gl->makeCurrent();
+  paintGL(d_->gl->framebuffer());
+  QImage image = d_->gl->grab();
+  d_->gl->doneCurrent();
+  redraw();
+  return image;
 }
 
 int PointCloudView::pointCount() const { return d_->points; }
@@ -149,7 +174,7 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   d_->cloud->GetPointData()->SetScalars(rgb);
   d_->cloud->Modified();
   if (!d_->cameraSet && d_->points > 0) resetCamera();
-  update();
+  redraw();
 }
 
 void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to,
@@ -176,7 +201,7 @@ void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vec
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
     d_->medianDepth = std::max(0.3f, z[z.size() / 2]);  // where resetCamera() will look
   }
-  update();
+  redraw();
 }
 
 void PointCloudView::setMarker(const cv::Vec3f& point) {
@@ -186,7 +211,7 @@ void PointCloudView::setMarker(const cv::Vec3f& point) {
     d_->markerSource->SetCenter(point[0], point[1], point[2]);
     d_->marker->VisibilityOn();
   }
-  update();
+  redraw();
 }
 
 void PointCloudView::orbit(double azimuthDeg, double elevationDeg) {
@@ -195,13 +220,13 @@ void PointCloudView::orbit(double azimuthDeg, double elevationDeg) {
   cam->Elevation(elevationDeg);
   cam->OrthogonalizeViewUp();
   d_->renderer->ResetCameraClippingRange();
-  update();
+  redraw();
 }
 
 void PointCloudView::fitAll() {
   d_->renderer->ResetCamera();
   d_->renderer->ResetCameraClippingRange();
-  update();
+  redraw();
 }
 
 void PointCloudView::resetCamera() {
@@ -214,7 +239,7 @@ void PointCloudView::resetCamera() {
   cam->SetViewAngle(40);
   d_->renderer->ResetCameraClippingRange();
   d_->cameraSet = d_->points > 0;
-  update();
+  redraw();
 }
 
 void PointCloudView::initializeGL() {
@@ -223,21 +248,21 @@ void PointCloudView::initializeGL() {
   d_->window->OpenGLInitContext();
   d_->window->SetReadyForRendering(true);
   d_->initialised = true;
-  const qreal r = devicePixelRatioF();
+  const qreal r = d_->gl->pixelRatio();
   const int w = static_cast<int>(width() * r), h = static_cast<int>(height() * r);
   d_->window->SetSize(w, h);
   d_->interactor->SetSize(w, h);
 }
 
 void PointCloudView::resizeGL(int w, int h) {
-  const qreal r = devicePixelRatioF();
+  const qreal r = d_->gl->pixelRatio();
   const int pw = static_cast<int>(w * r), ph = static_cast<int>(h * r);
   d_->window->SetSize(pw, ph);
   d_->interactor->SetSize(pw, ph);
   d_->interactor->ConfigureEvent();
 }
 
-void PointCloudView::paintGL() {
+void PointCloudView::paintGL(unsigned framebuffer) {
   if (!d_->initialised) return;
   vtkOpenGLState* state = d_->window->GetState();
   state->Reset();
@@ -245,7 +270,7 @@ void PointCloudView::paintGL() {
   d_->window->Render();
   const int* size = d_->window->GetSize();
   state->PushFramebufferBindings();
-  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   d_->window->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT,
                                      GL_NEAREST);
   state->PopFramebufferBindings();
@@ -288,7 +313,7 @@ void forward(vtkGenericRenderWindowInteractor* iren, QWidget* w, const QPointF& 
 void PointCloudView::setPaintMode(bool on) {
   d_->paintMode = on;
   d_->picking = false;
-  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+  d_->gl->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
 bool PointCloudView::paintMode() const { return d_->paintMode; }
@@ -355,7 +380,7 @@ void PointCloudView::mousePressEvent(QMouseEvent* e) {
     default: return;
   }
   forward(d_->interactor, this, e->position(), e->modifiers(), ev, e->type() == QEvent::MouseButtonDblClick ? 1 : 0);
-  update();
+  redraw();
 }
 
 void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
@@ -372,7 +397,7 @@ void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
     default: return;
   }
   forward(d_->interactor, this, e->position(), e->modifiers(), ev);
-  update();
+  redraw();
 }
 
 void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
@@ -385,7 +410,7 @@ void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
     return;
   }
   forward(d_->interactor, this, e->position(), e->modifiers(), vtkCommand::MouseMoveEvent);
-  if (e->buttons() != Qt::NoButton) update();
+  if (e->buttons() != Qt::NoButton) redraw();
 }
 
 void PointCloudView::wheelEvent(QWheelEvent* e) {
@@ -393,7 +418,7 @@ void PointCloudView::wheelEvent(QWheelEvent* e) {
   if (delta == 0) return;
   forward(d_->interactor, this, e->position(), e->modifiers(),
           delta > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent);
-  update();
+  redraw();
 }
 
 void PointCloudView::keyPressEvent(QKeyEvent* e) {
@@ -401,7 +426,7 @@ void PointCloudView::keyPressEvent(QKeyEvent* e) {
     resetCamera();
     return;
   }
-  QOpenGLWidget::keyPressEvent(e);
+  QWidget::keyPressEvent(e);
 }
 
 }  // namespace tof::widgets

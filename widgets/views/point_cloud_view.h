@@ -1,8 +1,14 @@
 #pragma once
-// The 3D view: a QOpenGLWidget driving a VTK render window (VTK 9.1 has no Qt6 widget; see
-// ../shared/docs/platform.md). Shows an organized point cloud with per-point colours and a
-// marker for the linked cursor. VTK types stay inside the .cpp.
-#include <QOpenGLWidget>
+// The 3D view: a VTK render window drawn into a QOpenGLWindow (VTK 9.1 has no Qt6 widget; see
+// ../shared/docs/platform.md), embedded as a native child window. A QOpenGLWidget would make Qt
+// compose the whole main window with OpenGL on every repaint of any widget, about 30 ms a frame
+// with software OpenGL; a window of its own leaves the rest of the GUI on the raster paint
+// path (measured: longest GUI stall while training 32 -> under 10 ms). Shows an organized point
+// cloud with per-point colours and a marker for the linked cursor. VTK types stay in the .cpp.
+#include <QImage>
+#include <QWidget>
+
+class QWindow;
 #include <QPoint>
 #include <QPointF>
 #include <memory>
@@ -11,7 +17,7 @@
 
 namespace tof::widgets {
 
-class PointCloudView : public QOpenGLWidget {
+class PointCloudView : public QWidget {
   Q_OBJECT
 
  public:
@@ -33,6 +39,10 @@ class PointCloudView : public QOpenGLWidget {
   void fitAll();
 
   int pointCount() const;
+  /// Renders the view now and returns what it shows (for tests and screenshots).
+  QImage grabFramebuffer();
+  /// The native window the user's clicks land in (its events come here).
+  QWindow* renderWindow() const;
 
   /// Painting: the left button picks points (pointPicked while dragging, then pickFinished)
   /// instead of turning the view; Ctrl+left still turns it, middle and right pan and zoom.
@@ -52,9 +62,7 @@ class PointCloudView : public QOpenGLWidget {
   void pickFinished();
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
+  // Events reach the view from its render window (where the user's clicks land) or directly.
   void mousePressEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -62,6 +70,11 @@ class PointCloudView : public QOpenGLWidget {
   void keyPressEvent(QKeyEvent* e) override;
 
  private:
+  friend class PointCloudRenderWindow;
+  void initializeGL();
+  void paintGL(unsigned framebuffer);
+  void resizeGL(int w, int h);
+  void redraw();
   struct Impl;
   std::unique_ptr<Impl> d_;
 };
