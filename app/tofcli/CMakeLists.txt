@@ -6,6 +6,7 @@ add_executable(tofcli
   recording_commands.cpp
   import_command.cpp
   export_command.cpp
+  labels_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

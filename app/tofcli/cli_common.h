@@ -41,6 +41,7 @@ void registerSynth(CLI::App& app);
 void registerRecordingCommands(CLI::App& app);
 void registerImport(CLI::App& app);
 void registerExport(CLI::App& app);
+void registerLabels(CLI::App& app);  // a project's painted labels as indexed PNGs
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerApplyRig(CLI::App& app);

@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth import export apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
+for sub in synth import export labels apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -21,6 +21,21 @@ check "info names the rig" '"$CLI" info "$T/a" | grep -q "176x144"'
 check "render a depth picture" '"$CLI" render "$T/a" -f 2 --stream depth -o "$T/d.png" > /dev/null && test -s "$T/d.png"'
 
 check "demo project, then info on it" '"$CLI" demo -q -d "$T/demo" > /dev/null && "$CLI" info "$T/demo" | grep -q "\[calibration\]"'
+# Painted labels out of a project: one frame painted (a 16-bit label PNG as the workbench saves
+# it, class 2 in a 20 x 10 block), exported as an indexed PNG with classes.json.
+mkdir -p "$T/demo/labels/tabletop"
+python3 - "$T/demo/labels/tabletop/000003.png" <<'PY'
+import struct, sys, zlib
+w, h = 176, 144
+rows = b"".join(b"\0" + b"".join(struct.pack(">H", 2 if 40 <= x < 60 and 30 <= y < 40 else 0) for x in range(w)) for y in range(h))
+chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 0, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+PY
+check "labels exports the painted frames as indexed PNGs with classes.json" '"$CLI" labels "$T/demo" --recording tabletop -q -o "$T/lab" | grep -q "1 painted frame" && file "$T/lab/labels/000003.png" | grep -q "colormap" && grep -q cup "$T/lab/classes.json"'
+"$CLI" labels "$T/demo" -q -o "$T/lab2" 2> "$T/err.txt"; rc=$?
+check "labels asks which recording when the project has several" '[ $rc -eq 1 ] && grep -q "tabletop, calibration" "$T/err.txt" && [ ! -e "$T/lab2" ]'
+"$CLI" labels "$T/demo" --recording tabletop -q -o "$T/lab" 2> "$T/err.txt"; rc=$?
+check "labels does not overwrite silently" '[ $rc -eq 1 ] && grep -q -i "exists" "$T/err.txt"'
 # import: an image-sequence folder made from a synthetic recording (float TIFF depth in metres).
 mkdir -p "$T/seq"
 cp -r "$T/a/depth" "$T/a/colour0" "$T/seq/"
