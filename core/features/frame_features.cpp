@@ -156,7 +156,8 @@ inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const f
       const int cx = (gx + dx) * step;
       if (cx < 0 || cx >= W) continue;
       const int i = cy * W + cx;
-      const float* p = ff.geometry[static_cast<size_t>(i)].P;
+      // The packed cloud (12 bytes a pixel): a row of three candidates shares a cache line.
+      const float* p = reinterpret_cast<const float*>(ff.points.data) + 3 * i;
       const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
       const float d = ex * ex + ey * ey + ez * ez;  // NaN for invalid points: never below best
       if (d < best) best = d, bestIndex = i;

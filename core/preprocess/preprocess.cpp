@@ -29,6 +29,23 @@ bool PreprocessSettings::operator==(const PreprocessSettings& o) const {
 namespace {
 
 /// Median of the valid values in a size x size window (invalid pixels stay invalid). Rows in parallel.
+inline void sort2(float& a, float& b) {
+  const float lo = std::min(a, b), hi = std::max(a, b);
+  a = lo, b = hi;
+}
+
+/// The median of nine values by a fixed network of 19 compare-exchanges (no branches).
+inline float median9(float p[9]) {
+  sort2(p[1], p[2]), sort2(p[4], p[5]), sort2(p[7], p[8]);
+  sort2(p[0], p[1]), sort2(p[3], p[4]), sort2(p[6], p[7]);
+  sort2(p[1], p[2]), sort2(p[4], p[5]), sort2(p[7], p[8]);
+  sort2(p[0], p[3]), sort2(p[5], p[8]), sort2(p[4], p[7]);
+  sort2(p[3], p[6]), sort2(p[1], p[4]), sort2(p[2], p[5]);
+  sort2(p[4], p[7]), sort2(p[4], p[2]), sort2(p[6], p[4]);
+  sort2(p[4], p[2]);
+  return p[4];
+}
+
 cv::Mat medianValid(const cv::Mat& depth, int size) {
   cv::Mat out = depth.clone();
   const int h = size / 2;
@@ -37,6 +54,19 @@ cv::Mat medianValid(const cv::Mat& depth, int size) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < depth.cols; ++x) {
         if (!std::isfinite(depth.at<float>(y, x))) continue;
+        if (size == 3 && y > 0 && x > 0 && y + 1 < depth.rows && x + 1 < depth.cols) {
+          // Inside the image with all nine valid (the common case): the network, same result.
+          const float* r0 = depth.ptr<float>(y - 1) + x - 1;
+          const float* r1 = depth.ptr<float>(y) + x - 1;
+          const float* r2 = depth.ptr<float>(y + 1) + x - 1;
+          float p[9] = {r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]};
+          bool all = true;
+          for (float v : p) all = all && std::isfinite(v);
+          if (all) {
+            out.at<float>(y, x) = median9(p);
+            continue;
+          }
+        }
         int n = 0;
         for (int yy = std::max(0, y - h); yy <= std::min(depth.rows - 1, y + h); ++yy) {
           const float* row = depth.ptr<float>(yy);

@@ -3,7 +3,9 @@
 // FPFH through PCL; plus the jump-edge preprocessing on a step between two planes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
@@ -193,6 +195,39 @@ TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
   s.medianFilter = true;
   s.medianSize = 4;
   EXPECT_THROW(preprocessDepth(depth, amplitude, cam, s), InvalidArgumentError);
+}
+
+// The median filter against a plain reference (sort the valid neighbours, take the middle one;
+// the upper middle for an even count), on noisy depth with holes: the 3x3 fast path and the
+// border / hole path must both give exactly that.
+TEST(Preprocess, MedianFilterIsTheMedianOfTheValidNeighbours) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  cv::Mat depth(cam.height(), cam.width(), CV_32FC1);
+  cv::RNG rng(7);
+  rng.fill(depth, cv::RNG::UNIFORM, 0.5, 2.5);
+  for (int i = 0; i < 2000; ++i) depth.at<float>(rng.uniform(0, depth.rows), rng.uniform(0, depth.cols)) = NAN;
+  for (const int size : {3, 5}) {
+    PreprocessSettings s;
+    s.amplitudeFilter = s.jumpEdgeFilter = false;
+    s.medianSize = size;
+    const cv::Mat out = preprocessDepth(depth, cv::Mat(), cam, s).depth;
+    int checked = 0;
+    for (int y = 0; y < depth.rows; ++y)
+      for (int x = 0; x < depth.cols; ++x) {
+        if (!std::isfinite(depth.at<float>(y, x))) {
+          ASSERT_TRUE(std::isnan(out.at<float>(y, x)));
+          continue;
+        }
+        std::vector<float> v;
+        for (int yy = std::max(0, y - size / 2); yy <= std::min(depth.rows - 1, y + size / 2); ++yy)
+          for (int xx = std::max(0, x - size / 2); xx <= std::min(depth.cols - 1, x + size / 2); ++xx)
+            if (std::isfinite(depth.at<float>(yy, xx))) v.push_back(depth.at<float>(yy, xx));
+        std::sort(v.begin(), v.end());
+        ASSERT_EQ(out.at<float>(y, x), v[v.size() / 2]) << size << " at " << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 20000);
+  }
 }
 
 }  // namespace
