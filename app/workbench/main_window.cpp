@@ -549,13 +549,16 @@ void MainWindow::buildActions() {
       if (labelDock_->isVisible()) fn();
     });
     addAction(a);
+    return a;
   };
   key(QKeySequence(Qt::Key_BracketLeft), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() - 1); });
   key(QKeySequence(Qt::Key_BracketRight), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() + 1); });
   key(QKeySequence(Qt::Key_T), [this] { train(); });
-  key(QKeySequence(Qt::Key_Return), [this] { closePolygon(); });
-  key(QKeySequence(Qt::Key_Enter), [this] { closePolygon(); });
-  key(QKeySequence(Qt::Key_Escape), [this] { cancelPolygon(); });
+  // Enter and Esc belong to the polygon only while one is drawn (spin boxes and lists keep them otherwise).
+  polygonKeys_ = {key(QKeySequence(Qt::Key_Return), [this] { closePolygon(); }),
+                  key(QKeySequence(Qt::Key_Enter), [this] { closePolygon(); }),
+                  key(QKeySequence(Qt::Key_Escape), [this] { cancelPolygon(); })};
+  for (QAction* a : polygonKeys_) a->setEnabled(false);
   for (auto [k, name] : {std::pair{Qt::Key_B, "brushTool"}, std::pair{Qt::Key_E, "eraserTool"}, std::pair{Qt::Key_G, "fillTool"},
                          std::pair{Qt::Key_P, "polygonTool"}})
     key(QKeySequence(k), [this, n = QString(name)] {
@@ -1002,6 +1005,7 @@ void MainWindow::strokeAt(QPoint pixel, bool first, int colourCamera) {
     }
     polygon_.push_back(pixel);
     imageView_->setPolygon(polygon_);
+    for (QAction* a : polygonKeys_) a->setEnabled(true);
     statusBar()->showMessage(tr("Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel", "",
                                 static_cast<int>(polygon_.size())),
                              6000);
@@ -1085,6 +1089,7 @@ void MainWindow::closePolygon() {
 void MainWindow::cancelPolygon() {
   polygon_.clear();
   imageView_->setPolygon(polygon_);
+  for (QAction* a : polygonKeys_) a->setEnabled(false);
 }
 
 void MainWindow::onStrokeFinished() {

@@ -272,6 +272,7 @@ class MainWindow : public QMainWindow {
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
+  std::vector<QAction*> polygonKeys_;  // Enter and Esc, enabled while a polygon is drawn
   std::vector<cv::Mat> colourOwners_;
   QAction* paint3D_ = nullptr;         // the 3D view's paint toggle  // per colour camera: the ToF pixel each colour pixel shows (lazily)
   struct Training;
