@@ -3,7 +3,7 @@
 // ../shared/docs/platform.md), embedded as a native child window. A QOpenGLWidget would make Qt
 // compose the whole main window with OpenGL on every repaint of any widget, about 30 ms a frame
 // with software OpenGL; a window of its own leaves the rest of the GUI on the raster paint
-// path (measured: longest GUI stall while training 32 -> under 10 ms). Shows an organized point
+// path (measured: longest GUI stall while training 32 -> 8-11 ms). Shows an organized point
 // cloud with per-point colours and a marker for the linked cursor. VTK types stay in the .cpp.
 #include <QImage>
 #include <QWidget>
