@@ -1846,5 +1846,13 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill</source>
         <translation>Das Polygon-Werkzeug zeichnet in der 2D-Ansicht; in 3D Pinsel, Radierer oder Füllen verwenden</translation>
     </message>
+    <message>
+        <source>  shows ToF pixel (%1, %2) at %3 m</source>
+        <translation>  zeigt ToF-Pixel (%1, %2) in %3 m</translation>
+    </message>
+    <message>
+        <source>  labelled %1</source>
+        <translation>  gelabelt als %1</translation>
+    </message>
 </context>
 </TS>

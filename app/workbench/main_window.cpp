@@ -1968,8 +1968,18 @@ void MainWindow::onHover(QPoint pixel) {
   if (!onToFGrid(stream)) {
     const cv::Mat& img = frame_->colour[stream == Stream::ColourLeft ? 0 : 1];
     const cv::Vec3b c = img.at<cv::Vec3b>(pixel.y(), pixel.x());
-    hoverLabel_->setText(tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]));
-    cloudView_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+    QString text = tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]);
+    // With the rig's calibration: the ToF pixel shown there, its point and its label.
+    cv::Vec3f marker(NAN, NAN, NAN);
+    if (const cv::Point t = paintedColourCamera() >= 0 ? tofPixelUnder(pixel) : cv::Point(-1, -1); t.x >= 0) {
+      marker = points_.at<cv::Vec3f>(t.y, t.x);
+      text += tr("  shows ToF pixel (%1, %2) at %3 m").arg(t.x).arg(t.y).arg(marker[2], 0, 'f', 3);
+      if (!labels_.empty() && labels_.size() == points_.size())
+        if (const ClassInfo* l = (project_ ? project_->classes : recording_->info().classes).find(labels_.at<std::uint16_t>(t.y, t.x)))
+          text += tr("  labelled %1").arg(fromStd(l->name));
+    }
+    hoverLabel_->setText(text);
+    if (!stroke_) cloudView_->setMarker(marker);
     return;
   }
   const float d = frame_->depth.at<float>(pixel.y(), pixel.x());

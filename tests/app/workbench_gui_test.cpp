@@ -979,6 +979,13 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   const int o = owners.at<int>(deepest.y, deepest.x);
   QCOMPARE(labels.at<std::uint16_t>(o / labels.cols, o % labels.cols), painted);
   QVERIFY(view->image().pixelColor(deepest.x, deepest.y) != before);  // the label is drawn on the colour image
+  // The readout under the cursor names the ToF pixel the colour pixel shows, and its label.
+  QTest::mouseMove(view, view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint());
+  const QString readout = window_->findChild<QLabel*>("hoverLabel")->text();
+  const QString name = QString::fromStdString(project.classes.find(painted)->name);
+  QVERIFY2(readout.contains(QString("shows ToF pixel (%1, %2)").arg(o % labels.cols).arg(o / labels.cols)) &&
+               readout.contains("labelled " + name),
+           qPrintable(readout));
   QVERIFY(window_->saveScreenshot(screenshotPath("paint_on_colour.png")));
   window_->undoStack()->undo();
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
