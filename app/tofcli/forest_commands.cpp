@@ -126,6 +126,15 @@ void registerTrain(CLI::App& app) {
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     const auto start = std::chrono::steady_clock::now();
+    if (!o->classes.empty()) {  // names first, before any frame is read
+      tof::ClassTable all;
+      for (const auto& in : o->inputs) {
+        const tof::ClassTable classes = tof::features::classesOfInput(in);
+        for (const tof::ClassInfo& c : classes.classes())
+          if (!all.find(c.id)) all.add(c);
+      }
+      tof::features::checkClassList(all, o->classes);
+    }
     tof::features::LabelledFrames data = loadAll(o->inputs, parseFrameList(o->frames), s.features, s.preprocess, job);
     tof::features::LabelledFrames held;
     if (o->holdoutEvery > 0) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 
 #include "core/error/errors.h"
@@ -100,20 +101,30 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
   return out;
 }
 
-void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& names, int subsampling, bool requireExamples) {
-  if (subsampling < 1) throw InvalidArgumentError("subsampling must be at least 1");
-  ClassTable kept;
+ClassTable classesOfInput(const std::string& input) {
+  if (std::filesystem::exists(projectManifestPath(input))) return loadProject(input).classes;
+  return RecordingReader(input).info().classes;
+}
+
+void checkClassList(const ClassTable& classes, const std::vector<std::string>& names) {
+  std::set<std::string> seen;
   for (const std::string& name : names) {
-    const auto id = data.classes.idOf(name);
-    if (!id) {
+    if (!classes.idOf(name)) {
       std::string have;
-      for (const ClassInfo& c : data.classes.classes()) have += (have.empty() ? "" : ", ") + c.name;
+      for (const ClassInfo& c : classes.classes()) have += (have.empty() ? "" : ", ") + c.name;
       throw InvalidArgumentError("there is no class '" + name + "'; the labelled data has: " + have);
     }
-    if (kept.find(*id)) throw InvalidArgumentError("class '" + name + "' is listed twice");
-    kept.add(*data.classes.find(*id));
+    if (!seen.insert(name).second) throw InvalidArgumentError("class '" + name + "' is listed twice");
   }
-  if (kept.size() < 2) throw InvalidArgumentError("a forest needs at least two classes to tell apart; " + std::to_string(kept.size()) + " listed");
+  if (names.size() < 2)
+    throw InvalidArgumentError("a forest needs at least two classes to tell apart; " + std::to_string(names.size()) + " listed");
+}
+
+void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& names, int subsampling, bool requireExamples) {
+  if (subsampling < 1) throw InvalidArgumentError("subsampling must be at least 1");
+  checkClassList(data.classes, names);
+  ClassTable kept;
+  for (const std::string& name : names) kept.add(*data.classes.find(*data.classes.idOf(name)));
   if (requireExamples) {
     std::map<std::uint16_t, long> examples;
     for (size_t f = 0; f < data.labels.size(); ++f) {

@@ -39,6 +39,14 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
 /// Appends `more` to `all`; the class tables must agree on every id they share.
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more);
 
+/// The class table of an input as prepareLabelled reads it (a project's, or a recording's),
+/// without reading any frame.
+ClassTable classesOfInput(const std::string& input);
+
+/// Throws InvalidArgumentError for a name in `names` that `classes` lacks (listing the names it
+/// has), a name given twice, or fewer than two names.
+void checkClassList(const ClassTable& classes, const std::vector<std::string>& names);
+
 /// Keeps the classes named in `names`, in that order (the model's class order), and makes every
 /// other label unlabelled. Throws InvalidArgumentError before anything changes for a name not in
 /// the class table (listing the names it has), for fewer than two names, and, with
