@@ -980,10 +980,15 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(labels.at<std::uint16_t>(o / labels.cols, o % labels.cols), painted);
   QVERIFY(view->image().pixelColor(deepest.x, deepest.y) != before);  // the label is drawn on the colour image
   // The readout under the cursor names the ToF pixel the colour pixel shows, and its label.
-  QTest::mouseMove(view, view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint());
+  const QPoint cursor = view->imageToWidget(QPointF(deepest.x, deepest.y)).toPoint();
+  const QPoint hovered = view->widgetToImage(QPointF(cursor));  // the colour pixel under it (rounding)
+  QTest::mouseMove(view, cursor);
   const QString readout = window_->findChild<QLabel*>("hoverLabel")->text();
+  const int shown = owners.at<int>(hovered.y(), hovered.x());
+  QVERIFY(shown >= 0 && labels.at<std::uint16_t>(shown / labels.cols, shown % labels.cols) == painted);  // deep in the stroke
   const QString name = QString::fromStdString(project.classes.find(painted)->name);
-  QVERIFY2(readout.contains(QString("shows ToF pixel (%1, %2)").arg(o % labels.cols).arg(o / labels.cols)) &&
+  QVERIFY2(readout.contains(QString("colour pixel (%1, %2)").arg(hovered.x()).arg(hovered.y())) &&
+               readout.contains(QString("shows ToF pixel (%1, %2)").arg(shown % labels.cols).arg(shown / labels.cols)) &&
                readout.contains("labelled " + name),
            qPrintable(readout));
   QVERIFY(window_->saveScreenshot(screenshotPath("paint_on_colour.png")));
