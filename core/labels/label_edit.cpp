@@ -25,6 +25,18 @@ void set(cv::Mat& labels, int index, std::uint16_t value, LabelEdit& e) {
   v = value;
 }
 
+/// Calls `dab` at every pixel of the polyline `path`, one step per pixel along each segment.
+template <class Dab>
+void alongPath(const std::vector<cv::Point>& path, Dab&& dab) {
+  for (size_t i = 0; i < path.size(); ++i) {
+    const cv::Point a = path[i], b = i + 1 < path.size() ? path[i + 1] : path[i];
+    const int steps = std::max(1, std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
+    for (int s = 0; s <= steps; ++s)
+      dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
+                    static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
+  }
+}
+
 }  // namespace
 
 LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int radius, std::uint16_t value) {
@@ -43,13 +55,7 @@ LabelEdit paintStroke(cv::Mat& labels, const std::vector<cv::Point>& path, int r
         set(labels, y * labels.cols + x, value, e);
       }
   };
-  for (size_t i = 0; i < path.size(); ++i) {
-    const cv::Point a = path[i], b = i + 1 < path.size() ? path[i + 1] : path[i];
-    const int steps = std::max(1, std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
-    for (int s = 0; s <= steps; ++s)
-      dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
-                    static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
-  }
+  alongPath(path, dab);
   return e;
 }
 
@@ -106,13 +112,7 @@ LabelEdit paintSurfaceStroke(cv::Mat& labels, const cv::Mat& points, const std::
         set(labels, y * labels.cols + x, value, e);
       }
   };
-  for (size_t i = 0; i < path.size(); ++i) {
-    const cv::Point a = path[i], b = i + 1 < path.size() ? path[i + 1] : path[i];
-    const int steps = std::max(1, std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)));
-    for (int s = 0; s <= steps; ++s)
-      dab(cv::Point(static_cast<int>(std::lround(a.x + (b.x - a.x) * s / static_cast<double>(steps))),
-                    static_cast<int>(std::lround(a.y + (b.y - a.y) * s / static_cast<double>(steps)))));
-  }
+  alongPath(path, dab);
   return e;
 }
 
