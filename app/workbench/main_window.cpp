@@ -1586,17 +1586,20 @@ bool MainWindow::exportFrameCloud(const QString& path) {
   }
 }
 
+bool MainWindow::exportWhileBusy() {
+  if (!tasks_->isBusy()) return false;
+  statusBar()->showMessage(tr("Busy: export again when the running job has finished"), 8000);
+  Q_EMIT exportFinished(false, tr("busy"));
+  return true;
+}
+
 void MainWindow::exportPredictions(const QString& folder) {
   if (!model_ || !recording_) {
     showError(tr("Export predictions"), tr("Train a forest first (Labels and Forest panel)."));
     Q_EMIT exportFinished(false, lastError_);
     return;
   }
-  if (tasks_->isBusy()) {
-    statusBar()->showMessage(tr("Busy: export again when the running job has finished"), 8000);
-    Q_EMIT exportFinished(false, tr("busy"));
-    return;
-  }
+  if (exportWhileBusy()) return;
   auto model = model_;
   const std::string recording = recording_->folder(), out = folder.toStdString();
   auto frames = std::make_shared<int>(0);
@@ -1625,11 +1628,7 @@ void MainWindow::exportLabels(const QString& folder) {
     Q_EMIT exportFinished(false, lastError_);
     return;
   }
-  if (tasks_->isBusy()) {
-    statusBar()->showMessage(tr("Busy: export again when the running job has finished"), 8000);
-    Q_EMIT exportFinished(false, tr("busy"));
-    return;
-  }
+  if (exportWhileBusy()) return;
   labelWriter_->waitForDone();  // every stroke on disk first
   const Project project = *project_;
   const std::string id = recordingId(), out = folder.toStdString();

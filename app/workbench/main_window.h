@@ -187,6 +187,8 @@ class MainWindow : public QMainWindow {
   /// One point of a stroke (or a click of the fill and polygon tools) at `pixel` of the 2D
   /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
   void strokeAt(QPoint pixel, bool first, int colourCamera);
+  /// True (and says so, emitting exportFinished(false)) when a job is running: one at a time.
+  bool exportWhileBusy();
   /// Whether the 3D view's colours follow the forest (prediction, uncertainty) or the painted
   /// labels (its Paint toggle on): only then do those changes re-render it.
   bool cloudShowsForest() const;

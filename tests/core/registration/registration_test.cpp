@@ -143,13 +143,24 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   for (int m = 0; m < 2; ++m) EXPECT_GE(static_cast<double>(assignedSeen[m]) / assigned[m], 0.995);
 }
 
+/// Frame 2 of the default synthetic scenes without noise, and its cloud.
+struct NoiseFreeFrame {
+  synth::SynthSettings settings = [] {
+    synth::SynthSettings s;
+    s.tof.noise = false;
+    return s;
+  }();
+  Rig rig = synth::syntheticRig();
+  Frame frame = synth::renderFrame(synth::Renderer(rig, settings.tof), settings, 2);
+  cv::Mat points = backProject(frame.depth, rig.tof);
+};
+
 TEST(Registration, DepthAndLabelsReachTheColourImage) {
-  synth::SynthSettings s;
-  s.tof.noise = false;
-  const Rig rig = synth::syntheticRig();
-  const synth::Renderer renderer(rig, s.tof);
-  const Frame f = synth::renderFrame(renderer, s, 2);
-  const cv::Mat points = backProject(f.depth, rig.tof);
+  const NoiseFreeFrame shot;
+  const synth::SynthSettings& s = shot.settings;
+  const Rig& rig = shot.rig;
+  const Frame& f = shot.frame;
+  const cv::Mat& points = shot.points;
   cv::Mat depth, labels;
   mapOntoColourImage(points, rig.tof, f.groundTruth, rig.colour[0], depth, labels);
   ASSERT_EQ(depth.size(), cv::Size(640, 480));
@@ -179,12 +190,11 @@ TEST(Registration, DepthAndLabelsReachTheColourImage) {
 // Painting on the colour image: every colour pixel where the colour camera sees the largest
 // object (by ray casting the scene), painted, must label that object's ToF pixels and little else.
 TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
-  synth::SynthSettings s;
-  s.tof.noise = false;
-  const Rig rig = synth::syntheticRig();
-  const synth::Renderer renderer(rig, s.tof);
-  const Frame f = synth::renderFrame(renderer, s, 2);
-  const cv::Mat points = backProject(f.depth, rig.tof);
+  const NoiseFreeFrame shot;
+  const synth::SynthSettings& s = shot.settings;
+  const Rig& rig = shot.rig;
+  const Frame& f = shot.frame;
+  const cv::Mat& points = shot.points;
   const cv::Mat owners = tofPixelsOnColour(points, rig.tof, rig.colour[0]);
   ASSERT_EQ(owners.size(), cv::Size(640, 480));
   const synth::Scene scene = synth::makeScene(s, 2);
