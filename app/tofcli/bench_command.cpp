@@ -21,6 +21,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/surface.h"
 #include "core/preprocess/preprocess.h"
+#include "core/registration/registration.h"
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
 
@@ -151,6 +152,30 @@ void benchPredict(int repeats) {
   }
 }
 
+void benchRegistration(int repeats) {
+  std::printf("\n== registration per frame (object-mix frame): colour onto the ToF grid and the reverse map\n");
+  for (bool large : {false, true}) {
+    tof::Rig rig = tof::synth::syntheticRig();
+    if (large) {
+      // A 640x480 ToF camera and colour cameras at twice that resolution, the Azure Kinect's proportions.
+      rig.tof = tof::CameraModel("tof-640", 640, 480, rig.colour[0].camera.intrinsics(), {});
+      for (auto& c : rig.colour) {
+        const auto& k = c.camera.intrinsics();
+        c.camera = tof::CameraModel(c.camera.name(), 1280, 960, {2 * k.fx, 2 * k.fy, 2 * k.cx, 2 * k.cy}, c.camera.distortion());
+      }
+    }
+    const tof::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 5)[0];
+    const cv::Mat pts = tof::backProject(frame.depth, rig.tof);
+    const double zb = medianMs(repeats, [&] { tof::registerColour(pts, rig, frame.colour, tof::OcclusionMethod::ZBuffer); });
+    const double so = medianMs(repeats, [&] { tof::registerColour(pts, rig, frame.colour, tof::OcclusionMethod::ScanOrder); });
+    const double owners = medianMs(repeats, [&] { tof::tofPixelsOnColour(pts, rig.tof, rig.colour[0]); });
+    const double edges = medianMs(repeats, [&] { tof::depthEdgesOnColour(pts, rig.tof, rig.colour[0]); });
+    std::printf("%dx%d onto 2 x %dx%d: registerColour z-buffer %7.2f ms | scan order %7.2f ms | tofPixelsOnColour %7.2f ms | "
+                "depthEdgesOnColour %7.2f ms\n", rig.tof.width(), rig.tof.height(), rig.colour[0].camera.width(),
+                rig.colour[0].camera.height(), zb, so, owners, edges);
+  }
+}
+
 void benchRetrain(int repeats) {
   std::printf("\n== interactive retraining: labelled pixels of 3 frames -> new model (features of the frames cached)\n");
   const tof::Rig rig = tof::synth::syntheticRig();
@@ -234,11 +259,12 @@ void registerBench(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the per-pixel pipeline beside PCL on synthetic frames");
-  cmd->footer("Sections: geometry (normals, curvature, invariants, FPFH vs PCL), predict (one frame), retrain\n"
+  cmd->footer("Sections: geometry (normals, curvature, invariants, FPFH vs PCL), predict (one frame), registration\n"
+              "(colour onto depth, occlusion, the reverse map), retrain "
               "(interactive: labelled pixels to a new model), train (the seed's set), recording (open and browse a\n"
               "long generated recording through the frame cache; not part of all), all. Medians of --repeats.");
-  cmd->add_option("section", o->section, "geometry, predict, retrain, train, recording or all")
-      ->check(CLI::IsMember({"geometry", "predict", "retrain", "train", "recording", "all"}))
+  cmd->add_option("section", o->section, "geometry, predict, registration, retrain, train, recording or all")
+      ->check(CLI::IsMember({"geometry", "predict", "registration", "retrain", "train", "recording", "all"}))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Repeats per figure")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--train-frames", o->trainFrames, "Object-view frames for the train section")->check(CLI::Range(2, 5000))->capture_default_str();
@@ -252,6 +278,7 @@ void registerBench(CLI::App& app) {
     const bool all = o->section == "all";
     if (all || o->section == "geometry") benchGeometry(o->repeats);
     if (all || o->section == "predict") benchPredict(o->repeats);
+    if (all || o->section == "registration") benchRegistration(o->repeats);
     if (all || o->section == "retrain") benchRetrain(o->repeats);
     if (all || o->section == "train") benchTrain(o->trainFrames);
     if (o->section == "recording")

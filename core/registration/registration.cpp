@@ -1,5 +1,8 @@
 #include "core/registration/registration.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,58 +16,80 @@ namespace {
 /// Largest depth step (metres) between neighbouring ToF pixels on one surface.
 inline float continuity(float depth) { return std::max(0.01f, 0.025f * depth); }
 
+/// One ToF pixel's footprint (or the unseen wall behind a depth step) projected into the
+/// colour image: four corners in order around it, in colour pixels, and their depth in the
+/// colour camera's frame.
+struct ProjectedQuad {
+  float u[4], v[4], z[4];
+  int owner;
+};
+
+/// Projects the four 3D corners (ToF frame) of a planar-ish patch; false when one cannot be projected.
+bool projectQuad(const ColourCamera& camera, const Eigen::Vector3d (&q)[4], int owner, ProjectedQuad& out) {
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d pc = camera.colourFromTof * q[k];
+    Eigen::Vector2d c;
+    if (!camera.camera.project(pc, c)) return false;
+    out.u[k] = static_cast<float>(c.x());
+    out.v[k] = static_cast<float>(c.y());
+    out.z[k] = static_cast<float>(pc.z());
+  }
+  out.owner = owner;
+  return true;
+}
+
 /// A z-buffer in the colour image: triangles drawn with their depth interpolated
 /// (perspective-correct, through 1/z), the nearest kept with the index of its ToF pixel.
+/// Draws only colour rows [rowBegin, rowEnd), so bands of rows can be drawn in parallel; each
+/// band sees the quads in the same order, so the result is the same as one pass over all.
 class ColourZBuffer {
  public:
-  ColourZBuffer(const ColourCamera& camera, cv::Mat& z, cv::Mat& owner) : camera_(camera), z_(z), owner_(owner) {
-    z_.create(camera.camera.height(), camera.camera.width(), CV_32FC1);
-    z_.setTo(std::numeric_limits<float>::infinity());
-    owner_.create(z_.size(), CV_32SC1);
-    owner_.setTo(-1);
-  }
+  ColourZBuffer(cv::Mat& z, cv::Mat& owner, int rowBegin, int rowEnd) : z_(z), owner_(owner), rowBegin_(rowBegin), rowEnd_(rowEnd) {}
 
-  /// Four points (ToF frame) in order around a planar-ish patch; false when one cannot be projected.
-  bool drawQuad(const Eigen::Vector3d (&q)[4], int ownerIndex) {
-    Eigen::Vector2d c[4];
-    double z[4];
-    for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d pc = camera_.colourFromTof * q[k];
-      if (!camera_.camera.project(pc, c[k])) return false;
-      z[k] = pc.z();
-    }
-    drawTriangle(c[0], c[1], c[2], z[0], z[1], z[2], ownerIndex);
-    drawTriangle(c[0], c[2], c[3], z[0], z[2], z[3], ownerIndex);
-    return true;
+  void drawQuad(const ProjectedQuad& q) {
+    drawTriangle(q, 0, 1, 2);
+    drawTriangle(q, 0, 2, 3);
   }
 
  private:
-  void drawTriangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, double za, double zb,
-                    double zc, int ownerIndex) {
-    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    if (std::abs(area) < 1e-9) return;
-    const double u0 = std::min({a.x(), b.x(), c.x()}), u1 = std::max({a.x(), b.x(), c.x()});
-    const double v0 = std::min({a.y(), b.y(), c.y()}), v1 = std::max({a.y(), b.y(), c.y()});
+  void drawTriangle(const ProjectedQuad& q, int ia, int ib, int ic) {
+    const double ax = q.u[ia], ay = q.v[ia], bx = q.u[ib], by = q.v[ib], cx = q.u[ic], cy = q.v[ic];
+    const double u0 = std::min({ax, bx, cx}), u1 = std::max({ax, bx, cx});
+    const double v0 = std::min({ay, by, cy}), v1 = std::max({ay, by, cy});
     if (u1 - u0 > 256 || v1 - v0 > 256) return;  // a point at the edge of the view, thrown wide
-    auto edge = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, double u, double v) {
-      return (q.x() - p.x()) * (v - p.y()) - (q.y() - p.y()) * (u - p.x());
+    const int vs = std::max(rowBegin_, static_cast<int>(std::ceil(v0))), ve = std::min(rowEnd_ - 1, static_cast<int>(std::floor(v1)));
+    const int us = std::max(0, static_cast<int>(std::ceil(u0))), ue = std::min(z_.cols - 1, static_cast<int>(std::floor(u1)));
+    if (vs > ve || us > ue) return;  // no pixel centre inside (most of a small footprint's triangles)
+    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    if (std::abs(area) < 1e-9) return;
+    // Barycentric weights as affine functions of the pixel, w = e(p, q; u, v) / area with
+    // e = (q - p) x ((u, v) - p): w(u, v) = gu * u + gv * v + g0, stepped along each row.
+    struct Weight { double gu, gv, g0; };
+    const double inv = 1.0 / area;
+    auto weight = [inv](double px, double py, double qx, double qy) {
+      return Weight{-(qy - py) * inv, (qx - px) * inv, ((qy - py) * px - (qx - px) * py) * inv};
     };
-    const double slack = -1e-6 * std::abs(area);  // shared edges belong to both triangles: no cracks
-    for (int v = std::max(0, static_cast<int>(std::ceil(v0))); v <= std::min(z_.rows - 1, static_cast<int>(std::floor(v1))); ++v)
-      for (int u = std::max(0, static_cast<int>(std::ceil(u0))); u <= std::min(z_.cols - 1, static_cast<int>(std::floor(u1))); ++u) {
-        const double wa = edge(b, c, u, v) / area, wb = edge(c, a, u, v) / area, wc = edge(a, b, u, v) / area;
-        if (wa * std::abs(area) < slack || wb * std::abs(area) < slack || wc * std::abs(area) < slack) continue;
-        const float depth = static_cast<float>(1.0 / (wa / za + wb / zb + wc / zc));
-        if (depth < z_.at<float>(v, u)) {
-          z_.at<float>(v, u) = depth;
-          owner_.at<int>(v, u) = ownerIndex;
+    const Weight wa = weight(bx, by, cx, cy), wb = weight(cx, cy, ax, ay), wc = weight(ax, ay, bx, by);
+    const double iza = 1.0 / q.z[ia], izb = 1.0 / q.z[ib], izc = 1.0 / q.z[ic];
+    const double slack = -1e-6;  // shared edges belong to both triangles: no cracks
+    for (int v = vs; v <= ve; ++v) {
+      float* zRow = z_.ptr<float>(v);
+      int* ownerRow = owner_.ptr<int>(v);
+      double a = wa.gu * us + wa.gv * v + wa.g0, b = wb.gu * us + wb.gv * v + wb.g0, c = wc.gu * us + wc.gv * v + wc.g0;
+      for (int u = us; u <= ue; ++u, a += wa.gu, b += wb.gu, c += wc.gu) {
+        if (a < slack || b < slack || c < slack) continue;
+        const float depth = static_cast<float>(1.0 / (a * iza + b * izb + c * izc));
+        if (depth < zRow[u]) {
+          zRow[u] = depth;
+          ownerRow[u] = q.owner;
         }
       }
+    }
   }
 
-  const ColourCamera& camera_;
   cv::Mat& z_;
   cv::Mat& owner_;
+  const int rowBegin_, rowEnd_;
 };
 
 /// The ToF surface drawn into the colour image, nearest first: every valid pixel's square
@@ -79,13 +104,17 @@ class ColourZBuffer {
 /// `z` (CV_32FC1, +inf where nothing lands) is the depth in the colour camera's frame,
 /// `owner` (CV_32SC1, -1 where none) the index y * width + x of the ToF pixel drawn there
 /// (for a wall, its near pixel).
+/// Two passes, each on every core: the quads of each ToF row projected, then bands of colour
+/// rows drawn from the ToF rows whose quads reach them.
 void rasteriseFootprints(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double wallDepth,
                          cv::Mat& z, cv::Mat& owner) {
   const int w = points.cols, h = points.rows;
   // Rays through the ToF pixel corners, distortion removed once for the whole grid.
   std::vector<Eigen::Vector3d> ray(static_cast<size_t>((w + 1) * (h + 1)));
-  for (int y = 0; y <= h; ++y)
-    for (int x = 0; x <= w; ++x) ray[static_cast<size_t>(y * (w + 1) + x)] = tof.ray(Eigen::Vector2d(x - 0.5, y - 0.5));
+  tbb::parallel_for(tbb::blocked_range<int>(0, h + 1, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x <= w; ++x) ray[static_cast<size_t>(y * (w + 1) + x)] = tof.ray(Eigen::Vector2d(x - 0.5, y - 0.5));
+  });
   auto depthAt = [&](int x, int y) { return points.at<cv::Vec3f>(y, x)[2]; };
   auto valid = [&](int x, int y) { const float d = depthAt(x, y); return std::isfinite(d) && d > 0; };
   // The 3D corner k (0 top left, then clockwise) of pixel (x, y) on its own surface.
@@ -103,30 +132,118 @@ void rasteriseFootprints(const cv::Mat& points, const CameraModel& tof, const Co
         }
     return Eigen::Vector3d(ray[static_cast<size_t>(cy * (w + 1) + cx)] * (sum / n));
   };
-  ColourZBuffer buffer(camera, z, owner);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!valid(x, y)) continue;
-      const Eigen::Vector3d square[4] = {corner(x, y, 0), corner(x, y, 1), corner(x, y, 2), corner(x, y, 3)};
-      buffer.drawQuad(square, y * w + x);
-      if (wallDepth <= 0) continue;
-      // Right and lower neighbours: the shared edge is corners 1-2 / 3-2 of this pixel and
-      // 0-3 / 0-1 of the neighbour.
-      for (const auto& [nx, ny, a, b, na, nb] : {std::array<int, 6>{x + 1, y, 1, 2, 0, 3}, std::array<int, 6>{x, y + 1, 3, 2, 0, 1}}) {
-        if (nx >= w || ny >= h || !valid(nx, ny) || std::abs(depthAt(nx, ny) - depthAt(x, y)) <= continuity(std::min(depthAt(x, y), depthAt(nx, ny))))
-          continue;
-        // Near edge first; the far edge comes forward to at most `wallDepth` behind it.
-        const bool own = depthAt(x, y) < depthAt(nx, ny);
-        Eigen::Vector3d wall[4] = {corner(x, y, a), corner(x, y, b), corner(nx, ny, nb), corner(nx, ny, na)};
-        if (!own) {
-          std::swap(wall[0], wall[3]);
-          std::swap(wall[1], wall[2]);
+  // A grid corner where every valid pixel around it lies on one surface (most of them) is the
+  // same point for all of them: projected once here. `shared` tells which.
+  std::vector<float> cornerU(static_cast<size_t>((w + 1) * (h + 1))), cornerV(cornerU.size()), cornerZ(cornerU.size());
+  std::vector<std::uint8_t> shared(cornerU.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, h + 1, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int cy = rows.begin(); cy != rows.end(); ++cy)
+      for (int cx = 0; cx <= w; ++cx) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        double sum = 0;
+        int n = 0;
+        for (int ny = std::max(0, cy - 1); ny <= std::min(h - 1, cy); ++ny)
+          for (int nx = std::max(0, cx - 1); nx <= std::min(w - 1, cx); ++nx)
+            if (valid(nx, ny)) {
+              sum += depthAt(nx, ny);
+              ++n;
+              lo = std::min(lo, depthAt(nx, ny));
+              hi = std::max(hi, depthAt(nx, ny));
+            }
+        // Each pixel takes the neighbours within continuity(own depth) of its own: all of them
+        // when the nearest and the farthest are within reach of each other.
+        if (n == 0 || hi - lo > continuity(lo) || hi - lo > continuity(hi)) continue;
+        const size_t i = static_cast<size_t>(cy * (w + 1) + cx);
+        const Eigen::Vector3d pc = camera.colourFromTof * Eigen::Vector3d(ray[i] * (sum / n));
+        Eigen::Vector2d c;
+        if (!camera.camera.project(pc, c)) continue;
+        cornerU[i] = static_cast<float>(c.x());
+        cornerV[i] = static_cast<float>(c.y());
+        cornerZ[i] = static_cast<float>(pc.z());
+        shared[i] = 1;
+      }
+  });
+  // Pass 1: each ToF row's quads in drawing order (a pixel's square, then its walls) and the
+  // colour rows they span.
+  std::vector<std::vector<ProjectedQuad>> quads(static_cast<size_t>(h));
+  std::vector<float> rowTop(static_cast<size_t>(h), std::numeric_limits<float>::infinity());
+  std::vector<float> rowBottom(static_cast<size_t>(h), -std::numeric_limits<float>::infinity());
+  tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      std::vector<ProjectedQuad>& row = quads[static_cast<size_t>(y)];
+      row.reserve(static_cast<size_t>(w));
+      auto bound = [&](const ProjectedQuad& pq) {
+        for (float v : pq.v) {
+          rowTop[static_cast<size_t>(y)] = std::min(rowTop[static_cast<size_t>(y)], v);
+          rowBottom[static_cast<size_t>(y)] = std::max(rowBottom[static_cast<size_t>(y)], v);
         }
-        for (int k : {2, 3})
-          if (wall[k].z() > wall[3 - k].z() + wallDepth) wall[k] *= (wall[3 - k].z() + wallDepth) / wall[k].z();
-        buffer.drawQuad(wall, own ? y * w + x : ny * w + nx);
+      };
+      auto add = [&](const Eigen::Vector3d (&q)[4], int ownerIndex) {
+        ProjectedQuad pq;
+        if (!projectQuad(camera, q, ownerIndex, pq)) return;
+        row.push_back(pq);
+        bound(pq);
+      };
+      for (int x = 0; x < w; ++x) {
+        if (!valid(x, y)) continue;
+        ProjectedQuad pq;
+        bool projected = true;
+        for (int k = 0; k < 4 && projected; ++k) {
+          const size_t i = static_cast<size_t>((y + dy[k]) * (w + 1) + x + dx[k]);
+          if (shared[i]) {
+            pq.u[k] = cornerU[i];
+            pq.v[k] = cornerV[i];
+            pq.z[k] = cornerZ[i];
+            continue;
+          }
+          const Eigen::Vector3d pc = camera.colourFromTof * corner(x, y, k);
+          Eigen::Vector2d c;
+          projected = camera.camera.project(pc, c);
+          pq.u[k] = static_cast<float>(c.x());
+          pq.v[k] = static_cast<float>(c.y());
+          pq.z[k] = static_cast<float>(pc.z());
+        }
+        if (projected) {
+          pq.owner = y * w + x;
+          row.push_back(pq);
+          bound(pq);
+        }
+        if (wallDepth <= 0) continue;
+        // Right and lower neighbours: the shared edge is corners 1-2 / 3-2 of this pixel and
+        // 0-3 / 0-1 of the neighbour.
+        for (const auto& [nx, ny, a, b, na, nb] : {std::array<int, 6>{x + 1, y, 1, 2, 0, 3}, std::array<int, 6>{x, y + 1, 3, 2, 0, 1}}) {
+          if (nx >= w || ny >= h || !valid(nx, ny) || std::abs(depthAt(nx, ny) - depthAt(x, y)) <= continuity(std::min(depthAt(x, y), depthAt(nx, ny))))
+            continue;
+          // Near edge first; the far edge comes forward to at most `wallDepth` behind it.
+          const bool own = depthAt(x, y) < depthAt(nx, ny);
+          Eigen::Vector3d wall[4] = {corner(x, y, a), corner(x, y, b), corner(nx, ny, nb), corner(nx, ny, na)};
+          if (!own) {
+            std::swap(wall[0], wall[3]);
+            std::swap(wall[1], wall[2]);
+          }
+          for (int k : {2, 3})
+            if (wall[k].z() > wall[3 - k].z() + wallDepth) wall[k] *= (wall[3 - k].z() + wallDepth) / wall[k].z();
+          add(wall, own ? y * w + x : ny * w + nx);
+        }
       }
     }
+  });
+  // Pass 2: bands of colour rows, each drawn from every ToF row that reaches it, in order.
+  z.create(camera.camera.height(), camera.camera.width(), CV_32FC1);
+  z.setTo(std::numeric_limits<float>::infinity());
+  owner.create(z.size(), CV_32SC1);
+  owner.setTo(-1);
+  const int band = 64;
+  tbb::parallel_for(tbb::blocked_range<int>(0, (z.rows + band - 1) / band, 1), [&](const tbb::blocked_range<int>& bands) {
+    for (int b = bands.begin(); b != bands.end(); ++b) {
+      const int top = b * band, bottom = std::min(z.rows, top + band);
+      ColourZBuffer buffer(z, owner, top, bottom);
+      for (int y = 0; y < h; ++y) {
+        if (rowBottom[static_cast<size_t>(y)] < static_cast<float>(top) - 1 || rowTop[static_cast<size_t>(y)] > static_cast<float>(bottom) + 1) continue;
+        for (const ProjectedQuad& q : quads[static_cast<size_t>(y)]) buffer.drawQuad(q);
+      }
+    }
+  });
 }
 
 /// The seed's scan order along epipolar lines. From a ToF pixel's point P the line of sight
@@ -174,20 +291,22 @@ ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& ca
   p.uv.create(points.size(), CV_32FC2);
   p.depth.create(points.size(), CV_32FC1);
   p.inImage = cv::Mat::zeros(points.size(), CV_8UC1);
-  for (int y = 0; y < points.rows; ++y)
-    for (int x = 0; x < points.cols; ++x) {
-      const cv::Vec3f q = points.at<cv::Vec3f>(y, x);
-      p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(NAN, NAN);
-      p.depth.at<float>(y, x) = NAN;
-      if (!std::isfinite(q[2])) continue;
-      // Equations 1-3 of the seed, with the lens distortion of the colour camera.
-      const Eigen::Vector3d pc = camera.colourFromTof * Eigen::Vector3d(q[0], q[1], q[2]);
-      Eigen::Vector2d px;
-      if (!camera.camera.project(pc, px)) continue;
-      p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(px.x()), static_cast<float>(px.y()));
-      p.depth.at<float>(y, x) = static_cast<float>(pc.z());
-      if (camera.camera.contains(px)) p.inImage.at<std::uint8_t>(y, x) = 255;
-    }
+  tbb::parallel_for(tbb::blocked_range<int>(0, points.rows, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < points.cols; ++x) {
+        const cv::Vec3f q = points.at<cv::Vec3f>(y, x);
+        p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(NAN, NAN);
+        p.depth.at<float>(y, x) = NAN;
+        if (!std::isfinite(q[2])) continue;
+        // Equations 1-3 of the seed, with the lens distortion of the colour camera.
+        const Eigen::Vector3d pc = camera.colourFromTof * Eigen::Vector3d(q[0], q[1], q[2]);
+        Eigen::Vector2d px;
+        if (!camera.camera.project(pc, px)) continue;
+        p.uv.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(px.x()), static_cast<float>(px.y()));
+        p.depth.at<float>(y, x) = static_cast<float>(pc.z());
+        if (camera.camera.contains(px)) p.inImage.at<std::uint8_t>(y, x) = 255;
+      }
+  });
   return p;
 }
 
@@ -206,10 +325,12 @@ cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const Col
         if (std::isfinite(d) && d > 0) nearest = std::min(nearest, static_cast<double>(d));
       }
     const Eigen::Vector3d C = camera.colourFromTof.inverse().translation();  // the colour camera's centre
-    for (int y = 0; y < points.rows; ++y)
-      for (int x = 0; x < points.cols; ++x)
-        if (p.inImage.at<std::uint8_t>(y, x) && hiddenAlongEpipolarLine(points, tof, C, x, y, nearest, depthTolerance, occluderDepth))
-          occluded.at<std::uint8_t>(y, x) = 255;
+    tbb::parallel_for(tbb::blocked_range<int>(0, points.rows, 4), [&](const tbb::blocked_range<int>& rows) {
+      for (int y = rows.begin(); y != rows.end(); ++y)
+        for (int x = 0; x < points.cols; ++x)
+          if (p.inImage.at<std::uint8_t>(y, x) && hiddenAlongEpipolarLine(points, tof, C, x, y, nearest, depthTolerance, occluderDepth))
+            occluded.at<std::uint8_t>(y, x) = 255;
+    });
     return occluded;
   }
   // Z-buffer: every point's footprint drawn into the colour image, nearest kept; a point is
