@@ -1854,5 +1854,13 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>  labelled %1</source>
         <translation>  gelabelt als %1</translation>
     </message>
+    <message>
+        <source>Registering colour</source>
+        <translation>Farbe wird registriert</translation>
+    </message>
+    <message>
+        <source>The colour of this frame cannot be registered: %1</source>
+        <translation>Die Farbe dieses Bildes lässt sich nicht registrieren: %1</translation>
+    </message>
 </context>
 </TS>

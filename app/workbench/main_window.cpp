@@ -158,6 +158,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     train();
   });
   rankTasks_ = new widgets::TaskRunner(this);
+  registrationTasks_ = new widgets::TaskRunner(this);
   rankTimer_ = new QTimer(this);
   rankTimer_->setSingleShot(true);
   rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
@@ -1564,7 +1565,7 @@ bool MainWindow::exportFrameCloud(const QString& path) {
   try {
     CloudFields fields;
     fields.points = points_;
-    fields.colour = registeredColour_;
+    fields.colour = registeredColourNow();
     const cv::Mat predicted = prediction();
     if (!predicted.empty() && model_) {
       fields.labels = predicted;
@@ -1717,11 +1718,8 @@ void MainWindow::showFrame(int index) {
   timeline_->setCurrentFrame(index);
   points_ = backProject(frame_->depth, recording_->rig().tof);
   colourOwners_.assign(recording_->rig().colour.size(), cv::Mat());
-  registeredColour_.release();
-  if (!frame_->colour.empty() && frame_->colour.size() == recording_->rig().colour.size()) {
-    // Colour from the left camera, hidden pixels filled from the right one (the second seed).
-    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour).colour;
-  }
+  depthEdges_.assign(recording_->rig().colour.size(), cv::Mat());
+  registerShownColour();
   frameLabel_->setText(tr("Frame %1 / %2   valid depth %3 %")
                            .arg(index)
                            .arg(recording_->frameCount())
@@ -1744,6 +1742,68 @@ void MainWindow::showFrame(int index) {
   if (model_ && labelDock_->isVisible() && !(predictionRecording_ == recordingIndex_ && predictionFrame_ == index))
     predictShownFrame();
   Q_EMIT frameShown(index);
+}
+
+namespace {
+/// Up to this many ToF pixels (an SR4000's 176x144 twice over) the colour is registered on the
+/// GUI thread as the frame is shown: about 11 ms for two 640x480 cameras, less than the frame's
+/// own drawing. Bigger frames (a 640x576 Azure Kinect onto 1280x720: ~60 ms) go to the background.
+constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
+}  // namespace
+
+void MainWindow::registerShownColour() {
+  ++registrationGeneration_;
+  registeredColour_.release();
+  registrationPending_ = false;
+  if (!frame_ || frame_->colour.empty() || frame_->colour.size() != recording_->rig().colour.size()) return;
+  if (points_.total() <= kSynchronousRegistrationPixels) {
+    // Colour from the left camera, hidden pixels filled from the right one (the second seed).
+    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour).colour;
+    Q_EMIT colourRegistered(shownFrame_);
+    return;
+  }
+  registrationPending_ = true;
+  startColourRegistration();
+}
+
+void MainWindow::startColourRegistration() {
+  if (registrationTasks_->isBusy()) return;  // an older frame's; when it ends, the shown one starts
+  auto frame = frame_;
+  const cv::Mat points = points_;  // shares the pixels; points_ is replaced, never written, per frame
+  const Rig rig = recording_->rig();
+  const int generation = registrationGeneration_, index = shownFrame_;
+  auto out = std::make_shared<cv::Mat>();
+  registrationTasks_->run(
+      tr("Registering colour"), [frame, points, rig, out](const JobControl&) { *out = registerColour(points, rig, frame->colour).colour; },
+      [this, out, generation, index] {
+        if (generation != registrationGeneration_) {  // the user moved on meanwhile
+          if (registrationPending_) startColourRegistration();
+          return;
+        }
+        registeredColour_ = *out;
+        registrationPending_ = false;
+        if (static_cast<Stream>(streamBox_->currentData().toInt()) == Stream::RegisteredColour) refresh2D(false);
+        refresh3D();
+        Q_EMIT colourRegistered(index);
+      },
+      [this, generation](const QString& error) {
+        if (generation == registrationGeneration_) {
+          registrationPending_ = false;
+          refresh3D();  // with depth colours
+          statusBar()->showMessage(tr("The colour of this frame cannot be registered: %1").arg(error), 8000);
+        } else if (registrationPending_) {
+          startColourRegistration();
+        }
+      });
+}
+
+const cv::Mat& MainWindow::registeredColourNow() {
+  if (registrationPending_) {
+    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour).colour;
+    registrationPending_ = false;
+    ++registrationGeneration_;  // the background one, if any, is not needed
+  }
+  return registeredColour_;
 }
 
 void MainWindow::setStream(Stream s) { streamBox_->setCurrentIndex(streamBox_->findData(static_cast<int>(s))); }
@@ -1794,11 +1854,14 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       picture = frame_->colour[c];
       if (edgesBox_->isChecked() && c < recording_->rig().colour.size()) {
         picture = picture.clone();
-        picture.setTo(cv::Scalar(255, 0, 255), depthEdgesOnColour(points_, recording_->rig().tof, recording_->rig().colour[c]));
+        if (depthEdges_.size() <= c) depthEdges_.resize(c + 1);
+        if (depthEdges_[c].empty()) depthEdges_[c] = depthEdgesOnColour(points_, recording_->rig().tof, recording_->rig().colour[c]);
+        picture.setTo(cv::Scalar(255, 0, 255), depthEdges_[c]);
       }
       break;
     }
     case Stream::RegisteredColour:
+      if (registrationPending_) return;  // the view keeps its picture until the colour arrives
       if (registeredColour_.empty()) break;
       picture = registeredColour_;
       if (blendSlider_->value() < 100) {
@@ -1904,6 +1967,7 @@ void MainWindow::refresh3D() {
   cv::Mat colours;
   switch (mode) {
     case CloudColouring::RegisteredColour:
+      if (registrationPending_) return;  // the view keeps its cloud until the colour arrives
       colours = registeredColour_.empty() ? renderDepth(frame_->depth, percentileWindow(frame_->depth)) : registeredColour_;
       break;
     case CloudColouring::Depth: colours = renderDepth(frame_->depth, percentileWindow(frame_->depth)); break;

@@ -146,6 +146,10 @@ class MainWindow : public QMainWindow {
   /// Renders the whole window into a PNG.
   bool saveScreenshot(const QString& file);
 
+  /// Colour on the ToF grid of the frame shown (left camera, occlusions filled from the right);
+  /// empty while it is being registered or when the recording has no colour.
+  const cv::Mat& registeredColour() const { return registeredColour_; }
+
   int currentFrame() const;
   int frameCount() const;
   widgets::FrameImageView* imageView() const { return imageView_; }
@@ -168,6 +172,9 @@ class MainWindow : public QMainWindow {
   void framesRanked();
   /// An evaluation of models finished (`ok` false: the panel says why).
   void evaluated(bool ok);
+  /// The shown frame's colour has been registered onto its ToF grid (for big frames this comes
+  /// after frameShown: the registration runs in the background).
+  void colourRegistered(int index);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 
@@ -264,6 +271,15 @@ class MainWindow : public QMainWindow {
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
   cv::Mat points_;            // organized cloud of the current frame (ToF frame)
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
+  widgets::TaskRunner* registrationTasks_ = nullptr;  // registers big frames' colour off the GUI thread
+  bool registrationPending_ = false;  // the frame shown waits for its registered colour
+  int registrationGeneration_ = 0;    // counts frames shown: a result for an older one is dropped
+  /// Registers the shown frame's colour onto its ToF grid: at once for small frames, else in
+  /// the background (the views keep what they show until it arrives; colourRegistered()).
+  void registerShownColour();
+  void startColourRegistration();  // the background job for the shown frame, once no other runs
+  /// The shown frame's registered colour now, computed here if it is still on its way.
+  const cv::Mat& registeredColourNow();
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps
   int recordingIndex_ = 0;       // which of the project's recordings is shown
   cv::Mat labels_;               // painted labels of the frame shown (shares its pixels with labelCache_)
@@ -275,8 +291,9 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
   std::vector<QAction*> polygonKeys_;  // Enter and Esc, enabled while a polygon is drawn
-  std::vector<cv::Mat> colourOwners_;
-  QAction* paint3D_ = nullptr;         // the 3D view's paint toggle  // per colour camera: the ToF pixel each colour pixel shows (lazily)
+  std::vector<cv::Mat> colourOwners_;  // per colour camera: the ToF pixel each colour pixel shows (lazily)
+  std::vector<cv::Mat> depthEdges_;    // per colour camera: the registration check's depth edges (lazily)
+  QAction* paint3D_ = nullptr;         // the 3D view's paint toggle
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
   std::shared_ptr<const forest::PixelModel> model_;

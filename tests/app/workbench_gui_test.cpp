@@ -2,6 +2,7 @@
 // the demo opens, the 2D view shows the frame, the 3D view draws the cloud, the cursor is
 // linked, and bad paths leave everything as it was. Screenshots land in the build tree.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <map>
 #include <QCheckBox>
 #include <QDockWidget>
@@ -35,6 +36,9 @@
 #include "core/geometry/point_cloud.h"
 #include "core/labels/label_edit.h"
 #include "core/registration/registration.h"
+#include "core/synth/generator.h"
+#include "core/synth/renderer.h"
+#include "core/synth/synthetic_rig.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
@@ -109,6 +113,7 @@ class WorkbenchGuiTest : public QObject {
   void paintingOnTheColourImageLabelsTheToFPixelsItShows();
   void paintingInThe3DViewLabelsThePickedPoints();
   void importDialogPreviewsThenImportsIntoTheProject();
+  void bigFramesRegisterTheirColourInTheBackground();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -1112,6 +1117,87 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   tof::Project restored = after;
   restored.recordings.pop_back();
   tof::saveProject(restored);
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
+  // A recording of the synthetic rig scaled up to a 640x480 ToF camera and 1280x960 colour
+  // cameras (an Azure Kinect's proportions): registering its colour takes tens of milliseconds,
+  // so the frame is shown first and its colour follows from the background.
+  QTemporaryDir dir;
+  const std::string folder = dir.filePath("big").toStdString();
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 3;
+  s.seed = 12;
+  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  info.rig.tof = tof::CameraModel("tof-640", 640, 480, info.rig.colour[0].camera.intrinsics(), {});
+  for (auto& c : info.rig.colour) {
+    const auto& k = c.camera.intrinsics();
+    c.camera = tof::CameraModel(c.camera.name(), 1280, 960, {2 * k.fx, 2 * k.fy, 2 * k.cx, 2 * k.cy}, c.camera.distortion());
+  }
+  std::vector<tof::Frame> frames;
+  {
+    const tof::synth::Renderer renderer(info.rig);
+    tof::RecordingWriter writer(folder, info);
+    for (int i = 0; i < s.frames; ++i) {
+      frames.push_back(tof::synth::renderFrame(renderer, s, i));
+      writer.addFrame(frames.back());
+    }
+    writer.commit();
+  }
+  auto truth = [&](int i) {
+    return tof::registerColour(tof::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
+  };
+  // Whether the colour was there when the frame was shown (it must not be: the GUI did not wait).
+  std::vector<bool> colourAtShow;
+  QElapsedTimer clock;
+  std::vector<double> showMs;
+  auto connection = connect(window_, &MainWindow::frameShown, this, [&](int) {
+    colourAtShow.push_back(!window_->registeredColour().empty());
+    showMs.push_back(static_cast<double>(clock.nsecsElapsed()) / 1e6);
+  });
+  window_->setStream(Stream::RegisteredColour);
+  window_->setCloudColouring(tof::workbench::CloudColouring::RegisteredColour);
+  QSignalSpy registered(window_, &MainWindow::colourRegistered);
+  clock.start();
+  QVERIFY(window_->openPath(QString::fromStdString(folder)));
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
+  QCOMPARE(registered.last().first().toInt(), 0);
+  QCOMPARE(colourAtShow, std::vector<bool>{false});
+  QCOMPARE(cv::norm(window_->registeredColour(), truth(0), cv::NORM_INF), 0.0);
+  QCOMPARE(window_->imageView()->image().size(), QSize(640, 480));
+  QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(frames[0].depth == frames[0].depth));
+  // Two frames stepped through at once: the first one's colour, if it finishes after the
+  // second is shown, is dropped; the second one's arrives and is the right one.
+  registered.clear();
+  QApplication::setActiveWindow(window_);
+  auto* view = window_->imageView();
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->rect().center());  // no project: nothing is painted
+  QVERIFY(view->hasFocus());
+  clock.restart();
+  QTest::keyClick(view, Qt::Key_PageDown);
+  QTest::keyClick(view, Qt::Key_PageDown);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 2, 10000);
+  QTest::qWait(200);
+  QCOMPARE(registered.last().first().toInt(), 2);
+  QCOMPARE(window_->currentFrame(), 2);
+  QCOMPARE(cv::norm(window_->registeredColour(), truth(2), cv::NORM_INF), 0.0);
+  QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(frames[2].depth == frames[2].depth));
+  QCOMPARE(colourAtShow, (std::vector<bool>{false, false, false}));
+  qInfo("640x480 frames onto 1280x960: frame shown %.1f ms after the key press, colour %d times registered",
+        showMs.size() > 1 ? showMs[1] : -1.0, static_cast<int>(registered.size()));
+  QVERIFY(window_->saveScreenshot(screenshotPath("registered_colour_big_frame.png")));
+  // Exporting the cloud right after a frame is shown waits for nothing: the colour is made then.
+  QTest::keyClick(view, Qt::Key_PageUp);
+  QCOMPARE(window_->currentFrame(), 1);
+  QVERIFY(window_->registeredColour().empty());
+  const QString ply = dir.filePath("frame1.ply");
+  QVERIFY(window_->exportFrameCloud(ply));
+  QCOMPARE(cv::norm(window_->registeredColour(), truth(1), cv::NORM_INF), 0.0);
+  QVERIFY(QFileInfo(ply).size() > 100000);
+  disconnect(connection);
+  window_->setStream(Stream::Depth);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
