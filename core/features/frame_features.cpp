@@ -58,17 +58,9 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
       throw InvalidArgumentError("texture features need a colour camera in the rig (there are " +
                                  std::to_string(rig.colour.size()) + ") or a colour image registered on the depth grid");
     }
-    // 8-bit CIELab (OpenCV's table-driven conversion: L * 255/100, a + 128, b + 128), then the
-    // channels in their own units: L 0..100, a and b about -128..127 (steps of 0.4 in L).
-    cv::Mat lab8;
-    cv::cvtColor(*image, lab8, cv::COLOR_BGR2Lab);
-    ff.lab.create(lab8.size(), CV_32FC3);
-    for (int y = 0; y < lab8.rows; ++y) {
-      const auto* s = lab8.ptr<cv::Vec3b>(y);
-      auto* d = ff.lab.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < lab8.cols; ++x)
-        d[x] = cv::Vec3f(s[x][0] * (100.0f / 255.0f), static_cast<float>(s[x][1]) - 128.0f, static_cast<float>(s[x][2]) - 128.0f);
-    }
+    // 8-bit CIELab (OpenCV's table-driven conversion), a quarter of the memory of floats: the
+    // texture queries land all over the image, and what fits the cache is read faster.
+    cv::cvtColor(*image, ff.lab, cv::COLOR_BGR2Lab);
     const Eigen::Matrix3d R = pose.rotation();
     for (int r = 0; r < 3; ++r) {
       textureT[r] = static_cast<float>(pose.translation()[r]);
@@ -112,7 +104,7 @@ namespace {
 inline float labAt(const FrameFeatures& ff, float u, float v, int channel) {
   if (!(u > -0.5f && v > -0.5f && u < static_cast<float>(ff.lab.cols) - 0.5f && v < static_cast<float>(ff.lab.rows) - 0.5f))
     return NAN;
-  return ff.lab.ptr<float>(static_cast<int>(v + 0.5f))[3 * static_cast<int>(u + 0.5f) + channel];
+  return labChannel(ff.lab.ptr<std::uint8_t>(static_cast<int>(v + 0.5f))[3 * static_cast<int>(u + 0.5f) + channel], channel);
 }
 
 /// Texture value at the query offset o (metres, on the surface plane) of the pixel with geometry g.

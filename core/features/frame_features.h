@@ -2,6 +2,7 @@
 // Everything the node functions of one frame read, computed once per frame: the preprocessed
 // cloud, surface geometry and rotations, FPFHs on the subsampling grid, and the CIELab image of
 // the texture camera with its projection. Node functions are then evaluated at any pixel.
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct FastProjector {
   float fx = 1, fy = 1, cx = 0, cy = 0;
   float k[8] = {};
   bool distorted = false;
+  bool rational = false;  ///< k4..k6 (the denominator of the rational model) are not all zero
   int width = 0, height = 0;
 
   static FastProjector of(const CameraModel& c) {
@@ -27,6 +29,7 @@ struct FastProjector {
     p.cx = static_cast<float>(c.intrinsics().cx), p.cy = static_cast<float>(c.intrinsics().cy);
     for (int i = 0; i < 8; ++i) p.k[i] = static_cast<float>(c.distortion().coeffs[static_cast<size_t>(i)]);
     p.distorted = !c.distortion().isZero();
+    p.rational = p.k[5] != 0 || p.k[6] != 0 || p.k[7] != 0;
     p.width = c.width(), p.height = c.height();
     return p;
   }
@@ -36,7 +39,8 @@ struct FastProjector {
     float x = X / Z, y = Y / Z;
     if (distorted) {
       const float r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
-      const float radial = (1 + k[0] * r2 + k[1] * r4 + k[4] * r6) / (1 + k[5] * r2 + k[6] * r4 + k[7] * r6);
+      float radial = 1 + k[0] * r2 + k[1] * r4 + k[4] * r6;
+      if (rational) radial /= 1 + k[5] * r2 + k[6] * r4 + k[7] * r6;
       const float xd = x * radial + 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
       const float yd = y * radial + k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
       x = xd, y = yd;
@@ -54,6 +58,12 @@ struct FastProjector {
   }
 };
 
+/// A channel of OpenCV's 8-bit CIELab (L * 255/100, a + 128, b + 128) in its own units: L 0..100,
+/// a and b about -128..127 (steps of 0.4 in L).
+inline float labChannel(std::uint8_t value, int channel) {
+  return channel == 0 ? static_cast<float>(value) * (100.0f / 255.0f) : static_cast<float>(value) - 128.0f;
+}
+
 /// What the node functions read at one ToF pixel, in one place (one or two cache lines).
 struct PixelGeometry {
   float P[3];   ///< the point (ToF frame); NaN if invalid
@@ -69,8 +79,8 @@ struct FrameFeatures {
   SurfaceGeometry surface;
   cv::Mat fpfh;      ///< kFpfhBins columns, one row per grid pixel (step = fpfhStep); empty if unused
   int fpfhStep = 1;
-  // Texture: CIELab (L 0..100, a, b) of the texture camera and where each ToF point lands in it.
-  cv::Mat lab;                ///< CV_32FC3; empty if no texture group
+  // Texture: CIELab of the texture camera and where each ToF point lands in it.
+  cv::Mat lab;                ///< CV_8UC3 as OpenCV's 8-bit Lab (labChannel gives the units); empty if no texture group
   CameraModel textureCamera;
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
   FastProjector tofProjector, textureProjector;

@@ -23,10 +23,66 @@ void SurfaceSettings::validate() const {
 }
 
 void rotationOntoSurface(const float n[3], float R[9]) {
-  const Eigen::Vector3d from(0, 0, -1), to(n[0], n[1], n[2]);
-  const Eigen::Matrix3d m = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) R[r * 3 + c] = static_cast<float>(m(r, c));
+  // Rodrigues' formula for the rotation taking a = (0, 0, -1) onto n: with v = a x n and
+  // c = a . n, R = I + [v]x + [v]x^2 / (1 + c). Opposite vectors have no shortest rotation;
+  // Eigen's quaternion picks one.
+  const float vx = n[1], vy = -n[0], c = -n[2];  // v = a x n = (n_y, -n_x, 0), c = -n_z
+  if (!(1 + c > 1e-4f)) {
+    const Eigen::Vector3d from(0, 0, -1), to(n[0], n[1], n[2]);
+    const Eigen::Matrix3d m = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
+    for (int r = 0; r < 3; ++r)
+      for (int col = 0; col < 3; ++col) R[r * 3 + col] = static_cast<float>(m(r, col));
+    return;
+  }
+  const float k = 1 / (1 + c);
+  // [v]x^2 = v v^T - |v|^2 I, with v_z = 0.
+  const float v2 = vx * vx + vy * vy;
+  R[0] = 1 + k * (vx * vx - v2), R[1] = k * vx * vy, R[2] = vy;
+  R[3] = k * vx * vy, R[4] = 1 + k * (vy * vy - v2), R[5] = -vx;
+  R[6] = -vy, R[7] = vx, R[8] = 1 - k * v2;
+}
+
+bool smallestEigenpair(const double c[6], double& lambda, double v[3]) {
+  const double c00 = c[0], c11 = c[1], c22 = c[2], c01 = c[3], c02 = c[4], c12 = c[5];
+  // g(l) = det(l I - C) = l^3 - i1 l^2 + i2 l - i3 = (l - l0)(l - l1)(l - l2): left of the
+  // smallest root l0 it is negative, increasing and concave, so Newton's method from 0 climbs
+  // to l0 without ever passing it.
+  const double i1 = c00 + c11 + c22;
+  const double i2 = c00 * c11 + c11 * c22 + c22 * c00 - c01 * c01 - c02 * c02 - c12 * c12;
+  const double i3 = c00 * c11 * c22 + 2 * c01 * c02 * c12 - c12 * c12 * c00 - c02 * c02 * c11 - c01 * c01 * c22;
+  if (!(i1 > 0)) return false;
+  double l = 0;
+  bool converged = -i3 >= 0;  // l0 <= 0 (rounding of a flat neighbourhood): it is 0
+  for (int it = 0; it < 64 && !converged; ++it) {
+    const double g = ((l - i1) * l + i2) * l - i3, dg = (3 * l - 2 * i1) * l + i2;
+    if (!(dg > 0)) break;
+    const double step = -g / dg;
+    if (!(step >= 0)) { converged = true; break; }  // at the root (rounding)
+    l += step;
+    converged = step <= 1e-13 * i1;
+  }
+  if (!converged) return false;
+  // The other two eigenvalues are the roots of t^2 - (i1 - l) t + (i2 - l (i1 - l)); with the
+  // next one close to l0 (a line or a blob, not a surface) Newton's answer and the eigenvector
+  // are ill-conditioned: the caller solves those exactly.
+  const double s = i1 - l, p = i2 - l * s, disc = std::max(0.0, s * s - 4 * p);
+  const double l1 = 0.5 * (s - std::sqrt(disc));
+  if (!(l1 - l > 1e-4 * i1)) return false;
+  lambda = l;
+  // The eigenvector: orthogonal to the rows of C - l I, the largest cross product of two of them.
+  const double r0[3] = {c00 - l, c01, c02}, r1[3] = {c01, c11 - l, c12}, r2[3] = {c02, c12, c22 - l};
+  auto cross = [](const double* a, const double* b, double* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1], out[1] = a[2] * b[0] - a[0] * b[2], out[2] = a[0] * b[1] - a[1] * b[0];
+    return out[0] * out[0] + out[1] * out[1] + out[2] * out[2];
+  };
+  double a[3], b[3], d[3];
+  const double na = cross(r0, r1, a), nb = cross(r0, r2, b), nd = cross(r1, r2, d);
+  const double* best = na >= nb && na >= nd ? a : nb >= nd ? b : d;
+  const double nbest = std::max({na, nb, nd});
+  if (!(nbest > 0)) return false;
+  const double inv = 1 / std::sqrt(nbest);
+  for (int k = 0; k < 3; ++k) v[k] = best[k] * inv;
+  return true;
 }
 
 namespace {
@@ -60,19 +116,26 @@ void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::
   C(0, 1) = C(1, 0) = m.xy / m.n - mx * my;
   C(0, 2) = C(2, 0) = m.xz / m.n - mx * mz;
   C(1, 2) = C(2, 1) = m.yz / m.n - my * mz;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(C);
-  const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
-  Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
-  if (nv.dot(Eigen::Vector3d(p[0], p[1], p[2])) > 0) nv = -nv;  // towards the viewpoint (origin)
-  normal = cv::Vec3f(static_cast<float>(nv.x()), static_cast<float>(nv.y()), static_cast<float>(nv.z()));
-  const double sum = ev.sum();
+  // The smallest eigenvalue and its vector (the normal); the sum of all three is the trace.
+  double l0 = 0, nv[3];
+  const double c6[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(0, 2), C(1, 2)};
+  if (!smallestEigenpair(c6, l0, nv)) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(C);
+    l0 = std::max(0.0, es.eigenvalues()[0]);  // ascending
+    const Eigen::Vector3d e = es.eigenvectors().col(0).normalized();
+    for (int k = 0; k < 3; ++k) nv[k] = e[k];
+  }
+  if (nv[0] * p[0] + nv[1] * p[1] + nv[2] * p[2] > 0)
+    for (double& e : nv) e = -e;  // towards the viewpoint (origin)
+  normal = cv::Vec3f(static_cast<float>(nv[0]), static_cast<float>(nv[1]), static_cast<float>(nv[2]));
+  const double sum = C.trace();
   const double c200 = C(0, 0), c020 = C(1, 1), c002 = C(2, 2), c110 = C(0, 1), c101 = C(0, 2), c011 = C(1, 2);
   const double i1 = c200 + c020 + c002;
   const double i2 = c200 * c020 + c020 * c002 + c002 * c200 - c011 * c011 - c101 * c101 - c110 * c110;
   const double i3 = c200 * c020 * c002 + 2 * c011 * c101 * c110 - c011 * c011 * c200 - c101 * c101 * c020 -
                     c110 * c110 * c002;
-  shape = cv::Vec4f(static_cast<float>(sum > 0 ? std::abs(ev[0] / sum) : 0.0), static_cast<float>(i1),
+  shape = cv::Vec4f(static_cast<float>(sum > 0 ? std::abs(l0 / sum) : 0.0), static_cast<float>(i1),
                     static_cast<float>(i2), static_cast<float>(i3));
   rotationOntoSurface(normal.val, R);
 }
@@ -118,20 +181,29 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   }
   if (s.neighbourhood == Neighbourhood::IntegralImage) {
     integral.assign(static_cast<size_t>((W + 1) * (H + 1)), {});
-    for (int y = 0; y < H; ++y) {
-      std::array<double, 10> rowSum{};
-      for (int x = 0; x < W; ++x) {
-        const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
-        if (std::isfinite(p[2])) {
-          const double px = p[0] - ref[0], py = p[1] - ref[1], pz = p[2] - ref[2];
-          const double v[10] = {1, px, py, pz, px * px, px * py, px * pz, py * py, py * pz, pz * pz};
-          for (int k = 0; k < 10; ++k) rowSum[static_cast<size_t>(k)] += v[k];
+    // Sums along each row, then down each column: rows, then columns, on every core.
+    tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
+      for (int y = rows.begin(); y != rows.end(); ++y) {
+        std::array<double, 10> rowSum{};
+        for (int x = 0; x < W; ++x) {
+          const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+          if (std::isfinite(p[2])) {
+            const double px = p[0] - ref[0], py = p[1] - ref[1], pz = p[2] - ref[2];
+            const double v[10] = {1, px, py, pz, px * px, px * py, px * pz, py * py, py * pz, pz * pz};
+            for (int k = 0; k < 10; ++k) rowSum[static_cast<size_t>(k)] += v[k];
+          }
+          integral[static_cast<size_t>((y + 1) * (W + 1) + x + 1)] = rowSum;
         }
-        auto& cell = integral[static_cast<size_t>((y + 1) * (W + 1) + x + 1)];
-        const auto& above = integral[static_cast<size_t>(y * (W + 1) + x + 1)];
-        for (size_t k = 0; k < 10; ++k) cell[k] = above[k] + rowSum[k];
       }
-    }
+    });
+    tbb::parallel_for(tbb::blocked_range<int>(1, W + 1, 32), [&](const tbb::blocked_range<int>& cols) {
+      for (int y = 1; y < H; ++y) {
+        const auto* above = &integral[static_cast<size_t>(y * (W + 1))];
+        auto* cell = &integral[static_cast<size_t>((y + 1) * (W + 1))];
+        for (int x = cols.begin(); x != cols.end(); ++x)
+          for (size_t k = 0; k < 10; ++k) cell[x][k] += above[x][k];
+      }
+    });
   }
 
   std::atomic<int> missing{0};

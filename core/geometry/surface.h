@@ -40,6 +40,12 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
 /// equation 1 in camera coordinates: no roll about the line of sight).
 void rotationOntoSurface(const float normal[3], float R[9]);
 
+/// The smallest eigenvalue of a symmetric positive semi-definite 3x3 matrix (c00 c11 c22 c01
+/// c02 c12) and its unit eigenvector, by Newton's method on the characteristic polynomial (a few
+/// multiplications, where a closed-form solver takes cosines and arc cosines). False where the
+/// answer is ill-conditioned (the two smallest eigenvalues nearly equal): solve it exactly then.
+bool smallestEigenpair(const double c[6], double& lambda, double v[3]);
+
 /// Half sizes (pixels) of the image window that holds every point within `radius` of the 3D
 /// point (X, Y, Z) for a pinhole of focal lengths fx, fy: a displacement d (|d| <= r) moves the
 /// projection by at most f r sqrt(1 + (X/Z)^2) / (Z - r) horizontally (Cauchy-Schwarz), likewise

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <filesystem>
 #include <fstream>
 
@@ -78,10 +79,17 @@ TEST(NodeFunctions, TextureAtZeroOffsetIsTheColourWhereThePixelLands) {
     for (int x = 10; x < ff.width(); x += 13) {
       const cv::Vec2f c = ff.texturePixel.at<cv::Vec2f>(y, x);
       if (!std::isfinite(c[0]) || !std::isfinite(ff.surface.rotation.ptr<float>(y)[9 * x])) continue;
-      const cv::Vec3f lab = ff.lab.at<cv::Vec3f>(static_cast<int>(std::lround(c[1])), static_cast<int>(std::lround(c[0])));
+      // The colour pixel the point lands in, through OpenCV's own conversion of that pixel:
+      // L in 0..100, a and b around 0.
+      const cv::Mat& image = objectMix().frames[0].colour[static_cast<size_t>(spec.textureCamera)];
+      const cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(image.at<cv::Vec3b>(static_cast<int>(std::lround(c[1])), static_cast<int>(std::lround(c[0])))));
+      cv::Mat lab8;
+      cv::cvtColor(pixel, lab8, cv::COLOR_BGR2Lab);
+      const cv::Vec3b lab = lab8.at<cv::Vec3b>(0, 0);
+      const float expected[3] = {lab[0] * 100.0f / 255.0f, lab[1] - 128.0f, lab[2] - 128.0f};
       for (int ch = 0; ch < 3; ++ch) {
         f.channel = static_cast<std::uint8_t>(ch);
-        EXPECT_FLOAT_EQ(features::evaluate(f, ff, x, y), lab[ch]);
+        EXPECT_NEAR(features::evaluate(f, ff, x, y), expected[ch], 1e-4f);
       }
       ++checked;
     }

@@ -3,8 +3,10 @@
 // FPFH through PCL; plus the jump-edge preprocessing on a step between two planes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 #include <opencv2/core.hpp>
 
@@ -54,6 +56,64 @@ TEST(Surface, TiltedPlaneHasItsNormalAndNoCurvatureWithBothNeighbourhoods) {
         EXPECT_NEAR(-R[5], nn[1], 1e-5);
         EXPECT_NEAR(-R[8], nn[2], 1e-5);
       }
+  }
+}
+
+TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
+  // Covariances of planar, curved, line-like and isotropic neighbourhoods (random rotations of
+  // diagonal matrices): Newton's eigenpair matches Eigen's solver wherever it answers, and it
+  // answers for every neighbourhood that has a surface (smallest eigenvalue well apart).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  int answered = 0, surfaces = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Matrix3d Q = Eigen::Quaterniond(uni(rng), uni(rng), uni(rng), uni(rng)).normalized().toRotationMatrix();
+    const double scale = std::pow(10.0, -2 - 3 * (uni(rng) + 1) / 2);  // 1e-2 .. 1e-5 m^2
+    Eigen::Vector3d ev(std::abs(uni(rng)), 1 + std::abs(uni(rng)), 1 + 2 * std::abs(uni(rng)));
+    if (i % 4 == 0) ev[0] *= 1e-4;                        // flat
+    if (i % 4 == 1) ev[0] = ev[1] * (1 - 1e-9);           // a line: the two smallest equal
+    if (i % 4 == 2) ev = Eigen::Vector3d(1, 1, 1);        // isotropic
+    const Eigen::Matrix3d C = Q * (scale * ev).asDiagonal() * Q.transpose();
+    const double c[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(0, 2), C(1, 2)};
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    const bool separated = es.eigenvalues()[1] - es.eigenvalues()[0] > 1e-3 * es.eigenvalues()[2];
+    surfaces += separated;
+    double l = 0, v[3];
+    if (!smallestEigenpair(c, l, v)) {
+      EXPECT_FALSE(separated) << i;
+      continue;
+    }
+    ++answered;
+    EXPECT_NEAR(l, std::max(0.0, es.eigenvalues()[0]), 1e-9 * es.eigenvalues()[2]) << i;
+    if (separated) {
+      const Eigen::Vector3d e = es.eigenvectors().col(0);
+      EXPECT_GT(std::abs(e.dot(Eigen::Vector3d(v[0], v[1], v[2]))), 1 - 1e-9) << i;
+    }
+  }
+  EXPECT_GE(answered, surfaces);
+  EXPECT_GT(surfaces, 900);
+}
+
+TEST(Surface, RotationOntoTheSurfaceIsTheShortestOneAndARotation) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  for (int i = 0; i < 500; ++i) {
+    Eigen::Vector3d n(uni(rng), uni(rng), -std::abs(uni(rng)) - 1e-3);
+    if (i == 0) n = Eigen::Vector3d(0, 0, 1);  // facing away: no shortest rotation, one is picked
+    n.normalize();
+    const float nf[3] = {static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())};
+    float R[9];
+    rotationOntoSurface(nf, R);
+    Eigen::Matrix3d M;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) M(r, c) = R[r * 3 + c];
+    EXPECT_LT((M * M.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-5) << i;
+    EXPECT_NEAR(M.determinant(), 1.0, 1e-5) << i;
+    EXPECT_LT((M * Eigen::Vector3d(0, 0, -1) - n).norm(), 1e-5) << i;
+    if (i == 0) continue;
+    // The shortest rotation: Eigen's quaternion between the two vectors.
+    const Eigen::Matrix3d ref = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d(0, 0, -1), n).toRotationMatrix();
+    EXPECT_LT((M - ref).norm(), 1e-5) << i;
   }
 }
 
