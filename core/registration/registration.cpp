@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
 
@@ -283,6 +284,118 @@ bool hiddenAlongEpipolarLine(const cv::Mat& points, const CameraModel& tof, cons
   return false;
 }
 
+/// Bilinear CIELab (OpenCV's 8-bit scale) of `lab` at (u, v); false outside.
+bool labAt(const cv::Mat& lab, float u, float v, float out[3]) {
+  if (!(u >= 0 && v >= 0 && u <= static_cast<float>(lab.cols - 1) && v <= static_cast<float>(lab.rows - 1))) return false;
+  const int u0 = std::min(static_cast<int>(u), lab.cols - 2), v0 = std::min(static_cast<int>(v), lab.rows - 2);
+  const float fu = u - static_cast<float>(u0), fv = v - static_cast<float>(v0);
+  const cv::Vec3b a = lab.at<cv::Vec3b>(v0, u0), b = lab.at<cv::Vec3b>(v0, u0 + 1), c = lab.at<cv::Vec3b>(v0 + 1, u0),
+                  d = lab.at<cv::Vec3b>(v0 + 1, u0 + 1);
+  for (int k = 0; k < 3; ++k)
+    out[k] = (1 - fv) * ((1 - fu) * a[k] + fu * b[k]) + fv * ((1 - fu) * c[k] + fu * d[k]);
+  return true;
+}
+
+/// 255 where the 3 x 3 neighbourhood of a pixel holds both answers of `mask`.
+cv::Mat boundaryBand(const cv::Mat& mask) {
+  cv::Mat band = cv::Mat::zeros(mask.size(), CV_8UC1);
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      const std::uint8_t m = mask.at<std::uint8_t>(y, x);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if (yy >= 0 && xx >= 0 && yy < mask.rows && xx < mask.cols && mask.at<std::uint8_t>(yy, xx) != m)
+            band.at<std::uint8_t>(y, x) = 255;
+        }
+    }
+  return band;
+}
+
+/// A point is hidden where what the z-buffer `z` holds over its own projection is nearer by the
+/// tolerance (relative) and a centimetre: the coverage between the four colour pixels around
+/// the projection (bilinear weights), hidden when most of it is nearer.
+cv::Mat hiddenInZBuffer(const ColourProjection& p, const cv::Mat& z, double depthTolerance) {
+  cv::Mat occluded = cv::Mat::zeros(p.uv.size(), CV_8UC1);
+  for (int y = 0; y < p.uv.rows; ++y)
+    for (int x = 0; x < p.uv.cols; ++x) {
+      if (!p.inImage.at<std::uint8_t>(y, x)) continue;
+      const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
+      const float limit = p.depth.at<float>(y, x) / (1 + static_cast<float>(depthTolerance)) - 0.01f;
+      const int u0 = static_cast<int>(std::floor(c[0])), v0 = static_cast<int>(std::floor(c[1]));
+      const float fu = c[0] - static_cast<float>(u0), fv = c[1] - static_cast<float>(v0);
+      float nearer = 0;
+      for (int j = 0; j <= 1; ++j)
+        for (int i = 0; i <= 1; ++i) {
+          const int u = std::clamp(u0 + i, 0, z.cols - 1), v = std::clamp(v0 + j, 0, z.rows - 1);
+          if (z.at<float>(v, u) < limit) nearer += (i ? fu : 1 - fu) * (j ? fv : 1 - fv);
+        }
+      if (nearer > 0.5f) occluded.at<std::uint8_t>(y, x) = 255;
+    }
+  return occluded;
+}
+
+/// refineOcclusionByColour with each camera's z-buffer (`z`, `owner` from rasteriseFootprints) given.
+void refineByColour(int tofWidth, const std::vector<cv::Mat>& colourImages, const std::vector<ColourProjection>& projections,
+                    const std::vector<cv::Mat>& z, const std::vector<cv::Mat>& owner, std::vector<cv::Mat>& occluded,
+                    double contrast, double match) {
+  const size_t n = colourImages.size();
+  std::vector<cv::Mat> lab(n), band(n);
+  for (size_t c = 0; c < n; ++c) {
+    cv::cvtColor(colourImages[c], lab[c], cv::COLOR_BGR2Lab);
+    band[c] = boundaryBand(occluded[c]);
+  }
+  auto dist2 = [](const float* a, const float* b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  };
+  const float minContrast = static_cast<float>(contrast * contrast), maxMismatch = static_cast<float>(match * match);
+  std::vector<cv::Mat> refined(n);
+  for (size_t c = 0; c < n; ++c) refined[c] = occluded[c].clone();
+  for (size_t a = 0; a < n; ++a)
+    for (int y = 0; y < occluded[a].rows; ++y)
+      for (int x = 0; x < occluded[a].cols; ++x) {
+        if (!band[a].at<std::uint8_t>(y, x) || !projections[a].inImage.at<std::uint8_t>(y, x)) continue;
+        const cv::Vec2f ua = projections[a].uv.at<cv::Vec2f>(y, x);
+        float seen[3];  // what camera a shows where the point lands
+        if (!labAt(lab[a], ua[0], ua[1], seen)) continue;
+        // The point's own colour, from a camera that clearly sees it (away from its band).
+        float own[3];
+        bool witness = false;
+        for (size_t b = 0; b < n && !witness; ++b) {
+          if (b == a || !projections[b].inImage.at<std::uint8_t>(y, x) || occluded[b].at<std::uint8_t>(y, x) || band[b].at<std::uint8_t>(y, x))
+            continue;
+          const cv::Vec2f ub = projections[b].uv.at<cv::Vec2f>(y, x);
+          witness = labAt(lab[b], ub[0], ub[1], own);
+        }
+        if (!witness) continue;
+        // The would-be occluder: the nearest surface drawn within a colour pixel of the
+        // projection, nearer by the detectors' default tolerance; its colour where its own
+        // point lands in a (it must be seen there itself).
+        const float limit = projections[a].depth.at<float>(y, x) / 1.02f - 0.01f;
+        int occluder = -1;
+        float nearest = limit;
+        const int u0 = static_cast<int>(std::lround(ua[0])), v0 = static_cast<int>(std::lround(ua[1]));
+        for (int dv = -1; dv <= 1; ++dv)
+          for (int du = -1; du <= 1; ++du) {
+            const int u = u0 + du, v = v0 + dv;
+            if (u < 0 || v < 0 || u >= z[a].cols || v >= z[a].rows) continue;
+            if (z[a].at<float>(v, u) < nearest) nearest = z[a].at<float>(v, u), occluder = owner[a].at<int>(v, u);
+          }
+        if (occluder < 0) continue;
+        const int ox = occluder % tofWidth, oy = occluder / tofWidth;
+        if (occluded[a].at<std::uint8_t>(oy, ox)) continue;
+        const cv::Vec2f uo = projections[a].uv.at<cv::Vec2f>(oy, ox);
+        float front[3];
+        if (!labAt(lab[a], uo[0], uo[1], front) || dist2(own, front) < minContrast) continue;  // the colours cannot tell
+        // Hidden if a shows the occluder's colour rather than the point's; seen only if a
+        // shows the point's own colour closely (a colour far from both says nothing).
+        const float toFront = dist2(seen, front), toOwn = dist2(seen, own);
+        if (toFront < toOwn) refined[a].at<std::uint8_t>(y, x) = 255;
+        else if (toOwn < maxMismatch) refined[a].at<std::uint8_t>(y, x) = 0;
+      }
+  occluded = refined;
+}
+
 }  // namespace
 
 ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& camera) {
@@ -333,28 +446,21 @@ cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const Col
     });
     return occluded;
   }
-  // Z-buffer: every point's footprint drawn into the colour image, nearest kept; a point is
-  // hidden where what covers its own projection is nearer by the tolerance and a centimetre.
+  // Z-buffer: every point's footprint drawn into the colour image, nearest kept.
   cv::Mat z, owner;
   rasteriseFootprints(points, tof, camera, occluderDepth, z, owner);
-  for (int y = 0; y < p.uv.rows; ++y)
-    for (int x = 0; x < p.uv.cols; ++x) {
-      if (!p.inImage.at<std::uint8_t>(y, x)) continue;
-      const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
-      // Coverage at the projection itself, between the four colour pixels around it
-      // (bilinear weights): hidden when most of it is nearer than the point.
-      const float limit = p.depth.at<float>(y, x) / (1 + static_cast<float>(depthTolerance)) - 0.01f;
-      const int u0 = static_cast<int>(std::floor(c[0])), v0 = static_cast<int>(std::floor(c[1]));
-      const float fu = c[0] - static_cast<float>(u0), fv = c[1] - static_cast<float>(v0);
-      float nearer = 0;
-      for (int j = 0; j <= 1; ++j)
-        for (int i = 0; i <= 1; ++i) {
-          const int u = std::clamp(u0 + i, 0, z.cols - 1), v = std::clamp(v0 + j, 0, z.rows - 1);
-          if (z.at<float>(v, u) < limit) nearer += (i ? fu : 1 - fu) * (j ? fv : 1 - fv);
-        }
-      if (nearer > 0.5f) occluded.at<std::uint8_t>(y, x) = 255;
-    }
-  return occluded;
+  return hiddenInZBuffer(p, z, depthTolerance);
+}
+
+void refineOcclusionByColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
+                             const std::vector<ColourProjection>& projections, std::vector<cv::Mat>& occluded, double contrast,
+                             double match) {
+  const size_t n = rig.colour.size();
+  if (points.type() != CV_32FC3 || colourImages.size() != n || projections.size() != n || occluded.size() != n)
+    throw InvalidArgumentError("refineOcclusionByColour: the organized cloud, and one image, projection and mask per colour camera");
+  std::vector<cv::Mat> z(n), owner(n);
+  for (size_t c = 0; c < n; ++c) rasteriseFootprints(points, rig.tof, rig.colour[c], kOccluderDepth, z[c], owner[c]);
+  refineByColour(points.cols, colourImages, projections, z, owner, occluded, contrast, match);
 }
 
 RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
@@ -371,13 +477,25 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
   std::vector<size_t> order = {main};
   for (size_t c = 0; c < rig.colour.size(); ++c)
     if (c != main) order.push_back(c);
-  for (size_t c : order) {
+  std::vector<ColourProjection> projections(rig.colour.size());
+  std::vector<cv::Mat> occlusion(rig.colour.size()), z(rig.colour.size()), owner(rig.colour.size());
+  for (size_t c = 0; c < rig.colour.size(); ++c) {
     const ColourCamera& cam = rig.colour[c];
     const cv::Mat& img = colourImages[c];
     if (img.type() != CV_8UC3 || img.cols != cam.camera.width() || img.rows != cam.camera.height())
       throw InvalidArgumentError("colour image " + std::to_string(c) + " does not match camera '" + cam.camera.name() + "'");
-    const ColourProjection p = projectIntoColour(points, cam);
-    const cv::Mat occ = detectOcclusion(points, rig.tof, p, cam, method);
+    projections[c] = projectIntoColour(points, cam);
+    // The z-buffer serves the detector (if it is the one chosen) and the colours' second opinion.
+    if (method != OcclusionMethod::None) rasteriseFootprints(points, rig.tof, cam, kOccluderDepth, z[c], owner[c]);
+    occlusion[c] = method == OcclusionMethod::ZBuffer ? hiddenInZBuffer(projections[c], z[c], 0.02)
+                                                      : detectOcclusion(points, rig.tof, projections[c], cam, method);
+  }
+  if (rig.colour.size() >= 2 && method != OcclusionMethod::None)
+    refineByColour(points.cols, colourImages, projections, z, owner, occlusion, kColourContrast, kColourMatch);
+  for (size_t c : order) {
+    const cv::Mat& img = colourImages[c];
+    const ColourProjection& p = projections[c];
+    const cv::Mat& occ = occlusion[c];
     for (int y = 0; y < points.rows; ++y)
       for (int x = 0; x < points.cols; ++x) {
         if (occ.at<std::uint8_t>(y, x)) out.occluded.at<std::uint8_t>(y, x) |= static_cast<std::uint8_t>(1u << c);

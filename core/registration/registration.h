@@ -42,6 +42,25 @@ cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const Col
                         const ColourCamera& camera, OcclusionMethod method, double depthTolerance = 0.02,
                         double occluderDepth = kOccluderDepth);
 
+/// The colour distances refineOcclusionByColour works with (CIELab, OpenCV's 8-bit scale: about
+/// 2.5 units a step of grey). Tuned on the synthetic rig's seed-5 scenes, checked on seeds 9 and 17
+/// (docs/registration.md).
+inline constexpr double kColourContrast = 10, kColourMatch = 25;
+
+/// Second opinions from the colours, at the edges of the occluded regions (pixels whose 3 x 3
+/// neighbourhood holds both answers), where the depth image cannot place an occluder's edge
+/// closer than a ToF pixel. There, for camera a, two colours are known: the point's own (from
+/// another camera that clearly sees it) and the would-be occluder's (the nearer surface drawn
+/// next to the point's projection in a, where its own point lands in a). What a shows at the
+/// point's projection decides: hidden if it is nearer the occluder's colour, seen if it is
+/// within `match` of the point's own. Where the two colours differ by less than `contrast`, or
+/// no camera witnesses the point, the masks stay as they are. Colour distances in CIELab on
+/// OpenCV's 8-bit scale; masks CV_8UC1 per camera, 255 hidden. registerColour applies this
+/// (with the defaults) whenever the rig has two colour cameras.
+void refineOcclusionByColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
+                             const std::vector<ColourProjection>& projections, std::vector<cv::Mat>& occluded,
+                             double contrast = kColourContrast, double match = kColourMatch);
+
 struct RegisteredColour {
   cv::Mat colour;    ///< CV_8UC3 BGR on the ToF grid
   cv::Mat valid;     ///< CV_8UC1 255 where a colour was assigned
@@ -50,9 +69,10 @@ struct RegisteredColour {
 };
 
 /// Colour for every ToF pixel from camera `main` where it sees the point, else from the
-/// other colour camera where that one does (the seed's compensation). The z-buffer is the
-/// default: it misses fewer hidden pixels than the scan order (recall 0.96 against 0.90 on
-/// the synthetic rig), and a missed one gets a wrong colour, a false alarm only another camera's.
+/// other colour camera where that one does (the seed's compensation). With two or more colour
+/// cameras the occlusion masks get the colours' second opinion at their edges
+/// (refineOcclusionByColour). The z-buffer is the default: it misses fewer hidden pixels than
+/// the scan order, and a missed one gets a wrong colour, a false alarm only another camera's.
 RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std::vector<cv::Mat>& colourImages,
                                 OcclusionMethod method = OcclusionMethod::ZBuffer, size_t main = 0);
 

@@ -6,10 +6,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
 #include <map>
 #include <tuple>
 #include <opencv2/core.hpp>
 
+#include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
 #include "core/labels/label_edit.h"
 #include "core/registration/registration.h"
@@ -68,6 +71,7 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   const Rig rig = synth::syntheticRig();
   const synth::Renderer renderer(rig, s.tof);
   Counts scan, zbuf, scanClear, zbufClear;  // all pixels; pixels whose answer is the same across the pixel
+  Counts refined[2];                         // registerColour's: edges refined by the other camera's colour
   long hiddenInMainOnly[2] = {}, filled[2] = {}, assigned[2] = {}, assignedSeen[2] = {};  // scan order, z-buffer
   for (int frame = 0; frame < 8; ++frame) {
     // The object-mix scenes with the rig moved in to about 0.6 m, where the colour cameras'
@@ -99,6 +103,13 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
     }
     for (int m = 0; m < 2; ++m) {
       const RegisteredColour reg = registerColour(points, rig, images, m ? OcclusionMethod::ZBuffer : OcclusionMethod::ScanOrder, 0);
+      for (size_t c = 0; c < rig.colour.size(); ++c) {
+        const cv::Mat found = (reg.occluded & static_cast<int>(1u << c)) != 0;
+        Counts& k = refined[m];
+        k.tp += cv::countNonZero(found & truth[c]);
+        k.fp += cv::countNonZero(found & ~truth[c]);
+        k.fn += cv::countNonZero(~found & truth[c]);
+      }
       for (int y = 0; y < points.rows; ++y)
         for (int x = 0; x < points.cols; ++x) {
           const bool seenBy1 = inImage[1].at<std::uint8_t>(y, x) && !truth[1].at<std::uint8_t>(y, x);
@@ -117,6 +128,8 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
               scan.precision(), scan.recall(), scan.tp + scan.fn, zbuf.precision(), zbuf.recall());
   std::printf("  leaving out pixels whose answer changes within the pixel: scan order %.3f / %.3f (%ld true), z-buffer %.3f / %.3f\n",
               scanClear.precision(), scanClear.recall(), scanClear.tp + scanClear.fn, zbufClear.precision(), zbufClear.recall());
+  std::printf("  with the colours' second opinion at the edges (registerColour): scan order %.3f / %.3f, z-buffer %.3f / %.3f\n",
+              refined[0].precision(), refined[0].recall(), refined[1].precision(), refined[1].recall());
   for (int m = 0; m < 2; ++m)
     std::printf("%s: hidden from the left camera but seen by the right: %ld, filled %.1f %%; colours from a camera that sees the point: %.2f %%\n",
                 m ? "z-buffer" : "scan order", hiddenInMainOnly[m], 100.0 * filled[m] / std::max(1L, hiddenInMainOnly[m]),
@@ -128,6 +141,13 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   // 0.887 / 0.960. A quarter of the hidden pixels (1014 of 4114) change answer within the
   // pixel: there the occluder's edge lies somewhere between its last point and the next one
   // and no 176x144 depth image says where, so both detectors put it half way (docs/registration.md).
+  // With the colours' second opinion at the edges of the hidden regions (registerColour), over
+  // all pixels: scan order 0.965 / 0.964, z-buffer 0.955 / 0.971 (seeds 9 and 17, not tuned
+  // on: 0.959 / 0.958 and 0.966 / 0.958, z-buffer 0.944 / 0.969 and 0.952 / 0.967).
+  EXPECT_GE(refined[0].precision(), 0.95);
+  EXPECT_GE(refined[0].recall(), 0.95);
+  EXPECT_GE(refined[1].precision(), 0.95);
+  EXPECT_GE(refined[1].recall(), 0.95);
   EXPECT_GE(scanClear.precision(), 0.95);
   EXPECT_GE(scanClear.recall(), 0.95);
   EXPECT_GE(zbufClear.precision(), 0.95);
@@ -136,10 +156,10 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
   EXPECT_GE(scan.recall(), 0.88);
   EXPECT_GE(zbuf.precision(), 0.86);
   EXPECT_GE(zbuf.recall(), 0.93);
-  // Compensation follows the detector's recall: the z-buffer (registerColour's default) fills
-  // 95 %, the scan order 90 % (measured 95.2 and 89.8).
-  EXPECT_GE(static_cast<double>(filled[1]) / hiddenInMainOnly[1], 0.93);
-  EXPECT_GE(static_cast<double>(filled[0]) / hiddenInMainOnly[0], 0.88);
+  // Compensation follows the refined masks' recall: measured 96.6 % (z-buffer, registerColour's
+  // default) and 96.3 % (scan order); 95.3 and 89.8 % before the colours' second opinion.
+  EXPECT_GE(static_cast<double>(filled[1]) / hiddenInMainOnly[1], 0.95);
+  EXPECT_GE(static_cast<double>(filled[0]) / hiddenInMainOnly[0], 0.95);
   for (int m = 0; m < 2; ++m) EXPECT_GE(static_cast<double>(assignedSeen[m]) / assigned[m], 0.995);
 }
 
@@ -230,6 +250,38 @@ TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
               object, labelled, 100.0 * right / labelled, 100.0 * right / objectShown, objectShown);
   EXPECT_GT(static_cast<double>(right) / labelled, 0.9);  // a footprint's border spills about a ToF pixel
   EXPECT_GT(static_cast<double>(right) / objectShown, 0.95);
+}
+
+
+TEST(Registration, BadInputIsRefusedSayingWhat) {
+  const Rig rig = synth::syntheticRig();
+  cv::Mat depth(rig.tof.height(), rig.tof.width(), CV_32FC1, cv::Scalar(1.0f));
+  const cv::Mat points = backProject(depth, rig.tof);
+  const cv::Mat image(480, 640, CV_8UC3, cv::Scalar(90, 120, 150));
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InvalidArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([&] { registerColour(points, rig, {image}); }).find("one colour image per colour camera"), std::string::npos);
+  EXPECT_NE(message([&] { registerColour(points, rig, {image, image(cv::Rect(0, 0, 320, 240)).clone()}); }).find("camera 'right'"),
+            std::string::npos);
+  EXPECT_NE(message([&] { registerColour(points, rig, {image, image}, OcclusionMethod::ZBuffer, 2); }).find("no colour camera 2"),
+            std::string::npos);
+  const ColourProjection p = projectIntoColour(points, rig.colour[0]);
+  std::vector<cv::Mat> masks = {cv::Mat::zeros(points.size(), CV_8UC1)};
+  EXPECT_NE(message([&] { refineOcclusionByColour(points, rig, {image, image}, {p, p}, masks); }).find("one image, projection and mask"),
+            std::string::npos);
+  EXPECT_NE(message([&] { detectOcclusion(points(cv::Rect(0, 0, 10, 10)).clone(), rig.tof, p, rig.colour[0], OcclusionMethod::ZBuffer); })
+                .find("the organized cloud the projection was made from"),
+            std::string::npos);
+  // A flat wall hides nothing from either camera, with the colours' opinion or without.
+  const RegisteredColour reg = registerColour(points, rig, {image, image});
+  EXPECT_EQ(cv::countNonZero(reg.occluded), 0);
+  EXPECT_GT(cv::countNonZero(reg.valid), points.rows * points.cols * 8 / 10);
 }
 
 }  // namespace
