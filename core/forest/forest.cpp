@@ -311,37 +311,47 @@ void RandomForest::flatten() {
   flat_ = Flat{};
   const float scale = 1.0f / static_cast<float>(trees_.size());
   for (const Tree& t : trees_) {
-    const int base = static_cast<int>(flat_.feature.size());
+    // Breadth first, children placed as a pair when their parent is placed.
+    const int base = static_cast<int>(flat_.nodes.size());
     flat_.treeStart.push_back(base);
     flat_.treeDepth.push_back(t.depth);
-    for (size_t i = 0; i < t.nodes.size(); ++i) {
-      const Node& n = t.nodes[i];
-      const int self = base + static_cast<int>(i);
+    std::vector<int> order = {0}, place(t.nodes.size(), -1);
+    place[0] = base;
+    for (size_t q = 0; q < order.size(); ++q) {
+      const Node& n = t.nodes[static_cast<size_t>(order[q])];
+      if (n.feature < 0) continue;
+      for (int child : {n.left, n.right}) {
+        place[static_cast<size_t>(child)] = base + static_cast<int>(order.size());
+        order.push_back(child);
+      }
+    }
+    flat_.nodes.resize(static_cast<size_t>(base) + order.size());
+    flat_.leafOffset.resize(flat_.nodes.size(), -1);
+    for (int i : order) {
+      const Node& n = t.nodes[static_cast<size_t>(i)];
+      const int self = place[static_cast<size_t>(i)];
+      FlatNode& f = flat_.nodes[static_cast<size_t>(self)];
       if (n.feature < 0) {
-        flat_.feature.push_back(0);
-        flat_.threshold.push_back(NAN);
-        flat_.child.push_back(self), flat_.child.push_back(self);
-        flat_.leafOffset.push_back(static_cast<int>(flat_.leafValues.size()));
+        f = FlatNode{0, NAN, self - 1};  // nothing is below NaN: always "right", i.e. itself
+        flat_.leafOffset[static_cast<size_t>(self)] = static_cast<int>(flat_.leafValues.size());
         for (float v : t.leaves[static_cast<size_t>(n.leaf)]) flat_.leafValues.push_back(scale * v);
       } else {
-        flat_.feature.push_back(n.feature);
-        flat_.threshold.push_back(n.threshold);
-        flat_.child.push_back(base + n.left), flat_.child.push_back(base + n.right);
-        flat_.leafOffset.push_back(-1);
+        f = FlatNode{n.feature, n.threshold, place[static_cast<size_t>(n.left)]};
       }
     }
   }
 }
 
-cv::Mat RandomForest::predict(const cv::Mat& features) const {
+template <class Sink>
+void RandomForest::predictBatches(const cv::Mat& features, Sink&& sink) const {
   if (features.type() != CV_32FC1 || features.cols != features_)
     throw InvalidArgumentError("prediction needs a CV_32FC1 matrix with " + std::to_string(features_) + " columns");
-  cv::Mat post = cv::Mat::zeros(features.rows, classes_, CV_32FC1);
   const Flat& f = flat_;
   constexpr int kBatch = 64;  // independent traversals interleaved: their memory reads overlap
   tbb::parallel_for(tbb::blocked_range<int>(0, features.rows, 1024), [&](const tbb::blocked_range<int>& r) {
     int node[kBatch];
     const float* rows[kBatch];
+    std::vector<float> post(static_cast<size_t>(kBatch * classes_));
     for (int b0 = r.begin(); b0 < r.end(); b0 += kBatch) {
       const int nb = std::min(kBatch, r.end() - b0);
       for (int k = 0; k < nb; ++k) rows[k] = features.ptr<float>(b0 + k);
@@ -352,31 +362,41 @@ cv::Mat RandomForest::predict(const cv::Mat& features) const {
         const char* p = reinterpret_cast<const char*>(features.ptr<float>(i));
         for (size_t off = 0; off < features.step[0]; off += 64) __builtin_prefetch(p + off);
       }
+      std::fill(post.begin(), post.begin() + nb * classes_, 0.0f);
       for (size_t t = 0; t < f.treeStart.size(); ++t) {
         for (int k = 0; k < nb; ++k) node[k] = f.treeStart[t];
         for (int d = 0; d < f.treeDepth[t]; ++d)
           for (int k = 0; k < nb; ++k) {
-            const int n = node[k];
-            node[k] = f.child[static_cast<size_t>(2 * n + !(rows[k][f.feature[static_cast<size_t>(n)]] < f.threshold[static_cast<size_t>(n)]))];
+            const FlatNode& n = f.nodes[static_cast<size_t>(node[k])];
+            node[k] = n.children + !(rows[k][n.feature] < n.threshold);
           }
         for (int k = 0; k < nb; ++k) {
           const float* leaf = &f.leafValues[static_cast<size_t>(f.leafOffset[static_cast<size_t>(node[k])])];
-          float* out = post.ptr<float>(b0 + k);
+          float* out = post.data() + static_cast<size_t>(k * classes_);
           for (int c = 0; c < classes_; ++c) out[c] += leaf[c];
         }
       }
+      sink(b0, nb, post.data());
     }
+  });
+}
+
+cv::Mat RandomForest::predict(const cv::Mat& features) const {
+  cv::Mat post(features.rows, classes_, CV_32FC1);
+  predictBatches(features, [&](int first, int rows, const float* p) {
+    std::copy(p, p + static_cast<size_t>(rows * classes_), post.ptr<float>(first));
   });
   return post;
 }
 
 std::vector<int> RandomForest::classify(const cv::Mat& features) const {
-  const cv::Mat post = predict(features);
-  std::vector<int> out(static_cast<size_t>(post.rows));
-  for (int i = 0; i < post.rows; ++i) {
-    const float* p = post.ptr<float>(i);
-    out[static_cast<size_t>(i)] = static_cast<int>(std::max_element(p, p + post.cols) - p);
-  }
+  std::vector<int> out(static_cast<size_t>(features.rows));
+  predictBatches(features, [&](int first, int rows, const float* p) {
+    for (int k = 0; k < rows; ++k) {
+      const float* row = p + static_cast<size_t>(k * classes_);
+      out[static_cast<size_t>(first + k)] = static_cast<int>(std::max_element(row, row + classes_) - row);
+    }
+  });
   return out;
 }
 

@@ -99,15 +99,24 @@ class RandomForest {
   static RandomForest fromTrees(int classes, int features, std::vector<Tree> trees);
 
  private:
-  /// All trees in flat arrays for batch prediction: leaves point to themselves with a NaN
-  /// threshold (never taken), so every example takes exactly `depth` branch-free steps.
+  /// All trees in one array for batch prediction, each node's two children side by side (left,
+  /// then right), so a step reads one 12-byte record: a leaf has a NaN threshold (never taken)
+  /// and its "right child" is itself, so every example takes exactly `depth` branch-free steps.
+  struct FlatNode {
+    int feature;      ///< column (0 for a leaf)
+    float threshold;  ///< NaN for a leaf
+    int children;     ///< index of the left child; the right one follows (a leaf: its own index - 1)
+  };
   struct Flat {
     std::vector<int> treeStart, treeDepth;
-    std::vector<int> feature, child;  ///< child[2n] left, child[2n + 1] right
-    std::vector<float> threshold;
-    std::vector<int> leafOffset;      ///< into leafValues (already divided by the tree count)
+    std::vector<FlatNode> nodes;
+    std::vector<int> leafOffset;  ///< per node, into leafValues (already divided by the tree count); -1 inner
     std::vector<float> leafValues;
   };
+  /// Walks every row of `features` through every tree, `batch` rows at a time; `sink(first row,
+  /// rows, posteriors)` gets each batch's posteriors (rows x classes, row-major) to keep or reduce.
+  template <class Sink>
+  void predictBatches(const cv::Mat& features, Sink&& sink) const;
   void flatten();
   void computeOutOfBag(const TabularData& data, const std::vector<std::vector<char>>& inBag);
 

@@ -5,6 +5,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/ml.hpp>
@@ -89,6 +90,46 @@ TEST(Forest, SameSeedSameForestWhateverTheThreadCount) {
   ForestSettings other = s;
   other.seed = 78;
   EXPECT_GT(cv::norm(a.predict(d.features), RandomForest::train(d, other).predict(d.features), cv::NORM_L1), 0.0);
+}
+
+TEST(Forest, BatchPredictionIsTheTreeWalkOfEveryRow) {
+  // The batch path (flat layout, interleaved rows) against the plain walk of each tree, on a
+  // trained forest plus hand-made trees: a lone leaf, and leaves at different depths, with NaN
+  // values (never below a threshold: they go right).
+  const TabularData d = spirals(3000, 4, 9);
+  ForestSettings s;
+  s.trees = 4;
+  s.maxDepth = 9;
+  s.seed = 5;
+  const RandomForest trained = RandomForest::train(d, s);
+  Tree lone;
+  lone.nodes = {Node{}};
+  lone.nodes[0].leaf = 0;
+  lone.leaves = {{0.2f, 0.5f, 0.3f}};
+  Tree uneven;  // root: col 0 < 0 -> leaf A, else (col 1 < 0.5 -> leaf B, else leaf C)
+  uneven.nodes.resize(5);
+  uneven.nodes[0] = Node{0, 0.0f, 1, 2, -1};
+  uneven.nodes[1] = Node{-1, 0, -1, -1, 0};
+  uneven.nodes[2] = Node{1, 0.5f, 3, 4, -1};
+  uneven.nodes[3] = Node{-1, 0, -1, -1, 1};
+  uneven.nodes[4] = Node{-1, 0, -1, -1, 2};
+  uneven.leaves = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  uneven.depth = 2;
+  std::vector<Tree> trees = trained.trees();
+  trees.push_back(lone);
+  trees.push_back(uneven);
+  const RandomForest forest = RandomForest::fromTrees(3, d.features.cols, trees);
+  cv::Mat x = d.features.clone();
+  for (int i = 0; i < x.rows; i += 7) x.at<float>(i, i % 2) = NAN;
+  const cv::Mat batch = forest.predict(x);
+  const std::vector<int> classes = forest.classify(x);
+  for (int i = 0; i < x.rows; ++i) {
+    float walk[3] = {0, 0, 0};
+    forest.accumulatePosterior([&](int k) { return x.at<float>(i, k); }, walk);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(batch.at<float>(i, c), walk[c], 1e-6f) << "row " << i << " class " << c;
+    const float* row = batch.ptr<float>(i);
+    ASSERT_EQ(classes[static_cast<size_t>(i)], static_cast<int>(std::max_element(row, row + 3) - row)) << "row " << i;
+  }
 }
 
 TEST(Forest, ClassBalancingFindsTheRareClass) {
