@@ -112,7 +112,7 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
     // neighbour q. Points on a surface seen at any sensible angle make this large; the spurious
     // points between a foreground and a background surface lie along the ray, making it small.
     const cv::Mat points = backProject(d, camera);
-    const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0);
+    const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0), cosLimit2 = cosLimit * cosLimit;
     cv::Mat out = d.clone();
     std::atomic<int> edges{0};
     tbb::parallel_for(tbb::blocked_range<int>(0, d.rows, 8), [&](const tbb::blocked_range<int>& rows) {
@@ -121,7 +121,7 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
         for (int x = 0; x < d.cols; ++x) {
           const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
           if (!std::isfinite(p[2])) continue;
-          const double pn = cv::norm(p);
+          const double pn2 = p.dot(p);
           bool edge = false;
           for (int dy = -1; dy <= 1 && !edge; ++dy)
             for (int dx = -1; dx <= 1 && !edge; ++dx) {
@@ -129,10 +129,12 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
               if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
               const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
               if (!std::isfinite(q[2])) continue;
-              const cv::Vec3f pq = q - p;
-              const double len = cv::norm(pq);
-              if (len <= 0) continue;
-              edge = std::abs(static_cast<double>(p.dot(pq))) / (pn * len) > cosLimit;
+              const cv::Vec3d pq(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+              const double len2 = pq.dot(pq);
+              if (len2 <= 0) continue;
+              // |cos| > cosLimit, squared (both sides are non-negative): no square roots.
+              const double dot = p[0] * pq[0] + p[1] * pq[1] + p[2] * pq[2];
+              edge = dot * dot > cosLimit2 * pn2 * len2;
             }
           if (edge) {
             out.at<float>(y, x) = NAN;
