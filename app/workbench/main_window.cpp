@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QAbstractButton>
 #include <QCheckBox>
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
@@ -204,7 +205,11 @@ void MainWindow::buildViews() {
   leftBar->addWidget(new QLabel(tr("Show "), left));
   leftBar->addWidget(streamBox_);
   leftBar->addSeparator();
-  streamBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  // As wide as "Colour (left camera)", not as the longest name: the toolbar keeps room for the
+  // stream's own controls; the list opens wide enough for every name.
+  streamBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  streamBox_->setMinimumContentsLength(18);
+  streamBox_->view()->setMinimumWidth(streamBox_->view()->sizeHintForColumn(0) + 24);
   autoWindow_ = new QCheckBox(tr("Auto window"), left);
   autoWindow_->setChecked(true);
   autoWindow_->setToolTip(tr("Window depth and amplitude to the 1st..99th percentile of each frame"));
@@ -249,6 +254,9 @@ void MainWindow::buildViews() {
   colouringBox_->addItem(tr("Forest prediction"), static_cast<int>(CloudColouring::Prediction));
   colouringBox_->addItem(tr("Forest uncertainty"), static_cast<int>(CloudColouring::Uncertainty));
   colouringBox_->setToolTip(tr("How the 3D view colours its points"));
+  colouringBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  colouringBox_->setMinimumContentsLength(12);
+  colouringBox_->view()->setMinimumWidth(colouringBox_->view()->sizeHintForColumn(0) + 24);
   rightBar->addWidget(new QLabel(tr("Colour points by "), right));
   rightBar->addWidget(colouringBox_);
   paint3D_ = rightBar->addAction(tr("Paint"));
