@@ -84,6 +84,14 @@ QString screenshotPath(const QString& name) {
   return QString(TOF_SCREENSHOT_DIR) + "/" + name;
 }
 
+/// A left-button drag in the 2D view through pixels of the image it shows (one pixel: a click).
+void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& pixels) {
+  auto at = [&](QPoint p) { return view->imageToWidget(QPointF(p)).toPoint(); };
+  QTest::mousePress(view, Qt::LeftButton, {}, at(pixels.front()));
+  for (size_t i = 1; i < pixels.size(); ++i) QTest::mouseMove(view, at(pixels[i]));
+  QTest::mouseRelease(view, Qt::LeftButton, {}, at(pixels.back()));
+}
+
 }  // namespace
 
 class WorkbenchGuiTest : public QObject {
@@ -525,11 +533,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   auto* panel = window_->labelPanel();
   auto* view = window_->imageView();
   QVERIFY(view->paintMode());
-  auto drag = [&](std::vector<QPoint> pixels) {
-    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(pixels.front())).toPoint());
-    for (const QPoint& p : pixels) QTest::mouseMove(view, view->imageToWidget(QPointF(p)).toPoint());
-    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(pixels.back())).toPoint());
-  };
+  auto drag = [&](std::vector<QPoint> pixels) { dragThrough(view, pixels); };
   // Background: a stroke along the table near the bottom of the frame (key 1 picks the first class).
   panel->chooseClassRow(rowOf(1));
   drag({QPoint(20, 134), QPoint(60, 136), QPoint(100, 134), QPoint(150, 136)});
@@ -756,11 +760,7 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   QVERIFY(blocker.open(QIODevice::WriteOnly));
   blocker.close();
   auto* view = window_->imageView();
-  auto stroke = [&](QPoint a, QPoint b) {
-    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
-    QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
-    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
-  };
+  auto stroke = [&](QPoint a, QPoint b) { dragThrough(view, {a, b}); };
   window_->labelPanel()->chooseClassRow(0);
   stroke(QPoint(20, 130), QPoint(60, 130));
   const int painted = cv::countNonZero(window_->labels());
@@ -795,9 +795,7 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   auto* view = window_->imageView();
   auto stroke = [&](int row, QPoint a, QPoint b) {
     window_->labelPanel()->chooseClassRow(row);
-    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
-    QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
-    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
+    dragThrough(view, {a, b});
   };
   stroke(static_cast<int>(original.size()), QPoint(30, 120), QPoint(70, 120));  // mug, the last row
   stroke(1, QPoint(30, 132), QPoint(70, 132));                                   // cup (id 2)
@@ -907,8 +905,7 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   const cv::Mat points = tof::backProject(reader.readFrame(3).depth, reader.rig().tof);
   auto dab = [&](QPoint px) {
     const cv::Mat before = window_->labels().clone();
-    QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint());
-    QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint());
+    dragThrough(view, {px});
     const cv::Mat changed = window_->labels() != before;
     const cv::Vec3f centre = points.at<cv::Vec3f>(px.y(), px.x());
     int inBall = 0, wrong = 0;
@@ -973,9 +970,7 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   const std::uint16_t painted = panel->currentClass();
   const QColor before = view->image().pixelColor(deepest.x, deepest.y);
   const QPoint a(deepest.x - 3, deepest.y), b(deepest.x + 3, deepest.y);
-  QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(a)).toPoint());
-  QTest::mouseMove(view, view->imageToWidget(QPointF(b)).toPoint());
-  QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(b)).toPoint());
+  dragThrough(view, {a, b});
   const cv::Mat labels = window_->labels();
   const int labelled = cv::countNonZero(labels == painted);
   const int onObject = cv::countNonZero((labels == painted) & (f.groundTruth == object));
