@@ -1754,8 +1754,8 @@ void MainWindow::showFrame(int index) {
 
 namespace {
 /// Up to this many ToF pixels (an SR4000's 176x144 twice over) the colour is registered on the
-/// GUI thread as the frame is shown: about 11 ms for two 640x480 cameras, less than the frame's
-/// own drawing. Bigger frames (a 640x576 Azure Kinect onto 1280x720: ~60 ms) go to the background.
+/// GUI thread as the frame is shown: about 15 ms for two 640x480 cameras (tofcli bench
+/// registration). Bigger frames (640x480 onto two 1280x960 cameras: ~95 ms) go to the background.
 constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
 }  // namespace
 
@@ -1788,11 +1788,7 @@ void MainWindow::startColourRegistration() {
           if (registrationPending_) startColourRegistration();
           return;
         }
-        registeredColour_ = *out;
-        registrationPending_ = false;
-        if (static_cast<Stream>(streamBox_->currentData().toInt()) == Stream::RegisteredColour) refresh2D(false);
-        refresh3D();
-        Q_EMIT colourRegistered(index);
+        colourArrived(*out, index);
       },
       [this, generation](const QString& error) {
         if (generation == registrationGeneration_) {
@@ -1805,11 +1801,18 @@ void MainWindow::startColourRegistration() {
       });
 }
 
+void MainWindow::colourArrived(const cv::Mat& colour, int index) {
+  registeredColour_ = colour;
+  registrationPending_ = false;
+  if (static_cast<Stream>(streamBox_->currentData().toInt()) == Stream::RegisteredColour) refresh2D(false);
+  refresh3D();
+  Q_EMIT colourRegistered(index);
+}
+
 const cv::Mat& MainWindow::registeredColourNow() {
   if (registrationPending_) {
-    registeredColour_ = registerColour(points_, recording_->rig(), frame_->colour).colour;
-    registrationPending_ = false;
     ++registrationGeneration_;  // the background one, if any, is not needed
+    colourArrived(registerColour(points_, recording_->rig(), frame_->colour).colour, shownFrame_);
   }
   return registeredColour_;
 }

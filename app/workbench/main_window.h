@@ -278,6 +278,7 @@ class MainWindow : public QMainWindow {
   /// the background (the views keep what they show until it arrives; colourRegistered()).
   void registerShownColour();
   void startColourRegistration();  // the background job for the shown frame, once no other runs
+  void colourArrived(const cv::Mat& colour, int index);  // keeps it, redraws what shows it, says so
   /// The shown frame's registered colour now, computed here if it is still on its way.
   const cv::Mat& registeredColourNow();
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps

@@ -1188,8 +1188,13 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QCOMPARE(window_->currentFrame(), 1);
   QVERIFY(window_->registeredColour().empty());
   const QString ply = dir.filePath("frame1.ply");
+  registered.clear();
   QVERIFY(window_->exportFrameCloud(ply));
   QCOMPARE(cv::norm(window_->registeredColour(), truth(1), cv::NORM_INF), 0.0);
+  QCOMPARE(registered.size(), 1);  // and the views were told (they show frame 1's colour now)
+  QCOMPARE(registered.last().first().toInt(), 1);
+  QTest::qWait(300);  // the background job started by the key press ends and is dropped
+  QCOMPARE(registered.size(), 1);
   QVERIFY(QFileInfo(ply).size() > 100000);
   disconnect(connection);
   window_->setStream(Stream::Depth);
