@@ -444,16 +444,8 @@
         <translation>Aufnahme importieren</translation>
     </message>
     <message>
-        <source>Folder of a recording (TUM, image folders, Azure Kinect, NYU, SUN, ...) or a PCD file</source>
-        <translation>Ordner einer Aufnahme (TUM, Bildordner, Azure Kinect, NYU, SUN, ...) oder eine PCD-Datei</translation>
-    </message>
-    <message>
         <source>Folder...</source>
         <translation>Ordner...</translation>
-    </message>
-    <message>
-        <source>PCD File...</source>
-        <translation>PCD-Datei...</translation>
     </message>
     <message>
         <source>Source</source>
@@ -596,14 +588,6 @@
         <translation>Zu importierender Aufnahmeordner</translation>
     </message>
     <message>
-        <source>Organized PCD cloud</source>
-        <translation>Organisierte PCD-Punktwolke</translation>
-    </message>
-    <message>
-        <source>PCD clouds (*.pcd)</source>
-        <translation>PCD-Punktwolken (*.pcd)</translation>
-    </message>
-    <message>
         <source>New recording folder</source>
         <translation>Neuer Aufnahmeordner</translation>
     </message>
@@ -664,6 +648,22 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Depth is distance along each pixel&apos;s ray (SwissRanger, pmd), not z</source>
         <translation>Tiefe ist die Entfernung entlang des Sehstrahls jedes Pixels (SwissRanger, pmd), nicht z</translation>
+    </message>
+    <message>
+        <source>Folder of a recording (TUM, image folders, Azure Kinect, NYU, SUN, ...), a PCD file or an Azure Kinect .mkv</source>
+        <translation>Ordner einer Aufnahme (TUM, Bildordner, Azure Kinect, NYU, SUN, ...), eine PCD-Datei oder eine Azure-Kinect-.mkv</translation>
+    </message>
+    <message>
+        <source>File...</source>
+        <translation>Datei...</translation>
+    </message>
+    <message>
+        <source>Recording file to import</source>
+        <translation>Zu importierende Aufnahmedatei</translation>
+    </message>
+    <message>
+        <source>Recordings (*.mkv *.pcd);;Azure Kinect recordings (*.mkv);;PCD clouds (*.pcd)</source>
+        <translation>Aufnahmen (*.mkv *.pcd);;Azure-Kinect-Aufnahmen (*.mkv);;PCD-Punktwolken (*.pcd)</translation>
     </message>
 </context>
 <context>
@@ -1606,10 +1606,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect, PCD, NYU, SUN, Washington)</source>
-        <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure Kinect, PCD, NYU, SUN, Washington)</translation>
-    </message>
-    <message>
         <source>Frame &amp;Memory Limit...</source>
         <translation>&amp;Speichergrenze für Bilder...</translation>
     </message>
@@ -1861,6 +1857,10 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>The colour of this frame cannot be registered: %1</source>
         <translation>Die Farbe dieses Bildes lässt sich nicht registrieren: %1</translation>
+    </message>
+    <message>
+        <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)</source>
+        <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure-Kinect-Ordner und .mkv, PCD, NYU, SUN, Washington)</translation>
     </message>
 </context>
 </TS>

@@ -67,9 +67,9 @@ void registerImport(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "import", "Import a recording from a sensor's or dataset's files into recording format v1. Formats (default: "
                 "detected):" + formats);
-  cmd->add_option("source", a->source, "folder (or PCD file) to import")->required();
+  cmd->add_option("source", a->source, "folder (or a PCD file, or an Azure Kinect .mkv recording) to import")->required();
   cmd->add_option("-o,--output", a->out, "recording folder to write (written only when every frame converted)");
-  cmd->add_option("--format", a->format, "auto, tum, images, azure-kinect, pcd, nyu, sun, washington")->capture_default_str();
+  cmd->add_option("--format", a->format, "auto, tum, images, azure-kinect, azure-mkv, pcd, nyu, sun, washington")->capture_default_str();
   cmd->add_option("--max-gap-ms", a->maxGapMs, "TUM: largest depth-colour time gap that still pairs them")->capture_default_str();
   cmd->add_option("--depth-scale", a->depthScale, "metres per unit of 16-bit depth (default: the format's, mm for images)");
   cmd->add_option("--depth", a->depth, "image folders: depth file pattern, '*' marks the frame part (\"depth/*.png\")");

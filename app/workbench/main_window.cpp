@@ -432,7 +432,7 @@ void MainWindow::buildActions() {
   QAction* demo = file->addAction(tr("Open &Demo Project"), this, &MainWindow::openDemo);
   QAction* importAction = file->addAction(tr("&Import Recording..."), this, [this] { openImport(); });
   importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
-  importAction->setToolTip(tr("Import a recording from a sensor's or dataset's files (TUM, image folders, Azure Kinect, PCD, NYU, SUN, Washington)"));
+  importAction->setToolTip(tr("Import a recording from a sensor's or dataset's files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)"));
   demo->setShortcut(QKeySequence(tr("Ctrl+D")));
   file->addSeparator();
   QAction* exportModelAction = file->addAction(tr("&Export Model..."), this, [this] {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/importers/detail/azure_mkv.h"
 #include "core/importers/detail/file_layout.h"
 #include "core/importers/detail/intrinsics_files.h"
 #include "core/importers/detail/pcd_frames.h"
@@ -88,6 +89,7 @@ const std::vector<ImportFormatInfo>& importFormats() {
       {"images", "image-sequence folders: 16-bit depth PNG/TIFF (mm unless a depth scale is given), optional amplitude/IR, "
                  "colour PNG/JPEG and label images, matched by name pattern or index (Redwood rgbd.match too)"},
       {"azure-kinect", "Azure Kinect frames (depth_*.png, ir_*.png, color_*.jpg) with the device's calibration.json"},
+      {"azure-mkv", "Azure Kinect recording (.mkv from k4arecorder): depth, IR and colour tracks, the factory calibration inside"},
       {"pcd", "organized PCD clouds (XYZ, XYZRGB(A), XYZI) through PCL: depth image and intrinsics from the cloud"},
       {"nyu", "NYU Depth v2 raw frames: Kinect disparity PGM and colour PPM, NYU toolbox calibration"},
       {"sun", "SUN RGB-D frames: bit-rotated millimetre depth PNG, colour JPEG, intrinsics.txt"},
@@ -113,8 +115,9 @@ bool fileContains(const std::string& path, const std::string& text) {
 std::string detectFormat(const std::string& source) {
   if (fs::is_regular_file(source)) {
     if (fs::path(source).extension() == ".pcd") return "pcd";
-    throw UnsupportedFormatError(source, "a single file can only be imported if it is a PCD cloud; give the folder "
-                                         "that holds the recording's images");
+    if (fs::path(source).extension() == ".mkv") return "azure-mkv";
+    throw UnsupportedFormatError(source, "a single file can only be imported if it is a PCD cloud or an Azure Kinect .mkv "
+                                         "recording; give the folder that holds the recording's images");
   }
   if (hasFiles(source, "*.pcd")) return "pcd";
   if (fs::exists(fs::path(source) / "rgb.txt") && fs::exists(fs::path(source) / "depth.txt")) return "tum";
@@ -628,6 +631,71 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
 
 // ---------------------------------------------------------------------------- plan
 
+namespace {
+
+/// An Azure Kinect .mkv: one frame per depth image, its IR image as the amplitude, the colour
+/// image nearest in time; cameras from the file's calibration attachment (or the options).
+void planAzureMkv(ImportPlan& plan, const ImportOptions& opt) {
+  const std::string& file = plan.source;
+  if (!fs::is_regular_file(file)) throw BadInputError(file, "an Azure Kinect recording is one .mkv file; this is a folder");
+  const importers::MkvLayout l = importers::scanAzureMkv(file);
+  const int cw = l.hasColour ? l.colourWidth : 0, ch = l.hasColour ? l.colourHeight : 0;
+  importers::IntrinsicsFile cams;
+  if (!opt.intrinsicsFile.empty()) {
+    cams = importers::readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);
+    plan.intrinsicsSource = cams.description + ", from " + opt.intrinsicsFile;
+  } else if (!l.calibrationJson.empty()) {
+    cams = importers::readAzureCalibration(l.calibrationJson, file + " (calibration.json attachment)", l.depthWidth,
+                                           l.depthHeight, cw, ch);
+    plan.intrinsicsSource = cams.description + ", from the recording's calibration.json attachment";
+  } else if (!opt.intrinsics) {
+    throw BadInputError(file, "has no calibration.json attachment; give the intrinsics (--intrinsics-file or --intrinsics)");
+  }
+  if (opt.intrinsics) {
+    cams.depth = CameraModel("tof", l.depthWidth, l.depthHeight, *opt.intrinsics);
+    plan.intrinsicsSource = "given by the user";
+  }
+  if (!cams.depth) throw BadInputError(file, "the calibration describes no depth camera");
+  plan.info.rig.name = plan.info.name;
+  plan.info.rig.tof = *cams.depth;
+  plan.info.rig.colour.clear();
+  if (l.hasColour) {
+    if (!cams.colour)
+      plan.notes.push_back("the calibration has no colour camera: the colour track is left out");
+    else
+      plan.info.rig.colour = {*cams.colour};
+  }
+  plan.info.rig.validate(file);
+  plan.colourRegisteredToDepth = false;
+  plan.info.hasAmplitude = l.hasIr;
+  plan.depth = {DepthCoding::Linear, opt.depthScale ? *opt.depthScale : 0.001};
+  int withoutColour = 0;
+  for (size_t i = 0; i < l.captures.size(); ++i) {
+    const importers::MkvCapture& c = l.captures[i];
+    if (!plan.info.rig.colour.empty() && c.colourNs < 0) {
+      ++withoutColour;  // a frame of a recording with colour needs its colour image
+      continue;
+    }
+    ImportFrameSource f;
+    f.key = std::to_string(i);
+    f.depth = file;
+    f.tofTimestampNs = c.depthNs;
+    f.colourTimestampNs = c.colourNs < 0 ? c.depthNs : c.colourNs;
+    plan.frames.push_back(std::move(f));
+  }
+  if (withoutColour > 0)
+    plan.notes.push_back(std::to_string(withoutColour) + " depth images have no colour image within half a frame and are left out");
+  if (l.unpairedColour > 0) plan.notes.push_back(std::to_string(l.unpairedColour) + " colour images have no depth image near them");
+  if (plan.frames.empty()) throw BadInputError(file, "no complete frames to import (see the notes)");
+  if (opt.maxFrames > 0 && plan.frames.size() > static_cast<size_t>(opt.maxFrames)) {
+    plan.notes.push_back("importing the first " + std::to_string(opt.maxFrames) + " of " + std::to_string(plan.frames.size()) +
+                         " frames");
+    plan.frames.resize(static_cast<size_t>(opt.maxFrames));
+  }
+}
+
+}  // namespace
+
 ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   if (!fs::exists(source)) throw FileNotFoundError(source, "nothing to import here: no such file or folder");
   if (!(opt.framesPerSecond > 0)) throw InvalidArgumentError("the frame rate must be positive");
@@ -645,7 +713,9 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   }
   plan.formatDescription = known->description;
   const std::string folder = fs::is_directory(source) ? source : fs::path(source).parent_path().string();
-  plan.info.name = !opt.name.empty() ? opt.name : fs::path(fs::absolute(source)).lexically_normal().filename().string();
+  // A folder's name, or a file's without its extension ("recording.mkv" -> "recording").
+  const fs::path absoluteSource = fs::path(fs::absolute(source)).lexically_normal();
+  plan.info.name = !opt.name.empty() ? opt.name : fs::is_regular_file(source) ? absoluteSource.stem().string() : absoluteSource.filename().string();
   if (plan.info.name.empty() || plan.info.name == ".")
     plan.info.name = fs::absolute(source).lexically_normal().parent_path().filename().string();
   plan.info.description = "imported from " + source + " (" + plan.format + ")";
@@ -656,6 +726,11 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
     const size_t u = f.find_last_of('_');
     if (u != std::string::npos && u + 1 < f.size() && std::isdigit(static_cast<unsigned char>(f[u + 1]))) f = f.substr(0, u);
     objectName = f;
+  }
+
+  if (plan.format == "azure-mkv") {
+    planAzureMkv(plan, opt);
+    return plan;
   }
 
   // ---- which files make the frames
@@ -813,6 +888,23 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
   };
   Frame f;
   f.tofTimestampNs = s.tofTimestampNs;
+  if (plan.format == "azure-mkv") {
+    const importers::MkvImages m = importers::readAzureMkvCapture(s.depth, {s.tofTimestampNs, s.colourTimestampNs});
+    checkGrid(m.depth, s.depth, "depth image");
+    f.depth = decodeDepth(m.depth, plan.depth);
+    if (plan.info.hasAmplitude) f.amplitude = m.ir;
+    if (!plan.info.rig.colour.empty()) {
+      const CameraModel& cam = plan.info.rig.colour[0].camera;
+      if (m.colour.cols != cam.width() || m.colour.rows != cam.height())
+        throw BadInputError(s.depth, "the colour image at " + std::to_string(static_cast<double>(s.colourTimestampNs) * 1e-9) +
+                                         " s is " + std::to_string(m.colour.cols) + "x" + std::to_string(m.colour.rows) +
+                                         ", the recording's colour camera " + std::to_string(cam.width()) + "x" +
+                                         std::to_string(cam.height()));
+      f.colour.push_back(m.colour);
+      f.colourTimestampNs.push_back(s.colourTimestampNs);
+    }
+    return f;
+  }
   if (!s.cloud.empty()) {
     importers::PcdFrame pf = importers::loadPcdFrame(s.cloud);
     checkGrid(pf.depth, s.cloud, "the cloud");

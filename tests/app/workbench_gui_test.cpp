@@ -121,6 +121,7 @@ class WorkbenchGuiTest : public QObject {
   void paintingOnTheColourImageLabelsTheToFPixelsItShows();
   void paintingInThe3DViewLabelsThePickedPoints();
   void importDialogPreviewsThenImportsIntoTheProject();
+  void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
@@ -1113,6 +1114,23 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   restored.recordings.pop_back();
   tof::saveProject(restored);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::importDialogReadsAnAzureKinectMkv() {
+  // ../shared/data/azure_kinect_pyk4a/recording.mkv: k4arecorder's file, one capture.
+  const QString mkv = QStringLiteral(QT_TESTCASE_SOURCEDIR "/../../shared/data/azure_kinect_pyk4a/recording.mkv");
+  if (!QFileInfo::exists(mkv)) QSKIP("needs ../shared/data/azure_kinect_pyk4a/recording.mkv (absent here)");
+  window_->openImport(mkv);
+  auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
+  QVERIFY(dialog);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  QVERIFY2(dialog->planText().contains("azure-mkv") && dialog->planText().contains("frames:      1") &&
+               dialog->planText().contains("calibration.json attachment"),
+           qPrintable(dialog->planText()));
+  QVERIFY(!dialog->findChild<QLabel*>("importDepthPreview")->pixmap().isNull());
+  QVERIFY(!dialog->findChild<QLabel*>("importColourPreview")->pixmap().isNull());
+  QVERIFY(dialog->grab().save(screenshotPath("import_dialog_azure_mkv.png")));
+  dialog->close();
 }
 
 void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {

@@ -52,9 +52,9 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
   auto* sourceRow = new QHBoxLayout;
   source_ = new QLineEdit(this);
   source_->setObjectName("importSource");
-  source_->setPlaceholderText(tr("Folder of a recording (TUM, image folders, Azure Kinect, NYU, SUN, ...) or a PCD file"));
+  source_->setPlaceholderText(tr("Folder of a recording (TUM, image folders, Azure Kinect, NYU, SUN, ...), a PCD file or an Azure Kinect .mkv"));
   auto* browse = new QPushButton(tr("Folder..."), this);
-  auto* browseFile = new QPushButton(tr("PCD File..."), this);
+  auto* browseFile = new QPushButton(tr("File..."), this);
   sourceRow->addWidget(new QLabel(tr("Source"), this));
   sourceRow->addWidget(source_, 1);
   sourceRow->addWidget(browse);
@@ -161,7 +161,8 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
     if (!d.isEmpty()) setSource(d);
   });
   connect(browseFile, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Organized PCD cloud"), source(), tr("PCD clouds (*.pcd)"));
+    const QString f = QFileDialog::getOpenFileName(this, tr("Recording file to import"), source(),
+                                                   tr("Recordings (*.mkv *.pcd);;Azure Kinect recordings (*.mkv);;PCD clouds (*.pcd)"));
     if (!f.isEmpty()) setSource(f);
   });
   connect(browseTarget, &QPushButton::clicked, this, [this] {

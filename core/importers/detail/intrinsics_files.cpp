@@ -145,6 +145,17 @@ Intrinsics azureModeIntrinsics(double cx, double cy, double fx, double fy, int w
   return {fx * m->binnedW, fy * m->binnedH, cx * m->binnedW - m->cropX - 0.5, cy * m->binnedH - m->cropY - 0.5};
 }
 
+IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& where, int dw, int dh, int cw, int ch) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::exception& e) {
+    throw BadInputError(where, std::string("the calibration is not valid JSON: ") + e.what());
+  }
+  if (!j.contains("CalibrationInformation")) throw BadInputError(where, "the calibration has no CalibrationInformation");
+  return readAzure(j, where, dw, dh, cw, ch);
+}
+
 IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int cw, int ch) {
   const std::string text = readFileBytes(path);
   const size_t first = text.find_first_not_of(" \t\r\n");

@@ -21,6 +21,11 @@ struct IntrinsicsFile {
 IntrinsicsFile readIntrinsicsFile(const std::string& path, int depthWidth, int depthHeight, int colourWidth,
                                   int colourHeight);
 
+/// An Azure Kinect calibration.json given as text (a recording's attachment); `where` names it
+/// in errors.
+IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& where, int depthWidth, int depthHeight,
+                                    int colourWidth, int colourHeight);
+
 /// Azure Kinect: pixel intrinsics of one camera in one mode from the normalised parameters
 /// the device stores (the SDK's mode_specific_calibration): exposed for tests.
 Intrinsics azureModeIntrinsics(double cx, double cy, double fx, double fy, int width, int height, bool depthCamera);

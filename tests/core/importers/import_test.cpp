@@ -179,6 +179,72 @@ TEST(Import, AzureKinectFrameLoadsWithFactoryCalibration) {
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
+// azure_kinect_pyk4a/recording.mkv: the k4arecorder file the derived frames were decoded from
+// (README.txt: one capture, DEPTH and IR b16g 640x576, COLOR MJPEG 1280x720, calibration.json
+// attached). Read straight from the .mkv, the images are those ffmpeg decoded into
+// derived_frames/ (depth_01.png, ir_01.png; color_01.jpg is the MJPEG packet itself), and the
+// cameras those of the separate calibration.json.
+TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
+  std::string mkv;
+  TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/recording.mkv", mkv);
+  const std::string data = fs::path(mkv).parent_path().string();
+  const ImportPlan plan = planImport(mkv);
+  EXPECT_EQ(plan.format, "azure-mkv");
+  ASSERT_EQ(plan.frames.size(), 1u);
+  EXPECT_EQ(plan.frames[0].tofTimestampNs, 463945000);  // pts 0.463945 s
+  EXPECT_NE(plan.intrinsicsSource.find("attachment"), std::string::npos) << plan.intrinsicsSource;
+  const ImportPlan folder = planImport(data);  // derived_frames/ with the separate calibration.json
+  const Rig &a = plan.info.rig, &b = folder.info.rig;
+  EXPECT_EQ(a.tof.width(), 640);
+  EXPECT_EQ(a.tof.height(), 576);
+  EXPECT_EQ(a.tof.intrinsics().fx, b.tof.intrinsics().fx);
+  EXPECT_EQ(a.tof.intrinsics().cy, b.tof.intrinsics().cy);
+  EXPECT_EQ(a.tof.distortion().coeffs, b.tof.distortion().coeffs);
+  ASSERT_EQ(a.colour.size(), 1u);
+  EXPECT_EQ(a.colour[0].camera.width(), 1280);
+  EXPECT_EQ(a.colour[0].camera.intrinsics().fx, b.colour[0].camera.intrinsics().fx);
+  EXPECT_LT((a.colour[0].colourFromTof.matrix() - b.colour[0].colourFromTof.matrix()).norm(), 1e-12);
+  const Frame f = loadImportedFrame(plan, 0);
+  const cv::Mat depthMm = cv::imread(data + "/derived_frames/depth_01.png", cv::IMREAD_UNCHANGED);
+  const cv::Mat ir = cv::imread(data + "/derived_frames/ir_01.png", cv::IMREAD_UNCHANGED);
+  const cv::Mat colour = cv::imread(data + "/derived_frames/color_01.jpg", cv::IMREAD_COLOR);
+  ASSERT_EQ(depthMm.type(), CV_16UC1);
+  cv::Mat metres;
+  depthMm.convertTo(metres, CV_32F, 0.001);
+  metres.setTo(NAN, depthMm == 0);
+  cv::Mat x = f.depth.clone(), y = metres.clone();
+  x.setTo(-1, x != x);
+  y.setTo(-1, y != y);
+  EXPECT_LT(cv::norm(x, y, cv::NORM_INF), 1e-6);  // the same millimetres (float rounding of mm -> m)
+  EXPECT_EQ(cv::countNonZero((x < 0) != (y < 0)), 0);  // the same invalid pixels
+  EXPECT_EQ(cv::norm(f.amplitude, ir, cv::NORM_INF), 0.0);
+  ASSERT_EQ(f.colour.size(), 1u);
+  EXPECT_EQ(cv::norm(f.colour[0], colour, cv::NORM_INF), 0.0);
+  EXPECT_NEAR(stats(f.depth).validFraction, 0.765, 0.005);
+
+  // A copy cut short (the last third of the file missing) and a file that is no Matroska at
+  // all: clear messages naming the file, nothing imported.
+  test::TempDir dir;
+  const std::string bytes = [&] {
+    std::ifstream in(mkv, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const std::string cut = dir.str("cut.mkv"), text = dir.str("notes.mkv");
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+  std::ofstream(text) << "not a recording\n";
+  for (const std::string& bad : {cut, text}) {
+    try {
+      const ImportPlan p = planImport(bad);
+      importRecording(p, dir.str("out"));
+      ADD_FAILURE() << bad << " was imported";
+    } catch (const BadInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+      std::printf("%s\n", e.what());
+    }
+    EXPECT_FALSE(fs::exists(dir.str("out")));
+  }
+}
+
 // ------------------------------------------------------------- TUM, NYU, SUN frames
 
 // open3d_rgbd_samples/other_formats/TUM_{depth,color}.png; the data's README: depth/5000,

@@ -1,0 +1,230 @@
+#include "core/importers/detail/azure_mkv.h"
+
+extern "C" {
+#include <libavformat/avformat.h>
+#include <libavutil/avutil.h>
+#include <libavutil/error.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error/errors.h"
+
+namespace tof::importers {
+namespace {
+
+std::string avError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+/// An open Matroska file and the streams k4arecorder names.
+class Mkv {
+ public:
+  explicit Mkv(const std::string& path) : path_(path) {
+    av_log_set_level(AV_LOG_QUIET);  // FFmpeg does not know the b16g images; we read them ourselves
+    const int err = avformat_open_input(&ctx_, path.c_str(), nullptr, nullptr);
+    if (err < 0) throw BadInputError(path, "cannot be read as a Matroska (Azure Kinect) recording: " + avError(err));
+    for (unsigned i = 0; i < ctx_->nb_streams; ++i) {
+      const AVStream* s = ctx_->streams[i];
+      const AVDictionaryEntry* title = av_dict_get(s->metadata, "title", nullptr, 0);
+      const std::string name = title ? title->value : "";
+      if (s->codecpar->codec_type == AVMEDIA_TYPE_ATTACHMENT) {
+        const AVDictionaryEntry* file = av_dict_get(s->metadata, "filename", nullptr, 0);
+        if (file && std::string(file->value) == "calibration.json" && s->codecpar->extradata)
+          calibration_.assign(reinterpret_cast<const char*>(s->codecpar->extradata), static_cast<size_t>(s->codecpar->extradata_size));
+      } else if (s->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) {
+        if (name == "DEPTH") depth_ = static_cast<int>(i);
+        if (name == "IR") ir_ = static_cast<int>(i);
+        if (name == "COLOR") colour_ = static_cast<int>(i);
+      }
+    }
+    if (depth_ < 0)
+      throw BadInputError(path, "has no DEPTH track: not a k4arecorder recording with depth (record with a depth mode)");
+  }
+  ~Mkv() { avformat_close_input(&ctx_); }
+  Mkv(const Mkv&) = delete;
+  Mkv& operator=(const Mkv&) = delete;
+
+  AVFormatContext* ctx() const { return ctx_; }
+  int depth() const { return depth_; }
+  int ir() const { return ir_; }
+  int colour() const { return colour_; }
+  const std::string& calibration() const { return calibration_; }
+  const AVCodecParameters& params(int stream) const { return *ctx_->streams[stream]->codecpar; }
+
+  /// A packet's time in nanoseconds (its presentation time, else its decoding time).
+  std::int64_t nanoseconds(const AVPacket& p) const {
+    const std::int64_t t = p.pts != AV_NOPTS_VALUE ? p.pts : p.dts;
+    return av_rescale_q(t, ctx_->streams[p.stream_index]->time_base, AVRational{1, 1000000000});
+  }
+  std::int64_t toStream(int stream, std::int64_t ns) const {
+    return av_rescale_q(ns, AVRational{1, 1000000000}, ctx_->streams[stream]->time_base);
+  }
+
+ private:
+  std::string path_;
+  AVFormatContext* ctx_ = nullptr;
+  int depth_ = -1, ir_ = -1, colour_ = -1;
+  std::string calibration_;
+};
+
+struct Packet {
+  Packet() : p(av_packet_alloc()) {}
+  ~Packet() { av_packet_free(&p); }
+  Packet(const Packet&) = delete;
+  Packet& operator=(const Packet&) = delete;
+  AVPacket* p;
+};
+
+std::string fourcc(const AVCodecParameters& c) {
+  std::string s;
+  for (int k = 0; k < 4; ++k) s += static_cast<char>((c.codec_tag >> (8 * k)) & 0xff);
+  return s;
+}
+
+std::string seconds(std::int64_t ns) { return std::to_string(static_cast<double>(ns) * 1e-9) + " s"; }
+
+/// A 16-bit image stored big-endian (k4arecorder's b16g), as CV_16UC1.
+cv::Mat big16(const AVPacket& p, int w, int h, const std::string& path, const char* what, std::int64_t ns) {
+  if (p.size != w * h * 2)
+    throw BadInputError(path, std::string("the ") + what + " image at " + seconds(ns) + " holds " + std::to_string(p.size) +
+                                  " bytes, a " + std::to_string(w) + "x" + std::to_string(h) + " 16-bit image " +
+                                  std::to_string(w * h * 2) + ": the file is cut short or damaged");
+  cv::Mat m(h, w, CV_16UC1);
+  const std::uint8_t* s = p.data;
+  for (int y = 0; y < h; ++y) {
+    auto* d = m.ptr<std::uint16_t>(y);
+    for (int x = 0; x < w; ++x, s += 2) d[x] = static_cast<std::uint16_t>(s[0] << 8 | s[1]);
+  }
+  return m;
+}
+
+/// Sizes and image types from the track headers, checked against what k4arecorder writes.
+MkvLayout tracksOf(const Mkv& mkv, const std::string& path) {
+  MkvLayout l;
+  const AVCodecParameters& d = mkv.params(mkv.depth());
+  l.depthWidth = d.width;
+  l.depthHeight = d.height;
+  if (fourcc(d) != "b16g")
+    throw BadInputError(path, "its DEPTH track holds '" + fourcc(d) + "' images; k4arecorder writes 16-bit 'b16g' depth");
+  l.hasIr = mkv.ir() >= 0;
+  if (l.hasIr && fourcc(mkv.params(mkv.ir())) != "b16g")
+    throw BadInputError(path, "its IR track holds '" + fourcc(mkv.params(mkv.ir())) + "' images, not 16-bit 'b16g'");
+  if (mkv.colour() >= 0) {
+    const AVCodecParameters& c = mkv.params(mkv.colour());
+    l.hasColour = true;
+    l.colourWidth = c.width;
+    l.colourHeight = c.height;
+    if (c.codec_id == AV_CODEC_ID_MJPEG || fourcc(c) == "MJPG")
+      l.colourCodec = "MJPEG";
+    else if (fourcc(c) == "BGRA")
+      l.colourCodec = "BGRA";
+    else
+      throw BadInputError(path, "its COLOR track holds '" + fourcc(c) + "' images; MJPEG and BGRA are read (record with "
+                                "--color-format MJPG or BGRA)");
+  }
+  return l;
+}
+
+}  // namespace
+
+MkvLayout scanAzureMkv(const std::string& path) {
+  Mkv mkv(path);
+  MkvLayout l = tracksOf(mkv, path);
+  l.calibrationJson = mkv.calibration();
+  std::vector<std::int64_t> depthTimes, colourTimes;
+  Packet pkt;
+  int err = 0;
+  while ((err = av_read_frame(mkv.ctx(), pkt.p)) >= 0) {
+    if (pkt.p->stream_index == mkv.depth()) depthTimes.push_back(mkv.nanoseconds(*pkt.p));
+    if (pkt.p->stream_index == mkv.colour()) colourTimes.push_back(mkv.nanoseconds(*pkt.p));
+    av_packet_unref(pkt.p);
+  }
+  if (err != AVERROR_EOF)
+    throw BadInputError(path, "stops being readable after " + std::to_string(depthTimes.size()) + " depth images: " + avError(err));
+  if (depthTimes.empty()) throw BadInputError(path, "its DEPTH track holds no images");
+  std::sort(depthTimes.begin(), depthTimes.end());
+  std::sort(colourTimes.begin(), colourTimes.end());
+  // Pairs: the colour image nearest each depth image, within half the smallest depth interval
+  // (k4arecorder gives a capture's images the same time, or apart by the depth delay).
+  std::int64_t interval = 100000000;  // 0.1 s for a single capture
+  for (size_t i = 1; i < depthTimes.size(); ++i) interval = std::min(interval, depthTimes[i] - depthTimes[i - 1]);
+  std::vector<bool> used(colourTimes.size(), false);
+  for (std::int64_t t : depthTimes) {
+    MkvCapture c;
+    c.depthNs = t;
+    const auto it = std::lower_bound(colourTimes.begin(), colourTimes.end(), t);
+    std::int64_t best = -1, gap = interval / 2 + 1;
+    for (auto j = it == colourTimes.begin() ? it : it - 1; j != colourTimes.end() && j <= it; ++j)
+      if (std::llabs(*j - t) < gap) gap = std::llabs(*j - t), best = j - colourTimes.begin();
+    if (best >= 0) {
+      c.colourNs = colourTimes[static_cast<size_t>(best)];
+      used[static_cast<size_t>(best)] = true;
+    }
+    l.captures.push_back(c);
+  }
+  l.unpairedColour = static_cast<int>(std::count(used.begin(), used.end(), false));
+  return l;
+}
+
+MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture) {
+  Mkv mkv(path);
+  const MkvLayout layout = tracksOf(mkv, path);
+  // From the last key point before the earlier of the two images; every image is a key frame.
+  const std::int64_t from = capture.colourNs >= 0 ? std::min(capture.depthNs, capture.colourNs) : capture.depthNs;
+  if (av_seek_frame(mkv.ctx(), mkv.depth(), mkv.toStream(mkv.depth(), from), AVSEEK_FLAG_BACKWARD) < 0)
+    av_seek_frame(mkv.ctx(), -1, 0, AVSEEK_FLAG_BACKWARD);  // no index: from the start
+  const std::int64_t until = std::max(capture.depthNs, capture.colourNs) + 1000000000;  // one second past: give up
+  MkvImages out;
+  bool haveDepth = false, haveIr = !layout.hasIr, haveColour = capture.colourNs < 0;
+  Packet pkt;
+  while (!(haveDepth && haveIr && haveColour)) {
+    const int err = av_read_frame(mkv.ctx(), pkt.p);
+    if (err < 0) break;
+    const std::int64_t t = mkv.nanoseconds(*pkt.p);
+    const int s = pkt.p->stream_index;
+    if (t > until) {
+      av_packet_unref(pkt.p);
+      break;
+    }
+    if (s == mkv.depth() && t == capture.depthNs && !haveDepth) {
+      out.depth = big16(*pkt.p, layout.depthWidth, layout.depthHeight, path, "depth", t);
+      haveDepth = true;
+    } else if (s == mkv.ir() && t == capture.depthNs && !haveIr) {
+      out.ir = big16(*pkt.p, layout.depthWidth, layout.depthHeight, path, "IR", t);
+      haveIr = true;
+    } else if (s == mkv.colour() && t == capture.colourNs && !haveColour) {
+      if (layout.colourCodec == "MJPEG") {
+        const cv::Mat bytes(1, pkt.p->size, CV_8UC1, pkt.p->data);
+        out.colour = cv::imdecode(bytes, cv::IMREAD_COLOR);
+        if (out.colour.empty()) throw BadInputError(path, "the colour image at " + seconds(t) + " is not a readable JPEG");
+      } else {
+        if (pkt.p->size != layout.colourWidth * layout.colourHeight * 4)
+          throw BadInputError(path, "the colour image at " + seconds(t) + " holds " + std::to_string(pkt.p->size) +
+                                        " bytes, not a " + std::to_string(layout.colourWidth) + "x" +
+                                        std::to_string(layout.colourHeight) + " BGRA image");
+        const cv::Mat bgra(layout.colourHeight, layout.colourWidth, CV_8UC4, pkt.p->data);
+        cv::cvtColor(bgra, out.colour, cv::COLOR_BGRA2BGR);
+      }
+      if (out.colour.cols != layout.colourWidth || out.colour.rows != layout.colourHeight)
+        throw BadInputError(path, "the colour image at " + seconds(t) + " is " + std::to_string(out.colour.cols) + "x" +
+                                      std::to_string(out.colour.rows) + ", its track says " + std::to_string(layout.colourWidth) +
+                                      "x" + std::to_string(layout.colourHeight));
+      haveColour = true;
+    }
+    av_packet_unref(pkt.p);
+  }
+  if (!haveDepth) throw BadInputError(path, "the depth image at " + seconds(capture.depthNs) + " is missing: the file is cut short");
+  if (!haveIr) throw BadInputError(path, "the IR image at " + seconds(capture.depthNs) + " is missing: the file is cut short");
+  if (!haveColour) throw BadInputError(path, "the colour image at " + seconds(capture.colourNs) + " is missing: the file is cut short");
+  return out;
+}
+
+}  // namespace tof::importers
