@@ -889,11 +889,12 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
   Frame f;
   f.tofTimestampNs = s.tofTimestampNs;
   if (plan.format == "azure-mkv") {
-    const importers::MkvImages m = importers::readAzureMkvCapture(s.depth, {s.tofTimestampNs, s.colourTimestampNs});
+    const bool colour = !plan.info.rig.colour.empty();
+    const importers::MkvImages m = importers::readAzureMkvCapture(s.depth, {s.tofTimestampNs, colour ? s.colourTimestampNs : -1});
     checkGrid(m.depth, s.depth, "depth image");
     f.depth = decodeDepth(m.depth, plan.depth);
     if (plan.info.hasAmplitude) f.amplitude = m.ir;
-    if (!plan.info.rig.colour.empty()) {
+    if (colour) {
       const CameraModel& cam = plan.info.rig.colour[0].camera;
       if (m.colour.cols != cam.width() || m.colour.rows != cam.height())
         throw BadInputError(s.depth, "the colour image at " + std::to_string(static_cast<double>(s.colourTimestampNs) * 1e-9) +
