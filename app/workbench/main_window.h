@@ -149,6 +149,8 @@ class MainWindow : public QMainWindow {
   /// Colour on the ToF grid of the frame shown (left camera, occlusions filled from the right);
   /// empty while it is being registered or when the recording has no colour.
   const cv::Mat& registeredColour() const { return registeredColour_; }
+  /// The shown frame's colour is being registered in the background (colourRegistered follows).
+  bool colourRegistrationPending() const { return registrationPending_; }
 
   int currentFrame() const;
   int frameCount() const;

@@ -126,15 +126,22 @@ int runWorkbench(QApplication& app, const StartupOptions& o) {
         window.frameBrowser()->setCurrentFrame(o.frame);
         return;
       }
-      QTimer::singleShot(400, &window, [&] {
-        if (!window.saveScreenshot(o.screenshot)) {
-          std::fprintf(stderr, "tofworkbench: cannot write %s\n", qPrintable(o.screenshot));
-          exitCode = 1;
-        } else {
-          std::printf("tofworkbench: wrote %s\n", qPrintable(o.screenshot));
-        }
-        app.quit();
-      });
+      auto shoot = [&] {
+        QTimer::singleShot(400, &window, [&] {
+          if (!window.saveScreenshot(o.screenshot)) {
+            std::fprintf(stderr, "tofworkbench: cannot write %s\n", qPrintable(o.screenshot));
+            exitCode = 1;
+          } else {
+            std::printf("tofworkbench: wrote %s\n", qPrintable(o.screenshot));
+          }
+          app.quit();
+        });
+      };
+      // A big frame's colour is registered in the background: the picture waits for it.
+      if (window.colourRegistrationPending())
+        QObject::connect(&window, &MainWindow::colourRegistered, &window, shoot, Qt::SingleShotConnection);
+      else
+        shoot();
     });
     QObject::connect(&window, &MainWindow::openFailed, &window, [&](const QString& message) {
       std::fprintf(stderr, "tofworkbench: %s\n", qPrintable(message));
