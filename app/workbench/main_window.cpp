@@ -1780,14 +1780,24 @@ void MainWindow::startColourRegistration() {
   const cv::Mat points = points_;  // shares the pixels; points_ is replaced, never written, per frame
   const Rig rig = recording_->rig();
   const int generation = registrationGeneration_, index = shownFrame_;
-  auto out = std::make_shared<cv::Mat>();
+  // The colour image shown (if one is) gets its map to the ToF pixels made here too: the
+  // hover readout and painting on it need it, and at this size it takes tens of milliseconds.
+  const int shownCamera = paintedColourCamera();
+  auto out = std::make_shared<cv::Mat>(), owners = std::make_shared<cv::Mat>();
   registrationTasks_->run(
-      tr("Registering colour"), [frame, points, rig, out](const JobControl&) { *out = registerColour(points, rig, frame->colour).colour; },
-      [this, out, generation, index] {
+      tr("Registering colour"),
+      [frame, points, rig, out, owners, shownCamera](const JobControl&) {
+        *out = registerColour(points, rig, frame->colour).colour;
+        if (shownCamera >= 0) *owners = tofPixelsOnColour(points, rig.tof, rig.colour[static_cast<size_t>(shownCamera)]);
+      },
+      [this, out, owners, shownCamera, generation, index] {
         if (generation != registrationGeneration_) {  // the user moved on meanwhile
           if (registrationPending_) startColourRegistration();
           return;
         }
+        if (shownCamera >= 0 && static_cast<size_t>(shownCamera) < colourOwners_.size() &&
+            colourOwners_[static_cast<size_t>(shownCamera)].empty())
+          colourOwners_[static_cast<size_t>(shownCamera)] = *owners;
         colourArrived(*out, index);
       },
       [this, generation](const QString& error) {

@@ -1214,6 +1214,23 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QTest::qWait(300);  // the background job started by the key press ends and is dropped
   QCOMPARE(registered.size(), 1);
   QVERIFY(QFileInfo(ply).size() > 100000);
+  // On the left camera's 1280x960 image (its map to the ToF pixels is made with the colour in
+  // the background) hovering names the ToF pixel each colour pixel shows.
+  window_->setStream(Stream::ColourLeft);
+  registered.clear();
+  QTest::keyClick(view, Qt::Key_PageDown);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
+  QCOMPARE(window_->currentFrame(), 2);
+  QCOMPARE(window_->imageView()->image().size(), QSize(1280, 960));
+  const cv::Mat owners = tof::tofPixelsOnColour(tof::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
+  const QPoint cursor = view->imageToWidget(QPointF(640, 600)).toPoint();
+  const QPoint hovered = view->widgetToImage(QPointF(cursor));
+  QTest::mouseMove(view, cursor);
+  const int shown = owners.at<int>(hovered.y(), hovered.x());
+  QVERIFY(shown >= 0);
+  auto* hover = window_->findChild<QLabel*>("hoverLabel");
+  const QString expected = QString("shows ToF pixel (%1, %2)").arg(shown % 640).arg(shown / 640);
+  QTRY_VERIFY2_WITH_TIMEOUT(hover->text().contains(expected), qPrintable(hover->text() + " / expected " + expected), 2000);
   disconnect(connection);
   window_->setStream(Stream::Depth);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
