@@ -649,7 +649,7 @@ void planAzureMkv(ImportPlan& plan, const ImportOptions& opt) {
                                            l.depthHeight, cw, ch);
     plan.intrinsicsSource = cams.description + ", from the recording's calibration.json attachment";
   } else if (!opt.intrinsics) {
-    throw BadInputError(file, "has no calibration.json attachment; give the intrinsics (--intrinsics-file or --intrinsics)");
+    throw BadInputError(file, "has no calibration.json attachment; give the cameras (tofcli import --intrinsics FILE or --fx-fy-cx-cy)");
   }
   if (opt.intrinsics) {
     cams.depth = CameraModel("tof", l.depthWidth, l.depthHeight, *opt.intrinsics);
@@ -715,7 +715,9 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   const std::string folder = fs::is_directory(source) ? source : fs::path(source).parent_path().string();
   // A folder's name, or a file's without its extension ("recording.mkv" -> "recording").
   const fs::path absoluteSource = fs::path(fs::absolute(source)).lexically_normal();
-  plan.info.name = !opt.name.empty() ? opt.name : fs::is_regular_file(source) ? absoluteSource.stem().string() : absoluteSource.filename().string();
+  plan.info.name = !opt.name.empty()               ? opt.name
+                   : fs::is_regular_file(source) ? absoluteSource.stem().string()
+                                                 : absoluteSource.filename().string();
   if (plan.info.name.empty() || plan.info.name == ".")
     plan.info.name = fs::absolute(source).lexically_normal().parent_path().filename().string();
   plan.info.description = "imported from " + source + " (" + plan.format + ")";
