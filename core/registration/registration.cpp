@@ -256,8 +256,13 @@ void rasteriseFootprints(const cv::Mat& points, const CameraModel& tof, const Co
 /// that point then lands beyond P in the colour image, the order of the colour positions
 /// along the line breaks, and it is the nearer of the two that the colour camera sees. Each
 /// pass is the pixel nearest the step, so an occluder reaches half a pixel past its last point.
-bool hiddenAlongEpipolarLine(const cv::Mat& points, const CameraModel& tof, const Eigen::Vector3d& C, int x, int y,
-                             double nearest, double depthTolerance, double occluderDepth) {
+/// `nearby` holds, at each ToF pixel, the nearest depth within kSkipRadius pixels (+inf where
+/// none): where even that lies behind the line of sight, no pixel that close can be passed in
+/// front of it, now or further on (the line only comes nearer), and the walk jumps ahead.
+constexpr int kSkipRadius = 4;
+
+bool hiddenAlongEpipolarLine(const cv::Mat& points, const cv::Mat& nearby, const CameraModel& tof, const Eigen::Vector3d& C,
+                             int x, int y, double nearest, double depthTolerance, double occluderDepth) {
   const cv::Vec3f q = points.at<cv::Vec3f>(y, x);
   const Eigen::Vector3d P(q[0], q[1], q[2]), D = C - P;
   const double length = D.norm();
@@ -273,13 +278,27 @@ bool hiddenAlongEpipolarLine(const cv::Mat& points, const CameraModel& tof, cons
     if (!tof.project(X, px) || !tof.contains(px)) return false;
     const int qx = static_cast<int>(std::lround(px.x())), qy = static_cast<int>(std::lround(px.y()));
     const float d = points.at<cv::Vec3f>(qy, qx)[2];
-    if ((qx != x || qy != y) && std::isfinite(d) && d < X.z() * (1 - 0.25 * depthTolerance) && X.z() - d < occluderDepth) return true;
+    const double front = X.z() * (1 - 0.25 * depthTolerance);
+    if ((qx != x || qy != y) && std::isfinite(d) && d < front && X.z() - d < occluderDepth) return true;
     // Next step: half a pixel further in the image (pinhole derivative of the projection).
     const double du = k.fx * (D.x() * X.z() - X.x() * D.z()) / (X.z() * X.z());
     const double dv = k.fy * (D.y() * X.z() - X.y() * D.z()) / (X.z() * X.z());
     const double speed = std::max(std::abs(du), std::abs(dv));
     if (speed < 1e-9) return false;  // the line of sight is the ToF ray itself
-    s += 0.5 / speed;
+    double next = s + 0.5 / speed;
+    if (nearby.at<float>(qy, qx) >= front) {
+      // Nothing within kSkipRadius pixels is in front: on to where the line leaves that square
+      // (the steps that land inside it could only find what is not there).
+      for (double jump = (kSkipRadius - 1) / speed; jump > 0.5 / speed; jump *= 0.5) {
+        Eigen::Vector2d ahead;
+        if (!tof.project(P + (s + jump) * D, ahead)) continue;
+        if (std::max(std::abs(ahead.x() - qx), std::abs(ahead.y() - qy)) <= kSkipRadius - 1) {
+          next = s + jump;
+          break;
+        }
+      }
+    }
+    s = next;
   }
   return false;
 }
@@ -438,10 +457,19 @@ cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const Col
         if (std::isfinite(d) && d > 0) nearest = std::min(nearest, static_cast<double>(d));
       }
     const Eigen::Vector3d C = camera.colourFromTof.inverse().translation();  // the colour camera's centre
+    cv::Mat depth(points.size(), CV_32FC1), nearby;
+    for (int y = 0; y < points.rows; ++y)
+      for (int x = 0; x < points.cols; ++x) {
+        const float d = points.at<cv::Vec3f>(y, x)[2];
+        depth.at<float>(y, x) = std::isfinite(d) && d > 0 ? d : std::numeric_limits<float>::infinity();
+      }
+    cv::erode(depth, nearby, cv::Mat::ones(2 * kSkipRadius + 1, 2 * kSkipRadius + 1, CV_8UC1), cv::Point(-1, -1), 1,
+              cv::BORDER_CONSTANT, cv::Scalar(std::numeric_limits<float>::infinity()));
     tbb::parallel_for(tbb::blocked_range<int>(0, points.rows, 4), [&](const tbb::blocked_range<int>& rows) {
       for (int y = rows.begin(); y != rows.end(); ++y)
         for (int x = 0; x < points.cols; ++x)
-          if (p.inImage.at<std::uint8_t>(y, x) && hiddenAlongEpipolarLine(points, tof, C, x, y, nearest, depthTolerance, occluderDepth))
+          if (p.inImage.at<std::uint8_t>(y, x) &&
+              hiddenAlongEpipolarLine(points, nearby, tof, C, x, y, nearest, depthTolerance, occluderDepth))
             occluded.at<std::uint8_t>(y, x) = 255;
     });
     return occluded;
