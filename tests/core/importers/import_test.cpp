@@ -221,6 +221,16 @@ TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
   ASSERT_EQ(f.colour.size(), 1u);
   EXPECT_EQ(cv::norm(f.colour[0], colour, cv::NORM_INF), 0.0);
   EXPECT_NEAR(stats(f.depth).validFraction, 0.765, 0.005);
+  // A capture the file does not hold (a plan made for another file): the message says which
+  // image at which time, after reading at most a second past it.
+  ImportPlan wrong = plan;
+  wrong.frames[0].tofTimestampNs += 1000000;
+  try {
+    loadImportedFrame(wrong, 0);
+    ADD_FAILURE() << "a depth image that is not there was read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("depth image at 0.464945"), std::string::npos) << e.what();
+  }
 
   // A copy cut short (the last third of the file missing) and a file that is no Matroska at
   // all: clear messages naming the file, nothing imported.
