@@ -1112,10 +1112,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Wie die 3D-Ansicht ihre Punkte einfärbt</translation>
     </message>
     <message>
-        <source>Colour points by </source>
-        <translation>Punkte einfärben nach </translation>
-    </message>
-    <message>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -1861,6 +1857,10 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)</source>
         <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure-Kinect-Ordner und .mkv, PCD, NYU, SUN, Washington)</translation>
+    </message>
+    <message>
+        <source>Colour by </source>
+        <translation>Färben nach </translation>
     </message>
 </context>
 </TS>

@@ -257,7 +257,7 @@ void MainWindow::buildViews() {
   colouringBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   colouringBox_->setMinimumContentsLength(12);
   colouringBox_->view()->setMinimumWidth(colouringBox_->view()->sizeHintForColumn(0) + 24);
-  rightBar->addWidget(new QLabel(tr("Colour points by "), right));
+  rightBar->addWidget(new QLabel(tr("Colour by "), right));
   rightBar->addWidget(colouringBox_);
   paint3D_ = rightBar->addAction(tr("Paint"));
   paint3D_->setObjectName("paint3D");
