@@ -331,6 +331,11 @@ cv::Mat boundaryBand(const cv::Mat& mask) {
   return band;
 }
 
+/// The depth (colour camera's frame) something must be nearer than to hide a point at `depth`.
+inline float hidingDepth(float depth, double depthTolerance) {
+  return depth / (1 + static_cast<float>(depthTolerance)) - 0.01f;
+}
+
 /// A point is hidden where what the z-buffer `z` holds over its own projection is nearer by the
 /// tolerance (relative) and a centimetre: the coverage between the four colour pixels around
 /// the projection (bilinear weights), hidden when most of it is nearer.
@@ -340,7 +345,7 @@ cv::Mat hiddenInZBuffer(const ColourProjection& p, const cv::Mat& z, double dept
     for (int x = 0; x < p.uv.cols; ++x) {
       if (!p.inImage.at<std::uint8_t>(y, x)) continue;
       const cv::Vec2f c = p.uv.at<cv::Vec2f>(y, x);
-      const float limit = p.depth.at<float>(y, x) / (1 + static_cast<float>(depthTolerance)) - 0.01f;
+      const float limit = hidingDepth(p.depth.at<float>(y, x), depthTolerance);
       const int u0 = static_cast<int>(std::floor(c[0])), v0 = static_cast<int>(std::floor(c[1]));
       const float fu = c[0] - static_cast<float>(u0), fv = c[1] - static_cast<float>(v0);
       float nearer = 0;
@@ -390,7 +395,7 @@ void refineByColour(int tofWidth, const std::vector<cv::Mat>& colourImages, cons
         // The would-be occluder: the nearest surface drawn within a colour pixel of the
         // projection, nearer by the detectors' default tolerance; its colour where its own
         // point lands in a (it must be seen there itself).
-        const float limit = projections[a].depth.at<float>(y, x) / 1.02f - 0.01f;
+        const float limit = hidingDepth(projections[a].depth.at<float>(y, x), kDepthTolerance);
         int occluder = -1;
         float nearest = limit;
         const int u0 = static_cast<int>(std::lround(ua[0])), v0 = static_cast<int>(std::lround(ua[1]));
@@ -515,7 +520,7 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
     projections[c] = projectIntoColour(points, cam);
     // The z-buffer serves the detector (if it is the one chosen) and the colours' second opinion.
     if (method != OcclusionMethod::None) rasteriseFootprints(points, rig.tof, cam, kOccluderDepth, z[c], owner[c]);
-    occlusion[c] = method == OcclusionMethod::ZBuffer ? hiddenInZBuffer(projections[c], z[c], 0.02)
+    occlusion[c] = method == OcclusionMethod::ZBuffer ? hiddenInZBuffer(projections[c], z[c], kDepthTolerance)
                                                       : detectOcclusion(points, rig.tof, projections[c], cam, method);
   }
   if (rig.colour.size() >= 2 && method != OcclusionMethod::None)

@@ -34,12 +34,16 @@ ColourProjection projectIntoColour(const cv::Mat& points, const ColourCamera& ca
 /// seeds work with; on the synthetic rig it balances the two (docs/registration.md has the sweep).
 inline constexpr double kOccluderDepth = 0.05;
 
+/// How much nearer (relative, plus a centimetre) something must be to hide a point: the
+/// detectors' default, so that a surface never hides itself.
+inline constexpr double kDepthTolerance = 0.02;
+
 /// CV_8UC1, 255 where a ToF pixel projects inside the image but the colour camera sees
 /// something else there: something nearer to the colour camera by `depthTolerance` (relative)
 /// and a centimetre, so a surface never hides itself. `points` is the organized cloud `p` was
 /// projected from, `tof` the camera it was taken with; `occluderDepth` as kOccluderDepth.
 cv::Mat detectOcclusion(const cv::Mat& points, const CameraModel& tof, const ColourProjection& p,
-                        const ColourCamera& camera, OcclusionMethod method, double depthTolerance = 0.02,
+                        const ColourCamera& camera, OcclusionMethod method, double depthTolerance = kDepthTolerance,
                         double occluderDepth = kOccluderDepth);
 
 /// The colour distances refineOcclusionByColour works with (CIELab, OpenCV's 8-bit scale: about
