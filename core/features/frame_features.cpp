@@ -75,26 +75,29 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     ff.texturePixel.create(ff.points.size(), CV_32FC2);
   }
   ff.geometry.resize(ff.points.total());
-  for (int y = 0; y < ff.points.rows; ++y)
-    for (int x = 0; x < ff.points.cols; ++x) {
-      PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.points.cols + x)];
-      const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
-      const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
-      for (int i = 0; i < 3; ++i) g.P[i] = p[i];
-      for (int i = 0; i < 9; ++i) g.R[i] = R[i];
-      for (int r = 0; r < 3; ++r) {
-        const float* T = textureR + 3 * r;
-        g.Pc[r] = T[0] * p[0] + T[1] * p[1] + T[2] * p[2] + textureT[r];
-        for (int col = 0; col < 2; ++col) g.M[2 * r + col] = T[0] * R[col] + T[1] * R[3 + col] + T[2] * R[6 + col];
+  // Rows in parallel: at 640x480 this packing is a tenth of the frame's preparation.
+  tbb::parallel_for(tbb::blocked_range<int>(0, ff.points.rows, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < ff.points.cols; ++x) {
+        PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.points.cols + x)];
+        const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
+        const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
+        for (int i = 0; i < 3; ++i) g.P[i] = p[i];
+        for (int i = 0; i < 9; ++i) g.R[i] = R[i];
+        for (int r = 0; r < 3; ++r) {
+          const float* T = textureR + 3 * r;
+          g.Pc[r] = T[0] * p[0] + T[1] * p[1] + T[2] * p[2] + textureT[r];
+          for (int col = 0; col < 2; ++col) g.M[2 * r + col] = T[0] * R[col] + T[1] * R[3 + col] + T[2] * R[6 + col];
+        }
+        if (texture) {
+          float u = NAN, v = NAN;
+          const bool inside = ff.textureProjector.project(g.Pc[0], g.Pc[1], g.Pc[2], u, v) && u > -0.5f && v > -0.5f &&
+                              u < static_cast<float>(ff.textureProjector.width) - 0.5f &&
+                              v < static_cast<float>(ff.textureProjector.height) - 0.5f;
+          ff.texturePixel.at<cv::Vec2f>(y, x) = inside ? cv::Vec2f(u, v) : cv::Vec2f(NAN, NAN);
+        }
       }
-      if (texture) {
-        float u = NAN, v = NAN;
-        const bool inside = ff.textureProjector.project(g.Pc[0], g.Pc[1], g.Pc[2], u, v) && u > -0.5f && v > -0.5f &&
-                            u < static_cast<float>(ff.textureProjector.width) - 0.5f &&
-                            v < static_cast<float>(ff.textureProjector.height) - 0.5f;
-        ff.texturePixel.at<cv::Vec2f>(y, x) = inside ? cv::Vec2f(u, v) : cv::Vec2f(NAN, NAN);
-      }
-    }
+  });
   return ff;
 }
 

@@ -3,6 +3,8 @@
 // cloud, surface geometry and rotations, FPFHs on the subsampling grid, and the CIELab image of
 // the texture camera with its projection. Node functions are then evaluated at any pixel.
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -72,6 +74,27 @@ struct PixelGeometry {
   float M[6];   ///< texture-from-ToF rotation times R, first two columns (row-major 3x2): surface-plane offsets -> texture camera
 };
 
+/// std::allocator whose resize() leaves trivial elements uninitialised: the per-pixel records
+/// are all written right after (at 640x480 zero-filling them first costs milliseconds).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct FrameFeatures {
   CameraModel tof;
   cv::Mat removed;   ///< CV_8UC1 Removed value per ToF pixel (from preprocessing)
@@ -84,7 +107,7 @@ struct FrameFeatures {
   CameraModel textureCamera;
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
   FastProjector tofProjector, textureProjector;
-  std::vector<PixelGeometry> geometry;  ///< row-major over the ToF grid
+  std::vector<PixelGeometry, UninitialisedAllocator<PixelGeometry>> geometry;  ///< row-major over the ToF grid
 
   int width() const { return points.cols; }
   int height() const { return points.rows; }
