@@ -357,13 +357,15 @@ void RandomForest::predictBatches(const cv::Mat& features, Sink&& sink) const {
       for (int k = 0; k < nb; ++k) rows[k] = features.ptr<float>(b0 + k);
       // Rows are read at scattered columns; fetching the next batch's rows whole while this one
       // is traversed hides the memory latency that otherwise dominates.
-      const int next = b0 + kBatch, nextEnd = std::min(r.end(), next + kBatch);
-      for (int i = next; i < nextEnd; ++i) {
-        const char* p = reinterpret_cast<const char*>(features.ptr<float>(i));
-        for (size_t off = 0; off < features.step[0]; off += 64) __builtin_prefetch(p + off);
-      }
+      // A share of them before each tree, so that the requests do not all queue up at once.
+      const int next = b0 + kBatch, nextEnd = std::min(features.rows, next + kBatch);
+      const size_t T = f.treeStart.size();
       std::fill(post.begin(), post.begin() + nb * classes_, 0.0f);
-      for (size_t t = 0; t < f.treeStart.size(); ++t) {
+      for (size_t t = 0; t < T; ++t) {
+        for (int i = next + static_cast<int>(t); i < nextEnd; i += static_cast<int>(T)) {
+          const char* p = reinterpret_cast<const char*>(features.ptr<float>(i));
+          for (size_t off = 0; off < features.step[0]; off += 64) __builtin_prefetch(p + off);
+        }
         for (int k = 0; k < nb; ++k) node[k] = f.treeStart[t];
         for (int d = 0; d < f.treeDepth[t]; ++d)
           for (int k = 0; k < nb; ++k) {
