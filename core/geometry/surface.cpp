@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -98,13 +99,18 @@ struct Moments {
   }
 };
 
+/// NaN for a pixel without geometry.
+void writeNothing(cv::Vec3f& normal, cv::Vec4f& shape, float* R) {
+  const float nan = NAN;
+  normal = cv::Vec3f(nan, nan, nan);
+  shape = cv::Vec4f(nan, nan, nan, nan);
+  std::fill(R, R + 9, nan);
+}
+
 void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::Vec3f& normal, cv::Vec4f& shape,
                    float* R, int& missing) {
-  const float nan = NAN;
   if (m.n < minNeighbours) {
-    normal = cv::Vec3f(nan, nan, nan);
-    shape = cv::Vec4f(nan, nan, nan, nan);
-    std::fill(R, R + 9, nan);
+    writeNothing(normal, shape, R);
     ++missing;
     return;
   }
@@ -163,12 +169,13 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   g.normals.create(H, W, CV_32FC3);
   g.shape.create(H, W, CV_32FC4);
   g.rotation.create(H, W, CV_32FC(9));
-  for (cv::Mat* m : {&g.normals, &g.shape, &g.rotation}) m->reshape(1).setTo(NAN);
   const double fx = camera.intrinsics().fx, fy = camera.intrinsics().fy;
   const double r2 = s.radius * s.radius;
 
   // Integral images of the moments, relative to the cloud's mean point.
-  std::vector<std::array<double, 10>> integral;
+  // Not zero-filled (at 640x480 that alone takes milliseconds): the row pass writes every cell
+  // but the first row and column, which are zeroed here and there.
+  std::unique_ptr<std::array<double, 10>[]> integral;
   cv::Vec3d ref(0, 0, 0);
   {
     int n = 0;
@@ -180,11 +187,13 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
     if (n > 0) ref /= n;
   }
   if (s.neighbourhood == Neighbourhood::IntegralImage) {
-    integral.assign(static_cast<size_t>((W + 1) * (H + 1)), {});
+    integral.reset(new std::array<double, 10>[static_cast<size_t>((W + 1) * (H + 1))]);
+    std::fill(integral.get(), integral.get() + W + 1, std::array<double, 10>{});
     // Sums along each row, then down each column: rows, then columns, on every core.
     tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
       for (int y = rows.begin(); y != rows.end(); ++y) {
         std::array<double, 10> rowSum{};
+        integral[static_cast<size_t>((y + 1) * (W + 1))] = rowSum;
         for (int x = 0; x < W; ++x) {
           const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
           if (std::isfinite(p[2])) {
@@ -212,7 +221,10 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < W; ++x) {
         const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
-        if (!std::isfinite(p[2])) continue;
+        if (!std::isfinite(p[2])) {
+          writeNothing(g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);
+          continue;
+        }
         int hx = 1, hy = 1;
         sphereWindow(s.radius, fx, fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
         const int x0 = std::max(0, x - hx), x1 = std::min(W - 1, x + hx), y0 = std::max(0, y - hy), y1 = std::min(H - 1, y + hy);

@@ -145,6 +145,17 @@ TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
   EXPECT_LT(curvature, 0.01f);
   // I1 = trace of the covariance = mean squared distance from the centroid, ~ r^2 / 2 for a disc.
   EXPECT_NEAR(g.shape.at<cv::Vec4f>(y, x)[1], 0.03 * 0.03 / 2, 0.3 * 0.03 * 0.03 / 2);
+  // Where there is no depth (the image corner misses the sphere) there is no geometry at all,
+  // whichever neighbourhood (the outputs are not pre-filled; each pixel writes its own).
+  for (const Neighbourhood nb : {Neighbourhood::Exact, Neighbourhood::IntegralImage}) {
+    s.neighbourhood = nb;
+    const SurfaceGeometry h = computeSurface(points, cam, s);
+    ASSERT_TRUE(std::isnan(depth.at<float>(0, 0)));
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(h.normals.at<cv::Vec3f>(0, 0)[k]));
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isnan(h.shape.at<cv::Vec4f>(0, 0)[k]));
+    for (int k = 0; k < 9; ++k) EXPECT_TRUE(std::isnan(h.rotation.ptr<float>(0)[k]));
+    EXPECT_FALSE(std::isnan(h.rotation.ptr<float>(y)[9 * x]));
+  }
 }
 
 TEST(Surface, IntegralImageNormalsAgreeWithExactOnesAwayFromEdges) {
