@@ -103,9 +103,10 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
   if (static_cast<int>(m.functions.size()) != m.forest.featureCount())
     throw InvalidArgumentError("the model's node functions do not match its forest");
   PixelPrediction out;
-  out.posterior = cv::Mat::zeros(H, W, CV_32FC(C));
-  out.label = cv::Mat::zeros(H, W, CV_16UC1);
-  out.entropy = cv::Mat(H, W, CV_32FC1, cv::Scalar(NAN));
+  // Filled row by row below, in parallel (at 640x480 the posteriors alone are 10 MB).
+  out.posterior.create(H, W, CV_32FC(C));
+  out.label.create(H, W, CV_16UC1);
+  out.entropy.create(H, W, CV_32FC1);
   std::vector<std::uint16_t> ids;
   for (const ClassInfo& c : m.classes.classes()) ids.push_back(c.id);
   std::atomic<int> classified{0};
@@ -115,6 +116,11 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
     std::vector<float> post(static_cast<size_t>(C));
     for (int gy = rows.begin(); gy != rows.end(); ++gy) {
       const int y = gy * step;
+      for (int yy = y; yy < std::min(H, y + step); ++yy) {
+        out.posterior.row(yy).setTo(0);
+        out.label.row(yy).setTo(0);
+        out.entropy.row(yy).setTo(NAN);
+      }
       for (int x = 0; x < W; x += step) {
         if (!std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2])) continue;
         std::fill(post.begin(), post.end(), 0.0f);

@@ -161,6 +161,32 @@ TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
   const auto a = forest::predictFrame(model, frames[1]), b = forest::predictFrame(back, frames[1]);
   EXPECT_EQ(cv::norm(a.posterior, b.posterior, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::countNonZero(a.label != b.label), 0);
+  // Every pixel is written: classified (a pixel with depth whose grid pixel, the top left of its
+  // cell, has depth too): a class of the table, a posterior summing to one and a finite entropy;
+  // otherwise label 0, zero posterior and NaN entropy.
+  const auto depthAt = [&](int x, int y) { return std::isfinite(frames[1].points.at<cv::Vec3f>(y, x)[2]); };
+  const int step = spec.subsampling;
+  int valid = 0, grid = 0;
+  for (int y = 0; y < a.label.rows; ++y)
+    for (int x = 0; x < a.label.cols; ++x) {
+      const bool hasDepth = depthAt(x, y) && depthAt(x - x % step, y - y % step);
+      const float* p = a.posterior.ptr<float>(y) + a.posterior.channels() * x;
+      float sum = 0;
+      for (int c = 0; c < a.posterior.channels(); ++c) sum += p[c];
+      valid += hasDepth;
+      grid += hasDepth && x % step == 0 && y % step == 0;
+      if (!hasDepth) {
+        ASSERT_EQ(a.label.at<std::uint16_t>(y, x), 0) << x << "," << y;
+        ASSERT_EQ(sum, 0.0f) << x << "," << y;
+        ASSERT_TRUE(std::isnan(a.entropy.at<float>(y, x))) << x << "," << y;
+      } else {
+        ASSERT_TRUE(model.classes.find(a.label.at<std::uint16_t>(y, x)) != nullptr) << x << "," << y;
+        ASSERT_NEAR(sum, 1.0f, 1e-4f) << x << "," << y;
+        ASSERT_GE(a.entropy.at<float>(y, x), 0.0f) << x << "," << y;
+      }
+    }
+  EXPECT_GT(valid, a.label.total() / 4);
+  EXPECT_EQ(a.classified, grid);
 
   // Truncated: does not parse. Edited: the digest no longer matches.
   const std::string bytes = test::fileBytes(path);
