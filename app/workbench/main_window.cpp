@@ -20,6 +20,8 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QSaveFile>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -333,7 +335,15 @@ void MainWindow::buildViews() {
   labelPanel_ = new widgets::LabelPanel(this);
   labelDock_ = new QDockWidget(tr("Labels and Forest"), this);
   labelDock_->setObjectName("labelDock");
-  labelDock_->setWidget(labelPanel_);
+  // In a scroll area: a dock shorter than the panel scrolls instead of squeezing its texts.
+  auto* labelScroll = new QScrollArea(this);
+  labelScroll->setObjectName("labelScroll");
+  labelScroll->setWidget(labelPanel_);
+  labelScroll->setWidgetResizable(true);
+  labelScroll->setFrameShape(QFrame::NoFrame);
+  labelScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  labelScroll->setMinimumWidth(labelPanel_->minimumSizeHint().width() + labelScroll->verticalScrollBar()->sizeHint().width());
+  labelDock_->setWidget(labelScroll);
   addDockWidget(Qt::RightDockWidgetArea, labelDock_);
   labelDock_->hide();
   connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {

@@ -579,6 +579,19 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
       }
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
+  // With the Labels dock open the window still fits a laptop screen, and the training summary is
+  // shown whole and clear of the row below (the panel scrolls instead of squeezing it).
+  auto* status = panel->findChild<QLabel*>("trainStatus");
+  auto* history = panel->findChild<QComboBox*>("modelHistory");
+  QVERIFY(status->text().contains("Out-of-bag"));
+  const QSize windowSize = window_->size();
+  window_->resize(windowSize.width(), 560);  // a laptop screen: the dock far shorter than the panel
+  QTRY_VERIFY2(window_->height() < 700, qPrintable(QString("the window stays %1 px tall").arg(window_->height())));
+  QTRY_VERIFY2(status->height() >= status->heightForWidth(status->width()) &&
+                   status->geometry().bottom() < history->parentWidget()->geometry().top(),
+               qPrintable(QString("the summary has %1 px of the %2 it needs").arg(status->height()).arg(status->heightForWidth(status->width()))));
+  QVERIFY(window_->saveScreenshot(screenshotPath("labels_dock_short_window.png")));
+  window_->resize(windowSize);
   // The 3D view coloured by the prediction differs from the plain colour cloud.
   const QImage colourCloud = window_->cloudView()->grabFramebuffer();
   window_->setCloudColouring(tof::workbench::CloudColouring::Prediction);
