@@ -84,6 +84,20 @@ bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::Colour
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
+/// A dock's panel in a scroll area: a dock shorter than its panel scrolls instead of squeezing
+/// the panel's texts, and the window can still shrink to a small screen. The dock keeps the
+/// panel's full width.
+QScrollArea* scrolling(QWidget* panel, const char* name, QWidget* parent) {
+  auto* scroll = new QScrollArea(parent);
+  scroll->setObjectName(name);
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+  return scroll;
+}
+
 /// One label edit on the undo stack. The edit is already applied when pushed, so the first
 /// redo() does nothing.
 class LabelCommand : public QUndoCommand {
@@ -329,21 +343,13 @@ void MainWindow::buildViews() {
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   preprocessDock_ = new QDockWidget(tr("Preprocessing"), this);
   preprocessDock_->setObjectName("preprocessDock");
-  preprocessDock_->setWidget(preprocessPanel_);
+  preprocessDock_->setWidget(scrolling(preprocessPanel_, "preprocessScroll", this));
   addDockWidget(Qt::LeftDockWidgetArea, preprocessDock_);
   preprocessDock_->hide();
   labelPanel_ = new widgets::LabelPanel(this);
   labelDock_ = new QDockWidget(tr("Labels and Forest"), this);
   labelDock_->setObjectName("labelDock");
-  // In a scroll area: a dock shorter than the panel scrolls instead of squeezing its texts.
-  auto* labelScroll = new QScrollArea(this);
-  labelScroll->setObjectName("labelScroll");
-  labelScroll->setWidget(labelPanel_);
-  labelScroll->setWidgetResizable(true);
-  labelScroll->setFrameShape(QFrame::NoFrame);
-  labelScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  labelScroll->setMinimumWidth(labelPanel_->minimumSizeHint().width() + labelScroll->verticalScrollBar()->sizeHint().width());
-  labelDock_->setWidget(labelScroll);
+  labelDock_->setWidget(scrolling(labelPanel_, "labelScroll", this));
   addDockWidget(Qt::RightDockWidgetArea, labelDock_);
   labelDock_->hide();
   connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {
@@ -811,7 +817,7 @@ void MainWindow::openCalibration() {
     connect(calibration_, &widgets::CalibrationPanel::applyRigRequested, this, [this](const Rig& rig) { applyRigToProject(rig); });
     calibrationDock_ = new QDockWidget(tr("Calibration"), this);
     calibrationDock_->setObjectName("calibrationDock");
-    calibrationDock_->setWidget(calibration_);
+    calibrationDock_->setWidget(calibration_);  // not scrolled: its 3D rig view is a GL widget
     addDockWidget(Qt::BottomDockWidgetArea, calibrationDock_);
     splitDockWidget(timelineDock_, calibrationDock_, Qt::Vertical);  // the timeline stays a strip across the window
   }

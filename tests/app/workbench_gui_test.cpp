@@ -6,6 +6,7 @@
 #include <map>
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QLayout>
 #include <QRegularExpression>
 #include <QComboBox>
 #include <QSlider>
@@ -579,18 +580,25 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
       }
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
-  // With the Labels dock open the window still fits a laptop screen, and the training summary is
-  // shown whole and clear of the row below (the panel scrolls instead of squeezing it).
+  // With the Labels dock open (and the preprocessing dock an earlier case opened) the window
+  // still fits a laptop screen, and the training summary is shown whole and clear of the row
+  // below (the panels scroll instead of squeezing). The calibration dock does not scroll (its
+  // rig view is a GL widget) and is closed for this.
   auto* status = panel->findChild<QLabel*>("trainStatus");
   auto* history = panel->findChild<QComboBox*>("modelHistory");
   QVERIFY(status->text().contains("Out-of-bag"));
   const QSize windowSize = window_->size();
+  auto* calibrationDock = window_->findChild<QDockWidget*>("calibrationDock");
+  const bool calibrationOpen = calibrationDock && calibrationDock->isVisible();
+  if (calibrationOpen) calibrationDock->hide();
+  window_->layout()->activate();  // the window's minimum without the dock, before resizing
   window_->resize(windowSize.width(), 560);  // a laptop screen: the dock far shorter than the panel
   QTRY_VERIFY2(window_->height() < 700, qPrintable(QString("the window stays %1 px tall").arg(window_->height())));
   QTRY_VERIFY2(status->height() >= status->heightForWidth(status->width()) &&
                    status->geometry().bottom() < history->parentWidget()->geometry().top(),
                qPrintable(QString("the summary has %1 px of the %2 it needs").arg(status->height()).arg(status->heightForWidth(status->width()))));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_dock_short_window.png")));
+  if (calibrationOpen) calibrationDock->show();
   window_->resize(windowSize);
   // The 3D view coloured by the prediction differs from the plain colour cloud.
   const QImage colourCloud = window_->cloudView()->grabFramebuffer();
@@ -665,7 +673,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
-  window_->labelPanel()->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
 void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
@@ -789,7 +797,7 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   window_->undoStack()->undo();
   window_->undoStack()->undo();
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
-  window_->labelPanel()->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
 void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
@@ -845,7 +853,7 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   window_->undoStack()->setIndex(undoBase);
   QVERIFY(projectNow().classes == original);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
-  window_->labelPanel()->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
 void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
@@ -940,7 +948,7 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   unit->setCurrentIndex(0);
   window_->undoStack()->setIndex(undoBase);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
-  panel->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
 void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
@@ -1010,7 +1018,7 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   QCOMPARE(view->image().pixelColor(deepest.x, deepest.y), before);
   window_->setStream(Stream::Depth);
-  panel->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
 void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
@@ -1068,7 +1076,7 @@ void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
   paint->setChecked(false);
   QVERIFY(!cloud->paintMode());
   cloud->resetCamera();
-  panel->parentWidget()->hide();
+  window_->findChild<QDockWidget*>("labelDock")->hide();
   QVERIFY(!paint->isEnabled());
 }
 
