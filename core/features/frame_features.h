@@ -4,8 +4,8 @@
 // the texture camera with its projection. Node functions are then evaluated at any pixel.
 #include <cstdint>
 #include <memory>
-#include <utility>
 #include <opencv2/core/mat.hpp>
+#include <utility>
 #include <vector>
 
 #include "core/camera/rig.h"

@@ -166,16 +166,16 @@ TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
   // otherwise label 0, zero posterior and NaN entropy.
   const auto depthAt = [&](int x, int y) { return std::isfinite(frames[1].points.at<cv::Vec3f>(y, x)[2]); };
   const int step = spec.subsampling;
-  int valid = 0, grid = 0;
+  int classifiedPixels = 0, grid = 0;
   for (int y = 0; y < a.label.rows; ++y)
     for (int x = 0; x < a.label.cols; ++x) {
-      const bool hasDepth = depthAt(x, y) && depthAt(x - x % step, y - y % step);
+      const bool classified = depthAt(x, y) && depthAt(x - x % step, y - y % step);
       const float* p = a.posterior.ptr<float>(y) + a.posterior.channels() * x;
       float sum = 0;
       for (int c = 0; c < a.posterior.channels(); ++c) sum += p[c];
-      valid += hasDepth;
-      grid += hasDepth && x % step == 0 && y % step == 0;
-      if (!hasDepth) {
+      classifiedPixels += classified;
+      grid += classified && x % step == 0 && y % step == 0;
+      if (!classified) {
         ASSERT_EQ(a.label.at<std::uint16_t>(y, x), 0) << x << "," << y;
         ASSERT_EQ(sum, 0.0f) << x << "," << y;
         ASSERT_TRUE(std::isnan(a.entropy.at<float>(y, x))) << x << "," << y;
@@ -185,7 +185,7 @@ TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
         ASSERT_GE(a.entropy.at<float>(y, x), 0.0f) << x << "," << y;
       }
     }
-  EXPECT_GT(valid, a.label.total() / 4);
+  EXPECT_GT(classifiedPixels, a.label.total() / 4);
   EXPECT_EQ(a.classified, grid);
 
   // Truncated: does not parse. Edited: the digest no longer matches.

@@ -151,9 +151,13 @@ TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
     s.neighbourhood = nb;
     const SurfaceGeometry h = computeSurface(points, cam, s);
     ASSERT_TRUE(std::isnan(depth.at<float>(0, 0)));
-    for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(h.normals.at<cv::Vec3f>(0, 0)[k]));
-    for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isnan(h.shape.at<cv::Vec4f>(0, 0)[k]));
-    for (int k = 0; k < 9; ++k) EXPECT_TRUE(std::isnan(h.rotation.ptr<float>(0)[k]));
+    for (int py = 0; py < depth.rows; ++py)
+      for (int px = 0; px < depth.cols; ++px) {
+        if (!std::isnan(depth.at<float>(py, px))) continue;
+        for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isnan(h.normals.at<cv::Vec3f>(py, px)[k])) << px << "," << py;
+        for (int k = 0; k < 4; ++k) ASSERT_TRUE(std::isnan(h.shape.at<cv::Vec4f>(py, px)[k])) << px << "," << py;
+        for (int k = 0; k < 9; ++k) ASSERT_TRUE(std::isnan(h.rotation.ptr<float>(py)[9 * px + k])) << px << "," << py;
+      }
     EXPECT_FALSE(std::isnan(h.rotation.ptr<float>(y)[9 * x]));
   }
 }
