@@ -52,6 +52,7 @@
 #include "core/calib/calibration.h"
 #include "core/calib/depth_check.h"
 #include <QChartView>
+#include <QScrollBar>
 #include <QTableWidget>
 #include "core/forest/model_file.h"
 #include "core/camera/rig.h"
@@ -391,6 +392,13 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   // The 3D rig view draws the frusta and boards.
   QVERIFY(drawnFraction(panel->rigView()->grabFramebuffer()) > 0.005);
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_workspace.png")));
+  // Every parameter in view, each value whole (no scrolling, no elided numbers).
+  QTableWidget* table = panel->parameterTable();
+  QCOMPARE(table->rowCount(), 9);
+  QCOMPARE(table->verticalScrollBar()->maximum(), 0);
+  for (int i = 0; i < table->rowCount(); ++i)
+    QVERIFY2(table->columnWidth(1) >= table->fontMetrics().horizontalAdvance(table->item(i, 1)->text()),
+             qPrintable(table->item(i, 1)->text()));
   // Click the bar of view 3: that view is rejected and the rig calibrated again without it.
   const QPoint bar = panel->barPosition(3);
   QTest::mouseClick(panel->errorChart()->viewport(), Qt::LeftButton, Qt::NoModifier, bar);

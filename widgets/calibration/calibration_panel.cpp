@@ -120,6 +120,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("\u00b1 1 sigma")});
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);  // compact: all nine rows in view
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   auto* coverageBox = new QGroupBox(tr("Coverage"), this);
   auto* coverageLayout = new QFormLayout(coverageBox);
@@ -377,6 +378,7 @@ void CalibrationPanel::refresh() {
     const double sd = i < static_cast<int>(r.stdDeviations.size()) ? r.stdDeviations[static_cast<size_t>(i)] : NAN;
     table_->setItem(i, 2, new QTableWidgetItem(std::isfinite(sd) ? QString::number(sd, 'g', 3) : QString("-")));
   }
+  for (int col : {0, 1}) table_->resizeColumnToContents(col);  // the full value, however long
   const double cov[4] = {r.coverage.x, r.coverage.y, r.coverage.size, r.coverage.skew};
   for (int i = 0; i < 4; ++i) coverage_[i]->setValue(static_cast<int>(std::lround(100 * cov[i])));
 
