@@ -86,8 +86,8 @@ QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
 /// A dock's panel in a scroll area: a dock shorter than its panel scrolls instead of squeezing
 /// the panel's texts, and the window can still shrink to a small screen. The dock keeps the
-/// panel's full width.
-QScrollArea* scrolling(QWidget* panel, const char* name, QWidget* parent) {
+/// panel's full width, and at least `minHeight` of its height (all of a shorter panel).
+QScrollArea* scrolling(QWidget* panel, const char* name, int minHeight, QWidget* parent) {
   auto* scroll = new QScrollArea(parent);
   scroll->setObjectName(name);
   scroll->setWidget(panel);
@@ -95,6 +95,7 @@ QScrollArea* scrolling(QWidget* panel, const char* name, QWidget* parent) {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+  scroll->setMinimumHeight(std::min(minHeight, panel->minimumSizeHint().height()));
   return scroll;
 }
 
@@ -343,13 +344,13 @@ void MainWindow::buildViews() {
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   preprocessDock_ = new QDockWidget(tr("Preprocessing"), this);
   preprocessDock_->setObjectName("preprocessDock");
-  preprocessDock_->setWidget(scrolling(preprocessPanel_, "preprocessScroll", this));
+  preprocessDock_->setWidget(scrolling(preprocessPanel_, "preprocessScroll", 240, this));
   addDockWidget(Qt::LeftDockWidgetArea, preprocessDock_);
   preprocessDock_->hide();
   labelPanel_ = new widgets::LabelPanel(this);
   labelDock_ = new QDockWidget(tr("Labels and Forest"), this);
   labelDock_->setObjectName("labelDock");
-  labelDock_->setWidget(scrolling(labelPanel_, "labelScroll", this));
+  labelDock_->setWidget(scrolling(labelPanel_, "labelScroll", 240, this));
   addDockWidget(Qt::RightDockWidgetArea, labelDock_);
   labelDock_->hide();
   connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {

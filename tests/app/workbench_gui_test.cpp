@@ -600,7 +600,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   const bool calibrationOpen = calibrationDock && calibrationDock->isVisible();
   if (calibrationOpen) calibrationDock->hide();
   window_->layout()->activate();  // the window's minimum without the dock, before resizing
-  window_->resize(windowSize.width(), 560);  // a laptop screen: the dock far shorter than the panel
+  window_->resize(windowSize.width(), 620);  // a laptop screen: the dock far shorter than the panel
   QTRY_VERIFY2(window_->height() < 700, qPrintable(QString("the window stays %1 px tall").arg(window_->height())));
   QTRY_VERIFY2(status->height() >= status->heightForWidth(status->width()) &&
                    status->geometry().bottom() < history->parentWidget()->geometry().top(),
