@@ -113,7 +113,7 @@ class RandomForest {
     std::vector<int> leafOffset;  ///< per node, into leafValues (already divided by the tree count); -1 inner
     std::vector<float> leafValues;
   };
-  /// Walks every row of `features` through every tree, `batch` rows at a time; `sink(first row,
+  /// Walks every row of `features` through every tree, a batch of rows at a time; `sink(first row,
   /// rows, posteriors)` gets each batch's posteriors (rows x classes, row-major) to keep or reduce.
   template <class Sink>
   void predictBatches(const cv::Mat& features, Sink&& sink) const;

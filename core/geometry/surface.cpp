@@ -122,7 +122,7 @@ void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::
   C(0, 1) = C(1, 0) = m.xy / m.n - mx * my;
   C(0, 2) = C(2, 0) = m.xz / m.n - mx * mz;
   C(1, 2) = C(2, 1) = m.yz / m.n - my * mz;
-  // The smallest eigenvalue and its vector (the normal); the sum of all three is the trace.
+  // The smallest eigenvalue and its vector (the normal).
   double l0 = 0, nv[3];
   const double c6[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(0, 2), C(1, 2)};
   if (!smallestEigenpair(c6, l0, nv)) {
@@ -135,13 +135,13 @@ void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::
   if (nv[0] * p[0] + nv[1] * p[1] + nv[2] * p[2] > 0)
     for (double& e : nv) e = -e;  // towards the viewpoint (origin)
   normal = cv::Vec3f(static_cast<float>(nv[0]), static_cast<float>(nv[1]), static_cast<float>(nv[2]));
-  const double sum = C.trace();
   const double c200 = C(0, 0), c020 = C(1, 1), c002 = C(2, 2), c110 = C(0, 1), c101 = C(0, 2), c011 = C(1, 2);
   const double i1 = c200 + c020 + c002;
   const double i2 = c200 * c020 + c020 * c002 + c002 * c200 - c011 * c011 - c101 * c101 - c110 * c110;
   const double i3 = c200 * c020 * c002 + 2 * c011 * c101 * c110 - c011 * c011 * c200 - c101 * c101 * c020 -
                     c110 * c110 * c002;
-  shape = cv::Vec4f(static_cast<float>(sum > 0 ? std::abs(l0 / sum) : 0.0), static_cast<float>(i1),
+  // Curvature: the smallest eigenvalue over the sum of all three, which is the trace, i1.
+  shape = cv::Vec4f(static_cast<float>(i1 > 0 ? std::abs(l0 / i1) : 0.0), static_cast<float>(i1),
                     static_cast<float>(i2), static_cast<float>(i3));
   rotationOntoSurface(normal.val, R);
 }

@@ -315,20 +315,14 @@ bool labAt(const cv::Mat& lab, float u, float v, float out[3]) {
   return true;
 }
 
-/// 255 where the 3 x 3 neighbourhood of a pixel holds both answers of `mask`.
+/// 255 where the 3 x 3 neighbourhood of a pixel holds both answers of `mask` (0 / 255): where
+/// its 3 x 3 maximum and minimum differ.
 cv::Mat boundaryBand(const cv::Mat& mask) {
-  cv::Mat band = cv::Mat::zeros(mask.size(), CV_8UC1);
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x) {
-      const std::uint8_t m = mask.at<std::uint8_t>(y, x);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int yy = y + dy, xx = x + dx;
-          if (yy >= 0 && xx >= 0 && yy < mask.rows && xx < mask.cols && mask.at<std::uint8_t>(yy, xx) != m)
-            band.at<std::uint8_t>(y, x) = 255;
-        }
-    }
-  return band;
+  cv::Mat high, low;
+  const cv::Mat square = cv::Mat::ones(3, 3, CV_8UC1);
+  cv::dilate(mask, high, square, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::erode(mask, low, square, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  return high != low;
 }
 
 /// The depth (colour camera's frame) something must be nearer than to hide a point at `depth`.
@@ -510,6 +504,7 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
   std::vector<size_t> order = {main};
   for (size_t c = 0; c < rig.colour.size(); ++c)
     if (c != main) order.push_back(c);
+  const bool refine = rig.colour.size() >= 2;  // the colours' second opinion needs two cameras
   std::vector<ColourProjection> projections(rig.colour.size());
   std::vector<cv::Mat> occlusion(rig.colour.size()), z(rig.colour.size()), owner(rig.colour.size());
   for (size_t c = 0; c < rig.colour.size(); ++c) {
@@ -519,11 +514,12 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
       throw InvalidArgumentError("colour image " + std::to_string(c) + " does not match camera '" + cam.camera.name() + "'");
     projections[c] = projectIntoColour(points, cam);
     // The z-buffer serves the detector (if it is the one chosen) and the colours' second opinion.
-    if (method != OcclusionMethod::None) rasteriseFootprints(points, rig.tof, cam, kOccluderDepth, z[c], owner[c]);
+    if (method == OcclusionMethod::ZBuffer || (refine && method != OcclusionMethod::None))
+      rasteriseFootprints(points, rig.tof, cam, kOccluderDepth, z[c], owner[c]);
     occlusion[c] = method == OcclusionMethod::ZBuffer ? hiddenInZBuffer(projections[c], z[c], kDepthTolerance)
                                                       : detectOcclusion(points, rig.tof, projections[c], cam, method);
   }
-  if (rig.colour.size() >= 2 && method != OcclusionMethod::None)
+  if (refine && method != OcclusionMethod::None)
     refineByColour(points.cols, colourImages, projections, z, owner, occlusion, kColourContrast, kColourMatch);
   for (size_t c : order) {
     const cv::Mat& img = colourImages[c];

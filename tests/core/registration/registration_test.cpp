@@ -26,6 +26,12 @@ struct Counts {
   long tp = 0, fp = 0, fn = 0;
   double precision() const { return tp + fp ? double(tp) / double(tp + fp) : 1; }
   double recall() const { return tp + fn ? double(tp) / double(tp + fn) : 1; }
+  /// Adds a detector's answer `found` against `truth` (CV_8UC1 masks, 255 hidden).
+  void add(const cv::Mat& found, const cv::Mat& truth) {
+    tp += cv::countNonZero(found & truth);
+    fp += cv::countNonZero(found & ~truth);
+    fn += cv::countNonZero(~found & truth);
+  }
 };
 
 /// 255 where the ToF point is hidden from colour camera `c`: something at least 1 cm + 2 %
@@ -93,22 +99,14 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
       for (auto [method, counts, clearCounts] : {std::tuple{OcclusionMethod::ScanOrder, &scan, &scanClear},
                                                  std::tuple{OcclusionMethod::ZBuffer, &zbuf, &zbufClear}}) {
         const cv::Mat found = detectOcclusion(points, rig.tof, p, rig.colour[c], method);
-        counts->tp += cv::countNonZero(found & truth[c]);
-        counts->fp += cv::countNonZero(found & ~truth[c]);
-        counts->fn += cv::countNonZero(~found & truth[c]);
-        clearCounts->tp += cv::countNonZero(found & truth[c] & clear);
-        clearCounts->fp += cv::countNonZero(found & ~truth[c] & clear);
-        clearCounts->fn += cv::countNonZero(~found & truth[c] & clear);
+        counts->add(found, truth[c]);
+        clearCounts->add(found & clear, truth[c] & clear);
       }
     }
     for (int m = 0; m < 2; ++m) {
       const RegisteredColour reg = registerColour(points, rig, images, m ? OcclusionMethod::ZBuffer : OcclusionMethod::ScanOrder, 0);
       for (size_t c = 0; c < rig.colour.size(); ++c) {
-        const cv::Mat found = (reg.occluded & static_cast<int>(1u << c)) != 0;
-        Counts& k = refined[m];
-        k.tp += cv::countNonZero(found & truth[c]);
-        k.fp += cv::countNonZero(found & ~truth[c]);
-        k.fn += cv::countNonZero(~found & truth[c]);
+        refined[m].add((reg.occluded & static_cast<int>(1u << c)) != 0, truth[c]);
       }
       for (int y = 0; y < points.rows; ++y)
         for (int x = 0; x < points.cols; ++x) {
