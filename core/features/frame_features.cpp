@@ -3,10 +3,15 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "core/error/errors.h"
 #include "core/geometry/fpfh.h"
@@ -75,9 +80,17 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     ff.texturePixel.create(ff.points.size(), CV_32FC2);
   }
   ff.geometry.resize(ff.points.total());
+  const bool shape = spec.uses(FeatureKind::Shape);
+  const int W = ff.points.cols, H = ff.points.rows, stride = W + 2 * kQueryPad;
+  const QueryPoint padding{{NAN, NAN, NAN, 0}, {NAN, NAN, NAN, NAN}};
+  if (shape) {
+    ff.queryCloud.resize(static_cast<size_t>(stride) * static_cast<size_t>(H + 2 * kQueryPad));
+    std::fill_n(ff.queryCloud.begin(), kQueryPad * stride, padding);
+    std::fill_n(ff.queryCloud.end() - kQueryPad * stride, kQueryPad * stride, padding);
+  }
   // Rows in parallel: at 640x480 this packing is a tenth of the frame's preparation.
   tbb::parallel_for(tbb::blocked_range<int>(0, ff.points.rows, 8), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y != rows.end(); ++y)
+    for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < ff.points.cols; ++x) {
         PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.points.cols + x)];
         const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
@@ -97,6 +110,15 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
           ff.texturePixel.at<cv::Vec2f>(y, x) = inside ? cv::Vec2f(u, v) : cv::Vec2f(NAN, NAN);
         }
       }
+      if (shape) {
+        QueryPoint* row = ff.queryCloud.data() + static_cast<size_t>(y + kQueryPad) * static_cast<size_t>(stride);
+        std::fill_n(row, kQueryPad, padding);
+        std::fill_n(row + kQueryPad + W, kQueryPad, padding);
+        const cv::Vec3f* p = ff.points.ptr<cv::Vec3f>(y);
+        const cv::Vec4f* s = ff.surface.shape.ptr<cv::Vec4f>(y);
+        for (int x = 0; x < W; ++x) row[kQueryPad + x] = QueryPoint{{p[x][0], p[x][1], p[x][2], 0}, {s[x][0], s[x][1], s[x][2], s[x][3]}};
+      }
+    }
   });
   return ff;
 }
@@ -161,9 +183,72 @@ inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const f
   return bestIndex;
 }
 
+/// std::floor for |x| < 2^31, without the branch the library's takes for large values (SSE2
+/// has no rounding instruction).
+inline int floorToInt(float x) {
+  const int t = static_cast<int>(x);  // towards zero
+  return t - (x < static_cast<float>(t));
+}
+
+/// nearestPixel at step 1 on the padded query cloud: the same pixel (the first of the 3 x 3 in
+/// row order at the smallest distance, the same float operations), found with one vector of
+/// distances per row of candidates, and returned as its record, whose shape channels are on the
+/// line just loaded. nullptr where nearestPixel gives -1.
+inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
+  const float* R = g.R;
+  const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
+  const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
+  const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
+  float u, v;
+  if (!ff.tofProjector.project(qx, qy, qz, u, v)) return nullptr;
+  const int W = ff.tofProjector.width, H = ff.tofProjector.height;
+  if (!(u > -2.0f && v > -2.0f && u < static_cast<float>(W + 2) && v < static_cast<float>(H + 2))) return nullptr;
+  // Centre within two pixels of the image, so the candidates are within three: inside the padding.
+  const int gx = floorToInt(u + 0.5f), gy = floorToInt(v + 0.5f);
+  const int stride = W + 2 * kQueryPad;
+  const QueryPoint* first = ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad) * stride + (gx - 1 + kQueryPad);
+#if defined(__SSE__)
+  const __m128 q = _mm_setr_ps(qx, qy, qz, 0), inf = _mm_set1_ps(INFINITY);
+  // Squared distances of a row's three candidates in lanes 0-2 (lane 3 repeats lane 2).
+  const auto row = [&](const QueryPoint* c) {
+    __m128 a = _mm_sub_ps(_mm_load_ps(c[0].p), q), b = _mm_sub_ps(_mm_load_ps(c[1].p), q), e = _mm_sub_ps(_mm_load_ps(c[2].p), q);
+    a = _mm_mul_ps(a, a), b = _mm_mul_ps(b, b), e = _mm_mul_ps(e, e);
+    // Transposed: the squared x, y and z differences of the three candidates.
+    const __m128 ab01 = _mm_unpacklo_ps(a, b), ab23 = _mm_unpackhi_ps(a, b);
+    const __m128 x2 = _mm_shuffle_ps(ab01, e, _MM_SHUFFLE(0, 0, 1, 0));
+    const __m128 y2 = _mm_shuffle_ps(ab01, e, _MM_SHUFFLE(1, 1, 3, 2));
+    const __m128 z2 = _mm_shuffle_ps(ab23, e, _MM_SHUFFLE(2, 2, 1, 0));
+    // minps returns its second operand where the first is NaN: invalid and padding -> infinity.
+    return _mm_min_ps(_mm_add_ps(_mm_add_ps(x2, y2), z2), inf);
+  };
+  const __m128 d0 = row(first), d1 = row(first + stride), d2 = row(first + 2 * stride);
+  __m128 m = _mm_min_ps(d0, _mm_min_ps(d1, d2));
+  m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
+  if (!(_mm_cvtss_f32(m) < INFINITY)) return nullptr;
+  // The first candidate in row order at the minimum: the lowest set bit, 4 per row.
+  const unsigned hits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d0, m))) |
+                        static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d1, m))) << 4 |
+                        static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d2, m))) << 8;
+  const int bit = __builtin_ctz(hits);
+  return first + (bit >> 2) * stride + (bit & 3);
+#else
+  float best = INFINITY;
+  const QueryPoint* nearest = nullptr;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const QueryPoint* p = first + r * stride + c;
+      const float ex = p->p[0] - qx, ey = p->p[1] - qy, ez = p->p[2] - qz;
+      const float dist = ex * ex + ey * ey + ez * ez;
+      if (dist < best) best = dist, nearest = p;
+    }
+  return nearest;
+#endif
+}
+
 inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {
-  const int i = nearestPixel(ff, g, o, 1);
-  return i < 0 ? NAN : reinterpret_cast<const float*>(ff.surface.shape.data)[4 * i + channel];
+  const QueryPoint* p = nearestQueryPoint(ff, g, o);
+  return p ? p->shape[channel] : NAN;
 }
 
 inline const float* fpfhQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {

@@ -95,6 +95,19 @@ struct UninitialisedAllocator : std::allocator<T> {
   }
 };
 
+/// A ToF pixel as the depth queries read it: the point and the shape channels in one 32-byte
+/// record (half a cache line), so the 3x3 nearest-pixel search and the value it returns share
+/// the lines they load.
+struct alignas(32) QueryPoint {
+  float p[4];      ///< X, Y, Z (NaN if invalid or padding), 0
+  float shape[4];  ///< SurfaceGeometry::shape at the pixel
+};
+
+/// Records of NaN around the query cloud on every side: a 3x3 search around any projection the
+/// depth queries accept (up to two pixels outside the image) stays inside, with no bounds checks.
+constexpr int kQueryPad = 4;
+static_assert(sizeof(QueryPoint) == 32, "a query record is half a cache line");
+
 struct FrameFeatures {
   CameraModel tof;
   cv::Mat removed;   ///< CV_8UC1 Removed value per ToF pixel (from preprocessing)
@@ -108,6 +121,10 @@ struct FrameFeatures {
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
   FastProjector tofProjector, textureProjector;
   std::vector<PixelGeometry, UninitialisedAllocator<PixelGeometry>> geometry;  ///< row-major over the ToF grid
+  /// The shape queries' cloud, (W + 2 kQueryPad) x (H + 2 kQueryPad) records, row-major; pixel
+  /// (x, y) at (y + kQueryPad) * (W + 2 kQueryPad) + x + kQueryPad. Empty unless the spec has
+  /// shape features.
+  std::vector<QueryPoint, UninitialisedAllocator<QueryPoint>> queryCloud;
 
   int width() const { return points.cols; }
   int height() const { return points.rows; }

@@ -26,6 +26,7 @@ namespace {
 
 using features::FeatureSpec;
 using features::FrameFeatures;
+using features::PixelGeometry;
 
 struct Data {
   Rig rig;
@@ -112,6 +113,60 @@ TEST(NodeFunctions, ShapeAtZeroOffsetIsThePixelsOwnCurvature) {
       ++checked;
     }
   EXPECT_GT(checked, 100);
+}
+
+TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProjection) {
+  // The definition, written out plainly here against the packed, vectorised search in core:
+  // the query point (pixel + offset rotated onto the surface) projected into the ToF image, and
+  // of the 3 x 3 pixels around that the one whose point is nearest in 3D (the first in row order
+  // on a tie); none (NaN) off the image or where all nine have no depth.
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  const FrameFeatures ff = prepare(spec, 1, 2)[0];
+  const int W = ff.width(), H = ff.height();
+  cv::RNG rng(7);
+  features::NodeFunction f;
+  f.kind = features::FeatureKind::Shape;
+  int checked = 0, found = 0, offImage = 0;
+  for (int y = 0; y < H; y += 3)
+    for (int x = 0; x < W; x += 3) {
+      const PixelGeometry& g = ff.geometry[static_cast<size_t>(y * W + x)];
+      if (!std::isfinite(g.R[0])) continue;
+      for (int k = 0; k < 4; ++k) {
+        // Offsets up to 0.4 m: many queries land off the image or off the objects.
+        for (float& o : f.p) o = static_cast<float>(rng.uniform(-0.4, 0.4));
+        f.channel = static_cast<std::uint8_t>(rng.uniform(0, 4));
+        const float* R = g.R;
+        const float* o = f.p;
+        const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
+        const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
+        const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
+        float u = NAN, v = NAN, expected = NAN;
+        if (ff.tofProjector.project(qx, qy, qz, u, v) && u > -2 && v > -2 && u < W + 2 && v < H + 2) {
+          const int gx = static_cast<int>(std::floor(u + 0.5f)), gy = static_cast<int>(std::floor(v + 0.5f));
+          float best = INFINITY;
+          for (int cy = gy - 1; cy <= gy + 1; ++cy)
+            for (int cx = gx - 1; cx <= gx + 1; ++cx) {
+              if (cx < 0 || cy < 0 || cx >= W || cy >= H) continue;
+              const cv::Vec3f p = ff.points.at<cv::Vec3f>(cy, cx);
+              const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
+              const float d = ex * ex + ey * ey + ez * ez;
+              if (d < best) best = d, expected = ff.surface.shape.at<cv::Vec4f>(cy, cx)[f.channel];
+            }
+        }
+        offImage += !(u > 0 && v > 0 && u < W - 1 && v < H - 1);
+        const float got = features::evaluate(f, ff, x, y);
+        if (std::isnan(expected)) {
+          ASSERT_TRUE(std::isnan(got)) << x << "," << y << " query " << u << "," << v;
+        } else {
+          ASSERT_EQ(got, expected) << x << "," << y << " query " << u << "," << v;
+          ++found;
+        }
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 4000);
+  EXPECT_GT(found, checked / 2);
+  EXPECT_GT(offImage, 100);  // the border cases were exercised
 }
 
 TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
