@@ -114,6 +114,8 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
   tbb::parallel_for(tbb::blocked_range<int>(0, gh, 2), [&](const tbb::blocked_range<int>& rows) {
     int n = 0;
     std::vector<float> post(static_cast<size_t>(C));
+    std::vector<int> evaluatedAt(m.functions.size(), -1);  // pixel index each function's value is for
+    std::vector<float> value(m.functions.size());
     for (int gy = rows.begin(); gy != rows.end(); ++gy) {
       const int y = gy * step;
       for (int yy = y; yy < std::min(H, y + step); ++yy) {
@@ -124,8 +126,16 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
       for (int x = 0; x < W; x += step) {
         if (!std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2])) continue;
         std::fill(post.begin(), post.end(), 0.0f);
+        // A pixel's paths through different trees often test the same node function (training
+        // picks the strongest ones again): each is evaluated once per pixel.
+        const int id = y * W + x;
         m.forest.accumulatePosterior(
-            [&](int k) { return features::evaluate(m.functions[static_cast<size_t>(k)], ff, x, y); }, post.data());
+            [&](int k) {
+              const auto i = static_cast<size_t>(k);
+              if (evaluatedAt[i] != id) evaluatedAt[i] = id, value[i] = features::evaluate(m.functions[i], ff, x, y);
+              return value[i];
+            },
+            post.data());
         int best = 0;
         float entropy = 0;
         for (int c = 0; c < C; ++c) {

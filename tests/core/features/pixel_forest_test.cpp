@@ -196,6 +196,28 @@ TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
   EXPECT_GT(testM.globalAccuracyNoBackground, 0.55);
 }
 
+TEST(PixelForest, FramePredictionEqualsTheForestOnTheFeatureMatrix) {
+  // predictFrame walks the trees evaluating node functions on demand (each once per pixel);
+  // the tabular route computes every function at every grid pixel first. Same posteriors.
+  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 300;
+  const auto frames = prepare(spec, 2, 5);
+  const std::vector<FrameFeatures> train(frames.begin(), frames.begin() + 2), held(frames.begin() + 2, frames.end());
+  forest::ForestSettings fs = quickForest();
+  fs.maxDepth = 10;
+  const auto model = forest::trainPixelModel(train, truth(2, 4), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  const features::PixelSet pixels = features::gridPixels(held, spec.subsampling);
+  const cv::Mat expected = model.forest.predict(features::featureMatrix(model.functions, held, pixels));
+  const auto p = forest::predictFrame(model, held[0]);
+  ASSERT_EQ(static_cast<size_t>(p.classified), pixels.size());
+  const int C = model.classCount();
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const float* got = p.posterior.ptr<float>(pixels.y[i]) + C * pixels.x[i];
+    for (int c = 0; c < C; ++c)
+      ASSERT_NEAR(got[c], expected.at<float>(static_cast<int>(i), c), 1e-6f) << pixels.x[i] << "," << pixels.y[i] << " class " << c;
+  }
+}
+
 TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
   test::TempDir dir;
   FeatureSpec spec = features::presetSpec("texture-depth-0.025");
