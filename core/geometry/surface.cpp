@@ -43,34 +43,48 @@ void rotationOntoSurface(const float n[3], float R[9]) {
   R[6] = -vy, R[7] = vx, R[8] = 1 - k * v2;
 }
 
-bool smallestEigenpair(const double c[6], double& lambda, double v[3]) {
-  const double c00 = c[0], c11 = c[1], c22 = c[2], c01 = c[3], c02 = c[4], c12 = c[5];
-  // g(l) = det(l I - C) = l^3 - i1 l^2 + i2 l - i3 = (l - l0)(l - l1)(l - l2): left of the
-  // smallest root l0 it is negative, increasing and concave, so Newton's method from 0 climbs
-  // to l0 without ever passing it.
-  const double i1 = c00 + c11 + c22;
-  const double i2 = c00 * c11 + c11 * c22 + c22 * c00 - c01 * c01 - c02 * c02 - c12 * c12;
-  const double i3 = c00 * c11 * c22 + 2 * c01 * c02 * c12 - c12 * c12 * c00 - c02 * c02 * c11 - c01 * c01 * c22;
-  if (!(i1 > 0)) return false;
-  double l = 0;
-  bool converged = -i3 >= 0;  // l0 <= 0 (rounding of a flat neighbourhood): it is 0
-  for (int it = 0; it < 64 && !converged; ++it) {
-    const double g = ((l - i1) * l + i2) * l - i3, dg = (3 * l - 2 * i1) * l + i2;
-    if (!(dg > 0)) break;
-    const double step = -g / dg;
-    if (!(step >= 0)) { converged = true; break; }  // at the root (rounding)
-    l += step;
-    converged = step <= 1e-13 * i1;
+namespace {
+
+/// The invariants of the characteristic polynomial det(l I - C) = l^3 - i1 l^2 + i2 l - i3.
+struct Invariants {
+  double i1 = 0, i2 = 0, i3 = 0;
+  Invariants() = default;
+  explicit Invariants(const double c[6]) {
+    const double c00 = c[0], c11 = c[1], c22 = c[2], c01 = c[3], c02 = c[4], c12 = c[5];
+    i1 = c00 + c11 + c22;
+    i2 = c00 * c11 + c11 * c22 + c22 * c00 - c01 * c01 - c02 * c02 - c12 * c12;
+    i3 = c00 * c11 * c22 + 2 * c01 * c02 * c12 - c12 * c12 * c00 - c02 * c02 * c11 - c01 * c01 * c22;
   }
-  if (!converged) return false;
-  // The other two eigenvalues are the roots of t^2 - (i1 - l) t + (i2 - l (i1 - l)); with the
-  // next one close to l0 (a line or a blob, not a surface) Newton's answer and the eigenvector
-  // are ill-conditioned: the caller solves those exactly.
-  const double s = i1 - l, p = i2 - l * s, disc = std::max(0.0, s * s - 4 * p);
+};
+
+/// One Newton step towards the smallest root l0 from l (below it): g(l) = det(l I - C) is
+/// negative, increasing and concave left of l0, so Newton's method from 0 climbs to l0 without
+/// ever passing it. Sets `stop` when the iteration ends, `converged` if it found the root.
+inline void newtonStep(const Invariants& q, double& l, bool& converged, bool& stop) {
+  const double g = ((l - q.i1) * l + q.i2) * l - q.i3, dg = (3 * l - 2 * q.i1) * l + q.i2;
+  if (!(dg > 0)) {
+    stop = true;
+    return;
+  }
+  const double step = -g / dg;
+  if (!(step >= 0)) {  // at the root (rounding)
+    converged = stop = true;
+    return;
+  }
+  l += step;
+  converged = stop = step <= 1e-13 * q.i1;
+}
+
+/// From the converged root l0 = l: false where the next eigenvalue is close (a line or a blob,
+/// not a surface: Newton's answer and the eigenvector are ill-conditioned), else the eigenvector.
+bool eigenvectorOf(const double c[6], const Invariants& q, double l, double& lambda, double v[3]) {
+  const double c00 = c[0], c11 = c[1], c22 = c[2], c01 = c[3], c02 = c[4], c12 = c[5];
+  // The other two eigenvalues are the roots of t^2 - (i1 - l) t + (i2 - l (i1 - l)).
+  const double s = q.i1 - l, p = q.i2 - l * s, disc = std::max(0.0, s * s - 4 * p);
   const double l1 = 0.5 * (s - std::sqrt(disc));
-  if (!(l1 - l > 1e-4 * i1)) return false;
+  if (!(l1 - l > 1e-4 * q.i1)) return false;
   lambda = l;
-  // The eigenvector: orthogonal to the rows of C - l I, the largest cross product of two of them.
+  // Orthogonal to the rows of C - l I: the largest cross product of two of them.
   const double r0[3] = {c00 - l, c01, c02}, r1[3] = {c01, c11 - l, c12}, r2[3] = {c02, c12, c22 - l};
   auto cross = [](const double* a, const double* b, double* out) {
     out[0] = a[1] * b[2] - a[2] * b[1], out[1] = a[2] * b[0] - a[0] * b[2], out[2] = a[0] * b[1] - a[1] * b[0];
@@ -84,6 +98,50 @@ bool smallestEigenpair(const double c[6], double& lambda, double v[3]) {
   const double inv = 1 / std::sqrt(nbest);
   for (int k = 0; k < 3; ++k) v[k] = best[k] * inv;
   return true;
+}
+
+constexpr int kNewtonIterations = 64;
+
+}  // namespace
+
+bool smallestEigenpair(const double c[6], double& lambda, double v[3]) {
+  const Invariants q(c);
+  if (!(q.i1 > 0)) return false;
+  double l = 0;
+  bool converged = -q.i3 >= 0;  // l0 <= 0 (rounding of a flat neighbourhood): it is 0
+  bool stop = converged;
+  for (int it = 0; it < kNewtonIterations && !stop; ++it) newtonStep(q, l, converged, stop);
+  return converged && eigenvectorOf(c, q, l, lambda, v);
+}
+
+void smallestEigenpairs(int n, const double* c, double* lambda, double* v, unsigned char* ok) {
+  // In groups of 8 whose Newton iterations run side by side: each matrix takes the steps of
+  // smallestEigenpair, but the divisions of different matrices overlap instead of queueing.
+  constexpr int kGroup = 8;
+  for (int g0 = 0; g0 < n; g0 += kGroup) {
+    const int m = std::min(kGroup, n - g0);
+    Invariants q[kGroup];
+    double l[kGroup];
+    bool converged[kGroup], stop[kGroup];
+    int running = 0;
+    for (int k = 0; k < m; ++k) {
+      q[k] = Invariants(c + 6 * (g0 + k));
+      l[k] = 0;
+      converged[k] = q[k].i1 > 0 && -q[k].i3 >= 0;
+      stop[k] = converged[k] || !(q[k].i1 > 0);
+      running += !stop[k];
+    }
+    for (int it = 0; it < kNewtonIterations && running > 0; ++it)
+      for (int k = 0; k < m; ++k)
+        if (!stop[k]) {
+          newtonStep(q[k], l[k], converged[k], stop[k]);
+          running -= stop[k];
+        }
+    for (int k = 0; k < m; ++k) {
+      const int i = g0 + k;
+      ok[i] = q[k].i1 > 0 && converged[k] && eigenvectorOf(c + 6 * i, q[k], l[k], lambda[i], v + 3 * i);
+    }
+  }
 }
 
 namespace {
@@ -107,25 +165,25 @@ void writeNothing(cv::Vec3f& normal, cv::Vec4f& shape, float* R) {
   std::fill(R, R + 9, nan);
 }
 
-void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::Vec3f& normal, cv::Vec4f& shape,
-                   float* R, int& missing) {
-  if (m.n < minNeighbours) {
-    writeNothing(normal, shape, R);
-    ++missing;
-    return;
-  }
+/// The covariance of a neighbourhood (c00 c11 c22 c01 c02 c12).
+void covarianceOf(const Moments& m, double c[6]) {
   const double mx = m.x / m.n, my = m.y / m.n, mz = m.z / m.n;
-  Eigen::Matrix3d C;
-  C(0, 0) = m.xx / m.n - mx * mx;
-  C(1, 1) = m.yy / m.n - my * my;
-  C(2, 2) = m.zz / m.n - mz * mz;
-  C(0, 1) = C(1, 0) = m.xy / m.n - mx * my;
-  C(0, 2) = C(2, 0) = m.xz / m.n - mx * mz;
-  C(1, 2) = C(2, 1) = m.yz / m.n - my * mz;
-  // The smallest eigenvalue and its vector (the normal).
-  double l0 = 0, nv[3];
-  const double c6[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(0, 2), C(1, 2)};
-  if (!smallestEigenpair(c6, l0, nv)) {
+  c[0] = m.xx / m.n - mx * mx;
+  c[1] = m.yy / m.n - my * my;
+  c[2] = m.zz / m.n - mz * mz;
+  c[3] = m.xy / m.n - mx * my;
+  c[4] = m.xz / m.n - mx * mz;
+  c[5] = m.yz / m.n - my * mz;
+}
+
+/// Normal, shape and rotation from the covariance c of the neighbourhood of point p, given the
+/// smallest eigenpair (l0, nv) where `solved` (smallestEigenpair's answer), else solved here.
+void writeGeometry(const double c[6], bool solved, double l0, const double eigenvector[3], const cv::Vec3f& p,
+                   cv::Vec3f& normal, cv::Vec4f& shape, float* R) {
+  double nv[3] = {eigenvector[0], eigenvector[1], eigenvector[2]};
+  if (!solved) {
+    Eigen::Matrix3d C;
+    C << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(C);
     l0 = std::max(0.0, es.eigenvalues()[0]);  // ascending
@@ -135,7 +193,7 @@ void writeGeometry(const Moments& m, const cv::Vec3f& p, int minNeighbours, cv::
   if (nv[0] * p[0] + nv[1] * p[1] + nv[2] * p[2] > 0)
     for (double& e : nv) e = -e;  // towards the viewpoint (origin)
   normal = cv::Vec3f(static_cast<float>(nv[0]), static_cast<float>(nv[1]), static_cast<float>(nv[2]));
-  const double c200 = C(0, 0), c020 = C(1, 1), c002 = C(2, 2), c110 = C(0, 1), c101 = C(0, 2), c011 = C(1, 2);
+  const double c200 = c[0], c020 = c[1], c002 = c[2], c110 = c[3], c101 = c[4], c011 = c[5];
   const double i1 = c200 + c020 + c002;
   const double i2 = c200 * c020 + c020 * c002 + c002 * c200 - c011 * c011 - c101 * c101 - c110 * c110;
   const double i3 = c200 * c020 * c002 + 2 * c011 * c101 * c110 - c011 * c011 * c200 - c101 * c101 * c020 -
@@ -218,7 +276,12 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   std::atomic<int> missing{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 4), [&](const tbb::blocked_range<int>& rows) {
     int localMissing = 0;
-    for (int y = rows.begin(); y != rows.end(); ++y)
+    // A row at a time: the covariances of its pixels, then their eigenpairs together.
+    std::vector<int> xs(static_cast<size_t>(W));
+    std::vector<double> cov(6 * static_cast<size_t>(W)), lambda(static_cast<size_t>(W)), vec(3 * static_cast<size_t>(W));
+    std::vector<unsigned char> solved(static_cast<size_t>(W));
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      int n = 0;
       for (int x = 0; x < W; ++x) {
         const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
         if (!std::isfinite(p[2])) {
@@ -248,9 +311,22 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
             }
           }
         }
-        writeGeometry(m, p, s.minNeighbours, g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x),
-                      g.rotation.ptr<float>(y) + 9 * x, localMissing);
+        if (m.n < s.minNeighbours) {
+          writeNothing(g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);
+          ++localMissing;
+          continue;
+        }
+        covarianceOf(m, &cov[6 * static_cast<size_t>(n)]);
+        xs[static_cast<size_t>(n++)] = x;
       }
+      smallestEigenpairs(n, cov.data(), lambda.data(), vec.data(), solved.data());
+      for (int i = 0; i < n; ++i) {
+        const int x = xs[static_cast<size_t>(i)];
+        const auto k = static_cast<size_t>(i);
+        writeGeometry(&cov[6 * k], solved[k] != 0, lambda[k], &vec[3 * k], points.at<cv::Vec3f>(y, x),
+                      g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);
+      }
+    }
     missing += localMissing;
   });
   g.withoutNormal = missing;

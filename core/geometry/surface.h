@@ -45,6 +45,9 @@ void rotationOntoSurface(const float normal[3], float R[9]);
 /// multiplications, where a closed-form solver takes cosines and arc cosines). False where the
 /// answer is ill-conditioned (the two smallest eigenvalues nearly equal): solve it exactly then.
 bool smallestEigenpair(const double c[6], double& lambda, double v[3]);
+/// smallestEigenpair of n matrices (c: n x 6 values, lambda: n, v: n x 3; ok[k] its return
+/// value), with the Newton iterations of several matrices interleaved: the same results, faster.
+void smallestEigenpairs(int n, const double* c, double* lambda, double* v, unsigned char* ok);
 
 /// Half sizes (pixels) of the image window that holds every point within `radius` of the 3D
 /// point (X, Y, Z) for a pinhole of focal lengths fx, fy: a displacement d (|d| <= r) moves the

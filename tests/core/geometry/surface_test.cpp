@@ -66,6 +66,7 @@ TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uni(-1, 1);
   int answered = 0, surfaces = 0;
+  std::vector<double> all;  // every matrix, for the batched solver below
   for (int i = 0; i < 2000; ++i) {
     const Eigen::Matrix3d Q = Eigen::Quaterniond(uni(rng), uni(rng), uni(rng), uni(rng)).normalized().toRotationMatrix();
     const double scale = std::pow(10.0, -2 - 3 * (uni(rng) + 1) / 2);  // 1e-2 .. 1e-5 m^2
@@ -75,6 +76,7 @@ TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
     if (i % 4 == 2) ev = Eigen::Vector3d(1, 1, 1);        // isotropic
     const Eigen::Matrix3d C = Q * (scale * ev).asDiagonal() * Q.transpose();
     const double c[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(0, 2), C(1, 2)};
+    all.insert(all.end(), c, c + 6);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
     const bool separated = es.eigenvalues()[1] - es.eigenvalues()[0] > 1e-3 * es.eigenvalues()[2];
     surfaces += separated;
@@ -92,6 +94,23 @@ TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
   }
   EXPECT_GE(answered, surfaces);
   EXPECT_GT(surfaces, 900);
+
+  // The batched solver (Newton iterations of several matrices interleaved) answers exactly as
+  // one at a time, also for a zero and a NaN matrix and a count that is not a multiple of its groups.
+  for (double z : {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, std::nan(""), 1.0, 1.0, 0.0, 0.0, 0.0, 1e-3, 2e-3, 3e-3, 0.0, 0.0, 0.0}) all.push_back(z);
+  const int n = static_cast<int>(all.size() / 6);
+  std::vector<double> lambda(static_cast<size_t>(n), -1), v(3 * static_cast<size_t>(n), -1);
+  std::vector<unsigned char> ok(static_cast<size_t>(n), 2);
+  smallestEigenpairs(n, all.data(), lambda.data(), v.data(), ok.data());
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    double l = -1, e[3] = {-1, -1, -1};
+    const bool one = smallestEigenpair(&all[6 * k], l, e);
+    ASSERT_EQ(ok[k] != 0, one) << i;
+    if (!one) continue;
+    ASSERT_EQ(lambda[k], l) << i;
+    for (int j = 0; j < 3; ++j) ASSERT_EQ(v[3 * k + static_cast<size_t>(j)], e[j]) << i;
+  }
 }
 
 TEST(Surface, RotationOntoTheSurfaceIsTheShortestOneAndARotation) {
