@@ -91,20 +91,33 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
                                ") does not match the depth image (" + std::to_string(depth.cols) + "x" +
                                std::to_string(depth.rows) + ")");
   PreprocessResult r;
-  r.removed = cv::Mat(depth.size(), CV_8UC1, cv::Scalar(static_cast<int>(Removed::Kept)));
-  cv::Mat d = depth.clone();
-  for (int y = 0; y < d.rows; ++y)
-    for (int x = 0; x < d.cols; ++x) {
-      float& v = d.at<float>(y, x);
-      if (!std::isfinite(v) || v <= 0) {
-        v = NAN;
-        r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::NoDepth);
-      } else if (s.amplitudeFilter && !amplitude.empty() && amplitude.at<std::uint16_t>(y, x) < s.minAmplitude) {
-        v = NAN;
-        r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::LowAmplitude);
-        ++r.lowAmplitude;
+  r.removed.create(depth.size(), CV_8UC1);
+  cv::Mat d(depth.size(), CV_32FC1);
+  const bool byAmplitude = s.amplitudeFilter && !amplitude.empty();
+  std::atomic<int> lowAmplitude{0};
+  tbb::parallel_for(tbb::blocked_range<int>(0, d.rows, 16), [&](const tbb::blocked_range<int>& rows) {
+    int local = 0;
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      const float* in = depth.ptr<float>(y);
+      const std::uint16_t* amp = byAmplitude ? amplitude.ptr<std::uint16_t>(y) : nullptr;
+      float* out = d.ptr<float>(y);
+      unsigned char* why = r.removed.ptr<unsigned char>(y);
+      for (int x = 0; x < d.cols; ++x) {
+        float v = in[x];
+        Removed reason = Removed::Kept;
+        if (!std::isfinite(v) || v <= 0) {
+          v = NAN, reason = Removed::NoDepth;
+        } else if (amp && amp[x] < s.minAmplitude) {
+          v = NAN, reason = Removed::LowAmplitude;
+          ++local;
+        }
+        out[x] = v;
+        why[x] = static_cast<unsigned char>(reason);
       }
     }
+    lowAmplitude += local;
+  });
+  r.lowAmplitude = lowAmplitude;
   if (s.medianFilter) d = medianValid(d, s.medianSize);
 
   if (s.jumpEdgeFilter) {
@@ -115,33 +128,43 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
     const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0), cosLimit2 = cosLimit * cosLimit;
     cv::Mat out = d.clone();
     std::atomic<int> edges{0};
+    const auto isEdge = [&](const cv::Vec3f& p, const cv::Vec3f& q) {
+      const cv::Vec3d pq(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+      const double len2 = pq.dot(pq);
+      // |cos| > cosLimit, squared (both sides are non-negative): no square roots. False for a
+      // neighbour without depth (NaN) and for one at the same point (0 > 0).
+      const double dot = p[0] * pq[0] + p[1] * pq[1] + p[2] * pq[2];
+      return dot * dot > cosLimit2 * static_cast<double>(p.dot(p)) * len2;
+    };
     tbb::parallel_for(tbb::blocked_range<int>(0, d.rows, 8), [&](const tbb::blocked_range<int>& rows) {
       int local = 0;
-      for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int y = rows.begin(); y != rows.end(); ++y) {
+        const cv::Vec3f* row = points.ptr<cv::Vec3f>(y);
+        const cv::Vec3f* above = y > 0 ? points.ptr<cv::Vec3f>(y - 1) : nullptr;
+        const cv::Vec3f* below = y + 1 < d.rows ? points.ptr<cv::Vec3f>(y + 1) : nullptr;
         for (int x = 0; x < d.cols; ++x) {
-          const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+          const cv::Vec3f p = row[x];
           if (!std::isfinite(p[2])) continue;
-          const double pn2 = p.dot(p);
           bool edge = false;
-          for (int dy = -1; dy <= 1 && !edge; ++dy)
-            for (int dx = -1; dx <= 1 && !edge; ++dx) {
-              const int yy = y + dy, xx = x + dx;
-              if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
-              const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
-              if (!std::isfinite(q[2])) continue;
-              const cv::Vec3d pq(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
-              const double len2 = pq.dot(pq);
-              if (len2 <= 0) continue;
-              // |cos| > cosLimit, squared (both sides are non-negative): no square roots.
-              const double dot = p[0] * pq[0] + p[1] * pq[1] + p[2] * pq[2];
-              edge = dot * dot > cosLimit2 * pn2 * len2;
-            }
+          if (above && below && x > 0 && x + 1 < d.cols) {
+            // Inside: all eight neighbours, without branches.
+            edge = isEdge(p, above[x - 1]) | isEdge(p, above[x]) | isEdge(p, above[x + 1]) | isEdge(p, row[x - 1]) |
+                   isEdge(p, row[x + 1]) | isEdge(p, below[x - 1]) | isEdge(p, below[x]) | isEdge(p, below[x + 1]);
+          } else {
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const int yy = y + dy, xx = x + dx;
+                if ((dx == 0 && dy == 0) || yy < 0 || xx < 0 || yy >= d.rows || xx >= d.cols) continue;
+                edge = edge || isEdge(p, points.at<cv::Vec3f>(yy, xx));
+              }
+          }
           if (edge) {
             out.at<float>(y, x) = NAN;
             r.removed.at<unsigned char>(y, x) = static_cast<unsigned char>(Removed::JumpEdge);
             ++local;
           }
         }
+      }
       edges += local;
     });
     r.jumpEdges = edges;

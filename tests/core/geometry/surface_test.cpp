@@ -324,5 +324,49 @@ TEST(Preprocess, MedianFilterIsTheMedianOfTheValidNeighbours) {
   }
 }
 
+// Jump edges against the definition written out plainly (May et al.: the angle at p between its
+// line of sight and the segment to any of its eight neighbours below the limit), on blocks of
+// random depth with noise and holes: the branch-free inside path and the border path both.
+TEST(Preprocess, JumpEdgesAreThoseOfThePlainDefinition) {
+  const CameraModel cam = synth::syntheticRig().tof;
+  cv::Mat depth(cam.height(), cam.width(), CV_32FC1);
+  cv::RNG rng(11);
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x) {
+      cv::RNG block(static_cast<std::uint64_t>(1 + (y / 9) * 100 + x / 7));
+      depth.at<float>(y, x) = static_cast<float>(block.uniform(0.8, 2.5) + rng.gaussian(0.002));
+    }
+  for (int i = 0; i < 1500; ++i) depth.at<float>(rng.uniform(0, depth.rows), rng.uniform(0, depth.cols)) = NAN;
+  PreprocessSettings s;
+  s.amplitudeFilter = s.medianFilter = false;
+  const PreprocessResult r = preprocessDepth(depth, cv::Mat(), cam, s);
+  const cv::Mat points = backProject(depth, cam);
+  const double cos2 = std::pow(std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0), 2);
+  int edges = 0, kept = 0;
+  for (int y = 0; y < depth.rows; ++y)
+    for (int x = 0; x < depth.cols; ++x) {
+      const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+      if (!std::isfinite(p[2])) {
+        ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(Removed::NoDepth));
+        continue;
+      }
+      bool edge = false;
+      for (int yy = std::max(0, y - 1); yy <= std::min(depth.rows - 1, y + 1); ++yy)
+        for (int xx = std::max(0, x - 1); xx <= std::min(depth.cols - 1, x + 1); ++xx) {
+          const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
+          if ((yy == y && xx == x) || !std::isfinite(q[2])) continue;
+          const cv::Vec3d pq(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+          const double dot = p[0] * pq[0] + p[1] * pq[1] + p[2] * pq[2];
+          edge = edge || dot * dot > cos2 * static_cast<double>(p.dot(p)) * pq.dot(pq);
+        }
+      ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(edge ? Removed::JumpEdge : Removed::Kept)) << x << "," << y;
+      ASSERT_EQ(std::isnan(r.depth.at<float>(y, x)), edge) << x << "," << y;
+      edges += edge, kept += !edge;
+    }
+  EXPECT_EQ(r.jumpEdges, edges);
+  EXPECT_GT(edges, 3000);  // the block boundaries
+  EXPECT_GT(kept, 10000);
+}
+
 }  // namespace
 }  // namespace tof
