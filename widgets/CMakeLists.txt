@@ -4,6 +4,8 @@ add_library(tof_widgets STATIC
   common/image_convert.cpp
   common/task_runner.h
   common/task_runner.cpp
+  common/scrolling.h
+  common/scrolling.cpp
   views/frame_image_view.h
   views/frame_image_view.cpp
   views/point_cloud_view.h

@@ -21,7 +21,6 @@
 #include <QProgressBar>
 #include <QSaveFile>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -73,6 +72,7 @@
 #include "widgets/common/image_convert.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
+#include "widgets/common/scrolling.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -83,21 +83,6 @@ namespace {
 bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::ColourRight; }
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
-
-/// A dock's panel in a scroll area: a dock shorter than its panel scrolls instead of squeezing
-/// the panel's texts, and the window can still shrink to a small screen. The dock keeps the
-/// panel's full width, and at least `minHeight` of its height (all of a shorter panel).
-QScrollArea* scrolling(QWidget* panel, const char* name, int minHeight, QWidget* parent) {
-  auto* scroll = new QScrollArea(parent);
-  scroll->setObjectName(name);
-  scroll->setWidget(panel);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
-  scroll->setMinimumHeight(std::min(minHeight, panel->minimumSizeHint().height()));
-  return scroll;
-}
 
 /// One label edit on the undo stack. The edit is already applied when pushed, so the first
 /// redo() does nothing.
@@ -344,13 +329,13 @@ void MainWindow::buildViews() {
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   preprocessDock_ = new QDockWidget(tr("Preprocessing"), this);
   preprocessDock_->setObjectName("preprocessDock");
-  preprocessDock_->setWidget(scrolling(preprocessPanel_, "preprocessScroll", 240, this));
+  preprocessDock_->setWidget(widgets::scrolling(preprocessPanel_, "preprocessScroll", 240, this));
   addDockWidget(Qt::LeftDockWidgetArea, preprocessDock_);
   preprocessDock_->hide();
   labelPanel_ = new widgets::LabelPanel(this);
   labelDock_ = new QDockWidget(tr("Labels and Forest"), this);
   labelDock_->setObjectName("labelDock");
-  labelDock_->setWidget(scrolling(labelPanel_, "labelScroll", 240, this));
+  labelDock_->setWidget(widgets::scrolling(labelPanel_, "labelScroll", 240, this));
   addDockWidget(Qt::RightDockWidgetArea, labelDock_);
   labelDock_->hide();
   connect(labelDock_, &QDockWidget::visibilityChanged, this, [this] {
@@ -818,13 +803,17 @@ void MainWindow::openCalibration() {
     connect(calibration_, &widgets::CalibrationPanel::applyRigRequested, this, [this](const Rig& rig) { applyRigToProject(rig); });
     calibrationDock_ = new QDockWidget(tr("Calibration"), this);
     calibrationDock_->setObjectName("calibrationDock");
-    calibrationDock_->setWidget(calibration_);  // not scrolled: its 3D rig view is a GL widget
+    calibrationDock_->setWidget(calibration_);  // its controls scroll (the rig view, a GL widget, does not)
     addDockWidget(Qt::BottomDockWidgetArea, calibrationDock_);
     splitDockWidget(timelineDock_, calibrationDock_, Qt::Vertical);  // the timeline stays a strip across the window
   }
   if (recording_) calibration_->setRecording(fromStd(recording_->folder()));
+  const bool opening = !calibrationDock_->isVisible();
   calibrationDock_->show();
   calibrationDock_->raise();
+  // Opened at the panel's preferred height where the window has room (all parameters and
+  // controls in view); on a short screen it takes what is left and its controls scroll.
+  if (opening) resizeDocks({calibrationDock_}, {calibrationDock_->sizeHint().height()}, Qt::Vertical);
 }
 
 void MainWindow::openPreprocessing() {

@@ -53,7 +53,9 @@
 #include "core/calib/depth_check.h"
 #include <QChartView>
 #include <QScrollBar>
+#include <QScrollArea>
 #include <QTableWidget>
+#include <QHeaderView>
 #include "core/forest/model_file.h"
 #include "core/camera/rig.h"
 #include "core/io/recording.h"
@@ -590,8 +592,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
   // With the Labels dock open (and the preprocessing dock an earlier case opened) the window
   // still fits a laptop screen, and the training summary is shown whole and clear of the row
-  // below (the panels scroll instead of squeezing). The calibration dock does not scroll (its
-  // rig view is a GL widget) and is closed for this.
+  // below (the panels scroll instead of squeezing); the calibration dock is closed for this.
   auto* status = panel->findChild<QLabel*>("trainStatus");
   auto* history = panel->findChild<QComboBox*>("modelHistory");
   QVERIFY(status->text().contains("Out-of-bag"));
@@ -606,7 +607,24 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
                    status->geometry().bottom() < history->parentWidget()->geometry().top(),
                qPrintable(QString("the summary has %1 px of the %2 it needs").arg(status->height()).arg(status->heightForWidth(status->width()))));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_dock_short_window.png")));
-  if (calibrationOpen) calibrationDock->show();
+  // With the calibration dock open as well (the earlier case opened it), the window still fits
+  // a 1080-pixel screen less a task bar and a title bar: the calibration controls scroll, the
+  // chart and the views shrink, and the rig view (a GL widget) stays inside its dock.
+  QVERIFY(calibrationOpen);
+  calibrationDock->show();
+  window_->layout()->activate();
+  window_->resize(windowSize.width(), 930);
+  QTRY_VERIFY2(window_->height() <= 940, qPrintable(QString("the window stays %1 px tall").arg(window_->height())));
+  auto* controls = calibrationDock->findChild<QScrollArea*>("calibrationControls");
+  QVERIFY(controls);
+  auto* rig = window_->calibrationPanel()->rigView();
+  const QRect rigInDock(rig->mapTo(calibrationDock, QPoint(0, 0)), rig->size());
+  QVERIFY2(calibrationDock->rect().contains(rigInDock), "the rig view reaches outside the calibration dock");
+  auto* calibrate = controls->widget()->findChildren<QPushButton*>().value(0);
+  QVERIFY(calibrate);
+  controls->ensureWidgetVisible(calibrate);
+  QVERIFY(calibrate->visibleRegion().boundingRect().height() == calibrate->height());
+  QVERIFY(window_->saveScreenshot(screenshotPath("calibration_short_window.png")));
   window_->resize(windowSize);
   // The 3D view coloured by the prediction differs from the plain colour cloud.
   const QImage colourCloud = window_->cloudView()->grabFramebuffer();

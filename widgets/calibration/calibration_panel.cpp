@@ -18,6 +18,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStackedBarSeries>
@@ -37,12 +38,26 @@
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "widgets/common/image_convert.h"
+#include "widgets/common/scrolling.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
 namespace tof::widgets {
 namespace {
+
+/// The parameter table, whose preferred height shows all its rows (at least the nine of the
+/// five-coefficient model): the dock opens tall enough for them where the window has room.
+class ParameterTable : public QTableWidget {
+ public:
+  using QTableWidget::QTableWidget;
+  QSize sizeHint() const override {
+    QSize size = QTableWidget::sizeHint();
+    const int rows = std::max(rowCount(), 9);
+    size.setHeight(horizontalHeader()->sizeHint().height() + rows * verticalHeader()->defaultSectionSize() + 2 * frameWidth());
+    return size;
+  }
+};
 
 const calib::IntrinsicsResult& cameraResult(const calib::RigCalibration& r, int camera) {
   return camera == 0 ? r.tof : r.colour[static_cast<size_t>(camera - 1)];
@@ -116,7 +131,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
 
   camera_ = new QComboBox(this);
   camera_->setToolTip(tr("Camera whose results are shown"));
-  table_ = new QTableWidget(0, 3, this);
+  table_ = new ParameterTable(0, 3, this);
   table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("\u00b1 1 sigma")});
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
@@ -134,16 +149,21 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
 
   chart_ = new QChartView(new QChart(), this);
   chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(220);
+  chart_->setMinimumHeight(180);
+  chart_->chart()->setMargins(QMargins(4, 2, 4, 2));  // the bars keep their room in a short dock
   chart_->chart()->setTitle(tr("Reprojection error per view (click a bar to reject or restore the view)"));
   chart_->chart()->legend()->setAlignment(Qt::AlignBottom);
   image_ = new FrameImageView(this);
-  image_->setMinimumSize(260, 200);
+  image_->setMinimumSize(260, 110);
   rig3d_ = new PointCloudView(this);
-  rig3d_->setMinimumSize(260, 200);
+  rig3d_->setMinimumSize(260, 110);
   rig3d_->setToolTip(tr("The cameras (ToF orange, colour blue and green) and the board in every view; the shown view in yellow"));
 
-  auto* left = new QVBoxLayout;
+  // The controls scroll when the dock is short (a laptop screen); the chart and the two views
+  // beside them shrink instead (the rig view is a GL widget, which must not be scrolled).
+  auto* controls = new QWidget;
+  auto* left = new QVBoxLayout(controls);
+  left->setContentsMargins(0, 0, 0, 0);
   left->addWidget(settings);
   left->addWidget(runButton_);
   left->addWidget(imagesButton_);
@@ -164,7 +184,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   pictures->addWidget(rig3d_, 1);
   right->addLayout(pictures, 1);
   auto* layout = new QHBoxLayout(this);
-  layout->addLayout(left, 2);
+  layout->addWidget(scrolling(controls, "calibrationControls", 120, this), 2);
   layout->addLayout(middle, 2);
   layout->addLayout(right, 3);
 
