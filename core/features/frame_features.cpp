@@ -149,7 +149,8 @@ inline float standardTextureQuery(const FrameFeatures& ff, int x, int y, const f
 
 /// The pixel whose 3D point is nearest the query point: the query is projected into the ToF
 /// image and the 3 x 3 pixels (or grid cells) around the projection are compared in 3D.
-/// Returns its index in the ToF grid, or -1.
+/// Returns its index in the ToF grid, or -1. The FPFH queries' search (on their grid); the
+/// shape queries take the same search at step 1 on the packed cloud (nearestQueryPoint).
 inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
   const float* R = g.R;
   const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];

@@ -177,7 +177,8 @@ void covarianceOf(const Moments& m, double c[6]) {
 }
 
 /// Normal, shape and rotation from the covariance c of the neighbourhood of point p, given the
-/// smallest eigenpair (l0, nv) where `solved` (smallestEigenpair's answer), else solved here.
+/// smallest eigenpair (l0, eigenvector) where `solved` (smallestEigenpair's answer); otherwise
+/// Eigen's closed-form solver finds it here.
 void writeGeometry(const double c[6], bool solved, double l0, const double eigenvector[3], const cv::Vec3f& p,
                    cv::Vec3f& normal, cv::Vec4f& shape, float* R) {
   double nv[3] = {eigenvector[0], eigenvector[1], eigenvector[2]};

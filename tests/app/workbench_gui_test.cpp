@@ -55,7 +55,6 @@
 #include <QScrollBar>
 #include <QScrollArea>
 #include <QTableWidget>
-#include <QHeaderView>
 #include "core/forest/model_file.h"
 #include "core/camera/rig.h"
 #include "core/io/recording.h"
@@ -610,8 +609,9 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   // With the calibration dock open as well (the earlier case opened it), the window still fits
   // a 1080-pixel screen less a task bar and a title bar: the calibration controls scroll, the
   // chart and the views shrink, and the rig view (a GL widget) stays inside its dock.
-  QVERIFY(calibrationOpen);
-  calibrationDock->show();
+  window_->openCalibration();
+  calibrationDock = window_->findChild<QDockWidget*>("calibrationDock");
+  QVERIFY(calibrationDock && calibrationDock->isVisible());
   window_->layout()->activate();
   window_->resize(windowSize.width(), 930);
   QTRY_VERIFY2(window_->height() <= 940, qPrintable(QString("the window stays %1 px tall").arg(window_->height())));
@@ -620,11 +620,12 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   auto* rig = window_->calibrationPanel()->rigView();
   const QRect rigInDock(rig->mapTo(calibrationDock, QPoint(0, 0)), rig->size());
   QVERIFY2(calibrationDock->rect().contains(rigInDock), "the rig view reaches outside the calibration dock");
-  auto* calibrate = controls->widget()->findChildren<QPushButton*>().value(0);
+  auto* calibrate = controls->findChild<QPushButton*>("findBoardsButton");
   QVERIFY(calibrate);
   controls->ensureWidgetVisible(calibrate);
   QVERIFY(calibrate->visibleRegion().boundingRect().height() == calibrate->height());
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_short_window.png")));
+  if (!calibrationOpen) calibrationDock->hide();
   window_->resize(windowSize);
   // The 3D view coloured by the prediction differs from the plain colour cloud.
   const QImage colourCloud = window_->cloudView()->grabFramebuffer();

@@ -106,6 +106,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   form->addRow(fixPrincipal_);
   form->addRow(fixAspect_);
   runButton_ = new QPushButton(tr("Find Boards and Calibrate"), this);
+  runButton_->setObjectName("findBoardsButton");
   imagesButton_ = new QPushButton(tr("Calibrate from Images..."), this);
   imagesButton_->setToolTip(tr("Calibrate one camera, or a stereo pair, from image files (select both cameras' files, "
                                "e.g. left*.jpg and right*.jpg, to calibrate the pair)"));
