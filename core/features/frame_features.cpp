@@ -89,10 +89,10 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     std::fill_n(ff.queryCloud.end() - kQueryPad * stride, kQueryPad * stride, padding);
   }
   // Rows in parallel: at 640x480 this packing is a tenth of the frame's preparation.
-  tbb::parallel_for(tbb::blocked_range<int>(0, ff.points.rows, 8), [&](const tbb::blocked_range<int>& rows) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
-      for (int x = 0; x < ff.points.cols; ++x) {
-        PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.points.cols + x)];
+      for (int x = 0; x < W; ++x) {
+        PixelGeometry& g = ff.geometry[static_cast<size_t>(y * W + x)];
         const cv::Vec3f p = ff.points.at<cv::Vec3f>(y, x);
         const float* R = ff.surface.rotation.ptr<float>(y) + 9 * x;
         for (int i = 0; i < 3; ++i) g.P[i] = p[i];
@@ -147,22 +147,28 @@ inline float standardTextureQuery(const FrameFeatures& ff, int x, int y, const f
   return labAt(ff, c[0] + o[0], c[1] + o[1], channel);  // NaN projection: comparisons fail, NaN
 }
 
+/// The depth query point (the pixel's point plus the offset rotated onto its surface) and its
+/// projection (u, v) into the ToF image; false when it projects nowhere or more than two grid
+/// steps outside the image (also when not finite: no float-to-int conversion of such a value).
+inline bool projectQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step, float& qx, float& qy,
+                         float& qz, float& u, float& v) {
+  const float* R = g.R;
+  qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
+  qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
+  qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
+  if (!ff.tofProjector.project(qx, qy, qz, u, v)) return false;
+  const int W = ff.tofProjector.width, H = ff.tofProjector.height;
+  return u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step);
+}
+
 /// The pixel whose 3D point is nearest the query point: the query is projected into the ToF
 /// image and the 3 x 3 pixels (or grid cells) around the projection are compared in 3D.
 /// Returns its index in the ToF grid, or -1. The FPFH queries' search (on their grid); the
 /// shape queries take the same search at step 1 on the packed cloud (nearestQueryPoint).
 inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
-  const float* R = g.R;
-  const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
-  const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
-  const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
-  float u, v;
-  if (!ff.tofProjector.project(qx, qy, qz, u, v)) return -1;
+  float qx, qy, qz, u, v;
+  if (!projectQuery(ff, g, o, step, qx, qy, qz, u, v)) return -1;
   const int W = ff.tofProjector.width, H = ff.tofProjector.height;
-  // Far outside the image (or not finite, near the camera plane): no pixel, and no float-to-int
-  // conversion of an out-of-range value.
-  if (!(u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step)))
-    return -1;
   const float inv = 1.0f / static_cast<float>(step);
   const int gx = static_cast<int>(std::floor(u * inv + 0.5f)), gy = static_cast<int>(std::floor(v * inv + 0.5f));
   float best = INFINITY;
@@ -196,14 +202,9 @@ inline int floorToInt(float x) {
 /// distances per row of candidates, and returned as its record, whose shape channels are on the
 /// line just loaded. nullptr where nearestPixel gives -1.
 inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
-  const float* R = g.R;
-  const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
-  const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
-  const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
-  float u, v;
-  if (!ff.tofProjector.project(qx, qy, qz, u, v)) return nullptr;
-  const int W = ff.tofProjector.width, H = ff.tofProjector.height;
-  if (!(u > -2.0f && v > -2.0f && u < static_cast<float>(W + 2) && v < static_cast<float>(H + 2))) return nullptr;
+  float qx, qy, qz, u, v;
+  if (!projectQuery(ff, g, o, 1, qx, qy, qz, u, v)) return nullptr;
+  const int W = ff.tofProjector.width;
   // Centre within two pixels of the image, so the candidates are within three: inside the padding.
   const int gx = floorToInt(u + 0.5f), gy = floorToInt(v + 0.5f);
   const int stride = W + 2 * kQueryPad;

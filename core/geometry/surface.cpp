@@ -105,18 +105,14 @@ constexpr int kNewtonIterations = 64;
 }  // namespace
 
 bool smallestEigenpair(const double c[6], double& lambda, double v[3]) {
-  const Invariants q(c);
-  if (!(q.i1 > 0)) return false;
-  double l = 0;
-  bool converged = -q.i3 >= 0;  // l0 <= 0 (rounding of a flat neighbourhood): it is 0
-  bool stop = converged;
-  for (int it = 0; it < kNewtonIterations && !stop; ++it) newtonStep(q, l, converged, stop);
-  return converged && eigenvectorOf(c, q, l, lambda, v);
+  unsigned char ok = 0;
+  smallestEigenpairs(1, c, &lambda, v, &ok);
+  return ok != 0;
 }
 
 void smallestEigenpairs(int n, const double* c, double* lambda, double* v, unsigned char* ok) {
-  // In groups of 8 whose Newton iterations run side by side: each matrix takes the steps of
-  // smallestEigenpair, but the divisions of different matrices overlap instead of queueing.
+  // In groups of 8 whose Newton iterations run side by side: each matrix takes the steps it
+  // would take alone, but the divisions of different matrices overlap instead of queueing.
   constexpr int kGroup = 8;
   for (int g0 = 0; g0 < n; g0 += kGroup) {
     const int m = std::min(kGroup, n - g0);
@@ -127,7 +123,7 @@ void smallestEigenpairs(int n, const double* c, double* lambda, double* v, unsig
     for (int k = 0; k < m; ++k) {
       q[k] = Invariants(c + 6 * (g0 + k));
       l[k] = 0;
-      converged[k] = q[k].i1 > 0 && -q[k].i3 >= 0;
+      converged[k] = q[k].i1 > 0 && -q[k].i3 >= 0;  // l0 <= 0 (rounding of a flat neighbourhood): it is 0
       stop[k] = converged[k] || !(q[k].i1 > 0);
       running += !stop[k];
     }

@@ -606,7 +606,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
                    status->geometry().bottom() < history->parentWidget()->geometry().top(),
                qPrintable(QString("the summary has %1 px of the %2 it needs").arg(status->height()).arg(status->heightForWidth(status->width()))));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_dock_short_window.png")));
-  // With the calibration dock open as well (the earlier case opened it), the window still fits
+  // With the calibration dock open as well (opened here if no earlier case did), the window still fits
   // a 1080-pixel screen less a task bar and a title bar: the calibration controls scroll, the
   // chart and the views shrink, and the rig view (a GL widget) stays inside its dock.
   window_->openCalibration();
