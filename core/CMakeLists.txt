@@ -61,7 +61,7 @@ add_library(tof_core STATIC
 target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG PkgConfig::AVFORMAT
+  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG PkgConfig::AVFORMAT PkgConfig::XXHASH
   ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
 # PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
 target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

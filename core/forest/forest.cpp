@@ -78,57 +78,104 @@ struct Builder {
 
     // Per-node weights and labels in visiting order, read once for all candidates.
     std::vector<int> label(static_cast<size_t>(n));
-    std::vector<float> value(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) label[static_cast<size_t>(i)] = data.labels[static_cast<size_t>(idx[static_cast<size_t>(begin + i)])];
+
+    // Per candidate k: its thresholds (the feature's values at randomly chosen examples of this
+    // node; NaN ones dropped, the rest sorted, padded with +inf to ST) and its histogram:
+    // bins[b] holds the examples with exactly b thresholds at or below their value (b = ST also
+    // takes NaN, which goes right of every threshold), so the left side of threshold t is bins 0..t.
+    const int ST = s.thresholds;
+    const auto SB = static_cast<size_t>(ST + 1);
+    std::vector<float> thresholds(static_cast<size_t>(tries * ST));
+    std::vector<int> finite(static_cast<size_t>(tries));
+    std::vector<double> bins(static_cast<size_t>(tries) * SB * Cs, 0.0);
+    std::vector<int> binCount(static_cast<size_t>(tries) * SB, 0);
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    auto sortThresholds = [&](int k) {
+      float* t = thresholds.data() + static_cast<size_t>(k * ST);
+      const int T = static_cast<int>(std::remove_if(t, t + ST, [](float v) { return v != v; }) - t);
+      std::sort(t, t + T);
+      std::fill(t + T, t + ST, INFINITY);  // !(v < inf) only for v = inf or NaN: right of every real threshold too
+      finite[static_cast<size_t>(k)] = T;
+    };
+    auto count = [&](int k, float v, int lab) {
+      const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+      int b = 0;
+      if (ST == 5)  // the seed's: unrolled
+        b = !(v < t[0]) + !(v < t[1]) + !(v < t[2]) + !(v < t[3]) + !(v < t[4]);
+      else
+        for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
+      const size_t cell = static_cast<size_t>(k) * SB + static_cast<size_t>(b);
+      bins[cell * Cs + static_cast<size_t>(lab)] += classWeight[static_cast<size_t>(lab)];
+      ++binCount[cell];
+    };
+    // Two ways to fill the histograms, with the same sums in the same order. Candidate by
+    // candidate reads a candidate's column at the node's examples: a cache line per example and
+    // candidate once the examples are sparser than one per line (deep nodes). Example by
+    // example reads each example's row once for all candidates: its lines, at most one per
+    // candidate. The second wins where it reads under half the lines (measured: 200k x 100 rows
+    // with 10 candidates, 20k x 400 with 400 and 20k x 2000 with 400; by example throughout is
+    // 8 % slower on the first, by candidate throughout 1.5x slower on the other two).
+    const double density = n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1);
+    const double rowLines = std::min(cols / 16.0, static_cast<double>(tries));
+    const double columnLines = tries * std::min(1.0, 1.0 / (16.0 * density));
+    const bool byExample = 2 * rowLines < columnLines;
+    if (byExample) {
+      // The thresholds first, drawn in the order the candidate-by-candidate loop draws them.
+      for (int k = 0; k < tries; ++k) {
+        const int f = candidates[static_cast<size_t>(k)];
+        for (int j = 0; j < ST; ++j)
+          thresholds[static_cast<size_t>(k * ST + j)] = data.features.ptr<float>(idx[static_cast<size_t>(begin + pick(rng))])[f];
+        sortThresholds(k);
+      }
+      const size_t rowBytes = data.features.step[0];
+      for (int i = 0; i < n; ++i) {
+        const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
+        if (i + 2 < n) {  // the row after next, whole: its lines are read in random order
+          const char* ahead = data.features.ptr<char>(idx[static_cast<size_t>(begin + i + 2)]);
+          for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
+        }
+        const int lab = label[static_cast<size_t>(i)];
+        for (int k = 0; k < tries; ++k) count(k, row[candidates[static_cast<size_t>(k)]], lab);
+      }
+    } else {
+      std::vector<float> value(static_cast<size_t>(n));
+      for (int k = 0; k < tries; ++k) {
+        const float* col = columns.ptr<float>(candidates[static_cast<size_t>(k)]);
+        for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
+        for (int j = 0; j < ST; ++j) thresholds[static_cast<size_t>(k * ST + j)] = value[static_cast<size_t>(pick(rng))];
+        sortThresholds(k);
+        for (int i = 0; i < n; ++i) count(k, value[static_cast<size_t>(i)], label[static_cast<size_t>(i)]);
+      }
+    }
 
     double bestGain = 1e-12;
     int bestFeature = -1;
     float bestThreshold = 0;
-    std::vector<float> thresholds(static_cast<size_t>(s.thresholds));
-    // bins[b]: examples with exactly b thresholds at or below their value (b = T also takes NaN,
-    // which goes right of every threshold); the left side of threshold k is bins 0..k.
-    std::vector<double> bins(static_cast<size_t>(s.thresholds + 1) * Cs);
-    std::vector<int> binCount(static_cast<size_t>(s.thresholds + 1));
     std::vector<double> l(Cs), r(Cs);
-    std::uniform_int_distribution<int> pick(0, n - 1);
     for (int k = 0; k < tries; ++k) {
-      const int f = candidates[static_cast<size_t>(k)];
-      const float* col = columns.ptr<float>(f);
-      for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
-      // Thresholds: the feature's value at randomly chosen examples of this node.
-      for (auto& t : thresholds) t = value[static_cast<size_t>(pick(rng))];
-      // A threshold drawn from a missing (NaN) value would split nothing: keep the finite ones, sorted.
-      const int T = static_cast<int>(std::remove_if(thresholds.begin(), thresholds.end(), [](float t) { return t != t; }) -
-                                     thresholds.begin());
-      std::sort(thresholds.begin(), thresholds.begin() + T);
-      std::fill(bins.begin(), bins.end(), 0.0);
-      std::fill(binCount.begin(), binCount.end(), 0);
-      for (int i = 0; i < n; ++i) {
-        const float v = value[static_cast<size_t>(i)];
-        int b = 0;
-        for (int t = 0; t < T; ++t) b += !(v < thresholds[static_cast<size_t>(t)]);  // NaN: right of every threshold
-        const int lab = label[static_cast<size_t>(i)];
-        bins[static_cast<size_t>(b) * Cs + static_cast<size_t>(lab)] += classWeight[static_cast<size_t>(lab)];
-        ++binCount[static_cast<size_t>(b)];
-      }
+      const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+      const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cs;
+      const int* kc = binCount.data() + static_cast<size_t>(k) * SB;
+      const int T = finite[static_cast<size_t>(k)];
       std::fill(l.begin(), l.end(), 0.0);
       double wl = 0;
       int nl = 0;
-      for (int t = 0; t < T; ++t) {
+      for (int j = 0; j < T; ++j) {
         for (size_t c = 0; c < Cs; ++c) {
-          l[c] += bins[static_cast<size_t>(t) * Cs + c];
-          wl += bins[static_cast<size_t>(t) * Cs + c];
+          l[c] += kb[static_cast<size_t>(j) * Cs + c];
+          wl += kb[static_cast<size_t>(j) * Cs + c];
         }
-        nl += binCount[static_cast<size_t>(t)];
-        if (t + 1 < T && thresholds[static_cast<size_t>(t)] == thresholds[static_cast<size_t>(t + 1)]) continue;
+        nl += kc[j];
+        if (j + 1 < T && t[j] == t[j + 1]) continue;
         if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
         for (size_t c = 0; c < Cs; ++c) r[c] = hist[c] - l[c];
         const double wr = total - wl;
         const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
         if (gain > bestGain) {
           bestGain = gain;
-          bestFeature = f;
-          bestThreshold = thresholds[static_cast<size_t>(t)];
+          bestFeature = candidates[static_cast<size_t>(k)];
+          bestThreshold = t[j];
         }
       }
     }

@@ -35,7 +35,10 @@ std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile,
     << (f.growth == Growth::DepthFirst ? "depth first" : "breadth first") << ", seed " << f.seed << "\n\n"
     << "## Training data\n\n"
     << "- " << p.trainingPixels << " labelled pixels from " << p.trainingFrames << " frame(s), " << p.trainingSeconds << " s\n"
-    << "- data digest (FNV-1a 64 of labels and feature matrix): `" << p.dataDigest << "`\n";
+    << "- data digest ("
+    << (p.dataDigest.rfind(kDataDigestPrefix, 0) == 0 ? "XXH3-64 of the feature matrix, seeded with that of the labels"
+                                                       : "FNV-1a 64 of labels and feature matrix")
+    << "): `" << p.dataDigest << "`\n";
   for (const auto& s : p.sources) o << "- source: " << s << "\n";
   if (std::isfinite(p.oobAccuracy))
     o << "- out-of-bag accuracy of the training pixels: " << p.oobAccuracy << " (class average " << p.oobClassAverage

@@ -82,8 +82,8 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
   p.createdUtc = nowUtc();
   p.trainingPixels = static_cast<long>(pixels.size());
   p.trainingFrames = static_cast<int>(frames.size());
-  const std::uint64_t h = fnv1a(data.labels.data(), data.labels.size() * sizeof(int));
-  p.dataDigest = hex64(fnv1a(data.features.data, data.features.total() * sizeof(float), h));
+  const std::uint64_t h = xxh3(data.labels.data(), data.labels.size() * sizeof(int));
+  p.dataDigest = kDataDigestPrefix + hex64(xxh3(data.features.data, data.features.total() * sizeof(float), h));
   p.trainingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   p.oobAccuracy = model.forest.oobAccuracy();
   p.oobClassAverage = model.forest.oobClassAverage();

@@ -22,10 +22,14 @@
 
 namespace tof::forest {
 
+/// Marks a data digest as XXH3-64 of the training feature matrix, seeded with the XXH3-64 of the
+/// labels. Digests without it (models before 2026-12-13) are FNV-1a 64 of labels then matrix.
+inline constexpr const char* kDataDigestPrefix = "xxh3:";
+
 struct Provenance {
   std::string createdUtc;        ///< ISO 8601
   std::string software;          ///< "tofworkbench <version>"
-  std::string dataDigest;        ///< FNV-1a 64 of the training labels and feature matrix (hex)
+  std::string dataDigest;        ///< training labels and feature matrix: "xxh3:" + 16 hex digits (kDataDigestPrefix)
   long trainingPixels = 0;
   int trainingFrames = 0;
   double trainingSeconds = 0;    ///< features + forest

@@ -1,5 +1,7 @@
 #include "core/io/digest.h"
 
+#include <xxhash.h>
+
 #include <cstdio>
 
 namespace tof {
@@ -11,6 +13,10 @@ std::uint64_t fnv1a(const void* data, size_t bytes, std::uint64_t h) {
     h *= 1099511628211ull;
   }
   return h;
+}
+
+std::uint64_t xxh3(const void* data, size_t bytes, std::uint64_t seed) {
+  return XXH3_64bits_withSeed(data, bytes, seed);
 }
 
 std::string hex64(std::uint64_t v) {

@@ -45,7 +45,7 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j) {
 
 std::string contentDigest(const nlohmann::json& content) {
   const std::string text = content.dump();
-  return hex64(fnv1a(text.data(), text.size()));
+  return hex64(fnv1a(text.data(), text.size(), kModelDigestBasis));
 }
 
 const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& path) {

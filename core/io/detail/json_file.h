@@ -16,7 +16,8 @@ int checkFormat(const nlohmann::json& j, const std::string& format, int newestVe
 /// Pretty-printed, written atomically.
 void writeJsonFile(const std::string& path, const nlohmann::json& j);
 
-/// FNV-1a 64 (hex) of the compact dump: stored beside a document's content to detect corruption.
+/// FNV-1a 64 (hex, basis kModelDigestBasis) of the compact dump: stored beside a document's content
+/// to detect corruption.
 std::string contentDigest(const nlohmann::json& content);
 
 /// Field access with messages that name the file and the field.

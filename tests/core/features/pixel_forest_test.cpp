@@ -169,6 +169,40 @@ TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProject
   EXPECT_GT(offImage, 100);  // the border cases were exercised
 }
 
+TEST(NodeFunctions, FastProjectionAgreesWithTheCameraModel) {
+  // The node functions' float projection against CameraModel::project in double, for a pinhole,
+  // the synthetic rig's colour camera (radial + tangential) and a rational model with strong
+  // tangential terms, over a wide field of view (|x/z| up to 1).
+  Distortion rational;
+  rational.coeffs = {0.12, -0.31, 0.004, -0.003, 0.09, 0.05, -0.02, 0.01};
+  const Intrinsics k{525.5, 523.25, 319.75, 241.5};
+  const std::vector<CameraModel> cameras = {CameraModel("pinhole", 640, 480, k), synth::syntheticRig().colour[0].camera,
+                                            CameraModel("rational", 640, 480, k, rational)};
+  cv::RNG rng(11);
+  for (const CameraModel& camera : cameras) {
+    const features::FastProjector fast = features::FastProjector::of(camera);
+    int projected = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const float Z = static_cast<float>(rng.uniform(-0.2, 4.0));
+      const float X = static_cast<float>(rng.uniform(-1.0, 1.0)) * std::fabs(Z), Y = static_cast<float>(rng.uniform(-0.8, 0.8)) * std::fabs(Z);
+      float u = NAN, v = NAN;
+      Eigen::Vector2d px;
+      const bool ok = fast.project(X, Y, Z, u, v);
+      ASSERT_EQ(ok, camera.project(Eigen::Vector3d(X, Y, Z), px)) << camera.name() << " " << X << "," << Y << "," << Z;
+      if (!ok) continue;
+      ++projected;
+      // Float against double: a few float ulps of the pixel coordinate (up to ~10^3 px).
+      ASSERT_NEAR(u, px.x(), 2e-3 * std::max(1.0, std::fabs(px.x()) / 100)) << camera.name();
+      ASSERT_NEAR(v, px.y(), 2e-3 * std::max(1.0, std::fabs(px.y()) / 100)) << camera.name();
+    }
+    EXPECT_GT(projected, 18000) << camera.name();
+  }
+  const features::FastProjector fast = features::FastProjector::of(cameras[2]);
+  float u = 0, v = 0;
+  EXPECT_FALSE(fast.project(0.1f, 0.1f, NAN, u, v));
+  EXPECT_FALSE(fast.project(0.1f, 0.1f, 0.0f, u, v));
+}
+
 TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
   FeatureSpec spec = features::presetSpec("texture-depth-0.1");
   spec.poolSize = 600;
@@ -368,6 +402,22 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   const auto plain = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
   EXPECT_EQ(viaCache.functions, plain.functions);
   EXPECT_EQ(viaCache.provenance.dataDigest, plain.provenance.dataDigest);
+  EXPECT_EQ(plain.provenance.dataDigest.rfind(forest::kDataDigestPrefix, 0), 0u) << plain.provenance.dataDigest;
+  EXPECT_EQ(plain.provenance.dataDigest.size(), 5u + 16u);
+  // One pixel relabelled (to another class of the frame): another digest.
+  std::vector<cv::Mat> relabelled = labels;
+  relabelled[0] = labels[0].clone();
+  cv::Mat& l = relabelled[0];
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(l, &lo, &hi, nullptr, nullptr, l > 0);
+  ASSERT_LT(lo, hi);
+  for (int i = 0; i < static_cast<int>(l.total()); ++i)
+    if (l.at<std::uint16_t>(i) == lo) {
+      l.at<std::uint16_t>(i) = static_cast<std::uint16_t>(hi);
+      break;
+    }
+  EXPECT_NE(forest::trainPixelModel(frames, relabelled, synth::tabletopClasses(), spec, PreprocessSettings{}, fs).provenance.dataDigest,
+            plain.provenance.dataDigest);
   FeatureSpec other = spec;
   other.seed = 99;
   EXPECT_THROW(forest::trainPixelModel(frames, labels, synth::tabletopClasses(), other, PreprocessSettings{}, fs, {}, &cache),

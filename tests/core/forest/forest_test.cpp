@@ -13,6 +13,7 @@
 
 #include "core/error/errors.h"
 #include "core/forest/forest.h"
+#include "core/io/digest.h"
 
 namespace tof::forest {
 namespace {
@@ -35,6 +36,52 @@ TabularData spirals(int n, int noise, std::uint32_t seed) {
     d.labels.push_back(c);
   }
   return d;
+}
+
+/// XXH3-64 of every tree's nodes and leaves, as stored: equal digests, equal forests.
+std::uint64_t forestDigest(const RandomForest& f) {
+  std::uint64_t h = 0;
+  for (const Tree& t : f.trees()) {
+    for (const Node& n : t.nodes) {
+      const std::int32_t fields[4] = {n.feature, n.left, n.right, n.leaf};
+      h = xxh3(fields, sizeof fields, h);
+      h = xxh3(&n.threshold, sizeof n.threshold, h);
+    }
+    for (const auto& leaf : t.leaves) h = xxh3(leaf.data(), leaf.size() * sizeof(float), h);
+  }
+  return h;
+}
+
+TEST(Forest, TrainingGivesTheSameForestsAsBeforeOnEitherScoringPath) {
+  // A node fills its candidates' histograms example by example (each example's row read once)
+  // or candidate by candidate (a column at a time), whichever reads fewer cache lines: with many
+  // candidates mostly the first, with few the second, at sparse (deep) nodes the first. Both
+  // must choose exactly the splits of the plain per-candidate loop they replaced: these
+  // digests were computed with that loop (2026-12-13, before the change); training was already
+  // bit-reproducible, so any difference here is a changed forest, not noise.
+  TabularData d = spirals(3000, 38, 5);
+  std::mt19937 rng(9);
+  for (int i = 0; i < d.features.rows; ++i)  // missing values in a few columns
+    if (rng() % 20 == 0) d.features.at<float>(i, static_cast<int>(rng() % 40)) = NAN;
+  struct Case { int candidates, thresholds, minLeaf; Growth growth; std::uint64_t digest; };
+  const Case cases[] = {
+      {40, 5, 1, Growth::DepthFirst, 0x2f0077c87020e73eull},    // by example, the seed's 5 thresholds
+      {12, 3, 3, Growth::BreadthFirst, 0x5922c60c3f508c20ull},  // both, 3 thresholds, larger leaves
+      {6, 5, 1, Growth::DepthFirst, 0x56db4d72665e9e30ull},     // candidate by candidate near the root
+      {2, 5, 1, Growth::DepthFirst, 0x6cce11b835f81940ull},     // candidate by candidate throughout
+  };
+  for (const Case& c : cases) {
+    ForestSettings s;
+    s.trees = 3;
+    s.maxDepth = 9;
+    s.candidateFeatures = c.candidates;
+    s.thresholds = c.thresholds;
+    s.minSamplesLeaf = c.minLeaf;
+    s.growth = c.growth;
+    s.seed = 17;
+    const RandomForest f = RandomForest::train(d, s);
+    EXPECT_EQ(forestDigest(f), c.digest) << c.candidates << " candidates, " << c.thresholds << " thresholds";
+  }
 }
 
 TEST(Forest, LearnsSpiralsAtLeastAsWellAsOpenCVsRandomTrees) {
