@@ -1,12 +1,15 @@
 // tofcli forest-bench: the forest engine's training and prediction speed and accuracy on a
 // tabular problem, beside OpenCV's RTrees in the same run; writes the data as .npy so that
 // scripts/compare-forest-peers.sh can run scikit-learn on exactly the same matrices.
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_reduce.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <opencv2/ml.hpp>
 #include <random>
 
@@ -40,6 +43,25 @@ tof::forest::TabularData makeProblem(int rows, int cols, int classes, std::uint3
 
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The sum of every value of `m`, rows on all threads: reads the matrix once, as prediction must.
+double sumAll(const cv::Mat& m) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, m.rows, 256), 0.0,
+      [&](const tbb::blocked_range<int>& r, double acc) {
+        for (int i = r.begin(); i != r.end(); ++i) {
+          const float* p = m.ptr<float>(i);
+          float a[8] = {};
+          int j = 0;
+          for (; j + 8 <= m.cols; j += 8)
+            for (int k = 0; k < 8; ++k) a[k] += p[j + k];
+          for (; j < m.cols; ++j) a[0] += p[j];
+          for (float v : a) acc += v;
+        }
+        return acc;
+      },
+      std::plus<double>());
 }
 
 }  // namespace
@@ -82,7 +104,7 @@ void registerForestBench(CLI::App& app) {
     }
     // Best time of the repeats; accuracy is the mean over them, each with its own seed (one
     // forest of 5 trees varies by a few points from seed to seed).
-    double bestTrain = 1e9, bestPredict = 1e9, acc = 0;
+    double bestTrain = 1e9, bestPredict = 1e9, bestRead = 1e9, acc = 0;
     for (int r = 0; r < o->repeats; ++r) {
       tof::forest::ForestSettings settings = o->forest;
       settings.seed = o->forest.seed + static_cast<std::uint64_t>(r);
@@ -93,11 +115,19 @@ void registerForestBench(CLI::App& app) {
       const auto p = f.classify(test.features);
       bestPredict = std::min(bestPredict, seconds(t0));
       acc += tof::forest::accuracy(p, test.labels) / o->repeats;
+      // The memory floor of prediction: the held-out matrix read once, from as far away as
+      // prediction found it (the training matrix, read in between, pushes it out of the caches).
+      volatile double sink = sumAll(train.features);
+      t0 = std::chrono::steady_clock::now();
+      sink = sumAll(test.features);
+      bestRead = std::min(bestRead, seconds(t0));
+      (void)sink;
     }
     std::printf("data: %d x %d float32, %d classes, %d held out; %d trees, depth %d, %.0f %% per tree, %d threads\n", o->rows,
                 o->cols, o->classes, o->testRows, o->forest.trees, o->forest.maxDepth, 100 * o->forest.sampleFraction, o->threads);
     std::printf("tof forest     train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f\n", bestTrain,
                 1000 * bestPredict, 1e6 * bestPredict / o->testRows, acc);
+    std::printf("               reading the held-out matrix once (prediction's memory floor): %.1f ms\n", 1000 * bestRead);
     if (o->noOpenCv) return;
     // OpenCV's RTrees: same trees and depth, same candidate count; it always bootstraps all rows.
     double cvTrain = 1e9, cvPredict = 1e9, cvAcc = 0;  // RTrees is seeded by OpenCV's global RNG, which advances
