@@ -6,6 +6,8 @@ add_library(tof_widgets STATIC
   common/task_runner.cpp
   common/scrolling.h
   common/scrolling.cpp
+  common/flow_bar.h
+  common/flow_bar.cpp
   views/frame_image_view.h
   views/frame_image_view.cpp
   views/point_cloud_view.h

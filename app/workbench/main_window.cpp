@@ -72,6 +72,7 @@
 #include "widgets/common/image_convert.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
+#include "widgets/common/flow_bar.h"
 #include "widgets/common/scrolling.h"
 #include "widgets/common/task_runner.h"
 #include "widgets/views/frame_image_view.h"
@@ -188,9 +189,11 @@ void MainWindow::buildViews() {
   imageView_ = new widgets::FrameImageView(this);
   cloudView_ = new widgets::PointCloudView(this);
 
-  // 2D side: a small toolbar over the image.
+  // 2D side: a small tool bar over the image (it wraps when the view is narrow: every control
+  // stays in sight with both docks open).
   auto* left = new QWidget(this);
-  auto* leftBar = new QToolBar(left);
+  auto* leftBar = new widgets::FlowBar(left);
+  leftBar->setObjectName("imageViewBar");
   streamBox_ = new QComboBox(left);
   streamBox_->addItem(tr("Depth"), static_cast<int>(Stream::Depth));
   streamBox_->addItem(tr("Amplitude"), static_cast<int>(Stream::Amplitude));
@@ -204,8 +207,7 @@ void MainWindow::buildViews() {
   streamBox_->addItem(tr("Forest: probability of the chosen class"), static_cast<int>(Stream::ClassProbability));
   streamBox_->addItem(tr("Forest margin"), static_cast<int>(Stream::Margin));
   streamBox_->setToolTip(tr("Which stream the 2D view shows"));
-  leftBar->addWidget(new QLabel(tr("Show "), left));
-  leftBar->addWidget(streamBox_);
+  leftBar->addGroup({new QLabel(tr("Show "), left), streamBox_});
   leftBar->addSeparator();
   // As wide as "Colour (left camera)", not as the longest name: the toolbar keeps room for the
   // stream's own controls; the list opens wide enough for every name.
@@ -213,6 +215,7 @@ void MainWindow::buildViews() {
   streamBox_->setMinimumContentsLength(18);
   streamBox_->view()->setMinimumWidth(streamBox_->view()->sizeHintForColumn(0) + 24);
   autoWindow_ = new QCheckBox(tr("Auto window"), left);
+  autoWindow_->setObjectName("autoWindow");
   autoWindow_->setChecked(true);
   autoWindow_->setToolTip(tr("Window depth and amplitude to the 1st..99th percentile of each frame"));
   lowBox_ = new QDoubleSpinBox(left);
@@ -225,19 +228,18 @@ void MainWindow::buildViews() {
   }
   lowBox_->setToolTip(tr("Value shown at the bottom of the colour scale (depth in metres)"));
   highBox_->setToolTip(tr("Value shown at the top of the colour scale (depth in metres)"));
-  windowActions_ = {leftBar->addWidget(autoWindow_), leftBar->addWidget(lowBox_),
-                    leftBar->addWidget(new QLabel(QStringLiteral(" \u2013 "), left)), leftBar->addWidget(highBox_)};
+  windowGroup_ = leftBar->addGroup({autoWindow_, lowBox_, new QLabel(QStringLiteral("\u2013"), left), highBox_});
   edgesBox_ = new QCheckBox(tr("Depth edges"), left);
   edgesBox_->setObjectName("depthEdges");
   edgesBox_->setToolTip(tr("Draw the depth image's edges on the colour image: with a good calibration they follow the outlines"));
-  edgesAction_ = leftBar->addWidget(edgesBox_);
+  leftBar->addWidget(edgesBox_);
   blendSlider_ = new QSlider(Qt::Horizontal, left);
   blendSlider_->setObjectName("colourDepthBlend");
   blendSlider_->setRange(0, 100);
   blendSlider_->setValue(100);
   blendSlider_->setMaximumWidth(140);
   blendSlider_->setToolTip(tr("Blend the registered colour (right) with the depth picture (left)"));
-  blendAction_ = leftBar->addWidget(blendSlider_);
+  leftBar->addWidget(blendSlider_);
   connect(edgesBox_, &QCheckBox::toggled, this, [this] { refresh2D(false); });
   connect(blendSlider_, &QSlider::valueChanged, this, [this] { refresh2D(false); });
   auto* leftLayout = new QVBoxLayout(left);
@@ -247,7 +249,8 @@ void MainWindow::buildViews() {
   leftLayout->addWidget(imageView_, 1);
 
   auto* right = new QWidget(this);
-  auto* rightBar = new QToolBar(right);
+  auto* rightBar = new widgets::FlowBar(right);
+  rightBar->setObjectName("cloudViewBar");
   colouringBox_ = new QComboBox(right);
   colouringBox_->addItem(tr("Colour"), static_cast<int>(CloudColouring::RegisteredColour));
   colouringBox_->addItem(tr("Depth"), static_cast<int>(CloudColouring::Depth));
@@ -259,15 +262,16 @@ void MainWindow::buildViews() {
   colouringBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   colouringBox_->setMinimumContentsLength(12);
   colouringBox_->view()->setMinimumWidth(colouringBox_->view()->sizeHintForColumn(0) + 24);
-  rightBar->addWidget(new QLabel(tr("Colour by "), right));
-  rightBar->addWidget(colouringBox_);
-  paint3D_ = rightBar->addAction(tr("Paint"));
+  rightBar->addGroup({new QLabel(tr("Colour by "), right), colouringBox_});
+  paint3D_ = new QAction(tr("Paint"), right);
+  rightBar->addAction(paint3D_);
   paint3D_->setObjectName("paint3D");
   paint3D_->setCheckable(true);
   paint3D_->setEnabled(false);
   paint3D_->setToolTip(tr("Paint labels on the points with the left button, with the tool and class of the Labels panel "
                           "(Ctrl+left still turns the view); needs the Labels panel open"));
-  QAction* resetView = rightBar->addAction(tr("Reset view"));
+  auto* resetView = new QAction(tr("Reset view"), right);
+  rightBar->addAction(resetView);
   resetView->setToolTip(tr("Look from the ToF camera (R)"));
   connect(resetView, &QAction::triggered, cloudView_, &widgets::PointCloudView::resetCamera);
   auto* rightLayout = new QVBoxLayout(right);
@@ -1845,9 +1849,9 @@ void MainWindow::refresh2D(bool recomputeWindow) {
   const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence ||
                         stream == Stream::PreprocessedDepth;
   // Only the controls that apply to this stream take toolbar space.
-  for (QAction* a : windowActions_) a->setVisible(windowed);
-  edgesAction_->setVisible(stream == Stream::ColourLeft || stream == Stream::ColourRight);
-  blendAction_->setVisible(stream == Stream::RegisteredColour);
+  windowGroup_->setVisible(windowed);
+  edgesBox_->setVisible(stream == Stream::ColourLeft || stream == Stream::ColourRight);
+  blendSlider_->setVisible(stream == Stream::RegisteredColour);
   const cv::Mat* source = stream == Stream::Depth               ? &frame_->depth
                           : stream == Stream::PreprocessedDepth ? &preprocessedDepth_
                           : stream == Stream::Amplitude         ? &frame_->amplitude

@@ -255,11 +255,9 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* lowBox_ = nullptr;
   QDoubleSpinBox* highBox_ = nullptr;
   QCheckBox* autoWindow_ = nullptr;
-  std::vector<QAction*> windowActions_;  // auto window, low, high: for depth, amplitude, confidence
+  QWidget* windowGroup_ = nullptr;       // auto window, low, high: for depth, amplitude, confidence
   QCheckBox* edgesBox_ = nullptr;        // registration check: depth edges over colour
-  QAction* edgesAction_ = nullptr;
   QSlider* blendSlider_ = nullptr;  // registration check: colour over depth
-  QAction* blendAction_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* hoverLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;

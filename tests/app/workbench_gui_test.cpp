@@ -112,6 +112,7 @@ class WorkbenchGuiTest : public QObject {
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
   void timelineShowsThumbnailsAndScrubs();
   void registrationCheckDrawsDepthEdgesAndBlends();
+  void viewBarsWrapBesideBothDocksAndHideNoControl();
   void calibrationWorkspaceCalibratesAndReactsToABarClick();
   void calibrationFromImageFilesOfAStereoPair();
   void preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove();
@@ -374,6 +375,39 @@ void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {
   blend->setValue(100);
   QCOMPARE(window_->imageView()->image(), colourOnly);
   window_->setStream(Stream::Depth);
+}
+
+void WorkbenchGuiTest::viewBarsWrapBesideBothDocksAndHideNoControl() {
+  // With the Frames and the Labels docks open the two views are narrow: their bars wrap onto a
+  // second row (they used to hide the depth window's controls behind a ">>" button).
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  QTest::qWait(100);
+  for (const char* name : {"imageViewBar", "cloudViewBar"}) {
+    auto* bar = window_->findChild<QWidget*>(name);
+    QVERIFY(bar);
+    int shown = 0;
+    for (QWidget* w : bar->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+      if (w->isHidden()) continue;
+      ++shown;
+      QVERIFY2(bar->rect().contains(w->geometry()),
+               qPrintable(QString("%1: a %2 at %3,%4 %5x%6 is outside the bar (%7x%8)")
+                              .arg(name, w->metaObject()->className())
+                              .arg(w->x()).arg(w->y()).arg(w->width()).arg(w->height())
+                              .arg(bar->width()).arg(bar->height())));
+    }
+    QVERIFY(shown >= 3);
+  }
+  auto* bar = window_->findChild<QWidget*>("imageViewBar");
+  auto* autoWindow = window_->findChild<QCheckBox*>("autoWindow");
+  QVERIFY(autoWindow && autoWindow->isVisible());
+  QVERIFY2(bar->width() < bar->sizeHint().width(), "the views are wide enough for one row: the test proves nothing");
+  QVERIFY2(bar->height() > bar->sizeHint().height() * 3 / 2, qPrintable(QString("bar %1 px high").arg(bar->height())));
+  // The image starts below the wrapped bar, not under it.
+  const QPoint imageTop = window_->imageView()->mapTo(window_, QPoint(0, 0));
+  QVERIFY(imageTop.y() >= bar->mapTo(window_, QPoint(0, bar->height())).y());
+  QVERIFY(window_->saveScreenshot(screenshotPath("view_bars_wrapped.png")));
+  window_->findChild<QDockWidget*>("labelDock")->close();
 }
 
 void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
