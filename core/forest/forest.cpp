@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -27,9 +28,66 @@ double entropy(const std::vector<double>& h, double total) {
   return e;
 }
 
+/// The features transposed (one row per feature), in blocks on all cores.
+cv::Mat transposeParallel(const cv::Mat& m) {
+  cv::Mat t(m.cols, m.rows, CV_32FC1);
+  constexpr int kBlock = 64;
+  tbb::parallel_for(tbb::blocked_range<int>(0, (m.rows + kBlock - 1) / kBlock), [&](const tbb::blocked_range<int>& r) {
+    for (int b = r.begin(); b != r.end(); ++b) {
+      const int r0 = b * kBlock, r1 = std::min(m.rows, r0 + kBlock);
+      for (int c0 = 0; c0 < m.cols; c0 += kBlock) {
+        const int c1 = std::min(m.cols, c0 + kBlock);
+        for (int i = r0; i < r1; ++i) {
+          const float* src = m.ptr<float>(i);
+          for (int j = c0; j < c1; ++j) t.ptr<float>(j)[i] = src[j];
+        }
+      }
+    }
+  });
+  return t;
+}
+
+/// Whether a node fills its candidates' histograms example by example rather than candidate by
+/// candidate; `density`: its examples per row of the span they lie in.
+bool histogramsByExample(int tries, int cols, double density) {
+  // Two ways to fill the histograms, with the same sums in the same order. Candidate by
+  // candidate reads a candidate's column at the node's examples: a cache line per example and
+  // candidate once the examples are sparser than one per line (deep nodes). Example by
+  // example reads each example's row once for all candidates: its lines, at most one per
+  // candidate. The second wins where it reads under half the lines (measured: 200k x 100 rows
+  // with 10 candidates, 20k x 400 with 400 and 20k x 2000 with 400; by example throughout is
+  // 8 % slower on the first, by candidate throughout 1.5x slower on the other two).
+  const double rowLines = std::min(cols / 16.0, static_cast<double>(tries));
+  const double columnLines = tries * std::min(1.0, 1.0 / (16.0 * density));
+  return 2 * rowLines < columnLines;
+}
+
+/// The features transposed, made once, before training where the root nodes read columns, else
+/// on first use (whichever tree asks first): nodes that visit their examples row by row never
+/// read it, so pixel training with many candidates per node mostly skips the copy (7.5 ms and
+/// 32 MB for 20k pixels x 400 functions).
+class LazyColumns {
+ public:
+  /// `now`: transpose at once, on every core (the root nodes will read columns).
+  LazyColumns(const cv::Mat& features, bool now) : features_(features) {
+    if (now) get();
+  }
+  const cv::Mat& get() {
+    // Isolated: while waiting for its blocks this thread must not pick up another tree's task,
+    // which could ask for the columns again from inside the call_once.
+    std::call_once(once_, [&] { tbb::this_task_arena::isolate([&] { columns_ = transposeParallel(features_); }); });
+    return columns_;
+  }
+
+ private:
+  const cv::Mat& features_;
+  std::once_flag once_;
+  cv::Mat columns_;
+};
+
 struct Builder {
   const TabularData& data;
-  const cv::Mat& columns;  ///< the features transposed: one row per feature, so a node's values of one feature are close in memory
+  LazyColumns& columns;  ///< the features transposed: one row per feature, so a node's values of one feature are close in memory
   const ForestSettings& s;
   const std::vector<double>& classWeight;
   const JobControl& job;
@@ -109,17 +167,8 @@ struct Builder {
       bins[cell * Cs + static_cast<size_t>(lab)] += classWeight[static_cast<size_t>(lab)];
       ++binCount[cell];
     };
-    // Two ways to fill the histograms, with the same sums in the same order. Candidate by
-    // candidate reads a candidate's column at the node's examples: a cache line per example and
-    // candidate once the examples are sparser than one per line (deep nodes). Example by
-    // example reads each example's row once for all candidates: its lines, at most one per
-    // candidate. The second wins where it reads under half the lines (measured: 200k x 100 rows
-    // with 10 candidates, 20k x 400 with 400 and 20k x 2000 with 400; by example throughout is
-    // 8 % slower on the first, by candidate throughout 1.5x slower on the other two).
-    const double density = n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1);
-    const double rowLines = std::min(cols / 16.0, static_cast<double>(tries));
-    const double columnLines = tries * std::min(1.0, 1.0 / (16.0 * density));
-    const bool byExample = 2 * rowLines < columnLines;
+    const bool byExample =
+        histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
     if (byExample) {
       // The thresholds first, drawn in the order the candidate-by-candidate loop draws them.
       for (int k = 0; k < tries; ++k) {
@@ -141,7 +190,7 @@ struct Builder {
     } else {
       std::vector<float> value(static_cast<size_t>(n));
       for (int k = 0; k < tries; ++k) {
-        const float* col = columns.ptr<float>(candidates[static_cast<size_t>(k)]);
+        const float* col = columns.get().ptr<float>(candidates[static_cast<size_t>(k)]);
         for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
         for (int j = 0; j < ST; ++j) thresholds[static_cast<size_t>(k * ST + j)] = value[static_cast<size_t>(pick(rng))];
         sortThresholds(k);
@@ -181,8 +230,11 @@ struct Builder {
     }
     if (bestFeature < 0) return makeLeaf(hist, total);
 
-    const float* col = columns.ptr<float>(bestFeature);
-    const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, [&](int row) { return col[row] < bestThreshold; });
+    // The split's examples, read the way the histograms were (rows or the column).
+    const auto goesLeft = [&](int row) {
+      return (byExample ? data.features.ptr<float>(row)[bestFeature] : columns.get().ptr<float>(bestFeature)[row]) < bestThreshold;
+    };
+    const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, goesLeft);
     split = static_cast<int>(mid - idx.begin());
     tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1});
     return static_cast<int>(tree.nodes.size() - 1);
@@ -216,25 +268,6 @@ struct Builder {
     }
   }
 };
-
-/// The features transposed (one row per feature), in blocks on all cores.
-cv::Mat transposeParallel(const cv::Mat& m) {
-  cv::Mat t(m.cols, m.rows, CV_32FC1);
-  constexpr int kBlock = 64;
-  tbb::parallel_for(tbb::blocked_range<int>(0, (m.rows + kBlock - 1) / kBlock), [&](const tbb::blocked_range<int>& r) {
-    for (int b = r.begin(); b != r.end(); ++b) {
-      const int r0 = b * kBlock, r1 = std::min(m.rows, r0 + kBlock);
-      for (int c0 = 0; c0 < m.cols; c0 += kBlock) {
-        const int c1 = std::min(m.cols, c0 + kBlock);
-        for (int i = r0; i < r1; ++i) {
-          const float* src = m.ptr<float>(i);
-          for (int j = c0; j < c1; ++j) t.ptr<float>(j)[i] = src[j];
-        }
-      }
-    }
-  });
-  return t;
-}
 
 }  // namespace
 
@@ -276,7 +309,9 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
   forest.classes_ = data.classes;
   forest.features_ = data.features.cols;
   forest.trees_.resize(static_cast<size_t>(s.trees));
-  const cv::Mat columns = transposeParallel(data.features);
+  // The roots' examples are a sampleFraction of all rows, spread over all of them.
+  const int rootTries = std::min(s.candidateFeatures, data.features.cols);
+  LazyColumns columns(data.features, !histogramsByExample(rootTries, data.features.cols, s.sampleFraction));
   std::atomic<long> done{0};
   std::vector<std::vector<char>> inBag(static_cast<size_t>(s.trees));
   tbb::parallel_for(0, s.trees, [&](int t) {
