@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -177,6 +179,19 @@ struct Builder {
           thresholds[static_cast<size_t>(k * ST + j)] = data.features.ptr<float>(idx[static_cast<size_t>(begin + pick(rng))])[f];
         sortThresholds(k);
       }
+      // Four candidates at a time: their thresholds transposed (j-th threshold of four candidates
+      // side by side; past the last candidate +inf), so an example's bins come from ST SSE
+      // comparisons, !(v < t) being "not less than", true for NaN as well.
+      const int blocks = (tries + 3) / 4;
+      std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
+      std::vector<int> column(static_cast<size_t>(blocks * 4), 0);
+      for (int kb = 0; kb < blocks; ++kb)
+        for (int j = 0; j < ST; ++j)
+          for (int q = 0; q < 4; ++q) {
+            const int k = 4 * kb + q;
+            byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
+          }
+      for (int k = 0; k < tries; ++k) column[static_cast<size_t>(k)] = candidates[static_cast<size_t>(k)];
       const size_t rowBytes = data.features.step[0];
       for (int i = 0; i < n; ++i) {
         const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
@@ -185,7 +200,21 @@ struct Builder {
           for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
         }
         const int lab = label[static_cast<size_t>(i)];
-        for (int k = 0; k < tries; ++k) count(k, row[candidates[static_cast<size_t>(k)]], lab);
+        const double w = classWeight[static_cast<size_t>(lab)];
+        for (int kb = 0; kb < blocks; ++kb) {
+          const int* c = column.data() + 4 * kb;
+          const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
+          const float* t = byBlock.data() + static_cast<size_t>(kb * ST * 4);
+          __m128i b = _mm_setzero_si128();
+          for (int j = 0; j < ST; ++j) b = _mm_sub_epi32(b, _mm_castps_si128(_mm_cmpnlt_ps(v, _mm_loadu_ps(t + 4 * j))));  // mask -1: +1
+          alignas(16) int bin[4];
+          _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
+          for (int q = 0; q < 4 && 4 * kb + q < tries; ++q) {
+            const size_t cell = static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q]);
+            bins[cell * Cs + static_cast<size_t>(lab)] += w;
+            ++binCount[cell];
+          }
+        }
       }
     } else {
       std::vector<float> value(static_cast<size_t>(n));
