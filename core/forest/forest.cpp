@@ -136,9 +136,21 @@ struct Builder {
     for (int k = 0; k < tries; ++k)  // partial Fisher-Yates: the first `tries` are a random subset
       std::swap(candidates[static_cast<size_t>(k)], candidates[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, cols - 1 - k)(rng))]);
 
-    // Per-node weights and labels in visiting order, read once for all candidates.
+    // The classes present at this node, in class order: the histograms below have cells only
+    // for them (a deep node holds two or three classes); absent classes only ever added zeros.
+    std::vector<int> slot(Cs, -1);
+    std::vector<double> nodeHist, weight;
+    for (size_t c = 0; c < Cs; ++c)
+      if (hist[c] > 0) {
+        slot[c] = static_cast<int>(nodeHist.size());
+        nodeHist.push_back(hist[c]);
+        weight.push_back(classWeight[c]);
+      }
+    const size_t Cn = nodeHist.size();
+    // Per-node labels (as slots) in visiting order, read once for all candidates.
     std::vector<int> label(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) label[static_cast<size_t>(i)] = data.labels[static_cast<size_t>(idx[static_cast<size_t>(begin + i)])];
+    for (int i = 0; i < n; ++i)
+      label[static_cast<size_t>(i)] = slot[static_cast<size_t>(data.labels[static_cast<size_t>(idx[static_cast<size_t>(begin + i)])])];
 
     // Per candidate k: its thresholds (the feature's values at randomly chosen examples of this
     // node; NaN ones dropped, the rest sorted, padded with +inf to ST) and its histogram:
@@ -148,7 +160,7 @@ struct Builder {
     const auto SB = static_cast<size_t>(ST + 1);
     std::vector<float> thresholds(static_cast<size_t>(tries * ST));
     std::vector<int> finite(static_cast<size_t>(tries));
-    std::vector<double> bins(static_cast<size_t>(tries) * SB * Cs, 0.0);
+    std::vector<double> bins(static_cast<size_t>(tries) * SB * Cn, 0.0);
     std::vector<int> binCount(static_cast<size_t>(tries) * SB, 0);
     std::uniform_int_distribution<int> pick(0, n - 1);
     auto sortThresholds = [&](int k) {
@@ -166,7 +178,7 @@ struct Builder {
       else
         for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
       const size_t cell = static_cast<size_t>(k) * SB + static_cast<size_t>(b);
-      bins[cell * Cs + static_cast<size_t>(lab)] += classWeight[static_cast<size_t>(lab)];
+      bins[cell * Cn + static_cast<size_t>(lab)] += weight[static_cast<size_t>(lab)];
       ++binCount[cell];
     };
     const bool byExample =
@@ -200,7 +212,7 @@ struct Builder {
           for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
         }
         const int lab = label[static_cast<size_t>(i)];
-        const double w = classWeight[static_cast<size_t>(lab)];
+        const double w = weight[static_cast<size_t>(lab)];
         for (int kb = 0; kb < blocks; ++kb) {
           const int* c = column.data() + 4 * kb;
           const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
@@ -211,7 +223,7 @@ struct Builder {
           _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
           for (int q = 0; q < 4 && 4 * kb + q < tries; ++q) {
             const size_t cell = static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q]);
-            bins[cell * Cs + static_cast<size_t>(lab)] += w;
+            bins[cell * Cn + static_cast<size_t>(lab)] += w;
             ++binCount[cell];
           }
         }
@@ -230,24 +242,24 @@ struct Builder {
     double bestGain = 1e-12;
     int bestFeature = -1;
     float bestThreshold = 0;
-    std::vector<double> l(Cs), r(Cs);
+    std::vector<double> l(Cn), r(Cn);
     for (int k = 0; k < tries; ++k) {
       const float* t = thresholds.data() + static_cast<size_t>(k * ST);
-      const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cs;
+      const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cn;
       const int* kc = binCount.data() + static_cast<size_t>(k) * SB;
       const int T = finite[static_cast<size_t>(k)];
       std::fill(l.begin(), l.end(), 0.0);
       double wl = 0;
       int nl = 0;
       for (int j = 0; j < T; ++j) {
-        for (size_t c = 0; c < Cs; ++c) {
-          l[c] += kb[static_cast<size_t>(j) * Cs + c];
-          wl += kb[static_cast<size_t>(j) * Cs + c];
+        for (size_t c = 0; c < Cn; ++c) {
+          l[c] += kb[static_cast<size_t>(j) * Cn + c];
+          wl += kb[static_cast<size_t>(j) * Cn + c];
         }
         nl += kc[j];
         if (j + 1 < T && t[j] == t[j + 1]) continue;
         if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
-        for (size_t c = 0; c < Cs; ++c) r[c] = hist[c] - l[c];
+        for (size_t c = 0; c < Cn; ++c) r[c] = nodeHist[c] - l[c];
         const double wr = total - wl;
         const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
         if (gain > bestGain) {
@@ -260,9 +272,8 @@ struct Builder {
     if (bestFeature < 0) return makeLeaf(hist, total);
 
     // The split's examples, read the way the histograms were (rows or the column).
-    const auto goesLeft = [&](int row) {
-      return (byExample ? data.features.ptr<float>(row)[bestFeature] : columns.get().ptr<float>(bestFeature)[row]) < bestThreshold;
-    };
+    const float* col = byExample ? nullptr : columns.get().ptr<float>(bestFeature);
+    const auto goesLeft = [&](int row) { return (col ? col[row] : data.features.ptr<float>(row)[bestFeature]) < bestThreshold; };
     const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, goesLeft);
     split = static_cast<int>(mid - idx.begin());
     tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1});
