@@ -115,8 +115,8 @@ void registerForestBench(CLI::App& app) {
       const auto p = f.classify(test.features);
       bestPredict = std::min(bestPredict, seconds(t0));
       acc += tof::forest::accuracy(p, test.labels) / o->repeats;
-      // The memory floor of prediction: the held-out matrix read once, from as far away as
-      // prediction found it (the training matrix, read in between, pushes it out of the caches).
+      // What memory alone costs prediction: the held-out matrix read once, after the training
+      // matrix (as prediction finds it after training; here it is then still mostly cached).
       volatile double sink = sumAll(train.features);
       t0 = std::chrono::steady_clock::now();
       sink = sumAll(test.features);

@@ -3,9 +3,7 @@
 #include <QBoxLayout>
 #include <QFrame>
 #include <QLayout>
-#include <QStyle>
 #include <QToolButton>
-#include <QWidgetItem>
 
 #include <algorithm>
 #include <vector>
