@@ -161,16 +161,18 @@ inline bool projectQuery(const FrameFeatures& ff, const PixelGeometry& g, const 
   return u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step);
 }
 
-/// The pixel whose 3D point is nearest the query point: the query is projected into the ToF
-/// image and the 3 x 3 pixels (or grid cells) around the projection are compared in 3D.
-/// Returns its index in the ToF grid, or -1. The FPFH queries' search (on their grid); the
-/// shape queries take the same search at step 1 on the packed cloud (nearestQueryPoint).
-inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
+/// The grid cell whose pixel's 3D point is nearest the query point: the query is projected into
+/// the ToF image and the 3 x 3 cells of the grid (every step-th pixel) around the projection are
+/// compared in 3D. Returns the cell's index in the grid (row-major, ceil(W / step) a row), or -1.
+/// The FPFH queries' search (on their grid); the shape queries take the same search at step 1 on
+/// the packed cloud (nearestQueryPoint).
+inline int nearestGridCell(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
   float qx, qy, qz, u, v;
   if (!projectQuery(ff, g, o, step, qx, qy, qz, u, v)) return -1;
   const int W = ff.tofProjector.width, H = ff.tofProjector.height;
   const float inv = 1.0f / static_cast<float>(step);
   const int gx = static_cast<int>(std::floor(u * inv + 0.5f)), gy = static_cast<int>(std::floor(v * inv + 0.5f));
+  const int gw = (W + step - 1) / step;
   float best = INFINITY;
   int bestIndex = -1;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -179,12 +181,11 @@ inline int nearestPixel(const FrameFeatures& ff, const PixelGeometry& g, const f
     for (int dx = -1; dx <= 1; ++dx) {
       const int cx = (gx + dx) * step;
       if (cx < 0 || cx >= W) continue;
-      const int i = cy * W + cx;
       // The packed cloud (12 bytes a pixel): a row of three candidates shares a cache line.
-      const float* p = reinterpret_cast<const float*>(ff.points.data) + 3 * i;
+      const float* p = reinterpret_cast<const float*>(ff.points.data) + 3 * (cy * W + cx);
       const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
       const float d = ex * ex + ey * ey + ez * ez;  // NaN for invalid points: never below best
-      if (d < best) best = d, bestIndex = i;
+      if (d < best) best = d, bestIndex = (gy + dy) * gw + gx + dx;
     }
   }
   return bestIndex;
@@ -197,10 +198,10 @@ inline int floorToInt(float x) {
   return t - (x < static_cast<float>(t));
 }
 
-/// nearestPixel at step 1 on the padded query cloud: the same pixel (the first of the 3 x 3 in
+/// nearestGridCell at step 1 on the padded query cloud: the same pixel (the first of the 3 x 3 in
 /// row order at the smallest distance, the same float operations), found with one vector of
 /// distances per row of candidates, and returned as its record, whose shape channels are on the
-/// line just loaded. nullptr where nearestPixel gives -1.
+/// line just loaded. nullptr where nearestGridCell gives -1.
 inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
   float qx, qy, qz, u, v;
   if (!projectQuery(ff, g, o, 1, qx, qy, qz, u, v)) return nullptr;
@@ -254,11 +255,9 @@ inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const f
 }
 
 inline const float* fpfhQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
-  const int i = nearestPixel(ff, g, o, ff.fpfhStep);
-  if (i < 0) return nullptr;
-  const int W = ff.tofProjector.width, step = ff.fpfhStep;
-  const int gw = (W + step - 1) / step;
-  const float* h = ff.fpfh.ptr<float>(((i / W) / step) * gw + (i % W) / step);
+  const int cell = nearestGridCell(ff, g, o, ff.fpfhStep);
+  if (cell < 0) return nullptr;
+  const float* h = ff.fpfh.ptr<float>(cell);
   return std::isfinite(h[0]) ? h : nullptr;
 }
 
