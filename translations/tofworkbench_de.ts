@@ -177,10 +177,6 @@
         <translation>verworfen</translation>
     </message>
     <message>
-        <source>RMS error (px)</source>
-        <translation>RMS-Fehler (px)</translation>
-    </message>
-    <message>
         <source>View %1</source>
         <translation>Ansicht %1</translation>
     </message>
@@ -303,6 +299,10 @@
 </source>
         <translation>%1 sitzt bei (%2, %3, %4) mm von %5
 </translation>
+    </message>
+    <message>
+        <source>RMS (px)</source>
+        <translation>RMS (px)</translation>
     </message>
 </context>
 <context>

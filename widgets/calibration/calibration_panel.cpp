@@ -431,7 +431,7 @@ void CalibrationPanel::refresh() {
   auto* x = new QBarCategoryAxis(chart);
   x->append(categories);
   auto* y = new QValueAxis(chart);
-  y->setTitleText(tr("RMS error (px)"));
+  y->setTitleText(tr("RMS (px)"));  // short: the chart may be 180 px high; its title says what is plotted
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   series_->attachAxis(x);
