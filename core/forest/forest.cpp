@@ -196,14 +196,14 @@ struct Builder {
       // comparisons, !(v < t) being "not less than", true for NaN as well.
       const int blocks = (tries + 3) / 4;
       std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
-      std::vector<int> column(static_cast<size_t>(blocks * 4), 0);
+      std::vector<int> column(candidates.begin(), candidates.begin() + tries);  // padded with column 0
+      column.resize(static_cast<size_t>(blocks * 4), 0);
       for (int kb = 0; kb < blocks; ++kb)
         for (int j = 0; j < ST; ++j)
           for (int q = 0; q < 4; ++q) {
             const int k = 4 * kb + q;
             byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
           }
-      for (int k = 0; k < tries; ++k) column[static_cast<size_t>(k)] = candidates[static_cast<size_t>(k)];
       const size_t rowBytes = data.features.step[0];
       for (int i = 0; i < n; ++i) {
         const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
