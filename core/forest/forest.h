@@ -111,10 +111,24 @@ class RandomForest {
     std::vector<int> treeStart, treeDepth;
     std::vector<FlatNode> nodes;
     std::vector<int> leafOffset;  ///< per node, into leafValues (already divided by the tree count); -1 inner
-    std::vector<float> leafValues;
+    std::vector<float> leafValues;  ///< leafStride values a leaf: the classes, then zeros
+    int leafStride = 0;             ///< the class count rounded up to a multiple of 4 (SSE additions)
+    /// Trees up to kCompleteDepth deep are walked in a second, complete layout: slot i's children
+    /// are slots 2i + 1 and 2i + 2 (computed, not read), a leaf above the last level continues as
+    /// always-right slots (NaN threshold) down to it, and the last level's slots map to leaves.
+    struct Slot {
+      float threshold;
+      int feature;
+    };
+    std::vector<Slot> slots;
+    std::vector<int> slotStart;    ///< per tree, into slots; -1 for a tree walked in `nodes`
+    std::vector<int> leafOfSlot;   ///< per last-level slot, into leafValues
+    std::vector<int> leafOfStart;  ///< per tree, into leafOfSlot
   };
+  static constexpr int kCompleteDepth = 12;  ///< 2^13 - 1 slots of 8 bytes a tree at most
   /// Walks every row of `features` through every tree, a batch of rows at a time; `sink(first row,
-  /// rows, posteriors)` gets each batch's posteriors (rows x classes, row-major) to keep or reduce.
+  /// rows, posteriors, stride)` gets each batch's posteriors (rows x classes, row-major, `stride`
+  /// floats a row) to keep or reduce.
   template <class Sink>
   void predictBatches(const cv::Mat& features, Sink&& sink) const;
   void flatten();

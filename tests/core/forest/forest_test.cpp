@@ -140,9 +140,9 @@ TEST(Forest, SameSeedSameForestWhateverTheThreadCount) {
 }
 
 TEST(Forest, BatchPredictionIsTheTreeWalkOfEveryRow) {
-  // The batch path (flat layout, interleaved rows) against the plain walk of each tree, on a
-  // trained forest plus hand-made trees: a lone leaf, and leaves at different depths, with NaN
-  // values (never below a threshold: they go right).
+  // The batch path (both flat layouts, interleaved rows) against the plain walk of each tree, on
+  // a trained forest plus hand-made trees: a lone leaf, leaves at different depths, a chain 14
+  // levels deep, with NaN values (never below a threshold: they go right).
   const TabularData d = spirals(3000, 4, 9);
   ForestSettings s;
   s.trees = 4;
@@ -162,9 +162,23 @@ TEST(Forest, BatchPredictionIsTheTreeWalkOfEveryRow) {
   uneven.nodes[4] = Node{-1, 0, -1, -1, 2};
   uneven.leaves = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   uneven.depth = 2;
+  // Deeper than the complete layout takes (12 levels): walked in the compact one. A chain: at
+  // level d, column d % 4 below a threshold that rises with d ends in a leaf, else on to level
+  // d + 1; the last node's right child is the last leaf.
+  Tree deep;
+  constexpr int kDeep = 14;
+  for (int level = 0; level < kDeep; ++level) {
+    const int self = static_cast<int>(deep.nodes.size());
+    deep.nodes.push_back(Node{level % 4, -1.0f + 0.15f * static_cast<float>(level), self + 1, self + 2, -1});
+    deep.nodes.push_back(Node{-1, 0, -1, -1, level});
+    deep.leaves.push_back({0.1f * static_cast<float>(level % 3), 0.5f, 0.5f - 0.1f * static_cast<float>(level % 3)});
+  }
+  deep.nodes.push_back(Node{-1, 0, -1, -1, kDeep});
+  deep.leaves.push_back({0.9f, 0.05f, 0.05f});
   std::vector<Tree> trees = trained.trees();
   trees.push_back(lone);
   trees.push_back(uneven);
+  trees.push_back(deep);
   const RandomForest forest = RandomForest::fromTrees(3, d.features.cols, trees);
   cv::Mat x = d.features.clone();
   for (int i = 0; i < x.rows; i += 7) x.at<float>(i, i % 2) = NAN;
