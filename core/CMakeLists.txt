@@ -44,6 +44,7 @@ add_library(tof_core STATIC
   calib/calibration_report.cpp
   calib/depth_check.cpp
   forest/forest.cpp
+  memory/huge_pages.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp
   forest/model_card.cpp

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/error/errors.h"
+#include "core/memory/huge_pages.h"
 
 namespace tof::features {
 namespace {
@@ -61,7 +62,7 @@ cv::Mat FeatureCache::rows(const std::vector<FrameFeatures>& frames, const Pixel
       throw;
     }
   }
-  cv::Mat out(static_cast<int>(pixels.size()), static_cast<int>(F), CV_32FC1);
+  cv::Mat out = hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(F), CV_32FC1);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)
       std::memcpy(out.ptr<float>(static_cast<int>(i)), values_.data() + static_cast<size_t>(rowOf[i]) * F, F * sizeof(float));

@@ -16,6 +16,7 @@
 #include "core/error/errors.h"
 #include "core/geometry/fpfh.h"
 #include "core/geometry/point_cloud.h"
+#include "core/memory/huge_pages.h"
 
 namespace tof::features {
 
@@ -332,7 +333,7 @@ PixelSet gridPixels(const std::vector<FrameFeatures>& frames, int step, const st
 
 cv::Mat featureMatrix(const std::vector<NodeFunction>& functions, const std::vector<FrameFeatures>& frames,
                       const PixelSet& pixels, const JobControl& job) {
-  cv::Mat m(static_cast<int>(pixels.size()), static_cast<int>(functions.size()), CV_32FC1);
+  cv::Mat m = hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(functions.size()), CV_32FC1);
   std::atomic<long> done{0};
   const long total = static_cast<long>(pixels.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
