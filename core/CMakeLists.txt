@@ -4,6 +4,7 @@ add_library(tof_core STATIC
   task/progress.cpp
   task/allocator.cpp
   task/thread_priority.cpp
+  memory/huge_pages.cpp
   camera/camera_model.cpp
   camera/rig.cpp
   io/atomic_file.cpp
@@ -44,7 +45,6 @@ add_library(tof_core STATIC
   calib/calibration_report.cpp
   calib/depth_check.cpp
   forest/forest.cpp
-  memory/huge_pages.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp
   forest/model_card.cpp

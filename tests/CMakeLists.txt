@@ -17,8 +17,8 @@ add_executable(tof_core_tests
   core/io/bad_input_test.cpp
   core/io/npy_test.cpp
   core/io/digest_test.cpp
-  core/memory/huge_pages_test.cpp
   core/io/indexed_png_test.cpp
+  core/memory/huge_pages_test.cpp
   core/importers/import_test.cpp
   core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp

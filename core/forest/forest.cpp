@@ -521,7 +521,7 @@ void RandomForest::predictBatches(const cv::Mat& features, Sink&& sink) const {
         // Right where !(value < threshold), NaN on either side included: the compare's mask (all
         // ones, -1 as an integer) is subtracted from the left child's index. The loops unrolled,
         // the row found by its stride, not a table: fewer instructions a step, 15-25 % faster than
-        // the plain loop (measured in one process, alternating); the complete layout a further 7-8 %.
+        // the plain loop (measured in one process, alternating); the complete layout about 5 % more.
         if (f.slotStart[t] >= 0) {
           const Flat::Slot* slots = &f.slots[static_cast<size_t>(f.slotStart[t])];
           asm("" : "+r"(slots));  // GCC otherwise adds the tree's start to every slot index again
