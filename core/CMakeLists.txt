@@ -2,8 +2,8 @@
 add_library(tof_core STATIC
   error/errors.h
   task/progress.cpp
-  task/allocator.cpp
   task/thread_priority.cpp
+  memory/allocator.cpp
   memory/huge_pages.cpp
   camera/camera_model.cpp
   camera/rig.cpp

@@ -4,7 +4,7 @@
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
-#include "core/task/allocator.h"
+#include "core/memory/allocator.h"
 
 int main(int argc, char** argv) {
   tof::keepFreedFrameBuffers();

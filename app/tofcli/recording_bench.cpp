@@ -17,7 +17,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/frame_cache.h"
 #include "core/io/recording.h"
-#include "core/task/allocator.h"
+#include "core/memory/allocator.h"
 
 namespace fs = std::filesystem;
 

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "app/workbench/startup.h"
-#include "core/task/allocator.h"
+#include "core/memory/allocator.h"
 #include "widgets/views/point_cloud_view.h"
 
 namespace {

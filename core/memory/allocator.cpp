@@ -1,4 +1,4 @@
-#include "core/task/allocator.h"
+#include "core/memory/allocator.h"
 
 #include <unistd.h>
 
