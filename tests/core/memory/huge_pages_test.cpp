@@ -1,14 +1,16 @@
-// Huge pages for training's big matrices: the memory of a hugePageMat is backed by 2 MiB pages
-// once touched, wherever the system offers transparent huge pages on request.
+// Huge pages for training's big matrices and the feature cache's store: their memory is backed by
+// 2 MiB pages once touched, wherever the system offers transparent huge pages on request.
 #include "core/memory/huge_pages.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <fstream>
+#include <numeric>
 #include <opencv2/core.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -52,6 +54,20 @@ TEST(HugePages, ATouchedMatrixIsBackedByHugePages) {
   EXPECT_EQ(cv::sum(m)[0], 1.5 * 12000 * 1000);
   // The kernel may decline a page when memory is fragmented; most of 48 MiB still comes huge.
   EXPECT_GE(hugeKbAt(m.ptr(6000)), 16 * 1024) << "THP mode: " << mode;
+}
+
+TEST(HugePages, AGrownVectorIsBackedByHugePages) {
+  const std::string mode = thpMode();
+  if (mode.find("[never]") != std::string::npos || mode.empty())
+    GTEST_SKIP() << "transparent huge pages are off here ('" << mode << "')";
+  // Grown as the feature cache's store grows: by resizing, reallocating on the way.
+  std::vector<float, tof::HugePageAllocator<float>> store;
+  for (int step = 0; step < 12; ++step) store.resize(store.size() + 1000000, static_cast<float>(step));
+  EXPECT_EQ(store[11999999], 11.0f);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(store.data()) % (2u << 20), 0u);
+  EXPECT_GE(hugeKbAt(store.data() + 6000000), 16 * 1024) << "THP mode: " << mode;
+  std::vector<int, tof::HugePageAllocator<int>> small(100, 3);  // from std::allocator
+  EXPECT_EQ(std::accumulate(small.begin(), small.end(), 0), 300);
 }
 
 TEST(HugePages, SmallAndEmptyBlocksAreLeftAlone) {
