@@ -40,6 +40,17 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   if (spec.uses(FeatureKind::Fpfh)) {
     ff.fpfhStep = spec.subsampling;
     ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job);
+    // The grid's points, padded, for the queries' nearest-cell search.
+    const int step = ff.fpfhStep, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
+    const int stride = gw + 2 * kQueryPad;
+    ff.fpfhCloud.assign(static_cast<size_t>(stride) * static_cast<size_t>(gh + 2 * kQueryPad),
+                        QueryPoint{{NAN, NAN, NAN, 0}, {0, 0, 0, 0}});
+    for (int cy = 0; cy < gh; ++cy)
+      for (int cx = 0; cx < gw; ++cx) {
+        const cv::Vec3f p = ff.points.at<cv::Vec3f>(cy * step, cx * step);
+        ff.fpfhCloud[static_cast<size_t>(cy + kQueryPad) * static_cast<size_t>(stride) + static_cast<size_t>(cx + kQueryPad)] =
+            QueryPoint{{p[0], p[1], p[2], 0}, {0, 0, 0, 0}};
+      }
   }
   float textureR[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, textureT[3] = {0, 0, 0};  // texture camera from ToF
   if (spec.uses(FeatureKind::Texture) || spec.uses(FeatureKind::StandardTexture)) {
@@ -162,36 +173,6 @@ inline bool projectQuery(const FrameFeatures& ff, const PixelGeometry& g, const 
   return u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step);
 }
 
-/// The grid cell whose pixel's 3D point is nearest the query point: the query is projected into
-/// the ToF image and the 3 x 3 cells of the grid (every step-th pixel) around the projection are
-/// compared in 3D. Returns the cell's index in the grid (row-major, ceil(W / step) a row), or -1.
-/// The FPFH queries' search (on their grid); the shape queries take the same search at step 1 on
-/// the packed cloud (nearestQueryPoint).
-inline int nearestGridCell(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int step) {
-  float qx, qy, qz, u, v;
-  if (!projectQuery(ff, g, o, step, qx, qy, qz, u, v)) return -1;
-  const int W = ff.tofProjector.width, H = ff.tofProjector.height;
-  const float inv = 1.0f / static_cast<float>(step);
-  const int gx = static_cast<int>(std::floor(u * inv + 0.5f)), gy = static_cast<int>(std::floor(v * inv + 0.5f));
-  const int gw = (W + step - 1) / step;
-  float best = INFINITY;
-  int bestIndex = -1;
-  for (int dy = -1; dy <= 1; ++dy) {
-    const int cy = (gy + dy) * step;
-    if (cy < 0 || cy >= H) continue;
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int cx = (gx + dx) * step;
-      if (cx < 0 || cx >= W) continue;
-      // The packed cloud (12 bytes a pixel): a row of three candidates shares a cache line.
-      const float* p = reinterpret_cast<const float*>(ff.points.data) + 3 * (cy * W + cx);
-      const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
-      const float d = ex * ex + ey * ey + ez * ez;  // NaN for invalid points: never below best
-      if (d < best) best = d, bestIndex = (gy + dy) * gw + gx + dx;
-    }
-  }
-  return bestIndex;
-}
-
 /// std::floor for |x| < 2^31, without the branch the library's takes for large values (SSE2
 /// has no rounding instruction).
 inline int floorToInt(float x) {
@@ -199,18 +180,11 @@ inline int floorToInt(float x) {
   return t - (x < static_cast<float>(t));
 }
 
-/// nearestGridCell at step 1 on the padded query cloud: the same pixel (the first of the 3 x 3 in
-/// row order at the smallest distance, the same float operations), found with one vector of
-/// distances per row of candidates, and returned as its record, whose shape channels are on the
-/// line just loaded. nullptr where nearestGridCell gives -1.
-inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
-  float qx, qy, qz, u, v;
-  if (!projectQuery(ff, g, o, 1, qx, qy, qz, u, v)) return nullptr;
-  const int W = ff.tofProjector.width;
-  // Centre within two pixels of the image, so the candidates are within three: inside the padding.
-  const int gx = floorToInt(u + 0.5f), gy = floorToInt(v + 0.5f);
-  const int stride = W + 2 * kQueryPad;
-  const QueryPoint* first = ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad) * stride + (gx - 1 + kQueryPad);
+/// Of the 3 x 3 records from `first` (rows `stride` records apart) of a padded cloud, the first
+/// in row order at the smallest squared distance to (qx, qy, qz), as 4 * row + column; -1 where
+/// none is valid (NaN records: invalid points and padding). One vector of distances per row of
+/// candidates; the same float operations, in the same order, as a plain loop over the nine.
+inline int nearestOf3x3(const QueryPoint* first, int stride, float qx, float qy, float qz) {
 #if defined(__SSE__)
   const __m128 q = _mm_setr_ps(qx, qy, qz, 0), inf = _mm_set1_ps(INFINITY);
   // Squared distances of a row's three candidates in lanes 0-2 (lane 3 repeats lane 2).
@@ -229,25 +203,60 @@ inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelG
   __m128 m = _mm_min_ps(d0, _mm_min_ps(d1, d2));
   m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
   m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
-  if (!(_mm_cvtss_f32(m) < INFINITY)) return nullptr;
+  if (!(_mm_cvtss_f32(m) < INFINITY)) return -1;
   // The first candidate in row order at the minimum: the lowest set bit, 4 per row.
   const unsigned hits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d0, m))) |
                         static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d1, m))) << 4 |
                         static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(d2, m))) << 8;
-  const int bit = __builtin_ctz(hits);
-  return first + (bit >> 2) * stride + (bit & 3);
+  return __builtin_ctz(hits);
 #else
   float best = INFINITY;
-  const QueryPoint* nearest = nullptr;
+  int nearest = -1;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       const QueryPoint* p = first + r * stride + c;
       const float ex = p->p[0] - qx, ey = p->p[1] - qy, ez = p->p[2] - qz;
       const float dist = ex * ex + ey * ey + ez * ez;
-      if (dist < best) best = dist, nearest = p;
+      if (dist < best) best = dist, nearest = 4 * r + c;
     }
   return nearest;
 #endif
+}
+
+/// The pixel of the padded cloud (`stride` records a row) nearest the query point: the query is
+/// projected into the ToF image, its nearest cell (gx, gy) of the grid (every step-th pixel)
+/// found, and the 3 x 3 cells around it compared in 3D. The first of the nine in row order at
+/// the smallest distance; -1 where the query projects nowhere, more than two grid steps outside
+/// the image, or no candidate is valid. (gx, gy) get the centre cell.
+inline int nearestInCloud(const FrameFeatures& ff, const QueryPoint* cloud, int gridWidth, const PixelGeometry& g, const float o[3],
+                          int step, int& gx, int& gy) {
+  float qx, qy, qz, u, v;
+  if (!projectQuery(ff, g, o, step, qx, qy, qz, u, v)) return -1;
+  // Centre within two grid steps of the image, so the candidates are within three: inside the padding.
+  const float inv = 1.0f / static_cast<float>(step);
+  gx = floorToInt(u * inv + 0.5f), gy = floorToInt(v * inv + 0.5f);
+  const int stride = gridWidth + 2 * kQueryPad;
+  const QueryPoint* first = cloud + static_cast<ptrdiff_t>(gy - 1 + kQueryPad) * stride + (gx - 1 + kQueryPad);
+  return nearestOf3x3(first, stride, qx, qy, qz);
+}
+
+/// The FPFH queries' search, on their grid's padded cloud: the grid cell (row-major, ceil(W /
+/// step) a row) whose pixel's 3D point is nearest the query point, or -1.
+inline int nearestGridCell(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
+  const int gw = (ff.width() + ff.fpfhStep - 1) / ff.fpfhStep;
+  int gx = 0, gy = 0;
+  const int hit = nearestInCloud(ff, ff.fpfhCloud.data(), gw, g, o, ff.fpfhStep, gx, gy);
+  return hit < 0 ? -1 : (gy - 1 + (hit >> 2)) * gw + gx - 1 + (hit & 3);
+}
+
+/// The shape queries' search, at step 1 on the padded query cloud: the record of the nearest
+/// pixel, whose shape channels are on the line just loaded; nullptr where there is none.
+inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
+  const int W = ff.width();
+  int gx = 0, gy = 0;
+  const int hit = nearestInCloud(ff, ff.queryCloud.data(), W, g, o, 1, gx, gy);
+  if (hit < 0) return nullptr;
+  return ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad + (hit >> 2)) * (W + 2 * kQueryPad) + gx - 1 + kQueryPad + (hit & 3);
 }
 
 inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {
@@ -256,7 +265,7 @@ inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const f
 }
 
 inline const float* fpfhQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
-  const int cell = nearestGridCell(ff, g, o, ff.fpfhStep);
+  const int cell = nearestGridCell(ff, g, o);
   if (cell < 0) return nullptr;
   const float* h = ff.fpfh.ptr<float>(cell);
   return std::isfinite(h[0]) ? h : nullptr;

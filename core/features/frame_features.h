@@ -125,6 +125,9 @@ struct FrameFeatures {
   /// (x, y) at (y + kQueryPad) * (W + 2 kQueryPad) + x + kQueryPad. Empty unless the spec has
   /// shape features.
   std::vector<QueryPoint, UninitialisedAllocator<QueryPoint>> queryCloud;
+  /// The FPFH grid's points (every fpfhStep-th pixel), padded the same way: (ceil(W / fpfhStep) +
+  /// 2 kQueryPad) records a row; the shape channels unused. Empty unless the spec has FPFH.
+  std::vector<QueryPoint, UninitialisedAllocator<QueryPoint>> fpfhCloud;
 
   int width() const { return points.cols; }
   int height() const { return points.rows; }
