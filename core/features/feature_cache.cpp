@@ -47,12 +47,12 @@ cv::Mat FeatureCache::rows(const std::vector<FrameFeatures>& frames, const Pixel
     if (added) fresh.add(pixels.frame[i], pixels.x[i], pixels.y[i]);
     rowOf[i] = it->second;
   }
+  cv::Mat computed;
   if (fresh.size() > 0) {
     try {
-      const cv::Mat m = featureMatrix(pool_, frames, fresh, job);
-      const size_t old = values_.size();
-      values_.resize(old + fresh.size() * F);
-      std::memcpy(values_.data() + old, m.data, fresh.size() * F * sizeof(float));
+      computed = featureMatrix(pool_, frames, fresh, job);
+      const auto* first = reinterpret_cast<const float*>(computed.data);
+      values_.insert(values_.end(), first, first + fresh.size() * F);  // one pass, no zero-fill first
     } catch (...) {
       // Cancelled or failed: the new keys have no rows; forget them so the cache stays consistent.
       for (size_t i = 0; i < fresh.size(); ++i) {
@@ -62,6 +62,8 @@ cv::Mat FeatureCache::rows(const std::vector<FrameFeatures>& frames, const Pixel
       throw;
     }
   }
+  // Every pixel new (a first training): the computed rows are already the answer, in order.
+  if (pixels.size() > 0 && fresh.size() == pixels.size()) return computed;
   cv::Mat out = hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(F), CV_32FC1);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)

@@ -447,7 +447,14 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   // Byte for byte what a fresh evaluation gives (NaN included).
   ASSERT_EQ(all.size(), direct.size());
   EXPECT_EQ(std::memcmp(all.data, direct.data, all.total() * sizeof(float)), 0);
-  EXPECT_EQ(std::memcmp(first.data, direct.row(0).data, first.cols * sizeof(float)), 0);
+  // The first request (every pixel new) is answered with the evaluated rows themselves; the
+  // store keeps its own copy, so what the caller does to them changes nothing later.
+  const cv::Mat directFewer = features::featureMatrix(cache.pool(), frames, fewer);
+  ASSERT_EQ(first.size(), directFewer.size());
+  EXPECT_EQ(std::memcmp(first.data, directFewer.data, first.total() * sizeof(float)), 0);
+  cv::Mat(first).setTo(0);
+  const cv::Mat fewerAgain = cache.rows(frames, fewer);
+  EXPECT_EQ(std::memcmp(fewerAgain.data, directFewer.data, fewerAgain.total() * sizeof(float)), 0);
   // A dropped frame is recomputed on demand, to the same values.
   cache.dropFrame(1);
   EXPECT_LT(cache.cachedPixels(), some.size());
