@@ -12,9 +12,9 @@ if ! /usr/bin/python3 -c "import sklearn" 2> /dev/null; then
 fi
 data=$(mktemp -d)
 trap 'rm -rf "$data"' EXIT
-"$build/app/tofcli/tofcli" forest-bench --threads 2 --out "$data"
+"$build/app/tofcli/tofcli" forest-bench --threads 2 --out "$data" | tee "$data/tof.txt"
 /usr/bin/python3 - "$data" <<'PY'
-import sys, time, numpy as np
+import re, sys, time, numpy as np
 from sklearn.ensemble import RandomForestClassifier
 d = sys.argv[1]
 X, y = np.load(d + "/train_x.npy"), np.load(d + "/train_y.npy")
@@ -29,4 +29,10 @@ for r in range(3):
     accs.append(float((p == yt).mean()))
 print("scikit-learn   train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f"
       % (best_fit, 1000 * best_pred, 1e6 * best_pred / len(yt), sum(accs) / len(accs)))
+# The ratios of this run (the issue's targets: training 5x, prediction 10x per row).
+ours = re.search(r"tof forest\s+train ([0-9.]+) s\s+predict ([0-9.]+) ms \(([0-9.]+) us/row\)", open(d + "/tof.txt").read())
+if ours:
+    train, row = float(ours.group(1)), float(ours.group(3))
+    print("this run: tof forest trains %.1fx and predicts %.1fx (per row) as fast as scikit-learn"
+          % (best_fit / train, 1e6 * best_pred / len(yt) / row))
 PY
