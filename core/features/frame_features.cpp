@@ -173,6 +173,14 @@ inline bool projectQuery(const FrameFeatures& ff, const PixelGeometry& g, const 
   return u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step);
 }
 
+/// The queries' search is inlined into each query: GCC otherwise keeps nearestInCloud a call
+/// (measured in one process: prediction 2.75 -> 2.56 ms at 176x144, 29.1 -> 27.4 ms at 640x480).
+#if defined(__GNUC__)
+#define TOF_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define TOF_ALWAYS_INLINE inline
+#endif
+
 /// std::floor for |x| < 2^31, without the branch the library's takes for large values (SSE2
 /// has no rounding instruction).
 inline int floorToInt(float x) {
@@ -184,7 +192,7 @@ inline int floorToInt(float x) {
 /// in row order at the smallest squared distance to (qx, qy, qz), as 4 * row + column; -1 where
 /// none is valid (NaN records: invalid points and padding). One vector of distances per row of
 /// candidates; the same float operations, in the same order, as a plain loop over the nine.
-inline int nearestOf3x3(const QueryPoint* first, int stride, float qx, float qy, float qz) {
+TOF_ALWAYS_INLINE int nearestOf3x3(const QueryPoint* first, int stride, float qx, float qy, float qz) {
 #if defined(__SSE__)
   const __m128 q = _mm_setr_ps(qx, qy, qz, 0), inf = _mm_set1_ps(INFINITY);
   // Squared distances of a row's three candidates in lanes 0-2 (lane 3 repeats lane 2).
@@ -228,7 +236,7 @@ inline int nearestOf3x3(const QueryPoint* first, int stride, float qx, float qy,
 /// found, and the 3 x 3 cells around it compared in 3D. The first of the nine in row order at
 /// the smallest distance; -1 where the query projects nowhere, more than two grid steps outside
 /// the image, or no candidate is valid. (gx, gy) get the centre cell.
-inline int nearestInCloud(const FrameFeatures& ff, const QueryPoint* cloud, int gridWidth, const PixelGeometry& g, const float o[3],
+TOF_ALWAYS_INLINE int nearestInCloud(const FrameFeatures& ff, const QueryPoint* cloud, int gridWidth, const PixelGeometry& g, const float o[3],
                           int step, int& gx, int& gy) {
   float qx, qy, qz, u, v;
   if (!projectQuery(ff, g, o, step, qx, qy, qz, u, v)) return -1;
