@@ -116,42 +116,44 @@ TEST(NodeFunctions, ShapeAtZeroOffsetIsThePixelsOwnCurvature) {
   EXPECT_GT(checked, 100);
 }
 
-TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProjection) {
-  // The definition, written out plainly here against the packed, vectorised search in core:
-  // the query point (pixel + offset rotated onto the surface) projected into the ToF image, and
-  // of the 3 x 3 pixels around that the one whose point is nearest in 3D (the first in row order
-  // on a tie); none (NaN) off the image or where all nine have no depth.
-  FeatureSpec spec = features::presetSpec("depth-0.07");
-  const FrameFeatures ff = prepare(spec, 1, 2)[0];
-  const int W = ff.width(), H = ff.height();
-  cv::RNG rng(7);
+/// Queries of `kind` from every third pixel with a normal, four random offsets each (up to 0.4 m:
+/// many land off the image or off the objects), against the definition written out plainly here
+/// (the search in core is packed and vectorised): the query point (pixel + offset rotated onto
+/// the surface) projected into the ToF image, its nearest cell of the grid of every `step`-th
+/// pixel, and of the 3 x 3 cells around that the one whose pixel's point is nearest in 3D (the
+/// first in row order on a tie); `valueAt(cx, cy, channel)` what that cell reads, NaN for none.
+/// NaN off the image (more than two grid steps) or where all nine have no depth.
+template <class ValueAt>
+void expectNearestCellQueries(const FrameFeatures& ff, features::FeatureKind kind, int step, int channels, std::uint64_t seed,
+                              ValueAt&& valueAt) {
+  const int W = ff.width(), H = ff.height(), gw = (W + step - 1) / step, gh = (H + step - 1) / step;
+  cv::RNG rng(seed);
   features::NodeFunction f;
-  f.kind = features::FeatureKind::Shape;
+  f.kind = kind;
   int checked = 0, found = 0, offImage = 0;
   for (int y = 0; y < H; y += 3)
     for (int x = 0; x < W; x += 3) {
       const PixelGeometry& g = ff.geometry[static_cast<size_t>(y * W + x)];
       if (!std::isfinite(g.R[0])) continue;
       for (int k = 0; k < 4; ++k) {
-        // Offsets up to 0.4 m: many queries land off the image or off the objects.
         for (float& o : f.p) o = static_cast<float>(rng.uniform(-0.4, 0.4));
-        f.channel = static_cast<std::uint8_t>(rng.uniform(0, 4));
+        f.channel = static_cast<std::uint8_t>(rng.uniform(0, channels));
         const float* R = g.R;
         const float* o = f.p;
         const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
         const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
         const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
         float u = NAN, v = NAN, expected = NAN;
-        if (ff.tofProjector.project(qx, qy, qz, u, v) && u > -2 && v > -2 && u < W + 2 && v < H + 2) {
-          const int gx = static_cast<int>(std::floor(u + 0.5f)), gy = static_cast<int>(std::floor(v + 0.5f));
+        if (ff.tofProjector.project(qx, qy, qz, u, v) && u > -2 * step && v > -2 * step && u < W + 2 * step && v < H + 2 * step) {
+          const int gx = static_cast<int>(std::floor(u / step + 0.5f)), gy = static_cast<int>(std::floor(v / step + 0.5f));
           float best = INFINITY;
           for (int cy = gy - 1; cy <= gy + 1; ++cy)
             for (int cx = gx - 1; cx <= gx + 1; ++cx) {
-              if (cx < 0 || cy < 0 || cx >= W || cy >= H) continue;
-              const cv::Vec3f p = ff.points.at<cv::Vec3f>(cy, cx);
+              if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
+              const cv::Vec3f p = ff.points.at<cv::Vec3f>(cy * step, cx * step);
               const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
               const float d = ex * ex + ey * ey + ez * ez;
-              if (d < best) best = d, expected = ff.surface.shape.at<cv::Vec4f>(cy, cx)[f.channel];
+              if (d < best) best = d, expected = valueAt(cx, cy, f.channel);
             }
         }
         offImage += !(u > 0 && v > 0 && u < W - 1 && v < H - 1);
@@ -170,63 +172,27 @@ TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProject
   EXPECT_GT(offImage, 100);  // the border cases were exercised
 }
 
+TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProjection) {
+  // On the pixels themselves (step 1): the shape channel of the nearest pixel.
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  const FrameFeatures ff = prepare(spec, 1, 2)[0];
+  expectNearestCellQueries(ff, features::FeatureKind::Shape, 1, 4, 7,
+                           [&](int cx, int cy, int channel) { return ff.surface.shape.at<cv::Vec4f>(cy, cx)[channel]; });
+}
+
 TEST(NodeFunctions, FpfhQueryReadsTheNearestIn3DOfTheNineGridCellsAroundItsProjection) {
-  // As the shape query, on the FPFH grid (every subsampling-th pixel, here 3): the query point
-  // projected into the ToF image, its nearest grid cell, and of the 3 x 3 cells around that the
-  // one whose pixel's point is nearest in 3D (first in row order on a tie); the histogram bin
-  // there, NaN off the image (more than two grid steps), where all nine have no depth or where
-  // the cell has no histogram.
+  // On the FPFH grid (every subsampling-th pixel, here 3): the histogram bin of the nearest cell,
+  // NaN where that cell has no histogram.
   FeatureSpec spec = features::presetSpec("depth-0.07");
   spec.subsampling = 3;
   ASSERT_TRUE(spec.uses(features::FeatureKind::Fpfh));
   const FrameFeatures ff = prepare(spec, 2, 3)[0];
-  const int W = ff.width(), H = ff.height(), step = 3, gw = (W + step - 1) / step, gh = (H + step - 1) / step;
+  const int step = 3, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
   ASSERT_EQ(ff.fpfh.rows, gw * gh);
-  cv::RNG rng(11);
-  features::NodeFunction f;
-  f.kind = features::FeatureKind::Fpfh;
-  int checked = 0, found = 0, offImage = 0;
-  for (int y = 0; y < H; y += 3)
-    for (int x = 0; x < W; x += 3) {
-      const PixelGeometry& g = ff.geometry[static_cast<size_t>(y * W + x)];
-      if (!std::isfinite(g.R[0])) continue;
-      for (int k = 0; k < 4; ++k) {
-        for (float& o : f.p) o = static_cast<float>(rng.uniform(-0.4, 0.4));
-        f.channel = static_cast<std::uint8_t>(rng.uniform(0, tof::kFpfhBins));
-        const float* R = g.R;
-        const float* o = f.p;
-        const float qx = g.P[0] + R[0] * o[0] + R[1] * o[1] + R[2] * o[2];
-        const float qy = g.P[1] + R[3] * o[0] + R[4] * o[1] + R[5] * o[2];
-        const float qz = g.P[2] + R[6] * o[0] + R[7] * o[1] + R[8] * o[2];
-        float u = NAN, v = NAN, expected = NAN;
-        if (ff.tofProjector.project(qx, qy, qz, u, v) && u > -2 * step && v > -2 * step && u < W + 2 * step && v < H + 2 * step) {
-          const int gx = static_cast<int>(std::floor(u / step + 0.5f)), gy = static_cast<int>(std::floor(v / step + 0.5f));
-          float best = INFINITY;
-          int cell = -1;
-          for (int cy = gy - 1; cy <= gy + 1; ++cy)
-            for (int cx = gx - 1; cx <= gx + 1; ++cx) {
-              if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
-              const cv::Vec3f p = ff.points.at<cv::Vec3f>(cy * step, cx * step);
-              const float ex = p[0] - qx, ey = p[1] - qy, ez = p[2] - qz;
-              const float d = ex * ex + ey * ey + ez * ez;
-              if (d < best) best = d, cell = cy * gw + cx;
-            }
-          if (cell >= 0 && std::isfinite(ff.fpfh.at<float>(cell, 0))) expected = ff.fpfh.at<float>(cell, f.channel);
-        }
-        offImage += !(u > 0 && v > 0 && u < W - 1 && v < H - 1);
-        const float got = features::evaluate(f, ff, x, y);
-        if (std::isnan(expected)) {
-          ASSERT_TRUE(std::isnan(got)) << x << "," << y << " query " << u << "," << v;
-        } else {
-          ASSERT_EQ(got, expected) << x << "," << y << " query " << u << "," << v;
-          ++found;
-        }
-        ++checked;
-      }
-    }
-  EXPECT_GT(checked, 4000);
-  EXPECT_GT(found, checked / 2);
-  EXPECT_GT(offImage, 100);
+  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, step, tof::kFpfhBins, 11, [&](int cx, int cy, int channel) {
+    const float* h = ff.fpfh.ptr<float>(cy * gw + cx);
+    return std::isfinite(h[0]) ? h[channel] : NAN;
+  });
 }
 
 TEST(NodeFunctions, FastProjectionAgreesWithTheCameraModel) {
