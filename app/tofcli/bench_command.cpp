@@ -112,13 +112,16 @@ void benchGeometry(int repeats) {
     cv::Mat ours, pcl;
     const double to = medianMs(repeats, [&] { ours = tof::computeFpfh(full, g.normals, rig.tof, 0.07, step); });
     const double tp = medianMs(std::max(1, repeats / 2), [&] { pcl = tof::computeFpfhPcl(full, g.normals, 0.07, step); });
-    double diff = 0;
+    double diff = 0, worst = 0;
     int rows = 0;
     for (int i = 0; i < ours.rows; ++i)
-      if (std::isfinite(ours.at<float>(i, 0)) && std::isfinite(pcl.at<float>(i, 0))) diff += cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1), ++rows;
+      if (std::isfinite(ours.at<float>(i, 0)) && std::isfinite(pcl.at<float>(i, 0))) {
+        const double d = cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1);
+        diff += d, worst = std::max(worst, d), ++rows;
+      }
     const std::string size = std::to_string((full.cols + step - 1) / step) + "x" + std::to_string((full.rows + step - 1) / step);
-    std::printf("%-10s %-42s %9.2f  (%.1fx faster than PCL; mean L1 difference %.3f of 300)\n", size.c_str(), "ours FPFH 0.07 m, organized search", to,
-                tp / to, rows ? diff / rows : 0.0);
+    std::printf("%-10s %-42s %9.2f  (%.1fx faster than PCL; L1 difference of 300: mean %.4f, largest %.3f)\n", size.c_str(),
+                "ours FPFH 0.07 m, organized search", to, tp / to, rows ? diff / rows : 0.0, worst);
     std::printf("%-10s %-42s %9.2f\n", size.c_str(), "PCL FPFHEstimationOMP 0.07 m (kd-tree)", tp);
   }
 }

@@ -7,10 +7,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <emmintrin.h>
 
 #include <algorithm>
-#include <Eigen/Core>
-
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -64,33 +64,105 @@ cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double rad
 namespace {
 
 constexpr int kBins = 11;
+constexpr int kRow = 36;  ///< an SPFH row: 33 bins and 3 zeros, nine SSE vectors
 
-/// PCL's pcl::computePairFeatures (features/src/pfh.cpp), in float as PCL computes it.
-bool pairFeatures(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, const Eigen::Vector3f& p2, const Eigen::Vector3f& n2,
-                  float& f1, float& f2, float& f3) {
-  Eigen::Vector3f dp2p1 = p2 - p1;
-  const float f4 = dp2p1.norm();
-  if (f4 == 0.0f) return false;
-  Eigen::Vector3f a = n1, b = n2;
-  const float angle1 = a.dot(dp2p1) / f4, angle2 = b.dot(dp2p1) / f4;
-  if (std::acos(std::abs(angle1)) > std::acos(std::abs(angle2))) {
-    a = n2, b = n1;
-    dp2p1 *= -1;
-    f3 = -angle2;
-  } else {
-    f3 = angle1;
+/// The grid's points and normals, one plane per coordinate; x is NaN where the point or its
+/// normal is missing, so a distance test fails there without a check of its own.
+struct GridCloud {
+  int gw = 0, gh = 0;
+  std::vector<float> x, y, z, nx, ny, nz;
+};
+
+/// The neighbours of grid point i within the sphere, itself included (as PCL's search returns
+/// it), in one pass over its window: `visit(j, squared distance)` for each.
+template <class Visit>
+inline void forEachNeighbour(const GridCloud& c, int i, int hx, int hy, float r2, Visit&& visit) {
+  const int gx = i % c.gw, gy = i / c.gw;
+  const float qx = c.x[static_cast<size_t>(i)], qy = c.y[static_cast<size_t>(i)], qz = c.z[static_cast<size_t>(i)];
+  const int x0 = std::max(0, gx - hx), x1 = std::min(c.gw - 1, gx + hx);
+  for (int y = std::max(0, gy - hy); y <= std::min(c.gh - 1, gy + hy); ++y) {
+    const size_t row = static_cast<size_t>(y) * static_cast<size_t>(c.gw);
+    const float *px = &c.x[row], *py = &c.y[row], *pz = &c.z[row];
+    for (int x = x0; x <= x1; ++x) {
+      const float dx = px[x] - qx, dy = py[x] - qy, dz = pz[x] - qz;
+      const float d = dx * dx + dy * dy + dz * dz;
+      if (d <= r2) visit(static_cast<int>(row) + x, d);  // false for NaN
+    }
   }
-  Eigen::Vector3f v = dp2p1.cross(a);
-  const float vn = v.norm();
-  if (vn == 0.0f) return false;
-  v /= vn;
-  const Eigen::Vector3f w = a.cross(v);
-  f2 = v.dot(b);
-  f1 = std::atan2(w.dot(b), a.dot(b));
-  return true;
 }
 
-inline int bin(float v) { return std::clamp(static_cast<int>(std::floor(static_cast<float>(kBins) * v)), 0, kBins - 1); }
+/// Unit directions of the ten inner bin boundaries of the f1 histogram, for the binning below.
+struct AngleBoundaries {
+  float c[10], s[10];
+  AngleBoundaries() {
+    for (int k = 1; k <= 10; ++k) {
+      const double phi = 2.0 * M_PI * k / kBins;
+      c[k - 1] = static_cast<float>(std::cos(phi)), s[k - 1] = static_cast<float>(std::sin(phi));
+    }
+  }
+};
+
+/// Four pairs' feature bins at once: PCL's pcl::computePairFeatures (features/src/pfh.cpp) and
+/// its binning into 11 bins a feature, for point 1 (p1, n1) and four neighbours (SoA, p2[k] and
+/// n2[k] for coordinate k). Returns the mask of lanes whose pair has features (PCL skips a pair
+/// of coincident points or of a normal along the line between them); b1, b2, b3 get the bins.
+/// The same geometry as PCL's, written without its three inverse trigonometric functions:
+/// - PCL swaps the points where acos|angle1| > acos|angle2|: where |angle1| < |angle2|;
+/// - f1 = atan2(w . n2, u . n2) only picks a bin of 2 pi / 11, so the bin is found from the
+///   side of each bin boundary that direction lies on (its components scaled by |v| alike);
+/// - f2 = v . n2 / |v| with the unnormalised v.
+/// Bins can differ from PCL's where a value lies within float rounding of a bin boundary.
+inline int pairBins(const __m128 p1[3], const __m128 n1[3], const __m128 p2[3], const __m128 n2[3], const AngleBoundaries& ab,
+                    int b1[4], int b2[4], int b3[4]) {
+  const auto dot = [](const __m128 a[3], const __m128 b[3]) {
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[1], b[1])), _mm_mul_ps(a[2], b[2]));
+  };
+  const auto cross = [](const __m128 a[3], const __m128 b[3], __m128 out[3]) {
+    out[0] = _mm_sub_ps(_mm_mul_ps(a[1], b[2]), _mm_mul_ps(a[2], b[1]));
+    out[1] = _mm_sub_ps(_mm_mul_ps(a[2], b[0]), _mm_mul_ps(a[0], b[2]));
+    out[2] = _mm_sub_ps(_mm_mul_ps(a[0], b[1]), _mm_mul_ps(a[1], b[0]));
+  };
+  const auto select = [](__m128 mask, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)); };
+  const __m128 zero = _mm_setzero_ps(), absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 sign = _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)));
+  __m128 d[3] = {_mm_sub_ps(p2[0], p1[0]), _mm_sub_ps(p2[1], p1[1]), _mm_sub_ps(p2[2], p1[2])};
+  const __m128 f4 = _mm_sqrt_ps(dot(d, d));
+  const __m128 angle1 = _mm_div_ps(dot(n1, d), f4), angle2 = _mm_div_ps(dot(n2, d), f4);
+  const __m128 swap = _mm_cmplt_ps(_mm_and_ps(angle1, absMask), _mm_and_ps(angle2, absMask));
+  __m128 a[3], b[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = select(swap, n2[k], n1[k]), b[k] = select(swap, n1[k], n2[k]);
+    d[k] = _mm_xor_ps(d[k], _mm_and_ps(swap, sign));
+  }
+  const __m128 f3 = select(swap, _mm_xor_ps(angle2, sign), angle1);
+  __m128 v[3], w[3];
+  cross(d, a, v);
+  const __m128 vn = _mm_sqrt_ps(dot(v, v));
+  const __m128 f2 = _mm_div_ps(dot(v, b), vn);
+  cross(a, v, w);
+  // f1's direction turned by pi (bins count from -pi): -(u . n2, w . n2 / |v|), both scaled by |v|.
+  const __m128 x = _mm_xor_ps(_mm_mul_ps(dot(a, b), vn), sign), y = _mm_xor_ps(dot(w, b), sign);
+  // Upper half plane (angle in [0, pi]): boundaries 1-5 passed; lower: 5 + boundaries 6-10 passed.
+  const __m128 lower = _mm_cmplt_ps(y, zero);
+  __m128i bin1 = _mm_and_si128(_mm_castps_si128(lower), _mm_set1_epi32(5));
+  for (int k = 0; k < 5; ++k) {
+    const __m128 c = select(lower, _mm_set1_ps(ab.c[k + 5]), _mm_set1_ps(ab.c[k]));
+    const __m128 s = select(lower, _mm_set1_ps(ab.s[k + 5]), _mm_set1_ps(ab.s[k]));
+    const __m128 passed = _mm_cmpge_ps(_mm_sub_ps(_mm_mul_ps(c, y), _mm_mul_ps(s, x)), zero);
+    bin1 = _mm_sub_epi32(bin1, _mm_castps_si128(passed));  // all ones: -1
+  }
+  // f2, f3 in [-1, 1]: bin floor(11 (f + 1) / 2), clamped (truncation is floor from 0 up).
+  const auto bin = [&](__m128 f) {
+    const __m128 t = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_add_ps(f, _mm_set1_ps(1.0f)), _mm_set1_ps(0.5f * kBins)), zero),
+                                _mm_set1_ps(static_cast<float>(kBins - 1)));
+    return _mm_cvttps_epi32(t);
+  };
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(b1), bin1);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(b2), bin(f2));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(b3), bin(f3));
+  // Coincident points (f4 = 0) and v = 0: no features (both compares are false for NaN).
+  return _mm_movemask_ps(_mm_and_ps(_mm_cmpneq_ps(f4, zero), _mm_cmpneq_ps(vn, zero)));
+}
 
 }  // namespace
 
@@ -100,60 +172,63 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
     throw InvalidArgumentError("FPFH needs an organized cloud and normals (CV_32FC3) of one size");
   if (!(radius > 0)) throw InvalidArgumentError("the FPFH radius must be positive");
   if (step < 1) throw InvalidArgumentError("the FPFH grid step must be at least 1");
-  const int gw = (points.cols + step - 1) / step, gh = (points.rows + step - 1) / step, n = gw * gh;
-  // The grid's points and normals, NaN rows where either is missing.
-  std::vector<Eigen::Vector3f> p(static_cast<size_t>(n)), nn(static_cast<size_t>(n));
-  std::vector<char> ok(static_cast<size_t>(n), 0);
-  for (int gy = 0; gy < gh; ++gy)
-    for (int gx = 0; gx < gw; ++gx) {
+  GridCloud c;
+  c.gw = (points.cols + step - 1) / step, c.gh = (points.rows + step - 1) / step;
+  const int n = c.gw * c.gh;
+  for (auto* plane : {&c.x, &c.y, &c.z, &c.nx, &c.ny, &c.nz}) plane->resize(static_cast<size_t>(n));
+  for (int gy = 0; gy < c.gh; ++gy)
+    for (int gx = 0; gx < c.gw; ++gx) {
       const cv::Vec3f a = points.at<cv::Vec3f>(gy * step, gx * step), b = normals.at<cv::Vec3f>(gy * step, gx * step);
-      const size_t i = static_cast<size_t>(gy * gw + gx);
-      p[i] = Eigen::Vector3f(a[0], a[1], a[2]);
-      nn[i] = Eigen::Vector3f(b[0], b[1], b[2]);
-      ok[i] = std::isfinite(a[2]) && std::isfinite(b[0]);
+      const size_t i = static_cast<size_t>(gy * c.gw + gx);
+      c.x[i] = std::isfinite(a[2]) && std::isfinite(b[0]) ? a[0] : NAN;
+      c.y[i] = a[1], c.z[i] = a[2], c.nx[i] = b[0], c.ny[i] = b[1], c.nz[i] = b[2];
     }
   const float r2 = static_cast<float>(radius * radius);
   const double fxGrid = camera.intrinsics().fx / step, fyGrid = camera.intrinsics().fy / step;
-  // Radius neighbours of every grid point (itself included, as PCL's search returns it).
-  std::vector<std::vector<int>> neighbours(static_cast<size_t>(n));
-  std::vector<std::vector<float>> dist2(static_cast<size_t>(n));
+  // Each point's search window (half sizes), found once for both passes; 0 where it has none.
+  std::vector<std::array<int, 2>> window(static_cast<size_t>(n), {0, 0});
+  const AngleBoundaries boundaries;
+  // SPFH of every point: its three angle histograms over pairs with its neighbours, each pair
+  // adding 100 / (neighbours - 1) (PCL's increment; counted here, multiplied once at the end).
+  std::vector<float> spfh(static_cast<size_t>(n) * kRow, 0.0f);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& range) {
+    std::vector<float> soa;  // the neighbours' points and normals, six planes of `capacity`
     for (int i = range.begin(); i != range.end(); ++i) {
-      if (!ok[static_cast<size_t>(i)]) continue;
-      const int gx = i % gw, gy = i / gw;
+      const auto u = static_cast<size_t>(i);
+      if (!std::isfinite(c.x[u])) continue;
       int hx = 1, hy = 1;
-      const Eigen::Vector3f& q = p[static_cast<size_t>(i)];
-      sphereWindow(radius, fxGrid, fyGrid, q.x(), q.y(), q.z(), 64, hx, hy);
-      auto& nb = neighbours[static_cast<size_t>(i)];
-      auto& d2 = dist2[static_cast<size_t>(i)];
-      for (int y = std::max(0, gy - hy); y <= std::min(gh - 1, gy + hy); ++y)
-        for (int x = std::max(0, gx - hx); x <= std::min(gw - 1, gx + hx); ++x) {
-          const int j = y * gw + x;
-          if (!ok[static_cast<size_t>(j)]) continue;
-          const float d = (p[static_cast<size_t>(j)] - p[static_cast<size_t>(i)]).squaredNorm();
-          if (d <= r2) nb.push_back(j), d2.push_back(d);
-        }
-    }
-  });
-  job.checkCancelled();
-  // SPFH of every point: its three angle histograms over pairs with its neighbours.
-  std::vector<float> spfh(static_cast<size_t>(n) * 3 * kBins, 0.0f);
-  constexpr float kInvTwoPi = static_cast<float>(1.0 / (2.0 * M_PI));
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& range) {
-    for (int i = range.begin(); i != range.end(); ++i) {
-      const auto& nb = neighbours[static_cast<size_t>(i)];
-      if (nb.size() < 2) continue;
-      float* h = &spfh[static_cast<size_t>(i) * 3 * kBins];
-      const float incr = 100.0f / static_cast<float>(nb.size() - 1);
-      for (int j : nb) {
-        if (j == i) continue;
-        float f1, f2, f3;
-        if (!pairFeatures(p[static_cast<size_t>(i)], nn[static_cast<size_t>(i)], p[static_cast<size_t>(j)], nn[static_cast<size_t>(j)], f1, f2, f3))
-          continue;
-        h[bin((f1 + static_cast<float>(M_PI)) * kInvTwoPi)] += incr;
-        h[kBins + bin((f2 + 1.0f) * 0.5f)] += incr;
-        h[2 * kBins + bin((f3 + 1.0f) * 0.5f)] += incr;
+      sphereWindow(radius, fxGrid, fyGrid, c.x[u], c.y[u], c.z[u], 64, hx, hy);
+      window[u] = {hx, hy};
+      const size_t capacity = static_cast<size_t>((2 * hx + 1) * (2 * hy + 1) + 4);
+      if (soa.size() < 6 * capacity) soa.resize(6 * capacity);
+      float* plane[6];
+      for (size_t k = 0; k < 6; ++k) plane[k] = soa.data() + k * capacity;
+      int count = 0, neighbours = 0;
+      forEachNeighbour(c, i, hx, hy, r2, [&](int j, float) {
+        ++neighbours;
+        if (j == i) return;
+        const auto v = static_cast<size_t>(j);
+        plane[0][count] = c.x[v], plane[1][count] = c.y[v], plane[2][count] = c.z[v];
+        plane[3][count] = c.nx[v], plane[4][count] = c.ny[v], plane[5][count] = c.nz[v];
+        ++count;
+      });
+      if (neighbours < 2) continue;
+      for (int k = count; k % 4 != 0; ++k)  // padding lanes: coincident with the point, no features
+        plane[0][k] = c.x[u], plane[1][k] = c.y[u], plane[2][k] = c.z[u], plane[3][k] = plane[4][k] = plane[5][k] = 1;
+      const __m128 p1[3] = {_mm_set1_ps(c.x[u]), _mm_set1_ps(c.y[u]), _mm_set1_ps(c.z[u])};
+      const __m128 n1[3] = {_mm_set1_ps(c.nx[u]), _mm_set1_ps(c.ny[u]), _mm_set1_ps(c.nz[u])};
+      int histogram[3 * kBins] = {};
+      for (int k = 0; k < count; k += 4) {
+        const __m128 p2[3] = {_mm_loadu_ps(plane[0] + k), _mm_loadu_ps(plane[1] + k), _mm_loadu_ps(plane[2] + k)};
+        const __m128 n2[3] = {_mm_loadu_ps(plane[3] + k), _mm_loadu_ps(plane[4] + k), _mm_loadu_ps(plane[5] + k)};
+        int b1[4], b2[4], b3[4];
+        const int valid = pairBins(p1, n1, p2, n2, boundaries, b1, b2, b3);
+        for (int lane = 0; lane < 4; ++lane)
+          if (valid >> lane & 1) ++histogram[b1[lane]], ++histogram[kBins + b2[lane]], ++histogram[2 * kBins + b3[lane]];
       }
+      const float incr = 100.0f / static_cast<float>(neighbours - 1);
+      float* h = &spfh[u * kRow];
+      for (int b = 0; b < 3 * kBins; ++b) h[b] = static_cast<float>(histogram[b]) * incr;
     }
   });
   job.checkCancelled();
@@ -162,23 +237,24 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   cv::Mat out(n, kFpfhBins, CV_32FC1, cv::Scalar(NAN));
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& range) {
     for (int i = range.begin(); i != range.end(); ++i) {
-      if (!ok[static_cast<size_t>(i)]) continue;
-      const auto& nb = neighbours[static_cast<size_t>(i)];
-      const auto& d2 = dist2[static_cast<size_t>(i)];
-      float acc[kFpfhBins] = {};
-      float sum[3] = {0, 0, 0};
-      for (size_t k = 0; k < nb.size(); ++k) {
-        if (d2[k] == 0.0f) continue;
-        const float w = 1.0f / d2[k];
-        const float* h = &spfh[static_cast<size_t>(nb[k]) * 3 * kBins];
-        for (int b = 0; b < kFpfhBins; ++b) {
-          const float v = h[b] * w;
-          sum[b / kBins] += v;
-          acc[b] += v;
-        }
-      }
+      const auto u = static_cast<size_t>(i);
+      if (!std::isfinite(c.x[u])) continue;
+      __m128 acc[kRow / 4];
+      for (__m128& a : acc) a = _mm_setzero_ps();
+      forEachNeighbour(c, i, window[u][0], window[u][1], r2, [&](int j, float d2) {
+        if (d2 == 0.0f) return;
+        const __m128 w = _mm_set1_ps(1.0f / d2);
+        const float* h = &spfh[static_cast<size_t>(j) * kRow];
+        for (int b = 0; b < kRow / 4; ++b) acc[b] = _mm_add_ps(acc[b], _mm_mul_ps(_mm_loadu_ps(h + 4 * b), w));
+      });
+      float a[kRow];
+      for (int b = 0; b < kRow / 4; ++b) _mm_storeu_ps(a + 4 * b, acc[b]);
       float* row = out.ptr<float>(i);
-      for (int b = 0; b < kFpfhBins; ++b) row[b] = sum[b / kBins] != 0.0f ? acc[b] * (100.0f / sum[b / kBins]) : 0.0f;
+      for (int g = 0; g < 3; ++g) {
+        float sum = 0;
+        for (int b = 0; b < kBins; ++b) sum += a[g * kBins + b];
+        for (int b = 0; b < kBins; ++b) row[g * kBins + b] = sum != 0.0f ? a[g * kBins + b] * (100.0f / sum) : 0.0f;
+      }
     }
   });
   return out;
