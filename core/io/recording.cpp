@@ -1,8 +1,12 @@
 #include "core/io/recording.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <random>
 #include <sstream>
@@ -153,18 +157,33 @@ Frame RecordingReader::readFrame(int i) const {
   Frame f;
   f.tofTimestampNs = e.tofTimestampNs;
   f.colourTimestampNs = e.colourTimestampNs;
-  f.depth = readDepth(i);
+  f.colour.resize(info_.rig.colour.size());
+  // The streams' files decoded side by side (PNG and TIFF decoders are single-threaded: a frame
+  // with two colour images took twice as long read one file after the other). A broken file is
+  // reported as before: the first of the frame's streams, in this order, that fails.
+  std::vector<std::function<void()>> reads = {[&] { f.depth = readDepth(i); }};
   if (info_.hasAmplitude)
-    f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"});
+    reads.push_back([&] { f.amplitude = readImageChecked(path(folder_, "amplitude", i, ".png"), {w, h, CV_16UC1, "amplitude"}); });
   if (info_.hasConfidence)
-    f.confidence = readImageChecked(path(folder_, "confidence", i, ".png"), {w, h, CV_16UC1, "confidence"});
-  for (size_t c = 0; c < info_.rig.colour.size(); ++c) {
-    const CameraModel& cam = info_.rig.colour[c].camera;
-    f.colour.push_back(readImageChecked(path(folder_, colourFolder(c), i, colourExtension(info_.colourEncoding)),
-                                        {cam.width(), cam.height(), CV_8UC3, "colour"}));
-  }
+    reads.push_back([&] { f.confidence = readImageChecked(path(folder_, "confidence", i, ".png"), {w, h, CV_16UC1, "confidence"}); });
+  for (size_t c = 0; c < info_.rig.colour.size(); ++c)
+    reads.push_back([&, c] {
+      const CameraModel& cam = info_.rig.colour[c].camera;
+      f.colour[c] = readImageChecked(path(folder_, colourFolder(c), i, colourExtension(info_.colourEncoding)),
+                                     {cam.width(), cam.height(), CV_8UC3, "colour"});
+    });
   if (info_.hasGroundTruth)
-    f.groundTruth = readImageChecked(path(folder_, "ground_truth", i, ".png"), {w, h, CV_16UC1, "ground-truth label"});
+    reads.push_back([&] { f.groundTruth = readImageChecked(path(folder_, "ground_truth", i, ".png"), {w, h, CV_16UC1, "ground-truth label"}); });
+  std::vector<std::exception_ptr> failed(reads.size());
+  tbb::parallel_for(size_t{0}, reads.size(), [&](size_t k) {
+    try {
+      reads[k]();
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& error : failed)
+    if (error) std::rethrow_exception(error);
   return f;
 }
 
