@@ -32,23 +32,28 @@ struct SettingsOptions {
   long long seed = -1;
   bool noBalance = false, breadthFirst = false;
 
-  void add(CLI::App* cmd) {
+  /// `forest`: also the forest's own flags (not for commands that only compute features).
+  void add(CLI::App* cmd, bool forest = true) {
     std::string presets;
     for (const auto& n : tof::features::presetNames()) presets += (presets.empty() ? "" : ", ") + n;
     cmd->add_option("--features", preset, "Feature preset: " + presets)->capture_default_str();
     cmd->add_option("--settings", settingsFile, "Training settings JSON (sections features, preprocess, forest; overrides --features)");
-    cmd->add_option("--trees", trees, "Trees (default 5)");
-    cmd->add_option("--depth", depth, "Maximum depth (default 10)");
-    cmd->add_option("--fraction", fraction, "Fraction of training pixels per tree (default 0.25)");
-    cmd->add_option("--candidates", candidates, "Node functions tried per node (default 400)");
-    cmd->add_option("--thresholds", thresholds, "Thresholds tried per node function (default 5)");
-    cmd->add_option("--min-leaf", minLeaf, "Minimum pixels per leaf (default 1)");
+    if (forest) {
+      cmd->add_option("--trees", trees, "Trees (default 5)");
+      cmd->add_option("--depth", depth, "Maximum depth (default 10)");
+      cmd->add_option("--fraction", fraction, "Fraction of training pixels per tree (default 0.25)");
+      cmd->add_option("--candidates", candidates, "Node functions tried per node (default 400)");
+      cmd->add_option("--thresholds", thresholds, "Thresholds tried per node function (default 5)");
+      cmd->add_option("--min-leaf", minLeaf, "Minimum pixels per leaf (default 1)");
+    }
     cmd->add_option("--pool", pool, "Random node functions drawn for the trees to choose from (default 2000)");
     cmd->add_option("--subsampling", subsampling, "Classify every n-th pixel in both directions (default 2)");
     cmd->add_option("--neighbourhood", neighbourhood, "Surface neighbourhood: exact (sphere) or integral-image (fast)");
-    cmd->add_option("--seed", seed, "Seed of the pool and the forest (default 1)");
-    cmd->add_flag("--no-balance", noBalance, "Do not weight pixels by inverse class frequency");
-    cmd->add_flag("--breadth-first", breadthFirst, "Split all nodes of one depth before the next (default: depth first)");
+    cmd->add_option("--seed", seed, forest ? "Seed of the pool and the forest (default 1)" : "Seed of the pool (default 1)");
+    if (forest) {
+      cmd->add_flag("--no-balance", noBalance, "Do not weight pixels by inverse class frequency");
+      cmd->add_flag("--breadth-first", breadthFirst, "Split all nodes of one depth before the next (default: depth first)");
+    }
   }
 
   TrainingSettings resolve() const {
@@ -276,7 +281,7 @@ void registerFeatures(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output folder (created)")->required();
   cmd->add_option("--frames", o->frames, "Frames, e.g. 0-9 (default: all)");
   cmd->add_flag("--all-pixels", o->allPixels, "Every grid pixel with valid depth, not only labelled ones");
-  o->settings.add(cmd);
+  o->settings.add(cmd, /*forest=*/false);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
