@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <emmintrin.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -146,11 +148,6 @@ namespace {
 /// to keep the arithmetic well conditioned).
 struct Moments {
   double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add(double px, double py, double pz) {
-    n += 1;
-    x += px, y += py, z += pz;
-    xx += px * px, xy += px * py, xz += px * pz, yy += py * py, yz += py * pz, zz += pz * pz;
-  }
 };
 
 /// NaN for a pixel without geometry.
@@ -201,6 +198,67 @@ void writeGeometry(const double c[6], bool solved, double l0, const double eigen
   rotationOntoSurface(normal.val, R);
 }
 
+/// The cloud as three planes of floats (X, Y, Z; NaN invalid), each row padded by kPlanePad
+/// NaNs: the sphere search below reads four columns at a time past a window's last column.
+constexpr int kPlanePad = 4;
+struct CloudPlanes {
+  size_t stride = 0;
+  std::vector<float> x, y, z;
+};
+
+CloudPlanes planesOf(const cv::Mat& points) {
+  CloudPlanes c;
+  c.stride = static_cast<size_t>(points.cols + kPlanePad);
+  for (auto* plane : {&c.x, &c.y, &c.z}) plane->assign(c.stride * static_cast<size_t>(points.rows), NAN);
+  tbb::parallel_for(tbb::blocked_range<int>(0, points.rows, 16), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      const cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
+      const size_t row = static_cast<size_t>(y) * c.stride;
+      for (int x = 0; x < points.cols; ++x) c.x[row + x] = p[x][0], c.y[row + x] = p[x][1], c.z[row + x] = p[x][2];
+    }
+  });
+  return c;
+}
+
+/// (a0 + a1) + (a2 + a3): the same order everywhere.
+inline double horizontalSum(__m128 a) {
+  float v[4];
+  _mm_storeu_ps(v, a);
+  return static_cast<double>((v[0] + v[1]) + (v[2] + v[3]));
+}
+
+/// Moments of the cloud's points within the sphere of squared radius r2 around p, over the
+/// window columns x0..x1 of rows y0..y1, relative to p: four columns at a time (SSE), the same
+/// distance test as a plain loop (so the same neighbours); each row's sums in float (a few
+/// terms of offsets under the radius), added up over the rows in double.
+Moments sphereMoments(const CloudPlanes& c, int x0, int x1, int y0, int y1, const cv::Vec3f& p, float r2) {
+  const __m128 px = _mm_set1_ps(p[0]), py = _mm_set1_ps(p[1]), pz = _mm_set1_ps(p[2]), radius2 = _mm_set1_ps(r2);
+  const __m128 lane = _mm_setr_ps(0, 1, 2, 3), one = _mm_set1_ps(1);
+  Moments m;
+  for (int yy = y0; yy <= y1; ++yy) {
+    const size_t row = static_cast<size_t>(yy) * c.stride;
+    const float *rx = &c.x[row], *ry = &c.y[row], *rz = &c.z[row];
+    __m128 n = _mm_setzero_ps(), sx = n, sy = n, sz = n, sxx = n, sxy = n, sxz = n, syy = n, syz = n, szz = n;
+    for (int xx = x0; xx <= x1; xx += 4) {
+      __m128 dx = _mm_sub_ps(_mm_loadu_ps(rx + xx), px), dy = _mm_sub_ps(_mm_loadu_ps(ry + xx), py),
+             dz = _mm_sub_ps(_mm_loadu_ps(rz + xx), pz);
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      __m128 in = _mm_cmplt_ps(d2, radius2);  // false for NaN
+      if (xx + 3 > x1) in = _mm_and_ps(in, _mm_cmple_ps(lane, _mm_set1_ps(static_cast<float>(x1 - xx))));
+      dx = _mm_and_ps(dx, in), dy = _mm_and_ps(dy, in), dz = _mm_and_ps(dz, in);
+      n = _mm_add_ps(n, _mm_and_ps(in, one));
+      sx = _mm_add_ps(sx, dx), sy = _mm_add_ps(sy, dy), sz = _mm_add_ps(sz, dz);
+      sxx = _mm_add_ps(sxx, _mm_mul_ps(dx, dx)), sxy = _mm_add_ps(sxy, _mm_mul_ps(dx, dy)), sxz = _mm_add_ps(sxz, _mm_mul_ps(dx, dz));
+      syy = _mm_add_ps(syy, _mm_mul_ps(dy, dy)), syz = _mm_add_ps(syz, _mm_mul_ps(dy, dz)), szz = _mm_add_ps(szz, _mm_mul_ps(dz, dz));
+    }
+    m.n += horizontalSum(n);
+    m.x += horizontalSum(sx), m.y += horizontalSum(sy), m.z += horizontalSum(sz);
+    m.xx += horizontalSum(sxx), m.xy += horizontalSum(sxy), m.xz += horizontalSum(sxz);
+    m.yy += horizontalSum(syy), m.yz += horizontalSum(syz), m.zz += horizontalSum(szz);
+  }
+  return m;
+}
+
 }  // namespace
 
 void sphereWindow(double radius, double fx, double fy, double X, double Y, double Z, int cap, int& halfX, int& halfY) {
@@ -225,14 +283,18 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   g.shape.create(H, W, CV_32FC4);
   g.rotation.create(H, W, CV_32FC(9));
   const double fx = camera.intrinsics().fx, fy = camera.intrinsics().fy;
-  const double r2 = s.radius * s.radius;
+  // The exact sphere's test d2 < radius^2 in float, with the float threshold that accepts the
+  // same float distances as the double radius^2 (the smallest float not below it).
+  const double radius2 = s.radius * s.radius;
+  float r2 = static_cast<float>(radius2);
+  if (static_cast<double>(r2) < radius2) r2 = std::nextafter(r2, INFINITY);
 
   // Integral images of the moments, relative to the cloud's mean point.
   // Not zero-filled (at 640x480 that alone takes milliseconds): the row pass writes every cell
   // but the first row and column, which are zeroed here and there.
   std::unique_ptr<std::array<double, 10>[]> integral;
   cv::Vec3d ref(0, 0, 0);
-  {
+  if (s.neighbourhood == Neighbourhood::IntegralImage) {
     int n = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
@@ -270,6 +332,7 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
     });
   }
 
+  const CloudPlanes planes = s.neighbourhood == Neighbourhood::Exact ? planesOf(points) : CloudPlanes{};
   std::atomic<int> missing{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 4), [&](const tbb::blocked_range<int>& rows) {
     int localMissing = 0;
@@ -298,15 +361,7 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
           for (size_t k = 0; k < 10; ++k) v[k] = d[k] - b[k] - c[k] + a[k];
           m = Moments{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
         } else {
-          for (int yy = y0; yy <= y1; ++yy) {
-            const auto* row = points.ptr<cv::Vec3f>(yy);
-            for (int xx = x0; xx <= x1; ++xx) {
-              const cv::Vec3f q = row[xx];
-              const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
-              if (dx * dx + dy * dy + dz * dz < r2)  // false for NaN
-                m.add(q[0] - ref[0], q[1] - ref[1], q[2] - ref[2]);
-            }
-          }
+          m = sphereMoments(planes, x0, x1, y0, y1, p, r2);
         }
         if (m.n < s.minNeighbours) {
           writeNothing(g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);
