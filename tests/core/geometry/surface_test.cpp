@@ -240,6 +240,63 @@ TEST(Surface, ExactNeighbourhoodGivesPclsKdTreeNormalsOnARealisticFrame) {
   EXPECT_LT(medianNormalAngleDeg(g.normals, computeSurface(points, cam, fast).normals), 2.0);
 }
 
+/// The exact neighbourhood's plain definition at one pixel: the points of its (capped) window
+/// whose float squared distance is below the double radius squared, their covariance in double.
+bool plainSphereCovariance(const cv::Mat& points, const CameraModel& cam, const SurfaceSettings& s, int x, int y, double c[6]) {
+  const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+  int hx = 1, hy = 1;
+  sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
+  double n = 0, m[3] = {0, 0, 0}, mm[6] = {0, 0, 0, 0, 0, 0};
+  for (int yy = std::max(0, y - hy); yy <= std::min(points.rows - 1, y + hy); ++yy)
+    for (int xx = std::max(0, x - hx); xx <= std::min(points.cols - 1, x + hx); ++xx) {
+      const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
+      const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      if (!(dx * dx + dy * dy + dz * dz < s.radius * s.radius)) continue;
+      const double d[3] = {dx, dy, dz};
+      n += 1;
+      for (int k = 0; k < 3; ++k) m[k] += d[k];
+      mm[0] += d[0] * d[0], mm[1] += d[1] * d[1], mm[2] += d[2] * d[2], mm[3] += d[0] * d[1], mm[4] += d[0] * d[2], mm[5] += d[1] * d[2];
+    }
+  if (n < s.minNeighbours) return false;
+  const int a[6] = {0, 1, 2, 0, 0, 1}, b[6] = {0, 1, 2, 1, 2, 2};
+  for (int k = 0; k < 6; ++k) c[k] = mm[k] / n - (m[a[k]] / n) * (m[b[k]] / n);
+  return true;
+}
+
+TEST(Surface, ExactNeighbourhoodMomentsAreThoseOfAPlainSumOverTheSphere) {
+  // Every 7th pixel of a synthetic tabletop frame (core/synth object-mix, seed 2), with the
+  // default window cap and with a cap small enough that windows cut the sphere (then a window's
+  // last, partial group of four columns must stop at its edge).
+  CameraModel cam;
+  const cv::Mat points = tabletopCloud(cam);
+  for (int cap : {30, 6}) {
+    SurfaceSettings s;
+    s.maxWindowHalf = cap;
+    const SurfaceGeometry g = computeSurface(points, cam, s);
+    int compared = 0;
+    double worstI1 = 0, worstI2 = 0;
+    for (int i = 0; i < points.rows * points.cols; i += 7) {
+      const int x = i % points.cols, y = i / points.cols;
+      if (!std::isfinite(points.at<cv::Vec3f>(y, x)[2])) continue;
+      double c[6];
+      const bool has = plainSphereCovariance(points, cam, s, x, y, c);
+      const cv::Vec4f shape = g.shape.at<cv::Vec4f>(y, x);
+      ASSERT_EQ(has, std::isfinite(shape[1])) << "pixel " << x << "," << y << " cap " << cap;
+      if (!has) continue;
+      const double i1 = c[0] + c[1] + c[2];
+      const double i2 = c[0] * c[1] + c[1] * c[2] + c[2] * c[0] - c[3] * c[3] - c[4] * c[4] - c[5] * c[5];
+      worstI1 = std::max(worstI1, std::abs(shape[1] - i1) / i1);
+      worstI2 = std::max(worstI2, std::abs(shape[2] - i2) / i2);
+      ++compared;
+    }
+    EXPECT_GT(compared, 3000) << "cap " << cap;
+    // Float sums of a row's offsets, float storage: measured 1.0e-7 (I1) and 3.4e-7 (I2) at
+    // worst; a window's partial last group read past its edge gives 0.38 and 0.77 at cap 6.
+    EXPECT_LT(worstI1, 1e-6) << "cap " << cap;
+    EXPECT_LT(worstI2, 1e-5) << "cap " << cap;
+  }
+}
+
 TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
