@@ -150,8 +150,12 @@ void benchPredict(int repeats) {
     const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
     const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
     const double tSurf = medianMs(repeats, [&] { tof::computeSurface(pts, rig.tof, spec.surface); });
+    tof::SurfaceSettings exact = spec.surface;
+    exact.neighbourhood = tof::Neighbourhood::Exact;
+    const double tExact = medianMs(std::max(1, repeats / 4), [&] { tof::computeSurface(pts, rig.tof, exact); });
     std::printf("         of which: preprocessing %.2f ms, back-projection %.2f ms, surface (integral image) %.2f ms, the rest "
-                "(CIELab, packing) %.2f ms\n", tPre, tBack, tSurf, prep - tPre - tBack - tSurf);
+                "(CIELab, packing) %.2f ms; the exact sphere surface instead: %.2f ms\n", tPre, tBack, tSurf, prep - tPre - tBack - tSurf,
+                tExact);
   }
 }
 
