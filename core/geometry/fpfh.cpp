@@ -7,11 +7,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <emmintrin.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <emmintrin.h>
 #include <string>
 #include <vector>
 

@@ -3,8 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <exception>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <opencv2/core.hpp>
