@@ -89,6 +89,18 @@ TEST_F(BadInput, TruncatedColourImage) {
   expectError([&] { r.readFrame(0); }, {"colour1/000000.png", "corrupt"});
 }
 
+TEST_F(BadInput, TwoBrokenStreamsOfAFrameReportTheFirstInStreamOrder) {
+  // The frame's files are decoded side by side; whichever finishes first, the message is that of
+  // the first broken stream in the reader's order (depth, amplitude, ..., colour, labels).
+  const std::string bytes = test::fileBytes(file("colour0/000000.png"));
+  std::ofstream(file("colour0/000000.png"), std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
+  fs::remove(file("ground_truth/000000.png"));
+  cv::imwrite(file("amplitude/000000.png").string(), cv::Mat(144, 176, CV_8UC1, cv::Scalar(9)));
+  const RecordingReader r(rec());
+  for (int run = 0; run < 20; ++run) expectError([&] { r.readFrame(0); }, {"amplitude/000000.png", "8-bit unsigned"});
+  EXPECT_NO_THROW(r.readFrame(1));
+}
+
 TEST_F(BadInput, MissingCalibration) {
   fs::remove(file("calibration.json"));
   expectError([&] { RecordingReader r(rec()); }, {"calibration.json", "calibration is missing"});
