@@ -89,7 +89,7 @@ TEST_F(BadInput, TruncatedColourImage) {
   expectError([&] { r.readFrame(0); }, {"colour1/000000.png", "corrupt"});
 }
 
-TEST_F(BadInput, TwoBrokenStreamsOfAFrameReportTheFirstInStreamOrder) {
+TEST_F(BadInput, SeveralBrokenStreamsOfAFrameReportTheFirstInStreamOrder) {
   // The frame's files are decoded side by side; whichever finishes first, the message is that of
   // the first broken stream in the reader's order (depth, amplitude, ..., colour, labels).
   const std::string bytes = test::fileBytes(file("colour0/000000.png"));
