@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <emmintrin.h>
 #include <string>
 #include <vector>
@@ -107,7 +109,8 @@ struct AngleBoundaries {
 /// n2[k] for coordinate k). Returns the mask of lanes whose pair has features (PCL skips a pair
 /// of coincident points or of a normal along the line between them); b1, b2, b3 get the bins.
 /// The same geometry as PCL's, written without its three inverse trigonometric functions:
-/// - PCL swaps the points where acos|angle1| > acos|angle2|: where |angle1| < |angle2|;
+/// - PCL swaps the points where acos|angle1| > acos|angle2|: where |angle1| < |angle2|, but for
+///   near ties and values over 1, where acos decides as in PCL;
 /// - f1 = atan2(w . n2, u . n2) only picks a bin of 2 pi / 11, so the bin is found from the
 ///   side of each bin boundary that direction lies on (its components scaled by |v| alike);
 /// - f2 = v . n2 / |v| with the unnormalised v.
@@ -125,10 +128,30 @@ inline int pairBins(const __m128 p1[3], const __m128 n1[3], const __m128 p2[3], 
   const auto select = [](__m128 mask, __m128 a, __m128 b) { return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)); };
   const __m128 zero = _mm_setzero_ps(), absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
   const __m128 sign = _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u)));
+  // PCL's dot products of 4-vectors (4th component 0) add as (x + z) + y (Eigen's SSE reduction):
+  // the same order here gives the same angles, hence the same choice of which point is first.
+  const auto dotPcl = [](const __m128 a[3], const __m128 b[3]) {
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[2], b[2])), _mm_mul_ps(a[1], b[1]));
+  };
   __m128 d[3] = {_mm_sub_ps(p2[0], p1[0]), _mm_sub_ps(p2[1], p1[1]), _mm_sub_ps(p2[2], p1[2])};
-  const __m128 f4 = _mm_sqrt_ps(dot(d, d));
-  const __m128 angle1 = _mm_div_ps(dot(n1, d), f4), angle2 = _mm_div_ps(dot(n2, d), f4);
-  const __m128 swap = _mm_cmplt_ps(_mm_and_ps(angle1, absMask), _mm_and_ps(angle2, absMask));
+  const __m128 f4 = _mm_sqrt_ps(dotPcl(d, d));
+  const __m128 angle1 = _mm_div_ps(dotPcl(n1, d), f4), angle2 = _mm_div_ps(dotPcl(n2, d), f4);
+  const __m128 abs1 = _mm_and_ps(angle1, absMask), abs2 = _mm_and_ps(angle2, absMask);
+  __m128 swap = _mm_cmplt_ps(abs1, abs2);
+  // acos is decreasing, but in float two close values can share an arc cosine (then PCL keeps the
+  // order), and over 1 it is NaN (PCL keeps it too): those rare lanes ask acos itself.
+  const int unsure = _mm_movemask_ps(
+      _mm_and_ps(swap, _mm_or_ps(_mm_cmplt_ps(_mm_sub_ps(abs2, abs1), _mm_set1_ps(4e-7f)), _mm_cmpgt_ps(abs2, _mm_set1_ps(1.0f)))));
+  if (unsure) {
+    alignas(16) float a1[4], a2[4], m[4];
+    _mm_store_ps(a1, abs1), _mm_store_ps(a2, abs2), _mm_store_ps(m, swap);
+    for (int lane = 0; lane < 4; ++lane)
+      if (unsure >> lane & 1) {
+        const std::uint32_t keep = std::acos(a1[lane]) > std::acos(a2[lane]) ? 0xffffffffu : 0u;
+        std::memcpy(&m[lane], &keep, sizeof keep);
+      }
+    swap = _mm_load_ps(m);
+  }
   __m128 a[3], b[3];
   for (int k = 0; k < 3; ++k) {
     a[k] = select(swap, n2[k], n1[k]), b[k] = select(swap, n1[k], n2[k]);
@@ -143,7 +166,8 @@ inline int pairBins(const __m128 p1[3], const __m128 n1[3], const __m128 p2[3], 
   // f1's direction turned by pi (bins count from -pi): -(u . n2, w . n2 / |v|), both scaled by |v|.
   const __m128 x = _mm_xor_ps(_mm_mul_ps(dot(a, b), vn), sign), y = _mm_xor_ps(dot(w, b), sign);
   // Upper half plane (angle in [0, pi]): boundaries 1-5 passed; lower: 5 + boundaries 6-10 passed.
-  const __m128 lower = _mm_cmplt_ps(y, zero);
+  // Lower by the sign bit: w . n2 = +0 with u . n2 < 0 is atan2's +pi, bin 10.
+  const __m128 lower = _mm_castsi128_ps(_mm_srai_epi32(_mm_castps_si128(y), 31));
   __m128i bin1 = _mm_and_si128(_mm_castps_si128(lower), _mm_set1_epi32(5));
   for (int k = 0; k < 5; ++k) {
     const __m128 c = select(lower, _mm_set1_ps(ab.c[k + 5]), _mm_set1_ps(ab.c[k]));
@@ -160,7 +184,7 @@ inline int pairBins(const __m128 p1[3], const __m128 n1[3], const __m128 p2[3], 
   _mm_storeu_si128(reinterpret_cast<__m128i*>(b1), bin1);
   _mm_storeu_si128(reinterpret_cast<__m128i*>(b2), bin(f2));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(b3), bin(f3));
-  // Coincident points (f4 = 0) and v = 0: no features (both compares are false for NaN).
+  // Coincident points (f4 = 0) and a normal along the line between them (v = 0): no features.
   return _mm_movemask_ps(_mm_and_ps(_mm_cmpneq_ps(f4, zero), _mm_cmpneq_ps(vn, zero)));
 }
 

@@ -1,6 +1,8 @@
 #include "core/io/recording.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <cmath>
 #include <cstdio>
@@ -175,13 +177,21 @@ Frame RecordingReader::readFrame(int i) const {
   if (info_.hasGroundTruth)
     reads.push_back([&] { f.groundTruth = readImageChecked(path(folder_, "ground_truth", i, ".png"), {w, h, CV_16UC1, "ground-truth label"}); });
   std::vector<std::exception_ptr> failed(reads.size());
-  tbb::parallel_for(size_t{0}, reads.size(), [&](size_t k) {
-    try {
-      reads[k]();
-    } catch (...) {
-      failed[k] = std::current_exception();
-    }
-  });
+  // Its own context: called inside another parallel loop that an error elsewhere cancels, the
+  // reads must still all run (or the frame would come back partly empty, without an error).
+  tbb::task_group_context own(tbb::task_group_context::isolated);
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, reads.size(), 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k != r.end(); ++k) {
+          try {
+            reads[k]();
+          } catch (...) {
+            failed[k] = std::current_exception();
+          }
+        }
+      },
+      own);
   for (const std::exception_ptr& error : failed)
     if (error) std::rethrow_exception(error);
   return f;

@@ -298,21 +298,27 @@ TEST(Surface, ExactNeighbourhoodMomentsAreThoseOfAPlainSumOverTheSphere) {
 }
 
 TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
+  // The tabletop frame (core/synth object-mix, seed 2, frame 0) on the 88x72 grid and whole.
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
   const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{});
-  const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, 2), pcl = computeFpfhPcl(points, g.normals, 0.07, 2);
-  ASSERT_EQ(ours.size(), pcl.size());
-  double worst = 0;
-  int rows = 0;
-  for (int i = 0; i < ours.rows; ++i) {
-    ASSERT_EQ(std::isfinite(ours.at<float>(i, 0)), std::isfinite(pcl.at<float>(i, 0))) << i;
-    if (!std::isfinite(ours.at<float>(i, 0))) continue;
-    worst = std::max(worst, cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1));
-    ++rows;
+  for (int step : {2, 1}) {
+    const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, step), pcl = computeFpfhPcl(points, g.normals, 0.07, step);
+    ASSERT_EQ(ours.size(), pcl.size());
+    double worst = 0;
+    int rows = 0;
+    for (int i = 0; i < ours.rows; ++i) {
+      ASSERT_EQ(std::isfinite(ours.at<float>(i, 0)), std::isfinite(pcl.at<float>(i, 0))) << i;
+      if (!std::isfinite(ours.at<float>(i, 0))) continue;
+      worst = std::max(worst, cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1));
+      ++rows;
+    }
+    EXPECT_GT(rows, 20000 / (step * step)) << "step " << step;
+    // Of 300 (three histograms of 100): float rounding at bin boundaries; measured 0.0002 (step
+    // 2) and 0.038 (step 1). A pair whose first point is chosen otherwise than by PCL's acos
+    // comparison (near ties) moves a row by 1-6: 6.5 at step 1 when the ties were not handled.
+    EXPECT_LT(worst, 0.1) << "step " << step;
   }
-  EXPECT_GT(rows, 5000);
-  EXPECT_LT(worst, 0.5);  // of 300 (three histograms of 100): float rounding and points on the sphere's boundary
 }
 
 TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
