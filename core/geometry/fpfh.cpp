@@ -69,26 +69,41 @@ constexpr int kBins = 11;
 constexpr int kRow = 36;  ///< an SPFH row: 33 bins and 3 zeros, nine SSE vectors
 
 /// The grid's points and normals, one plane per coordinate; x is NaN where the point or its
-/// normal is missing, so a distance test fails there without a check of its own.
+/// normal is missing, so a distance test fails there without a check of its own. The planes hold
+/// kGridPad more values (NaN), so that four at a time can be read past a row's last point.
+constexpr int kGridPad = 4;
 struct GridCloud {
   int gw = 0, gh = 0;
   std::vector<float> x, y, z, nx, ny, nz;
 };
 
 /// The neighbours of grid point i within the sphere, itself included (as PCL's search returns
-/// it), in one pass over its window: `visit(j, squared distance)` for each.
+/// it), in one pass over its window, row by row and left to right: `visit(j, squared distance)`
+/// for each. Four distances at a time (SSE), each computed as the plain (dx^2 + dy^2) + dz^2.
 template <class Visit>
 inline void forEachNeighbour(const GridCloud& c, int i, int hx, int hy, float r2, Visit&& visit) {
   const int gx = i % c.gw, gy = i / c.gw;
-  const float qx = c.x[static_cast<size_t>(i)], qy = c.y[static_cast<size_t>(i)], qz = c.z[static_cast<size_t>(i)];
+  const __m128 qx = _mm_set1_ps(c.x[static_cast<size_t>(i)]), qy = _mm_set1_ps(c.y[static_cast<size_t>(i)]),
+               qz = _mm_set1_ps(c.z[static_cast<size_t>(i)]), radius2 = _mm_set1_ps(r2);
+  const __m128 lane = _mm_setr_ps(0, 1, 2, 3);
   const int x0 = std::max(0, gx - hx), x1 = std::min(c.gw - 1, gx + hx);
   for (int y = std::max(0, gy - hy); y <= std::min(c.gh - 1, gy + hy); ++y) {
     const size_t row = static_cast<size_t>(y) * static_cast<size_t>(c.gw);
     const float *px = &c.x[row], *py = &c.y[row], *pz = &c.z[row];
-    for (int x = x0; x <= x1; ++x) {
-      const float dx = px[x] - qx, dy = py[x] - qy, dz = pz[x] - qz;
-      const float d = dx * dx + dy * dy + dz * dz;
-      if (d <= r2) visit(static_cast<int>(row) + x, d);  // false for NaN
+    for (int x = x0; x <= x1; x += 4) {
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(px + x), qx), dy = _mm_sub_ps(_mm_loadu_ps(py + x), qy),
+                   dz = _mm_sub_ps(_mm_loadu_ps(pz + x), qz);
+      const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      __m128 in = _mm_cmple_ps(d, radius2);  // false for NaN
+      if (x + 3 > x1) in = _mm_and_ps(in, _mm_cmple_ps(lane, _mm_set1_ps(static_cast<float>(x1 - x))));
+      int hits = _mm_movemask_ps(in);
+      if (!hits) continue;
+      alignas(16) float dist[4];
+      _mm_store_ps(dist, d);
+      for (; hits; hits &= hits - 1) {
+        const int k = __builtin_ctz(static_cast<unsigned>(hits));
+        visit(static_cast<int>(row) + x + k, dist[k]);
+      }
     }
   }
 }
@@ -199,7 +214,7 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   GridCloud c;
   c.gw = (points.cols + step - 1) / step, c.gh = (points.rows + step - 1) / step;
   const int n = c.gw * c.gh;
-  for (auto* plane : {&c.x, &c.y, &c.z, &c.nx, &c.ny, &c.nz}) plane->resize(static_cast<size_t>(n));
+  for (auto* plane : {&c.x, &c.y, &c.z, &c.nx, &c.ny, &c.nz}) plane->assign(static_cast<size_t>(n + kGridPad), NAN);
   for (int gy = 0; gy < c.gh; ++gy)
     for (int gx = 0; gx < c.gw; ++gx) {
       const cv::Vec3f a = points.at<cv::Vec3f>(gy * step, gx * step), b = normals.at<cv::Vec3f>(gy * step, gx * step);
