@@ -302,8 +302,6 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
         if (std::isfinite(p[2])) ref += cv::Vec3d(p[0], p[1], p[2]), ++n;
       }
     if (n > 0) ref /= n;
-  }
-  if (s.neighbourhood == Neighbourhood::IntegralImage) {
     integral.reset(new std::array<double, 10>[static_cast<size_t>((W + 1) * (H + 1))]);
     std::fill(integral.get(), integral.get() + W + 1, std::array<double, 10>{});
     // Sums along each row, then down each column: rows, then columns, on every core.
