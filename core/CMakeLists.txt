@@ -21,6 +21,7 @@ add_library(tof_core STATIC
   labels/label_edit.cpp
   project/project.cpp
   project/label_export.cpp
+  project/project_setup.cpp
   importers/import_plan.cpp
   exporters/cloud_export.cpp
   importers/detail/azure_mkv.cpp

@@ -22,6 +22,7 @@ add_executable(tof_core_tests
   core/importers/import_test.cpp
   core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp
+  core/project/project_setup_test.cpp
   core/labels/label_edit_test.cpp
   core/imaging/colour_map_test.cpp
   core/synth/synth_test.cpp

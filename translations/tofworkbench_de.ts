@@ -964,6 +964,73 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Chosen class</source>
         <translation>Gewählte Klasse</translation>
     </message>
+    <message>
+        <source>Create a Project for This Recording</source>
+        <translation>Projekt für diese Aufnahme anlegen</translation>
+    </message>
+    <message>
+        <source>Makes a project beside the recording, adds the recording to it and opens it, ready to paint</source>
+        <translation>Legt neben der Aufnahme ein Projekt an, fügt die Aufnahme hinzu und öffnet es, bereit zum Malen</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::NewProjectDialog</name>
+    <message>
+        <source>New Project</source>
+        <translation>Neues Projekt</translation>
+    </message>
+    <message>
+        <source>A new or empty folder</source>
+        <translation>Ein neuer oder leerer Ordner</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation>Ordner</translation>
+    </message>
+    <message>
+        <source>Folder of the new project</source>
+        <translation>Ordner des neuen Projekts</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Background and the seed&apos;s seven categories</source>
+        <translation>Hintergrund und die sieben Kategorien des Seed-Artikels</translation>
+    </message>
+    <message>
+        <source>These classes:</source>
+        <translation>Diese Klassen:</translation>
+    </message>
+    <message>
+        <source>No classes yet (add them in the Labels panel)</source>
+        <translation>Noch keine Klassen (im Label-Bereich hinzufügen)</translation>
+    </message>
+    <message>
+        <source>background, cup, bowl</source>
+        <translation>Hintergrund, Tasse, Schüssel</translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation>Klassen</translation>
+    </message>
+    <message>
+        <source>Add the recording shown (%1)</source>
+        <translation>Die gezeigte Aufnahme hinzufügen (%1)</translation>
+    </message>
+    <message>
+        <source>Create</source>
+        <translation>Anlegen</translation>
+    </message>
+    <message>
+        <source>Give the project a name.</source>
+        <translation>Geben Sie dem Projekt einen Namen.</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>
@@ -1388,10 +1455,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Die Labels dieses Bildes sind nicht lesbar; siehe Statusleiste.</translation>
     </message>
     <message>
-        <source>Labels belong to a project: open a project (or the demo) to paint.</source>
-        <translation>Labels gehören zu einem Projekt: zum Malen ein Projekt (oder die Demo) öffnen.</translation>
-    </message>
-    <message>
         <source>Choose a class to paint first</source>
         <translation>Erst eine Klasse zum Malen wählen</translation>
     </message>
@@ -1614,10 +1677,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
 recording in memory for fast browsing (MiB):</source>
         <translation>Arbeitsspeicher, unter dem die Workbench bleibt, während sie Bilder der
 Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
-    </message>
-    <message>
-        <source>Cannot add the imported recording</source>
-        <translation>Die importierte Aufnahme lässt sich nicht hinzufügen</translation>
     </message>
     <message>
         <source>Frames kept in memory: up to %1 MiB in all</source>
@@ -1861,6 +1920,122 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Colour by </source>
         <translation>Färben nach </translation>
+    </message>
+    <message>
+        <source>&amp;New Project...</source>
+        <translation>&amp;Neues Projekt...</translation>
+    </message>
+    <message>
+        <source>Make a project: a folder that keeps your recordings&apos; labels, classes and models</source>
+        <translation>Ein Projekt anlegen: ein Ordner, der Labels, Klassen und Modelle Ihrer Aufnahmen aufbewahrt</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As...</source>
+        <translation>Projekt speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <source>Save Project As (a new folder)</source>
+        <translation>Projekt speichern unter (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>A copy of the project (labels, models and the recordings inside it) in a new folder</source>
+        <translation>Eine Kopie des Projekts (Labels, Modelle und die Aufnahmen darin) in einem neuen Ordner</translation>
+    </message>
+    <message>
+        <source>Add Recording to Pro&amp;ject...</source>
+        <translation>Aufnahme zum Pro&amp;jekt hinzufügen...</translation>
+    </message>
+    <message>
+        <source>Add Recording to Project</source>
+        <translation>Aufnahme zum Projekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>A recording folder joins the project (other formats go through Import Recording)</source>
+        <translation>Ein Aufnahmeordner kommt ins Projekt (andere Formate über Aufnahme importieren)</translation>
+    </message>
+    <message>
+        <source>Remo&amp;ve Recording from Project</source>
+        <translation>Aufnahme aus dem Projekt ent&amp;fernen</translation>
+    </message>
+    <message>
+        <source>Remove Recording</source>
+        <translation>Aufnahme entfernen</translation>
+    </message>
+    <message>
+        <source>Remove &apos;%1&apos; from the project? Its recording stays where it is, and its labels stay in the project folder until you delete them; adding it again brings them back.</source>
+        <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
+    </message>
+    <message>
+        <source>The project has no recordings yet: File &gt; Add Recording to Project, or Import Recording.</source>
+        <translation>Das Projekt hat noch keine Aufnahmen: Datei &gt; Aufnahme zum Projekt hinzufügen, oder Aufnahme importieren.</translation>
+    </message>
+    <message>
+        <source>None of the project&apos;s recordings can be read: %1</source>
+        <translation>Keine der Aufnahmen des Projekts ist lesbar: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1; cannot read: %2 (tofcli project relocate points the project at a moved recording)</source>
+        <translation>%1 geöffnet; nicht lesbar: %2 (tofcli project relocate zeigt dem Projekt eine verschobene Aufnahme)</translation>
+    </message>
+    <message>
+        <source>Add a recording to the project to paint on it (File &gt; Add Recording to Project).</source>
+        <translation>Fügen Sie dem Projekt eine Aufnahme hinzu, um darauf zu malen (Datei &gt; Aufnahme zum Projekt hinzufügen).</translation>
+    </message>
+    <message>
+        <source>Labels belong to a project: make one for this recording (one click below), open a project, or File &gt; New Project.</source>
+        <translation>Labels gehören zu einem Projekt: legen Sie eines für diese Aufnahme an (ein Klick unten), öffnen Sie ein Projekt, oder Datei &gt; Neues Projekt.</translation>
+    </message>
+    <message>
+        <source>New Project</source>
+        <translation>Neues Projekt</translation>
+    </message>
+    <message>
+        <source>Made the project %1 in %2</source>
+        <translation>Projekt %1 in %2 angelegt</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>No project is open (File &gt; New Project makes one).</source>
+        <translation>Kein Projekt geöffnet (Datei &gt; Neues Projekt legt eines an).</translation>
+    </message>
+    <message>
+        <source>Saved a copy of the project in %1; it is the project open now</source>
+        <translation>Kopie des Projekts in %1 gespeichert; sie ist jetzt das geöffnete Projekt</translation>
+    </message>
+    <message>
+        <source>Add Recording</source>
+        <translation>Aufnahme hinzufügen</translation>
+    </message>
+    <message>
+        <source>No project is open: File &gt; New Project makes one (it can add the recording shown).</source>
+        <translation>Kein Projekt geöffnet: Datei &gt; Neues Projekt legt eines an (es kann die gezeigte Aufnahme hinzufügen).</translation>
+    </message>
+    <message>
+        <source>Cannot add the recording</source>
+        <translation>Die Aufnahme kann nicht hinzugefügt werden</translation>
+    </message>
+    <message>
+        <source>Removed &apos;%1&apos; from the project; its labels stay in %2</source>
+        <translation>&apos;%1&apos; aus dem Projekt entfernt; die Labels bleiben in %2</translation>
+    </message>
+    <message>
+        <source>%1 (not found)</source>
+        <translation>%1 (nicht gefunden)</translation>
+    </message>
+    <message>
+        <source>(nothing opened yet)</source>
+        <translation>(noch nichts geöffnet)</translation>
+    </message>
+    <message>
+        <source>Clear the List</source>
+        <translation>Liste leeren</translation>
     </message>
 </context>
 </TS>

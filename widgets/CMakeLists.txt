@@ -6,6 +6,8 @@ add_library(tof_widgets STATIC
   common/task_runner.cpp
   common/scrolling.h
   common/scrolling.cpp
+  common/wheel_guard.h
+  common/wheel_guard.cpp
   common/flow_bar.h
   common/flow_bar.cpp
   views/frame_image_view.h
@@ -19,6 +21,8 @@ add_library(tof_widgets STATIC
   browser/timeline_strip.cpp
   importing/import_dialog.h
   importing/import_dialog.cpp
+  project/new_project_dialog.h
+  project/new_project_dialog.cpp
   calibration/calibration_panel.h
   calibration/calibration_panel.cpp
   preprocess/preprocess_panel.h

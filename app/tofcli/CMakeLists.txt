@@ -7,6 +7,7 @@ add_executable(tofcli
   import_command.cpp
   export_command.cpp
   labels_command.cpp
+  project_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

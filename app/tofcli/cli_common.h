@@ -42,6 +42,7 @@ void registerRecordingCommands(CLI::App& app);
 void registerImport(CLI::App& app);
 void registerExport(CLI::App& app);
 void registerLabels(CLI::App& app);  // a project's painted labels as indexed PNGs
+void registerProject(CLI::App& app);  // new, add, remove, relocate, list
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerApplyRig(CLI::App& app);

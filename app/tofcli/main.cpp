@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   tofcli::registerRecordingCommands(app);
   tofcli::registerImport(app);
   tofcli::registerExport(app);
+  tofcli::registerProject(app);
   tofcli::registerLabels(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);

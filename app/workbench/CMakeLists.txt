@@ -3,6 +3,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(tof_workbench_app STATIC
   main_window.h
   main_window.cpp
+  main_window_project.cpp
   startup.h
   startup.cpp
 )

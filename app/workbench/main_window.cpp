@@ -73,6 +73,7 @@
 #include "widgets/common/image_convert.h"
 #include "widgets/common/scrolling.h"
 #include "widgets/common/task_runner.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/views/frame_image_view.h"
@@ -167,9 +168,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   rankTimer_->setSingleShot(true);
   rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
   connect(rankTimer_, &QTimer::timeout, this, &MainWindow::rankFramesForLabelling);
+  if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance())) widgets::installWheelGuard(*app);
   buildViews();
   buildActions();
   updateTitle();
+  updateProjectActions();
   setWindowIcon(QIcon(":/icons/tofworkbench.svg"));
   resize(1400, 860);
 }
@@ -364,6 +367,7 @@ void MainWindow::buildViews() {
     if (moveClass(id, index)) labelPanel_->chooseClassRow(index);  // the moved class stays chosen
   });
   connect(labelPanel_, &widgets::LabelPanel::historyChosen, this, &MainWindow::restoreModel);
+  connect(labelPanel_, &widgets::LabelPanel::createProjectRequested, this, &MainWindow::createProjectForShownRecording);
   connect(labelPanel_, &widgets::LabelPanel::labelNextChosen, this, [this](int frame, const QRect& region) {
     browser_->setCurrentFrame(frame);
     statusBar()->showMessage(tr("Frame %1: the forest is least sure around pixels %2..%3, %4..%5")
@@ -433,13 +437,42 @@ void MainWindow::buildViews() {
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* newProjectAction = file->addAction(tr("&New Project..."), this, &MainWindow::openNewProjectDialog);
+  newProjectAction->setShortcut(QKeySequence::New);
+  newProjectAction->setToolTip(tr("Make a project: a folder that keeps your recordings' labels, classes and models"));
   QAction* open = file->addAction(tr("&Open Project or Recording..."), this, &MainWindow::openDialog);
   open->setShortcut(QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName("recentMenu");
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  saveAsAction_ = file->addAction(tr("Save Project &As..."), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save Project As (a new folder)"),
+                                                   project_ ? fromStd(project_->folder) + "-copy" : QString());
+    if (!f.isEmpty()) saveProjectAs(f);
+  });
+  // No shortcut: the platform's Save As key (Ctrl+Shift+S) is Save Screenshot's here.
+  saveAsAction_->setToolTip(tr("A copy of the project (labels, models and the recordings inside it) in a new folder"));
   QAction* demo = file->addAction(tr("Open &Demo Project"), this, &MainWindow::openDemo);
   QAction* importAction = file->addAction(tr("&Import Recording..."), this, [this] { openImport(); });
   importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
   importAction->setToolTip(tr("Import a recording from a sensor's or dataset's files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)"));
   demo->setShortcut(QKeySequence(tr("Ctrl+D")));
+  addRecordingAction_ = file->addAction(tr("Add Recording to Pro&ject..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Add Recording to Project"));
+    if (!dir.isEmpty()) addRecordingToProject(dir);
+  });
+  addRecordingAction_->setToolTip(tr("A recording folder joins the project (other formats go through Import Recording)"));
+  removeRecordingAction_ = file->addAction(tr("Remo&ve Recording from Project"), this, [this] {
+    if (!project_ || !recording_) return;
+    const QString id = fromStd(recordingId());
+    if (!qApp->property("tof_no_dialogs").toBool() &&
+        QMessageBox::question(this, tr("Remove Recording"),
+                              tr("Remove '%1' from the project? Its recording stays where it is, and its labels stay in the "
+                                 "project folder until you delete them; adding it again brings them back.")
+                                  .arg(id)) != QMessageBox::Yes)
+      return;
+    removeShownRecording();
+  });
   file->addSeparator();
   QAction* exportModelAction = file->addAction(tr("&Export Model..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Export Model"), "model.tofforest", tr("ToF Workbench models (*.tofforest)"));
@@ -611,17 +644,34 @@ void MainWindow::openDialog() {
 bool MainWindow::openPath(const QString& path) {
   namespace fs = std::filesystem;
   const std::string p = path.toStdString();
+  QString missing;  // a project's recordings that cannot be read, said in the status bar
   try {
     if (fs::exists(projectManifestPath(p))) {
       auto project = std::make_unique<Project>(loadProject(p));
-      if (project->recordings.empty()) throw BadInputError(projectManifestPath(p), "the project has no recordings");
-      auto reader = openRecordingChecked(project->recordingPath(project->recordings.front()));
+      // The first recording that opens is shown; one that moved does not keep the project shut.
+      std::unique_ptr<RecordingReader> reader;
+      int index = 0;
+      QStringList problems;
+      for (size_t i = 0; i < project->recordings.size() && !reader; ++i) {
+        try {
+          reader = openRecordingChecked(project->recordingPath(project->recordings[i]));
+          index = static_cast<int>(i);
+        } catch (const Error& e) {
+          problems << fromStd(project->recordings[i].id + ": " + e.what());
+        }
+      }
+      missing = problems.join("; ");
       project_ = std::move(project);
-      recordingIndex_ = 0;
+      recordingIndex_ = index;
       undo_->clear();
       labelPanel_->setClasses(project_->classes);
       loadHistory();
-      showRecording(std::move(reader));
+      if (reader)
+        showRecording(std::move(reader));
+      else
+        showNoRecording(project_->recordings.empty()
+                            ? tr("The project has no recordings yet: File > Add Recording to Project, or Import Recording.")
+                            : tr("None of the project's recordings can be read: %1").arg(missing));
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
       project_.reset();
@@ -640,14 +690,15 @@ bool MainWindow::openPath(const QString& path) {
     showError(tr("Cannot open"), fromStd(e.what()));
     return false;
   }
-  // The recording chooser lists the project's recordings (hidden for a lone recording).
-  recordingBox_->blockSignals(true);
-  recordingBox_->clear();
-  if (project_)
-    for (const auto& r : project_->recordings) recordingBox_->addItem(fromStd(r.id));
-  recordingBox_->blockSignals(false);
-  recordingAction_->setVisible(project_ && project_->recordings.size() > 1);
-  statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+  refreshRecordingChooser();
+  rememberRecent(path);
+  updateProjectActions();
+  updatePaintMode();
+  if (!missing.isEmpty())
+    statusBar()->showMessage(tr("Opened %1; cannot read: %2 (tofcli project relocate points the project at a moved recording)")
+                                 .arg(path, missing), 20000);
+  else
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
   return true;
 }
 
@@ -663,30 +714,8 @@ void MainWindow::openImport(const QString& source) {
 }
 
 bool MainWindow::addImportedRecording(const QString& folder, bool toProject) {
-  namespace fs = std::filesystem;
   if (!toProject || !project_) return openPath(folder);
-  try {
-    auto reader = openRecordingChecked(folder.toStdString());
-    Project updated = *project_;
-    ProjectRecording r;
-    std::string id = fs::path(folder.toStdString()).filename().string();
-    for (int k = 2; updated.findRecording(id); ++k) id = fs::path(folder.toStdString()).filename().string() + "-" + std::to_string(k);
-    r.id = id;
-    const fs::path rel = fs::path(folder.toStdString()).lexically_relative(fs::absolute(project_->folder));
-    r.path = !rel.empty() && *rel.begin() != ".." ? rel.string() : folder.toStdString();
-    updated.recordings.push_back(r);
-    saveProject(updated);  // atomic: the project on disk has it, or stays as it was
-    *project_ = std::move(updated);
-  } catch (const Error& e) {
-    showError(tr("Cannot add the imported recording"), fromStd(e.what()));
-    return false;
-  }
-  recordingBox_->blockSignals(true);
-  recordingBox_->clear();
-  for (const auto& rec : project_->recordings) recordingBox_->addItem(fromStd(rec.id));
-  recordingBox_->blockSignals(false);
-  recordingAction_->setVisible(project_->recordings.size() > 1);
-  return selectRecording(static_cast<int>(project_->recordings.size()) - 1);
+  return addRecordingToProject(folder);
 }
 
 int MainWindow::applyRigToProject(const Rig& rig) {
@@ -940,8 +969,12 @@ void MainWindow::openLabelling() {
 void MainWindow::updatePaintMode() {
   const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
   const bool canPaint = project_ && labelsReadable_;
-  labelPanel_->setEnabledForPainting(canPaint, project_ ? tr("The labels of this frame cannot be read; see the status bar.")
-                                                        : tr("Labels belong to a project: open a project (or the demo) to paint."));
+  labelPanel_->setEnabledForPainting(
+      canPaint,
+      project_ ? (recording_ ? tr("The labels of this frame cannot be read; see the status bar.")
+                             : tr("Add a recording to the project to paint on it (File > Add Recording to Project)."))
+               : tr("Labels belong to a project: make one for this recording (one click below), open a project, or File > New Project."),
+      !project_ && recording_);
   imageView_->setPaintMode(labelDock_->isVisible() && canPaint && (onToFGrid(stream) || paintedColourCamera() >= 0));
   paint3D_->setEnabled(labelDock_->isVisible() && canPaint);
   cloudView_->setPaintMode(paint3D_->isEnabled() && paint3D_->isChecked());

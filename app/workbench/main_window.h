@@ -16,6 +16,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QCheckBox;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QToolButton;
 class QThreadPool;
@@ -78,6 +79,29 @@ class MainWindow : public QMainWindow {
   bool openPath(const QString& path);
   /// Generates the demo project if needed (in the background) and opens it.
   void openDemo();
+
+  // Projects a user makes (main_window_project.cpp).
+  /// File > New Project (Ctrl+N): the dialog, then newProject().
+  void openNewProjectDialog();
+  /// Makes a project in `folder` with `classes`, adds `recording` to it if given, and opens it.
+  /// False, with a message, if refused (nothing written then).
+  bool newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording = {});
+  /// The Labels panel's one click on a bare recording: a project beside it (RECORDING-project),
+  /// with the recording's ground-truth classes or "background" and "object", opened ready to
+  /// paint. Where that folder cannot be made, the New Project dialog asks.
+  bool createProjectForShownRecording();
+  /// File > Save Project As: a copy of the project (labels, models, recordings inside it) in
+  /// `folder`, which is then the project open.
+  bool saveProjectAs(const QString& folder);
+  /// File > Add Recording to Project: a recording folder (recording.json) joins the project and is
+  /// shown; another folder goes to the import dialog.
+  bool addRecordingToProject(const QString& folder);
+  /// File > Remove Recording from Project: the recording shown leaves the project (its labels stay
+  /// on disk); another recording, or none, is shown.
+  bool removeShownRecording();
+  /// File > Open Recent: the last 10 projects and recordings opened, newest first.
+  QStringList recentPaths() const;
+  const Project* project() const { return project_.get(); }
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
   /// File > Import Recording: the import dialog, inspecting `source` if one is given.
@@ -228,6 +252,16 @@ class MainWindow : public QMainWindow {
   void showError(const QString& title, const QString& message);
   void openDialog();
   void updateTitle();
+  /// Nothing shown: a project without (readable) recordings.
+  void showNoRecording(const QString& why);
+  void refreshRecordingChooser();
+  void rememberRecent(const QString& path);
+  void fillRecentMenu();
+  QMenu* recentMenu_ = nullptr;
+  QAction* saveAsAction_ = nullptr;
+  QAction* addRecordingAction_ = nullptr;
+  QAction* removeRecordingAction_ = nullptr;
+  void updateProjectActions();
 
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;

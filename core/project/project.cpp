@@ -1,5 +1,6 @@
 #include "core/project/project.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/error/errors.h"
@@ -17,17 +18,21 @@ constexpr const char* kFormat = "tofworkbench.project";
 constexpr int kVersion = 1;
 
 std::string labelPath(const Project& p, const std::string& recordingId, int frame) {
-  return (fs::path(p.folder) / "labels" / recordingId / frameFileName(frame, ".png")).string();
+  return (fs::path(labelFolder(p, recordingId)) / frameFileName(frame, ".png")).string();
 }
 
-bool isValidId(const std::string& id) {
+}  // namespace
+
+bool isValidRecordingId(const std::string& id) {
   if (id.empty() || id.size() > 64) return false;
   for (char c : id)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
   return id != "." && id != "..";
 }
 
-}  // namespace
+std::string labelFolder(const Project& p, const std::string& recordingId) {
+  return (fs::path(p.folder) / "labels" / recordingId).string();
+}
 
 std::string Project::recordingPath(const ProjectRecording& r) const {
   const fs::path p(r.path);
@@ -50,13 +55,19 @@ Project loadProject(const std::string& folder) {
   Project p;
   p.folder = folder;
   p.name = j.value("name", fs::path(folder).filename().string());
-  const auto& recs = j.value("recordings", nlohmann::json::array());
-  if (!recs.is_array()) throw BadInputError(manifest, "\"recordings\" must be an array");
-  for (const auto& r : recs) {
-    ProjectRecording pr{detail::stringField(r, "id", manifest), detail::stringField(r, "path", manifest)};
-    if (!isValidId(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' is not a valid name");
-    if (p.findRecording(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' appears twice");
-    p.recordings.push_back(pr);
+  for (const char* key : {"recordings", "removed_recordings"}) {
+    const auto& recs = j.value(key, nlohmann::json::array());
+    if (!recs.is_array()) throw BadInputError(manifest, std::string("\"") + key + "\" must be an array");
+    const bool removed = std::string(key) == "removed_recordings";
+    for (const auto& r : recs) {
+      ProjectRecording pr{detail::stringField(r, "id", manifest), detail::stringField(r, "path", manifest)};
+      if (!isValidRecordingId(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' is not a valid name");
+      const bool twice = p.findRecording(pr.id) ||
+                         std::any_of(p.removedRecordings.begin(), p.removedRecordings.end(),
+                                     [&](const ProjectRecording& q) { return q.id == pr.id; });
+      if (twice) throw BadInputError(manifest, "recording id '" + pr.id + "' appears twice");
+      (removed ? p.removedRecordings : p.recordings).push_back(pr);
+    }
   }
   if (j.contains("classes")) p.classes = detail::classTableFromJson(j["classes"], manifest);
   return p;
@@ -64,13 +75,20 @@ Project loadProject(const std::string& folder) {
 
 void saveProject(const Project& p) {
   if (p.folder.empty()) throw InvalidArgumentError("a project needs a folder before it can be saved");
-  nlohmann::json recs = nlohmann::json::array();
-  for (const auto& r : p.recordings) {
-    if (!isValidId(r.id)) throw InvalidArgumentError("recording id '" + r.id + "' is not a valid name");
-    recs.push_back({{"id", r.id}, {"path", r.path}});
-  }
-  const nlohmann::json j = {{"format", kFormat},   {"version", kVersion}, {"name", p.name},
-                            {"recordings", recs}, {"classes", detail::classTableToJson(p.classes)}};
+  const auto toJson = [](const std::vector<ProjectRecording>& list) {
+    nlohmann::json recs = nlohmann::json::array();
+    for (const auto& r : list) {
+      if (!isValidRecordingId(r.id)) throw InvalidArgumentError("recording id '" + r.id + "' is not a valid name");
+      recs.push_back({{"id", r.id}, {"path", r.path}});
+    }
+    return recs;
+  };
+  nlohmann::json j = {{"format", kFormat},
+                      {"version", kVersion},
+                      {"name", p.name},
+                      {"recordings", toJson(p.recordings)},
+                      {"classes", detail::classTableToJson(p.classes)}};
+  if (!p.removedRecordings.empty()) j["removed_recordings"] = toJson(p.removedRecordings);
   std::error_code ec;
   fs::create_directories(p.folder, ec);
   if (ec) throw WriteError(p.folder, "cannot create project folder: " + ec.message());

@@ -18,6 +18,9 @@ struct Project {
   std::string folder;  ///< where project.json lives (not stored in the file)
   std::string name;
   std::vector<ProjectRecording> recordings;
+  /// Recordings the user removed whose labels are still on disk (labels/ID): adding the same
+  /// recording again gives it its id, and so its labels, back.
+  std::vector<ProjectRecording> removedRecordings;
   ClassTable classes;
 
   /// Absolute path of a recording of this project.
@@ -26,6 +29,10 @@ struct Project {
 };
 
 std::string projectManifestPath(const std::string& folder);
+/// Where the labels of recording `recordingId` live: FOLDER/labels/ID.
+std::string labelFolder(const Project& p, const std::string& recordingId);
+/// A recording id: 1-64 letters, digits, '_', '-', '.'; not "." or "..".
+bool isValidRecordingId(const std::string& id);
 
 /// Reads project.json from `folder`; throws FileNotFoundError / BadInputError /
 /// UnsupportedFormatError (a newer version) naming the file.

@@ -9,7 +9,7 @@ fail=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
-for sub in synth import export labels apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
+for sub in synth import export labels project "project new" "project add" "project remove" "project relocate" "project list" apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do
   check "tofcli $sub --help" '"$CLI" $sub --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--help" "$T/h.txt"'
 done
 
@@ -20,6 +20,21 @@ check "validate a good recording" '"$CLI" validate -q "$T/a" | grep -q "3 of 3 f
 check "info names the rig" '"$CLI" info "$T/a" | grep -q "176x144"'
 check "render a depth picture" '"$CLI" render "$T/a" -f 2 --stream depth -o "$T/d.png" > /dev/null && test -s "$T/d.png"'
 
+# Projects a user makes: new (preset or named classes), add, list, remove; refusals write nothing.
+check "project new with named classes" '"$CLI" project new "$T/proj" --classes background,cup,lid | grep -q "3 classes" && grep -q "\"lid\"" "$T/proj/project.json"'
+"$CLI" project new "$T/proj" --preset seed 2> "$T/err.txt"; rc=$?
+check "project new refuses a folder that holds a project" '[ $rc -eq 1 ] && grep -q "already holds a project" "$T/err.txt" && grep -q lid "$T/proj/project.json"'
+"$CLI" project new "$T/proj2" --preset kinect 2> "$T/err.txt"; rc=$?
+check "project new with an unknown preset lists the presets" '[ $rc -eq 1 ] && grep -q "seed, empty" "$T/err.txt" && [ ! -e "$T/proj2" ]'
+check "project add two recordings, unique ids" '"$CLI" project add "$T/proj" "$T/a" "$T/b" > "$T/add.txt" && grep -q "  a: " "$T/add.txt" && grep -q "  b: " "$T/add.txt"'
+"$CLI" project add "$T/proj" "$T/c" "$T/empty-none" 2> "$T/err.txt"; rc=$?
+check "project add with a broken recording adds none" '[ $rc -eq 1 ] && grep -q "empty-none" "$T/err.txt" && ! grep -q "\"c\"" "$T/proj/project.json"'
+check "project list shows frames and size" '"$CLI" project list "$T/proj" | grep -E -q "^  a +3 frames  176x144"'
+check "project remove keeps the project readable" '"$CLI" project remove "$T/proj" b | grep -q "labels stay" && ! "$CLI" project list "$T/proj" | grep -q "^  b "'
+mv "$T/a" "$T/a-moved"
+check "project list reports a recording that moved" '"$CLI" project list "$T/proj" | grep -q "MISSING"'
+check "project relocate finds it again" '"$CLI" project relocate "$T/proj" a "$T/a-moved" > /dev/null && "$CLI" project list "$T/proj" | grep -E -q "^  a +3 frames"'
+mv "$T/a-moved" "$T/a"
 check "demo project, then info on it" '"$CLI" demo -q -d "$T/demo" > /dev/null && "$CLI" info "$T/demo" | grep -q "\[calibration\]"'
 # Painted labels out of a project: one frame painted (a 16-bit label PNG as the workbench saves
 # it, class 2 in a 20 x 10 block), exported as an indexed PNG with classes.json.

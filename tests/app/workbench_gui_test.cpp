@@ -43,6 +43,12 @@
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
+#include "widgets/project/new_project_dialog.h"
+#include "core/project/project_setup.h"
+#include <QMenu>
+#include <QDialogButtonBox>
+#include <QWheelEvent>
+#include <QStandardPaths>
 #include "widgets/labelling/posterior_bars.h"
 #include <QLineEdit>
 #include <QListWidget>
@@ -127,6 +133,9 @@ class WorkbenchGuiTest : public QObject {
   void importDialogPreviewsThenImportsIntoTheProject();
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
+  void wheelOverAScrollingPanelScrollsItAndChangesNoValue();
+  void newProjectsAreMadeFilledAndCopied();
+  void ownRecordingImportedThenProjectPaintedAndTrained();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -1318,6 +1327,226 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
+namespace {
+
+/// A wheel turn (one notch down) over `w`'s centre, delivered as Qt delivers the real one.
+void wheelDown(QWidget* w) {
+  const QPointF local(w->width() / 2.0, w->height() / 2.0);
+  QWheelEvent e(local, w->mapToGlobal(local), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(w, &e);
+}
+
+}  // namespace
+
+void WorkbenchGuiTest::wheelOverAScrollingPanelScrollsItAndChangesNoValue() {
+  // The Labels and Forest panel in a short window scrolls; the wheel passing over "Functions per
+  // node" while the user scrolls must not change it (it silently turned 400 into 392 before).
+  window_->openLabelling();
+  const QSize size = window_->size();
+  window_->resize(size.width(), 620);
+  QTest::qWait(100);
+  auto* area = window_->findChild<QScrollArea*>("labelScroll");
+  QVERIFY(area);
+  QSpinBox* spin = nullptr;
+  for (auto* s : area->findChildren<QSpinBox*>())
+    if (s->isVisible() && s->isEnabled() && s->objectName() != "brushRadius") spin = s;
+  QVERIFY(spin);
+  area->ensureWidgetVisible(spin);
+  QTest::qWait(50);
+  spin->clearFocus();
+  // Room to scroll further down, with the spin box still under the cursor.
+  if (area->verticalScrollBar()->value() >= area->verticalScrollBar()->maximum())
+    area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum() - 20);
+  QTest::qWait(50);
+  const int value = spin->value(), scrolled = area->verticalScrollBar()->value();
+  QVERIFY2(area->verticalScrollBar()->maximum() > 0, "the panel does not scroll in a 620 px window");
+  QVERIFY(spin->visibleRegion().boundingRect().height() > 0);
+  wheelDown(spin);
+  QCOMPARE(spin->value(), value);
+  QVERIFY2(area->verticalScrollBar()->value() > scrolled,
+           qPrintable(QString("the panel did not scroll (%1 -> %2)").arg(scrolled).arg(area->verticalScrollBar()->value())));
+  QVERIFY(!spin->hasFocus());  // the wheel does not hand it the focus either
+  auto* combo = area->findChild<QComboBox*>("featurePreset");
+  QVERIFY(combo);
+  const QString preset = combo->currentText();
+  wheelDown(combo);
+  QCOMPARE(combo->currentText(), preset);
+  // Focused (clicked or tabbed to), the spin box takes the wheel as usual.
+  QApplication::setActiveWindow(window_);
+  spin->setFocus();
+  QTRY_VERIFY(spin->hasFocus());
+  wheelDown(spin);
+  QCOMPARE(spin->value(), value - spin->singleStep());
+  spin->setValue(value);
+  window_->resize(size);
+}
+
+void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
+  QTemporaryDir dir;
+  const QString demo = demoDir_.filePath("demo");
+  const tof::Project demoProject = tof::loadProject(demo.toStdString());
+  const QString tabletop = QString::fromStdString(demoProject.recordingPath(demoProject.recordings[0]));
+  // The dialog says why a folder cannot take a project, before anything is written.
+  {
+    tof::widgets::NewProjectDialog d(demo, QString(), window_);
+    QVERIFY2(d.problem().contains("already holds a project"), qPrintable(d.problem()));
+    QVERIFY(!d.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->isEnabled());
+    d.setFolder(dir.filePath("fresh"));
+    QVERIFY2(d.problem().isEmpty(), qPrintable(d.problem()));
+    QCOMPARE(d.projectName(), QString("fresh"));
+    d.setClassChoice("names");
+    d.setClassNames("background, cup, cup");
+    QVERIFY2(d.problem().contains("named twice"), qPrintable(d.problem()));
+    d.setClassNames("background, cup");
+    QCOMPARE(static_cast<int>(d.classes().size()), 2);
+    QVERIFY(!QFileInfo::exists(dir.filePath("fresh")));
+  }
+  // An empty project opens with nothing shown and says how to fill it.
+  QVERIFY(window_->newProject(dir.filePath("empty"), "Empty", tof::classPreset("seed")));
+  QVERIFY(window_->project());
+  QCOMPARE(window_->frameCount(), 0);
+  QVERIFY(window_->imageView()->image().isNull());
+  QVERIFY(window_->windowTitle().startsWith("Empty"));
+  // Add Recording to Project: the demo's tabletop recording joins and is shown.
+  QVERIFY(window_->addRecordingToProject(tabletop));
+  QCOMPARE(window_->frameCount(), tof::RecordingReader(tabletop.toStdString()).frameCount());
+  QCOMPARE(window_->project()->recordings.size(), size_t(1));
+  QVERIFY(!window_->addRecordingToProject(tabletop));  // twice: refused, says so
+  QVERIFY2(window_->lastError().contains("already in the project"), qPrintable(window_->lastError()));
+  // Paint one stroke (saved into the new project, not the demo), then Save As.
+  window_->setStream(Stream::Depth);
+  window_->openLabelling();
+  window_->labelPanel()->chooseClassRow(1);
+  dragThrough(window_->imageView(), {QPoint(30, 130), QPoint(60, 130)});
+  const tof::Project made = tof::loadProject(dir.filePath("empty").toStdString());
+  QTRY_VERIFY(tof::hasLabels(made, made.recordings[0].id, window_->currentFrame()));
+  QVERIFY(window_->saveProjectAs(dir.filePath("copy")));
+  QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("copy"));
+  const tof::Project copy = tof::loadProject(dir.filePath("copy").toStdString());
+  QVERIFY(tof::hasLabels(copy, copy.recordings[0].id, window_->currentFrame()));
+  // Open Recent lists what was opened, newest first.
+  const QStringList recent = window_->recentPaths();
+  QVERIFY2(!recent.isEmpty() && recent.front() == QFileInfo(dir.filePath("copy")).absoluteFilePath(), qPrintable(recent.join("; ")));
+  QVERIFY(recent.contains(QFileInfo(dir.filePath("empty")).absoluteFilePath()));
+  // Remove Recording: the project is empty again, the labels stay on disk.
+  QVERIFY(window_->removeShownRecording());
+  QCOMPARE(window_->frameCount(), 0);
+  QVERIFY(tof::loadProject(dir.filePath("copy").toStdString()).recordings.empty());
+  QVERIFY(QFileInfo::exists(QString::fromStdString(tof::labelFolder(copy, copy.recordings[0].id))));
+  QVERIFY(window_->saveScreenshot(screenshotPath("empty_project.png")));
+  QVERIFY(window_->openPath(demo));
+}
+
+void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
+  // The walk a new user takes: a folder of frames from their own RGB-D camera (color/ and depth/
+  // PNGs, 16-bit mm, as RealSense tools write them; here made from the demo's table-top frames so
+  // the truth is known), imported as a recording of its own, a project made around it with one
+  // click, two classes painted, trained, the prediction seen.
+  QTemporaryDir dir;
+  const std::string src = dir.filePath("my_camera").toStdString();
+  const tof::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
+  std::vector<cv::Mat> truth;
+  QDir().mkpath(dir.filePath("my_camera/depth"));
+  QDir().mkpath(dir.filePath("my_camera/color"));
+  for (int i = 0; i < 4; ++i) {
+    const tof::Frame f = demo.readFrame(i);
+    cv::Mat mm;
+    f.depth.convertTo(mm, CV_16U, 1000.0);
+    mm.setTo(0, f.depth != f.depth);
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", i);
+    QVERIFY(cv::imwrite(src + "/depth/" + name, mm));
+    QVERIFY(cv::imwrite(src + "/color/" + name, f.colour[0]));
+    truth.push_back(f.groundTruth);
+  }
+  window_->openImport(QString::fromStdString(src));
+  auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
+  QVERIFY(dialog);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  dialog->findChild<QLineEdit*>("importIntrinsics")->setText("220,220,87.5,71.5");
+  for (auto* box : dialog->findChildren<QCheckBox*>())
+    if (box->text().contains("open project")) box->setChecked(false);  // a recording of its own
+  dialog->setTarget(dir.filePath("imported"));
+  QSignalSpy inspected(dialog, &tof::widgets::ImportDialog::inspected);
+  dialog->inspect();
+  QVERIFY(inspected.wait(10000));
+  QSignalSpy finished(dialog, &tof::widgets::ImportDialog::importFinished);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("importButton"), Qt::LeftButton);
+  QVERIFY(finished.count() > 0 || finished.wait(20000));
+  QCOMPARE(finished.first().first().toBool(), true);
+  QTRY_COMPARE(window_->frameCount(), 4);
+  QVERIFY(!window_->project());  // a bare recording: painting waits for a project
+
+  // The Labels panel offers the project in one click.
+  window_->openLabelling();
+  window_->setStream(Stream::Depth);
+  auto* create = window_->labelPanel()->findChild<QPushButton*>("createProjectForRecording");
+  QVERIFY(create);
+  QTRY_VERIFY(create->isVisible());
+  QVERIFY(!window_->imageView()->paintMode());
+  QVERIFY(window_->saveScreenshot(screenshotPath("bare_recording_offers_a_project.png")));
+  QTest::mouseClick(create, Qt::LeftButton);
+  QVERIFY(window_->project());
+  QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("imported-project"));
+  QCOMPARE(window_->project()->classes.size(), size_t(2));
+  QVERIFY(!create->isVisible());
+  QVERIFY(window_->imageView()->paintMode());
+
+  // Paint background along the table and the largest object at its centre, frame 0.
+  window_->frameBrowser()->setCurrentFrame(0);
+  QTRY_COMPARE(window_->currentFrame(), 0);
+  std::map<int, int> area;
+  for (int y = 0; y < truth[0].rows; ++y)
+    for (int x = 0; x < truth[0].cols; ++x) ++area[truth[0].at<std::uint16_t>(y, x)];
+  int object = 0;
+  for (const auto& [id, n] : area)
+    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  cv::Mat inside = truth[0] == object, dist;
+  cv::distanceTransform(inside, dist, cv::DIST_L2, 3);
+  cv::Point deepest;
+  double radius = 0;
+  cv::minMaxLoc(dist, nullptr, &radius, nullptr, &deepest);
+  auto* panel = window_->labelPanel();
+  panel->chooseClassRow(0);  // background
+  dragThrough(window_->imageView(), {QPoint(20, 134), QPoint(60, 136), QPoint(100, 134), QPoint(150, 136)});
+  panel->chooseClassRow(1);  // object: a cross over its middle, as a user marks a thing
+  const int arm = std::max(2, static_cast<int>(0.6 * radius));
+  dragThrough(window_->imageView(), {QPoint(deepest.x - arm, deepest.y), QPoint(deepest.x + arm, deepest.y)});
+  dragThrough(window_->imageView(), {QPoint(deepest.x, deepest.y - arm), QPoint(deepest.x, deepest.y + arm)});
+  const cv::Mat painted = window_->labels().clone();
+  QVERIFY(cv::countNonZero(painted == 1) > 100);
+  QVERIFY(cv::countNonZero(painted == 2) > 5);
+  QSignalSpy trained(window_, &MainWindow::trainingFinished);
+  QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
+  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY2(trained.front().front().toBool(), qPrintable(panel->findChild<QLabel*>("trainStatus")->text()));
+  const cv::Mat predicted = window_->prediction();
+  QVERIFY(!predicted.empty());
+  QVERIFY(window_->saveScreenshot(screenshotPath("own_recording_painted_and_trained.png")));
+  // The strokes come out as painted, and the object class reaches well beyond its strokes over
+  // the object the ground truth outlines (measured: about half of its 1,677 pixels from a cross
+  // of ~60 painted ones; 3x the painted count is the floor).
+  int right = 0, total = 0;
+  for (int y = 0; y < painted.rows; ++y)
+    for (int x = 0; x < painted.cols; ++x)
+      if (const auto l = painted.at<std::uint16_t>(y, x)) {
+        ++total;
+        right += predicted.at<std::uint16_t>(y, x) == l;
+      }
+  QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
+  int objectRight = 0;
+  for (int y = 0; y < predicted.rows; ++y)
+    for (int x = 0; x < predicted.cols; ++x)
+      objectRight += truth[0].at<std::uint16_t>(y, x) == object && predicted.at<std::uint16_t>(y, x) == 2;
+  const int paintedObject = cv::countNonZero(painted == 2);
+  QVERIFY2(objectRight >= 3 * paintedObject,
+           qPrintable(QString("%1 object pixels predicted as the object from %2 painted").arg(objectRight).arg(paintedObject)));
+  // The labels are in the new project, on disk.
+  const tof::Project made = tof::loadProject(dir.filePath("imported-project").toStdString());
+  QTRY_VERIFY(tof::hasLabels(made, made.recordings[0].id, 0));
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
 void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
   QTranslator de;
   QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
@@ -1329,6 +1558,7 @@ void WorkbenchGuiTest::cleanupTestCase() { delete window_; }
 
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
+  QStandardPaths::setTestModeEnabled(true);  // Open Recent and other settings stay out of the user's
   QApplication app(argc, argv);
   WorkbenchGuiTest t;
   return QTest::qExec(&t, argc, argv);

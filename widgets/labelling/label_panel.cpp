@@ -32,6 +32,12 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   disabledWhy_->setWordWrap(true);
   disabledWhy_->hide();
   layout->addWidget(disabledWhy_);
+  createProject_ = new QPushButton(tr("Create a Project for This Recording"), this);
+  createProject_->setObjectName("createProjectForRecording");
+  createProject_->setToolTip(tr("Makes a project beside the recording, adds the recording to it and opens it, ready to paint"));
+  createProject_->hide();
+  layout->addWidget(createProject_);
+  connect(createProject_, &QPushButton::clicked, this, &LabelPanel::createProjectRequested);
 
   classes_ = new QListWidget(this);
   classes_->setObjectName("classList");
@@ -354,11 +360,12 @@ forest::ForestSettings LabelPanel::forestSettings() const {
   return f;
 }
 
-void LabelPanel::setEnabledForPainting(bool on, const QString& why) {
+void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerProject) {
   for (QWidget* w : findChildren<QWidget*>())  // "label next" stays usable for moving around
-    if (w != disabledWhy_ && w != labelNext_ && !labelNext_->isAncestorOf(w)) w->setEnabled(on);
+    if (w != disabledWhy_ && w != createProject_ && w != labelNext_ && !labelNext_->isAncestorOf(w)) w->setEnabled(on);
   disabledWhy_->setText(why);
   disabledWhy_->setVisible(!on);
+  createProject_->setVisible(!on && offerProject);
 }
 
 void LabelPanel::setStatus(const QString& text) { status_->setText(text); }

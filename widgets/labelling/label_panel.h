@@ -56,7 +56,9 @@ class LabelPanel : public QWidget {
   bool liveTraining() const;
   features::FeatureSpec featureSpec() const;
   forest::ForestSettings forestSettings() const;
-  void setEnabledForPainting(bool on, const QString& why);
+  /// `offerProject`: painting waits for a project; show the button that makes one around the
+  /// recording shown (createProjectRequested()).
+  void setEnabledForPainting(bool on, const QString& why, bool offerProject = false);
   void setStatus(const QString& text);
   void setTraining(bool running);
   /// The models trained so far, newest last; choosing one asks for it to be restored.
@@ -84,10 +86,12 @@ class LabelPanel : public QWidget {
   /// Move the class to list position `index` (keys 1-9 follow the order; ids and labels stay).
   void moveClassRequested(std::uint16_t id, int index);
   void historyChosen(int index);
+  void createProjectRequested();
   /// A "label next" entry was activated: go to the frame, whose most uncertain block is `region`.
   void labelNextChosen(int frame, const QRect& region);
 
  private:
+  QPushButton* createProject_ = nullptr;
   QListWidget* classes_ = nullptr;
   ClassTable table_;
   std::set<std::uint16_t> hidden_;

@@ -1,0 +1,238 @@
+// The main window's project menu: New Project, Save Project As, Open Recent, Add Recording to
+// Project, Remove Recording from Project, and the Labels panel's "create a project" click. The
+// work itself is core's (core/project/project_setup.h), the same as `tofcli project`.
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QSettings>
+#include <QStatusBar>
+#include <QThreadPool>
+#include <QUndoStack>
+#include <filesystem>
+
+#include "app/workbench/main_window.h"
+#include "core/error/errors.h"
+#include "core/io/frame_cache.h"
+#include "core/io/recording.h"
+#include "core/project/project.h"
+#include "core/project/project_setup.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/browser/timeline_strip.h"
+#include "widgets/common/task_runner.h"
+#include "widgets/labelling/label_panel.h"
+#include "widgets/project/new_project_dialog.h"
+#include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
+
+namespace fs = std::filesystem;
+
+namespace tof::workbench {
+namespace {
+
+QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+constexpr int kRecentCount = 10;
+const char* const kRecentKey = "files/recent";
+
+/// The first of FOLDER-project, FOLDER-project-2, ... beside `recording` that can take a project.
+QString projectFolderBeside(const QString& recording) {
+  const QFileInfo info(QDir::cleanPath(recording));
+  const QString base = info.absolutePath() + "/" + info.fileName() + "-project";
+  for (int n = 1; n < 100; ++n) {
+    const QString candidate = n == 1 ? base : QString("%1-%2").arg(base).arg(n);
+    if (whyNoNewProject(candidate.toStdString()).empty()) return candidate;
+  }
+  return base;
+}
+
+}  // namespace
+
+void MainWindow::openNewProjectDialog() {
+  const QString shown = recording_ && !project_ ? fromStd(recording_->folder()) : QString();
+  const QString start = shown.isEmpty() ? QDir::homePath() + "/tofworkbench-project" : projectFolderBeside(shown);
+  widgets::NewProjectDialog dialog(start, shown, this);
+  if (recording_ && !project_ && !recording_->info().classes.empty()) {
+    QStringList names;
+    for (const auto& c : recording_->info().classes.classes()) names << fromStd(c.name);
+    dialog.setClassNames(names.join(", "));
+  }
+  if (dialog.exec() != QDialog::Accepted) return;
+  try {
+    newProject(dialog.folder(), dialog.projectName(), dialog.classes(), dialog.addShownRecording() ? shown : QString());
+  } catch (const Error& e) {
+    showError(tr("New Project"), fromStd(e.what()));
+  }
+}
+
+bool MainWindow::newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording) {
+  try {
+    // The recording is checked before the project folder exists: a bad one leaves nothing.
+    if (!recording.isEmpty()) (void)RecordingReader(recording.toStdString());
+    Project p = createProject(folder.toStdString(), name.toStdString(), classes);
+    if (!recording.isEmpty()) addRecording(p, recording.toStdString());
+  } catch (const Error& e) {
+    showError(tr("New Project"), fromStd(e.what()));
+    return false;
+  }
+  const int frame = std::max(0, currentFrame());
+  const bool keepFrame = !recording.isEmpty() && recording_ && fs::path(recording_->folder()) == fs::path(recording.toStdString());
+  if (!openPath(folder)) return false;
+  if (keepFrame) browser_->setCurrentFrame(frame);
+  statusBar()->showMessage(tr("Made the project %1 in %2").arg(fromStd(project_->name), folder), 15000);
+  return true;
+}
+
+bool MainWindow::createProjectForShownRecording() {
+  if (project_ || !recording_) return false;
+  const QString shown = fromStd(recording_->folder());
+  const QString folder = projectFolderBeside(shown);
+  if (!whyNoNewProject(folder.toStdString()).empty()) {
+    // Beside the recording cannot be written (a read-only dataset folder): ask where.
+    openNewProjectDialog();
+    return project_ != nullptr;
+  }
+  // Painting needs at least two classes to train on: the recording's ground truth has them, or
+  // the simplest pair.
+  ClassTable classes = recording_->info().classes;
+  if (classes.size() < 2) classes = classesFromNames({"background", "object"});
+  return newProject(folder, QFileInfo(shown).fileName(), classes, shown);
+}
+
+bool MainWindow::saveProjectAs(const QString& folder) {
+  if (!project_) {
+    showError(tr("Save Project As"), tr("No project is open (File > New Project makes one)."));
+    return false;
+  }
+  labelWriter_->waitForDone();  // every painted label on disk before it is copied
+  try {
+    (void)tof::saveProjectAs(*project_, folder.toStdString());
+  } catch (const Error& e) {
+    showError(tr("Save Project As"), fromStd(e.what()));
+    return false;
+  }
+  const int recording = recordingIndex_, frame = std::max(0, currentFrame());
+  if (!openPath(folder)) return false;
+  if (recording != recordingIndex_) selectRecording(recording);
+  browser_->setCurrentFrame(frame);
+  statusBar()->showMessage(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
+  return true;
+}
+
+bool MainWindow::addRecordingToProject(const QString& folder) {
+  if (!project_) {
+    showError(tr("Add Recording"), tr("No project is open: File > New Project makes one (it can add the recording shown)."));
+    return false;
+  }
+  if (!fs::exists(fs::path(folder.toStdString()) / recordingManifestName())) {
+    // Another format: the import dialog converts it, then adds it.
+    openImport(folder);
+    return false;
+  }
+  try {
+    addRecording(*project_, folder.toStdString());
+  } catch (const Error& e) {
+    showError(tr("Cannot add the recording"), fromStd(e.what()));
+    return false;
+  }
+  refreshRecordingChooser();
+  updateProjectActions();
+  return selectRecording(static_cast<int>(project_->recordings.size()) - 1);
+}
+
+bool MainWindow::removeShownRecording() {
+  if (!project_ || project_->recordings.empty()) return false;
+  const std::string id = project_->recordings[static_cast<size_t>(recordingIndex_)].id;
+  labelWriter_->waitForDone();
+  try {
+    removeRecording(*project_, id);
+  } catch (const Error& e) {
+    showError(tr("Remove Recording"), fromStd(e.what()));
+    return false;
+  }
+  undo_->clear();  // its edits belong to a recording that is gone from the project
+  refreshRecordingChooser();
+  updateProjectActions();
+  statusBar()->showMessage(tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*project_, id))),
+                           15000);
+  if (project_->recordings.empty()) {
+    showNoRecording(tr("The project has no recordings yet: File > Add Recording to Project, or Import Recording."));
+    return true;
+  }
+  selectRecording(std::min(recordingIndex_, static_cast<int>(project_->recordings.size()) - 1));
+  return true;
+}
+
+void MainWindow::showNoRecording(const QString& why) {
+  onStrokeFinished();
+  labelWriter_->waitForDone();
+  labelCache_.clear();
+  clearPrediction();
+  ++generation_;
+  frame_.reset();
+  shownFrame_ = pendingFrame_ = -1;
+  rankTasks_->cancel();
+  timeline_->setRecording(nullptr);
+  browser_->setRecording(nullptr);
+  frameCache_.reset();
+  recording_.reset();
+  labels_.release();
+  labelsReadable_ = false;
+  points_.release();
+  registeredColour_.release();
+  imageView_->setImage(QImage());
+  cloudView_->setCloud(cv::Mat(), cv::Mat());
+  frameLabel_->setText(why);
+  updateTitle();
+  updatePaintMode();
+  updateProjectActions();
+}
+
+void MainWindow::refreshRecordingChooser() {
+  recordingBox_->blockSignals(true);
+  recordingBox_->clear();
+  if (project_)
+    for (const auto& r : project_->recordings) recordingBox_->addItem(fromStd(r.id));
+  if (project_ && recordingIndex_ < recordingBox_->count()) recordingBox_->setCurrentIndex(recordingIndex_);
+  recordingBox_->blockSignals(false);
+  recordingAction_->setVisible(project_ && project_->recordings.size() > 1);
+}
+
+void MainWindow::updateProjectActions() {
+  if (!saveAsAction_) return;
+  saveAsAction_->setEnabled(project_ != nullptr);
+  addRecordingAction_->setEnabled(project_ != nullptr);
+  removeRecordingAction_->setEnabled(project_ && recording_ && !project_->recordings.empty());
+}
+
+QStringList MainWindow::recentPaths() const {
+  return QSettings("ToFWorkbench", "tofworkbench").value(kRecentKey).toStringList();
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  const QString clean = QFileInfo(path).absoluteFilePath();
+  QStringList list = recentPaths();
+  list.removeAll(clean);
+  list.prepend(clean);
+  while (list.size() > kRecentCount) list.removeLast();
+  QSettings("ToFWorkbench", "tofworkbench").setValue(kRecentKey, list);
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList list = recentPaths();
+  for (const QString& path : list) {
+    const bool there = QFileInfo::exists(path + "/project.json") || QFileInfo::exists(path + "/recording.json");
+    QAction* a = recentMenu_->addAction(there ? path : tr("%1 (not found)").arg(path), this, [this, path] { openPath(path); });
+    a->setEnabled(there);
+  }
+  if (list.isEmpty()) recentMenu_->addAction(tr("(nothing opened yet)"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("Clear the List"), this, [] { QSettings("ToFWorkbench", "tofworkbench").remove(kRecentKey); })
+      ->setEnabled(!list.isEmpty());
+}
+
+}  // namespace tof::workbench

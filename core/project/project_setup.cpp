@@ -1,0 +1,277 @@
+#include "core/project/project_setup.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+
+#include "core/error/errors.h"
+#include "core/io/recording.h"
+#include "core/synth/objects.h"
+
+namespace fs = std::filesystem;
+
+namespace tof {
+namespace {
+
+bool hasId(const std::vector<ProjectRecording>& list, const std::string& id) {
+  return std::any_of(list.begin(), list.end(), [&](const ProjectRecording& r) { return r.id == id; });
+}
+
+/// The folder as an absolute, normalised path (symlinks resolved where the path exists), so two
+/// spellings of one folder compare equal.
+fs::path canonicalFolder(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+  return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+/// `inner` lies inside `outer` (or is it).
+bool isInside(const fs::path& inner, const fs::path& outer) {
+  const fs::path rel = inner.lexically_relative(outer);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+/// An id from a folder name: characters outside [A-Za-z0-9_.-] become '_', at most 64.
+std::string idFromName(const std::string& name) {
+  std::string id;
+  for (char c : name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+  if (id.size() > 56) id.resize(56);
+  if (!isValidRecordingId(id)) id = "recording";
+  return id;
+}
+
+/// The path of a recording as the project stores it.
+std::string storedPath(const Project& project, const fs::path& recording) {
+  const fs::path projectDir = canonicalFolder(project.folder);
+  return isInside(recording, projectDir) ? recording.lexically_relative(projectDir).string() : recording.string();
+}
+
+int countLabelFiles(const Project& p, const std::string& id) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(labelFolder(p, id), ec))
+    if (e.path().extension() == ".png") ++n;
+  return n;
+}
+
+std::string folderNotWritable(const fs::path& folder) {
+  fs::path existing = fs::absolute(folder);
+  std::error_code ec;
+  while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  if (existing.empty() || !fs::is_directory(existing, ec)) return "its parent " + existing.string() + " is not a folder";
+  if (::access(existing.c_str(), W_OK) != 0) return existing.string() + " is not writable";
+  return {};
+}
+
+}  // namespace
+
+const std::vector<ClassPresetInfo>& classPresets() {
+  static const std::vector<ClassPresetInfo> presets = {
+      {"seed", "background and the first seed's seven categories (cup, apple, bin, book, mouse, puncher, stapler)"},
+      {"empty", "no classes yet (add them in the Labels panel)"},
+  };
+  return presets;
+}
+
+ClassTable classPreset(const std::string& id) {
+  if (id == "seed") return synth::tabletopClasses();
+  if (id == "empty") return {};
+  std::string names;
+  for (const auto& p : classPresets()) names += (names.empty() ? "" : ", ") + p.id;
+  throw InvalidArgumentError("no class preset '" + id + "' (there are: " + names + ")");
+}
+
+ClassTable classesFromNames(const std::vector<std::string>& names) {
+  ClassTable t;
+  for (const auto& raw : names) {
+    const auto b = raw.find_first_not_of(" \t"), e = raw.find_last_not_of(" \t");
+    const std::string name = b == std::string::npos ? "" : raw.substr(b, e - b + 1);
+    if (name.empty()) throw InvalidArgumentError("a class name is empty (in the list of class names)");
+    if (t.idOf(name)) throw InvalidArgumentError("class '" + name + "' is named twice");
+    t.add(name, distinctClassColour(t.size()));
+  }
+  return t;
+}
+
+std::string whyNoNewProject(const std::string& folder) {
+  if (folder.empty()) return "no folder given";
+  const fs::path f(folder);
+  std::error_code ec;
+  if (fs::exists(f / "project.json", ec)) return folder + " already holds a project (project.json); open it instead";
+  if (fs::exists(f / recordingManifestName(), ec))
+    return folder + " is a recording; make the project in another folder and add the recording to it";
+  if (fs::exists(f, ec)) {
+    if (!fs::is_directory(f, ec)) return folder + " is a file, not a folder";
+    if (fs::directory_iterator(f, ec) != fs::directory_iterator())
+      return folder + " is not empty; choose an empty or a new folder";
+    if (ec) return folder + ": cannot be read (" + ec.message() + ")";
+  }
+  return folderNotWritable(f);
+}
+
+Project createProject(const std::string& folder, const std::string& name, const ClassTable& classes) {
+  const std::string why = whyNoNewProject(folder);
+  if (!why.empty()) throw InvalidArgumentError("cannot make a project here: " + why);
+  Project p;
+  p.folder = folder;
+  p.name = name.empty() ? canonicalFolder(folder).filename().string() : name;
+  p.classes = classes;
+  saveProject(p);
+  return p;
+}
+
+std::string addRecording(Project& project, const std::string& recordingFolder) {
+  const fs::path rec = canonicalFolder(recordingFolder);
+  const RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
+  for (const auto& r : project.recordings)
+    if (canonicalFolder(project.recordingPath(r)) == rec)
+      throw InvalidArgumentError(rec.string() + " is already in the project (as '" + r.id + "')");
+  ProjectRecording added{"", storedPath(project, rec)};
+  // A recording removed earlier comes back under its id, with its labels.
+  const auto old = std::find_if(project.removedRecordings.begin(), project.removedRecordings.end(),
+                                [&](const ProjectRecording& r) { return canonicalFolder(project.recordingPath(r)) == rec; });
+  if (old != project.removedRecordings.end() && !project.findRecording(old->id)) {
+    added.id = old->id;
+  } else {
+    // A new id: not in use, not a removed recording's, and not a label folder left on disk.
+    const std::string base = idFromName(rec.filename().string());
+    std::error_code ec;
+    for (int n = 1; added.id.empty(); ++n) {
+      const std::string id = n == 1 ? base : base + "-" + std::to_string(n);
+      if (!project.findRecording(id) && !hasId(project.removedRecordings, id) && !fs::exists(labelFolder(project, id), ec))
+        added.id = id;
+    }
+  }
+  Project next = project;
+  next.recordings.push_back(added);
+  next.removedRecordings.erase(std::remove_if(next.removedRecordings.begin(), next.removedRecordings.end(),
+                                              [&](const ProjectRecording& r) { return r.id == added.id; }),
+                               next.removedRecordings.end());
+  saveProject(next);
+  project = next;
+  return added.id;
+}
+
+void removeRecording(Project& project, const std::string& id) {
+  const ProjectRecording* r = project.findRecording(id);
+  if (!r) {
+    std::string ids;
+    for (const auto& q : project.recordings) ids += (ids.empty() ? "" : ", ") + q.id;
+    throw InvalidArgumentError("the project has no recording '" + id + "'" +
+                               (ids.empty() ? std::string(" (it has none)") : " (it has " + ids + ")"));
+  }
+  Project next = project;
+  const ProjectRecording removed = *r;
+  next.recordings.erase(std::remove_if(next.recordings.begin(), next.recordings.end(),
+                                       [&](const ProjectRecording& q) { return q.id == id; }),
+                        next.recordings.end());
+  // Remembered only while labels of it are on disk.
+  std::error_code ec;
+  if (fs::exists(labelFolder(project, id), ec)) next.removedRecordings.push_back(removed);
+  saveProject(next);
+  project = next;
+}
+
+void relocateRecording(Project& project, const std::string& id, const std::string& newFolder) {
+  const ProjectRecording* r = project.findRecording(id);
+  if (!r) throw InvalidArgumentError("the project has no recording '" + id + "'");
+  const fs::path rec = canonicalFolder(newFolder);
+  const RecordingReader reader(rec.string());
+  for (const auto& q : project.recordings)
+    if (q.id != id && canonicalFolder(project.recordingPath(q)) == rec)
+      throw InvalidArgumentError(rec.string() + " is already in the project (as '" + q.id + "')");
+  // The labels painted so far must fit the recording found there.
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(labelFolder(project, id), ec)) {
+    if (e.path().extension() != ".png") continue;
+    const std::string stem = e.path().stem().string();
+    const int frame = std::all_of(stem.begin(), stem.end(), ::isdigit) && !stem.empty() ? std::stoi(stem) : -1;
+    if (frame >= reader.frameCount())
+      throw InvalidArgumentError(rec.string() + " has " + std::to_string(reader.frameCount()) + " frames, but '" + id +
+                                 "' has labels on frame " + std::to_string(frame) + ": not the same recording?");
+    // The label image's size is checked against the ToF grid when it is read: read one here.
+    loadLabels(project, id, frame, reader.rig().tof.width(), reader.rig().tof.height());
+  }
+  Project next = project;
+  for (auto& q : next.recordings)
+    if (q.id == id) q.path = storedPath(next, rec);
+  saveProject(next);
+  project = next;
+}
+
+std::vector<RecordingStatus> recordingStatus(const Project& project) {
+  std::vector<RecordingStatus> out;
+  for (const auto& r : project.recordings) {
+    RecordingStatus s;
+    s.id = r.id;
+    s.path = project.recordingPath(r);
+    s.labelledFrames = countLabelFiles(project, r.id);
+    std::error_code ec;
+    if (!fs::exists(fs::path(s.path) / recordingManifestName(), ec)) {
+      s.problem = "no recording at " + s.path + " (moved or deleted?)";
+    } else {
+      try {
+        const RecordingReader reader(s.path);
+        s.found = true;
+        s.frames = reader.frameCount();
+        s.width = reader.rig().tof.width();
+        s.height = reader.rig().tof.height();
+      } catch (const Error& e) {
+        s.problem = e.what();
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+Project saveProjectAs(const Project& project, const std::string& folder, const std::string& name) {
+  const std::string why = whyNoNewProject(folder);
+  if (!why.empty()) throw InvalidArgumentError("cannot save the project there: " + why);
+  const fs::path source = canonicalFolder(project.folder), target = canonicalFolder(folder);
+  if (isInside(target, source)) throw InvalidArgumentError("cannot save the project inside itself (" + folder + ")");
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw WriteError(target.parent_path().string(), "cannot create the folder: " + ec.message());
+  std::mt19937_64 rng(std::random_device{}());
+  const fs::path staging = target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(rng() % 1000000));
+  Project copy = project;
+  copy.folder = staging.string();
+  copy.name = name.empty() ? project.name : name;
+  try {
+    fs::create_directories(staging);
+    for (const char* sub : {"labels", "models"})
+      if (fs::exists(source / sub)) fs::copy(source / sub, staging / sub, fs::copy_options::recursive);
+    // Recordings inside the project travel with it; the others are referred to where they are.
+    for (auto* list : {&copy.recordings, &copy.removedRecordings}) {
+      for (auto& r : *list) {
+        const fs::path at = canonicalFolder(project.recordingPath(r));
+        if (isInside(at, source)) {
+          const fs::path rel = at.lexically_relative(source);
+          if (fs::exists(at) && !fs::exists(staging / rel)) {
+            fs::create_directories((staging / rel).parent_path());
+            fs::copy(at, staging / rel, fs::copy_options::recursive);
+          }
+          r.path = rel.string();
+        } else {
+          r.path = at.string();
+        }
+      }
+    }
+    saveProject(copy);
+    if (fs::exists(target)) fs::remove(target);  // empty: whyNoNewProject checked
+    fs::rename(staging, target);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(staging, ec);
+    throw WriteError(folder, std::string("cannot save the project there: ") + e.code().message());
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  copy.folder = folder;
+  return copy;
+}
+
+}  // namespace tof
