@@ -1,6 +1,8 @@
 #include "core/io/npy.h"
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -62,6 +64,25 @@ Parsed parse(const std::string& bytes, const std::string& path) {
   return p;
 }
 
+std::string shapeText(const std::vector<long>& shape) {
+  std::string s = "(";
+  for (size_t i = 0; i < shape.size(); ++i) s += std::to_string(shape[i]) + (i + 1 < shape.size() ? ", " : "");
+  return s + (shape.size() == 1 ? ",)" : ")");
+}
+
+// What numpy calls a dtype ("<f4" -> float32), for messages.
+std::string dtypeName(const std::string& descr) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"f2", "float16"}, {"f4", "float32"}, {"f8", "float64"},   {"u1", "uint8"},      {"u2", "uint16"},
+      {"u4", "uint32"},  {"u8", "uint64"},  {"i1", "int8"},      {"i2", "int16"},      {"i4", "int32"},
+      {"i8", "int64"},   {"b1", "bool"},    {"c8", "complex64"}, {"c16", "complex128"}};
+  const std::string code =
+      descr.size() > 1 && std::string("<>|=").find(descr[0]) != std::string::npos ? descr.substr(1) : descr;
+  for (const auto& [c, n] : names)
+    if (code == c) return n;
+  return "'" + descr + "'";
+}
+
 }  // namespace
 
 void writeNpy(const std::string& path, const cv::Mat& m) {
@@ -112,6 +133,67 @@ std::vector<std::int32_t> readNpyIntVector(const std::string& path) {
     throw BadInputError(path, "holds " + p.descr + ", expected int32 or int64");
   }
   return v;
+}
+
+cv::Mat readNpyImage(const std::string& path) {
+  const std::string bytes = readFileBytes(path);
+  const Parsed p = parse(bytes, path);
+  const std::string name = dtypeName(p.descr);
+  // The stored type, its OpenCV depth and whether its bytes need swapping on this machine.
+  const char order = p.descr.empty() ? '?' : p.descr[0];
+  const std::string code = std::string("<>|=").find(order) != std::string::npos ? p.descr.substr(1) : p.descr;
+  struct Kind {
+    const char* code;
+    int depth;
+    size_t size;
+  };
+  static const Kind kinds[] = {{"f4", CV_32F, 4}, {"f8", CV_64F, 8}, {"u2", CV_16U, 2}, {"u1", CV_8U, 1},
+                               {"b1", CV_8U, 1},  {"i2", CV_16S, 2}, {"i4", CV_32S, 4}, {"i8", CV_32S, 8}};
+  const Kind* kind = nullptr;
+  for (const auto& k : kinds)
+    if (code == k.code) kind = &k;
+  if (!kind)
+    throw BadInputError(path,
+                        "holds " + name + "; expected float32, float64, uint16, uint8, bool, int16, int32 or int64");
+  const bool swap = order == '>' && kind->size > 1;
+  const bool hxw = p.shape.size() == 2 || (p.shape.size() == 3 && p.shape[2] == 1);
+  if (!hxw) throw BadInputError(path, "has shape " + shapeText(p.shape) + "; expected an image, H x W or H x W x 1");
+  const long rows = p.shape[0], cols = p.shape[1];
+  constexpr long kMaxSide = 1L << 20;
+  if (rows < 1 || cols < 1 || rows > kMaxSide || cols > kMaxSide)
+    throw BadInputError(path, "has shape " + shapeText(p.shape) + ": not an image size");
+  const size_t n = static_cast<size_t>(rows) * static_cast<size_t>(cols), need = n * kind->size;
+  if (bytes.size() < p.dataOffset + need)
+    throw BadInputError(path, "is truncated (" + std::to_string(bytes.size() - p.dataOffset) + " of " +
+                                  std::to_string(need) + " data bytes)");
+  // Fortran order stores the transposed image: read it as W x H, then transpose.
+  const int r = static_cast<int>(p.fortran ? cols : rows), c = static_cast<int>(p.fortran ? rows : cols);
+  const char* data = bytes.data() + p.dataOffset;
+  std::string swapped;
+  if (swap) {
+    swapped.assign(data, need);
+    for (size_t i = 0; i < n; ++i) std::reverse(&swapped[i * kind->size], &swapped[i * kind->size] + kind->size);
+    data = swapped.data();
+  }
+  cv::Mat m;
+  if (std::string(kind->code) == "i8") {
+    m.create(r, c, CV_32SC1);
+    auto* out = m.ptr<std::int32_t>();
+    for (size_t i = 0; i < n; ++i) {
+      std::int64_t v;
+      std::memcpy(&v, data + 8 * i, 8);
+      if (v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
+        throw BadInputError(path, "holds int64 value " + std::to_string(v) + ", outside int32");
+      out[i] = static_cast<std::int32_t>(v);
+    }
+  } else {
+    m.create(r, c, CV_MAKETYPE(kind->depth, 1));
+    std::memcpy(m.data, data, need);
+    if (std::string(kind->code) == "b1")  // any non-zero byte is True: 0 and 1, as numpy's astype(uint8)
+      for (size_t i = 0; i < n; ++i) m.data[i] = m.data[i] ? 1 : 0;
+  }
+  if (p.fortran) m = m.t();
+  return m;
 }
 
 }  // namespace tof

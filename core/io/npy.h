@@ -21,4 +21,10 @@ cv::Mat readNpyFloatMatrix(const std::string& path);
 /// Reads a 1D int32 or int64 array.
 std::vector<std::int32_t> readNpyIntVector(const std::string& path);
 
+/// Reads an image-shaped array, H x W or H x W x 1, as numpy.save writes it (either byte order,
+/// C or Fortran order) into one channel of its own type: float32 -> CV_32F, float64 -> CV_64F,
+/// uint16 -> CV_16U, uint8 and bool -> CV_8U, int16 -> CV_16S, int32 -> CV_32S, int64 -> CV_32S
+/// (if every value fits). Throws BadInputError naming the file and its dtype or shape otherwise.
+cv::Mat readNpyImage(const std::string& path);
+
 }  // namespace tof
