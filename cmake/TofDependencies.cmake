@@ -8,6 +8,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+# OpenEXR depth images (core/io/exr_depth.cpp only): channels by name, which imgcodecs hides.
+find_package(OpenEXR 3 REQUIRED)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d ml)
 # FFmpeg's demuxer for Azure Kinect .mkv recordings (core/importers/detail/azure_mkv.cpp only).
 find_package(PkgConfig REQUIRED)

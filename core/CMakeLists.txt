@@ -14,6 +14,7 @@ add_library(tof_core STATIC
   io/recording.cpp
   io/frame_cache.cpp
   io/npy.cpp
+  io/exr_depth.cpp
   io/digest.cpp
   io/indexed_png.cpp
   labels/class_table.cpp
@@ -28,6 +29,7 @@ add_library(tof_core STATIC
   importers/detail/file_layout.cpp
   importers/detail/intrinsics_files.cpp
   importers/detail/pcd_frames.cpp
+  importers/detail/mat_v5.cpp
   imaging/colour_map.cpp
   geometry/point_cloud.cpp
   geometry/surface.cpp
@@ -64,6 +66,7 @@ target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG PkgConfig::AVFORMAT PkgConfig::XXHASH
+  OpenEXR::OpenEXR ZLIB::ZLIB
   ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
 # PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
 target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
