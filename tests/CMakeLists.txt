@@ -42,6 +42,8 @@ add_executable(tof_core_tests
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)
+# The importer tests write OpenEXR depth and zlib-compressed .mat files as other tools do.
+target_link_libraries(tof_core_tests PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB)
 gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 set(CMAKE_AUTOMOC ON)

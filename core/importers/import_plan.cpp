@@ -12,11 +12,14 @@
 #include "core/importers/detail/azure_mkv.h"
 #include "core/importers/detail/file_layout.h"
 #include "core/importers/detail/intrinsics_files.h"
+#include "core/importers/detail/mat_v5.h"
 #include "core/importers/detail/pcd_frames.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detail/json_file.h"
+#include "core/io/exr_depth.h"
 #include "core/io/image_io.h"
 #include "core/io/indexed_png.h"
+#include "core/io/npy.h"
 
 namespace fs = std::filesystem;
 
@@ -86,10 +89,13 @@ cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& c) {
 const std::vector<ImportFormatInfo>& importFormats() {
   static const std::vector<ImportFormatInfo> formats = {
       {"tum", "TUM RGB-D sequence: rgb.txt and depth.txt, depth PNG in 1/5000 m, pairs by nearest timestamp"},
-      {"images", "image-sequence folders: 16-bit depth PNG/TIFF (mm unless a depth scale is given), optional amplitude/IR, "
-                 "colour PNG/JPEG and label images, matched by name pattern or index (Redwood rgbd.match too)"},
+      {"images",
+       "image-sequence folders: 16-bit depth PNG/TIFF (mm unless a depth scale is given), float depth TIFF, OpenEXR "
+       "or .npy (metres), optional amplitude/IR, colour PNG/JPEG and label images or arrays, matched by name "
+       "pattern or index (Redwood rgbd.match, YCB-Video -depth/-color/-label/-meta.mat too)"},
       {"azure-kinect", "Azure Kinect frames (depth_*.png, ir_*.png, color_*.jpg) with the device's calibration.json"},
-      {"azure-mkv", "Azure Kinect recording (.mkv from k4arecorder): depth, IR and colour tracks, the factory calibration inside"},
+      {"azure-mkv",
+       "Azure Kinect recording (.mkv from k4arecorder): depth, IR and colour tracks, the factory calibration inside"},
       {"pcd", "organized PCD clouds (XYZ, XYZRGB(A), XYZI) through PCL: depth image and intrinsics from the cloud"},
       {"nyu", "NYU Depth v2 raw frames: Kinect disparity PGM and colour PPM, NYU toolbox calibration"},
       {"sun", "SUN RGB-D frames: bit-rotated millimetre depth PNG, colour JPEG, intrinsics.txt"},
@@ -101,6 +107,7 @@ const std::vector<ImportFormatInfo>& importFormats() {
 namespace {
 
 constexpr double kNsPerS = 1e9;
+constexpr float kFarInvalidM = 65504.0f;
 
 std::int64_t secondsToNs(double s) { return static_cast<std::int64_t>(std::llround(s * kNsPerS)); }
 
@@ -143,13 +150,16 @@ StreamPatterns defaultPatterns(const std::string& format) {
   if (format == "nyu") return {{"*_depth.pgm", "d-*.pgm", "*.pgm"}, {}, {"*_color.ppm", "r-*.ppm", "*.ppm"}, {}};
   if (format == "sun") return {{"depth/*.png"}, {}, {"image/*.jpg", "image/*.png"}, {}};
   if (format == "washington") return {{"*_depth.png"}, {}, {"*.png"}, {"*_mask.png"}};
-  return {{"depth/*.png", "depth/*.tiff", "depth/*.tif", "*_depth.png", "*_depth.tiff", "*_depth.tif", "depth_*.png",
-           "depth*.png"},
-          {"amplitude/*.png", "ir/*.png", "*_amplitude.png", "*_ir.png", "ir_*.png"},
+  return {{"depth/*.png", "depth/*.tiff", "depth/*.tif", "depth/*.npy", "depth/*.exr", "*_depth.png", "*_depth.tiff",
+           "*_depth.tif", "*_depth.npy", "*_depth.exr", "*-depth.png", "*-depth.npy", "*-depth.exr", "depth_*.png",
+           "depth_*.npy", "depth_*.exr", "depth*.png"},
+          {"amplitude/*.png", "amplitude/*.npy", "ir/*.png", "ir/*.npy", "*_amplitude.png", "*_amplitude.npy",
+           "*_ir.png", "*_ir.npy", "ir_*.png", "ir_*.npy"},
           {"colour/*.png", "colour/*.jpg", "color/*.png", "color/*.jpg", "rgb/*.png", "rgb/*.jpg", "image/*.png",
            "image/*.jpg", "*_rgb.png", "*_rgb.tiff", "*_rgb.tif", "*_colour.png", "*_color.png", "*_color.jpg",
-           "color_*.jpg", "color_*.png", "*.png", "*.jpg"},
-          {"labels/*.png", "*_labels.png", "*_label.png", "*_mask.png"}};
+           "*-color.png", "*-color.jpg", "color_*.jpg", "color_*.png", "*.png", "*.jpg"},
+          {"labels/*.png", "labels/*.npy", "*_labels.png", "*_labels.npy", "*_label.png", "*_label.npy", "*-label.png",
+           "*-label.npy", "*_mask.png", "*_mask.npy", "segmask_*.png"}};
 }
 
 // Patterns every stream's files must not match when another stream claims them ("*.png" must
@@ -168,19 +178,42 @@ struct StreamFiles {
   std::map<std::string, std::string> files;  // key -> path
 };
 
+// "*.png": a stream's fallback, which other patterns' files match too.
+bool catchAll(const std::string& pattern) { return pattern.size() > 2 && pattern.compare(0, 2, "*.") == 0; }
+
 // The first pattern with files; for streams other than depth, files whose keys meet depth's.
+// Another candidate with files the first does not have is a second naming convention in the
+// same folder ("000001-depth.png" beside "depth/000002.png"): refused, naming both files,
+// rather than importing one convention's frames and silently leaving out the other's.
 StreamFiles pickStream(const std::string& folder, const std::vector<std::string>& candidates,
                        const std::vector<std::string>& exclude, const std::map<std::string, std::string>* depthKeys,
-                       bool byIndex) {
-  for (const auto& pattern : candidates) {
+                       bool byIndex, const char* role) {
+  auto filesOf = [&](const std::string& pattern) {
     auto files = matchFiles(folder, pattern, exclude);
-    if (files.empty()) continue;
     if (depthKeys && !byIndex) {
       size_t common = 0;
       for (const auto& [k, v] : files) common += depthKeys->count(k);
-      if (common == 0) continue;
+      if (common == 0) files.clear();
     }
-    return {pattern, std::move(files)};
+    return files;
+  };
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    auto files = filesOf(candidates[i]);
+    if (files.empty()) continue;
+    std::set<std::string> chosen;
+    for (const auto& [k, v] : files) chosen.insert(v);
+    for (size_t j = i + 1; j < candidates.size(); ++j) {
+      if (catchAll(candidates[j])) continue;
+      for (const auto& [k, other] : filesOf(candidates[j]))
+        if (!chosen.count(other)) {
+          auto rel = [&](const std::string& f) { return fs::path(f).lexically_relative(folder).string(); };
+          throw BadInputError(other, std::string("mixed naming conventions in ") + folder + ": " + role +
+                                         " images named both \"" + candidates[i] + "\" (" + rel(files.begin()->second) +
+                                         ") and \"" + candidates[j] + "\" (" + rel(other) +
+                                         "); keep one convention per folder, or choose one with a file pattern");
+        }
+    }
+    return {candidates[i], std::move(files)};
   }
   return {};
 }
@@ -238,7 +271,48 @@ bool meansUnlabelled(const std::string& name) {
   return l.empty() || l == "unlabelled" || l == "unlabeled" || l == "void" || l == "ignore";
 }
 
+std::string extensionOf(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+// What numpy calls readNpyImage()'s matrices, for messages.
+std::string npyTypeName(int type) {
+  switch (CV_MAT_DEPTH(type)) {
+    case CV_8U: return "uint8 (or bool)";
+    case CV_16U: return "uint16";
+    case CV_16S: return "int16";
+    case CV_32S: return "int32 (or int64)";
+    case CV_32F: return "float32";
+    case CV_64F: return "float64";
+    default: return describeImageType(type);
+  }
+}
+
 cv::Mat readLabelImage(const std::string& path, std::vector<Rgb>* palette) {
+  if (extensionOf(path) == ".npy") {
+    // Class indices as an integer array; any integer type whose values fit 0..65535.
+    cv::Mat m = readNpyImage(path);
+    if (m.depth() == CV_32F || m.depth() == CV_64F)
+      throw BadInputError(path, "label array is " + npyTypeName(m.type()) + "; expected integer class indices");
+    if (m.depth() == CV_16S || m.depth() == CV_32S) {
+      double lo = 0, hi = 0;
+      cv::Point at;
+      cv::minMaxLoc(m, &lo, &hi, &at);
+      if (lo < 0)
+        throw BadInputError(path, "label array holds " + std::to_string(static_cast<long>(lo)) + " at pixel (" +
+                                      std::to_string(at.x) + ", " + std::to_string(at.y) +
+                                      "); class indices are 0..65535");
+      cv::minMaxLoc(m, &lo, &hi, nullptr, &at);
+      if (hi > 65535)
+        throw BadInputError(path, "label array holds " + std::to_string(static_cast<long>(hi)) + " at pixel (" +
+                                      std::to_string(at.x) + ", " + std::to_string(at.y) +
+                                      "); class indices are 0..65535");
+      m.convertTo(m, CV_16U);
+    }
+    return m;
+  }
   // A palette PNG keeps its indices (OpenCV would expand it to colour); anything else as stored.
   std::ifstream in(path, std::ios::binary);
   char sig[8] = {};
@@ -389,15 +463,15 @@ Layout findLayout(const std::string& folder, const std::string& format, const Im
   if (!opt.confidencePattern.empty()) p.confidence = userPatterns(opt.confidencePattern);
   const auto exclude = claimedPatterns(p);
   Layout l;
-  l.depth = pickStream(folder, p.depth, {}, nullptr, false);
+  l.depth = pickStream(folder, p.depth, {}, nullptr, false, "depth");
   if (l.depth.files.empty()) return l;
-  l.amplitude = pickStream(folder, p.amplitude, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
-  l.confidence = pickStream(folder, p.confidence, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
+  l.amplitude = pickStream(folder, p.amplitude, {l.depth.pattern}, &l.depth.files, opt.matchByIndex, "amplitude");
+  l.confidence = pickStream(folder, p.confidence, {l.depth.pattern}, &l.depth.files, opt.matchByIndex, "confidence");
+  l.labels = pickStream(folder, p.labels, {l.depth.pattern}, &l.depth.files, opt.matchByIndex, "label");
   std::vector<std::string> notColour = exclude;
-  if (!l.amplitude.pattern.empty()) notColour.push_back(l.amplitude.pattern);
-  if (!l.confidence.pattern.empty()) notColour.push_back(l.confidence.pattern);
-  l.colour = pickStream(folder, p.colour, notColour, &l.depth.files, opt.matchByIndex);
-  l.labels = pickStream(folder, p.labels, {l.depth.pattern}, &l.depth.files, opt.matchByIndex);
+  for (const StreamFiles* other : {&l.depth, &l.amplitude, &l.confidence, &l.labels})
+    if (!other->pattern.empty()) notColour.push_back(other->pattern);
+  l.colour = pickStream(folder, p.colour, notColour, &l.depth.files, opt.matchByIndex, "colour");
   if (!opt.amplitudePattern.empty() && l.amplitude.files.empty())
     throw BadInputError(folder, "no amplitude images match \"" + opt.amplitudePattern + "\"");
   if (!opt.colourPattern.empty() && l.colour.files.empty())
@@ -501,7 +575,26 @@ cv::Mat readColour(const std::string& path) {
   return m;
 }
 
-cv::Mat readRawDepth(const std::string& path) {
+// A depth image as stored: CV_16UC1 (units of the depth convention) or CV_32FC1 (metres). `how`
+// (if given) says what was read, for the plan's notes.
+cv::Mat readRawDepth(const std::string& path, std::string* how = nullptr) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".npy") {
+    cv::Mat m = readNpyImage(path);
+    if (how)
+      *how = "depth arrays (.npy) are " + npyTypeName(m.type()) + (m.depth() == CV_16U ? "" : ": read as metres");
+    if (m.depth() == CV_64F) m.convertTo(m, CV_32F);
+    if (m.type() != CV_16UC1 && m.type() != CV_32FC1)
+      throw BadInputError(
+          path, "depth array is " + npyTypeName(m.type()) +
+                    "; expected float32 or float64 metres, or uint16 (millimetres unless a depth scale is given)");
+    return m;
+  }
+  if (ext == ".exr") {
+    ExrDepth d = readExrDepth(path);
+    if (how) *how = "depth images are OpenEXR, channel " + d.channel + ": read as metres";
+    return d.depth;
+  }
   const cv::Mat m = readImageChecked(path, {0, 0, -1, "depth"});
   if (m.type() != CV_16UC1 && m.type() != CV_32FC1)
     throw BadInputError(path, "depth image is " + describeImageType(m.type()) +
@@ -524,6 +617,47 @@ CameraModel sized(const CameraModel& c, int w, int h, const std::string& file) {
     throw BadInputError(file, "the intrinsics are for " + std::to_string(c.width()) + "x" + std::to_string(c.height()) +
                                   " images, the depth images are " + std::to_string(w) + "x" + std::to_string(h));
   return CameraModel(c.name(), w, h, c.intrinsics(), c.distortion());
+}
+
+// YCB-Video's <key>-meta.mat: depth = value / factor_depth metres, and the camera matrix.
+struct YcbMeta {
+  double factorDepth = 0;
+  Intrinsics k;
+};
+
+YcbMeta readYcbMeta(const std::string& path) {
+  const auto arrays = importers::readMatArrays(path, {"factor_depth", "intrinsic_matrix"});
+  const auto factor = arrays.find("factor_depth"), k = arrays.find("intrinsic_matrix");
+  if (factor == arrays.end()) throw BadInputError(path, "has no factor_depth (YCB-Video's depth scale)");
+  if (k == arrays.end()) throw BadInputError(path, "has no intrinsic_matrix (YCB-Video's camera matrix)");
+  if (factor->second.values.size() != 1 || !(factor->second.values[0] > 0) || !std::isfinite(factor->second.values[0]))
+    throw BadInputError(path, "factor_depth must be one positive number");
+  const importers::MatArray& K = k->second;
+  if (K.dims.size() != 2 || K.rows() != 3 || K.cols() != 3) throw BadInputError(path, "intrinsic_matrix must be 3x3");
+  if (K.at(1, 0) != 0 || K.at(2, 0) != 0 || K.at(2, 1) != 0 || K.at(2, 2) != 1 || !(K.at(0, 0) > 0) ||
+      !(K.at(1, 1) > 0))
+    throw BadInputError(path, "intrinsic_matrix is not a camera matrix [fx 0 cx; 0 fy cy; 0 0 1]");
+  if (K.at(0, 1) != 0) throw BadInputError(path, "intrinsic_matrix has a skew, which the pinhole camera here has not");
+  return {factor->second.values[0], {K.at(0, 0), K.at(1, 1), K.at(0, 2), K.at(1, 2)}};
+}
+
+// autolab perception's <camera>.intr (Dex-Net's PhoXi and Kinect v2 folders) beside the frames:
+// the only one, or the only one made for the depth images' size.
+std::string intrFileFor(const std::string& folder, int w, int h) {
+  const auto files = matchFiles(folder, "*.intr");
+  if (files.size() == 1) return files.begin()->second;
+  std::string found;
+  for (const auto& [k, path] : files) {
+    const nlohmann::json j = detail::readJsonFile(path);
+    const auto size = [&](const char* key) {
+      return j.contains(key) && j[key].is_number_integer() ? j[key].get<int>() : 0;
+    };
+    if (size("_width") == w && size("_height") == h) {
+      if (!found.empty()) return {};  // two for this size: the user says which
+      found = path;
+    }
+  }
+  return found;
 }
 
 // Format knowledge that is not in the files: published calibrations.
@@ -573,11 +707,12 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
   std::optional<ColourCamera> colour;
   // 1. what the format's own files say
   std::string file = opt.intrinsicsFile;
-  if (file.empty()) {
-    const std::vector<fs::path> candidates = {fs::path(folder) / "calibration.json",
-                                              fs::path(folder).parent_path() / "calibration.json",
-                                              fs::path(folder) / "intrinsics.txt",
-                                              fs::path(folder) / "camera_intrinsics.json"};
+  const std::string meta = plan.frames.empty() ? std::string() : plan.frames.front().meta;
+  if (file.empty() && meta.empty()) {
+    const std::vector<fs::path> candidates = {
+        fs::path(folder) / "calibration.json", fs::path(folder).parent_path() / "calibration.json",
+        fs::path(folder) / "intrinsics.txt", fs::path(folder) / "camera_intrinsics.json",
+        fs::path(folder) / "intrinsics.json"};
     for (const auto& c : candidates)
       // A calibration.json counts if it is a sensor's or ours, not any JSON of that name.
       if (fs::is_regular_file(c) && (c.filename() != "calibration.json" || fileContains(c.string(), "CalibrationInformation") ||
@@ -585,13 +720,36 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
         file = c.string();
         break;
       }
+    if (file.empty()) file = intrFileFor(folder, w, h);
   }
   formatCameras(plan, w, h, cw, ch, depth, colour);
+  if (!meta.empty()) {
+    const YcbMeta m = readYcbMeta(meta);
+    fileScale = 1.0 / m.factorDepth;
+    depth = CameraModel("tof", w, h, m.k);
+    plan.intrinsicsSource = "YCB-Video intrinsic_matrix (" + meta + ")";
+    // One recording, one depth scale and one camera: every frame's meta.mat must agree.
+    for (const auto& f : plan.frames) {
+      if (f.meta == meta) continue;
+      const YcbMeta o = readYcbMeta(f.meta);
+      if (o.factorDepth != m.factorDepth)
+        throw BadInputError(f.meta, "factor_depth " + std::to_string(o.factorDepth) + " differs from " +
+                                        std::to_string(m.factorDepth) + " in " + meta +
+                                        ": a recording has one depth scale");
+      if (o.k.fx != m.k.fx || o.k.fy != m.k.fy || o.k.cx != m.k.cx || o.k.cy != m.k.cy)
+        throw BadInputError(f.meta, "intrinsic_matrix differs from the one in " + meta +
+                                        ": a recording has one camera (import each camera's frames separately)");
+    }
+    std::ostringstream note;
+    note << "YCB-Video frames: depth = value / factor_depth (" << m.factorDepth << ") and the camera from the "
+         << plan.frames.size() << " -meta.mat files (all agree)";
+    plan.notes.push_back(note.str());
+  }
   if (!file.empty()) {
     const auto f = importers::readIntrinsicsFile(file, w, h, cw, ch);
     if (f.depth) depth = sized(*f.depth, w, h, file);
     if (f.colour) colour = f.colour;
-    fileScale = f.metresPerUnit;
+    if (f.metresPerUnit) fileScale = f.metresPerUnit;
     plan.intrinsicsSource = f.description + " (" + file + ")";
   }
   if (opt.intrinsics) {
@@ -775,13 +933,23 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
         }
     }
     if (l.depth.files.empty())
-      throw UnsupportedFormatError(source, "no recognisable recording here: no depth images (looked for depth/*.png, "
-                                           "*_depth.png, depth_*.png, ...; formats: tum, images, azure-kinect, pcd, nyu, "
-                                           "sun, washington; give the depth files as a pattern such as \"*_d.png\")");
+      throw UnsupportedFormatError(
+          source,
+          "no recognisable recording here: no depth images (looked for depth/*.png, "
+          "*_depth.png, *-depth.png, depth_*.png, .tiff, .npy, .exr ...; formats: tum, images, azure-kinect, pcd, nyu, "
+          "sun, washington; give the depth files as a pattern such as \"*_d.png\")");
     if (plan.format == "nyu" && l.depth.pattern == "d-*.pgm" && !opt.matchByIndex)
       planNyuTimes(plan, l, opt);
     else
       pairFrames(plan, l, opt.matchByIndex, opt.framesPerSecond);
+    // YCB-Video: <key>-meta.mat beside <key>-depth.png holds the depth scale and the camera.
+    if (l.depth.pattern.rfind("*-depth.", 0) == 0 && !plan.frames.empty()) {
+      auto metaOf = [](const ImportFrameSource& f) {
+        return (fs::path(f.depth).parent_path() / (f.key + "-meta.mat")).string();
+      };
+      if (fs::is_regular_file(metaOf(plan.frames.front())))
+        for (auto& f : plan.frames) f.meta = metaOf(f);
+    }
   }
   if (plan.frames.empty()) throw BadInputError(source, "no complete frames to import (see the notes: " +
                                                            (plan.notes.empty() ? std::string("none") : plan.notes.back()) + ")");
@@ -793,7 +961,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
 
   // ---- every file there?
   for (const auto& f : plan.frames)
-    for (const std::string* p : {&f.depth, &f.amplitude, &f.confidence, &f.colour, &f.labels, &f.cloud})
+    for (const std::string* p : {&f.depth, &f.amplitude, &f.confidence, &f.colour, &f.labels, &f.cloud, &f.meta})
       if (!p->empty() && !fs::is_regular_file(*p)) throw FileNotFoundError(*p, "listed for frame " + f.key + " but missing");
 
   // ---- the first frame gives the sizes; streams and depth convention
@@ -825,7 +993,8 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
                                          ": mismatched sizes within one recording");
     }
   } else {
-    const cv::Mat d = readRawDepth(first.depth);
+    std::string how;
+    const cv::Mat d = readRawDepth(first.depth, &how);
     w = d.cols;
     h = d.rows;
     if (!first.colour.empty()) {
@@ -843,7 +1012,10 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
       plan.depth = {DepthCoding::Linear, 1.0 / 5000.0};
     else
       plan.depth = {DepthCoding::Linear, 0.001};
-    if (d.type() == CV_32FC1) plan.notes.push_back("depth images are 32-bit float: read as metres");
+    if (!how.empty())
+      plan.notes.push_back(how);
+    else if (d.type() == CV_32FC1)
+      plan.notes.push_back("depth images are 32-bit float: read as metres");
   }
   std::optional<double> fileScale;
   if (fitted) {
@@ -926,8 +1098,14 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
   const cv::Mat raw = readRawDepth(s.depth);
   checkGrid(raw, s.depth, "depth image");
   if (raw.type() == CV_32FC1) {
+    // Metres; 0, negative, NaN, infinite and from half float's largest value (65504) on invalid:
+    // renderers write 1e10 or inf where a ray hit nothing.
     f.depth = raw.clone();
-    f.depth.setTo(NAN, f.depth <= 0);
+    for (int y = 0; y < f.depth.rows; ++y) {
+      float* row = f.depth.ptr<float>(y);
+      for (int x = 0; x < f.depth.cols; ++x)
+        if (!(row[x] > 0.0f && row[x] < kFarInvalidM)) row[x] = NAN;
+    }
   } else {
     f.depth = decodeDepth(raw, plan.depth);
   }
@@ -940,8 +1118,12 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
       }
   }
   auto grey16 = [&](const std::string& path, const char* what) {
-    cv::Mat a = readImageChecked(path, {0, 0, -1, what});
+    const bool npy = extensionOf(path) == ".npy";
+    cv::Mat a = npy ? readNpyImage(path) : readImageChecked(path, {0, 0, -1, what});
     if (a.type() == CV_8UC1) a.convertTo(a, CV_16U, 257.0);
+    if (a.type() != CV_16UC1 && npy)
+      throw BadInputError(path,
+                          std::string(what) + " array is " + npyTypeName(a.type()) + "; expected uint8 or uint16");
     if (a.type() != CV_16UC1)
       throw BadInputError(path, std::string(what) + " image is " + describeImageType(a.type()) + "; expected 8 or 16-bit grey");
     checkGrid(a, path, what);

@@ -75,6 +75,7 @@ struct ImportOptions {
 struct ImportFrameSource {
   std::string key;  ///< what identifies the frame in the source (a name part, a timestamp)
   std::string depth, amplitude, confidence, colour, labels, cloud;
+  std::string meta;  ///< YCB-Video's <key>-meta.mat (factor_depth, intrinsic_matrix), if there is one
   std::int64_t tofTimestampNs = 0, colourTimestampNs = 0;
 };
 

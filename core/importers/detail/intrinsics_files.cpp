@@ -1,5 +1,6 @@
 #include "core/importers/detail/intrinsics_files.h"
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -99,6 +100,50 @@ IntrinsicsFile readOpen3d(const nlohmann::json& j, const std::string& path) {
   return out;
 }
 
+// The key, or the key with a leading underscore (autolab perception's .intr files: "_fx").
+const nlohmann::json* plainKey(const nlohmann::json& j, const std::string& key) {
+  for (const std::string& k : {key, "_" + key})
+    if (j.contains(k)) return &j.at(k);
+  return nullptr;
+}
+
+bool isPlainIntrinsics(const nlohmann::json& j) {
+  return plainKey(j, "fx") && plainKey(j, "fy") &&
+         ((plainKey(j, "cx") && plainKey(j, "cy")) || (plainKey(j, "x_offset") && plainKey(j, "y_offset")));
+}
+
+// {"fx": .., "fy": .., "cx": .., "cy": ..} or with x_offset / y_offset for the principal point,
+// optional "width" / "height" (null allowed); the keys may start with '_' as in autolab's .intr.
+IntrinsicsFile readPlainJson(const nlohmann::json& j, const std::string& path) {
+  const bool offsets = !(plainKey(j, "cx") && plainKey(j, "cy"));
+  auto number = [&](const std::string& key) {
+    const nlohmann::json* v = plainKey(j, key);
+    if (!v->is_number()) throw BadInputError(path, "\"" + key + "\" is not a number");
+    const double x = v->get<double>();
+    if (!std::isfinite(x)) throw BadInputError(path, "\"" + key + "\" is not finite");
+    return x;
+  };
+  auto size = [&](const std::string& key) {
+    const nlohmann::json* v = plainKey(j, key);
+    if (!v || v->is_null()) return 0;
+    if (!v->is_number_integer() || v->get<long>() < 1 || v->get<long>() > (1 << 16))
+      throw BadInputError(path, "\"" + key + "\" is not an image size in pixels");
+    return v->get<int>();
+  };
+  const int w = size("width"), h = size("height");
+  if ((w == 0) != (h == 0)) throw BadInputError(path, "gives only one of \"width\" and \"height\"");
+  const double fx = number("fx"), fy = number("fy");
+  const double cx = number(offsets ? "x_offset" : "cx"), cy = number(offsets ? "y_offset" : "cy");
+  if (!(fx > 0) || !(fy > 0)) throw BadInputError(path, "focal lengths must be positive");
+  IntrinsicsFile out;
+  out.depth = CameraModel("tof", w, h, {fx, fy, cx, cy});
+  const bool underscore = j.contains("_fx");
+  out.description = underscore ? "autolab perception intrinsics (_fx, _fy, _cx, _cy)"
+                    : offsets  ? "JSON intrinsics (fx, fy, x_offset, y_offset)"
+                               : "JSON intrinsics (fx, fy, cx, cy)";
+  return out;
+}
+
 double xmlNumber(const std::string& block, const std::string& tag, const std::string& path) {
   const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
   std::smatch m;
@@ -163,6 +208,7 @@ IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int c
     const nlohmann::json j = detail::readJsonFile(path);
     if (j.contains("CalibrationInformation")) return readAzure(j, path, dw, dh, cw, ch);
     if (j.contains("intrinsic_matrix")) return readOpen3d(j, path);
+    if (isPlainIntrinsics(j)) return readPlainJson(j, path);
     if (j.value("format", std::string()) == "tofworkbench.rig") {
       const Rig rig = readRig(path);
       IntrinsicsFile out;
@@ -171,8 +217,9 @@ IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int c
       out.description = "ToF Workbench calibration";
       return out;
     }
-    throw UnsupportedFormatError(path, "a JSON file, but neither Open3D intrinsics, an Azure Kinect calibration nor a "
-                                       "ToF Workbench calibration");
+    throw UnsupportedFormatError(path,
+                                 "a JSON file, but neither Open3D intrinsics, an Azure Kinect calibration, a "
+                                 "ToF Workbench calibration nor fx, fy, cx, cy (or x_offset, y_offset) keys");
   }
   if (text.find("<depth>") != std::string::npos) return readPclXml(text, path, dw, dh);
   return readMatrixText(text, path, dw, dh);

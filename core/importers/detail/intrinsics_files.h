@@ -15,7 +15,9 @@ struct IntrinsicsFile {
 };
 
 /// Reads Open3D PinholeCameraIntrinsic JSON, an Azure Kinect calibration.json, a PCL grabber
-/// XML, a ToF Workbench calibration.json or a text file holding a 3x3 K matrix. The image
+/// XML, a ToF Workbench calibration.json, JSON with fx, fy, cx, cy (or x_offset, y_offset for
+/// the principal point; autolab's .intr spells them _fx, _fy, _cx, _cy) or a text file holding
+/// a 3x3 K matrix. The image
 /// sizes pick the camera mode where the file describes the sensor (Azure Kinect) and size the
 /// cameras of files that carry none. Throws BadInputError / UnsupportedFormatError naming the file.
 IntrinsicsFile readIntrinsicsFile(const std::string& path, int depthWidth, int depthHeight, int colourWidth,
