@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cfloat>
 #include <cmath>
 #include <mutex>
 #include <numeric>
@@ -88,6 +89,59 @@ class LazyColumns {
   cv::Mat columns_;
 };
 
+/// A node's examples as its threshold search reads them: idx[begin, begin + n) of the tree's
+/// rows, their labels as slots of the classes present at the node, and those classes' weights
+/// and weighted counts.
+struct NodeExamples {
+  int begin, n;
+  const int* candidates;
+  int tries;
+  const int* label;
+  const double* weight;
+  const double* nodeHist;
+  size_t Cn;
+  double total, parentEntropy;
+};
+
+/// The histogram search's bin edges for one candidate from (a sample of) its values at a node:
+/// with at most `bins` distinct values one edge between each two neighbours, so that the search
+/// is exact, else at the quantiles of the values, a tie collapsing its edges. An edge lies half
+/// way between the two values it separates (always above the lower one, so `value < edge` sends
+/// the lower values left). NaN values go right of every edge; if there are any, the last edge is
+/// the largest float, which sends every finite value left: "missing or not" is a split of its
+/// own (a bin of its own, as in LightGBM), and no other edge lies above the largest value.
+/// Edges are finite (a model file cannot store infinity). Writes at most bins - 1 strictly
+/// increasing edges, returns their count; reorders `values`.
+int histogramEdges(float* values, int count, int bins, float* edges) {
+  float* const end = std::remove_if(values, values + count, [](float v) { return v != v; });
+  const int m = static_cast<int>(end - values);
+  const bool missing = m < count;
+  if (missing) --bins;  // the last edge is the NaNs'
+  std::sort(values, end);
+  int e = 0;
+  const auto edgeBetween = [&](float lo, float hi) {
+    float mid = 0.5f * lo + 0.5f * hi;
+    if (!(mid > lo)) mid = hi;  // neighbouring floats (or an infinite lo): the upper value itself
+    mid = std::min(mid, FLT_MAX);  // hi = +inf: the same finite values go left
+    if (mid > lo && (e == 0 || mid > edges[e - 1])) edges[e++] = mid;
+  };
+  int distinct = m > 0;
+  for (int i = 1; i < m && distinct <= bins; ++i) distinct += values[i] != values[i - 1];
+  if (distinct <= bins) {
+    for (int i = 1; i < m; ++i)
+      if (values[i] != values[i - 1]) edgeBetween(values[i - 1], values[i]);
+  } else {
+    for (int b = 1; b < bins; ++b) {
+      const int p = static_cast<int>(static_cast<long>(b) * m / bins);
+      const float x = values[p];
+      if (!(x > values[0])) continue;
+      edgeBetween(*(std::lower_bound(values, values + p, x) - 1), x);  // the largest value below x
+    }
+  }
+  if (missing && m > 0 && (e == 0 || edges[e - 1] < FLT_MAX)) edges[e++] = FLT_MAX;
+  return e;
+}
+
 struct Builder {
   const TabularData& data;
   LazyColumns& columns;  ///< the features transposed: one row per feature, so a node's values of one feature are close in memory
@@ -106,6 +160,111 @@ struct Builder {
     n.leaf = static_cast<int>(tree.leaves.size() - 1);
     tree.nodes.push_back(n);
     return static_cast<int>(tree.nodes.size() - 1);
+  }
+
+  /// The histogram threshold search at one node: per candidate, bin edges from an evenly spread
+  /// sample of the node's values (every example when it has at most 16 x bins), the node's
+  /// weighted class counts per bin, and a left-to-right sweep scoring every edge by information
+  /// gain. No random draw: the forest depends on the seed only through the rows and candidates
+  /// drawn. Read by candidate (a column) or by example (a row for all candidates) as the random
+  /// search decides; both give the same sums in the same order, so the same splits.
+  void histogramSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
+    const int n = x.n, tries = x.tries, B = s.histogramBins;
+    const size_t Cn = x.Cn;
+    const int S = std::min(n, 16 * B);
+    std::vector<int> pos(static_cast<size_t>(S));
+    for (int i = 0; i < S; ++i) pos[static_cast<size_t>(i)] = static_cast<int>((2L * i + 1) * n / (2L * S));
+    // At most min(B, S) - 1 edges a candidate, padded with +inf to P - 1 (a power of two less
+    // one): an example's bin, the number of edges at or below its value (NaN: all P - 1, right of
+    // every real edge, as in prediction), is then a branch-free binary search of log2 P steps.
+    int P = 2;
+    while (P < std::min(B, S)) P *= 2;
+    const auto M = static_cast<size_t>(P - 1);
+    std::vector<float> edges(static_cast<size_t>(tries) * M, INFINITY);
+    std::vector<int> edgeCount(static_cast<size_t>(tries), 0);
+    const auto binOf = [P](const float* t, float v) {
+      int b = 0;
+      for (int step = P >> 1; step > 0; step >>= 1) b += !(v < t[b + step - 1]) ? step : 0;
+      return b;
+    };
+    std::vector<double> l(Cn), r(Cn);
+    const auto sweep = [&](int k, const double* kb, const int* kc) {
+      const float* t = edges.data() + static_cast<size_t>(k) * M;
+      std::fill(l.begin(), l.end(), 0.0);
+      double wl = 0;
+      int nl = 0;
+      for (int j = 0; j < edgeCount[static_cast<size_t>(k)]; ++j) {
+        if (kc[j] == 0) continue;  // an empty bin: the same split as the edge before
+        for (size_t c = 0; c < Cn; ++c) {
+          l[c] += kb[static_cast<size_t>(j) * Cn + c];
+          wl += kb[static_cast<size_t>(j) * Cn + c];
+        }
+        nl += kc[j];
+        if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
+        for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
+        const double wr = x.total - wl;
+        const double gain = x.parentEntropy - (wl / x.total) * entropy(l, wl) - (wr / x.total) * entropy(r, wr);
+        if (gain > bestGain) {
+          bestGain = gain;
+          bestFeature = x.candidates[k];
+          bestThreshold = t[j];
+        }
+      }
+    };
+    const auto rowOf = [&](int i) { return data.features.ptr<float>(idx[static_cast<size_t>(x.begin + i)]); };
+    if (!byExample) {
+      std::vector<float> value(static_cast<size_t>(n)), sample(static_cast<size_t>(S));
+      std::vector<double> bins(static_cast<size_t>(P) * Cn);
+      std::vector<int> count(static_cast<size_t>(P));
+      for (int k = 0; k < tries; ++k) {
+        const float* col = columns.get().ptr<float>(x.candidates[k]);
+        for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(x.begin + i)]];
+        for (int i = 0; i < S; ++i) sample[static_cast<size_t>(i)] = value[static_cast<size_t>(pos[static_cast<size_t>(i)])];
+        float* t = edges.data() + static_cast<size_t>(k) * M;
+        edgeCount[static_cast<size_t>(k)] = histogramEdges(sample.data(), S, B, t);
+        if (edgeCount[static_cast<size_t>(k)] == 0) continue;
+        std::fill(bins.begin(), bins.end(), 0.0);
+        std::fill(count.begin(), count.end(), 0);
+        for (int i = 0; i < n; ++i) {
+          const int b = binOf(t, value[static_cast<size_t>(i)]), lab = x.label[i];
+          bins[static_cast<size_t>(b) * Cn + static_cast<size_t>(lab)] += x.weight[lab];
+          ++count[static_cast<size_t>(b)];
+        }
+        sweep(k, bins.data(), count.data());
+      }
+      return;
+    }
+    std::vector<float> sampled(static_cast<size_t>(tries) * static_cast<size_t>(S));
+    for (int i = 0; i < S; ++i) {
+      const float* row = rowOf(pos[static_cast<size_t>(i)]);
+      for (int k = 0; k < tries; ++k) sampled[static_cast<size_t>(k) * static_cast<size_t>(S) + static_cast<size_t>(i)] = row[x.candidates[k]];
+    }
+    std::vector<int> active;  // candidates with an edge (a constant or all-NaN one has none)
+    for (int k = 0; k < tries; ++k) {
+      edgeCount[static_cast<size_t>(k)] =
+          histogramEdges(sampled.data() + static_cast<size_t>(k) * static_cast<size_t>(S), S, B, edges.data() + static_cast<size_t>(k) * M);
+      if (edgeCount[static_cast<size_t>(k)] > 0) active.push_back(k);
+    }
+    std::vector<double> bins(static_cast<size_t>(tries) * static_cast<size_t>(P) * Cn, 0.0);
+    std::vector<int> count(static_cast<size_t>(tries) * static_cast<size_t>(P), 0);
+    const size_t rowBytes = data.features.step[0];
+    for (int i = 0; i < n; ++i) {
+      const float* row = rowOf(i);
+      if (i + 2 < n) {  // the row after next, whole, as the random search does
+        const char* ahead = reinterpret_cast<const char*>(rowOf(i + 2));
+        for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
+      }
+      const int lab = x.label[i];
+      const double w = x.weight[lab];
+      for (int k : active) {
+        const size_t cell = static_cast<size_t>(k) * static_cast<size_t>(P) +
+                            static_cast<size_t>(binOf(edges.data() + static_cast<size_t>(k) * M, row[x.candidates[k]]));
+        bins[cell * Cn + static_cast<size_t>(lab)] += w;
+        ++count[cell];
+      }
+    }
+    for (int k : active)
+      sweep(k, bins.data() + static_cast<size_t>(k) * static_cast<size_t>(P) * Cn, count.data() + static_cast<size_t>(k) * static_cast<size_t>(P));
   }
 
   /// Makes the node for idx[begin, end): a leaf, or a split whose children are still to be made
@@ -153,120 +312,125 @@ struct Builder {
     for (int i = 0; i < n; ++i)
       label[static_cast<size_t>(i)] = slot[static_cast<size_t>(data.labels[static_cast<size_t>(idx[static_cast<size_t>(begin + i)])])];
 
-    // Per candidate k: its thresholds (the feature's values at randomly chosen examples of this
-    // node; NaN ones dropped, the rest sorted, padded with +inf to ST) and its histogram:
-    // bins[b] holds the examples with exactly b thresholds at or below their value (b = ST also
-    // takes NaN, which goes right of every threshold), so the left side of threshold t is bins 0..t.
-    const int ST = s.thresholds;
-    const auto SB = static_cast<size_t>(ST + 1);
-    std::vector<float> thresholds(static_cast<size_t>(tries * ST));
-    std::vector<int> finite(static_cast<size_t>(tries));
-    std::vector<double> bins(static_cast<size_t>(tries) * SB * Cn, 0.0);
-    std::vector<int> binCount(static_cast<size_t>(tries) * SB, 0);
-    std::uniform_int_distribution<int> pick(0, n - 1);
-    auto sortThresholds = [&](int k) {
-      float* t = thresholds.data() + static_cast<size_t>(k * ST);
-      const int T = static_cast<int>(std::remove_if(t, t + ST, [](float v) { return v != v; }) - t);
-      std::sort(t, t + T);
-      std::fill(t + T, t + ST, INFINITY);  // !(v < inf) only for v = inf or NaN: right of every real threshold too
-      finite[static_cast<size_t>(k)] = T;
-    };
-    auto count = [&](int k, float v, int lab) {
-      const float* t = thresholds.data() + static_cast<size_t>(k * ST);
-      int b = 0;
-      if (ST == 5)  // the seed's: unrolled
-        b = !(v < t[0]) + !(v < t[1]) + !(v < t[2]) + !(v < t[3]) + !(v < t[4]);
-      else
-        for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
-      const size_t cell = static_cast<size_t>(k) * SB + static_cast<size_t>(b);
-      bins[cell * Cn + static_cast<size_t>(lab)] += weight[static_cast<size_t>(lab)];
-      ++binCount[cell];
-    };
-    const bool byExample =
-        histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
-    if (byExample) {
-      // The thresholds first, drawn in the order the candidate-by-candidate loop draws them.
-      for (int k = 0; k < tries; ++k) {
-        const int f = candidates[static_cast<size_t>(k)];
-        for (int j = 0; j < ST; ++j)
-          thresholds[static_cast<size_t>(k * ST + j)] = data.features.ptr<float>(idx[static_cast<size_t>(begin + pick(rng))])[f];
-        sortThresholds(k);
-      }
-      // Four candidates at a time: their thresholds transposed (j-th threshold of four candidates
-      // side by side; past the last candidate +inf), so an example's bins come from ST SSE
-      // comparisons, !(v < t) being "not less than", true for NaN as well.
-      const int blocks = (tries + 3) / 4;
-      std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
-      std::vector<int> column(candidates.begin(), candidates.begin() + tries);  // padded with column 0
-      column.resize(static_cast<size_t>(blocks * 4), 0);
-      for (int kb = 0; kb < blocks; ++kb)
-        for (int j = 0; j < ST; ++j)
-          for (int q = 0; q < 4; ++q) {
-            const int k = 4 * kb + q;
-            byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
-          }
-      const size_t rowBytes = data.features.step[0];
-      for (int i = 0; i < n; ++i) {
-        const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
-        if (i + 2 < n) {  // the row after next, whole: its lines are read in random order
-          const char* ahead = data.features.ptr<char>(idx[static_cast<size_t>(begin + i + 2)]);
-          for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
-        }
-        const int lab = label[static_cast<size_t>(i)];
-        const double w = weight[static_cast<size_t>(lab)];
-        for (int kb = 0; kb < blocks; ++kb) {
-          const int* c = column.data() + 4 * kb;
-          const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
-          const float* t = byBlock.data() + static_cast<size_t>(kb * ST * 4);
-          __m128i b = _mm_setzero_si128();
-          for (int j = 0; j < ST; ++j) b = _mm_sub_epi32(b, _mm_castps_si128(_mm_cmpnlt_ps(v, _mm_loadu_ps(t + 4 * j))));  // mask -1: +1
-          alignas(16) int bin[4];
-          _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
-          for (int q = 0; q < 4 && 4 * kb + q < tries; ++q) {
-            const size_t cell = static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q]);
-            bins[cell * Cn + static_cast<size_t>(lab)] += w;
-            ++binCount[cell];
-          }
-        }
-      }
-    } else {
-      std::vector<float> value(static_cast<size_t>(n));
-      for (int k = 0; k < tries; ++k) {
-        const float* col = columns.get().ptr<float>(candidates[static_cast<size_t>(k)]);
-        for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
-        for (int j = 0; j < ST; ++j) thresholds[static_cast<size_t>(k * ST + j)] = value[static_cast<size_t>(pick(rng))];
-        sortThresholds(k);
-        for (int i = 0; i < n; ++i) count(k, value[static_cast<size_t>(i)], label[static_cast<size_t>(i)]);
-      }
-    }
-
     double bestGain = 1e-12;
     int bestFeature = -1;
     float bestThreshold = 0;
-    std::vector<double> l(Cn), r(Cn);
-    for (int k = 0; k < tries; ++k) {
-      const float* t = thresholds.data() + static_cast<size_t>(k * ST);
-      const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cn;
-      const int* kc = binCount.data() + static_cast<size_t>(k) * SB;
-      const int T = finite[static_cast<size_t>(k)];
-      std::fill(l.begin(), l.end(), 0.0);
-      double wl = 0;
-      int nl = 0;
-      for (int j = 0; j < T; ++j) {
-        for (size_t c = 0; c < Cn; ++c) {
-          l[c] += kb[static_cast<size_t>(j) * Cn + c];
-          wl += kb[static_cast<size_t>(j) * Cn + c];
+    const bool byExample =
+        histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
+    if (s.thresholdSearch == ThresholdSearch::Histogram) {
+      const NodeExamples node{begin, n, candidates.data(), tries, label.data(), weight.data(), nodeHist.data(), Cn, total, parentEntropy};
+      histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold);
+    } else {
+      // Per candidate k: its thresholds (the feature's values at randomly chosen examples of this
+      // node; NaN ones dropped, the rest sorted, padded with +inf to ST) and its histogram:
+      // bins[b] holds the examples with exactly b thresholds at or below their value (b = ST also
+      // takes NaN, which goes right of every threshold), so the left side of threshold t is bins 0..t.
+      const int ST = s.thresholds;
+      const auto SB = static_cast<size_t>(ST + 1);
+      std::vector<float> thresholds(static_cast<size_t>(tries * ST));
+      std::vector<int> finite(static_cast<size_t>(tries));
+      std::vector<double> bins(static_cast<size_t>(tries) * SB * Cn, 0.0);
+      std::vector<int> binCount(static_cast<size_t>(tries) * SB, 0);
+      std::uniform_int_distribution<int> pick(0, n - 1);
+      auto sortThresholds = [&](int k) {
+        float* t = thresholds.data() + static_cast<size_t>(k * ST);
+        const int T = static_cast<int>(std::remove_if(t, t + ST, [](float v) { return v != v; }) - t);
+        std::sort(t, t + T);
+        std::fill(t + T, t + ST, INFINITY);  // !(v < inf) only for v = inf or NaN: right of every real threshold too
+        finite[static_cast<size_t>(k)] = T;
+      };
+      auto count = [&](int k, float v, int lab) {
+        const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+        int b = 0;
+        if (ST == 5)  // the seed's: unrolled
+          b = !(v < t[0]) + !(v < t[1]) + !(v < t[2]) + !(v < t[3]) + !(v < t[4]);
+        else
+          for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
+        const size_t cell = static_cast<size_t>(k) * SB + static_cast<size_t>(b);
+        bins[cell * Cn + static_cast<size_t>(lab)] += weight[static_cast<size_t>(lab)];
+        ++binCount[cell];
+      };
+      if (byExample) {
+        // The thresholds first, drawn in the order the candidate-by-candidate loop draws them.
+        for (int k = 0; k < tries; ++k) {
+          const int f = candidates[static_cast<size_t>(k)];
+          for (int j = 0; j < ST; ++j)
+            thresholds[static_cast<size_t>(k * ST + j)] = data.features.ptr<float>(idx[static_cast<size_t>(begin + pick(rng))])[f];
+          sortThresholds(k);
         }
-        nl += kc[j];
-        if (j + 1 < T && t[j] == t[j + 1]) continue;
-        if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
-        for (size_t c = 0; c < Cn; ++c) r[c] = nodeHist[c] - l[c];
-        const double wr = total - wl;
-        const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
-        if (gain > bestGain) {
-          bestGain = gain;
-          bestFeature = candidates[static_cast<size_t>(k)];
-          bestThreshold = t[j];
+        // Four candidates at a time: their thresholds transposed (j-th threshold of four candidates
+        // side by side; past the last candidate +inf), so an example's bins come from ST SSE
+        // comparisons, !(v < t) being "not less than", true for NaN as well.
+        const int blocks = (tries + 3) / 4;
+        std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
+        std::vector<int> column(candidates.begin(), candidates.begin() + tries);  // padded with column 0
+        column.resize(static_cast<size_t>(blocks * 4), 0);
+        for (int kb = 0; kb < blocks; ++kb)
+          for (int j = 0; j < ST; ++j)
+            for (int q = 0; q < 4; ++q) {
+              const int k = 4 * kb + q;
+              byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
+            }
+        const size_t rowBytes = data.features.step[0];
+        for (int i = 0; i < n; ++i) {
+          const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
+          if (i + 2 < n) {  // the row after next, whole: its lines are read in random order
+            const char* ahead = data.features.ptr<char>(idx[static_cast<size_t>(begin + i + 2)]);
+            for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
+          }
+          const int lab = label[static_cast<size_t>(i)];
+          const double w = weight[static_cast<size_t>(lab)];
+          for (int kb = 0; kb < blocks; ++kb) {
+            const int* c = column.data() + 4 * kb;
+            const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
+            const float* t = byBlock.data() + static_cast<size_t>(kb * ST * 4);
+            __m128i b = _mm_setzero_si128();
+            for (int j = 0; j < ST; ++j) b = _mm_sub_epi32(b, _mm_castps_si128(_mm_cmpnlt_ps(v, _mm_loadu_ps(t + 4 * j))));  // mask -1: +1
+            alignas(16) int bin[4];
+            _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
+            for (int q = 0; q < 4 && 4 * kb + q < tries; ++q) {
+              const size_t cell = static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q]);
+              bins[cell * Cn + static_cast<size_t>(lab)] += w;
+              ++binCount[cell];
+            }
+          }
+        }
+      } else {
+        std::vector<float> value(static_cast<size_t>(n));
+        for (int k = 0; k < tries; ++k) {
+          const float* col = columns.get().ptr<float>(candidates[static_cast<size_t>(k)]);
+          for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
+          for (int j = 0; j < ST; ++j) thresholds[static_cast<size_t>(k * ST + j)] = value[static_cast<size_t>(pick(rng))];
+          sortThresholds(k);
+          for (int i = 0; i < n; ++i) count(k, value[static_cast<size_t>(i)], label[static_cast<size_t>(i)]);
+        }
+      }
+
+      std::vector<double> l(Cn), r(Cn);
+      for (int k = 0; k < tries; ++k) {
+        const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+        const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cn;
+        const int* kc = binCount.data() + static_cast<size_t>(k) * SB;
+        const int T = finite[static_cast<size_t>(k)];
+        std::fill(l.begin(), l.end(), 0.0);
+        double wl = 0;
+        int nl = 0;
+        for (int j = 0; j < T; ++j) {
+          for (size_t c = 0; c < Cn; ++c) {
+            l[c] += kb[static_cast<size_t>(j) * Cn + c];
+            wl += kb[static_cast<size_t>(j) * Cn + c];
+          }
+          nl += kc[j];
+          if (j + 1 < T && t[j] == t[j + 1]) continue;
+          if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
+          for (size_t c = 0; c < Cn; ++c) r[c] = nodeHist[c] - l[c];
+          const double wr = total - wl;
+          const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
+          if (gain > bestGain) {
+            bestGain = gain;
+            bestFeature = candidates[static_cast<size_t>(k)];
+            bestThreshold = t[j];
+          }
         }
       }
     }
@@ -320,6 +484,18 @@ void ForestSettings::validate() const {
   if (candidateFeatures < 1) throw InvalidArgumentError("at least one candidate feature per node is needed");
   if (thresholds < 1) throw InvalidArgumentError("at least one threshold per candidate is needed");
   if (minSamplesLeaf < 1) throw InvalidArgumentError("minimum samples per leaf must be at least 1");
+  if (thresholdSearch != ThresholdSearch::Random && thresholdSearch != ThresholdSearch::Histogram)
+    throw InvalidArgumentError("the threshold search must be random or histogram");
+  if (histogramBins < 2 || histogramBins > 256)
+    throw InvalidArgumentError("histogram bins must be 2..256, not " + std::to_string(histogramBins));
+}
+
+const char* thresholdSearchName(ThresholdSearch search) { return search == ThresholdSearch::Histogram ? "histogram" : "random"; }
+
+ThresholdSearch thresholdSearchFromName(const std::string& name) {
+  if (name == "random") return ThresholdSearch::Random;
+  if (name == "histogram") return ThresholdSearch::Histogram;
+  throw InvalidArgumentError("unknown threshold search '" + name + "' (random, histogram)");
 }
 
 void TabularData::validate() const {

@@ -17,12 +17,23 @@ namespace tof::forest {
 
 enum class Growth { DepthFirst, BreadthFirst };
 
+/// How a node chooses the thresholds of a candidate function: `Random`, the seed's (the values of
+/// `thresholds` randomly drawn examples of the node, the best of them kept); `Histogram`, as
+/// XGBoost's and LightGBM's histogram methods (the node's values binned into `histogramBins`
+/// quantile bins, every bin edge scored).
+enum class ThresholdSearch { Random, Histogram };
+const char* thresholdSearchName(ThresholdSearch search);  ///< "random", "histogram"
+/// Throws InvalidArgumentError naming the valid choices.
+ThresholdSearch thresholdSearchFromName(const std::string& name);
+
 struct ForestSettings {
   int trees = 5;                  ///< K (the seed: 5)
   int maxDepth = 10;              ///< the seed: 10
   double sampleFraction = 0.25;   ///< of the training examples drawn for each tree (the seed: 25 %)
   int candidateFeatures = 400;    ///< node functions tried per node (the seed: 400); capped at the column count
-  int thresholds = 5;             ///< thresholds tried per candidate (the seed: 5)
+  int thresholds = 5;             ///< thresholds tried per candidate (the seed: 5; random search only)
+  ThresholdSearch thresholdSearch = ThresholdSearch::Random;  ///< the seed's random thresholds, or histogram bins
+  int histogramBins = 64;         ///< bins per candidate and node for the histogram search (2..256)
   int minSamplesLeaf = 1;         ///< a split leaving fewer examples on a side is not taken
   bool balanceClasses = true;     ///< weight each example by 1 / (frequency of its class)
   Growth growth = Growth::DepthFirst;  ///< order nodes are split in (each reproducible; the trees differ)

@@ -81,10 +81,18 @@ void preprocessFromJson(const json& j, PreprocessSettings& pp, const std::string
 }
 
 json forestToJson(const ForestSettings& fs) {
-  return {{"trees", fs.trees}, {"maxDepth", fs.maxDepth}, {"sampleFraction", fs.sampleFraction},
-          {"candidateFeatures", fs.candidateFeatures}, {"thresholds", fs.thresholds}, {"minSamplesLeaf", fs.minSamplesLeaf},
-          {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed},
-          {"growth", fs.growth == Growth::DepthFirst ? "depth-first" : "breadth-first"}};
+  json j = {{"trees", fs.trees}, {"maxDepth", fs.maxDepth}, {"sampleFraction", fs.sampleFraction},
+            {"candidateFeatures", fs.candidateFeatures}, {"thresholds", fs.thresholds}, {"minSamplesLeaf", fs.minSamplesLeaf},
+            {"balanceClasses", fs.balanceClasses}, {"seed", fs.seed},
+            {"growth", fs.growth == Growth::DepthFirst ? "depth-first" : "breadth-first"}};
+  // Written only for the histogram search: a model of random thresholds is the same file as
+  // before the option existed, and a file without the fields reads as random (version 1 either
+  // way: prediction does not depend on how the thresholds were found).
+  if (fs.thresholdSearch != ThresholdSearch::Random) {
+    j["thresholdSearch"] = thresholdSearchName(fs.thresholdSearch);
+    j["histogramBins"] = fs.histogramBins;
+  }
+  return j;
 }
 
 void forestFromJson(const json& j, ForestSettings& fs, const std::string& path) {
@@ -101,6 +109,12 @@ void forestFromJson(const json& j, ForestSettings& fs, const std::string& path) 
   if (growth != "depth-first" && growth != "breadth-first")
     throw BadInputError(path, "unknown growth '" + growth + "' (depth-first, breadth-first)");
   fs.growth = growth == "depth-first" ? Growth::DepthFirst : Growth::BreadthFirst;
+  std::string search = thresholdSearchName(fs.thresholdSearch);
+  readIf(j, "thresholdSearch", search, path);
+  if (search != "random" && search != "histogram")
+    throw BadInputError(path, "unknown threshold search '" + search + "' (random, histogram)");
+  fs.thresholdSearch = thresholdSearchFromName(search);
+  readIf(j, "histogramBins", fs.histogramBins, path);
 }
 
 json functionToJson(const features::NodeFunction& f) {

@@ -8,12 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <opencv2/ml.hpp>
 #include <random>
 
 #include "core/error/errors.h"
 #include "core/forest/forest.h"
+#include "core/forest/model_file.h"
 #include "core/io/digest.h"
+#include "tests/support/test_support.h"
 
 namespace tof::forest {
 namespace {
@@ -312,6 +315,203 @@ TEST(Forest, BreadthFirstGrowthLearnsAsWellAndStoresNodesLevelByLevel) {
       if (t.nodes[i].feature >= 0) depth[static_cast<size_t>(t.nodes[i].left)] = depth[static_cast<size_t>(t.nodes[i].right)] = depth[i] + 1;
     }
   }
+}
+
+ForestSettings histogramSettings(int bins = 64) {
+  ForestSettings s;
+  s.thresholdSearch = ThresholdSearch::Histogram;
+  s.histogramBins = bins;
+  return s;
+}
+
+TEST(ForestHistogram, FindsTheExactBestSplitWhereOneRandomThresholdDoesNot) {
+  // One column 0..59, the top ten are class 1: the only perfect split lies between 49 and 50.
+  // With fewer distinct values than bins every gap is an edge, so the histogram search must find
+  // it; one random threshold (a drawn example's value) hits it only if it draws the value 50.
+  TabularData d;
+  d.classes = 2;
+  d.features.create(60, 1, CV_32FC1);
+  for (int i = 0; i < d.features.rows; ++i) {
+    d.features.at<float>(i, 0) = static_cast<float>(i);
+    d.labels.push_back(i >= 50 ? 1 : 0);
+  }
+  ForestSettings s = histogramSettings(64);
+  s.trees = 1;
+  s.maxDepth = 1;
+  s.sampleFraction = 1.0;
+  s.thresholds = 1;
+  s.seed = 3;
+  const auto separates = [&](const RandomForest& f) {
+    const Node& root = f.trees()[0].nodes[0];
+    if (root.feature != 0) return false;
+    for (int i = 0; i < d.features.rows; ++i)
+      if ((d.features.at<float>(i, 0) < root.threshold) != (d.labels[static_cast<size_t>(i)] == 0)) return false;
+    return true;
+  };
+  const RandomForest h = RandomForest::train(d, s);
+  ASSERT_TRUE(separates(h)) << "threshold " << h.trees()[0].nodes[0].threshold;
+  EXPECT_EQ(h.trees()[0].nodes[0].threshold, 49.5f);  // half way between the values it separates
+  EXPECT_EQ(accuracy(h.classify(d.features), d.labels), 1.0);
+  s.thresholdSearch = ThresholdSearch::Random;
+  const RandomForest r = RandomForest::train(d, s);
+  EXPECT_FALSE(separates(r)) << "seed 3 drew the one separating value; choose another seed for this test";
+}
+
+TEST(ForestHistogram, SameSeedSameForestOnEitherReadingPathAndThreadCount) {
+  // Many candidates: the nodes read rows (by example); few: columns (by candidate). Either way,
+  // and on one thread or two, a seed gives the same forest bit for bit; the digests pin the
+  // forests of this commit (a change of them is a changed search, not noise). The two reading
+  // paths were also checked against each other by forcing each for every node: the same digests.
+  TabularData d = spirals(3000, 38, 5);
+  std::mt19937 rng(9);
+  for (int i = 0; i < d.features.rows; ++i)
+    if (rng() % 20 == 0) d.features.at<float>(i, static_cast<int>(rng() % 40)) = NAN;
+  struct Case { int candidates, bins; std::uint64_t digest; };
+  const Case cases[] = {{40, 64, 0xbe97ccb91eabdaf0ull}, {12, 32, 0xfa4197cdca6909feull}, {2, 256, 0xe2f2e40167b42883ull}};
+  for (const Case& c : cases) {
+    ForestSettings s = histogramSettings(c.bins);
+    s.trees = 3;
+    s.maxDepth = 9;
+    s.candidateFeatures = c.candidates;
+    s.seed = 17;
+    auto trainWith = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+      return RandomForest::train(d, s);
+    };
+    const std::uint64_t one = forestDigest(trainWith(1)), two = forestDigest(trainWith(2));
+    EXPECT_EQ(one, two) << c.candidates << " candidates";
+    EXPECT_EQ(one, c.digest) << c.candidates << " candidates, " << c.bins << " bins";
+    ForestSettings random = s;
+    random.thresholdSearch = ThresholdSearch::Random;
+    EXPECT_NE(forestDigest(RandomForest::train(d, random)), one);
+  }
+}
+
+TEST(ForestHistogram, LearnsSpiralsAtLeastAsWellAsRandomThresholds) {
+  const TabularData train = spirals(20000, 8, 1), test = spirals(5000, 8, 2);
+  ForestSettings s;
+  s.candidateFeatures = 10;
+  s.thresholds = 10;
+  const double random = accuracy(RandomForest::train(train, s).classify(test.features), test.labels);
+  s.thresholdSearch = ThresholdSearch::Histogram;
+  const RandomForest f = RandomForest::train(train, s);
+  const double histogram = accuracy(f.classify(test.features), test.labels);
+  std::printf("held-out accuracy on three spirals: histogram search %.3f, 10 random thresholds %.3f\n", histogram, random);
+  EXPECT_GT(histogram, 0.85);
+  EXPECT_GE(histogram, random - 0.02);
+  EXPECT_NEAR(f.oobAccuracy(), histogram, 0.03);
+}
+
+TEST(ForestHistogram, MissingValuesGoRightAndNeverBecomeThresholds) {
+  // As for random thresholds: column 0 is NaN for class 1. The NaNs go right of every edge, and
+  // where a node has any, its last edge is the largest float: "missing or not" is a split of its
+  // own, which puts every class-0 value left (random thresholds leave the largest drawn value and
+  // those above it with the NaNs: 0.981 above).
+  TabularData d;
+  d.classes = 2;
+  d.features.create(4000, 2, CV_32FC1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (int i = 0; i < d.features.rows; ++i) {
+    const int c = i % 2;
+    d.features.at<float>(i, 0) = c == 1 ? NAN : u(rng);
+    d.features.at<float>(i, 1) = u(rng);
+    d.labels.push_back(c);
+  }
+  TabularData allNan = d;  // and a column with no value at all: never chosen
+  allNan.features.col(1).setTo(NAN);
+  for (const TabularData* data : {&d, &allNan}) {
+    ForestSettings s = histogramSettings(32);
+    s.trees = 3;
+    s.maxDepth = 4;
+    s.candidateFeatures = 2;
+    const RandomForest f = RandomForest::train(*data, s);
+    for (const Tree& t : f.trees())
+      for (const Node& n : t.nodes)
+        if (n.feature >= 0) {
+          EXPECT_TRUE(std::isfinite(n.threshold));
+          if (data == &allNan) {
+            EXPECT_EQ(n.feature, 0);
+          }
+        }
+    EXPECT_EQ(accuracy(f.classify(data->features), data->labels), 1.0);
+  }
+}
+
+TEST(ForestHistogram, BadSettingsAreRefusedNamingTheSetting) {
+  const TabularData d = spirals(300, 0, 4);
+  auto message = [&](const ForestSettings& s) {
+    try {
+      RandomForest::train(d, s);
+    } catch (const InvalidArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  for (int bins : {0, 1, 257, 1000}) EXPECT_NE(message(histogramSettings(bins)).find("histogram bins must be 2..256"), std::string::npos) << bins;
+  ForestSettings badSearch;
+  badSearch.thresholdSearch = static_cast<ThresholdSearch>(7);
+  EXPECT_NE(message(badSearch).find("threshold search"), std::string::npos);
+  EXPECT_EQ(message(histogramSettings(2)), "(accepted)");
+  EXPECT_EQ(message(histogramSettings(256)), "(accepted)");
+  EXPECT_EQ(thresholdSearchFromName("histogram"), ThresholdSearch::Histogram);
+  EXPECT_EQ(thresholdSearchFromName(thresholdSearchName(ThresholdSearch::Random)), ThresholdSearch::Random);
+  try {
+    thresholdSearchFromName("exhaustive");
+    FAIL() << "an unknown search was accepted";
+  } catch (const InvalidArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("threshold search 'exhaustive' (random, histogram)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ForestHistogram, ModelAndSettingsFilesKeepTheSearchAndOldFilesReadAsRandom) {
+  test::TempDir dir;
+  PixelModel m;
+  m.spec = features::presetSpec("texture-0.1");
+  m.classes.add(ClassInfo{1, "cup", {200, 30, 30}});
+  m.classes.add(ClassInfo{2, "bowl", {30, 30, 200}});
+  m.functions.resize(1);
+  Tree stump;
+  stump.nodes = {Node{0, 0.5f, 1, 2, -1}, Node{-1, 0, -1, -1, 0}, Node{-1, 0, -1, -1, 1}};
+  stump.leaves = {{1, 0}, {0, 1}};
+  m.forest = RandomForest::fromTrees(2, 1, {stump});
+  m.provenance.createdUtc = "2026-12-16T00:00:00Z";
+  m.provenance.software = "test";
+  m.provenance.dataDigest = "xxh3:0000000000000000";
+
+  // Random (the default): the file has no new field, as every file before the option.
+  forest::writePixelModel(m, dir.str("random.tofforest"));
+  EXPECT_EQ(test::fileBytes(dir.str("random.tofforest")).find("thresholdSearch"), std::string::npos);
+  EXPECT_EQ(forest::readPixelModel(dir.str("random.tofforest")).forestSettings.thresholdSearch, ThresholdSearch::Random);
+
+  m.forestSettings.thresholdSearch = ThresholdSearch::Histogram;
+  m.forestSettings.histogramBins = 128;
+  forest::writePixelModel(m, dir.str("histogram.tofforest"));
+  const PixelModel back = forest::readPixelModel(dir.str("histogram.tofforest"));
+  EXPECT_EQ(back.forestSettings.thresholdSearch, ThresholdSearch::Histogram);
+  EXPECT_EQ(back.forestSettings.histogramBins, 128);
+  EXPECT_EQ(back.forestSettings.thresholds, m.forestSettings.thresholds);
+
+  forest::TrainingSettings t;
+  t.forest = m.forestSettings;
+  forest::writeTrainingSettings(t, dir.str("settings.json"));
+  const forest::TrainingSettings tBack = forest::readTrainingSettings(dir.str("settings.json"));
+  EXPECT_EQ(tBack.forest.thresholdSearch, ThresholdSearch::Histogram);
+  EXPECT_EQ(tBack.forest.histogramBins, 128);
+  // A settings file names the search and the bins, and is checked like the flags.
+  const auto refusal = [&](const std::string& forestJson) {
+    std::ofstream(dir.str("bad.json")) << R"({"forest": )" << forestJson << "}";
+    try {
+      forest::readTrainingSettings(dir.str("bad.json"));
+    } catch (const BadInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(refusal(R"({"thresholdSearch": "exhaustive"})").find("threshold search 'exhaustive'"), std::string::npos);
+  EXPECT_NE(refusal(R"({"thresholdSearch": "histogram", "histogramBins": 1})").find("histogram bins must be 2..256"), std::string::npos);
+  EXPECT_EQ(refusal(R"({"thresholdSearch": "histogram", "histogramBins": 32})"), "(accepted)");
+  EXPECT_EQ(refusal(R"({"trees": 3})"), "(accepted)");
 }
 
 }  // namespace
