@@ -642,13 +642,20 @@ YcbMeta readYcbMeta(const std::string& path) {
 }
 
 // autolab perception's <camera>.intr (Dex-Net's PhoXi and Kinect v2 folders) beside the frames:
-// the only one, or the only one made for the depth images' size.
+// the only one, or the only one made for the depth images' size. Files of that name that are not
+// autolab's JSON are not intrinsics for us and are passed over.
 std::string intrFileFor(const std::string& folder, int w, int h) {
-  const auto files = matchFiles(folder, "*.intr");
-  if (files.size() == 1) return files.begin()->second;
+  std::vector<std::pair<std::string, nlohmann::json>> intr;
+  for (const auto& [k, path] : matchFiles(folder, "*.intr")) {
+    try {
+      nlohmann::json j = detail::readJsonFile(path);
+      if (j.is_object() && j.contains("_fx")) intr.emplace_back(path, std::move(j));
+    } catch (const BadInputError&) {
+    }
+  }
+  if (intr.size() == 1) return intr.front().first;
   std::string found;
-  for (const auto& [k, path] : files) {
-    const nlohmann::json j = detail::readJsonFile(path);
+  for (const auto& [path, j] : intr) {
     const auto size = [&](const char* key) {
       return j.contains(key) && j[key].is_number_integer() ? j[key].get<int>() : 0;
     };
