@@ -55,6 +55,7 @@ add_library(tof_core STATIC
   forest/batch_predict.cpp
   evaluation/metrics.cpp
   experiments/seed_experiment.cpp
+  experiments/real_experiment.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

@@ -39,6 +39,7 @@ add_executable(tof_core_tests
   core/features/pixel_forest_test.cpp
   core/evaluation/metrics_test.cpp
   core/experiments/seed_experiment_test.cpp
+  core/experiments/real_experiment_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)

@@ -2037,5 +2037,13 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>Clear the List</source>
         <translation>Liste leeren</translation>
     </message>
+    <message>
+        <source>Preparing the features of frame %1 (%2 of %3)...</source>
+        <translation>Merkmale von Bild %1 werden vorbereitet (%2 von %3)...</translation>
+    </message>
+    <message>
+        <source>Training the forest...</source>
+        <translation>Der Wald wird trainiert...</translation>
+    </message>
 </context>
 </TS>

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/tofcli/cli_common.h"
+#include "core/experiments/real_experiment.h"
 #include "core/experiments/seed_experiment.h"
 #include "core/io/atomic_file.h"
 
@@ -10,24 +11,34 @@ namespace tofcli {
 
 void registerExperiment(CLI::App& app) {
   struct Options {
-    std::string name, out;
+    std::string name, out, thresholdSearch;
     tof::experiments::SeedExperimentSettings s;
+    std::string data = "../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset";
+    int testViews = 1;
     bool quick = false, noScale = false, quiet = false;
     int threads = 0;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("experiment", "Reproduce a seed paper's experiment on synthetic data");
+  CLI::App* cmd = app.add_subcommand("experiment", "Reproduce a seed paper's experiment on synthetic data, or measure on real frames");
   cmd->footer(
       "seed1: Stuckler & Behnke's Tables I (held-out object views) and II (object-mix), six feature\n"
       "configurations with and without background, and a scale test (train near, test far). The full run renders\n"
       "and prepares about 480 frames and trains 36 forests: about half an hour and 15 GB of memory on 2 cores.\n"
-      "--quick runs a small version (minutes) to check the machinery, not to report figures.");
-  cmd->add_option("name", o->name, "Experiment: seed1")->required()->check(CLI::IsMember({"seed1"}));
+      "--quick runs a small version (minutes) to check the machinery, not to report figures.\n"
+      "real: the same feature configurations on real 640x480 Kinect frames (UW RGB-D Object dataset, --data), each\n"
+      "object's last views held out: accuracies and per-class IoU (docs/experiments/real.md). About 15 minutes.");
+  cmd->add_option("name", o->name, "Experiment: seed1 or real")->required()->check(CLI::IsMember({"seed1", "real"}));
+  cmd->add_option("--data", o->data, "real: the UW RGB-D Object dataset's rgbd-uncropped-dataset folder")->capture_default_str();
+  cmd->add_option("--test-views", o->testViews, "real: views of each object held out")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("-o,--out", o->out, "Write the tables as Markdown here");
   cmd->add_option("--object-views", o->s.objectViewFrames, "Object-view frames")->check(CLI::Range(8, 5000))->capture_default_str();
   cmd->add_option("--object-mix", o->s.objectMixFrames, "Object-mix frames")->check(CLI::Range(1, 5000))->capture_default_str();
   cmd->add_option("--pool", o->s.poolSize, "Node functions drawn per model")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--seed", o->s.seed, "Scenes and models")->capture_default_str();
+  cmd->add_option("--threshold-search", o->thresholdSearch, "Forest thresholds: random (the seed's, default) or histogram")
+      ->check(CLI::IsMember({"random", "histogram"}));
+  cmd->add_option("--bins", o->s.forest.histogramBins, "Quantile bins per node function for the histogram search (2..256)")
+      ->capture_default_str();
   cmd->add_flag("--no-scale-test", o->noScale, "Skip the scale test");
   cmd->add_flag("--quick", o->quick, "A small run: 112 views, 8 mix frames, two configurations, small forests");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
@@ -41,13 +52,33 @@ void registerExperiment(CLI::App& app) {
       s.presets = {"standard-texture", "texture-0.1"};
     }
     s.scaleTest = !o->noScale;
+    if (!o->thresholdSearch.empty()) s.forest.thresholdSearch = tof::forest::thresholdSearchFromName(o->thresholdSearch);
     if (!o->out.empty()) checkWritable(o->out);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
+    if (o->name == "real") {
+      tof::experiments::RealExperimentSettings r;
+      r.folder = o->data;
+      r.testViews = o->testViews;
+      r.presets = s.presets;
+      r.forest = s.forest;
+      r.poolSize = s.poolSize;
+      r.seed = s.seed;
+      const auto report = tof::experiments::runRealExperiment(r, job);
+      std::string command = "tofcli experiment real --data " + o->data;
+      if (o->quick) command += " --quick";
+      if (!o->out.empty()) command += " -o " + o->out;
+      const std::string md = report.markdown(r, command);
+      std::printf("%s", md.c_str());
+      if (!o->out.empty()) tof::writeFileAtomic(o->out, md);
+      return;
+    }
     const auto report = tof::experiments::runSeedExperiment(s, job);
     std::string command = "tofcli experiment seed1";
     if (o->quick) command += " --quick";
     if (o->noScale) command += " --no-scale-test";
+    if (s.forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram)
+      command += " --threshold-search histogram --bins " + std::to_string(s.forest.histogramBins);
     if (!o->out.empty()) command += " -o " + o->out;
     const std::string md = report.markdown(s, command);
     std::printf("%s", md.c_str());

@@ -417,6 +417,7 @@ void MainWindow::buildViews() {
     progress_->setRange(0, static_cast<int>(total));
     progress_->setValue(static_cast<int>(done));
     if (progress_->isVisible()) statusBar()->showMessage(what);
+    if (labelPanel_->isTraining() && !what.isEmpty()) labelPanel_->setTrainingStep(what);
   });
   connect(tasks_, &widgets::TaskRunner::finished, this, [this, progressDelay] {
     progressDelay->stop();
@@ -802,6 +803,7 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
   });
   browser_->setRecording(recording_.get());
   timeline_->setRecording(recording_.get());
+  labelPanel_->suggestBrushFor(recording_->rig().tof.width(), recording_->rig().tof.height());
   updateTitle();
   browser_->setCurrentFrame(0);
 }
@@ -1527,11 +1529,22 @@ void MainWindow::train() {
       [state, labelled, classes, spec, settings, pre, folder, shown, result](const JobControl& job) {
         const auto t0 = std::chrono::steady_clock::now();
         const RecordingReader reader(folder);
+        // Say what takes the time: a new 640x480 frame's features take a second or more.
+        std::vector<int> fresh;
         for (const auto& [frame, l] : labelled)
-          if (std::find(state->frameOrder.begin(), state->frameOrder.end(), frame) == state->frameOrder.end()) {
-            state->frames.push_back(features::prepareFrame(reader.readFrame(frame), reader.rig(), spec, pre, job));
-            state->frameOrder.push_back(frame);
-          }
+          if (std::find(state->frameOrder.begin(), state->frameOrder.end(), frame) == state->frameOrder.end()) fresh.push_back(frame);
+        for (size_t k = 0; k < fresh.size(); ++k) {
+          job.report(static_cast<long>(k), static_cast<long>(fresh.size()),
+                     MainWindow::tr("Preparing the features of frame %1 (%2 of %3)...").arg(fresh[k]).arg(k + 1).arg(fresh.size()).toStdString());
+          state->frames.push_back(features::prepareFrame(reader.readFrame(fresh[k]), reader.rig(), spec, pre, job));
+          state->frameOrder.push_back(fresh[k]);
+        }
+        const JobControl forestJob{
+            job.progress ? ProgressSink([&job](long d, long t, const std::string&) {
+              job.report(d, t, MainWindow::tr("Training the forest...").toStdString());
+            })
+                         : ProgressSink(),
+            job.cancel};
         std::vector<cv::Mat> aligned;
         for (int frame : state->frameOrder) {
           cv::Mat l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
@@ -1540,7 +1553,7 @@ void MainWindow::train() {
           aligned.push_back(l);
         }
         result->model = std::make_shared<forest::PixelModel>(
-            forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, job, state->cache.get()));
+            forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, forestJob, state->cache.get()));
         const auto at = std::find(state->frameOrder.begin(), state->frameOrder.end(), shown);
         try {  // a frame that cannot be prepared (no depth, no colour) must not cost the model
           const features::FrameFeatures shownFeatures =

@@ -38,10 +38,8 @@ QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 constexpr int kRecentCount = 10;
 const char* const kRecentKey = "files/recent";
 
-/// The first of FOLDER-project, FOLDER-project-2, ... beside `recording` that can take a project.
-QString projectFolderBeside(const QString& recording) {
-  const QFileInfo info(QDir::cleanPath(recording));
-  const QString base = info.absolutePath() + "/" + info.fileName() + "-project";
+/// The first of BASE, BASE-2, BASE-3, ... that can take a project (BASE if none can).
+QString firstFreeFolder(const QString& base) {
   for (int n = 1; n < 100; ++n) {
     const QString candidate = n == 1 ? base : QString("%1-%2").arg(base).arg(n);
     if (whyNoNewProject(candidate.toStdString()).empty()) return candidate;
@@ -49,11 +47,17 @@ QString projectFolderBeside(const QString& recording) {
   return base;
 }
 
+/// RECORDING-project beside the recording (or -2, -3, ...).
+QString projectFolderBeside(const QString& recording) {
+  const QFileInfo info(QDir::cleanPath(recording));
+  return firstFreeFolder(info.absolutePath() + "/" + info.fileName() + "-project");
+}
+
 }  // namespace
 
 void MainWindow::openNewProjectDialog() {
   const QString shown = recording_ && !project_ ? fromStd(recording_->folder()) : QString();
-  const QString start = shown.isEmpty() ? QDir::homePath() + "/tofworkbench-project" : projectFolderBeside(shown);
+  const QString start = shown.isEmpty() ? firstFreeFolder(QDir::homePath() + "/tofworkbench-project") : projectFolderBeside(shown);
   widgets::NewProjectDialog dialog(start, shown, this);
   if (recording_ && !project_ && !recording_->info().classes.empty()) {
     QStringList names;

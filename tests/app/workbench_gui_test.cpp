@@ -1507,6 +1507,10 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   double radius = 0;
   cv::minMaxLoc(dist, nullptr, &radius, nullptr, &deepest);
   auto* panel = window_->labelPanel();
+  // The panel as a new user finds it (earlier cases changed the brush and the features).
+  panel->findChild<QComboBox*>("brushUnit")->setCurrentIndex(0);
+  panel->setBrushRadius(2);
+  panel->findChild<QComboBox*>("featurePreset")->setCurrentText("texture-depth-0.1");
   panel->chooseClassRow(0);  // background
   dragThrough(window_->imageView(), {QPoint(20, 134), QPoint(60, 136), QPoint(100, 134), QPoint(150, 136)});
   panel->chooseClassRow(1);  // object: a cross over its middle, as a user marks a thing

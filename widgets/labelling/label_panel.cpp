@@ -286,6 +286,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(prediction_, &QCheckBox::toggled, this, &LabelPanel::displayChanged);
   connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, &LabelPanel::toolChanged);
+  connect(brush_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { brushChosen_ = true; });
   connect(train_, &QPushButton::clicked, this, &LabelPanel::trainRequested);
   connect(live_, &QCheckBox::toggled, this, &LabelPanel::liveToggled);
 }
@@ -400,6 +401,25 @@ void LabelPanel::setHoverPosterior(const std::vector<float>& probabilities, cons
   posteriorBars_->setPosterior(probabilities, classes);
 }
 
-void LabelPanel::setTraining(bool running) { train_->setText(running ? tr("Training...") : tr("Train")); }
+void LabelPanel::setTraining(bool running) {
+  training_ = running;
+  train_->setText(running ? tr("Training...") : tr("Train"));
+}
+
+void LabelPanel::setTrainingStep(const QString& what) {
+  if (training_) status_->setText(what);
+}
+
+void LabelPanel::suggestBrushFor(int width, int height) {
+  if (brushChosen_ || brushUnit_->currentIndex() != 0) return;  // the user's choice stays
+  // About 1/70 of the shorter side: 2 px on the SR4000's 176x144, 7 px on 640x480, 10 on 1280x720,
+  // so that a stroke is as wide against the frame whatever the sensor.
+  const int radius = std::clamp(static_cast<int>(std::lround(std::min(width, height) / 70.0)), 2, brush_->maximum());
+  {
+    const QSignalBlocker block(brush_);
+    brush_->setValue(radius);
+  }
+  Q_EMIT toolChanged();
+}
 
 }  // namespace tof::widgets

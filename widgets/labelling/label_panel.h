@@ -61,6 +61,12 @@ class LabelPanel : public QWidget {
   void setEnabledForPainting(bool on, const QString& why, bool offerProject = false);
   void setStatus(const QString& text);
   void setTraining(bool running);
+  bool isTraining() const { return training_; }
+  /// What a running training is doing now ("Preparing the features of frame 3 (1 of 2)...").
+  void setTrainingStep(const QString& what);
+  /// A pixel brush sized for a ToF grid of this size (about 1/70 of its shorter side), unless the
+  /// user has chosen a size or centimetres already.
+  void suggestBrushFor(int width, int height);
   /// The models trained so far, newest last; choosing one asks for it to be restored.
   void setHistory(const QStringList& entries, int current);
   /// "Label next": frames ranked by the forest's uncertainty, most uncertain first, out of
@@ -92,6 +98,8 @@ class LabelPanel : public QWidget {
 
  private:
   QPushButton* createProject_ = nullptr;
+  bool training_ = false;
+  bool brushChosen_ = false;  // the user set the brush size: suggestBrushFor() leaves it
   QListWidget* classes_ = nullptr;
   ClassTable table_;
   std::set<std::uint16_t> hidden_;
