@@ -70,7 +70,7 @@ void registerForestBench(CLI::App& app) {
   struct Options {
     int rows = 200000, testRows = 40000, cols = 100, classes = 8, threads = 2, repeats = 3;
     bool noOpenCv = false;
-    std::string out;
+    std::string out, thresholdSearch = "random";
     tof::forest::ForestSettings forest;
   };
   auto o = std::make_shared<Options>();
@@ -86,7 +86,12 @@ void registerForestBench(CLI::App& app) {
   cmd->add_option("--depth", o->forest.maxDepth, "Maximum depth")->capture_default_str();
   cmd->add_option("--fraction", o->forest.sampleFraction, "Fraction of rows per tree")->capture_default_str();
   cmd->add_option("--candidates", o->forest.candidateFeatures, "Candidate columns per node")->capture_default_str();
-  cmd->add_option("--thresholds", o->forest.thresholds, "Thresholds per candidate")->capture_default_str();
+  cmd->add_option("--thresholds", o->forest.thresholds, "Random thresholds per candidate")->capture_default_str();
+  cmd->add_option("--threshold-search", o->thresholdSearch, "random (--thresholds drawn values) or histogram (every edge of --bins bins)")
+      ->check(CLI::IsMember({"random", "histogram"}))
+      ->capture_default_str();
+  cmd->add_option("--bins", o->forest.histogramBins, "Quantile bins per candidate for the histogram search (2..256)")
+      ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Runs to take the best of")->check(CLI::Range(1, 50))->capture_default_str();
   cmd->add_option("--seed", o->forest.seed, "Forest seed")->capture_default_str();
   cmd->add_flag("--no-opencv", o->noOpenCv, "Skip OpenCV RTrees (time only this engine)");
@@ -94,6 +99,8 @@ void registerForestBench(CLI::App& app) {
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
+    o->forest.thresholdSearch = tof::forest::thresholdSearchFromName(o->thresholdSearch);
+    o->forest.validate();
     const auto train = makeProblem(o->rows, o->cols, o->classes, 1), test = makeProblem(o->testRows, o->cols, o->classes, 2);
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
@@ -123,8 +130,12 @@ void registerForestBench(CLI::App& app) {
       bestRead = std::min(bestRead, seconds(t0));
       (void)sink;
     }
-    std::printf("data: %d x %d float32, %d classes, %d held out; %d trees, depth %d, %.0f %% per tree, %d threads\n", o->rows,
-                o->cols, o->classes, o->testRows, o->forest.trees, o->forest.maxDepth, 100 * o->forest.sampleFraction, o->threads);
+    const std::string search = o->forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram
+                                   ? "histogram search, " + std::to_string(o->forest.histogramBins) + " bins"
+                                   : std::to_string(o->forest.thresholds) + " random thresholds";
+    std::printf("data: %d x %d float32, %d classes, %d held out; %d trees, depth %d, %.0f %% per tree, %d candidates, %s, %d threads\n",
+                o->rows, o->cols, o->classes, o->testRows, o->forest.trees, o->forest.maxDepth, 100 * o->forest.sampleFraction,
+                o->forest.candidateFeatures, search.c_str(), o->threads);
     std::printf("tof forest     train %.3f s  predict %.1f ms (%.3f us/row)  mean held-out accuracy %.4f\n", bestTrain,
                 1000 * bestPredict, 1e6 * bestPredict / o->testRows, acc);
     std::printf("               reading the held-out matrix once (prediction's memory floor): %.1f ms\n", 1000 * bestRead);

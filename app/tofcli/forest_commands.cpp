@@ -26,8 +26,8 @@ using tof::forest::TrainingSettings;
 
 /// Training settings: a preset or a settings file, then any flag given on top.
 struct SettingsOptions {
-  std::string preset = "texture-depth-0.1", settingsFile, neighbourhood;
-  int trees = -1, depth = -1, candidates = -1, thresholds = -1, minLeaf = -1, pool = -1, subsampling = -1;
+  std::string preset = "texture-depth-0.1", settingsFile, neighbourhood, thresholdSearch;
+  int trees = -1, depth = -1, candidates = -1, thresholds = -1, bins = -1, minLeaf = -1, pool = -1, subsampling = -1;
   double fraction = -1;
   long long seed = -1;
   bool noBalance = false, breadthFirst = false;
@@ -43,7 +43,12 @@ struct SettingsOptions {
       cmd->add_option("--depth", depth, "Maximum depth (default 10)");
       cmd->add_option("--fraction", fraction, "Fraction of training pixels per tree (default 0.25)");
       cmd->add_option("--candidates", candidates, "Node functions tried per node (default 400)");
-      cmd->add_option("--thresholds", thresholds, "Thresholds tried per node function (default 5)");
+      cmd->add_option("--thresholds", thresholds, "Random thresholds tried per node function (default 5)");
+      cmd->add_option("--threshold-search", thresholdSearch,
+                      "random (the seed's: --thresholds drawn values) or histogram (every edge of --bins quantile bins); "
+                      "default random")
+          ->check(CLI::IsMember({"random", "histogram"}));
+      cmd->add_option("--bins", bins, "Quantile bins per node function for --threshold-search histogram, 2..256 (default 64)");
       cmd->add_option("--min-leaf", minLeaf, "Minimum pixels per leaf (default 1)");
     }
     cmd->add_option("--pool", pool, "Random node functions drawn for the trees to choose from (default 2000)");
@@ -68,6 +73,8 @@ struct SettingsOptions {
     if (fraction >= 0) s.forest.sampleFraction = fraction;
     if (candidates >= 0) s.forest.candidateFeatures = candidates;
     if (thresholds >= 0) s.forest.thresholds = thresholds;
+    if (!thresholdSearch.empty()) s.forest.thresholdSearch = tof::forest::thresholdSearchFromName(thresholdSearch);
+    if (bins >= 0) s.forest.histogramBins = bins;
     if (minLeaf >= 0) s.forest.minSamplesLeaf = minLeaf;
     if (pool >= 0) s.features.poolSize = pool;
     if (subsampling >= 0) s.features.subsampling = subsampling;
