@@ -209,17 +209,26 @@ std::string RealExperimentReport::markdown(const RealExperimentSettings& s, cons
   for (size_t i = 0; i < classes.size(); ++i) o << "---|";
   o << "---|---|\n";
   for (const auto& r : rows) {
-    o << "| " << r.preset << " | " << fmt(r.withBackground.global) << " | " << fmt(r.withBackground.average) << " | "
-      << fmt(r.withoutBackground.global) << " | " << fmt(r.withoutBackground.average) << " | " << fmt(r.meanIou) << " |";
+    o << "| " << r.preset << " | " << fmt(r.withBackground.global, 3) << " | " << fmt(r.withBackground.average, 3) << " | "
+      << fmt(r.withoutBackground.global, 3) << " | " << fmt(r.withoutBackground.average, 3) << " | " << fmt(r.meanIou, 3) << " |";
     for (size_t i = 0; i < classes.size(); ++i) o << " " << fmt(i < r.iou.size() ? r.iou[i] : NAN) << " |";
     o << " " << fmt(r.trainSeconds, 1) << " | " << fmt(r.predictMsPerFrame, 0) << " |\n";
   }
   if (!rows.empty()) {
     const auto best = std::max_element(rows.begin(), rows.end(), [](const RealExperimentRow& a, const RealExperimentRow& b) {
-      return a.withBackground.average < b.withBackground.average;
+      return a.meanIou < b.meanIou;
     });
-    o << "\nHighest class-average accuracy with background: " << best->preset << " (" << fmt(best->withBackground.average)
-      << ").\n";
+    // What to pick: within 0.01 mean IoU of the best, the one whose forest predicts fastest.
+    const RealExperimentRow* pick = &*best;
+    for (const auto& r : rows)
+      if (r.meanIou >= best->meanIou - 0.01 && r.predictMsPerFrame < pick->predictMsPerFrame) pick = &r;
+    o << "\nHighest mean IoU: " << best->preset << " (" << fmt(best->meanIou, 3) << "). Within 0.01 of it, the fastest"
+      << " forest: " << pick->preset << " (" << fmt(pick->meanIou, 3) << ", " << fmt(pick->predictMsPerFrame, 0)
+      << " ms a frame on prepared features).\n\n"
+      << "How far this reaches: every frame shows one object on the dataset's turntable, and a held-out view is the"
+      << " next turntable position of an object seen in training, so the table measures whether the features separate"
+      << " real objects and their surroundings in real Kinect depth and colour (noise, holes, mask errors), not how they"
+      << " generalise to unseen instances; global accuracy is dominated by the near background.\n";
   }
   return o.str();
 }

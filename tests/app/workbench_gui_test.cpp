@@ -134,6 +134,7 @@ class WorkbenchGuiTest : public QObject {
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
   void wheelOverAScrollingPanelScrollsItAndChangesNoValue();
+  void brushStartsSizedForTheSensor();
   void newProjectsAreMadeFilledAndCopied();
   void ownRecordingImportedThenProjectPaintedAndTrained();
   void germanTranslationIsCompiledIn();
@@ -1379,6 +1380,21 @@ void WorkbenchGuiTest::wheelOverAScrollingPanelScrollsItAndChangesNoValue() {
   QCOMPARE(spin->value(), value - spin->singleStep());
   spin->setValue(value);
   window_->resize(size);
+}
+
+void WorkbenchGuiTest::brushStartsSizedForTheSensor() {
+  // A 2 px brush is a thin line on a 640x480 frame shown at half size: the default follows the
+  // ToF grid until the user picks a size.
+  tof::widgets::LabelPanel panel;
+  panel.suggestBrushFor(640, 480);
+  QCOMPARE(panel.brushRadius(), 7);
+  panel.suggestBrushFor(176, 144);
+  QCOMPARE(panel.brushRadius(), 2);
+  panel.suggestBrushFor(1280, 720);
+  QCOMPARE(panel.brushRadius(), 10);
+  panel.setBrushRadius(4);  // the user's choice stays for the next recording
+  panel.suggestBrushFor(640, 480);
+  QCOMPARE(panel.brushRadius(), 4);
 }
 
 void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
