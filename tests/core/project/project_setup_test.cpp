@@ -2,6 +2,9 @@
 // recordings, recordings that moved, two projects sharing a recording, Save As.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -81,6 +84,32 @@ TEST(ProjectSetup, NewProjectRefusesFoldersThatHoldSomethingBeforeWriting) {
   // come from the write itself: still an error, still nothing written).
   EXPECT_THROW(createProject("/proc/tofworkbench-project", "", {}), Error);
   EXPECT_TRUE(whyNoNewProject(dir.str("new/deeper")).empty());
+}
+
+// A folder the user cannot write (a read-only disk, another user's folder): refused with the
+// reason before anything is written. Root ignores folder permissions, so under root the check runs
+// in a child process that has become "nobody" first.
+TEST(ProjectSetup, FolderThatCannotBeWrittenIsRefusedBeforeWriting) {
+  test::TempDir dir;
+  const fs::path ro = dir.path() / "ro";
+  fs::create_directories(ro);
+  fs::permissions(dir.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                                  fs::perms::others_exec);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                          fs::perms::others_read | fs::perms::others_exec);
+  const auto attempt = [&] {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) std::_Exit(3);
+    if (whyNoNewProject((ro / "p").string()).find("is not writable") == std::string::npos) std::_Exit(1);
+    try {
+      createProject((ro / "p").string(), "", classPreset("seed"));
+      std::_Exit(1);
+    } catch (const InvalidArgumentError&) {
+    }
+    std::_Exit(fs::exists(ro / "p") ? 2 : 0);
+  };
+  EXPECT_EXIT(attempt(), ::testing::ExitedWithCode(0), "");
+  fs::permissions(ro, fs::perms::owner_all);
+  EXPECT_TRUE(fs::is_empty(ro));
 }
 
 TEST(ProjectSetup, RecordingsGetUniqueIdsAndRelativePathsInsideTheProject) {
