@@ -1978,10 +1978,6 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Keine der Aufnahmen des Projekts ist lesbar: %1</translation>
     </message>
     <message>
-        <source>Opened %1; cannot read: %2 (tofcli project relocate points the project at a moved recording)</source>
-        <translation>%1 geöffnet; nicht lesbar: %2 (tofcli project relocate zeigt dem Projekt eine verschobene Aufnahme)</translation>
-    </message>
-    <message>
         <source>Add a recording to the project to paint on it (File &gt; Add Recording to Project).</source>
         <translation>Fügen Sie dem Projekt eine Aufnahme hinzu, um darauf zu malen (Datei &gt; Aufnahme zum Projekt hinzufügen).</translation>
     </message>
@@ -2044,6 +2040,26 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Training the forest...</source>
         <translation>Der Wald wird trainiert...</translation>
+    </message>
+    <message>
+        <source>Opened %1; cannot read: %2</source>
+        <translation>%1 geöffnet; nicht lesbar: %2</translation>
+    </message>
+    <message>
+        <source>Locate Recording</source>
+        <translation>Aufnahme suchen</translation>
+    </message>
+    <message>
+        <source>Recording Not Found</source>
+        <translation>Aufnahme nicht gefunden</translation>
+    </message>
+    <message>
+        <source>The project&apos;s recording &apos;%1&apos; is not at %2 (moved or deleted?). Its labels are kept. Locate the recording now?</source>
+        <translation>Die Aufnahme &apos;%1&apos; des Projekts liegt nicht mehr in %2 (verschoben oder gelöscht?). Ihre Labels bleiben erhalten. Die Aufnahme jetzt suchen?</translation>
+    </message>
+    <message>
+        <source>Where is &apos;%1&apos; now?</source>
+        <translation>Wo liegt &apos;%1&apos; jetzt?</translation>
     </message>
 </context>
 </TS>

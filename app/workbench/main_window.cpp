@@ -61,6 +61,7 @@
 #include "core/preprocess/preprocess.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
+#include "core/project/project_setup.h"
 #include "core/registration/registration.h"
 #include "core/synth/demo_project.h"
 #include "core/task/thread_priority.h"
@@ -646,6 +647,7 @@ bool MainWindow::openPath(const QString& path) {
   namespace fs = std::filesystem;
   const std::string p = path.toStdString();
   QString missing;  // a project's recordings that cannot be read, said in the status bar
+  QStringList missingIds;
   try {
     if (fs::exists(projectManifestPath(p))) {
       auto project = std::make_unique<Project>(loadProject(p));
@@ -653,12 +655,22 @@ bool MainWindow::openPath(const QString& path) {
       std::unique_ptr<RecordingReader> reader;
       int index = 0;
       QStringList problems;
+      std::set<std::string> reported;
+      // Every recording whose manifest is not where the project says (moved or deleted).
+      for (const RecordingStatus& st : recordingStatus(*project))
+        if (!st.found) {
+          missingIds << fromStd(st.id);
+          problems << fromStd(st.id + ": " + st.problem);
+          reported.insert(st.id);
+        }
       for (size_t i = 0; i < project->recordings.size() && !reader; ++i) {
+        if (reported.count(project->recordings[i].id)) continue;
         try {
           reader = openRecordingChecked(project->recordingPath(project->recordings[i]));
           index = static_cast<int>(i);
-        } catch (const Error& e) {
+        } catch (const Error& e) {  // there, but broken: the message names the file
           problems << fromStd(project->recordings[i].id + ": " + e.what());
+          reported.insert(project->recordings[i].id);
         }
       }
       missing = problems.join("; ");
@@ -695,10 +707,10 @@ bool MainWindow::openPath(const QString& path) {
   rememberRecent(path);
   updateProjectActions();
   updatePaintMode();
-  if (!missing.isEmpty())
-    statusBar()->showMessage(tr("Opened %1; cannot read: %2 (tofcli project relocate points the project at a moved recording)")
-                                 .arg(path, missing), 20000);
-  else
+  if (!missing.isEmpty()) {
+    statusBar()->showMessage(tr("Opened %1; cannot read: %2").arg(path, missing), 20000);
+    offerToLocate(missingIds);
+  } else
     statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
   return true;
 }

@@ -99,6 +99,9 @@ class MainWindow : public QMainWindow {
   /// File > Remove Recording from Project: the recording shown leaves the project (its labels stay
   /// on disk); another recording, or none, is shown.
   bool removeShownRecording();
+  /// Points the project's recording `id` at `folder` after it was moved (the labels painted so far
+  /// must fit it) and shows it. False, with a message, if refused.
+  bool relocateRecording(const QString& id, const QString& folder);
   /// File > Open Recent: the last 10 projects and recordings opened, newest first.
   QStringList recentPaths() const;
   const Project* project() const { return project_.get(); }
@@ -262,6 +265,8 @@ class MainWindow : public QMainWindow {
   QAction* addRecordingAction_ = nullptr;
   QAction* removeRecordingAction_ = nullptr;
   void updateProjectActions();
+  /// After opening a project whose recordings `ids` cannot be read: offers to locate each.
+  void offerToLocate(const QStringList& ids);
 
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;

@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
@@ -168,6 +170,35 @@ bool MainWindow::removeShownRecording() {
   }
   selectRecording(std::min(recordingIndex_, static_cast<int>(project_->recordings.size()) - 1));
   return true;
+}
+
+bool MainWindow::relocateRecording(const QString& id, const QString& folder) {
+  if (!project_) return false;
+  try {
+    tof::relocateRecording(*project_, id.toStdString(), folder.toStdString());
+  } catch (const Error& e) {
+    showError(tr("Locate Recording"), fromStd(e.what()));
+    return false;
+  }
+  for (size_t i = 0; i < project_->recordings.size(); ++i)
+    if (project_->recordings[i].id == id.toStdString()) return selectRecording(static_cast<int>(i));
+  return false;
+}
+
+void MainWindow::offerToLocate(const QStringList& ids) {
+  if (qApp->property("tof_no_dialogs").toBool()) return;  // nobody to answer (tests, screenshots)
+  for (const QString& id : ids) {
+    const ProjectRecording* r = project_ ? project_->findRecording(id.toStdString()) : nullptr;
+    if (!r) continue;
+    const QString where = fromStd(project_->recordingPath(*r));
+    if (QMessageBox::question(this, tr("Recording Not Found"),
+                              tr("The project's recording '%1' is not at %2 (moved or deleted?). Its labels are kept. "
+                                 "Locate the recording now?")
+                                  .arg(id, where)) != QMessageBox::Yes)
+      continue;
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Where is '%1' now?").arg(id), QFileInfo(where).absolutePath());
+    if (!folder.isEmpty()) relocateRecording(id, folder);
+  }
 }
 
 void MainWindow::showNoRecording(const QString& why) {

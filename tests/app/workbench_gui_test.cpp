@@ -137,6 +137,7 @@ class WorkbenchGuiTest : public QObject {
   void brushStartsSizedForTheSensor();
   void newProjectsAreMadeFilledAndCopied();
   void ownRecordingImportedThenProjectPaintedAndTrained();
+  void projectWithAMovedRecordingOpensAndLocatesIt();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -1564,6 +1565,33 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   // The labels are in the new project, on disk.
   const tof::Project made = tof::loadProject(dir.filePath("imported-project").toStdString());
   QTRY_VERIFY(tof::hasLabels(made, made.recordings[0].id, 0));
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
+  QTemporaryDir dir;
+  tof::synth::SynthSettings settings;
+  settings.frames = 3;
+  for (const char* name : {"rec_a", "rec_b"}) tof::synth::writeSyntheticRecording(settings, dir.filePath(name).toStdString());
+  tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
+  tof::addRecording(p, dir.filePath("rec_a").toStdString());
+  tof::addRecording(p, dir.filePath("rec_b").toStdString());
+  QVERIFY(QDir().rename(dir.filePath("rec_a"), dir.filePath("moved_a")));
+  // The project opens on the recording that is there and says which one is missing.
+  QVERIFY(window_->openPath(dir.filePath("p")));
+  QCOMPARE(window_->frameCount(), 3);
+  const QString said = window_->statusBar()->currentMessage();
+  QVERIFY2(said.contains("rec_a") && said.contains("moved"), qPrintable(said));
+  // Locating it: a recording of the wrong length is refused, the moved one is taken.
+  settings.frames = 2;
+  tof::synth::writeSyntheticRecording(settings, dir.filePath("short").toStdString());
+  tof::saveLabels(*window_->project(), "rec_a", 2, cv::Mat(144, 176, CV_16UC1, cv::Scalar(1)));
+  QVERIFY(!window_->relocateRecording("rec_a", dir.filePath("short")));
+  QVERIFY2(window_->lastError().contains("frames"), qPrintable(window_->lastError()));
+  QVERIFY(window_->relocateRecording("rec_a", dir.filePath("moved_a")));
+  QCOMPARE(window_->frameCount(), 3);
+  const tof::Project back = tof::loadProject(dir.filePath("p").toStdString());
+  for (const auto& st : tof::recordingStatus(back)) QVERIFY2(st.found, st.problem.c_str());
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
