@@ -1970,14 +1970,6 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
     </message>
     <message>
-        <source>The project has no recordings yet: File &gt; Add Recording to Project, or Import Recording.</source>
-        <translation>Das Projekt hat noch keine Aufnahmen: Datei &gt; Aufnahme zum Projekt hinzufügen, oder Aufnahme importieren.</translation>
-    </message>
-    <message>
-        <source>None of the project&apos;s recordings can be read: %1</source>
-        <translation>Keine der Aufnahmen des Projekts ist lesbar: %1</translation>
-    </message>
-    <message>
         <source>Add a recording to the project to paint on it (File &gt; Add Recording to Project).</source>
         <translation>Fügen Sie dem Projekt eine Aufnahme hinzu, um darauf zu malen (Datei &gt; Aufnahme zum Projekt hinzufügen).</translation>
     </message>
@@ -2060,6 +2052,14 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Where is &apos;%1&apos; now?</source>
         <translation>Wo liegt &apos;%1&apos; jetzt?</translation>
+    </message>
+    <message>
+        <source>No recording yet: File &gt; Add Recording to Project</source>
+        <translation>Noch keine Aufnahme: Datei &gt; Aufnahme zum Projekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>None of the project&apos;s recordings can be read</source>
+        <translation>Keine der Aufnahmen des Projekts ist lesbar</translation>
     </message>
 </context>
 </TS>

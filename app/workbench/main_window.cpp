@@ -682,9 +682,8 @@ bool MainWindow::openPath(const QString& path) {
       if (reader)
         showRecording(std::move(reader));
       else
-        showNoRecording(project_->recordings.empty()
-                            ? tr("The project has no recordings yet: File > Add Recording to Project, or Import Recording.")
-                            : tr("None of the project's recordings can be read: %1").arg(missing));
+        showNoRecording(project_->recordings.empty() ? tr("No recording yet: File > Add Recording to Project")
+                                                     : tr("None of the project's recordings can be read"));
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
       project_.reset();
@@ -988,7 +987,7 @@ void MainWindow::updatePaintMode() {
       project_ ? (recording_ ? tr("The labels of this frame cannot be read; see the status bar.")
                              : tr("Add a recording to the project to paint on it (File > Add Recording to Project)."))
                : tr("Labels belong to a project: make one for this recording (one click below), open a project, or File > New Project."),
-      !project_ && recording_);
+      !project_ && recording_, project_ && !recording_);
   imageView_->setPaintMode(labelDock_->isVisible() && canPaint && (onToFGrid(stream) || paintedColourCamera() >= 0));
   paint3D_->setEnabled(labelDock_->isVisible() && canPaint);
   cloudView_->setPaintMode(paint3D_->isEnabled() && paint3D_->isChecked());

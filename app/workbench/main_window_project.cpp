@@ -165,7 +165,7 @@ bool MainWindow::removeShownRecording() {
   statusBar()->showMessage(tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*project_, id))),
                            15000);
   if (project_->recordings.empty()) {
-    showNoRecording(tr("The project has no recordings yet: File > Add Recording to Project, or Import Recording."));
+    showNoRecording(tr("No recording yet: File > Add Recording to Project"));
     return true;
   }
   selectRecording(std::min(recordingIndex_, static_cast<int>(project_->recordings.size()) - 1));

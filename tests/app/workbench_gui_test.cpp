@@ -1424,6 +1424,11 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QCOMPARE(window_->frameCount(), 0);
   QVERIFY(window_->imageView()->image().isNull());
   QVERIFY(window_->windowTitle().startsWith("Empty"));
+  window_->openLabelling();
+  QVERIFY(window_->labelPanel()->findChild<QPushButton*>("addClass")->isEnabled());  // classes before recordings
+  QVERIFY(!window_->labelPanel()->findChild<QPushButton*>("trainButton")->isEnabled());
+  QVERIFY(window_->addClass("lid", QColor(10, 20, 30)));
+  QVERIFY(tof::loadProject(dir.filePath("empty").toStdString()).classes.idOf("lid"));
   // Add Recording to Project: the demo's tabletop recording joins and is shown.
   QVERIFY(window_->addRecordingToProject(tabletop));
   QCOMPARE(window_->frameCount(), tof::RecordingReader(tabletop.toStdString()).frameCount());

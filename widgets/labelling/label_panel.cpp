@@ -44,7 +44,8 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   classes_->setToolTip(tr("The class painted (keys 1-9)"));
   classes_->setMaximumHeight(150);
   layout->addWidget(classes_);
-  auto* classButtons = new QWidget(this);
+  classButtons_ = new QWidget(this);
+  auto* classButtons = classButtons_;
   auto* classRow = new QHBoxLayout(classButtons);
   classRow->setContentsMargins(0, 0, 0, 0);
   auto button = [&](const QString& text, const char* name, const QString& tip) {
@@ -361,9 +362,12 @@ forest::ForestSettings LabelPanel::forestSettings() const {
   return f;
 }
 
-void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerProject) {
-  for (QWidget* w : findChildren<QWidget*>())  // "label next" stays usable for moving around
-    if (w != disabledWhy_ && w != createProject_ && w != labelNext_ && !labelNext_->isAncestorOf(w)) w->setEnabled(on);
+void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerProject, bool classesEditable) {
+  for (QWidget* w : findChildren<QWidget*>()) {  // "label next" stays usable for moving around
+    if (w == disabledWhy_ || w == createProject_ || w == labelNext_ || labelNext_->isAncestorOf(w)) continue;
+    const bool classWidget = w == classes_ || w == classButtons_ || classButtons_->isAncestorOf(w);
+    w->setEnabled(on || (classesEditable && classWidget));
+  }
   disabledWhy_->setText(why);
   disabledWhy_->setVisible(!on);
   createProject_->setVisible(!on && offerProject);

@@ -57,8 +57,9 @@ class LabelPanel : public QWidget {
   features::FeatureSpec featureSpec() const;
   forest::ForestSettings forestSettings() const;
   /// `offerProject`: painting waits for a project; show the button that makes one around the
-  /// recording shown (createProjectRequested()).
-  void setEnabledForPainting(bool on, const QString& why, bool offerProject = false);
+  /// recording shown (createProjectRequested()). `classesEditable`: the class list and its buttons
+  /// stay usable while painting is off (a project without recordings yet).
+  void setEnabledForPainting(bool on, const QString& why, bool offerProject = false, bool classesEditable = false);
   void setStatus(const QString& text);
   void setTraining(bool running);
   bool isTraining() const { return training_; }
@@ -98,6 +99,7 @@ class LabelPanel : public QWidget {
 
  private:
   QPushButton* createProject_ = nullptr;
+  QWidget* classButtons_ = nullptr;
   bool training_ = false;
   bool brushChosen_ = false;  // the user set the brush size: suggestBrushFor() leaves it
   QListWidget* classes_ = nullptr;
