@@ -56,6 +56,7 @@ add_library(tof_core STATIC
   evaluation/metrics.cpp
   experiments/seed_experiment.cpp
   experiments/real_experiment.cpp
+  experiments/detail/experiment_common.cpp
   synth/scene.cpp
   synth/objects.cpp
   synth/synthetic_rig.cpp

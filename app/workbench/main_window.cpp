@@ -787,7 +787,7 @@ bool MainWindow::modelFitsClasses(const forest::PixelModel& m, QString* why) con
   return true;
 }
 
-void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
+void MainWindow::releaseShownRecording() {
   onStrokeFinished();  // a stroke belongs to the frame it was painted on
   labelWriter_->waitForDone();
   labelCache_.clear();
@@ -800,6 +800,11 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
   timeline_->setRecording(nullptr);  // nothing may read through the old reader from here on
   browser_->setRecording(nullptr);
   frameCache_.reset();
+  recording_.reset();
+}
+
+void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
+  releaseShownRecording();
   recording_ = std::move(reader);
   frameCache_ = std::make_unique<FrameCache>(*recording_, frameCacheBudget(memoryLimitBytes_, residentBytes()));
   QPointer<MainWindow> self(this);

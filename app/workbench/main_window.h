@@ -212,6 +212,8 @@ class MainWindow : public QMainWindow {
   void buildViews();
   std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
   void showRecording(std::unique_ptr<RecordingReader> reader);
+  /// Lets go of the recording shown: its stroke finished, labels written, jobs for it dropped.
+  void releaseShownRecording();
   void showFrame(int index);
   void refresh2D(bool recomputeWindow);
   void refresh3D();

@@ -202,18 +202,7 @@ void MainWindow::offerToLocate(const QStringList& ids) {
 }
 
 void MainWindow::showNoRecording(const QString& why) {
-  onStrokeFinished();
-  labelWriter_->waitForDone();
-  labelCache_.clear();
-  clearPrediction();
-  ++generation_;
-  frame_.reset();
-  shownFrame_ = pendingFrame_ = -1;
-  rankTasks_->cancel();
-  timeline_->setRecording(nullptr);
-  browser_->setRecording(nullptr);
-  frameCache_.reset();
-  recording_.reset();
+  releaseShownRecording();
   labels_.release();
   labelsReadable_ = false;
   points_.release();

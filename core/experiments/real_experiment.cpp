@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/experiments/detail/experiment_common.h"
 #include "core/evaluation/metrics.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
@@ -54,23 +55,6 @@ cv::Mat nearBackgroundOnly(const cv::Mat& truth, const cv::Mat& depth, std::uint
       if (!std::isfinite(z)) out.at<std::uint16_t>(y, x) = 0;  // no depth, no features: not scored
     }
   return out;
-}
-
-std::vector<cv::Mat> withoutClass(const std::vector<cv::Mat>& truth, std::uint16_t cls) {
-  std::vector<cv::Mat> out;
-  for (const cv::Mat& t : truth) {
-    cv::Mat l = t.clone();
-    l.setTo(0, t == cls);
-    out.push_back(l);
-  }
-  return out;
-}
-
-std::string fmt(double v, int digits = 2) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
 }
 
 }  // namespace
@@ -161,7 +145,7 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
     const JobControl quiet{{}, job.cancel};
     const auto t0 = Clock::now();
     const auto withBg = forest::trainPixelModel(trainFeatures, trainTruth, classes, spec, PreprocessSettings{}, s.forest, quiet);
-    const auto noBg = forest::trainPixelModel(trainFeatures, withoutClass(trainTruth, background), classes, spec,
+    const auto noBg = forest::trainPixelModel(trainFeatures, detail::withoutClass(trainTruth, background), classes, spec,
                                               PreprocessSettings{}, s.forest, quiet);
     row.trainSeconds = secondsSince(t0);
     evaluation::ConfusionMatrix cm(classes);
@@ -201,18 +185,18 @@ std::string RealExperimentReport::markdown(const RealExperimentSettings& s, cons
     << " % of the training pixels per tree, " << s.forest.candidateFeatures << " node functions and " << s.forest.thresholds
     << " thresholds per node from a pool of " << s.poolSize << ", subsampling " << s.subsampling << ", seed " << s.seed
     << ". \"w/o bg\": models trained without background, measured on object pixels. IoU from the model with background."
-    << " Preparing a frame (every channel, FPFH included) took " << fmt(prepareSecondsPerFrame) << " s; whole run "
-    << fmt(seconds / 60, 1) << " min.\n\n";
+    << " Preparing a frame (every channel, FPFH included) took " << detail::cell(prepareSecondsPerFrame) << " s; whole run "
+    << detail::cell(seconds / 60, 1) << " min.\n\n";
   o << "| features | with bg: global | with bg: average | w/o bg: global | w/o bg: average | mean IoU |";
   for (const auto& c : classes) o << " IoU " << c << " |";
   o << " training (s) | forest ms/frame |\n|---|---|---|---|---|---|";
   for (size_t i = 0; i < classes.size(); ++i) o << "---|";
   o << "---|---|\n";
   for (const auto& r : rows) {
-    o << "| " << r.preset << " | " << fmt(r.withBackground.global, 3) << " | " << fmt(r.withBackground.average, 3) << " | "
-      << fmt(r.withoutBackground.global, 3) << " | " << fmt(r.withoutBackground.average, 3) << " | " << fmt(r.meanIou, 3) << " |";
-    for (size_t i = 0; i < classes.size(); ++i) o << " " << fmt(i < r.iou.size() ? r.iou[i] : NAN) << " |";
-    o << " " << fmt(r.trainSeconds, 1) << " | " << fmt(r.predictMsPerFrame, 0) << " |\n";
+    o << "| " << r.preset << " | " << detail::cell(r.withBackground.global, 3) << " | " << detail::cell(r.withBackground.average, 3) << " | "
+      << detail::cell(r.withoutBackground.global, 3) << " | " << detail::cell(r.withoutBackground.average, 3) << " | " << detail::cell(r.meanIou, 3) << " |";
+    for (size_t i = 0; i < classes.size(); ++i) o << " " << detail::cell(i < r.iou.size() ? r.iou[i] : NAN) << " |";
+    o << " " << detail::cell(r.trainSeconds, 1) << " | " << detail::cell(r.predictMsPerFrame, 0) << " |\n";
   }
   if (!rows.empty()) {
     const auto best = std::max_element(rows.begin(), rows.end(), [](const RealExperimentRow& a, const RealExperimentRow& b) {
@@ -222,8 +206,8 @@ std::string RealExperimentReport::markdown(const RealExperimentSettings& s, cons
     const RealExperimentRow* pick = &*best;
     for (const auto& r : rows)
       if (r.meanIou >= best->meanIou - 0.01 && r.predictMsPerFrame < pick->predictMsPerFrame) pick = &r;
-    o << "\nHighest mean IoU: " << best->preset << " (" << fmt(best->meanIou, 3) << "). Within 0.01 of it, the fastest"
-      << " forest: " << pick->preset << " (" << fmt(pick->meanIou, 3) << ", " << fmt(pick->predictMsPerFrame, 0)
+    o << "\nHighest mean IoU: " << best->preset << " (" << detail::cell(best->meanIou, 3) << "). Within 0.01 of it, the fastest"
+      << " forest: " << pick->preset << " (" << detail::cell(pick->meanIou, 3) << ", " << detail::cell(pick->predictMsPerFrame, 0)
       << " ms a frame on prepared features).\n\n"
       << "How far this reaches: every frame shows one object on the dataset's turntable, and a held-out view is the"
       << " next turntable position of an object seen in training, so the table measures whether the features separate"

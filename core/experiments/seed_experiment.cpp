@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/experiments/detail/experiment_common.h"
 #include "core/evaluation/metrics.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
@@ -50,17 +51,6 @@ FrameSet makeSet(const Rig& rig, synth::SynthSettings s, const std::vector<int>&
   return out;
 }
 
-/// Labels without the background class (its pixels become unlabelled).
-std::vector<cv::Mat> withoutBackground(const std::vector<cv::Mat>& truth, std::uint16_t background) {
-  std::vector<cv::Mat> out;
-  for (const cv::Mat& t : truth) {
-    cv::Mat l = t.clone();
-    l.setTo(0, t == background);
-    out.push_back(l);
-  }
-  return out;
-}
-
 Accuracies measure(const forest::PixelModel& m, const FrameSet& test) {
   const evaluation::Metrics r = evaluation::computeMetrics(forest::confusionOn(m, test.features, test.truth));
   // A model trained without background does not have it in its class table, so background
@@ -80,18 +70,11 @@ SeedExperimentRow runRow(const std::string& preset, const SeedExperimentSettings
   const JobControl quiet{{}, job.cancel};
   const auto withBg = forest::trainPixelModel(train.features, train.truth, classes, spec, PreprocessSettings{}, s.forest, quiet);
   row.withBackground = measure(withBg, test);
-  const auto noBg = forest::trainPixelModel(train.features, withoutBackground(train.truth, background), classes, spec,
+  const auto noBg = forest::trainPixelModel(train.features, detail::withoutClass(train.truth, background), classes, spec,
                                             PreprocessSettings{}, s.forest, quiet);
   row.withoutBackground = measure(noBg, test);
   row.trainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return row;
-}
-
-std::string fmt(double v) {
-  if (!std::isfinite(v)) return "-";
-  char b[16];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
 }
 
 }  // namespace
@@ -172,8 +155,8 @@ std::string SeedExperimentReport::markdown(const SeedExperimentSettings& s, cons
     o << "| features | with bg: global | with bg: average | w/o bg: global | w/o bg: average | training (s) |\n"
       << "|---|---|---|---|---|---|\n";
     for (const auto& r : rows)
-      o << "| " << r.preset << " | " << fmt(r.withBackground.global) << " | " << fmt(r.withBackground.average) << " | "
-        << fmt(r.withoutBackground.global) << " | " << fmt(r.withoutBackground.average) << " | " << fmt(r.trainSeconds) << " |\n";
+      o << "| " << r.preset << " | " << detail::cell(r.withBackground.global) << " | " << detail::cell(r.withBackground.average) << " | "
+        << detail::cell(r.withoutBackground.global) << " | " << detail::cell(r.withoutBackground.average) << " | " << detail::cell(r.trainSeconds) << " |\n";
     o << "\n";
   };
   o << "# The first seed's experiment on the synthetic rig\n\n"
@@ -184,7 +167,7 @@ std::string SeedExperimentReport::markdown(const SeedExperimentSettings& s, cons
     << ", seed " << s.seed << ". Background is the table top (0.9 x 0.7 m around its centre); the room beyond is"
     << " unlabelled and not scored. Pixels weighted by inverse class frequency. \"w/o bg\" columns come from models trained"
     << " without the background class and are measured on object pixels, as in the seed. Total run time "
-    << fmt(seconds / 60) << " min.\n\n"
+    << detail::cell(seconds / 60) << " min.\n\n"
     << "## Table I: held-out object views\n\n" << trainFrames << " object views for training, " << testFrames
     << " held out (every " << s.testYawEvery << "th yaw round).\n\n";
   table(objectViews);

@@ -101,6 +101,24 @@ void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& 
   QTest::mouseRelease(view, Qt::LeftButton, {}, at(pixels.back()));
 }
 
+/// The first `frames` frames of `demo` as an RGB-D tool writes them: depth/NNNNN.png (16-bit mm,
+/// 0 where invalid) and color/NNNNN.png; their ground truth into `truth` if given.
+bool writeAsImageFolder(const tof::RecordingReader& demo, int frames, const std::string& folder, std::vector<cv::Mat>* truth = nullptr) {
+  if (!QDir().mkpath(QString::fromStdString(folder + "/depth")) || !QDir().mkpath(QString::fromStdString(folder + "/color")))
+    return false;
+  for (int i = 0; i < frames; ++i) {
+    const tof::Frame f = demo.readFrame(i);
+    cv::Mat mm;
+    f.depth.convertTo(mm, CV_16U, 1000.0);
+    mm.setTo(0, f.depth != f.depth);
+    char name[32];
+    std::snprintf(name, sizeof name, "%05d.png", i);
+    if (!cv::imwrite(folder + "/depth/" + name, mm) || !cv::imwrite(folder + "/color/" + name, f.colour[0])) return false;
+    if (truth) truth->push_back(f.groundTruth);
+  }
+  return true;
+}
+
 }  // namespace
 
 class WorkbenchGuiTest : public QObject {
@@ -1157,21 +1175,7 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   // three frames of the demo's table-top recording.
   QTemporaryDir dir;
   const std::string src = dir.filePath("sequence").toStdString();
-  {
-    const tof::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
-    QDir().mkpath(dir.filePath("sequence/depth"));
-    QDir().mkpath(dir.filePath("sequence/color"));
-    for (int i = 0; i < 3; ++i) {
-      const tof::Frame f = demo.readFrame(i);
-      cv::Mat mm;
-      f.depth.convertTo(mm, CV_16U, 1000.0);
-      mm.setTo(0, f.depth != f.depth);
-      char name[32];
-      std::snprintf(name, sizeof name, "%05d.png", i);
-      QVERIFY(cv::imwrite(src + "/depth/" + name, mm));
-      QVERIFY(cv::imwrite(src + "/color/" + name, f.colour[0]));
-    }
-  }
+  QVERIFY(writeAsImageFolder(tof::RecordingReader(demoDir_.filePath("demo/recordings/tabletop").toStdString()), 3, src));
   const size_t recordingsBefore = tof::loadProject(demoDir_.filePath("demo").toStdString()).recordings.size();
   window_->openImport(QString::fromStdString(src));
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
@@ -1468,19 +1472,7 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   const std::string src = dir.filePath("my_camera").toStdString();
   const tof::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
   std::vector<cv::Mat> truth;
-  QDir().mkpath(dir.filePath("my_camera/depth"));
-  QDir().mkpath(dir.filePath("my_camera/color"));
-  for (int i = 0; i < 4; ++i) {
-    const tof::Frame f = demo.readFrame(i);
-    cv::Mat mm;
-    f.depth.convertTo(mm, CV_16U, 1000.0);
-    mm.setTo(0, f.depth != f.depth);
-    char name[32];
-    std::snprintf(name, sizeof name, "%06d.png", i);
-    QVERIFY(cv::imwrite(src + "/depth/" + name, mm));
-    QVERIFY(cv::imwrite(src + "/color/" + name, f.colour[0]));
-    truth.push_back(f.groundTruth);
-  }
+  QVERIFY(writeAsImageFolder(demo, 4, src, &truth));
   window_->openImport(QString::fromStdString(src));
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
   QVERIFY(dialog);

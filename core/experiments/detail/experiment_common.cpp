@@ -1,0 +1,25 @@
+#include "core/experiments/detail/experiment_common.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace tof::experiments::detail {
+
+std::vector<cv::Mat> withoutClass(const std::vector<cv::Mat>& labels, std::uint16_t cls) {
+  std::vector<cv::Mat> out;
+  for (const cv::Mat& t : labels) {
+    cv::Mat l = t.clone();
+    l.setTo(0, t == cls);
+    out.push_back(l);
+  }
+  return out;
+}
+
+std::string cell(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace tof::experiments::detail
