@@ -8,11 +8,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
+# Images are decoded by the libraries made for them (core/io/codecs); OpenCV's imgcodecs is for
+# the tests' comparisons only (Debian's pulls in GDAL, GDCM and 139 libraries at start-up).
+find_package(TIFF REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(ZLIB REQUIRED)
 # OpenEXR depth images (core/io/exr_depth.cpp only): channels by name, which imgcodecs hides.
 find_package(OpenEXR 3 REQUIRED)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d ml)
-# FFmpeg's demuxer for Azure Kinect .mkv recordings (core/importers/detail/azure_mkv.cpp only).
+# FFmpeg's demuxer for Azure Kinect .mkv recordings (core/importers/detail/azure_mkv.cpp only,
+# its headers: the libraries are opened with dlopen when an .mkv is read).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(AVFORMAT REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash>=0.8)

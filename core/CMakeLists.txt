@@ -10,6 +10,12 @@ add_library(tof_core STATIC
   io/atomic_file.cpp
   io/detail/json_file.cpp
   io/image_io.cpp
+  io/codecs/codecs.cpp
+  io/codecs/png.cpp
+  io/codecs/tiff.cpp
+  io/codecs/jpeg.cpp
+  io/codecs/bmp.cpp
+  io/codecs/pnm.cpp
   io/frame.cpp
   io/recording.cpp
   io/frame_cache.cpp
@@ -67,10 +73,15 @@ add_library(tof_core STATIC
 target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE tof_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG PkgConfig::AVFORMAT PkgConfig::XXHASH
-  OpenEXR::OpenEXR ZLIB::ZLIB
+  PRIVATE tof_warnings opencv_imgproc opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG
+  TIFF::TIFF JPEG::JPEG PkgConfig::XXHASH OpenEXR::OpenEXR ZLIB::ZLIB ${CMAKE_DL_LIBS}
   ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
 # PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
 target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tof_core PRIVATE ${PCL_DEFINITIONS})
+# Start-up: what a program links is loaded before main, so core links no library that only a
+# few commands need. Images go through libpng, libtiff and libjpeg-turbo (io/codecs), not
+# OpenCV's imgcodecs (GDAL, GDCM and 139 libraries); FFmpeg is opened with dlopen when an .mkv
+# is read (importers/detail/azure_mkv.cpp: its headers only).
+target_include_directories(tof_core SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::AVFORMAT,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
-  libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev libpng-dev libavformat-dev libavcodec-dev libavutil-dev
+  libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev libpng-dev libtiff-dev libjpeg62-turbo-dev libavformat-dev libavcodec-dev libavutil-dev
   libopenexr-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev

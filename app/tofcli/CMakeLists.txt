@@ -17,4 +17,4 @@ add_executable(tofcli
   recording_bench.cpp
   experiment_command.cpp
 )
-target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_imgcodecs opencv_ml nlohmann_json::nlohmann_json)
+target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_ml nlohmann_json::nlohmann_json)

@@ -2,12 +2,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include "app/tofcli/cli_common.h"
 #include "core/calib/calibration.h"
 #include "core/calib/calibration_report.h"
 #include "core/error/errors.h"
+#include "core/io/image_io.h"
 #include "core/io/recording.h"
 
 namespace fs = std::filesystem;
@@ -61,8 +62,7 @@ void calibrateImages(const Options& o) {
   std::vector<tof::calib::BoardDetection> views;
   std::vector<std::string> names;
   for (const auto& f : o.images) {
-    const cv::Mat img = cv::imread(f, cv::IMREAD_UNCHANGED);
-    if (img.empty()) throw tof::BadInputError(f, "not a readable image");
+    const cv::Mat img = tof::readImageChecked(f, {0, 0, -1, "calibration"});
     views.push_back(tof::calib::detectCheckerboard(img, spec, det));
     names.push_back(fs::path(f).filename().string());
     if (!views.back().found) std::printf("%s: %s\n", names.back().c_str(), views.back().failure.c_str());

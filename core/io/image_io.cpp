@@ -1,12 +1,13 @@
 #include "core/io/image_io.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <vector>
 
 #include "core/error/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/codecs/codecs.h"
 
 namespace tof {
 
@@ -26,18 +27,31 @@ std::string describeImageType(int type) {
   return d + ", " + std::to_string(channels) + (channels == 1 ? " channel" : " channels");
 }
 
+cv::Mat decodeImage(const void* data, size_t size, const std::string& where, const std::string& role) {
+  const auto* d = static_cast<const unsigned char*>(data);
+  const std::string what = (role.empty() ? std::string("image") : role + " image") + " is ";
+  const codecs::Format format = codecs::sniffFormat(d, size);
+  if (format == codecs::Format::Unknown)
+    throw BadInputError(where, what + (size == 0 ? "corrupt or not a readable image (the file is empty)"
+                                                : "corrupt or not a readable image (neither PNG, TIFF, JPEG, BMP nor PNM)"));
+  try {
+    switch (format) {
+      case codecs::Format::Png: return codecs::decodePng(d, size);
+      case codecs::Format::Tiff: return codecs::decodeTiff(d, size);
+      case codecs::Format::Jpeg: return codecs::decodeJpeg(d, size);
+      case codecs::Format::Bmp: return codecs::decodeBmp(d, size);
+      default: return codecs::decodePnm(d, size);
+    }
+  } catch (const codecs::CodecError& e) {
+    if (e.kind() == codecs::CodecError::Kind::Unsupported) throw UnsupportedFormatError(where, what + "not readable: " + e.what());
+    throw BadInputError(where, what + "corrupt or not a readable image (" + e.what() + ")");
+  }
+}
+
 cv::Mat readImageChecked(const std::string& path, const ImageExpectation& expect) {
   if (!std::filesystem::is_regular_file(path)) throw FileNotFoundError(path, expect.role + " image not found");
-  // imread cannot say why it failed; decoding from memory lets us tell "missing" from "corrupt".
   const std::string bytes = readFileBytes(path);
-  std::vector<unsigned char> buf(bytes.begin(), bytes.end());
-  cv::Mat img;
-  try {
-    img = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    img.release();
-  }
-  if (img.empty()) throw BadInputError(path, expect.role + " image is corrupt or not a readable image");
+  const cv::Mat img = decodeImage(bytes.data(), bytes.size(), path, expect.role);
   if (expect.width > 0 && (img.cols != expect.width || img.rows != expect.height))
     throw BadInputError(path, expect.role + " image is " + std::to_string(img.cols) + "x" +
                                   std::to_string(img.rows) + ", expected " + std::to_string(expect.width) +
@@ -61,18 +75,33 @@ cv::Mat depthToMillimetres(const cv::Mat& depth) {
   return mm;
 }
 
+std::vector<unsigned char> encodeImage(const cv::Mat& image, const std::string& extension, const std::string& where) {
+  const std::string name = where.empty() ? "image" : where;
+  if (image.empty()) throw InvalidArgumentError("refusing to write an empty image to " + name);
+  const codecs::Format format = codecs::formatOfExtension(extension);
+  if (format == codecs::Format::Unknown)
+    throw WriteError(name, "cannot encode an image as \"" + extension + "\" (.png, .tif, .tiff, .jpg, .jpeg, .bmp, .pgm, .ppm, .pnm are written)");
+  const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  try {
+    switch (format) {
+      case codecs::Format::Png: return codecs::encodePng(contiguous);
+      case codecs::Format::Tiff: return codecs::encodeTiff(contiguous);
+      case codecs::Format::Jpeg: return codecs::encodeJpeg(contiguous);
+      case codecs::Format::Bmp: return codecs::encodeBmp(contiguous);
+      default: {
+        std::string e;
+        for (char c : extension) e += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return codecs::encodePnm(contiguous, e);
+      }
+    }
+  } catch (const codecs::CodecError& e) {
+    throw WriteError(name, "cannot encode a " + describeImageType(image.type()) + " image as " + extension + ": " + e.what());
+  }
+}
+
 void writeImageAtomic(const std::string& path, const cv::Mat& image) {
   if (image.empty()) throw InvalidArgumentError("refusing to write an empty image to " + path);
-  std::vector<unsigned char> buf;
-  const std::string ext = std::filesystem::path(path).extension().string();
-  bool ok = false;
-  try {
-    ok = cv::imencode(ext, image, buf);
-  } catch (const cv::Exception& e) {
-    throw WriteError(path, std::string("cannot encode image: ") + e.what());
-  }
-  if (!ok) throw WriteError(path, "cannot encode a " + describeImageType(image.type()) + " image as " + ext);
-  writeFileAtomic(path, buf);
+  writeFileAtomic(path, encodeImage(image, std::filesystem::path(path).extension().string(), path));
 }
 
 }  // namespace tof

@@ -1,8 +1,11 @@
 #pragma once
 // Reading and writing the images of recordings and projects, with checks on size and type
-// whose messages name the file.
+// whose messages name the file. PNG, TIFF, JPEG, BMP and PNM (PBM/PGM/PPM), through libpng,
+// libtiff and libjpeg-turbo (core/io/codecs), giving the pixels cv::imdecode gave.
+#include <cstddef>
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <vector>
 
 namespace tof {
 
@@ -13,12 +16,21 @@ struct ImageExpectation {
   std::string role;           ///< "depth", "amplitude", ... used in messages
 };
 
-/// Reads an image unchanged (bit depth and channels as stored) and checks it.
-/// Throws FileNotFoundError, BadInputError (corrupt, wrong size, wrong type).
+/// Reads an image unchanged (bit depth and channels as stored, colour as BGR(A), no EXIF
+/// rotation: what cv::imread(IMREAD_UNCHANGED) gave) and checks it. The format is told by the
+/// content, not the name. Throws FileNotFoundError, BadInputError (truncated, corrupt, wrong
+/// size, wrong type), UnsupportedFormatError (a format or variant not read).
 cv::Mat readImageChecked(const std::string& path, const ImageExpectation& expect);
 
-/// Encodes by the file's extension (.png, .tiff, .jpg) and writes atomically.
+/// Decodes an image held in memory as readImageChecked does; `where` names it in errors.
+cv::Mat decodeImage(const void* data, size_t size, const std::string& where, const std::string& role = "");
+
+/// Encodes by the file's extension (.png, .tif/.tiff, .jpg/.jpeg, .bmp, .pgm/.ppm/.pnm) and
+/// writes atomically. WriteError for an extension or image type the format cannot hold.
 void writeImageAtomic(const std::string& path, const cv::Mat& image);
+
+/// The bytes writeImageAtomic would write (by `extension`, e.g. ".png").
+std::vector<unsigned char> encodeImage(const cv::Mat& image, const std::string& extension, const std::string& where = "");
 
 /// Depth in metres (CV_32FC1, NaN invalid) as the 16-bit millimetres most sensors write
 /// (0 where invalid or beyond 65.535 m).

@@ -1,42 +1,103 @@
 #include "core/importers/detail/azure_mkv.h"
 
+// FFmpeg's headers only: its libraries (and the 100-odd they pull in) are loaded with dlopen
+// when the first .mkv is opened, so that no other start of a program pays for them.
 extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/avutil.h>
 #include <libavutil/error.h>
 }
+#include <dlfcn.h>
+
+#include <new>
+#include <type_traits>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
+#include "core/io/codecs/codecs.h"
 
 namespace tof::importers {
 namespace {
 
-std::string avError(int code) {
+/// The FFmpeg functions used here, from the libavformat of the major version built against
+/// (its ABI), looked up by their declared types.
+struct FFmpeg {
+  decltype(&::av_strerror) strerror = nullptr;
+  decltype(&::av_log_set_level) log_set_level = nullptr;
+  decltype(&::avformat_open_input) open_input = nullptr;
+  decltype(&::avformat_close_input) close_input = nullptr;
+  decltype(&::av_dict_get) dict_get = nullptr;
+  decltype(&::av_rescale_q) rescale_q = nullptr;
+  decltype(&::av_packet_alloc) packet_alloc = nullptr;
+  decltype(&::av_packet_free) packet_free = nullptr;
+  decltype(&::av_packet_unref) packet_unref = nullptr;
+  decltype(&::av_read_frame) read_frame = nullptr;
+  decltype(&::av_seek_frame) seek_frame = nullptr;
+  std::string error;  ///< why FFmpeg could not be loaded, empty when it was
+};
+
+const char* const kAvformatSoname = "libavformat.so." AV_STRINGIFY(LIBAVFORMAT_VERSION_MAJOR);
+
+FFmpeg loadFFmpeg() {
+  FFmpeg f;
+  void* lib = dlopen(kAvformatSoname, RTLD_NOW | RTLD_LOCAL);
+  if (!lib) {
+    const char* e = dlerror();
+    f.error = std::string("cannot load FFmpeg (") + (e ? e : kAvformatSoname) + "); install libavformat" +
+              AV_STRINGIFY(LIBAVFORMAT_VERSION_MAJOR) + " to read .mkv recordings";
+    return f;
+  }
+  bool ok = true;
+  // dlsym on libavformat's handle searches its dependencies (libavcodec, libavutil) too.
+  const auto bind = [&](auto& fn, const char* name) {
+    fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(lib, name));
+    if (!fn && ok) f.error = std::string("FFmpeg's ") + kAvformatSoname + " has no " + name, ok = false;
+  };
+  bind(f.strerror, "av_strerror");
+  bind(f.log_set_level, "av_log_set_level");
+  bind(f.open_input, "avformat_open_input");
+  bind(f.close_input, "avformat_close_input");
+  bind(f.dict_get, "av_dict_get");
+  bind(f.rescale_q, "av_rescale_q");
+  bind(f.packet_alloc, "av_packet_alloc");
+  bind(f.packet_free, "av_packet_free");
+  bind(f.packet_unref, "av_packet_unref");
+  bind(f.read_frame, "av_read_frame");
+  bind(f.seek_frame, "av_seek_frame");
+  if (ok) f.log_set_level(AV_LOG_QUIET);  // FFmpeg does not know the b16g images; we read them ourselves
+  return f;  // the library stays loaded for the rest of the process
+}
+
+/// FFmpeg, loaded on first use. UnsupportedFormatError naming `path` when it cannot be.
+const FFmpeg& ffmpeg(const std::string& path) {
+  static const FFmpeg f = loadFFmpeg();
+  if (!f.error.empty()) throw UnsupportedFormatError(path, f.error);
+  return f;
+}
+
+std::string avError(const FFmpeg& f, int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
+  f.strerror(code, text, sizeof text);
   return text;
 }
 
 /// An open Matroska file and the streams k4arecorder names.
 class Mkv {
  public:
-  explicit Mkv(const std::string& path) : path_(path) {
-    av_log_set_level(AV_LOG_QUIET);  // FFmpeg does not know the b16g images; we read them ourselves
-    const int err = avformat_open_input(&ctx_, path.c_str(), nullptr, nullptr);
-    if (err < 0) throw BadInputError(path, "cannot be read as a Matroska (Azure Kinect) recording: " + avError(err));
+  explicit Mkv(const std::string& path) : path_(path), av_(ffmpeg(path)) {
+    const int err = av_.open_input(&ctx_, path.c_str(), nullptr, nullptr);
+    if (err < 0) throw BadInputError(path, "cannot be read as a Matroska (Azure Kinect) recording: " + avError(av_, err));
     for (unsigned i = 0; i < ctx_->nb_streams; ++i) {
       const AVStream* s = ctx_->streams[i];
-      const AVDictionaryEntry* title = av_dict_get(s->metadata, "title", nullptr, 0);
+      const AVDictionaryEntry* title = av_.dict_get(s->metadata, "title", nullptr, 0);
       const std::string name = title ? title->value : "";
       if (s->codecpar->codec_type == AVMEDIA_TYPE_ATTACHMENT) {
-        const AVDictionaryEntry* file = av_dict_get(s->metadata, "filename", nullptr, 0);
+        const AVDictionaryEntry* file = av_.dict_get(s->metadata, "filename", nullptr, 0);
         if (file && std::string(file->value) == "calibration.json" && s->codecpar->extradata)
           calibration_.assign(reinterpret_cast<const char*>(s->codecpar->extradata), static_cast<size_t>(s->codecpar->extradata_size));
       } else if (s->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) {
@@ -45,13 +106,16 @@ class Mkv {
         if (name == "COLOR") colour_ = static_cast<int>(i);
       }
     }
-    if (depth_ < 0)
+    if (depth_ < 0) {
+      av_.close_input(&ctx_);
       throw BadInputError(path, "has no DEPTH track: not a k4arecorder recording with depth (record with a depth mode)");
+    }
   }
-  ~Mkv() { avformat_close_input(&ctx_); }
+  ~Mkv() { av_.close_input(&ctx_); }
   Mkv(const Mkv&) = delete;
   Mkv& operator=(const Mkv&) = delete;
 
+  const FFmpeg& av() const { return av_; }
   AVFormatContext* ctx() const { return ctx_; }
   int depth() const { return depth_; }
   int ir() const { return ir_; }
@@ -62,24 +126,29 @@ class Mkv {
   /// A packet's time in nanoseconds (its presentation time, else its decoding time).
   std::int64_t nanoseconds(const AVPacket& p) const {
     const std::int64_t t = p.pts != AV_NOPTS_VALUE ? p.pts : p.dts;
-    return av_rescale_q(t, ctx_->streams[p.stream_index]->time_base, AVRational{1, 1000000000});
+    return av_.rescale_q(t, ctx_->streams[p.stream_index]->time_base, AVRational{1, 1000000000});
   }
   std::int64_t toStream(int stream, std::int64_t ns) const {
-    return av_rescale_q(ns, AVRational{1, 1000000000}, ctx_->streams[stream]->time_base);
+    return av_.rescale_q(ns, AVRational{1, 1000000000}, ctx_->streams[stream]->time_base);
   }
 
  private:
   std::string path_;
+  const FFmpeg& av_;
   AVFormatContext* ctx_ = nullptr;
   int depth_ = -1, ir_ = -1, colour_ = -1;
   std::string calibration_;
 };
 
 struct Packet {
-  Packet() : p(av_packet_alloc()) {}
-  ~Packet() { av_packet_free(&p); }
+  explicit Packet(const FFmpeg& f) : av(f), p(f.packet_alloc()) {
+    if (!p) throw std::bad_alloc();
+  }
+  ~Packet() { av.packet_free(&p); }
   Packet(const Packet&) = delete;
   Packet& operator=(const Packet&) = delete;
+  void unref() { av.packet_unref(p); }
+  const FFmpeg& av;
   AVPacket* p;
 };
 
@@ -140,15 +209,16 @@ MkvLayout scanAzureMkv(const std::string& path) {
   MkvLayout l = tracksOf(mkv, path);
   l.calibrationJson = mkv.calibration();
   std::vector<std::int64_t> depthTimes, colourTimes;
-  Packet pkt;
+  Packet pkt(mkv.av());
   int err = 0;
-  while ((err = av_read_frame(mkv.ctx(), pkt.p)) >= 0) {
+  while ((err = mkv.av().read_frame(mkv.ctx(), pkt.p)) >= 0) {
     if (pkt.p->stream_index == mkv.depth()) depthTimes.push_back(mkv.nanoseconds(*pkt.p));
     if (pkt.p->stream_index == mkv.colour()) colourTimes.push_back(mkv.nanoseconds(*pkt.p));
-    av_packet_unref(pkt.p);
+    pkt.unref();
   }
   if (err != AVERROR_EOF)
-    throw BadInputError(path, "stops being readable after " + std::to_string(depthTimes.size()) + " depth images: " + avError(err));
+    throw BadInputError(path, "stops being readable after " + std::to_string(depthTimes.size()) + " depth images: " +
+                                  avError(mkv.av(), err));
   if (depthTimes.empty()) throw BadInputError(path, "its DEPTH track holds no images");
   std::sort(depthTimes.begin(), depthTimes.end());
   std::sort(colourTimes.begin(), colourTimes.end());
@@ -179,19 +249,19 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
   const MkvLayout layout = tracksOf(mkv, path);
   // From the last key point before the earlier of the two images; every image is a key frame.
   const std::int64_t from = capture.colourNs >= 0 ? std::min(capture.depthNs, capture.colourNs) : capture.depthNs;
-  if (av_seek_frame(mkv.ctx(), mkv.depth(), mkv.toStream(mkv.depth(), from), AVSEEK_FLAG_BACKWARD) < 0)
-    av_seek_frame(mkv.ctx(), -1, 0, AVSEEK_FLAG_BACKWARD);  // no index: from the start
+  if (mkv.av().seek_frame(mkv.ctx(), mkv.depth(), mkv.toStream(mkv.depth(), from), AVSEEK_FLAG_BACKWARD) < 0)
+    mkv.av().seek_frame(mkv.ctx(), -1, 0, AVSEEK_FLAG_BACKWARD);  // no index: from the start
   const std::int64_t until = std::max(capture.depthNs, capture.colourNs) + 1000000000;  // one second past: give up
   MkvImages out;
   bool haveDepth = false, haveIr = !layout.hasIr, haveColour = capture.colourNs < 0;
-  Packet pkt;
+  Packet pkt(mkv.av());
   while (!(haveDepth && haveIr && haveColour)) {
-    const int err = av_read_frame(mkv.ctx(), pkt.p);
+    const int err = mkv.av().read_frame(mkv.ctx(), pkt.p);
     if (err < 0) break;
     const std::int64_t t = mkv.nanoseconds(*pkt.p);
     const int s = pkt.p->stream_index;
     if (t > until) {
-      av_packet_unref(pkt.p);
+      pkt.unref();
       break;
     }
     if (s == mkv.depth() && t == capture.depthNs && !haveDepth) {
@@ -202,9 +272,11 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
       haveIr = true;
     } else if (s == mkv.colour() && t == capture.colourNs && !haveColour) {
       if (layout.colourCodec == "MJPEG") {
-        const cv::Mat bytes(1, pkt.p->size, CV_8UC1, pkt.p->data);
-        out.colour = cv::imdecode(bytes, cv::IMREAD_COLOR);
-        if (out.colour.empty()) throw BadInputError(path, "the colour image at " + seconds(t) + " is not a readable JPEG");
+        try {  // as cv::imdecode(IMREAD_COLOR): three channels, EXIF orientation applied
+          out.colour = codecs::decodeJpeg(pkt.p->data, static_cast<size_t>(pkt.p->size), true);
+        } catch (const codecs::CodecError& e) {
+          throw BadInputError(path, "the colour image at " + seconds(t) + " is not a readable JPEG (" + e.what() + ")");
+        }
       } else {
         if (pkt.p->size != layout.colourWidth * layout.colourHeight * 4)
           throw BadInputError(path, "the colour image at " + seconds(t) + " holds " + std::to_string(pkt.p->size) +
@@ -219,7 +291,7 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
                                       "x" + std::to_string(layout.colourHeight));
       haveColour = true;
     }
-    av_packet_unref(pkt.p);
+    pkt.unref();
   }
   if (!haveDepth) throw BadInputError(path, "the depth image at " + seconds(capture.depthNs) + " is missing: the file is cut short");
   if (!haveIr) throw BadInputError(path, "the IR image at " + seconds(capture.depthNs) + " is missing: the file is cut short");

@@ -1,0 +1,42 @@
+#include <cctype>
+#include <cstring>
+#include <string>
+
+#include "core/io/codecs/codecs.h"
+
+namespace tof::codecs {
+
+Format sniffFormat(const unsigned char* d, size_t n) {
+  if (n >= 8 && std::memcmp(d, "\x89PNG\r\n\x1a\n", 8) == 0) return Format::Png;
+  if (n >= 3 && d[0] == 0xFF && d[1] == 0xD8 && d[2] == 0xFF) return Format::Jpeg;
+  if (n >= 4 && (std::memcmp(d, "II*\0", 4) == 0 || std::memcmp(d, "MM\0*", 4) == 0 || std::memcmp(d, "II+\0", 4) == 0 ||
+                 std::memcmp(d, "MM\0+", 4) == 0))
+    return Format::Tiff;
+  if (n >= 2 && d[0] == 'B' && d[1] == 'M') return Format::Bmp;
+  if (n >= 3 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6' && std::isspace(d[2])) return Format::Pnm;
+  return Format::Unknown;
+}
+
+Format formatOfExtension(const std::string& extension) {
+  std::string e;
+  for (char c : extension) e += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (e == ".png") return Format::Png;
+  if (e == ".tif" || e == ".tiff") return Format::Tiff;
+  if (e == ".jpg" || e == ".jpeg" || e == ".jpe") return Format::Jpeg;
+  if (e == ".bmp" || e == ".dib") return Format::Bmp;
+  if (e == ".pgm" || e == ".ppm" || e == ".pnm") return Format::Pnm;
+  return Format::Unknown;
+}
+
+const char* formatName(Format f) {
+  switch (f) {
+    case Format::Png: return "PNG";
+    case Format::Tiff: return "TIFF";
+    case Format::Jpeg: return "JPEG";
+    case Format::Bmp: return "BMP";
+    case Format::Pnm: return "PNM";
+    default: return "unknown";
+  }
+}
+
+}  // namespace tof::codecs
