@@ -41,6 +41,7 @@ add_library(tof_core STATIC
   geometry/surface.cpp
   geometry/fpfh.cpp
   geometry/pcl_reference.cpp
+  geometry/detail/pcl_peers_loader.cpp
   preprocess/preprocess.cpp
   features/feature_spec.cpp
   features/frame_features.cpp
@@ -74,14 +75,26 @@ target_include_directories(tof_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_core
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE tof_warnings opencv_imgproc opencv_calib3d nlohmann_json::nlohmann_json TBB::tbb Threads::Threads PNG::PNG
-  TIFF::TIFF JPEG::JPEG PkgConfig::XXHASH OpenEXR::OpenEXR ZLIB::ZLIB ${CMAKE_DL_LIBS}
-  ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
-# PCL stays inside core's .cpp files (geometry/fpfh.cpp); its headers never reach a public one.
-target_include_directories(tof_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(tof_core PRIVATE ${PCL_DEFINITIONS})
+  TIFF::TIFF JPEG::JPEG PkgConfig::XXHASH OpenEXR::OpenEXR ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # Start-up: what a program links is loaded before main, so core links no library that only a
 # few commands need. Images go through libpng, libtiff and libjpeg-turbo (io/codecs), not
 # OpenCV's imgcodecs (GDAL, GDCM and 139 libraries); FFmpeg is opened with dlopen when an .mkv
-# is read (importers/detail/azure_mkv.cpp: its headers only).
+# is read (importers/detail/azure_mkv.cpp: its headers only); PCL's features, search and
+# kd-tree run as the reference in the module below, loaded on the first call.
 target_include_directories(tof_core SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::AVFORMAT,INTERFACE_INCLUDE_DIRECTORIES>)
+include(GNUInstallDirs)
+target_compile_definitions(tof_core PRIVATE TOF_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/modules"
+  TOF_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/tofworkbench")
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# PCL itself, as the reference for FPFH and normals (tests, tofcli bench): a module that
+# core/geometry/detail/pcl_peers_loader.cpp loads with dlopen. PCL's headers stay in it.
+add_library(tof_pcl_peers MODULE geometry/detail/pcl_peers_module.cpp)
+target_include_directories(tof_pcl_peers PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(tof_pcl_peers SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(tof_pcl_peers PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(tof_pcl_peers PRIVATE tof_warnings opencv_core
+  ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+set_target_properties(tof_pcl_peers PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/modules)
+add_dependencies(tof_core tof_pcl_peers)
+install(TARGETS tof_pcl_peers LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tofworkbench)

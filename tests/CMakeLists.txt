@@ -19,6 +19,7 @@ add_executable(tof_core_tests
   core/io/digest_test.cpp
   core/io/indexed_png_test.cpp
   core/io/image_codecs_test.cpp
+  core/importers/pcd_reader_test.cpp
   core/memory/huge_pages_test.cpp
   core/importers/import_test.cpp
   core/exporters/cloud_export_test.cpp
@@ -46,9 +47,10 @@ target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warni
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)
 # The importer tests write OpenEXR depth and zlib-compressed .mat files as other tools do.
 target_link_libraries(tof_core_tests PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB)
-# The codec tests write PNG, TIFF and JPEG variants with the libraries themselves (peers:
-# imgcodecs above; core does not link it).
-target_link_libraries(tof_core_tests PRIVATE PNG::PNG TIFF::TIFF JPEG::JPEG)
+# The codec tests write PNG, TIFF and JPEG variants with the libraries themselves, and compare
+# core's PCD reader with PCL's (peers: imgcodecs above, pcl_io here; core links neither).
+target_link_libraries(tof_core_tests PRIVATE PNG::PNG TIFF::TIFF JPEG::JPEG ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+target_include_directories(tof_core_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 set(CMAKE_AUTOMOC ON)

@@ -1,10 +1,10 @@
 #include "core/importers/detail/pcd_frames.h"
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/io/pcd_io.h>
-
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +20,7 @@ PcdHeader checkPcd(const std::string& path) {
   if (!in) throw FileNotFoundError(path, "cannot open the PCD file");
   PcdHeader h;
   std::vector<int> sizes, counts;
-  std::vector<std::string> fields;
+  std::vector<std::string> fields, types;
   std::string line;
   bool sawData = false;
   while (std::getline(in, line)) {
@@ -31,6 +31,8 @@ PcdHeader checkPcd(const std::string& path) {
     s >> key;
     if (key == "FIELDS") {
       for (std::string f; s >> f;) fields.push_back(f);
+    } else if (key == "TYPE") {
+      for (std::string t; s >> t;) types.push_back(t);
     } else if (key == "SIZE") {
       for (int v; s >> v;) sizes.push_back(v);
     } else if (key == "COUNT") {
@@ -45,7 +47,7 @@ PcdHeader checkPcd(const std::string& path) {
       s >> h.data;
       sawData = true;
       break;
-    } else if (key != "VERSION" && key != "TYPE" && key != "VIEWPOINT") {
+    } else if (key != "VERSION" && key != "VIEWPOINT") {
       throw BadInputError(path, "not a PCD file (unexpected header line \"" + line.substr(0, 40) + "\")");
     }
   }
@@ -54,17 +56,28 @@ PcdHeader checkPcd(const std::string& path) {
     throw BadInputError(path, "PCD header: FIELDS and SIZE do not list the same number of entries");
   if (counts.empty()) counts.assign(fields.size(), 1);
   if (counts.size() != fields.size()) throw BadInputError(path, "PCD header: COUNT does not match FIELDS");
+  if (types.empty()) types.assign(fields.size(), "F");
+  if (types.size() != fields.size()) throw BadInputError(path, "PCD header: TYPE does not match FIELDS");
   if (h.width <= 0 || h.height <= 0) throw BadInputError(path, "PCD header: WIDTH and HEIGHT must be positive");
   if (h.points != static_cast<long>(h.width) * h.height)
     throw BadInputError(path, "PCD header says POINTS " + std::to_string(h.points) + " but WIDTH x HEIGHT is " +
                                   std::to_string(static_cast<long>(h.width) * h.height));
   long pointBytes = 0;
   for (size_t i = 0; i < fields.size(); ++i) {
+    const char t = types[i].size() == 1 ? types[i][0] : '?';
+    const int z = sizes[i];
+    if (!((t == 'F' && (z == 4 || z == 8)) || ((t == 'U' || t == 'I') && (z == 1 || z == 2 || z == 4 || z == 8))))
+      throw BadInputError(path, "PCD header: field " + fields[i] + " has TYPE " + types[i] + " and SIZE " + std::to_string(z) +
+                                    " (F 4/8, U or I 1/2/4/8 are read)");
+    if (counts[i] < 1) throw BadInputError(path, "PCD header: field " + fields[i] + " has COUNT " + std::to_string(counts[i]));
+    h.fields.push_back({fields[i], t, z, counts[i], pointBytes});
     pointBytes += static_cast<long>(sizes[i]) * counts[i];
     if (fields[i] == "rgb" || fields[i] == "rgba") h.hasRgb = true;
     if (fields[i] == "intensity") h.hasIntensity = true;
   }
   const long headerEnd = static_cast<long>(in.tellg());
+  h.pointBytes = pointBytes;
+  h.dataOffset = headerEnd;
   const long fileSize = static_cast<long>(std::filesystem::file_size(path));
   const long expected = h.points * pointBytes;
   if (h.data == "binary") {
@@ -96,32 +109,133 @@ PcdHeader checkPcd(const std::string& path) {
 
 namespace {
 
-const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& c, const char* name) {
-  for (const auto& f : c.fields)
+const PcdField* findField(const PcdHeader& h, const char* name) {
+  for (const auto& f : h.fields)
     if (f.name == name) return &f;
   return nullptr;
 }
 
-float readFloat(const std::uint8_t* p, const pcl::PCLPointField& f) {
-  switch (f.datatype) {
-    case pcl::PCLPointField::FLOAT32: {
-      float v;
-      std::memcpy(&v, p + f.offset, 4);
-      return v;
-    }
-    case pcl::PCLPointField::FLOAT64: {
-      double v;
-      std::memcpy(&v, p + f.offset, 8);
-      return static_cast<float>(v);
-    }
-    case pcl::PCLPointField::UINT16: {
-      std::uint16_t v;
-      std::memcpy(&v, p + f.offset, 2);
-      return v;
-    }
-    case pcl::PCLPointField::UINT8: return p[f.offset];
-    default: return NAN;
+float readFloat(const std::uint8_t* p, const PcdField& f) {
+  p += f.offset;
+  if (f.type == 'F' && f.size == 4) {
+    float v;
+    std::memcpy(&v, p, 4);
+    return v;
   }
+  if (f.type == 'F' && f.size == 8) {
+    double v;
+    std::memcpy(&v, p, 8);
+    return static_cast<float>(v);
+  }
+  if (f.type == 'U' && f.size == 2) {
+    std::uint16_t v;
+    std::memcpy(&v, p, 2);
+    return v;
+  }
+  if (f.type == 'U' && f.size == 1) return *p;
+  return NAN;
+}
+
+/// liblzf's decompressor (what PCL's lzfDecompress is); false when the data is damaged.
+bool lzfDecompress(const std::uint8_t* in, size_t inSize, std::uint8_t* out, size_t outSize) {
+  const std::uint8_t* ip = in;
+  const std::uint8_t* const inEnd = in + inSize;
+  std::uint8_t* op = out;
+  std::uint8_t* const outEnd = out + outSize;
+  while (ip < inEnd) {
+    unsigned ctrl = *ip++;
+    if (ctrl < 32) {  // a literal run of ctrl + 1 bytes
+      ++ctrl;
+      if (static_cast<size_t>(outEnd - op) < ctrl || static_cast<size_t>(inEnd - ip) < ctrl) return false;
+      std::memcpy(op, ip, ctrl);
+      op += ctrl, ip += ctrl;
+    } else {  // a back reference
+      size_t len = ctrl >> 5;
+      if (len == 7) {
+        if (ip >= inEnd) return false;
+        len += *ip++;
+      }
+      if (ip >= inEnd) return false;
+      const size_t back = ((ctrl & 0x1f) << 8) + 1 + *ip++;
+      len += 2;
+      if (static_cast<size_t>(op - out) < back || static_cast<size_t>(outEnd - op) < len) return false;
+      const std::uint8_t* ref = op - back;
+      for (size_t k = 0; k < len; ++k) *op++ = *ref++;  // may overlap
+    }
+  }
+  return op == outEnd;
+}
+
+/// One value of an ascii cloud into its binary slot, as PCL's reader converts it.
+bool storeAscii(const std::string& token, const PcdField& f, std::uint8_t* slot) {
+  const char* s = token.c_str();
+  char* end = nullptr;
+  if (f.type == 'F') {
+    if (f.size == 4) {
+      const float v = std::strtof(s, &end);
+      std::memcpy(slot, &v, 4);
+    } else {
+      const double v = std::strtod(s, &end);
+      std::memcpy(slot, &v, 8);
+    }
+  } else if (f.type == 'U') {
+    const unsigned long long v = std::strtoull(s, &end, 10);
+    std::memcpy(slot, &v, static_cast<size_t>(f.size));  // little-endian host: the low bytes
+  } else {
+    const long long v = std::strtoll(s, &end, 10);
+    std::memcpy(slot, &v, static_cast<size_t>(f.size));
+  }
+  return end != s;
+}
+
+/// The cloud's points, point after point (the binary layout), whatever its DATA.
+std::vector<std::uint8_t> readPoints(const std::string& path, const PcdHeader& h) {
+  const size_t n = static_cast<size_t>(h.points), step = static_cast<size_t>(h.pointBytes);
+  std::vector<std::uint8_t> points(n * step);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileNotFoundError(path, "cannot open the PCD file");
+  in.seekg(h.dataOffset);
+  if (h.data == "binary") {
+    in.read(reinterpret_cast<char*>(points.data()), static_cast<std::streamsize>(points.size()));
+    if (!in) throw BadInputError(path, "truncated: the point data ends early");
+  } else if (h.data == "binary_compressed") {
+    std::uint32_t sizes[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+    std::vector<std::uint8_t> packed(sizes[0]);
+    in.read(reinterpret_cast<char*>(packed.data()), static_cast<std::streamsize>(packed.size()));
+    if (!in) throw BadInputError(path, "truncated: the compressed block ends early");
+    std::vector<std::uint8_t> fieldMajor(points.size());
+    if (!lzfDecompress(packed.data(), packed.size(), fieldMajor.data(), fieldMajor.size()))
+      throw BadInputError(path, "the compressed point data is corrupt (LZF)");
+    // binary_compressed stores each field's values for all points, field after field (PCL
+    // leaves padding fields "_" out)
+    size_t at = 0;
+    for (const PcdField& f : h.fields) {
+      if (f.name == "_") continue;
+      const size_t bytes = static_cast<size_t>(f.size) * static_cast<size_t>(f.count);
+      for (size_t i = 0; i < n; ++i, at += bytes)
+        std::memcpy(points.data() + i * step + static_cast<size_t>(f.offset), fieldMajor.data() + at, bytes);
+    }
+  } else {
+    std::string line;
+    size_t i = 0;
+    while (i < n && std::getline(in, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.empty()) continue;
+      std::istringstream s(line);
+      std::string token;
+      for (const PcdField& f : h.fields)
+        for (int c = 0; c < f.count; ++c) {
+          std::uint8_t* slot = points.data() + i * step + static_cast<size_t>(f.offset) + static_cast<size_t>(c * f.size);
+          if (!(s >> token) || (f.name != "_" && !storeAscii(token, f, slot)))
+            throw BadInputError(path, "point " + std::to_string(i) + " of the ascii data has no readable " + f.name + " value");
+        }
+      if (s >> token) throw BadInputError(path, "point " + std::to_string(i) + " of the ascii data has more values than FIELDS");
+      ++i;
+    }
+    if (i < n) throw BadInputError(path, "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " points");
+  }
+  return points;
 }
 
 }  // namespace
@@ -130,15 +244,15 @@ PcdFrame loadPcdFrame(const std::string& path) {
   const PcdHeader h = checkPcd(path);
   if (h.height <= 1)
     throw BadInputError(path, "the cloud is not organized (HEIGHT 1): it has no image grid to make a depth image from");
-  pcl::PCLPointCloud2 cloud;
-  pcl::PCDReader reader;
-  if (reader.read(path, cloud) < 0) throw BadInputError(path, "PCL could not read the cloud (corrupt data)");
-  const auto *fx = findField(cloud, "x"), *fy = findField(cloud, "y"), *fz = findField(cloud, "z");
+  const auto *fx = findField(h, "x"), *fy = findField(h, "y"), *fz = findField(h, "z");
   if (!fx || !fy || !fz) throw BadInputError(path, "the cloud has no x, y, z fields");
-  const pcl::PCLPointField* rgb = findField(cloud, "rgb");
-  if (!rgb) rgb = findField(cloud, "rgba");
-  const pcl::PCLPointField* intensity = findField(cloud, "intensity");
-  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  const PcdField* rgb = findField(h, "rgb");
+  if (!rgb) rgb = findField(h, "rgba");
+  if (rgb && rgb->size != 4) throw BadInputError(path, "the cloud's " + rgb->name + " field is not 4 bytes");
+  const PcdField* intensity = findField(h, "intensity");
+  const std::vector<std::uint8_t> data = readPoints(path, h);
+  const int W = h.width, H = h.height;
+  const size_t step = static_cast<size_t>(h.pointBytes);
   PcdFrame out;
   out.points.create(H, W, CV_32FC3);
   out.depth.create(H, W, CV_32FC1);
@@ -148,7 +262,7 @@ PcdFrame loadPcdFrame(const std::string& path) {
   float maxIntensity = 0;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const std::uint8_t* p = cloud.data.data() + static_cast<size_t>(v) * cloud.row_step + static_cast<size_t>(u) * cloud.point_step;
+      const std::uint8_t* p = data.data() + (static_cast<size_t>(v) * static_cast<size_t>(W) + static_cast<size_t>(u)) * step;
       const float x = readFloat(p, *fx), y = readFloat(p, *fy), z = readFloat(p, *fz);
       const bool ok = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && z > 0;
       out.points.at<cv::Vec3f>(v, u) = ok ? cv::Vec3f(x, y, z) : cv::Vec3f(NAN, NAN, NAN);

@@ -1,21 +1,34 @@
 #pragma once
-// Core-internal: organized PCD clouds (XYZ, XYZRGB(A), XYZI) as frames, through PCL's reader.
+// Core-internal: organized PCD clouds (XYZ, XYZRGB(A), XYZI) as frames, read here (ascii,
+// binary and LZF binary_compressed data, as PCL's PCDReader reads them) so that PCL's io
+// library is not loaded by every program start.
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <vector>
 
 #include "core/camera/camera_model.h"
 
 namespace tof::importers {
+
+struct PcdField {
+  std::string name;
+  char type = 'F';  ///< F float, U unsigned, I signed
+  int size = 4, count = 1;
+  long offset = 0;  ///< bytes from the start of a point
+};
 
 struct PcdHeader {
   int width = 0, height = 0;
   long points = 0;
   bool hasRgb = false, hasIntensity = false;
   std::string data;  ///< ascii, binary, binary_compressed
+  std::vector<PcdField> fields;
+  long pointBytes = 0;  ///< one point's bytes in binary data
+  long dataOffset = 0;  ///< where the data starts in the file
 };
 
 /// Parses the header and checks it against the file (point count = width x height, the file
-/// holds as many bytes as the header promises) before PCL maps it. BadInputError naming the file.
+/// holds as many bytes as the header promises) before it is read. BadInputError naming the file.
 PcdHeader checkPcd(const std::string& path);
 
 struct PcdFrame {
