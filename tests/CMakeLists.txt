@@ -67,6 +67,10 @@ add_test(NAME tofworkbench_command_line
   COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/tofworkbench_test.sh $<TARGET_FILE:tofworkbench> ${TOF_SCREENSHOT_DIR})
 set_tests_properties(tofworkbench_command_line PROPERTIES LABELS gui TIMEOUT 300)
 
+add_test(NAME startup_libraries COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/startup_libraries_test.sh
+  $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench>)
+set_tests_properties(startup_libraries PROPERTIES LABELS cli)
+
 add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
   $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> $<TARGET_FILE:tof_workbench_gui_tests> $<TARGET_FILE:tof_core_tests>)
 

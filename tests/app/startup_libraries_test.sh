@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Start-up (issue 19): no program loads OpenCV's imgcodecs (GDAL, GDCM, ...), FFmpeg or PCL
+# before main; they come with dlopen where an .mkv is read or PCL is the reference. Checks the
+# libraries each binary needs, directly and through its dependencies, and prints their number.
+set -u
+fail=0
+for bin in "$@"; do
+  needed=$(readelf -d "$bin" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p')
+  loaded=$(ldd "$bin" | awk '{print $1}')
+  for bad in libopencv_imgcodecs libavformat libavcodec libavutil libpcl_ libgdal libgdcm; do
+    if printf '%s\n' $needed $loaded | grep -q "^$bad"; then
+      echo "FAIL: $(basename "$bin") loads $bad at start"
+      fail=1
+    fi
+  done
+  echo "$(basename "$bin"): $(printf '%s\n' $needed | wc -l) needed, $(printf '%s\n' $loaded | wc -l) loaded at start"
+done
+exit $fail
