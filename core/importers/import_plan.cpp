@@ -100,6 +100,8 @@ const std::vector<ImportFormatInfo>& importFormats() {
       {"nyu", "NYU Depth v2 raw frames: Kinect disparity PGM and colour PPM, NYU toolbox calibration"},
       {"sun", "SUN RGB-D frames: bit-rotated millimetre depth PNG, colour JPEG, intrinsics.txt"},
       {"washington", "University of Washington RGB-D Object / Scenes: *_depth.png, *.png, optional *_mask.png"},
+      {"cleargrasp", "ClearGrasp real frames: *-transparent-depth-img.exr (metres), *-transparent-rgb-img.jpg, *-mask.png, "
+                     "camera_intrinsics.yaml"},
   };
   return formats;
 }
@@ -136,6 +138,10 @@ std::string detectFormat(const std::string& source) {
     return "sun";
   if (hasFiles(source, "*_depth.png") && (hasFiles(source, "*_mask.png") || hasFiles(source, "*_loc.txt")))
     return "washington";
+  if (hasFiles(source, "*-transparent-depth-img.exr")) return "cleargrasp";
+  std::error_code ec;  // ClearGrasp's own layout keeps the frames one folder down (d435/)
+  for (const auto& sub : fs::directory_iterator(source, ec))
+    if (sub.is_directory() && hasFiles(sub.path().string(), "*-transparent-depth-img.exr")) return "cleargrasp";
   return "images";
 }
 
@@ -150,6 +156,8 @@ StreamPatterns defaultPatterns(const std::string& format) {
   if (format == "nyu") return {{"*_depth.pgm", "d-*.pgm", "*.pgm"}, {}, {"*_color.ppm", "r-*.ppm", "*.ppm"}, {}};
   if (format == "sun") return {{"depth/*.png"}, {}, {"image/*.jpg", "image/*.png"}, {}};
   if (format == "washington") return {{"*_depth.png"}, {}, {"*.png"}, {"*_mask.png"}};
+  // The raw D435 depth beside its colour; the opaque replicas' depth is the dataset's truth.
+  if (format == "cleargrasp") return {{"*-transparent-depth-img.exr"}, {}, {"*-transparent-rgb-img.jpg"}, {"*-mask.png"}};
   return {{"depth/*.png", "depth/*.tiff", "depth/*.tif", "depth/*.npy", "depth/*.exr", "*_depth.png", "*_depth.tiff",
            "*_depth.tif", "*_depth.npy", "*_depth.exr", "*-depth.png", "*-depth.npy", "*-depth.exr", "depth_*.png",
            "depth_*.npy", "depth_*.exr", "depth*.png"},
@@ -716,10 +724,15 @@ void planCameras(ImportPlan& plan, const ImportOptions& opt, const std::string& 
   std::string file = opt.intrinsicsFile;
   const std::string meta = plan.frames.empty() ? std::string() : plan.frames.front().meta;
   if (file.empty() && meta.empty()) {
-    const std::vector<fs::path> candidates = {
+    std::vector<fs::path> candidates = {
         fs::path(folder) / "calibration.json", fs::path(folder).parent_path() / "calibration.json",
         fs::path(folder) / "intrinsics.txt", fs::path(folder) / "camera_intrinsics.json",
-        fs::path(folder) / "intrinsics.json"};
+        fs::path(folder) / "intrinsics.json", fs::path(folder) / "camera_intrinsics.yaml"};
+    // Frames found one folder down (ClearGrasp's d435/) keep their camera file beside them.
+    const fs::path frameDir = plan.frames.empty() ? fs::path(folder) : fs::path(plan.frames.front().depth).parent_path();
+    if (frameDir.lexically_normal() != fs::path(folder).lexically_normal())
+      for (const char* name : {"camera_intrinsics.yaml", "camera_intrinsics.json", "intrinsics.json", "intrinsics.txt"})
+        candidates.push_back(frameDir / name);
     for (const auto& c : candidates)
       // A calibration.json counts if it is a sensor's or ours, not any JSON of that name.
       if (fs::is_regular_file(c) && (c.filename() != "calibration.json" || fileContains(c.string(), "CalibrationInformation") ||
@@ -1046,7 +1059,12 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
     throw InvalidArgumentError("radial distance applies to depth images; a cloud's z is already depth");
   for (const auto& f : plan.frames)
     if (!f.labels.empty()) {
-      planLabels(plan, opt, plan.format == "washington" ? objectName : std::string());
+      if (plan.format == "cleargrasp" && opt.depthPattern.empty())
+        plan.notes.push_back("ClearGrasp: the raw D435 depth (holes where the transparent objects are); the opaque "
+                             "replicas' depth, the dataset's truth, imports with --depth \"*-opaque-depth-img.exr\"");
+      planLabels(plan, opt, plan.format == "washington"   ? objectName
+                            : plan.format == "cleargrasp" ? std::string("transparent object")
+                                                          : std::string());
       break;
     }
   return plan;
@@ -1200,7 +1218,16 @@ std::string describePlan(const ImportPlan& plan) {
   s << "source:      " << plan.source << "\n";
   s << "frames:      " << plan.frames.size() << "\n";
   s << "depth:       " << t.width() << "x" << t.height();
-  if (plan.frames.front().cloud.empty()) s << ", " << plan.depth.describe();
+  if (plan.frames.front().cloud.empty()) {
+    // Float images (OpenEXR always, TIFF and .npy when float) hold metres; the convention is for integer ones.
+    const std::string ext = fs::path(plan.frames.front().depth).extension().string();
+    if (ext == ".exr")
+      s << ", metres (OpenEXR float)";
+    else if (ext == ".tiff" || ext == ".tif" || ext == ".npy")
+      s << ", " << plan.depth.describe() << " if integer, metres if float";
+    else
+      s << ", " << plan.depth.describe();
+  }
   s << "\n";
   s << "intrinsics:  fx " << t.intrinsics().fx << "  fy " << t.intrinsics().fy << "  cx " << t.intrinsics().cx << "  cy "
     << t.intrinsics().cy << (t.distortion().isZero() ? "" : "  (with distortion)") << "\n";

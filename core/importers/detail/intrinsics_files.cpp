@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -144,6 +145,30 @@ IntrinsicsFile readPlainJson(const nlohmann::json& j, const std::string& path) {
   return out;
 }
 
+// A flat YAML file of "key: number" lines with fx, fy, cx, cy (ClearGrasp's camera_intrinsics.yaml,
+// many ROS-free tools): read into the plain JSON form; xres / yres or width / height size it.
+std::optional<nlohmann::json> plainYaml(const std::string& text) {
+  static const std::regex line(R"(^\s*([A-Za-z_]+)\s*:\s*([-+0-9.eE]+)\s*(#.*)?$)");
+  nlohmann::json j = nlohmann::json::object();
+  std::istringstream in(text);
+  std::string l;
+  std::smatch m;
+  while (std::getline(in, l)) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    if (!std::regex_match(l, m, line)) continue;
+    std::string key = m[1];
+    if (key == "xres" || key == "image_width") key = "width";
+    if (key == "yres" || key == "image_height") key = "height";
+    const double v = std::strtod(m[2].str().c_str(), nullptr);
+    if (key == "width" || key == "height")
+      j[key] = static_cast<long>(std::llround(v));
+    else
+      j[key] = v;
+  }
+  if (!isPlainIntrinsics(j)) return std::nullopt;
+  return j;
+}
+
 double xmlNumber(const std::string& block, const std::string& tag, const std::string& path) {
   const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
   std::smatch m;
@@ -222,6 +247,11 @@ IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int c
                                  "ToF Workbench calibration nor fx, fy, cx, cy (or x_offset, y_offset) keys");
   }
   if (text.find("<depth>") != std::string::npos) return readPclXml(text, path, dw, dh);
+  if (const auto yaml = plainYaml(text)) {
+    IntrinsicsFile out = readPlainJson(*yaml, path);
+    out.description = "YAML intrinsics (fx, fy, cx, cy)";
+    return out;
+  }
   return readMatrixText(text, path, dw, dh);
 }
 

@@ -982,6 +982,21 @@ TEST(Import, NpyDepthAmplitudeAndLabelArraysWithJsonIntrinsics) {
   EXPECT_NE(pb.intrinsicsSource.find("cx, cy"), std::string::npos) << pb.intrinsicsSource;
   const Frame fb = loadImportedFrame(pb, 0);
   EXPECT_FLOAT_EQ(fb.depth.at<float>(0, 0), 1.234f);
+
+  // The same frame with a flat YAML camera file as ClearGrasp writes it (comments, xres / yres).
+  fs::remove(b + "/intrinsics.json");
+  writeText(b + "/camera_intrinsics.yaml",
+            "# Camera Intrinsic Parameters\ncamera_name: 'D435'\nxres: 40           # Image Width\nyres: 30\n"
+            "fx: 312             # Focal length in pixels along width\nfy: 313\ncx: 21.5\ncy: 14\n");
+  const ImportPlan pc = planImport(b);
+  EXPECT_EQ(pc.info.rig.tof.intrinsics().fx, 312.0);
+  EXPECT_EQ(pc.info.rig.tof.intrinsics().fy, 313.0);
+  EXPECT_EQ(pc.info.rig.tof.intrinsics().cx, 21.5);
+  EXPECT_NE(pc.intrinsicsSource.find("YAML"), std::string::npos) << pc.intrinsicsSource;
+  // One that gives another image size than the frames' is refused, naming the file.
+  writeText(b + "/camera_intrinsics.yaml", "xres: 1280\nyres: 720\nfx: 921\nfy: 921\ncx: 642\ncy: 359\n");
+  const std::string msg = expectThrow<BadInputError>([&] { planImport(b); });
+  EXPECT_NE(msg.find("camera_intrinsics.yaml"), std::string::npos) << msg;
 }
 
 TEST(ImportBadInput, NpyOfWrongDtypeOrShapeIsNamedBeforeAnythingIsWritten) {
@@ -1129,17 +1144,25 @@ TEST(Import, ClearGraspD435ExrFramesWithTheirMasks) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("cleargrasp_d435_exr/d435/000000080-transparent-depth-img.exr", folder);
   folder = fs::path(folder).parent_path().string();
+  // The dataset's folder as it comes (frames in d435/): detected, with camera_intrinsics.yaml's
+  // fx = fy = 921, cx 642, cy 359 and the masks as "transparent object", without any option.
+  const ImportPlan detected = planImport(fs::path(folder).parent_path().string());
+  EXPECT_EQ(detected.format, "cleargrasp");
+  EXPECT_EQ(detected.info.rig.tof.intrinsics().fx, 921);
+  EXPECT_EQ(detected.info.rig.tof.intrinsics().cx, 642);
+  EXPECT_NE(detected.intrinsicsSource.find("camera_intrinsics.yaml"), std::string::npos) << detected.intrinsicsSource;
+  EXPECT_NE(describePlan(detected).find("metres (OpenEXR float)"), std::string::npos);
   ImportOptions o;
   o.depthPattern = "*-transparent-depth-img.exr";
   o.colourPattern = "*-transparent-rgb-img.jpg";
   o.labelPattern = "*-mask.png";
-  o.intrinsics = Intrinsics{921, 921, 642, 359};
   const ImportPlan plan = planImport(folder, o);
   ASSERT_EQ(plan.frames.size(), 4u);
+  EXPECT_EQ(plan.frames.front().depth, detected.frames.front().depth);
   EXPECT_EQ(plan.info.rig.tof.width(), 1280);
   EXPECT_EQ(plan.info.rig.tof.height(), 720);
-  ASSERT_TRUE(plan.info.classes.idOf("object"));
-  const std::uint16_t object = *plan.info.classes.idOf("object");
+  ASSERT_TRUE(plan.info.classes.idOf("transparent object"));
+  const std::uint16_t object = *plan.info.classes.idOf("transparent object");
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(plan.frames[static_cast<size_t>(i)].depth);
     const Frame f = loadImportedFrame(plan, i);
