@@ -20,6 +20,7 @@
 #include "core/geometry/pcl_reference.h"
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/surface.h"
+#include "core/importers/import_plan.h"
 #include "core/preprocess/preprocess.h"
 #include "core/registration/registration.h"
 #include "core/synth/generator.h"
@@ -126,36 +127,181 @@ void benchGeometry(int repeats) {
   }
 }
 
-void benchPredict(int repeats) {
-  std::printf("\n== prediction per frame, the seed's forest (5 trees, depth 10, 400 candidates), subsampling 2\n");
-  for (bool large : {false, true}) {
+/// A ToF camera of the colour camera's field of view at 640x480, or its 1280x720 crop at twice the
+/// focal length (the synthetic rig's ToF camera is 176x144).
+tof::CameraModel largeTof(const tof::Rig& rig, int width) {
+  const auto& k = rig.colour[0].camera.intrinsics();
+  if (width == 640) return tof::CameraModel("tof-640", 640, 480, k, {});
+  return tof::CameraModel("tof-1280", 1280, 720, {2 * k.fx, 2 * k.fy, 640, 360}, {});
+}
+
+/// Median, 90th percentile and mean of the L1 differences of two FPFH matrices' rows where both
+/// are known; `rowOf` maps a row of `a` to its row in `b` (-1: none).
+struct L1Summary {
+  double median = 0, p90 = 0, mean = 0;
+  int rows = 0;
+};
+L1Summary fpfhL1(const cv::Mat& a, const cv::Mat& b, const std::function<int(int)>& rowOf) {
+  std::vector<double> d;
+  for (int i = 0; i < a.rows; ++i) {
+    const int j = rowOf(i);
+    if (j < 0 || !std::isfinite(a.at<float>(i, 0)) || !std::isfinite(b.at<float>(j, 0))) continue;
+    d.push_back(cv::norm(a.row(i), b.row(j), cv::NORM_L1));
+  }
+  L1Summary s;
+  s.rows = static_cast<int>(d.size());
+  if (d.empty()) return s;
+  for (double v : d) s.mean += v / static_cast<double>(d.size());
+  std::sort(d.begin(), d.end());
+  s.median = d[d.size() / 2], s.p90 = d[d.size() * 9 / 10];
+  return s;
+}
+
+/// Median normal angle between two geometries on the pixels of every `step`-th row and column
+/// where both have a normal.
+double medianAngleOnGrid(const cv::Mat& a, const cv::Mat& b, int step) {
+  cv::Mat sa((a.rows + step - 1) / step, (a.cols + step - 1) / step, CV_32FC3), sb(sa.size(), CV_32FC3);
+  for (int y = 0; y < sa.rows; ++y)
+    for (int x = 0; x < sa.cols; ++x) sa.at<cv::Vec3f>(y, x) = a.at<cv::Vec3f>(y * step, x * step), sb.at<cv::Vec3f>(y, x) = b.at<cv::Vec3f>(y * step, x * step);
+  return tof::medianNormalAngleDeg(sa, sb);
+}
+
+/// Large frames (issue 19): the surface and FPFH as the default spec evaluates them above
+/// largeFrames.abovePixels, beside today's evaluation (the exact sphere at every pixel, FPFH on the
+/// subsampling grid) and PCL, on synthetic 640x480 and 1280x720 frames and, where the data is
+/// there, a real 640x480 Kinect frame.
+void benchLargeGeometry(int repeats, const std::string& realFolder, double lattice) {
+  tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+  spec.largeFrames.abovePixels = 50000;  // the large-frame choice (off by default)
+  if (lattice > 0) spec.largeFrames.surfaceSpacing = lattice;
+  const auto& lf = spec.largeFrames;
+  std::printf("\n== geometry of large frames, radius 0.07 m: the large-frame choice (surface lattice %.3f m on the "
+              "subsampling grid of %d, FPFH lattice %.3f m) beside the exact evaluation and PCL\n",
+              lf.surfaceSpacing, spec.subsampling, lf.fpfhSpacing);
+  struct Case {
+    std::string name;
+    cv::Mat points;
+    tof::CameraModel camera;
+  };
+  std::vector<Case> cases;
+  for (int width : {640, 1280}) {
     tof::Rig rig = tof::synth::syntheticRig();
-    if (large) rig.tof = tof::CameraModel("tof-640", 640, 480, rig.colour[0].camera.intrinsics(), {});
+    rig.tof = largeTof(rig, width);
+    const tof::Frame f = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
+    const tof::PreprocessResult pre = tof::preprocessDepth(f.depth, f.amplitude, rig.tof, {});
+    cases.push_back({"synthetic " + std::to_string(width) + "x" + std::to_string(rig.tof.height()), tof::backProject(pre.depth, rig.tof), rig.tof});
+  }
+  if (!realFolder.empty()) {
+    try {
+      tof::ImportOptions o;
+      o.format = "washington";
+      const tof::ImportPlan plan = tof::planImport(realFolder, o);
+      const tof::Frame f = tof::loadImportedFrame(plan, 0);
+      const tof::PreprocessResult pre = tof::preprocessDepth(f.depth, f.amplitude, plan.info.rig.tof, {});
+      cases.push_back({"real UW " + std::to_string(f.depth.cols) + "x" + std::to_string(f.depth.rows), tof::backProject(pre.depth, plan.info.rig.tof),
+                       plan.info.rig.tof});
+    } catch (const std::exception& e) {
+      std::printf("(no real frame: %s)\n", e.what());
+    }
+  }
+  for (const Case& c : cases) {
+    const int step = spec.subsampling;
+    tof::SurfaceSettings exact = spec.surface, wide = spec.surface, integral = spec.surface;
+    wide.maxWindowHalf = 400;  // the whole sphere at any depth (today's exact caps the window at 61 pixels)
+    integral.neighbourhood = tof::Neighbourhood::IntegralImage;
+    tof::SurfaceEvaluation chosen, latticeAll, referenceGrid;
+    chosen.latticeSpacing = latticeAll.latticeSpacing = lf.surfaceSpacing;
+    chosen.step = step;
+    referenceGrid.step = 4 * step;  // the references on a sparser grid (the whole sphere is slow at this size)
+    tof::SurfaceGeometry gc, ga, gi, ge, gw, gtoday;
+    const double tc = medianMs(repeats, [&] { gc = tof::computeSurface(c.points, c.camera, spec.surface, chosen); });
+    const double ta = medianMs(repeats, [&] { ga = tof::computeSurface(c.points, c.camera, spec.surface, latticeAll); });
+    const double ti = medianMs(repeats, [&] { gi = tof::computeSurface(c.points, c.camera, integral); });
+    const double tt = medianMs(1, [&] { gtoday = tof::computeSurface(c.points, c.camera, exact); });
+    ge = tof::computeSurface(c.points, c.camera, exact, referenceGrid);
+    gw = tof::computeSurface(c.points, c.camera, wide, referenceGrid);
+    cv::Mat np;
+    const double tp = medianMs(repeats, [&] { np = tof::pclNormals(c.points, tof::PclNormalMethod::IntegralImage, 0.07); });
+    const int r = referenceGrid.step;
+    std::printf("%-20s %-58s %9.2f ms  normal angle to exact (today's window / whole sphere): median %.2f / %.2f deg\n", c.name.c_str(),
+                "surface, chosen: lattice on the classified grid", tc, medianAngleOnGrid(gc.normals, ge.normals, r),
+                medianAngleOnGrid(gc.normals, gw.normals, r));
+    std::printf("%-20s %-58s %9.2f ms  %.2f / %.2f deg\n", c.name.c_str(), "surface, lattice at every pixel", ta,
+                medianAngleOnGrid(ga.normals, ge.normals, r), medianAngleOnGrid(ga.normals, gw.normals, r));
+    std::printf("%-20s %-58s %9.2f ms  %.2f / %.2f deg\n", c.name.c_str(), "surface, integral image at every pixel", ti,
+                medianAngleOnGrid(gi.normals, ge.normals, r), medianAngleOnGrid(gi.normals, gw.normals, r));
+    std::printf("%-20s %-58s %9.2f ms  - / %.2f deg (one run)\n", c.name.c_str(), "surface, today: exact sphere at every pixel", tt,
+                medianAngleOnGrid(gtoday.normals, gw.normals, r));
+    std::printf("%-20s %-58s %9.2f ms  %.2f / %.2f deg (normals only)\n", c.name.c_str(), "PCL IntegralImageNormalEstimation", tp,
+                medianAngleOnGrid(np, ge.normals, r), medianAngleOnGrid(np, gw.normals, r));
+    // FPFH: on the lattice (the chosen one) beside the subsampling grid (today) and PCL on the lattice's cloud.
+    const int kf = tof::features::fpfhLatticeStep(c.points, gc.normals, c.camera, spec);
+    cv::Mat ours, pcl, dense;
+    const double to = medianMs(repeats, [&] { ours = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, kf); });
+    const double tpl = medianMs(1, [&] { pcl = tof::computeFpfhPcl(c.points, gc.normals, spec.fpfhRadius, kf); });
+    const double td = medianMs(1, [&] { dense = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step); });
+    const int gwL = (c.points.cols + kf - 1) / kf, gwD = (c.points.cols + step - 1) / step, m = kf / step;
+    const L1Summary toPcl = fpfhL1(ours, pcl, [](int i) { return i; });
+    const L1Summary toDense = fpfhL1(ours, dense, [&](int i) { return (i / gwL) * m * gwD + (i % gwL) * m; });
+    std::printf("%-20s %-58s %9.2f ms  L1 of 300 to PCL on the same cloud: median %.4f, 90%% %.4f (%d points)\n", c.name.c_str(),
+                ("FPFH, chosen: lattice, every " + std::to_string(kf) + "th pixel").c_str(), to, toPcl.median, toPcl.p90, toPcl.rows);
+    std::printf("%-20s %-58s %9.2f ms  (%.1fx ours)\n", c.name.c_str(), "PCL FPFHEstimationOMP on the lattice's cloud", tpl, tpl / to);
+    std::printf("%-20s %-58s %9.2f ms  L1 of 300, lattice to it at the lattice points: median %.2f, 90%% %.2f, mean %.2f (one run)\n",
+                c.name.c_str(), ("FPFH, today: every grid point (" + std::to_string(step) + ")").c_str(), td, toDense.median, toDense.p90,
+                toDense.mean);
+  }
+}
+
+void benchPredict(int repeats) {
+  std::printf("\n== prediction per frame from depth and colour to posteriors, the seed's forest (5 trees, depth 10, 400 "
+              "candidates, pool 800), default preset texture-depth-0.1, subsampling 2\n");
+  for (int width : {176, 640, 1280}) {
+    tof::Rig rig = tof::synth::syntheticRig();
+    if (width != 176) rig.tof = largeTof(rig, width);
     const auto frames = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 4, 21);
-    tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
-    spec.groups.pop_back();  // no FPFH: the whole-frame figure excludes it, as the issue asks
-    spec.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
-    const auto prepared = prepareAll(frames, rig, spec);
-    const std::vector<tof::features::FrameFeatures> train(prepared.begin(), prepared.begin() + 3);
-    const std::vector<cv::Mat> truth = truthOf(std::vector<tof::Frame>(frames.begin(), frames.begin() + 3));
-    spec.poolSize = 800;
-    const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
-    const double forest = medianMs(repeats, [&] { tof::forest::predictFrame(model, prepared[3]); });
-    const double prep = medianMs(repeats, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::PreprocessSettings{}); });
     const std::string size = std::to_string(rig.tof.width()) + "x" + std::to_string(rig.tof.height());
-    std::printf("%-8s forest on ready features %7.2f ms | preprocessing + geometry + Lab %7.2f ms | whole frame %7.2f ms\n",
-                size.c_str(), forest, prep, forest + prep);
-    tof::PreprocessResult pre;
-    cv::Mat pts;
-    const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
-    const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
-    const double tSurf = medianMs(repeats, [&] { tof::computeSurface(pts, rig.tof, spec.surface); });
-    tof::SurfaceSettings exact = spec.surface;
-    exact.neighbourhood = tof::Neighbourhood::Exact;
-    const double tExact = medianMs(std::max(1, repeats / 4), [&] { tof::computeSurface(pts, rig.tof, exact); });
-    std::printf("         of which: preprocessing %.2f ms, back-projection %.2f ms, surface (integral image) %.2f ms, the rest "
-                "(CIELab, packing) %.2f ms; the exact sphere surface instead: %.2f ms\n", tPre, tBack, tSurf, prep - tPre - tBack - tSurf,
-                tExact);
+    struct Variant {
+      const char* name;
+      bool fpfh, today, integral;
+    };
+    // today: the evaluation before the large-frame choice (abovePixels = 0), as old models have it.
+    std::vector<Variant> variants = {{"chosen, no FPFH", false, false, false},
+                                     {"chosen, with FPFH", true, false, false},
+                                     {"today, integral-image surface, no FPFH", false, true, true},
+                                     {"today, exact sphere, no FPFH", false, true, false}};
+    if (width <= 640) variants.push_back({"today, exact sphere, with FPFH", true, true, false});
+    for (const Variant& v : variants) {
+      tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+      if (!v.fpfh) spec.groups.pop_back();
+      spec.largeFrames.abovePixels = v.today ? 0 : 50000;
+      if (v.integral) spec.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
+      spec.poolSize = 800;
+      const bool slow = v.today && !v.integral && width > 176;
+      const auto prepared = prepareAll(frames, rig, spec);
+      const std::vector<tof::features::FrameFeatures> train(prepared.begin(), prepared.begin() + 3);
+      const std::vector<cv::Mat> truth = truthOf(std::vector<tof::Frame>(frames.begin(), frames.begin() + 3));
+      const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+      const int n = slow ? 1 : repeats;
+      const double forest = medianMs(n, [&] { tof::forest::predictFrame(model, prepared[3]); });
+      const double prep = medianMs(n, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::PreprocessSettings{}); });
+      std::printf("%-9s %-40s forest %7.2f ms | preparation %7.2f ms | whole frame %7.2f ms%s\n", size.c_str(), v.name, forest, prep,
+                  forest + prep, slow ? " (one run)" : "");
+      if (std::string(v.name) == "chosen, with FPFH") {
+        tof::PreprocessResult pre;
+        cv::Mat pts;
+        const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
+        const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
+        const tof::features::FrameFeatures& ff = prepared[3];
+        tof::SurfaceEvaluation e;
+        if (ff.largeFrame) e.latticeSpacing = spec.largeFrames.surfaceSpacing, e.step = spec.subsampling;
+        tof::SurfaceGeometry g;
+        const double tSurf = medianMs(repeats, [&] { g = tof::computeSurface(pts, rig.tof, spec.surface, e); });
+        const double tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep); });
+        std::printf("%-9s   of which: preprocessing %.2f ms, back-projection %.2f ms, surface %.2f ms, FPFH (every %dth pixel) %.2f ms, "
+                    "the rest (CIELab, packing) %.2f ms\n", size.c_str(), tPre, tBack, tSurf, ff.fpfhStep, tFpfh,
+                    prep - tPre - tBack - tSurf - tFpfh);
+      }
+    }
   }
 }
 
@@ -261,8 +407,9 @@ void registerBench(CLI::App& app) {
   struct Options {
     std::string section = "all";
     int repeats = 5, threads = 2, trainFrames = 224, recordingFrames = 20000;
-    double memoryMiB = 2048;
+    double memoryMiB = 2048, lattice = 0;
     std::string recordingFolder;
+    std::string realFrames = "../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the per-pixel pipeline beside PCL on synthetic frames");
@@ -270,20 +417,24 @@ void registerBench(CLI::App& app) {
               "(colour onto depth, occlusion, the reverse map), retrain "
               "(interactive: labelled pixels to a new model), train (the seed's set), recording (open and browse a\n"
               "long generated recording through the frame cache; not part of all), all. Medians of --repeats.");
-  cmd->add_option("section", o->section, "geometry, predict, registration, retrain, train, recording or all")
-      ->check(CLI::IsMember({"geometry", "predict", "registration", "retrain", "train", "recording", "all"}))
+  cmd->add_option("section", o->section, "geometry, large-geometry (its large frames only), predict, registration, retrain, train, recording or all")
+      ->check(CLI::IsMember({"geometry", "large-geometry", "predict", "registration", "retrain", "train", "recording", "all"}))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Repeats per figure")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--train-frames", o->trainFrames, "Object-view frames for the train section")->check(CLI::Range(2, 5000))->capture_default_str();
   cmd->add_option("--recording-frames", o->recordingFrames, "Frames of the generated recording")->check(CLI::Range(1, 1000000))->capture_default_str();
   cmd->add_option("--memory-mib", o->memoryMiB, "Resident memory limit for the recording section (the frame cache gets what is left)")->check(CLI::Range(16.0, 1e6))->capture_default_str();
   cmd->add_option("--recording-folder", o->recordingFolder, "Generate the recording here and keep it (default: a temporary folder)");
+  cmd->add_option("--real-frames", o->realFrames, "geometry: a UW RGB-D Object instance folder whose first frame is timed too (empty: none)")
+      ->capture_default_str();
+  cmd->add_option("--lattice", o->lattice, "large-geometry: the surface lattice spacing in metres (0: the default spec's)");
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
     std::printf("tofcli bench, %d threads\n", o->threads);
     const bool all = o->section == "all";
     if (all || o->section == "geometry") benchGeometry(o->repeats);
+    if (all || o->section == "geometry" || o->section == "large-geometry") benchLargeGeometry(o->repeats, o->realFrames, o->lattice);
     if (all || o->section == "predict") benchPredict(o->repeats);
     if (all || o->section == "registration") benchRegistration(o->repeats);
     if (all || o->section == "retrain") benchRetrain(o->repeats);

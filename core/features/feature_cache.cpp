@@ -20,7 +20,7 @@ bool sameSpec(const FeatureSpec& a, const FeatureSpec& b) {
   return a.poolSize == b.poolSize && a.seed == b.seed && a.subsampling == b.subsampling && a.fpfhRadius == b.fpfhRadius &&
          a.surface.radius == b.surface.radius && a.surface.neighbourhood == b.surface.neighbourhood &&
          a.surface.minNeighbours == b.surface.minNeighbours && a.surface.maxWindowHalf == b.surface.maxWindowHalf &&
-         a.textureCamera == b.textureCamera;
+         a.textureCamera == b.textureCamera && a.largeFrames == b.largeFrames;
 }
 
 }  // namespace

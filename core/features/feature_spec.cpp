@@ -77,6 +77,11 @@ void FeatureSpec::validate() const {
   surface.validate();
   if (uses(FeatureKind::Fpfh) && !(fpfhRadius > 0.001 && fpfhRadius <= 2))
     throw InvalidArgumentError("the FPFH radius must be in (0.001, 2] m, not " + std::to_string(fpfhRadius));
+  if (largeFrames.abovePixels < 0) throw InvalidArgumentError("the large-frame pixel count must not be negative");
+  if (!(largeFrames.surfaceSpacing >= 0 && largeFrames.surfaceSpacing <= 0.5))
+    throw InvalidArgumentError("the large-frame surface lattice spacing must be 0..0.5 m, not " + std::to_string(largeFrames.surfaceSpacing));
+  if (!(largeFrames.fpfhSpacing >= 0 && largeFrames.fpfhSpacing <= 0.5))
+    throw InvalidArgumentError("the large-frame FPFH lattice spacing must be 0..0.5 m, not " + std::to_string(largeFrames.fpfhSpacing));
   if (subsampling < 1 || subsampling > 16) throw InvalidArgumentError("subsampling must be 1..16, not " + std::to_string(subsampling));
   if (poolSize < 1 || poolSize > 100000) throw InvalidArgumentError("the node-function pool must hold 1..100000 functions");
   if (textureCamera < 0) throw InvalidArgumentError("the texture camera index must not be negative");

@@ -32,9 +32,39 @@ struct FeatureGroup {
   double share = 1;  ///< relative part of the pool drawn from this group
 };
 
+/// How the geometry channels are evaluated on frames of many pixels, so that a frame's cost does
+/// not grow with the camera's resolution (docs/forest.md, "Cost independent of resolution").
+/// Frames of at most `abovePixels` ToF pixels (the SR4000's 176x144) are computed as before.
+struct LargeFrameGeometry {
+  /// Frames of more ToF pixels than this use the choices below; 0: none (model files written
+  /// before the field existed read as 0, so that they predict exactly as they did). Off by
+  /// default: with the spacings below the real-frame table lost more than 0.01 of class-average
+  /// accuracy in some rows (docs/forest.md); 50000 switches it on above the SR4000's grid.
+  long abovePixels = 0;
+  /// Metres: the exact sphere of the surface read on a lattice of about this spacing (every k-th
+  /// row and column, k from depth; SurfaceEvaluation::latticeSpacing). 0: every pixel.
+  double surfaceSpacing = 0.01;
+  /// Metres: FPFH on every k-th grid pixel, k chosen per frame so that the cells are about this
+  /// far apart at the frame's median depth; its neighbours are those lattice points (PCL's users'
+  /// voxel downsampling). 0: on the subsampling grid, as for small frames.
+  double fpfhSpacing = 0.01;
+  /// Shape queries read the nearest point of the classified (subsampling) grid, whose pixels
+  /// alone get surface geometry; false: the nearest pixel of the full-resolution cloud.
+  bool depthOnGrid = true;
+
+  bool appliesTo(int width, int height) const {
+    return abovePixels > 0 && static_cast<long>(width) * static_cast<long>(height) > abovePixels;
+  }
+  bool operator==(const LargeFrameGeometry& o) const {
+    return abovePixels == o.abovePixels && surfaceSpacing == o.surfaceSpacing && fpfhSpacing == o.fpfhSpacing &&
+           depthOnGrid == o.depthOnGrid;
+  }
+};
+
 struct FeatureSpec {
   std::vector<FeatureGroup> groups;
   SurfaceSettings surface;     ///< neighbourhood of normals, curvature and moment invariants
+  LargeFrameGeometry largeFrames;  ///< their evaluation on frames of many pixels
   double fpfhRadius = 0.07;    ///< metres
   int subsampling = 2;         ///< pixels are classified on every n-th row and column
   int poolSize = 2000;         ///< random node functions drawn once; each node tries a subset

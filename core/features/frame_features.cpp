@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 #if defined(__SSE__)
 #include <xmmintrin.h>
 #endif
@@ -20,6 +21,22 @@
 
 namespace tof::features {
 
+int fpfhLatticeStep(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, const FeatureSpec& spec) {
+  const int s = spec.subsampling;
+  if (!(spec.largeFrames.fpfhSpacing > 0)) return s;
+  std::vector<float> z;
+  for (int y = 0; y < points.rows; y += s)
+    for (int x = 0; x < points.cols; x += s)
+      if (std::isfinite(points.at<cv::Vec3f>(y, x)[2]) && std::isfinite(normals.at<cv::Vec3f>(y, x)[0]))
+        z.push_back(points.at<cv::Vec3f>(y, x)[2]);
+  if (z.empty()) return s;
+  auto mid = z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2);
+  std::nth_element(z.begin(), mid, z.end());
+  const double pixels = spec.largeFrames.fpfhSpacing * camera.intrinsics().fx / static_cast<double>(*mid);
+  const long multiple = std::lround(pixels / s);
+  return s * static_cast<int>(std::clamp(multiple, 1L, 64L));
+}
+
 FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec& spec, const PreprocessSettings& pre,
                            const JobControl& job) {
   spec.validate();
@@ -29,8 +46,23 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   ff.removed = pr.removed;
   ff.points = backProject(pr.depth, rig.tof);
   job.checkCancelled();
-  ff.surface = computeSurface(ff.points, rig.tof, spec.surface);
-  const int valid = countValidDepth(pr.depth);
+  // Large frames: the exact sphere on a metric lattice, and (depth on the grid) only the classified
+  // grid's pixels, which are all that the queries and FPFH then read.
+  const int W = ff.points.cols, H = ff.points.rows;
+  ff.largeFrame = spec.largeFrames.appliesTo(W, H);
+  SurfaceEvaluation evaluation;
+  if (ff.largeFrame) {
+    evaluation.latticeSpacing = spec.largeFrames.surfaceSpacing;
+    if (spec.largeFrames.depthOnGrid) evaluation.step = spec.subsampling;
+  }
+  ff.surface = computeSurface(ff.points, rig.tof, spec.surface, evaluation);
+  int valid = 0;
+  if (evaluation.step == 1) {
+    valid = countValidDepth(pr.depth);
+  } else {
+    for (int y = 0; y < H; y += evaluation.step)
+      for (int x = 0; x < W; x += evaluation.step) valid += std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2]);
+  }
   // Judged only on frames with enough points for the fraction to mean something.
   if (valid >= 200 && ff.surface.withoutNormal > valid / 2)
     throw InvalidArgumentError("the surface radius of " + std::to_string(spec.surface.radius * 1000) + " mm finds fewer than " +
@@ -38,7 +70,7 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
                                std::to_string(ff.surface.withoutNormal) + " of " + std::to_string(valid) +
                                " valid pixels; at this depth it needs to span several pixels (try 0.02 m or more)");
   if (spec.uses(FeatureKind::Fpfh)) {
-    ff.fpfhStep = spec.subsampling;
+    ff.fpfhStep = ff.largeFrame ? fpfhLatticeStep(ff.points, ff.surface.normals, rig.tof, spec) : spec.subsampling;
     ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job);
     // The grid's points, padded, for the queries' nearest-cell search.
     const int step = ff.fpfhStep, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
@@ -93,10 +125,11 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
   }
   ff.geometry.resize(ff.points.total());
   const bool shape = spec.uses(FeatureKind::Shape);
-  const int W = ff.points.cols, H = ff.points.rows, stride = W + 2 * kQueryPad;
+  ff.queryStep = ff.largeFrame && spec.largeFrames.depthOnGrid ? spec.subsampling : 1;
+  const int qs = ff.queryStep, qw = (W + qs - 1) / qs, qh = (H + qs - 1) / qs, stride = qw + 2 * kQueryPad;
   const QueryPoint padding{{NAN, NAN, NAN, 0}, {NAN, NAN, NAN, NAN}};
   if (shape) {
-    ff.queryCloud.resize(static_cast<size_t>(stride) * static_cast<size_t>(H + 2 * kQueryPad));
+    ff.queryCloud.resize(static_cast<size_t>(stride) * static_cast<size_t>(qh + 2 * kQueryPad));
     std::fill_n(ff.queryCloud.begin(), kQueryPad * stride, padding);
     std::fill_n(ff.queryCloud.end() - kQueryPad * stride, kQueryPad * stride, padding);
   }
@@ -122,13 +155,16 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
           ff.texturePixel.at<cv::Vec2f>(y, x) = inside ? cv::Vec2f(u, v) : cv::Vec2f(NAN, NAN);
         }
       }
-      if (shape) {
-        QueryPoint* row = ff.queryCloud.data() + static_cast<size_t>(y + kQueryPad) * static_cast<size_t>(stride);
+      if (shape && y % qs == 0) {
+        QueryPoint* row = ff.queryCloud.data() + static_cast<size_t>(y / qs + kQueryPad) * static_cast<size_t>(stride);
         std::fill_n(row, kQueryPad, padding);
-        std::fill_n(row + kQueryPad + W, kQueryPad, padding);
+        std::fill_n(row + kQueryPad + qw, kQueryPad, padding);
         const cv::Vec3f* p = ff.points.ptr<cv::Vec3f>(y);
         const cv::Vec4f* s = ff.surface.shape.ptr<cv::Vec4f>(y);
-        for (int x = 0; x < W; ++x) row[kQueryPad + x] = QueryPoint{{p[x][0], p[x][1], p[x][2], 0}, {s[x][0], s[x][1], s[x][2], s[x][3]}};
+        for (int c = 0; c < qw; ++c) {
+          const int x = c * qs;
+          row[kQueryPad + c] = QueryPoint{{p[x][0], p[x][1], p[x][2], 0}, {s[x][0], s[x][1], s[x][2], s[x][3]}};
+        }
       }
     }
   });
@@ -257,14 +293,14 @@ inline int nearestGridCell(const FrameFeatures& ff, const PixelGeometry& g, cons
   return hit < 0 ? -1 : (gy - 1 + (hit >> 2)) * gw + gx - 1 + (hit & 3);
 }
 
-/// The shape queries' search, at step 1 on the padded query cloud: the record of the nearest
+/// The shape queries' search, at queryStep on the padded query cloud: the record of the nearest
 /// pixel, whose shape channels are on the line just loaded; nullptr where there is none.
 inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelGeometry& g, const float o[3]) {
-  const int W = ff.width();
+  const int step = ff.queryStep, qw = (ff.width() + step - 1) / step;
   int gx = 0, gy = 0;
-  const int hit = nearestInCloud(ff, ff.queryCloud.data(), W, g, o, 1, gx, gy);
+  const int hit = nearestInCloud(ff, ff.queryCloud.data(), qw, g, o, step, gx, gy);
   if (hit < 0) return nullptr;
-  return ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad + (hit >> 2)) * (W + 2 * kQueryPad) + gx - 1 + kQueryPad + (hit & 3);
+  return ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad + (hit >> 2)) * (qw + 2 * kQueryPad) + gx - 1 + kQueryPad + (hit & 3);
 }
 
 inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {

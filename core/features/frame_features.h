@@ -121,10 +121,14 @@ struct FrameFeatures {
   cv::Mat texturePixel;       ///< CV_32FC2 projection of each ToF point, NaN where outside
   FastProjector tofProjector, textureProjector;
   std::vector<PixelGeometry, UninitialisedAllocator<PixelGeometry>> geometry;  ///< row-major over the ToF grid
-  /// The shape queries' cloud, (W + 2 kQueryPad) x (H + 2 kQueryPad) records, row-major; pixel
-  /// (x, y) at (y + kQueryPad) * (W + 2 kQueryPad) + x + kQueryPad. Empty unless the spec has
-  /// shape features.
+  /// The shape queries' cloud on every queryStep-th pixel (1, or on large frames the subsampling
+  /// grid: FeatureSpec::largeFrames), (gw + 2 kQueryPad) x (gh + 2 kQueryPad) records, row-major,
+  /// gw = ceil(W / queryStep); grid pixel (cx, cy) at (cy + kQueryPad) * (gw + 2 kQueryPad) + cx +
+  /// kQueryPad. Empty unless the spec has shape features.
   std::vector<QueryPoint, UninitialisedAllocator<QueryPoint>> queryCloud;
+  int queryStep = 1;
+  /// The spec's large-frame choices applied to this frame (more pixels than largeFrames.abovePixels).
+  bool largeFrame = false;
   /// The FPFH grid's points (every fpfhStep-th pixel), padded the same way: (ceil(W / fpfhStep) +
   /// 2 kQueryPad) records a row; the shape channels unused. Empty unless the spec has FPFH.
   std::vector<QueryPoint, UninitialisedAllocator<QueryPoint>> fpfhCloud;
@@ -132,6 +136,11 @@ struct FrameFeatures {
   int width() const { return points.cols; }
   int height() const { return points.rows; }
 };
+
+/// The large-frame FPFH lattice: every k-th pixel, k a multiple of spec.subsampling (so that its
+/// points have normals on the classified grid), the cells about spec.largeFrames.fpfhSpacing apart
+/// at the median depth of the grid's points with a normal; the subsampling where that is finer.
+int fpfhLatticeStep(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, const FeatureSpec& spec);
 
 /// Preprocesses `frame` and computes what `spec` needs. Texture reads rig.colour[spec.textureCamera]
 /// (its image from the frame); a rig without colour cameras but a colour image on the depth grid

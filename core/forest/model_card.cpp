@@ -25,7 +25,13 @@ std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile,
     << "- features: " << m.spec.describe() << "; surface neighbourhood " << m.spec.surface.radius << " m ("
     << (m.spec.surface.neighbourhood == Neighbourhood::Exact ? "exact sphere" : "integral image") << "), subsampling "
     << m.spec.subsampling << ", pool of " << m.spec.poolSize << " node functions (seed " << m.spec.seed << "), "
-    << m.functions.size() << " used by the trees\n"
+    << m.functions.size() << " used by the trees\n";
+  const auto& lf = m.spec.largeFrames;
+  if (lf.abovePixels > 0)
+    o << "- frames of more than " << lf.abovePixels << " pixels: surface sphere read on a " << lf.surfaceSpacing
+      << " m lattice, FPFH on a " << lf.fpfhSpacing << " m lattice, shape queries "
+      << (lf.depthOnGrid ? "on the classified grid" : "on every pixel") << "\n";
+  o
     << "- preprocessing: amplitude " << (m.preprocess.amplitudeFilter ? ">= " + std::to_string(static_cast<int>(m.preprocess.minAmplitude)) : "off")
     << ", median " << (m.preprocess.medianFilter ? std::to_string(m.preprocess.medianSize) + "x" + std::to_string(m.preprocess.medianSize) : "off")
     << ", jump edges " << (m.preprocess.jumpEdgeFilter ? "< " + std::to_string(m.preprocess.jumpEdgeAngleDeg) + " deg" : "off") << "\n"

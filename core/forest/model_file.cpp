@@ -22,7 +22,9 @@ json specToJson(const features::FeatureSpec& s) {
           {"surface", {{"radius", s.surface.radius}, {"neighbourhood", neighbourhoodName(s.surface.neighbourhood)},
                        {"minNeighbours", s.surface.minNeighbours}, {"maxWindowHalf", s.surface.maxWindowHalf}}},
           {"fpfhRadius", s.fpfhRadius}, {"subsampling", s.subsampling}, {"poolSize", s.poolSize},
-          {"seed", s.seed}, {"textureCamera", s.textureCamera}};
+          {"seed", s.seed}, {"textureCamera", s.textureCamera},
+          {"largeFrames", {{"abovePixels", s.largeFrames.abovePixels}, {"surfaceSpacing", s.largeFrames.surfaceSpacing},
+                           {"fpfhSpacing", s.largeFrames.fpfhSpacing}, {"depthOnGrid", s.largeFrames.depthOnGrid}}}};
 }
 
 // Readers fill `out` from whatever fields are present (settings files may leave any out; model
@@ -64,6 +66,13 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
   readIf(j, "poolSize", s.poolSize, path);
   readIf(j, "seed", s.seed, path);
   readIf(j, "textureCamera", s.textureCamera, path);
+  if (j.contains("largeFrames")) {
+    const json& lf = j["largeFrames"];
+    readIf(lf, "abovePixels", s.largeFrames.abovePixels, path);
+    readIf(lf, "surfaceSpacing", s.largeFrames.surfaceSpacing, path);
+    readIf(lf, "fpfhSpacing", s.largeFrames.fpfhSpacing, path);
+    readIf(lf, "depthOnGrid", s.largeFrames.depthOnGrid, path);
+  }
 }
 
 json preprocessToJson(const PreprocessSettings& pp) {
@@ -237,6 +246,8 @@ PixelModel readPixelModel(const std::string& path) {
   try {
     PixelModel m;
     m.classes = detail::classTableFromJson(detail::field(c, "classes", path), path);
+    // Models written before the large-frame choice computed every frame the small frames' way.
+    m.spec.largeFrames.abovePixels = 0;
     specFromJson(detail::field(c, "features", path), m.spec, path);
     preprocessFromJson(detail::field(c, "preprocess", path), m.preprocess, path);
     forestFromJson(detail::field(c, "forest", path), m.forestSettings, path);

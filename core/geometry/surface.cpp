@@ -206,19 +206,26 @@ struct CloudPlanes {
   std::vector<float> x, y, z;
 };
 
-CloudPlanes planesOf(const cv::Mat& points) {
+/// The planes of every k-th row and column (k = 1: the whole cloud): sample (i, j) is pixel (k i, k j).
+CloudPlanes planesOf(const cv::Mat& points, int k = 1) {
   CloudPlanes c;
-  c.stride = static_cast<size_t>(points.cols + kPlanePad);
-  for (auto* plane : {&c.x, &c.y, &c.z}) plane->assign(c.stride * static_cast<size_t>(points.rows), NAN);
-  tbb::parallel_for(tbb::blocked_range<int>(0, points.rows, 16), [&](const tbb::blocked_range<int>& rows) {
+  const int cols = (points.cols + k - 1) / k, rowsK = (points.rows + k - 1) / k;
+  c.stride = static_cast<size_t>(cols + kPlanePad);
+  for (auto* plane : {&c.x, &c.y, &c.z}) plane->assign(c.stride * static_cast<size_t>(rowsK), NAN);
+  tbb::parallel_for(tbb::blocked_range<int>(0, rowsK, 16), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
-      const cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
+      const cv::Vec3f* p = points.ptr<cv::Vec3f>(y * k);
       const size_t row = static_cast<size_t>(y) * c.stride;
-      for (int x = 0; x < points.cols; ++x) c.x[row + x] = p[x][0], c.y[row + x] = p[x][1], c.z[row + x] = p[x][2];
+      for (int x = 0; x < cols; ++x) {
+        const cv::Vec3f& q = p[x * k];
+        c.x[row + x] = q[0], c.y[row + x] = q[1], c.z[row + x] = q[2];
+      }
     }
   });
   return c;
 }
+
+constexpr int kMaxLatticeStride = 32;
 
 /// (a0 + a1) + (a2 + a3): the same order everywhere.
 inline double horizontalSum(__m128 a) {
@@ -259,7 +266,57 @@ Moments sphereMoments(const CloudPlanes& c, int x0, int x1, int y0, int y1, cons
   return m;
 }
 
+/// A pinhole's view of the sphere: on image row v, the columns u whose rays pass within the
+/// radius of the centre p (a necessary condition for any of their points to lie in the sphere):
+/// |p x d|^2 <= r^2 |d|^2 for d = ((u - cx) / fx, (v - cy) / fy, 1), a quadratic in u. False where
+/// no ray of the row comes near enough; [u0, u1] otherwise (unbounded: the whole row).
+struct SphereSilhouette {
+  double fx, fy, cx, cy, px, py, pz, pp, r2;
+  SphereSilhouette(const CameraModel& camera, const cv::Vec3f& p, double radius)
+      : fx(camera.intrinsics().fx), fy(camera.intrinsics().fy), cx(camera.intrinsics().cx), cy(camera.intrinsics().cy),
+        px(p[0]), py(p[1]), pz(p[2]), pp(px * px + py * py + pz * pz), r2(radius * radius) {}
+  bool row(double v, double& u0, double& u1) const {
+    const double b = (v - cy) / fy, e = py * b + pz, s = pp - r2;
+    const double A = s - px * px, B = -2 * px * e, C = s * (b * b + 1) - e * e;
+    if (!(A > 0) || !(s > 0)) {  // the camera inside or on the sphere's cone: no bound
+      u0 = -1e9, u1 = 1e9;
+      return true;
+    }
+    const double disc = B * B - 4 * A * C;
+    if (disc < 0) return false;
+    const double q = std::sqrt(disc);
+    u0 = cx + fx * (-B - q) / (2 * A), u1 = cx + fx * (-B + q) / (2 * A);
+    return true;
+  }
+};
+
+/// sphereMoments on the lattice planes of stride k (lattice columns x0..x1, rows y0..y1), each row
+/// read only over the columns the sphere's silhouette can reach (a pixel of margin), where the
+/// camera is a pinhole (`silhouette` non-null); the same sphere test on every sample read.
+Moments latticeMoments(const CloudPlanes& c, int k, int x0, int x1, int y0, int y1, const cv::Vec3f& p, float r2,
+                       const SphereSilhouette* silhouette) {
+  if (!silhouette) return sphereMoments(c, x0, x1, y0, y1, p, r2);
+  Moments m;
+  for (int yy = y0; yy <= y1; ++yy) {
+    double u0 = 0, u1 = 0;
+    if (!silhouette->row(static_cast<double>(yy) * k, u0, u1)) continue;
+    const int a = std::max(x0, static_cast<int>(std::ceil(std::max(-1e8, u0 - 1) / k)));
+    const int b = std::min(x1, static_cast<int>(std::floor(std::min(1e8, u1 + 1) / k)));
+    if (a > b) continue;
+    const Moments r = sphereMoments(c, a, b, yy, yy, p, r2);
+    m.n += r.n, m.x += r.x, m.y += r.y, m.z += r.z, m.xx += r.xx, m.xy += r.xy, m.xz += r.xz, m.yy += r.yy, m.yz += r.yz,
+        m.zz += r.zz;
+  }
+  return m;
+}
+
 }  // namespace
+
+int latticeStride(double latticeSpacing, double fx, double z) {
+  if (!(latticeSpacing > 0) || !(z > 0)) return 1;
+  const double k = std::floor(latticeSpacing * fx / z);
+  return k < 1 ? 1 : k > kMaxLatticeStride ? kMaxLatticeStride : static_cast<int>(k);
+}
 
 void sphereWindow(double radius, double fx, double fy, double X, double Y, double Z, int cap, int& halfX, int& halfY) {
   if (!(Z > radius)) {
@@ -271,8 +328,11 @@ void sphereWindow(double radius, double fx, double fy, double X, double Y, doubl
   halfY = std::clamp(static_cast<int>(std::ceil(fy * k * std::sqrt(1 + (Y / Z) * (Y / Z)))), 1, cap);
 }
 
-SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& s) {
+SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& s,
+                               const SurfaceEvaluation& e) {
   s.validate();
+  if (e.step < 1) throw InvalidArgumentError("the surface grid step must be at least 1");
+  if (!(e.latticeSpacing >= 0)) throw InvalidArgumentError("the surface lattice spacing must not be negative");
   if (points.type() != CV_32FC3) throw InvalidArgumentError("surface geometry needs an organized CV_32FC3 cloud");
   if (points.cols != camera.width() || points.rows != camera.height())
     throw InvalidArgumentError("the cloud (" + std::to_string(points.cols) + "x" + std::to_string(points.rows) +
@@ -330,7 +390,23 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
     });
   }
 
-  const CloudPlanes planes = s.neighbourhood == Neighbourhood::Exact ? planesOf(points) : CloudPlanes{};
+  // The exact sphere's planes: the whole cloud, or on a lattice one set of planes per stride in use.
+  const int step = e.step;
+  const bool lattice = s.neighbourhood == Neighbourhood::Exact && e.latticeSpacing > 0;
+  std::vector<CloudPlanes> planes(kMaxLatticeStride + 1);
+  const bool pinhole = camera.distortion().isZero();
+  if (s.neighbourhood == Neighbourhood::Exact) {
+    std::vector<char> used(kMaxLatticeStride + 1, 0);
+    if (!lattice) used[1] = 1;
+    else
+      for (int y = 0; y < H; y += step) {
+        const cv::Vec3f* row = points.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < W; x += step)
+          if (std::isfinite(row[x][2])) used[static_cast<size_t>(latticeStride(e.latticeSpacing, fx, row[x][2]))] = 1;
+      }
+    for (int k = 1; k <= kMaxLatticeStride; ++k)
+      if (used[static_cast<size_t>(k)]) planes[static_cast<size_t>(k)] = planesOf(points, k);
+  }
   std::atomic<int> missing{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 4), [&](const tbb::blocked_range<int>& rows) {
     int localMissing = 0;
@@ -340,14 +416,17 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
     std::vector<unsigned char> solved(static_cast<size_t>(W));
     for (int y = rows.begin(); y != rows.end(); ++y) {
       int n = 0;
+      const bool gridRow = y % step == 0;
       for (int x = 0; x < W; ++x) {
         const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
-        if (!std::isfinite(p[2])) {
+        if (!std::isfinite(p[2]) || !gridRow || x % step != 0) {
           writeNothing(g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);
           continue;
         }
+        // On the lattice the window is capped in samples, so that it holds the sphere at any resolution.
+        const int ks = lattice ? latticeStride(e.latticeSpacing, fx, p[2]) : 1;
         int hx = 1, hy = 1;
-        sphereWindow(s.radius, fx, fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
+        sphereWindow(s.radius, fx, fy, p[0], p[1], p[2], s.maxWindowHalf * ks, hx, hy);
         const int x0 = std::max(0, x - hx), x1 = std::min(W - 1, x + hx), y0 = std::max(0, y - hy), y1 = std::min(H - 1, y + hy);
         Moments m;
         if (s.neighbourhood == Neighbourhood::IntegralImage) {
@@ -359,7 +438,14 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
           for (size_t k = 0; k < 10; ++k) v[k] = d[k] - b[k] - c[k] + a[k];
           m = Moments{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
         } else {
-          m = sphereMoments(planes, x0, x1, y0, y1, p, r2);
+          // The lattice's samples in the window: columns ceil(x0 / ks) .. floor(x1 / ks), likewise rows.
+          const CloudPlanes& c = planes[static_cast<size_t>(ks)];
+          if (!lattice) {
+            m = sphereMoments(c, x0, x1, y0, y1, p, r2);
+          } else {
+            const SphereSilhouette silhouette(camera, p, s.radius);
+            m = latticeMoments(c, ks, (x0 + ks - 1) / ks, x1 / ks, (y0 + ks - 1) / ks, y1 / ks, p, r2, pinhole ? &silhouette : nullptr);
+          }
         }
         if (m.n < s.minNeighbours) {
           writeNothing(g.normals.at<cv::Vec3f>(y, x), g.shape.at<cv::Vec4f>(y, x), g.rotation.ptr<float>(y) + 9 * x);

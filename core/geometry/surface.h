@@ -8,6 +8,9 @@
 // point (an organized search over a window sized from depth, so no kd-tree is needed);
 // IntegralImage sums first and second moments over the same window with integral images in
 // constant time per pixel, ignoring the sphere (faster, rougher at depth discontinuities).
+// SurfaceEvaluation chooses how the exact sphere is evaluated: every pixel of its window, or the
+// window read on a metric lattice (every k-th row and column, k from depth), so that the cost per
+// pixel does not grow with the camera's resolution; and whether every pixel or only a grid's.
 #include <opencv2/core/mat.hpp>
 
 #include "core/camera/camera_model.h"
@@ -32,9 +35,27 @@ struct SurfaceGeometry {
   int withoutNormal = 0;  ///< valid points whose neighbourhood was too small
 };
 
+/// How computeSurface evaluates the neighbourhood (not what the neighbourhood is).
+struct SurfaceEvaluation {
+  /// Metres. 0: every pixel of the sphere's window (the exact sphere). Otherwise the Exact
+  /// neighbourhood reads the window on a lattice: every k-th row and column of the image, k =
+  /// max(1, floor(latticeSpacing * fx / z)) at the pixel's depth z (the lattice anchored at pixel
+  /// (0, 0), so neighbouring pixels share their samples), the same sphere test on each sample, and
+  /// the window capped at maxWindowHalf samples instead of pixels. Where k is 1 the result is the
+  /// exact sphere's, bit for bit. Ignored by IntegralImage.
+  double latticeSpacing = 0;
+  /// Only pixels on every step-th row and column get geometry; the others are NaN (not counted in
+  /// withoutNormal).
+  int step = 1;
+};
+
 /// `points` is an organized cloud (CV_32FC3, NaN invalid) seen by `camera` (the window half
 /// size at depth z is radius * fx / z). Runs on all cores.
-SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& settings);
+SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera, const SurfaceSettings& settings,
+                               const SurfaceEvaluation& evaluation = {});
+
+/// The lattice stride computeSurface uses at depth z (1 where latticeSpacing is 0).
+int latticeStride(double latticeSpacing, double fx, double z);
 
 /// The shortest rotation taking the image-plane normal (0, 0, -1) onto `normal` (the seed's
 /// equation 1 in camera coordinates: no roll about the line of sight).

@@ -21,6 +21,11 @@
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
 #include "tests/support/test_support.h"
+#include "tests/core/geometry/analytic_scene.h"
+#include "core/geometry/point_cloud.h"
+#include "core/io/detail/json_file.h"
+#include "core/importers/import_plan.h"
+#include <nlohmann/json.hpp>
 
 namespace tof {
 namespace {
@@ -455,6 +460,145 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   other.seed = 99;
   EXPECT_THROW(forest::trainPixelModel(frames, labels, synth::tabletopClasses(), other, PreprocessSettings{}, fs, {}, &cache),
                InvalidArgumentError);
+}
+
+// ---- Large frames (issue 19): the evaluation chosen by resolution ----
+
+bool sameMat(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), a.cols * a.elemSize()) != 0) return false;
+  return true;
+}
+
+cv::Mat allPixelFeatures(const FeatureSpec& spec, const std::vector<FrameFeatures>& frames) {
+  return features::featureMatrix(features::drawPool(spec), frames, features::gridPixels(frames, spec.subsampling));
+}
+
+TEST(LargeFrames, SmallFramesAreComputedAsBeforeBitForBit) {
+  // 176x144 (the SR4000's grid) is under the default threshold: the default spec's features are
+  // those of a spec without the large-frame choice, byte for byte.
+  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 300;
+  spec.largeFrames.abovePixels = 50000;
+  FeatureSpec old = spec;
+  old.largeFrames.abovePixels = 0;
+  const auto a = prepare(spec, 0, 1), b = prepare(old, 0, 1);
+  EXPECT_FALSE(a[0].largeFrame);
+  EXPECT_EQ(a[0].queryStep, 1);
+  EXPECT_EQ(a[0].fpfhStep, spec.subsampling);
+  EXPECT_TRUE(sameMat(allPixelFeatures(spec, a), allPixelFeatures(old, b)));
+}
+
+/// The analytic tabletop (tests/core/geometry/analytic_scene.h) at width x height, prepared.
+FrameFeatures analyticFeatures(const FeatureSpec& spec, int width, int height, unsigned seed = 7) {
+  const CameraModel cam = test::analyticCamera(width, height);
+  return features::prepareFrame(test::analyticFrame(cam, seed), test::analyticRig(cam), spec, PreprocessSettings{});
+}
+
+TEST(LargeFrames, WithoutTheChoiceALargeFrameIsComputedTheOldWay) {
+  // abovePixels = 0 (what a model file without the field reads as): the exact sphere at every
+  // pixel, FPFH on the subsampling grid, shape queries on the full-resolution cloud; exactly the
+  // calls the code made before the choice existed.
+  FeatureSpec old = features::presetSpec("texture-depth-0.1");
+  old.largeFrames.abovePixels = 0;
+  const FrameFeatures ff = analyticFeatures(old, 320, 240);  // 76,800 pixels: large
+  EXPECT_FALSE(ff.largeFrame);
+  EXPECT_EQ(ff.queryStep, 1);
+  EXPECT_EQ(ff.fpfhStep, old.subsampling);
+  const SurfaceGeometry g = computeSurface(ff.points, ff.tof, old.surface);
+  EXPECT_TRUE(sameMat(g.normals, ff.surface.normals) && sameMat(g.shape, ff.surface.shape) && sameMat(g.rotation, ff.surface.rotation));
+  EXPECT_TRUE(sameMat(computeFpfh(ff.points, g.normals, ff.tof, old.fpfhRadius, old.subsampling), ff.fpfh));
+  EXPECT_EQ(ff.queryCloud.size(), static_cast<size_t>((320 + 2 * features::kQueryPad) * (240 + 2 * features::kQueryPad)));
+}
+
+TEST(LargeFrames, ShapeQueriesReadTheNearestPointOfTheClassifiedGrid) {
+  FeatureSpec spec = features::presetSpec("depth-0.07");
+  spec.largeFrames.abovePixels = 50000;
+  const FrameFeatures ff = analyticFeatures(spec, 640, 480);
+  ASSERT_TRUE(ff.largeFrame);
+  ASSERT_EQ(ff.queryStep, 2);
+  const int step = 2;
+  expectNearestCellQueries(ff, features::FeatureKind::Shape, step, 4, 5,
+                           [&](int cx, int cy, int channel) { return ff.surface.shape.at<cv::Vec4f>(cy * step, cx * step)[channel]; });
+  // The FPFH lattice: a multiple of the grid, each of its cells read as on any grid.
+  const int k = ff.fpfhStep, gw = (ff.width() + k - 1) / k;
+  ASSERT_EQ(k % step, 0);
+  ASSERT_GT(k, step);
+  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, k, tof::kFpfhBins, 9, [&](int cx, int cy, int channel) {
+    const float* h = ff.fpfh.ptr<float>(cy * gw + cx);
+    return std::isfinite(h[0]) ? h[channel] : NAN;
+  });
+}
+
+TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
+  test::TempDir dir;
+  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.poolSize = 120;
+  spec.largeFrames.abovePixels = 50000;
+  spec.largeFrames.surfaceSpacing = 0.012;  // not the default, so that the file must carry it
+  const std::vector<FrameFeatures> frames = {analyticFeatures(spec, 320, 240, 1), analyticFeatures(spec, 320, 240, 2)};
+  const CameraModel cam = test::analyticCamera(320, 240);
+  ASSERT_TRUE(frames[0].largeFrame);
+  const std::vector<cv::Mat> labels = {test::analyticFrame(cam, 1).groundTruth, test::analyticFrame(cam, 2).groundTruth};
+  ClassTable classes;
+  classes.add("table", Rgb{200, 200, 200});
+  classes.add("ball", Rgb{200, 0, 0});
+  classes.add("box", Rgb{0, 0, 200});
+  forest::ForestSettings fs = quickForest();
+  fs.trees = 2;
+  fs.maxDepth = 6;
+  const forest::PixelModel model = forest::trainPixelModel(frames, labels, classes, spec, PreprocessSettings{}, fs);
+  const std::string path = dir.str("new.tofforest");
+  forest::writePixelModel(model, path);
+  const forest::PixelModel back = forest::readPixelModel(path);
+  EXPECT_TRUE(back.spec.largeFrames == spec.largeFrames);
+  // The same file as an old one: no largeFrames field (and the digest of that content).
+  nlohmann::json doc = nlohmann::json::parse(test::fileBytes(path));
+  ASSERT_TRUE(doc["content"]["features"].contains("largeFrames"));
+  doc["content"]["features"].erase("largeFrames");
+  doc["digest"] = detail::contentDigest(doc["content"]);
+  const std::string oldPath = dir.str("old.tofforest");
+  std::ofstream(oldPath) << doc.dump();
+  const forest::PixelModel old = forest::readPixelModel(oldPath);
+  EXPECT_EQ(old.spec.largeFrames.abovePixels, 0);
+  // It predicts a large frame as the old code did: its frames prepared the old way.
+  const FrameFeatures ff = features::prepareFrame(test::analyticFrame(cam, 3), test::analyticRig(cam), old.spec, old.preprocess);
+  EXPECT_FALSE(ff.largeFrame);
+  FeatureSpec exact = spec;
+  exact.largeFrames.abovePixels = 0;
+  const FrameFeatures ref = analyticFeatures(exact, 320, 240, 3);
+  const auto a = forest::predictFrame(old, ff), b = forest::predictFrame(old, ref);
+  EXPECT_TRUE(sameMat(a.posterior, b.posterior));
+}
+
+/// FNV-1a 64 of the matrix's bytes, row by row (the float32 values as numpy stores them).
+std::uint64_t fnv1a(const cv::Mat& m) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (int y = 0; y < m.rows; ++y) {
+    const auto* p = m.ptr<unsigned char>(y);
+    for (size_t i = 0; i < m.cols * m.elemSize(); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  return h;
+}
+
+TEST(LargeFrames, AnOldModelsFeaturesOfARealKinectFrameAreThoseOfTheCodeBeforeTheChoice) {
+  // The feature matrix of the UW RGB-D frame apple_1_1_1 (640x480) for a spec as an old model file
+  // reads it (no largeFrames: abovePixels 0), all grid pixels, pool 60 of texture-depth-0.1:
+  // its FNV-1a digest written by the code before the choice (tofcli features of commit 5dacef5 on
+  // the imported frame, features.npy's data).
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
+  ImportOptions o;
+  o.format = "washington";
+  const ImportPlan plan = planImport(folder, o);
+  FeatureSpec old = features::presetSpec("texture-depth-0.1");
+  old.poolSize = 60;
+  old.largeFrames.abovePixels = 0;
+  const std::vector<FrameFeatures> frames = {features::prepareFrame(loadImportedFrame(plan, 0), plan.info.rig, old, PreprocessSettings{})};
+  const cv::Mat m = allPixelFeatures(old, frames);
+  EXPECT_EQ(m.rows, 60372);
+  EXPECT_EQ(fnv1a(m), 18120278749865517047ull);
 }
 
 }  // namespace

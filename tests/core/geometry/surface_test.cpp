@@ -18,6 +18,13 @@
 #include "core/geometry/surface.h"
 #include "core/preprocess/preprocess.h"
 #include "core/synth/synthetic_rig.h"
+#include "tests/core/geometry/analytic_scene.h"
+#include "tests/support/test_support.h"
+#include "core/features/feature_spec.h"
+#include "core/features/frame_features.h"
+#include "core/importers/import_plan.h"
+#include <tbb/task_arena.h>
+#include <cstring>
 
 namespace tof {
 namespace {
@@ -319,6 +326,209 @@ TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
     // comparison (near ties) moves a row by 1-6: 6.5 at step 1 when the ties were not handled.
     EXPECT_LT(worst, 0.1) << "step " << step;
   }
+}
+
+// ---- Large frames (issue 19): the exact sphere on a metric lattice, FPFH on a lattice ----
+
+bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), a.cols * a.elemSize()) != 0) return false;
+  return true;
+}
+
+bool sameGeometry(const SurfaceGeometry& a, const SurfaceGeometry& b) {
+  return sameBytes(a.normals, b.normals) && sameBytes(a.shape, b.shape) && sameBytes(a.rotation, b.rotation) &&
+         a.withoutNormal == b.withoutNormal;
+}
+
+cv::Mat analyticCloud(const CameraModel& cam) { return backProject(test::analyticFrame(cam).depth, cam); }
+
+TEST(SurfaceLattice, StrideOneIsTheExactSphereBitForBitAndTheGridItsPixels) {
+  CameraModel cam;
+  const cv::Mat points = tabletopCloud(cam);
+  SurfaceSettings s;
+  const SurfaceGeometry exact = computeSurface(points, cam, s);
+  SurfaceEvaluation fine;
+  fine.latticeSpacing = 1e-4;  // under a pixel everywhere: stride 1
+  EXPECT_TRUE(sameGeometry(exact, computeSurface(points, cam, s, fine)));
+  SurfaceEvaluation grid;
+  grid.step = 2;
+  const SurfaceGeometry g = computeSurface(points, cam, s, grid);
+  int onGrid = 0;
+  for (int y = 0; y < points.rows; ++y)
+    for (int x = 0; x < points.cols; ++x) {
+      const bool mine = x % 2 == 0 && y % 2 == 0;
+      const cv::Vec4f a = exact.shape.at<cv::Vec4f>(y, x), b = g.shape.at<cv::Vec4f>(y, x);
+      if (mine) {
+        ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << x << "," << y;
+        onGrid += std::isfinite(a[0]);
+      } else {
+        ASSERT_TRUE(std::isnan(b[0]) && std::isnan(g.normals.at<cv::Vec3f>(y, x)[0]) && std::isnan(g.rotation.ptr<float>(y)[9 * x]));
+      }
+    }
+  EXPECT_GT(onGrid, 5000);
+}
+
+/// The lattice's plain definition at one pixel: every sample (i k, j k) of the window (capped at
+/// maxWindowHalf samples) whose float squared distance is below the radius squared.
+bool plainLatticeCovariance(const cv::Mat& points, const CameraModel& cam, const SurfaceSettings& s, double spacing, int x, int y,
+                            double c[6], int& count) {
+  const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+  const int k = latticeStride(spacing, cam.intrinsics().fx, p[2]);
+  int hx = 1, hy = 1;
+  sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf * k, hx, hy);
+  double n = 0, m[3] = {0, 0, 0}, mm[6] = {0, 0, 0, 0, 0, 0};
+  for (int yy = std::max(0, y - hy); yy <= std::min(points.rows - 1, y + hy); ++yy)
+    for (int xx = std::max(0, x - hx); xx <= std::min(points.cols - 1, x + hx); ++xx) {
+      if (xx % k != 0 || yy % k != 0) continue;
+      const cv::Vec3f q = points.at<cv::Vec3f>(yy, xx);
+      const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      if (!(dx * dx + dy * dy + dz * dz < s.radius * s.radius)) continue;
+      const double d[3] = {dx, dy, dz};
+      n += 1;
+      for (int i = 0; i < 3; ++i) m[i] += d[i];
+      mm[0] += d[0] * d[0], mm[1] += d[1] * d[1], mm[2] += d[2] * d[2], mm[3] += d[0] * d[1], mm[4] += d[0] * d[2], mm[5] += d[1] * d[2];
+    }
+  count = static_cast<int>(n);
+  if (n < s.minNeighbours) return false;
+  const int a[6] = {0, 1, 2, 0, 0, 1}, b[6] = {0, 1, 2, 1, 2, 2};
+  for (int i = 0; i < 6; ++i) c[i] = mm[i] / n - (m[a[i]] / n) * (m[b[i]] / n);
+  return true;
+}
+
+TEST(SurfaceLattice, MomentsAreThoseOfAPlainSumOverTheSampledSphere) {
+  // Every 61st pixel of the analytic tabletop at 640x480 and 1280x720: each row is read only where
+  // the sphere's silhouette reaches, and no sample inside the sphere may be missed.
+  for (int width : {640, 1280}) {
+    const CameraModel cam = test::analyticCamera(width, width == 640 ? 480 : 720);
+    const cv::Mat points = analyticCloud(cam);
+    SurfaceSettings s;
+    SurfaceEvaluation e;
+    e.latticeSpacing = 0.01;
+    const SurfaceGeometry g = computeSurface(points, cam, s, e);
+    int compared = 0, minCount = 1 << 30;
+    double worstI1 = 0, worstI2 = 0;
+    for (int i = 0; i < points.rows * points.cols; i += 61) {
+      const int x = i % points.cols, y = i / points.cols;
+      if (!std::isfinite(points.at<cv::Vec3f>(y, x)[2])) continue;
+      double c[6];
+      int count = 0;
+      const bool has = plainLatticeCovariance(points, cam, s, e.latticeSpacing, x, y, c, count);
+      const cv::Vec4f shape = g.shape.at<cv::Vec4f>(y, x);
+      ASSERT_EQ(has, std::isfinite(shape[1])) << "pixel " << x << "," << y;
+      if (!has) continue;
+      const double i1 = c[0] + c[1] + c[2];
+      const double i2 = c[0] * c[1] + c[1] * c[2] + c[2] * c[0] - c[3] * c[3] - c[4] * c[4] - c[5] * c[5];
+      worstI1 = std::max(worstI1, std::abs(shape[1] - i1) / i1);
+      worstI2 = std::max(worstI2, std::abs(shape[2] - i2) / i2);
+      minCount = std::min(minCount, count);
+      ++compared;
+    }
+    EXPECT_GT(compared, 2000) << width;
+    // One missed or extra sample among ~150 moves I1 by about 1e-2: float rounding is 1e-7.
+    EXPECT_LT(worstI1, 1e-5) << width;
+    EXPECT_LT(worstI2, 1e-4) << width;
+  }
+}
+
+TEST(SurfaceLattice, NormalsAgreeWithTheWholeSphereOnLargeFrames) {
+  // Against the exact sphere with an uncapped window (the whole sphere), every 8th pixel:
+  // measured median 0.29 deg (640x480) / 0.32 deg (1280x720) on the analytic tabletop, median
+  // curvature difference 1.1e-4 / 1.3e-4 (curvature there is about 0.003 on the table).
+  for (int width : {640, 1280}) {
+    const CameraModel cam = test::analyticCamera(width, width == 640 ? 480 : 720);
+    const cv::Mat points = analyticCloud(cam);
+    SurfaceSettings whole;
+    whole.maxWindowHalf = 400;
+    SurfaceEvaluation reference, lattice;
+    reference.step = 8;
+    lattice.latticeSpacing = 0.01;
+    lattice.step = 2;
+    const SurfaceGeometry a = computeSurface(points, cam, whole, reference), b = computeSurface(points, cam, SurfaceSettings{}, lattice);
+    const double angle = medianNormalAngleDeg(a.normals, b.normals);
+    std::vector<double> curvature;
+    for (int y = 0; y < points.rows; y += 8)
+      for (int x = 0; x < points.cols; x += 8) {
+        const float ca = a.shape.at<cv::Vec4f>(y, x)[0], cb = b.shape.at<cv::Vec4f>(y, x)[0];
+        if (std::isfinite(ca) && std::isfinite(cb)) curvature.push_back(std::abs(ca - cb));
+      }
+    std::nth_element(curvature.begin(), curvature.begin() + static_cast<std::ptrdiff_t>(curvature.size() / 2), curvature.end());
+    std::printf("[ lattice ] %dx%d: median normal angle to the whole sphere %.3f deg, median |curvature difference| %.5f\n",
+                cam.width(), cam.height(), angle, curvature[curvature.size() / 2]);
+    EXPECT_LT(angle, 0.75) << width;
+    EXPECT_LT(curvature[curvature.size() / 2], 0.003) << width;
+  }
+}
+
+TEST(SurfaceLattice, NormalsAgreeWithTheWholeSphereOnARealKinectFrame) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
+  ImportOptions o;
+  o.format = "washington";
+  const ImportPlan plan = planImport(folder, o);
+  const Frame f = loadImportedFrame(plan, 0);
+  const CameraModel& cam = plan.info.rig.tof;
+  const cv::Mat points = backProject(preprocessDepth(f.depth, f.amplitude, cam, {}).depth, cam);
+  SurfaceSettings whole;
+  whole.maxWindowHalf = 400;
+  SurfaceEvaluation reference, lattice;
+  reference.step = 8;
+  lattice.latticeSpacing = 0.01;
+  lattice.step = 2;
+  const double angle = medianNormalAngleDeg(computeSurface(points, cam, whole, reference).normals,
+                                            computeSurface(points, cam, SurfaceSettings{}, lattice).normals);
+  std::printf("[ lattice ] UW apple_1_1_1: median normal angle to the whole sphere %.3f deg\n", angle);
+  EXPECT_LT(angle, 1.0);  // measured 0.48 deg (Kinect noise and quantised depth)
+}
+
+TEST(SurfaceLattice, IsDeterministicOnAnyNumberOfThreads) {
+  const CameraModel cam = test::analyticCamera(640, 480);
+  const cv::Mat points = analyticCloud(cam);
+  SurfaceEvaluation e;
+  e.latticeSpacing = 0.01;
+  e.step = 2;
+  const SurfaceGeometry a = computeSurface(points, cam, SurfaceSettings{}, e);
+  SurfaceGeometry b;
+  tbb::task_arena one(1);
+  one.execute([&] { b = computeSurface(points, cam, SurfaceSettings{}, e); });
+  EXPECT_TRUE(sameGeometry(a, b));
+  EXPECT_TRUE(sameGeometry(a, computeSurface(points, cam, SurfaceSettings{}, e)));
+}
+
+TEST(Fpfh, OnTheLatticeItIsPclsFpfhOfTheDownsampledCloud) {
+  // The large-frame FPFH is the organized FPFH on every k-th pixel: PCL's FPFHEstimation on that
+  // downsampled cloud gives the same histograms; beside the dense grid's (every 2nd pixel) at the
+  // same points it differs by what the sparser neighbours change.
+  const CameraModel cam = test::analyticCamera(640, 480);
+  const cv::Mat points = analyticCloud(cam);
+  SurfaceEvaluation e;
+  e.latticeSpacing = 0.01;
+  e.step = 2;
+  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
+  const features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  const int k = features::fpfhLatticeStep(points, g.normals, cam, spec);
+  EXPECT_EQ(k % 2, 0);
+  EXPECT_GE(k, 4);  // about 1 cm at a metre, f = 570: every 6th pixel
+  const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, k), pcl = computeFpfhPcl(points, g.normals, 0.07, k);
+  const cv::Mat dense = computeFpfh(points, g.normals, cam, 0.07, 2);
+  ASSERT_EQ(ours.size(), pcl.size());
+  const int gw = (points.cols + k - 1) / k, dw = (points.cols + 1) / 2;
+  double worst = 0;
+  std::vector<double> toDense;
+  for (int i = 0; i < ours.rows; ++i) {
+    ASSERT_EQ(std::isfinite(ours.at<float>(i, 0)), std::isfinite(pcl.at<float>(i, 0))) << i;
+    if (!std::isfinite(ours.at<float>(i, 0))) continue;
+    worst = std::max(worst, cv::norm(ours.row(i), pcl.row(i), cv::NORM_L1));
+    const int j = (i / gw) * (k / 2) * dw + (i % gw) * (k / 2);
+    if (std::isfinite(dense.at<float>(j, 0))) toDense.push_back(cv::norm(ours.row(i), dense.row(j), cv::NORM_L1));
+  }
+  ASSERT_GT(toDense.size(), 2000u);
+  std::sort(toDense.begin(), toDense.end());
+  std::printf("[ lattice ] FPFH every %dth pixel: largest L1 to PCL %.4f; to the dense grid's median %.2f, 90%% %.2f (of 300)\n", k, worst,
+              toDense[toDense.size() / 2], toDense[toDense.size() * 9 / 10]);
+  EXPECT_LT(worst, 0.1);  // float rounding at bin boundaries, as on the dense grid
+  EXPECT_LT(toDense[toDense.size() / 2], 15.0);
 }
 
 TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
