@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "app/workbench/startup.h"
 #include "core/memory/allocator.h"
@@ -25,9 +26,27 @@ bool wantsHelpOnly(int argc, char** argv) {
   return false;
 }
 
+constexpr const char* kVersion = "0.1.0";
+
+/// --version (without --help) is answered before Qt starts: it needs no display and no
+/// QApplication (about 30 ms of a start that is mostly loading Qt's and VTK's libraries).
+bool versionOnly(int argc, char** argv) {
+  bool version = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help" || a == "--help-all") return false;
+    version = version || a == "-v" || a == "--version";
+  }
+  return version;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (versionOnly(argc, argv)) {
+    std::printf("tofworkbench %s\n", kVersion);
+    return 0;
+  }
   tof::keepFreedFrameBuffers();
   if (!haveDisplay() && !wantsHelpOnly(argc, argv)) {
     std::fprintf(stderr,
@@ -42,7 +61,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("ToF Workbench");
   QApplication::setOrganizationName("ToF Workbench");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(kVersion);
   tof::workbench::installTranslations(app);
   tof::workbench::StartupOptions options;
   int exitCode = 0;
