@@ -972,6 +972,30 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Makes a project beside the recording, adds the recording to it and opens it, ready to paint</source>
         <translation>Legt neben der Aufnahme ein Projekt an, fügt die Aufnahme hinzu und öffnet es, bereit zum Malen</translation>
     </message>
+    <message>
+        <source>random (the seed&apos;s)</source>
+        <translation>zufällig (wie im Seed-Artikel)</translation>
+    </message>
+    <message>
+        <source>histogram (every bin edge)</source>
+        <translation>Histogramm (jede Klassengrenze)</translation>
+    </message>
+    <message>
+        <source>Random: a few random thresholds per function (the seed). Histogram: each function&apos;s values binned at their quantiles and every bin edge scored, as XGBoost and LightGBM do; more accurate on some data, about twice the training time (docs/forest.md)</source>
+        <translation>Zufällig: wenige zufällige Schwellen je Funktion (wie im Seed-Artikel). Histogramm: die Werte jeder Funktion in Quantil-Klassen eingeteilt und jede Klassengrenze bewertet, wie XGBoost und LightGBM es tun; auf manchen Daten genauer, etwa doppelte Trainingszeit (docs/forest.md)</translation>
+    </message>
+    <message>
+        <source>Thresholds</source>
+        <translation>Schwellen</translation>
+    </message>
+    <message>
+        <source>Histogram bins</source>
+        <translation>Histogrammklassen</translation>
+    </message>
+    <message>
+        <source>Quantile bins per function for the histogram search (2..256)</source>
+        <translation>Quantil-Klassen je Funktion für die Histogrammsuche (2..256)</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::NewProjectDialog</name>

@@ -67,6 +67,8 @@ void registerExperiment(CLI::App& app) {
       const auto report = tof::experiments::runRealExperiment(r, job);
       std::string command = "tofcli experiment real --data " + o->data;
       if (o->quick) command += " --quick";
+      if (r.forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram)
+        command += " --threshold-search histogram --bins " + std::to_string(r.forest.histogramBins);
       if (!o->out.empty()) command += " -o " + o->out;
       const std::string md = report.markdown(r, command);
       std::printf("%s", md.c_str());

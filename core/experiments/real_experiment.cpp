@@ -182,8 +182,11 @@ std::string RealExperimentReport::markdown(const RealExperimentSettings& s, cons
   o << "); test: " << testViews.size() << " views (";
   for (size_t i = 0; i < testViews.size(); ++i) o << (i ? ", " : "") << testViews[i];
   o << ").\n\nForest: " << s.forest.trees << " trees, depth " << s.forest.maxDepth << ", " << 100 * s.forest.sampleFraction
-    << " % of the training pixels per tree, " << s.forest.candidateFeatures << " node functions and " << s.forest.thresholds
-    << " thresholds per node from a pool of " << s.poolSize << ", subsampling " << s.subsampling << ", seed " << s.seed
+    << " % of the training pixels per tree, " << s.forest.candidateFeatures << " node functions and "
+    << (s.forest.thresholdSearch == forest::ThresholdSearch::Histogram
+            ? "every edge of " + std::to_string(s.forest.histogramBins) + " quantile bins"
+            : std::to_string(s.forest.thresholds) + " random thresholds")
+    << " per node from a pool of " << s.poolSize << ", subsampling " << s.subsampling << ", seed " << s.seed
     << ". \"w/o bg\": models trained without background, measured on object pixels. IoU from the model with background."
     << " Preparing a frame (every channel, FPFH included) took " << detail::cell(prepareSecondsPerFrame) << " s; whole run "
     << detail::cell(seconds / 60, 1) << " min.\n\n";

@@ -36,7 +36,11 @@ std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile,
     << ", median " << (m.preprocess.medianFilter ? std::to_string(m.preprocess.medianSize) + "x" + std::to_string(m.preprocess.medianSize) : "off")
     << ", jump edges " << (m.preprocess.jumpEdgeFilter ? "< " + std::to_string(m.preprocess.jumpEdgeAngleDeg) + " deg" : "off") << "\n"
     << "- forest: " << f.trees << " trees, depth " << f.maxDepth << ", " << 100 * f.sampleFraction << " % of the pixels per tree, "
-    << f.candidateFeatures << " functions and " << f.thresholds << " thresholds per node, at least " << f.minSamplesLeaf
+    << f.candidateFeatures << " functions and "
+    << (f.thresholdSearch == forest::ThresholdSearch::Histogram
+            ? "every edge of " + std::to_string(f.histogramBins) + " quantile bins"
+            : std::to_string(f.thresholds) + " random thresholds")
+    << " per node, at least " << f.minSamplesLeaf
     << " pixel(s) per leaf, " << (f.balanceClasses ? "inverse-frequency class weights" : "unweighted") << ", "
     << (f.growth == Growth::DepthFirst ? "depth first" : "breadth first") << ", seed " << f.seed << "\n\n"
     << "## Training data\n\n"

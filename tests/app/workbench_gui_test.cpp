@@ -41,6 +41,7 @@
 #include "core/synth/renderer.h"
 #include "core/synth/synthetic_rig.h"
 #include "core/features/frame_features.h"
+#include "core/forest/forest.h"
 #include "core/forest/pixel_forest.h"
 #include "widgets/importing/import_dialog.h"
 #include "widgets/project/new_project_dialog.h"
@@ -153,6 +154,7 @@ class WorkbenchGuiTest : public QObject {
   void bigFramesRegisterTheirColourInTheBackground();
   void wheelOverAScrollingPanelScrollsItAndChangesNoValue();
   void brushStartsSizedForTheSensor();
+  void forestPanelOffersTheHistogramThresholdSearch();
   void newProjectsAreMadeFilledAndCopied();
   void ownRecordingImportedThenProjectPaintedAndTrained();
   void projectWithAMovedRecordingOpensAndLocatesIt();
@@ -1400,6 +1402,24 @@ void WorkbenchGuiTest::brushStartsSizedForTheSensor() {
   panel.setBrushRadius(4);  // the user's choice stays for the next recording
   panel.suggestBrushFor(640, 480);
   QCOMPARE(panel.brushRadius(), 4);
+}
+
+void WorkbenchGuiTest::forestPanelOffersTheHistogramThresholdSearch() {
+  tof::widgets::LabelPanel panel;
+  panel.show();
+  auto* search = panel.findChild<QComboBox*>("forestThresholdSearch");
+  auto* thresholds = panel.findChild<QSpinBox*>("forestThresholds");
+  auto* bins = panel.findChild<QSpinBox*>("forestBins");
+  QVERIFY(search && thresholds && bins);
+  QCOMPARE(panel.forestSettings().thresholdSearch, tof::forest::ThresholdSearch::Random);  // the seed's by default
+  QVERIFY(thresholds->isVisible() && !bins->isVisible());
+  search->setCurrentIndex(search->findData(static_cast<int>(tof::forest::ThresholdSearch::Histogram)));
+  bins->setValue(128);
+  QVERIFY(!thresholds->isVisible() && bins->isVisible());
+  const tof::forest::ForestSettings f = panel.forestSettings();
+  QCOMPARE(f.thresholdSearch, tof::forest::ThresholdSearch::Histogram);
+  QCOMPARE(f.histogramBins, 128);
+  f.validate();
 }
 
 void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {

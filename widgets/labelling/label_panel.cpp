@@ -210,7 +210,25 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Pixels per tree"), fraction_);
   candidates_ = spin("forestCandidates", 1, 5000, 400, tr("Functions per node"),
                      tr("Random node functions tried at each split (the seed: 400)"));
+  thresholdSearch_ = new QComboBox(forestBox);
+  thresholdSearch_->setObjectName("forestThresholdSearch");
+  thresholdSearch_->addItem(tr("random (the seed's)"), static_cast<int>(forest::ThresholdSearch::Random));
+  thresholdSearch_->addItem(tr("histogram (every bin edge)"), static_cast<int>(forest::ThresholdSearch::Histogram));
+  thresholdSearch_->setToolTip(tr("Random: a few random thresholds per function (the seed). Histogram: each function's "
+                                  "values binned at their quantiles and every bin edge scored, as XGBoost and LightGBM do; "
+                                  "more accurate on some data, about twice the training time (docs/forest.md)"));
+  form->addRow(tr("Thresholds"), thresholdSearch_);
   thresholds_ = spin("forestThresholds", 1, 100, 5, tr("Thresholds per function"), tr("Random thresholds tried per function (the seed: 5)"));
+  bins_ = spin("forestBins", 2, 256, 64, tr("Histogram bins"), tr("Quantile bins per function for the histogram search (2..256)"));
+  const auto showSearch = [this] {
+    const bool histogram = thresholdSearch_->currentData().toInt() == static_cast<int>(forest::ThresholdSearch::Histogram);
+    if (auto* rows = qobject_cast<QFormLayout*>(thresholds_->parentWidget()->layout())) {
+      rows->setRowVisible(thresholds_, !histogram);
+      rows->setRowVisible(bins_, histogram);
+    }
+  };
+  connect(thresholdSearch_, qOverload<int>(&QComboBox::currentIndexChanged), this, showSearch);
+  showSearch();
   pool_ = spin("forestPool", 1, 20000, 800, tr("Function pool"),
                tr("Node functions drawn once and evaluated for every labelled pixel; each node tries some of them"));
   minLeaf_ = spin("forestMinLeaf", 1, 1000, 1, tr("Pixels per leaf"), tr("A split leaving fewer pixels on a side is not made"));
@@ -358,6 +376,8 @@ forest::ForestSettings LabelPanel::forestSettings() const {
   f.sampleFraction = fraction_->value();
   f.candidateFeatures = candidates_->value();
   f.thresholds = thresholds_->value();
+  f.thresholdSearch = static_cast<forest::ThresholdSearch>(thresholdSearch_->currentData().toInt());
+  f.histogramBins = bins_->value();
   f.minSamplesLeaf = minLeaf_->value();
   return f;
 }

@@ -114,6 +114,8 @@ class LabelPanel : public QWidget {
   std::map<std::uint16_t, double> classOpacityById_;
   QCheckBox* prediction_ = nullptr;
   QComboBox* preset_ = nullptr;
+  QComboBox* thresholdSearch_ = nullptr;
+  QSpinBox* bins_ = nullptr;
   QSpinBox *trees_ = nullptr, *depth_ = nullptr, *candidates_ = nullptr, *thresholds_ = nullptr, *pool_ = nullptr,
            *subsampling_ = nullptr, *minLeaf_ = nullptr;
   QDoubleSpinBox* fraction_ = nullptr;
