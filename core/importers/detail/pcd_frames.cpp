@@ -62,16 +62,24 @@ PcdHeader checkPcd(const std::string& path) {
   if (h.points != static_cast<long>(h.width) * h.height)
     throw BadInputError(path, "PCD header says POINTS " + std::to_string(h.points) + " but WIDTH x HEIGHT is " +
                                   std::to_string(static_cast<long>(h.width) * h.height));
-  long pointBytes = 0;
+  // Bounds that keep every size below in range: no field repeats more than kMaxCount times and
+  // no point is larger than kMaxPointBytes (PCL's clouds have a few dozen bytes a point).
+  constexpr long kMaxCount = 65536, kMaxPointBytes = 64 * 1024;
+  long pointBytes = 0, values = 0;
   for (size_t i = 0; i < fields.size(); ++i) {
     const char t = types[i].size() == 1 ? types[i][0] : '?';
     const int z = sizes[i];
     if (!((t == 'F' && (z == 4 || z == 8)) || ((t == 'U' || t == 'I') && (z == 1 || z == 2 || z == 4 || z == 8))))
       throw BadInputError(path, "PCD header: field " + fields[i] + " has TYPE " + types[i] + " and SIZE " + std::to_string(z) +
                                     " (F 4/8, U or I 1/2/4/8 are read)");
-    if (counts[i] < 1) throw BadInputError(path, "PCD header: field " + fields[i] + " has COUNT " + std::to_string(counts[i]));
+    if (counts[i] < 1 || counts[i] > kMaxCount)
+      throw BadInputError(path, "PCD header: field " + fields[i] + " has COUNT " + std::to_string(counts[i]) + " (1 to " +
+                                    std::to_string(kMaxCount) + " are read)");
     h.fields.push_back({fields[i], t, z, counts[i], pointBytes});
     pointBytes += static_cast<long>(sizes[i]) * counts[i];
+    values += counts[i];
+    if (pointBytes > kMaxPointBytes)
+      throw BadInputError(path, "PCD header: a point of more than " + std::to_string(kMaxPointBytes) + " bytes");
     if (fields[i] == "rgb" || fields[i] == "rgba") h.hasRgb = true;
     if (fields[i] == "intensity") h.hasIntensity = true;
   }
@@ -79,13 +87,18 @@ PcdHeader checkPcd(const std::string& path) {
   h.pointBytes = pointBytes;
   h.dataOffset = headerEnd;
   const long fileSize = static_cast<long>(std::filesystem::file_size(path));
-  const long expected = h.points * pointBytes;
+  const long available = std::max(0L, fileSize - headerEnd);
+  // points x pointBytes may not fit a long (WIDTH and HEIGHT up to 2^31 each): compare by division.
+  const std::string promise = "the header promises " + std::to_string(h.points) + " points of " +
+                              std::to_string(pointBytes) + " bytes";
   if (h.data == "binary") {
-    if (fileSize - headerEnd < expected)
-      throw BadInputError(path, "truncated: the header promises " + std::to_string(h.points) + " points (" +
-                                    std::to_string(expected) + " bytes), the file holds " +
-                                    std::to_string(fileSize - headerEnd));
+    if (h.points > available / pointBytes)
+      throw BadInputError(path, "truncated: " + promise + ", the file holds " + std::to_string(available) + " bytes of data");
   } else if (h.data == "binary_compressed") {
+    // The block's unpacked size is a 32-bit number.
+    if (h.points > static_cast<long>(UINT32_MAX) / pointBytes)
+      throw BadInputError(path, promise + ": more than the 4 GiB a compressed block unpacks to");
+    const long expected = h.points * pointBytes;
     std::uint32_t sizesLzf[2] = {0, 0};
     in.read(reinterpret_cast<char*>(sizesLzf), sizeof sizesLzf);
     if (!in) throw BadInputError(path, "truncated: no compressed block after the header");
@@ -96,6 +109,11 @@ PcdHeader checkPcd(const std::string& path) {
       throw BadInputError(path, "truncated: the compressed block has " + std::to_string(fileSize - headerEnd - 8) +
                                     " of its " + std::to_string(sizesLzf[0]) + " bytes");
   } else if (h.data == "ascii") {
+    // Each value is at least one character and a separator (the file's last may lack its own).
+    if (h.points > (available + 1) / (2 * values))
+      throw BadInputError(path, "truncated: " + promise + " (" + std::to_string(values) +
+                                    " values each), more than the file's " + std::to_string(available) +
+                                    " bytes of ascii data can hold");
     long lines = 0;
     for (std::string l; std::getline(in, l);)
       if (!l.empty() && l != "\r") ++lines;

@@ -12,10 +12,12 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
 
+#include "core/error/errors.h"
 #include "core/importers/detail/pcd_frames.h"
 #include "tests/support/test_support.h"
 
@@ -150,6 +152,48 @@ TEST(PcdReader, SharedDataCloudsReadAsPclReadsThem) {
     ++n;
   }
   EXPECT_GT(n, 0);
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
+/// checkPcd refuses `path`, naming it and saying `says`.
+void expectRefused(const std::string& path, const std::string& says) {
+  SCOPED_TRACE(path);
+  try {
+    const importers::PcdHeader h = importers::checkPcd(path);
+    ADD_FAILURE() << "accepted: " << h.points << " points of " << h.pointBytes << " bytes";
+  } catch (const BadInputError& e) {
+    EXPECT_EQ(e.where(), path);
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
+// Review finding 2: sizes from the header (COUNT, WIDTH x HEIGHT x the point's bytes) overflowed,
+// so that the truncation checks passed and the reader read past its buffer.
+TEST(PcdReader, HeaderSizesThatOverflowAreRefusedNamingTheFile) {
+  test::TempDir dir;
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  // 65536 x 65536 points of 2^32 bytes: 2^64 bytes, 0 in 64 bits
+  writeText(dir.str("count.pcd"), head + "COUNT 1 1 1073741822\nWIDTH 65536\nHEIGHT 65536\nVIEWPOINT 0 0 0 1 0 0 0\n"
+                                         "POINTS 4294967296\nDATA binary\n");
+  expectRefused(dir.str("count.pcd"), "COUNT 1073741822");
+  // (2^31 - 1)^2 points of 12 bytes: negative in 64 bits
+  writeText(dir.str("points.pcd"), head + "COUNT 1 1 1\nWIDTH 2147483647\nHEIGHT 2147483647\nPOINTS 4611686014132420609\n"
+                                          "DATA binary\n" + std::string(48, '\0'));
+  expectRefused(dir.str("points.pcd"), "truncated");
+  // 2^32 points of 12 bytes compressed: the block's 32-bit size would say 0
+  writeText(dir.str("compressed.pcd"), head + "COUNT 1 1 1\nWIDTH 65536\nHEIGHT 65536\nPOINTS 4294967296\n"
+                                              "DATA binary_compressed\n" + std::string(8, '\0'));
+  expectRefused(dir.str("compressed.pcd"), "4 GiB");
+  // four lines of three numbers cannot hold four points of 16002 values each
+  writeText(dir.str("ascii.pcd"), head + "COUNT 1 1 16000\nWIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n"
+                                         "1 2 3\n1 2 3\n1 2 3\n1 2 3\n");
+  expectRefused(dir.str("ascii.pcd"), "truncated");
+  // a point of more than 64 KiB
+  writeText(dir.str("wide.pcd"), head + "COUNT 1 1 60000\nWIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA binary\n");
+  expectRefused(dir.str("wide.pcd"), "a point of more than 65536 bytes");
 }
 
 }  // namespace
