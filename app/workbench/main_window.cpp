@@ -674,6 +674,7 @@ bool MainWindow::openPath(const QString& path) {
         }
       }
       missing = problems.join("; ");
+      releaseShownRecording();  // a stroke in progress is saved into the project it was painted in
       project_ = std::move(project);
       recordingIndex_ = index;
       undo_->clear();
@@ -686,6 +687,7 @@ bool MainWindow::openPath(const QString& path) {
                                                      : tr("None of the project's recordings can be read"));
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
+      releaseShownRecording();
       project_.reset();
       recordingIndex_ = 0;
       undo_->clear();
@@ -828,10 +830,14 @@ bool MainWindow::selectRecording(int index) {
   if (!project_ || index < 0 || index >= static_cast<int>(project_->recordings.size())) return false;
   try {
     auto reader = openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(index)]));
+    releaseShownRecording();  // before the index moves: a stroke in progress belongs to the old recording
     recordingIndex_ = index;
     showRecording(std::move(reader));
   } catch (const Error& e) {
     showError(tr("Cannot open recording"), fromStd(e.what()));
+    recordingBox_->blockSignals(true);  // the chooser keeps naming what is shown
+    recordingBox_->setCurrentIndex(recording_ ? recordingIndex_ : -1);
+    recordingBox_->blockSignals(false);
     return false;
   }
   recordingBox_->blockSignals(true);

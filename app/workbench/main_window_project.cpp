@@ -15,6 +15,7 @@
 #include <QThreadPool>
 #include <QUndoStack>
 #include <filesystem>
+#include <vector>
 
 #include "app/workbench/main_window.h"
 #include "core/error/errors.h"
@@ -150,25 +151,42 @@ bool MainWindow::addRecordingToProject(const QString& folder) {
 }
 
 bool MainWindow::removeShownRecording() {
-  if (!project_ || project_->recordings.empty()) return false;
-  const std::string id = project_->recordings[static_cast<size_t>(recordingIndex_)].id;
-  labelWriter_->waitForDone();
+  if (!project_ || !recording_ || recordingIndex_ < 0 || recordingIndex_ >= static_cast<int>(project_->recordings.size()))
+    return false;
+  const int removedAt = recordingIndex_;
+  const std::string id = project_->recordings[static_cast<size_t>(removedAt)].id;
+  // Its stroke and labels saved under its own id while it is still the recording shown.
+  releaseShownRecording();
   try {
     removeRecording(*project_, id);
   } catch (const Error& e) {
     showError(tr("Remove Recording"), fromStd(e.what()));
+    selectRecording(removedAt);  // nothing changed: show it again
     return false;
   }
   undo_->clear();  // its edits belong to a recording that is gone from the project
   refreshRecordingChooser();
   updateProjectActions();
-  statusBar()->showMessage(tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*project_, id))),
-                           15000);
-  if (project_->recordings.empty()) {
-    showNoRecording(tr("No recording yet: File > Add Recording to Project"));
-    return true;
+  const QString said = tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*project_, id)));
+  // The recording that took its place, else the ones before it, else the ones after: the first that opens.
+  const int n = static_cast<int>(project_->recordings.size());
+  std::vector<int> order;
+  for (int i = removedAt; i < n; ++i) order.push_back(i);
+  for (int i = std::min(removedAt, n) - 1; i >= 0; --i) order.push_back(i);
+  for (int i : order) {
+    try {
+      auto reader = openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(i)]));
+      recordingIndex_ = i;
+      showRecording(std::move(reader));
+      refreshRecordingChooser();
+      statusBar()->showMessage(said, 15000);
+      return true;
+    } catch (const Error&) {  // moved or broken: try the next; the chooser still lists it
+    }
   }
-  selectRecording(std::min(recordingIndex_, static_cast<int>(project_->recordings.size()) - 1));
+  recordingIndex_ = 0;
+  showNoRecording(n == 0 ? tr("No recording yet: File > Add Recording to Project") : tr("None of the project's recordings can be read"));
+  statusBar()->showMessage(said, 15000);
   return true;
 }
 

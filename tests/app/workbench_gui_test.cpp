@@ -1480,6 +1480,21 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QVERIFY(tof::loadProject(dir.filePath("copy").toStdString()).recordings.empty());
   QVERIFY(QFileInfo::exists(QString::fromStdString(tof::labelFolder(copy, copy.recordings[0].id))));
   QVERIFY(window_->saveScreenshot(screenshotPath("empty_project.png")));
+  // File > New Project with a bare recording shown, through the dialog as a user answers it:
+  // "Add the recording shown" (ticked) puts it into the new project.
+  QVERIFY(window_->openPath(tabletop));
+  QVERIFY(!window_->project());
+  QTimer::singleShot(200, [&] {
+    auto* d = qobject_cast<tof::widgets::NewProjectDialog*>(QApplication::activeModalWidget());
+    if (!d) return;
+    d->setFolder(dir.filePath("around"));
+    QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+  });
+  window_->openNewProjectDialog();
+  QVERIFY(window_->project());
+  QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("around"));
+  QCOMPARE(window_->project()->recordings.size(), size_t(1));
+  QCOMPARE(window_->frameCount(), tof::RecordingReader(tabletop.toStdString()).frameCount());
   QVERIFY(window_->openPath(demo));
 }
 
@@ -1599,6 +1614,17 @@ void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QCOMPARE(window_->frameCount(), 3);
   const QString said = window_->statusBar()->currentMessage();
   QVERIFY2(said.contains("rec_a") && said.contains("moved"), qPrintable(said));
+  // Removing the recording shown when the only other one cannot be read leaves nothing shown
+  // (not the removed recording's labels, painted on under the other's id).
+  window_->openLabelling();
+  QVERIFY(window_->removeShownRecording());
+  QCOMPARE(window_->frameCount(), 0);
+  QVERIFY(!window_->imageView()->paintMode());
+  QCOMPARE(window_->project()->recordings.size(), size_t(1));
+  tof::Project again = tof::loadProject(dir.filePath("p").toStdString());
+  tof::addRecording(again, dir.filePath("rec_b").toStdString());  // back, for what follows
+  QVERIFY(window_->openPath(dir.filePath("p")));
+  QCOMPARE(window_->frameCount(), 3);
   // Locating it: a recording of the wrong length is refused, the moved one is taken.
   settings.frames = 2;
   tof::synth::writeSyntheticRecording(settings, dir.filePath("short").toStdString());

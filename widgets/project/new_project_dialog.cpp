@@ -105,7 +105,7 @@ void NewProjectDialog::setClassChoice(const QString& choice) {
   if (i >= 0) classChoice_->setCurrentIndex(i);
 }
 void NewProjectDialog::setClassNames(const QString& names) { classNames_->setText(names); }
-bool NewProjectDialog::addShownRecording() const { return addShown_->isVisible() && addShown_->isChecked(); }
+bool NewProjectDialog::addShownRecording() const { return !addShown_->isHidden() && addShown_->isChecked(); }
 QString NewProjectDialog::problem() const { return problem_->text(); }
 
 ClassTable NewProjectDialog::classes() const {
