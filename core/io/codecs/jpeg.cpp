@@ -168,12 +168,13 @@ int jpegExifOrientation(const unsigned char* data, size_t size) {
       const size_t tn = n - 6;
       const bool big = t[0] == 'M' && t[1] == 'M';
       if (!big && !(t[0] == 'I' && t[1] == 'I')) return 1;
-      const std::uint32_t ifd = get(t + 4, 4, big);
-      if (ifd + 2 > tn) return 1;
-      const std::uint32_t entries = get(t + ifd, 2, big);
-      for (std::uint32_t i = 0; i < entries; ++i) {
-        const size_t e = ifd + 2 + 12 * static_cast<size_t>(i);
-        if (e + 12 > tn) return 1;
+      // Offsets in size_t: an IFD offset near 2^32 must not wrap past the segment's end.
+      const size_t ifd = get(t + 4, 4, big);
+      if (ifd > tn || tn - ifd < 2) return 1;
+      const size_t entries = get(t + ifd, 2, big);
+      for (size_t i = 0; i < entries; ++i) {
+        const size_t e = ifd + 2 + 12 * i;
+        if (e > tn || tn - e < 12) return 1;
         if (get(t + e, 2, big) == 0x0112) {
           const std::uint32_t v = get(t + e + 8, 2, big);
           return v >= 1 && v <= 8 ? static_cast<int>(v) : 1;

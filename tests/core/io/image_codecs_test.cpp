@@ -418,6 +418,23 @@ TEST(ImageCodecs, ExifRotatedJpegIsNotTurnedAsImreadUnchangedDidNot) {
   EXPECT_TRUE(sameImage(codecs::decodeJpeg(grey.data(), grey.size(), true), cv::imdecode(grey, cv::IMREAD_COLOR)));
 }
 
+// Review finding 3: an IFD offset near 2^32 wrapped the bounds check (uint32 arithmetic) and the
+// orientation was read 4 GB past the segment.
+TEST(ImageCodecs, ExifOffsetsPastTheSegmentAreIgnored) {
+  const Bytes jpeg = cvEncode(".jpg", randomImage(16, 24, CV_8UC3, 7));
+  for (const bool big : {false, true})
+    for (const std::uint32_t ifd : {0xFFFFFFFEu, 0xFFFFFFFFu, 0xFFFFFFF0u, 0x7FFFFFFFu, 21u, 22u}) {
+      SCOPED_TRACE(ifd);
+      Bytes b = withExifOrientation(jpeg, 6, big);
+      // the IFD offset: after FF D8, the APP1 marker and length (4), "Exif\0\0" (6) and "II*\0" (4)
+      for (int i = 0; i < 4; ++i)
+        b[2 + 4 + 6 + 4 + static_cast<size_t>(i)] = static_cast<unsigned char>(ifd >> (8 * (big ? 3 - i : i)));
+      EXPECT_EQ(codecs::jpegExifOrientation(b.data(), b.size()), 1);
+      EXPECT_EQ(decodeImage(b.data(), b.size(), "exif.jpg").size(), cv::Size(24, 16));
+    }
+  EXPECT_EQ(codecs::jpegExifOrientation(withExifOrientation(jpeg, 6, true).data(), withExifOrientation(jpeg, 6, true).size()), 6);
+}
+
 TEST(ImageCodecs, BmpAsOpenCvRead) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4})
     expectAsOpenCv(cvEncode(".bmp", randomImage(37, 53, type, 14)), "imencode " + describeImageType(type));
