@@ -76,6 +76,13 @@ void SynthSettings::validate() const {
   if (kind == SceneKind::Checkerboard &&
       (board.innerCols < 2 || board.innerRows < 2 || !(board.square > 0.005) || board.square > 0.2))
     throw InvalidArgumentError("the board needs at least 2x2 inner corners and squares of 5 to 200 mm");
+  if (kind == SceneKind::Checkerboard && !(boardDistanceMin >= 0.3 && boardDistanceMax <= 6 && boardDistanceMin <= boardDistanceMax))
+    throw InvalidArgumentError("the board distance range must lie within 0.3..6 m with min <= max");
+  if (kind == SceneKind::Checkerboard && !(board.darkNir >= 0 && board.darkNir < board.lightNir && board.lightNir <= 1))
+    throw InvalidArgumentError("the board's near-infrared albedos need 0 <= dark < light <= 1");
+  if (!(tof.amplitudeSaturation > 0 && tof.amplitudeSaturation <= 65535) || !(tof.amplitudeGamma > 0) ||
+      tof.amplitudeBits < 1 || tof.amplitudeBits > 16 || !(tof.amplitudeReadNoise >= 0))
+    throw InvalidArgumentError("ToF amplitude output: saturation 0..65535, gamma > 0, 1..16 bits, read noise >= 0");
   if (!(cameraDistanceMin >= 0.4 && cameraDistanceMax <= 5 && cameraDistanceMin <= cameraDistanceMax))
     throw InvalidArgumentError("the camera distance range must lie within 0.4..5 m with min <= max");
   if (tof.supersampling < 1 || tof.supersampling > 9) throw InvalidArgumentError("ToF supersampling must be 1..9");
@@ -86,7 +93,7 @@ Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index) {
   const double bw = (s.board.innerCols - 1) * s.board.square, bh = (s.board.innerRows - 1) * s.board.square;
   // Distance, then a place in the ToF field of view (normalised image coordinates) that keeps
   // most of the board inside the ToF image, as someone calibrating a ToF camera holds it.
-  const double z = uniform(rng, 0.7, 1.3);
+  const double z = uniform(rng, s.boardDistanceMin, s.boardDistanceMax);
   const double halfW = 0.5 * bw + s.board.square + s.board.margin, halfH = 0.5 * bh + s.board.square + s.board.margin;
   const double maxU = std::max(0.0, 0.36 - 0.8 * halfW / z), maxV = std::max(0.0, 0.29 - 0.8 * halfH / z);
   const double u = uniform(rng, -maxU, maxU), v = uniform(rng, -maxV, maxV);

@@ -28,6 +28,8 @@ struct SynthSettings {
   double cameraDistanceMin = 0.9;  ///< tabletop scenes: the rig's distance to the table centre (m), drawn per frame
   double cameraDistanceMax = 1.3;
   BoardSpec board;               ///< checkerboard scenes
+  double boardDistanceMin = 0.7;  ///< checkerboard scenes: the board's distance from the ToF camera (m), drawn per frame
+  double boardDistanceMax = 1.3;
   DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
   ToFSimulation tof;
 

@@ -224,7 +224,7 @@ Object makeCheckerboard(const BoardSpec& spec, const Isometry3d& worldFromBoard)
   const Vector3d centre(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * thick);
   Part p = box(worldFromBoard, Isometry3d(Eigen::Translation3d(centre)),
                Vector3d(0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * thick),
-               mat(rgb(235, 235, 230), 0.9, Texture::Board, rgb(15, 15, 15), 0.06));
+               mat(rgb(235, 235, 230), spec.lightNir, Texture::Board, rgb(15, 15, 15), spec.darkNir));
   p.textureOffset = centre;
   p.boardSquare = s;
   p.boardCols = spec.innerCols;

@@ -37,6 +37,9 @@ struct BoardSpec {
   int innerCols = 9, innerRows = 6;  ///< inner corners; odd x even, so no view is ambiguous
   double square = 0.04;              ///< metres
   double margin = 0.03;              ///< white border beyond the outer squares
+  /// Near-infrared albedo of the black squares and of the white ones (the ToF camera's view):
+  /// laser toner is dark in IR; inkjet ink often reflects it (a low-contrast board).
+  double darkNir = 0.06, lightNir = 0.9;
 };
 
 /// A board whose frame has its origin at the first inner corner, x along the columns, y along

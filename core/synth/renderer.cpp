@@ -77,6 +77,13 @@ ToFImages Renderer::renderToF(const Scene& scene, std::uint64_t seed) const {
   const Vector3d origin = scene.worldFromTof.translation();
   const double phasePerMetre = 4 * M_PI * sim_.modulationHz / kSpeedOfLight;
   const double referenceAmplitude = sim_.amplitudeAt1m * 0.8 / (1.3 * 1.3);
+  // The camera's output curve (identity with the defaults).
+  const bool linear16 = sim_.amplitudeSaturation >= 65535 && sim_.amplitudeGamma == 1 && sim_.amplitudeBits == 16;
+  const double fullScale = std::ldexp(1.0, std::clamp(sim_.amplitudeBits, 1, 16)) - 1;
+  auto written = [&](double a) {
+    if (linear16) return a;
+    return fullScale * std::pow(std::min(a, sim_.amplitudeSaturation) / sim_.amplitudeSaturation, 1.0 / sim_.amplitudeGamma);
+  };
 
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     Hit hit;
@@ -106,14 +113,14 @@ ToFImages Renderer::renderToF(const Scene& scene, std::uint64_t seed) const {
         radial += systematic;
         const double sigma = sim_.noiseAtReference * referenceAmplitude / std::max(amplitude, 1.0);
         if (sim_.noise) {
-          amplitude = amplitude * (1 + sim_.amplitudeNoise * gaussian(seed, pix, 0)) + 8.0 * gaussian(seed, pix, 1);
+          amplitude = amplitude * (1 + sim_.amplitudeNoise * gaussian(seed, pix, 0)) + sim_.amplitudeReadNoise * gaussian(seed, pix, 1);
           radial += sigma * gaussian(seed, pix, 2);
         }
         amplitude = std::clamp(amplitude, 0.0, 65535.0);
         const double centreNorm = rays_->tof[pix * n + n / 2].norm();
         const bool valid = amplitude >= sim_.invalidBelowAmplitude && radial > 0;
         out.depth.at<float>(y, x) = valid ? static_cast<float>(radial / centreNorm) : NAN;
-        out.amplitude.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(std::lround(amplitude));
+        out.amplitude.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(std::lround(written(amplitude)));
         out.confidence.at<std::uint16_t>(y, x) =
             static_cast<std::uint16_t>(std::lround(65535.0 * std::clamp(1.0 - sigma / 0.05, 0.0, 1.0)));
         out.labels.at<std::uint16_t>(y, x) = label;

@@ -19,6 +19,15 @@ struct ToFSimulation {
   double invalidBelowAmplitude = 600;///< the sensor flags pixels this dark as invalid (NaN depth)
   double illuminationFalloff = 3;    ///< LED light falls as cos^n of the angle off the optical axis
   double amplitudeNoise = 0.01;      ///< relative amplitude noise (one sigma)
+  double amplitudeReadNoise = 8;     ///< additive amplitude noise (one sigma, amplitude units)
+  /// What the camera writes: the amplitude clips at `amplitudeSaturation` (near, bright
+  /// surfaces saturate), then out = (2^amplitudeBits - 1) (a / amplitudeSaturation)^(1 / gamma),
+  /// rounded. 8 bits with a gamma is what IR viewers and SDK exports give (the Kinect v2's).
+  /// The defaults (65535, 1, 16) write the amplitude itself. Depth validity and confidence
+  /// always come from the amplitude before this.
+  double amplitudeSaturation = 65535;
+  double amplitudeGamma = 1;
+  int amplitudeBits = 16;
   bool noise = true;                 ///< off: exact depths, for tests of the geometry
   /// A systematic distance error as real ToF cameras have (the SR4000's "wiggling"): the range
   /// reads e0 + e1 r + e2 r^2 ... metres too long at true range r. Empty: none.
@@ -27,7 +36,7 @@ struct ToFSimulation {
 
 struct ToFImages {
   cv::Mat depth;       ///< CV_32FC1 metres (z), NaN invalid
-  cv::Mat amplitude;   ///< CV_16UC1
+  cv::Mat amplitude;   ///< CV_16UC1 (values up to 2^amplitudeBits - 1)
   cv::Mat confidence;  ///< CV_16UC1, falls as the expected noise grows
   cv::Mat labels;      ///< CV_16UC1 class of the surface at each pixel centre (0: nothing)
 };
