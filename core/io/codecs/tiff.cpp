@@ -10,6 +10,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -107,6 +108,23 @@ TIFF* open(MemoryFile& f, const char* mode) {
   throw CodecError(CodecError::Kind::Corrupt, "corrupt TIFF (" + (f.message.empty() ? what + " unreadable" : f.message) + ")");
 }
 
+/// Tiles no larger than the image (sides rounded up to TIFF's multiples of 16, at least 1024).
+bool saneTile(std::uint32_t tw, std::uint32_t th, std::uint32_t width, std::uint32_t height) {
+  const auto limit = [](std::uint32_t side) { return (std::max<std::uint32_t>(side, 1024) + 15) / 16 * 16; };
+  return tw > 0 && th > 0 && tw <= limit(width) && th <= limit(height);
+}
+
+struct RgbaImage {
+  TIFFRGBAImage img{};
+  bool begun = false;
+  RgbaImage() = default;
+  RgbaImage(const RgbaImage&) = delete;
+  RgbaImage& operator=(const RgbaImage&) = delete;
+  ~RgbaImage() {
+    if (begun) TIFFRGBAImageEnd(&img);
+  }
+};
+
 [[noreturn]] void unsupported(const std::string& what) {
   throw CodecError(CodecError::Kind::Unsupported, "TIFF " + what + " is not read");
 }
@@ -188,22 +206,49 @@ cv::Mat decodeTiff(const unsigned char* data, size_t size) {
     if (channels == 2) unsupported("of two colour channels");
     char why[1024] = {};
     if (!TIFFRGBAImageOK(h.tif, why)) unsupported(std::string("image (") + why + ")");
-    std::vector<std::uint32_t> rgba(static_cast<size_t>(W) * static_cast<size_t>(H));
-    if (!TIFFReadRGBAImageOriented(h.tif, width, height, rgba.data(), ORIENTATION_TOPLEFT, 0)) fail(f, "image data");
+    // A strip (or a row of tiles) at a time, stopping at the first damaged one: what is written
+    // grows with the data decoded, not with the size the header declares.
+    std::uint32_t chunk = 0;
+    if (TIFFIsTiled(h.tif)) {
+      std::uint32_t tw = 0;
+      TIFFGetField(h.tif, TIFFTAG_TILEWIDTH, &tw);
+      TIFFGetField(h.tif, TIFFTAG_TILELENGTH, &chunk);
+      if (!saneTile(tw, chunk, width, height)) fail(f, "tile size");
+    } else {
+      TIFFGetFieldDefaulted(h.tif, TIFFTAG_ROWSPERSTRIP, &chunk);
+    }
+    chunk = std::max<std::uint32_t>(1, std::min(chunk, height));
+    RgbaImage rgbaImage;
+    if (!TIFFRGBAImageBegin(&rgbaImage.img, h.tif, 1, why)) fail(f, std::string("image (") + why + ")");
+    rgbaImage.begun = true;
+    rgbaImage.img.req_orientation = ORIENTATION_TOPLEFT;
+    // libtiff turns each block of rows upside down for these (as TIFFReadRGBAImageOriented the whole image)
+    const bool upsideDown = orientation == ORIENTATION_BOTLEFT || orientation == ORIENTATION_BOTRIGHT ||
+                            orientation == ORIENTATION_LEFTBOT || orientation == ORIENTATION_RIGHTBOT;
+    const std::unique_ptr<std::uint32_t[]> rgba(new std::uint32_t[static_cast<size_t>(W) * chunk]);
     cv::Mat img(H, W, CV_MAKETYPE(CV_8U, channels));
-    for (int y = 0; y < H; ++y) {
-      const std::uint32_t* s = rgba.data() + static_cast<size_t>(y) * static_cast<size_t>(W);
-      unsigned char* d = img.ptr(y);
-      for (int x = 0; x < W; ++x) {
-        const int r = static_cast<int>(TIFFGetR(s[x])), g = static_cast<int>(TIFFGetG(s[x])),
-                  b = static_cast<int>(TIFFGetB(s[x]));
-        if (channels == 1) {
-          // OpenCV's icvCvt_BGRA2Gray_8u_C4C1R: fixed point, 14 bits
-          d[x] = static_cast<unsigned char>((b * 1868 + g * 9617 + r * 4899 + (1 << 13)) >> 14);
-        } else {
-          unsigned char* p = d + static_cast<size_t>(x) * static_cast<size_t>(channels);
-          p[0] = static_cast<unsigned char>(b), p[1] = static_cast<unsigned char>(g), p[2] = static_cast<unsigned char>(r);
-          if (channels == 4) p[3] = static_cast<unsigned char>(TIFFGetA(s[x]));
+    f.message.clear();  // from here on, an error is the image data's
+    for (std::uint32_t y0 = 0; y0 < height; y0 += chunk) {
+      const std::uint32_t n = std::min(chunk, height - y0);
+      rgbaImage.img.row_offset = static_cast<int>(y0);
+      rgbaImage.img.col_offset = 0;
+      if (!TIFFRGBAImageGet(&rgbaImage.img, rgba.get(), width, n) || !f.message.empty()) fail(f, "image data");
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t row = upsideDown ? y0 + n - 1 - i : y0 + i;  // the file's row in rgba's row i
+        const int y = static_cast<int>(upsideDown ? height - 1 - row : row);
+        const std::uint32_t* s = rgba.get() + static_cast<size_t>(i) * static_cast<size_t>(W);
+        unsigned char* d = img.ptr(y);
+        for (int x = 0; x < W; ++x) {
+          const int r = static_cast<int>(TIFFGetR(s[x])), g = static_cast<int>(TIFFGetG(s[x])),
+                    b = static_cast<int>(TIFFGetB(s[x]));
+          if (channels == 1) {
+            // OpenCV's icvCvt_BGRA2Gray_8u_C4C1R: fixed point, 14 bits
+            d[x] = static_cast<unsigned char>((b * 1868 + g * 9617 + r * 4899 + (1 << 13)) >> 14);
+          } else {
+            unsigned char* p = d + static_cast<size_t>(x) * static_cast<size_t>(channels);
+            p[0] = static_cast<unsigned char>(b), p[1] = static_cast<unsigned char>(g), p[2] = static_cast<unsigned char>(r);
+            if (channels == 4) p[3] = static_cast<unsigned char>(TIFFGetA(s[x]));
+          }
         }
       }
     }
@@ -225,7 +270,7 @@ cv::Mat decodeTiff(const unsigned char* data, size_t size) {
     std::uint32_t tw = 0, th = 0;
     TIFFGetField(h.tif, TIFFTAG_TILEWIDTH, &tw);
     TIFFGetField(h.tif, TIFFTAG_TILELENGTH, &th);
-    if (tw == 0 || th == 0 || tw > (1u << 24) || th > (1u << 24)) fail(f, "tile size");
+    if (!saneTile(tw, th, width, height)) fail(f, "tile size");
     const tmsize_t tileBytes = TIFFTileSize(h.tif);
     if (static_cast<size_t>(tileBytes) != static_cast<size_t>(tw) * th * img.elemSize()) fail(f, "tile layout");
     std::vector<unsigned char> tile(static_cast<size_t>(tileBytes));

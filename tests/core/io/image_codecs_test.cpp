@@ -142,6 +142,7 @@ struct TiffSpec {
   int tile = 0;  ///< tile size, 0: strips
   bool bigEndian = false;
   int extraSamples = -1;  ///< EXTRASAMPLE_* for the fourth sample, -1: no tag
+  int orientation = 0;    ///< ORIENTATION_*, 0: no tag
 };
 
 Bytes handTiff(const TiffSpec& s, int w, int h, unsigned seed = 2) {
@@ -156,6 +157,7 @@ Bytes handTiff(const TiffSpec& s, int w, int h, unsigned seed = 2) {
   TIFFSetField(t, TIFFTAG_COMPRESSION, static_cast<std::uint16_t>(s.compression));
   TIFFSetField(t, TIFFTAG_PLANARCONFIG, static_cast<std::uint16_t>(s.planar));
   if (s.predictor) TIFFSetField(t, TIFFTAG_PREDICTOR, static_cast<std::uint16_t>(s.predictor));
+  if (s.orientation) TIFFSetField(t, TIFFTAG_ORIENTATION, static_cast<std::uint16_t>(s.orientation));
   if (s.extraSamples >= 0) {
     std::uint16_t e = static_cast<std::uint16_t>(s.extraSamples);
     TIFFSetField(t, TIFFTAG_EXTRASAMPLES, 1, &e);
@@ -377,6 +379,70 @@ TEST(ImageCodecs, TiffAsOpenCvRead) {
   expectAsOpenCv(handTiff(s, 50, 31), "8-bit RGBA, unassociated alpha");
   s.extraSamples = EXTRASAMPLE_ASSOCALPHA;
   expectAsOpenCv(handTiff(s, 50, 31), "8-bit RGBA, associated alpha");
+  // 8-bit images are read a strip (or a row of tiles) at a time: every orientation, strips and tiles
+  // (tiles compared without a left-right flip: OpenCV 4.6's tile reader differs there, as this one did before)
+  for (int o = ORIENTATION_TOPLEFT; o <= ORIENTATION_LEFTBOT; ++o)
+    for (int tile : {0, 16}) {
+      const bool mirrored = o == ORIENTATION_TOPRIGHT || o == ORIENTATION_BOTRIGHT || o == ORIENTATION_RIGHTTOP ||
+                            o == ORIENTATION_RIGHTBOT;
+      if (tile && mirrored) continue;
+      s = TiffSpec{};
+      s.samples = 3, s.photometric = PHOTOMETRIC_RGB, s.orientation = o, s.tile = tile, s.compression = COMPRESSION_LZW;
+      expectAsOpenCv(handTiff(s, 50, 31), "8-bit RGB, orientation " + std::to_string(o) + (tile ? ", tiled" : ", 3 strips"));
+    }
+}
+
+/// The file offsets of a little-endian TIFF's strips (tag 273), to damage them.
+std::vector<size_t> tiffStripOffsetPositions(const Bytes& b) {
+  const auto u16 = [&](size_t p) { return static_cast<size_t>(b[p] | b[p + 1] << 8); };
+  const auto u32 = [&](size_t p) { return u16(p) | u16(p + 2) << 16; };
+  const size_t ifd = u32(4);
+  for (size_t i = 0, n = u16(ifd); i < n; ++i) {
+    const size_t e = ifd + 2 + 12 * i;
+    if (u16(e) != 273) continue;
+    const size_t type = u16(e + 2), count = u32(e + 4), width = type == 3 ? 2 : 4;
+    const size_t at = count * width <= 4 ? e + 8 : u32(e + 8);
+    std::vector<size_t> out;
+    for (size_t k = 0; k < count; ++k) out.push_back(at + k * width);
+    return out;
+  }
+  return {};
+}
+
+// Review finding 4: a damaged strip of an 8-bit TIFF of several strips was passed over (libtiff's
+// RGBA interface without stop-on-error) and the image returned with the strip left black.
+TEST(ImageCodecs, DamagedStripOfAnEightBitTiffIsRefused) {
+  for (const bool colour : {false, true}) {
+    TiffSpec s;
+    if (colour) s.samples = 3, s.photometric = PHOTOMETRIC_RGB;
+    const Bytes good = handTiff(s, 40, 30);  // rows per strip 10: three strips
+    ASSERT_NO_THROW(decodeImage(good.data(), good.size(), "good.tif"));
+    const std::vector<size_t> at = tiffStripOffsetPositions(good);
+    ASSERT_EQ(at.size(), 3u);
+    for (size_t strip : {size_t{1}, size_t{2}}) {
+      SCOPED_TRACE("strip " + std::to_string(strip) + (colour ? ", RGB" : ", grey"));
+      // the strip's data starts 100 bytes before the end of the file: it ends early
+      Bytes cut = good;
+      const std::uint32_t offset = static_cast<std::uint32_t>(cut.size() - 100);
+      for (int k = 0; k < 4; ++k) cut[at[strip] + static_cast<size_t>(k)] = static_cast<unsigned char>(offset >> (8 * k));
+      try {
+        const cv::Mat m = decodeImage(cut.data(), cut.size(), "cut.tif");
+        ADD_FAILURE() << "read as a " << m.cols << "x" << m.rows << " image";
+      } catch (const BadInputError& e) {
+        EXPECT_EQ(e.where(), "cut.tif");
+        EXPECT_NE(std::string(e.what()).find("TIFF"), std::string::npos) << e.what();
+      }
+    }
+  }
+  // LZW data of a middle strip overwritten
+  TiffSpec s;
+  s.compression = COMPRESSION_LZW;
+  Bytes lzw = handTiff(s, 40, 30);
+  const std::vector<size_t> at = tiffStripOffsetPositions(lzw);
+  ASSERT_EQ(at.size(), 3u);
+  const size_t middle = lzw[at[1]] | lzw[at[1] + 1] << 8 | lzw[at[1] + 2] << 16;
+  for (size_t k = 0; k < 40; ++k) lzw[middle + k] = 0xff;
+  EXPECT_THROW(decodeImage(lzw.data(), lzw.size(), "lzw.tif"), BadInputError);
 }
 
 TEST(ImageCodecs, JpegAsOpenCvRead) {
