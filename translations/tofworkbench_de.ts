@@ -2085,5 +2085,9 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>None of the project&apos;s recordings can be read</source>
         <translation>Keine der Aufnahmen des Projekts ist lesbar</translation>
     </message>
+    <message>
+        <source>Undo failed: the recording is no longer in the project</source>
+        <translation>Rückgängig fehlgeschlagen: Die Aufnahme gehört nicht mehr zum Projekt</translation>
+    </message>
 </context>
 </TS>

@@ -1,7 +1,9 @@
 // tofcli project: make a project, add and remove recordings, list what it holds (the same
 // functions as the workbench's File > New Project, Add Recording and Remove Recording).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,8 +94,17 @@ void registerProject(CLI::App& app) {
   add->footer("Every recording is checked before the project changes; a recording removed earlier gets its labels back.");
   add->callback([a] {
     tof::Project p = tof::loadProject(a->folder);
-    // Open them all first, so that a broken one leaves the project as it was.
-    for (const auto& r : a->recordings) (void)tof::RecordingReader(r);
+    // Open them all first, and refuse one given twice, so that a bad list leaves the project as it was.
+    std::set<std::string> seen;
+    for (const auto& r : a->recordings) {
+      (void)tof::RecordingReader(r);
+      std::error_code ec;
+      const std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(r), ec).string();
+      if (!seen.insert(key).second) throw tof::InvalidArgumentError(r + " is given twice");
+      for (const auto& have : p.recordings)
+        if (std::filesystem::weakly_canonical(p.recordingPath(have), ec).string() == key)
+          throw tof::InvalidArgumentError(r + " is already in the project (as '" + have.id + "'); nothing was added");
+    }
     std::vector<std::string> ids;
     std::string done;
     try {

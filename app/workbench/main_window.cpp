@@ -1220,29 +1220,39 @@ void MainWindow::saveFrameLabels() {
 }
 
 void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
-  if (!project_ || recording < 0 || recording >= static_cast<int>(project_->recordings.size())) return;
-  if (recording == recordingIndex_ && edit.frame == currentFrame() && !labels_.empty()) {
+  // recording >= 0: the project's; < 0: removedRecordings[-1 - recording] (class edits reach them).
+  if (!project_ || recording >= static_cast<int>(project_->recordings.size()) ||
+      -1 - recording >= static_cast<int>(project_->removedRecordings.size()))
+    return;
+  const bool shown = recording_ && recording == recordingIndex_;
+  if (shown && edit.frame == currentFrame() && !labels_.empty()) {
     applyEdit(labels_, edit, undo);
     saveFrameLabels();
     refresh2D(false);
     if (cloudShowsLabels()) refresh3D();
   } else {
     try {
-      if (recording == recordingIndex_) {  // another frame of this recording: its cached labels
+      if (shown) {  // another frame of this recording: its cached labels
         cv::Mat l = labelsOf(edit.frame);
         applyEdit(l, edit, undo);
         saveLabelsInBackground(edit.frame, l);
       } else {
         labelWriter_->waitForDone();
-        const std::string id = project_->recordings[static_cast<size_t>(recording)].id;
-        const RecordingReader reader(project_->recordingPath(project_->recordings[static_cast<size_t>(recording)]));
-        cv::Mat l = loadLabels(*project_, id, edit.frame, reader.rig().tof.width(), reader.rig().tof.height());
+        const std::string id = recording < 0 ? project_->removedRecordings[static_cast<size_t>(-1 - recording)].id
+                                             : project_->recordings[static_cast<size_t>(recording)].id;
+        cv::Mat l = hasLabels(*project_, id, edit.frame) ? loadPaintedLabels(*project_, id, edit.frame) : cv::Mat();
+        if (l.empty()) {  // never painted: as big as the recording's ToF grid
+          const RecordingReader reader(project_->recordingPath(project_->recordings.at(static_cast<size_t>(recording))));
+          l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+        }
         applyEdit(l, edit, undo);
         saveLabels(*project_, id, edit.frame, l);
       }
       statusBar()->showMessage(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
     } catch (const Error& e) {
       statusBar()->showMessage(tr("Undo failed: %1").arg(fromStd(e.what())), 15000);
+    } catch (const std::out_of_range&) {
+      statusBar()->showMessage(tr("Undo failed: the recording is no longer in the project"), 15000);
     }
   }
   if (labelPanel_->liveTraining()) liveTimer_->start();
@@ -1274,21 +1284,27 @@ bool MainWindow::changeClasses(const ClassTable& table, const QString& what, std
   if (remap) {
     try {
       labelWriter_->waitForDone();
-      for (int r = 0; r < static_cast<int>(project_->recordings.size()); ++r) {
-        const ProjectRecording& rec = project_->recordings[static_cast<size_t>(r)];
-        const RecordingReader reader(project_->recordingPath(rec));
-        for (int f = 0; f < reader.frameCount(); ++f) {
-          const bool cached = r == recordingIndex_ && labelCache_.count(f);
-          if (!cached && !hasLabels(*project_, rec.id, f)) continue;  // nothing painted there
-          cv::Mat l = r == recordingIndex_ ? labelsOf(f)
-                                           : loadLabels(*project_, rec.id, f, reader.rig().tof.width(), reader.rig().tof.height());
+      // Every painted frame of every recording, and of those removed whose labels are kept (index
+      // -1 - k for removedRecordings[k]): a merged or deleted class must not come back with them.
+      // Read from the label files, so a recording that moved does not stop the edit.
+      const int kept = static_cast<int>(project_->removedRecordings.size());
+      for (int r = -kept; r < static_cast<int>(project_->recordings.size()); ++r) {
+        const std::string id = r < 0 ? project_->removedRecordings[static_cast<size_t>(-1 - r)].id
+                                     : project_->recordings[static_cast<size_t>(r)].id;
+        const bool shown = recording_ && r == recordingIndex_;
+        std::set<int> frames;
+        for (int f : paintedFrames(*project_, id)) frames.insert(f);
+        if (shown)
+          for (const auto& [f, l] : labelCache_) frames.insert(f);
+        for (int f : frames) {
+          cv::Mat l = shown ? labelsOf(f) : loadPaintedLabels(*project_, id, f);
           LabelEdit e = remapLabels(l, {from}, into);
           if (e.empty()) continue;
           e.frame = f;
-          if (r == recordingIndex_)
+          if (shown)
             saveLabelsInBackground(f, l);
           else
-            saveLabels(*project_, rec.id, f, l);
+            saveLabels(*project_, id, f, l);
           edits.emplace_back(r, std::move(e));
         }
       }

@@ -107,12 +107,32 @@ bool hasLabels(const Project& p, const std::string& recordingId, int frame) {
 
 void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels) {
   if (labels.type() != CV_16UC1) throw InvalidArgumentError("label images are 16-bit, one channel");
-  if (!p.findRecording(recordingId)) throw InvalidArgumentError("project has no recording '" + recordingId + "'");
+  const bool removed = std::any_of(p.removedRecordings.begin(), p.removedRecordings.end(),
+                                   [&](const ProjectRecording& r) { return r.id == recordingId; });
+  if (!p.findRecording(recordingId) && !removed) throw InvalidArgumentError("project has no recording '" + recordingId + "'");
   const std::string path = labelPath(p, recordingId, frame);
   std::error_code ec;
   fs::create_directories(fs::path(path).parent_path(), ec);
   if (ec) throw WriteError(path, "cannot create label folder: " + ec.message());
   writeImageAtomic(path, labels);
+}
+
+std::vector<int> paintedFrames(const Project& p, const std::string& recordingId) {
+  std::vector<int> frames;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(labelFolder(p, recordingId), ec)) {
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() != ".png" || stem.empty() || stem.size() > 9) continue;
+    if (!std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    const int frame = std::stoi(stem);
+    if (e.path().filename().string() == frameFileName(frame, ".png")) frames.push_back(frame);  // ours, not a stray file
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+cv::Mat loadPaintedLabels(const Project& p, const std::string& recordingId, int frame) {
+  return readImageChecked(labelPath(p, recordingId, frame), {0, 0, CV_16UC1, "label"});
 }
 
 }  // namespace tof

@@ -45,6 +45,14 @@ void saveProject(const Project& project);
 cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, int width, int height);
 /// Whether anything was ever painted on this frame (a label file exists).
 bool hasLabels(const Project& p, const std::string& recordingId, int frame);
+/// Writes a frame's labels (atomically) for a recording of the project or one removed from it
+/// whose labels are kept (removedRecordings).
 void saveLabels(const Project& p, const std::string& recordingId, int frame, const cv::Mat& labels);
+/// The frames of recording `recordingId` that have a label file, in order (read from the label
+/// folder: the recording itself need not be there).
+std::vector<int> paintedFrames(const Project& p, const std::string& recordingId);
+/// A painted frame's labels as stored (CV_16UC1, the size the file has): for edits across a project
+/// that must not need the recordings, such as class merges over removed or moved ones.
+cv::Mat loadPaintedLabels(const Project& p, const std::string& recordingId, int frame);
 
 }  // namespace tof

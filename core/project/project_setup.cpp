@@ -183,15 +183,11 @@ void relocateRecording(Project& project, const std::string& id, const std::strin
     if (q.id != id && canonicalFolder(project.recordingPath(q)) == rec)
       throw InvalidArgumentError(rec.string() + " is already in the project (as '" + q.id + "')");
   // The labels painted so far must fit the recording found there.
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(labelFolder(project, id), ec)) {
-    if (e.path().extension() != ".png") continue;
-    const std::string stem = e.path().stem().string();
-    const int frame = std::all_of(stem.begin(), stem.end(), ::isdigit) && !stem.empty() ? std::stoi(stem) : -1;
+  for (int frame : paintedFrames(project, id)) {
     if (frame >= reader.frameCount())
       throw InvalidArgumentError(rec.string() + " has " + std::to_string(reader.frameCount()) + " frames, but '" + id +
                                  "' has labels on frame " + std::to_string(frame) + ": not the same recording?");
-    // The label image's size is checked against the ToF grid when it is read: read one here.
+    // The label image's size is checked against the ToF grid when it is read: read each here.
     loadLabels(project, id, frame, reader.rig().tof.width(), reader.rig().tof.height());
   }
   Project next = project;
@@ -235,15 +231,23 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create the folder: " + ec.message());
+  // A staging folder of our own: create_directory says whether it made it (never reuse one).
   std::mt19937_64 rng(std::random_device{}());
-  const fs::path staging = target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(rng() % 1000000));
+  fs::path staging;
+  for (int attempt = 0; staging.empty(); ++attempt) {
+    const fs::path candidate =
+        target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(rng() % 1000000));
+    if (fs::create_directory(candidate, ec)) staging = candidate;
+    if (ec || attempt > 100) throw WriteError(candidate.string(), "cannot create a staging folder: " + (ec ? ec.message() : "all taken"));
+  }
+  // Symbolic links are copied as links: a link back up the tree cannot make the copy endless.
+  const auto options = fs::copy_options::recursive | fs::copy_options::copy_symlinks;
   Project copy = project;
   copy.folder = staging.string();
   copy.name = name.empty() ? project.name : name;
   try {
-    fs::create_directories(staging);
     for (const char* sub : {"labels", "models"})
-      if (fs::exists(source / sub)) fs::copy(source / sub, staging / sub, fs::copy_options::recursive);
+      if (fs::exists(source / sub)) fs::copy(source / sub, staging / sub, options);
     // Recordings inside the project travel with it; the others are referred to where they are.
     for (auto* list : {&copy.recordings, &copy.removedRecordings}) {
       for (auto& r : *list) {
@@ -252,7 +256,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
           const fs::path rel = at.lexically_relative(source);
           if (fs::exists(at) && !fs::exists(staging / rel)) {
             fs::create_directories((staging / rel).parent_path());
-            fs::copy(at, staging / rel, fs::copy_options::recursive);
+            fs::copy(at, staging / rel, options);
           }
           r.path = rel.string();
         } else {
@@ -265,7 +269,8 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
     fs::rename(staging, target);
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(staging, ec);
-    throw WriteError(folder, std::string("cannot save the project there: ") + e.code().message());
+    throw WriteError(folder, "cannot save the project there: " + e.code().message() +
+                                 (e.path1().empty() ? std::string() : " (" + e.path1().string() + ")"));
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;

@@ -29,6 +29,9 @@ check "project new with an unknown preset lists the presets" '[ $rc -eq 1 ] && g
 check "project add two recordings, unique ids" '"$CLI" project add "$T/proj" "$T/a" "$T/b" > "$T/add.txt" && grep -q "  a: " "$T/add.txt" && grep -q "  b: " "$T/add.txt"'
 "$CLI" project add "$T/proj" "$T/c" "$T/empty-none" 2> "$T/err.txt"; rc=$?
 check "project add with a broken recording adds none" '[ $rc -eq 1 ] && grep -q "empty-none" "$T/err.txt" && ! grep -q "\"c\"" "$T/proj/project.json"'
+cp "$T/proj/project.json" "$T/proj.before"
+"$CLI" project add "$T/proj" "$T/c" "$T/a" 2> "$T/err.txt"; rc=$?
+check "project add with one already there adds none" '[ $rc -eq 1 ] && grep -q "already in the project" "$T/err.txt" && cmp -s "$T/proj/project.json" "$T/proj.before"'
 check "project list shows frames and size" '"$CLI" project list "$T/proj" | grep -E -q "^  a +3 frames  176x144"'
 check "project remove keeps the project readable" '"$CLI" project remove "$T/proj" b | grep -q "labels stay" && ! "$CLI" project list "$T/proj" | grep -q "^  b "'
 mv "$T/a" "$T/a-moved"

@@ -158,6 +158,7 @@ class WorkbenchGuiTest : public QObject {
   void newProjectsAreMadeFilledAndCopied();
   void ownRecordingImportedThenProjectPaintedAndTrained();
   void projectWithAMovedRecordingOpensAndLocatesIt();
+  void classMergeReachesTheLabelsOfRemovedAndMovedRecordings();
   void germanTranslationIsCompiledIn();
   void cleanupTestCase();
 
@@ -1635,6 +1636,36 @@ void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QCOMPARE(window_->frameCount(), 3);
   const tof::Project back = tof::loadProject(dir.filePath("p").toStdString());
   for (const auto& st : tof::recordingStatus(back)) QVERIFY2(st.found, st.problem.c_str());
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::classMergeReachesTheLabelsOfRemovedAndMovedRecordings() {
+  // Labels kept for a removed recording (and a moved one's) must follow a class merge: re-added
+  // later, they would otherwise bring back the merged class's id, which a new class may reuse.
+  QTemporaryDir dir;
+  tof::synth::SynthSettings settings;
+  settings.frames = 2;
+  for (const char* name : {"shown", "removed", "moved"}) tof::synth::writeSyntheticRecording(settings, dir.filePath(name).toStdString());
+  tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
+  for (const char* name : {"shown", "removed", "moved"}) tof::addRecording(p, dir.filePath(name).toStdString());
+  cv::Mat threes(144, 176, CV_16UC1, cv::Scalar(0));
+  threes(cv::Rect(10, 10, 20, 20)).setTo(3);
+  tof::saveLabels(p, "removed", 1, threes);
+  tof::saveLabels(p, "moved", 0, threes);
+  tof::removeRecording(p, "removed");
+  QVERIFY(QDir().rename(dir.filePath("moved"), dir.filePath("elsewhere")));
+  QVERIFY(window_->openPath(dir.filePath("p")));
+  window_->undoStack()->clear();
+  QVERIFY2(window_->mergeClass(3, 2), qPrintable(window_->lastError()));
+  const tof::Project after = tof::loadProject(dir.filePath("p").toStdString());
+  for (const auto& [id, frame] : std::vector<std::pair<std::string, int>>{{"removed", 1}, {"moved", 0}}) {
+    const cv::Mat l = tof::loadPaintedLabels(after, id, frame);
+    QCOMPARE(cv::countNonZero(l == 3), 0);
+    QCOMPARE(cv::countNonZero(l == 2), 400);
+  }
+  window_->undoStack()->undo();
+  QCOMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "removed", 1) == 3), 400);
+  QCOMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "moved", 0) == 3), 400);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
