@@ -11,10 +11,12 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <vector>
 
 #include "core/error/errors.h"
+#include "core/io/codecs/codecs.h"
 
 namespace tof {
 namespace {
@@ -66,8 +68,9 @@ ExrDepth readExrDepth(const std::string& path) {
     const Imath::Box2i window = file.header().dataWindow();
     const long w = static_cast<long>(window.max.x) - window.min.x + 1,
                h = static_cast<long>(window.max.y) - window.min.y + 1;
-    if (w < 1 || h < 1 || w > (1 << 16) || h > (1 << 16))
+    if (w < 1 || h < 1)
       throw BadInputError(path, "has a data window of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
+    codecs::checkPixelCount("OpenEXR depth image", w, h);  // before the planes are allocated
     std::vector<std::string> names;
     const Imf::ChannelList& channels = file.header().channels();
     for (auto it = channels.begin(); it != channels.end(); ++it) names.push_back(it.name());
@@ -106,6 +109,10 @@ ExrDepth readExrDepth(const std::string& path) {
     return {planes[0], checkRgb ? "R (= G = B)" : channel};
   } catch (const BadInputError&) {
     throw;
+  } catch (const codecs::CodecError& e) {
+    throw UnsupportedFormatError(path, e.what());
+  } catch (const std::bad_alloc&) {
+    throw BadInputError(path, "depth image is too large for the memory available");
   } catch (const std::exception& e) {
     throw BadInputError(path, std::string("depth image is corrupt or not a readable OpenEXR file (") + e.what() + ")");
   }

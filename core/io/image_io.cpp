@@ -3,6 +3,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <new>
+#include <opencv2/core.hpp>
+#include <stdexcept>
 #include <vector>
 
 #include "core/error/errors.h"
@@ -45,6 +48,16 @@ cv::Mat decodeImage(const void* data, size_t size, const std::string& where, con
   } catch (const codecs::CodecError& e) {
     if (e.kind() == codecs::CodecError::Kind::Unsupported) throw UnsupportedFormatError(where, what + "not readable: " + e.what());
     throw BadInputError(where, what + "corrupt or not a readable image (" + e.what() + ")");
+  } catch (const std::bad_alloc&) {
+    // what the header declares does not fit in memory (OpenCV's allocator says so by cv::Exception)
+    throw BadInputError(where, what + "too large for the memory available (" + codecs::formatName(format) + ")");
+  } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem)
+      throw BadInputError(where, what + "too large for the memory available (" + codecs::formatName(format) + ")");
+    throw BadInputError(where, what + "not readable (" + codecs::formatName(format) + ": " +
+                                   (e.err.empty() ? std::string("OpenCV error") : e.err) + ")");
+  } catch (const std::length_error& e) {
+    throw BadInputError(where, what + "too large to read (" + codecs::formatName(format) + ": " + e.what() + ")");
   }
 }
 

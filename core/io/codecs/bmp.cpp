@@ -86,9 +86,7 @@ cv::Mat decodeBmp(const unsigned char* data, size_t size) {
   }
   const bool topDown = height < 0;
   if (height < 0) height = -height;
-  if (width * height > kMaxPixels)
-    throw CodecError(CodecError::Kind::Unsupported, "BMP of " + std::to_string(width) + "x" + std::to_string(height) +
-                                                        " pixels is larger than the 2^30 pixels read");
+  checkPixelCount("BMP", width, height);
   bool colour = true;
   if (bpp <= 8) {
     if (coloursUsed > 256) corrupt(std::to_string(coloursUsed) + " palette entries");

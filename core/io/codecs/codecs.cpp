@@ -1,4 +1,5 @@
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -26,6 +27,13 @@ Format formatOfExtension(const std::string& extension) {
   if (e == ".bmp" || e == ".dib") return Format::Bmp;
   if (e == ".pgm" || e == ".ppm" || e == ".pnm") return Format::Pnm;
   return Format::Unknown;
+}
+
+void checkPixelCount(const char* format, long long width, long long height) {
+  // each side below 2^31 (the decoders' sizes are 32-bit), so the product cannot overflow
+  if (width > INT32_MAX || height > INT32_MAX || width * height > kMaxPixels)
+    throw CodecError(CodecError::Kind::Unsupported, std::string(format) + " of " + std::to_string(width) + "x" +
+                                                        std::to_string(height) + " pixels is larger than the 2^30 pixels read");
 }
 
 const char* formatName(Format f) {

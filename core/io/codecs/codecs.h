@@ -35,6 +35,9 @@ const char* formatName(Format f);
 
 /// The largest image decoded: as OpenCV's CV_IO_MAX_IMAGE_PIXELS (2^30 pixels).
 constexpr long long kMaxPixels = 1LL << 30;
+/// Every decoder's (and the OpenEXR reader's) size check, before anything is allocated:
+/// CodecError(Unsupported) "<format> of WxH pixels is larger than the 2^30 pixels read".
+void checkPixelCount(const char* format, long long width, long long height);
 
 cv::Mat decodePng(const unsigned char* data, size_t size);
 cv::Mat decodeTiff(const unsigned char* data, size_t size);

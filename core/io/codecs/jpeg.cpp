@@ -132,9 +132,7 @@ cv::Mat decodeJpeg(const unsigned char* data, size_t size, bool colour) {
     if (d.err.truncated) throw CodecError(CodecError::Kind::Truncated, "truncated JPEG (the file ends in its header)");
     throw CodecError(CodecError::Kind::Corrupt, std::string("corrupt JPEG (") + d.err.message + ")");
   }
-  if (static_cast<long long>(h.width) * h.height > kMaxPixels)
-    throw CodecError(CodecError::Kind::Unsupported, "JPEG of " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                                                        " pixels is larger than the 2^30 pixels read");
+  checkPixelCount("JPEG", h.width, h.height);
   const bool cmyk = h.components == 4;
   const bool bgr = colour || h.components > 1;
   cv::Mat image(h.height, h.width, cmyk ? CV_8UC4 : bgr ? CV_8UC3 : CV_8UC1);

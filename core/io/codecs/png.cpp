@@ -159,9 +159,7 @@ cv::Mat decodePng(const unsigned char* data, size_t size) {
   png_set_read_fn(s.png, &io, readFromMemory);
   PngHeader h;
   if (!readHeader(s.png, s.info, h)) fail(io, "in its header");
-  if (static_cast<long long>(h.width) * h.height > kMaxPixels)
-    throw CodecError(CodecError::Kind::Unsupported, "PNG of " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                                                        " pixels is larger than the 2^30 pixels read");
+  checkPixelCount("PNG", h.width, h.height);
   cv::Mat image(static_cast<int>(h.height), static_cast<int>(h.width), h.type);
   if (png_get_rowbytes(s.png, s.info) != image.step[0])
     throw CodecError(CodecError::Kind::Unsupported, "PNG row layout not understood (colour type " +

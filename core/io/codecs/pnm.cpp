@@ -69,17 +69,23 @@ cv::Mat decodePnm(const unsigned char* data, size_t size) {
   const int maxval = bpp > 1 ? r.number("header") : 1;
   if (maxval > 65535) corrupt("maximum value " + std::to_string(maxval));
   if (width <= 0 || height <= 0 || maxval <= 0) corrupt("an image of " + std::to_string(width) + "x" + std::to_string(height));
-  if (width * height > kMaxPixels)
-    throw CodecError(CodecError::Kind::Unsupported, "PNM of " + std::to_string(width) + "x" + std::to_string(height) +
-                                                        " pixels is larger than the 2^30 pixels read");
+  checkPixelCount("PNM", width, height);
   const bool wide = maxval > 255;
   const int channels = bpp == 24 ? 3 : 1;
   const int W = static_cast<int>(width), H = static_cast<int>(height);
+  // The samples a row holds, in size_t (W x 3 overflows an int), and whether the rest of the file
+  // can hold them, before the image is allocated: binary rows as stored, ASCII samples at least
+  // one digit each (bitmaps) or a digit and a separator (the last may end the file).
+  const size_t n = static_cast<size_t>(W) * static_cast<size_t>(channels);
+  const size_t rowBytes = binary ? (bpp == 1 ? (static_cast<size_t>(W) + 7) / 8 : n * (wide ? 2 : 1)) : bpp == 1 ? n : 2 * n;
+  const size_t left = size - r.pos, slack = binary || bpp == 1 ? 0 : 1;
+  if (static_cast<size_t>(H) > (left + slack) / rowBytes)
+    truncated("pixel data (" + std::to_string(width) + "x" + std::to_string(height) + " pixels need more than the " +
+              std::to_string(left) + " bytes left)");
   cv::Mat img(H, W, CV_MAKETYPE(wide ? CV_16U : CV_8U, channels));
   std::vector<unsigned char> lut(256, 0);
   if (!wide)
     for (int i = 0; i <= maxval; ++i) lut[static_cast<size_t>(i)] = static_cast<unsigned char>((i * 255 / maxval) ^ (bpp == 1 ? 255 : 0));
-  const int n = W * channels;
   for (int y = 0; y < H; ++y) {
     if (bpp == 1) {
       unsigned char* d = img.ptr(y);
@@ -95,18 +101,18 @@ cv::Mat decodePnm(const unsigned char* data, size_t size) {
       continue;
     }
     if (binary) {
-      const size_t pitch = static_cast<size_t>(n) * (wide ? 2 : 1);
+      const size_t pitch = n * (wide ? 2 : 1);
       if (pitch > size - r.pos) truncated("pixel data");
       const unsigned char* s = data + r.pos;
       if (wide) {
         auto* d = img.ptr<std::uint16_t>(y);
-        for (int x = 0; x < n; ++x) d[x] = static_cast<std::uint16_t>(s[2 * x] << 8 | s[2 * x + 1]);
+        for (size_t x = 0; x < n; ++x) d[x] = static_cast<std::uint16_t>(s[2 * x] << 8 | s[2 * x + 1]);
       } else {
         std::copy(s, s + n, img.ptr(y));
       }
       r.pos += pitch;
     } else {
-      for (int x = 0; x < n; ++x) {
+      for (size_t x = 0; x < n; ++x) {
         int v = r.number("pixel data");
         if (v > maxval) v = maxval;
         if (wide)

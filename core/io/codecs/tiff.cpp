@@ -179,9 +179,7 @@ cv::Mat decodeTiff(const unsigned char* data, size_t size) {
       !TIFFGetField(h.tif, TIFFTAG_PHOTOMETRIC, &photometric))
     fail(f, "image size and photometric interpretation");
   if (width == 0 || height == 0) throw CodecError(CodecError::Kind::Corrupt, "corrupt TIFF (an image of no pixels)");
-  if (static_cast<long long>(width) * height > kMaxPixels)
-    throw CodecError(CodecError::Kind::Unsupported, "TIFF of " + std::to_string(width) + "x" + std::to_string(height) +
-                                                        " pixels is larger than the 2^30 pixels read");
+  checkPixelCount("TIFF", width, height);
   const bool grey = photometric == PHOTOMETRIC_MINISWHITE || photometric == PHOTOMETRIC_MINISBLACK;
   std::uint16_t bpp = 8, ncn = grey ? 1 : 3, format = SAMPLEFORMAT_UINT, orientation = ORIENTATION_TOPLEFT,
                 planar = PLANARCONFIG_CONTIG;

@@ -3,13 +3,19 @@
 // type, size and bytes as cv::imdecode(IMREAD_UNCHANGED) gave; what core writes decodes (in
 // OpenCV too) to the image written; truncated and corrupt files of each format are refused
 // naming the file. The test is the only user of imgcodecs left (as the peer).
+#include <ImfChannelList.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 #include <jpeglib.h>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <png.h>
 #include <tiffio.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +28,7 @@
 
 #include "core/error/errors.h"
 #include "core/io/codecs/codecs.h"
+#include "core/io/exr_depth.h"
 #include "core/io/image_io.h"
 #include "tests/support/test_support.h"
 
@@ -699,6 +706,126 @@ TEST(ImageCodecs, TruncatedAndCorruptFilesOfEachFormatAreRefusedNamingTheFile) {
   expectRefused("p7.pam", text("P7\nWIDTH 1\n"), {"corrupt or not a readable image"});
   expectRefused("empty.png", {}, {"empty"});
   expectRefused("text.png", text("not an image at all"), {"neither PNG, TIFF, JPEG, BMP nor PNM"});
+}
+
+// --- little memory: a child process whose address space may grow by 1.5 GB only ---
+
+/// Runs `read` in a child process that cannot allocate more than 1.5 GB beyond what it has (as on
+/// a small machine, where what a tiny file's header declares does not fit), and expects it to end
+/// in BadInputError naming `name` and saying `says`; anything else escaping fails the test.
+template <typename Read>
+[[noreturn]] void readWithLittleMemory(const std::string& name, const std::string& says, Read read) {
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{3} << 29);
+  const rlimit r{limit, limit};
+  if (pages == 0 || setrlimit(RLIMIT_AS, &r) != 0) std::_Exit(5);
+  try {
+    read();
+    std::fprintf(stderr, "accepted\n");
+    std::_Exit(2);
+  } catch (const BadInputError& e) {
+    const std::string msg = e.what();
+    if (e.where() == name && msg.find(says) != std::string::npos) std::_Exit(0);
+    std::fprintf(stderr, "refused as: %s\n", e.what());
+    std::_Exit(3);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "escaped (not a tof::Error): %s\n", e.what());
+    std::_Exit(4);
+  }
+}
+
+/// Runs `read` in a child process that cannot allocate more than 1.5 GB beyond what it has (as on
+/// a small machine, where what a tiny file's header declares does not fit), and expects it to end
+/// in BadInputError naming `name` and saying `says`; anything else escaping fails the test.
+template <typename Read>
+void expectRefusedWithLittleMemory(const std::string& name, const std::string& says, Read read) {
+  SCOPED_TRACE(name);
+  EXPECT_EXIT(readWithLittleMemory(name, says, read), ::testing::ExitedWithCode(0), "");
+}
+
+void expectImageRefusedWithLittleMemory(const Bytes& bytes, const std::string& name, const std::string& says) {
+  expectRefusedWithLittleMemory(name, says, [&] { decodeImage(bytes.data(), bytes.size(), name); });
+}
+
+/// A PNG's signature, IHDR and the start of its image data, no more.
+Bytes pngHeaderOnly(std::uint32_t w, std::uint32_t h, int bitDepth, int colourType) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  Bytes out;
+  png_set_write_fn(png, &out, pngWrite, pngFlush);
+  png_set_IHDR(png, info, w, h, bitDepth, colourType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_destroy_write_struct(&png, &info);
+  // the start of an IDAT chunk (png_read_info stops at its tag): two bytes of a zlib stream
+  const Bytes idat = {0, 0, 0, 2, 'I', 'D', 'A', 'T', 0x78, 0x9c, 0, 0, 0, 0};
+  out.insert(out.end(), idat.begin(), idat.end());
+  return out;
+}
+
+// Review finding 6: a PNM row's sample count W x channels overflowed an int (an ASCII PPM of 715
+// million pixels was returned unread), and the image was allocated before the file was seen to
+// hold its samples.
+TEST(ImageCodecs, PnmSampleCountsAreCheckedAgainstTheFileBeforeAllocating) {
+  expectImageRefusedWithLittleMemory(text("P3\n715827883 1\n255\n1 2 3\n"), "wide.ppm", "truncated PNM");
+  expectImageRefusedWithLittleMemory(text("P6\n30000 30000\n255\n123456"), "big.ppm", "truncated PNM");
+  expectImageRefusedWithLittleMemory(text("P2\n30000 30000\n65535\n1 2 3"), "big.pgm", "truncated PNM");
+  expectImageRefusedWithLittleMemory(text("P4\n30000 30000\n\xff\xff"), "big.pbm", "truncated PNM");
+  // what fits is read as before: the last ASCII sample may end the file
+  const Bytes fits = text("P2\n3 1\n255\n1 2 3"), short_ = text("P2\n3 1\n255\n1 2");
+  EXPECT_EQ(decodeImage(fits.data(), fits.size(), "a.pgm").cols, 3);
+  EXPECT_THROW(decodeImage(short_.data(), short_.size(), "b.pgm"), BadInputError);
+}
+
+// Review finding 8: only CodecError was turned into BadInputError, so an allocation that failed
+// (std::bad_alloc, cv::Exception) left decodeImage without the file's name, and the GUI, which
+// catches tof::Error, ended. TIFF wrote a W x H RGBA buffer (3.6 GB here) for a tiny file; OpenEXR
+// allowed data windows of 65536^2 pixels. One pixel limit (2^30) for every format.
+TEST(ImageCodecs, ImagesLargerThanMemoryAreRefusedNamingTheFile) {
+  // a PNG header of 30000 x 30000 16-bit RGBA pixels (7.2 GB) and no data
+  expectImageRefusedWithLittleMemory(pngHeaderOnly(30000, 30000, 16, PNG_COLOR_TYPE_RGB_ALPHA), "big.png",
+                                     "too large for the memory available");
+  // an 8-bit TIFF of 30000 x 30000 pixels whose strips are missing
+  {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / "tof_codec_big.tif";
+    TIFF* t = TIFFOpen(file.c_str(), "w");
+    TIFFSetField(t, TIFFTAG_IMAGEWIDTH, 30000u);
+    TIFFSetField(t, TIFFTAG_IMAGELENGTH, 30000u);
+    TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 8);
+    TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
+    TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+    TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, 1u);
+    std::vector<unsigned char> row(30000, 7);
+    for (std::uint32_t y = 0; y < 3; ++y) TIFFWriteScanline(t, row.data(), y, 0);
+    TIFFClose(t);
+    const std::string b = test::fileBytes(file);
+    std::filesystem::remove(file);
+    expectImageRefusedWithLittleMemory(Bytes(b.begin(), b.end()), "big.tif", "TIFF");
+  }
+  // one limit, one message
+  for (const char* header : {"P5\n40000 40000\n255\n", "P5\n2147483647 2147483647\n255\n"}) {
+    const Bytes b = text(header);
+    try {
+      decodeImage(b.data(), b.size(), "huge.pgm");
+      ADD_FAILURE() << header;
+    } catch (const UnsupportedFormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("PNM of "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("pixels is larger than the 2^30 pixels read"), std::string::npos) << e.what();
+    }
+  }
+  // an OpenEXR depth image of 40001 x 40001 pixels (1.6 billion; the planes were allocated before)
+  test::TempDir dir;
+  const std::string exr = dir.str("big.exr");
+  {
+    Imf::Header h(40001, 40001);
+    h.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile f(exr.c_str(), h);
+  }
+  expectRefusedWithLittleMemory(exr, "pixels is larger than the 2^30 pixels read", [&] { readExrDepth(exr); });
 }
 
 }  // namespace
