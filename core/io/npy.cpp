@@ -5,6 +5,7 @@
 #include <limits>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error/errors.h"
 #include "core/io/atomic_file.h"
@@ -58,8 +59,17 @@ Parsed parse(const std::string& bytes, const std::string& path) {
   p.fortran = h.find("'fortran_order': True") != std::string::npos;
   if (!std::regex_search(h, m, std::regex(R"('shape':\s*\(([^)]*)\))"))) throw BadInputError(path, ".npy header has no shape");
   const std::string dims = m[1];
-  const std::regex number(R"(\d+)");
-  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it) p.shape.push_back(std::stol(it->str()));
+  const std::regex number(R"(-?\d+)");
+  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it) {
+    long d = -1;
+    try {
+      d = std::stol(it->str());
+    } catch (const std::out_of_range&) {
+      throw BadInputError(path, ".npy header has a dimension out of range (shape (" + dims + "))");
+    }
+    if (d < 0) throw BadInputError(path, ".npy header has a negative dimension (shape (" + dims + "))");
+    p.shape.push_back(d);
+  }
   p.dataOffset = start + len;
   return p;
 }

@@ -187,3 +187,35 @@ TEST(NpyImage, Kinect2DepthAndIrAsTheReadmeDescribes) {
 
 }  // namespace
 }  // namespace tof
+
+namespace tof {
+namespace {
+
+// Review finding 16: the shape's numbers were read without their sign ((-5, 4) read as (5, 4)),
+// and a number beyond a long escaped as std::out_of_range instead of naming the file.
+TEST(NpyImage, NegativeAndOutOfRangeShapesAreRefusedNamingTheFile) {
+  test::TempDir dir;
+  const std::string data(5 * 4 * 4, '\0');
+  const std::pair<const char*, const char*> cases[] = {
+      {"negative.npy", "(-5, 4)"}, {"negative2.npy", "(5, -4)"}, {"huge.npy", "(99999999999999999999, 4)"}};
+  for (const auto& [name, shape] : cases) {
+    SCOPED_TRACE(name);
+    const std::string path = dir.str(name);
+    writeBytes(path, npyAsNumpyWritesIt("<f4", shape, data));
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0) readNpyImage(path);
+        if (reader == 1) readNpyFloatMatrix(path);
+        ADD_FAILURE() << "read with shape " << shape;
+      } catch (const BadInputError& e) {
+        EXPECT_EQ(e.where(), path);
+        EXPECT_NE(std::string(e.what()).find("dimension"), std::string::npos) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "escaped: " << e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tof
