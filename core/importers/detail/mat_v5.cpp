@@ -36,6 +36,7 @@ constexpr size_t kMatrixHeadBytes = 512;
 // The largest variable inflated or read (YCB-Video's biggest, vertmap, is 3.7 MB).
 constexpr size_t kMaxVariableBytes = 256u << 20;
 constexpr size_t kMaxElements = 100000;
+constexpr std::uint32_t kOpaqueClass = 17;  // mxOPAQUE_CLASS: string, table, datetime, ...
 
 size_t pad8(size_t n) { return (n + 7) & ~static_cast<size_t>(7); }
 
@@ -56,6 +57,7 @@ const char* className(std::uint32_t c) {
     case 3: return "object";
     case 4: return "char array";
     case 5: return "sparse array";
+    case 17: return "MATLAB object (string, table, datetime, ...)";
     default: return "array of unknown class";
   }
 }
@@ -139,6 +141,12 @@ MatrixHead parseHead(const unsigned char* b, size_t n, bool swap, const std::str
   const std::uint32_t word = load<std::uint32_t>(flags.data, swap);
   h.cls = word & 0xff;
   h.complex = (word & 0x800) != 0;
+  if (h.cls == kOpaqueClass) {  // no dimensions: its name, then its class name and data
+    const Element name = nextElement(b, n, pos, swap, where);
+    h.name.assign(reinterpret_cast<const char*>(name.data), name.size);
+    throw BadInputError(where + " (variable " + h.name + ")", std::string("is a ") + className(h.cls) +
+                                                                  ", expected a numeric array");
+  }
   const Element dims = nextElement(b, n, pos, swap, where);
   if (dims.type != miINT32 || dims.size % 4 != 0 || dims.size < 8 || dims.size > 4 * 32)
     throw BadInputError(where, "is corrupt (a matrix without valid dimensions)");
@@ -152,6 +160,22 @@ MatrixHead parseHead(const unsigned char* b, size_t n, bool swap, const std::str
   h.name.assign(reinterpret_cast<const char*>(name.data), name.size);
   h.dataPos = pos;
   return h;
+}
+
+// A matrix element's name without parsing the rest (MATLAB objects have no dimensions element);
+// empty when its head is not what a matrix's is.
+std::string variableName(const unsigned char* b, size_t n, bool swap) {
+  try {
+    size_t pos = 0;
+    const Element flags = nextElement(b, n, pos, swap, "");
+    if (flags.type != miUINT32 || flags.size != 8) return {};
+    if ((load<std::uint32_t>(flags.data, swap) & 0xff) != kOpaqueClass) nextElement(b, n, pos, swap, "");  // dimensions
+    const Element name = nextElement(b, n, pos, swap, "");
+    if (name.type != miINT8 && name.type != miUINT8) return {};
+    return std::string(reinterpret_cast<const char*>(name.data), name.size);
+  } catch (const BadInputError&) {
+    return {};
+  }
 }
 
 MatArray parseArray(const unsigned char* b, size_t n, bool swap, const std::string& where) {
@@ -261,14 +285,15 @@ std::map<std::string, MatArray> readMatArrays(const std::string& path, const std
       std::vector<unsigned char> b(std::min(size, kMatrixHeadBytes));
       in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
       if (!in) throw BadInputError(where, "is truncated");
-      const MatrixHead h = parseHead(b.data(), b.size(), swap, where);
-      if (names.count(h.name)) {
-        if (size > kMaxVariableBytes) throw BadInputError(path, "variable " + h.name + " is larger than 256 MiB");
+      // variables not asked for are passed over unparsed (whatever their class)
+      const std::string name = variableName(b.data(), b.size(), swap);
+      if (!name.empty() && names.count(name)) {
+        if (size > kMaxVariableBytes) throw BadInputError(path, "variable " + name + " is larger than 256 MiB");
         b.resize(size);
         in.seekg(static_cast<std::streamoff>(pos + 8));
         in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(size));
         if (!in) throw BadInputError(where, "is truncated");
-        out[h.name] = parseArray(b.data(), b.size(), swap, path);
+        out[name] = parseArray(b.data(), b.size(), swap, path);
       }
       pos += 8 + pad8(size);
     } else if (type == miCOMPRESSED) {
@@ -277,13 +302,13 @@ std::map<std::string, MatArray> readMatArrays(const std::string& path, const std
       std::vector<unsigned char> b = inflateFrom(in, size, 8 + kMatrixHeadBytes, where, complete);
       if (b.size() >= 8 && load<std::uint32_t>(b.data(), swap) == miMATRIX) {
         const size_t inner = load<std::uint32_t>(b.data() + 4, swap);
-        const MatrixHead h = parseHead(b.data() + 8, std::min(inner, b.size() - 8), swap, where);
-        if (names.count(h.name)) {
-          if (inner > kMaxVariableBytes) throw BadInputError(path, "variable " + h.name + " is larger than 256 MiB");
+        const std::string name = variableName(b.data() + 8, std::min(inner, b.size() - 8), swap);
+        if (!name.empty() && names.count(name)) {
+          if (inner > kMaxVariableBytes) throw BadInputError(path, "variable " + name + " is larger than 256 MiB");
           in.seekg(static_cast<std::streamoff>(pos + 8));
           b = inflateFrom(in, size, 8 + inner, where, complete);
-          if (b.size() != 8 + inner) throw BadInputError(where, "is corrupt (variable " + h.name + " inflates short)");
-          out[h.name] = parseArray(b.data() + 8, inner, swap, path);
+          if (b.size() != 8 + inner) throw BadInputError(where, "is corrupt (variable " + name + " inflates short)");
+          out[name] = parseArray(b.data() + 8, inner, swap, path);
         }
       } else if (b.size() < 8) {
         throw BadInputError(where, "is corrupt (an empty compressed variable)");
@@ -294,6 +319,13 @@ std::map<std::string, MatArray> readMatArrays(const std::string& path, const std
     }
   }
   return out;
+}
+
+double MatArray::at(long row, long col) const {
+  if (row < 0 || col < 0 || row >= rows() || col >= cols() || static_cast<size_t>(row + col * rows()) >= values.size())
+    throw InvalidArgumentError("MatArray::at(" + std::to_string(row) + ", " + std::to_string(col) + ") outside its " +
+                               std::to_string(rows()) + "x" + std::to_string(cols()) + " values");
+  return values[static_cast<size_t>(row + col * rows())];
 }
 
 }  // namespace tof::importers

@@ -18,7 +18,8 @@ struct MatArray {
   std::vector<double> values;
   long rows() const { return dims.empty() ? 0 : dims[0]; }
   long cols() const { return dims.size() < 2 ? 1 : dims[1]; }
-  double at(long row, long col) const { return values[static_cast<size_t>(row + col * rows())]; }
+  /// The value at (row, col); InvalidArgumentError outside the array.
+  double at(long row, long col) const;
 };
 
 /// Reads the variables named in `names` from a level 5 .mat file: uncompressed (miMATRIX) or

@@ -808,6 +808,38 @@ TEST(ImportMatV5, MatlabStorageBigEndianAndSkippedVariables) {
   }
 }
 
+// Review finding 12: every variable's head was parsed, asked for or not, and a MATLAB object
+// (opaque class: string, table, datetime) has no dimensions element, so one made the whole file
+// "corrupt"; MatArray::at read outside its values.
+TEST(ImportMatV5, MatlabObjectsNotAskedForArePassedOver) {
+  test::TempDir dir;
+  const mat::Writer w;
+  // as MATLAB saves a string: array flags of class 17, the name, the class name, the object's data
+  const std::string objectBody = w.element(6, w.u32(17) + w.u32(0)) + w.element(1, "label") + w.element(1, "string") +
+                                 w.matrix("", {1, 1}, 13, 6, w.values<std::uint32_t>({3707764736u}));
+  const std::string object = w.u32(14) + w.u32(static_cast<std::uint32_t>(objectBody.size())) + objectBody;
+  const std::string K = w.doubles("intrinsic_matrix", {3, 3}, mat::kYcbK);
+  writeBytes(dir.str("u.mat"), w.header() + object + K);
+  writeBytes(dir.str("c.mat"), w.header() + w.compressed(object) + w.compressed(K));
+  for (const char* f : {"u.mat", "c.mat"}) {
+    SCOPED_TRACE(f);
+    std::map<std::string, importers::MatArray> a;
+    ASSERT_NO_THROW(a = importers::readMatArrays(dir.str(f), {"intrinsic_matrix"}));
+    ASSERT_EQ(a.count("intrinsic_matrix"), 1u);
+    EXPECT_EQ(a.at("intrinsic_matrix").at(0, 0), 1066.778);
+    EXPECT_THROW(a.at("intrinsic_matrix").at(3, 0), InvalidArgumentError);
+    EXPECT_THROW(a.at("intrinsic_matrix").at(0, 3), InvalidArgumentError);
+    EXPECT_THROW(a.at("intrinsic_matrix").at(-1, 0), InvalidArgumentError);
+    try {  // asked for, it is named for what it is
+      importers::readMatArrays(dir.str(f), {"label", "intrinsic_matrix"});
+      ADD_FAILURE() << "a MATLAB string read as a numeric array";
+    } catch (const BadInputError& e) {
+      EXPECT_NE(std::string(e.what()).find("variable label"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("MATLAB object"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ImportMatV5, BrokenFilesAreNamed) {
   test::TempDir dir;
   const mat::Writer w;
