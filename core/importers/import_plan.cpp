@@ -1220,7 +1220,7 @@ std::string describePlan(const ImportPlan& plan) {
   s << "depth:       " << t.width() << "x" << t.height();
   if (plan.frames.front().cloud.empty()) {
     // Float images (OpenEXR always, TIFF and .npy when float) hold metres; the convention is for integer ones.
-    const std::string ext = fs::path(plan.frames.front().depth).extension().string();
+    const std::string ext = extensionOf(plan.frames.front().depth);
     if (ext == ".exr")
       s << ", metres (OpenEXR float)";
     else if (ext == ".tiff" || ext == ".tif" || ext == ".npy")

@@ -123,7 +123,7 @@ TEST(PcdReader, CloudsPclWritesReadAsPclReadsThem) {
   for (auto& p : xyzi) p.intensity = static_cast<float>(rng() % 1000) / 999.0f;
   auto bright = organized<pcl::PointXYZI>(33, 21, 4);
   for (auto& p : bright) p.intensity = static_cast<float>(rng() % 5000);
-  const auto xyz = organized<pcl::PointXYZ>(33, 21, 5);  // PointXYZ carries a padding float: FIELDS x y z _ in binary
+  const auto xyz = organized<pcl::PointXYZ>(33, 21, 5);  // PCL 1.13 writes FIELDS x y z (no padding field; see below)
   for (const char* mode : {"ascii", "binary", "binary_compressed"}) {
     const std::string m = mode;
     const auto write = [&](const std::string& name, const auto& cloud) {
@@ -172,6 +172,26 @@ void expectRefused(const std::string& path, const std::string& says) {
 
 // Review finding 2: sizes from the header (COUNT, WIDTH x HEIGHT x the point's bytes) overflowed,
 // so that the truncation checks passed and the reader read past its buffer.
+// A padding field "_" (as PCL's older writers and pcl::PCLPointCloud2 with gaps put in binary
+// data): skipped by its size, the fields after it read at their offsets.
+TEST(PcdReader, PaddingFieldIsSkippedAndTheFieldsAfterItRead) {
+  test::TempDir dir;
+  std::string body;
+  for (int i = 0; i < 6; ++i) {
+    const float x = 0.1f * i, y = -0.2f * i, z = 1.0f + 0.01f * i, pad = 12345.0f, intensity = 100.0f + i;
+    for (float v : {x, y, z, pad, intensity}) body.append(reinterpret_cast<const char*>(&v), 4);
+  }
+  writeText(dir.str("pad.pcd"), "VERSION 0.7\nFIELDS x y z _ intensity\nSIZE 4 4 4 4 4\nTYPE F F F F F\nCOUNT 1 1 1 1 1\n"
+                                 "WIDTH 3\nHEIGHT 2\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA binary\n" + body);
+  const importers::PcdFrame f = importers::loadPcdFrame(dir.str("pad.pcd"));
+  ASSERT_EQ(f.depth.size(), cv::Size(3, 2));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_FLOAT_EQ(f.depth.at<float>(i / 3, i % 3), 1.0f + 0.01f * i);
+    EXPECT_FLOAT_EQ(f.points.at<cv::Vec3f>(i / 3, i % 3)[0], 0.1f * i);
+    EXPECT_EQ(f.amplitude.at<std::uint16_t>(i / 3, i % 3), 100 + i);
+  }
+}
+
 TEST(PcdReader, HeaderSizesThatOverflowAreRefusedNamingTheFile) {
   test::TempDir dir;
   const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
