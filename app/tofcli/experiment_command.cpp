@@ -56,6 +56,15 @@ void registerExperiment(CLI::App& app) {
     if (!o->out.empty()) checkWritable(o->out);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
+    // The command that regenerates the table, with the options that change it.
+    std::string command = "tofcli experiment " + o->name;
+    if (o->name == "real") command += " --data " + o->data;
+    if (o->quick) command += " --quick";
+    if (o->noScale && o->name == "seed1") command += " --no-scale-test";
+    if (s.forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram)
+      command += " --threshold-search histogram --bins " + std::to_string(s.forest.histogramBins);
+    if (!o->out.empty()) command += " -o " + o->out;
+    std::string md;
     if (o->name == "real") {
       tof::experiments::RealExperimentSettings r;
       r.folder = o->data;
@@ -64,25 +73,10 @@ void registerExperiment(CLI::App& app) {
       r.forest = s.forest;
       r.poolSize = s.poolSize;
       r.seed = s.seed;
-      const auto report = tof::experiments::runRealExperiment(r, job);
-      std::string command = "tofcli experiment real --data " + o->data;
-      if (o->quick) command += " --quick";
-      if (r.forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram)
-        command += " --threshold-search histogram --bins " + std::to_string(r.forest.histogramBins);
-      if (!o->out.empty()) command += " -o " + o->out;
-      const std::string md = report.markdown(r, command);
-      std::printf("%s", md.c_str());
-      if (!o->out.empty()) tof::writeFileAtomic(o->out, md);
-      return;
+      md = tof::experiments::runRealExperiment(r, job).markdown(r, command);
+    } else {
+      md = tof::experiments::runSeedExperiment(s, job).markdown(s, command);
     }
-    const auto report = tof::experiments::runSeedExperiment(s, job);
-    std::string command = "tofcli experiment seed1";
-    if (o->quick) command += " --quick";
-    if (o->noScale) command += " --no-scale-test";
-    if (s.forest.thresholdSearch == tof::forest::ThresholdSearch::Histogram)
-      command += " --threshold-search histogram --bins " + std::to_string(s.forest.histogramBins);
-    if (!o->out.empty()) command += " -o " + o->out;
-    const std::string md = report.markdown(s, command);
     std::printf("%s", md.c_str());
     if (!o->out.empty()) tof::writeFileAtomic(o->out, md);
   });

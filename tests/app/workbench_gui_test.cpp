@@ -120,6 +120,18 @@ bool writeAsImageFolder(const tof::RecordingReader& demo, int frames, const std:
   return true;
 }
 
+/// Of the painted pixels, how many the forest predicts as painted (and how many there are).
+std::pair<int, int> paintedPredictedAsPainted(const cv::Mat& painted, const cv::Mat& predicted) {
+  int right = 0, total = 0;
+  for (int y = 0; y < painted.rows; ++y)
+    for (int x = 0; x < painted.cols; ++x)
+      if (const auto l = painted.at<std::uint16_t>(y, x)) {
+        ++total;
+        right += predicted.at<std::uint16_t>(y, x) == l;
+      }
+  return {right, total};
+}
+
 }  // namespace
 
 class WorkbenchGuiTest : public QObject {
@@ -646,13 +658,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   const cv::Mat predicted = window_->prediction();
   QVERIFY(!predicted.empty());
   QVERIFY(view->image() != beforeTraining);
-  int right = 0, total = 0;
-  for (int y = 0; y < painted.rows; ++y)
-    for (int x = 0; x < painted.cols; ++x)
-      if (const auto l = painted.at<std::uint16_t>(y, x)) {
-        ++total;
-        right += predicted.at<std::uint16_t>(y, x) == l;
-      }
+  const auto [right, total] = paintedPredictedAsPainted(painted, predicted);
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
   // With the Labels dock open (and the preprocessing dock an earlier case opened) the window
@@ -1580,13 +1586,7 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   // The strokes come out as painted, and the object class reaches well beyond its strokes over
   // the object the ground truth outlines (measured: about half of its 1,677 pixels from a cross
   // of ~60 painted ones; 3x the painted count is the floor).
-  int right = 0, total = 0;
-  for (int y = 0; y < painted.rows; ++y)
-    for (int x = 0; x < painted.cols; ++x)
-      if (const auto l = painted.at<std::uint16_t>(y, x)) {
-        ++total;
-        right += predicted.at<std::uint16_t>(y, x) == l;
-      }
+  const auto [right, total] = paintedPredictedAsPainted(painted, predicted);
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   int objectRight = 0;
   for (int y = 0; y < predicted.rows; ++y)
