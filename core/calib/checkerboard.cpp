@@ -323,8 +323,12 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
       side >= options.minDetectionSide ? 1 : static_cast<int>(std::ceil(options.minDetectionSide / static_cast<double>(side)));
   std::vector<int> scales;
   if (checkScale >= 3) scales.push_back(checkScale);
+  // 2x only where the image is smaller than the detection side: on larger ones no test set found
+  // a board at 2x that 1x missed (docs/calibration.md), and the sector-based detector on a 2x
+  // 640x480 image made a view without a board cost 6-13x what it did before the cascade.
+  const bool twice = options.upsample2x && side < options.minDetectionSide;
   for (const int s : {1, 2, checkScale})
-    if ((s != 2 || options.upsample2x) && std::find(scales.begin(), scales.end(), s) == scales.end()) scales.push_back(s);
+    if ((s != 2 || twice) && std::find(scales.begin(), scales.end(), s) == scales.end()) scales.push_back(s);
   const cv::Size pattern(spec.cols, spec.rows);
   std::vector<Attempt> attempts;
   for (const bool equalised : {false, true}) {
