@@ -138,10 +138,7 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
   for (const auto& preset : s.presets) {
     RealExperimentRow row;
     row.preset = preset;
-    features::FeatureSpec spec = features::presetSpec(preset);
-    spec.poolSize = s.poolSize;
-    spec.subsampling = s.subsampling;
-    spec.seed = s.seed;
+    const features::FeatureSpec spec = detail::rowSpec(preset, s.poolSize, s.subsampling, s.seed);
     const JobControl quiet{{}, job.cancel};
     const auto t0 = Clock::now();
     const auto withBg = forest::trainPixelModel(trainFeatures, trainTruth, classes, spec, PreprocessSettings{}, s.forest, quiet);

@@ -62,10 +62,7 @@ SeedExperimentRow runRow(const std::string& preset, const SeedExperimentSettings
                          const ClassTable& classes, std::uint16_t background, const JobControl& job) {
   SeedExperimentRow row;
   row.preset = preset;
-  features::FeatureSpec spec = features::presetSpec(preset);
-  spec.poolSize = s.poolSize;
-  spec.subsampling = s.subsampling;
-  spec.seed = s.seed;
+  const features::FeatureSpec spec = detail::rowSpec(preset, s.poolSize, s.subsampling, s.seed);
   const auto t0 = std::chrono::steady_clock::now();
   const JobControl quiet{{}, job.cancel};
   const auto withBg = forest::trainPixelModel(train.features, train.truth, classes, spec, PreprocessSettings{}, s.forest, quiet);

@@ -120,6 +120,26 @@ bool writeAsImageFolder(const tof::RecordingReader& demo, int frames, const std:
   return true;
 }
 
+/// The object class (id above background's 1) with the most pixels in a ground-truth image, 0 if none.
+int largestObjectClass(const cv::Mat& truth) {
+  std::map<int, int> area;
+  for (int y = 0; y < truth.rows; ++y)
+    for (int x = 0; x < truth.cols; ++x) ++area[truth.at<std::uint16_t>(y, x)];
+  int object = 0;
+  for (const auto& [id, n] : area)
+    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  return object;
+}
+
+/// The pixel of class `cls` farthest from the class's edge, and that distance in `radius`.
+cv::Point deepestPixelOf(const cv::Mat& truth, int cls, double* radius = nullptr) {
+  cv::Mat dist;
+  cv::distanceTransform(truth == cls, dist, cv::DIST_L2, 3);
+  cv::Point deepest;
+  cv::minMaxLoc(dist, nullptr, radius, nullptr, &deepest);
+  return deepest;
+}
+
 /// Of the painted pixels, how many the forest predicts as painted (and how many there are).
 std::pair<int, int> paintedPredictedAsPainted(const cv::Mat& painted, const cv::Mat& predicted) {
   int right = 0, total = 0;
@@ -603,17 +623,9 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   const cv::Mat truth = reader.readFrame(0).groundTruth;
   QVERIFY(!truth.empty());
   // The object class with most pixels, and a pixel deep inside it.
-  std::map<int, int> area;
-  for (int y = 0; y < truth.rows; ++y)
-    for (int x = 0; x < truth.cols; ++x) ++area[truth.at<std::uint16_t>(y, x)];
-  int object = 0;
-  for (const auto& [id, n] : area)
-    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  const int object = largestObjectClass(truth);
   QVERIFY(object > 1);
-  cv::Mat inside = truth == object, dist;
-  cv::distanceTransform(inside, dist, cv::DIST_L2, 3);
-  cv::Point deepest;
-  cv::minMaxLoc(dist, nullptr, nullptr, nullptr, &deepest);
+  const cv::Point deepest = deepestPixelOf(truth, object);
   auto rowOf = [&](int id) {
     for (size_t i = 0; i < project.classes.size(); ++i)
       if (project.classes.classes()[i].id == id) return static_cast<int>(i);
@@ -1066,12 +1078,7 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
   const tof::Frame f = reader.readFrame(4);
   const cv::Mat owners = tof::tofPixelsOnColour(tof::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
-  std::map<int, int> area;
-  for (int y = 0; y < f.groundTruth.rows; ++y)
-    for (int x = 0; x < f.groundTruth.cols; ++x) ++area[f.groundTruth.at<std::uint16_t>(y, x)];
-  int object = 0;
-  for (const auto& [id, n] : area)
-    if (id > 1 && (object == 0 || n > area[object])) object = id;
+  const int object = largestObjectClass(f.groundTruth);
   QVERIFY(object > 1);
   cv::Mat onColour(owners.size(), CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < owners.rows; ++v)
@@ -1551,17 +1558,9 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   // Paint background along the table and the largest object at its centre, frame 0.
   window_->frameBrowser()->setCurrentFrame(0);
   QTRY_COMPARE(window_->currentFrame(), 0);
-  std::map<int, int> area;
-  for (int y = 0; y < truth[0].rows; ++y)
-    for (int x = 0; x < truth[0].cols; ++x) ++area[truth[0].at<std::uint16_t>(y, x)];
-  int object = 0;
-  for (const auto& [id, n] : area)
-    if (id > 1 && (object == 0 || n > area[object])) object = id;
-  cv::Mat inside = truth[0] == object, dist;
-  cv::distanceTransform(inside, dist, cv::DIST_L2, 3);
-  cv::Point deepest;
+  const int object = largestObjectClass(truth[0]);
   double radius = 0;
-  cv::minMaxLoc(dist, nullptr, &radius, nullptr, &deepest);
+  const cv::Point deepest = deepestPixelOf(truth[0], object, &radius);
   auto* panel = window_->labelPanel();
   // The panel as a new user finds it (earlier cases changed the brush and the features).
   panel->findChild<QComboBox*>("brushUnit")->setCurrentIndex(0);

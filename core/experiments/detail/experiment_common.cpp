@@ -15,6 +15,14 @@ std::vector<cv::Mat> withoutClass(const std::vector<cv::Mat>& labels, std::uint1
   return out;
 }
 
+features::FeatureSpec rowSpec(const std::string& preset, int poolSize, int subsampling, std::uint64_t seed) {
+  features::FeatureSpec spec = features::presetSpec(preset);
+  spec.poolSize = poolSize;
+  spec.subsampling = subsampling;
+  spec.seed = seed;
+  return spec;
+}
+
 std::string cell(double v, int digits) {
   if (!std::isfinite(v)) return "-";
   char b[32];
