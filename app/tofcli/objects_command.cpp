@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/segmentation_options.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
 #include "core/io/atomic_file.h"
@@ -97,37 +98,20 @@ void registerObjects(CLI::App& app) {
   registerObjectModelCommands(cmd);  // describe, train, crossval, predict (objects_model_commands.cpp)
 
   struct SegmentArgs {
-    std::string recording, json, masks, plane = "ransac", components = "plane-grid", format = "auto", truthBoxes;
+    std::string recording, json, masks, format = "auto", truthBoxes;
     double iou = 0.5;
-    double bandMin = -1, bandMax = -1, tray = -1, tolerance = -1, cell = -1;
-    int minPoints = -1, threads = 2;
-    std::uint64_t seed = 1;
+    SegmentationArgs segmentation;  // segmentation_options.h
+    int threads = 2;
     bool quiet = false;
   };
   auto a = std::make_shared<SegmentArgs>();
-  const tof::objects::SegmentationSettings defaults;
   CLI::App* seg = cmd->add_subcommand("segment", "Find the objects of every frame; write them as JSON (and label PNGs)");
   seg->add_option("recording", a->recording, "Recording folder, or any source tofcli import reads (e.g. a UW RGB-D scene folder)")->required();
   seg->add_option("--json", a->json, "Output JSON file")->required();
   seg->add_option("--format", a->format, "Import format when RECORDING is not a recording folder (as tofcli import --format)")
       ->capture_default_str();
   seg->add_option("--masks", a->masks, "Also write each frame's object labels as DIR/NNNNNN.png (palette PNG, value = object id)");
-  seg->add_option("--plane", a->plane, "Table plane: ransac, rht (seed 001's 3D randomized Hough transform) or pcl-ransac (PCL's SACSegmentation)")
-      ->check(CLI::IsMember({"ransac", "rht", "pcl-ransac"}))
-      ->capture_default_str();
-  seg->add_option("--components", a->components,
-                  "plane-grid (seed 001: connected cells of the table plane), organized (connected depth pixels, 3D distance) or "
-                  "closest-point (seed 002: nearest depth + tray distance markers, watershed)")
-      ->check(CLI::IsMember({"plane-grid", "organized", "closest-point"}))
-      ->capture_default_str();
-  seg->add_option("--band-min", a->bandMin, "Lowest object point above the plane, metres (default " + std::to_string(defaults.bandMin) + ")");
-  seg->add_option("--band-max", a->bandMax, "Highest object point above the plane, metres (default " + std::to_string(defaults.bandMax) + ")");
-  seg->add_option("--tray", a->tray, "closest-point: the tray distance T beyond the nearest depth, metres (default " +
-                                         std::to_string(defaults.trayDistance) + ")");
-  seg->add_option("--tolerance", a->tolerance, "Plane inlier distance, metres (default " + std::to_string(defaults.planeTolerance) + ")");
-  seg->add_option("--cell", a->cell, "plane-grid: cell size, metres (default " + std::to_string(defaults.cellSize) + ")");
-  seg->add_option("--min-points", a->minPoints, "Smallest object, depth pixels (default " + std::to_string(defaults.minPoints) + ")");
-  seg->add_option("--seed", a->seed, "Plane sampling seed (same seed, same output)")->capture_default_str();
+  addSegmentationOptions(seg, a->segmentation, true);
   seg->add_option("--truth-boxes", a->truthBoxes,
                   "UW RGB-D Scenes annotations (e.g. table_1.mat, cell k = frame k): print and store box precision / recall");
   seg->add_option("--iou", a->iou, "--truth-boxes: smallest box IoU of a match")->check(CLI::Range(0.01, 1.0))->capture_default_str();
@@ -140,18 +124,8 @@ void registerObjects(CLI::App& app) {
       "has a note saying why. Example:\n"
       "  tofcli objects segment ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 --json table_1.json --masks masks");
   seg->callback([a] {
-    tof::objects::SegmentationSettings s;
-    s.plane = tof::objects::parsePlaneMethod(a->plane);
-    s.components = tof::objects::parseComponentMethod(a->components);
-    if (a->bandMin >= 0) s.bandMin = a->bandMin;
-    if (a->bandMax >= 0) s.bandMax = a->bandMax;
-    if (a->tray >= 0) s.trayDistance = a->tray;
-    if (a->tolerance >= 0) s.planeTolerance = a->tolerance;
-    if (a->cell >= 0) s.cellSize = a->cell;
-    if (a->minPoints >= 0) s.minPoints = a->minPoints;
-    s.seed = a->seed;
+    tof::objects::SegmentationSettings s = segmentationSettings(a->segmentation);
     s.colourCrops = true;  // colour boxes in the JSON
-    s.validate();
     checkWritable(a->json);
     if (!a->masks.empty()) std::filesystem::create_directories(a->masks);
     ThreadLimit limit(a->threads);

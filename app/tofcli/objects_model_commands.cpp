@@ -1,6 +1,7 @@
 // tofcli objects describe | train | crossval | predict: the whole-object classifiers of seeds 001
 // and 002 (core/objects/object_classifier.h) on labelled object views (core/objects/labelled_views.h),
 // their model file, the descriptor tables for Weka / scikit-learn and the Table-2 cross-validation.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/segmentation_options.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
 #include "core/io/atomic_file.h"
@@ -29,7 +31,8 @@ const char* kInputsHelp =
     "Labelled object views: UW RGB-D Object folders (the dataset root, a CATEGORY or an INSTANCE folder with "
     "NAME_depth.png, NAME.png, NAME_mask.png; class = category folder, instance = instance folder) or synthetic "
     "object-views recordings (tofcli synth --kind object-views; class from the ground truth, instance from the frame "
-    "order). Nothing else is accepted.";
+    "order) or UW RGB-D Scenes folders (table_1 beside table_1.mat: the segmented objects that match a labelled box, "
+    "--objects segment). Nothing else is accepted.";
 
 struct ViewArgs {
   std::vector<std::string> inputs;
@@ -37,24 +40,39 @@ struct ViewArgs {
   std::uint64_t seed = 1;
   int threads = 2;
   bool quiet = false;
+  SegmentationArgs segmentation;  ///< --objects segment (its seed is --seed)
+  double boxIoU = 0.5;
 };
 
 void addViewOptions(CLI::App* c, ViewArgs& a) {
   c->add_option("inputs", a.inputs, kInputsHelp)->required();
   c->add_option("--objects", a.objects,
-                "truth: the view's mask is the object; segment: segmentObjects (default settings) on the frame, the object "
-                "overlapping the mask most")
+                "truth: the view's mask is the object; segment: segmentObjects (the segmentation options below) on the frame, "
+                "the object overlapping the mask most (UW RGB-D Scenes: the detections whose box matches a labelled box)")
       ->check(CLI::IsMember({"truth", "segment"}))
       ->capture_default_str();
   c->add_option("--descriptors", a.descriptors, "Descriptor kinds: hod, sd, hs, dsift, scd, cld, ehd, hu, shape")->capture_default_str();
   c->add_option("--seed", a.seed, "Codebook, folds, k-NN pair sampling and forest seed (same seed, same output)")->capture_default_str();
   addThreadsOption(c, a.threads);
   c->add_flag("-q,--quiet", a.quiet, "No progress on stderr");
+  addSegmentationOptions(c, a.segmentation, false);
+  c->add_option("--box-iou", a.boxIoU, "UW RGB-D Scenes: smallest IoU of a detection's box with a labelled box")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+}
+
+tof::objects::LabelledViewsOptions viewOptions(const ViewArgs& a, const std::string& objects) {
+  tof::objects::LabelledViewsOptions o;
+  o.objects = tof::objects::parseViewObjects(objects);
+  SegmentationArgs seg = a.segmentation;
+  seg.seed = a.seed;
+  o.segmentation = segmentationSettings(seg);
+  o.minBoxIoU = a.boxIoU;
+  return o;
 }
 
 std::vector<ob::LabelledObject> loadViews(const ViewArgs& a, std::vector<std::string>& notes) {
-  ob::LabelledViewsOptions o;
-  o.objects = ob::parseViewObjects(a.objects);
+  const ob::LabelledViewsOptions o = viewOptions(a, a.objects);
   tof::JobControl job;
   job.progress = stderrProgress(a.quiet);
   std::vector<ob::LabelledObject> all;
@@ -94,12 +112,14 @@ std::string classSummary(const ob::ObjectDatabase& db) {
 struct Frames {
   std::unique_ptr<tof::RecordingReader> reader;
   std::unique_ptr<tof::ImportPlan> plan;
-  explicit Frames(const std::string& path) {
+  Frames(const std::string& path, const std::string& format) {
     if (std::filesystem::exists(std::filesystem::path(path) / "recording.json")) {
       reader = std::make_unique<tof::RecordingReader>(path);
     } else {
       if (!std::filesystem::exists(path)) throw tof::FileNotFoundError(path, "no such recording or import source");
-      plan = std::make_unique<tof::ImportPlan>(tof::planImport(path, {}));
+      tof::ImportOptions options;
+      options.format = format;
+      plan = std::make_unique<tof::ImportPlan>(tof::planImport(path, options));
     }
   }
   int count() const { return reader ? reader->frameCount() : static_cast<int>(plan->frames.size()); }
@@ -134,7 +154,9 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->add_option("--csv", a->csv, "CSV for scikit-learn (scripts/compare-object-classifiers.py)");
     c->add_option("--arff", a->arff, "ARFF for Weka");
     c->add_option("--folds", a->folds, "Cross-validation folds written in the 'fold' column")->check(CLI::Range(2, 1000))->capture_default_str();
-    c->add_option("--folds-by", a->foldsBy, "Folds by object instance or by view")->check(CLI::IsMember({"instance", "view"}))->capture_default_str();
+    c->add_option("--folds-by", a->foldsBy, "Folds by object instance, by view or by frame range (contiguous frame blocks)")
+        ->check(CLI::IsMember({"instance", "view", "frame-range"}))
+        ->capture_default_str();
     c->footer("Columns: <kind>_<i> per descriptor value (docs/experiments/objects.md), then instance, view, fold, class.\nExample:\n"
               "  tofcli objects describe ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --csv uw.csv --arff uw.arff");
     c->callback([a] {
@@ -215,7 +237,7 @@ void registerObjectModelCommands(CLI::App* objects) {
   {
     struct Args : ViewArgs {
       std::string json, csv, descriptorsCsv, sets, classifiers = "knn,forest", foldsBy = "instance";
-      int folds = 10, k = 3, trees = 100;
+      int folds = 10, k = 3, trees = 100, frameGap = 0;
       double reliability = 0.3;
     };
     auto a = std::make_shared<Args>();
@@ -225,8 +247,12 @@ void registerObjectModelCommands(CLI::App* objects) {
         ->check(CLI::Range(2, 1000))
         ->capture_default_str();
     c->add_option("--folds-by", a->foldsBy, "instance: views of one object never on both sides; view: every view its own group (data "
-                                            "with one instance per class)")
-        ->check(CLI::IsMember({"instance", "view"}))
+                                            "with one instance per class); frame-range: contiguous blocks of frames (views from a "
+                                            "video, e.g. UW RGB-D Scenes), so neighbouring frames do not sit on both sides")
+        ->check(CLI::IsMember({"instance", "view", "frame-range"}))
+        ->capture_default_str();
+    c->add_option("--frame-gap", a->frameGap, "frame-range: leave the views within this many frames of the test block out of training")
+        ->check(CLI::Range(0, 100000))
         ->capture_default_str();
     c->add_option("--sets", a->sets, "Descriptor sets \"NAME=kind,kind;NAME=...\" (default: HOD, SD, 3D, 2D, ALL001, SH, EHD, SCD, SESH, "
                                      "CLD58, SCESH)");
@@ -238,14 +264,17 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->add_option("--csv", a->csv, "Result as CSV (one line per set x classifier)");
     c->add_option("--descriptors-csv", a->descriptorsCsv,
                   "Also the descriptor table with these folds, for scripts/compare-object-classifiers.py");
-    c->footer("Example (UW frames, one instance per class: folds by view):\n"
-              "  tofcli objects crossval ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --folds-by view --json cv.json");
+    c->footer("The dense SIFT codebook is trained per fold on that fold's training views only.\n"
+              "Examples (UW frames, one instance per class: folds by view; a UW scene: its detected objects, folds by frame range):\n"
+              "  tofcli objects crossval ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --folds-by view --json cv.json\n"
+              "  tofcli objects crossval ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 --objects segment "
+              "--folds-by frame-range");
     c->callback([a] {
       for (const auto* f : {&a->json, &a->csv, &a->descriptorsCsv})
         if (!f->empty()) checkWritable(*f);
       ThreadLimit limit(a->threads);
       ob::CrossvalSettings s;
-      s.folds = a->folds, s.grouping = ob::parseFoldGrouping(a->foldsBy), s.seed = a->seed;
+      s.folds = a->folds, s.grouping = ob::parseFoldGrouping(a->foldsBy), s.seed = a->seed, s.frameGap = a->frameGap;
       if (!a->sets.empty()) s.sets = ob::parseDescriptorSets(a->sets);
       s.classifiers.clear();
       std::string list = a->classifiers;
@@ -256,40 +285,52 @@ void registerObjectModelCommands(CLI::App* objects) {
       }
       s.knn.k = a->k, s.knn.reliabilityThreshold = a->reliability, s.knn.seed = a->seed;
       s.forest.trees = a->trees, s.forest.seed = a->seed;
-      std::vector<ob::DescriptorKind> kinds;  // the union of the sets, in the enum's order
-      for (auto k : ob::allDescriptorKinds())
-        for (const auto& set : s.sets)
-          if (std::find(set.kinds.begin(), set.kinds.end(), k) != set.kinds.end()) {
-            kinds.push_back(k);
-            break;
-          }
       std::vector<std::string> notes;
       const auto views = loadViews(*a, notes);
-      const auto db = describeViews(*a, views, kinds, notes);
       tof::JobControl job;
       job.progress = stderrProgress(a->quiet);
-      const ob::CrossvalResult r = ob::crossValidate(db, s, job);
+      std::string note;
+      const ob::CrossvalResult r = ob::crossValidateViews(views, ob::DescriptorSettings{}, s, job, &note);
+      if (!note.empty()) notes.push_back(note);
       std::printf("%s", ob::formatCrossvalTable(r).c_str());
       if (!a->json.empty()) tof::writeFileAtomic(a->json, ob::crossvalToJson(r));
       if (!a->csv.empty()) tof::writeFileAtomic(a->csv, ob::crossvalToCsv(r));
-      if (!a->descriptorsCsv.empty()) ob::writeDescriptorCsv(db, a->descriptorsCsv, r.plan.foldOf);
+      if (!a->descriptorsCsv.empty()) {
+        // One table for outside tools: its dense SIFT columns come from one codebook over every view.
+        const auto kinds = ob::kindsOfSets(s.sets);
+        const auto db = describeViews(*a, views, kinds, notes);
+        ob::writeDescriptorCsv(db, a->descriptorsCsv, r.plan.foldOf);
+        if (db.kindIndex(ob::DescriptorKind::DenseSift) >= 0)
+          notes.push_back(a->descriptorsCsv + ": its dsift columns use one codebook trained on every view (the table above does not)");
+      }
       printNotes(notes);
     });
   }
   // predict
   {
     struct Args {
-      std::string model, recording, json;
+      std::string model, recording, json, format = "auto", objects = "truth";
       bool views = false, quiet = false;
       int threads = 2;
+      SegmentationArgs segmentation;
+      double boxIoU = 0.5;
     };
     auto a = std::make_shared<Args>();
     CLI::App* c = objects->add_subcommand("predict", "Segment every frame and classify its objects with a model from objects train");
     c->add_option("model", a->model, "Model file (tofcli objects train)")->required();
     c->add_option("recording", a->recording,
-                  "Recording folder or import source: segmented with default settings. With --views: labelled object views "
-                  "(as objects train reads them), each view's object classified and the accuracy printed")
+                  "Recording folder or import source, segmented with the segmentation options. With --views: labelled object "
+                  "views (as objects train reads them), each view's object classified and the accuracy printed")
         ->required();
+    c->add_option("--format", a->format, "Import format when RECORDING is not a recording folder (as tofcli import --format)")
+        ->capture_default_str();
+    c->add_option("--objects", a->objects, "--views: truth (the view's mask) or segment (as objects train --objects)")
+        ->check(CLI::IsMember({"truth", "segment"}))
+        ->capture_default_str();
+    c->add_option("--box-iou", a->boxIoU, "--views on UW RGB-D Scenes: smallest IoU of a detection's box with a labelled box")
+        ->check(CLI::Range(0.01, 1.0))
+        ->capture_default_str();
+    addSegmentationOptions(c, a->segmentation, true);
     c->add_option("--json", a->json, "Output JSON")->required();
     c->add_flag("--views", a->views, "RECORDING holds labelled object views; report accuracy");
     addThreadsOption(c, a->threads);
@@ -297,13 +338,20 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->callback([a] {
       checkWritable(a->json);
       ThreadLimit limit(a->threads);
+      const ob::SegmentationSettings seg = segmentationSettings(a->segmentation);
       const ob::ObjectModel m = ob::readObjectModel(a->model);
       const auto& classes = m.classifier.classes();
       const tof::ProgressSink progress = stderrProgress(a->quiet);
       nlohmann::json out = {{"model", a->model}, {"source", a->recording}};
       if (a->views) {
         std::string note;
-        const auto views = ob::loadLabelledViews(a->recording, {}, {}, &note);
+        ob::LabelledViewsOptions vo;
+        vo.objects = ob::parseViewObjects(a->objects);
+        vo.segmentation = seg;
+        vo.minBoxIoU = a->boxIoU;
+        tof::JobControl job;
+        job.progress = progress;
+        const auto views = ob::loadLabelledViews(a->recording, vo, job, &note);
         nlohmann::json list = nlohmann::json::array();
         int correct = 0;
         for (const auto& v : views) {
@@ -321,8 +369,7 @@ void registerObjectModelCommands(CLI::App* objects) {
         if (!note.empty()) std::printf("note: %s\n", note.c_str());
         return;
       }
-      const Frames frames(a->recording);
-      ob::SegmentationSettings seg;
+      const Frames frames(a->recording, a->format);
       nlohmann::json list = nlohmann::json::array();
       long objectsFound = 0;
       for (int i = 0; i < frames.count(); ++i) {

@@ -121,6 +121,30 @@ bool fileContains(const std::string& path, const std::string& text) {
   return readFileBytes(path).find(text) != std::string::npos;
 }
 
+// UW RGB-D Scenes v1: a folder NAME holding NAME_K.png and NAME_K_depth.png (K = 1, 2, ...), its
+// labelled boxes in NAME.mat beside it. Its frames carry no masks, so the object dataset's rule
+// above does not see it; without this it imports as plain images with the generic fx = 525.
+bool isUwScenesFolder(const std::string& source) {
+  fs::path dir = fs::absolute(source).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "table_1/"
+  const std::string name = dir.filename().string();
+  if (name.empty()) return false;
+  const auto depth = matchFiles(source, "*_depth.png");
+  if (depth.empty()) return false;
+  std::error_code ec;
+  if (fs::is_regular_file(dir.parent_path() / (name + ".mat"), ec)) return true;
+  // Without the .mat: every depth file is NAME_<digits>_depth.png beside its NAME_<digits>.png.
+  for (const auto& [key, path] : depth) {
+    const std::string file = fs::path(path).filename().string();
+    const std::string stem = file.substr(0, file.size() - 10);  // less "_depth.png"
+    if (stem.size() <= name.size() + 1 || stem.compare(0, name.size() + 1, name + "_") != 0) return false;
+    if (!std::all_of(stem.begin() + static_cast<long>(name.size()) + 1, stem.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+      return false;
+    if (!fs::is_regular_file(fs::path(path).parent_path() / (stem + ".png"), ec)) return false;
+  }
+  return true;
+}
+
 std::string detectFormat(const std::string& source) {
   if (fs::is_regular_file(source)) {
     if (fs::path(source).extension() == ".pcd") return "pcd";
@@ -138,6 +162,7 @@ std::string detectFormat(const std::string& source) {
     return "sun";
   if (hasFiles(source, "*_depth.png") && (hasFiles(source, "*_mask.png") || hasFiles(source, "*_loc.txt")))
     return "washington";
+  if (isUwScenesFolder(source)) return "washington";
   if (hasFiles(source, "*-transparent-depth-img.exr")) return "cleargrasp";
   std::error_code ec;  // ClearGrasp's own layout keeps the frames one folder down (d435/)
   for (const auto& sub : fs::directory_iterator(source, ec))

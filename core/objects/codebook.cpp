@@ -1,5 +1,6 @@
 // The dense-SIFT codebook: seeded k-means training, nearest word, JSON and binary forms.
 #include "core/objects/codebook.h"
+#include "core/objects/detail/descriptor_parts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,17 @@
 #include "core/objects/descriptors.h"
 
 namespace tof::objects {
+
+std::vector<float> bagOfWords(const cv::Mat& descriptors, const Codebook& codebook) {
+  std::vector<float> h(static_cast<size_t>(codebook.size()), 0.0f);
+  if (descriptors.empty()) return h;
+  if (descriptors.cols != codebook.dimensions() || descriptors.type() != CV_32FC1)
+    throw InvalidArgumentError("bag of words: descriptors of " + std::to_string(descriptors.cols) + " columns against a codebook of " +
+                               std::to_string(codebook.dimensions()));
+  for (int r = 0; r < descriptors.rows; ++r) h[static_cast<size_t>(codebook.nearest(descriptors.ptr<float>(r)))] += 1.0f;
+  detail::normaliseToSumOne(h);
+  return h;
+}
 
 int Codebook::nearest(const float* d) const {
   int best = 0;

@@ -32,6 +32,11 @@ struct Codebook {
 /// N x 128 CV_32F; empty when the object has no colour crop or no keypoint lies on its mask.
 cv::Mat denseSiftDescriptors(const SegmentedObject& object, const DescriptorSettings& settings);
 
+/// Seed 001's bag of visual words: each row of `descriptors` (N x dimensions CV_32F) votes for its
+/// nearest word; the votes normalised to sum 1 (codebook.size() values; all zero when N is 0).
+/// What describe(..., DenseSift) returns for an object's denseSiftDescriptors().
+std::vector<float> bagOfWords(const cv::Mat& descriptors, const Codebook& codebook);
+
 /// k-means codebook of `words` words from the rows of every matrix in `descriptors` (all CV_32F
 /// with the same column count). At most `maxSamples` rows, drawn with `seed`, go into
 /// cv::kmeans (KMEANS_PP_CENTERS, 20 iterations or centre shift below 1e-3, one attempt, seeded

@@ -96,10 +96,7 @@ Description denseSiftWords(const SegmentedObject& o, const DescriptorSettings& s
   if (desc.empty())
     return noData(o, s.codebookWords,
                   hasColour(o) ? "dense SIFT: no grid keypoint on the colour mask" : "dense SIFT: no colour crop");
-  std::vector<float> h(static_cast<size_t>(s.codebookWords), 0.0f);
-  for (int r = 0; r < desc.rows; ++r) h[static_cast<size_t>(codebook->nearest(desc.ptr<float>(r)))] += 1.0f;
-  normaliseToSumOne(h);
-  return {h, true, ""};
+  return {bagOfWords(desc, *codebook), true, ""};
 }
 
 double colourPixelsPerMetre(const SegmentedObject& o) {

@@ -10,17 +10,21 @@ namespace tof::objects {
 namespace {
 
 /// Greedy one-to-one assignment over candidate pairs (iou, detection, truth).
-int assign(std::vector<std::tuple<double, int, int>>& pairs, int detections, int truths, double minIoU) {
+std::vector<BoxPair> assignPairs(std::vector<std::tuple<double, int, int>>& pairs, int detections, int truths, double minIoU) {
   std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
   std::vector<char> usedD(static_cast<size_t>(detections), 0), usedT(static_cast<size_t>(truths), 0);
-  int matched = 0;
+  std::vector<BoxPair> out;
   for (const auto& [iou, d, t] : pairs) {
     if (iou < minIoU) break;
     if (usedD[static_cast<size_t>(d)] || usedT[static_cast<size_t>(t)]) continue;
     usedD[static_cast<size_t>(d)] = usedT[static_cast<size_t>(t)] = 1;
-    ++matched;
+    out.push_back({d, t, iou});
   }
-  return matched;
+  return out;
+}
+
+int assign(std::vector<std::tuple<double, int, int>>& pairs, int detections, int truths, double minIoU) {
+  return static_cast<int>(assignPairs(pairs, detections, truths, minIoU).size());
 }
 
 }  // namespace
@@ -31,17 +35,21 @@ double boxIoU(const cv::Rect& a, const cv::Rect& b) {
   return uni > 0 ? inter / uni : 0.0;
 }
 
+std::vector<BoxPair> matchBoxPairs(const std::vector<cv::Rect>& detected, const std::vector<cv::Rect>& truth, double minIoU) {
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (size_t d = 0; d < detected.size(); ++d)
+    for (size_t t = 0; t < truth.size(); ++t) {
+      const double iou = boxIoU(detected[d], truth[t]);
+      if (iou > 0) pairs.emplace_back(iou, static_cast<int>(d), static_cast<int>(t));
+    }
+  return assignPairs(pairs, static_cast<int>(detected.size()), static_cast<int>(truth.size()), minIoU);
+}
+
 MatchCount matchBoxes(const std::vector<cv::Rect>& detected, const std::vector<cv::Rect>& truth, double minIoU) {
   MatchCount c;
   c.detections = static_cast<int>(detected.size());
   c.truths = static_cast<int>(truth.size());
-  std::vector<std::tuple<double, int, int>> pairs;
-  for (int d = 0; d < c.detections; ++d)
-    for (int t = 0; t < c.truths; ++t) {
-      const double iou = boxIoU(detected[static_cast<size_t>(d)], truth[static_cast<size_t>(t)]);
-      if (iou > 0) pairs.emplace_back(iou, d, t);
-    }
-  c.matched = assign(pairs, c.detections, c.truths, minIoU);
+  c.matched = static_cast<int>(matchBoxPairs(detected, truth, minIoU).size());
   return c;
 }
 

@@ -19,6 +19,14 @@ struct MatchCount {
 
 double boxIoU(const cv::Rect& a, const cv::Rect& b);
 
+/// One matched pair: indices into the detected and true boxes, and their IoU.
+struct BoxPair {
+  int detection = -1, truth = -1;
+  double iou = 0;
+};
+/// The pairs matchBoxes() counts (greedy by IoU, one-to-one, IoU >= minIoU), highest IoU first.
+std::vector<BoxPair> matchBoxPairs(const std::vector<cv::Rect>& detected, const std::vector<cv::Rect>& truth, double minIoU = 0.5);
+
 /// Boxes (pixels, inclusive extents as cv::Rect holds them).
 MatchCount matchBoxes(const std::vector<cv::Rect>& detected, const std::vector<cv::Rect>& truth, double minIoU = 0.5);
 

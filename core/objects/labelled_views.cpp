@@ -1,6 +1,7 @@
 #include "core/objects/labelled_views.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
@@ -8,9 +9,13 @@
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
 #include "core/importers/import_plan.h"
+#include "core/importers/uw_scene_boxes.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
+#include "core/objects/detection_match.h"
+#include "core/objects/instance_views.h"
 #include "core/objects/object_builder.h"
+#include "core/synth/instance_truth.h"
 #include "core/synth/objects.h"
 
 namespace fs = std::filesystem;
@@ -72,6 +77,7 @@ bool viewObject(const Frame& frame, const Rig& rig, const cv::Mat& truth, const 
 
 std::vector<LabelledObject> syntheticViews(const std::string& folder, const LabelledViewsOptions& o, const JobControl& job,
                                            std::map<std::string, int>& skipped) {
+  if (synth::hasInstanceTruth(folder)) return instanceTruthViews(folder, o, job, skipped);  // tabletop-objects
   const RecordingReader reader(folder);
   if (reader.info().description.find("scene kind object-views") == std::string::npos)
     throw BadInputError(folder, "not a synthetic object-views recording (its description is \"" + reader.info().description +
@@ -93,6 +99,8 @@ std::vector<LabelledObject> syntheticViews(const std::string& folder, const Labe
       v.className = synth::categoryName(cat);
       v.instance = v.className + "_" + std::to_string(instance + 1);
       v.view = "frame " + std::to_string(i);
+      v.sequence = folder;
+      v.frame = i;
       views.push_back(std::move(v));
     }
     job.report(i + 1, n, "view " + std::to_string(i + 1) + " of " + std::to_string(n));
@@ -154,6 +162,8 @@ std::vector<LabelledObject> washingtonViews(const std::string& input, const Labe
       v.className = category;
       v.instance = instance;
       v.view = stem;
+      v.sequence = dir.string();
+      v.frame = static_cast<int>(i);
       views.push_back(std::move(v));
       job.report(++done, -1, stem);
     }
@@ -161,22 +171,94 @@ std::vector<LabelledObject> washingtonViews(const std::string& input, const Labe
   return views;
 }
 
+std::vector<LabelledObject> sceneViews(const std::string& folder, const std::string& matPath, const LabelledViewsOptions& o,
+                                       const JobControl& job, std::map<std::string, int>& skipped, std::string& summary) {
+  if (o.objects != ViewObjects::Segment)
+    throw InvalidArgumentError(folder + ": UW RGB-D Scenes label their objects with boxes, not masks: use the segmented objects "
+                                        "(--objects segment), which are matched to the boxes");
+  const auto boxes = readUwSceneBoxes(matPath);
+  ImportOptions io;
+  io.format = "washington";
+  const ImportPlan plan = planImport(folder, io);
+  if (plan.frames.size() != boxes.size())
+    throw BadInputError(matPath, "has boxes for " + std::to_string(boxes.size()) + " frames, " + folder + " holds " +
+                                     std::to_string(plan.frames.size()));
+  const std::string sequence = fs::absolute(folder).lexically_normal().string();
+  std::vector<LabelledObject> views;
+  MatchCount total;
+  const int n = static_cast<int>(plan.frames.size());
+  for (int i = 0; i < n; ++i) {
+    job.checkCancelled();
+    const Frame f = loadImportedFrame(plan, i);
+    FrameObjects fo;
+    try {
+      fo = segmentObjects(f, plan.info.rig, o.segmentation);
+    } catch (const InvalidArgumentError& e) {
+      throw BadInputError(folder + " frame " + std::to_string(i) + " (" + plan.frames[static_cast<size_t>(i)].key + ")", e.what());
+    }
+    std::vector<cv::Rect> det, gt;
+    for (const auto& ob : fo.objects) det.push_back(ob.box);
+    for (const auto& b : boxes[static_cast<size_t>(i)]) gt.push_back(b.box);
+    const auto pairs = matchBoxPairs(det, gt, o.minBoxIoU);
+    total += MatchCount{static_cast<int>(det.size()), static_cast<int>(gt.size()), static_cast<int>(pairs.size())};
+    if (pairs.size() < gt.size()) skipped["labelled boxes without a detection at IoU " + std::to_string(o.minBoxIoU).substr(0, 4)] +=
+                                  static_cast<int>(gt.size() - pairs.size());
+    // In the labelled boxes' order, so a frame's views do not depend on how the matching ran.
+    std::vector<const BoxPair*> byTruth(gt.size(), nullptr);
+    for (const auto& p : pairs) byTruth[static_cast<size_t>(p.truth)] = &p;
+    for (size_t t = 0; t < gt.size(); ++t) {
+      if (!byTruth[t]) continue;
+      const LabelledBox& b = boxes[static_cast<size_t>(i)][t];
+      LabelledObject v;
+      v.object = fo.objects[static_cast<size_t>(byTruth[t]->detection)];
+      v.className = b.category;
+      v.instance = b.category + "_" + std::to_string(b.instance);
+      v.view = plan.frames[static_cast<size_t>(i)].key + " " + v.instance;
+      v.sequence = sequence;
+      v.frame = i;
+      views.push_back(std::move(v));
+    }
+    job.report(i + 1, n, "frame " + std::to_string(i + 1) + " of " + std::to_string(n) + ": " + std::to_string(pairs.size()) + " of " +
+                             std::to_string(gt.size()) + " labelled boxes detected");
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%d frames, %d labelled boxes, %d detections, %d matched at box IoU %.2f (precision %.3f, recall %.3f)", n,
+                total.truths, total.detections, total.matched, o.minBoxIoU, total.precision(), total.recall());
+  summary = buf;
+  return views;
+}
+
 }  // namespace
+
+std::string sceneBoxesFile(const std::string& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return {};
+  fs::path dir = fs::absolute(folder).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "table_1/"
+  const std::string name = dir.filename().string();
+  for (const fs::path& c : {dir.parent_path() / (name + ".mat"), dir / (name + ".mat")})
+    if (fs::is_regular_file(c, ec)) return c.string();
+  return {};
+}
 
 std::vector<LabelledObject> loadLabelledViews(const std::string& input, const LabelledViewsOptions& o, const JobControl& job,
                                               std::string* note) {
   o.segmentation.validate();
   if (!fs::exists(input)) throw FileNotFoundError(input, "no such folder of labelled object views");
-  if (!fs::is_directory(input)) throw BadInputError(input, "is not a folder (labelled object views are UW RGB-D Object folders or object-views recordings)");
+  if (!fs::is_directory(input))
+    throw BadInputError(input, "is not a folder (labelled object views are UW RGB-D Object or Scenes folders or object-views recordings)");
   std::map<std::string, int> skipped;
+  std::string summary;
+  const std::string mat = sceneBoxesFile(input);
   std::vector<LabelledObject> views = fs::exists(fs::path(input) / "recording.json") ? syntheticViews(input, o, job, skipped)
+                                      : !mat.empty()                                 ? sceneViews(input, mat, o, job, skipped, summary)
                                                                                      : washingtonViews(input, o, job, skipped);
   if (note) {
-    std::string s;
+    std::string s = summary;
     int total = 0;
     for (const auto& [why, n] : skipped) total += n;
     if (total) {
-      s = std::to_string(total) + " view(s) skipped";
+      s += (s.empty() ? "" : "; ") + std::to_string(total) + " view(s) skipped";
       int shown = 0;
       for (const auto& [why, n] : skipped)
         if (shown++ < 5) s += "; " + why;

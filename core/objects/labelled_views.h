@@ -6,7 +6,12 @@
 //    format "washington"): class = the category folder, instance = the instance folder;
 //  - a synthetic object-views recording (`tofcli synth --kind object-views`, recording.json):
 //    frame i shows category i % 7, instance (i / 7) % 4 (the generator's order), the class
-//    checked against the frame's ground truth.
+//    checked against the frame's ground truth;
+//  - a UW RGB-D Scenes folder (e.g. table_1: NAME_K.png + NAME_K_depth.png, the boxes in NAME.mat
+//    beside the folder or in it): every frame segmented, each detection whose box matches a
+//    labelled box (one-to-one, box IoU >= minBoxIoU, as the segmentation scores count them) is a
+//    view of the box's category; instance = category_instance. Only ViewObjects::Segment.
+// Every view carries its sequence (folder) and frame index, for folds by frame range.
 // The object is either the view's truth mask (UW mask / ground-truth class pixels) or what
 // segmentObjects() finds that overlaps the truth most (the truth then only names it).
 #include <string>
@@ -24,11 +29,17 @@ ViewObjects parseViewObjects(const std::string& s);   ///< InvalidArgumentError 
 struct LabelledViewsOptions {
   ViewObjects objects = ViewObjects::Truth;
   SegmentationSettings segmentation;  ///< for Segment, and minPoints / colour crops for Truth
+  double minBoxIoU = 0.5;             ///< UW RGB-D Scenes: smallest IoU of a detection's box with a labelled box
 };
+
+/// The UW RGB-D Scenes box file of a scene folder (FOLDER/../NAME.mat or FOLDER/NAME.mat for a
+/// folder NAME), empty when there is none.
+std::string sceneBoxesFile(const std::string& folder);
 
 /// The views of one input (a folder as above). FileNotFoundError / BadInputError naming the
 /// input when it is neither; views whose object is missing (empty mask, nothing segmented on
-/// it) are skipped and counted in `note`. Progress per view, cancellable between views.
+/// it, a labelled box without a detection) are skipped and counted in `note` (for scenes also
+/// the detections' precision / recall against the boxes). Progress per view, cancellable between views.
 std::vector<LabelledObject> loadLabelledViews(const std::string& input, const LabelledViewsOptions& options,
                                               const JobControl& job = {}, std::string* note = nullptr);
 

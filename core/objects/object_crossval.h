@@ -1,7 +1,9 @@
 #pragma once
 // k-fold cross-validation of the object classifiers over descriptor sets x classifiers
 // (issue 20, item 5; the third seed's Table 2). Folds are by group: by object instance (views of
-// one object never sit on both sides) or, for data with one instance per class, by view.
+// one object never sit on both sides), for data with one instance per class by view, or for
+// views taken from a video (UW RGB-D Scenes) by frame range: contiguous blocks of frames, so
+// near-identical neighbouring frames do not sit on both sides.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,8 +12,8 @@
 
 namespace tof::objects {
 
-enum class FoldGrouping { Instance, View };
-std::string foldGroupingName(FoldGrouping g);            ///< "instance", "view"
+enum class FoldGrouping { Instance, View, FrameRange };
+std::string foldGroupingName(FoldGrouping g);            ///< "instance", "view", "frame-range"
 FoldGrouping parseFoldGrouping(const std::string& s);     ///< InvalidArgumentError naming the choices
 
 struct FoldPlan {
@@ -26,6 +28,9 @@ struct FoldPlan {
 /// folds in turn, so each fold draws on every class and no group is split. Fewer groups than
 /// `folds`: one fold per group (leave-one-group-out), and the note says so. InvalidArgumentError
 /// for folds < 2 or fewer than two groups.
+/// FrameRange: each sequence's distinct frames, in order, cut into `folds` contiguous blocks of
+/// (nearly) equal frame counts, block b in fold b (not shuffled; groups = blocks). Every entry needs
+/// a frame index (InvalidArgumentError naming the first view without one).
 FoldPlan assignFolds(const ObjectDatabase& database, int folds, FoldGrouping grouping, std::uint64_t seed);
 
 struct DescriptorSet {
@@ -41,6 +46,9 @@ std::vector<DescriptorSet> defaultDescriptorSets();
 struct CrossvalSettings {
   int folds = 10;
   FoldGrouping grouping = FoldGrouping::Instance;
+  /// FrameRange only: training leaves out the views of the test block's sequence within this
+  /// many frames of the block (0: the frames next to the block train).
+  int frameGap = 0;
   std::uint64_t seed = 1;
   std::vector<DescriptorSet> sets = defaultDescriptorSets();
   std::vector<ObjectClassifierKind> classifiers = {ObjectClassifierKind::Knn, ObjectClassifierKind::Forest};
@@ -60,6 +68,7 @@ struct CrossvalCell {
 
 struct CrossvalResult {
   FoldPlan plan;
+  std::vector<std::string> notes;  ///< e.g. how the dense SIFT codebook was trained
   std::vector<std::string> classes;
   int objects = 0, instances = 0;
   std::vector<DescriptorSet> sets;
@@ -72,7 +81,31 @@ struct CrossvalResult {
 /// (InvalidArgumentError naming what is missing). Each fold trains on the other folds; a
 /// training side with one class is an InvalidArgumentError naming the fold. Deterministic for a
 /// seed. Progress per (set, classifier, fold); cancellable between folds.
+/// Dense SIFT parts are used as the database holds them (one codebook for every fold).
 CrossvalResult crossValidate(const ObjectDatabase& database, const CrossvalSettings& settings, const JobControl& job = {});
+
+/// The same from the labelled views themselves, with no codebook leakage: every kind of the sets
+/// but dense SIFT is described once; when a set holds dense SIFT, each fold trains its own codebook
+/// (descriptorSettings.codebookWords words, fewer when the training side has fewer descriptors;
+/// seed settings.seed) on the dense SIFT descriptors of that fold's training views only and
+/// quantises every view with it, as a model trained on those views would. `note` gets what
+/// describeObjects says. Progress per view, then per fold's codebook, then per (set, classifier, fold).
+CrossvalResult crossValidateViews(const std::vector<LabelledObject>& views, const DescriptorSettings& descriptorSettings,
+                                  const CrossvalSettings& settings, const JobControl& job = {}, std::string* note = nullptr);
+
+/// What crossValidateViews() trains on: for each fold of `plan`, `base` (the views described
+/// without dense SIFT, in the views' order) with a dense SIFT part added, quantised on a codebook
+/// trained on the dense SIFT descriptors of trainingRows(base, plan, fold, settings) only.
+std::vector<ObjectDatabase> denseSiftFoldDatabases(const std::vector<LabelledObject>& views, const ObjectDatabase& base, const FoldPlan& plan,
+                                                   const DescriptorSettings& descriptorSettings, const CrossvalSettings& settings,
+                                                   const JobControl& job = {});
+
+/// The kinds the sets use, each once, in allDescriptorKinds() order.
+std::vector<DescriptorKind> kindsOfSets(const std::vector<DescriptorSet>& sets);
+
+/// Rows of `database` that train fold `fold` of `plan`: the other folds' rows, less (for frame
+/// ranges with settings.frameGap > 0) those within frameGap frames of the fold's block.
+std::vector<int> trainingRows(const ObjectDatabase& database, const FoldPlan& plan, int fold, const CrossvalSettings& settings);
 
 /// The result as the third seed's Table 2: rows the descriptor sets, columns the classifiers,
 /// accuracy in percent; then the fold plan and notes.

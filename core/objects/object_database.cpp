@@ -72,7 +72,7 @@ ObjectDatabase ObjectDatabase::withKinds(const std::vector<DescriptorKind>& want
   out.entries.reserve(entries.size());
   for (const auto& e : entries) {
     ObjectEntry n;
-    n.classIndex = e.classIndex, n.instance = e.instance, n.view = e.view;
+    n.classIndex = e.classIndex, n.instance = e.instance, n.view = e.view, n.sequence = e.sequence, n.frame = e.frame;
     for (int i : idx) n.parts.push_back(e.parts[static_cast<size_t>(i)]), n.available.push_back(e.available[static_cast<size_t>(i)]);
     out.entries.push_back(std::move(n));
   }
@@ -177,6 +177,8 @@ ObjectDatabase describeObjects(const std::vector<LabelledObject>& objects, const
     e.classIndex = classIndex.at(o.className);
     e.instance = o.instance;
     e.view = o.view;
+    e.sequence = o.sequence;
+    e.frame = o.frame;
     for (const auto& p : d.parts) e.parts.push_back(p.values), e.available.push_back(p.available ? 1 : 0);
     const long n = ++done;
     job.report(n, total, "described " + std::to_string(n) + " of " + std::to_string(total) + " objects");

@@ -21,12 +21,16 @@ struct LabelledObject {
   std::string className;  ///< e.g. "apple" (UW category) or "cup" (synthetic category)
   std::string instance;   ///< e.g. "apple_1": views of one instance never sit on both sides of a fold
   std::string view;       ///< e.g. "apple_1_1_2" or "frame 17"
+  std::string sequence;   ///< the recording or folder the view's frame is from (folds by frame range)
+  int frame = -1;         ///< the frame's index in `sequence`, -1 when unknown
 };
 
 /// One row of the database.
 struct ObjectEntry {
   int classIndex = -1;  ///< into ObjectDatabase::classes
   std::string instance, view;
+  std::string sequence;  ///< LabelledObject::sequence and frame: what folds by frame range read (not saved in model files)
+  int frame = -1;
   std::vector<std::vector<float>> parts;  ///< one vector per ObjectDatabase::kinds, descriptorLength() each
   std::vector<char> available;            ///< per kind: 0 when the object lacked the data (the part is zeros)
 };

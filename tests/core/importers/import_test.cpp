@@ -410,6 +410,40 @@ TEST(Import, WashingtonObjectFramesLoadWithTheirMasks) {
   }
 }
 
+// UW RGB-D Scenes v1 (table_1: table_1_K.png + table_1_K_depth.png, no masks, the boxes in
+// table_1.mat beside the folder) is detected as "washington", with the dataset's f = 570.3, not
+// as plain images with the generic 525. Made here (no data files): two 640x480 frames, 16-bit mm.
+TEST(Import, WashingtonScenesFolderIsDetectedByItsLayout) {
+  test::TempDir dir;
+  auto makeScene = [&](const std::string& name, bool withMat) {
+    const std::filesystem::path folder = dir.path() / name;
+    std::filesystem::create_directories(folder);
+    for (int k = 1; k <= 2; ++k) {
+      cv::imwrite((folder / (name + "_" + std::to_string(k) + "_depth.png")).string(), cv::Mat(480, 640, CV_16U, cv::Scalar(1200 + k)));
+      cv::imwrite((folder / (name + "_" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(20, 40, 60)));
+    }
+    if (withMat) writeText((dir.path() / (name + ".mat")).string(), "not read by the detection");
+    return folder.string();
+  };
+  for (bool withMat : {true, false}) {
+    SCOPED_TRACE(withMat ? "with table_1.mat beside" : "by the file names alone");
+    const std::string folder = makeScene(withMat ? "table_1" : "kitchen_small_1", withMat);
+    const ImportPlan plan = planImport(folder);
+    EXPECT_EQ(plan.format, "washington");
+    ASSERT_EQ(plan.frames.size(), 2u);
+    EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 570.3, 1e-9);
+    EXPECT_NEAR(loadImportedFrame(plan, 1).depth.at<float>(240, 320), 1.202f, 1e-6);
+    const ImportPlan slash = planImport(folder + "/");
+    EXPECT_EQ(slash.format, "washington");
+  }
+  // Depth files that do not follow NAME_K_depth.png stay a generic image folder.
+  const std::filesystem::path other = dir.path() / "shots";
+  std::filesystem::create_directories(other);
+  cv::imwrite((other / "a_depth.png").string(), cv::Mat(480, 640, CV_16U, cv::Scalar(1000)));
+  cv::imwrite((other / "a.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(0)));
+  EXPECT_EQ(planImport(other.string()).format, "images");
+}
+
 // A class file names label values; values it marks "unlabelled" become 0.
 TEST(Import, LabelImagesMapValuesThroughAClassFile) {
   std::string folder;
