@@ -72,6 +72,8 @@ set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
 
 add_test(NAME tofcli_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_commands PROPERTIES LABELS cli)
+add_test(NAME tofcli_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_objects_test.sh $<TARGET_FILE:tofcli>)
+set_tests_properties(tofcli_objects PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME tofworkbench_command_line
   COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/tofworkbench_test.sh $<TARGET_FILE:tofworkbench> ${TOF_SCREENSHOT_DIR})

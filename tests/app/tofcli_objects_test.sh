@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# tofcli objects describe | train | crossval | predict as a user meets them, on a small synthetic
+# object-views recording made here (14 views: 7 classes x 2 instances; no data files): what each
+# writes and prints, and a clear refusal (exit 1, the culprit named, nothing written) for bad input.
+# Usage: tofcli_objects_test.sh path/to/tofcli
+set -u
+CLI="$1"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+
+for sub in describe train crossval predict; do
+  check "tofcli objects $sub --help names the segmentation options" '"$CLI" objects $sub --help > "$T/h.txt" && grep -q -- "--band-min" "$T/h.txt" && grep -q -- "--plane" "$T/h.txt"'
+done
+check "crossval --help offers folds by frame range" '"$CLI" objects crossval --help | grep -q "frame-range"'
+
+"$CLI" synth --kind object-views --frames 14 -o "$T/views" -q > /dev/null || { echo "FAIL: synth object-views"; exit 1; }
+
+# describe
+check "describe writes one CSV row per view with the descriptor columns, instance, view, fold and class" \
+  '"$CLI" objects describe "$T/views" --descriptors hod,sd --csv "$T/d.csv" --arff "$T/d.arff" -q > "$T/out.txt" &&
+   grep -q "14 objects, 14 instances, 7 classes" "$T/out.txt" && [ "$(wc -l < "$T/d.csv")" -eq 15 ] &&
+   head -1 "$T/d.csv" | grep -q "^hod_0,.*,sd_39,instance,view,fold,class$" && grep -q "@attribute class {" "$T/d.arff"'
+check "describe by frame range puts frames 0-6 and 7-13 in two folds" \
+  '"$CLI" objects describe "$T/views" --descriptors hod --csv "$T/f.csv" --folds 2 --folds-by frame-range -q > /dev/null &&
+   awk -F, "NR>1 { split(\$(NF-2), v, \" \"); if ((v[2] < 7) != (\$(NF-1) == 0)) bad = 1 } END { exit bad }" "$T/f.csv"'
+"$CLI" objects describe "$T/no-such-views" --csv "$T/missing.csv" -q 2> "$T/err.txt"; rc=$?
+check "describe names a missing folder and writes nothing" '[ $rc -eq 1 ] && grep -q "no-such-views" "$T/err.txt" && [ ! -e "$T/missing.csv" ]'
+
+# train, then predict with the model
+check "train writes a k-NN model and says what it learnt" \
+  '"$CLI" objects train "$T/views" --descriptors hod,sd -o "$T/knn.json" -q > "$T/out.txt" &&
+   grep -q "knn on 14 objects, 14 instances, 7 classes" "$T/out.txt" && grep -q "lambda" "$T/out.txt" &&
+   grep -q "tofworkbench.object-classifier" "$T/knn.json"'
+"$CLI" objects train "$T/views" --descriptors hod,colour -o "$T/bad.json" -q 2> "$T/err.txt"; rc=$?
+check "train names an unknown descriptor kind and writes no model" '[ $rc -eq 1 ] && grep -q "colour" "$T/err.txt" && [ ! -e "$T/bad.json" ]'
+check "predict --views on the training views reports the accuracy" \
+  '"$CLI" objects predict "$T/knn.json" "$T/views" --views --json "$T/p.json" -q | grep -E -q "^[0-9]+ of 14 views correct" &&
+   grep -q "\"accuracy\"" "$T/p.json" && grep -q "\"features_used\"" "$T/p.json"'
+check "predict segments a recording with the segmentation options given" \
+  '"$CLI" objects predict "$T/knn.json" "$T/views" --min-points 20 --plane rht --json "$T/pr.json" -q | grep -q "14 frame(s)" &&
+   grep -q "\"box\"" "$T/pr.json"'
+"$CLI" objects predict "$T/knn.json" "$T/views" --band-min 0.3 --band-max 0.1 --json "$T/bad.json" -q 2> "$T/err.txt"; rc=$?
+check "predict names a bad height band before any work" '[ $rc -eq 1 ] && grep -q "bandMax" "$T/err.txt" && [ ! -e "$T/bad.json" ]'
+
+# crossval
+check "crossval prints the table by frame range, a codebook per fold, and writes JSON and CSV" \
+  '"$CLI" objects crossval "$T/views" --sets "3D=hod,sd;2D=hs,dsift" --folds 2 --folds-by frame-range --frame-gap 1 \
+     --json "$T/cv.json" --csv "$T/cv.csv" -q > "$T/out.txt" &&
+   grep -E -q "^3D +[0-9.]+ +[0-9.]+ +hod,sd$" "$T/out.txt" && grep -E -q "^2D +[0-9.]+ +[0-9.]+ +hs,dsift$" "$T/out.txt" &&
+   grep -q "2 contiguous frame blocks" "$T/out.txt" && grep -q "codebook per fold from its training views only" "$T/out.txt" &&
+   grep -q "within 1 frame" "$T/out.txt" && [ "$(wc -l < "$T/cv.csv")" -eq 5 ] && grep -q "\"fold_of_object\"" "$T/cv.json"'
+"$CLI" objects crossval "$T/views" --sets "3D=hod,depth" --json "$T/bad.json" -q 2> "$T/err.txt"; rc=$?
+check "crossval names a descriptor set with an unknown kind and writes nothing" '[ $rc -eq 1 ] && grep -q "depth" "$T/err.txt" && [ ! -e "$T/bad.json" ]'
+"$CLI" objects crossval "$T/views" --objects truth --folds-by frame-range --sets "3D=hod,sd" "$T/gone" -q 2> "$T/err.txt"; rc=$?
+check "crossval names a missing input folder" '[ $rc -eq 1 ] && grep -q "gone" "$T/err.txt"'
+
+exit $fail
