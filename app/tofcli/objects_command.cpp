@@ -121,7 +121,8 @@ void registerObjects(CLI::App& app) {
       "JSON: {\"frames\": [{\"frame\": i, \"plane\": {normal, d, inliers, rms} or null, \"note\", \"objects\": [{\"id\",\n"
       "\"box\": [x, y, width, height] (depth-grid pixels), \"pixels\", \"centroid\" (metres, depth camera frame),\n"
       "\"half_extent\" (oriented box, metres), \"touches_border\", \"merged\", \"colour_box\"}]}]}. A frame without objects\n"
-      "has a note saying why. Example:\n"
+      "has a note saying why. With --truth-boxes, each frame's \"truth\" lists the labelled boxes and each matched object\n"
+      "names its box (\"truth\": {\"box\": index, \"iou\"}). Example:\n"
       "  tofcli objects segment ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 --json table_1.json --masks masks");
   seg->callback([a] {
     tof::objects::SegmentationSettings s = segmentationSettings(a->segmentation);
@@ -172,11 +173,18 @@ void registerObjects(CLI::App& app) {
           det.push_back(o.box);
           if (!o.touchesBorder) detInside.push_back(o.box);
         }
-        for (const auto& b : truth[static_cast<size_t>(i)]) gt.push_back(b.box);
-        const auto m = tof::objects::matchBoxes(det, gt, a->iou);
+        nlohmann::json boxes = nlohmann::json::array();
+        for (const auto& b : truth[static_cast<size_t>(i)]) {
+          gt.push_back(b.box);
+          boxes.push_back({{"category", b.category}, {"instance", b.instance}, {"box", {b.box.x, b.box.y, b.box.width, b.box.height}}});
+        }
+        const auto pairs = tof::objects::matchBoxPairs(det, gt, a->iou);
+        for (const auto& p : pairs)  // which labelled box each matched object is
+          j["objects"][static_cast<size_t>(p.detection)]["truth"] = {{"box", p.truth}, {"iou", std::round(p.iou * 1e4) / 1e4}};
+        const tof::objects::MatchCount m{static_cast<int>(det.size()), static_cast<int>(gt.size()), static_cast<int>(pairs.size())};
         all += m;
         inside += tof::objects::matchBoxes(detInside, gt, a->iou);
-        j["truth"] = {{"boxes", gt.size()}, {"matched", m.matched}};
+        j["truth"] = {{"boxes", gt.size()}, {"matched", m.matched}, {"labelled", boxes}};
       }
       empty += fo.objects.empty();
       frames.push_back(j);
