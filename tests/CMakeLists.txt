@@ -30,6 +30,7 @@ add_executable(tof_core_tests
   core/synth/synth_test.cpp
   core/synth/checkerboard_test.cpp
   core/synth/tof_size_test.cpp
+  core/synth/tabletop_objects_test.cpp
   core/calib/rig_calibration_test.cpp
   core/calib/opencv_sample_test.cpp
   core/calib/calibration_bad_input_test.cpp

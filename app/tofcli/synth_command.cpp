@@ -33,7 +33,7 @@ void parseTofSize(const std::string& text, int& width, int& height) {
 
 void registerSynth(CLI::App& app) {
   struct Options {
-    std::string out, kind = "object-mix", board = "9x6", depth = "float32", tofSize = "176x144";
+    std::string out, kind = "object-mix", board = "9x6", depth = "float32", tofSize = "176x144", lighting = "1";
     int frames = 30, threads = 0;
     std::uint64_t seed = 1;
     double squareMm = 40, intervalMs = 100;
@@ -47,12 +47,17 @@ void registerSynth(CLI::App& app) {
       "  object-views   one object (7 categories x 4 instances) at the table centre, yaw in 45-degree steps\n"
       "  object-mix     two or three objects at random places and yaws\n"
       "  checkerboard   a calibration board at varied poses (--board, --square)\n"
+      "  tabletop-objects  three objects of 11 categories (the 7 above + bowl, bottle, can, ball; 4 instances\n"
+      "                 each) at random places; slot j = 3 x frame + k shows category j % 11, instance (j / 11) % 4;\n"
+      "                 per-object instance masks in instances/NNNNNN.png, listed in instances.json\n"
+      "--lighting 1|2|3 (daylight, dim evening light, artificial light at night: seed 002's three conditions)\n"
+      "changes the colour images only; depth, amplitude, confidence and the scene are the same at every level.\n"
       "The rig is the built-in SR4000-like ToF camera with two 640x480 colour cameras; --tof-size 640x480 or\n"
       "1280x720 gives it a Kinect / Azure Kinect-like depth camera instead (colour camera 0's field of view).\n"
       "Output is recording format v1; the same settings and seed always give the same files.");
   cmd->add_option("-o,--out", opt->out, "Recording folder to create")->required();
   cmd->add_option("-k,--kind", opt->kind, "Scene kind")
-      ->check(CLI::IsMember({"object-views", "object-mix", "checkerboard"}))
+      ->check(CLI::IsMember({"object-views", "object-mix", "checkerboard", "tabletop-objects"}))
       ->capture_default_str();
   cmd->add_option("-n,--frames", opt->frames, "Number of frames")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("-s,--seed", opt->seed, "Random seed (same seed, same recording)")->capture_default_str();
@@ -67,6 +72,8 @@ void registerSynth(CLI::App& app) {
       ->expected(2)
       ->capture_default_str();
   cmd->add_option("--tof-size", opt->tofSize, "ToF camera resolution WxH: 176x144 (SR4000-like), 640x480 or 1280x720")
+      ->capture_default_str();
+  cmd->add_option("--lighting", opt->lighting, "Colour cameras' light: 1 (daylight), 2 (dim), 3 (night, tungsten); or the names")
       ->capture_default_str();
   cmd->add_flag("--no-noise", opt->noNoise, "Exact depths and colours (no sensor noise)");
   cmd->add_flag("--overwrite", opt->overwrite, "Replace an existing recording at --out");
@@ -87,14 +94,15 @@ void registerSynth(CLI::App& app) {
     s.cameraDistanceMin = opt->distance[0];
     s.cameraDistanceMax = opt->distance[1];
     parseTofSize(opt->tofSize, s.tofWidth, s.tofHeight);
+    s.lighting = tof::synth::parseLightingLevel(opt->lighting);
     ThreadLimit limit(opt->threads);
     tof::JobControl job;
     job.progress = stderrProgress(opt->quiet);
     const auto t0 = std::chrono::steady_clock::now();
     tof::synth::writeSyntheticRecording(s, opt->out, job, opt->overwrite);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("wrote %d frames (%s, %dx%d ToF, seed %llu) to %s in %.1f s\n", s.frames, opt->kind.c_str(), s.tofWidth, s.tofHeight,
-                static_cast<unsigned long long>(s.seed), opt->out.c_str(), secs);
+    std::printf("wrote %d frames (%s, %dx%d ToF, seed %llu, lighting %d) to %s in %.1f s\n", s.frames, opt->kind.c_str(), s.tofWidth,
+                s.tofHeight, static_cast<unsigned long long>(s.seed), s.lighting, opt->out.c_str(), secs);
   });
 }
 

@@ -86,6 +86,9 @@ class RecordingWriter {
   /// Checks the frame against the rig (sizes, types, one colour image per colour camera).
   void addFrame(const Frame& frame);
   int frameCount() const { return static_cast<int>(index_.size()); }
+  /// The hidden folder the recording is written into until commit(): where a writer puts extra
+  /// files that belong to the recording (the synthetic rig's instance truth), so they appear with it.
+  const std::string& stagingFolder() const { return staging_; }
   /// Writes manifest and calibration, then moves the folder into place.
   void commit();
 

@@ -1,9 +1,12 @@
 #include "core/synth/generator.h"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "core/error/errors.h"
+#include "core/io/image_io.h"
+#include "core/synth/instance_truth.h"
 #include "core/synth/synthetic_rig.h"
 
 namespace tof::synth {
@@ -60,14 +63,52 @@ std::string sceneKindName(SceneKind k) {
     case SceneKind::ObjectViews: return "object-views";
     case SceneKind::ObjectMix: return "object-mix";
     case SceneKind::Checkerboard: return "checkerboard";
+    case SceneKind::TabletopObjects: return "tabletop-objects";
   }
   return "?";
 }
 
 SceneKind parseSceneKind(const std::string& name) {
-  for (SceneKind k : {SceneKind::ObjectViews, SceneKind::ObjectMix, SceneKind::Checkerboard})
+  for (SceneKind k : {SceneKind::ObjectViews, SceneKind::ObjectMix, SceneKind::Checkerboard, SceneKind::TabletopObjects})
     if (sceneKindName(k) == name) return k;
-  throw InvalidArgumentError("unknown scene kind '" + name + "' (object-views, object-mix or checkerboard)");
+  throw InvalidArgumentError("unknown scene kind '" + name + "' (object-views, object-mix, checkerboard or tabletop-objects)");
+}
+
+Lighting lightingLevel(int level) {
+  Lighting l;  // 1: daylight, the defaults
+  switch (level) {
+    case 1: break;
+    case 2:
+      // Evening: little light, bluish sky through a window at the side; the camera's gain up.
+      l.ambient = Vector3d(0.085, 0.095, 0.12);
+      l.key = Vector3d(0.17, 0.16, 0.15);
+      l.keyDirection = Vector3d(-0.8, -0.3, 0.35).normalized();
+      l.colourNoise = 0.02;
+      break;
+    case 3:
+      // Night: a tungsten lamp (about 2,800 K) above the table, little ambient light.
+      l.ambient = Vector3d(0.16, 0.10, 0.045);
+      l.key = Vector3d(0.78, 0.52, 0.24);
+      l.keyDirection = Vector3d(0.1, 0.25, 1.0).normalized();
+      l.colourNoise = 0.012;
+      break;
+    default:
+      throw InvalidArgumentError("lighting level " + std::to_string(level) +
+                                 " is not one of 1 (daylight), 2 (dim evening light) or 3 (artificial light at night)");
+  }
+  return l;
+}
+
+int parseLightingLevel(const std::string& text) {
+  if (text == "1" || text == "daylight") return 1;
+  if (text == "2" || text == "dim") return 2;
+  if (text == "3" || text == "night") return 3;
+  throw InvalidArgumentError("--lighting '" + text + "' is not 1 (daylight), 2 (dim) or 3 (night)");
+}
+
+void tabletopObjectsSlot(int slot, Category& category, int& instance) {
+  category = static_cast<Category>(slot % kTabletopCategoryCount);
+  instance = (slot / kTabletopCategoryCount) % kInstancesPerCategory;
 }
 
 void SynthSettings::validate() const {
@@ -86,6 +127,7 @@ void SynthSettings::validate() const {
   if (!(cameraDistanceMin >= 0.4 && cameraDistanceMax <= 5 && cameraDistanceMin <= cameraDistanceMax))
     throw InvalidArgumentError("the camera distance range must lie within 0.4..5 m with min <= max");
   if (tof.supersampling < 1 || tof.supersampling > 9) throw InvalidArgumentError("ToF supersampling must be 1..9");
+  if (lighting < 1 || lighting > kLightingLevels) lightingLevel(lighting);  // throws, naming the levels
   if (!isSupportedTofSize(tofWidth, tofHeight))
     throw InvalidArgumentError("--tof-size " + std::to_string(tofWidth) + "x" + std::to_string(tofHeight) +
                                " is not supported (176x144, 640x480 or 1280x720)");
@@ -116,6 +158,7 @@ Scene makeScene(const SynthSettings& s, int index) {
   std::mt19937_64 rng = frameRng(s, index);
   Scene scene;
   addRoom(scene);
+  scene.light = lightingLevel(s.lighting);  // draws nothing: the geometry is the same at every level
   switch (s.kind) {
     case SceneKind::ObjectViews: {
       // Category fastest, then instance, with the yaw walking through the eight 45-degree steps.
@@ -146,6 +189,29 @@ Scene makeScene(const SynthSettings& s, int index) {
       }
       break;
     }
+    case SceneKind::TabletopObjects: {
+      scene.worldFromTof = tabletopCamera(rng, s.cameraDistanceMin, s.cameraDistanceMax);
+      std::vector<std::pair<Vector3d, double>> placed;  // (position, footprint radius)
+      for (int k = 0; k < kTabletopObjectsPerFrame; ++k) {
+        Category cat;
+        int instance = 0;
+        tabletopObjectsSlot(kTabletopObjectsPerFrame * index + k, cat, instance);
+        const double r = footprintRadius(cat, instance);
+        // 3 cm apart at least, so that the truth is three objects; one that finds no room in
+        // 300 tries is left out (rare: the instance file lists what is there).
+        for (int attempt = 0; attempt < 300; ++attempt) {
+          const Vector3d p(uniform(rng, -0.28, 0.28), uniform(rng, -0.18, 0.22), 0);
+          const double yaw = uniform(rng, 0, 2 * M_PI);
+          bool free = true;
+          for (const auto& [q, rq] : placed) free = free && (p - q).norm() > r + rq + 0.03;
+          if (!free) continue;
+          placed.emplace_back(p, r);
+          scene.objects.push_back(makeObject(cat, instance, p.x(), p.y(), yaw));
+          break;
+        }
+      }
+      break;
+    }
     case SceneKind::Checkerboard: {
       scene.worldFromTof = checkerboardCamera();
       scene.objects.push_back(makeCheckerboard(s.board, scene.worldFromTof * tofFromBoard(s, index)));
@@ -158,8 +224,10 @@ Scene makeScene(const SynthSettings& s, int index) {
 RecordingInfo synthRecordingInfo(const SynthSettings& s) {
   RecordingInfo info;
   info.name = "synthetic " + sceneKindName(s.kind);
+  const bool sayLighting = s.kind == SceneKind::TabletopObjects || s.lighting != 1;
   info.description = "Generated by ToF Workbench's synthetic rig: scene kind " + sceneKindName(s.kind) + ", seed " +
                      std::to_string(s.seed) + ", " + std::to_string(s.frames) + " frames" +
+                     (sayLighting ? ", lighting " + std::to_string(s.lighting) : std::string()) +
                      (s.tofWidth == 176 && s.tofHeight == 144
                           ? std::string(".")
                           : ", ToF camera " + std::to_string(s.tofWidth) + "x" + std::to_string(s.tofHeight) + ".");
@@ -168,7 +236,9 @@ RecordingInfo synthRecordingInfo(const SynthSettings& s) {
   info.depthEncoding = s.depthEncoding;
   info.hasConfidence = true;
   info.hasGroundTruth = true;
-  info.classes = s.kind == SceneKind::Checkerboard ? checkerboardClasses() : tabletopClasses();
+  info.classes = s.kind == SceneKind::Checkerboard      ? checkerboardClasses()
+                 : s.kind == SceneKind::TabletopObjects ? tabletopClasses(kTabletopCategoryCount)
+                                                        : tabletopClasses();
   return info;
 }
 
@@ -199,11 +269,20 @@ void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, 
   RecordingInfo info = synthRecordingInfo(s);
   const Renderer renderer(info.rig, s.tof);
   RecordingWriter writer(folder, info, overwrite);
+  const bool instances = s.kind == SceneKind::TabletopObjects;
+  std::vector<std::vector<TruthInstance>> index;
+  if (instances) std::filesystem::create_directories(std::filesystem::path(writer.stagingFolder()) / "instances");
   for (int i = 0; i < s.frames; ++i) {
     job.checkCancelled();
     writer.addFrame(renderFrame(renderer, s, i));
+    if (instances) {
+      const Scene scene = makeScene(s, i);
+      writeImageAtomic(instanceMaskPath(writer.stagingFolder(), i), renderInstances(scene, info.rig.tof));
+      index.push_back(truthInstances(scene));
+    }
     job.report(i + 1, s.frames, "rendering frame " + std::to_string(i + 1) + " of " + std::to_string(s.frames));
   }
+  if (instances) writeInstanceIndex(writer.stagingFolder(), index);
   writer.commit();
 }
 

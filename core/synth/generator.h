@@ -15,10 +15,29 @@ enum class SceneKind {
   ObjectViews,   ///< one object at the table centre, categories x instances x 45-degree yaw steps
   ObjectMix,     ///< two or three objects at random places and yaws
   Checkerboard,  ///< a calibration board at varied poses in front of the rig
+  /// Three objects of the eleven categories (seed 002's count) at random places and yaws, in a
+  /// fixed order (tabletopObjectsSlot); per-object instance masks are written with the recording.
+  TabletopObjects,
 };
 
-std::string sceneKindName(SceneKind k);      ///< "object-views", "object-mix", "checkerboard"
+/// "object-views", "object-mix", "checkerboard", "tabletop-objects"
+std::string sceneKindName(SceneKind k);
 SceneKind parseSceneKind(const std::string& name);  ///< throws InvalidArgumentError
+
+/// Seed 002's three lighting conditions, for the colour cameras only (the ToF camera's depth,
+/// amplitude and confidence do not change): 1 daylight (the rig's usual light), 2 dim evening
+/// light (a fifth of it, bluish, from low at the side, noisier), 3 artificial light at night
+/// (a warm tungsten lamp from above). InvalidArgumentError for any other level.
+Lighting lightingLevel(int level);
+/// "1", "2", "3" or "daylight", "dim", "night" -> 1..3; InvalidArgumentError naming the choices.
+int parseLightingLevel(const std::string& text);
+constexpr int kLightingLevels = 3;
+
+/// tabletop-objects: slot j (object j % kTabletopObjectsPerFrame of frame j / kTabletopObjectsPerFrame)
+/// shows category j % 11, instance (j / 11) % 4: a frame's objects are of distinct categories and
+/// every 44 slots hold every instance once.
+constexpr int kTabletopObjectsPerFrame = 3;
+void tabletopObjectsSlot(int slot, Category& category, int& instance);
 
 struct SynthSettings {
   SceneKind kind = SceneKind::ObjectMix;
@@ -36,6 +55,9 @@ struct SynthSettings {
   /// (Kinect / Azure Kinect-like depth; synth::tofCameraOfSize).
   int tofWidth = 176;
   int tofHeight = 144;
+  /// Lighting level 1..3 (lightingLevel) of every scene kind. The scene's geometry, the ToF
+  /// images and every random draw are the same at every level: only the colour images change.
+  int lighting = 1;
 
   void validate() const;  ///< throws InvalidArgumentError
 };
@@ -53,6 +75,7 @@ RecordingInfo synthRecordingInfo(const SynthSettings& s);
 Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index);
 
 /// Generates and writes a whole recording (atomically: nothing at `folder` until it is done).
+/// tabletop-objects recordings also hold each frame's instance truth (instance_truth.h).
 void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, const JobControl& job = {},
                              bool overwrite = false);
 

@@ -1,7 +1,13 @@
 #pragma once
 // Instance ground truth for the table-top scenes: which object each ToF pixel's centre ray hits,
-// for measuring object segmentation (precision and recall per object) against the scene itself.
+// for measuring object segmentation (precision and recall per object) against the scene itself,
+// and the files tabletop-objects recordings keep it in:
+//   instances/NNNNNN.png   CV_16UC1 per frame, the renderInstances ids (0: room)
+//   instances.json         per frame, what each id is: class, category name, instance 0..3
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
 
 #include "core/camera/camera_model.h"
 #include "core/synth/scene.h"
@@ -12,5 +18,28 @@ namespace tof::synth {
 /// or nothing, else 1 + the index of the hit object among the scene's non-background objects
 /// (in Scene::objects order).
 cv::Mat renderInstances(const Scene& scene, const CameraModel& tof);
+
+/// One object of a frame's instance truth.
+struct TruthInstance {
+  std::uint16_t id = 0;       ///< its value in the instance mask
+  std::uint16_t classId = 0;  ///< its class in the ground truth (classIdOf)
+  std::string className;      ///< categoryName
+  int instance = 0;           ///< which of its category's instances (0..3)
+};
+
+/// The scene's non-background objects in renderInstances' numbering.
+std::vector<TruthInstance> truthInstances(const Scene& scene);
+
+/// `folder`/instances/NNNNNN.png
+std::string instanceMaskPath(const std::string& folder, int frame);
+/// True when `folder` (a recording) holds instances.json.
+bool hasInstanceTruth(const std::string& folder);
+/// Writes `folder`/instances.json (format tofworkbench.synthetic-instances, version 1).
+void writeInstanceIndex(const std::string& folder, const std::vector<std::vector<TruthInstance>>& frames);
+/// Reads it back: one list per frame. FileNotFoundError / BadInputError / UnsupportedFormatError
+/// naming the file.
+std::vector<std::vector<TruthInstance>> readInstanceIndex(const std::string& folder);
+/// Frame `frame`'s instance mask (CV_16UC1 of `width` x `height`; BadInputError naming the file otherwise).
+cv::Mat readInstanceMask(const std::string& folder, int frame, int width, int height);
 
 }  // namespace tof::synth

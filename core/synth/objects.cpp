@@ -79,17 +79,25 @@ std::string categoryName(Category c) {
     case Category::Mouse: return "computer mouse";
     case Category::Puncher: return "puncher";
     case Category::Stapler: return "stapler";
+    case Category::Bowl: return "bowl";
+    case Category::Bottle: return "bottle";
+    case Category::Can: return "can";
+    case Category::Ball: return "ball";
   }
   return "?";
 }
 
-ClassTable tabletopClasses() {
+ClassTable tabletopClasses(int categories) {
+  if (categories < 1 || categories > kTabletopCategoryCount)
+    throw InvalidArgumentError("table-top scenes have 1 to " + std::to_string(kTabletopCategoryCount) + " categories, not " +
+                               std::to_string(categories));
   ClassTable t;
   t.add(ClassInfo{kBackgroundClass, "background", Rgb{40, 40, 40}});
   // Colours follow the first seed's figures where it names them (apple green, puncher magenta).
-  const Rgb colours[kCategoryCount] = {{230, 160, 30}, {40, 200, 60}, {60, 110, 230}, {220, 60, 50},
-                                       {0, 200, 200},  {220, 40, 220}, {240, 230, 60}};
-  for (int c = 0; c < kCategoryCount; ++c)
+  const Rgb colours[kTabletopCategoryCount] = {{230, 160, 30}, {40, 200, 60}, {60, 110, 230},  {220, 60, 50},
+                                               {0, 200, 200},  {220, 40, 220}, {240, 230, 60},  {250, 140, 160},
+                                               {120, 80, 200}, {150, 150, 150}, {255, 110, 0}};
+  for (int c = 0; c < categories; ++c)
     t.add(ClassInfo{classIdOf(static_cast<Category>(c)), categoryName(static_cast<Category>(c)), colours[c]});
   return t;
 }
@@ -111,6 +119,10 @@ double footprintRadius(Category c, int instance) {
     case Category::Mouse: return 0.065 * s;
     case Category::Puncher: return 0.085 * s;
     case Category::Stapler: return 0.095 * s;
+    case Category::Bowl: return 0.065 * s;
+    case Category::Bottle: return 0.035 * s;
+    case Category::Can: return 0.034 * s;
+    case Category::Ball: return 0.055 * s;
   }
   return 0.1;
 }
@@ -183,6 +195,40 @@ Object makeObject(Category c, int instance, double x, double y, double yaw) {
       parts.push_back(box(pose, at(0, 0, 0.008), Vector3d(0.02 * s, hl, 0.008), mat(rgb(160, 160, 165), 0.6)));
       parts.push_back(box(pose, at(0, 0.004, 0.03 * s, 0, 0.06), Vector3d(0.018 * s, 0.95 * hl, 0.013 * s),
                           mat(body[instance], instance == 0 ? 0.18 : 0.5)));
+      break;
+    }
+    case Category::Bowl: {
+      // Wide, low and open: a bin's shape at a third of its height.
+      const Vector3d glaze[4] = {rgb(245, 245, 240), rgb(30, 110, 180), rgb(200, 90, 40), rgb(60, 140, 90)};
+      const Vector3d rim[4] = {rgb(40, 80, 160), rgb(240, 240, 240), rgb(250, 220, 120), rgb(230, 230, 210)};
+      const double r = 0.065 * s, h = 0.055 * s;
+      parts.push_back(tube(pose, r, h, r - 0.005, 0.008,
+                           mat(glaze[instance], 0.7, Texture::Stripes, rim[instance], 0.7, 0.02 * s)));
+      break;
+    }
+    case Category::Bottle: {
+      const Vector3d plastic[4] = {rgb(60, 150, 70), rgb(170, 200, 230), rgb(120, 60, 30), rgb(230, 230, 235)};
+      const Vector3d label[4] = {rgb(240, 220, 60), rgb(200, 30, 40), rgb(240, 240, 230), rgb(30, 90, 200)};
+      const double r = 0.035 * s, h = 0.17 * s;
+      parts.push_back(tube(pose, r, h, 0, 0, mat(plastic[instance], 0.55, Texture::Stripes, label[instance], 0.75, 0.03 * s)));
+      parts.push_back(tube(pose * at(0, 0, h), 0.4 * r, 0.055 * s, 0, 0, mat(plastic[instance], 0.55)));
+      parts.push_back(tube(pose * at(0, 0, h + 0.055 * s), 0.45 * r, 0.012, 0, 0, mat(rgb(240, 240, 240), 0.8)));
+      break;
+    }
+    case Category::Can: {
+      const Vector3d paint[4] = {rgb(200, 20, 30), rgb(20, 40, 120), rgb(230, 230, 230), rgb(20, 150, 60)};
+      const Vector3d print[4] = {rgb(240, 240, 240), rgb(200, 200, 210), rgb(200, 20, 30), rgb(250, 220, 40)};
+      const double r = 0.033 * s, h = 0.115 * s;
+      parts.push_back(tube(pose, r, h, 0, 0, mat(paint[instance], 0.6, Texture::Checker, print[instance], 0.7, 0.02)));
+      parts.push_back(tube(pose * at(0, 0, h), 0.9 * r, 0.004, 0.8 * r, 0.001, mat(rgb(190, 190, 195), 0.7)));
+      break;
+    }
+    case Category::Ball: {
+      const Vector3d panel[4] = {rgb(250, 250, 250), rgb(240, 120, 20), rgb(30, 60, 200), rgb(220, 30, 120)};
+      const Vector3d seam[4] = {rgb(20, 20, 20), rgb(30, 30, 30), rgb(250, 250, 250), rgb(250, 230, 60)};
+      const double r = 0.055 * s;
+      parts.push_back(ellipsoid(pose, at(0, 0, 0.97 * r), Vector3d(r, r, r), -0.95 * r,
+                                mat(panel[instance], 0.75, Texture::Checker, seam[instance], 0.5, 0.035 * s)));
       break;
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The synthetic world: a room with a textured table, the seven object categories of the first
-// seed (four instances each) and calibration checkerboards.
+// seed and four more to reach the second seed's eleven (four instances each), and calibration
+// checkerboards.
 #include <Eigen/Geometry>
 #include <string>
 
@@ -9,15 +10,19 @@
 
 namespace tof::synth {
 
-enum class Category { Cup, Apple, Bin, Book, Mouse, Puncher, Stapler };
+enum class Category { Cup, Apple, Bin, Book, Mouse, Puncher, Stapler, Bowl, Bottle, Can, Ball };
+/// The first seed's seven: what object-views and object-mix scenes hold.
 constexpr int kCategoryCount = 7;
+/// All eleven (the second seed's count): what tabletop-objects scenes hold.
+constexpr int kTabletopCategoryCount = 11;
 constexpr int kInstancesPerCategory = 4;
 
 /// Class ids of the table-top scenes: background 1, then the categories in enum order.
 constexpr std::uint16_t kBackgroundClass = 1;
 std::uint16_t classIdOf(Category c);
 std::string categoryName(Category c);
-ClassTable tabletopClasses();
+/// Background and the first `categories` categories (kCategoryCount or kTabletopCategoryCount).
+ClassTable tabletopClasses(int categories = kCategoryCount);
 
 /// Class table of checkerboard scenes: background 1, checkerboard 2.
 constexpr std::uint16_t kCheckerboardClass = 2;

@@ -152,8 +152,8 @@ cv::Mat Renderer::renderColour(const Scene& scene, size_t index, std::uint64_t s
     object = -1;
     if (!castRay(scene, origin, R * rayCam, hit)) return Vector3d(0.02, 0.02, 0.03);
     object = hit.objectIndex;
-    const double diffuse = std::max(0.0, hit.normal.dot(scene.lightDirection));
-    return Vector3d(hit.rgb * (0.38 + 0.62 * diffuse));
+    const double diffuse = std::max(0.0, hit.normal.dot(scene.light.keyDirection));
+    return Vector3d(hit.rgb.cwiseProduct(scene.light.ambient + scene.light.key * diffuse));
   };
 
   // Pass 1: one ray through each pixel centre.
@@ -172,7 +172,7 @@ cv::Mat Renderer::renderColour(const Scene& scene, size_t index, std::uint64_t s
   // neighbour (object or texture edges) average a 3x3 grid of rays over the pixel instead, so
   // edges and checkerboard corners are anti-aliased as in a real image.
   cv::Mat img(h, w, CV_8UC3);
-  const double noise = sim_.noise ? 0.008 : 0.0;
+  const double noise = sim_.noise ? scene.light.colourNoise : 0.0;
   const std::uint64_t cameraSeed = mix(seed + 1000003ull * (index + 1));
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rowRange) {
     Hit hit;

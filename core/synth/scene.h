@@ -56,12 +56,21 @@ struct Object {
   double radius = 0;
 };
 
+/// The room light as the colour cameras see it: a surface of colour c and normal n looks
+/// c * (ambient + key * max(0, n . keyDirection)), per channel. The ToF camera brings its own
+/// light and ignores this. The defaults are daylight (lighting level 1).
+struct Lighting {
+  Eigen::Vector3d ambient = Eigen::Vector3d::Constant(0.38);
+  Eigen::Vector3d key = Eigen::Vector3d::Constant(0.62);
+  Eigen::Vector3d keyDirection = Eigen::Vector3d(0.3, -0.4, 1.0).normalized();  ///< towards the light
+  double colourNoise = 0.008;  ///< colour cameras' noise, one sigma on the 0..1 scale (dim light: more gain)
+};
+
 struct Scene {
   std::vector<Object> objects;
   /// Pose of the ToF camera (x right, y down, z forward) in the world.
   Eigen::Isometry3d worldFromTof = Eigen::Isometry3d::Identity();
-  /// Direction towards the room light, for the colour cameras.
-  Eigen::Vector3d lightDirection = Eigen::Vector3d(0.3, -0.4, 1.0).normalized();
+  Lighting light;
 };
 
 /// Computes the bounding sphere of each bounded object (call after adding its parts).

@@ -93,6 +93,11 @@ check "no silent overwrite" '[ $rc -eq 1 ] && grep -q "already exists" "$T/err.t
 "$CLI" synth -o "$T/x" --board 8by6 -k checkerboard -q 2> "$T/err.txt"; rc=$?
 check "bad --board is explained" '[ $rc -ne 0 ] && grep -q -- "--board" "$T/err.txt" && [ ! -e "$T/x" ]'
 
+"$CLI" synth -o "$T/x" -k tabletop-objects --lighting 4 -q 2> "$T/err.txt"; rc=$?
+check "bad --lighting is explained" '[ $rc -eq 1 ] && grep -q -- "--lighting '"'"'4'"'"' is not 1 (daylight), 2 (dim) or 3 (night)" "$T/err.txt" && [ ! -e "$T/x" ]'
+"$CLI" synth -o "$T/tt" -k tabletop-objects -n 1 --lighting dim -q > /dev/null
+check "tabletop-objects writes instance truth" '[ -f "$T/tt/instances.json" ] && [ -f "$T/tt/instances/000000.png" ] && grep -q "lighting 2" "$T/tt/recording.json"'
+
 "$CLI" synth -k checkerboard -n 3 -o "$T/boards" -q > /dev/null
 echo keep > "$T/rig.json"
 "$CLI" calibrate "$T/boards" -o "$T/rig.json" -q > /dev/null 2> "$T/err.txt"; rc=$?
