@@ -82,6 +82,8 @@ add_library(tof_core STATIC
   objects/object_crossval.cpp
   objects/descriptor_table.cpp
   objects/labelled_views.cpp
+  objects/instance_views.cpp
+  objects/train_test.cpp
   experiments/seed_experiment.cpp
   experiments/real_experiment.cpp
   experiments/detail/experiment_common.cpp

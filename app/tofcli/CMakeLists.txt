@@ -20,6 +20,7 @@ add_executable(tofcli
   objects_command.cpp
   objects_bench.cpp
   objects_model_commands.cpp
+  objects_train_test.cpp
   segmentation_options.cpp
 )
 target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_ml nlohmann_json::nlohmann_json)

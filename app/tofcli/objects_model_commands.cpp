@@ -21,6 +21,7 @@
 #include "core/objects/labelled_views.h"
 #include "core/objects/object_crossval.h"
 #include "core/objects/object_model_file.h"
+#include "app/tofcli/objects_train_test.h"
 
 namespace tofcli {
 namespace {
@@ -239,6 +240,7 @@ void registerObjectModelCommands(CLI::App* objects) {
       std::string json, csv, descriptorsCsv, sets, classifiers = "knn,forest", foldsBy = "instance";
       int folds = 10, k = 3, trees = 100, frameGap = 0;
       double reliability = 0.3;
+      std::vector<std::string> testOn;
     };
     auto a = std::make_shared<Args>();
     CLI::App* c = objects->add_subcommand("crossval", "k-fold cross-validation of descriptor sets x classifiers (seed 002's Table 2)");
@@ -260,6 +262,9 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->add_option("--k", a->k, "k-NN: neighbours that vote")->check(CLI::Range(1, 1000))->capture_default_str();
     c->add_option("--reliability", a->reliability, "k-NN: reliability threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
     c->add_option("--trees", a->trees, "forest: trees")->check(CLI::Range(1, 10000))->capture_default_str();
+    c->add_option("--test-on", a->testOn,
+                  "Instead of folds: learn on every view of the inputs, test on each of these inputs' views (seed 001's protocol; "
+                  "e.g. tabletop-objects recordings at --lighting 1, 2, 3 learned at 1)");
     c->add_option("--json", a->json, "Result as JSON (cells, folds of every object)");
     c->add_option("--csv", a->csv, "Result as CSV (one line per set x classifier)");
     c->add_option("--descriptors-csv", a->descriptorsCsv,
@@ -287,6 +292,17 @@ void registerObjectModelCommands(CLI::App* objects) {
       s.forest.trees = a->trees, s.forest.seed = a->seed;
       std::vector<std::string> notes;
       const auto views = loadViews(*a, notes);
+      if (!a->testOn.empty()) {  // objects_train_test.cpp
+        std::vector<std::vector<ob::LabelledObject>> tests;
+        for (const auto& in : a->testOn) {
+          ViewArgs t = *a;
+          t.inputs = {in};
+          tests.push_back(loadViews(t, notes));
+        }
+        runTrainTest(views, a->testOn, tests, s, a->seed, TrainTestOutput{a->json, a->csv, a->quiet}, notes);
+        printNotes(notes);
+        return;
+      }
       tof::JobControl job;
       job.progress = stderrProgress(a->quiet);
       std::string note;
