@@ -58,7 +58,8 @@ struct SettingsOptions {
                     "Geometry on frames of more than 50000 pixels (Kinect and larger): on (default: surface=0.01,grid), off "
                     "(every pixel, the exact sphere, as models before 2026-12-16), or parts: surface[=M] (the sphere's window "
                     "read on a lattice of M metres, 0.01), fpfh[=M] (FPFH's neighbours from a lattice of M metres, 0.01: "
-                    "about 14x faster, less accurate on depth features), grid (surface and shape queries on the classified "
+                    "about 14x faster, less accurate on depth features), fpfh-sites[=M] (FPFH's SPFHs only at the points "
+                    "of a lattice of M metres, each from every grid neighbour, 0.01), grid (surface and shape queries on the classified "
                     "grid only)");
     cmd->add_option("--seed", seed, forest ? "Seed of the pool and the forest (default 1)" : "Seed of the pool (default 1)");
     if (forest) {
@@ -269,7 +270,7 @@ void registerEvaluate(CLI::App& app) {
       if (!p.empty()) checkWritable(p);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
-    const auto data = loadAll(o->inputs, parseFrameList(o->frames), model.spec, model.preprocess, job);
+    const auto data = loadAll(o->inputs, parseFrameList(o->frames), tof::forest::predictionSpec(model), model.preprocess, job);
     const auto cm = tof::forest::confusionOn(model, data.features, data.labels);
     const auto m = tof::evaluation::computeMetrics(cm);
     std::printf("%zu frames\n%s", data.features.size(), tof::evaluation::formatMetrics(cm, m).c_str());

@@ -112,13 +112,14 @@ LargeFrameGeometry largeFramesFromParts(const std::string& parts) {
     }
     if (name == "surface") {
       lf.surfaceSpacing = spacing > 0 ? spacing : kSurfaceLatticeSpacing;
-    } else if (name == "fpfh") {
+    } else if (name == "fpfh" || name == "fpfh-sites") {
       lf.fpfhSpacing = spacing > 0 ? spacing : kFpfhLatticeSpacing;
+      lf.fpfhSpfhSites = name == "fpfh-sites";
     } else if (name == "grid" && eq == std::string::npos) {
       lf.depthOnGrid = true;
     } else {
       throw InvalidArgumentError("unknown large-frame part '" + part +
-                                 "': write off, on, or a comma list of surface[=METRES], fpfh[=METRES] and grid");
+                                 "': write off, on, or a comma list of surface[=METRES], fpfh[=METRES], fpfh-sites[=METRES] and grid");
     }
     any = true;
   }
@@ -131,7 +132,7 @@ std::string largeFrameParts(const LargeFrameGeometry& lf) {
   std::ostringstream s;
   const char* sep = "";
   if (lf.surfaceSpacing > 0) s << "surface=" << lf.surfaceSpacing, sep = ",";
-  if (lf.fpfhSpacing > 0) s << sep << "fpfh=" << lf.fpfhSpacing, sep = ",";
+  if (lf.fpfhSpacing > 0) s << sep << (lf.fpfhSpfhSites ? "fpfh-sites=" : "fpfh=") << lf.fpfhSpacing, sep = ",";
   if (lf.depthOnGrid) s << sep << "grid", sep = ",";
   const std::string out = s.str();
   return out.empty() ? "off" : out;

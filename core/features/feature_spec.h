@@ -55,6 +55,10 @@ struct LargeFrameGeometry {
   /// neighbours from the grid itself, as for small frames (the default: a 1 cm lattice lost
   /// 0.02-0.17 of class average in the real table's depth rows).
   double fpfhSpacing = 0;
+  /// With fpfhSpacing: the lattice points' SPFHs pair with every grid point within the radius
+  /// (as dense as on small frames, only fewer SPFHs; part `fpfh-sites`), not with the lattice's
+  /// own points (part `fpfh`). Model files without the field read as false.
+  bool fpfhSpfhSites = false;
   /// Surface geometry only on the classified (subsampling) grid, whose nearest point the shape
   /// queries read; false: every pixel, the queries searching the full-resolution cloud.
   bool depthOnGrid = true;
@@ -64,13 +68,14 @@ struct LargeFrameGeometry {
   }
   bool operator==(const LargeFrameGeometry& o) const {
     return abovePixels == o.abovePixels && surfaceSpacing == o.surfaceSpacing && fpfhSpacing == o.fpfhSpacing &&
+           fpfhSpfhSites == o.fpfhSpfhSites &&
            depthOnGrid == o.depthOnGrid;
   }
 };
 
 /// A large-frame choice from its parts, as users write it (`tofcli train --large-frames`):
 /// "off"; "on" (the default choice above); or a comma list of "surface[=METRES]",
-/// "fpfh[=METRES]" and "grid" (only those parts, spacings kSurfaceLatticeSpacing and
+/// "fpfh[=METRES]", "fpfh-sites[=METRES]" and "grid" (only those parts, spacings kSurfaceLatticeSpacing and
 /// kFpfhLatticeSpacing unless given; a part not named is evaluated as on small frames), e.g.
 /// "surface,grid,fpfh=0.02". On above kLargeFrameAbovePixels. InvalidArgumentError naming the
 /// part otherwise.

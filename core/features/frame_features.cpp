@@ -74,7 +74,8 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     // fpfhSpacing (fpfhLatticeStep).
     ff.fpfhStep = spec.subsampling;
     const int neighbourStep = ff.largeFrame ? fpfhLatticeStep(ff.points, ff.surface.normals, rig.tof, spec) : spec.subsampling;
-    ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job, neighbourStep);
+    ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job, neighbourStep,
+                          spec.largeFrames.fpfhSpfhSites ? FpfhLattice::SpfhSites : FpfhLattice::SearchSurface);
     // The grid's points, padded, for the queries' nearest-cell search.
     const int step = ff.fpfhStep, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
     const int stride = gw + 2 * kQueryPad;

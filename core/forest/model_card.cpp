@@ -31,7 +31,8 @@ std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile,
     o << "- frames of more than " << lf.abovePixels << " pixels (" << features::largeFrameParts(lf) << "): surface sphere "
       << (lf.surfaceSpacing > 0 ? "read on a " + std::to_string(lf.surfaceSpacing) + " m lattice" : "at every pixel of its window")
       << ", FPFH neighbours "
-      << (lf.fpfhSpacing > 0 ? "from a " + std::to_string(lf.fpfhSpacing) + " m lattice" : "from the classified grid")
+      << (lf.fpfhSpacing > 0 ? std::string(lf.fpfhSpfhSites ? "summed over SPFHs on a " : "from a ") + std::to_string(lf.fpfhSpacing) + " m lattice"
+                             : "from the classified grid")
       << ", surface and shape queries " << (lf.depthOnGrid ? "on the classified grid" : "on every pixel") << "\n";
   o
     << "- preprocessing: amplitude " << (m.preprocess.amplitudeFilter ? ">= " + std::to_string(static_cast<int>(m.preprocess.minAmplitude)) : "off")

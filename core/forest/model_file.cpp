@@ -58,7 +58,7 @@ json specToJson(const features::FeatureSpec& s) {
           {"fpfhRadius", s.fpfhRadius}, {"subsampling", s.subsampling}, {"poolSize", s.poolSize},
           {"seed", s.seed}, {"textureCamera", s.textureCamera},
           {"largeFrames", {{"abovePixels", s.largeFrames.abovePixels}, {"surfaceSpacing", s.largeFrames.surfaceSpacing},
-                           {"fpfhSpacing", s.largeFrames.fpfhSpacing}, {"depthOnGrid", s.largeFrames.depthOnGrid}}}};
+                           {"fpfhSpacing", s.largeFrames.fpfhSpacing}, {"fpfhSpfhSites", s.largeFrames.fpfhSpfhSites}, {"depthOnGrid", s.largeFrames.depthOnGrid}}}};
 }
 
 // Readers fill `out` from whatever fields are present (settings files may leave any out; model
@@ -105,6 +105,7 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
     readIf(lf, "abovePixels", s.largeFrames.abovePixels, path);
     readIf(lf, "surfaceSpacing", s.largeFrames.surfaceSpacing, path);
     readIf(lf, "fpfhSpacing", s.largeFrames.fpfhSpacing, path);
+    readIf(lf, "fpfhSpfhSites", s.largeFrames.fpfhSpfhSites, path);
     readIf(lf, "depthOnGrid", s.largeFrames.depthOnGrid, path);
   }
 }

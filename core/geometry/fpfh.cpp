@@ -197,7 +197,7 @@ inline int pairBins(const __m128 p1[3], const __m128 n1[3], const __m128 p2[3], 
 }  // namespace
 
 cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int gridStep,
-                    const JobControl& job, int neighbourStep) {
+                    const JobControl& job, int neighbourStep, FpfhLattice lattice) {
   if (points.type() != CV_32FC3 || normals.type() != CV_32FC3 || points.size() != normals.size())
     throw InvalidArgumentError("FPFH needs an organized cloud and normals (CV_32FC3) of one size");
   if (!(radius > 0)) throw InvalidArgumentError("the FPFH radius must be positive");
@@ -212,6 +212,14 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   const int n = c.gw * c.gh;
   const float r2 = static_cast<float>(radius * radius);
   const double fxGrid = camera.intrinsics().fx / step, fyGrid = camera.intrinsics().fy / step;
+  // Where the lattice's SPFHs pair with the whole grid (FpfhLattice::SpfhSites), the grid's
+  // cloud is their search surface; otherwise the lattice is its own.
+  const bool sitesOnly = lattice == FpfhLattice::SpfhSites && neighbourStep != gridStep;
+  const GridCloud grid = neighbourStep != gridStep ? gridCloudOf(points, normals, gridStep) : GridCloud{};
+  const GridCloud& surface = sitesOnly ? grid : c;
+  const int ratio = neighbourStep / gridStep;
+  const double fxSurface = camera.intrinsics().fx / (sitesOnly ? gridStep : step),
+               fySurface = camera.intrinsics().fy / (sitesOnly ? gridStep : step);
   // Each point's search window (half sizes), found once for both passes; 0 where it has none.
   std::vector<std::array<int, 2>> window(static_cast<size_t>(n), {0, 0});
   const AngleBoundaries boundaries;
@@ -224,19 +232,22 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
       const auto u = static_cast<size_t>(i);
       if (!std::isfinite(c.x[u])) continue;
       int hx = 1, hy = 1;
-      sphereWindow(radius, fxGrid, fyGrid, c.x[u], c.y[u], c.z[u], 64, hx, hy);
-      window[u] = {hx, hy};
+      sphereWindow(radius, fxSurface, fySurface, c.x[u], c.y[u], c.z[u], 64, hx, hy);
+      if (!sitesOnly) window[u] = {hx, hy};
       const size_t capacity = static_cast<size_t>((2 * hx + 1) * (2 * hy + 1) + 4);
       if (soa.size() < 6 * capacity) soa.resize(6 * capacity);
       float* plane[6];
       for (size_t k = 0; k < 6; ++k) plane[k] = soa.data() + k * capacity;
       int count = 0, neighbours = 0;
-      forEachNeighbour(c, i, hx, hy, r2, [&](int j, float) {
+      // The point on its search surface: itself (the lattice), or its own grid pixel.
+      const int sx = sitesOnly ? (i % c.gw) * ratio : i % c.gw, sy = sitesOnly ? (i / c.gw) * ratio : i / c.gw;
+      const int self = sy * surface.gw + sx;
+      forEachNeighbourOf(surface, c.x[u], c.y[u], c.z[u], sx, sy, hx, hy, r2, [&](int j, float) {
         ++neighbours;
-        if (j == i) return;
+        if (j == self) return;
         const auto v = static_cast<size_t>(j);
-        plane[0][count] = c.x[v], plane[1][count] = c.y[v], plane[2][count] = c.z[v];
-        plane[3][count] = c.nx[v], plane[4][count] = c.ny[v], plane[5][count] = c.nz[v];
+        plane[0][count] = surface.x[v], plane[1][count] = surface.y[v], plane[2][count] = surface.z[v];
+        plane[3][count] = surface.nx[v], plane[4][count] = surface.ny[v], plane[5][count] = surface.nz[v];
         ++count;
       });
       if (neighbours < 2) continue;
@@ -280,8 +291,8 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   if (neighbourStep != gridStep) {
     // Every grid point's FPFH from the lattice's SPFHs within the radius (itself skipped where it
     // is a lattice point, at distance 0, as PCL skips it).
-    const GridCloud g = gridCloudOf(points, normals, gridStep);
-    const int gn = g.gw * g.gh, ratio = neighbourStep / gridStep;
+    const GridCloud& g = grid;
+    const int gn = g.gw * g.gh;
     cv::Mat out(gn, kFpfhBins, CV_32FC1, cv::Scalar(NAN));
     tbb::parallel_for(tbb::blocked_range<int>(0, gn, 64), [&](const tbb::blocked_range<int>& range) {
       for (int i = range.begin(); i != range.end(); ++i) {

@@ -24,8 +24,12 @@ constexpr int kFpfhBins = 33;  ///< 3 angular features x 11 bins, each group sum
 /// surface: each lattice point's SPFH from its lattice neighbours, each grid point's FPFH from the
 /// SPFHs of the lattice points within the radius (PCL's FPFHEstimation with the lattice as its
 /// search surface and the grid as its input). Rows stay one per grid pixel.
+/// `lattice` says what the lattice points' SPFHs pair with: the lattice's own points
+/// (SearchSurface, above), or every grid point within the radius (SpfhSites: SPFHs as dense as
+/// on the grid, only fewer of them, and each FPFH sums the lattice's SPFHs).
+enum class FpfhLattice { SearchSurface, SpfhSites };
 cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int step,
-                    const JobControl& job = {}, int neighbourStep = 0);
+                    const JobControl& job = {}, int neighbourStep = 0, FpfhLattice lattice = FpfhLattice::SearchSurface);
 cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
 
 }  // namespace tof

@@ -595,6 +595,49 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
   EXPECT_THROW(computeFpfh(points, g.normals, cam, 0.07, 2, {}, 5), InvalidArgumentError);
 }
 
+TEST(Fpfh, WithSpfhSitesOnALatticeEachSpfhPairsWithTheWholeGrid) {
+  // FpfhLattice::SpfhSites: SPFHs only at the lattice points, but each from every grid point in
+  // the radius (as dense as the grid's own), and every grid row's FPFH summed over them. Against
+  // the dense grid's FPFH it is closer than the lattice as search surface (whose SPFHs have a
+  // ninth of the pairs); on a lattice that is the grid itself it is the dense FPFH bit for bit.
+  const CameraModel cam = test::analyticCamera(640, 480);
+  const cv::Mat points = analyticCloud(cam);
+  SurfaceEvaluation e;
+  e.latticeSpacing = 0.01;
+  e.step = 2;
+  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
+  features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.largeFrames.fpfhSpacing = 0.01;
+  const int k = features::fpfhLatticeStep(points, g.normals, cam, spec);
+  ASSERT_GE(k, 4);
+  const cv::Mat dense = computeFpfh(points, g.normals, cam, 0.07, 2);
+  const cv::Mat sites = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, FpfhLattice::SpfhSites);
+  const cv::Mat surface = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, FpfhLattice::SearchSurface);
+  ASSERT_EQ(sites.size(), dense.size());
+  EXPECT_EQ(cv::norm(computeFpfh(points, g.normals, cam, 0.07, 2, {}, 2, FpfhLattice::SpfhSites), dense, cv::NORM_L1), 0.0);
+  std::vector<double> sitesToDense, surfaceToDense;
+  for (int i = 0; i < dense.rows; ++i) {
+    ASSERT_EQ(std::isfinite(sites.at<float>(i, 0)), std::isfinite(dense.at<float>(i, 0))) << i;
+    if (!std::isfinite(dense.at<float>(i, 0))) continue;
+    for (int third = 0; third < 3; ++third) {
+      double sum = 0;
+      for (int b = 0; b < 11; ++b) sum += sites.at<float>(i, third * 11 + b);
+      ASSERT_NEAR(sum, 100.0, 1e-3) << i;
+    }
+    sitesToDense.push_back(cv::norm(sites.row(i), dense.row(i), cv::NORM_L1));
+    surfaceToDense.push_back(cv::norm(surface.row(i), dense.row(i), cv::NORM_L1));
+  }
+  ASSERT_GT(sitesToDense.size(), 10000u);
+  std::sort(sitesToDense.begin(), sitesToDense.end());
+  std::sort(surfaceToDense.begin(), surfaceToDense.end());
+  const size_t mid = sitesToDense.size() / 2, p90 = sitesToDense.size() * 9 / 10;
+  std::printf("[ lattice ] FPFH on the grid, every %dth pixel: L1 to the dense grid's, SPFH sites median %.2f, 90%% %.2f; "
+              "lattice as search surface median %.2f, 90%% %.2f (of 300)\n",
+              k, sitesToDense[mid], sitesToDense[p90], surfaceToDense[mid], surfaceToDense[p90]);
+  EXPECT_LT(sitesToDense[mid], surfaceToDense[mid]);
+  EXPECT_LT(sitesToDense[p90], surfaceToDense[p90]);
+}
+
 TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
   const CameraModel cam = synth::syntheticRig().tof;
   // Left half a wall at 1 m, right half at 2 m, one column of mixed pixels in between.
