@@ -233,21 +233,31 @@ void benchLargeGeometry(int repeats, const std::string& realFolder, const tof::f
                 medianAngleOnGrid(gtoday.normals, gw.normals, r));
     std::printf("%-20s %-58s %9.2f ms  %.2f / %.2f deg (normals only)\n", c.name.c_str(), "PCL IntegralImageNormalEstimation", tp,
                 medianAngleOnGrid(np, ge.normals, r), medianAngleOnGrid(np, gw.normals, r));
-    // FPFH: on the lattice (the chosen one) beside the subsampling grid (today) and PCL on the lattice's cloud.
-    const int kf = tof::features::fpfhLatticeStep(c.points, gc.normals, c.camera, spec);
-    cv::Mat ours, pcl, dense;
-    const double to = medianMs(repeats, [&] { ours = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, kf); });
-    const double tpl = medianMs(1, [&] { pcl = tof::computeFpfhPcl(c.points, gc.normals, spec.fpfhRadius, kf); });
-    const double td = medianMs(1, [&] { dense = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step); });
-    const int gwL = (c.points.cols + kf - 1) / kf, gwD = (c.points.cols + step - 1) / step, m = kf / step;
-    const L1Summary toPcl = fpfhL1(ours, pcl, [](int i) { return i; });
-    const L1Summary toDense = fpfhL1(ours, dense, [&](int i) { return (i / gwL) * m * gwD + (i % gwL) * m; });
+    // FPFH, rows on the classified grid: today's (neighbours from the grid) beside the two lattice
+    // variants (spacing as chosen, else kFpfhLatticeSpacing) and PCL's FPFHEstimationOMP on the
+    // grid's cloud.
+    tof::features::FeatureSpec latticeSpec = spec;
+    if (!(latticeSpec.largeFrames.fpfhSpacing > 0)) latticeSpec.largeFrames.fpfhSpacing = tof::features::kFpfhLatticeSpacing;
+    const int kf = tof::features::fpfhLatticeStep(c.points, gc.normals, c.camera, latticeSpec);
+    cv::Mat dense, sites, surface, pcl;
+    const double td = medianMs(std::min(repeats, 2), [&] { dense = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step); });
+    const double ts = medianMs(repeats, [&] {
+      sites = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::FpfhLattice::SpfhSites);
+    });
+    const double tl = medianMs(repeats, [&] {
+      surface = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::FpfhLattice::SearchSurface);
+    });
+    const double tpl = medianMs(1, [&] { pcl = tof::computeFpfhPcl(c.points, gc.normals, spec.fpfhRadius, step); });
+    const auto same = [](int i) { return i; };
+    const L1Summary toPcl = fpfhL1(dense, pcl, same), sitesL1 = fpfhL1(sites, dense, same), surfaceL1 = fpfhL1(surface, dense, same);
+    const std::string lattice = "every " + std::to_string(kf) + "th pixel, " + tof::features::largeFrameParts(latticeSpec.largeFrames);
     std::printf("%-20s %-58s %9.2f ms  L1 of 300 to PCL on the same cloud: median %.4f, 90%% %.4f (%d points)\n", c.name.c_str(),
-                ("FPFH, chosen: lattice, every " + std::to_string(kf) + "th pixel").c_str(), to, toPcl.median, toPcl.p90, toPcl.rows);
-    std::printf("%-20s %-58s %9.2f ms  (%.1fx ours)\n", c.name.c_str(), "PCL FPFHEstimationOMP on the lattice's cloud", tpl, tpl / to);
-    std::printf("%-20s %-58s %9.2f ms  L1 of 300, lattice to it at the lattice points: median %.2f, 90%% %.2f, mean %.2f (one run)\n",
-                c.name.c_str(), ("FPFH, today: every grid point (" + std::to_string(step) + ")").c_str(), td, toDense.median, toDense.p90,
-                toDense.mean);
+                ("FPFH, today: neighbours from the grid (" + std::to_string(step) + ")").c_str(), td, toPcl.median, toPcl.p90, toPcl.rows);
+    std::printf("%-20s %-58s %9.2f ms  (%.1fx today's)\n", c.name.c_str(), "PCL FPFHEstimationOMP on the grid's cloud (one run)", tpl, tpl / td);
+    std::printf("%-20s %-58s %9.2f ms  L1 of 300 to today's: median %.2f, 90%% %.2f, mean %.2f\n", c.name.c_str(),
+                ("FPFH, SPFH sites on a lattice (" + lattice + ")").c_str(), ts, sitesL1.median, sitesL1.p90, sitesL1.mean);
+    std::printf("%-20s %-58s %9.2f ms  L1 of 300 to today's: median %.2f, 90%% %.2f, mean %.2f\n", c.name.c_str(),
+                "FPFH, the lattice as search surface", tl, surfaceL1.median, surfaceL1.p90, surfaceL1.mean);
   }
 }
 
@@ -297,7 +307,9 @@ void benchPredict(int repeats, const tof::features::LargeFrameGeometry& choice) 
         if (ff.largeFrame) e.latticeSpacing = spec.largeFrames.surfaceSpacing, e.step = spec.subsampling;
         tof::SurfaceGeometry g;
         const double tSurf = medianMs(repeats, [&] { g = tof::computeSurface(pts, rig.tof, spec.surface, e); });
-        const double tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep); });
+        const int lattice = ff.largeFrame ? tof::features::fpfhLatticeStep(pts, g.normals, rig.tof, spec) : ff.fpfhStep;
+        const auto how = spec.largeFrames.fpfhSpfhSites ? tof::FpfhLattice::SpfhSites : tof::FpfhLattice::SearchSurface;
+        const double tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
         std::printf("%-9s   of which: preprocessing %.2f ms, back-projection %.2f ms, surface %.2f ms, FPFH (every %dth pixel) %.2f ms, "
                     "the rest (CIELab, packing) %.2f ms\n", size.c_str(), tPre, tBack, tSurf, ff.fpfhStep, tFpfh,
                     prep - tPre - tBack - tSurf - tFpfh);
@@ -435,7 +447,7 @@ void registerBench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--large-frames", o->largeFrames,
                   "large-geometry and predict: the large-frame choice timed beside today's evaluation (parts as tofcli train "
-                  "--large-frames: on, surface[=M],fpfh[=M],grid)")
+                  "--large-frames: on, surface[=M],fpfh[=M],fpfh-sites[=M],grid)")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->callback([o] {

@@ -37,7 +37,7 @@ void exportFrame(const ExportArgs& a) {
   fields.labels = f.groundTruth;
   if (!a.model.empty()) {
     const tof::forest::PixelModel model = tof::forest::readPixelModel(a.model);
-    const auto prepared = tof::features::prepareFrame(f, rig, model.spec, model.preprocess);
+    const auto prepared = tof::features::prepareFrame(f, rig, tof::forest::predictionSpec(model), model.preprocess);
     const tof::forest::PixelPrediction pred = tof::forest::predictFrame(model, prepared);
     fields.labels = pred.label;
     fields.posterior = pred.posterior;

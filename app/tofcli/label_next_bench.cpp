@@ -93,7 +93,7 @@ void rankOnce(const tof::RecordingReader& reader, const tof::features::FeatureSp
     const tof::Frame frame = reader.readFrame(f);
     read.push_back(secondsSince(t));
     t = Clock::now();
-    const tof::features::FrameFeatures ff = tof::features::prepareFrame(frame, reader.rig(), model.spec, model.preprocess);
+    const tof::features::FrameFeatures ff = tof::features::prepareFrame(frame, reader.rig(), tof::forest::predictionSpec(model), model.preprocess);
     prep.push_back(secondsSince(t));
     t = Clock::now();
     tof::forest::predictFrame(model, ff);

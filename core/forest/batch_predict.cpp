@@ -42,7 +42,7 @@ BatchPredictResult predictRecording(const PixelModel& model, const RecordingRead
       char name[32];
       std::snprintf(name, sizeof name, "%06d", frames[k]);
       job.report(static_cast<long>(k), static_cast<long>(frames.size()), std::string("predicting frame ") + name);
-      const features::FrameFeatures ff = features::prepareFrame(reader.readFrame(frames[k]), reader.rig(), model.spec, model.preprocess, job);
+      const features::FrameFeatures ff = features::prepareFrame(reader.readFrame(frames[k]), reader.rig(), predictionSpec(model), model.preprocess, job);
       const auto t0 = std::chrono::steady_clock::now();
       const PixelPrediction pred = predictFrame(model, ff);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

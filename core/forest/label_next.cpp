@@ -15,22 +15,6 @@
 namespace tof::forest {
 namespace {
 
-/// The model's spec with only the feature groups whose kinds the trees read: the ranking then
-/// prepares nothing the forest does not use (a forest of few trees often reads no FPFH, and FPFH
-/// is most of a large frame's preparation). The node functions keep their own offsets, so each
-/// value is the same as with the whole spec.
-features::FeatureSpec specTheTreesRead(const PixelModel& model) {
-  features::FeatureSpec spec = model.spec;
-  std::vector<features::FeatureGroup> read;
-  for (const features::FeatureGroup& g : spec.groups) {
-    bool used = false;
-    for (const features::NodeFunction& f : model.functions) used = used || f.kind == g.kind;
-    if (used) read.push_back(g);
-  }
-  if (!read.empty()) spec.groups = read;
-  return spec;
-}
-
 /// The uncertainty of one frame's prediction; nothing when no pixel was classified.
 std::optional<FrameUncertainty> uncertaintyOf(int frame, const cv::Mat& e, double maxBits, int blockSize) {
   FrameUncertainty u;
@@ -80,7 +64,7 @@ std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, co
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   }
   const double maxBits = std::log2(std::max(2, model.classCount()));
-  const features::FeatureSpec spec = specTheTreesRead(model);
+  const features::FeatureSpec spec = predictionSpec(model);
   std::vector<FrameUncertainty> out;
   // Two frames in flight: the next one is read and decoded (one core) while this one is
   // prepared and predicted (all cores), so the reading is hidden behind the computing.

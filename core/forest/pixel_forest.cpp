@@ -87,6 +87,18 @@ evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vect
   return cm;
 }
 
+features::FeatureSpec predictionSpec(const PixelModel& model) {
+  features::FeatureSpec spec = model.spec;
+  std::vector<features::FeatureGroup> read;
+  for (const features::FeatureGroup& g : spec.groups) {
+    bool used = false;
+    for (const features::NodeFunction& f : model.functions) used = used || f.kind == g.kind;
+    if (used) read.push_back(g);
+  }
+  if (!read.empty()) spec.groups = read;
+  return spec;
+}
+
 PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff) {
   const int C = m.classCount(), W = ff.width(), H = ff.height(), step = m.spec.subsampling;
   if (static_cast<int>(m.functions.size()) != m.forest.featureCount())

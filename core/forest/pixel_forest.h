@@ -76,6 +76,13 @@ struct PixelPrediction {
 evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vector<features::FrameFeatures>& frames,
                                         const std::vector<cv::Mat>& truth);
 
+/// The model's spec without the feature groups its trees do not read, to prepare frames for
+/// predicting with it: nothing is computed that the forest does not use (a forest of few trees
+/// often reads no FPFH, and FPFH is most of a large frame's preparation). The node functions keep
+/// their own offsets, so predictFrame gives the same posteriors on a frame prepared with it as
+/// with the model's whole spec.
+features::FeatureSpec predictionSpec(const PixelModel& model);
+
 /// Posterior at every grid pixel with valid depth; other pixels of the grid's cells take the
 /// value of the cell's grid pixel (so the output has the ToF resolution). All cores.
 PixelPrediction predictFrame(const PixelModel& model, const features::FrameFeatures& frame);

@@ -4,6 +4,7 @@
 // training input is refused before any work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
@@ -284,6 +285,35 @@ TEST(PixelForest, FramePredictionEqualsTheForestOnTheFeatureMatrix) {
   }
 }
 
+TEST(PixelForest, PredictionPreparesOnlyWhatTheTreesReadWithTheSamePosteriors) {
+  // A model of a preset with FPFH whose trees read no FPFH (trained without it, the spec then
+  // naming it as the preset does): predictionSpec drops the group, the frame is prepared without
+  // FPFH, and the posteriors are those of the frame prepared with the whole spec, bit for bit.
+  FeatureSpec withFpfh = features::presetSpec("texture-depth-0.1");
+  withFpfh.poolSize = 300;
+  ASSERT_TRUE(withFpfh.uses(features::FeatureKind::Fpfh));
+  FeatureSpec without = withFpfh;
+  without.groups.erase(std::remove_if(without.groups.begin(), without.groups.end(),
+                                      [](const features::FeatureGroup& g) { return g.kind == features::FeatureKind::Fpfh; }),
+                       without.groups.end());
+  const auto train = prepare(without, 2, 4);
+  forest::PixelModel model = forest::trainPixelModel(train, truth(2, 4), synth::tabletopClasses(), without, PreprocessSettings{}, quickForest());
+  model.spec = withFpfh;
+  const FeatureSpec read = forest::predictionSpec(model);
+  EXPECT_FALSE(read.uses(features::FeatureKind::Fpfh));
+  EXPECT_TRUE(read.uses(features::FeatureKind::Texture));
+  const FrameFeatures lean = prepare(read, 5, 6)[0], whole = prepare(withFpfh, 5, 6)[0];
+  EXPECT_TRUE(lean.fpfh.empty());
+  EXPECT_FALSE(whole.fpfh.empty());
+  const auto a = forest::predictFrame(model, lean), b = forest::predictFrame(model, whole);
+  EXPECT_EQ(a.classified, b.classified);
+  EXPECT_EQ(cv::norm(a.posterior, b.posterior, cv::NORM_INF), 0.0);
+  // A model whose trees read every kind of its spec keeps it whole.
+  forest::PixelModel all = model;
+  all.spec = without;
+  EXPECT_EQ(forest::predictionSpec(all).groups.size(), read.groups.size());
+}
+
 TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
   test::TempDir dir;
   FeatureSpec spec = features::presetSpec("texture-depth-0.025");
@@ -537,6 +567,7 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
   spec.poolSize = 120;
   spec.largeFrames.abovePixels = 50000;
   spec.largeFrames.surfaceSpacing = 0.012;  // not the default, so that the file must carry it
+  spec.largeFrames.fpfhSpacing = 0.02, spec.largeFrames.fpfhSpfhSites = true;
   const std::vector<FrameFeatures> frames = {analyticFeatures(spec, 320, 240, 1), analyticFeatures(spec, 320, 240, 2)};
   const CameraModel cam = test::analyticCamera(320, 240);
   ASSERT_TRUE(frames[0].largeFrame);
@@ -585,7 +616,13 @@ TEST(LargeFrames, UsersNameTheChoiceByItsPartsAndBadPartsAreRefusedByName) {
   EXPECT_TRUE(some.depthOnGrid);
   EXPECT_EQ(features::largeFrameParts(some), "surface=0.02,grid");
   EXPECT_EQ(features::largeFrameParts(features::largeFramesFromParts(features::largeFrameParts(on))), features::largeFrameParts(on));
-  for (const char* bad : {"", "surface=", "surface=abc", "surface=2", "fpfh=-1", "grid=1", "normals", "surface,,grid"}) {
+  const LargeFrameGeometry sites = features::largeFramesFromParts("surface,grid,fpfh-sites=0.015");
+  EXPECT_TRUE(sites.fpfhSpfhSites);
+  EXPECT_DOUBLE_EQ(sites.fpfhSpacing, 0.015);
+  EXPECT_FALSE(features::largeFramesFromParts("fpfh").fpfhSpfhSites);
+  EXPECT_EQ(features::largeFrameParts(sites), "surface=0.01,fpfh-sites=0.015,grid");
+  EXPECT_FALSE(sites == features::largeFramesFromParts("surface,grid,fpfh=0.015"));
+  for (const char* bad : {"", "surface=", "surface=abc", "surface=2", "fpfh=-1", "fpfh-sites=0", "grid=1", "normals", "surface,,grid"}) {
     try {
       features::largeFramesFromParts(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
