@@ -52,6 +52,7 @@ add_executable(tof_core_tests
   core/objects/descriptors_pipeline_test.cpp
   core/objects/descriptor_fixtures.cpp
   core/objects/classifier_test.cpp
+  core/objects/lighting_test.cpp
   core/objects/crossval_folds_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main

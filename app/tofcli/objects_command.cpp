@@ -20,6 +20,7 @@
 #include "core/importers/uw_scene_boxes.h"
 #include "core/objects/detection_match.h"
 #include "core/objects/segmentation.h"
+#include "core/synth/instance_truth.h"
 
 namespace tofcli {
 namespace {
@@ -100,6 +101,7 @@ void registerObjects(CLI::App& app) {
   struct SegmentArgs {
     std::string recording, json, masks, format = "auto", truthBoxes;
     double iou = 0.5;
+    int truthMinPixels = 50;
     SegmentationArgs segmentation;  // segmentation_options.h
     int threads = 2;
     bool quiet = false;
@@ -114,7 +116,12 @@ void registerObjects(CLI::App& app) {
   addSegmentationOptions(seg, a->segmentation, true);
   seg->add_option("--truth-boxes", a->truthBoxes,
                   "UW RGB-D Scenes annotations (e.g. table_1.mat, cell k = frame k): print and store box precision / recall");
-  seg->add_option("--iou", a->iou, "--truth-boxes: smallest box IoU of a match")->check(CLI::Range(0.01, 1.0))->capture_default_str();
+  seg->add_option("--iou", a->iou, "--truth-boxes: smallest box IoU of a match; instance truth: smallest mask IoU")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  seg->add_option("--truth-min-pixels", a->truthMinPixels, "Instance truth: true objects with fewer visible pixels are left out")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   addThreadsOption(seg, a->threads);
   seg->add_flag("-q,--quiet", a->quiet, "No progress on stderr");
   seg->footer(
@@ -122,7 +129,8 @@ void registerObjects(CLI::App& app) {
       "\"box\": [x, y, width, height] (depth-grid pixels), \"pixels\", \"centroid\" (metres, depth camera frame),\n"
       "\"half_extent\" (oriented box, metres), \"touches_border\", \"merged\", \"colour_box\"}]}]}. A frame without objects\n"
       "has a note saying why. With --truth-boxes, each frame's \"truth\" lists the labelled boxes and each matched object\n"
-      "names its box (\"truth\": {\"box\": index, \"iou\"}). Example:\n"
+      "names its box (\"truth\": {\"box\": index, \"iou\"}). A recording with instance truth (tofcli synth --kind\n"
+      "tabletop-objects) is scored by mask IoU against it (\"instance_evaluation\"). Example:\n"
       "  tofcli objects segment ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 --json table_1.json --masks masks");
   seg->callback([a] {
     tof::objects::SegmentationSettings s = segmentationSettings(a->segmentation);
@@ -140,7 +148,9 @@ void registerObjects(CLI::App& app) {
         throw tof::BadInputError(a->truthBoxes, "has boxes for " + std::to_string(truth.size()) + " frames, the source has " +
                                                     std::to_string(source.frames()));
     }
-    tof::objects::MatchCount all, inside;
+    tof::objects::MatchCount all, inside, instances;
+    const bool instanceTruth = std::filesystem::exists(std::filesystem::path(a->recording) / "recording.json") &&
+                               tof::synth::hasInstanceTruth(a->recording);
     nlohmann::json frames = nlohmann::json::array();
     long objects = 0;
     int empty = 0;
@@ -186,6 +196,12 @@ void registerObjects(CLI::App& app) {
         inside += tof::objects::matchBoxes(detInside, gt, a->iou);
         j["truth"] = {{"boxes", gt.size()}, {"matched", m.matched}, {"labelled", boxes}};
       }
+      if (instanceTruth) {
+        const cv::Mat t = tof::synth::readInstanceMask(a->recording, i, fo.labels.cols, fo.labels.rows);
+        const auto m = tof::objects::matchMasks(fo.labels, t, a->iou, a->truthMinPixels);
+        instances += m;
+        j["instance_truth"] = {{"objects", m.truths}, {"matched", m.matched}};
+      }
       empty += fo.objects.empty();
       frames.push_back(j);
       if (!a->masks.empty()) {
@@ -221,6 +237,15 @@ void registerObjects(CLI::App& app) {
                   "(objects off the image border only: %d detected, precision %.3f, recall %.3f)\n",
                   a->iou, all.truths, all.detections, all.matched, all.precision(), all.recall(), inside.detections, inside.precision(),
                   inside.recall());
+    }
+    if (instanceTruth) {
+      out["instance_evaluation"] = {{"iou", a->iou}, {"truth_min_pixels", a->truthMinPixels}, {"truth_objects", instances.truths},
+                                    {"detections", instances.detections}, {"matched", instances.matched},
+                                    {"precision", instances.precision()}, {"recall", instances.recall()}};
+      std::printf("instance truth, masks at IoU %.2f (true objects of at least %d pixels): %d true, %d detected, %d matched: "
+                  "precision %.3f, recall %.3f\n",
+                  a->iou, a->truthMinPixels, instances.truths, instances.detections, instances.matched, instances.precision(),
+                  instances.recall());
     }
     tof::writeFileAtomic(a->json, out.dump(1) + "\n");
     std::printf("%d frame(s) of the %s %s: %ld object(s), %d frame(s) without any; segmentation %.2f ms a frame on average; wrote %s\n",
