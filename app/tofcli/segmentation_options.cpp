@@ -19,6 +19,10 @@ void addSegmentationOptions(CLI::App* c, SegmentationArgs& a, bool withSeed) {
   c->add_option("--tolerance", a.tolerance, "Plane inlier distance, metres (default " + std::to_string(defaults.planeTolerance) + ")");
   c->add_option("--cell", a.cell, "plane-grid: cell size, metres (default " + std::to_string(defaults.cellSize) + ")");
   c->add_option("--min-points", a.minPoints, "Smallest object, depth pixels (default " + std::to_string(defaults.minPoints) + ")");
+  c->add_option("--min-size", a.minSize, "Smallest object across (the oriented box's longest side), metres (default " +
+                                           std::to_string(defaults.minObjectSize) + ": no limit)");
+  c->add_option("--max-size", a.maxSize, "Largest object across, metres; larger components (the wall behind the table, a window "
+                                           "sill) are dropped (default " + std::to_string(defaults.maxObjectSize) + "; 0: no limit)");
   if (withSeed) c->add_option("--seed", a.seed, "Plane sampling seed (same seed, same output)")->capture_default_str();
 }
 
@@ -29,6 +33,8 @@ tof::objects::SegmentationSettings segmentationSettings(const SegmentationArgs& 
   if (a.bandMin >= 0) s.bandMin = a.bandMin;
   if (a.bandMax >= 0) s.bandMax = a.bandMax;
   if (a.tray >= 0) s.trayDistance = a.tray;
+  if (a.minSize >= 0) s.minObjectSize = a.minSize;
+  if (a.maxSize >= 0) s.maxObjectSize = a.maxSize;
   if (a.tolerance >= 0) s.planeTolerance = a.tolerance;
   if (a.cell >= 0) s.cellSize = a.cell;
   if (a.minPoints >= 0) s.minPoints = a.minPoints;

@@ -11,7 +11,7 @@ namespace tofcli {
 
 struct SegmentationArgs {
   std::string plane = "ransac", components = "plane-grid";
-  double bandMin = -1, bandMax = -1, tray = -1, tolerance = -1, cell = -1;  ///< < 0: the default
+  double bandMin = -1, bandMax = -1, tray = -1, tolerance = -1, cell = -1, minSize = -1, maxSize = -1;  ///< < 0: the default
   int minPoints = -1;
   std::uint64_t seed = 1;
 };

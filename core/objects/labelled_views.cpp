@@ -40,6 +40,7 @@ SegmentedObject objectFromTruthMask(const Frame& frame, const Rig& rig, const cv
     }
   SegmentationSettings s = settings;
   s.minPoints = std::min(s.minPoints, 10);
+  s.minObjectSize = 0, s.maxObjectSize = 0;  // the truth says what the object is, whatever its size
   FrameObjects out;
   buildObjects(points, labels, frame, rig, s, out);
   if (out.objects.empty()) return SegmentedObject{};

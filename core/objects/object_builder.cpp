@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -151,7 +152,8 @@ void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& fra
   const bool haveColour = st.colourCrops && st.colourCamera < static_cast<int>(rig.colour.size()) &&
                           st.colourCamera < static_cast<int>(frame.colour.size()) &&
                           !frame.colour[static_cast<size_t>(st.colourCamera)].empty();
-  int outside = 0;
+  int outside = 0, tooSmall = 0, tooLarge = 0;
+  std::vector<std::uint16_t> finalId(kept.size() + 1, 0);  // label k + 1 -> id after the size test
   for (size_t k = 0; k < kept.size(); ++k) {
     const Stats& s = stats[static_cast<size_t>(kept[k])];
     SegmentedObject o;
@@ -168,6 +170,13 @@ void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& fra
         if (m[x - o.box.x]) o.cloud.at<cv::Vec3f>(i++) = p[x];
     }
     shapeOf(o);
+    const float across = 2 * o.halfExtent.maxCoeff();
+    if (across < st.minObjectSize || (st.maxObjectSize > 0 && across > st.maxObjectSize)) {
+      ++(across < st.minObjectSize ? tooSmall : tooLarge);
+      continue;
+    }
+    o.id = static_cast<int>(out.objects.size() + 1);
+    finalId[k + 1] = static_cast<std::uint16_t>(o.id);
     o.touchesBorder = o.box.x == 0 || o.box.y == 0 || o.box.x + o.box.width == W || o.box.y + o.box.height == H;
     o.merged = looksMerged(points, o, st);
     if (haveColour) {
@@ -177,7 +186,21 @@ void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& fra
     }
     out.objects.push_back(std::move(o));
   }
+  if (tooSmall + tooLarge > 0)  // renumber the label image to the objects kept
+    for (int y = 0; y < H; ++y) {
+      auto* o = out.labels.ptr<std::uint16_t>(y);
+      for (int x = 0; x < W; ++x) o[x] = finalId[o[x]];
+    }
   auto add = [&](const std::string& s) { out.note += (out.note.empty() ? "" : "; ") + s; };
+  char buf[160];
+  if (tooLarge > 0) {
+    std::snprintf(buf, sizeof buf, "%d component(s) larger than %.2f m across dropped", tooLarge, st.maxObjectSize);
+    add(buf);
+  }
+  if (tooSmall > 0) {
+    std::snprintf(buf, sizeof buf, "%d component(s) smaller than %.2f m across dropped", tooSmall, st.minObjectSize);
+    add(buf);
+  }
   if (out.objects.empty() && dropped > 0)
     add("no object of at least " + std::to_string(st.minPoints) + " points (" + std::to_string(dropped) +
         " smaller component(s) dropped, the largest " + std::to_string(largestDropped) + " points)");

@@ -63,6 +63,11 @@ void SegmentationSettings::validate() const {
   if (!(bandMax > bandMin))
     throw InvalidArgumentError("segmentation setting bandMax (" + std::to_string(bandMax) + " m) must be above bandMin (" +
                                std::to_string(bandMin) + " m)");
+  range("minObjectSize", minObjectSize, 0, 100, " m");
+  range("maxObjectSize", maxObjectSize, 0, 100, " m (0: no limit)");
+  if (maxObjectSize > 0 && !(maxObjectSize > minObjectSize))
+    throw InvalidArgumentError("segmentation setting maxObjectSize (" + std::to_string(maxObjectSize) + " m) must be above minObjectSize (" +
+                               std::to_string(minObjectSize) + " m), or 0 for no limit");
   range("cellSize", cellSize, 0.001, 0.5, " m");
   range("neighbourDistance", neighbourDistance, 0.0005, 1, " m");
   range("foregroundBand", foregroundBand, 0.001, 5, " m");

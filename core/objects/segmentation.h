@@ -49,6 +49,10 @@ struct SegmentationSettings {
   /// Objects: points at heights [bandMin, bandMax] above the plane (metres), whose foot lies on
   /// the table (inside the convex hull of the table's points on the plane).
   double bandMin = 0.012, bandMax = 0.50;
+  /// Objects larger than maxObjectSize or smaller than minObjectSize across (metres: the longest
+  /// side of the oriented box, 2 x the largest halfExtent) are dropped: a table-top object fits in
+  /// the height band's 50 cm, the wall behind the table or its window sill does not (0: no limit).
+  double minObjectSize = 0.0, maxObjectSize = 0.50;
   ComponentMethod components = ComponentMethod::PlaneGrid;
   double cellSize = 0.01;           ///< PlaneGrid: the plane grid's cell (metres)
   double neighbourDistance = 0.02;  ///< OrganizedComponents: largest 3D step between 4-neighbours (metres)

@@ -134,13 +134,14 @@ TEST(ObjectsSegmentationReal, Table1BoxesPrecisionRecall) {
     s.colourCrops = false;
     MatchCount m;
     int planes = 0;
+    std::vector<float> largest;  // each detection's size across
     for (size_t i = 0; i < plan.frames.size(); ++i) {
       // Frames come in natural order: frame i is table_1_{i+1}, the mat file's cell i.
       ASSERT_EQ(plan.frames[i].key, "table_1_" + std::to_string(i + 1));
       const FrameObjects fo = segmentObjects(loadImportedFrame(plan, static_cast<int>(i)), plan.info.rig, s);
       planes += fo.plane.found();
       std::vector<cv::Rect> det, gt;
-      for (const auto& ob : fo.objects) det.push_back(ob.box);
+      for (const auto& ob : fo.objects) det.push_back(ob.box), largest.push_back(2 * ob.halfExtent.maxCoeff());
       for (const auto& b : truth[i]) gt.push_back(b.box);
       m += matchBoxes(det, gt, 0.5);
     }
@@ -149,9 +150,11 @@ TEST(ObjectsSegmentationReal, Table1BoxesPrecisionRecall) {
     SCOPED_TRACE(planeMethodName(pm));
     EXPECT_EQ(planes, 125);
     EXPECT_EQ(m.truths, 740);
-    // Measured 0.924 / 0.482 with either plane (1419 and 1420 detections, 684 matched): a few points of slack for the sampling.
+    // Measured 0.924 / 0.519 with either plane (1318 detections, 684 matched; 0.482 with 1419 before
+    // components over 50 cm across were dropped): a few points of slack for the sampling.
     EXPECT_GE(m.recall(), 0.88);
-    EXPECT_GE(m.precision(), 0.44);
+    EXPECT_GE(m.precision(), 0.49);
+    for (const auto& d : largest) EXPECT_LE(d, s.maxObjectSize + 1e-6) << planeMethodName(pm);
   }
 }
 

@@ -3,6 +3,8 @@
 // masks (core/synth/instance_truth.h) and the known table plane (world z = 0), and each bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -399,6 +401,51 @@ TEST(ObjectsSegmentation, SettingsAreValidatedByName) {
   } catch (const InvalidArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("10x10"), std::string::npos) << e.what();
   }
+}
+
+// Objects outside [minObjectSize, maxObjectSize] across (the oriented box's longest side) are
+// dropped, the label image renumbered to the objects kept, and the note says how many went.
+TEST(ObjectsSegmentation, ObjectsOutsideTheSizeRangeAreDroppedAndCounted) {
+  const Scenes& sc = objectMix();
+  SegmentationSettings s;
+  s.colourCrops = false;
+  const FrameObjects all = segmentObjects(sc.frame(0), sc.rig, s);
+  ASSERT_GE(all.objects.size(), 2u);
+  std::vector<float> across;
+  for (const auto& o : all.objects) {
+    across.push_back(2 * o.halfExtent.maxCoeff());
+    EXPECT_LE(across.back(), s.maxObjectSize) << "the default limit (50 cm) keeps every table-top object";
+  }
+  const float largest = *std::max_element(across.begin(), across.end());
+  const float smallest = *std::min_element(across.begin(), across.end());
+  ASSERT_LT(smallest + 1e-3f, largest);
+  for (bool dropLarge : {true, false}) {
+    SCOPED_TRACE(dropLarge ? "maxObjectSize below the largest" : "minObjectSize above the smallest");
+    SegmentationSettings t = s;
+    if (dropLarge)
+      t.maxObjectSize = largest - 1e-4f;
+    else
+      t.minObjectSize = smallest + 1e-4f;
+    const FrameObjects fo = segmentObjects(sc.frame(0), sc.rig, t);
+    EXPECT_EQ(fo.objects.size() + 1, all.objects.size());
+    EXPECT_NE(fo.note.find(dropLarge ? "larger than" : "smaller than"), std::string::npos) << fo.note;
+    EXPECT_NE(fo.note.find("1 component(s)"), std::string::npos) << fo.note;
+    double minLabel = 0, maxLabel = 0;
+    cv::minMaxLoc(fo.labels, &minLabel, &maxLabel);
+    EXPECT_EQ(static_cast<size_t>(maxLabel), fo.objects.size());
+    for (size_t k = 0; k < fo.objects.size(); ++k) {
+      const auto& o = fo.objects[k];
+      EXPECT_EQ(o.id, static_cast<int>(k + 1));
+      EXPECT_EQ(cv::countNonZero(fo.labels == o.id), o.pixelCount) << "object " << o.id;
+      const float a = 2 * o.halfExtent.maxCoeff();
+      EXPECT_TRUE(dropLarge ? a < largest : a > smallest);
+    }
+  }
+  SegmentationSettings bad = s;
+  bad.minObjectSize = 0.6;
+  EXPECT_THROW(segmentObjects(sc.frame(0), sc.rig, bad), InvalidArgumentError);
+  bad.maxObjectSize = 0;  // no upper limit: any minimum goes
+  EXPECT_NO_THROW(segmentObjects(sc.frame(0), sc.rig, bad));
 }
 
 // Seed 002's closest-point method on a top-down view (the seed's Kinect looks down at a tray):
