@@ -4,6 +4,8 @@ add_library(tof_workbench_app STATIC
   main_window.h
   main_window.cpp
   main_window_project.cpp
+  label_overlay.h
+  label_overlay.cpp
   startup.h
   startup.cpp
 )

@@ -1,4 +1,5 @@
 #include "app/workbench/main_window.h"
+#include "app/workbench/label_overlay.h"
 
 #include <QAction>
 #include <QPainter>
@@ -85,6 +86,17 @@ namespace tof::workbench {
 namespace {
 
 bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::ColourRight; }
+
+/// The smallest rectangle around the pixels of a label image `cols` wide (row-major indices).
+cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
+  if (pixels.empty() || cols <= 0) return {};
+  int x0 = cols, x1 = -1, y0 = pixels.front() / cols, y1 = y0;
+  for (const int i : pixels) {
+    const int y = i / cols, x = i - y * cols;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
@@ -968,7 +980,7 @@ void MainWindow::evaluateModels(int a, int b) {
             job.checkCancelled();
             job.report(static_cast<long>(m * frames.size() + k), static_cast<long>(jobs.size() * frames.size()), "evaluating");
             const Frame f = reader.readFrame(frames[k]);
-            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), forest::predictionSpec(*model), model->preprocess, job)).label);
+            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), model->spec, model->preprocess, job)).label);
           }
           results->push_back(std::move(cm));
         }
@@ -1129,7 +1141,8 @@ void MainWindow::strokeAt(QPoint pixel, bool first, int colourCamera) {
   stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
   stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
   stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
-  refresh2D(false);
+  // Only where the brush changed labels; on a colour image all of it (its pixels are not the grid's).
+  if (!part.empty()) refreshOverlay(colourCamera < 0 ? boundsOf(part.pixels, labels_.cols) : cv::Rect());
 }
 
 void MainWindow::closePolygon() {
@@ -1179,9 +1192,10 @@ void MainWindow::onStrokeFinished() {
 void MainWindow::pushEdit(LabelEdit edit) {
   const QString what = labelPanel_->tool() == widgets::LabelTool::Eraser ? tr("Erase %n pixel(s)", "", static_cast<int>(edit.pixels.size()))
                                                                          : tr("Label %n pixel(s)", "", static_cast<int>(edit.pixels.size()));
+  const cv::Rect changed = paintedColourCamera() < 0 ? boundsOf(edit.pixels, labels_.cols) : cv::Rect();
   undo_->push(new LabelCommand(this, recordingIndex_, std::move(edit), what));
   saveFrameLabels();
-  refresh2D(false);
+  refreshOverlay(changed);
   if (cloudShowsLabels()) refresh3D();
   if (labelPanel_->liveTraining()) liveTimer_->start();
 }
@@ -1229,7 +1243,7 @@ void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo)
   if (shown && edit.frame == currentFrame() && !labels_.empty()) {
     applyEdit(labels_, edit, undo);
     saveFrameLabels();
-    refresh2D(false);
+    refreshOverlay(paintedColourCamera() < 0 ? boundsOf(edit.pixels, labels_.cols) : cv::Rect());
     if (cloudShowsLabels()) refresh3D();
   } else {
     try {
@@ -1651,7 +1665,7 @@ void MainWindow::train() {
                          .arg(kLiveTrainingPixels);
         labelPanel_->setStatus(trained);
         addToHistory(model_, result->ms, live);
-        refresh2D(false);
+        refreshOverlay({}, true);
         if (cloudShowsForest()) refresh3D();  // a 3D render costs a frame or two on software GL: only when it changes
         rankTimer_->start();  // "label next" for the new forest, once training is quiet
         Q_EMIT trainingFinished(true);
@@ -1783,7 +1797,7 @@ void MainWindow::predictShownFrame() {
       tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
         const RecordingReader reader(folder);
-        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
+        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job));
       },
       [this, out, frame, recordingIndex, generation, model] {
         if (model != model_ || generation != generation_) {  // another model was chosen meanwhile
@@ -1795,7 +1809,7 @@ void MainWindow::predictShownFrame() {
         entropy_ = out->entropy;
         predictionFrame_ = frame;
         predictionRecording_ = recordingIndex;
-        refresh2D(false);
+        refreshOverlay({}, true);
         if (cloudShowsForest()) refresh3D();
       },
       [this](const QString& error) { statusBar()->showMessage(tr("Prediction failed: %1").arg(error), 8000); });
@@ -1950,6 +1964,7 @@ void MainWindow::setCloudColouring(CloudColouring c) {
 }
 
 void MainWindow::refresh2D(bool recomputeWindow) {
+  baseFrame_ = nullptr;  // until a picture is made below
   if (!frame_) return;
   const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
   const bool windowed = stream == Stream::Depth || stream == Stream::Amplitude || stream == Stream::Confidence ||
@@ -2057,68 +2072,89 @@ void MainWindow::refresh2D(bool recomputeWindow) {
       break;
   }
   if (picture.empty()) statusBar()->showMessage(tr("This recording has no such stream"), 4000);
-  // Labels and the forest's prediction over any picture on the ToF grid.
+  // Kept for the overlay's redraws: a stroke or a new prediction changes only the overlay.
+  basePicture_ = picture;
+  baseStream_ = static_cast<int>(stream);
+  baseFrame_ = frame_.get();
+  showOverlaid({});
+}
+
+bool MainWindow::overlayShown() {
+  const auto stream = static_cast<Stream>(baseStream_);
   const int colourCamera = paintedColourCamera();
-  if (labelDock_->isVisible() && (onToFGrid(stream) || colourCamera >= 0) && !picture.empty() && picture.type() == CV_8UC3 &&
-      !labels_.empty() && picture.size() == (colourCamera >= 0 ? colourOwners(colourCamera).size() : labels_.size())) {
-    const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
-    const double a = labelPanel_->labelOpacity();
-    const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
-    cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : prediction();  // a forest map is the forest's view itself
-    if (pred.size() != labels_.size()) pred.release();
-    // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on
-    // a colour image, those of the ToF pixel each colour pixel shows.
-    cv::Mat painted = labels_, shown = labels_.clone();
-    if (!pred.empty()) pred.copyTo(shown, labels_ == kUnlabelled);
-    if (colourCamera >= 0) {
-      const cv::Mat& owners = colourOwners(colourCamera);
-      cv::Mat p2 = cv::Mat::zeros(owners.size(), CV_16UC1), s2 = cv::Mat::zeros(owners.size(), CV_16UC1);
-      for (int v = 0; v < owners.rows; ++v)
-        for (int u = 0; u < owners.cols; ++u)
-          if (const int o = owners.at<int>(v, u); o >= 0) {
-            p2.at<std::uint16_t>(v, u) = reinterpret_cast<const std::uint16_t*>(labels_.data)[o];
-            s2.at<std::uint16_t>(v, u) = reinterpret_cast<const std::uint16_t*>(shown.data)[o];
-          }
-      painted = p2, shown = s2;
-    }
-    // Each id's colour and opacities looked up once, not per pixel (a 640x480 frame is redrawn on
-    // every move of the brush); ids outside the table are black, as renderLabels draws them.
-    const std::set<std::uint16_t>& hidden = labelPanel_->hiddenClasses();
-    struct IdLook {
-      cv::Vec3b colour{0, 0, 0};
-      double painted = 0, predicted = 0;  // blend weights; 0: left as it is
-    };
-    std::vector<IdLook> look;
-    std::vector<char> known;
-    auto lookOf = [&](std::uint16_t id) -> const IdLook& {
-      if (id >= look.size()) look.resize(id + 1u), known.resize(id + 1u, 0);
-      if (!known[id]) {
-        known[id] = 1;
-        IdLook& l = look[id];
-        if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
-        if (!hidden.count(id)) {
-          const double o = labelPanel_->classOpacity(id);
-          l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
-        }
-      }
-      return look[id];
-    };
-    cv::Mat out = picture.clone();
-    for (int y = 0; y < out.rows; ++y) {
-      const auto* sh = shown.ptr<std::uint16_t>(y);
-      const auto* pa = painted.ptr<std::uint16_t>(y);
-      auto* o = out.ptr<cv::Vec3b>(y);
-      for (int x = 0; x < out.cols; ++x) {
-        const IdLook& l = lookOf(sh[x]);
-        const double w = pa[x] ? l.painted : l.predicted;
-        if (w <= 0) continue;
-        cv::Vec3b& px = o[x];
-        for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>((1 - w) * px[k] + w * l.colour[k] + 0.5);  // >= 0: rounds as lround
-      }
-    }
-    picture = out;
+  return labelDock_->isVisible() && (onToFGrid(stream) || colourCamera >= 0) && !basePicture_.empty() &&
+         basePicture_.type() == CV_8UC3 && !labels_.empty() &&
+         basePicture_.size() == (colourCamera >= 0 ? colourOwners(colourCamera).size() : labels_.size());
+}
+
+void MainWindow::refreshOverlay(const cv::Rect& changed, bool forestChanged) {
+  const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
+  const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
+  // The picture under the overlay is the forest's own map, or is not the one kept: all of it again.
+  if (!frame_ || baseFrame_ != frame_.get() || baseStream_ != static_cast<int>(stream) || basePicture_.empty() ||
+      (forestChanged && forestMap)) {
+    refresh2D(false);
+    return;
   }
-  imageView_->setImage(widgets::toQImage(picture));
+  showOverlaid(changed);
+}
+
+void MainWindow::showOverlaid(const cv::Rect& changed) {
+  const cv::Mat& picture = basePicture_;
+  if (!overlayShown()) {
+    shownImage_ = widgets::toQImage(picture);
+    composed_.release();
+    imageView_->setImage(shownImage_);
+    return;
+  }
+  // Labels and the forest's prediction over any picture on the ToF grid.
+  const auto stream = static_cast<Stream>(baseStream_);
+  const int colourCamera = paintedColourCamera();
+  const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
+  const double a = labelPanel_->labelOpacity();
+  const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
+  cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : prediction();  // a forest map is the forest's view itself
+  if (pred.size() != labels_.size()) pred.release();
+  // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on a
+  // colour image, those of the ToF pixel each colour pixel shows. Each id's colour and opacities
+  // are looked up once (a 640x480 frame is redrawn on every move of the brush); ids outside the
+  // table are black, as renderLabels draws them.
+  const std::set<std::uint16_t>& hidden = labelPanel_->hiddenClasses();
+  OverlayLooks looks([&](std::uint16_t id) {
+    OverlayClassLook l;
+    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+    if (!hidden.count(id)) {
+      const double o = labelPanel_->classOpacity(id);
+      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
+    }
+    return l;
+  });
+  const cv::Mat owners = colourCamera >= 0 ? colourOwners(colourCamera) : cv::Mat();
+  const cv::Rect whole(0, 0, picture.cols, picture.rows);
+  // Only the region a stroke touched, where the picture shown is this one with its overlay.
+  const cv::Rect region = changed & whole;
+  const bool partial = !changed.empty() && composed_.size() == picture.size() && shownImage_.width() == picture.cols &&
+                       shownImage_.height() == picture.rows && shownImage_.format() == QImage::Format_RGB888;
+  if (partial && region.empty()) return;
+  if (!partial) {
+    picture.copyTo(composed_);
+    composeLabelOverlay(composed_, labels_, pred, owners, looks, whole);
+    shownImage_ = widgets::toQImage(composed_);
+    imageView_->setImage(shownImage_);
+    return;
+  }
+  picture(region).copyTo(composed_(region));
+  composeLabelOverlay(composed_, labels_, pred, owners, looks, region);
+  for (int y = region.y; y < region.y + region.height; ++y) {
+    const auto* in = composed_.ptr<cv::Vec3b>(y);
+    uchar* out = shownImage_.scanLine(y);
+    for (int x = region.x; x < region.x + region.width; ++x) {
+      out[3 * x] = in[x][2];
+      out[3 * x + 1] = in[x][1];
+      out[3 * x + 2] = in[x][0];
+    }
+  }
+  imageView_->setImage(shownImage_, QRect(region.x, region.y, region.width, region.height));
 }
 
 void MainWindow::refresh3D() {

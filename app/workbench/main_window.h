@@ -1,6 +1,7 @@
 #pragma once
 // The workbench's main window: frame browser, 2D view of one stream, 3D view of the cloud,
 // linked cursor between them, menus, toolbars and status bar.
+#include <QImage>
 #include <QMainWindow>
 #include <map>
 #include <functional>
@@ -216,6 +217,13 @@ class MainWindow : public QMainWindow {
   void releaseShownRecording();
   void showFrame(int index);
   void refresh2D(bool recomputeWindow);
+  /// After the labels or the prediction changed (not the stream's picture): the overlay again,
+  /// over the picture refresh2D kept, only inside `changed` (2D view pixels; empty: all of it).
+  /// `forestChanged`: a new prediction, which also changes the forest's own maps.
+  void refreshOverlay(const cv::Rect& changed = {}, bool forestChanged = false);
+  /// Draws the kept picture with the overlay; inside `changed` only, if not empty.
+  void showOverlaid(const cv::Rect& changed);
+  bool overlayShown();  // not const: a colour camera's owners are made on first use
   void refresh3D();
   void recomputePreprocessing();
   void onStrokePoint(QPoint pixel, bool first);
@@ -300,6 +308,12 @@ class MainWindow : public QMainWindow {
   QCheckBox* edgesBox_ = nullptr;        // registration check: depth edges over colour
   QSlider* blendSlider_ = nullptr;  // registration check: colour over depth
   QLabel* frameLabel_ = nullptr;
+  // The 2D view's picture before the overlay, for which stream and frame; that picture with the
+  // overlay (B, G, R), and as shown.
+  cv::Mat basePicture_, composed_;
+  int baseStream_ = -1;
+  const Frame* baseFrame_ = nullptr;
+  QImage shownImage_;
   QLabel* hoverLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
 

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <map>
+#include <set>
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QLayout>
@@ -28,6 +29,7 @@
 #include <QWindow>
 #include <cmath>
 
+#include "app/workbench/label_overlay.h"
 #include "app/workbench/main_window.h"
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
@@ -100,6 +102,50 @@ void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& 
   QTest::mousePress(view, Qt::LeftButton, {}, at(pixels.front()));
   for (size_t i = 1; i < pixels.size(); ++i) QTest::mouseMove(view, at(pixels[i]));
   QTest::mouseRelease(view, Qt::LeftButton, {}, at(pixels.back()));
+}
+
+/// Pixels of the 2D view that differ from the overlay composed here, independently of the
+/// workbench's code: over the picture without it (every class hidden for a moment), each painted
+/// pixel blends its class colour at the label opacity times the class's, each unpainted pixel the
+/// predicted class at half that. -1 if hiding and showing the classes does not give the picture
+/// back. The first wrong pixel goes to `first`.
+int overlayMismatches(MainWindow* w, const tof::ClassTable& classes, QString* first) {
+  auto* panel = w->labelPanel();
+  auto* view = w->imageView();
+  const QImage shown = view->image().convertToFormat(QImage::Format_RGB888);
+  const std::set<std::uint16_t> hidden = panel->hiddenClasses();
+  for (const auto& c : classes.classes()) panel->setClassVisible(c.id, false);
+  const QImage base = view->image().convertToFormat(QImage::Format_RGB888);
+  for (const auto& c : classes.classes()) panel->setClassVisible(c.id, !hidden.count(c.id));
+  if (view->image().convertToFormat(QImage::Format_RGB888) != shown) {
+    if (first) *first = "hiding and showing the classes changed the picture";
+    return -1;
+  }
+  const cv::Mat labels = w->labels();
+  const cv::Mat predicted = panel->showPrediction() ? w->prediction() : cv::Mat();
+  if (labels.size() != cv::Size(shown.width(), shown.height())) return -1;
+  const double a = panel->labelOpacity();
+  int bad = 0;
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const std::uint16_t p = labels.at<std::uint16_t>(y, x);
+      const std::uint16_t id = p ? p : predicted.empty() ? std::uint16_t{0} : predicted.at<std::uint16_t>(y, x);
+      const QColor under = base.pixelColor(x, y);
+      int want[3] = {under.red(), under.green(), under.blue()};
+      if (id && !hidden.count(id)) {
+        const tof::ClassInfo* c = classes.find(id);
+        const int colour[3] = {c ? c->colour.r : 0, c ? c->colour.g : 0, c ? c->colour.b : 0};
+        const double weight = a * panel->classOpacity(id) * (p ? 1.0 : 0.5);
+        for (int k = 0; k < 3; ++k) want[k] = static_cast<int>((1 - weight) * want[k] + weight * colour[k] + 0.5);
+      }
+      const QColor got = shown.pixelColor(x, y);
+      if (got.red() != want[0] || got.green() != want[1] || got.blue() != want[2]) {
+        if (!bad++ && first)
+          *first = QString("(%1, %2): drawn %3, expected %4, %5, %6 (label %7, prediction id %8)")
+                       .arg(x).arg(y).arg(got.name()).arg(want[0]).arg(want[1]).arg(want[2]).arg(p).arg(id);
+      }
+    }
+  return bad;
 }
 
 /// The first `frames` frames of `demo` as an RGB-D tool writes them: depth/NNNNN.png (16-bit mm,
@@ -192,6 +238,7 @@ class WorkbenchGuiTest : public QObject {
   void projectWithAMovedRecordingOpensAndLocatesIt();
   void classMergeReachesTheLabelsOfRemovedAndMovedRecordings();
   void germanTranslationIsCompiledIn();
+  void labelOverlayBlendsKnownPixels();
   void cleanupTestCase();
 
  private:
@@ -670,6 +717,18 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   const cv::Mat predicted = window_->prediction();
   QVERIFY(!predicted.empty());
   QVERIFY(view->image() != beforeTraining);
+  // Every pixel of the overlay as it should be (labels painted and predicted over the depth).
+  QString wrong;
+  QCOMPARE(overlayMismatches(window_, project.classes, &wrong), 0);
+  // A stroke redraws only where it painted, erasing too; the whole picture stays right.
+  const int edits = window_->undoStack()->count();
+  panel->chooseClassRow(rowOf(1));
+  drag({QPoint(30, 100), QPoint(45, 102)});
+  QVERIFY2(overlayMismatches(window_, project.classes, &wrong) == 0, qPrintable(wrong));
+  window_->undoStack()->undo();
+  QCOMPARE(window_->undoStack()->count(), edits + 1);
+  QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
+  QVERIFY2(overlayMismatches(window_, project.classes, &wrong) == 0, qPrintable(wrong));
   const auto [right, total] = paintedPredictedAsPainted(painted, predicted);
   QVERIFY2(right >= 0.9 * total, qPrintable(QString("%1 of %2 painted pixels predicted as painted").arg(right).arg(total)));
   QVERIFY(window_->saveScreenshot(screenshotPath("labels_and_prediction.png")));
@@ -782,8 +841,11 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != beforeObject), 0);
   QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
+  // (The restored model's prediction of the frame may still be on its way.)
+  QTRY_VERIFY2(overlayMismatches(window_, project.classes, &wrong) == 0, qPrintable(wrong));
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
+  QTRY_VERIFY2(overlayMismatches(window_, project.classes, &wrong) == 0, qPrintable(wrong));
   window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
@@ -1673,6 +1735,38 @@ void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
   QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
   QCOMPARE(de.translate("tof::workbench::MainWindow", "&File"), QString("&Datei"));
   QCOMPARE(de.translate("tof::workbench::MainWindow", "Depth"), QString("Tiefe"));
+}
+
+void WorkbenchGuiTest::labelOverlayBlendsKnownPixels() {
+  using tof::workbench::OverlayClassLook;
+  // Class 1 red, painted at 0.6, predicted at 0.3; class 2 hidden (weights 0); class 7 unknown (black).
+  auto lookOf = [](std::uint16_t id) {
+    OverlayClassLook l;
+    if (id == 1) l.colour = cv::Vec3b(0, 0, 255), l.painted = 0.6, l.predicted = 0.3;
+    if (id == 7) l.painted = 0.5, l.predicted = 0.25;
+    return l;
+  };
+  cv::Mat picture(2, 4, CV_8UC3, cv::Scalar(100, 150, 200));
+  cv::Mat painted = (cv::Mat_<std::uint16_t>(2, 4) << 1, 0, 2, 7, 0, 0, 1, 0);
+  cv::Mat predicted = (cv::Mat_<std::uint16_t>(2, 4) << 2, 1, 1, 1, 0, 7, 2, 1);
+  tof::workbench::OverlayLooks looks(lookOf);
+  cv::Mat grid = picture.clone();
+  tof::workbench::composeLabelOverlay(grid, painted, predicted, cv::Mat(), looks, cv::Rect(0, 0, 4, 2));
+  const cv::Vec3b keep(100, 150, 200), red6(40, 60, 233), red3(70, 105, 217), black5(50, 75, 100), black25(75, 113, 150);
+  // round((1 - w) v + w c): 0.4 * 200 + 0.6 * 255 = 233, 0.7 * 150 = 105, 0.75 * 150 + 0.5 = 113 ...
+  const cv::Vec3b want[2][4] = {{red6, red3, keep, black5}, {keep, black25, red6, red3}};
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) QVERIFY2(grid.at<cv::Vec3b>(y, x) == want[y][x], qPrintable(QString("grid pixel %1, %2").arg(x).arg(y)));
+  // Only inside the region asked for.
+  cv::Mat part = picture.clone();
+  tof::workbench::composeLabelOverlay(part, painted, predicted, cv::Mat(), looks, cv::Rect(1, 0, 2, 2));
+  QVERIFY(part.at<cv::Vec3b>(0, 0) == keep && part.at<cv::Vec3b>(0, 1) == red3 && part.at<cv::Vec3b>(1, 2) == red6 &&
+          part.at<cv::Vec3b>(1, 3) == keep);
+  // On a colour image (3 x 1 here) each pixel takes the labels of the ToF pixel it shows; -1 none.
+  cv::Mat colour(1, 3, CV_8UC3, cv::Scalar(100, 150, 200));
+  cv::Mat owners = (cv::Mat_<int>(1, 3) << 0, -1, 5);  // ToF (0, 0) painted 1; ToF (1, 1) predicted 7
+  tof::workbench::composeLabelOverlay(colour, painted, predicted, owners, looks, cv::Rect(0, 0, 3, 1));
+  QVERIFY(colour.at<cv::Vec3b>(0, 0) == red6 && colour.at<cv::Vec3b>(0, 1) == keep && colour.at<cv::Vec3b>(0, 2) == black25);
 }
 
 void WorkbenchGuiTest::cleanupTestCase() { delete window_; }

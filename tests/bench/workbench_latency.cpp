@@ -60,10 +60,49 @@ std::string makeLargeProject(const std::string& folder, int width, int height) {
   return folder;
 }
 
+/// Times every event the GUI thread delivers at the outermost level: what it was doing in a long
+/// gap (a paint of the whole window, a training's result, a stroke's mouse move ...).
+class TimedApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  bool measuring = false;
+  struct Slow {
+    int count = 0;
+    double longest = 0, total = 0;
+  };
+  std::map<std::string, Slow> slow;  // events over 15 ms, by receiver and event type
+
+  bool notify(QObject* receiver, QEvent* e) override {
+    if (depth_ > 0 || !measuring) {
+      ++depth_;
+      const bool r = QApplication::notify(receiver, e);
+      --depth_;
+      return r;
+    }
+    ++depth_;
+    QElapsedTimer t;
+    t.start();
+    const int type = e->type();  // the event may be gone after delivery
+    std::string what = receiver->metaObject()->className();
+    if (!receiver->objectName().isEmpty()) what += " '" + receiver->objectName().toStdString() + "'";
+    const bool r = QApplication::notify(receiver, e);
+    --depth_;
+    const double ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    if (ms > 15) {
+      Slow& s = slow[what + ", event " + std::to_string(type)];
+      ++s.count, s.total += ms, s.longest = std::max(s.longest, ms);
+    }
+    return r;
+  }
+
+ private:
+  int depth_ = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
+  TimedApplication app(argc, argv);
   app.setProperty("tof_no_dialogs", true);
   int tofWidth = 176, tofHeight = 144;
   bool largeFrames = false;
@@ -175,7 +214,7 @@ int main(int argc, char** argv) {
           panel->chooseClassRow(row);
           QSignalSpy trained(&w, &MainWindow::trainingFinished);
           last = clock.nsecsElapsed();
-          measuring = true;
+          measuring = app.measuring = true;
           phase = "press";
           QTest::mousePress(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(x0 + px(2), y)).toPoint());
           phase = "move";
@@ -193,12 +232,12 @@ int main(int argc, char** argv) {
           while (ok && w.isTraining());
           if (!ok) break;
           if (!trained.back().front().toBool()) {  // e.g. only one class painted yet: nothing trained
-            measuring = false;
+            measuring = app.measuring = false;
             x0 = x1 + 1;
             continue;
           }
           samples.emplace_back(labelledBefore + cv::countNonZero(w.labels()), static_cast<double>(t.nsecsElapsed()) / 1e6);
-          measuring = false;
+          measuring = app.measuring = false;
         }
         x0 = x1 + 1;
       }
@@ -229,6 +268,12 @@ int main(int argc, char** argv) {
   }
   std::printf("longest GUI-thread stall while strokes were painted and trained: %.1f ms\n", static_cast<double>(worst) / 1e6);
   for (const auto& [what, n] : stalls) std::printf("  gaps over 30 ms during %s: %d\n", what.c_str(), n);
+  std::printf("events that kept the GUI thread over 15 ms (outermost delivery, wall time):\n");
+  std::vector<std::pair<std::string, TimedApplication::Slow>> slow(app.slow.begin(), app.slow.end());
+  std::sort(slow.begin(), slow.end(), [](const auto& a, const auto& b) { return a.second.total > b.second.total; });
+  for (size_t i = 0; i < std::min<size_t>(slow.size(), 8); ++i)
+    std::printf("  %3d x, longest %5.1f ms, %6.0f ms in all: %s\n", slow[i].second.count, slow[i].second.longest, slow[i].second.total,
+                slow[i].first.c_str());
   std::printf("(the prediction is drawn when the training job completes; Live mode debounces strokes by 60 ms)\n");
   return 0;
 }

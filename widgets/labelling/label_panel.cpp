@@ -250,6 +250,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   status_ = new QLabel(this);
   status_->setObjectName("trainStatus");
   status_->setWordWrap(true);
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);  // a short text at the top of the room a long one took
   layout->addWidget(status_);
   auto* historyRow = new QWidget(this);
   auto* historyLayout = new QHBoxLayout(historyRow);
@@ -394,7 +395,22 @@ void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerPr
   createProject_->setVisible(!on && offerProject);
 }
 
-void LabelPanel::setStatus(const QString& text) { status_->setText(text); }
+void LabelPanel::setStatus(const QString& text) { showStatus(text); }
+
+void LabelPanel::showStatus(const QString& text) {
+  status_->setText(text);
+  // The label keeps the tallest height its texts needed at this width: Live mode's status goes
+  // from a training's short steps to a long result twice a stroke, and each change of height
+  // moved everything below it, repainting the whole panel (at 640x480 the panel's repaints were
+  // most of the GUI thread's longest stalls). Now only the label repaints.
+  const int w = status_->width();
+  if (w <= 0 || !status_->isVisible()) return;
+  const int h = status_->heightForWidth(w);
+  if (w != statusWidth_ || h > statusHeight_) {
+    statusWidth_ = w, statusHeight_ = h;
+    status_->setMinimumHeight(h);
+  }
+}
 
 void LabelPanel::setHistory(const QStringList& entries, int current) {
   const QSignalBlocker block(history_);
@@ -432,7 +448,7 @@ void LabelPanel::setTraining(bool running) {
 }
 
 void LabelPanel::setTrainingStep(const QString& what) {
-  if (training_) status_->setText(what);
+  if (training_) showStatus(what);
 }
 
 void LabelPanel::suggestBrushFor(int width, int height) {

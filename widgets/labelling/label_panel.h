@@ -127,6 +127,8 @@ class LabelPanel : public QWidget {
   QPushButton* train_ = nullptr;
   QCheckBox* live_ = nullptr;
   QLabel* status_ = nullptr;
+  int statusWidth_ = 0, statusHeight_ = 0;  // the status keeps its tallest height at one width
+  void showStatus(const QString& text);
   QComboBox* history_ = nullptr;
   QLabel* labelNextNote_ = nullptr;
   class PosteriorBars* posteriorBars_ = nullptr;

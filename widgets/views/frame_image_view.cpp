@@ -26,9 +26,40 @@ void FrameImageView::setImage(const QImage& image) {
   update();
 }
 
+void FrameImageView::setImage(const QImage& image, const QRect& changed) {
+  if (image.size() != image_.size()) {
+    setImage(image);
+    return;
+  }
+  image_ = image;
+  if (!changed.isEmpty()) update(widgetAreaOf(changed));
+}
+
+QRect FrameImageView::widgetAreaOf(const QRect& pixels) const {
+  const QRect p = pixels.adjusted(-1, -1, 1, 1);
+  const QPointF a = imageToWidget(QPointF(p.left() - 0.5, p.top() - 0.5));
+  const QPointF b = imageToWidget(QPointF(p.right() + 0.5, p.bottom() + 0.5));
+  return QRectF(a, b).toAlignedRect().adjusted(-1, -1, 1, 1);
+}
+
+QRect FrameImageView::markerArea(QPoint pixel) const {
+  if (pixel.x() < 0 || pixel.y() < 0) return {};
+  const QPointF c = imageToWidget(QPointF(pixel));
+  // As paintEvent draws them: the brush circle, or the crosshair's arms (3 s) and pen.
+  const double s = std::max(4.0, baseScale() * zoom_);
+  const double r = std::max((brushRadius_ + 0.5) * baseScale() * zoom_, 3 * s) + 3;
+  return QRectF(c - QPointF(r, r), c + QPointF(r, r)).toAlignedRect();
+}
+
 void FrameImageView::setMarker(QPoint pixel) {
+  if (pixel == marker_) return;
+  // The polygon's edges follow the marker across the view; otherwise only the old and new marker.
+  const QRect before = markerArea(marker_);
   marker_ = pixel;
-  update();
+  if (!polygon_.isEmpty())
+    update();
+  else
+    update(before.united(markerArea(marker_)));
 }
 
 void FrameImageView::resetZoom() {

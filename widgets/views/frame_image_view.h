@@ -3,6 +3,7 @@
 // widget, with wheel zoom about the cursor, drag to pan, and a hover cursor in image pixels.
 #include <QImage>
 #include <QPoint>
+#include <QRect>
 #include <QVector>
 #include <QWidget>
 
@@ -15,6 +16,9 @@ class FrameImageView : public QWidget {
   explicit FrameImageView(QWidget* parent = nullptr);
 
   void setImage(const QImage& image);
+  /// The same image with only the pixels in `changed` new: repaints only there (a brush stroke
+  /// on a 640x480 frame then redraws a few hundred pixels, not the whole view).
+  void setImage(const QImage& image, const QRect& changed);
   const QImage& image() const { return image_; }
   /// Draws a crosshair at an image pixel; a negative pixel hides it.
   void setMarker(QPoint pixel);
@@ -54,6 +58,11 @@ class FrameImageView : public QWidget {
 
  private:
   double baseScale() const;
+  /// The widget area image pixels `pixels` cover, with a pixel's margin (smooth scaling reads
+  /// neighbours).
+  QRect widgetAreaOf(const QRect& pixels) const;
+  /// The widget area the marker (crosshair or brush outline) at `pixel` covers.
+  QRect markerArea(QPoint pixel) const;
   QImage image_;
   QPoint marker_{-1, -1};
   double zoom_ = 1.0;

@@ -9,7 +9,9 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIdTypeArray.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMatrix4x4.h>
@@ -142,30 +144,49 @@ QImage PointCloudView::grabFramebuffer() {
 int PointCloudView::pointCount() const { return d_->points; }
 
 void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
+  // Arrays sized once and written in place: at 640x480 the point-by-point inserts (and their
+  // reallocations) kept the GUI thread 50-90 ms per cloud.
+  const bool haveColours = colours.size() == points.size() && colours.type() == CV_8UC3;
+  vtkIdType n = 0;
+  for (int y = 0; y < points.rows; ++y) {
+    const auto* p = points.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < points.cols; ++x) n += std::isfinite(p[x][2]) ? 1 : 0;
+  }
   vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToFloat();
+  pts->SetNumberOfPoints(n);
+  float* xyz = static_cast<vtkFloatArray*>(pts->GetData())->GetPointer(0);
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetNumberOfComponents(3);
   rgb->SetName("colour");
-  vtkNew<vtkCellArray> verts;
-  const bool haveColours = colours.size() == points.size() && colours.type() == CV_8UC3;
+  rgb->SetNumberOfTuples(n);
+  unsigned char* out = rgb->GetPointer(0);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;  // one vertex cell per point
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  std::vector<float> z;
+  z.reserve(static_cast<size_t>(n));
+  vtkIdType i = 0;
   for (int y = 0; y < points.rows; ++y) {
     const auto* p = points.ptr<cv::Vec3f>(y);
     const auto* c = haveColours ? colours.ptr<cv::Vec3b>(y) : nullptr;
     for (int x = 0; x < points.cols; ++x) {
       if (!std::isfinite(p[x][2])) continue;
-      const vtkIdType id = pts->InsertNextPoint(p[x][0], p[x][1], p[x][2]);
-      const unsigned char v[3] = {c ? c[x][2] : static_cast<unsigned char>(200), c ? c[x][1] : static_cast<unsigned char>(200),
-                                  c ? c[x][0] : static_cast<unsigned char>(200)};
-      rgb->InsertNextTypedTuple(v);
-      verts->InsertNextCell(1, &id);
+      xyz[3 * i] = p[x][0], xyz[3 * i + 1] = p[x][1], xyz[3 * i + 2] = p[x][2];
+      out[3 * i] = c ? c[x][2] : 200, out[3 * i + 1] = c ? c[x][1] : 200, out[3 * i + 2] = c ? c[x][0] : 200;
+      off[i] = i, conn[i] = i;
+      z.push_back(p[x][2]);
+      ++i;
     }
   }
-  d_->points = static_cast<int>(pts->GetNumberOfPoints());
+  off[n] = n;
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  d_->points = static_cast<int>(n);
   d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
   if (d_->points > 0) {
-    std::vector<float> z;
-    z.reserve(static_cast<size_t>(d_->points));
-    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) z.push_back(static_cast<float>(pts->GetPoint(i)[2]));
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
     d_->medianDepth = z[z.size() / 2];
   }
