@@ -246,3 +246,29 @@ TEST(ObjectsCrossvalReal, Table1DetectedObjectsFoldsByFrameRange) {
 
 }  // namespace
 }  // namespace tof::objects
+
+namespace tof::objects {
+namespace {
+
+// A measurement, not a check (run with --gtest_also_run_disabled_tests): the DSIFT rows of table_1
+// by frame range with one codebook trained on every view before the folds (the leakage this file
+// guards against) beside a codebook per fold. Data: the table_1 files above.
+TEST(ObjectsCrossvalReal, DISABLED_Table1CodebookOnceVersusPerFold) {
+  std::string folder;
+  TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-scenes/table/table_1", folder);
+  LabelledViewsOptions o;
+  o.objects = ViewObjects::Segment;
+  const auto views = loadLabelledViews(folder, o);
+  CrossvalSettings s;
+  s.grouping = FoldGrouping::FrameRange;
+  s.sets = parseDescriptorSets("DSIFT=dsift;2D=hs,dsift;ALL001=hod,sd,hs,dsift");
+  const CrossvalResult perFold = crossValidateViews(views, DescriptorSettings{}, s);
+  const ObjectDatabase once = describeObjects(views, kindsOfSets(s.sets), DescriptorSettings{}, nullptr, s.seed);
+  const CrossvalResult leaky = crossValidate(once, s);
+  for (size_t c = 0; c < perFold.cells.size(); ++c)
+    std::printf("%-7s %-6s codebook once %6.2f %%, per fold %6.2f %%\n", perFold.cells[c].set.c_str(),
+                objectClassifierName(perFold.cells[c].classifier).c_str(), 100 * leaky.cells[c].accuracy, 100 * perFold.cells[c].accuracy);
+}
+
+}  // namespace
+}  // namespace tof::objects
