@@ -5,6 +5,7 @@
 // distance) and otherwise follows PCL's FPFHEstimation step for step (pair features, 11 bins
 // per angle, SPFH weighted by inverse squared distance, each third normalised to 100), so its
 // histograms match PCL's; computeFpfhPcl runs PCL itself (kd-tree search) as the reference.
+#include <atomic>
 #include <opencv2/core/mat.hpp>
 
 #include "core/camera/camera_model.h"
@@ -30,6 +31,12 @@ constexpr int kFpfhBins = 33;  ///< 3 angular features x 11 bins, each group sum
 enum class FpfhLattice { SearchSurface, SpfhSites };
 cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int step,
                     const JobControl& job = {}, int neighbourStep = 0, FpfhLattice lattice = FpfhLattice::SearchSurface);
+namespace detail {
+/// computeFpfh's kernels run eight lanes wide (AVX2) where the processor has it, four (SSE)
+/// otherwise, with the same histograms bit for bit; true here makes them four wide everywhere
+/// (for the test that proves the two the same).
+extern std::atomic<bool> fpfhSseOnly;
+}  // namespace detail
 cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
 
 }  // namespace tof

@@ -595,6 +595,31 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
   EXPECT_THROW(computeFpfh(points, g.normals, cam, 0.07, 2, {}, 5), InvalidArgumentError);
 }
 
+TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
+  // The kernels run AVX2 where the processor has it and SSE otherwise, the same operations lane
+  // by lane: every variant (dense grid, lattice as search surface, SPFH sites) the same bytes.
+  const CameraModel cam = test::analyticCamera(640, 480);
+  const cv::Mat points = analyticCloud(cam);
+  SurfaceEvaluation e;
+  e.latticeSpacing = 0.01;
+  e.step = 2;
+  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the SSE kernels run";
+  struct Case {
+    int step, lattice;
+    FpfhLattice how;
+  };
+  for (const Case& c : {Case{2, 2, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SpfhSites},
+                        Case{3, 3, FpfhLattice::SearchSurface}}) {
+    const cv::Mat wide = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    detail::fpfhSseOnly = true;
+    const cv::Mat narrow = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    detail::fpfhSseOnly = false;
+    ASSERT_EQ(wide.size(), narrow.size());
+    EXPECT_EQ(std::memcmp(wide.data, narrow.data, wide.total() * wide.elemSize()), 0) << c.step << " " << c.lattice;
+  }
+}
+
 TEST(Fpfh, WithSpfhSitesOnALatticeEachSpfhPairsWithTheWholeGrid) {
   // FpfhLattice::SpfhSites: SPFHs only at the lattice points, but each from every grid point in
   // the radius (as dense as the grid's own), and every grid row's FPFH summed over them. Against
