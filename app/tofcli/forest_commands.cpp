@@ -55,7 +55,7 @@ struct SettingsOptions {
     cmd->add_option("--subsampling", subsampling, "Classify every n-th pixel in both directions (default 2)");
     cmd->add_option("--neighbourhood", neighbourhood, "Surface neighbourhood: exact (sphere) or integral-image (fast)");
     cmd->add_option("--large-frames", largeFrames,
-                    "Geometry on frames of more than 50000 pixels (Kinect and larger): on (default: surface=0.01,grid), off "
+                    "Geometry on frames of more than 50000 pixels (Kinect and larger): on (default: surface=0.01,fpfh-sites=0.01,grid), off "
                     "(every pixel, the exact sphere, as models before 2026-12-16), or parts: surface[=M] (the sphere's window "
                     "read on a lattice of M metres, 0.01), fpfh[=M] (FPFH's neighbours from a lattice of M metres, 0.01: "
                     "about 14x faster, less accurate on depth features), fpfh-sites[=M] (FPFH's SPFHs only at the points "

@@ -95,7 +95,7 @@ LargeFrameGeometry largeFramesFromParts(const std::string& parts) {
     lf.abovePixels = 0;
     return lf;
   }
-  lf.surfaceSpacing = 0, lf.fpfhSpacing = 0, lf.depthOnGrid = false;
+  lf.surfaceSpacing = 0, lf.fpfhSpacing = 0, lf.fpfhSpfhSites = false, lf.depthOnGrid = false;
   std::stringstream list(parts);
   std::string part;
   bool any = false;

@@ -39,9 +39,10 @@ constexpr double kSurfaceLatticeSpacing = 0.01, kFpfhLatticeSpacing = 0.01;
 
 /// How the geometry channels are evaluated on frames of many pixels, so that a frame's cost does
 /// not grow with the camera's resolution (docs/forest.md, "Frames of many pixels"). New specs
-/// have it on (the surface lattice and the classified grid; FPFH's neighbours from the grid as on
-/// small frames): each part was accepted only where the real-frame table kept its class-average
-/// accuracy within 0.01 (mean of 3 seeds). Model files written before it read as off.
+/// have it on (the surface lattice, FPFH's SPFHs on a lattice, the classified grid): each part was
+/// accepted only where the real-frame table kept its class-average accuracy within 0.01 (mean of
+/// 3 seeds). Model files written before it read as off; files of 2026-12-16 to 2026-12-22 carry
+/// fpfhSpacing 0 (FPFH from the grid) and keep it.
 struct LargeFrameGeometry {
   /// Frames of more ToF pixels than this use the choices below; 0: none (what model files
   /// without the field read as, so that they predict exactly as they did).
@@ -49,16 +50,16 @@ struct LargeFrameGeometry {
   /// Metres: the exact sphere's window read on a lattice of about this spacing (every k-th row
   /// and column, k from depth; SurfaceEvaluation::latticeSpacing). 0: every pixel.
   double surfaceSpacing = kSurfaceLatticeSpacing;
-  /// Metres: FPFH on the classified grid as on small frames, its neighbours (and their SPFHs)
-  /// drawn from every k-th grid pixel, k chosen per frame so that the lattice's cells are about
-  /// this far apart at the frame's median depth (PCL's users' downsampled search surface). 0: the
-  /// neighbours from the grid itself, as for small frames (the default: a 1 cm lattice lost
-  /// 0.02-0.17 of class average in the real table's depth rows).
-  double fpfhSpacing = 0;
+  /// Metres: FPFH rows on the classified grid as on small frames, their SPFHs only at every k-th
+  /// grid pixel, k chosen per frame so that this lattice's cells are about this far apart at the
+  /// frame's median depth. 0: an SPFH at every grid pixel, as for small frames.
+  double fpfhSpacing = kFpfhLatticeSpacing;
   /// With fpfhSpacing: the lattice points' SPFHs pair with every grid point within the radius
-  /// (as dense as on small frames, only fewer SPFHs; part `fpfh-sites`), not with the lattice's
-  /// own points (part `fpfh`). Model files without the field read as false.
-  bool fpfhSpfhSites = false;
+  /// (as dense as on small frames, only fewer SPFHs; part `fpfh-sites`, the default), or with the
+  /// lattice's own points only (part `fpfh`, PCL's users' downsampled search surface: faster, but
+  /// a 1 cm lattice lost 0.02-0.17 of class average in the real table's depth rows). Model files
+  /// without the field read as false.
+  bool fpfhSpfhSites = true;
   /// Surface geometry only on the classified (subsampling) grid, whose nearest point the shape
   /// queries read; false: every pixel, the queries searching the full-resolution cloud.
   bool depthOnGrid = true;
@@ -80,7 +81,7 @@ struct LargeFrameGeometry {
 /// "surface,grid,fpfh=0.02". On above kLargeFrameAbovePixels. InvalidArgumentError naming the
 /// part otherwise.
 LargeFrameGeometry largeFramesFromParts(const std::string& parts);
-/// The inverse: "off", or the parts with their spacings ("surface=0.01,grid").
+/// The inverse: "off", or the parts with their spacings ("surface=0.01,fpfh-sites=0.01,grid").
 std::string largeFrameParts(const LargeFrameGeometry& lf);
 
 struct FeatureSpec {

@@ -102,6 +102,8 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
   readIf(j, "textureCamera", s.textureCamera, path);
   if (j.contains("largeFrames")) {
     const json& lf = j["largeFrames"];
+    // Written before fpfh-sites (2026-12-23): FPFH from the grid, or the lattice as search surface.
+    s.largeFrames.fpfhSpacing = 0, s.largeFrames.fpfhSpfhSites = false;
     readIf(lf, "abovePixels", s.largeFrames.abovePixels, path);
     readIf(lf, "surfaceSpacing", s.largeFrames.surfaceSpacing, path);
     readIf(lf, "fpfhSpacing", s.largeFrames.fpfhSpacing, path);

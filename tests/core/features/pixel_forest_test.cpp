@@ -584,6 +584,18 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
   forest::writePixelModel(model, path);
   const forest::PixelModel back = forest::readPixelModel(path);
   EXPECT_TRUE(back.spec.largeFrames == spec.largeFrames);
+  // A file of 2026-12-16 to 2026-12-22: largeFrames without fpfhSpfhSites (its fpfh part was the
+  // lattice as search surface) reads as that, not as today's default.
+  {
+    nlohmann::json week = nlohmann::json::parse(test::fileBytes(path));
+    week["content"]["features"]["largeFrames"].erase("fpfhSpfhSites");
+    week["digest"] = detail::contentDigest(week["content"]);
+    const std::string weekPath = dir.str("week.tofforest");
+    std::ofstream(weekPath) << week.dump();
+    const forest::PixelModel w = forest::readPixelModel(weekPath);
+    EXPECT_FALSE(w.spec.largeFrames.fpfhSpfhSites);
+    EXPECT_DOUBLE_EQ(w.spec.largeFrames.fpfhSpacing, 0.02);
+  }
   // The same file as an old one: no largeFrames field (and the digest of that content).
   nlohmann::json doc = nlohmann::json::parse(test::fileBytes(path));
   ASSERT_TRUE(doc["content"]["features"].contains("largeFrames"));
@@ -608,7 +620,8 @@ TEST(LargeFrames, UsersNameTheChoiceByItsPartsAndBadPartsAreRefusedByName) {
   const LargeFrameGeometry on = features::largeFramesFromParts("on");
   EXPECT_EQ(on.abovePixels, features::kLargeFrameAbovePixels);
   EXPECT_TRUE(on == LargeFrameGeometry{});  // new specs have the choice on
-  EXPECT_TRUE(on.surfaceSpacing > 0 && on.fpfhSpacing == 0 && on.depthOnGrid);
+  EXPECT_TRUE(on.surfaceSpacing > 0 && on.fpfhSpacing > 0 && on.fpfhSpfhSites && on.depthOnGrid);
+  EXPECT_EQ(features::largeFrameParts(on), "surface=0.01,fpfh-sites=0.01,grid");
   EXPECT_DOUBLE_EQ(features::largeFramesFromParts("fpfh").fpfhSpacing, features::kFpfhLatticeSpacing);
   const LargeFrameGeometry some = features::largeFramesFromParts("surface=0.02,grid");
   EXPECT_DOUBLE_EQ(some.surfaceSpacing, 0.02);
