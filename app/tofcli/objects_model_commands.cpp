@@ -32,8 +32,9 @@ const char* kInputsHelp =
     "Labelled object views: UW RGB-D Object folders (the dataset root, a CATEGORY or an INSTANCE folder with "
     "NAME_depth.png, NAME.png, NAME_mask.png; class = category folder, instance = instance folder) or synthetic "
     "object-views recordings (tofcli synth --kind object-views; class from the ground truth, instance from the frame "
-    "order) or UW RGB-D Scenes folders (table_1 beside table_1.mat: the segmented objects that match a labelled box, "
-    "--objects segment). Nothing else is accepted.";
+    "order), synthetic tabletop-objects recordings (tofcli synth --kind tabletop-objects; every object of every frame, "
+    "from its instance mask) or UW RGB-D Scenes folders (table_1 beside table_1.mat: the segmented objects that match a "
+    "labelled box, --objects segment). Nothing else is accepted.";
 
 struct ViewArgs {
   std::vector<std::string> inputs;

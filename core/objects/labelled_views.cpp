@@ -82,7 +82,8 @@ std::vector<LabelledObject> syntheticViews(const std::string& folder, const Labe
   const RecordingReader reader(folder);
   if (reader.info().description.find("scene kind object-views") == std::string::npos)
     throw BadInputError(folder, "not a synthetic object-views recording (its description is \"" + reader.info().description +
-                                    "\"): labelled object views are UW RGB-D Object folders or `tofcli synth --kind object-views` recordings");
+                                    "\"): labelled object views are UW RGB-D Object folders or `tofcli synth --kind object-views` or "
+                                    "`--kind tabletop-objects` recordings");
   std::vector<LabelledObject> views;
   const int n = reader.frameCount();
   for (int i = 0; i < n; ++i) {

@@ -1,12 +1,14 @@
 #pragma once
 // Labelled object views for training and evaluating the object classifiers: each view becomes a
-// SegmentedObject with its class and instance. Two sources are read:
+// SegmentedObject with its class and instance. These sources are read:
 //  - the UW RGB-D Object dataset's layout CATEGORY/INSTANCE/NAME_depth.png + NAME.png +
 //    NAME_mask.png (a category, an instance or the dataset root; frames read with core/importers
 //    format "washington"): class = the category folder, instance = the instance folder;
 //  - a synthetic object-views recording (`tofcli synth --kind object-views`, recording.json):
 //    frame i shows category i % 7, instance (i / 7) % 4 (the generator's order), the class
 //    checked against the frame's ground truth;
+//  - a synthetic recording with instance truth (`tofcli synth --kind tabletop-objects`):
+//    every object of every frame (instance_views.h);
 //  - a UW RGB-D Scenes folder (e.g. table_1: NAME_K.png + NAME_K_depth.png, the boxes in NAME.mat
 //    beside the folder or in it): every frame segmented, each detection whose box matches a
 //    labelled box (one-to-one, box IoU >= minBoxIoU, as the segmentation scores count them) is a
