@@ -169,12 +169,14 @@ int main(int argc, char** argv) {
   bool measuring = false;
   const char* phase = "";
   std::map<std::string, int> stalls;  // gaps over 30 ms by what the GUI thread was doing
+  std::map<std::string, qint64> worstIn;  // the longest gap in each of those
   QTimer heartbeat;
   heartbeat.setInterval(2);
   QObject::connect(&heartbeat, &QTimer::timeout, [&] {
     const qint64 now = clock.nsecsElapsed();
     if (measuring) {
       worst = std::max(worst, now - last);
+      worstIn[phase] = std::max(worstIn[phase], now - last);
       if (now - last > 30000000) ++stalls[phase];
     }
     last = now;
@@ -200,6 +202,7 @@ int main(int argc, char** argv) {
         for (int x = 0; x < truth.cols; ++x) object = object || truth.at<std::uint16_t>(y, x) > 1;
         if (object == (pass == 0)) rows.push_back(y);
       }
+    bool firstOnFrame = true;  // the frame's colour and 3D cloud may still be on their way
     for (int y : rows) {
       if (labelledBefore + cv::countNonZero(w.labels()) >= kMaxLabelled) break;
       int x0 = px(6);
@@ -224,7 +227,8 @@ int main(int argc, char** argv) {
           t.start();
           phase = "release";
           QTest::mouseRelease(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(x1 - px(3), y)).toPoint());
-          phase = "event loop while training";
+          phase = firstOnFrame ? "event loop while training, a frame's first stroke" : "event loop while training";
+          firstOnFrame = false;
           // Until the prediction that includes this stroke is drawn (a training started before
           // the stroke may finish first; Live mode then runs one more).
           bool ok = true;
@@ -268,6 +272,7 @@ int main(int argc, char** argv) {
   }
   std::printf("longest GUI-thread stall while strokes were painted and trained: %.1f ms\n", static_cast<double>(worst) / 1e6);
   for (const auto& [what, n] : stalls) std::printf("  gaps over 30 ms during %s: %d\n", what.c_str(), n);
+  for (const auto& [what, gap] : worstIn) std::printf("  longest during %s: %.1f ms\n", what.c_str(), static_cast<double>(gap) / 1e6);
   std::printf("events that kept the GUI thread over 15 ms (outermost delivery, wall time):\n");
   std::vector<std::pair<std::string, TimedApplication::Slow>> slow(app.slow.begin(), app.slow.end());
   std::sort(slow.begin(), slow.end(), [](const auto& a, const auto& b) { return a.second.total > b.second.total; });

@@ -91,7 +91,10 @@ void TimelineStrip::requestThumbnails() {
   if (!reader_) return;
   const RecordingReader* reader = reader_;
   const int generation = *generation_;
-  const QSize size = thumbRect(0).size();
+  // A few frames get slots wider than a frame: their thumbnails keep the frame's shape (they
+  // were stretched to the slot, up to 5:1 with 4 frames, every object drawn flat).
+  const QSize slot = thumbRect(0).size();
+  const QSize size = QSize(reader->rig().tof.width(), reader->rig().tof.height()).scaled(slot, Qt::KeepAspectRatio);
   if (size.width() < 4 || size.height() < 4) return;
   const QVector<int> wanted = thumbnailFrames();
   if (thumbs_.size() > 4 * wanted.size()) {  // resizing back and forth must not pile thumbnails up
@@ -137,10 +140,14 @@ void TimelineStrip::paintEvent(QPaintEvent*) {
   for (int s = 0; s < frames.size(); ++s) {
     const QRect r = thumbRect(s);
     const auto it = thumbs_.constFind(frames[s]);
-    if (it != thumbs_.constEnd())
-      p.drawImage(r, *it);
-    else
+    if (it != thumbs_.constEnd()) {  // at the frame's shape, in the middle of its slot
+      const QSizeF shown = QSizeF(it->size()).scaled(QSizeF(r.size()), Qt::KeepAspectRatio);
+      p.drawImage(QRectF(r.x() + 0.5 * (r.width() - shown.width()), r.y() + 0.5 * (r.height() - shown.height()), shown.width(),
+                         shown.height()),
+                  *it);
+    } else {
       p.fillRect(r, QColor(60, 60, 60));
+    }
   }
   // Time axis: the first frame's time is 0.
   const double t0 = reader_->indexEntry(0).tofTimestampNs * 1e-9;
