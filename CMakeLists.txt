@@ -21,7 +21,12 @@ add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
 
+# Install rules, man pages, icons (cmake/TofInstall.cmake) and the .deb (cmake/TofPackaging.cmake).
+include(TofInstall)
+include(TofPackaging)
+
 if(TOF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/package)
 endif()

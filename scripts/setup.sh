@@ -3,13 +3,14 @@
 #   scripts/setup.sh demo        install packages, build, open the workbench on the demo project
 #   scripts/setup.sh test        install packages, build (warnings are errors), run every test
 #   scripts/setup.sh screenshot  build, then regenerate resources/screenshots/workbench.png
+#   scripts/setup.sh package     install packages, build, then make the .deb in build/ci/package/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode="${1:-}"
 case "$mode" in
-  demo|test|screenshot) ;;
-  *) echo "usage: scripts/setup.sh demo|test|screenshot" >&2; exit 2 ;;
+  demo|test|screenshot|package) ;;
+  *) echo "usage: scripts/setup.sh demo|test|screenshot|package" >&2; exit 2 ;;
 esac
 
 ./scripts/install-deps.sh
@@ -34,6 +35,10 @@ case "$mode" in
     "${xvfb[@]}" "$app" --demo --frame 2 --screenshot "$shot"
     echo "Look at $shot, or on a machine with a screen run: $app --demo"
     echo "Headless tools: build/ci/app/tofcli/tofcli --help"
+    ;;
+  package)
+    cpack --config build/ci/CPackConfig.cmake
+    echo "Install it with: sudo apt install ./$(ls build/ci/package/*.deb)"
     ;;
   screenshot)
     TOFWORKBENCH_DEMO_DIR="$(mktemp -d)/demo" "${xvfb[@]}" "$app" --demo --frame 2 --screenshot resources/screenshots/workbench.png

@@ -1,0 +1,56 @@
+# What `cmake --install` puts where (relative to the prefix; the .deb uses /usr):
+#   bin/tofworkbench, bin/tofcli
+#   lib/tofworkbench/libtof_pcl_peers.so         (core/CMakeLists.txt: the PCL module, dlopen'ed)
+#   share/applications/tofworkbench.desktop
+#   share/icons/hicolor/{scalable,16x16..512x512}/apps/tofworkbench.{svg,png}
+#   share/metainfo/org.tofworkbench.tofworkbench.metainfo.xml
+#   share/man/man1/tofworkbench.1, tofcli.1, tofcli-COMMAND.1 (generated from --help)
+#   share/bash-completion/completions/tofcli
+# The PNG icons and man pages are made by the build from resources/ and the built programs,
+# so nothing generated is committed and nothing goes stale.
+include(GNUInstallDirs)
+
+install(TARGETS tofworkbench tofcli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/resources/tofworkbench.desktop
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/tofworkbench.metainfo.xml
+  RENAME org.tofworkbench.tofworkbench.metainfo.xml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/tofcli.bash-completion RENAME tofcli
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
+# Icons: the SVG as it is, and PNGs in the usual hicolor sizes rendered from it.
+set(TOF_ICON_SVG ${PROJECT_SOURCE_DIR}/resources/icons/tofworkbench.svg)
+install(FILES ${TOF_ICON_SVG} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+find_program(TOF_RSVG_CONVERT rsvg-convert)
+if(NOT TOF_RSVG_CONVERT)
+  message(FATAL_ERROR "rsvg-convert not found (Debian: librsvg2-bin); run scripts/install-deps.sh")
+endif()
+set(TOF_ICON_PNGS "")
+foreach(size 16 22 24 32 48 64 128 256 512)
+  set(png ${CMAKE_BINARY_DIR}/icons/${size}x${size}/tofworkbench.png)
+  add_custom_command(OUTPUT ${png}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/icons/${size}x${size}
+    COMMAND ${TOF_RSVG_CONVERT} -w ${size} -h ${size} -o ${png} ${TOF_ICON_SVG}
+    DEPENDS ${TOF_ICON_SVG} VERBATIM)
+  list(APPEND TOF_ICON_PNGS ${png})
+  install(FILES ${png} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
+endforeach()
+add_custom_target(tof_icons ALL DEPENDS ${TOF_ICON_PNGS})
+
+# Man pages from the programs' own --help, through help2man (cmake/tof_man_pages.sh): one for
+# each program and one per tofcli command, so a new command or option is documented by the
+# next build.
+find_program(TOF_HELP2MAN help2man)
+if(NOT TOF_HELP2MAN)
+  message(FATAL_ERROR "help2man not found (Debian: help2man); run scripts/install-deps.sh")
+endif()
+set(TOF_MAN_DIR ${CMAKE_BINARY_DIR}/man/man1)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/man1.stamp
+  COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/tof_man_pages.sh ${TOF_MAN_DIR} ${PROJECT_VERSION}
+    $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench>
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/man/man1.stamp
+  DEPENDS tofcli tofworkbench ${PROJECT_SOURCE_DIR}/cmake/tof_man_pages.sh
+  COMMENT "Man pages from tofcli --help and tofworkbench --help" VERBATIM)
+add_custom_target(tof_man_pages ALL DEPENDS ${CMAKE_BINARY_DIR}/man/man1.stamp)
+install(DIRECTORY ${TOF_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")

@@ -1,0 +1,21 @@
+# CPack: one Debian package of everything TofInstall.cmake installs, under /usr.
+#   cpack --config build/ci/CPackConfig.cmake   (or scripts/setup.sh package)
+# writes build/ci/package/tofworkbench_VERSION_ARCH.deb. Its Depends line is computed by
+# dpkg-shlibdeps from the installed binaries and the PCL module, not written by hand.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME tofworkbench)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "ToF Workbench")
+set(CPACK_PACKAGE_CONTACT "ToF Workbench developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "Label Time-of-Flight and colour recordings and train per-pixel random forests")
+set(CPACK_PACKAGE_DESCRIPTION
+  "A desktop workbench (tofworkbench) and a command line (tofcli) for Time-of-Flight and colour recordings: import, calibrate the rig, register colour onto depth, paint labels, train and evaluate per-pixel random forests and apply them to recordings.")
+set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/package)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "bash-completion")
+include(CPack)
