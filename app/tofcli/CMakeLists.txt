@@ -22,5 +22,11 @@ add_executable(tofcli
   objects_model_commands.cpp
   objects_train_test.cpp
   segmentation_options.cpp
+  version.cpp
 )
-target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_ml nlohmann_json::nlohmann_json)
+target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_ml nlohmann_json::nlohmann_json
+  tof_build_info)
+# --version: the build commit (cmake/TofBuildInfo.cmake) and PCL's version (the module links it).
+include(TofBuildInfo)
+add_dependencies(tofcli tof_build_info_header)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS TOF_PCL_VERSION="${PCL_VERSION}")

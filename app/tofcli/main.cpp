@@ -1,15 +1,18 @@
 // tofcli: ToF Workbench without a display. Every subcommand has --help.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <functional>
+#include <string>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/version.h"
 #include "core/error/errors.h"
 #include "core/memory/allocator.h"
 
 int main(int argc, char** argv) {
   tof::keepFreedFrameBuffers();
   CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration, forests)", "tofcli"};
-  app.set_version_flag("--version", std::string("tofcli 0.1.0"));
+  app.set_version_flag("--version", std::function<std::string()>(tofcli::versionText));
   app.require_subcommand(1);
   tofcli::registerSynth(app);
   tofcli::registerRecordingCommands(app);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The .deb as a user gets it: build it with CPack, unpack it into a fresh root (dpkg -x) and
 # run the INSTALLED tofcli from there, with no LD_LIBRARY_PATH and no build tree to lean on:
-# --version, then synth -> train -> predict on a small recording it makes itself.
+# --version, then synth -> train -> predict on a small recording it makes itself, and a
+# segmentation through the PCL module the package carries.
 #   deb_install_test.sh CPACK_CONFIG
 # Exit 77 (skipped) only when dpkg-deb is absent.
 set -euo pipefail
@@ -53,7 +54,10 @@ cli="$root/usr/bin/tofcli"
 run() { env -u LD_LIBRARY_PATH -u TOF_MODULE_DIR "$cli" "$@"; }
 version=$(run --version) || fail "tofcli --version"
 echo "$version"
-grep -q "^tofcli " <<<"$version" || fail "tofcli --version printed no version"
+for want in "^tofcli [0-9]" "^commit " "OpenCV [0-9]" "Eigen [0-9]" "oneTBB [0-9]" "PCL [0-9]"; do
+  grep -qE "$want" <<<"$version" || fail "tofcli --version has no line matching '$want'"
+done
+env -u LD_LIBRARY_PATH "$root/usr/bin/tofworkbench" --version | grep -q "^tofworkbench [0-9]" || fail "tofworkbench --version"
 
 data="$tmp/data"
 run synth -o "$data/rec" -k object-mix -n 3 --seed 7 -q || fail "tofcli synth"
@@ -64,4 +68,12 @@ run predict "$data/m.tofforest" "$data/rec" -o "$data/pred" -q || fail "tofcli p
 for f in labels/000000.png labels/000002.png entropy/000002.npy posteriors/000002.npy; do
   [ -s "$data/pred/$f" ] || fail "tofcli predict wrote no $f"
 done
+# The PCL module is the package's own (lib/tofworkbench beside bin/), not the build tree's.
+run synth -o "$data/table" -k tabletop-objects -n 1 -q || fail "tofcli synth -k tabletop-objects"
+LD_DEBUG=files run objects segment "$data/table" --json "$data/objects.json" --plane pcl-ransac \
+  >"$tmp/segment.log" 2>&1 || { cat "$tmp/segment.log"; fail "tofcli objects segment --plane pcl-ransac"; }
+[ -s "$data/objects.json" ] || fail "tofcli objects segment wrote no JSON"
+grep -q "file=$root/usr/lib/tofworkbench/libtof_pcl_peers.so" "$tmp/segment.log" ||
+  fail "the PCL module was not loaded from the package ($(grep -o 'file=[^ ]*pcl_peers[^ ]*' "$tmp/segment.log" | head -n1))"
+
 echo "installed tofcli: synth, train, predict done; $(elapsed) in all"
