@@ -24,7 +24,7 @@
   <launchable type="desktop-id">tofworkbench.desktop</launchable>
   <categories>
     <category>Science</category>
-    <category>Graphics</category>
+    <category>DataVisualization</category>
   </categories>
   <provides>
     <binary>tofworkbench</binary>

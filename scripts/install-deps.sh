@@ -13,7 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core
   python3-sklearn
-  help2man librsvg2-bin appstream dpkg-dev file  # man pages, PNG icons, metainfo check, the .deb
+  help2man librsvg2-bin appstream desktop-file-utils dpkg-dev file  # man pages, PNG icons, metadata checks, the .deb
 )
 
 missing=()

@@ -11,3 +11,19 @@ endif()
 add_test(NAME package_deb_install
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_install_test.sh ${CMAKE_BINARY_DIR}/CPackConfig.cmake)
 set_tests_properties(package_deb_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+find_program(TOF_DESKTOP_FILE_VALIDATE desktop-file-validate)
+if(TOF_DESKTOP_FILE_VALIDATE)
+  add_test(NAME install_desktop_file_valid
+    COMMAND ${TOF_DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/resources/tofworkbench.desktop)
+  # Hints are advice; warnings and errors fail.
+  set_tests_properties(install_desktop_file_valid PROPERTIES FAIL_REGULAR_EXPRESSION "error:|warning:")
+else()
+  add_test(NAME install_desktop_file_valid
+    COMMAND ${CMAKE_COMMAND} -E echo "SKIP: desktop-file-validate not found (Debian: desktop-file-utils)")
+  set_tests_properties(install_desktop_file_valid PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()
+
+add_test(NAME install_bash_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bash_completion_test.sh $<TARGET_FILE:tofcli>
+    ${PROJECT_SOURCE_DIR}/resources/tofcli.bash-completion)

@@ -42,6 +42,12 @@ for f in usr/bin/tofcli usr/bin/tofworkbench usr/lib/tofworkbench/libtof_pcl_pee
   [ -s "$root/$f" ] || fail "the package has no $f"
 done
 echo "man pages: $(ls "$root/usr/share/man/man1" | wc -l)"
+if command -v groff >/dev/null; then  # groff-base, with man-db
+  for page in "$root"/usr/share/man/man1/*.1; do
+    warnings=$(groff -man -Tutf8 -ww -z "$page" 2>&1)
+    [ -z "$warnings" ] || fail "$(basename "$page"): groff warns: $warnings"
+  done
+fi
 
 # Every installed ELF finds its libraries on the system, and none brings Qt5 in.
 while IFS= read -r elf; do
