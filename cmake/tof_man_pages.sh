@@ -42,10 +42,15 @@ commands=$(subcommands <<<"$top_help")
 see_also="tofcli(1), tofworkbench(1)"
 for c in $commands; do see_also+=", tofcli-$c(1)"; done
 
-for c in $commands; do
-  name="tofcli-$c"
+# The pages' date is the commit's (help2man reads SOURCE_DATE_EPOCH): the same source, the same pages.
+if [ -z "${SOURCE_DATE_EPOCH:-}" ]; then
+  SOURCE_DATE_EPOCH=$(git -C "$(dirname "$0")" log -1 --format=%ct 2>/dev/null || true)
+  [ -n "$SOURCE_DATE_EPOCH" ] && export SOURCE_DATE_EPOCH || unset SOURCE_DATE_EPOCH
+fi
+
+command_page() {  # COMMAND
+  local c="$1" name="tofcli-$1" inc="$work/tofcli-$1.h2m" help subs s
   wrapper "$name" "$name" "$tofcli" "$c"
-  inc="$work/$name.h2m"
   help="$("$tofcli" "$c" --help)"
   subs=$(subcommands <<<"$help")
   if [ -n "$subs" ]; then
@@ -60,7 +65,22 @@ for c in $commands; do
   printf '[SEE ALSO]\ntofcli(1)\n' >>"$inc"
   help2man -N -s 1 -S "$source_label" -m "$manual" -n "$(summary "$c" <<<"$top_help")" \
     -i "$inc" -o "$out.tmp/$name.1" "$work/$name"
+}
+
+# One page per job, as many at a time as there are cores (help2man is a Perl start each);
+# each job is waited for once, oldest first, and any failure fails the whole run.
+max_jobs=$(nproc 2>/dev/null || echo 2)
+pids=() next=0 failed=0
+for c in $commands; do
+  if [ $((${#pids[@]} - next)) -ge "$max_jobs" ]; then
+    wait "${pids[next]}" || failed=1
+    next=$((next + 1))
+  fi
+  command_page "$c" &
+  pids+=($!)
 done
+for ((; next < ${#pids[@]}; next++)); do wait "${pids[next]}" || failed=1; done
+[ "$failed" = 0 ] || { echo "tof_man_pages: a command's page failed" >&2; exit 1; }
 
 wrapper tofcli tofcli "$tofcli"
 printf '[SEE ALSO]\n%s\n' "$see_also" >"$work/tofcli.h2m"
