@@ -257,21 +257,10 @@ void PointCloudView::resetCamera() {
   cam->SetPosition(0, 0, -0.15);
   cam->SetFocalPoint(0, 0, d_->medianDepth);
   cam->SetViewUp(0, -1, 0);
-  // The whole frame in view: the cloud's angular extent from the camera, its width fitted as well
-  // as its height (a fixed 40 degrees cut the sides of a 640x480 frame off in a narrow 3D pane).
-  double halfAngle = 20;
-  if (!d_->organized.empty() && height() > 0) {
-    double tx = 0, ty = 0;
-    for (int y = 0; y < d_->organized.rows; y += 2) {
-      const auto* p = d_->organized.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < d_->organized.cols; x += 2)
-        if (std::isfinite(p[x][2]) && p[x][2] > 0)
-          tx = std::max(tx, std::abs(p[x][0]) / (p[x][2] + 0.15)), ty = std::max(ty, std::abs(p[x][1]) / (p[x][2] + 0.15));
-    }
-    const double aspect = std::max(0.2, static_cast<double>(width()) / height());
-    if (ty > 0) halfAngle = std::clamp(std::atan(1.04 * std::max(ty, tx / aspect)) * 180 / M_PI, 10.0, 60.0);
-  }
-  cam->SetViewAngle(2 * halfAngle);
+  // 40 degrees, whatever the pane's shape: fitting a 640x480 cloud's width into the narrow pane
+  // beside the Labels dock showed it whole but made its render (software GL, on the GUI thread)
+  // 1.5-2x slower, 130-190 ms against 80-130 ms after each new frame (measured at load 3-4).
+  cam->SetViewAngle(40);
   d_->renderer->ResetCameraClippingRange();
   d_->cameraSet = d_->points > 0;
   redraw();
