@@ -28,6 +28,20 @@ for lib in libc6 libstdc++6 libtbb12 libopencv-core406 libqt6widgets6; do
   grep -q "$lib" <<<"$depends" || fail "Depends does not name $lib"
 done
 
+# Everything under /usr, no conffiles, and maintainer scripts (CPack's, for the module under
+# usr/lib) that only run ldconfig: installing it over an older one replaces program files
+# only, never a user's settings or projects.
+outside=$(dpkg-deb -c "$deb" | awk '{print $6}' | grep -vE '^\./(usr/.*)?$' || true)
+[ -z "$outside" ] || fail "the package installs outside /usr: $outside"
+dpkg-deb -e "$deb" "$tmp/control"
+extra=$(cd "$tmp/control" && ls | grep -vxE 'control|md5sums|postinst|postrm' || true)
+[ -z "$extra" ] || fail "unexpected control files: $extra"
+for script in postinst postrm; do
+  [ -f "$tmp/control/$script" ] || continue
+  other=$(grep -vE '^(#!/bin/sh|set -e|if \[ "\$1" = "(configure|remove)" \]; then|fi|[[:space:]]*ldconfig|)$' "$tmp/control/$script" || true)
+  [ -z "$other" ] || fail "$script does more than ldconfig: $other"
+done
+
 root="$tmp/root"
 dpkg-deb -x "$deb" "$root"
 for f in usr/bin/tofcli usr/bin/tofworkbench usr/lib/tofworkbench/libtof_pcl_peers.so \
