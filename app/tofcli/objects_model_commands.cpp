@@ -89,15 +89,58 @@ std::vector<ob::LabelledObject> loadViews(const ViewArgs& a, std::vector<std::st
   return all;
 }
 
+/// How a table's views are described: the default settings with a codebook trained on the views
+/// themselves, or (--codebook-from MODEL) a trained model's settings and codebook, so that the
+/// table's columns are the ones that model reads.
+struct DescriptorSource {
+  ob::DescriptorSettings settings;
+  ob::Codebook codebook;  ///< empty: describeObjects trains one on the views
+  std::string model;      ///< the model file, when from one
+};
+
+std::string kindNames(const std::vector<ob::DescriptorKind>& kinds) {
+  std::string s;
+  for (auto k : kinds) s += (s.empty() ? "" : ",") + ob::descriptorName(k);
+  return s;
+}
+
+/// Reads the model before any work and refuses one whose kinds do not cover `kinds`, naming both.
+DescriptorSource descriptorSource(const std::string& modelPath, const std::vector<ob::DescriptorKind>& kinds) {
+  DescriptorSource src;
+  if (modelPath.empty()) return src;
+  const ob::ObjectModel m = ob::readObjectModel(modelPath);
+  const auto& have = m.classifier.kinds();
+  std::vector<ob::DescriptorKind> missing;
+  for (auto k : kinds)
+    if (std::find(have.begin(), have.end(), k) == have.end()) missing.push_back(k);
+  if (!missing.empty())
+    throw tof::InvalidArgumentError("--codebook-from " + modelPath + ": the descriptors asked (" + kindNames(kinds) +
+                                    ") do not match the model's (" + kindNames(have) + "): " + kindNames(missing) +
+                                    " not in the model; ask for the model's kinds or a subset of them");
+  src.settings = m.classifier.descriptorSettings();
+  src.codebook = m.classifier.codebook();
+  src.model = modelPath;
+  return src;
+}
+
 ob::ObjectDatabase describeViews(const ViewArgs& a, const std::vector<ob::LabelledObject>& views, const std::vector<ob::DescriptorKind>& kinds,
-                                 std::vector<std::string>& notes) {
+                                 std::vector<std::string>& notes, const DescriptorSource& source = {}) {
   tof::JobControl job;
   job.progress = stderrProgress(a.quiet);
   std::string note;
-  ob::ObjectDatabase db = ob::describeObjects(views, kinds, ob::DescriptorSettings{}, nullptr, a.seed, job, &note);
+  ob::ObjectDatabase db = ob::describeObjects(views, kinds, source.settings, source.codebook.empty() ? nullptr : &source.codebook, a.seed,
+                                              job, &note);
   if (!note.empty()) notes.push_back(note);
+  if (!source.model.empty() && db.kindIndex(ob::DescriptorKind::DenseSift) >= 0)
+    notes.push_back("dsift columns quantised on the codebook of " + source.model + " (" + std::to_string(source.codebook.size()) +
+                    " words), with its descriptor settings");
   return db;
 }
+
+const char* kCodebookFromHelp =
+    "Model file from objects train: describe with its descriptor settings and dense SIFT codebook (instead of a codebook "
+    "trained on these views), so the table's columns are the ones that model reads; the descriptors asked must be among "
+    "the model's";
 
 void printNotes(const std::vector<std::string>& notes) {
   for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
@@ -147,7 +190,7 @@ void registerObjectModelCommands(CLI::App* objects) {
   // describe
   {
     struct Args : ViewArgs {
-      std::string csv, arff, foldsBy = "instance";
+      std::string csv, arff, foldsBy = "instance", codebookFrom;
       int folds = 10;
     };
     auto a = std::make_shared<Args>();
@@ -155,20 +198,24 @@ void registerObjectModelCommands(CLI::App* objects) {
     addViewOptions(c, *a);
     c->add_option("--csv", a->csv, "CSV for scikit-learn (scripts/compare-object-classifiers.py)");
     c->add_option("--arff", a->arff, "ARFF for Weka");
+    c->add_option("--codebook-from", a->codebookFrom, kCodebookFromHelp);
     c->add_option("--folds", a->folds, "Cross-validation folds written in the 'fold' column")->check(CLI::Range(2, 1000))->capture_default_str();
     c->add_option("--folds-by", a->foldsBy, "Folds by object instance, by view or by frame range (contiguous frame blocks)")
         ->check(CLI::IsMember({"instance", "view", "frame-range"}))
         ->capture_default_str();
     c->footer("Columns: <kind>_<i> per descriptor value (docs/experiments/objects.md), then instance, view, fold, class.\nExample:\n"
-              "  tofcli objects describe ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --csv uw.csv --arff uw.arff");
+              "  tofcli objects describe ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --csv uw.csv --arff uw.arff\n"
+              "  tofcli objects train train-views -o m.json && tofcli objects describe test-views --codebook-from m.json --csv test.csv");
     c->callback([a] {
       if (a->csv.empty() && a->arff.empty()) throw tof::InvalidArgumentError("objects describe: give --csv and/or --arff");
       if (!a->csv.empty()) checkWritable(a->csv);
       if (!a->arff.empty()) checkWritable(a->arff);
       ThreadLimit limit(a->threads);
+      const auto kinds = ob::parseDescriptorKinds(a->descriptors);
+      const DescriptorSource source = descriptorSource(a->codebookFrom, kinds);
       std::vector<std::string> notes;
       const auto views = loadViews(*a, notes);
-      const auto db = describeViews(*a, views, ob::parseDescriptorKinds(a->descriptors), notes);
+      const auto db = describeViews(*a, views, kinds, notes, source);
       const ob::FoldPlan plan = ob::assignFolds(db, a->folds, ob::parseFoldGrouping(a->foldsBy), a->seed);
       if (!plan.note.empty()) notes.push_back(plan.note);
       if (!a->csv.empty()) ob::writeDescriptorCsv(db, a->csv, plan.foldOf);
@@ -238,7 +285,7 @@ void registerObjectModelCommands(CLI::App* objects) {
   // crossval
   {
     struct Args : ViewArgs {
-      std::string json, csv, descriptorsCsv, sets, classifiers = "knn,forest", foldsBy = "instance";
+      std::string json, csv, descriptorsCsv, codebookFrom, sets, classifiers = "knn,forest", foldsBy = "instance";
       int folds = 10, k = 3, trees = 100, frameGap = 0;
       double reliability = 0.3;
       std::vector<std::string> testOn;
@@ -270,6 +317,7 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->add_option("--csv", a->csv, "Result as CSV (one line per set x classifier)");
     c->add_option("--descriptors-csv", a->descriptorsCsv,
                   "Also the descriptor table with these folds, for scripts/compare-object-classifiers.py");
+    c->add_option("--codebook-from", a->codebookFrom, std::string(kCodebookFromHelp) + " (--descriptors-csv only)");
     c->footer("The dense SIFT codebook is trained per fold on that fold's training views only.\n"
               "Examples (UW frames, one instance per class: folds by view; a UW scene: its detected objects, folds by frame range):\n"
               "  tofcli objects crossval ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset --folds-by view --json cv.json\n"
@@ -282,6 +330,9 @@ void registerObjectModelCommands(CLI::App* objects) {
       ob::CrossvalSettings s;
       s.folds = a->folds, s.grouping = ob::parseFoldGrouping(a->foldsBy), s.seed = a->seed, s.frameGap = a->frameGap;
       if (!a->sets.empty()) s.sets = ob::parseDescriptorSets(a->sets);
+      if (!a->codebookFrom.empty() && a->descriptorsCsv.empty())
+        throw tof::InvalidArgumentError("objects crossval: --codebook-from describes the --descriptors-csv table; give --descriptors-csv");
+      const DescriptorSource source = descriptorSource(a->codebookFrom, ob::kindsOfSets(s.sets));
       s.classifiers.clear();
       std::string list = a->classifiers;
       for (size_t p = 0; p <= list.size();) {
@@ -313,11 +364,11 @@ void registerObjectModelCommands(CLI::App* objects) {
       if (!a->json.empty()) tof::writeFileAtomic(a->json, ob::crossvalToJson(r));
       if (!a->csv.empty()) tof::writeFileAtomic(a->csv, ob::crossvalToCsv(r));
       if (!a->descriptorsCsv.empty()) {
-        // One table for outside tools: its dense SIFT columns come from one codebook over every view.
+        // One table for outside tools: its dense SIFT columns come from one codebook, over every view or the model's.
         const auto kinds = ob::kindsOfSets(s.sets);
-        const auto db = describeViews(*a, views, kinds, notes);
+        const auto db = describeViews(*a, views, kinds, notes, source);
         ob::writeDescriptorCsv(db, a->descriptorsCsv, r.plan.foldOf);
-        if (db.kindIndex(ob::DescriptorKind::DenseSift) >= 0)
+        if (db.kindIndex(ob::DescriptorKind::DenseSift) >= 0 && source.model.empty())
           notes.push_back(a->descriptorsCsv + ": its dsift columns use one codebook trained on every view (the table above does not)");
       }
       printNotes(notes);

@@ -44,6 +44,30 @@ check "predict segments a recording with the segmentation options given" \
 "$CLI" objects predict "$T/knn.json" "$T/views" --band-min 0.3 --band-max 0.1 --json "$T/bad.json" -q 2> "$T/err.txt"; rc=$?
 check "predict names a bad height band before any work" '[ $rc -eq 1 ] && grep -q "bandMax" "$T/err.txt" && [ ! -e "$T/bad.json" ]'
 
+# describe --codebook-from: the table's dense SIFT columns on a model's codebook (trained on other views, seed 2)
+"$CLI" synth --kind object-views --frames 14 -s 2 -o "$T/other" -q > /dev/null || { echo "FAIL: synth object-views -s 2"; exit 1; }
+"$CLI" objects train "$T/other" --descriptors hod,dsift -o "$T/other.json" -q > /dev/null || { echo "FAIL: train on the other views"; exit 1; }
+dsift_rows() { python3 -c 'import csv, sys; r = list(csv.reader(open(sys.argv[1]))); c = [i for i, n in enumerate(r[0]) if n.startswith("dsift_")]; print(len(c)); [print(",".join(row[i] for i in c)) for row in r[1:]]' "$1"; }
+check "describe --codebook-from MODEL: dsift columns are the model's own on its training views, other than a codebook of the views' own" \
+  '"$CLI" objects describe "$T/other" --descriptors dsift --codebook-from "$T/other.json" --csv "$T/cb-other.csv" -q > "$T/out.txt" &&
+   grep -q "codebook of .*other.json (500 words)" "$T/out.txt" &&
+   python3 -c "import csv, json, sys
+m = json.load(open(sys.argv[1]))[\"content\"]; k = m[\"descriptors\"][\"kinds\"].index(\"dsift\")
+db = {e[\"view\"]: e[\"parts\"][k] for e in m[\"classifier\"][\"database\"]}
+r = list(csv.reader(open(sys.argv[2]))); v = r[0].index(\"view\")
+bad = [row[v] for row in r[1:] if max(abs(float(a) - b) for a, b in zip(row[:500], db[row[v]])) > 1e-6]
+sys.exit(1 if bad or len(r) != 15 else 0)" "$T/other.json" "$T/cb-other.csv" &&
+   "$CLI" objects describe "$T/views" --descriptors dsift --codebook-from "$T/other.json" --csv "$T/cb-views.csv" -q > /dev/null &&
+   "$CLI" objects describe "$T/views" --descriptors dsift --csv "$T/own-views.csv" -q > /dev/null &&
+   [ "$(dsift_rows "$T/cb-views.csv" | head -1)" = 500 ] && [ "$(dsift_rows "$T/cb-views.csv")" != "$(dsift_rows "$T/own-views.csv")" ]'
+"$CLI" objects describe "$T/views" --descriptors hod,sd,hs --codebook-from "$T/other.json" --csv "$T/mismatch.csv" -q > "$T/out.txt" 2> "$T/err.txt"; rc=$?
+check "describe refuses a model whose kinds do not cover the asked ones, naming both, before any work" \
+  '[ $rc -eq 1 ] && grep -q "descriptors asked (hod,sd,hs) do not match the model.s (hod,dsift)" "$T/err.txt" && [ ! -e "$T/mismatch.csv" ] &&
+   ! grep -q "labelled view" "$T/err.txt"'
+"$CLI" objects crossval "$T/views" --sets "3D=hod,sd" --folds 2 --descriptors-csv "$T/mismatch.csv" --codebook-from "$T/other.json" -q 2> "$T/err.txt"; rc=$?
+check "crossval --descriptors-csv --codebook-from refuses the same mismatch" \
+  '[ $rc -eq 1 ] && grep -q "(hod,sd) do not match the model.s (hod,dsift)" "$T/err.txt" && [ ! -e "$T/mismatch.csv" ]'
+
 # crossval
 check "crossval prints the table by frame range, a codebook per fold, and writes JSON and CSV" \
   '"$CLI" objects crossval "$T/views" --sets "3D=hod,sd;2D=hs,dsift" --folds 2 --folds-by frame-range --frame-gap 1 \
