@@ -980,7 +980,7 @@ void MainWindow::evaluateModels(int a, int b) {
             job.checkCancelled();
             job.report(static_cast<long>(m * frames.size() + k), static_cast<long>(jobs.size() * frames.size()), "evaluating");
             const Frame f = reader.readFrame(frames[k]);
-            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), model->spec, model->preprocess, job)).label);
+            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), forest::predictionSpec(*model), model->preprocess, job)).label);
           }
           results->push_back(std::move(cm));
         }
@@ -1797,7 +1797,7 @@ void MainWindow::predictShownFrame() {
       tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
         const RecordingReader reader(folder);
-        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), model->spec, model->preprocess, job));
+        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
       },
       [this, out, frame, recordingIndex, generation, model] {
         if (model != model_ || generation != generation_) {  // another model was chosen meanwhile
