@@ -227,6 +227,7 @@ class WorkbenchGuiTest : public QObject {
   void polygonFillAndBrushInCentimetres();
   void paintingOnTheColourImageLabelsTheToFPixelsItShows();
   void paintingInThe3DViewLabelsThePickedPoints();
+  void largeCloudsAreDrawnSparserAndPickedAtEveryPixel();
   void importDialogPreviewsThenImportsIntoTheProject();
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
@@ -1187,6 +1188,41 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(view->image().pixelColor(deepest.x, deepest.y), before);
   window_->setStream(Stream::Depth);
   window_->findChild<QDockWidget*>("labelDock")->hide();
+}
+
+void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
+  // A 640x480 cloud (a tilted plane a metre away, f = 525 px) draws every 2nd row and column
+  // (software OpenGL redraws 307k points in 80-120 ms on the GUI thread), but a point picked for
+  // 3D painting is still any pixel's, drawn or not.
+  QCOMPARE(tof::widgets::PointCloudView::drawStride(176 * 144), 1);
+  QCOMPARE(tof::widgets::PointCloudView::drawStride(640 * 480), 2);
+  QCOMPARE(tof::widgets::PointCloudView::drawStride(1280 * 720), 3);
+  tof::widgets::PointCloudView view;
+  view.resize(800, 600);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  cv::Mat points(480, 640, CV_32FC3), colours(480, 640, CV_8UC3, cv::Scalar(40, 160, 220));
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const float z = 1.0f + 0.3f * static_cast<float>(y) / 480.0f;
+      points.at<cv::Vec3f>(y, x) = cv::Vec3f((x - 320.0f) / 525.0f * z, (y - 240.0f) / 525.0f * z, z);
+    }
+  points.at<cv::Vec3f>(0, 0) = cv::Vec3f(NAN, NAN, NAN);  // a drawn pixel without depth
+  view.setCloud(points, colours);
+  view.resetCamera();
+  QTest::qWait(50);
+  QCOMPARE(view.pointCount(), 640 * 480 - 1);
+  QCOMPARE(view.drawnPointCount(), 320 * 240 - 1);
+  for (const QPoint t : {QPoint(301, 201), QPoint(300, 200), QPoint(451, 333)}) {
+    const QPointF w = view.widgetPositionOf(t);
+    QVERIFY2(std::isfinite(w.x()) && view.rect().contains(w.toPoint()), qPrintable(QString("%1 %2").arg(w.x()).arg(w.y())));
+    QCOMPARE(view.pixelAt(w), t);
+  }
+  // What is drawn: the plane's colour fills the middle of the view.
+  const QImage shown = view.grabFramebuffer();
+  QVERIFY(!shown.isNull());
+  const QColor middle = shown.pixelColor(shown.width() / 2, shown.height() / 2);
+  QVERIFY2(middle.blue() < 120 && middle.red() > 150, qPrintable(middle.name()));
 }
 
 void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {

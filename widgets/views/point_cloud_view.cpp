@@ -57,7 +57,7 @@ struct PointCloudView::Impl {
   bool paintMode = false, picking = false, picked = false;
   bool initialised = false;
   bool cameraSet = false;
-  int points = 0;
+  int points = 0, drawn = 0;
   double medianDepth = 1.0;  // where the camera orbits: the middle of the cloud
 };
 
@@ -142,15 +142,27 @@ QImage PointCloudView::grabFramebuffer() {
 }
 
 int PointCloudView::pointCount() const { return d_->points; }
+int PointCloudView::drawnPointCount() const { return d_->drawn; }
+
+int PointCloudView::drawStride(long pixels) {
+  int s = 1;
+  while (pixels > kDrawnPointBudget * static_cast<long>(s) * s) ++s;
+  return s;
+}
 
 void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   // Arrays sized once and written in place: at 640x480 the point-by-point inserts (and their
   // reallocations) kept the GUI thread 50-90 ms per cloud.
   const bool haveColours = colours.size() == points.size() && colours.type() == CV_8UC3;
-  vtkIdType n = 0;
+  // Frames of many pixels draw every s-th row and column (drawStride): software OpenGL redrew a
+  // 640x480 frame's 307k points in 80-120 ms on the GUI thread. Picking and painting still use
+  // every pixel of the organized cloud.
+  const int s = drawStride(static_cast<long>(points.rows) * points.cols);
+  vtkIdType n = 0, valid = 0;
   for (int y = 0; y < points.rows; ++y) {
     const auto* p = points.ptr<cv::Vec3f>(y);
-    for (int x = 0; x < points.cols; ++x) n += std::isfinite(p[x][2]) ? 1 : 0;
+    for (int x = 0; x < points.cols; ++x)
+      if (std::isfinite(p[x][2])) ++valid, n += (y % s == 0 && x % s == 0) ? 1 : 0;
   }
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToFloat();
@@ -169,10 +181,10 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   std::vector<float> z;
   z.reserve(static_cast<size_t>(n));
   vtkIdType i = 0;
-  for (int y = 0; y < points.rows; ++y) {
+  for (int y = 0; y < points.rows; y += s) {
     const auto* p = points.ptr<cv::Vec3f>(y);
     const auto* c = haveColours ? colours.ptr<cv::Vec3b>(y) : nullptr;
-    for (int x = 0; x < points.cols; ++x) {
+    for (int x = 0; x < points.cols; x += s) {
       if (!std::isfinite(p[x][2])) continue;
       xyz[3 * i] = p[x][0], xyz[3 * i + 1] = p[x][1], xyz[3 * i + 2] = p[x][2];
       out[3 * i] = c ? c[x][2] : 200, out[3 * i + 1] = c ? c[x][1] : 200, out[3 * i + 2] = c ? c[x][0] : 200;
@@ -184,9 +196,10 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   off[n] = n;
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
-  d_->points = static_cast<int>(n);
+  d_->points = static_cast<int>(valid), d_->drawn = static_cast<int>(n);
+  d_->actor->GetProperty()->SetPointSize(s > 1 ? 4 : 3);  // a sparser cloud drawn a little larger
   d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
-  if (d_->points > 0) {
+  if (!z.empty()) {
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
     d_->medianDepth = z[z.size() / 2];
   }

@@ -38,7 +38,13 @@ class PointCloudView : public QWidget {
   /// Moves the camera back along its view direction until everything drawn is in view.
   void fitAll();
 
+  /// Points of the cloud given (valid pixels), and of them the ones drawn: every
+  /// drawStride-th row and column, so that at most about kDrawnPointBudget are drawn.
   int pointCount() const;
+  int drawnPointCount() const;
+  static constexpr long kDrawnPointBudget = 120000;
+  /// 1 up to kDrawnPointBudget pixels (the SR4000's 25k, a 320x240 frame), 2 at 640x480, 3 at 1280x720.
+  static int drawStride(long pixels);
   /// Renders the view now and returns what it shows (for tests and screenshots).
   QImage grabFramebuffer();
   /// The native window the user's clicks land in (its events come here).
