@@ -67,6 +67,16 @@ check "describe refuses a model whose kinds do not cover the asked ones, naming 
 "$CLI" objects crossval "$T/views" --sets "3D=hod,sd" --folds 2 --descriptors-csv "$T/mismatch.csv" --codebook-from "$T/other.json" -q 2> "$T/err.txt"; rc=$?
 check "crossval --descriptors-csv --codebook-from refuses the same mismatch" \
   '[ $rc -eq 1 ] && grep -q "(hod,sd) do not match the model.s (hod,dsift)" "$T/err.txt" && [ ! -e "$T/mismatch.csv" ]'
+SCRIPT="$(dirname "$0")/../../scripts/compare-object-classifiers.py"
+if /usr/bin/python3 -c "import sklearn" 2> /dev/null; then
+  check "compare-object-classifiers.py --test learns on one table and tests on another described with the same model" \
+    '/usr/bin/python3 "$SCRIPT" "$T/cb-other.csv" --test "$T/cb-views.csv" --sets "D=dsift;HOD=hod" > "$T/sk.txt" &&
+     grep -E -q "^D +[0-9.]+ +[0-9.]+ +[0-9.]+ +dsift$" "$T/sk.txt" && ! grep -q "^HOD" "$T/sk.txt" && grep -q "T1 = .*cb-views.csv: 14 objects" "$T/sk.txt"'
+  /usr/bin/python3 "$SCRIPT" "$T/cb-other.csv" --test "$T/d.csv" > /dev/null 2> "$T/err.txt"; rc=$?
+  check "compare-object-classifiers.py --test refuses a table with other columns" '[ $rc -ne 0 ] && grep -q "d.csv: its descriptor columns are not those of" "$T/err.txt"'
+else
+  echo "skipped: compare-object-classifiers.py (no scikit-learn for /usr/bin/python3)"
+fi
 
 # crossval
 check "crossval prints the table by frame range, a codebook per fold, and writes JSON and CSV" \
