@@ -1221,6 +1221,7 @@ void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
   // What is drawn: the plane's colour fills the middle of the view.
   const QImage shown = view.grabFramebuffer();
   QVERIFY(!shown.isNull());
+  QVERIFY(shown.save(screenshotPath("large_cloud_3d.png")));
   const QColor middle = shown.pixelColor(shown.width() / 2, shown.height() / 2);
   QVERIFY2(middle.blue() < 120 && middle.red() > 150, qPrintable(middle.name()));
 }

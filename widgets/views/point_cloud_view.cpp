@@ -197,7 +197,6 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
   d_->points = static_cast<int>(valid), d_->drawn = static_cast<int>(n);
-  d_->actor->GetProperty()->SetPointSize(s > 1 ? 4 : 3);  // a sparser cloud drawn a little larger
   d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
   if (!z.empty()) {
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
