@@ -310,9 +310,9 @@ void benchPredict(int repeats, const tof::features::LargeFrameGeometry& choice) 
         const int lattice = ff.largeFrame ? tof::features::fpfhLatticeStep(pts, g.normals, rig.tof, spec) : ff.fpfhStep;
         const auto how = spec.largeFrames.fpfhSpfhSites ? tof::FpfhLattice::SpfhSites : tof::FpfhLattice::SearchSurface;
         const double tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
-        std::printf("%-9s   of which: preprocessing %.2f ms, back-projection %.2f ms, surface %.2f ms, FPFH (every %dth pixel) %.2f ms, "
-                    "the rest (CIELab, packing) %.2f ms\n", size.c_str(), tPre, tBack, tSurf, ff.fpfhStep, tFpfh,
-                    prep - tPre - tBack - tSurf - tFpfh);
+        std::printf("%-9s   of which: preprocessing %.2f ms, back-projection %.2f ms, surface %.2f ms, FPFH (rows every %d pixels, "
+                    "SPFHs every %d) %.2f ms, the rest (CIELab, packing) %.2f ms (medians of separate runs)\n", size.c_str(), tPre, tBack, tSurf,
+                    ff.fpfhStep, lattice, tFpfh, prep - tPre - tBack - tSurf - tFpfh);
       }
     }
   }
