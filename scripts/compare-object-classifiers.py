@@ -65,6 +65,13 @@ def read_table(path):
     return header[:n_desc], X, y, folds
 
 
+
+def usable_sets(sets_arg, names, kinds_present):
+    """The descriptor sets asked for whose kinds the table has: (name, kinds, column indices)."""
+    for set_name, kinds in parse_sets(sets_arg):
+        if all(k in kinds_present for k in kinds):
+            yield set_name, kinds, [i for i, c in enumerate(names) if c.split("_")[0] in kinds]
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv")
@@ -101,10 +108,7 @@ def main():
     unique_folds = sorted(set(folds))
     print(f"{args.csv}: {len(y)} objects, {len(set(y))} classes, {len(unique_folds)} folds (the table's 'fold' column)")
     print(f"{'Accuracy(%)':<12}" + "".join(f" {c:>8}" for c in classifiers) + "   kinds")
-    for set_name, kinds in parse_sets(args.sets):
-        if any(k not in kinds_present for k in kinds):
-            continue
-        cols = [i for i, c in enumerate(names) if c.split("_")[0] in kinds]
+    for set_name, kinds, cols in usable_sets(args.sets, names, kinds_present):
         line = f"{set_name:<12}"
         for cname, make in classifiers.items():
             correct = 0
@@ -131,10 +135,7 @@ def train_test(args, classifiers, names, kinds_present, X, y, tests):
     print(f"{'Accuracy(%)':<12}" + "".join(f" {c + ' T' + str(i + 1):>9}" for c in classifiers for i in range(len(tests))) +
           "   kinds")
     results = []
-    for set_name, kinds in parse_sets(args.sets):
-        if any(k not in kinds_present for k in kinds):
-            continue
-        cols = [i for i, c in enumerate(names) if c.split("_")[0] in kinds]
+    for set_name, kinds, cols in usable_sets(args.sets, names, kinds_present):
         line = f"{set_name:<12}"
         for cname, make in classifiers.items():
             model = make().fit(X[:, cols], y)

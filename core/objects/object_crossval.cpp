@@ -15,6 +15,28 @@
 
 namespace tof::objects {
 
+void CrossvalCell::add(int classIndex, bool ok, const std::vector<DescriptorKind>& dropped, const std::vector<DescriptorKind>& setKinds) {
+  const auto c = static_cast<size_t>(classIndex);
+  if (perClassTotal.size() <= c) perClassTotal.resize(c + 1, 0), perClassCorrect.resize(c + 1, 0);
+  correct += ok;
+  ++total;
+  ++perClassTotal[c];
+  perClassCorrect[c] += ok;
+  droppedPerKind.resize(setKinds.size(), 0);
+  for (DescriptorKind d : dropped)
+    for (size_t k = 0; k < setKinds.size(); ++k)
+      if (setKinds[k] == d) ++droppedPerKind[k];
+}
+
+void CrossvalCell::score() {
+  accuracy = total ? static_cast<double>(correct) / total : 0.0;
+  double sum = 0;
+  int classes = 0;
+  for (size_t c = 0; c < perClassTotal.size(); ++c)
+    if (perClassTotal[c] > 0) sum += static_cast<double>(perClassCorrect[c]) / perClassTotal[c], ++classes;
+  classAverage = classes ? sum / classes : 0.0;
+}
+
 std::string foldGroupingName(FoldGrouping g) {
   switch (g) {
     case FoldGrouping::Instance: return "instance";
@@ -214,7 +236,6 @@ CrossvalResult runFolds(const ObjectDatabase& base, const FoldPlan& plan, const 
       cell.set = set.name;
       cell.classifier = ck;
       cell.droppedPerKind.assign(set.kinds.size(), 0);
-      std::vector<int> perClassCorrect(base.classes.size(), 0), perClassTotal(base.classes.size(), 0);
       const auto t0 = std::chrono::steady_clock::now();
       for (int f = 0; f < r.plan.folds; ++f) {
         job.checkCancelled();
@@ -238,25 +259,13 @@ CrossvalResult runFolds(const ObjectDatabase& base, const FoldPlan& plan, const 
         for (int i : test) {
           const ObjectEntry& e = sub.entries[static_cast<size_t>(i)];
           const ObjectPrediction p = c.predictParts(e.parts, e.available);
-          const bool ok = p.classIndex == e.classIndex;
-          cell.correct += ok;
-          ++cell.total;
-          ++perClassTotal[static_cast<size_t>(e.classIndex)];
-          perClassCorrect[static_cast<size_t>(e.classIndex)] += ok;
-          for (DescriptorKind d : p.dropped)
-            for (size_t k = 0; k < set.kinds.size(); ++k)
-              if (set.kinds[k] == d) ++cell.droppedPerKind[k];
+          cell.add(e.classIndex, p.classIndex == e.classIndex, p.dropped, set.kinds);
         }
         job.report(++done, total, set.name + " / " + objectClassifierName(ck) + ": fold " + std::to_string(f + 1) + " of " +
                                       std::to_string(r.plan.folds));
       }
       cell.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      cell.accuracy = cell.total ? static_cast<double>(cell.correct) / cell.total : 0.0;
-      double sum = 0;
-      int classes = 0;
-      for (size_t c = 0; c < perClassTotal.size(); ++c)
-        if (perClassTotal[c] > 0) sum += static_cast<double>(perClassCorrect[c]) / perClassTotal[c], ++classes;
-      cell.classAverage = classes ? sum / classes : 0.0;
+      cell.score();
       r.cells.push_back(cell);
     }
   }

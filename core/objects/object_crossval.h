@@ -64,6 +64,15 @@ struct CrossvalCell {
   double classAverage = 0;   ///< mean over classes of per-class recall
   std::vector<int> droppedPerKind;  ///< k-NN: queries that dropped each kind of the set
   double seconds = 0;
+
+  std::vector<int> perClassCorrect, perClassTotal;  ///< test views per class index
+
+  /// One test view of class `classIndex`, right or not, and the kinds the k-NN dropped for it
+  /// (counted in droppedPerKind by their place in `setKinds`).
+  void add(int classIndex, bool ok, const std::vector<DescriptorKind>& dropped, const std::vector<DescriptorKind>& setKinds);
+  /// accuracy and classAverage from the views added (classes without test views left out of the
+  /// average).
+  void score();
 };
 
 struct CrossvalResult {

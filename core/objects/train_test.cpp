@@ -43,25 +43,12 @@ CrossvalResult trainTestEvaluate(const ObjectDatabase& train, const ObjectDataba
       cell.droppedPerKind.assign(set.kinds.size(), 0);
       const ObjectClassifier c = ck == ObjectClassifierKind::Knn ? ObjectClassifier::trainKnn(trainSub, s.knn, quiet)
                                                                  : ObjectClassifier::trainForest(trainSub, s.forest, quiet);
-      std::vector<int> perClassCorrect(test.classes.size(), 0), perClassTotal(test.classes.size(), 0);
       for (const ObjectEntry& e : testSub.entries) {
         const ObjectPrediction p = c.predictParts(e.parts, e.available);
-        const bool ok = p.className == test.classes[static_cast<size_t>(e.classIndex)];
-        cell.correct += ok;
-        ++cell.total;
-        ++perClassTotal[static_cast<size_t>(e.classIndex)];
-        perClassCorrect[static_cast<size_t>(e.classIndex)] += ok;
-        for (DescriptorKind d : p.dropped)
-          for (size_t k = 0; k < set.kinds.size(); ++k)
-            if (set.kinds[k] == d) ++cell.droppedPerKind[k];
+        cell.add(e.classIndex, p.className == test.classes[static_cast<size_t>(e.classIndex)], p.dropped, set.kinds);
       }
       cell.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      cell.accuracy = cell.total ? static_cast<double>(cell.correct) / cell.total : 0.0;
-      double sum = 0;
-      int classes = 0;
-      for (size_t k = 0; k < perClassTotal.size(); ++k)
-        if (perClassTotal[k] > 0) sum += static_cast<double>(perClassCorrect[k]) / perClassTotal[k], ++classes;
-      cell.classAverage = classes ? sum / classes : 0.0;
+      cell.score();
       r.cells.push_back(cell);
       job.report(++done, total, set.name + " / " + objectClassifierName(ck));
     }

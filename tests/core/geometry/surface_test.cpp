@@ -509,19 +509,32 @@ TEST(SurfaceLattice, IsDeterministicOnAnyNumberOfThreads) {
   EXPECT_TRUE(sameGeometry(a, computeSurface(points, cam, SurfaceSettings{}, e)));
 }
 
+/// The large-frame FPFH tests' frame: the analytic 640x480 table-top, its surface on the 1 cm
+/// lattice of the classified grid (every 2nd pixel), and the FPFH lattice step of 1 cm.
+struct LatticeFpfhFrame {
+  CameraModel cam = test::analyticCamera(640, 480);
+  cv::Mat points;
+  SurfaceGeometry g;
+  int k = 0;
+};
+LatticeFpfhFrame latticeFpfhFrame() {
+  LatticeFpfhFrame f;
+  f.points = analyticCloud(f.cam);
+  SurfaceEvaluation e;
+  e.latticeSpacing = 0.01;
+  e.step = 2;
+  f.g = computeSurface(f.points, f.cam, SurfaceSettings{}, e);
+  features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
+  spec.largeFrames.fpfhSpacing = 0.01;
+  f.k = features::fpfhLatticeStep(f.points, f.g.normals, f.cam, spec);
+  return f;
+}
+
 TEST(Fpfh, OnTheLatticeItIsPclsFpfhOfTheDownsampledCloud) {
   // The large-frame FPFH is the organized FPFH on every k-th pixel: PCL's FPFHEstimation on that
   // downsampled cloud gives the same histograms; beside the dense grid's (every 2nd pixel) at the
   // same points it differs by what the sparser neighbours change.
-  const CameraModel cam = test::analyticCamera(640, 480);
-  const cv::Mat points = analyticCloud(cam);
-  SurfaceEvaluation e;
-  e.latticeSpacing = 0.01;
-  e.step = 2;
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
-  features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  spec.largeFrames.fpfhSpacing = 0.01;
-  const int k = features::fpfhLatticeStep(points, g.normals, cam, spec);
+  const auto [cam, points, g, k] = latticeFpfhFrame();
   EXPECT_EQ(k % 2, 0);
   EXPECT_GE(k, 4);  // about 1 cm at a metre, f = 570: every 6th pixel
   const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, k), pcl = computeFpfhPcl(points, g.normals, 0.07, k);
@@ -551,15 +564,7 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
   // the lattice's own FPFH (the same neighbours in the same order: bit for bit, so PCL's FPFH of
   // the downsampled cloud, test above); between them each row is a full histogram (three thirds
   // of 100) and close to the dense grid's.
-  const CameraModel cam = test::analyticCamera(640, 480);
-  const cv::Mat points = analyticCloud(cam);
-  SurfaceEvaluation e;
-  e.latticeSpacing = 0.01;
-  e.step = 2;
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
-  features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  spec.largeFrames.fpfhSpacing = 0.01;
-  const int k = features::fpfhLatticeStep(points, g.normals, cam, spec);
+  const auto [cam, points, g, k] = latticeFpfhFrame();
   ASSERT_GE(k, 4);
   const cv::Mat mixed = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k);
   const cv::Mat lattice = computeFpfh(points, g.normals, cam, 0.07, k), dense = computeFpfh(points, g.normals, cam, 0.07, 2);
@@ -598,12 +603,7 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
 TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
   // The kernels run AVX2 where the processor has it and SSE otherwise, the same operations lane
   // by lane: every variant (dense grid, lattice as search surface, SPFH sites) the same bytes.
-  const CameraModel cam = test::analyticCamera(640, 480);
-  const cv::Mat points = analyticCloud(cam);
-  SurfaceEvaluation e;
-  e.latticeSpacing = 0.01;
-  e.step = 2;
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
+  const auto [cam, points, g, k] = latticeFpfhFrame();
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the SSE kernels run";
   struct Case {
     int step, lattice;
@@ -625,15 +625,7 @@ TEST(Fpfh, WithSpfhSitesOnALatticeEachSpfhPairsWithTheWholeGrid) {
   // the radius (as dense as the grid's own), and every grid row's FPFH summed over them. Against
   // the dense grid's FPFH it is closer than the lattice as search surface (whose SPFHs have a
   // ninth of the pairs); on a lattice that is the grid itself it is the dense FPFH bit for bit.
-  const CameraModel cam = test::analyticCamera(640, 480);
-  const cv::Mat points = analyticCloud(cam);
-  SurfaceEvaluation e;
-  e.latticeSpacing = 0.01;
-  e.step = 2;
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{}, e);
-  features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  spec.largeFrames.fpfhSpacing = 0.01;
-  const int k = features::fpfhLatticeStep(points, g.normals, cam, spec);
+  const auto [cam, points, g, k] = latticeFpfhFrame();
   ASSERT_GE(k, 4);
   const cv::Mat dense = computeFpfh(points, g.normals, cam, 0.07, 2);
   const cv::Mat sites = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, FpfhLattice::SpfhSites);
