@@ -2093,5 +2093,25 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source> Live mode: %1 of the %2 labelled grid pixels (a coarser grid beyond %3; Train uses them all).</source>
         <translation> Live-Modus: %1 der %2 beschrifteten Rasterpixel (ab %3 ein gröberes Raster; Trainieren nutzt alle).</translation>
     </message>
+    <message>
+        <source>This recording has no amplitude (IR) images</source>
+        <translation>Diese Aufnahme hat keine Amplitudenbilder (IR)</translation>
+    </message>
+    <message>
+        <source>This recording has no confidence images</source>
+        <translation>Diese Aufnahme hat keine Konfidenzbilder</translation>
+    </message>
+    <message>
+        <source>This recording has no colour camera</source>
+        <translation>Diese Aufnahme hat keine Farbkamera</translation>
+    </message>
+    <message>
+        <source>This recording has no second colour camera</source>
+        <translation>Diese Aufnahme hat keine zweite Farbkamera</translation>
+    </message>
+    <message>
+        <source>This recording has no ground-truth labels</source>
+        <translation>Diese Aufnahme hat keine Ground-Truth-Labels</translation>
+    </message>
 </context>
 </TS>

@@ -8,6 +8,7 @@
 #include <QCheckBox>
 #include <QAbstractItemView>
 #include <QComboBox>
+#include <QStandardItemModel>
 #include <QDateTime>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -212,6 +213,7 @@ void MainWindow::buildViews() {
   auto* leftBar = new widgets::FlowBar(left);
   leftBar->setObjectName("imageViewBar");
   streamBox_ = new QComboBox(left);
+  streamBox_->setObjectName("streamBox");
   streamBox_->addItem(tr("Depth"), static_cast<int>(Stream::Depth));
   streamBox_->addItem(tr("Amplitude"), static_cast<int>(Stream::Amplitude));
   streamBox_->addItem(tr("Confidence"), static_cast<int>(Stream::Confidence));
@@ -533,6 +535,7 @@ void MainWindow::buildActions() {
   for (int i = 0; i < 9; ++i) {  // Alt+1..9; the forest's other maps are in the stream list
     QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
     a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    streamActions_.push_back(a);
   }
   view->addSeparator();
   QAction* fit = view->addAction(tr("&Fit Image"), imageView_, &widgets::FrameImageView::resetZoom);
@@ -835,6 +838,7 @@ void MainWindow::showRecording(std::unique_ptr<RecordingReader> reader) {
   browser_->setRecording(recording_.get());
   timeline_->setRecording(recording_.get());
   labelPanel_->suggestBrushFor(recording_->rig().tof.width(), recording_->rig().tof.height());
+  updateStreamChoices();
   updateTitle();
   browser_->setCurrentFrame(0);
 }
@@ -1955,6 +1959,43 @@ const cv::Mat& MainWindow::registeredColourNow() {
     colourArrived(registerColour(points_, recording_->rig(), frame_->colour).colour, shownFrame_);
   }
   return registeredColour_;
+}
+
+void MainWindow::updateStreamChoices() {
+  if (!recording_) return;
+  const RecordingInfo& info = recording_->info();
+  const size_t cameras = recording_->rig().colour.size();
+  auto* items = qobject_cast<QStandardItemModel*>(streamBox_->model());
+  for (int i = 0; i < streamBox_->count(); ++i) {
+    QString missing;
+    switch (static_cast<Stream>(streamBox_->itemData(i).toInt())) {
+      case Stream::Amplitude:
+        if (!info.hasAmplitude) missing = tr("This recording has no amplitude (IR) images");
+        break;
+      case Stream::Confidence:
+        if (!info.hasConfidence) missing = tr("This recording has no confidence images");
+        break;
+      case Stream::ColourLeft:
+      case Stream::RegisteredColour:
+        if (cameras < 1) missing = tr("This recording has no colour camera");
+        break;
+      case Stream::ColourRight:
+        if (cameras < 2) missing = tr("This recording has no second colour camera");
+        break;
+      case Stream::GroundTruth:
+        if (!info.hasGroundTruth) missing = tr("This recording has no ground-truth labels");
+        break;
+      default:
+        break;
+    }
+    if (items) items->item(i)->setEnabled(missing.isEmpty());
+    streamBox_->setItemData(i, missing.isEmpty() ? QVariant() : QVariant(missing), Qt::ToolTipRole);
+    if (static_cast<size_t>(i) < streamActions_.size()) {
+      streamActions_[static_cast<size_t>(i)]->setEnabled(missing.isEmpty());
+      streamActions_[static_cast<size_t>(i)]->setToolTip(missing);
+    }
+    if (!missing.isEmpty() && streamBox_->currentIndex() == i) setStream(Stream::Depth);
+  }
 }
 
 void MainWindow::setStream(Stream s) { streamBox_->setCurrentIndex(streamBox_->findData(static_cast<int>(s))); }

@@ -217,6 +217,10 @@ class MainWindow : public QMainWindow {
   void releaseShownRecording();
   void showFrame(int index);
   void refresh2D(bool recomputeWindow);
+  /// The streams the shown recording has are choosable; the others are greyed out in the stream
+  /// list and the View menu, with the reason as their tooltip (a UW or TUM recording has no
+  /// amplitude, confidence, second camera or ground truth).
+  void updateStreamChoices();
   /// After the labels or the prediction changed (not the stream's picture): the overlay again,
   /// over the picture refresh2D kept, only inside `changed` (2D view pixels; empty: all of it).
   /// `forestChanged`: a new prediction, which also changes the forest's own maps.
@@ -298,6 +302,7 @@ class MainWindow : public QMainWindow {
   widgets::TaskRunner* rankTasks_ = nullptr;  // its own runner: ranking never holds up training
   void rankFramesForLabelling();
   QComboBox* streamBox_ = nullptr;
+  std::vector<QAction*> streamActions_;  ///< View menu, Alt+1..9, in the stream list's order
   QComboBox* colouringBox_ = nullptr;
   QComboBox* recordingBox_ = nullptr;
   QAction* recordingAction_ = nullptr;

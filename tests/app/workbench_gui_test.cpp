@@ -10,6 +10,8 @@
 #include <QLayout>
 #include <QRegularExpression>
 #include <QComboBox>
+#include <QStandardItemModel>
+#include <QMenuBar>
 #include <QSlider>
 #include <QFile>
 #include <QDir>
@@ -228,6 +230,7 @@ class WorkbenchGuiTest : public QObject {
   void paintingOnTheColourImageLabelsTheToFPixelsItShows();
   void paintingInThe3DViewLabelsThePickedPoints();
   void largeCloudsAreDrawnSparserAndPickedAtEveryPixel();
+  void streamsARecordingLacksAreGreyedOut();
   void importDialogPreviewsThenImportsIntoTheProject();
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
@@ -1188,6 +1191,55 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(view->image().pixelColor(deepest.x, deepest.y), before);
   window_->setStream(Stream::Depth);
   window_->findChild<QDockWidget*>("labelDock")->hide();
+}
+
+void WorkbenchGuiTest::streamsARecordingLacksAreGreyedOut() {
+  // An RGB-D recording (one colour camera; no amplitude, confidence or ground truth, as a UW or
+  // TUM import has it): those streams are greyed out in the stream list and the View menu, with
+  // the reason as tooltip, and a stream shown before falls back to depth. The demo's own
+  // recording has them all again.
+  QTemporaryDir dir;
+  const std::string folder = dir.filePath("rgbd").toStdString();
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 2;
+  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  info.hasAmplitude = info.hasConfidence = info.hasGroundTruth = false;
+  info.rig.colour.resize(1);
+  {
+    const tof::synth::Renderer renderer(info.rig);
+    tof::RecordingWriter writer(folder, info);
+    for (int i = 0; i < s.frames; ++i) {
+      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      f.amplitude.release(), f.confidence.release(), f.groundTruth.release();
+      f.colour.resize(1);
+      writer.addFrame(f);
+    }
+    writer.commit();
+  }
+  QVERIFY(window_->project());
+  const QString demo = QString::fromStdString(window_->project()->folder);
+  window_->setStream(Stream::Amplitude);
+  QVERIFY(window_->openPath(QString::fromStdString(folder)));
+  auto* box = window_->findChild<QComboBox*>("streamBox");
+  QVERIFY(box);
+  auto* items = qobject_cast<QStandardItemModel*>(box->model());
+  QVERIFY(items);
+  const auto enabled = [&](Stream st) { return items->item(box->findData(static_cast<int>(st)))->isEnabled(); };
+  QVERIFY(!enabled(Stream::Amplitude));
+  QVERIFY(!enabled(Stream::Confidence));
+  QVERIFY(!enabled(Stream::ColourRight));
+  QVERIFY(!enabled(Stream::GroundTruth));
+  QVERIFY(enabled(Stream::Depth) && enabled(Stream::ColourLeft) && enabled(Stream::RegisteredColour));
+  QCOMPARE(box->itemData(box->findData(static_cast<int>(Stream::Amplitude)), Qt::ToolTipRole).toString(),
+           QStringLiteral("This recording has no amplitude (IR) images"));
+  QCOMPARE(static_cast<Stream>(box->currentData().toInt()), Stream::Depth);
+  int disabledActions = 0;
+  for (QAction* a : window_->menuBar()->findChildren<QAction*>())
+    if (!a->isEnabled() && QRegularExpression("^Alt\\+[1-9]$").match(a->shortcut().toString()).hasMatch()) ++disabledActions;
+  QCOMPARE(disabledActions, 4);
+  QVERIFY(window_->openPath(demo));
+  QVERIFY(enabled(Stream::Amplitude) && enabled(Stream::GroundTruth) && enabled(Stream::ColourRight));
 }
 
 void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
