@@ -197,6 +197,9 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
   d_->points = static_cast<int>(valid), d_->drawn = static_cast<int>(n);
+  // Points as wide as their spacing grew: at 3 pixels, every 2nd row left the background showing
+  // through in lines where a real Kinect frame's wall is near the camera.
+  d_->actor->GetProperty()->SetPointSize(s == 1 ? 3 : 2 * s);
   d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
   if (!z.empty()) {
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
