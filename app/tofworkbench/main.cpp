@@ -1,11 +1,15 @@
 // tofworkbench: the desktop workbench.
 #include <QApplication>
+#include <QtGlobal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include <opencv2/core/utility.hpp>
+
 #include "app/workbench/startup.h"
 #include "core/memory/allocator.h"
+#include "tof_build_info.h"
 #include "widgets/views/point_cloud_view.h"
 
 namespace {
@@ -26,8 +30,6 @@ bool wantsHelpOnly(int argc, char** argv) {
   return false;
 }
 
-constexpr const char* kVersion = "0.1.0";
-
 /// --version (without --help) is answered before Qt starts: it needs no display and no
 /// QApplication (about 30 ms of a start that is mostly loading Qt's and VTK's libraries).
 bool versionOnly(int argc, char** argv) {
@@ -44,7 +46,10 @@ bool versionOnly(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (versionOnly(argc, argv)) {
-    std::printf("tofworkbench %s\n", kVersion);
+    // The version and build commit (cmake/TofBuildInfo.cmake), as tofcli --version has them.
+    std::printf("tofworkbench %s\ncommit %s%s%s%s\nQt %s (built with %s), OpenCV %s\n", TOF_VERSION, TOF_BUILD_COMMIT,
+                *TOF_BUILD_COMMIT_DATE ? " (" : "", TOF_BUILD_COMMIT_DATE, *TOF_BUILD_COMMIT_DATE ? ")" : "", qVersion(),
+                QT_VERSION_STR, cv::getVersionString().c_str());
     return 0;
   }
   tof::keepFreedFrameBuffers();
@@ -61,7 +66,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("ToF Workbench");
   QApplication::setOrganizationName("ToF Workbench");
-  QApplication::setApplicationVersion(kVersion);
+  QApplication::setApplicationVersion(TOF_VERSION);
   tof::workbench::installTranslations(app);
   tof::workbench::StartupOptions options;
   int exitCode = 0;
