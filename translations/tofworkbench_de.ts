@@ -996,6 +996,22 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Quantile bins per function for the histogram search (2..256)</source>
         <translation>Quantil-Klassen je Funktion für die Histogrammsuche (2..256)</translation>
     </message>
+    <message>
+        <source>fast (surface and FPFH on 1 cm lattices)</source>
+        <translation>schnell (Oberfläche und FPFH auf 1-cm-Gittern)</translation>
+    </message>
+    <message>
+        <source>exact (every pixel; seconds a frame)</source>
+        <translation>exakt (jedes Pixel; Sekunden pro Bild)</translation>
+    </message>
+    <message>
+        <source>How frames of more than 50,000 pixels (Kinect, RealSense, Azure Kinect) evaluate their geometry: fast keeps the real-frame accuracy within 0.01 at about a tenth of the time; exact is how models before 2026-12-16 did it (docs/forest.md)</source>
+        <translation>Wie Bilder mit mehr als 50.000 Pixeln (Kinect, RealSense, Azure Kinect) ihre Geometrie berechnen: schnell hält die Genauigkeit auf echten Bildern innerhalb von 0,01 bei etwa einem Zehntel der Zeit; exakt rechnet wie Modelle vor dem 16.12.2026 (docs/forest.md)</translation>
+    </message>
+    <message>
+        <source>Large frames</source>
+        <translation>Große Bilder</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::NewProjectDialog</name>

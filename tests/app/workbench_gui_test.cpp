@@ -1585,6 +1585,16 @@ void WorkbenchGuiTest::forestPanelOffersTheHistogramThresholdSearch() {
   QCOMPARE(f.thresholdSearch, tof::forest::ThresholdSearch::Histogram);
   QCOMPARE(f.histogramBins, 128);
   f.validate();
+  // Large frames: fast by default (the large-frame geometry of new specs), exact on request (off:
+  // every pixel, as models before 2026-12-16); the choice reaches the spec a training uses.
+  auto* large = panel.findChild<QComboBox*>("forestLargeFrames");
+  QVERIFY(large && large->isVisible());
+  QVERIFY(panel.featureSpec().largeFrames == tof::features::LargeFrameGeometry{});
+  large->setCurrentIndex(1);
+  QCOMPARE(panel.featureSpec().largeFrames.abovePixels, 0L);
+  QVERIFY(!panel.featureSpec().largeFrames.appliesTo(640, 480));
+  large->setCurrentIndex(0);
+  QVERIFY(panel.featureSpec().largeFrames.appliesTo(640, 480));
 }
 
 void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {

@@ -233,6 +233,14 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
                tr("Node functions drawn once and evaluated for every labelled pixel; each node tries some of them"));
   minLeaf_ = spin("forestMinLeaf", 1, 1000, 1, tr("Pixels per leaf"), tr("A split leaving fewer pixels on a side is not made"));
   subsampling_ = spin("forestSubsampling", 1, 8, 2, tr("Subsampling"), tr("Classify every n-th pixel in each direction (the seed: 2)"));
+  largeFrameChoice_ = new QComboBox(forestBox);
+  largeFrameChoice_->setObjectName("forestLargeFrames");
+  largeFrameChoice_->addItem(tr("fast (surface and FPFH on 1 cm lattices)"), true);
+  largeFrameChoice_->addItem(tr("exact (every pixel; seconds a frame)"), false);
+  largeFrameChoice_->setToolTip(tr("How frames of more than 50,000 pixels (Kinect, RealSense, Azure Kinect) evaluate "
+                                   "their geometry: fast keeps the real-frame accuracy within 0.01 at about a tenth of "
+                                   "the time; exact is how models before 2026-12-16 did it (docs/forest.md)"));
+  form->addRow(tr("Large frames"), largeFrameChoice_);
   layout->addWidget(forestBox);
 
   auto* trainRow = new QWidget(this);
@@ -367,6 +375,7 @@ features::FeatureSpec LabelPanel::featureSpec() const {
   features::FeatureSpec s = features::presetSpec(preset_->currentText().toStdString());
   s.poolSize = pool_->value();
   s.subsampling = subsampling_->value();
+  if (!largeFrameChoice_->currentData().toBool()) s.largeFrames = features::largeFramesFromParts("off");
   if (largeFrames_) s.largeFrames = *largeFrames_;
   return s;
 }

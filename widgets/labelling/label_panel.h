@@ -56,8 +56,8 @@ class LabelPanel : public QWidget {
   bool showPrediction() const;
   bool liveTraining() const;
   features::FeatureSpec featureSpec() const;
-  /// Overrides the preset's large-frame geometry (FeatureSpec::largeFrames) in featureSpec(),
-  /// e.g. for benchmarks; std::nullopt: the preset's own.
+  /// Overrides the large-frame geometry (FeatureSpec::largeFrames) in featureSpec(), the panel's
+  /// "Large frames" choice included, e.g. for benchmarks; std::nullopt: the panel's choice.
   void setLargeFrames(std::optional<features::LargeFrameGeometry> lf) { largeFrames_ = lf; }
   forest::ForestSettings forestSettings() const;
   /// `offerProject`: painting waits for a project; show the button that makes one around the
@@ -120,6 +120,7 @@ class LabelPanel : public QWidget {
   QCheckBox* prediction_ = nullptr;
   QComboBox* preset_ = nullptr;
   QComboBox* thresholdSearch_ = nullptr;
+  QComboBox* largeFrameChoice_ = nullptr;  ///< fast (the default large-frame geometry) or exact
   QSpinBox* bins_ = nullptr;
   QSpinBox *trees_ = nullptr, *depth_ = nullptr, *candidates_ = nullptr, *thresholds_ = nullptr, *pool_ = nullptr,
            *subsampling_ = nullptr, *minLeaf_ = nullptr;
