@@ -98,12 +98,6 @@ struct DescriptorSource {
   std::string model;      ///< the model file, when from one
 };
 
-std::string kindNames(const std::vector<ob::DescriptorKind>& kinds) {
-  std::string s;
-  for (auto k : kinds) s += (s.empty() ? "" : ",") + ob::descriptorName(k);
-  return s;
-}
-
 /// Reads the model before any work and refuses one whose kinds do not cover `kinds`, naming both.
 DescriptorSource descriptorSource(const std::string& modelPath, const std::vector<ob::DescriptorKind>& kinds) {
   DescriptorSource src;
@@ -114,8 +108,8 @@ DescriptorSource descriptorSource(const std::string& modelPath, const std::vecto
   for (auto k : kinds)
     if (std::find(have.begin(), have.end(), k) == have.end()) missing.push_back(k);
   if (!missing.empty())
-    throw tof::InvalidArgumentError("--codebook-from " + modelPath + ": the descriptors asked (" + kindNames(kinds) +
-                                    ") do not match the model's (" + kindNames(have) + "): " + kindNames(missing) +
+    throw tof::InvalidArgumentError("--codebook-from " + modelPath + ": the descriptors asked (" + ob::descriptorNames(kinds) +
+                                    ") do not match the model's (" + ob::descriptorNames(have) + "): " + ob::descriptorNames(missing) +
                                     " not in the model; ask for the model's kinds or a subset of them");
   src.settings = m.classifier.descriptorSettings();
   src.codebook = m.classifier.codebook();

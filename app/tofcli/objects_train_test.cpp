@@ -1,6 +1,5 @@
 #include "app/tofcli/objects_train_test.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -17,13 +16,7 @@ void runTrainTest(const std::vector<ob::LabelledObject>& trainViews, const std::
                   const std::vector<std::vector<ob::LabelledObject>>& testViews, const ob::CrossvalSettings& s, std::uint64_t seed,
                   const TrainTestOutput& out, std::vector<std::string>& notes) {
   if (testInputs.size() != testViews.size()) throw tof::InvalidArgumentError("--test-on: one list of views per test input");
-  std::vector<ob::DescriptorKind> kinds;  // the union of the sets, in the enum's order
-  for (auto k : ob::allDescriptorKinds())
-    for (const auto& set : s.sets)
-      if (std::find(set.kinds.begin(), set.kinds.end(), k) != set.kinds.end()) {
-        kinds.push_back(k);
-        break;
-      }
+  const std::vector<ob::DescriptorKind> kinds = ob::kindsOfSets(s.sets);  // the union of the sets, in the enum's order
   tof::JobControl job;
   job.progress = stderrProgress(out.quiet);
   std::string note;

@@ -87,6 +87,8 @@ namespace tof::workbench {
 namespace {
 
 bool onToFGrid(Stream s) { return s != Stream::ColourLeft && s != Stream::ColourRight; }
+/// The forest's own maps: they change with every new prediction, and no prediction is drawn over them.
+bool isForestMap(Stream s) { return s == Stream::Uncertainty || s == Stream::ClassProbability || s == Stream::Margin; }
 
 /// The smallest rectangle around the pixels of a label image `cols` wide (row-major indices).
 cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
@@ -2130,7 +2132,7 @@ bool MainWindow::overlayShown() {
 
 void MainWindow::refreshOverlay(const cv::Rect& changed, bool forestChanged) {
   const auto stream = static_cast<Stream>(streamBox_->currentData().toInt());
-  const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
+  const bool forestMap = isForestMap(stream);
   // The picture under the overlay is the forest's own map, or is not the one kept: all of it again.
   if (!frame_ || baseFrame_ != frame_.get() || baseStream_ != static_cast<int>(stream) || basePicture_.empty() ||
       (forestChanged && forestMap)) {
@@ -2153,7 +2155,7 @@ void MainWindow::showOverlaid(const cv::Rect& changed) {
   const int colourCamera = paintedColourCamera();
   const ClassTable& classes = project_ ? project_->classes : recording_->info().classes;
   const double a = labelPanel_->labelOpacity();
-  const bool forestMap = stream == Stream::Uncertainty || stream == Stream::ClassProbability || stream == Stream::Margin;
+  const bool forestMap = isForestMap(stream);
   cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : prediction();  // a forest map is the forest's view itself
   if (pred.size() != labels_.size()) pred.release();
   // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on a
@@ -2186,15 +2188,9 @@ void MainWindow::showOverlaid(const cv::Rect& changed) {
   }
   picture(region).copyTo(composed_(region));
   composeLabelOverlay(composed_, labels_, pred, owners, looks, region);
-  for (int y = region.y; y < region.y + region.height; ++y) {
-    const auto* in = composed_.ptr<cv::Vec3b>(y);
-    uchar* out = shownImage_.scanLine(y);
-    for (int x = region.x; x < region.x + region.width; ++x) {
-      out[3 * x] = in[x][2];
-      out[3 * x + 1] = in[x][1];
-      out[3 * x + 2] = in[x][0];
-    }
-  }
+  // Into the shown image's own pixels (RGB), as toQImage converts the whole picture.
+  cv::Mat shown(shownImage_.height(), shownImage_.width(), CV_8UC3, shownImage_.bits(), static_cast<size_t>(shownImage_.bytesPerLine()));
+  cv::cvtColor(composed_(region), shown(region), cv::COLOR_BGR2RGB);
   imageView_->setImage(shownImage_, QRect(region.x, region.y, region.width, region.height));
 }
 

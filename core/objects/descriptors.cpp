@@ -50,6 +50,12 @@ std::string descriptorName(DescriptorKind kind) {
   throw InvalidArgumentError("unknown descriptor kind " + std::to_string(static_cast<int>(kind)));
 }
 
+std::string descriptorNames(const std::vector<DescriptorKind>& kinds) {
+  std::string s;
+  for (DescriptorKind k : kinds) s += (s.empty() ? "" : ",") + descriptorName(k);
+  return s;
+}
+
 DescriptorKind parseDescriptorKind(const std::string& name) {
   std::string lower = name;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

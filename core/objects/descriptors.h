@@ -39,6 +39,8 @@ const std::vector<DescriptorKind>& allDescriptorKinds();
 
 /// Short name for command lines and column names: hod, sd, hs, dsift, scd, cld, ehd, hu, shape.
 std::string descriptorName(DescriptorKind kind);
+/// The kinds' short names joined by commas ("hod,sd"; empty for none), as --descriptors takes them.
+std::string descriptorNames(const std::vector<DescriptorKind>& kinds);
 /// The kind of a short name (case-insensitive); InvalidArgumentError listing the names otherwise.
 DescriptorKind parseDescriptorKind(const std::string& name);
 /// True for kinds whose vector is a histogram summing to 1 (Bhattacharyya applies):

@@ -42,8 +42,7 @@ forest::ForestSettings defaultObjectForestSettings() {
 namespace {
 
 std::string kindList(const std::vector<DescriptorKind>& kinds) {
-  std::string s;
-  for (DescriptorKind k : kinds) s += (s.empty() ? "" : ",") + descriptorName(k);
+  const std::string s = descriptorNames(kinds);
   return s.empty() ? std::string("(none)") : s;
 }
 

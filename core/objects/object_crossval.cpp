@@ -204,8 +204,6 @@ bool holdsSift(const DescriptorSet& set) {
 /// database with that fold's dense SIFT parts; sets with dense SIFT read it, the others `base`.
 CrossvalResult runFolds(const ObjectDatabase& base, const FoldPlan& plan, const CrossvalSettings& s, const JobControl& job,
                         const std::vector<ObjectDatabase>* perFold) {
-  s.knn.validate();
-  if (s.frameGap < 0) throw InvalidArgumentError("cross-validation frame gap must be 0 or more, not " + std::to_string(s.frameGap));
   CrossvalResult r;
   r.plan = plan;
   r.classes = base.classes;
@@ -277,6 +275,7 @@ CrossvalResult runFolds(const ObjectDatabase& base, const FoldPlan& plan, const 
 void checkSettings(const CrossvalSettings& s) {
   if (s.sets.empty() || s.classifiers.empty()) throw InvalidArgumentError("cross-validation needs descriptor sets and classifiers");
   s.knn.validate();
+  if (s.frameGap < 0) throw InvalidArgumentError("cross-validation frame gap must be 0 or more, not " + std::to_string(s.frameGap));
 }
 
 }  // namespace
@@ -366,13 +365,6 @@ CrossvalResult crossValidateViews(const std::vector<LabelledObject>& views, cons
   return r;
 }
 
-namespace {
-std::string kindsText(const std::vector<DescriptorKind>& kinds) {
-  std::string t;
-  for (DescriptorKind k : kinds) t += (t.empty() ? "" : ",") + descriptorName(k);
-  return t;
-}
-}  // namespace
 
 std::string formatCrossvalTable(const CrossvalResult& r) {
   std::string out;
@@ -385,7 +377,7 @@ std::string formatCrossvalTable(const CrossvalResult& r) {
     std::snprintf(buf, sizeof buf, "%-12s", r.sets[si].name.c_str());
     out += buf;
     for (size_t ci = 0; ci < r.classifiers.size(); ++ci) std::snprintf(buf, sizeof buf, " %8.2f", 100 * r.cell(si, ci).accuracy), out += buf;
-    out += "   " + kindsText(r.sets[si].kinds) + "\n";
+    out += "   " + descriptorNames(r.sets[si].kinds) + "\n";
   }
   std::snprintf(buf, sizeof buf, "%d objects, %d instances, %zu classes; %d folds over %d groups", r.objects, r.instances, r.classes.size(),
                 r.plan.folds, r.plan.groups);
@@ -403,7 +395,7 @@ std::string crossvalToJson(const CrossvalResult& r) {
       const CrossvalCell& c = r.cell(si, ci);
       nlohmann::json dropped = nlohmann::json::object();
       for (size_t k = 0; k < r.sets[si].kinds.size(); ++k) dropped[descriptorName(r.sets[si].kinds[k])] = c.droppedPerKind[k];
-      cells.push_back({{"set", c.set}, {"kinds", kindsText(r.sets[si].kinds)}, {"classifier", objectClassifierName(c.classifier)},
+      cells.push_back({{"set", c.set}, {"kinds", descriptorNames(r.sets[si].kinds)}, {"classifier", objectClassifierName(c.classifier)},
                        {"correct", c.correct}, {"total", c.total}, {"accuracy", c.accuracy}, {"class_average", c.classAverage},
                        {"dropped", dropped}, {"seconds", c.seconds}});
     }
@@ -421,7 +413,7 @@ std::string crossvalToCsv(const CrossvalResult& r) {
   for (size_t si = 0; si < r.sets.size(); ++si)
     for (size_t ci = 0; ci < r.classifiers.size(); ++ci) {
       const CrossvalCell& c = r.cell(si, ci);
-      std::snprintf(buf, sizeof buf, "%s,\"%s\",%s,%d,%d,%.6f,%.6f\n", c.set.c_str(), kindsText(r.sets[si].kinds).c_str(),
+      std::snprintf(buf, sizeof buf, "%s,\"%s\",%s,%d,%d,%.6f,%.6f\n", c.set.c_str(), descriptorNames(r.sets[si].kinds).c_str(),
                     objectClassifierName(c.classifier).c_str(), c.correct, c.total, c.accuracy, c.classAverage);
       out += buf;
     }
