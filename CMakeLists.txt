@@ -20,6 +20,8 @@ include(TofDependencies)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(runtime)
+add_subdirectory(python)
 
 # Install rules, man pages, icons (cmake/TofInstall.cmake) and the .deb (cmake/TofPackaging.cmake).
 include(TofInstall)

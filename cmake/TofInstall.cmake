@@ -6,6 +6,9 @@
 #   share/metainfo/org.tofworkbench.tofworkbench.metainfo.xml
 #   share/man/man1/tofworkbench.1, tofcli.1, tofcli-COMMAND.1 (generated from --help)
 #   share/bash-completion/completions/tofcli
+#   lib/libtof_runtime.so.0 (+ .so link), include/tof/runtime.hpp and runtime.h,
+#   lib/cmake/ToFWorkbench/ (find_package(ToFWorkbench) -> ToF::runtime)   component "runtime"
+#   lib/python3/dist-packages/tofworkbench.*.so        (python/CMakeLists.txt, if pybind11 is found)
 # The PNG icons and man pages are made by the build from resources/ and the built programs,
 # so nothing generated is committed and nothing goes stale.
 include(GNUInstallDirs)
@@ -54,3 +57,22 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/man1.stamp
   COMMENT "Man pages from tofcli --help and tofworkbench --help" VERBATIM)
 add_custom_target(tof_man_pages ALL DEPENDS ${CMAKE_BINARY_DIR}/man/man1.stamp)
 install(DIRECTORY ${TOF_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+
+# The runtime library (runtime/, docs/runtime.md) with its headers and a CMake package:
+# find_package(ToFWorkbench) gives ToF::runtime. Its own component, so that a consumer's test can
+# install just it (cmake --install BUILD --component runtime; tests/runtime/install_example_test.sh).
+include(CMakePackageConfigHelpers)
+set(TOF_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ToFWorkbench)
+install(TARGETS tof_runtime EXPORT ToFWorkbenchTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT runtime
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/runtime/include/tof/runtime.hpp ${PROJECT_SOURCE_DIR}/runtime/include/tof/runtime.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tof COMPONENT runtime)
+install(EXPORT ToFWorkbenchTargets NAMESPACE ToF:: DESTINATION ${TOF_CMAKE_PACKAGE_DIR} COMPONENT runtime)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ToFWorkbenchConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/cmake/ToFWorkbenchConfig.cmake INSTALL_DESTINATION ${TOF_CMAKE_PACKAGE_DIR})
+# 0.x: a consumer built against 0.1 takes any 0.1.y (SameMinorVersion), not 0.2.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/ToFWorkbenchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/ToFWorkbenchConfig.cmake ${CMAKE_BINARY_DIR}/cmake/ToFWorkbenchConfigVersion.cmake
+  DESTINATION ${TOF_CMAKE_PACKAGE_DIR} COMPONENT runtime)
