@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core
   python3-sklearn
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module tofworkbench and its tests (python/)
   help2man librsvg2-bin appstream desktop-file-utils dpkg-dev file  # man pages, PNG icons, metadata checks, the .deb
 )
 
