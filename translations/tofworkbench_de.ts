@@ -1157,7 +1157,101 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
-    <name>tof::workbench::MainWindow</name>
+    <name>tof::workbench::ExportFrameCloudReaction</name>
+    <message>
+        <source>Export Frame Cloud</source>
+        <translation>Punktwolke des Bildes exportieren</translation>
+    </message>
+    <message>
+        <source>Point clouds (*.ply *.pcd)</source>
+        <translation>Punktwolken (*.ply *.pcd)</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 points)</source>
+        <translation>%1 geschrieben (%2 Punkte)</translation>
+    </message>
+    <message>
+        <source>Export frame cloud</source>
+        <translation>Punktwolke exportieren</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ExportLabelsReaction</name>
+    <message>
+        <source>Export Labels (a new folder)</source>
+        <translation>Labels exportieren (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>Open a project: labels are painted into projects.</source>
+        <translation>Öffnen Sie ein Projekt: Labels werden in Projekte gemalt.</translation>
+    </message>
+    <message>
+        <source>Export labels</source>
+        <translation>Labels exportieren</translation>
+    </message>
+    <message>
+        <source>Exporting labels</source>
+        <translation>Exportiere Labels</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote the labels of %n frame(s) to %1</source>
+        <translation>
+            <numerusform>Die Labels von %n Bild nach %1 geschrieben</numerusform>
+            <numerusform>Die Labels von %n Bildern nach %1 geschrieben</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ExportModelReaction</name>
+    <message>
+        <source>Export Model</source>
+        <translation>Modell exportieren</translation>
+    </message>
+    <message>
+        <source>ToF Workbench models (*.tofforest)</source>
+        <translation>ToF-Workbench-Modelle (*.tofforest)</translation>
+    </message>
+    <message>
+        <source>Export model</source>
+        <translation>Modell exportieren</translation>
+    </message>
+    <message>
+        <source>Train a forest first (Labels and Forest panel).</source>
+        <translation>Erst einen Wald trainieren (Bereich Labels und Wald).</translation>
+    </message>
+    <message>
+        <source>Wrote %1 and its model card</source>
+        <translation>%1 und seine Modellkarte geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ExportPredictionsReaction</name>
+    <message>
+        <source>Export Predictions (a new folder)</source>
+        <translation>Vorhersagen exportieren (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>Train a forest first (Labels and Forest panel).</source>
+        <translation>Erst einen Wald trainieren (Bereich Labels und Wald).</translation>
+    </message>
+    <message>
+        <source>Export predictions</source>
+        <translation>Vorhersagen exportieren</translation>
+    </message>
+    <message>
+        <source>Exporting predictions</source>
+        <translation>Exportiere Vorhersagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote the predictions of %n frame(s) to %1</source>
+        <translation>
+            <numerusform>Die Vorhersage von %n Bild nach %1 geschrieben</numerusform>
+            <numerusform>Die Vorhersagen von %n Bildern nach %1 geschrieben</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::FrameDisplay</name>
     <message>
         <source>Depth</source>
         <translation>Tiefe</translation>
@@ -1187,6 +1281,22 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Referenzlabels</translation>
     </message>
     <message>
+        <source>Preprocessed depth</source>
+        <translation>Vorverarbeitete Tiefe</translation>
+    </message>
+    <message>
+        <source>Forest uncertainty</source>
+        <translation>Unsicherheit des Waldes</translation>
+    </message>
+    <message>
+        <source>Forest: probability of the chosen class</source>
+        <translation>Wald: Wahrscheinlichkeit der gewählten Klasse</translation>
+    </message>
+    <message>
+        <source>Forest margin</source>
+        <translation>Abstand des Waldes</translation>
+    </message>
+    <message>
         <source>Which stream the 2D view shows</source>
         <translation>Welchen Datenstrom die 2D-Ansicht zeigt</translation>
     </message>
@@ -1211,12 +1321,40 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Wert am oberen Ende der Farbskala (Tiefe in Metern)</translation>
     </message>
     <message>
+        <source>Depth edges</source>
+        <translation>Tiefenkanten</translation>
+    </message>
+    <message>
+        <source>Draw the depth image&apos;s edges on the colour image: with a good calibration they follow the outlines</source>
+        <translation>Die Kanten des Tiefenbilds auf das Farbbild zeichnen: bei guter Kalibrierung folgen sie den Umrissen</translation>
+    </message>
+    <message>
+        <source>Blend the registered colour (right) with the depth picture (left)</source>
+        <translation>Die registrierte Farbe (rechts) mit dem Tiefenbild (links) überblenden</translation>
+    </message>
+    <message>
         <source>Colour</source>
         <translation>Farbe</translation>
     </message>
     <message>
+        <source>Forest prediction</source>
+        <translation>Vorhersage des Waldes</translation>
+    </message>
+    <message>
         <source>How the 3D view colours its points</source>
         <translation>Wie die 3D-Ansicht ihre Punkte einfärbt</translation>
+    </message>
+    <message>
+        <source>Colour by </source>
+        <translation>Färben nach </translation>
+    </message>
+    <message>
+        <source>Paint</source>
+        <translation>Malen</translation>
+    </message>
+    <message>
+        <source>Paint labels on the points with the left button, with the tool and class of the Labels panel (Ctrl+left still turns the view); needs the Labels panel open</source>
+        <translation>Mit der linken Taste Labels auf die Punkte malen, mit Werkzeug und Klasse der Label-Leiste (Strg+links dreht die Ansicht weiterhin); die Label-Leiste muss offen sein</translation>
     </message>
     <message>
         <source>Reset view</source>
@@ -1226,6 +1364,221 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Look from the ToF camera (R)</source>
         <translation>Aus Sicht der ToF-Kamera (R)</translation>
     </message>
+    <message>
+        <source>Preprocessing: %1</source>
+        <translation>Vorverarbeitung: %1</translation>
+    </message>
+    <message>
+        <source>Registering colour</source>
+        <translation>Farbe wird registriert</translation>
+    </message>
+    <message>
+        <source>The colour of this frame cannot be registered: %1</source>
+        <translation>Die Farbe dieses Bildes lässt sich nicht registrieren: %1</translation>
+    </message>
+    <message>
+        <source>This recording has no amplitude (IR) images</source>
+        <translation>Diese Aufnahme hat keine Amplitudenbilder (IR)</translation>
+    </message>
+    <message>
+        <source>This recording has no confidence images</source>
+        <translation>Diese Aufnahme hat keine Konfidenzbilder</translation>
+    </message>
+    <message>
+        <source>This recording has no colour camera</source>
+        <translation>Diese Aufnahme hat keine Farbkamera</translation>
+    </message>
+    <message>
+        <source>This recording has no second colour camera</source>
+        <translation>Diese Aufnahme hat keine zweite Farbkamera</translation>
+    </message>
+    <message>
+        <source>This recording has no ground-truth labels</source>
+        <translation>Diese Aufnahme hat keine Ground-Truth-Labels</translation>
+    </message>
+    <message>
+        <source>The forest does not know the class chosen in the Labels panel</source>
+        <translation>Der Wald kennt die im Bereich Labels gewählte Klasse nicht</translation>
+    </message>
+    <message>
+        <source>This recording has no such stream</source>
+        <translation>Diese Aufnahme hat keinen solchen Datenstrom</translation>
+    </message>
+    <message>
+        <source>colour pixel (%1, %2)  RGB %3 %4 %5</source>
+        <translation>Farbpixel (%1, %2)  RGB %3 %4 %5</translation>
+    </message>
+    <message>
+        <source>  shows ToF pixel (%1, %2) at %3 m</source>
+        <translation>  zeigt ToF-Pixel (%1, %2) in %3 m</translation>
+    </message>
+    <message>
+        <source>  labelled %1</source>
+        <translation>  gelabelt als %1</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)</source>
+        <translation>Pixel (%1, %2)</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)  amplitude %3</source>
+        <translation>Pixel (%1, %2)  Amplitude %3</translation>
+    </message>
+    <message>
+        <source>  depth %1 m  point (%2, %3, %4) m</source>
+        <translation>  Tiefe %1 m  Punkt (%2, %3, %4) m</translation>
+    </message>
+    <message>
+        <source>  depth invalid</source>
+        <translation>  Tiefe ungültig</translation>
+    </message>
+    <message>
+        <source>  forest: %1 (entropy %2 bits)</source>
+        <translation>  Wald: %1 (Entropie %2 Bit)</translation>
+    </message>
+    <message>
+        <source>  removed: low amplitude</source>
+        <translation>  entfernt: geringe Amplitude</translation>
+    </message>
+    <message>
+        <source>  removed: jump edge</source>
+        <translation>  entfernt: Sprungkante</translation>
+    </message>
+    <message>
+        <source>  class %1</source>
+        <translation>  Klasse %1</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::LabellingController</name>
+    <message>
+        <source>Labels of this frame cannot be read (%1); painting is off so nothing overwrites them</source>
+        <translation>Die Labels dieses Bildes sind nicht lesbar (%1); Malen ist aus, damit nichts sie überschreibt</translation>
+    </message>
+    <message>
+        <source>The labels of this frame cannot be read; see the status bar.</source>
+        <translation>Die Labels dieses Bildes sind nicht lesbar; siehe Statusleiste.</translation>
+    </message>
+    <message>
+        <source>Add a recording to the project to paint on it (File &gt; Add Recording to Project).</source>
+        <translation>Fügen Sie dem Projekt eine Aufnahme hinzu, um darauf zu malen (Datei &gt; Aufnahme zum Projekt hinzufügen).</translation>
+    </message>
+    <message>
+        <source>Labels belong to a project: make one for this recording (one click below), open a project, or File &gt; New Project.</source>
+        <translation>Labels gehören zu einem Projekt: legen Sie eines für diese Aufnahme an (ein Klick unten), öffnen Sie ein Projekt, oder Datei &gt; Neues Projekt.</translation>
+    </message>
+    <message>
+        <source>The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill</source>
+        <translation>Das Polygon-Werkzeug zeichnet in der 2D-Ansicht; in 3D Pinsel, Radierer oder Füllen verwenden</translation>
+    </message>
+    <message>
+        <source>Choose a class to paint first</source>
+        <translation>Erst eine Klasse zum Malen wählen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel</source>
+        <translation>
+            <numerusform>Polygon: %n Ecke; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
+            <numerusform>Polygon: %n Ecken; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing to fill here (no depth, or already this class)</source>
+        <translation>Hier gibt es nichts zu füllen (keine Tiefe oder schon diese Klasse)</translation>
+    </message>
+    <message>
+        <source>A polygon needs at least three corners</source>
+        <translation>Ein Polygon braucht mindestens drei Ecken</translation>
+    </message>
+    <message>
+        <source>The polygon holds no pixel of another class</source>
+        <translation>Das Polygon enthält kein Pixel einer anderen Klasse</translation>
+    </message>
+    <message numerus="yes">
+        <source>Erase %n pixel(s)</source>
+        <translation>
+            <numerusform>%n Pixel radieren</numerusform>
+            <numerusform>%n Pixel radieren</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %n pixel(s)</source>
+        <translation>
+            <numerusform>%n Pixel labeln</numerusform>
+            <numerusform>%n Pixel labeln</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labels not saved: %1</source>
+        <translation>Labels nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Changed the labels of frame %1</source>
+        <translation>Labels von Bild %1 geändert</translation>
+    </message>
+    <message>
+        <source>Undo failed: %1</source>
+        <translation>Rückgängig fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Undo failed: the recording is no longer in the project</source>
+        <translation>Rückgängig fehlgeschlagen: Die Aufnahme gehört nicht mehr zum Projekt</translation>
+    </message>
+    <message>
+        <source>Classes not saved: %1</source>
+        <translation>Klassen nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation>Klassen</translation>
+    </message>
+    <message>
+        <source>Add class</source>
+        <translation>Klasse hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add class %1</source>
+        <translation>Klasse %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Rename class</source>
+        <translation>Klasse umbenennen</translation>
+    </message>
+    <message>
+        <source>Rename class to %1</source>
+        <translation>Klasse in %1 umbenennen</translation>
+    </message>
+    <message>
+        <source>Class colour</source>
+        <translation>Klassenfarbe</translation>
+    </message>
+    <message>
+        <source>Recolour class</source>
+        <translation>Klasse umfärben</translation>
+    </message>
+    <message>
+        <source>Move class</source>
+        <translation>Klasse verschieben</translation>
+    </message>
+    <message>
+        <source>Merge classes</source>
+        <translation>Klassen zusammenführen</translation>
+    </message>
+    <message>
+        <source>Choose two different classes of the project.</source>
+        <translation>Zwei verschiedene Klassen des Projekts wählen.</translation>
+    </message>
+    <message>
+        <source>Delete class %1</source>
+        <translation>Klasse %1 löschen</translation>
+    </message>
+    <message>
+        <source>Merge class %1</source>
+        <translation>Klasse %1 zusammenführen</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::MainWindow</name>
     <message>
         <source>Frames</source>
         <translation>Bilder</translation>
@@ -1367,30 +1720,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Bild %1 / %2   gültige Tiefe %3 %</translation>
     </message>
     <message>
-        <source>This recording has no such stream</source>
-        <translation>Diese Aufnahme hat keinen solchen Datenstrom</translation>
-    </message>
-    <message>
-        <source>colour pixel (%1, %2)  RGB %3 %4 %5</source>
-        <translation>Farbpixel (%1, %2)  RGB %3 %4 %5</translation>
-    </message>
-    <message>
-        <source>pixel (%1, %2)  amplitude %3</source>
-        <translation>Pixel (%1, %2)  Amplitude %3</translation>
-    </message>
-    <message>
-        <source>  depth %1 m  point (%2, %3, %4) m</source>
-        <translation>  Tiefe %1 m  Punkt (%2, %3, %4) m</translation>
-    </message>
-    <message>
-        <source>  depth invalid</source>
-        <translation>  Tiefe ungültig</translation>
-    </message>
-    <message>
-        <source>  class %1</source>
-        <translation>  Klasse %1</translation>
-    </message>
-    <message>
         <source>Recording of the project to show</source>
         <translation>Anzuzeigende Aufnahme des Projekts</translation>
     </message>
@@ -1419,22 +1748,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <source>Depth edges</source>
-        <translation>Tiefenkanten</translation>
-    </message>
-    <message>
-        <source>Draw the depth image&apos;s edges on the colour image: with a good calibration they follow the outlines</source>
-        <translation>Die Kanten des Tiefenbilds auf das Farbbild zeichnen: bei guter Kalibrierung folgen sie den Umrissen</translation>
-    </message>
-    <message>
-        <source>Blend the registered colour (right) with the depth picture (left)</source>
-        <translation>Die registrierte Farbe (rechts) mit dem Tiefenbild (links) überblenden</translation>
-    </message>
-    <message>
-        <source>Preprocessed depth</source>
-        <translation>Vorverarbeitete Tiefe</translation>
-    </message>
-    <message>
         <source>Preprocessing</source>
         <translation>Vorverarbeitung</translation>
     </message>
@@ -1449,18 +1762,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Amplitude threshold, median filter and jump-edge removal, as the forests see the depth</source>
         <translation>Amplitudenschwelle, Medianfilter und Sprungkantenentfernung, so wie die Wälder die Tiefe sehen</translation>
-    </message>
-    <message>
-        <source>Preprocessing: %1</source>
-        <translation>Vorverarbeitung: %1</translation>
-    </message>
-    <message>
-        <source>  removed: low amplitude</source>
-        <translation>  entfernt: geringe Amplitude</translation>
-    </message>
-    <message>
-        <source>  removed: jump edge</source>
-        <translation>  entfernt: Sprungkante</translation>
     </message>
     <message>
         <source>Labels and Forest</source>
@@ -1491,206 +1792,12 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Klassen auf die Bilder malen und darauf einen pixelweisen Wald trainieren</translation>
     </message>
     <message>
-        <source>The labels of this frame cannot be read; see the status bar.</source>
-        <translation>Die Labels dieses Bildes sind nicht lesbar; siehe Statusleiste.</translation>
-    </message>
-    <message>
-        <source>Choose a class to paint first</source>
-        <translation>Erst eine Klasse zum Malen wählen</translation>
-    </message>
-    <message>
-        <source>Nothing to fill here (no depth, or already this class)</source>
-        <translation>Hier gibt es nichts zu füllen (keine Tiefe oder schon diese Klasse)</translation>
-    </message>
-    <message numerus="yes">
-        <source>Erase %n pixel(s)</source>
-        <translation>
-            <numerusform>%n Pixel radieren</numerusform>
-            <numerusform>%n Pixel radieren</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Label %n pixel(s)</source>
-        <translation>
-            <numerusform>%n Pixel labeln</numerusform>
-            <numerusform>%n Pixel labeln</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Labels not saved: %1</source>
-        <translation>Labels nicht gespeichert: %1</translation>
-    </message>
-    <message>
-        <source>Changed the labels of frame %1</source>
-        <translation>Labels von Bild %1 geändert</translation>
-    </message>
-    <message>
-        <source>Undo failed: %1</source>
-        <translation>Rückgängig fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Open a project to train on its labels.</source>
-        <translation>Ein Projekt öffnen, um auf seinen Labels zu trainieren.</translation>
-    </message>
-    <message>
-        <source>Cannot read the labels: %1</source>
-        <translation>Labels nicht lesbar: %1</translation>
-    </message>
-    <message>
-        <source>Paint at least two classes to train (%1 so far).</source>
-        <translation>Zum Trainieren mindestens zwei Klassen malen (bisher %1).</translation>
-    </message>
-    <message>
-        <source>Training the forest</source>
-        <translation>Der Wald wird trainiert</translation>
-    </message>
-    <message>
-        <source>Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.</source>
-        <translation>Trainiert auf %1 Pixeln aus %2 Bild(ern) in %3 ms; %4 Klassen.</translation>
-    </message>
-    <message>
-        <source>Training failed: %1</source>
-        <translation>Training fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Predicting</source>
-        <translation>Vorhersage</translation>
-    </message>
-    <message>
-        <source>Prediction failed: %1</source>
-        <translation>Vorhersage fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Labels of this frame cannot be read (%1); painting is off so nothing overwrites them</source>
-        <translation>Die Labels dieses Bildes sind nicht lesbar (%1); Malen ist aus, damit nichts sie überschreibt</translation>
-    </message>
-    <message>
-        <source>Forest uncertainty</source>
-        <translation>Unsicherheit des Waldes</translation>
-    </message>
-    <message>
         <source>&amp;Export Model...</source>
         <translation>Modell &amp;exportieren...</translation>
     </message>
     <message>
-        <source>Export Model</source>
-        <translation>Modell exportieren</translation>
-    </message>
-    <message>
-        <source>ToF Workbench models (*.tofforest)</source>
-        <translation>ToF-Workbench-Modelle (*.tofforest)</translation>
-    </message>
-    <message>
         <source>Save the trained forest as a model file for tofcli predict, with a Markdown model card</source>
         <translation>Den trainierten Wald als Modelldatei für tofcli predict speichern, mit einer Modellkarte in Markdown</translation>
-    </message>
-    <message>
-        <source>Export model</source>
-        <translation>Modell exportieren</translation>
-    </message>
-    <message>
-        <source>Train a forest first (Labels and Forest panel).</source>
-        <translation>Erst einen Wald trainieren (Bereich Labels und Wald).</translation>
-    </message>
-    <message>
-        <source>Wrote %1 and its model card</source>
-        <translation>%1 und seine Modellkarte geschrieben</translation>
-    </message>
-    <message>
-        <source>  forest: %1 (entropy %2 bits)</source>
-        <translation>  Wald: %1 (Entropie %2 Bit)</translation>
-    </message>
-    <message>
-        <source>Classes not saved: %1</source>
-        <translation>Klassen nicht gespeichert: %1</translation>
-    </message>
-    <message>
-        <source>The forest was trained with class &apos;%1&apos;, which has changed; train again.</source>
-        <translation>Der Wald wurde mit der Klasse &apos;%1&apos; trainiert, die sich geändert hat; bitte neu trainieren.</translation>
-    </message>
-    <message>
-        <source>Classes</source>
-        <translation>Klassen</translation>
-    </message>
-    <message>
-        <source>Add class</source>
-        <translation>Klasse hinzufügen</translation>
-    </message>
-    <message>
-        <source>Add class %1</source>
-        <translation>Klasse %1 hinzufügen</translation>
-    </message>
-    <message>
-        <source>Rename class</source>
-        <translation>Klasse umbenennen</translation>
-    </message>
-    <message>
-        <source>Rename class to %1</source>
-        <translation>Klasse in %1 umbenennen</translation>
-    </message>
-    <message>
-        <source>Class colour</source>
-        <translation>Klassenfarbe</translation>
-    </message>
-    <message>
-        <source>Recolour class</source>
-        <translation>Klasse umfärben</translation>
-    </message>
-    <message>
-        <source>Merge classes</source>
-        <translation>Klassen zusammenführen</translation>
-    </message>
-    <message>
-        <source>Choose two different classes of the project.</source>
-        <translation>Zwei verschiedene Klassen des Projekts wählen.</translation>
-    </message>
-    <message>
-        <source>Delete class %1</source>
-        <translation>Klasse %1 löschen</translation>
-    </message>
-    <message>
-        <source>Merge class %1</source>
-        <translation>Klasse %1 zusammenführen</translation>
-    </message>
-    <message>
-        <source>%1: %2 pixels, %3 classes, %4 ms%5</source>
-        <translation>%1: %2 Pixel, %3 Klassen, %4 ms%5</translation>
-    </message>
-    <message>
-        <source> (live)</source>
-        <translation> (live)</translation>
-    </message>
-    <message>
-        <source>Model not kept in the project: %1</source>
-        <translation>Modell nicht im Projekt aufbewahrt: %1</translation>
-    </message>
-    <message>
-        <source>Restore model</source>
-        <translation>Modell wiederherstellen</translation>
-    </message>
-    <message>
-        <source>Restored %1</source>
-        <translation>%1 wiederhergestellt</translation>
-    </message>
-    <message>
-        <source>A training finished for data that has changed since; it was dropped. %1</source>
-        <translation>Ein Training für inzwischen geänderte Daten ist fertig geworden; es wurde verworfen. %1</translation>
-    </message>
-    <message>
-        <source>Forest: probability of the chosen class</source>
-        <translation>Wald: Wahrscheinlichkeit der gewählten Klasse</translation>
-    </message>
-    <message>
-        <source>Forest margin</source>
-        <translation>Abstand des Waldes</translation>
-    </message>
-    <message>
-        <source>The forest does not know the class chosen in the Labels panel</source>
-        <translation>Der Wald kennt die im Bereich Labels gewählte Klasse nicht</translation>
-    </message>
-    <message>
-        <source>Forest prediction</source>
-        <translation>Vorhersage des Waldes</translation>
     </message>
     <message>
         <source>Timeline</source>
@@ -1731,22 +1838,6 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>&amp;Punktwolke des Bildes exportieren...</translation>
     </message>
     <message>
-        <source>Export Frame Cloud</source>
-        <translation>Punktwolke des Bildes exportieren</translation>
-    </message>
-    <message>
-        <source>Point clouds (*.ply *.pcd)</source>
-        <translation>Punktwolken (*.ply *.pcd)</translation>
-    </message>
-    <message>
-        <source>Wrote %1 (%2 points)</source>
-        <translation>%1 geschrieben (%2 Punkte)</translation>
-    </message>
-    <message>
-        <source>Export frame cloud</source>
-        <translation>Punktwolke exportieren</translation>
-    </message>
-    <message>
         <source>Cannot reopen the recording</source>
         <translation>Die Aufnahme lässt sich nicht wieder öffnen</translation>
     </message>
@@ -1766,28 +1857,8 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Bild %1: Der Wald ist um die Pixel %2..%3, %4..%5 am unsichersten</translation>
     </message>
     <message>
-        <source>Label next: train a forest to rank this recording&apos;s frames.</source>
-        <translation>Als Nächstes labeln: Trainieren Sie einen Wald, um die Bilder dieser Aufnahme zu ordnen.</translation>
-    </message>
-    <message>
-        <source>Label next: ranking the frames...</source>
-        <translation>Als Nächstes labeln: ordne die Bilder...</translation>
-    </message>
-    <message>
-        <source>Ranking frames</source>
-        <translation>Ordne Bilder</translation>
-    </message>
-    <message>
-        <source>Label next: %1</source>
-        <translation>Als Nächstes labeln: %1</translation>
-    </message>
-    <message>
         <source>Export &amp;Predictions...</source>
         <translation>&amp;Vorhersagen exportieren...</translation>
-    </message>
-    <message>
-        <source>Export Predictions (a new folder)</source>
-        <translation>Vorhersagen exportieren (ein neuer Ordner)</translation>
     </message>
     <message>
         <source>The forest&apos;s labels, posteriors and uncertainty for every frame of the recording</source>
@@ -1798,66 +1869,8 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>&amp;Labels exportieren...</translation>
     </message>
     <message>
-        <source>Export Labels (a new folder)</source>
-        <translation>Labels exportieren (ein neuer Ordner)</translation>
-    </message>
-    <message>
         <source>The painted labels of the recording as palette PNGs with a class file</source>
         <translation>Die gemalten Labels der Aufnahme als Paletten-PNGs mit einer Klassendatei</translation>
-    </message>
-    <message>
-        <source>Export predictions</source>
-        <translation>Vorhersagen exportieren</translation>
-    </message>
-    <message>
-        <source>Busy: export again when the running job has finished</source>
-        <translation>Beschäftigt: Exportieren Sie erneut, wenn die laufende Arbeit fertig ist</translation>
-    </message>
-    <message>
-        <source>busy</source>
-        <translation>beschäftigt</translation>
-    </message>
-    <message>
-        <source>Exporting predictions</source>
-        <translation>Exportiere Vorhersagen</translation>
-    </message>
-    <message numerus="yes">
-        <source>Wrote the predictions of %n frame(s) to %1</source>
-        <translation>
-            <numerusform>Die Vorhersage von %n Bild nach %1 geschrieben</numerusform>
-            <numerusform>Die Vorhersagen von %n Bildern nach %1 geschrieben</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export labels</source>
-        <translation>Labels exportieren</translation>
-    </message>
-    <message>
-        <source>Open a project: labels are painted into projects.</source>
-        <translation>Öffnen Sie ein Projekt: Labels werden in Projekte gemalt.</translation>
-    </message>
-    <message>
-        <source>Exporting labels</source>
-        <translation>Exportiere Labels</translation>
-    </message>
-    <message numerus="yes">
-        <source>Wrote the labels of %n frame(s) to %1</source>
-        <translation>
-            <numerusform>Die Labels von %n Bild nach %1 geschrieben</numerusform>
-            <numerusform>Die Labels von %n Bildern nach %1 geschrieben</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>pixel (%1, %2)</source>
-        <translation>Pixel (%1, %2)</translation>
-    </message>
-    <message>
-        <source>, out-of-bag %1 %</source>
-        <translation>, Out-of-Bag %1 %</translation>
-    </message>
-    <message>
-        <source> Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).</source>
-        <translation> Out-of-Bag-Genauigkeit %1 % (Klassenmittel %2 %; optimistisch: benachbarte Pixel ähneln sich).</translation>
     </message>
     <message>
         <source>&amp;Evaluate Models...</source>
@@ -1876,90 +1889,8 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Auswertung</translation>
     </message>
     <message>
-        <source>Choose models of the project&apos;s history (train one first).</source>
-        <translation>Wählen Sie Modelle aus dem Verlauf des Projekts (trainieren Sie zuerst eines).</translation>
-    </message>
-    <message>
-        <source>This recording has no ground truth to evaluate on; choose one that has.</source>
-        <translation>Diese Aufnahme hat keine Ground Truth zum Auswerten; wählen Sie eine mit Ground Truth.</translation>
-    </message>
-    <message>
-        <source>Busy: evaluate again when the running job has finished.</source>
-        <translation>Beschäftigt: Werten Sie erneut aus, wenn die laufende Arbeit fertig ist.</translation>
-    </message>
-    <message>
-        <source>Every frame carries painted labels: no frame is left that the models were not trained on.</source>
-        <translation>Jedes Bild trägt gemalte Labels: Es bleibt kein Bild, auf dem die Modelle nicht trainiert wurden.</translation>
-    </message>
-    <message>
-        <source>Evaluating models</source>
-        <translation>Werte Modelle aus</translation>
-    </message>
-    <message numerus="yes">
-        <source>On %n ground-truth frame(s) without painted labels (%1 pixels).</source>
-        <translation>
-            <numerusform>Auf %n Ground-Truth-Bild ohne gemalte Labels (%1 Pixel).</numerusform>
-            <numerusform>Auf %n Ground-Truth-Bildern ohne gemalte Labels (%1 Pixel).</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Evaluation failed: %1</source>
-        <translation>Auswertung fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Move class</source>
-        <translation>Klasse verschieben</translation>
-    </message>
-    <message numerus="yes">
-        <source>Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel</source>
-        <translation>
-            <numerusform>Polygon: %n Ecke; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
-            <numerusform>Polygon: %n Ecken; erste Ecke anklicken oder Eingabe drücken füllt, Esc bricht ab</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>A polygon needs at least three corners</source>
-        <translation>Ein Polygon braucht mindestens drei Ecken</translation>
-    </message>
-    <message>
-        <source>The polygon holds no pixel of another class</source>
-        <translation>Das Polygon enthält kein Pixel einer anderen Klasse</translation>
-    </message>
-    <message>
-        <source>Paint</source>
-        <translation>Malen</translation>
-    </message>
-    <message>
-        <source>Paint labels on the points with the left button, with the tool and class of the Labels panel (Ctrl+left still turns the view); needs the Labels panel open</source>
-        <translation>Mit der linken Taste Labels auf die Punkte malen, mit Werkzeug und Klasse der Label-Leiste (Strg+links dreht die Ansicht weiterhin); die Label-Leiste muss offen sein</translation>
-    </message>
-    <message>
-        <source>The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill</source>
-        <translation>Das Polygon-Werkzeug zeichnet in der 2D-Ansicht; in 3D Pinsel, Radierer oder Füllen verwenden</translation>
-    </message>
-    <message>
-        <source>  shows ToF pixel (%1, %2) at %3 m</source>
-        <translation>  zeigt ToF-Pixel (%1, %2) in %3 m</translation>
-    </message>
-    <message>
-        <source>  labelled %1</source>
-        <translation>  gelabelt als %1</translation>
-    </message>
-    <message>
-        <source>Registering colour</source>
-        <translation>Farbe wird registriert</translation>
-    </message>
-    <message>
-        <source>The colour of this frame cannot be registered: %1</source>
-        <translation>Die Farbe dieses Bildes lässt sich nicht registrieren: %1</translation>
-    </message>
-    <message>
         <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)</source>
         <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure-Kinect-Ordner und .mkv, PCD, NYU, SUN, Washington)</translation>
-    </message>
-    <message>
-        <source>Colour by </source>
-        <translation>Färben nach </translation>
     </message>
     <message>
         <source>&amp;New Project...</source>
@@ -2010,14 +1941,6 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
     </message>
     <message>
-        <source>Add a recording to the project to paint on it (File &gt; Add Recording to Project).</source>
-        <translation>Fügen Sie dem Projekt eine Aufnahme hinzu, um darauf zu malen (Datei &gt; Aufnahme zum Projekt hinzufügen).</translation>
-    </message>
-    <message>
-        <source>Labels belong to a project: make one for this recording (one click below), open a project, or File &gt; New Project.</source>
-        <translation>Labels gehören zu einem Projekt: legen Sie eines für diese Aufnahme an (ein Klick unten), öffnen Sie ein Projekt, oder Datei &gt; Neues Projekt.</translation>
-    </message>
-    <message>
         <source>New Project</source>
         <translation>Neues Projekt</translation>
     </message>
@@ -2066,14 +1989,6 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Liste leeren</translation>
     </message>
     <message>
-        <source>Preparing the features of frame %1 (%2 of %3)...</source>
-        <translation>Merkmale von Bild %1 werden vorbereitet (%2 von %3)...</translation>
-    </message>
-    <message>
-        <source>Training the forest...</source>
-        <translation>Der Wald wird trainiert...</translation>
-    </message>
-    <message>
         <source>Opened %1; cannot read: %2</source>
         <translation>%1 geöffnet; nicht lesbar: %2</translation>
     </message>
@@ -2101,33 +2016,146 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>None of the project&apos;s recordings can be read</source>
         <translation>Keine der Aufnahmen des Projekts ist lesbar</translation>
     </message>
+</context>
+<context>
+    <name>tof::workbench::Reaction</name>
     <message>
-        <source>Undo failed: the recording is no longer in the project</source>
-        <translation>Rückgängig fehlgeschlagen: Die Aufnahme gehört nicht mehr zum Projekt</translation>
+        <source>Busy: export again when the running job has finished</source>
+        <translation>Beschäftigt: Exportieren Sie erneut, wenn die laufende Arbeit fertig ist</translation>
+    </message>
+    <message>
+        <source>busy</source>
+        <translation>beschäftigt</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::TrainingController</name>
+    <message>
+        <source>Label next: train a forest to rank this recording&apos;s frames.</source>
+        <translation>Als Nächstes labeln: Trainieren Sie einen Wald, um die Bilder dieser Aufnahme zu ordnen.</translation>
+    </message>
+    <message>
+        <source>The forest was trained with class &apos;%1&apos;, which has changed; train again.</source>
+        <translation>Der Wald wurde mit der Klasse &apos;%1&apos; trainiert, die sich geändert hat; bitte neu trainieren.</translation>
+    </message>
+    <message>
+        <source>Choose models of the project&apos;s history (train one first).</source>
+        <translation>Wählen Sie Modelle aus dem Verlauf des Projekts (trainieren Sie zuerst eines).</translation>
+    </message>
+    <message>
+        <source>This recording has no ground truth to evaluate on; choose one that has.</source>
+        <translation>Diese Aufnahme hat keine Ground Truth zum Auswerten; wählen Sie eine mit Ground Truth.</translation>
+    </message>
+    <message>
+        <source>Busy: evaluate again when the running job has finished.</source>
+        <translation>Beschäftigt: Werten Sie erneut aus, wenn die laufende Arbeit fertig ist.</translation>
+    </message>
+    <message>
+        <source>Every frame carries painted labels: no frame is left that the models were not trained on.</source>
+        <translation>Jedes Bild trägt gemalte Labels: Es bleibt kein Bild, auf dem die Modelle nicht trainiert wurden.</translation>
+    </message>
+    <message>
+        <source>Evaluating models</source>
+        <translation>Werte Modelle aus</translation>
+    </message>
+    <message numerus="yes">
+        <source>On %n ground-truth frame(s) without painted labels (%1 pixels).</source>
+        <translation>
+            <numerusform>Auf %n Ground-Truth-Bild ohne gemalte Labels (%1 Pixel).</numerusform>
+            <numerusform>Auf %n Ground-Truth-Bildern ohne gemalte Labels (%1 Pixel).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Evaluation failed: %1</source>
+        <translation>Auswertung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 pixels, %3 classes, %4 ms%5</source>
+        <translation>%1: %2 Pixel, %3 Klassen, %4 ms%5</translation>
+    </message>
+    <message>
+        <source>, out-of-bag %1 %</source>
+        <translation>, Out-of-Bag %1 %</translation>
+    </message>
+    <message>
+        <source> (live)</source>
+        <translation> (live)</translation>
+    </message>
+    <message>
+        <source>Model not kept in the project: %1</source>
+        <translation>Modell nicht im Projekt aufbewahrt: %1</translation>
+    </message>
+    <message>
+        <source>Restore model</source>
+        <translation>Modell wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Restored %1</source>
+        <translation>%1 wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Label next: ranking the frames...</source>
+        <translation>Als Nächstes labeln: ordne die Bilder...</translation>
+    </message>
+    <message>
+        <source>Ranking frames</source>
+        <translation>Ordne Bilder</translation>
+    </message>
+    <message>
+        <source>Label next: %1</source>
+        <translation>Als Nächstes labeln: %1</translation>
+    </message>
+    <message>
+        <source>Open a project to train on its labels.</source>
+        <translation>Ein Projekt öffnen, um auf seinen Labels zu trainieren.</translation>
+    </message>
+    <message>
+        <source>Cannot read the labels: %1</source>
+        <translation>Labels nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <source>Paint at least two classes to train (%1 so far).</source>
+        <translation>Zum Trainieren mindestens zwei Klassen malen (bisher %1).</translation>
+    </message>
+    <message>
+        <source>Training the forest</source>
+        <translation>Der Wald wird trainiert</translation>
+    </message>
+    <message>
+        <source>Preparing the features of frame %1 (%2 of %3)...</source>
+        <translation>Merkmale von Bild %1 werden vorbereitet (%2 von %3)...</translation>
+    </message>
+    <message>
+        <source>Training the forest...</source>
+        <translation>Der Wald wird trainiert...</translation>
+    </message>
+    <message>
+        <source>A training finished for data that has changed since; it was dropped. %1</source>
+        <translation>Ein Training für inzwischen geänderte Daten ist fertig geworden; es wurde verworfen. %1</translation>
+    </message>
+    <message>
+        <source>Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.</source>
+        <translation>Trainiert auf %1 Pixeln aus %2 Bild(ern) in %3 ms; %4 Klassen.</translation>
+    </message>
+    <message>
+        <source> Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).</source>
+        <translation> Out-of-Bag-Genauigkeit %1 % (Klassenmittel %2 %; optimistisch: benachbarte Pixel ähneln sich).</translation>
     </message>
     <message>
         <source> Live mode: %1 of the %2 labelled grid pixels (a coarser grid beyond %3; Train uses them all).</source>
         <translation> Live-Modus: %1 der %2 beschrifteten Rasterpixel (ab %3 ein gröberes Raster; Trainieren nutzt alle).</translation>
     </message>
     <message>
-        <source>This recording has no amplitude (IR) images</source>
-        <translation>Diese Aufnahme hat keine Amplitudenbilder (IR)</translation>
+        <source>Training failed: %1</source>
+        <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <source>This recording has no confidence images</source>
-        <translation>Diese Aufnahme hat keine Konfidenzbilder</translation>
+        <source>Predicting</source>
+        <translation>Vorhersage</translation>
     </message>
     <message>
-        <source>This recording has no colour camera</source>
-        <translation>Diese Aufnahme hat keine Farbkamera</translation>
-    </message>
-    <message>
-        <source>This recording has no second colour camera</source>
-        <translation>Diese Aufnahme hat keine zweite Farbkamera</translation>
-    </message>
-    <message>
-        <source>This recording has no ground-truth labels</source>
-        <translation>Diese Aufnahme hat keine Ground-Truth-Labels</translation>
+        <source>Prediction failed: %1</source>
+        <translation>Vorhersage fehlgeschlagen: %1</translation>
     </message>
 </context>
 </TS>

@@ -4,12 +4,28 @@ add_library(tof_workbench_app STATIC
   main_window.h
   main_window.cpp
   main_window_project.cpp
+  workbench_state.h
+  workbench_state.cpp
+  streams.h
+  software_version.h
+  software_version.cpp
   label_overlay.h
   label_overlay.cpp
+  controllers/frame_display.h
+  controllers/frame_display.cpp
+  controllers/labelling_controller.h
+  controllers/labelling_controller.cpp
+  controllers/ordered_writer.h
+  controllers/training_controller.h
+  controllers/training_controller.cpp
+  reactions/reaction.h
+  reactions/reaction.cpp
+  reactions/export_reactions.h
+  reactions/export_reactions.cpp
   startup.h
   startup.cpp
 )
-target_link_libraries(tof_workbench_app PUBLIC tof_widgets Qt6::Svg PRIVATE tof_warnings)
+target_link_libraries(tof_workbench_app PUBLIC tof_widgets Qt6::Svg PRIVATE tof_warnings tof_build_info)
 qt_add_resources(tof_workbench_app "tof_workbench_resources"
   PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources FILES ${PROJECT_SOURCE_DIR}/resources/icons/tofworkbench.svg)
 

@@ -10,6 +10,9 @@
 #include <vector>
 #include <opencv2/core/mat.hpp>
 
+#include "app/workbench/streams.h"
+#include "app/workbench/workbench_state.h"
+
 class QAction;
 class QComboBox;
 class QDockWidget;
@@ -54,19 +57,11 @@ struct PixelModel;
 
 namespace tof::workbench {
 
-/// What the 2D view shows.
-enum class Stream {
-  Depth, Amplitude, Confidence, ColourLeft, ColourRight, RegisteredColour, GroundTruth, PreprocessedDepth,
-  Uncertainty,       ///< entropy of the forest's posterior (bits)
-  ClassProbability,  ///< the forest's probability of the class chosen in the Labels panel
-  Margin             ///< the two most likely classes' probabilities apart (small: unsure)
-};
-/// How the 3D view colours its points.
-enum class CloudColouring {
-  RegisteredColour, Depth, Amplitude, GroundTruth,
-  Prediction,   ///< the forest's most likely class (grey where there is no prediction)
-  Uncertainty   ///< the forest's posterior entropy
-};
+class FrameDisplay;
+class LabellingController;
+class TrainingController;
+class OrderedWriter;
+class ExportReactions;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -105,7 +100,7 @@ class MainWindow : public QMainWindow {
   bool relocateRecording(const QString& id, const QString& folder);
   /// File > Open Recent: the last 10 projects and recordings opened, newest first.
   QStringList recentPaths() const;
-  const Project* project() const { return project_.get(); }
+  const Project* project() const { return state_.project.get(); }
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
   /// File > Import Recording: the import dialog, inspecting `source` if one is given.
@@ -129,7 +124,7 @@ class MainWindow : public QMainWindow {
   widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
   widgets::LabelPanel* labelPanel() const { return labelPanel_; }
   /// Label image of the frame shown (CV_16UC1 on the ToF grid); empty without a project.
-  const cv::Mat& labels() const { return labels_; }
+  const cv::Mat& labels() const { return state_.labels; }
   /// The forest's most likely class at each pixel of the frame shown; empty before training.
   cv::Mat prediction() const;
   QUndoStack* undoStack() const { return undo_; }
@@ -161,9 +156,9 @@ class MainWindow : public QMainWindow {
   bool mergeClass(std::uint16_t from, std::uint16_t into);
   /// Models trained in this project (kept in its models/ folder), oldest first; restoring one
   /// shows its prediction again. Live mode keeps its newest 10 models, Train keeps every one.
-  int modelHistorySize() const { return static_cast<int>(history_.size()); }
+  int modelHistorySize() const;
   bool restoreModel(int index);
-  const forest::PixelModel* currentModel() const { return model_.get(); }
+  const forest::PixelModel* currentModel() const { return state_.forest.model.get(); }
   /// Makes `classes` the project's table (saved in project.json) and shows it.
   void setClassTable(const ClassTable& classes);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
@@ -176,14 +171,14 @@ class MainWindow : public QMainWindow {
 
   /// Colour on the ToF grid of the frame shown (left camera, occlusions filled from the right);
   /// empty while it is being registered or when the recording has no colour.
-  const cv::Mat& registeredColour() const { return registeredColour_; }
+  const cv::Mat& registeredColour() const;
   /// The shown frame's colour is being registered in the background (colourRegistered follows).
-  bool colourRegistrationPending() const { return registrationPending_; }
+  bool colourRegistrationPending() const;
 
   int currentFrame() const;
   int frameCount() const;
-  widgets::FrameImageView* imageView() const { return imageView_; }
-  widgets::PointCloudView* cloudView() const { return cloudView_; }
+  widgets::FrameImageView* imageView() const;
+  widgets::PointCloudView* cloudView() const;
   widgets::FrameBrowser* frameBrowser() const { return browser_; }
   widgets::TimelineStrip* timeline() const { return timeline_; }
   /// Resident memory the frame cache keeps the workbench under (default 2 GiB, remembered).
@@ -211,61 +206,13 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildViews();
+  void buildDocks();
+  void connectControllers();
   std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
   void showRecording(std::unique_ptr<RecordingReader> reader);
   /// Lets go of the recording shown: its stroke finished, labels written, jobs for it dropped.
   void releaseShownRecording();
   void showFrame(int index);
-  void refresh2D(bool recomputeWindow);
-  /// The streams the shown recording has are choosable; the others are greyed out in the stream
-  /// list and the View menu, with the reason as their tooltip (a UW or TUM recording has no
-  /// amplitude, confidence, second camera or ground truth).
-  void updateStreamChoices();
-  /// After the labels or the prediction changed (not the stream's picture): the overlay again,
-  /// over the picture refresh2D kept, only inside `changed` (2D view pixels; empty: all of it).
-  /// `forestChanged`: a new prediction, which also changes the forest's own maps.
-  void refreshOverlay(const cv::Rect& changed = {}, bool forestChanged = false);
-  /// Draws the kept picture with the overlay; inside `changed` only, if not empty.
-  void showOverlaid(const cv::Rect& changed);
-  bool overlayShown();  // not const: a colour camera's owners are made on first use
-  void refresh3D();
-  void recomputePreprocessing();
-  void onStrokePoint(QPoint pixel, bool first);
-  void onStrokeFinished();
-  /// A point picked in the 3D view's paint mode: the Labels panel's tool at its ToF pixel.
-  void onPointPicked(QPoint tofPixel, bool first);
-  /// One point of a stroke (or a click of the fill and polygon tools) at `pixel` of the 2D
-  /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
-  void strokeAt(QPoint pixel, bool first, int colourCamera);
-  /// True (and says so, emitting exportFinished(false)) when a job is running: one at a time.
-  bool exportWhileBusy();
-  /// Whether the 3D view's colours follow the forest (prediction, uncertainty) or the painted
-  /// labels (its Paint toggle on): only then do those changes re-render it.
-  bool cloudShowsForest() const;
-  bool cloudShowsLabels() const;
-  /// Fills the polygon drawn so far with the chosen class (one undo step), or says why not.
-  void closePolygon();
-  void cancelPolygon();
-  /// The colour camera whose image the 2D view shows and can be painted on, -1 on the ToF grid
-  /// (or a colour image without its camera).
-  int paintedColourCamera() const;
-  /// Image pixels of the 2D view per ToF pixel (1 on the ToF grid).
-  double viewPixelsPerToFPixel() const;
-  /// Which ToF pixel each pixel of colour camera `camera` shows, for the shown frame (cached).
-  const cv::Mat& colourOwners(int camera);
-  /// The ToF pixel under a pixel of the 2D view, (-1, -1) where none.
-  cv::Point tofPixelUnder(QPoint viewPixel);
-  void pushEdit(LabelEdit edit);
-  bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
-  /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
-  /// undoable change; a refused edit is shown under `title` and changes nothing.
-  bool editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit);
-  void saveFrameLabels();
-  void saveLabelsInBackground(int frame, const cv::Mat& labels);
-  void updatePaintMode();
-  void predictShownFrame();
-  std::string recordingId() const;
-  void onHover(QPoint pixel);
   void showError(const QString& title, const QString& message);
   void openDialog();
   void updateTitle();
@@ -274,20 +221,23 @@ class MainWindow : public QMainWindow {
   void refreshRecordingChooser();
   void rememberRecent(const QString& path);
   void fillRecentMenu();
-  QMenu* recentMenu_ = nullptr;
-  QAction* saveAsAction_ = nullptr;
-  QAction* addRecordingAction_ = nullptr;
-  QAction* removeRecordingAction_ = nullptr;
   void updateProjectActions();
   /// After opening a project whose recordings `ids` cannot be read: offers to locate each.
   void offerToLocate(const QStringList& ids);
 
+  WorkbenchState state_;
+  std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
+  widgets::TaskRunner* tasks_ = nullptr;  // one job at a time: training, prediction, evaluation, exports, the demo
+  QUndoStack* undo_ = nullptr;
+  OrderedWriter* writer_ = nullptr;       // label files and kept models, in order, off the GUI thread
+  FrameDisplay* display_ = nullptr;
+  LabellingController* labelling_ = nullptr;
+  TrainingController* training_ = nullptr;
+  ExportReactions* exports_ = nullptr;
+
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
   QDockWidget* timelineDock_ = nullptr;
-  widgets::FrameImageView* imageView_ = nullptr;
-  widgets::PointCloudView* cloudView_ = nullptr;
-  widgets::TaskRunner* tasks_ = nullptr;
   widgets::CalibrationPanel* calibration_ = nullptr;
   QDockWidget* calibrationDock_ = nullptr;
   widgets::PreprocessPanel* preprocessPanel_ = nullptr;
@@ -296,86 +246,14 @@ class MainWindow : public QMainWindow {
   QDockWidget* labelDock_ = nullptr;
   widgets::EvaluationPanel* evaluation_ = nullptr;
   QDockWidget* evaluationDock_ = nullptr;
-  QUndoStack* undo_ = nullptr;
-  QTimer* liveTimer_ = nullptr;
-  QTimer* rankTimer_ = nullptr;           // "label next" ranks after training has been quiet a moment
-  widgets::TaskRunner* rankTasks_ = nullptr;  // its own runner: ranking never holds up training
-  void rankFramesForLabelling();
-  QComboBox* streamBox_ = nullptr;
-  std::vector<QAction*> streamActions_;  ///< View menu, Alt+1..9, in the stream list's order
-  QComboBox* colouringBox_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QAction* saveAsAction_ = nullptr;
+  QAction* addRecordingAction_ = nullptr;
+  QAction* removeRecordingAction_ = nullptr;
   QComboBox* recordingBox_ = nullptr;
   QAction* recordingAction_ = nullptr;
-  QDoubleSpinBox* lowBox_ = nullptr;
-  QDoubleSpinBox* highBox_ = nullptr;
-  QCheckBox* autoWindow_ = nullptr;
-  QWidget* windowGroup_ = nullptr;       // auto window, low, high: for depth, amplitude, confidence
-  QCheckBox* edgesBox_ = nullptr;        // registration check: depth edges over colour
-  QSlider* blendSlider_ = nullptr;  // registration check: colour over depth
   QLabel* frameLabel_ = nullptr;
-  // The 2D view's picture before the overlay, for which stream and frame; that picture with the
-  // overlay (B, G, R), and as shown.
-  cv::Mat basePicture_, composed_;
-  int baseStream_ = -1;
-  const Frame* baseFrame_ = nullptr;
-  QImage shownImage_;
-  QLabel* hoverLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
-
-  std::unique_ptr<Project> project_;
-  std::unique_ptr<RecordingReader> recording_;
-  std::unique_ptr<FrameCache> frameCache_;  // after recording_: destroyed before the reader it reads
-  std::shared_ptr<const Frame> frame_;
-  int shownFrame_ = -1;    // the frame whose data is on screen (the browser may be ahead while scrubbing)
-  int pendingFrame_ = -1;  // asked for while scrubbing, loading in the background
-  std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
-  cv::Mat points_;            // organized cloud of the current frame (ToF frame)
-  cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
-  widgets::TaskRunner* registrationTasks_ = nullptr;  // registers big frames' colour off the GUI thread
-  bool registrationPending_ = false;  // the frame shown waits for its registered colour
-  int registrationGeneration_ = 0;    // counts frames shown: a result for an older one is dropped
-  /// Registers the shown frame's colour onto its ToF grid: at once for small frames, else in
-  /// the background (the views keep what they show until it arrives; colourRegistered()).
-  void registerShownColour();
-  void startColourRegistration();  // the background job for the shown frame, once no other runs
-  void colourArrived(const cv::Mat& colour, int index);  // keeps it, redraws what shows it, says so
-  /// The shown frame's registered colour now, computed here if it is still on its way.
-  const cv::Mat& registeredColourNow();
-  cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps
-  int recordingIndex_ = 0;       // which of the project's recordings is shown
-  cv::Mat labels_;               // painted labels of the frame shown (shares its pixels with labelCache_)
-  std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
-  QThreadPool* labelWriter_ = nullptr; // one thread: label files are written in the order they were edited
-  cv::Mat labelsOf(int frame);   // from the cache, read from the project on first use
-  bool labelsReadable_ = false;  // false: the label file is damaged; painting would overwrite it
-  std::vector<cv::Point> strokePath_;
-  std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
-  QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
-  std::vector<QAction*> polygonKeys_;  // Enter and Esc, enabled while a polygon is drawn
-  std::vector<cv::Mat> colourOwners_;  // per colour camera: the ToF pixel each colour pixel shows (lazily)
-  std::vector<cv::Mat> depthEdges_;    // per colour camera: the registration check's depth edges (lazily)
-  QAction* paint3D_ = nullptr;         // the 3D view's paint toggle
-  struct Training;
-  std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
-  std::shared_ptr<const forest::PixelModel> model_;
-  cv::Mat prediction_, posterior_, entropy_;
-  int predictionRecording_ = -1, predictionFrame_ = -1;
-  bool pendingTrain_ = false;
-  bool liveRun_ = false;  // the training about to start was asked for by Live mode
-  int generation_ = 0;    // bumped when the project, recording or classes change: older results are dropped
-  void clearPrediction();
-  bool modelFitsClasses(const forest::PixelModel& m, QString* why) const;
-  struct HistoryEntry {
-    std::string file;                                  // in the project's models/ folder
-    std::shared_ptr<const forest::PixelModel> model;   // null until restored (read from file)
-    QString label;
-    bool live = false;
-  };
-  std::vector<HistoryEntry> history_;
-  int historyIndex_ = -1;
-  void loadHistory();
-  void addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live);
-  void showHistory();
   QString lastError_;
 };
 

@@ -18,6 +18,10 @@
 #include <vector>
 
 #include "app/workbench/main_window.h"
+
+#include "app/workbench/controllers/frame_display.h"
+#include "app/workbench/controllers/labelling_controller.h"
+#include "app/workbench/controllers/ordered_writer.h"
 #include "core/error/errors.h"
 #include "core/io/frame_cache.h"
 #include "core/io/recording.h"
@@ -59,12 +63,12 @@ QString projectFolderBeside(const QString& recording) {
 }  // namespace
 
 void MainWindow::openNewProjectDialog() {
-  const QString shown = recording_ && !project_ ? fromStd(recording_->folder()) : QString();
+  const QString shown = state_.recording && !state_.project ? fromStd(state_.recording->folder()) : QString();
   const QString start = shown.isEmpty() ? firstFreeFolder(QDir::homePath() + "/tofworkbench-project") : projectFolderBeside(shown);
   widgets::NewProjectDialog dialog(start, shown, this);
-  if (recording_ && !project_ && !recording_->info().classes.empty()) {
+  if (state_.recording && !state_.project && !state_.recording->info().classes.empty()) {
     QStringList names;
-    for (const auto& c : recording_->info().classes.classes()) names << fromStd(c.name);
+    for (const auto& c : state_.recording->info().classes.classes()) names << fromStd(c.name);
     dialog.setClassNames(names.join(", "));
   }
   if (dialog.exec() != QDialog::Accepted) return;
@@ -86,51 +90,51 @@ bool MainWindow::newProject(const QString& folder, const QString& name, const Cl
     return false;
   }
   const int frame = std::max(0, currentFrame());
-  const bool keepFrame = !recording.isEmpty() && recording_ && fs::path(recording_->folder()) == fs::path(recording.toStdString());
+  const bool keepFrame = !recording.isEmpty() && state_.recording && fs::path(state_.recording->folder()) == fs::path(recording.toStdString());
   if (!openPath(folder)) return false;
   if (keepFrame) browser_->setCurrentFrame(frame);
-  statusBar()->showMessage(tr("Made the project %1 in %2").arg(fromStd(project_->name), folder), 15000);
+  statusBar()->showMessage(tr("Made the project %1 in %2").arg(fromStd(state_.project->name), folder), 15000);
   return true;
 }
 
 bool MainWindow::createProjectForShownRecording() {
-  if (project_ || !recording_) return false;
-  const QString shown = fromStd(recording_->folder());
+  if (state_.project || !state_.recording) return false;
+  const QString shown = fromStd(state_.recording->folder());
   const QString folder = projectFolderBeside(shown);
   if (!whyNoNewProject(folder.toStdString()).empty()) {
     // Beside the recording cannot be written (a read-only dataset folder): ask where.
     openNewProjectDialog();
-    return project_ != nullptr;
+    return state_.project != nullptr;
   }
   // Painting needs at least two classes to train on: the recording's ground truth has them, or
   // the simplest pair.
-  ClassTable classes = recording_->info().classes;
+  ClassTable classes = state_.recording->info().classes;
   if (classes.size() < 2) classes = classesFromNames({"background", "object"});
   return newProject(folder, QFileInfo(shown).fileName(), classes, shown);
 }
 
 bool MainWindow::saveProjectAs(const QString& folder) {
-  if (!project_) {
+  if (!state_.project) {
     showError(tr("Save Project As"), tr("No project is open (File > New Project makes one)."));
     return false;
   }
-  labelWriter_->waitForDone();  // every painted label on disk before it is copied
+  writer_->flush();  // every painted label on disk before it is copied
   try {
-    (void)tof::saveProjectAs(*project_, folder.toStdString());
+    (void)tof::saveProjectAs(*state_.project, folder.toStdString());
   } catch (const Error& e) {
     showError(tr("Save Project As"), fromStd(e.what()));
     return false;
   }
-  const int recording = recordingIndex_, frame = std::max(0, currentFrame());
+  const int recording = state_.recordingIndex, frame = std::max(0, currentFrame());
   if (!openPath(folder)) return false;
-  if (recording != recordingIndex_) selectRecording(recording);
+  if (recording != state_.recordingIndex) selectRecording(recording);
   browser_->setCurrentFrame(frame);
   statusBar()->showMessage(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
   return true;
 }
 
 bool MainWindow::addRecordingToProject(const QString& folder) {
-  if (!project_) {
+  if (!state_.project) {
     showError(tr("Add Recording"), tr("No project is open: File > New Project makes one (it can add the recording shown)."));
     return false;
   }
@@ -140,25 +144,25 @@ bool MainWindow::addRecordingToProject(const QString& folder) {
     return false;
   }
   try {
-    addRecording(*project_, folder.toStdString());
+    addRecording(*state_.project, folder.toStdString());
   } catch (const Error& e) {
     showError(tr("Cannot add the recording"), fromStd(e.what()));
     return false;
   }
   refreshRecordingChooser();
   updateProjectActions();
-  return selectRecording(static_cast<int>(project_->recordings.size()) - 1);
+  return selectRecording(static_cast<int>(state_.project->recordings.size()) - 1);
 }
 
 bool MainWindow::removeShownRecording() {
-  if (!project_ || !recording_ || recordingIndex_ < 0 || recordingIndex_ >= static_cast<int>(project_->recordings.size()))
+  if (!state_.project || !state_.recording || state_.recordingIndex < 0 || state_.recordingIndex >= static_cast<int>(state_.project->recordings.size()))
     return false;
-  const int removedAt = recordingIndex_;
-  const std::string id = project_->recordings[static_cast<size_t>(removedAt)].id;
+  const int removedAt = state_.recordingIndex;
+  const std::string id = state_.project->recordings[static_cast<size_t>(removedAt)].id;
   // Its stroke and labels saved under its own id while it is still the recording shown.
   releaseShownRecording();
   try {
-    removeRecording(*project_, id);
+    removeRecording(*state_.project, id);
   } catch (const Error& e) {
     showError(tr("Remove Recording"), fromStd(e.what()));
     selectRecording(removedAt);  // nothing changed: show it again
@@ -167,16 +171,16 @@ bool MainWindow::removeShownRecording() {
   undo_->clear();  // its edits belong to a recording that is gone from the project
   refreshRecordingChooser();
   updateProjectActions();
-  const QString said = tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*project_, id)));
+  const QString said = tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*state_.project, id)));
   // The recording that took its place, else the ones before it, else the ones after: the first that opens.
-  const int n = static_cast<int>(project_->recordings.size());
+  const int n = static_cast<int>(state_.project->recordings.size());
   std::vector<int> order;
   for (int i = removedAt; i < n; ++i) order.push_back(i);
   for (int i = std::min(removedAt, n) - 1; i >= 0; --i) order.push_back(i);
   for (int i : order) {
     try {
-      auto reader = openRecordingChecked(project_->recordingPath(project_->recordings[static_cast<size_t>(i)]));
-      recordingIndex_ = i;
+      auto reader = openRecordingChecked(state_.project->recordingPath(state_.project->recordings[static_cast<size_t>(i)]));
+      state_.recordingIndex = i;
       showRecording(std::move(reader));
       refreshRecordingChooser();
       statusBar()->showMessage(said, 15000);
@@ -184,31 +188,31 @@ bool MainWindow::removeShownRecording() {
     } catch (const Error&) {  // moved or broken: try the next; the chooser still lists it
     }
   }
-  recordingIndex_ = 0;
+  state_.recordingIndex = 0;
   showNoRecording(n == 0 ? tr("No recording yet: File > Add Recording to Project") : tr("None of the project's recordings can be read"));
   statusBar()->showMessage(said, 15000);
   return true;
 }
 
 bool MainWindow::relocateRecording(const QString& id, const QString& folder) {
-  if (!project_) return false;
+  if (!state_.project) return false;
   try {
-    tof::relocateRecording(*project_, id.toStdString(), folder.toStdString());
+    tof::relocateRecording(*state_.project, id.toStdString(), folder.toStdString());
   } catch (const Error& e) {
     showError(tr("Locate Recording"), fromStd(e.what()));
     return false;
   }
-  for (size_t i = 0; i < project_->recordings.size(); ++i)
-    if (project_->recordings[i].id == id.toStdString()) return selectRecording(static_cast<int>(i));
+  for (size_t i = 0; i < state_.project->recordings.size(); ++i)
+    if (state_.project->recordings[i].id == id.toStdString()) return selectRecording(static_cast<int>(i));
   return false;
 }
 
 void MainWindow::offerToLocate(const QStringList& ids) {
   if (qApp->property("tof_no_dialogs").toBool()) return;  // nobody to answer (tests, screenshots)
   for (const QString& id : ids) {
-    const ProjectRecording* r = project_ ? project_->findRecording(id.toStdString()) : nullptr;
+    const ProjectRecording* r = state_.project ? state_.project->findRecording(id.toStdString()) : nullptr;
     if (!r) continue;
-    const QString where = fromStd(project_->recordingPath(*r));
+    const QString where = fromStd(state_.project->recordingPath(*r));
     if (QMessageBox::question(this, tr("Recording Not Found"),
                               tr("The project's recording '%1' is not at %2 (moved or deleted?). Its labels are kept. "
                                  "Locate the recording now?")
@@ -221,33 +225,33 @@ void MainWindow::offerToLocate(const QStringList& ids) {
 
 void MainWindow::showNoRecording(const QString& why) {
   releaseShownRecording();
-  labels_.release();
-  labelsReadable_ = false;
-  points_.release();
-  registeredColour_.release();
-  imageView_->setImage(QImage());
-  cloudView_->setCloud(cv::Mat(), cv::Mat());
+  state_.labels.release();
+  state_.labelsReadable = false;
+  state_.points.release();
+  display_->frameShown();  // no frame: no registered colour, no preprocessing result
+  display_->imageView()->setImage(QImage());
+  display_->cloudView()->setCloud(cv::Mat(), cv::Mat());
   frameLabel_->setText(why);
   updateTitle();
-  updatePaintMode();
+  labelling_->updatePaintMode();
   updateProjectActions();
 }
 
 void MainWindow::refreshRecordingChooser() {
   recordingBox_->blockSignals(true);
   recordingBox_->clear();
-  if (project_)
-    for (const auto& r : project_->recordings) recordingBox_->addItem(fromStd(r.id));
-  if (project_ && recordingIndex_ < recordingBox_->count()) recordingBox_->setCurrentIndex(recordingIndex_);
+  if (state_.project)
+    for (const auto& r : state_.project->recordings) recordingBox_->addItem(fromStd(r.id));
+  if (state_.project && state_.recordingIndex < recordingBox_->count()) recordingBox_->setCurrentIndex(state_.recordingIndex);
   recordingBox_->blockSignals(false);
-  recordingAction_->setVisible(project_ && project_->recordings.size() > 1);
+  recordingAction_->setVisible(state_.project && state_.project->recordings.size() > 1);
 }
 
 void MainWindow::updateProjectActions() {
   if (!saveAsAction_) return;
-  saveAsAction_->setEnabled(project_ != nullptr);
-  addRecordingAction_->setEnabled(project_ != nullptr);
-  removeRecordingAction_->setEnabled(project_ && recording_ && !project_->recordings.empty());
+  saveAsAction_->setEnabled(state_.project != nullptr);
+  addRecordingAction_->setEnabled(state_.project != nullptr);
+  removeRecordingAction_->setEnabled(state_.project && state_.recording && !state_.project->recordings.empty());
 }
 
 QStringList MainWindow::recentPaths() const {

@@ -1,0 +1,461 @@
+#include "app/workbench/controllers/labelling_controller.h"
+
+#include <QAction>
+#include <QColor>
+#include <QCoreApplication>
+#include <QPointer>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <opencv2/imgproc.hpp>
+
+#include "app/workbench/controllers/frame_display.h"
+#include "app/workbench/controllers/ordered_writer.h"
+#include "app/workbench/workbench_state.h"
+#include "core/error/errors.h"
+#include "core/io/recording.h"
+#include "core/labels/label_edit.h"
+#include "core/project/project.h"
+#include "widgets/labelling/label_panel.h"
+#include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
+
+namespace tof::workbench {
+namespace {
+
+QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+/// The smallest rectangle around the pixels of a label image `cols` wide (row-major indices).
+cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
+  if (pixels.empty() || cols <= 0) return {};
+  int x0 = cols, x1 = -1, y0 = pixels.front() / cols, y1 = y0;
+  for (const int i : pixels) {
+    const int y = i / cols, x = i - y * cols;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+/// One label edit on the undo stack. The edit is already applied when pushed, so the first
+/// redo() does nothing.
+class LabelCommand : public QUndoCommand {
+ public:
+  LabelCommand(LabellingController* c, int recording, LabelEdit e, const QString& text)
+      : QUndoCommand(text), labelling_(c), recording_(recording), edit_(std::move(e)) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    labelling_->applyLabelEdit(recording_, edit_, false);
+  }
+  void undo() override { labelling_->applyLabelEdit(recording_, edit_, true); }
+
+ private:
+  LabellingController* labelling_;
+  int recording_;
+  LabelEdit edit_;
+  bool first_ = true;
+};
+
+/// A class edit: the table before and after, and the label edits it made on every frame.
+class ClassCommand : public QUndoCommand {
+ public:
+  ClassCommand(LabellingController* c, ClassTable before, ClassTable after, std::vector<std::pair<int, LabelEdit>> edits, const QString& text)
+      : QUndoCommand(text), labelling_(c), before_(std::move(before)), after_(std::move(after)), edits_(std::move(edits)) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    for (const auto& [recording, e] : edits_) labelling_->applyLabelEdit(recording, e, false);
+    labelling_->setClassTable(after_);
+  }
+  void undo() override {
+    labelling_->setClassTable(before_);
+    for (const auto& [recording, e] : edits_) labelling_->applyLabelEdit(recording, e, true);
+  }
+
+ private:
+  LabellingController* labelling_;
+  ClassTable before_, after_;
+  std::vector<std::pair<int, LabelEdit>> edits_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+LabellingController::LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
+                                         OrderedWriter* writer, std::function<bool()> labellingOpen, QObject* parent)
+    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), writer_(writer), labellingOpen_(std::move(labellingOpen)) {}
+
+LabellingController::~LabellingController() = default;
+
+void LabellingController::setPolygonKeys(std::vector<QAction*> keys) {
+  polygonKeys_ = std::move(keys);
+  for (QAction* a : polygonKeys_) a->setEnabled(!polygon_.isEmpty());
+}
+
+void LabellingController::frameShown(int index) {
+  s_.labels.release();
+  s_.labelsReadable = false;
+  if (!s_.project) return;
+  try {
+    s_.labels = labelsOf(index);
+    s_.labelsReadable = true;
+  } catch (const Error& e) {
+    Q_EMIT message(tr("Labels of this frame cannot be read (%1); painting is off so nothing overwrites them").arg(fromStd(e.what())), 15000);
+  }
+}
+
+void LabellingController::releaseRecording() {
+  onStrokeFinished();  // a stroke belongs to the frame it was painted on
+  flush();
+  labelCache_.clear();
+}
+
+bool LabellingController::hasPaintedLabels(int frame) {
+  if (!s_.project) return false;
+  if (const auto it = labelCache_.find(frame); it != labelCache_.end()) return cv::countNonZero(it->second) > 0;
+  return hasLabels(*s_.project, s_.recordingId(), frame);
+}
+
+void LabellingController::flush() { writer_->flush(); }
+
+void LabellingController::updatePaintMode() {
+  const auto stream = display_->stream();
+  const bool canPaint = s_.project && s_.labelsReadable;
+  labelPanel_->setEnabledForPainting(
+      canPaint,
+      s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
+                             : tr("Add a recording to the project to paint on it (File > Add Recording to Project)."))
+               : tr("Labels belong to a project: make one for this recording (one click below), open a project, or File > New Project."),
+      !s_.project && s_.recording, s_.project && !s_.recording);
+  display_->imageView()->setPaintMode(labellingOpen_() && canPaint && (onToFGrid(stream) || display_->paintedColourCamera() >= 0));
+  display_->paint3D()->setEnabled(labellingOpen_() && canPaint);
+  display_->cloudView()->setPaintMode(display_->paint3D()->isEnabled() && display_->paint3D()->isChecked());
+  const widgets::LabelTool tool = labelPanel_->tool();
+  if (tool != widgets::LabelTool::Polygon) cancelPolygon();
+  // A brush in centimetres gets its outline from the depth under the cursor (onHover).
+  const bool pointTool = tool == widgets::LabelTool::Fill || tool == widgets::LabelTool::Polygon;
+  if (pointTool || labelPanel_->brushRadiusMetres() <= 0)
+    display_->imageView()->setBrushRadius(pointTool ? 0 : static_cast<int>(std::lround(labelPanel_->brushRadius() * display_->viewPixelsPerToFPixel())));
+}
+
+void LabellingController::onStrokePoint(QPoint pixel, bool first) { strokeAt(pixel, first, display_->paintedColourCamera()); }
+
+void LabellingController::onPointPicked(QPoint tofPixel, bool first) {
+  if (labelPanel_->tool() == widgets::LabelTool::Polygon) {
+    if (first) Q_EMIT message(tr("The polygon tool draws in the 2D view; in 3D use the brush, eraser or fill"), 5000);
+    return;
+  }
+  strokeAt(tofPixel, first, -1);
+  display_->refresh3D();
+}
+
+void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
+  if (s_.labels.empty() || !s_.labelsReadable) return;
+  const widgets::LabelTool tool = labelPanel_->tool();
+  const std::uint16_t value = tool == widgets::LabelTool::Eraser ? kUnlabelled : labelPanel_->currentClass();
+  if (tool != widgets::LabelTool::Eraser && value == kUnlabelled) {
+    Q_EMIT message(tr("Choose a class to paint first"), 4000);
+    return;
+  }
+  const cv::Point p(pixel.x(), pixel.y());
+  // On a colour image (colourCamera >= 0) labels land on the ToF pixels shown there.
+  auto onTofGrid = [&](QPoint q) { return colourCamera < 0 ? cv::Point(q.x(), q.y()) : display_->tofPixelUnder(q); };
+  const cv::Size viewSize = colourCamera < 0 ? s_.labels.size() : display_->colourOwners(colourCamera).size();
+  if (tool == widgets::LabelTool::Polygon) {
+    if (!first || p.x < 0 || p.y < 0 || p.x >= viewSize.width || p.y >= viewSize.height) return;
+    // A click on (or next to) the first corner closes the polygon.
+    if (polygon_.size() >= 3 && std::abs(p.x - polygon_.front().x()) <= 1 && std::abs(p.y - polygon_.front().y()) <= 1) {
+      closePolygon();
+      return;
+    }
+    polygon_.push_back(pixel);
+    display_->imageView()->setPolygon(polygon_);
+    for (QAction* a : polygonKeys_) a->setEnabled(true);
+    Q_EMIT message(tr("Polygon: %n corner(s); click the first corner or press Enter to fill, Esc to cancel", "",
+                                static_cast<int>(polygon_.size())),
+                             6000);
+    return;
+  }
+  if (tool == widgets::LabelTool::Fill) {
+    if (!first) return;
+    LabelEdit e = surfaceFill(s_.labels, s_.points, onTofGrid(pixel), labelPanel_->fillToleranceM(), value);
+    e.frame = s_.shownFrame;
+    if (e.empty()) {
+      Q_EMIT message(tr("Nothing to fill here (no depth, or already this class)"), 4000);
+      return;
+    }
+    pushEdit(std::move(e));
+    return;
+  }
+  if (first || !stroke_) {
+    stroke_ = std::make_unique<LabelEdit>();
+    stroke_->frame = s_.shownFrame;
+    strokePath_ = {p};
+  }
+  const std::vector<cv::Point> segment = {strokePath_.back(), p};
+  strokePath_.push_back(p);
+  const double metres = labelPanel_->brushRadiusMetres();
+  LabelEdit part;
+  if (colourCamera < 0) {
+    part = metres > 0 ? paintSurfaceStroke(s_.labels, s_.points, segment, metres, value)
+                      : paintStroke(s_.labels, segment, labelPanel_->brushRadius(), value);
+  } else if (metres > 0) {
+    // The ball brush around the points the colour pixels show.
+    std::vector<cv::Point> onTof;
+    for (const cv::Point& q : segment)
+      if (const cv::Point t = onTofGrid(QPoint(q.x, q.y)); t.x >= 0) onTof.push_back(t);
+    if (!onTof.empty()) part = paintSurfaceStroke(s_.labels, s_.points, onTof, metres, value);
+  } else {
+    // The brush drawn on the colour image, at the size it has on the ToF grid.
+    const cv::Mat& owners = display_->colourOwners(colourCamera);
+    cv::Mat mask = cv::Mat::zeros(owners.size(), CV_8UC1);
+    const int r = static_cast<int>(std::lround((labelPanel_->brushRadius() + 0.5) * display_->viewPixelsPerToFPixel()));
+    cv::line(mask, segment.front(), segment.back(), cv::Scalar(255), 2 * r + 1);
+    cv::circle(mask, segment.back(), r, cv::Scalar(255), cv::FILLED);
+    part = labelThroughOwners(s_.labels, owners, mask, value);
+  }
+  stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
+  stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
+  stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
+  // Only where the brush changed labels; on a colour image all of it (its pixels are not the grid's).
+  if (!part.empty()) display_->refreshOverlay(colourCamera < 0 ? boundsOf(part.pixels, s_.labels.cols) : cv::Rect());
+}
+
+void LabellingController::closePolygon() {
+  if (polygon_.isEmpty()) return;
+  if (polygon_.size() < 3 || s_.labels.empty() || !s_.labelsReadable) {
+    Q_EMIT message(tr("A polygon needs at least three corners"), 4000);
+    return;
+  }
+  const std::uint16_t value = labelPanel_->currentClass();
+  if (value == kUnlabelled) {
+    Q_EMIT message(tr("Choose a class to paint first"), 4000);
+    return;
+  }
+  std::vector<cv::Point> corners;
+  for (const QPoint& c : polygon_) corners.emplace_back(c.x(), c.y());
+  cancelPolygon();
+  LabelEdit e;
+  if (const int camera = display_->paintedColourCamera(); camera >= 0) {
+    const cv::Mat& owners = display_->colourOwners(camera);
+    cv::Mat shape(owners.size(), CV_16UC1, cv::Scalar(0));
+    fillPolygon(shape, corners, 1);
+    e = labelThroughOwners(s_.labels, owners, shape != 0, value);
+  } else {
+    e = fillPolygon(s_.labels, corners, value);
+  }
+  e.frame = s_.shownFrame;
+  if (e.empty()) {
+    Q_EMIT message(tr("The polygon holds no pixel of another class"), 4000);
+    return;
+  }
+  pushEdit(std::move(e));
+}
+
+void LabellingController::cancelPolygon() {
+  polygon_.clear();
+  display_->imageView()->setPolygon(polygon_);
+  for (QAction* a : polygonKeys_) a->setEnabled(false);
+}
+
+void LabellingController::onStrokeFinished() {
+  if (!stroke_) return;
+  LabelEdit e = std::move(*stroke_);
+  stroke_.reset();
+  if (!e.empty()) pushEdit(std::move(e));
+}
+
+void LabellingController::pushEdit(LabelEdit edit) {
+  const QString what = labelPanel_->tool() == widgets::LabelTool::Eraser ? tr("Erase %n pixel(s)", "", static_cast<int>(edit.pixels.size()))
+                                                                         : tr("Label %n pixel(s)", "", static_cast<int>(edit.pixels.size()));
+  const cv::Rect changed = display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect();
+  undo_->push(new LabelCommand(this, s_.recordingIndex, std::move(edit), what));
+  saveFrameLabels();
+  display_->refreshOverlay(changed);
+  if (display_->cloudShowsLabels()) display_->refresh3D();
+  Q_EMIT labelsEdited();
+}
+
+cv::Mat LabellingController::labelsOf(int frame) {
+  auto it = labelCache_.find(frame);
+  if (it == labelCache_.end())
+    it = labelCache_.emplace(frame, loadLabels(*s_.project, s_.recordingId(), frame, s_.recording->rig().tof.width(),
+                                              s_.recording->rig().tof.height())).first;
+  return it->second;
+}
+
+void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& labels) {
+  // PNG encoding and fsync stay off the GUI thread; one writer thread keeps the order of edits.
+  const Project project = *s_.project;
+  const std::string id = s_.recordingId();
+  const cv::Mat copy = labels.clone();
+  QPointer<LabellingController> self(this);
+  writer_->post([project, id, frame, copy, self] {
+    try {
+      saveLabels(project, id, frame, copy);
+    } catch (const Error& e) {
+      // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
+      const QString message = fromStd(e.what());
+      QMetaObject::invokeMethod(qApp, [self, message] {
+        if (!self) return;
+        Q_EMIT self->message(tr("Labels not saved: %1").arg(message), 15000);
+        Q_EMIT self->writeFailed(message);
+      }, Qt::QueuedConnection);
+    }
+  });
+}
+
+void LabellingController::saveFrameLabels() {
+  if (!s_.project || s_.labels.empty()) return;
+  saveLabelsInBackground(s_.shownFrame, s_.labels);
+}
+
+void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
+  // recording >= 0: the project's; < 0: removedRecordings[-1 - recording] (class edits reach them).
+  if (!s_.project || recording >= static_cast<int>(s_.project->recordings.size()) ||
+      -1 - recording >= static_cast<int>(s_.project->removedRecordings.size()))
+    return;
+  const bool shown = s_.recording && recording == s_.recordingIndex;
+  if (shown && edit.frame == s_.shownFrame && !s_.labels.empty()) {
+    applyEdit(s_.labels, edit, undo);
+    saveFrameLabels();
+    display_->refreshOverlay(display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect());
+    if (display_->cloudShowsLabels()) display_->refresh3D();
+  } else {
+    try {
+      if (shown) {  // another frame of this recording: its cached labels
+        cv::Mat l = labelsOf(edit.frame);
+        applyEdit(l, edit, undo);
+        saveLabelsInBackground(edit.frame, l);
+      } else {
+        writer_->flush();
+        const std::string id = recording < 0 ? s_.project->removedRecordings[static_cast<size_t>(-1 - recording)].id
+                                             : s_.project->recordings[static_cast<size_t>(recording)].id;
+        cv::Mat l = hasLabels(*s_.project, id, edit.frame) ? loadPaintedLabels(*s_.project, id, edit.frame) : cv::Mat();
+        if (l.empty()) {  // never painted: as big as the recording's ToF grid
+          const RecordingReader reader(s_.project->recordingPath(s_.project->recordings.at(static_cast<size_t>(recording))));
+          l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+        }
+        applyEdit(l, edit, undo);
+        saveLabels(*s_.project, id, edit.frame, l);
+      }
+      Q_EMIT message(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
+    } catch (const Error& e) {
+      Q_EMIT message(tr("Undo failed: %1").arg(fromStd(e.what())), 15000);
+    } catch (const std::out_of_range&) {
+      Q_EMIT message(tr("Undo failed: the recording is no longer in the project"), 15000);
+    }
+  }
+  Q_EMIT labelsEdited();
+}
+
+void LabellingController::setClassTable(const ClassTable& classes) {
+  if (!s_.project) return;
+  s_.project->classes = classes;
+  try {
+    saveProject(*s_.project);
+  } catch (const Error& e) {
+    Q_EMIT message(tr("Classes not saved: %1").arg(fromStd(e.what())), 15000);
+    Q_EMIT writeFailed(fromStd(e.what()));
+  }
+  labelPanel_->setClasses(classes);
+  Q_EMIT classTableChanged();
+}
+
+bool LabellingController::changeClasses(const ClassTable& table, const QString& what, std::uint16_t from, std::uint16_t into, bool remap) {
+  std::vector<std::pair<int, LabelEdit>> edits;
+  if (remap) {
+    try {
+      writer_->flush();
+      // Every painted frame of every recording, and of those removed whose labels are kept (index
+      // -1 - k for removedRecordings[k]): a merged or deleted class must not come back with them.
+      // Read from the label files, so a recording that moved does not stop the edit.
+      const int kept = static_cast<int>(s_.project->removedRecordings.size());
+      for (int r = -kept; r < static_cast<int>(s_.project->recordings.size()); ++r) {
+        const std::string id = r < 0 ? s_.project->removedRecordings[static_cast<size_t>(-1 - r)].id
+                                     : s_.project->recordings[static_cast<size_t>(r)].id;
+        const bool shown = s_.recording && r == s_.recordingIndex;
+        std::set<int> frames;
+        for (int f : paintedFrames(*s_.project, id)) frames.insert(f);
+        if (shown)
+          for (const auto& [f, l] : labelCache_) frames.insert(f);
+        for (int f : frames) {
+          cv::Mat l = shown ? labelsOf(f) : loadPaintedLabels(*s_.project, id, f);
+          LabelEdit e = remapLabels(l, {from}, into);
+          if (e.empty()) continue;
+          e.frame = f;
+          if (shown)
+            saveLabelsInBackground(f, l);
+          else
+            saveLabels(*s_.project, id, f, l);
+          edits.emplace_back(r, std::move(e));
+        }
+      }
+    } catch (const Error& e) {
+      // Put back what was changed so far, then say what failed.
+      for (auto it = edits.rbegin(); it != edits.rend(); ++it) applyLabelEdit(it->first, it->second, true);
+      Q_EMIT failed(tr("Classes"), fromStd(e.what()));
+      return false;
+    }
+  }
+  const ClassTable before = s_.project->classes;
+  setClassTable(table);
+  undo_->push(new ClassCommand(this, before, table, std::move(edits), what));
+  display_->refresh2D(false);
+  return true;
+}
+
+bool LabellingController::editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit) {
+  if (!s_.project) return false;
+  ClassTable t = s_.project->classes;
+  try {
+    edit(t);  // on a copy: a refused edit changes nothing
+  } catch (const Error& e) {
+    Q_EMIT failed(title, fromStd(e.what()));
+    return false;
+  }
+  return changeClasses(t, undoText);
+}
+
+namespace {
+Rgb rgbOf(const QColor& c) {
+  return {static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()), static_cast<std::uint8_t>(c.blue())};
+}
+}  // namespace
+
+bool LabellingController::addClass(const QString& name, const QColor& colour) {
+  return editClasses(tr("Add class"), tr("Add class %1").arg(name), [&](ClassTable& t) { t.add(name.toStdString(), rgbOf(colour)); });
+}
+
+bool LabellingController::renameClass(std::uint16_t id, const QString& name) {
+  return editClasses(tr("Rename class"), tr("Rename class to %1").arg(name), [&](ClassTable& t) { t.rename(id, name.toStdString()); });
+}
+
+bool LabellingController::recolourClass(std::uint16_t id, const QColor& colour) {
+  return editClasses(tr("Class colour"), tr("Recolour class"), [&](ClassTable& t) { t.recolour(id, rgbOf(colour)); });
+}
+
+bool LabellingController::moveClass(std::uint16_t id, int index) {
+  if (index < 0) return false;
+  return editClasses(tr("Move class"), tr("Move class"), [&](ClassTable& t) { t.move(id, static_cast<size_t>(index)); });
+}
+
+bool LabellingController::mergeClass(std::uint16_t from, std::uint16_t into) {
+  if (!s_.project) return false;
+  ClassTable t = s_.project->classes;
+  const ClassInfo* source = t.find(from);
+  if (!source || from == into || (into != kUnlabelled && !t.find(into))) {
+    Q_EMIT failed(tr("Merge classes"), tr("Choose two different classes of the project."));
+    return false;
+  }
+  const QString name = fromStd(source->name);
+  t.remove(from);
+  return changeClasses(t, into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name), from, into, true);
+}
+}  // namespace tof::workbench

@@ -1,0 +1,117 @@
+#pragma once
+// Painting labels: the brush, eraser, fill and polygon on the 2D view (ToF grid or a colour
+// camera's image) and the brush in 3D; the painted labels of the recording shown (read once,
+// written in the background in the order of the edits); undo of label edits on any recording
+// of the project; and the class table's edits, which relabel every painted frame of the project.
+#include <QObject>
+#include <QPoint>
+#include <QVector>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+#include <opencv2/core/mat.hpp>
+
+class QAction;
+class QColor;
+class QUndoStack;
+
+namespace tof {
+class ClassTable;
+struct LabelEdit;
+}  // namespace tof
+
+namespace tof::widgets {
+class LabelPanel;
+}
+
+namespace tof::workbench {
+
+struct WorkbenchState;
+class FrameDisplay;
+class OrderedWriter;
+
+class LabellingController : public QObject {
+  Q_OBJECT
+
+ public:
+  LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
+                      OrderedWriter* writer, std::function<bool()> labellingOpen, QObject* parent);
+  ~LabellingController() override;
+
+  /// Enter, Enter (keypad) and Esc: enabled while a polygon is drawn.
+  void setPolygonKeys(std::vector<QAction*> keys);
+  /// Who may paint where: the Labels panel's state, the 2D view's and the 3D view's paint modes.
+  void updatePaintMode();
+
+  /// The state's frame is new: its painted labels (painting stays off if they cannot be read).
+  void frameShown(int index);
+  /// The recording shown goes: its stroke finished, its labels written, the cache emptied.
+  void releaseRecording();
+
+  void onStrokePoint(QPoint pixel, bool first);
+  /// A point picked in the 3D view's paint mode: the Labels panel's tool at its ToF pixel.
+  void onPointPicked(QPoint tofPixel, bool first);
+  void onStrokeFinished();
+  /// Fills the polygon drawn so far with the chosen class (one undo step), or says why not.
+  void closePolygon();
+  void cancelPolygon();
+  bool strokeInProgress() const { return stroke_ != nullptr; }
+  bool polygonInProgress() const { return !polygon_.isEmpty(); }
+
+  /// Painted labels of frame `frame` of the recording shown: from the cache, read on first use.
+  cv::Mat labelsOf(int frame);
+  /// The frame carries painted labels (in memory, or on disk if never read).
+  bool hasPaintedLabels(int frame);
+  /// Every label write asked for so far is on disk.
+  void flush();
+
+  /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
+  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
+  /// Makes `classes` the project's table (saved in project.json) and shows it.
+  void setClassTable(const ClassTable& classes);
+  bool addClass(const QString& name, const QColor& colour);
+  bool renameClass(std::uint16_t id, const QString& name);
+  bool recolourClass(std::uint16_t id, const QColor& colour);
+  bool moveClass(std::uint16_t id, int index);
+  bool mergeClass(std::uint16_t from, std::uint16_t into);
+
+ Q_SIGNALS:
+  /// A label edit (or its undo) changed painted labels: Live mode retrains.
+  void labelsEdited();
+  /// The project's class table changed (saved, and shown in the Labels panel).
+  void classTableChanged();
+  /// For the status bar.
+  void message(const QString& text, int timeoutMs);
+  /// A refused edit: `message` says why (a dialog, outside tests).
+  void failed(const QString& title, const QString& message);
+  /// Writing failed in the background; the edit stays in memory and on the undo stack.
+  void writeFailed(const QString& message);
+
+ private:
+  /// One point of a stroke (or a click of the fill and polygon tools) at `pixel` of the 2D
+  /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
+  void strokeAt(QPoint pixel, bool first, int colourCamera);
+  void pushEdit(LabelEdit edit);
+  void saveFrameLabels();
+  void saveLabelsInBackground(int frame, const cv::Mat& labels);
+  bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
+  /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
+  /// undoable change; a refused edit is shown under `title` and changes nothing.
+  bool editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit);
+
+  WorkbenchState& s_;
+  FrameDisplay* display_;
+  widgets::LabelPanel* labelPanel_;
+  QUndoStack* undo_;
+  OrderedWriter* writer_;
+  std::function<bool()> labellingOpen_;
+  std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
+  std::vector<cv::Point> strokePath_;
+  std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
+  QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
+  std::vector<QAction*> polygonKeys_;
+};
+
+}  // namespace tof::workbench

@@ -1,0 +1,529 @@
+#include "app/workbench/controllers/training_controller.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QPointer>
+#include <QTimer>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <utility>
+#include <opencv2/core.hpp>
+
+#include "app/workbench/controllers/frame_display.h"
+#include "app/workbench/controllers/labelling_controller.h"
+#include "app/workbench/controllers/ordered_writer.h"
+#include "app/workbench/software_version.h"
+#include "app/workbench/workbench_state.h"
+#include "core/error/errors.h"
+#include "core/evaluation/metrics.h"
+#include "core/features/feature_cache.h"
+#include "core/features/frame_features.h"
+#include "core/forest/label_next.h"
+#include "core/forest/model_file.h"
+#include "core/forest/pixel_forest.h"
+#include "core/forest/training_budget.h"
+#include "core/io/recording.h"
+#include "core/preprocess/preprocess.h"
+#include "core/project/project.h"
+#include "widgets/common/task_runner.h"
+#include "widgets/evaluation/evaluation_panel.h"
+#include "widgets/labelling/label_panel.h"
+#include "widgets/preprocess/preprocess_panel.h"
+
+namespace tof::workbench {
+namespace {
+
+QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+/// Live mode's budget of labelled pixels on the classification grid (about 40,000 painted pixels
+/// at the default subsampling of 2: more than the SR4000's frames get in a session of strokes).
+constexpr long kLiveTrainingPixels = 10000;
+
+}  // namespace
+
+/// What retraining keeps: the features of every frame labelled so far (in the order they were
+/// first labelled, which the feature cache's keys refer to) and the cache itself.
+struct TrainingController::Training {
+  features::FeatureSpec spec;
+  PreprocessSettings preprocess;
+  std::string recording;
+  std::vector<int> frameOrder;
+  std::vector<features::FrameFeatures> frames;
+  std::unique_ptr<features::FeatureCache> cache;
+};
+
+TrainingController::TrainingController(WorkbenchState& state, Parts parts, std::function<bool()> labellingOpen, QObject* parent)
+    : QObject(parent),
+      s_(state),
+      display_(parts.display),
+      labelling_(parts.labelling),
+      labelPanel_(parts.labelPanel),
+      preprocess_(parts.preprocess),
+      tasks_(parts.tasks),
+      writer_(parts.writer),
+      labellingOpen_(std::move(labellingOpen)) {
+  liveTimer_ = new QTimer(this);
+  liveTimer_->setSingleShot(true);
+  liveTimer_->setInterval(60);  // debounce: a burst of strokes trains once
+  connect(liveTimer_, &QTimer::timeout, this, [this] {
+    liveRun_ = true;
+    train();
+  });
+  rankTasks_ = new widgets::TaskRunner(this);
+  rankTimer_ = new QTimer(this);
+  rankTimer_->setSingleShot(true);
+  rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
+  connect(rankTimer_, &QTimer::timeout, this, &TrainingController::rankFramesForLabelling);
+  connect(tasks_, &widgets::TaskRunner::finished, this, [this] {
+    // A training asked for while any job ran (a prediction, the demo, another training) starts
+    // now, after that job's own result has been handled.
+    if (pendingTrain_)
+      QTimer::singleShot(0, this, [this] {
+        if (!pendingTrain_ || tasks_->isBusy()) return;
+        pendingTrain_ = false;
+        train();
+      });
+  });
+}
+
+TrainingController::~TrainingController() = default;
+
+void TrainingController::labelsEdited() {
+  if (labelPanel_->liveTraining()) liveTimer_->start();
+}
+
+void TrainingController::liveToggled(bool on) {
+  if (on) liveTimer_->start();
+}
+
+void TrainingController::frameShown(int index) {
+  if (s_.forest.model && labellingOpen_() && !(s_.forest.recording == s_.recordingIndex && s_.forest.frame == index))
+    predictShownFrame();
+}
+
+void TrainingController::releaseRecording() {
+  clearPrediction();
+  rankTasks_->cancel();
+  labelPanel_->setLabelNext({}, 0, tr("Label next: train a forest to rank this recording's frames."));
+}
+
+void TrainingController::classesChanged() {
+  // A model that predicts a class the project no longer has would show it under a wrong name.
+  QString why;
+  if (s_.forest.model && !modelFitsClasses(*s_.forest.model, &why)) {
+    labelPanel_->setStatus(why);
+    s_.forest.model.reset();
+    clearPrediction();
+  }
+}
+
+void TrainingController::clearHistory() {
+  s_.forest.model.reset();
+  history_.clear();
+  historyIndex_ = -1;
+  showHistory();
+}
+
+QStringList TrainingController::historyLabels() const {
+  QStringList names;
+  for (const auto& h : history_) names << h.label;
+  return names;
+}
+
+void TrainingController::clearPrediction() { s_.forest.clear(); }
+
+bool TrainingController::modelFitsClasses(const forest::PixelModel& m, QString* why) const {
+  if (!s_.project) return false;
+  for (const ClassInfo& c : m.classes.classes()) {
+    const ClassInfo* now = s_.project->classes.find(c.id);
+    if (!now || now->name != c.name) {
+      if (why) *why = tr("The forest was trained with class '%1', which has changed; train again.").arg(fromStd(c.name));
+      return false;
+    }
+  }
+  return true;
+}
+
+void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, int b) {
+  const int n = static_cast<int>(history_.size());
+  if (!s_.project || !s_.recording || a < 0 || a >= n || b >= n) {
+    panel->showMessage(tr("Choose models of the project's history (train one first)."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  if (!s_.recording->info().hasGroundTruth) {
+    panel->showMessage(tr("This recording has no ground truth to evaluate on; choose one that has."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  if (tasks_->isBusy()) {
+    panel->showMessage(tr("Busy: evaluate again when the running job has finished."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  // Frames with ground truth that nobody painted: the models were not trained on them.
+  labelling_->flush();
+  std::vector<int> frames;
+  for (int i = 0; i < s_.recording->frameCount(); ++i)
+    if (!labelling_->hasPaintedLabels(i))
+      frames.push_back(i);
+  if (frames.empty()) {
+    panel->showMessage(tr("Every frame carries painted labels: no frame is left that the models were not trained on."));
+    Q_EMIT evaluated(false);
+    return;
+  }
+  struct Job {
+    std::string file;
+    std::shared_ptr<const forest::PixelModel> model;
+  };
+  std::vector<Job> jobs = {{history_[static_cast<size_t>(a)].file, history_[static_cast<size_t>(a)].model}};
+  if (b >= 0 && b != a) jobs.push_back({history_[static_cast<size_t>(b)].file, history_[static_cast<size_t>(b)].model});
+  const std::string folder = s_.recording->folder();
+  auto results = std::make_shared<std::vector<evaluation::ConfusionMatrix>>();
+  tasks_->run(
+      tr("Evaluating models"),
+      [jobs, folder, frames, results](const JobControl& job) {
+        const RecordingReader reader(folder);
+        for (size_t m = 0; m < jobs.size(); ++m) {
+          const auto model = jobs[m].model ? jobs[m].model : std::make_shared<const forest::PixelModel>(forest::readPixelModel(jobs[m].file));
+          evaluation::ConfusionMatrix cm(model->classes);
+          for (size_t k = 0; k < frames.size(); ++k) {
+            job.checkCancelled();
+            job.report(static_cast<long>(m * frames.size() + k), static_cast<long>(jobs.size() * frames.size()), "evaluating");
+            const Frame f = reader.readFrame(frames[k]);
+            cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), forest::predictionSpec(*model), model->preprocess, job)).label);
+          }
+          results->push_back(std::move(cm));
+        }
+      },
+      [this, panel, results, frames] {
+        panel->showResults(results->at(0), results->size() > 1 ? &results->at(1) : nullptr,
+                                 tr("On %n ground-truth frame(s) without painted labels (%1 pixels).", nullptr, static_cast<int>(frames.size()))
+                                     .arg(results->at(0).total()));
+        Q_EMIT evaluated(true);
+      },
+      [this, panel](const QString& error) {
+        panel->showMessage(tr("Evaluation failed: %1").arg(error));
+        Q_EMIT evaluated(false);
+      });
+}
+
+void TrainingController::loadHistory() {
+  namespace fs = std::filesystem;
+  history_.clear();
+  historyIndex_ = -1;
+  s_.forest.model.reset();
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(s_.project->folder) / "models", ec))
+    if (e.path().extension() == ".tofforest") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());  // names start with the time of training
+  for (const auto& f : files)
+    history_.push_back({f, nullptr, fromStd(fs::path(f).stem().string()), fs::path(f).stem().string().find("-live") != std::string::npos});
+  showHistory();
+}
+
+void TrainingController::showHistory() {
+  QStringList entries;
+  for (const auto& h : history_) entries << h.label;
+  labelPanel_->setHistory(entries, historyIndex_);
+}
+
+void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live) {
+  if (!s_.project) return;
+  namespace fs = std::filesystem;
+  const QString stamp = QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss-zzz");
+  const std::string file =
+      (fs::path(s_.project->folder) / "models" / (stamp.toStdString() + (live ? "-live" : "") + ".tofforest")).string();
+  const QString label = tr("%1: %2 pixels, %3 classes, %4 ms%5")
+                            .arg(QDateTime::currentDateTime().toString("HH:mm:ss"))
+                            .arg(model->provenance.trainingPixels)
+                            .arg(model->classCount())
+                            .arg(ms, 0, 'f', 0)
+                            .arg((std::isfinite(model->provenance.oobAccuracy)
+                                      ? tr(", out-of-bag %1 %").arg(100 * model->provenance.oobAccuracy, 0, 'f', 1)
+                                      : QString()) +
+                                 (live ? tr(" (live)") : QString()));
+  history_.push_back({file, model, label, live});
+  historyIndex_ = static_cast<int>(history_.size()) - 1;
+  // Live mode trains after every stroke: of its models only the newest ten stay on disk.
+  std::vector<std::string> drop;
+  int liveCount = 0;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+    if (it->live && ++liveCount > 10) drop.push_back(it->file);
+  if (!drop.empty()) {
+    history_.erase(std::remove_if(history_.begin(), history_.end(),
+                                  [&](const HistoryEntry& h) { return std::find(drop.begin(), drop.end(), h.file) != drop.end(); }),
+                   history_.end());
+    historyIndex_ = static_cast<int>(history_.size()) - 1;
+  }
+  showHistory();
+  // Written by the label writer thread: off the GUI thread, in order, finished before closing.
+  forest::PixelModel copy = *model;
+  copy.provenance.software = softwareVersion();
+  QPointer<TrainingController> self(this);
+  writer_->post([copy, file, drop, self] {
+    try {
+      std::filesystem::create_directories(std::filesystem::path(file).parent_path());
+      forest::writePixelModel(copy, file);
+      for (const auto& f : drop) std::filesystem::remove(f);
+    } catch (const std::exception& e) {
+      const QString message = QString::fromStdString(e.what());
+      QMetaObject::invokeMethod(qApp, [self, message] {
+        if (self) Q_EMIT self->message(tr("Model not kept in the project: %1").arg(message), 15000);
+      }, Qt::QueuedConnection);
+    }
+  });
+}
+
+bool TrainingController::restoreModel(int index) {
+  if (index < 0 || index >= static_cast<int>(history_.size())) return false;
+  HistoryEntry& h = history_[static_cast<size_t>(index)];
+  try {
+    if (!h.model) {
+      labelling_->flush();
+      h.model = std::make_shared<forest::PixelModel>(forest::readPixelModel(h.file));
+    }
+  } catch (const Error& e) {
+    Q_EMIT failed(tr("Restore model"), fromStd(e.what()));
+    showHistory();
+    return false;
+  }
+  QString why;
+  if (!modelFitsClasses(*h.model, &why)) {
+    Q_EMIT failed(tr("Restore model"), why);
+    showHistory();
+    return false;
+  }
+  s_.forest.model = h.model;
+  historyIndex_ = index;
+  showHistory();
+  clearPrediction();
+  labelPanel_->setStatus(tr("Restored %1").arg(h.label));
+  predictShownFrame();
+  rankTimer_->start();
+  return true;
+}
+
+bool TrainingController::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
+
+void TrainingController::rankFramesForLabelling() {
+  if (!s_.forest.model || !s_.recording) return;
+  if (tasks_->isBusy() || liveTimer_->isActive() || pendingTrain_) {
+    rankTimer_->start();  // training first: both cores go to it
+    return;
+  }
+  if (rankTasks_->isBusy()) {
+    rankTasks_->cancel();  // ranking for an older forest
+    rankTimer_->start();
+    return;
+  }
+  auto model = s_.forest.model;
+  const std::string folder = s_.recording->folder();
+  const int frames = s_.recording->frameCount(), generation = s_.generation;
+  const RecordingReader* shown = s_.recording.get();
+  auto ranked = std::make_shared<std::vector<forest::FrameUncertainty>>();
+  labelPanel_->setLabelNext({}, frames, tr("Label next: ranking the frames..."));
+  rankTasks_->run(
+      tr("Ranking frames"),
+      [model, folder, ranked](const JobControl& job) {
+        const RecordingReader reader(folder);
+        *ranked = forest::rankFramesForLabelling(*model, reader, {}, 200, 16, job);
+      },
+      [this, ranked, frames, generation, shown, model] {
+        if (generation != s_.generation || s_.recording.get() != shown || model != s_.forest.model) return;  // stale
+        labelPanel_->setLabelNext(*ranked, frames);
+        Q_EMIT framesRanked();
+      },
+      [this](const QString& error) {
+        if (error != widgets::TaskRunner::tr("Cancelled; nothing was changed.")) labelPanel_->setLabelNext({}, 0, tr("Label next: %1").arg(error));
+      });
+}
+
+
+void TrainingController::train() {
+  const bool live = std::exchange(liveRun_, false);
+  rankTasks_->cancel();  // a newer forest is coming
+  if (!s_.project || !s_.recording) {
+    labelPanel_->setStatus(tr("Open a project to train on its labels."));
+    return;
+  }
+  if (tasks_->isBusy()) {
+    // One job at a time: a newer request replaces a running training (Live mode) or waits.
+    pendingTrain_ = true;
+    liveRun_ = live;
+    if (labelPanel_->liveTraining()) tasks_->cancel();
+    return;
+  }
+  // Every labelled frame of the recording, labels copied now (the worker never sees s_.labels).
+  std::vector<std::pair<int, cv::Mat>> labelled;
+  std::set<std::uint16_t> present;
+  try {
+    for (int i = 0; i < s_.recording->frameCount(); ++i) {
+      // Frames never painted are skipped without reading (or caching) anything.
+      if (!labelling_->hasPaintedLabels(i)) continue;
+      const cv::Mat cached = labelling_->labelsOf(i);  // read from the project once, then from memory
+      if (cv::countNonZero(cached) == 0) continue;
+      const cv::Mat l = cached.clone();    // the worker's own copy
+      const auto* v = reinterpret_cast<const std::uint16_t*>(l.data);
+      for (size_t k = 0; k < l.total(); ++k)
+        if (v[k] && present.size() < 2) present.insert(v[k]);
+      labelled.emplace_back(i, l);
+    }
+  } catch (const Error& e) {
+    labelPanel_->setStatus(tr("Cannot read the labels: %1").arg(fromStd(e.what())));
+    return;
+  }
+  if (present.size() < 2) {
+    labelPanel_->setStatus(tr("Paint at least two classes to train (%1 so far).").arg(present.size()));
+    Q_EMIT trainingFinished(false);
+    return;
+  }
+  const features::FeatureSpec spec = labelPanel_->featureSpec();
+  const forest::ForestSettings settings = labelPanel_->forestSettings();
+  const PreprocessSettings pre = preprocess_->settings();
+  const std::string folder = s_.recording->folder();
+  if (!training_ || training_->recording != folder || !training_->cache || !training_->cache->serves(spec) ||
+      !(training_->preprocess == pre)) {
+    training_ = std::make_shared<Training>();
+    training_->spec = spec;
+    training_->preprocess = pre;
+    training_->recording = folder;
+    training_->cache = std::make_unique<features::FeatureCache>(spec);
+  }
+  struct Result {
+    std::shared_ptr<forest::PixelModel> model;
+    forest::PixelPrediction prediction;
+    double ms = 0;
+    long labelledOnGrid = 0;  ///< Live mode: the grid's labelled pixels before its budget thinned them
+  };
+  auto result = std::make_shared<Result>();
+  auto state = training_;
+  const ClassTable classes = s_.project->classes;
+  const int shown = s_.shownFrame, recordingIndex = s_.recordingIndex, generation = s_.generation;
+  labelPanel_->setTraining(true);
+  tasks_->run(
+      tr("Training the forest"),
+      [state, labelled, classes, spec, settings, pre, folder, shown, result, live](const JobControl& job) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const RecordingReader reader(folder);
+        // Say what takes the time: a new 640x480 frame's features take a second or more.
+        std::vector<int> fresh;
+        for (const auto& [frame, l] : labelled)
+          if (std::find(state->frameOrder.begin(), state->frameOrder.end(), frame) == state->frameOrder.end()) fresh.push_back(frame);
+        for (size_t k = 0; k < fresh.size(); ++k) {
+          job.report(static_cast<long>(k), static_cast<long>(fresh.size()),
+                     TrainingController::tr("Preparing the features of frame %1 (%2 of %3)...").arg(fresh[k]).arg(k + 1).arg(fresh.size()).toStdString());
+          state->frames.push_back(features::prepareFrame(reader.readFrame(fresh[k]), reader.rig(), spec, pre, job));
+          state->frameOrder.push_back(fresh[k]);
+        }
+        const JobControl forestJob{
+            job.progress ? ProgressSink([&job](long d, long t, const std::string&) {
+              job.report(d, t, TrainingController::tr("Training the forest...").toStdString());
+            })
+                         : ProgressSink(),
+            job.cancel};
+        std::vector<cv::Mat> aligned;
+        for (int frame : state->frameOrder) {
+          cv::Mat l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+          for (const auto& [f, lab] : labelled)
+            if (f == frame) l = lab;
+          aligned.push_back(l);
+        }
+        if (live) {
+          // Live mode retrains after every stroke: on large frames on a coarser grid beyond its
+          // budget (forest/training_budget.h), so that a stroke costs about what it does at 176x144.
+          forest::ThinnedLabels thin = forest::thinLabelsToBudget(aligned, spec.subsampling, kLiveTrainingPixels);
+          aligned = std::move(thin.labels);
+          if (thin.after < thin.before) result->labelledOnGrid = thin.before;
+        }
+        result->model = std::make_shared<forest::PixelModel>(
+            forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, forestJob, state->cache.get()));
+        const auto at = std::find(state->frameOrder.begin(), state->frameOrder.end(), shown);
+        try {  // a frame that cannot be prepared (no depth, no colour) must not cost the model
+          // The shown frame's features where they are (not copied: at 640x480 they are tens of MB).
+          features::FrameFeatures unlabelled;
+          if (at == state->frameOrder.end()) unlabelled = features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
+          const features::FrameFeatures& shownFeatures =
+              at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())] : unlabelled;
+          result->prediction = forest::predictFrame(*result->model, shownFeatures);
+        } catch (const InvalidArgumentError&) {
+          result->prediction = {};
+        }
+        result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      [this, result, shown, recordingIndex, generation, live] {
+        labelPanel_->setTraining(false);
+        // Another project, recording or class table since the job started: the model no longer belongs here.
+        QString why;
+        if (generation != s_.generation || !modelFitsClasses(*result->model, &why)) {
+          labelPanel_->setStatus(tr("A training finished for data that has changed since; it was dropped. %1").arg(why));
+          Q_EMIT trainingFinished(false);
+          return;
+        }
+        s_.forest.model = result->model;
+        s_.forest.label = result->prediction.label;
+        s_.forest.posterior = result->prediction.posterior;
+        s_.forest.entropy = result->prediction.entropy;
+        s_.forest.frame = shown;
+        s_.forest.recording = recordingIndex;
+        QString trained = tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
+                              .arg(s_.forest.model->provenance.trainingPixels)
+                              .arg(s_.forest.model->provenance.trainingFrames)
+                              .arg(result->ms, 0, 'f', 0)
+                              .arg(s_.forest.model->classCount());
+        if (std::isfinite(s_.forest.model->provenance.oobAccuracy))
+          trained += tr(" Out-of-bag accuracy %1 % (class average %2 %; optimistic: neighbouring pixels are alike).")
+                         .arg(100 * s_.forest.model->provenance.oobAccuracy, 0, 'f', 1)
+                         .arg(100 * s_.forest.model->provenance.oobClassAverage, 0, 'f', 1);
+        if (result->labelledOnGrid > 0)
+          trained += tr(" Live mode: %1 of the %2 labelled grid pixels (a coarser grid beyond %3; Train uses them all).")
+                         .arg(s_.forest.model->provenance.trainingPixels)
+                         .arg(result->labelledOnGrid)
+                         .arg(kLiveTrainingPixels);
+        labelPanel_->setStatus(trained);
+        addToHistory(s_.forest.model, result->ms, live);
+        display_->refreshOverlay({}, true);
+        if (display_->cloudShowsForest()) display_->refresh3D();  // a 3D render costs a frame or two on software GL: only when it changes
+        rankTimer_->start();  // "label next" for the new forest, once training is quiet
+        Q_EMIT trainingFinished(true);
+      },
+      [this](const QString& error) {
+        labelPanel_->setTraining(false);
+        if (pendingTrain_) return;  // cancelled for a newer request, which starts when the runner is free
+        labelPanel_->setStatus(tr("Training failed: %1").arg(error));
+        Q_EMIT trainingFinished(false);
+      });
+}
+
+void TrainingController::predictShownFrame() {
+  if (!s_.forest.model || !s_.recording || tasks_->isBusy()) return;
+  auto model = s_.forest.model;
+  auto out = std::make_shared<forest::PixelPrediction>();
+  const std::string folder = s_.recording->folder();
+  const int frame = s_.shownFrame, recordingIndex = s_.recordingIndex, generation = s_.generation;
+  tasks_->run(
+      tr("Predicting"),
+      [model, out, folder, frame](const JobControl& job) {
+        const RecordingReader reader(folder);
+        *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
+      },
+      [this, out, frame, recordingIndex, generation, model] {
+        if (model != s_.forest.model || generation != s_.generation) {  // another model was chosen meanwhile
+          if (s_.forest.model && labellingOpen_()) QTimer::singleShot(0, this, &TrainingController::predictShownFrame);
+          return;
+        }
+        s_.forest.label = out->label;
+        s_.forest.posterior = out->posterior;
+        s_.forest.entropy = out->entropy;
+        s_.forest.frame = frame;
+        s_.forest.recording = recordingIndex;
+        display_->refreshOverlay({}, true);
+        if (display_->cloudShowsForest()) display_->refresh3D();
+      },
+      [this](const QString& error) { Q_EMIT message(tr("Prediction failed: %1").arg(error), 8000); });
+}
+}  // namespace tof::workbench

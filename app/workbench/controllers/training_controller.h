@@ -1,0 +1,112 @@
+#pragma once
+// Training and using forests in the workbench: Train and Live mode (retraining after each edit,
+// keeping the features of the frames labelled so far), the prediction of the frame shown, the
+// project's model history (restore any model kept in models/), ranking the recording's frames
+// for "Label next", and evaluating two models of the history on unpainted ground-truth frames.
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QTimer;
+
+namespace tof::forest {
+struct PixelModel;
+}
+
+namespace tof::widgets {
+class EvaluationPanel;
+class LabelPanel;
+class PreprocessPanel;
+class TaskRunner;
+}  // namespace tof::widgets
+
+namespace tof::workbench {
+
+struct WorkbenchState;
+class FrameDisplay;
+class LabellingController;
+class OrderedWriter;
+
+class TrainingController : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Parts {
+    FrameDisplay* display;
+    LabellingController* labelling;
+    widgets::LabelPanel* labelPanel;
+    widgets::PreprocessPanel* preprocess;
+    widgets::TaskRunner* tasks;  ///< the window's one-job-at-a-time runner (training, prediction, exports)
+    OrderedWriter* writer;       ///< kept models are written in order with the labels
+  };
+  TrainingController(WorkbenchState& state, Parts parts, std::function<bool()> labellingOpen, QObject* parent);
+  ~TrainingController() override;
+
+  /// Trains a forest on every labelled pixel of the recording shown, in the background.
+  void train();
+  /// A training is running, queued, or about to start (Live mode's debounce).
+  bool isTraining() const;
+  /// Painted labels changed: Live mode retrains after a moment.
+  void labelsEdited();
+  /// The Labels panel's Live toggle.
+  void liveToggled(bool on);
+  /// The frame shown has no prediction of the current model: make one (Labels panel open).
+  void frameShown(int index);
+  /// Before another recording is shown: ranking stops, the prediction goes.
+  void releaseRecording();
+  /// The class table changed: a model that knows a class no longer there is dropped.
+  void classesChanged();
+
+  /// The project's models/ folder as its history (a project was opened); `clearHistory` for a
+  /// bare recording.
+  void loadHistory();
+  void clearHistory();
+  int historySize() const { return static_cast<int>(history_.size()); }
+  QStringList historyLabels() const;
+  bool restoreModel(int index);
+  /// Evaluates history entries `a` and `b` (b < 0: only a) in the background into `panel`.
+  void evaluateModels(widgets::EvaluationPanel* panel, int a, int b);
+
+ Q_SIGNALS:
+  void trainingFinished(bool ok);
+  void framesRanked();
+  void evaluated(bool ok);
+  void message(const QString& text, int timeoutMs);
+  void failed(const QString& title, const QString& message);
+
+ private:
+  void predictShownFrame();
+  void rankFramesForLabelling();
+  void clearPrediction();
+  bool modelFitsClasses(const forest::PixelModel& m, QString* why) const;
+  void addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live);
+  void showHistory();
+
+  WorkbenchState& s_;
+  FrameDisplay* display_;
+  LabellingController* labelling_;
+  widgets::LabelPanel* labelPanel_;
+  widgets::PreprocessPanel* preprocess_;
+  widgets::TaskRunner* tasks_;
+  OrderedWriter* writer_;
+  std::function<bool()> labellingOpen_;
+  QTimer* liveTimer_ = nullptr;
+  QTimer* rankTimer_ = nullptr;               // "label next" ranks after training has been quiet a moment
+  widgets::TaskRunner* rankTasks_ = nullptr;  // its own runner: ranking never holds up training
+  bool pendingTrain_ = false;
+  bool liveRun_ = false;  // the training about to start was asked for by Live mode
+  struct Training;
+  std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
+  struct HistoryEntry {
+    std::string file;                                 // in the project's models/ folder
+    std::shared_ptr<const forest::PixelModel> model;  // null until restored (read from file)
+    QString label;
+    bool live = false;
+  };
+  std::vector<HistoryEntry> history_;
+  int historyIndex_ = -1;
+};
+
+}  // namespace tof::workbench

@@ -1,0 +1,20 @@
+#include "app/workbench/reactions/reaction.h"
+
+#include <QAction>
+
+#include "widgets/common/task_runner.h"
+
+namespace tof::workbench {
+
+Reaction::Reaction(QAction* action, ReactionContext& context) : QObject(action), ctx_(context), action_(action) {
+  connect(action, &QAction::triggered, this, [this] { onTriggered(); });
+}
+
+bool Reaction::refuseWhileBusy() {
+  if (!ctx_.tasks->isBusy()) return false;
+  ctx_.status(tr("Busy: export again when the running job has finished"), 8000);
+  Q_EMIT finished(false, tr("busy"));
+  return true;
+}
+
+}  // namespace tof::workbench

@@ -1,0 +1,54 @@
+#pragma once
+// A reaction is what one menu or tool-bar action does (ParaView's pqReaction pattern): it is
+// made with its QAction, runs when the action is triggered (usually a file dialog, then the
+// work), and can be run without the dialog by the main window's API and the tests. What it may
+// touch comes in a ReactionContext, never the main window itself.
+#include <QObject>
+#include <QString>
+#include <functional>
+
+class QAction;
+class QWidget;
+
+namespace tof::widgets {
+class TaskRunner;
+}
+
+namespace tof::workbench {
+
+struct WorkbenchState;
+class FrameDisplay;
+class LabellingController;
+
+struct ReactionContext {
+  WorkbenchState& state;
+  QWidget* window;               ///< parent of dialogs
+  widgets::TaskRunner* tasks;    ///< the window's one-job-at-a-time runner
+  FrameDisplay* display;
+  LabellingController* labelling;
+  std::function<void(const QString& title, const QString& message)> showError;  ///< dialog (outside tests), status bar, lastError
+  std::function<void(const QString& text, int timeoutMs)> status;               ///< the status bar
+};
+
+class Reaction : public QObject {
+  Q_OBJECT
+
+ public:
+  Reaction(QAction* action, ReactionContext& context);
+  QAction* action() const { return action_; }
+
+ Q_SIGNALS:
+  /// A background job the reaction started ended (`ok` false: `message` says why).
+  void finished(bool ok, const QString& message);
+
+ protected:
+  virtual void onTriggered() = 0;
+  /// True (and says so, emitting finished(false)) when the window's runner has a job: one at a time.
+  bool refuseWhileBusy();
+  ReactionContext& ctx_;
+
+ private:
+  QAction* action_;
+};
+
+}  // namespace tof::workbench

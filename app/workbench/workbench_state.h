@@ -1,0 +1,65 @@
+#pragma once
+// What the workbench shows, shared by the main window and its controllers: the project and the
+// recording open, the frame on screen, its painted labels and the forest's prediction of it.
+// One owner writes each part (the main window the project, recording and frame; the labelling
+// controller the labels; the training controller the forest); the others read.
+#include <memory>
+#include <string>
+#include <opencv2/core/mat.hpp>
+
+namespace tof {
+class ClassTable;
+struct Project;
+class RecordingReader;
+class FrameCache;
+struct Frame;
+namespace forest {
+struct PixelModel;
+}
+}  // namespace tof
+
+namespace tof::workbench {
+
+/// The forest's prediction of one frame of one of the project's recordings.
+struct ForestView {
+  std::shared_ptr<const forest::PixelModel> model;  ///< the model shown (trained or restored)
+  cv::Mat label, posterior, entropy;                ///< of frame `frame` of recording `recording`
+  int recording = -1, frame = -1;
+  void clear() {
+    label.release(), posterior.release(), entropy.release();
+    recording = frame = -1;
+  }
+};
+
+struct WorkbenchState {
+  WorkbenchState();
+  ~WorkbenchState();
+  WorkbenchState(const WorkbenchState&) = delete;
+  WorkbenchState& operator=(const WorkbenchState&) = delete;
+
+  std::unique_ptr<Project> project;
+  std::unique_ptr<RecordingReader> recording;
+  std::unique_ptr<FrameCache> frameCache;  // after recording: destroyed before the reader it reads
+  int recordingIndex = 0;                  // which of the project's recordings is shown
+  std::shared_ptr<const Frame> frame;
+  int shownFrame = -1;    // the frame whose data is on screen (the browser may be ahead while scrubbing)
+  int pendingFrame = -1;  // asked for while scrubbing, loading in the background
+  cv::Mat points;         // organized cloud of the frame shown (ToF grid)
+  int generation = 0;     // bumped when the project, recording or classes change: older results are dropped
+
+  cv::Mat labels;               // painted labels of the frame shown (CV_16UC1, ToF grid)
+  bool labelsReadable = false;  // false: the label file is damaged; painting would overwrite it
+
+  ForestView forest;
+
+  /// The project's id of the recording shown; empty without a project.
+  std::string recordingId() const;
+  /// The classes names and colours come from: the project's, else the recording's.
+  const ClassTable& classes() const;
+  /// The forest's most likely class at each pixel of the frame shown; empty if it has none.
+  cv::Mat shownPrediction() const {
+    return forest.recording == recordingIndex && forest.frame == shownFrame ? forest.label : cv::Mat();
+  }
+};
+
+}  // namespace tof::workbench
