@@ -30,6 +30,21 @@ add_library(tof_core STATIC
   project/label_export.cpp
   project/project_setup.cpp
   importers/import_plan.cpp
+  importers/format_registry.cpp
+  importers/depth_coding.cpp
+  importers/frame_pairing.cpp
+  importers/image_frames.cpp
+  importers/known_calibrations.cpp
+  importers/label_classes.cpp
+  importers/formats/azure_kinect.cpp
+  importers/formats/azure_mkv.cpp
+  importers/formats/cleargrasp.cpp
+  importers/formats/image_folder.cpp
+  importers/formats/nyu.cpp
+  importers/formats/pcd.cpp
+  importers/formats/sun.cpp
+  importers/formats/tum.cpp
+  importers/formats/washington.cpp
   exporters/cloud_export.cpp
   importers/detail/azure_mkv.cpp
   importers/detail/file_layout.cpp

@@ -15,27 +15,12 @@
 #include <vector>
 
 #include "core/camera/camera_model.h"
+#include "core/importers/depth_coding.h"
 #include "core/io/frame.h"
 #include "core/io/recording.h"
 #include "core/task/progress.h"
 
 namespace tof {
-
-/// How a 16-bit depth image encodes metres.
-enum class DepthCoding {
-  Linear,         ///< metres = value x metresPerUnit (0 invalid): most sensors, TUM (1/5000), Redwood (mm)
-  SunBitRotated,  ///< SUN RGB-D: millimetres rotated right by 3 bits, (v >> 3 | v << 13)
-  NyuDisparity,   ///< NYU Depth v2 raw Kinect disparity: metres = 351.3 / (1092.5 - value), 2047 invalid
-};
-
-struct DepthConvention {
-  DepthCoding coding = DepthCoding::Linear;
-  double metresPerUnit = 0.001;
-  std::string describe() const;
-};
-
-/// Decodes a CV_16UC1 depth image into metres along z (CV_32FC1, NaN where invalid).
-cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& convention);
 
 /// Formats planImport() knows, for --format and the import dialog.
 struct ImportFormatInfo {

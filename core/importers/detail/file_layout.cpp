@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 
@@ -76,6 +77,20 @@ std::map<std::string, std::string> matchFiles(const std::string& folder, const s
     if (!excluded) out[key] = entry.path().string();
   }
   return out;
+}
+
+bool hasFiles(const std::string& folder, const std::string& pattern) { return !matchFiles(folder, pattern).empty(); }
+
+bool fileContains(const std::string& path, const std::string& text) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (8u << 20)) return false;
+  return readFileBytes(path).find(text) != std::string::npos;
+}
+
+std::string extensionOf(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
 }
 
 std::vector<std::string> sortedKeys(const std::map<std::string, std::string>& files) {

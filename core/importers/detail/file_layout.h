@@ -17,6 +17,15 @@ bool naturalLess(const std::string& a, const std::string& b);
 std::map<std::string, std::string> matchFiles(const std::string& folder, const std::string& pattern,
                                               const std::vector<std::string>& exclude = {});
 
+/// Whether any file under `folder` matches `pattern` (as matchFiles).
+bool hasFiles(const std::string& folder, const std::string& pattern);
+
+/// Whether `path` is a file of at most 8 MiB that contains `text` (a calibration file's marker).
+bool fileContains(const std::string& path, const std::string& text);
+
+/// The extension in lower case, with its dot (".png").
+std::string extensionOf(const std::string& path);
+
 /// Keys sorted naturally.
 std::vector<std::string> sortedKeys(const std::map<std::string, std::string>& files);
 
