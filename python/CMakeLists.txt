@@ -29,4 +29,3 @@ set(TOF_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where the mod
 file(RELATIVE_PATH _tof_py_to_lib /${TOF_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(tofworkbench_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_tof_py_to_lib}")
 install(TARGETS tofworkbench_python LIBRARY DESTINATION ${TOF_PYTHON_INSTALL_DIR} COMPONENT python)
-set(TOF_PYTHON_MODULE_BUILT ON PARENT_SCOPE)

@@ -20,7 +20,9 @@ set_tests_properties(runtime_cpp PROPERTIES FIXTURES_REQUIRED tof_runtime_data L
   ENVIRONMENT TOF_RUNTIME_DATA=${TOF_RUNTIME_TEST_DATA})
 
 set(_tof_runtime_linked $<TARGET_FILE:tof_runtime>)
+set(_tof_with_python 0)
 if(TARGET tofworkbench_python)
+  set(_tof_with_python 1)
   list(APPEND _tof_runtime_linked $<TARGET_FILE:tofworkbench_python>)
   # Debian's python3 and pytest (python3-pytest), not another python on PATH.
   add_test(NAME runtime_python COMMAND ${TOF_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
@@ -31,5 +33,5 @@ add_test(NAME runtime_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_te
 set_tests_properties(runtime_links PROPERTIES LABELS runtime)
 
 add_test(NAME runtime_install_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_example_test.sh
-  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TOF_RUNTIME_TEST_DATA})
+  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TOF_RUNTIME_TEST_DATA} ${_tof_with_python})
 set_tests_properties(runtime_install_example PROPERTIES FIXTURES_REQUIRED tof_runtime_data LABELS runtime TIMEOUT 300)
