@@ -5,10 +5,11 @@ add_library(tof_core STATIC
   task/thread_priority.cpp
   memory/allocator.cpp
   memory/huge_pages.cpp
+  serial/atomic_file.cpp
+  serial/json_file.cpp
+  serial/digest.cpp
   camera/camera_model.cpp
   camera/rig.cpp
-  io/atomic_file.cpp
-  io/detail/json_file.cpp
   io/image_io.cpp
   io/codecs/codecs.cpp
   io/codecs/png.cpp
@@ -21,7 +22,6 @@ add_library(tof_core STATIC
   io/frame_cache.cpp
   io/npy.cpp
   io/exr_depth.cpp
-  io/digest.cpp
   io/indexed_png.cpp
   labels/class_table.cpp
   labels/class_table_json.cpp

@@ -6,7 +6,7 @@
 #include "core/error/errors.h"
 #include "core/experiments/real_experiment.h"
 #include "core/experiments/seed_experiment.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace tofcli {
 

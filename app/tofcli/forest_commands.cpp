@@ -14,7 +14,7 @@
 #include "core/forest/batch_predict.h"
 #include "core/forest/model_card.h"
 #include "core/forest/model_file.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/indexed_png.h"
 #include "core/io/npy.h"
 

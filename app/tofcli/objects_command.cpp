@@ -14,7 +14,7 @@
 #include "app/tofcli/segmentation_options.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/indexed_png.h"
 #include "core/io/recording.h"
 #include "core/importers/uw_scene_boxes.h"

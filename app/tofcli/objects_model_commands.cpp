@@ -15,7 +15,7 @@
 #include "app/tofcli/segmentation_options.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/recording.h"
 #include "core/objects/descriptor_table.h"
 #include "core/objects/labelled_views.h"

@@ -5,7 +5,7 @@
 
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/objects/train_test.h"
 
 namespace tofcli {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/frame_cache.h"
 #include "core/io/recording.h"
 #include "core/memory/allocator.h"

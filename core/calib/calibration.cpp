@@ -20,7 +20,7 @@
 #include "core/calib/rig_adjustment.h"
 #include "core/error/errors.h"
 #include "core/io/image_io.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/recording.h"
 
 namespace tof::calib {

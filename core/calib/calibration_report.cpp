@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof::calib {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error/errors.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof {
 namespace {

@@ -8,7 +8,7 @@
 #include "core/error/errors.h"
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/indexed_png.h"
 #include "core/io/npy.h"
 #include "core/io/recording.h"

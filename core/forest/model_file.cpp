@@ -4,7 +4,7 @@
 
 #include "core/error/errors.h"
 #include "core/forest/detail/tree_json.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 #include "core/labels/class_table_json.h"
 
 namespace tof::detail {

@@ -11,8 +11,8 @@
 #include <ctime>
 
 #include "core/error/errors.h"
-#include "core/io/detail/json_file.h"
-#include "core/io/digest.h"
+#include "core/serial/json_file.h"
+#include "core/serial/digest.h"
 
 namespace tof::forest {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/io/codecs/codecs.h"
 
 namespace tof {

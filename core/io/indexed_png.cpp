@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace tof {
 namespace {

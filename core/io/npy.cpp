@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace tof {
 namespace {

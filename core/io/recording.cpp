@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/atomic_file.h"
+#include "core/serial/json_file.h"
 #include "core/io/image_io.h"
 #include "core/labels/class_table_json.h"
 

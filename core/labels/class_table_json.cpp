@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "core/error/errors.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof::detail {
 

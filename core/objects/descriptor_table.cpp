@@ -4,7 +4,7 @@
 #include <set>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace tof::objects {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "core/error/errors.h"
 #include "core/forest/detail/tree_json.h"
-#include "core/io/detail/json_file.h"
-#include "core/io/digest.h"
+#include "core/serial/json_file.h"
+#include "core/serial/digest.h"
 #include "core/objects/descriptor_json.h"
 
 namespace tof::objects {

@@ -8,7 +8,7 @@
 
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "core/synth/objects.h"

@@ -24,7 +24,7 @@
 #include "tests/support/test_support.h"
 #include "tests/core/geometry/analytic_scene.h"
 #include "core/geometry/point_cloud.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 #include "core/importers/import_plan.h"
 #include <nlohmann/json.hpp>
 

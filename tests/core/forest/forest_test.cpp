@@ -15,7 +15,7 @@
 #include "core/error/errors.h"
 #include "core/forest/forest.h"
 #include "core/forest/model_file.h"
-#include "core/io/digest.h"
+#include "core/serial/digest.h"
 #include "tests/support/test_support.h"
 
 namespace tof::forest {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/objects/descriptor_table.h"
 #include "core/objects/labelled_views.h"
 #include "core/objects/object_crossval.h"

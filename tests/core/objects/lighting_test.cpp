@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <set>
 
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "core/objects/instance_views.h"
 #include "core/objects/labelled_views.h"
 #include "core/objects/detection_match.h"

@@ -16,7 +16,7 @@
 #include "core/io/indexed_png.h"
 #include "core/objects/detection_match.h"
 #include "core/objects/segmentation.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 #include "tests/support/test_support.h"
 
 namespace tof::objects {

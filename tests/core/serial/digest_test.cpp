@@ -1,5 +1,5 @@
 // Digests: FNV-1a (stored documents' integrity checks) and XXH3-64 (training-data fingerprints).
-#include "core/io/digest.h"
+#include "core/serial/digest.h"
 
 #include <nlohmann/json.hpp>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <vector>
 
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof {
 

@@ -1,4 +1,4 @@
-#include "core/io/digest.h"
+#include "core/serial/digest.h"
 
 #include <xxhash.h>
 

@@ -1,11 +1,11 @@
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 #include <ctime>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
-#include "core/io/digest.h"
+#include "core/serial/digest.h"
 
 namespace tof::detail {
 
