@@ -42,7 +42,11 @@ add_executable(tof_core_tests
   core/forest/label_next_test.cpp
   core/forest/training_budget_test.cpp
   core/geometry/surface_test.cpp
-  core/features/pixel_forest_test.cpp
+  core/geometry/fpfh_test.cpp
+  core/preprocess/preprocess_test.cpp
+  core/features/frame_features_test.cpp
+  core/features/object_mix_frames.cpp
+  core/forest/pixel_forest_test.cpp
   core/evaluation/metrics_test.cpp
   core/experiments/seed_experiment_test.cpp
   core/experiments/real_experiment_test.cpp

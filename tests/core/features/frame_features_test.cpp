@@ -1,7 +1,6 @@
-// The per-pixel forest end to end on frames of the synthetic rig (core/synth: tabletop scenes
-// with ground truth): node functions evaluate where they should, a forest trained on some frames
-// segments held-out ones, the model file round-trips bit for bit and rejects damage, and bad
-// training input is refused before any work.
+// Feature channels on frames of the synthetic rig (core/synth: tabletop scenes with ground truth):
+// node functions evaluate where they should, the feature cache serves the same rows, and large
+// frames are computed as chosen (the forest over these features: tests/core/forest/pixel_forest_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
 #include "tests/support/test_support.h"
+#include "tests/core/features/object_mix_frames.h"
 #include "tests/core/geometry/analytic_scene.h"
 #include "core/geometry/point_cloud.h"
 #include "core/serial/json_file.h"
@@ -35,51 +35,15 @@ using features::FeatureSpec;
 using features::FrameFeatures;
 using features::PixelGeometry;
 using features::LargeFrameGeometry;
+using test::objectMix;
+using test::objectMixTruth;
+using test::prepareObjectMix;
+using test::quickForest;
 
-struct Data {
-  Rig rig;
-  std::vector<Frame> frames;
-};
-
-const Data& objectMix() {
-  static const Data d = [] {
-    Data out;
-    out.rig = synth::syntheticRig();
-    synth::Renderer renderer(out.rig);
-    synth::SynthSettings s;
-    s.kind = synth::SceneKind::ObjectMix;
-    s.seed = 3;
-    for (int i = 0; i < 10; ++i) out.frames.push_back(synth::renderFrame(renderer, s, i));
-    return out;
-  }();
-  return d;
-}
-
-std::vector<FrameFeatures> prepare(const FeatureSpec& spec, int begin, int end) {
-  std::vector<FrameFeatures> out;
-  for (int i = begin; i < end; ++i)
-    out.push_back(features::prepareFrame(objectMix().frames[static_cast<size_t>(i)], objectMix().rig, spec, PreprocessSettings{}));
-  return out;
-}
-
-std::vector<cv::Mat> truth(int begin, int end) {
-  std::vector<cv::Mat> out;
-  for (int i = begin; i < end; ++i) out.push_back(objectMix().frames[static_cast<size_t>(i)].groundTruth);
-  return out;
-}
-
-forest::ForestSettings quickForest() {
-  forest::ForestSettings f;
-  f.trees = 5;
-  f.maxDepth = 12;
-  f.sampleFraction = 0.5;
-  f.candidateFeatures = 200;
-  return f;
-}
 
 TEST(NodeFunctions, TextureAtZeroOffsetIsTheColourWhereThePixelLands) {
   FeatureSpec spec = features::presetSpec("texture-0.1");
-  const FrameFeatures ff = prepare(spec, 0, 1)[0];
+  const FrameFeatures ff = prepareObjectMix(spec, 0, 1)[0];
   features::NodeFunction f;
   f.kind = features::FeatureKind::Texture;
   f.fn = features::Function::Value;
@@ -110,7 +74,7 @@ TEST(NodeFunctions, TextureAtZeroOffsetIsTheColourWhereThePixelLands) {
 
 TEST(NodeFunctions, ShapeAtZeroOffsetIsThePixelsOwnCurvature) {
   FeatureSpec spec = features::presetSpec("depth-0.07");
-  const FrameFeatures ff = prepare(spec, 0, 1)[0];
+  const FrameFeatures ff = prepareObjectMix(spec, 0, 1)[0];
   features::NodeFunction f;
   f.kind = features::FeatureKind::Shape;
   int checked = 0;
@@ -182,7 +146,7 @@ void expectNearestCellQueries(const FrameFeatures& ff, features::FeatureKind kin
 TEST(NodeFunctions, ShapeQueryReadsTheNearestIn3DOfTheNinePixelsAroundItsProjection) {
   // On the pixels themselves (step 1): the shape channel of the nearest pixel.
   FeatureSpec spec = features::presetSpec("depth-0.07");
-  const FrameFeatures ff = prepare(spec, 1, 2)[0];
+  const FrameFeatures ff = prepareObjectMix(spec, 1, 2)[0];
   expectNearestCellQueries(ff, features::FeatureKind::Shape, 1, 4, 7,
                            [&](int cx, int cy, int channel) { return ff.surface.shape.at<cv::Vec4f>(cy, cx)[channel]; });
 }
@@ -193,7 +157,7 @@ TEST(NodeFunctions, FpfhQueryReadsTheNearestIn3DOfTheNineGridCellsAroundItsProje
   FeatureSpec spec = features::presetSpec("depth-0.07");
   spec.subsampling = 3;
   ASSERT_TRUE(spec.uses(features::FeatureKind::Fpfh));
-  const FrameFeatures ff = prepare(spec, 2, 3)[0];
+  const FrameFeatures ff = prepareObjectMix(spec, 2, 3)[0];
   const int step = 3, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
   ASSERT_EQ(ff.fpfh.rows, gw * gh);
   expectNearestCellQueries(ff, features::FeatureKind::Fpfh, step, tof::kFpfhBins, 11, [&](int cx, int cy, int channel) {
@@ -236,208 +200,11 @@ TEST(NodeFunctions, FastProjectionAgreesWithTheCameraModel) {
   EXPECT_FALSE(fast.project(0.1f, 0.1f, 0.0f, u, v));
 }
 
-TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
-  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  spec.poolSize = 600;
-  const auto train = prepare(spec, 0, 7), test = prepare(spec, 7, 10);
-  const auto labels = truth(0, 7), testLabels = truth(7, 10);
-  const forest::PixelModel model =
-      forest::trainPixelModel(train, labels, objectMix().rig.colour.empty() ? ClassTable{} : synth::tabletopClasses(), spec,
-                              PreprocessSettings{}, quickForest());
-  EXPECT_GE(model.classCount(), 4);
-  EXPECT_LE(static_cast<int>(model.functions.size()), spec.poolSize);
-
-  evaluation::ConfusionMatrix trainCm(model.classes), testCm(model.classes);
-  for (size_t i = 0; i < train.size(); ++i) trainCm.add(labels[i], forest::predictFrame(model, train[i]).label);
-  for (size_t i = 0; i < test.size(); ++i) testCm.add(testLabels[i], forest::predictFrame(model, test[i]).label);
-  const auto trainM = evaluation::computeMetrics(trainCm), testM = evaluation::computeMetrics(testCm);
-  std::printf("%s\ntrain: global %.3f avg %.3f | held out: global %.3f avg %.3f, w/o bg %.3f %.3f\n",
-              evaluation::formatMetrics(testCm, testM).c_str(), trainM.globalAccuracy, trainM.averageAccuracy,
-              testM.globalAccuracy, testM.averageAccuracy, testM.globalAccuracyNoBackground,
-              testM.averageAccuracyNoBackground);
-  // The labelled pixels are mostly learnt, and unseen frames are segmented far above chance:
-  // background (room and table) is about 96 % of the pixels, so "all background" would score
-  // 0.96 with and 0 without it; guessing among the object classes ~1/6. Measured: 0.987, 0.72.
-  EXPECT_GT(trainM.globalAccuracy, 0.99);
-  EXPECT_GT(testM.globalAccuracy, 0.975);
-  EXPECT_GT(testM.globalAccuracyNoBackground, 0.55);
-}
-
-TEST(PixelForest, FramePredictionEqualsTheForestOnTheFeatureMatrix) {
-  // predictFrame walks the trees evaluating node functions on demand (each once per pixel);
-  // the tabular route computes every function at every grid pixel first. Same posteriors.
-  FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  spec.poolSize = 300;
-  const auto frames = prepare(spec, 2, 5);
-  const std::vector<FrameFeatures> train(frames.begin(), frames.begin() + 2), held(frames.begin() + 2, frames.end());
-  forest::ForestSettings fs = quickForest();
-  fs.maxDepth = 10;
-  const auto model = forest::trainPixelModel(train, truth(2, 4), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
-  const features::PixelSet pixels = features::gridPixels(held, spec.subsampling);
-  const cv::Mat expected = model.forest.predict(features::featureMatrix(model.functions, held, pixels));
-  const auto p = forest::predictFrame(model, held[0]);
-  ASSERT_EQ(static_cast<size_t>(p.classified), pixels.size());
-  const int C = model.classCount();
-  for (size_t i = 0; i < pixels.size(); ++i) {
-    const float* got = p.posterior.ptr<float>(pixels.y[i]) + C * pixels.x[i];
-    for (int c = 0; c < C; ++c)
-      ASSERT_NEAR(got[c], expected.at<float>(static_cast<int>(i), c), 1e-6f) << pixels.x[i] << "," << pixels.y[i] << " class " << c;
-  }
-}
-
-TEST(PixelForest, PredictionPreparesOnlyWhatTheTreesReadWithTheSamePosteriors) {
-  // A model of a preset with FPFH whose trees read no FPFH (trained without it, the spec then
-  // naming it as the preset does): predictionSpec drops the group, the frame is prepared without
-  // FPFH, and the posteriors are those of the frame prepared with the whole spec, bit for bit.
-  FeatureSpec withFpfh = features::presetSpec("texture-depth-0.1");
-  withFpfh.poolSize = 300;
-  ASSERT_TRUE(withFpfh.uses(features::FeatureKind::Fpfh));
-  FeatureSpec without = withFpfh;
-  without.groups.erase(std::remove_if(without.groups.begin(), without.groups.end(),
-                                      [](const features::FeatureGroup& g) { return g.kind == features::FeatureKind::Fpfh; }),
-                       without.groups.end());
-  const auto train = prepare(without, 2, 4);
-  forest::PixelModel model = forest::trainPixelModel(train, truth(2, 4), synth::tabletopClasses(), without, PreprocessSettings{}, quickForest());
-  model.spec = withFpfh;
-  const FeatureSpec read = forest::predictionSpec(model);
-  EXPECT_FALSE(read.uses(features::FeatureKind::Fpfh));
-  EXPECT_TRUE(read.uses(features::FeatureKind::Texture));
-  const FrameFeatures lean = prepare(read, 5, 6)[0], whole = prepare(withFpfh, 5, 6)[0];
-  EXPECT_TRUE(lean.fpfh.empty());
-  EXPECT_FALSE(whole.fpfh.empty());
-  const auto a = forest::predictFrame(model, lean), b = forest::predictFrame(model, whole);
-  EXPECT_EQ(a.classified, b.classified);
-  EXPECT_EQ(cv::norm(a.posterior, b.posterior, cv::NORM_INF), 0.0);
-  // A model whose trees read every kind of its spec keeps it whole.
-  forest::PixelModel all = model;
-  all.spec = without;
-  EXPECT_EQ(forest::predictionSpec(all).groups.size(), read.groups.size());
-}
-
-TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
-  test::TempDir dir;
-  FeatureSpec spec = features::presetSpec("texture-depth-0.025");
-  spec.poolSize = 200;
-  const auto frames = prepare(spec, 0, 2);
-  forest::ForestSettings fs = quickForest();
-  fs.trees = 2;
-  fs.maxDepth = 6;
-  forest::PixelModel model = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
-  model.provenance.sources = {"synthetic object-mix seed 3, frames 0-1"};
-  const std::string path = dir.str("model.tofforest");
-  forest::writePixelModel(model, path);
-  const forest::PixelModel back = forest::readPixelModel(path);
-  EXPECT_EQ(back.classes, model.classes);
-  EXPECT_EQ(back.functions, model.functions);
-  EXPECT_EQ(back.provenance.dataDigest, model.provenance.dataDigest);
-  EXPECT_EQ(back.provenance.sources, model.provenance.sources);
-  const auto a = forest::predictFrame(model, frames[1]), b = forest::predictFrame(back, frames[1]);
-  EXPECT_EQ(cv::norm(a.posterior, b.posterior, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::countNonZero(a.label != b.label), 0);
-  // Every pixel is written: classified (a pixel with depth whose grid pixel, the top left of its
-  // cell, has depth too): a class of the table, a posterior summing to one and a finite entropy;
-  // otherwise label 0, zero posterior and NaN entropy.
-  const auto depthAt = [&](int x, int y) { return std::isfinite(frames[1].points.at<cv::Vec3f>(y, x)[2]); };
-  const int step = spec.subsampling;
-  int classifiedPixels = 0, grid = 0;
-  for (int y = 0; y < a.label.rows; ++y)
-    for (int x = 0; x < a.label.cols; ++x) {
-      const bool classified = depthAt(x, y) && depthAt(x - x % step, y - y % step);
-      const float* p = a.posterior.ptr<float>(y) + a.posterior.channels() * x;
-      float sum = 0;
-      for (int c = 0; c < a.posterior.channels(); ++c) sum += p[c];
-      classifiedPixels += classified;
-      grid += classified && x % step == 0 && y % step == 0;
-      if (!classified) {
-        ASSERT_EQ(a.label.at<std::uint16_t>(y, x), 0) << x << "," << y;
-        ASSERT_EQ(sum, 0.0f) << x << "," << y;
-        ASSERT_TRUE(std::isnan(a.entropy.at<float>(y, x))) << x << "," << y;
-      } else {
-        ASSERT_TRUE(model.classes.find(a.label.at<std::uint16_t>(y, x)) != nullptr) << x << "," << y;
-        ASSERT_NEAR(sum, 1.0f, 1e-4f) << x << "," << y;
-        ASSERT_GE(a.entropy.at<float>(y, x), 0.0f) << x << "," << y;
-      }
-    }
-  EXPECT_GT(classifiedPixels, a.label.total() / 4);
-  EXPECT_EQ(a.classified, grid);
-
-  // Truncated: does not parse. Edited: the digest no longer matches.
-  const std::string bytes = test::fileBytes(path);
-  std::ofstream(dir.str("truncated.tofforest"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  EXPECT_THROW(forest::readPixelModel(dir.str("truncated.tofforest")), BadInputError);
-  std::string edited = bytes;
-  const size_t at = edited.find("\"threshold\": [");
-  ASSERT_NE(at, std::string::npos);
-  const size_t digit = edited.find_first_of("123456789", at + 14);
-  edited[digit] = edited[digit] == '9' ? '8' : static_cast<char>(edited[digit] + 1);
-  std::ofstream(dir.str("edited.tofforest"), std::ios::binary) << edited;
-  try {
-    forest::readPixelModel(dir.str("edited.tofforest"));
-    FAIL() << "an edited model was accepted";
-  } catch (const BadInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("digest"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(forest::readPixelModel(dir.str("missing.tofforest")), FileNotFoundError);
-}
-
-TEST(PixelForest, SameSeedSameModelAndCancelledTrainingThrows) {
-  FeatureSpec spec = features::presetSpec("depth-0.07");
-  spec.poolSize = 100;
-  const auto frames = prepare(spec, 0, 2);
-  forest::ForestSettings fs = quickForest();
-  fs.trees = 3;
-  fs.maxDepth = 6;
-  const auto a = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
-  const auto b = forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
-  EXPECT_EQ(a.functions, b.functions);
-  EXPECT_EQ(cv::norm(forest::predictFrame(a, frames[0]).posterior, forest::predictFrame(b, frames[0]).posterior, cv::NORM_INF), 0.0);
-  CancelToken cancel;
-  cancel.cancel();
-  EXPECT_THROW(forest::trainPixelModel(frames, truth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs,
-                                       JobControl{{}, &cancel}),
-               CancelledError);
-}
-
-TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
-  FeatureSpec spec = features::presetSpec("depth-0.07");
-  spec.poolSize = 50;
-  const auto frames = prepare(spec, 0, 1);
-  const ClassTable classes = synth::tabletopClasses();
-  auto expectMessage = [&](const std::vector<cv::Mat>& labels, const forest::ForestSettings& fs, const std::string& part) {
-    try {
-      forest::trainPixelModel(frames, labels, classes, spec, PreprocessSettings{}, fs);
-      FAIL() << "accepted; expected: " << part;
-    } catch (const InvalidArgumentError& e) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  };
-  expectMessage({cv::Mat(10, 10, CV_16UC1, cv::Scalar(1))}, quickForest(), "does not match");
-  expectMessage({cv::Mat(frames[0].height(), frames[0].width(), CV_16UC1, cv::Scalar(1))}, quickForest(), "at least two classes");
-  expectMessage({cv::Mat(frames[0].height(), frames[0].width(), CV_16UC1, cv::Scalar(77))}, quickForest(), "not in the class table");
-  forest::ForestSettings bad = quickForest();
-  bad.maxDepth = 0;
-  expectMessage(truth(0, 1), bad, "depth");
-  bad = quickForest();
-  bad.sampleFraction = 1.5;
-  expectMessage(truth(0, 1), bad, "fraction");
-  spec.surface.radius = 0;
-  expectMessage(truth(0, 1), quickForest(), "radius");
-  // A radius too small to reach any neighbour is refused while the frame is prepared.
-  FeatureSpec tiny = features::presetSpec("depth-0.07");
-  tiny.surface.radius = 0.001;
-  try {
-    features::prepareFrame(objectMix().frames[0], objectMix().rig, tiny, PreprocessSettings{});
-    FAIL() << "a 1 mm surface radius was accepted";
-  } catch (const InvalidArgumentError& e) {
-    EXPECT_NE(std::string(e.what()).find("neighbours"), std::string::npos) << e.what();
-  }
-}
-
 TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   FeatureSpec spec = features::presetSpec("texture-depth-0.1");
   spec.poolSize = 40;
-  const auto frames = prepare(spec, 0, 2);
-  const auto labels = truth(0, 2);
+  const auto frames = prepareObjectMix(spec, 0, 2);
+  const auto labels = objectMixTruth(0, 2);
   features::PixelSet some = features::gridPixels(frames, 2, &labels), fewer;
   for (size_t i = 0; i < some.size(); i += 3) fewer.add(some.frame[i], some.x[i], some.y[i]);
   features::FeatureCache cache(spec);
@@ -514,7 +281,7 @@ TEST(LargeFrames, SmallFramesAreComputedAsBeforeBitForBit) {
   spec.largeFrames.abovePixels = 50000;
   FeatureSpec old = spec;
   old.largeFrames.abovePixels = 0;
-  const auto a = prepare(spec, 0, 1), b = prepare(old, 0, 1);
+  const auto a = prepareObjectMix(spec, 0, 1), b = prepareObjectMix(old, 0, 1);
   EXPECT_FALSE(a[0].largeFrame);
   EXPECT_EQ(a[0].queryStep, 1);
   EXPECT_EQ(a[0].fpfhStep, spec.subsampling);
