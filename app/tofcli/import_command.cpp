@@ -62,14 +62,17 @@ void run(const ImportArgs& a) {
 
 void registerImport(CLI::App& app) {
   auto a = std::make_shared<ImportArgs>();
-  std::string formats;
-  for (const auto& f : tof::importFormats()) formats += "\n  " + f.id + ": " + f.description;
+  std::string formats, ids = "auto";
+  for (const auto& f : tof::importFormats()) {
+    formats += "\n  " + f.id + ": " + f.description;
+    ids += ", " + f.id;
+  }
   CLI::App* cmd = app.add_subcommand(
       "import", "Import a recording from a sensor's or dataset's files into recording format v1. Formats (default: "
                 "detected):" + formats);
   cmd->add_option("source", a->source, "folder (or a PCD file, or an Azure Kinect .mkv recording) to import")->required();
   cmd->add_option("-o,--output", a->out, "recording folder to write (written only when every frame converted)");
-  cmd->add_option("--format", a->format, "auto, tum, images, azure-kinect, azure-mkv, pcd, nyu, sun, washington")->capture_default_str();
+  cmd->add_option("--format", a->format, ids)->capture_default_str();
   cmd->add_option("--max-gap-ms", a->maxGapMs, "TUM: largest depth-colour time gap that still pairs them")->capture_default_str();
   cmd->add_option("--depth-scale", a->depthScale, "metres per unit of 16-bit depth (default: the format's, mm for images)");
   cmd->add_option("--depth", a->depth, "image folders: depth file pattern, '*' marks the frame part (\"depth/*.png\")");

@@ -41,6 +41,10 @@ const FormatImporter& formatNamed(const std::string& id) {
   throw InvalidArgumentError("unknown import format '" + id + "' (known: auto" + known + ")");
 }
 
+const FormatImporter& formatFor(const std::string& source, const std::string& id) {
+  return id == "auto" ? detectFormat(source) : formatNamed(id);
+}
+
 const FormatImporter& detectFormat(const std::string& source) {
   const bool file = fs::is_regular_file(source);
   for (const Evidence evidence : {Evidence::OwnFileType, Evidence::FolderLayout, Evidence::AnyDepthImages}) {

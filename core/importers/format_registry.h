@@ -13,6 +13,9 @@ const std::vector<const FormatImporter*>& formatImporters();
 /// The format with this id; InvalidArgumentError listing the known ones otherwise.
 const FormatImporter& formatNamed(const std::string& id);
 
+/// The format named `id`, or for "auto" the one detectFormat() finds.
+const FormatImporter& formatFor(const std::string& source, const std::string& id);
+
 /// The format of `source`: the formats are asked by evidence (format_importer.h), strongest
 /// first, and within one kind in the list's order. UnsupportedFormatError for a single file no
 /// format reads.

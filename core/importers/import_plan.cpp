@@ -55,8 +55,7 @@ void checkFrames(ImportPlan& plan, const ImportOptions& opt) {
 
 ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   checkOptions(source, opt);
-  const importers::FormatImporter& format =
-      opt.format == "auto" ? importers::detectFormat(source) : importers::formatNamed(opt.format);
+  const importers::FormatImporter& format = importers::formatFor(source, opt.format);
   ImportPlan plan;
   plan.source = source;
   plan.format = format.id();
