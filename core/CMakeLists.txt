@@ -77,6 +77,7 @@ add_library(tof_core STATIC
   calib/rig_adjustment.cpp
   calib/calibration_report.cpp
   calib/depth_check.cpp
+  calib/image_sets.cpp
   forest/forest.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp

@@ -36,6 +36,7 @@ add_executable(tof_core_tests
   core/calib/calibration_bad_input_test.cpp
   core/calib/depth_check_test.cpp
   core/calib/checkerboard_detection_test.cpp
+  core/calib/image_sets_test.cpp
   core/registration/registration_test.cpp
   core/registration/azure_kinect_registration_test.cpp
   core/forest/forest_test.cpp

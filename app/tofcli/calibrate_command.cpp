@@ -1,4 +1,5 @@
-// tofcli calibrate: the rig from a checkerboard recording, or one camera from image files.
+// tofcli calibrate: the rig from a checkerboard recording, or one camera or a stereo pair from
+// image files.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "app/tofcli/cli_common.h"
 #include "core/calib/calibration.h"
 #include "core/calib/calibration_report.h"
+#include "core/calib/image_sets.h"
 #include "core/error/errors.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
@@ -21,7 +23,7 @@ struct Options {
   std::vector<std::string> images;
   double squareMm = 40;
   bool fixPrincipalPoint = false, fixAspect = false, zeroTangent = false, keepOutliers = false, noJoint = false,
-       classic = false, quiet = false;
+       classic = false, oneCamera = false, quiet = false;
   int threads = 0;
 };
 
@@ -49,6 +51,28 @@ void calibrateRecording(const Options& o) {
   const tof::calib::RigCalibration c = tof::calib::calibrateRig(o.recording, spec, intrinsicsOptions(o), job);
   std::printf("%s", tof::calib::summariseCalibration(c).c_str());
   // Everything is computed before anything is written; each file is written atomically.
+  if (!o.report.empty()) tof::calib::writeCalibrationReport(c, spec, o.report);
+  exportCameras(c.rig, o.exportDir);
+  tof::writeRig(c.rig, o.out);
+  std::printf("wrote the rig to %s\n", o.out.c_str());
+}
+
+/// Two cameras' images of the same boards, split and paired as the workbench's Calibrate from
+/// Images does (core/calib/image_sets.h): the first camera by name is the reference, the other
+/// gets its pose; written as a rig JSON.
+void calibrateImagePair(const Options& o, const std::vector<std::vector<std::string>>& cameras) {
+  const auto spec = parseBoard(o.board, o.squareMm);
+  tof::JobControl job;
+  job.progress = stderrProgress(o.quiet);
+  std::printf("stereo pair: %zu views of %s and %s\n", cameras[0].size(), tof::calib::cameraOfImage(cameras[0][0]).c_str(),
+              tof::calib::cameraOfImage(cameras[1][0]).c_str());
+  const tof::calib::RigDetections d = tof::calib::detectBoardsInImages(cameras, spec, job);
+  for (size_t c = 0; c < d.cameras.size(); ++c)
+    for (size_t v = 0; v < d.cameras[c].size(); ++v)
+      if (!d.cameras[c][v].found)
+        std::printf("%s: %s\n", fs::path(cameras[c][v]).filename().string().c_str(), d.cameras[c][v].failure.c_str());
+  const tof::calib::RigCalibration c = tof::calib::calibrateFromDetections(d, spec, intrinsicsOptions(o), {}, job);
+  std::printf("%s", tof::calib::summariseCalibration(c).c_str());
   if (!o.report.empty()) tof::calib::writeCalibrationReport(c, spec, o.report);
   exportCameras(c.rig, o.exportDir);
   tof::writeRig(c.rig, o.out);
@@ -107,16 +131,20 @@ void registerApplyRig(CLI::App& app) {
 
 void registerCalibrate(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate the rig from a checkerboard recording, or one camera from images");
+  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate the rig from a checkerboard recording, or one camera or a stereo pair from images");
   cmd->footer(
       "With a recording: every camera's intrinsics (the ToF camera from its amplitude images), each colour\n"
       "camera's pose relative to the ToF camera, then a joint refinement of all of them; writes the rig JSON.\n"
       "With --images: one camera's intrinsics; writes OpenCV YAML (or a rig JSON if -o ends in .json).\n"
+      "Images of two cameras (two names with as many files each: left01.jpg ... right01.jpg ...) are a\n"
+      "stereo pair, views paired in natural order: both intrinsics, the second camera's pose relative to\n"
+      "the first (by name), a joint refinement; writes the rig JSON (-o must end in .json).\n"
       "Outlier views (error over 3x the median view's) are flagged and left out unless --keep-outliers.\n"
       "Nothing is written unless calibration succeeds; an existing output file is replaced atomically.");
   cmd->add_option("recording", o->recording, "Checkerboard recording folder (format v1)");
-  cmd->add_option("--images", o->images, "Calibrate one camera from these image files instead");
-  cmd->add_option("-o,--out", o->out, "Rig JSON (recording) or OpenCV YAML / rig JSON (--images) to write")->required();
+  cmd->add_option("--images", o->images, "Calibrate one camera, or a stereo pair, from these image files instead");
+  cmd->add_flag("--one-camera", o->oneCamera, "Treat all --images as one camera's, even when their names make a pair");
+  cmd->add_option("-o,--out", o->out, "Rig JSON (recording, stereo pair) or OpenCV YAML / rig JSON (one camera's --images) to write")->required();
   cmd->add_option("--board", o->board, "Inner corners, COLSxROWS")->capture_default_str();
   cmd->add_option("--square", o->squareMm, "Square size in mm")->check(CLI::Range(1.0, 500.0))->capture_default_str();
   cmd->add_option("--model", o->model, "Distortion model: 5 (k1 k2 p1 p2 k3) or rational (8 coefficients)")
@@ -126,10 +154,10 @@ void registerCalibrate(CLI::App& app) {
   cmd->add_flag("--fix-aspect", o->fixAspect, "Force fx = fy");
   cmd->add_flag("--zero-tangential", o->zeroTangent, "Force p1 = p2 = 0");
   cmd->add_flag("--keep-outliers", o->keepOutliers, "Flag outlier views but keep them in the calibration");
-  cmd->add_flag("--no-joint", o->noJoint, "Skip the joint refinement of all cameras (recording only)");
-  cmd->add_flag("--classic", o->classic, "Use only OpenCV's classic detector (--images; as OpenCV's sample does)");
-  cmd->add_option("--export-dir", o->exportDir, "Also write OpenCV and ROS camera_info YAML per camera here");
-  cmd->add_option("--report", o->report, "Write the full evidence (per-view and per-corner errors ...) as JSON");
+  cmd->add_flag("--no-joint", o->noJoint, "Skip the joint refinement of all cameras (recording or stereo pair)");
+  cmd->add_flag("--classic", o->classic, "Use only OpenCV's classic detector (one camera's --images; as OpenCV's sample does)");
+  cmd->add_option("--export-dir", o->exportDir, "Also write OpenCV and ROS camera_info YAML per camera here (recording or stereo pair)");
+  cmd->add_option("--report", o->report, "Write the full evidence (per-view and per-corner errors ...) as JSON (recording or stereo pair)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
@@ -139,10 +167,16 @@ void registerCalibrate(CLI::App& app) {
       if (!f.empty() && !fs::path(f).parent_path().empty()) fs::create_directories(fs::path(f).parent_path());
     if (o->recording.empty() == o->images.empty())
       throw tof::InvalidArgumentError("give either a recording folder or --images, not both or neither");
-    if (!o->images.empty())
-      calibrateImages(*o);
-    else
-      calibrateRecording(*o);
+    if (o->images.empty()) return calibrateRecording(*o);
+    const auto cameras = o->oneCamera ? std::vector<std::vector<std::string>>{} : tof::calib::splitImagesByCamera(o->images);
+    if (cameras.size() != 2) return calibrateImages(*o);  // one camera: the files in the order given
+    if (fs::path(o->out).extension() != ".json")
+      throw tof::InvalidArgumentError("the images are a stereo pair (" + tof::calib::cameraOfImage(cameras[0][0]) + ", " +
+                                      tof::calib::cameraOfImage(cameras[1][0]) +
+                                      "), written as a rig: give -o NAME.json (--export-dir also writes each camera's "
+                                      "OpenCV YAML), or --one-camera");
+    if (o->classic) throw tof::InvalidArgumentError("--classic applies to one camera's images, not to a stereo pair");
+    calibrateImagePair(*o, cameras);
   });
 }
 

@@ -106,6 +106,14 @@ check "calibrate failure keeps the old rig file" '[ "$(cat "$T/rig.json")" = kee
 check "depth-check on the true rig prints offsets" '"$CLI" synth -k checkerboard -n 4 -o "$T/b4" -q > /dev/null && "$CLI" depth-check "$T/b4" -q --heatmap "$T/heat.png" -o "$T/rig-corrected.json" | grep -q "RMS" && test -s "$T/heat.png" && grep -q tof_depth_correction "$T/rig-corrected.json"'
 check "forest-bench runs and writes .npy" '"$CLI" forest-bench --rows 2000 --test-rows 500 --cols 12 --repeats 1 --out "$T/fb" | grep -q "held-out accuracy" && test -s "$T/fb/train_x.npy"'
 check "calibrate needs a recording or --images" '! "$CLI" calibrate -o "$T/x.json" 2> /dev/null'
+# --images of two cameras (left*, right*) are a stereo pair, written as a rig; the check on -o comes
+# before any image is read.
+touch "$T/left1.png" "$T/right1.png"
+"$CLI" calibrate --images "$T/left1.png" "$T/right1.png" -o "$T/pair.yml" 2> "$T/err.txt"; rc=$?
+check "calibrate --images of a stereo pair asks for a rig JSON" '[ $rc -eq 1 ] && grep -q "stereo pair (left, right)" "$T/err.txt" && [ ! -e "$T/pair.yml" ]'
+if [ -d "$DATA/opencv_stereo_chessboard_9x6" ]; then  # OpenCV's 13 sample pairs, when the data is here
+  check "calibrate --images of a stereo pair (shared data): both cameras and the 84 mm baseline" '"$CLI" calibrate --images "$DATA"/opencv_stereo_chessboard_9x6/*.jpg --square 25 -q -o "$T/pair.json" | grep -E -q "^right +centre in ToF frame \(8[2-5]\.[0-9]," && grep -q "\"right\"" "$T/pair.json"'
+fi
 
 # The per-pixel forest from the command line (synthetic object-mix frames with ground truth).
 "$CLI" synth -k object-mix -n 6 -s 9 -o "$T/mix" -q > /dev/null

@@ -5,11 +5,9 @@
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
-#include <QCollator>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -27,12 +25,12 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <opencv2/imgproc.hpp>
 
 #include "core/calib/calibration.h"
 #include "core/camera/rig.h"
 #include "core/calib/depth_check.h"
+#include "core/calib/image_sets.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/image_io.h"
@@ -254,22 +252,15 @@ void CalibrationPanel::setImages(const QStringList& camera1, const QStringList& 
 }
 
 std::vector<QStringList> CalibrationPanel::splitByCamera(const QStringList& files) {
-  // The name without its trailing digits names the camera: left01 -> left.
-  std::map<QString, QStringList> groups;
-  for (const QString& f : files) {
-    QString stem = QFileInfo(f).completeBaseName();
-    while (!stem.isEmpty() && (stem.back().isDigit() || stem.back() == '_' || stem.back() == '-')) stem.chop(1);
-    groups[stem].push_back(f);
+  std::vector<std::string> paths;
+  for (const QString& f : files) paths.push_back(f.toStdString());
+  std::vector<QStringList> cameras;
+  for (const auto& camera : calib::splitImagesByCamera(paths)) {
+    QStringList list;
+    for (const std::string& f : camera) list << QString::fromStdString(f);
+    cameras.push_back(list);
   }
-  QCollator natural;
-  natural.setNumericMode(true);
-  auto sorted = [&](QStringList l) {
-    std::sort(l.begin(), l.end(), [&](const QString& a, const QString& b) { return natural.compare(a, b) < 0; });
-    return l;
-  };
-  if (groups.size() == 2 && groups.begin()->second.size() == std::next(groups.begin())->second.size())
-    return {sorted(groups.begin()->second), sorted(std::next(groups.begin())->second)};
-  return {sorted(files)};
+  return cameras;
 }
 
 int CalibrationPanel::shownCamera() const { return std::max(0, camera_->currentIndex()); }
