@@ -29,6 +29,7 @@ add_library(tof_core STATIC
   project/project.cpp
   project/label_export.cpp
   project/project_setup.cpp
+  project/class_edits.cpp
   importers/import_plan.cpp
   importers/format_registry.cpp
   importers/depth_coding.cpp
@@ -82,6 +83,7 @@ add_library(tof_core STATIC
   forest/pixel_forest.cpp
   forest/model_file.cpp
   forest/model_card.cpp
+  forest/model_history.cpp
   forest/label_next.cpp
   forest/training_budget.cpp
   forest/batch_predict.cpp

@@ -25,6 +25,7 @@ add_executable(tof_core_tests
   core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp
   core/project/project_setup_test.cpp
+  core/project/class_edits_test.cpp
   core/labels/label_edit_test.cpp
   core/imaging/colour_map_test.cpp
   core/synth/synth_test.cpp
@@ -42,6 +43,7 @@ add_executable(tof_core_tests
   core/forest/forest_test.cpp
   core/forest/label_next_test.cpp
   core/forest/training_budget_test.cpp
+  core/forest/model_history_test.cpp
   core/geometry/surface_test.cpp
   core/geometry/fpfh_test.cpp
   core/preprocess/preprocess_test.cpp
@@ -81,6 +83,8 @@ add_test(NAME tofcli_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_tes
 set_tests_properties(tofcli_commands PROPERTIES LABELS cli)
 add_test(NAME tofcli_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_objects_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_objects PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME tofcli_models COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_models_test.sh $<TARGET_FILE:tofcli>)
+set_tests_properties(tofcli_models PROPERTIES LABELS cli)
 
 add_test(NAME tofworkbench_command_line
   COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/tofworkbench_test.sh $<TARGET_FILE:tofworkbench> ${TOF_SCREENSHOT_DIR})

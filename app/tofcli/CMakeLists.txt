@@ -8,6 +8,7 @@ add_executable(tofcli
   export_command.cpp
   labels_command.cpp
   project_command.cpp
+  models_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

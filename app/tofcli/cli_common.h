@@ -43,6 +43,7 @@ void registerImport(CLI::App& app);
 void registerExport(CLI::App& app);
 void registerLabels(CLI::App& app);  // a project's painted labels as indexed PNGs
 void registerProject(CLI::App& app);  // new, add, remove, relocate, list
+void registerModels(CLI::App& app);   // a project's models/ folder: list, --export N FILE
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerApplyRig(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   tofcli::registerImport(app);
   tofcli::registerExport(app);
   tofcli::registerProject(app);
+  tofcli::registerModels(app);
   tofcli::registerLabels(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);

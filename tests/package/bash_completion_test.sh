@@ -26,6 +26,8 @@ expect() {  # WANT WORDS...: the completions of WORDS (the last one being typed)
 expect train tofcli tr
 expect new tofcli project ""
 expect list tofcli project l
+expect models tofcli mo
+expect --export tofcli models --ex
 expect --classes tofcli project new --cl
 expect --features tofcli train --fea
 expect tabletop-objects tofcli synth -k ""
