@@ -56,6 +56,18 @@ def test_colour_model_bit_equal_to_tofcli_predict(frame):
     assert_tofcli_numbers(m.predict(frame["depth"], frame["bgr"][..., ::-1], frame["amplitude"]), "colour")
 
 
+def test_large_frame_bit_equal_to_tofcli_predict():
+    d = os.path.join(DATA, "frame-large")
+    m = tofworkbench.Model(os.path.join(DATA, "large.tofforest"), os.path.join(DATA, "rec-large", "calibration.json"))
+    out = m.predict(np.load(os.path.join(d, "depth.npy")), np.load(os.path.join(d, "colour0.npy")),
+                    np.load(os.path.join(d, "amplitude.npy")), colour_order="bgr")
+    labels, posteriors, entropy = tofcli("large")
+    assert out["labels"].shape == (480, 640)
+    assert np.array_equal(out["labels"], labels)
+    assert np.array_equal(out["posteriors"].view(np.uint32), posteriors.view(np.uint32))
+    assert np.array_equal(out["entropy"].view(np.uint32), entropy.view(np.uint32))
+
+
 def test_depth_model_without_colour(frame):
     m = tofworkbench.Model(os.path.join(DATA, "depth.tofforest"))
     assert not m.needs_colour and "texture" not in m.feature_kinds

@@ -20,6 +20,16 @@ for m in colour depth; do
   cp "$OUT/pred-$m/entropy/000002.npy" "$OUT/pred-$m/entropy.npy"
 done
 "$TOOL" frame "$OUT/rec" 2 "$OUT/frame"
+# A Kinect-sized frame (640x480 ToF), where the large-frame geometry applies (surface and FPFH on
+# lattices, the classified grid): trained on frame 0, frame 1 predicted.
+mkdir -p "$OUT/frame-large"
+"$CLI" synth -k object-mix -n 2 -s 7 --tof-size 640x480 -o "$OUT/rec-large" -q > /dev/null
+"$CLI" train "$OUT/rec-large" --frames 0 --pool 200 --candidates 100 --trees 3 -q -o "$OUT/large.tofforest" > /dev/null
+"$CLI" predict "$OUT/large.tofforest" "$OUT/rec-large" --frames 1 -q -o "$OUT/pred-large" > /dev/null
+"$TOOL" labels "$OUT/pred-large/labels/000001.png" "$OUT/pred-large/labels.npy"
+cp "$OUT/pred-large/posteriors/000001.npy" "$OUT/pred-large/posteriors.npy"
+cp "$OUT/pred-large/entropy/000001.npy" "$OUT/pred-large/entropy.npy"
+"$TOOL" frame "$OUT/rec-large" 1 "$OUT/frame-large"
 # A model file from a newer ToF Workbench: the same content under format version 2 (the digest
 # covers the content only, so only the version can be what is refused).
 python3 - "$OUT/colour.tofforest" "$OUT/newer.tofforest" <<'PY'

@@ -24,8 +24,10 @@ std::string data(const std::string& name) {
 }
 
 struct FrameArrays {
-  npy::Array depth = npy::read(data("frame/depth.npy")), amplitude = npy::read(data("frame/amplitude.npy")),
-             colour = npy::read(data("frame/colour0.npy"));
+  explicit FrameArrays(const std::string& dir = "frame")
+      : depth(npy::read(data(dir + "/depth.npy"))), amplitude(npy::read(data(dir + "/amplitude.npy"))),
+        colour(npy::read(data(dir + "/colour0.npy"))) {}
+  npy::Array depth, amplitude, colour;
 
   rt::FrameInput input(bool withColour = true) const {
     rt::FrameInput in;
@@ -94,6 +96,14 @@ TEST(Runtime, RgbColourAndRowStridesGiveTheSameNumbers) {
   in.colour = {rgb.data(), w, h, stride};
   in.colourOrder = rt::ColourOrder::Rgb;
   expectTofcliNumbers(model.predict(in, rig), "colour");
+}
+
+TEST(Runtime, LargeFrameGivesTofcliPredictNumbersBitForBit) {
+  const rt::Model model(data("large.tofforest"));
+  const rt::Calibration rig = rt::Calibration::load(data("rec-large/calibration.json"));
+  EXPECT_EQ(rig.tofCamera().width, 640);
+  const FrameArrays f("frame-large");
+  expectTofcliNumbers(model.predict(f.input(), rig), "large");
 }
 
 TEST(Runtime, DepthOnlyModelNeedsNoColour) {
