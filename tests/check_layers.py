@@ -2,7 +2,8 @@
 """Fails when an include points up a layer or across core's declared module graph.
 
 Layers (architecture.md: app -> widgets -> core): core/** includes no Qt header and nothing of
-widgets/ or app/; widgets/** includes nothing of app/. Inside core, module A (core/A/...) may
+widgets/ or app/; widgets/** includes nothing of app/; core's tests (tests/core/**, tests/support/**)
+stay in core's layer as core does. Inside core, module A (core/A/...) may
 include module B's headers only if CORE_MODULES below declares A -> B, and the declared graph
 has no cycle other than the KNOWN_CYCLES still to be removed. A new dependency is thus one
 line here, where a cycle it closes is refused.
@@ -120,6 +121,12 @@ def main(argv):
                 problems.append(f"{where}: core includes {layer}/ ({line.strip()}); only {layer} may include core")
             elif module and target != module:
                 used.setdefault((module, target), where)
+    for folder in ("tests/core", "tests/support"):
+        for rel, path in sources(root, folder):
+            for number, line in includes(path):
+                m = PROJECT_INCLUDE.match(line)
+                if QT_INCLUDE.match(line) or (m and m.group(1) != "core"):
+                    problems.append(f"{rel}:{number}: a core test includes {line.strip()}; core's tests link only core")
     for rel, path in sources(root, "widgets"):
         for number, line in includes(path):
             m = PROJECT_INCLUDE.match(line)
@@ -168,7 +175,7 @@ def main(argv):
     for p in problems:
         print("FAIL:", p)
     if not problems:
-        print(f"ok: core has no Qt and includes neither widgets/ nor app/; widgets includes no app/; "
+        print(f"ok: core and its tests have no Qt and include neither widgets/ nor app/; widgets includes no app/; "
               f"{len(used)} module dependencies of core as declared, no cycle but the {len(KNOWN_CYCLES)} known")
     return 1 if problems else 0
 
