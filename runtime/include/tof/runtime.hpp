@@ -78,11 +78,12 @@ class TOF_RUNTIME_API Calibration {
   int colourCameraCount() const;
   CameraIntrinsics colourCamera(int index) const;
 
-  struct Impl;
-  const Impl& impl() const { return *impl_; }
+  struct Impl;  // the engine's rig (runtime/src/engine.h)
 
  private:
+  friend class Model;
   explicit Calibration(std::unique_ptr<Impl> impl);
+  const Impl& impl() const { return *impl_; }
   std::unique_ptr<Impl> impl_;
 };
 
