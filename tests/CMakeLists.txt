@@ -22,6 +22,8 @@ add_executable(tof_core_tests
   core/importers/pcd_reader_test.cpp
   core/memory/huge_pages_test.cpp
   core/importers/import_test.cpp
+  core/importers/import_conventions_test.cpp
+  core/importers/format_registry_test.cpp
   core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp
   core/project/project_setup_test.cpp
