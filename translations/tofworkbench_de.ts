@@ -1146,6 +1146,13 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::widgets::TaskScheduler</name>
+    <message>
+        <source>The data changed while the job ran; its result was dropped.</source>
+        <translation>Die Daten haben sich während der Arbeit geändert; ihr Ergebnis wurde verworfen.</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::TimelineStrip</name>
     <message>
         <source>Timeline: click or drag to move through the recording</source>
@@ -1199,6 +1206,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
             <numerusform>Die Labels von %n Bild nach %1 geschrieben</numerusform>
             <numerusform>Die Labels von %n Bildern nach %1 geschrieben</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>busy</source>
+        <translation>beschäftigt</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,8 @@ add_library(tof_widgets STATIC
   common/image_convert.cpp
   common/task_runner.h
   common/task_runner.cpp
+  common/task_scheduler.h
+  common/task_scheduler.cpp
   common/scrolling.h
   common/scrolling.cpp
   common/wheel_guard.h

@@ -15,7 +15,6 @@ add_library(tof_workbench_app STATIC
   controllers/frame_display.cpp
   controllers/labelling_controller.h
   controllers/labelling_controller.cpp
-  controllers/ordered_writer.h
   controllers/training_controller.h
   controllers/training_controller.cpp
   reactions/reaction.h

@@ -29,7 +29,6 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
-#include "app/workbench/controllers/ordered_writer.h"
 #include "app/workbench/controllers/training_controller.h"
 #include "app/workbench/reactions/export_reactions.h"
 #include "core/error/errors.h"
@@ -47,7 +46,7 @@
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/calibration/calibration_panel.h"
 #include "widgets/common/scrolling.h"
-#include "widgets/common/task_runner.h"
+#include "widgets/common/task_scheduler.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/importing/import_dialog.h"
@@ -59,6 +58,7 @@
 namespace tof::workbench {
 namespace {
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+using Lane = widgets::TaskScheduler::Lane;
 }  // namespace
 
 /// The reactions the main window's API also runs without their dialogs.
@@ -76,9 +76,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   memoryLimitBytes_ = static_cast<std::size_t>(
                           std::clamp(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB", 2048).toInt(), 256, 1 << 20))
                       << 20;
-  tasks_ = new widgets::TaskRunner(this);
+  tasks_ = new widgets::TaskScheduler(this);
   undo_ = new QUndoStack(this);
-  writer_ = new OrderedWriter(this);
   if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance())) widgets::installWheelGuard(*app);
   buildViews();
   connectControllers();
@@ -93,8 +92,8 @@ MainWindow::~MainWindow() {
   // Docks report hiding while the window is torn down; nothing may be refreshed then.
   for (QDockWidget* d : {labelDock_, preprocessDock_, calibrationDock_})
     if (d) disconnect(d, nullptr, this, nullptr);
-  tasks_->cancel();
-  writer_->flush();  // every painted label reaches the disk before the window goes
+  tasks_->cancel(Lane::Foreground);
+  tasks_->drainWrites(10000);  // every painted label reaches the disk before the window goes (a stuck disk: 10 s)
   delete exports_;
 }
 
@@ -113,12 +112,12 @@ void MainWindow::buildViews() {
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   labelPanel_ = new widgets::LabelPanel(this);
   auto labellingOpen = [this] { return labelDock_ && labelDock_->isVisible(); };
-  display_ = new FrameDisplay(state_, labelPanel_, preprocessPanel_,
+  display_ = new FrameDisplay(state_, tasks_, labelPanel_, preprocessPanel_,
                               {labellingOpen, [this] { return labelling_ && labelling_->strokeInProgress(); },
                                [this] { return labelling_ && labelling_->polygonInProgress(); }},
                               this);
-  labelling_ = new LabellingController(state_, display_, labelPanel_, undo_, writer_, labellingOpen, this);
-  training_ = new TrainingController(state_, {display_, labelling_, labelPanel_, preprocessPanel_, tasks_, writer_}, labellingOpen, this);
+  labelling_ = new LabellingController(state_, display_, labelPanel_, undo_, tasks_, labellingOpen, this);
+  training_ = new TrainingController(state_, {display_, labelling_, labelPanel_, preprocessPanel_, tasks_}, labellingOpen, this);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(display_->imagePane());
@@ -170,22 +169,25 @@ void MainWindow::buildViews() {
   progressDelay->setSingleShot(true);
   progressDelay->setInterval(400);
   connect(progressDelay, &QTimer::timeout, this, [this] {
-    if (!tasks_->isBusy()) return;
+    if (!tasks_->isBusy(Lane::Foreground)) return;
     progress_->show();
     statusBar()->showMessage(progress_->format());
   });
-  connect(tasks_, &widgets::TaskRunner::started, this, [this, progressDelay](const QString& title) {
+  connect(tasks_, &widgets::TaskScheduler::started, this, [this, progressDelay](Lane lane, const QString& title) {
+    if (lane != Lane::Foreground) return;
     progress_->setRange(0, 0);
     progress_->setFormat(title);
     progressDelay->start();
   });
-  connect(tasks_, &widgets::TaskRunner::progress, this, [this](long done, long total, const QString& what) {
+  connect(tasks_, &widgets::TaskScheduler::progress, this, [this](Lane lane, long done, long total, const QString& what) {
+    if (lane != Lane::Foreground) return;
     progress_->setRange(0, static_cast<int>(total));
     progress_->setValue(static_cast<int>(done));
     if (progress_->isVisible()) statusBar()->showMessage(what);
     if (labelPanel_->isTraining() && !what.isEmpty()) labelPanel_->setTrainingStep(what);
   });
-  connect(tasks_, &widgets::TaskRunner::finished, this, [this, progressDelay] {
+  connect(tasks_, &widgets::TaskScheduler::finished, this, [this, progressDelay](Lane lane) {
+    if (lane != Lane::Foreground) return;
     progressDelay->stop();
     if (progress_->isVisible()) {
       progress_->hide();
@@ -266,7 +268,7 @@ void MainWindow::connectControllers() {
   // Labels and classes change; the forest follows.
   connect(labelling_, &LabellingController::labelsEdited, training_, &TrainingController::labelsEdited);
   connect(labelling_, &LabellingController::classTableChanged, this, [this] {
-    ++state_.generation;  // a training or prediction under way was made with the old classes
+    tasks_->dataChanged();  // a training or prediction under way was made with the old classes
     training_->classesChanged();
     display_->refresh2D(false);
   });
@@ -600,7 +602,7 @@ std::unique_ptr<RecordingReader> MainWindow::openRecordingChecked(const std::str
 void MainWindow::releaseShownRecording() {
   labelling_->releaseRecording();  // its stroke finished, every label written
   training_->releaseRecording();
-  ++state_.generation;
+  tasks_->dataChanged();
   state_.frame.reset();
   state_.shownFrame = state_.pendingFrame = -1;
   timeline_->setRecording(nullptr);  // nothing may read through the old reader from here on
@@ -653,10 +655,13 @@ bool MainWindow::selectRecording(int index) {
 
 void MainWindow::openDemo() {
   const std::string folder = synth::defaultDemoFolder();
-  tasks_->run(
-      tr("Preparing the demo project"), [folder](const JobControl& job) { synth::ensureDemoProject(folder, job); },
-      [this, folder] { openPath(fromStd(folder)); },
-      [this](const QString& error) { showError(tr("Demo project"), error); });
+  tasks_->run(Lane::Foreground, tr("Preparing the demo project"), [folder](const JobControl& job) { synth::ensureDemoProject(folder, job); },
+              [this, folder](const widgets::TaskResult& r) {
+                if (r.ok())
+                  openPath(fromStd(folder));
+                else
+                  showError(tr("Demo project"), r.message);
+              });
 }
 
 void MainWindow::openCalibration() {

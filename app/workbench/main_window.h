@@ -41,7 +41,7 @@ class FrameBrowser;
 class TimelineStrip;
 class FrameImageView;
 class PointCloudView;
-class TaskRunner;
+class TaskScheduler;
 class CalibrationPanel;
 class PreprocessPanel;
 class LabelPanel;
@@ -60,7 +60,6 @@ namespace tof::workbench {
 class FrameDisplay;
 class LabellingController;
 class TrainingController;
-class OrderedWriter;
 class ExportReactions;
 
 class MainWindow : public QMainWindow {
@@ -227,9 +226,8 @@ class MainWindow : public QMainWindow {
 
   WorkbenchState state_;
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
-  widgets::TaskRunner* tasks_ = nullptr;  // one job at a time: training, prediction, evaluation, exports, the demo
+  widgets::TaskScheduler* tasks_ = nullptr;  // every background job, and the writing of label files and models
   QUndoStack* undo_ = nullptr;
-  OrderedWriter* writer_ = nullptr;       // label files and kept models, in order, off the GUI thread
   FrameDisplay* display_ = nullptr;
   LabellingController* labelling_ = nullptr;
   TrainingController* training_ = nullptr;

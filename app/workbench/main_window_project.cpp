@@ -21,7 +21,7 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
-#include "app/workbench/controllers/ordered_writer.h"
+#include "widgets/common/task_scheduler.h"
 #include "core/error/errors.h"
 #include "core/io/frame_cache.h"
 #include "core/io/recording.h"
@@ -118,7 +118,9 @@ bool MainWindow::saveProjectAs(const QString& folder) {
     showError(tr("Save Project As"), tr("No project is open (File > New Project makes one)."));
     return false;
   }
-  writer_->flush();  // every painted label on disk before it is copied
+  // Every painted label on disk before it is copied. (Still a wait on the GUI thread, as is the
+  // copy itself: Save Project As is the next to move into the background.)
+  tasks_->drainWrites(-1);
   try {
     (void)tof::saveProjectAs(*state_.project, folder.toStdString());
   } catch (const Error& e) {

@@ -45,7 +45,6 @@ struct WorkbenchState {
   int shownFrame = -1;    // the frame whose data is on screen (the browser may be ahead while scrubbing)
   int pendingFrame = -1;  // asked for while scrubbing, loading in the background
   cv::Mat points;         // organized cloud of the frame shown (ToF grid)
-  int generation = 0;     // bumped when the project, recording or classes change: older results are dropped
 
   cv::Mat labels;               // painted labels of the frame shown (CV_16UC1, ToF grid)
   bool labelsReadable = false;  // false: the label file is damaged; painting would overwrite it

@@ -1824,8 +1824,9 @@ void WorkbenchGuiTest::classMergeReachesTheLabelsOfRemovedAndMovedRecordings() {
     QCOMPARE(cv::countNonZero(l == 2), 400);
   }
   window_->undoStack()->undo();
-  QCOMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "removed", 1) == 3), 400);
-  QCOMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "moved", 0) == 3), 400);
+  // Recordings not shown are rewritten on the writing lane, off the GUI thread.
+  QTRY_COMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "removed", 1) == 3), 400);
+  QTRY_COMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "moved", 0) == 3), 400);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
@@ -1833,7 +1834,7 @@ void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
   QTranslator de;
   QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
   QCOMPARE(de.translate("tof::workbench::MainWindow", "&File"), QString("&Datei"));
-  QCOMPARE(de.translate("tof::workbench::MainWindow", "Depth"), QString("Tiefe"));
+  QCOMPARE(de.translate("tof::workbench::FrameDisplay", "Depth"), QString("Tiefe"));  // the 2D view's stream list
 }
 
 void WorkbenchGuiTest::labelOverlayBlendsKnownPixels() {

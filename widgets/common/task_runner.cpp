@@ -44,8 +44,17 @@ void TaskRunner::cancel() {
 
 void TaskRunner::run(const QString& title, std::function<void(const JobControl&)> job, std::function<void()> done,
                      std::function<void(const QString&)> failed) {
+  run(title, std::move(job), [done = std::move(done), failed = std::move(failed)](const TaskResult& r) {
+    if (r.ok())
+      done();
+    else
+      failed(r.message);
+  });
+}
+
+void TaskRunner::run(const QString& title, std::function<void(const JobControl&)> job, std::function<void(const TaskResult&)> ended) {
   if (busy_) {
-    failed(tr("Another job is still running; wait for it or cancel it."));
+    ended({TaskResult::Status::Failed, tr("Another job is still running; wait for it or cancel it.")});
     return;
   }
   busy_ = true;
@@ -66,7 +75,7 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
         self.data(), [self, d, t, text] { if (self) Q_EMIT self->progress(d, t, text); }, Qt::QueuedConnection);
   };
   auto token = cancel_;  // keeps the token alive as long as the worker runs
-  QFuture<QString> future = QtConcurrent::run(jobPool(), [job, control, token]() -> QString {
+  QFuture<TaskResult> future = QtConcurrent::run(jobPool(), [job, control, token]() -> TaskResult {
     lowerThisThreadPriority();  // the GUI thread comes first (pool threads only ever run jobs)
     try {
       // The job's parallel work in an arena of its own: OpenCV's parallel loops on the GUI thread
@@ -77,23 +86,20 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
       arena.execute([&] { job(control); });
       return {};
     } catch (const CancelledError&) {
-      return tr("Cancelled; nothing was changed.");
+      return {TaskResult::Status::Cancelled, tr("Cancelled; nothing was changed.")};
     } catch (const std::exception& e) {
-      return QString::fromStdString(e.what());
+      return {TaskResult::Status::Failed, QString::fromStdString(e.what())};
     }
   });
-  watcher_ = new QFutureWatcher<QString>(this);
-  connect(watcher_, &QFutureWatcher<QString>::finished, this, [this, done, failed] {
-    const QString error = watcher_->result();
+  watcher_ = new QFutureWatcher<TaskResult>(this);
+  connect(watcher_, &QFutureWatcher<TaskResult>::finished, this, [this, ended] {
+    const TaskResult result = watcher_->result();
     watcher_->deleteLater();
     watcher_ = nullptr;
     busy_ = false;
     cancel_.reset();
     Q_EMIT finished();
-    if (error.isEmpty())
-      done();
-    else
-      failed(error);
+    ended(result);
   });
   watcher_->setFuture(future);
 }

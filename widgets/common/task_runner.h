@@ -15,6 +15,19 @@
 
 namespace tof::widgets {
 
+/// How a background job ended: decided by what the job threw, never by comparing messages.
+struct TaskResult {
+  enum class Status {
+    Done,       ///< ran to its end
+    Cancelled,  ///< stopped at a check after cancel() (CancelledError)
+    Failed,     ///< threw: `message` is the exception's
+    Stale       ///< ran to its end for data shown no longer (TaskScheduler's generation tokens)
+  };
+  Status status = Status::Done;
+  QString message;  ///< why it did not end well (translated for Cancelled)
+  bool ok() const { return status == Status::Done; }
+};
+
 class TaskRunner : public QObject {
   Q_OBJECT
 
@@ -30,6 +43,8 @@ class TaskRunner : public QObject {
   /// `failed` with the error message after an exception (CancelledError included).
   void run(const QString& title, std::function<void(const JobControl&)> job, std::function<void()> done,
            std::function<void(const QString&)> failed);
+  /// The same, with one callback that is told how the job ended.
+  void run(const QString& title, std::function<void(const JobControl&)> job, std::function<void(const TaskResult&)> ended);
 
  Q_SIGNALS:
   void started(const QString& title);
@@ -39,7 +54,7 @@ class TaskRunner : public QObject {
  private:
   bool busy_ = false;
   std::shared_ptr<CancelToken> cancel_;
-  QFutureWatcher<QString>* watcher_ = nullptr;
+  QFutureWatcher<TaskResult>* watcher_ = nullptr;
 };
 
 }  // namespace tof::widgets

@@ -28,7 +28,7 @@
 #include "core/registration/registration.h"
 #include "widgets/common/flow_bar.h"
 #include "widgets/common/image_convert.h"
-#include "widgets/common/task_runner.h"
+#include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/views/frame_image_view.h"
@@ -38,6 +38,7 @@ namespace tof::workbench {
 namespace {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+using Lane = widgets::TaskScheduler::Lane;
 
 /// Up to this many ToF pixels (an SR4000's 176x144 twice over) the colour is registered on the
 /// GUI thread as the frame is shown: about 15 ms for two 640x480 cameras (tofcli bench
@@ -46,10 +47,9 @@ constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
 
 }  // namespace
 
-FrameDisplay::FrameDisplay(WorkbenchState& state, widgets::LabelPanel* labelPanel, widgets::PreprocessPanel* preprocess,
-                           Hooks hooks, QWidget* parent)
-    : QObject(parent), s_(state), labelPanel_(labelPanel), preprocess_(preprocess), hooks_(std::move(hooks)) {
-  registrationTasks_ = new widgets::TaskRunner(this);
+FrameDisplay::FrameDisplay(WorkbenchState& state, widgets::TaskScheduler* tasks, widgets::LabelPanel* labelPanel,
+                           widgets::PreprocessPanel* preprocess, Hooks hooks, QWidget* parent)
+    : QObject(parent), s_(state), tasks_(tasks), labelPanel_(labelPanel), preprocess_(preprocess), hooks_(std::move(hooks)) {
   imageView_ = new widgets::FrameImageView(parent);
   cloudView_ = new widgets::PointCloudView(parent);
   hoverLabel_ = new QLabel(parent);
@@ -267,7 +267,7 @@ void FrameDisplay::registerShownColour() {
 }
 
 void FrameDisplay::startColourRegistration() {
-  if (registrationTasks_->isBusy()) return;  // an older frame's; when it ends, the shown one starts
+  if (tasks_->isBusy(Lane::Registration)) return;  // an older frame's; when it ends, the shown one starts
   auto frame = s_.frame;
   const cv::Mat points = s_.points;  // shares the pixels; s_.points is replaced, never written, per frame
   const Rig rig = s_.recording->rig();
@@ -276,30 +276,27 @@ void FrameDisplay::startColourRegistration() {
   // hover readout and painting on it need it, and at this size it takes tens of milliseconds.
   const int shownCamera = paintedColourCamera();
   auto out = std::make_shared<cv::Mat>(), owners = std::make_shared<cv::Mat>();
-  registrationTasks_->run(
-      tr("Registering colour"),
+  tasks_->run(
+      Lane::Registration, tr("Registering colour"),
       [frame, points, rig, out, owners, shownCamera](const JobControl&) {
         *out = registerColour(points, rig, frame->colour).colour;
         if (shownCamera >= 0) *owners = tofPixelsOnColour(points, rig.tof, rig.colour[static_cast<size_t>(shownCamera)]);
       },
-      [this, out, owners, shownCamera, generation, index] {
+      [this, out, owners, shownCamera, generation, index](const widgets::TaskResult& r) {
         if (generation != registrationGeneration_) {  // the user moved on meanwhile
           if (registrationPending_) startColourRegistration();
+          return;
+        }
+        if (!r.ok()) {
+          registrationPending_ = false;
+          refresh3D();  // with depth colours
+          Q_EMIT message(tr("The colour of this frame cannot be registered: %1").arg(r.message), 8000);
           return;
         }
         if (shownCamera >= 0 && static_cast<size_t>(shownCamera) < colourOwners_.size() &&
             colourOwners_[static_cast<size_t>(shownCamera)].empty())
           colourOwners_[static_cast<size_t>(shownCamera)] = *owners;
         colourArrived(*out, index);
-      },
-      [this, generation](const QString& error) {
-        if (generation == registrationGeneration_) {
-          registrationPending_ = false;
-          refresh3D();  // with depth colours
-          Q_EMIT message(tr("The colour of this frame cannot be registered: %1").arg(error), 8000);
-        } else if (registrationPending_) {
-          startColourRegistration();
-        }
       });
 }
 

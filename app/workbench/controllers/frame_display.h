@@ -30,7 +30,7 @@ class FrameImageView;
 class PointCloudView;
 class LabelPanel;
 class PreprocessPanel;
-class TaskRunner;
+class TaskScheduler;
 }  // namespace tof::widgets
 
 namespace tof::workbench {
@@ -47,8 +47,8 @@ class FrameDisplay : public QObject {
     std::function<bool()> strokeInProgress;   ///< a stroke is being painted: the 3D marker waits
     std::function<bool()> polygonInProgress;  ///< a polygon is being drawn: its message stays
   };
-  FrameDisplay(WorkbenchState& state, widgets::LabelPanel* labelPanel, widgets::PreprocessPanel* preprocess, Hooks hooks,
-               QWidget* parent);
+  FrameDisplay(WorkbenchState& state, widgets::TaskScheduler* tasks, widgets::LabelPanel* labelPanel,
+               widgets::PreprocessPanel* preprocess, Hooks hooks, QWidget* parent);
 
   /// The 2D view with its tool bar, and the 3D view with its own, for the window's layout.
   QWidget* imagePane() const { return imagePane_; }
@@ -127,6 +127,7 @@ class FrameDisplay : public QObject {
   bool overlayShown();  // not const: a colour camera's owners are made on first use
 
   WorkbenchState& s_;
+  widgets::TaskScheduler* tasks_;  // registers big frames' colour in its registration lane
   widgets::LabelPanel* labelPanel_;
   widgets::PreprocessPanel* preprocess_;
   Hooks hooks_;
@@ -155,7 +156,6 @@ class FrameDisplay : public QObject {
   QImage shownImage_;
 
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
-  widgets::TaskRunner* registrationTasks_ = nullptr;  // registers big frames' colour off the GUI thread
   bool registrationPending_ = false;  // the frame shown waits for its registered colour
   int registrationGeneration_ = 0;    // counts frames shown: a result for an older one is dropped
   cv::Mat preprocessedDepth_, removed_, preprocessedPoints_;  // after the preprocessing panel's steps

@@ -12,12 +12,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/workbench/controllers/frame_display.h"
-#include "app/workbench/controllers/ordered_writer.h"
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
 #include "core/project/project.h"
+#include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -88,8 +88,8 @@ class ClassCommand : public QUndoCommand {
 }  // namespace
 
 LabellingController::LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
-                                         OrderedWriter* writer, std::function<bool()> labellingOpen, QObject* parent)
-    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), writer_(writer), labellingOpen_(std::move(labellingOpen)) {}
+                                         widgets::TaskScheduler* tasks, std::function<bool()> labellingOpen, QObject* parent)
+    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), tasks_(tasks), labellingOpen_(std::move(labellingOpen)) {}
 
 LabellingController::~LabellingController() = default;
 
@@ -112,17 +112,18 @@ void LabellingController::frameShown(int index) {
 
 void LabellingController::releaseRecording() {
   onStrokeFinished();  // a stroke belongs to the frame it was painted on
-  flush();
-  labelCache_.clear();
+  labelCache_.clear();  // what is still being written is read from unwritten_ until it is on disk
 }
 
 bool LabellingController::hasPaintedLabels(int frame) {
   if (!s_.project) return false;
   if (const auto it = labelCache_.find(frame); it != labelCache_.end()) return cv::countNonZero(it->second) > 0;
-  return hasLabels(*s_.project, s_.recordingId(), frame);
+  const Key key{s_.recordingId(), frame};
+  if (const auto u = unwritten_.find(key); u != unwritten_.end()) return cv::countNonZero(u->second) > 0;
+  if (rewriting_.count(key)) tasks_->drainWrites(-1);
+  return hasLabels(*s_.project, key.first, frame);
 }
 
-void LabellingController::flush() { writer_->flush(); }
 
 void LabellingController::updatePaintMode() {
   const auto stream = display_->stream();
@@ -284,10 +285,15 @@ void LabellingController::pushEdit(LabelEdit edit) {
 
 cv::Mat LabellingController::labelsOf(int frame) {
   auto it = labelCache_.find(frame);
-  if (it == labelCache_.end())
-    it = labelCache_.emplace(frame, loadLabels(*s_.project, s_.recordingId(), frame, s_.recording->rig().tof.width(),
-                                              s_.recording->rig().tof.height())).first;
-  return it->second;
+  if (it != labelCache_.end()) return it->second;
+  const Key key{s_.recordingId(), frame};
+  if (rewriting_.count(key)) tasks_->drainWrites(-1);  // an undo being written on the writing lane: rare, milliseconds
+  cv::Mat l;
+  if (const auto u = unwritten_.find(key); u != unwritten_.end())
+    l = u->second.clone();  // on its way to the disk (this recording was shown a moment ago)
+  else
+    l = loadLabels(*s_.project, key.first, frame, s_.recording->rig().tof.width(), s_.recording->rig().tof.height());
+  return labelCache_.emplace(frame, l).first->second;
 }
 
 void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& labels) {
@@ -295,11 +301,22 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
   const Project project = *s_.project;
   const std::string id = s_.recordingId();
   const cv::Mat copy = labels.clone();
+  const Key key{id, frame};
+  unwritten_[key] = copy;  // read from here, not the disk, until it is written
   QPointer<LabellingController> self(this);
-  writer_->post([project, id, frame, copy, self] {
+  tasks_->write([project, key, copy, self] {
+    auto written = [self, key, copy] {
+      QMetaObject::invokeMethod(qApp, [self, key, copy] {
+        if (!self) return;
+        const auto it = self->unwritten_.find(key);
+        if (it != self->unwritten_.end() && it->second.data == copy.data) self->unwritten_.erase(it);
+      }, Qt::QueuedConnection);
+    };
     try {
-      saveLabels(project, id, frame, copy);
+      saveLabels(project, key.first, key.second, copy);
+      written();
     } catch (const Error& e) {
+      written();  // the cache keeps the edit; the next edit of the frame writes it
       // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
       const QString message = fromStd(e.what());
       QMetaObject::invokeMethod(qApp, [self, message] {
@@ -308,6 +325,42 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
         Q_EMIT self->writeFailed(message);
       }, Qt::QueuedConnection);
     }
+  });
+}
+
+void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo) {
+  // Read, changed and written on the writing lane, after every write before it: no file is read
+  // on the GUI thread, and a recording that is not shown is not opened here.
+  const Project project = *s_.project;
+  const std::string id = recording < 0 ? project.removedRecordings[static_cast<size_t>(-1 - recording)].id
+                                       : project.recordings[static_cast<size_t>(recording)].id;
+  const std::string folder = recording < 0 ? std::string() : project.recordingPath(project.recordings[static_cast<size_t>(recording)]);
+  const Key key{id, edit.frame};
+  rewriting_.insert(key);
+  unwritten_.erase(key);  // older than this edit: the lane reads the file after writing it
+  QPointer<LabellingController> self(this);
+  tasks_->write([self, project, id, folder, key, edit, undo] {
+    QString problem;
+    try {
+      cv::Mat l = hasLabels(project, id, edit.frame) ? loadPaintedLabels(project, id, edit.frame) : cv::Mat();
+      if (l.empty()) {  // never painted: as big as the recording's ToF grid
+        if (folder.empty()) throw BadInputError(id, "the recording is no longer in the project");
+        const RecordingReader reader(folder);
+        l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
+      }
+      applyEdit(l, edit, undo);
+      saveLabels(project, id, edit.frame, l);
+    } catch (const std::exception& e) {
+      problem = fromStd(e.what());
+    }
+    QMetaObject::invokeMethod(qApp, [self, key, problem] {
+      if (!self) return;
+      self->rewriting_.erase(key);
+      if (problem.isEmpty())
+        Q_EMIT self->message(tr("Changed the labels of frame %1").arg(key.second), 4000);
+      else
+        Q_EMIT self->message(tr("Undo failed: %1").arg(problem), 15000);
+    }, Qt::QueuedConnection);
   });
 }
 
@@ -334,16 +387,8 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
         applyEdit(l, edit, undo);
         saveLabelsInBackground(edit.frame, l);
       } else {
-        writer_->flush();
-        const std::string id = recording < 0 ? s_.project->removedRecordings[static_cast<size_t>(-1 - recording)].id
-                                             : s_.project->recordings[static_cast<size_t>(recording)].id;
-        cv::Mat l = hasLabels(*s_.project, id, edit.frame) ? loadPaintedLabels(*s_.project, id, edit.frame) : cv::Mat();
-        if (l.empty()) {  // never painted: as big as the recording's ToF grid
-          const RecordingReader reader(s_.project->recordingPath(s_.project->recordings.at(static_cast<size_t>(recording))));
-          l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
-        }
-        applyEdit(l, edit, undo);
-        saveLabels(*s_.project, id, edit.frame, l);
+        rewriteLabelsOfAnotherRecording(recording, edit, undo);
+        return;  // Live mode: the shown recording's labels did not change
       }
       Q_EMIT message(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
     } catch (const Error& e) {
@@ -372,7 +417,9 @@ bool LabellingController::changeClasses(const ClassTable& table, const QString& 
   std::vector<std::pair<int, LabelEdit>> edits;
   if (remap) {
     try {
-      writer_->flush();
+      // Every label write posted so far on disk first. (A wait on the GUI thread, as the relabelling
+      // below is: class edits over the whole project are the next to move to the background.)
+      tasks_->drainWrites(-1);
       // Every painted frame of every recording, and of those removed whose labels are kept (index
       // -1 - k for removedRecordings[k]): a merged or deleted class must not come back with them.
       // Read from the label files, so a recording that moved does not stop the edit.

@@ -10,6 +10,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
+#include <string>
+#include <utility>
 #include <vector>
 #include <opencv2/core/mat.hpp>
 
@@ -24,20 +27,20 @@ struct LabelEdit;
 
 namespace tof::widgets {
 class LabelPanel;
-}
+class TaskScheduler;
+}  // namespace tof::widgets
 
 namespace tof::workbench {
 
 struct WorkbenchState;
 class FrameDisplay;
-class OrderedWriter;
 
 class LabellingController : public QObject {
   Q_OBJECT
 
  public:
   LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
-                      OrderedWriter* writer, std::function<bool()> labellingOpen, QObject* parent);
+                      widgets::TaskScheduler* tasks, std::function<bool()> labellingOpen, QObject* parent);
   ~LabellingController() override;
 
   /// Enter, Enter (keypad) and Esc: enabled while a polygon is drawn.
@@ -64,8 +67,6 @@ class LabellingController : public QObject {
   cv::Mat labelsOf(int frame);
   /// The frame carries painted labels (in memory, or on disk if never read).
   bool hasPaintedLabels(int frame);
-  /// Every label write asked for so far is on disk.
-  void flush();
 
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
   void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
@@ -96,6 +97,8 @@ class LabellingController : public QObject {
   void pushEdit(LabelEdit edit);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
+  /// A label edit (or its undo) on recording `recording`, not the one shown (< 0: a removed one's).
+  void rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo);
   bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
   /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
   /// undoable change; a refused edit is shown under `title` and changes nothing.
@@ -105,9 +108,12 @@ class LabellingController : public QObject {
   FrameDisplay* display_;
   widgets::LabelPanel* labelPanel_;
   QUndoStack* undo_;
-  OrderedWriter* writer_;
+  widgets::TaskScheduler* tasks_;
   std::function<bool()> labellingOpen_;
   std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
+  using Key = std::pair<std::string, int>;  // recording id, frame
+  std::map<Key, cv::Mat> unwritten_;        // posted to the writing lane, not yet on disk
+  std::set<Key> rewriting_;                 // edits of recordings not shown, being read and written on the lane
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)

@@ -14,7 +14,6 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
-#include "app/workbench/controllers/ordered_writer.h"
 #include "app/workbench/software_version.h"
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
@@ -28,7 +27,7 @@
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
-#include "widgets/common/task_runner.h"
+#include "widgets/common/task_scheduler.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -37,6 +36,7 @@ namespace tof::workbench {
 namespace {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+using Lane = widgets::TaskScheduler::Lane;
 
 /// Live mode's budget of labelled pixels on the classification grid (about 40,000 painted pixels
 /// at the default subsampling of 2: more than the SR4000's frames get in a session of strokes).
@@ -63,7 +63,6 @@ TrainingController::TrainingController(WorkbenchState& state, Parts parts, std::
       labelPanel_(parts.labelPanel),
       preprocess_(parts.preprocess),
       tasks_(parts.tasks),
-      writer_(parts.writer),
       labellingOpen_(std::move(labellingOpen)) {
   liveTimer_ = new QTimer(this);
   liveTimer_->setSingleShot(true);
@@ -72,17 +71,17 @@ TrainingController::TrainingController(WorkbenchState& state, Parts parts, std::
     liveRun_ = true;
     train();
   });
-  rankTasks_ = new widgets::TaskRunner(this);
   rankTimer_ = new QTimer(this);
   rankTimer_->setSingleShot(true);
   rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
   connect(rankTimer_, &QTimer::timeout, this, &TrainingController::rankFramesForLabelling);
-  connect(tasks_, &widgets::TaskRunner::finished, this, [this] {
+  connect(tasks_, &widgets::TaskScheduler::finished, this, [this](Lane lane) {
+    if (lane != Lane::Foreground) return;
     // A training asked for while any job ran (a prediction, the demo, another training) starts
     // now, after that job's own result has been handled.
     if (pendingTrain_)
       QTimer::singleShot(0, this, [this] {
-        if (!pendingTrain_ || tasks_->isBusy()) return;
+        if (!pendingTrain_ || tasks_->isBusy(Lane::Foreground)) return;
         pendingTrain_ = false;
         train();
       });
@@ -106,7 +105,7 @@ void TrainingController::frameShown(int index) {
 
 void TrainingController::releaseRecording() {
   clearPrediction();
-  rankTasks_->cancel();
+  tasks_->cancel(Lane::Ranking);
   labelPanel_->setLabelNext({}, 0, tr("Label next: train a forest to rank this recording's frames."));
 }
 
@@ -159,13 +158,12 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
     Q_EMIT evaluated(false);
     return;
   }
-  if (tasks_->isBusy()) {
+  if (tasks_->isBusy(Lane::Foreground)) {
     panel->showMessage(tr("Busy: evaluate again when the running job has finished."));
     Q_EMIT evaluated(false);
     return;
   }
   // Frames with ground truth that nobody painted: the models were not trained on them.
-  labelling_->flush();
   std::vector<int> frames;
   for (int i = 0; i < s_.recording->frameCount(); ++i)
     if (!labelling_->hasPaintedLabels(i))
@@ -184,7 +182,7 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
   const std::string folder = s_.recording->folder();
   auto results = std::make_shared<std::vector<evaluation::ConfusionMatrix>>();
   tasks_->run(
-      tr("Evaluating models"),
+      Lane::Foreground, tr("Evaluating models"),
       [jobs, folder, frames, results](const JobControl& job) {
         const RecordingReader reader(folder);
         for (size_t m = 0; m < jobs.size(); ++m) {
@@ -199,15 +197,16 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
           results->push_back(std::move(cm));
         }
       },
-      [this, panel, results, frames] {
+      [this, panel, results, frames](const widgets::TaskResult& r) {
+        if (!r.ok()) {
+          panel->showMessage(tr("Evaluation failed: %1").arg(r.message));
+          Q_EMIT evaluated(false);
+          return;
+        }
         panel->showResults(results->at(0), results->size() > 1 ? &results->at(1) : nullptr,
                                  tr("On %n ground-truth frame(s) without painted labels (%1 pixels).", nullptr, static_cast<int>(frames.size()))
                                      .arg(results->at(0).total()));
         Q_EMIT evaluated(true);
-      },
-      [this, panel](const QString& error) {
-        panel->showMessage(tr("Evaluation failed: %1").arg(error));
-        Q_EMIT evaluated(false);
       });
 }
 
@@ -261,11 +260,11 @@ void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> 
     historyIndex_ = static_cast<int>(history_.size()) - 1;
   }
   showHistory();
-  // Written by the label writer thread: off the GUI thread, in order, finished before closing.
+  // Written by the writing lane: off the GUI thread, in order with the labels, finished before closing.
   forest::PixelModel copy = *model;
   copy.provenance.software = softwareVersion();
   QPointer<TrainingController> self(this);
-  writer_->post([copy, file, drop, self] {
+  tasks_->write([copy, file, drop, self] {
     try {
       std::filesystem::create_directories(std::filesystem::path(file).parent_path());
       forest::writePixelModel(copy, file);
@@ -283,8 +282,7 @@ bool TrainingController::restoreModel(int index) {
   if (index < 0 || index >= static_cast<int>(history_.size())) return false;
   HistoryEntry& h = history_[static_cast<size_t>(index)];
   try {
-    if (!h.model) {
-      labelling_->flush();
+    if (!h.model) {  // an entry found on disk (those of this session keep their model)
       h.model = std::make_shared<forest::PixelModel>(forest::readPixelModel(h.file));
     }
   } catch (const Error& e) {
@@ -308,54 +306,54 @@ bool TrainingController::restoreModel(int index) {
   return true;
 }
 
-bool TrainingController::isTraining() const { return tasks_->isBusy() || pendingTrain_ || liveTimer_->isActive(); }
+bool TrainingController::isTraining() const { return tasks_->isBusy(Lane::Foreground) || pendingTrain_ || liveTimer_->isActive(); }
 
 void TrainingController::rankFramesForLabelling() {
   if (!s_.forest.model || !s_.recording) return;
-  if (tasks_->isBusy() || liveTimer_->isActive() || pendingTrain_) {
+  if (tasks_->isBusy(Lane::Foreground) || liveTimer_->isActive() || pendingTrain_) {
     rankTimer_->start();  // training first: both cores go to it
     return;
   }
-  if (rankTasks_->isBusy()) {
-    rankTasks_->cancel();  // ranking for an older forest
+  if (tasks_->isBusy(Lane::Ranking)) {
+    tasks_->cancel(Lane::Ranking);  // ranking for an older forest
     rankTimer_->start();
     return;
   }
   auto model = s_.forest.model;
   const std::string folder = s_.recording->folder();
-  const int frames = s_.recording->frameCount(), generation = s_.generation;
+  const int frames = s_.recording->frameCount();
   const RecordingReader* shown = s_.recording.get();
   auto ranked = std::make_shared<std::vector<forest::FrameUncertainty>>();
   labelPanel_->setLabelNext({}, frames, tr("Label next: ranking the frames..."));
-  rankTasks_->run(
-      tr("Ranking frames"),
+  tasks_->run(
+      Lane::Ranking, tr("Ranking frames"),
       [model, folder, ranked](const JobControl& job) {
         const RecordingReader reader(folder);
         *ranked = forest::rankFramesForLabelling(*model, reader, {}, 200, 16, job);
       },
-      [this, ranked, frames, generation, shown, model] {
-        if (generation != s_.generation || s_.recording.get() != shown || model != s_.forest.model) return;  // stale
+      [this, ranked, frames, shown, model](const widgets::TaskResult& r) {
+        using Status = widgets::TaskResult::Status;
+        if (r.status == Status::Failed) labelPanel_->setLabelNext({}, 0, tr("Label next: %1").arg(r.message));
+        if (r.status != Status::Done || s_.recording.get() != shown || model != s_.forest.model) return;  // for another forest
         labelPanel_->setLabelNext(*ranked, frames);
         Q_EMIT framesRanked();
       },
-      [this](const QString& error) {
-        if (error != widgets::TaskRunner::tr("Cancelled; nothing was changed.")) labelPanel_->setLabelNext({}, 0, tr("Label next: %1").arg(error));
-      });
+      true);
 }
 
 
 void TrainingController::train() {
   const bool live = std::exchange(liveRun_, false);
-  rankTasks_->cancel();  // a newer forest is coming
+  tasks_->cancel(Lane::Ranking);  // a newer forest is coming
   if (!s_.project || !s_.recording) {
     labelPanel_->setStatus(tr("Open a project to train on its labels."));
     return;
   }
-  if (tasks_->isBusy()) {
+  if (tasks_->isBusy(Lane::Foreground)) {
     // One job at a time: a newer request replaces a running training (Live mode) or waits.
     pendingTrain_ = true;
     liveRun_ = live;
-    if (labelPanel_->liveTraining()) tasks_->cancel();
+    if (labelPanel_->liveTraining()) tasks_->cancel(Lane::Foreground);
     return;
   }
   // Every labelled frame of the recording, labels copied now (the worker never sees s_.labels).
@@ -403,10 +401,10 @@ void TrainingController::train() {
   auto result = std::make_shared<Result>();
   auto state = training_;
   const ClassTable classes = s_.project->classes;
-  const int shown = s_.shownFrame, recordingIndex = s_.recordingIndex, generation = s_.generation;
+  const int shown = s_.shownFrame, recordingIndex = s_.recordingIndex;
   labelPanel_->setTraining(true);
   tasks_->run(
-      tr("Training the forest"),
+      Lane::Foreground, tr("Training the forest"),
       [state, labelled, classes, spec, settings, pre, folder, shown, result, live](const JobControl& job) {
         const auto t0 = std::chrono::steady_clock::now();
         const RecordingReader reader(folder);
@@ -455,11 +453,17 @@ void TrainingController::train() {
         }
         result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       },
-      [this, result, shown, recordingIndex, generation, live] {
+      [this, result, shown, recordingIndex, live](const widgets::TaskResult& r) {
         labelPanel_->setTraining(false);
+        if (r.status == widgets::TaskResult::Status::Failed || r.status == widgets::TaskResult::Status::Cancelled) {
+          if (pendingTrain_) return;  // cancelled for a newer request, which starts when the lane is free
+          labelPanel_->setStatus(tr("Training failed: %1").arg(r.message));
+          Q_EMIT trainingFinished(false);
+          return;
+        }
         // Another project, recording or class table since the job started: the model no longer belongs here.
         QString why;
-        if (generation != s_.generation || !modelFitsClasses(*result->model, &why)) {
+        if (r.status == widgets::TaskResult::Status::Stale || !modelFitsClasses(*result->model, &why)) {
           labelPanel_->setStatus(tr("A training finished for data that has changed since; it was dropped. %1").arg(why));
           Q_EMIT trainingFinished(false);
           return;
@@ -491,28 +495,28 @@ void TrainingController::train() {
         rankTimer_->start();  // "label next" for the new forest, once training is quiet
         Q_EMIT trainingFinished(true);
       },
-      [this](const QString& error) {
-        labelPanel_->setTraining(false);
-        if (pendingTrain_) return;  // cancelled for a newer request, which starts when the runner is free
-        labelPanel_->setStatus(tr("Training failed: %1").arg(error));
-        Q_EMIT trainingFinished(false);
-      });
+      true);
 }
 
 void TrainingController::predictShownFrame() {
-  if (!s_.forest.model || !s_.recording || tasks_->isBusy()) return;
+  if (!s_.forest.model || !s_.recording || tasks_->isBusy(Lane::Foreground)) return;
   auto model = s_.forest.model;
   auto out = std::make_shared<forest::PixelPrediction>();
   const std::string folder = s_.recording->folder();
-  const int frame = s_.shownFrame, recordingIndex = s_.recordingIndex, generation = s_.generation;
+  const int frame = s_.shownFrame, recordingIndex = s_.recordingIndex;
   tasks_->run(
-      tr("Predicting"),
+      Lane::Foreground, tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
         const RecordingReader reader(folder);
         *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
       },
-      [this, out, frame, recordingIndex, generation, model] {
-        if (model != s_.forest.model || generation != s_.generation) {  // another model was chosen meanwhile
+      [this, out, frame, recordingIndex, model](const widgets::TaskResult& r) {
+        using Status = widgets::TaskResult::Status;
+        if (r.status == Status::Failed || r.status == Status::Cancelled) {
+          Q_EMIT message(tr("Prediction failed: %1").arg(r.message), 8000);
+          return;
+        }
+        if (r.status == Status::Stale || model != s_.forest.model) {  // another model or project was chosen meanwhile
           if (s_.forest.model && labellingOpen_()) QTimer::singleShot(0, this, &TrainingController::predictShownFrame);
           return;
         }
@@ -524,6 +528,6 @@ void TrainingController::predictShownFrame() {
         display_->refreshOverlay({}, true);
         if (display_->cloudShowsForest()) display_->refresh3D();
       },
-      [this](const QString& error) { Q_EMIT message(tr("Prediction failed: %1").arg(error), 8000); });
+      true);
 }
 }  // namespace tof::workbench

@@ -5,6 +5,8 @@
 // for "Label next", and evaluating two models of the history on unpainted ground-truth frames.
 #include <QObject>
 #include <QString>
+#include <QStringList>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,7 +21,7 @@ namespace tof::widgets {
 class EvaluationPanel;
 class LabelPanel;
 class PreprocessPanel;
-class TaskRunner;
+class TaskScheduler;
 }  // namespace tof::widgets
 
 namespace tof::workbench {
@@ -27,7 +29,6 @@ namespace tof::workbench {
 struct WorkbenchState;
 class FrameDisplay;
 class LabellingController;
-class OrderedWriter;
 
 class TrainingController : public QObject {
   Q_OBJECT
@@ -38,8 +39,7 @@ class TrainingController : public QObject {
     LabellingController* labelling;
     widgets::LabelPanel* labelPanel;
     widgets::PreprocessPanel* preprocess;
-    widgets::TaskRunner* tasks;  ///< the window's one-job-at-a-time runner (training, prediction, exports)
-    OrderedWriter* writer;       ///< kept models are written in order with the labels
+    widgets::TaskScheduler* tasks;  ///< training and prediction in its foreground lane, ranking in its own; models kept by its writing lane
   };
   TrainingController(WorkbenchState& state, Parts parts, std::function<bool()> labellingOpen, QObject* parent);
   ~TrainingController() override;
@@ -89,12 +89,10 @@ class TrainingController : public QObject {
   LabellingController* labelling_;
   widgets::LabelPanel* labelPanel_;
   widgets::PreprocessPanel* preprocess_;
-  widgets::TaskRunner* tasks_;
-  OrderedWriter* writer_;
+  widgets::TaskScheduler* tasks_;
   std::function<bool()> labellingOpen_;
   QTimer* liveTimer_ = nullptr;
   QTimer* rankTimer_ = nullptr;               // "label next" ranks after training has been quiet a moment
-  widgets::TaskRunner* rankTasks_ = nullptr;  // its own runner: ranking never holds up training
   bool pendingTrain_ = false;
   bool liveRun_ = false;  // the training about to start was asked for by Live mode
   struct Training;

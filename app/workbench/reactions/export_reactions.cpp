@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QPointer>
 #include <memory>
 #include <opencv2/core.hpp>
 
@@ -20,11 +21,12 @@
 #include "core/io/recording.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
-#include "widgets/common/task_runner.h"
+#include "widgets/common/task_scheduler.h"
 
 namespace tof::workbench {
 namespace {
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+using Lane = widgets::TaskScheduler::Lane;
 }  // namespace
 
 void ExportModelReaction::onTriggered() {
@@ -71,21 +73,22 @@ void ExportPredictionsReaction::exportTo(const QString& folder) {
   const std::string recording = s.recording->folder(), out = folder.toStdString();
   auto frames = std::make_shared<int>(0);
   ctx_.tasks->run(
-      tr("Exporting predictions"),
+      Lane::Foreground, tr("Exporting predictions"),
       [model, recording, out, frames](const JobControl& job) {
         const RecordingReader reader(recording);
         forest::BatchPredictOptions options;
         options.modelName = "workbench model of " + model->provenance.createdUtc;
         *frames = forest::predictRecording(*model, reader, out, options, job).frames;
       },
-      [this, folder, frames] {
+      [this, folder, frames](const widgets::TaskResult& r) {
+        if (!r.ok()) {
+          ctx_.showError(tr("Export predictions"), r.message);
+          Q_EMIT finished(false, r.message);
+          return;
+        }
         const QString message = tr("Wrote the predictions of %n frame(s) to %1", nullptr, *frames).arg(folder);
         ctx_.status(message, 10000);
         Q_EMIT finished(true, message);
-      },
-      [this](const QString& error) {
-        ctx_.showError(tr("Export predictions"), error);
-        Q_EMIT finished(false, error);
       });
 }
 
@@ -103,23 +106,33 @@ void ExportLabelsReaction::exportTo(const QString& folder) {
     return;
   }
   if (refuseWhileBusy()) return;
-  ctx_.labelling->flush();  // every stroke on disk first
   const Project project = *s.project;
   const std::string id = s.recordingId(), out = folder.toStdString();
   const int n = s.recording->frameCount(), w = s.recording->rig().tof.width(), h = s.recording->rig().tof.height();
   auto written = std::make_shared<int>(0);
-  ctx_.tasks->run(
-      tr("Exporting labels"),
-      [project, id, out, n, w, h, written](const JobControl& job) { *written = exportLabelImages(project, id, n, w, h, out, false, job); },
-      [this, folder, written] {
-        const QString message = tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder);
-        ctx_.status(message, 10000);
-        Q_EMIT finished(true, message);
-      },
-      [this](const QString& error) {
-        ctx_.showError(tr("Export labels"), error);
-        Q_EMIT finished(false, error);
-      });
+  auto job = [project, id, out, n, w, h, written](const JobControl& control) {
+    *written = exportLabelImages(project, id, n, w, h, out, false, control);
+  };
+  auto ended = [this, folder, written](const widgets::TaskResult& r) {
+    if (!r.ok()) {
+      ctx_.showError(tr("Export labels"), r.message);
+      Q_EMIT finished(false, r.message);
+      return;
+    }
+    const QString message = tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder);
+    ctx_.status(message, 10000);
+    Q_EMIT finished(true, message);
+  };
+  // Every stroke on disk first: the export starts when the writes asked for so far have ended.
+  QPointer<ExportLabelsReaction> self(this);
+  ctx_.tasks->afterWrites([self, job, ended] {
+    if (!self) return;
+    if (self->ctx_.tasks->isBusy(Lane::Foreground)) {  // a job started meanwhile
+      ended({widgets::TaskResult::Status::Failed, tr("busy")});
+      return;
+    }
+    self->ctx_.tasks->run(Lane::Foreground, tr("Exporting labels"), job, ended);
+  });
 }
 
 void ExportFrameCloudReaction::onTriggered() {

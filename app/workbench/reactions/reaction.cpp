@@ -2,7 +2,7 @@
 
 #include <QAction>
 
-#include "widgets/common/task_runner.h"
+#include "widgets/common/task_scheduler.h"
 
 namespace tof::workbench {
 
@@ -11,7 +11,7 @@ Reaction::Reaction(QAction* action, ReactionContext& context) : QObject(action),
 }
 
 bool Reaction::refuseWhileBusy() {
-  if (!ctx_.tasks->isBusy()) return false;
+  if (!ctx_.tasks->isBusy(widgets::TaskScheduler::Lane::Foreground)) return false;
   ctx_.status(tr("Busy: export again when the running job has finished"), 8000);
   Q_EMIT finished(false, tr("busy"));
   return true;

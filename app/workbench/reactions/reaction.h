@@ -11,7 +11,7 @@ class QAction;
 class QWidget;
 
 namespace tof::widgets {
-class TaskRunner;
+class TaskScheduler;
 }
 
 namespace tof::workbench {
@@ -23,7 +23,7 @@ class LabellingController;
 struct ReactionContext {
   WorkbenchState& state;
   QWidget* window;               ///< parent of dialogs
-  widgets::TaskRunner* tasks;    ///< the window's one-job-at-a-time runner
+  widgets::TaskScheduler* tasks;  ///< background work (exports run in its foreground lane)
   FrameDisplay* display;
   LabellingController* labelling;
   std::function<void(const QString& title, const QString& message)> showError;  ///< dialog (outside tests), status bar, lastError

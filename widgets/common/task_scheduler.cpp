@@ -1,0 +1,54 @@
+#include "widgets/common/task_scheduler.h"
+
+#include <QCoreApplication>
+#include <QPointer>
+#include <QThreadPool>
+
+namespace tof::widgets {
+
+TaskScheduler::TaskScheduler(QObject* parent) : QObject(parent), writer_(new QThreadPool(this)) {
+  writer_->setMaxThreadCount(1);  // one thread: files are written in the order they were asked for
+  for (int i = 0; i < kLanes; ++i) {
+    const auto lane = static_cast<Lane>(i);
+    auto* r = new TaskRunner(this);
+    runners_[static_cast<size_t>(i)] = r;
+    connect(r, &TaskRunner::started, this, [this, lane](const QString& title) { Q_EMIT started(lane, title); });
+    connect(r, &TaskRunner::progress, this, [this, lane](long d, long t, const QString& what) { Q_EMIT progress(lane, d, t, what); });
+    connect(r, &TaskRunner::finished, this, [this, lane] { Q_EMIT finished(lane); });
+  }
+}
+
+TaskScheduler::~TaskScheduler() {
+  for (TaskRunner* r : runners_) r->cancel();
+  drainWrites(10000);  // what was painted reaches the disk; a stuck disk does not keep the window open
+}
+
+bool TaskScheduler::isBusy(Lane lane) const { return runner(lane)->isBusy(); }
+
+void TaskScheduler::cancel(Lane lane) { runner(lane)->cancel(); }
+
+void TaskScheduler::run(Lane lane, const QString& title, std::function<void(const JobControl&)> job,
+                        std::function<void(const TaskResult&)> ended, bool staleAfterDataChange) {
+  const int generation = generation_;
+  runner(lane)->run(title, std::move(job), [this, generation, staleAfterDataChange, ended = std::move(ended)](const TaskResult& r) {
+    if (staleAfterDataChange && generation != generation_ && r.status == TaskResult::Status::Done) {
+      ended({TaskResult::Status::Stale, tr("The data changed while the job ran; its result was dropped.")});
+      return;
+    }
+    ended(r);
+  });
+}
+
+void TaskScheduler::write(std::function<void()> write) { writer_->start(std::move(write)); }
+
+void TaskScheduler::afterWrites(std::function<void()> then) {
+  QPointer<TaskScheduler> self(this);
+  writer_->start([self, then = std::move(then)] {
+    QMetaObject::invokeMethod(
+        QCoreApplication::instance(), [self, then] { if (self) then(); }, Qt::QueuedConnection);
+  });
+}
+
+bool TaskScheduler::drainWrites(int timeoutMs) { return writer_->waitForDone(timeoutMs); }
+
+}  // namespace tof::widgets

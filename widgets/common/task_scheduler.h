@@ -1,0 +1,67 @@
+#pragma once
+// The one way the workbench runs background work: named lanes, each running one job at a time
+// off the GUI thread (TaskRunner), a typed result (done / cancelled / failed / stale), the data
+// generation that decides when a result is stale, and an ordered writing lane whose flush is
+// itself asynchronous (afterWrites). The GUI thread never waits on a worker, except for a
+// bounded wait at quit (drainWrites).
+#include <QObject>
+#include <QString>
+#include <array>
+#include <functional>
+#include <memory>
+
+#include "widgets/common/task_runner.h"
+
+class QThreadPool;
+
+namespace tof::widgets {
+
+class TaskScheduler : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class Lane {
+    Foreground,    ///< training, prediction, evaluation, exports, the demo: what the status bar's progress shows
+    Ranking,       ///< Label next's ranking of a recording's frames: never holds up the foreground
+    Registration,  ///< a big frame's colour onto its ToF grid
+  };
+  static constexpr int kLanes = 3;
+
+  explicit TaskScheduler(QObject* parent = nullptr);
+  ~TaskScheduler() override;
+
+  bool isBusy(Lane lane) const;
+  /// Asks the lane's running job to stop at its next check.
+  void cancel(Lane lane);
+
+  /// The data the jobs work on (project, recording, class table) changed: a job started before
+  /// ends as Stale, whatever it computed.
+  void dataChanged() { ++generation_; }
+
+  /// Starts `job` on `lane` (refused, as Failed, while the lane is busy); `ended` runs on the GUI
+  /// thread with how it ended. With `staleAfterDataChange` a job that ran past dataChanged()
+  /// ends as Stale.
+  void run(Lane lane, const QString& title, std::function<void(const JobControl&)> job,
+           std::function<void(const TaskResult&)> ended, bool staleAfterDataChange = false);
+
+  /// Runs `write` on the writing thread, after every write posted before it (label files,
+  /// kept models). Writes report their own failures.
+  void write(std::function<void()> write);
+  /// `then` runs on the GUI thread once every write posted so far has finished.
+  void afterWrites(std::function<void()> then);
+  /// Waits at most `timeoutMs` for the writes posted so far (quitting); false if they did not end.
+  bool drainWrites(int timeoutMs);
+
+ Q_SIGNALS:
+  void started(tof::widgets::TaskScheduler::Lane lane, const QString& title);
+  void progress(tof::widgets::TaskScheduler::Lane lane, long done, long total, const QString& what);
+  void finished(tof::widgets::TaskScheduler::Lane lane);
+
+ private:
+  TaskRunner* runner(Lane lane) const { return runners_[static_cast<size_t>(lane)]; }
+  std::array<TaskRunner*, kLanes> runners_{};
+  QThreadPool* writer_;
+  int generation_ = 0;
+};
+
+}  // namespace tof::widgets
