@@ -70,7 +70,7 @@ rt::Calibration calibrationFrom(const py::object& value) {
 
 /// A model and the calibration its frames come with.
 struct PyModel {
-  std::shared_ptr<const rt::Model> model;
+  std::shared_ptr<rt::Model> model;
   std::shared_ptr<const rt::Calibration> calibration;
   std::string path;
 
@@ -195,6 +195,16 @@ PYBIND11_MODULE(tofworkbench, m) {
       .def_property_readonly("uses_amplitude", [](const PyModel& p) { return p.model->usesAmplitude(); })
       .def_property_readonly("feature_kinds", [](const PyModel& p) { return p.model->featureKinds(); })
       .def_property_readonly("path", [](const PyModel& p) { return p.path; })
+      .def_property(
+          "threads", [](const PyModel& p) { return p.model->threadLimit(); },
+          [](PyModel& p, int n) { p.model->setThreadLimit(n); }, "Worker threads predict() uses: 0 (default) all cores")
+      .def("__repr__",
+           [](const PyModel& p) {
+             std::string names, kinds;
+             for (const rt::ClassInfo& c : p.model->classes()) names += (names.empty() ? "" : ", ") + c.name;
+             for (const std::string& k : p.model->featureKinds()) kinds += (kinds.empty() ? "" : ", ") + k;
+             return "<tofworkbench.Model '" + p.path + "': classes " + names + "; features " + kinds + ">";
+           })
       .def_property(
           "calibration", [](const PyModel& p) { return p.calibration ? py::cast(*p.calibration) : py::none(); },
           [](PyModel& p, const py::object& c) {

@@ -68,6 +68,14 @@ def test_large_frame_bit_equal_to_tofcli_predict():
     assert np.array_equal(out["entropy"].view(np.uint32), entropy.view(np.uint32))
 
 
+def test_one_thread_and_repr(frame):
+    m = tofworkbench.Model(os.path.join(DATA, "depth.tofforest"), CALIBRATION)
+    m.threads = 1
+    assert m.threads == 1
+    assert_tofcli_numbers(m.predict(frame["depth"], amplitude=frame["amplitude"]), "depth")
+    assert "classes background, " in repr(m) and "features shape, fpfh" in repr(m)
+
+
 def test_depth_model_without_colour(frame):
     m = tofworkbench.Model(os.path.join(DATA, "depth.tofforest"))
     assert not m.needs_colour and "texture" not in m.feature_kinds

@@ -102,6 +102,13 @@ const char* tof_model_class_name(const tof_model* m, int index) {
 }
 int tof_model_needs_colour(const tof_model* m) { return nonNull(m, "the model") ? m->model.needsColour() : -1; }
 int tof_model_colour_camera(const tof_model* m) { return nonNull(m, "the model") ? m->model.colourCamera() : -1; }
+int tof_model_set_threads(tof_model* m, int threads) {
+  if (!nonNull(m, "the model")) return -1;
+  return guarded(-1, [&] {
+    m->model.setThreadLimit(threads);
+    return 0;
+  });
+}
 
 tof_calibration* tof_calibration_load(const char* path) {
   if (!nonNull(path, "the calibration path")) return nullptr;

@@ -1,5 +1,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 
@@ -22,6 +23,7 @@ struct Model::Impl {
   features::FeatureSpec spec;  // what the trees read (forest::predictionSpec), as tofcli predict prepares frames
   std::vector<ClassInfo> classes;
   bool texture = false;
+  int threads = 0;
 };
 
 namespace {
@@ -68,6 +70,12 @@ std::vector<std::string> Model::featureKinds() const {
   for (const features::FeatureGroup& g : impl_->spec.groups) kinds.emplace_back(features::kindName(g.kind));
   return kinds;
 }
+
+void Model::setThreadLimit(int threads) {
+  if (threads < 0) throw Error(ErrorKind::BadInput, "the thread limit must be 0 (all cores) or more, not " + std::to_string(threads));
+  impl_->threads = threads;
+}
+int Model::threadLimit() const { return impl_->threads; }
 
 Prediction Model::predict(const FrameInput& in, const Calibration& calibration) const {
   const Rig& rig = calibration.impl().rig;
@@ -117,8 +125,17 @@ Prediction Model::predict(const FrameInput& in, const Calibration& calibration) 
       frame.colour.resize(rigHasCamera ? static_cast<size_t>(cam) + 1 : 1);
       frame.colour.back() = image;
     }
-    const features::FrameFeatures ff = features::prepareFrame(frame, rig, impl_->spec, impl_->model.preprocess);
-    const forest::PixelPrediction p = forest::predictFrame(impl_->model, ff);
+    forest::PixelPrediction p;
+    auto run = [&] {
+      const features::FrameFeatures ff = features::prepareFrame(frame, rig, impl_->spec, impl_->model.preprocess);
+      p = forest::predictFrame(impl_->model, ff);
+    };
+    if (impl_->threads > 0) {
+      tbb::task_arena arena(impl_->threads);
+      arena.execute(run);
+    } else {
+      run();
+    }
     Prediction out;
     out.width = W, out.height = H, out.classCount = impl_->model.classCount();
     out.classifiedPixels = p.classified;

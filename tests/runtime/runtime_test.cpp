@@ -127,6 +127,15 @@ TEST(Runtime, PredictFromTwoThreadsAtOnce) {
   expectTofcliNumbers(b, "colour");
 }
 
+TEST(Runtime, OneThreadGivesTheSameNumbers) {
+  rt::Model model(data("colour.tofforest"));
+  model.setThreadLimit(1);
+  EXPECT_EQ(model.threadLimit(), 1);
+  const FrameArrays f;
+  expectTofcliNumbers(model.predict(f.input(), rt::Calibration::load(data("rec/calibration.json"))), "colour");
+  EXPECT_EQ(errorOf([&] { model.setThreadLimit(-2); }).kind(), rt::ErrorKind::BadInput);
+}
+
 TEST(Runtime, CalibrationFromNumbersEqualsTheFile) {
   const rt::Calibration file = rt::Calibration::load(data("rec/calibration.json"));
   rt::Calibration tofOnly(file.tofCamera());

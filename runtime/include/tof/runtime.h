@@ -50,6 +50,8 @@ TOF_RUNTIME_C_API int tof_model_class_id(const tof_model* model, int index);
 TOF_RUNTIME_C_API const char* tof_model_class_name(const tof_model* model, int index);
 TOF_RUNTIME_C_API int tof_model_needs_colour(const tof_model* model);
 TOF_RUNTIME_C_API int tof_model_colour_camera(const tof_model* model);
+/* Worker threads tof_predict uses with this model: 0 all cores (the default). 0 or -1. */
+TOF_RUNTIME_C_API int tof_model_set_threads(tof_model* model, int threads);
 
 /* A calibration file (a recording's calibration.json), or the ToF camera alone. distortion:
  * NULL or 8 numbers k1 k2 p1 p2 k3 k4 k5 k6. */
@@ -66,6 +68,7 @@ TOF_RUNTIME_C_API int tof_calibration_colour_count(const tof_calibration* calibr
 TOF_RUNTIME_C_API int tof_calibration_colour_size(const tof_calibration* calibration, int index, int* width, int* height);
 TOF_RUNTIME_C_API void tof_calibration_free(tof_calibration* calibration);
 
+/* Zero-initialise it (memset or = {0}) and set what you have. */
 typedef struct tof_frame {
   const float* depth;         /* width x height, required */
   const uint16_t* amplitude;  /* width x height, or NULL */

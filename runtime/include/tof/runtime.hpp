@@ -151,6 +151,11 @@ class TOF_RUNTIME_API Model {
   /// calibration; MissingInput: colour the model needs) before any work.
   Prediction predict(const FrameInput& frame, const Calibration& calibration) const;
 
+  /// Worker threads predict() uses: 0 (the default) all cores, else at most this many. The
+  /// numbers do not depend on it.
+  void setThreadLimit(int threads);
+  int threadLimit() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
