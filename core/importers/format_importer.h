@@ -25,6 +25,7 @@ struct ImportContext {
   cv::Mat firstRawDepth;          ///< planCameras(): the first frame's 16-bit depth, for the 8-bit check (or empty)
 };
 
+/// One import format. Stateless: the registry holds one instance of each, shared by every import.
 class FormatImporter {
  public:
   virtual ~FormatImporter() = default;
@@ -43,7 +44,8 @@ class FormatImporter {
   /// (plan.info.rig, plan.intrinsicsSource), streams and radial distance. planImport() applies
   /// the user's depth scale afterwards.
   virtual void planCameras(ImportPlan& plan, ImportContext& context) const = 0;
-  /// Called when a frame has a label image: the class table (label_classes.h: planLabels).
+  /// Called when a frame has a label image: the class table. Default: label_classes.h's
+  /// planLabels(), a mask's foreground called "object"; formats that know better override it.
   virtual void planLabels(ImportPlan& plan, const ImportContext& context) const;
 
   /// Frame i of a plan this format made (i is in range).
