@@ -27,7 +27,7 @@ if(TARGET tofworkbench_python)
   # Debian's python3 and pytest (python3-pytest), not another python on PATH.
   add_test(NAME runtime_python COMMAND ${TOF_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(runtime_python PROPERTIES FIXTURES_REQUIRED tof_runtime_data LABELS runtime
-    ENVIRONMENT "TOF_RUNTIME_DATA=${TOF_RUNTIME_TEST_DATA};PYTHONPATH=$<TARGET_FILE_DIR:tofworkbench_python>;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "TOF_RUNTIME_DATA=${TOF_RUNTIME_TEST_DATA};TOF_RUNTIME_LIBRARY=$<TARGET_FILE:tof_runtime>;PYTHONPATH=$<TARGET_FILE_DIR:tofworkbench_python>;PYTHONDONTWRITEBYTECODE=1")
 endif()
 add_test(NAME runtime_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_test.sh ${_tof_runtime_linked})
 set_tests_properties(runtime_links PROPERTIES LABELS runtime)
