@@ -49,8 +49,11 @@ def test_colour_model_bit_equal_to_tofcli_predict(frame):
     assert m.needs_colour and m.colour_camera == 0
     assert [c["name"] for c in m.classes][0] == "background"
     rgb = np.ascontiguousarray(frame["bgr"][..., ::-1])
+    inputs = [a.copy() for a in (frame["depth"], rgb, frame["amplitude"])]
     out = m.predict(frame["depth"], colour=rgb, amplitude=frame["amplitude"])
     assert_tofcli_numbers(out, "colour")
+    for before, after in zip(inputs, (frame["depth"], rgb, frame["amplitude"])):  # the caller's arrays untouched
+        assert np.array_equal(before.view(np.uint8), after.view(np.uint8))
     # BGR as OpenCV gives it, and a non-contiguous view: the same numbers.
     assert_tofcli_numbers(m.predict(frame["depth"], frame["bgr"], frame["amplitude"], colour_order="bgr"), "colour")
     assert_tofcli_numbers(m.predict(frame["depth"], frame["bgr"][..., ::-1], frame["amplitude"]), "colour")

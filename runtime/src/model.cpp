@@ -114,14 +114,20 @@ Prediction Model::predict(const FrameInput& in, const Calibration& calibration) 
     // calibration's depth correction.
     Frame frame;
     frame.depth = wrap(in.depth, CV_32FC1).clone();
-    frame.depth.forEach<float>([](float& z, const int*) {
-      if (!(z > 0)) z = NAN;
-    });
+    for (int y = 0; y < frame.depth.rows; ++y) {
+      float* z = frame.depth.ptr<float>(y);
+      for (int x = 0; x < frame.depth.cols; ++x)
+        if (!(z[x] > 0)) z[x] = NAN;
+    }
     applyDepthCorrection(frame.depth, rig.tofDepthCorrection);
     if (!in.amplitude.empty()) frame.amplitude = wrap(in.amplitude, CV_16UC1);
     if (impl_->texture) {
       cv::Mat image = wrap(in.colour, CV_8UC3);
-      if (in.colourOrder == ColourOrder::Rgb) cv::cvtColor(image, image, cv::COLOR_RGB2BGR);
+      if (in.colourOrder == ColourOrder::Rgb) {  // into a new image: the caller's stays as it is
+        cv::Mat bgr;
+        cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
+        image = bgr;
+      }
       frame.colour.resize(rigHasCamera ? static_cast<size_t>(cam) + 1 : 1);
       frame.colour.back() = image;
     }

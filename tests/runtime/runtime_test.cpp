@@ -95,7 +95,9 @@ TEST(Runtime, RgbColourAndRowStridesGiveTheSameNumbers) {
       for (int c = 0; c < 3; ++c) rgb[static_cast<size_t>(y * stride + 3 * x + c)] = in.colour.data[(y * w + x) * 3 + (2 - c)];
   in.colour = {rgb.data(), w, h, stride};
   in.colourOrder = rt::ColourOrder::Rgb;
+  const std::vector<std::uint8_t> before = rgb;
   expectTofcliNumbers(model.predict(in, rig), "colour");
+  EXPECT_EQ(rgb, before) << "predict wrote into the caller's colour image";
 }
 
 TEST(Runtime, LargeFrameGivesTofcliPredictNumbersBitForBit) {
