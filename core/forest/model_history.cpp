@@ -10,7 +10,7 @@
 #include "core/error/errors.h"
 #include "core/forest/model_card.h"
 #include "core/forest/model_file.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace fs = std::filesystem;
 
