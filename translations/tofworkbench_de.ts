@@ -1587,6 +1587,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Merge class %1</source>
         <translation>Klasse %1 zusammenführen</translation>
     </message>
+    <message>
+        <source>A class edit is still being written to the label files; try again in a moment.</source>
+        <translation>Eine Klassenänderung wird noch in die Label-Dateien geschrieben; bitte gleich noch einmal versuchen.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::MainWindow</name>

@@ -272,6 +272,7 @@ void MainWindow::connectControllers() {
     training_->classesChanged();
     display_->refresh2D(false);
   });
+  connect(labelling_, &LabellingController::classEditFinished, this, &MainWindow::classEditFinished);
   connect(training_, &TrainingController::trainingFinished, this, &MainWindow::trainingFinished);
   connect(training_, &TrainingController::framesRanked, this, &MainWindow::framesRanked);
   connect(training_, &TrainingController::evaluated, this, &MainWindow::evaluated);
@@ -790,6 +791,8 @@ bool MainWindow::renameClass(std::uint16_t id, const QString& name) { return lab
 bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) { return labelling_->recolourClass(id, colour); }
 bool MainWindow::moveClass(std::uint16_t id, int index) { return labelling_->moveClass(id, index); }
 bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) { return labelling_->mergeClass(from, into); }
+bool MainWindow::isEditingClasses() const { return labelling_->classEditRunning(); }
+bool MainWindow::isWriting() const { return tasks_->pendingWrites() > 0; }
 void MainWindow::train() { training_->train(); }
 bool MainWindow::isTraining() const { return training_->isTraining(); }
 int MainWindow::modelHistorySize() const { return training_->historySize(); }

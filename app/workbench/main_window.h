@@ -152,7 +152,12 @@ class MainWindow : public QMainWindow {
   bool recolourClass(std::uint16_t id, const QColor& colour);
   /// Moves a class to position `index` of the list (undoable; ids and labels stay).
   bool moveClass(std::uint16_t id, int index);
+  /// Merging and deleting run in the background (all or nothing): classEditFinished follows.
   bool mergeClass(std::uint16_t from, std::uint16_t into);
+  /// A merge, delete, or its undo or redo, is being written to the project's label files.
+  bool isEditingClasses() const;
+  /// Label files or models are still being written in the background.
+  bool isWriting() const;
   /// Models trained in this project (kept in its models/ folder), oldest first; restoring one
   /// shows its prediction again. Live mode keeps its newest 10 models, Train keeps every one.
   int modelHistorySize() const;
@@ -199,6 +204,9 @@ class MainWindow : public QMainWindow {
   /// The shown frame's colour has been registered onto its ToF grid (for big frames this comes
   /// after frameShown: the registration runs in the background).
   void colourRegistered(int index);
+  /// A merge or delete of a class (or its undo or redo) was written to every label file (`ok`), or
+  /// refused with nothing changed.
+  void classEditFinished(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 

@@ -951,6 +951,7 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   QTest::qWait(50);
   const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
   const std::string id = project.recordings[0].id;
+  QTRY_VERIFY(!window_->isWriting());  // what earlier tests painted is on disk before the folder moves
   // The recording's label folder replaced by a file: nothing can be written there (as a
   // read-only disk would do, also for root, who ignores permissions).
   const QString folder = demoDir_.filePath("demo/labels/" + QString::fromStdString(id));
@@ -1002,19 +1003,26 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   const int mugPixels = cv::countNonZero(painted == *mug), cupPixels = cv::countNonZero(painted == 2);
   QVERIFY(mugPixels > 40 && cupPixels > 40);
   // Merged into cup: every mug pixel becomes cup, on screen and on disk; the class is gone.
+  // The label files are rewritten in the background; painting is off until they are.
   QVERIFY(window_->mergeClass(*mug, 2));
+  QVERIFY(window_->isEditingClasses());
+  QVERIFY(!window_->imageView()->paintMode());
+  QTRY_VERIFY(!window_->isEditingClasses());
+  QVERIFY(window_->imageView()->paintMode());
   QCOMPARE(cv::countNonZero(window_->labels() == 2), mugPixels + cupPixels);
   QVERIFY(!projectNow().classes.idOf("mug"));
   const tof::Project p = projectNow();
   QTRY_COMPARE(cv::countNonZero(tof::loadLabels(p, p.recordings[0].id, 2, 176, 144) == 2), mugPixels + cupPixels);
   // Undo brings the class and its pixels back exactly.
   window_->undoStack()->undo();
+  QTRY_VERIFY(!window_->isEditingClasses());
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);
   QVERIFY(projectNow().classes.idOf("mug").has_value());
   // Deleting the class the shown forest predicts drops the forest and says why.
   const auto bin = projectNow().classes.idOf("bin");
   QVERIFY(bin.has_value());
   QVERIFY(window_->mergeClass(*bin, 0));
+  QTRY_VERIFY(!window_->isEditingClasses());
   QVERIFY2(window_->labelPanel()->findChild<QLabel*>("trainStatus")->text().contains("train again"),
            qPrintable(window_->labelPanel()->findChild<QLabel*>("trainStatus")->text()));
   QVERIFY(window_->prediction().empty());
@@ -1028,6 +1036,7 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   QCOMPARE(window_->labelPanel()->currentClass(), third);
   // Undoing everything restores the project's classes and the frame's labels.
   window_->undoStack()->setIndex(undoBase);
+  QTRY_VERIFY(!window_->isEditingClasses());
   QVERIFY(projectNow().classes == original);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   window_->findChild<QDockWidget*>("labelDock")->hide();
@@ -1817,6 +1826,7 @@ void WorkbenchGuiTest::classMergeReachesTheLabelsOfRemovedAndMovedRecordings() {
   QVERIFY(window_->openPath(dir.filePath("p")));
   window_->undoStack()->clear();
   QVERIFY2(window_->mergeClass(3, 2), qPrintable(window_->lastError()));
+  QTRY_VERIFY(!window_->isEditingClasses());
   const tof::Project after = tof::loadProject(dir.filePath("p").toStdString());
   for (const auto& [id, frame] : std::vector<std::pair<std::string, int>>{{"removed", 1}, {"moved", 0}}) {
     const cv::Mat l = tof::loadPaintedLabels(after, id, frame);

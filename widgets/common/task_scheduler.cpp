@@ -39,7 +39,13 @@ void TaskScheduler::run(Lane lane, const QString& title, std::function<void(cons
   });
 }
 
-void TaskScheduler::write(std::function<void()> write) { writer_->start(std::move(write)); }
+void TaskScheduler::write(std::function<void()> write) {
+  ++*pendingWrites_;
+  writer_->start([write = std::move(write), pending = pendingWrites_] {
+    write();  // writes catch what they throw: they say themselves what failed
+    --*pending;
+  });
+}
 
 void TaskScheduler::afterWrites(std::function<void()> then) {
   QPointer<TaskScheduler> self(this);

@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QString>
 #include <array>
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -51,6 +52,8 @@ class TaskScheduler : public QObject {
   void afterWrites(std::function<void()> then);
   /// Waits at most `timeoutMs` for the writes posted so far (quitting); false if they did not end.
   bool drainWrites(int timeoutMs);
+  /// Writes posted and not finished yet.
+  int pendingWrites() const { return *pendingWrites_; }
 
  Q_SIGNALS:
   void started(tof::widgets::TaskScheduler::Lane lane, const QString& title);
@@ -61,6 +64,7 @@ class TaskScheduler : public QObject {
   TaskRunner* runner(Lane lane) const { return runners_[static_cast<size_t>(lane)]; }
   std::array<TaskRunner*, kLanes> runners_{};
   QThreadPool* writer_;
+  std::shared_ptr<std::atomic<int>> pendingWrites_ = std::make_shared<std::atomic<int>>(0);
   int generation_ = 0;
 };
 

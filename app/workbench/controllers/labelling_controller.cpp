@@ -16,6 +16,7 @@
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
+#include "core/project/class_edits.h"
 #include "core/project/project.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
@@ -60,28 +61,43 @@ class LabelCommand : public QUndoCommand {
   bool first_ = true;
 };
 
-/// A class edit: the table before and after, and the label edits it made on every frame.
-class ClassCommand : public QUndoCommand {
+/// A change of the class table alone (add, rename, recolour, move): project.json only.
+class ClassTableCommand : public QUndoCommand {
  public:
-  ClassCommand(LabellingController* c, ClassTable before, ClassTable after, std::vector<std::pair<int, LabelEdit>> edits, const QString& text)
-      : QUndoCommand(text), labelling_(c), before_(std::move(before)), after_(std::move(after)), edits_(std::move(edits)) {}
+  ClassTableCommand(LabellingController* c, ClassTable before, ClassTable after, const QString& text)
+      : QUndoCommand(text), labelling_(c), before_(std::move(before)), after_(std::move(after)) {}
   void redo() override {
     if (first_) {
       first_ = false;
       return;
     }
-    for (const auto& [recording, e] : edits_) labelling_->applyLabelEdit(recording, e, false);
     labelling_->setClassTable(after_);
   }
-  void undo() override {
-    labelling_->setClassTable(before_);
-    for (const auto& [recording, e] : edits_) labelling_->applyLabelEdit(recording, e, true);
-  }
+  void undo() override { labelling_->setClassTable(before_); }
 
  private:
   LabellingController* labelling_;
   ClassTable before_, after_;
-  std::vector<std::pair<int, LabelEdit>> edits_;
+  bool first_ = true;
+};
+
+/// A merge or delete: the table and every label pixel it changed across the project, written
+/// back (all or nothing) in the background on undo and redo.
+class RelabelCommand : public QUndoCommand {
+ public:
+  RelabelCommand(LabellingController* c, ClassEdit edit, const QString& text) : QUndoCommand(text), labelling_(c), edit_(std::move(edit)) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    labelling_->applyClassEdit(edit_, false);
+  }
+  void undo() override { labelling_->applyClassEdit(edit_, true); }
+
+ private:
+  LabellingController* labelling_;
+  ClassEdit edit_;
   bool first_ = true;
 };
 
@@ -127,7 +143,7 @@ bool LabellingController::hasPaintedLabels(int frame) {
 
 void LabellingController::updatePaintMode() {
   const auto stream = display_->stream();
-  const bool canPaint = s_.project && s_.labelsReadable;
+  const bool canPaint = s_.project && s_.labelsReadable && !classEditRunning_;
   labelPanel_->setEnabledForPainting(
       canPaint,
       s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
@@ -370,6 +386,10 @@ void LabellingController::saveFrameLabels() {
 }
 
 void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
+  if (classEditRunning_) {  // after the class edit being written: edits stay in their order
+    afterClassEdit_.push_back([this, recording, edit, undo] { applyLabelEdit(recording, edit, undo); });
+    return;
+  }
   // recording >= 0: the project's; < 0: removedRecordings[-1 - recording] (class edits reach them).
   if (!s_.project || recording >= static_cast<int>(s_.project->recordings.size()) ||
       -1 - recording >= static_cast<int>(s_.project->removedRecordings.size()))
@@ -401,6 +421,10 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
 }
 
 void LabellingController::setClassTable(const ClassTable& classes) {
+  if (classEditRunning_) {  // an undo of a table edit after the merge being undone: in their order
+    afterClassEdit_.push_back([this, classes] { setClassTable(classes); });
+    return;
+  }
   if (!s_.project) return;
   s_.project->classes = classes;
   try {
@@ -409,57 +433,101 @@ void LabellingController::setClassTable(const ClassTable& classes) {
     Q_EMIT message(tr("Classes not saved: %1").arg(fromStd(e.what())), 15000);
     Q_EMIT writeFailed(fromStd(e.what()));
   }
+  showClassTable(classes);
+}
+
+void LabellingController::showClassTable(const ClassTable& classes) {
+  s_.project->classes = classes;
   labelPanel_->setClasses(classes);
   Q_EMIT classTableChanged();
 }
 
-bool LabellingController::changeClasses(const ClassTable& table, const QString& what, std::uint16_t from, std::uint16_t into, bool remap) {
-  std::vector<std::pair<int, LabelEdit>> edits;
-  if (remap) {
-    try {
-      // Every label write posted so far on disk first. (A wait on the GUI thread, as the relabelling
-      // below is: class edits over the whole project are the next to move to the background.)
-      tasks_->drainWrites(-1);
-      // Every painted frame of every recording, and of those removed whose labels are kept (index
-      // -1 - k for removedRecordings[k]): a merged or deleted class must not come back with them.
-      // Read from the label files, so a recording that moved does not stop the edit.
-      const int kept = static_cast<int>(s_.project->removedRecordings.size());
-      for (int r = -kept; r < static_cast<int>(s_.project->recordings.size()); ++r) {
-        const std::string id = r < 0 ? s_.project->removedRecordings[static_cast<size_t>(-1 - r)].id
-                                     : s_.project->recordings[static_cast<size_t>(r)].id;
-        const bool shown = s_.recording && r == s_.recordingIndex;
-        std::set<int> frames;
-        for (int f : paintedFrames(*s_.project, id)) frames.insert(f);
-        if (shown)
-          for (const auto& [f, l] : labelCache_) frames.insert(f);
-        for (int f : frames) {
-          cv::Mat l = shown ? labelsOf(f) : loadPaintedLabels(*s_.project, id, f);
-          LabelEdit e = remapLabels(l, {from}, into);
-          if (e.empty()) continue;
-          e.frame = f;
-          if (shown)
-            saveLabelsInBackground(f, l);
-          else
-            saveLabels(*s_.project, id, f, l);
-          edits.emplace_back(r, std::move(e));
-        }
-      }
-    } catch (const Error& e) {
-      // Put back what was changed so far, then say what failed.
-      for (auto it = edits.rbegin(); it != edits.rend(); ++it) applyLabelEdit(it->first, it->second, true);
-      Q_EMIT failed(tr("Classes"), fromStd(e.what()));
-      return false;
-    }
-  }
+bool LabellingController::changeClasses(const ClassTable& table, const QString& what) {
   const ClassTable before = s_.project->classes;
   setClassTable(table);
-  undo_->push(new ClassCommand(this, before, table, std::move(edits), what));
+  undo_->push(new ClassTableCommand(this, before, table, what));
   display_->refresh2D(false);
   return true;
 }
 
+bool LabellingController::refuseWhileClassEditRuns(const QString& title) {
+  if (!classEditRunning_) return false;
+  Q_EMIT failed(title, tr("A class edit is still being written to the label files; try again in a moment."));
+  return true;
+}
+
+void LabellingController::runClassEdit(const QString& title, std::function<ClassEdit(const Project&, const JobControl&)> edit,
+                                       std::function<void(const ClassEdit&)> done) {
+  // Off the GUI thread, on the writing lane: after every label write posted before it, and
+  // before any after it. Painting is off meanwhile; edits and undos wait (afterClassEdit_).
+  classEditRunning_ = true;
+  Q_EMIT classEditRunningChanged(true);
+  updatePaintMode();
+  const Project snapshot = *s_.project;
+  auto result = std::make_shared<ClassEdit>();
+  auto problem = std::make_shared<QString>();
+  QPointer<LabellingController> self(this);
+  tasks_->write([snapshot, edit, result, problem] {
+    try {
+      *result = edit(snapshot, JobControl{});
+    } catch (const std::exception& e) {
+      *problem = fromStd(e.what());
+    }
+  });
+  tasks_->afterWrites([self, title, result, problem, folder = snapshot.folder, done] {
+    if (!self) return;
+    self->classEditRunning_ = false;
+    Q_EMIT self->classEditRunningChanged(false);
+    if (self->s_.project && self->s_.project->folder == folder) {
+      if (problem->isEmpty())
+        done(*result);
+      else
+        Q_EMIT self->failed(title, *problem);  // no file changed
+    }
+    self->updatePaintMode();
+    auto queued = std::move(self->afterClassEdit_);
+    self->afterClassEdit_.clear();
+    // Another project is open now: the edits that waited were for the one closed (its files are
+    // as the last finished edit left them, each one whole).
+    if (!self->s_.project || self->s_.project->folder != folder) queued.clear();
+    Q_EMIT self->classEditFinished(problem->isEmpty());
+    for (auto& f : queued) f();
+  });
+}
+
+void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) {
+  // The label files are written; the frames of the recording shown that are in memory follow.
+  const std::string shown = s_.recordingId();
+  bool shownFrameChanged = false;
+  for (const RecordingLabelEdit& l : edit.labels) {
+    if (l.recordingId != shown) continue;
+    const auto it = labelCache_.find(l.edit.frame);
+    if (it == labelCache_.end()) continue;
+    applyEdit(it->second, l.edit, undo);  // the shown frame's s_.labels shares these pixels
+    shownFrameChanged |= l.edit.frame == s_.shownFrame;
+  }
+  showClassTable(undo ? edit.before : edit.after);
+  display_->refresh2D(false);
+  if (shownFrameChanged && display_->cloudShowsLabels()) display_->refresh3D();
+  Q_EMIT labelsEdited();
+}
+
+void LabellingController::applyClassEdit(const ClassEdit& edit, bool undo) {
+  if (classEditRunning_) {
+    afterClassEdit_.push_back([this, edit, undo] { applyClassEdit(edit, undo); });
+    return;
+  }
+  if (!s_.project) return;
+  runClassEdit(tr("Classes"),
+               [edit, undo](const Project& p, const JobControl& job) {
+                 tof::applyClassEdit(p, edit, undo, job);
+                 return edit;
+               },
+               [this, undo](const ClassEdit& e) { applyToCachedFrames(e, undo); });
+}
+
 bool LabellingController::editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit) {
-  if (!s_.project) return false;
+  if (!s_.project || refuseWhileClassEditRuns(title)) return false;
   ClassTable t = s_.project->classes;
   try {
     edit(t);  // on a copy: a refused edit changes nothing
@@ -494,15 +562,21 @@ bool LabellingController::moveClass(std::uint16_t id, int index) {
 }
 
 bool LabellingController::mergeClass(std::uint16_t from, std::uint16_t into) {
-  if (!s_.project) return false;
-  ClassTable t = s_.project->classes;
-  const ClassInfo* source = t.find(from);
-  if (!source || from == into || (into != kUnlabelled && !t.find(into))) {
+  if (!s_.project || refuseWhileClassEditRuns(tr("Merge classes"))) return false;
+  const ClassInfo* source = s_.project->classes.find(from);
+  if (!source || from == into || (into != kUnlabelled && !s_.project->classes.find(into))) {
     Q_EMIT failed(tr("Merge classes"), tr("Choose two different classes of the project."));
     return false;
   }
   const QString name = fromStd(source->name);
-  t.remove(from);
-  return changeClasses(t, into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name), from, into, true);
+  const QString what = into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name);
+  onStrokeFinished();  // a stroke in progress is written before the files are relabelled
+  runClassEdit(tr("Merge classes"),
+               [from, into](const Project& p, const JobControl& job) { return tof::mergeClass(p, from, into, job); },
+               [this, what](const ClassEdit& e) {
+                 applyToCachedFrames(e, false);
+                 undo_->push(new RelabelCommand(this, e, what));
+               });
+  return true;
 }
 }  // namespace tof::workbench

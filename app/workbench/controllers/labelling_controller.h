@@ -22,7 +22,10 @@ class QUndoStack;
 
 namespace tof {
 class ClassTable;
+struct ClassEdit;
 struct LabelEdit;
+struct Project;
+struct JobControl;
 }  // namespace tof
 
 namespace tof::widgets {
@@ -76,13 +79,23 @@ class LabellingController : public QObject {
   bool renameClass(std::uint16_t id, const QString& name);
   bool recolourClass(std::uint16_t id, const QColor& colour);
   bool moveClass(std::uint16_t id, int index);
+  /// Merges (or deletes, `into` 0) a class over every label file of the project, in the
+  /// background, all or nothing (core/project/class_edits); true if it started. classEditFinished
+  /// follows; painting is off and other edits wait meanwhile.
   bool mergeClass(std::uint16_t from, std::uint16_t into);
+  /// Undo (`undo`) or redo of a merge: the label files written back in the background.
+  void applyClassEdit(const ClassEdit& edit, bool undo);
+  bool classEditRunning() const { return classEditRunning_; }
 
  Q_SIGNALS:
   /// A label edit (or its undo) changed painted labels: Live mode retrains.
   void labelsEdited();
   /// The project's class table changed (saved, and shown in the Labels panel).
   void classTableChanged();
+  /// A class edit over the label files started (true) or ended (false).
+  void classEditRunningChanged(bool running);
+  /// A merge, delete or its undo was written (`ok`) or refused (nothing changed).
+  void classEditFinished(bool ok);
   /// For the status bar.
   void message(const QString& text, int timeoutMs);
   /// A refused edit: `message` says why (a dialog, outside tests).
@@ -99,7 +112,14 @@ class LabellingController : public QObject {
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
   /// A label edit (or its undo) on recording `recording`, not the one shown (< 0: a removed one's).
   void rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo);
-  bool changeClasses(const ClassTable& table, const QString& what, std::uint16_t from = 0, std::uint16_t into = 0, bool remap = false);
+  /// A table-only edit (add, rename, recolour, move): saved and one undo step.
+  bool changeClasses(const ClassTable& table, const QString& what);
+  /// Shows `classes` as the project's (already in project.json).
+  void showClassTable(const ClassTable& classes);
+  bool refuseWhileClassEditRuns(const QString& title);
+  void runClassEdit(const QString& title, std::function<ClassEdit(const Project&, const JobControl&)> edit,
+                    std::function<void(const ClassEdit&)> done);
+  void applyToCachedFrames(const ClassEdit& edit, bool undo);
   /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
   /// undoable change; a refused edit is shown under `title` and changes nothing.
   bool editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit);
@@ -118,6 +138,8 @@ class LabellingController : public QObject {
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
   std::vector<QAction*> polygonKeys_;
+  bool classEditRunning_ = false;
+  std::vector<std::function<void()>> afterClassEdit_;  // edits asked for while a class edit is written
 };
 
 }  // namespace tof::workbench

@@ -121,14 +121,14 @@ void TrainingController::classesChanged() {
 
 void TrainingController::clearHistory() {
   s_.forest.model.reset();
-  history_.clear();
+  history_ = {};
   historyIndex_ = -1;
   showHistory();
 }
 
 QStringList TrainingController::historyLabels() const {
   QStringList names;
-  for (const auto& h : history_) names << h.label;
+  for (const auto& e : history_.entries()) names << labelOf(e);
   return names;
 }
 
@@ -147,7 +147,7 @@ bool TrainingController::modelFitsClasses(const forest::PixelModel& m, QString* 
 }
 
 void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, int b) {
-  const int n = static_cast<int>(history_.size());
+  const int n = history_.size();
   if (!s_.project || !s_.recording || a < 0 || a >= n || b >= n) {
     panel->showMessage(tr("Choose models of the project's history (train one first)."));
     Q_EMIT evaluated(false);
@@ -177,8 +177,8 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
     std::string file;
     std::shared_ptr<const forest::PixelModel> model;
   };
-  std::vector<Job> jobs = {{history_[static_cast<size_t>(a)].file, history_[static_cast<size_t>(a)].model}};
-  if (b >= 0 && b != a) jobs.push_back({history_[static_cast<size_t>(b)].file, history_[static_cast<size_t>(b)].model});
+  std::vector<Job> jobs = {{history_.entry(a).file, history_.entry(a).model}};
+  if (b >= 0 && b != a) jobs.push_back({history_.entry(b).file, history_.entry(b).model});
   const std::string folder = s_.recording->folder();
   auto results = std::make_shared<std::vector<evaluation::ConfusionMatrix>>();
   tasks_->run(
@@ -211,64 +211,37 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
 }
 
 void TrainingController::loadHistory() {
-  namespace fs = std::filesystem;
-  history_.clear();
+  history_ = forest::ModelHistory::load(s_.project->folder);
   historyIndex_ = -1;
   s_.forest.model.reset();
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(fs::path(s_.project->folder) / "models", ec))
-    if (e.path().extension() == ".tofforest") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());  // names start with the time of training
-  for (const auto& f : files)
-    history_.push_back({f, nullptr, fromStd(fs::path(f).stem().string()), fs::path(f).stem().string().find("-live") != std::string::npos});
   showHistory();
 }
 
-void TrainingController::showHistory() {
-  QStringList entries;
-  for (const auto& h : history_) entries << h.label;
-  labelPanel_->setHistory(entries, historyIndex_);
+QString TrainingController::labelOf(const forest::ModelHistory::Entry& e) const {
+  if (!std::isfinite(e.trainMs) || !e.model) return fromStd(e.name);  // found on disk: its file's name
+  const forest::PixelModel& m = *e.model;
+  return tr("%1: %2 pixels, %3 classes, %4 ms%5")
+      .arg(QDateTime::fromMSecsSinceEpoch(e.trainedMs).toLocalTime().toString("HH:mm:ss"))
+      .arg(m.provenance.trainingPixels)
+      .arg(m.classCount())
+      .arg(e.trainMs, 0, 'f', 0)
+      .arg((std::isfinite(m.provenance.oobAccuracy) ? tr(", out-of-bag %1 %").arg(100 * m.provenance.oobAccuracy, 0, 'f', 1) : QString()) +
+           (e.live ? tr(" (live)") : QString()));
 }
+
+void TrainingController::showHistory() { labelPanel_->setHistory(historyLabels(), historyIndex_); }
 
 void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live) {
   if (!s_.project) return;
-  namespace fs = std::filesystem;
-  const QString stamp = QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss-zzz");
-  const std::string file =
-      (fs::path(s_.project->folder) / "models" / (stamp.toStdString() + (live ? "-live" : "") + ".tofforest")).string();
-  const QString label = tr("%1: %2 pixels, %3 classes, %4 ms%5")
-                            .arg(QDateTime::currentDateTime().toString("HH:mm:ss"))
-                            .arg(model->provenance.trainingPixels)
-                            .arg(model->classCount())
-                            .arg(ms, 0, 'f', 0)
-                            .arg((std::isfinite(model->provenance.oobAccuracy)
-                                      ? tr(", out-of-bag %1 %").arg(100 * model->provenance.oobAccuracy, 0, 'f', 1)
-                                      : QString()) +
-                                 (live ? tr(" (live)") : QString()));
-  history_.push_back({file, model, label, live});
-  historyIndex_ = static_cast<int>(history_.size()) - 1;
   // Live mode trains after every stroke: of its models only the newest ten stay on disk.
-  std::vector<std::string> drop;
-  int liveCount = 0;
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it)
-    if (it->live && ++liveCount > 10) drop.push_back(it->file);
-  if (!drop.empty()) {
-    history_.erase(std::remove_if(history_.begin(), history_.end(),
-                                  [&](const HistoryEntry& h) { return std::find(drop.begin(), drop.end(), h.file) != drop.end(); }),
-                   history_.end());
-    historyIndex_ = static_cast<int>(history_.size()) - 1;
-  }
+  const forest::ModelHistory::PendingWrite write = history_.add(std::move(model), ms, live, softwareVersion());
+  historyIndex_ = history_.size() - 1;
   showHistory();
   // Written by the writing lane: off the GUI thread, in order with the labels, finished before closing.
-  forest::PixelModel copy = *model;
-  copy.provenance.software = softwareVersion();
   QPointer<TrainingController> self(this);
-  tasks_->write([copy, file, drop, self] {
+  tasks_->write([write, self] {
     try {
-      std::filesystem::create_directories(std::filesystem::path(file).parent_path());
-      forest::writePixelModel(copy, file);
-      for (const auto& f : drop) std::filesystem::remove(f);
+      write.run();
     } catch (const std::exception& e) {
       const QString message = QString::fromStdString(e.what());
       QMetaObject::invokeMethod(qApp, [self, message] {
@@ -279,28 +252,26 @@ void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> 
 }
 
 bool TrainingController::restoreModel(int index) {
-  if (index < 0 || index >= static_cast<int>(history_.size())) return false;
-  HistoryEntry& h = history_[static_cast<size_t>(index)];
+  if (index < 0 || index >= history_.size()) return false;
+  std::shared_ptr<const forest::PixelModel> model;
   try {
-    if (!h.model) {  // an entry found on disk (those of this session keep their model)
-      h.model = std::make_shared<forest::PixelModel>(forest::readPixelModel(h.file));
-    }
+    model = history_.model(index);  // an entry found on disk is read now (those of this session keep theirs)
   } catch (const Error& e) {
     Q_EMIT failed(tr("Restore model"), fromStd(e.what()));
     showHistory();
     return false;
   }
   QString why;
-  if (!modelFitsClasses(*h.model, &why)) {
+  if (!modelFitsClasses(*model, &why)) {
     Q_EMIT failed(tr("Restore model"), why);
     showHistory();
     return false;
   }
-  s_.forest.model = h.model;
+  s_.forest.model = model;
   historyIndex_ = index;
   showHistory();
   clearPrediction();
-  labelPanel_->setStatus(tr("Restored %1").arg(h.label));
+  labelPanel_->setStatus(tr("Restored %1").arg(labelOf(history_.entry(index))));
   predictShownFrame();
   rankTimer_->start();
   return true;

@@ -11,11 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "core/forest/model_history.h"
+
 class QTimer;
 
-namespace tof::forest {
-struct PixelModel;
-}
 
 namespace tof::widgets {
 class EvaluationPanel;
@@ -63,7 +62,7 @@ class TrainingController : public QObject {
   /// bare recording.
   void loadHistory();
   void clearHistory();
-  int historySize() const { return static_cast<int>(history_.size()); }
+  int historySize() const { return history_.size(); }
   QStringList historyLabels() const;
   bool restoreModel(int index);
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background into `panel`.
@@ -83,6 +82,9 @@ class TrainingController : public QObject {
   bool modelFitsClasses(const forest::PixelModel& m, QString* why) const;
   void addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live);
   void showHistory();
+  /// How an entry is listed: time, pixels, classes, training time for models of this session;
+  /// the file's name for those found on disk.
+  QString labelOf(const forest::ModelHistory::Entry& e) const;
 
   WorkbenchState& s_;
   FrameDisplay* display_;
@@ -97,13 +99,7 @@ class TrainingController : public QObject {
   bool liveRun_ = false;  // the training about to start was asked for by Live mode
   struct Training;
   std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
-  struct HistoryEntry {
-    std::string file;                                 // in the project's models/ folder
-    std::shared_ptr<const forest::PixelModel> model;  // null until restored (read from file)
-    QString label;
-    bool live = false;
-  };
-  std::vector<HistoryEntry> history_;
+  forest::ModelHistory history_;  // the project's models/ folder
   int historyIndex_ = -1;
 };
 

@@ -2,7 +2,6 @@
 
 #include <QAction>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QPointer>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -14,10 +13,8 @@
 #include "core/error/errors.h"
 #include "core/exporters/cloud_export.h"
 #include "core/forest/batch_predict.h"
-#include "core/forest/model_card.h"
-#include "core/forest/model_file.h"
+#include "core/forest/model_history.h"
 #include "core/forest/pixel_forest.h"
-#include "core/io/atomic_file.h"
 #include "core/io/recording.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
@@ -45,8 +42,7 @@ bool ExportModelReaction::exportTo(const QString& path) {
     forest::PixelModel m = *s.forest.model;
     m.provenance.software = softwareVersion();
     if (m.provenance.sources.empty() && s.recording) m.provenance.sources.push_back(s.recording->folder() + " (painted labels)");
-    forest::writePixelModel(m, file);
-    writeFileAtomic(file + ".md", forest::modelCardMarkdown(m, QFileInfo(path).fileName().toStdString()));
+    forest::exportModelWithCard(m, file);
     ctx_.status(tr("Wrote %1 and its model card").arg(path), 8000);
     return true;
   } catch (const Error& e) {
