@@ -6,6 +6,8 @@ add_library(tof_widgets STATIC
   common/task_runner.cpp
   common/task_scheduler.h
   common/task_scheduler.cpp
+  common/task_progress.h
+  common/task_progress.cpp
   common/scrolling.h
   common/scrolling.cpp
   common/wheel_guard.h

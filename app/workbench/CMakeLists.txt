@@ -3,7 +3,8 @@ set(CMAKE_AUTOMOC ON)
 add_library(tof_workbench_app STATIC
   main_window.h
   main_window.cpp
-  main_window_project.cpp
+  menu_builders.h
+  menu_builders.cpp
   workbench_state.h
   workbench_state.cpp
   streams.h
@@ -15,12 +16,16 @@ add_library(tof_workbench_app STATIC
   controllers/frame_display.cpp
   controllers/labelling_controller.h
   controllers/labelling_controller.cpp
+  controllers/project_controller.h
+  controllers/project_controller.cpp
   controllers/training_controller.h
   controllers/training_controller.cpp
   reactions/reaction.h
   reactions/reaction.cpp
   reactions/export_reactions.h
   reactions/export_reactions.cpp
+  reactions/file_reactions.h
+  reactions/file_reactions.cpp
   startup.h
   startup.cpp
 )

@@ -1,30 +1,19 @@
 #pragma once
-// The workbench's main window: frame browser, 2D view of one stream, 3D view of the cloud,
-// linked cursor between them, menus, toolbars and status bar.
-#include <QImage>
+// The workbench's main window: the layout (2D and 3D views, docked panels, menus, tool bar,
+// status bar) and the wiring between the controllers that do the work (controllers/) and the
+// reactions that run its actions (reactions/). Its public functions are the workbench's API for
+// tests and the command line; each hands over to a controller or reaction.
 #include <QMainWindow>
-#include <map>
-#include <functional>
+#include <cstdint>
 #include <memory>
 #include <string>
-#include <vector>
 #include <opencv2/core/mat.hpp>
 
 #include "app/workbench/streams.h"
 #include "app/workbench/workbench_state.h"
 
-class QAction;
-class QComboBox;
 class QDockWidget;
-class QSlider;
-class QDoubleSpinBox;
-class QCheckBox;
 class QLabel;
-class QMenu;
-class QProgressBar;
-class QToolButton;
-class QThreadPool;
-class QTimer;
 class QUndoStack;
 
 namespace tof {
@@ -60,7 +49,7 @@ namespace tof::workbench {
 class FrameDisplay;
 class LabellingController;
 class TrainingController;
-class ExportReactions;
+class ProjectController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -211,35 +200,21 @@ class MainWindow : public QMainWindow {
   void exportFinished(bool ok, const QString& message);
 
  private:
-  void buildActions();
   void buildViews();
-  void buildDocks();
   void connectControllers();
-  std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
-  void showRecording(std::unique_ptr<RecordingReader> reader);
-  /// Lets go of the recording shown: its stroke finished, labels written, jobs for it dropped.
-  void releaseShownRecording();
-  void showFrame(int index);
+  void buildActions();
   void showError(const QString& title, const QString& message);
-  void openDialog();
-  void updateTitle();
-  /// Nothing shown: a project without (readable) recordings.
-  void showNoRecording(const QString& why);
-  void refreshRecordingChooser();
-  void rememberRecent(const QString& path);
-  void fillRecentMenu();
-  void updateProjectActions();
-  /// After opening a project whose recordings `ids` cannot be read: offers to locate each.
-  void offerToLocate(const QStringList& ids);
+  QDockWidget* addDock(const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area);
 
   WorkbenchState state_;
-  std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
   widgets::TaskScheduler* tasks_ = nullptr;  // every background job, and the writing of label files and models
   QUndoStack* undo_ = nullptr;
   FrameDisplay* display_ = nullptr;
   LabellingController* labelling_ = nullptr;
   TrainingController* training_ = nullptr;
-  ExportReactions* exports_ = nullptr;
+  ProjectController* project_ = nullptr;
+  struct Reactions;
+  std::unique_ptr<Reactions> reactions_;
 
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
@@ -252,14 +227,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* labelDock_ = nullptr;
   widgets::EvaluationPanel* evaluation_ = nullptr;
   QDockWidget* evaluationDock_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
-  QAction* saveAsAction_ = nullptr;
-  QAction* addRecordingAction_ = nullptr;
-  QAction* removeRecordingAction_ = nullptr;
-  QComboBox* recordingBox_ = nullptr;
-  QAction* recordingAction_ = nullptr;
   QLabel* frameLabel_ = nullptr;
-  QProgressBar* progress_ = nullptr;
   QString lastError_;
 };
 

@@ -1,6 +1,8 @@
 #include "app/workbench/controllers/labelling_controller.h"
 
+#include <QAbstractButton>
 #include <QAction>
+#include <QWidget>
 #include <QColor>
 #include <QCoreApplication>
 #include <QPointer>
@@ -14,6 +16,7 @@
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
+#include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
 #include "core/project/class_edits.h"
@@ -105,13 +108,62 @@ class RelabelCommand : public QUndoCommand {
 
 LabellingController::LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
                                          widgets::TaskScheduler* tasks, std::function<bool()> labellingOpen, QObject* parent)
-    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), tasks_(tasks), labellingOpen_(std::move(labellingOpen)) {}
+    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), tasks_(tasks), labellingOpen_(std::move(labellingOpen)) {
+  connect(display_->imageView(), &widgets::FrameImageView::strokePoint, this, &LabellingController::onStrokePoint);
+  connect(display_->imageView(), &widgets::FrameImageView::strokeFinished, this, &LabellingController::onStrokeFinished);
+  connect(display_->cloudView(), &widgets::PointCloudView::pointPicked, this, &LabellingController::onPointPicked);
+  connect(display_->cloudView(), &widgets::PointCloudView::pickFinished, this, &LabellingController::onStrokeFinished);
+  connect(display_, &FrameDisplay::paint3DToggled, this, &LabellingController::updatePaintMode);
+  connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &LabellingController::updatePaintMode);
+  connect(labelPanel_, &widgets::LabelPanel::addClassRequested, this, [this](const QString& name) {
+    const Rgb c = distinctClassColour(s_.project ? s_.project->classes.size() : 0);  // far from the others' colours
+    addClass(name, QColor(c.r, c.g, c.b));
+  });
+  connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &LabellingController::renameClass);
+  connect(labelPanel_, &widgets::LabelPanel::recolourClassRequested, this, &LabellingController::recolourClass);
+  connect(labelPanel_, &widgets::LabelPanel::mergeClassRequested, this, &LabellingController::mergeClass);
+  connect(labelPanel_, &widgets::LabelPanel::moveClassRequested, this, [this](std::uint16_t id, int index) {
+    if (moveClass(id, index)) labelPanel_->chooseClassRow(index);  // the moved class stays chosen
+  });
+}
 
 LabellingController::~LabellingController() = default;
 
 void LabellingController::setPolygonKeys(std::vector<QAction*> keys) {
   polygonKeys_ = std::move(keys);
   for (QAction* a : polygonKeys_) a->setEnabled(!polygon_.isEmpty());
+}
+
+void LabellingController::addPaintingKeys(QWidget* window, std::function<bool()> open, std::function<void()> train) {
+  for (int k = 0; k < 9; ++k) {
+    auto* a = new QAction(window);
+    a->setShortcut(QKeySequence(Qt::Key_1 + k));
+    connect(a, &QAction::triggered, this, [this, k, open] {
+      if (open()) labelPanel_->chooseClassRow(k);
+    });
+    window->addAction(a);
+  }
+  auto key = [this, window, open](QKeySequence seq, std::function<void()> fn) {
+    auto* a = new QAction(window);
+    a->setShortcut(seq);
+    connect(a, &QAction::triggered, this, [fn, open] {
+      if (open()) fn();
+    });
+    window->addAction(a);
+    return a;
+  };
+  key(QKeySequence(Qt::Key_BracketLeft), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() - 1); });
+  key(QKeySequence(Qt::Key_BracketRight), [this] { labelPanel_->setBrushRadius(labelPanel_->brushRadius() + 1); });
+  key(QKeySequence(Qt::Key_T), train);
+  // Enter and Esc belong to the polygon only while one is drawn (spin boxes and lists keep them otherwise).
+  setPolygonKeys({key(QKeySequence(Qt::Key_Return), [this] { closePolygon(); }),
+                  key(QKeySequence(Qt::Key_Enter), [this] { closePolygon(); }),
+                  key(QKeySequence(Qt::Key_Escape), [this] { cancelPolygon(); })});
+  for (auto [k, name] : {std::pair{Qt::Key_B, "brushTool"}, std::pair{Qt::Key_E, "eraserTool"}, std::pair{Qt::Key_G, "fillTool"},
+                         std::pair{Qt::Key_P, "polygonTool"}})
+    key(QKeySequence(k), [this, n = QString(name)] {
+      if (auto* b = labelPanel_->findChild<QAbstractButton*>(n)) b->click();
+    });
 }
 
 void LabellingController::frameShown(int index) {

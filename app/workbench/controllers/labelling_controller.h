@@ -19,6 +19,7 @@
 class QAction;
 class QColor;
 class QUndoStack;
+class QWidget;
 
 namespace tof {
 class ClassTable;
@@ -46,8 +47,10 @@ class LabellingController : public QObject {
                       widgets::TaskScheduler* tasks, std::function<bool()> labellingOpen, QObject* parent);
   ~LabellingController() override;
 
-  /// Enter, Enter (keypad) and Esc: enabled while a polygon is drawn.
-  void setPolygonKeys(std::vector<QAction*> keys);
+  /// The painting keys on `window`, acting while `open()` (the Labels panel shown): 1-9 choose a
+  /// class, [ ] the brush size, B / E / G / P the tool, T `train`s, Enter and Esc close or cancel
+  /// a polygon (only while one is drawn: spin boxes and lists keep them otherwise).
+  void addPaintingKeys(QWidget* window, std::function<bool()> open, std::function<void()> train);
   /// Who may paint where: the Labels panel's state, the 2D view's and the 3D view's paint modes.
   void updatePaintMode();
 
@@ -107,6 +110,7 @@ class LabellingController : public QObject {
   /// One point of a stroke (or a click of the fill and polygon tools) at `pixel` of the 2D
   /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
   void strokeAt(QPoint pixel, bool first, int colourCamera);
+  void setPolygonKeys(std::vector<QAction*> keys);
   void pushEdit(LabelEdit edit);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);

@@ -75,6 +75,9 @@ TrainingController::TrainingController(WorkbenchState& state, Parts parts, std::
   rankTimer_->setSingleShot(true);
   rankTimer_->setInterval(800);  // after Live mode's burst of trainings, not during it
   connect(rankTimer_, &QTimer::timeout, this, &TrainingController::rankFramesForLabelling);
+  connect(labelPanel_, &widgets::LabelPanel::trainRequested, this, &TrainingController::train);
+  connect(labelPanel_, &widgets::LabelPanel::historyChosen, this, &TrainingController::restoreModel);
+  connect(labelPanel_, &widgets::LabelPanel::liveToggled, this, &TrainingController::liveToggled);
   connect(tasks_, &widgets::TaskScheduler::finished, this, [this](Lane lane) {
     if (lane != Lane::Foreground) return;
     // A training asked for while any job ran (a prediction, the demo, another training) starts

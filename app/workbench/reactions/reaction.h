@@ -19,6 +19,7 @@ namespace tof::workbench {
 struct WorkbenchState;
 class FrameDisplay;
 class LabellingController;
+class ProjectController;
 
 struct ReactionContext {
   WorkbenchState& state;
@@ -26,6 +27,7 @@ struct ReactionContext {
   widgets::TaskScheduler* tasks;  ///< background work (exports run in its foreground lane)
   FrameDisplay* display;
   LabellingController* labelling;
+  ProjectController* project;
   std::function<void(const QString& title, const QString& message)> showError;  ///< dialog (outside tests), status bar, lastError
   std::function<void(const QString& text, int timeoutMs)> status;               ///< the status bar
 };
@@ -36,6 +38,8 @@ class Reaction : public QObject {
  public:
   Reaction(QAction* action, ReactionContext& context);
   QAction* action() const { return action_; }
+  /// Enables the action when it can run (what is open changed); all by default.
+  virtual void updateEnableState() {}
 
  Q_SIGNALS:
   /// A background job the reaction started ended (`ok` false: `message` says why).

@@ -1,0 +1,127 @@
+#pragma once
+// What is open and shown: opening a project or a recording, the project's recordings (add,
+// remove, relocate, choose), new projects and copies, the recent list, imports joining the
+// project, a calibration applied to the project's recordings, and the frame shown (the
+// browser's choice, read through the frame cache within the memory limit).
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <memory>
+#include <string>
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QUndoStack;
+class QWidget;
+
+namespace tof {
+class ClassTable;
+class RecordingReader;
+struct Rig;
+}  // namespace tof
+
+namespace tof::widgets {
+class FrameBrowser;
+class LabelPanel;
+class TaskScheduler;
+class TimelineStrip;
+}  // namespace tof::widgets
+
+namespace tof::workbench {
+
+struct WorkbenchState;
+class FrameDisplay;
+class LabellingController;
+class TrainingController;
+
+class ProjectController : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Parts {
+    FrameDisplay* display;
+    LabellingController* labelling;
+    TrainingController* training;
+    widgets::TaskScheduler* tasks;
+    QUndoStack* undo;
+    widgets::FrameBrowser* browser;
+    widgets::TimelineStrip* timeline;
+    widgets::LabelPanel* labelPanel;
+    QLabel* frameLabel;  ///< the status bar's "Frame i / n" field
+    QWidget* window;     ///< parent of dialogs
+  };
+  ProjectController(WorkbenchState& state, Parts parts, QObject* parent);
+
+  /// The tool bar's recording chooser (shown by `action` when the project has several).
+  QComboBox* recordingChooser() const { return recordingBox_; }
+  void setRecordingChooserAction(QAction* action);
+
+  /// Opens a project folder (project.json) or a recording folder (recording.json). Errors are
+  /// shown to the user (and returned false); the current data stays as it was.
+  bool openPath(const QString& path);
+  /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
+  bool selectRecording(int index);
+  /// Shows frame `index` of the recording (from the frame cache; while scrubbing only if loaded).
+  void showFrame(int index);
+
+  /// File > New Project: the dialog, then newProject().
+  void openNewProjectDialog();
+  bool newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording = {});
+  bool createProjectForShownRecording();
+  bool saveProjectAs(const QString& folder);
+  bool addRecordingToProject(const QString& folder);
+  bool removeShownRecording();
+  bool relocateRecording(const QString& id, const QString& folder);
+  /// File > Import Recording: the import dialog, inspecting `source` if one is given.
+  void openImport(const QString& source = {});
+  bool addImportedRecording(const QString& folder, bool toProject);
+  int applyRigToProject(const Rig& rig);
+
+  QStringList recentPaths() const;
+  /// File > Open Recent, as the menu is about to show.
+  void fillRecentMenu(QMenu* menu);
+  void setMemoryLimitMiB(int mib);
+  int memoryLimitMiB() const;
+
+ Q_SIGNALS:
+  /// A frame has been loaded and both views updated.
+  void frameShown(int index);
+  /// The project or recording shown changed (actions that need one update).
+  void shownChanged();
+  void titleChanged(const QString& title);
+  void message(const QString& text, int timeoutMs);
+  void failed(const QString& title, const QString& message);
+
+ private:
+  std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
+  void showRecording(std::unique_ptr<RecordingReader> reader);
+  /// Lets go of the recording shown: its stroke finished, jobs for it dropped.
+  void releaseShownRecording();
+  /// Nothing shown: a project without (readable) recordings.
+  void showNoRecording(const QString& why);
+  void refreshRecordingChooser();
+  void rememberRecent(const QString& path);
+  void updateTitle();
+  void updateProjectActions();
+  /// After opening a project whose recordings `ids` cannot be read: offers to locate each.
+  void offerToLocate(const QStringList& ids);
+
+  WorkbenchState& s_;
+  FrameDisplay* display_;
+  LabellingController* labelling_;
+  TrainingController* training_;
+  widgets::TaskScheduler* tasks_;
+  QUndoStack* undo_;
+  widgets::FrameBrowser* browser_;
+  widgets::TimelineStrip* timeline_;
+  widgets::LabelPanel* labelPanel_;
+  QLabel* frameLabel_;
+  QWidget* window_;
+  QComboBox* recordingBox_ = nullptr;
+  QAction* recordingAction_ = nullptr;
+  std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
+};
+
+}  // namespace tof::workbench
