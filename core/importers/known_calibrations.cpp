@@ -8,7 +8,7 @@
 #include "core/importers/detail/file_layout.h"
 #include "core/importers/detail/intrinsics_files.h"
 #include "core/importers/detail/mat_v5.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/json_file.h"
 
 namespace fs = std::filesystem;
 

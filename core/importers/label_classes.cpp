@@ -9,8 +9,8 @@
 #include "core/error/errors.h"
 #include "core/importers/format_importer.h"
 #include "core/importers/image_frames.h"
-#include "core/io/atomic_file.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/atomic_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof::importers {
 

@@ -8,9 +8,9 @@
 #include <utility>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
+#include "core/serial/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -6,9 +6,9 @@
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
 #include "core/io/indexed_png.h"
 #include "core/project/project.h"
+#include "core/serial/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -4,10 +4,10 @@
 #include <filesystem>
 
 #include "core/error/errors.h"
-#include "core/io/detail/json_file.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "core/labels/class_table_json.h"
+#include "core/serial/json_file.h"
 
 namespace fs = std::filesystem;
 

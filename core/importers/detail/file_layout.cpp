@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
+#include "core/serial/atomic_file.h"
 
 namespace fs = std::filesystem;
 

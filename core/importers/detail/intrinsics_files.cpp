@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/error/errors.h"
-#include "core/io/atomic_file.h"
-#include "core/io/detail/json_file.h"
+#include "core/serial/atomic_file.h"
+#include "core/serial/json_file.h"
 
 namespace tof::importers {
 namespace {
