@@ -30,6 +30,7 @@ add_library(tof_core STATIC
   project/label_export.cpp
   project/project_setup.cpp
   project/class_edits.cpp
+  edit/edit_history.cpp
   importers/import_plan.cpp
   importers/format_registry.cpp
   importers/depth_coding.cpp

@@ -13,6 +13,7 @@ add_executable(tof_core_tests
   core/camera/camera_model_test.cpp
   core/camera/rig_io_test.cpp
   core/io/recording_test.cpp
+  core/edit/edit_history_test.cpp
   core/io/frame_cache_test.cpp
   core/io/bad_input_test.cpp
   core/io/npy_test.cpp

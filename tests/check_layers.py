@@ -37,6 +37,7 @@ CORE_MODULES = {
     "features": ["camera", "error", "geometry", "io", "labels", "memory", "preprocess", "project", "task"],
     "forest": ["error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
     "objects": ["camera", "error", "forest", "geometry", "importers", "io", "registration", "serial", "synth", "task"],
+    "edit": ["error", "labels", "project"],
     "experiments": ["error", "evaluation", "features", "forest", "importers", "synth", "task"],
 }
 

@@ -8,6 +8,7 @@ add_library(tof_widgets STATIC
   common/task_scheduler.cpp
   common/task_progress.h
   common/task_progress.cpp
+  common/edit_command.h
   common/scrolling.h
   common/scrolling.cpp
   common/wheel_guard.h

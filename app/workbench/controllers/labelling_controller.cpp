@@ -6,7 +6,6 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QPointer>
-#include <QUndoCommand>
 #include <QUndoStack>
 #include <cmath>
 #include <set>
@@ -15,12 +14,14 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/workbench_state.h"
+#include "core/edit/label_edits.h"
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
 #include "core/project/class_edits.h"
 #include "core/project/project.h"
+#include "widgets/common/edit_command.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
@@ -41,68 +42,6 @@ cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
   }
   return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
-
-/// One label edit on the undo stack. The edit is already applied when pushed, so the first
-/// redo() does nothing.
-class LabelCommand : public QUndoCommand {
- public:
-  LabelCommand(LabellingController* c, int recording, LabelEdit e, const QString& text)
-      : QUndoCommand(text), labelling_(c), recording_(recording), edit_(std::move(e)) {}
-  void redo() override {
-    if (first_) {
-      first_ = false;
-      return;
-    }
-    labelling_->applyLabelEdit(recording_, edit_, false);
-  }
-  void undo() override { labelling_->applyLabelEdit(recording_, edit_, true); }
-
- private:
-  LabellingController* labelling_;
-  int recording_;
-  LabelEdit edit_;
-  bool first_ = true;
-};
-
-/// A change of the class table alone (add, rename, recolour, move): project.json only.
-class ClassTableCommand : public QUndoCommand {
- public:
-  ClassTableCommand(LabellingController* c, ClassTable before, ClassTable after, const QString& text)
-      : QUndoCommand(text), labelling_(c), before_(std::move(before)), after_(std::move(after)) {}
-  void redo() override {
-    if (first_) {
-      first_ = false;
-      return;
-    }
-    labelling_->setClassTable(after_);
-  }
-  void undo() override { labelling_->setClassTable(before_); }
-
- private:
-  LabellingController* labelling_;
-  ClassTable before_, after_;
-  bool first_ = true;
-};
-
-/// A merge or delete: the table and every label pixel it changed across the project, written
-/// back (all or nothing) in the background on undo and redo.
-class RelabelCommand : public QUndoCommand {
- public:
-  RelabelCommand(LabellingController* c, ClassEdit edit, const QString& text) : QUndoCommand(text), labelling_(c), edit_(std::move(edit)) {}
-  void redo() override {
-    if (first_) {
-      first_ = false;
-      return;
-    }
-    labelling_->applyClassEdit(edit_, false);
-  }
-  void undo() override { labelling_->applyClassEdit(edit_, true); }
-
- private:
-  LabellingController* labelling_;
-  ClassEdit edit_;
-  bool first_ = true;
-};
 
 }  // namespace
 
@@ -344,7 +283,7 @@ void LabellingController::pushEdit(LabelEdit edit) {
   const QString what = labelPanel_->tool() == widgets::LabelTool::Eraser ? tr("Erase %n pixel(s)", "", static_cast<int>(edit.pixels.size()))
                                                                          : tr("Label %n pixel(s)", "", static_cast<int>(edit.pixels.size()));
   const cv::Rect changed = display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect();
-  undo_->push(new LabelCommand(this, s_.recordingIndex, std::move(edit), what));
+  undo_->push(new widgets::EditCommand(std::make_unique<edit::PaintEdit>(*this, s_.recordingIndex, std::move(edit), what.toStdString()), what));
   saveFrameLabels();
   display_->refreshOverlay(changed);
   if (display_->cloudShowsLabels()) display_->refresh3D();
@@ -497,7 +436,7 @@ void LabellingController::showClassTable(const ClassTable& classes) {
 bool LabellingController::changeClasses(const ClassTable& table, const QString& what) {
   const ClassTable before = s_.project->classes;
   setClassTable(table);
-  undo_->push(new ClassTableCommand(this, before, table, what));
+  undo_->push(new widgets::EditCommand(std::make_unique<edit::ClassTableEdit>(*this, before, table, what.toStdString()), what));
   display_->refresh2D(false);
   return true;
 }
@@ -627,7 +566,7 @@ bool LabellingController::mergeClass(std::uint16_t from, std::uint16_t into) {
                [from, into](const Project& p, const JobControl& job) { return tof::mergeClass(p, from, into, job); },
                [this, what](const ClassEdit& e) {
                  applyToCachedFrames(e, false);
-                 undo_->push(new RelabelCommand(this, e, what));
+                 undo_->push(new widgets::EditCommand(std::make_unique<edit::RelabelEdit>(*this, e, what.toStdString()), what));
                });
   return true;
 }

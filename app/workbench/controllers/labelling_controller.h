@@ -16,15 +16,14 @@
 #include <vector>
 #include <opencv2/core/mat.hpp>
 
+#include "core/edit/label_edits.h"
+
 class QAction;
 class QColor;
 class QUndoStack;
 class QWidget;
 
 namespace tof {
-class ClassTable;
-struct ClassEdit;
-struct LabelEdit;
 struct Project;
 struct JobControl;
 }  // namespace tof
@@ -39,7 +38,7 @@ namespace tof::workbench {
 struct WorkbenchState;
 class FrameDisplay;
 
-class LabellingController : public QObject {
+class LabellingController : public QObject, public edit::LabelEditTarget {
   Q_OBJECT
 
  public:
@@ -75,9 +74,9 @@ class LabellingController : public QObject {
   bool hasPaintedLabels(int frame);
 
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
-  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
+  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo) override;
   /// Makes `classes` the project's table (saved in project.json) and shows it.
-  void setClassTable(const ClassTable& classes);
+  void setClassTable(const ClassTable& classes) override;
   bool addClass(const QString& name, const QColor& colour);
   bool renameClass(std::uint16_t id, const QString& name);
   bool recolourClass(std::uint16_t id, const QColor& colour);
@@ -87,7 +86,7 @@ class LabellingController : public QObject {
   /// follows; painting is off and other edits wait meanwhile.
   bool mergeClass(std::uint16_t from, std::uint16_t into);
   /// Undo (`undo`) or redo of a merge: the label files written back in the background.
-  void applyClassEdit(const ClassEdit& edit, bool undo);
+  void applyClassEdit(const ClassEdit& edit, bool undo) override;
   bool classEditRunning() const { return classEditRunning_; }
 
  Q_SIGNALS:
