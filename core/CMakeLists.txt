@@ -87,6 +87,7 @@ add_library(tof_core STATIC
   forest/model_history.cpp
   forest/label_next.cpp
   forest/training_budget.cpp
+  forest/live_trainer.cpp
   forest/batch_predict.cpp
   evaluation/metrics.cpp
   objects/descriptors.cpp

@@ -46,6 +46,7 @@ add_executable(tof_core_tests
   core/forest/forest_test.cpp
   core/forest/label_next_test.cpp
   core/forest/training_budget_test.cpp
+  core/forest/live_trainer_test.cpp
   core/forest/model_history_test.cpp
   core/geometry/surface_test.cpp
   core/geometry/fpfh_test.cpp

@@ -101,6 +101,8 @@ struct SettingsOptions {
   }
 };
 
+/// Training data, built the one way the workbench's is too (forest::LiveTrainer prepares its
+/// frames with the same features::prepareRecording and trains with the same trainPixelModel).
 tof::features::LabelledFrames loadAll(const std::vector<std::string>& inputs, const std::vector<int>& frames,
                                       const tof::features::FeatureSpec& spec, const tof::PreprocessSettings& pre,
                                       const tof::JobControl& job) {

@@ -4,10 +4,9 @@
 #include <QDateTime>
 #include <QPointer>
 #include <QTimer>
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <utility>
 #include <opencv2/core.hpp>
@@ -18,12 +17,11 @@
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
-#include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/label_next.h"
+#include "core/forest/live_trainer.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
-#include "core/forest/training_budget.h"
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
@@ -43,17 +41,6 @@ using Lane = widgets::TaskScheduler::Lane;
 constexpr long kLiveTrainingPixels = 10000;
 
 }  // namespace
-
-/// What retraining keeps: the features of every frame labelled so far (in the order they were
-/// first labelled, which the feature cache's keys refer to) and the cache itself.
-struct TrainingController::Training {
-  features::FeatureSpec spec;
-  PreprocessSettings preprocess;
-  std::string recording;
-  std::vector<int> frameOrder;
-  std::vector<features::FrameFeatures> frames;
-  std::unique_ptr<features::FeatureCache> cache;
-};
 
 TrainingController::TrainingController(WorkbenchState& state, Parts parts, std::function<bool()> labellingOpen, QObject* parent)
     : QObject(parent),
@@ -331,7 +318,7 @@ void TrainingController::train() {
     return;
   }
   // Every labelled frame of the recording, labels copied now (the worker never sees s_.labels).
-  std::vector<std::pair<int, cv::Mat>> labelled;
+  std::map<int, cv::Mat> labelled;
   std::set<std::uint16_t> present;
   try {
     for (int i = 0; i < s_.recording->frameCount(); ++i) {
@@ -343,7 +330,7 @@ void TrainingController::train() {
       const auto* v = reinterpret_cast<const std::uint16_t*>(l.data);
       for (size_t k = 0; k < l.total(); ++k)
         if (v[k] && present.size() < 2) present.insert(v[k]);
-      labelled.emplace_back(i, l);
+      labelled.emplace(i, l);
     }
   } catch (const Error& e) {
     labelPanel_->setStatus(tr("Cannot read the labels: %1").arg(fromStd(e.what())));
@@ -358,74 +345,25 @@ void TrainingController::train() {
   const forest::ForestSettings settings = labelPanel_->forestSettings();
   const PreprocessSettings pre = preprocess_->settings();
   const std::string folder = s_.recording->folder();
-  if (!training_ || training_->recording != folder || !training_->cache || !training_->cache->serves(spec) ||
-      !(training_->preprocess == pre)) {
-    training_ = std::make_shared<Training>();
-    training_->spec = spec;
-    training_->preprocess = pre;
-    training_->recording = folder;
-    training_->cache = std::make_unique<features::FeatureCache>(spec);
-  }
-  struct Result {
-    std::shared_ptr<forest::PixelModel> model;
-    forest::PixelPrediction prediction;
-    double ms = 0;
-    long labelledOnGrid = 0;  ///< Live mode: the grid's labelled pixels before its budget thinned them
-  };
-  auto result = std::make_shared<Result>();
-  auto state = training_;
+  // The frames' features and the cache carry over while recording, features and preprocessing stay.
+  if (!trainer_ || !trainer_->serves(folder, spec, pre)) trainer_ = std::make_shared<forest::LiveTrainer>(folder, spec, pre);
+  auto result = std::make_shared<forest::LiveTraining>();
+  // The worker has the trainer to itself: the foreground lane runs one job at a time, and
+  // trainer_ is replaced or used again only once this job has ended.
+  auto trainer = trainer_;
   const ClassTable classes = s_.project->classes;
   const int shown = s_.shownFrame, recordingIndex = s_.recordingIndex;
+  forest::LiveTrainingMessages messages;
+  // Say what takes the time: a new 640x480 frame's features take a second or more.
+  messages.preparing = [](int frame, int k, int n) {
+    return TrainingController::tr("Preparing the features of frame %1 (%2 of %3)...").arg(frame).arg(k).arg(n).toStdString();
+  };
+  messages.training = tr("Training the forest...").toStdString();
   labelPanel_->setTraining(true);
   tasks_->run(
       Lane::Foreground, tr("Training the forest"),
-      [state, labelled, classes, spec, settings, pre, folder, shown, result, live](const JobControl& job) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const RecordingReader reader(folder);
-        // Say what takes the time: a new 640x480 frame's features take a second or more.
-        std::vector<int> fresh;
-        for (const auto& [frame, l] : labelled)
-          if (std::find(state->frameOrder.begin(), state->frameOrder.end(), frame) == state->frameOrder.end()) fresh.push_back(frame);
-        for (size_t k = 0; k < fresh.size(); ++k) {
-          job.report(static_cast<long>(k), static_cast<long>(fresh.size()),
-                     TrainingController::tr("Preparing the features of frame %1 (%2 of %3)...").arg(fresh[k]).arg(k + 1).arg(fresh.size()).toStdString());
-          state->frames.push_back(features::prepareFrame(reader.readFrame(fresh[k]), reader.rig(), spec, pre, job));
-          state->frameOrder.push_back(fresh[k]);
-        }
-        const JobControl forestJob{
-            job.progress ? ProgressSink([&job](long d, long t, const std::string&) {
-              job.report(d, t, TrainingController::tr("Training the forest...").toStdString());
-            })
-                         : ProgressSink(),
-            job.cancel};
-        std::vector<cv::Mat> aligned;
-        for (int frame : state->frameOrder) {
-          cv::Mat l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
-          for (const auto& [f, lab] : labelled)
-            if (f == frame) l = lab;
-          aligned.push_back(l);
-        }
-        if (live) {
-          // Live mode retrains after every stroke: on large frames on a coarser grid beyond its
-          // budget (forest/training_budget.h), so that a stroke costs about what it does at 176x144.
-          forest::ThinnedLabels thin = forest::thinLabelsToBudget(aligned, spec.subsampling, kLiveTrainingPixels);
-          aligned = std::move(thin.labels);
-          if (thin.after < thin.before) result->labelledOnGrid = thin.before;
-        }
-        result->model = std::make_shared<forest::PixelModel>(
-            forest::trainPixelModel(state->frames, aligned, classes, spec, pre, settings, forestJob, state->cache.get()));
-        const auto at = std::find(state->frameOrder.begin(), state->frameOrder.end(), shown);
-        try {  // a frame that cannot be prepared (no depth, no colour) must not cost the model
-          // The shown frame's features where they are (not copied: at 640x480 they are tens of MB).
-          features::FrameFeatures unlabelled;
-          if (at == state->frameOrder.end()) unlabelled = features::prepareFrame(reader.readFrame(shown), reader.rig(), spec, pre, job);
-          const features::FrameFeatures& shownFeatures =
-              at != state->frameOrder.end() ? state->frames[static_cast<size_t>(at - state->frameOrder.begin())] : unlabelled;
-          result->prediction = forest::predictFrame(*result->model, shownFeatures);
-        } catch (const InvalidArgumentError&) {
-          result->prediction = {};
-        }
-        result->ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      [trainer, labelled = std::move(labelled), classes, settings, shown, result, live, messages](const JobControl& job) {
+        *result = trainer->train(labelled, classes, settings, shown, live, kLiveTrainingPixels, job, messages);
       },
       [this, result, shown, recordingIndex, live](const widgets::TaskResult& r) {
         labelPanel_->setTraining(false);

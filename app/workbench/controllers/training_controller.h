@@ -15,6 +15,9 @@
 
 class QTimer;
 
+namespace tof::forest {
+class LiveTrainer;
+}  // namespace tof::forest
 
 namespace tof::widgets {
 class EvaluationPanel;
@@ -97,8 +100,7 @@ class TrainingController : public QObject {
   QTimer* rankTimer_ = nullptr;               // "label next" ranks after training has been quiet a moment
   bool pendingTrain_ = false;
   bool liveRun_ = false;  // the training about to start was asked for by Live mode
-  struct Training;
-  std::shared_ptr<Training> training_;  // frames' features and the feature cache, kept across retrainings
+  std::shared_ptr<forest::LiveTrainer> trainer_;  // frames' features and the feature cache, kept across retrainings
   forest::ModelHistory history_;  // the project's models/ folder
   int historyIndex_ = -1;
 };
