@@ -11,7 +11,6 @@ add_library(tof_workbench_app STATIC
   software_version.h
   software_version.cpp
   label_overlay.h
-  label_overlay.cpp
   controllers/frame_display.h
   controllers/frame_display.cpp
   controllers/labelling_controller.h

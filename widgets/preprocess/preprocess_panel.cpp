@@ -9,16 +9,6 @@
 
 namespace tof::widgets {
 
-cv::Vec3b removedColour(Removed reason) {
-  switch (reason) {
-    case Removed::LowAmplitude: return {160, 60, 0};   // blue
-    case Removed::JumpEdge: return {0, 215, 255};      // yellow
-    case Removed::NoDepth: return {255, 0, 255};       // magenta, as invalid depth everywhere
-    case Removed::Kept: break;
-  }
-  return {0, 0, 0};
-}
-
 PreprocessPanel::PreprocessPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(this);
   auto row = [&](QCheckBox* box, QWidget* value) {

@@ -39,7 +39,4 @@ class PreprocessPanel : public QWidget {
   QLabel* summary_ = nullptr;
 };
 
-/// Colours of the removal reasons in the preprocessed-depth picture (BGR).
-cv::Vec3b removedColour(Removed reason);
-
 }  // namespace tof::widgets

@@ -15,12 +15,12 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
-#include "app/workbench/label_overlay.h"
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
 #include "core/forest/pixel_forest.h"
 #include "core/geometry/point_cloud.h"
 #include "core/imaging/colour_map.h"
+#include "core/imaging/overlay.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
 #include "core/preprocess/preprocess.h"
@@ -44,6 +44,22 @@ using Lane = widgets::TaskScheduler::Lane;
 /// GUI thread as the frame is shown: about 15 ms for two 640x480 cameras (tofcli bench
 /// registration). Bigger frames (640x480 onto two 1280x960 cameras: ~95 ms) go to the background.
 constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
+
+/// How the Labels panel draws each class, in 2D and 3D alike: a painted pixel at the label
+/// opacity times the class's, a predicted one at half that, hidden classes not at all. Ids
+/// outside the table are black, as renderLabels draws them. Each id is looked up once (a
+/// 640x480 frame is redrawn on every move of the brush).
+OverlayLooks labelLooks(const ClassTable& classes, const widgets::LabelPanel& panel) {
+  return OverlayLooks([&classes, &panel, a = panel.labelOpacity()](std::uint16_t id) {
+    OverlayClassLook l;
+    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+    if (!panel.hiddenClasses().count(id)) {
+      const double o = panel.classOpacity(id);
+      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
+    }
+    return l;
+  });
+}
 
 }  // namespace
 
@@ -419,7 +435,7 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
     case Stream::Uncertainty:
       // Entropy of the posterior: 0 bits (sure) blue to log2(classes) bits (no idea) red.
       if (!s_.shownPrediction().empty() && s_.forest.model && !s_.forest.entropy.empty())
-        picture = renderDepth(s_.forest.entropy, {0.0, std::log2(std::max(2, s_.forest.model->classCount()))}, cv::Vec3b(40, 40, 40));
+        picture = renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(40, 40, 40));
       break;
     case Stream::ClassProbability:
     case Stream::Margin: {
@@ -432,33 +448,17 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
         Q_EMIT message(tr("The forest does not know the class chosen in the Labels panel"), 4000);
         break;
       }
-      cv::Mat value(s_.forest.posterior.size(), CV_32FC1, cv::Scalar(NAN));
-      for (int y = 0; y < value.rows; ++y)
-        for (int x = 0; x < value.cols; ++x) {
-          if (s_.forest.label.at<std::uint16_t>(y, x) == 0) continue;  // not classified (no depth)
-          const float* p = s_.forest.posterior.ptr<float>(y) + static_cast<size_t>(C) * x;
-          if (stream == Stream::ClassProbability) {
-            value.at<float>(y, x) = p[chosen];
-          } else {
-            float a = 0, b = 0;
-            for (int k = 0; k < C; ++k)
-              if (p[k] > a) b = a, a = p[k];
-              else if (p[k] > b) b = p[k];
-            value.at<float>(y, x) = a - b;
-          }
-        }
-      picture = renderDepth(value, {0.0, 1.0}, cv::Vec3b(40, 40, 40));
+      // Grey where the forest classified nothing (no depth).
+      picture = renderForestMap(stream == Stream::ClassProbability ? classProbabilityMap(s_.forest.posterior, s_.forest.label, chosen)
+                                                                   : marginMap(s_.forest.posterior, s_.forest.label),
+                                cv::Vec3b(40, 40, 40));
       break;
     }
     case Stream::PreprocessedDepth:
       if (preprocessedDepth_.empty()) break;
       // Kept pixels in the depth colours, removed ones in the colour of the step that removed them.
       picture = renderDepth(preprocessedDepth_, win);
-      for (int y = 0; y < picture.rows; ++y)
-        for (int x = 0; x < picture.cols; ++x) {
-          const auto why = static_cast<Removed>(removed_.at<unsigned char>(y, x));
-          if (why != Removed::Kept) picture.at<cv::Vec3b>(y, x) = widgets::removedColour(why);
-        }
+      paintRemoved(picture, removed_);
       break;
   }
   if (picture.empty()) Q_EMIT message(tr("This recording has no such stream"), 4000);
@@ -501,24 +501,12 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   const auto stream = static_cast<Stream>(baseStream_);
   const int colourCamera = paintedColourCamera();
   const ClassTable& classes = s_.project ? s_.project->classes : s_.recording->info().classes;
-  const double a = labelPanel_->labelOpacity();
   const bool forestMap = isForestMap(stream);
   cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : s_.shownPrediction();  // a forest map is the forest's view itself
   if (pred.size() != s_.labels.size()) pred.release();
   // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on a
-  // colour image, those of the ToF pixel each colour pixel shows. Each id's colour and opacities
-  // are looked up once (a 640x480 frame is redrawn on every move of the brush); ids outside the
-  // table are black, as renderLabels draws them.
-  const std::set<std::uint16_t>& hidden = labelPanel_->hiddenClasses();
-  OverlayLooks looks([&](std::uint16_t id) {
-    OverlayClassLook l;
-    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
-    if (!hidden.count(id)) {
-      const double o = labelPanel_->classOpacity(id);
-      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
-    }
-    return l;
-  });
+  // colour image, those of the ToF pixel each colour pixel shows.
+  OverlayLooks looks = labelLooks(classes, *labelPanel_);
   const cv::Mat owners = colourCamera >= 0 ? colourOwners(colourCamera) : cv::Mat();
   const cv::Rect whole(0, 0, picture.cols, picture.rows);
   // Only the region a stroke touched, where the picture shown is this one with its overlay.
@@ -566,7 +554,7 @@ void FrameDisplay::refresh3D() {
       }
       colours = mode == CloudColouring::Prediction
                     ? renderLabels(pred, s_.project ? s_.project->classes : s_.recording->info().classes)
-                    : renderDepth(s_.forest.entropy, {0.0, std::log2(std::max(2, s_.forest.model->classCount()))}, cv::Vec3b(128, 128, 128));
+                    : renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(128, 128, 128));
       if (mode == CloudColouring::Prediction)  // classes unticked in the Labels panel stay grey here too
         for (std::uint16_t id : labelPanel_->hiddenClasses()) colours.setTo(cv::Scalar(128, 128, 128), pred == id);
       break;
@@ -575,18 +563,9 @@ void FrameDisplay::refresh3D() {
   // While painting in 3D, the painted labels over whatever the points are coloured by, as in 2D.
   if (cloudShowsLabels() && !s_.labels.empty() && colours.size() == s_.labels.size() && colours.type() == CV_8UC3 &&
       mode != CloudColouring::GroundTruth && mode != CloudColouring::Prediction) {
-    const cv::Mat painted = renderLabels(s_.labels, s_.project ? s_.project->classes : s_.recording->info().classes);
+    OverlayLooks looks = labelLooks(s_.project ? s_.project->classes : s_.recording->info().classes, *labelPanel_);
     colours = colours.clone();
-    const double a = labelPanel_->labelOpacity();
-    for (int y = 0; y < colours.rows; ++y)
-      for (int x = 0; x < colours.cols; ++x) {
-        const std::uint16_t id = s_.labels.at<std::uint16_t>(y, x);
-        if (!id || labelPanel_->hiddenClasses().count(id)) continue;
-        const double w = a * labelPanel_->classOpacity(id);
-        cv::Vec3b& c = colours.at<cv::Vec3b>(y, x);
-        const cv::Vec3b l = painted.at<cv::Vec3b>(y, x);
-        for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>(std::lround((1 - w) * c[k] + w * l[k]));
-      }
+    composeLabelOverlay(colours, s_.labels, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, colours.cols, colours.rows));
   }
   const bool preprocessed = preprocess_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : s_.points, colours);
