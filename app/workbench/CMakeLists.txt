@@ -10,7 +10,6 @@ add_library(tof_workbench_app STATIC
   streams.h
   software_version.h
   software_version.cpp
-  label_overlay.h
   controllers/frame_display.h
   controllers/frame_display.cpp
   controllers/labelling_controller.h

@@ -146,6 +146,7 @@ void MainWindow::connectControllers() {
   connect(project_, &ProjectController::titleChanged, this, &QWidget::setWindowTitle);
   connect(project_, &ProjectController::message, statusBar(), &QStatusBar::showMessage);
   connect(project_, &ProjectController::failed, this, error);
+  connect(project_, &ProjectController::projectSaved, this, &MainWindow::projectSaved);
 
   // The views.
   connect(display_, &FrameDisplay::streamChanged, this, [this] {

@@ -75,7 +75,8 @@ class MainWindow : public QMainWindow {
   /// paint. Where that folder cannot be made, the New Project dialog asks.
   bool createProjectForShownRecording();
   /// File > Save Project As: a copy of the project (labels, models, recordings inside it) in
-  /// `folder`, which is then the project open.
+  /// `folder`, made in the background, which is then the project open. True if it started;
+  /// projectSaved follows.
   bool saveProjectAs(const QString& folder);
   /// File > Add Recording to Project: a recording folder (recording.json) joins the project and is
   /// shown; another folder goes to the import dialog.
@@ -196,6 +197,8 @@ class MainWindow : public QMainWindow {
   /// A merge or delete of a class (or its undo or redo) was written to every label file (`ok`), or
   /// refused with nothing changed.
   void classEditFinished(bool ok);
+  /// Save Project As ended (`ok`: the copy is open).
+  void projectSaved(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 

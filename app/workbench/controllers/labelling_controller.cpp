@@ -134,7 +134,7 @@ bool LabellingController::hasPaintedLabels(int frame) {
 
 void LabellingController::updatePaintMode() {
   const auto stream = display_->stream();
-  const bool canPaint = s_.project && s_.labelsReadable && !classEditRunning_;
+  const bool canPaint = s_.project && s_.labelsReadable && !editsWait();
   labelPanel_->setEnabledForPainting(
       canPaint,
       s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
@@ -377,7 +377,7 @@ void LabellingController::saveFrameLabels() {
 }
 
 void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
-  if (classEditRunning_) {  // after the class edit being written: edits stay in their order
+  if (editsWait()) {  // after the class edit being written (or the project copied): edits stay in their order
     afterClassEdit_.push_back([this, recording, edit, undo] { applyLabelEdit(recording, edit, undo); });
     return;
   }
@@ -412,7 +412,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
 }
 
 void LabellingController::setClassTable(const ClassTable& classes) {
-  if (classEditRunning_) {  // an undo of a table edit after the merge being undone: in their order
+  if (editsWait()) {  // an undo of a table edit after the merge being undone: in their order
     afterClassEdit_.push_back([this, classes] { setClassTable(classes); });
     return;
   }
@@ -442,7 +442,7 @@ bool LabellingController::changeClasses(const ClassTable& table, const QString& 
 }
 
 bool LabellingController::refuseWhileClassEditRuns(const QString& title) {
-  if (!classEditRunning_) return false;
+  if (!editsWait()) return false;
   Q_EMIT failed(title, tr("A class edit is still being written to the label files; try again in a moment."));
   return true;
 }
@@ -476,6 +476,7 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
         Q_EMIT self->failed(title, *problem);  // no file changed
     }
     self->updatePaintMode();
+    if (self->held_) return;  // the edits that waited run when the hold ends
     auto queued = std::move(self->afterClassEdit_);
     self->afterClassEdit_.clear();
     // Another project is open now: the edits that waited were for the one closed (its files are
@@ -484,6 +485,15 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
     Q_EMIT self->classEditFinished(problem->isEmpty());
     for (auto& f : queued) f();
   });
+}
+
+void LabellingController::holdEdits(bool hold) {
+  held_ = hold;
+  updatePaintMode();
+  if (hold || classEditRunning_) return;
+  auto queued = std::move(afterClassEdit_);
+  afterClassEdit_.clear();
+  for (auto& f : queued) f();
 }
 
 void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) {
@@ -504,7 +514,7 @@ void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) 
 }
 
 void LabellingController::applyClassEdit(const ClassEdit& edit, bool undo) {
-  if (classEditRunning_) {
+  if (editsWait()) {
     afterClassEdit_.push_back([this, edit, undo] { applyClassEdit(edit, undo); });
     return;
   }

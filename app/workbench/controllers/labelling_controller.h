@@ -88,6 +88,9 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   /// Undo (`undo`) or redo of a merge: the label files written back in the background.
   void applyClassEdit(const ClassEdit& edit, bool undo) override;
   bool classEditRunning() const { return classEditRunning_; }
+  /// While held (the project being copied), painting is off and edits and undos wait; they run,
+  /// in their order, on the project open when the hold ends.
+  void holdEdits(bool hold);
 
  Q_SIGNALS:
   /// A label edit (or its undo) changed painted labels: Live mode retrains.
@@ -142,6 +145,8 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
   std::vector<QAction*> polygonKeys_;
   bool classEditRunning_ = false;
+  bool held_ = false;
+  bool editsWait() const { return classEditRunning_ || held_; }
   std::vector<std::function<void()>> afterClassEdit_;  // edits asked for while a class edit is written
 };
 

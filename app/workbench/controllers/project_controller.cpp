@@ -388,20 +388,38 @@ bool ProjectController::saveProjectAs(const QString& folder) {
     Q_EMIT failed(tr("Save Project As"), tr("No project is open (File > New Project makes one)."));
     return false;
   }
-  // Every painted label on disk before it is copied. (Still a wait on the GUI thread, as is the
-  // copy itself: Save Project As is the next to move into the background.)
-  tasks_->drainWrites(-1);
-  try {
-    (void)tof::saveProjectAs(*s_.project, folder.toStdString());
-  } catch (const Error& e) {
-    Q_EMIT failed(tr("Save Project As"), fromStd(e.what()));
+  if (tasks_->isBusy(widgets::TaskScheduler::Lane::Foreground)) {
+    Q_EMIT failed(tr("Save Project As"), tr("Busy: save again when the running job has finished."));
     return false;
   }
-  const int recording = s_.recordingIndex, frame = std::max(0, s_.shownFrame);
-  if (!openPath(folder)) return false;
-  if (recording != s_.recordingIndex) selectRecording(recording);
-  browser_->setCurrentFrame(frame);
-  Q_EMIT message(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
+  // Copied in the background once every painted label is on disk; painting and edits wait
+  // meanwhile, then land in the copy, which is the project open from then on.
+  labelling_->onStrokeFinished();
+  labelling_->holdEdits(true);
+  const Project project = *s_.project;
+  const std::string target = folder.toStdString();
+  QPointer<ProjectController> self(this);
+  tasks_->afterWrites([self, project, target, folder] {
+    if (!self) return;
+    self->tasks_->run(
+        widgets::TaskScheduler::Lane::Foreground, tr("Saving a copy of the project"),
+        [project, target](const JobControl&) { (void)tof::saveProjectAs(project, target); },
+        [self, folder](const widgets::TaskResult& r) {
+          if (!self) return;
+          bool ok = r.ok();
+          if (!ok) {
+            Q_EMIT self->failed(tr("Save Project As"), r.message);
+          } else {
+            const int recording = self->s_.recordingIndex, frame = std::max(0, self->s_.shownFrame);
+            ok = self->openPath(folder);
+            if (ok && recording != self->s_.recordingIndex) self->selectRecording(recording);
+            if (ok) self->browser_->setCurrentFrame(frame);
+            if (ok) Q_EMIT self->message(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
+          }
+          self->labelling_->holdEdits(false);
+          Q_EMIT self->projectSaved(ok);
+        });
+  });
   return true;
 }
 

@@ -70,6 +70,8 @@ class ProjectController : public QObject {
   void openNewProjectDialog();
   bool newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording = {});
   bool createProjectForShownRecording();
+  /// A copy of the project (labels, models, the recordings inside it) in `folder`, made in the
+  /// background; it is then the project open. True if the copy started; projectSaved follows.
   bool saveProjectAs(const QString& folder);
   bool addRecordingToProject(const QString& folder);
   bool removeShownRecording();
@@ -90,6 +92,8 @@ class ProjectController : public QObject {
   void frameShown(int index);
   /// The project or recording shown changed (actions that need one update).
   void shownChanged();
+  /// Save Project As ended: the copy is the project open (`ok`), or the message said why not.
+  void projectSaved(bool ok);
   void titleChanged(const QString& title);
   void message(const QString& text, int timeoutMs);
   void failed(const QString& title, const QString& message);
