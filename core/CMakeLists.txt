@@ -26,6 +26,7 @@ add_library(tof_core STATIC
   labels/class_table.cpp
   labels/class_table_json.cpp
   labels/label_edit.cpp
+  labels/seed_classes.cpp
   project/project.cpp
   project/label_export.cpp
   project/project_setup.cpp

@@ -33,7 +33,7 @@ CORE_MODULES = {
     "calib": ["camera", "error", "geometry", "imaging", "io", "serial", "task"],
     "importers": ["camera", "error", "io", "labels", "serial", "task"],
     "synth": ["camera", "error", "geometry", "io", "labels", "project", "serial", "task"],
-    "project": ["error", "io", "labels", "serial", "synth", "task"],
+    "project": ["error", "io", "labels", "serial", "task"],
     "features": ["camera", "error", "geometry", "io", "labels", "memory", "preprocess", "project", "task"],
     "forest": ["error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
     "objects": ["camera", "error", "forest", "geometry", "importers", "io", "registration", "serial", "synth", "task"],
@@ -42,12 +42,9 @@ CORE_MODULES = {
 }
 
 # Cycles that exist today, each with what removes it. Nothing else may close a cycle.
-KNOWN_CYCLES = [
-    # synth/demo_project.cpp builds a project (project.h); project/project_setup.cpp takes its
-    # class presets from synth/objects.h. Goes when the demo project moves out of synth (or the
-    # presets into project).
-    {"synth", "project"},
-]
+# (synth <-> project went when the seed class preset moved to labels/seed_classes.h: synth
+# makes the demo project, project knows nothing of synth.)
+KNOWN_CYCLES = []
 
 QT_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](Qt[A-Za-z]*/|Q[A-Z][A-Za-z0-9]*(\.h)?[>"])')
 PROJECT_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](core|widgets|app)/([^/">]+)/?[^">]*[">]')
@@ -177,7 +174,8 @@ def main(argv):
         print("FAIL:", p)
     if not problems:
         print(f"ok: core and its tests have no Qt and include neither widgets/ nor app/; widgets includes no app/; "
-              f"{len(used)} module dependencies of core as declared, no cycle but the {len(KNOWN_CYCLES)} known")
+              f"{len(used)} module dependencies of core as declared, "
+              + (f"no cycle but the {len(KNOWN_CYCLES)} known" if KNOWN_CYCLES else "no cycle"))
     return 1 if problems else 0
 
 

@@ -8,7 +8,7 @@
 
 #include "core/error/errors.h"
 #include "core/io/recording.h"
-#include "core/synth/objects.h"
+#include "core/labels/seed_classes.h"
 
 namespace fs = std::filesystem;
 
@@ -76,7 +76,7 @@ const std::vector<ClassPresetInfo>& classPresets() {
 }
 
 ClassTable classPreset(const std::string& id) {
-  if (id == "seed") return synth::tabletopClasses();
+  if (id == "seed") return seedClasses();
   if (id == "empty") return {};
   std::string names;
   for (const auto& p : classPresets()) names += (names.empty() ? "" : ", ") + p.id;

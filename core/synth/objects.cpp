@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error/errors.h"
+#include "core/labels/seed_classes.h"
 
 namespace tof::synth {
 namespace {
@@ -71,36 +72,12 @@ Vector3d rgb(int r, int g, int b) { return Vector3d(r, g, b) / 255.0; }
 std::uint16_t classIdOf(Category c) { return static_cast<std::uint16_t>(2 + static_cast<int>(c)); }
 
 std::string categoryName(Category c) {
-  switch (c) {
-    case Category::Cup: return "cup";
-    case Category::Apple: return "apple";
-    case Category::Bin: return "bin";
-    case Category::Book: return "book";
-    case Category::Mouse: return "computer mouse";
-    case Category::Puncher: return "puncher";
-    case Category::Stapler: return "stapler";
-    case Category::Bowl: return "bowl";
-    case Category::Bottle: return "bottle";
-    case Category::Can: return "can";
-    case Category::Ball: return "ball";
-  }
-  return "?";
+  static const ClassTable all = tabletopClasses(kTabletopCategoryCount);
+  const ClassInfo* info = all.find(classIdOf(c));
+  return info ? info->name : "?";
 }
 
-ClassTable tabletopClasses(int categories) {
-  if (categories < 1 || categories > kTabletopCategoryCount)
-    throw InvalidArgumentError("table-top scenes have 1 to " + std::to_string(kTabletopCategoryCount) + " categories, not " +
-                               std::to_string(categories));
-  ClassTable t;
-  t.add(ClassInfo{kBackgroundClass, "background", Rgb{40, 40, 40}});
-  // Colours follow the first seed's figures where it names them (apple green, puncher magenta).
-  const Rgb colours[kTabletopCategoryCount] = {{230, 160, 30}, {40, 200, 60}, {60, 110, 230},  {220, 60, 50},
-                                               {0, 200, 200},  {220, 40, 220}, {240, 230, 60},  {250, 140, 160},
-                                               {120, 80, 200}, {150, 150, 150}, {255, 110, 0}};
-  for (int c = 0; c < categories; ++c)
-    t.add(ClassInfo{classIdOf(static_cast<Category>(c)), categoryName(static_cast<Category>(c)), colours[c]});
-  return t;
-}
+ClassTable tabletopClasses(int categories) { return seedClasses(categories); }
 
 ClassTable checkerboardClasses() {
   ClassTable t;

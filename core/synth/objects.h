@@ -6,22 +6,25 @@
 #include <string>
 
 #include "core/labels/class_table.h"
+#include "core/labels/seed_classes.h"
 #include "core/synth/scene.h"
 
 namespace tof::synth {
 
+/// The seed data sets' categories (core/labels/seed_classes.h), in the order of their class ids.
 enum class Category { Cup, Apple, Bin, Book, Mouse, Puncher, Stapler, Bowl, Bottle, Can, Ball };
 /// The first seed's seven: what object-views and object-mix scenes hold.
-constexpr int kCategoryCount = 7;
+constexpr int kCategoryCount = kFirstSeedCategories;
 /// All eleven (the second seed's count): what tabletop-objects scenes hold.
-constexpr int kTabletopCategoryCount = 11;
+constexpr int kTabletopCategoryCount = kSecondSeedCategories;
 constexpr int kInstancesPerCategory = 4;
 
 /// Class ids of the table-top scenes: background 1, then the categories in enum order.
-constexpr std::uint16_t kBackgroundClass = 1;
+constexpr std::uint16_t kBackgroundClass = kSeedBackgroundClass;
 std::uint16_t classIdOf(Category c);
 std::string categoryName(Category c);
-/// Background and the first `categories` categories (kCategoryCount or kTabletopCategoryCount).
+/// Background and the first `categories` categories (kCategoryCount or kTabletopCategoryCount):
+/// seedClasses(categories).
 ClassTable tabletopClasses(int categories = kCategoryCount);
 
 /// Class table of checkerboard scenes: background 1, checkerboard 2.

@@ -13,6 +13,7 @@
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
 #include "core/synth/generator.h"
+#include "core/synth/objects.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -39,6 +40,9 @@ TEST(ProjectSetup, NewProjectHoldsTheChosenClassesAndNothingElse) {
   const Project p = createProject(dir.str("mine"), "", classPreset("seed"));
   EXPECT_EQ(p.name, "mine");
   EXPECT_EQ(p.classes.size(), 8u);
+  // The preset lives in labels (project does not include synth), the same table the synthetic
+  // world and the demo project label with.
+  EXPECT_EQ(p.classes, synth::tabletopClasses());
   ASSERT_TRUE(p.classes.idOf("background"));
   ASSERT_TRUE(p.classes.idOf("stapler"));
   const Project back = loadProject(dir.str("mine"));
