@@ -13,6 +13,7 @@
 
 #include "app/tofcli/cli_common.h"
 #include "app/tofcli/segmentation_options.h"
+#include "app/tofcli/version.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
 #include "core/serial/atomic_file.h"
@@ -263,7 +264,7 @@ void registerObjectModelCommands(CLI::App* objects) {
       m.provenance.instances = db.instanceCount();
       m.provenance.seed = a->seed;
       m.provenance.dataDigest = ob::objectDataDigest(db);
-      m.provenance.software = "tofworkbench 0.1.0 (tofcli objects train)";
+      m.provenance.software = softwareVersion("objects train");
       for (const auto& n : notes) m.provenance.note += (m.provenance.note.empty() ? "" : "; ") + n;
       ob::writeObjectModel(m, a->output);
       std::printf("%s on %zu objects, %d instances, %zu classes (%s), descriptors %s: trained in %.2f s; wrote %s\n", a->classifier.c_str(),

@@ -24,4 +24,6 @@ std::string versionText() {
   return s.str();
 }
 
+std::string softwareVersion(const std::string& command) { return "tofworkbench " TOF_VERSION " (tofcli " + command + ")"; }
+
 }  // namespace tofcli

@@ -13,7 +13,7 @@ namespace tof::objects {
 
 struct ObjectModelProvenance {
   std::string createdUtc;            ///< filled by writeObjectModel when empty
-  std::string software = "tofworkbench 0.1.0";
+  std::string software;              ///< who wrote it ("tofworkbench X.Y.Z (tofcli objects train)"), set by the caller
   std::vector<std::string> sources;  ///< the inputs the views came from
   int objects = 0, instances = 0;
   std::uint64_t seed = 1;
