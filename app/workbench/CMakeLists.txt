@@ -8,6 +8,7 @@ add_library(tof_workbench_app STATIC
   workbench_state.h
   workbench_state.cpp
   streams.h
+  streams.cpp
   software_version.h
   software_version.cpp
   controllers/frame_display.h

@@ -289,7 +289,7 @@ widgets::PointCloudView* MainWindow::cloudView() const { return display_->cloudV
 const cv::Mat& MainWindow::registeredColour() const { return display_->registeredColour(); }
 bool MainWindow::colourRegistrationPending() const { return display_->registrationPending(); }
 cv::Mat MainWindow::prediction() const { return state_.shownPrediction(); }
-void MainWindow::setStream(Stream s) { display_->setStream(s); }
+void MainWindow::setStream(Stream s, int camera) { display_->setStream(s, camera); }
 void MainWindow::setCloudColouring(CloudColouring c) { display_->setCloudColouring(c); }
 bool MainWindow::openPath(const QString& path) { return project_->openPath(path); }
 void MainWindow::openDemo() { reactions_->file.demoReaction->run(); }

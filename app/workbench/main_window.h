@@ -158,7 +158,8 @@ class MainWindow : public QMainWindow {
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 
-  void setStream(Stream s);
+  /// Shows stream `s` in the 2D view (of colour camera `camera` for Stream::Colour).
+  void setStream(Stream s, int camera = 0);
   void setCloudColouring(CloudColouring c);
   /// Renders the whole window into a PNG.
   bool saveScreenshot(const QString& file);

@@ -74,8 +74,7 @@ void MenuBuilders::buildEditMenu(QMenu* menu, QUndoStack* undo, QWidget* window)
 }
 
 void MenuBuilders::buildViewMenu(QMenu* menu, ReactionContext& ctx) {
-  ctx.display->addStreamActions(menu);
-  menu->addSeparator();
+  ctx.display->addStreamActions(menu);  // with a separator after them
   menu->addAction(tr("&Fit Image"), ctx.display->imageView(), &widgets::FrameImageView::resetZoom)->setShortcut(QKeySequence(tr("F")));
   menu->addAction(tr("&Reset 3D View"), ctx.display->cloudView(), &widgets::PointCloudView::resetCamera)->setShortcut(QKeySequence(tr("Ctrl+R")));
   menu->addSeparator();

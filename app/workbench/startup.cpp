@@ -14,20 +14,10 @@
 namespace tof::workbench {
 namespace {
 
-bool parseStream(const QString& name, Stream& s) {
-  const struct {
-    const char* name;
-    Stream stream;
-  } table[] = {{"depth", Stream::Depth},          {"amplitude", Stream::Amplitude},
-               {"confidence", Stream::Confidence}, {"colour0", Stream::ColourLeft},
-               {"colour1", Stream::ColourRight},   {"registered", Stream::RegisteredColour},
-               {"ground-truth", Stream::GroundTruth}};
-  for (const auto& e : table)
-    if (name == QLatin1String(e.name)) {
-      s = e.stream;
-      return true;
-    }
-  return false;
+bool parseStream(const QString& name, StreamChoice& s) {
+  const std::optional<StreamChoice> c = StreamRegistry::parse(name);
+  if (c) s = *c;
+  return c.has_value();
 }
 
 bool parseColouring(const QString& name, CloudColouring& c) {
@@ -63,8 +53,7 @@ bool parseStartup(QApplication& app, StartupOptions& o, int& exitCode) {
   QCommandLineOption shot("screenshot", QApplication::translate("startup", "Render the main window to <file> (PNG) and exit."), "file");
   QCommandLineOption frame("frame", QApplication::translate("startup", "Frame to show first."), "index", "0");
   QCommandLineOption stream("stream",
-                            QApplication::translate("startup", "2D stream: depth, amplitude, confidence, colour0, colour1, "
-                                                               "registered, ground-truth."),
+                            QApplication::translate("startup", "2D stream: %1 (colourN: colour camera N).").arg(StreamRegistry::cliNames()),
                             "name", "depth");
   QCommandLineOption colouring("colour-by", QApplication::translate("startup", "3D colouring: colour, depth, amplitude, ground-truth."),
                                "name", "colour");
@@ -88,7 +77,7 @@ bool parseStartup(QApplication& app, StartupOptions& o, int& exitCode) {
   o.screenshot = p.value(shot);
   bool ok = false;
   o.frame = p.value(frame).toInt(&ok);
-  Stream s;
+  StreamChoice s;
   CloudColouring c;
   if (!ok || o.frame < 0 || !parseStream(p.value(stream), s) || !parseColouring(p.value(colouring), c)) {
     std::fprintf(stderr, "tofworkbench: bad --frame, --stream or --colour-by value (see --help)\n");
@@ -110,11 +99,11 @@ int runWorkbench(QApplication& app, const StartupOptions& o) {
   const bool screenshot = !o.screenshot.isEmpty();
   if (screenshot) app.setProperty("tof_no_dialogs", true);
   MainWindow window;
-  Stream s = Stream::Depth;
+  StreamChoice s;
   CloudColouring c = CloudColouring::RegisteredColour;
   parseStream(o.stream, s);
   parseColouring(o.colouring, c);
-  window.setStream(s);
+  window.setStream(s.kind, s.camera);
   window.setCloudColouring(c);
   window.show();
 

@@ -302,9 +302,9 @@ void WorkbenchGuiTest::hoverLinksThe2DAnd3DCursor() {
 }
 
 void WorkbenchGuiTest::streamsSwitchBetweenToFAndColour() {
-  window_->setStream(Stream::ColourLeft);
+  window_->setStream(Stream::Colour, 0);
   QCOMPARE(window_->imageView()->image().size(), QSize(640, 480));
-  window_->setStream(Stream::ColourRight);
+  window_->setStream(Stream::Colour, 1);
   QCOMPARE(window_->imageView()->image().size(), QSize(640, 480));
   window_->setStream(Stream::GroundTruth);
   QCOMPARE(window_->imageView()->image().size(), QSize(176, 144));
@@ -374,7 +374,7 @@ void WorkbenchGuiTest::recordingChooserShowsTheCalibrationRecording() {
   QVERIFY(window_->selectRecording(1));
   QCOMPARE(window_->frameCount(), 12);
   QCOMPARE(chooser->currentIndex(), 1);
-  window_->setStream(Stream::ColourLeft);
+  window_->setStream(Stream::Colour, 0);
   QVERIFY(window_->saveScreenshot(screenshotPath("main_window_checkerboard.png")));
   QVERIFY(window_->selectRecording(0));
   QCOMPARE(window_->frameCount(), 20);
@@ -461,7 +461,7 @@ void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {
 }
 
 void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {
-  window_->setStream(Stream::ColourLeft);
+  window_->setStream(Stream::Colour, 0);
   auto* edges = window_->findChild<QCheckBox*>("depthEdges");
   QVERIFY(edges);
   QTest::qWait(50);  // the toolbar lays out the controls of the new stream
@@ -1141,7 +1141,7 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
 void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QVERIFY(window_->selectRecording(0));
   window_->frameBrowser()->setCurrentFrame(4);
-  window_->setStream(Stream::ColourLeft);
+  window_->setStream(Stream::Colour, 0);
   window_->openLabelling();
   QTest::qWait(50);
   auto* panel = window_->labelPanel();
@@ -1238,18 +1238,26 @@ void WorkbenchGuiTest::streamsARecordingLacksAreGreyedOut() {
   const auto enabled = [&](Stream st) { return items->item(box->findData(static_cast<int>(st)))->isEnabled(); };
   QVERIFY(!enabled(Stream::Amplitude));
   QVERIFY(!enabled(Stream::Confidence));
-  QVERIFY(!enabled(Stream::ColourRight));
   QVERIFY(!enabled(Stream::GroundTruth));
-  QVERIFY(enabled(Stream::Depth) && enabled(Stream::ColourLeft) && enabled(Stream::RegisteredColour));
+  QVERIFY(enabled(Stream::Depth) && enabled(Stream::Colour) && enabled(Stream::RegisteredColour));
+  // One colour stream per camera of the rig: this one has one camera, named plainly.
+  QStringList colourStreams;
+  for (int i = 0; i < box->count(); ++i)
+    if (static_cast<Stream>(box->itemData(i).toInt()) == Stream::Colour) colourStreams << box->itemText(i);
+  QCOMPARE(colourStreams, QStringList{"Colour"});
   QCOMPARE(box->itemData(box->findData(static_cast<int>(Stream::Amplitude)), Qt::ToolTipRole).toString(),
            QStringLiteral("This recording has no amplitude (IR) images"));
   QCOMPARE(static_cast<Stream>(box->currentData().toInt()), Stream::Depth);
   int disabledActions = 0;
   for (QAction* a : window_->menuBar()->findChildren<QAction*>())
     if (!a->isEnabled() && QRegularExpression("^Alt\\+[1-9]$").match(a->shortcut().toString()).hasMatch()) ++disabledActions;
-  QCOMPARE(disabledActions, 4);
+  QCOMPARE(disabledActions, 3);  // amplitude, confidence, ground truth
   QVERIFY(window_->openPath(demo));
-  QVERIFY(enabled(Stream::Amplitude) && enabled(Stream::GroundTruth) && enabled(Stream::ColourRight));
+  QVERIFY(enabled(Stream::Amplitude) && enabled(Stream::GroundTruth));
+  colourStreams.clear();
+  for (int i = 0; i < box->count(); ++i)
+    if (static_cast<Stream>(box->itemData(i).toInt()) == Stream::Colour) colourStreams << box->itemText(i);
+  QCOMPARE(colourStreams, (QStringList{"Colour (camera 1)", "Colour (camera 2)"}));  // the demo rig's two cameras
 }
 
 void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
@@ -1490,7 +1498,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QVERIFY(QFileInfo(ply).size() > 100000);
   // On the left camera's 1280x960 image (its map to the ToF pixels is made with the colour in
   // the background) hovering names the ToF pixel each colour pixel shows.
-  window_->setStream(Stream::ColourLeft);
+  window_->setStream(Stream::Colour, 0);
   registered.clear();
   QTest::keyClick(view, Qt::Key_PageDown);
   QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);

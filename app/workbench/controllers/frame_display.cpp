@@ -84,17 +84,7 @@ void FrameDisplay::buildImagePane(QWidget* parent) {
   leftBar->setObjectName("imageViewBar");
   streamBox_ = new QComboBox(left);
   streamBox_->setObjectName("streamBox");
-  streamBox_->addItem(tr("Depth"), static_cast<int>(Stream::Depth));
-  streamBox_->addItem(tr("Amplitude"), static_cast<int>(Stream::Amplitude));
-  streamBox_->addItem(tr("Confidence"), static_cast<int>(Stream::Confidence));
-  streamBox_->addItem(tr("Colour (left camera)"), static_cast<int>(Stream::ColourLeft));
-  streamBox_->addItem(tr("Colour (right camera)"), static_cast<int>(Stream::ColourRight));
-  streamBox_->addItem(tr("Colour on depth grid"), static_cast<int>(Stream::RegisteredColour));
-  streamBox_->addItem(tr("Ground truth"), static_cast<int>(Stream::GroundTruth));
-  streamBox_->addItem(tr("Preprocessed depth"), static_cast<int>(Stream::PreprocessedDepth));
-  streamBox_->addItem(tr("Forest uncertainty"), static_cast<int>(Stream::Uncertainty));
-  streamBox_->addItem(tr("Forest: probability of the chosen class"), static_cast<int>(Stream::ClassProbability));
-  streamBox_->addItem(tr("Forest margin"), static_cast<int>(Stream::Margin));
+  fillStreamList(2);  // until a recording says how many colour cameras its rig has
   streamBox_->setToolTip(tr("Which stream the 2D view shows"));
   leftBar->addGroup({new QLabel(tr("Show "), left), streamBox_});
   leftBar->addSeparator();
@@ -190,18 +180,55 @@ void FrameDisplay::buildCloudPane(QWidget* parent) {
   rightLayout->addWidget(cloudView_, 1);
 }
 
-void FrameDisplay::addStreamActions(QMenu* view) {
-  const Stream streams[] = {Stream::Depth,       Stream::Amplitude,        Stream::Confidence,  Stream::ColourLeft,
-                            Stream::ColourRight, Stream::RegisteredColour, Stream::GroundTruth, Stream::PreprocessedDepth,
-                            Stream::Uncertainty};
-  for (int i = 0; i < 9; ++i) {  // Alt+1..9; the forest's other maps are in the stream list
-    QAction* a = view->addAction(streamBox_->itemText(i), this, [this, s = streams[i]] { setStream(s); });
+void FrameDisplay::fillStreamList(int colourCameras) {
+  const std::vector<StreamEntry> entries = StreamRegistry::forRig(colourCameras);
+  const StreamChoice shown = streamBox_->count() > 0 ? streamChoice() : StreamChoice{};
+  streamBox_->blockSignals(true);
+  streamBox_->clear();
+  for (const StreamEntry& e : entries) {
+    streamBox_->addItem(e.label, static_cast<int>(e.choice.kind));
+    streamBox_->setItemData(streamBox_->count() - 1, e.choice.camera, kCameraRole);
+  }
+  const int at = indexOf(shown);
+  streamBox_->setCurrentIndex(at >= 0 ? at : 0);
+  streamBox_->blockSignals(false);
+  colourCameras_ = colourCameras;
+  // The View menu's Alt+1..9: the first nine streams (the forest's other maps are in the list).
+  if (!streamMenu_) return;
+  for (QAction* a : streamActions_) delete a;
+  streamActions_.clear();
+  for (int i = 0; i < 9 && i < static_cast<int>(entries.size()); ++i) {
+    auto* a = new QAction(entries[static_cast<size_t>(i)].label, streamMenu_);
     a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    connect(a, &QAction::triggered, this, [this, c = entries[static_cast<size_t>(i)].choice] { setStream(c.kind, c.camera); });
+    streamMenu_->insertAction(streamMenuEnd_, a);
     streamActions_.push_back(a);
   }
+  if (at < 0 && shown.kind != Stream::Depth) Q_EMIT streamChanged();  // the stream shown went with the cameras
 }
+
+int FrameDisplay::indexOf(const StreamChoice& c) const {
+  for (int i = 0; i < streamBox_->count(); ++i)
+    if (streamBox_->itemData(i).toInt() == static_cast<int>(c.kind) && (c.kind != Stream::Colour || streamBox_->itemData(i, kCameraRole).toInt() == c.camera))
+      return i;
+  return -1;
+}
+
+void FrameDisplay::addStreamActions(QMenu* view) {
+  streamMenu_ = view;
+  streamMenuEnd_ = view->addSeparator();
+  fillStreamList(colourCameras_);
+}
+
 Stream FrameDisplay::stream() const { return static_cast<Stream>(streamBox_->currentData().toInt()); }
-void FrameDisplay::setStream(Stream s) { streamBox_->setCurrentIndex(streamBox_->findData(static_cast<int>(s))); }
+StreamChoice FrameDisplay::streamChoice() const {
+  const Stream kind = stream();
+  return {kind, kind == Stream::Colour ? streamBox_->currentData(kCameraRole).toInt() : -1};
+}
+void FrameDisplay::setStream(Stream kind, int camera) {
+  const int at = indexOf({kind, kind == Stream::Colour ? camera : -1});
+  if (at >= 0) streamBox_->setCurrentIndex(at);
+}
 CloudColouring FrameDisplay::colouring() const { return static_cast<CloudColouring>(colouringBox_->currentData().toInt()); }
 void FrameDisplay::setCloudColouring(CloudColouring c) { colouringBox_->setCurrentIndex(colouringBox_->findData(static_cast<int>(c))); }
 bool FrameDisplay::autoWindow() const { return autoWindow_->isChecked(); }
@@ -229,9 +256,9 @@ void FrameDisplay::recomputePreprocessing() {
 }
 
 int FrameDisplay::paintedColourCamera() const {
-  const auto stream = this->stream();
-  if (onToFGrid(stream) || !s_.frame || !s_.recording) return -1;
-  const int c = stream == Stream::ColourLeft ? 0 : 1;
+  const StreamChoice shown = streamChoice();
+  if (onToFGrid(shown.kind) || !s_.frame || !s_.recording) return -1;
+  const int c = shown.camera;
   const bool ok = static_cast<size_t>(c) < s_.recording->rig().colour.size() && static_cast<size_t>(c) < s_.frame->colour.size() &&
                   !s_.frame->colour[static_cast<size_t>(c)].empty();
   return ok ? c : -1;
@@ -335,30 +362,12 @@ const cv::Mat& FrameDisplay::registeredColourNow() {
 void FrameDisplay::recordingShown() {
   if (!s_.recording) return;
   const RecordingInfo& info = s_.recording->info();
-  const size_t cameras = s_.recording->rig().colour.size();
+  const int cameras = static_cast<int>(s_.recording->rig().colour.size());
+  if (cameras != colourCameras_) fillStreamList(cameras);  // one colour stream per camera of the rig
   auto* items = qobject_cast<QStandardItemModel*>(streamBox_->model());
   for (int i = 0; i < streamBox_->count(); ++i) {
-    QString missing;
-    switch (static_cast<Stream>(streamBox_->itemData(i).toInt())) {
-      case Stream::Amplitude:
-        if (!info.hasAmplitude) missing = tr("This recording has no amplitude (IR) images");
-        break;
-      case Stream::Confidence:
-        if (!info.hasConfidence) missing = tr("This recording has no confidence images");
-        break;
-      case Stream::ColourLeft:
-      case Stream::RegisteredColour:
-        if (cameras < 1) missing = tr("This recording has no colour camera");
-        break;
-      case Stream::ColourRight:
-        if (cameras < 2) missing = tr("This recording has no second colour camera");
-        break;
-      case Stream::GroundTruth:
-        if (!info.hasGroundTruth) missing = tr("This recording has no ground-truth labels");
-        break;
-      default:
-        break;
-    }
+    const StreamChoice c{static_cast<Stream>(streamBox_->itemData(i).toInt()), streamBox_->itemData(i, kCameraRole).toInt()};
+    const QString missing = StreamRegistry::whyMissing(c, info, cameras);
     if (items) items->item(i)->setEnabled(missing.isEmpty());
     streamBox_->setItemData(i, missing.isEmpty() ? QVariant() : QVariant(missing), Qt::ToolTipRole);
     if (static_cast<size_t>(i) < streamActions_.size()) {
@@ -377,7 +386,7 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
                         stream == Stream::PreprocessedDepth;
   // Only the controls that apply to this stream take toolbar space.
   windowGroup_->setVisible(windowed);
-  edgesBox_->setVisible(stream == Stream::ColourLeft || stream == Stream::ColourRight);
+  edgesBox_->setVisible(stream == Stream::Colour);
   blendSlider_->setVisible(stream == Stream::RegisteredColour);
   const cv::Mat* source = stream == Stream::Depth               ? &s_.frame->depth
                           : stream == Stream::PreprocessedDepth ? &preprocessedDepth_
@@ -405,9 +414,8 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
     case Stream::Confidence:
       if (!s_.frame->confidence.empty()) picture = renderGrey(s_.frame->confidence, win);
       break;
-    case Stream::ColourLeft:
-    case Stream::ColourRight: {
-      const size_t c = stream == Stream::ColourLeft ? 0 : 1;
+    case Stream::Colour: {
+      const auto c = static_cast<size_t>(std::max(0, streamChoice().camera));
       if (c >= s_.frame->colour.size()) break;
       picture = s_.frame->colour[c];
       if (edgesBox_->isChecked() && c < s_.recording->rig().colour.size()) {
@@ -588,7 +596,7 @@ void FrameDisplay::onHover(QPoint pixel) {
   }
   if (!hooks_.polygonInProgress()) Q_EMIT clearMessage();  // a passing message would hide the readout
   if (!onToFGrid(stream)) {
-    const cv::Mat& img = s_.frame->colour[stream == Stream::ColourLeft ? 0 : 1];
+    const cv::Mat& img = s_.frame->colour.at(static_cast<size_t>(std::max(0, streamChoice().camera)));
     const cv::Vec3b c = img.at<cv::Vec3b>(pixel.y(), pixel.x());
     QString text = tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]);
     // With the rig's calibration: the ToF pixel shown there, its point and its label.

@@ -61,8 +61,11 @@ class FrameDisplay : public QObject {
   /// View menu entries for the first nine streams (Alt+1..9), greyed out with the stream list.
   void addStreamActions(QMenu* view);
 
+  /// The kind of stream shown, and with its camera.
   Stream stream() const;
-  void setStream(Stream s);
+  StreamChoice streamChoice() const;
+  /// Shows stream `kind` (of colour camera `camera` for Stream::Colour) if the list has it.
+  void setStream(Stream kind, int camera = 0);
   CloudColouring colouring() const;
   void setCloudColouring(CloudColouring c);
   bool autoWindow() const;
@@ -118,6 +121,9 @@ class FrameDisplay : public QObject {
 
  private:
   void buildImagePane(QWidget* parent);
+  /// The stream list (and the View menu's entries) for a rig with `colourCameras` colour cameras.
+  void fillStreamList(int colourCameras);
+  int indexOf(const StreamChoice& c) const;
   void buildCloudPane(QWidget* parent);
   void registerShownColour();
   void startColourRegistration();  // the background job for the shown frame, once no other runs
@@ -139,6 +145,10 @@ class FrameDisplay : public QObject {
   QLabel* hoverLabel_ = nullptr;
   QComboBox* streamBox_ = nullptr;
   std::vector<QAction*> streamActions_;  ///< View menu, Alt+1..9, in the stream list's order
+  QMenu* streamMenu_ = nullptr;          ///< the View menu; its stream entries stand before streamMenuEnd_
+  QAction* streamMenuEnd_ = nullptr;
+  int colourCameras_ = 2;                ///< the stream list is the registry's for this many colour cameras
+  static constexpr int kCameraRole = Qt::UserRole + 1;  ///< the stream list's item data: the camera
   QComboBox* colouringBox_ = nullptr;
   QDoubleSpinBox* lowBox_ = nullptr;
   QDoubleSpinBox* highBox_ = nullptr;
