@@ -2,11 +2,11 @@
 """Fails when an include points up a layer or across core's declared module graph.
 
 Layers (architecture.md: app -> widgets -> core): core/** includes no Qt header and nothing of
-widgets/ or app/; widgets/** includes nothing of app/; core's tests (tests/core/**, tests/support/**)
-stay in core's layer as core does. Inside core, module A (core/A/...) may
-include module B's headers only if CORE_MODULES below declares A -> B, and the declared graph
-has no cycle other than the KNOWN_CYCLES still to be removed. A new dependency is thus one
-line here, where a cycle it closes is refused.
+widgets/ or app/; widgets/** and its tests (tests/widgets/**) include nothing of app/; core's
+tests (tests/core/**, tests/support/**) stay in core's layer as core does. Inside core, module A
+(core/A/...) may include module B's headers only if CORE_MODULES below declares A -> B, and the
+declared graph has no cycle other than the KNOWN_CYCLES still to be removed. A new dependency is
+thus one line here, where a cycle it closes is refused.
 
 Usage: check_layers.py SOURCE_DIR [--graph]   (--graph prints the modules' includes and exits)
 """
@@ -125,11 +125,12 @@ def main(argv):
                 m = PROJECT_INCLUDE.match(line)
                 if QT_INCLUDE.match(line) or (m and m.group(1) != "core"):
                     problems.append(f"{rel}:{number}: a core test includes {line.strip()}; core's tests link only core")
-    for rel, path in sources(root, "widgets"):
-        for number, line in includes(path):
-            m = PROJECT_INCLUDE.match(line)
-            if m and m.group(1) == "app":
-                problems.append(f"{rel}:{number}: widgets includes app/ ({line.strip()}); app uses widgets, not the reverse")
+    for folder in ("widgets", "tests/widgets"):
+        for rel, path in sources(root, folder):
+            for number, line in includes(path):
+                m = PROJECT_INCLUDE.match(line)
+                if m and m.group(1) == "app":
+                    problems.append(f"{rel}:{number}: {folder} includes app/ ({line.strip()}); app uses widgets, not the reverse")
 
     if "--graph" in argv:
         graph = {}
@@ -173,7 +174,7 @@ def main(argv):
     for p in problems:
         print("FAIL:", p)
     if not problems:
-        print(f"ok: core and its tests have no Qt and include neither widgets/ nor app/; widgets includes no app/; "
+        print(f"ok: core and its tests have no Qt and include neither widgets/ nor app/; widgets and its tests include no app/; "
               f"{len(used)} module dependencies of core as declared, "
               + (f"no cycle but the {len(KNOWN_CYCLES)} known" if KNOWN_CYCLES else "no cycle"))
     return 1 if problems else 0
