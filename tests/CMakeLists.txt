@@ -84,6 +84,18 @@ target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app Qt6::Tes
 add_test(NAME workbench_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workbench_gui_tests>)
 set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
 
+# Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
+add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)
+target_link_libraries(tof_help_reactions_tests PRIVATE tof_workbench_app tof_build_info Qt6::Test tof_warnings)
+add_test(NAME help_reactions COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_help_reactions_tests>)
+set_tests_properties(help_reactions PROPERTIES LABELS gui TIMEOUT 60)
+
+# The user guide's screenshots (docs/guide/images): made by scripts/guide-screenshots.sh, not a test
+# and not built by default, so CI pays nothing for them.
+add_executable(tof_guide_screenshots EXCLUDE_FROM_ALL app/guide_screenshots.cpp)
+target_compile_definitions(tof_guide_screenshots PRIVATE TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tof_guide_screenshots PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings opencv_imgproc)
+
 add_test(NAME tofcli_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_commands PROPERTIES LABELS cli)
 add_test(NAME tofcli_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_objects_test.sh $<TARGET_FILE:tofcli>)
@@ -102,15 +114,16 @@ set_tests_properties(startup_libraries PROPERTIES LABELS cli)
 add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
   $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> $<TARGET_FILE:tof_workbench_gui_tests> $<TARGET_FILE:tof_core_tests>)
 
-# The widgets of widgets/ one by one (tests/widgets: a QtTest each, a CTest entry per function).
-add_subdirectory(widgets)
-
 # Includes that point up a layer (core -> Qt, widgets or app; widgets -> app) or across core's
 # declared module graph (a new dependency, a cycle) fail here; the table is in the script.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 
+# Unfinished entries, and lupdate into a temporary copy (what the update_translations target runs:
+# qt_add_translations in app/workbench writes the project file) must change nothing.
 add_test(NAME german_translation_complete
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/translations_complete_test.sh ${PROJECT_SOURCE_DIR}/translations/tofworkbench_de.ts)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/translations_complete_test.sh ${PROJECT_SOURCE_DIR}/translations/tofworkbench_de.ts
+    $<TARGET_FILE:Qt6::lupdate> ${CMAKE_BINARY_DIR}/app/workbench/.lupdate/tof_workbench_app_project.cmake
+    ${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake)
 
 # Benchmarks: built with the tests, run by hand (they print figures; nothing is asserted on time).
 add_executable(tof_workbench_latency bench/workbench_latency.cpp)

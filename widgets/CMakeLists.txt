@@ -2,6 +2,8 @@
 set(CMAKE_AUTOMOC ON)
 add_library(tof_widgets STATIC
   common/image_convert.cpp
+  common/core_error_text.h
+  common/core_error_text.cpp
   common/task_runner.h
   common/task_runner.cpp
   common/task_scheduler.h

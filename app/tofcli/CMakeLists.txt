@@ -30,4 +30,5 @@ target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb
 # --version: the build commit (cmake/TofBuildInfo.cmake) and PCL's version (the module links it).
 include(TofBuildInfo)
 add_dependencies(tofcli tof_build_info_header)
-set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS TOF_PCL_VERSION="${PCL_VERSION}")
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TOF_PCL_VERSION=\"${PCL_VERSION}\";TOF_QT_VERSION=\"${Qt6_VERSION}\";TOF_VTK_VERSION=\"${VTK_VERSION}\"")

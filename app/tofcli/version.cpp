@@ -1,5 +1,7 @@
 // tofcli --version: the version and build commit (generated header) and the libraries'
-// versions, those linked as the loader found them at run time, PCL as it was built against.
+// versions with their licences, the same list as the workbench's Help > About: those linked as
+// the loader found them at run time; PCL, Qt and VTK as the build found them (tofcli does not
+// load Qt or VTK; PCL is in the reference module, loaded on demand).
 #include "app/tofcli/version.h"
 
 #include <oneapi/tbb/version.h>
@@ -17,10 +19,13 @@ std::string versionText() {
   s << "tofcli " << TOF_VERSION << "\n";
   s << "commit " << TOF_BUILD_COMMIT;
   if (*TOF_BUILD_COMMIT_DATE) s << " (" << TOF_BUILD_COMMIT_DATE << ")";
-  s << "\nOpenCV " << cv::getVersionString() << ", Eigen " << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.'
-    << EIGEN_MINOR_VERSION << ", oneTBB " << TBB_runtime_version() << "\n";
-  s << "PCL " << TOF_PCL_VERSION << " (in the reference module lib/tofworkbench/libtof_pcl_peers.so, loaded on demand)\n";
-  s << "Qt: not linked (the workbench, tofworkbench, is the Qt program)";
+  s << "\nOpenCV " << cv::getVersionString() << " (Apache-2.0)\n";
+  s << "Eigen " << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION << " (MPL-2.0)\n";
+  s << "oneTBB " << TBB_runtime_version() << " (Apache-2.0)\n";
+  s << "PCL " << TOF_PCL_VERSION << " (BSD-3-Clause; built with, in the reference module lib/tofworkbench/libtof_pcl_peers.so, "
+    << "loaded on demand)\n";
+  s << "Qt " << TOF_QT_VERSION << " (LGPL-3.0; built with, linked by the workbench only)\n";
+  s << "VTK " << TOF_VTK_VERSION << " (BSD-3-Clause; built with, linked by the workbench only)";
   return s.str();
 }
 

@@ -25,10 +25,17 @@ add_library(tof_workbench_app STATIC
   reactions/export_reactions.cpp
   reactions/file_reactions.h
   reactions/file_reactions.cpp
+  reactions/help_reactions.h
+  reactions/help_reactions.cpp
   startup.h
   startup.cpp
 )
 target_link_libraries(tof_workbench_app PUBLIC tof_widgets Qt6::Svg PRIVATE tof_warnings tof_build_info)
+# Help > About names the libraries' versions (VTK's and oneTBB's as loaded); Help > User Guide
+# falls back to the source tree's docs/guide when not installed.
+target_link_libraries(tof_workbench_app PRIVATE VTK::CommonCore TBB::tbb)
+set_source_files_properties(reactions/help_reactions.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TOF_PCL_VERSION=\"${PCL_VERSION}\";TOF_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 qt_add_resources(tof_workbench_app "tof_workbench_resources"
   PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources FILES ${PROJECT_SOURCE_DIR}/resources/icons/tofworkbench.svg)
 

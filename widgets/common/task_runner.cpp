@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "core/error/errors.h"
+#include "widgets/common/core_error_text.h"
 #include "core/task/thread_priority.h"
 
 namespace tof::widgets {
@@ -88,7 +89,7 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
     } catch (const CancelledError&) {
       return {TaskResult::Status::Cancelled, tr("Cancelled; nothing was changed.")};
     } catch (const std::exception& e) {
-      return {TaskResult::Status::Failed, QString::fromStdString(e.what())};
+      return {TaskResult::Status::Failed, coreErrorText(e)};  // in the user's language
     }
   });
   watcher_ = new QFutureWatcher<TaskResult>(this);

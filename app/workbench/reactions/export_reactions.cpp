@@ -18,11 +18,11 @@
 #include "core/io/recording.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/task_scheduler.h"
 
 namespace tof::workbench {
 namespace {
-QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 using Lane = widgets::TaskScheduler::Lane;
 }  // namespace
 
@@ -46,7 +46,7 @@ bool ExportModelReaction::exportTo(const QString& path) {
     ctx_.status(tr("Wrote %1 and its model card").arg(path), 8000);
     return true;
   } catch (const Error& e) {
-    ctx_.showError(tr("Export model"), fromStd(e.what()));
+    ctx_.showError(tr("Export model"), widgets::coreErrorText(e));
     return false;
   }
 }
@@ -160,7 +160,7 @@ bool ExportFrameCloudReaction::exportTo(const QString& path) {
     ctx_.status(tr("Wrote %1 (%2 points)").arg(path).arg(n), 8000);
     return true;
   } catch (const Error& e) {
-    ctx_.showError(tr("Export frame cloud"), fromStd(e.what()));
+    ctx_.showError(tr("Export frame cloud"), widgets::coreErrorText(e));
     return false;
   }
 }
