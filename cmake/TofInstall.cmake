@@ -6,6 +6,8 @@
 #   share/metainfo/org.tofworkbench.tofworkbench.metainfo.xml
 #   share/man/man1/tofworkbench.1, tofcli.1, tofcli-COMMAND.1 (generated from --help)
 #   share/bash-completion/completions/tofcli
+#   share/doc/tofworkbench/guide/ (docs/guide: the user guide, Help > User Guide opens it) and the
+#     docs/*.md pages it links to, in share/doc/tofworkbench/
 #   lib/libtof_runtime.so.0 (+ .so link), include/tof/runtime.hpp and runtime.h,
 #   lib/cmake/ToFWorkbench/ (find_package(ToFWorkbench) -> ToF::runtime)   component "runtime"
 #   lib/python3/dist-packages/tofworkbench.*.so        (python/CMakeLists.txt, if pybind11 is found)
@@ -21,6 +23,14 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/tofworkbench.metainfo.xml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/tofcli.bash-completion RENAME tofcli
   DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+# The user guide as it is in the sources (Markdown and its PNGs); the workbench looks for it at
+# bin/../share/doc/tofworkbench/guide (app/workbench/reactions/help_reactions.cpp).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/guide/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tofworkbench/guide
+  FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+# The pages the guide links to (../runtime.md, ...), so its links work where it is installed.
+install(FILES ${PROJECT_SOURCE_DIR}/docs/runtime.md ${PROJECT_SOURCE_DIR}/docs/recordings.md ${PROJECT_SOURCE_DIR}/docs/projects.md
+  ${PROJECT_SOURCE_DIR}/docs/calibration.md ${PROJECT_SOURCE_DIR}/docs/registration.md ${PROJECT_SOURCE_DIR}/docs/forest.md
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tofworkbench)
 
 # Icons: the SVG as it is, and PNGs in the usual hicolor sizes rendered from it.
 set(TOF_ICON_SVG ${PROJECT_SOURCE_DIR}/resources/icons/tofworkbench.svg)
