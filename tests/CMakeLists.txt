@@ -114,6 +114,9 @@ set_tests_properties(startup_libraries PROPERTIES LABELS cli)
 add_test(NAME no_binary_links_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
   $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> $<TARGET_FILE:tof_workbench_gui_tests> $<TARGET_FILE:tof_core_tests>)
 
+# The widgets of widgets/ one by one (tests/widgets: a QtTest each, a CTest entry per function).
+add_subdirectory(widgets)
+
 # Includes that point up a layer (core -> Qt, widgets or app; widgets -> app) or across core's
 # declared module graph (a new dependency, a cycle) fail here; the table is in the script.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
