@@ -87,6 +87,7 @@ set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)
 target_link_libraries(tof_help_reactions_tests PRIVATE tof_workbench_app tof_build_info Qt6::Test tof_warnings)
+target_compile_definitions(tof_help_reactions_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 add_test(NAME help_reactions COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_help_reactions_tests>)
 set_tests_properties(help_reactions PROPERTIES LABELS gui TIMEOUT 60)
 

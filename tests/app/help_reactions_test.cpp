@@ -3,6 +3,7 @@
 // the guide's index is found in the source tree of a build that is not installed; core's most
 // common errors, thrown by core itself, reach the GUI in German with their paths kept.
 #include <QAction>
+#include <QDir>
 #include <QApplication>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -40,10 +41,12 @@ class HelpReactionsTest : public QObject {
     new AboutReaction(&action, ctx);
     // The box is modal: read and close it from inside its event loop.
     QString shown;
+    QDir().mkpath(TOF_SCREENSHOT_DIR);
     QTimer::singleShot(0, [&] {
       for (QWidget* w : QApplication::topLevelWidgets())
         if (auto* box = qobject_cast<QMessageBox*>(w)) {
           shown = box->text();
+          box->grab().save(QString(TOF_SCREENSHOT_DIR) + "/about_box.png");  // to look at
           box->accept();
         }
     });
@@ -62,6 +65,7 @@ class HelpReactionsTest : public QObject {
   void userGuideIsFound() {
     const QString index = UserGuideReaction::guideIndex();
     QVERIFY2(!index.isEmpty(), "docs/guide/README.md not found");
+    qInfo().noquote() << "the guide:" << index;
     QVERIFY(index.endsWith("guide/README.md"));
     QVERIFY(QFileInfo(index).size() > 0);
   }
