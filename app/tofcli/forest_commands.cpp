@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/version.h"
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
 #include "core/features/recording_features.h"
@@ -178,7 +179,7 @@ void registerTrain(CLI::App& app) {
     const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     tof::forest::PixelModel model =
         tof::forest::trainPixelModel(data.features, data.labels, data.classes, s.features, s.preprocess, s.forest, job);
-    model.provenance.software = "tofworkbench 0.1.0 (tofcli train)";
+    model.provenance.software = softwareVersion("train");
     model.provenance.sources = data.sources;
     model.provenance.trainingSeconds += prepared;
     std::printf("trained %d trees on %ld pixels of %d frames, %d classes, %zu node functions used, %.1f s\n", s.forest.trees,
