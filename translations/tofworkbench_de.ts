@@ -24,12 +24,83 @@
         <translation>Zuerst angezeigtes Bild.</translation>
     </message>
     <message>
-        <source>2D stream: depth, amplitude, confidence, colour0, colour1, registered, ground-truth.</source>
-        <translation>2D-Datenstrom: depth, amplitude, confidence, colour0, colour1, registered, ground-truth.</translation>
-    </message>
-    <message>
         <source>3D colouring: colour, depth, amplitude, ground-truth.</source>
         <translation>3D-Einfärbung: colour, depth, amplitude, ground-truth.</translation>
+    </message>
+    <message>
+        <source>2D stream: %1 (colourN: colour camera N).</source>
+        <translation>2D-Datenstrom: %1 (colourN: Farbkamera N).</translation>
+    </message>
+</context>
+<context>
+    <name>tof::CoreErrors</name>
+    <message>
+        <source>file not found</source>
+        <translation>Datei nicht gefunden</translation>
+    </message>
+    <message>
+        <source>recording folder not found</source>
+        <translation>Aufnahmeordner nicht gefunden</translation>
+    </message>
+    <message>
+        <source>depth image not found</source>
+        <translation>Tiefenbild nicht gefunden</translation>
+    </message>
+    <message>
+        <source>cannot open the PCD file</source>
+        <translation>die PCD-Datei kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>not a ToF Workbench project (no project.json)</source>
+        <translation>kein ToF-Workbench-Projekt (project.json fehlt)</translation>
+    </message>
+    <message>
+        <source>not a ToF Workbench recording (no %1)</source>
+        <translation>keine ToF-Workbench-Aufnahme (%1 fehlt)</translation>
+    </message>
+    <message>
+        <source>nothing to import here: no such file or folder</source>
+        <translation>hier gibt es nichts zu importieren: keine solche Datei und kein solcher Ordner</translation>
+    </message>
+    <message>
+        <source>not valid JSON (line %1)</source>
+        <translation>kein gültiges JSON (Zeile %1)</translation>
+    </message>
+    <message>
+        <source>missing field &quot;%1&quot;</source>
+        <translation>Feld „%1“ fehlt</translation>
+    </message>
+    <message>
+        <source>no import format reads this folder</source>
+        <translation>kein Importformat kann diesen Ordner lesen</translation>
+    </message>
+    <message>
+        <source>written by a newer ToF Workbench (%1 version %2; this build reads up to %3)</source>
+        <translation>von einer neueren ToF Workbench geschrieben (%1 Version %2; dieser Build liest bis Version %3)</translation>
+    </message>
+    <message>
+        <source>already exists (choose another folder or allow overwriting)</source>
+        <translation>existiert bereits (einen anderen Ordner wählen oder Überschreiben erlauben)</translation>
+    </message>
+    <message>
+        <source>exists; allow overwriting to replace it</source>
+        <translation>existiert bereits; Überschreiben erlauben, um es zu ersetzen</translation>
+    </message>
+    <message>
+        <source>cannot create folder: %1</source>
+        <translation>Ordner kann nicht angelegt werden: %1</translation>
+    </message>
+    <message>
+        <source>cannot create file: %1</source>
+        <translation>Datei kann nicht angelegt werden: %1</translation>
+    </message>
+    <message>
+        <source>write failed: %1</source>
+        <translation>Schreiben fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>rename failed: %1</source>
+        <translation>Umbenennen fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -1164,6 +1235,55 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::workbench::AboutReaction</name>
+    <message>
+        <source>built with</source>
+        <translation>gebaut mit</translation>
+    </message>
+    <message>
+        <source>built with; tofcli&apos;s reference module</source>
+        <translation>gebaut mit; Referenzmodul von tofcli</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;ToF Workbench %1&lt;/h3&gt;&lt;p&gt;Label Time-of-Flight and colour recordings, calibrate the rig and train per-pixel random forests.&lt;/p&gt;&lt;p&gt;Build commit %2&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;ToF Workbench %1&lt;/h3&gt;&lt;p&gt;Time-of-Flight- und Farbaufnahmen beschriften, das Kamerasystem kalibrieren und pixelweise Random Forests trainieren.&lt;/p&gt;&lt;p&gt;Build-Commit %2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>Bibliothek</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <source>Licence</source>
+        <translation>Lizenz</translation>
+    </message>
+    <message>
+        <source>About ToF Workbench</source>
+        <translation>Über ToF Workbench</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::AddRecordingReaction</name>
+    <message>
+        <source>Add Recording to Project</source>
+        <translation>Aufnahme zum Projekt hinzufügen</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::DemoReaction</name>
+    <message>
+        <source>Preparing the demo project</source>
+        <translation>Demoprojekt wird vorbereitet</translation>
+    </message>
+    <message>
+        <source>Demo project</source>
+        <translation>Demoprojekt</translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::ExportFrameCloudReaction</name>
     <message>
         <source>Export Frame Cloud</source>
@@ -1272,40 +1392,12 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Amplitude</translation>
     </message>
     <message>
-        <source>Confidence</source>
-        <translation>Konfidenz</translation>
-    </message>
-    <message>
-        <source>Colour (left camera)</source>
-        <translation>Farbe (linke Kamera)</translation>
-    </message>
-    <message>
-        <source>Colour (right camera)</source>
-        <translation>Farbe (rechte Kamera)</translation>
-    </message>
-    <message>
-        <source>Colour on depth grid</source>
-        <translation>Farbe auf dem Tiefenraster</translation>
-    </message>
-    <message>
         <source>Ground truth</source>
         <translation>Referenzlabels</translation>
     </message>
     <message>
-        <source>Preprocessed depth</source>
-        <translation>Vorverarbeitete Tiefe</translation>
-    </message>
-    <message>
         <source>Forest uncertainty</source>
         <translation>Unsicherheit des Waldes</translation>
-    </message>
-    <message>
-        <source>Forest: probability of the chosen class</source>
-        <translation>Wald: Wahrscheinlichkeit der gewählten Klasse</translation>
-    </message>
-    <message>
-        <source>Forest margin</source>
-        <translation>Abstand des Waldes</translation>
     </message>
     <message>
         <source>Which stream the 2D view shows</source>
@@ -1386,26 +1478,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>The colour of this frame cannot be registered: %1</source>
         <translation>Die Farbe dieses Bildes lässt sich nicht registrieren: %1</translation>
-    </message>
-    <message>
-        <source>This recording has no amplitude (IR) images</source>
-        <translation>Diese Aufnahme hat keine Amplitudenbilder (IR)</translation>
-    </message>
-    <message>
-        <source>This recording has no confidence images</source>
-        <translation>Diese Aufnahme hat keine Konfidenzbilder</translation>
-    </message>
-    <message>
-        <source>This recording has no colour camera</source>
-        <translation>Diese Aufnahme hat keine Farbkamera</translation>
-    </message>
-    <message>
-        <source>This recording has no second colour camera</source>
-        <translation>Diese Aufnahme hat keine zweite Farbkamera</translation>
-    </message>
-    <message>
-        <source>This recording has no ground-truth labels</source>
-        <translation>Diese Aufnahme hat keine Ground-Truth-Labels</translation>
     </message>
     <message>
         <source>The forest does not know the class chosen in the Labels panel</source>
@@ -1603,64 +1675,8 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <source>&amp;Open Project or Recording...</source>
-        <translation>Projekt oder Aufnahme ö&amp;ffnen...</translation>
-    </message>
-    <message>
-        <source>Open &amp;Demo Project</source>
-        <translation>&amp;Demoprojekt öffnen</translation>
-    </message>
-    <message>
-        <source>Ctrl+D</source>
-        <translation>Ctrl+D</translation>
-    </message>
-    <message>
-        <source>Save &amp;Screenshot...</source>
-        <translation>&amp;Bildschirmfoto speichern...</translation>
-    </message>
-    <message>
-        <source>Save Screenshot</source>
-        <translation>Bildschirmfoto speichern</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>PNG-Bilder (*.png)</translation>
-    </message>
-    <message>
-        <source>Screenshot</source>
-        <translation>Bildschirmfoto</translation>
-    </message>
-    <message>
-        <source>Could not write %1</source>
-        <translation>%1 konnte nicht geschrieben werden</translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+S</source>
-        <translation>Ctrl+Shift+S</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation>&amp;Beenden</translation>
-    </message>
-    <message>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
-    </message>
-    <message>
-        <source>&amp;Fit Image</source>
-        <translation>Bild &amp;einpassen</translation>
-    </message>
-    <message>
-        <source>F</source>
-        <translation>F</translation>
-    </message>
-    <message>
-        <source>&amp;Reset 3D View</source>
-        <translation>3D-Ansicht &amp;zurücksetzen</translation>
-    </message>
-    <message>
-        <source>Ctrl+R</source>
-        <translation>Ctrl+R</translation>
     </message>
     <message>
         <source>F&amp;rame</source>
@@ -1671,92 +1687,16 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Navigation</translation>
     </message>
     <message>
-        <source>First Frame</source>
-        <translation>Erstes Bild</translation>
-    </message>
-    <message>
-        <source>Previous Frame</source>
-        <translation>Vorheriges Bild</translation>
-    </message>
-    <message>
-        <source>Next Frame</source>
-        <translation>Nächstes Bild</translation>
-    </message>
-    <message>
-        <source>Last Frame</source>
-        <translation>Letztes Bild</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
-    </message>
-    <message>
-        <source>&amp;About ToF Workbench</source>
-        <translation>&amp;Über ToF Workbench</translation>
-    </message>
-    <message>
-        <source>About ToF Workbench</source>
-        <translation>Über ToF Workbench</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;ToF Workbench&lt;/b&gt; 0.1&lt;p&gt;Label Time-of-Flight and colour recordings, calibrate the rig and train per-pixel random forests.&lt;/p&gt;</source>
-        <translation>&lt;b&gt;ToF Workbench&lt;/b&gt; 0.1&lt;p&gt;Time-of-Flight- und Farbaufnahmen annotieren, das Kamerasystem kalibrieren und pixelweise Random Forests trainieren.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>ToF Workbench</source>
         <translation>ToF Workbench</translation>
     </message>
     <message>
-        <source>Open Project or Recording Folder</source>
-        <translation>Projekt- oder Aufnahmeordner öffnen</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>%1 geöffnet</translation>
-    </message>
-    <message>
-        <source>Cannot open</source>
-        <translation>Öffnen nicht möglich</translation>
-    </message>
-    <message>
-        <source>Preparing the demo project</source>
-        <translation>Demoprojekt wird vorbereitet</translation>
-    </message>
-    <message>
-        <source>Demo project</source>
-        <translation>Demoprojekt</translation>
-    </message>
-    <message>
-        <source>Cannot read frame</source>
-        <translation>Bild kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <source>Frame %1 / %2   valid depth %3 %</source>
-        <translation>Bild %1 / %2   gültige Tiefe %3 %</translation>
-    </message>
-    <message>
-        <source>Recording of the project to show</source>
-        <translation>Anzuzeigende Aufnahme des Projekts</translation>
-    </message>
-    <message>
-        <source>Cannot open recording</source>
-        <translation>Aufnahme kann nicht geöffnet werden</translation>
-    </message>
-    <message>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
-    </message>
-    <message>
-        <source>&amp;Calibrate Rig...</source>
-        <translation>Kamerasystem &amp;kalibrieren...</translation>
-    </message>
-    <message>
-        <source>Ctrl+K</source>
-        <translation>Ctrl+K</translation>
-    </message>
-    <message>
-        <source>Calibrate the ToF and colour cameras from the checkerboard recording shown</source>
-        <translation>ToF- und Farbkameras aus der gezeigten Schachbrett-Aufnahme kalibrieren</translation>
     </message>
     <message>
         <source>Calibration</source>
@@ -1767,18 +1707,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Vorverarbeitung</translation>
     </message>
     <message>
-        <source>&amp;Preprocessing...</source>
-        <translation>&amp;Vorverarbeitung...</translation>
-    </message>
-    <message>
-        <source>Ctrl+P</source>
-        <translation>Ctrl+P</translation>
-    </message>
-    <message>
-        <source>Amplitude threshold, median filter and jump-edge removal, as the forests see the depth</source>
-        <translation>Amplitudenschwelle, Medianfilter und Sprungkantenentfernung, so wie die Wälder die Tiefe sehen</translation>
-    </message>
-    <message>
         <source>Labels and Forest</source>
         <translation>Labels und Wald</translation>
     </message>
@@ -1787,49 +1715,20 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <source>&amp;Undo</source>
-        <translation>&amp;Rückgängig</translation>
-    </message>
-    <message>
-        <source>&amp;Redo</source>
-        <translation>&amp;Wiederholen</translation>
-    </message>
-    <message>
-        <source>&amp;Label and Train...</source>
-        <translation>&amp;Labeln und Trainieren...</translation>
-    </message>
-    <message>
-        <source>Ctrl+L</source>
-        <translation>Ctrl+L</translation>
-    </message>
-    <message>
-        <source>Paint classes on the frames and train a per-pixel forest on them</source>
-        <translation>Klassen auf die Bilder malen und darauf einen pixelweisen Wald trainieren</translation>
-    </message>
-    <message>
-        <source>&amp;Export Model...</source>
-        <translation>Modell &amp;exportieren...</translation>
-    </message>
-    <message>
-        <source>Save the trained forest as a model file for tofcli predict, with a Markdown model card</source>
-        <translation>Den trainierten Wald als Modelldatei für tofcli predict speichern, mit einer Modellkarte in Markdown</translation>
-    </message>
-    <message>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <source>&amp;Import Recording...</source>
-        <translation>Aufnahme &amp;importieren...</translation>
+        <source>Frame %1: the forest is least sure around pixels %2..%3, %4..%5</source>
+        <translation>Bild %1: Der Wald ist um die Pixel %2..%3, %4..%5 am unsichersten</translation>
     </message>
     <message>
-        <source>Ctrl+I</source>
-        <translation>Ctrl+I</translation>
+        <source>Evaluation</source>
+        <translation>Auswertung</translation>
     </message>
-    <message>
-        <source>Frame &amp;Memory Limit...</source>
-        <translation>&amp;Speichergrenze für Bilder...</translation>
-    </message>
+</context>
+<context>
+    <name>tof::workbench::MemoryLimitReaction</name>
     <message>
         <source>Frame memory limit</source>
         <translation>Speichergrenze für Bilder</translation>
@@ -1840,36 +1739,72 @@ recording in memory for fast browsing (MiB):</source>
         <translation>Arbeitsspeicher, unter dem die Workbench bleibt, während sie Bilder der
 Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     </message>
+</context>
+<context>
+    <name>tof::workbench::MenuBuilders</name>
     <message>
-        <source>Frames kept in memory: up to %1 MiB in all</source>
-        <translation>Bilder im Speicher: insgesamt bis zu %1 MiB</translation>
+        <source>&amp;New Project...</source>
+        <translation>&amp;Neues Projekt...</translation>
     </message>
     <message>
-        <source>Frame %1 / %2   loading...</source>
-        <translation>Bild %1 / %2   wird geladen...</translation>
+        <source>Make a project: a folder that keeps your recordings&apos; labels, classes and models</source>
+        <translation>Ein Projekt anlegen: ein Ordner, der Labels, Klassen und Modelle Ihrer Aufnahmen aufbewahrt</translation>
     </message>
     <message>
-        <source>Export Frame &amp;Cloud...</source>
-        <translation>&amp;Punktwolke des Bildes exportieren...</translation>
+        <source>&amp;Open Project or Recording...</source>
+        <translation>Projekt oder Aufnahme ö&amp;ffnen...</translation>
     </message>
     <message>
-        <source>Cannot reopen the recording</source>
-        <translation>Die Aufnahme lässt sich nicht wieder öffnen</translation>
-    </message>
-    <message numerus="yes">
-        <source>The calibration is used by %n recording(s)</source>
-        <translation>
-            <numerusform>Die Kalibrierung gilt für %n Aufnahme</numerusform>
-            <numerusform>Die Kalibrierung gilt für %n Aufnahmen</numerusform>
-        </translation>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <source>; left alone (other cameras): %1</source>
-        <translation>; unverändert (andere Kameras): %1</translation>
+        <source>Save Project &amp;As...</source>
+        <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <source>Frame %1: the forest is least sure around pixels %2..%3, %4..%5</source>
-        <translation>Bild %1: Der Wald ist um die Pixel %2..%3, %4..%5 am unsichersten</translation>
+        <source>A copy of the project (labels, models and the recordings inside it) in a new folder</source>
+        <translation>Eine Kopie des Projekts (Labels, Modelle und die Aufnahmen darin) in einem neuen Ordner</translation>
+    </message>
+    <message>
+        <source>Open &amp;Demo Project</source>
+        <translation>&amp;Demoprojekt öffnen</translation>
+    </message>
+    <message>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <source>&amp;Import Recording...</source>
+        <translation>Aufnahme &amp;importieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)</source>
+        <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure-Kinect-Ordner und .mkv, PCD, NYU, SUN, Washington)</translation>
+    </message>
+    <message>
+        <source>Add Recording to Pro&amp;ject...</source>
+        <translation>Aufnahme zum Pro&amp;jekt hinzufügen...</translation>
+    </message>
+    <message>
+        <source>A recording folder joins the project (other formats go through Import Recording)</source>
+        <translation>Ein Aufnahmeordner kommt ins Projekt (andere Formate über Aufnahme importieren)</translation>
+    </message>
+    <message>
+        <source>Remo&amp;ve Recording from Project</source>
+        <translation>Aufnahme aus dem Projekt ent&amp;fernen</translation>
+    </message>
+    <message>
+        <source>&amp;Export Model...</source>
+        <translation>Modell &amp;exportieren...</translation>
+    </message>
+    <message>
+        <source>Save the trained forest as a model file for tofcli predict, with a Markdown model card</source>
+        <translation>Den trainierten Wald als Modelldatei für tofcli predict speichern, mit einer Modellkarte in Markdown</translation>
     </message>
     <message>
         <source>Export &amp;Predictions...</source>
@@ -1888,6 +1823,102 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Die gemalten Labels der Aufnahme als Paletten-PNGs mit einer Klassendatei</translation>
     </message>
     <message>
+        <source>Export Frame &amp;Cloud...</source>
+        <translation>&amp;Punktwolke des Bildes exportieren...</translation>
+    </message>
+    <message>
+        <source>Save &amp;Screenshot...</source>
+        <translation>&amp;Bildschirmfoto speichern...</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Ctrl+Shift+S</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Fit Image</source>
+        <translation>Bild &amp;einpassen</translation>
+    </message>
+    <message>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3D View</source>
+        <translation>3D-Ansicht &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Ctrl+R</source>
+        <translation>Ctrl+R</translation>
+    </message>
+    <message>
+        <source>Frame &amp;Memory Limit...</source>
+        <translation>&amp;Speichergrenze für Bilder...</translation>
+    </message>
+    <message>
+        <source>First Frame</source>
+        <translation>Erstes Bild</translation>
+    </message>
+    <message>
+        <source>Previous Frame</source>
+        <translation>Vorheriges Bild</translation>
+    </message>
+    <message>
+        <source>Next Frame</source>
+        <translation>Nächstes Bild</translation>
+    </message>
+    <message>
+        <source>Last Frame</source>
+        <translation>Letztes Bild</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate Rig...</source>
+        <translation>Kamerasystem &amp;kalibrieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Calibrate the ToF and colour cameras from the checkerboard recording shown</source>
+        <translation>ToF- und Farbkameras aus der gezeigten Schachbrett-Aufnahme kalibrieren</translation>
+    </message>
+    <message>
+        <source>&amp;Preprocessing...</source>
+        <translation>&amp;Vorverarbeitung...</translation>
+    </message>
+    <message>
+        <source>Ctrl+P</source>
+        <translation>Ctrl+P</translation>
+    </message>
+    <message>
+        <source>Amplitude threshold, median filter and jump-edge removal, as the forests see the depth</source>
+        <translation>Amplitudenschwelle, Medianfilter und Sprungkantenentfernung, so wie die Wälder die Tiefe sehen</translation>
+    </message>
+    <message>
+        <source>&amp;Label and Train...</source>
+        <translation>&amp;Labeln und Trainieren...</translation>
+    </message>
+    <message>
+        <source>Ctrl+L</source>
+        <translation>Ctrl+L</translation>
+    </message>
+    <message>
+        <source>Paint classes on the frames and train a per-pixel forest on them</source>
+        <translation>Klassen auf die Bilder malen und darauf einen pixelweisen Wald trainieren</translation>
+    </message>
+    <message>
         <source>&amp;Evaluate Models...</source>
         <translation>Modelle &amp;auswerten...</translation>
     </message>
@@ -1900,60 +1931,85 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Zwei Modelle des Projekts nebeneinander auf den Ground-Truth-Bildern, die niemand bemalt hat</translation>
     </message>
     <message>
-        <source>Evaluation</source>
-        <translation>Auswertung</translation>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <source>Import a recording from a sensor&apos;s or dataset&apos;s files (TUM, image folders, Azure Kinect folders and .mkv, PCD, NYU, SUN, Washington)</source>
-        <translation>Eine Aufnahme aus den Dateien eines Sensors oder Datensatzes importieren (TUM, Bildordner, Azure-Kinect-Ordner und .mkv, PCD, NYU, SUN, Washington)</translation>
+        <source>&amp;About ToF Workbench</source>
+        <translation>&amp;Über ToF Workbench</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::OpenReaction</name>
+    <message>
+        <source>Open Project or Recording Folder</source>
+        <translation>Projekt- oder Aufnahmeordner öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ProjectController</name>
+    <message>
+        <source>Recording of the project to show</source>
+        <translation>Anzuzeigende Aufnahme des Projekts</translation>
     </message>
     <message>
-        <source>&amp;New Project...</source>
-        <translation>&amp;Neues Projekt...</translation>
+        <source>ToF Workbench</source>
+        <translation>ToF Workbench</translation>
     </message>
     <message>
-        <source>Make a project: a folder that keeps your recordings&apos; labels, classes and models</source>
-        <translation>Ein Projekt anlegen: ein Ordner, der Labels, Klassen und Modelle Ihrer Aufnahmen aufbewahrt</translation>
+        <source>No recording yet: File &gt; Add Recording to Project</source>
+        <translation>Noch keine Aufnahme: Datei &gt; Aufnahme zum Projekt hinzufügen</translation>
     </message>
     <message>
-        <source>Open &amp;Recent</source>
-        <translation>&amp;Zuletzt geöffnet</translation>
+        <source>None of the project&apos;s recordings can be read</source>
+        <translation>Keine der Aufnahmen des Projekts ist lesbar</translation>
     </message>
     <message>
-        <source>Save Project &amp;As...</source>
-        <translation>Projekt speichern &amp;unter...</translation>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <source>Save Project As (a new folder)</source>
-        <translation>Projekt speichern unter (ein neuer Ordner)</translation>
+        <source>Opened %1; cannot read: %2</source>
+        <translation>%1 geöffnet; nicht lesbar: %2</translation>
     </message>
     <message>
-        <source>A copy of the project (labels, models and the recordings inside it) in a new folder</source>
-        <translation>Eine Kopie des Projekts (Labels, Modelle und die Aufnahmen darin) in einem neuen Ordner</translation>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <source>Add Recording to Pro&amp;ject...</source>
-        <translation>Aufnahme zum Pro&amp;jekt hinzufügen...</translation>
+        <source>Cannot reopen the recording</source>
+        <translation>Die Aufnahme lässt sich nicht wieder öffnen</translation>
+    </message>
+    <message numerus="yes">
+        <source>The calibration is used by %n recording(s)</source>
+        <translation>
+            <numerusform>Die Kalibrierung gilt für %n Aufnahme</numerusform>
+            <numerusform>Die Kalibrierung gilt für %n Aufnahmen</numerusform>
+        </translation>
     </message>
     <message>
-        <source>Add Recording to Project</source>
-        <translation>Aufnahme zum Projekt hinzufügen</translation>
+        <source>; left alone (other cameras): %1</source>
+        <translation>; unverändert (andere Kameras): %1</translation>
     </message>
     <message>
-        <source>A recording folder joins the project (other formats go through Import Recording)</source>
-        <translation>Ein Aufnahmeordner kommt ins Projekt (andere Formate über Aufnahme importieren)</translation>
+        <source>Cannot open recording</source>
+        <translation>Aufnahme kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <source>Remo&amp;ve Recording from Project</source>
-        <translation>Aufnahme aus dem Projekt ent&amp;fernen</translation>
+        <source>Frames kept in memory: up to %1 MiB in all</source>
+        <translation>Bilder im Speicher: insgesamt bis zu %1 MiB</translation>
     </message>
     <message>
-        <source>Remove Recording</source>
-        <translation>Aufnahme entfernen</translation>
+        <source>Cannot read frame</source>
+        <translation>Bild kann nicht gelesen werden</translation>
     </message>
     <message>
-        <source>Remove &apos;%1&apos; from the project? Its recording stays where it is, and its labels stay in the project folder until you delete them; adding it again brings them back.</source>
-        <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
+        <source>Frame %1 / %2   loading...</source>
+        <translation>Bild %1 / %2   wird geladen...</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2   valid depth %3 %</source>
+        <translation>Bild %1 / %2   gültige Tiefe %3 %</translation>
     </message>
     <message>
         <source>New Project</source>
@@ -1972,6 +2028,14 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Kein Projekt geöffnet (Datei &gt; Neues Projekt legt eines an).</translation>
     </message>
     <message>
+        <source>Busy: save again when the running job has finished.</source>
+        <translation>Beschäftigt: Bitte erneut speichern, wenn die laufende Aufgabe beendet ist.</translation>
+    </message>
+    <message>
+        <source>Saving a copy of the project</source>
+        <translation>Eine Kopie des Projekts wird gespeichert</translation>
+    </message>
+    <message>
         <source>Saved a copy of the project in %1; it is the project open now</source>
         <translation>Kopie des Projekts in %1 gespeichert; sie ist jetzt das geöffnete Projekt</translation>
     </message>
@@ -1988,24 +2052,12 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Die Aufnahme kann nicht hinzugefügt werden</translation>
     </message>
     <message>
+        <source>Remove Recording</source>
+        <translation>Aufnahme entfernen</translation>
+    </message>
+    <message>
         <source>Removed &apos;%1&apos; from the project; its labels stay in %2</source>
         <translation>&apos;%1&apos; aus dem Projekt entfernt; die Labels bleiben in %2</translation>
-    </message>
-    <message>
-        <source>%1 (not found)</source>
-        <translation>%1 (nicht gefunden)</translation>
-    </message>
-    <message>
-        <source>(nothing opened yet)</source>
-        <translation>(noch nichts geöffnet)</translation>
-    </message>
-    <message>
-        <source>Clear the List</source>
-        <translation>Liste leeren</translation>
-    </message>
-    <message>
-        <source>Opened %1; cannot read: %2</source>
-        <translation>%1 geöffnet; nicht lesbar: %2</translation>
     </message>
     <message>
         <source>Locate Recording</source>
@@ -2024,12 +2076,16 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <translation>Wo liegt &apos;%1&apos; jetzt?</translation>
     </message>
     <message>
-        <source>No recording yet: File &gt; Add Recording to Project</source>
-        <translation>Noch keine Aufnahme: Datei &gt; Aufnahme zum Projekt hinzufügen</translation>
+        <source>%1 (not found)</source>
+        <translation>%1 (nicht gefunden)</translation>
     </message>
     <message>
-        <source>None of the project&apos;s recordings can be read</source>
-        <translation>Keine der Aufnahmen des Projekts ist lesbar</translation>
+        <source>(nothing opened yet)</source>
+        <translation>(noch nichts geöffnet)</translation>
+    </message>
+    <message>
+        <source>Clear the List</source>
+        <translation>Liste leeren</translation>
     </message>
 </context>
 <context>
@@ -2041,6 +2097,110 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>busy</source>
         <translation>beschäftigt</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::RemoveRecordingReaction</name>
+    <message>
+        <source>Remove Recording</source>
+        <translation>Aufnahme entfernen</translation>
+    </message>
+    <message>
+        <source>Remove &apos;%1&apos; from the project? Its recording stays where it is, and its labels stay in the project folder until you delete them; adding it again brings them back.</source>
+        <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::SaveProjectAsReaction</name>
+    <message>
+        <source>Save Project As (a new folder)</source>
+        <translation>Projekt speichern unter (ein neuer Ordner)</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ScreenshotReaction</name>
+    <message>
+        <source>Save Screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Screenshot</source>
+        <translation>Bildschirmfoto</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::StreamRegistry</name>
+    <message>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>Colour (camera %1)</source>
+        <translation>Farbe (Kamera %1)</translation>
+    </message>
+    <message>
+        <source>Colour on depth grid</source>
+        <translation>Farbe auf dem Tiefenraster</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Referenzlabels</translation>
+    </message>
+    <message>
+        <source>Preprocessed depth</source>
+        <translation>Vorverarbeitete Tiefe</translation>
+    </message>
+    <message>
+        <source>Forest uncertainty</source>
+        <translation>Unsicherheit des Waldes</translation>
+    </message>
+    <message>
+        <source>Forest: probability of the chosen class</source>
+        <translation>Wald: Wahrscheinlichkeit der gewählten Klasse</translation>
+    </message>
+    <message>
+        <source>Forest margin</source>
+        <translation>Abstand des Waldes</translation>
+    </message>
+    <message>
+        <source>This recording has no amplitude (IR) images</source>
+        <translation>Diese Aufnahme hat keine Amplitudenbilder (IR)</translation>
+    </message>
+    <message>
+        <source>This recording has no confidence images</source>
+        <translation>Diese Aufnahme hat keine Konfidenzbilder</translation>
+    </message>
+    <message>
+        <source>This recording has no colour camera %1</source>
+        <translation>Diese Aufnahme hat keine Farbkamera %1</translation>
+    </message>
+    <message>
+        <source>This recording has no colour camera</source>
+        <translation>Diese Aufnahme hat keine Farbkamera</translation>
+    </message>
+    <message>
+        <source>This recording has no ground-truth labels</source>
+        <translation>Diese Aufnahme hat keine Ground-Truth-Labels</translation>
     </message>
 </context>
 <context>
@@ -2171,6 +2331,21 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Prediction failed: %1</source>
         <translation>Vorhersage fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::UserGuideReaction</name>
+    <message>
+        <source>User Guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>The user guide is not installed (share/doc/tofworkbench/guide).</source>
+        <translation>Das Benutzerhandbuch ist nicht installiert (share/doc/tofworkbench/guide).</translation>
+    </message>
+    <message>
+        <source>No browser could open %1</source>
+        <translation>Kein Browser konnte %1 öffnen</translation>
     </message>
 </context>
 </TS>

@@ -210,7 +210,7 @@ void MainWindow::buildActions() {
   nav->addAction(reactions_->file.demo);
   MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this);
   labelling_->addPaintingKeys(this, [this] { return labelDock_->isVisible(); }, [this] { training_->train(); });
-  MenuBuilders::buildHelpMenu(menuBar()->addMenu(tr("&Help")), this);
+  MenuBuilders::buildHelpMenu(menuBar()->addMenu(tr("&Help")), ctx);
   // Actions that need a project or a recording follow what is open.
   for (Reaction* r : findChildren<Reaction*>()) {
     connect(project_, &ProjectController::shownChanged, r, &Reaction::updateEnableState);

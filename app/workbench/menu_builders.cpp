@@ -4,7 +4,6 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QMenu>
-#include <QMessageBox>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -13,6 +12,7 @@
 #include "app/workbench/main_window.h"
 #include "app/workbench/reactions/export_reactions.h"
 #include "app/workbench/reactions/file_reactions.h"
+#include "app/workbench/reactions/help_reactions.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -121,13 +121,9 @@ void MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window) {
 
 }
 
-void MenuBuilders::buildHelpMenu(QMenu* menu, QWidget* window) {
-  menu->addAction(tr("&About ToF Workbench"), window, [window] {
-    QMessageBox::about(window, tr("About ToF Workbench"),
-                       tr("<b>ToF Workbench</b> 0.1<p>Label Time-of-Flight and colour recordings, calibrate the rig "
-                          "and train per-pixel random forests.</p>"));
-  });
-
+void MenuBuilders::buildHelpMenu(QMenu* menu, ReactionContext& ctx) {
+  new UserGuideReaction(action(menu, tr("&User Guide"), QKeySequence::HelpContents), ctx);
+  new AboutReaction(action(menu, tr("&About ToF Workbench")), ctx);
 }
 
 }  // namespace tof::workbench

@@ -50,7 +50,8 @@ class MenuBuilders {
   static void buildFrameMenu(QMenu* menu, QToolBar* nav, widgets::FrameBrowser* browser, ProjectController* project);
   /// The workspaces' panels: calibration, preprocessing, labels, evaluation.
   static void buildToolsMenu(QMenu* menu, MainWindow* window);
-  static void buildHelpMenu(QMenu* menu, QWidget* window);
+  /// The user guide and the About box (version, build, libraries and licences).
+  static void buildHelpMenu(QMenu* menu, ReactionContext& ctx);
 
  private:
   /// An action of `menu` with its text, key and tooltip.

@@ -26,6 +26,7 @@
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
 #include "core/registration/registration.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/flow_bar.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_scheduler.h"
@@ -251,7 +252,7 @@ void FrameDisplay::recomputePreprocessing() {
     preprocessedPoints_ = backProject(r.depth, s_.recording->rig().tof);
     preprocess_->setResult(r, countValidDepth(s_.frame->depth));
   } catch (const Error& e) {
-    Q_EMIT message(tr("Preprocessing: %1").arg(fromStd(e.what())), 8000);
+    Q_EMIT message(tr("Preprocessing: %1").arg(widgets::coreErrorText(e)), 8000);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "core/labels/label_edit.h"
 #include "core/project/class_edits.h"
 #include "core/project/project.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/edit_command.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
@@ -113,7 +114,7 @@ void LabellingController::frameShown(int index) {
     s_.labels = labelsOf(index);
     s_.labelsReadable = true;
   } catch (const Error& e) {
-    Q_EMIT message(tr("Labels of this frame cannot be read (%1); painting is off so nothing overwrites them").arg(fromStd(e.what())), 15000);
+    Q_EMIT message(tr("Labels of this frame cannot be read (%1); painting is off so nothing overwrites them").arg(widgets::coreErrorText(e)), 15000);
   }
 }
 
@@ -325,7 +326,7 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
     } catch (const Error& e) {
       written();  // the cache keeps the edit; the next edit of the frame writes it
       // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
-      const QString message = fromStd(e.what());
+      const QString message = widgets::coreErrorText(e);
       QMetaObject::invokeMethod(qApp, [self, message] {
         if (!self) return;
         Q_EMIT self->message(tr("Labels not saved: %1").arg(message), 15000);
@@ -358,7 +359,7 @@ void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const L
       applyEdit(l, edit, undo);
       saveLabels(project, id, edit.frame, l);
     } catch (const std::exception& e) {
-      problem = fromStd(e.what());
+      problem = widgets::coreErrorText(e);
     }
     QMetaObject::invokeMethod(qApp, [self, key, problem] {
       if (!self) return;
@@ -403,7 +404,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
       }
       Q_EMIT message(tr("Changed the labels of frame %1").arg(edit.frame), 4000);
     } catch (const Error& e) {
-      Q_EMIT message(tr("Undo failed: %1").arg(fromStd(e.what())), 15000);
+      Q_EMIT message(tr("Undo failed: %1").arg(widgets::coreErrorText(e)), 15000);
     } catch (const std::out_of_range&) {
       Q_EMIT message(tr("Undo failed: the recording is no longer in the project"), 15000);
     }
@@ -421,8 +422,8 @@ void LabellingController::setClassTable(const ClassTable& classes) {
   try {
     saveProject(*s_.project);
   } catch (const Error& e) {
-    Q_EMIT message(tr("Classes not saved: %1").arg(fromStd(e.what())), 15000);
-    Q_EMIT writeFailed(fromStd(e.what()));
+    Q_EMIT message(tr("Classes not saved: %1").arg(widgets::coreErrorText(e)), 15000);
+    Q_EMIT writeFailed(widgets::coreErrorText(e));
   }
   showClassTable(classes);
 }
@@ -462,7 +463,7 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
     try {
       *result = edit(snapshot, JobControl{});
     } catch (const std::exception& e) {
-      *problem = fromStd(e.what());
+      *problem = widgets::coreErrorText(e);
     }
   });
   tasks_->afterWrites([self, title, result, problem, folder = snapshot.folder, done] {
@@ -533,7 +534,7 @@ bool LabellingController::editClasses(const QString& title, const QString& undoT
   try {
     edit(t);  // on a copy: a refused edit changes nothing
   } catch (const Error& e) {
-    Q_EMIT failed(title, fromStd(e.what()));
+    Q_EMIT failed(title, widgets::coreErrorText(e));
     return false;
   }
   return changeClasses(t, undoText);

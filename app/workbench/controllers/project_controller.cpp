@@ -29,6 +29,7 @@
 #include "core/memory/allocator.h"
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/common/task_scheduler.h"
@@ -155,7 +156,7 @@ bool ProjectController::openPath(const QString& path) {
       throw FileNotFoundError(p, "neither a project (project.json) nor a recording (recording.json)");
     }
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Cannot open"), fromStd(e.what()));
+    Q_EMIT failed(tr("Cannot open"), widgets::coreErrorText(e));
     return false;
   }
   refreshRecordingChooser();
@@ -200,7 +201,7 @@ int ProjectController::applyRigToProject(const Rig& rig) {
       applyRigToRecording(rig, f);
       ++applied;
     } catch (const Error& e) {
-      skipped << fromStd(e.what());  // another rig's recording: left as it was
+      skipped << widgets::coreErrorText(e);  // another rig's recording: left as it was
     }
   }
   // Show the recording again: registration and 3D now use the new calibration.
@@ -209,7 +210,7 @@ int ProjectController::applyRigToProject(const Rig& rig) {
     showRecording(openRecordingChecked(s_.recording->folder()));
     browser_->setCurrentFrame(frame);
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Cannot reopen the recording"), fromStd(e.what()));
+    Q_EMIT failed(tr("Cannot reopen the recording"), widgets::coreErrorText(e));
   }
   QString said = tr("The calibration is used by %n recording(s)", nullptr, applied);
   if (!skipped.isEmpty()) said += tr("; left alone (other cameras): %1").arg(skipped.join("; "));
@@ -266,7 +267,7 @@ bool ProjectController::selectRecording(int index) {
     s_.recordingIndex = index;
     showRecording(std::move(reader));
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Cannot open recording"), fromStd(e.what()));
+    Q_EMIT failed(tr("Cannot open recording"), widgets::coreErrorText(e));
     recordingBox_->blockSignals(true);  // the chooser keeps naming what is shown
     recordingBox_->setCurrentIndex(s_.recording ? s_.recordingIndex : -1);
     recordingBox_->blockSignals(false);
@@ -304,7 +305,7 @@ void ProjectController::showFrame(int index) {
   } catch (const Error& e) {
     // The views keep the last good frame; the message names the broken file.
     s_.pendingFrame = -1;
-    Q_EMIT failed(tr("Cannot read frame"), fromStd(e.what()));
+    Q_EMIT failed(tr("Cannot read frame"), widgets::coreErrorText(e));
     return;
   }
   if (!next) {
@@ -345,7 +346,7 @@ void ProjectController::openNewProjectDialog() {
   try {
     newProject(dialog.folder(), dialog.projectName(), dialog.classes(), dialog.addShownRecording() ? shown : QString());
   } catch (const Error& e) {
-    Q_EMIT failed(tr("New Project"), fromStd(e.what()));
+    Q_EMIT failed(tr("New Project"), widgets::coreErrorText(e));
   }
 }
 
@@ -356,7 +357,7 @@ bool ProjectController::newProject(const QString& folder, const QString& name, c
     Project p = createProject(folder.toStdString(), name.toStdString(), classes);
     if (!recording.isEmpty()) addRecording(p, recording.toStdString());
   } catch (const Error& e) {
-    Q_EMIT failed(tr("New Project"), fromStd(e.what()));
+    Q_EMIT failed(tr("New Project"), widgets::coreErrorText(e));
     return false;
   }
   const int frame = std::max(0, s_.shownFrame);
@@ -436,7 +437,7 @@ bool ProjectController::addRecordingToProject(const QString& folder) {
   try {
     addRecording(*s_.project, folder.toStdString());
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Cannot add the recording"), fromStd(e.what()));
+    Q_EMIT failed(tr("Cannot add the recording"), widgets::coreErrorText(e));
     return false;
   }
   refreshRecordingChooser();
@@ -454,7 +455,7 @@ bool ProjectController::removeShownRecording() {
   try {
     removeRecording(*s_.project, id);
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Remove Recording"), fromStd(e.what()));
+    Q_EMIT failed(tr("Remove Recording"), widgets::coreErrorText(e));
     selectRecording(removedAt);  // nothing changed: show it again
     return false;
   }
@@ -489,7 +490,7 @@ bool ProjectController::relocateRecording(const QString& id, const QString& fold
   try {
     tof::relocateRecording(*s_.project, id.toStdString(), folder.toStdString());
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Locate Recording"), fromStd(e.what()));
+    Q_EMIT failed(tr("Locate Recording"), widgets::coreErrorText(e));
     return false;
   }
   for (size_t i = 0; i < s_.project->recordings.size(); ++i)

@@ -25,6 +25,7 @@
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/labelling/label_panel.h"
@@ -247,7 +248,7 @@ bool TrainingController::restoreModel(int index) {
   try {
     model = history_.model(index);  // an entry found on disk is read now (those of this session keep theirs)
   } catch (const Error& e) {
-    Q_EMIT failed(tr("Restore model"), fromStd(e.what()));
+    Q_EMIT failed(tr("Restore model"), widgets::coreErrorText(e));
     showHistory();
     return false;
   }
@@ -333,7 +334,7 @@ void TrainingController::train() {
       labelled.emplace(i, l);
     }
   } catch (const Error& e) {
-    labelPanel_->setStatus(tr("Cannot read the labels: %1").arg(fromStd(e.what())));
+    labelPanel_->setStatus(tr("Cannot read the labels: %1").arg(widgets::coreErrorText(e)));
     return;
   }
   if (present.size() < 2) {
