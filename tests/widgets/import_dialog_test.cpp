@@ -16,18 +16,15 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/io/recording.h"
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/importing/import_dialog.h"
 
 using tof::widgets::ImportDialog;
 
+using tof::widgets::test::child;
+
 namespace {
 
-template <typename T>
-T* child(const QWidget& w, const char* name) {
-  T* c = w.findChild<T*>(name);
-  if (!c) qFatal("no %s", name);
-  return c;
-}
 
 /// An image folder: depth/00000{0,1,2}.png, 64 x 48 16-bit millimetres (a slanted plane).
 QString writeDepthFolder(const QString& folder) {

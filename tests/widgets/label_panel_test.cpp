@@ -13,21 +13,13 @@
 #include <QtTest/QtTest>
 
 #include "core/labels/seed_classes.h"
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/labelling/label_panel.h"
 
 using tof::widgets::LabelPanel;
 using tof::widgets::LabelTool;
 
-namespace {
-
-template <typename T>
-T* child(const QWidget& w, const char* name) {
-  T* c = w.findChild<T*>(name);
-  if (!c) qFatal("no %s", name);
-  return c;
-}
-
-}  // namespace
+using tof::widgets::test::child;
 
 class LabelPanelTest : public QObject {
   Q_OBJECT

@@ -9,21 +9,13 @@
 #include <QSignalSpy>
 #include <QtTest/QtTest>
 
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/preprocess/preprocess_panel.h"
 
 using tof::PreprocessSettings;
 using tof::widgets::PreprocessPanel;
 
-namespace {
-
-template <typename T>
-T* child(const QWidget& w, const char* name) {
-  T* c = w.findChild<T*>(name);
-  if (!c) qFatal("no %s", name);
-  return c;
-}
-
-}  // namespace
+using tof::widgets::test::child;
 
 class PreprocessPanelTest : public QObject {
   Q_OBJECT

@@ -1,11 +1,11 @@
 #pragma once
 // What the widget tests share: a small synthetic recording on disk (the browser and the timeline
-// read frames through a RecordingReader) and mouse events sent straight to a widget.
+// read frames through a RecordingReader), mouse events sent straight to a widget, and a widget's
+// named child.
 #include <QMouseEvent>
 #include <QPointF>
 #include <QString>
-
-class QWidget;
+#include <QWidget>
 
 namespace tof::widgets::test {
 
@@ -17,5 +17,13 @@ QString writeSyntheticRecording(const QString& folder, int frames);
 /// with a button held).
 void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button = Qt::LeftButton,
                Qt::MouseButtons buttons = Qt::LeftButton);
+
+/// The child of `w` named `name` (its objectName); the test stops, naming it, if there is none.
+template <typename T>
+T* child(const QWidget& w, const char* name) {
+  T* c = w.findChild<T*>(name);
+  if (!c) qFatal("no %s", name);
+  return c;
+}
 
 }  // namespace tof::widgets::test

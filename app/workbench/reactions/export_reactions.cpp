@@ -77,14 +77,7 @@ void ExportPredictionsReaction::exportTo(const QString& folder) {
         *frames = forest::predictRecording(*model, reader, out, options, job).frames;
       },
       [this, folder, frames](const widgets::TaskResult& r) {
-        if (!r.ok()) {
-          ctx_.showError(tr("Export predictions"), r.message);
-          Q_EMIT finished(false, r.message);
-          return;
-        }
-        const QString message = tr("Wrote the predictions of %n frame(s) to %1", nullptr, *frames).arg(folder);
-        ctx_.status(message, 10000);
-        Q_EMIT finished(true, message);
+        report(tr("Export predictions"), r, tr("Wrote the predictions of %n frame(s) to %1", nullptr, *frames).arg(folder));
       });
 }
 
@@ -110,14 +103,7 @@ void ExportLabelsReaction::exportTo(const QString& folder) {
     *written = exportLabelImages(project, id, n, w, h, out, false, control);
   };
   auto ended = [this, folder, written](const widgets::TaskResult& r) {
-    if (!r.ok()) {
-      ctx_.showError(tr("Export labels"), r.message);
-      Q_EMIT finished(false, r.message);
-      return;
-    }
-    const QString message = tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder);
-    ctx_.status(message, 10000);
-    Q_EMIT finished(true, message);
+    report(tr("Export labels"), r, tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder));
   };
   // Every stroke on disk first: the export starts when the writes asked for so far have ended.
   QPointer<ExportLabelsReaction> self(this);

@@ -17,4 +17,14 @@ bool Reaction::refuseWhileBusy() {
   return true;
 }
 
+void Reaction::report(const QString& title, const widgets::TaskResult& result, const QString& done) {
+  if (!result.ok()) {
+    ctx_.showError(title, result.message);
+    Q_EMIT finished(false, result.message);
+    return;
+  }
+  ctx_.status(done, 10000);
+  Q_EMIT finished(true, done);
+}
+
 }  // namespace tof::workbench

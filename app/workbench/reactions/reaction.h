@@ -12,7 +12,8 @@ class QWidget;
 
 namespace tof::widgets {
 class TaskScheduler;
-}
+struct TaskResult;
+}  // namespace tof::widgets
 
 namespace tof::workbench {
 
@@ -49,6 +50,9 @@ class Reaction : public QObject {
   virtual void onTriggered() = 0;
   /// True (and says so, emitting finished(false)) when the window's runner has a job: one at a time.
   bool refuseWhileBusy();
+  /// How a background job the reaction ran ended: said (`done` in the status bar, a failure as an
+  /// error under `title`) and emitted as finished().
+  void report(const QString& title, const widgets::TaskResult& result, const QString& done);
   ReactionContext& ctx_;
 
  private:
