@@ -9,7 +9,8 @@ std::vector<StreamEntry> StreamRegistry::forRig(int colourCameras) {
                                 {{Stream::Amplitude}, "amplitude", tr("Amplitude")},
                                 {{Stream::Confidence}, "confidence", tr("Confidence")}};
   for (int c = 0; c < colourCameras; ++c)
-    e.push_back({{Stream::Colour, c}, QString("colour%1").arg(c), colourCameras == 1 ? tr("Colour") : tr("Colour (camera %1)").arg(c + 1)});
+    // Numbered from 0, as the frame list ("colour 0: ... from ToF"), --stream and the recording's folders are.
+    e.push_back({{Stream::Colour, c}, QString("colour%1").arg(c), colourCameras == 1 ? tr("Colour") : tr("Colour (camera %1)").arg(c)});
   e.push_back({{Stream::RegisteredColour}, "registered", tr("Colour on depth grid")});
   e.push_back({{Stream::GroundTruth}, "ground-truth", tr("Ground truth")});
   e.push_back({{Stream::PreprocessedDepth}, "preprocessed", tr("Preprocessed depth")});
@@ -41,7 +42,7 @@ QString StreamRegistry::whyMissing(const StreamChoice& choice, const RecordingIn
   switch (choice.kind) {
     case Stream::Amplitude: return info.hasAmplitude ? QString() : tr("This recording has no amplitude (IR) images");
     case Stream::Confidence: return info.hasConfidence ? QString() : tr("This recording has no confidence images");
-    case Stream::Colour: return choice.camera < colourCameras ? QString() : tr("This recording has no colour camera %1").arg(choice.camera + 1);
+    case Stream::Colour: return choice.camera < colourCameras ? QString() : tr("This recording has no colour camera %1").arg(choice.camera);
     case Stream::RegisteredColour: return colourCameras > 0 ? QString() : tr("This recording has no colour camera");
     case Stream::GroundTruth: return info.hasGroundTruth ? QString() : tr("This recording has no ground-truth labels");
     default: return {};

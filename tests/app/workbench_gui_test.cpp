@@ -1257,7 +1257,7 @@ void WorkbenchGuiTest::streamsARecordingLacksAreGreyedOut() {
   colourStreams.clear();
   for (int i = 0; i < box->count(); ++i)
     if (static_cast<Stream>(box->itemData(i).toInt()) == Stream::Colour) colourStreams << box->itemText(i);
-  QCOMPARE(colourStreams, (QStringList{"Colour (camera 1)", "Colour (camera 2)"}));  // the demo rig's two cameras
+  QCOMPARE(colourStreams, (QStringList{"Colour (camera 0)", "Colour (camera 1)"}));  // the demo rig's two, as colour0 and colour1
 }
 
 void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
