@@ -477,13 +477,13 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
         Q_EMIT self->failed(title, *problem);  // no file changed
     }
     self->updatePaintMode();
+    Q_EMIT self->classEditFinished(problem->isEmpty());
     if (self->held_) return;  // the edits that waited run when the hold ends
     auto queued = std::move(self->afterClassEdit_);
     self->afterClassEdit_.clear();
     // Another project is open now: the edits that waited were for the one closed (its files are
     // as the last finished edit left them, each one whole).
     if (!self->s_.project || self->s_.project->folder != folder) queued.clear();
-    Q_EMIT self->classEditFinished(problem->isEmpty());
     for (auto& f : queued) f();
   });
 }
