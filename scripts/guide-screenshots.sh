@@ -5,11 +5,14 @@
 # what each picture shows (import plan, calibration parameters, evaluation figures, the model
 # card): when a picture changes, read it and the log, and fix the chapter's text to match.
 # Takes a few minutes. Usage: scripts/guide-screenshots.sh [build-dir]   (default build/ci)
-# Environment: TOF_GUIDE_DISPLAY (default :77) the Xvfb display to use.
+# Environment: TOF_GUIDE_DISPLAY (default :77) the Xvfb display to use; TOF_GUIDE_LANG (default en)
+# the workbench's language (de: the same pictures in German, to look at the translation) and
+# TOF_GUIDE_IMAGES (default docs/guide/images) where they go.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/ci}
-images=$root/docs/guide/images
+images=${TOF_GUIDE_IMAGES:-$root/docs/guide/images}
+lang=${TOF_GUIDE_LANG:-en}
 display=${TOF_GUIDE_DISPLAY:-:77}
 
 cmake --build "$build" --target tof_guide_screenshots
@@ -19,7 +22,7 @@ trap 'kill $xvfb 2> /dev/null || true' EXIT
 sleep 1
 log=$build/guide-screenshots.log
 mkdir -p "$images"
-DISPLAY=$display TOF_GUIDE_IMAGES=$images TOFWORKBENCH_LANG=en LANG=C.UTF-8 \
+DISPLAY=$display TOF_GUIDE_IMAGES=$images TOFWORKBENCH_LANG=$lang LANG=C.UTF-8 \
   "$build/tests/tof_guide_screenshots" 2>&1 | tee "$log"
 # Smaller files for the repository: 8-bit palette where it loses nothing visible.
 if command -v convert > /dev/null; then

@@ -399,10 +399,6 @@
         <translation>Modell B</translation>
     </message>
     <message>
-        <source>B - A (points)</source>
-        <translation>B - A (Punkte)</translation>
-    </message>
-    <message>
         <source>Confusion matrix: rows are the true class, columns the predicted one, in % of the row</source>
         <translation>Konfusionsmatrix: Zeilen sind die wahre Klasse, Spalten die vorhergesagte, in % der Zeile</translation>
     </message>
@@ -457,6 +453,14 @@
     <message>
         <source>%1: IoU</source>
         <translation>%1: IoU</translation>
+    </message>
+    <message>
+        <source>B - A</source>
+        <translation>B - A</translation>
+    </message>
+    <message>
+        <source>Model B&apos;s figure minus model A&apos;s, in percentage points</source>
+        <translation>Wert von Modell B minus Wert von Modell A, in Prozentpunkten</translation>
     </message>
 </context>
 <context>

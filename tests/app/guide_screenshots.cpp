@@ -25,6 +25,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/workbench/main_window.h"
+#include "app/workbench/startup.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
 #include "widgets/browser/frame_browser.h"
@@ -107,6 +108,8 @@ class GuideScreenshots : public QObject {
     QVERIFY(demoDir_.isValid());
     qputenv("TOFWORKBENCH_DEMO_DIR", demoDir_.filePath("demo").toUtf8());
     qApp->setProperty("tof_no_dialogs", true);
+    // In the language TOFWORKBENCH_LANG names (the script makes English pictures; =de, German).
+    tof::workbench::installTranslations(*qobject_cast<QApplication*>(qApp));
     window_ = new MainWindow;
     window_->resize(1400, 860);
     window_->show();

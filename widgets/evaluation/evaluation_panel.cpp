@@ -32,8 +32,12 @@ EvaluationPanel::EvaluationPanel(QWidget* parent) : QWidget(parent) {
   note_->setWordWrap(true);
   figures_ = new QTableWidget(0, 3, this);
   figures_->setObjectName("evaluationFigures");
-  figures_->setHorizontalHeaderLabels({tr("Model A"), tr("Model B"), tr("B - A (points)")});
-  figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  figures_->setHorizontalHeaderLabels({tr("Model A"), tr("Model B"), tr("B - A")});
+  figures_->horizontalHeaderItem(2)->setToolTip(tr("Model B's figure minus model A's, in percentage points"));
+  // As wide as the figures and their headers (German's are longer), the last column taking what
+  // is left: a narrow panel scrolls rather than cutting a header.
+  figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  figures_->horizontalHeader()->setStretchLastSection(true);
   figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   confusionA_ = new QTableWidget(this);
   confusionB_ = new QTableWidget(this);
