@@ -29,6 +29,7 @@ class FrameBrowserTest : public QObject {
     QSignalSpy changed(&b, &FrameBrowser::currentFrameChanged);
     b.next();
     b.last();
+    QVERIFY(!b.findChild<QSlider*>()->isEnabled());  // nothing to scrub: a user cannot drag it
     b.findChild<QSlider*>()->setValue(3);  // a slider with nothing behind it moves no frame
     QCOMPARE(changed.count(), 0);
     QCOMPARE(b.currentFrame(), -1);

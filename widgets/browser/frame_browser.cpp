@@ -53,6 +53,7 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent), model_(new FrameL
   list_->setSelectionMode(QAbstractItemView::SingleSelection);
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setToolTip(tr("Scrub through the recording"));
+  slider_->setEnabled(false);  // nothing to scrub until a recording of several frames is set
   label_ = new QLabel(tr("No recording"), this);
   details_ = new QLabel(this);
   details_->setObjectName("frameDetails");
