@@ -30,7 +30,7 @@ void exportFrame(const ExportArgs& a) {
   const tof::RecordingReader reader(a.recording);
   const tof::Frame f = reader.readFrame(a.frame);
   const tof::Rig& rig = reader.rig();
-  tof::CloudFields fields;
+  tof::exporters::CloudFields fields;
   fields.points = tof::backProject(f.depth, rig.tof);
   if (!f.colour.empty()) fields.colour = tof::registerColour(fields.points, rig, f.colour).colour;
   tof::ClassTable classes = reader.info().classes;
@@ -45,9 +45,9 @@ void exportFrame(const ExportArgs& a) {
     classes = model.classes;
   }
   if (!a.cloud.empty()) {
-    tof::cloudFormatOf(a.cloud);  // a wrong extension fails before any work
+    tof::exporters::cloudFormatOf(a.cloud);  // a wrong extension fails before any work
     checkWritable(a.cloud);
-    const long n = tof::writeCloud(a.cloud, fields);
+    const long n = tof::exporters::writeCloud(a.cloud, fields);
     std::printf("wrote %s: %ld points%s%s%s\n", a.cloud.c_str(), n, fields.colour.empty() ? "" : ", colour",
                 fields.labels.empty() ? "" : (a.model.empty() ? ", ground-truth labels" : ", predicted labels"),
                 fields.posterior.empty() ? "" : ", posteriors");

@@ -10,7 +10,7 @@
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
 
-namespace tof {
+namespace tof::exporters {
 namespace {
 
 // PLY and PCD field names: letters, digits and '_' only.
@@ -123,4 +123,4 @@ long writeCloud(const std::string& path, const CloudFields& f) {
   return valid;
 }
 
-}  // namespace tof
+}  // namespace tof::exporters

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::exporters {
 
 struct CloudFields {
   cv::Mat points;                       ///< CV_32FC3 on the depth grid, NaN where invalid
@@ -26,4 +26,4 @@ CloudFormat cloudFormatOf(const std::string& path);
 /// Returns the number of valid points. InvalidArgumentError for grids of different sizes.
 long writeCloud(const std::string& path, const CloudFields& fields);
 
-}  // namespace tof
+}  // namespace tof::exporters

@@ -127,7 +127,7 @@ bool ExportFrameCloudReaction::exportTo(const QString& path) {
   const WorkbenchState& s = ctx_.state;
   if (!s.frame) return false;
   try {
-    CloudFields fields;
+    exporters::CloudFields fields;
     fields.points = s.points;
     fields.colour = ctx_.display->registeredColourNow();
     const cv::Mat predicted = s.shownPrediction();
@@ -142,7 +142,7 @@ bool ExportFrameCloudReaction::exportTo(const QString& path) {
     } else {
       fields.labels = s.frame->groundTruth;
     }
-    const long n = writeCloud(path.toStdString(), fields);
+    const long n = exporters::writeCloud(path.toStdString(), fields);
     ctx_.status(tr("Wrote %1 (%2 points)").arg(path).arg(n), 8000);
     return true;
   } catch (const Error& e) {

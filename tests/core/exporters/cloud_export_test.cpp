@@ -15,7 +15,7 @@
 #include "core/importers/import_plan.h"
 #include "tests/support/test_support.h"
 
-namespace tof {
+namespace tof::exporters {
 namespace {
 
 CloudFields sampleCloud(const CameraModel& cam) {
@@ -100,4 +100,4 @@ TEST(CloudExport, RefusesUnknownExtensionsAndMismatchedGrids) {
 }
 
 }  // namespace
-}  // namespace tof
+}  // namespace tof::exporters

@@ -632,9 +632,9 @@ TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
   {
     const CameraModel cam("tof", 640, 480, {525.0, 525.0, 319.5, 239.5});
     cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(1.2f));
-    CloudFields f;
+    exporters::CloudFields f;
     f.points = backProject(depth, cam);
-    writeCloud(dir.str("written.pcd"), f);
+    exporters::writeCloud(dir.str("written.pcd"), f);
   }
   expectTruncatedAndLyingPcdRefused(dir.str("written.pcd"), dir);
   const std::string shared = test::sharedDataDir();
