@@ -45,7 +45,7 @@ namespace {
 
 using nlohmann::json;
 constexpr const char* kFormat = "tofworkbench.pixel-forest";
-constexpr int kVersion = 1;
+constexpr int kVersion = kPixelModelFormatVersion;
 
 const char* neighbourhoodName(Neighbourhood n) { return n == Neighbourhood::Exact ? "exact" : "integral-image"; }
 

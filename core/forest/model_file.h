@@ -9,6 +9,9 @@
 
 namespace tof::forest {
 
+/// The pixel-model file format this build writes and reads up to (a newer file is refused).
+constexpr int kPixelModelFormatVersion = 1;
+
 /// What training is told: features, preprocessing and forest. The settings file a user passes to
 /// `tofcli train --settings` has these three sections ("features", "preprocess", "forest") with
 /// the same fields as a model file; any section or field left out keeps its default.

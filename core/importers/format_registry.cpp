@@ -32,13 +32,16 @@ const std::vector<const FormatImporter*>& formatImporters() {
   return all;
 }
 
+std::string formatIdList() {
+  std::string ids;
+  for (const FormatImporter* f : formatImporters()) ids += (ids.empty() ? "" : ", ") + f->id();
+  return ids;
+}
+
 const FormatImporter& formatNamed(const std::string& id) {
-  std::string known;
-  for (const FormatImporter* f : formatImporters()) {
+  for (const FormatImporter* f : formatImporters())
     if (f->id() == id) return *f;
-    known += ", " + f->id();
-  }
-  throw InvalidArgumentError("unknown import format '" + id + "' (known: auto" + known + ")");
+  throw InvalidArgumentError("unknown import format '" + id + "' (known: auto, " + formatIdList() + ")");
 }
 
 const FormatImporter& formatFor(const std::string& source, const std::string& id) {

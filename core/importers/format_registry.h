@@ -12,6 +12,8 @@ const std::vector<const FormatImporter*>& formatImporters();
 
 /// The format with this id; InvalidArgumentError listing the known ones otherwise.
 const FormatImporter& formatNamed(const std::string& id);
+/// The formats' ids, comma-separated, in the registry's order (for messages and help).
+std::string formatIdList();
 
 /// The format named `id`, or for "auto" the one detectFormat() finds.
 const FormatImporter& formatFor(const std::string& source, const std::string& id);

@@ -116,8 +116,7 @@ FrameLayout findFrameLayout(const std::string& source, const std::string& folder
       }
   }
   if (l.depth.files.empty()) {
-    std::string formats;
-    for (const FormatImporter* f : formatImporters()) formats += (formats.empty() ? "" : ", ") + f->id();
+    const std::string formats = formatIdList();
     throw UnsupportedFormatError(
         source, "no recognisable recording here: no depth images (looked for depth/*.png, "
                 "*_depth.png, *-depth.png, depth_*.png, .tiff, .npy, .exr ...; formats: " + formats +

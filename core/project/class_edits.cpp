@@ -17,11 +17,6 @@ namespace fs = std::filesystem;
 namespace tof {
 namespace {
 
-// As project.cpp names a frame's label file.
-std::string labelFilePath(const Project& p, const std::string& recordingId, int frame) {
-  return (fs::path(labelFolder(p, recordingId)) / frameFileName(frame, ".png")).string();
-}
-
 /// New label files written beside the old ones (hidden names paintedFrames ignores), swapped in
 /// together. The old files stay as hard links (copies where the file system has none) until
 /// destruction, so that rollback() can put them back; whatever is left over is removed then.
@@ -114,7 +109,7 @@ void rewriteLabels(const Project& project, const std::vector<FrameRef>& frames, 
     job.report(i, total, "relabelling");
     const FrameRef& f = frames[static_cast<size_t>(i)];
     cv::Mat labels = loadPaintedLabels(project, f.recordingId, f.frame);
-    if (change(static_cast<size_t>(i), labels)) swap.stage(labelFilePath(project, f.recordingId, f.frame), labels);
+    if (change(static_cast<size_t>(i), labels)) swap.stage(labelPath(project, f.recordingId, f.frame), labels);
   }
   job.checkCancelled();  // the last moment to stop: from here on the edit completes or fails
   swap.commit();
@@ -188,7 +183,7 @@ void applyClassEdit(const Project& project, const ClassEdit& edit, bool undo, co
   for (const auto& l : edit.labels) frames.push_back({l.recordingId, l.edit.frame});
   rewriteLabels(project, frames, undo ? edit.before : edit.after, job, [&](size_t i, cv::Mat& labels) {
     const RecordingLabelEdit& l = edit.labels[i];
-    checkFits(labels, l.edit, labelFilePath(project, l.recordingId, l.edit.frame));
+    checkFits(labels, l.edit, labelPath(project, l.recordingId, l.edit.frame));
     applyEdit(labels, l.edit, undo);
     return true;
   });

@@ -17,11 +17,11 @@ namespace {
 constexpr const char* kFormat = "tofworkbench.project";
 constexpr int kVersion = 1;
 
+}  // namespace
+
 std::string labelPath(const Project& p, const std::string& recordingId, int frame) {
   return (fs::path(labelFolder(p, recordingId)) / frameFileName(frame, ".png")).string();
 }
-
-}  // namespace
 
 bool isValidRecordingId(const std::string& id) {
   if (id.empty() || id.size() > 64) return false;

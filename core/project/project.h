@@ -31,6 +31,8 @@ struct Project {
 std::string projectManifestPath(const std::string& folder);
 /// Where the labels of recording `recordingId` live: FOLDER/labels/ID.
 std::string labelFolder(const Project& p, const std::string& recordingId);
+/// The label file of frame `frame` of recording `recordingId`: FOLDER/labels/ID/<frame>.png.
+std::string labelPath(const Project& p, const std::string& recordingId, int frame);
 /// A recording id: 1-64 letters, digits, '_', '-', '.'; not "." or "..".
 bool isValidRecordingId(const std::string& id);
 

@@ -12,9 +12,8 @@
 namespace tof::runtime {
 
 // The model format this build reads (core/forest/model_file.cpp writes version 1).
-constexpr int kModelFormatVersion = 1;
 
-int modelFormatVersion() { return kModelFormatVersion; }
+int modelFormatVersion() { return forest::kPixelModelFormatVersion; }
 const char* version() { return TOF_RUNTIME_VERSION; }
 
 struct Model::Impl {

@@ -25,6 +25,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/workbench/main_window.h"
+#include "tests/app/gui_test_support.h"
 #include "app/workbench/startup.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
@@ -38,6 +39,10 @@
 using tof::workbench::MainWindow;
 using tof::workbench::Stream;
 
+using tof::test::deepestPixelOf;
+using tof::test::dragThrough;
+using tof::test::largestObjectClass;
+
 namespace {
 
 const QString kData = QDir::cleanPath(QStringLiteral(TOF_SOURCE_DIR "/../shared/data"));
@@ -46,31 +51,6 @@ QString imagePath(const QString& name) {
   const QString dir = qEnvironmentVariable("TOF_GUIDE_IMAGES", QDir::currentPath());
   QDir().mkpath(dir);
   return dir + "/" + name;
-}
-
-void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& pixels) {
-  auto at = [&](QPoint p) { return view->imageToWidget(QPointF(p)).toPoint(); };
-  QTest::mousePress(view, Qt::LeftButton, {}, at(pixels.front()));
-  for (size_t i = 1; i < pixels.size(); ++i) QTest::mouseMove(view, at(pixels[i]));
-  QTest::mouseRelease(view, Qt::LeftButton, {}, at(pixels.back()));
-}
-
-int largestObjectClass(const cv::Mat& truth) {
-  std::map<int, int> area;
-  for (int y = 0; y < truth.rows; ++y)
-    for (int x = 0; x < truth.cols; ++x) ++area[truth.at<std::uint16_t>(y, x)];
-  int object = 0;
-  for (const auto& [id, n] : area)
-    if (id > 1 && (object == 0 || n > area[object])) object = id;
-  return object;
-}
-
-cv::Point deepestPixelOf(const cv::Mat& truth, int cls, double* radius) {
-  cv::Mat dist;
-  cv::distanceTransform(truth == cls, dist, cv::DIST_L2, 3);
-  cv::Point deepest;
-  cv::minMaxLoc(dist, nullptr, radius, nullptr, &deepest);
-  return deepest;
 }
 
 /// Scrolls the dock that holds `w` so that it is in view (the Labels panel is taller than the window).

@@ -33,6 +33,7 @@
 
 #include "core/imaging/overlay.h"
 #include "app/workbench/main_window.h"
+#include "tests/app/gui_test_support.h"
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
@@ -77,6 +78,10 @@
 using tof::workbench::MainWindow;
 using tof::workbench::Stream;
 
+using tof::test::deepestPixelOf;
+using tof::test::dragThrough;
+using tof::test::largestObjectClass;
+
 namespace {
 
 /// Pixels of a rendered 3D view that differ clearly from the background gradient (whose colour
@@ -96,14 +101,6 @@ double drawnFraction(const QImage& img) {
 QString screenshotPath(const QString& name) {
   QDir().mkpath(TOF_SCREENSHOT_DIR);
   return QString(TOF_SCREENSHOT_DIR) + "/" + name;
-}
-
-/// A left-button drag in the 2D view through pixels of the image it shows (one pixel: a click).
-void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& pixels) {
-  auto at = [&](QPoint p) { return view->imageToWidget(QPointF(p)).toPoint(); };
-  QTest::mousePress(view, Qt::LeftButton, {}, at(pixels.front()));
-  for (size_t i = 1; i < pixels.size(); ++i) QTest::mouseMove(view, at(pixels[i]));
-  QTest::mouseRelease(view, Qt::LeftButton, {}, at(pixels.back()));
 }
 
 /// Pixels of the 2D view that differ from the overlay composed here, independently of the
@@ -166,26 +163,6 @@ bool writeAsImageFolder(const tof::RecordingReader& demo, int frames, const std:
     if (truth) truth->push_back(f.groundTruth);
   }
   return true;
-}
-
-/// The object class (id above background's 1) with the most pixels in a ground-truth image, 0 if none.
-int largestObjectClass(const cv::Mat& truth) {
-  std::map<int, int> area;
-  for (int y = 0; y < truth.rows; ++y)
-    for (int x = 0; x < truth.cols; ++x) ++area[truth.at<std::uint16_t>(y, x)];
-  int object = 0;
-  for (const auto& [id, n] : area)
-    if (id > 1 && (object == 0 || n > area[object])) object = id;
-  return object;
-}
-
-/// The pixel of class `cls` farthest from the class's edge, and that distance in `radius`.
-cv::Point deepestPixelOf(const cv::Mat& truth, int cls, double* radius = nullptr) {
-  cv::Mat dist;
-  cv::distanceTransform(truth == cls, dist, cv::DIST_L2, 3);
-  cv::Point deepest;
-  cv::minMaxLoc(dist, nullptr, radius, nullptr, &deepest);
-  return deepest;
 }
 
 /// Of the painted pixels, how many the forest predicts as painted (and how many there are).

@@ -14,9 +14,13 @@ add_library(tof_widget_test_support STATIC widget_test_support.cpp)
 target_link_libraries(tof_widget_test_support PUBLIC tof_widgets Qt6::Test PRIVATE tof_warnings)
 
 # tof_widget_test(<file stem> <Class>): tests/widgets/<stem>_test.cpp.
+# All of them, for a build that runs them: cmake --build --preset ci --target tof_widget_tests
+add_custom_target(tof_widget_tests)
+
 function(tof_widget_test stem class)
   set(target tof_widget_${stem}_test)
   add_executable(${target} ${stem}_test.cpp)
+  add_dependencies(tof_widget_tests ${target})
   target_link_libraries(${target} PRIVATE tof_widget_test_support tof_warnings opencv_imgcodecs)
   set(functions ${CMAKE_CURRENT_BINARY_DIR}/${target}_functions.txt)
   add_custom_command(TARGET ${target} POST_BUILD
@@ -49,9 +53,3 @@ tof_widget_test(wheel_guard WheelGuard)
 tof_widget_test(import_dialog ImportDialog)
 tof_widget_test(evaluation_panel EvaluationPanel)
 
-# All of them, for a build that runs them: cmake --build --preset ci --target tof_widget_tests
-add_custom_target(tof_widget_tests)
-foreach(stem frame_browser timeline_strip frame_image_view label_panel preprocess_panel flow_bar wheel_guard import_dialog
-             evaluation_panel)
-  add_dependencies(tof_widget_tests tof_widget_${stem}_test)
-endforeach()

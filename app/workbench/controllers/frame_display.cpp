@@ -509,7 +509,7 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   // Labels and the forest's prediction over any picture on the ToF grid.
   const auto stream = static_cast<Stream>(baseStream_);
   const int colourCamera = paintedColourCamera();
-  const ClassTable& classes = s_.project ? s_.project->classes : s_.recording->info().classes;
+  const ClassTable& classes = s_.classes();
   const bool forestMap = isForestMap(stream);
   cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : s_.shownPrediction();  // a forest map is the forest's view itself
   if (pred.size() != s_.labels.size()) pred.release();
@@ -562,7 +562,7 @@ void FrameDisplay::refresh3D() {
         break;
       }
       colours = mode == CloudColouring::Prediction
-                    ? renderLabels(pred, s_.project ? s_.project->classes : s_.recording->info().classes)
+                    ? renderLabels(pred, s_.classes())
                     : renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(128, 128, 128));
       if (mode == CloudColouring::Prediction)  // classes unticked in the Labels panel stay grey here too
         for (std::uint16_t id : labelPanel_->hiddenClasses()) colours.setTo(cv::Scalar(128, 128, 128), pred == id);
@@ -572,7 +572,7 @@ void FrameDisplay::refresh3D() {
   // While painting in 3D, the painted labels over whatever the points are coloured by, as in 2D.
   if (cloudShowsLabels() && !s_.labels.empty() && colours.size() == s_.labels.size() && colours.type() == CV_8UC3 &&
       mode != CloudColouring::GroundTruth && mode != CloudColouring::Prediction) {
-    OverlayLooks looks = labelLooks(s_.project ? s_.project->classes : s_.recording->info().classes, *labelPanel_);
+    OverlayLooks looks = labelLooks(s_.classes(), *labelPanel_);
     colours = colours.clone();
     composeLabelOverlay(colours, s_.labels, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, colours.cols, colours.rows));
   }
@@ -606,7 +606,7 @@ void FrameDisplay::onHover(QPoint pixel) {
       marker = s_.points.at<cv::Vec3f>(t.y, t.x);
       text += tr("  shows ToF pixel (%1, %2) at %3 m").arg(t.x).arg(t.y).arg(marker[2], 0, 'f', 3);
       if (!s_.labels.empty() && s_.labels.size() == s_.points.size())
-        if (const ClassInfo* l = (s_.project ? s_.project->classes : s_.recording->info().classes).find(s_.labels.at<std::uint16_t>(t.y, t.x)))
+        if (const ClassInfo* l = s_.classes().find(s_.labels.at<std::uint16_t>(t.y, t.x)))
           text += tr("  labelled %1").arg(fromStd(l->name));
     }
     hoverLabel_->setText(text);

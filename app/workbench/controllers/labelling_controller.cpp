@@ -126,10 +126,8 @@ void LabellingController::releaseRecording() {
 bool LabellingController::hasPaintedLabels(int frame) {
   if (!s_.project) return false;
   if (const auto it = labelCache_.find(frame); it != labelCache_.end()) return cv::countNonZero(it->second) > 0;
-  const Key key{s_.recordingId(), frame};
-  if (const auto u = unwritten_.find(key); u != unwritten_.end()) return cv::countNonZero(u->second) > 0;
-  if (rewriting_.count(key)) tasks_->drainWrites(-1);
-  return hasLabels(*s_.project, key.first, frame);
+  if (const cv::Mat* u = unwrittenLabels(frame)) return cv::countNonZero(*u) > 0;
+  return hasLabels(*s_.project, s_.recordingId(), frame);
 }
 
 
@@ -294,14 +292,17 @@ void LabellingController::pushEdit(LabelEdit edit) {
 cv::Mat LabellingController::labelsOf(int frame) {
   auto it = labelCache_.find(frame);
   if (it != labelCache_.end()) return it->second;
+  const cv::Mat* u = unwrittenLabels(frame);
+  const cv::Mat l = u ? u->clone()  // on its way to the disk (this recording was shown a moment ago)
+                      : loadLabels(*s_.project, s_.recordingId(), frame, s_.recording->rig().tof.width(), s_.recording->rig().tof.height());
+  return labelCache_.emplace(frame, l).first->second;
+}
+
+const cv::Mat* LabellingController::unwrittenLabels(int frame) {
   const Key key{s_.recordingId(), frame};
   if (rewriting_.count(key)) tasks_->drainWrites(-1);  // an undo being written on the writing lane: rare, milliseconds
-  cv::Mat l;
-  if (const auto u = unwritten_.find(key); u != unwritten_.end())
-    l = u->second.clone();  // on its way to the disk (this recording was shown a moment ago)
-  else
-    l = loadLabels(*s_.project, key.first, frame, s_.recording->rig().tof.width(), s_.recording->rig().tof.height());
-  return labelCache_.emplace(frame, l).first->second;
+  const auto u = unwritten_.find(key);
+  return u != unwritten_.end() ? &u->second : nullptr;
 }
 
 void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& labels) {
@@ -324,7 +325,7 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
       saveLabels(project, key.first, key.second, copy);
       written();
     } catch (const Error& e) {
-      written();  // the cache keeps the edit; the next edit of the frame writes it
+      written();
       // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
       const QString message = widgets::coreErrorText(e);
       QMetaObject::invokeMethod(qApp, [self, message] {
@@ -363,7 +364,7 @@ void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const L
     }
     QMetaObject::invokeMethod(qApp, [self, key, problem] {
       if (!self) return;
-      self->rewriting_.erase(key);
+      self->rewriting_.erase(self->rewriting_.find(key));  // one of the rewrites of this frame
       if (problem.isEmpty())
         Q_EMIT self->message(tr("Changed the labels of frame %1").arg(key.second), 4000);
       else

@@ -116,6 +116,8 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   void pushEdit(LabelEdit edit);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
+  /// The labels of frame `frame` of the recording shown still on their way to the disk, or null.
+  const cv::Mat* unwrittenLabels(int frame);
   /// A label edit (or its undo) on recording `recording`, not the one shown (< 0: a removed one's).
   void rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo);
   /// A table-only edit (add, rename, recolour, move): saved and one undo step.
@@ -139,7 +141,7 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
   using Key = std::pair<std::string, int>;  // recording id, frame
   std::map<Key, cv::Mat> unwritten_;        // posted to the writing lane, not yet on disk
-  std::set<Key> rewriting_;                 // edits of recordings not shown, being read and written on the lane
+  std::multiset<Key> rewriting_;            // edits of recordings not shown, being read and written on the lane
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)

@@ -303,7 +303,6 @@ void TrainingController::rankFramesForLabelling() {
       true);
 }
 
-
 void TrainingController::train() {
   const bool live = std::exchange(liveRun_, false);
   tasks_->cancel(Lane::Ranking);  // a newer forest is coming
@@ -382,11 +381,6 @@ void TrainingController::train() {
           return;
         }
         s_.forest.model = result->model;
-        s_.forest.label = result->prediction.label;
-        s_.forest.posterior = result->prediction.posterior;
-        s_.forest.entropy = result->prediction.entropy;
-        s_.forest.frame = shown;
-        s_.forest.recording = recordingIndex;
         QString trained = tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
                               .arg(s_.forest.model->provenance.trainingPixels)
                               .arg(s_.forest.model->provenance.trainingFrames)
@@ -403,12 +397,21 @@ void TrainingController::train() {
                          .arg(kLiveTrainingPixels);
         labelPanel_->setStatus(trained);
         addToHistory(s_.forest.model, result->ms, live);
-        display_->refreshOverlay({}, true);
-        if (display_->cloudShowsForest()) display_->refresh3D();  // a 3D render costs a frame or two on software GL: only when it changes
+        showPrediction(result->prediction, recordingIndex, shown);
         rankTimer_->start();  // "label next" for the new forest, once training is quiet
         Q_EMIT trainingFinished(true);
       },
       true);
+}
+
+void TrainingController::showPrediction(const forest::PixelPrediction& p, int recording, int frame) {
+  s_.forest.label = p.label;
+  s_.forest.posterior = p.posterior;
+  s_.forest.entropy = p.entropy;
+  s_.forest.frame = frame;
+  s_.forest.recording = recording;
+  display_->refreshOverlay({}, true);
+  if (display_->cloudShowsForest()) display_->refresh3D();  // a 3D render costs a frame or two on software GL: only when it changes
 }
 
 void TrainingController::predictShownFrame() {
@@ -433,13 +436,7 @@ void TrainingController::predictShownFrame() {
           if (s_.forest.model && labellingOpen_()) QTimer::singleShot(0, this, &TrainingController::predictShownFrame);
           return;
         }
-        s_.forest.label = out->label;
-        s_.forest.posterior = out->posterior;
-        s_.forest.entropy = out->entropy;
-        s_.forest.frame = frame;
-        s_.forest.recording = recordingIndex;
-        display_->refreshOverlay({}, true);
-        if (display_->cloudShowsForest()) display_->refresh3D();
+        showPrediction(*out, recordingIndex, frame);
       },
       true);
 }

@@ -80,6 +80,8 @@ class TrainingController : public QObject {
 
  private:
   void predictShownFrame();
+  /// Keeps the forest's prediction of frame `frame` of recording `recording` and draws it.
+  void showPrediction(const forest::PixelPrediction& p, int recording, int frame);
   void rankFramesForLabelling();
   void clearPrediction();
   bool modelFitsClasses(const forest::PixelModel& m, QString* why) const;
