@@ -4,7 +4,9 @@
 #   share/applications/tofworkbench.desktop
 #   share/icons/hicolor/{scalable,16x16..512x512}/apps/tofworkbench.{svg,png}
 #   share/metainfo/org.tofworkbench.tofworkbench.metainfo.xml
-#   share/man/man1/tofworkbench.1, tofcli.1, tofcli-COMMAND.1 (generated from --help)
+#   share/man/man1/tofworkbench.1.gz, tofcli.1.gz, tofcli-COMMAND.1.gz (generated from --help,
+#     gzip-compressed as Debian policy 12.1 asks)
+#   share/doc/tofworkbench/copyright (machine-readable Debian copyright, from LICENSE)
 #   share/bash-completion/completions/tofcli
 #   share/doc/tofworkbench/guide/ (docs/guide: the user guide, Help > User Guide opens it) and the
 #     docs/*.md pages it links to, in share/doc/tofworkbench/
@@ -62,11 +64,37 @@ set(TOF_MAN_DIR ${CMAKE_BINARY_DIR}/man/man1)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/man1.stamp
   COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/tof_man_pages.sh ${TOF_MAN_DIR} ${PROJECT_VERSION}
     $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench>
+  # Installed compressed (Debian policy 12.1); -n keeps name and time out, so the same pages give
+  # the same bytes. The .1 files stay beside them for `man -l`.
+  COMMAND find ${TOF_MAN_DIR} -name "*.1" -exec gzip -9nkf {} +
   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/man/man1.stamp
   DEPENDS tofcli tofworkbench ${PROJECT_SOURCE_DIR}/cmake/tof_man_pages.sh
   COMMENT "Man pages from tofcli --help and tofworkbench --help" VERBATIM)
 add_custom_target(tof_man_pages ALL DEPENDS ${CMAKE_BINARY_DIR}/man/man1.stamp)
-install(DIRECTORY ${TOF_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+install(DIRECTORY ${TOF_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1.gz")
+
+# The licence as Debian's machine-readable copyright file (copyright-format 1.0), made from the
+# repository's LICENSE (cmake/TofProjectInfo.cmake): the text after its title line, one space in,
+# blank lines as " .".
+include(TofProjectInfo)
+string(FIND "${TOF_LICENSE_TEXT}" "\n" _tof_title_end)  # (REGEX REPLACE's "^" would match every line)
+string(SUBSTRING "${TOF_LICENSE_TEXT}" ${_tof_title_end} -1 _tof_licence_body)
+string(STRIP "${_tof_licence_body}" _tof_licence_body)
+string(REGEX REPLACE "\n\n" "\n.\n" _tof_licence_body "${_tof_licence_body}")
+string(REGEX REPLACE "\n" "\n " _tof_licence_body " ${_tof_licence_body}")
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/doc/copyright CONTENT
+"Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/
+Upstream-Name: ToF Workbench
+Upstream-Contact: @TOF_PACKAGE_CONTACT@
+
+Files: *
+Copyright: @TOF_COPYRIGHT@
+License: @TOF_LICENSE@
+
+License: @TOF_LICENSE@
+@_tof_licence_body@
+" @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/doc/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tofworkbench)
 
 # The runtime library (runtime/, docs/runtime.md) with its headers and a CMake package:
 # find_package(ToFWorkbench) gives ToF::runtime. Its own component, so that a consumer's test can

@@ -6,7 +6,9 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME tofworkbench)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "ToF Workbench")
-set(CPACK_PACKAGE_CONTACT "ToF Workbench developers")
+# Maintainer: TOF_PACKAGE_CONTACT (cmake/TofProjectInfo.cmake), e.g. -DTOF_PACKAGE_CONTACT="Jane Doe <jane@example.net>".
+include(TofProjectInfo)
+set(CPACK_PACKAGE_CONTACT "${TOF_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "Label Time-of-Flight and colour recordings and train per-pixel random forests")
 set(CPACK_PACKAGE_DESCRIPTION

@@ -131,6 +131,10 @@ target_include_directories(tof_core SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::
 include(GNUInstallDirs)
 target_compile_definitions(tof_core PRIVATE TOF_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/modules"
   TOF_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/tofworkbench")
+# The module's folder relative to the prefix, for the loader's program-relative look-up (under
+# -DCMAKE_INSTALL_PREFIX=/usr Debian's LIBDIR is lib/x86_64-linux-gnu, not lib).
+set_source_files_properties(geometry/detail/pcl_peers_loader.cpp PROPERTIES
+  COMPILE_DEFINITIONS TOF_MODULE_RELATIVE_DIR="${CMAKE_INSTALL_LIBDIR}/tofworkbench")
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # PCL itself, as the reference for FPFH and normals (tests, tofcli bench): a module that

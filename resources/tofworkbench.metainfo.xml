@@ -3,6 +3,7 @@
 <component type="desktop-application">
   <id>org.tofworkbench.tofworkbench</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>BSD-3-Clause</project_license>
   <name>ToF Workbench</name>
   <summary>Label Time-of-Flight and colour recordings and train per-pixel random forests</summary>
   <summary xml:lang="de">Time-of-Flight- und Farbaufnahmen annotieren und pixelweise Random Forests trainieren</summary>

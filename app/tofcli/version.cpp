@@ -16,7 +16,7 @@ namespace tofcli {
 
 std::string versionText() {
   std::ostringstream s;
-  s << "tofcli " << TOF_VERSION << "\n";
+  s << "tofcli " << TOF_VERSION << " (" << TOF_LICENSE << ")\n";
   s << "commit " << TOF_BUILD_COMMIT;
   if (*TOF_BUILD_COMMIT_DATE) s << " (" << TOF_BUILD_COMMIT_DATE << ")";
   s << "\nOpenCV " << cv::getVersionString() << " (Apache-2.0)\n";

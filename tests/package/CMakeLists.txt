@@ -8,9 +8,23 @@ else()
   set_tests_properties(install_metainfo_valid PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()
 
+# The .deb, made once by CPack (a fixture) for the tests that unpack and install it.
+set(TOF_TEST_DEB_DIR ${CMAKE_CURRENT_BINARY_DIR}/deb)
+add_test(NAME package_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_deb.sh ${CMAKE_BINARY_DIR}/CPackConfig.cmake ${TOF_TEST_DEB_DIR})
+set_tests_properties(package_deb PROPERTIES FIXTURES_SETUP tof_deb SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Unpacked (dpkg -x) and run from there; the Python module imported from it, on the runtime
+# tests' frame and model (tests/runtime, fixture tof_runtime_data).
 add_test(NAME package_deb_install
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_install_test.sh ${CMAKE_BINARY_DIR}/CPackConfig.cmake)
-set_tests_properties(package_deb_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_install_test.sh ${TOF_TEST_DEB_DIR}
+    ${CMAKE_BINARY_DIR}/tests/runtime/data $<TARGET_EXISTS:tofworkbench_python>)
+set_tests_properties(package_deb_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  FIXTURES_REQUIRED "tof_deb;tof_runtime_data")
+
+# Installed with dpkg into a fresh root over an older version of itself (needs root: dpkg's
+# maintainer scripts run chrooted).
+add_test(NAME package_deb_upgrade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_upgrade_test.sh ${TOF_TEST_DEB_DIR})
+set_tests_properties(package_deb_upgrade PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 FIXTURES_REQUIRED tof_deb)
 
 find_program(TOF_DESKTOP_FILE_VALIDATE desktop-file-validate)
 if(TOF_DESKTOP_FILE_VALIDATE)

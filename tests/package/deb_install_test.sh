@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# The .deb as a user gets it: build it with CPack, unpack it into a fresh root (dpkg -x) and
-# run the INSTALLED tofcli from there, with no LD_LIBRARY_PATH and no build tree to lean on:
-# --version, then synth -> train -> predict on a small recording it makes itself, and a
-# segmentation through the PCL module the package carries.
-#   deb_install_test.sh CPACK_CONFIG
-# Exit 77 (skipped) only when dpkg-deb is absent.
+# The .deb as a user gets it: unpack it into a fresh root (dpkg -x) and run the INSTALLED
+# tofcli from there, with no LD_LIBRARY_PATH and no build tree to lean on: --version, then
+# synth -> train -> predict on a small recording it makes itself, a segmentation through the PCL
+# module the package carries, and the Python module imported from the root (predicting the
+# runtime tests' frame, equal to tofcli predict). Also the package's hygiene: Depends, files under
+# /usr only, maintainer scripts, compressed man pages, the copyright file.
+#   deb_install_test.sh DEB_DIR RUNTIME_DATA WITH_PYTHON
+# DEB_DIR holds the package (fixture package_deb); RUNTIME_DATA is tests/runtime's data (fixture
+# tof_runtime_data); WITH_PYTHON is 1 when the build made the Python module.
 set -euo pipefail
-config="$1"
-for tool in dpkg-deb cpack; do
-  command -v "$tool" >/dev/null || { echo "SKIP: $tool not found (Debian's dpkg provides dpkg-deb)"; exit 77; }
-done
+deb_dir="$1" rtdata="$2" with_python="${3:-0}"
+command -v dpkg-deb >/dev/null || { echo "SKIP: dpkg-deb not found (Debian: dpkg)"; exit 77; }
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -17,9 +18,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 start=$(date +%s%N)
 elapsed() { local ms=$(( ($(date +%s%N) - start) / 1000000 )); printf '%d.%d s' $((ms / 1000)) $((ms % 1000 / 100)); }
-cpack --config "$config" -B "$tmp/pkg" >"$tmp/cpack.log" 2>&1 || { cat "$tmp/cpack.log"; fail "cpack"; }
-deb=$(ls "$tmp"/pkg/*.deb)
-echo "packaged $(basename "$deb") in $(elapsed)"
+deb=$(ls "$deb_dir"/*.deb)
+echo "package: $(basename "$deb")"
+
+# A maintainer a bug report can reach ("Name <user@domain>"), not a placeholder.
+maintainer=$(dpkg-deb -f "$deb" Maintainer)
+echo "Maintainer: $maintainer"
+grep -qE '^[^<>]+ <[^<>@ ]+@[^<>@ ]+\.[a-z]+>$' <<<"$maintainer" || fail "Maintainer is not 'Name <address>': $maintainer"
 
 # The Depends line comes from dpkg-shlibdeps: it must name the libraries the programs link.
 depends=$(dpkg-deb -f "$deb" Depends)
@@ -50,18 +55,38 @@ for f in usr/bin/tofcli usr/bin/tofworkbench usr/lib/tofworkbench/libtof_pcl_pee
          usr/share/icons/hicolor/scalable/apps/tofworkbench.svg \
          usr/share/icons/hicolor/48x48/apps/tofworkbench.png \
          usr/share/icons/hicolor/256x256/apps/tofworkbench.png \
-         usr/share/man/man1/tofworkbench.1 usr/share/man/man1/tofcli.1 \
-         usr/share/man/man1/tofcli-train.1 usr/share/man/man1/tofcli-predict.1 \
-         usr/share/bash-completion/completions/tofcli; do
+         usr/share/man/man1/tofworkbench.1.gz usr/share/man/man1/tofcli.1.gz \
+         usr/share/man/man1/tofcli-train.1.gz usr/share/man/man1/tofcli-predict.1.gz \
+         usr/share/bash-completion/completions/tofcli usr/share/doc/tofworkbench/copyright; do
   [ -s "$root/$f" ] || fail "the package has no $f"
 done
-echo "man pages: $(ls "$root/usr/share/man/man1" | wc -l)"
-if command -v groff >/dev/null; then  # groff-base, with man-db
-  for page in "$root"/usr/share/man/man1/*.1; do
-    warnings=$(groff -man -Tutf8 -ww -z "$page" 2>&1)
+
+# Man pages compressed (Debian policy 12.1, lintian's uncompressed-manual-page), each a gzip file
+# that renders without groff warnings.
+man="$root/usr/share/man/man1"
+uncompressed=$(find "$man" -type f ! -name '*.1.gz' -printf '%f ')
+[ -z "$uncompressed" ] || fail "man pages not gzip-compressed: $uncompressed"
+echo "man pages: $(ls "$man" | wc -l), all .1.gz"
+for page in "$man"/*.1.gz; do
+  gzip -t "$page" || fail "$(basename "$page") is not a gzip file"
+  if command -v groff >/dev/null; then  # groff-base, with man-db
+    warnings=$(zcat "$page" | groff -man -Tutf8 -ww -z 2>&1)
     [ -z "$warnings" ] || fail "$(basename "$page"): groff warns: $warnings"
-  done
-fi
+  fi
+done
+
+# The copyright file in Debian's machine-readable format (copyright-format 1.0): a header with
+# the format URL, a Files: * paragraph naming the licence, and that licence's text; the licence
+# is the one tofcli --version names for the project (below).
+copyright="$root/usr/share/doc/tofworkbench/copyright"
+head -n1 "$copyright" | grep -qx 'Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' ||
+  fail "copyright: the first line is not the copyright-format 1.0 Format field"
+licence=$(awk '/^Files: \*$/{f=1} f && /^License: /{print $2; exit}' "$copyright")
+[ -n "$licence" ] || fail "copyright: no 'Files: *' paragraph with a License field"
+lines=$(awk -v l="$licence" '$0 == "License: " l {n++; if (n == 2) on=1; next} on && /^ /{c++} on && !/^ /{on=0} END{print c+0}' "$copyright")
+[ "$lines" -ge 10 ] || fail "copyright: no stand-alone 'License: $licence' paragraph with its text ($lines lines)"
+grep -q "Upstream-Contact: $maintainer" "$copyright" || fail "copyright: Upstream-Contact is not the Maintainer"
+echo "copyright: $licence, $lines lines of licence text"
 
 # Every installed ELF finds its libraries on the system, and none brings Qt5 in.
 while IFS= read -r elf; do
@@ -74,6 +99,7 @@ cli="$root/usr/bin/tofcli"
 run() { env -u LD_LIBRARY_PATH -u TOF_MODULE_DIR "$cli" "$@"; }
 version=$(run --version) || fail "tofcli --version"
 echo "$version"
+grep -q "^tofcli [0-9.]* ($licence)$" <<<"$version" || fail "tofcli --version does not name the licence of the copyright file ($licence)"
 for want in "^tofcli [0-9]" "^commit " "OpenCV [0-9]" "Eigen [0-9]" "oneTBB [0-9]" "PCL [0-9]"; do
   grep -qE "$want" <<<"$version" || fail "tofcli --version has no line matching '$want'"
 done
@@ -95,5 +121,35 @@ LD_DEBUG=files run objects segment "$data/table" --json "$data/objects.json" --p
 [ -s "$data/objects.json" ] || fail "tofcli objects segment wrote no JSON"
 grep -q "file=$root/usr/lib/tofworkbench/libtof_pcl_peers.so" "$tmp/segment.log" ||
   fail "the PCL module was not loaded from the package ($(grep -o 'file=[^ ]*pcl_peers[^ ]*' "$tmp/segment.log" | head -n1))"
+
+
+# The Python module from the unpacked root, with Debian's python3: it must be the package's
+# (and the runtime library its RPATH finds, the package's too), and predict the runtime tests'
+# frame as tofcli predict did (labels, posteriors and entropy bit for bit).
+pydir="$root/usr/lib/python3/dist-packages"
+if [ "$with_python" = 1 ]; then
+  ls "$pydir"/tofworkbench.*.so >/dev/null 2>&1 || fail "the package has no Python module in usr/lib/python3/dist-packages"
+  env -u LD_LIBRARY_PATH PYTHONPATH="$pydir" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 - "$root" "$rtdata" <<'PY' || fail "the installed Python module"
+import sys
+import numpy as np
+import tofworkbench
+root, data = sys.argv[1], sys.argv[2]
+assert tofworkbench.__file__.startswith(root + "/usr/lib/python3/dist-packages/"), tofworkbench.__file__
+m = tofworkbench.Model(data + "/depth.tofforest", calibration=data + "/rec/calibration.json")
+out = m.predict(np.load(data + "/frame/depth.npy"), amplitude=np.load(data + "/frame/amplitude.npy"))
+for key in ("labels", "entropy", "posteriors"):  # bit for bit (entropy is NaN where there is no depth)
+    want = np.load(data + "/pred-depth/" + key + ".npy")
+    got = out[key]
+    assert got.dtype == want.dtype and got.shape == want.shape, (key, got.dtype, got.shape, want.dtype, want.shape)
+    assert np.array_equal(got.view(np.uint8), want.view(np.uint8)), key + " differ from tofcli predict's"
+runtime = [l.split()[-1] for l in open("/proc/self/maps") if "libtof_runtime.so" in l]
+assert runtime and all(p.startswith(root + "/usr/lib/") for p in runtime), runtime
+print("python: tofworkbench from the package, %s labels, posteriors and entropy as tofcli predict's; runtime %s"
+      % ("x".join(map(str, out["labels"].shape)), runtime[0][len(root):]))
+PY
+else
+  echo "SKIP (Python part): the build made no Python module (pybind11 or Python headers not found)"
+  ! ls "$pydir"/tofworkbench.*.so >/dev/null 2>&1 || fail "a Python module is packaged although the build made none"
+fi
 
 echo "installed tofcli: synth, train, predict done; $(elapsed) in all"

@@ -15,13 +15,17 @@ namespace {
 
 constexpr const char* kModule = "libtof_pcl_peers.so";
 
-/// Where the module may be: $TOF_MODULE_DIR, beside the program's lib/tofworkbench (installed
-/// layout bin/ + lib/tofworkbench/), the build tree, the install prefix.
+/// Where the module may be: $TOF_MODULE_DIR, beside the program (installed layout: bin/ and
+/// LIBDIR/tofworkbench/ under one prefix, LIBDIR being lib, or lib/x86_64-linux-gnu when Debian's
+/// GNUInstallDirs configured for /usr), the build tree, the configured install prefix.
 std::vector<std::string> candidates() {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("TOF_MODULE_DIR"); env && *env) dirs.emplace_back(env);
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+#ifdef TOF_MODULE_RELATIVE_DIR
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / TOF_MODULE_RELATIVE_DIR).string());
+#endif
   if (!ec) dirs.push_back((exe.parent_path().parent_path() / "lib" / "tofworkbench").string());
 #ifdef TOF_MODULE_BUILD_DIR
   dirs.emplace_back(TOF_MODULE_BUILD_DIR);
