@@ -8,6 +8,7 @@ add_library(tof_core STATIC
   serial/atomic_file.cpp
   serial/json_file.cpp
   serial/digest.cpp
+  serial/natural_order.cpp
   camera/camera_model.cpp
   camera/rig.cpp
   io/image_io.cpp

@@ -18,6 +18,7 @@ add_executable(tof_core_tests
   core/io/bad_input_test.cpp
   core/io/npy_test.cpp
   core/serial/digest_test.cpp
+  core/serial/natural_order_test.cpp
   core/io/indexed_png_test.cpp
   core/io/image_codecs_test.cpp
   core/importers/pcd_reader_test.cpp

@@ -38,7 +38,7 @@ CORE_MODULES = {
     "forest": ["error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
     "objects": ["camera", "error", "forest", "geometry", "importers", "io", "registration", "serial", "synth", "task"],
     "edit": ["error", "labels", "project"],
-    "experiments": ["error", "evaluation", "features", "forest", "importers", "synth", "task"],
+    "experiments": ["error", "evaluation", "features", "forest", "importers", "serial", "synth", "task"],
 }
 
 # Cycles that exist today, each with what removes it. Nothing else may close a cycle.

@@ -12,13 +12,9 @@ namespace tof::calib {
 /// digits, '_' and '-' ("/data/left01.jpg" -> "left", "cam_12.png" -> "cam").
 std::string cameraOfImage(const std::string& path);
 
-/// Natural order of paths: runs of digits compare by value ("left2" before "left10"), the rest
-/// letter by letter ignoring case, then byte by byte.
-bool naturalLess(const std::string& a, const std::string& b);
-
 /// Splits image files into cameras by cameraOfImage: exactly two names with as many files each
 /// give two lists (a stereo pair, the cameras in name order, views paired by position); anything
-/// else one list of all the files. Each list in natural order.
+/// else one list of all the files. Each list in natural order (naturalLess, core/serial/natural_order.h).
 std::vector<std::vector<std::string>> splitImagesByCamera(const std::vector<std::string>& files);
 
 }  // namespace tof::calib

@@ -16,7 +16,7 @@
 #include "core/features/frame_features.h"
 #include "core/forest/pixel_forest.h"
 #include "core/importers/import_plan.h"
-#include "core/importers/detail/file_layout.h"
+#include "core/serial/natural_order.h"
 
 namespace fs = std::filesystem;
 
@@ -73,7 +73,7 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
     if (category.is_directory())
       for (const auto& instance : fs::directory_iterator(category.path()))
         if (instance.is_directory()) instances.push_back(instance.path().string());
-  std::sort(instances.begin(), instances.end(), importers::naturalLess);
+  std::sort(instances.begin(), instances.end(), naturalLess);
   if (instances.empty()) throw BadInputError(s.folder, "no object folders (CATEGORY/INSTANCE) inside");
 
   ClassTable classes;

@@ -10,33 +10,11 @@
 
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/natural_order.h"
 
 namespace fs = std::filesystem;
 
 namespace tof::importers {
-
-bool naturalLess(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
-      size_t ie = i, je = j;
-      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
-      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
-      std::string da = a.substr(i, ie - i), db = b.substr(j, je - j);
-      da.erase(0, std::min(da.find_first_not_of('0'), da.size()));
-      db.erase(0, std::min(db.find_first_not_of('0'), db.size()));
-      if (da.size() != db.size()) return da.size() < db.size();
-      if (da != db) return da < db;
-      i = ie;
-      j = je;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
 
 namespace {
 

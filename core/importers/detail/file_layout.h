@@ -8,9 +8,6 @@
 
 namespace tof::importers {
 
-/// "frame2" < "frame10": digit runs compare as numbers.
-bool naturalLess(const std::string& a, const std::string& b);
-
 /// Files under `folder` matching `pattern` (relative, may contain one sub-folder level such as
 /// "depth/*.png"; one '*' matches any run of characters without '/'). Maps what '*' matched to
 /// the path. Files matching one of the `exclude` patterns (in the same folder) are skipped.
@@ -26,7 +23,7 @@ bool fileContains(const std::string& path, const std::string& text);
 /// The extension in lower case, with its dot (".png").
 std::string extensionOf(const std::string& path);
 
-/// Keys sorted naturally.
+/// Keys in natural order (naturalLess, core/serial/natural_order.h: "frame2" before "frame10").
 std::vector<std::string> sortedKeys(const std::map<std::string, std::string>& files);
 
 /// A timestamp in a frame's name: seconds with a fraction ("1305031102.175304", TUM) or

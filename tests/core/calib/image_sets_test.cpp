@@ -1,4 +1,4 @@
-// Which image files belong to which camera (core/calib/image_sets.h): names, natural order, the
+// Which image files belong to which camera (core/calib/image_sets.h): names, the
 // split into a stereo pair or one camera, and OpenCV's sample pairs in ../shared/data.
 #include <gtest/gtest.h>
 
@@ -22,19 +22,6 @@ TEST(ImageSets, TheCameraIsTheNameWithoutItsNumber) {
   EXPECT_EQ(cameraOfImage("ir-3.pgm"), "ir");
   EXPECT_EQ(cameraOfImage("board.v2.bmp"), "board.v");  // only the last extension goes, as before
   EXPECT_EQ(cameraOfImage("0001.png"), "");
-}
-
-TEST(ImageSets, NaturalOrderComparesNumbersByValue) {
-  EXPECT_TRUE(naturalLess("left2.jpg", "left10.jpg"));
-  EXPECT_FALSE(naturalLess("left10.jpg", "left2.jpg"));
-  EXPECT_TRUE(naturalLess("left09.jpg", "left10.jpg"));
-  EXPECT_TRUE(naturalLess("Left1.jpg", "left2.jpg"));  // case does not decide before the number
-  EXPECT_TRUE(naturalLess("a/left1.jpg", "b/left0.jpg"));
-  EXPECT_TRUE(naturalLess("left1", "left1.jpg"));
-  EXPECT_FALSE(naturalLess("left1.jpg", "left1.jpg"));
-  // Equal but for leading zeros or case: still a strict order, either way round but not both.
-  EXPECT_NE(naturalLess("left01.jpg", "left1.jpg"), naturalLess("left1.jpg", "left01.jpg"));
-  EXPECT_NE(naturalLess("A1", "a1"), naturalLess("a1", "A1"));
 }
 
 TEST(ImageSets, TwoNamesOfAsManyFilesAreAStereoPairInNameOrder) {
