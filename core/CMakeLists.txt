@@ -102,11 +102,14 @@ add_library(tof_core STATIC
   objects/object_database.cpp
   objects/object_classifier.cpp
   objects/object_model_file.cpp
+  objects/frame_recognition.cpp
   objects/object_crossval.cpp
   objects/descriptor_table.cpp
   objects/labelled_views.cpp
   objects/instance_views.cpp
   objects/train_test.cpp
+  objects/camshift.cpp
+  objects/tracking.cpp
   experiments/seed_experiment.cpp
   experiments/real_experiment.cpp
   experiments/detail/experiment_common.cpp

@@ -21,6 +21,7 @@ add_executable(tofcli
   objects_command.cpp
   objects_bench.cpp
   objects_model_commands.cpp
+  objects_track_command.cpp
   objects_train_test.cpp
   segmentation_options.cpp
   version.cpp

@@ -55,5 +55,6 @@ void registerExperiment(CLI::App& app);  // train, predict, evaluate, features
 void registerObjects(CLI::App& app);     // objects segment (whole objects on a table)
 /// objects describe / train / crossval / predict (objects_model_commands.cpp), under `objects`.
 void registerObjectModelCommands(CLI::App* objects);
+void registerObjectTrackCommand(CLI::App* objects);  // objects track (objects_track_command.cpp)
 
 }  // namespace tofcli

@@ -97,6 +97,7 @@ void registerObjects(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("objects", "Whole objects on a table: segmentation (seeds 001 and 002)");
   cmd->require_subcommand(1);
   registerObjectModelCommands(cmd);  // describe, train, crossval, predict (objects_model_commands.cpp)
+  registerObjectTrackCommand(cmd);   // track (objects_track_command.cpp)
 
   struct SegmentArgs {
     std::string recording, json, masks, format = "auto", truthBoxes;

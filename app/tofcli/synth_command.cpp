@@ -34,10 +34,10 @@ void parseTofSize(const std::string& text, int& width, int& height) {
 void registerSynth(CLI::App& app) {
   struct Options {
     std::string out, kind = "object-mix", board = "9x6", depth = "float32", tofSize = "176x144", lighting = "1";
-    int frames = 30, threads = 0;
+    int frames = 30, threads = 0, trackObjects = 2;
     std::uint64_t seed = 1;
     double squareMm = 40, intervalMs = 100;
-    bool overwrite = false, noNoise = false, quiet = false;
+    bool overwrite = false, noNoise = false, quiet = false, trackLeaving = false, trackMerging = false;
     std::vector<double> distance{0.9, 1.3};
   };
   auto opt = std::make_shared<Options>();
@@ -50,6 +50,10 @@ void registerSynth(CLI::App& app) {
       "  tabletop-objects  three objects of 11 categories (the 7 above + bowl, bottle, can, ball; 4 instances\n"
       "                 each) at random places; slot j = 3 x frame + k shows category j % 11, instance (j / 11) % 4;\n"
       "                 per-object instance masks in instances/NNNNNN.png, listed in instances.json\n"
+      "  object-track   one camera pose, 0..3 objects (--track-objects) sliding and turning across the table over the\n"
+      "                 frames (--track-leaving: the last one slides out of view; --track-merging: the first two touch\n"
+      "                 at mid-recording, then part); instance masks as tabletop-objects, and instances.json holds each\n"
+      "                 object's visible-surface centroid, pixel count and pose per frame (the tracker's truth)\n"
       "--lighting 1|2|3 (daylight, dim evening light, artificial light at night: seed 002's three conditions)\n"
       "changes the colour images only; depth, amplitude, confidence and the scene are the same at every level.\n"
       "The rig is the built-in SR4000-like ToF camera with two 640x480 colour cameras; --tof-size 640x480 or\n"
@@ -57,7 +61,7 @@ void registerSynth(CLI::App& app) {
       "Output is recording format v1; the same settings and seed always give the same files.");
   cmd->add_option("-o,--out", opt->out, "Recording folder to create")->required();
   cmd->add_option("-k,--kind", opt->kind, "Scene kind")
-      ->check(CLI::IsMember({"object-views", "object-mix", "checkerboard", "tabletop-objects"}))
+      ->check(CLI::IsMember({"object-views", "object-mix", "checkerboard", "tabletop-objects", "object-track"}))
       ->capture_default_str();
   cmd->add_option("-n,--frames", opt->frames, "Number of frames")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("-s,--seed", opt->seed, "Random seed (same seed, same recording)")->capture_default_str();
@@ -75,6 +79,9 @@ void registerSynth(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--lighting", opt->lighting, "Colour cameras' light: 1 (daylight), 2 (dim), 3 (night, tungsten); or the names")
       ->capture_default_str();
+  cmd->add_option("--track-objects", opt->trackObjects, "object-track: moving objects")->check(CLI::Range(0, 3))->capture_default_str();
+  cmd->add_flag("--track-leaving", opt->trackLeaving, "object-track: the last object slides out of the camera's view");
+  cmd->add_flag("--track-merging", opt->trackMerging, "object-track: the first two objects slide together, touch, and part");
   cmd->add_flag("--no-noise", opt->noNoise, "Exact depths and colours (no sensor noise)");
   cmd->add_flag("--overwrite", opt->overwrite, "Replace an existing recording at --out");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
@@ -95,6 +102,9 @@ void registerSynth(CLI::App& app) {
     s.cameraDistanceMax = opt->distance[1];
     parseTofSize(opt->tofSize, s.tofWidth, s.tofHeight);
     s.lighting = tof::synth::parseLightingLevel(opt->lighting);
+    s.trackObjects = opt->trackObjects;
+    s.trackLeaving = opt->trackLeaving;
+    s.trackMerging = opt->trackMerging;
     ThreadLimit limit(opt->threads);
     tof::JobControl job;
     job.progress = stderrProgress(opt->quiet);

@@ -1,5 +1,6 @@
 #include "core/synth/generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -64,14 +65,15 @@ std::string sceneKindName(SceneKind k) {
     case SceneKind::ObjectMix: return "object-mix";
     case SceneKind::Checkerboard: return "checkerboard";
     case SceneKind::TabletopObjects: return "tabletop-objects";
+    case SceneKind::ObjectTrack: return "object-track";
   }
   return "?";
 }
 
 SceneKind parseSceneKind(const std::string& name) {
-  for (SceneKind k : {SceneKind::ObjectViews, SceneKind::ObjectMix, SceneKind::Checkerboard, SceneKind::TabletopObjects})
+  for (SceneKind k : {SceneKind::ObjectViews, SceneKind::ObjectMix, SceneKind::Checkerboard, SceneKind::TabletopObjects, SceneKind::ObjectTrack})
     if (sceneKindName(k) == name) return k;
-  throw InvalidArgumentError("unknown scene kind '" + name + "' (object-views, object-mix, checkerboard or tabletop-objects)");
+  throw InvalidArgumentError("unknown scene kind '" + name + "' (object-views, object-mix, checkerboard, tabletop-objects or object-track)");
 }
 
 Lighting lightingLevel(int level) {
@@ -128,9 +130,82 @@ void SynthSettings::validate() const {
     throw InvalidArgumentError("the camera distance range must lie within 0.4..5 m with min <= max");
   if (tof.supersampling < 1 || tof.supersampling > 9) throw InvalidArgumentError("ToF supersampling must be 1..9");
   if (lighting < 1 || lighting > kLightingLevels) lightingLevel(lighting);  // throws, naming the levels
+  if (kind == SceneKind::ObjectTrack && (trackObjects < 0 || trackObjects > 3))
+    throw InvalidArgumentError("object-track scenes hold 0 to 3 objects, not " + std::to_string(trackObjects));
+  if (kind == SceneKind::ObjectTrack && trackMerging && trackObjects < 2)
+    throw InvalidArgumentError("object-track: merging needs two objects at least (" + std::to_string(trackObjects) + " asked)");
+  if (kind == SceneKind::ObjectTrack && trackMerging && trackLeaving && trackObjects < 3)
+    throw InvalidArgumentError("object-track: merging and leaving together need three objects (the leaving one is the third)");
+  if (kind == SceneKind::ObjectTrack && trackLeaving && trackObjects < 1)
+    throw InvalidArgumentError("object-track: an object leaving the view needs one object at least");
   if (!isSupportedTofSize(tofWidth, tofHeight))
     throw InvalidArgumentError("--tof-size " + std::to_string(tofWidth) + "x" + std::to_string(tofHeight) +
                                " is not supported (176x144, 640x480 or 1280x720)");
+}
+
+Eigen::Vector3d TrackPath::positionAt(double t) const {
+  t = std::clamp(t, 0.0, 1.0);
+  if (bounce) t = 1 - std::abs(1 - 2 * t);  // there by mid-recording, back by the end
+  const double w = linear ? t : 0.5 - 0.5 * std::cos(M_PI * t);
+  return from + w * (to - from);
+}
+
+double TrackPath::yawAt(double t) const { return yawFrom + std::clamp(t, 0.0, 1.0) * (yawTo - yawFrom); }
+
+std::vector<TrackPath> objectTrackPaths(const SynthSettings& s) {
+  // One generator for the whole recording: the paths are the same in every frame.
+  std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), 0x7472616bu,
+                    static_cast<std::uint32_t>(s.kind)};
+  std::mt19937_64 rng(seq);
+  // Distinct categories of the first seed's, without the book (a third of the table's depth).
+  std::vector<Category> pool = {Category::Cup, Category::Apple, Category::Bin, Category::Mouse, Category::Puncher, Category::Stapler};
+  for (size_t i = pool.size() - 1; i > 0; --i)
+    std::swap(pool[i], pool[static_cast<size_t>(std::uniform_int_distribution<int>(0, static_cast<int>(i))(rng))]);
+  const int n = s.trackObjects;
+  // Half a path: at most 18 cm, and at most 0.6 cm a frame on average (under 1 cm at the fastest).
+  const double reach = std::min(0.18, 0.006 * std::max(1, s.frames - 1));
+  const double dir = uniform(rng, -1, 1) < 0 ? -1 : 1;
+  std::vector<TrackPath> paths;
+  for (int k = 0; k < n; ++k) {
+    TrackPath p;
+    p.category = pool[static_cast<size_t>(k)];
+    p.instance = std::uniform_int_distribution<int>(0, kInstancesPerCategory - 1)(rng);
+    p.yawFrom = uniform(rng, 0, 2 * M_PI);
+    p.yawTo = p.yawFrom + (uniform(rng, -1, 1) < 0 ? -1 : 1) * uniform(rng, 0.6, 1.6);
+    paths.push_back(p);
+  }
+  // Lanes across the table (the camera looks along +y), one object a lane, all moving the same
+  // way 17 cm apart in x, so that none passes behind another; the merging pair shares lane 0.
+  double y = -0.14, previousRadius = 0;
+  for (int k = 0; k < n; ++k) {
+    TrackPath& p = paths[static_cast<size_t>(k)];
+    const double r = footprintRadius(p.category, p.instance);
+    const bool pair = s.trackMerging && k < 2;
+    if (pair && k == 1) {  // meets object 0 at mid-recording, touching, then both slide back
+      TrackPath& q = paths[0];
+      const double r0 = footprintRadius(q.category, q.instance);
+      const double contact = 0.75 * (r0 + r);
+      const double mx = uniform(rng, -0.04, 0.04);
+      const double my = q.from.y();
+      q.from = Vector3d(mx - 0.5 * contact - reach, my, 0), q.to = Vector3d(mx - 0.5 * contact, my, 0);
+      p.from = Vector3d(mx + 0.5 * contact + reach, my, 0), p.to = Vector3d(mx + 0.5 * contact, my, 0);
+      q.bounce = p.bounce = true;
+      q.yawTo = q.yawFrom + 0.3 * (q.yawTo - q.yawFrom), p.yawTo = p.yawFrom + 0.3 * (p.yawTo - p.yawFrom);
+      previousRadius = std::max(previousRadius, r);
+      continue;
+    }
+    if (k > 0) y += previousRadius + r + 0.04;
+    previousRadius = r;
+    const double xc = (k - 0.5 * (n - 1)) * 0.17 + uniform(rng, -0.02, 0.02);
+    p.from = Vector3d(xc - dir * reach, y + uniform(rng, -0.015, 0.015), 0);
+    p.to = Vector3d(xc + dir * reach, y + uniform(rng, -0.015, 0.015), 0);
+    if (s.trackLeaving && k == n - 1) {  // at constant speed past the table's end, out of any of the rig's views
+      p.from = Vector3d(xc - dir * 0.1, p.from.y(), 0);
+      p.to = Vector3d(dir * 1.0, p.from.y(), 0);
+      p.linear = true;
+    }
+  }
+  return paths;
 }
 
 Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index) {
@@ -212,6 +287,19 @@ Scene makeScene(const SynthSettings& s, int index) {
       }
       break;
     }
+    case SceneKind::ObjectTrack: {
+      // One camera pose for the whole recording, drawn from the recording's own generator.
+      std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), 0x63616d00u,
+                        static_cast<std::uint32_t>(s.kind)};
+      std::mt19937_64 camRng(seq);
+      scene.worldFromTof = tabletopCamera(camRng, s.cameraDistanceMin, s.cameraDistanceMax);
+      const double t = s.frames > 1 ? static_cast<double>(index) / (s.frames - 1) : 0.0;
+      for (const TrackPath& p : objectTrackPaths(s)) {
+        const Vector3d at = p.positionAt(t);
+        scene.objects.push_back(makeObject(p.category, p.instance, at.x(), at.y(), p.yawAt(t)));
+      }
+      break;
+    }
     case SceneKind::Checkerboard: {
       scene.worldFromTof = checkerboardCamera();
       scene.objects.push_back(makeCheckerboard(s.board, scene.worldFromTof * tofFromBoard(s, index)));
@@ -225,8 +313,12 @@ RecordingInfo synthRecordingInfo(const SynthSettings& s) {
   RecordingInfo info;
   info.name = "synthetic " + sceneKindName(s.kind);
   const bool sayLighting = s.kind == SceneKind::TabletopObjects || s.lighting != 1;
+  const bool track = s.kind == SceneKind::ObjectTrack;
   info.description = "Generated by ToF Workbench's synthetic rig: scene kind " + sceneKindName(s.kind) + ", seed " +
                      std::to_string(s.seed) + ", " + std::to_string(s.frames) + " frames" +
+                     (track ? ", " + std::to_string(s.trackObjects) + " moving objects" + (s.trackLeaving ? ", the last leaving" : "") +
+                                  (s.trackMerging ? ", the first two merging" : "")
+                            : std::string()) +
                      (sayLighting ? ", lighting " + std::to_string(s.lighting) : std::string()) +
                      (s.tofWidth == 176 && s.tofHeight == 144
                           ? std::string(".")
@@ -269,7 +361,8 @@ void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, 
   RecordingInfo info = synthRecordingInfo(s);
   const Renderer renderer(info.rig, s.tof);
   RecordingWriter writer(folder, info, overwrite);
-  const bool instances = s.kind == SceneKind::TabletopObjects;
+  const bool track = s.kind == SceneKind::ObjectTrack;
+  const bool instances = s.kind == SceneKind::TabletopObjects || track;
   std::vector<std::vector<TruthInstance>> index;
   if (instances) std::filesystem::create_directories(std::filesystem::path(writer.stagingFolder()) / "instances");
   for (int i = 0; i < s.frames; ++i) {
@@ -277,8 +370,10 @@ void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, 
     writer.addFrame(renderFrame(renderer, s, i));
     if (instances) {
       const Scene scene = makeScene(s, i);
-      writeImageAtomic(instanceMaskPath(writer.stagingFolder(), i), renderInstances(scene, info.rig.tof));
-      index.push_back(truthInstances(scene));
+      cv::Mat hits;
+      const cv::Mat mask = renderInstances(scene, info.rig.tof, track ? &hits : nullptr);
+      writeImageAtomic(instanceMaskPath(writer.stagingFolder(), i), mask);
+      index.push_back(track ? truthInstancesWithPoses(scene, mask, hits) : truthInstances(scene));
     }
     job.report(i + 1, s.frames, "rendering frame " + std::to_string(i + 1) + " of " + std::to_string(s.frames));
   }

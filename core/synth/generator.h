@@ -3,6 +3,7 @@
 // tests measure against. Every frame is a pure function of (settings, frame index).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/io/recording.h"
 #include "core/synth/objects.h"
@@ -18,9 +19,14 @@ enum class SceneKind {
   /// Three objects of the eleven categories (seed 002's count) at random places and yaws, in a
   /// fixed order (tabletopObjectsSlot); per-object instance masks are written with the recording.
   TabletopObjects,
+  /// One camera pose for the whole recording and 0..3 objects of the first seed's categories (no
+  /// book) sliding and turning smoothly across the table from frame to frame (objectTrackPaths):
+  /// the truth of object tracking. Instance masks as tabletop-objects, and instances.json also
+  /// holds each object's visible-surface centroid and pose per frame.
+  ObjectTrack,
 };
 
-/// "object-views", "object-mix", "checkerboard", "tabletop-objects"
+/// "object-views", "object-mix", "checkerboard", "tabletop-objects", "object-track"
 std::string sceneKindName(SceneKind k);
 SceneKind parseSceneKind(const std::string& name);  ///< throws InvalidArgumentError
 
@@ -58,9 +64,29 @@ struct SynthSettings {
   /// Lighting level 1..3 (lightingLevel) of every scene kind. The scene's geometry, the ToF
   /// images and every random draw are the same at every level: only the colour images change.
   int lighting = 1;
+  /// object-track: how many objects (0..3), whether the last one leaves the camera's view sideways
+  /// (it slides past the table's end; gone in the last part of the recording), and whether the
+  /// first two slide together until they touch at mid-recording and then apart again.
+  int trackObjects = 2;
+  bool trackLeaving = false;
+  bool trackMerging = false;
 
   void validate() const;  ///< throws InvalidArgumentError
 };
+
+/// object-track: where object k is at frame i. World frame (table top z = 0, metres, radians).
+struct TrackPath {
+  Category category = Category::Cup;
+  int instance = 0;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  double yawFrom = 0, yawTo = 0;
+  bool linear = false;    ///< constant speed (the leaving object), else eased in and out
+  bool bounce = false;    ///< to `to` at mid-recording and back to `from` (the merging pair)
+  Eigen::Vector3d positionAt(double t) const;  ///< t = frame / (frames - 1), 0..1
+  double yawAt(double t) const;
+};
+/// The paths of an object-track recording (its settings' trackObjects of them).
+std::vector<TrackPath> objectTrackPaths(const SynthSettings& s);
 
 /// The scene of frame `index` (camera pose included).
 Scene makeScene(const SynthSettings& s, int index);

@@ -112,6 +112,7 @@ Object makeObject(Category c, int instance, double x, double y, double yaw) {
   Object o;
   o.classId = classIdOf(c);
   o.instance = instance;
+  o.pose = pose;
   auto& parts = o.parts;
   switch (c) {
     case Category::Cup: {

@@ -52,6 +52,8 @@ struct Object {
   int instance = 0;  ///< which instance of its category
   std::vector<Part> parts;
   bool bounded = true;  ///< false for planes; bounded objects are culled by their sphere
+  /// The object's own frame in the world as makeObject placed it (origin on the table, z up).
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0;
 };
