@@ -9,6 +9,7 @@ namespace tof {
 /// Intrinsics in pixels, OpenCV conventions (pixel centres at integer coordinates).
 struct Intrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
+  bool operator==(const Intrinsics& o) const { return fx == o.fx && fy == o.fy && cx == o.cx && cy == o.cy; }
 };
 
 /// OpenCV's distortion coefficients in OpenCV's order: k1 k2 p1 p2 k3 k4 k5 k6.
@@ -17,6 +18,7 @@ struct Distortion {
   std::array<double, 8> coeffs{};  ///< k1 k2 p1 p2 k3 k4 k5 k6
   bool isRational() const { return coeffs[5] != 0 || coeffs[6] != 0 || coeffs[7] != 0; }
   bool isZero() const;
+  bool operator==(const Distortion& o) const { return coeffs == o.coeffs; }
 };
 
 class CameraModel {
@@ -55,6 +57,11 @@ class CameraModel {
 
   /// Checks that size and focal lengths make sense; throws InvalidArgumentError naming `where`.
   void validate(const std::string& where) const;
+
+  /// The same camera to the bit: name, size, intrinsics and distortion.
+  bool operator==(const CameraModel& o) const {
+    return name_ == o.name_ && width_ == o.width_ && height_ == o.height_ && k_ == o.k_ && d_ == o.d_;
+  }
 
  private:
   std::string name_;

@@ -13,6 +13,8 @@ struct ColourCamera {
   CameraModel camera;
   /// Maps points from the ToF camera frame into this colour camera's frame (x_c = T * x_tof).
   Eigen::Isometry3d colourFromTof = Eigen::Isometry3d::Identity();
+
+  bool operator==(const ColourCamera& o) const { return camera == o.camera && colourFromTof.matrix() == o.colourFromTof.matrix(); }
 };
 
 struct Rig {
@@ -25,6 +27,13 @@ struct Rig {
 
   /// Throws InvalidArgumentError (naming `where`) if any camera or pose is unusable.
   void validate(const std::string& where) const;
+
+  /// The same rig to the bit (as two readers of one calibration file read it): cameras, poses,
+  /// depth correction and name. A calibration replaced since (applyRigToRecording) differs.
+  bool operator==(const Rig& o) const {
+    return name == o.name && tof == o.tof && colour == o.colour && tofDepthCorrection == o.tofDepthCorrection;
+  }
+  bool operator!=(const Rig& o) const { return !(*this == o); }
 };
 
 /// The correction c0 + c1 z + c2 z^2 ... at measured depth z (metres).

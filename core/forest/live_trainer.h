@@ -8,6 +8,11 @@
 // features::prepareLabelled reads inputs with), labels aligned to those frames, then
 // forest::trainPixelModel. The cache only saves work: a model equals the one trained without it.
 //
+// The recording is opened once (at the first training) and read through that reader across
+// retrainings; a trainer serves one recording with one rig: after the recording's calibration
+// is replaced (applyRigToRecording) serves() says no, and the caller makes a new trainer, which
+// opens the recording again and prepares every frame with the new rig.
+//
 // Thread-safety: none inside. One train() at a time, and no other call while it runs; a caller
 // that trains on a worker thread (the workbench's one-job-at-a-time foreground lane) hands the
 // trainer over to that job and touches it again only after the job has ended.
@@ -23,6 +28,11 @@
 #include "core/forest/pixel_forest.h"
 #include "core/labels/class_table.h"
 #include "core/task/progress.h"
+
+namespace tof {
+class RecordingReader;
+struct Rig;
+}  // namespace tof
 
 namespace tof::forest {
 
@@ -44,12 +54,22 @@ struct LiveTrainingMessages {
 
 class LiveTrainer {
  public:
-  /// Training data of the recording in folder `recording`, for `spec` and `preprocess`.
-  LiveTrainer(std::string recording, const features::FeatureSpec& spec, const PreprocessSettings& preprocess);
+  /// How the trainer opens its recording (tests count the openings); empty: a RecordingReader.
+  using ReaderFactory = std::function<std::unique_ptr<RecordingReader>(const std::string& folder)>;
 
-  /// True if this trainer's frames and cache can be reused for these (same recording, a spec the
-  /// cache serves, same preprocessing); otherwise make a new trainer.
-  bool serves(const std::string& recording, const features::FeatureSpec& spec, const PreprocessSettings& preprocess) const;
+  /// Training data of the recording in folder `recording`, for `spec` and `preprocess`. Reads
+  /// nothing yet: the recording is opened (through `openReader`) by the first train().
+  LiveTrainer(std::string recording, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+              ReaderFactory openReader = {});
+  ~LiveTrainer();
+  LiveTrainer(const LiveTrainer&) = delete;
+  LiveTrainer& operator=(const LiveTrainer&) = delete;
+
+  /// True if this trainer's reader, frames and cache can be reused for these (same recording
+  /// with the same rig as its reader read, a spec the cache serves, same preprocessing);
+  /// otherwise make a new trainer. `rig` is the recording's as the caller's reader has it now.
+  bool serves(const std::string& recording, const Rig& rig, const features::FeatureSpec& spec,
+              const PreprocessSettings& preprocess) const;
 
   /// Trains on `labelled` (frame index -> CV_16UC1 label image of the ToF grid, 0 unlabelled; an
   /// image without any label counts as not labelled): prepares the frames not seen before, aligns
@@ -73,9 +93,13 @@ class LiveTrainer {
   size_t cachedPixels() const { return cache_->cachedPixels(); }
 
  private:
+  const RecordingReader& reader();  ///< opened at the first call, then kept
+
   std::string recording_;
   features::FeatureSpec spec_;
   PreprocessSettings preprocess_;
+  ReaderFactory openReader_;
+  std::unique_ptr<const RecordingReader> reader_;  ///< null until the first train()
   std::vector<int> frameOrder_;
   std::vector<features::FrameFeatures> frames_;  ///< frames_[k] is frame frameOrder_[k]
   std::unique_ptr<features::FeatureCache> cache_;

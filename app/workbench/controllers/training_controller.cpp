@@ -345,8 +345,10 @@ void TrainingController::train() {
   const forest::ForestSettings settings = labelPanel_->forestSettings();
   const PreprocessSettings pre = preprocess_->settings();
   const std::string folder = s_.recording->folder();
-  // The frames' features and the cache carry over while recording, features and preprocessing stay.
-  if (!trainer_ || !trainer_->serves(folder, spec, pre)) trainer_ = std::make_shared<forest::LiveTrainer>(folder, spec, pre);
+  // The reader, the frames' features and the cache carry over while recording, rig (a calibration
+  // applied reopens the recording shown), features and preprocessing stay.
+  if (!trainer_ || !trainer_->serves(folder, s_.recording->rig(), spec, pre))
+    trainer_ = std::make_shared<forest::LiveTrainer>(folder, spec, pre);
   auto result = std::make_shared<forest::LiveTraining>();
   // The worker has the trainer to itself: the foreground lane runs one job at a time, and
   // trainer_ is replaced or used again only once this job has ended.

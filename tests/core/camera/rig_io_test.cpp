@@ -1,4 +1,4 @@
-// The rig calibration file: round trip, and what a reader says about broken files.
+// The rig calibration file: round trip, rigs compared, and what a reader says about broken files.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -34,6 +34,29 @@ TEST(RigFile, RoundTripKeepsEveryParameter) {
   }
   // Nothing but the file itself: the temporary file of the atomic write is gone.
   EXPECT_EQ(test::listFiles(dir.path()), std::vector<std::string>{"rig.json"});
+}
+
+TEST(RigFile, RigsAreEqualOnlyWithEveryParameterEqual) {
+  test::TempDir dir;
+  const Rig rig = synth::syntheticRig();
+  writeRig(rig, dir.str("rig.json"));
+  EXPECT_TRUE(readRig(dir.str("rig.json")) == readRig(dir.str("rig.json")));  // two readers of one file
+  Rig other = rig;
+  EXPECT_TRUE(other == rig);
+  const Intrinsics& k = rig.tof.intrinsics();
+  other.tof = CameraModel(rig.tof.name(), rig.tof.width(), rig.tof.height(), {k.fx + 1e-9, k.fy, k.cx, k.cy}, rig.tof.distortion());
+  EXPECT_TRUE(other != rig);
+  ASSERT_FALSE(rig.colour.empty());
+  other = rig;
+  other.colour[0].colourFromTof.translation().x() += 0.001;
+  EXPECT_TRUE(other != rig);
+  other = rig;
+  other.colour[0].camera = CameraModel("renamed", rig.colour[0].camera.width(), rig.colour[0].camera.height(),
+                                       rig.colour[0].camera.intrinsics(), rig.colour[0].camera.distortion());
+  EXPECT_TRUE(other != rig);
+  other = rig;
+  other.tofDepthCorrection.push_back(0.01);
+  EXPECT_TRUE(other != rig);
 }
 
 TEST(RigFile, NewerVersionIsRefusedWithItsVersion) {

@@ -1,9 +1,11 @@
 // The workbench's retraining (forest::LiveTrainer) on a synthetic object-mix recording with
 // ground truth: a frame is prepared once however often it is trained on, the model is the one
 // tofcli trains on the same labels (prepareLabelled, no cache), Live mode's budget thins, and a
-// cancel in preparation or in the forest leaves a trainer that trains as a fresh one does.
+// cancel in preparation or in the forest leaves a trainer that trains as a fresh one does; the
+// recording is opened once across retrainings, and a replaced calibration needs a new trainer.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -165,16 +167,69 @@ TEST_F(LiveTrainerTest, CancelInPreparationOrInTheForestLeavesItUsable) {
   EXPECT_EQ(bytesOf(*after.model), expected);
 }
 
-TEST_F(LiveTrainerTest, ServesOnlyItsRecordingSpecAndPreprocessing) {
-  const LiveTrainer t(folder(), spec(), PreprocessSettings{});
-  EXPECT_TRUE(t.serves(folder(), spec(), PreprocessSettings{}));
-  EXPECT_FALSE(t.serves(folder() + "-other", spec(), PreprocessSettings{}));
+TEST_F(LiveTrainerTest, ServesOnlyItsRecordingRigSpecAndPreprocessing) {
+  LiveTrainer t(folder(), spec(), PreprocessSettings{});
+  const Rig rig = RecordingReader(folder()).rig();
+  EXPECT_TRUE(t.serves(folder(), rig, spec(), PreprocessSettings{}));
+  EXPECT_FALSE(t.serves(folder() + "-other", rig, spec(), PreprocessSettings{}));
   features::FeatureSpec other = spec();
   other.poolSize = 301;
-  EXPECT_FALSE(t.serves(folder(), other, PreprocessSettings{}));
+  EXPECT_FALSE(t.serves(folder(), rig, other, PreprocessSettings{}));
   PreprocessSettings pre;
   pre.minAmplitude = 700;
-  EXPECT_FALSE(t.serves(folder(), spec(), pre));
+  EXPECT_FALSE(t.serves(folder(), rig, spec(), pre));
+  Rig moved = rig;
+  moved.tofDepthCorrection = {0.01};
+  EXPECT_TRUE(t.serves(folder(), moved, spec(), PreprocessSettings{}));  // nothing read yet: any rig
+  train(t, {0});
+  EXPECT_TRUE(t.serves(folder(), rig, spec(), PreprocessSettings{}));
+  EXPECT_FALSE(t.serves(folder(), moved, spec(), PreprocessSettings{}));  // its frames were prepared with `rig`
+}
+
+TEST_F(LiveTrainerTest, TheRecordingIsOpenedOnceAcrossRetrainings) {
+  int opened = 0;
+  LiveTrainer t(folder(), spec(), PreprocessSettings{}, [&opened](const std::string& f) {
+    ++opened;
+    return std::make_unique<RecordingReader>(f);
+  });
+  EXPECT_EQ(opened, 0);  // made on the GUI thread: reads nothing
+  train(t, {0, 1});
+  train(t, {0, 1, 3}, 2);  // a new frame, another shown frame (prepared for the prediction only)
+  train(t, {0, 1, 3}, 4, true, 1500);
+  EXPECT_EQ(opened, 1);
+}
+
+TEST_F(LiveTrainerTest, ARigReplacedSinceNeedsANewTrainerWhichPreparesWithIt) {
+  // A copy of the recording whose calibration is replaced, as the workbench's Use for Project does.
+  const std::string copy = dir_->str("recalibrated");
+  std::filesystem::copy(folder(), copy, std::filesystem::copy_options::recursive);
+  int opened = 0;
+  const LiveTrainer::ReaderFactory counting = [&opened](const std::string& f) {
+    ++opened;
+    return std::make_unique<RecordingReader>(f);
+  };
+  LiveTrainer before(copy, spec(), PreprocessSettings{}, counting);
+  const LiveTraining old = before.train(truth({0, 1}), classes(), forest(), 4, false, 10000);
+  const Rig rig = RecordingReader(copy).rig();
+  const Intrinsics& k = rig.tof.intrinsics();
+  Rig recalibrated = rig;
+  recalibrated.tof = CameraModel(rig.tof.name(), rig.tof.width(), rig.tof.height(), {k.fx * 1.25, k.fy * 1.25, k.cx, k.cy},
+                                 rig.tof.distortion());
+  applyRigToRecording(recalibrated, copy);
+
+  const RecordingReader shown(copy);  // the recording as the caller shows it now
+  ASSERT_TRUE(shown.rig() != rig);
+  EXPECT_FALSE(before.serves(copy, shown.rig(), spec(), PreprocessSettings{}));
+  LiveTrainer after(copy, spec(), PreprocessSettings{}, counting);
+  const LiveTraining rebuilt = after.train(truth({0, 1}), classes(), forest(), 4, false, 10000);
+  EXPECT_EQ(opened, 2);
+  EXPECT_EQ(rebuilt.preparedFrames, 2);
+  EXPECT_TRUE(after.serves(copy, shown.rig(), spec(), PreprocessSettings{}));
+  // The model tofcli trains on the recalibrated recording, not the one of the old rig.
+  const features::LabelledFrames data = features::prepareLabelled(copy, {0, 1}, spec(), PreprocessSettings{});
+  const std::string cli = bytesOf(trainPixelModel(data.features, data.labels, data.classes, spec(), PreprocessSettings{}, forest()));
+  EXPECT_EQ(bytesOf(*rebuilt.model), cli);
+  EXPECT_NE(bytesOf(*old.model), cli);
 }
 
 }  // namespace
