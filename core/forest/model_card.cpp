@@ -7,9 +7,13 @@
 namespace tof::forest {
 
 std::string modelCardMarkdown(const PixelModel& m, const std::string& modelFile, const evaluation::ConfusionMatrix* ev) {
+  return modelCardMarkdown(m, m.provenance, modelFile, ev);
+}
+
+std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const std::string& modelFile,
+                              const evaluation::ConfusionMatrix* ev) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(3);
-  const Provenance& p = m.provenance;
   o << "# Model card: " << modelFile << "\n\n"
     << "A per-pixel random forest (Stückler & Behnke) for ToF + colour frames, written by " << (p.software.empty() ? "ToF Workbench" : p.software)
     << " on " << p.createdUtc << ". Apply it with `tofcli predict " << modelFile << " RECORDING -o OUT`.\n\n"

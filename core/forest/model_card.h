@@ -12,5 +12,8 @@ namespace tof::forest {
 /// `evaluation` may be null (no confusion matrix section then).
 std::string modelCardMarkdown(const PixelModel& model, const std::string& modelFile,
                               const evaluation::ConfusionMatrix* evaluation = nullptr);
+/// The card with `provenance` in place of the model's own (as writePixelModel's overload).
+std::string modelCardMarkdown(const PixelModel& model, const Provenance& provenance, const std::string& modelFile,
+                              const evaluation::ConfusionMatrix* evaluation = nullptr);
 
 }  // namespace tof::forest

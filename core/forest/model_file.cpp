@@ -188,12 +188,11 @@ features::NodeFunction functionFromJson(const json& j, const std::string& path) 
   return f;
 }
 
-json contentToJson(const PixelModel& m) {
+json contentToJson(const PixelModel& m, const Provenance& p) {
   json functions = json::array();
   for (const auto& f : m.functions) functions.push_back(functionToJson(f));
   json trees = json::array();
   for (const Tree& t : m.forest.trees()) trees.push_back(detail::treeToJson(t));
-  const Provenance& p = m.provenance;
   json heldOut = json::object();  // a figure that does not exist (NaN: no pixel of the kind) is left out
   for (const auto& [key, value] : p.heldOut)
     if (std::isfinite(value)) heldOut[key] = value;
@@ -241,8 +240,10 @@ void writeTrainingSettings(const TrainingSettings& s, const std::string& path) {
                                {"preprocess", preprocessToJson(s.preprocess)}, {"forest", forestToJson(s.forest)}});
 }
 
-void writePixelModel(const PixelModel& m, const std::string& path) {
-  json content = contentToJson(m);
+void writePixelModel(const PixelModel& m, const std::string& path) { writePixelModel(m, m.provenance, path); }
+
+void writePixelModel(const PixelModel& m, const Provenance& provenance, const std::string& path) {
+  json content = contentToJson(m, provenance);
   json doc = {{"format", kFormat}, {"version", kVersion}, {"digest", detail::contentDigest(content)}, {"content", content}};
   detail::writeJsonFile(path, doc);
 }

@@ -24,6 +24,10 @@ TrainingSettings readTrainingSettings(const std::string& path);
 void writeTrainingSettings(const TrainingSettings& settings, const std::string& path);
 
 void writePixelModel(const PixelModel& model, const std::string& path);
+/// The same file with `provenance` in place of the model's own: for a writer that names itself
+/// (provenance.software) or the data (sources) without copying the forest. The bytes are those
+/// writePixelModel writes of a copy of the model given that provenance.
+void writePixelModel(const PixelModel& model, const Provenance& provenance, const std::string& path);
 /// Throws FileNotFoundError, BadInputError (naming the file and what is wrong) or
 /// UnsupportedFormatError (another format, a newer version).
 PixelModel readPixelModel(const std::string& path);

@@ -48,12 +48,12 @@ void ModelHistory::PendingWrite::run() const {
   std::error_code ec;
   fs::create_directories(fs::path(file).parent_path(), ec);
   if (ec) throw WriteError(fs::path(file).parent_path().string(), "cannot create the models folder: " + ec.message());
-  if (software.empty() || software == model->provenance.software) {
+  if (software.empty()) {
     writePixelModel(*model, file);
   } else {
-    PixelModel copy = *model;
-    copy.provenance.software = software;
-    writePixelModel(copy, file);
+    Provenance named = model->provenance;  // the provenance only: the forest is not copied
+    named.software = software;
+    writePixelModel(*model, named, file);
   }
   for (const auto& f : dropped) fs::remove(f, ec);  // one left behind is listed again next time: harmless
 }
@@ -151,9 +151,11 @@ bool ModelHistory::keepModel(const std::string& file, std::shared_ptr<const Pixe
 
 void ModelHistory::exportTo(int index, const std::string& path) { exportModelWithCard(*model(index), path); }
 
-void exportModelWithCard(const PixelModel& model, const std::string& path) {
-  writePixelModel(model, path);
-  writeFileAtomic(path + ".md", modelCardMarkdown(model, fs::path(path).filename().string()));
+void exportModelWithCard(const PixelModel& model, const std::string& path) { exportModelWithCard(model, model.provenance, path); }
+
+void exportModelWithCard(const PixelModel& model, const Provenance& provenance, const std::string& path) {
+  writePixelModel(model, provenance, path);
+  writeFileAtomic(path + ".md", modelCardMarkdown(model, provenance, fs::path(path).filename().string()));
 }
 
 std::string modelSummary(const PixelModel& model) {

@@ -84,6 +84,9 @@ class ModelHistory {
 /// File > Export Model: `model` to `path` and its Markdown model card to `path` + ".md", both
 /// written atomically (WriteError naming the file).
 void exportModelWithCard(const PixelModel& model, const std::string& path);
+/// The same with `provenance` in place of the model's own (writePixelModel's overload): what
+/// File > Export Model writes, naming the workbench and the recording without copying the forest.
+void exportModelWithCard(const PixelModel& model, const Provenance& provenance, const std::string& path);
 
 /// One line about a model for a list: "12345 pixels, 3 classes, out-of-bag 97.1 %".
 std::string modelSummary(const PixelModel& model);

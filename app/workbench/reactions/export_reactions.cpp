@@ -39,10 +39,10 @@ bool ExportModelReaction::exportTo(const QString& path) {
   }
   try {
     const std::string file = path.toStdString();
-    forest::PixelModel m = *s.forest.model;
-    m.provenance.software = softwareVersion();
-    if (m.provenance.sources.empty() && s.recording) m.provenance.sources.push_back(s.recording->folder() + " (painted labels)");
-    forest::exportModelWithCard(m, file);
+    forest::Provenance p = s.forest.model->provenance;  // the provenance only: the forest is not copied
+    p.software = softwareVersion();
+    if (p.sources.empty() && s.recording) p.sources.push_back(s.recording->folder() + " (painted labels)");
+    forest::exportModelWithCard(*s.forest.model, p, file);
     ctx_.status(tr("Wrote %1 and its model card").arg(path), 8000);
     return true;
   } catch (const Error& e) {

@@ -1,14 +1,16 @@
 // The project's models/ folder as the workbench keeps it: names from the time of training,
 // Live mode's newest ten kept and Train's every one, models read only when asked for, export
-// with a model card.
+// with a model card; a provenance given to the writer writes the bytes a copy of the model would.
 #include "core/forest/model_history.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "core/error/errors.h"
+#include "core/forest/model_card.h"
 #include "core/forest/model_file.h"
 #include "tests/support/test_support.h"
 
@@ -169,6 +171,48 @@ TEST(ModelHistory, ExportWritesTheModelAndItsCard) {
   EXPECT_NE(card.find("| bowl |"), std::string::npos);
   EXPECT_THROW(back.exportTo(0, dir.str("no/such/folder/m.tofforest")), WriteError);
   EXPECT_FALSE(fs::exists(dir.str("no")));
+}
+
+TEST(ModelHistory, AProvenanceGivenToTheWriterWritesTheBytesACopyOfTheModelWould) {
+  test::TempDir dir;
+  auto trained = std::make_shared<PixelModel>(*stumpModel());
+  trained->provenance.sources = {"rec-a"};
+  trained->provenance.heldOut = {{"frames", 2}, {"meanIou", NAN}};
+  const std::shared_ptr<const PixelModel> model = trained;
+  // What the callers did before: a copy of the whole model with the software and sources set.
+  PixelModel copy = *model;
+  copy.provenance.software = "tofworkbench 9.9.9";
+  copy.provenance.sources.push_back("rec-b (painted labels)");
+  writePixelModel(copy, dir.str("copied.tofforest"));
+  fs::create_directories(dir.str("copied"));
+  fs::create_directories(dir.str("named"));
+  exportModelWithCard(copy, dir.str("copied/m.tofforest"));  // the card names the file: the same name in two folders
+
+  Provenance named = model->provenance;
+  named.software = copy.provenance.software;
+  named.sources = copy.provenance.sources;
+  writePixelModel(*model, named, dir.str("named.tofforest"));
+  exportModelWithCard(*model, named, dir.str("named/m.tofforest"));
+  EXPECT_EQ(test::fileBytes(dir.str("named.tofforest")), test::fileBytes(dir.str("copied.tofforest")));
+  EXPECT_EQ(test::fileBytes(dir.str("named/m.tofforest")), test::fileBytes(dir.str("copied/m.tofforest")));
+  EXPECT_EQ(test::fileBytes(dir.str("named/m.tofforest.md")), test::fileBytes(dir.str("copied/m.tofforest.md")));
+  EXPECT_EQ(modelCardMarkdown(*model, named, "m.tofforest"), modelCardMarkdown(copy, "m.tofforest"));
+  EXPECT_EQ(model->provenance.software, "");  // the model itself is left as it was
+  ASSERT_EQ(model->provenance.sources.size(), 1u);
+
+  // The history's write names the software the same way (it copied the model for it before).
+  ModelHistory h = ModelHistory::load(dir.str("project"));
+  PixelModel onlySoftware = *model;
+  onlySoftware.provenance.software = "tofworkbench 9.9.9";
+  writePixelModel(onlySoftware, dir.str("software.tofforest"));
+  const ModelHistory::PendingWrite w = h.add(model, 5, false, "tofworkbench 9.9.9", kT0);
+  w.run();
+  EXPECT_EQ(test::fileBytes(w.file), test::fileBytes(dir.str("software.tofforest")));
+  // Without a software: the model's own provenance, as writePixelModel(model) writes it.
+  writePixelModel(*model, dir.str("own.tofforest"));
+  const ModelHistory::PendingWrite own = h.add(model, 5, false, {}, kT0 + 1000);
+  own.run();
+  EXPECT_EQ(test::fileBytes(own.file), test::fileBytes(dir.str("own.tofforest")));
 }
 
 }  // namespace
