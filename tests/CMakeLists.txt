@@ -81,7 +81,9 @@ gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 set(CMAKE_AUTOMOC ON)
 add_executable(tof_workbench_gui_tests app/workbench_gui_test.cpp)
 target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings opencv_imgproc opencv_imgcodecs)
+# tof_widget_test_support (tests/widgets): events sent straight to a widget, as the widget tests send them.
+target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app tof_widget_test_support Qt6::Test Qt6::Charts tof_warnings
+  opencv_imgproc opencv_imgcodecs)
 add_test(NAME workbench_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workbench_gui_tests>)
 set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
 

@@ -44,17 +44,22 @@ void exportCameras(const tof::Rig& rig, const std::string& dir) {
   std::printf("exported OpenCV and ROS camera_info YAML of %d cameras to %s\n", n, dir.c_str());
 }
 
-void calibrateRecording(const Options& o) {
-  const auto spec = parseBoard(o.board, o.squareMm);
-  tof::JobControl job;
-  job.progress = stderrProgress(o.quiet);
-  const tof::calib::RigCalibration c = tof::calib::calibrateRig(o.recording, spec, intrinsicsOptions(o), job);
+/// A rig calibrated (from a recording or a stereo pair): its summary, then the report, the
+/// cameras' YAML and the rig JSON. Everything is computed before anything is written; each file
+/// is written atomically.
+void writeRigCalibration(const tof::calib::RigCalibration& c, const tof::calib::CheckerboardSpec& spec, const Options& o) {
   std::printf("%s", tof::calib::summariseCalibration(c).c_str());
-  // Everything is computed before anything is written; each file is written atomically.
   if (!o.report.empty()) tof::calib::writeCalibrationReport(c, spec, o.report);
   exportCameras(c.rig, o.exportDir);
   tof::writeRig(c.rig, o.out);
   std::printf("wrote the rig to %s\n", o.out.c_str());
+}
+
+void calibrateRecording(const Options& o) {
+  const auto spec = parseBoard(o.board, o.squareMm);
+  tof::JobControl job;
+  job.progress = stderrProgress(o.quiet);
+  writeRigCalibration(tof::calib::calibrateRig(o.recording, spec, intrinsicsOptions(o), job), spec, o);
 }
 
 /// Two cameras' images of the same boards, split and paired as the workbench's Calibrate from
@@ -71,12 +76,7 @@ void calibrateImagePair(const Options& o, const std::vector<std::vector<std::str
     for (size_t v = 0; v < d.cameras[c].size(); ++v)
       if (!d.cameras[c][v].found)
         std::printf("%s: %s\n", fs::path(cameras[c][v]).filename().string().c_str(), d.cameras[c][v].failure.c_str());
-  const tof::calib::RigCalibration c = tof::calib::calibrateFromDetections(d, spec, intrinsicsOptions(o), {}, job);
-  std::printf("%s", tof::calib::summariseCalibration(c).c_str());
-  if (!o.report.empty()) tof::calib::writeCalibrationReport(c, spec, o.report);
-  exportCameras(c.rig, o.exportDir);
-  tof::writeRig(c.rig, o.out);
-  std::printf("wrote the rig to %s\n", o.out.c_str());
+  writeRigCalibration(tof::calib::calibrateFromDetections(d, spec, intrinsicsOptions(o), {}, job), spec, o);
 }
 
 void calibrateImages(const Options& o) {

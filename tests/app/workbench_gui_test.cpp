@@ -34,6 +34,7 @@
 #include "core/imaging/overlay.h"
 #include "app/workbench/main_window.h"
 #include "tests/app/gui_test_support.h"
+#include "tests/widgets/widget_test_support.h"
 #include "app/workbench/startup.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
@@ -53,7 +54,6 @@
 #include "core/project/project_setup.h"
 #include <QMenu>
 #include <QDialogButtonBox>
-#include <QWheelEvent>
 #include <QStandardPaths>
 #include "widgets/labelling/posterior_bars.h"
 #include <QLineEdit>
@@ -1498,11 +1498,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
 namespace {
 
 /// A wheel turn (one notch down) over `w`'s centre, delivered as Qt delivers the real one.
-void wheelDown(QWidget* w) {
-  const QPointF local(w->width() / 2.0, w->height() / 2.0);
-  QWheelEvent e(local, w->mapToGlobal(local), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-  QApplication::sendEvent(w, &e);
-}
+void wheelDown(QWidget* w) { tof::widgets::test::sendWheel(w, QPointF(w->width() / 2.0, w->height() / 2.0), -120); }
 
 }  // namespace
 

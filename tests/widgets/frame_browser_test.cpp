@@ -4,11 +4,9 @@
 #include <QListView>
 #include <QSignalSpy>
 #include <QSlider>
-#include <QTemporaryDir>
 #include <QtTest/QtTest>
 #include <memory>
 
-#include "core/io/recording.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/browser/frame_browser.h"
 
@@ -18,11 +16,7 @@ class FrameBrowserTest : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
-  void initTestCase() {
-    QVERIFY(dir_.isValid());
-    reader_ = std::make_unique<tof::RecordingReader>(
-        tof::widgets::test::writeSyntheticRecording(dir_.filePath("rec"), kFrames).toStdString());
-  }
+  void initTestCase() { recording_ = std::make_unique<tof::widgets::test::SyntheticRecording>(kFrames); }
 
   void emptyBrowserSaysNoRecordingAndIgnoresSteps() {
     FrameBrowser b;
@@ -41,7 +35,7 @@ class FrameBrowserTest : public QObject {
 
   void stepsAnnounceEachFrameOnceAndStopAtTheEnds() {
     FrameBrowser b;
-    b.setRecording(reader_.get());
+    b.setRecording(recording_->reader.get());
     QCOMPARE(b.frameCount(), kFrames);
     QSignalSpy changed(&b, &FrameBrowser::currentFrameChanged);
     b.first();
@@ -61,7 +55,7 @@ class FrameBrowserTest : public QObject {
 
   void sliderAndListFollowTheFrameAndDriveIt() {
     FrameBrowser b;
-    b.setRecording(reader_.get());
+    b.setRecording(recording_->reader.get());
     auto* slider = b.findChild<QSlider*>();
     auto* list = b.findChild<QListView*>();
     QVERIFY(slider && list);
@@ -86,7 +80,7 @@ class FrameBrowserTest : public QObject {
 
   void scrubbingFollowsTheSliderHandle() {
     FrameBrowser b;
-    b.setRecording(reader_.get());
+    b.setRecording(recording_->reader.get());
     auto* slider = b.findChild<QSlider*>();
     QSignalSpy scrubbing(&b, &FrameBrowser::scrubbingChanged);
     slider->setSliderDown(true);
@@ -100,13 +94,13 @@ class FrameBrowserTest : public QObject {
 
   void detailsGiveTheFramesTimeAndTheColourOffset() {
     FrameBrowser b;
-    b.setRecording(reader_.get());
+    b.setRecording(recording_->reader.get());
     b.setCurrentFrame(2);
     auto* details = b.findChild<QLabel*>("frameDetails");
     QVERIFY(details);
     QVERIFY2(details->text().startsWith("ToF 0.2000 s"), qPrintable(details->text()));
-    const auto& e = reader_->indexEntry(2);
-    QCOMPARE(static_cast<int>(e.colourTimestampNs.size()), static_cast<int>(reader_->rig().colour.size()));
+    const auto& e = recording_->reader->indexEntry(2);
+    QCOMPARE(static_cast<int>(e.colourTimestampNs.size()), static_cast<int>(recording_->reader->rig().colour.size()));
     QVERIFY(!e.colourTimestampNs.empty());
     for (size_t c = 0; c < e.colourTimestampNs.size(); ++c) {  // each colour camera's offset from the ToF exposure
       const QString offset = QString::number((e.colourTimestampNs[c] - e.tofTimestampNs) * 1e-6, 'f', 2);
@@ -119,8 +113,7 @@ class FrameBrowserTest : public QObject {
 
  private:
   static constexpr int kFrames = 6;
-  QTemporaryDir dir_;
-  std::unique_ptr<tof::RecordingReader> reader_;
+  std::unique_ptr<tof::widgets::test::SyntheticRecording> recording_;
 };
 
 QTEST_MAIN(FrameBrowserTest)

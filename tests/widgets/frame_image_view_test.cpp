@@ -2,7 +2,6 @@
 // drawn unblurred; the wheel zooms about the cursor; in paint mode a left drag is a stroke of
 // image pixels, a middle drag or Space pans; hover reports the pixel or (-1, -1).
 #include <QSignalSpy>
-#include <QWheelEvent>
 #include <QtTest/QtTest>
 
 #include "tests/widgets/widget_test_support.h"
@@ -10,6 +9,7 @@
 
 using tof::widgets::FrameImageView;
 using tof::widgets::test::sendMouse;
+using tof::widgets::test::sendWheel;
 
 namespace {
 
@@ -20,11 +20,6 @@ QImage halves() {
     for (int x = 0; x < img.width(); ++x) img.setPixelColor(x, y, x < 50 ? QColor(255, 0, 0) : QColor(0, 0, 255));
   img.setPixelColor(0, 0, Qt::white);
   return img;
-}
-
-void wheel(FrameImageView& v, QPointF at, int delta) {
-  QWheelEvent e(at, v.mapToGlobal(at), QPoint(), QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-  QApplication::sendEvent(&v, &e);
 }
 
 /// A 400 x 400 view of halves(): 4 widget pixels per image pixel, the image in rows 100..299.
@@ -72,15 +67,15 @@ class FrameImageViewTest : public QObject {
     const QPointF cursor(120, 150);
     const QPoint under = v.widgetToImage(cursor);
     const QPointF before = v.imageToWidget(QPointF(under));
-    wheel(v, cursor, 120);
+    sendWheel(&v, cursor, 120);
     QVERIFY(v.zoom() > 1.1);
     QCOMPARE(v.widgetToImage(cursor), under);
     // The pixel under the cursor stays there within the zoom's rounding; others move away.
     QVERIFY(QLineF(v.imageToWidget(QPointF(under)), before).length() < 4 * v.zoom());
     QVERIFY(QLineF(v.imageToWidget(QPointF(90, 40)), QPointF(362, 262)).length() > 20);
-    for (int i = 0; i < 100; ++i) wheel(v, cursor, 120);
+    for (int i = 0; i < 100; ++i) sendWheel(&v, cursor, 120);
     QCOMPARE(v.zoom(), 64.0);  // the most
-    for (int i = 0; i < 200; ++i) wheel(v, cursor, -120);
+    for (int i = 0; i < 200; ++i) sendWheel(&v, cursor, -120);
     QCOMPARE(v.zoom(), 0.25);  // the least
     sendMouse(&v, QEvent::MouseButtonDblClick, QPointF(200, 200));
     QCOMPARE(v.zoom(), 1.0);
@@ -163,7 +158,7 @@ class FrameImageViewTest : public QObject {
   void aNewImageSizeFitsAgainTheSameSizeKeepsTheZoom() {
     FrameImageView v;
     fitted(v);
-    wheel(v, QPointF(200, 200), 240);
+    sendWheel(&v, QPointF(200, 200), 240);
     const double zoomed = v.zoom();
     QImage same = halves();
     same.setPixelColor(5, 5, Qt::green);

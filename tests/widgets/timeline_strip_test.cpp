@@ -2,12 +2,10 @@
 // a press, drag and release along the strip asks for the frame under the cursor, with scrubbing
 // announced around it; a closed recording draws nothing and asks for nothing.
 #include <QSignalSpy>
-#include <QTemporaryDir>
 #include <QtTest/QtTest>
 #include <cmath>
 #include <memory>
 
-#include "core/io/recording.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/browser/timeline_strip.h"
 
@@ -18,16 +16,12 @@ class TimelineStripTest : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
-  void initTestCase() {
-    QVERIFY(dir_.isValid());
-    reader_ = std::make_unique<tof::RecordingReader>(
-        tof::widgets::test::writeSyntheticRecording(dir_.filePath("rec"), kFrames).toStdString());
-  }
+  void initTestCase() { recording_ = std::make_unique<tof::widgets::test::SyntheticRecording>(kFrames); }
 
   void thumbnailsSpanTheRecordingAndAreDrawn() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(reader_.get());
+    strip.setRecording(recording_->reader.get());
     const QVector<int> frames = strip.thumbnailFrames();
     QVERIFY(frames.size() >= 3);
     QCOMPARE(frames.front(), 0);
@@ -46,7 +40,7 @@ class TimelineStripTest : public QObject {
   void aNarrowStripShowsFewerFramesStillFirstAndLast() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(reader_.get());
+    strip.setRecording(recording_->reader.get());
     const int wide = strip.thumbnailFrames().size();
     strip.resize(150, 96);
     const QVector<int> narrow = strip.thumbnailFrames();
@@ -58,7 +52,7 @@ class TimelineStripTest : public QObject {
   void dragAsksForTheFrameUnderTheCursor() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(reader_.get());
+    strip.setRecording(recording_->reader.get());
     QSignalSpy requested(&strip, &TimelineStrip::frameRequested);
     QSignalSpy scrubbing(&strip, &TimelineStrip::scrubbingChanged);
     // The strip maps x in [4, width - 4] linearly onto the frames.
@@ -90,7 +84,7 @@ class TimelineStripTest : public QObject {
   void cursorMarksTheCurrentFrame() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(reader_.get());
+    strip.setRecording(recording_->reader.get());
     strip.setCurrentFrame(kFrames - 1);
     const QImage shown = strip.grab().toImage();
     // The cursor is a 2 px amber line at the last frame's x (width - 4).
@@ -102,7 +96,7 @@ class TimelineStripTest : public QObject {
   void withoutARecordingNothingIsAskedFor() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(reader_.get());
+    strip.setRecording(recording_->reader.get());
     strip.setRecording(nullptr);
     QSignalSpy requested(&strip, &TimelineStrip::frameRequested);
     sendMouse(&strip, QEvent::MouseButtonPress, QPointF(300, 40));
@@ -115,8 +109,7 @@ class TimelineStripTest : public QObject {
 
  private:
   static constexpr int kFrames = 12;
-  QTemporaryDir dir_;
-  std::unique_ptr<tof::RecordingReader> reader_;
+  std::unique_ptr<tof::widgets::test::SyntheticRecording> recording_;
 };
 
 QTEST_MAIN(TimelineStripTest)

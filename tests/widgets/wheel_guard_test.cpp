@@ -9,18 +9,15 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QWheelEvent>
 #include <QtTest/QtTest>
 
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/common/wheel_guard.h"
 
 namespace {
 
-void wheelDown(QWidget* w) {
-  const QPointF local(w->width() / 2.0, w->height() / 2.0);
-  QWheelEvent e(local, w->mapToGlobal(local), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-  QApplication::sendEvent(w, &e);
-}
+/// One notch down over `w`'s centre.
+void wheelDown(QWidget* w) { tof::widgets::test::sendWheel(w, QPointF(w->width() / 2.0, w->height() / 2.0), -120); }
 
 /// A 300 x 300 scrolling panel over a tall column: a label, a spin box, a combo box and a slider
 /// among 600 px spacers, scrolled so that the spin box is in view with room to scroll further.

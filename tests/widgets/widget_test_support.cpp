@@ -1,23 +1,31 @@
 #include "tests/widgets/widget_test_support.h"
 
 #include <QApplication>
+#include <QWheelEvent>
 #include <QWidget>
 
 #include "core/synth/generator.h"
 
 namespace tof::widgets::test {
 
-QString writeSyntheticRecording(const QString& folder, int frames) {
+SyntheticRecording::SyntheticRecording(int frames) {
+  if (!dir.isValid()) qFatal("cannot make a temporary folder: %s", qPrintable(dir.errorString()));
   synth::SynthSettings s;
   s.kind = synth::SceneKind::ObjectMix;
   s.frames = frames;
   s.seed = 3;
-  synth::writeSyntheticRecording(s, folder.toStdString());
-  return folder;
+  const std::string folder = dir.filePath("rec").toStdString();
+  synth::writeSyntheticRecording(s, folder);
+  reader = std::make_unique<RecordingReader>(folder);
 }
 
 void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
   QMouseEvent e(type, at, w->mapToGlobal(at), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+void sendWheel(QWidget* w, QPointF at, int delta) {
+  QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(w, &e);
 }
 
