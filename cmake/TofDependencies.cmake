@@ -16,7 +16,7 @@ find_package(ZLIB REQUIRED)
 # OpenEXR depth images (core/io/exr_depth.cpp only): channels by name, which imgcodecs hides.
 find_package(OpenEXR 3 REQUIRED)
 # features2d: cv::SIFT for seed 001's dense SIFT (core/objects; it needs flann, imgproc, core only).
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d ml)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d ml video)
 # FFmpeg's demuxer for Azure Kinect .mkv recordings (core/importers/detail/azure_mkv.cpp only,
 # its headers: the libraries are opened with dlopen when an .mkv is read).
 find_package(PkgConfig REQUIRED)

@@ -67,9 +67,12 @@ add_executable(tof_core_tests
   core/objects/classifier_test.cpp
   core/objects/lighting_test.cpp
   core/objects/crossval_folds_test.cpp
+  core/objects/tracking_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)
+# cv::CamShift, the peer of core/objects/camshift.h (core does not link the video module).
+target_link_libraries(tof_core_tests PRIVATE opencv_video)
 # The importer tests write OpenEXR depth and zlib-compressed .mat files as other tools do.
 target_link_libraries(tof_core_tests PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB)
 # The codec tests write PNG, TIFF and JPEG variants with the libraries themselves, and compare

@@ -53,7 +53,7 @@ cv::RotatedRect camShiftWindow(const cv::Mat& probability, cv::Rect& window, int
   const cv::Moments m = cv::moments(probability(window));
   if (std::fabs(m.m00) < DBL_EPSILON) return cv::RotatedRect();
   const double inv = 1.0 / m.m00;
-  const int xc = cvRound(m.m10 * inv + window.x), yc = cvRound(m.m01 * inv + window.y);
+  const int ixc = cvRound(m.m10 * inv + window.x), iyc = cvRound(m.m01 * inv + window.y);
   const double a = m.mu20 * inv, b = m.mu11 * inv, c = m.mu02 * inv;
   const double square = std::sqrt(4 * b * b + (a - c) * (a - c));
   double theta = std::atan2(2 * b, a - c + square);
@@ -68,12 +68,12 @@ cv::RotatedRect camShiftWindow(const cv::Mat& probability, cv::Rect& window, int
   }
   int t0 = cvRound(std::fabs(length * cs)), t1 = cvRound(std::fabs(width * sn));
   t0 = std::max(t0, t1) + 2;
-  window.width = std::min(t0, (size.width - xc) * 2);
+  window.width = std::min(t0, (size.width - ixc) * 2);
   t0 = cvRound(std::fabs(length * sn)), t1 = cvRound(std::fabs(width * cs));
   t0 = std::max(t0, t1) + 2;
-  window.height = std::min(t0, (size.height - yc) * 2);
-  window.x = std::max(0, xc - window.width / 2);
-  window.y = std::max(0, yc - window.height / 2);
+  window.height = std::min(t0, (size.height - iyc) * 2);
+  window.x = std::max(0, ixc - window.width / 2);
+  window.y = std::max(0, iyc - window.height / 2);
   window.width = std::min(size.width - window.x, window.width);
   window.height = std::min(size.height - window.y, window.height);
 
@@ -84,7 +84,7 @@ cv::RotatedRect camShiftWindow(const cv::Mat& probability, cv::Rect& window, int
   while (box.angle < 0) box.angle += 360;
   while (box.angle >= 360) box.angle -= 360;
   if (box.angle >= 180) box.angle -= 180;
-  box.center = cv::Point2f(static_cast<float>(xc), static_cast<float>(yc));
+  box.center = cv::Point2f(window.x + window.width * 0.5f, window.y + window.height * 0.5f);  // the new window's centre
   return box;
 }
 
