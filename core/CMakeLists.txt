@@ -102,6 +102,7 @@ add_library(tof_core STATIC
   objects/object_database.cpp
   objects/object_classifier.cpp
   objects/object_model_file.cpp
+  objects/frame_recognition.cpp
   objects/object_crossval.cpp
   objects/descriptor_table.cpp
   objects/labelled_views.cpp

@@ -65,6 +65,7 @@ add_executable(tof_core_tests
   core/objects/descriptors_pipeline_test.cpp
   core/objects/descriptor_fixtures.cpp
   core/objects/classifier_test.cpp
+  core/objects/frame_recognition_test.cpp
   core/objects/lighting_test.cpp
   core/objects/crossval_folds_test.cpp
   core/objects/tracking_test.cpp
@@ -89,6 +90,13 @@ target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app tof_widg
   opencv_imgproc opencv_imgcodecs)
 add_test(NAME workbench_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workbench_gui_tests>)
 set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
+
+# The Objects workspace (app/workbench/controllers/objects_controller, widgets/objects).
+add_executable(tof_objects_workspace_tests app/objects_workspace_test.cpp)
+target_compile_definitions(tof_objects_workspace_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_link_libraries(tof_objects_workspace_tests PRIVATE tof_workbench_app tof_test_support Qt6::Test tof_warnings)
+add_test(NAME objects_workspace COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_workspace_tests>)
+set_tests_properties(objects_workspace PROPERTIES LABELS gui TIMEOUT 300)
 
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)

@@ -40,6 +40,8 @@ add_library(tof_widgets STATIC
   labelling/posterior_bars.cpp
   evaluation/evaluation_panel.h
   evaluation/evaluation_panel.cpp
+  objects/objects_panel.h
+  objects/objects_panel.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets

@@ -19,6 +19,8 @@ add_library(tof_workbench_app STATIC
   controllers/project_controller.cpp
   controllers/training_controller.h
   controllers/training_controller.cpp
+  controllers/objects_controller.h
+  controllers/objects_controller.cpp
   reactions/reaction.h
   reactions/reaction.cpp
   reactions/export_reactions.h
@@ -27,6 +29,8 @@ add_library(tof_workbench_app STATIC
   reactions/file_reactions.cpp
   reactions/help_reactions.h
   reactions/help_reactions.cpp
+  reactions/objects_reactions.h
+  reactions/objects_reactions.cpp
   startup.h
   startup.cpp
 )

@@ -18,11 +18,13 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
+#include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/controllers/project_controller.h"
 #include "app/workbench/controllers/training_controller.h"
 #include "app/workbench/menu_builders.h"
 #include "app/workbench/reactions/export_reactions.h"
 #include "app/workbench/reactions/file_reactions.h"
+#include "app/workbench/reactions/objects_reactions.h"
 #include "core/forest/pixel_forest.h"
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
@@ -37,6 +39,7 @@
 #include "widgets/common/wheel_guard.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/labelling/label_panel.h"
+#include "widgets/objects/objects_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -51,6 +54,7 @@ using Lane = widgets::TaskScheduler::Lane;
 struct MainWindow::Reactions {
   std::unique_ptr<ReactionContext> context;
   MenuBuilders::FileMenu file;
+  LoadObjectModelReaction* loadObjectModel = nullptr;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), reactions_(std::make_unique<Reactions>()) {
@@ -68,9 +72,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), reactions_(std::m
 
 MainWindow::~MainWindow() {
   // Docks report hiding while the window is torn down; nothing may be refreshed then.
-  for (QDockWidget* d : {labelDock_, preprocessDock_, calibrationDock_})
+  for (QDockWidget* d : {labelDock_, preprocessDock_, calibrationDock_, objectsDock_})
     if (d) disconnect(d, nullptr, this, nullptr);
   tasks_->cancel(Lane::Foreground);
+  tasks_->cancel(Lane::Objects);
   tasks_->drainWrites(10000);  // every painted label reaches the disk before the window goes (a stuck disk: 10 s)
 }
 
@@ -78,13 +83,16 @@ void MainWindow::buildViews() {
   // The panels the views and controllers read (their docks come below).
   preprocessPanel_ = new widgets::PreprocessPanel(this);
   labelPanel_ = new widgets::LabelPanel(this);
+  objectsPanel_ = new widgets::ObjectsPanel(this);
   auto labellingOpen = [this] { return labelDock_ && labelDock_->isVisible(); };
+  auto objectsOpen = [this] { return objectsDock_ && objectsDock_->isVisible(); };
   display_ = new FrameDisplay(state_, tasks_, labelPanel_, preprocessPanel_,
                               {labellingOpen, [this] { return labelling_ && labelling_->strokeInProgress(); },
-                               [this] { return labelling_ && labelling_->polygonInProgress(); }},
+                               [this] { return labelling_ && labelling_->polygonInProgress(); }, objectsOpen},
                               this);
   labelling_ = new LabellingController(state_, display_, labelPanel_, undo_, tasks_, labellingOpen, this);
   training_ = new TrainingController(state_, {display_, labelling_, labelPanel_, preprocessPanel_, tasks_}, labellingOpen, this);
+  objects_ = new ObjectsController(state_, display_, objectsPanel_, tasks_, objectsOpen, this);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(display_->imagePane());
@@ -118,6 +126,9 @@ void MainWindow::buildViews() {
   preprocessDock_->hide();
   labelDock_ = addDock(tr("Labels and Forest"), "labelDock", widgets::scrolling(labelPanel_, "labelScroll", 240, this), Qt::RightDockWidgetArea);
   labelDock_->hide();
+  objectsDock_ = addDock(tr("Objects"), "objectsDock", widgets::scrolling(objectsPanel_, "objectsScroll", 240, this), Qt::RightDockWidgetArea);
+  tabifyDockWidget(labelDock_, objectsDock_);  // both open: one tab each, the views keep their width
+  objectsDock_->hide();
 
   connect(tasks_, &widgets::TaskScheduler::progress, this, [this](Lane lane, long, long, const QString& what) {
     if (lane == Lane::Foreground && labelPanel_->isTraining() && !what.isEmpty()) labelPanel_->setTrainingStep(what);
@@ -190,12 +201,26 @@ void MainWindow::connectControllers() {
   connect(training_, &TrainingController::trainingFinished, this, &MainWindow::trainingFinished);
   connect(training_, &TrainingController::framesRanked, this, &MainWindow::framesRanked);
   connect(training_, &TrainingController::evaluated, this, &MainWindow::evaluated);
+
+  // The Objects panel: the shown frame's objects while it is open.
+  // Tabbed with the Labels panel, the tab in front decides what the views draw.
+  connect(objectsDock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible)
+      objects_->recognise();
+    else
+      objects_->closed();
+  });
+  connect(project_, &ProjectController::frameShown, objects_, [this] { objects_->recognise(); });
+  connect(objects_, &ObjectsController::recognised, this, &MainWindow::objectsRecognised);
+  connect(objects_, &ObjectsController::modelLoaded, this, &MainWindow::objectsModelLoaded);
+  connect(objects_, &ObjectsController::message, statusBar(), &QStatusBar::showMessage);
+  connect(objects_, &ObjectsController::failed, this, error);
 }
 
 void MainWindow::buildActions() {
   reactions_->context = std::make_unique<ReactionContext>(ReactionContext{
       state_, this, tasks_, display_, labelling_, project_, [this](const QString& title, const QString& message) { showError(title, message); },
-      [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); }});
+      [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); }, objects_});
   ReactionContext& ctx = *reactions_->context;
   reactions_->file = MenuBuilders::buildFileMenu(menuBar()->addMenu(tr("&File")), ctx);
   for (Reaction* r : std::initializer_list<Reaction*>{reactions_->file.exportPredictions, reactions_->file.exportLabels})
@@ -208,7 +233,8 @@ void MainWindow::buildActions() {
   nav->addSeparator();
   nav->addAction(reactions_->file.open);
   nav->addAction(reactions_->file.demo);
-  MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this);
+  reactions_->loadObjectModel = MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this, ctx);
+  connect(objectsPanel_, &widgets::ObjectsPanel::loadModelRequested, reactions_->loadObjectModel->action(), &QAction::trigger);
   labelling_->addPaintingKeys(this, [this] { return labelDock_->isVisible(); }, [this] { training_->train(); });
   MenuBuilders::buildHelpMenu(menuBar()->addMenu(tr("&Help")), ctx);
   // Actions that need a project or a recording follow what is open.
@@ -275,6 +301,14 @@ void MainWindow::openEvaluation() {
   evaluationDock_->show();
   evaluationDock_->raise();
 }
+
+void MainWindow::openObjects() {
+  objectsDock_->show();
+  objectsDock_->raise();
+  objects_->recognise();
+}
+
+bool MainWindow::loadObjectModel(const QString& path) { return reactions_->loadObjectModel->loadFrom(path); }
 
 void MainWindow::evaluateModels(int a, int b) {
   if (!evaluation_) openEvaluation();

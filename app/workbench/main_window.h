@@ -35,6 +35,7 @@ class CalibrationPanel;
 class PreprocessPanel;
 class LabelPanel;
 class EvaluationPanel;
+class ObjectsPanel;
 }  // namespace tof::widgets
 
 namespace tof {
@@ -50,6 +51,8 @@ class FrameDisplay;
 class LabellingController;
 class TrainingController;
 class ProjectController;
+class ObjectsController;
+class LoadObjectModelReaction;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -111,6 +114,14 @@ class MainWindow : public QMainWindow {
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background; emits evaluated().
   void evaluateModels(int a, int b);
   widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
+  /// Tools > Objects (Ctrl+Shift+O): the objects of the frame shown, found and named in the
+  /// background, outlined on the 2D view and boxed in 3D while the panel is open.
+  void openObjects();
+  widgets::ObjectsPanel* objectsPanel() const { return objectsPanel_; }
+  ObjectsController* objectsController() const { return objects_; }
+  /// Tools > Load Object Model without its dialog: reads `path` in the background (objectsModelLoaded
+  /// follows). False, with a message, if it could not start.
+  bool loadObjectModel(const QString& path);
   widgets::LabelPanel* labelPanel() const { return labelPanel_; }
   /// Label image of the frame shown (CV_16UC1 on the ToF grid); empty without a project.
   const cv::Mat& labels() const { return state_.labels; }
@@ -200,6 +211,9 @@ class MainWindow : public QMainWindow {
   void classEditFinished(bool ok);
   /// Save Project As ended (`ok`: the copy is open).
   void projectSaved(bool ok);
+  /// The objects of frame `index` were found (`ok` false: the Objects panel says why not).
+  void objectsRecognised(int index, bool ok);
+  void objectsModelLoaded(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 
@@ -217,6 +231,7 @@ class MainWindow : public QMainWindow {
   LabellingController* labelling_ = nullptr;
   TrainingController* training_ = nullptr;
   ProjectController* project_ = nullptr;
+  ObjectsController* objects_ = nullptr;
   struct Reactions;
   std::unique_ptr<Reactions> reactions_;
 
@@ -231,6 +246,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* labelDock_ = nullptr;
   widgets::EvaluationPanel* evaluation_ = nullptr;
   QDockWidget* evaluationDock_ = nullptr;
+  widgets::ObjectsPanel* objectsPanel_ = nullptr;
+  QDockWidget* objectsDock_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QString lastError_;
 };

@@ -13,6 +13,7 @@
 #include "app/workbench/reactions/export_reactions.h"
 #include "app/workbench/reactions/file_reactions.h"
 #include "app/workbench/reactions/help_reactions.h"
+#include "app/workbench/reactions/objects_reactions.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -103,7 +104,7 @@ void MenuBuilders::buildFrameMenu(QMenu* menu, QToolBar* nav, widgets::FrameBrow
 
 }
 
-void MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window) {
+LoadObjectModelReaction* MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx) {
   QObject::connect(action(menu, tr("&Calibrate Rig..."), QKeySequence(tr("Ctrl+K")),
                  tr("Calibrate the ToF and colour cameras from the checkerboard recording shown")),
           &QAction::triggered, window, &MainWindow::openCalibration);
@@ -118,7 +119,12 @@ void MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window) {
   QObject::connect(action(menu, tr("&Evaluate Models..."), QKeySequence(tr("Ctrl+E")),
                  tr("Two of the project's models side by side on the ground-truth frames nobody painted")),
           &QAction::triggered, window, &MainWindow::openEvaluation);
-
+  menu->addSeparator();
+  QObject::connect(action(menu, tr("&Objects..."), QKeySequence(tr("Ctrl+Shift+O")),
+                          tr("The whole objects on the table in the frame shown, found and named by an object model")),
+                   &QAction::triggered, window, &MainWindow::openObjects);
+  return new LoadObjectModelReaction(
+      action(menu, tr("Load Object &Model..."), {}, tr("A model from tofcli objects train that names the objects found")), ctx);
 }
 
 void MenuBuilders::buildHelpMenu(QMenu* menu, ReactionContext& ctx) {

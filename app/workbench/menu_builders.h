@@ -24,6 +24,7 @@ class ExportModelReaction;
 class ExportPredictionsReaction;
 class ExportLabelsReaction;
 class ExportFrameCloudReaction;
+class LoadObjectModelReaction;
 
 class MenuBuilders {
   Q_DECLARE_TR_FUNCTIONS(tof::workbench::MenuBuilders)
@@ -48,8 +49,9 @@ class MenuBuilders {
   /// Frame navigation (Home, PageUp, PageDown, End) in the menu and on the tool bar, with the
   /// project's recording chooser.
   static void buildFrameMenu(QMenu* menu, QToolBar* nav, widgets::FrameBrowser* browser, ProjectController* project);
-  /// The workspaces' panels: calibration, preprocessing, labels, evaluation.
-  static void buildToolsMenu(QMenu* menu, MainWindow* window);
+  /// The workspaces' panels: calibration, preprocessing, labels, evaluation, objects (with
+  /// loading an object model, whose reaction the window keeps for its panel's button).
+  static LoadObjectModelReaction* buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx);
   /// The user guide and the About box (version, build, libraries and licences).
   static void buildHelpMenu(QMenu* menu, ReactionContext& ctx);
 

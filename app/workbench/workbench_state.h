@@ -2,7 +2,8 @@
 // What the workbench shows, shared by the main window and its controllers: the project and the
 // recording open, the frame on screen, its painted labels and the forest's prediction of it.
 // One owner writes each part (the main window the project, recording and frame; the labelling
-// controller the labels; the training controller the forest); the others read.
+// controller the labels; the training controller the forest; the objects controller the
+// objects found); the others read.
 #include <memory>
 #include <string>
 #include <opencv2/core/mat.hpp>
@@ -16,6 +17,9 @@ struct Frame;
 namespace forest {
 struct PixelModel;
 }
+namespace objects {
+struct FrameRecognition;
+}
 }  // namespace tof
 
 namespace tof::workbench {
@@ -28,6 +32,18 @@ struct ForestView {
   void clear() {
     label.release(), posterior.release(), entropy.release();
     recording = frame = -1;
+  }
+};
+
+/// The Objects workspace's recognition of one frame of one of the project's recordings.
+struct ObjectsView {
+  std::shared_ptr<const objects::FrameRecognition> result;
+  std::shared_ptr<const Frame> of;  ///< the frame it was made from (held: its address is never another's)
+  int frame = -1;
+  void clear() {
+    result.reset();
+    of.reset();
+    frame = -1;
   }
 };
 
@@ -50,12 +66,17 @@ struct WorkbenchState {
   bool labelsReadable = false;  // false: the label file is damaged; painting would overwrite it
 
   ForestView forest;
+  ObjectsView objects;  // written by the objects controller
 
   /// The project's id of the recording shown; empty without a project.
   std::string recordingId() const;
   /// The classes names and colours come from: the project's, else the recording's.
   const ClassTable& classes() const;
   /// The forest's most likely class at each pixel of the frame shown; empty if it has none.
+  /// The objects found in the frame shown; null if it has not been recognised.
+  const objects::FrameRecognition* shownObjects() const {
+    return frame && objects.of == frame ? objects.result.get() : nullptr;
+  }
   cv::Mat shownPrediction() const {
     return forest.recording == recordingIndex && forest.frame == shownFrame ? forest.label : cv::Mat();
   }

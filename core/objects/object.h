@@ -32,6 +32,7 @@ struct SegmentedObject {
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
   Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();  ///< columns: principal axes, largest variance first
   Eigen::Vector3f halfExtent = Eigen::Vector3f::Zero(); ///< oriented box: half sizes along the axes (metres)
+  Eigen::Vector3f boxCentre = Eigen::Vector3f::Zero();  ///< oriented box: its centre (not the centroid for a lopsided object)
   /// The object in the full-resolution colour image of `colourCamera` (through the rig's
   /// calibration), empty when the frame has no colour or the object projects outside it.
   int colourCamera = 0;

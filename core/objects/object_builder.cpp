@@ -50,6 +50,7 @@ void shapeOf(SegmentedObject& o) {
   o.centroid = meanF;
   o.axes = axes.cast<float>();
   o.halfExtent = n > 0 ? Eigen::Vector3f(0.5f * (hi - lo)) : Eigen::Vector3f::Zero();
+  o.boxCentre = n > 0 ? Eigen::Vector3f(meanF + o.axes * (0.5f * (hi + lo))) : meanF;
 }
 
 /// The object's projected points in the colour image: their box dilated by the margin, the

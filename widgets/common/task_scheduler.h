@@ -25,8 +25,9 @@ class TaskScheduler : public QObject {
     Foreground,    ///< training, prediction, evaluation, exports, the demo: what the status bar's progress shows
     Ranking,       ///< Label next's ranking of a recording's frames: never holds up the foreground
     Registration,  ///< a big frame's colour onto its ToF grid
+    Objects,       ///< the Objects workspace: the shown frame's objects found and named
   };
-  static constexpr int kLanes = 3;
+  static constexpr int kLanes = 4;
 
   explicit TaskScheduler(QObject* parent = nullptr);
   ~TaskScheduler() override;

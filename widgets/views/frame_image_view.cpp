@@ -100,6 +100,7 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
   painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  if (!outlines_.isEmpty()) paintOutlines(painter);
   if (!polygon_.isEmpty()) {
     // The polygon so far, and the edge it would close with to the cursor.
     painter.setRenderHint(QPainter::Antialiasing);
@@ -158,6 +159,43 @@ void FrameImageView::setPaintMode(bool on) {
 void FrameImageView::setBrushRadius(int pixels) {
   brushRadius_ = std::max(0, pixels);
   update();
+}
+
+void FrameImageView::setOutlines(const QVector<Outline>& outlines) {
+  if (outlines.isEmpty() && outlines_.isEmpty()) return;
+  outlines_ = outlines;
+  update();
+}
+
+void FrameImageView::paintOutlines(QPainter& painter) const {
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing);
+  const QFontMetrics metrics(painter.font());
+  for (const Outline& o : outlines_) {
+    QRectF bounds;
+    painter.setPen(QPen(o.colour, 2));
+    painter.setBrush(Qt::NoBrush);
+    for (const QPolygonF& ring : o.rings) {
+      QPolygonF shown;
+      shown.reserve(ring.size());
+      for (const QPointF& p : ring) shown << imageToWidget(p);
+      painter.drawPolygon(shown);
+      bounds = bounds.isNull() ? shown.boundingRect() : bounds.united(shown.boundingRect());
+    }
+    if (o.caption.isEmpty() || bounds.isNull()) continue;
+    // The tag sits above the shape's top left corner, or inside it at the image's top edge.
+    const QSizeF size(metrics.horizontalAdvance(o.caption) + 8, metrics.height() + 2);
+    QPointF at(bounds.left(), bounds.top() - size.height() - 1);
+    if (at.y() < 0) at.setY(bounds.top() + 1);
+    at.setX(std::clamp(at.x(), 0.0, std::max(0.0, width() - size.width())));
+    const QRectF tag(at, size);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(o.colour.red(), o.colour.green(), o.colour.blue(), 210));
+    painter.drawRoundedRect(tag, 3, 3);
+    painter.setPen(qGray(o.colour.rgb()) > 140 ? QColor(0, 0, 0) : QColor(255, 255, 255));
+    painter.drawText(tag, Qt::AlignCenter, o.caption);
+  }
+  painter.restore();
 }
 
 void FrameImageView::setPolygon(const QVector<QPoint>& corners) {

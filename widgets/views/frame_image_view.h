@@ -1,11 +1,16 @@
 #pragma once
 // The 2D view: one image of the frame (depth, amplitude, colour, labels ...) fitted to the
 // widget, with wheel zoom about the cursor, drag to pan, and a hover cursor in image pixels.
+#include <QColor>
 #include <QImage>
+#include <QPolygonF>
+#include <QString>
 #include <QPoint>
 #include <QRect>
 #include <QVector>
 #include <QWidget>
+
+class QPainter;
 
 namespace tof::widgets {
 
@@ -38,6 +43,17 @@ class FrameImageView : public QWidget {
   /// The corners of a polygon being drawn (image pixels), outlined over the image; empty hides it.
   void setPolygon(const QVector<QPoint>& corners);
 
+  /// A shape drawn over the image: its rings (image pixels) outlined in `colour`, with
+  /// `caption` on a tag at its top left (the Objects workspace's detections).
+  struct Outline {
+    QVector<QPolygonF> rings;
+    QString caption;
+    QColor colour;
+  };
+  /// Replaces the outlines drawn; an empty list draws none.
+  void setOutlines(const QVector<Outline>& outlines);
+  const QVector<Outline>& outlines() const { return outlines_; }
+
  Q_SIGNALS:
   /// The pixel under the mouse, or (-1, -1) when the mouse leaves the image.
   void pixelHovered(QPoint pixel);
@@ -58,6 +74,7 @@ class FrameImageView : public QWidget {
 
  private:
   double baseScale() const;
+  void paintOutlines(QPainter& painter) const;
   /// The widget area image pixels `pixels` cover, with a pixel's margin (smooth scaling reads
   /// neighbours).
   QRect widgetAreaOf(const QRect& pixels) const;
@@ -72,6 +89,7 @@ class FrameImageView : public QWidget {
   bool paintMode_ = false, stroking_ = false, spaceHeld_ = false;
   int brushRadius_ = 2;
   QVector<QPoint> polygon_;
+  QVector<Outline> outlines_;
 };
 
 }  // namespace tof::widgets

@@ -5,6 +5,7 @@
 #include "widgets/views/point_cloud_render_window.h"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -25,6 +26,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <QKeyEvent>
@@ -53,6 +55,7 @@ struct PointCloudView::Impl {
   vtkNew<vtkSphereSource> markerSource;
   vtkNew<vtkPolyDataMapper> markerMapper;
   vtkNew<vtkActor> marker;
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> captions;
   cv::Mat organized;  // the cloud as given (grid pixels), for picking
   bool paintMode = false, picking = false, picked = false;
   bool initialised = false;
@@ -239,6 +242,32 @@ void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vec
   }
   redraw();
 }
+
+void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::vector<QString>& texts,
+                                 const std::vector<cv::Vec3b>& colours) {
+  for (auto& c : d_->captions) d_->renderer->RemoveActor(c);
+  d_->captions.clear();
+  for (size_t i = 0; i < at.size() && i < texts.size(); ++i) {
+    auto caption = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    caption->SetInput(texts[i].toUtf8().constData());
+    caption->SetPosition(at[i][0], at[i][1], at[i][2]);
+    const cv::Vec3b c = i < colours.size() ? colours[i] : cv::Vec3b(255, 255, 255);
+    vtkTextProperty* t = caption->GetTextProperty();
+    // White on the tag's colour, as the 2D view draws it: readable over any cloud colour.
+    t->SetFontSize(14);
+    t->SetBold(true);
+    t->SetColor(1, 1, 1);
+    t->SetBackgroundColor(c[2] / 255.0, c[1] / 255.0, c[0] / 255.0);
+    t->SetBackgroundOpacity(0.85);
+    t->SetJustificationToCentered();
+    t->SetVerticalJustificationToBottom();
+    d_->renderer->AddActor(caption);
+    d_->captions.push_back(caption);
+  }
+  redraw();
+}
+
+int PointCloudView::captionCount() const { return static_cast<int>(d_->captions.size()); }
 
 void PointCloudView::setMarker(const cv::Vec3f& point) {
   if (!std::isfinite(point[2])) {

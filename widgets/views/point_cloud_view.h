@@ -11,6 +11,7 @@
 class QWindow;
 #include <QPoint>
 #include <QPointF>
+#include <QString>
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <vector>
@@ -29,6 +30,10 @@ class PointCloudView : public QWidget {
   /// Line segments drawn with the cloud (camera frusta, board outlines ...), in the same frame;
   /// `colours` BGR, one per segment. Replaces earlier lines.
   void setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to, const std::vector<cv::Vec3b>& colours);
+  /// Text tags in the scene, each at a 3D point, facing the viewer (`colours` BGR, one per tag):
+  /// the Objects workspace's class and confidence over each box. Replaces earlier tags.
+  void setCaptions(const std::vector<cv::Vec3f>& at, const std::vector<QString>& texts, const std::vector<cv::Vec3b>& colours);
+  int captionCount() const;
   /// Marks a 3D point (the linked cursor); a NaN point hides the marker.
   void setMarker(const cv::Vec3f& point);
   /// Looks from the ToF camera's own viewpoint, the cloud in full view.

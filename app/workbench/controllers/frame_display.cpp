@@ -23,6 +23,7 @@
 #include "core/imaging/overlay.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
+#include "core/objects/frame_recognition.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
 #include "core/registration/registration.h"
@@ -31,6 +32,7 @@
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/labelling/label_panel.h"
+#include "widgets/objects/objects_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -476,6 +478,62 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
   baseStream_ = static_cast<int>(stream);
   baseFrame_ = s_.frame.get();
   showOverlaid({});
+  drawObjects2D();
+}
+
+void FrameDisplay::refreshObjects() {
+  drawObjects2D();
+  drawObjects3D();
+}
+
+void FrameDisplay::drawObjects2D() {
+  QVector<widgets::FrameImageView::Outline> outlines;
+  const objects::FrameRecognition* shown = hooks_.objectsOpen && hooks_.objectsOpen() ? s_.shownObjects() : nullptr;
+  const bool tofGrid = onToFGrid(stream());
+  const int camera = paintedColourCamera();
+  if (shown && s_.recording && (tofGrid || camera >= 0)) {
+    for (const objects::SegmentedObject& o : shown->found.objects) {
+      widgets::FrameImageView::Outline outline;
+      for (const auto& contour : objects::objectOutline(o, s_.recording->rig(), tofGrid ? -1 : camera)) {
+        QPolygonF ring;
+        ring.reserve(static_cast<int>(contour.size()));
+        for (const cv::Point& p : contour) ring << QPointF(p.x, p.y);
+        outline.rings << ring;
+      }
+      if (outline.rings.isEmpty()) continue;
+      outline.colour = widgets::objectColour(o.classId, o.id);
+      outline.caption = widgets::objectCaption(o.id, QString::fromStdString(o.className), o.confidence);
+      outlines << outline;
+    }
+  }
+  imageView_->setOutlines(outlines);
+}
+
+void FrameDisplay::drawObjects3D() {
+  std::vector<cv::Vec3f> from, to, tags;
+  std::vector<cv::Vec3b> colours, tagColours;
+  std::vector<QString> captions;
+  const objects::FrameRecognition* shown = hooks_.objectsOpen && hooks_.objectsOpen() ? s_.shownObjects() : nullptr;
+  if (shown) {
+    for (const objects::SegmentedObject& o : shown->found.objects) {
+      const QColor c = widgets::objectColour(o.classId, o.id);
+      const cv::Vec3b bgr(static_cast<uchar>(c.blue()), static_cast<uchar>(c.green()), static_cast<uchar>(c.red()));
+      float top = 1e9f;  // the caption floats over the box's highest corner (smallest y: up in the image)
+      cv::Vec3f above;
+      for (const auto& e : objects::boxEdges(o)) {
+        from.emplace_back(e.first.x(), e.first.y(), e.first.z());
+        to.emplace_back(e.second.x(), e.second.y(), e.second.z());
+        colours.push_back(bgr);
+        for (const Eigen::Vector3f& p : {e.first, e.second})
+          if (p.y() < top) top = p.y(), above = cv::Vec3f(o.boxCentre.x(), p.y() - 0.01f, o.boxCentre.z());
+      }
+      tags.push_back(above);
+      tagColours.push_back(bgr);
+      captions.push_back(widgets::objectCaption(o.id, QString::fromStdString(o.className), o.confidence));
+    }
+  }
+  cloudView_->setLines(from, to, colours);
+  cloudView_->setCaptions(tags, captions, tagColours);
 }
 
 bool FrameDisplay::overlayShown() {
@@ -578,6 +636,7 @@ void FrameDisplay::refresh3D() {
   }
   const bool preprocessed = preprocess_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : s_.points, colours);
+  drawObjects3D();
 }
 
 void FrameDisplay::onHover(QPoint pixel) {

@@ -46,6 +46,7 @@ class FrameDisplay : public QObject {
     std::function<bool()> labellingOpen;      ///< the Labels panel is open: the overlay is drawn
     std::function<bool()> strokeInProgress;   ///< a stroke is being painted: the 3D marker waits
     std::function<bool()> polygonInProgress;  ///< a polygon is being drawn: its message stays
+    std::function<bool()> objectsOpen;        ///< the Objects panel is open: the objects found are drawn
   };
   FrameDisplay(WorkbenchState& state, widgets::TaskScheduler* tasks, widgets::LabelPanel* labelPanel,
                widgets::PreprocessPanel* preprocess, Hooks hooks, QWidget* parent);
@@ -84,6 +85,10 @@ class FrameDisplay : public QObject {
   /// `forestChanged`: a new prediction, which also changes the forest's own maps.
   void refreshOverlay(const cv::Rect& changed = {}, bool forestChanged = false);
   void refresh3D();
+  /// The objects found in the frame shown (the state's), outlined with their class on the 2D
+  /// view, whatever stream it shows, and boxed in the 3D view; nothing while the Objects panel
+  /// is closed.
+  void refreshObjects();
   /// The hover readout for 2D view pixel `pixel`; (-1, -1): none.
   void onHover(QPoint pixel);
 
@@ -131,6 +136,8 @@ class FrameDisplay : public QObject {
   /// Draws the kept picture with the overlay; inside `changed` only, if not empty.
   void showOverlaid(const cv::Rect& changed);
   bool overlayShown();  // not const: a colour camera's owners are made on first use
+  void drawObjects2D();
+  void drawObjects3D();
 
   WorkbenchState& s_;
   widgets::TaskScheduler* tasks_;  // registers big frames' colour in its registration lane

@@ -21,6 +21,7 @@ struct WorkbenchState;
 class FrameDisplay;
 class LabellingController;
 class ProjectController;
+class ObjectsController;
 
 struct ReactionContext {
   WorkbenchState& state;
@@ -31,6 +32,7 @@ struct ReactionContext {
   ProjectController* project;
   std::function<void(const QString& title, const QString& message)> showError;  ///< dialog (outside tests), status bar, lastError
   std::function<void(const QString& text, int timeoutMs)> status;               ///< the status bar
+  ObjectsController* objects = nullptr;                                          ///< the Objects workspace
 };
 
 class Reaction : public QObject {

@@ -1,0 +1,185 @@
+#include "app/workbench/controllers/objects_controller.h"
+
+#include <QFileInfo>
+#include <QStringList>
+
+#include "app/workbench/controllers/frame_display.h"
+#include "app/workbench/workbench_state.h"
+#include "core/error/errors.h"
+#include "core/io/frame.h"
+#include "core/io/recording.h"
+#include "core/objects/frame_recognition.h"
+#include "core/objects/object_model_file.h"
+#include "widgets/common/core_error_text.h"
+#include "widgets/common/task_scheduler.h"
+#include "widgets/objects/objects_panel.h"
+
+namespace tof::workbench {
+namespace {
+
+using Lane = widgets::TaskScheduler::Lane;
+
+QString describeModel(const objects::ObjectModel& m) {
+  const auto& c = m.classifier;
+  QStringList classes;
+  for (const std::string& name : c.classes()) classes << QString::fromStdString(name);
+  return ObjectsController::tr("%1 of %2 views; %3 classes: %4; descriptors %5")
+      .arg(c.kind() == objects::ObjectClassifierKind::Knn ? ObjectsController::tr("k-NN") : ObjectsController::tr("Random forest"))
+      .arg(c.trainingEntries())
+      .arg(classes.size())
+      .arg(classes.join(", "))
+      .arg(QString::fromStdString(objects::descriptorNames(c.kinds())));
+}
+
+}  // namespace
+
+ObjectsController::ObjectsController(WorkbenchState& state, FrameDisplay* display, widgets::ObjectsPanel* panel,
+                                     widgets::TaskScheduler* tasks, std::function<bool()> objectsOpen, QObject* parent)
+    : QObject(parent), s_(state), display_(display), panel_(panel), tasks_(tasks), open_(std::move(objectsOpen)) {
+  connect(panel_, &widgets::ObjectsPanel::settingsChanged, this, [this] {
+    ++version_;
+    recognise();
+  });
+  connect(panel_, &widgets::ObjectsPanel::clearModelRequested, this, &ObjectsController::clearModel);
+}
+
+ObjectsController::~ObjectsController() = default;
+
+bool ObjectsController::isRecognising() const { return pending_ || tasks_->isBusy(Lane::Objects); }
+
+void ObjectsController::recognise() {
+  if (!open_()) return;
+  if (s_.shownObjects() && version_ == shownVersion_) {  // found already: drawn again (the panel was closed)
+    showResult();
+    display_->refreshObjects();
+    return;
+  }
+  if (!s_.frame || !s_.recording) {
+    s_.objects.clear();
+    panel_->showMessage(tr("Open a recording: the objects of the frame shown are found here."));
+    display_->refreshObjects();
+    return;
+  }
+  if (tasks_->isBusy(Lane::Objects)) {
+    pending_ = true;
+    tasks_->cancel(Lane::Objects);  // it was for a frame or settings no longer shown
+    return;
+  }
+  start();
+}
+
+void ObjectsController::start() {
+  pending_ = false;
+  const objects::SegmentationSettings settings = panel_->settings();
+  try {
+    settings.validate();
+  } catch (const Error& e) {
+    panel_->showMessage(widgets::coreErrorText(e));
+    return;
+  }
+  auto frame = s_.frame;
+  const Rig rig = s_.recording->rig();
+  auto model = model_;
+  const int index = s_.shownFrame, version = version_;
+  auto out = std::make_shared<objects::FrameRecognition>();
+  panel_->setBusy(true);
+  tasks_->run(
+      Lane::Objects, tr("Finding objects"),
+      [frame, rig, settings, model, out](const JobControl& job) {
+        *out = objects::recogniseFrame(*frame, rig, settings, model ? &model->classifier : nullptr, job);
+      },
+      [this, out, frame, index, version](const widgets::TaskResult& r) {
+        const bool current = frame == s_.frame && version == version_;
+        panel_->setBusy(false);
+        if (pending_ || !current) {  // the user moved on meanwhile: the frame shown now
+          pending_ = false;
+          recognise();
+          return;
+        }
+        if (!r.ok()) {
+          s_.objects.clear();
+          panel_->showMessage(r.status == widgets::TaskResult::Status::Cancelled ? tr("Stopped.")
+                                                                                   : tr("No objects: %1").arg(r.message));
+          display_->refreshObjects();
+          Q_EMIT recognised(index, false);
+          return;
+        }
+        s_.objects.result = out;
+        s_.objects.of = frame;
+        s_.objects.frame = index;
+        shownVersion_ = version;
+        showResult();
+        display_->refreshObjects();
+        Q_EMIT recognised(index, true);
+      });
+}
+
+void ObjectsController::showResult() {
+  const objects::FrameRecognition* r = s_.shownObjects();
+  if (!r) return;
+  std::vector<widgets::ObjectsPanel::Row> rows;
+  for (const objects::SegmentedObject& o : r->found.objects) {
+    widgets::ObjectsPanel::Row row;
+    row.id = o.id;
+    row.className = QString::fromStdString(o.className);
+    row.confidence = o.confidence;
+    row.sizeMetres = 2 * o.halfExtent.maxCoeff();
+    row.points = o.pixelCount;
+    row.merged = o.merged;
+    row.touchesBorder = o.touchesBorder;
+    row.colour = widgets::objectColour(o.classId, o.id);
+    rows.push_back(row);
+  }
+  QString summary;
+  if (r->found.objects.empty())
+    summary = tr("No objects in this frame: %1").arg(QString::fromStdString(r->found.note.empty() ? "nothing above the table" : r->found.note));
+  else if (model_)
+    summary = tr("%n object(s): found in %1 ms, named in %2 ms", "", static_cast<int>(rows.size()))
+                  .arg(r->segmentMs, 0, 'f', 0)
+                  .arg(r->classifyMs, 0, 'f', 0);
+  else
+    summary = tr("%n object(s) found in %1 ms. Load a model to name them.", "", static_cast<int>(rows.size())).arg(r->segmentMs, 0, 'f', 0);
+  panel_->showObjects(rows, summary);
+}
+
+void ObjectsController::closed() {
+  pending_ = false;
+  tasks_->cancel(Lane::Objects);
+  display_->refreshObjects();  // draws nothing while the panel is closed
+}
+
+bool ObjectsController::loadModel(const QString& path) {
+  if (tasks_->isBusy(Lane::Foreground)) {
+    Q_EMIT failed(tr("Load object model"), tr("Wait for the job running now (status bar) to end, or cancel it."));
+    return false;
+  }
+  auto out = std::make_shared<objects::ObjectModel>();
+  const std::string file = path.toStdString();
+  tasks_->run(
+      Lane::Foreground, tr("Reading the object model"), [out, file](const JobControl&) { *out = objects::readObjectModel(file); },
+      [this, out, path](const widgets::TaskResult& r) {
+        if (!r.ok()) {
+          Q_EMIT failed(tr("Load object model"), r.message);
+          Q_EMIT modelLoaded(false);
+          return;
+        }
+        model_ = out;
+        modelPath_ = path;
+        panel_->setModel(QFileInfo(path).fileName(), describeModel(*model_));
+        Q_EMIT message(tr("Object model %1 loaded").arg(QFileInfo(path).fileName()), 5000);
+        ++version_;
+        recognise();
+        Q_EMIT modelLoaded(true);
+      });
+  return true;
+}
+
+void ObjectsController::clearModel() {
+  model_.reset();
+  modelPath_.clear();
+  panel_->setModel({}, {});
+  ++version_;
+  recognise();
+}
+
+}  // namespace tof::workbench

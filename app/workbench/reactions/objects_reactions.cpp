@@ -1,0 +1,17 @@
+#include "app/workbench/reactions/objects_reactions.h"
+
+#include <QFileDialog>
+
+#include "app/workbench/controllers/objects_controller.h"
+
+namespace tof::workbench {
+
+void LoadObjectModelReaction::onTriggered() {
+  const QString f = QFileDialog::getOpenFileName(ctx_.window, tr("Load Object Model"), ctx_.objects->modelPath(),
+                                                 tr("Object models (*.json);;All files (*)"));
+  if (!f.isEmpty()) loadFrom(f);
+}
+
+bool LoadObjectModelReaction::loadFrom(const QString& path) { return ctx_.objects->loadModel(path); }
+
+}  // namespace tof::workbench

@@ -1,0 +1,287 @@
+// The Objects workspace (Tools > Objects) under Xvfb, driven with real key events: on a synthetic
+// object-mix recording (core/synth, made here) every object is found, outlined on the 2D view
+// (depth grid and both colour cameras) and boxed in 3D; an object model learnt here from a
+// synthetic object-views recording names them; settings re-run it; a broken model file is refused
+// with the old model kept. On a real Kinect frame, the UW RGB-D Scenes table_1 recording
+// (../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1, imported here; skipped when
+// absent), the objects on the table are found at 640x480.
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+#include "app/workbench/controllers/objects_controller.h"
+#include "app/workbench/main_window.h"
+#include "core/importers/import_plan.h"
+#include "core/io/recording.h"
+#include "core/objects/labelled_views.h"
+#include "core/objects/object_model_file.h"
+#include "core/synth/generator.h"
+#include "tests/support/test_support.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/objects/objects_panel.h"
+#include "widgets/views/frame_image_view.h"
+#include "widgets/views/point_cloud_view.h"
+
+using tof::workbench::MainWindow;
+using tof::workbench::Stream;
+
+namespace {
+
+QString screenshotPath(const QString& name) {
+  QDir().mkpath(TOF_SCREENSHOT_DIR);
+  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
+}
+
+/// Every outline point inside a w x h image.
+bool outlinesInside(const QVector<tof::widgets::FrameImageView::Outline>& outlines, int w, int h) {
+  for (const auto& o : outlines)
+    for (const QPolygonF& ring : o.rings)
+      for (const QPointF& p : ring)
+        if (p.x() < 0 || p.y() < 0 || p.x() >= w || p.y() >= h) return false;
+  return true;
+}
+
+}  // namespace
+
+class ObjectsWorkspaceTest : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase();
+  void shortcutOpensTheWorkspaceAndOutlinesEveryObject();
+  void outlinesFollowTheStreamShown();
+  void aModelNamesTheObjects();
+  void aSettingChangedFindsThemAgain();
+  void nextFrameIsRecognisedToo();
+  void brokenModelIsRefusedAndTheOldOneKept();
+  void closingThePanelClearsTheViews();
+  void realKinectFrameOfTheUwTable();
+  void cleanupTestCase();
+
+ private:
+  bool waitRecognised(int timeoutMs = 30000);
+  QTemporaryDir dir_;
+  QString mix_, model_;
+  MainWindow* window_ = nullptr;
+  int mixObjects_ = 0;
+};
+
+bool ObjectsWorkspaceTest::waitRecognised(int timeoutMs) {
+  QSignalSpy spy(window_, &MainWindow::objectsRecognised);
+  if (!window_->objectsController()->isRecognising() && spy.isEmpty()) {
+    // Nothing running: it may have ended already (a result for the frame shown is in the panel).
+    QTest::qWait(50);
+    if (!window_->objectsController()->isRecognising()) return true;
+  }
+  return spy.wait(timeoutMs) || !window_->objectsController()->isRecognising();
+}
+
+void ObjectsWorkspaceTest::initTestCase() {
+  QVERIFY(dir_.isValid());
+  qApp->setProperty("tof_no_dialogs", true);
+  // The recording shown: object-mix frames (two or three objects each) of the SR4000-like rig.
+  tof::synth::SynthSettings mix;
+  mix.kind = tof::synth::SceneKind::ObjectMix;
+  mix.frames = 4;
+  mix.seed = 21;
+  mix_ = dir_.filePath("mix");
+  tof::synth::writeSyntheticRecording(mix, mix_.toStdString());
+  // The model: a k-NN learnt from an object-views recording's truth masks (7 categories).
+  tof::synth::SynthSettings views;
+  views.kind = tof::synth::SceneKind::ObjectViews;
+  views.frames = 28;
+  views.seed = 4;
+  const std::string viewsDir = dir_.filePath("views").toStdString();
+  tof::synth::writeSyntheticRecording(views, viewsDir);
+  namespace ob = tof::objects;
+  const auto labelled = ob::loadLabelledViews(viewsDir, {});
+  const std::vector<ob::DescriptorKind> kinds = {ob::DescriptorKind::HistogramOfDepth, ob::DescriptorKind::HuMoments,
+                                                 ob::DescriptorKind::ShapeMeasures};
+  ob::ObjectModel m{ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, kinds, {}, nullptr, 1), {}), {}};
+  model_ = dir_.filePath("objects.json");
+  ob::writeObjectModel(m, model_.toStdString());
+
+  window_ = new MainWindow;
+  window_->resize(1400, 860);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  QVERIFY(window_->openPath(mix_));
+  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+}
+
+void ObjectsWorkspaceTest::shortcutOpensTheWorkspaceAndOutlinesEveryObject() {
+  auto* dock = window_->findChild<QDockWidget*>("objectsDock");
+  QVERIFY(dock);
+  QVERIFY(!dock->isVisible());
+  QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_));
+  window_->imageView()->setFocus();
+  QTest::keyClick(window_->imageView(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);
+  QVERIFY(dock->isVisible());
+  QVERIFY(recognised.wait(30000));
+  QCOMPARE(recognised.last().at(1).toBool(), true);
+  auto* panel = window_->objectsPanel();
+  mixObjects_ = panel->rowCount();
+  QVERIFY2(mixObjects_ >= 2 && mixObjects_ <= 3, qPrintable(QString("%1 objects; %2").arg(mixObjects_).arg(panel->summary())));
+  // One outline with its tag per object on the depth image, inside the 176x144 grid.
+  const auto outlines = window_->imageView()->outlines();
+  QCOMPARE(outlines.size(), mixObjects_);
+  QVERIFY(outlinesInside(outlines, 176, 144));
+  for (const auto& o : outlines) QVERIFY2(o.caption.startsWith("object "), qPrintable(o.caption));  // no model yet
+  // One box (12 edges) and one tag per object in 3D.
+  QCOMPARE(window_->cloudView()->captionCount(), mixObjects_);
+  QVERIFY(panel->summary().contains("found in"));
+  QVERIFY(window_->saveScreenshot(screenshotPath("objects_found.png")));
+}
+
+void ObjectsWorkspaceTest::outlinesFollowTheStreamShown() {
+  // On each colour camera's 640x480 image the objects are outlined in its own pixels.
+  for (int camera : {0, 1}) {
+    window_->setStream(Stream::Colour, camera);
+    const auto outlines = window_->imageView()->outlines();
+    QCOMPARE(outlines.size(), mixObjects_);
+    QVERIFY(outlinesInside(outlines, 640, 480));
+    QVERIFY(!outlines.isEmpty());
+    // Colour pixels are about 3.6 x the ToF's: a colour outline spans more than its depth one.
+    QRectF box;
+    for (const QPolygonF& r : outlines.front().rings) box = box.united(r.boundingRect());
+    QVERIFY2(box.width() > 20, qPrintable(QString::number(box.width())));
+  }
+  window_->setStream(Stream::Depth);
+  QCOMPARE(window_->imageView()->outlines().size(), mixObjects_);
+}
+
+void ObjectsWorkspaceTest::aModelNamesTheObjects() {
+  QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
+  QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
+  QVERIFY(window_->loadObjectModel(model_));
+  QVERIFY(loaded.wait(30000));
+  QCOMPARE(loaded.last().at(0).toBool(), true);
+  if (recognised.isEmpty()) QVERIFY(recognised.wait(30000));
+  QVERIFY(waitRecognised());
+  auto* table = window_->objectsPanel()->findChild<QTableWidget*>("objectsTable");
+  QCOMPARE(table->rowCount(), mixObjects_);
+  for (int r = 0; r < table->rowCount(); ++r) {
+    const QString cls = table->item(r, 1)->text();
+    QVERIFY2(!cls.startsWith("object"), qPrintable(cls));
+    QVERIFY2(table->item(r, 2)->text().endsWith("%"), qPrintable(table->item(r, 2)->text()));
+  }
+  for (const auto& o : window_->imageView()->outlines()) QVERIFY2(o.caption.endsWith("%"), qPrintable(o.caption));
+  QVERIFY(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("objects.json"));
+  QVERIFY(window_->objectsPanel()->summary().contains("named in"));
+  QVERIFY(window_->saveScreenshot(screenshotPath("objects_named.png")));
+}
+
+void ObjectsWorkspaceTest::aSettingChangedFindsThemAgain() {
+  // "Largest object" down to 2 cm: every object on the table is larger, so none is left; typed
+  // into the spin box as a user does.
+  auto* maxSize = window_->objectsPanel()->findChild<QDoubleSpinBox*>("objectsMaxSize");
+  QVERIFY(maxSize);
+  const double before = maxSize->value();
+  QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
+  maxSize->setFocus();
+  maxSize->selectAll();
+  QTest::keyClicks(maxSize, "2");
+  QTest::keyClick(maxSize, Qt::Key_Return);
+  QVERIFY(recognised.wait(30000));
+  QVERIFY(waitRecognised());
+  QCOMPARE(window_->objectsPanel()->rowCount(), 0);
+  QVERIFY2(window_->objectsPanel()->summary().startsWith("No objects"), qPrintable(window_->objectsPanel()->summary()));
+  QVERIFY(window_->imageView()->outlines().isEmpty());
+  QCOMPARE(window_->cloudView()->captionCount(), 0);
+  maxSize->setValue(before);
+  QVERIFY(waitRecognised());
+  QCOMPARE(window_->objectsPanel()->rowCount(), mixObjects_);
+}
+
+void ObjectsWorkspaceTest::nextFrameIsRecognisedToo() {
+  QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
+  window_->frameBrowser()->setFocus();
+  QTest::keyClick(window_, Qt::Key_PageDown);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 1, 10000);
+  QVERIFY(recognised.wait(30000) || !recognised.isEmpty());
+  QVERIFY(waitRecognised());
+  QCOMPARE(recognised.last().at(0).toInt(), 1);
+  const int n = window_->objectsPanel()->rowCount();
+  QVERIFY2(n >= 2 && n <= 3, qPrintable(window_->objectsPanel()->summary()));
+  QCOMPARE(window_->imageView()->outlines().size(), n);
+}
+
+void ObjectsWorkspaceTest::brokenModelIsRefusedAndTheOldOneKept() {
+  const QString broken = dir_.filePath("broken.json");
+  QFile f(broken);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("{\"format\": \"tofworkbench.object-classifier\", \"version\": 1, \"classes\": [");  // cut short
+  f.close();
+  QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
+  QVERIFY(window_->loadObjectModel(broken));
+  QVERIFY(loaded.wait(30000));
+  QCOMPARE(loaded.last().at(0).toBool(), false);
+  QVERIFY2(window_->lastError().contains("broken.json"), qPrintable(window_->lastError()));
+  QCOMPARE(window_->objectsController()->modelPath(), model_);  // the model loaded before stays
+  QVERIFY(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("objects.json"));
+}
+
+void ObjectsWorkspaceTest::closingThePanelClearsTheViews() {
+  auto* dock = window_->findChild<QDockWidget*>("objectsDock");
+  dock->close();
+  QVERIFY(window_->imageView()->outlines().isEmpty());
+  QCOMPARE(window_->cloudView()->captionCount(), 0);
+  // Opened again from the menu: back at once for the frame it had found.
+  window_->openObjects();
+  QVERIFY(waitRecognised());
+  QVERIFY(!window_->imageView()->outlines().isEmpty());
+}
+
+void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {
+  const std::string data = tof::test::sharedDataDir();
+  const std::string source = data + "/washington_rgbd_samples/rgbd-scenes/table/table_1";
+  if (data.empty() || !QDir(QString::fromStdString(source)).exists())
+    QSKIP("needs ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 (absent here)");
+  const std::string out = dir_.filePath("uw_table_1").toStdString();
+  tof::ImportOptions options;
+  tof::importRecording(tof::planImport(source, options), out);
+  // The synthetic model's classes mean nothing here: found, not named.
+  QTest::mouseClick(window_->objectsPanel()->findChild<QPushButton*>("objectsClearModel"), Qt::LeftButton);
+  QVERIFY(window_->objectsController()->modelPath().isEmpty());
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  QVERIFY(window_->openPath(QString::fromStdString(out)));
+  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  // Frame 40, where the camera has turned to see the whole table.
+  QSignalSpy registered(window_, &MainWindow::colourRegistered);
+  window_->frameBrowser()->setCurrentFrame(40);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 40, 20000);
+  QVERIFY(waitRecognised());
+  auto* panel = window_->objectsPanel();
+  // table_1 frame 40: bowls, caps, cereal boxes, coffee mugs and soda cans on the table (the UW
+  // annotations box 5 to 9 objects in these frames; segmentation finds them and some clutter).
+  QVERIFY2(panel->rowCount() >= 5, qPrintable(panel->summary()));
+  QVERIFY(outlinesInside(window_->imageView()->outlines(), 640, 480));
+  QCOMPARE(window_->imageView()->outlines().size(), panel->rowCount());
+  for (const auto& o : window_->imageView()->outlines()) QVERIFY2(o.caption.startsWith("object "), qPrintable(o.caption));
+  if (window_->colourRegistrationPending()) QVERIFY(registered.wait(20000));  // the 3D view waits for it
+  QVERIFY(window_->saveScreenshot(screenshotPath("objects_uw_table.png")));
+}
+
+void ObjectsWorkspaceTest::cleanupTestCase() { delete window_; }
+
+int main(int argc, char** argv) {
+  tof::widgets::setDefaultSurfaceFormatForVtk();
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication app(argc, argv);
+  ObjectsWorkspaceTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "objects_workspace_test.moc"
