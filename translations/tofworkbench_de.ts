@@ -104,6 +104,253 @@
     </message>
 </context>
 <context>
+    <name>tof::CoreTexts</name>
+    <message>
+        <source>Azure Kinect frames (depth_*.png, ir_*.png, color_*.jpg) with the device&apos;s calibration.json</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Azure Kinect recording (.mkv from k4arecorder): depth, IR and colour tracks, the factory calibration inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NYU Depth v2 raw frames: Kinect disparity PGM and colour PPM, NYU toolbox calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>organized PCD clouds (XYZ, XYZRGB(A), XYZI) through PCL: depth image and intrinsics from the cloud</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SUN RGB-D frames: bit-rotated millimetre depth PNG, colour JPEG, intrinsics.txt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TUM RGB-D sequence: rgb.txt and depth.txt, depth PNG in 1/5000 m, pairs by nearest timestamp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>University of Washington RGB-D Object / Scenes: *_depth.png, *.png, optional *_mask.png</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>University of Washington RGB-D dataset (depthtoclouds.m: f = 570.3 px, centre 319, 239)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TUM RGB-D default for registered depth (fx = fy = 525, cx = 319.5, cy = 239.5; give an intrinsics file for the fr1/fr2/fr3 calibrations)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NYU Depth v2 toolbox calibration (camera_params.m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>assumed: PrimeSense defaults (fx = fy = 525 px at 640x480, centred); the source has no intrinsics (give the sensor&apos;s intrinsics)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>given by the user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, from %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, from the recording&apos;s calibration.json attachment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>YCB-Video intrinsic_matrix (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recovered from the organized cloud (least squares, %1 px RMS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open3D camera intrinsics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PCL grabber intrinsics XML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3x3 camera matrix</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ToF Workbench calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>YAML intrinsics (fx, fy, cx, cy)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth image(s) have no amplitude image and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth image(s) have no colour image and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth image(s) have no label image and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth image(s) have no confidence image and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched by index: %1 files against %2 depth images; the surplus is ignored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file names hold no timestamps: frames are %1 ms apart (set the frame rate to change it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>importing the first %1 of %2 frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth frames have no colour frame close in time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ClearGrasp: the raw D435 depth (holes where the transparent objects are); the opaque replicas&apos; depth, the dataset&apos;s truth, imports with --depth &quot;*-opaque-depth-img.exr&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the calibration has no colour camera: the colour track is left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 depth images have no colour image within half a frame and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 colour images have no depth image near them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames paired by rgbd.match; %1 ms apart (set the frame rate to change it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no intrinsics in the source: assuming PrimeSense defaults; give your sensor&apos;s intrinsics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>colour is %1, depth %2, and there is no colour calibration: assuming both see the same field of view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>label images are masks: 0 is &quot;background&quot;, %1 &quot;%2&quot; (give a class file to name them otherwise)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>depth images are 32-bit float: read as metres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the cloud&apos;s points do not project onto their grid positions like a pinhole camera (%1 px RMS): depth and intrinsics are approximate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 depth and %3 of %4 colour images have no partner within %5 ms and are left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>YCB-Video frames: depth = value / factor_depth (%1) and the camera from the %2 -meta.mat files (all agree)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no %1 board found (is all of it in view, and the corner count right?): %2 saw no board</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no usable %1 board: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; otherwise %2 saw no board</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 found corners, but %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s sector-based and classic detectors at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s classic detector at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, with and without local contrast equalisation (CLAHE)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sector-based detector at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sector-based detector at %1 after CLAHE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the classic detector at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the classic detector at %1 after CLAHE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>they do not lie on a regular grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a corner is off the line of its neighbours (glare, a saturated speck or something in front of the board)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>they do not enclose alternately black and white squares (does the board have %1 inner corners?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the pattern carries on beyond them: they are %1 corners inside a bigger board (count its inner corners)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::CalibrationPanel</name>
     <message>
         <source>Board and model</source>
@@ -200,10 +447,6 @@
     <message>
         <source>How much of each range the views span (as ROS camera_calibration shows it)</source>
         <translation>Wie viel jedes Bereichs die Ansichten abdecken (wie ROS camera_calibration es zeigt)</translation>
-    </message>
-    <message>
-        <source>Reprojection error per view (click a bar to reject or restore the view)</source>
-        <translation>Rückprojektionsfehler je Ansicht (Balken anklicken, um die Ansicht zu verwerfen oder zurückzuholen)</translation>
     </message>
     <message>
         <source>Save Calibrated Rig</source>
@@ -374,6 +617,14 @@
     <message>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
+    </message>
+    <message>
+        <source>Reprojection error per view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a bar to reject the view, or to restore a rejected one.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -739,6 +990,110 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Recordings (*.mkv *.pcd);;Azure Kinect recordings (*.mkv);;PCD clouds (*.pcd)</source>
         <translation>Aufnahmen (*.mkv *.pcd);;Azure-Kinect-Aufnahmen (*.mkv);;PCD-Punktwolken (*.pcd)</translation>
+    </message>
+    <message>
+        <source>SUN RGB-D millimetres, bits rotated by 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NYU raw Kinect disparity, metres = 351.3 / (1092.5 - value)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1/5000 m (TUM)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m per unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>format:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>source:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, metres (OpenEXR float)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 if integer, metres if float</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>depth:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>intrinsics:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fx %1  fy %2  cx %3  cy %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  (with distortion)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distances along each pixel&apos;s ray, converted to z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>amplitude:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, confidence: yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>colour:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>registered to depth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>own camera, pose from the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>labels:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duration:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note:</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1148,6 +1503,177 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::widgets::ObjectsPanel</name>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>object %1</source>
+        <translation>Objekt %1</translation>
+    </message>
+    <message>
+        <source>Segmentation</source>
+        <translation>Segmentierung</translation>
+    </message>
+    <message>
+        <source>Table plane grid (seed 001)</source>
+        <translation>Raster der Tischebene (Seed 001)</translation>
+    </message>
+    <message>
+        <source>Connected depth pixels</source>
+        <translation>Zusammenhängende Tiefenpixel</translation>
+    </message>
+    <message>
+        <source>Closest point and tray (seed 002)</source>
+        <translation>Nächster Punkt und Tablett (Seed 002)</translation>
+    </message>
+    <message>
+        <source>How the points above the table become objects: connected cells of a grid on the table plane, depth pixels whose 3D points are close, or the nearest depth with a tray distance behind it (watershed on depth)</source>
+        <translation>Wie aus den Punkten über dem Tisch Objekte werden: zusammenhängende Zellen eines Rasters auf der Tischebene, Tiefenpixel, deren 3D-Punkte nahe beieinander liegen, oder die nächste Tiefe mit einem Tablettabstand dahinter (Wasserscheide auf der Tiefe)</translation>
+    </message>
+    <message>
+        <source>Objects by</source>
+        <translation>Objekte nach</translation>
+    </message>
+    <message>
+        <source>RANSAC</source>
+        <translation>RANSAC</translation>
+    </message>
+    <message>
+        <source>3D randomized Hough (seed 001)</source>
+        <translation>Randomisierte 3D-Hough-Transformation (Seed 001)</translation>
+    </message>
+    <message>
+        <source>PCL&apos;s RANSAC</source>
+        <translation>RANSAC von PCL</translation>
+    </message>
+    <message>
+        <source>How the table plane is found</source>
+        <translation>Wie die Tischebene gefunden wird</translation>
+    </message>
+    <message>
+        <source>Table plane</source>
+        <translation>Tischebene</translation>
+    </message>
+    <message>
+        <source>Points lower than this above the table belong to it</source>
+        <translation>Punkte, die weniger hoch über dem Tisch liegen, gehören zu ihm</translation>
+    </message>
+    <message>
+        <source>Points higher than this above the table are not objects on it</source>
+        <translation>Punkte, die höher über dem Tisch liegen, sind keine Objekte darauf</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>Height above table</source>
+        <translation>Höhe über dem Tisch</translation>
+    </message>
+    <message>
+        <source>Closest point: depths farther than this behind the nearest point are background</source>
+        <translation>Nächster Punkt: Tiefen, die weiter als dies hinter dem nächsten Punkt liegen, sind Hintergrund</translation>
+    </message>
+    <message>
+        <source>Tray distance</source>
+        <translation>Tablettabstand</translation>
+    </message>
+    <message>
+        <source>Cluster tolerance</source>
+        <translation>Cluster-Toleranz</translation>
+    </message>
+    <message>
+        <source>Points closer than this belong to one object: the table grid&apos;s cell, or the largest step between neighbouring depth pixels</source>
+        <translation>Punkte, die näher beieinander liegen, gehören zu einem Objekt: die Zelle des Tischrasters oder der größte Sprung zwischen benachbarten Tiefenpixeln</translation>
+    </message>
+    <message>
+        <source>Larger things (the wall behind the table, a window sill) are not objects; 0: no limit</source>
+        <translation>Größeres (die Wand hinter dem Tisch, ein Fensterbrett) ist kein Objekt; 0: keine Grenze</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <source>Largest object</source>
+        <translation>Größtes Objekt</translation>
+    </message>
+    <message>
+        <source> points</source>
+        <translation> Punkte</translation>
+    </message>
+    <message>
+        <source>Smaller clusters are dropped as noise</source>
+        <translation>Kleinere Cluster werden als Rauschen verworfen</translation>
+    </message>
+    <message>
+        <source>Smallest object</source>
+        <translation>Kleinstes Objekt</translation>
+    </message>
+    <message>
+        <source>Object model</source>
+        <translation>Objektmodell</translation>
+    </message>
+    <message>
+        <source>Load Model...</source>
+        <translation>Modell laden...</translation>
+    </message>
+    <message>
+        <source>A model from tofcli objects train: its classes name the objects found</source>
+        <translation>Ein Modell von tofcli objects train: seine Klassen benennen die gefundenen Objekte</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Konfidenz</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>No model: the objects are found, not named. Load one made by tofcli objects train.</source>
+        <translation>Kein Modell: Die Objekte werden gefunden, aber nicht benannt. Laden Sie eines, das tofcli objects train erstellt hat.</translation>
+    </message>
+    <message>
+        <source>object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <source>maybe several touching</source>
+        <translation>vielleicht mehrere, die sich berühren</translation>
+    </message>
+    <message>
+        <source>cut by the image border</source>
+        <translation>vom Bildrand abgeschnitten</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>Finding objects...</source>
+        <translation>Objekte werden gesucht...</translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::PosteriorBars</name>
     <message>
         <source>The forest&apos;s posterior at the pixel under the cursor: one bar per class</source>
@@ -1267,6 +1793,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>About ToF Workbench</source>
         <translation>Über ToF Workbench</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Licence: %1 (share/doc/tofworkbench/copyright)&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1669,6 +2199,17 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::workbench::LoadObjectModelReaction</name>
+    <message>
+        <source>Load Object Model</source>
+        <translation>Objektmodell laden</translation>
+    </message>
+    <message>
+        <source>Object models (*.json);;All files (*)</source>
+        <translation>Objektmodelle (*.json);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::MainWindow</name>
     <message>
         <source>Frames</source>
@@ -1729,6 +2270,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Evaluation</source>
         <translation>Auswertung</translation>
+    </message>
+    <message>
+        <source>Objects</source>
+        <translation>Objekte</translation>
     </message>
 </context>
 <context>
@@ -1941,6 +2486,91 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>&amp;About ToF Workbench</source>
         <translation>&amp;Über ToF Workbench</translation>
+    </message>
+    <message>
+        <source>&amp;Objects...</source>
+        <translation>&amp;Objekte...</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>The whole objects on the table in the frame shown, found and named by an object model</source>
+        <translation>Die ganzen Objekte auf dem Tisch im gezeigten Bild, gefunden und von einem Objektmodell benannt</translation>
+    </message>
+    <message>
+        <source>Load Object &amp;Model...</source>
+        <translation>Objekt&amp;modell laden...</translation>
+    </message>
+    <message>
+        <source>A model from tofcli objects train that names the objects found</source>
+        <translation>Ein Modell von tofcli objects train, das die gefundenen Objekte benennt</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ObjectsController</name>
+    <message>
+        <source>%1 of %2 views; %3 classes: %4; descriptors %5</source>
+        <translation>%1 aus %2 Ansichten; %3 Klassen: %4; Deskriptoren %5</translation>
+    </message>
+    <message>
+        <source>k-NN</source>
+        <translation>k-NN</translation>
+    </message>
+    <message>
+        <source>Random forest</source>
+        <translation>Random Forest</translation>
+    </message>
+    <message>
+        <source>Open a recording: the objects of the frame shown are found here.</source>
+        <translation>Öffnen Sie eine Aufnahme: Hier werden die Objekte des gezeigten Bildes gefunden.</translation>
+    </message>
+    <message>
+        <source>Finding objects</source>
+        <translation>Objekte werden gesucht</translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>Angehalten.</translation>
+    </message>
+    <message>
+        <source>No objects: %1</source>
+        <translation>Keine Objekte: %1</translation>
+    </message>
+    <message>
+        <source>No objects in this frame: %1</source>
+        <translation>Keine Objekte in diesem Bild: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s): found in %1 ms, named in %2 ms</source>
+        <translation>
+            <numerusform>%n Objekt: gefunden in %1 ms, benannt in %2 ms</numerusform>
+            <numerusform>%n Objekte: gefunden in %1 ms, benannt in %2 ms</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s) found in %1 ms. Load a model to name them.</source>
+        <translation>
+            <numerusform>%n Objekt in %1 ms gefunden. Laden Sie ein Modell, um es zu benennen.</numerusform>
+            <numerusform>%n Objekte in %1 ms gefunden. Laden Sie ein Modell, um sie zu benennen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Load object model</source>
+        <translation>Objektmodell laden</translation>
+    </message>
+    <message>
+        <source>Wait for the job running now (status bar) to end, or cancel it.</source>
+        <translation>Warten Sie, bis die laufende Aufgabe (Statusleiste) endet, oder brechen Sie sie ab.</translation>
+    </message>
+    <message>
+        <source>Reading the object model</source>
+        <translation>Das Objektmodell wird gelesen</translation>
+    </message>
+    <message>
+        <source>Object model %1 loaded</source>
+        <translation>Objektmodell %1 geladen</translation>
     </message>
 </context>
 <context>
