@@ -90,4 +90,22 @@ check "crossval names a descriptor set with an unknown kind and writes nothing" 
 "$CLI" objects crossval "$T/views" --objects truth --folds-by frame-range --sets "3D=hod,sd" "$T/gone" -q 2> "$T/err.txt"; rc=$?
 check "crossval names a missing input folder" '[ $rc -eq 1 ] && grep -q "gone" "$T/err.txt"'
 
+# track: the k-NN model above on a synthetic object-track recording (3 objects, the last leaving the view)
+"$CLI" synth --kind object-track --track-objects 3 --track-leaving --frames 30 -o "$T/track" -q > /dev/null || { echo "FAIL: synth object-track"; exit 1; }
+check "track --help names the segmentation options and the CSV columns" \
+  '"$CLI" objects track --help > "$T/h.txt" && grep -q -- "--band-min" "$T/h.txt" && grep -q "centroid_x" "$T/h.txt"'
+check "track writes the CSV (header, one row per live track and frame, as the JSON lists them) and a summary line" \
+  '"$CLI" objects track "$T/knn.json" "$T/track" --csv "$T/tracks.csv" --json "$T/tracks.json" -q > "$T/out.txt" &&
+   head -1 "$T/tracks.csv" | grep -q "^frame,time,id,class,confidence,box_x,box_y,box_w,box_h,centroid_x,centroid_y,centroid_z,axis0_x,axis0_y,axis0_z,axis1_x,axis1_y,axis1_z,axis2_x,axis2_y,axis2_z,state,points,quality$" &&
+   python3 -c "import json, sys; j = json.load(open(sys.argv[1])); print(sum(len(f[\"tracks\"]) for f in j[\"frames\"]))" "$T/tracks.json" > "$T/n.txt" &&
+   [ "$(($(wc -l < "$T/tracks.csv") - 1))" -eq "$(cat "$T/n.txt")" ] && [ "$(cat "$T/n.txt")" -ge 60 ] &&
+   grep -E -q "^3 track\(s\) over 30 frame\(s\): [0-9]+ lost, [0-9]+ re-detection\(s\)" "$T/out.txt" &&
+   awk -F, "NR > 1 && \$22 != \"tracked\" && \$22 != \"redetected\" && \$22 != \"lost\" { bad = 1 } END { exit bad }" "$T/tracks.csv"'
+check "track without a model (none) leaves the class empty" \
+  '"$CLI" objects track none "$T/track" --csv "$T/none.csv" -q > /dev/null && awk -F, "NR == 2 { exit (\$4 != \"\") }" "$T/none.csv"'
+"$CLI" objects track "$T/no-such-model.json" "$T/track" --csv "$T/bad.csv" -q 2> "$T/err.txt"; rc=$?
+check "track names a missing model and writes nothing" '[ $rc -eq 1 ] && grep -q "no-such-model.json" "$T/err.txt" && [ ! -e "$T/bad.csv" ]'
+"$CLI" objects track "$T/knn.json" "$T/track" -q 2> "$T/err.txt"; rc=$?
+check "track asks for --csv or --json" '[ $rc -eq 1 ] && grep -q -- "--csv" "$T/err.txt"'
+
 exit $fail
