@@ -107,247 +107,247 @@
     <name>tof::CoreTexts</name>
     <message>
         <source>Azure Kinect frames (depth_*.png, ir_*.png, color_*.jpg) with the device&apos;s calibration.json</source>
-        <translation type="unfinished"></translation>
+        <translation>Azure-Kinect-Bilder (depth_*.png, ir_*.png, color_*.jpg) mit der calibration.json des Geräts</translation>
     </message>
     <message>
         <source>Azure Kinect recording (.mkv from k4arecorder): depth, IR and colour tracks, the factory calibration inside</source>
-        <translation type="unfinished"></translation>
+        <translation>Azure-Kinect-Aufnahme (.mkv von k4arecorder): Tiefen-, IR- und Farbspur, darin die Werkskalibrierung</translation>
     </message>
     <message>
         <source>NYU Depth v2 raw frames: Kinect disparity PGM and colour PPM, NYU toolbox calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>NYU-Depth-v2-Rohbilder: Kinect-Disparität als PGM und Farbe als PPM, Kalibrierung der NYU-Toolbox</translation>
     </message>
     <message>
         <source>organized PCD clouds (XYZ, XYZRGB(A), XYZI) through PCL: depth image and intrinsics from the cloud</source>
-        <translation type="unfinished"></translation>
+        <translation>organisierte PCD-Punktwolken (XYZ, XYZRGB(A), XYZI) über PCL: Tiefenbild und Intrinsik aus der Wolke</translation>
     </message>
     <message>
         <source>SUN RGB-D frames: bit-rotated millimetre depth PNG, colour JPEG, intrinsics.txt</source>
-        <translation type="unfinished"></translation>
+        <translation>SUN-RGB-D-Bilder: Tiefen-PNG in Millimetern mit rotierten Bits, Farb-JPEG, intrinsics.txt</translation>
     </message>
     <message>
         <source>TUM RGB-D sequence: rgb.txt and depth.txt, depth PNG in 1/5000 m, pairs by nearest timestamp</source>
-        <translation type="unfinished"></translation>
+        <translation>TUM-RGB-D-Sequenz: rgb.txt und depth.txt, Tiefen-PNG in 1/5000 m, Paare nach nächstem Zeitstempel</translation>
     </message>
     <message>
         <source>University of Washington RGB-D Object / Scenes: *_depth.png, *.png, optional *_mask.png</source>
-        <translation type="unfinished"></translation>
+        <translation>RGB-D Object / Scenes der University of Washington: *_depth.png, *.png, optional *_mask.png</translation>
     </message>
     <message>
         <source>University of Washington RGB-D dataset (depthtoclouds.m: f = 570.3 px, centre 319, 239)</source>
-        <translation type="unfinished"></translation>
+        <translation>RGB-D-Datensatz der University of Washington (depthtoclouds.m: f = 570,3 px, Mitte 319, 239)</translation>
     </message>
     <message>
         <source>TUM RGB-D default for registered depth (fx = fy = 525, cx = 319.5, cy = 239.5; give an intrinsics file for the fr1/fr2/fr3 calibrations)</source>
-        <translation type="unfinished"></translation>
+        <translation>TUM-RGB-D-Vorgabe für registrierte Tiefe (fx = fy = 525, cx = 319,5, cy = 239,5; für die Kalibrierungen fr1/fr2/fr3 eine Intrinsik-Datei angeben)</translation>
     </message>
     <message>
         <source>NYU Depth v2 toolbox calibration (camera_params.m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung der NYU-Depth-v2-Toolbox (camera_params.m)</translation>
     </message>
     <message>
         <source>assumed: PrimeSense defaults (fx = fy = 525 px at 640x480, centred); the source has no intrinsics (give the sensor&apos;s intrinsics)</source>
-        <translation type="unfinished"></translation>
+        <translation>angenommen: PrimeSense-Vorgaben (fx = fy = 525 px bei 640x480, zentriert); die Quelle hat keine Intrinsik (die Intrinsik des Sensors angeben)</translation>
     </message>
     <message>
         <source>given by the user</source>
-        <translation type="unfinished"></translation>
+        <translation>vom Benutzer angegeben</translation>
     </message>
     <message>
         <source>%1, from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, aus %2</translation>
     </message>
     <message>
         <source>%1, from the recording&apos;s calibration.json attachment</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, aus dem Anhang calibration.json der Aufnahme</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>YCB-Video intrinsic_matrix (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>YCB-Video-intrinsic_matrix (%1)</translation>
     </message>
     <message>
         <source>recovered from the organized cloud (least squares, %1 px RMS)</source>
-        <translation type="unfinished"></translation>
+        <translation>aus der organisierten Punktwolke gewonnen (kleinste Quadrate, RMS %1 px)</translation>
     </message>
     <message>
         <source>Open3D camera intrinsics</source>
-        <translation type="unfinished"></translation>
+        <translation>Open3D-Kameraintrinsik</translation>
     </message>
     <message>
         <source>PCL grabber intrinsics XML</source>
-        <translation type="unfinished"></translation>
+        <translation>Intrinsik-XML des PCL-Grabbers</translation>
     </message>
     <message>
         <source>3x3 camera matrix</source>
-        <translation type="unfinished"></translation>
+        <translation>3x3-Kameramatrix</translation>
     </message>
     <message>
         <source>ToF Workbench calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>ToF-Workbench-Kalibrierung</translation>
     </message>
     <message>
         <source>YAML intrinsics (fx, fy, cx, cy)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML-Intrinsik (fx, fy, cx, cy)</translation>
     </message>
     <message>
         <source>%1 depth image(s) have no amplitude image and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbild(er) ohne Amplitudenbild, ausgelassen</translation>
     </message>
     <message>
         <source>%1 depth image(s) have no colour image and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbild(er) ohne Farbbild, ausgelassen</translation>
     </message>
     <message>
         <source>%1 depth image(s) have no label image and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbild(er) ohne Labelbild, ausgelassen</translation>
     </message>
     <message>
         <source>%1 depth image(s) have no confidence image and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbild(er) ohne Konfidenzbild, ausgelassen</translation>
     </message>
     <message>
         <source>matched by index: %1 files against %2 depth images; the surplus is ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>nach Position zugeordnet: %1 Dateien zu %2 Tiefenbildern; der Überschuss wird ignoriert</translation>
     </message>
     <message>
         <source>the file names hold no timestamps: frames are %1 ms apart (set the frame rate to change it)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Dateinamen enthalten keine Zeitstempel: die Bilder liegen %1 ms auseinander (über die Bildrate änderbar)</translation>
     </message>
     <message>
         <source>importing the first %1 of %2 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>die ersten %1 von %2 Bildern werden importiert</translation>
     </message>
     <message>
         <source>%1 depth frames have no colour frame close in time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbilder haben kein zeitlich nahes Farbbild</translation>
     </message>
     <message>
         <source>ClearGrasp: the raw D435 depth (holes where the transparent objects are); the opaque replicas&apos; depth, the dataset&apos;s truth, imports with --depth &quot;*-opaque-depth-img.exr&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>ClearGrasp: die rohe D435-Tiefe (Löcher, wo die transparenten Objekte sind); die Tiefe der undurchsichtigen Nachbildungen, die Referenz des Datensatzes, importiert --depth &quot;*-opaque-depth-img.exr&quot;</translation>
     </message>
     <message>
         <source>the calibration has no colour camera: the colour track is left out</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kalibrierung hat keine Farbkamera: die Farbspur wird ausgelassen</translation>
     </message>
     <message>
         <source>%1 depth images have no colour image within half a frame and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Tiefenbilder haben innerhalb eines halben Bildes kein Farbbild, ausgelassen</translation>
     </message>
     <message>
         <source>%1 colour images have no depth image near them</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Farbbilder haben kein nahes Tiefenbild</translation>
     </message>
     <message>
         <source>frames paired by rgbd.match; %1 ms apart (set the frame rate to change it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder nach rgbd.match gepaart; %1 ms auseinander (über die Bildrate änderbar)</translation>
     </message>
     <message>
         <source>no intrinsics in the source: assuming PrimeSense defaults; give your sensor&apos;s intrinsics</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Intrinsik in der Quelle: PrimeSense-Vorgaben angenommen; die Intrinsik Ihres Sensors angeben</translation>
     </message>
     <message>
         <source>colour is %1, depth %2, and there is no colour calibration: assuming both see the same field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe ist %1, Tiefe %2, und es gibt keine Farbkalibrierung: es wird angenommen, dass beide dasselbe Sichtfeld sehen</translation>
     </message>
     <message>
         <source>label images are masks: 0 is &quot;background&quot;, %1 &quot;%2&quot; (give a class file to name them otherwise)</source>
-        <translation type="unfinished"></translation>
+        <translation>Labelbilder sind Masken: 0 ist „background“, %1 „%2“ (für andere Namen eine Klassendatei angeben)</translation>
     </message>
     <message>
         <source>depth images are 32-bit float: read as metres</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefenbilder sind 32-Bit-Gleitkomma: als Meter gelesen</translation>
     </message>
     <message>
         <source>the cloud&apos;s points do not project onto their grid positions like a pinhole camera (%1 px RMS): depth and intrinsics are approximate</source>
-        <translation type="unfinished"></translation>
+        <translation>die Punkte der Wolke fallen nicht wie bei einer Lochkamera auf ihre Rasterpositionen (RMS %1 px): Tiefe und Intrinsik sind nur angenähert</translation>
     </message>
     <message>
         <source>%1 of %2 depth and %3 of %4 colour images have no partner within %5 ms and are left out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Tiefen- und %3 von %4 Farbbildern haben innerhalb von %5 ms keinen Partner, ausgelassen</translation>
     </message>
     <message>
         <source>YCB-Video frames: depth = value / factor_depth (%1) and the camera from the %2 -meta.mat files (all agree)</source>
-        <translation type="unfinished"></translation>
+        <translation>YCB-Video-Bilder: Tiefe = Wert / factor_depth (%1) und die Kamera aus den %2 -meta.mat-Dateien (alle stimmen überein)</translation>
     </message>
     <message>
         <source>empty image</source>
-        <translation type="unfinished"></translation>
+        <translation>leeres Bild</translation>
     </message>
     <message>
         <source>no %1 board found (is all of it in view, and the corner count right?): %2 saw no board</source>
-        <translation type="unfinished"></translation>
+        <translation>kein %1-Brett gefunden (ist es ganz im Bild, und stimmt die Eckenzahl?): %2 sahen kein Brett</translation>
     </message>
     <message>
         <source>no usable %1 board: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>kein brauchbares %1-Brett: %2</translation>
     </message>
     <message>
         <source>%1; otherwise %2 saw no board</source>
-        <translation type="unfinished"></translation>
+        <translation>%1; sonst sahen %2 kein Brett</translation>
     </message>
     <message>
         <source>%1 found corners, but %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fand Ecken, aber %2</translation>
     </message>
     <message>
         <source>OpenCV&apos;s sector-based and classic detectors at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenCVs sektorbasierter und klassischer Detektor bei %1</translation>
     </message>
     <message>
         <source>OpenCV&apos;s classic detector at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenCVs klassischer Detektor bei %1</translation>
     </message>
     <message>
         <source>%1, with and without local contrast equalisation (CLAHE)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, mit und ohne lokalen Kontrastausgleich (CLAHE)</translation>
     </message>
     <message>
         <source>the sector-based detector at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>der sektorbasierte Detektor bei %1</translation>
     </message>
     <message>
         <source>the sector-based detector at %1 after CLAHE</source>
-        <translation type="unfinished"></translation>
+        <translation>der sektorbasierte Detektor bei %1 nach CLAHE</translation>
     </message>
     <message>
         <source>the classic detector at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>der klassische Detektor bei %1</translation>
     </message>
     <message>
         <source>the classic detector at %1 after CLAHE</source>
-        <translation type="unfinished"></translation>
+        <translation>der klassische Detektor bei %1 nach CLAHE</translation>
     </message>
     <message>
         <source>they do not lie on a regular grid</source>
-        <translation type="unfinished"></translation>
+        <translation>sie liegen nicht auf einem regelmäßigen Raster</translation>
     </message>
     <message>
         <source>a corner is off the line of its neighbours (glare, a saturated speck or something in front of the board)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Ecke liegt neben der Linie ihrer Nachbarn (Spiegelung, ein übersteuerter Fleck oder etwas vor dem Brett)</translation>
     </message>
     <message>
         <source>they do not enclose alternately black and white squares (does the board have %1 inner corners?)</source>
-        <translation type="unfinished"></translation>
+        <translation>sie umschließen nicht abwechselnd schwarze und weiße Felder (hat das Brett %1 innere Ecken?)</translation>
     </message>
     <message>
         <source>the pattern carries on beyond them: they are %1 corners inside a bigger board (count its inner corners)</source>
-        <translation type="unfinished"></translation>
+        <translation>das Muster setzt sich über sie hinaus fort: es sind %1 Ecken in einem größeren Brett (seine inneren Ecken zählen)</translation>
     </message>
     <message>
         <source>%1, %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, %2</translation>
     </message>
     <message>
         <source>%1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 und %2</translation>
     </message>
     <message>
         <source>%1; %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1; %2</translation>
     </message>
 </context>
 <context>
@@ -620,11 +620,11 @@
     </message>
     <message>
         <source>Reprojection error per view</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückprojektionsfehler je Ansicht</translation>
     </message>
     <message>
         <source>Click a bar to reject the view, or to restore a rejected one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Balken anklicken, um die Ansicht zu verwerfen oder eine verworfene zurückzuholen.</translation>
     </message>
 </context>
 <context>
@@ -993,107 +993,107 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
     <message>
         <source>SUN RGB-D millimetres, bits rotated by 3</source>
-        <translation type="unfinished"></translation>
+        <translation>SUN-RGB-D-Millimeter, Bits um 3 rotiert</translation>
     </message>
     <message>
         <source>NYU raw Kinect disparity, metres = 351.3 / (1092.5 - value)</source>
-        <translation type="unfinished"></translation>
+        <translation>NYU-Kinect-Rohdisparität, Meter = 351,3 / (1092,5 - Wert)</translation>
     </message>
     <message>
         <source>millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>Millimeter</translation>
     </message>
     <message>
         <source>1/5000 m (TUM)</source>
-        <translation type="unfinished"></translation>
+        <translation>1/5000 m (TUM)</translation>
     </message>
     <message>
         <source>%1 m per unit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m je Einheit</translation>
     </message>
     <message>
         <source>format:</source>
-        <translation type="unfinished"></translation>
+        <translation>Format:</translation>
     </message>
     <message>
         <source>source:</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelle:</translation>
     </message>
     <message>
         <source>frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder:</translation>
     </message>
     <message>
         <source>, metres (OpenEXR float)</source>
-        <translation type="unfinished"></translation>
+        <translation>, Meter (OpenEXR-Gleitkomma)</translation>
     </message>
     <message>
         <source>, %1 if integer, metres if float</source>
-        <translation type="unfinished"></translation>
+        <translation>, %1 bei Ganzzahlen, Meter bei Gleitkomma</translation>
     </message>
     <message>
         <source>depth:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefe:</translation>
     </message>
     <message>
         <source>intrinsics:</source>
-        <translation type="unfinished"></translation>
+        <translation>Intrinsik:</translation>
     </message>
     <message>
         <source>fx %1  fy %2  cx %3  cy %4</source>
-        <translation type="unfinished"></translation>
+        <translation>fx %1  fy %2  cx %3  cy %4</translation>
     </message>
     <message>
         <source>  (with distortion)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (mit Verzeichnung)</translation>
     </message>
     <message>
         <source>distances along each pixel&apos;s ray, converted to z</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstände entlang des Sehstrahls jedes Pixels, in z umgerechnet</translation>
     </message>
     <message>
         <source>amplitude:</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplitude:</translation>
     </message>
     <message>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>ja</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>keine</translation>
     </message>
     <message>
         <source>, confidence: yes</source>
-        <translation type="unfinished"></translation>
+        <translation>, Konfidenz: ja</translation>
     </message>
     <message>
         <source>colour:</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe:</translation>
     </message>
     <message>
         <source>registered to depth</source>
-        <translation type="unfinished"></translation>
+        <translation>auf die Tiefe registriert</translation>
     </message>
     <message>
         <source>own camera, pose from the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>eigene Kamera, Lage aus der Kalibrierung</translation>
     </message>
     <message>
         <source>labels:</source>
-        <translation type="unfinished"></translation>
+        <translation>Labels:</translation>
     </message>
     <message>
         <source>duration:</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer:</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>note:</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis:</translation>
     </message>
 </context>
 <context>
@@ -1672,6 +1672,38 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Finding objects...</source>
         <translation>Objekte werden gesucht...</translation>
     </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Verfolgung</translation>
+    </message>
+    <message>
+        <source>Track Recording</source>
+        <translation>Aufnahme verfolgen</translation>
+    </message>
+    <message>
+        <source>Follow every object found in the first frame through the whole recording (CamShift on colour and depth), finding lost ones again by segmentation and the model</source>
+        <translation>Jedes im ersten Bild gefundene Objekt durch die ganze Aufnahme verfolgen (CamShift auf Farbe und Tiefe); verlorene werden durch Segmentierung und das Modell wiedergefunden</translation>
+    </message>
+    <message>
+        <source>Export Tracks...</source>
+        <translation>Spuren exportieren...</translation>
+    </message>
+    <message>
+        <source>Each track&apos;s box, class and 3D pose per frame as CSV or JSON</source>
+        <translation>Rahmen, Klasse und 3D-Lage jeder Spur je Bild als CSV oder JSON</translation>
+    </message>
+    <message>
+        <source>Show the tracks on the views and the timeline</source>
+        <translation>Die Spuren in den Ansichten und auf der Zeitleiste zeigen</translation>
+    </message>
+    <message>
+        <source>Not tracked yet.</source>
+        <translation>Noch nicht verfolgt.</translation>
+    </message>
+    <message>
+        <source>Stop Tracking</source>
+        <translation>Verfolgung anhalten</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>
@@ -1796,7 +1828,7 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
     <message>
         <source>&lt;p&gt;Licence: %1 (share/doc/tofworkbench/copyright)&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Lizenz: %1 (share/doc/tofworkbench/copyright)&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1913,6 +1945,17 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
             <numerusform>Die Vorhersage von %n Bild nach %1 geschrieben</numerusform>
             <numerusform>Die Vorhersagen von %n Bildern nach %1 geschrieben</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ExportTracksReaction</name>
+    <message>
+        <source>Export Tracks</source>
+        <translation>Spuren exportieren</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json)</source>
+        <translation>CSV (*.csv);;JSON (*.json)</translation>
     </message>
 </context>
 <context>
@@ -2064,6 +2107,22 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>  class %1</source>
         <translation>  Klasse %1</translation>
+    </message>
+    <message>
+        <source>track %1</source>
+        <translation>Spur %1</translation>
+    </message>
+    <message>
+        <source>#%1 %2</source>
+        <translation>#%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 (lost)</source>
+        <translation>%1 (verloren)</translation>
+    </message>
+    <message>
+        <source>%1 (found)</source>
+        <translation>%1 (wiedergefunden)</translation>
     </message>
 </context>
 <context>
@@ -2507,6 +2566,14 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>A model from tofcli objects train that names the objects found</source>
         <translation>Ein Modell von tofcli objects train, das die gefundenen Objekte benennt</translation>
     </message>
+    <message>
+        <source>Export &amp;Tracks...</source>
+        <translation>&amp;Spuren exportieren...</translation>
+    </message>
+    <message>
+        <source>The tracks of the recording shown as CSV or JSON (Objects panel, Track Recording)</source>
+        <translation>Die Spuren der gezeigten Aufnahme als CSV oder JSON (Bereich Objekte, Aufnahme verfolgen)</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::ObjectsController</name>
@@ -2571,6 +2638,46 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Object model %1 loaded</source>
         <translation>Objektmodell %1 geladen</translation>
+    </message>
+    <message>
+        <source>%1 track(s) over %2 frame(s): lost %3 time(s), found again %4 time(s), %5 ended lost. Tracking %6 ms a frame; segmentation and recognition on %7 frame(s), %8 ms each.</source>
+        <translation>%1 Spur(en) über %2 Bild(er): %3-mal verloren, %4-mal wiedergefunden, %5 zuletzt verloren. Verfolgung %6 ms je Bild; Segmentierung und Erkennung auf %7 Bild(ern), je %8 ms.</translation>
+    </message>
+    <message>
+        <source>Track recording</source>
+        <translation>Aufnahme verfolgen</translation>
+    </message>
+    <message>
+        <source>Open a recording first.</source>
+        <translation>Zuerst eine Aufnahme öffnen.</translation>
+    </message>
+    <message>
+        <source>Tracking objects</source>
+        <translation>Objekte werden verfolgt</translation>
+    </message>
+    <message>
+        <source>Tracking stopped; the tracks before it are kept.</source>
+        <translation>Verfolgung angehalten; die Spuren bis dahin bleiben erhalten.</translation>
+    </message>
+    <message>
+        <source>Tracking failed: %1</source>
+        <translation>Verfolgung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Tracked %1 object(s) over %2 frame(s)</source>
+        <translation>%1 Objekt(e) über %2 Bild(er) verfolgt</translation>
+    </message>
+    <message>
+        <source>Export tracks</source>
+        <translation>Spuren exportieren</translation>
+    </message>
+    <message>
+        <source>Track the recording first (Objects panel, Track Recording).</source>
+        <translation>Zuerst die Aufnahme verfolgen (Bereich Objekte, Aufnahme verfolgen).</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>

@@ -252,54 +252,60 @@ cv::Point2f rescale(cv::Point2f p, double from, double to) {
 
 /// Why corners a detector returned are no board, as the end of "... found corners, but ":
 /// empty if they pass.
-std::string rejection(const std::vector<cv::Point2f>& corners, const cv::Mat& grey, const CheckerboardSpec& spec) {
-  const std::string size = std::to_string(spec.cols) + "x" + std::to_string(spec.rows);
+Text boardSize(const CheckerboardSpec& spec) { return Text::verbatim(std::to_string(spec.cols) + "x" + std::to_string(spec.rows)); }
+
+Text rejection(const std::vector<cv::Point2f>& corners, const cv::Mat& grey, const CheckerboardSpec& spec) {
   if (const auto [worst, squareSide] = gridFit(corners, spec); worst > 0.3 * squareSide)
     return "they do not lie on a regular grid";
   if (kink(corners, spec) > 0.2)
     return "a corner is off the line of its neighbours (glare, a saturated speck or something in front of the board)";
   if (!cellsAreChecked(corners, grey, spec))
-    return "they do not enclose alternately black and white squares (does the board have " + size + " inner corners?)";
+    return Text("they do not enclose alternately black and white squares (does the board have %1 inner corners?)", {boardSize(spec)});
   if (patternExtendsBeyond(corners, grey, spec))
-    return "the pattern carries on beyond them: they are " + size + " corners inside a bigger board (count its inner corners)";
+    return Text("the pattern carries on beyond them: they are %1 corners inside a bigger board (count its inner corners)",
+                {boardSize(spec)});
   return {};
 }
 
 struct Attempt {
-  std::string label;   ///< e.g. "sector-based at 2x after CLAHE"
-  std::string reason;  ///< empty: nothing found; otherwise why the corners were rejected
+  Text label;   ///< e.g. "the sector-based detector at 2x after CLAHE"
+  Text reason;  ///< empty: nothing found; otherwise why the corners were rejected
 };
 
-std::string scaleLabel(int scale) { return std::to_string(scale) + "x"; }
+Text scaleLabel(int scale) { return Text::verbatim(std::to_string(scale) + "x"); }
+
+/// "a, b and c" (last: " and ") or "a, b, c", as nested texts a GUI translates.
+Text joined(const std::vector<Text>& items, const char* separator, const char* last) {
+  Text out = items.empty() ? Text::verbatim("") : items[0];
+  for (size_t i = 1; i < items.size(); ++i) out = Text(i + 1 == items.size() ? last : separator, {out, items[i]});
+  return out;
+}
 
 /// The failure text: which detectors were tried, and why each failed or was rejected.
-std::string explainFailure(const std::vector<Attempt>& attempts, const CheckerboardSpec& spec, const DetectionOptions& o,
-                           const std::vector<int>& scales) {
-  const std::string size = std::to_string(spec.cols) + "x" + std::to_string(spec.rows);
-  std::vector<std::pair<std::string, std::vector<std::string>>> byReason;
+Text explainFailure(const std::vector<Attempt>& attempts, const CheckerboardSpec& spec, const DetectionOptions& o,
+                    const std::vector<int>& scales) {
+  std::vector<std::pair<Text, std::vector<Text>>> byReason;
   for (const auto& a : attempts) {
     if (a.reason.empty()) continue;
-    auto it = std::find_if(byReason.begin(), byReason.end(), [&](const auto& r) { return r.first == a.reason; });
+    auto it = std::find_if(byReason.begin(), byReason.end(), [&](const auto& r) { return r.first.str() == a.reason.str(); });
     if (it == byReason.end())
       byReason.push_back({a.reason, {a.label}});
     else
       it->second.push_back(a.label);
   }
-  std::string tried = o.sectorBased ? "OpenCV's sector-based and classic detectors" : "OpenCV's classic detector";
-  tried += " at ";
-  for (size_t i = 0; i < scales.size(); ++i) tried += (i ? (i + 1 == scales.size() ? " and " : ", ") : "") + scaleLabel(scales[i]);
-  if (o.clahe) tried += ", with and without local contrast equalisation (CLAHE)";
+  std::vector<Text> scaleLabels;
+  for (const int scale : scales) scaleLabels.push_back(scaleLabel(scale));
+  Text tried(o.sectorBased ? "OpenCV's sector-based and classic detectors at %1" : "OpenCV's classic detector at %1",
+             {joined(scaleLabels, "%1, %2", "%1 and %2")});
+  if (o.clahe) tried = Text("%1, with and without local contrast equalisation (CLAHE)", {tried});
   if (byReason.empty())
-    return "no " + size + " board found (is all of it in view, and the corner count right?): " + tried + " saw no board";
-  std::string s = "no usable " + size + " board: ";
-  for (size_t k = 0; k < byReason.size(); ++k) {
-    const auto& [reason, labels] = byReason[k];
-    if (k) s += "; ";
-    for (size_t i = 0; i < labels.size(); ++i) s += (i ? ", " : "") + labels[i];
-    s += " found corners, but " + reason;
-  }
+    return Text("no %1 board found (is all of it in view, and the corner count right?): %2 saw no board", {boardSize(spec), tried});
+  std::vector<Text> found;
+  for (const auto& [reason, labels] : byReason)
+    found.push_back(Text("%1 found corners, but %2", {joined(labels, "%1, %2", "%1, %2"), reason}));
+  Text s("no usable %1 board: %2", {boardSize(spec), joined(found, "%1; %2", "%1; %2")});
   const auto rejected = std::count_if(attempts.begin(), attempts.end(), [](const Attempt& a) { return !a.reason.empty(); });
-  if (static_cast<size_t>(rejected) < attempts.size()) s += "; otherwise " + tried + " saw no board";
+  if (static_cast<size_t>(rejected) < attempts.size()) s = Text("%1; otherwise %2 saw no board", {s, tried});
   return s;
 }
 
@@ -310,7 +316,8 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
   BoardDetection d;
   d.imageSize = image.size();
   if (image.empty()) {
-    d.failure = "empty image";
+    d.failureText = "empty image";
+    d.failure = d.failureText.str();
     return d;
   }
   const cv::Mat stretched = normaliseForDetection(image, options.lowPercentile, options.highPercentile);
@@ -352,10 +359,10 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
         if (sector && !options.sectorBased) continue;
         std::vector<cv::Point2f> corners;
         std::string method = sector ? "sector-based" : "classic + subpixel";
-        std::string label = sector ? "the sector-based detector" : "the classic detector";
-        const std::string where = std::string(" at ") + scaleLabel(scale) + (equalised ? " after CLAHE" : "");
-        label += where;
-        if (scale != 1) method += ", " + scaleLabel(scale) + " upsampled";
+        const Text label(sector ? (equalised ? "the sector-based detector at %1 after CLAHE" : "the sector-based detector at %1")
+                                : (equalised ? "the classic detector at %1 after CLAHE" : "the classic detector at %1"),
+                         {scaleLabel(scale)});
+        if (scale != 1) method += ", " + scaleLabel(scale).str() + " upsampled";
         if (equalised) method += ", CLAHE";
         bool found = false;
         if (sector) {
@@ -374,7 +381,7 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
           continue;
         }
         for (auto& c : corners) c = rescale(c, scale, checkScale);
-        std::string why = rejection(corners, check, spec);
+        const Text why = rejection(corners, check, spec);
         if (!why.empty()) {
           attempts.push_back({label, why});
           continue;
@@ -388,7 +395,8 @@ BoardDetection detectCheckerboard(const cv::Mat& image, const CheckerboardSpec& 
       }
     }
   }
-  d.failure = explainFailure(attempts, spec, options, scales);
+  d.failureText = explainFailure(attempts, spec, options, scales);
+  d.failure = d.failureText.str();
   return d;
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error/text.h"
+
 namespace tof::calib {
 
 /// A planar checkerboard: inner corners counted along a row (cols) and a column (rows).
@@ -56,6 +58,8 @@ struct BoardDetection {
   std::string method;
   /// Why not found (empty if found): which detectors were tried and what each saw.
   std::string failure;
+  /// The same as data, for a GUI to translate (core/error/text.h).
+  Text failureText;
   /// The board is seen mirrored (a mirrored image, or a board printed mirror-wise). Only
   /// boards with an odd number of inner corners both ways (even numbers of squares, 7x5)
   /// show it; on others a mirror image looks like the board itself.

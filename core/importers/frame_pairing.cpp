@@ -157,7 +157,7 @@ void pairFrames(ImportPlan& plan, const FrameLayout& l, bool byIndex, double fps
   }
   auto drop = [&](size_t missing, const char* what, std::string ImportFrameSource::*member) {
     if (missing == 0) return;
-    plan.notes.push_back(std::to_string(missing) + " depth image(s) have no " + what + " image and are left out");
+    plan.note(Text(std::string("%1 depth image(s) have no ") + what + " image and are left out", {Text::verbatim(std::to_string(missing))}));
     plan.frames.erase(std::remove_if(plan.frames.begin(), plan.frames.end(),
                                      [&](const ImportFrameSource& f) { return (f.*member).empty(); }),
                       plan.frames.end());
@@ -170,8 +170,8 @@ void pairFrames(ImportPlan& plan, const FrameLayout& l, bool byIndex, double fps
     const size_t n = plan.frames.size();
     for (const auto* s : {&amp, &col, &lab, &conf})
       if (!s->empty() && s->size() != n)
-        plan.notes.push_back("matched by index: " + std::to_string(s->size()) + " files against " + std::to_string(n) +
-                             " depth images; the surplus is ignored");
+        plan.note(Text("matched by index: %1 files against %2 depth images; the surplus is ignored",
+                       {Text::verbatim(std::to_string(s->size())), Text::verbatim(std::to_string(n))}));
   }
   // Timestamps from the names where they hold one, else from the frame rate.
   bool named = !plan.frames.empty();
@@ -185,8 +185,8 @@ void pairFrames(ImportPlan& plan, const FrameLayout& l, bool byIndex, double fps
                                        ", which sorts before it: timestamps out of order");
   }
   if (!named && !plan.frames.empty())
-    plan.notes.push_back("the file names hold no timestamps: frames are " + std::to_string(1000.0 / fps).substr(0, 5) +
-                         " ms apart (set the frame rate to change it)");
+    plan.note(Text("the file names hold no timestamps: frames are %1 ms apart (set the frame rate to change it)",
+                   {Text::verbatim(std::to_string(1000.0 / fps).substr(0, 5))}));
 }
 
 void attachYcbMeta(ImportPlan& plan, const FrameLayout& l) {

@@ -214,7 +214,7 @@ void warnIfEightBitDepth(ImportPlan& plan, const cv::Mat& firstRaw) {
     << n << " frame" << (n == 1 ? "" : "s") << " (the largest is " << static_cast<int>(largest) << ", "
     << largest * plan.depth.metresPerUnit << " m as " << plan.depth.describe()
     << "): 8-bit depth saved as 16-bit? Check the source, or give its depth scale (--depth-scale)";
-  plan.notes.push_back(s.str());
+  plan.note(Text::verbatim(s.str()));
 }
 
 // ---------------------------------------------------------------------------- the base format
@@ -249,9 +249,9 @@ void ImageFramesImporter::planCameras(ImportPlan& plan, ImportContext& context) 
   plan.info.hasConfidence = !first.confidence.empty();
   plan.depth = depthConvention();
   if (!how.empty())
-    plan.notes.push_back(how);
+    plan.note(Text::verbatim(how));
   else if (d.type() == CV_32FC1)
-    plan.notes.push_back("depth images are 32-bit float: read as metres");
+    plan.note("depth images are 32-bit float: read as metres");
   std::optional<double> fileScale;
   planRig(plan, context, w, h, cw, ch, knownCameras(plan, w, h, cw, ch), fileScale);
   if (fileScale && plan.depth.coding == DepthCoding::Linear) plan.depth.metresPerUnit = *fileScale;

@@ -42,8 +42,8 @@ void checkFrames(ImportPlan& plan, const ImportOptions& opt) {
     throw BadInputError(plan.source, "no complete frames to import (see the notes: " +
                                          (plan.notes.empty() ? std::string("none") : plan.notes.back()) + ")");
   if (opt.maxFrames > 0 && plan.frames.size() > static_cast<size_t>(opt.maxFrames)) {
-    plan.notes.push_back("importing the first " + std::to_string(opt.maxFrames) + " of " +
-                         std::to_string(plan.frames.size()) + " frames");
+    plan.note(Text("importing the first %1 of %2 frames",
+                   {Text::verbatim(std::to_string(opt.maxFrames)), Text::verbatim(std::to_string(plan.frames.size()))}));
     plan.frames.resize(static_cast<size_t>(opt.maxFrames));
   }
   for (const auto& f : plan.frames)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/camera/camera_model.h"
+#include "core/error/text.h"
 #include "core/importers/depth_coding.h"
 #include "core/io/frame.h"
 #include "core/io/recording.h"
@@ -69,15 +70,28 @@ struct ImportPlan {
   std::string format;            ///< id of importFormats()
   std::string formatDescription; ///< what was detected, for people
   RecordingInfo info;            ///< rig (intrinsics), streams, classes
-  std::string intrinsicsSource;  ///< where the intrinsics came from
+  std::string intrinsicsSource;  ///< where the intrinsics came from (intrinsicsFrom.str())
+  Text intrinsicsFrom;           ///< the same as data, for a GUI to translate (core/error/text.h)
   DepthConvention depth;
   std::vector<ImportFrameSource> frames;
-  std::vector<std::string> notes;  ///< unmatched frames, defaults assumed, ...
+  std::vector<std::string> notes;  ///< unmatched frames, defaults assumed, ... (noteTexts' str())
+  std::vector<Text> noteTexts;     ///< the same as data, one per note
   /// Label value in the source's images -> class id (0 = unlabelled). Empty: values are ids.
   std::map<int, std::uint16_t> labelClass;
   /// Colour is stored in another camera's frame (NYU raw): not on the depth grid.
   bool colourRegisteredToDepth = true;
   bool radialDistance = false;  ///< see ImportOptions
+
+  /// Adds a note, as text and as data.
+  void note(Text t) {
+    notes.push_back(t.str());
+    noteTexts.push_back(std::move(t));
+  }
+  /// Says where the intrinsics came from, as text and as data.
+  void setIntrinsicsSource(Text t) {
+    intrinsicsSource = t.str();
+    intrinsicsFrom = std::move(t);
+  }
 };
 
 /// Looks at `source` and builds the plan. Reads file lists, text indices, calibration files

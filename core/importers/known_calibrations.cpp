@@ -19,9 +19,9 @@ namespace {
 CameraModel defaultCamera(int w, int h, ImportPlan& plan) {
   // PrimeSense / Kinect v1 defaults at 640x480 (Open3D's camera_primesense.json), scaled.
   const double s = w / 640.0;
-  plan.intrinsicsSource = "assumed: PrimeSense defaults (fx = fy = 525 px at 640x480, centred); the source has "
-                          "no intrinsics (give the sensor's intrinsics)";
-  plan.notes.push_back("no intrinsics in the source: assuming PrimeSense defaults; give your sensor's intrinsics");
+  plan.setIntrinsicsSource("assumed: PrimeSense defaults (fx = fy = 525 px at 640x480, centred); the source has "
+                           "no intrinsics (give the sensor's intrinsics)");
+  plan.note("no intrinsics in the source: assuming PrimeSense defaults; give your sensor's intrinsics");
   return CameraModel("tof", w, h, {525.0 * s, 525.0 * s, (w - 1) / 2.0, (h - 1) / 2.0});
 }
 
@@ -109,7 +109,7 @@ void useYcbMeta(ImportPlan& plan, const std::string& meta, int w, int h, std::op
   const YcbMeta m = readYcbMeta(meta);
   fileScale = 1.0 / m.factorDepth;
   depth = CameraModel("tof", w, h, m.k);
-  plan.intrinsicsSource = "YCB-Video intrinsic_matrix (" + meta + ")";
+  plan.setIntrinsicsSource(Text("YCB-Video intrinsic_matrix (%1)", {Text::verbatim(meta)}));
   for (const auto& f : plan.frames) {
     if (f.meta == meta) continue;
     const YcbMeta o = readYcbMeta(f.meta);
@@ -121,10 +121,10 @@ void useYcbMeta(ImportPlan& plan, const std::string& meta, int w, int h, std::op
       throw BadInputError(f.meta, "intrinsic_matrix differs from the one in " + meta +
                                       ": a recording has one camera (import each camera's frames separately)");
   }
-  std::ostringstream note;
-  note << "YCB-Video frames: depth = value / factor_depth (" << m.factorDepth << ") and the camera from the "
-       << plan.frames.size() << " -meta.mat files (all agree)";
-  plan.notes.push_back(note.str());
+  std::ostringstream factor;
+  factor << m.factorDepth;
+  plan.note(Text("YCB-Video frames: depth = value / factor_depth (%1) and the camera from the %2 -meta.mat files (all agree)",
+                 {Text::verbatim(factor.str()), Text::verbatim(std::to_string(plan.frames.size()))}));
 }
 
 }  // namespace
@@ -144,11 +144,11 @@ void planRig(ImportPlan& plan, const ImportContext& context, int w, int h, int c
     if (f.depth) depth = sized(*f.depth, w, h, file, plan.frames.empty() ? std::string() : plan.frames.front().depth);
     if (f.colour) colour = f.colour;
     if (f.metresPerUnit) fileScale = f.metresPerUnit;
-    plan.intrinsicsSource = f.description + " (" + file + ")";
+    plan.setIntrinsicsSource(Text("%1 (%2)", {Text(f.description), Text::verbatim(file)}));
   }
   if (opt.intrinsics) {
     depth = CameraModel("tof", w, h, *opt.intrinsics);
-    plan.intrinsicsSource = "given by the user";
+    plan.setIntrinsicsSource("given by the user");
   }
   if (!depth) depth = defaultCamera(w, h, plan);
   plan.info.rig.tof = CameraModel("tof", w, h, depth->intrinsics(), depth->distortion());
@@ -171,9 +171,9 @@ void planRig(ImportPlan& plan, const ImportContext& context, int w, int h, int c
       c.camera = CameraModel("colour", cw, ch, {k.fx * sx, k.fy * sy, (k.cx + 0.5) * sx - 0.5, (k.cy + 0.5) * sy - 0.5},
                              depth->distortion());
       if (cw != w || ch != h)
-        plan.notes.push_back("colour is " + std::to_string(cw) + "x" + std::to_string(ch) + ", depth " + std::to_string(w) +
-                             "x" + std::to_string(h) + ", and there is no colour calibration: assuming both see the "
-                             "same field of view");
+        plan.note(Text("colour is %1, depth %2, and there is no colour calibration: assuming both see the same field of view",
+                       {Text::verbatim(std::to_string(cw) + "x" + std::to_string(ch)),
+                        Text::verbatim(std::to_string(w) + "x" + std::to_string(h))}));
     }
     plan.info.rig.colour = {c};
   }

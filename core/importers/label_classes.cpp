@@ -95,8 +95,8 @@ void planLabels(ImportPlan& plan, const ImportOptions& opt, const std::string& m
         names[v] = v == 0 ? "unlabelled" : "class " + std::to_string(v);
     }
     if (mask)
-      plan.notes.push_back("label images are masks: 0 is \"background\", " + std::to_string(*values.rbegin()) + " \"" +
-                           names.rbegin()->second + "\" (give a class file to name them otherwise)");
+      plan.note(Text("label images are masks: 0 is \"background\", %1 \"%2\" (give a class file to name them otherwise)",
+                     {Text::verbatim(std::to_string(*values.rbegin())), Text::verbatim(names.rbegin()->second)}));
   }
   std::uint16_t next = 1;
   for (const auto& [value, name] : names) {

@@ -54,6 +54,7 @@ class HelpReactionsTest : public QObject {
     QVERIFY2(!shown.isEmpty(), "no About box");
     QVERIFY(shown.contains(TOF_VERSION));
     QVERIFY(shown.contains(TOF_BUILD_COMMIT));
+    QVERIFY2(shown.contains(QString("Licence: %1").arg(TOF_LICENSE)), "the project's own licence");
     QVERIFY(shown.contains(qVersion()));
     QVERIFY(shown.contains(QT_VERSION_STR));
     for (const char* lib : {"VTK", "PCL", "OpenCV", "Eigen", "oneTBB", "LGPL-3.0", "BSD-3-Clause", "Apache-2.0", "MPL-2.0"})

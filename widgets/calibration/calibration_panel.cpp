@@ -35,6 +35,7 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/scrolling.h"
 #include "widgets/common/task_runner.h"
@@ -150,7 +151,9 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   chart_->setRenderHint(QPainter::Antialiasing);
   chart_->setMinimumHeight(180);
   chart_->chart()->setMargins(QMargins(4, 2, 4, 2));  // the bars keep their room in a short dock
-  chart_->chart()->setTitle(tr("Reprojection error per view (click a bar to reject or restore the view)"));
+  // A short title (a long one is elided in a narrow chart or a longer language); how to use
+  // the bars is the line under the chart, which wraps.
+  chart_->chart()->setTitle(tr("Reprojection error per view"));
   chart_->chart()->legend()->setAlignment(Qt::AlignBottom);
   image_ = new FrameImageView(this);
   image_->setMinimumSize(260, 110);
@@ -178,6 +181,11 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   middle->addWidget(coverageBox);
   auto* right = new QVBoxLayout;
   right->addWidget(chart_, 1);
+  auto* chartHint = new QLabel(tr("Click a bar to reject the view, or to restore a rejected one."), this);
+  chartHint->setObjectName("chartHint");
+  chartHint->setWordWrap(true);
+  chartHint->setEnabled(false);  // drawn greyed: a hint, not a value
+  right->addWidget(chartHint);
   auto* pictures = new QHBoxLayout;
   pictures->addWidget(image_, 1);
   pictures->addWidget(rig3d_, 1);
@@ -530,12 +538,13 @@ void CalibrationPanel::showView(int view) {
     }
     if (!det.found) {
       p.setPen(QColor(255, 80, 80));
-      p.drawText(img.rect().adjusted(4, 4, -4, -4), Qt::AlignTop | Qt::TextWordWrap, QString::fromStdString(det.failure));
+      p.drawText(img.rect().adjusted(4, 4, -4, -4), Qt::AlignTop | Qt::TextWordWrap,
+                 det.failureText.empty() ? QString::fromStdString(det.failure) : coreText(det.failureText));
     }
     image_->setImage(img);
     image_->setToolTip(tr("View %1").arg(view));
   } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    status_->setText(coreErrorText(e));
   }
 }
 
@@ -577,7 +586,7 @@ bool CalibrationPanel::exportYaml(const QString& folder) {
     status_->setText(tr("Exported %1 cameras to %2").arg(n).arg(folder));
     return true;
   } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    status_->setText(coreErrorText(e));
     return false;
   }
 }
@@ -598,7 +607,7 @@ bool CalibrationPanel::saveRig(const QString& file) {
     status_->setText(tr("Saved the rig to %1").arg(file));
     return true;
   } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    status_->setText(coreErrorText(e));
     return false;
   }
 }

@@ -9,7 +9,15 @@
 #include <exception>
 #include <string>
 
+#include "core/error/text.h"
+
 namespace tof::widgets {
+
+/// Core's descriptive texts (import plans' notes and sources, calibration's findings) in the
+/// user's language: the template is translated (context "tof::CoreTexts", listed for lupdate in
+/// core_error_text.cpp), the arguments put in, nested templates translated too, data kept as it
+/// is. A template without a translation stays in English.
+QString coreText(const Text& text);
 
 /// `message` (an exception's what()) with its last fixed part translated.
 QString coreErrorText(const std::string& message);

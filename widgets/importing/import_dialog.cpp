@@ -16,13 +16,16 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
+#include "core/importers/detail/file_layout.h"
 #include "core/importers/import_plan.h"
+#include "widgets/common/core_error_text.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/task_runner.h"
 
@@ -32,6 +35,79 @@ namespace {
 constexpr int kPreviewWidth = 220;  // both previews fit beside the report
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+/// How a 16-bit depth image encodes metres (DepthConvention::describe, translated).
+QString ImportDialog::depthCodingText(const DepthConvention& c) {
+  switch (c.coding) {
+    case DepthCoding::SunBitRotated: return tr("SUN RGB-D millimetres, bits rotated by 3");
+    case DepthCoding::NyuDisparity: return tr("NYU raw Kinect disparity, metres = 351.3 / (1092.5 - value)");
+    case DepthCoding::Linear: break;
+  }
+  if (std::abs(c.metresPerUnit - 0.001) < 1e-12) return tr("millimetres");
+  if (std::abs(c.metresPerUnit - 0.0002) < 1e-12) return tr("1/5000 m (TUM)");
+  std::ostringstream s;
+  s << c.metresPerUnit;
+  return tr("%1 m per unit").arg(fromStd(s.str()));
+}
+
+/// The plan for people (describePlan's lines, as tofcli import prints them), in the user's
+/// language: the labels and fixed words here, core's texts through coreText.
+QString ImportDialog::planSummary(const ImportPlan& plan) {
+  QStringList labels, values;
+  auto row = [&](const QString& label, const QString& value) {
+    labels << label;
+    values << value;
+  };
+  const CameraModel& t = plan.info.rig.tof;
+  auto num = [](double v) { return QString::number(v, 'f', 2); };
+  row(tr("format:"), QString("%1 (%2)").arg(fromStd(plan.format), coreText(Text(plan.formatDescription))));
+  row(tr("source:"), fromStd(plan.source));
+  row(tr("frames:"), QString::number(plan.frames.size()));
+  QString depth = QString("%1x%2").arg(t.width()).arg(t.height());
+  if (!plan.frames.empty() && plan.frames.front().cloud.empty()) {
+    // Float images (OpenEXR always, TIFF and .npy when float) hold metres; the convention is for integer ones.
+    const std::string ext = importers::extensionOf(plan.frames.front().depth);
+    if (ext == ".exr")
+      depth += tr(", metres (OpenEXR float)");
+    else if (ext == ".tiff" || ext == ".tif" || ext == ".npy")
+      depth += tr(", %1 if integer, metres if float").arg(depthCodingText(plan.depth));
+    else
+      depth += ", " + depthCodingText(plan.depth);
+  }
+  row(tr("depth:"), depth);
+  row(tr("intrinsics:"), tr("fx %1  fy %2  cx %3  cy %4")
+                             .arg(num(t.intrinsics().fx), num(t.intrinsics().fy), num(t.intrinsics().cx), num(t.intrinsics().cy)) +
+                             (t.distortion().isZero() ? QString() : tr("  (with distortion)")));
+  row({}, plan.intrinsicsFrom.empty() ? fromStd(plan.intrinsicsSource) : coreText(plan.intrinsicsFrom));
+  if (plan.radialDistance) row({}, tr("distances along each pixel's ray, converted to z"));
+  row(tr("amplitude:"), (plan.info.hasAmplitude ? tr("yes") : tr("none")) + (plan.info.hasConfidence ? tr(", confidence: yes") : QString()));
+  if (plan.info.rig.colour.empty()) {
+    row(tr("colour:"), tr("none"));
+  } else {
+    const auto& c = plan.info.rig.colour[0];
+    row(tr("colour:"), QString("%1x%2, fx %3, ").arg(c.camera.width()).arg(c.camera.height()).arg(num(c.camera.intrinsics().fx)) +
+                           (plan.colourRegisteredToDepth ? tr("registered to depth") : tr("own camera, pose from the calibration")));
+  }
+  if (plan.info.hasGroundTruth) {
+    QString classes;
+    for (const auto& c : plan.info.classes.classes()) classes += QString("%1 %2  ").arg(c.id).arg(fromStd(c.name));
+    row(tr("labels:"), classes);
+  }
+  if (plan.frames.size() > 1)
+    row(tr("duration:"), tr("%1 s").arg(num((plan.frames.back().tofTimestampNs - plan.frames.front().tofTimestampNs) / 1e9)));
+  for (size_t i = 0; i < plan.notes.size(); ++i)
+    row(tr("note:"), i < plan.noteTexts.size() ? coreText(plan.noteTexts[i]) : fromStd(plan.notes[i]));
+  // One column for the values, as wide as the longest label (13 characters in English, as tofcli prints it).
+  int width = 13;
+  for (const QString& l : labels) width = std::max(width, static_cast<int>(l.size()) + 1);
+  QString out;
+  for (int i = 0; i < labels.size(); ++i) out += labels[i].leftJustified(width) + values[i] + "\n";
+  return out;
+}
+
+namespace {
 
 QPixmap preview(const cv::Mat& bgr, int width) {
   if (bgr.empty()) return {};
@@ -275,7 +351,7 @@ void ImportDialog::inspect() {
         plan_ = result->plan;
         inspectedKey_ = key;
         const double pct = 100.0 * result->valid / std::max<double>(1.0, static_cast<double>(result->depth.total()));
-        report_->setPlainText(fromStd(describePlan(*plan_)) + tr("first frame: %1 % of the depth pixels valid").arg(pct, 0, 'f', 1));
+        report_->setPlainText(planSummary(*plan_) + tr("first frame: %1 % of the depth pixels valid").arg(pct, 0, 'f', 1));
         depthPreview_->setPixmap(preview(result->depth, kPreviewWidth));
         colourPreview_->setPixmap(preview(result->colour, kPreviewWidth));
         if (!targetEdited_) {

@@ -17,6 +17,7 @@ class QPushButton;
 namespace tof {
 struct ImportPlan;
 struct ImportOptions;
+struct DepthConvention;
 }  // namespace tof
 
 namespace tof::widgets {
@@ -43,6 +44,8 @@ class ImportDialog : public QDialog {
   /// What the inspection found (empty before one succeeded).
   QString planText() const;
   bool hasPlan() const { return plan_ != nullptr; }
+  /// A plan for people, in the user's language (what the report shows; tofcli prints describePlan).
+  static QString planSummary(const ImportPlan& plan);
 
  public Q_SLOTS:
   void inspect();
@@ -53,6 +56,7 @@ class ImportDialog : public QDialog {
   void importFinished(bool ok);
 
  private:
+  static QString depthCodingText(const DepthConvention& convention);
   ImportOptions options() const;
   void showError(const QString& message);
 

@@ -35,6 +35,8 @@ QString AboutReaction::aboutText() {
             "<p>Label Time-of-Flight and colour recordings, calibrate the rig and train per-pixel random forests.</p>"
             "<p>Build commit %2</p>")
              .arg(TOF_VERSION, commit) +
+         // The project's licence (LICENSE; installed as share/doc/tofworkbench/copyright).
+         tr("<p>Licence: %1 (share/doc/tofworkbench/copyright)</p>").arg(TOF_LICENSE) +
          QString("<table cellspacing=\"4\"><tr><th align=\"left\">%1</th><th align=\"left\">%2</th><th align=\"left\">%3</th></tr>%4</table>")
              .arg(tr("Library"), tr("Version"), tr("Licence"), rows);
 }

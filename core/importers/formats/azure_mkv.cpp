@@ -38,17 +38,17 @@ class AzureMkvFormat final : public FormatImporter {
     IntrinsicsFile cams;
     if (!opt.intrinsicsFile.empty()) {
       cams = readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);
-      plan.intrinsicsSource = cams.description + ", from " + opt.intrinsicsFile;
+      plan.setIntrinsicsSource(Text("%1, from %2", {Text(cams.description), Text::verbatim(opt.intrinsicsFile)}));
     } else if (!l.calibrationJson.empty()) {
       cams = readAzureCalibration(l.calibrationJson, file + " (calibration.json attachment)", l.depthWidth,
                                   l.depthHeight, cw, ch);
-      plan.intrinsicsSource = cams.description + ", from the recording's calibration.json attachment";
+      plan.setIntrinsicsSource(Text("%1, from the recording's calibration.json attachment", {Text(cams.description)}));
     } else if (!opt.intrinsics) {
       throw BadInputError(file, "has no calibration.json attachment; give the cameras (tofcli import --intrinsics FILE or --fx-fy-cx-cy)");
     }
     if (opt.intrinsics) {
       cams.depth = CameraModel("tof", l.depthWidth, l.depthHeight, *opt.intrinsics);
-      plan.intrinsicsSource = "given by the user";
+      plan.setIntrinsicsSource("given by the user");
     }
     if (!cams.depth) throw BadInputError(file, "the calibration describes no depth camera");
     plan.info.rig.name = plan.info.name;
@@ -56,7 +56,7 @@ class AzureMkvFormat final : public FormatImporter {
     plan.info.rig.colour.clear();
     if (l.hasColour) {
       if (!cams.colour)
-        plan.notes.push_back("the calibration has no colour camera: the colour track is left out");
+        plan.note("the calibration has no colour camera: the colour track is left out");
       else
         plan.info.rig.colour = {*cams.colour};
     }
@@ -79,8 +79,9 @@ class AzureMkvFormat final : public FormatImporter {
       plan.frames.push_back(std::move(f));
     }
     if (withoutColour > 0)
-      plan.notes.push_back(std::to_string(withoutColour) + " depth images have no colour image within half a frame and are left out");
-    if (l.unpairedColour > 0) plan.notes.push_back(std::to_string(l.unpairedColour) + " colour images have no depth image near them");
+      plan.note(Text("%1 depth images have no colour image within half a frame and are left out", {Text::verbatim(std::to_string(withoutColour))}));
+    if (l.unpairedColour > 0)
+      plan.note(Text("%1 colour images have no depth image near them", {Text::verbatim(std::to_string(l.unpairedColour))}));
     if (plan.frames.empty()) throw BadInputError(file, "no complete frames to import (see the notes)");
   }
 

@@ -39,8 +39,8 @@ class ClearGraspFormat final : public ImageFramesImporter {
 
   void planLabels(ImportPlan& plan, const ImportContext& context) const override {
     if (context.options.depthPattern.empty())
-      plan.notes.push_back("ClearGrasp: the raw D435 depth (holes where the transparent objects are); the opaque "
-                           "replicas' depth, the dataset's truth, imports with --depth \"*-opaque-depth-img.exr\"");
+      plan.note("ClearGrasp: the raw D435 depth (holes where the transparent objects are); the opaque "
+                "replicas' depth, the dataset's truth, imports with --depth \"*-opaque-depth-img.exr\"");
     importers::planLabels(plan, context.options, "transparent object");
   }
 };

@@ -50,8 +50,8 @@ bool planFromMatchFile(ImportPlan& plan, const std::string& folder, double fps) 
     f.tofTimestampNs = f.colourTimestampNs = secondsToNs(static_cast<double>(plan.frames.size()) / fps);
     plan.frames.push_back(std::move(f));
   }
-  plan.notes.push_back("frames paired by rgbd.match; " + std::to_string(1000.0 / fps).substr(0, 5) +
-                       " ms apart (set the frame rate to change it)");
+  plan.note(Text("frames paired by rgbd.match; %1 ms apart (set the frame rate to change it)",
+                 {Text::verbatim(std::to_string(1000.0 / fps).substr(0, 5))}));
   return true;
 }
 

@@ -44,7 +44,7 @@ void pairByTime(ImportPlan& plan, const FrameLayout& l, const ImportOptions& opt
     plan.frames.push_back(std::move(f));
   }
   if (pairs.size() < d.size())
-    plan.notes.push_back(std::to_string(d.size() - pairs.size()) + " depth frames have no colour frame close in time");
+    plan.note(Text("%1 depth frames have no colour frame close in time", {Text::verbatim(std::to_string(d.size() - pairs.size()))}));
 }
 
 class NyuFormat final : public ImageFramesImporter {
@@ -97,7 +97,7 @@ class NyuFormat final : public ImageFramesImporter {
     depthFromColour.translation() = Eigen::Vector3d(2.5031875059141302e-02, 6.6238747008330102e-04, -2.9342312935846411e-04);
     c.colourFromTof = depthFromColour.inverse();
     k.colour = c;
-    plan.intrinsicsSource = "NYU Depth v2 toolbox calibration (camera_params.m)";
+    plan.setIntrinsicsSource("NYU Depth v2 toolbox calibration (camera_params.m)");
     plan.colourRegisteredToDepth = false;
     return k;
   }

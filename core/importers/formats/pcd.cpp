@@ -64,11 +64,12 @@ class PcdFormat final : public FormatImporter {
     const CameraModel fitted("tof", w, h, k);
     std::ostringstream s;
     s.precision(4);
-    s << "recovered from the organized cloud (least squares, " << rms << " px RMS)";
-    plan.intrinsicsSource = s.str();
+    s << rms;
+    plan.setIntrinsicsSource(Text("recovered from the organized cloud (least squares, %1 px RMS)", {Text::verbatim(s.str())}));
     if (rms > 0.5)
-      plan.notes.push_back("the cloud's points do not project onto their grid positions like a pinhole camera (" +
-                           std::to_string(rms) + " px RMS): depth and intrinsics are approximate");
+      plan.note(Text("the cloud's points do not project onto their grid positions like a pinhole camera (%1 px RMS): "
+                     "depth and intrinsics are approximate",
+                     {Text::verbatim(std::to_string(rms))}));
     for (const auto& f : plan.frames) {
       const auto hf = checkPcd(f.cloud);
       if (hf.width != header.width || hf.height != header.height)

@@ -43,10 +43,11 @@ class TumFormat final : public ImageFramesImporter {
     }
     const size_t unmatchedDepth = depth.size() - pairs.size(), unmatchedRgb = rgb.size() - pairs.size();
     if (unmatchedDepth || unmatchedRgb) {
-      std::ostringstream s;
-      s << unmatchedDepth << " of " << depth.size() << " depth and " << unmatchedRgb << " of " << rgb.size()
-        << " colour images have no partner within " << opt.maxTimeGapS * 1000 << " ms and are left out";
-      plan.notes.push_back(s.str());
+      std::ostringstream gap;
+      gap << opt.maxTimeGapS * 1000;
+      const auto n = [](size_t v) { return Text::verbatim(std::to_string(v)); };
+      plan.note(Text("%1 of %2 depth and %3 of %4 colour images have no partner within %5 ms and are left out",
+                     {n(unmatchedDepth), n(depth.size()), n(unmatchedRgb), n(rgb.size()), Text::verbatim(gap.str())}));
     }
   }
 
@@ -55,8 +56,8 @@ class TumFormat final : public ImageFramesImporter {
 
   KnownCameras knownCameras(ImportPlan& plan, int w, int h, int, int) const override {
     if (w != 640 || h != 480) return {};
-    plan.intrinsicsSource = "TUM RGB-D default for registered depth (fx = fy = 525, cx = 319.5, cy = 239.5; "
-                            "give an intrinsics file for the fr1/fr2/fr3 calibrations)";
+    plan.setIntrinsicsSource("TUM RGB-D default for registered depth (fx = fy = 525, cx = 319.5, cy = 239.5; "
+                             "give an intrinsics file for the fr1/fr2/fr3 calibrations)");
     return {CameraModel("tof", w, h, {525.0, 525.0, 319.5, 239.5}), std::nullopt, false};
   }
 };

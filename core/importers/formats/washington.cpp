@@ -70,7 +70,7 @@ class WashingtonFormat final : public ImageFramesImporter {
   KnownCameras knownCameras(ImportPlan& plan, int w, int h, int, int) const override {
     // The dataset's own depthtoclouds.m: f = 570.3 px, centre (320, 240) 1-based.
     const double s = w / 640.0;
-    plan.intrinsicsSource = "University of Washington RGB-D dataset (depthtoclouds.m: f = 570.3 px, centre 319, 239)";
+    plan.setIntrinsicsSource("University of Washington RGB-D dataset (depthtoclouds.m: f = 570.3 px, centre 319, 239)");
     return {CameraModel("tof", w, h, {570.3 * s, 570.3 * s, 319.0 * s, 239.0 * s}), std::nullopt, false};
   }
 };
