@@ -54,7 +54,7 @@ using Lane = widgets::TaskScheduler::Lane;
 struct MainWindow::Reactions {
   std::unique_ptr<ReactionContext> context;
   MenuBuilders::FileMenu file;
-  LoadObjectModelReaction* loadObjectModel = nullptr;
+  MenuBuilders::ObjectsMenu objects;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), reactions_(std::make_unique<Reactions>()) {
@@ -92,7 +92,6 @@ void MainWindow::buildViews() {
                               this);
   labelling_ = new LabellingController(state_, display_, labelPanel_, undo_, tasks_, labellingOpen, this);
   training_ = new TrainingController(state_, {display_, labelling_, labelPanel_, preprocessPanel_, tasks_}, labellingOpen, this);
-  objects_ = new ObjectsController(state_, display_, objectsPanel_, tasks_, objectsOpen, this);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(display_->imagePane());
@@ -120,6 +119,7 @@ void MainWindow::buildViews() {
   timelineDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
   project_ = new ProjectController(state_, {display_, labelling_, training_, tasks_, undo_, browser_, timeline_, labelPanel_, frameLabel_, this},
                                    this);
+  objects_ = new ObjectsController(state_, display_, objectsPanel_, timeline_, tasks_, objectsOpen, this);
 
   preprocessDock_ = addDock(tr("Preprocessing"), "preprocessDock", widgets::scrolling(preprocessPanel_, "preprocessScroll", 240, this),
                             Qt::LeftDockWidgetArea);
@@ -213,6 +213,7 @@ void MainWindow::connectControllers() {
   connect(project_, &ProjectController::frameShown, objects_, [this] { objects_->recognise(); });
   connect(objects_, &ObjectsController::recognised, this, &MainWindow::objectsRecognised);
   connect(objects_, &ObjectsController::modelLoaded, this, &MainWindow::objectsModelLoaded);
+  connect(objects_, &ObjectsController::tracked, this, &MainWindow::objectsTracked);
   connect(objects_, &ObjectsController::message, statusBar(), &QStatusBar::showMessage);
   connect(objects_, &ObjectsController::failed, this, error);
 }
@@ -233,8 +234,9 @@ void MainWindow::buildActions() {
   nav->addSeparator();
   nav->addAction(reactions_->file.open);
   nav->addAction(reactions_->file.demo);
-  reactions_->loadObjectModel = MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this, ctx);
-  connect(objectsPanel_, &widgets::ObjectsPanel::loadModelRequested, reactions_->loadObjectModel->action(), &QAction::trigger);
+  reactions_->objects = MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this, ctx);
+  connect(objectsPanel_, &widgets::ObjectsPanel::loadModelRequested, reactions_->objects.loadModel->action(), &QAction::trigger);
+  connect(objectsPanel_, &widgets::ObjectsPanel::exportTracksRequested, reactions_->objects.exportTracks->action(), &QAction::trigger);
   labelling_->addPaintingKeys(this, [this] { return labelDock_->isVisible(); }, [this] { training_->train(); });
   MenuBuilders::buildHelpMenu(menuBar()->addMenu(tr("&Help")), ctx);
   // Actions that need a project or a recording follow what is open.
@@ -308,7 +310,8 @@ void MainWindow::openObjects() {
   objects_->recognise();
 }
 
-bool MainWindow::loadObjectModel(const QString& path) { return reactions_->loadObjectModel->loadFrom(path); }
+bool MainWindow::loadObjectModel(const QString& path) { return reactions_->objects.loadModel->loadFrom(path); }
+bool MainWindow::exportTracks(const QString& path) { return reactions_->objects.exportTracks->exportTo(path); }
 
 void MainWindow::evaluateModels(int a, int b) {
   if (!evaluation_) openEvaluation();

@@ -122,6 +122,8 @@ class MainWindow : public QMainWindow {
   /// Tools > Load Object Model without its dialog: reads `path` in the background (objectsModelLoaded
   /// follows). False, with a message, if it could not start.
   bool loadObjectModel(const QString& path);
+  /// Tools > Export Tracks without its dialog: CSV for a .csv name, JSON otherwise.
+  bool exportTracks(const QString& path);
   widgets::LabelPanel* labelPanel() const { return labelPanel_; }
   /// Label image of the frame shown (CV_16UC1 on the ToF grid); empty without a project.
   const cv::Mat& labels() const { return state_.labels; }
@@ -214,6 +216,8 @@ class MainWindow : public QMainWindow {
   /// The objects of frame `index` were found (`ok` false: the Objects panel says why not).
   void objectsRecognised(int index, bool ok);
   void objectsModelLoaded(bool ok);
+  /// Track Recording ended (`ok` false: stopped or failed).
+  void objectsTracked(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 

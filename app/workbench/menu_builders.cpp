@@ -104,7 +104,7 @@ void MenuBuilders::buildFrameMenu(QMenu* menu, QToolBar* nav, widgets::FrameBrow
 
 }
 
-LoadObjectModelReaction* MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx) {
+MenuBuilders::ObjectsMenu MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx) {
   QObject::connect(action(menu, tr("&Calibrate Rig..."), QKeySequence(tr("Ctrl+K")),
                  tr("Calibrate the ToF and colour cameras from the checkerboard recording shown")),
           &QAction::triggered, window, &MainWindow::openCalibration);
@@ -123,8 +123,12 @@ LoadObjectModelReaction* MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* w
   QObject::connect(action(menu, tr("&Objects..."), QKeySequence(tr("Ctrl+Shift+O")),
                           tr("The whole objects on the table in the frame shown, found and named by an object model")),
                    &QAction::triggered, window, &MainWindow::openObjects);
-  return new LoadObjectModelReaction(
+  ObjectsMenu m;
+  m.loadModel = new LoadObjectModelReaction(
       action(menu, tr("Load Object &Model..."), {}, tr("A model from tofcli objects train that names the objects found")), ctx);
+  m.exportTracks = new ExportTracksReaction(
+      action(menu, tr("Export &Tracks..."), {}, tr("The tracks of the recording shown as CSV or JSON (Objects panel, Track Recording)")), ctx);
+  return m;
 }
 
 void MenuBuilders::buildHelpMenu(QMenu* menu, ReactionContext& ctx) {

@@ -25,6 +25,7 @@ class ExportPredictionsReaction;
 class ExportLabelsReaction;
 class ExportFrameCloudReaction;
 class LoadObjectModelReaction;
+class ExportTracksReaction;
 
 class MenuBuilders {
   Q_DECLARE_TR_FUNCTIONS(tof::workbench::MenuBuilders)
@@ -49,9 +50,14 @@ class MenuBuilders {
   /// Frame navigation (Home, PageUp, PageDown, End) in the menu and on the tool bar, with the
   /// project's recording chooser.
   static void buildFrameMenu(QMenu* menu, QToolBar* nav, widgets::FrameBrowser* browser, ProjectController* project);
+  /// The Objects workspace's reactions, which its panel's buttons run too.
+  struct ObjectsMenu {
+    LoadObjectModelReaction* loadModel = nullptr;
+    ExportTracksReaction* exportTracks = nullptr;
+  };
   /// The workspaces' panels: calibration, preprocessing, labels, evaluation, objects (with
-  /// loading an object model, whose reaction the window keeps for its panel's button).
-  static LoadObjectModelReaction* buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx);
+  /// loading an object model and exporting tracks).
+  static ObjectsMenu buildToolsMenu(QMenu* menu, MainWindow* window, ReactionContext& ctx);
   /// The user guide and the About box (version, build, libraries and licences).
   static void buildHelpMenu(QMenu* menu, ReactionContext& ctx);
 

@@ -19,6 +19,8 @@ struct PixelModel;
 }
 namespace objects {
 struct FrameRecognition;
+struct FrameTracks;
+struct TrackingRun;
 }
 }  // namespace tof
 
@@ -40,6 +42,11 @@ struct ObjectsView {
   std::shared_ptr<const objects::FrameRecognition> result;
   std::shared_ptr<const Frame> of;  ///< the frame it was made from (held: its address is never another's)
   int frame = -1;
+  /// Tracks over the whole of the recording in folder `tracksOf` (Track Recording), shown while
+  /// `showTracks`.
+  std::shared_ptr<const objects::TrackingRun> tracks;
+  std::string tracksOf;
+  bool showTracks = true;
   void clear() {
     result.reset();
     of.reset();
@@ -77,6 +84,8 @@ struct WorkbenchState {
   const objects::FrameRecognition* shownObjects() const {
     return frame && objects.of == frame ? objects.result.get() : nullptr;
   }
+  /// The tracks in the frame shown, when the recording shown was tracked; null otherwise.
+  const objects::FrameTracks* shownTracks() const;
   cv::Mat shownPrediction() const {
     return forest.recording == recordingIndex && forest.frame == shownFrame ? forest.label : cv::Mat();
   }

@@ -2,10 +2,12 @@
 // object-mix recording (core/synth, made here) every object is found, outlined on the 2D view
 // (depth grid and both colour cameras) and boxed in 3D; an object model learnt here from a
 // synthetic object-views recording names them; settings re-run it; a broken model file is refused
-// with the old model kept. On a real Kinect frame, the UW RGB-D Scenes table_1 recording
+// with the old model kept; an object-track recording is tracked from end to end, drawn on the
+// views and the timeline and exported as the core's tracker writes it. On a real Kinect frame, the UW RGB-D Scenes table_1 recording
 // (../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1, imported here; skipped when
 // absent), the objects on the table are found at 640x480.
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -24,9 +26,11 @@
 #include "core/io/recording.h"
 #include "core/objects/labelled_views.h"
 #include "core/objects/object_model_file.h"
+#include "core/objects/tracking.h"
 #include "core/synth/generator.h"
 #include "tests/support/test_support.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/browser/timeline_strip.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -64,6 +68,7 @@ class ObjectsWorkspaceTest : public QObject {
   void nextFrameIsRecognisedToo();
   void brokenModelIsRefusedAndTheOldOneKept();
   void closingThePanelClearsTheViews();
+  void trackRecordingFollowsTheObjectsAndExports();
   void realKinectFrameOfTheUwTable();
   void cleanupTestCase();
 
@@ -242,6 +247,57 @@ void ObjectsWorkspaceTest::closingThePanelClearsTheViews() {
   window_->openObjects();
   QVERIFY(waitRecognised());
   QVERIFY(!window_->imageView()->outlines().isEmpty());
+}
+
+void ObjectsWorkspaceTest::trackRecordingFollowsTheObjectsAndExports() {
+  // Two objects sliding and turning on the table over 16 frames (tofcli synth --kind object-track).
+  tof::synth::SynthSettings track;
+  track.kind = tof::synth::SceneKind::ObjectTrack;
+  track.frames = 16;
+  track.seed = 8;
+  track.trackObjects = 2;
+  const QString folder = dir_.filePath("track");
+  tof::synth::writeSyntheticRecording(track, folder.toStdString());
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  QVERIFY(window_->openPath(folder));
+  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  QVERIFY(waitRecognised());
+  QSignalSpy tracked(window_, &MainWindow::objectsTracked);
+  auto* button = window_->objectsPanel()->findChild<QPushButton*>("objectsTrack");
+  QVERIFY(button && button->isEnabled());
+  QTest::mouseClick(button, Qt::LeftButton);
+  QVERIFY(tracked.wait(120000));
+  QCOMPARE(tracked.last().at(0).toBool(), true);
+  const QString text = window_->objectsPanel()->trackingText();
+  QVERIFY2(text.startsWith("2 track(s) over 16 frame(s)"), qPrintable(text));
+  // A bar per track on the timeline, a window per track on the frame shown.
+  QCOMPARE(window_->timeline()->laneCount(), 2);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 5000);
+  for (const auto& o : window_->imageView()->outlines()) QVERIFY2(o.caption.startsWith("#"), qPrintable(o.caption));
+  window_->frameBrowser()->setCurrentFrame(10);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 10, 10000);
+  QVERIFY(!window_->imageView()->outlines().isEmpty());
+  QVERIFY(window_->saveScreenshot(screenshotPath("objects_tracks.png")));
+  // The export is what the core's tracker writes for the same recording, model and settings
+  // (tofcli objects track runs the same code).
+  const QString csv = dir_.filePath("tracks.csv");
+  QVERIFY(window_->exportTracks(csv));
+  const tof::RecordingReader reader(folder.toStdString());
+  auto model = std::make_shared<tof::objects::ObjectModel>(tof::objects::readObjectModel(model_.toStdString()));
+  const auto run = tof::objects::trackRecording([&](int i) { return reader.readFrame(i); }, reader.frameCount(), reader.rig(),
+                                                std::shared_ptr<const tof::objects::ObjectClassifier>(model, &model->classifier),
+                                                window_->objectsPanel()->settings(), {});
+  QFile written(csv);
+  QVERIFY(written.open(QIODevice::ReadOnly));
+  QCOMPARE(written.readAll().toStdString(), tof::objects::tracksToCsv(run));
+  QCOMPARE(run.frames.size(), size_t(16));
+  // Hiding the tracks gives the frame's own detections back.
+  window_->objectsPanel()->findChild<QCheckBox*>("objectsShowTracks")->click();
+  QCOMPARE(window_->timeline()->laneCount(), 0);
+  QVERIFY(waitRecognised());
+  for (const auto& o : window_->imageView()->outlines()) QVERIFY2(!o.caption.startsWith("#"), qPrintable(o.caption));
+  window_->objectsPanel()->findChild<QCheckBox*>("objectsShowTracks")->click();
+  QCOMPARE(window_->timeline()->laneCount(), 2);
 }
 
 void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {

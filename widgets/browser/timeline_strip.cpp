@@ -44,6 +44,7 @@ void TimelineStrip::setRecording(const RecordingReader* reader) {
   current_ = -1;
   thumbs_.clear();
   pending_.clear();
+  lanes_.clear();
   requestThumbnails();
   update();
 }
@@ -80,6 +81,11 @@ int TimelineStrip::frameAt(int x) const {
   if (frames_ <= 1) return 0;
   const double t = (x - kMargin) / std::max(1.0, width() - 2.0 * kMargin);
   return std::clamp(static_cast<int>(std::lround(t * (frames_ - 1))), 0, frames_ - 1);
+}
+
+void TimelineStrip::setLanes(const QVector<Lane>& lanes) {
+  lanes_ = lanes;
+  update();
 }
 
 int TimelineStrip::xOf(int frame) const {
@@ -162,6 +168,29 @@ void TimelineStrip::paintEvent(QPaintEvent*) {
                                      : QString::number(t, 'f', span < 10 ? 2 : 1) + " s";
     const int x = std::clamp(xOf(f) - 20, 0, width() - 50);
     p.drawText(x, y, text);
+  }
+  if (!lanes_.isEmpty()) {
+    // Up to 12 bars of 3 pixels over the thumbnails' lower part; more tracks share the last one.
+    const QRect band = thumbRect(0);
+    const int rows = std::min<int>(lanes_.size(), 12);
+    const int bottom = band.bottom() - 1;
+    for (int l = 0; l < lanes_.size(); ++l) {
+      const Lane& lane = lanes_[l];
+      const int top = bottom - 4 * (std::min(l, rows - 1) + 1) + 1;
+      for (int f = 0; f < lane.state.size() && f < frames_;) {
+        const char st = lane.state[f];
+        int g = f + 1;
+        while (g < lane.state.size() && g < frames_ && lane.state[g] == st) ++g;
+        if (st != 0) {
+          const int x0 = xOf(f), x1 = std::max(x0 + 2, g >= frames_ ? xOf(frames_ - 1) : xOf(g));
+          if (st == 1)
+            p.fillRect(QRect(x0, top, x1 - x0, 3), lane.colour);
+          else
+            p.fillRect(QRect(x0, top + 1, x1 - x0, 1), lane.colour);
+        }
+        f = g;
+      }
+    }
   }
   if (current_ >= 0) {
     const int x = xOf(current_);

@@ -3,7 +3,9 @@
 // shown frame. Click or drag anywhere to scrub; thumbnails (depth only) load in the
 // background, only for the frames the strip has room to show, so a recording of any length
 // costs a handful of decoded depth images.
+#include <QColor>
 #include <QHash>
+#include <QVector>
 #include <QImage>
 #include <QWidget>
 #include <memory>
@@ -32,6 +34,16 @@ class TimelineStrip : public QWidget {
   int loadedThumbnails() const { return thumbs_.size(); }
   QSize sizeHint() const override { return {800, 96}; }
 
+  /// Bars along the bottom of the thumbnails, one per track of the Objects workspace: where in
+  /// the recording its object is seen (a bar in its colour) and lost (a thin line). `state` per
+  /// frame: 0 not there, 1 seen, 2 lost. Empty: none; setRecording clears them.
+  struct Lane {
+    QColor colour;
+    QVector<char> state;
+  };
+  void setLanes(const QVector<Lane>& lanes);
+  int laneCount() const { return lanes_.size(); }
+
  Q_SIGNALS:
   void frameRequested(int index);
   /// True while the mouse drags along the strip.
@@ -55,6 +67,7 @@ class TimelineStrip : public QWidget {
   int frames_ = 0, current_ = -1;
   bool scrubbing_ = false;
   QHash<int, QImage> thumbs_;
+  QVector<Lane> lanes_;
   QSet<int> pending_;
   std::unique_ptr<QThreadPool> pool_;
   std::shared_ptr<int> generation_;  // bumped on every setRecording: late thumbnails are dropped

@@ -1,5 +1,6 @@
 #include "widgets/objects/objects_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -125,13 +126,47 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setMinimumHeight(140);
-  layout->addWidget(table_, 1);
+  table_->setMinimumHeight(120);
+  layout->addWidget(table_);
   summary_ = new QLabel(this);
   summary_->setObjectName("objectsSummary");
   summary_->setWordWrap(true);
   summary_->setMinimumHeight(2 * summary_->fontMetrics().lineSpacing());
   layout->addWidget(summary_);
+
+  auto* trackBox = new QGroupBox(tr("Tracking"), this);
+  auto* trackLayout = new QVBoxLayout(trackBox);
+  auto* trackButtons = new QHBoxLayout;
+  track_ = new QPushButton(tr("Track Recording"), trackBox);
+  track_->setObjectName("objectsTrack");
+  track_->setToolTip(tr("Follow every object found in the first frame through the whole recording (CamShift on colour and "
+                        "depth), finding lost ones again by segmentation and the model"));
+  exportTracks_ = new QPushButton(tr("Export Tracks..."), trackBox);
+  exportTracks_->setObjectName("objectsExportTracks");
+  exportTracks_->setToolTip(tr("Each track's box, class and 3D pose per frame as CSV or JSON"));
+  trackButtons->addWidget(track_);
+  trackButtons->addWidget(exportTracks_);
+  trackButtons->addStretch(1);
+  trackLayout->addLayout(trackButtons);
+  showTracks_ = new QCheckBox(tr("Show the tracks on the views and the timeline"), trackBox);
+  showTracks_->setObjectName("objectsShowTracks");
+  showTracks_->setChecked(true);
+  trackLayout->addWidget(showTracks_);
+  tracking_ = new QLabel(trackBox);
+  tracking_->setObjectName("objectsTracking");
+  tracking_->setWordWrap(true);
+  trackLayout->addWidget(tracking_);
+  layout->addWidget(trackBox);
+  layout->addStretch(1);
+  setTracking(tr("Not tracked yet."), false);
+  connect(track_, &QPushButton::clicked, this, [this] {
+    if (trackingBusy_)
+      Q_EMIT cancelTrackingRequested();
+    else
+      Q_EMIT trackRequested();
+  });
+  connect(exportTracks_, &QPushButton::clicked, this, &ObjectsPanel::exportTracksRequested);
+  connect(showTracks_, &QCheckBox::toggled, this, &ObjectsPanel::showTracksChanged);
 
   setSettings(objects::SegmentationSettings{});
   setModel({}, {});
@@ -230,6 +265,21 @@ void ObjectsPanel::showMessage(const QString& text) {
 }
 
 void ObjectsPanel::setBusy(bool busy) { summary_->setText(busy ? tr("Finding objects...") : lastSummary_); }
+
+void ObjectsPanel::setTracking(const QString& text, bool haveTracks) {
+  tracking_->setText(text);
+  exportTracks_->setEnabled(haveTracks);
+  showTracks_->setEnabled(haveTracks);
+}
+
+void ObjectsPanel::setTrackingBusy(bool busy) {
+  trackingBusy_ = busy;
+  track_->setText(busy ? tr("Stop Tracking") : tr("Track Recording"));
+}
+
+bool ObjectsPanel::showTracks() const { return showTracks_->isChecked() && showTracks_->isEnabled(); }
+
+QString ObjectsPanel::trackingText() const { return tracking_->text(); }
 
 int ObjectsPanel::rowCount() const { return table_->rowCount(); }
 

@@ -2,7 +2,9 @@
 // The Objects workspace's panel: how the shown frame is segmented into whole objects (seeds 001
 // and 002: the table plane's method, the height band above it, the tray distance, the cluster
 // tolerance), the object model that names them, and what was found: one row per object with
-// its class, confidence and size. Changing a setting asks for the frame again (settingsChanged).
+// its class, confidence and size; and tracking them over the whole recording (seed 002's
+// CamShift with re-detection), shown per frame and exported. Changing a setting asks for the
+// frame again (settingsChanged).
 #include <QColor>
 #include <QString>
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include "core/objects/segmentation.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -58,10 +61,22 @@ class ObjectsPanel : public QWidget {
   int rowCount() const;
   QString summary() const;
 
+  /// Tracking the recording: what the last run found (or why there is none); `haveTracks`
+  /// enables showing and exporting them.
+  void setTracking(const QString& text, bool haveTracks);
+  /// Tracking is running (the button stops it).
+  void setTrackingBusy(bool busy);
+  bool showTracks() const;
+  QString trackingText() const;
+
  Q_SIGNALS:
   void settingsChanged();
   void loadModelRequested();
   void clearModelRequested();
+  void trackRequested();
+  void cancelTrackingRequested();
+  void exportTracksRequested();
+  void showTracksChanged();
 
  private:
   void updateEnabled();
@@ -80,6 +95,11 @@ class ObjectsPanel : public QWidget {
   QPushButton* clearModel_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* summary_ = nullptr;
+  QPushButton* track_ = nullptr;
+  QPushButton* exportTracks_ = nullptr;
+  QCheckBox* showTracks_ = nullptr;
+  QLabel* tracking_ = nullptr;
+  bool trackingBusy_ = false;
   QString lastSummary_;
   objects::SegmentationSettings base_;  // the settings the panel does not show, kept as set
 };

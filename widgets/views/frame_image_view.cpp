@@ -173,7 +173,7 @@ void FrameImageView::paintOutlines(QPainter& painter) const {
   const QFontMetrics metrics(painter.font());
   for (const Outline& o : outlines_) {
     QRectF bounds;
-    painter.setPen(QPen(o.colour, 2));
+    painter.setPen(QPen(o.colour, 2, o.dashed ? Qt::DashLine : Qt::SolidLine));
     painter.setBrush(Qt::NoBrush);
     for (const QPolygonF& ring : o.rings) {
       QPolygonF shown;

@@ -49,6 +49,7 @@ class FrameImageView : public QWidget {
     QVector<QPolygonF> rings;
     QString caption;
     QColor colour;
+    bool dashed = false;  ///< a guess rather than a measurement (a track lost this frame)
   };
   /// Replaces the outlines drawn; an empty list draws none.
   void setOutlines(const QVector<Outline>& outlines);

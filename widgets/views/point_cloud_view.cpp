@@ -253,12 +253,13 @@ void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::ve
     caption->SetPosition(at[i][0], at[i][1], at[i][2]);
     const cv::Vec3b c = i < colours.size() ? colours[i] : cv::Vec3b(255, 255, 255);
     vtkTextProperty* t = caption->GetTextProperty();
-    // White on the tag's colour, as the 2D view draws it: readable over any cloud colour.
+    // White on the tag's colour, as the 2D view draws it. The plate is opaque: a translucent
+    // one comes out in other hues (the window's alpha channel takes part in the blend).
     t->SetFontSize(14);
     t->SetBold(true);
     t->SetColor(1, 1, 1);
     t->SetBackgroundColor(c[2] / 255.0, c[1] / 255.0, c[0] / 255.0);
-    t->SetBackgroundOpacity(0.85);
+    t->SetBackgroundOpacity(1.0);
     t->SetJustificationToCentered();
     t->SetVerticalJustificationToBottom();
     d_->renderer->AddActor(caption);

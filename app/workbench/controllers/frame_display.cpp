@@ -24,6 +24,7 @@
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
 #include "core/objects/frame_recognition.h"
+#include "core/objects/tracking.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
 #include "core/registration/registration.h"
@@ -486,12 +487,62 @@ void FrameDisplay::refreshObjects() {
   drawObjects3D();
 }
 
+namespace {
+
+QString trackCaption(const objects::TrackedObject& t) {
+  const QString name = t.className.empty() ? FrameDisplay::tr("track %1").arg(t.id)
+                                           : FrameDisplay::tr("#%1 %2").arg(t.id).arg(QString::fromStdString(t.className));
+  switch (t.state) {
+    case objects::TrackState::Lost: return FrameDisplay::tr("%1 (lost)").arg(name);
+    case objects::TrackState::Redetected: return FrameDisplay::tr("%1 (found)").arg(name);
+    case objects::TrackState::Tracked: break;
+  }
+  return name;
+}
+
+/// A track's CamShift window on the depth grid, or carried at the track's depth into colour
+/// camera `camera`'s image.
+QPolygonF trackRing(const objects::TrackedObject& t, const Rig& rig, int camera) {
+  cv::Point2f corners[4];
+  t.ellipse.size.area() > 0 ? t.ellipse.points(corners) : cv::RotatedRect(cv::Point2f(t.box.x + 0.5f * t.box.width, t.box.y + 0.5f * t.box.height),
+                                                                          cv::Size2f(t.box.size()), 0).points(corners);
+  QPolygonF ring;
+  for (const cv::Point2f& c : corners) {
+    if (camera < 0) {
+      ring << QPointF(c.x, c.y);
+      continue;
+    }
+    const ColourCamera& cam = rig.colour[static_cast<size_t>(camera)];
+    const Eigen::Vector3d p = cam.colourFromTof * rig.tof.unproject(Eigen::Vector2d(c.x, c.y), t.centroid.z());
+    Eigen::Vector2d uv;
+    if (!cam.camera.project(p, uv)) return {};
+    ring << QPointF(uv.x(), uv.y());
+  }
+  return ring;
+}
+
+}  // namespace
+
 void FrameDisplay::drawObjects2D() {
   QVector<widgets::FrameImageView::Outline> outlines;
-  const objects::FrameRecognition* shown = hooks_.objectsOpen && hooks_.objectsOpen() ? s_.shownObjects() : nullptr;
+  const bool open = hooks_.objectsOpen && hooks_.objectsOpen();
+  const objects::FrameRecognition* shown = open ? s_.shownObjects() : nullptr;
+  const objects::FrameTracks* tracks = open ? s_.shownTracks() : nullptr;
   const bool tofGrid = onToFGrid(stream());
   const int camera = paintedColourCamera();
-  if (shown && s_.recording && (tofGrid || camera >= 0)) {
+  if (tracks && s_.recording && (tofGrid || camera >= 0)) {
+    // Tracks instead of this frame's detections: what the tracker followed.
+    for (const objects::TrackedObject& t : tracks->tracks) {
+      widgets::FrameImageView::Outline outline;
+      const QPolygonF ring = trackRing(t, s_.recording->rig(), tofGrid ? -1 : camera);
+      if (ring.isEmpty() || (t.state == objects::TrackState::Lost && t.box.empty())) continue;
+      outline.rings << ring;
+      outline.colour = widgets::objectColour(static_cast<std::uint16_t>(t.classIndex + 1), t.id);
+      outline.caption = trackCaption(t);
+      outline.dashed = t.state == objects::TrackState::Lost;
+      outlines << outline;
+    }
+  } else if (shown && s_.recording && (tofGrid || camera >= 0)) {
     for (const objects::SegmentedObject& o : shown->found.objects) {
       widgets::FrameImageView::Outline outline;
       for (const auto& contour : objects::objectOutline(o, s_.recording->rig(), tofGrid ? -1 : camera)) {
@@ -513,8 +564,28 @@ void FrameDisplay::drawObjects3D() {
   std::vector<cv::Vec3f> from, to, tags;
   std::vector<cv::Vec3b> colours, tagColours;
   std::vector<QString> captions;
-  const objects::FrameRecognition* shown = hooks_.objectsOpen && hooks_.objectsOpen() ? s_.shownObjects() : nullptr;
-  if (shown) {
+  const bool open = hooks_.objectsOpen && hooks_.objectsOpen();
+  const objects::FrameRecognition* shown = open ? s_.shownObjects() : nullptr;
+  const objects::FrameTracks* tracks = open ? s_.shownTracks() : nullptr;
+  if (tracks) {
+    // Each measured track's pose: its principal axes from the centroid (10, 6 and 4 cm).
+    for (const objects::TrackedObject& t : tracks->tracks) {
+      if (!t.measured) continue;
+      const QColor c = widgets::objectColour(static_cast<std::uint16_t>(t.classIndex + 1), t.id);
+      const cv::Vec3b bgr(static_cast<uchar>(c.blue()), static_cast<uchar>(c.green()), static_cast<uchar>(c.red()));
+      const cv::Vec3f o(t.centroid.x(), t.centroid.y(), t.centroid.z());
+      const float lengths[3] = {0.10f, 0.06f, 0.04f};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3f end = t.centroid + lengths[k] * t.axes.col(k);
+        from.push_back(o);
+        to.emplace_back(end.x(), end.y(), end.z());
+        colours.push_back(bgr);
+      }
+      tags.emplace_back(o[0], o[1] - 0.06f, o[2]);
+      tagColours.push_back(bgr);
+      captions.push_back(trackCaption(t));
+    }
+  } else if (shown) {
     for (const objects::SegmentedObject& o : shown->found.objects) {
       const QColor c = widgets::objectColour(o.classId, o.id);
       const cv::Vec3b bgr(static_cast<uchar>(c.blue()), static_cast<uchar>(c.green()), static_cast<uchar>(c.red()));

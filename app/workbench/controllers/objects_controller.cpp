@@ -1,6 +1,7 @@
 #include "app/workbench/controllers/objects_controller.h"
 
 #include <QFileInfo>
+#include <algorithm>
 #include <QStringList>
 
 #include "app/workbench/controllers/frame_display.h"
@@ -10,6 +11,9 @@
 #include "core/io/recording.h"
 #include "core/objects/frame_recognition.h"
 #include "core/objects/object_model_file.h"
+#include "core/objects/tracking.h"
+#include "core/serial/atomic_file.h"
+#include "widgets/browser/timeline_strip.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/objects/objects_panel.h"
@@ -34,13 +38,22 @@ QString describeModel(const objects::ObjectModel& m) {
 }  // namespace
 
 ObjectsController::ObjectsController(WorkbenchState& state, FrameDisplay* display, widgets::ObjectsPanel* panel,
-                                     widgets::TaskScheduler* tasks, std::function<bool()> objectsOpen, QObject* parent)
-    : QObject(parent), s_(state), display_(display), panel_(panel), tasks_(tasks), open_(std::move(objectsOpen)) {
+                                     widgets::TimelineStrip* timeline, widgets::TaskScheduler* tasks, std::function<bool()> objectsOpen,
+                                     QObject* parent)
+    : QObject(parent), s_(state), display_(display), panel_(panel), timeline_(timeline), tasks_(tasks), open_(std::move(objectsOpen)) {
   connect(panel_, &widgets::ObjectsPanel::settingsChanged, this, [this] {
     ++version_;
     recognise();
   });
   connect(panel_, &widgets::ObjectsPanel::clearModelRequested, this, &ObjectsController::clearModel);
+  connect(panel_, &widgets::ObjectsPanel::trackRequested, this, &ObjectsController::trackRecording);
+  connect(panel_, &widgets::ObjectsPanel::cancelTrackingRequested, this, [this] { tasks_->cancel(Lane::Foreground); });
+  connect(panel_, &widgets::ObjectsPanel::showTracksChanged, this, [this] {
+    s_.objects.showTracks = panel_->showTracks();
+    timeline_->setLanes({});
+    showTracksOnTimeline();
+    display_->refreshObjects();
+  });
 }
 
 ObjectsController::~ObjectsController() = default;
@@ -49,6 +62,7 @@ bool ObjectsController::isRecognising() const { return pending_ || tasks_->isBus
 
 void ObjectsController::recognise() {
   if (!open_()) return;
+  showTracksOnTimeline();
   if (s_.shownObjects() && version_ == shownVersion_) {  // found already: drawn again (the panel was closed)
     showResult();
     display_->refreshObjects();
@@ -146,6 +160,121 @@ void ObjectsController::closed() {
   pending_ = false;
   tasks_->cancel(Lane::Objects);
   display_->refreshObjects();  // draws nothing while the panel is closed
+  timeline_->setLanes({});
+}
+
+namespace {
+
+QString trackingSummary(const objects::TrackingRun& run) {
+  const objects::TrackSummary& s = run.summary;
+  const int followed = std::max(1, s.frames - 1);
+  QString text = ObjectsController::tr("%1 track(s) over %2 frame(s): lost %3 time(s), found again %4 time(s), %5 ended lost. "
+                                       "Tracking %6 ms a frame; segmentation and recognition on %7 frame(s), %8 ms each.")
+                     .arg(s.tracks)
+                     .arg(s.frames)
+                     .arg(s.lost)
+                     .arg(s.redetections)
+                     .arg(s.ended)
+                     .arg(s.trackMs / followed, 0, 'f', 1)
+                     .arg(s.detections)
+                     .arg(s.detections > 0 ? s.detectMs / s.detections : 0.0, 0, 'f', 0);
+  if (!run.note.empty()) text += "\n" + QString::fromStdString(run.note);
+  return text;
+}
+
+}  // namespace
+
+bool ObjectsController::trackRecording() {
+  if (!s_.recording) {
+    Q_EMIT failed(tr("Track recording"), tr("Open a recording first."));
+    return false;
+  }
+  if (tasks_->isBusy(Lane::Foreground)) {
+    Q_EMIT failed(tr("Track recording"), tr("Wait for the job running now (status bar) to end, or cancel it."));
+    return false;
+  }
+  const objects::SegmentationSettings segmentation = panel_->settings();
+  try {
+    segmentation.validate();
+  } catch (const Error& e) {
+    Q_EMIT failed(tr("Track recording"), widgets::coreErrorText(e));
+    return false;
+  }
+  const std::string folder = s_.recording->folder();
+  std::shared_ptr<const objects::ObjectClassifier> classifier;
+  if (model_) classifier = std::shared_ptr<const objects::ObjectClassifier>(model_, &model_->classifier);
+  auto out = std::make_shared<objects::TrackingRun>();
+  tracking_ = true;
+  panel_->setTrackingBusy(true);
+  tasks_->run(
+      Lane::Foreground, tr("Tracking objects"),
+      [folder, classifier, segmentation, out](const JobControl& job) {
+        // A reader of its own: the recording shown may change while this runs.
+        const RecordingReader reader(folder);
+        objects::TrackerSettings settings;
+        settings.colourCamera = segmentation.colourCamera;
+        *out = objects::trackRecording([&reader](int i) { return reader.readFrame(i); }, reader.frameCount(), reader.rig(), classifier,
+                                       segmentation, settings, job);
+      },
+      [this, out, folder](const widgets::TaskResult& r) {
+        tracking_ = false;
+        panel_->setTrackingBusy(false);
+        if (!r.ok()) {
+          panel_->setTracking(r.status == widgets::TaskResult::Status::Cancelled ? tr("Tracking stopped; the tracks before it are kept.")
+                                                                                   : tr("Tracking failed: %1").arg(r.message),
+                              s_.objects.tracks != nullptr);
+          Q_EMIT tracked(false);
+          return;
+        }
+        s_.objects.tracks = out;
+        s_.objects.tracksOf = folder;
+        panel_->setTracking(trackingSummary(*out), true);
+        timeline_->setLanes({});
+        showTracksOnTimeline();
+        display_->refreshObjects();
+        Q_EMIT message(tr("Tracked %1 object(s) over %2 frame(s)").arg(out->summary.tracks).arg(out->summary.frames), 8000);
+        Q_EMIT tracked(true);
+      });
+  return true;
+}
+
+void ObjectsController::showTracksOnTimeline() {
+  if (timeline_->laneCount() > 0 || !open_() || !s_.objects.showTracks || !s_.objects.tracks || !s_.recording ||
+      s_.recording->folder() != s_.objects.tracksOf)
+    return;
+  const objects::TrackingRun& run = *s_.objects.tracks;
+  std::vector<int> ids;  // in order of first appearance
+  std::vector<int> classOf;
+  for (const objects::FrameTracks& f : run.frames)
+    for (const objects::TrackedObject& t : f.tracks)
+      if (std::find(ids.begin(), ids.end(), t.id) == ids.end()) ids.push_back(t.id), classOf.push_back(t.classIndex);
+  QVector<widgets::TimelineStrip::Lane> lanes(static_cast<int>(ids.size()));
+  for (size_t k = 0; k < ids.size(); ++k) {
+    lanes[static_cast<int>(k)].colour = widgets::objectColour(static_cast<std::uint16_t>(classOf[k] + 1), ids[k]);
+    lanes[static_cast<int>(k)].state = QVector<char>(s_.recording->frameCount(), 0);
+  }
+  for (const objects::FrameTracks& f : run.frames)
+    for (const objects::TrackedObject& t : f.tracks) {
+      const auto k = static_cast<int>(std::find(ids.begin(), ids.end(), t.id) - ids.begin());
+      if (f.frame >= 0 && f.frame < lanes[k].state.size()) lanes[k].state[f.frame] = t.state == objects::TrackState::Lost ? 2 : 1;
+    }
+  timeline_->setLanes(lanes);
+}
+
+bool ObjectsController::exportTracks(const QString& path) {
+  if (!s_.objects.tracks || !s_.recording || s_.recording->folder() != s_.objects.tracksOf) {
+    Q_EMIT failed(tr("Export tracks"), tr("Track the recording first (Objects panel, Track Recording)."));
+    return false;
+  }
+  try {
+    const bool csv = path.endsWith(".csv", Qt::CaseInsensitive);
+    writeFileAtomic(path.toStdString(), csv ? objects::tracksToCsv(*s_.objects.tracks) : objects::tracksToJson(*s_.objects.tracks));
+    Q_EMIT message(tr("Wrote %1").arg(path), 8000);
+    return true;
+  } catch (const Error& e) {
+    Q_EMIT failed(tr("Export tracks"), widgets::coreErrorText(e));
+    return false;
+  }
 }
 
 bool ObjectsController::loadModel(const QString& path) {

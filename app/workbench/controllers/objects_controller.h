@@ -16,6 +16,7 @@ struct ObjectModel;
 namespace tof::widgets {
 class ObjectsPanel;
 class TaskScheduler;
+class TimelineStrip;
 }  // namespace tof::widgets
 
 namespace tof::workbench {
@@ -27,8 +28,8 @@ class ObjectsController : public QObject {
   Q_OBJECT
 
  public:
-  ObjectsController(WorkbenchState& state, FrameDisplay* display, widgets::ObjectsPanel* panel, widgets::TaskScheduler* tasks,
-                    std::function<bool()> objectsOpen, QObject* parent);
+  ObjectsController(WorkbenchState& state, FrameDisplay* display, widgets::ObjectsPanel* panel, widgets::TimelineStrip* timeline,
+                    widgets::TaskScheduler* tasks, std::function<bool()> objectsOpen, QObject* parent);
   ~ObjectsController() override;
 
   /// The frame shown changed (or the panel opened, or a setting changed): its objects again,
@@ -46,22 +47,38 @@ class ObjectsController : public QObject {
   const objects::ObjectModel* model() const { return model_.get(); }
   QString modelPath() const { return modelPath_; }
 
+  /// Tracks every object of the recording shown from its first frame to its last (seed 002:
+  /// CamShift on colour and depth, re-detection by segmentation and the model), in the
+  /// background with progress and cancel; tracked follows. False (with a message) if it could
+  /// not start.
+  bool trackRecording();
+  bool isTracking() const { return tracking_; }
+  /// The tracks as CSV (.csv) or JSON (any other name), written atomically. False, with a
+  /// message, when there are none for the recording shown or the file cannot be written.
+  bool exportTracks(const QString& path);
+
  Q_SIGNALS:
   /// The objects of frame `index` are in the state (or it failed: `ok` false, the panel says why).
   void recognised(int index, bool ok);
   void modelLoaded(bool ok);
+  /// Tracking the recording ended (`ok` false: cancelled or failed, the panel says why).
+  void tracked(bool ok);
   void message(const QString& text, int timeoutMs);
   void failed(const QString& title, const QString& message);
 
  private:
   void start();
   void showResult();
+  /// The timeline's bars for the tracks of the recording shown (set again after it was cleared).
+  void showTracksOnTimeline();
 
   WorkbenchState& s_;
   FrameDisplay* display_;
   widgets::ObjectsPanel* panel_;
+  widgets::TimelineStrip* timeline_;
   widgets::TaskScheduler* tasks_;
   std::function<bool()> open_;
+  bool tracking_ = false;
   std::shared_ptr<const objects::ObjectModel> model_;
   QString modelPath_;
   bool pending_ = false;  // asked for while a job runs: starts when it ends

@@ -14,4 +14,11 @@ void LoadObjectModelReaction::onTriggered() {
 
 bool LoadObjectModelReaction::loadFrom(const QString& path) { return ctx_.objects->loadModel(path); }
 
+void ExportTracksReaction::onTriggered() {
+  const QString f = QFileDialog::getSaveFileName(ctx_.window, tr("Export Tracks"), "tracks.csv", tr("CSV (*.csv);;JSON (*.json)"));
+  if (!f.isEmpty()) exportTo(f);
+}
+
+bool ExportTracksReaction::exportTo(const QString& path) { return ctx_.objects->exportTracks(path); }
+
 }  // namespace tof::workbench

@@ -1,5 +1,6 @@
 #pragma once
-// The Objects workspace's actions: loading the object model that names what is found.
+// The Objects workspace's actions: loading the object model that names what is found, and
+// exporting the tracks.
 #include "app/workbench/reactions/reaction.h"
 
 namespace tof::workbench {
@@ -13,6 +14,18 @@ class LoadObjectModelReaction : public Reaction {
   using Reaction::Reaction;
   /// False, with a message, if it could not start (a job is running).
   bool loadFrom(const QString& path);
+
+ protected:
+  void onTriggered() override;
+};
+
+/// Tools > Export Tracks (and the Objects panel's button): the tracks of the recording shown as
+/// CSV or JSON (frame, time, id, class, confidence, box, 3D centroid and axes, state).
+class ExportTracksReaction : public Reaction {
+  Q_OBJECT
+ public:
+  using Reaction::Reaction;
+  bool exportTo(const QString& path);
 
  protected:
   void onTriggered() override;
