@@ -95,6 +95,9 @@ void TrainingController::frameShown(int index) {
 }
 
 void TrainingController::releaseRecording() {
+  // The trainer's reader and frames belong to the recording (and rig) shown until now; a training
+  // still running keeps its own reference until it ends.
+  trainer_.reset();
   clearPrediction();
   tasks_->cancel(Lane::Ranking);
   labelPanel_->setLabelNext({}, 0, tr("Label next: train a forest to rank this recording's frames."));

@@ -56,7 +56,8 @@ class TrainingController : public QObject {
   void liveToggled(bool on);
   /// The frame shown has no prediction of the current model: make one (Labels panel open).
   void frameShown(int index);
-  /// Before another recording is shown: ranking stops, the prediction goes.
+  /// Before another recording is shown, or the one shown again with another calibration: ranking
+  /// stops, the prediction and the trainer (its reader, frames and feature cache) go.
   void releaseRecording();
   /// The class table changed: a model that knows a class no longer there is dropped.
   void classesChanged();
