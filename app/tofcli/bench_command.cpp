@@ -425,6 +425,7 @@ void registerBench(CLI::App& app) {
     std::string recordingFolder;
     std::string realFrames = "../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1";
     std::string sceneFrames = "../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1";
+    std::string objectModel;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the per-pixel pipeline beside PCL on synthetic frames");
@@ -432,9 +433,11 @@ void registerBench(CLI::App& app) {
               "(colour onto depth, occlusion, the reverse map), retrain "
               "(interactive: labelled pixels to a new model), train (the seed's set), recording (open and browse a\n"
               "long generated recording through the frame cache; not part of all), objects (table plane + object components vs\n"
-              "PCL's organized segmentation), all. Medians of --repeats.");
-  cmd->add_option("section", o->section, "geometry, large-geometry (its large frames only), predict, registration, retrain, train, recording, objects, label-next or all")
-      ->check(CLI::IsMember({"geometry", "large-geometry", "predict", "registration", "retrain", "train", "recording", "objects", "label-next", "all"}))
+              "PCL's organized segmentation), tracking (ObjectTracker per frame at 640x480 beside segmentation [+ recognition with\n"
+              "--object-model]), all. Medians of --repeats.");
+  cmd->add_option("section", o->section, "geometry, large-geometry (its large frames only), predict, registration, retrain, train, recording, objects, tracking, label-next or all")
+      ->check(CLI::IsMember({"geometry", "large-geometry", "predict", "registration", "retrain", "train", "recording", "objects", "tracking",
+                             "label-next", "all"}))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Repeats per figure")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--train-frames", o->trainFrames, "Object-view frames for the train section")->check(CLI::Range(2, 5000))->capture_default_str();
@@ -445,6 +448,7 @@ void registerBench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--scene-frames", o->sceneFrames, "objects: UW RGB-D Scenes table_1 whose first 10 frames are timed too (empty: none)")
       ->capture_default_str();
+  cmd->add_option("--object-model", o->objectModel, "tracking: an object model (tofcli objects train) to time recognition with (empty: none)");
   cmd->add_option("--large-frames", o->largeFrames,
                   "large-geometry and predict: the large-frame choice timed beside today's evaluation (parts as tofcli train "
                   "--large-frames: on, surface[=M],fpfh[=M],fpfh-sites[=M],grid)")
@@ -463,6 +467,7 @@ void registerBench(CLI::App& app) {
     if (all || o->section == "retrain") benchRetrain(o->repeats);
     if (all || o->section == "train") benchTrain(o->trainFrames);
     if (all || o->section == "objects") benchObjects(o->repeats, o->sceneFrames);
+    if (all || o->section == "tracking") benchTracking(o->repeats, o->sceneFrames, o->objectModel);
     if (o->section == "recording")
       benchRecording(o->recordingFrames, static_cast<std::size_t>(o->memoryMiB * 1048576.0), o->recordingFolder);
     if (o->section == "label-next") benchLabelNext(o->recordingFolder);  // not part of all: minutes

@@ -11,12 +11,15 @@
 #include <cstring>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/geometry/point_cloud.h"
 #include "core/importers/import_plan.h"
 #include "core/objects/detection_match.h"
+#include "core/objects/object_model_file.h"
+#include "core/objects/tracking.h"
 #include "core/objects/pcl_segmentation.h"
 #include "core/objects/plane_fit.h"
 #include "core/objects/segmentation.h"
@@ -209,6 +212,73 @@ void benchObjects(int repeats, const std::string& uwFolder) {
       }
     std::printf("%-34s plane alone: ours RANSAC %.2f ms, ours 3DRHT %.2f ms, PCL SACSegmentation %.2f ms (every %dth pixel); "
                 "back-projection %.2f ms\n", c.name.c_str(), median(tr), median(th), median(tpcl), s.planeSampleStep, back);
+  }
+}
+
+void benchTracking(int repeats, const std::string& uwFolder, const std::string& modelFile) {
+  std::printf("\n== tracking per frame (ObjectTracker::update: back-projection, CamShift, pose, checks; frames in memory) beside "
+              "segmentation and segmentation + recognition per frame (a re-detection's cost); medians over frames x %d repeats\n",
+              repeats);
+  std::shared_ptr<const obj::ObjectClassifier> classifier;
+  if (!modelFile.empty()) classifier = std::make_shared<const obj::ObjectClassifier>(obj::readObjectModel(modelFile).classifier);
+  struct Frames {
+    std::string name;
+    tof::Rig rig;
+    std::vector<tof::Frame> frames;
+  };
+  std::vector<Frames> cases;
+  {
+    tof::synth::SynthSettings s;
+    s.kind = tof::synth::SceneKind::ObjectTrack;
+    s.frames = 20, s.seed = 1, s.trackObjects = 3, s.tofWidth = 640, s.tofHeight = 480;
+    Frames c;
+    c.rig = tof::synth::synthRecordingInfo(s).rig;
+    c.name = "synthetic object-track 640x480, 3 objects";
+    const tof::synth::Renderer renderer(c.rig, s.tof);
+    for (int i = 0; i < s.frames; ++i) c.frames.push_back(tof::synth::renderFrame(renderer, s, i));
+    cases.push_back(std::move(c));
+  }
+  if (!uwFolder.empty()) {
+    try {
+      tof::ImportOptions o;
+      o.format = "washington";
+      o.maxFrames = 30;
+      const tof::ImportPlan plan = tof::planImport(uwFolder, o);
+      Frames c;
+      c.rig = plan.info.rig;
+      for (int i = 0; i < static_cast<int>(plan.frames.size()); ++i) c.frames.push_back(tof::loadImportedFrame(plan, i));
+      c.name = "real UW table_1 640x480 (" + std::to_string(c.frames.size()) + " frames, camera moving)";
+      cases.push_back(std::move(c));
+    } catch (const std::exception& e) {
+      std::printf("(no real frames: %s)\n", e.what());
+    }
+  }
+  for (const Frames& c : cases) {
+    std::vector<double> track, segment, recognise;
+    int redetections = 0, lost = 0, tracks = 0;
+    for (int r = 0; r < repeats; ++r) {
+      obj::ObjectTracker tracker(obj::TrackerSettings{}, obj::SegmentationSettings{}, classifier);
+      tracker.start(c.frames[0], c.rig);
+      for (size_t i = 1; i < c.frames.size(); ++i) {
+        const obj::FrameTracks f = tracker.update(c.frames[i], c.rig);
+        track.push_back(f.trackMs);
+      }
+      redetections = tracker.summary().redetections, lost = tracker.summary().lost, tracks = tracker.summary().tracks;
+      for (const tof::Frame& f : c.frames) {
+        obj::FrameObjects fo;
+        segment.push_back(msOf([&] { fo = obj::segmentObjects(f, c.rig, obj::SegmentationSettings{}); }));
+        if (classifier)
+          recognise.push_back(segment.back() + msOf([&] {
+            for (const auto& o : fo.objects) classifier->classify(o);
+          }));
+      }
+    }
+    const double t = median(track);
+    std::printf("%-58s tracking %7.2f ms a frame (%6.0f frames/s; %d tracks, %d lost, %d re-detections, re-detection time not included) | "
+                "segmentation %7.2f ms",
+                c.name.c_str(), t, t > 0 ? 1000.0 / t : 0.0, tracks, lost, redetections, median(segment));
+    if (classifier) std::printf(" | segmentation + recognition %7.2f ms (%s)", median(recognise), modelFile.c_str());
+    std::printf("\n");
   }
 }
 

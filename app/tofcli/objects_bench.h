@@ -8,4 +8,9 @@ namespace tofcli {
 /// Scenes table_1 (empty or missing: synthetic frames only).
 void benchObjects(int repeats, const std::string& uwFolder);
 
+/// Tracking (core/objects/tracking.h) per frame at 640x480 (synthetic object-track, and the UW
+/// scene when `uwFolder` has it) beside segmentation and, with `modelFile`, segmentation +
+/// recognition per frame: what a re-detection costs.
+void benchTracking(int repeats, const std::string& uwFolder, const std::string& modelFile);
+
 }  // namespace tofcli

@@ -105,7 +105,9 @@ struct FrameView {
   const cv::Mat& points;
   const cv::Mat* colour;
   const Rig& rig;
+  cv::Mat* codes = nullptr;  ///< CV_8UC1 on the depth grid, each pixel's colour code once looked up (kUnknown before), shared by the tracks
 };
+constexpr std::uint8_t kUnknownCode = 255, kOutsideCode = 254;
 
 /// The back-projection over `roi` of the depth grid: colour histogram x depth band x table band.
 cv::Mat backProjection(const ObjectTracker::Track& t, const FrameView& f, const cv::Rect& roi, float zPredicted, const Plane& plane,
@@ -129,8 +131,13 @@ cv::Mat backProjection(const ObjectTracker::Track& t, const FrameView& f, const 
       if (wd <= 0) continue;
       float wc = 1;
       if (colour) {
-        cv::Vec3b c;
-        wc = colourAt(q, *cam, *f.colour, c) ? t.histogram[static_cast<size_t>(colourCode(c, s))] : 0.3f;
+        std::uint8_t code = f.codes ? f.codes->at<std::uint8_t>(roi.y + y, roi.x + x) : kUnknownCode;
+        if (code == kUnknownCode) {
+          cv::Vec3b c;
+          code = colourAt(q, *cam, *f.colour, c) ? static_cast<std::uint8_t>(colourCode(c, s)) : kOutsideCode;
+          if (f.codes) f.codes->at<std::uint8_t>(roi.y + y, roi.x + x) = code;
+        }
+        wc = code == kOutsideCode ? 0.3f : t.histogram[code];
       }
       out[x] = wd * wc;
     }
@@ -157,7 +164,7 @@ std::vector<Eigen::Vector3f> posePoints(const cv::Mat& points, const cv::Mat& pr
 }
 
 cv::Rect searchRegion(const cv::Rect& window, int margin, const cv::Size& size) {
-  const int mx = margin + window.width / 2, my = margin + window.height / 2;
+  const int mx = margin + window.width / 4, my = margin + window.height / 4;
   return cv::Rect(window.x - mx, window.y - my, window.width + 2 * mx, window.height + 2 * my) & cv::Rect(0, 0, size.width, size.height);
 }
 
@@ -323,14 +330,32 @@ FrameTracks ObjectTracker::start(const Frame& frame, const Rig& rig, const JobCo
 
 void ObjectTracker::checkPlane(const cv::Mat& points, FrameTracks& out) {
   if (!plane_.found() || settings_.planeRefit <= 0) return;
-  const double now = planeFraction(points, plane_, segmentation_.planeTolerance);
+  // A camera that moves moves the table in its frame: the plane follows by least squares on the
+  // sampled points near it (a few hundred microseconds), and is fitted afresh only when that
+  // leaves too few of them on it.
+  const double tol = segmentation_.planeTolerance;
+  std::vector<Eigen::Vector3f> near;
+  for (int y = 0; y < points.rows; y += 8) {
+    const auto* p = points.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < points.cols; x += 8)
+      if (std::isfinite(p[x][2])) {
+        const Eigen::Vector3f q(p[x][0], p[x][1], p[x][2]);
+        if (std::abs(plane_.height(q)) <= 3 * tol) near.push_back(q);
+      }
+  }
+  const Plane refined = refinePlane(near, refinePlane(near, plane_, 3 * tol, 1), tol, 2);
+  if (refined.found() && refined.normal.allFinite() && refined.normal.dot(plane_.normal) > std::cos(10 * M_PI / 180)) {
+    plane_.normal = refined.normal;
+    plane_.d = refined.d;
+  }
+  const double now = planeFraction(points, plane_, tol);
   if (now >= settings_.planeRefit * planeFraction_) return;
   std::string why;
   const Plane p = fitPlane(points, segmentation_, why);
   if (p.found()) {
     plane_ = p;
-    planeFraction_ = planeFraction(points, plane_, segmentation_.planeTolerance);
-    out.events.push_back(fmt("table plane fitted again (%.0f%% of the sampled points still on the old one, %.0f%% at the start)", 100 * now,
+    planeFraction_ = planeFraction(points, plane_, tol);
+    out.events.push_back(fmt("table plane fitted again (%.0f%% of the sampled points still on the old one, %.0f%% on the new)", 100 * now,
                              100 * planeFraction_));
   } else {
     out.events.push_back("the table plane no longer fits and no new one was found (" + why + "); kept the old one");
@@ -338,7 +363,7 @@ void ObjectTracker::checkPlane(const cv::Mat& points, FrameTracks& out) {
   }
 }
 
-void ObjectTracker::follow(Track& t, const cv::Mat& points, const cv::Mat& colour, const Rig& rig, FrameTracks& out) {
+void ObjectTracker::follow(Track& t, const cv::Mat& points, const cv::Mat& colour, cv::Mat& codes, const Rig& rig, FrameTracks& out) {
   TrackedObject& r = t.last;
   const cv::Size size = points.size();
   const Eigen::Vector3f predicted = r.centroid + t.velocity;
@@ -357,7 +382,7 @@ void ObjectTracker::follow(Track& t, const cv::Mat& points, const cv::Mat& colou
   };
   cv::Rect inRoi = (window & roi) - roi.tl();
   if (roi.empty() || inRoi.empty()) return lose("its window left the image");
-  const FrameView f{points, colour.empty() ? nullptr : &colour, rig};
+  const FrameView f{points, colour.empty() ? nullptr : &colour, rig, codes.empty() ? nullptr : &codes};
   const cv::Mat prob = backProjection(t, f, roi, predicted.z(), plane_, settings_, segmentation_);
   const cv::RotatedRect ellipse = camShiftWindow(prob, inRoi, settings_.camShiftIterations);
   if (ellipse.size.area() <= 0 || inRoi.width < settings_.minWindow || inRoi.height < settings_.minWindow)
@@ -462,11 +487,14 @@ void ObjectTracker::redetect(const Frame& frame, const Rig& rig, const cv::Mat& 
     planeFraction_ = planeFraction(points, plane_, segmentation_.planeTolerance);
   }
   std::vector<char> taken(fo.objects.size(), 0);
-  // Detections a measured track already holds.
+  // Detections a measured track already holds: near its centroid, or mostly inside its window
+  // (a fragment of the object it follows).
   for (size_t d = 0; d < fo.objects.size(); ++d)
-    for (const Track& t : tracks_)
-      if (t.last.measured && ((fo.objects[d].centroid - t.last.centroid).norm() < t.radius || iou(fo.objects[d].box, t.last.box) > 0.3))
+    for (const Track& t : tracks_) {
+      const cv::Rect& b = fo.objects[d].box;
+      if (t.last.measured && ((fo.objects[d].centroid - t.last.centroid).norm() < t.radius || (b & t.last.box).area() > 0.5 * b.area()))
         taken[d] = 1;
+    }
   // Lost tracks, the most recently lost first: the nearest free detection of their class in reach.
   std::vector<size_t> lost;
   for (size_t i = 0; i < tracks_.size(); ++i)
@@ -523,6 +551,8 @@ FrameTracks ObjectTracker::update(const Frame& frame, const Rig& rig, const JobC
   const cv::Mat points = backProject(frame.depth, rig.tof);
   checkPlane(points, out);
   const cv::Mat* colour = colourImage(frame, rig, settings_.colourCamera);
+  cv::Mat codes;  // colour codes looked up once a frame for all tracks
+  if (colour) codes = cv::Mat(points.size(), CV_8UC1, cv::Scalar(kUnknownCode));
   bool newlyLost = false;
   for (Track& t : tracks_) {
     const bool wasLost = !t.last.measured;
@@ -531,7 +561,7 @@ FrameTracks ObjectTracker::update(const Frame& frame, const Rig& rig, const JobC
       ++t.last.framesLost;
       continue;  // lost tracks wait for re-detection
     }
-    follow(t, points, colour ? *colour : cv::Mat(), rig, out);
+    follow(t, points, colour ? *colour : cv::Mat(), codes, rig, out);
     newlyLost = newlyLost || !t.last.measured;
   }
   checkPairs(out);

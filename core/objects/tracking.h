@@ -152,7 +152,7 @@ class ObjectTracker {
  private:
   FrameTracks begin(const Frame& frame, const Rig& rig, const FrameObjects& objects, double detectMs);
   void redetect(const Frame& frame, const Rig& rig, const cv::Mat& points, FrameTracks& out, const JobControl& job);
-  void follow(Track& track, const cv::Mat& points, const cv::Mat& colour, const Rig& rig, FrameTracks& out);
+  void follow(Track& track, const cv::Mat& points, const cv::Mat& colour, cv::Mat& codes, const Rig& rig, FrameTracks& out);
   Track newTrack(const SegmentedObject& object, const cv::Mat& points, const cv::Mat& colour, const Rig& rig);
   void checkPlane(const cv::Mat& points, FrameTracks& out);
   void checkPairs(FrameTracks& out);
