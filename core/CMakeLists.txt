@@ -103,8 +103,11 @@ add_library(tof_core STATIC
   objects/object_classifier.cpp
   objects/object_model_file.cpp
   objects/frame_recognition.cpp
+  objects/motion_attention.cpp
+  objects/collected_views.cpp
   objects/object_crossval.cpp
   objects/descriptor_table.cpp
+  objects/object_crops.cpp
   objects/labelled_views.cpp
   objects/instance_views.cpp
   objects/train_test.cpp

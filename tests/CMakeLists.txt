@@ -66,8 +66,10 @@ add_executable(tof_core_tests
   core/objects/descriptor_fixtures.cpp
   core/objects/classifier_test.cpp
   core/objects/frame_recognition_test.cpp
+  core/objects/learning_test.cpp
   core/objects/lighting_test.cpp
   core/objects/crossval_folds_test.cpp
+  core/objects/crossval_confusion_test.cpp
   core/objects/tracking_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
@@ -101,7 +103,8 @@ set_tests_properties(objects_workspace PROPERTIES LABELS gui TIMEOUT 300)
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)
 target_link_libraries(tof_help_reactions_tests PRIVATE tof_workbench_app tof_build_info Qt6::Test tof_warnings)
-target_compile_definitions(tof_help_reactions_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_compile_definitions(tof_help_reactions_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}"
+  TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # ../shared/data for the import plan in German
 add_test(NAME help_reactions COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_help_reactions_tests>)
 set_tests_properties(help_reactions PROPERTIES LABELS gui TIMEOUT 60)
 

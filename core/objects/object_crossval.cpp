@@ -28,6 +28,23 @@ void CrossvalCell::add(int classIndex, bool ok, const std::vector<DescriptorKind
       if (setKinds[k] == d) ++droppedPerKind[k];
 }
 
+void CrossvalCell::addPrediction(int truth, const ObjectPrediction& p, const std::vector<DescriptorKind>& setKinds, size_t classes) {
+  add(truth, p.classIndex == truth, p.dropped, setKinds);
+  if (confusion.size() != classes * classes) confusion.assign(classes * classes, 0);
+  if (p.classIndex < 0 || static_cast<size_t>(p.classIndex) >= classes)
+    ++undecided;
+  else
+    ++confusion[static_cast<size_t>(truth) * classes + static_cast<size_t>(p.classIndex)];
+  if (p.reliability.size() == setKinds.size()) {
+    reliabilitySum_.resize(setKinds.size(), 0.0);
+    meanReliability.resize(setKinds.size(), 0.0);
+    for (size_t k = 0; k < setKinds.size(); ++k) {
+      reliabilitySum_[k] += p.reliability[k];
+      meanReliability[k] = reliabilitySum_[k] / total;
+    }
+  }
+}
+
 void CrossvalCell::score() {
   accuracy = total ? static_cast<double>(correct) / total : 0.0;
   double sum = 0;
@@ -257,7 +274,7 @@ CrossvalResult runFolds(const ObjectDatabase& base, const FoldPlan& plan, const 
         for (int i : test) {
           const ObjectEntry& e = sub.entries[static_cast<size_t>(i)];
           const ObjectPrediction p = c.predictParts(e.parts, e.available);
-          cell.add(e.classIndex, p.classIndex == e.classIndex, p.dropped, set.kinds);
+          cell.addPrediction(e.classIndex, p, set.kinds, r.classes.size());
         }
         job.report(++done, total, set.name + " / " + objectClassifierName(ck) + ": fold " + std::to_string(f + 1) + " of " +
                                       std::to_string(r.plan.folds));

@@ -73,6 +73,27 @@ struct CrossvalCell {
   /// accuracy and classAverage from the views added (classes without test views left out of the
   /// average).
   void score();
+
+  /// Confusion of the test views: classes x classes, row-major, row = true class, column =
+  /// predicted class (CrossvalResult::classes' order). A view the classifier could not decide
+  /// (classIndex -1) is counted in `undecided` only, so each row sums to perClassTotal less the
+  /// row's undecided views.
+  std::vector<int> confusion;
+  int undecided = 0;
+  /// k-NN: per kind of the set, the mean reliability R_f (ObjectPrediction::reliability) over the
+  /// test views; empty for the forest.
+  std::vector<double> meanReliability;
+  int confusionAt(size_t truth, size_t predicted, size_t classes) const {
+    return confusion.empty() ? 0 : confusion[truth * classes + predicted];
+  }
+  /// add() of a test view of class `truth` predicted as `p`, with its confusion and reliability
+  /// (what the cross-validation calls for every test view).
+  void addPrediction(int truth, const ObjectPrediction& p, const std::vector<DescriptorKind>& setKinds, size_t classes);
+  /// Views the k-NN kept kind k of the set for: total - droppedPerKind[k].
+  int keptOfKind(size_t k) const { return total - (k < droppedPerKind.size() ? droppedPerKind[k] : 0); }
+
+ private:
+  std::vector<double> reliabilitySum_;
 };
 
 struct CrossvalResult {

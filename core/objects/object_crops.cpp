@@ -1,0 +1,161 @@
+#include "core/objects/object_crops.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <system_error>
+#include <vector>
+
+#include "core/error/errors.h"
+#include "core/objects/object_classifier.h"
+#include "core/serial/atomic_file.h"
+
+namespace tof::objects {
+
+namespace fs = std::filesystem;
+
+std::string classFolderName(const std::string& className) {
+  std::string out;
+  for (unsigned char c : className) {
+    const bool bad = c < 0x20 || c == 0x7f || c == '/' || c == '\\' || c == ':' || c == '*' || c == '?' || c == '"' || c == '<' ||
+                     c == '>' || c == '|';
+    out += bad ? '_' : static_cast<char>(c);
+  }
+  if (!out.empty() && out[0] == '.') out[0] = '_';
+  return out.empty() ? "_" : out;
+}
+
+namespace {
+
+void writePng(const std::string& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw WriteError(path, "could not encode the PNG");
+  writeFileAtomic(path, bytes);
+}
+
+/// A sibling of `folder` that does not exist yet (where the dataset is built).
+fs::path stagingFolder(const fs::path& folder) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    char tag[32];
+    std::snprintf(tag, sizeof tag, ".partial-%08llx", static_cast<unsigned long long>(rng() & 0xffffffffULL));
+    fs::path p = folder;
+    p += tag;
+    if (!fs::exists(p)) return p;
+  }
+  throw WriteError(folder.string(), "no free name for the folder the crops are written into first");
+}
+
+/// Removes the staging folder when the export does not reach its end.
+struct StagingGuard {
+  fs::path path;
+  bool keep = false;
+  ~StagingGuard() {
+    if (keep || path.empty()) return;
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
+CropsExportSummary exportObjectCrops(const RecordingReader& reader, const std::string& folderText, const CropsExportOptions& options,
+                                     const JobControl& job) {
+  const fs::path folder = fs::path(folderText).lexically_normal();
+  if (folderText.empty()) throw InvalidArgumentError("object crops: no folder given");
+  {
+    std::error_code ec;
+    if (fs::exists(folder, ec)) {
+      if (!fs::is_directory(folder, ec)) throw BadInputError(folderText, "exists and is not a folder: choose a new folder for the crops");
+      if (!fs::is_empty(folder, ec)) throw BadInputError(folderText, "is not empty: choose a new or empty folder for the crops");
+    }
+  }
+  SegmentationSettings seg = options.segmentation;
+  seg.colourCrops = true;
+  seg.validate();
+  const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
+  {
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) throw WriteError(parent.string(), "could not create the folder: " + ec.message());
+  }
+  StagingGuard staging{stagingFolder(folder)};
+  {
+    std::error_code ec;
+    fs::create_directory(staging.path, ec);
+    if (ec) throw WriteError(staging.path.string(), "could not create the folder: " + ec.message());
+  }
+
+  CropsExportSummary summary;
+  std::string index = "class,crop,mask,frame,id,confidence,colour_x,colour_y,colour_w,colour_h,depth_x,depth_y,depth_w,depth_h,pixels\n";
+  int emptyFrames = 0;
+  const int n = reader.frameCount();
+  for (int i = 0; i < n; ++i) {
+    job.checkCancelled();
+    const Frame frame = reader.readFrame(i);
+    FrameObjects found;
+    try {
+      found = segmentObjects(frame, reader.rig(), seg, JobControl{nullptr, job.cancel});
+    } catch (const InvalidArgumentError& e) {
+      throw BadInputError(reader.folder() + " frame " + std::to_string(i), e.what());
+    }
+    ++summary.frames;
+    if (found.objects.empty()) ++emptyFrames;
+    for (const SegmentedObject& o : found.objects) {
+      job.checkCancelled();
+      if (o.colourCrop.empty() || o.colourMask.empty() || o.colourCrop.size() != o.colourMask.size()) {
+        ++summary.withoutColour;
+        continue;
+      }
+      std::string cls = options.unnamedClass;
+      float confidence = 0;
+      if (options.classifier) {
+        const ObjectPrediction p = options.classifier->classify(o);
+        cls = p.classIndex >= 0 ? p.className : options.undecidedClass;
+        confidence = p.confidence;
+      }
+      const std::string dir = classFolderName(cls);
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "%05d_%d", i, o.id);
+      const fs::path classDir = staging.path / dir;
+      std::error_code ec;
+      fs::create_directory(classDir, ec);
+      if (ec) throw WriteError(classDir.string(), "could not create the folder: " + ec.message());
+      const std::string crop = std::string(stem) + ".png", mask = std::string(stem) + "_mask.png";
+      writePng((classDir / crop).string(), o.colourCrop);
+      writePng((classDir / mask).string(), o.colourMask);
+      ++summary.objects;
+      ++summary.perClass[dir];
+      char line[512];
+      std::snprintf(line, sizeof line, ",%s/%s,%s/%s,%d,%d,%.4f,%d,%d,%d,%d,%d,%d,%d,%d,%d\n", dir.c_str(), crop.c_str(), dir.c_str(),
+                    mask.c_str(), i, o.id, confidence, o.colourBox.x, o.colourBox.y, o.colourBox.width, o.colourBox.height, o.box.x, o.box.y,
+                    o.box.width, o.box.height, o.pixelCount);
+      const bool quote = dir.find_first_of(",\"") != std::string::npos;
+      std::string name = dir;
+      if (quote) {
+        name = "\"";
+        for (char c : dir) name += c == '"' ? std::string("\"\"") : std::string(1, c);
+        name += "\"";
+      }
+      index += name + line;
+    }
+    job.report(i + 1, n, "frame " + std::to_string(i + 1) + " of " + std::to_string(n) + ": " + std::to_string(summary.objects) + " object(s)");
+  }
+  job.checkCancelled();
+  writeFileAtomic((staging.path / "crops.csv").string(), index);
+  {
+    std::error_code ec;
+    if (fs::exists(folder, ec)) fs::remove(folder, ec);  // empty, checked above
+    fs::rename(staging.path, folder, ec);
+    if (ec) throw WriteError(folderText, "could not move the crops into place: " + ec.message());
+    staging.keep = true;
+  }
+  if (emptyFrames) summary.note += std::to_string(emptyFrames) + " frame(s) without objects";
+  if (summary.withoutColour)
+    summary.note += (summary.note.empty() ? "" : "; ") + std::to_string(summary.withoutColour) + " object(s) without a colour crop left out";
+  return summary;
+}
+
+}  // namespace tof::objects
