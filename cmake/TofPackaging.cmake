@@ -23,5 +23,6 @@ set(CPACK_DEBIAN_PACKAGE_SUGGESTS "bash-completion")
 # The Python module (lib/python3/dist-packages/tofworkbench) needs NumPy when it is imported; the
 # rest of the package does not, so it is recommended, not required. dpkg-shlibdeps finds the
 # runtime library the module links in the package itself (RPATH $ORIGIN/../..).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy")
+# qt6-translations-l10n: Qt's own texts (standard buttons, file dialogs) in the user's language.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, qt6-translations-l10n")
 include(CPack)

@@ -15,6 +15,7 @@ PACKAGES=(
   python3-sklearn
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module tofworkbench and its tests (python/)
   help2man librsvg2-bin appstream desktop-file-utils dpkg-dev file  # man pages, PNG icons, metadata checks, the .deb
+  qt6-translations-l10n  # Qt's own German (standard buttons, file dialogs), loaded beside tofworkbench_de.qm
 )
 
 missing=()

@@ -349,6 +349,26 @@
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
+    <message>
+        <source>Azure Kinect factory calibration (depth %1, colour %2)</source>
+        <translation>Azure-Kinect-Werkskalibrierung (Tiefe %1, Farbe %2)</translation>
+    </message>
+    <message>
+        <source>Azure Kinect factory calibration (depth %1)</source>
+        <translation>Azure-Kinect-Werkskalibrierung (Tiefe %1)</translation>
+    </message>
+    <message>
+        <source>autolab perception intrinsics (_fx, _fy, _cx, _cy)</source>
+        <translation>Intrinsik von autolab perception (_fx, _fy, _cx, _cy)</translation>
+    </message>
+    <message>
+        <source>JSON intrinsics (fx, fy, x_offset, y_offset)</source>
+        <translation>JSON-Intrinsik (fx, fy, x_offset, y_offset)</translation>
+    </message>
+    <message>
+        <source>JSON intrinsics (fx, fy, cx, cy)</source>
+        <translation>JSON-Intrinsik (fx, fy, cx, cy)</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::CalibrationPanel</name>
@@ -625,6 +645,213 @@
     <message>
         <source>Click a bar to reject the view, or to restore a rejected one.</source>
         <translation>Einen Balken anklicken, um die Ansicht zu verwerfen oder eine verworfene zurückzuholen.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::ClassifierComparison</name>
+    <message>
+        <source>Compare Object Classifiers</source>
+        <translation>Objektklassifikatoren vergleichen</translation>
+    </message>
+    <message>
+        <source>A synthetic object-views recording or a UW RGB-D Object folder</source>
+        <translation>Eine synthetische Objektansichten-Aufnahme oder ein UW-RGB-D-Object-Ordner</translation>
+    </message>
+    <message>
+        <source>Labelled object views: a UW RGB-D Object folder (root, category or instance), a synthetic object-views or tabletop-objects recording, or a UW RGB-D Scenes folder (objects found by segmentation)</source>
+        <translation>Gelabelte Objektansichten: ein UW-RGB-D-Object-Ordner (Wurzel, Kategorie oder Instanz), eine synthetische Aufnahme object-views oder tabletop-objects oder ein UW-RGB-D-Scenes-Ordner (Objekte durch Segmentierung gefunden)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Truth masks</source>
+        <translation>Referenzmasken</translation>
+    </message>
+    <message>
+        <source>Segmented objects</source>
+        <translation>Segmentierte Objekte</translation>
+    </message>
+    <message>
+        <source>Each view&apos;s object: its truth mask, or what segmentation finds on it</source>
+        <translation>Das Objekt jeder Ansicht: seine Referenzmaske oder das, was die Segmentierung darin findet</translation>
+    </message>
+    <message>
+        <source>by instance</source>
+        <translation>nach Instanz</translation>
+    </message>
+    <message>
+        <source>by view</source>
+        <translation>nach Ansicht</translation>
+    </message>
+    <message>
+        <source>by frame range</source>
+        <translation>nach Bildbereich</translation>
+    </message>
+    <message>
+        <source>Instance: views of one object never on both sides; view: one instance per class; frame range: contiguous frame blocks of a video</source>
+        <translation>Instanz: Ansichten eines Objekts nie auf beiden Seiten; Ansicht: eine Instanz je Klasse; Bildbereich: zusammenhängende Bildblöcke eines Videos</translation>
+    </message>
+    <message>
+        <source>k-NN (seed 001)</source>
+        <translation>k-NN (Seed 001)</translation>
+    </message>
+    <message>
+        <source>Random forest</source>
+        <translation>Random Forest</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Choose labelled views and press Run.</source>
+        <translation>Gelabelte Ansichten wählen und Starten drücken.</translation>
+    </message>
+    <message>
+        <source>Accuracy (class average) in %; click a cell for its confusion matrix</source>
+        <translation>Genauigkeit (Klassenmittel) in %; eine Zelle anklicken für ihre Konfusionsmatrix</translation>
+    </message>
+    <message>
+        <source>Confusion matrix: rows are the true class, columns the predicted one, in % of the row</source>
+        <translation>Konfusionsmatrix: Zeilen sind die wahre Klasse, Spalten die vorhergesagte, in % der Zeile</translation>
+    </message>
+    <message>
+        <source>Descriptors kept and dropped by the k-NN</source>
+        <translation>Vom k-NN behaltene und verworfene Deskriptoren</translation>
+    </message>
+    <message>
+        <source>Views</source>
+        <translation>Ansichten</translation>
+    </message>
+    <message>
+        <source>Objects</source>
+        <translation>Objekte</translation>
+    </message>
+    <message>
+        <source>Folds</source>
+        <translation>Folds</translation>
+    </message>
+    <message>
+        <source>Descriptor sets</source>
+        <translation>Deskriptorsätze</translation>
+    </message>
+    <message>
+        <source>Classifiers</source>
+        <translation>Klassifikatoren</translation>
+    </message>
+    <message>
+        <source>Run the comparison, then click a cell.</source>
+        <translation>Den Vergleich starten, dann eine Zelle anklicken.</translation>
+    </message>
+    <message>
+        <source>Labelled Object Views</source>
+        <translation>Gelabelte Objektansichten</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>Choose the labelled views first.</source>
+        <translation>Zuerst die gelabelten Ansichten wählen.</translation>
+    </message>
+    <message>
+        <source>Check at least one descriptor set.</source>
+        <translation>Mindestens einen Deskriptorsatz ankreuzen.</translation>
+    </message>
+    <message>
+        <source>Check at least one classifier.</source>
+        <translation>Mindestens einen Klassifikator ankreuzen.</translation>
+    </message>
+    <message>
+        <source>Reading the views of %1</source>
+        <translation>Die Ansichten von %1 werden gelesen</translation>
+    </message>
+    <message>
+        <source>Comparing object classifiers</source>
+        <translation>Objektklassifikatoren werden verglichen</translation>
+    </message>
+    <message>
+        <source>Stopped: the table shown is the previous one.</source>
+        <translation>Angehalten: die gezeigte Tabelle ist die vorige.</translation>
+    </message>
+    <message>
+        <source>Comparison failed: %1</source>
+        <translation>Vergleich fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) of %1 in %2 s</source>
+        <translation>
+            <numerusform>%n Ansicht von %1 in %2 s</numerusform>
+            <numerusform>%n Ansichten von %1 in %2 s</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 folds over %2 groups</source>
+        <translation>%1 Folds über %2 Gruppen</translation>
+    </message>
+    <message>
+        <source>k-NN</source>
+        <translation>k-NN</translation>
+    </message>
+    <message>
+        <source>Forest</source>
+        <translation>Wald</translation>
+    </message>
+    <message>
+        <source>%1 of %2 views right; class average %3 %; %4 s</source>
+        <translation>%1 von %2 Ansichten richtig; Klassenmittel %3 %; %4 s</translation>
+    </message>
+    <message>
+        <source>No cell.</source>
+        <translation>Keine Zelle.</translation>
+    </message>
+    <message>
+        <source>%1 with the %2: %3 % right (%4 of %5), class average %6 %</source>
+        <translation>%1 mit %2: %3 % richtig (%4 von %5), Klassenmittel %6 %</translation>
+    </message>
+    <message>
+        <source>forest</source>
+        <translation>Forest</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) undecided</source>
+        <translation>
+            <numerusform>%n Ansicht unentschieden</numerusform>
+            <numerusform>%n Ansichten unentschieden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s)</source>
+        <translation>
+            <numerusform>%n Ansicht</numerusform>
+            <numerusform>%n Ansichten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The forest uses every descriptor: nothing is dropped</source>
+        <translation>Der Forest nutzt jeden Deskriptor: nichts wird verworfen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Descriptors the k-NN kept and dropped over %n test view(s)</source>
+        <translation>
+            <numerusform>Deskriptoren, die der k-NN über %n Testansicht behielt und verwarf</numerusform>
+            <numerusform>Deskriptoren, die der k-NN über %n Testansichten behielt und verwarf</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>kept</source>
+        <translation>behalten</translation>
+    </message>
+    <message>
+        <source>dropped</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>views</source>
+        <translation>Ansichten</translation>
     </message>
 </context>
 <context>
@@ -1850,6 +2077,44 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::workbench::ExportDescriptorTableReaction</name>
+    <message>
+        <source>Labelled Object Views to Describe</source>
+        <translation>Zu beschreibende gelabelte Objektansichten</translation>
+    </message>
+    <message>
+        <source>Export Descriptor Table</source>
+        <translation>Deskriptortabelle exportieren</translation>
+    </message>
+    <message>
+        <source>ARFF for Weka (*.arff);;CSV (*.csv)</source>
+        <translation>ARFF für Weka (*.arff);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export descriptor table</source>
+        <translation>Deskriptortabelle exportieren</translation>
+    </message>
+    <message>
+        <source>%1: the table is written as ARFF (.arff) or CSV (.csv); give one of those endings.</source>
+        <translation>%1: die Tabelle wird als ARFF (.arff) oder CSV (.csv) geschrieben; eine dieser Endungen angeben.</translation>
+    </message>
+    <message>
+        <source>%1: no such folder of labelled object views.</source>
+        <translation>%1: kein solcher Ordner gelabelter Objektansichten.</translation>
+    </message>
+    <message>
+        <source>Describing object views</source>
+        <translation>Objektansichten werden beschrieben</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n object view(s) (%1 classes, %2 instances, %3 columns) to %4</source>
+        <translation>
+            <numerusform>%n Objektansicht (%1 Klassen, %2 Instanzen, %3 Spalten) nach %4 geschrieben</numerusform>
+            <numerusform>%n Objektansichten (%1 Klassen, %2 Instanzen, %3 Spalten) nach %4 geschrieben</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::ExportFrameCloudReaction</name>
     <message>
         <source>Export Frame Cloud</source>
@@ -1919,6 +2184,43 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Wrote %1 and its model card</source>
         <translation>%1 und seine Modellkarte geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ExportObjectCropsReaction</name>
+    <message>
+        <source>Export Object Crops (a new folder)</source>
+        <translation>Objektausschnitte exportieren (ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>Open a recording first: its objects are exported.</source>
+        <translation>Zuerst eine Aufnahme öffnen: ihre Objekte werden exportiert.</translation>
+    </message>
+    <message>
+        <source>Export object crops</source>
+        <translation>Objektausschnitte exportieren</translation>
+    </message>
+    <message>
+        <source>Exporting object crops</source>
+        <translation>Objektausschnitte werden exportiert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n object crop(s) of %1 frame(s) in %2 class folder(s) to %3</source>
+        <translation>
+            <numerusform>%n Objektausschnitt aus %1 Bild(ern) in %2 Klassenordner(n) nach %3 geschrieben</numerusform>
+            <numerusform>%n Objektausschnitte aus %1 Bild(ern) in %2 Klassenordner(n) nach %3 geschrieben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>(no object model: one folder &apos;object&apos;)</source>
+        <translation>(kein Objektmodell: ein Ordner „object“)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n object(s) without a colour crop left out</source>
+        <translation>
+            <numerusform>%n Objekt ohne Farbausschnitt ausgelassen</numerusform>
+            <numerusform>%n Objekte ohne Farbausschnitt ausgelassen</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2573,6 +2875,30 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>The tracks of the recording shown as CSV or JSON (Objects panel, Track Recording)</source>
         <translation>Die Spuren der gezeigten Aufnahme als CSV oder JSON (Bereich Objekte, Aufnahme verfolgen)</translation>
+    </message>
+    <message>
+        <source>Compare Object Cl&amp;assifiers...</source>
+        <translation>Objektkl&amp;assifikatoren vergleichen...</translation>
+    </message>
+    <message>
+        <source>Cross-validation of descriptor sets x classifiers on labelled object views</source>
+        <translation>Kreuzvalidierung von Deskriptorsätzen x Klassifikatoren auf gelabelten Objektansichten</translation>
+    </message>
+    <message>
+        <source>Export Object C&amp;rops...</source>
+        <translation>Objekta&amp;usschnitte exportieren...</translation>
+    </message>
+    <message>
+        <source>Every object of the recording shown as a colour crop and mask, one folder per class</source>
+        <translation>Jedes Objekt der gezeigten Aufnahme als Farbausschnitt und Maske, ein Ordner je Klasse</translation>
+    </message>
+    <message>
+        <source>Export &amp;Descriptor Table...</source>
+        <translation>&amp;Deskriptortabelle exportieren...</translation>
+    </message>
+    <message>
+        <source>Labelled object views described as ARFF (Weka) or CSV</source>
+        <translation>Gelabelte Objektansichten beschrieben als ARFF (Weka) oder CSV</translation>
     </message>
 </context>
 <context>

@@ -144,7 +144,7 @@ void planRig(ImportPlan& plan, const ImportContext& context, int w, int h, int c
     if (f.depth) depth = sized(*f.depth, w, h, file, plan.frames.empty() ? std::string() : plan.frames.front().depth);
     if (f.colour) colour = f.colour;
     if (f.metresPerUnit) fileScale = f.metresPerUnit;
-    plan.setIntrinsicsSource(Text("%1 (%2)", {Text(f.description), Text::verbatim(file)}));
+    plan.setIntrinsicsSource(Text("%1 (%2)", {f.text(), Text::verbatim(file)}));
   }
   if (opt.intrinsics) {
     depth = CameraModel("tof", w, h, *opt.intrinsics);

@@ -1,7 +1,8 @@
 // Help > About and Help > User Guide under Xvfb: the About box opened through its action names
 // the version, the build commit and the Qt version (run-time and built with) and every library;
 // the guide's index is found in the source tree of a build that is not installed; core's most
-// common errors, thrown by core itself, reach the GUI in German with their paths kept.
+// common errors, thrown by core itself, reach the GUI in German with their paths kept; so do
+// core's descriptive texts (tof::Text: an import plan, a board not found), with no English left.
 #include <QAction>
 #include <QDir>
 #include <QApplication>
@@ -12,14 +13,33 @@
 #include <QTranslator>
 #include <QWidget>
 #include <QtTest/QtTest>
+#include <opencv2/core.hpp>
 
 #include "app/workbench/reactions/help_reactions.h"
 #include "app/workbench/workbench_state.h"
+#include "core/calib/checkerboard.h"
 #include "core/error/errors.h"
+#include "core/importers/import_plan.h"
 #include "core/io/recording.h"
 #include "core/serial/atomic_file.h"
 #include "tof_build_info.h"
 #include "widgets/common/core_error_text.h"
+#include "widgets/importing/import_dialog.h"
+
+namespace {
+
+/// Every template in `t` (nested ones too) that the German catalogue leaves in English; a
+/// template of placeholders and punctuation only ("%1 (%2)") needs no translation.
+void untranslated(const tof::Text& t, QStringList& out) {
+  if (t.literal) return;
+  const QString english = QString::fromStdString(t.id);
+  if (english.contains(QRegularExpression("[A-Za-z]{2}")) &&
+      QCoreApplication::translate("tof::CoreTexts", t.id.c_str()) == english)
+    out << english;
+  for (const auto& a : t.args) untranslated(a, out);
+}
+
+}  // namespace
 
 using tof::widgets::coreErrorText;
 using tof::workbench::AboutReaction;
@@ -115,6 +135,79 @@ class HelpReactionsTest : public QObject {
       text = coreErrorText(e);
     }
     QVERIFY2(text.startsWith(QString::fromStdString(unwritable) + ": Datei kann nicht angelegt werden: "), qPrintable(text));
+    QCoreApplication::removeTranslator(&de);
+  }
+
+  // A text with nested templates and data: the templates translated, the data as it came (a
+  // "%2" in a path is not a placeholder); in English, str().
+  void coreTextsNestAndKeepTheirData() {
+    const tof::Text t("%1; otherwise %2 saw no board",
+                      {tof::Text("no usable %1 board: %2", {tof::Text::verbatim("9x6"), tof::Text::verbatim("a%2b")}),
+                       tof::Text("OpenCV's classic detector at %1", {tof::Text::verbatim("1x")})});
+    QCOMPARE(t.str(), std::string("no usable 9x6 board: a%2b; otherwise OpenCV's classic detector at 1x saw no board"));
+    QCOMPARE(tof::widgets::coreText(t), QString::fromStdString(t.str()));  // no translator: English
+    QTranslator de;
+    QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
+    QCoreApplication::installTranslator(&de);
+    QCOMPARE(tof::widgets::coreText(t),
+             QString("kein brauchbares 9x6-Brett: a%2b; sonst sahen OpenCVs klassischer Detektor bei 1x kein Brett"));
+    // A board not found in a blank image, as core says it.
+    const tof::calib::BoardDetection d = tof::calib::detectCheckerboard(cv::Mat(120, 160, CV_8UC1, cv::Scalar(128)), {9, 6, 0.04});
+    QVERIFY(!d.found);
+    QCOMPARE(d.failureText.str(), d.failure);
+    QStringList english;
+    untranslated(d.failureText, english);
+    QVERIFY2(english.isEmpty(), qPrintable(english.join(" | ")));
+    const QString german = tof::widgets::coreText(d.failureText);
+    qInfo().noquote() << "no board, in German:" << german;
+    QVERIFY2(german.startsWith("kein 9x6-Brett gefunden"), qPrintable(german));
+    QCoreApplication::removeTranslator(&de);
+  }
+
+  // The import dialog's plan of a real recording (University of Washington RGB-D Scenes,
+  // table_1) in German: its labels, the intrinsics' source and the notes; no English template
+  // left. The dialog is saved to look at (screenshots/import_dialog_de.png).
+  void importPlanInGerman() {
+    const QString source = QStringLiteral(TOF_SOURCE_DIR "/../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1");
+    if (!QFileInfo::exists(source)) QSKIP("needs ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1");
+    QTranslator de;
+    QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
+    QCoreApplication::installTranslator(&de);
+    const tof::ImportPlan plan = tof::planImport(source.toStdString());
+    QStringList english;
+    auto check = [&](const tof::ImportPlan& p) {
+      QCOMPARE(p.intrinsicsFrom.str(), p.intrinsicsSource);
+      untranslated(tof::Text(p.formatDescription), english);
+      untranslated(p.intrinsicsFrom, english);
+      QCOMPARE(p.noteTexts.size(), p.notes.size());
+      for (size_t i = 0; i < p.notes.size(); ++i) {
+        QCOMPARE(p.noteTexts[i].str(), p.notes[i]);
+        untranslated(p.noteTexts[i], english);
+      }
+    };
+    check(plan);
+    // The Azure Kinect recording too (the guide's import picture), when it is there.
+    const QString mkv = QStringLiteral(TOF_SOURCE_DIR "/../shared/data/azure_kinect_pyk4a/recording.mkv");
+    if (QFileInfo::exists(mkv)) check(tof::planImport(mkv.toStdString()));
+    QVERIFY2(english.isEmpty(), qPrintable(english.join(" | ")));
+
+    tof::widgets::ImportDialog dialog({}, false);
+    dialog.resize(1100, 560);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    dialog.setSource(source);
+    QTRY_VERIFY_WITH_TIMEOUT(dialog.hasPlan(), 20000);
+    const QString text = dialog.planText();
+    qInfo().noquote() << "the plan, in German:\n" << text;
+    for (const char* want : {"Format:", "Quelle:", "Bilder:      125", "Tiefe:       640x480, Millimeter",
+                             "RGB-D-Datensatz der University of Washington", "Farbe:       640x480, fx 570.30, auf die Tiefe registriert",
+                             "Hinweis:     die Dateinamen enthalten keine Zeitstempel"})
+      QVERIFY2(text.contains(QString::fromUtf8(want)), want);
+    for (const char* label : {"format:", "frames:", "depth:", "intrinsics:", "colour:", "note:", "registered to depth"})
+      QVERIFY2(!text.contains(QString(label)), label);
+    QTest::qWait(100);
+    QDir().mkpath(TOF_SCREENSHOT_DIR);
+    QVERIFY(dialog.grab().save(QString(TOF_SCREENSHOT_DIR) + "/import_dialog_de.png"));
     QCoreApplication::removeTranslator(&de);
   }
 };

@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontDatabase>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -191,6 +192,7 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
   report_ = new QPlainTextEdit(this);
   report_->setObjectName("importReport");
   report_->setReadOnly(true);
+  report_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));  // the plan's columns line up
   report_->setMinimumWidth(460);
   report_->setPlaceholderText(tr("Choose a source: what is found appears here before anything is written."));
   found->addWidget(report_, 1);

@@ -85,6 +85,10 @@ IntrinsicsFile readAzure(const nlohmann::json& j, const std::string& path, int d
     c.colourFromTof.translation() = Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
     out.colour = c;
     out.description += std::string(", colour ") + cm->name;
+    out.descriptionText = Text("Azure Kinect factory calibration (depth %1, colour %2)",
+                               {Text::verbatim(dm->name), Text::verbatim(cm->name)});
+  } else {
+    out.descriptionText = Text("Azure Kinect factory calibration (depth %1)", {Text::verbatim(dm->name)});
   }
   out.description += ")";
   return out;

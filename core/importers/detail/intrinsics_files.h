@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/camera/rig.h"
+#include "core/error/text.h"
 
 namespace tof::importers {
 
@@ -12,6 +13,8 @@ struct IntrinsicsFile {
   std::optional<ColourCamera> colour;  ///< with its pose from the depth camera, if the file has one
   std::optional<double> metresPerUnit; ///< PCL grabber XML's z_multiplication_factor
   std::string description;             ///< "Azure Kinect factory calibration (NFOV unbinned, 720P)"
+  Text descriptionText;                ///< the same as data where it has variable parts (else empty)
+  Text text() const { return descriptionText.empty() ? Text(description) : descriptionText; }
 };
 
 /// Reads Open3D PinholeCameraIntrinsic JSON, an Azure Kinect calibration.json, a PCL grabber

@@ -38,11 +38,11 @@ class AzureMkvFormat final : public FormatImporter {
     IntrinsicsFile cams;
     if (!opt.intrinsicsFile.empty()) {
       cams = readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);
-      plan.setIntrinsicsSource(Text("%1, from %2", {Text(cams.description), Text::verbatim(opt.intrinsicsFile)}));
+      plan.setIntrinsicsSource(Text("%1, from %2", {cams.text(), Text::verbatim(opt.intrinsicsFile)}));
     } else if (!l.calibrationJson.empty()) {
       cams = readAzureCalibration(l.calibrationJson, file + " (calibration.json attachment)", l.depthWidth,
                                   l.depthHeight, cw, ch);
-      plan.setIntrinsicsSource(Text("%1, from the recording's calibration.json attachment", {Text(cams.description)}));
+      plan.setIntrinsicsSource(Text("%1, from the recording's calibration.json attachment", {cams.text()}));
     } else if (!opt.intrinsics) {
       throw BadInputError(file, "has no calibration.json attachment; give the cameras (tofcli import --intrinsics FILE or --fx-fy-cx-cy)");
     }
