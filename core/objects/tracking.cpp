@@ -219,6 +219,7 @@ void TrackerSettings::validate() const {
   range("maxStep", maxStep, 0.001, 10);
   range("duplicateDistance", duplicateDistance, 0, 1);
   range("mergeOverlap", mergeOverlap, 0, 1);
+  range("touchDistance", touchDistance, 0, 1);
   range("redetectEvery", redetectEvery, 1, 100000);
   range("idleRedetectEvery", idleRedetectEvery, 1, 100000);
   range("redetectRadius", redetectRadius, 0.001, 10);
@@ -419,6 +420,8 @@ void ObjectTracker::follow(Track& t, const cv::Mat& points, const cv::Mat& colou
   r.box = window;
   r.ellipse = cv::RotatedRect(ellipse.center + cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y)), ellipse.size, ellipse.angle);
   r.points = static_cast<int>(pts.size());
+  t.sample.clear();
+  for (size_t i = 0, stride = (pts.size() + 255) / 256; i < pts.size(); i += stride) t.sample.push_back(pts[i]);
   r.quality = static_cast<float>(mass / std::max(1e-9, t.referenceMass));
   r.touchesBorder = touches(window, size);
   r.state = TrackState::Tracked;
@@ -451,18 +454,26 @@ void ObjectTracker::checkPairs(FrameTracks& out) {
       TrackedObject &a = tracks_[i].last, &b = tracks_[j].last;
       if (!a.measured || !b.measured) continue;
       const double o = iou(a.box, b.box);
-      if (o < settings_.mergeOverlap) continue;
+      const cv::Rect grown(a.box.x - 2, a.box.y - 2, a.box.width + 4, a.box.height + 4);
+      double gap = 1e9;  // smallest 3D distance between the two samples, when the windows meet
+      if ((grown & b.box).area() > 0)
+        for (const auto& p : tracks_[i].sample)
+          for (const auto& q : tracks_[j].sample) gap = std::min(gap, static_cast<double>((p - q).squaredNorm()));
+      gap = std::sqrt(gap);
+      if (o < settings_.mergeOverlap && gap > settings_.touchDistance) continue;
       a.merged = b.merged = true;
       now.emplace_back(a.id, b.id);
       if (std::find(mergedPairs_.begin(), mergedPairs_.end(), now.back()) == mergedPairs_.end())
-        out.events.push_back(nameOf(a) + " and " + nameOf(b) + " merged: their windows overlap " + fmt("%.0f%%", 100 * o));
+        out.events.push_back(nameOf(a) + " and " + nameOf(b) + " merged: " +
+                             (gap <= settings_.touchDistance ? fmt("their points %.3f m apart, ", gap) : std::string()) +
+                             fmt("their windows overlap %.0f%%", 100 * o));
     }
   for (const auto& p : mergedPairs_)
     if (std::find(now.begin(), now.end(), p) == now.end()) {
       const bool both = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.last.id == p.first && t.last.measured; }) &&
                         std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.last.id == p.second && t.last.measured; });
       out.events.push_back("tracks " + std::to_string(p.first) + " and " + std::to_string(p.second) +
-                           (both ? " parted: their windows no longer overlap" : " no longer overlap (one is lost)"));
+                           (both ? " parted: apart again" : " no longer merged (one is lost)"));
     }
   mergedPairs_ = now;
 }

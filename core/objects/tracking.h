@@ -60,7 +60,11 @@ struct TrackerSettings {
   double maxStep = 0.10;          ///< ... or the centroid is farther than this from its prediction (metres).
   /// Two measured tracks whose centroids come closer than this (metres) hold one object: the weaker is lost.
   double duplicateDistance = 0.025;
-  double mergeOverlap = 0.3;      ///< windows overlapping this much (IoU): "merged" until they part
+  /// Two measured tracks are "merged" (objects touching or one before the other) while their
+  /// windows overlap this much (IoU), or their windows meet and their points come closer than
+  /// touchDistance (metres) in 3D; "parted" when neither holds any more.
+  double mergeOverlap = 0.3;
+  double touchDistance = 0.02;
   /// Re-detection when a track is lost: at once and then every `redetectEvery` frames while any
   /// is; with no track at all, every `idleRedetectEvery` frames. A detection joins a lost track
   /// of the same class (when classified) within redetectRadius + redetectGrowth x frames lost of
@@ -147,6 +151,7 @@ class ObjectTracker {
     double referenceMass = 0;         ///< back-projection mass in the window when tracking went well
     double referencePoints = 0;
     Eigen::Vector3f lostAt = Eigen::Vector3f::Zero();  ///< the centroid when it was lost
+    std::vector<Eigen::Vector3f> sample;  ///< up to 256 of the last pose's points (for touching)
   };
 
  private:

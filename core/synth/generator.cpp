@@ -184,7 +184,7 @@ std::vector<TrackPath> objectTrackPaths(const SynthSettings& s) {
     if (pair && k == 1) {  // meets object 0 at mid-recording, touching, then both slide back
       TrackPath& q = paths[0];
       const double r0 = footprintRadius(q.category, q.instance);
-      const double contact = 0.75 * (r0 + r);
+      const double contact = 0.55 * (r0 + r);  // footprint radii are half diagonals: this far apart they touch or overlap a little
       const double mx = uniform(rng, -0.04, 0.04);
       const double my = q.from.y();
       q.from = Vector3d(mx - 0.5 * contact - reach, my, 0), q.to = Vector3d(mx - 0.5 * contact, my, 0);

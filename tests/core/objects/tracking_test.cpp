@@ -166,15 +166,18 @@ TEST(Tracking, TouchingObjectsKeepTheirTracks) {
   ASSERT_EQ(run.frames[0].tracks.size(), 2u);
   for (const auto& [id, c] : coverage(t, run, 60))
     EXPECT_GE(c.within, 0.9 * c.visible) << "truth object " << id << ": " << c.within << " of " << c.visible << " (worst " << c.worst << " m)";
-  // Whenever windows overlap, the frame says so.
-  for (const auto& f : run.frames) {
-    const bool merged = std::any_of(f.tracks.begin(), f.tracks.end(), [](const TrackedObject& r) { return r.merged; });
-    if (!merged) continue;
-    bool said = false;
-    for (const auto& g : run.frames)
-      for (const auto& e : g.events) said = said || e.find("merged") != std::string::npos;
-    EXPECT_TRUE(said);
-  }
+  // The pair touches at mid-recording (segmentation sees one object there): the tracks say they
+  // merged, and parted again, and each frame in between flags both.
+  int mergedAt = -1, partedAt = -1;
+  for (const auto& f : run.frames)
+    for (const auto& e : f.events) {
+      if (e.find("merged") != std::string::npos && mergedAt < 0) mergedAt = f.frame;
+      if (e.find("parted") != std::string::npos && mergedAt >= 0 && partedAt < 0) partedAt = f.frame;
+    }
+  ASSERT_GE(mergedAt, 0) << "no merge reported";
+  EXPECT_GT(partedAt, mergedAt) << "no parting reported after the merge";
+  for (int f = mergedAt; f < partedAt; ++f)
+    for (const auto& r : run.frames[static_cast<size_t>(f)].tracks) EXPECT_TRUE(r.merged) << "frame " << f << " track " << r.id;
 }
 
 TEST(Tracking, EmptyTableGivesNoTrackAndSaysSo) {
