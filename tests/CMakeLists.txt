@@ -99,6 +99,11 @@ target_compile_definitions(tof_objects_workspace_tests PRIVATE TOF_SCREENSHOT_DI
 target_link_libraries(tof_objects_workspace_tests PRIVATE tof_workbench_app tof_test_support Qt6::Test tof_warnings)
 add_test(NAME objects_workspace COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_workspace_tests>)
 set_tests_properties(objects_workspace PROPERTIES LABELS gui TIMEOUT 300)
+# The Objects workspace's exports (app/workbench/reactions/objects_export_reactions).
+add_executable(tof_objects_export_tests app/objects_export_test.cpp)
+target_link_libraries(tof_objects_export_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgcodecs)
+add_test(NAME objects_export COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_export_tests>)
+set_tests_properties(objects_export PROPERTIES LABELS gui TIMEOUT 300)
 
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)

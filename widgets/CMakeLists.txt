@@ -42,6 +42,8 @@ add_library(tof_widgets STATIC
   evaluation/evaluation_panel.cpp
   objects/objects_panel.h
   objects/objects_panel.cpp
+  objects/classifier_comparison.h
+  objects/classifier_comparison.cpp
 )
 target_compile_definitions(tof_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(tof_widgets

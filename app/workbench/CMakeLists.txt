@@ -31,6 +31,8 @@ add_library(tof_workbench_app STATIC
   reactions/help_reactions.cpp
   reactions/objects_reactions.h
   reactions/objects_reactions.cpp
+  reactions/objects_export_reactions.h
+  reactions/objects_export_reactions.cpp
   startup.h
   startup.cpp
 )

@@ -14,6 +14,9 @@
 #include "app/workbench/reactions/file_reactions.h"
 #include "app/workbench/reactions/help_reactions.h"
 #include "app/workbench/reactions/objects_reactions.h"
+#include "app/workbench/reactions/objects_export_reactions.h"
+#include "app/workbench/controllers/objects_controller.h"
+#include "widgets/objects/objects_panel.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -128,6 +131,14 @@ MenuBuilders::ObjectsMenu MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* 
       action(menu, tr("Load Object &Model..."), {}, tr("A model from tofcli objects train that names the objects found")), ctx);
   m.exportTracks = new ExportTracksReaction(
       action(menu, tr("Export &Tracks..."), {}, tr("The tracks of the recording shown as CSV or JSON (Objects panel, Track Recording)")), ctx);
+  m.compareClassifiers = new CompareObjectClassifiersReaction(
+      action(menu, tr("Compare Object Cl&assifiers..."), {}, tr("Cross-validation of descriptor sets x classifiers on labelled object views")), ctx);
+  m.exportCrops = new ExportObjectCropsReaction(
+      action(menu, tr("Export Object C&rops..."), {}, tr("Every object of the recording shown as a colour crop and mask, one folder per class")), ctx,
+      [objects = ctx.objects]() { return objects ? objects->model() : nullptr; },
+      [window] { return window->objectsPanel()->settings(); });
+  m.exportDescriptors = new ExportDescriptorTableReaction(
+      action(menu, tr("Export &Descriptor Table..."), {}, tr("Labelled object views described as ARFF (Weka) or CSV")), ctx);
   return m;
 }
 

@@ -26,6 +26,9 @@ class ExportLabelsReaction;
 class ExportFrameCloudReaction;
 class LoadObjectModelReaction;
 class ExportTracksReaction;
+class CompareObjectClassifiersReaction;
+class ExportObjectCropsReaction;
+class ExportDescriptorTableReaction;
 
 class MenuBuilders {
   Q_DECLARE_TR_FUNCTIONS(tof::workbench::MenuBuilders)
@@ -54,6 +57,9 @@ class MenuBuilders {
   struct ObjectsMenu {
     LoadObjectModelReaction* loadModel = nullptr;
     ExportTracksReaction* exportTracks = nullptr;
+    CompareObjectClassifiersReaction* compareClassifiers = nullptr;
+    ExportObjectCropsReaction* exportCrops = nullptr;
+    ExportDescriptorTableReaction* exportDescriptors = nullptr;
   };
   /// The workspaces' panels: calibration, preprocessing, labels, evaluation, objects (with
   /// loading an object model and exporting tracks).

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <system_error>
 #include <vector>
 
 #include "core/error/errors.h"
+#include "core/io/image_io.h"
 #include "core/objects/object_classifier.h"
 #include "core/serial/atomic_file.h"
 
@@ -29,11 +29,7 @@ std::string classFolderName(const std::string& className) {
 
 namespace {
 
-void writePng(const std::string& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw WriteError(path, "could not encode the PNG");
-  writeFileAtomic(path, bytes);
-}
+void writePng(const std::string& path, const cv::Mat& image) { writeImageAtomic(path, image); }
 
 /// A sibling of `folder` that does not exist yet (where the dataset is built).
 fs::path stagingFolder(const fs::path& folder) {

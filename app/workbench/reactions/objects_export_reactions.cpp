@@ -1,0 +1,147 @@
+#include "app/workbench/reactions/objects_export_reactions.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <memory>
+
+#include "app/workbench/workbench_state.h"
+#include "core/error/errors.h"
+#include "core/io/recording.h"
+#include "core/objects/descriptor_table.h"
+#include "core/objects/labelled_views.h"
+#include "core/objects/object_crops.h"
+#include "core/objects/object_crossval.h"
+#include "core/objects/object_model_file.h"
+#include "widgets/common/task_scheduler.h"
+#include "widgets/objects/classifier_comparison.h"
+
+namespace tof::workbench {
+namespace {
+using Lane = widgets::TaskScheduler::Lane;
+namespace ob = tof::objects;
+}  // namespace
+
+// ---- Compare Object Classifiers ----
+
+void CompareObjectClassifiersReaction::onTriggered() { open(); }
+
+widgets::ClassifierComparison* CompareObjectClassifiersReaction::open() {
+  if (!dialog_) {
+    dialog_ = new widgets::ClassifierComparison(ctx_.window);
+    dialog_->setAttribute(Qt::WA_DeleteOnClose, false);
+  }
+  if (dialog_->source().isEmpty() && ctx_.state.recording) dialog_->setSource(QString::fromStdString(ctx_.state.recording->folder()));
+  dialog_->show();
+  dialog_->raise();
+  dialog_->activateWindow();
+  return dialog_;
+}
+
+// ---- Export Object Crops ----
+
+ExportObjectCropsReaction::ExportObjectCropsReaction(QAction* action, ReactionContext& context, ModelSource model, SettingsSource settings)
+    : Reaction(action, context), model_(std::move(model)), settings_(std::move(settings)) {}
+
+void ExportObjectCropsReaction::updateEnableState() { action()->setEnabled(ctx_.state.recording != nullptr); }
+
+void ExportObjectCropsReaction::onTriggered() {
+  const QString f = QFileDialog::getSaveFileName(ctx_.window, tr("Export Object Crops (a new folder)"), "object-crops");
+  if (!f.isEmpty()) exportTo(f);
+}
+
+bool ExportObjectCropsReaction::exportTo(const QString& folder) {
+  const WorkbenchState& s = ctx_.state;
+  if (!s.recording) {
+    const QString why = tr("Open a recording first: its objects are exported.");
+    ctx_.showError(tr("Export object crops"), why);
+    Q_EMIT finished(false, why);
+    return false;
+  }
+  if (refuseWhileBusy()) return false;
+  // Copies for the worker: the model shown may be replaced while the export runs.
+  std::shared_ptr<const ob::ObjectClassifier> classifier;
+  if (model_)
+    if (const ob::ObjectModel* m = model_()) classifier = std::make_shared<const ob::ObjectClassifier>(m->classifier);
+  ob::CropsExportOptions options;
+  if (settings_) options.segmentation = settings_();
+  const std::string recording = s.recording->folder(), out = folder.toStdString();
+  auto summary = std::make_shared<ob::CropsExportSummary>();
+  ctx_.tasks->run(
+      Lane::Foreground, tr("Exporting object crops"),
+      [recording, out, options, classifier, summary](const JobControl& job) {
+        const RecordingReader reader(recording);
+        ob::CropsExportOptions o = options;
+        o.classifier = classifier.get();
+        *summary = ob::exportObjectCrops(reader, out, o, job);
+      },
+      [this, folder, summary, named = classifier != nullptr](const widgets::TaskResult& r) {
+        QString done = tr("Wrote %n object crop(s) of %1 frame(s) in %2 class folder(s) to %3", nullptr, summary->objects)
+                           .arg(summary->frames)
+                           .arg(static_cast<int>(summary->perClass.size()))
+                           .arg(folder);
+        if (!named) done += QStringLiteral(" ") + tr("(no object model: one folder 'object')");
+        if (summary->withoutColour) done += QStringLiteral("; ") + tr("%n object(s) without a colour crop left out", nullptr, summary->withoutColour);
+        report(tr("Export object crops"), r, done);
+      });
+  return true;
+}
+
+// ---- Export Descriptor Table ----
+
+void ExportDescriptorTableReaction::onTriggered() {
+  const QString views = QFileDialog::getExistingDirectory(ctx_.window, tr("Labelled Object Views to Describe"),
+                                                          ctx_.state.recording ? QString::fromStdString(ctx_.state.recording->folder()) : QString());
+  if (views.isEmpty()) return;
+  const QString table = QFileDialog::getSaveFileName(ctx_.window, tr("Export Descriptor Table"), "descriptors.arff",
+                                                     tr("ARFF for Weka (*.arff);;CSV (*.csv)"));
+  if (!table.isEmpty()) exportTo(views, table);
+}
+
+bool ExportDescriptorTableReaction::exportTo(const QString& views, const QString& table) {
+  const QString title = tr("Export descriptor table");
+  const QString suffix = QFileInfo(table).suffix().toLower();
+  QString why;
+  if (suffix != QLatin1String("arff") && suffix != QLatin1String("csv"))
+    why = tr("%1: the table is written as ARFF (.arff) or CSV (.csv); give one of those endings.").arg(table);
+  else if (!QFileInfo(views).exists())
+    why = tr("%1: no such folder of labelled object views.").arg(views);
+  if (!why.isEmpty()) {
+    ctx_.showError(title, why);
+    Q_EMIT finished(false, why);
+    return false;
+  }
+  if (refuseWhileBusy()) return false;
+  const bool arff = suffix == QLatin1String("arff");
+  const std::string in = views.toStdString(), out = table.toStdString();
+  struct Summary {
+    size_t objects = 0, columns = 0, classes = 0;
+    int instances = 0;
+  };
+  auto summary = std::make_shared<Summary>();
+  ctx_.tasks->run(
+      Lane::Foreground, tr("Describing object views"),
+      [in, out, arff, summary](const JobControl& job) {
+        const auto labelled = ob::loadLabelledViews(in, {}, job);
+        if (labelled.empty()) throw BadInputError(in, "no labelled object view found");
+        const ob::ObjectDatabase db = ob::describeObjects(labelled, ob::allDescriptorKinds(), {}, nullptr, 1, job);
+        const ob::FoldPlan plan = ob::assignFolds(db, 10, ob::FoldGrouping::Instance, 1);
+        job.checkCancelled();
+        if (arff)
+          ob::writeDescriptorArff(db, out, plan.foldOf);
+        else
+          ob::writeDescriptorCsv(db, out, plan.foldOf);
+        *summary = {db.entries.size(), db.columnNames().size(), db.classes.size(), db.instanceCount()};
+      },
+      [this, title, table, summary](const widgets::TaskResult& r) {
+        report(title, r,
+               tr("Wrote %n object view(s) (%1 classes, %2 instances, %3 columns) to %4", nullptr, static_cast<int>(summary->objects))
+                   .arg(static_cast<int>(summary->classes))
+                   .arg(summary->instances)
+                   .arg(static_cast<int>(summary->columns))
+                   .arg(table));
+      });
+  return true;
+}
+
+}  // namespace tof::workbench
