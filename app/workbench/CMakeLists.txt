@@ -21,6 +21,8 @@ add_library(tof_workbench_app STATIC
   controllers/training_controller.cpp
   controllers/objects_controller.h
   controllers/objects_controller.cpp
+  controllers/object_learning.h
+  controllers/object_learning.cpp
   reactions/reaction.h
   reactions/reaction.cpp
   reactions/export_reactions.h

@@ -18,6 +18,7 @@
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
+#include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/controllers/project_controller.h"
 #include "app/workbench/controllers/training_controller.h"
@@ -120,6 +121,7 @@ void MainWindow::buildViews() {
   project_ = new ProjectController(state_, {display_, labelling_, training_, tasks_, undo_, browser_, timeline_, labelPanel_, frameLabel_, this},
                                    this);
   objects_ = new ObjectsController(state_, display_, objectsPanel_, timeline_, tasks_, objectsOpen, this);
+  learning_ = new ObjectLearningController(state_, display_, objectsPanel_, objects_, tasks_, this);
 
   preprocessDock_ = addDock(tr("Preprocessing"), "preprocessDock", widgets::scrolling(preprocessPanel_, "preprocessScroll", 240, this),
                             Qt::LeftDockWidgetArea);
@@ -214,6 +216,20 @@ void MainWindow::connectControllers() {
   connect(objects_, &ObjectsController::recognised, this, &MainWindow::objectsRecognised);
   connect(objects_, &ObjectsController::modelLoaded, this, &MainWindow::objectsModelLoaded);
   connect(objects_, &ObjectsController::tracked, this, &MainWindow::objectsTracked);
+  // Learning: a click on the 2D view marks the object; each frame found adds its view.
+  connect(display_->imageView(), &widgets::FrameImageView::clicked, learning_, [this](QPoint p) {
+    if (objectsDock_->isVisible()) learning_->mark(p);
+  });
+  connect(objects_, &ObjectsController::recognised, learning_, &ObjectLearningController::frameRecognised);
+  connect(project_, &ProjectController::shownChanged, learning_, [this] {
+    const std::string folder = state_.project ? state_.project->folder : std::string();
+    if (folder != learningProject_) {
+      learningProject_ = folder;
+      learning_->projectShown();
+    }
+  });
+  connect(learning_, &ObjectLearningController::learnt, this, &MainWindow::objectsLearnt);
+  connect(learning_, &ObjectLearningController::message, statusBar(), &QStatusBar::showMessage);
   connect(objects_, &ObjectsController::message, statusBar(), &QStatusBar::showMessage);
   connect(objects_, &ObjectsController::failed, this, error);
 }
@@ -236,6 +252,7 @@ void MainWindow::buildActions() {
   nav->addAction(reactions_->file.demo);
   reactions_->objects = MenuBuilders::buildToolsMenu(menuBar()->addMenu(tr("&Tools")), this, ctx);
   connect(objectsPanel_, &widgets::ObjectsPanel::loadModelRequested, reactions_->objects.loadModel->action(), &QAction::trigger);
+  connect(objectsPanel_, &widgets::ObjectsPanel::saveModelRequested, reactions_->objects.saveModel->action(), &QAction::trigger);
   connect(objectsPanel_, &widgets::ObjectsPanel::exportTracksRequested, reactions_->objects.exportTracks->action(), &QAction::trigger);
   labelling_->addPaintingKeys(this, [this] { return labelDock_->isVisible(); }, [this] { training_->train(); });
   MenuBuilders::buildHelpMenu(menuBar()->addMenu(tr("&Help")), ctx);
@@ -311,6 +328,7 @@ void MainWindow::openObjects() {
 }
 
 bool MainWindow::loadObjectModel(const QString& path) { return reactions_->objects.loadModel->loadFrom(path); }
+bool MainWindow::saveObjectModel(const QString& path) { return reactions_->objects.saveModel->saveTo(path); }
 bool MainWindow::exportTracks(const QString& path) { return reactions_->objects.exportTracks->exportTo(path); }
 
 void MainWindow::evaluateModels(int a, int b) {

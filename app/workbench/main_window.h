@@ -52,6 +52,7 @@ class LabellingController;
 class TrainingController;
 class ProjectController;
 class ObjectsController;
+class ObjectLearningController;
 class LoadObjectModelReaction;
 
 class MainWindow : public QMainWindow {
@@ -119,6 +120,9 @@ class MainWindow : public QMainWindow {
   void openObjects();
   widgets::ObjectsPanel* objectsPanel() const { return objectsPanel_; }
   ObjectsController* objectsController() const { return objects_; }
+  ObjectLearningController* objectLearning() const { return learning_; }
+  /// Tools > Save Object Model without its dialog.
+  bool saveObjectModel(const QString& path);
   /// Tools > Load Object Model without its dialog: reads `path` in the background (objectsModelLoaded
   /// follows). False, with a message, if it could not start.
   bool loadObjectModel(const QString& path);
@@ -218,6 +222,8 @@ class MainWindow : public QMainWindow {
   void objectsModelLoaded(bool ok);
   /// Track Recording ended (`ok` false: stopped or failed).
   void objectsTracked(bool ok);
+  /// Learning mode learnt from its views again (`ok` false: too few classes, or it failed).
+  void objectsLearnt(bool ok);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 
@@ -236,6 +242,7 @@ class MainWindow : public QMainWindow {
   TrainingController* training_ = nullptr;
   ProjectController* project_ = nullptr;
   ObjectsController* objects_ = nullptr;
+  ObjectLearningController* learning_ = nullptr;
   struct Reactions;
   std::unique_ptr<Reactions> reactions_;
 
@@ -254,6 +261,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* objectsDock_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QString lastError_;
+  std::string learningProject_;  // the project whose collected views the learning controller has
 };
 
 }  // namespace tof::workbench

@@ -129,6 +129,8 @@ MenuBuilders::ObjectsMenu MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* 
   ObjectsMenu m;
   m.loadModel = new LoadObjectModelReaction(
       action(menu, tr("Load Object &Model..."), {}, tr("A model from tofcli objects train that names the objects found")), ctx);
+  m.saveModel = new SaveObjectModelReaction(
+      action(menu, tr("&Save Object Model..."), {}, tr("The object model in use, loaded or learnt, for tofcli objects predict and track")), ctx);
   m.exportTracks = new ExportTracksReaction(
       action(menu, tr("Export &Tracks..."), {}, tr("The tracks of the recording shown as CSV or JSON (Objects panel, Track Recording)")), ctx);
   m.compareClassifiers = new CompareObjectClassifiersReaction(

@@ -26,6 +26,7 @@ class ExportLabelsReaction;
 class ExportFrameCloudReaction;
 class LoadObjectModelReaction;
 class ExportTracksReaction;
+class SaveObjectModelReaction;
 class CompareObjectClassifiersReaction;
 class ExportObjectCropsReaction;
 class ExportDescriptorTableReaction;
@@ -56,6 +57,7 @@ class MenuBuilders {
   /// The Objects workspace's reactions, which its panel's buttons run too.
   struct ObjectsMenu {
     LoadObjectModelReaction* loadModel = nullptr;
+    SaveObjectModelReaction* saveModel = nullptr;
     ExportTracksReaction* exportTracks = nullptr;
     CompareObjectClassifiersReaction* compareClassifiers = nullptr;
     ExportObjectCropsReaction* exportCrops = nullptr;

@@ -9,7 +9,10 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDir>
+#include <QComboBox>
 #include <QDockWidget>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -20,11 +23,14 @@
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 
+#include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/main_window.h"
 #include "core/importers/import_plan.h"
 #include "core/io/recording.h"
+#include "core/objects/collected_views.h"
 #include "core/objects/labelled_views.h"
+#include "core/project/project.h"
 #include "core/objects/object_model_file.h"
 #include "core/objects/tracking.h"
 #include "core/synth/generator.h"
@@ -69,6 +75,7 @@ class ObjectsWorkspaceTest : public QObject {
   void brokenModelIsRefusedAndTheOldOneKept();
   void closingThePanelClearsTheViews();
   void trackRecordingFollowsTheObjectsAndExports();
+  void learningCollectsViewsAndNamesTheObjects();
   void realKinectFrameOfTheUwTable();
   void cleanupTestCase();
 
@@ -298,6 +305,82 @@ void ObjectsWorkspaceTest::trackRecordingFollowsTheObjectsAndExports() {
   for (const auto& o : window_->imageView()->outlines()) QVERIFY2(!o.caption.startsWith("#"), qPrintable(o.caption));
   window_->objectsPanel()->findChild<QCheckBox*>("objectsShowTracks")->click();
   QCOMPARE(window_->timeline()->laneCount(), 2);
+}
+
+/// Clicks the middle of outline `k` of the 2D view (the object's box centre, inside it for the
+/// convex objects of the synthetic scenes).
+void clickOutline(tof::widgets::FrameImageView* view, int k) {
+  const auto outlines = view->outlines();
+  QRectF box;
+  for (const QPolygonF& r : outlines[k].rings) box = box.united(r.boundingRect());
+  QTest::mouseClick(view, Qt::LeftButton, {}, view->imageToWidget(box.center()).toPoint());
+}
+
+void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
+  // The object-track recording of the test before, in a project made for it (Labels panel's one click).
+  QVERIFY(window_->createProjectForShownRecording());
+  QVERIFY(window_->project());
+  const std::string project = window_->project()->folder;
+  auto* panel = window_->objectsPanel();
+  auto* showTracks = panel->findChild<QCheckBox*>("objectsShowTracks");
+  if (showTracks->isChecked()) showTracks->click();  // the frame's own detections, to click on
+  window_->frameBrowser()->setCurrentFrame(0);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 0, 10000);
+  QVERIFY(waitRecognised());
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 10000);
+  auto* learning = window_->objectLearning();
+  QSignalSpy views(learning, &tof::workbench::ObjectLearningController::viewsChanged);
+  auto learn = [&](const QString& name, int outline) {
+    auto* cls = panel->findChild<QComboBox*>("objectsLearnClass");
+    cls->lineEdit()->selectAll();
+    QTest::keyClicks(cls->lineEdit(), name);
+    auto* button = panel->findChild<QPushButton*>("objectsLearn");
+    if (button->isChecked()) QTest::mouseClick(button, Qt::LeftButton);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(learning->isLearning());
+    clickOutline(window_->imageView(), outline);
+  };
+  // The first object, marked once on frame 0, then followed over frames 1-3.
+  learn("teapot", 0);
+  QCOMPARE(views.size(), 1);
+  for (int f = 1; f <= 3; ++f) {
+    QTest::keyClick(window_->frameBrowser(), Qt::Key_PageDown);
+    QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), f, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(views.size(), f + 1, 20000);
+  }
+  QCOMPARE(panel->viewCount(), 4);
+  QVERIFY2(panel->learningText().contains("4 view(s)"), qPrintable(panel->learningText()));
+  // One class only: nothing learnt yet. The second object, on frame 3.
+  QSignalSpy learnt(window_, &MainWindow::objectsLearnt);
+  learn("vase", 1);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 5, 20000);
+  QTest::keyClick(window_->frameBrowser(), Qt::Key_PageDown);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 6, 20000);
+  // Learnt from both: the frame's objects are named by what the user called them.
+  QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool(), 60000);
+  QVERIFY(waitRecognised());
+  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), 10000);
+  QVERIFY(waitRecognised());
+  QStringList names;
+  for (const auto& o : window_->imageView()->outlines()) names << o.caption;
+  QVERIFY2(names.join(" ").contains("teapot") && names.join(" ").contains("vase"), qPrintable(names.join(", ")));
+  // Every view was kept in the project as it was taken; rejecting one removes it there too.
+  QCOMPARE(tof::objects::readCollectedViews(project).size(), size_t(6));
+  auto* list = panel->findChild<QListWidget*>("objectsViews");
+  list->setCurrentRow(0);
+  list->setFocus();
+  QTest::keyClick(list, Qt::Key_Delete);
+  QCOMPARE(panel->viewCount(), 5);
+  QCOMPARE(tof::objects::readCollectedViews(project).size(), size_t(5));
+  QVERIFY(window_->saveScreenshot(screenshotPath("objects_learning.png")));
+  // The learnt model saved is one tofcli reads.
+  const QString saved = dir_.filePath("learnt.json");
+  QTRY_VERIFY_WITH_TIMEOUT(!learning->isRetraining(), 60000);
+  QVERIFY(window_->saveObjectModel(saved));
+  const auto m = tof::objects::readObjectModel(saved.toStdString());
+  QCOMPARE(m.classifier.classes(), (std::vector<std::string>{"teapot", "vase"}));
+  QTest::mouseClick(panel->findChild<QPushButton*>("objectsLearn"), Qt::LeftButton);  // learning off
+  QVERIFY(!learning->isLearning());
 }
 
 void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {

@@ -26,8 +26,9 @@ class TaskScheduler : public QObject {
     Ranking,       ///< Label next's ranking of a recording's frames: never holds up the foreground
     Registration,  ///< a big frame's colour onto its ToF grid
     Objects,       ///< the Objects workspace: the shown frame's objects found and named
+    Learning,      ///< the Objects workspace's learning mode: motion attention, learning from the views
   };
-  static constexpr int kLanes = 4;
+  static constexpr int kLanes = 5;
 
   explicit TaskScheduler(QObject* parent = nullptr);
   ~TaskScheduler() override;

@@ -7,7 +7,11 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLineEdit>
+#include <QPixmap>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -114,6 +118,10 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
   clearModel_->setObjectName("objectsClearModel");
   buttons->addWidget(loadModel_);
   buttons->addWidget(clearModel_);
+  saveModel_ = new QPushButton(tr("Save Model..."), modelBox);
+  saveModel_->setObjectName("objectsSaveModel");
+  saveModel_->setToolTip(tr("The model in use (loaded, or learnt from the views collected) as a file for tofcli objects predict and track"));
+  buttons->addWidget(saveModel_);
   buttons->addStretch(1);
   modelLayout->addLayout(buttons);
   layout->addWidget(modelBox);
@@ -157,7 +165,53 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
   tracking_->setWordWrap(true);
   trackLayout->addWidget(tracking_);
   layout->addWidget(trackBox);
+
+  auto* learnBox = new QGroupBox(tr("Learning"), this);
+  auto* learnLayout = new QVBoxLayout(learnBox);
+  auto* learnRow = new QHBoxLayout;
+  learnClass_ = new QComboBox(learnBox);
+  learnClass_->setObjectName("objectsLearnClass");
+  learnClass_->setEditable(true);
+  learnClass_->setInsertPolicy(QComboBox::NoInsert);
+  learnClass_->lineEdit()->setPlaceholderText(tr("object name"));
+  learnClass_->setToolTip(tr("What the object is called: a new name, or one the model knows"));
+  learn_ = new QPushButton(tr("Learn"), learnBox);
+  learn_->setObjectName("objectsLearn");
+  learn_->setCheckable(true);
+  learn_->setToolTip(tr("Click the object in the 2D view once; its views are then collected as you step through the frames "
+                        "(following it, or by its motion when it is held up), and the model learns after each"));
+  learnRow->addWidget(learnClass_, 1);
+  learnRow->addWidget(learn_);
+  learnLayout->addLayout(learnRow);
+  learning_ = new QLabel(learnBox);
+  learning_->setObjectName("objectsLearning");
+  learning_->setWordWrap(true);
+  learnLayout->addWidget(learning_);
+  views_ = new QListWidget(learnBox);
+  views_->setObjectName("objectsViews");
+  views_->setViewMode(QListView::IconMode);
+  views_->setIconSize(QSize(56, 56));
+  views_->setResizeMode(QListView::Adjust);
+  views_->setMovement(QListView::Static);
+  views_->setMinimumHeight(80);
+  views_->setMaximumHeight(150);
+  views_->setSelectionMode(QAbstractItemView::SingleSelection);
+  views_->setToolTip(tr("The views collected; select one and press Delete (or Reject) to leave it out"));
+  learnLayout->addWidget(views_);
+  reject_ = new QPushButton(tr("Reject View"), learnBox);
+  reject_->setObjectName("objectsRejectView");
+  learnLayout->addWidget(reject_, 0, Qt::AlignLeft);
+  layout->addWidget(learnBox);
   layout->addStretch(1);
+  setLearningText(tr("Name an object, press Learn and click it in the 2D view."));
+  connect(learn_, &QPushButton::toggled, this, &ObjectsPanel::learnToggled);
+  connect(saveModel_, &QPushButton::clicked, this, &ObjectsPanel::saveModelRequested);
+  auto reject = [this] {
+    if (views_->currentRow() >= 0) Q_EMIT rejectViewRequested(views_->currentRow());
+  };
+  connect(reject_, &QPushButton::clicked, this, reject);
+  views_->installEventFilter(this);
+  rejectOnDelete_ = reject;
   setTracking(tr("Not tracked yet."), false);
   connect(track_, &QPushButton::clicked, this, [this] {
     if (trackingBusy_)
@@ -280,6 +334,50 @@ void ObjectsPanel::setTrackingBusy(bool busy) {
 bool ObjectsPanel::showTracks() const { return showTracks_->isChecked() && showTracks_->isEnabled(); }
 
 QString ObjectsPanel::trackingText() const { return tracking_->text(); }
+
+QString ObjectsPanel::learnClass() const { return learnClass_->currentText().trimmed(); }
+
+void ObjectsPanel::setKnownClasses(const QStringList& known) {
+  const QString typed = learnClass_->currentText();
+  const QSignalBlocker block(learnClass_);
+  learnClass_->clear();
+  learnClass_->addItems(known);
+  learnClass_->setEditText(typed);
+}
+
+bool ObjectsPanel::isLearning() const { return learn_->isChecked(); }
+
+void ObjectsPanel::setLearning(bool on) {
+  const QSignalBlocker block(learn_);
+  learn_->setChecked(on);
+}
+
+void ObjectsPanel::setLearningText(const QString& text) { learning_->setText(text); }
+
+QString ObjectsPanel::learningText() const { return learning_->text(); }
+
+void ObjectsPanel::setViews(const QVector<QImage>& thumbnails, const QStringList& tips) {
+  views_->clear();
+  for (int i = 0; i < thumbnails.size(); ++i) {
+    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(thumbnails[i])), QString::number(i + 1), views_);
+    if (i < tips.size()) item->setToolTip(tips[i]);
+  }
+  if (views_->count() > 0) views_->scrollToBottom();
+  reject_->setEnabled(views_->count() > 0);
+}
+
+int ObjectsPanel::viewCount() const { return views_->count(); }
+
+bool ObjectsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == views_ && event->type() == QEvent::KeyPress) {
+    const auto* k = static_cast<QKeyEvent*>(event);
+    if (k->key() == Qt::Key_Delete || k->key() == Qt::Key_Backspace) {
+      rejectOnDelete_();
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
 
 int ObjectsPanel::rowCount() const { return table_->rowCount(); }
 

@@ -6,8 +6,12 @@
 // CamShift with re-detection), shown per frame and exported. Changing a setting asks for the
 // frame again (settingsChanged).
 #include <QColor>
+#include <QImage>
+#include <QStringList>
+#include <QVector>
 #include <QString>
 #include <cstdint>
+#include <functional>
 #include <QWidget>
 #include <vector>
 
@@ -17,6 +21,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -69,6 +74,18 @@ class ObjectsPanel : public QWidget {
   bool showTracks() const;
   QString trackingText() const;
 
+  /// Learning: the class the next marked object is learnt as (typed, or one of `known`).
+  QString learnClass() const;
+  void setKnownClasses(const QStringList& known);
+  bool isLearning() const;
+  /// Switches the Learn button (without emitting learnToggled).
+  void setLearning(bool on);
+  void setLearningText(const QString& text);
+  QString learningText() const;
+  /// The views collected so far, newest last: a thumbnail and a tooltip each.
+  void setViews(const QVector<QImage>& thumbnails, const QStringList& tips);
+  int viewCount() const;
+
  Q_SIGNALS:
   void settingsChanged();
   void loadModelRequested();
@@ -77,9 +94,16 @@ class ObjectsPanel : public QWidget {
   void cancelTrackingRequested();
   void exportTracksRequested();
   void showTracksChanged();
+  void learnToggled(bool on);
+  void rejectViewRequested(int index);
+  void saveModelRequested();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void updateEnabled();
+  std::function<void()> rejectOnDelete_;
 
   QComboBox* components_ = nullptr;
   QComboBox* plane_ = nullptr;
@@ -100,6 +124,12 @@ class ObjectsPanel : public QWidget {
   QCheckBox* showTracks_ = nullptr;
   QLabel* tracking_ = nullptr;
   bool trackingBusy_ = false;
+  QComboBox* learnClass_ = nullptr;
+  QPushButton* learn_ = nullptr;
+  QLabel* learning_ = nullptr;
+  QListWidget* views_ = nullptr;
+  QPushButton* reject_ = nullptr;
+  QPushButton* saveModel_ = nullptr;
   QString lastSummary_;
   objects::SegmentationSettings base_;  // the settings the panel does not show, kept as set
 };

@@ -213,6 +213,7 @@ void FrameImageView::mousePressEvent(QMouseEvent* e) {
   }
   if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
     dragging_ = true;
+    clickAt_ = e->button() == Qt::LeftButton ? e->position() : QPointF(-1e9, -1e9);
     dragStart_ = e->position() - pan_;
     setCursor(Qt::ClosedHandCursor);
   }
@@ -229,10 +230,15 @@ void FrameImageView::mouseMoveEvent(QMouseEvent* e) {
   Q_EMIT pixelHovered(inside ? px : QPoint(-1, -1));
 }
 
-void FrameImageView::mouseReleaseEvent(QMouseEvent*) {
+void FrameImageView::mouseReleaseEvent(QMouseEvent* e) {
   if (stroking_) {
     stroking_ = false;
     Q_EMIT strokeFinished();
+  }
+  // A left press and release within 3 pixels, no pan: a click on the image pixel there.
+  if (dragging_ && e->button() == Qt::LeftButton && (e->position() - clickAt_).manhattanLength() <= 3) {
+    const QPoint px = widgetToImage(e->position());
+    if (!image_.isNull() && px.x() >= 0 && px.y() >= 0 && px.x() < image_.width() && px.y() < image_.height()) Q_EMIT clicked(px);
   }
   dragging_ = false;
   setCursor(paintMode_ ? Qt::CrossCursor : Qt::ArrowCursor);

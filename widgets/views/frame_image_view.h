@@ -61,6 +61,8 @@ class FrameImageView : public QWidget {
   /// A point of a stroke in image pixels; `first` starts a new stroke.
   void strokePoint(QPoint pixel, bool first);
   void strokeFinished();
+  /// A left click (no drag) on image pixel `pixel`, outside paint mode.
+  void clicked(QPoint pixel);
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -87,6 +89,7 @@ class FrameImageView : public QWidget {
   QPointF pan_{0, 0};
   QPointF dragStart_;
   bool dragging_ = false;
+  QPointF clickAt_;  // where the left button went down (a release near it is a click)
   bool paintMode_ = false, stroking_ = false, spaceHeld_ = false;
   int brushRadius_ = 2;
   QVector<QPoint> polygon_;

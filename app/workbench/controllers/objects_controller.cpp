@@ -303,6 +303,29 @@ bool ObjectsController::loadModel(const QString& path) {
   return true;
 }
 
+void ObjectsController::setLearntModel(std::shared_ptr<const objects::ObjectModel> model, const QString& description) {
+  model_ = std::move(model);
+  modelPath_.clear();
+  panel_->setModel(tr("Learnt model"), description + "; " + describeModel(*model_));
+  ++version_;
+  recognise();
+}
+
+bool ObjectsController::saveModel(const QString& path) {
+  if (!model_) {
+    Q_EMIT failed(tr("Save object model"), tr("There is no model: load one, or learn objects first."));
+    return false;
+  }
+  try {
+    objects::writeObjectModel(*model_, path.toStdString());
+    Q_EMIT message(tr("Wrote %1").arg(path), 8000);
+    return true;
+  } catch (const Error& e) {
+    Q_EMIT failed(tr("Save object model"), widgets::coreErrorText(e));
+    return false;
+  }
+}
+
 void ObjectsController::clearModel() {
   model_.reset();
   modelPath_.clear();

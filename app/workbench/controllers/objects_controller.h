@@ -44,6 +44,12 @@ class ObjectsController : public QObject {
   /// (and the panel says why) if it could not start.
   bool loadModel(const QString& path);
   void clearModel();
+  /// The model learnt from the views collected (learning mode) is the one in use from now on;
+  /// `description` says where it came from.
+  void setLearntModel(std::shared_ptr<const objects::ObjectModel> model, const QString& description);
+  /// Writes the model in use (objects_model_file) atomically. False, with a message, if there is
+  /// none or the file cannot be written.
+  bool saveModel(const QString& path);
   const objects::ObjectModel* model() const { return model_.get(); }
   QString modelPath() const { return modelPath_; }
 

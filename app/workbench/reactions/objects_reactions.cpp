@@ -14,6 +14,13 @@ void LoadObjectModelReaction::onTriggered() {
 
 bool LoadObjectModelReaction::loadFrom(const QString& path) { return ctx_.objects->loadModel(path); }
 
+void SaveObjectModelReaction::onTriggered() {
+  const QString f = QFileDialog::getSaveFileName(ctx_.window, tr("Save Object Model"), "objects.json", tr("Object models (*.json)"));
+  if (!f.isEmpty()) saveTo(f);
+}
+
+bool SaveObjectModelReaction::saveTo(const QString& path) { return ctx_.objects->saveModel(path); }
+
 void ExportTracksReaction::onTriggered() {
   const QString f = QFileDialog::getSaveFileName(ctx_.window, tr("Export Tracks"), "tracks.csv", tr("CSV (*.csv);;JSON (*.json)"));
   if (!f.isEmpty()) exportTo(f);

@@ -19,6 +19,18 @@ class LoadObjectModelReaction : public Reaction {
   void onTriggered() override;
 };
 
+/// Tools > Save Object Model (and the Objects panel's button): the model in use, loaded or learnt
+/// from the views collected, as a file tofcli objects predict and track read.
+class SaveObjectModelReaction : public Reaction {
+  Q_OBJECT
+ public:
+  using Reaction::Reaction;
+  bool saveTo(const QString& path);
+
+ protected:
+  void onTriggered() override;
+};
+
 /// Tools > Export Tracks (and the Objects panel's button): the tracks of the recording shown as
 /// CSV or JSON (frame, time, id, class, confidence, box, 3D centroid and axes, state).
 class ExportTracksReaction : public Reaction {
