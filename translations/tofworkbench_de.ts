@@ -850,8 +850,74 @@
         <translation>verworfen</translation>
     </message>
     <message>
-        <source>views</source>
-        <translation>Ansichten</translation>
+        <source>A k-NN object model (tofcli objects train)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A recording whose objects it classifies</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reliability over Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment every frame of the recording, classify its objects with the k-NN model and count the descriptors it kept and dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>objects</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a k-NN object model and a recording for the reliability.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classifying the objects of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reliability over a recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>Angehalten.</translation>
+    </message>
+    <message>
+        <source>Reliability failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Descriptors the k-NN kept and dropped over %n object(s) of %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Reliability over %1: %2 frame(s), %n object(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1931,6 +1997,46 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Stop Tracking</source>
         <translation>Verfolgung anhalten</translation>
     </message>
+    <message>
+        <source>Save Model...</source>
+        <translation>Modell speichern...</translation>
+    </message>
+    <message>
+        <source>The model in use (loaded, or learnt from the views collected) as a file for tofcli objects predict and track</source>
+        <translation>Das verwendete Modell (geladen oder aus den gesammelten Ansichten gelernt) als Datei für tofcli objects predict und track</translation>
+    </message>
+    <message>
+        <source>Learning</source>
+        <translation>Lernen</translation>
+    </message>
+    <message>
+        <source>object name</source>
+        <translation>Objektname</translation>
+    </message>
+    <message>
+        <source>What the object is called: a new name, or one the model knows</source>
+        <translation>Wie das Objekt heißt: ein neuer Name oder einer, den das Modell kennt</translation>
+    </message>
+    <message>
+        <source>Learn</source>
+        <translation>Lernen</translation>
+    </message>
+    <message>
+        <source>Click the object in the 2D view once; its views are then collected as you step through the frames (following it, or by its motion when it is held up), and the model learns after each</source>
+        <translation>Klicken Sie das Objekt einmal in der 2D-Ansicht an; seine Ansichten werden dann gesammelt, während Sie durch die Bilder gehen (indem es verfolgt wird oder an seiner Bewegung, wenn es hochgehalten wird), und das Modell lernt nach jeder</translation>
+    </message>
+    <message>
+        <source>The views collected; select one and press Delete (or Reject) to leave it out</source>
+        <translation>Die gesammelten Ansichten; wählen Sie eine aus und drücken Sie Entf (oder Verwerfen), um sie wegzulassen</translation>
+    </message>
+    <message>
+        <source>Reject View</source>
+        <translation>Ansicht verwerfen</translation>
+    </message>
+    <message>
+        <source>Name an object, press Learn and click it in the 2D view.</source>
+        <translation>Benennen Sie ein Objekt, drücken Sie Lernen und klicken Sie es in der 2D-Ansicht an.</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::PosteriorBars</name>
@@ -2900,6 +3006,90 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>Labelled object views described as ARFF (Weka) or CSV</source>
         <translation>Gelabelte Objektansichten beschrieben als ARFF (Weka) oder CSV</translation>
     </message>
+    <message>
+        <source>&amp;Save Object Model...</source>
+        <translation>Objektmodell &amp;speichern...</translation>
+    </message>
+    <message>
+        <source>The object model in use, loaded or learnt, for tofcli objects predict and track</source>
+        <translation>Das verwendete Objektmodell, geladen oder gelernt, für tofcli objects predict und track</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::ObjectLearningController</name>
+    <message>
+        <source>The project&apos;s collected object views cannot be read: %1</source>
+        <translation>Die gesammelten Objektansichten des Projekts können nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Learning keeps the views it collects in a project: make one (File &gt; New Project) or open one.</source>
+        <translation>Das Lernen bewahrt die gesammelten Ansichten in einem Projekt auf: Legen Sie eines an (Datei &gt; Neues Projekt) oder öffnen Sie eines.</translation>
+    </message>
+    <message>
+        <source>Name the object first (or pick a class the model knows).</source>
+        <translation>Benennen Sie zuerst das Objekt (oder wählen Sie eine Klasse, die das Modell kennt).</translation>
+    </message>
+    <message>
+        <source>Click the %1 in the 2D view.</source>
+        <translation>Klicken Sie „%1“ in der 2D-Ansicht an.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) collected. Press Learn to collect more.</source>
+        <translation>
+            <numerusform>%n Ansicht gesammelt. Drücken Sie Lernen, um mehr zu sammeln.</numerusform>
+            <numerusform>%n Ansichten gesammelt. Drücken Sie Lernen, um mehr zu sammeln.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No object was found there: click inside one of the outlines.</source>
+        <translation>Dort wurde kein Objekt gefunden: Klicken Sie in einen der Umrisse.</translation>
+    </message>
+    <message>
+        <source>Looking for the moving object</source>
+        <translation>Das bewegte Objekt wird gesucht</translation>
+    </message>
+    <message>
+        <source>Frame %1: the %2 is neither where it was nor moving (%3).</source>
+        <translation>Bild %1: „%2“ ist weder, wo es war, noch bewegt es sich (%3).</translation>
+    </message>
+    <message>
+        <source>The view could not be kept: %1</source>
+        <translation>Die Ansicht konnte nicht gespeichert werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Learning the %1: %n view(s) collected; step through the frames to collect more.</source>
+        <translation>
+            <numerusform>„%1“ wird gelernt: %n Ansicht gesammelt; gehen Sie durch die Bilder, um mehr zu sammeln.</numerusform>
+            <numerusform>„%1“ wird gelernt: %n Ansichten gesammelt; gehen Sie durch die Bilder, um mehr zu sammeln.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The view could not be removed: %1</source>
+        <translation>Die Ansicht konnte nicht entfernt werden: %1</translation>
+    </message>
+    <message>
+        <source>%1, %2 frame %3 (%4)</source>
+        <translation>%1, %2 Bild %3 (%4)</translation>
+    </message>
+    <message>
+        <source>Learning the objects</source>
+        <translation>Die Objekte werden gelernt</translation>
+    </message>
+    <message>
+        <source>Learning from the views failed: %1</source>
+        <translation>Das Lernen aus den Ansichten ist fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) of one object: learn a second one to tell them apart.</source>
+        <translation>
+            <numerusform>%n Ansicht eines Objekts: Lernen Sie ein zweites, um sie zu unterscheiden.</numerusform>
+            <numerusform>%n Ansichten eines Objekts: Lernen Sie ein zweites, um sie zu unterscheiden.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>from the views collected in this project</source>
+        <translation>aus den in diesem Projekt gesammelten Ansichten</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::ObjectsController</name>
@@ -3004,6 +3194,18 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Learnt model</source>
+        <translation>Gelerntes Modell</translation>
+    </message>
+    <message>
+        <source>Save object model</source>
+        <translation>Objektmodell speichern</translation>
+    </message>
+    <message>
+        <source>There is no model: load one, or learn objects first.</source>
+        <translation>Es gibt kein Modell: Laden Sie eines oder lernen Sie zuerst Objekte.</translation>
     </message>
 </context>
 <context>
@@ -3175,6 +3377,17 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Remove &apos;%1&apos; from the project? Its recording stays where it is, and its labels stay in the project folder until you delete them; adding it again brings them back.</source>
         <translation>&apos;%1&apos; aus dem Projekt entfernen? Die Aufnahme bleibt, wo sie ist, und ihre Labels bleiben im Projektordner, bis Sie sie löschen; wird sie wieder hinzugefügt, sind sie wieder da.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::SaveObjectModelReaction</name>
+    <message>
+        <source>Save Object Model</source>
+        <translation>Objektmodell speichern</translation>
+    </message>
+    <message>
+        <source>Object models (*.json)</source>
+        <translation>Objektmodelle (*.json)</translation>
     </message>
 </context>
 <context>
