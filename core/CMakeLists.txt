@@ -108,6 +108,7 @@ add_library(tof_core STATIC
   objects/object_crossval.cpp
   objects/descriptor_table.cpp
   objects/object_crops.cpp
+  objects/feature_reliability.cpp
   objects/labelled_views.cpp
   objects/instance_views.cpp
   objects/train_test.cpp

@@ -17,7 +17,10 @@
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 
+#include "core/io/recording.h"
+#include "core/objects/feature_reliability.h"
 #include "core/objects/labelled_views.h"
+#include "core/objects/object_model_file.h"
 #include "core/objects/object_crossval.h"
 #include "core/synth/generator.h"
 #include "widgets/objects/classifier_comparison.h"
@@ -37,6 +40,7 @@ QString screenshotDir() {
 }
 
 void saveShot(QWidget* w, const QString& name) {
+  QTest::qWait(200);  // the chart's scene and the labels' layout settle in the event loop
   QDir().mkpath(screenshotDir());
   w->grab().save(QDir(screenshotDir()).filePath(name));
 }
@@ -143,6 +147,43 @@ class ClassifierComparisonTest : public QObject {
     int forestDiagonal = 0;
     for (int r = 0; r < 7; ++r) forestDiagonal += w.confusionTable()->item(r, r)->data(Qt::UserRole).toInt();
     QCOMPARE(forestDiagonal, core.cell(3, 1).correct);
+  }
+
+  void reliabilityOverARecordingCountsEveryObject() {
+    // A k-NN model file trained on the views' truth masks, then its own recording classified.
+    const auto labelled = ob::loadLabelledViews(views_.toStdString(), {});
+    ob::ObjectModel m{ob::ObjectClassifier::trainKnn(
+                          ob::describeObjects(labelled, {ob::DescriptorKind::HistogramOfDepth, ob::DescriptorKind::HuMoments}, {}, nullptr, 1), {}),
+                      {}};
+    const QString model = dir_.filePath("knn.json");
+    ob::writeObjectModel(m, model.toStdString());
+    ClassifierComparison w;
+    w.resize(1280, 760);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setReliabilityInputs(model, views_);
+    QSignalSpy finished(&w, &ClassifierComparison::reliabilityFinished);
+    QTest::mouseClick(w.findChild<QPushButton*>("comparisonReliabilityRun"), Qt::LeftButton);
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+    const ob::FeatureReliability core = ob::featureReliability(m.classifier, tof::RecordingReader(views_.toStdString()), {});
+    QVERIFY(w.reliability());
+    QCOMPARE(w.reliability()->predictions, core.predictions);
+    QVERIFY(core.predictions >= 28);
+    auto* series = reliabilitySeries(w);
+    QVERIFY(series);
+    QCOMPARE(series->barSets()[0]->count(), 2);
+    for (int k = 0; k < 2; ++k) {
+      QCOMPARE(static_cast<int>(series->barSets()[0]->at(k)), core.kept[static_cast<size_t>(k)]);
+      QCOMPARE(static_cast<int>(series->barSets()[1]->at(k)), core.dropped[static_cast<size_t>(k)]);
+    }
+    saveShot(&w, "classifier_comparison_reliability.png");
+    // A model file that is not there: named.
+    w.setReliabilityInputs(dir_.filePath("none.json"), views_);
+    QVERIFY(w.runReliability());
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.last().at(0).toBool(), false);
+    QVERIFY2(w.statusText().contains("none.json"), qPrintable(w.statusText()));
   }
 
   void stopKeepsThePreviousTable() {

@@ -1,6 +1,8 @@
 // TBB before any Qt header (its profiling.h has a member named `emit`): object_crossval.h
 // reaches the forest, which does not include TBB today, but keep the order the rule asks.
+#include "core/objects/feature_reliability.h"
 #include "core/objects/labelled_views.h"
+#include "core/objects/object_model_file.h"
 #include "core/objects/object_crossval.h"
 
 #include "widgets/objects/classifier_comparison.h"
@@ -12,6 +14,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -40,6 +43,21 @@ namespace ob = tof::objects;
 namespace {
 
 QString percent(double f) { return QString::number(100 * f, 'f', 1); }
+
+/// Every column as wide as its content, the room left shared out evenly (a table too narrow for
+/// the contents scrolls rather than cutting "computer mouse").
+void fitColumns(QTableWidget* t) {
+  QHeaderView* h = t->horizontalHeader();
+  h->setSectionResizeMode(QHeaderView::Interactive);
+  t->resizeColumnsToContents();
+  const int n = t->columnCount();
+  if (n == 0) return;
+  int total = 0;
+  for (int c = 0; c < n; ++c) total += t->columnWidth(c);
+  const int extra = (t->viewport()->width() - total) / n;
+  if (extra > 0)
+    for (int c = 0; c < n; ++c) t->setColumnWidth(c, t->columnWidth(c) + extra);
+}
 
 }  // namespace
 
@@ -110,13 +128,24 @@ ClassifierComparison::ClassifierComparison(QWidget* parent) : QDialog(parent) {
   confusion_->setObjectName("comparisonConfusion");
   confusion_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   confusion_->setToolTip(tr("Confusion matrix: rows are the true class, columns the predicted one, in % of the row"));
-  confusion_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  confusion_->horizontalHeader()->setMinimumSectionSize(52);
   chart_ = new QChartView(new QChart(), this);
   chart_->setObjectName("comparisonReliability");
   chart_->setRenderHint(QPainter::Antialiasing);
   chart_->setMinimumHeight(200);
   chart_->chart()->setTitle(tr("Descriptors kept and dropped by the k-NN"));
   chart_->chart()->legend()->setAlignment(Qt::AlignBottom);
+
+  model_ = new QLineEdit(this);
+  model_->setObjectName("comparisonModel");
+  model_->setPlaceholderText(tr("A k-NN object model (tofcli objects train)"));
+  recording_ = new QLineEdit(this);
+  recording_->setObjectName("comparisonRecording");
+  recording_->setPlaceholderText(tr("A recording whose objects it classifies"));
+  reliabilityRun_ = new QPushButton(tr("Reliability over Recording"), this);
+  reliabilityRun_->setObjectName("comparisonReliabilityRun");
+  reliabilityRun_->setToolTip(tr("Segment every frame of the recording, classify its objects with the k-NN model and count the "
+                                 "descriptors it kept and dropped"));
 
   auto* sourceRow = new QHBoxLayout;
   sourceRow->addWidget(source_, 1);
@@ -151,11 +180,17 @@ ClassifierComparison::ClassifierComparison(QWidget* parent) : QDialog(parent) {
   rightLayout->addWidget(cellTitle_);
   rightLayout->addWidget(confusion_, 3);
   rightLayout->addWidget(chart_, 2);
+  auto* reliabilityForm = new QFormLayout;
+  reliabilityForm->addRow(tr("Model"), model_);
+  reliabilityForm->addRow(tr("Recording"), recording_);
+  reliabilityForm->addRow(QString(), reliabilityRun_);
+  rightLayout->addLayout(reliabilityForm);
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(left);
   split->addWidget(right);
   split->setStretchFactor(0, 2);
   split->setStretchFactor(1, 3);
+  split->setSizes({480, 800});
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(split);
   resize(1280, 760);
@@ -169,6 +204,12 @@ ClassifierComparison::ClassifierComparison(QWidget* parent) : QDialog(parent) {
       run();
   });
   connect(table_, &QTableWidget::cellClicked, this, &ClassifierComparison::showCell);
+  connect(reliabilityRun_, &QPushButton::clicked, this, [this] {
+    if (isRunning())
+      cancel();
+    else
+      runReliability();
+  });
   connect(runner_, &TaskRunner::progress, this, [this](long done, long total, const QString& what) {
     progress_->setRange(0, static_cast<int>(std::max(1L, total)));
     progress_->setValue(static_cast<int>(std::min(done, total)));
@@ -227,7 +268,9 @@ void ClassifierComparison::setRunning(bool running) {
   run_->setText(running ? tr("Stop") : tr("Run"));
   progress_->setVisible(running);
   if (running) progress_->setRange(0, 0);
-  for (QWidget* w : std::initializer_list<QWidget*>{source_, browse_, objects_, grouping_, folds_, sets_, knn_, forest_}) w->setEnabled(!running);
+  reliabilityRun_->setText(running ? tr("Stop") : tr("Reliability over Recording"));
+  for (QWidget* w : std::initializer_list<QWidget*>{source_, browse_, objects_, grouping_, folds_, sets_, knn_, forest_, model_, recording_})
+    w->setEnabled(!running);
 }
 
 bool ClassifierComparison::run() {
@@ -275,12 +318,13 @@ bool ClassifierComparison::run() {
         }
         result_ = *out;
         showResult();
-        QString text = tr("%n view(s) of %1 in %2 s", nullptr, static_cast<int>(*views)).arg(folder).arg(*seconds, 0, 'f', 1);
+        QString text = tr("%n view(s) of %1 in %2 s", nullptr, static_cast<int>(*views)).arg(QFileInfo(folder).fileName()).arg(*seconds, 0, 'f', 1);
         text += QStringLiteral(" · ") + tr("%1 folds over %2 groups").arg(result_->plan.folds).arg(result_->plan.groups);
         if (!result_->plan.note.empty()) text += QStringLiteral(" (") + QString::fromStdString(result_->plan.note) + QStringLiteral(")");
         for (const auto& n : result_->notes) text += QStringLiteral("\n") + QString::fromStdString(n);
         if (!note->empty()) text += QStringLiteral("\n") + QString::fromStdString(*note);
         status_->setText(text);
+        status_->setToolTip(folder);
         Q_EMIT finished(true, text);
       });
   return true;
@@ -374,43 +418,133 @@ void ClassifierComparison::showCell(int set, int classifier) {
       confusion_->setItem(t, p, item);
     }
   }
+  fitColumns(confusion_);
 
   // Kept and dropped per descriptor of the set (the k-NN's reliability test).
+  if (!knn) {
+    showBars(tr("The forest uses every descriptor: nothing is dropped"), {}, {}, {}, {}, 0);
+    return;
+  }
+  std::vector<QString> kinds;
+  std::vector<int> kept, dropped;
+  for (size_t k = 0; k < ds.kinds.size(); ++k) {
+    kinds.push_back(QString::fromStdString(ob::descriptorName(ds.kinds[k])));
+    kept.push_back(cell.keptOfKind(k));
+    dropped.push_back(k < cell.droppedPerKind.size() ? cell.droppedPerKind[k] : 0);
+  }
+  showBars(tr("Descriptors the k-NN kept and dropped over %n test view(s)", nullptr, cell.total), kinds, kept, dropped, cell.meanReliability,
+           cell.total);
+}
+
+void ClassifierComparison::showBars(const QString& title, const std::vector<QString>& kinds, const std::vector<int>& kept,
+                                    const std::vector<int>& dropped, const std::vector<double>& meanReliability, int total) {
   QChart* chart = chart_->chart();
   chart->removeAllSeries();
   for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
-  if (!knn) {
-    chart->setTitle(tr("The forest uses every descriptor: nothing is dropped"));
-    return;
-  }
-  chart->setTitle(tr("Descriptors the k-NN kept and dropped over %n test view(s)", nullptr, cell.total));
+  chart->setTitle(title);
+  if (kinds.empty()) return;
   auto* series = new QStackedBarSeries(chart);
   series->setObjectName("reliabilitySeries");
-  auto* kept = new QBarSet(tr("kept"));
-  auto* dropped = new QBarSet(tr("dropped"));
-  kept->setColor(QColor(60, 120, 220));
-  dropped->setColor(QColor(220, 50, 50));
+  auto* keptSet = new QBarSet(tr("kept"));
+  auto* droppedSet = new QBarSet(tr("dropped"));
+  keptSet->setColor(QColor(60, 120, 220));
+  droppedSet->setColor(QColor(220, 50, 50));
   QStringList categories;
-  for (size_t k = 0; k < ds.kinds.size(); ++k) {
-    *kept << cell.keptOfKind(k);
-    *dropped << (k < cell.droppedPerKind.size() ? cell.droppedPerKind[k] : 0);
-    QString label = QString::fromStdString(ob::descriptorName(ds.kinds[k]));
-    if (k < cell.meanReliability.size()) label += QStringLiteral(" (R %1)").arg(cell.meanReliability[k], 0, 'f', 2);
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    *keptSet << kept[k];
+    *droppedSet << dropped[k];
+    QString label = kinds[k];
+    if (k < meanReliability.size()) label += QStringLiteral(" (R %1)").arg(meanReliability[k], 0, 'f', 2);
     categories << label;
   }
-  series->append(kept);
-  series->append(dropped);
+  series->append(keptSet);
+  series->append(droppedSet);
   chart->addSeries(series);
   auto* x = new QBarCategoryAxis(chart);
   x->append(categories);
   auto* y = new QValueAxis(chart);
-  y->setRange(0, std::max(1, cell.total));
+  y->setRange(0, std::max(1, total));
   y->setLabelFormat(QStringLiteral("%d"));
-  y->setTitleText(tr("views"));
+  y->setTitleText(tr("objects"));
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   series->attachAxis(x);
   series->attachAxis(y);
+}
+
+void ClassifierComparison::setReliabilityInputs(const QString& model, const QString& recording) {
+  model_->setText(model);
+  recording_->setText(recording);
+}
+
+bool ClassifierComparison::runReliability() {
+  if (isRunning()) return false;
+  const QString model = model_->text().trimmed(), recording = recording_->text().trimmed();
+  if (model.isEmpty() || recording.isEmpty()) {
+    status_->setText(tr("Choose a k-NN object model and a recording for the reliability."));
+    return false;
+  }
+  const std::string modelFile = model.toStdString(), folder = recording.toStdString();
+  auto out = std::make_shared<std::shared_ptr<ob::FeatureReliability>>();
+  setRunning(true);
+  status_->setText(tr("Classifying the objects of %1").arg(QFileInfo(recording).fileName()));
+  runner_->run(
+      tr("Reliability over a recording"),
+      [modelFile, folder, out](const JobControl& job) {
+        const ob::ObjectModel m = ob::readObjectModel(modelFile);
+        const RecordingReader reader(folder);
+        *out = std::make_shared<ob::FeatureReliability>(ob::featureReliability(m.classifier, reader, ob::SegmentationSettings{}, job));
+      },
+      [this, out, recording](const TaskResult& r) {
+        setRunning(false);
+        if (!r.ok()) {
+          status_->setText(r.status == TaskResult::Status::Cancelled ? tr("Stopped.") : tr("Reliability failed: %1").arg(r.message));
+          Q_EMIT reliabilityFinished(false, r.message);
+          return;
+        }
+        reliability_ = *out;
+        const ob::FeatureReliability& f = *reliability_;
+        std::vector<QString> kinds;
+        for (auto k : f.kinds) kinds.push_back(QString::fromStdString(ob::descriptorName(k)));
+        const QString name = QFileInfo(recording).fileName();
+        showBars(tr("Descriptors the k-NN kept and dropped over %n object(s) of %1", nullptr, f.predictions).arg(name), kinds, f.kept,
+                 f.dropped, f.meanReliability, f.predictions);
+        shownSet_ = shownClassifier_ = -1;
+        table_->clearSelection();
+        // Where: per frame, how many of its objects dropped each descriptor (red by the share).
+        confusion_->clear();
+        confusion_->setRowCount(static_cast<int>(f.frames.size()));
+        confusion_->setColumnCount(static_cast<int>(f.kinds.size()) + 1);
+        QStringList columns{tr("objects")};
+        for (const QString& k : kinds) columns << tr("%1 dropped").arg(k);
+        confusion_->setHorizontalHeaderLabels(columns);
+        QStringList rows;
+        for (size_t i = 0; i < f.frames.size(); ++i) {
+          const auto& fr = f.frames[i];
+          rows << tr("frame %1").arg(fr.index);
+          auto* objects = new QTableWidgetItem(QString::number(fr.objects));
+          objects->setTextAlignment(Qt::AlignCenter);
+          confusion_->setItem(static_cast<int>(i), 0, objects);
+          for (size_t k = 0; k < fr.dropped.size(); ++k) {
+            auto* item = new QTableWidgetItem(QString::number(fr.dropped[k]));
+            item->setData(Qt::UserRole, fr.dropped[k]);
+            item->setTextAlignment(Qt::AlignCenter);
+            if (fr.objects > 0 && fr.dropped[k] > 0)
+              item->setBackground(QColor::fromHsvF(0.0, std::min(1.0, static_cast<double>(fr.dropped[k]) / fr.objects), 1.0));
+            confusion_->setItem(static_cast<int>(i), static_cast<int>(k) + 1, item);
+          }
+        }
+        confusion_->setVerticalHeaderLabels(rows);
+        fitColumns(confusion_);
+        cellTitle_->setText(tr("Reliability over %1: %2 frame(s), %n object(s)", nullptr, f.predictions)
+                                .arg(name)
+                                .arg(static_cast<int>(f.frames.size())));
+        QString text = cellTitle_->text();
+        if (!f.note.empty()) text += QStringLiteral("; ") + QString::fromStdString(f.note);
+        status_->setText(text);
+        Q_EMIT reliabilityFinished(true, text);
+      });
+  return true;
 }
 
 }  // namespace tof::widgets

@@ -25,6 +25,7 @@ class QChartView;
 
 namespace tof::objects {
 struct CrossvalResult;
+struct FeatureReliability;
 struct CrossvalSettings;
 struct LabelledViewsOptions;
 }  // namespace tof::objects
@@ -64,6 +65,15 @@ class ClassifierComparison : public QDialog {
   /// The last result, null before one.
   const objects::CrossvalResult* result() const { return result_.get(); }
 
+  /// Reliability over a recording: every frame of `recording` segmented (default settings) and
+  /// its objects classified by the k-NN model file `model` (tofcli objects train); the chart then
+  /// shows how often each of the model's descriptors was kept and dropped. False, with the reason
+  /// in the status line, when it cannot start.
+  void setReliabilityInputs(const QString& model, const QString& recording);
+  bool runReliability();
+  /// The last reliability over a recording, null before one.
+  const objects::FeatureReliability* reliability() const { return reliability_.get(); }
+
   /// Shows cell (set row, classifier column)'s confusion matrix and reliability (what a click does).
   void showCell(int set, int classifier);
   int shownSet() const { return shownSet_; }
@@ -77,12 +87,17 @@ class ClassifierComparison : public QDialog {
  Q_SIGNALS:
   /// A run ended (`ok` false: cancelled or failed, `message` says why).
   void finished(bool ok, const QString& message);
+  /// A reliability over a recording ended.
+  void reliabilityFinished(bool ok, const QString& message);
 
  private:
   void browse();
   void showResult();
   void setRunning(bool running);
   void clearCell(const QString& why);
+  /// Kept / dropped bars per descriptor kind, with their mean reliability in the labels.
+  void showBars(const QString& title, const std::vector<QString>& kinds, const std::vector<int>& kept, const std::vector<int>& dropped,
+                const std::vector<double>& meanReliability, int total);
 
   QLineEdit* source_;
   QPushButton* browse_;
@@ -99,6 +114,10 @@ class ClassifierComparison : public QDialog {
   QLabel* cellTitle_;
   QTableWidget* confusion_;
   QChartView* chart_;
+  QLineEdit* model_;
+  QLineEdit* recording_;
+  QPushButton* reliabilityRun_;
+  std::shared_ptr<const objects::FeatureReliability> reliability_;
   TaskRunner* runner_;
   std::shared_ptr<const objects::CrossvalResult> result_;
   int shownSet_ = -1, shownClassifier_ = -1;

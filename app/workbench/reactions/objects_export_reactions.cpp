@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <memory>
 
+#include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/workbench_state.h"
 #include "core/error/errors.h"
 #include "core/io/recording.h"
@@ -31,7 +32,12 @@ widgets::ClassifierComparison* CompareObjectClassifiersReaction::open() {
     dialog_ = new widgets::ClassifierComparison(ctx_.window);
     dialog_->setAttribute(Qt::WA_DeleteOnClose, false);
   }
-  if (dialog_->source().isEmpty() && ctx_.state.recording) dialog_->setSource(QString::fromStdString(ctx_.state.recording->folder()));
+  if (dialog_->source().isEmpty() && ctx_.state.recording) {
+    const QString shown = QString::fromStdString(ctx_.state.recording->folder());
+    dialog_->setSource(shown);
+    // The reliability over the recording shown, with the Objects workspace's model when it is loaded.
+    dialog_->setReliabilityInputs(ctx_.objects ? ctx_.objects->modelPath() : QString(), shown);
+  }
   dialog_->show();
   dialog_->raise();
   dialog_->activateWindow();

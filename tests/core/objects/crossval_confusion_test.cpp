@@ -1,6 +1,7 @@
 // Per-cell confusion matrices and k-NN reliabilities of the cross-validation
 // (core/objects/object_crossval.h), and the object crops dataset of a recording
-// (core/objects/object_crops.h). Synthetic object-views recordings made here (no data file).
+// (core/objects/object_crops.h), and the k-NN's kept / dropped descriptors over a recording
+// (core/objects/feature_reliability.h). Synthetic object-views recordings made here (no data file).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <set>
 
 #include "core/error/errors.h"
+#include "core/objects/feature_reliability.h"
 #include "core/objects/labelled_views.h"
 #include "core/objects/object_crops.h"
 #include "core/objects/object_crossval.h"
@@ -68,6 +70,56 @@ TEST(ObjectsCrossvalConfusion, EachCellsMatrixSumsToItsCountsAndItsDiagonalToIts
     } else {
       EXPECT_TRUE(c.meanReliability.empty()) << "the forest has no reliabilities";
     }
+  }
+}
+
+TEST(FeatureReliability, CountsWhatTheKnnKeptAndDroppedOverARecording) {
+  const test::TempDir tmp;
+  const std::string rec = viewsRecording(tmp, 14);
+  const auto views = loadLabelledViews(rec, {});
+  // Trained on the first 7 views only, so the others' descriptors are not all near an entry.
+  const std::vector<LabelledObject> half(views.begin(), views.begin() + 7);
+  KnnSettings ks;
+  ks.reliabilityThreshold = 0.6;
+  const ObjectClassifier knn = ObjectClassifier::trainKnn(
+      describeObjects(half, {DescriptorKind::HistogramOfDepth, DescriptorKind::HuMoments, DescriptorKind::ShapeMeasures}, {}, nullptr, 1), ks);
+  const RecordingReader reader(rec);
+  const FeatureReliability f = featureReliability(knn, reader, {});
+  ASSERT_EQ(f.kinds, knn.kinds());
+  ASSERT_EQ(f.frames.size(), 14u);
+  // The same counts from segmenting and classifying frame by frame.
+  std::vector<int> kept(3, 0), dropped(3, 0);
+  int predictions = 0;
+  for (int i = 0; i < reader.frameCount(); ++i) {
+    const FrameObjects fo = segmentObjects(reader.readFrame(i), reader.rig(), {});
+    EXPECT_EQ(f.frames[static_cast<size_t>(i)].objects, static_cast<int>(fo.objects.size()));
+    std::vector<int> frameDropped(3, 0);
+    for (const auto& o : fo.objects) {
+      const ObjectPrediction p = knn.classify(o);
+      ++predictions;
+      for (size_t k = 0; k < 3; ++k) {
+        const bool d = std::find(p.dropped.begin(), p.dropped.end(), f.kinds[k]) != p.dropped.end();
+        dropped[k] += d, kept[k] += !d, frameDropped[k] += d;
+      }
+    }
+    EXPECT_EQ(f.frames[static_cast<size_t>(i)].dropped, frameDropped) << "frame " << i;
+  }
+  EXPECT_EQ(f.predictions, predictions);
+  EXPECT_EQ(f.kept, kept);
+  EXPECT_EQ(f.dropped, dropped);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(f.kept[k] + f.dropped[k], f.predictions);
+    EXPECT_GE(f.meanReliability[k], 0.0);
+    EXPECT_LE(f.meanReliability[k], 1.0);
+  }
+  // A forest drops nothing: refused, naming it.
+  const ObjectClassifier forest = ObjectClassifier::trainForest(describeObjects(half, {DescriptorKind::HuMoments}, {}, nullptr, 1),
+                                                                defaultObjectForestSettings());
+  try {
+    featureReliability(forest, reader, {});
+    FAIL() << "a forest was accepted";
+  } catch (const InvalidArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("forest"), std::string::npos) << e.what();
   }
 }
 
