@@ -851,19 +851,19 @@
     </message>
     <message>
         <source>A k-NN object model (tofcli objects train)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein k-NN-Objektmodell (tofcli objects train)</translation>
     </message>
     <message>
         <source>A recording whose objects it classifies</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Aufnahme, deren Objekte es klassifiziert</translation>
     </message>
     <message>
         <source>Reliability over Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuverlässigkeit über Aufnahme</translation>
     </message>
     <message>
         <source>Segment every frame of the recording, classify its objects with the k-NN model and count the descriptors it kept and dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>Jedes Bild der Aufnahme segmentieren, seine Objekte mit dem k-NN-Modell klassifizieren und die behaltenen und verworfenen Deskriptoren zählen</translation>
     </message>
     <message>
         <source>Model</source>
@@ -871,23 +871,23 @@
     </message>
     <message>
         <source>Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahme</translation>
     </message>
     <message>
         <source>objects</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekte</translation>
     </message>
     <message>
         <source>Choose a k-NN object model and a recording for the reliability.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für die Zuverlässigkeit ein k-NN-Objektmodell und eine Aufnahme wählen.</translation>
     </message>
     <message>
         <source>Classifying the objects of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekte von %1 werden klassifiziert</translation>
     </message>
     <message>
         <source>Reliability over a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuverlässigkeit über eine Aufnahme</translation>
     </message>
     <message>
         <source>Stopped.</source>
@@ -895,28 +895,28 @@
     </message>
     <message>
         <source>Reliability failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuverlässigkeit fehlgeschlagen: %1</translation>
     </message>
     <message numerus="yes">
         <source>Descriptors the k-NN kept and dropped over %n object(s) of %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Vom k-NN behaltene und verworfene Deskriptoren über %n Objekt von %1</numerusform>
+            <numerusform>Vom k-NN behaltene und verworfene Deskriptoren über %n Objekte von %1</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 verworfen</translation>
     </message>
     <message>
         <source>frame %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1</translation>
     </message>
     <message numerus="yes">
         <source>Reliability over %1: %2 frame(s), %n object(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Zuverlässigkeit über %1: %2 Bild(er), %n Objekt</numerusform>
+            <numerusform>Zuverlässigkeit über %1: %2 Bild(er), %n Objekte</numerusform>
         </translation>
     </message>
 </context>
@@ -2984,7 +2984,7 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     </message>
     <message>
         <source>Compare Object Cl&amp;assifiers...</source>
-        <translation>Objektkl&amp;assifikatoren vergleichen...</translation>
+        <translation>Objektklassifikatoren ver&amp;gleichen...</translation>
     </message>
     <message>
         <source>Cross-validation of descriptor sets x classifiers on labelled object views</source>
