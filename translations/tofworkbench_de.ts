@@ -798,7 +798,7 @@
     </message>
     <message>
         <source>Forest</source>
-        <translation>Wald</translation>
+        <translation>Forest</translation>
     </message>
     <message>
         <source>%1 of %2 views right; class average %3 %; %4 s</source>
