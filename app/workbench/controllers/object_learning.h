@@ -5,7 +5,7 @@
 // or, when segmentation does not see it (held up in a hand), by motion attention between the
 // frame before and this one. Each view is kept in the project (objects/views.json and a mask,
 // core/objects/collected_views) the moment it is taken, shown as a thumbnail that can be
-// rejected, and the k-NN is learnt again in the background from every view kept; with two
+// rejected, and a random forest is learnt again in the background from every view kept; with two
 // classes or more it names the objects the workspace finds.
 #include <QImage>
 #include <QObject>
