@@ -5,7 +5,8 @@
 // a mask of its size; a cancelled export leaves no folder and no staging folder; Export Descriptor
 // Table writes ARFF (its header: @relation, one numeric attribute per column, instance, fold,
 // class last) and CSV byte-identical to core's table for the same views; bad input is named and
-// writes nothing. The Tools menu lists the three entries after Export Tracks.
+// writes nothing. The Tools menu lists the three entries after Export Tracks; Compare Object
+// Classifiers opens its dialog (once).
 #include <QAction>
 #include <QDir>
 #include <QMenu>
@@ -30,6 +31,7 @@
 #include "core/serial/atomic_file.h"
 #include "core/synth/generator.h"
 #include "widgets/common/task_scheduler.h"
+#include "widgets/objects/classifier_comparison.h"
 
 using namespace tof::workbench;
 namespace ob = tof::objects;
@@ -237,6 +239,14 @@ void ObjectsExportTest::toolsMenuListsTheEntries() {
   QVERIFY2(!w.findChildren<ExportObjectCropsReaction*>().first()->action()->isEnabled(), "no recording open");
   auto compare = w.findChildren<CompareObjectClassifiersReaction*>();
   QCOMPARE(compare.size(), 1);
+  // The menu entry opens the comparison dialog, once.
+  compare.first()->action()->trigger();
+  auto* dialog = compare.first()->dialog();
+  QVERIFY(dialog);
+  QVERIFY(dialog->isVisible());
+  compare.first()->action()->trigger();
+  QCOMPARE(compare.first()->dialog(), dialog);
+  QCOMPARE(w.findChildren<tof::widgets::ClassifierComparison*>().size(), 1);
 }
 
 QTEST_MAIN(ObjectsExportTest)
