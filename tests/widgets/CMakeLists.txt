@@ -55,4 +55,5 @@ tof_widget_test(evaluation_panel EvaluationPanel)
 
 tof_widget_test(classifier_comparison ClassifierComparison)
 target_link_libraries(tof_widget_classifier_comparison_test PRIVATE Qt6::Charts)
-target_compile_definitions(tof_widget_classifier_comparison_test PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_compile_definitions(tof_widget_classifier_comparison_test PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}"
+  TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # ../shared/data for the UW sample

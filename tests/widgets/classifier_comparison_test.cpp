@@ -4,10 +4,14 @@
 // accuracy and class average equal core's crossValidateViews for the same views and settings; a
 // click on a cell shows its confusion matrix (row totals = the class's test views, diagonal = its
 // correct views) and the k-NN's kept / dropped descriptors; Stop cancels and keeps the previous
-// table; a missing source is named. Screenshots under TOF_SCREENSHOT_DIR.
+// table; a missing source is named. The UW sample (../shared/data/washington_rgbd_samples/
+// rgbd-uncropped-dataset, skipped when absent) with every default set. Screenshots under
+// TOF_SCREENSHOT_DIR.
 #include <QBarSet>
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
+#include <QFileInfo>
 #include <QDir>
 #include <QLineEdit>
 #include <QPushButton>
@@ -184,6 +188,32 @@ class ClassifierComparisonTest : public QObject {
     QVERIFY(finished.wait(30000));
     QCOMPARE(finished.last().at(0).toBool(), false);
     QVERIFY2(w.statusText().contains("none.json"), qPrintable(w.statusText()));
+  }
+
+  void uwSampleTableWithDefaultSets() {
+    // ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset (UW RGB-D Object frames, one
+    // instance per class: folds by view), every default set and both classifiers.
+    const QString uw = QStringLiteral(TOF_SOURCE_DIR "/../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset");
+    if (!QFileInfo::exists(uw)) QSKIP("needs ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset (absent here)");
+    ClassifierComparison w;
+    w.resize(1280, 760);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setSource(uw);
+    auto* grouping = w.findChild<QComboBox*>("comparisonGrouping");
+    grouping->setCurrentIndex(grouping->findData("view"));
+    QSignalSpy finished(&w, &ClassifierComparison::finished);
+    QVERIFY(w.run());
+    QVERIFY(finished.wait(300000));
+    QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+    const ob::CrossvalSettings settings = w.crossvalSettings();
+    QCOMPARE(settings.sets.size(), ob::defaultDescriptorSets().size());
+    const ob::CrossvalResult core = ob::crossValidateViews(ob::loadLabelledViews(uw.toStdString(), w.viewsOptions()), {}, settings);
+    for (size_t s = 0; s < core.sets.size(); ++s)
+      for (size_t c = 0; c < core.classifiers.size(); ++c)
+        QCOMPARE(w.resultsTable()->item(static_cast<int>(s), static_cast<int>(c))->data(ClassifierComparison::kAccuracyRole).toDouble(),
+                 core.cell(s, c).accuracy);
+    saveShot(&w, "classifier_comparison_uw.png");
   }
 
   void stopKeepsThePreviousTable() {

@@ -23,6 +23,7 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStackedBarSeries>
@@ -44,19 +45,26 @@ namespace {
 
 QString percent(double f) { return QString::number(100 * f, 'f', 1); }
 
-/// Every column as wide as its content, the room left shared out evenly (a table too narrow for
-/// the contents scrolls rather than cutting "computer mouse").
+/// Columns of equal width over the table when every one's content fits so, else each as wide as
+/// its content (a narrow table scrolls rather than cutting "computer mouse").
 void fitColumns(QTableWidget* t) {
   QHeaderView* h = t->horizontalHeader();
   h->setSectionResizeMode(QHeaderView::Interactive);
   t->resizeColumnsToContents();
   const int n = t->columnCount();
   if (n == 0) return;
+  int widest = 0;
+  for (int c = 0; c < n; ++c) widest = std::max(widest, t->columnWidth(c));
+  // The room beside the row names (their header is sized for the new names only later).
+  const int room = t->width() - 2 * t->frameWidth() - t->verticalHeader()->sizeHint().width() - t->verticalScrollBar()->sizeHint().width();
+  if (widest * n <= room) {
+    h->setSectionResizeMode(QHeaderView::Stretch);
+    return;
+  }
   int total = 0;
   for (int c = 0; c < n; ++c) total += t->columnWidth(c);
-  const int extra = (t->viewport()->width() - total) / n;
-  if (extra > 0)
-    for (int c = 0; c < n; ++c) t->setColumnWidth(c, t->columnWidth(c) + extra);
+  if (total < room)  // the room left shared out
+    for (int c = 0; c < n; ++c) t->setColumnWidth(c, t->columnWidth(c) + (room - total) / n);
 }
 
 }  // namespace
