@@ -102,6 +102,7 @@ set_tests_properties(objects_workspace PROPERTIES LABELS gui TIMEOUT 300)
 # The Objects workspace's exports (app/workbench/reactions/objects_export_reactions).
 add_executable(tof_objects_export_tests app/objects_export_test.cpp)
 target_link_libraries(tof_objects_export_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgcodecs)
+target_compile_definitions(tof_objects_export_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 add_test(NAME objects_export COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_export_tests>)
 set_tests_properties(objects_export PROPERTIES LABELS gui TIMEOUT 300)
 

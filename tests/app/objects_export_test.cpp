@@ -136,6 +136,12 @@ void ObjectsExportTest::cropsOneFolderPerClassOfTheModel() {
     ++crops;
   }
   QCOMPARE(crops, sum.objects);
+  // A few of them beside the screenshots, for a person to look at.
+  QDir shots(QStringLiteral(TOF_SCREENSHOT_DIR "/object_crops"));
+  shots.removeRecursively();
+  QDir().mkpath(shots.path());
+  for (int i = 0; i < std::min<int>(8, static_cast<int>(files.size())); ++i)
+    QFile::copy(QDir(out).filePath(files[i]), shots.filePath(QString(files[i]).replace('/', '_')));
   QVERIFY(sum.perClass.size() >= 5);  // 14 frames of 7 categories, named by the k-NN
   QVERIFY(c.errors.isEmpty());
 }
