@@ -3090,6 +3090,13 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>from the views collected in this project</source>
         <translation>aus den in diesem Projekt gesammelten Ansichten</translation>
     </message>
+    <message numerus="yes">
+        <source>Learning the %1 (%n view(s)), but the model takes it for a %2 (%3 %): if it is the same object, learn it under one name and reject these views.</source>
+        <translation>
+            <numerusform>„%1“ wird gelernt (%n Ansicht), aber das Modell hält es für „%2“ (%3 %): Wenn es dasselbe Objekt ist, lernen Sie es unter einem Namen und verwerfen Sie diese Ansichten.</numerusform>
+            <numerusform>„%1“ wird gelernt (%n Ansichten), aber das Modell hält es für „%2“ (%3 %): Wenn es dasselbe Objekt ist, lernen Sie es unter einem Namen und verwerfen Sie diese Ansichten.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::ObjectsController</name>

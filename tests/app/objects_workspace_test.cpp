@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QRegularExpression>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QDoubleSpinBox>
@@ -329,6 +330,7 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   QVERIFY(waitRecognised());
   QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 10000);
   auto* learning = window_->objectLearning();
+  QListWidget* list = nullptr;
   QSignalSpy views(learning, &tof::workbench::ObjectLearningController::viewsChanged);
   auto learn = [&](const QString& name, int outline) {
     auto* cls = panel->findChild<QComboBox*>("objectsLearnClass");
@@ -364,9 +366,19 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   QStringList names;
   for (const auto& o : window_->imageView()->outlines()) names << o.caption;
   QVERIFY2(names.join(" ").contains("teapot") && names.join(" ").contains("vase"), qPrintable(names.join(", ")));
+  // The teapot shown again under another name: learnt, and the panel says the model knows it.
+  const int before = views.size();
+  learn("kettle", names.indexOf(QRegularExpression("^teapot.*")));
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), before + 1, 20000);
+  QVERIFY2(panel->learningText().contains("takes it for a teapot"), qPrintable(panel->learningText()));
+  QTest::mouseClick(panel->findChild<QPushButton*>("objectsLearn"), Qt::LeftButton);  // learning off
+  list = panel->findChild<QListWidget*>("objectsViews");
+  list->setCurrentRow(list->count() - 1);
+  QTest::mouseClick(panel->findChild<QPushButton*>("objectsRejectView"), Qt::LeftButton);  // the kettle view goes again
+  QTRY_COMPARE_WITH_TIMEOUT(panel->viewCount(), 6, 5000);
   // Every view was kept in the project as it was taken; rejecting one removes it there too.
   QCOMPARE(tof::objects::readCollectedViews(project).size(), size_t(6));
-  auto* list = panel->findChild<QListWidget*>("objectsViews");
+  list = panel->findChild<QListWidget*>("objectsViews");
   list->setCurrentRow(0);
   list->setFocus();
   QTest::keyClick(list, Qt::Key_Delete);
@@ -379,8 +391,7 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   QVERIFY(window_->saveObjectModel(saved));
   const auto m = tof::objects::readObjectModel(saved.toStdString());
   QCOMPARE(m.classifier.classes(), (std::vector<std::string>{"teapot", "vase"}));
-  QTest::mouseClick(panel->findChild<QPushButton*>("objectsLearn"), Qt::LeftButton);  // learning off
-  QVERIFY(!learning->isLearning());
+  QVERIFY(!learning->isLearning());  // switched off above
 }
 
 void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {

@@ -127,6 +127,7 @@ bool ObjectLearningController::mark(QPoint viewPixel) {
     if (!o.box.contains(p) || !o.mask.at<uchar>(p - o.box.tl())) continue;
     marked_ = true;
     collect(fullMask(o, s_.frame->depth.size()), thumbnailOf(o, s_.frame->depth), o.centroid, "marked");
+    warnIfKnownAsOther(o);
     return true;
   }
   panel_->setLearningText(tr("No object was found there: click inside one of the outlines."));
@@ -147,6 +148,7 @@ void ObjectLearningController::frameRecognised(int index, bool ok) {
   }
   if (best) {
     collect(fullMask(*best, s_.frame->depth.size()), thumbnailOf(*best, s_.frame->depth), best->centroid, "followed");
+    warnIfKnownAsOther(*best);
     return;
   }
   // Not on the table where it was: by its motion since the frame before (held up, carried).
@@ -197,6 +199,16 @@ void ObjectLearningController::collect(const cv::Mat& mask, const cv::Mat& thumb
   showViews();
   Q_EMIT viewsChanged(viewCount());
   retrain();
+}
+
+void ObjectLearningController::warnIfKnownAsOther(const objects::SegmentedObject& o) {
+  // The model in use already knows it, confidently, under another name: most likely the same
+  // object learnt twice. Said, not refused: two classes may look alike on purpose.
+  if (o.className.empty() || o.className == className_ || o.confidence < 0.8f) return;
+  panel_->setLearningText(tr("Learning the %1 (%n view(s)), but the model takes it for a %2 (%3 %): if it is the same object, "
+                             "learn it under one name and reject these views.", "", viewCount())
+                              .arg(QString::fromStdString(className_), QString::fromStdString(o.className))
+                              .arg(100.0 * o.confidence, 0, 'f', 0));
 }
 
 void ObjectLearningController::reject(int index) {

@@ -19,6 +19,7 @@
 
 namespace tof::objects {
 struct CollectedView;
+struct SegmentedObject;
 }
 
 namespace tof::widgets {
@@ -62,6 +63,8 @@ class ObjectLearningController : public QObject {
   void setLearning(bool on);
   void collect(const cv::Mat& mask, const cv::Mat& thumbnail, const Eigen::Vector3f& centroid, const std::string& source);
   void reject(int index);
+  /// Says so when the model in use confidently calls the object being learnt something else.
+  void warnIfKnownAsOther(const objects::SegmentedObject& o);
   void retrain();
   void showViews();
   std::string projectFolder() const;
