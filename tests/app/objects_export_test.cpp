@@ -13,6 +13,7 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QTranslator>
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 #include <filesystem>
@@ -65,6 +66,7 @@ class ObjectsExportTest : public QObject {
   void cropsWithoutAModelAndCancelled();
   void descriptorTableArffAndCsv();
   void toolsMenuListsTheEntries();
+  void comparisonInGerman();
 
  private:
   struct Context {
@@ -253,6 +255,33 @@ void ObjectsExportTest::toolsMenuListsTheEntries() {
   compare.first()->action()->trigger();
   QCOMPARE(compare.first()->dialog(), dialog);
   QCOMPARE(w.findChildren<tof::widgets::ClassifierComparison*>().size(), 1);
+}
+
+void ObjectsExportTest::comparisonInGerman() {
+  // The comparison dialog in German (the workbench's translation), for a person to look at:
+  // screenshots/classifier_comparison_de.png.
+  QTranslator de;
+  QVERIFY(de.load(QLocale(QLocale::German), "tofworkbench", "_", ":/i18n"));
+  qApp->installTranslator(&de);
+  {
+    tof::widgets::ClassifierComparison w;
+    w.resize(1280, 760);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(w.windowTitle(), QString::fromUtf8("Objektklassifikatoren vergleichen"));
+    w.setSource(views_);
+    w.setFolds(4);
+    w.setCheckedSets({"HOD", "3D", "SH"});
+    QSignalSpy finished(&w, &tof::widgets::ClassifierComparison::finished);
+    QVERIFY(w.run());
+    QVERIFY(finished.wait(120000));
+    QVERIFY(finished.last().at(0).toBool());
+    w.showCell(2, 0);
+    QTest::qWait(200);
+    QDir().mkpath(QStringLiteral(TOF_SCREENSHOT_DIR));
+    w.grab().save(QStringLiteral(TOF_SCREENSHOT_DIR "/classifier_comparison_de.png"));
+  }
+  qApp->removeTranslator(&de);
 }
 
 QTEST_MAIN(ObjectsExportTest)
