@@ -106,6 +106,13 @@ target_compile_definitions(tof_objects_export_tests PRIVATE TOF_SCREENSHOT_DIR="
 add_test(NAME objects_export COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_export_tests>)
 set_tests_properties(objects_export PROPERTIES LABELS gui TIMEOUT 300)
 
+# Workspaces (app/workbench/workspaces): Ctrl+1..5, remembered arrangements, the views' share.
+add_executable(tof_workspaces_tests app/workspaces_test.cpp)
+target_compile_definitions(tof_workspaces_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_link_libraries(tof_workspaces_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+add_test(NAME workspaces COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workspaces_tests>)
+set_tests_properties(workspaces PROPERTIES LABELS gui TIMEOUT 300)
+
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)
 target_link_libraries(tof_help_reactions_tests PRIVATE tof_workbench_app tof_build_info Qt6::Test tof_warnings)

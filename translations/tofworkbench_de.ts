@@ -2742,6 +2742,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Objects</source>
         <translation>Objekte</translation>
     </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Arbeitsbereich</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::MemoryLimitReaction</name>
@@ -3633,6 +3637,61 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>No browser could open %1</source>
         <translation>Kein Browser konnte %1 öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>tof::workbench::Workspaces</name>
+    <message>
+        <source>Browse</source>
+        <translation>Durchsehen</translation>
+    </message>
+    <message>
+        <source>Label &amp;&amp; Train</source>
+        <translation>Labeln &amp;&amp; Trainieren</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Kalibrieren</translation>
+    </message>
+    <message>
+        <source>Evaluate &amp;&amp; Tune</source>
+        <translation>Auswerten &amp;&amp; Abstimmen</translation>
+    </message>
+    <message>
+        <source>Objects</source>
+        <translation>Objekte</translation>
+    </message>
+    <message>
+        <source>&amp;Workspace</source>
+        <translation>&amp;Arbeitsbereich</translation>
+    </message>
+    <message>
+        <source>The frames, the timeline and the two views: looking through a recording</source>
+        <translation>Die Bilder, die Zeitleiste und die beiden Ansichten: eine Aufnahme durchsehen</translation>
+    </message>
+    <message>
+        <source>Painting classes and training the per-pixel forest</source>
+        <translation>Klassen malen und den Pixel-Wald trainieren</translation>
+    </message>
+    <message>
+        <source>Calibrating the rig from the checkerboard recording shown</source>
+        <translation>Das Kamerasystem aus der gezeigten Schachbrettaufnahme kalibrieren</translation>
+    </message>
+    <message>
+        <source>Two models side by side, and the forest&apos;s settings</source>
+        <translation>Zwei Modelle nebeneinander und die Einstellungen des Waldes</translation>
+    </message>
+    <message>
+        <source>The whole objects on the table: found, named, learnt and tracked</source>
+        <translation>Die ganzen Objekte auf dem Tisch: gefunden, benannt, gelernt und verfolgt</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Layouts</source>
+        <translation>Anordnungen &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Every workspace back to its own panels at their first sizes</source>
+        <translation>Jeder Arbeitsbereich wieder mit seinen eigenen Bereichen in ihrer ersten Größe</translation>
     </message>
 </context>
 </TS>

@@ -9,6 +9,8 @@ add_library(tof_workbench_app STATIC
   workbench_state.cpp
   streams.h
   streams.cpp
+  workspaces.h
+  workspaces.cpp
   software_version.h
   software_version.cpp
   controllers/frame_display.h

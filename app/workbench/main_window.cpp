@@ -103,9 +103,9 @@ void MainWindow::buildViews() {
   setCentralWidget(split);
 
   browser_ = new widgets::FrameBrowser(this);
-  QDockWidget* frames = addDock(tr("Frames"), "framesDock", browser_, Qt::LeftDockWidgetArea);
-  frames->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  resizeDocks({frames}, {220}, Qt::Horizontal);
+  framesDock_ = addDock(tr("Frames"), "framesDock", browser_, Qt::LeftDockWidgetArea);
+  framesDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  resizeDocks({framesDock_}, {220}, Qt::Horizontal);
 
   frameLabel_ = new QLabel(this);
   frameLabel_->setObjectName("frameLabel");
@@ -243,7 +243,9 @@ void MainWindow::buildActions() {
   for (Reaction* r : std::initializer_list<Reaction*>{reactions_->file.exportPredictions, reactions_->file.exportLabels})
     connect(r, &Reaction::finished, this, &MainWindow::exportFinished);
   MenuBuilders::buildEditMenu(menuBar()->addMenu(tr("&Edit")), undo_, this);
-  MenuBuilders::buildViewMenu(menuBar()->addMenu(tr("&View")), ctx);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  MenuBuilders::buildViewMenu(view, ctx);
+  buildWorkspaces(view);
   QToolBar* nav = addToolBar(tr("Navigation"));
   nav->setObjectName("navigationToolbar");
   MenuBuilders::buildFrameMenu(menuBar()->addMenu(tr("F&rame")), nav, browser_, project_);
@@ -261,6 +263,36 @@ void MainWindow::buildActions() {
     connect(project_, &ProjectController::shownChanged, r, &Reaction::updateEnableState);
     r->updateEnableState();
   }
+}
+
+void MainWindow::buildWorkspaces(QMenu* view) {
+  using W = Workspace;
+  workspaces_ = new Workspaces(
+      this,
+      {[this](W w) {
+         switch (w) {
+           case W::LabelAndTrain: openLabelling(); break;
+           case W::Calibrate: openCalibration(); break;
+           case W::EvaluateAndTune: openEvaluation(); openLabelling(); break;
+           case W::Objects: openObjects(); break;
+           case W::Browse: break;
+         }
+       },
+       [this](W w) -> QList<QDockWidget*> {
+         switch (w) {
+           case W::Browse: return {framesDock_, timelineDock_};
+           case W::LabelAndTrain: return {framesDock_, timelineDock_, labelDock_};
+           case W::Calibrate: return {framesDock_, calibrationDock_};
+           case W::EvaluateAndTune: return {labelDock_, evaluationDock_};
+           case W::Objects: return {timelineDock_, objectsDock_};
+         }
+         return {};
+       },
+       [this] { return findChildren<QDockWidget*>(); }},
+      this);
+  QToolBar* bar = addToolBar(tr("Workspace"));
+  bar->setObjectName("workspaceToolbar");
+  workspaces_->addActions(view, bar);
 }
 
 QDockWidget* MainWindow::addDock(const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area) {

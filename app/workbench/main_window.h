@@ -11,9 +11,11 @@
 
 #include "app/workbench/streams.h"
 #include "app/workbench/workbench_state.h"
+#include "app/workbench/workspaces.h"
 
 class QDockWidget;
 class QLabel;
+class QMenu;
 class QUndoStack;
 
 namespace tof {
@@ -121,6 +123,8 @@ class MainWindow : public QMainWindow {
   widgets::ObjectsPanel* objectsPanel() const { return objectsPanel_; }
   ObjectsController* objectsController() const { return objects_; }
   ObjectLearningController* objectLearning() const { return learning_; }
+  /// View > Workspace (Ctrl+1..5): Browse, Label & Train, Calibrate, Evaluate & Tune, Objects.
+  Workspaces* workspaces() const { return workspaces_; }
   /// Tools > Save Object Model without its dialog.
   bool saveObjectModel(const QString& path);
   /// Tools > Load Object Model without its dialog: reads `path` in the background (objectsModelLoaded
@@ -231,6 +235,7 @@ class MainWindow : public QMainWindow {
   void buildViews();
   void connectControllers();
   void buildActions();
+  void buildWorkspaces(QMenu* view);
   void showError(const QString& title, const QString& message);
   QDockWidget* addDock(const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area);
 
@@ -243,11 +248,13 @@ class MainWindow : public QMainWindow {
   ProjectController* project_ = nullptr;
   ObjectsController* objects_ = nullptr;
   ObjectLearningController* learning_ = nullptr;
+  Workspaces* workspaces_ = nullptr;
   struct Reactions;
   std::unique_ptr<Reactions> reactions_;
 
   widgets::FrameBrowser* browser_ = nullptr;
   widgets::TimelineStrip* timeline_ = nullptr;
+  QDockWidget* framesDock_ = nullptr;
   QDockWidget* timelineDock_ = nullptr;
   widgets::CalibrationPanel* calibration_ = nullptr;
   QDockWidget* calibrationDock_ = nullptr;

@@ -88,7 +88,9 @@ void ObjectsController::start() {
   try {
     settings.validate();
   } catch (const Error& e) {
+    s_.objects.clear();  // what was found with the settings before is not what these would find
     panel_->showMessage(widgets::coreErrorText(e));
+    display_->refreshObjects();
     return;
   }
   auto frame = s_.frame;
