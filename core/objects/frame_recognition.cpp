@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
 #include "core/objects/object_classifier.h"
@@ -75,11 +77,14 @@ std::vector<std::vector<cv::Point>> objectOutline(const SegmentedObject& object,
   return contours;
 }
 
-std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdges(const SegmentedObject& object) {
+namespace {
+
+std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> edgesOf(const Eigen::Vector3f& centre, const Eigen::Matrix3f& axes,
+                                                                    const Eigen::Vector3f& half) {
   std::array<Eigen::Vector3f, 8> corner;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3f sign((i & 1) ? 1.f : -1.f, (i & 2) ? 1.f : -1.f, (i & 4) ? 1.f : -1.f);
-    corner[static_cast<size_t>(i)] = object.boxCentre + object.axes * sign.cwiseProduct(object.halfExtent);
+    corner[static_cast<size_t>(i)] = centre + axes * sign.cwiseProduct(half);
   }
   std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> edges;
   size_t e = 0;
@@ -87,6 +92,48 @@ std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdges(const Segme
     for (int bit : {1, 2, 4})
       if (!(i & bit)) edges[e++] = {corner[static_cast<size_t>(i)], corner[static_cast<size_t>(i | bit)]};
   return edges;
+}
+
+}  // namespace
+
+std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdges(const SegmentedObject& object) {
+  return edgesOf(object.boxCentre, object.axes, object.halfExtent);
+}
+
+std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdgesOnTable(const SegmentedObject& object, const Plane& table) {
+  const int n = object.cloud.rows;
+  if (!table.found() || n < 3) return boxEdges(object);
+  const Eigen::Vector3f up = table.normal.normalized();
+  // Two directions in the table plane, then the principal axes of the points projected onto it.
+  Eigen::Vector3f u = up.unitOrthogonal(), v = up.cross(u);
+  const auto* pts = object.cloud.ptr<cv::Vec3f>(0);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3f p(pts[i][0], pts[i][1], pts[i][2]);
+    mean += Eigen::Vector2d(u.dot(p), v.dot(p));
+  }
+  mean /= n;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3f p(pts[i][0], pts[i][1], pts[i][2]);
+    const Eigen::Vector2d q = Eigen::Vector2d(u.dot(p), v.dot(p)) - mean;
+    cov += q * q.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const Eigen::Vector2d major = eig.eigenvectors().col(1);
+  const Eigen::Vector3f a = (static_cast<float>(major.x()) * u + static_cast<float>(major.y()) * v).normalized();
+  Eigen::Matrix3f axes;
+  axes.col(0) = a;
+  axes.col(1) = up.cross(a);
+  axes.col(2) = up;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3f q = axes.transpose() * Eigen::Vector3f(pts[i][0], pts[i][1], pts[i][2]);
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  }
+  // From the table (height 0 along `up`: the plane's points p have up . p = -d) to the top.
+  lo.z() = std::min(lo.z(), -table.d / table.normal.norm());
+  return edgesOf(axes * (0.5f * (lo + hi)), axes, 0.5f * (hi - lo));
 }
 
 }  // namespace tof::objects

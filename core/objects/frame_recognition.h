@@ -35,8 +35,13 @@ FrameRecognition recogniseFrame(const Frame& frame, const Rig& rig, const Segmen
 /// closed). Empty when it does not appear there (or the camera does not exist).
 std::vector<std::vector<cv::Point>> objectOutline(const SegmentedObject& object, const Rig& rig, int colourCamera, int gap = 3);
 
-/// The 12 edges of the object's oriented box (centroid, axes, halfExtent), in the depth camera's
+/// The 12 edges of the object's oriented box (boxCentre, axes, halfExtent), in the depth camera's
 /// frame (metres).
 std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdges(const SegmentedObject& object);
+/// The same for the box standing on `table` (when found, else boxEdges): one axis the table's
+/// normal, from the table up to the object's highest point, the other two the principal axes of
+/// its points seen from above. What a user expects to see around a thing on a table (the
+/// principal axes of the visible half of a bin lean with the camera's view).
+std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 12> boxEdgesOnTable(const SegmentedObject& object, const Plane& table);
 
 }  // namespace tof::objects

@@ -305,6 +305,21 @@ class GuideScreenshots : public QObject {
     if (!qEnvironmentVariableIsEmpty("TOF_GUIDE_MODEL")) QVERIFY(QFile::copy(file, qEnvironmentVariable("TOF_GUIDE_MODEL")));
   }
 
+  // The guide's index: one picture per workspace (View > Workspace, Ctrl+1..5) on the demo.
+  void workspaces() {
+    QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
+    for (int i = 0; i < tof::workbench::kWorkspaces; ++i) {
+      const auto w = static_cast<tof::workbench::Workspace>(i);
+      window_->workspaces()->switchTo(w);
+      window_->resize(1400, 860);
+      if (w == tof::workbench::Workspace::Objects && recognised.isEmpty()) QVERIFY(recognised.wait(30000));
+      QTest::qWait(400);
+      QVERIFY(window_->saveScreenshot(imagePath(QString("workspace-%1.png").arg(i + 1))));
+      qInfo().noquote() << "workspace" << i + 1 << tof::workbench::Workspaces::name(w);
+    }
+    window_->workspaces()->switchTo(tof::workbench::Workspace::Browse);
+  }
+
   void cleanupTestCase() { delete window_; }
 
  private:

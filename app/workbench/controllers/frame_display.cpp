@@ -591,7 +591,7 @@ void FrameDisplay::drawObjects3D() {
       const cv::Vec3b bgr(static_cast<uchar>(c.blue()), static_cast<uchar>(c.green()), static_cast<uchar>(c.red()));
       float top = 1e9f;  // the caption floats over the box's highest corner (smallest y: up in the image)
       cv::Vec3f above;
-      for (const auto& e : objects::boxEdges(o)) {
+      for (const auto& e : objects::boxEdgesOnTable(o, shown->found.plane)) {
         from.emplace_back(e.first.x(), e.first.y(), e.first.z());
         to.emplace_back(e.second.x(), e.second.y(), e.second.z());
         colours.push_back(bgr);

@@ -118,6 +118,32 @@ TEST(FrameRecognition, BoxEdgesEncloseEveryPoint) {
   }
 }
 
+TEST(FrameRecognition, BoxOnTheTableStandsOnItAndEnclosesEveryPoint) {
+  const MixFrame f;
+  const FrameRecognition r = recogniseFrame(f.frame, f.rig, {});
+  ASSERT_TRUE(r.found.plane.found());
+  const Plane& table = r.found.plane;
+  for (const auto& o : r.found.objects) {
+    const auto edges = boxEdgesOnTable(o, table);
+    // Its lowest corners lie on the table (within its fit tolerance), and four of its edges
+    // stand along the table's normal.
+    float lowest = 1e9f, highest = -1e9f;
+    int upright = 0;
+    for (const auto& e : edges) {
+      lowest = std::min({lowest, table.height(e.first), table.height(e.second)});
+      highest = std::max({highest, table.height(e.first), table.height(e.second)});
+      upright += std::abs((e.second - e.first).normalized().dot(table.normal)) > 0.999f;
+    }
+    EXPECT_NEAR(lowest, 0.f, 0.012f) << "object " << o.id;
+    EXPECT_EQ(upright, 4) << "object " << o.id;
+    // No point of the object above the box's top (1 mm).
+    for (int i = 0; i < o.cloud.rows; ++i) {
+      const cv::Vec3f p = o.cloud.at<cv::Vec3f>(i);
+      EXPECT_LE(table.height(Eigen::Vector3f(p[0], p[1], p[2])), highest + 1e-3f);
+    }
+  }
+}
+
 TEST(FrameRecognition, ClassifiesEveryObjectWithAModel) {
   // A k-NN learnt from an object-views recording's truth masks, then its own frames segmented
   // and recognised: the segmented object is nearly the truth mask's, so the nearest entry is
