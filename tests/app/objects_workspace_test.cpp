@@ -408,6 +408,9 @@ void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(QString::fromStdString(out)));
   if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  // The 3D view draws this recording's cloud (283,355 valid points of 307,200 in frame 0) at
+  // once, in depth colours while its colour is registered, not the last recording's 176x144 one.
+  QVERIFY2(window_->cloudView()->pointCount() > 200000, qPrintable(QString::number(window_->cloudView()->pointCount())));
   // Frame 40, where the camera has turned to see the whole table.
   QSignalSpy registered(window_, &MainWindow::colourRegistered);
   window_->frameBrowser()->setCurrentFrame(40);

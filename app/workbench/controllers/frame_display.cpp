@@ -668,13 +668,17 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
 }
 
 void FrameDisplay::refresh3D() {
-  if (!s_.frame) return;
+  if (!s_.frame || !s_.recording) return;
   const auto mode = colouring();
   cv::Mat colours;
   switch (mode) {
     case CloudColouring::RegisteredColour:
-      if (registrationPending_) return;  // the view keeps its cloud until the colour arrives
-      colours = registeredColour_.empty() ? renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth)) : registeredColour_;
+      // The view keeps its cloud until the colour arrives, if that cloud is of this recording
+      // (a frame before, while scrubbing); another recording's would stay on screen as this
+      // one's: this one's depth colours meanwhile.
+      if (registrationPending_ && cloudOf_ == s_.recording->folder()) return;
+      colours = registeredColour_.empty() || registrationPending_ ? renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth))
+                                                                   : registeredColour_;
       break;
     case CloudColouring::Depth: colours = renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth)); break;
     case CloudColouring::Amplitude:
@@ -707,6 +711,7 @@ void FrameDisplay::refresh3D() {
   }
   const bool preprocessed = preprocess_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : s_.points, colours);
+  cloudOf_ = s_.recording->folder();
   drawObjects3D();
 }
 

@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QPoint>
 #include <functional>
+#include <string>
 #include <vector>
 #include <opencv2/core/mat.hpp>
 
@@ -172,6 +173,7 @@ class FrameDisplay : public QObject {
   const Frame* baseFrame_ = nullptr;
   QImage shownImage_;
 
+  std::string cloudOf_;  // the recording (folder) whose frame the 3D view draws now
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
   bool registrationPending_ = false;  // the frame shown waits for its registered colour
   int registrationGeneration_ = 0;    // counts frames shown: a result for an older one is dropped
