@@ -9,6 +9,7 @@ add_executable(tofcli
   labels_command.cpp
   project_command.cpp
   models_command.cpp
+  model_info_command.cpp
   demo_command.cpp
   calibrate_command.cpp
   depth_check_command.cpp

@@ -44,6 +44,7 @@ void registerExport(CLI::App& app);
 void registerLabels(CLI::App& app);  // a project's painted labels as indexed PNGs
 void registerProject(CLI::App& app);  // new, add, remove, relocate, list
 void registerModels(CLI::App& app);   // a project's models/ folder: list, --export N FILE
+void registerModelInfo(CLI::App& app);  // model-info: what a model's forest uses (model_info_command.cpp)
 void registerDemo(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerApplyRig(CLI::App& app);

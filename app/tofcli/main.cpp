@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   tofcli::registerExport(app);
   tofcli::registerProject(app);
   tofcli::registerModels(app);
+  tofcli::registerModelInfo(app);
   tofcli::registerLabels(app);
   tofcli::registerDemo(app);
   tofcli::registerCalibrate(app);
