@@ -40,6 +40,8 @@ add_library(tof_widgets STATIC
   labelling/posterior_bars.cpp
   evaluation/evaluation_panel.h
   evaluation/evaluation_panel.cpp
+  forest/model_info_view.h
+  forest/model_info_view.cpp
   objects/objects_panel.h
   objects/objects_panel.cpp
   objects/classifier_comparison.h

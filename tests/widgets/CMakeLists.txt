@@ -53,6 +53,10 @@ tof_widget_test(wheel_guard WheelGuard)
 tof_widget_test(import_dialog ImportDialog)
 tof_widget_test(evaluation_panel EvaluationPanel)
 
+tof_widget_test(model_info_view ModelInfoView)
+target_link_libraries(tof_widget_model_info_view_test PRIVATE Qt6::Charts)
+target_compile_definitions(tof_widget_model_info_view_test PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+
 tof_widget_test(classifier_comparison ClassifierComparison)
 target_link_libraries(tof_widget_classifier_comparison_test PRIVATE Qt6::Charts)
 target_compile_definitions(tof_widget_classifier_comparison_test PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}"

@@ -1,0 +1,153 @@
+// ModelInfoView (widgets/forest/model_info_view): on a forest trained here on synthetic
+// object-mix frames, every chart's bars equal core's forest::modelInfo tables (channels,
+// functions, split nodes per depth by feature group, leaves per depth); setModel takes well
+// under 50 ms; clear() empties the charts. Screenshot model_info.png under TOF_SCREENSHOT_DIR.
+#include <QAbstractBarSeries>
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QtTest/QtTest>
+
+#include "core/features/frame_features.h"
+#include "core/forest/model_info.h"
+#include "core/forest/pixel_forest.h"
+#include "core/synth/generator.h"
+#include "core/synth/objects.h"
+#include "core/synth/renderer.h"
+#include "core/synth/synthetic_rig.h"
+#include "widgets/forest/model_info_view.h"
+
+using tof::widgets::ModelInfoView;
+namespace fo = tof::forest;
+
+namespace {
+
+QString screenshotDir() {
+#ifdef TOF_SCREENSHOT_DIR
+  return QStringLiteral(TOF_SCREENSHOT_DIR);
+#else
+  return QDir::temp().filePath("screenshots");
+#endif
+}
+
+QAbstractBarSeries* seriesOf(QChartView* view, const QString& name) {
+  for (QAbstractSeries* s : view->chart()->series())
+    if (s->objectName() == name) return qobject_cast<QAbstractBarSeries*>(s);
+  return nullptr;
+}
+
+QStringList categoriesOf(QChartView* view) {
+  for (QAbstractAxis* a : view->chart()->axes())
+    if (auto* c = qobject_cast<QBarCategoryAxis*>(a)) return c->categories();
+  return {};
+}
+
+/// A forest of the default's shape (5 trees, depth 10, texture + shape + FPFH) on two synthetic frames.
+const fo::PixelModel& trainedModel() {
+  static const fo::PixelModel model = [] {
+    const tof::Rig rig = tof::synth::syntheticRig();
+    tof::synth::Renderer renderer(rig);
+    tof::synth::SynthSettings s;
+    s.kind = tof::synth::SceneKind::ObjectMix;
+    s.seed = 3;
+    tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
+    spec.poolSize = 600;
+    std::vector<tof::features::FrameFeatures> frames;
+    std::vector<cv::Mat> labels;
+    for (int i = 0; i < 2; ++i) {
+      const tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      frames.push_back(tof::features::prepareFrame(f, rig, spec, tof::PreprocessSettings{}));
+      labels.push_back(f.groundTruth);
+    }
+    fo::ForestSettings fs;
+    fs.candidateFeatures = 200;
+    return fo::trainPixelModel(frames, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, fs);
+  }();
+  return model;
+}
+
+void expectRows(QAbstractBarSeries* series, const QStringList& categories, const std::vector<fo::UsageRow>& rows) {
+  QVERIFY(series);
+  QCOMPARE(series->count(), 1);
+  const QBarSet* set = series->barSets().at(0);
+  QCOMPARE(set->count(), static_cast<int>(rows.size()));
+  QCOMPARE(categories.size(), static_cast<int>(rows.size()));
+  // Drawn bottom to top: the table's first row is the chart's last bar.
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const int bar = static_cast<int>(rows.size() - 1 - i);
+    QCOMPARE(categories.at(bar), QString::fromStdString(rows[i].key));
+    QCOMPARE(set->at(bar), static_cast<double>(rows[i].splits));
+  }
+}
+
+}  // namespace
+
+class ModelInfoViewTest : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void chartsShowCoresTables() {
+    const fo::PixelModel& model = trainedModel();
+    ModelInfoView view;
+    view.resize(1100, 760);
+    QElapsedTimer timer;
+    timer.start();
+    view.setModel(model);
+    const qint64 ms = timer.elapsed();
+    qInfo("setModel: %lld ms for %zu node functions", static_cast<long long>(ms), model.functions.size());
+    QVERIFY(ms < 50);
+    const fo::ModelInfo info = fo::modelInfo(model);
+    QCOMPARE(view.info().splitNodes, info.splitNodes);
+    QVERIFY(info.splitNodes > 20);
+
+    expectRows(seriesOf(view.channelChart(), "channelSeries"), categoriesOf(view.channelChart()), info.byChannel);
+    expectRows(seriesOf(view.functionChart(), "functionSeries"), categoriesOf(view.functionChart()), info.byFunction);
+
+    QAbstractBarSeries* depth = seriesOf(view.depthChart(), "depthSeries");
+    QVERIFY(depth);
+    QCOMPARE(depth->count(), static_cast<int>(info.byGroup.size()));
+    QCOMPARE(categoriesOf(view.depthChart()).size(), static_cast<int>(info.splitsPerDepth.size()));
+    for (int g = 0; g < depth->count(); ++g) {
+      const QBarSet* set = depth->barSets().at(g);
+      QCOMPARE(set->label(), QString::fromStdString(info.byGroup[static_cast<size_t>(g)].key));
+      QCOMPARE(set->count(), static_cast<int>(info.splitsPerDepth.size()));
+      for (int d = 0; d < set->count(); ++d)
+        QCOMPARE(set->at(d), static_cast<double>(info.byGroup[static_cast<size_t>(g)].perDepth[static_cast<size_t>(d)]));
+    }
+    for (size_t d = 0; d < info.splitsPerDepth.size(); ++d) {  // the stack's height is the depth's split count
+      double sum = 0;
+      for (const QBarSet* set : depth->barSets()) sum += set->at(static_cast<int>(d));
+      QCOMPARE(sum, static_cast<double>(info.splitsPerDepth[d]));
+    }
+
+    QAbstractBarSeries* leaves = seriesOf(view.leafChart(), "leafSeries");
+    QVERIFY(leaves);
+    const QBarSet* leafSet = leaves->barSets().at(0);
+    QCOMPARE(leafSet->count(), static_cast<int>(info.leafDepths.size()));
+    for (int d = 0; d < leafSet->count(); ++d) QCOMPARE(leafSet->at(d), static_cast<double>(info.leafDepths[static_cast<size_t>(d)]));
+    QVERIFY(view.summaryLabel()->text().contains(QString::number(info.splitNodes)));
+
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTest::qWait(200);  // the charts' scenes settle in the event loop
+    QDir().mkpath(screenshotDir());
+    QVERIFY(view.grab().save(QDir(screenshotDir()).filePath("model_info.png")));
+  }
+
+  void clearEmptiesTheCharts() {
+    ModelInfoView view;
+    view.setModel(trainedModel());
+    view.clear();
+    QCOMPARE(view.info().splitNodes, 0L);
+    QCOMPARE(seriesOf(view.channelChart(), "channelSeries")->barSets().at(0)->count(), 0);
+    QCOMPARE(seriesOf(view.leafChart(), "leafSeries")->barSets().at(0)->count(), 0);
+    QVERIFY(!view.summaryLabel()->text().isEmpty());
+  }
+};
+
+QTEST_MAIN(ModelInfoViewTest)
+#include "model_info_view_test.moc"
