@@ -1737,6 +1737,45 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::widgets::ModelInfoView</name>
+    <message>
+        <source>No model: train one or choose one to see which node functions its trees use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. Model files keep neither the information gain of a split nor the training pixels of a leaf, so the charts count split nodes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>split nodes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split nodes by channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split nodes by node function</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split nodes per depth, by feature group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>depth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>leaves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Depth at which leaves end</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>tof::widgets::NewProjectDialog</name>
     <message>
         <source>New Project</source>
@@ -3366,6 +3405,14 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Clear the List</source>
         <translation>Liste leeren</translation>
+    </message>
+    <message>
+        <source>Checking the recording&apos;s depth</source>
+        <translation>Die Tiefe der Aufnahme wird geprüft</translation>
+    </message>
+    <message>
+        <source>Check the depth of this recording: %1</source>
+        <translation>Prüfen Sie die Tiefe dieser Aufnahme: %1</translation>
     </message>
 </context>
 <context>

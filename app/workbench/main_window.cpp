@@ -160,6 +160,7 @@ void MainWindow::connectControllers() {
   connect(project_, &ProjectController::message, statusBar(), &QStatusBar::showMessage);
   connect(project_, &ProjectController::failed, this, error);
   connect(project_, &ProjectController::projectSaved, this, &MainWindow::projectSaved);
+  connect(project_, &ProjectController::recordingChecked, this, &MainWindow::recordingChecked);
 
   // The views.
   connect(display_, &FrameDisplay::streamChanged, this, [this] {
@@ -360,6 +361,7 @@ void MainWindow::openObjects() {
 }
 
 bool MainWindow::loadObjectModel(const QString& path) { return reactions_->objects.loadModel->loadFrom(path); }
+QString MainWindow::recordingWarning() const { return project_->recordingWarning(); }
 bool MainWindow::saveObjectModel(const QString& path) { return reactions_->objects.saveModel->saveTo(path); }
 bool MainWindow::exportTracks(const QString& path) { return reactions_->objects.exportTracks->exportTo(path); }
 

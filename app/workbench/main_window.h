@@ -201,6 +201,8 @@ class MainWindow : public QMainWindow {
   void setMemoryLimitMiB(int mib);
   int memoryLimitMiB() const;
   QString lastError() const { return lastError_; }
+  /// What the check of the recording shown warned about (its depth's range), empty if nothing.
+  QString recordingWarning() const;
 
  Q_SIGNALS:
   /// A frame has been loaded and both views updated.
@@ -228,6 +230,8 @@ class MainWindow : public QMainWindow {
   void objectsTracked(bool ok);
   /// Learning mode learnt from its views again (`ok` false: too few classes, or it failed).
   void objectsLearnt(bool ok);
+  /// The recording shown was checked: `warning` says what looks wrong though it opened (empty: nothing).
+  void recordingChecked(const QString& warning);
   /// An export of predictions or labels ended (`ok` false: `message` says why; nothing written).
   void exportFinished(bool ok, const QString& message);
 

@@ -192,6 +192,7 @@ class WorkbenchGuiTest : public QObject {
   void badPathLeavesTheCurrentRecordingOpen();
   void recordingChooserShowsTheCalibrationRecording();
   void brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile();
+  void sixteenBitDepthThatIsEightBitIsWarnedAbout();
   void timelineShowsThumbnailsAndScrubs();
   void registrationCheckDrawsDepthEdgesAndBlends();
   void viewBarsWrapBesideBothDocksAndHideNoControl();
@@ -383,6 +384,37 @@ void WorkbenchGuiTest::brokenFrameKeepsTheLastGoodFrameAndSaysWhichFile() {
   QCOMPARE(window_->imageView()->image(), frame0);
   // Reopen the demo for whatever runs next.
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+}
+
+void WorkbenchGuiTest::sixteenBitDepthThatIsEightBitIsWarnedAbout() {
+  // A synthetic recording with 16-bit millimetre depth whose frames' depth is rewritten as
+  // 0..200 (8-bit values in a 16-bit PNG, as a lost scale leaves them): it opens, and the status
+  // bar and the window say what looks wrong, naming the file (the warning tofcli info prints).
+  QTemporaryDir dir;
+  tof::synth::SynthSettings s;
+  s.frames = 3;
+  s.depthEncoding = tof::DepthEncoding::Uint16PngMm;
+  const QString rec = dir.filePath("shallow");
+  tof::synth::writeSyntheticRecording(s, rec.toStdString());
+  for (int i = 0; i < 3; ++i) {
+    const QString f = QString("%1/depth/%2.png").arg(rec).arg(i, 6, 10, QChar('0'));
+    cv::Mat mm = cv::imread(f.toStdString(), cv::IMREAD_UNCHANGED);
+    QVERIFY(!mm.empty());
+    cv::Mat shallow = mm / 10;  // 0.9-2 m become 90-200 "mm"
+    QVERIFY(cv::imwrite(f.toStdString(), shallow));
+  }
+  QSignalSpy checked(window_, &MainWindow::recordingChecked);
+  QVERIFY(window_->openPath(rec));
+  QVERIFY(checked.wait(20000));
+  QCOMPARE(checked.last().at(0).toString(), window_->recordingWarning());
+  QVERIFY2(window_->recordingWarning().contains("depth/000000.png") && window_->recordingWarning().contains("255"),
+           qPrintable(window_->recordingWarning()));
+  QVERIFY(window_->statusBar()->currentMessage().contains("Check the depth"));
+  // The demo's float depth: checked, nothing to say.
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
+  QVERIFY(checked.wait(20000));
+  QCOMPARE(checked.last().at(0).toString(), QString());
+  QVERIFY(window_->recordingWarning().isEmpty());
 }
 
 void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {

@@ -27,8 +27,9 @@ class TaskScheduler : public QObject {
     Registration,  ///< a big frame's colour onto its ToF grid
     Objects,       ///< the Objects workspace: the shown frame's objects found and named
     Learning,      ///< the Objects workspace's learning mode: motion attention, learning from the views
+    Checks,        ///< quick checks of what was opened (a recording's depth range)
   };
-  static constexpr int kLanes = 5;
+  static constexpr int kLanes = 6;
 
   explicit TaskScheduler(QObject* parent = nullptr);
   ~TaskScheduler() override;

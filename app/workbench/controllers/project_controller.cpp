@@ -257,6 +257,26 @@ void ProjectController::showRecording(std::unique_ptr<RecordingReader> reader) {
   display_->recordingShown();
   updateTitle();
   browser_->setCurrentFrame(0);
+  checkDepthRange();
+}
+
+void ProjectController::checkDepthRange() {
+  // 16-bit millimetre depth whose first frames never exceed 255 mm: 8-bit depth saved as 16-bit,
+  // or a scale lost on the way. Decoding those frames takes tens of milliseconds at 640x480.
+  recordingWarning_.clear();
+  const std::string folder = s_.recording->folder();
+  auto warning = std::make_shared<std::string>();
+  tasks_->run(
+      widgets::TaskScheduler::Lane::Checks, tr("Checking the recording's depth"),
+      [folder, warning](const JobControl&) { *warning = depthRangeWarning(RecordingReader(folder)); },
+      [this, folder, warning](const widgets::TaskResult& r) {
+        if (!r.ok() || !s_.recording || s_.recording->folder() != folder) return;
+        if (!warning->empty()) {
+          recordingWarning_ = tr("Check the depth of this recording: %1").arg(QString::fromStdString(*warning));
+          Q_EMIT message(recordingWarning_, 30000);
+        }
+        Q_EMIT recordingChecked(recordingWarning_);
+      });
 }
 
 bool ProjectController::selectRecording(int index) {

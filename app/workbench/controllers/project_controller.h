@@ -94,12 +94,20 @@ class ProjectController : public QObject {
   void shownChanged();
   /// Save Project As ended: the copy is the project open (`ok`), or the message said why not.
   void projectSaved(bool ok);
+  /// The recording shown was checked (its depth's range): `warning` says what looks wrong
+  /// though it opened, empty when nothing does.
+  void recordingChecked(const QString& warning);
   void titleChanged(const QString& title);
   void message(const QString& text, int timeoutMs);
   void failed(const QString& title, const QString& message);
 
+ public:
+  /// What the last check of the recording shown warned about; empty if nothing (yet).
+  QString recordingWarning() const { return recordingWarning_; }
+
  private:
   std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
+  void checkDepthRange();
   void showRecording(std::unique_ptr<RecordingReader> reader);
   /// Lets go of the recording shown: its stroke finished, jobs for it dropped.
   void releaseShownRecording();
@@ -126,6 +134,7 @@ class ProjectController : public QObject {
   QComboBox* recordingBox_ = nullptr;
   QAction* recordingAction_ = nullptr;
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
+  QString recordingWarning_;
 };
 
 }  // namespace tof::workbench
