@@ -92,6 +92,7 @@ add_library(tof_core STATIC
   forest/training_budget.cpp
   forest/live_trainer.cpp
   forest/batch_predict.cpp
+  forest/sweep.cpp
   forest/model_info.cpp
   evaluation/metrics.cpp
   objects/descriptors.cpp

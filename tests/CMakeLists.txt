@@ -50,6 +50,7 @@ add_executable(tof_core_tests
   core/forest/training_budget_test.cpp
   core/forest/live_trainer_test.cpp
   core/forest/model_history_test.cpp
+  core/forest/sweep_test.cpp
   core/geometry/surface_test.cpp
   core/geometry/fpfh_test.cpp
   core/preprocess/preprocess_test.cpp

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -98,6 +99,82 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
   out.labels = std::move(p.groundTruth);
   out.classes = reader.info().classes;
   out.sources.push_back(reader.folder() + " frames " + describeFrames(p.index) + " (ground truth)");
+  return out;
+}
+
+bool isProjectInput(const std::string& input) { return std::filesystem::exists(projectManifestPath(input)); }
+
+int countLabelledFrames(const std::string& input, const std::vector<int>& frames) {
+  if (!isProjectInput(input)) {
+    const RecordingReader reader(input);
+    if (frames.empty()) return reader.frameCount();
+    return static_cast<int>(std::count_if(frames.begin(), frames.end(), [&](int i) { return i >= 0 && i < reader.frameCount(); }));
+  }
+  const Project project = loadProject(input);
+  int n = 0;
+  for (const ProjectRecording& r : project.recordings)
+    for (int i : paintedFrames(project, r.id))
+      if (frames.empty() || std::find(frames.begin(), frames.end(), i) != frames.end()) ++n;
+  return n;
+}
+
+LabelledFrames holdOutEveryNth(LabelledFrames& data, int n) {
+  if (n < 1) throw InvalidArgumentError("hold out every n-th frame needs n >= 1, not " + std::to_string(n));
+  LabelledFrames kept, held;
+  kept.classes = held.classes = data.classes;
+  kept.sources = held.sources = data.sources;
+  for (size_t i = 0; i < data.features.size(); ++i) {
+    auto& dst = (static_cast<int>(i) % n == n - 1) ? held : kept;
+    dst.features.push_back(std::move(data.features[i]));
+    dst.labels.push_back(std::move(data.labels[i]));
+  }
+  if (kept.features.empty())
+    throw InvalidArgumentError("holding out every " + std::to_string(n) + "-th frame leaves no frame to train on");
+  data = std::move(kept);
+  return held;
+}
+
+int HeldOutFrames::count() const {
+  int n = 0;
+  for (const auto& f : frames) n += static_cast<int>(f.size());
+  return n;
+}
+
+HeldOutFrames unpaintedGroundTruthFrames(const std::string& input, const std::vector<int>& frames) {
+  HeldOutFrames out;
+  if (!std::filesystem::exists(projectManifestPath(input))) return out;
+  const Project project = loadProject(input);
+  for (const ProjectRecording& r : project.recordings) {
+    const RecordingReader reader(project.recordingPath(r));
+    if (!reader.info().hasGroundTruth) continue;
+    std::vector<int> chosen, candidates = frames;
+    if (candidates.empty())
+      for (int i = 0; i < reader.frameCount(); ++i) candidates.push_back(i);
+    for (int i : candidates)
+      if (i >= 0 && i < reader.frameCount() && !hasLabels(project, r.id, i)) chosen.push_back(i);
+    if (chosen.empty()) continue;
+    out.recordings.push_back(reader.folder());
+    out.frames.push_back(std::move(chosen));
+  }
+  return out;
+}
+
+LabelledFrames prepareHeldOut(const HeldOutFrames& held, const ClassTable& classes, const FeatureSpec& spec,
+                              const PreprocessSettings& preprocess, const JobControl& job) {
+  LabelledFrames out;
+  out.classes = classes;
+  for (size_t r = 0; r < held.recordings.size(); ++r) {
+    const RecordingReader reader(held.recordings[r]);
+    PreparedFrames p = prepareRecording(reader, held.frames[r], spec, preprocess, job);
+    std::vector<int> used;
+    for (size_t k = 0; k < p.index.size(); ++k) {
+      if (p.groundTruth[k].empty()) continue;
+      out.features.push_back(std::move(p.features[k]));
+      out.labels.push_back(std::move(p.groundTruth[k]));
+      used.push_back(p.index[k]);
+    }
+    if (!used.empty()) out.sources.push_back(reader.folder() + " frames " + describeFrames(used) + " (ground truth, not painted)");
+  }
   return out;
 }
 

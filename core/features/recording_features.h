@@ -36,6 +36,34 @@ PreparedFrames prepareRecording(const RecordingReader& reader, const std::vector
 LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>& frames, const FeatureSpec& spec,
                                const PreprocessSettings& preprocess, const JobControl& job = {});
 
+/// True if `input` is a project folder (it has project.json); otherwise inputs are recordings.
+bool isProjectInput(const std::string& input);
+/// How many frames prepareLabelled reads from `input`, without reading any: a recording's chosen
+/// frames, a project's painted frames (label files: one erased to nothing counts here, though
+/// prepareLabelled skips it).
+int countLabelledFrames(const std::string& input, const std::vector<int>& frames = {});
+
+/// Moves every n-th frame (the n-th, 2n-th, ...: index % n == n - 1) of `data` out into the returned
+/// frames (same classes and sources): `tofcli train --holdout-every` and sweeps hold out this way.
+/// Throws InvalidArgumentError for n < 1 or when no frame would be left to train on.
+LabelledFrames holdOutEveryNth(LabelledFrames& data, int n);
+
+/// The frames of a project's recordings that have ground truth and no painted labels (no label
+/// file: as Tools > Evaluate Models chooses them), by recording folder; `frames` selects within
+/// each recording as prepareLabelled does. A recording folder (not a project) has none: all its
+/// ground-truth frames are training data. Reads manifests and label folders only.
+struct HeldOutFrames {
+  std::vector<std::string> recordings;   ///< recording folders
+  std::vector<std::vector<int>> frames;  ///< per recording
+  int count() const;
+};
+HeldOutFrames unpaintedGroundTruthFrames(const std::string& input, const std::vector<int>& frames = {});
+
+/// Prepares `held` (frames whose ground truth is empty are skipped) as evaluation data with the
+/// classes of `classes`. CancelledError if cancelled.
+LabelledFrames prepareHeldOut(const HeldOutFrames& held, const ClassTable& classes, const FeatureSpec& spec,
+                              const PreprocessSettings& preprocess, const JobControl& job = {});
+
 /// Appends `more` to `all`; the class tables must agree on every id they share.
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more);
 
