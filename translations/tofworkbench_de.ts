@@ -1740,39 +1740,39 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <name>tof::widgets::ModelInfoView</name>
     <message>
         <source>No model: train one or choose one to see which node functions its trees use.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Modell: Trainieren oder wählen Sie eines, um zu sehen, welche Knotenfunktionen seine Bäume verwenden.</translation>
     </message>
     <message>
         <source>%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. Model files keep neither the information gain of a split nor the training pixels of a leaf, so the charts count split nodes.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Bäume (maximale Tiefe %2): %3 Teilungsknoten, %4 Blätter, das tiefste in Tiefe %5. Modelldateien speichern weder den Informationsgewinn einer Teilung noch die Trainingspixel eines Blatts; die Diagramme zählen daher Teilungsknoten.</translation>
     </message>
     <message>
         <source>split nodes</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilungsknoten</translation>
     </message>
     <message>
         <source>Split nodes by channel</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilungsknoten nach Kanal</translation>
     </message>
     <message>
         <source>Split nodes by node function</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilungsknoten nach Knotenfunktion</translation>
     </message>
     <message>
         <source>Split nodes per depth, by feature group</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilungsknoten je Tiefe, nach Merkmalsgruppe</translation>
     </message>
     <message>
         <source>depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefe</translation>
     </message>
     <message>
         <source>leaves</source>
-        <translation type="unfinished"></translation>
+        <translation>Blätter</translation>
     </message>
     <message>
         <source>Depth at which leaves end</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefe, in der die Blätter enden</translation>
     </message>
 </context>
 <context>
