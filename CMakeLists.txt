@@ -12,12 +12,21 @@ endif()
 
 option(TOF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(TOF_BUILD_TESTS "Build the test suite" ON)
+# The fuzz preset: tof_core and the libFuzzer targets in fuzz/ only (clang, no Qt, VTK or PCL).
+option(TOF_BUILD_FUZZERS "Build only tof_core and the libFuzzer targets (fuzz/, docs/reliability.md)" OFF)
+if(TOF_BUILD_FUZZERS)
+  set(TOF_BUILD_TESTS OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(TofCompilerOptions)
 include(TofDependencies)
 
 add_subdirectory(core)
+if(TOF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(runtime)

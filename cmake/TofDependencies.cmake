@@ -23,6 +23,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AVFORMAT REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash>=0.8)
 
+# The fuzz build (TOF_BUILD_FUZZERS) needs only what tof_core links: no PCL, Qt or VTK.
+if(TOF_BUILD_FUZZERS)
+  return()
+endif()
+
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters sample_consensus segmentation)
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK OFF)

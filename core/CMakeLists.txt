@@ -147,6 +147,11 @@ set_source_files_properties(geometry/detail/pcl_peers_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS TOF_MODULE_RELATIVE_DIR="${CMAKE_INSTALL_LIBDIR}/tofworkbench")
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The fuzz build has no PCL: the readers never load the module.
+if(TOF_BUILD_FUZZERS)
+  return()
+endif()
+
 # PCL itself, as the reference for FPFH and normals (tests, tofcli bench): a module that
 # core/geometry/detail/pcl_peers_loader.cpp loads with dlopen. PCL's headers stay in it.
 add_library(tof_pcl_peers MODULE geometry/detail/pcl_peers_module.cpp)

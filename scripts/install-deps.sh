@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package ToF Workbench needs to build, test and run.
 # Safe to run again: packages already present are skipped.
+#   scripts/install-deps.sh        what the build, the tests and CI need
+#   scripts/install-deps.sh fuzz   also clang and libFuzzer, for the fuzz preset (scripts/fuzz.sh)
 set -euo pipefail
 
 PACKAGES=(
@@ -17,6 +19,9 @@ PACKAGES=(
   help2man librsvg2-bin appstream desktop-file-utils dpkg-dev file  # man pages, PNG icons, metadata checks, the .deb
   qt6-translations-l10n  # Qt's own German (standard buttons, file dialogs), loaded beside tofworkbench_de.qm
 )
+if [ "${1:-}" = fuzz ]; then
+  PACKAGES+=(clang-14 libclang-rt-14-dev)  # libFuzzer, ASan and UBSan runtimes (the fuzz preset)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

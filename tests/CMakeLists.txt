@@ -73,6 +73,7 @@ add_executable(tof_core_tests
   core/objects/crossval_folds_test.cpp
   core/objects/crossval_confusion_test.cpp
   core/objects/tracking_test.cpp
+  core/fuzz/fuzz_regression_test.cpp
 )
 target_link_libraries(tof_core_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main
   opencv_calib3d opencv_imgproc opencv_imgcodecs opencv_ml TBB::tbb)

@@ -82,8 +82,12 @@ namespace sse {
 #include "core/geometry/detail/fpfh_kernels.inc"
 }  // namespace sse
 }  // namespace
+#if defined(__clang__)  // clang ignores GCC's target pragma (the fuzz preset builds with clang)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 namespace {
 namespace avx2 {
 #define TOF_FPFH_AVX2 1  // (GCC does not define __AVX2__ under the pragma in C++)
@@ -91,7 +95,11 @@ namespace avx2 {
 #undef TOF_FPFH_AVX2
 }  // namespace avx2
 }  // namespace
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
 namespace detail {
 std::atomic<bool> fpfhSseOnly{false};

@@ -72,7 +72,8 @@ std::string intrFileFor(const std::string& folder, int w, int h) {
   }
   if (intr.size() == 1) return intr.front().first;
   std::string found;
-  for (const auto& [path, j] : intr) {
+  for (const auto& [path, json] : intr) {
+    const nlohmann::json& j = json;  // a lambda may not capture a structured binding before C++20 (clang)
     const auto size = [&](const char* key) {
       return j.contains(key) && j[key].is_number_integer() ? j[key].get<int>() : 0;
     };

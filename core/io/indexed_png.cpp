@@ -3,10 +3,12 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <opencv2/core.hpp>
 
 #include "core/error/errors.h"
+#include "core/io/frame.h"
 #include "core/serial/atomic_file.h"
 
 namespace tof {
@@ -91,10 +93,12 @@ IndexedImage readIndexedPng(const std::string& path) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
   png_infop info = png_create_info_struct(png);
   Reader reader{&bytes};
-  // Only objects libpng holds a pointer to (error, reader) are touched between setjmp and longjmp.
+  // Every C++ object is made before setjmp: a longjmp out of libpng runs no destructor, so one
+  // made after it (the row pointers) leaked on every damaged PNG (found by fuzz_label_png).
+  std::vector<png_bytep> rows;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw BadInputError(path, error.rfind("not ", 0) == 0 || error.rfind("a 16-bit", 0) == 0 ? error : "damaged PNG: " + error);
+    throw BadInputError(path, error.rfind("not ", 0) == 0 || error.rfind("a 16-bit", 0) == 0 || error.rfind("a label image of", 0) == 0 ? error : "damaged PNG: " + error);
   }
   png_set_read_fn(png, &reader, readBytes);
   png_read_info(png, info);
@@ -104,9 +108,18 @@ IndexedImage readIndexedPng(const std::string& path) {
   if (depth == 16) png_error(png, "a 16-bit PNG: read it as a plain label image, not an indexed one");
   if (depth < 8) png_set_packing(png);  // 1/2/4-bit indices to one byte each (values kept)
   png_read_update_info(png, info);
-  const int w = static_cast<int>(png_get_image_width(png, info)), h = static_cast<int>(png_get_image_height(png, info));
+  const png_uint_32 pw = png_get_image_width(png, info), ph = png_get_image_height(png, info);
+  // Label images are on the depth grid (core/io/frame.h): refused from the header, before the
+  // pixels are allocated.
+  if (pw > static_cast<png_uint_32>(kMaxDepthSide) || ph > static_cast<png_uint_32>(kMaxDepthSide)) {
+    char message[160];
+    std::snprintf(message, sizeof message, "a label image of %ux%u pixels is larger than the %d pixels a side read", pw, ph,
+                  kMaxDepthSide);
+    png_error(png, message);
+  }
+  const int w = static_cast<int>(pw), h = static_cast<int>(ph);
   img.indices.create(h, w, CV_8UC1);
-  std::vector<png_bytep> rows(static_cast<size_t>(h));
+  rows.resize(static_cast<size_t>(h));
   for (int y = 0; y < h; ++y) rows[static_cast<size_t>(y)] = img.indices.ptr<unsigned char>(y);
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);

@@ -28,6 +28,13 @@ nlohmann::json readJsonFile(const std::string& path) {
     for (size_t i = 0; i < text.size() && i + 1 < e.byte; ++i)
       if (text[i] == '\n') ++line;
     throw BadInputError(path, "not valid JSON (line " + std::to_string(line) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range 406: a number beyond double's range ("1e999"), found by the fuzz targets.
+    std::string what = e.what();
+    const size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what.erase(0, bracket + 2);
+    if (what.size() > 100) what = what.substr(0, 100) + "...";
+    throw BadInputError(path, "not valid JSON (" + what + ")");
   }
 }
 

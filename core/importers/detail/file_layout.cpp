@@ -140,19 +140,36 @@ std::vector<TimedFile> readTimedList(const std::string& path) {
 
 std::vector<std::pair<size_t, size_t>> associateByTime(const std::vector<TimedFile>& a,
                                                        const std::vector<TimedFile>& b, double maxGapS) {
-  // Candidate pairs within the gap (both lists are sorted by time), then greedy by gap.
+  // Candidate pairs within the gap (both lists are sorted by time), then greedy by gap (ties by
+  // a's, then b's order). Each entry of `a` takes at most the kNearest entries of `b` nearest it:
+  // a sensor's list has one or two within the gap, and a list of many equal times (a damaged
+  // file, found fuzzing) stays O(n log n) instead of n^2 candidates (memory and time).
+  constexpr size_t kNearest = 16;
   struct Candidate {
     double gap;
     size_t i, j;
   };
   std::vector<Candidate> cands;
-  size_t lo = 0;
   for (size_t i = 0; i < a.size(); ++i) {
-    while (lo < b.size() && b[lo].seconds < a[i].seconds - maxGapS) ++lo;
-    for (size_t j = lo; j < b.size() && b[j].seconds <= a[i].seconds + maxGapS; ++j)
-      cands.push_back({std::abs(a[i].seconds - b[j].seconds), i, j});
+    const double t = a[i].seconds;
+    size_t r = static_cast<size_t>(
+        std::lower_bound(b.begin(), b.end(), t, [](const TimedFile& f, double v) { return f.seconds < v; }) - b.begin());
+    size_t l = r;
+    for (size_t k = 0; k < kNearest; ++k) {
+      const double gl = l > 0 ? t - b[l - 1].seconds : HUGE_VAL, gr = r < b.size() ? b[r].seconds - t : HUGE_VAL;
+      if (std::min(gl, gr) > maxGapS) break;
+      if (gl <= gr) {
+        --l;
+        cands.push_back({std::abs(t - b[l].seconds), i, l});
+      } else {
+        cands.push_back({std::abs(t - b[r].seconds), i, r});
+        ++r;
+      }
+    }
   }
-  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.gap < y.gap; });
+  std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
+    return x.gap != y.gap ? x.gap < y.gap : x.i != y.i ? x.i < y.i : x.j < y.j;
+  });
   std::vector<char> usedA(a.size(), 0), usedB(b.size(), 0);
   std::vector<std::pair<size_t, size_t>> pairs;
   for (const auto& c : cands) {

@@ -202,17 +202,26 @@ MatArray parseArray(const unsigned char* b, size_t n, bool swap, const std::stri
   return a;
 }
 
-// Inflates a zlib stream from `in`, `compressed` bytes long, into at most `limit` bytes.
+// Inflates a zlib stream from `in`, `compressed` bytes long, into at most `limit` bytes. The output
+// grows with what actually inflates (doubling from 64 KiB): a small file whose header claims a
+// 256 MiB variable is refused without 256 MiB being allocated first (docs/reliability.md).
 std::vector<unsigned char> inflateFrom(std::istream& in, size_t compressed, size_t limit, const std::string& where,
                                        bool& complete) {
-  std::vector<unsigned char> out(limit), chunk;
+  std::vector<unsigned char> out(std::min<size_t>(limit, 1u << 16)), chunk;
   z_stream z{};
   if (inflateInit(&z) != Z_OK) throw BadInputError(where, "cannot start zlib");
   z.next_out = out.data();
-  z.avail_out = static_cast<uInt>(limit);
+  z.avail_out = static_cast<uInt>(out.size());
   size_t left = compressed;
   int rc = Z_OK;
-  while (z.avail_out > 0 && rc != Z_STREAM_END) {
+  while (rc != Z_STREAM_END) {
+    if (z.avail_out == 0) {
+      if (out.size() >= limit) break;
+      const size_t done = out.size();
+      out.resize(std::min(limit, 2 * done));
+      z.next_out = out.data() + done;
+      z.avail_out = static_cast<uInt>(out.size() - done);
+    }
     if (z.avail_in == 0) {
       if (left == 0) break;
       chunk.resize(std::min<size_t>(left, 1u << 16));
@@ -234,7 +243,7 @@ std::vector<unsigned char> inflateFrom(std::istream& in, size_t compressed, size
     if (rc == Z_BUF_ERROR && z.avail_in == 0 && left == 0) break;
   }
   complete = rc == Z_STREAM_END;
-  out.resize(limit - z.avail_out);
+  out.resize(out.size() - z.avail_out);
   inflateEnd(&z);
   return out;
 }

@@ -1,0 +1,239 @@
+// Regression tests for what the fuzz targets (fuzz/, docs/reliability.md) found: each input that
+// crashed a reader, leaked, hung or allocated above the reader's bound, now refused with a
+// tof::Error naming the file. Named by fuzz target; the inputs are inline bytes (minimized).
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "core/error/errors.h"
+#include "core/importers/detail/file_layout.h"
+#include "core/importers/detail/intrinsics_files.h"
+#include "core/importers/detail/mat_v5.h"
+#include "core/importers/label_classes.h"
+#include "core/camera/rig.h"
+#include "core/forest/model_file.h"
+#include "core/io/indexed_png.h"
+#include "core/io/recording.h"
+#include "core/labels/class_table_json.h"
+#include "core/objects/collected_views.h"
+#include "core/objects/object_model_file.h"
+#include "core/project/project.h"
+#include "core/serial/json_file.h"
+#include "tests/support/test_support.h"
+
+namespace tof {
+namespace {
+
+std::string writeBytes(const test::TempDir& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir.str(name);
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+long peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024;
+}
+
+void put32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
+
+// A level 5 .mat file with one zlib-compressed variable "factor_depth" whose matrix tag claims
+// `claimed` bytes while the stream inflates to a few dozen.
+std::string matClaiming(std::uint32_t claimed) {
+  std::string head(128, ' ');
+  const char text[] = "MATLAB 5.0 MAT-file, fuzz regression";
+  std::memcpy(head.data(), text, sizeof text - 1);
+  head[124] = 0x00;
+  head[125] = 0x01;  // version 0x0100, little-endian
+  head[126] = 'I';
+  head[127] = 'M';
+  std::string inner;
+  put32(inner, 14);  // miMATRIX
+  put32(inner, claimed);
+  put32(inner, 6);  // array flags: miUINT32, 8 bytes, class double
+  put32(inner, 8);
+  put32(inner, 6);
+  put32(inner, 0);
+  put32(inner, 5);  // dimensions: miINT32, 1 x 1
+  put32(inner, 8);
+  put32(inner, 1);
+  put32(inner, 1);
+  put32(inner, 1);  // name: miINT8
+  put32(inner, 12);
+  inner += std::string("factor_depth") + std::string(4, '\0');
+  uLongf n = compressBound(static_cast<uLong>(inner.size()));
+  std::string z(n, '\0');
+  compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(inner.data()), static_cast<uLong>(inner.size()));
+  z.resize(n);
+  std::string file = head;
+  put32(file, 15);  // miCOMPRESSED
+  put32(file, static_cast<std::uint32_t>(z.size()));
+  file += z + std::string((8 - z.size() % 8) % 8, '\0');
+  return file;
+}
+
+// fuzz_mat_v5: a 200-byte file whose compressed variable claims 255 MiB made the reader
+// allocate (and zero) the 255 MiB before inflating; the output now grows with what inflates.
+TEST(FuzzRegression, MatV5CompressedClaimIsRefusedWithoutAllocatingIt) {
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "claim-meta.mat", matClaiming(255u << 20));
+  const long before = peakRssMb();
+  try {
+    (void)importers::readMatArrays(path, {"factor_depth"});
+    FAIL() << "a variable that inflates short was read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("inflates short"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(peakRssMb() - before, 64) << "the claimed size was allocated";
+}
+
+// fuzz_tum_list: a list of many equal timestamps (a damaged rgb.txt / depth.txt) made n^2
+// candidate pairs: 100,000 lines asked for 10^10 (240 GB). Now at most 16 per entry.
+TEST(FuzzRegression, TumListOfEqualTimesAssociatesInBoundedMemory) {
+  test::TempDir dir;
+  std::string text = "# depth maps\n";
+  for (int i = 0; i < 100000; ++i) text += "1305031102.160407 depth/" + std::to_string(i) + ".png\n";
+  const std::string path = writeBytes(dir, "depth.txt", text);
+  const auto list = importers::readTimedList(path);
+  ASSERT_EQ(list.size(), 100000u);
+  const long before = peakRssMb();
+  const auto pairs = importers::associateByTime(list, list, 0.02);
+  EXPECT_LT(peakRssMb() - before, 256);
+  ASSERT_FALSE(pairs.empty());
+  std::vector<char> used(list.size(), 0);
+  for (const auto& [i, j] : pairs) {
+    EXPECT_EQ(used[j], 0) << "b entry " << j << " paired twice";
+    used[j] = 1;
+  }
+  // A sensor's list: every frame pairs with its own time, as before.
+  std::vector<importers::TimedFile> a, b;
+  for (int i = 0; i < 300; ++i) {
+    a.push_back({i / 30.0, "d" + std::to_string(i), i});
+    b.push_back({i / 30.0 + 0.004, "c" + std::to_string(i), i});
+  }
+  const auto p = importers::associateByTime(a, b, 0.02);
+  ASSERT_EQ(p.size(), 300u);
+  for (size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k], std::make_pair(k, k));
+}
+
+// Every JSON reader (fuzz_recording_manifest, _rig, _project, _pixel_model, _object_model,
+// _collected_views, _class_file, _class_table, _intrinsics_file): a number beyond double's range
+// made nlohmann's parser throw out_of_range (406), which no reader caught: an exception that is
+// not a tof::Error and names no file. readJsonFile now refuses it as BadInputError.
+TEST(FuzzRegression, JsonNumberOverflowIsBadInputInEveryReader) {
+  // The fuzz_class_file input, as found.
+  const std::string overflow = "{\"0\":12919640e00404}";
+  test::TempDir dir;
+  namespace fs = std::filesystem;
+  const auto put = [&](const std::string& rel) {
+    fs::create_directories((dir.path() / rel).parent_path());
+    return writeBytes(dir, rel, overflow);
+  };
+  const struct {
+    const char* target;
+    std::string file;
+    std::function<void()> read;
+  } readers[] = {
+      {"recording_manifest", put("rec/recording.json"), [&] { RecordingReader r(dir.str("rec")); }},
+      {"rig", put("calibration.json"), [&] { (void)readRig(dir.str("calibration.json")); }},
+      {"project", put("project/project.json"), [&] { (void)loadProject(dir.str("project")); }},
+      {"pixel_model", put("model.tofforest"), [&] { (void)forest::readPixelModel(dir.str("model.tofforest")); }},
+      {"object_model", put("objects.json"), [&] { (void)objects::readObjectModel(dir.str("objects.json")); }},
+      {"collected_views", put("views/objects/views.json"), [&] { (void)objects::readCollectedViews(dir.str("views")); }},
+      {"class_file", put("classes.json"), [&] { (void)importers::readClassFile(dir.str("classes.json")); }},
+      {"class_table", put("table.json"),
+       [&] { (void)detail::classTableFromJson(detail::readJsonFile(dir.str("table.json")), dir.str("table.json")); }},
+      {"intrinsics_file", put("camera_intrinsic.json"),
+       [&] { (void)importers::readIntrinsicsFile(dir.str("camera_intrinsic.json"), 640, 480, 0, 0); }},
+  };
+  for (const auto& r : readers) {
+    SCOPED_TRACE(r.target);
+    try {
+      r.read();
+      ADD_FAILURE() << "read";
+    } catch (const BadInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(r.file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not valid JSON (number overflow"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// fuzz_label_png (and fuzz_imported_frame through readLabelImage): a PNG whose image data is
+// damaged made libpng longjmp past the row pointers' vector, which leaked on every such file
+// (LeakSanitizer). The found input (a 640x480 1-bit PNG) is refused naming the file.
+TEST(FuzzRegression, LabelPngWithDamagedDataIsBadInput) {
+  static const char found[] =
+    "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x02\x80\x00\x00\x01\xe0"
+    "\x01\x00\x00\x00\x00\x1d\xaa\xe1\x49\x00\x00\x00\x07\x74\x49\x4d\x45\x07\xda\x0c\x18\x08\x36\x0f"
+    "\x38\x9c\xda\xc4\x00\x00\x01\x0a\x49\x44\x41\x54\x78\x9c\xed\xd8\xb1\x6d\x84\x30\x18\x86\x61\x4e"
+    "\x14\x94\x1e\x81\x51\x18\x0d\x46\x63\x14\x46\xb8\x32\x45\x14\xe7\x00\x97\x29\xbf\x93\x9c\xe4\x79"
+    "\x06\x78\x85\x04\xbf\xb1\x3d\x0c\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+    "\x00\x21\xeb\x47\xb2\x36\x6e\x43\xad\x7b\x30\x38\xd5\x97\xe4\x23\x96\x33\xf8\x19\x0c\xce\x67\xf0"
+    "\x2b\x18\x5c\xce\x60\x0d\x06\xd7\x2b\xb8\x75\x1f\xdc\x73\xc1\xab\x57\x8f\x58\xef\x71\x07\x9f\xfd"
+    "\x06\xc7\x74\x70\xba\x83\xb9\xd9\x2b\xe9\xe0\x9c\x0e\x2e\x6f\x0a\xe6\x96\x9b\x5f\x13\xcc\x2d\x88"
+    "\x82\x82\x82\x7f\x2a\xd8\xff\xf2\xf5\x0f\x83\xb9\xbf\xde\xfa\xa6\x60\x6e\x6f\xd3\x82\x47\x3a\xb8"
+    "\xc7\x82\x4b\x3a\x38\xdf\xc1\x2d\x16\x2c\xdd\xff\x07\xdb\x0e\x36\xd6\x6b\x7b\xec\xe0\x59\x6f\x0c"
+    "\x8f\x72\x3b\x56\x24\xcf\xcb\xe1\xc9\x6b\xa3\xd2\x7f\xf0\x08\x06\x97\xec\x28\xb7\xe0\x16\x0c\xce"
+    "\xe9\x60\x49\x07\xa7\x74\x70\xcc\xae\x0d\xf7\xec\x25\xef\x81\xae\xd9\xcb\x06\xd7\xec\xd5\xd7\xf5"
+    "\x21\x46\xef\x0f\xcf\x0f\x71\x8f\x06\x4b\xf4\x1d\xbf\x4c\xd9\x57\x02\x00\x00\x00\x00\x00\x00\x00"
+    "\x00\x00\x00\x00\x00\x00\x00\xc0\x8f\xbe\x01\x3d\x97\x96\xd2\x97\xde\xab\xda\x00\x00\x00\x00\x49"
+    "\x45\x4e\x44\xae\x42\x60\x82";
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "000000.png", std::string(found, sizeof found - 1));
+  try {
+    (void)readIndexedPng(path);
+    FAIL() << "read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("damaged PNG"), std::string::npos) << e.what();
+  }
+}
+
+std::string pngChunk(const std::string& type, const std::string& body) {
+  std::string c;
+  const auto be32 = [&c](std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) c += static_cast<char>((v >> s) & 0xff);
+  };
+  be32(static_cast<std::uint32_t>(body.size()));
+  const std::string tb = type + body;
+  c += tb;
+  be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(tb.data()), static_cast<uInt>(tb.size()))));
+  return c;
+}
+
+// fuzz_label_png's bound: a label PNG whose header claims 100,000 x 100,000 pixels (10 GB of
+// indices) is refused from the header, before anything is allocated (label images are on the
+// depth grid: at most 4096 a side, core/io/frame.h).
+TEST(FuzzRegression, LabelPngLargerThanTheDepthGridIsRefusedFromItsHeader) {
+  std::string ihdr;
+  for (std::uint32_t v : {100000u, 100000u})
+    for (int s = 24; s >= 0; s -= 8) ihdr += static_cast<char>((v >> s) & 0xff);
+  ihdr += std::string("\x08\x03\x00\x00\x00", 5);  // 8-bit palette, no interlace
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) +
+                          pngChunk("PLTE", std::string("\0\0\0\xff\0\0", 6)) +
+                          pngChunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) + pngChunk("IEND", "");
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "000000.png", png);
+  const long before = peakRssMb();
+  try {
+    (void)readIndexedPng(path);
+    FAIL() << "read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("100000x100000 pixels is larger than the 4096"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(peakRssMb() - before, 64);
+}
+
+}  // namespace
+}  // namespace tof
