@@ -264,12 +264,23 @@ void ProjectController::checkDepthRange() {
   // 16-bit millimetre depth whose first frames never exceed 255 mm: 8-bit depth saved as 16-bit,
   // or a scale lost on the way. Decoding those frames takes tens of milliseconds at 640x480.
   recordingWarning_.clear();
+  if (!s_.recording) return;
+  if (tasks_->isBusy(widgets::TaskScheduler::Lane::Checks)) {  // the recording before's: this one's when it ends
+    checkPending_ = true;
+    tasks_->cancel(widgets::TaskScheduler::Lane::Checks);
+    return;
+  }
+  checkPending_ = false;
   const std::string folder = s_.recording->folder();
   auto warning = std::make_shared<std::string>();
   tasks_->run(
       widgets::TaskScheduler::Lane::Checks, tr("Checking the recording's depth"),
       [folder, warning](const JobControl&) { *warning = depthRangeWarning(RecordingReader(folder)); },
       [this, folder, warning](const widgets::TaskResult& r) {
+        if (checkPending_) {
+          checkDepthRange();
+          return;
+        }
         if (!r.ok() || !s_.recording || s_.recording->folder() != folder) return;
         if (!warning->empty()) {
           recordingWarning_ = tr("Check the depth of this recording: %1").arg(QString::fromStdString(*warning));

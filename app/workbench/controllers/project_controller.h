@@ -135,6 +135,7 @@ class ProjectController : public QObject {
   QAction* recordingAction_ = nullptr;
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
   QString recordingWarning_;
+  bool checkPending_ = false;  // a recording was shown while the one before was being checked
 };
 
 }  // namespace tof::workbench
