@@ -136,6 +136,8 @@ add_test(NAME tofcli_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_obje
 set_tests_properties(tofcli_objects PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME tofcli_models COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_models_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_models PROPERTIES LABELS cli)
+add_test(NAME tofcli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_sweep_test.sh $<TARGET_FILE:tofcli>)
+set_tests_properties(tofcli_sweep PROPERTIES LABELS cli)
 add_test(NAME tofcli_model_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_model_info_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_model_info PROPERTIES LABELS cli)
 

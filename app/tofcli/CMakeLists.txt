@@ -15,6 +15,8 @@ add_executable(tofcli
   depth_check_command.cpp
   forest_bench_command.cpp
   forest_commands.cpp
+  sweep_command.cpp
+  sweep_plot.cpp
   bench_command.cpp
   recording_bench.cpp
   label_next_bench.cpp

@@ -51,6 +51,7 @@ void registerApplyRig(CLI::App& app);
 void registerDepthCheck(CLI::App& app);
 void registerForestBench(CLI::App& app);
 void registerForestCommands(CLI::App& app);
+void registerSweep(CLI::App& app);  // sweep: one forest per parameter setting (sweep_command.cpp)
 void registerBench(CLI::App& app);
 void registerExperiment(CLI::App& app);  // train, predict, evaluate, features
 void registerObjects(CLI::App& app);     // objects segment (whole objects on a table)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   tofcli::registerDepthCheck(app);
   tofcli::registerForestBench(app);
   tofcli::registerForestCommands(app);
+  tofcli::registerSweep(app);
   tofcli::registerBench(app);
   tofcli::registerExperiment(app);
   tofcli::registerObjects(app);
