@@ -171,7 +171,7 @@ void drawLines(Canvas& c, const SweepResult& r) {
       c.line(left, yOf(v), left + width, yOf(v), kLight, 1);
       c.text(left - 6, yOf(v) + 4, label(v), 11, Anchor::End, kText);
     }
-    c.text(left - 62, top - 8, title, 12, Anchor::Start, kText);
+    c.text(left - 62, top - 14, title, 12, Anchor::Start, kText);
     for (int i = 0; i < n; ++i) {
       c.line(xOf(i), top + height, xOf(i), top + height + 4, kGrey, 1);
       c.text(xOf(i), top + height + 17, axis.values[static_cast<size_t>(i)], 11, Anchor::Middle, kText);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tofcli sweep: one forest per setting on a small synthetic recording; the table printed and written
 # as CSV and JSON, the plot as SVG (valid XML) and PNG, for one and two parameters; clear errors,
-# exit 1 and nothing written for no held-out frames, a bad parameter name and a bad value.
+# exit 1 and nothing written for no held-out frames, a bad parameter name and a bad value; Ctrl+C
+# keeps the settings finished.
 # Usage: tofcli_sweep_test.sh path/to/tofcli
 set -u
 CLI="$1"
@@ -57,5 +58,13 @@ check "a value of the wrong kind: exit 1, named" '[ $rc -eq 1 ] && grep -q "swee
 check "--keep-models needs a project" '[ $rc -eq 1 ] && grep -q "is not a project" "$T/err.txt"'
 "$CLI" sweep "$T/mix" --param trees=1 --hold-out-every 3 "${FAST[@]}" --png "$T/plot.jpg" 2> "$T/err.txt"; rc=$?
 check "--png must be a .png" '[ $rc -eq 1 ] && grep -q "must end in .png" "$T/err.txt" && [ ! -e "$T/plot.jpg" ]'
+
+# Ctrl+C after the first row: the finished settings are written, exit 130.
+"$CLI" sweep "$T/mix" --param trees=1-20 --hold-out-every 3 "${FAST[@]}" --csv "$T/int.csv" > "$T/int.txt" 2>&1 &
+pid=$!
+for i in $(seq 1 240); do sleep 0.25; grep -q "the whole sweep about" "$T/int.txt" && break; done
+kill -INT $pid; wait $pid; rc=$?
+rows=$(( $(wc -l < "$T/int.csv" 2>/dev/null || echo 1) - 1 ))
+check "Ctrl+C keeps the finished settings: exit 130, 1..19 rows" '[ $rc -eq 130 ] && grep -q "cancelled: $rows of 20 setting(s) finished" "$T/int.txt" && [ $rows -ge 1 ] && [ $rows -lt 20 ]'
 
 exit $fail
