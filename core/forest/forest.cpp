@@ -152,12 +152,13 @@ struct Builder {
   Tree tree;
   std::vector<int> idx;
 
-  int makeLeaf(const std::vector<double>& hist, double total) {
+  int makeLeaf(const std::vector<double>& hist, double total, int samples) {
     std::vector<float> dist(hist.size());
     for (size_t c = 0; c < hist.size(); ++c) dist[c] = total > 0 ? static_cast<float>(hist[c] / total) : 0.0f;
     tree.leaves.push_back(std::move(dist));
     Node n;
     n.leaf = static_cast<int>(tree.leaves.size() - 1);
+    n.samples = samples;
     tree.nodes.push_back(n);
     return static_cast<int>(tree.nodes.size() - 1);
   }
@@ -284,7 +285,7 @@ struct Builder {
     }
     const int n = end - begin;
     const bool pure = std::count_if(hist.begin(), hist.end(), [](double v) { return v > 0; }) <= 1;
-    if (depth >= s.maxDepth || pure || n < 2 * s.minSamplesLeaf) return makeLeaf(hist, total);
+    if (depth >= s.maxDepth || pure || n < 2 * s.minSamplesLeaf) return makeLeaf(hist, total, n);
 
     // idx[begin, end) is in storage order (sorted at the root, kept by the stable partition
     // below), so the reads of each feature row run forwards through memory.
@@ -434,14 +435,14 @@ struct Builder {
         }
       }
     }
-    if (bestFeature < 0) return makeLeaf(hist, total);
+    if (bestFeature < 0) return makeLeaf(hist, total, n);
 
     // The split's examples, read the way the histograms were (rows or the column).
     const float* col = byExample ? nullptr : columns.get().ptr<float>(bestFeature);
     const auto goesLeft = [&](int row) { return (col ? col[row] : data.features.ptr<float>(row)[bestFeature]) < bestThreshold; };
     const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, goesLeft);
     split = static_cast<int>(mid - idx.begin());
-    tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1});
+    tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1, static_cast<float>(bestGain), n});
     return static_cast<int>(tree.nodes.size() - 1);
   }
 

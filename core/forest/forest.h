@@ -57,6 +57,12 @@ struct Node {
   float threshold = 0;    ///< go left if value < threshold
   int left = -1, right = -1;
   int leaf = -1;          ///< index of the leaf distribution
+  /// What training knew (models trained before 2026-12-24 and read from their files: NaN, -1):
+  /// the split's information gain in bits (entropy of the class-weighted distribution less its
+  /// children's, weighted by their shares; NaN for a leaf) and how many training examples of the
+  /// tree's draw reached the node. Prediction reads neither.
+  float gain = NAN;
+  int samples = -1;
 };
 
 struct Tree {

@@ -19,8 +19,20 @@ json treeToJson(const forest::Tree& t) {
   }
   json leaves = json::array();
   for (const auto& l : t.leaves) leaves.push_back(l);
-  return {{"depth", t.depth}, {"feature", feature}, {"threshold", threshold}, {"left", left}, {"right", right},
-          {"leaf", leaf}, {"leaves", leaves}};
+  json out = {{"depth", t.depth}, {"feature", feature}, {"threshold", threshold}, {"left", left}, {"right", right},
+              {"leaf", leaf}, {"leaves", leaves}};
+  // What training knew of each node (since 2026-12-24; optional, so a tree read from an older file
+  // is written as it was, and older readers, which ignore the arrays, read these files): the
+  // training examples that reached it and a split's information gain (0 for a leaf).
+  bool known = !t.nodes.empty();
+  for (const forest::Node& n : t.nodes) known = known && n.samples >= 0 && (n.feature < 0 || std::isfinite(n.gain));
+  if (known) {
+    json samples = json::array(), gain = json::array();
+    for (const forest::Node& n : t.nodes) samples.push_back(n.samples), gain.push_back(n.feature < 0 ? 0.0f : n.gain);
+    out["samples"] = samples;
+    out["gain"] = gain;
+  }
+  return out;
 }
 
 forest::Tree treeFromJson(const json& j, const std::string& path) {
@@ -35,6 +47,16 @@ forest::Tree treeFromJson(const json& j, const std::string& path) {
   for (size_t i = 0; i < n; ++i)
     t.nodes[i] = forest::Node{feature[i].get<int>(), threshold[i].get<float>(), left[i].get<int>(), right[i].get<int>(), leaf[i].get<int>()};
   for (const json& l : field(j, "leaves", path)) t.leaves.push_back(l.get<std::vector<float>>());
+  if (j.contains("samples") || j.contains("gain")) {
+    const json &samples = field(j, "samples", path), &gain = field(j, "gain", path);
+    if (!samples.is_array() || !gain.is_array() || samples.size() != n || gain.size() != n)
+      throw BadInputError(path, "a tree's node statistics (samples, gain) differ in length from its nodes");
+    for (size_t i = 0; i < n; ++i) {
+      t.nodes[i].samples = samples[i].get<int>();
+      if (t.nodes[i].samples < 0) throw BadInputError(path, "a tree's node reached by a negative number of samples");
+      t.nodes[i].gain = t.nodes[i].feature < 0 ? NAN : gain[i].get<float>();
+    }
+  }
   return t;
 }
 

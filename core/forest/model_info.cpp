@@ -68,19 +68,26 @@ namespace {
 class Table {
  public:
   void declare(const std::string& key) {
-    if (!index_.count(key)) index_[key] = rows_.size(), rows_.push_back(UsageRow{key, 0, {}});
+    if (!index_.count(key)) index_[key] = rows_.size(), rows_.push_back(UsageRow{key, 0, {}, 0, {}});
   }
-  void add(const std::string& key, int depth) {
+  void add(const std::string& key, int depth, double gain) {
     declare(key);
     UsageRow& r = rows_[index_[key]];
     ++r.splits;
     if (static_cast<int>(r.perDepth.size()) <= depth) r.perDepth.resize(static_cast<size_t>(depth) + 1, 0);
+    if (static_cast<int>(r.gainPerDepth.size()) <= depth) r.gainPerDepth.resize(static_cast<size_t>(depth) + 1, 0);
     ++r.perDepth[static_cast<size_t>(depth)];
+    if (std::isfinite(gain)) r.gain += gain, r.gainPerDepth[static_cast<size_t>(depth)] += gain;
   }
-  std::vector<UsageRow> rows(size_t depths) && {
+  std::vector<UsageRow> rows(size_t depths, double trees) && {
     std::vector<UsageRow> out;
     for (UsageRow& r : rows_)
-      if (r.splits > 0) r.perDepth.resize(depths, 0), out.push_back(std::move(r));
+      if (r.splits > 0) {
+        r.perDepth.resize(depths, 0), r.gainPerDepth.resize(depths, 0);
+        r.gain /= trees;
+        for (double& g : r.gainPerDepth) g /= trees;
+        out.push_back(std::move(r));
+      }
     return out;
   }
 
@@ -105,9 +112,11 @@ ModelInfo modelInfo(const PixelModel& model) {
   }
   for (int f = 0; f <= static_cast<int>(Function::ChiSquared); ++f) function.declare(features::functionName(static_cast<Function>(f)));
 
+  info.hasGain = info.hasLeafPixels = !trees.empty();
   for (size_t t = 0; t < trees.size(); ++t) {
     const Tree& tree = trees[t];
     if (tree.nodes.empty()) continue;
+    const int rootSamples = tree.nodes[0].samples;
     // Depth first from the root (fromTrees refused cycles and bad indices).
     std::vector<std::pair<int, int>> stack{{0, 0}};
     while (!stack.empty()) {
@@ -116,6 +125,8 @@ ModelInfo modelInfo(const PixelModel& model) {
       const Node& node = tree.nodes[static_cast<size_t>(n)];
       if (node.feature < 0) {
         ++info.leaves;
+        if (node.samples < 0) info.hasLeafPixels = false;
+        info.leafPixels.push_back(node.samples);
         if (static_cast<int>(info.leafDepths.size()) <= depth) info.leafDepths.resize(static_cast<size_t>(depth) + 1, 0);
         ++info.leafDepths[static_cast<size_t>(depth)];
         info.deepestLeaf = std::max(info.deepestLeaf, depth);
@@ -126,14 +137,22 @@ ModelInfo modelInfo(const PixelModel& model) {
       s.tree = static_cast<int>(t), s.node = n, s.depth = depth, s.function = node.feature;
       s.kind = f.kind, s.radius = functionRadius(model.spec, f), s.channel = f.channel, s.fn = f.fn;
       s.threshold = node.threshold;
+      s.gain = node.gain, s.samples = node.samples;
+      if (std::isfinite(node.gain) && node.samples >= 0 && rootSamples > 0)
+        s.weightedGain = static_cast<double>(node.gain) * node.samples / rootSamples;
+      else
+        info.hasGain = false;
+      if (node.samples < 0) info.hasLeafPixels = false;
       info.splits.push_back(s);
+      if (static_cast<int>(info.gainPerDepth.size()) <= depth) info.gainPerDepth.resize(static_cast<size_t>(depth) + 1, 0);
+      if (std::isfinite(s.weightedGain)) info.gainPerDepth[static_cast<size_t>(depth)] += s.weightedGain, info.totalGain += s.weightedGain;
       ++info.splitNodes;
       if (static_cast<int>(info.splitsPerDepth.size()) <= depth) info.splitsPerDepth.resize(static_cast<size_t>(depth) + 1, 0);
       ++info.splitsPerDepth[static_cast<size_t>(depth)];
-      group.add(groupName(f.kind, s.radius), depth);
-      kind.add(features::kindName(f.kind), depth);
-      channel.add(channelName(f.kind, f.channel, f.fn), depth);
-      function.add(features::functionName(f.fn), depth);
+      group.add(groupName(f.kind, s.radius), depth, s.weightedGain);
+      kind.add(features::kindName(f.kind), depth, s.weightedGain);
+      channel.add(channelName(f.kind, f.channel, f.fn), depth, s.weightedGain);
+      function.add(features::functionName(f.fn), depth, s.weightedGain);
       stack.push_back({node.right, depth + 1});
       stack.push_back({node.left, depth + 1});
     }
@@ -143,10 +162,30 @@ ModelInfo modelInfo(const PixelModel& model) {
   info.leafDepths.resize(static_cast<size_t>(info.deepestLeaf) + 1, 0);
   info.splitsPerDepth.resize(static_cast<size_t>(info.deepestLeaf), 0);
   const size_t depths = info.splitsPerDepth.size();
-  info.byGroup = std::move(group).rows(depths);
-  info.byKind = std::move(kind).rows(depths);
-  info.byChannel = std::move(channel).rows(depths);
-  info.byFunction = std::move(function).rows(depths);
+  const double perTree = std::max(1, info.trees);
+  info.gainPerDepth.resize(depths, 0);
+  for (double& g : info.gainPerDepth) g /= perTree;
+  info.totalGain /= perTree;
+  info.byGroup = std::move(group).rows(depths, perTree);
+  info.byKind = std::move(kind).rows(depths, perTree);
+  info.byChannel = std::move(channel).rows(depths, perTree);
+  info.byFunction = std::move(function).rows(depths, perTree);
+  if (!info.hasGain) {  // a partly known gain would mislead: none then
+    info.totalGain = 0;
+    std::fill(info.gainPerDepth.begin(), info.gainPerDepth.end(), 0.0);
+    for (auto* rows : {&info.byGroup, &info.byKind, &info.byChannel, &info.byFunction})
+      for (UsageRow& r : *rows) r.gain = 0, std::fill(r.gainPerDepth.begin(), r.gainPerDepth.end(), 0.0);
+  }
+  if (info.hasLeafPixels) {
+    for (long p : info.leafPixels) {
+      size_t k = 0;
+      while ((2L << k) <= p) ++k;
+      if (info.leafPixelHistogram.size() <= k) info.leafPixelHistogram.resize(k + 1, 0);
+      ++info.leafPixelHistogram[k];
+    }
+  } else {
+    info.leafPixels.clear();
+  }
   return info;
 }
 

@@ -5,10 +5,11 @@
 // And the path one pixel takes through each tree: the node functions that decided it, their
 // values and thresholds, and the leaf it ends in (the leaf predictFrame reads).
 //
-// Model files (format version 1) keep each node's function, threshold and children and each
-// leaf's normalised class distribution; they keep neither the information gain of a split nor
-// how many training pixels reached a node or leaf. Those are therefore not reported here
-// (ModelInfo::hasGain and hasLeafPixels say so, for a later format that keeps them).
+// Forests trained since 2026-12-24 keep per node the information gain of its split and how many
+// training pixels reached it (forest::Node::gain, samples; optional arrays of the model file).
+// Models trained before have neither: hasGain and hasLeafPixels are then false, and the gains
+// and leaf pixels below are left empty or zero.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct SplitInfo {
   int channel = 0;         ///< meaningless for chi-squared (which compares whole FPFHs)
   features::Function fn = features::Function::Value;
   float threshold = 0;
+  float gain = NAN;        ///< the split's information gain, bits (NaN: not kept)
+  int samples = -1;        ///< training pixels of the tree's draw that reached the node (-1: not kept)
+  /// gain x samples / the root's samples: the part of the tree's entropy decrease this node brings
+  /// (summed over a tree's nodes, about the root's entropy less the leaves'; NaN: not kept).
+  double weightedGain = NAN;
 };
 
 /// One row of a table: how many split nodes fall under `key`, also per depth (perDepth[d]).
@@ -39,6 +45,10 @@ struct UsageRow {
   std::string key;
   long splits = 0;
   std::vector<long> perDepth;
+  /// The rows' SplitInfo::weightedGain summed over their nodes and divided by the tree count: the
+  /// mean information gain per tree, in bits, that these node functions bring (0 when not kept).
+  double gain = 0;
+  std::vector<double> gainPerDepth;
 };
 
 struct ModelInfo {
@@ -49,14 +59,19 @@ struct ModelInfo {
   std::vector<SplitInfo> splits;  ///< tree by tree, nodes in stored order
   std::vector<long> leafDepths;   ///< leafDepths[d]: leaves ending at depth d (size deepestLeaf + 1)
   std::vector<long> splitsPerDepth;  ///< split nodes at depth d (size deepestLeaf)
+  std::vector<double> gainPerDepth;  ///< the weighted gain of depth d's splits, mean per tree (bits)
+  double totalGain = 0;              ///< summed over every split, mean per tree (bits)
+  std::vector<long> leafPixels;      ///< training pixels reaching each leaf, tree by tree (empty: not kept)
+  /// leafPixelHistogram[k]: leaves reached by 2^k .. 2^(k+1) - 1 training pixels (k = 0: one pixel).
+  std::vector<long> leafPixelHistogram;
   /// The tables, each row's splits summing to splitNodes; rows with no split are left out, and
   /// rows are in a fixed order (the spec's groups, then channels, then functions as declared).
   std::vector<UsageRow> byGroup;     ///< "texture 0.1 m", "shape 0.07 m", "standard-texture 8 px"
   std::vector<UsageRow> byKind;      ///< "texture", "shape", "fpfh", "standard-texture"
   std::vector<UsageRow> byChannel;   ///< channelName(): "texture L", "shape I1", "fpfh f2", "fpfh chi-squared"
   std::vector<UsageRow> byFunction;  ///< "value", "abs", "sum", ...
-  bool hasGain = false;        ///< information gain per split: not kept by model files (version 1)
-  bool hasLeafPixels = false;  ///< training pixels per leaf: not kept by model files (version 1)
+  bool hasGain = false;        ///< every split keeps its information gain (forests trained since 2026-12-24)
+  bool hasLeafPixels = false;  ///< every node keeps its training pixel count
 };
 
 /// The channel a node function reads, for tables: "texture L" / "a" / "b" (standard-texture

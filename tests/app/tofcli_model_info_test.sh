@@ -16,7 +16,7 @@ check "tofcli --help lists model-info" '"$CLI" --help | grep -E -q "^  model-inf
 "$CLI" synth -k object-mix -n 2 -s 9 -o "$T/mix" -q > /dev/null
 "$CLI" train "$T/mix" --frames 0-1 --pool 60 --candidates 30 --trees 2 --depth 6 -q -o "$T/m.tofforest" > /dev/null
 "$CLI" model-info "$T/m.tofforest" --json "$T/i.json" --csv "$T/i.csv" > "$T/out.txt"; rc=$?
-check "text: header, tables, depth table" '[ $rc -eq 0 ] && grep -E -q "^model m.tofforest: 2 tree\(s\), maximum depth 6" "$T/out.txt" && grep -q "^By channel" "$T/out.txt" && grep -q "^By function" "$T/out.txt" && grep -E -q "^ +depth +splits +leaves" "$T/out.txt" && grep -q "not kept in model files" "$T/out.txt"'
+check "text: header, tables, depth table" '[ $rc -eq 0 ] && grep -E -q "^model m.tofforest: 2 tree\(s\), maximum depth 6" "$T/out.txt" && grep -q "^By channel" "$T/out.txt" && grep -q "^By function" "$T/out.txt" && grep -E -q "^ +depth +splits +leaves" "$T/out.txt" && grep -q "^information gain: [0-9.]* bits per tree" "$T/out.txt" && grep -q "^Training pixels per leaf: median" "$T/out.txt"'
 check "JSON: every table sums to the split nodes, leaves within the maximum depth" '/usr/bin/python3 - "$T/i.json" <<PY
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -28,7 +28,14 @@ for t in ("byGroup", "byKind", "byChannel", "byFunction"):
 assert sum(j["splitsPerDepth"]) == n
 assert sum(j["leafDepths"]) == j["leaves"] == n + j["trees"]
 assert j["deepestLeaf"] <= j["maxDepth"] == 6 and len(j["leafDepths"]) == j["deepestLeaf"] + 1
-assert all(s["depth"] < 6 for s in j["splits"]) and j["hasGain"] is False
+assert all(s["depth"] < 6 for s in j["splits"]) and j["hasGain"] is True and j["hasLeafPixels"] is True
+for t in ("byGroup", "byKind", "byChannel", "byFunction"):
+    assert abs(sum(r["gain"] for r in j[t]) - j["totalGain"]) < 1e-9, t
+assert abs(sum(j["gainPerDepth"]) - j["totalGain"]) < 1e-9 and j["totalGain"] > 0
+assert all(s["gain"] > 0 and s["samples"] > 0 for s in j["splits"])
+assert sum(j["leafPixelHistogram"]) == j["leaves"] == len(j["leafPixels"])
+roots = {s["tree"]: s["samples"] for s in j["splits"] if s["node"] == 0}
+assert sum(j["leafPixels"]) == sum(roots.values()), (sum(j["leafPixels"]), roots)
 PY'
 check "CSV: long form, totals equal the JSON" '/usr/bin/python3 - "$T/i.csv" "$T/i.json" <<PY
 import csv, json, sys

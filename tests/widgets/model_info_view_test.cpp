@@ -1,6 +1,7 @@
 // ModelInfoView (widgets/forest/model_info_view): on a forest trained here on synthetic
-// object-mix frames, every chart's bars equal core's forest::modelInfo tables (channels,
-// functions, split nodes per depth by feature group, leaves per depth); setModel takes well
+// object-mix frames, every chart's bars equal core's forest::modelInfo tables (channels and
+// functions as shares of split nodes and gain, split nodes per depth by feature group, leaves per
+// depth, leaves by training pixels); setModel takes well
 // under 50 ms; clear() empties the charts. Screenshot model_info.png under TOF_SCREENSHOT_DIR.
 #include <QAbstractBarSeries>
 #include <QBarCategoryAxis>
@@ -11,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QtTest/QtTest>
+#include <cmath>
 
 #include "core/features/frame_features.h"
 #include "core/forest/model_info.h"
@@ -70,18 +72,26 @@ const fo::PixelModel& trainedModel() {
   return model;
 }
 
-void expectRows(QAbstractBarSeries* series, const QStringList& categories, const std::vector<fo::UsageRow>& rows) {
+void expectRows(QAbstractBarSeries* series, const QStringList& categories, const std::vector<fo::UsageRow>& rows,
+                const fo::ModelInfo& info) {
   QVERIFY(series);
-  QCOMPARE(series->count(), 1);
-  const QBarSet* set = series->barSets().at(0);
-  QCOMPARE(set->count(), static_cast<int>(rows.size()));
+  QCOMPARE(series->count(), 2);  // split nodes, gain
+  const QBarSet* splits = series->barSets().at(0);
+  const QBarSet* gain = series->barSets().at(1);
+  QCOMPARE(splits->count(), static_cast<int>(rows.size()));
+  QCOMPARE(gain->count(), static_cast<int>(rows.size()));
   QCOMPARE(categories.size(), static_cast<int>(rows.size()));
+  double splitSum = 0, gainSum = 0;
   // Drawn bottom to top: the table's first row is the chart's last bar.
   for (size_t i = 0; i < rows.size(); ++i) {
     const int bar = static_cast<int>(rows.size() - 1 - i);
     QCOMPARE(categories.at(bar), QString::fromStdString(rows[i].key));
-    QCOMPARE(set->at(bar), static_cast<double>(rows[i].splits));
+    QCOMPARE(splits->at(bar), 100.0 * static_cast<double>(rows[i].splits) / static_cast<double>(info.splitNodes));
+    QCOMPARE(gain->at(bar), 100.0 * rows[i].gain / info.totalGain);
+    splitSum += splits->at(bar), gainSum += gain->at(bar);
   }
+  QVERIFY(std::abs(splitSum - 100) < 1e-9);
+  QVERIFY(std::abs(gainSum - 100) < 1e-9);
 }
 
 }  // namespace
@@ -93,7 +103,7 @@ class ModelInfoViewTest : public QObject {
   void chartsShowCoresTables() {
     const fo::PixelModel& model = trainedModel();
     ModelInfoView view;
-    view.resize(1100, 760);
+    view.resize(1300, 780);
     QElapsedTimer timer;
     timer.start();
     view.setModel(model);
@@ -104,8 +114,9 @@ class ModelInfoViewTest : public QObject {
     QCOMPARE(view.info().splitNodes, info.splitNodes);
     QVERIFY(info.splitNodes > 20);
 
-    expectRows(seriesOf(view.channelChart(), "channelSeries"), categoriesOf(view.channelChart()), info.byChannel);
-    expectRows(seriesOf(view.functionChart(), "functionSeries"), categoriesOf(view.functionChart()), info.byFunction);
+    QVERIFY(info.hasGain && info.hasLeafPixels);
+    expectRows(seriesOf(view.channelChart(), "channelSeries"), categoriesOf(view.channelChart()), info.byChannel, info);
+    expectRows(seriesOf(view.functionChart(), "functionSeries"), categoriesOf(view.functionChart()), info.byFunction, info);
 
     QAbstractBarSeries* depth = seriesOf(view.depthChart(), "depthSeries");
     QVERIFY(depth);
@@ -129,7 +140,15 @@ class ModelInfoViewTest : public QObject {
     const QBarSet* leafSet = leaves->barSets().at(0);
     QCOMPARE(leafSet->count(), static_cast<int>(info.leafDepths.size()));
     for (int d = 0; d < leafSet->count(); ++d) QCOMPARE(leafSet->at(d), static_cast<double>(info.leafDepths[static_cast<size_t>(d)]));
+    QAbstractBarSeries* pixels = seriesOf(view.leafPixelChart(), "leafPixelSeries");
+    QVERIFY(pixels);
+    const QBarSet* pixelSet = pixels->barSets().at(0);
+    QCOMPARE(pixelSet->count(), static_cast<int>(info.leafPixelHistogram.size()));
+    for (int k = 0; k < pixelSet->count(); ++k)
+      QCOMPARE(pixelSet->at(k), static_cast<double>(info.leafPixelHistogram[static_cast<size_t>(k)]));
+    QCOMPARE(categoriesOf(view.leafPixelChart()).at(0), QString("1"));
     QVERIFY(view.summaryLabel()->text().contains(QString::number(info.splitNodes)));
+    QVERIFY(view.summaryLabel()->text().contains(QString::number(info.totalGain, 'f', 3)));
 
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));

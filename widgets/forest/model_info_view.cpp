@@ -67,10 +67,12 @@ ModelInfoView::ModelInfoView(QWidget* parent) : QWidget(parent), info_(std::make
   function_ = makeChartView(this);
   depth_ = makeChartView(this);
   leaf_ = makeChartView(this);
-  grid->addWidget(channel_, 0, 0);
-  grid->addWidget(function_, 0, 1);
+  leafPixels_ = makeChartView(this);
+  grid->addWidget(channel_, 0, 0, 1, 2);
+  grid->addWidget(function_, 0, 2);
   grid->addWidget(depth_, 1, 0);
   grid->addWidget(leaf_, 1, 1);
+  grid->addWidget(leafPixels_, 1, 2);
   layout->addLayout(grid, 1);
   clear();
 }
@@ -93,43 +95,50 @@ void ModelInfoView::rebuild() {
   const forest::ModelInfo& info = *info_;
   if (info.trees == 0)
     summary_->setText(tr("No model: train one or choose one to see which node functions its trees use."));
+  else if (info.hasGain)
+    summary_->setText(tr("%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. "
+                         "The splits bring %6 bits of information gain per tree (each split's gain times its share "
+                         "of the tree's training pixels).")
+                          .arg(info.trees)
+                          .arg(info.maxDepthSetting)
+                          .arg(info.splitNodes)
+                          .arg(info.leaves)
+                          .arg(info.deepestLeaf)
+                          .arg(info.totalGain, 0, 'f', 3));
   else
     summary_->setText(tr("%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. "
-                         "Model files keep neither the information gain of a split nor the training pixels of a leaf, "
-                         "so the charts count split nodes.")
+                         "This model was trained before models kept the information gain of a split and the training "
+                         "pixels of a leaf, so the charts count split nodes.")
                           .arg(info.trees)
                           .arg(info.maxDepthSetting)
                           .arg(info.splitNodes)
                           .arg(info.leaves)
                           .arg(info.deepestLeaf));
 
-  auto oneSet = [](const QString& name, const std::vector<forest::UsageRow>& rows, QStringList* categories, double* largest) {
-    auto* set = new QBarSet(name);
-    for (const forest::UsageRow& r : rows) {
-      categories->append(QString::fromStdString(r.key));
-      set->append(static_cast<double>(r.splits));
-      *largest = std::max(*largest, static_cast<double>(r.splits));
+  // Shares in per cent: of the split nodes, and (when kept) of the information gain.
+  auto shares = [&](const std::vector<forest::UsageRow>& table, const char* name, QChartView* view, const QString& title) {
+    QStringList cats;
+    double largest = 0;
+    auto* series = new QHorizontalBarSeries();
+    series->setObjectName(name);
+    auto* splits = new QBarSet(tr("split nodes"));
+    auto* gain = new QBarSet(tr("information gain"));
+    for (auto r = table.rbegin(); r != table.rend(); ++r) {  // top to bottom in the table's order
+      cats.append(QString::fromStdString(r->key));
+      const double s = info.splitNodes ? 100.0 * static_cast<double>(r->splits) / static_cast<double>(info.splitNodes) : 0.0;
+      const double g = info.totalGain > 0 ? 100.0 * r->gain / info.totalGain : 0.0;
+      splits->append(s), gain->append(g);
+      largest = std::max({largest, s, info.hasGain ? g : 0.0});
     }
-    return set;
+    series->append(splits);
+    if (info.hasGain)
+      series->append(gain);
+    else
+      delete gain;
+    fill(view, title, series, cats, QString(), tr("% of the forest"), true, largest);
   };
-  {  // channels, top to bottom in the table's order
-    QStringList cats;
-    double largest = 0;
-    std::vector<forest::UsageRow> rows(info.byChannel.rbegin(), info.byChannel.rend());
-    auto* series = new QHorizontalBarSeries();
-    series->setObjectName("channelSeries");
-    series->append(oneSet(tr("split nodes"), rows, &cats, &largest));
-    fill(channel_, tr("Split nodes by channel"), series, cats, QString(), tr("split nodes"), true, largest);
-  }
-  {
-    QStringList cats;
-    double largest = 0;
-    std::vector<forest::UsageRow> rows(info.byFunction.rbegin(), info.byFunction.rend());
-    auto* series = new QHorizontalBarSeries();
-    series->setObjectName("functionSeries");
-    series->append(oneSet(tr("split nodes"), rows, &cats, &largest));
-    fill(function_, tr("Split nodes by node function"), series, cats, QString(), tr("split nodes"), true, largest);
-  }
+  shares(info.byChannel, "channelSeries", channel_, tr("Split nodes and information gain by channel"));
+  shares(info.byFunction, "functionSeries", function_, tr("By node function"));
   {  // per depth, stacked by feature group
     QStringList cats;
     for (size_t d = 0; d < info.splitsPerDepth.size(); ++d) cats.append(QString::number(d));
@@ -157,6 +166,23 @@ void ModelInfoView::rebuild() {
     }
     series->append(set);
     fill(leaf_, tr("Depth at which leaves end"), series, cats, tr("depth"), tr("leaves"), false, largest);
+  }
+  {
+    QStringList cats;
+    auto* series = new QBarSeries();
+    series->setObjectName("leafPixelSeries");
+    auto* set = new QBarSet(tr("leaves"));
+    double largest = 0;
+    for (size_t k = 0; k < info.leafPixelHistogram.size(); ++k) {
+      const long from = 1L << k;
+      cats.append(from >= 1024 ? QString::number(from / 1024) + "k" : QString::number(from));
+      set->append(static_cast<double>(info.leafPixelHistogram[k]));
+      largest = std::max(largest, static_cast<double>(info.leafPixelHistogram[k]));
+    }
+    series->append(set);
+    fill(leafPixels_, info.hasLeafPixels ? tr("Training pixels per leaf") : tr("Training pixels per leaf: not kept"), series,
+         cats, tr("pixels (from)"), tr("leaves"), false, largest);
+    for (QAbstractAxis* a : leafPixels_->chart()->axes(Qt::Horizontal)) a->setLabelsAngle(-90);
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// What a model's forest uses (issue 26, item 2), as charts: its split nodes by channel and by
-// node function, per depth by feature group (kind and radius), and the depths at which its leaves
-// end. The numbers are core's forest::modelInfo tables (core/forest/model_info.h), unchanged.
+// What a model's forest uses (issue 26, item 2), as charts: the shares of its split nodes and of
+// the information gain they bring by channel and by node function, split nodes per depth by
+// feature group (kind and radius), the depths at which its leaves end and the training pixels
+// that reach them (gain and pixels only for models that keep them: trained since 2026-12-24). The numbers are core's forest::modelInfo tables (core/forest/model_info.h), unchanged.
 // Not wired into a window here: a caller embeds it (a dock, a dialog) and calls setModel.
 #include <QWidget>
 #include <memory>
@@ -34,12 +35,15 @@ class ModelInfoView : public QWidget {
   /// The tables shown (empty before setModel / setInfo).
   const forest::ModelInfo& info() const { return *info_; }
 
-  /// For tests: each chart holds one bar series (objectName "channelSeries", "functionSeries",
-  /// "depthSeries" (stacked, one set per feature group), "leafSeries") on a category axis.
+  /// For tests: each chart holds one bar series on a category axis, objectName "channelSeries" and
+  /// "functionSeries" (set 0: % of split nodes, set 1 when the model keeps gains: % of the gain),
+  /// "depthSeries" (stacked, one set per feature group: split nodes), "leafSeries" (leaves per
+  /// depth), "leafPixelSeries" (leaves per 2^k .. 2^(k+1) - 1 training pixels; empty when not kept).
   QChartView* channelChart() const { return channel_; }
   QChartView* functionChart() const { return function_; }
   QChartView* depthChart() const { return depth_; }
   QChartView* leafChart() const { return leaf_; }
+  QChartView* leafPixelChart() const { return leafPixels_; }
   QLabel* summaryLabel() const { return summary_; }
 
  private:
@@ -47,7 +51,7 @@ class ModelInfoView : public QWidget {
 
   std::unique_ptr<forest::ModelInfo> info_;
   QLabel* summary_;
-  QChartView *channel_, *function_, *depth_, *leaf_;
+  QChartView *channel_, *function_, *depth_, *leaf_, *leafPixels_;
 };
 
 }  // namespace tof::widgets

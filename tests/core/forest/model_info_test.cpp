@@ -105,6 +105,40 @@ TEST(ModelInfo, TablesOfAHandBuiltForest) {
   EXPECT_EQ(splitsOf(info.byKind, "standard-texture"), 0);
 }
 
+TEST(ModelInfo, GainsAreWeightedByTheShareOfTheTreesPixels) {
+  forest::PixelModel m = handBuiltModel();
+  std::vector<forest::Tree> trees = m.forest.trees();
+  // tree 0: 100 pixels at the root (gain 0.5), 40 go right (gain 0.25) and split 30 / 10.
+  const int a[] = {100, 60, 40, 30, 10};
+  const float ga[] = {0.5f, NAN, 0.25f, NAN, NAN};
+  for (int i = 0; i < 5; ++i) trees[0].nodes[static_cast<size_t>(i)].samples = a[i], trees[0].nodes[static_cast<size_t>(i)].gain = ga[i];
+  const int b[] = {50, 20, 30};
+  for (int i = 0; i < 3; ++i) trees[1].nodes[static_cast<size_t>(i)].samples = b[i];
+  trees[1].nodes[0].gain = 0.125f;
+  m.forest = forest::RandomForest::fromTrees(2, 3, trees);
+  const forest::ModelInfo info = forest::modelInfo(m);
+  EXPECT_TRUE(info.hasGain);
+  EXPECT_TRUE(info.hasLeafPixels);
+  EXPECT_DOUBLE_EQ(info.splits[1].weightedGain, 0.25 * 40 / 100);
+  // Mean per tree: (0.5 + 0.1 + 0.125) / 2.
+  EXPECT_DOUBLE_EQ(info.totalGain, (0.5 + 0.1 + 0.125) / 2);
+  EXPECT_DOUBLE_EQ(info.byGroup[0].gain, 0.5 / 2);
+  EXPECT_DOUBLE_EQ(info.byGroup[1].gain, 0.1 / 2);
+  EXPECT_EQ(info.byGroup[1].gainPerDepth, (std::vector<double>{0, 0.05}));
+  EXPECT_EQ(info.gainPerDepth, (std::vector<double>{(0.5 + 0.125) / 2, 0.05}));
+  EXPECT_EQ(info.leafPixels, (std::vector<long>{60, 30, 10, 20, 30}));
+  // 60 and 30 (twice) in [32, 64) and [16, 32), 10 in [8, 16), 20 in [16, 32).
+  EXPECT_EQ(info.leafPixelHistogram, (std::vector<long>{0, 0, 0, 1, 3, 1}));
+  // One node without its gain: no gains at all, rather than a part.
+  trees[1].nodes[0].gain = NAN;
+  m.forest = forest::RandomForest::fromTrees(2, 3, trees);
+  const forest::ModelInfo partial = forest::modelInfo(m);
+  EXPECT_FALSE(partial.hasGain);
+  EXPECT_DOUBLE_EQ(partial.totalGain, 0);
+  EXPECT_DOUBLE_EQ(partial.byGroup[0].gain, 0);
+  EXPECT_TRUE(partial.hasLeafPixels);
+}
+
 TEST(ModelInfo, RadiusIsTheSmallestGroupOfTheKindThatHoldsTheOffsets) {
   features::FeatureSpec spec;
   spec.groups = {{FeatureKind::Texture, 0.1, 1}, {FeatureKind::Texture, 0.025, 1}, {FeatureKind::StandardTexture, 8, 1}};
@@ -169,6 +203,31 @@ TEST_F(ModelInfoTrained, TablesSumToTheSplitNodesAndLeavesEndWithinTheMaximumDep
   for (const forest::SplitInfo& s : info.splits) EXPECT_LT(s.depth, m.forestSettings.maxDepth);
   // Texture, shape and FPFH are all chosen on these frames.
   EXPECT_GE(info.byKind.size(), 2u);
+  // Training kept each node's pixels and gain: a split's pixels are its children's, a tree's
+  // leaves hold its root's pixels, and every split gains something.
+  EXPECT_TRUE(info.hasGain);
+  EXPECT_TRUE(info.hasLeafPixels);
+  long leafPixels = 0, rootPixels = 0;
+  for (const forest::Tree& t : m.forest.trees()) {
+    rootPixels += t.nodes[0].samples;
+    for (const forest::Node& n : t.nodes)
+      if (n.feature >= 0) {
+        EXPECT_EQ(n.samples, t.nodes[static_cast<size_t>(n.left)].samples + t.nodes[static_cast<size_t>(n.right)].samples);
+        EXPECT_GT(n.gain, 0);
+      }
+  }
+  for (long p : info.leafPixels) leafPixels += p;
+  EXPECT_EQ(leafPixels, rootPixels);
+  EXPECT_EQ(std::accumulate(info.leafPixelHistogram.begin(), info.leafPixelHistogram.end(), 0L), info.leaves);
+  double rows = 0, depths = 0;
+  for (const auto& r : info.byChannel) rows += r.gain;
+  for (double g : info.gainPerDepth) depths += g;
+  EXPECT_NEAR(rows, info.totalGain, 1e-9);
+  EXPECT_NEAR(depths, info.totalGain, 1e-9);
+  // The root's entropy (class-weighted: log2 of the class count at most) bounds what a tree gains.
+  EXPECT_GT(info.totalGain, 0.5);
+  EXPECT_LE(info.totalGain, std::log2(static_cast<double>(m.classCount())) + 1e-6);
+  std::printf("gain %.3f bits per tree\n", info.totalGain);
 }
 
 TEST_F(ModelInfoTrained, PerChannelCountsMatchAWalkOverTheStoredNodes) {
@@ -200,11 +259,37 @@ TEST_F(ModelInfoTrained, TheModelFileKeepsTheTables) {
   const forest::ModelInfo a = forest::modelInfo(*model_), b = forest::modelInfo(forest::readPixelModel(path));
   EXPECT_EQ(a.splitNodes, b.splitNodes);
   EXPECT_EQ(a.leafDepths, b.leafDepths);
+  EXPECT_TRUE(b.hasGain);
+  EXPECT_EQ(a.totalGain, b.totalGain);
+  EXPECT_EQ(a.leafPixels, b.leafPixels);
   ASSERT_EQ(a.byChannel.size(), b.byChannel.size());
   for (size_t i = 0; i < a.byChannel.size(); ++i) {
     EXPECT_EQ(a.byChannel[i].key, b.byChannel[i].key);
     EXPECT_EQ(a.byChannel[i].perDepth, b.byChannel[i].perDepth);
   }
+}
+
+TEST_F(ModelInfoTrained, AModelWithoutNodeStatisticsIsWrittenAndReadAsBefore) {
+  // A model read from a file of before 2026-12-24 has no gains or node pixels: written again, its
+  // trees have no such arrays (the same file as before), and it reads back without them.
+  forest::PixelModel old = *model_;
+  std::vector<forest::Tree> trees = old.forest.trees();
+  for (forest::Tree& t : trees)
+    for (forest::Node& n : t.nodes) n.gain = NAN, n.samples = -1;
+  old.forest = forest::RandomForest::fromTrees(old.classCount(), old.forest.featureCount(), trees);
+  test::TempDir dir;
+  const std::string path = dir.str("old.tofforest");
+  forest::writePixelModel(old, path);
+  EXPECT_EQ(test::fileBytes(path).find("\"samples\""), std::string::npos);
+  const forest::ModelInfo info = forest::modelInfo(forest::readPixelModel(path));
+  EXPECT_FALSE(info.hasGain);
+  EXPECT_FALSE(info.hasLeafPixels);
+  EXPECT_TRUE(info.leafPixels.empty());
+  EXPECT_EQ(info.splitNodes, forest::modelInfo(*model_).splitNodes);
+  // A model trained now has them.
+  const std::string now = dir.str("new.tofforest");
+  forest::writePixelModel(*model_, now);
+  EXPECT_NE(test::fileBytes(now).find("\"samples\""), std::string::npos);
 }
 
 TEST_F(ModelInfoTrained, ADecisionPathEndsInTheLeavesPredictionReads) {
