@@ -1,8 +1,10 @@
 #pragma once
 // What the workbench's GUI test and the guide's screenshot driver share: a drag through the 2D
-// view, and where in a ground-truth image the biggest object is.
+// view, where in a ground-truth image the biggest object is, and where screenshots go.
+#include <QDir>
 #include <QPoint>
 #include <QPointF>
+#include <QString>
 #include <QTest>
 #include <cstdint>
 #include <map>
@@ -13,6 +15,14 @@
 #include "widgets/views/frame_image_view.h"
 
 namespace tof::test {
+
+#ifdef TOF_SCREENSHOT_DIR
+/// Where a GUI test's screenshot `name` goes: the build tree's screenshots/ (made on first use).
+inline QString screenshotPath(const QString& name) {
+  QDir().mkpath(TOF_SCREENSHOT_DIR);
+  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
+}
+#endif
 
 /// A left-button drag in the 2D view through pixels of the image it shows (one pixel: a click).
 inline void dragThrough(tof::widgets::FrameImageView* view, const std::vector<QPoint>& pixels) {

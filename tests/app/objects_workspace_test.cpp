@@ -27,6 +27,7 @@
 #include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/main_window.h"
+#include "tests/app/gui_test_support.h"
 #include "core/importers/import_plan.h"
 #include "core/io/recording.h"
 #include "core/objects/collected_views.h"
@@ -42,15 +43,11 @@
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
+using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
 using tof::workbench::Stream;
 
 namespace {
-
-QString screenshotPath(const QString& name) {
-  QDir().mkpath(TOF_SCREENSHOT_DIR);
-  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
-}
 
 /// Every outline point inside a w x h image.
 bool outlinesInside(const QVector<tof::widgets::FrameImageView::Outline>& outlines, int w, int h) {

@@ -75,6 +75,7 @@
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
+using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
 using tof::workbench::Stream;
 
@@ -96,11 +97,6 @@ double drawnFraction(const QImage& img) {
     }
   }
   return static_cast<double>(drawn) / (img.width() * img.height());
-}
-
-QString screenshotPath(const QString& name) {
-  QDir().mkpath(TOF_SCREENSHOT_DIR);
-  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
 }
 
 /// Pixels of the 2D view that differ from the overlay composed here, independently of the

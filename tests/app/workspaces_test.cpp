@@ -13,19 +13,16 @@
 #include <QtTest/QtTest>
 
 #include "app/workbench/main_window.h"
+#include "tests/app/gui_test_support.h"
 #include "core/synth/generator.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
+using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
 using tof::workbench::Workspace;
 
 namespace {
-
-QString screenshotPath(const QString& name) {
-  QDir().mkpath(TOF_SCREENSHOT_DIR);
-  return QString(TOF_SCREENSHOT_DIR) + "/" + name;
-}
 
 QStringList visibleDocks(MainWindow* w) {
   QStringList names;
