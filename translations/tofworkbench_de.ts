@@ -1743,20 +1743,8 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <translation>Kein Modell: Trainieren oder wählen Sie eines, um zu sehen, welche Knotenfunktionen seine Bäume verwenden.</translation>
     </message>
     <message>
-        <source>%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. Model files keep neither the information gain of a split nor the training pixels of a leaf, so the charts count split nodes.</source>
-        <translation>%1 Bäume (maximale Tiefe %2): %3 Teilungsknoten, %4 Blätter, das tiefste in Tiefe %5. Modelldateien speichern weder den Informationsgewinn einer Teilung noch die Trainingspixel eines Blatts; die Diagramme zählen daher Teilungsknoten.</translation>
-    </message>
-    <message>
         <source>split nodes</source>
         <translation>Teilungsknoten</translation>
-    </message>
-    <message>
-        <source>Split nodes by channel</source>
-        <translation>Teilungsknoten nach Kanal</translation>
-    </message>
-    <message>
-        <source>Split nodes by node function</source>
-        <translation>Teilungsknoten nach Knotenfunktion</translation>
     </message>
     <message>
         <source>Split nodes per depth, by feature group</source>
@@ -1773,6 +1761,42 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Depth at which leaves end</source>
         <translation>Tiefe, in der die Blätter enden</translation>
+    </message>
+    <message>
+        <source>%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. The splits bring %6 bits of information gain per tree (each split&apos;s gain times its share of the tree&apos;s training pixels).</source>
+        <translation>%1 Bäume (maximale Tiefe %2): %3 Teilungsknoten, %4 Blätter, das tiefste in Tiefe %5. Die Teilungen bringen %6 Bit Informationsgewinn je Baum (der Gewinn jeder Teilung mal ihrem Anteil an den Trainingspixeln des Baums).</translation>
+    </message>
+    <message>
+        <source>%1 trees (maximum depth %2): %3 split nodes, %4 leaves, the deepest at depth %5. This model was trained before models kept the information gain of a split and the training pixels of a leaf, so the charts count split nodes.</source>
+        <translation>%1 Bäume (maximale Tiefe %2): %3 Teilungsknoten, %4 Blätter, das tiefste in Tiefe %5. Dieses Modell wurde trainiert, bevor Modelle den Informationsgewinn einer Teilung und die Trainingspixel eines Blatts speicherten; die Diagramme zählen daher Teilungsknoten.</translation>
+    </message>
+    <message>
+        <source>information gain</source>
+        <translation>Informationsgewinn</translation>
+    </message>
+    <message>
+        <source>% of the forest</source>
+        <translation>% des Waldes</translation>
+    </message>
+    <message>
+        <source>Split nodes and information gain by channel</source>
+        <translation>Teilungsknoten und Informationsgewinn nach Kanal</translation>
+    </message>
+    <message>
+        <source>By node function</source>
+        <translation>Nach Knotenfunktion</translation>
+    </message>
+    <message>
+        <source>Training pixels per leaf</source>
+        <translation>Trainingspixel je Blatt</translation>
+    </message>
+    <message>
+        <source>Training pixels per leaf: not kept</source>
+        <translation>Trainingspixel je Blatt: nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>pixels (from)</source>
+        <translation>Pixel (ab)</translation>
     </message>
 </context>
 <context>
