@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error/errors.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace tof {
@@ -99,7 +100,7 @@ void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction)
   }
 }
 
-Rig readRig(const std::string& path) {
+Rig readRig(const std::string& path) try {
   const nlohmann::json j = detail::readJsonFile(path);
   detail::checkFormat(j, kRigFormat, kRigVersion, path);
   Rig rig;
@@ -123,6 +124,8 @@ Rig readRig(const std::string& path) {
     rig.colour.push_back(cc);
   }
   return rig;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 void writeRig(const Rig& rig, const std::string& path) {

@@ -4,6 +4,7 @@
 
 #include "core/error/errors.h"
 #include "core/forest/detail/tree_json.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 #include "core/labels/class_table_json.h"
 
@@ -237,7 +238,7 @@ json contentToJson(const PixelModel& m, const Provenance& p) {
 
 }  // namespace
 
-TrainingSettings readTrainingSettings(const std::string& path) {
+TrainingSettings readTrainingSettings(const std::string& path) try {
   const json j = detail::readJsonFile(path);
   if (!j.is_object()) throw BadInputError(path, "expected a JSON object with \"features\", \"preprocess\" and \"forest\"");
   for (const auto& [key, value] : j.items())
@@ -255,6 +256,8 @@ TrainingSettings readTrainingSettings(const std::string& path) {
     throw BadInputError(path, e.what());
   }
   return s;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 void writeTrainingSettings(const TrainingSettings& s, const std::string& path) {
@@ -270,7 +273,7 @@ void writePixelModel(const PixelModel& m, const Provenance& provenance, const st
   detail::writeJsonFile(path, doc);
 }
 
-PixelModel readPixelModel(const std::string& path) {
+PixelModel readPixelModel(const std::string& path) try {
   const json doc = detail::readJsonFile(path);
   detail::checkFormat(doc, kFormat, kVersion, path);
   const json& c = detail::field(doc, "content", path);
@@ -311,6 +314,8 @@ PixelModel readPixelModel(const std::string& path) {
   } catch (const json::exception& e) {
     throw BadInputError(path, std::string("a field has the wrong type: ") + e.what());
   }
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::forest

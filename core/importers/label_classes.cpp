@@ -10,11 +10,12 @@
 #include "core/importers/format_importer.h"
 #include "core/importers/image_frames.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace tof::importers {
 
-std::map<int, std::string> readClassFile(const std::string& path) {
+std::map<int, std::string> readClassFile(const std::string& path) try {
   std::map<int, std::string> out;
   const std::string text = readFileBytes(path);
   const size_t first = text.find_first_not_of(" \t\r\n");
@@ -54,6 +55,8 @@ std::map<int, std::string> readClassFile(const std::string& path) {
     if (v < 0 || v > 65535) throw BadInputError(path, "label value " + std::to_string(v) + " is outside 0..65535");
   if (out.empty()) throw BadInputError(path, "the class file names no classes");
   return out;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 namespace {

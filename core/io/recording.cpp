@@ -16,6 +16,7 @@
 
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 #include "core/io/image_io.h"
 #include "core/labels/class_table_json.h"
@@ -102,7 +103,7 @@ std::vector<int> sampledFrames(int count) {
 
 }  // namespace
 
-RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes) : folder_(folder) {
+RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes) try : folder_(folder) {
   if (!fs::is_directory(folder)) throw FileNotFoundError(folder, "recording folder not found");
   const std::string manifest = (fs::path(folder) / kManifest).string();
   if (!fs::exists(manifest))
@@ -157,6 +158,8 @@ RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes
     throw BadInputError(manifest, "\"frame_count\" says " + j["frame_count"].dump() + " but " +
                                       std::to_string(frames.size()) + " frames are listed");
   if (checkFrameSizes) checkFrameSizesAgainstRig(calibration);
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError((fs::path(folder) / kManifest).string(), e);
 }
 
 void RecordingReader::checkFrameSizesAgainstRig(const std::string& calibration) const {

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error/errors.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace tof::detail {
@@ -17,7 +18,7 @@ nlohmann::json classTableToJson(const ClassTable& t) {
   return a;
 }
 
-ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path) {
+ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path) try {
   if (!j.is_array()) throw BadInputError(path, "\"classes\" must be an array");
   ClassTable t;
   for (const auto& c : j) {
@@ -35,6 +36,8 @@ ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path) 
     }
   }
   return t;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::detail

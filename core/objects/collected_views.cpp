@@ -8,6 +8,7 @@
 #include "core/error/errors.h"
 #include "core/io/image_io.h"
 #include "core/objects/labelled_views.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace tof::objects {
@@ -30,7 +31,7 @@ void writeList(const std::string& project, const std::vector<CollectedView>& vie
 
 }  // namespace
 
-std::vector<CollectedView> readCollectedViews(const std::string& projectFolder) {
+std::vector<CollectedView> readCollectedViews(const std::string& projectFolder) try {
   const std::string path = listPath(projectFolder);
   if (!fs::exists(path)) return {};
   const nlohmann::json j = detail::readJsonFile(path);
@@ -51,6 +52,8 @@ std::vector<CollectedView> readCollectedViews(const std::string& projectFolder) 
     views.push_back(std::move(v));
   }
   return views;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(listPath(projectFolder), e);
 }
 
 std::vector<CollectedView> addCollectedView(const std::string& projectFolder, CollectedView view, const cv::Mat& mask) {

@@ -5,6 +5,7 @@
 
 #include "core/error/errors.h"
 #include "core/forest/detail/tree_json.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 #include "core/serial/digest.h"
 #include "core/objects/descriptor_json.h"
@@ -105,7 +106,7 @@ void writeObjectModel(const ObjectModel& m, const std::string& path) {
   detail::writeJsonFile(path, {{"format", kFormat}, {"version", kVersion}, {"digest", detail::contentDigest(content)}, {"content", content}});
 }
 
-ObjectModel readObjectModel(const std::string& path) {
+ObjectModel readObjectModel(const std::string& path) try {
   const json doc = detail::readJsonFile(path);
   detail::checkFormat(doc, kFormat, kVersion, path);
   const json& c = detail::field(doc, "content", path);
@@ -196,6 +197,8 @@ ObjectModel readObjectModel(const std::string& path) {
   } catch (const json::exception& e) {
     throw BadInputError(path, std::string("a field has the wrong type: ") + e.what());
   }
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::objects

@@ -7,6 +7,7 @@
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "core/labels/class_table_json.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace fs = std::filesystem;
@@ -47,7 +48,7 @@ const ProjectRecording* Project::findRecording(const std::string& id) const {
 
 std::string projectManifestPath(const std::string& folder) { return (fs::path(folder) / "project.json").string(); }
 
-Project loadProject(const std::string& folder) {
+Project loadProject(const std::string& folder) try {
   const std::string manifest = projectManifestPath(folder);
   if (!fs::exists(manifest)) throw FileNotFoundError(manifest, "not a ToF Workbench project (no project.json)");
   const nlohmann::json j = detail::readJsonFile(manifest);
@@ -71,6 +72,8 @@ Project loadProject(const std::string& folder) {
   }
   if (j.contains("classes")) p.classes = detail::classTableFromJson(j["classes"], manifest);
   return p;
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(projectManifestPath(folder), e);
 }
 
 void saveProject(const Project& p) {

@@ -1,5 +1,7 @@
 #include "core/serial/json_file.h"
 
+#include "core/serial/json_errors.h"
+
 #include <ctime>
 
 #include "core/error/errors.h"
@@ -18,6 +20,19 @@ std::string utcNow() {
   return buf;
 }
 
+namespace {
+
+// nlohmann's message without its "[json.exception.type_error.302] " prefix, at most 100 characters.
+std::string nlohmannText(const nlohmann::json::exception& e) {
+  std::string what = e.what();
+  const size_t bracket = what.find("] ");
+  if (bracket != std::string::npos) what.erase(0, bracket + 2);
+  if (what.size() > 100) what = what.substr(0, 100) + "...";
+  return what;
+}
+
+}  // namespace
+
 nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readFileBytes(path);
   try {
@@ -30,12 +45,12 @@ nlohmann::json readJsonFile(const std::string& path) {
     throw BadInputError(path, "not valid JSON (line " + std::to_string(line) + ")");
   } catch (const nlohmann::json::exception& e) {
     // out_of_range 406: a number beyond double's range ("1e999"), found by the fuzz targets.
-    std::string what = e.what();
-    const size_t bracket = what.find("] ");
-    if (bracket != std::string::npos) what.erase(0, bracket + 2);
-    if (what.size() > 100) what = what.substr(0, 100) + "...";
-    throw BadInputError(path, "not valid JSON (" + what + ")");
+    throw BadInputError(path, "not valid JSON (" + nlohmannText(e) + ")");
   }
+}
+
+void throwJsonContentError(const std::string& path, const nlohmann::json::exception& e) {
+  throw BadInputError(path, "not what this file should hold (" + nlohmannText(e) + ")");
 }
 
 int checkFormat(const nlohmann::json& j, const std::string& format, int newestVersion,

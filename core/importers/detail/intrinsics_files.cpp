@@ -9,6 +9,7 @@
 
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
 namespace tof::importers {
@@ -219,7 +220,7 @@ Intrinsics azureModeIntrinsics(double cx, double cy, double fx, double fy, int w
   return {fx * m->binnedW, fy * m->binnedH, cx * m->binnedW - m->cropX - 0.5, cy * m->binnedH - m->cropY - 0.5};
 }
 
-IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& where, int dw, int dh, int cw, int ch) {
+IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& where, int dw, int dh, int cw, int ch) try {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json);
@@ -228,9 +229,11 @@ IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& 
   }
   if (!j.contains("CalibrationInformation")) throw BadInputError(where, "the calibration has no CalibrationInformation");
   return readAzure(j, where, dw, dh, cw, ch);
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(where, e);
 }
 
-IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int cw, int ch) {
+IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int cw, int ch) try {
   const std::string text = readFileBytes(path);
   const size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
@@ -257,6 +260,8 @@ IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int c
     return out;
   }
   return readMatrixText(text, path, dw, dh);
+} catch (const nlohmann::json::exception& e) {
+  detail::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::importers

@@ -168,6 +168,44 @@ TEST(FuzzRegression, JsonNumberOverflowIsBadInputInEveryReader) {
   }
 }
 
+// fuzz_project: a field read with nlohmann's value() holding another type ("name": [...]) threw
+// nlohmann's type_error (302) out of loadProject; the same in the recording manifest and the rig.
+// Every JSON reader now ends in a catch that refuses it as BadInputError naming the file.
+TEST(FuzzRegression, JsonFieldOfAnotherTypeIsBadInput) {
+  test::TempDir dir;
+  namespace fs = std::filesystem;
+  fs::create_directories(dir.path() / "project");
+  fs::create_directories(dir.path() / "rec");
+  // The fuzz_project input, as found (its recording's path shortened).
+  const std::string project = writeBytes(
+      dir, "project/project.json",
+      "{\n  \"classes\": [\n    {\n      \"colour\": \"#e63939\",\n      \"id\": 1,\n      \"name\": \"background\"\n    }\n  ],\n"
+      "  \"format\": \"tofworkbench.project\",\n  \"name\":[\n    {\n      \"id\": \"f32\",\n      \"path\": \"f32\"\n    }\n  ],\n"
+      "  \"version\": 1\n}\n");
+  const std::string rig = writeBytes(dir, "rec/calibration.json", "{\"format\": \"tofworkbench.rig\", \"version\": 1, \"name\": 7}");
+  const std::string manifest = writeBytes(
+      dir, "rec/recording.json",
+      "{\"format\": \"tofworkbench.recording\", \"version\": 1, \"name\": {\"a\": 1}, \"depth_encoding\": \"float32_tiff\"}");
+  const struct {
+    std::string file;
+    std::function<void()> read;
+  } readers[] = {
+      {project, [&] { (void)loadProject(dir.str("project")); }},
+      {rig, [&] { (void)readRig(rig); }},
+      {manifest, [&] { RecordingReader r(dir.str("rec")); }},
+  };
+  for (const auto& r : readers) {
+    SCOPED_TRACE(r.file);
+    try {
+      r.read();
+      ADD_FAILURE() << "read";
+    } catch (const BadInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(r.file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("type must be string"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // fuzz_label_png (and fuzz_imported_frame through readLabelImage): a PNG whose image data is
 // damaged made libpng longjmp past the row pointers' vector, which leaked on every such file
 // (LeakSanitizer). The found input (a 640x480 1-bit PNG) is refused naming the file.
