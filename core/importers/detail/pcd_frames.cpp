@@ -105,6 +105,12 @@ PcdHeader checkPcd(const std::string& path) {
     if (sizesLzf[1] != static_cast<std::uint32_t>(expected))
       throw BadInputError(path, "the compressed block unpacks to " + std::to_string(sizesLzf[1]) + " bytes, the header's " +
                                     std::to_string(h.points) + " points need " + std::to_string(expected));
+    // LZF writes at most 264 bytes for 3 it reads (a back reference of the longest length): a
+    // block claiming more is refused before the claimed size is allocated.
+    if (expected / 88 > static_cast<long>(sizesLzf[0]))
+      throw BadInputError(path, "the compressed block of " + std::to_string(sizesLzf[0]) + " bytes cannot unpack to the " +
+                                    std::to_string(expected) + " bytes the header's " + std::to_string(h.points) +
+                                    " points need (LZF unpacks at most 88 times its size)");
     if (fileSize - headerEnd - 8 < static_cast<long>(sizesLzf[0]))
       throw BadInputError(path, "truncated: the compressed block has " + std::to_string(fileSize - headerEnd - 8) +
                                     " of its " + std::to_string(sizesLzf[0]) + " bytes");

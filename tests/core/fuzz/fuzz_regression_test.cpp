@@ -17,6 +17,7 @@
 #include "core/importers/detail/file_layout.h"
 #include "core/importers/detail/intrinsics_files.h"
 #include "core/importers/detail/mat_v5.h"
+#include "core/importers/detail/pcd_frames.h"
 #include "core/importers/label_classes.h"
 #include "core/camera/rig.h"
 #include "core/forest/model_file.h"
@@ -269,6 +270,29 @@ TEST(FuzzRegression, LabelPngLargerThanTheDepthGridIsRefusedFromItsHeader) {
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("100000x100000 pixels is larger than the 4096"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(peakRssMb() - before, 64);
+}
+
+// fuzz_pcd's bound: a 200-byte binary_compressed PCD whose header and block claim 4000 x 4000
+// points of 64 bytes (1 GB) allocated both the points and the unpacked block before LZF found
+// the data short. A block cannot unpack to more than 88 times its size: refused from the header.
+TEST(FuzzRegression, PcdCompressedBlockClaimingMoreThanLzfUnpacksIsRefused) {
+  std::string pcd =
+      "VERSION .7\nFIELDS x y z rgb _\nSIZE 4 4 4 4 1\nTYPE F F F F U\nCOUNT 1 1 1 1 48\n"
+      "WIDTH 4000\nHEIGHT 4000\nPOINTS 16000000\nDATA binary_compressed\n";
+  put32(pcd, 64);                // compressed bytes
+  put32(pcd, 16000000u * 64u);   // unpacked bytes, as the header needs
+  pcd += std::string(64, '\x1f');
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "cloud.pcd", pcd);
+  const long before = peakRssMb();
+  try {
+    (void)importers::loadPcdFrame(path);
+    FAIL() << "read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot unpack to the 1024000000 bytes"), std::string::npos) << e.what();
   }
   EXPECT_LT(peakRssMb() - before, 64);
 }
