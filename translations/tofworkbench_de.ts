@@ -2809,6 +2809,14 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Workspace</source>
         <translation>Arbeitsbereich</translation>
     </message>
+    <message>
+        <source>Two Models</source>
+        <translation>Zwei Modelle</translation>
+    </message>
+    <message>
+        <source>What the Forest Uses</source>
+        <translation>Was der Wald nutzt</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::MemoryLimitReaction</name>

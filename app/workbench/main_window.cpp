@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
@@ -39,6 +40,7 @@
 #include "widgets/common/task_scheduler.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/evaluation/evaluation_panel.h"
+#include "widgets/forest/model_info_view.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -274,7 +276,10 @@ void MainWindow::buildWorkspaces(QMenu* view) {
          switch (w) {
            case W::LabelAndTrain: openLabelling(); break;
            case W::Calibrate: openCalibration(); break;
-           case W::EvaluateAndTune: openEvaluation(); openLabelling(); break;
+           case W::EvaluateAndTune:
+             openEvaluation();
+             openLabelling();
+             break;
            case W::Objects: openObjects(); break;
            case W::Browse: break;
          }
@@ -343,9 +348,27 @@ void MainWindow::openLabelling() {
 void MainWindow::openEvaluation() {
   if (!evaluation_) {
     evaluation_ = new widgets::EvaluationPanel(this);
-    evaluationDock_ = addDock(tr("Evaluation"), "evaluationDock", evaluation_, Qt::BottomDockWidgetArea);
+    // Beside the evaluation, what the forest shown uses (issue 26: which channels, functions and
+    // depths its nodes chose), kept up to date while its tab is in front.
+    modelInfo_ = new widgets::ModelInfoView(this);
+    for (auto* chart : modelInfo_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+      if (chart->inherits("QChartView")) chart->setMinimumWidth(140);  // three columns; the panel scrolls
+    evaluationTabs_ = new QTabWidget(this);
+    evaluationTabs_->setObjectName("evaluationTabs");
+    evaluationTabs_->addTab(evaluation_, tr("Two Models"));
+    evaluationTabs_->addTab(widgets::scrolling(modelInfo_, "modelInfoScroll", 200, this), tr("What the Forest Uses"));
+    evaluationDock_ = addDock(tr("Evaluation"), "evaluationDock", evaluationTabs_, Qt::BottomDockWidgetArea);
     splitDockWidget(timelineDock_, evaluationDock_, Qt::Vertical);
     connect(evaluation_, &widgets::EvaluationPanel::evaluateRequested, this, &MainWindow::evaluateModels);
+    auto update = [this] {
+      if (!evaluationDock_->isVisible() || evaluationTabs_->currentIndex() != 1) return;
+      if (state_.forest.model)
+        modelInfo_->setModel(*state_.forest.model);
+      else
+        modelInfo_->clear();
+    };
+    connect(training_, &TrainingController::modelChanged, evaluationTabs_, update);
+    connect(evaluationTabs_, &QTabWidget::currentChanged, evaluationTabs_, update);
   }
   const QStringList names = training_->historyLabels();
   const int n = static_cast<int>(names.size());

@@ -16,6 +16,7 @@
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QTabWidget;
 class QUndoStack;
 
 namespace tof {
@@ -38,6 +39,7 @@ class PreprocessPanel;
 class LabelPanel;
 class EvaluationPanel;
 class ObjectsPanel;
+class ModelInfoView;
 }  // namespace tof::widgets
 
 namespace tof {
@@ -117,6 +119,8 @@ class MainWindow : public QMainWindow {
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background; emits evaluated().
   void evaluateModels(int a, int b);
   widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
+  /// What the forest shown uses (the Evaluation dock's second tab; made with the evaluation panel).
+  widgets::ModelInfoView* modelInfoView() const { return modelInfo_; }
   /// Tools > Objects (Ctrl+Shift+O): the objects of the frame shown, found and named in the
   /// background, outlined on the 2D view and boxed in 3D while the panel is open.
   void openObjects();
@@ -268,6 +272,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* labelDock_ = nullptr;
   widgets::EvaluationPanel* evaluation_ = nullptr;
   QDockWidget* evaluationDock_ = nullptr;
+  widgets::ModelInfoView* modelInfo_ = nullptr;
+  QTabWidget* evaluationTabs_ = nullptr;  // the evaluation of two models, and what the forest uses
   widgets::ObjectsPanel* objectsPanel_ = nullptr;
   QDockWidget* objectsDock_ = nullptr;
   QLabel* frameLabel_ = nullptr;

@@ -6,6 +6,10 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QLabel>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -15,6 +19,7 @@
 #include "app/workbench/main_window.h"
 #include "tests/app/gui_test_support.h"
 #include "core/synth/generator.h"
+#include "widgets/forest/model_info_view.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
@@ -40,6 +45,7 @@ class WorkspacesTest : public QObject {
  private Q_SLOTS:
   void initTestCase();
   void keysSwitchThePanels();
+  void evaluateAndTuneShowsWhatTheForestUses();
   void anArrangementIsRememberedPerWorkspace();
   void theViewsKeepMostOfTheWindow();
   void cleanupTestCase();
@@ -62,6 +68,7 @@ void WorkspacesTest::initTestCase() {
   s.kind = tof::synth::SceneKind::ObjectMix;
   s.frames = 3;
   tof::synth::writeSyntheticRecording(s, dir_.filePath("mix").toStdString());
+  QSettings("ToFWorkbench", "tofworkbench").remove("workspaces");  // no arrangement from an earlier run
   window_ = new MainWindow;
   window_->resize(1400, 900);
   window_->show();
@@ -85,9 +92,22 @@ void WorkspacesTest::keysSwitchThePanels() {
     press(n);
     QCOMPARE(switched.size(), 1);
     QCOMPARE(static_cast<int>(window_->workspaces()->current()), n - 1);
-    QCOMPARE(visibleDocks(window_), docks);
+    QCOMPARE(visibleDocks(window_).join(","), docks.join(","));
     QVERIFY(window_->findChild<QAction*>(QString("workspace%1").arg(n))->isChecked());
   }
+}
+
+void WorkspacesTest::evaluateAndTuneShowsWhatTheForestUses() {
+  // The Evaluation dock's second tab: no model in this project yet, and it says so.
+  press(4);
+  auto* tabs = window_->findChild<QTabWidget*>("evaluationTabs");
+  QVERIFY(tabs && tabs->isVisible());
+  QCOMPARE(tabs->count(), 2);
+  QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(1).center());
+  QCOMPARE(tabs->currentIndex(), 1);
+  QVERIFY(window_->modelInfoView()->isVisible());
+  QVERIFY2(window_->modelInfoView()->summaryLabel()->text().startsWith("No model"), qPrintable(window_->modelInfoView()->summaryLabel()->text()));
+  tabs->setCurrentIndex(0);
 }
 
 void WorkspacesTest::anArrangementIsRememberedPerWorkspace() {

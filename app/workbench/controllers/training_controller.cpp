@@ -109,12 +109,14 @@ void TrainingController::classesChanged() {
   if (s_.forest.model && !modelFitsClasses(*s_.forest.model, &why)) {
     labelPanel_->setStatus(why);
     s_.forest.model.reset();
+    Q_EMIT modelChanged();
     clearPrediction();
   }
 }
 
 void TrainingController::clearHistory() {
   s_.forest.model.reset();
+  Q_EMIT modelChanged();
   history_ = {};
   historyIndex_ = -1;
   showHistory();
@@ -208,6 +210,7 @@ void TrainingController::loadHistory() {
   history_ = forest::ModelHistory::load(s_.project->folder);
   historyIndex_ = -1;
   s_.forest.model.reset();
+  Q_EMIT modelChanged();
   showHistory();
 }
 
@@ -262,6 +265,7 @@ bool TrainingController::restoreModel(int index) {
     return false;
   }
   s_.forest.model = model;
+  Q_EMIT modelChanged();
   historyIndex_ = index;
   showHistory();
   clearPrediction();
@@ -386,6 +390,7 @@ void TrainingController::train() {
           return;
         }
         s_.forest.model = result->model;
+        Q_EMIT modelChanged();
         QString trained = tr("Trained on %1 pixels of %2 frame(s) in %3 ms; %4 classes.")
                               .arg(s_.forest.model->provenance.trainingPixels)
                               .arg(s_.forest.model->provenance.trainingFrames)

@@ -74,6 +74,8 @@ class TrainingController : public QObject {
 
  Q_SIGNALS:
   void trainingFinished(bool ok);
+  /// The model shown (WorkbenchState::forest.model) is another one, or none.
+  void modelChanged();
   void framesRanked();
   void evaluated(bool ok);
   void message(const QString& text, int timeoutMs);
