@@ -11,7 +11,10 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <new>
 #include <sstream>
 #include <vector>
@@ -52,6 +55,47 @@ std::string pickChannel(const std::vector<std::string>& names, bool& checkRgb) {
   return {};
 }
 
+// OpenEXR 3.1 allocates each header attribute at the size the header states before reading it
+// (an unknown attribute type claiming 1.7 GB in an 869-byte file, found by fuzz_imported_frame).
+// The header's attributes (name, type, size, value; a header ends with an empty name, and a
+// multi-part file's headers with an empty header) are walked here first, and an attribute larger
+// than what is left of the file is refused before OpenEXR sees it. What cannot be walked is left
+// to OpenEXR's own checks.
+void checkExrAttributeSizes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 8) return;
+  const auto flags = static_cast<unsigned char>(bytes[5]);
+  const bool multiPart = (flags & 0x10) != 0;  // version field bit 12
+  size_t at = 8;
+  const auto cString = [&](std::string& out) {
+    out.clear();
+    while (at < bytes.size() && bytes[at] != 0 && out.size() < 256) out += bytes[at++];
+    if (at >= bytes.size() || bytes[at] != 0) return false;
+    ++at;
+    return true;
+  };
+  for (int header = 0; header < 1 << 16; ++header) {
+    std::string name, type;
+    int attributes = 0;
+    while (true) {
+      if (!cString(name)) return;
+      if (name.empty()) break;
+      ++attributes;
+      if (!cString(type) || at + 4 > bytes.size()) return;
+      std::int32_t size;
+      std::memcpy(&size, bytes.data() + at, 4);  // little-endian, as OpenEXR stores it
+      at += 4;
+      if (size < 0 || static_cast<size_t>(size) > bytes.size() - at)
+        throw BadInputError(path, "is corrupt: its header attribute \"" + name + "\" (" + type + ") claims " +
+                                      std::to_string(size) + " bytes, the file has " + std::to_string(bytes.size() - at) +
+                                      " more");
+      at += static_cast<size_t>(size);
+    }
+    if (!multiPart || attributes == 0) return;
+  }
+}
+
 }  // namespace
 
 ExrDepth readExrDepth(const std::string& path) {
@@ -64,6 +108,7 @@ ExrDepth readExrDepth(const std::string& path) {
     if (!in || magic[0] != 0x76 || magic[1] != 0x2f || magic[2] != 0x31 || magic[3] != 0x01)
       throw BadInputError(path, "is not an OpenEXR file");
   }
+  checkExrAttributeSizes(path);
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
@@ -122,6 +167,7 @@ ExrDepth readExrDepth(const std::string& path) {
 cv::Size readExrSize(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw FileNotFoundError(path, "depth image not found");
+  checkExrAttributeSizes(path);
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
