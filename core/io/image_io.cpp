@@ -244,7 +244,8 @@ cv::Size readImageSize(const std::string& path, const std::string& role) {
   prefix.resize(static_cast<size_t>(in.gcount()));
   return headerSize(
       [&](std::uint64_t offset, size_t n) {
-        if (offset + n <= prefix.size()) return prefix.substr(static_cast<size_t>(offset), n);
+        // (not offset + n: a TIFF's directory offset near 2^64 wrapped the sum, found by fuzz_imported_frame)
+        if (offset <= prefix.size() && n <= prefix.size() - offset) return prefix.substr(static_cast<size_t>(offset), n);
         std::string out(n, '\0');
         in.clear();
         in.seekg(static_cast<std::streamoff>(offset));

@@ -22,6 +22,7 @@
 #include "core/camera/rig.h"
 #include "core/forest/model_file.h"
 #include "core/io/exr_depth.h"
+#include "core/io/image_io.h"
 #include "core/io/indexed_png.h"
 #include "core/io/recording.h"
 #include "core/labels/class_table_json.h"
@@ -357,6 +358,28 @@ TEST(FuzzRegression, ExrHeaderAttributeLargerThanTheFileIsRefused) {
     }
   }
   EXPECT_LT(peakRssMb() - before, 64);
+}
+
+// fuzz_imported_frame (run 4): a big-endian BigTIFF whose directory offset is near 2^64 wrapped
+// readImageSize's "offset + n within the first 4 KiB" check, and std::string::substr threw
+// std::out_of_range. The found input:
+TEST(FuzzRegression, TiffDirectoryOffsetNearTwoToThe64IsBadInput) {
+  static const char found[] =
+    "\x4d\x4d\x00\x2b\x04\x08\x5c\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xf0\xe6\x4f\x00\x81\xd8\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+    "\x00\x82";
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "depth.tiff", std::string(found, sizeof found - 1));
+  try {
+    (void)readImageSize(path, "depth");
+    FAIL() << "read";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
