@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/frame_source.h"
 #include "app/tofcli/segmentation_options.h"
 #include "app/tofcli/version.h"
 #include "core/error/errors.h"
@@ -148,24 +149,6 @@ std::string classSummary(const ob::ObjectDatabase& db) {
   return s;
 }
 
-/// Frames of a recording folder or any source `tofcli import` reads.
-struct Frames {
-  std::unique_ptr<tof::RecordingReader> reader;
-  std::unique_ptr<tof::ImportPlan> plan;
-  Frames(const std::string& path, const std::string& format) {
-    if (std::filesystem::exists(std::filesystem::path(path) / "recording.json")) {
-      reader = std::make_unique<tof::RecordingReader>(path);
-    } else {
-      if (!std::filesystem::exists(path)) throw tof::FileNotFoundError(path, "no such recording or import source");
-      tof::ImportOptions options;
-      options.format = format;
-      plan = std::make_unique<tof::ImportPlan>(tof::planImport(path, options));
-    }
-  }
-  int count() const { return reader ? reader->frameCount() : static_cast<int>(plan->frames.size()); }
-  const tof::Rig& rig() const { return reader ? reader->rig() : plan->info.rig; }
-  tof::Frame frame(int i) const { return reader ? reader->readFrame(i) : tof::loadImportedFrame(*plan, i); }
-};
 
 nlohmann::json predictionJson(const ob::ObjectPrediction& p, const std::vector<std::string>& classes) {
   nlohmann::json post = nlohmann::json::object();
@@ -432,7 +415,7 @@ void registerObjectModelCommands(CLI::App* objects) {
         if (!note.empty()) std::printf("note: %s\n", note.c_str());
         return;
       }
-      const Frames frames(a->recording, a->format);
+      const FrameSource frames(a->recording, a->format);
       nlohmann::json list = nlohmann::json::array();
       long objectsFound = 0;
       for (int i = 0; i < frames.count(); ++i) {

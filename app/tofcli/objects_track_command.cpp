@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/frame_source.h"
 #include "app/tofcli/segmentation_options.h"
 #include "core/error/errors.h"
 #include "core/importers/import_plan.h"
@@ -20,25 +21,6 @@ namespace tofcli {
 namespace {
 
 namespace ob = tof::objects;
-
-/// A recording folder, or any import source read through its import plan.
-struct TrackFrames {
-  std::unique_ptr<tof::RecordingReader> reader;
-  std::unique_ptr<tof::ImportPlan> plan;
-  TrackFrames(const std::string& path, const std::string& format) {
-    if (format == "auto" && std::filesystem::exists(std::filesystem::path(path) / "recording.json")) {
-      reader = std::make_unique<tof::RecordingReader>(path);
-    } else {
-      if (!std::filesystem::exists(path)) throw tof::FileNotFoundError(path, "no such recording or import source");
-      tof::ImportOptions options;
-      options.format = format;
-      plan = std::make_unique<tof::ImportPlan>(tof::planImport(path, options));
-    }
-  }
-  int count() const { return reader ? reader->frameCount() : static_cast<int>(plan->frames.size()); }
-  const tof::Rig& rig() const { return reader ? reader->rig() : plan->info.rig; }
-  tof::Frame frame(int i) const { return reader ? reader->readFrame(i) : tof::loadImportedFrame(*plan, i); }
-};
 
 }  // namespace
 
@@ -98,7 +80,7 @@ void registerObjectTrackCommand(CLI::App* objects) {
     ts.validate();
     std::shared_ptr<const ob::ObjectClassifier> classifier;
     if (a->model != "none") classifier = std::make_shared<const ob::ObjectClassifier>(ob::readObjectModel(a->model).classifier);
-    const TrackFrames frames(a->recording, a->format);
+    const FrameSource frames(a->recording, a->format, true);
     const int count = a->maxFrames > 0 ? std::min(a->maxFrames, frames.count()) : frames.count();
     if (count < 1) throw tof::BadInputError(a->recording, "the recording has no frame to track");
     tof::JobControl job;
