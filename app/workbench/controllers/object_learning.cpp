@@ -288,7 +288,8 @@ void ObjectLearningController::retrain() {
         for (size_t i = 0; i < views.size(); ++i)
           for (const objects::LabelledObject& o : objects)
             if (o.sequence == views[i].recording && o.frame == views[i].frame && o.className == views[i].className) {
-              out->thumbnails[i] = thumbnailOf(o.object, reader(o.sequence).readFrame(o.frame).depth);
+              // The colour crop is the object's own; only without one is the frame read again, for its depth.
+              out->thumbnails[i] = thumbnailOf(o.object, o.object.colourCrop.empty() ? reader(o.sequence).readFrame(o.frame).depth : cv::Mat());
               break;
             }
         if (!train) return;
