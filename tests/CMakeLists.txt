@@ -108,6 +108,12 @@ target_link_libraries(tof_objects_export_tests PRIVATE tof_workbench_app Qt6::Te
 target_compile_definitions(tof_objects_export_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 add_test(NAME objects_export COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_export_tests>)
 set_tests_properties(objects_export PROPERTIES LABELS gui TIMEOUT 300)
+# Learn an object by showing it, recognise it on another recording, track it against the truth.
+add_executable(tof_objects_learn_track_tests app/objects_learn_track_test.cpp)
+target_link_libraries(tof_objects_learn_track_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgproc)
+target_compile_definitions(tof_objects_learn_track_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+add_test(NAME objects_learn_track COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_learn_track_tests>)
+set_tests_properties(objects_learn_track PROPERTIES LABELS gui TIMEOUT 300)
 
 # Workspaces (app/workbench/workspaces): Ctrl+1..5, remembered arrangements, the views' share.
 add_executable(tof_workspaces_tests app/workspaces_test.cpp)
