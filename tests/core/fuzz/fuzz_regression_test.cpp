@@ -1,6 +1,26 @@
 // Regression tests for what the fuzz targets (fuzz/, docs/reliability.md) found: each input that
 // crashed a reader, leaked, hung or allocated above the reader's bound, now refused with a
 // tof::Error naming the file. Named by fuzz target; the inputs are inline bytes (minimized).
+#include <ImfBoxAttribute.h>
+#include <ImfChannelList.h>
+#include <ImfChromaticitiesAttribute.h>
+#include <ImfDeepImageStateAttribute.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfEnvmapAttribute.h>
+#include <ImfFloatVectorAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIntAttribute.h>
+#include <ImfKeyCodeAttribute.h>
+#include <ImfMatrixAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfPreviewImageAttribute.h>
+#include <ImfRationalAttribute.h>
+#include <ImfStringAttribute.h>
+#include <ImfStringVectorAttribute.h>
+#include <ImfTiledOutputFile.h>
+#include <ImfTimeCodeAttribute.h>
+#include <ImfVecAttribute.h>
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
@@ -358,6 +378,165 @@ TEST(FuzzRegression, ExrHeaderAttributeLargerThanTheFileIsRefused) {
     }
   }
   EXPECT_LT(peakRssMb() - before, 64);
+}
+
+// fuzz_imported_frame (run 5, out-of-memory): a 392-byte OpenEXR depth image whose "channels"
+// attribute states 55 bytes while its channel list (read by OpenEXR up to its terminator) runs
+// past them; OpenEXR then read the following bytes as an opaque attribute of 1.6 GB, which the
+// walk by stated sizes never saw. Values are now walked as OpenEXR reads them. The found input:
+TEST(FuzzRegression, ExrChannelListRunningPastItsStatedSizeIsRefused) {
+  static const char found[] =
+    "\x76\x2f\x31\x01\x02\x00\x00\x00\x63\x68\x61\x6e\x6e\x65\x6c\x73\x00\x63\x68\x6c\x69\x73\x74\x00"
+    "\x37\x00\x00\x00\x42\x00\x01\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x01\x00\x00\x00\x47\x00"
+    "\x01\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x01\x00\x00\x00\x52\x00\x01\x00\x00\x00\x46\x00"
+    "\x01\x01\x00\x00\x01\x00\x01\x00\x00\xff\xdb\x00\x43\x00\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01"
+    "\xa0\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x00\x49\x01\x49\x2b\x00"
+    "\x34\x00\x00\x00\x00\x01\x00\x00\x00\x01\x00\x00\x80\x00\x63\x6f\x6d\x70\x72\x65\x73\x73\x69\x6f"
+    "\x6e\x00\x63\x68\x61\x6e\x6e\x65\x6c\x73\x63\x6f\x6d\x70\x72\x65\x73\x73\x69\x6f\x6e\x00\x01\x00"
+    "\x00\x00\x03\x64\x61\x74\x61\x57\x6f\xc1\x9f\xee\xfc\xa8\x16\xb7\x3d\x9f\xca\x4d\x36\xaf\xb1\x18"
+    "\x38\x57\xa4\x8d\x97\x35\x5d\xc9\xbf\x96\x89\x20\xe8\x55\xff\x71\x73\x61\x06\xa6\xc0\xbf\x25\x5e"
+    "\xda\x5c\xca\xde\xc1\x3f\x6e\x09\xfe\x6d\x53\xe0\x5f\xcd\x2b\xf8\x67\xb9\x94\xbd\x83\x7f\xdc\x12"
+    "\xfc\xdb\xa6\xc0\xbf\x9a\xd7\x35\x47\x54\x9a\x0a\xc3\x40\x2d\x46\xeb\x6a\xe4\x5a\x7b\x7d\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff"
+    "\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xd2\x6e\xe3\x56\x3e\x6c\x9b\x7f\x73\x96\xff\xe6\xb8\x5f"
+    "\xcc\xbf\x05\xb3\x13\xfc\x6b\xd6\x61\x6e\x61\x6b\x04\xe0\x2b\xba\x31\x13\x82\xe0\x9f\x12\x68\x27"
+    "\x01\x01\x00\x00\x01\x0f\x35\x7f\x35\xdf\xe0\x5f\x66\x0b\xfe\x6d\xda\x59\x72\xf3\x00\xb5\xb6\x41"
+    "\xc1\xfa\x7b\xf3\xb9\xd9\x0f\x3b\x15\xf0\x2f\x11\xf8\x57\x1b\x05\xfc\x03\xff\x76\x48\xe5\x34\xf4"
+    "\xde\xf3\xef\xff\x91\xbb\x0d\x91";
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "depth.exr", std::string(found, sizeof found - 1));
+  const long before = peakRssMb();
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0)
+        (void)readExrSize(path);
+      else
+        (void)readExrDepth(path);
+      ADD_FAILURE() << "read";
+    } catch (const BadInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("\"channels\" (chlist) states 55 bytes"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_LT(peakRssMb() - before, 64);
+}
+
+// The walk above refuses a value whose stated size differs from what OpenEXR reads of it; files
+// OpenEXR writes (every attribute type it knows, scan lines and tiles) must still be read, and the
+// damaged sizes the walk checks are refused naming the attribute.
+std::string writeExrWithEveryAttributeType(const test::TempDir& dir, const std::string& name, bool tiled) {
+  const int w = 6, h = 4;
+  Imf::Header header(w, h);
+  header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  header.insert("note", Imf::StringAttribute("depth in metres"));
+  header.insert("cameras", Imf::StringVectorAttribute({"tof", "", "colour camera"}));
+  header.insert("weights", Imf::FloatVectorAttribute({0.5f, 1.5f, 2.5f}));
+  header.insert("frame", Imf::IntAttribute(7));
+  header.insert("scale", Imf::DoubleAttribute(0.001));
+  header.insert("rate", Imf::RationalAttribute(Imf::Rational(30000, 1001)));
+  header.insert("keyCode", Imf::KeyCodeAttribute(Imf::KeyCode(1, 2, 3, 4, 5, 4, 64)));
+  header.insert("timeCode", Imf::TimeCodeAttribute(Imf::TimeCode(1, 2, 3, 4)));
+  header.insert("chromaticities", Imf::ChromaticitiesAttribute(Imf::Chromaticities()));
+  header.insert("envmap", Imf::EnvmapAttribute(Imf::ENVMAP_LATLONG));
+  header.insert("deepImageState", Imf::DeepImageStateAttribute(Imf::DIS_TIDY));
+  header.insert("worldToCamera", Imf::M44fAttribute(Imath::M44f()));
+  header.insert("intrinsics", Imf::M33dAttribute(Imath::M33d(500, 0, 320, 0, 500, 240, 0, 0, 1)));
+  header.insert("origin", Imf::V3dAttribute(Imath::V3d(1, 2, 3)));
+  header.insert("grid", Imf::V2iAttribute(Imath::V2i(w, h)));
+  header.insert("crop", Imf::Box2fAttribute(Imath::Box2f(Imath::V2f(0, 0), Imath::V2f(1, 1))));
+  Imf::PreviewImage preview(3, 2);
+  header.setPreviewImage(preview);
+  std::vector<float> z(w * h);
+  for (int i = 0; i < w * h; ++i) z[static_cast<size_t>(i)] = 0.5f + 0.25f * static_cast<float>(i);
+  Imf::FrameBuffer frame;
+  frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * w));
+  const std::string path = dir.str(name);
+  if (tiled) {
+    header.setTileDescription(Imf::TileDescription(4, 4, Imf::ONE_LEVEL));
+    Imf::TiledOutputFile f(path.c_str(), header);
+    f.setFrameBuffer(frame);
+    f.writeTiles(0, f.numXTiles() - 1, 0, f.numYTiles() - 1);
+  } else {
+    Imf::OutputFile f(path.c_str(), header);
+    f.setFrameBuffer(frame);
+    f.writePixels(h);
+  }
+  return path;
+}
+
+// The offset of the 4-byte stated size of the attribute `name` of type `type`.
+size_t exrAttributeSizeAt(const std::string& bytes, const std::string& name, const std::string& type) {
+  const std::string key = name + std::string(1, '\0') + type + std::string(1, '\0');
+  const size_t at = bytes.find(key);
+  EXPECT_NE(at, std::string::npos) << name;
+  return at + key.size();
+}
+
+TEST(FuzzRegression, ExrAttributeWalkReadsWhatOpenExrWritesAndRefusesDamagedSizes) {
+  test::TempDir dir;
+  for (const bool tiled : {false, true}) {
+    const std::string path = writeExrWithEveryAttributeType(dir, tiled ? "tiled.exr" : "scanlines.exr", tiled);
+    EXPECT_EQ(readExrSize(path), cv::Size(6, 4));
+    const ExrDepth depth = readExrDepth(path);
+    ASSERT_EQ(depth.depth.size(), cv::Size(6, 4));
+    EXPECT_FLOAT_EQ(depth.depth.at<float>(3, 5), 0.5f + 0.25f * 23);
+  }
+  std::ifstream in(dir.str("scanlines.exr"), std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  struct Damage {
+    std::string name, type;
+    std::int32_t statedDelta;  // added to the stated size
+    size_t patchOffset;        // from the value's start, 0 for none
+    std::int32_t patch;
+    std::string expected;
+  };
+  const Damage damages[] = {
+      {"frame", "int", 1, 0, 0, "\"frame\" (int) states 5 bytes, a int value has 4"},
+      {"crop", "box2f", -4, 0, 0, "\"crop\" (box2f) states 12 bytes, a box2f value has 16"},
+      {"channels", "chlist", -1, 0, 0, "\"channels\" (chlist) states 18 bytes, its channel list runs past them"},
+      {"channels", "chlist", 4, 0, 0, "\"channels\" (chlist) states 23 bytes, its channel list ends after 19"},
+      {"cameras", "stringvector", 0, 1, 0x40000000, "\"cameras\" (stringvector) states 28 bytes, one of its strings claims"},
+      {"preview", "preview", 0, 1, 0x10000, "\"preview\" (preview) states 32 bytes, its preview image is 3x65536 pixels"},
+      {"weights", "floatvector", -1, 0, 0, "\"weights\" (floatvector) states 11 bytes, not a whole number of floats"},
+  };
+  for (const Damage& d : damages) {
+    std::string bad = good;
+    const size_t sizeAt = exrAttributeSizeAt(bad, d.name, d.type);
+    std::int32_t stated;
+    std::memcpy(&stated, bad.data() + sizeAt, 4);
+    stated += d.statedDelta;
+    std::memcpy(bad.data() + sizeAt, &stated, 4);
+    // the preview's height or a string vector's first length
+    if (d.patchOffset != 0) std::memcpy(bad.data() + sizeAt + 4 + (d.type == "preview" ? 4 : 0), &d.patch, 4);
+    const std::string path = writeBytes(dir, "damaged.exr", bad);
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0)
+          (void)readExrSize(path);
+        else
+          (void)readExrDepth(path);
+        ADD_FAILURE() << d.expected << ": read";
+      } catch (const BadInputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(d.expected), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// The real files: ClearGrasp's D435 depth images (written by OpenEXR through OpenCV) are read.
+TEST(FuzzRegression, ExrAttributeWalkReadsClearGraspDepth) {
+  std::string dirPath;
+  TOF_REQUIRE_SHARED_DATA("cleargrasp_d435_exr/d435", dirPath);
+  int read = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dirPath)) {
+    if (entry.path().extension() != ".exr") continue;
+    const ExrDepth depth = readExrDepth(entry.path().string());
+    EXPECT_EQ(depth.depth.size(), readExrSize(entry.path().string())) << entry.path();
+    EXPECT_GT(depth.depth.cols, 0);
+    ++read;
+  }
+  EXPECT_EQ(read, 8);
 }
 
 // fuzz_imported_frame (run 4): a big-endian BigTIFF whose directory offset is near 2^64 wrapped
