@@ -27,8 +27,10 @@ add_library(tof_core STATIC
   labels/class_table.cpp
   labels/class_table_json.cpp
   labels/label_edit.cpp
+  labels/label_journal.cpp
   labels/seed_classes.cpp
   project/project.cpp
+  project/label_recovery.cpp
   project/label_export.cpp
   project/project_setup.cpp
   project/class_edits.cpp

@@ -31,6 +31,7 @@ add_executable(tof_core_tests
   core/project/project_setup_test.cpp
   core/project/class_edits_test.cpp
   core/labels/label_edit_test.cpp
+  core/labels/label_journal_test.cpp
   core/imaging/colour_map_test.cpp
   core/imaging/overlay_test.cpp
   core/synth/synth_test.cpp
