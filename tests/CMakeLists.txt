@@ -115,6 +115,11 @@ target_link_libraries(tof_objects_learn_track_tests PRIVATE tof_workbench_app Qt
 target_compile_definitions(tof_objects_learn_track_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 add_test(NAME objects_learn_track COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_learn_track_tests>)
 set_tests_properties(objects_learn_track PROPERTIES LABELS gui TIMEOUT 300)
+# The Objects workspace's settings kept from one session to the next.
+add_executable(tof_objects_settings_tests app/objects_settings_test.cpp)
+target_link_libraries(tof_objects_settings_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+add_test(NAME objects_settings COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_settings_tests>)
+set_tests_properties(objects_settings PROPERTIES LABELS gui TIMEOUT 300)
 
 # Workspaces (app/workbench/workspaces): Ctrl+1..5, remembered arrangements, the views' share.
 add_executable(tof_workspaces_tests app/workspaces_test.cpp)

@@ -3289,6 +3289,18 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>There is no model: load one, or learn objects first.</source>
         <translation>Es gibt kein Modell: Laden Sie eines oder lernen Sie zuerst Objekte.</translation>
     </message>
+    <message>
+        <source>%1 = &apos;%2&apos; is not a number</source>
+        <translation>%1 = &apos;%2&apos; ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1 = &apos;%2&apos; is not a whole number</source>
+        <translation>%1 = &apos;%2&apos; ist keine ganze Zahl</translation>
+    </message>
+    <message>
+        <source>The Objects workspace&apos;s segmentation settings kept from the last session were not used (%1 in %2): the defaults are.</source>
+        <translation>Die in der letzten Sitzung gespeicherten Segmentierungseinstellungen des Objekte-Arbeitsbereichs wurden nicht verwendet (%1 in %2): Es gelten die Voreinstellungen.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::OpenReaction</name>

@@ -12,6 +12,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTranslator>
 #include <QTemporaryDir>
@@ -89,6 +90,7 @@ class ObjectsExportTest : public QObject {
 
 void ObjectsExportTest::initTestCase() {
   qApp->setProperty("tof_no_dialogs", true);
+  QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier session kept
   QVERIFY(dir_.isValid());
   views_ = dir_.filePath("views");
   tof::synth::SynthSettings s;

@@ -150,7 +150,7 @@ void ObjectsLearnTrackTest::step(int key, int frame) {
 void ObjectsLearnTrackTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
-  QSettings().remove("objects");  // segmentation settings an earlier run kept
+  QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier run kept
   learnSettings_ = trackSettings(5, kLearnFrames);
   const std::uint64_t other = seedWithTheSameObjectsSwapped(learnSettings_, 100);
   QVERIFY2(other > 0, "no seed holds the same two objects");
@@ -321,7 +321,7 @@ void ObjectsLearnTrackTest::trackingItFollowsTheTruthWithin2Cm() {
 
 void ObjectsLearnTrackTest::cleanupTestCase() {
   delete window_;
-  QSettings().remove("objects");
+  QSettings("ToFWorkbench", "tofworkbench").remove("objects");
 }
 
 int main(int argc, char** argv) {

@@ -12,6 +12,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QDoubleSpinBox>
@@ -98,6 +99,7 @@ bool ObjectsWorkspaceTest::waitRecognised(int timeoutMs) {
 void ObjectsWorkspaceTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
+  QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier session kept
   // The recording shown: object-mix frames (two or three objects each) of the SR4000-like rig.
   tof::synth::SynthSettings mix;
   mix.kind = tof::synth::SceneKind::ObjectMix;

@@ -229,6 +229,14 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
       updateEnabled();
       Q_EMIT settingsChanged();
     });
+  // The tolerance box edits the grid's cell or the neighbour distance, whichever method is
+  // chosen; the other keeps its value for when its method is chosen again.
+  connect(tolerance_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double cm) {
+    if (static_cast<ComponentMethod>(components_->currentData().toInt()) == ComponentMethod::OrganizedComponents)
+      base_.neighbourDistance = cm / 100.0;
+    else
+      base_.cellSize = cm / 100.0;
+  });
   for (QDoubleSpinBox* b : {bandMin_, bandMax_, tray_, tolerance_, maxSize_})
     connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ObjectsPanel::settingsChanged);
   connect(minPoints_, qOverload<int>(&QSpinBox::valueChanged), this, &ObjectsPanel::settingsChanged);

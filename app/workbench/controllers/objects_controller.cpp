@@ -1,8 +1,12 @@
 #include "app/workbench/controllers/objects_controller.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
-#include <algorithm>
+#include <QSettings>
 #include <QStringList>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
 
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/workbench_state.h"
@@ -35,13 +39,91 @@ QString describeModel(const objects::ObjectModel& m) {
       .arg(QString::fromStdString(objects::descriptorNames(c.kinds())));
 }
 
+/// Where the panel's segmentation settings are kept from one session to the next (the
+/// workbench's QSettings): what a user set up for their table and camera stays set.
+constexpr char kSettingsGroup[] = "objects/segmentation";
+
+QSettings appSettings() { return QSettings("ToFWorkbench", "tofworkbench"); }
+
+void storeSettings(const objects::SegmentationSettings& s) {
+  QSettings q = appSettings();
+  q.beginGroup(kSettingsGroup);
+  q.setValue("components", QString::fromStdString(objects::componentMethodName(s.components)));
+  q.setValue("plane", QString::fromStdString(objects::planeMethodName(s.plane)));
+  q.setValue("band_min_m", s.bandMin);
+  q.setValue("band_max_m", s.bandMax);
+  q.setValue("tray_distance_m", s.trayDistance);
+  q.setValue("cell_size_m", s.cellSize);
+  q.setValue("neighbour_distance_m", s.neighbourDistance);
+  q.setValue("max_object_size_m", s.maxObjectSize);
+  q.setValue("min_points", s.minPoints);
+}
+
+/// The settings storeSettings kept, over the defaults. When one of them cannot be read, or
+/// together they are not valid (a hand-edited file, another version's), none is used: the
+/// defaults are returned and `refused` says which and why.
+objects::SegmentationSettings restoredSettings(QString& refused) {
+  objects::SegmentationSettings s;
+  QSettings q = appSettings();
+  q.beginGroup(kSettingsGroup);
+  QStringList bad;
+  auto number = [&](const char* key, double& field) {
+    if (!q.contains(key)) return;
+    bool ok = false;
+    const double v = q.value(key).toDouble(&ok);
+    if (ok && std::isfinite(v))
+      field = v;
+    else
+      bad << QCoreApplication::translate("tof::workbench::ObjectsController", "%1 = '%2' is not a number")
+                 .arg(key, q.value(key).toString());
+  };
+  try {
+    if (q.contains("components")) s.components = objects::parseComponentMethod(q.value("components").toString().toStdString());
+    if (q.contains("plane")) s.plane = objects::parsePlaneMethod(q.value("plane").toString().toStdString());
+  } catch (const Error& e) {
+    bad << widgets::coreErrorText(e);
+  }
+  number("band_min_m", s.bandMin);
+  number("band_max_m", s.bandMax);
+  number("tray_distance_m", s.trayDistance);
+  number("cell_size_m", s.cellSize);
+  number("neighbour_distance_m", s.neighbourDistance);
+  number("max_object_size_m", s.maxObjectSize);
+  if (q.contains("min_points")) {
+    bool ok = false;
+    const int v = q.value("min_points").toInt(&ok);
+    if (ok)
+      s.minPoints = v;
+    else
+      bad << QCoreApplication::translate("tof::workbench::ObjectsController", "%1 = '%2' is not a whole number")
+                 .arg("min_points", q.value("min_points").toString());
+  }
+  if (bad.isEmpty()) {
+    try {
+      s.validate();
+      return s;
+    } catch (const Error& e) {
+      bad << widgets::coreErrorText(e);
+    }
+  }
+  refused = QCoreApplication::translate("tof::workbench::ObjectsController",
+                                        "The Objects workspace's segmentation settings kept from the last session were not used "
+                                        "(%1 in %2): the defaults are.")
+                .arg(bad.join("; "), q.fileName());
+  return {};
+}
+
 }  // namespace
 
 ObjectsController::ObjectsController(WorkbenchState& state, FrameDisplay* display, widgets::ObjectsPanel* panel,
                                      widgets::TimelineStrip* timeline, widgets::TaskScheduler* tasks, std::function<bool()> objectsOpen,
                                      QObject* parent)
     : QObject(parent), s_(state), display_(display), panel_(panel), timeline_(timeline), tasks_(tasks), open_(std::move(objectsOpen)) {
+  QString refused;
+  panel_->setSettings(restoredSettings(refused));
+  if (!refused.isEmpty()) QTimer::singleShot(0, this, [this, refused] { Q_EMIT message(refused, 20000); });
   connect(panel_, &widgets::ObjectsPanel::settingsChanged, this, [this] {
+    storeSettings(panel_->settings());
     ++version_;
     recognise();
   });
