@@ -23,6 +23,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AVFORMAT REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash>=0.8)
 
+# tofcli train/predict/evaluate --mpi (core/distributed, library tof_mpi): on when MPI is found.
+if(NOT TOF_BUILD_FUZZERS)
+  find_package(MPI COMPONENTS C)
+endif()
+option(TOF_WITH_MPI "Build tof_mpi: tofcli train, predict and evaluate --mpi over MPI (docs/scale-out.md)" ${MPI_C_FOUND})
+if(TOF_WITH_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "TOF_WITH_MPI is on but CMake's FindMPI found no MPI (Debian: libopenmpi-dev openmpi-bin)")
+endif()
+
 # The fuzz build (TOF_BUILD_FUZZERS) needs only what tof_core links: no PCL, Qt or VTK.
 if(TOF_BUILD_FUZZERS)
   return()

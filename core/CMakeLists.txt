@@ -85,6 +85,7 @@ add_library(tof_core STATIC
   calib/calibration_report.cpp
   calib/depth_check.cpp
   calib/image_sets.cpp
+  distributed/communicator.cpp
   forest/forest.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp
@@ -148,6 +149,14 @@ target_compile_definitions(tof_core PRIVATE TOF_MODULE_BUILD_DIR="${CMAKE_BINARY
 set_source_files_properties(geometry/detail/pcl_peers_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS TOF_MODULE_RELATIVE_DIR="${CMAKE_INSTALL_LIBDIR}/tofworkbench")
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# MPI behind core/distributed/communicator.h (issue 25): tof_mpi, only when FindMPI finds it;
+# tof_core never links MPI. What links tof_mpi gets TOF_HAVE_MPI.
+if(TOF_WITH_MPI)
+  add_library(tof_mpi STATIC distributed/mpi_communicator.cpp)
+  target_link_libraries(tof_mpi PUBLIC tof_core MPI::MPI_C PRIVATE tof_warnings)
+  target_compile_definitions(tof_mpi INTERFACE TOF_HAVE_MPI=1)
+endif()
 
 # The fuzz build has no PCL: the readers never load the module.
 if(TOF_BUILD_FUZZERS)

@@ -13,6 +13,7 @@ PACKAGES=(
   libopenexr-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin  # MPI: VTK's exported targets name it; tofcli --mpi (tof_mpi, docs/scale-out.md) and its tests run mpirun
   xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core
   python3-sklearn
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module tofworkbench and its tests (python/)

@@ -20,6 +20,7 @@ CORE_MODULES = {
     "error": [],
     "memory": [],
     "task": ["error"],
+    "distributed": ["error"],  # the processes that train together (communicator.h; MPI in tof_mpi)
     "serial": ["error"],
     "camera": ["error", "serial"],
     "labels": ["error", "serial"],
@@ -35,7 +36,7 @@ CORE_MODULES = {
     "synth": ["camera", "error", "geometry", "io", "labels", "project", "serial", "task"],
     "project": ["error", "io", "labels", "serial", "task"],
     "features": ["camera", "error", "geometry", "io", "labels", "memory", "preprocess", "project", "task"],
-    "forest": ["error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
+    "forest": ["distributed", "error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
     "objects": ["camera", "error", "forest", "geometry", "importers", "io", "registration", "serial", "synth", "task"],
     "edit": ["error", "labels", "project"],
     "experiments": ["error", "evaluation", "features", "forest", "importers", "serial", "synth", "task"],

@@ -15,6 +15,7 @@ add_executable(tofcli
   depth_check_command.cpp
   forest_bench_command.cpp
   forest_commands.cpp
+  distributed_commands.cpp
   sweep_command.cpp
   sweep_plot.cpp
   bench_command.cpp
@@ -31,6 +32,10 @@ add_executable(tofcli
 )
 target_link_libraries(tofcli PRIVATE tof_core tof_warnings CLI11::CLI11 TBB::tbb opencv_ml nlohmann_json::nlohmann_json
   tof_build_info)
+# --mpi on train, predict and evaluate (distributed_commands.cpp) when MPI is found.
+if(TOF_WITH_MPI)
+  target_link_libraries(tofcli PRIVATE tof_mpi)
+endif()
 # --version: the build commit (cmake/TofBuildInfo.cmake) and PCL's version (the module links it).
 include(TofBuildInfo)
 add_dependencies(tofcli tof_build_info_header)

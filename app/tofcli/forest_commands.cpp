@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/tofcli/cli_common.h"
+#include "app/tofcli/distributed_commands.h"
 #include "app/tofcli/training_options.h"
 #include "app/tofcli/version.h"
 #include "core/error/errors.h"
@@ -43,7 +44,7 @@ void registerTrain(CLI::App& app) {
     std::vector<std::string> classes;
     SettingsOptions settings;
     int holdoutEvery = 0, threads = 0;
-    bool quiet = false;
+    bool quiet = false, mpi = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("train", "Train a per-pixel forest on labelled recordings or projects");
@@ -51,6 +52,9 @@ void registerTrain(CLI::App& app) {
       "Inputs are recording folders (trained on their ground truth) or project folders (on the painted labels).\n"
       "The model file holds the forest, the feature and preprocessing settings, the classes and provenance;\n"
       "`tofcli predict` needs only it and a recording. Nothing is written if training fails or is cancelled.\n"
+      "With --mpi under mpirun -np N (or srun) the frames are split across the N processes and the model file is\n"
+      "the one a single process writes (docs/scale-out.md). With SOURCE_DATE_EPOCH set the file records that time\n"
+      "as created and no training time, so that the same data and settings give the same bytes.\n"
       "Example: tofcli train views/ --features texture-depth-0.1 --holdout-every 4 -o views.tofforest");
   cmd->add_option("inputs", o->inputs, "Recording or project folders")->required();
   cmd->add_option("-o,--out", o->out, "Model file to write")->required();
@@ -64,10 +68,12 @@ void registerTrain(CLI::App& app) {
       ->delimiter(',');
   o->settings.add(cmd);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  cmd->add_flag("--mpi", o->mpi, "Train on the processes of an MPI launch (mpirun -np N, srun), frames split across them");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
     const TrainingSettings s = o->settings.resolve();
+    if (o->mpi) return trainMpi({o->inputs, o->classes, o->out, o->frames, o->card, s, o->holdoutEvery, o->quiet});
     checkWritable(o->out);
     if (!o->card.empty()) checkWritable(o->card);
     tof::JobControl job;
@@ -95,6 +101,7 @@ void registerTrain(CLI::App& app) {
     model.provenance.software = softwareVersion("train");
     model.provenance.sources = data.sources;
     model.provenance.trainingSeconds += prepared;
+    applySourceDateEpoch(model.provenance);
     std::printf("trained %d trees on %ld pixels of %d frames, %d classes, %zu node functions used, %.1f s\n", s.forest.trees,
                 model.provenance.trainingPixels, model.provenance.trainingFrames, model.classCount(), model.functions.size(),
                 model.provenance.trainingSeconds);
@@ -123,7 +130,7 @@ void registerTrain(CLI::App& app) {
 void registerPredict(CLI::App& app) {
   struct Options {
     std::string model, recording, out, frames;
-    bool noPosteriors = false, overwrite = false, quiet = false;
+    bool noPosteriors = false, overwrite = false, quiet = false, mpi = false;
     int threads = 0;
   };
   auto o = std::make_shared<Options>();
@@ -139,9 +146,11 @@ void registerPredict(CLI::App& app) {
   cmd->add_flag("--no-posteriors", o->noPosteriors, "Write labels and entropy only");
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing output folder");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  cmd->add_flag("--mpi", o->mpi, "Split the frames across the processes of an MPI launch (mpirun -np N, srun)");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
+    if (o->mpi) return predictMpi({o->model, o->recording, o->out, o->frames, !o->noPosteriors, o->overwrite, o->quiet});
     const tof::forest::PixelModel model = tof::forest::readPixelModel(o->model);
     if (fs::exists(o->out) && !o->overwrite) throw tof::WriteError(o->out, "exists; pass --overwrite to replace it");
     checkWritable(fs::absolute(o->out).string());
@@ -166,7 +175,7 @@ void registerEvaluate(CLI::App& app) {
     std::string model, frames, json, csv;
     std::vector<std::string> inputs;
     int threads = 0;
-    bool quiet = false;
+    bool quiet = false, mpi = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("evaluate", "Accuracy of a model on labelled recordings or projects");
@@ -178,9 +187,11 @@ void registerEvaluate(CLI::App& app) {
   cmd->add_option("--json", o->json, "Also write the figures as JSON");
   cmd->add_option("--csv", o->csv, "Also write the confusion matrix as CSV");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  cmd->add_flag("--mpi", o->mpi, "Split the frames across the processes of an MPI launch (mpirun -np N, srun)");
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
+    if (o->mpi) return evaluateMpi({o->model, o->frames, o->json, o->csv, o->inputs, o->quiet});
     const tof::forest::PixelModel model = tof::forest::readPixelModel(o->model);
     for (const auto& p : {o->json, o->csv})
       if (!p.empty()) checkWritable(p);

@@ -10,12 +10,17 @@
 #include <atomic>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <tuple>
 #include <mutex>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "core/distributed/communicator.h"
 #include "core/error/errors.h"
+#include "core/forest/sharded_training.h"
 #include "core/memory/huge_pages.h"
 
 namespace tof::forest {
@@ -89,11 +94,14 @@ class LazyColumns {
   cv::Mat columns_;
 };
 
-/// A node's examples as its threshold search reads them: idx[begin, begin + n) of the tree's
-/// rows, their labels as slots of the classes present at the node, and those classes' weights
-/// and weighted counts.
+/// A node's examples as its threshold search reads them: idx[begin, begin + n) of this process's
+/// rows of the tree, `nAll` examples on all processes together, of which `first` lie on the
+/// processes before this one (every process holds a contiguous block of the rows, in rank
+/// order, so the node's examples in global row order are the processes' in turn); their labels
+/// as slots of the classes present at the node, and those classes' weights and weighted counts.
 struct NodeExamples {
   int begin, n;
+  long first, nAll;
   const int* candidates;
   int tries;
   const int* label;
@@ -148,33 +156,67 @@ struct Builder {
   const ForestSettings& s;
   const std::vector<double>& classWeight;
   const JobControl& job;
+  distributed::Communicator& comm;  ///< the processes growing this tree together (each with its rows)
+  int cols;                         ///< feature columns (a process may hold no rows)
   std::mt19937_64 rng;
   Tree tree;
   std::vector<int> idx;
 
-  int makeLeaf(const std::vector<double>& hist, double total, int samples) {
+  int makeLeaf(const std::vector<double>& hist, double total, long samples) {
     std::vector<float> dist(hist.size());
     for (size_t c = 0; c < hist.size(); ++c) dist[c] = total > 0 ? static_cast<float>(hist[c] / total) : 0.0f;
     tree.leaves.push_back(std::move(dist));
     Node n;
     n.leaf = static_cast<int>(tree.leaves.size() - 1);
-    n.samples = samples;
+    n.samples = static_cast<int>(samples);
     tree.nodes.push_back(n);
     return static_cast<int>(tree.nodes.size() - 1);
   }
 
+  /// out[i] = the value of feature featureOf(i) at the node's example of global position at[i]
+  /// (0..nAll), on every process: each value is read where its example is and the values' bits
+  /// summed as integers (the other processes add zero), so every process gets them exactly.
+  template <class FeatureOf, class PositionOf>
+  void valuesAt(const NodeExamples& x, size_t m, FeatureOf&& featureOf, PositionOf&& at, float* out) {
+    if (comm.size() == 1) {
+      for (size_t i = 0; i < m; ++i)
+        out[i] = data.features.ptr<float>(idx[static_cast<size_t>(x.begin + at(i))])[featureOf(i)];
+      return;
+    }
+    std::vector<std::int64_t> bits(m, 0);
+    for (size_t i = 0; i < m; ++i) {
+      const long p = at(i) - x.first;
+      if (p < 0 || p >= x.n) continue;
+      std::uint32_t b;
+      const float v = data.features.ptr<float>(idx[static_cast<size_t>(x.begin + p)])[featureOf(i)];
+      std::memcpy(&b, &v, sizeof b);
+      bits[i] = b;
+    }
+    comm.allreduceSum(bits.data(), m);
+    for (size_t i = 0; i < m; ++i) {
+      const auto b = static_cast<std::uint32_t>(bits[i]);
+      std::memcpy(out + i, &b, sizeof b);
+    }
+  }
+
+  /// Integer example counts per (cell, class slot), summed over the processes: exact in any
+  /// order, so every process, and one process alone, sees the same numbers.
+  void reduceCounts(std::vector<std::int64_t>& counts) {
+    if (comm.size() > 1) comm.allreduceSum(counts.data(), counts.size());
+  }
+
   /// The histogram threshold search at one node: per candidate, bin edges from an evenly spread
   /// sample of the node's values (every example when it has at most 16 x bins), the node's
-  /// weighted class counts per bin, and a left-to-right sweep scoring every edge by information
-  /// gain. No random draw: the forest depends on the seed only through the rows and candidates
-  /// drawn. Read by candidate (a column) or by example (a row for all candidates) as the random
-  /// search decides; both give the same sums in the same order, so the same splits.
+  /// class counts per bin, and a left-to-right sweep scoring every edge by information gain.
+  /// No random draw: the forest depends on the seed only through the rows and candidates drawn.
+  /// Read by candidate (a column) or by example (a row for all candidates) as the random search
+  /// decides; both count the same examples, so give the same splits.
   void histogramSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
     const int n = x.n, tries = x.tries, B = s.histogramBins;
     const size_t Cn = x.Cn;
-    const int S = std::min(n, 16 * B);
-    std::vector<int> pos(static_cast<size_t>(S));
-    for (int i = 0; i < S; ++i) pos[static_cast<size_t>(i)] = static_cast<int>((2L * i + 1) * n / (2L * S));
+    const int S = static_cast<int>(std::min<long>(x.nAll, 16L * B));
+    std::vector<long> pos(static_cast<size_t>(S));
+    for (int i = 0; i < S; ++i) pos[static_cast<size_t>(i)] = (2L * i + 1) * x.nAll / (2L * S);
     // At most min(B, S) - 1 edges a candidate, padded with +inf to P - 1 (a power of two less
     // one): an example's bin, the number of edges at or below its value (NaN: all P - 1, right of
     // every real edge, as in prediction), is then a branch-free binary search of log2 P steps.
@@ -188,20 +230,62 @@ struct Builder {
       for (int step = P >> 1; step > 0; step >>= 1) b += !(v < t[b + step - 1]) ? step : 0;
       return b;
     };
-    std::vector<double> l(Cn), r(Cn);
-    const auto sweep = [&](int k, const double* kb, const int* kc) {
+    // The sample: candidate k's values at the positions, k by k.
+    std::vector<float> sampled(static_cast<size_t>(tries) * static_cast<size_t>(S));
+    valuesAt(
+        x, sampled.size(), [&](size_t i) { return x.candidates[i / static_cast<size_t>(S)]; },
+        [&](size_t i) { return pos[i % static_cast<size_t>(S)]; }, sampled.data());
+    std::vector<int> active;  // candidates with an edge (a constant or all-NaN one has none)
+    for (int k = 0; k < tries; ++k) {
+      edgeCount[static_cast<size_t>(k)] =
+          histogramEdges(sampled.data() + static_cast<size_t>(k) * static_cast<size_t>(S), S, B, edges.data() + static_cast<size_t>(k) * M);
+      if (edgeCount[static_cast<size_t>(k)] > 0) active.push_back(k);
+    }
+    std::vector<std::int64_t> counts(static_cast<size_t>(tries) * static_cast<size_t>(P) * Cn, 0);
+    const auto cellOf = [&](int k, int b) { return (static_cast<size_t>(k) * static_cast<size_t>(P) + static_cast<size_t>(b)) * Cn; };
+    const auto rowOf = [&](int i) { return data.features.ptr<float>(idx[static_cast<size_t>(x.begin + i)]); };
+    if (n > 0 && !byExample) {
+      for (int k : active) {
+        const float* col = columns.get().ptr<float>(x.candidates[k]);
+        const float* t = edges.data() + static_cast<size_t>(k) * M;
+        for (int i = 0; i < n; ++i) ++counts[cellOf(k, binOf(t, col[idx[static_cast<size_t>(x.begin + i)]])) + static_cast<size_t>(x.label[i])];
+      }
+    } else if (n > 0) {
+      const size_t rowBytes = data.features.step[0];
+      for (int i = 0; i < n; ++i) {
+        const float* row = rowOf(i);
+        if (i + 2 < n) {  // the row after next, whole, as the random search does
+          const char* ahead = reinterpret_cast<const char*>(rowOf(i + 2));
+          for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
+        }
+        const auto lab = static_cast<size_t>(x.label[i]);
+        for (int k : active) ++counts[cellOf(k, binOf(edges.data() + static_cast<size_t>(k) * M, row[x.candidates[k]])) + lab];
+      }
+    }
+    reduceCounts(counts);
+    std::vector<double> l(Cn), r(Cn), kb(static_cast<size_t>(P) * Cn);
+    std::vector<long> kc(static_cast<size_t>(P));
+    for (int k : active) {
       const float* t = edges.data() + static_cast<size_t>(k) * M;
+      for (int j = 0; j < P; ++j) {
+        kc[static_cast<size_t>(j)] = 0;
+        for (size_t c = 0; c < Cn; ++c) {
+          const std::int64_t v = counts[cellOf(k, j) + c];
+          kb[static_cast<size_t>(j) * Cn + c] = static_cast<double>(v) * x.weight[c];
+          kc[static_cast<size_t>(j)] += v;
+        }
+      }
       std::fill(l.begin(), l.end(), 0.0);
       double wl = 0;
-      int nl = 0;
+      long nl = 0;
       for (int j = 0; j < edgeCount[static_cast<size_t>(k)]; ++j) {
-        if (kc[j] == 0) continue;  // an empty bin: the same split as the edge before
+        if (kc[static_cast<size_t>(j)] == 0) continue;  // an empty bin: the same split as the edge before
         for (size_t c = 0; c < Cn; ++c) {
           l[c] += kb[static_cast<size_t>(j) * Cn + c];
           wl += kb[static_cast<size_t>(j) * Cn + c];
         }
-        nl += kc[j];
-        if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
+        nl += kc[static_cast<size_t>(j)];
+        if (nl < s.minSamplesLeaf || x.nAll - nl < s.minSamplesLeaf) continue;
         for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
         const double wr = x.total - wl;
         const double gain = x.parentEntropy - (wl / x.total) * entropy(l, wl) - (wr / x.total) * entropy(r, wr);
@@ -211,86 +295,158 @@ struct Builder {
           bestThreshold = t[j];
         }
       }
-    };
-    const auto rowOf = [&](int i) { return data.features.ptr<float>(idx[static_cast<size_t>(x.begin + i)]); };
-    if (!byExample) {
-      std::vector<float> value(static_cast<size_t>(n)), sample(static_cast<size_t>(S));
-      std::vector<double> bins(static_cast<size_t>(P) * Cn);
-      std::vector<int> count(static_cast<size_t>(P));
-      for (int k = 0; k < tries; ++k) {
-        const float* col = columns.get().ptr<float>(x.candidates[k]);
-        for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(x.begin + i)]];
-        for (int i = 0; i < S; ++i) sample[static_cast<size_t>(i)] = value[static_cast<size_t>(pos[static_cast<size_t>(i)])];
-        float* t = edges.data() + static_cast<size_t>(k) * M;
-        edgeCount[static_cast<size_t>(k)] = histogramEdges(sample.data(), S, B, t);
-        if (edgeCount[static_cast<size_t>(k)] == 0) continue;
-        std::fill(bins.begin(), bins.end(), 0.0);
-        std::fill(count.begin(), count.end(), 0);
-        for (int i = 0; i < n; ++i) {
-          const int b = binOf(t, value[static_cast<size_t>(i)]), lab = x.label[i];
-          bins[static_cast<size_t>(b) * Cn + static_cast<size_t>(lab)] += x.weight[lab];
-          ++count[static_cast<size_t>(b)];
-        }
-        sweep(k, bins.data(), count.data());
-      }
-      return;
     }
-    std::vector<float> sampled(static_cast<size_t>(tries) * static_cast<size_t>(S));
-    for (int i = 0; i < S; ++i) {
-      const float* row = rowOf(pos[static_cast<size_t>(i)]);
-      for (int k = 0; k < tries; ++k) sampled[static_cast<size_t>(k) * static_cast<size_t>(S) + static_cast<size_t>(i)] = row[x.candidates[k]];
-    }
-    std::vector<int> active;  // candidates with an edge (a constant or all-NaN one has none)
-    for (int k = 0; k < tries; ++k) {
-      edgeCount[static_cast<size_t>(k)] =
-          histogramEdges(sampled.data() + static_cast<size_t>(k) * static_cast<size_t>(S), S, B, edges.data() + static_cast<size_t>(k) * M);
-      if (edgeCount[static_cast<size_t>(k)] > 0) active.push_back(k);
-    }
-    std::vector<double> bins(static_cast<size_t>(tries) * static_cast<size_t>(P) * Cn, 0.0);
-    std::vector<int> count(static_cast<size_t>(tries) * static_cast<size_t>(P), 0);
-    const size_t rowBytes = data.features.step[0];
-    for (int i = 0; i < n; ++i) {
-      const float* row = rowOf(i);
-      if (i + 2 < n) {  // the row after next, whole, as the random search does
-        const char* ahead = reinterpret_cast<const char*>(rowOf(i + 2));
-        for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
-      }
-      const int lab = x.label[i];
-      const double w = x.weight[lab];
-      for (int k : active) {
-        const size_t cell = static_cast<size_t>(k) * static_cast<size_t>(P) +
-                            static_cast<size_t>(binOf(edges.data() + static_cast<size_t>(k) * M, row[x.candidates[k]]));
-        bins[cell * Cn + static_cast<size_t>(lab)] += w;
-        ++count[cell];
-      }
-    }
-    for (int k : active)
-      sweep(k, bins.data() + static_cast<size_t>(k) * static_cast<size_t>(P) * Cn, count.data() + static_cast<size_t>(k) * static_cast<size_t>(P));
   }
 
-  /// Makes the node for idx[begin, end): a leaf, or a split whose children are still to be made
-  /// (their ranges are returned in `split`). Returns the node's index.
+  /// The seed's random threshold search at one node: per candidate k its thresholds (the
+  /// feature's values at randomly chosen examples of the node; NaN ones dropped, the rest sorted,
+  /// padded with +inf to ST) and its class counts per bin: bin b holds the examples with exactly b
+  /// thresholds at or below their value (b = ST also takes NaN, which goes right of every
+  /// threshold), so the left side of threshold t is bins 0..t.
+  void randomSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
+    const int n = x.n, tries = x.tries, ST = s.thresholds;
+    const size_t Cn = x.Cn;
+    const auto SB = static_cast<size_t>(ST + 1);
+    std::vector<float> thresholds(static_cast<size_t>(tries * ST));
+    std::vector<int> finite(static_cast<size_t>(tries));
+    std::vector<std::int64_t> counts(static_cast<size_t>(tries) * SB * Cn, 0);
+    // The examples the thresholds come from, drawn candidate by candidate (the generator's
+    // sequence is the same on every process: it depends on the node's size, not on its rows).
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(x.nAll - 1));
+    std::vector<long> at(thresholds.size());
+    for (auto& a : at) a = pick(rng);
+    valuesAt(
+        x, at.size(), [&](size_t i) { return x.candidates[i / static_cast<size_t>(ST)]; }, [&](size_t i) { return at[i]; },
+        thresholds.data());
+    for (int k = 0; k < tries; ++k) {
+      float* t = thresholds.data() + static_cast<size_t>(k * ST);
+      const int T = static_cast<int>(std::remove_if(t, t + ST, [](float v) { return v != v; }) - t);
+      std::sort(t, t + T);
+      std::fill(t + T, t + ST, INFINITY);  // !(v < inf) only for v = inf or NaN: right of every real threshold too
+      finite[static_cast<size_t>(k)] = T;
+    }
+    if (n > 0 && byExample) {
+      // Four candidates at a time: their thresholds transposed (j-th threshold of four candidates
+      // side by side; past the last candidate +inf), so an example's bins come from ST SSE
+      // comparisons, !(v < t) being "not less than", true for NaN as well.
+      const int blocks = (tries + 3) / 4;
+      std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
+      std::vector<int> column(x.candidates, x.candidates + tries);  // padded with column 0
+      column.resize(static_cast<size_t>(blocks * 4), 0);
+      for (int kb = 0; kb < blocks; ++kb)
+        for (int j = 0; j < ST; ++j)
+          for (int q = 0; q < 4; ++q) {
+            const int k = 4 * kb + q;
+            byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
+          }
+      const size_t rowBytes = data.features.step[0];
+      for (int i = 0; i < n; ++i) {
+        const float* row = data.features.ptr<float>(idx[static_cast<size_t>(x.begin + i)]);
+        if (i + 2 < n) {  // the row after next, whole: its lines are read in random order
+          const char* ahead = data.features.ptr<char>(idx[static_cast<size_t>(x.begin + i + 2)]);
+          for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
+        }
+        const auto lab = static_cast<size_t>(x.label[i]);
+        for (int kb = 0; kb < blocks; ++kb) {
+          const int* c = column.data() + 4 * kb;
+          const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
+          const float* t = byBlock.data() + static_cast<size_t>(kb * ST * 4);
+          __m128i b = _mm_setzero_si128();
+          for (int j = 0; j < ST; ++j) b = _mm_sub_epi32(b, _mm_castps_si128(_mm_cmpnlt_ps(v, _mm_loadu_ps(t + 4 * j))));  // mask -1: +1
+          alignas(16) int bin[4];
+          _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
+          for (int q = 0; q < 4 && 4 * kb + q < tries; ++q)
+            ++counts[(static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q])) * Cn + lab];
+        }
+      }
+    } else if (n > 0) {
+      for (int k = 0; k < tries; ++k) {
+        const float* col = columns.get().ptr<float>(x.candidates[k]);
+        const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+        std::int64_t* kcounts = counts.data() + static_cast<size_t>(k) * SB * Cn;
+        for (int i = 0; i < n; ++i) {
+          const float v = col[idx[static_cast<size_t>(x.begin + i)]];
+          int b = 0;
+          if (ST == 5)  // the seed's: unrolled
+            b = !(v < t[0]) + !(v < t[1]) + !(v < t[2]) + !(v < t[3]) + !(v < t[4]);
+          else
+            for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
+          ++kcounts[static_cast<size_t>(b) * Cn + static_cast<size_t>(x.label[i])];
+        }
+      }
+    }
+    reduceCounts(counts);
+
+    std::vector<double> l(Cn), r(Cn);
+    for (int k = 0; k < tries; ++k) {
+      const float* t = thresholds.data() + static_cast<size_t>(k * ST);
+      const std::int64_t* kcounts = counts.data() + static_cast<size_t>(k) * SB * Cn;
+      const int T = finite[static_cast<size_t>(k)];
+      std::fill(l.begin(), l.end(), 0.0);
+      double wl = 0;
+      long nl = 0;
+      for (int j = 0; j < T; ++j) {
+        for (size_t c = 0; c < Cn; ++c) {
+          const std::int64_t v = kcounts[static_cast<size_t>(j) * Cn + c];
+          const double w = static_cast<double>(v) * x.weight[c];
+          l[c] += w;
+          wl += w;
+          nl += v;
+        }
+        if (j + 1 < T && t[j] == t[j + 1]) continue;
+        if (nl < s.minSamplesLeaf || x.nAll - nl < s.minSamplesLeaf) continue;
+        for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
+        const double wr = x.total - wl;
+        const double gain = x.parentEntropy - (wl / x.total) * entropy(l, wl) - (wr / x.total) * entropy(r, wr);
+        if (gain > bestGain) {
+          bestGain = gain;
+          bestFeature = x.candidates[k];
+          bestThreshold = t[j];
+        }
+      }
+    }
+  }
+
+  /// Makes the node for idx[begin, end) (this process's examples of it): a leaf, or a split whose
+  /// children are still to be made (their ranges are returned in `split`). Every process of
+  /// `comm` makes the same node: the class counts and the candidates' counts are summed over
+  /// them, integers, and a node's weighted class histogram is count x weight per class, so the
+  /// figures do not depend on how the examples are spread. Returns the node's index.
   int makeNode(int begin, int end, int depth, int& split) {
     split = -1;
     job.checkCancelled();
     tree.depth = std::max(tree.depth, depth);
     const int C = data.classes;
     const auto Cs = static_cast<size_t>(C);
+    std::vector<std::int64_t> classCount(Cs, 0);
+    for (int i = begin; i < end; ++i) ++classCount[static_cast<size_t>(data.labels[static_cast<size_t>(idx[static_cast<size_t>(i)])])];
+    const int n = end - begin;
+    long first = 0, nAll = n;
+    if (comm.size() > 1) {  // every process's counts: their sum, and how many examples lie before this process's
+      std::vector<std::int64_t> all(Cs * static_cast<size_t>(comm.size()));
+      comm.allgather(classCount.data(), Cs, all.data());
+      std::fill(classCount.begin(), classCount.end(), 0);
+      nAll = 0;
+      for (int r = 0; r < comm.size(); ++r)
+        for (size_t c = 0; c < Cs; ++c) {
+          const std::int64_t v = all[static_cast<size_t>(r) * Cs + c];
+          classCount[c] += v;
+          nAll += v;
+          if (r < comm.rank()) first += v;
+        }
+    }
     std::vector<double> hist(Cs, 0.0);
     double total = 0;
-    for (int i = begin; i < end; ++i) {
-      const int l = data.labels[static_cast<size_t>(idx[static_cast<size_t>(i)])];
-      hist[static_cast<size_t>(l)] += classWeight[static_cast<size_t>(l)];
-      total += classWeight[static_cast<size_t>(l)];
+    for (size_t c = 0; c < Cs; ++c) {
+      hist[c] = static_cast<double>(classCount[c]) * classWeight[c];
+      total += hist[c];
     }
-    const int n = end - begin;
     const bool pure = std::count_if(hist.begin(), hist.end(), [](double v) { return v > 0; }) <= 1;
-    if (depth >= s.maxDepth || pure || n < 2 * s.minSamplesLeaf) return makeLeaf(hist, total, n);
+    if (depth >= s.maxDepth || pure || nAll < 2 * s.minSamplesLeaf) return makeLeaf(hist, total, nAll);
 
     // idx[begin, end) is in storage order (sorted at the root, kept by the stable partition
     // below), so the reads of each feature row run forwards through memory.
     const double parentEntropy = entropy(hist, total);
-    const int cols = data.features.cols;
     std::vector<int> candidates(static_cast<size_t>(cols));
     std::iota(candidates.begin(), candidates.end(), 0);
     const int tries = std::min(s.candidateFeatures, cols);
@@ -316,133 +472,20 @@ struct Builder {
     double bestGain = 1e-12;
     int bestFeature = -1;
     float bestThreshold = 0;
+    // How this process reads its examples (the counts are the same either way).
     const bool byExample =
-        histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
-    if (s.thresholdSearch == ThresholdSearch::Histogram) {
-      const NodeExamples node{begin, n, candidates.data(), tries, label.data(), weight.data(), nodeHist.data(), Cn, total, parentEntropy};
-      histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold);
-    } else {
-      // Per candidate k: its thresholds (the feature's values at randomly chosen examples of this
-      // node; NaN ones dropped, the rest sorted, padded with +inf to ST) and its histogram:
-      // bins[b] holds the examples with exactly b thresholds at or below their value (b = ST also
-      // takes NaN, which goes right of every threshold), so the left side of threshold t is bins 0..t.
-      const int ST = s.thresholds;
-      const auto SB = static_cast<size_t>(ST + 1);
-      std::vector<float> thresholds(static_cast<size_t>(tries * ST));
-      std::vector<int> finite(static_cast<size_t>(tries));
-      std::vector<double> bins(static_cast<size_t>(tries) * SB * Cn, 0.0);
-      std::vector<int> binCount(static_cast<size_t>(tries) * SB, 0);
-      std::uniform_int_distribution<int> pick(0, n - 1);
-      auto sortThresholds = [&](int k) {
-        float* t = thresholds.data() + static_cast<size_t>(k * ST);
-        const int T = static_cast<int>(std::remove_if(t, t + ST, [](float v) { return v != v; }) - t);
-        std::sort(t, t + T);
-        std::fill(t + T, t + ST, INFINITY);  // !(v < inf) only for v = inf or NaN: right of every real threshold too
-        finite[static_cast<size_t>(k)] = T;
-      };
-      auto count = [&](int k, float v, int lab) {
-        const float* t = thresholds.data() + static_cast<size_t>(k * ST);
-        int b = 0;
-        if (ST == 5)  // the seed's: unrolled
-          b = !(v < t[0]) + !(v < t[1]) + !(v < t[2]) + !(v < t[3]) + !(v < t[4]);
-        else
-          for (int j = 0; j < ST; ++j) b += !(v < t[j]);  // NaN: right of every threshold
-        const size_t cell = static_cast<size_t>(k) * SB + static_cast<size_t>(b);
-        bins[cell * Cn + static_cast<size_t>(lab)] += weight[static_cast<size_t>(lab)];
-        ++binCount[cell];
-      };
-      if (byExample) {
-        // The thresholds first, drawn in the order the candidate-by-candidate loop draws them.
-        for (int k = 0; k < tries; ++k) {
-          const int f = candidates[static_cast<size_t>(k)];
-          for (int j = 0; j < ST; ++j)
-            thresholds[static_cast<size_t>(k * ST + j)] = data.features.ptr<float>(idx[static_cast<size_t>(begin + pick(rng))])[f];
-          sortThresholds(k);
-        }
-        // Four candidates at a time: their thresholds transposed (j-th threshold of four candidates
-        // side by side; past the last candidate +inf), so an example's bins come from ST SSE
-        // comparisons, !(v < t) being "not less than", true for NaN as well.
-        const int blocks = (tries + 3) / 4;
-        std::vector<float> byBlock(static_cast<size_t>(blocks * ST * 4));
-        std::vector<int> column(candidates.begin(), candidates.begin() + tries);  // padded with column 0
-        column.resize(static_cast<size_t>(blocks * 4), 0);
-        for (int kb = 0; kb < blocks; ++kb)
-          for (int j = 0; j < ST; ++j)
-            for (int q = 0; q < 4; ++q) {
-              const int k = 4 * kb + q;
-              byBlock[static_cast<size_t>((kb * ST + j) * 4 + q)] = k < tries ? thresholds[static_cast<size_t>(k * ST + j)] : INFINITY;
-            }
-        const size_t rowBytes = data.features.step[0];
-        for (int i = 0; i < n; ++i) {
-          const float* row = data.features.ptr<float>(idx[static_cast<size_t>(begin + i)]);
-          if (i + 2 < n) {  // the row after next, whole: its lines are read in random order
-            const char* ahead = data.features.ptr<char>(idx[static_cast<size_t>(begin + i + 2)]);
-            for (size_t off = 0; off < rowBytes; off += 64) __builtin_prefetch(ahead + off);
-          }
-          const int lab = label[static_cast<size_t>(i)];
-          const double w = weight[static_cast<size_t>(lab)];
-          for (int kb = 0; kb < blocks; ++kb) {
-            const int* c = column.data() + 4 * kb;
-            const __m128 v = _mm_setr_ps(row[c[0]], row[c[1]], row[c[2]], row[c[3]]);
-            const float* t = byBlock.data() + static_cast<size_t>(kb * ST * 4);
-            __m128i b = _mm_setzero_si128();
-            for (int j = 0; j < ST; ++j) b = _mm_sub_epi32(b, _mm_castps_si128(_mm_cmpnlt_ps(v, _mm_loadu_ps(t + 4 * j))));  // mask -1: +1
-            alignas(16) int bin[4];
-            _mm_store_si128(reinterpret_cast<__m128i*>(bin), b);
-            for (int q = 0; q < 4 && 4 * kb + q < tries; ++q) {
-              const size_t cell = static_cast<size_t>(4 * kb + q) * SB + static_cast<size_t>(bin[q]);
-              bins[cell * Cn + static_cast<size_t>(lab)] += w;
-              ++binCount[cell];
-            }
-          }
-        }
-      } else {
-        std::vector<float> value(static_cast<size_t>(n));
-        for (int k = 0; k < tries; ++k) {
-          const float* col = columns.get().ptr<float>(candidates[static_cast<size_t>(k)]);
-          for (int i = 0; i < n; ++i) value[static_cast<size_t>(i)] = col[idx[static_cast<size_t>(begin + i)]];
-          for (int j = 0; j < ST; ++j) thresholds[static_cast<size_t>(k * ST + j)] = value[static_cast<size_t>(pick(rng))];
-          sortThresholds(k);
-          for (int i = 0; i < n; ++i) count(k, value[static_cast<size_t>(i)], label[static_cast<size_t>(i)]);
-        }
-      }
-
-      std::vector<double> l(Cn), r(Cn);
-      for (int k = 0; k < tries; ++k) {
-        const float* t = thresholds.data() + static_cast<size_t>(k * ST);
-        const double* kb = bins.data() + static_cast<size_t>(k) * SB * Cn;
-        const int* kc = binCount.data() + static_cast<size_t>(k) * SB;
-        const int T = finite[static_cast<size_t>(k)];
-        std::fill(l.begin(), l.end(), 0.0);
-        double wl = 0;
-        int nl = 0;
-        for (int j = 0; j < T; ++j) {
-          for (size_t c = 0; c < Cn; ++c) {
-            l[c] += kb[static_cast<size_t>(j) * Cn + c];
-            wl += kb[static_cast<size_t>(j) * Cn + c];
-          }
-          nl += kc[j];
-          if (j + 1 < T && t[j] == t[j + 1]) continue;
-          if (nl < s.minSamplesLeaf || n - nl < s.minSamplesLeaf) continue;
-          for (size_t c = 0; c < Cn; ++c) r[c] = nodeHist[c] - l[c];
-          const double wr = total - wl;
-          const double gain = parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
-          if (gain > bestGain) {
-            bestGain = gain;
-            bestFeature = candidates[static_cast<size_t>(k)];
-            bestThreshold = t[j];
-          }
-        }
-      }
-    }
-    if (bestFeature < 0) return makeLeaf(hist, total, n);
+        n == 0 || histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
+    const NodeExamples node{begin, n, first, nAll, candidates.data(), tries, label.data(), weight.data(), nodeHist.data(), Cn, total, parentEntropy};
+    if (s.thresholdSearch == ThresholdSearch::Histogram) histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold);
+    else randomSearch(node, byExample, bestGain, bestFeature, bestThreshold);
+    if (bestFeature < 0) return makeLeaf(hist, total, nAll);
 
     // The split's examples, read the way the histograms were (rows or the column).
-    const float* col = byExample ? nullptr : columns.get().ptr<float>(bestFeature);
+    const float* col = byExample || n == 0 ? nullptr : columns.get().ptr<float>(bestFeature);
     const auto goesLeft = [&](int row) { return (col ? col[row] : data.features.ptr<float>(row)[bestFeature]) < bestThreshold; };
     const auto mid = std::stable_partition(idx.begin() + begin, idx.begin() + end, goesLeft);
     split = static_cast<int>(mid - idx.begin());
-    tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1, static_cast<float>(bestGain), n});
+    tree.nodes.push_back(Node{bestFeature, bestThreshold, -1, -1, -1, static_cast<float>(bestGain), static_cast<int>(nAll)});
     return static_cast<int>(tree.nodes.size() - 1);
   }
 
@@ -514,54 +557,69 @@ void TabularData::validate() const {
     if (count[static_cast<size_t>(c)] == 0) throw InvalidArgumentError("class " + std::to_string(c) + " has no examples");
 }
 
-RandomForest RandomForest::train(const TabularData& data, const ForestSettings& s, const JobControl& job) {
-  s.validate();
-  data.validate();
-  std::vector<double> weight(static_cast<size_t>(data.classes), 1.0);
-  if (s.balanceClasses) {
-    std::vector<double> count(static_cast<size_t>(data.classes), 0.0);
-    for (int l : data.labels) ++count[static_cast<size_t>(l)];
-    for (size_t c = 0; c < weight.size(); ++c) weight[c] = static_cast<double>(data.labels.size()) / (data.classes * count[c]);
-  }
-  RandomForest forest;
-  forest.classes_ = data.classes;
-  forest.features_ = data.features.cols;
-  forest.trees_.resize(static_cast<size_t>(s.trees));
+namespace {
+
+/// Each example's weight by class (1 / its class's frequency if balanced) from the class counts
+/// of all processes.
+std::vector<double> classWeights(const std::vector<std::int64_t>& count, long rows, const ForestSettings& s) {
+  std::vector<double> weight(count.size(), 1.0);
+  if (s.balanceClasses)
+    for (size_t c = 0; c < weight.size(); ++c)
+      weight[c] = static_cast<double>(rows) / (static_cast<double>(count.size()) * static_cast<double>(count[c]));
+  return weight;
+}
+
+/// Grows the forest's trees on `data`, this process's rows: global rows [offset, offset + rows)
+/// of `rowsAll` on all processes of `comm`. The tree's draw of rows and every node's draws come
+/// from a generator seeded with (seed, tree) whose sequence depends on global sizes only, so every
+/// process grows the same trees, the ones a single process grows on all rows. One process: trees
+/// in parallel; more: one after the other (the collectives of a tree go in one order).
+std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSettings& s, const std::vector<double>& weight,
+                            const JobControl& job, distributed::Communicator& comm, long offset, long rowsAll,
+                            std::vector<std::vector<char>>& inBag) {
+  std::vector<Tree> trees(static_cast<size_t>(s.trees));
   // The roots' examples are a sampleFraction of all rows, spread over all of them.
-  const int rootTries = std::min(s.candidateFeatures, data.features.cols);
-  LazyColumns columns(data.features, !histogramsByExample(rootTries, data.features.cols, s.sampleFraction));
+  const int rootTries = std::min(s.candidateFeatures, cols);
+  LazyColumns columns(data.features, data.features.rows > 0 && !histogramsByExample(rootTries, cols, s.sampleFraction));
   std::atomic<long> done{0};
-  std::vector<std::vector<char>> inBag(static_cast<size_t>(s.trees));
-  tbb::parallel_for(0, s.trees, [&](int t) {
+  inBag.assign(static_cast<size_t>(s.trees), {});
+  const auto grow = [&](int t) {
     // One generator per tree, seeded from (seed, tree): the forest does not depend on which
     // thread grew which tree, so training is reproducible bit for bit.
     std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), static_cast<std::uint32_t>(t)};
-    Builder b{data, columns, s, weight, job, std::mt19937_64(seq), {}, {}};
-    const int n = data.features.rows;
+    Builder b{data, columns, s, weight, job, comm, cols, std::mt19937_64(seq), {}, {}};
+    const int n = static_cast<int>(rowsAll), local = data.features.rows;
     std::vector<int> all(static_cast<size_t>(n));
     std::iota(all.begin(), all.end(), 0);
     const int take = std::max(1, static_cast<int>(std::lround(s.sampleFraction * n)));
     for (int k = 0; k < take; ++k)
       std::swap(all[static_cast<size_t>(k)], all[static_cast<size_t>(k + std::uniform_int_distribution<int>(0, n - 1 - k)(b.rng))]);
-    b.idx.assign(all.begin(), all.begin() + take);
+    for (int k = 0; k < take; ++k) {  // this process's rows of the draw
+      const long i = all[static_cast<size_t>(k)] - offset;
+      if (i >= 0 && i < local) b.idx.push_back(static_cast<int>(i));
+    }
     std::sort(b.idx.begin(), b.idx.end());
     auto& bag = inBag[static_cast<size_t>(t)];
-    bag.assign(static_cast<size_t>(n), 0);
+    bag.assign(static_cast<size_t>(local), 0);
     for (int i : b.idx) bag[static_cast<size_t>(i)] = 1;
-    if (s.growth == Growth::BreadthFirst) b.growBreadthFirst(0, take);
-    else b.growDepthFirst(0, take, 0);
-    forest.trees_[static_cast<size_t>(t)] = std::move(b.tree);
+    const int mine = static_cast<int>(b.idx.size());
+    if (s.growth == Growth::BreadthFirst) b.growBreadthFirst(0, mine);
+    else b.growDepthFirst(0, mine, 0);
+    trees[static_cast<size_t>(t)] = std::move(b.tree);
     const long finished = ++done;
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
-  });
-  forest.flatten();
-  forest.computeOutOfBag(data, inBag);
-  return forest;
+  };
+  if (comm.size() == 1) tbb::parallel_for(0, s.trees, grow);
+  else
+    for (int t = 0; t < s.trees; ++t) grow(t);
+  return trees;
 }
 
-void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<std::vector<char>>& inBag) {
-  const int n = data.features.rows, C = classes_;
-  std::vector<long> right(static_cast<size_t>(C), 0), seen(static_cast<size_t>(C), 0);
+/// Out-of-bag accuracy and class average over the rows of all processes (counts summed).
+std::pair<double, double> outOfBag(const std::vector<Tree>& trees, int C, const TabularData& data,
+                                   const std::vector<std::vector<char>>& inBag, distributed::Communicator& comm) {
+  const int n = data.features.rows;
+  std::vector<std::int64_t> right(static_cast<size_t>(C), 0), seen(static_cast<size_t>(C), 0);
   std::mutex merge;
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 2048), [&](const tbb::blocked_range<int>& r) {
     std::vector<long> localRight(static_cast<size_t>(C), 0), localSeen(static_cast<size_t>(C), 0);
@@ -570,9 +628,9 @@ void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<st
       std::fill(votes.begin(), votes.end(), 0.0f);
       bool any = false;
       const float* row = data.features.ptr<float>(i);
-      for (size_t t = 0; t < trees_.size(); ++t) {
+      for (size_t t = 0; t < trees.size(); ++t) {
         if (inBag[t][static_cast<size_t>(i)]) continue;
-        const Tree& tree = trees_[t];
+        const Tree& tree = trees[t];
         int k = 0;
         while (tree.nodes[static_cast<size_t>(k)].feature >= 0) {
           const Node& node = tree.nodes[static_cast<size_t>(k)];
@@ -593,6 +651,10 @@ void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<st
       seen[static_cast<size_t>(c)] += localSeen[static_cast<size_t>(c)];
     }
   });
+  if (comm.size() > 1) {
+    comm.allreduceSum(right.data(), right.size());
+    comm.allreduceSum(seen.data(), seen.size());
+  }
   long allRight = 0, allSeen = 0, classes = 0;
   double average = 0;
   for (int c = 0; c < C; ++c) {
@@ -603,8 +665,65 @@ void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<st
       ++classes;
     }
   }
-  oobAccuracy_ = allSeen ? static_cast<double>(allRight) / static_cast<double>(allSeen) : NAN;
-  oobClassAverage_ = classes ? average / static_cast<double>(classes) : NAN;
+  return {allSeen ? static_cast<double>(allRight) / static_cast<double>(allSeen) : NAN, classes ? average / static_cast<double>(classes) : NAN};
+}
+
+std::vector<std::int64_t> classCounts(const TabularData& data) {
+  std::vector<std::int64_t> count(static_cast<size_t>(data.classes), 0);
+  for (int l : data.labels) ++count[static_cast<size_t>(l)];
+  return count;
+}
+
+}  // namespace
+
+RandomForest RandomForest::train(const TabularData& data, const ForestSettings& s, const JobControl& job) {
+  s.validate();
+  data.validate();
+  RandomForest forest;
+  forest.classes_ = data.classes;
+  forest.features_ = data.features.cols;
+  const std::vector<double> weight = classWeights(classCounts(data), static_cast<long>(data.labels.size()), s);
+  std::vector<std::vector<char>> inBag;
+  forest.trees_ = growTrees(data, data.features.cols, s, weight, job, distributed::singleProcess(), 0, data.features.rows, inBag);
+  forest.flatten();
+  forest.computeOutOfBag(data, inBag);
+  return forest;
+}
+
+ShardedForest trainSharded(const TabularData& shard, int featureCount, const ForestSettings& s, distributed::Communicator& comm,
+                           const JobControl& job) {
+  s.validate();
+  if (shard.classes < 2) throw InvalidArgumentError("training needs at least two classes");
+  if (featureCount < 1) throw InvalidArgumentError("training needs at least one feature column");
+  if (shard.features.rows > 0 && (shard.features.type() != CV_32FC1 || shard.features.cols != featureCount))
+    throw InvalidArgumentError("training features must be a CV_32FC1 matrix of " + std::to_string(featureCount) + " columns");
+  if (static_cast<int>(shard.labels.size()) != shard.features.rows)
+    throw InvalidArgumentError(std::to_string(shard.labels.size()) + " labels for " + std::to_string(shard.features.rows) + " examples");
+  for (int l : shard.labels)
+    if (l < 0 || l >= shard.classes)
+      throw InvalidArgumentError("label " + std::to_string(l) + " is outside 0.." + std::to_string(shard.classes - 1));
+  std::vector<std::int64_t> count = classCounts(shard);
+  comm.allreduceSum(count.data(), count.size());
+  for (int c = 0; c < shard.classes; ++c)
+    if (count[static_cast<size_t>(c)] == 0) throw InvalidArgumentError("class " + std::to_string(c) + " has no examples");
+  const std::vector<std::int64_t> rows = comm.allgather(static_cast<std::int64_t>(shard.features.rows));
+  long offset = 0, rowsAll = 0;
+  for (int r = 0; r < comm.size(); ++r) {
+    if (r < comm.rank()) offset += rows[static_cast<size_t>(r)];
+    rowsAll += rows[static_cast<size_t>(r)];
+  }
+  if (rowsAll > std::numeric_limits<int>::max()) throw InvalidArgumentError("training needs fewer than 2^31 examples");
+  const std::vector<double> weight = classWeights(count, rowsAll, s);
+  std::vector<std::vector<char>> inBag;
+  std::vector<Tree> trees = growTrees(shard, featureCount, s, weight, job, comm, offset, rowsAll, inBag);
+  ShardedForest out;
+  std::tie(out.oobAccuracy, out.oobClassAverage) = outOfBag(trees, shard.classes, shard, inBag, comm);
+  out.forest = RandomForest::fromTrees(shard.classes, featureCount, std::move(trees));
+  return out;
+}
+
+void RandomForest::computeOutOfBag(const TabularData& data, const std::vector<std::vector<char>>& inBag) {
+  std::tie(oobAccuracy_, oobClassAverage_) = outOfBag(trees_, classes_, data, inBag, distributed::singleProcess());
 }
 
 void RandomForest::flatten() {

@@ -1,5 +1,7 @@
 #include "core/forest/model_card.h"
 
+#include "core/forest/sharded_training.h"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -53,8 +55,10 @@ std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const st
     << "## Training data\n\n"
     << "- " << p.trainingPixels << " labelled pixels from " << p.trainingFrames << " frame(s), " << p.trainingSeconds << " s\n"
     << "- data digest ("
-    << (p.dataDigest.rfind(kDataDigestPrefix, 0) == 0 ? "XXH3-64 of the feature matrix, seeded with that of the labels"
-                                                       : "FNV-1a 64 of labels and feature matrix")
+    << (p.dataDigest.rfind(kFrameDataDigestPrefix, 0) == 0
+            ? "XXH3-64 of the frames' XXH3-64 of their feature rows, each seeded with that of their labels"
+            : p.dataDigest.rfind(kDataDigestPrefix, 0) == 0 ? "XXH3-64 of the feature matrix, seeded with that of the labels"
+                                                            : "FNV-1a 64 of labels and feature matrix")
     << "): `" << p.dataDigest << "`\n";
   for (const auto& s : p.sources) o << "- source: " << s << "\n";
   if (std::isfinite(p.oobAccuracy))

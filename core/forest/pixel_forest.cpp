@@ -8,39 +8,62 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <exception>
 #include <ctime>
 
+#include "core/distributed/communicator.h"
 #include "core/error/errors.h"
+#include "core/forest/sharded_training.h"
 #include "core/serial/json_file.h"
 #include "core/serial/digest.h"
 
 namespace tof::forest {
 
 
-PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                           const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
-                           const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache) {
+namespace {
+
+/// trainPixelModel on this process's frames of `comm`'s (one process: all of them), features
+/// from `cache` when there is one (single process only).
+PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
+                   const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+                   const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache,
+                   distributed::Communicator& comm) {
   const auto start = std::chrono::steady_clock::now();
   settings.validate();
   spec.validate();
   preprocess.validate();
   if (frames.empty()) throw InvalidArgumentError("training needs at least one frame");
   if (cache && !cache->serves(spec)) throw InvalidArgumentError("the feature cache was made for other feature settings");
-  const features::PixelSet pixels = features::gridPixels(frames, spec.subsampling, &labels);
+  // Steps that can fail on one process only end in agree(): all fail together, or none.
+  features::PixelSet pixels;
+  std::vector<std::int64_t> count(classes.size(), 0);  // labelled pixels per class table entry, all processes
+  std::exception_ptr failed;
+  try {
+    pixels = features::gridPixels(frames, spec.subsampling, &labels);
+    std::map<std::uint16_t, long> byId;
+    for (size_t i = 0; i < pixels.size(); ++i)
+      ++byId[labels[static_cast<size_t>(pixels.frame[i])].at<std::uint16_t>(pixels.y[i], pixels.x[i])];
+    for (const auto& [id, n] : byId)
+      if (!classes.find(id))
+        throw InvalidArgumentError("label " + std::to_string(id) + " (" + std::to_string(n) + " pixels) is not in the class table");
+    for (size_t c = 0; c < classes.size(); ++c) {
+      const auto it = byId.find(classes.classes()[c].id);
+      if (it != byId.end()) count[c] = it->second;
+    }
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  distributed::agree(comm, failed);
+  if (comm.size() > 1) comm.allreduceSum(count.data(), count.size());
 
   // Classes that occur, in the order of the class table.
-  std::map<std::uint16_t, long> count;
-  for (size_t i = 0; i < pixels.size(); ++i)
-    ++count[labels[static_cast<size_t>(pixels.frame[i])].at<std::uint16_t>(pixels.y[i], pixels.x[i])];
-  for (const auto& [id, n] : count)
-    if (!classes.find(id))
-      throw InvalidArgumentError("label " + std::to_string(id) + " (" + std::to_string(n) + " pixels) is not in the class table");
   PixelModel model;
   std::map<std::uint16_t, int> index;
-  for (const ClassInfo& c : classes.classes())
-    if (count.count(c.id)) {
-      index[c.id] = static_cast<int>(model.classes.size());
-      model.classes.add(c);
+  for (size_t c = 0; c < classes.size(); ++c)
+    if (count[c] > 0) {
+      index[classes.classes()[c].id] = static_cast<int>(model.classes.size());
+      model.classes.add(classes.classes()[c]);
     }
   if (model.classes.size() < 2) {
     std::string have;
@@ -58,25 +81,66 @@ PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, c
   JobControl featureJob{job.progress ? ProgressSink([&](long d, long t, const std::string&) { job.report(d, t, "computing features"); })
                                      : ProgressSink(),
                         job.cancel};
-  data.features = cache ? cache->rows(frames, pixels, featureJob) : features::featureMatrix(pool, frames, pixels, featureJob);
+  try {
+    if (pixels.size() > 0)
+      data.features = cache ? cache->rows(frames, pixels, featureJob) : features::featureMatrix(pool, frames, pixels, featureJob);
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  distributed::agree(comm, failed);
 
   model.spec = spec;
   model.preprocess = preprocess;
   model.forestSettings = settings;
-  model.forest = RandomForest::train(data, settings, job);
+  const int columns = static_cast<int>(pool.size());
+  ShardedForest trained = trainSharded(data, columns, settings, comm, job);
+  model.forest = std::move(trained.forest);
   const std::vector<int> used = model.forest.compactFeatures();
   for (int k : used) model.functions.push_back(pool[static_cast<size_t>(k)]);
 
+  // The digest: per frame, its rows' features seeded with its labels; then over the frames in
+  // global order (each process fills its block of the list, the rest summed as zeros).
+  const std::vector<std::int64_t> frameCounts = comm.allgather(static_cast<std::int64_t>(frames.size()));
+  long firstFrame = 0, framesAll = 0;
+  for (int r = 0; r < comm.size(); ++r) {
+    if (r < comm.rank()) firstFrame += frameCounts[static_cast<size_t>(r)];
+    framesAll += frameCounts[static_cast<size_t>(r)];
+  }
+  std::vector<std::int64_t> frameDigest(static_cast<size_t>(framesAll), 0);
+  for (size_t i = 0, f = 0; f < frames.size(); ++f) {
+    size_t end = i;
+    while (end < pixels.size() && pixels.frame[end] == static_cast<int>(f)) ++end;
+    const std::uint64_t h = xxh3(data.labels.data() + i, (end - i) * sizeof(int));
+    const std::uint64_t d = end > i ? xxh3(data.features.ptr<float>(static_cast<int>(i)), (end - i) * static_cast<size_t>(columns) * sizeof(float), h) : h;
+    std::memcpy(&frameDigest[static_cast<size_t>(firstFrame) + f], &d, sizeof d);
+    i = end;
+  }
+  if (comm.size() > 1) comm.allreduceSum(frameDigest.data(), frameDigest.size());
+
   Provenance& p = model.provenance;
   p.createdUtc = detail::utcNow();
-  p.trainingPixels = static_cast<long>(pixels.size());
-  p.trainingFrames = static_cast<int>(frames.size());
-  const std::uint64_t h = xxh3(data.labels.data(), data.labels.size() * sizeof(int));
-  p.dataDigest = kDataDigestPrefix + hex64(xxh3(data.features.data, data.features.total() * sizeof(float), h));
+  p.trainingPixels = static_cast<long>(comm.sum(static_cast<std::int64_t>(pixels.size())));
+  p.trainingFrames = static_cast<int>(framesAll);
+  p.dataDigest = kFrameDataDigestPrefix + hex64(xxh3(frameDigest.data(), frameDigest.size() * sizeof(std::int64_t)));
   p.trainingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  p.oobAccuracy = model.forest.oobAccuracy();
-  p.oobClassAverage = model.forest.oobClassAverage();
+  p.oobAccuracy = trained.oobAccuracy;
+  p.oobClassAverage = trained.oobClassAverage;
   return model;
+}
+
+}  // namespace
+
+PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
+                           const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+                           const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache) {
+  return trainOn(frames, labels, classes, spec, preprocess, settings, job, cache, distributed::singleProcess());
+}
+
+PixelModel trainPixelModelSharded(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
+                                  const ClassTable& classes, const features::FeatureSpec& spec,
+                                  const PreprocessSettings& preprocess, const ForestSettings& settings,
+                                  distributed::Communicator& comm, const JobControl& job) {
+  return trainOn(frames, labels, classes, spec, preprocess, settings, job, nullptr, comm);
 }
 
 evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vector<features::FrameFeatures>& frames,

@@ -13,6 +13,7 @@
 
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
+#include "core/forest/sharded_training.h"
 #include "core/features/feature_cache.h"
 #include "core/features/frame_features.h"
 #include "core/forest/model_file.h"
@@ -238,8 +239,9 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   const auto plain = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
   EXPECT_EQ(viaCache.functions, plain.functions);
   EXPECT_EQ(viaCache.provenance.dataDigest, plain.provenance.dataDigest);
-  EXPECT_EQ(plain.provenance.dataDigest.rfind(forest::kDataDigestPrefix, 0), 0u) << plain.provenance.dataDigest;
-  EXPECT_EQ(plain.provenance.dataDigest.size(), 5u + 16u);
+  // Per frame, then over the frames (what processes holding different frames compute together).
+  EXPECT_EQ(plain.provenance.dataDigest.rfind(forest::kFrameDataDigestPrefix, 0), 0u) << plain.provenance.dataDigest;
+  EXPECT_EQ(plain.provenance.dataDigest.size(), std::string(forest::kFrameDataDigestPrefix).size() + 16u);
   // One pixel relabelled (to another class of the frame): another digest.
   std::vector<cv::Mat> relabelled = labels;
   relabelled[0] = labels[0].clone();

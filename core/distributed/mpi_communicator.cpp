@@ -1,0 +1,98 @@
+#include "core/distributed/mpi_communicator.h"
+
+// MPI's C interface only (OpenMPI and MPICH otherwise pull in their deprecated C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error/errors.h"
+
+namespace tof::distributed {
+namespace {
+
+/// MPI counts are int: long buffers go in slices.
+constexpr size_t kSlice = static_cast<size_t>(INT_MAX) / 2;
+
+class MpiWorld final : public Communicator {
+ public:
+  MpiWorld() {
+    int provided = 0;
+    // Funnelled: only the thread that called main talks to MPI (TBB's workers never do).
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    std::atexit([] {
+      int finalized = 0;
+      MPI_Finalized(&finalized);
+      if (!finalized) MPI_Finalize();
+    });
+  }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  void allreduceSum(std::int64_t* data, size_t n) override {
+    count(n * sizeof(std::int64_t));
+    for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
+      const int k = static_cast<int>(std::min(kSlice, n - at));
+      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+      if (n == 0) break;
+    }
+  }
+  void allreduceSum(double* data, size_t n) override {
+    count(n * sizeof(double));
+    for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
+      const int k = static_cast<int>(std::min(kSlice, n - at));
+      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      if (n == 0) break;
+    }
+  }
+  void allgather(const std::int64_t* send, size_t n, std::int64_t* recv) override {
+    if (n > kSlice) throw InvalidArgumentError("allgather of more than 2^30 values");
+    count(n * sizeof(std::int64_t));
+    MPI_Allgather(send, static_cast<int>(n), MPI_INT64_T, recv, static_cast<int>(n), MPI_INT64_T, MPI_COMM_WORLD);
+  }
+  void broadcast(std::string& bytes, int root) override {
+    long long n = static_cast<long long>(bytes.size());
+    MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
+    bytes.resize(static_cast<size_t>(n));
+    count(rank_ == root ? bytes.size() : 0);
+    for (size_t at = 0; at < bytes.size(); at += kSlice)
+      MPI_Bcast(&bytes[at], static_cast<int>(std::min(kSlice, bytes.size() - at)), MPI_CHAR, root, MPI_COMM_WORLD);
+  }
+  void barrier() override {
+    count(0);
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  [[noreturn]] void abort(const std::string& message, int code) override {
+    std::fprintf(stderr, "%s\n", message.c_str());
+    std::fflush(stderr);
+    std::fflush(stdout);
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::_Exit(code);  // MPI_Abort does not return; if it did, this process still ends
+  }
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace
+
+bool launchedByMpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+Communicator& mpiWorld(const std::string& what) {
+  if (!launchedByMpi())
+    throw InvalidArgumentError(what + " needs an MPI launcher: start it with `mpirun -np N tofcli ...` or `srun tofcli ...` "
+                               "(no MPI rank in the environment: OMPI_COMM_WORLD_RANK, PMIX_RANK, PMI_RANK)");
+  static MpiWorld world;
+  return world;
+}
+
+}  // namespace tof::distributed

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# tofcli train / evaluate / predict --mpi (issue 25) under mpirun -np 2, 3 and 4 on this machine
+# (--oversubscribe: more processes than cores): the model file, the evaluation's JSON and CSV and the
+# prediction folder are byte for byte those of one process; bad input ends every process with one
+# clear message and nothing written. Skips (exit 77) when mpirun is missing or tofcli has no --mpi.
+# Usage: tofcli_mpi_test.sh path/to/tofcli train|apply (train: model files; apply: evaluate, predict, bad input)
+set -u
+CLI="$1"
+PART="${2:-train}"
+if ! command -v mpirun > /dev/null; then echo "skipped: no mpirun (Debian: openmpi-bin)"; exit 77; fi
+if ! "$CLI" train --help | grep -q -- "--mpi"; then echo "skipped: this tofcli was built without MPI (TOF_WITH_MPI)"; exit 77; fi
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+MPI=(mpirun --allow-run-as-root --oversubscribe)
+export SOURCE_DATE_EPOCH=1766534400  # the same "created", no training time: same data, same bytes
+export OMP_NUM_THREADS=1
+FAST=(--features texture-0.1 --pool 60 --candidates 30 --depth 6 -q)
+
+"$CLI" synth -k object-mix -n 8 -s 9 -o "$T/mix" -q > /dev/null
+
+"$CLI" train "$T/mix" "${FAST[@]}" -o "$T/one.tofforest" > /dev/null
+if [ "$PART" = train ]; then
+for np in 2 4; do
+  "${MPI[@]}" -np $np "$CLI" train "$T/mix" "${FAST[@]}" --mpi -o "$T/np$np.tofforest" > "$T/out$np.txt" 2> "$T/err$np.txt"; rc=$?
+  check "train --mpi on $np processes: exit 0" '[ $rc -eq 0 ] || { cat "$T/err$np.txt"; false; }'
+  check "train --mpi on $np processes: the model file is byte for byte the single-process one" 'cmp "$T/one.tofforest" "$T/np$np.tofforest"'
+  check "train --mpi on $np processes: one summary (rank 0)" '[ $(grep -c "^trained 5 trees on" "$T/out$np.txt") -eq 1 ] && grep -q "($np processes)" "$T/out$np.txt"'
+done
+
+# Histogram thresholds, breadth first, held-out frames, named classes, three processes (8 frames: 3+3+2,
+# the held-out ones split too; the held-out figures in the model come from the summed confusion matrix).
+MORE=(--threshold-search histogram --bins 16 --breadth-first --holdout-every 3 --card)
+mkdir "$T/a" "$T/b"
+"$CLI" train "$T/mix" "${FAST[@]}" "${MORE[@]}" "$T/a/m.md" -o "$T/a/m.tofforest" > "$T/one-h.txt"
+"${MPI[@]}" -np 3 "$CLI" train "$T/mix" "${FAST[@]}" "${MORE[@]}" "$T/b/m.md" --mpi -o "$T/b/m.tofforest" > "$T/np3-h.txt" 2> "$T/err.txt"; rc=$?
+check "histogram search, breadth first, held out, 3 processes: byte for byte" '[ $rc -eq 0 ] && cmp "$T/a/m.tofforest" "$T/b/m.tofforest" || { cat "$T/err.txt"; false; }'
+check "the model card and the printed held-out figures are the single-process ones" 'cmp "$T/a/m.md" "$T/b/m.md" && diff <(grep -v "^trained\|^wrote" "$T/one-h.txt") <(grep -v "^trained\|^wrote" "$T/np3-h.txt")'
+exit $fail
+fi
+
+# evaluate: the same confusion matrix, figures and files.
+"$CLI" evaluate "$T/one.tofforest" "$T/mix" --json "$T/e1.json" --csv "$T/e1.csv" -q > "$T/e1.txt"
+"${MPI[@]}" -np 4 "$CLI" evaluate "$T/one.tofforest" "$T/mix" --json "$T/e4.json" --csv "$T/e4.csv" -q --mpi > "$T/e4.txt" 2> "$T/err.txt"; rc=$?
+check "evaluate --mpi on 4 processes: the printed figures, JSON and CSV of one process" '[ $rc -eq 0 ] && cmp "$T/e1.txt" "$T/e4.txt" && cmp "$T/e1.json" "$T/e4.json" && cmp "$T/e1.csv" "$T/e4.csv" || { cat "$T/err.txt"; false; }'
+
+# predict: the same folder, file for file.
+"$CLI" predict "$T/one.tofforest" "$T/mix" -o "$T/p1" -q > /dev/null
+"${MPI[@]}" -np 3 "$CLI" predict "$T/one.tofforest" "$T/mix" -o "$T/p3" -q --mpi > "$T/p3.txt" 2> "$T/err.txt"; rc=$?
+check "predict --mpi on 3 processes: the folder one process writes, byte for byte" '[ $rc -eq 0 ] && diff -r "$T/p1" "$T/p3" && [ $(ls "$T/p3/labels" | wc -l) -eq 8 ] || { cat "$T/err.txt"; false; }'
+check "predict --mpi leaves no staging folder" '[ -z "$(ls -A "$T" | grep partial)" ]'
+
+# Bad input: one message (rank 0's), every process exits non-zero, no model file.
+"$CLI" train "$T/mix" "${FAST[@]}" --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "--mpi without mpirun: exit 1, says to start it with mpirun or srun" '[ $rc -eq 1 ] && grep -q "needs an MPI launcher" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
+"${MPI[@]}" -np 4 "$CLI" train "$T/mix" "${FAST[@]}" --frames 0-2 --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "fewer frames than processes: non-zero, one message naming both counts" '[ $rc -ne 0 ] && [ $(grep -c "3 training frame(s) for 4 processes" "$T/err.txt") -eq 1 ] && [ ! -e "$T/bad.tofforest" ]'
+cp -r "$T/mix" "$T/broken"
+rm "$T/broken/depth/000006".*
+"${MPI[@]}" -np 2 "$CLI" train "$T/broken" "${FAST[@]}" --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "a process that cannot read its frames: non-zero, its message once, naming the process and the file, no model" '[ $rc -ne 0 ] && [ $(grep -c "process 1 of 2:" "$T/err.txt") -eq 1 ] && grep -q "000006" "$T/err.txt" && [ ! -e "$T/bad.tofforest" ]'
+"${MPI[@]}" -np 1 "$CLI" train "$T/mix" "${FAST[@]}" --trees 5 --mpi -o "$T/bad.tofforest" : -np 1 "$CLI" train "$T/mix" "${FAST[@]}" --trees 6 --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "processes started with different arguments: non-zero, one message, no model" '[ $rc -ne 0 ] && [ $(grep -c "started with another program or command line than process 0" "$T/err.txt") -eq 1 ] && [ ! -e "$T/bad.tofforest" ]'
+
+exit $fail
