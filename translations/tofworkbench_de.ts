@@ -2235,6 +2235,33 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::workbench::CompareObjectClassifiersReaction</name>
+    <message>
+        <source>Compare Object Classifiers is running: click to show it</source>
+        <translation>Der Vergleich der Objektklassifikatoren läuft: zum Anzeigen klicken</translation>
+    </message>
+    <message>
+        <source>Compare Object Classifiers: %1</source>
+        <translation>Objektklassifikatoren vergleichen: %1</translation>
+    </message>
+    <message>
+        <source>Compare Object Classifiers stopped: %1</source>
+        <translation>Vergleich der Objektklassifikatoren abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>Classifiers compared: %1</source>
+        <translation>Klassifikatoren verglichen: %1</translation>
+    </message>
+    <message>
+        <source>Reliability over the recording: %1</source>
+        <translation>Zuverlässigkeit über die Aufnahme: %1</translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::DemoReaction</name>
     <message>
         <source>Preparing the demo project</source>

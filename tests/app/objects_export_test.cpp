@@ -6,11 +6,14 @@
 // Table writes ARFF (its header: @relation, one numeric attribute per column, instance, fold,
 // class last) and CSV byte-identical to core's table for the same views; bad input is named and
 // writes nothing. The Tools menu lists the three entries after Export Tracks; Compare Object
-// Classifiers opens its dialog (once).
+// Classifiers opens its dialog (once), and its runs show in the main window's status bar.
 #include <QAction>
 #include <QDir>
 #include <QMenu>
 #include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
@@ -32,6 +35,7 @@
 #include "core/objects/object_model_file.h"
 #include "core/serial/atomic_file.h"
 #include "core/synth/generator.h"
+#include "widgets/common/task_runner.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/objects/classifier_comparison.h"
 
@@ -67,6 +71,7 @@ class ObjectsExportTest : public QObject {
   void cropsWithoutAModelAndCancelled();
   void descriptorTableArffAndCsv();
   void toolsMenuListsTheEntries();
+  void comparisonProgressInTheStatusBar();
   void comparisonInGerman();
 
  private:
@@ -257,6 +262,56 @@ void ObjectsExportTest::toolsMenuListsTheEntries() {
   compare.first()->action()->trigger();
   QCOMPARE(compare.first()->dialog(), dialog);
   QCOMPARE(w.findChildren<tof::widgets::ClassifierComparison*>().size(), 1);
+}
+
+void ObjectsExportTest::comparisonProgressInTheStatusBar() {
+  // Run, then the dialog closed: the main window's status bar shows the run's progress and its
+  // steps; a click on its bar brings the dialog back; the result is said when it ends.
+  MainWindow w;
+  w.resize(1400, 860);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  auto* compare = w.findChildren<CompareObjectClassifiersReaction*>().first();
+  compare->action()->trigger();
+  auto* dialog = compare->dialog();
+  dialog->setSource(views_);
+  dialog->setFolds(4);
+  dialog->setCheckedSets({"HOD", "3D", "SH"});
+  auto* bar = w.statusBar()->findChild<QProgressBar*>("comparisonStatusProgress");
+  QVERIFY(bar);
+  QVERIFY(!bar->isVisible());
+  QSignalSpy progress(dialog->runner(), &tof::widgets::TaskRunner::progress);
+  QSignalSpy finished(dialog, &tof::widgets::ClassifierComparison::finished);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("comparisonRun"), Qt::LeftButton);
+  QVERIFY(dialog->isRunning());
+  dialog->close();
+  QVERIFY(!dialog->isVisible());
+  QVERIFY(bar->isVisible());
+  QVERIFY2(bar->format().startsWith("Comparing object classifiers"), qPrintable(bar->format()));
+  QVERIFY(progress.wait(60000) || !finished.isEmpty());
+  if (finished.isEmpty()) {
+    // A step under way: the status bar says which, the bar how far.
+    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers: ") || !finished.isEmpty(), 5000);
+    qInfo("%s (%d of %d)", qPrintable(w.statusBar()->currentMessage()), bar->value(), bar->maximum());
+    QDir().mkpath(QStringLiteral(TOF_SCREENSHOT_DIR));
+    w.grab().save(QStringLiteral(TOF_SCREENSHOT_DIR "/classifier_comparison_status_bar.png"));
+    QTest::mouseClick(bar, Qt::LeftButton);
+    QVERIFY(dialog->isVisible());
+  }
+  if (finished.isEmpty()) QVERIFY(finished.wait(120000));
+  QVERIFY(finished.last().at(0).toBool());
+  QTRY_VERIFY(!bar->isVisible());
+  QVERIFY2(w.statusBar()->currentMessage().startsWith("Classifiers compared: "), qPrintable(w.statusBar()->currentMessage()));
+  QCOMPARE(w.statusBar()->currentMessage(), "Classifiers compared: " + dialog->statusText().section('\n', 0, 0));
+  // Stopped: said so, and the bar goes.
+  QTest::mouseClick(dialog->findChild<QPushButton*>("comparisonRun"), Qt::LeftButton);
+  QVERIFY(dialog->isRunning());
+  QVERIFY(bar->isVisible());
+  dialog->cancel();
+  QVERIFY(finished.wait(60000));
+  QCOMPARE(finished.last().at(0).toBool(), false);
+  QTRY_VERIFY(!bar->isVisible());
+  QVERIFY2(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers stopped"), qPrintable(w.statusBar()->currentMessage()));
 }
 
 void ObjectsExportTest::comparisonInGerman() {

@@ -83,6 +83,9 @@ class ClassifierComparison : public QDialog {
   QTableWidget* confusionTable() const { return confusion_; }
   QChartView* reliabilityChart() const { return chart_; }
   QString statusText() const;
+  /// What runs the comparison and the reliability: its started, progress and finished signals
+  /// let the main window's status bar show them while the dialog is closed.
+  TaskRunner* runner() const { return runner_; }
 
  Q_SIGNALS:
   /// A run ended (`ok` false: cancelled or failed, `message` says why).

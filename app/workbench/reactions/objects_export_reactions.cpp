@@ -1,8 +1,13 @@
 #include "app/workbench/reactions/objects_export_reactions.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMainWindow>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <algorithm>
 #include <memory>
 
 #include "app/workbench/controllers/objects_controller.h"
@@ -14,6 +19,7 @@
 #include "core/objects/object_crops.h"
 #include "core/objects/object_crossval.h"
 #include "core/objects/object_model_file.h"
+#include "widgets/common/task_runner.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/objects/classifier_comparison.h"
 
@@ -31,6 +37,7 @@ widgets::ClassifierComparison* CompareObjectClassifiersReaction::open() {
   if (!dialog_) {
     dialog_ = new widgets::ClassifierComparison(ctx_.window);
     dialog_->setAttribute(Qt::WA_DeleteOnClose, false);
+    showRunsInStatusBar();
   }
   if (dialog_->source().isEmpty() && ctx_.state.recording) {
     const QString shown = QString::fromStdString(ctx_.state.recording->folder());
@@ -42,6 +49,51 @@ widgets::ClassifierComparison* CompareObjectClassifiersReaction::open() {
   dialog_->raise();
   dialog_->activateWindow();
   return dialog_;
+}
+
+void CompareObjectClassifiersReaction::showRunsInStatusBar() {
+  auto* window = qobject_cast<QMainWindow*>(ctx_.window);
+  if (!window) return;  // a dialog-only context (tests of the reaction alone)
+  QStatusBar* status = window->statusBar();
+  auto* bar = new QProgressBar(status);
+  bar->setObjectName("comparisonStatusProgress");
+  bar->setFixedWidth(240);  // the run's title and its percentage on one line
+  bar->setToolTip(tr("Compare Object Classifiers is running: click to show it"));
+  bar->setCursor(Qt::PointingHandCursor);
+  bar->installEventFilter(this);
+  bar->hide();
+  status->addPermanentWidget(bar);
+  statusProgress_ = bar;
+  widgets::TaskRunner* runner = dialog_->runner();
+  connect(runner, &widgets::TaskRunner::started, bar, [bar, status](const QString& title) {
+    bar->setRange(0, 0);  // busy until the first step is known
+    bar->setFormat(title + QStringLiteral(" %p%"));
+    bar->show();
+    status->showMessage(title);
+  });
+  connect(runner, &widgets::TaskRunner::progress, bar, [bar, status](long done, long total, const QString& what) {
+    bar->setRange(0, static_cast<int>(std::max(1L, total)));
+    bar->setValue(static_cast<int>(std::clamp(done, 0L, std::max(1L, total))));
+    if (!what.isEmpty()) status->showMessage(tr("Compare Object Classifiers: %1").arg(what));
+  });
+  connect(runner, &widgets::TaskRunner::finished, bar, &QWidget::hide);
+  auto ended = [this](const QString& done) {
+    return [this, done](bool ok, const QString& message) {
+      // The dialog's own summary is several lines: its first is the result.
+      const QString first = message.section('\n', 0, 0);
+      ctx_.status(ok ? done.arg(first) : tr("Compare Object Classifiers stopped: %1").arg(first.isEmpty() ? tr("cancelled") : first), 15000);
+    };
+  };
+  connect(dialog_, &widgets::ClassifierComparison::finished, this, ended(tr("Classifiers compared: %1")));
+  connect(dialog_, &widgets::ClassifierComparison::reliabilityFinished, this, ended(tr("Reliability over the recording: %1")));
+}
+
+bool CompareObjectClassifiersReaction::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == statusProgress_ && event->type() == QEvent::MouseButtonRelease) {
+    open();
+    return true;
+  }
+  return Reaction::eventFilter(watched, event);
 }
 
 // ---- Export Object Crops ----

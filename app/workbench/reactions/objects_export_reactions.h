@@ -33,9 +33,16 @@ class CompareObjectClassifiersReaction : public Reaction {
 
  protected:
   void onTriggered() override;
+  /// A click on the status bar's progress bar shows the dialog again.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  /// The dialog's runs in the main window's status bar too: a progress bar with the run's title
+  /// and its steps as the message while it runs (the dialog may be closed meanwhile), and how it
+  /// ended when it ends.
+  void showRunsInStatusBar();
   widgets::ClassifierComparison* dialog_ = nullptr;  ///< a child of the window, kept when closed
+  QWidget* statusProgress_ = nullptr;
 };
 
 /// Tools > Export Object Crops: every frame of the recording shown segmented (the settings given,
