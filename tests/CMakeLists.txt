@@ -88,6 +88,17 @@ target_link_libraries(tof_core_tests PRIVATE PNG::PNG TIFF::TIFF JPEG::JPEG ${PC
 target_include_directories(tof_core_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 gtest_discover_tests(tof_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# Kill tests (issue 21 item 2): a writer painting through the label journal, saving rigs,
+# exporting models or importing, SIGKILLed at seeded moments; what it leaves must open whole.
+add_executable(tof_kill_writer kill/kill_writer.cpp)
+target_include_directories(tof_kill_writer PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(tof_kill_writer PRIVATE tof_core tof_warnings)
+add_executable(tof_kill_tests kill/kill_test.cpp)
+target_link_libraries(tof_kill_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main)
+target_compile_definitions(tof_kill_tests PRIVATE TOF_KILL_WRITER="$<TARGET_FILE:tof_kill_writer>")
+add_dependencies(tof_kill_tests tof_kill_writer)
+gtest_discover_tests(tof_kill_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS kill TIMEOUT 180)
+
 set(CMAKE_AUTOMOC ON)
 add_executable(tof_workbench_gui_tests app/workbench_gui_test.cpp)
 target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
