@@ -138,6 +138,15 @@ target_compile_definitions(tof_workspaces_tests PRIVATE TOF_SCREENSHOT_DIR="${TO
 target_link_libraries(tof_workspaces_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
 add_test(NAME workspaces COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workspaces_tests>)
 set_tests_properties(workspaces PROPERTIES LABELS gui TIMEOUT 300)
+# The label journal in the workbench (issue 21 item 2): a stroke recovered after a kill, a journal
+# that cannot be made; one CTest entry per test function.
+add_executable(tof_label_journal_gui_tests app/label_journal_gui_test.cpp)
+target_compile_definitions(tof_label_journal_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_link_libraries(tof_label_journal_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+foreach(fn strokeInProgressIsRecoveredFromTheJournal journalThatCannotBeMadeIsSaidAndPaintingGoesOn)
+  add_test(NAME label_journal_gui_${fn} COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_label_journal_gui_tests> ${fn})
+  set_tests_properties(label_journal_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
+endforeach()
 
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)

@@ -2754,6 +2754,32 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>A class edit is still being written to the label files; try again in a moment.</source>
         <translation>Eine Klassenänderung wird noch in die Label-Dateien geschrieben; bitte gleich noch einmal versuchen.</translation>
     </message>
+    <message numerus="yes">
+        <source>frame(s) %1 of %2</source>
+        <translation>
+            <numerusform>Bild %1 von %2</numerusform>
+            <numerusform>Bilder %1 von %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Recovered painting that was not saved when the workbench stopped: %n edit(s) on %1. It is saved now.</source>
+        <translation>
+            <numerusform>Wiederhergestellt, was beim Beenden der Workbench nicht gespeichert war: %n Bearbeitung auf %1. Sie ist jetzt gespeichert.</numerusform>
+            <numerusform>Wiederhergestellt, was beim Beenden der Workbench nicht gespeichert war: %n Bearbeitungen auf %1. Sie sind jetzt gespeichert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Some of the label journal could not be applied (%1); it is kept as %2.</source>
+        <translation>Ein Teil des Label-Journals ließ sich nicht anwenden (%1); es bleibt als %2 erhalten.</translation>
+    </message>
+    <message>
+        <source>The label journal could not be applied: %1. It is kept as it was; the labels on disk are unchanged.</source>
+        <translation>Das Label-Journal ließ sich nicht anwenden: %1. Es bleibt, wie es war; die gespeicherten Labels sind unverändert.</translation>
+    </message>
+    <message>
+        <source>Crash-safe labelling is off: %1. Labels are still saved after each stroke.</source>
+        <translation>Absturzsicheres Labeln ist aus: %1. Labels werden weiter nach jedem Strich gespeichert.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::LoadObjectModelReaction</name>
@@ -3484,6 +3510,10 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Check the depth of this recording: %1</source>
         <translation>Prüfen Sie die Tiefe dieser Aufnahme: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1. %2</source>
+        <translation>%1 geöffnet. %2</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QPointer>
+#include <QStringList>
 #include <QUndoStack>
 #include <cmath>
 #include <set>
@@ -19,7 +20,9 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
+#include "core/labels/label_journal.h"
 #include "core/project/class_edits.h"
+#include "core/project/label_recovery.h"
 #include "core/project/project.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/edit_command.h"
@@ -104,6 +107,55 @@ void LabellingController::addPaintingKeys(QWidget* window, std::function<bool()>
     key(QKeySequence(k), [this, n = QString(name)] {
       if (auto* b = labelPanel_->findChild<QAbstractButton*>(n)) b->click();
     });
+}
+
+QString LabellingController::openJournal(const Project& project) {
+  // The journal of the project open before (perhaps this one, reopened) is done with first:
+  // its checkpoints run on the writing lane, after the writes posted before them.
+  if (journal_ && tasks_->pendingWrites() > 0) tasks_->drainWrites(-1);
+  journal_.reset();
+  failedWrites_ = std::make_shared<std::set<Key>>();
+  QStringList said;
+  try {
+    const LabelRecovery r = recoverLabelJournal(project);
+    if (r.recovered()) {
+      QStringList where;
+      for (const auto& [id, frames] : r.frames) {
+        QStringList numbers;
+        for (std::size_t i = 0; i < frames.size() && i < 8; ++i) numbers << QString::number(frames[i]);
+        if (frames.size() > 8) numbers << QStringLiteral("...");
+        where << tr("frame(s) %1 of %2", "", static_cast<int>(frames.size())).arg(numbers.join(", "), fromStd(id));
+      }
+      said << tr("Recovered painting that was not saved when the workbench stopped: %n edit(s) on %1. It is saved now.", "",
+                 static_cast<int>(r.edits))
+                  .arg(where.join("; "));
+    }
+    if (!r.keptAside.empty())
+      said << tr("Some of the label journal could not be applied (%1); it is kept as %2.")
+                  .arg(fromStd(r.problem.empty() && !r.skipped.empty() ? r.skipped.front() : r.problem), fromStd(r.keptAside));
+  } catch (const Error& e) {
+    said << tr("The label journal could not be applied: %1. It is kept as it was; the labels on disk are unchanged.")
+                .arg(widgets::coreErrorText(e));
+    return said.join(' ');  // a new journal would set it aside: it waits for the next open
+  }
+  try {
+    journal_ = std::make_shared<LabelJournal>(labelJournalPath(project.folder));
+  } catch (const Error& e) {
+    said << tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(widgets::coreErrorText(e));
+  }
+  return said.join(' ');
+}
+
+void LabellingController::closeJournal() { journal_.reset(); }
+
+void LabellingController::journal(const LabelEdit& edit, bool undo, cv::Size grid) {
+  if (!journal_ || edit.empty() || !s_.project) return;
+  try {
+    journal_->append(journalEditOf(s_.recordingId(), grid.width, grid.height, edit, undo));
+  } catch (const Error& e) {
+    journal_.reset();  // painting goes on; each stroke is still saved when it ends
+    Q_EMIT message(tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(widgets::coreErrorText(e)), 15000);
+  }
 }
 
 void LabellingController::frameShown(int index) {
@@ -197,6 +249,7 @@ void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
       Q_EMIT message(tr("Nothing to fill here (no depth, or already this class)"), 4000);
       return;
     }
+    journal(e, false, s_.labels.size());
     pushEdit(std::move(e));
     return;
   }
@@ -227,6 +280,8 @@ void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
     cv::circle(mask, segment.back(), r, cv::Scalar(255), cv::FILLED);
     part = labelThroughOwners(s_.labels, owners, mask, value);
   }
+  part.frame = s_.shownFrame;
+  journal(part, false, s_.labels.size());  // each piece of the stroke as it is painted
   stroke_->pixels.insert(stroke_->pixels.end(), part.pixels.begin(), part.pixels.end());
   stroke_->before.insert(stroke_->before.end(), part.before.begin(), part.before.end());
   stroke_->after.insert(stroke_->after.end(), part.after.begin(), part.after.end());
@@ -262,6 +317,7 @@ void LabellingController::closePolygon() {
     Q_EMIT message(tr("The polygon holds no pixel of another class"), 4000);
     return;
   }
+  journal(e, false, s_.labels.size());
   pushEdit(std::move(e));
 }
 
@@ -312,8 +368,13 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
   const cv::Mat copy = labels.clone();
   const Key key{id, frame};
   unwritten_[key] = copy;  // read from here, not the disk, until it is written
+  // Once written, the journal's records up to here are in the label files (the frame shown holds
+  // every piece of a stroke; with a stroke in progress another frame may not yet).
+  const std::shared_ptr<LabelJournal> journal = journal_;
+  const std::uint64_t journaled = journal && !stroke_ ? journal->lastSequence() : 0;
+  const auto failed = failedWrites_;
   QPointer<LabellingController> self(this);
-  tasks_->write([project, key, copy, self] {
+  tasks_->write([project, key, copy, self, journal, journaled, failed] {
     auto written = [self, key, copy] {
       QMetaObject::invokeMethod(qApp, [self, key, copy] {
         if (!self) return;
@@ -324,7 +385,16 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
     try {
       saveLabels(project, key.first, key.second, copy);
       written();
+      failed->erase(key);
+      if (journaled > 0 && failed->empty()) {
+        try {
+          journal->checkpoint(journaled);
+        } catch (const Error&) {
+          // The journal keeps those records a while longer; replaying them is harmless.
+        }
+      }
     } catch (const Error& e) {
+      failed->insert(key);
       written();
       // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
       const QString message = widgets::coreErrorText(e);
@@ -389,6 +459,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
     return;
   const bool shown = s_.recording && recording == s_.recordingIndex;
   if (shown && edit.frame == s_.shownFrame && !s_.labels.empty()) {
+    journal(edit, undo, s_.labels.size());
     applyEdit(s_.labels, edit, undo);
     saveFrameLabels();
     display_->refreshOverlay(display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect());
@@ -397,6 +468,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
     try {
       if (shown) {  // another frame of this recording: its cached labels
         cv::Mat l = labelsOf(edit.frame);
+        journal(edit, undo, l.size());
         applyEdit(l, edit, undo);
         saveLabelsInBackground(edit.frame, l);
       } else {
@@ -460,11 +532,21 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
   auto result = std::make_shared<ClassEdit>();
   auto problem = std::make_shared<QString>();
   QPointer<LabellingController> self(this);
-  tasks_->write([snapshot, edit, result, problem] {
+  const std::shared_ptr<LabelJournal> journal = journal_;
+  const std::uint64_t journaled = journal ? journal->lastSequence() : 0;
+  tasks_->write([snapshot, edit, result, problem, journal, journaled] {
     try {
       *result = edit(snapshot, JobControl{});
     } catch (const std::exception& e) {
       *problem = widgets::coreErrorText(e);
+      return;
+    }
+    // The label files hold the relabelling now: replaying older records over them would bring
+    // the merged class back.
+    try {
+      if (journaled > 0) journal->checkpoint(journaled);
+    } catch (const Error&) {
+      // Kept a while longer; the next written stroke checkpoints past them.
     }
   });
   tasks_->afterWrites([self, title, result, problem, folder = snapshot.folder, done] {

@@ -26,6 +26,7 @@ class QWidget;
 namespace tof {
 struct Project;
 struct JobControl;
+class LabelJournal;
 }  // namespace tof
 
 namespace tof::widgets {
@@ -52,6 +53,14 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   void addPaintingKeys(QWidget* window, std::function<bool()> open, std::function<void()> train);
   /// Who may paint where: the Labels panel's state, the 2D view's and the 3D view's paint modes.
   void updatePaintMode();
+
+  /// A project opens: what its label journal holds that the label files do not (the workbench
+  /// stopped before they were written) is applied and saved, and a new journal takes every edit
+  /// painted from now on (core/labels/label_journal.h). Returns what to tell the user (what was
+  /// recovered, or why the journal is off), empty when there is nothing to say.
+  QString openJournal(const Project& project);
+  /// No project is open any more (a recording alone): edits are not journaled.
+  void closeJournal();
 
   /// The state's frame is new: its painted labels (painting stays off if they cannot be read).
   void frameShown(int index);
@@ -114,6 +123,10 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   void strokeAt(QPoint pixel, bool first, int colourCamera);
   void setPolygonKeys(std::vector<QAction*> keys);
   void pushEdit(LabelEdit edit);
+  /// Appends `edit` (its undo when `undo`) of frame edit.frame of the recording shown, a
+  /// `grid`-sized label image, to the journal; a journal that cannot be written is turned off
+  /// with a message, painting goes on.
+  void journal(const LabelEdit& edit, bool undo, cv::Size grid);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
   /// The labels of frame `frame` of the recording shown still on their way to the disk, or null.
@@ -150,6 +163,10 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   bool held_ = false;
   bool editsWait() const { return classEditRunning_ || held_; }
   std::vector<std::function<void()>> afterClassEdit_;  // edits asked for while a class edit is written
+  std::shared_ptr<LabelJournal> journal_;  // null: no project, or its journal cannot be written
+  // Label writes that failed and have not been written since: the journal keeps everything then
+  // (touched on the writing lane only).
+  std::shared_ptr<std::set<Key>> failedWrites_ = std::make_shared<std::set<Key>>();
 };
 
 }  // namespace tof::workbench

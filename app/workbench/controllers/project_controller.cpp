@@ -106,6 +106,7 @@ bool ProjectController::openPath(const QString& path) {
   const std::string p = path.toStdString();
   QString missing;  // a project's recordings that cannot be read, said in the status bar
   QStringList missingIds;
+  QString journalNote;  // label edits recovered from the project's journal, or why it is off
   try {
     if (fs::exists(projectManifestPath(p))) {
       auto project = std::make_unique<Project>(loadProject(p));
@@ -134,6 +135,7 @@ bool ProjectController::openPath(const QString& path) {
       missing = problems.join("; ");
       releaseShownRecording();  // a stroke in progress is saved into the project it was painted in
       s_.project = std::move(project);
+      journalNote = labelling_->openJournal(*s_.project);  // before a frame's labels are read
       s_.recordingIndex = index;
       undo_->clear();
       labelPanel_->setClasses(s_.project->classes);
@@ -147,6 +149,7 @@ bool ProjectController::openPath(const QString& path) {
       auto reader = openRecordingChecked(p);
       releaseShownRecording();
       s_.project.reset();
+      labelling_->closeJournal();
       s_.recordingIndex = 0;
       undo_->clear();
       training_->clearHistory();
@@ -164,10 +167,13 @@ bool ProjectController::openPath(const QString& path) {
   updateProjectActions();
   labelling_->updatePaintMode();
   if (!missing.isEmpty()) {
-    Q_EMIT message(tr("Opened %1; cannot read: %2").arg(path, missing), 20000);
+    Q_EMIT message(tr("Opened %1; cannot read: %2").arg(path, missing) + (journalNote.isEmpty() ? QString() : ' ' + journalNote), 30000);
     offerToLocate(missingIds);
-  } else
+  } else if (!journalNote.isEmpty()) {
+    Q_EMIT message(tr("Opened %1. %2").arg(path, journalNote), 30000);
+  } else {
     Q_EMIT message(tr("Opened %1").arg(path), 5000);
+  }
   return true;
 }
 
