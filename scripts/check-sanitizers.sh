@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Builds the test suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset asan,
+# build/asan) and/or ThreadSanitizer (preset tsan, build/tsan) and runs it (docs/reliability.md).
+#   scripts/check-sanitizers.sh [asan|tsan|both] [CTEST_REGEX]
+# asan: every target, then the whole suite but the packaging checks (see EXCLUDE below); GUI tests
+#   run under xvfb-run as in the normal suite.
+# tsan: the tests that run work on other threads (training and its cancellation, the live trainer,
+#   the frame cache's prefetch, registration, imports and exports in the background, the widgets'
+#   task runner), built alone: TSan slows a run 5 to 15 times.
+# CTEST_REGEX narrows either run (ctest -R). Environment: SAN_JOBS (build jobs, default 2),
+# SAN_NO_BUILD=1 (run what is built). The builds run at nice 19 and do not take
+# /tmp/tofbuild.lock (that lock is for build/ci); the sanitizer options and suppressions
+# (scripts/sanitizers/*.supp, third-party code only) come from the test presets in CMakePresets.json.
+# Writes build/<preset>/sanitizer-report.txt: build and test minutes, failures.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+which=${1:-both}
+regex=${2:-}
+jobs=${SAN_JOBS:-2}
+
+# Not run under the sanitizers: the .deb and install checks (packaging, no code of ours runs
+# differently) and the Python runtime (python3 would need libasan preloaded to load our library).
+EXCLUDE='^(package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
+
+# The tests whose work runs on other threads (tests/core, tests/widgets, tests/app).
+TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration|AzureKinectRegistration|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.|ClassEdits\.Cancelling|CloudExport\.|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export$|workbench_gui$)'
+TSAN_TARGETS=(tof_core_tests tof_widget_classifier_comparison_test tof_widget_import_dialog_test tof_objects_export_tests tof_workbench_gui_tests)
+
+run() {
+  local preset=$1 dir=build/$1 report=build/$1/sanitizer-report.txt
+  [ -f "$dir/CMakeCache.txt" ] || nice -n 19 cmake --preset "$preset" > /dev/null
+  local t0 t1 t2 rc=0
+  t0=$(date +%s)
+  if [ "${SAN_NO_BUILD:-0}" != 1 ]; then
+    if [ "$preset" = tsan ]; then
+      nice -n 19 cmake --build --preset "$preset" -j"$jobs" --target "${TSAN_TARGETS[@]}"
+    else
+      nice -n 19 cmake --build --preset "$preset" -j"$jobs"
+    fi
+  fi
+  t1=$(date +%s)
+  local args=(--preset "$preset" -E "$EXCLUDE")
+  if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ]; then args+=(-R "$TSAN_TESTS"); fi
+  ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
+  t2=$(date +%s)
+  {
+    echo "$preset on $(git rev-parse --short HEAD), $(date -u '+%F %H:%M UTC')"
+    echo "build: $(( (t1 - t0) / 60 )) min $(( (t1 - t0) % 60 )) s; tests: $(( (t2 - t1) / 60 )) min $(( (t2 - t1) % 60 )) s"
+    grep -E "tests passed|tests failed|\(Failed\)|\(Timeout\)|\(Subprocess aborted\)|Exception" "$dir/sanitizer-ctest.log" || true
+  } > "$report"
+  cat "$report"
+  return $rc
+}
+
+status=0
+case "$which" in
+  asan) run asan || status=1 ;;
+  tsan) run tsan || status=1 ;;
+  both) run asan || status=1; run tsan || status=1 ;;
+  *) echo "usage: scripts/check-sanitizers.sh [asan|tsan|both] [CTEST_REGEX]" >&2; exit 2 ;;
+esac
+exit $status
