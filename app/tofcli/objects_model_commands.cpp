@@ -291,7 +291,7 @@ void registerObjectModelCommands(CLI::App* objects) {
     c->add_option("--test-on", a->testOn,
                   "Instead of folds: learn on every view of the inputs, test on each of these inputs' views (seed 001's protocol; "
                   "e.g. tabletop-objects recordings at --lighting 1, 2, 3 learned at 1)");
-    c->add_option("--json", a->json, "Result as JSON (cells, folds of every object)");
+    c->add_option("--json", a->json, "Result as JSON (per cell its confusion matrix and per-class recall, folds of every object)");
     c->add_option("--csv", a->csv, "Result as CSV (one line per set x classifier)");
     c->add_option("--descriptors-csv", a->descriptorsCsv,
                   "Also the descriptor table with these folds, for scripts/compare-object-classifiers.py");

@@ -412,9 +412,26 @@ std::string crossvalToJson(const CrossvalResult& r) {
       const CrossvalCell& c = r.cell(si, ci);
       nlohmann::json dropped = nlohmann::json::object();
       for (size_t k = 0; k < r.sets[si].kinds.size(); ++k) dropped[descriptorName(r.sets[si].kinds[k])] = c.droppedPerKind[k];
+      // The confusion matrix: a row per true class, a column per predicted class, both in
+      // `classes` order; views the classifier left undecided are only counted in "undecided".
+      const size_t n = r.classes.size();
+      nlohmann::json confusion = nlohmann::json::array(), perClass = nlohmann::json::array();
+      for (size_t t = 0; t < n; ++t) {
+        nlohmann::json row = nlohmann::json::array();
+        for (size_t p = 0; p < n; ++p) row.push_back(c.confusionAt(t, p, n));
+        confusion.push_back(row);
+        const int correct = t < c.perClassCorrect.size() ? c.perClassCorrect[t] : 0;
+        const int total = t < c.perClassTotal.size() ? c.perClassTotal[t] : 0;
+        perClass.push_back({{"class", r.classes[t]}, {"correct", correct}, {"total", total},
+                            {"recall", total > 0 ? nlohmann::json(static_cast<double>(correct) / total) : nlohmann::json(nullptr)}});
+      }
+      nlohmann::json reliability = nlohmann::json::object();  // k-NN only: the mean R_f of each kind over the test views
+      for (size_t k = 0; k < c.meanReliability.size() && k < r.sets[si].kinds.size(); ++k)
+        reliability[descriptorName(r.sets[si].kinds[k])] = c.meanReliability[k];
       cells.push_back({{"set", c.set}, {"kinds", descriptorNames(r.sets[si].kinds)}, {"classifier", objectClassifierName(c.classifier)},
                        {"correct", c.correct}, {"total", c.total}, {"accuracy", c.accuracy}, {"class_average", c.classAverage},
-                       {"dropped", dropped}, {"seconds", c.seconds}});
+                       {"dropped", dropped}, {"seconds", c.seconds}, {"confusion", confusion}, {"undecided", c.undecided},
+                       {"per_class", perClass}, {"mean_reliability", reliability}});
     }
   nlohmann::json j = {{"objects", r.objects}, {"instances", r.instances}, {"classes", r.classes},
                       {"folds", {{"count", r.plan.folds}, {"groups", r.plan.groups}, {"leave_one_group_out", r.plan.leaveOneGroupOut},

@@ -140,7 +140,9 @@ std::vector<int> trainingRows(const ObjectDatabase& database, const FoldPlan& pl
 /// The result as the third seed's Table 2: rows the descriptor sets, columns the classifiers,
 /// accuracy in percent; then the fold plan and notes.
 std::string formatCrossvalTable(const CrossvalResult& result);
-/// The result as JSON text (folds, cells with counts, accuracies and drops).
+/// The result as JSON text: the folds; per cell its counts, accuracies, the k-NN's drops and mean
+/// reliability per kind, the per-class recall and the confusion matrix ("confusion": a row per
+/// true class, a column per predicted class, in "classes" order; "undecided" views in no cell).
 std::string crossvalToJson(const CrossvalResult& result);
 /// One line per cell: set,kinds,classifier,correct,total,accuracy,class_average.
 std::string crossvalToCsv(const CrossvalResult& result);

@@ -85,6 +85,18 @@ check "crossval prints the table by frame range, a codebook per fold, and writes
    grep -E -q "^3D +[0-9.]+ +[0-9.]+ +hod,sd$" "$T/out.txt" && grep -E -q "^2D +[0-9.]+ +[0-9.]+ +hs,dsift$" "$T/out.txt" &&
    grep -q "2 contiguous frame blocks" "$T/out.txt" && grep -q "codebook per fold from its training views only" "$T/out.txt" &&
    grep -q "within 1 frame" "$T/out.txt" && [ "$(wc -l < "$T/cv.csv")" -eq 5 ] && grep -q "\"fold_of_object\"" "$T/cv.json"'
+check "crossval --json holds each cell's confusion matrix (a row per true class, summing with the undecided to its views) and recalls" \
+  '/usr/bin/python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1])); n = len(j[\"classes\"])
+for c in j[\"cells\"]:
+    m = c[\"confusion\"]
+    assert len(m) == n and all(len(r) == n for r in m), c[\"set\"]
+    assert sum(map(sum, m)) + c[\"undecided\"] == c[\"total\"] == 14, c[\"set\"]
+    assert sum(m[i][i] for i in range(n)) == c[\"correct\"], c[\"set\"]
+    assert [p[\"class\"] for p in c[\"per_class\"]] == j[\"classes\"]
+    assert (len(c[\"mean_reliability\"]) > 0) == (c[\"classifier\"] == \"knn\"), c[\"classifier\"]
+" "$T/cv.json"'
 "$CLI" objects crossval "$T/views" --sets "3D=hod,depth" --json "$T/bad.json" -q 2> "$T/err.txt"; rc=$?
 check "crossval names a descriptor set with an unknown kind and writes nothing" '[ $rc -eq 1 ] && grep -q "depth" "$T/err.txt" && [ ! -e "$T/bad.json" ]'
 "$CLI" objects crossval "$T/views" --objects truth --folds-by frame-range --sets "3D=hod,sd" "$T/gone" -q 2> "$T/err.txt"; rc=$?

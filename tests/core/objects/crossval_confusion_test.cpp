@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/error/errors.h"
@@ -69,6 +70,55 @@ TEST(ObjectsCrossvalConfusion, EachCellsMatrixSumsToItsCountsAndItsDiagonalToIts
       }
     } else {
       EXPECT_TRUE(c.meanReliability.empty()) << "the forest has no reliabilities";
+    }
+  }
+}
+
+TEST(ObjectsCrossvalConfusion, JsonHoldsEachCellsConfusionRecallsAndReliabilities) {
+  const test::TempDir tmp;
+  const auto views = loadLabelledViews(viewsRecording(tmp, 14), {});
+  CrossvalSettings s;
+  s.folds = 2;
+  s.grouping = FoldGrouping::View;
+  s.sets = parseDescriptorSets("HOD=hod;SH=hu,shape");
+  const CrossvalResult r = crossValidateViews(views, {}, s);
+  const nlohmann::json j = nlohmann::json::parse(crossvalToJson(r));
+  const size_t n = r.classes.size();
+  ASSERT_EQ(j.at("classes").size(), n);
+  ASSERT_EQ(j.at("cells").size(), r.cells.size());
+  for (size_t i = 0; i < r.cells.size(); ++i) {
+    const CrossvalCell& c = r.cells[i];
+    const nlohmann::json& cell = j["cells"][i];
+    EXPECT_EQ(cell.at("set").get<std::string>(), c.set);
+    const nlohmann::json& m = cell.at("confusion");
+    ASSERT_EQ(m.size(), n) << c.set;
+    int sum = 0, diagonal = 0;
+    for (size_t t = 0; t < n; ++t) {
+      ASSERT_EQ(m[t].size(), n);
+      for (size_t p = 0; p < n; ++p) {
+        EXPECT_EQ(m[t][p].get<int>(), c.confusionAt(t, p, n)) << c.set << " " << t << "," << p;
+        sum += m[t][p].get<int>();
+      }
+      diagonal += m[t][t].get<int>();
+      const nlohmann::json& pc = cell.at("per_class")[t];
+      EXPECT_EQ(pc.at("class").get<std::string>(), r.classes[t]);
+      EXPECT_EQ(pc.at("total").get<int>(), c.perClassTotal[t]);
+      EXPECT_EQ(pc.at("correct").get<int>(), c.perClassCorrect[t]);
+      if (c.perClassTotal[t] > 0) {
+        EXPECT_DOUBLE_EQ(pc.at("recall").get<double>(), double(c.perClassCorrect[t]) / c.perClassTotal[t]);
+      } else {
+        EXPECT_TRUE(pc.at("recall").is_null());
+      }
+    }
+    EXPECT_EQ(sum + cell.at("undecided").get<int>(), c.total) << c.set;
+    EXPECT_EQ(diagonal, cell.at("correct").get<int>()) << c.set;
+    const nlohmann::json& rel = cell.at("mean_reliability");
+    if (c.classifier == ObjectClassifierKind::Knn) {
+      const auto& kinds = r.sets[i / r.classifiers.size()].kinds;
+      ASSERT_EQ(rel.size(), kinds.size()) << c.set;
+      for (size_t k = 0; k < kinds.size(); ++k) EXPECT_DOUBLE_EQ(rel.at(descriptorName(kinds[k])).get<double>(), c.meanReliability[k]);
+    } else {
+      EXPECT_TRUE(rel.empty()) << "the forest has no reliabilities";
     }
   }
 }
