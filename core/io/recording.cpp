@@ -1,5 +1,6 @@
 #include "core/io/recording.h"
 
+#include <fcntl.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
@@ -357,6 +358,14 @@ void RecordingWriter::commit() {
   std::error_code ec;
   std::string old;
   if (fs::exists(folder_)) {
+    // One atomic swap where the file system has it (Linux renameat2): at no moment is there no
+    // recording at the target (a kill between two renames left none), and the old one lands in
+    // the staging folder's place.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(staging_, ec);
+      return;
+    }
     old = staging_ + ".old";
     fs::rename(folder_, old, ec);
     if (ec) throw WriteError(folder_, "cannot move the existing recording aside: " + ec.message());
