@@ -1,6 +1,7 @@
 #include "core/labels/label_journal.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -282,7 +283,23 @@ std::string setJournalAside(const std::string& path) {
   return aside;
 }
 
+JournalLock::JournalLock(const std::string& journalPath) {
+  const std::string path = (fs::path(journalPath).parent_path() / "labels.lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw WriteError(path, std::string("cannot make the label journal's lock: ") + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return;
+  }
+  fd_ = fd;
+}
+
+JournalLock::~JournalLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
 struct LabelJournal::State {
+  std::unique_ptr<JournalLock> lock;
   mutable std::mutex m;
   std::condition_variable wake;
   std::shared_ptr<Fd> file;
@@ -302,6 +319,9 @@ LabelJournal::LabelJournal(std::string path, int syncIntervalMs) : path_(std::mo
   fs::create_directories(folder, ec);
   if (ec || !fs::is_directory(folder))
     throw WriteError(folder.string(), "cannot make the label journal's folder: " + (ec ? ec.message() : std::string("not a folder")));
+  st_->lock = std::make_unique<JournalLock>(path_);
+  if (!st_->lock->held())
+    throw WriteError(path_, "the label journal is in use by another ToF Workbench with this project open");
   // Temporary files of a checkpoint a kill interrupted.
   const std::string stale = "." + fs::path(path_).filename().string() + ".tmp-";
   for (const auto& f : fs::directory_iterator(folder, ec))

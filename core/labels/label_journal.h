@@ -74,6 +74,23 @@ JournalContents readLabelJournal(const std::string& path);
 /// so that nothing in it is lost and a new one can start; returns the new path.
 std::string setJournalAside(const std::string& path);
 
+/// The lock of a journal (labels.lock beside it, an flock): one writer of a project's journal at
+/// a time. The workbench holds it while the project is open; recovery takes it for its replay, so
+/// a second window on the same project neither replays nor removes the first one's journal.
+class JournalLock {
+ public:
+  /// Tries to take the lock of the journal at `journalPath` (its folder must exist); held() is
+  /// false if someone else holds it. Throws WriteError naming the file if it cannot be made.
+  explicit JournalLock(const std::string& journalPath);
+  ~JournalLock();
+  JournalLock(const JournalLock&) = delete;
+  JournalLock& operator=(const JournalLock&) = delete;
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 /// The journal being written. Thread-safe: appends (the GUI thread), checkpoints (the thread that
 /// writes the label files) and the flushing thread may run at the same time.
 class LabelJournal {
@@ -83,7 +100,7 @@ class LabelJournal {
   /// Opens the journal at `path` for appending, creating its folder and the file. Whole records
   /// already there are kept (their sequence goes on), a torn tail is cut off, a journal that
   /// cannot be read to its end is set aside first. Throws WriteError naming the path when the
-  /// folder or the file cannot be made or written.
+  /// folder or the file cannot be made or written, or another writer holds its lock.
   explicit LabelJournal(std::string path, int syncIntervalMs = kSyncIntervalMs);
   /// Flushes what was appended and stops the flushing thread.
   ~LabelJournal();

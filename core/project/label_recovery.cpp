@@ -31,6 +31,12 @@ std::string LabelRecovery::summary() const {
 LabelRecovery recoverLabelJournal(const Project& project) {
   LabelRecovery r;
   const std::string path = labelJournalPath(project.folder);
+  if (!fs::exists(path)) return r;
+  const JournalLock lock(path);
+  if (!lock.held()) {
+    r.inUse = true;
+    return r;
+  }
   const JournalContents c = readLabelJournal(path);
   r.end = c.end;
   if (c.end == JournalEnd::NoFile) return r;

@@ -23,6 +23,8 @@ struct LabelRecovery {
   std::string problem;    ///< how the journal ended when not cleanly (a torn tail is the normal end of a kill)
   std::string keptAside;  ///< where the journal went when some of it could not be applied or read
   std::int64_t newestEditMs = 0;  ///< when the newest record applied was painted (ms since 1970)
+  /// Another workbench has the project open and writes the journal: nothing was read or applied.
+  bool inUse = false;
 
   bool recovered() const { return edits > 0; }
   /// "12 label edits on frames 3, 4 of r1" (empty when nothing was recovered).
@@ -32,7 +34,8 @@ struct LabelRecovery {
 /// Applies the journal of `project` (labelJournalPath) to its label files and empties it; a
 /// journal that could not all be applied or read is kept aside (keptAside) instead, so nothing in
 /// it is lost. No journal: nothing happens. Throws WriteError naming the file, the journal left
-/// as it was, when a label file cannot be written.
+/// as it was, when a label file cannot be written. A journal another workbench holds (JournalLock)
+/// is left alone (inUse).
 LabelRecovery recoverLabelJournal(const Project& project);
 
 }  // namespace tof

@@ -220,6 +220,28 @@ TEST(LabelJournal, UnwritableFolderIsRefusedWithItsNameAndLabelsStillSave) {
   EXPECT_EQ(r.end, JournalEnd::NoFile);
 }
 
+TEST(LabelJournal, ASecondWriterIsRefusedAndRecoveryLeavesAHeldJournalAlone) {
+  // Two workbench windows on one project: the second neither writes nor replays the first's journal.
+  test::TempDir dir;
+  Project p = makeProject(dir);
+  const std::string path = labelJournalPath(p.folder);
+  LabelJournal first(path);
+  first.append(square("r1", 0, 0, 0, 4, 1));
+  try {
+    LabelJournal second(path);
+    FAIL() << "a second writer opened the journal";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("in use by another ToF Workbench"), std::string::npos) << e.what();
+  }
+  const LabelRecovery r = recoverLabelJournal(p);
+  EXPECT_TRUE(r.inUse);
+  EXPECT_FALSE(r.recovered());
+  EXPECT_FALSE(hasLabels(p, "r1", 0));
+  EXPECT_EQ(readLabelJournal(path).edits.size(), 1u);  // still the first window's
+  first.append(square("r1", 0, 5, 5, 4, 2));
+  EXPECT_EQ(readLabelJournal(path).edits.size(), 2u);
+}
+
 TEST(LabelJournal, ReplayIsIdempotentAndGivesTheSameLabelsFromAnySavedState) {
   test::TempDir dir;
   Project p = makeProject(dir);
