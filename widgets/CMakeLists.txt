@@ -42,6 +42,10 @@ add_library(tof_widgets STATIC
   evaluation/evaluation_panel.cpp
   forest/model_info_view.h
   forest/model_info_view.cpp
+  forest/sweep_panel.h
+  forest/sweep_panel.cpp
+  forest/sweep_heat_map.h
+  forest/sweep_heat_map.cpp
   objects/objects_panel.h
   objects/objects_panel.cpp
   objects/classifier_comparison.h

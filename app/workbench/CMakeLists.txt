@@ -25,6 +25,8 @@ add_library(tof_workbench_app STATIC
   controllers/objects_controller.cpp
   controllers/object_learning.h
   controllers/object_learning.cpp
+  controllers/sweep_controller.h
+  controllers/sweep_controller.cpp
   reactions/reaction.h
   reactions/reaction.cpp
   reactions/export_reactions.h

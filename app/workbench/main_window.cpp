@@ -22,6 +22,7 @@
 #include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/controllers/project_controller.h"
+#include "app/workbench/controllers/sweep_controller.h"
 #include "app/workbench/controllers/training_controller.h"
 #include "app/workbench/menu_builders.h"
 #include "app/workbench/reactions/export_reactions.h"
@@ -41,6 +42,7 @@
 #include "widgets/common/wheel_guard.h"
 #include "widgets/evaluation/evaluation_panel.h"
 #include "widgets/forest/model_info_view.h"
+#include "widgets/forest/sweep_panel.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -369,12 +371,30 @@ void MainWindow::openEvaluation() {
     };
     connect(training_, &TrainingController::modelChanged, evaluationTabs_, update);
     connect(evaluationTabs_, &QTabWidget::currentChanged, evaluationTabs_, update);
+    // Sweeps: one forest per setting, drawn against the parameter; a point's model is evaluated
+    // in the first tab.
+    sweepPanel_ = new widgets::SweepPanel(this);
+    sweepTab_ = sweepPanel_;  // not in a scroll area: its charts are drawn by graphics views, which a scrolled area draws twice
+    evaluationTabs_->addTab(sweepTab_, tr("Sweep"));
+    sweep_ = new SweepController(state_, {sweepPanel_, labelPanel_, preprocessPanel_, tasks_, training_, labelling_}, this);
+    connect(sweep_, &SweepController::message, statusBar(), &QStatusBar::showMessage);
+    connect(sweep_, &SweepController::evaluateRequested, this, [this](int a, int b) {
+      const QStringList names = training_->historyLabels();
+      evaluation_->setModels(names, a, b < 0 ? a : b);
+      evaluationTabs_->setCurrentWidget(evaluation_);
+      evaluateModels(a, b);
+    });
   }
   const QStringList names = training_->historyLabels();
   const int n = static_cast<int>(names.size());
   evaluation_->setModels(names, std::max(0, n - 2), std::max(0, n - 1));  // the two newest
   evaluationDock_->show();
   evaluationDock_->raise();
+}
+
+void MainWindow::openSweep() {
+  openEvaluation();
+  evaluationTabs_->setCurrentWidget(sweepTab_);
 }
 
 void MainWindow::openObjects() {

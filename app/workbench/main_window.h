@@ -40,6 +40,7 @@ class LabelPanel;
 class EvaluationPanel;
 class ObjectsPanel;
 class ModelInfoView;
+class SweepPanel;
 }  // namespace tof::widgets
 
 namespace tof {
@@ -57,6 +58,7 @@ class TrainingController;
 class ProjectController;
 class ObjectsController;
 class ObjectLearningController;
+class SweepController;
 class LoadObjectModelReaction;
 
 class MainWindow : public QMainWindow {
@@ -121,6 +123,11 @@ class MainWindow : public QMainWindow {
   widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
   /// What the forest shown uses (the Evaluation dock's second tab; made with the evaluation panel).
   widgets::ModelInfoView* modelInfoView() const { return modelInfo_; }
+  /// Tools > Parameter Sweep (Ctrl+Shift+E): the Evaluation dock's Sweep tab, one forest trained
+  /// per setting of one or two parameters and drawn against them.
+  void openSweep();
+  widgets::SweepPanel* sweepPanel() const { return sweepPanel_; }
+  SweepController* sweep() const { return sweep_; }
   /// Tools > Objects (Ctrl+Shift+O): the objects of the frame shown, found and named in the
   /// background, outlined on the 2D view and boxed in 3D while the panel is open.
   void openObjects();
@@ -273,7 +280,10 @@ class MainWindow : public QMainWindow {
   widgets::EvaluationPanel* evaluation_ = nullptr;
   QDockWidget* evaluationDock_ = nullptr;
   widgets::ModelInfoView* modelInfo_ = nullptr;
-  QTabWidget* evaluationTabs_ = nullptr;  // the evaluation of two models, and what the forest uses
+  QTabWidget* evaluationTabs_ = nullptr;  // the evaluation of two models, what the forest uses, sweeps
+  widgets::SweepPanel* sweepPanel_ = nullptr;
+  QWidget* sweepTab_ = nullptr;
+  SweepController* sweep_ = nullptr;
   widgets::ObjectsPanel* objectsPanel_ = nullptr;
   QDockWidget* objectsDock_ = nullptr;
   QLabel* frameLabel_ = nullptr;

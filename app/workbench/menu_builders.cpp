@@ -122,6 +122,9 @@ MenuBuilders::ObjectsMenu MenuBuilders::buildToolsMenu(QMenu* menu, MainWindow* 
   QObject::connect(action(menu, tr("&Evaluate Models..."), QKeySequence(tr("Ctrl+E")),
                  tr("Two of the project's models side by side on the ground-truth frames nobody painted")),
           &QAction::triggered, window, &MainWindow::openEvaluation);
+  QObject::connect(action(menu, tr("Parameter S&weep..."), QKeySequence(tr("Ctrl+Shift+E")),
+                          tr("One forest per setting of one or two parameters, evaluated on held-out frames and plotted")),
+                   &QAction::triggered, window, &MainWindow::openSweep);
   menu->addSeparator();
   QObject::connect(action(menu, tr("&Objects..."), QKeySequence(tr("Ctrl+Shift+O")),
                           tr("The whole objects on the table in the frame shown, found and named by an object model")),

@@ -149,6 +149,29 @@ bool ModelHistory::keepModel(const std::string& file, std::shared_ptr<const Pixe
   return false;
 }
 
+int ModelHistory::indexOf(const std::string& file) const {
+  for (size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].file == file) return static_cast<int>(i);
+  return -1;
+}
+
+bool ModelHistory::adopt(const std::string& file, std::shared_ptr<const PixelModel> model, double trainMs) {
+  if (folder_.empty() || fs::path(file).parent_path() != fs::path(folder_) || fs::path(file).extension() != kExtension) return false;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;
+  if (keepModel(file, model)) return false;
+  Entry e;
+  e.file = file;
+  e.name = fs::path(file).stem().string();
+  e.live = isLiveName(e.name);
+  e.trainedMs = parseStamp(e.name);
+  e.trainMs = trainMs;
+  e.model = std::move(model);
+  const auto at = std::upper_bound(entries_.begin(), entries_.end(), e.file, [](const std::string& f, const Entry& x) { return f < x.file; });
+  entries_.insert(at, std::move(e));
+  return true;
+}
+
 void ModelHistory::exportTo(int index, const std::string& path) { exportModelWithCard(*model(index), path); }
 
 void exportModelWithCard(const PixelModel& model, const std::string& path) { exportModelWithCard(model, model.provenance, path); }

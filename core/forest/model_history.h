@@ -72,6 +72,12 @@ class ModelHistory {
   /// For a model read elsewhere (readPixelModel(entry(i).file) off the GUI thread): keeps it as
   /// the model of the entry with that file. False if the history no longer has it (pruned).
   bool keepModel(const std::string& file, std::shared_ptr<const PixelModel> model);
+  /// A model another writer (a sweep) has written into this history's models/ folder: it joins the
+  /// list in time order (by name, as load() orders), with its model and training time. False for a
+  /// file outside the folder, not there, or listed already (then its model is kept).
+  bool adopt(const std::string& file, std::shared_ptr<const PixelModel> model, double trainMs);
+  /// The entry of `file`, or -1.
+  int indexOf(const std::string& file) const;
 
   /// Writes the model of entry `index` to `path` with its model card, as exportModel does.
   void exportTo(int index, const std::string& path);

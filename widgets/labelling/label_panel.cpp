@@ -372,7 +372,9 @@ bool LabelPanel::showPrediction() const { return prediction_->isChecked(); }
 bool LabelPanel::liveTraining() const { return live_->isChecked(); }
 
 features::FeatureSpec LabelPanel::featureSpec() const {
-  features::FeatureSpec s = features::presetSpec(preset_->currentText().toStdString());
+  features::FeatureSpec s = customSpec_ && preset_->currentData().toString() == "custom"
+                                ? *customSpec_
+                                : features::presetSpec(preset_->currentText().toStdString());
   s.poolSize = pool_->value();
   s.subsampling = subsampling_->value();
   if (!largeFrameChoice_->currentData().toBool()) s.largeFrames = features::largeFramesFromParts("off");
@@ -391,6 +393,55 @@ forest::ForestSettings LabelPanel::forestSettings() const {
   f.histogramBins = bins_->value();
   f.minSamplesLeaf = minLeaf_->value();
   return f;
+}
+
+namespace {
+
+bool sameFeatures(const features::FeatureSpec& a, const features::FeatureSpec& b) {
+  if (a.groups.size() != b.groups.size() || a.surface.radius != b.surface.radius ||
+      a.surface.neighbourhood != b.surface.neighbourhood || a.fpfhRadius != b.fpfhRadius || a.seed != b.seed ||
+      a.textureCamera != b.textureCamera)
+    return false;
+  for (size_t i = 0; i < a.groups.size(); ++i)
+    if (a.groups[i].kind != b.groups[i].kind || a.groups[i].radius != b.groups[i].radius || a.groups[i].share != b.groups[i].share)
+      return false;
+  return true;
+}
+
+void setSpin(QSpinBox* s, int v) {
+  if (v > s->maximum()) s->setMaximum(v);  // a sweep may go past the panel's usual range
+  s->setValue(v);
+}
+
+}  // namespace
+
+void LabelPanel::setTrainingSettings(const features::FeatureSpec& spec, const forest::ForestSettings& f, const QString& origin) {
+  const int custom = preset_->findData(QString("custom"));
+  int chosen = -1;
+  for (int i = 0; i < preset_->count() && chosen < 0; ++i)
+    if (i != custom && sameFeatures(features::presetSpec(preset_->itemText(i).toStdString()), spec)) chosen = i;
+  if (chosen >= 0) {
+    preset_->setCurrentIndex(chosen);
+  } else {
+    customSpec_ = spec;
+    const QString name = tr("from %1").arg(origin);
+    if (custom >= 0)
+      preset_->setItemText(custom, name);
+    else
+      preset_->addItem(name, QString("custom"));
+    preset_->setCurrentIndex(preset_->findData(QString("custom")));
+    preset_->setItemData(preset_->currentIndex(), QString::fromStdString(spec.describe()), Qt::ToolTipRole);
+  }
+  setSpin(pool_, spec.poolSize);
+  setSpin(subsampling_, spec.subsampling);
+  setSpin(trees_, f.trees);
+  setSpin(depth_, f.maxDepth);
+  fraction_->setValue(f.sampleFraction);
+  setSpin(candidates_, f.candidateFeatures);
+  setSpin(thresholds_, f.thresholds);
+  setSpin(bins_, f.histogramBins);
+  setSpin(minLeaf_, f.minSamplesLeaf);
+  thresholdSearch_->setCurrentIndex(std::max(0, thresholdSearch_->findData(static_cast<int>(f.thresholdSearch))));
 }
 
 void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerProject, bool classesEditable) {

@@ -60,6 +60,10 @@ class LabelPanel : public QWidget {
   /// "Large frames" choice included, e.g. for benchmarks; std::nullopt: the panel's choice.
   void setLargeFrames(std::optional<features::LargeFrameGeometry> lf) { largeFrames_ = lf; }
   forest::ForestSettings forestSettings() const;
+  /// Puts `features` and `forest` into the forest's controls (a sweep point's "Train With This
+  /// Setting"): the preset whose groups and radii they are, or, for radii no preset has, an entry
+  /// "from <origin>" that trains exactly `features`. The large-frame choice stays the user's.
+  void setTrainingSettings(const features::FeatureSpec& features, const forest::ForestSettings& forest, const QString& origin);
   /// `offerProject`: painting waits for a project; show the button that makes one around the
   /// recording shown (createProjectRequested()). `classesEditable`: the class list and its buttons
   /// stay usable while painting is off (a project without recordings yet).
@@ -103,6 +107,7 @@ class LabelPanel : public QWidget {
 
  private:
   std::optional<features::LargeFrameGeometry> largeFrames_;
+  std::optional<features::FeatureSpec> customSpec_;  // the "from <origin>" preset entry's spec
   QPushButton* createProject_ = nullptr;
   QWidget* classButtons_ = nullptr;
   bool training_ = false;

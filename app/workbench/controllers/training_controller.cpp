@@ -226,6 +226,25 @@ QString TrainingController::labelOf(const forest::ModelHistory::Entry& e) const 
            (e.live ? tr(" (live)") : QString()));
 }
 
+int TrainingController::adoptModels(const std::vector<std::pair<std::string, std::shared_ptr<const forest::PixelModel>>>& models,
+                                    const std::vector<double>& trainMs) {
+  const std::string shown = historyIndex_ >= 0 && historyIndex_ < history_.size() ? history_.entry(historyIndex_).file : std::string();
+  int joined = 0;
+  for (size_t i = 0; i < models.size(); ++i)
+    joined += history_.adopt(models[i].first, models[i].second, i < trainMs.size() ? trainMs[i] : NAN) ? 1 : 0;
+  if (!shown.empty()) historyIndex_ = history_.indexOf(shown);
+  showHistory();
+  return joined;
+}
+
+double TrainingController::lastTrainingMs() const {
+  double ms = NAN;
+  std::int64_t newest = -1;
+  for (const auto& e : history_.entries())
+    if (std::isfinite(e.trainMs) && e.trainedMs >= newest) newest = e.trainedMs, ms = e.trainMs;
+  return ms;
+}
+
 void TrainingController::showHistory() { labelPanel_->setHistory(historyLabels(), historyIndex_); }
 
 void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live) {

@@ -69,6 +69,17 @@ class TrainingController : public QObject {
   int historySize() const { return history_.size(); }
   QStringList historyLabels() const;
   bool restoreModel(int index);
+  /// Models a sweep wrote into the project's models/ folder join the history (with their
+  /// training times), after the models listed so far where their names sort; the model shown
+  /// stays. Returns how many joined.
+  int adoptModels(const std::vector<std::pair<std::string, std::shared_ptr<const forest::PixelModel>>>& models,
+                  const std::vector<double>& trainMs);
+  /// The history entry of the model file `file`, or -1.
+  int historyIndexOf(const std::string& file) const { return history_.indexOf(file); }
+  /// The history entry of the model shown (trained, restored), or -1.
+  int shownHistoryIndex() const { return historyIndex_; }
+  /// How long the newest training of this session took (ms), NaN before one.
+  double lastTrainingMs() const;
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background into `panel`.
   void evaluateModels(widgets::EvaluationPanel* panel, int a, int b);
 
