@@ -370,8 +370,9 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
   unwritten_[key] = copy;  // read from here, not the disk, until it is written
   // Once written, the journal's records up to here are in the label files (the frame shown holds
   // every piece of a stroke; with a stroke in progress another frame may not yet).
-  const std::shared_ptr<LabelJournal> journal = journal_;
-  const std::uint64_t journaled = journal && !stroke_ ? journal->lastSequence() : 0;
+  // Weak: the journal goes (and lets go of its lock) when the project closes, not with the lane.
+  const std::weak_ptr<LabelJournal> journal = journal_;
+  const std::uint64_t journaled = journal_ && !stroke_ ? journal_->lastSequence() : 0;
   const auto failed = failedWrites_;
   QPointer<LabellingController> self(this);
   tasks_->write([project, key, copy, self, journal, journaled, failed] {
@@ -386,9 +387,9 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
       saveLabels(project, key.first, key.second, copy);
       written();
       failed->erase(key);
-      if (journaled > 0 && failed->empty()) {
+      if (const auto j = journal.lock(); j && journaled > 0 && failed->empty()) {
         try {
-          journal->checkpoint(journaled);
+          j->checkpoint(journaled);
         } catch (const Error&) {
           // The journal keeps those records a while longer; replaying them is harmless.
         }
@@ -532,8 +533,8 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
   auto result = std::make_shared<ClassEdit>();
   auto problem = std::make_shared<QString>();
   QPointer<LabellingController> self(this);
-  const std::shared_ptr<LabelJournal> journal = journal_;
-  const std::uint64_t journaled = journal ? journal->lastSequence() : 0;
+  const std::weak_ptr<LabelJournal> journal = journal_;
+  const std::uint64_t journaled = journal_ ? journal_->lastSequence() : 0;
   tasks_->write([snapshot, edit, result, problem, journal, journaled] {
     try {
       *result = edit(snapshot, JobControl{});
@@ -544,7 +545,7 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
     // The label files hold the relabelling now: replaying older records over them would bring
     // the merged class back.
     try {
-      if (journaled > 0) journal->checkpoint(journaled);
+      if (const auto j = journal.lock(); j && journaled > 0) j->checkpoint(journaled);
     } catch (const Error&) {
       // Kept a while longer; the next written stroke checkpoints past them.
     }
