@@ -148,12 +148,13 @@ foreach(fn strokeInProgressIsRecoveredFromTheJournal journalThatCannotBeMadeIsSa
   set_tests_properties(label_journal_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()
 
-# Parameter sweeps in the workbench (widgets/forest/sweep_panel, controllers/sweep_controller).
-add_executable(tof_sweep_gui_tests app/sweep_test.cpp)
-target_compile_definitions(tof_sweep_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-target_link_libraries(tof_sweep_gui_tests PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings)
-add_test(NAME sweep_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_sweep_gui_tests>)
-set_tests_properties(sweep_gui PROPERTIES LABELS gui TIMEOUT 600)
+# Tuning forests visually: parameter sweeps (widgets/forest/sweep_panel, controllers/sweep_controller)
+# and the decision path under the cursor.
+add_executable(tof_tuning_gui_tests app/tuning_test.cpp)
+target_compile_definitions(tof_tuning_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
+target_link_libraries(tof_tuning_gui_tests PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings)
+add_test(NAME tuning_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_tuning_gui_tests>)
+set_tests_properties(tuning_gui PROPERTIES LABELS gui TIMEOUT 600)
 
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)

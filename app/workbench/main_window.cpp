@@ -147,6 +147,7 @@ void MainWindow::connectControllers() {
   connect(labelling_, &LabellingController::message, statusBar(), &QStatusBar::showMessage);
   connect(training_, &TrainingController::message, statusBar(), &QStatusBar::showMessage);
   connect(display_, &FrameDisplay::clearMessage, statusBar(), &QStatusBar::clearMessage);
+  connect(display_, &FrameDisplay::hoveredToFPixel, training_, &TrainingController::explainPixel);
   connect(labelling_, &LabellingController::failed, this, error);
   connect(training_, &TrainingController::failed, this, error);
   connect(labelling_, &LabellingController::writeFailed, this, [this](const QString& message) { lastError_ = message; });

@@ -1,4 +1,4 @@
-// Parameter sweeps in the workbench (issue 26 items 1 and 4), driven through the Sweep tab's
+// Tuning forests visually (issue 26 items 1, 2 and 4). Parameter sweeps, driven through the Sweep tab's
 // buttons on the demo project (core/synth/demo_project, made here) with three of its tabletop
 // frames painted with their ground truth: a sweep over two values of maximum depth trains two
 // models, draws two points, keeps both in the project's history, and the better one wins on the
@@ -6,7 +6,9 @@
 // setting goes into the Labels panel and its model into Evaluate Models. Also: two parameters draw
 // a heat map whose cells select; a bad value is refused naming the parameter with nothing
 // trained; a stopped sweep keeps its finished points and writes no half model; a recording
-// without a project offers to hold out every n-th frame. Screenshots land in the build tree.
+// without a project offers to hold out every n-th frame. And the decision path: hovering over a
+// pixel shows each tree's node functions and leaf, ending in the class the prediction shows there.
+// Screenshots land in the build tree.
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -14,7 +16,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
+#include <QPlainTextEdit>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -53,7 +58,7 @@ int modelFiles(const QString& project) { return static_cast<int>(QDir(project + 
 
 }  // namespace
 
-class SweepTest : public QObject {
+class TuningTest : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
@@ -63,6 +68,7 @@ class SweepTest : public QObject {
   void twoParametersDrawAHeatMapWhoseCellsSelect();
   void aBadValueIsRefusedNamingTheParameter();
   void aStoppedSweepKeepsItsFinishedPoints();
+  void hoveringAPixelShowsItsDecisionPath();
   void aRecordingAloneIsOfferedAHoldOut();
   void cleanupTestCase();
 
@@ -85,7 +91,7 @@ class SweepTest : public QObject {
   int best_ = -1;
 };
 
-void SweepTest::initTestCase() {
+void TuningTest::initTestCase() {
   QStandardPaths::setTestModeEnabled(true);
   qApp->setProperty("tof_no_dialogs", true);
   QVERIFY(dir_.isValid());
@@ -113,7 +119,7 @@ void SweepTest::initTestCase() {
   QVERIFY(window_->sweepPanel() && window_->sweepPanel()->isVisible());
 }
 
-void SweepTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
+void TuningTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
   auto* panel = window_->sweepPanel();
   panel->setAxis(0, "max-depth", "1,10");
   panel->setAxis(1, {}, {});
@@ -174,7 +180,7 @@ void SweepTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
   QVERIFY(window_->saveScreenshot(screenshotPath("sweep_one_parameter.png")));
 }
 
-void SweepTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
+void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   QVERIFY2(best_ >= 0, "needs the first sweep");
   auto* panel = window_->sweepPanel();
   QSignalSpy selected(panel, &tof::widgets::SweepPanel::pointSelected);
@@ -204,7 +210,7 @@ void SweepTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   tabs->setCurrentWidget(window_->sweepPanel());
 }
 
-void SweepTest::twoParametersDrawAHeatMapWhoseCellsSelect() {
+void TuningTest::twoParametersDrawAHeatMapWhoseCellsSelect() {
   auto* panel = window_->sweepPanel();
   panel->setAxis(0, "max-depth", "2,8");
   panel->setAxis(1, "trees", "1,2");
@@ -226,7 +232,7 @@ void SweepTest::twoParametersDrawAHeatMapWhoseCellsSelect() {
   panel->setAxis(1, {}, {});
 }
 
-void SweepTest::aBadValueIsRefusedNamingTheParameter() {
+void TuningTest::aBadValueIsRefusedNamingTheParameter() {
   auto* panel = window_->sweepPanel();
   const int before = window_->modelHistorySize();
   panel->setAxis(0, "max-depth", "0,5");
@@ -240,7 +246,7 @@ void SweepTest::aBadValueIsRefusedNamingTheParameter() {
   QCOMPARE(panel->pointCount(), 4);  // the last sweep's points stay until another starts
 }
 
-void SweepTest::aStoppedSweepKeepsItsFinishedPoints() {
+void TuningTest::aStoppedSweepKeepsItsFinishedPoints() {
   auto* panel = window_->sweepPanel();
   panel->setAxis(0, "trees", "1,2,3,4,5,6");
   const int before = window_->modelHistorySize();
@@ -259,7 +265,52 @@ void SweepTest::aStoppedSweepKeepsItsFinishedPoints() {
   QVERIFY(QDir(project_ + "/models").entryList({"*.tmp*", ".*tmp*"}, QDir::Files | QDir::Hidden).isEmpty());
 }
 
-void SweepTest::aRecordingAloneIsOfferedAHoldOut() {
+void TuningTest::hoveringAPixelShowsItsDecisionPath() {
+  // The newest model of the sweeps, restored: its prediction on the frame shown.
+  const int index = window_->modelHistorySize() - 1;
+  QVERIFY(index >= 0);
+  window_->openLabelling();
+  QVERIFY(window_->restoreModel(index));
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->prediction().empty(), 60000);
+  const cv::Mat predicted = window_->prediction();
+  const tof::forest::PixelModel* model = window_->currentModel();
+  QVERIFY(model);
+  // A pixel of the tabletop's largest object (the forest's path there is the interesting one).
+  const tof::Project p = tof::loadProject(project_.toStdString());
+  const tof::RecordingReader reader(p.recordingPath(p.recordings[0]));
+  const cv::Mat truth = reader.readFrame(window_->currentFrame()).groundTruth;
+  const int object = tof::test::largestObjectClass(truth);
+  QVERIFY(object > 0);
+  const cv::Point at = tof::test::deepestPixelOf(truth, object);
+  auto* view = window_->imageView();
+  auto* text = window_->labelPanel()->decisionPathView();
+  QVERIFY(text && text->isVisible());
+  QTest::mouseMove(view, view->imageToWidget(QPointF(at.x, at.y)).toPoint());
+  const QString lastTree = QString("tree %1 ->").arg(model->forest.trees().size());
+  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains(lastTree), 30000);
+  const QStringList lines = text->toPlainText().split('\n');
+  // One block per tree, each with at least its root's function, value and threshold.
+  const int trees = static_cast<int>(model->forest.trees().size());
+  QCOMPARE(lines.filter(QRegularExpression("^tree \\d+ -> ")).size(), trees);
+  QVERIFY2(lines.filter(QRegularExpression("^ +1 .+ = .+ (<|>=) ")).size() == trees, qPrintable(text->toPlainText()));
+  // The first line names the class the prediction shows at that pixel (the mean of the leaves).
+  const std::uint16_t shown = predicted.at<std::uint16_t>(at.y - at.y % model->spec.subsampling, at.x - at.x % model->spec.subsampling);
+  const tof::ClassInfo* c = model->classes.find(shown);
+  QVERIFY(c);
+  QVERIFY2(lines.front().contains(": " + QString::fromStdString(c->name) + " "), qPrintable(lines.front() + " vs " + QString::fromStdString(c->name)));
+  // Unticked: nothing is shown.
+  window_->labelPanel()->findChild<QCheckBox*>("explainPixel")->setChecked(false);
+  QVERIFY(!text->isVisible());
+  QVERIFY(text->toPlainText().isEmpty());
+  window_->labelPanel()->findChild<QCheckBox*>("explainPixel")->setChecked(true);
+  QTest::mouseMove(view, view->imageToWidget(QPointF(at.x, at.y)).toPoint() + QPoint(1, 0));
+  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains("tree 1 ->"), 30000);
+  for (QWidget* w = text->parentWidget(); w; w = w->parentWidget())  // the Labels panel scrolled to it
+    if (auto* area = qobject_cast<QScrollArea*>(w)) area->ensureWidgetVisible(text);
+  QVERIFY(window_->saveScreenshot(screenshotPath("decision_path.png")));
+}
+
+void TuningTest::aRecordingAloneIsOfferedAHoldOut() {
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(project_ + "/recordings/tabletop"));
   if (shown.isEmpty()) QVERIFY(shown.wait(60000));
@@ -281,10 +332,10 @@ void SweepTest::aRecordingAloneIsOfferedAHoldOut() {
   QVERIFY(window_->findChild<QPushButton*>("sweepUseSetting")->isEnabled());
 }
 
-void SweepTest::cleanupTestCase() {
+void TuningTest::cleanupTestCase() {
   delete window_;
   window_ = nullptr;
 }
 
-QTEST_MAIN(SweepTest)
-#include "sweep_test.moc"
+QTEST_MAIN(TuningTest)
+#include "tuning_test.moc"

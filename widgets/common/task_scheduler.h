@@ -28,8 +28,9 @@ class TaskScheduler : public QObject {
     Objects,       ///< the Objects workspace: the shown frame's objects found and named
     Learning,      ///< the Objects workspace's learning mode: motion attention, learning from the views
     Checks,        ///< quick checks of what was opened (a recording's depth range)
+    Explain,       ///< the shown frame prepared for the decision path under the cursor
   };
-  static constexpr int kLanes = 6;
+  static constexpr int kLanes = 7;
 
   explicit TaskScheduler(QObject* parent = nullptr);
   ~TaskScheduler() override;

@@ -499,8 +499,8 @@ void SweepPanel::buildCharts() {
       tim->addSeries(line);
       line->attachAxis(x);
     }
-    QPen dashed = predict->pen();  // the training line's colour (given by the chart when added), dashed
-    dashed.setColor(train->color());
+    QPen dashed = predict->pen();  // dashed; for two parameters in its training line's colour (one per value)
+    if (two) dashed.setColor(train->color());
     dashed.setStyle(Qt::DashLine);
     predict->setPen(dashed);
     train->attachAxis(P.seconds);

@@ -16,6 +16,9 @@
 #include <QListWidget>
 #include <QSignalBlocker>
 #include <QPixmap>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QFontDatabase>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSlider>
@@ -273,6 +276,26 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   posteriorBars_ = new PosteriorBars(this);
   posteriorBars_->setObjectName("posteriorBars");
   layout->addWidget(posteriorBars_);
+  // Why the forest says what it says at the cursor: each tree's node functions on the pixel's path.
+  explain_ = new QCheckBox(tr("Explain the pixel under the cursor"), this);
+  explain_->setObjectName("explainPixel");
+  explain_->setChecked(true);
+  explain_->setToolTip(tr("Show, for the pixel under the cursor, the node functions each tree tested, their values and "
+                          "thresholds, and the leaf it ended in"));
+  layout->addWidget(explain_);
+  decisionPath_ = new QPlainTextEdit(this);
+  decisionPath_->setObjectName("decisionPath");
+  decisionPath_->setReadOnly(true);
+  decisionPath_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  decisionPath_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  decisionPath_->setPlaceholderText(tr("Hover over the 2D view with a forest's prediction shown."));
+  decisionPath_->setFixedHeight(8 * decisionPath_->fontMetrics().lineSpacing() + 12);
+  layout->addWidget(decisionPath_);
+  connect(explain_, &QCheckBox::toggled, this, [this](bool on) {
+    decisionPath_->setVisible(on);
+    if (!on) decisionPath_->clear();
+    Q_EMIT explainToggled(on);
+  });
   labelNextNote_ = new QLabel(tr("Label next: trained forests rank the recording's frames here, most uncertain first."), this);
   labelNextNote_->setWordWrap(true);
   layout->addWidget(labelNextNote_);
@@ -442,6 +465,15 @@ void LabelPanel::setTrainingSettings(const features::FeatureSpec& spec, const fo
   setSpin(bins_, f.histogramBins);
   setSpin(minLeaf_, f.minSamplesLeaf);
   thresholdSearch_->setCurrentIndex(std::max(0, thresholdSearch_->findData(static_cast<int>(f.thresholdSearch))));
+}
+
+bool LabelPanel::explainPixel() const { return explain_->isChecked(); }
+
+void LabelPanel::setDecisionPath(const QString& text) {
+  if (decisionPath_->toPlainText() == text) return;
+  const int scroll = decisionPath_->verticalScrollBar()->value();  // a user reading tree 4 stays there as the cursor moves
+  decisionPath_->setPlainText(text);
+  decisionPath_->verticalScrollBar()->setValue(scroll);
 }
 
 void LabelPanel::setEnabledForPainting(bool on, const QString& why, bool offerProject, bool classesEditable) {

@@ -19,6 +19,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
+class QPlainTextEdit;
 class QPushButton;
 class QSlider;
 class QSpinBox;
@@ -85,6 +86,11 @@ class LabelPanel : public QWidget {
   /// The posterior under the cursor as bars (empty clears them).
   void setHoverPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes);
   class PosteriorBars* posteriorBars() const { return posteriorBars_; }
+  /// "Explain the pixel under the cursor" is ticked: the decision path is wanted.
+  bool explainPixel() const;
+  /// The forest's path at the pixel under the cursor, one block per tree (empty clears it).
+  void setDecisionPath(const QString& text);
+  QPlainTextEdit* decisionPathView() const { return decisionPath_; }
 
  Q_SIGNALS:
   void toolChanged();
@@ -104,6 +110,8 @@ class LabelPanel : public QWidget {
   void createProjectRequested();
   /// A "label next" entry was activated: go to the frame, whose most uncertain block is `region`.
   void labelNextChosen(int frame, const QRect& region);
+  /// "Explain the pixel under the cursor" was ticked or unticked.
+  void explainToggled(bool on);
 
  private:
   std::optional<features::LargeFrameGeometry> largeFrames_;
@@ -138,6 +146,8 @@ class LabelPanel : public QWidget {
   QComboBox* history_ = nullptr;
   QLabel* labelNextNote_ = nullptr;
   class PosteriorBars* posteriorBars_ = nullptr;
+  QCheckBox* explain_ = nullptr;
+  QPlainTextEdit* decisionPath_ = nullptr;
   QListWidget* labelNext_ = nullptr;
   QLabel* disabledWhy_ = nullptr;
 };

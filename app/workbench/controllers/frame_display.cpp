@@ -721,6 +721,7 @@ void FrameDisplay::onHover(QPoint pixel) {
     hoverLabel_->clear();
     imageView_->setMarker(QPoint(-1, -1));
     cloudView_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+    Q_EMIT hoveredToFPixel(QPoint(-1, -1));
     return;
   }
   imageView_->setMarker(pixel);
@@ -737,7 +738,9 @@ void FrameDisplay::onHover(QPoint pixel) {
     QString text = tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]);
     // With the rig's calibration: the ToF pixel shown there, its point and its label.
     cv::Vec3f marker(NAN, NAN, NAN);
-    if (const cv::Point t = paintedColourCamera() >= 0 ? tofPixelUnder(pixel) : cv::Point(-1, -1); t.x >= 0) {
+    const cv::Point under = paintedColourCamera() >= 0 ? tofPixelUnder(pixel) : cv::Point(-1, -1);
+    Q_EMIT hoveredToFPixel(QPoint(under.x, under.y));
+    if (const cv::Point t = under; t.x >= 0) {
       marker = s_.points.at<cv::Vec3f>(t.y, t.x);
       text += tr("  shows ToF pixel (%1, %2) at %3 m").arg(t.x).arg(t.y).arg(marker[2], 0, 'f', 3);
       if (!s_.labels.empty() && s_.labels.size() == s_.points.size())
@@ -748,6 +751,7 @@ void FrameDisplay::onHover(QPoint pixel) {
     if (!hooks_.strokeInProgress()) cloudView_->setMarker(marker);
     return;
   }
+  Q_EMIT hoveredToFPixel(pixel);
   const float d = s_.frame->depth.at<float>(pixel.y(), pixel.x());
   const cv::Vec3f p = s_.points.at<cv::Vec3f>(pixel.y(), pixel.x());
   QString text = s_.frame->amplitude.empty()  // RGB-D recordings have none

@@ -124,6 +124,8 @@ class FrameDisplay : public QObject {
   /// For the status bar.
   void message(const QString& text, int timeoutMs);
   void clearMessage();
+  /// The cursor is over ToF pixel `tofPixel` of the frame shown ((-1, -1): over none).
+  void hoveredToFPixel(QPoint tofPixel);
 
  private:
   void buildImagePane(QWidget* parent);

@@ -20,6 +20,7 @@
 #include "core/features/frame_features.h"
 #include "core/forest/label_next.h"
 #include "core/forest/live_trainer.h"
+#include "core/forest/model_info.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
 #include "core/io/recording.h"
@@ -99,6 +100,8 @@ void TrainingController::releaseRecording() {
   // still running keeps its own reference until it ends.
   trainer_.reset();
   clearPrediction();
+  explainFeatures_.reset();
+  explainModel_.reset();
   tasks_->cancel(Lane::Ranking);
   labelPanel_->setLabelNext({}, 0, tr("Label next: train a forest to rank this recording's frames."));
 }
@@ -224,6 +227,85 @@ QString TrainingController::labelOf(const forest::ModelHistory::Entry& e) const 
       .arg(e.trainMs, 0, 'f', 0)
       .arg((std::isfinite(m.provenance.oobAccuracy) ? tr(", out-of-bag %1 %").arg(100 * m.provenance.oobAccuracy, 0, 'f', 1) : QString()) +
            (e.live ? tr(" (live)") : QString()));
+}
+
+void TrainingController::explainPixel(QPoint tofPixel) {
+  const auto model = s_.forest.model;
+  if (!labelPanel_->explainPixel() || !labellingOpen_()) return;
+  if (!model || !s_.recording || tofPixel.x() < 0) {
+    labelPanel_->setDecisionPath({});
+    explainPending_ = QPoint(-1, -1);
+    return;
+  }
+  if (explainFeatures_ && explainModel_ == model && explainRecording_ == s_.recordingIndex && explainFrame_ == s_.shownFrame) {
+    showDecisionPath(tofPixel);
+    return;
+  }
+  explainPending_ = tofPixel;
+  if (tasks_->isBusy(Lane::Explain)) return;  // the frame being prepared: its end explains the newest pixel
+  labelPanel_->setDecisionPath(tr("Preparing the frame for the decision path..."));
+  explainFeatures_.reset();
+  const std::string folder = s_.recording->folder();
+  const int frame = s_.shownFrame, recording = s_.recordingIndex;
+  auto out = std::make_shared<std::shared_ptr<const features::FrameFeatures>>();
+  tasks_->run(
+      Lane::Explain, tr("Preparing the decision path"),
+      [model, folder, frame, out](const JobControl& job) {
+        const RecordingReader reader(folder);
+        *out = std::make_shared<const features::FrameFeatures>(
+            features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
+      },
+      [this, model, frame, recording, out](const widgets::TaskResult& r) {
+        if (r.status == widgets::TaskResult::Status::Failed) {
+          labelPanel_->setDecisionPath(tr("The decision path could not be made: %1").arg(r.message));
+          return;
+        }
+        if (r.status == widgets::TaskResult::Status::Done && *out) {
+          explainFeatures_ = *out;
+          explainModel_ = model;
+          explainFrame_ = frame;
+          explainRecording_ = recording;
+        }
+        // Explains the newest pixel: at once if the frame prepared is still the one shown, else
+        // after preparing the one shown now.
+        if (explainPending_.x() >= 0) explainPixel(explainPending_);
+      },
+      true);
+}
+
+void TrainingController::showDecisionPath(QPoint p) {
+  const forest::PixelModel& m = *explainModel_;
+  forest::DecisionPath d;
+  try {
+    d = forest::decisionPath(m, *explainFeatures_, p.x(), p.y());
+  } catch (const std::exception& e) {
+    labelPanel_->setDecisionPath(widgets::coreErrorText(e));
+    return;
+  }
+  QString text = d.x == p.x() && d.y == p.y() ? tr("pixel (%1, %2)").arg(d.x).arg(d.y)
+                                              : tr("pixel (%1, %2), classified at (%3, %4)").arg(p.x()).arg(p.y()).arg(d.x).arg(d.y);
+  if (!d.classified) {
+    labelPanel_->setDecisionPath(text + tr(": not classified (no valid depth there)"));
+    return;
+  }
+  const auto& classes = m.classes.classes();
+  auto best = [&](const std::vector<float>& dist) {
+    size_t k = 0;
+    for (size_t c = 1; c < dist.size(); ++c)
+      if (dist[c] > dist[k]) k = c;
+    return k < classes.size() && k < dist.size() ? QString("%1 %2").arg(fromStd(classes[k].name)).arg(dist[k], 0, 'f', 2) : QString("?");
+  };
+  text += tr(": %1 (mean of %n tree(s))", nullptr, static_cast<int>(d.trees.size())).arg(best(d.posterior));
+  for (size_t t = 0; t < d.trees.size(); ++t) {
+    const forest::TreePath& tree = d.trees[t];
+    text += "\n" + tr("tree %1 -> %2, leaf at depth %3").arg(t + 1).arg(best(tree.leaf)).arg(tree.leafDepth);
+    for (const forest::PathStep& step : tree.steps) {
+      const QString value = std::isnan(step.value) ? tr("missing") : QString::number(step.value, 'g', 4);
+      const QString test = std::isnan(step.value) ? tr("goes right") : QString(step.left ? "< %1" : ">= %1").arg(step.threshold, 0, 'g', 4);
+      text += QString("\n  %1 %2 = %3 %4").arg(step.depth + 1, 2).arg(fromStd(step.description), value, test);
+    }
+  }
+  labelPanel_->setDecisionPath(text);
 }
 
 int TrainingController::adoptModels(const std::vector<std::pair<std::string, std::shared_ptr<const forest::PixelModel>>>& models,

@@ -4,6 +4,7 @@
 // project's model history (restore any model kept in models/), ranking the recording's frames
 // for "Label next", and evaluating two models of the history on unpainted ground-truth frames.
 #include <QObject>
+#include <QPoint>
 #include <QString>
 #include <QStringList>
 #include <functional>
@@ -18,6 +19,10 @@ class QTimer;
 namespace tof::forest {
 class LiveTrainer;
 }  // namespace tof::forest
+
+namespace tof::features {
+struct FrameFeatures;
+}  // namespace tof::features
 
 namespace tof::widgets {
 class EvaluationPanel;
@@ -82,6 +87,11 @@ class TrainingController : public QObject {
   double lastTrainingMs() const;
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background into `panel`.
   void evaluateModels(widgets::EvaluationPanel* panel, int a, int b);
+  /// The cursor is over ToF pixel `tofPixel` ((-1, -1): none): the Labels panel shows the path the
+  /// pixel takes through each tree of the model shown (forest::decisionPath). The frame shown is
+  /// prepared for the model once, in the background (the Explain lane), and kept until the frame,
+  /// recording or model changes; the path itself takes microseconds.
+  void explainPixel(QPoint tofPixel);
 
  Q_SIGNALS:
   void trainingFinished(bool ok);
@@ -119,6 +129,12 @@ class TrainingController : public QObject {
   std::shared_ptr<forest::LiveTrainer> trainer_;  // frames' features and the feature cache, kept across retrainings
   forest::ModelHistory history_;  // the project's models/ folder
   int historyIndex_ = -1;
+  /// The decision path's frame: the frame shown prepared for `explainModel_`.
+  void showDecisionPath(QPoint tofPixel);
+  std::shared_ptr<const features::FrameFeatures> explainFeatures_;
+  std::shared_ptr<const forest::PixelModel> explainModel_;
+  int explainRecording_ = -1, explainFrame_ = -1;
+  QPoint explainPending_{-1, -1};  // the pixel to explain once the frame is prepared
 };
 
 }  // namespace tof::workbench
