@@ -86,10 +86,124 @@ bool colourCropOf(SegmentedObject& o, const cv::Mat& image, const ColourCamera& 
 
 }  // namespace
 
-bool looksMerged(const cv::Mat& points, const SegmentedObject& o, const SegmentationSettings& st) {
+namespace {
+
+/// Area (m^2) of the convex polygon `p` (a convex hull).
+double hullArea(const std::vector<cv::Point2f>& p) { return p.size() < 3 ? 0.0 : cv::contourArea(p) * 1e-6; }
+
+/// A part's footprint seen from the camera: lateral position x and distance y along the mean
+/// viewing direction (millimetres, on the table plane), fitted by y = a x^2 + b x + c.
+struct ArcFit {
+  bool concave = false;    ///< bulging away from the camera with a radius under kMaxHollowRadius
+  double radius = 0;       ///< of curvature at its far-most point, millimetres, when concave
+  cv::Point2d centroid;    ///< of the footprint (plane millimetres)
+  cv::Point2d dir;         ///< the mean viewing direction to it on the plane
+};
+
+/// A hollow object's inside seen over its rim is the far wall from within: its footprint curves
+/// away from the camera (a concave arc), which no outside of a solid object does.
+constexpr double kMaxHollowRadius = 250;  // mm: a flatter far wall is taken for a flat face
+constexpr double kMinArcSpan = 20;        // mm across: narrower parts give no curvature
+
+ArcFit fitArc(const std::vector<cv::Point2f>& q) {
+  ArcFit out;
+  if (q.size() < 10) return out;
+  cv::Point2d m(0, 0);
+  for (const auto& p : q) m += cv::Point2d(p.x, p.y);
+  const double len = std::hypot(m.x, m.y);
+  if (len <= 0) return out;
+  const cv::Point2d dir = m * (1.0 / len), side(-dir.y, dir.x);  // the camera's footprint is the plane origin
+  out.centroid = m * (1.0 / static_cast<double>(q.size()));
+  out.dir = dir;
+  // Least squares for y = a x^2 + b x + c (x centred for conditioning).
+  double xMean = 0, xMin = 1e30, xMax = -1e30;
+  std::vector<cv::Point2d> xy(q.size());
+  for (size_t i = 0; i < q.size(); ++i) {
+    const cv::Point2d p(q[i].x, q[i].y);
+    xy[i] = {p.dot(side), p.dot(dir)};
+    xMean += xy[i].x, xMin = std::min(xMin, xy[i].x), xMax = std::max(xMax, xy[i].x);
+  }
+  if (xMax - xMin < kMinArcSpan) return out;
+  xMean /= static_cast<double>(q.size());
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d aty = Eigen::Vector3d::Zero();
+  for (const auto& p : xy) {
+    const double x = p.x - xMean;
+    const Eigen::Vector3d row(x * x, x, 1);
+    ata.noalias() += row * row.transpose();
+    aty += row * p.y;
+  }
+  const Eigen::Vector3d abc = ata.ldlt().solve(aty);
+  const double a = abc[0];
+  if (!std::isfinite(a) || a > -1.0 / (2 * kMaxHollowRadius)) return out;
+  out.concave = true;
+  out.radius = 1.0 / (2 * -a);
+  return out;
+}
+
+/// Rule (a)'s parts grouped into objects by where they stand on the table, and the count of
+/// groups. Two parts are one object when their footprints (the convex hulls of their points
+/// projected onto the table plane) overlap by at least kFootprintOverlap of the smaller one (two
+/// objects cannot stand in the same place: a bowl's inside over its outside, a can's top over its
+/// side), or when one is a concave arc (fitArc: a mug's or a bin's far wall seen from within) and
+/// the other stands in front of it, within kRingSpan radii of curvature (the near wall of the
+/// same ring: on synthetic cups, bins and bowls their footprints' centroids are 1.7 to 2.7
+/// radii apart).
+constexpr double kRingSpan = 3.0;
+constexpr double kFootprintOverlap = 0.2;
+int footprintGroups(const cv::Mat& points, const cv::Mat& parts, const std::vector<int>& substantial, const Plane& table) {
+  // A basis of the table plane.
+  const Eigen::Vector3f n = table.normal.normalized();
+  const Eigen::Vector3f u = (std::abs(n.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY()).cross(n).normalized();
+  const Eigen::Vector3f v = n.cross(u);
+  std::vector<std::vector<cv::Point2f>> footprint(substantial.size());
+  for (int y = 0; y < parts.rows; ++y)
+    for (int x = 0; x < parts.cols; ++x) {
+      const int label = parts.at<int>(y, x);
+      const auto k = std::find(substantial.begin(), substantial.end(), label);
+      if (label <= 0 || k == substantial.end()) continue;
+      const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
+      const Eigen::Vector3f e(p[0], p[1], p[2]);
+      footprint[static_cast<size_t>(k - substantial.begin())].emplace_back(1000.0f * u.dot(e), 1000.0f * v.dot(e));  // millimetres
+    }
+  const size_t m = footprint.size();
+  std::vector<std::vector<cv::Point2f>> hulls(m);
+  std::vector<ArcFit> arcs(m);
+  for (size_t i = 0; i < m; ++i) {
+    cv::convexHull(footprint[i], hulls[i]);
+    arcs[i] = fitArc(footprint[i]);
+  }
+  auto ringOf = [&](size_t arc, size_t other) {
+    const ArcFit& a = arcs[arc];
+    if (!a.concave || arcs[other].centroid == cv::Point2d()) return false;
+    const cv::Point2d d = arcs[other].centroid - a.centroid;
+    return d.dot(a.dir) < 0 && std::hypot(d.x, d.y) <= kRingSpan * a.radius;
+  };
+  std::vector<int> group(m);
+  for (size_t i = 0; i < m; ++i) group[i] = static_cast<int>(i);
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j) {
+      bool one = ringOf(i, j) || ringOf(j, i);
+      const double smaller = std::min(hullArea(hulls[i]), hullArea(hulls[j]));
+      if (!one && smaller > 0 && hulls[i].size() >= 3 && hulls[j].size() >= 3) {
+        std::vector<cv::Point2f> common;
+        one = cv::intersectConvexConvex(hulls[i], hulls[j], common, true) * 1e-6 >= kFootprintOverlap * smaller;
+      }
+      if (!one) continue;
+      const int from = group[j], to = group[i];
+      for (int& g : group)
+        if (g == from) g = to;
+    }
+  std::sort(group.begin(), group.end());
+  return static_cast<int>(std::unique(group.begin(), group.end()) - group.begin());
+}
+
+}  // namespace
+
+bool looksMerged(const cv::Mat& points, const SegmentedObject& o, const SegmentationSettings& st, const Plane* table) {
   if (o.pixelCount < 2 * st.minPoints) return false;
   // (a) Its points fall apart in 3D into two or more substantial parts (organized components
-  // are split that way already).
+  // are split that way already) that stand in different places on the table.
   cv::Mat parts;
   const int n = st.components == ComponentMethod::OrganizedComponents ? 1
                                                                        : organizedComponents(points(o.box), o.mask, st.neighbourDistance, parts);
@@ -98,20 +212,25 @@ bool looksMerged(const cv::Mat& points, const SegmentedObject& o, const Segmenta
     for (int y = 0; y < parts.rows; ++y)
       for (int x = 0; x < parts.cols; ++x) ++sizes[static_cast<size_t>(parts.at<int>(y, x))];
     const int big = std::max(st.minPoints, o.pixelCount / 10);
-    int substantial = 0;
-    for (int i = 1; i <= n; ++i) substantial += sizes[static_cast<size_t>(i)] >= big;
-    if (substantial >= 2) return true;
+    std::vector<int> substantial;
+    for (int i = 1; i <= n; ++i)
+      if (sizes[static_cast<size_t>(i)] >= big) substantial.push_back(i);
+    if (substantial.size() >= 2 && (!table || !table->found() || footprintGroups(points(o.box), parts, substantial, *table) >= 2)) return true;
   }
-  // (b) The mask fills too little of its convex hull (two blobs side by side, an L of two boxes).
+  // (b) The mask, its holes filled (depth missing inside it, or a bowl's inside below the height
+  // band, is no gap between two objects), fills too little of its convex hull (two blobs side by
+  // side, an L of two boxes).
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(o.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   std::vector<cv::Point> all, hull;
   for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
   if (all.size() < 3) return false;
   cv::convexHull(all, hull);
+  cv::Mat filled = cv::Mat::zeros(o.mask.size(), CV_8UC1);
+  cv::drawContours(filled, contours, -1, cv::Scalar(255), cv::FILLED);
   // Pixel-centre polygons miss half a pixel all round: add half the perimeter and one pixel.
-  const double hullArea = cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true) + 1;
-  return o.pixelCount < st.mergedSolidity * hullArea;
+  const double hullPixels = cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true) + 1;
+  return cv::countNonZero(filled) < st.mergedSolidity * hullPixels;
 }
 
 void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& frame, const Rig& rig,
@@ -179,7 +298,7 @@ void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& fra
     o.id = static_cast<int>(out.objects.size() + 1);
     finalId[k + 1] = static_cast<std::uint16_t>(o.id);
     o.touchesBorder = o.box.x == 0 || o.box.y == 0 || o.box.x + o.box.width == W || o.box.y + o.box.height == H;
-    o.merged = looksMerged(points, o, st);
+    o.merged = looksMerged(points, o, st, out.plane.found() ? &out.plane : nullptr);
     if (haveColour) {
       o.colourCamera = st.colourCamera;
       const auto cam = static_cast<size_t>(st.colourCamera);

@@ -18,7 +18,9 @@ namespace tof::objects {
 void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& frame, const Rig& rig,
                   const SegmentationSettings& settings, FrameObjects& out);
 
-/// The merged rule of SegmentationSettings::mergedSolidity on one object (exposed for tests).
-bool looksMerged(const cv::Mat& points, const SegmentedObject& object, const SegmentationSettings& settings);
+/// The merged rule of SegmentationSettings::mergedSolidity on one object (exposed for tests). With
+/// the `table` plane, parts apart in 3D whose footprints on it overlap are one object (a bowl's
+/// outside and its inside seen over the rim), not two; without it, any such parts flag it.
+bool looksMerged(const cv::Mat& points, const SegmentedObject& object, const SegmentationSettings& settings, const Plane* table = nullptr);
 
 }  // namespace tof::objects

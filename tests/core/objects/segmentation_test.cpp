@@ -345,6 +345,46 @@ TEST(ObjectsSegmentation, NearlyTouchingObjectsAreFlaggedMerged) {
   }
 }
 
+// Hollow objects (the cup's, the bin's and the bowl's tubes, open at the top) alone on the table:
+// their outside in front and their inside seen over the rim fall apart in 3D at the rim's
+// occluding edge, but they stand in one place on the table (their footprints overlap, or the
+// inside is a far wall curving away from the camera around the near one), so none is flagged
+// merged; the rule without the table (any two parts apart in 3D) flags some of the same objects.
+// A bowl a few millimetres from a book is still one component flagged merged.
+TEST(ObjectsSegmentation, HollowObjectsAreNotFlaggedMerged) {
+  const Scenes& sc = objectMix();
+  for (const int width : {176, 640}) {
+    Rig rig = sc.rig;
+    rig.tof = synth::tofCameraOfSize(rig, width, width == 640 ? 480 : 144);
+    const synth::Renderer renderer(rig);
+    int objects = 0, flagged = 0, flaggedWithoutTable = 0;
+    for (const synth::Category c : {synth::Category::Cup, synth::Category::Bin, synth::Category::Bowl})
+      for (int instance = 0; instance < 4; ++instance) {
+        synth::Scene scene = withoutObjects(sc.scene(static_cast<size_t>(instance)));
+        scene.objects.push_back(synth::makeObject(c, instance, 0.02, 0.01, 0.5 * instance));
+        Frame f;
+        f.depth = renderer.renderToF(scene, 5).depth;  // no colour: the rule looks at depth only
+        const FrameObjects fo = segmentObjects(f, rig, SegmentationSettings{});
+        SCOPED_TRACE(synth::categoryName(c) + " " + std::to_string(instance) + " at " + std::to_string(width));
+        ASSERT_EQ(fo.objects.size(), 1u) << fo.note;
+        ++objects;
+        flagged += fo.objects[0].merged;
+        flaggedWithoutTable += looksMerged(backProject(f.depth, rig.tof), fo.objects[0], SegmentationSettings{}, nullptr);
+      }
+    std::printf("%dx%d: %d hollow objects, %d flagged merged (%d by the rule without the table)\n", rig.tof.width(), rig.tof.height(),
+                objects, flagged, flaggedWithoutTable);
+    EXPECT_EQ(flagged, 0) << width;
+    EXPECT_GT(flaggedWithoutTable, 0) << "the scene has no hollow object seen in two pieces: the test shows nothing";
+  }
+  // A bowl 6 mm from a book: one plane-grid component, still flagged.
+  synth::Scene scene = withoutObjects(sc.scene(0));
+  scene.objects.push_back(synth::makeObject(synth::Category::Book, 0, -0.075, 0, 0));
+  scene.objects.push_back(synth::makeObject(synth::Category::Bowl, 0, synth::footprintRadius(synth::Category::Bowl, 0) + 0.006, 0, 0));
+  const FrameObjects fo = segmentObjects(render(sc.rig, scene), sc.rig, SegmentationSettings{});
+  ASSERT_EQ(fo.objects.size(), 1u) << fo.note;
+  EXPECT_TRUE(fo.objects[0].merged);
+}
+
 TEST(ObjectsSegmentation, ObjectsAtTheBorderAreFlagged) {
   const Scenes& sc = objectMix();
   synth::Scene scene = withoutObjects(sc.scene(0));
