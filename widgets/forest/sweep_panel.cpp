@@ -101,6 +101,7 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent), points_(std::make_uni
   auto* layout = new QVBoxLayout(controls);
   layout->setContentsMargins(0, 0, 0, 0);
   auto* results = new QHBoxLayout();
+  controls->setMaximumWidth(450);  // its texts wrap inside the column
   QScrollArea* controlsArea = scrolling(controls, "sweepControlsScroll", 120, this);
   controlsArea->setMaximumWidth(480);
   outer->addWidget(controlsArea);
@@ -151,6 +152,8 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent), points_(std::make_uni
   heldOut_->setObjectName("sweepHeldOut");
   heldOut_->addItem(tr("ground-truth frames without painted labels"));
   heldOut_->addItem(tr("every n-th labelled frame"));
+  heldOut_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);  // the column stays narrow
+  heldOut_->setMinimumContentsLength(18);
   heldOut_->setToolTip(tr("The frames each model is evaluated on, never trained on: a project's ground-truth frames that "
                           "nobody painted (as Evaluate Models), or every n-th labelled frame held out of training"));
   every_ = new QSpinBox(heldRow);
