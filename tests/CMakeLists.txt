@@ -218,3 +218,7 @@ target_link_libraries(tof_workbench_latency PRIVATE tof_workbench_app Qt6::Test 
 # Descriptor extraction time per object (core/objects; docs/experiments/objects.md, "Descriptors").
 add_executable(tof_descriptor_bench bench/descriptor_bench.cpp core/objects/descriptor_fixtures.cpp)
 target_link_libraries(tof_descriptor_bench PRIVATE tof_core tof_test_support tof_warnings opencv_core opencv_imgproc opencv_imgcodecs)
+# The label journal's appends while the writing lane checkpoints (issue 21 item 2; not a test).
+add_executable(tof_label_journal_bench bench/label_journal_bench.cpp)
+target_include_directories(tof_label_journal_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(tof_label_journal_bench PRIVATE tof_core tof_warnings)

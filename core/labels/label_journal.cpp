@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <random>
 #include <thread>
 #include <utility>
 
@@ -218,6 +219,30 @@ std::shared_ptr<Fd> openForAppend(const std::string& path) {
   return std::make_shared<Fd>(fd);
 }
 
+/// Bytes [from, to) of the file open as `fd`; throws WriteError if they cannot be read.
+std::string readRange(int fd, std::uint64_t from, std::uint64_t to) {
+  std::string bytes(static_cast<std::size_t>(to - from), '\0');
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t n = ::pread(fd, bytes.data() + got, bytes.size() - got, static_cast<off_t>(from + got));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw WriteError("label journal", "cannot read the journal back for a checkpoint");
+    got += static_cast<std::size_t>(n);
+  }
+  return bytes;
+}
+
+bool writeAllTo(int fd, const std::string& bytes) {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    written += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 }  // namespace
 
 std::size_t JournalEdit::pixelCount() const {
@@ -300,6 +325,7 @@ JournalLock::~JournalLock() {
 
 struct LabelJournal::State {
   std::unique_ptr<JournalLock> lock;
+  std::mutex checkpointing;  // one checkpoint at a time
   mutable std::mutex m;
   std::condition_variable wake;
   std::shared_ptr<Fd> file;
@@ -422,33 +448,59 @@ void LabelJournal::sync() {
 }
 
 void LabelJournal::checkpoint(std::uint64_t sequence) {
-  std::lock_guard<std::mutex> lock(st_->m);
-  auto& recs = st_->records;
-  const auto keep = std::upper_bound(recs.begin(), recs.end(), sequence, [](std::uint64_t s, const auto& r) { return s < r.first; });
-  if (keep == recs.begin()) return;  // nothing of it is in the label files yet
-  const std::uint64_t from = std::prev(keep)->second;
-  std::string tail(static_cast<std::size_t>(st_->size - from), '\0');
-  std::size_t got = 0;
-  while (got < tail.size()) {
-    const ssize_t n = ::pread(st_->file->fd, tail.data() + got, tail.size() - got, static_cast<off_t>(from + got));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw WriteError(path_, "cannot read the label journal back for a checkpoint");
-    got += static_cast<std::size_t>(n);
+  std::lock_guard<std::mutex> one(st_->checkpointing);
+  std::uint64_t from = 0, end = 0;
+  std::shared_ptr<Fd> old;
+  {
+    std::lock_guard<std::mutex> lock(st_->m);
+    const auto& recs = st_->records;
+    const auto keep = std::upper_bound(recs.begin(), recs.end(), sequence, [](std::uint64_t s, const auto& r) { return s < r.first; });
+    if (keep == recs.begin()) return;  // nothing of it is in the label files yet
+    from = std::prev(keep)->second;
+    end = st_->size;
+    old = st_->file;
   }
-  writeFileAtomic(path_, header() + tail);  // flushed, then renamed over the journal
-  std::shared_ptr<Fd> next = openForAppend(path_);
-  // The rename is on the disk before the records it dropped are forgotten.
-  if (const int dir = ::open(fs::path(path_).parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+  // The slow part, writing and flushing the records kept, while painting goes on (an fdatasync
+  // takes milliseconds; appends wait for the lock only to copy what came meanwhile and rename).
+  const std::string kept = header() + readRange(old->fd, from, end);
+  static thread_local std::mt19937_64 rng{std::random_device{}()};
+  const fs::path target(path_);
+  const std::string tmp = (target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(rng()))).string();
+  const int fd = ::open(tmp.c_str(), O_RDWR | O_APPEND | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw WriteError(tmp, std::string("cannot write a label journal checkpoint: ") + std::strerror(errno));
+  const auto next = std::make_shared<Fd>(fd);
+  auto fail = [&](const std::string& why) {
+    ::unlink(tmp.c_str());
+    throw WriteError(path_, "checkpoint: " + why);
+  };
+  if (!writeAllTo(fd, kept)) fail(std::string("write failed: ") + std::strerror(errno));
+  if (::fdatasync(fd) != 0) fail(std::string("flush failed: ") + std::strerror(errno));
+  {
+    std::lock_guard<std::mutex> lock(st_->m);
+    const bool more = st_->size > end;  // appended meanwhile: flushed by the flusher, as any append
+    std::string meanwhile;
+    try {
+      if (more) meanwhile = readRange(st_->file->fd, end, st_->size);
+    } catch (const WriteError&) {
+      fail("cannot read the journal back");
+    }
+    if (!writeAllTo(fd, meanwhile)) fail(std::string("write failed: ") + std::strerror(errno));
+    if (::rename(tmp.c_str(), path_.c_str()) != 0) fail(std::string("rename failed: ") + std::strerror(errno));
+    st_->file = next;
+    auto& recs = st_->records;
+    const auto keep = std::upper_bound(recs.begin(), recs.end(), sequence, [](std::uint64_t s, const auto& r) { return s < r.first; });
+    const std::uint64_t shift = from - kHeaderBytes;
+    recs.erase(recs.begin(), keep);
+    for (auto& r : recs) r.second -= shift;
+    st_->size -= shift;
+    st_->dirty = more;
+    ++st_->syncs;
+  }
+  // The rename on the disk (a power cut before it leaves the old journal: replaying it is harmless).
+  if (const int dir = ::open(target.parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
     ::fsync(dir);
     ::close(dir);
   }
-  st_->file = std::move(next);
-  const std::uint64_t shift = from - kHeaderBytes;
-  recs.erase(recs.begin(), keep);
-  for (auto& r : recs) r.second -= shift;
-  st_->size -= shift;
-  st_->dirty = false;
-  ++st_->syncs;
 }
 
 }  // namespace tof

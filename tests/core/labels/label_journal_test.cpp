@@ -321,6 +321,37 @@ TEST(LabelJournal, CheckpointKeepsOnlyTheRecordsAfterItAndAppendsGoOn) {
   EXPECT_EQ(readLabelJournal(path).edits.size(), 1u);
 }
 
+TEST(LabelJournal, CheckpointsWhileAppendingKeepEveryLaterRecord) {
+  // The writing lane checkpoints while the GUI thread paints: nothing appended meanwhile is lost.
+  test::TempDir dir;
+  const std::string path = labelJournalPath(dir.str());
+  LabelJournal j(path);
+  constexpr int kAppends = 3000;
+  std::thread painter([&] {
+    for (int i = 0; i < kAppends; ++i) {
+      j.append(square("r1", i % 4, i % 30, i % 20, 3, static_cast<std::uint16_t>(1 + i % 3)));
+      std::this_thread::sleep_for(std::chrono::microseconds(100));  // a brush's pace, so checkpoints overlap it
+    }
+  });
+  std::uint64_t last = 0;
+  int checkpoints = 0;
+  while (j.lastSequence() < static_cast<std::uint64_t>(kAppends)) {
+    const std::uint64_t s = j.lastSequence();
+    if (s > last + 5) {
+      j.checkpoint(s - 5);  // the label files hold all but the newest few
+      last = s - 5;
+      ++checkpoints;
+    }
+  }
+  painter.join();
+  const JournalContents c = readLabelJournal(path);
+  ASSERT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  ASSERT_EQ(c.edits.size(), kAppends - last) << checkpoints << " checkpoints";
+  for (std::size_t i = 0; i < c.edits.size(); ++i) ASSERT_EQ(c.edits[i].sequence, last + 1 + i);
+  EXPECT_GT(checkpoints, 3);
+  EXPECT_EQ(j.recordCount(), c.edits.size());
+}
+
 TEST(LabelJournal, FlushesAtMostOncePerIntervalWhilePainting) {
   test::TempDir dir;
   const int interval = 100;
