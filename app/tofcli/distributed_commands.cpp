@@ -295,8 +295,37 @@ void trainMpi(const TrainRequest& r) {
                                            "' has no labelled pixel with valid depth in the training frames");
     }
     const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const dist::Traffic before = comm.traffic();
+    const auto trainStart = std::chrono::steady_clock::now();
     tof::forest::PixelModel model = tof::forest::trainPixelModelSharded(mine.features, mine.labels, mine.classes, s.features,
                                                                         s.preprocess, s.forest, comm, job);
+    // What the training cost (figures for docs/scale-out.md): each process's time preparing its
+    // frames and training, and what went through the collectives, by tree level.
+    std::vector<double> times(4 * static_cast<size_t>(comm.size()), 0.0);
+    const auto me = 4 * static_cast<size_t>(comm.rank());
+    times[me] = prepared;
+    times[me + 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - trainStart).count();
+    times[me + 2] = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;  // the process's CPU time
+    times[me + 3] = comm.traffic().cpuSeconds;                          // of which inside collectives
+    comm.allreduceSum(times.data(), times.size());
+    if (root && !r.quiet) {
+      const dist::Traffic& t = comm.traffic();
+      std::string perProcess;
+      for (int p = 0; p < comm.size(); ++p) {
+        char buf[128];
+        const auto at = 4 * static_cast<size_t>(p);
+        std::snprintf(buf, sizeof buf, "%s%.2f + %.2f (CPU %.2f, %.2f of it in collectives)", p ? ", " : "", times[at], times[at + 1],
+                      times[at + 2], times[at + 3]);
+        perProcess += buf;
+      }
+      std::fprintf(stderr, "tofcli train --mpi: wall seconds preparing frames + training (process CPU seconds), by process: %s\n", perProcess.c_str());
+      std::fprintf(stderr,
+                   "tofcli train --mpi: training: %ld collectives, %.3f MB sent by rank 0, %.2f s inside them (transfer and waiting)\n",
+                   t.calls - before.calls, static_cast<double>(t.bytes - before.bytes) / 1e6, t.seconds - before.seconds);
+      for (size_t l = 0; l < t.bytesByLevel.size(); ++l)
+        std::fprintf(stderr, "tofcli train --mpi: tree level %zu: %ld collectives, %.3f MB\n", l, t.callsByLevel[l],
+                     static_cast<double>(t.bytesByLevel[l]) / 1e6);
+    }
     model.provenance.software = softwareVersion("train");
     model.provenance.sources = plan.sources;
     model.provenance.trainingSeconds += prepared;

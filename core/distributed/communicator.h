@@ -24,6 +24,11 @@ namespace tof::distributed {
 struct Traffic {
   long calls = 0;
   long long bytes = 0;
+  double seconds = 0;  ///< inside collectives (transfer and waiting for the other processes)
+  double cpuSeconds = 0;  ///< this process's CPU time inside them (MPI polls while it waits)
+  /// By the tree level a forest's node was at (Communicator::setLevel), the same figures.
+  std::vector<long> callsByLevel;
+  std::vector<long long> bytesByLevel;
 };
 
 class Communicator {
@@ -47,6 +52,8 @@ class Communicator {
 
   const Traffic& traffic() const { return traffic_; }
   void resetTraffic() { traffic_ = {}; }
+  /// Counts the collectives that follow under tree level `level` as well (-1: none).
+  void setLevel(int level) { level_ = level; }
 
   // Conveniences over the primitives.
   std::int64_t sum(std::int64_t v) {
@@ -60,13 +67,24 @@ class Communicator {
   }
 
  protected:
-  void count(size_t bytes) {
+  void count(size_t bytes, double seconds, double cpuSeconds = 0) {
     ++traffic_.calls;
     traffic_.bytes += static_cast<long long>(bytes);
+    traffic_.seconds += seconds;
+    traffic_.cpuSeconds += cpuSeconds;
+    if (level_ < 0) return;
+    const auto l = static_cast<size_t>(level_);
+    if (traffic_.bytesByLevel.size() <= l) {
+      traffic_.bytesByLevel.resize(l + 1, 0);
+      traffic_.callsByLevel.resize(l + 1, 0);
+    }
+    ++traffic_.callsByLevel[l];
+    traffic_.bytesByLevel[l] += static_cast<long long>(bytes);
   }
 
  private:
   Traffic traffic_;
+  int level_ = -1;
 };
 
 /// A failure every process of a world knows of (agree() raised it on each of them), so each

@@ -9,6 +9,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "core/error/errors.h"
 
@@ -17,6 +18,13 @@ namespace {
 
 /// MPI counts are int: long buffers go in slices.
 constexpr size_t kSlice = static_cast<size_t>(INT_MAX) / 2;
+
+double now() { return MPI_Wtime(); }
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 class MpiWorld final : public Communicator {
  public:
@@ -35,37 +43,42 @@ class MpiWorld final : public Communicator {
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   void allreduceSum(std::int64_t* data, size_t n) override {
-    count(n * sizeof(std::int64_t));
+    const double t0 = now(), c0 = cpuNow();
     for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
       const int k = static_cast<int>(std::min(kSlice, n - at));
       MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
       if (n == 0) break;
     }
+    count(n * sizeof(std::int64_t), now() - t0, cpuNow() - c0);
   }
   void allreduceSum(double* data, size_t n) override {
-    count(n * sizeof(double));
+    const double t0 = now(), c0 = cpuNow();
     for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
       const int k = static_cast<int>(std::min(kSlice, n - at));
       MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
       if (n == 0) break;
     }
+    count(n * sizeof(double), now() - t0, cpuNow() - c0);
   }
   void allgather(const std::int64_t* send, size_t n, std::int64_t* recv) override {
     if (n > kSlice) throw InvalidArgumentError("allgather of more than 2^30 values");
-    count(n * sizeof(std::int64_t));
+    const double t0 = now(), c0 = cpuNow();
     MPI_Allgather(send, static_cast<int>(n), MPI_INT64_T, recv, static_cast<int>(n), MPI_INT64_T, MPI_COMM_WORLD);
+    count(n * sizeof(std::int64_t), now() - t0, cpuNow() - c0);
   }
   void broadcast(std::string& bytes, int root) override {
+    const double t0 = now(), c0 = cpuNow();
     long long n = static_cast<long long>(bytes.size());
     MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
     bytes.resize(static_cast<size_t>(n));
-    count(rank_ == root ? bytes.size() : 0);
     for (size_t at = 0; at < bytes.size(); at += kSlice)
       MPI_Bcast(&bytes[at], static_cast<int>(std::min(kSlice, bytes.size() - at)), MPI_CHAR, root, MPI_COMM_WORLD);
+    count(rank_ == root ? bytes.size() : 0, now() - t0, cpuNow() - c0);
   }
   void barrier() override {
-    count(0);
+    const double t0 = now(), c0 = cpuNow();
     MPI_Barrier(MPI_COMM_WORLD);
+    count(0, now() - t0, cpuNow() - c0);
   }
   [[noreturn]] void abort(const std::string& message, int code) override {
     std::fprintf(stderr, "%s\n", message.c_str());

@@ -416,6 +416,7 @@ struct Builder {
     split = -1;
     job.checkCancelled();
     tree.depth = std::max(tree.depth, depth);
+    if (comm.size() > 1) comm.setLevel(depth);  // traffic by level (a world of one is shared by threads)
     const int C = data.classes;
     const auto Cs = static_cast<size_t>(C);
     std::vector<std::int64_t> classCount(Cs, 0);
@@ -609,9 +610,12 @@ std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSetti
     const long finished = ++done;
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
   };
-  if (comm.size() == 1) tbb::parallel_for(0, s.trees, grow);
-  else
+  if (comm.size() == 1) {
+    tbb::parallel_for(0, s.trees, grow);
+  } else {
     for (int t = 0; t < s.trees; ++t) grow(t);
+    comm.setLevel(-1);
+  }
   return trees;
 }
 
