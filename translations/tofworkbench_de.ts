@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>SweepController</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h</source>
+        <translation>%1 h</translation>
+    </message>
+</context>
+<context>
     <name>startup</name>
     <message>
         <source>ToF Workbench: label Time-of-Flight and colour recordings and train per-pixel random forests.</source>
@@ -850,20 +865,12 @@
         <translation>verworfen</translation>
     </message>
     <message>
-        <source>A k-NN object model (tofcli objects train)</source>
-        <translation>Ein k-NN-Objektmodell (tofcli objects train)</translation>
-    </message>
-    <message>
         <source>A recording whose objects it classifies</source>
         <translation>Eine Aufnahme, deren Objekte es klassifiziert</translation>
     </message>
     <message>
         <source>Reliability over Recording</source>
         <translation>Zuverlässigkeit über Aufnahme</translation>
-    </message>
-    <message>
-        <source>Segment every frame of the recording, classify its objects with the k-NN model and count the descriptors it kept and dropped</source>
-        <translation>Jedes Bild der Aufnahme segmentieren, seine Objekte mit dem k-NN-Modell klassifizieren und die behaltenen und verworfenen Deskriptoren zählen</translation>
     </message>
     <message>
         <source>Model</source>
@@ -876,10 +883,6 @@
     <message>
         <source>objects</source>
         <translation>Objekte</translation>
-    </message>
-    <message>
-        <source>Choose a k-NN object model and a recording for the reliability.</source>
-        <translation>Für die Zuverlässigkeit ein k-NN-Objektmodell und eine Aufnahme wählen.</translation>
     </message>
     <message>
         <source>Classifying the objects of %1</source>
@@ -917,6 +920,33 @@
         <translation>
             <numerusform>Zuverlässigkeit über %1: %2 Bild(er), %n Objekt</numerusform>
             <numerusform>Zuverlässigkeit über %1: %2 Bild(er), %n Objekte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A k-NN object model (tofcli objects train); empty: one learnt from the views above</source>
+        <translation>Ein k-NN-Objektmodell (tofcli objects train); leer: eines, das aus den Ansichten oben gelernt wird</translation>
+    </message>
+    <message>
+        <source>Segment every frame of the recording, classify its objects with the k-NN model (without one: a k-NN learnt from the views above on the set of the cell shown) and count the descriptors it kept and dropped</source>
+        <translation>Jedes Bild der Aufnahme segmentieren, seine Objekte mit dem k-NN-Modell klassifizieren (ohne Modell: ein k-NN, das aus den Ansichten oben auf dem Satz der gezeigten Zelle gelernt wird) und die behaltenen und verworfenen Deskriptoren zählen</translation>
+    </message>
+    <message>
+        <source>Choose a recording for the reliability.</source>
+        <translation>Für die Zuverlässigkeit eine Aufnahme wählen.</translation>
+    </message>
+    <message>
+        <source>Choose a k-NN object model, or views and a descriptor set above to learn one from, and a recording.</source>
+        <translation>Ein k-NN-Objektmodell wählen, oder oben Ansichten und einen Deskriptorsatz, aus denen eines gelernt wird, und eine Aufnahme.</translation>
+    </message>
+    <message>
+        <source>Learning a k-NN on %1 from the views of %2</source>
+        <translation>Ein k-NN auf %1 wird aus den Ansichten von %2 gelernt</translation>
+    </message>
+    <message numerus="yes">
+        <source>; k-NN on %1 learnt from %n view(s) of the source</source>
+        <translation>
+            <numerusform>; k-NN auf %1, gelernt aus %n Ansicht der Quelle</numerusform>
+            <numerusform>; k-NN auf %1, gelernt aus %n Ansichten der Quelle</numerusform>
         </translation>
     </message>
 </context>
@@ -1735,6 +1765,22 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>Large frames</source>
         <translation>Große Bilder</translation>
     </message>
+    <message>
+        <source>from %1</source>
+        <translation>aus %1</translation>
+    </message>
+    <message>
+        <source>Explain the pixel under the cursor</source>
+        <translation>Das Pixel unter dem Mauszeiger erklären</translation>
+    </message>
+    <message>
+        <source>Show, for the pixel under the cursor, the node functions each tree tested, their values and thresholds, and the leaf it ended in</source>
+        <translation>Für das Pixel unter dem Mauszeiger zeigen, welche Knotenfunktionen jeder Baum geprüft hat, ihre Werte und Schwellen und in welchem Blatt er endete</translation>
+    </message>
+    <message>
+        <source>Hover over the 2D view with a forest&apos;s prediction shown.</source>
+        <translation>Mit der Maus über die 2D-Ansicht fahren, während die Vorhersage eines Walds gezeigt wird.</translation>
+    </message>
 </context>
 <context>
     <name>tof::widgets::ModelInfoView</name>
@@ -2161,6 +2207,196 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Of %1 valid pixels: %2 below the amplitude threshold, %3 jump edges removed.</source>
         <translation>Von %1 gültigen Pixeln: %2 unter der Amplitudenschwelle, %3 Sprungkanten entfernt.</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::SweepHeatMap</name>
+    <message>
+        <source>  (dark %1, bright %2)</source>
+        <translation>  (dunkel %1, hell %2)</translation>
+    </message>
+</context>
+<context>
+    <name>tof::widgets::SweepPanel</name>
+    <message>
+        <source>Values separated by commas (5,10,20), or a range of whole numbers: 1-20, or 1-20:5 for every 5th</source>
+        <translation>Werte durch Kommas getrennt (5,10,20) oder ein Bereich ganzer Zahlen: 1-20, oder 1-20:5 für jeden fünften</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Second parameter</source>
+        <translation>Zweiter Parameter</translation>
+    </message>
+    <message>
+        <source>Sweep every pair of values of two parameters: drawn as a heat map</source>
+        <translation>Jedes Wertepaar zweier Parameter durchlaufen: als Heatmap gezeichnet</translation>
+    </message>
+    <message>
+        <source>ground-truth frames without painted labels</source>
+        <translation>Ground-Truth-Bilder ohne gemalte Labels</translation>
+    </message>
+    <message>
+        <source>every n-th labelled frame</source>
+        <translation>jedes n-te gelabelte Bild</translation>
+    </message>
+    <message>
+        <source>The frames each model is evaluated on, never trained on: a project&apos;s ground-truth frames that nobody painted (as Evaluate Models), or every n-th labelled frame held out of training</source>
+        <translation>Die Bilder, auf denen jedes Modell bewertet und nie trainiert wird: die Ground-Truth-Bilder des Projekts, die niemand bemalt hat (wie bei Modelle bewerten), oder jedes n-te gelabelte Bild, das vom Training ausgenommen wird</translation>
+    </message>
+    <message>
+        <source>n = </source>
+        <translation>n = </translation>
+    </message>
+    <message>
+        <source>Evaluated on</source>
+        <translation>Bewertet auf</translation>
+    </message>
+    <message>
+        <source>Run Sweep</source>
+        <translation>Durchlauf starten</translation>
+    </message>
+    <message>
+        <source>Train one forest per setting in the background, from the Labels panel&apos;s settings, each kept in the project&apos;s model history, and evaluate each on the held-out frames</source>
+        <translation>Im Hintergrund einen Wald je Einstellung trainieren, ausgehend von den Einstellungen der Label-Leiste, jeden im Modellverlauf des Projekts behalten und jeden auf den zurückgehaltenen Bildern bewerten</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>Stop after the setting being trained: the finished ones stay, no half-trained model is kept</source>
+        <translation>Nach der Einstellung anhalten, die gerade trainiert wird: die fertigen bleiben, kein halb trainiertes Modell wird behalten</translation>
+    </message>
+    <message>
+        <source>Hold Out Every 3rd Frame</source>
+        <translation>Jedes 3. Bild zurückhalten</translation>
+    </message>
+    <message>
+        <source>Every 3rd labelled frame is held out of training and evaluated on: Run Sweep again.</source>
+        <translation>Jedes 3. gelabelte Bild wird vom Training ausgenommen und zur Bewertung genutzt: Durchlauf erneut starten.</translation>
+    </message>
+    <message>
+        <source>Stopping after the setting being trained...</source>
+        <translation>Halte nach der Einstellung an, die gerade trainiert wird …</translation>
+    </message>
+    <message>
+        <source>Without background</source>
+        <translation>Ohne Hintergrund</translation>
+    </message>
+    <message>
+        <source>Accuracy and mean IoU over the classes other than background</source>
+        <translation>Genauigkeit und mittlere IoU über die Klassen außer Hintergrund</translation>
+    </message>
+    <message>
+        <source>class average</source>
+        <translation>Klassenmittel</translation>
+    </message>
+    <message>
+        <source>global accuracy</source>
+        <translation>globale Genauigkeit</translation>
+    </message>
+    <message>
+        <source>mean IoU</source>
+        <translation>mittlere IoU</translation>
+    </message>
+    <message>
+        <source>training s</source>
+        <translation>Training s</translation>
+    </message>
+    <message>
+        <source>prediction ms per frame</source>
+        <translation>Vorhersage ms pro Bild</translation>
+    </message>
+    <message>
+        <source>What the heat map of two parameters shows</source>
+        <translation>Was die Heatmap zweier Parameter zeigt</translation>
+    </message>
+    <message>
+        <source>Heat map:</source>
+        <translation>Heatmap:</translation>
+    </message>
+    <message>
+        <source>Show in Evaluate Models</source>
+        <translation>In Modelle bewerten zeigen</translation>
+    </message>
+    <message>
+        <source>Evaluate the chosen point&apos;s model beside the model shown now</source>
+        <translation>Das Modell des gewählten Punkts neben dem gerade gezeigten Modell bewerten</translation>
+    </message>
+    <message>
+        <source>%1: class average %2, global %3, mean IoU %4; trained in %5 s</source>
+        <translation>%1: Klassenmittel %2, global %3, mittlere IoU %4; trainiert in %5 s</translation>
+    </message>
+    <message>
+        <source>Models of a sweep on a recording are not kept: open a project to keep them</source>
+        <translation>Modelle eines Durchlaufs auf einer Aufnahme werden nicht behalten: ein Projekt öffnen, um sie zu behalten</translation>
+    </message>
+    <message>
+        <source> without background</source>
+        <translation> ohne Hintergrund</translation>
+    </message>
+    <message>
+        <source>Accuracy on the held-out frames</source>
+        <translation>Genauigkeit auf den zurückgehaltenen Bildern</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>accuracy</source>
+        <translation>Genauigkeit</translation>
+    </message>
+    <message>
+        <source>global</source>
+        <translation>global</translation>
+    </message>
+    <message>
+        <source>chosen</source>
+        <translation>gewählt</translation>
+    </message>
+    <message>
+        <source>prediction ms</source>
+        <translation>Vorhersage ms</translation>
+    </message>
+    <message>
+        <source>class avg</source>
+        <translation>Klassenmittel</translation>
+    </message>
+    <message>
+        <source>class avg w/o bg</source>
+        <translation>Klassenmittel o. Hg.</translation>
+    </message>
+    <message>
+        <source>global w/o bg</source>
+        <translation>global o. Hg.</translation>
+    </message>
+    <message>
+        <source>train s</source>
+        <translation>Training s</translation>
+    </message>
+    <message>
+        <source>predict ms</source>
+        <translation>Vorhersage ms</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>not kept</source>
+        <translation>nicht behalten</translation>
+    </message>
+    <message>
+        <source>Time, a colour per %1 (solid: training, dashed: prediction)</source>
+        <translation>Zeit, eine Farbe je %1 (durchgezogen: Training, gestrichelt: Vorhersage)</translation>
+    </message>
+    <message>
+        <source>Click a point to train with its setting: the Labels panel takes it, and Evaluate Models its model.</source>
+        <translation>Einen Punkt anklicken, um mit seiner Einstellung zu trainieren: die Label-Leiste übernimmt sie und Modelle bewerten sein Modell.</translation>
     </message>
 </context>
 <context>
@@ -2754,6 +2990,18 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>A class edit is still being written to the label files; try again in a moment.</source>
         <translation>Eine Klassenänderung wird noch in die Label-Dateien geschrieben; bitte gleich noch einmal versuchen.</translation>
     </message>
+    <message>
+        <source>Some of the label journal could not be applied (%1); it is kept as %2.</source>
+        <translation>Ein Teil des Label-Journals ließ sich nicht anwenden (%1); es bleibt als %2 erhalten.</translation>
+    </message>
+    <message>
+        <source>The label journal could not be applied: %1. It is kept as it was; the labels on disk are unchanged.</source>
+        <translation>Das Label-Journal ließ sich nicht anwenden: %1. Es bleibt, wie es war; die gespeicherten Labels sind unverändert.</translation>
+    </message>
+    <message>
+        <source>Crash-safe labelling is off: %1. Labels are still saved after each stroke.</source>
+        <translation>Absturzsicheres Labeln ist aus: %1. Labels werden weiter nach jedem Strich gespeichert.</translation>
+    </message>
     <message numerus="yes">
         <source>frame(s) %1 of %2</source>
         <translation>
@@ -2767,18 +3015,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
             <numerusform>Wiederhergestellt, was beim Beenden der Workbench nicht gespeichert war: %n Bearbeitung auf %1. Sie ist jetzt gespeichert.</numerusform>
             <numerusform>Wiederhergestellt, was beim Beenden der Workbench nicht gespeichert war: %n Bearbeitungen auf %1. Sie sind jetzt gespeichert.</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>Some of the label journal could not be applied (%1); it is kept as %2.</source>
-        <translation>Ein Teil des Label-Journals ließ sich nicht anwenden (%1); es bleibt als %2 erhalten.</translation>
-    </message>
-    <message>
-        <source>The label journal could not be applied: %1. It is kept as it was; the labels on disk are unchanged.</source>
-        <translation>Das Label-Journal ließ sich nicht anwenden: %1. Es bleibt, wie es war; die gespeicherten Labels sind unverändert.</translation>
-    </message>
-    <message>
-        <source>Crash-safe labelling is off: %1. Labels are still saved after each stroke.</source>
-        <translation>Absturzsicheres Labeln ist aus: %1. Labels werden weiter nach jedem Strich gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -2869,6 +3105,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>What the Forest Uses</source>
         <translation>Was der Wald nutzt</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <translation>Durchlauf</translation>
     </message>
 </context>
 <context>
@@ -3141,6 +3381,18 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>The object model in use, loaded or learnt, for tofcli objects predict and track</source>
         <translation>Das verwendete Objektmodell, geladen oder gelernt, für tofcli objects predict und track</translation>
+    </message>
+    <message>
+        <source>Parameter S&amp;weep...</source>
+        <translation>Parameter-&amp;Durchlauf …</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
+        <source>One forest per setting of one or two parameters, evaluated on held-out frames and plotted</source>
+        <translation>Ein Wald je Einstellung von ein oder zwei Parametern, auf zurückgehaltenen Bildern bewertet und gezeichnet</translation>
     </message>
 </context>
 <context>
@@ -3643,6 +3895,149 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     </message>
 </context>
 <context>
+    <name>tof::workbench::SweepController</name>
+    <message>
+        <source>Busy: run the sweep when the job running now (%1) has finished.</source>
+        <translation>Beschäftigt: den Durchlauf starten, wenn die laufende Arbeit (%1) fertig ist.</translation>
+    </message>
+    <message>
+        <source>a sweep</source>
+        <translation>ein Durchlauf</translation>
+    </message>
+    <message>
+        <source>training, prediction or an export</source>
+        <translation>Training, Vorhersage oder ein Export</translation>
+    </message>
+    <message>
+        <source>Open a project with painted labels, or a recording with ground truth, to sweep on.</source>
+        <translation>Ein Projekt mit gemalten Labels oder eine Aufnahme mit Ground Truth öffnen, um darauf einen Durchlauf zu machen.</translation>
+    </message>
+    <message>
+        <source>A class edit is being written to the label files: sweep when it has finished.</source>
+        <translation>Eine Klassenänderung wird in die Label-Dateien geschrieben: den Durchlauf starten, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>A recording without a project trains on its ground truth, so it has no unpainted frames to evaluate on: hold out every n-th frame.</source>
+        <translation>Eine Aufnahme ohne Projekt trainiert auf ihrer Ground Truth und hat darum keine unbemalten Bilder zur Bewertung: jedes n-te Bild zurückhalten.</translation>
+    </message>
+    <message>
+        <source>No frame of the project carries painted labels yet: paint some, then sweep.</source>
+        <translation>Noch kein Bild des Projekts trägt gemalte Labels: einige malen, dann den Durchlauf starten.</translation>
+    </message>
+    <message>
+        <source>The recording has no ground-truth frames to train on.</source>
+        <translation>Die Aufnahme hat keine Ground-Truth-Bilder zum Trainieren.</translation>
+    </message>
+    <message>
+        <source>No frame is left to evaluate on (%1: none). Hold out every n-th painted frame instead: those frames are then not trained on.</source>
+        <translation>Kein Bild bleibt zur Bewertung (%1: keine). Stattdessen jedes n-te bemalte Bild zurückhalten: auf diesen Bildern wird dann nicht trainiert.</translation>
+    </message>
+    <message>
+        <source>about %1 from the last training here (%2 each); measured again after the first setting</source>
+        <translation>etwa %1 nach dem letzten Training hier (%2 je Einstellung); nach der ersten Einstellung neu gemessen</translation>
+    </message>
+    <message>
+        <source>the time it takes is measured on the first setting</source>
+        <translation>die Dauer wird an der ersten Einstellung gemessen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n setting(s), trained on %1 labelled frame(s) and evaluated on %2 held out (%3); %4.</source>
+        <translation>
+            <numerusform>%n Einstellung, trainiert auf %1 gelabelten Bildern und bewertet auf %2 zurückgehaltenen (%3); %4.</numerusform>
+            <numerusform>%n Einstellungen, trainiert auf %1 gelabelten Bildern und bewertet auf %2 zurückgehaltenen (%3); %4.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Parameter Sweep</source>
+        <translation>Parameter-Durchlauf</translation>
+    </message>
+    <message>
+        <source>This sweep trains %1 forests: %2.
+
+Finished settings are kept if you stop it. Start it?</source>
+        <translation>Dieser Durchlauf trainiert %1 Wälder: %2.
+
+Fertige Einstellungen bleiben, wenn Sie ihn anhalten. Starten?</translation>
+    </message>
+    <message>
+        <source>Waiting for the label files being written...</source>
+        <translation>Warte auf die Label-Dateien, die geschrieben werden …</translation>
+    </message>
+    <message>
+        <source>Not started: another job took the foreground. Run the sweep again when it has finished.</source>
+        <translation>Nicht gestartet: eine andere Arbeit läuft im Vordergrund. Den Durchlauf erneut starten, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>Training the first setting...</source>
+        <translation>Trainiere die erste Einstellung …</translation>
+    </message>
+    <message>
+        <source>Parameter sweep</source>
+        <translation>Parameter-Durchlauf</translation>
+    </message>
+    <message>
+        <source>%1 of %2 settings done in %3</source>
+        <translation>%1 von %2 Einstellungen fertig in %3</translation>
+    </message>
+    <message>
+        <source>; about %1 left</source>
+        <translation>; noch etwa %1</translation>
+    </message>
+    <message>
+        <source>The sweep failed after %1 of %2 settings.</source>
+        <translation>Der Durchlauf ist nach %1 von %2 Einstellungen gescheitert.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1 of %2 settings finished</source>
+        <translation>Angehalten: %1 von %2 Einstellungen fertig</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n setting(s) in %1</source>
+        <translation>
+            <numerusform>%n Einstellung in %1</numerusform>
+            <numerusform>%n Einstellungen in %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; best class average %1 at %2</source>
+        <translation>; bestes Klassenmittel %1 bei %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n model(s) added to the project&apos;s history</source>
+        <translation>
+            <numerusform>; %n Modell zum Verlauf des Projekts hinzugefügt</numerusform>
+            <numerusform>; %n Modelle zum Verlauf des Projekts hinzugefügt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>sweep (%1)</source>
+        <translation>Durchlauf (%1)</translation>
+    </message>
+    <message>
+        <source>Train and Live now use the chosen setting (%1); the Labels panel shows it.</source>
+        <translation>Trainieren und Live verwenden jetzt die gewählte Einstellung (%1); die Label-Leiste zeigt sie.</translation>
+    </message>
+    <message>
+        <source>Training settings from the sweep: %1</source>
+        <translation>Trainingseinstellungen aus dem Durchlauf: %1</translation>
+    </message>
+    <message>
+        <source>This sweep kept no models (a recording without a project).</source>
+        <translation>Dieser Durchlauf hat keine Modelle behalten (eine Aufnahme ohne Projekt).</translation>
+    </message>
+    <message>
+        <source>The model of this setting is no longer in the project&apos;s history.</source>
+        <translation>Das Modell dieser Einstellung ist nicht mehr im Verlauf des Projekts.</translation>
+    </message>
+    <message numerus="yes">
+        <source>; evaluated on %n held-out frame(s)</source>
+        <translation>
+            <numerusform>; bewertet auf %n zurückgehaltenen Bild</numerusform>
+            <numerusform>; bewertet auf %n zurückgehaltenen Bildern</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::TrainingController</name>
     <message>
         <source>Label next: train a forest to rank this recording&apos;s frames.</source>
@@ -3770,6 +4165,49 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Prediction failed: %1</source>
         <translation>Vorhersage fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Preparing the frame for the decision path...</source>
+        <translation>Bereite das Bild für den Entscheidungspfad vor …</translation>
+    </message>
+    <message>
+        <source>Preparing the decision path</source>
+        <translation>Entscheidungspfad wird vorbereitet</translation>
+    </message>
+    <message>
+        <source>The decision path could not be made: %1</source>
+        <translation>Der Entscheidungspfad konnte nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2)</source>
+        <translation>Pixel (%1, %2)</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2), classified at (%3, %4)</source>
+        <translation>Pixel (%1, %2), klassifiziert bei (%3, %4)</translation>
+    </message>
+    <message>
+        <source>: not classified (no valid depth there)</source>
+        <translation>: nicht klassifiziert (dort keine gültige Tiefe)</translation>
+    </message>
+    <message numerus="yes">
+        <source>: %1 (mean of %n tree(s))</source>
+        <translation>
+            <numerusform>: %1 (Mittel von %n Baum)</numerusform>
+            <numerusform>: %1 (Mittel von %n Bäumen)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>tree %1 -&gt; %2, leaf at depth %3</source>
+        <translation>Baum %1 -&gt; %2, Blatt in Tiefe %3</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <source>goes right</source>
+        <translation>geht nach rechts</translation>
     </message>
 </context>
 <context>

@@ -379,6 +379,9 @@ void MainWindow::openEvaluation() {
     evaluationTabs_->addTab(sweepTab_, tr("Sweep"));
     sweep_ = new SweepController(state_, {sweepPanel_, labelPanel_, preprocessPanel_, tasks_, training_, labelling_}, this);
     connect(sweep_, &SweepController::message, statusBar(), &QStatusBar::showMessage);
+    connect(sweep_, &SweepController::modelChosen, this, [this](int a, int b) {
+      evaluation_->setModels(training_->historyLabels(), a, b < 0 ? a : b);
+    });
     connect(sweep_, &SweepController::evaluateRequested, this, [this](int a, int b) {
       const QStringList names = training_->historyLabels();
       evaluation_->setModels(names, a, b < 0 ? a : b);

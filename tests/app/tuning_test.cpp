@@ -184,6 +184,7 @@ void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   QVERIFY2(best_ >= 0, "needs the first sweep");
   auto* panel = window_->sweepPanel();
   QSignalSpy selected(panel, &tof::widgets::SweepPanel::pointSelected);
+  setSpin("forestDepth", 4);  // the click below puts the point's 10 there
   // A click on the drawn point (not on the table): where the chart draws depth 10's class average.
   const QPoint at = panel->pointPosition(best_);
   QVERIFY(at.x() >= 0);
@@ -191,11 +192,18 @@ void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   QCOMPARE(selected.count(), 1);
   QCOMPARE(panel->selectedPoint(), best_);
   QVERIFY(window_->findChild<QLabel*>("sweepSelected")->text().startsWith("max-depth=10"));
-  // Its setting into the Labels panel.
-  setSpin("forestDepth", 4);
-  QTest::mouseClick(window_->findChild<QPushButton*>("sweepUseSetting"), Qt::LeftButton);
+  // Its setting went into the Labels panel, and its model into Evaluate Models' model A.
   QCOMPARE(window_->labelPanel()->forestSettings().maxDepth, 10);
   QCOMPARE(window_->labelPanel()->forestSettings().trees, 3);
+  const int deepEntry = window_->modelHistorySize() - 1;  // the newest: depth 10 finished last
+  QCOMPARE(window_->evaluationPanel()->modelA(), deepEntry);
+  // A click on the other point: depth 1 for training now.
+  QTest::mouseClick(panel->accuracyChart()->viewport(), Qt::LeftButton, {}, panel->pointPosition(0));
+  QCOMPARE(panel->selectedPoint(), 0);
+  QCOMPARE(window_->labelPanel()->forestSettings().maxDepth, 1);
+  QCOMPARE(window_->evaluationPanel()->modelA(), deepEntry - 1);
+  QTest::mouseClick(panel->accuracyChart()->viewport(), Qt::LeftButton, {}, at);
+  QCOMPARE(window_->labelPanel()->forestSettings().maxDepth, 10);
   // Its model in Evaluate Models, beside the other.
   QSignalSpy evaluated(window_, &MainWindow::evaluated);
   QTest::mouseClick(window_->findChild<QPushButton*>("sweepShowModel"), Qt::LeftButton);
@@ -204,7 +212,7 @@ void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   auto* tabs = window_->findChild<QTabWidget*>("evaluationTabs");
   QCOMPARE(tabs->currentWidget(), static_cast<QWidget*>(window_->evaluationPanel()));
   const std::string deepFile = panel->point(best_)->modelFile;
-  QCOMPARE(window_->evaluationPanel()->modelA(), window_->modelHistorySize() - 1);  // the newest: depth 10 finished last
+  QCOMPARE(window_->evaluationPanel()->modelA(), deepEntry);
   QVERIFY(QString::fromStdString(deepFile).endsWith(".tofforest"));
   QVERIFY(window_->saveScreenshot(screenshotPath("sweep_show_model.png")));
   tabs->setCurrentWidget(window_->sweepPanel());
@@ -329,7 +337,7 @@ void TuningTest::aRecordingAloneIsOfferedAHoldOut() {
   QVERIFY(window_->findChild<QLabel*>("sweepPlan")->text().contains("every 3rd"));
   panel->selectPoint(1);
   QVERIFY(!window_->findChild<QPushButton*>("sweepShowModel")->isEnabled());
-  QVERIFY(window_->findChild<QPushButton*>("sweepUseSetting")->isEnabled());
+  QCOMPARE(window_->labelPanel()->forestSettings().maxDepth, 6);  // the setting is taken even where no model was kept
 }
 
 void TuningTest::cleanupTestCase() {

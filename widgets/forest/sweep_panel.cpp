@@ -251,23 +251,16 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent), points_(std::make_uni
 
   auto* chosen = new QHBoxLayout();
   layout->addWidget(selectedText_ = new QLabel(this));
-  selectedText_->setText(tr("Click a point to choose its setting."));
+  selectedText_->setText(tr("Click a point to train with its setting: the Labels panel takes it, and Evaluate Models its model."));
   selectedText_->setObjectName("sweepSelected");
   selectedText_->setWordWrap(true);
-  use_ = new QPushButton(tr("Train With This Setting"), this);
-  use_->setObjectName("sweepUseSetting");
-  use_->setToolTip(tr("Put the chosen point's settings into the Labels panel's forest settings"));
   show_ = new QPushButton(tr("Show in Evaluate Models"), this);
   show_->setObjectName("sweepShowModel");
   show_->setToolTip(tr("Evaluate the chosen point's model beside the model shown now"));
-  chosen->addWidget(use_);
   chosen->addWidget(show_);
   chosen->addStretch(1);
   layout->addLayout(chosen);
   layout->addStretch(1);
-  connect(use_, &QPushButton::clicked, this, [this] {
-    if (selected_ >= 0) Q_EMIT useSettingRequested(selected_);
-  });
   connect(show_, &QPushButton::clicked, this, [this] {
     if (selected_ >= 0) Q_EMIT showModelRequested(selected_);
   });
@@ -384,7 +377,6 @@ void SweepPanel::updateButtons() {
   run_->setEnabled(!running_);
   cancel_->setEnabled(running_);
   const forest::SweepPoint* p = point(selected_);
-  use_->setEnabled(p != nullptr);
   show_->setEnabled(p && !p->modelFile.empty());
   show_->setToolTip(p && p->modelFile.empty() ? tr("Models of a sweep on a recording are not kept: open a project to keep them")
                                               : tr("Evaluate the chosen point's model beside the model shown now"));

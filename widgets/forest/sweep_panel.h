@@ -5,8 +5,8 @@
 // accuracy (global, class average, mean IoU; with or without background) and training and
 // prediction time against the parameter, or for two parameters a heat map of the chosen measure.
 // A table lists every point. A click on a point (in either chart, the heat map or the table)
-// selects it; its setting can then be made the training setting, or its model shown in Evaluate
-// Models. The panel holds no job: it asks (runRequested, cancelRequested, ...) and is told.
+// chooses it: the window makes its setting the training setting and preselects its model in
+// Evaluate Models; "Show in Evaluate Models" evaluates it there. The panel holds no job: it asks (runRequested, cancelRequested, ...) and is told.
 #include <QWidget>
 #include <memory>
 
@@ -78,9 +78,8 @@ class SweepPanel : public QWidget {
  Q_SIGNALS:
   void runRequested(const QStringList& axes, int holdOutEvery);
   void cancelRequested();
+  /// A point was chosen (clicked): the window makes its setting the training setting.
   void pointSelected(int index);
-  /// "Train With This Setting": the Labels panel takes the point's settings.
-  void useSettingRequested(int index);
   /// "Show in Evaluate Models": the point's model, side by side with the model shown.
   void showModelRequested(int index);
 
@@ -115,7 +114,7 @@ class SweepPanel : public QWidget {
   QChartView *accuracy_ = nullptr, *time_ = nullptr;
   SweepHeatMap* heat_ = nullptr;
   QTableWidget* table_ = nullptr;
-  QPushButton *use_ = nullptr, *show_ = nullptr;
+  QPushButton* show_ = nullptr;
   QLabel* selectedText_ = nullptr;
 };
 

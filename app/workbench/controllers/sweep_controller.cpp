@@ -46,7 +46,7 @@ struct SweepController::Run {
 SweepController::SweepController(WorkbenchState& state, Parts parts, QObject* parent) : QObject(parent), s_(state), parts_(parts) {
   connect(parts_.panel, &widgets::SweepPanel::runRequested, this, &SweepController::run);
   connect(parts_.panel, &widgets::SweepPanel::cancelRequested, this, &SweepController::cancel);
-  connect(parts_.panel, &widgets::SweepPanel::useSettingRequested, this, &SweepController::useSetting);
+  connect(parts_.panel, &widgets::SweepPanel::pointSelected, this, &SweepController::choose);
   connect(parts_.panel, &widgets::SweepPanel::showModelRequested, this, &SweepController::showModel);
 }
 
@@ -188,6 +188,25 @@ void SweepController::cancel() {
   if (running_) parts_.tasks->cancel(Lane::Foreground);
 }
 
+void SweepController::choose(int index) {
+  useSetting(index);
+  const int a = modelOf(index);
+  if (a >= 0) Q_EMIT modelChosen(a, otherModel(a));
+}
+
+int SweepController::modelOf(int index) const {
+  const forest::SweepPoint* p = parts_.panel->point(index);
+  return p && !p->modelFile.empty() ? parts_.training->historyIndexOf(p->modelFile) : -1;
+}
+
+int SweepController::otherModel(int a) const {
+  const int shown = parts_.training->shownHistoryIndex();
+  if (shown >= 0 && shown != a) return shown;
+  for (int i = parts_.training->historySize() - 1; i >= 0; --i)  // the newest other model, if any
+    if (i != a) return i;
+  return -1;
+}
+
 void SweepController::useSetting(int index) {
   const forest::SweepPoint* p = parts_.panel->point(index);
   if (!p) return;
@@ -201,20 +220,14 @@ void SweepController::useSetting(int index) {
 void SweepController::showModel(int index) {
   const forest::SweepPoint* p = parts_.panel->point(index);
   if (!p) return;
-  const int a = p->modelFile.empty() ? -1 : parts_.training->historyIndexOf(p->modelFile);
+  const int a = modelOf(index);
   if (a < 0) {
     parts_.panel->showMessage(p->modelFile.empty() ? tr("This sweep kept no models (a recording without a project).")
                                                    : tr("The model of this setting is no longer in the project's history."),
                               true);
     return;
   }
-  int b = parts_.training->shownHistoryIndex();
-  if (b == a || b < 0) {  // the newest other model, if any
-    b = -1;
-    for (int i = parts_.training->historySize() - 1; i >= 0 && b < 0; --i)
-      if (i != a) b = i;
-  }
-  Q_EMIT evaluateRequested(a, b);
+  Q_EMIT evaluateRequested(a, otherModel(a));
 }
 
 }  // namespace tof::workbench

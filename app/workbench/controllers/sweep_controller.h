@@ -46,7 +46,10 @@ class SweepController : public QObject {
   /// Stops after the setting being trained (the finished ones stay).
   void cancel();
   bool isRunning() const { return running_; }
-  /// The point's settings into the Labels panel (Train and Live then use them).
+  /// A point was clicked: its settings into the Labels panel (Train and Live then use them) and
+  /// its model preselected in Evaluate Models (modelChosen) beside the model shown.
+  void choose(int index);
+  /// The point's settings into the Labels panel.
   void useSetting(int index);
   /// The point's model as model A of Evaluate Models, the model shown (or the newest other) as B.
   void showModel(int index);
@@ -59,11 +62,17 @@ class SweepController : public QObject {
   void finished(bool ok);
   /// Evaluate Models with history entries `a` and `b` (b < 0: only a).
   void evaluateRequested(int a, int b);
+  /// Evaluate Models should offer entries `a` and `b` (b < 0: only a), without evaluating yet.
+  void modelChosen(int a, int b);
   void message(const QString& text, int timeoutMs);
 
  private:
   struct Run;
   void start(std::shared_ptr<Run> run);
+  /// The history entry of the point's model, or -1 (not kept, or gone).
+  int modelOf(int index) const;
+  /// Model B beside `a`: the model shown, else the newest other one, else -1.
+  int otherModel(int a) const;
 
   WorkbenchState& s_;
   Parts parts_;
