@@ -190,6 +190,46 @@ class ClassifierComparisonTest : public QObject {
     QVERIFY2(w.statusText().contains("none.json"), qPrintable(w.statusText()));
   }
 
+  void reliabilityWithoutAModelFileLearnsAKnnFromTheViews() {
+    // No model file: a k-NN learnt from every view of the source on the set of the cell clicked
+    // (SH: Hu moments and shape measures), the same counts as core's with that k-NN.
+    ClassifierComparison w;
+    w.resize(1280, 760);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setSource(views_);
+    w.setFolds(2);
+    w.setCheckedSets({"HOD", "SH"});
+    w.setClassifiers(true, false);
+    w.setReliabilityInputs(QString(), views_);
+    QSignalSpy ran(&w, &ClassifierComparison::finished);
+    QVERIFY(w.run());
+    QVERIFY(ran.wait(120000));
+    QVERIFY(ran.last().at(0).toBool());
+    QTest::mouseClick(w.resultsTable()->viewport(), Qt::LeftButton, {},
+                      w.resultsTable()->visualItemRect(w.resultsTable()->item(1, 0)).center());
+    QCOMPARE(w.shownSet(), 1);
+    QSignalSpy finished(&w, &ClassifierComparison::reliabilityFinished);
+    QTest::mouseClick(w.findChild<QPushButton*>("comparisonReliabilityRun"), Qt::LeftButton);
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
+    const auto labelled = ob::loadLabelledViews(views_.toStdString(), w.viewsOptions());
+    const auto kinds = ob::parseDescriptorSets("SH=hu,shape").front().kinds;
+    const ob::ObjectClassifier knn =
+        ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, kinds, {}, nullptr, w.crossvalSettings().seed), w.crossvalSettings().knn);
+    const ob::FeatureReliability core = ob::featureReliability(knn, tof::RecordingReader(views_.toStdString()), {});
+    QVERIFY(w.reliability());
+    QCOMPARE(w.reliability()->kinds, kinds);
+    QCOMPARE(w.reliability()->predictions, core.predictions);
+    QCOMPARE(w.reliability()->kept, core.kept);
+    QCOMPARE(w.reliability()->dropped, core.dropped);
+    QVERIFY2(w.statusText().contains(QString("k-NN on SH learnt from %1 view(s)").arg(labelled.size())), qPrintable(w.statusText()));
+    // No views to learn from either: said, nothing started.
+    w.setSource(QString());
+    QVERIFY(!w.runReliability());
+    QVERIFY2(w.statusText().contains("k-NN object model"), qPrintable(w.statusText()));
+  }
+
   void uwSampleTableWithDefaultSets() {
     // ../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset (UW RGB-D Object frames, one
     // instance per class: folds by view), every default set and both classifiers.

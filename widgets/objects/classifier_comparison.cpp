@@ -146,14 +146,15 @@ ClassifierComparison::ClassifierComparison(QWidget* parent) : QDialog(parent) {
 
   model_ = new QLineEdit(this);
   model_->setObjectName("comparisonModel");
-  model_->setPlaceholderText(tr("A k-NN object model (tofcli objects train)"));
+  model_->setPlaceholderText(tr("A k-NN object model (tofcli objects train); empty: one learnt from the views above"));
   recording_ = new QLineEdit(this);
   recording_->setObjectName("comparisonRecording");
   recording_->setPlaceholderText(tr("A recording whose objects it classifies"));
   reliabilityRun_ = new QPushButton(tr("Reliability over Recording"), this);
   reliabilityRun_->setObjectName("comparisonReliabilityRun");
-  reliabilityRun_->setToolTip(tr("Segment every frame of the recording, classify its objects with the k-NN model and count the "
-                                 "descriptors it kept and dropped"));
+  reliabilityRun_->setToolTip(tr("Segment every frame of the recording, classify its objects with the k-NN model (without one: "
+                                 "a k-NN learnt from the views above on the set of the cell shown) and count the descriptors it "
+                                 "kept and dropped"));
 
   auto* sourceRow = new QHBoxLayout;
   sourceRow->addWidget(source_, 1);
@@ -488,22 +489,46 @@ void ClassifierComparison::setReliabilityInputs(const QString& model, const QStr
 bool ClassifierComparison::runReliability() {
   if (isRunning()) return false;
   const QString model = model_->text().trimmed(), recording = recording_->text().trimmed();
-  if (model.isEmpty() || recording.isEmpty()) {
-    status_->setText(tr("Choose a k-NN object model and a recording for the reliability."));
+  if (recording.isEmpty()) {
+    status_->setText(tr("Choose a recording for the reliability."));
     return false;
   }
-  const std::string modelFile = model.toStdString(), folder = recording.toStdString();
+  // Without a model file: a k-NN learnt here from every view of the source, on the descriptor
+  // set of the cell shown (else the first set checked), with the comparison's k-NN settings.
+  const ob::CrossvalSettings cv = crossvalSettings();
+  ob::DescriptorSet set;
+  if (model.isEmpty()) {
+    if (result_ && shownSet_ >= 0 && shownSet_ < static_cast<int>(result_->sets.size()))
+      set = result_->sets[static_cast<size_t>(shownSet_)];
+    else if (!cv.sets.empty())
+      set = cv.sets.front();
+    if (source().isEmpty() || set.kinds.empty()) {
+      status_->setText(tr("Choose a k-NN object model, or views and a descriptor set above to learn one from, and a recording."));
+      return false;
+    }
+  }
+  const std::string modelFile = model.toStdString(), folder = recording.toStdString(), views = source().toStdString();
+  const ob::LabelledViewsOptions options = viewsOptions();
+  const ob::KnnSettings knn = cv.knn;
+  const std::uint64_t seed = cv.seed;
   auto out = std::make_shared<std::shared_ptr<ob::FeatureReliability>>();
+  auto learnt = std::make_shared<int>(0);
   setRunning(true);
-  status_->setText(tr("Classifying the objects of %1").arg(QFileInfo(recording).fileName()));
+  status_->setText(model.isEmpty() ? tr("Learning a k-NN on %1 from the views of %2").arg(QString::fromStdString(set.name), source())
+                                   : tr("Classifying the objects of %1").arg(QFileInfo(recording).fileName()));
   runner_->run(
       tr("Reliability over a recording"),
-      [modelFile, folder, out](const JobControl& job) {
-        const ob::ObjectModel m = ob::readObjectModel(modelFile);
+      [modelFile, folder, views, options, set, knn, seed, out, learnt](const JobControl& job) {
+        auto learn = [&] {
+          const auto labelled = ob::loadLabelledViews(views, options, job);
+          *learnt = static_cast<int>(labelled.size());
+          return ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, set.kinds, {}, nullptr, seed, job), knn);
+        };
+        const ob::ObjectClassifier classifier = modelFile.empty() ? learn() : ob::readObjectModel(modelFile).classifier;
         const RecordingReader reader(folder);
-        *out = std::make_shared<ob::FeatureReliability>(ob::featureReliability(m.classifier, reader, ob::SegmentationSettings{}, job));
+        *out = std::make_shared<ob::FeatureReliability>(ob::featureReliability(classifier, reader, ob::SegmentationSettings{}, job));
       },
-      [this, out, recording](const TaskResult& r) {
+      [this, out, recording, learnt, set](const TaskResult& r) {
         setRunning(false);
         if (!r.ok()) {
           status_->setText(r.status == TaskResult::Status::Cancelled ? tr("Stopped.") : tr("Reliability failed: %1").arg(r.message));
@@ -548,6 +573,8 @@ bool ClassifierComparison::runReliability() {
                                 .arg(name)
                                 .arg(static_cast<int>(f.frames.size())));
         QString text = cellTitle_->text();
+        if (*learnt > 0)
+          text += tr("; k-NN on %1 learnt from %n view(s) of the source", nullptr, *learnt).arg(QString::fromStdString(set.name));
         if (!f.note.empty()) text += QStringLiteral("; ") + QString::fromStdString(f.note);
         status_->setText(text);
         Q_EMIT reliabilityFinished(true, text);
