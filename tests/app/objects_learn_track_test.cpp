@@ -8,6 +8,7 @@
 // pixel-centre rays) on at least 95 % of the frames it is well in view, as tests/core/objects/
 // tracking_test.cpp checks for the core's tracker.
 #include <QApplication>
+#include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
@@ -27,6 +28,7 @@
 #include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/main_window.h"
+#include "app/workbench/reactions/objects_export_reactions.h"
 #include "core/objects/collected_views.h"
 #include "core/objects/object_model_file.h"
 #include "core/project/project.h"
@@ -34,6 +36,7 @@
 #include "core/synth/instance_truth.h"
 #include "tests/app/gui_test_support.h"
 #include "widgets/browser/frame_browser.h"
+#include "widgets/objects/classifier_comparison.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -228,6 +231,23 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
   std::set<std::string> classes(model->classifier.classes().begin(), model->classifier.classes().end());
   QCOMPARE(classes, (std::set<std::string>{names_[0].toStdString(), names_[1].toStdString()}));
   QCOMPARE(model->provenance.instances, 2 * kLearnFrames);
+  // Saved and loaded again as a file: the same forest, in use from its file. Compare Object
+  // Classifiers does not offer it for the reliability (a forest drops no descriptor): the model
+  // field is left empty, so that a k-NN is learnt from the views.
+  const QString saved = dir_.filePath("learnt.json");
+  QVERIFY(window_->saveObjectModel(saved));
+  QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
+  QVERIFY(window_->loadObjectModel(saved));
+  QVERIFY(loaded.wait(30000));
+  QVERIFY(loaded.last().at(0).toBool());
+  QCOMPARE(window_->objectsController()->modelPath(), saved);
+  QCOMPARE(window_->objectsController()->model()->classifier.kind(), tof::objects::ObjectClassifierKind::Forest);
+  QVERIFY(waitRecognised());
+  auto* compare = window_->findChildren<tof::workbench::CompareObjectClassifiersReaction*>().first();
+  compare->action()->trigger();
+  QVERIFY(compare->dialog()->isVisible());
+  QCOMPARE(compare->dialog()->findChild<QLineEdit*>("comparisonModel")->text(), QString());
+  compare->dialog()->close();
 }
 
 void ObjectsLearnTrackTest::anotherRecordingOfThemIsNamedRight() {

@@ -42,8 +42,11 @@ widgets::ClassifierComparison* CompareObjectClassifiersReaction::open() {
   if (dialog_->source().isEmpty() && ctx_.state.recording) {
     const QString shown = QString::fromStdString(ctx_.state.recording->folder());
     dialog_->setSource(shown);
-    // The reliability over the recording shown, with the Objects workspace's model when it is loaded.
-    dialog_->setReliabilityInputs(ctx_.objects ? ctx_.objects->modelPath() : QString(), shown);
+    // The reliability over the recording shown, with the Objects workspace's model when a k-NN
+    // is loaded from a file (a forest drops no descriptor); otherwise one learnt from the views.
+    const bool knnFile = ctx_.objects && ctx_.objects->model() && !ctx_.objects->modelPath().isEmpty() &&
+                         ctx_.objects->model()->classifier.kind() == ob::ObjectClassifierKind::Knn;
+    dialog_->setReliabilityInputs(knnFile ? ctx_.objects->modelPath() : QString(), shown);
   }
   dialog_->show();
   dialog_->raise();
