@@ -346,6 +346,10 @@ const forest::SweepPoint* SweepPanel::point(int index) const {
   return it == points_->done.end() ? nullptr : &it->second;
 }
 
+QString SweepPanel::describe(int index) const {
+  return index >= 0 && index < points_->spec.pointCount() ? QString::fromStdString(points_->spec.describe(index)) : QString();
+}
+
 double SweepPanel::measure(const forest::SweepPoint& p) const {
   return noBackground_->isChecked() ? p.metrics.averageAccuracyNoBackground : p.metrics.averageAccuracy;
 }

@@ -61,6 +61,8 @@ class SweepPanel : public QWidget {
   int pointCount() const;
   /// The finished point of spec index `index`, or null.
   const forest::SweepPoint* point(int index) const;
+  /// "max-depth=10, trees=5" for the point of spec index `index`.
+  QString describe(int index) const;
   /// The best finished point by class average (without background when that is shown), or -1.
   int bestPoint() const;
   int selectedPoint() const { return selected_; }

@@ -210,8 +210,7 @@ int SweepController::otherModel(int a) const {
 void SweepController::useSetting(int index) {
   const forest::SweepPoint* p = parts_.panel->point(index);
   if (!p) return;
-  QString setting;
-  for (size_t a = 0; a < p->values.size(); ++a) setting += QString("%1%2").arg(a ? ", " : "").arg(QString::fromStdString(p->values[a]));
+  const QString setting = parts_.panel->describe(index);
   parts_.labelPanel->setTrainingSettings(p->settings.features, p->settings.forest, tr("sweep (%1)").arg(setting));
   parts_.panel->showMessage(tr("Train and Live now use the chosen setting (%1); the Labels panel shows it.").arg(setting));
   Q_EMIT message(tr("Training settings from the sweep: %1").arg(setting), 6000);
