@@ -22,6 +22,7 @@ FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent) {
 void FrameImageView::setImage(const QImage& image) {
   const bool sizeChanged = image.size() != image_.size();
   image_ = image;
+  pyramid_.clear();
   if (sizeChanged) resetZoom();
   update();
 }
@@ -32,7 +33,24 @@ void FrameImageView::setImage(const QImage& image, const QRect& changed) {
     return;
   }
   image_ = image;
+  pyramid_.clear();
   if (!changed.isEmpty()) update(widgetAreaOf(changed));
+}
+
+void FrameImageView::setPyramid(bool on) {
+  pyramidOn_ = on;
+  pyramid_.clear();
+  update();
+}
+
+const QImage& FrameImageView::pyramidLevel(int level) {
+  while (pyramid_.size() < level) {
+    const QImage& from = pyramid_.isEmpty() ? image_ : pyramid_.back();
+    // Qt's smooth scaling to half size averages each 2x2 block (a box filter) of an even-sized level.
+    pyramid_.push_back(from.scaled(std::max(1, from.width() / 2), std::max(1, from.height() / 2), Qt::IgnoreAspectRatio,
+                                   Qt::SmoothTransformation));
+  }
+  return pyramid_[level - 1];
 }
 
 QRect FrameImageView::widgetAreaOf(const QRect& pixels) const {
@@ -98,8 +116,19 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   const QPointF topLeft = imageToWidget(QPointF(-0.5, -0.5));
   const QPointF bottomRight = imageToWidget(QPointF(image_.width() - 0.5, image_.height() - 0.5));
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
-  painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  const double scale = zoom_ * baseScale();
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, scale < 1.0);
+  // Zoomed out below half: the pyramid level at least as large as the image drawn.
+  int level = 0;
+  if (pyramidOn_)
+    while (scale * (1 << (level + 1)) <= 1.0 && (image_.width() >> (level + 1)) >= 2 && (image_.height() >> (level + 1)) >= 2) ++level;
+  drawnLevel_ = level;
+  if (level == 0) {
+    painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  } else {
+    // The level spans the whole image (an odd last row or column is scaled in with the rest).
+    painter.drawImage(QRectF(topLeft, bottomRight), pyramidLevel(level));
+  }
   if (!outlines_.isEmpty()) paintOutlines(painter);
   if (!polygon_.isEmpty()) {
     // The polygon so far, and the edge it would close with to the cursor.
@@ -173,12 +202,20 @@ void FrameImageView::paintOutlines(QPainter& painter) const {
   const QFontMetrics metrics(painter.font());
   for (const Outline& o : outlines_) {
     QRectF bounds;
-    painter.setPen(QPen(o.colour, 2, o.dashed ? Qt::DashLine : Qt::SolidLine));
     painter.setBrush(Qt::NoBrush);
+    // A halo of the opposite lightness under the line: an outline of the class colour stays
+    // visible on a depth map of the same hue (the palette's blue on the depth colours' blues).
+    const bool light = qGray(o.colour.rgb()) > 140;
+    QPen halo(light ? QColor(0, 0, 0, 150) : QColor(255, 255, 255, 170), 4);
+    const QPen line(o.colour, 2, o.dashed ? Qt::DashLine : Qt::SolidLine);
+    if (o.dashed) halo.setDashPattern({2, 1});  // dash lengths count pen widths: the line's 8 px dashes, 4 px gaps
     for (const QPolygonF& ring : o.rings) {
       QPolygonF shown;
       shown.reserve(ring.size());
       for (const QPointF& p : ring) shown << imageToWidget(p);
+      painter.setPen(halo);
+      painter.drawPolygon(shown);
+      painter.setPen(line);
       painter.drawPolygon(shown);
       bounds = bounds.isNull() ? shown.boundingRect() : bounds.united(shown.boundingRect());
     }
