@@ -22,7 +22,6 @@ FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent) {
 void FrameImageView::setImage(const QImage& image) {
   const bool sizeChanged = image.size() != image_.size();
   image_ = image;
-  pyramid_.clear();
   if (sizeChanged) resetZoom();
   update();
 }
@@ -33,24 +32,7 @@ void FrameImageView::setImage(const QImage& image, const QRect& changed) {
     return;
   }
   image_ = image;
-  pyramid_.clear();
   if (!changed.isEmpty()) update(widgetAreaOf(changed));
-}
-
-void FrameImageView::setPyramid(bool on) {
-  pyramidOn_ = on;
-  pyramid_.clear();
-  update();
-}
-
-const QImage& FrameImageView::pyramidLevel(int level) {
-  while (pyramid_.size() < level) {
-    const QImage& from = pyramid_.isEmpty() ? image_ : pyramid_.back();
-    // Qt's smooth scaling to half size averages each 2x2 block (a box filter) of an even-sized level.
-    pyramid_.push_back(from.scaled(std::max(1, from.width() / 2), std::max(1, from.height() / 2), Qt::IgnoreAspectRatio,
-                                   Qt::SmoothTransformation));
-  }
-  return pyramid_[level - 1];
 }
 
 QRect FrameImageView::widgetAreaOf(const QRect& pixels) const {
@@ -116,19 +98,8 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   const QPointF topLeft = imageToWidget(QPointF(-0.5, -0.5));
   const QPointF bottomRight = imageToWidget(QPointF(image_.width() - 0.5, image_.height() - 0.5));
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
-  const double scale = zoom_ * baseScale();
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, scale < 1.0);
-  // Zoomed out below half: the pyramid level at least as large as the image drawn.
-  int level = 0;
-  if (pyramidOn_)
-    while (scale * (1 << (level + 1)) <= 1.0 && (image_.width() >> (level + 1)) >= 2 && (image_.height() >> (level + 1)) >= 2) ++level;
-  drawnLevel_ = level;
-  if (level == 0) {
-    painter.drawImage(QRectF(topLeft, bottomRight), image_);
-  } else {
-    // The level spans the whole image (an odd last row or column is scaled in with the rest).
-    painter.drawImage(QRectF(topLeft, bottomRight), pyramidLevel(level));
-  }
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
+  painter.drawImage(QRectF(topLeft, bottomRight), image_);
   if (!outlines_.isEmpty()) paintOutlines(painter);
   if (!polygon_.isEmpty()) {
     // The polygon so far, and the edge it would close with to the cursor.
