@@ -45,12 +45,12 @@ namespace {
 
 /// A project around a synthetic tabletop recording of `width` x `height` ToF pixels (the demo's
 /// tabletop settings, three frames), made as File > New Project and Add Recording make it.
-std::string makeLargeProject(const std::string& folder, int width, int height) {
+std::string makeLargeProject(const std::string& folder, int width, int height, int frames = 3) {
   tof::Project p = tof::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
                                       tof::synth::tabletopClasses());
   tof::synth::SynthSettings s;
   s.kind = tof::synth::SceneKind::ObjectMix;
-  s.frames = 3;
+  s.frames = frames;
   s.seed = 7;
   s.tofWidth = width;
   s.tofHeight = height;
@@ -106,12 +106,14 @@ int main(int argc, char** argv) {
   app.setProperty("tof_no_dialogs", true);
   int tofWidth = 176, tofHeight = 144;
   bool largeFrames = false;
+  int scrubFrames = 0;  // > 0: only time stepping through a recording of that many frames
   std::string size = std::getenv("TOF_LATENCY_TOF_SIZE") ? std::getenv("TOF_LATENCY_TOF_SIZE") : "";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tof-size") && i + 1 < argc) size = argv[++i];
     else if (!std::strcmp(argv[i], "--large-frames")) largeFrames = true;
+    else if (!std::strcmp(argv[i], "--scrub") && i + 1 < argc) scrubFrames = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES]\n", argv[0]);
       return 2;
     }
   }
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
     try {
       QElapsedTimer made;
       made.start();
-      projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight);
+      projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames));
       std::printf("made a %dx%d project in %.1f s\n", tofWidth, tofHeight, static_cast<double>(made.elapsed()) / 1000);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "cannot make the %dx%d project: %s\n", tofWidth, tofHeight, e.what());
@@ -146,6 +148,54 @@ int main(int argc, char** argv) {
   }
   w.selectRecording(0);
   w.setStream(tof::workbench::Stream::Depth);
+  if (scrubFrames > 0) {
+    // Scrubbing: each frame in turn, timed from asking for it to its depth shown in 2D and 3D
+    // (frameShown) and to its colour registered onto the grid (colourRegistered; for large frames
+    // in the background), twice over (the second pass from the frame cache), with the longest
+    // GUI-thread stall (heartbeat every 2 ms).
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = clock.nsecsElapsed(), worst = 0;
+    QTimer beat;
+    beat.setInterval(2);
+    QObject::connect(&beat, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+    });
+    const int n = std::min(scrubFrames, w.frameCount());
+    app.measuring = true;  // what the GUI thread spends more than 15 ms on
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<double> shownMs, colourMs;
+      worst = 0;
+      last = clock.nsecsElapsed();
+      beat.start();
+      for (int i = pass == 0 ? 1 : 0; i < n; ++i) {
+        QSignalSpy shown(&w, &MainWindow::frameShown), colour(&w, &MainWindow::colourRegistered);
+        QElapsedTimer t;
+        t.start();
+        w.frameBrowser()->setCurrentFrame(i);
+        if (shown.isEmpty() && !shown.wait(30000)) return 1;
+        shownMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+        if (colour.isEmpty()) colour.wait(30000);
+        colourMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+      }
+      beat.stop();
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+      };
+      std::printf("scrub %dx%d, %s pass: frame shown median %.1f ms (longest %.1f), colour registered median %.1f ms (longest %.1f), "
+                  "longest GUI stall %.1f ms, %zu frames\n",
+                  tofWidth, tofHeight, pass == 0 ? "first" : "second (cached)", median(shownMs),
+                  *std::max_element(shownMs.begin(), shownMs.end()), median(colourMs),
+                  *std::max_element(colourMs.begin(), colourMs.end()), static_cast<double>(worst) / 1e6, shownMs.size());
+    }
+    for (const auto& [what, slow] : app.slow)
+      std::printf("  GUI thread over 15 ms: %s: %d time(s), longest %.1f ms, %.0f ms in all\n", what.c_str(), slow.count, slow.longest,
+                  slow.total);
+    return 0;
+  }
   w.openLabelling();
   auto* panel = w.labelPanel();
   panel->findChild<QCheckBox*>("liveTraining")->setChecked(true);
