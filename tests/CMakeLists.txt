@@ -181,7 +181,7 @@ set_tests_properties(tofcli_sweep PROPERTIES LABELS cli)
 add_test(NAME tofcli_model_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_model_info_test.sh $<TARGET_FILE:tofcli>)
 set_tests_properties(tofcli_model_info PROPERTIES LABELS cli)
 # --mpi under mpirun (issue 25): skipped (77) without mpirun or a tofcli built without MPI.
-foreach(part train apply)
+foreach(part train apply real)
   add_test(NAME tofcli_mpi_${part} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_mpi_test.sh $<TARGET_FILE:tofcli> ${part})
   set_tests_properties(tofcli_mpi_${part} PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 180)
 endforeach()

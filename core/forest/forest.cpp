@@ -107,6 +107,7 @@ struct NodeExamples {
   const int* label;
   const double* weight;
   const double* nodeHist;
+  const double* const* sumOf;  ///< per class slot: sumOf[k] = k of its weights added one by one
   size_t Cn;
   double total, parentEntropy;
 };
@@ -155,6 +156,11 @@ struct Builder {
   LazyColumns& columns;  ///< the features transposed: one row per feature, so a node's values of one feature are close in memory
   const ForestSettings& s;
   const std::vector<double>& classWeight;
+  /// Per class, weightSums[c][k]: k of its weights added one after the other, the value a
+  /// histogram cell holding k examples of the class reaches when they are added one by one, as
+  /// one process on all the examples adds them: from the summed integer counts every process
+  /// finds the same sums, and the forest's.
+  const std::vector<std::vector<double>>& weightSums;
   const JobControl& job;
   distributed::Communicator& comm;  ///< the processes growing this tree together (each with its rows)
   int cols;                         ///< feature columns (a process may hold no rows)
@@ -263,28 +269,22 @@ struct Builder {
       }
     }
     reduceCounts(counts);
-    std::vector<double> l(Cn), r(Cn), kb(static_cast<size_t>(P) * Cn);
-    std::vector<long> kc(static_cast<size_t>(P));
+    std::vector<double> l(Cn), r(Cn);
     for (int k : active) {
       const float* t = edges.data() + static_cast<size_t>(k) * M;
-      for (int j = 0; j < P; ++j) {
-        kc[static_cast<size_t>(j)] = 0;
-        for (size_t c = 0; c < Cn; ++c) {
-          const std::int64_t v = counts[cellOf(k, j) + c];
-          kb[static_cast<size_t>(j) * Cn + c] = static_cast<double>(v) * x.weight[c];
-          kc[static_cast<size_t>(j)] += v;
-        }
-      }
       std::fill(l.begin(), l.end(), 0.0);
       double wl = 0;
       long nl = 0;
       for (int j = 0; j < edgeCount[static_cast<size_t>(k)]; ++j) {
-        if (kc[static_cast<size_t>(j)] == 0) continue;  // an empty bin: the same split as the edge before
+        long inBin = 0;
+        for (size_t c = 0; c < Cn; ++c) inBin += counts[cellOf(k, j) + c];
+        if (inBin == 0) continue;  // an empty bin: the same split as the edge before
         for (size_t c = 0; c < Cn; ++c) {
-          l[c] += kb[static_cast<size_t>(j) * Cn + c];
-          wl += kb[static_cast<size_t>(j) * Cn + c];
+          const double w = x.sumOf[c][counts[cellOf(k, j) + c]];  // the bin's weights, added one by one
+          l[c] += w;
+          wl += w;
         }
-        nl += kc[static_cast<size_t>(j)];
+        nl += inBin;
         if (nl < s.minSamplesLeaf || x.nAll - nl < s.minSamplesLeaf) continue;
         for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
         const double wr = x.total - wl;
@@ -388,7 +388,7 @@ struct Builder {
       for (int j = 0; j < T; ++j) {
         for (size_t c = 0; c < Cn; ++c) {
           const std::int64_t v = kcounts[static_cast<size_t>(j) * Cn + c];
-          const double w = static_cast<double>(v) * x.weight[c];
+          const double w = x.sumOf[c][v];  // the bin's weights, added one by one
           l[c] += w;
           wl += w;
           nl += v;
@@ -439,7 +439,7 @@ struct Builder {
     std::vector<double> hist(Cs, 0.0);
     double total = 0;
     for (size_t c = 0; c < Cs; ++c) {
-      hist[c] = static_cast<double>(classCount[c]) * classWeight[c];
+      hist[c] = weightSums[c][static_cast<size_t>(classCount[c])];
       total += hist[c];
     }
     const bool pure = std::count_if(hist.begin(), hist.end(), [](double v) { return v > 0; }) <= 1;
@@ -458,10 +458,12 @@ struct Builder {
     // for them (a deep node holds two or three classes); absent classes only ever added zeros.
     std::vector<int> slot(Cs, -1);
     std::vector<double> nodeHist, weight;
+    std::vector<const double*> sumOf;
     for (size_t c = 0; c < Cs; ++c)
       if (hist[c] > 0) {
         slot[c] = static_cast<int>(nodeHist.size());
         nodeHist.push_back(hist[c]);
+        sumOf.push_back(weightSums[c].data());
         weight.push_back(classWeight[c]);
       }
     const size_t Cn = nodeHist.size();
@@ -476,7 +478,8 @@ struct Builder {
     // How this process reads its examples (the counts are the same either way).
     const bool byExample =
         n == 0 || histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
-    const NodeExamples node{begin, n, first, nAll, candidates.data(), tries, label.data(), weight.data(), nodeHist.data(), Cn, total, parentEntropy};
+    const NodeExamples node{begin,         n,           first,           nAll, candidates.data(), tries, label.data(), weight.data(),
+                            nodeHist.data(), sumOf.data(), Cn, total, parentEntropy};
     if (s.thresholdSearch == ThresholdSearch::Histogram) histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold);
     else randomSearch(node, byExample, bestGain, bestFeature, bestThreshold);
     if (bestFeature < 0) return makeLeaf(hist, total, nAll);
@@ -576,9 +579,17 @@ std::vector<double> classWeights(const std::vector<std::int64_t>& count, long ro
 /// process grows the same trees, the ones a single process grows on all rows. One process: trees
 /// in parallel; more: one after the other (the collectives of a tree go in one order).
 std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSettings& s, const std::vector<double>& weight,
-                            const JobControl& job, distributed::Communicator& comm, long offset, long rowsAll,
-                            std::vector<std::vector<char>>& inBag) {
+                            const std::vector<std::int64_t>& classCount, const JobControl& job, distributed::Communicator& comm,
+                            long offset, long rowsAll, std::vector<std::vector<char>>& inBag) {
   std::vector<Tree> trees(static_cast<size_t>(s.trees));
+  // 8 bytes per row of all processes: a class's cells never hold more examples than it has.
+  std::vector<std::vector<double>> weightSums(weight.size());
+  for (size_t c = 0; c < weight.size(); ++c) {
+    auto& sums = weightSums[c];
+    sums.resize(static_cast<size_t>(classCount[c]) + 1);
+    sums[0] = 0;
+    for (size_t k = 1; k < sums.size(); ++k) sums[k] = sums[k - 1] + weight[c];
+  }
   // The roots' examples are a sampleFraction of all rows, spread over all of them.
   const int rootTries = std::min(s.candidateFeatures, cols);
   LazyColumns columns(data.features, data.features.rows > 0 && !histogramsByExample(rootTries, cols, s.sampleFraction));
@@ -588,7 +599,7 @@ std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSetti
     // One generator per tree, seeded from (seed, tree): the forest does not depend on which
     // thread grew which tree, so training is reproducible bit for bit.
     std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), static_cast<std::uint32_t>(t)};
-    Builder b{data, columns, s, weight, job, comm, cols, std::mt19937_64(seq), {}, {}};
+    Builder b{data, columns, s, weight, weightSums, job, comm, cols, std::mt19937_64(seq), {}, {}};
     const int n = static_cast<int>(rowsAll), local = data.features.rows;
     std::vector<int> all(static_cast<size_t>(n));
     std::iota(all.begin(), all.end(), 0);
@@ -686,9 +697,10 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
   RandomForest forest;
   forest.classes_ = data.classes;
   forest.features_ = data.features.cols;
-  const std::vector<double> weight = classWeights(classCounts(data), static_cast<long>(data.labels.size()), s);
+  const std::vector<std::int64_t> count = classCounts(data);
+  const std::vector<double> weight = classWeights(count, static_cast<long>(data.labels.size()), s);
   std::vector<std::vector<char>> inBag;
-  forest.trees_ = growTrees(data, data.features.cols, s, weight, job, distributed::singleProcess(), 0, data.features.rows, inBag);
+  forest.trees_ = growTrees(data, data.features.cols, s, weight, count, job, distributed::singleProcess(), 0, data.features.rows, inBag);
   forest.flatten();
   forest.computeOutOfBag(data, inBag);
   return forest;
@@ -719,7 +731,7 @@ ShardedForest trainSharded(const TabularData& shard, int featureCount, const For
   if (rowsAll > std::numeric_limits<int>::max()) throw InvalidArgumentError("training needs fewer than 2^31 examples");
   const std::vector<double> weight = classWeights(count, rowsAll, s);
   std::vector<std::vector<char>> inBag;
-  std::vector<Tree> trees = growTrees(shard, featureCount, s, weight, job, comm, offset, rowsAll, inBag);
+  std::vector<Tree> trees = growTrees(shard, featureCount, s, weight, count, job, comm, offset, rowsAll, inBag);
   ShardedForest out;
   std::tie(out.oobAccuracy, out.oobClassAverage) = outOfBag(trees, shard.classes, shard, inBag, comm);
   out.forest = RandomForest::fromTrees(shard.classes, featureCount, std::move(trees));

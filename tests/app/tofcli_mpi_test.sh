@@ -3,7 +3,8 @@
 # (--oversubscribe: more processes than cores): the model file, the evaluation's JSON and CSV and the
 # prediction folder are byte for byte those of one process; bad input ends every process with one
 # clear message and nothing written. Skips (exit 77) when mpirun is missing or tofcli has no --mpi.
-# Usage: tofcli_mpi_test.sh path/to/tofcli train|apply (train: model files; apply: evaluate, predict, bad input)
+# Usage: tofcli_mpi_test.sh path/to/tofcli train|apply|real (train: model files; apply: evaluate, predict,
+# bad input; real: real Kinect frames from ../shared/data, skipped when absent)
 set -u
 CLI="$1"
 PART="${2:-train}"
@@ -17,6 +18,23 @@ MPI=(mpirun --allow-run-as-root --oversubscribe)
 export SOURCE_DATE_EPOCH=1766534400  # the same "created", no training time: same data, same bytes
 export OMP_NUM_THREADS=1
 FAST=(--features texture-0.1 --pool 60 --candidates 30 --depth 6 -q)
+
+if [ "$PART" = real ]; then
+  # Real frames: UW RGB-D Object's apple_1 and ball_1 views (5 Kinect frames of 640x480 with object
+  # masks), ../shared/data/washington_rgbd_samples, imported as a recording with ground truth.
+  UW="$(cd "$(dirname "$0")/../.." && pwd)/../shared/data/washington_rgbd_samples/rgbd-uncropped-dataset"
+  if [ ! -d "$UW/apple/apple_1" ]; then echo "skipped: $UW/apple/apple_1 is absent (../shared/data)"; exit 77; fi
+  mkdir "$T/uw" && cp "$UW"/apple/apple_1/* "$UW"/ball/ball_1/* "$T/uw/"
+  "$CLI" import "$T/uw" --format washington -o "$T/uwrec" > /dev/null 2>&1
+  R=(--features texture-depth-0.1 --pool 200 --subsampling 4 -q)
+  "$CLI" train "$T/uwrec" "${R[@]}" -o "$T/r1.tofforest" > /dev/null
+  "${MPI[@]}" -np 2 "$CLI" train "$T/uwrec" "${R[@]}" --mpi -o "$T/r2.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+  check "real frames, 2 processes: the model file is byte for byte the single-process one" '[ $rc -eq 0 ] && cmp "$T/r1.tofforest" "$T/r2.tofforest" || { cat "$T/err.txt"; false; }'
+  "$CLI" train "$T/uwrec" "${R[@]}" --holdout-every 5 -o "$T/r1h.tofforest" > "$T/r1h.txt"
+  "${MPI[@]}" -np 3 "$CLI" train "$T/uwrec" "${R[@]}" --holdout-every 5 --mpi -o "$T/r3h.tofforest" > "$T/r3h.txt" 2> "$T/err.txt"; rc=$?
+  check "real frames, 3 processes, a frame held out: byte for byte, the same held-out figures" '[ $rc -eq 0 ] && cmp "$T/r1h.tofforest" "$T/r3h.tofforest" && diff <(grep -v "^trained\|^wrote" "$T/r1h.txt") <(grep -v "^trained\|^wrote" "$T/r3h.txt") || { cat "$T/err.txt"; false; }'
+  exit $fail
+fi
 
 "$CLI" synth -k object-mix -n 8 -s 9 -o "$T/mix" -q > /dev/null
 
