@@ -63,6 +63,18 @@ fi
 "${MPI[@]}" -np 4 "$CLI" evaluate "$T/one.tofforest" "$T/mix" --json "$T/e4.json" --csv "$T/e4.csv" -q --mpi > "$T/e4.txt" 2> "$T/err.txt"; rc=$?
 check "evaluate --mpi on 4 processes: the printed figures, JSON and CSV of one process" '[ $rc -eq 0 ] && cmp "$T/e1.txt" "$T/e4.txt" && cmp "$T/e1.json" "$T/e4.json" && cmp "$T/e1.csv" "$T/e4.csv" || { cat "$T/err.txt"; false; }'
 
+# A project (painted labels on frames 1, 3, 4, 6, 7; every 2nd held out): the same model, and the
+# same evaluation on its painted frames.
+"$CLI" project new "$T/proj" > /dev/null && "$CLI" project add "$T/proj" "$T/mix" > /dev/null
+ID=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['recordings'][0]['id'])" "$T/proj/project.json")
+mkdir -p "$T/proj/labels/$ID" && for f in 000001 000003 000004 000006 000007; do cp "$T/mix/ground_truth/$f.png" "$T/proj/labels/$ID/"; done
+"$CLI" train "$T/proj" "${FAST[@]}" --holdout-every 2 -o "$T/p1.tofforest" > /dev/null
+"${MPI[@]}" -np 3 "$CLI" train "$T/proj" "${FAST[@]}" --holdout-every 2 --mpi -o "$T/p3.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "a project's painted labels, 3 processes: byte for byte" '[ $rc -eq 0 ] && cmp "$T/p1.tofforest" "$T/p3.tofforest" || { cat "$T/err.txt"; false; }'
+"$CLI" evaluate "$T/p1.tofforest" "$T/proj" -q > "$T/pe1.txt"
+"${MPI[@]}" -np 2 "$CLI" evaluate "$T/p1.tofforest" "$T/proj" -q --mpi > "$T/pe2.txt" 2> "$T/err.txt"; rc=$?
+check "evaluate --mpi on a project: the single-process figures" '[ $rc -eq 0 ] && cmp "$T/pe1.txt" "$T/pe2.txt" || { cat "$T/err.txt"; false; }'
+
 # predict: the same folder, file for file.
 "$CLI" predict "$T/one.tofforest" "$T/mix" -o "$T/p1" -q > /dev/null
 "${MPI[@]}" -np 3 "$CLI" predict "$T/one.tofforest" "$T/mix" -o "$T/p3" -q --mpi > "$T/p3.txt" 2> "$T/err.txt"; rc=$?
