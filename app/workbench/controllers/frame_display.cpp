@@ -351,7 +351,9 @@ void FrameDisplay::colourArrived(const cv::Mat& colour, int index) {
   registeredColour_ = colour;
   registrationPending_ = false;
   if (stream() == Stream::RegisteredColour) refresh2D(false);
-  refresh3D();
+  // A render of the 3D view costs 30-70 ms on software GL at 1280x720: only when its points
+  // show the colour.
+  if (colouring() == CloudColouring::RegisteredColour) refresh3D();
   Q_EMIT colourRegistered(index);
 }
 
