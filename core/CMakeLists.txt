@@ -87,6 +87,7 @@ add_library(tof_core STATIC
   calib/image_sets.cpp
   distributed/communicator.cpp
   forest/forest.cpp
+  forest/forest_predict.cpp
   forest/pixel_forest.cpp
   forest/model_file.cpp
   forest/model_card.cpp
