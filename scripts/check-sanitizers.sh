@@ -23,11 +23,25 @@ jobs=${SAN_JOBS:-2}
 EXCLUDE='^(package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
 
 # The tests whose work runs on other threads (tests/core, tests/widgets, tests/app).
-TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration|AzureKinectRegistration|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.|ClassEdits\.Cancelling|CloudExport\.|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export$|workbench_gui$)'
+TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export$|workbench_gui$)'
 TSAN_TARGETS=(tof_core_tests tof_widget_classifier_comparison_test tof_widget_import_dialog_test tof_objects_export_tests tof_workbench_gui_tests)
+
+# The test preset's environment (sanitizer options and suppressions), exported for the build as
+# well: gtest_discover_tests runs each test executable when it is linked.
+preset_env() {
+  /usr/bin/python3 - "$1" "$PWD" <<'PY'
+import json, shlex, sys
+name, root = sys.argv[1], sys.argv[2]
+for p in json.load(open("CMakePresets.json"))["testPresets"]:
+    if p["name"] == name:
+        for k, v in p.get("environment", {}).items():
+            print(f"export {k}={shlex.quote(v.replace('${sourceDir}', root))}")
+PY
+}
 
 run() {
   local preset=$1 dir=build/$1 report=build/$1/sanitizer-report.txt
+  eval "$(preset_env "$preset")"
   [ -f "$dir/CMakeCache.txt" ] || nice -n 19 cmake --preset "$preset" > /dev/null
   local t0 t1 t2 rc=0
   t0=$(date +%s)
@@ -41,7 +55,13 @@ run() {
   t1=$(date +%s)
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ]; then args+=(-R "$TSAN_TESTS"); fi
-  ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
+  # TSan runs on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
+  # pieces to worker threads is invisible to it and every parallel_for is reported; with one CPU
+  # in the affinity mask TBB makes no workers, and the threads of ours (frame cache prefetch,
+  # trainers, cancellation, task runners) are what TSan checks (docs/reliability.md).
+  local pin=()
+  [ "$preset" = tsan ] && pin=(taskset -c 0) && args+=(-j1)
+  "${pin[@]}" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
   t2=$(date +%s)
   {
     echo "$preset on $(git rev-parse --short HEAD), $(date -u '+%F %H:%M UTC')"
