@@ -20,6 +20,7 @@
 #include "tests/app/gui_test_support.h"
 #include "core/synth/generator.h"
 #include "widgets/forest/model_info_view.h"
+#include "widgets/forest/sweep_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
 
@@ -102,7 +103,8 @@ void WorkspacesTest::evaluateAndTuneShowsWhatTheForestUses() {
   press(4);
   auto* tabs = window_->findChild<QTabWidget*>("evaluationTabs");
   QVERIFY(tabs && tabs->isVisible());
-  QCOMPARE(tabs->count(), 2);
+  QCOMPARE(tabs->count(), 3);  // Two Models, What the Forest Uses, Sweep
+  QCOMPARE(tabs->widget(2), static_cast<QWidget*>(window_->sweepPanel()));
   QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(1).center());
   QCOMPARE(tabs->currentIndex(), 1);
   QVERIFY(window_->modelInfoView()->isVisible());
