@@ -42,6 +42,16 @@ std::int64_t parseStamp(const std::string& name) {
 
 bool isLiveName(const std::string& stem) { return stem.find(kLiveSuffix) != std::string::npos; }
 
+/// The entry of a model file of the folder, as its name describes it (no model read).
+ModelHistory::Entry entryOf(const std::string& file) {
+  ModelHistory::Entry e;
+  e.file = file;
+  e.name = fs::path(file).stem().string();
+  e.live = isLiveName(e.name);
+  e.trainedMs = parseStamp(e.name);
+  return e;
+}
+
 }  // namespace
 
 void ModelHistory::PendingWrite::run() const {
@@ -78,14 +88,7 @@ ModelHistory ModelHistory::load(const std::string& projectFolder) {
   for (const auto& e : fs::directory_iterator(h.folder_, ec))
     if (e.path().extension() == kExtension) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());  // names start with the time of training
-  for (const auto& f : files) {
-    Entry e;
-    e.file = f;
-    e.name = fs::path(f).stem().string();
-    e.live = isLiveName(e.name);
-    e.trainedMs = parseStamp(e.name);
-    h.entries_.push_back(std::move(e));
-  }
+  for (const auto& f : files) h.entries_.push_back(entryOf(f));
   return h;
 }
 
@@ -141,12 +144,10 @@ std::shared_ptr<const PixelModel> ModelHistory::model(int index) {
 }
 
 bool ModelHistory::keepModel(const std::string& file, std::shared_ptr<const PixelModel> model) {
-  for (Entry& e : entries_)
-    if (e.file == file) {
-      e.model = std::move(model);
-      return true;
-    }
-  return false;
+  const int i = indexOf(file);
+  if (i < 0) return false;
+  entries_[static_cast<size_t>(i)].model = std::move(model);
+  return true;
 }
 
 int ModelHistory::indexOf(const std::string& file) const {
@@ -160,11 +161,7 @@ bool ModelHistory::adopt(const std::string& file, std::shared_ptr<const PixelMod
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return false;
   if (keepModel(file, model)) return false;
-  Entry e;
-  e.file = file;
-  e.name = fs::path(file).stem().string();
-  e.live = isLiveName(e.name);
-  e.trainedMs = parseStamp(e.name);
+  Entry e = entryOf(file);
   e.trainMs = trainMs;
   e.model = std::move(model);
   const auto at = std::upper_bound(entries_.begin(), entries_.end(), e.file, [](const std::string& f, const Entry& x) { return f < x.file; });

@@ -529,7 +529,7 @@ void SweepPanel::drawLines() {
   std::sort(order.begin(), order.end(), [&](int a, int b) { return xOf(a) < xOf(b); });
   if (!two && P.accuracyLines.size() == 3) {
     const std::function<double(const forest::SweepPoint&)> values[3] = {
-        [nb](const forest::SweepPoint& p) { return nb ? p.metrics.averageAccuracyNoBackground : p.metrics.averageAccuracy; },
+        [this](const forest::SweepPoint& p) { return measure(p); },
         [nb](const forest::SweepPoint& p) { return nb ? p.metrics.globalAccuracyNoBackground : p.metrics.globalAccuracy; },
         [nb](const forest::SweepPoint& p) { return nb ? meanIouNoBackground(p) : p.metrics.meanIou; }};
     double lo = 1;
@@ -609,15 +609,10 @@ void SweepPanel::fillTable() {
 
 int SweepPanel::pointAt(double x) const {
   if (points_->spec.axes.empty()) return -1;
-  const auto& axis = points_->spec.axes[0];
-  const std::vector<double> numbers = axis.numbers();
   int best = -1;
   double dist = INFINITY;
-  for (const auto& [i, p] : points_->done) {
-    const int v = points_->spec.valueIndices(i)[0];
-    const double px = axis.numeric() ? numbers[static_cast<size_t>(v)] : v;
-    if (std::abs(px - x) < dist) dist = std::abs(px - x), best = i;
-  }
+  for (const auto& [i, p] : points_->done)
+    if (std::abs(xOf(i) - x) < dist) dist = std::abs(xOf(i) - x), best = i;
   return best;
 }
 
@@ -628,11 +623,7 @@ QPoint SweepPanel::pointPosition(int index) const {
   QChart* chart = accuracy_->chart();
   const QList<QAbstractSeries*> series = chart->series();
   if (series.isEmpty()) return {-1, -1};
-  const auto& axis = points_->spec.axes[0];
-  const int v = points_->spec.valueIndices(index)[0];
-  const double x = axis.numeric() ? axis.numbers()[static_cast<size_t>(v)] : v;
-  const double y = noBackground_->isChecked() ? p->metrics.averageAccuracyNoBackground : p->metrics.averageAccuracy;
-  const QPointF inChart = chart->mapToPosition(QPointF(x, y), series.front());
+  const QPointF inChart = chart->mapToPosition(QPointF(xOf(index), measure(*p)), series.front());
   return accuracy_->mapFromScene(chart->mapToScene(inChart));
 }
 
@@ -650,10 +641,7 @@ bool SweepPanel::eventFilter(QObject* watched, QEvent* event) {
       const QPointF value = chart->mapToValue(chart->mapFromScene(scene), series.front());
       const int i = pointAt(value.x());
       if (i >= 0) {
-        const auto& axis = points_->spec.axes[0];
-        const int v = points_->spec.valueIndices(i)[0];
-        const double px = axis.numeric() ? axis.numbers()[static_cast<size_t>(v)] : v;
-        const QPointF at = chart->mapToPosition(QPointF(px, value.y()), series.front());
+        const QPointF at = chart->mapToPosition(QPointF(xOf(i), value.y()), series.front());
         if (std::abs(at.x() - chart->mapFromScene(scene).x()) <= 20) {
           selectPoint(i);
           return true;
