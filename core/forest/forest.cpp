@@ -110,6 +110,14 @@ struct NodeExamples {
   const double* const* sumOf;  ///< per class slot: sumOf[k] = k of its weights added one by one
   size_t Cn;
   double total, parentEntropy;
+
+  /// The information gain of sending the class weights `l` (summing to `wl`) left and the rest
+  /// right; `r` (Cn long) receives the right side's weights.
+  double splitGain(const std::vector<double>& l, double wl, std::vector<double>& r) const {
+    for (size_t c = 0; c < Cn; ++c) r[c] = nodeHist[c] - l[c];
+    const double wr = total - wl;
+    return parentEntropy - (wl / total) * entropy(l, wl) - (wr / total) * entropy(r, wr);
+  }
 };
 
 /// The histogram search's bin edges for one candidate from (a sample of) its values at a node:
@@ -286,9 +294,7 @@ struct Builder {
         }
         nl += inBin;
         if (nl < s.minSamplesLeaf || x.nAll - nl < s.minSamplesLeaf) continue;
-        for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
-        const double wr = x.total - wl;
-        const double gain = x.parentEntropy - (wl / x.total) * entropy(l, wl) - (wr / x.total) * entropy(r, wr);
+        const double gain = x.splitGain(l, wl, r);
         if (gain > bestGain) {
           bestGain = gain;
           bestFeature = x.candidates[k];
@@ -395,9 +401,7 @@ struct Builder {
         }
         if (j + 1 < T && t[j] == t[j + 1]) continue;
         if (nl < s.minSamplesLeaf || x.nAll - nl < s.minSamplesLeaf) continue;
-        for (size_t c = 0; c < Cn; ++c) r[c] = x.nodeHist[c] - l[c];
-        const double wr = x.total - wl;
-        const double gain = x.parentEntropy - (wl / x.total) * entropy(l, wl) - (wr / x.total) * entropy(r, wr);
+        const double gain = x.splitGain(l, wl, r);
         if (gain > bestGain) {
           bestGain = gain;
           bestFeature = x.candidates[k];
