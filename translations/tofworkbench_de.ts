@@ -2509,6 +2509,21 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     </message>
 </context>
 <context>
+    <name>tof::workbench::EvaluationTabs</name>
+    <message>
+        <source>Two Models</source>
+        <translation>Zwei Modelle</translation>
+    </message>
+    <message>
+        <source>What the Forest Uses</source>
+        <translation>Was der Wald nutzt</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <translation>Durchlauf</translation>
+    </message>
+</context>
+<context>
     <name>tof::workbench::ExportDescriptorTableReaction</name>
     <message>
         <source>Labelled Object Views to Describe</source>
@@ -3097,18 +3112,6 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
     <message>
         <source>Workspace</source>
         <translation>Arbeitsbereich</translation>
-    </message>
-    <message>
-        <source>Two Models</source>
-        <translation>Zwei Modelle</translation>
-    </message>
-    <message>
-        <source>What the Forest Uses</source>
-        <translation>Was der Wald nutzt</translation>
-    </message>
-    <message>
-        <source>Sweep</source>
-        <translation>Durchlauf</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,8 @@ set(CMAKE_AUTOMOC ON)
 add_library(tof_workbench_app STATIC
   main_window.h
   main_window.cpp
+  main_window_api.cpp
+  main_window_reactions.h
   menu_builders.h
   menu_builders.cpp
   workbench_state.h
@@ -27,6 +29,8 @@ add_library(tof_workbench_app STATIC
   controllers/object_learning.cpp
   controllers/sweep_controller.h
   controllers/sweep_controller.cpp
+  controllers/evaluation_tabs.h
+  controllers/evaluation_tabs.cpp
   reactions/reaction.h
   reactions/reaction.cpp
   reactions/export_reactions.h

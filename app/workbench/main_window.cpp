@@ -11,20 +11,18 @@
 #include <QMessageBox>
 #include <QScrollArea>
 #include <QSplitter>
-#include <QTabWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
-#include <algorithm>
 
+#include "app/workbench/controllers/evaluation_tabs.h"
 #include "app/workbench/controllers/frame_display.h"
 #include "app/workbench/controllers/labelling_controller.h"
 #include "app/workbench/controllers/object_learning.h"
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/controllers/project_controller.h"
-#include "app/workbench/controllers/sweep_controller.h"
 #include "app/workbench/controllers/training_controller.h"
-#include "app/workbench/menu_builders.h"
+#include "app/workbench/main_window_reactions.h"
 #include "app/workbench/reactions/export_reactions.h"
 #include "app/workbench/reactions/file_reactions.h"
 #include "app/workbench/reactions/objects_reactions.h"
@@ -40,9 +38,6 @@
 #include "widgets/common/task_progress.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/common/wheel_guard.h"
-#include "widgets/evaluation/evaluation_panel.h"
-#include "widgets/forest/model_info_view.h"
-#include "widgets/forest/sweep_panel.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -54,13 +49,6 @@ namespace {
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 using Lane = widgets::TaskScheduler::Lane;
 }  // namespace
-
-/// The reactions the main window's API also runs without their dialogs.
-struct MainWindow::Reactions {
-  std::unique_ptr<ReactionContext> context;
-  MenuBuilders::FileMenu file;
-  MenuBuilders::ObjectsMenu objects;
-};
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), reactions_(std::make_unique<Reactions>()) {
   runParallelWorkersInTheBackground();  // training and prediction give way to the GUI thread
@@ -350,55 +338,19 @@ void MainWindow::openLabelling() {
 
 void MainWindow::openEvaluation() {
   if (!evaluation_) {
-    evaluation_ = new widgets::EvaluationPanel(this);
-    // Beside the evaluation, what the forest shown uses (issue 26: which channels, functions and
-    // depths its nodes chose), kept up to date while its tab is in front.
-    modelInfo_ = new widgets::ModelInfoView(this);
-    for (auto* chart : modelInfo_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
-      if (chart->inherits("QChartView")) chart->setMinimumWidth(140);  // three columns; the panel scrolls
-    evaluationTabs_ = new QTabWidget(this);
-    evaluationTabs_->setObjectName("evaluationTabs");
-    evaluationTabs_->addTab(evaluation_, tr("Two Models"));
-    evaluationTabs_->addTab(widgets::scrolling(modelInfo_, "modelInfoScroll", 200, this), tr("What the Forest Uses"));
-    evaluationDock_ = addDock(tr("Evaluation"), "evaluationDock", evaluationTabs_, Qt::BottomDockWidgetArea);
+    evaluation_ = new EvaluationTabs(state_, {labelPanel_, preprocessPanel_, tasks_, training_, labelling_}, this);
+    connect(evaluation_, &EvaluationTabs::message, statusBar(), &QStatusBar::showMessage);
+    evaluationDock_ = addDock(tr("Evaluation"), "evaluationDock", evaluation_->widget(), Qt::BottomDockWidgetArea);
     splitDockWidget(timelineDock_, evaluationDock_, Qt::Vertical);
-    connect(evaluation_, &widgets::EvaluationPanel::evaluateRequested, this, &MainWindow::evaluateModels);
-    auto update = [this] {
-      if (!evaluationDock_->isVisible() || evaluationTabs_->currentIndex() != 1) return;
-      if (state_.forest.model)
-        modelInfo_->setModel(*state_.forest.model);
-      else
-        modelInfo_->clear();
-    };
-    connect(training_, &TrainingController::modelChanged, evaluationTabs_, update);
-    connect(evaluationTabs_, &QTabWidget::currentChanged, evaluationTabs_, update);
-    // Sweeps: one forest per setting, drawn against the parameter; a point's model is evaluated
-    // in the first tab.
-    sweepPanel_ = new widgets::SweepPanel(this);
-    sweepTab_ = sweepPanel_;  // not in a scroll area: its charts are drawn by graphics views, which a scrolled area draws twice
-    evaluationTabs_->addTab(sweepTab_, tr("Sweep"));
-    sweep_ = new SweepController(state_, {sweepPanel_, labelPanel_, preprocessPanel_, tasks_, training_, labelling_}, this);
-    connect(sweep_, &SweepController::message, statusBar(), &QStatusBar::showMessage);
-    connect(sweep_, &SweepController::modelChosen, this, [this](int a, int b) {
-      evaluation_->setModels(training_->historyLabels(), a, b < 0 ? a : b);
-    });
-    connect(sweep_, &SweepController::evaluateRequested, this, [this](int a, int b) {
-      const QStringList names = training_->historyLabels();
-      evaluation_->setModels(names, a, b < 0 ? a : b);
-      evaluationTabs_->setCurrentWidget(evaluation_);
-      evaluateModels(a, b);
-    });
   }
-  const QStringList names = training_->historyLabels();
-  const int n = static_cast<int>(names.size());
-  evaluation_->setModels(names, std::max(0, n - 2), std::max(0, n - 1));  // the two newest
+  evaluation_->offerNewestModels();
   evaluationDock_->show();
   evaluationDock_->raise();
 }
 
 void MainWindow::openSweep() {
   openEvaluation();
-  evaluationTabs_->setCurrentWidget(sweepTab_);
+  evaluation_->showSweep();
 }
 
 void MainWindow::openObjects() {
@@ -407,61 +359,10 @@ void MainWindow::openObjects() {
   objects_->recognise();
 }
 
-bool MainWindow::loadObjectModel(const QString& path) { return reactions_->objects.loadModel->loadFrom(path); }
-QString MainWindow::recordingWarning() const { return project_->recordingWarning(); }
-bool MainWindow::saveObjectModel(const QString& path) { return reactions_->objects.saveModel->saveTo(path); }
-bool MainWindow::exportTracks(const QString& path) { return reactions_->objects.exportTracks->exportTo(path); }
 
 void MainWindow::evaluateModels(int a, int b) {
   if (!evaluation_) openEvaluation();
-  training_->evaluateModels(evaluation_, a, b);
+  evaluation_->evaluate(a, b);
 }
-
-// The API the tests and other parts drive, answered by the controllers and reactions.
-int MainWindow::currentFrame() const { return state_.shownFrame; }
-int MainWindow::frameCount() const { return browser_->frameCount(); }
-widgets::FrameImageView* MainWindow::imageView() const { return display_->imageView(); }
-widgets::PointCloudView* MainWindow::cloudView() const { return display_->cloudView(); }
-const cv::Mat& MainWindow::registeredColour() const { return display_->registeredColour(); }
-bool MainWindow::colourRegistrationPending() const { return display_->registrationPending(); }
-cv::Mat MainWindow::prediction() const { return state_.shownPrediction(); }
-void MainWindow::setStream(Stream s, int camera) { display_->setStream(s, camera); }
-void MainWindow::setCloudColouring(CloudColouring c) { display_->setCloudColouring(c); }
-bool MainWindow::openPath(const QString& path) { return project_->openPath(path); }
-void MainWindow::openDemo() { reactions_->file.demoReaction->run(); }
-void MainWindow::openNewProjectDialog() { project_->openNewProjectDialog(); }
-bool MainWindow::newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording) {
-  return project_->newProject(folder, name, classes, recording);
-}
-bool MainWindow::createProjectForShownRecording() { return project_->createProjectForShownRecording(); }
-bool MainWindow::saveProjectAs(const QString& folder) { return project_->saveProjectAs(folder); }
-bool MainWindow::addRecordingToProject(const QString& folder) { return project_->addRecordingToProject(folder); }
-bool MainWindow::removeShownRecording() { return project_->removeShownRecording(); }
-bool MainWindow::relocateRecording(const QString& id, const QString& folder) { return project_->relocateRecording(id, folder); }
-QStringList MainWindow::recentPaths() const { return project_->recentPaths(); }
-void MainWindow::openImport(const QString& source) { project_->openImport(source); }
-bool MainWindow::addImportedRecording(const QString& folder, bool toProject) { return project_->addImportedRecording(folder, toProject); }
-int MainWindow::applyRigToProject(const Rig& rig) { return project_->applyRigToProject(rig); }
-bool MainWindow::selectRecording(int index) { return project_->selectRecording(index); }
-void MainWindow::setMemoryLimitMiB(int mib) { project_->setMemoryLimitMiB(mib); }
-int MainWindow::memoryLimitMiB() const { return project_->memoryLimitMiB(); }
-bool MainWindow::saveScreenshot(const QString& file) { return ScreenshotReaction::save(this, file); }
-void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) { labelling_->applyLabelEdit(recording, edit, undo); }
-void MainWindow::setClassTable(const ClassTable& classes) { labelling_->setClassTable(classes); }
-bool MainWindow::addClass(const QString& name, const QColor& colour) { return labelling_->addClass(name, colour); }
-bool MainWindow::renameClass(std::uint16_t id, const QString& name) { return labelling_->renameClass(id, name); }
-bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) { return labelling_->recolourClass(id, colour); }
-bool MainWindow::moveClass(std::uint16_t id, int index) { return labelling_->moveClass(id, index); }
-bool MainWindow::mergeClass(std::uint16_t from, std::uint16_t into) { return labelling_->mergeClass(from, into); }
-bool MainWindow::isEditingClasses() const { return labelling_->classEditRunning(); }
-bool MainWindow::isWriting() const { return tasks_->pendingWrites() > 0; }
-void MainWindow::train() { training_->train(); }
-bool MainWindow::isTraining() const { return training_->isTraining(); }
-int MainWindow::modelHistorySize() const { return training_->historySize(); }
-bool MainWindow::restoreModel(int index) { return training_->restoreModel(index); }
-bool MainWindow::exportModel(const QString& path) { return reactions_->file.exportModel->exportTo(path); }
-bool MainWindow::exportFrameCloud(const QString& path) { return reactions_->file.exportCloud->exportTo(path); }
-void MainWindow::exportPredictions(const QString& folder) { reactions_->file.exportPredictions->exportTo(folder); }
-void MainWindow::exportLabels(const QString& folder) { reactions_->file.exportLabels->exportTo(folder); }
 
 }  // namespace tof::workbench

@@ -16,7 +16,6 @@
 class QDockWidget;
 class QLabel;
 class QMenu;
-class QTabWidget;
 class QUndoStack;
 
 namespace tof {
@@ -59,6 +58,7 @@ class ProjectController;
 class ObjectsController;
 class ObjectLearningController;
 class SweepController;
+class EvaluationTabs;
 class LoadObjectModelReaction;
 
 class MainWindow : public QMainWindow {
@@ -120,14 +120,14 @@ class MainWindow : public QMainWindow {
   void openEvaluation();
   /// Evaluates history entries `a` and `b` (b < 0: only a) in the background; emits evaluated().
   void evaluateModels(int a, int b);
-  widgets::EvaluationPanel* evaluationPanel() const { return evaluation_; }
+  widgets::EvaluationPanel* evaluationPanel() const;
   /// What the forest shown uses (the Evaluation dock's second tab; made with the evaluation panel).
-  widgets::ModelInfoView* modelInfoView() const { return modelInfo_; }
+  widgets::ModelInfoView* modelInfoView() const;
   /// Tools > Parameter Sweep (Ctrl+Shift+E): the Evaluation dock's Sweep tab, one forest trained
   /// per setting of one or two parameters and drawn against them.
   void openSweep();
-  widgets::SweepPanel* sweepPanel() const { return sweepPanel_; }
-  SweepController* sweep() const { return sweep_; }
+  widgets::SweepPanel* sweepPanel() const;
+  SweepController* sweep() const;
   /// Tools > Objects (Ctrl+Shift+O): the objects of the frame shown, found and named in the
   /// background, outlined on the 2D view and boxed in 3D while the panel is open.
   void openObjects();
@@ -277,13 +277,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* preprocessDock_ = nullptr;
   widgets::LabelPanel* labelPanel_ = nullptr;
   QDockWidget* labelDock_ = nullptr;
-  widgets::EvaluationPanel* evaluation_ = nullptr;
+  EvaluationTabs* evaluation_ = nullptr;  // two models, what the forest uses, sweeps (made when first opened)
   QDockWidget* evaluationDock_ = nullptr;
-  widgets::ModelInfoView* modelInfo_ = nullptr;
-  QTabWidget* evaluationTabs_ = nullptr;  // the evaluation of two models, what the forest uses, sweeps
-  widgets::SweepPanel* sweepPanel_ = nullptr;
-  QWidget* sweepTab_ = nullptr;
-  SweepController* sweep_ = nullptr;
   widgets::ObjectsPanel* objectsPanel_ = nullptr;
   QDockWidget* objectsDock_ = nullptr;
   QLabel* frameLabel_ = nullptr;
