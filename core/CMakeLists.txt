@@ -85,10 +85,12 @@ add_library(tof_core STATIC
   calib/calibration_report.cpp
   calib/depth_check.cpp
   calib/image_sets.cpp
+  distributed/collective_batch.cpp
   distributed/communicator.cpp
   forest/forest.cpp
   forest/forest_predict.cpp
   forest/pixel_forest.cpp
+  forest/sharded_training.cpp
   forest/model_file.cpp
   forest/model_card.cpp
   forest/model_history.cpp

@@ -59,6 +59,7 @@ add_executable(tof_core_tests
   core/features/object_mix_frames.cpp
   core/forest/pixel_forest_test.cpp
   core/forest/model_info_test.cpp
+  core/distributed/collective_batch_test.cpp
   core/evaluation/metrics_test.cpp
   core/experiments/seed_experiment_test.cpp
   core/experiments/real_experiment_test.cpp

@@ -14,6 +14,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -251,23 +252,36 @@ void trainMpi(const TrainRequest& r) {
         (r.holdoutEvery > 0 && static_cast<int>(i) % r.holdoutEvery == r.holdoutEvery - 1 ? held : train).push_back(plan.units[i]);
       if (r.holdoutEvery > 0 && train.empty())
         throw tof::InvalidArgumentError("holding out every " + std::to_string(r.holdoutEvery) + " frame leaves no frame to train on");
-      if (train.size() < static_cast<size_t>(comm.size()))
-        throw tof::InvalidArgumentError(std::to_string(train.size()) + " training frame(s) for " + std::to_string(comm.size()) +
-                                        " processes: each process trains on whole frames; start at most " +
-                                        std::to_string(train.size()) + " (mpirun -np " + std::to_string(train.size()) + ")");
+      if (r.treeGroups < 1 || r.treeGroups > comm.size() || r.treeGroups > s.forest.trees)
+        throw tof::InvalidArgumentError("--tree-groups " + std::to_string(r.treeGroups) + ": at most one group per process (" +
+                                        std::to_string(comm.size()) + ") and per tree (" + std::to_string(s.forest.trees) + ")");
+      const size_t perGroup = static_cast<size_t>((comm.size() + r.treeGroups - 1) / r.treeGroups);  // the largest group
+      if (train.size() < perGroup)
+        throw tof::InvalidArgumentError(std::to_string(train.size()) + " training frame(s) for " + std::to_string(perGroup) +
+                                        " processes" + (r.treeGroups > 1 ? " a group" : std::string()) +
+                                        ": each process trains on whole frames; start at most " + std::to_string(train.size()) +
+                                        (r.treeGroups > 1 ? " a group" : " (mpirun -np " + std::to_string(train.size()) + ")"));
     } catch (...) {
       failed = std::current_exception();
     }
     dist::agree(comm, failed);
+    // Groups: processes r G / N, contiguous (neighbours share a node), each a world of its own
+    // that holds all the frames; group g grows trees g, g + G, ...
+    const int groupIndex = comm.rank() * r.treeGroups / comm.size();
+    std::unique_ptr<dist::Communicator> split;
+    if (r.treeGroups > 1) split = comm.split(groupIndex, comm.rank());
+    dist::Communicator& group = split ? *split : comm;
+    const tof::forest::TreeGroups groups{&comm, groupIndex, r.treeGroups};
     if (root && !r.quiet)
-      std::fprintf(stderr, "tofcli train --mpi: %zu training frame(s) on %d processes (%zu to %zu a process)\n", train.size(),
-                   comm.size(), train.size() / static_cast<size_t>(comm.size()),
-                   (train.size() + static_cast<size_t>(comm.size()) - 1) / static_cast<size_t>(comm.size()));
+      std::fprintf(stderr, "tofcli train --mpi: %zu training frame(s) on %d processes%s (%zu to %zu a process)\n", train.size(),
+                   comm.size(), r.treeGroups > 1 ? (" in " + std::to_string(r.treeGroups) + " groups").c_str() : "",
+                   train.size() / static_cast<size_t>(group.size()),
+                   (train.size() + static_cast<size_t>(group.size()) - 1) / static_cast<size_t>(group.size()));
 
     // This process's frames, read and prepared here only.
     tof::features::LabelledFrames mine, mineHeld;
     try {
-      const auto [a, b] = blockOf(comm, train.size());
+      const auto [a, b] = blockOf(group, train.size());
       mine = prepareUnits({train.begin() + static_cast<long>(a), train.begin() + static_cast<long>(b)}, plan.classes, s.features,
                           s.preprocess, job);
       const auto [ha, hb] = blockOf(comm, held.size());
@@ -288,17 +302,17 @@ void trainMpi(const TrainRequest& r) {
         const std::uint16_t id = mine.labels[static_cast<size_t>(px.frame[i])].at<std::uint16_t>(px.y[i], px.x[i]);
         for (size_t c = 0; c < mine.classes.size(); ++c) count[c] += mine.classes.classes()[c].id == id;
       }
-      comm.allreduceSum(count.data(), count.size());
+      group.allreduceSum(count.data(), count.size());
       for (size_t c = 0; c < count.size(); ++c)
         if (count[c] == 0)
           throw dist::SharedFailure(0, "class '" + mine.classes.classes()[c].name +
                                            "' has no labelled pixel with valid depth in the training frames");
     }
     const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const dist::Traffic before = comm.traffic();
+    const dist::Traffic before = group.traffic();
     const auto trainStart = std::chrono::steady_clock::now();
     tof::forest::PixelModel model = tof::forest::trainPixelModelSharded(mine.features, mine.labels, mine.classes, s.features,
-                                                                        s.preprocess, s.forest, comm, job);
+                                                                        s.preprocess, s.forest, group, job, groups);
     // What the training cost (figures for docs/scale-out.md): each process's time preparing its
     // frames and training, and what went through the collectives, by tree level.
     std::vector<double> times(4 * static_cast<size_t>(comm.size()), 0.0);
@@ -306,10 +320,10 @@ void trainMpi(const TrainRequest& r) {
     times[me] = prepared;
     times[me + 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - trainStart).count();
     times[me + 2] = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;  // the process's CPU time
-    times[me + 3] = comm.traffic().cpuSeconds;                          // of which inside collectives
+    times[me + 3] = group.traffic().cpuSeconds + (split ? comm.traffic().cpuSeconds : 0);  // of which inside collectives
     comm.allreduceSum(times.data(), times.size());
     if (root && !r.quiet) {
-      const dist::Traffic& t = comm.traffic();
+      const dist::Traffic& t = group.traffic();  // rank 0's group
       std::string perProcess;
       for (int p = 0; p < comm.size(); ++p) {
         char buf[128];
@@ -320,8 +334,8 @@ void trainMpi(const TrainRequest& r) {
       }
       std::fprintf(stderr, "tofcli train --mpi: wall seconds preparing frames + training (process CPU seconds), by process: %s\n", perProcess.c_str());
       std::fprintf(stderr,
-                   "tofcli train --mpi: training: %ld collectives, %.3f MB sent by rank 0, %.2f s inside them (transfer and waiting)\n",
-                   t.calls - before.calls, static_cast<double>(t.bytes - before.bytes) / 1e6, t.seconds - before.seconds);
+                   "tofcli train --mpi: training%s: %ld collectives, %.3f MB sent by rank 0, %.2f s inside them (transfer and waiting)\n",
+                   split ? " (rank 0's group)" : "", t.calls - before.calls, static_cast<double>(t.bytes - before.bytes) / 1e6, t.seconds - before.seconds);
       for (size_t l = 0; l < t.bytesByLevel.size(); ++l)
         std::fprintf(stderr, "tofcli train --mpi: tree level %zu: %ld collectives, %.3f MB\n", l, t.callsByLevel[l],
                      static_cast<double>(t.bytesByLevel[l]) / 1e6);

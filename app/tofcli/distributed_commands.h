@@ -19,6 +19,8 @@ struct TrainRequest {
   tof::forest::TrainingSettings settings;
   int holdoutEvery = 0;
   bool quiet = false;
+  /// Groups of processes, each reading all the frames and growing a share of the trees.
+  int treeGroups = 1;
 };
 /// tofcli train --mpi: writes the model (rank 0) the single-process command writes.
 void trainMpi(const TrainRequest& r);

@@ -43,7 +43,7 @@ void registerTrain(CLI::App& app) {
     std::string out, frames, card;
     std::vector<std::string> classes;
     SettingsOptions settings;
-    int holdoutEvery = 0, threads = 0;
+    int holdoutEvery = 0, threads = 0, treeGroups = 1;
     bool quiet = false, mpi = false;
   };
   auto o = std::make_shared<Options>();
@@ -69,11 +69,16 @@ void registerTrain(CLI::App& app) {
   o->settings.add(cmd);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--mpi", o->mpi, "Train on the processes of an MPI launch (mpirun -np N, srun), frames split across them");
+  cmd->add_option("--tree-groups", o->treeGroups,
+                  "With --mpi: split the processes into this many groups, each reading all the frames and growing its share "
+                  "of the trees (default 1: every process grows every tree on its share of the frames)")
+      ->check(CLI::Range(1, 1000));
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
     const TrainingSettings s = o->settings.resolve();
-    if (o->mpi) return trainMpi({o->inputs, o->classes, o->out, o->frames, o->card, s, o->holdoutEvery, o->quiet});
+    if (o->mpi) return trainMpi({o->inputs, o->classes, o->out, o->frames, o->card, s, o->holdoutEvery, o->quiet, o->treeGroups});
+    if (o->treeGroups != 1) throw tof::InvalidArgumentError("--tree-groups needs --mpi");
     checkWritable(o->out);
     if (!o->card.empty()) checkWritable(o->card);
     tof::JobControl job;

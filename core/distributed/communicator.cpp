@@ -23,6 +23,7 @@ class SingleProcess final : public Communicator {
     std::fflush(stderr);
     std::_Exit(code);
   }
+  std::unique_ptr<Communicator> split(int, int) override { return std::make_unique<SingleProcess>(); }
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,11 +50,23 @@ class Communicator {
   /// Prints `message` to stderr and ends every process with `code` (MPI_Abort): for a failure
   /// that the other processes cannot learn of because they wait in a collective.
   [[noreturn]] virtual void abort(const std::string& message, int code) = 0;
+  /// The processes of this world that pass the same `color`, ranked by `key` (ties: by their
+  /// rank here), as a world of their own (MPI_Comm_split): for trees grown by groups of
+  /// processes. Collective.
+  virtual std::unique_ptr<Communicator> split(int color, int key) = 0;
 
   const Traffic& traffic() const { return traffic_; }
   void resetTraffic() { traffic_ = {}; }
   /// Counts the collectives that follow under tree level `level` as well (-1: none).
-  void setLevel(int level) { level_ = level; }
+  virtual void setLevel(int level) { level_ = level; }
+  /// Adds to the figures of tree level `level` without a collective (a message that carried
+  /// several levels' requests: CollectiveBatch).
+  void countLevel(int level, long calls, long long bytes) {
+    const int saved = level_;
+    level_ = level;
+    addToLevel(calls, bytes);
+    level_ = saved;
+  }
 
   // Conveniences over the primitives.
   std::int64_t sum(std::int64_t v) {
@@ -72,17 +85,21 @@ class Communicator {
     traffic_.bytes += static_cast<long long>(bytes);
     traffic_.seconds += seconds;
     traffic_.cpuSeconds += cpuSeconds;
+    addToLevel(1, static_cast<long long>(bytes));
+  }
+
+ private:
+  void addToLevel(long calls, long long bytes) {
     if (level_ < 0) return;
     const auto l = static_cast<size_t>(level_);
     if (traffic_.bytesByLevel.size() <= l) {
       traffic_.bytesByLevel.resize(l + 1, 0);
       traffic_.callsByLevel.resize(l + 1, 0);
     }
-    ++traffic_.callsByLevel[l];
-    traffic_.bytesByLevel[l] += static_cast<long long>(bytes);
+    traffic_.callsByLevel[l] += calls;
+    traffic_.bytesByLevel[l] += bytes;
   }
 
- private:
   Traffic traffic_;
   int level_ = -1;
 };

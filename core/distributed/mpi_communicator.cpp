@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 
 #include "core/error/errors.h"
 
@@ -26,19 +27,17 @@ double cpuNow() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-class MpiWorld final : public Communicator {
+/// The processes of one MPI communicator (the world, or a group split from it).
+class MpiComm : public Communicator {
  public:
-  MpiWorld() {
-    int provided = 0;
-    // Funnelled: only the thread that called main talks to MPI (TBB's workers never do).
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
-    std::atexit([] {
-      int finalized = 0;
-      MPI_Finalized(&finalized);
-      if (!finalized) MPI_Finalize();
-    });
+  explicit MpiComm(MPI_Comm comm) : comm_(comm) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+  }
+  ~MpiComm() override {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (comm_ != MPI_COMM_WORLD && !finalized) MPI_Comm_free(&comm_);
   }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
@@ -46,7 +45,7 @@ class MpiWorld final : public Communicator {
     const double t0 = now(), c0 = cpuNow();
     for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
       const int k = static_cast<int>(std::min(kSlice, n - at));
-      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_INT64_T, MPI_SUM, comm_);
       if (n == 0) break;
     }
     count(n * sizeof(std::int64_t), now() - t0, cpuNow() - c0);
@@ -55,7 +54,7 @@ class MpiWorld final : public Communicator {
     const double t0 = now(), c0 = cpuNow();
     for (size_t at = 0; at < n || (n == 0 && at == 0); at += kSlice) {
       const int k = static_cast<int>(std::min(kSlice, n - at));
-      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      MPI_Allreduce(MPI_IN_PLACE, data + at, k, MPI_DOUBLE, MPI_SUM, comm_);
       if (n == 0) break;
     }
     count(n * sizeof(double), now() - t0, cpuNow() - c0);
@@ -63,33 +62,58 @@ class MpiWorld final : public Communicator {
   void allgather(const std::int64_t* send, size_t n, std::int64_t* recv) override {
     if (n > kSlice) throw InvalidArgumentError("allgather of more than 2^30 values");
     const double t0 = now(), c0 = cpuNow();
-    MPI_Allgather(send, static_cast<int>(n), MPI_INT64_T, recv, static_cast<int>(n), MPI_INT64_T, MPI_COMM_WORLD);
+    MPI_Allgather(send, static_cast<int>(n), MPI_INT64_T, recv, static_cast<int>(n), MPI_INT64_T, comm_);
     count(n * sizeof(std::int64_t), now() - t0, cpuNow() - c0);
   }
   void broadcast(std::string& bytes, int root) override {
     const double t0 = now(), c0 = cpuNow();
     long long n = static_cast<long long>(bytes.size());
-    MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
+    MPI_Bcast(&n, 1, MPI_LONG_LONG, root, comm_);
     bytes.resize(static_cast<size_t>(n));
     for (size_t at = 0; at < bytes.size(); at += kSlice)
-      MPI_Bcast(&bytes[at], static_cast<int>(std::min(kSlice, bytes.size() - at)), MPI_CHAR, root, MPI_COMM_WORLD);
+      MPI_Bcast(&bytes[at], static_cast<int>(std::min(kSlice, bytes.size() - at)), MPI_CHAR, root, comm_);
     count(rank_ == root ? bytes.size() : 0, now() - t0, cpuNow() - c0);
   }
   void barrier() override {
     const double t0 = now(), c0 = cpuNow();
-    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Barrier(comm_);
     count(0, now() - t0, cpuNow() - c0);
   }
   [[noreturn]] void abort(const std::string& message, int code) override {
     std::fprintf(stderr, "%s\n", message.c_str());
     std::fflush(stderr);
     std::fflush(stdout);
-    MPI_Abort(MPI_COMM_WORLD, code);
+    MPI_Abort(MPI_COMM_WORLD, code);  // every process, not only this group's
     std::_Exit(code);  // MPI_Abort does not return; if it did, this process still ends
+  }
+  std::unique_ptr<Communicator> split(int color, int key) override {
+    MPI_Comm part = MPI_COMM_NULL;
+    MPI_Comm_split(comm_, color, key, &part);
+    return std::make_unique<MpiComm>(part);
   }
 
  private:
+  MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
+};
+
+/// MPI_COMM_WORLD, initialised on first use and finalised at exit.
+class MpiWorld final : public MpiComm {
+ public:
+  MpiWorld() : MpiComm((init(), MPI_COMM_WORLD)) {}
+
+ private:
+  static void init() {
+    int provided = 0;
+    // Funnelled: only the thread that called main talks to MPI (TBB's workers and the tasks of a
+    // CollectiveBatch never do).
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    std::atexit([] {
+      int finalized = 0;
+      MPI_Finalized(&finalized);
+      if (!finalized) MPI_Finalize();
+    });
+  }
 };
 
 }  // namespace

@@ -11,13 +11,16 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <tuple>
 #include <mutex>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "core/distributed/collective_batch.h"
 #include "core/distributed/communicator.h"
 #include "core/error/errors.h"
 #include "core/forest/sharded_training.h"
@@ -509,9 +512,9 @@ struct Builder {
     return self;
   }
 
+  struct Pending { int begin, end, depth, parent; bool left; };
   /// Breadth-first: every node of one depth before any of the next.
   void growBreadthFirst(int begin, int end) {
-    struct Pending { int begin, end, depth, parent; bool left; };
     std::vector<Pending> queue{{begin, end, 0, -1, false}};
     for (size_t q = 0; q < queue.size(); ++q) {
       const Pending p = queue[q];
@@ -523,6 +526,48 @@ struct Builder {
         queue.push_back({split, p.end, p.depth + 1, self, false});
       }
     }
+  }
+
+  // Breadth-first a level at a time, each node a task of a CollectiveBatch (several processes):
+  // the same tree as growBreadthFirst, with three messages a level instead of three a node.
+  std::vector<Pending> level;              ///< the nodes of the next level
+  std::vector<std::pair<int, int>> made;   ///< per node of `level`: its index and split (makeNode's)
+  size_t levelNodes = 0, levelLeaves = 0;  ///< tree.nodes and tree.leaves before the level
+  void levelTasks(std::vector<std::function<void()>>& tasks) {
+    made.assign(level.size(), {-1, -1});
+    levelNodes = tree.nodes.size();
+    levelLeaves = tree.leaves.size();
+    for (size_t i = 0; i < level.size(); ++i)
+      tasks.push_back([this, i] { made[i].first = makeNode(level[i].begin, level[i].end, level[i].depth, made[i].second); });
+  }
+  /// After the level's tasks: its nodes and leaves in the order growBreadthFirst makes them
+  /// (the batch made the leaves first: one collective, a split three), the next level queued.
+  void endLevel() {
+    std::vector<Node> nodes;
+    std::vector<std::vector<float>> leaves;
+    for (const auto& [self, split] : made) {
+      Node n = tree.nodes[static_cast<size_t>(self)];
+      if (n.leaf >= 0) {
+        leaves.push_back(std::move(tree.leaves[static_cast<size_t>(n.leaf)]));
+        n.leaf = static_cast<int>(levelLeaves + leaves.size() - 1);
+      }
+      nodes.push_back(n);
+    }
+    tree.nodes.resize(levelNodes);
+    tree.leaves.resize(levelLeaves);
+    tree.nodes.insert(tree.nodes.end(), nodes.begin(), nodes.end());
+    for (auto& l : leaves) tree.leaves.push_back(std::move(l));
+    std::vector<Pending> next;
+    for (size_t i = 0; i < level.size(); ++i) {
+      const Pending& p = level[i];
+      const int self = static_cast<int>(levelNodes + i), split = made[i].second;
+      if (p.parent >= 0) (p.left ? tree.nodes[static_cast<size_t>(p.parent)].left : tree.nodes[static_cast<size_t>(p.parent)].right) = self;
+      if (split >= 0) {
+        next.push_back({p.begin, split, p.depth + 1, self, true});
+        next.push_back({split, p.end, p.depth + 1, self, false});
+      }
+    }
+    level = std::move(next);
   }
 };
 
@@ -584,7 +629,7 @@ std::vector<double> classWeights(const std::vector<std::int64_t>& count, long ro
 /// in parallel; more: one after the other (the collectives of a tree go in one order).
 std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSettings& s, const std::vector<double>& weight,
                             const std::vector<std::int64_t>& classCount, const JobControl& job, distributed::Communicator& comm,
-                            long offset, long rowsAll, std::vector<std::vector<char>>& inBag) {
+                            long offset, long rowsAll, std::vector<std::vector<char>>& inBag, const TreeGroups& groups = {}) {
   std::vector<Tree> trees(static_cast<size_t>(s.trees));
   // 8 bytes per row of all processes: a class's cells never hold more examples than it has.
   std::vector<std::vector<double>> weightSums(weight.size());
@@ -599,11 +644,16 @@ std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSetti
   LazyColumns columns(data.features, data.features.rows > 0 && !histogramsByExample(rootTries, cols, s.sampleFraction));
   std::atomic<long> done{0};
   inBag.assign(static_cast<size_t>(s.trees), {});
-  const auto grow = [&](int t) {
+  // More processes: the trees' (depth first) or the levels' (breadth first) collectives go
+  // together, one message for all of them (collective_batch.h).
+  distributed::CollectiveBatch batch(comm);
+  distributed::Communicator& treeComm = comm.size() > 1 ? static_cast<distributed::Communicator&>(batch) : comm;
+  const auto start = [&](int t) {
     // One generator per tree, seeded from (seed, tree): the forest does not depend on which
     // thread grew which tree, so training is reproducible bit for bit.
     std::seed_seq seq{static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.seed >> 32), static_cast<std::uint32_t>(t)};
-    Builder b{data, columns, s, weight, weightSums, job, comm, cols, std::mt19937_64(seq), {}, {}};
+    auto made = std::make_unique<Builder>(Builder{data, columns, s, weight, weightSums, job, treeComm, cols, std::mt19937_64(seq), {}, {}, {}, {}, 0, 0});
+    Builder& b = *made;
     const int n = static_cast<int>(rowsAll), local = data.features.rows;
     std::vector<int> all(static_cast<size_t>(n));
     std::iota(all.begin(), all.end(), 0);
@@ -618,19 +668,48 @@ std::vector<Tree> growTrees(const TabularData& data, int cols, const ForestSetti
     auto& bag = inBag[static_cast<size_t>(t)];
     bag.assign(static_cast<size_t>(local), 0);
     for (int i : b.idx) bag[static_cast<size_t>(i)] = 1;
-    const int mine = static_cast<int>(b.idx.size());
-    if (s.growth == Growth::BreadthFirst) b.growBreadthFirst(0, mine);
-    else b.growDepthFirst(0, mine, 0);
+    return made;
+  };
+  const auto finish = [&](int t, Builder& b) {
     trees[static_cast<size_t>(t)] = std::move(b.tree);
     const long finished = ++done;
     job.report(finished, s.trees, "trained tree " + std::to_string(finished) + " of " + std::to_string(s.trees));
   };
+  const auto grow = [&](int t) {
+    const auto b = start(t);
+    const int mine = static_cast<int>(b->idx.size());
+    if (s.growth == Growth::BreadthFirst) b->growBreadthFirst(0, mine);
+    else b->growDepthFirst(0, mine, 0);
+    finish(t, *b);
+  };
   if (comm.size() == 1) {
     tbb::parallel_for(0, s.trees, grow);
-  } else {
-    for (int t = 0; t < s.trees; ++t) grow(t);
-    comm.setLevel(-1);
+  } else if (s.growth == Growth::DepthFirst) {
+    std::vector<std::function<void()>> tasks;
+    for (int t = 0; t < s.trees; ++t)
+      if (groups.grows(t)) tasks.push_back([&grow, t] { grow(t); });
+      else start(t);  // its draw of rows (out of bag) only: another group grows it
+    batch.run(tasks);
+  } else {  // every tree's nodes of one level together
+    std::vector<std::unique_ptr<Builder>> builders;
+    for (int t = 0; t < s.trees; ++t) {
+      builders.push_back(start(t));
+      if (groups.grows(t)) builders.back()->level = {{0, static_cast<int>(builders.back()->idx.size()), 0, -1, false}};
+    }
+    for (bool more = true; more;) {
+      std::vector<std::function<void()>> tasks;
+      for (auto& b : builders) b->levelTasks(tasks);
+      batch.run(tasks);
+      more = false;
+      for (auto& b : builders) {
+        b->endLevel();
+        more = more || !b->level.empty();
+      }
+    }
+    for (int t = 0; t < s.trees; ++t)
+      if (groups.grows(t)) finish(t, *builders[static_cast<size_t>(t)]);
   }
+  if (comm.size() > 1) comm.setLevel(-1);
   return trees;
 }
 
@@ -711,7 +790,7 @@ RandomForest RandomForest::train(const TabularData& data, const ForestSettings& 
 }
 
 ShardedForest trainSharded(const TabularData& shard, int featureCount, const ForestSettings& s, distributed::Communicator& comm,
-                           const JobControl& job) {
+                           const JobControl& job, const TreeGroups& groups) {
   s.validate();
   if (shard.classes < 2) throw InvalidArgumentError("training needs at least two classes");
   if (featureCount < 1) throw InvalidArgumentError("training needs at least one feature column");
@@ -735,7 +814,8 @@ ShardedForest trainSharded(const TabularData& shard, int featureCount, const For
   if (rowsAll > std::numeric_limits<int>::max()) throw InvalidArgumentError("training needs fewer than 2^31 examples");
   const std::vector<double> weight = classWeights(count, rowsAll, s);
   std::vector<std::vector<char>> inBag;
-  std::vector<Tree> trees = growTrees(shard, featureCount, s, weight, count, job, comm, offset, rowsAll, inBag);
+  std::vector<Tree> trees = growTrees(shard, featureCount, s, weight, count, job, comm, offset, rowsAll, inBag, groups);
+  if (groups.count > 1) exchangeTrees(trees, groups, comm);
   ShardedForest out;
   std::tie(out.oobAccuracy, out.oobClassAverage) = outOfBag(trees, shard.classes, shard, inBag, comm);
   out.forest = RandomForest::fromTrees(shard.classes, featureCount, std::move(trees));

@@ -28,7 +28,7 @@ namespace {
 PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
                    const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
                    const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache,
-                   distributed::Communicator& comm) {
+                   distributed::Communicator& comm, const TreeGroups& groups) {
   const auto start = std::chrono::steady_clock::now();
   settings.validate();
   spec.validate();
@@ -93,7 +93,7 @@ PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std
   model.preprocess = preprocess;
   model.forestSettings = settings;
   const int columns = static_cast<int>(pool.size());
-  ShardedForest trained = trainSharded(data, columns, settings, comm, job);
+  ShardedForest trained = trainSharded(data, columns, settings, comm, job, groups);
   model.forest = std::move(trained.forest);
   const std::vector<int> used = model.forest.compactFeatures();
   for (int k : used) model.functions.push_back(pool[static_cast<size_t>(k)]);
@@ -133,14 +133,14 @@ PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std
 PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
                            const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
                            const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache) {
-  return trainOn(frames, labels, classes, spec, preprocess, settings, job, cache, distributed::singleProcess());
+  return trainOn(frames, labels, classes, spec, preprocess, settings, job, cache, distributed::singleProcess(), {});
 }
 
 PixelModel trainPixelModelSharded(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
                                   const ClassTable& classes, const features::FeatureSpec& spec,
                                   const PreprocessSettings& preprocess, const ForestSettings& settings,
-                                  distributed::Communicator& comm, const JobControl& job) {
-  return trainOn(frames, labels, classes, spec, preprocess, settings, job, nullptr, comm);
+                                  distributed::Communicator& comm, const JobControl& job, const TreeGroups& groups) {
+  return trainOn(frames, labels, classes, spec, preprocess, settings, job, nullptr, comm, groups);
 }
 
 evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vector<features::FrameFeatures>& frames,

@@ -9,7 +9,9 @@ set -u
 CLI="$1"
 PART="${2:-train}"
 if ! command -v mpirun > /dev/null; then echo "skipped: no mpirun (Debian: openmpi-bin)"; exit 77; fi
-if ! "$CLI" train --help | grep -q -- "--mpi"; then echo "skipped: this tofcli was built without MPI (TOF_WITH_MPI)"; exit 77; fi
+if ! "$CLI" train --help | grep -q -- "--mpi" || "$CLI" train /nonexistent --mpi -o /nonexistent/m.tofforest 2>&1 | grep -q "built without MPI"; then
+  echo "skipped: this tofcli was built without MPI (CMake option TOF_WITH_MPI off or no MPI found)"; exit 77
+fi
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -46,6 +48,19 @@ for np in 2 4; do
   check "train --mpi on $np processes: the model file is byte for byte the single-process one" 'cmp "$T/one.tofforest" "$T/np$np.tofforest"'
   check "train --mpi on $np processes: one summary (rank 0)" '[ $(grep -c "^trained 5 trees on" "$T/out$np.txt") -eq 1 ] && grep -q "($np processes)" "$T/out$np.txt"'
 done
+
+# Trees split across groups of processes (each group reads all 8 frames and grows its share of the
+# 5 trees): 4 processes in 2 groups of 2, depth first; in 4 groups of 1, breadth first (every level
+# of every tree of a group in one message).
+"${MPI[@]}" -np 4 "$CLI" train "$T/mix" "${FAST[@]}" --tree-groups 2 --mpi -o "$T/g2.tofforest" > "$T/outg2.txt" 2> "$T/err.txt"; rc=$?
+check "4 processes in 2 tree groups: the model file is byte for byte the single-process one" '[ $rc -eq 0 ] && cmp "$T/one.tofforest" "$T/g2.tofforest" && [ $(grep -c "^trained 5 trees on" "$T/outg2.txt") -eq 1 ] || { cat "$T/err.txt"; false; }'
+"$CLI" train "$T/mix" "${FAST[@]}" --breadth-first -o "$T/one-bf.tofforest" > /dev/null
+"${MPI[@]}" -np 4 "$CLI" train "$T/mix" "${FAST[@]}" --breadth-first --tree-groups 4 --mpi -o "$T/g4.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "4 processes in 4 tree groups, breadth first: byte for byte" '[ $rc -eq 0 ] && cmp "$T/one-bf.tofforest" "$T/g4.tofforest" || { cat "$T/err.txt"; false; }'
+"${MPI[@]}" -np 2 "$CLI" train "$T/mix" "${FAST[@]:0:8}" --breadth-first --mpi -o "$T/bf2.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?  # not quiet: the figures
+check "2 processes, breadth first: byte for byte, three collectives a tree level (all trees of the level in one message)" '[ $rc -eq 0 ] && cmp "$T/one-bf.tofforest" "$T/bf2.tofforest" && grep -q "tree level 1: 3 collectives" "$T/err.txt" || { cat "$T/err.txt"; false; }'
+"${MPI[@]}" -np 2 "$CLI" train "$T/mix" "${FAST[@]}" --tree-groups 3 --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "more tree groups than processes: non-zero, one message, no model" '[ $rc -ne 0 ] && [ $(grep -c "tree-groups 3: at most one group per process (2)" "$T/err.txt") -eq 1 ] && [ ! -e "$T/bad.tofforest" ]'
 
 # Histogram thresholds, breadth first, held-out frames, named classes, three processes (8 frames: 3+3+2,
 # the held-out ones split too; the held-out figures in the model come from the summed confusion matrix).

@@ -1,0 +1,77 @@
+#pragma once
+// Many collectives in one message (issue 25): tasks that each make their own sequence of
+// collectives, as the nodes of a tree level or the trees of a forest do, run as if one after the
+// other, but every task's next collective waits until all of them have asked, and then one
+// collective of the world carries them all (PLANET's level-wise aggregation, Panda et al. 2009).
+//
+// The tasks run on threads of their own, ONE AT A TIME and in task order: task i runs until it
+// asks for a collective (or ends), then task i + 1 runs, and so on; once every live task waits, the
+// thread that called run() (the only one that talks to MPI) makes one collective over the
+// requests, concatenated in task order, hands each task its part and the turn to the first live
+// task again. Anything a task does between two of its collectives (drawing from a generator that
+// the next task uses too, appending to a tree) therefore happens in the same order on every
+// process, and in the order the tasks would run one after the other whenever it only depends on
+// what each task has received. The tasks need not make the same number of collectives.
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/distributed/communicator.h"
+
+namespace tof::distributed {
+
+class CollectiveBatch final : public Communicator {
+ public:
+  /// Over the processes of `world` (which does the actual collectives).
+  explicit CollectiveBatch(Communicator& world);
+  ~CollectiveBatch() override;
+
+  int rank() const override { return world_.rank(); }
+  int size() const override { return world_.size(); }
+  /// From a task: waits for the round's combined allreduce. From elsewhere: the world's.
+  void allreduceSum(std::int64_t* data, size_t count) override;
+  /// From a task: as an allreduce of size() x count values, zero but this process's slot.
+  void allgather(const std::int64_t* send, size_t count, std::int64_t* recv) override;
+  /// Outside run() only (InvalidArgumentError from a task).
+  void allreduceSum(double* data, size_t count) override;
+  void broadcast(std::string& bytes, int root) override;
+  void barrier() override;
+  [[noreturn]] void abort(const std::string& message, int code) override;
+  /// Outside run() only: the world's.
+  std::unique_ptr<Communicator> split(int color, int key) override;
+  /// From a task: the tree level its next collectives belong to (for the world's figures).
+  void setLevel(int level) override;
+
+  /// Runs every task to its end as described above; the world's traffic by level counts a
+  /// message once for each level with a request in it, with that level's bytes. If a task
+  /// throws, the others are stopped at their next collective and the first (in task order)
+  /// exception is rethrown here, on every process where it happened (the others then wait in a
+  /// collective: the caller must end them, as tofcli does with abort()). Not reentrant.
+  void run(const std::vector<std::function<void()>>& tasks);
+
+  /// Combined messages since construction, and requests they carried.
+  long messages() const { return messages_; }
+  long requests() const { return requests_; }
+
+ private:
+  struct Slot;
+  void post(std::int64_t* data, size_t count);
+  void passTurnFrom(size_t task);  // with mutex_ held
+  void combine();
+  void runAtOnce(const std::vector<std::function<void()>>& tasks);
+
+  Communicator& world_;
+  std::mutex mutex_;
+  std::condition_variable mainWakes_;
+  std::vector<Slot*> slots_;
+  long turn_ = -1;  ///< the task that may run; -1: the thread in run()
+  bool stopping_ = false;
+  long messages_ = 0, requests_ = 0;
+};
+
+}  // namespace tof::distributed
