@@ -332,10 +332,10 @@ void benchRegistration(int repeats) {
     }
     const tof::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 5)[0];
     const cv::Mat pts = tof::backProject(frame.depth, rig.tof);
-    const double zb = medianMs(repeats, [&] { tof::registerColour(pts, rig, frame.colour, tof::OcclusionMethod::ZBuffer); });
-    const double so = medianMs(repeats, [&] { tof::registerColour(pts, rig, frame.colour, tof::OcclusionMethod::ScanOrder); });
-    const double owners = medianMs(repeats, [&] { tof::tofPixelsOnColour(pts, rig.tof, rig.colour[0]); });
-    const double edges = medianMs(repeats, [&] { tof::depthEdgesOnColour(pts, rig.tof, rig.colour[0]); });
+    const double zb = medianMs(repeats, [&] { tof::registration::registerColour(pts, rig, frame.colour, tof::registration::OcclusionMethod::ZBuffer); });
+    const double so = medianMs(repeats, [&] { tof::registration::registerColour(pts, rig, frame.colour, tof::registration::OcclusionMethod::ScanOrder); });
+    const double owners = medianMs(repeats, [&] { tof::registration::tofPixelsOnColour(pts, rig.tof, rig.colour[0]); });
+    const double edges = medianMs(repeats, [&] { tof::registration::depthEdgesOnColour(pts, rig.tof, rig.colour[0]); });
     std::printf("%dx%d onto 2 x %dx%d: registerColour z-buffer %7.2f ms | scan order %7.2f ms | tofPixelsOnColour %7.2f ms | "
                 "depthEdgesOnColour %7.2f ms\n", rig.tof.width(), rig.tof.height(), rig.colour[0].camera.width(),
                 rig.colour[0].camera.height(), zb, so, owners, edges);

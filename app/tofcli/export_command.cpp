@@ -32,7 +32,7 @@ void exportFrame(const ExportArgs& a) {
   const tof::Rig& rig = reader.rig();
   tof::exporters::CloudFields fields;
   fields.points = tof::backProject(f.depth, rig.tof);
-  if (!f.colour.empty()) fields.colour = tof::registerColour(fields.points, rig, f.colour).colour;
+  if (!f.colour.empty()) fields.colour = tof::registration::registerColour(fields.points, rig, f.colour).colour;
   tof::ClassTable classes = reader.info().classes;
   fields.labels = f.groundTruth;
   if (!a.model.empty()) {

@@ -51,7 +51,7 @@ std::vector<std::vector<cv::Point>> objectOutline(const SegmentedObject& object,
   if (colourCamera < 0) return outlineOf(object.mask, object.box.tl());
   if (static_cast<size_t>(colourCamera) >= rig.colour.size() || object.cloud.empty()) return {};
   const ColourCamera& cam = rig.colour[static_cast<size_t>(colourCamera)];
-  const ColourProjection proj = projectIntoColour(object.cloud, cam);
+  const registration::ColourProjection proj = registration::projectIntoColour(object.cloud, cam);
   std::vector<cv::Point> px;
   px.reserve(static_cast<size_t>(object.cloud.rows));
   for (int i = 0; i < object.cloud.rows; ++i)

@@ -110,7 +110,7 @@ MotionRegion motionAttention(const Frame& previous, const Frame& current, const 
         candidate.at<uchar>(y, x) = 255;
     }
   if (!current.colour.empty() && !rig.colour.empty() && current.colour.size() == rig.colour.size()) {
-    const cv::Mat colour = registerColour(backProject(d1, rig.tof), rig, current.colour).colour;
+    const cv::Mat colour = registration::registerColour(backProject(d1, rig.tof), rig, current.colour).colour;
     if (!colour.empty() && colour.size() == d1.size()) {
       cv::Mat hsv;
       cv::cvtColor(colour, hsv, cv::COLOR_BGR2HSV);

@@ -56,7 +56,7 @@ void shapeOf(SegmentedObject& o) {
 /// The object's projected points in the colour image: their box dilated by the margin, the
 /// image under it, and the points' footprints closed into a mask. False when none lands in the image.
 bool colourCropOf(SegmentedObject& o, const cv::Mat& image, const ColourCamera& cam, const CameraModel& tof, int margin) {
-  const ColourProjection proj = projectIntoColour(o.cloud, cam);
+  const registration::ColourProjection proj = registration::projectIntoColour(o.cloud, cam);
   int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = -1, y1 = -1;
   std::vector<cv::Point> px;
   px.reserve(static_cast<size_t>(o.cloud.rows));

@@ -11,7 +11,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::registration {
 namespace {
 
 /// Largest depth step (metres) between neighbouring ToF pixels on one surface.
@@ -597,4 +597,4 @@ cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const 
   return edges;
 }
 
-}  // namespace tof
+}  // namespace tof::registration

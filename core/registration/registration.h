@@ -7,7 +7,7 @@
 
 #include "core/camera/rig.h"
 
-namespace tof {
+namespace tof::registration {
 
 enum class OcclusionMethod {
   ScanOrder,  ///< the seed's algorithm: along each epipolar line (the ToF rows when the cameras sit
@@ -99,4 +99,4 @@ cv::Mat tofPixelsOnColour(const cv::Mat& points, const CameraModel& tof, const C
 /// colour image's own object outlines.
 cv::Mat depthEdgesOnColour(const cv::Mat& points, const CameraModel& tof, const ColourCamera& camera, double jump = 0.03);
 
-}  // namespace tof
+}  // namespace tof::registration

@@ -1158,7 +1158,7 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
   const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
   const tof::Frame f = reader.readFrame(4);
-  const cv::Mat owners = tof::tofPixelsOnColour(tof::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
   const int object = largestObjectClass(f.groundTruth);
   QVERIFY(object > 1);
   cv::Mat onColour(owners.size(), CV_8UC1, cv::Scalar(0));
@@ -1447,7 +1447,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
     writer.commit();
   }
   auto truth = [&](int i) {
-    return tof::registerColour(tof::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
+    return tof::registration::registerColour(tof::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
   };
   // Whether the colour was there when the frame was shown (it must not be: the GUI did not wait).
   std::vector<bool> colourAtShow;
@@ -1509,7 +1509,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
   QCOMPARE(window_->currentFrame(), 2);
   QCOMPARE(window_->imageView()->image().size(), QSize(1280, 960));
-  const cv::Mat owners = tof::tofPixelsOnColour(tof::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
   const QPoint cursor = view->imageToWidget(QPointF(640, 600)).toPoint();
   const QPoint hovered = view->widgetToImage(QPointF(cursor));
   QTest::mouseMove(view, cursor);

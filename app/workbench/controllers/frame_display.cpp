@@ -278,7 +278,7 @@ double FrameDisplay::viewPixelsPerToFPixel() const {
 const cv::Mat& FrameDisplay::colourOwners(int camera) {
   if (static_cast<size_t>(camera) >= colourOwners_.size()) colourOwners_.resize(static_cast<size_t>(camera) + 1);
   cv::Mat& owners = colourOwners_[static_cast<size_t>(camera)];
-  if (owners.empty()) owners = tofPixelsOnColour(s_.points, s_.recording->rig().tof, s_.recording->rig().colour[static_cast<size_t>(camera)]);
+  if (owners.empty()) owners = registration::tofPixelsOnColour(s_.points, s_.recording->rig().tof, s_.recording->rig().colour[static_cast<size_t>(camera)]);
   return owners;
 }
 
@@ -305,7 +305,7 @@ void FrameDisplay::registerShownColour() {
   if (!s_.frame || s_.frame->colour.empty() || s_.frame->colour.size() != s_.recording->rig().colour.size()) return;
   if (s_.points.total() <= kSynchronousRegistrationPixels) {
     // Colour from the left camera, hidden pixels filled from the right one (the second seed).
-    registeredColour_ = registerColour(s_.points, s_.recording->rig(), s_.frame->colour).colour;
+    registeredColour_ = registration::registerColour(s_.points, s_.recording->rig(), s_.frame->colour).colour;
     Q_EMIT colourRegistered(s_.shownFrame);
     return;
   }
@@ -326,8 +326,8 @@ void FrameDisplay::startColourRegistration() {
   tasks_->run(
       Lane::Registration, tr("Registering colour"),
       [frame, points, rig, out, owners, shownCamera](const JobControl&) {
-        *out = registerColour(points, rig, frame->colour).colour;
-        if (shownCamera >= 0) *owners = tofPixelsOnColour(points, rig.tof, rig.colour[static_cast<size_t>(shownCamera)]);
+        *out = registration::registerColour(points, rig, frame->colour).colour;
+        if (shownCamera >= 0) *owners = registration::tofPixelsOnColour(points, rig.tof, rig.colour[static_cast<size_t>(shownCamera)]);
       },
       [this, out, owners, shownCamera, generation, index](const widgets::TaskResult& r) {
         if (generation != registrationGeneration_) {  // the user moved on meanwhile
@@ -360,7 +360,7 @@ void FrameDisplay::colourArrived(const cv::Mat& colour, int index) {
 const cv::Mat& FrameDisplay::registeredColourNow() {
   if (registrationPending_) {
     ++registrationGeneration_;  // the background one, if any, is not needed
-    colourArrived(registerColour(s_.points, s_.recording->rig(), s_.frame->colour).colour, s_.shownFrame);
+    colourArrived(registration::registerColour(s_.points, s_.recording->rig(), s_.frame->colour).colour, s_.shownFrame);
   }
   return registeredColour_;
 }
@@ -427,7 +427,7 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
       if (edgesBox_->isChecked() && c < s_.recording->rig().colour.size()) {
         picture = picture.clone();
         if (depthEdges_.size() <= c) depthEdges_.resize(c + 1);
-        if (depthEdges_[c].empty()) depthEdges_[c] = depthEdgesOnColour(s_.points, s_.recording->rig().tof, s_.recording->rig().colour[c]);
+        if (depthEdges_[c].empty()) depthEdges_[c] = registration::depthEdgesOnColour(s_.points, s_.recording->rig().tof, s_.recording->rig().colour[c]);
         picture.setTo(cv::Scalar(255, 0, 255), depthEdges_[c]);
       }
       break;

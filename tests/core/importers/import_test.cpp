@@ -305,7 +305,7 @@ TEST(Import, NyuRawFrameDecodesDisparityToMetres) {
   cv::Canny(grey, edges, 50, 150);
   cv::distanceTransform(255 - edges, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   auto chamfer = [&](const ColourCamera& cam) {
-    const cv::Mat e = depthEdgesOnColour(points, plan.info.rig.tof, cam, 0.1);
+    const cv::Mat e = registration::depthEdgesOnColour(points, plan.info.rig.tof, cam, 0.1);
     std::vector<float> d;
     for (int v = 0; v < e.rows; ++v)
       for (int u = 0; u < e.cols; ++u)

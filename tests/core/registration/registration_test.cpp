@@ -91,20 +91,20 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
     for (size_t c = 0; c < rig.colour.size(); ++c) images.push_back(renderer.renderColour(scene, c, 1));
     std::vector<cv::Mat> truth, inImage;
     for (size_t c = 0; c < rig.colour.size(); ++c) {
-      const ColourProjection p = projectIntoColour(points, rig.colour[c]);
+      const registration::ColourProjection p = registration::projectIntoColour(points, rig.colour[c]);
       inImage.push_back(p.inImage);
       cv::Mat ambiguous;
       truth.push_back(trueOcclusion(scene, rig, c, points, p.inImage, ambiguous));
       const cv::Mat clear = ~ambiguous;
-      for (auto [method, counts, clearCounts] : {std::tuple{OcclusionMethod::ScanOrder, &scan, &scanClear},
-                                                 std::tuple{OcclusionMethod::ZBuffer, &zbuf, &zbufClear}}) {
-        const cv::Mat found = detectOcclusion(points, rig.tof, p, rig.colour[c], method);
+      for (auto [method, counts, clearCounts] : {std::tuple{registration::OcclusionMethod::ScanOrder, &scan, &scanClear},
+                                                 std::tuple{registration::OcclusionMethod::ZBuffer, &zbuf, &zbufClear}}) {
+        const cv::Mat found = registration::detectOcclusion(points, rig.tof, p, rig.colour[c], method);
         counts->add(found, truth[c]);
         clearCounts->add(found & clear, truth[c] & clear);
       }
     }
     for (int m = 0; m < 2; ++m) {
-      const RegisteredColour reg = registerColour(points, rig, images, m ? OcclusionMethod::ZBuffer : OcclusionMethod::ScanOrder, 0);
+      const registration::RegisteredColour reg = registration::registerColour(points, rig, images, m ? registration::OcclusionMethod::ZBuffer : registration::OcclusionMethod::ScanOrder, 0);
       for (size_t c = 0; c < rig.colour.size(); ++c) {
         refined[m].add((reg.occluded & static_cast<int>(1u << c)) != 0, truth[c]);
       }
@@ -126,7 +126,7 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
               scan.precision(), scan.recall(), scan.tp + scan.fn, zbuf.precision(), zbuf.recall());
   std::printf("  leaving out pixels whose answer changes within the pixel: scan order %.3f / %.3f (%ld true), z-buffer %.3f / %.3f\n",
               scanClear.precision(), scanClear.recall(), scanClear.tp + scanClear.fn, zbufClear.precision(), zbufClear.recall());
-  std::printf("  with the colours' second opinion at the edges (registerColour): scan order %.3f / %.3f, z-buffer %.3f / %.3f\n",
+  std::printf("  with the colours' second opinion at the edges (registration::registerColour): scan order %.3f / %.3f, z-buffer %.3f / %.3f\n",
               refined[0].precision(), refined[0].recall(), refined[1].precision(), refined[1].recall());
   for (int m = 0; m < 2; ++m)
     std::printf("%s: hidden from the left camera but seen by the right: %ld, filled %.1f %%; colours from a camera that sees the point: %.2f %%\n",
@@ -180,7 +180,7 @@ TEST(Registration, DepthAndLabelsReachTheColourImage) {
   const Frame& f = shot.frame;
   const cv::Mat& points = shot.points;
   cv::Mat depth, labels;
-  mapOntoColourImage(points, rig.tof, f.groundTruth, rig.colour[0], depth, labels);
+  registration::mapOntoColourImage(points, rig.tof, f.groundTruth, rig.colour[0], depth, labels);
   ASSERT_EQ(depth.size(), cv::Size(640, 480));
   // The ToF field of view is narrower than the colour camera's: its points cover the middle.
   const double covered = cv::countNonZero(labels) / double(labels.total());
@@ -213,7 +213,7 @@ TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
   const Rig& rig = shot.rig;
   const Frame& f = shot.frame;
   const cv::Mat& points = shot.points;
-  const cv::Mat owners = tofPixelsOnColour(points, rig.tof, rig.colour[0]);
+  const cv::Mat owners = registration::tofPixelsOnColour(points, rig.tof, rig.colour[0]);
   ASSERT_EQ(owners.size(), cv::Size(640, 480));
   const synth::Scene scene = synth::makeScene(s, 2);
   const Eigen::Isometry3d worldFromColour = scene.worldFromTof * rig.colour[0].colourFromTof.inverse();
@@ -264,20 +264,20 @@ TEST(Registration, BadInputIsRefusedSayingWhat) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([&] { registerColour(points, rig, {image}); }).find("one colour image per colour camera"), std::string::npos);
-  EXPECT_NE(message([&] { registerColour(points, rig, {image, image(cv::Rect(0, 0, 320, 240)).clone()}); }).find("camera 'right'"),
+  EXPECT_NE(message([&] { registration::registerColour(points, rig, {image}); }).find("one colour image per colour camera"), std::string::npos);
+  EXPECT_NE(message([&] { registration::registerColour(points, rig, {image, image(cv::Rect(0, 0, 320, 240)).clone()}); }).find("camera 'right'"),
             std::string::npos);
-  EXPECT_NE(message([&] { registerColour(points, rig, {image, image}, OcclusionMethod::ZBuffer, 2); }).find("no colour camera 2"),
+  EXPECT_NE(message([&] { registration::registerColour(points, rig, {image, image}, registration::OcclusionMethod::ZBuffer, 2); }).find("no colour camera 2"),
             std::string::npos);
-  const ColourProjection p = projectIntoColour(points, rig.colour[0]);
+  const registration::ColourProjection p = registration::projectIntoColour(points, rig.colour[0]);
   std::vector<cv::Mat> masks = {cv::Mat::zeros(points.size(), CV_8UC1)};
-  EXPECT_NE(message([&] { refineOcclusionByColour(points, rig, {image, image}, {p, p}, masks); }).find("one image, projection and mask"),
+  EXPECT_NE(message([&] { registration::refineOcclusionByColour(points, rig, {image, image}, {p, p}, masks); }).find("one image, projection and mask"),
             std::string::npos);
-  EXPECT_NE(message([&] { detectOcclusion(points(cv::Rect(0, 0, 10, 10)).clone(), rig.tof, p, rig.colour[0], OcclusionMethod::ZBuffer); })
+  EXPECT_NE(message([&] { registration::detectOcclusion(points(cv::Rect(0, 0, 10, 10)).clone(), rig.tof, p, rig.colour[0], registration::OcclusionMethod::ZBuffer); })
                 .find("the organized cloud the projection was made from"),
             std::string::npos);
   // A flat wall hides nothing from either camera, with the colours' opinion or without.
-  const RegisteredColour reg = registerColour(points, rig, {image, image});
+  const registration::RegisteredColour reg = registration::registerColour(points, rig, {image, image});
   EXPECT_EQ(cv::countNonZero(reg.occluded), 0);
   EXPECT_GT(cv::countNonZero(reg.valid), points.rows * points.cols * 8 / 10);
 }
