@@ -20,6 +20,7 @@
 
 #include "app/tofcli/cli_common.h"
 #include "app/tofcli/version.h"
+#include "core/distributed/collective_batch.h"
 #include "core/distributed/communicator.h"
 #include "core/error/errors.h"
 #include "core/evaluation/metrics.h"
@@ -232,6 +233,10 @@ void applySourceDateEpoch(tof::forest::Provenance& p) {
 
 void trainMpi(const TrainRequest& r) {
   dist::Communicator& comm = world("tofcli train --mpi");
+  dist::BatchMode mode;
+  mode.combine = r.collectives != "per-node";
+  mode.reduceScatter = r.collectives == "reduce-scatter";
+  dist::setBatchMode(mode);
   collectively(comm, "tofcli train --mpi", [&] {
     const auto start = std::chrono::steady_clock::now();
     const tof::forest::TrainingSettings& s = r.settings;

@@ -21,6 +21,8 @@ struct TrainRequest {
   bool quiet = false;
   /// Groups of processes, each reading all the frames and growing a share of the trees.
   int treeGroups = 1;
+  /// allreduce, reduce-scatter or per-node (distributed::BatchMode).
+  std::string collectives = "allreduce";
 };
 /// tofcli train --mpi: writes the model (rank 0) the single-process command writes.
 void trainMpi(const TrainRequest& r);

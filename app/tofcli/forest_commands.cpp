@@ -44,6 +44,7 @@ void registerTrain(CLI::App& app) {
     std::vector<std::string> classes;
     SettingsOptions settings;
     int holdoutEvery = 0, threads = 0, treeGroups = 1;
+    std::string collectives = "allreduce";
     bool quiet = false, mpi = false;
   };
   auto o = std::make_shared<Options>();
@@ -73,11 +74,17 @@ void registerTrain(CLI::App& app) {
                   "With --mpi: split the processes into this many groups, each reading all the frames and growing its share "
                   "of the trees (default 1: every process grows every tree on its share of the frames)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--mpi-collectives", o->collectives,
+                  "With --mpi: allreduce (default: a tree level's counts summed on every process in one message), "
+                  "reduce-scatter (each process sums and scores a share of the level's nodes, then the splits are shared) "
+                  "or per-node (one message per node and step, as before; for comparison)")
+      ->check(CLI::IsMember({"allreduce", "reduce-scatter", "per-node"}));
   addThreadsOption(cmd, o->threads);
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
     const TrainingSettings s = o->settings.resolve();
-    if (o->mpi) return trainMpi({o->inputs, o->classes, o->out, o->frames, o->card, s, o->holdoutEvery, o->quiet, o->treeGroups});
+    if (o->mpi) return trainMpi({o->inputs, o->classes, o->out, o->frames, o->card, s, o->holdoutEvery, o->quiet, o->treeGroups,
+                                o->collectives});
     if (o->treeGroups != 1) throw tof::InvalidArgumentError("--tree-groups needs --mpi");
     checkWritable(o->out);
     if (!o->card.empty()) checkWritable(o->card);

@@ -11,6 +11,8 @@
 namespace tof::distributed {
 namespace {
 
+BatchMode gMode;
+
 thread_local const CollectiveBatch* tBatch = nullptr;  // the batch whose task this thread runs
 thread_local size_t tTask = 0;
 
@@ -19,6 +21,9 @@ struct Stopped {};
 
 }  // namespace
 
+void setBatchMode(const BatchMode& mode) { gMode = mode; }
+BatchMode batchMode() { return gMode; }
+
 struct CollectiveBatch::Slot {
   std::function<void()> fn;
   std::thread thread;
@@ -26,11 +31,13 @@ struct CollectiveBatch::Slot {
   bool done = false;
   std::int64_t* data = nullptr;  ///< the request this task waits with
   size_t count = 0;
+  bool owned = false;  ///< a reduceToOwner request
+  bool owner = true;   ///< its answer
   int level = -1;
   std::exception_ptr error;
 };
 
-CollectiveBatch::CollectiveBatch(Communicator& world) : world_(world) {}
+CollectiveBatch::CollectiveBatch(Communicator& world) : world_(world), mode_(gMode) {}
 
 CollectiveBatch::~CollectiveBatch() = default;
 
@@ -45,16 +52,24 @@ void CollectiveBatch::setLevel(int level) {
 }
 
 void CollectiveBatch::allreduceSum(std::int64_t* data, size_t count) {
-  if (tBatch != this) return world_.allreduceSum(data, count);
-  post(data, count);
+  if (tBatch != this || !mode_.combine) return world_.allreduceSum(data, count);
+  post(data, count, false);
+}
+
+bool CollectiveBatch::reduceToOwner(std::int64_t* data, size_t count) {
+  if (tBatch != this || !mode_.combine || !mode_.reduceScatter) {
+    allreduceSum(data, count);
+    return true;
+  }
+  return post(data, count, true);
 }
 
 void CollectiveBatch::allgather(const std::int64_t* send, size_t count, std::int64_t* recv) {
-  if (tBatch != this) return world_.allgather(send, count, recv);
+  if (tBatch != this || !mode_.combine) return world_.allgather(send, count, recv);
   const size_t all = count * static_cast<size_t>(size());
   std::vector<std::int64_t> buffer(all, 0);
   if (count) std::memcpy(buffer.data() + count * static_cast<size_t>(rank()), send, count * sizeof(std::int64_t));
-  post(buffer.data(), all);
+  post(buffer.data(), all, false);
   if (all) std::memcpy(recv, buffer.data(), all * sizeof(std::int64_t));
 }
 
@@ -89,15 +104,18 @@ void CollectiveBatch::passTurnFrom(size_t task) {
   mainWakes_.notify_one();
 }
 
-void CollectiveBatch::post(std::int64_t* data, size_t count) {
+bool CollectiveBatch::post(std::int64_t* data, size_t count, bool owned) {
   const size_t me = tTask;
   std::unique_lock<std::mutex> lock(mutex_);
   Slot& s = *slots_[me];
   s.data = data;
   s.count = count;
+  s.owned = owned;
+  s.owner = true;
   passTurnFrom(me);
   s.wake.wait(lock, [&] { return turn_ == static_cast<long>(me) || stopping_; });
   if (stopping_) throw Stopped{};
+  return s.owner;
 }
 
 void CollectiveBatch::combine() {
@@ -118,7 +136,26 @@ void CollectiveBatch::combine() {
       at += s->count;
     }
   world_.setLevel(-1);
-  world_.allreduceSum(buffer.data(), total);
+  bool scatter = mode_.reduceScatter && size() > 1;
+  for (Slot* s : slots_)
+    if (!s->done) scatter = scatter && s->owned;
+  // Each reduceToOwner request to one process, contiguous in task order, by the middle of its
+  // bytes (also when other requests make the round an allreduce: one owner shares its result).
+  const auto N = static_cast<size_t>(size());
+  std::vector<size_t> counts(N, 0);
+  size_t start = 0;
+  for (Slot* s : slots_)
+    if (!s->done) {
+      const size_t owner = total ? std::min(N - 1, (start + s->count / 2) * N / total) : 0;
+      counts[owner] += s->count;
+      if (s->owned) s->owner = owner == static_cast<size_t>(rank());
+      start += s->count;
+    }
+  if (scatter) {
+    world_.reduceScatterSum(buffer.data(), counts);
+  } else {
+    world_.allreduceSum(buffer.data(), total);
+  }
   for (const auto& [level, bytes] : bytesByLevel)
     if (level >= 0) world_.countLevel(level, 1, bytes);
   at = 0;
@@ -135,6 +172,10 @@ void CollectiveBatch::run(const std::vector<std::function<void()>>& tasks) {
   if (tBatch == this || !slots_.empty()) throw InvalidArgumentError("CollectiveBatch::run is not reentrant");
   // At most kThreads at once: later tasks run after the earlier ones have ended, which keeps
   // their order (a few more messages for a level of thousands of nodes).
+  if (!mode_.combine) {  // one after the other on this thread, every collective its own
+    for (const auto& task : tasks) task();
+    return;
+  }
   constexpr size_t kThreads = 512;
   if (tasks.size() > kThreads) {
     for (size_t at = 0; at < tasks.size(); at += kThreads)

@@ -25,6 +25,19 @@
 
 namespace tof::distributed {
 
+/// How the batches of a process go out (tofcli train --mpi-collectives; docs/scale-out.md).
+struct BatchMode {
+  /// false: every request is its own collective, tasks run one after the other (per node, as
+  /// before 2026-12-24: for comparison).
+  bool combine = true;
+  /// true: a round of reduceToOwner requests is a reduce-scatter, each process owning a share of
+  /// the requests (by bytes, in task order) and the others receiving nothing of them.
+  bool reduceScatter = false;
+};
+/// The mode of CollectiveBatches made from now on (process-wide; set once, at start).
+void setBatchMode(const BatchMode& mode);
+BatchMode batchMode();
+
 class CollectiveBatch final : public Communicator {
  public:
   /// Over the processes of `world` (which does the actual collectives).
@@ -44,6 +57,10 @@ class CollectiveBatch final : public Communicator {
   [[noreturn]] void abort(const std::string& message, int code) override;
   /// Outside run() only: the world's.
   std::unique_ptr<Communicator> split(int color, int key) override;
+  /// From a task, in reduce-scatter mode: waits for the round's reduce-scatter; true if this
+  /// process received the sums. Otherwise the allreduce.
+  bool reduceToOwner(std::int64_t* data, size_t count) override;
+  bool ownersOnly() const override { return mode_.combine && mode_.reduceScatter && size() > 1; }
   /// From a task: the tree level its next collectives belong to (for the world's figures).
   void setLevel(int level) override;
 
@@ -60,7 +77,7 @@ class CollectiveBatch final : public Communicator {
 
  private:
   struct Slot;
-  void post(std::int64_t* data, size_t count);
+  bool post(std::int64_t* data, size_t count, bool owned);
   void passTurnFrom(size_t task);  // with mutex_ held
   void combine();
   void runAtOnce(const std::vector<std::function<void()>>& tasks);
@@ -72,6 +89,7 @@ class CollectiveBatch final : public Communicator {
   long turn_ = -1;  ///< the task that may run; -1: the thread in run()
   bool stopping_ = false;
   long messages_ = 0, requests_ = 0;
+  BatchMode mode_;
 };
 
 }  // namespace tof::distributed

@@ -57,6 +57,31 @@ class Communicator {
 
   const Traffic& traffic() const { return traffic_; }
   void resetTraffic() { traffic_ = {}; }
+  /// For a sum that one process needs whole (it then shares what it made of it, shareFromOwner):
+  /// the sum of data[i] over the processes, at least on the process this returns true on, which
+  /// is the same one for every process (here: an allreduce, every process owns it).
+  /// CollectiveBatch in reduce-scatter mode gives each process the sums of a share of a round's
+  /// requests only.
+  virtual bool reduceToOwner(std::int64_t* data, size_t count) {
+    allreduceSum(data, count);
+    return true;
+  }
+  /// Whether reduceToOwner leaves some processes without the sums (then the owners must share).
+  virtual bool ownersOnly() const { return false; }
+  /// The owner's data[0..count) on every process (an allreduce with zeros from the others).
+  void shareFromOwner(std::int64_t* data, size_t count, bool owner) {
+    if (!owner)
+      for (size_t i = 0; i < count; ++i) data[i] = 0;
+    allreduceSum(data, count);
+  }
+  /// A reduce-scatter: data (sum of counts long) summed over the processes, of which this
+  /// process receives slice rank() (counts[rank()] values at the sum of the counts before it);
+  /// the rest of data is left as it was or summed. Here: an allreduce.
+  virtual void reduceScatterSum(std::int64_t* data, const std::vector<size_t>& counts) {
+    size_t n = 0;
+    for (size_t c : counts) n += c;
+    allreduceSum(data, n);
+  }
   /// Counts the collectives that follow under tree level `level` as well (-1: none).
   virtual void setLevel(int level) { level_ = level; }
   /// Adds to the figures of tree level `level` without a collective (a message that carried

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
+#include <vector>
 
 #include "core/error/errors.h"
 
@@ -58,6 +59,21 @@ class MpiComm : public Communicator {
       if (n == 0) break;
     }
     count(n * sizeof(double), now() - t0, cpuNow() - c0);
+  }
+  void reduceScatterSum(std::int64_t* data, const std::vector<size_t>& counts) override {
+    const double t0 = now(), c0 = cpuNow();
+    std::vector<int> recvCounts(counts.size());
+    size_t total = 0, before = 0;
+    for (size_t r = 0; r < counts.size(); ++r) {
+      if (counts[r] > kSlice) throw InvalidArgumentError("reduce-scatter of more than 2^30 values a process");
+      recvCounts[r] = static_cast<int>(counts[r]);
+      if (r < static_cast<size_t>(rank_)) before += counts[r];
+      total += counts[r];
+    }
+    std::vector<std::int64_t> mine(std::max<size_t>(1, counts[static_cast<size_t>(rank_)]));
+    MPI_Reduce_scatter(data, mine.data(), recvCounts.data(), MPI_INT64_T, MPI_SUM, comm_);
+    std::copy(mine.begin(), mine.begin() + static_cast<long>(counts[static_cast<size_t>(rank_)]), data + before);
+    count(total * sizeof(std::int64_t), now() - t0, cpuNow() - c0);
   }
   void allgather(const std::int64_t* send, size_t n, std::int64_t* recv) override {
     if (n > kSlice) throw InvalidArgumentError("allgather of more than 2^30 values");

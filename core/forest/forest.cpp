@@ -217,9 +217,24 @@ struct Builder {
   }
 
   /// Integer example counts per (cell, class slot), summed over the processes: exact in any
-  /// order, so every process, and one process alone, sees the same numbers.
-  void reduceCounts(std::vector<std::int64_t>& counts) {
-    if (comm.size() > 1) comm.allreduceSum(counts.data(), counts.size());
+  /// order, so every process, and one process alone, sees the same numbers. False: another
+  /// process has the sums and scores them (reduce-scatter, CollectiveBatch), then shareBest.
+  bool reduceCounts(std::vector<std::int64_t>& counts) {
+    return comm.size() == 1 || comm.reduceToOwner(counts.data(), counts.size());
+  }
+  /// The split the process that scored the node chose, on every process.
+  void shareBest(bool mine, double& gain, int& feature, float& threshold) {
+    if (comm.size() == 1 || !comm.ownersOnly()) return;
+    std::int64_t best[3] = {0, feature, 0};
+    std::memcpy(&best[0], &gain, sizeof gain);
+    std::uint32_t t;
+    std::memcpy(&t, &threshold, sizeof t);
+    best[2] = t;
+    comm.shareFromOwner(best, 3, mine);
+    std::memcpy(&gain, &best[0], sizeof gain);
+    feature = static_cast<int>(best[1]);
+    t = static_cast<std::uint32_t>(best[2]);
+    std::memcpy(&threshold, &t, sizeof t);
   }
 
   /// The histogram threshold search at one node: per candidate, bin edges from an evenly spread
@@ -228,7 +243,7 @@ struct Builder {
   /// No random draw: the forest depends on the seed only through the rows and candidates drawn.
   /// Read by candidate (a column) or by example (a row for all candidates) as the random search
   /// decides; both count the same examples, so give the same splits.
-  void histogramSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
+  bool histogramSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
     const int n = x.n, tries = x.tries, B = s.histogramBins;
     const size_t Cn = x.Cn;
     const int S = static_cast<int>(std::min<long>(x.nAll, 16L * B));
@@ -279,9 +294,10 @@ struct Builder {
         for (int k : active) ++counts[cellOf(k, binOf(edges.data() + static_cast<size_t>(k) * M, row[x.candidates[k]])) + lab];
       }
     }
-    reduceCounts(counts);
+    const bool mine = reduceCounts(counts);
     std::vector<double> l(Cn), r(Cn);
     for (int k : active) {
+      if (!mine) break;  // another process scores this node
       const float* t = edges.data() + static_cast<size_t>(k) * M;
       std::fill(l.begin(), l.end(), 0.0);
       double wl = 0;
@@ -305,6 +321,7 @@ struct Builder {
         }
       }
     }
+    return mine;
   }
 
   /// The seed's random threshold search at one node: per candidate k its thresholds (the
@@ -312,7 +329,7 @@ struct Builder {
   /// padded with +inf to ST) and its class counts per bin: bin b holds the examples with exactly b
   /// thresholds at or below their value (b = ST also takes NaN, which goes right of every
   /// threshold), so the left side of threshold t is bins 0..t.
-  void randomSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
+  bool randomSearch(const NodeExamples& x, bool byExample, double& bestGain, int& bestFeature, float& bestThreshold) {
     const int n = x.n, tries = x.tries, ST = s.thresholds;
     const size_t Cn = x.Cn;
     const auto SB = static_cast<size_t>(ST + 1);
@@ -384,10 +401,10 @@ struct Builder {
         }
       }
     }
-    reduceCounts(counts);
+    const bool mine = reduceCounts(counts);
 
     std::vector<double> l(Cn), r(Cn);
-    for (int k = 0; k < tries; ++k) {
+    for (int k = 0; k < tries && mine; ++k) {  // !mine: another process scores this node
       const float* t = thresholds.data() + static_cast<size_t>(k * ST);
       const std::int64_t* kcounts = counts.data() + static_cast<size_t>(k) * SB * Cn;
       const int T = finite[static_cast<size_t>(k)];
@@ -412,6 +429,7 @@ struct Builder {
         }
       }
     }
+    return mine;
   }
 
   /// Makes the node for idx[begin, end) (this process's examples of it): a leaf, or a split whose
@@ -487,8 +505,9 @@ struct Builder {
         n == 0 || histogramsByExample(tries, cols, n / static_cast<double>(idx[static_cast<size_t>(end - 1)] - idx[static_cast<size_t>(begin)] + 1));
     const NodeExamples node{begin,         n,           first,           nAll, candidates.data(), tries, label.data(), weight.data(),
                             nodeHist.data(), sumOf.data(), Cn, total, parentEntropy};
-    if (s.thresholdSearch == ThresholdSearch::Histogram) histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold);
-    else randomSearch(node, byExample, bestGain, bestFeature, bestThreshold);
+    const bool scored = s.thresholdSearch == ThresholdSearch::Histogram ? histogramSearch(node, byExample, bestGain, bestFeature, bestThreshold)
+                                                                         : randomSearch(node, byExample, bestGain, bestFeature, bestThreshold);
+    shareBest(scored, bestGain, bestFeature, bestThreshold);
     if (bestFeature < 0) return makeLeaf(hist, total, nAll);
 
     // The split's examples, read the way the histograms were (rows or the column).

@@ -59,6 +59,12 @@ check "4 processes in 2 tree groups: the model file is byte for byte the single-
 check "4 processes in 4 tree groups, breadth first: byte for byte" '[ $rc -eq 0 ] && cmp "$T/one-bf.tofforest" "$T/g4.tofforest" || { cat "$T/err.txt"; false; }'
 "${MPI[@]}" -np 2 "$CLI" train "$T/mix" "${FAST[@]:0:8}" --breadth-first --mpi -o "$T/bf2.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?  # not quiet: the figures
 check "2 processes, breadth first: byte for byte, three collectives a tree level (all trees of the level in one message)" '[ $rc -eq 0 ] && cmp "$T/one-bf.tofforest" "$T/bf2.tofforest" && grep -q "tree level 1: 3 collectives" "$T/err.txt" || { cat "$T/err.txt"; false; }'
+for mode in reduce-scatter per-node; do
+  "${MPI[@]}" -np 3 "$CLI" train "$T/mix" "${FAST[@]}" --breadth-first --mpi-collectives $mode --mpi -o "$T/$mode.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+  check "--mpi-collectives $mode, 3 processes, breadth first: byte for byte" '[ $rc -eq 0 ] && cmp "$T/one-bf.tofforest" "$T/$mode.tofforest" || { cat "$T/err.txt"; false; }'
+done
+"${MPI[@]}" -np 2 "$CLI" train "$T/mix" "${FAST[@]}" --mpi-collectives reduce-scatter --mpi -o "$T/rs-df.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
+check "--mpi-collectives reduce-scatter, 2 processes, depth first: byte for byte" '[ $rc -eq 0 ] && cmp "$T/one.tofforest" "$T/rs-df.tofforest" || { cat "$T/err.txt"; false; }'
 "${MPI[@]}" -np 2 "$CLI" train "$T/mix" "${FAST[@]}" --tree-groups 3 --mpi -o "$T/bad.tofforest" > /dev/null 2> "$T/err.txt"; rc=$?
 check "more tree groups than processes: non-zero, one message, no model" '[ $rc -ne 0 ] && [ $(grep -c "tree-groups 3: at most one group per process (2)" "$T/err.txt") -eq 1 ] && [ ! -e "$T/bad.tofforest" ]'
 

@@ -41,7 +41,6 @@ class ThreadWorld final : public Communicator {
     std::vector<std::string> strings;
     std::vector<int> colors;
     std::vector<std::shared_ptr<Shared>> groups;
-    std::atomic<long> messages{0};
   };
   ThreadWorld(std::shared_ptr<Shared> shared, int rank) : shared_(std::move(shared)), rank_(rank) {}
 
@@ -82,7 +81,6 @@ class ThreadWorld final : public Communicator {
     (void)key;  // ranked as here (the callers pass their rank)
     return std::make_unique<ThreadWorld>(group, mine);
   }
-  long messages() const { return shared_->messages / shared_->size; }
 
  private:
   template <class T>
@@ -96,7 +94,6 @@ class ThreadWorld final : public Communicator {
     }
     meet();
     std::copy(sum.begin(), sum.end(), data);
-    ++shared_->messages;
     count(n * sizeof(T), 0);
   }
   void meet() {
@@ -198,7 +195,7 @@ TEST(CollectiveBatch, TasksRunInTaskOrderAndEveryRoundIsOneMessage) {
     EXPECT_EQ(log, (std::vector<std::string>{"0:0", "1:0", "2:0", "1:1", "2:1", "1:2"}));
     EXPECT_EQ(batch.messages(), 3);  // three rounds; task 2's allgather goes with task 1's last allreduce
     EXPECT_EQ(batch.requests(), 7);
-    EXPECT_EQ(w.messages(), 3);
+    EXPECT_EQ(w.traffic().calls, 3);  // what went through the world
   });
 }
 
@@ -321,6 +318,28 @@ TEST(ShardedTraining, TreesSplitAcrossGroupsGiveTheSameForest) {
   expectSameForest(clusters(1000, 7), s, 4, 2);  // 2 groups of 2
   s.growth = Growth::BreadthFirst;
   expectSameForest(clusters(1000, 7), s, 3, 3);  // 3 groups of 1: each grows its trees alone
+}
+
+TEST(ShardedTraining, ReduceScatterAndPerNodeCollectivesGiveTheSameForest) {
+  // Reduce-scatter: each node's counts summed and scored by one process only (the others skip
+  // the sweep), the chosen split shared; per node: every collective its own, as before batching.
+  struct Restore {
+    ~Restore() { distributed::setBatchMode({}); }
+  } restore;
+  ForestSettings s;
+  s.trees = 3;
+  s.maxDepth = 8;
+  s.candidateFeatures = 5;
+  s.balanceClasses = true;
+  for (const distributed::BatchMode mode : {distributed::BatchMode{true, true}, distributed::BatchMode{false, false}}) {
+    distributed::setBatchMode(mode);
+    s.growth = Growth::BreadthFirst;
+    expectSameForest(clusters(1200, 11), s, 3, 1);
+    s.growth = Growth::DepthFirst;
+    s.thresholdSearch = ThresholdSearch::Histogram;
+    expectSameForest(clusters(1200, 11), s, 2, 1);
+    s.thresholdSearch = ThresholdSearch::Random;
+  }
 }
 
 }  // namespace
