@@ -92,13 +92,13 @@ void render(const std::string& folder, int frame, const std::string& stream, con
   const tof::Frame f = r.readFrame(frame);
   cv::Mat img;
   if (stream == "depth") {
-    img = tof::renderDepth(f.depth, tof::percentileWindow(f.depth));
+    img = tof::imaging::renderDepth(f.depth, tof::imaging::percentileWindow(f.depth));
   } else if (stream == "amplitude") {
     if (f.amplitude.empty()) throw tof::BadInputError(folder, "this recording has no amplitude stream");
-    img = tof::renderGrey(f.amplitude, tof::percentileWindow(f.amplitude));
+    img = tof::imaging::renderGrey(f.amplitude, tof::imaging::percentileWindow(f.amplitude));
   } else if (stream == "ground-truth") {
     if (f.groundTruth.empty()) throw tof::BadInputError(folder, "this recording has no ground truth");
-    img = tof::renderLabels(f.groundTruth, r.info().classes);
+    img = tof::imaging::renderLabels(f.groundTruth, r.info().classes);
   } else {
     const size_t c = stream == "colour1" ? 1 : 0;
     if (c >= f.colour.size()) throw tof::BadInputError(folder, "this recording has no " + stream + " stream");

@@ -35,7 +35,7 @@ cv::Mat normaliseForDetection(const cv::Mat& image, double lowPercentile, double
   else
     throw InvalidArgumentError("checkerboard detection needs a grey or BGR image");
   if (grey.depth() == CV_8U && lowPercentile <= 0 && highPercentile >= 100) return grey;
-  DisplayWindow w;
+  imaging::DisplayWindow w;
   if (grey.depth() == CV_8U || grey.depth() == CV_16U) {
     // Exact percentiles from the histogram of the nonzero pixels (zero: invalid ToF pixels).
     std::vector<size_t> hist(grey.depth() == CV_8U ? 256 : 65536, 0);
@@ -75,7 +75,7 @@ cv::Mat normaliseForDetection(const cv::Mat& image, double lowPercentile, double
     w = {at(lowPercentile), at(highPercentile)};
     if (w.high <= w.low) w.high = w.low + 1;
   } else {
-    w = percentileWindow(grey, lowPercentile, highPercentile);
+    w = imaging::percentileWindow(grey, lowPercentile, highPercentile);
   }
   cv::Mat out;
   grey.convertTo(out, CV_8U, 255.0 / (w.high - w.low), -w.low * 255.0 / (w.high - w.low));

@@ -7,7 +7,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::imaging {
 namespace {
 
 std::vector<float> finiteValues(const cv::Mat& image) {
@@ -81,4 +81,4 @@ cv::Mat renderLabels(const cv::Mat& labels, const ClassTable& classes) {
   return out;
 }
 
-}  // namespace tof
+}  // namespace tof::imaging

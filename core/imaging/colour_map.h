@@ -5,7 +5,7 @@
 
 #include "core/labels/class_table.h"
 
-namespace tof {
+namespace tof::imaging {
 
 /// A display window: values at `low` map to the bottom of the colour scale, `high` to the top.
 struct DisplayWindow {
@@ -26,4 +26,4 @@ cv::Mat renderGrey(const cv::Mat& image, DisplayWindow w);
 /// BGR8 picture of a label image, each class in its colour, 0 (unlabelled) black.
 cv::Mat renderLabels(const cv::Mat& labels, const ClassTable& classes);
 
-}  // namespace tof
+}  // namespace tof::imaging

@@ -11,7 +11,7 @@
 #include "core/error/errors.h"
 #include "core/imaging/colour_map.h"
 
-namespace tof {
+namespace tof::imaging {
 
 int OverlayLooks::addTable(const cv::Vec3b& colour, double weight) {
   if (weight <= 0) return -1;
@@ -189,4 +189,4 @@ void paintRemoved(cv::Mat& depthPicture, const cv::Mat& removed) {
   }
 }
 
-}  // namespace tof
+}  // namespace tof::imaging

@@ -9,7 +9,7 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
-namespace tof {
+namespace tof::imaging {
 
 /// How one class id is drawn: its colour (B, G, R) and the blend weights of a painted and of a
 /// predicted pixel (0: the picture is left as it is; 1: the class colour alone).
@@ -79,4 +79,4 @@ cv::Vec3b removedColour(unsigned char code);
 /// `removed` paints nothing; other types or sizes throw InvalidArgumentError.
 void paintRemoved(cv::Mat& depthPicture, const cv::Mat& removed);
 
-}  // namespace tof
+}  // namespace tof::imaging

@@ -1863,7 +1863,7 @@ void WorkbenchGuiTest::germanTranslationIsCompiledIn() {
 }
 
 void WorkbenchGuiTest::labelOverlayBlendsKnownPixels() {
-  using tof::OverlayClassLook;
+  using tof::imaging::OverlayClassLook;
   // Class 1 red, painted at 0.6, predicted at 0.3; class 2 hidden (weights 0); class 7 unknown (black).
   auto lookOf = [](std::uint16_t id) {
     OverlayClassLook l;
@@ -1874,9 +1874,9 @@ void WorkbenchGuiTest::labelOverlayBlendsKnownPixels() {
   cv::Mat picture(2, 4, CV_8UC3, cv::Scalar(100, 150, 200));
   cv::Mat painted = (cv::Mat_<std::uint16_t>(2, 4) << 1, 0, 2, 7, 0, 0, 1, 0);
   cv::Mat predicted = (cv::Mat_<std::uint16_t>(2, 4) << 2, 1, 1, 1, 0, 7, 2, 1);
-  tof::OverlayLooks looks(lookOf);
+  tof::imaging::OverlayLooks looks(lookOf);
   cv::Mat grid = picture.clone();
-  tof::composeLabelOverlay(grid, painted, predicted, cv::Mat(), looks, cv::Rect(0, 0, 4, 2));
+  tof::imaging::composeLabelOverlay(grid, painted, predicted, cv::Mat(), looks, cv::Rect(0, 0, 4, 2));
   const cv::Vec3b keep(100, 150, 200), red6(40, 60, 233), red3(70, 105, 217), black5(50, 75, 100), black25(75, 113, 150);
   // round((1 - w) v + w c): 0.4 * 200 + 0.6 * 255 = 233, 0.7 * 150 = 105, 0.75 * 150 + 0.5 = 113 ...
   const cv::Vec3b want[2][4] = {{red6, red3, keep, black5}, {keep, black25, red6, red3}};
@@ -1884,13 +1884,13 @@ void WorkbenchGuiTest::labelOverlayBlendsKnownPixels() {
     for (int x = 0; x < 4; ++x) QVERIFY2(grid.at<cv::Vec3b>(y, x) == want[y][x], qPrintable(QString("grid pixel %1, %2").arg(x).arg(y)));
   // Only inside the region asked for.
   cv::Mat part = picture.clone();
-  tof::composeLabelOverlay(part, painted, predicted, cv::Mat(), looks, cv::Rect(1, 0, 2, 2));
+  tof::imaging::composeLabelOverlay(part, painted, predicted, cv::Mat(), looks, cv::Rect(1, 0, 2, 2));
   QVERIFY(part.at<cv::Vec3b>(0, 0) == keep && part.at<cv::Vec3b>(0, 1) == red3 && part.at<cv::Vec3b>(1, 2) == red6 &&
           part.at<cv::Vec3b>(1, 3) == keep);
   // On a colour image (3 x 1 here) each pixel takes the labels of the ToF pixel it shows; -1 none.
   cv::Mat colour(1, 3, CV_8UC3, cv::Scalar(100, 150, 200));
   cv::Mat owners = (cv::Mat_<int>(1, 3) << 0, -1, 5);  // ToF (0, 0) painted 1; ToF (1, 1) predicted 7
-  tof::composeLabelOverlay(colour, painted, predicted, owners, looks, cv::Rect(0, 0, 3, 1));
+  tof::imaging::composeLabelOverlay(colour, painted, predicted, owners, looks, cv::Rect(0, 0, 3, 1));
   QVERIFY(colour.at<cv::Vec3b>(0, 0) == red6 && colour.at<cv::Vec3b>(0, 1) == keep && colour.at<cv::Vec3b>(0, 2) == black25);
 }
 

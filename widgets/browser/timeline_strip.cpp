@@ -116,7 +116,7 @@ void TimelineStrip::requestThumbnails() {
       try {
         const cv::Mat depth = reader->readDepth(f);
         cv::Mat small;
-        cv::resize(renderDepth(depth, percentileWindow(depth)), small, cv::Size(size.width(), size.height()), 0, 0,
+        cv::resize(imaging::renderDepth(depth, imaging::percentileWindow(depth)), small, cv::Size(size.width(), size.height()), 0, 0,
                    cv::INTER_AREA);
         img = toQImage(small);
       } catch (const std::exception&) {

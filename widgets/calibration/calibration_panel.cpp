@@ -516,12 +516,12 @@ void CalibrationPanel::showView(int view) {
     cv::Mat picture;
     if (!images_.empty()) {
       const cv::Mat img = readImageChecked(images_[static_cast<size_t>(c)][static_cast<size_t>(view)], {0, 0, -1, "calibration"});
-      picture = img.depth() == CV_16U ? renderGrey(img, percentileWindow(img)) : img;
+      picture = img.depth() == CV_16U ? imaging::renderGrey(img, imaging::percentileWindow(img)) : img;
       if (picture.channels() == 1) cv::cvtColor(picture, picture, cv::COLOR_GRAY2BGR);
     } else {
       if (!reader_) reader_ = std::make_unique<RecordingReader>(recording_.toStdString());  // index read once
       const Frame f = reader_->readFrame(view);
-      picture = c == 0 ? renderGrey(f.amplitude, percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
+      picture = c == 0 ? imaging::renderGrey(f.amplitude, imaging::percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
     }
     QImage img = toQImage(picture).convertToFormat(QImage::Format_RGB32);
     // Detected corners, first one larger, rows joined, as OpenCV draws them.
@@ -569,7 +569,7 @@ void CalibrationPanel::checkDepth() {
         text += tr("Save Rig stores the correction.");
         status_->setText(text);
         // The per-pixel mean residual, blue short to red long over +-2 cm.
-        image_->setImage(toQImage(renderDepth(check->meanResidual, {-0.02, 0.02}, cv::Vec3b(40, 40, 40))));
+        image_->setImage(toQImage(imaging::renderDepth(check->meanResidual, {-0.02, 0.02}, cv::Vec3b(40, 40, 40))));
         image_->setToolTip(tr("Mean ToF depth minus board plane per pixel: blue reads short, red long (+-2 cm)"));
         Q_EMIT calibrated(true, {});
       },

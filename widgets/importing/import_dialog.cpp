@@ -346,7 +346,7 @@ void ImportDialog::inspect() {
         result->plan = std::make_shared<ImportPlan>(planImport(src, opt));
         const Frame f = loadImportedFrame(*result->plan, 0);  // the first frame decodes, or we say why
         result->valid = countValidDepth(f.depth);
-        result->depth = renderDepth(f.depth, percentileWindow(f.depth));
+        result->depth = imaging::renderDepth(f.depth, imaging::percentileWindow(f.depth));
         if (!f.colour.empty()) result->colour = f.colour[0];
       },
       [this, result, key] {

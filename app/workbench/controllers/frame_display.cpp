@@ -53,9 +53,9 @@ constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
 /// opacity times the class's, a predicted one at half that, hidden classes not at all. Ids
 /// outside the table are black, as renderLabels draws them. Each id is looked up once (a
 /// 640x480 frame is redrawn on every move of the brush).
-OverlayLooks labelLooks(const ClassTable& classes, const widgets::LabelPanel& panel) {
-  return OverlayLooks([&classes, &panel, a = panel.labelOpacity()](std::uint16_t id) {
-    OverlayClassLook l;
+imaging::OverlayLooks labelLooks(const ClassTable& classes, const widgets::LabelPanel& panel) {
+  return imaging::OverlayLooks([&classes, &panel, a = panel.labelOpacity()](std::uint16_t id) {
+    imaging::OverlayClassLook l;
     if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
     if (!panel.hiddenClasses().count(id)) {
       const double o = panel.classOpacity(id);
@@ -398,9 +398,9 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
                           : stream == Stream::PreprocessedDepth ? &preprocessedDepth_
                           : stream == Stream::Amplitude         ? &s_.frame->amplitude
                                                                 : &s_.frame->confidence;
-  DisplayWindow win{lowBox_->value(), highBox_->value()};
+  imaging::DisplayWindow win{lowBox_->value(), highBox_->value()};
   if (windowed && recomputeWindow && !source->empty()) {
-    win = percentileWindow(*source, 1, 99);
+    win = imaging::percentileWindow(*source, 1, 99);
     lowBox_->blockSignals(true);
     highBox_->blockSignals(true);
     const bool metres = stream == Stream::Depth || stream == Stream::PreprocessedDepth;
@@ -413,12 +413,12 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
   }
   cv::Mat picture;
   switch (stream) {
-    case Stream::Depth: picture = renderDepth(s_.frame->depth, win); break;
+    case Stream::Depth: picture = imaging::renderDepth(s_.frame->depth, win); break;
     case Stream::Amplitude:
-      if (!s_.frame->amplitude.empty()) picture = renderGrey(s_.frame->amplitude, win);
+      if (!s_.frame->amplitude.empty()) picture = imaging::renderGrey(s_.frame->amplitude, win);
       break;
     case Stream::Confidence:
-      if (!s_.frame->confidence.empty()) picture = renderGrey(s_.frame->confidence, win);
+      if (!s_.frame->confidence.empty()) picture = imaging::renderGrey(s_.frame->confidence, win);
       break;
     case Stream::Colour: {
       const auto c = static_cast<size_t>(std::max(0, streamChoice().camera));
@@ -439,17 +439,17 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
       if (blendSlider_->value() < 100) {
         const double a = blendSlider_->value() / 100.0;
         cv::Mat blended;  // a new image: `picture` shares registeredColour_'s pixels
-        cv::addWeighted(registeredColour_, a, renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth)), 1 - a, 0, blended);
+        cv::addWeighted(registeredColour_, a, imaging::renderDepth(s_.frame->depth, imaging::percentileWindow(s_.frame->depth)), 1 - a, 0, blended);
         picture = blended;
       }
       break;
     case Stream::GroundTruth:
-      if (!s_.frame->groundTruth.empty()) picture = renderLabels(s_.frame->groundTruth, s_.recording->info().classes);
+      if (!s_.frame->groundTruth.empty()) picture = imaging::renderLabels(s_.frame->groundTruth, s_.recording->info().classes);
       break;
     case Stream::Uncertainty:
       // Entropy of the posterior: 0 bits (sure) blue to log2(classes) bits (no idea) red.
       if (!s_.shownPrediction().empty() && s_.forest.model && !s_.forest.entropy.empty())
-        picture = renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(40, 40, 40));
+        picture = imaging::renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(40, 40, 40));
       break;
     case Stream::ClassProbability:
     case Stream::Margin: {
@@ -463,16 +463,16 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
         break;
       }
       // Grey where the forest classified nothing (no depth).
-      picture = renderForestMap(stream == Stream::ClassProbability ? classProbabilityMap(s_.forest.posterior, s_.forest.label, chosen)
-                                                                   : marginMap(s_.forest.posterior, s_.forest.label),
+      picture = imaging::renderForestMap(stream == Stream::ClassProbability ? imaging::classProbabilityMap(s_.forest.posterior, s_.forest.label, chosen)
+                                                                   : imaging::marginMap(s_.forest.posterior, s_.forest.label),
                                 cv::Vec3b(40, 40, 40));
       break;
     }
     case Stream::PreprocessedDepth:
       if (preprocessedDepth_.empty()) break;
       // Kept pixels in the depth colours, removed ones in the colour of the step that removed them.
-      picture = renderDepth(preprocessedDepth_, win);
-      paintRemoved(picture, removed_);
+      picture = imaging::renderDepth(preprocessedDepth_, win);
+      imaging::paintRemoved(picture, removed_);
       break;
   }
   if (picture.empty()) Q_EMIT message(tr("This recording has no such stream"), 4000);
@@ -646,7 +646,7 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   if (pred.size() != s_.labels.size()) pred.release();
   // Painted labels where there are any, the prediction (at half the opacity) elsewhere; on a
   // colour image, those of the ToF pixel each colour pixel shows.
-  OverlayLooks looks = labelLooks(classes, *labelPanel_);
+  imaging::OverlayLooks looks = labelLooks(classes, *labelPanel_);
   const cv::Mat owners = colourCamera >= 0 ? colourOwners(colourCamera) : cv::Mat();
   const cv::Rect whole(0, 0, picture.cols, picture.rows);
   // Only the region a stroke touched, where the picture shown is this one with its overlay.
@@ -656,13 +656,13 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   if (partial && region.empty()) return;
   if (!partial) {
     picture.copyTo(composed_);
-    composeLabelOverlay(composed_, s_.labels, pred, owners, looks, whole);
+    imaging::composeLabelOverlay(composed_, s_.labels, pred, owners, looks, whole);
     shownImage_ = widgets::toQImage(composed_);
     imageView_->setImage(shownImage_);
     return;
   }
   picture(region).copyTo(composed_(region));
-  composeLabelOverlay(composed_, s_.labels, pred, owners, looks, region);
+  imaging::composeLabelOverlay(composed_, s_.labels, pred, owners, looks, region);
   // Into the shown image's own pixels (RGB), as toQImage converts the whole picture.
   cv::Mat shown(shownImage_.height(), shownImage_.width(), CV_8UC3, shownImage_.bits(), static_cast<size_t>(shownImage_.bytesPerLine()));
   cv::cvtColor(composed_(region), shown(region), cv::COLOR_BGR2RGB);
@@ -679,15 +679,15 @@ void FrameDisplay::refresh3D() {
       // (a frame before, while scrubbing); another recording's would stay on screen as this
       // one's: this one's depth colours meanwhile.
       if (registrationPending_ && cloudOf_ == s_.recording->folder()) return;
-      colours = registeredColour_.empty() || registrationPending_ ? renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth))
+      colours = registeredColour_.empty() || registrationPending_ ? imaging::renderDepth(s_.frame->depth, imaging::percentileWindow(s_.frame->depth))
                                                                    : registeredColour_;
       break;
-    case CloudColouring::Depth: colours = renderDepth(s_.frame->depth, percentileWindow(s_.frame->depth)); break;
+    case CloudColouring::Depth: colours = imaging::renderDepth(s_.frame->depth, imaging::percentileWindow(s_.frame->depth)); break;
     case CloudColouring::Amplitude:
-      if (!s_.frame->amplitude.empty()) colours = renderGrey(s_.frame->amplitude, percentileWindow(s_.frame->amplitude));
+      if (!s_.frame->amplitude.empty()) colours = imaging::renderGrey(s_.frame->amplitude, imaging::percentileWindow(s_.frame->amplitude));
       break;
     case CloudColouring::GroundTruth:
-      colours = s_.frame->groundTruth.empty() ? cv::Mat() : renderLabels(s_.frame->groundTruth, s_.recording->info().classes);
+      colours = s_.frame->groundTruth.empty() ? cv::Mat() : imaging::renderLabels(s_.frame->groundTruth, s_.recording->info().classes);
       break;
     case CloudColouring::Prediction:
     case CloudColouring::Uncertainty: {
@@ -697,8 +697,8 @@ void FrameDisplay::refresh3D() {
         break;
       }
       colours = mode == CloudColouring::Prediction
-                    ? renderLabels(pred, s_.classes())
-                    : renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(128, 128, 128));
+                    ? imaging::renderLabels(pred, s_.classes())
+                    : imaging::renderUncertainty(s_.forest.entropy, s_.forest.model->classCount(), cv::Vec3b(128, 128, 128));
       if (mode == CloudColouring::Prediction)  // classes unticked in the Labels panel stay grey here too
         for (std::uint16_t id : labelPanel_->hiddenClasses()) colours.setTo(cv::Scalar(128, 128, 128), pred == id);
       break;
@@ -707,9 +707,9 @@ void FrameDisplay::refresh3D() {
   // While painting in 3D, the painted labels over whatever the points are coloured by, as in 2D.
   if (cloudShowsLabels() && !s_.labels.empty() && colours.size() == s_.labels.size() && colours.type() == CV_8UC3 &&
       mode != CloudColouring::GroundTruth && mode != CloudColouring::Prediction) {
-    OverlayLooks looks = labelLooks(s_.classes(), *labelPanel_);
+    imaging::OverlayLooks looks = labelLooks(s_.classes(), *labelPanel_);
     colours = colours.clone();
-    composeLabelOverlay(colours, s_.labels, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, colours.cols, colours.rows));
+    imaging::composeLabelOverlay(colours, s_.labels, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, colours.cols, colours.rows));
   }
   const bool preprocessed = preprocess_->showIn3D() && !preprocessedPoints_.empty();
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : s_.points, colours);

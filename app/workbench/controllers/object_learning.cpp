@@ -50,7 +50,7 @@ cv::Mat thumbnailOf(const objects::SegmentedObject& o, const cv::Mat& depth) {
     o.colourCrop.copyTo(picture, o.colourMask);
   } else if (!o.mask.empty() && !depth.empty()) {
     const cv::Mat d = depth(o.box);
-    picture = renderDepth(d, percentileWindow(d));
+    picture = imaging::renderDepth(d, imaging::percentileWindow(d));
     picture.setTo(cv::Scalar(40, 40, 40), o.mask == 0);
   }
   if (picture.empty()) return picture;

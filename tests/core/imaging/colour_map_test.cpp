@@ -12,7 +12,7 @@ TEST(ColourMap, PercentileWindowIgnoresInvalidDepth) {
   cv::Mat depth(10, 10, CV_32FC1);
   for (int i = 0; i < 100; ++i) depth.at<float>(i / 10, i % 10) = 1.0f + 0.01f * i;  // 1.00 .. 1.99
   depth.at<float>(0, 0) = NAN;
-  const DisplayWindow w = percentileWindow(depth, 0, 100);
+  const imaging::DisplayWindow w = imaging::percentileWindow(depth, 0, 100);
   EXPECT_FLOAT_EQ(static_cast<float>(w.low), 1.01f);
   EXPECT_FLOAT_EQ(static_cast<float>(w.high), 1.99f);
 }
@@ -22,7 +22,7 @@ TEST(ColourMap, InvalidDepthIsMarkedAndTheScaleRunsCoolToWarm) {
   depth.at<float>(0, 0) = 1.0f;
   depth.at<float>(0, 1) = NAN;
   depth.at<float>(0, 2) = 2.0f;
-  const cv::Mat img = renderDepth(depth, {1.0, 2.0});
+  const cv::Mat img = imaging::renderDepth(depth, {1.0, 2.0});
   EXPECT_EQ(img.at<cv::Vec3b>(0, 1), cv::Vec3b(255, 0, 255));
   // Turbo: near is blue-ish (B > R), far is red-ish (R > B).
   EXPECT_GT(img.at<cv::Vec3b>(0, 0)[0], img.at<cv::Vec3b>(0, 0)[2]);
@@ -34,7 +34,7 @@ TEST(ColourMap, LabelsTakeTheirClassColour) {
   t.add(ClassInfo{4, "cup", Rgb{10, 20, 30}});
   cv::Mat l(1, 2, CV_16UC1, cv::Scalar(0));
   l.at<std::uint16_t>(0, 1) = 4;
-  const cv::Mat img = renderLabels(l, t);
+  const cv::Mat img = imaging::renderLabels(l, t);
   EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
   EXPECT_EQ(img.at<cv::Vec3b>(0, 1), cv::Vec3b(30, 20, 10));
 }

@@ -14,8 +14,8 @@ namespace tof {
 namespace {
 
 // Class 1 red, painted at 0.6, predicted at 0.3; class 2 hidden (weights 0); class 7 unknown (black).
-OverlayClassLook knownLooks(std::uint16_t id) {
-  OverlayClassLook l;
+imaging::OverlayClassLook knownLooks(std::uint16_t id) {
+  imaging::OverlayClassLook l;
   if (id == 1) l.colour = cv::Vec3b(0, 0, 255), l.painted = 0.6, l.predicted = 0.3;
   if (id == 7) l.painted = 0.5, l.predicted = 0.25;
   return l;
@@ -27,8 +27,8 @@ TEST(LabelOverlay, BlendsPaintedOverPredictedWithEachClassLook) {
   cv::Mat picture(2, 4, CV_8UC3, cv::Scalar(100, 150, 200));
   const cv::Mat painted = (cv::Mat_<std::uint16_t>(2, 4) << 1, 0, 2, 7, 0, 0, 1, 0);
   const cv::Mat predicted = (cv::Mat_<std::uint16_t>(2, 4) << 2, 1, 1, 1, 0, 7, 2, 1);
-  OverlayLooks looks(knownLooks);
-  composeLabelOverlay(picture, painted, predicted, cv::Mat(), looks, cv::Rect(0, 0, 4, 2));
+  imaging::OverlayLooks looks(knownLooks);
+  imaging::composeLabelOverlay(picture, painted, predicted, cv::Mat(), looks, cv::Rect(0, 0, 4, 2));
   // round((1 - w) v + w c): 0.4 * 200 + 0.6 * 255 = 233, 0.7 * 150 = 105, 0.75 * 150 + 0.5 = 113 ...
   const cv::Vec3b want[2][4] = {{red6, red3, keep, black5}, {keep, black25, red6, red3}};
   for (int y = 0; y < 2; ++y)
@@ -37,25 +37,25 @@ TEST(LabelOverlay, BlendsPaintedOverPredictedWithEachClassLook) {
 
 TEST(LabelOverlay, DrawsOnlyInsideTheRegionAndTheLabelsWithoutAPrediction) {
   const cv::Mat painted = (cv::Mat_<std::uint16_t>(2, 4) << 1, 0, 2, 7, 0, 0, 1, 0);
-  OverlayLooks looks(knownLooks);
+  imaging::OverlayLooks looks(knownLooks);
   cv::Mat picture(2, 4, CV_8UC3, cv::Scalar(100, 150, 200));
-  composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(2, 0, 10, 10));  // clipped to the picture
+  imaging::composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(2, 0, 10, 10));  // clipped to the picture
   const cv::Vec3b want[2][4] = {{keep, keep, keep, black5}, {keep, keep, red6, keep}};
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) EXPECT_EQ(picture.at<cv::Vec3b>(y, x), want[y][x]) << x << ", " << y;
   const cv::Mat before = picture.clone();
-  composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(10, 10, 2, 2));  // outside: nothing
+  imaging::composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(10, 10, 2, 2));  // outside: nothing
   EXPECT_EQ(cv::norm(picture, before, cv::NORM_INF), 0);
 }
 
 TEST(LabelOverlay, AColourImageTakesTheLabelsOfTheToFPixelEachPixelShows) {
   const cv::Mat painted = (cv::Mat_<std::uint16_t>(2, 4) << 1, 0, 2, 7, 0, 0, 1, 0);
   const cv::Mat predicted = (cv::Mat_<std::uint16_t>(2, 4) << 2, 1, 1, 1, 0, 7, 2, 1);
-  OverlayLooks looks(knownLooks);
+  imaging::OverlayLooks looks(knownLooks);
   cv::Mat colour(1, 4, CV_8UC3, cv::Scalar(100, 150, 200));
   // ToF (0, 0) painted 1; none; ToF (1, 1) predicted 7; an index past the grid shows nothing.
   const cv::Mat owners = (cv::Mat_<int>(1, 4) << 0, -1, 5, 8);
-  composeLabelOverlay(colour, painted, predicted, owners, looks, cv::Rect(0, 0, 4, 1));
+  imaging::composeLabelOverlay(colour, painted, predicted, owners, looks, cv::Rect(0, 0, 4, 1));
   EXPECT_EQ(colour.at<cv::Vec3b>(0, 0), red6);
   EXPECT_EQ(colour.at<cv::Vec3b>(0, 1), keep);
   EXPECT_EQ(colour.at<cv::Vec3b>(0, 2), black25);
@@ -71,13 +71,13 @@ TEST(LabelOverlay, TablesGiveTheBytesOfTheBlendInDouble) {
   rng.fill(painted, cv::RNG::UNIFORM, 0, 6);
   const cv::Vec3b colours[6] = {{0, 0, 0}, {0, 0, 255}, {30, 200, 10}, {255, 255, 255}, {90, 17, 133}, {1, 2, 3}};
   const double weight[6] = {0, 0.35 * 0.8, 0.35, 0.7 * 0.55, 1.0, 0};
-  OverlayLooks looks([&](std::uint16_t id) {
-    OverlayClassLook l;
+  imaging::OverlayLooks looks([&](std::uint16_t id) {
+    imaging::OverlayClassLook l;
     l.colour = colours[id], l.painted = weight[id];
     return l;
   });
   cv::Mat got = picture.clone();
-  composeLabelOverlay(got, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, 64, 48));
+  imaging::composeLabelOverlay(got, painted, cv::Mat(), cv::Mat(), looks, cv::Rect(0, 0, 64, 48));
   for (int y = 0; y < picture.rows; ++y)
     for (int x = 0; x < picture.cols; ++x) {
       const std::uint16_t id = painted.at<std::uint16_t>(y, x);
@@ -90,15 +90,15 @@ TEST(LabelOverlay, TablesGiveTheBytesOfTheBlendInDouble) {
 }
 
 TEST(LabelOverlay, WrongTypesOrSizesAreRefused) {
-  OverlayLooks looks(knownLooks);
+  imaging::OverlayLooks looks(knownLooks);
   cv::Mat picture(2, 4, CV_8UC3, cv::Scalar::all(0)), grey(2, 4, CV_8UC1, cv::Scalar(0));
   const cv::Mat painted(2, 4, CV_16UC1, cv::Scalar(1)), small(1, 4, CV_16UC1, cv::Scalar(1));
   const cv::Rect all(0, 0, 4, 2);
-  EXPECT_THROW(composeLabelOverlay(grey, painted, cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
-  EXPECT_THROW(composeLabelOverlay(picture, cv::Mat(2, 4, CV_32SC1), cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
-  EXPECT_THROW(composeLabelOverlay(picture, small, cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
-  EXPECT_THROW(composeLabelOverlay(picture, painted, small, cv::Mat(), looks, all), InvalidArgumentError);
-  EXPECT_THROW(composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(1, 4, CV_32SC1, cv::Scalar(0)), looks, all), InvalidArgumentError);
+  EXPECT_THROW(imaging::composeLabelOverlay(grey, painted, cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
+  EXPECT_THROW(imaging::composeLabelOverlay(picture, cv::Mat(2, 4, CV_32SC1), cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
+  EXPECT_THROW(imaging::composeLabelOverlay(picture, small, cv::Mat(), cv::Mat(), looks, all), InvalidArgumentError);
+  EXPECT_THROW(imaging::composeLabelOverlay(picture, painted, small, cv::Mat(), looks, all), InvalidArgumentError);
+  EXPECT_THROW(imaging::composeLabelOverlay(picture, painted, cv::Mat(), cv::Mat(1, 4, CV_32SC1, cv::Scalar(0)), looks, all), InvalidArgumentError);
 }
 
 // A 2 x 2 posterior over three classes; (1, 0) unclassified.
@@ -113,18 +113,18 @@ cv::Mat knownPosterior() {
 const cv::Mat knownLabel = (cv::Mat_<std::uint16_t>(2, 2) << 1, 4, 0, 4);
 
 TEST(ForestMaps, ClassProbabilityIsTheClassChannelWhereTheForestClassified) {
-  const cv::Mat p = classProbabilityMap(knownPosterior(), knownLabel, 1);
+  const cv::Mat p = imaging::classProbabilityMap(knownPosterior(), knownLabel, 1);
   ASSERT_EQ(p.type(), CV_32FC1);
   ASSERT_EQ(p.size(), cv::Size(2, 2));
   EXPECT_FLOAT_EQ(p.at<float>(0, 0), 0.2f);
   EXPECT_FLOAT_EQ(p.at<float>(0, 1), 0.4f);
   EXPECT_TRUE(std::isnan(p.at<float>(1, 0)));
   EXPECT_FLOAT_EQ(p.at<float>(1, 1), 0.5f);
-  EXPECT_FLOAT_EQ(classProbabilityMap(knownPosterior(), knownLabel, 2).at<float>(1, 1), 0.3f);
+  EXPECT_FLOAT_EQ(imaging::classProbabilityMap(knownPosterior(), knownLabel, 2).at<float>(1, 1), 0.3f);
 }
 
 TEST(ForestMaps, MarginIsTheBestLessTheSecond) {
-  const cv::Mat m = marginMap(knownPosterior(), knownLabel);
+  const cv::Mat m = imaging::marginMap(knownPosterior(), knownLabel);
   ASSERT_EQ(m.type(), CV_32FC1);
   EXPECT_FLOAT_EQ(m.at<float>(0, 0), 0.7f - 0.2f);
   EXPECT_FLOAT_EQ(m.at<float>(0, 1), 0.0f);
@@ -140,7 +140,7 @@ TEST(ForestMaps, MarginGivesTheBytesOfTheLoopPerPixel) {
     rng.fill(posterior, cv::RNG::UNIFORM, 0.0, 1.0);
     rng.fill(label, cv::RNG::UNIFORM, 0, 3);
     posterior.ptr<float>(2)[5 * classes] = NAN;  // a NaN is passed over, as it was
-    const cv::Mat m = marginMap(posterior, label);
+    const cv::Mat m = imaging::marginMap(posterior, label);
     for (int y = 0; y < label.rows; ++y)
       for (int x = 0; x < label.cols; ++x) {
         if (!label.at<std::uint16_t>(y, x)) {
@@ -162,49 +162,49 @@ TEST(ForestMaps, ReadAViewOfABiggerPosterior) {
   knownPosterior().copyTo(big(cv::Rect(1, 1, 2, 2)));
   const cv::Mat view = big(cv::Rect(1, 1, 2, 2));  // rows not continuous
   ASSERT_FALSE(view.isContinuous());
-  EXPECT_EQ(cv::norm(marginMap(view, knownLabel), marginMap(knownPosterior(), knownLabel), cv::NORM_INF), 0);
-  EXPECT_FLOAT_EQ(classProbabilityMap(view, knownLabel, 0).at<float>(0, 0), 0.7f);
+  EXPECT_EQ(cv::norm(imaging::marginMap(view, knownLabel), imaging::marginMap(knownPosterior(), knownLabel), cv::NORM_INF), 0);
+  EXPECT_FLOAT_EQ(imaging::classProbabilityMap(view, knownLabel, 0).at<float>(0, 0), 0.7f);
 }
 
 TEST(ForestMaps, EmptyWithoutAPosteriorAndRefuseWhatDoesNotFit) {
-  EXPECT_TRUE(classProbabilityMap(cv::Mat(), cv::Mat(), 0).empty());
-  EXPECT_TRUE(marginMap(cv::Mat(), cv::Mat()).empty());
+  EXPECT_TRUE(imaging::classProbabilityMap(cv::Mat(), cv::Mat(), 0).empty());
+  EXPECT_TRUE(imaging::marginMap(cv::Mat(), cv::Mat()).empty());
   const cv::Mat posterior = knownPosterior();
-  EXPECT_THROW(marginMap(posterior, cv::Mat(3, 2, CV_16UC1, cv::Scalar(1))), InvalidArgumentError);
-  EXPECT_THROW(marginMap(posterior, cv::Mat()), InvalidArgumentError);
-  EXPECT_THROW(marginMap(posterior, cv::Mat(2, 2, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
-  EXPECT_THROW(marginMap(cv::Mat(2, 2, CV_64FC3, cv::Scalar::all(0)), knownLabel), InvalidArgumentError);
-  EXPECT_THROW(classProbabilityMap(posterior, knownLabel, 3), InvalidArgumentError);
-  EXPECT_THROW(classProbabilityMap(posterior, knownLabel, -1), InvalidArgumentError);
+  EXPECT_THROW(imaging::marginMap(posterior, cv::Mat(3, 2, CV_16UC1, cv::Scalar(1))), InvalidArgumentError);
+  EXPECT_THROW(imaging::marginMap(posterior, cv::Mat()), InvalidArgumentError);
+  EXPECT_THROW(imaging::marginMap(posterior, cv::Mat(2, 2, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
+  EXPECT_THROW(imaging::marginMap(cv::Mat(2, 2, CV_64FC3, cv::Scalar::all(0)), knownLabel), InvalidArgumentError);
+  EXPECT_THROW(imaging::classProbabilityMap(posterior, knownLabel, 3), InvalidArgumentError);
+  EXPECT_THROW(imaging::classProbabilityMap(posterior, knownLabel, -1), InvalidArgumentError);
 }
 
 TEST(ForestMaps, RenderedOnTheDepthScaleWithTheirOwnRange) {
-  const cv::Mat m = marginMap(knownPosterior(), knownLabel);
+  const cv::Mat m = imaging::marginMap(knownPosterior(), knownLabel);
   const cv::Vec3b grey(40, 40, 40);
-  const cv::Mat picture = renderForestMap(m, grey);
-  EXPECT_EQ(cv::norm(picture, renderDepth(m, {0.0, 1.0}, grey), cv::NORM_INF), 0);
+  const cv::Mat picture = imaging::renderForestMap(m, grey);
+  EXPECT_EQ(cv::norm(picture, imaging::renderDepth(m, {0.0, 1.0}, grey), cv::NORM_INF), 0);
   EXPECT_EQ(picture.at<cv::Vec3b>(1, 0), grey);
   cv::Mat entropy = (cv::Mat_<float>(1, 3) << 0.0f, NAN, 1.5f);
-  EXPECT_EQ(cv::norm(renderUncertainty(entropy, 5, grey), renderDepth(entropy, {0.0, std::log2(5.0)}, grey), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(imaging::renderUncertainty(entropy, 5, grey), imaging::renderDepth(entropy, {0.0, std::log2(5.0)}, grey), cv::NORM_INF), 0);
   // Fewer than two classes: the scale still spans one bit.
-  EXPECT_EQ(cv::norm(renderUncertainty(entropy, 1, grey), renderDepth(entropy, {0.0, 1.0}, grey), cv::NORM_INF), 0);
-  EXPECT_EQ(renderUncertainty(entropy, 5, grey).at<cv::Vec3b>(0, 1), grey);
+  EXPECT_EQ(cv::norm(imaging::renderUncertainty(entropy, 1, grey), imaging::renderDepth(entropy, {0.0, 1.0}, grey), cv::NORM_INF), 0);
+  EXPECT_EQ(imaging::renderUncertainty(entropy, 5, grey).at<cv::Vec3b>(0, 1), grey);
 }
 
 TEST(RemovedPixels, EachReasonInItsColour) {
   // The codes are core/preprocess's (imaging does not include it).
-  EXPECT_EQ(removedColour(static_cast<unsigned char>(Removed::NoDepth)), cv::Vec3b(255, 0, 255));
-  EXPECT_EQ(removedColour(static_cast<unsigned char>(Removed::LowAmplitude)), cv::Vec3b(160, 60, 0));
-  EXPECT_EQ(removedColour(static_cast<unsigned char>(Removed::JumpEdge)), cv::Vec3b(0, 215, 255));
-  EXPECT_EQ(removedColour(static_cast<unsigned char>(Removed::Kept)), cv::Vec3b(0, 0, 0));
-  EXPECT_EQ(removedColour(200), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::NoDepth)), cv::Vec3b(255, 0, 255));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::LowAmplitude)), cv::Vec3b(160, 60, 0));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::JumpEdge)), cv::Vec3b(0, 215, 255));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::Kept)), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(imaging::removedColour(200), cv::Vec3b(0, 0, 0));
 }
 
 TEST(RemovedPixels, PaintedOverTheDepthPictureKeptOnesStay) {
   cv::Mat picture(1, 5, CV_8UC3, cv::Scalar(1, 2, 3));
   const cv::Mat removed = (cv::Mat_<unsigned char>(1, 5) << 0, static_cast<unsigned char>(Removed::NoDepth),
                            static_cast<unsigned char>(Removed::LowAmplitude), static_cast<unsigned char>(Removed::JumpEdge), 9);
-  paintRemoved(picture, removed);
+  imaging::paintRemoved(picture, removed);
   EXPECT_EQ(picture.at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));
   EXPECT_EQ(picture.at<cv::Vec3b>(0, 1), cv::Vec3b(255, 0, 255));
   EXPECT_EQ(picture.at<cv::Vec3b>(0, 2), cv::Vec3b(160, 60, 0));
@@ -214,12 +214,12 @@ TEST(RemovedPixels, PaintedOverTheDepthPictureKeptOnesStay) {
 
 TEST(RemovedPixels, NothingRemovedPaintsNothingAndWrongSizesAreRefused) {
   cv::Mat picture(2, 3, CV_8UC3, cv::Scalar(1, 2, 3));
-  paintRemoved(picture, cv::Mat());
+  imaging::paintRemoved(picture, cv::Mat());
   EXPECT_EQ(cv::countNonZero(picture.reshape(1) != cv::Mat(2, 3, CV_8UC3, cv::Scalar(1, 2, 3)).reshape(1)), 0);
-  EXPECT_THROW(paintRemoved(picture, cv::Mat(3, 2, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
-  EXPECT_THROW(paintRemoved(picture, cv::Mat(2, 3, CV_16UC1, cv::Scalar(1))), InvalidArgumentError);
+  EXPECT_THROW(imaging::paintRemoved(picture, cv::Mat(3, 2, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
+  EXPECT_THROW(imaging::paintRemoved(picture, cv::Mat(2, 3, CV_16UC1, cv::Scalar(1))), InvalidArgumentError);
   cv::Mat grey(2, 3, CV_8UC1, cv::Scalar(0));
-  EXPECT_THROW(paintRemoved(grey, cv::Mat(2, 3, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
+  EXPECT_THROW(imaging::paintRemoved(grey, cv::Mat(2, 3, CV_8UC1, cv::Scalar(1))), InvalidArgumentError);
 }
 
 }  // namespace
