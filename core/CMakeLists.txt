@@ -33,6 +33,7 @@ add_library(tof_core STATIC
   project/label_recovery.cpp
   project/label_export.cpp
   project/project_setup.cpp
+  project/project_lock.cpp
   project/class_edits.cpp
   edit/edit_history.cpp
   importers/import_plan.cpp

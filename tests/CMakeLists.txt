@@ -29,6 +29,8 @@ add_executable(tof_core_tests
   core/exporters/cloud_export_test.cpp
   core/project/project_test.cpp
   core/project/project_setup_test.cpp
+  core/project/project_lock_test.cpp
+  core/project/manifest_bad_input_test.cpp
   core/project/class_edits_test.cpp
   core/labels/label_edit_test.cpp
   core/labels/label_journal_test.cpp
@@ -149,6 +151,15 @@ foreach(fn strokeInProgressIsRecoveredFromTheJournal journalThatCannotBeMadeIsSa
   set_tests_properties(label_journal_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()
 
+# A project the workbench cannot own (issue 21's bad input): a read-only folder, a project another
+# program holds; one CTest entry per test function.
+add_executable(tof_project_folder_gui_tests app/project_folder_gui_test.cpp)
+target_link_libraries(tof_project_folder_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+foreach(fn readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays)
+  add_test(NAME project_folder_gui_${fn} COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_project_folder_gui_tests> ${fn})
+  set_tests_properties(project_folder_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
+endforeach()
+
 # Tuning forests visually: parameter sweeps (widgets/forest/sweep_panel, controllers/sweep_controller)
 # and the decision path under the cursor.
 add_executable(tof_tuning_gui_tests app/tuning_test.cpp)
@@ -190,6 +201,15 @@ endforeach()
 add_test(NAME tofworkbench_command_line
   COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/tofworkbench_test.sh $<TARGET_FILE:tofworkbench> ${TOF_SCREENSHOT_DIR})
 set_tests_properties(tofworkbench_command_line PROPERTIES LABELS gui TIMEOUT 300)
+
+# Bad input around a whole project (issue 21): two workbenches on one project, paths with spaces
+# and non-ASCII characters, newer versions, a read-only folder; tofcli and tofworkbench as
+# separate processes, one CTest entry per part.
+foreach(part lock path newer readonly)
+  add_test(NAME project_bad_input_${part} COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/project_bad_input_test.sh
+    $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> ${part})
+  set_tests_properties(project_bad_input_${part} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
 
 add_test(NAME startup_libraries COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/startup_libraries_test.sh
   $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench>)

@@ -3031,6 +3031,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
             <numerusform>Wiederhergestellt, was beim Beenden der Workbench nicht gespeichert war: %n Bearbeitungen auf %1. Sie sind jetzt gespeichert.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>This project&apos;s folder cannot be written (%1): nothing painted could be saved. File &gt; Save Project As makes a copy you can paint in.</source>
+        <translation>Der Ordner dieses Projekts ist nicht beschreibbar (%1): Gemaltes könnte nicht gespeichert werden. Datei &gt; Projekt speichern unter legt eine Kopie an, in der Sie malen können.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::LoadObjectModelReaction</name>
@@ -3769,6 +3773,18 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
     <message>
         <source>Opened %1. %2</source>
         <translation>%1 geöffnet. %2</translation>
+    </message>
+    <message>
+        <source>%1 is open in another program: %2 (pid %3 on host %4, since %5). Close it there first: two windows writing one project would overwrite each other&apos;s labels. Nothing was changed.</source>
+        <translation>%1 ist in einem anderen Programm geöffnet: %2 (PID %3 auf Rechner %4, seit %5). Schließen Sie es dort zuerst: Zwei Fenster, die in ein Projekt schreiben, würden sich gegenseitig die Labels überschreiben. Es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <source>%1 is open in another program (its lock file %2 does not say which). Close it there first: two windows writing one project would overwrite each other&apos;s labels. Nothing was changed.</source>
+        <translation>%1 ist in einem anderen Programm geöffnet (seine Sperrdatei %2 sagt nicht, in welchem). Schließen Sie es dort zuerst: Zwei Fenster, die in ein Projekt schreiben, würden sich gegenseitig die Labels überschreiben. Es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <source>Its folder cannot be written (%1): you can look at everything, but nothing painted, no class and no model can be saved in it. File &gt; Save Project As makes a copy that can.</source>
+        <translation>Sein Ordner ist nicht beschreibbar (%1): Sie können alles ansehen, aber weder Gemaltes noch Klassen noch Modelle können darin gespeichert werden. Datei &gt; Projekt speichern unter legt eine Kopie an, in der das geht.</translation>
     </message>
 </context>
 <context>

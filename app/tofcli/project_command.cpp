@@ -12,6 +12,7 @@
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 #include "core/project/project.h"
+#include "core/project/project_lock.h"
 #include "core/project/project_setup.h"
 
 namespace tofcli {
@@ -93,6 +94,8 @@ void registerProject(CLI::App& app) {
   add->add_option("recordings", a->recordings, "Recording folders (tofcli import makes them from other formats)")->required();
   add->footer("Every recording is checked before the project changes; a recording removed earlier gets its labels back.");
   add->callback([a] {
+    // Not while a workbench (or another tofcli) writes the project: ProjectInUseError names it.
+    const auto lock = tof::lockProjectForWriting(a->folder, "tofcli project add");
     tof::Project p = tof::loadProject(a->folder);
     // Open them all first, and refuse one given twice, so that a bad list leaves the project as it was.
     std::set<std::string> seen;
@@ -127,6 +130,7 @@ void registerProject(CLI::App& app) {
   remove->add_option("folder", r->folder, "Project folder")->required();
   remove->add_option("id", r->id, "Recording id (tofcli project list shows them)")->required();
   remove->callback([r] {
+    const auto lock = tof::lockProjectForWriting(r->folder, "tofcli project remove");
     tof::Project p = tof::loadProject(r->folder);
     tof::removeRecording(p, r->id);
     std::printf("removed '%s' from '%s'; its labels stay in %s until you delete them\n", r->id.c_str(), p.name.c_str(),
@@ -139,6 +143,7 @@ void registerProject(CLI::App& app) {
   relocate->add_option("id", m->id, "Recording id")->required();
   relocate->add_option("recording", m->to, "Where the recording is now")->required();
   relocate->callback([m] {
+    const auto lock = tof::lockProjectForWriting(m->folder, "tofcli project relocate");
     tof::Project p = tof::loadProject(m->folder);
     tof::relocateRecording(p, m->id, m->to);
     std::printf("'%s' now reads %s\n", m->id.c_str(), m->to.c_str());

@@ -17,6 +17,7 @@
 #include "core/features/recording_features.h"
 #include "core/forest/sweep.h"
 #include "core/io/image_io.h"
+#include "core/project/project_lock.h"
 #include "core/serial/atomic_file.h"
 
 namespace tofcli {
@@ -90,10 +91,12 @@ void registerSweep(CLI::App& app) {
     options.frames = parseFrameList(o->frames);
     options.holdOutEvery = o->holdOutEvery;
     options.software = softwareVersion("sweep");
+    std::unique_ptr<tof::ProjectLock> lock;
     if (o->keepModels) {
       if (!tof::features::isProjectInput(o->input))
         throw tof::InvalidArgumentError("--keep-models keeps models in a project's models/, and " + o->input + " is not a project");
       options.keepModelsIn = o->input;
+      lock = tof::lockProjectForWriting(o->input, "tofcli sweep --keep-models");  // held to the end
     }
     for (const auto* p : {&o->csv, &o->json, &o->svg, &o->png})
       if (!p->empty()) checkWritable(*p);

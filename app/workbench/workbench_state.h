@@ -71,6 +71,9 @@ struct WorkbenchState {
 
   cv::Mat labels;               // painted labels of the frame shown (CV_16UC1, ToF grid)
   bool labelsReadable = false;  // false: the label file is damaged; painting would overwrite it
+  /// Why the open project's folder cannot be written ("Read-only file system"); empty: it can.
+  /// Painting is off then (nothing painted could be kept); Save Project As makes a copy that can.
+  std::string projectReadOnly;
 
   ForestView forest;
   ObjectsView objects;  // written by the objects controller

@@ -185,10 +185,14 @@ bool LabellingController::hasPaintedLabels(int frame) {
 
 void LabellingController::updatePaintMode() {
   const auto stream = display_->stream();
-  const bool canPaint = s_.project && s_.labelsReadable && !editsWait();
+  const bool canPaint = s_.project && s_.labelsReadable && !editsWait() && s_.projectReadOnly.empty();
   labelPanel_->setEnabledForPainting(
       canPaint,
-      s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
+      s_.project && !s_.projectReadOnly.empty()
+          ? tr("This project's folder cannot be written (%1): nothing painted could be saved. File > Save Project As "
+               "makes a copy you can paint in.")
+                .arg(fromStd(s_.projectReadOnly))
+      : s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
                              : tr("Add a recording to the project to paint on it (File > Add Recording to Project)."))
                : tr("Labels belong to a project: make one for this recording (one click below), open a project, or File > New Project."),
       !s_.project && s_.recording, s_.project && !s_.recording);

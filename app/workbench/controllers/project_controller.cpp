@@ -28,6 +28,7 @@
 #include "core/io/recording.h"
 #include "core/memory/allocator.h"
 #include "core/project/project.h"
+#include "core/project/project_lock.h"
 #include "core/project/project_setup.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/browser/frame_browser.h"
@@ -89,6 +90,8 @@ ProjectController::ProjectController(WorkbenchState& state, Parts parts, QObject
   connect(recordingBox_, qOverload<int>(&QComboBox::activated), this, &ProjectController::selectRecording);
 }
 
+ProjectController::~ProjectController() = default;
+
 void ProjectController::setRecordingChooserAction(QAction* action) {
   recordingAction_ = action;
   recordingAction_->setVisible(false);
@@ -110,6 +113,28 @@ bool ProjectController::openPath(const QString& path) {
   try {
     if (fs::exists(projectManifestPath(p))) {
       auto project = std::make_unique<Project>(loadProject(p));
+      // One writer of a project: another window (or tofcli) that has it is named, and nothing
+      // here changes. Opened again in this window, the lock held stays.
+      std::error_code same;
+      const bool reopened = lock_ && lock_->held() && fs::equivalent(lock_->folder(), p, same);
+      std::unique_ptr<ProjectLock> lock;
+      if (!reopened) {
+        lock = std::make_unique<ProjectLock>(p, "tofworkbench");
+        if (lock->outcome() == ProjectLock::Outcome::InUse) {
+          const ProjectLockHolder& h = lock->holder();
+          Q_EMIT failed(tr("Cannot open"),
+                        h.known() ? tr("%1 is open in another program: %2 (pid %3 on host %4, since %5). Close it there first: "
+                                       "two windows writing one project would overwrite each other's labels. Nothing was changed.")
+                                        .arg(path, fromStd(h.program))
+                                        .arg(h.pid)
+                                        .arg(fromStd(h.host), fromStd(h.sinceUtc))
+                                  : tr("%1 is open in another program (its lock file %2 does not say which). Close it there "
+                                       "first: two windows writing one project would overwrite each other's labels. Nothing "
+                                       "was changed.")
+                                        .arg(path, fromStd(projectLockPath(p))));
+          return false;
+        }
+      }
       // The first recording that opens is shown; one that moved does not keep the project shut.
       std::unique_ptr<RecordingReader> reader;
       int index = 0;
@@ -135,7 +160,16 @@ bool ProjectController::openPath(const QString& path) {
       missing = problems.join("; ");
       releaseShownRecording();  // a stroke in progress is saved into the project it was painted in
       s_.project = std::move(project);
-      journalNote = labelling_->openJournal(*s_.project);  // before a frame's labels are read
+      if (!reopened) lock_ = std::move(lock);
+      s_.projectReadOnly = lock_->outcome() == ProjectLock::Outcome::ReadOnly ? lock_->problem() : std::string();
+      if (s_.projectReadOnly.empty()) {
+        journalNote = labelling_->openJournal(*s_.project);  // before a frame's labels are read
+      } else {
+        labelling_->closeJournal();  // nothing could be written: no journal, no recovery into it
+        journalNote = tr("Its folder cannot be written (%1): you can look at everything, but nothing painted, no class "
+                         "and no model can be saved in it. File > Save Project As makes a copy that can.")
+                          .arg(fromStd(s_.projectReadOnly));
+      }
       s_.recordingIndex = index;
       undo_->clear();
       labelPanel_->setClasses(s_.project->classes);
@@ -149,6 +183,8 @@ bool ProjectController::openPath(const QString& path) {
       auto reader = openRecordingChecked(p);
       releaseShownRecording();
       s_.project.reset();
+      lock_.reset();
+      s_.projectReadOnly.clear();
       labelling_->closeJournal();
       s_.recordingIndex = 0;
       undo_->clear();

@@ -18,6 +18,7 @@ class QWidget;
 
 namespace tof {
 class ClassTable;
+class ProjectLock;
 class RecordingReader;
 struct Rig;
 }  // namespace tof
@@ -53,6 +54,7 @@ class ProjectController : public QObject {
     QWidget* window;     ///< parent of dialogs
   };
   ProjectController(WorkbenchState& state, Parts parts, QObject* parent);
+  ~ProjectController() override;
 
   /// The tool bar's recording chooser (shown by `action` when the project has several).
   QComboBox* recordingChooser() const { return recordingBox_; }
@@ -131,6 +133,8 @@ class ProjectController : public QObject {
   widgets::LabelPanel* labelPanel_;
   QLabel* frameLabel_;
   QWidget* window_;
+  /// The open project's lock (core/project/project_lock.h): one writer of a project at a time.
+  std::unique_ptr<ProjectLock> lock_;
   QComboBox* recordingBox_ = nullptr;
   QAction* recordingAction_ = nullptr;
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under

@@ -1,0 +1,174 @@
+// A project the workbench cannot own (issue 21's bad input), under Xvfb:
+// - a read-only project folder opens, says its folder cannot be written and why, keeps painting
+//   off (nothing painted could be kept), changes no file; Save Project As makes a copy to paint in;
+// - a project another program holds (its lock, core/project/project_lock.h) is refused naming the
+//   holder, and the project shown stays open as it was; let go, it opens.
+// Two workbench processes and a SIGKILLed holder: tests/app/project_bad_input_test.sh (lock).
+#include <QApplication>
+#include <QLabel>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+#include <filesystem>
+#include <unistd.h>
+
+#include "app/workbench/main_window.h"
+#include "core/project/project.h"
+#include "core/project/project_lock.h"
+#include "core/project/project_setup.h"
+#include "core/synth/generator.h"
+#include "tests/app/gui_test_support.h"
+#include "tests/support/read_only_folder.h"
+#include "widgets/browser/frame_browser.h"
+#include "widgets/labelling/label_panel.h"
+#include "widgets/views/frame_image_view.h"
+
+using tof::workbench::MainWindow;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Every file under `root` with its bytes, for "nothing changed".
+std::map<std::string, QByteArray> contents(const fs::path& root) {
+  std::map<std::string, QByteArray> all;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    QFile f(QString::fromStdString(e.path().string()));
+    if (f.open(QIODevice::ReadOnly)) all[e.path().lexically_relative(root).string()] = f.readAll();
+  }
+  return all;
+}
+
+/// The label panel's note saying why painting is off (empty when it is on).
+QString paintingOffNote(tof::widgets::LabelPanel* panel) {
+  for (QLabel* l : panel->findChildren<QLabel*>())
+    if (l->isVisibleTo(panel) && l->text().contains("cannot be written")) return l->text();
+  return {};
+}
+
+}  // namespace
+
+class ProjectFolderGuiTest : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase();
+  void readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn();
+  void projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays();
+  void cleanupTestCase();
+
+ private:
+  /// A project with the synthetic recording in `folder`.
+  QString makeProject(const QString& name) {
+    const std::string folder = dir_.filePath(name).toStdString();
+    tof::Project p = tof::createProject(folder, name.toStdString(), tof::classesFromNames({"background", "cup", "box"}));
+    tof::addRecording(p, recording_.toStdString());
+    return QString::fromStdString(folder);
+  }
+  bool open(const QString& folder) {
+    QSignalSpy shown(window_, &MainWindow::frameShown);
+    if (!window_->openPath(folder)) return false;
+    if (shown.isEmpty() && !shown.wait(20000)) return false;
+    window_->frameBrowser()->setCurrentFrame(0);
+    window_->openLabelling();
+    return true;
+  }
+  QTemporaryDir dir_;
+  QString recording_;
+  MainWindow* window_ = nullptr;
+};
+
+void ProjectFolderGuiTest::initTestCase() {
+  QVERIFY(dir_.isValid());
+  qApp->setProperty("tof_no_dialogs", true);
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 2;
+  recording_ = dir_.filePath("mix");
+  tof::synth::writeSyntheticRecording(s, recording_.toStdString());
+  window_ = new MainWindow;
+  window_->resize(1400, 900);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+}
+
+void ProjectFolderGuiTest::readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn() {
+  const QString project = makeProject("read-only");
+  const fs::path folder = project.toStdString();
+  const auto before = contents(folder);
+  tof::test::ReadOnlyFolder ro(folder);
+  if (!ro.ok()) QSKIP(ro.why().c_str());
+
+  QVERIFY(open(project));
+  const QString said = window_->statusBar()->currentMessage();
+  QVERIFY2(said.contains("Its folder cannot be written (") && said.contains("Save Project As makes a copy"), qPrintable(said));
+  QVERIFY2(said.contains("Read-only file system") || said.contains("Permission denied"), qPrintable(said));
+  QVERIFY(!window_->imageView()->paintMode());
+  const QString note = paintingOffNote(window_->labelPanel());
+  QVERIFY2(note.contains("This project's folder cannot be written") && note.contains("Save Project As"), qPrintable(note));
+  // A drag over the view paints nothing (it would be lost), and no file changed.
+  window_->labelPanel()->chooseClassRow(1);
+  tof::test::dragThrough(window_->imageView(), {QPoint(20, 60), QPoint(60, 64), QPoint(100, 60)});
+  QCOMPARE(cv::countNonZero(window_->labels()), 0);
+  QTRY_VERIFY(!window_->isWriting());
+  QVERIFY(contents(folder) == before);
+  QVERIFY(!fs::exists(folder / ".project.lock") && !fs::exists(folder / ".journal"));
+
+  // A copy where it can be written: painting is on there and saved there.
+  const QString copy = dir_.filePath("copy of read-only");
+  QSignalSpy saved(window_, &MainWindow::projectSaved);
+  QVERIFY(window_->saveProjectAs(copy));
+  QVERIFY(saved.wait(30000));
+  QVERIFY(saved.takeFirst().at(0).toBool());
+  QCOMPARE(QString::fromStdString(window_->project()->folder), copy);
+  window_->openLabelling();
+  QVERIFY(window_->imageView()->paintMode());
+  QVERIFY(paintingOffNote(window_->labelPanel()).isEmpty());
+  window_->labelPanel()->chooseClassRow(1);
+  const std::uint16_t cls = window_->labelPanel()->currentClass();
+  tof::test::dragThrough(window_->imageView(), {QPoint(20, 60), QPoint(60, 64), QPoint(100, 60)});
+  QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
+  const tof::Project p = tof::loadProject(copy.toStdString());
+  const std::string id = p.recordings.front().id;
+  QTRY_VERIFY_WITH_TIMEOUT(tof::hasLabels(p, id, 0) && cv::countNonZero(tof::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
+  QVERIFY(contents(folder) == before);
+}
+
+void ProjectFolderGuiTest::projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays() {
+  const QString mine = makeProject("mine"), held = makeProject("held elsewhere");
+  QVERIFY(open(mine));
+  QVERIFY(window_->imageView()->paintMode());
+  const auto before = contents(held.toStdString());
+  {
+    // Another program's lock: taken here, so the holder is this process under another name
+    // (the lock is per open file, so this process's window is refused like any other).
+    tof::ProjectLock other(held.toStdString(), "tofcli project add");
+    QVERIFY(other.held());
+    QVERIFY(!window_->openPath(held));
+    const QString error = window_->lastError();
+    QVERIFY2(error.contains(held + " is open in another program: tofcli project add (pid " + QString::number(::getpid()) + " on host ") &&
+                 error.contains("Nothing was changed"),
+             qPrintable(error));
+    // The project shown stays open, and paintable.
+    QCOMPARE(QString::fromStdString(window_->project()->folder), mine);
+    QVERIFY(window_->imageView()->paintMode());
+    QVERIFY(contents(held.toStdString()).at("project.json") == before.at("project.json"));
+  }
+  // Let go: it opens, and this window holds it now.
+  QVERIFY(open(held));
+  QCOMPARE(QString::fromStdString(window_->project()->folder), held);
+  tof::ProjectLock after(held.toStdString(), "tofcli project add");
+  QCOMPARE(static_cast<int>(after.outcome()), static_cast<int>(tof::ProjectLock::Outcome::InUse));
+  QCOMPARE(after.holder().program, std::string("tofworkbench"));
+  // And "mine", given up, can be taken by another program.
+  tof::ProjectLock mineNow(mine.toStdString(), "tofcli project add");
+  QVERIFY(mineNow.held());
+}
+
+void ProjectFolderGuiTest::cleanupTestCase() {
+  delete window_;
+  window_ = nullptr;
+}
+
+QTEST_MAIN(ProjectFolderGuiTest)
+#include "project_folder_gui_test.moc"
