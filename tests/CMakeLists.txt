@@ -205,7 +205,7 @@ set_tests_properties(tofworkbench_command_line PROPERTIES LABELS gui TIMEOUT 300
 # Bad input around a whole project (issue 21): two workbenches on one project, paths with spaces
 # and non-ASCII characters, newer versions, a read-only folder; tofcli and tofworkbench as
 # separate processes, one CTest entry per part.
-foreach(part lock path newer readonly)
+foreach(part lock path newer readonly cli)
   add_test(NAME project_bad_input_${part} COMMAND ${TOF_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/app/project_bad_input_test.sh
     $<TARGET_FILE:tofcli> $<TARGET_FILE:tofworkbench> ${part})
   set_tests_properties(project_bad_input_${part} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 300)

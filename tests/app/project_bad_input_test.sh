@@ -7,6 +7,7 @@
 #             project, train, predict, export, labels and the workbench (also under LC_ALL=C)
 #   newer     a project and a recording written by a newer version: refused naming both versions
 #   readonly  a read-only project folder: read and opened, refused writes name what, nothing changes
+#   cli       mistyped command-line values (a frame past the end, a class the data lacks, ...)
 # Usage: project_bad_input_test.sh TOFCLI TOFWORKBENCH PART (the workbench under Xvfb, as CTest runs it)
 set -u
 CLI="$1"
@@ -116,6 +117,11 @@ newer)
   cat "$T/err.txt"
   check "the workbench refuses it naming both versions" '[ $rc -eq 1 ] && grep -q "version 7; this build reads up to 1" "$T/err.txt" && [ ! -e "$T/never.png" ] && cmp -s "$P/project.json" "$T/project.before"'
   check "and takes no lock in it" '[ ! -e "$P/.project.lock" ]'
+  "$CLI" train "$P rec" --frames 0 --pool 60 --candidates 30 --trees 2 -q -o "$T/m.tofforest" > /dev/null
+  sed -i 's/^  "version": 1$/  "version": 4/' "$T/m.tofforest"
+  "$CLI" predict "$T/m.tofforest" "$P rec" --frames 1 -q -o "$T/pred" 2> "$T/err.txt"; rc=$?
+  cat "$T/err.txt"
+  check "a newer model is refused naming both versions" '[ $rc -eq 1 ] && grep -q "m.tofforest: written by a newer ToF Workbench (tofworkbench.pixel-forest version 4; this build reads up to 1)" "$T/err.txt" && [ ! -e "$T/pred" ]'
   sed -i 's/"version": *1/"version": 3/' "$P rec/recording.json"
   "$CLI" info "$P rec" 2> "$T/err.txt"; rc=$?
   cat "$T/err.txt"
@@ -144,8 +150,23 @@ readonly)
   snapshot "$P" > "$T/after.txt"
   check "nothing in it changed, no lock file was made" 'diff "$T/before.txt" "$T/after.txt" && [ ! -e "$P/.project.lock" ]'
   ;;
+cli)
+  # Command-line values a user mistypes: exit 1, the value and what is allowed named, nothing written.
+  "$CLI" synth -k object-mix -n 3 -s 3 -o "$T/rec" -q > /dev/null
+  "$CLI" render "$T/rec" -f 99 --stream depth -o "$T/x.png" 2> "$T/err.txt"; rc=$?
+  check "render of a frame past the end names the range" '[ $rc -eq 1 ] && grep -q "frame 99 is outside the recording.s 0..2" "$T/err.txt" && [ ! -e "$T/x.png" ]'
+  "$CLI" train "$T/rec" --classes background,unicorn -q -o "$T/m.tofforest" 2> "$T/err.txt"; rc=$?
+  check "train with a class the data lacks lists the classes it has" '[ $rc -eq 1 ] && grep -q "there is no class .unicorn.; the labelled data has: background, cup" "$T/err.txt" && [ ! -e "$T/m.tofforest" ]'
+  "$CLI" train "$T/rec" --frames 5-2 -q -o "$T/m.tofforest" 2> "$T/err.txt"; rc=$?
+  check "a frame range that runs backwards is named" '[ $rc -eq 1 ] && grep -q -- "--frames: range 5-2 runs backwards" "$T/err.txt" && [ ! -e "$T/m.tofforest" ]'
+  mkdir -p "$T/seq" && cp -r "$T/rec/depth" "$T/seq/"
+  "$CLI" import "$T/seq" --fx-fy-cx-cy 220,220,87.5 -o "$T/imp" 2> "$T/err.txt"; rc=$?
+  check "intrinsics of three numbers are refused before any work" '[ $rc -eq 1 ] && grep -q -- "--fx-fy-cx-cy expects four numbers \"fx,fy,cx,cy\" in pixels, got \"220,220,87.5\"" "$T/err.txt" && [ ! -e "$T/imp" ]'
+  "$CLI" synth -o "$T/sz" --tof-size 123x45 -q 2> "$T/err.txt"; rc=$?
+  check "an unsupported ToF size lists the sizes" '[ $rc -eq 1 ] && grep -q -- "--tof-size 123x45 is not supported (176x144, 640x480 or 1280x720)" "$T/err.txt" && [ ! -e "$T/sz" ]'
+  ;;
 *)
-  echo "unknown part $PART (lock, path, newer, readonly)" >&2
+  echo "unknown part $PART (lock, path, newer, readonly, cli)" >&2
   exit 2
   ;;
 esac
