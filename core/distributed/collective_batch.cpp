@@ -1,9 +1,13 @@
 #include "core/distributed/collective_batch.h"
 
+#include <sys/mman.h>
+#include <ucontext.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <new>
 #include <thread>
 
 #include "core/error/errors.h"
@@ -13,8 +17,10 @@ namespace {
 
 BatchMode gMode;
 
-thread_local const CollectiveBatch* tBatch = nullptr;  // the batch whose task this thread runs
-thread_local size_t tTask = 0;
+thread_local CollectiveBatch* tEntering = nullptr;  // the batch whose task a new context starts
+
+/// A task's stack: reserved, not committed (pages come as they are touched), a guard page below.
+constexpr size_t kStackBytes = size_t{1} << 20;
 
 /// Thrown inside the other tasks once one has failed: ends them at their next collective.
 struct Stopped {};
@@ -26,20 +32,32 @@ BatchMode batchMode() { return gMode; }
 
 struct CollectiveBatch::Slot {
   std::function<void()> fn;
-  std::thread thread;
-  std::condition_variable wake;
-  bool done = false;
+  ucontext_t context{};
+  void* stack = nullptr;
+  bool started = false, done = false;
   std::int64_t* data = nullptr;  ///< the request this task waits with
   size_t count = 0;
   bool owned = false;  ///< a reduceToOwner request
   bool owner = true;   ///< its answer
   int level = -1;
   std::exception_ptr error;
+  Slot() = default;
+  Slot(const Slot&) = delete;
+  Slot& operator=(const Slot&) = delete;
+  ~Slot() {
+    if (stack) munmap(stack, kStackBytes);
+  }
 };
 
-CollectiveBatch::CollectiveBatch(Communicator& world) : world_(world), mode_(gMode) {}
+struct CollectiveBatch::Scheduler {
+  ucontext_t context{};  ///< where run() waits while a task runs
+};
+
+CollectiveBatch::CollectiveBatch(Communicator& world) : world_(world), mode_(gMode), scheduler_(std::make_unique<Scheduler>()) {}
 
 CollectiveBatch::~CollectiveBatch() = default;
+
+bool CollectiveBatch::inTask() const { return current_ >= 0 && std::this_thread::get_id() == runner_; }
 
 void CollectiveBatch::abort(const std::string& message, int code) {
   world_.abort(message, code);
@@ -47,17 +65,17 @@ void CollectiveBatch::abort(const std::string& message, int code) {
 }
 
 void CollectiveBatch::setLevel(int level) {
-  if (tBatch == this) slots_[tTask]->level = level;
+  if (inTask()) slots_[static_cast<size_t>(current_)]->level = level;
   else world_.setLevel(level);
 }
 
 void CollectiveBatch::allreduceSum(std::int64_t* data, size_t count) {
-  if (tBatch != this || !mode_.combine) return world_.allreduceSum(data, count);
+  if (!inTask() || !mode_.combine) return world_.allreduceSum(data, count);
   post(data, count, false);
 }
 
 bool CollectiveBatch::reduceToOwner(std::int64_t* data, size_t count) {
-  if (tBatch != this || !mode_.combine || !mode_.reduceScatter) {
+  if (!inTask() || !mode_.combine || !mode_.reduceScatter) {
     allreduceSum(data, count);
     return true;
   }
@@ -65,7 +83,7 @@ bool CollectiveBatch::reduceToOwner(std::int64_t* data, size_t count) {
 }
 
 void CollectiveBatch::allgather(const std::int64_t* send, size_t count, std::int64_t* recv) {
-  if (tBatch != this || !mode_.combine) return world_.allgather(send, count, recv);
+  if (!inTask() || !mode_.combine) return world_.allgather(send, count, recv);
   const size_t all = count * static_cast<size_t>(size());
   std::vector<std::int64_t> buffer(all, 0);
   if (count) std::memcpy(buffer.data() + count * static_cast<size_t>(rank()), send, count * sizeof(std::int64_t));
@@ -74,48 +92,68 @@ void CollectiveBatch::allgather(const std::int64_t* send, size_t count, std::int
 }
 
 void CollectiveBatch::allreduceSum(double* data, size_t count) {
-  if (tBatch == this) throw InvalidArgumentError("CollectiveBatch: a task's collectives must be integer ones");
+  if (inTask()) throw InvalidArgumentError("CollectiveBatch: a task's collectives must be integer ones");
   world_.allreduceSum(data, count);
 }
 
 void CollectiveBatch::broadcast(std::string& bytes, int root) {
-  if (tBatch == this) throw InvalidArgumentError("CollectiveBatch: a task cannot broadcast");
+  if (inTask()) throw InvalidArgumentError("CollectiveBatch: a task cannot broadcast");
   world_.broadcast(bytes, root);
 }
 
 void CollectiveBatch::barrier() {
-  if (tBatch == this) throw InvalidArgumentError("CollectiveBatch: a task cannot wait at a barrier");
+  if (inTask()) throw InvalidArgumentError("CollectiveBatch: a task cannot wait at a barrier");
   world_.barrier();
 }
 
 std::unique_ptr<Communicator> CollectiveBatch::split(int color, int key) {
-  if (tBatch == this) throw InvalidArgumentError("CollectiveBatch: a task cannot split the world");
+  if (inTask()) throw InvalidArgumentError("CollectiveBatch: a task cannot split the world");
   return world_.split(color, key);
 }
 
-void CollectiveBatch::passTurnFrom(size_t task) {
-  for (size_t j = task + 1; j < slots_.size(); ++j)
-    if (!slots_[j]->done) {
-      turn_ = static_cast<long>(j);
-      slots_[j]->wake.notify_one();
-      return;
-    }
-  turn_ = -1;
-  mainWakes_.notify_one();
-}
-
 bool CollectiveBatch::post(std::int64_t* data, size_t count, bool owned) {
-  const size_t me = tTask;
-  std::unique_lock<std::mutex> lock(mutex_);
-  Slot& s = *slots_[me];
+  Slot& s = *slots_[static_cast<size_t>(current_)];
   s.data = data;
   s.count = count;
   s.owned = owned;
   s.owner = true;
-  passTurnFrom(me);
-  s.wake.wait(lock, [&] { return turn_ == static_cast<long>(me) || stopping_; });
+  swapcontext(&s.context, &scheduler_->context);  // back when the round's collective is done
   if (stopping_) throw Stopped{};
   return s.owner;
+}
+
+void CollectiveBatch::enter() {
+  CollectiveBatch* self = tEntering;
+  Slot& s = *self->slots_[static_cast<size_t>(self->current_)];
+  try {
+    s.fn();
+  } catch (const Stopped&) {
+  } catch (...) {
+    s.error = std::current_exception();
+  }
+  s.done = true;
+}  // returns to the scheduler (uc_link)
+
+void CollectiveBatch::resume(size_t task) {
+  Slot& s = *slots_[task];
+  if (!s.started) {
+    s.stack = mmap(nullptr, kStackBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
+    if (s.stack == MAP_FAILED) {
+      s.stack = nullptr;
+      throw std::bad_alloc();
+    }
+    mprotect(s.stack, 4096, PROT_NONE);  // an overflow faults instead of writing below the stack
+    getcontext(&s.context);
+    s.context.uc_stack.ss_sp = s.stack;
+    s.context.uc_stack.ss_size = kStackBytes;
+    s.context.uc_link = &scheduler_->context;
+    makecontext(&s.context, &CollectiveBatch::enter, 0);
+    s.started = true;
+  }
+  current_ = static_cast<long>(task);
+  tEntering = this;
+  swapcontext(&scheduler_->context, &s.context);  // until its next collective or its end
+  current_ = -1;
 }
 
 void CollectiveBatch::combine() {
@@ -169,94 +207,55 @@ void CollectiveBatch::combine() {
 }
 
 void CollectiveBatch::run(const std::vector<std::function<void()>>& tasks) {
-  if (tBatch == this || !slots_.empty()) throw InvalidArgumentError("CollectiveBatch::run is not reentrant");
-  // At most kThreads at once: later tasks run after the earlier ones have ended, which keeps
-  // their order (a few more messages for a level of thousands of nodes).
+  if (inTask() || !slots_.empty()) throw InvalidArgumentError("CollectiveBatch::run is not reentrant");
+  // At most kTasks at once (a stack each, 1 MB reserved): later tasks run after the earlier
+  // ones have ended, which keeps their order (a few more messages for a level that large).
   if (!mode_.combine) {  // one after the other on this thread, every collective its own
     for (const auto& task : tasks) task();
     return;
   }
-  constexpr size_t kThreads = 512;
-  if (tasks.size() > kThreads) {
-    for (size_t at = 0; at < tasks.size(); at += kThreads)
-      runAtOnce({tasks.begin() + static_cast<long>(at), tasks.begin() + static_cast<long>(std::min(tasks.size(), at + kThreads))});
+  constexpr size_t kTasks = 4096;
+  if (tasks.size() > kTasks) {
+    for (size_t at = 0; at < tasks.size(); at += kTasks)
+      runAtOnce({tasks.begin() + static_cast<long>(at), tasks.begin() + static_cast<long>(std::min(tasks.size(), at + kTasks))});
     return;
   }
   runAtOnce(tasks);
 }
 
 void CollectiveBatch::runAtOnce(const std::vector<std::function<void()>>& tasks) {
-  std::vector<Slot> slots(tasks.size());
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = false;
-    turn_ = tasks.empty() ? -1 : 0;
-    for (size_t i = 0; i < tasks.size(); ++i) {
-      slots[i].fn = tasks[i];
-      slots_.push_back(&slots[i]);
-    }
+  std::vector<std::unique_ptr<Slot>> slots;
+  for (const auto& task : tasks) {
+    slots.push_back(std::make_unique<Slot>());
+    slots.back()->fn = task;
+    slots_.push_back(slots.back().get());
   }
-  for (size_t i = 0; i < slots.size(); ++i)
-    slots[i].thread = std::thread([this, i] {
-      tBatch = this;
-      tTask = i;
-      Slot& s = *slots_[i];
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        s.wake.wait(lock, [&] { return turn_ == static_cast<long>(i) || stopping_; });
-        if (stopping_) {
-          s.done = true;
-          return;
-        }
-      }
-      try {
-        s.fn();
-      } catch (const Stopped&) {
-      } catch (...) {
-        s.error = std::current_exception();
-      }
-      std::lock_guard<std::mutex> lock(mutex_);
-      s.done = true;
-      if (s.error && !stopping_) {
-        stopping_ = true;
-        for (Slot* o : slots_) o->wake.notify_one();
-        mainWakes_.notify_one();
-      } else if (!stopping_) {
-        passTurnFrom(i);
-      }
-    });
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
+  runner_ = std::this_thread::get_id();
+  stopping_ = false;
+  std::exception_ptr failed;
+  try {
     for (;;) {
-      mainWakes_.wait(lock, [&] { return turn_ == -1 || stopping_; });
-      if (stopping_) break;
-      size_t first = slots_.size();
-      for (size_t j = 0; j < slots_.size() && first == slots_.size(); ++j)
-        if (!slots_[j]->done) first = j;
-      if (first == slots_.size()) break;  // every task has ended
-      lock.unlock();
-      try {
-        combine();
-      } catch (...) {
-        lock.lock();
-        stopping_ = true;
-        for (Slot* o : slots_) o->wake.notify_one();
-        lock.unlock();
-        for (Slot& s : slots) s.thread.join();
-        slots_.clear();
-        throw;
+      bool live = false;
+      for (size_t i = 0; i < slots_.size() && !stopping_; ++i) {
+        if (slots_[i]->done) continue;
+        resume(i);
+        if (slots_[i]->error) stopping_ = true;
+        live = live || !slots_[i]->done;
       }
-      lock.lock();
-      turn_ = static_cast<long>(first);
-      slots_[first]->wake.notify_one();
+      if (stopping_ || !live) break;
+      combine();
     }
-    if (stopping_)
-      for (Slot* o : slots_) o->wake.notify_one();
+  } catch (...) {  // the collective itself, or a task's stack
+    failed = std::current_exception();
   }
-  for (Slot& s : slots) s.thread.join();
+  // Stopped: the tasks that wait in a collective unwind (their post() throws), the rest never start.
+  stopping_ = true;
+  for (size_t i = 0; i < slots_.size(); ++i)
+    if (slots_[i]->started && !slots_[i]->done) resume(i);
   slots_.clear();
-  for (Slot& s : slots)
-    if (s.error) std::rethrow_exception(s.error);
+  if (failed) std::rethrow_exception(failed);
+  for (const auto& s : slots)
+    if (s->error) std::rethrow_exception(s->error);
 }
 
 }  // namespace tof::distributed

@@ -4,21 +4,22 @@
 // other, but every task's next collective waits until all of them have asked, and then one
 // collective of the world carries them all (PLANET's level-wise aggregation, Panda et al. 2009).
 //
-// The tasks run on threads of their own, ONE AT A TIME and in task order: task i runs until it
-// asks for a collective (or ends), then task i + 1 runs, and so on; once every live task waits, the
-// thread that called run() (the only one that talks to MPI) makes one collective over the
-// requests, concatenated in task order, hands each task its part and the turn to the first live
-// task again. Anything a task does between two of its collectives (drawing from a generator that
+// The tasks run as coroutines on the thread that called run() (each on a stack of its own,
+// ucontext: switching costs no trip through the scheduler, which on a loaded machine costs
+// milliseconds a switch), ONE AT A TIME and in task order: task i runs until it asks for a
+// collective (or ends), then task i + 1 runs, and so on; once every live task waits, run() makes
+// one collective over the requests, concatenated in task order, hands each task its part and the
+// turn to the first live task again. Only that thread talks to MPI. Anything a task does between two of its collectives (drawing from a generator that
 // the next task uses too, appending to a tree) therefore happens in the same order on every
 // process, and in the order the tasks would run one after the other whenever it only depends on
 // what each task has received. The tasks need not make the same number of collectives.
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <functional>
-#include <mutex>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/distributed/communicator.h"
@@ -77,19 +78,22 @@ class CollectiveBatch final : public Communicator {
 
  private:
   struct Slot;
+  struct Scheduler;
+  bool inTask() const;  ///< called from a task of run()
   bool post(std::int64_t* data, size_t count, bool owned);
-  void passTurnFrom(size_t task);  // with mutex_ held
+  static void enter();         // a task's context starts here
+  void resume(size_t task);    // runs it until its next collective or its end
   void combine();
   void runAtOnce(const std::vector<std::function<void()>>& tasks);
 
   Communicator& world_;
-  std::mutex mutex_;
-  std::condition_variable mainWakes_;
   std::vector<Slot*> slots_;
-  long turn_ = -1;  ///< the task that may run; -1: the thread in run()
+  long current_ = -1;  ///< the task running; -1: run() itself
+  std::thread::id runner_;
   bool stopping_ = false;
   long messages_ = 0, requests_ = 0;
   BatchMode mode_;
+  std::unique_ptr<Scheduler> scheduler_;
 };
 
 }  // namespace tof::distributed
