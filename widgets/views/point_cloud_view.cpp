@@ -27,6 +27,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <QKeyEvent>
@@ -270,6 +271,36 @@ void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::ve
 
 int PointCloudView::captionCount() const { return static_cast<int>(d_->captions.size()); }
 
+void PointCloudView::keepCaptionsInView() {
+  // A caption is centred over its anchor; one whose anchor is in view but near an edge would be
+  // cut there, so it is shifted (in display pixels) until its plate is whole. An anchor out of
+  // view (behind the camera, or beside the view) keeps its caption where it is: pulling it into
+  // view would point at nothing.
+  if (d_->captions.empty()) return;
+  const int* size = d_->window->GetSize();
+  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
+  constexpr int kMargin = 3;
+  for (auto& c : d_->captions) {
+    c->SetDisplayOffset(0, 0);
+    int box[4];
+    if (!text || !c->GetInput() || !text->GetBoundingBox(c->GetTextProperty(), c->GetInput(), box, d_->window->GetDPI())) continue;
+    const double w = box[1] - box[0] + 1, h = box[3] - box[2] + 1;
+    const double* p = c->GetPosition();
+    d_->renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    d_->renderer->WorldToDisplay();
+    const double* at = d_->renderer->GetDisplayPoint();  // x right, y up, z in [0, 1] when in front
+    if (at[2] < 0 || at[2] > 1 || at[0] < 0 || at[0] >= size[0] || at[1] < 0 || at[1] >= size[1]) continue;
+    double dx = 0, dy = 0;
+    const double left = at[0] - w / 2, right = at[0] + w / 2;
+    if (w + 2 * kMargin <= size[0]) {
+      if (left < kMargin) dx = kMargin - left;
+      else if (right > size[0] - kMargin) dx = size[0] - kMargin - right;
+    }
+    if (at[1] + h > size[1] - kMargin) dy = size[1] - kMargin - (at[1] + h);  // bottom-justified: it grows upwards
+    c->SetDisplayOffset(static_cast<int>(std::lround(dx)), static_cast<int>(std::lround(dy)));
+  }
+}
+
 void PointCloudView::setMarker(const cv::Vec3f& point) {
   if (!std::isfinite(point[2])) {
     d_->marker->VisibilityOff();
@@ -336,6 +367,7 @@ void PointCloudView::paintGL(unsigned framebuffer) {
   vtkOpenGLState* state = d_->window->GetState();
   state->Reset();
   d_->window->SetIsCurrent(true);
+  keepCaptionsInView();
   d_->window->Render();
   const int* size = d_->window->GetSize();
   state->PushFramebufferBindings();

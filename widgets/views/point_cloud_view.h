@@ -86,6 +86,8 @@ class PointCloudView : public QWidget {
   void paintGL(unsigned framebuffer);
   void resizeGL(int w, int h);
   void redraw();
+  /// Shifts each caption whose anchor is in view so that none is cut at the view's edges.
+  void keepCaptionsInView();
   struct Impl;
   std::unique_ptr<Impl> d_;
 };
