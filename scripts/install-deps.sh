@@ -3,6 +3,7 @@
 # Safe to run again: packages already present are skipped.
 #   scripts/install-deps.sh        what the build, the tests and CI need
 #   scripts/install-deps.sh fuzz   also clang and libFuzzer, for the fuzz preset (scripts/fuzz.sh)
+#   scripts/install-deps.sh dev    also the developer tools: stress-ng (scripts/check-determinism.sh)
 set -euo pipefail
 
 PACKAGES=(
@@ -22,6 +23,9 @@ PACKAGES=(
 )
 if [ "${1:-}" = fuzz ]; then
   PACKAGES+=(clang-14 libclang-rt-14-dev)  # libFuzzer, ASan and UBSan runtimes (the fuzz preset)
+fi
+if [ "${1:-}" = dev ]; then
+  PACKAGES+=(stress-ng)  # CPU load for scripts/check-determinism.sh --load
 fi
 
 missing=()

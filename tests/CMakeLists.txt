@@ -3,6 +3,8 @@ include(GoogleTest)
 find_program(TOF_XVFB_RUN xvfb-run REQUIRED)
 set(TOF_XVFB ${TOF_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 set(TOF_SCREENSHOT_DIR ${CMAKE_BINARY_DIR}/screenshots)
+# Every GUI test function and every tofcli check is a CTest entry of its own (cmake/TofTestEntries.cmake).
+include(TofTestEntries)
 
 add_library(tof_test_support STATIC support/test_support.cpp)
 target_include_directories(tof_test_support PUBLIC ${PROJECT_SOURCE_DIR})
@@ -108,48 +110,46 @@ target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="$
 # tof_widget_test_support (tests/widgets): events sent straight to a widget, as the widget tests send them.
 target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app tof_widget_test_support Qt6::Test Qt6::Charts tof_warnings
   opencv_imgproc opencv_imgcodecs)
-add_test(NAME workbench_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workbench_gui_tests>)
-set_tests_properties(workbench_gui PROPERTIES LABELS gui TIMEOUT 300)
+# Each function copies the demo project the fixture makes once per run (made afresh, by tofcli).
+set(tof_gui_demo ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo)
+add_test(NAME workbench_gui_demo COMMAND ${CMAKE_COMMAND} -E env TOF_DEMO=${tof_gui_demo}
+  sh -c "rm -rf \"$TOF_DEMO\" && \"$0\" demo -q -d \"$TOF_DEMO\"" $<TARGET_FILE:tofcli>)
+set_tests_properties(workbench_gui_demo PROPERTIES FIXTURES_SETUP workbench_gui_demo LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_workbench_gui_tests workbench_gui app/workbench_gui_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES FIXTURES_REQUIRED workbench_gui_demo ENVIRONMENT TOF_TEST_DEMO=${tof_gui_demo})
 
 # The Objects workspace (app/workbench/controllers/objects_controller, widgets/objects).
 add_executable(tof_objects_workspace_tests app/objects_workspace_test.cpp)
 target_compile_definitions(tof_objects_workspace_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_objects_workspace_tests PRIVATE tof_workbench_app tof_test_support Qt6::Test tof_warnings)
-add_test(NAME objects_workspace COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_workspace_tests>)
-set_tests_properties(objects_workspace PROPERTIES LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_workspace_tests objects_workspace app/objects_workspace_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 # The Objects workspace's exports (app/workbench/reactions/objects_export_reactions).
 add_executable(tof_objects_export_tests app/objects_export_test.cpp)
 target_link_libraries(tof_objects_export_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgcodecs)
 target_compile_definitions(tof_objects_export_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-add_test(NAME objects_export COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_export_tests>)
-set_tests_properties(objects_export PROPERTIES LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_export_tests objects_export app/objects_export_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 # Learn an object by showing it, recognise it on another recording, track it against the truth.
 add_executable(tof_objects_learn_track_tests app/objects_learn_track_test.cpp)
 target_link_libraries(tof_objects_learn_track_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgproc)
 target_compile_definitions(tof_objects_learn_track_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-add_test(NAME objects_learn_track COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_learn_track_tests>)
-set_tests_properties(objects_learn_track PROPERTIES LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_learn_track_tests objects_learn_track app/objects_learn_track_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 # The Objects workspace's settings kept from one session to the next.
 add_executable(tof_objects_settings_tests app/objects_settings_test.cpp)
 target_link_libraries(tof_objects_settings_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-add_test(NAME objects_settings COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_objects_settings_tests>)
-set_tests_properties(objects_settings PROPERTIES LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_settings_tests objects_settings app/objects_settings_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 
 # Workspaces (app/workbench/workspaces): Ctrl+1..5, remembered arrangements, the views' share.
 add_executable(tof_workspaces_tests app/workspaces_test.cpp)
 target_compile_definitions(tof_workspaces_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_workspaces_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-add_test(NAME workspaces COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_workspaces_tests>)
-set_tests_properties(workspaces PROPERTIES LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_workspaces_tests workspaces app/workspaces_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 # The label journal in the workbench (issue 21 item 2): a stroke recovered after a kill, a journal
-# that cannot be made; one CTest entry per test function.
+# that cannot be made.
 add_executable(tof_label_journal_gui_tests app/label_journal_gui_test.cpp)
 target_compile_definitions(tof_label_journal_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_label_journal_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-foreach(fn strokeInProgressIsRecoveredFromTheJournal journalThatCannotBeMadeIsSaidAndPaintingGoesOn)
-  add_test(NAME label_journal_gui_${fn} COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_label_journal_gui_tests> ${fn})
-  set_tests_properties(label_journal_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
-endforeach()
+tof_add_qtest_functions(tof_label_journal_gui_tests label_journal_gui app/label_journal_gui_test.cpp
+  LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
 
 # A project the workbench cannot own (issue 21's bad input): a read-only folder, a project another
 # program holds; one CTest entry per test function.
@@ -165,16 +165,15 @@ endforeach()
 add_executable(tof_tuning_gui_tests app/tuning_test.cpp)
 target_compile_definitions(tof_tuning_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_tuning_gui_tests PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings)
-add_test(NAME tuning_gui COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_tuning_gui_tests>)
-set_tests_properties(tuning_gui PROPERTIES LABELS gui TIMEOUT 600)
+tof_add_qtest_functions(tof_tuning_gui_tests tuning_gui app/tuning_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 600
+  PROPERTIES FIXTURES_REQUIRED workbench_gui_demo ENVIRONMENT TOF_TEST_DEMO=${tof_gui_demo})
 
 # Help > About's text and the user guide's location (app/workbench/reactions/help_reactions).
 add_executable(tof_help_reactions_tests app/help_reactions_test.cpp)
 target_link_libraries(tof_help_reactions_tests PRIVATE tof_workbench_app tof_build_info Qt6::Test tof_warnings)
 target_compile_definitions(tof_help_reactions_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}"
   TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # ../shared/data for the import plan in German
-add_test(NAME help_reactions COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_help_reactions_tests>)
-set_tests_properties(help_reactions PROPERTIES LABELS gui TIMEOUT 60)
+tof_add_qtest_functions(tof_help_reactions_tests help_reactions app/help_reactions_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 60)
 
 # The user guide's screenshots (docs/guide/images): made by scripts/guide-screenshots.sh, not a test
 # and not built by default, so CI pays nothing for them.
@@ -182,16 +181,12 @@ add_executable(tof_guide_screenshots EXCLUDE_FROM_ALL app/guide_screenshots.cpp)
 target_compile_definitions(tof_guide_screenshots PRIVATE TOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(tof_guide_screenshots PRIVATE tof_workbench_app Qt6::Test Qt6::Charts tof_warnings opencv_imgproc)
 
-add_test(NAME tofcli_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_test.sh $<TARGET_FILE:tofcli>)
-set_tests_properties(tofcli_commands PROPERTIES LABELS cli)
-add_test(NAME tofcli_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_objects_test.sh $<TARGET_FILE:tofcli>)
-set_tests_properties(tofcli_objects PROPERTIES LABELS cli TIMEOUT 300)
-add_test(NAME tofcli_models COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_models_test.sh $<TARGET_FILE:tofcli>)
-set_tests_properties(tofcli_models PROPERTIES LABELS cli)
-add_test(NAME tofcli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_sweep_test.sh $<TARGET_FILE:tofcli>)
-set_tests_properties(tofcli_sweep PROPERTIES LABELS cli)
-add_test(NAME tofcli_model_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_model_info_test.sh $<TARGET_FILE:tofcli>)
-set_tests_properties(tofcli_model_info PROPERTIES LABELS cli)
+# The tofcli scripts: tofcli_<script>_run runs one, tofcli_<script>_<check> is each check's outcome.
+tof_add_script_checks(tofcli_commands app/tofcli_test.sh tofcli LABELS cli TIMEOUT 600)
+tof_add_script_checks(tofcli_objects app/tofcli_objects_test.sh tofcli LABELS cli TIMEOUT 300)
+tof_add_script_checks(tofcli_models app/tofcli_models_test.sh tofcli LABELS cli TIMEOUT 300)
+tof_add_script_checks(tofcli_sweep app/tofcli_sweep_test.sh tofcli LABELS cli TIMEOUT 300)
+tof_add_script_checks(tofcli_model_info app/tofcli_model_info_test.sh tofcli LABELS cli TIMEOUT 300)
 # --mpi under mpirun (issue 25): skipped (77) without mpirun or a tofcli built without MPI.
 foreach(part train apply real)
   add_test(NAME tofcli_mpi_${part} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_mpi_test.sh $<TARGET_FILE:tofcli> ${part})

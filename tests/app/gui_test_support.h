@@ -1,7 +1,15 @@
 #pragma once
 // What the workbench's GUI test and the guide's screenshot driver share: a drag through the 2D
-// view, where in a ground-truth image the biggest object is, and where screenshots go.
+// view, where in a ground-truth image the biggest object is, where screenshots go, and the wait
+// for the workbench's background work to end (instead of a fixed sleep).
+#include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QPoint>
 #include <QPointF>
 #include <QString>
@@ -12,6 +20,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "widgets/common/task_scheduler.h"
 #include "widgets/views/frame_image_view.h"
 
 namespace tof::test {
@@ -50,6 +59,53 @@ inline cv::Point deepestPixelOf(const cv::Mat& truth, int cls, double* radius = 
   cv::Point deepest;
   cv::minMaxLoc(dist, nullptr, radius, nullptr, &deepest);
   return deepest;
+}
+
+/// Copies the folder `from` (files and subfolders) to `to`, which must not exist yet.
+inline bool copyFolderTree(const QString& from, const QString& to) {
+  if (!QDir().mkpath(to)) return false;
+  for (const QFileInfo& e : QDir(from).entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot | QDir::Hidden)) {
+    const QString target = to + "/" + e.fileName();
+    if (e.isDir() ? !copyFolderTree(e.filePath(), target) : !QFile::copy(e.filePath(), target)) return false;
+  }
+  return true;
+}
+
+/// The demo project made once per test run by the CTest fixture workbench_gui_demo (tofcli demo,
+/// $TOF_TEST_DEMO) copied to `folder`, so that each test function, a process of its own, starts
+/// from a fresh one without making it again; false (nothing copied) when there is none.
+inline bool copyTestDemo(const QString& folder) {
+  const QString made = qEnvironmentVariable("TOF_TEST_DEMO");
+  return !made.isEmpty() && QFile::exists(made + "/project.json") && copyFolderTree(made, folder);
+}
+
+/// This process's QSettings in a folder of its own, empty at the start: every test function runs
+/// as a process of its own (one CTest entry each, two at a time), so no function sees what another
+/// run, or one running beside it, kept in ~/.qttest. Call before the first QSettings is made.
+inline void usePrivateSettings() {
+  static QTemporaryDir dir;
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
+}
+
+/// Waits until the background work of `window` (its TaskScheduler: every lane's job, every
+/// pending write) has ended and the events it posted have been handled, at most `timeoutMs`;
+/// false if it did not. What a "nothing more happened" check waits on, never a fixed time.
+inline bool waitForIdle(QObject* window, int timeoutMs = 30000) {
+  auto* tasks = window->findChild<tof::widgets::TaskScheduler*>();
+  if (!tasks) return false;
+  QElapsedTimer clock;
+  clock.start();
+  for (;;) {
+    // Posted events first (a shown frame starts its jobs from there), twice: a handled event may post one.
+    QCoreApplication::processEvents();
+    QCoreApplication::processEvents();
+    if (tasks->isIdle()) return true;
+    const qint64 left = timeoutMs - clock.elapsed();
+    if (left <= 0) return false;
+    QSignalSpy idle(tasks, &tof::widgets::TaskScheduler::idle);
+    if (!idle.wait(static_cast<int>(left)) && !tasks->isIdle()) return false;
+  }
 }
 
 }  // namespace tof::test

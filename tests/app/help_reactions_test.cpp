@@ -205,7 +205,7 @@ class HelpReactionsTest : public QObject {
       QVERIFY2(text.contains(QString::fromUtf8(want)), want);
     for (const char* label : {"format:", "frames:", "depth:", "intrinsics:", "colour:", "note:", "registered to depth"})
       QVERIFY2(!text.contains(QString(label)), label);
-    QTest::qWait(100);
+    QCoreApplication::processEvents();  // the plan's text laid out for the screenshot (a person looks at it)
     QDir().mkpath(TOF_SCREENSHOT_DIR);
     QVERIFY(dialog.grab().save(QString(TOF_SCREENSHOT_DIR) + "/import_dialog_de.png"));
     QCoreApplication::removeTranslator(&de);

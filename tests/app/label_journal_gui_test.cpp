@@ -58,6 +58,7 @@ class LabelJournalGuiTest : public QObject {
 };
 
 void LabelJournalGuiTest::initTestCase() {
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
   tof::synth::SynthSettings s;

@@ -26,6 +26,7 @@
 
 #include "app/workbench/main_window.h"
 #include "app/workbench/reactions/objects_export_reactions.h"
+#include "tests/app/gui_test_support.h"
 #include "app/workbench/workbench_state.h"
 #include "core/io/recording.h"
 #include "core/objects/descriptor_table.h"
@@ -94,6 +95,7 @@ class ObjectsExportTest : public QObject {
 };
 
 void ObjectsExportTest::initTestCase() {
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   qApp->setProperty("tof_no_dialogs", true);
   QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier session kept
   QVERIFY(dir_.isValid());
@@ -334,7 +336,7 @@ void ObjectsExportTest::comparisonInGerman() {
     QVERIFY(finished.wait(120000));
     QVERIFY(finished.last().at(0).toBool());
     w.showCell(2, 0);
-    QTest::qWait(200);
+    QCoreApplication::processEvents();  // the cell's chart laid out for the screenshot (a person looks at it)
     QDir().mkpath(QStringLiteral(TOF_SCREENSHOT_DIR));
     w.grab().save(QStringLiteral(TOF_SCREENSHOT_DIR "/classifier_comparison_de.png"));
   }

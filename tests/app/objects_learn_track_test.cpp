@@ -115,6 +115,9 @@ class ObjectsLearnTrackTest : public QObject {
   /// Learning mode for `name`: typed into the class box, Learn pressed, the object clicked at `pixel`.
   void learn(const QString& name, QPoint pixel);
   void step(int key, int frame);
+  void ensureLearnt();
+  void ensureSecondRecordingShown();
+  bool learnt_ = false, secondShown_ = false;
   QTemporaryDir dir_;
   QString learnFolder_, trackFolder_;
   synth::SynthSettings learnSettings_, trackSettings_;
@@ -123,12 +126,23 @@ class ObjectsLearnTrackTest : public QObject {
 };
 
 bool ObjectsLearnTrackTest::waitRecognised(int timeoutMs) {
-  QSignalSpy spy(window_, &MainWindow::objectsRecognised);
-  if (!window_->objectsController()->isRecognising()) {
-    QTest::qWait(50);
+  // What the last change asked for has been posted and has run: the workbench idle, nothing pending.
+  QElapsedTimer clock;
+  clock.start();
+  while (tof::test::waitForIdle(window_, static_cast<int>(std::max<qint64>(1, timeoutMs - clock.elapsed()))))
     if (!window_->objectsController()->isRecognising()) return true;
-  }
-  return spy.wait(timeoutMs) || !window_->objectsController()->isRecognising();
+  return false;
+}
+
+// Each function runs as a process of its own: a later step of the walk first takes the steps
+// before it (their checks included) in this process.
+void ObjectsLearnTrackTest::ensureLearnt() {
+  if (!learnt_) learnTwoObjectsByShowingThem();
+}
+
+void ObjectsLearnTrackTest::ensureSecondRecordingShown() {
+  ensureLearnt();
+  if (!QTest::currentTestFailed() && !secondShown_) anotherRecordingOfThemIsNamedRight();
 }
 
 void ObjectsLearnTrackTest::learn(const QString& name, QPoint pixel) {
@@ -248,9 +262,12 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
   QVERIFY(compare->dialog()->isVisible());
   QCOMPARE(compare->dialog()->findChild<QLineEdit*>("comparisonModel")->text(), QString());
   compare->dialog()->close();
+  learnt_ = true;
 }
 
 void ObjectsLearnTrackTest::anotherRecordingOfThemIsNamedRight() {
+  ensureLearnt();
+  if (QTest::currentTestFailed()) return;
   // File > Add Recording to Project: the second recording is shown, the learnt model kept.
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->addRecordingToProject(trackFolder_));
@@ -272,9 +289,12 @@ void ObjectsLearnTrackTest::anotherRecordingOfThemIsNamedRight() {
   }
   QCOMPARE(seen.size(), size_t(2));
   QVERIFY(window_->saveScreenshot(screenshotPath("objects_learnt_named.png")));
+  secondShown_ = true;
 }
 
 void ObjectsLearnTrackTest::trackingItFollowsTheTruthWithin2Cm() {
+  ensureSecondRecordingShown();
+  if (QTest::currentTestFailed()) return;
   QSignalSpy tracked(window_, &MainWindow::objectsTracked);
   auto* button = window_->objectsPanel()->findChild<QPushButton*>("objectsTrack");
   QVERIFY(button && button->isEnabled());
@@ -347,6 +367,7 @@ void ObjectsLearnTrackTest::cleanupTestCase() {
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
   QStandardPaths::setTestModeEnabled(true);
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   QApplication app(argc, argv);
   ObjectsLearnTrackTest t;
   return QTest::qExec(&t, argc, argv);

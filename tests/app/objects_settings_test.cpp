@@ -16,6 +16,7 @@
 
 #include "app/workbench/controllers/objects_controller.h"
 #include "app/workbench/main_window.h"
+#include "tests/app/gui_test_support.h"
 #include "core/synth/generator.h"
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
@@ -173,7 +174,7 @@ void ObjectsSettingsTest::aDamagedKeptValueLeavesTheDefaultsAndSaysSo() {
   // Nothing damaged: no message.
   appSettings().remove("objects");
   w = openWindow(false);
-  QTest::qWait(100);
+  QVERIFY(tof::test::waitForIdle(w));  // what the start posted (the refusal would be) has been handled
   QVERIFY2(!w->statusBar()->currentMessage().contains("not used"), qPrintable(w->statusBar()->currentMessage()));
   delete w;
 }
@@ -183,6 +184,7 @@ void ObjectsSettingsTest::cleanupTestCase() { appSettings().remove("objects"); }
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
   QStandardPaths::setTestModeEnabled(true);
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   QApplication app(argc, argv);
   ObjectsSettingsTest t;
   return QTest::qExec(&t, argc, argv);

@@ -66,6 +66,7 @@ class ObjectsWorkspaceTest : public QObject {
 
  private Q_SLOTS:
   void initTestCase();
+  void init();
   void shortcutOpensTheWorkspaceAndOutlinesEveryObject();
   void outlinesFollowTheStreamShown();
   void aModelNamesTheObjects();
@@ -80,6 +81,8 @@ class ObjectsWorkspaceTest : public QObject {
 
  private:
   bool waitRecognised(int timeoutMs = 30000);
+  bool loadModel();           // the k-NN of initTestCase, as aModelNamesTheObjects loads it
+  bool openTrackRecording();  // made on first use
   QTemporaryDir dir_;
   QString mix_, model_;
   MainWindow* window_ = nullptr;
@@ -87,13 +90,50 @@ class ObjectsWorkspaceTest : public QObject {
 };
 
 bool ObjectsWorkspaceTest::waitRecognised(int timeoutMs) {
-  QSignalSpy spy(window_, &MainWindow::objectsRecognised);
-  if (!window_->objectsController()->isRecognising() && spy.isEmpty()) {
-    // Nothing running: it may have ended already (a result for the frame shown is in the panel).
-    QTest::qWait(50);
+  // What the last change asked for has been posted and has run: the workbench idle, nothing pending.
+  QElapsedTimer clock;
+  clock.start();
+  while (tof::test::waitForIdle(window_, static_cast<int>(std::max<qint64>(1, timeoutMs - clock.elapsed()))))
     if (!window_->objectsController()->isRecognising()) return true;
+  return false;
+}
+
+void ObjectsWorkspaceTest::init() {
+  // Each function runs as a process of its own: the workspace open on the object-mix frame (as
+  // the first function leaves it), except for the function that opens it.
+  if (QByteArray(QTest::currentTestFunction()) == "shortcutOpensTheWorkspaceAndOutlinesEveryObject") return;
+  auto* dock = window_->findChild<QDockWidget*>("objectsDock");
+  QVERIFY(dock);
+  if (dock->isVisible()) return;
+  window_->activateWindow();  // keys reach the window (Xvfb has no window manager to activate it)
+  QVERIFY(QTest::qWaitForWindowActive(window_));
+  window_->openObjects();
+  QVERIFY(waitRecognised());
+  mixObjects_ = window_->objectsPanel()->rowCount();
+  QVERIFY2(mixObjects_ >= 2 && mixObjects_ <= 3, qPrintable(window_->objectsPanel()->summary()));
+}
+
+bool ObjectsWorkspaceTest::loadModel() {
+  if (window_->objectsController()->modelPath() == model_) return true;
+  QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
+  return window_->loadObjectModel(model_) && loaded.wait(30000) && loaded.last().at(0).toBool() && waitRecognised();
+}
+
+bool ObjectsWorkspaceTest::openTrackRecording() {
+  // Two objects sliding and turning on the table over 16 frames (tofcli synth --kind object-track).
+  const QString folder = dir_.filePath("track");
+  if (!QFileInfo::exists(folder)) {
+    tof::synth::SynthSettings track;
+    track.kind = tof::synth::SceneKind::ObjectTrack;
+    track.frames = 16;
+    track.seed = 8;
+    track.trackObjects = 2;
+    tof::synth::writeSyntheticRecording(track, folder.toStdString());
   }
-  return spy.wait(timeoutMs) || !window_->objectsController()->isRecognising();
+  QSignalSpy shown(window_, &MainWindow::frameShown);
+  if (!window_->openPath(folder)) return false;
+  if (shown.isEmpty() && !shown.wait(20000)) return false;
+  return waitRecognised();
 }
 
 void ObjectsWorkspaceTest::initTestCase() {
@@ -231,6 +271,7 @@ void ObjectsWorkspaceTest::nextFrameIsRecognisedToo() {
 }
 
 void ObjectsWorkspaceTest::brokenModelIsRefusedAndTheOldOneKept() {
+  QVERIFY(loadModel());
   const QString broken = dir_.filePath("broken.json");
   QFile f(broken);
   QVERIFY(f.open(QIODevice::WriteOnly));
@@ -257,18 +298,9 @@ void ObjectsWorkspaceTest::closingThePanelClearsTheViews() {
 }
 
 void ObjectsWorkspaceTest::trackRecordingFollowsTheObjectsAndExports() {
-  // Two objects sliding and turning on the table over 16 frames (tofcli synth --kind object-track).
-  tof::synth::SynthSettings track;
-  track.kind = tof::synth::SceneKind::ObjectTrack;
-  track.frames = 16;
-  track.seed = 8;
-  track.trackObjects = 2;
+  QVERIFY(loadModel());
+  QVERIFY(openTrackRecording());
   const QString folder = dir_.filePath("track");
-  tof::synth::writeSyntheticRecording(track, folder.toStdString());
-  QSignalSpy shown(window_, &MainWindow::frameShown);
-  QVERIFY(window_->openPath(folder));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
-  QVERIFY(waitRecognised());
   QSignalSpy tracked(window_, &MainWindow::objectsTracked);
   auto* button = window_->objectsPanel()->findChild<QPushButton*>("objectsTrack");
   QVERIFY(button && button->isEnabled());
@@ -317,7 +349,8 @@ void clickOutline(tof::widgets::FrameImageView* view, int k) {
 }
 
 void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
-  // The object-track recording of the test before, in a project made for it (Labels panel's one click).
+  // The object-track recording (of the test before), in a project made for it (Labels panel's one click).
+  if (window_->frameCount() != 16) QVERIFY(openTrackRecording());  // the mix has 4 frames, the track 16
   QVERIFY(window_->createProjectForShownRecording());
   QVERIFY(window_->project());
   const std::string project = window_->project()->folder;
@@ -431,6 +464,7 @@ void ObjectsWorkspaceTest::cleanupTestCase() { delete window_; }
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
   QStandardPaths::setTestModeEnabled(true);
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   QApplication app(argc, argv);
   ObjectsWorkspaceTest t;
   return QTest::qExec(&t, argc, argv);

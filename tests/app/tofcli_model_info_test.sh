@@ -8,7 +8,7 @@ CLI="$1"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+. "$(dirname "$0")/tofcli_checks.sh"  # check NAME COMMANDS; --list, --record DIR, --result DIR NAME
 
 check "tofcli model-info --help has an example" '"$CLI" model-info --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--json FILE" "$T/h.txt" && grep -q "Example: tofcli model-info" "$T/h.txt"'
 check "tofcli --help lists model-info" '"$CLI" --help | grep -E -q "^  model-info +What a model"'

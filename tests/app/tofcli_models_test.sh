@@ -7,7 +7,7 @@ CLI="$1"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+. "$(dirname "$0")/tofcli_checks.sh"  # check NAME COMMANDS; --list, --record DIR, --result DIR NAME
 
 check "tofcli models --help" '"$CLI" models --help > "$T/h.txt" && grep -qi "usage" "$T/h.txt" && grep -q -- "--export N FILE" "$T/h.txt" && grep -q "model card" "$T/h.txt"'
 check "tofcli --help lists models" '"$CLI" --help | grep -E -q "^  models +List the models"'

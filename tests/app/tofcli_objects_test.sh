@@ -8,7 +8,7 @@ CLI="$1"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+. "$(dirname "$0")/tofcli_checks.sh"  # check NAME COMMANDS; --list, --record DIR, --result DIR NAME
 
 for sub in describe train crossval predict; do
   check "tofcli objects $sub --help names the segmentation options" '"$CLI" objects $sub --help > "$T/h.txt" && grep -q -- "--band-min" "$T/h.txt" && grep -q -- "--plane" "$T/h.txt"'

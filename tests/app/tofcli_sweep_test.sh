@@ -10,7 +10,7 @@ PY=/usr/bin/python3
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+. "$(dirname "$0")/tofcli_checks.sh"  # check NAME COMMANDS; --list, --record DIR, --result DIR NAME
 FAST=(--features texture-0.1 --pool 60 --candidates 30 --depth 6 -q)
 
 check "tofcli sweep --help lists the parameters" '"$CLI" sweep --help > "$T/h.txt" && grep -q -- "--hold-out-every" "$T/h.txt" && grep -q "  max-depth: maximum depth" "$T/h.txt" && grep -q "  neighbourhood: " "$T/h.txt"'

@@ -6,7 +6,7 @@ CLI="$1"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+. "$(dirname "$0")/tofcli_checks.sh"  # check NAME COMMANDS; --list, --record DIR, --result DIR NAME
 
 check "tofcli --help" '"$CLI" --help > "$T/help.txt" && grep -q "synth" "$T/help.txt"'
 for sub in synth import export labels project "project new" "project add" "project remove" "project relocate" "project list" apply-rig info validate render demo calibrate depth-check forest-bench train predict evaluate features; do

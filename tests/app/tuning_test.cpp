@@ -85,6 +85,7 @@ class TuningTest : public QObject {
     QVERIFY2(s, name);
     s->setValue(v);
   }
+  void ensureSwept();
   QTemporaryDir dir_;
   QString project_;
   MainWindow* window_ = nullptr;
@@ -93,9 +94,11 @@ class TuningTest : public QObject {
 
 void TuningTest::initTestCase() {
   QStandardPaths::setTestModeEnabled(true);
+  tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   qApp->setProperty("tof_no_dialogs", true);
   QVERIFY(dir_.isValid());
   project_ = dir_.filePath("demo");
+  tof::test::copyTestDemo(project_);  // the run's demo (CTest fixture workbench_gui_demo), if there is one
   tof::synth::ensureDemoProject(project_.toStdString());
   // "Painted": three frames of the tabletop recording labelled with their ground truth; its other
   // 17 and the calibration recording's 12 are the frames nobody painted that the sweep evaluates on.
@@ -180,7 +183,15 @@ void TuningTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
   QVERIFY(window_->saveScreenshot(screenshotPath("sweep_one_parameter.png")));
 }
 
+void TuningTest::ensureSwept() {
+  // Each function runs as a process of its own: one that needs a sweep's points and models first
+  // runs the first function's sweep (its checks included) in this process.
+  if (best_ < 0) twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames();
+}
+
 void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
+  ensureSwept();
+  if (QTest::currentTestFailed()) return;
   QVERIFY2(best_ >= 0, "needs the first sweep");
   auto* panel = window_->sweepPanel();
   QSignalSpy selected(panel, &tof::widgets::SweepPanel::pointSelected);
@@ -241,8 +252,11 @@ void TuningTest::twoParametersDrawAHeatMapWhoseCellsSelect() {
 }
 
 void TuningTest::aBadValueIsRefusedNamingTheParameter() {
+  ensureSwept();  // points on the panel, which a refused sweep leaves there
+  if (QTest::currentTestFailed()) return;
   auto* panel = window_->sweepPanel();
-  const int before = window_->modelHistorySize();
+  const int before = window_->modelHistorySize(), points = panel->pointCount();
+  QVERIFY(points > 0);
   panel->setAxis(0, "max-depth", "0,5");
   QVERIFY(!runAndWait());
   const QString why = window_->findChild<QLabel*>("sweepMessage")->text();
@@ -251,7 +265,7 @@ void TuningTest::aBadValueIsRefusedNamingTheParameter() {
   QVERIFY(!runAndWait());
   QVERIFY2(window_->findChild<QLabel*>("sweepMessage")->text().contains("trees"), qPrintable(window_->findChild<QLabel*>("sweepMessage")->text()));
   QCOMPARE(window_->modelHistorySize(), before);
-  QCOMPARE(panel->pointCount(), 4);  // the last sweep's points stay until another starts
+  QCOMPARE(panel->pointCount(), points);  // the last sweep's points stay until another starts
 }
 
 void TuningTest::aStoppedSweepKeepsItsFinishedPoints() {
@@ -274,6 +288,8 @@ void TuningTest::aStoppedSweepKeepsItsFinishedPoints() {
 }
 
 void TuningTest::hoveringAPixelShowsItsDecisionPath() {
+  ensureSwept();
+  if (QTest::currentTestFailed()) return;
   // The newest model of the sweeps, restored: its prediction on the frame shown.
   const int index = window_->modelHistorySize() - 1;
   QVERIFY(index >= 0);

@@ -220,12 +220,16 @@ class WorkbenchGuiTest : public QObject {
   void cleanupTestCase();
 
  private:
+  void ensureTrained();
   QTemporaryDir demoDir_;
   MainWindow* window_ = nullptr;
 };
 
 void WorkbenchGuiTest::initTestCase() {
   QVERIFY(demoDir_.isValid());
+  // Every test function is a process of its own (one CTest entry each) with a fresh demo project:
+  // a copy of the one the fixture workbench_gui_demo made, or (run by hand) made by openDemo.
+  tof::test::copyTestDemo(demoDir_.filePath("demo"));
   qputenv("TOFWORKBENCH_DEMO_DIR", demoDir_.filePath("demo").toUtf8());
   qApp->setProperty("tof_no_dialogs", true);
   window_ = new MainWindow;
@@ -235,7 +239,7 @@ void WorkbenchGuiTest::initTestCase() {
   QSignalSpy shown(window_, &MainWindow::frameShown);
   window_->openDemo();
   QVERIFY2(shown.wait(180000), "the demo project did not open");
-  QTest::qWait(300);
+  QVERIFY2(tof::test::waitForIdle(window_, 60000), "the jobs opening the demo started did not end");
 }
 
 void WorkbenchGuiTest::demoShowsTheFrameIn2DAnd3D() {
@@ -264,14 +268,12 @@ void WorkbenchGuiTest::hoverLinksThe2DAnd3DCursor() {
   auto* view = window_->imageView();
   const QImage before = window_->cloudView()->grabFramebuffer();
   QTest::mouseMove(view, view->imageToWidget(QPointF(88, 72)).toPoint());
-  QTest::qWait(100);
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   QVERIFY(hover);
-  QVERIFY2(hover->text().contains("pixel (88, 72)"), qPrintable(hover->text()));
+  QTRY_VERIFY2(hover->text().contains("pixel (88, 72)"), qPrintable(hover->text()));
   QVERIFY2(hover->text().contains(" m "), qPrintable(hover->text()));  // depth and 3D point in metres
   // The marker appears in the 3D view.
-  const QImage after = window_->cloudView()->grabFramebuffer();
-  QVERIFY(before != after);
+  QTRY_VERIFY(window_->cloudView()->grabFramebuffer() != before);
   QVERIFY(window_->saveScreenshot(screenshotPath("main_window_hover.png")));
 }
 
@@ -291,7 +293,7 @@ void WorkbenchGuiTest::streamsSwitchBetweenToFAndColour() {
 void WorkbenchGuiTest::keysStepThroughFrames() {
   // Xvfb has no window manager to activate the window; do what one would.
   QApplication::setActiveWindow(window_);
-  QTest::qWait(50);
+  QTRY_COMPARE(QApplication::activeWindow(), window_);
   window_->frameBrowser()->setCurrentFrame(0);
   // Keys go where a user's would: to the 2D view after a click on it.
   auto* view = window_->imageView();
@@ -320,10 +322,8 @@ void WorkbenchGuiTest::dragging3DViewRotatesIt() {
   send(QEvent::MouseButtonPress, c, Qt::LeftButton);
   for (int i = 1; i <= 10; ++i) send(QEvent::MouseMove, c + QPoint(8 * i, 3 * i), Qt::LeftButton);
   send(QEvent::MouseButtonRelease, c + QPoint(80, 30), Qt::NoButton);
-  QTest::qWait(100);
-  const QImage after = cloud->grabFramebuffer();
-  QVERIFY(before != after);
-  QVERIFY(drawnFraction(after) > 0.01);
+  QTRY_VERIFY(cloud->grabFramebuffer() != before);
+  QVERIFY(drawnFraction(cloud->grabFramebuffer()) > 0.01);
   cloud->resetCamera();
 }
 
@@ -442,7 +442,7 @@ void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {
   QVERIFY(timeline->isScrubbing());
   for (int x = x0; x >= x1; x -= 20) {
     send(QEvent::MouseMove, x, Qt::LeftButton);
-    QTest::qWait(5);
+    QCoreApplication::processEvents();  // each move handled before the next, as a user's are
   }
   send(QEvent::MouseButtonRelease, x1, Qt::NoButton);
   QVERIFY(!timeline->isScrubbing());
@@ -469,8 +469,7 @@ void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {
   window_->setStream(Stream::Colour, 0);
   auto* edges = window_->findChild<QCheckBox*>("depthEdges");
   QVERIFY(edges);
-  QTest::qWait(50);  // the toolbar lays out the controls of the new stream
-  QVERIFY(edges->isVisible());
+  QTRY_VERIFY(edges->isVisible());  // the toolbar lays out the controls of the new stream
   auto magenta = [](const QImage& img) {
     int n = 0;
     for (int y = 0; y < img.height(); ++y)
@@ -486,9 +485,9 @@ void WorkbenchGuiTest::registrationCheckDrawsDepthEdgesAndBlends() {
   edges->setChecked(false);
 
   window_->setStream(Stream::RegisteredColour);
-  QTest::qWait(50);
   auto* blend = window_->findChild<QSlider*>("colourDepthBlend");
-  QVERIFY(blend && blend->isVisible());
+  QVERIFY(blend);
+  QTRY_VERIFY(blend->isVisible());
   const QImage colourOnly = window_->imageView()->image();
   blend->setValue(40);
   QVERIFY(window_->imageView()->image() != colourOnly);
@@ -502,7 +501,17 @@ void WorkbenchGuiTest::viewBarsWrapBesideBothDocksAndHideNoControl() {
   // second row (they used to hide the depth window's controls behind a ">>" button).
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(100);
+  QTRY_VERIFY(window_->labelPanel()->isVisible());
+  for (const char* name : {"imageViewBar", "cloudViewBar"}) {  // (the bars' layouts run in the event loop)
+    auto* bar = window_->findChild<QWidget*>(name);
+    QVERIFY(bar);
+    auto inside = [bar] {
+      for (QWidget* w : bar->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+        if (!w->isHidden() && !bar->rect().contains(w->geometry())) return false;
+      return true;
+    };
+    QTRY_VERIFY(inside());
+  }
   for (const char* name : {"imageViewBar", "cloudViewBar"}) {
     auto* bar = window_->findChild<QWidget*>(name);
     QVERIFY(bar);
@@ -543,9 +552,8 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   const double fx = panel->parameterTable()->item(0, 1)->text().toDouble();
   QVERIFY2(std::abs(fx - 221.0) < 0.01 * 221.0, qPrintable(QString::number(fx)));
   QCOMPARE(panel->viewImage()->image().size(), QSize(176, 144));
-  QTest::qWait(200);
   // The 3D rig view draws the frusta and boards.
-  QVERIFY(drawnFraction(panel->rigView()->grabFramebuffer()) > 0.005);
+  QTRY_VERIFY(drawnFraction(panel->rigView()->grabFramebuffer()) > 0.005);
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_workspace.png")));
   // Every parameter in view, each value whole (no scrolling, no elided numbers).
   QTableWidget* table = panel->parameterTable();
@@ -620,7 +628,7 @@ void WorkbenchGuiTest::calibrationFromImageFilesOfAStereoPair() {
   QVERIFY2(std::abs(1000 * tx + 83.6) < 3.0, qPrintable(QString::number(1000 * tx)));
   panel->showCamera(1);
   QCOMPARE(panel->viewImage()->image().size(), QSize(640, 480));
-  QTest::qWait(200);
+  QVERIFY(tof::test::waitForIdle(window_));
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_images.png")));
   panel->setRecording(QString());
   panel->showCamera(0);
@@ -630,9 +638,9 @@ void WorkbenchGuiTest::preprocessingStepsSwitchOnAndOffAndShowWhatTheyRemove() {
   window_->selectRecording(0);  // the tabletop recording: objects in front of a table and a wall
   QSignalSpy shown(window_, &MainWindow::frameShown);
   window_->setStream(Stream::PreprocessedDepth);
-  QTest::qWait(50);
   auto* dock = window_->findChild<QDockWidget*>("preprocessDock");
-  QVERIFY(dock && dock->isVisible());
+  QVERIFY(dock);
+  QTRY_VERIFY(dock->isVisible());
   auto* jumps = window_->findChild<QCheckBox*>("jumpEdgeFilter");
   auto* summary = window_->findChild<QLabel*>("preprocessSummary");
   QVERIFY(jumps && summary && jumps->isChecked());
@@ -673,7 +681,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   window_->frameBrowser()->setCurrentFrame(0);
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
   const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
   const cv::Mat truth = reader.readFrame(0).groundTruth;
@@ -696,7 +704,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   drag({QPoint(20, 134), QPoint(60, 136), QPoint(100, 134), QPoint(150, 136)});
   // The object: a short stroke at its centre (the digit key of its row, typed over the view).
   QApplication::setActiveWindow(window_);
-  QTest::qWait(20);
+  QTRY_COMPARE(QApplication::activeWindow(), window_);
   QTest::keyClick(view, static_cast<Qt::Key>(Qt::Key_1 + rowOf(object)));
   QCOMPARE(static_cast<int>(panel->currentClass()), object);
   const cv::Mat beforeObject = window_->labels().clone();
@@ -858,8 +866,16 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   window_->findChild<QDockWidget*>("labelDock")->hide();
 }
 
+void WorkbenchGuiTest::ensureTrained() {
+  // Each function runs as a process of its own: one that needs models trained first paints and
+  // trains as paintTwoClassesTrainAndUndo does (its checks included), in this process.
+  if (!window_->currentModel()) paintTwoClassesTrainAndUndo();
+}
+
 void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
-  // After the training of the test before: the recording's frames ranked in the background.
+  // After the training of the painting test: the recording's frames ranked in the background.
+  ensureTrained();
+  if (QTest::currentTestFailed()) return;
   QVERIFY(window_->currentModel());
   auto* list = window_->findChild<QListWidget*>("labelNext");
   QVERIFY(list);
@@ -908,6 +924,8 @@ void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
 }
 
 void WorkbenchGuiTest::evaluationComparesModelsOnFramesNobodyPainted() {
+  ensureTrained();
+  if (QTest::currentTestFailed()) return;
   QVERIFY(window_->currentModel());
   window_->openEvaluation();
   auto* panel = window_->evaluationPanel();
@@ -953,13 +971,14 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   window_->frameBrowser()->setCurrentFrame(1);
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
   const std::string id = project.recordings[0].id;
   QTRY_VERIFY(!window_->isWriting());  // what earlier tests painted is on disk before the folder moves
   // The recording's label folder replaced by a file: nothing can be written there (as a
   // read-only disk would do, also for root, who ignores permissions).
   const QString folder = demoDir_.filePath("demo/labels/" + QString::fromStdString(id));
+  QVERIFY(QDir().mkpath(demoDir_.filePath("demo/labels")));  // (none yet when nothing was painted before)
   QVERIFY(QDir(folder).exists() ? QDir().rename(folder, folder + ".aside") : true);
   QFile blocker(folder);
   QVERIFY(blocker.open(QIODevice::WriteOnly));
@@ -985,11 +1004,13 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
 }
 
 void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
+  ensureTrained();  // a forest shown, which deleting one of its classes drops
+  if (QTest::currentTestFailed()) return;
   QVERIFY(window_->selectRecording(0));
   window_->frameBrowser()->setCurrentFrame(2);
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   const QString folder = demoDir_.filePath("demo");
   auto projectNow = [&] { return tof::loadProject(folder.toStdString()); };
   const tof::ClassTable original = projectNow().classes;
@@ -1053,7 +1074,7 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   window_->frameBrowser()->setCurrentFrame(3);
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   auto* panel = window_->labelPanel();
   auto* view = window_->imageView();
@@ -1061,7 +1082,7 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   auto click = [&](QPoint px) { QTest::mouseClick(view, Qt::LeftButton, {}, view->imageToWidget(QPointF(px)).toPoint()); };
   // The polygon tool (key P over the view): four corner clicks, then the first corner again.
   QApplication::setActiveWindow(window_);
-  QTest::qWait(20);
+  QTRY_COMPARE(QApplication::activeWindow(), window_);
   QTest::keyClick(view, Qt::Key_P);
   QCOMPARE(panel->tool(), tof::widgets::LabelTool::Polygon);
   panel->chooseClassRow(0);
@@ -1148,7 +1169,7 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   window_->frameBrowser()->setCurrentFrame(4);
   window_->setStream(Stream::Colour, 0);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   auto* panel = window_->labelPanel();
   auto* view = window_->imageView();
   QVERIFY2(view->paintMode(), "the colour image of a calibrated rig can be painted on");
@@ -1285,8 +1306,7 @@ void WorkbenchGuiTest::largeCloudsAreDrawnSparserAndPickedAtEveryPixel() {
   points.at<cv::Vec3f>(0, 0) = cv::Vec3f(NAN, NAN, NAN);  // a drawn pixel without depth
   view.setCloud(points, colours);
   view.resetCamera();
-  QTest::qWait(50);
-  QCOMPARE(view.pointCount(), 640 * 480 - 1);
+  QTRY_COMPARE(view.pointCount(), 640 * 480 - 1);
   QCOMPARE(view.drawnPointCount(), 320 * 240 - 1);
   for (const QPoint t : {QPoint(301, 201), QPoint(300, 200), QPoint(451, 333)}) {
     const QPointF w = view.widgetPositionOf(t);
@@ -1306,7 +1326,7 @@ void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
   window_->frameBrowser()->setCurrentFrame(5);
   window_->setStream(Stream::Depth);
   window_->openLabelling();
-  QTest::qWait(50);
+  QTRY_VERIFY(window_->imageView()->paintMode());
   auto* panel = window_->labelPanel();
   auto* cloud = window_->findChild<tof::widgets::PointCloudView*>();
   QVERIFY(cloud);
@@ -1316,7 +1336,12 @@ void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
   QVERIFY(cloud->paintMode());
   cloud->resetCamera();
   cloud->orbit(20, 10);  // from the side, as a user turns it to reach a flank
-  QTest::qWait(50);
+  auto picksTheTable = [cloud] {  // once the turned view is drawn (picking reads what was drawn)
+    for (const QPoint t : {QPoint(80, 110), QPoint(90, 110), QPoint(100, 110)})
+      if (cloud->pixelAt(cloud->widgetPositionOf(t)) != t) return false;
+    return true;
+  };
+  QTRY_VERIFY(picksTheTable());
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   QTest::mouseClick(panel->findChild<QAbstractButton*>("brushTool"), Qt::LeftButton);
   panel->findChild<QComboBox*>("brushUnit")->setCurrentIndex(0);
@@ -1479,7 +1504,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QTest::keyClick(view, Qt::Key_PageDown);
   QTest::keyClick(view, Qt::Key_PageDown);
   QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 2, 10000);
-  QTest::qWait(200);
+  QVERIFY(tof::test::waitForIdle(window_));  // frame 1's job, if it ran late, has ended and said nothing
   QCOMPARE(registered.last().first().toInt(), 2);
   QCOMPARE(window_->currentFrame(), 2);
   QCOMPARE(cv::norm(window_->registeredColour(), truth(2), cv::NORM_INF), 0.0);
@@ -1498,7 +1523,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QCOMPARE(cv::norm(window_->registeredColour(), truth(1), cv::NORM_INF), 0.0);
   QCOMPARE(registered.size(), 1);  // and the views were told (they show frame 1's colour now)
   QCOMPARE(registered.last().first().toInt(), 1);
-  QTest::qWait(300);  // the background job started by the key press ends and is dropped
+  QVERIFY(tof::test::waitForIdle(window_));  // the background job started by the key press ends and is dropped
   QCOMPARE(registered.size(), 1);
   QVERIFY(QFileInfo(ply).size() > 100000);
   // On the left camera's 1280x960 image (its map to the ToF pixels is made with the colour in
@@ -1536,20 +1561,20 @@ void WorkbenchGuiTest::wheelOverAScrollingPanelScrollsItAndChangesNoValue() {
   window_->openLabelling();
   const QSize size = window_->size();
   window_->resize(size.width(), 620);
-  QTest::qWait(100);
   auto* area = window_->findChild<QScrollArea*>("labelScroll");
   QVERIFY(area);
+  QTRY_VERIFY(area->verticalScrollBar()->maximum() > 0);
   QSpinBox* spin = nullptr;
   for (auto* s : area->findChildren<QSpinBox*>())
     if (s->isVisible() && s->isEnabled() && s->objectName() != "brushRadius") spin = s;
   QVERIFY(spin);
   area->ensureWidgetVisible(spin);
-  QTest::qWait(50);
+  QTRY_VERIFY(spin->visibleRegion().boundingRect().height() > 0);
   spin->clearFocus();
   // Room to scroll further down, with the spin box still under the cursor.
   if (area->verticalScrollBar()->value() >= area->verticalScrollBar()->maximum())
     area->verticalScrollBar()->setValue(area->verticalScrollBar()->maximum() - 20);
-  QTest::qWait(50);
+  QTRY_VERIFY(spin->visibleRegion().boundingRect().height() > 0);
   const int value = spin->value(), scrolled = area->verticalScrollBar()->value();
   QVERIFY2(area->verticalScrollBar()->maximum() > 0, "the panel does not scroll in a 620 px window");
   QVERIFY(spin->visibleRegion().boundingRect().height() > 0);
@@ -1899,6 +1924,7 @@ void WorkbenchGuiTest::cleanupTestCase() { delete window_; }
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
   QStandardPaths::setTestModeEnabled(true);  // Open Recent and other settings stay out of the user's
+  tof::test::usePrivateSettings();            // and out of every other test process's
   QApplication app(argc, argv);
   WorkbenchGuiTest t;
   return QTest::qExec(&t, argc, argv);

@@ -139,24 +139,22 @@ void WorkspacesTest::theViewsKeepMostOfTheWindow() {
     window_->resize(size);
     for (int n = 1; n <= 5; ++n) {
       press(n);
-      QApplication::processEvents();
-      QTest::qWait(100);  // the layout settles after the docks' show and hide
       auto* split = qobject_cast<QSplitter*>(window_->centralWidget());
       QVERIFY(split);
-      QVERIFY(window_->saveScreenshot(screenshotPath(QString("workspace_%1_%2x%3.png").arg(n).arg(size.width()).arg(size.height()))));
-      const double share = static_cast<double>(split->width() * split->height()) / (window_->width() * window_->height());
+      const auto shareOfViews = [&] { return static_cast<double>(split->width() * split->height()) / (window_->width() * window_->height()); };
       // The views' share of the window, measured: 0.39 (Label & Train and Evaluate & Tune at
       // 1400x900: the panels at their narrowest) to 0.66 (Browse) at 1400x900, 0.49 to 0.72 at
-      // 1920x1080; with every panel open at once (printed at the end) 0.22 and 0.32.
-      QVERIFY2(share > (size.width() < 1900 ? 0.35 : 0.45), qPrintable(QString("%1 at %2x%3: %4").arg(tof::workbench::Workspaces::name(static_cast<Workspace>(n - 1)))
-                                           .arg(size.width()).arg(size.height()).arg(share)));
+      // 1920x1080; with every panel open at once (printed at the end) 0.22 and 0.32. Waited for:
+      // the layout settles in the event loop after the docks' show and hide.
+      QTRY_VERIFY2(shareOfViews() > (size.width() < 1900 ? 0.35 : 0.45),
+                   qPrintable(QString("%1 at %2x%3: %4").arg(tof::workbench::Workspaces::name(static_cast<Workspace>(n - 1)))
+                                  .arg(size.width()).arg(size.height()).arg(shareOfViews())));
+      const double share = shareOfViews();
+      QVERIFY(window_->saveScreenshot(screenshotPath(QString("workspace_%1_%2x%3.png").arg(n).arg(size.width()).arg(size.height()))));
       qInfo("%s at %dx%d: views %.2f of the window", qPrintable(tof::workbench::Workspaces::name(static_cast<Workspace>(n - 1))),
             size.width(), size.height(), share);
     }
   }
-}
-
-void WorkspacesTest::cleanupTestCase() {
   // What the window was before workspaces, every panel open at once: the views' share, printed.
   for (const QSize size : {QSize(1400, 900), QSize(1920, 1080)}) {
     window_->resize(size);
@@ -166,17 +164,19 @@ void WorkspacesTest::cleanupTestCase() {
     window_->openObjects();
     window_->openPreprocessing();
     for (QDockWidget* d : window_->findChildren<QDockWidget*>()) d->show();
-    QTest::qWait(200);
+    QVERIFY(tof::test::waitForIdle(window_));  // the panels' jobs and the layout's posted events handled
     auto* split = qobject_cast<QSplitter*>(window_->centralWidget());
     qInfo("every panel open at %dx%d: views %.2f of the window", size.width(), size.height(),
           static_cast<double>(split->width() * split->height()) / (window_->width() * window_->height()));
   }
-  delete window_;
 }
+
+void WorkspacesTest::cleanupTestCase() { delete window_; }
 
 int main(int argc, char** argv) {
   tof::widgets::setDefaultSurfaceFormatForVtk();
   QStandardPaths::setTestModeEnabled(true);  // the remembered layouts stay out of the user's settings
+  tof::test::usePrivateSettings();            // and out of every other test process's
   QApplication app(argc, argv);
   WorkspacesTest t;
   return QTest::qExec(&t, argc, argv);

@@ -1,14 +1,8 @@
 # tests/widgets: one QtTest per widget of widgets/ that has behaviour, linking tof_widgets only
 # (no app/). Every test function is a CTest entry of its own, widgets_<Class>_<function>, run
-# under Xvfb: after each build the executable lists its functions (-functions), and CTest reads
-# that list when it runs (as gtest_discover_tests does), so a new function needs no CMake line.
+# under Xvfb as a process of its own (tof_add_qtest_functions, cmake/TofTestEntries.cmake: the
+# functions come from the source's private slots, so a new function needs no CMake line).
 set(CMAKE_AUTOMOC ON)
-
-# Quoted, so the screen argument stays one argument in the generated test file.
-set(tof_widget_xvfb "")
-foreach(arg IN LISTS TOF_XVFB)
-  string(APPEND tof_widget_xvfb " [==[${arg}]==]")
-endforeach()
 
 add_library(tof_widget_test_support STATIC widget_test_support.cpp)
 target_link_libraries(tof_widget_test_support PUBLIC tof_widgets Qt6::Test PRIVATE tof_warnings)
@@ -22,25 +16,7 @@ function(tof_widget_test stem class)
   add_executable(${target} ${stem}_test.cpp)
   add_dependencies(tof_widget_tests ${target})
   target_link_libraries(${target} PRIVATE tof_widget_test_support tof_warnings opencv_imgcodecs)
-  set(functions ${CMAKE_CURRENT_BINARY_DIR}/${target}_functions.txt)
-  add_custom_command(TARGET ${target} POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${target}> -DOUT=${functions}
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/list_functions.cmake
-    BYPRODUCTS ${functions} VERBATIM)
-  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake CONTENT "\
-if(EXISTS [==[${functions}]==])
-  file(STRINGS [==[${functions}]==] functions)
-  foreach(fn IN LISTS functions)
-    string(REGEX REPLACE \"\\\\(\\\\)$\" \"\" fn \"\${fn}\")
-    add_test(widgets_${class}_\${fn}${tof_widget_xvfb} [==[$<TARGET_FILE:${target}>]==] \${fn})
-    set_tests_properties(widgets_${class}_\${fn} PROPERTIES LABELS \"gui;widgets\" TIMEOUT 60)
-  endforeach()
-else()
-  add_test(widgets_${class}_NOT_BUILT [==[${CMAKE_COMMAND}]==] -E echo \"build ${target} first\")
-  set_tests_properties(widgets_${class}_NOT_BUILT PROPERTIES WILL_FAIL TRUE)
-endif()
-")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake)
+  tof_add_qtest_functions(${target} widgets_${class} ${stem}_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui widgets TIMEOUT 60)
 endfunction()
 
 tof_widget_test(frame_browser FrameBrowser)

@@ -44,7 +44,10 @@ QString screenshotDir() {
 }
 
 void saveShot(QWidget* w, const QString& name) {
-  QTest::qWait(200);  // the chart's scene and the labels' layout settle in the event loop
+  // The chart's scene and the labels' layout settle in the event loop (posted events, no time):
+  // the screenshot is for a person, nothing is checked on it.
+  QCoreApplication::processEvents();
+  QCoreApplication::processEvents();
   QDir().mkpath(screenshotDir());
   w->grab().save(QDir(screenshotDir()).filePath(name));
 }

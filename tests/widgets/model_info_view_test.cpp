@@ -152,7 +152,8 @@ class ModelInfoViewTest : public QObject {
 
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
-    QTest::qWait(200);  // the charts' scenes settle in the event loop
+    QCoreApplication::processEvents();  // the charts' scenes settle in the event loop (for the screenshot only)
+    QCoreApplication::processEvents();
     QDir().mkpath(screenshotDir());
     QVERIFY(view.grab().save(QDir(screenshotDir()).filePath("model_info.png")));
   }

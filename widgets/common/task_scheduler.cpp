@@ -25,6 +25,12 @@ TaskScheduler::~TaskScheduler() {
 
 bool TaskScheduler::isBusy(Lane lane) const { return runner(lane)->isBusy(); }
 
+bool TaskScheduler::isIdle() const {
+  for (const TaskRunner* r : runners_)
+    if (r->isBusy()) return false;
+  return *pendingWrites_ == 0;
+}
+
 void TaskScheduler::cancel(Lane lane) { runner(lane)->cancel(); }
 
 void TaskScheduler::run(Lane lane, const QString& title, std::function<void(const JobControl&)> job,
@@ -33,17 +39,21 @@ void TaskScheduler::run(Lane lane, const QString& title, std::function<void(cons
   runner(lane)->run(title, std::move(job), [this, generation, staleAfterDataChange, ended = std::move(ended)](const TaskResult& r) {
     if (staleAfterDataChange && generation != generation_ && r.status == TaskResult::Status::Done) {
       ended({TaskResult::Status::Stale, tr("The data changed while the job ran; its result was dropped.")});
-      return;
+    } else {
+      ended(r);
     }
-    ended(r);
+    emitIfIdle();
   });
 }
 
 void TaskScheduler::write(std::function<void()> write) {
   ++*pendingWrites_;
-  writer_->start([write = std::move(write), pending = pendingWrites_] {
+  QPointer<TaskScheduler> self(this);
+  writer_->start([self, write = std::move(write), pending = pendingWrites_] {
     write();  // writes catch what they throw: they say themselves what failed
-    --*pending;
+    if (--*pending == 0)
+      QMetaObject::invokeMethod(
+          QCoreApplication::instance(), [self] { if (self) self->emitIfIdle(); }, Qt::QueuedConnection);
   });
 }
 

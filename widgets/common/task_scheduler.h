@@ -58,14 +58,21 @@ class TaskScheduler : public QObject {
   bool drainWrites(int timeoutMs);
   /// Writes posted and not finished yet.
   int pendingWrites() const { return *pendingWrites_; }
+  /// No lane runs a job and no write is pending.
+  bool isIdle() const;
 
  Q_SIGNALS:
   void started(tof::widgets::TaskScheduler::Lane lane, const QString& title);
   void progress(tof::widgets::TaskScheduler::Lane lane, long done, long total, const QString& what);
   void finished(tof::widgets::TaskScheduler::Lane lane);
+  /// The scheduler became idle: a job ended (after its `ended`, so a job that one starts keeps it
+  /// busy) or the last pending write finished, and nothing runs or waits to be written. What
+  /// "nothing more will happen" is waited on (the GUI tests), never a fixed time.
+  void idle();
 
  private:
   TaskRunner* runner(Lane lane) const { return runners_[static_cast<size_t>(lane)]; }
+  void emitIfIdle() { if (isIdle()) Q_EMIT idle(); }
   std::array<TaskRunner*, kLanes> runners_{};
   QThreadPool* writer_;
   std::shared_ptr<std::atomic<int>> pendingWrites_ = std::make_shared<std::atomic<int>>(0);
