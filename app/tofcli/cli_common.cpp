@@ -56,7 +56,9 @@ std::vector<int> parseFrameList(const std::string& text) {
 
 void checkWritable(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) throw tof::WriteError(path, "its folder " + parent.string() + " does not exist");
+  if (!std::filesystem::is_directory(parent))
+    throw tof::WriteError(path, "its folder " + parent.string() +
+                                    (std::filesystem::exists(parent) ? " is a file, not a folder" : " does not exist"));
   if (::access(parent.c_str(), W_OK) != 0) throw tof::WriteError(path, "its folder " + parent.string() + " is not writable");
 }
 

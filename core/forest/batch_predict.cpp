@@ -21,7 +21,9 @@ BatchPredictResult predictRecording(const PixelModel& model, const RecordingRead
                                     const BatchPredictOptions& o, const JobControl& job) {
   const fs::path out = fs::absolute(folder);
   if (fs::exists(out) && !o.overwrite) throw WriteError(folder, "exists; allow overwriting to replace it");
-  if (!fs::is_directory(out.parent_path())) throw WriteError(folder, "its folder " + out.parent_path().string() + " does not exist");
+  if (!fs::is_directory(out.parent_path()))
+    throw WriteError(folder, "its folder " + out.parent_path().string() +
+                                 (fs::exists(out.parent_path()) ? " is a file, not a folder" : " does not exist"));
   std::vector<int> frames = o.frames;
   if (frames.empty())
     for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(i);

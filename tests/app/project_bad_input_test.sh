@@ -162,6 +162,11 @@ cli)
   mkdir -p "$T/seq" && cp -r "$T/rec/depth" "$T/seq/"
   "$CLI" import "$T/seq" --fx-fy-cx-cy 220,220,87.5 -o "$T/imp" 2> "$T/err.txt"; rc=$?
   check "intrinsics of three numbers are refused before any work" '[ $rc -eq 1 ] && grep -q -- "--fx-fy-cx-cy expects four numbers \"fx,fy,cx,cy\" in pixels, got \"220,220,87.5\"" "$T/err.txt" && [ ! -e "$T/imp" ]'
+  echo "a plain file" > "$T/blocker"
+  "$CLI" import "$T/seq" --fx-fy-cx-cy 220,220,87.5,71.5 -o "$T/blocker/out" -q > /dev/null 2> "$T/err.txt"; rc=$?
+  check "an import target under a plain file says it is a file" '[ $rc -eq 1 ] && grep -q "blocker/out: its folder .*blocker is a file, not a folder" "$T/err.txt"'
+  "$CLI" export "$T/rec" -f 0 --cloud "$T/nowhere/f.ply" 2> "$T/err.txt"; rc=$?
+  check "an export into a folder that does not exist says so" '[ $rc -eq 1 ] && grep -q "nowhere.* does not exist" "$T/err.txt" && [ ! -e "$T/nowhere" ]'
   "$CLI" synth -o "$T/sz" --tof-size 123x45 -q 2> "$T/err.txt"; rc=$?
   check "an unsupported ToF size lists the sizes" '[ $rc -eq 1 ] && grep -q -- "--tof-size 123x45 is not supported (176x144, 640x480 or 1280x720)" "$T/err.txt" && [ ! -e "$T/sz" ]'
   ;;
