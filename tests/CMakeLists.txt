@@ -238,3 +238,8 @@ target_link_libraries(tof_descriptor_bench PRIVATE tof_core tof_test_support tof
 add_executable(tof_label_journal_bench bench/label_journal_bench.cpp)
 target_include_directories(tof_label_journal_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(tof_label_journal_bench PRIVATE tof_core tof_warnings)
+# The whole frame from depth and colour to posteriors, stage by stage, with digests of the results
+# (issue 19 item 2; docs/forest.md).
+add_executable(tof_whole_frame_bench bench/whole_frame_bench.cpp)
+target_include_directories(tof_whole_frame_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(tof_whole_frame_bench PRIVATE tof_core tof_warnings TBB::tbb)

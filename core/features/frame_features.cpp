@@ -213,6 +213,74 @@ inline bool projectQuery(const FrameFeatures& ff, const PixelGeometry& g, const 
   return u > -2.0f * step && v > -2.0f * step && u < static_cast<float>(W + 2 * step) && v < static_cast<float>(H + 2 * step);
 }
 
+#if defined(__SSE__)
+/// FastProjector::project on four points at once (lanes), the same float operations in the same
+/// order lane by lane; the mask of lanes in front of the camera.
+inline int projectLanes(const FastProjector& c, __m128 X, __m128 Y, __m128 Z, __m128& u, __m128& v) {
+  const int front = _mm_movemask_ps(_mm_cmpgt_ps(Z, _mm_set1_ps(1e-6f)));  // false for NaN
+  __m128 x = _mm_div_ps(X, Z), y = _mm_div_ps(Y, Z);
+  if (c.distorted) {
+    const auto k = [&](int i) { return _mm_set1_ps(c.k[i]); };
+    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
+    const __m128 r2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), r4 = _mm_mul_ps(r2, r2), r6 = _mm_mul_ps(r4, r2);
+    __m128 radial = _mm_add_ps(_mm_add_ps(_mm_add_ps(one, _mm_mul_ps(k(0), r2)), _mm_mul_ps(k(1), r4)), _mm_mul_ps(k(4), r6));
+    if (c.rational)
+      radial = _mm_div_ps(radial, _mm_add_ps(_mm_add_ps(_mm_add_ps(one, _mm_mul_ps(k(5), r2)), _mm_mul_ps(k(6), r4)), _mm_mul_ps(k(7), r6)));
+    const __m128 twoK2 = _mm_mul_ps(two, k(2)), twoK3 = _mm_mul_ps(two, k(3));
+    const __m128 xd = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, radial), _mm_mul_ps(_mm_mul_ps(twoK2, x), y)),
+                                 _mm_mul_ps(k(3), _mm_add_ps(r2, _mm_mul_ps(_mm_mul_ps(two, x), x))));
+    const __m128 yd = _mm_add_ps(_mm_add_ps(_mm_mul_ps(y, radial), _mm_mul_ps(k(2), _mm_add_ps(r2, _mm_mul_ps(_mm_mul_ps(two, y), y)))),
+                                 _mm_mul_ps(_mm_mul_ps(twoK3, x), y));
+    x = xd, y = yd;
+  }
+  u = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(c.fx), x), _mm_set1_ps(c.cx));
+  v = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(c.fy), y), _mm_set1_ps(c.cy));
+  return front;
+}
+
+/// textureQuery at the offsets o1 and o2 at once (lanes 0 and 1): the same values.
+inline void textureQuery2(const FrameFeatures& ff, const PixelGeometry& g, const float o1[3], const float o2[3], int channel, float& a,
+                          float& b) {
+  const float* M = g.M;
+  const __m128 ox = _mm_setr_ps(o1[0], o2[0], o1[0], o2[0]), oy = _mm_setr_ps(o1[1], o2[1], o1[1], o2[1]);
+  const __m128 X = _mm_add_ps(_mm_add_ps(_mm_set1_ps(g.Pc[0]), _mm_mul_ps(_mm_set1_ps(M[0]), ox)), _mm_mul_ps(_mm_set1_ps(M[1]), oy));
+  const __m128 Y = _mm_add_ps(_mm_add_ps(_mm_set1_ps(g.Pc[1]), _mm_mul_ps(_mm_set1_ps(M[2]), ox)), _mm_mul_ps(_mm_set1_ps(M[3]), oy));
+  const __m128 Z = _mm_add_ps(_mm_add_ps(_mm_set1_ps(g.Pc[2]), _mm_mul_ps(_mm_set1_ps(M[4]), ox)), _mm_mul_ps(_mm_set1_ps(M[5]), oy));
+  __m128 u, v;
+  const int front = projectLanes(ff.textureProjector, X, Y, Z, u, v);
+  alignas(16) float uu[4], vv[4];
+  _mm_store_ps(uu, u), _mm_store_ps(vv, v);
+  a = front & 1 ? labAt(ff, uu[0], vv[0], channel) : NAN;
+  b = front & 2 ? labAt(ff, uu[1], vv[1], channel) : NAN;
+}
+
+/// projectQuery at the offsets o1 and o2 at once (lanes 0 and 1): the query points and their
+/// projections, and which of the two are in range (bit 0: o1, bit 1: o2).
+inline int projectQuery2(const FrameFeatures& ff, const PixelGeometry& g, const float o1[3], const float o2[3], int step, float q[2][3],
+                         float uv[2][2]) {
+  const float* R = g.R;
+  const __m128 ox = _mm_setr_ps(o1[0], o2[0], o1[0], o2[0]), oy = _mm_setr_ps(o1[1], o2[1], o1[1], o2[1]),
+               oz = _mm_setr_ps(o1[2], o2[2], o1[2], o2[2]);
+  const auto row = [&](int r) {
+    return _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_set1_ps(g.P[r]), _mm_mul_ps(_mm_set1_ps(R[3 * r]), ox)), _mm_mul_ps(_mm_set1_ps(R[3 * r + 1]), oy)),
+                      _mm_mul_ps(_mm_set1_ps(R[3 * r + 2]), oz));
+  };
+  const __m128 X = row(0), Y = row(1), Z = row(2);
+  __m128 u, v;
+  int ok = projectLanes(ff.tofProjector, X, Y, Z, u, v);
+  const float lo = -2.0f * static_cast<float>(step);
+  const __m128 inside = _mm_and_ps(
+      _mm_and_ps(_mm_cmpgt_ps(u, _mm_set1_ps(lo)), _mm_cmpgt_ps(v, _mm_set1_ps(lo))),
+      _mm_and_ps(_mm_cmplt_ps(u, _mm_set1_ps(static_cast<float>(ff.tofProjector.width + 2 * step))),
+                 _mm_cmplt_ps(v, _mm_set1_ps(static_cast<float>(ff.tofProjector.height + 2 * step)))));
+  ok &= _mm_movemask_ps(inside);
+  alignas(16) float x[4], y[4], z[4], uu[4], vv[4];
+  _mm_store_ps(x, X), _mm_store_ps(y, Y), _mm_store_ps(z, Z), _mm_store_ps(uu, u), _mm_store_ps(vv, v);
+  for (int i = 0; i < 2; ++i) q[i][0] = x[i], q[i][1] = y[i], q[i][2] = z[i], uv[i][0] = uu[i], uv[i][1] = vv[i];
+  return ok & 3;
+}
+#endif
+
 /// The queries' search is inlined into each query: GCC otherwise keeps nearestInCloud a call
 /// (measured in one process: prediction 2.75 -> 2.56 ms at 176x144, 29.1 -> 27.4 ms at 640x480).
 #if defined(__GNUC__)
@@ -307,6 +375,54 @@ inline const QueryPoint* nearestQueryPoint(const FrameFeatures& ff, const PixelG
   return ff.queryCloud.data() + static_cast<ptrdiff_t>(gy - 1 + kQueryPad + (hit >> 2)) * (qw + 2 * kQueryPad) + gx - 1 + kQueryPad + (hit & 3);
 }
 
+#if defined(__SSE__)
+/// nearestInCloud for the offsets o1 and o2 at once: hit[i] and the centre cells (gx[i], gy[i]).
+TOF_ALWAYS_INLINE void nearestInCloud2(const FrameFeatures& ff, const QueryPoint* cloud, int gridWidth, const PixelGeometry& g, const float o1[3],
+                                       const float o2[3], int step, int hit[2], int gx[2], int gy[2]) {
+  float q[2][3], uv[2][2];
+  const int ok = projectQuery2(ff, g, o1, o2, step, q, uv);
+  const float inv = 1.0f / static_cast<float>(step);
+  const int stride = gridWidth + 2 * kQueryPad;
+  for (int i = 0; i < 2; ++i) {
+    hit[i] = -1;
+    if (!(ok >> i & 1)) continue;
+    gx[i] = floorToInt(uv[i][0] * inv + 0.5f), gy[i] = floorToInt(uv[i][1] * inv + 0.5f);
+    const QueryPoint* first = cloud + static_cast<ptrdiff_t>(gy[i] - 1 + kQueryPad) * stride + (gx[i] - 1 + kQueryPad);
+    hit[i] = nearestOf3x3(first, stride, q[i][0], q[i][1], q[i][2]);
+  }
+}
+
+/// shapeQuery at o1 and o2 at once.
+inline void shapeQuery2(const FrameFeatures& ff, const PixelGeometry& g, const float o1[3], const float o2[3], int channel, float& a,
+                        float& b) {
+  const int step = ff.queryStep, qw = (ff.width() + step - 1) / step;
+  int hit[2], gx[2] = {0, 0}, gy[2] = {0, 0};
+  nearestInCloud2(ff, ff.queryCloud.data(), qw, g, o1, o2, step, hit, gx, gy);
+  float out[2];
+  for (int i = 0; i < 2; ++i)
+    out[i] = hit[i] < 0 ? NAN
+                        : ff.queryCloud.data()[static_cast<ptrdiff_t>(gy[i] - 1 + kQueryPad + (hit[i] >> 2)) * (qw + 2 * kQueryPad) + gx[i] - 1 +
+                                               kQueryPad + (hit[i] & 3)]
+                              .shape[channel];
+  a = out[0], b = out[1];
+}
+
+/// fpfhQuery at o1 and o2 at once.
+inline void fpfhQuery2(const FrameFeatures& ff, const PixelGeometry& g, const float o1[3], const float o2[3], const float*& hp,
+                       const float*& hq) {
+  const int gw = (ff.width() + ff.fpfhStep - 1) / ff.fpfhStep;
+  int hit[2], gx[2] = {0, 0}, gy[2] = {0, 0};
+  nearestInCloud2(ff, ff.fpfhCloud.data(), gw, g, o1, o2, ff.fpfhStep, hit, gx, gy);
+  const float* h[2] = {nullptr, nullptr};
+  for (int i = 0; i < 2; ++i) {
+    if (hit[i] < 0) continue;
+    const float* row = ff.fpfh.ptr<float>((gy[i] - 1 + (hit[i] >> 2)) * gw + gx[i] - 1 + (hit[i] & 3));
+    h[i] = std::isfinite(row[0]) ? row : nullptr;
+  }
+  hp = h[0], hq = h[1];
+}
+#endif
+
 inline float shapeQuery(const FrameFeatures& ff, const PixelGeometry& g, const float o[3], int channel) {
   const QueryPoint* p = nearestQueryPoint(ff, g, o);
   return p ? p->shape[channel] : NAN;
@@ -340,6 +456,14 @@ float evaluate(const NodeFunction& f, const FrameFeatures& ff, int x, int y) {
   const PixelGeometry& g = ff.geometry[static_cast<size_t>(y * ff.tofProjector.width + x)];
   switch (f.kind) {
     case FeatureKind::Texture: {
+#if defined(__SSE__)
+      // Two queries: projected together (the same values as one by one).
+      if (f.binary()) {
+        float a, b;
+        textureQuery2(ff, g, f.p, f.q, f.channel, a, b);
+        return combine(f.fn, a, b);
+      }
+#endif
       const float a = textureQuery(ff, g, f.p, f.channel);
       return f.binary() ? combine(f.fn, a, textureQuery(ff, g, f.q, f.channel)) : combine(f.fn, a, 0);
     }
@@ -348,15 +472,34 @@ float evaluate(const NodeFunction& f, const FrameFeatures& ff, int x, int y) {
       return f.binary() ? combine(f.fn, a, standardTextureQuery(ff, x, y, f.q, f.channel)) : combine(f.fn, a, 0);
     }
     case FeatureKind::Shape: {
+#if defined(__SSE__)
+      if (f.binary()) {
+        float a, b;
+        shapeQuery2(ff, g, f.p, f.q, f.channel, a, b);
+        return combine(f.fn, a, b);
+      }
+#endif
       const float a = shapeQuery(ff, g, f.p, f.channel);
       return f.binary() ? combine(f.fn, a, shapeQuery(ff, g, f.q, f.channel)) : combine(f.fn, a, 0);
     }
     case FeatureKind::Fpfh: {
+#if defined(__SSE__)
+      const float *hp = nullptr, *hq = nullptr;
+      if (f.binary()) {
+        fpfhQuery2(ff, g, f.p, f.q, hp, hq);
+        if (!hp || !hq) return NAN;
+      } else {
+        hp = fpfhQuery(ff, g, f.p);
+        if (!hp) return NAN;
+        return combine(f.fn, hp[f.channel], 0);
+      }
+#else
       const float* hp = fpfhQuery(ff, g, f.p);
       if (!hp) return NAN;
       if (!f.binary()) return combine(f.fn, hp[f.channel], 0);
       const float* hq = fpfhQuery(ff, g, f.q);
       if (!hq) return NAN;
+#endif
       if (f.fn != Function::ChiSquared) return combine(f.fn, hp[f.channel], hq[f.channel]);
       float chi = 0;
       for (int k = 0; k < kFpfhBins; ++k) {

@@ -1,3 +1,15 @@
+// GCC 12's AVX-512 intrinsics initialise their "undefined" operands from themselves, which
+// -Wmaybe-uninitialized reports where they are inlined (the kernels' third copy below): the
+// warning is off for the headers' lines only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
 #include "core/geometry/fpfh.h"
 
 #include <tbb/blocked_range.h>
@@ -10,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <immintrin.h>
 #include <string>
 #include <vector>
 
@@ -36,12 +47,12 @@ cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double rad
 namespace {
 
 constexpr int kBins = 11;
-constexpr int kRow = 40;  ///< an SPFH row: 33 bins and 7 zeros, whole SSE and AVX vectors
+constexpr int kRow = 48;  ///< an SPFH row: 33 bins and 15 zeros, whole SSE, AVX and AVX-512 vectors
 
 /// The grid's points and normals, one plane per coordinate; x is NaN where the point or its
 /// normal is missing, so a distance test fails there without a check of its own. The planes hold
-/// kGridPad more values (NaN), so that eight at a time can be read past a row's last point.
-constexpr int kGridPad = 8;
+/// kGridPad more values (NaN), so that sixteen at a time can be read past a row's last point.
+constexpr int kGridPad = 16;
 struct GridCloud {
   int gw = 0, gh = 0;
   std::vector<float> x, y, z, nx, ny, nz;
@@ -76,7 +87,8 @@ struct AngleBoundaries {
 
 }  // namespace
 
-// The kernels twice: SSE (four lanes) and AVX2 (eight), the same operations lane by lane.
+// The kernels three times: SSE (four lanes), AVX2 (eight) and AVX-512 (sixteen), the same
+// operations lane by lane.
 namespace {
 namespace sse {
 #include "core/geometry/detail/fpfh_kernels.inc"
@@ -100,9 +112,31 @@ namespace avx2 {
 #else
 #pragma GCC pop_options
 #endif
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512dq"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq")
+// AVX-512F has fused multiply-adds, which GCC would otherwise form from the kernels' separate
+// multiplications and additions (other roundings than the SSE and AVX2 copies').
+#pragma GCC optimize("fp-contract=off")
+#endif
+namespace {
+namespace avx512 {
+#define TOF_FPFH_AVX512 1
+#include "core/geometry/detail/fpfh_kernels.inc"
+#undef TOF_FPFH_AVX512
+}  // namespace avx512
+}  // namespace
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
 
 namespace detail {
 std::atomic<bool> fpfhSseOnly{false};
+std::atomic<int> fpfhMaxLanes{16};
 }  // namespace detail
 
 cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int gridStep,
@@ -126,7 +160,9 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   const int surfaceStep = sitesOnly ? gridStep : step;
   const AngleBoundaries boundaries;
   static const bool hasAvx2 = __builtin_cpu_supports("avx2");
-  const bool avx2 = hasAvx2 && !detail::fpfhSseOnly.load(std::memory_order_relaxed);
+  static const bool hasAvx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  const int maxLanes = detail::fpfhSseOnly.load(std::memory_order_relaxed) ? 4 : detail::fpfhMaxLanes.load(std::memory_order_relaxed);
+  const int lanes = hasAvx512 && maxLanes >= 16 ? 16 : hasAvx2 && maxLanes >= 8 ? 8 : 4;
   // SPFH of every lattice point: its three angle histograms over pairs with its neighbours, each
   // pair adding 100 / (neighbours - 1) (PCL's increment).
   std::vector<float> spfh(static_cast<size_t>(c.gw) * static_cast<size_t>(c.gh) * kRow, 0.0f);
@@ -134,7 +170,9 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   std::vector<std::array<int, 2>> window(neighbourStep == gridStep ? static_cast<size_t>(c.gw) * static_cast<size_t>(c.gh) : 0);
   auto* keep = window.empty() ? nullptr : &window;
   const GridCloud& surface = sitesOnly ? grid : c;
-  if (avx2)
+  if (lanes == 16)
+    avx512::spfhPass(c, surface, sitesOnly ? ratio : 1, radius, fx / surfaceStep, fy / surfaceStep, boundaries, spfh, keep);
+  else if (lanes == 8)
     avx2::spfhPass(c, surface, sitesOnly ? ratio : 1, radius, fx / surfaceStep, fy / surfaceStep, boundaries, spfh, keep);
   else
     sse::spfhPass(c, surface, sitesOnly ? ratio : 1, radius, fx / surfaceStep, fy / surfaceStep, boundaries, spfh, keep);
@@ -142,7 +180,9 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   // FPFH of every grid point from the lattice's SPFHs within the radius.
   const GridCloud& rows = neighbourStep == gridStep ? c : grid;
   cv::Mat out(rows.gw * rows.gh, kFpfhBins, CV_32FC1, cv::Scalar(NAN));
-  if (avx2)
+  if (lanes == 16)
+    avx512::fpfhPass(rows, c, ratio, spfh, radius, fx / step, fy / step, keep, out);
+  else if (lanes == 8)
     avx2::fpfhPass(rows, c, ratio, spfh, radius, fx / step, fy / step, keep, out);
   else
     sse::fpfhPass(rows, c, ratio, spfh, radius, fx / step, fy / step, keep, out);

@@ -32,10 +32,12 @@ enum class FpfhLattice { SearchSurface, SpfhSites };
 cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraModel& camera, double radius, int step,
                     const JobControl& job = {}, int neighbourStep = 0, FpfhLattice lattice = FpfhLattice::SearchSurface);
 namespace detail {
-/// computeFpfh's kernels run eight lanes wide (AVX2) where the processor has it, four (SSE)
-/// otherwise, with the same histograms bit for bit; true here makes them four wide everywhere
-/// (for the test that proves the two the same).
+/// computeFpfh's kernels run sixteen lanes wide (AVX-512) or eight (AVX2) where the processor
+/// has it, four (SSE) otherwise, with the same histograms bit for bit; true here makes them four
+/// wide everywhere, and fpfhMaxLanes (16, 8 or 4) caps the width (for the test that proves them
+/// the same).
 extern std::atomic<bool> fpfhSseOnly;
+extern std::atomic<int> fpfhMaxLanes;
 }  // namespace detail
 cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
 

@@ -1,10 +1,47 @@
-// The FPFH kernels of core/geometry/fpfh.cpp, included there twice: once as they are (SSE, four
-// lanes) and once under `#pragma GCC target("avx2")` (eight lanes), chosen at run time. Both
-// copies (the second with TOF_FPFH_AVX2 defined) do the same float operations on each lane in the same order, so they give the same
-// histograms bit for bit. Included inside a namespace, after fpfh.cpp's GridCloud,
-// AngleBoundaries, kBins, kRow and kGridPad; no #include here.
+// The FPFH kernels of core/geometry/fpfh.cpp, included there three times: as they are (SSE, four
+// lanes), under `#pragma GCC target("avx2")` (eight lanes, TOF_FPFH_AVX2 defined) and under
+// `#pragma GCC target("avx512f,avx512dq")` (sixteen lanes, TOF_FPFH_AVX512), chosen at run time.
+// All copies do the same float operations on each lane in the same order (ISO C++: no fused
+// multiply-adds), so they give the same histograms bit for bit. Included inside a namespace,
+// after fpfh.cpp's GridCloud, AngleBoundaries, kBins, kRow and kGridPad; no #include here.
 
-#if defined(TOF_FPFH_AVX2)
+#if defined(TOF_FPFH_AVX512)
+// AVX-512 compares give bit masks; here they are widened to lanes of all ones (as SSE's and
+// AVX's compares give), so that the kernels below read the same in every copy.
+using V = __m512;
+using Vi = __m512i;
+constexpr int kLanes = 16;
+inline V vset1(float a) { return _mm512_set1_ps(a); }
+inline V vzero() { return _mm512_setzero_ps(); }
+inline V vload(const float* p) { return _mm512_loadu_ps(p); }
+inline void vstore(float* p, V a) { _mm512_storeu_ps(p, a); }
+inline V vadd(V a, V b) { return _mm512_add_ps(a, b); }
+inline V vsub(V a, V b) { return _mm512_sub_ps(a, b); }
+inline V vmul(V a, V b) { return _mm512_mul_ps(a, b); }
+inline V vdiv(V a, V b) { return _mm512_div_ps(a, b); }
+inline V vsqrt(V a) { return _mm512_sqrt_ps(a); }
+inline V vmin(V a, V b) { return _mm512_min_ps(a, b); }
+inline V vmax(V a, V b) { return _mm512_max_ps(a, b); }
+inline V vand(V a, V b) { return _mm512_and_ps(a, b); }
+inline V vandnot(V a, V b) { return _mm512_andnot_ps(a, b); }
+inline V vor(V a, V b) { return _mm512_or_ps(a, b); }
+inline V vxor(V a, V b) { return _mm512_xor_ps(a, b); }
+inline V vfromMask(__mmask16 m) { return _mm512_castsi512_ps(_mm512_movm_epi32(m)); }
+inline V vlt(V a, V b) { return vfromMask(_mm512_cmp_ps_mask(a, b, _CMP_LT_OS)); }
+inline V vle(V a, V b) { return vfromMask(_mm512_cmp_ps_mask(a, b, _CMP_LE_OS)); }
+inline V vgt(V a, V b) { return vfromMask(_mm512_cmp_ps_mask(a, b, _CMP_GT_OS)); }
+inline V vge(V a, V b) { return vfromMask(_mm512_cmp_ps_mask(a, b, _CMP_GE_OS)); }
+inline V vneq(V a, V b) { return vfromMask(_mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ)); }
+inline int vmask(V a) { return static_cast<int>(_mm512_movepi32_mask(_mm512_castps_si512(a))); }
+inline V vlaneIndex() { return _mm512_set_ps(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0); }
+inline V vfromBits(int bits) { return _mm512_castsi512_ps(_mm512_set1_epi32(bits)); }
+inline Vi vbits(V a) { return _mm512_castps_si512(a); }
+inline V vsign31(V a) { return _mm512_castsi512_ps(_mm512_srai_epi32(_mm512_castps_si512(a), 31)); }
+inline Vi viand5(V mask) { return _mm512_and_si512(_mm512_castps_si512(mask), _mm512_set1_epi32(5)); }
+inline Vi visub(Vi a, Vi b) { return _mm512_sub_epi32(a, b); }
+inline Vi vtrunc(V a) { return _mm512_cvttps_epi32(a); }
+inline void vstorei(int* p, Vi a) { _mm512_storeu_si512(reinterpret_cast<void*>(p), a); }
+#elif defined(TOF_FPFH_AVX2)
 using V = __m256;
 using Vi = __m256i;
 constexpr int kLanes = 8;
@@ -71,8 +108,9 @@ inline Vi visub(Vi a, Vi b) { return _mm_sub_epi32(a, b); }
 inline Vi vtrunc(V a) { return _mm_cvttps_epi32(a); }
 inline void vstorei(int* p, Vi a) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), a); }
 #endif
-static_assert(kRow % kLanes == 0 && kGridPad >= kLanes, "an SPFH row and the grid's padding hold whole vectors");
-constexpr int kRowVectors = kRow / kLanes;
+/// The vectors that hold an SPFH's 33 bins (the row's zeros after them fill the last one).
+constexpr int kRowVectors = (3 * kBins + kLanes - 1) / kLanes;
+static_assert(kRowVectors * kLanes <= kRow && kGridPad >= kLanes, "an SPFH row and the grid's padding hold whole vectors");
 
 /// The neighbours of the point (px0, py0, pz0) on cloud c within the sphere, the point itself
 /// included where it is on c (as PCL's search returns it), in one pass over the window of half
@@ -94,7 +132,7 @@ inline void forEachNeighbourOf(const GridCloud& c, float px0, float py0, float p
       if (x + kLanes - 1 > x1) in = vand(in, vle(lane, vset1(static_cast<float>(x1 - x))));
       int hits = vmask(in);
       if (!hits) continue;
-      alignas(32) float dist[kLanes];
+      alignas(64) float dist[kLanes];
       vstore(dist, d);
       for (; hits; hits &= hits - 1) {
         const int k = __builtin_ctz(static_cast<unsigned>(hits));
@@ -142,7 +180,7 @@ inline int pairBins(const V p1[3], const V n1[3], const V p2[3], const V n2[3], 
   // order), and over 1 it is NaN (PCL keeps it too): those rare lanes ask acos itself.
   const int unsure = vmask(vand(swap, vor(vlt(vsub(abs2, abs1), vset1(4e-7f)), vgt(abs2, vset1(1.0f)))));
   if (unsure) {
-    alignas(32) float a1[kLanes], a2[kLanes], m[kLanes];
+    alignas(64) float a1[kLanes], a2[kLanes], m[kLanes];
     vstore(a1, abs1), vstore(a2, abs2), vstore(m, swap);
     for (int lane = 0; lane < kLanes; ++lane)
       if (unsure >> lane & 1) {
@@ -205,6 +243,32 @@ inline void spfhPass(const GridCloud& sites, const GridCloud& surface, int ratio
       int count = 0, neighbours = 0;
       // The site on its search surface, itself there (skipped for pairs, counted as PCL counts it).
       const int sx = (i % sites.gw) * ratio, sy = (i / sites.gw) * ratio, self = sy * surface.gw + sx;
+#if defined(TOF_FPFH_AVX512)
+      // The same neighbours in the same order as forEachNeighbourOf below, sixteen candidates at
+      // a time: those in the sphere (but the site itself) packed to the front of a register
+      // (vcompressps) and stored whole; the next store starts where they end.
+      {
+        const V qx = vset1(sites.x[u]), qy = vset1(sites.y[u]), qz = vset1(sites.z[u]), radius2 = vset1(r2);
+        const int x0 = std::max(0, sx - hx), x1 = std::min(surface.gw - 1, sx + hx);
+        const float* const source[6] = {surface.x.data(), surface.y.data(), surface.z.data(),
+                                        surface.nx.data(), surface.ny.data(), surface.nz.data()};
+        for (int y = std::max(0, sy - hy); y <= std::min(surface.gh - 1, sy + hy); ++y) {
+          const int row = y * surface.gw;
+          for (int x = x0; x <= x1; x += kLanes) {
+            const int at = row + x;
+            const V dx = vsub(vload(source[0] + at), qx), dy = vsub(vload(source[1] + at), qy), dz = vsub(vload(source[2] + at), qz);
+            const V d = vadd(vadd(vmul(dx, dx), vmul(dy, dy)), vmul(dz, dz));
+            __mmask16 in = _mm512_cmp_ps_mask(d, radius2, _CMP_LE_OS);  // false for NaN
+            if (x + kLanes - 1 > x1) in = static_cast<__mmask16>(in & ((1u << (x1 - x + 1)) - 1u));
+            if (!in) continue;
+            neighbours += __builtin_popcount(in);
+            if (self >= at && self < at + kLanes) in = static_cast<__mmask16>(in & ~(1u << (self - at)));
+            for (int k = 0; k < 6; ++k) vstore(plane[k] + count, _mm512_maskz_compress_ps(in, vload(source[k] + at)));
+            count += __builtin_popcount(in);
+          }
+        }
+      }
+#else
       forEachNeighbourOf(surface, sites.x[u], sites.y[u], sites.z[u], sx, sy, hx, hy, r2, [&](int j, float) {
         ++neighbours;
         if (j == self) return;
@@ -213,23 +277,29 @@ inline void spfhPass(const GridCloud& sites, const GridCloud& surface, int ratio
         plane[3][count] = surface.nx[v], plane[4][count] = surface.ny[v], plane[5][count] = surface.nz[v];
         ++count;
       });
+#endif
       if (neighbours < 2) continue;
       for (int k = count; k % kLanes != 0; ++k)  // padding lanes: coincident with the point, no features
         plane[0][k] = sites.x[u], plane[1][k] = sites.y[u], plane[2][k] = sites.z[u], plane[3][k] = plane[4][k] = plane[5][k] = 1;
       const V p1[3] = {vset1(sites.x[u]), vset1(sites.y[u]), vset1(sites.z[u])};
       const V n1[3] = {vset1(sites.nx[u]), vset1(sites.ny[u]), vset1(sites.nz[u])};
-      int histogram[3 * kBins] = {};
+      // Counted in four histograms, by lane modulo 4 (neighbours on a surface mostly share bins:
+      // one histogram makes each increment wait for the last one's store), added at the end.
+      int histogram[4][3 * kBins] = {};
       for (int k = 0; k < count; k += kLanes) {
         const V p2[3] = {vload(plane[0] + k), vload(plane[1] + k), vload(plane[2] + k)};
         const V n2[3] = {vload(plane[3] + k), vload(plane[4] + k), vload(plane[5] + k)};
         int b1[kLanes], b2[kLanes], b3[kLanes];
         const int valid = pairBins(p1, n1, p2, n2, boundaries, b1, b2, b3);
         for (int lane = 0; lane < kLanes; ++lane)
-          if (valid >> lane & 1) ++histogram[b1[lane]], ++histogram[kBins + b2[lane]], ++histogram[2 * kBins + b3[lane]];
+          if (valid >> lane & 1) {
+            int* hl = histogram[lane & 3];
+            ++hl[b1[lane]], ++hl[kBins + b2[lane]], ++hl[2 * kBins + b3[lane]];
+          }
       }
       const float incr = 100.0f / static_cast<float>(neighbours - 1);
       float* h = &spfh[u * kRow];
-      for (int b = 0; b < 3 * kBins; ++b) h[b] = static_cast<float>(histogram[b]) * incr;
+      for (int b = 0; b < 3 * kBins; ++b) h[b] = static_cast<float>(histogram[0][b] + histogram[1][b] + histogram[2][b] + histogram[3][b]) * incr;
     }
   });
 }

@@ -163,10 +163,12 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
 }
 
 TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
-  // The kernels run AVX2 where the processor has it and SSE otherwise, the same operations lane
-  // by lane: every variant (dense grid, lattice as search surface, SPFH sites) the same bytes.
+  // The kernels run AVX-512 or AVX2 where the processor has it and SSE otherwise, the same
+  // operations lane by lane: every variant (dense grid, lattice as search surface, SPFH sites)
+  // the same bytes. (Sixteen lanes against eight: the test below.)
   const auto [cam, points, g, k] = latticeFpfhFrame();
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the SSE kernels run";
+  detail::fpfhMaxLanes = 8;
   struct Case {
     int step, lattice;
     FpfhLattice how;
@@ -179,6 +181,35 @@ TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
     detail::fpfhSseOnly = false;
     ASSERT_EQ(wide.size(), narrow.size());
     EXPECT_EQ(std::memcmp(wide.data, narrow.data, wide.total() * wide.elemSize()), 0) << c.step << " " << c.lattice;
+  }
+  detail::fpfhMaxLanes = 16;
+}
+
+TEST(Fpfh, SixteenLanesAndEightLanesGiveTheSameHistogramsBitForBit) {
+  // AVX-512 (sixteen lanes) where the processor has it: the same bytes as AVX2's eight and SSE's
+  // four, on the grid (steps 2 and 3, a window that ends mid-vector) and on lattices.
+  const auto [cam, points, g, k] = latticeFpfhFrame();
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq"))
+    GTEST_SKIP() << "this processor has no AVX-512 (F and DQ): the AVX2 and SSE kernels run";
+  struct Case {
+    int step, lattice;
+    FpfhLattice how;
+  };
+  for (const Case& c : {Case{2, 2, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SpfhSites},
+                        Case{2, 4, FpfhLattice::SpfhSites}, Case{3, 3, FpfhLattice::SearchSurface}}) {
+    const cv::Mat sixteen = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    detail::fpfhMaxLanes = 8;
+    const cv::Mat eight = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    detail::fpfhMaxLanes = 4;
+    const cv::Mat four = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    detail::fpfhMaxLanes = 16;
+    ASSERT_EQ(sixteen.size(), eight.size());
+    ASSERT_EQ(sixteen.size(), four.size());
+    int rows = 0;
+    for (int i = 0; i < sixteen.rows; ++i) rows += std::isfinite(sixteen.at<float>(i, 0));
+    EXPECT_GT(rows, 1000) << c.step << " " << c.lattice;
+    EXPECT_EQ(std::memcmp(sixteen.data, eight.data, sixteen.total() * sixteen.elemSize()), 0) << c.step << " " << c.lattice;
+    EXPECT_EQ(std::memcmp(sixteen.data, four.data, sixteen.total() * sixteen.elemSize()), 0) << c.step << " " << c.lattice;
   }
 }
 
