@@ -155,7 +155,8 @@ tof_add_qtest_functions(tof_label_journal_gui_tests label_journal_gui app/label_
 # program holds; one CTest entry per test function.
 add_executable(tof_project_folder_gui_tests app/project_folder_gui_test.cpp)
 target_link_libraries(tof_project_folder_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-foreach(fn readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays)
+foreach(fn readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays
+    projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTrainsAndExports)
   add_test(NAME project_folder_gui_${fn} COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_project_folder_gui_tests> ${fn})
   set_tests_properties(project_folder_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()

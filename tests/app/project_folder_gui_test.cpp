@@ -2,7 +2,9 @@
 // - a read-only project folder opens, says its folder cannot be written and why, keeps painting
 //   off (nothing painted could be kept), changes no file; Save Project As makes a copy to paint in;
 // - a project another program holds (its lock, core/project/project_lock.h) is refused naming the
-//   holder, and the project shown stays open as it was; let go, it opens.
+//   holder, and the project shown stays open as it was; let go, it opens;
+// - a project and a recording on a path with spaces and non-ASCII characters open, paint, train
+//   (the model kept in the project's models/) and export the model there.
 // Two workbench processes and a SIGKILLed holder: tests/app/project_bad_input_test.sh (lock).
 #include <QApplication>
 #include <QLabel>
@@ -13,6 +15,8 @@
 #include <unistd.h>
 
 #include "app/workbench/main_window.h"
+#include "core/forest/model_file.h"
+#include "core/forest/model_history.h"
 #include "core/project/project.h"
 #include "core/project/project_lock.h"
 #include "core/project/project_setup.h"
@@ -55,6 +59,7 @@ class ProjectFolderGuiTest : public QObject {
   void initTestCase();
   void readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn();
   void projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays();
+  void projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTrainsAndExports();
   void cleanupTestCase();
 
  private:
@@ -163,6 +168,42 @@ void ProjectFolderGuiTest::projectAnotherProgramHoldsIsRefusedNamingItAndTheShow
   // And "mine", given up, can be taken by another program.
   tof::ProjectLock mineNow(mine.toStdString(), "tofcli project add");
   QVERIFY(mineNow.held());
+}
+
+void ProjectFolderGuiTest::projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTrainsAndExports() {
+  const fs::path where = fs::path(dir_.filePath("Daten mit Leerzeichen äöü ß 日本語 (2)").toStdString());
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 2;
+  const std::string recording = (where / "Aufnahme é ñ").string();
+  tof::synth::writeSyntheticRecording(s, recording);
+  const std::string folder = (where / "Projekt à la carte").string();
+  tof::Project made = tof::createProject(folder, "Küche", tof::classesFromNames({"background", "cup", "box"}));
+  tof::addRecording(made, recording);
+  const QString project = QString::fromStdString(folder);
+  QVERIFY(open(project));
+  QVERIFY(window_->imageView()->paintMode());
+  QVERIFY2(window_->windowTitle().contains("Küche"), qPrintable(window_->windowTitle()));
+  // Two classes painted, saved in the project's label folder on that path.
+  window_->labelPanel()->chooseClassRow(0);
+  tof::test::dragThrough(window_->imageView(), {QPoint(10, 10), QPoint(60, 12), QPoint(120, 10)});
+  window_->labelPanel()->chooseClassRow(1);
+  tof::test::dragThrough(window_->imageView(), {QPoint(10, 120), QPoint(60, 124), QPoint(120, 120)});
+  const tof::Project p = tof::loadProject(folder);
+  const std::string id = p.recordings.front().id;
+  QTRY_VERIFY_WITH_TIMEOUT(tof::hasLabels(p, id, 0) && cv::countNonZero(tof::loadPaintedLabels(p, id, 0)) > 40, 10000);
+  // Trained: the model is kept in models/ on that path, and exported beside it.
+  QSignalSpy trained(window_, &MainWindow::trainingFinished);
+  window_->train();
+  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY(trained.front().front().toBool());
+  const fs::path models = tof::forest::ModelHistory::modelsFolder(folder);
+  QTRY_VERIFY_WITH_TIMEOUT(fs::is_directory(models) && !fs::is_empty(models), 10000);
+  const QString exported = QString::fromStdString((where / "Modell ß.tofforest").string());
+  QVERIFY2(window_->exportModel(exported), qPrintable(window_->lastError()));
+  const tof::forest::PixelModel model = tof::forest::readPixelModel(exported.toStdString());
+  QVERIFY(model.classes.size() >= 2);
+  QVERIFY(fs::exists(exported.toStdString() + ".md"));
 }
 
 void ProjectFolderGuiTest::cleanupTestCase() {
