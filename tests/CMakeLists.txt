@@ -111,9 +111,9 @@ target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="$
 target_link_libraries(tof_workbench_gui_tests PRIVATE tof_workbench_app tof_widget_test_support Qt6::Test Qt6::Charts tof_warnings
   opencv_imgproc opencv_imgcodecs)
 # Each function copies the demo project the fixture makes once per run (made afresh, by tofcli).
-set(tof_gui_demo ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo)
-add_test(NAME workbench_gui_demo COMMAND ${CMAKE_COMMAND} -E env TOF_DEMO=${tof_gui_demo}
-  sh -c "rm -rf \"$TOF_DEMO\" && \"$0\" demo -q -d \"$TOF_DEMO\"" $<TARGET_FILE:tofcli>)
+set(tof_gui_demo ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo.current)  # (a link: app/make_test_demo.sh)
+add_test(NAME workbench_gui_demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/make_test_demo.sh $<TARGET_FILE:tofcli>
+  ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo)
 set_tests_properties(workbench_gui_demo PROPERTIES FIXTURES_SETUP workbench_gui_demo LABELS gui TIMEOUT 300)
 tof_add_qtest_functions(tof_workbench_gui_tests workbench_gui app/workbench_gui_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
   PROPERTIES FIXTURES_REQUIRED workbench_gui_demo ENVIRONMENT TOF_TEST_DEMO=${tof_gui_demo})

@@ -4,7 +4,11 @@
 #   script CLI ... --list              prints the checks' entry names, one a line, and runs nothing
 #                                      (CLI is `true` then, sleeps return at once): cmake reads these
 #   script CLI ... --record DIR        runs every check, keeps each one's outcome and output in DIR;
-#                                      exit 0 when the script reached its end (the CTest fixture)
+#                                      exit 0 when the script reached its end (the CTest fixture).
+#                                      Written into a folder of its own beside DIR and published
+#                                      as the link DIR.current when it ends, so that a run beside
+#                                      it (another ctest on the same tree) never reads a half-written
+#                                      or deleted set; the two newest sets are kept
 #   script CLI ... --result DIR NAME   the outcome of check NAME (an entry name) from DIR: its output,
 #                                      ok or FAIL, and its exit code (one CTest entry per check)
 # An entry name is the check's name with every run of other characters than letters and digits
@@ -30,6 +34,7 @@ tof_check_slug() { printf '%s' "$1" | tr -c 'A-Za-z0-9' '_' | sed -e 's/__*/_/g'
 case "$tof_check_mode" in
   result)
     if [ -z "$tof_check_name" ]; then echo "$0: --result needs a check name" >&2; exit 2; fi
+    [ -d "$tof_check_dir.current" ] && tof_check_dir="$tof_check_dir.current"
     if [ ! -f "$tof_check_dir/$tof_check_name.rc" ]; then
       if [ -f "$tof_check_dir/.complete" ]; then
         echo "FAIL: no check $tof_check_name in $0 (the list cmake read is out of date: configure again)"
@@ -48,9 +53,16 @@ case "$tof_check_mode" in
     check() { tof_check_slug "$1" >&3; echo >&3; }
     ;;
   record)
-    rm -rf "$tof_check_dir" && mkdir -p "$tof_check_dir" || exit 1
+    tof_check_link="$tof_check_dir.current"
+    mkdir -p "$(dirname "$tof_check_dir")" && tof_check_dir=$(mktemp -d "$tof_check_dir.run-XXXXXX") || exit 1
     # The script's own exit code is its end: `exit $fail` gives 0 here, an early exit its own code.
-    trap 'tof_rc=$?; [ $tof_rc -eq 0 ] && touch "$tof_check_dir/.complete"; rm -rf "$T"; exit $tof_rc' EXIT
+    # Published either way (an early exit's entries then say that their check did not run).
+    tof_check_publish() {
+      [ "$1" -eq 0 ] && touch "$tof_check_dir/.complete"
+      ln -sfn "$(basename "$tof_check_dir")" "$tof_check_link.new" && mv -T "$tof_check_link.new" "$tof_check_link"
+      ls -dt "${tof_check_link%.current}".run-* 2> /dev/null | tail -n +3 | xargs -r rm -rf
+    }
+    trap 'tof_rc=$?; tof_check_publish $tof_rc; rm -rf "$T"; exit $tof_rc' EXIT
     check() {  # (its variables tof_-named: a check's commands read the script's own, as $rc)
       local tof_slug tof_out tof_rc
       tof_slug=$(tof_check_slug "$1")
