@@ -5,6 +5,7 @@ add_library(tof_core STATIC
   task/thread_priority.cpp
   memory/allocator.cpp
   memory/huge_pages.cpp
+  memory/memory_bound.cpp
   serial/atomic_file.cpp
   serial/json_file.cpp
   serial/digest.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "core/error/errors.h"
@@ -174,8 +175,36 @@ void ModelHistory::exportTo(int index, const std::string& path) { exportModelWit
 void exportModelWithCard(const PixelModel& model, const std::string& path) { exportModelWithCard(model, model.provenance, path); }
 
 void exportModelWithCard(const PixelModel& model, const Provenance& provenance, const std::string& path) {
-  writePixelModel(model, provenance, path);
-  writeFileAtomic(path + ".md", modelCardMarkdown(model, provenance, fs::path(path).filename().string()));
+  // Both files are written beside their targets first and renamed into place only when both
+  // are on disk: a full disk leaves the previous model and card as they were (it left a new
+  // model with the old model's card when the card did not fit).
+  const fs::path target(path);
+  const std::string card = path + ".md", name = target.filename().string();
+  const std::string newModel = (target.parent_path() / ("." + name + ".new")).string(),
+                    newCard = (target.parent_path() / ("." + name + ".md.new")).string();
+  std::error_code ec;
+  const auto write = [&](const char* what, const std::function<void()>& run) {
+    try {
+      run();
+    } catch (const Error& e) {
+      fs::remove(newModel, ec);
+      fs::remove(newCard, ec);
+      std::string why = e.what();
+      for (const std::string& tmp : {newModel, newCard})  // the temporary's name
+        if (why.rfind(tmp + ": ", 0) == 0) why.erase(0, tmp.size() + 2);
+      throw WriteError(path, std::string("cannot export ") + what + " (" + why + "); the model and its card " + card +
+                                 " are as they were");
+    }
+  };
+  write("the model", [&] { writePixelModel(model, provenance, newModel); });
+  write("its card", [&] { writeFileAtomic(newCard, modelCardMarkdown(model, provenance, name)); });
+  fs::rename(newModel, path, ec);
+  if (!ec) fs::rename(newCard, card, ec);
+  if (ec) {
+    fs::remove(newModel, ec);
+    fs::remove(newCard, ec);
+    throw WriteError(path, "cannot move the exported model into place: " + ec.message());
+  }
 }
 
 std::string modelSummary(const PixelModel& model) {

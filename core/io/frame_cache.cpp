@@ -1,5 +1,7 @@
 #include "core/io/frame_cache.h"
 
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 
 #include "core/error/errors.h"
@@ -152,6 +154,13 @@ std::shared_ptr<const Frame> FrameCache::tryGet(int i) {
 }
 
 void FrameCache::run() {
+  // Frames are read on this thread alone: RecordingReader::readFrame decodes a frame's streams
+  // in parallel, and every thread that allocates gets its own malloc arena, so frames decoded on
+  // TBB's workers left their freed buffers in the workers' arenas, where the next frame's
+  // buffers did not fit them: scrubbing 20,000 frames through a 422 MiB cache grew the process
+  // by 593 MiB (ScrubMemory, tests/core/resource); read here, by 457 MiB. A one-slot arena keeps
+  // the reads on this thread.
+  tbb::task_arena alone(1);
   for (;;) {
     int i = -1;
     {
@@ -164,7 +173,7 @@ void FrameCache::run() {
     }
     std::shared_ptr<const Frame> f;
     try {
-      f = std::make_shared<const Frame>(reader_.readFrame(i));
+      alone.execute([&] { f = std::make_shared<const Frame>(reader_.readFrame(i)); });
     } catch (const std::exception&) {
       // A broken frame is reported when it is asked for with get(); prefetch stays quiet.
       std::function<void(int, bool)> failed;

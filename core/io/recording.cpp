@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/memory/memory_bound.h"
 #include "core/serial/atomic_file.h"
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
@@ -158,6 +159,17 @@ RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes
   if (j.contains("frame_count") && j["frame_count"] != frames.size())
     throw BadInputError(manifest, "\"frame_count\" says " + j["frame_count"].dump() + " but " +
                                       std::to_string(frames.size()) + " frames are listed");
+  {
+    // One decoded frame (depth as float, the 16-bit streams, colour as 8-bit BGR) must fit in
+    // the machine: the calibration declares it, and the frame cache holds at least one.
+    const double tofPixels = static_cast<double>(info_.rig.tof.width()) * info_.rig.tof.height();
+    double bytes = tofPixels * (4 + (info_.hasAmplitude ? 2 : 0) + (info_.hasConfidence ? 2 : 0) + (info_.hasGroundTruth ? 2 : 0));
+    for (const auto& c : info_.rig.colour) bytes += 3.0 * c.camera.width() * c.camera.height();
+    checkFitsInMemory(calibration, static_cast<std::uint64_t>(std::min(bytes, 1.8e19)),
+                      "one frame of this recording (ToF " + std::to_string(info_.rig.tof.width()) + "x" +
+                          std::to_string(info_.rig.tof.height()) + ", " + std::to_string(info_.rig.colour.size()) +
+                          " colour camera(s))");
+  }
   if (checkFrameSizes) checkFrameSizesAgainstRig(calibration);
 } catch (const nlohmann::json::exception& e) {
   detail::throwJsonContentError((fs::path(folder) / kManifest).string(), e);
@@ -267,6 +279,21 @@ Frame RecordingReader::readFrame(int i) const {
 
 // ---------------------------------------------------------------------------- writer
 
+namespace {
+
+// A write into the staging folder failed (a full disk, a quota): the message names the
+// recording's folder and the file within it rather than the hidden staging folder, and says
+// what is at the target now (the staging folder goes with the writer).
+[[noreturn]] void throwForTarget(const WriteError& e, const std::string& staging, const std::string& folder) {
+  std::string what = e.what();
+  if (what.rfind(staging + "/", 0) == 0) what.erase(0, staging.size() + 1);
+  std::error_code ec;
+  throw WriteError(folder, "cannot write the recording (" + what + "); " +
+                               (fs::exists(folder, ec) ? "the recording there is as it was" : "nothing was written there"));
+}
+
+}  // namespace
+
 RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, bool overwrite)
     : folder_(folder), info_(std::move(info)), overwrite_(overwrite) {
   info_.rig.validate(folder);
@@ -321,18 +348,22 @@ void RecordingWriter::addFrame(const Frame& f) {
   if (!index_.empty() && f.tofTimestampNs < index_.back().tofTimestampNs)
     throw InvalidArgumentError("frame " + std::to_string(i) + ": ToF timestamp goes back in time");
 
-  const std::string depthPath = path(staging_, "depth", i, depthExtension(info_.depthEncoding));
-  writeImageAtomic(depthPath, info_.depthEncoding == DepthEncoding::Float32Tiff ? f.depth : depthToMillimetres(f.depth));
-  if (info_.hasAmplitude) writeImageAtomic(path(staging_, "amplitude", i, ".png"), f.amplitude);
-  if (info_.hasConfidence) writeImageAtomic(path(staging_, "confidence", i, ".png"), f.confidence);
-  if (info_.hasGroundTruth) writeImageAtomic(path(staging_, "ground_truth", i, ".png"), f.groundTruth);
-  for (size_t c = 0; c < f.colour.size(); ++c)
-    writeImageAtomic(path(staging_, colourFolder(c), i, colourExtension(info_.colourEncoding)), f.colour[c]);
+  try {
+    const std::string depthPath = path(staging_, "depth", i, depthExtension(info_.depthEncoding));
+    writeImageAtomic(depthPath, info_.depthEncoding == DepthEncoding::Float32Tiff ? f.depth : depthToMillimetres(f.depth));
+    if (info_.hasAmplitude) writeImageAtomic(path(staging_, "amplitude", i, ".png"), f.amplitude);
+    if (info_.hasConfidence) writeImageAtomic(path(staging_, "confidence", i, ".png"), f.confidence);
+    if (info_.hasGroundTruth) writeImageAtomic(path(staging_, "ground_truth", i, ".png"), f.groundTruth);
+    for (size_t c = 0; c < f.colour.size(); ++c)
+      writeImageAtomic(path(staging_, colourFolder(c), i, colourExtension(info_.colourEncoding)), f.colour[c]);
+  } catch (const WriteError& e) {
+    throwForTarget(e, staging_, folder_);
+  }
   index_.push_back({f.tofTimestampNs, f.colourTimestampNs});
 }
 
-void RecordingWriter::commit() {
-  if (committed_) return;
+// The calibration and the manifest, written into the staging folder by commit().
+static void writeStagedIndex(const RecordingInfo& info_, const std::vector<FrameIndexEntry>& index_, const std::string& staging_) {
   writeRig(info_.rig, (fs::path(staging_) / kCalibration).string());
   nlohmann::json frames = nlohmann::json::array();
   for (const auto& e : index_) {
@@ -354,6 +385,15 @@ void RecordingWriter::commit() {
                       {"frame_count", index_.size()},
                       {"frames", frames}};
   detail::writeJsonFile((fs::path(staging_) / kManifest).string(), j);
+}
+
+void RecordingWriter::commit() {
+  if (committed_) return;
+  try {
+    writeStagedIndex(info_, index_, staging_);
+  } catch (const WriteError& e) {
+    throwForTarget(e, staging_, folder_);
+  }
 
   std::error_code ec;
   std::string old;

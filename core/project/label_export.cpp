@@ -52,6 +52,13 @@ int exportLabelImages(const Project& project, const std::string& recordingId, in
     fs::rename(staging, out, ec);
     if (ec) throw WriteError(folder, "cannot move the labels into place: " + ec.message());
     job.report(frameCount, frameCount, "exporting labels");
+  } catch (const WriteError& e) {
+    // A full disk: the message names the export folder and the file in it, not the staging folder.
+    fs::remove_all(staging, ec);
+    std::string what = e.what();
+    if (what.rfind(staging.string() + "/", 0) == 0) what.erase(0, staging.string().size() + 1);
+    throw WriteError(folder, "cannot export the labels (" + what + "); " +
+                                 (fs::exists(out, ec) ? "the earlier export there is as it was" : "nothing was written there"));
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error/errors.h"
+#include "core/memory/memory_bound.h"
 
 namespace tof {
 namespace {
@@ -64,7 +65,20 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
 std::string readFileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileNotFoundError(path);
-  std::ostringstream ss;
+  // A regular file is read in one piece of its size, refused first if it is larger than the
+  // machine's memory (such a file, sparse or damaged, was read into a growing buffer until an
+  // allocation failed with std::bad_alloc, naming no file, or the out-of-memory killer came).
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+  if (!ec && size > 0) {
+    checkFitsInMemory(path, size, "reading this file");
+    std::string bytes(static_cast<size_t>(size), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) throw BadInputError(path, "read failed");
+    bytes.resize(static_cast<size_t>(in.gcount()));  // cut short since it was measured: what is there
+    return bytes;
+  }
+  std::ostringstream ss;  // a pipe or a file the kernel reports no size for (/proc)
   ss << in.rdbuf();
   if (in.bad()) throw BadInputError(path, "read failed");
   return ss.str();

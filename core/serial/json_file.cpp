@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "core/error/errors.h"
+#include "core/memory/memory_bound.h"
 #include "core/serial/atomic_file.h"
 
 #include "core/serial/digest.h"
@@ -31,10 +32,46 @@ std::string nlohmannText(const nlohmann::json::exception& e) {
   return what;
 }
 
+// An upper bound of what nlohmann::json allocates for `text` (x86-64, libstdc++, glibc malloc):
+// a value 16 bytes in its parent, an array element up to three times that (a vector's capacity
+// doubles, and the old and new buffers are both held while it moves),
+// an array's vector 32 bytes, an object's map 64, a member's map node 96, a string 48 bytes plus
+// its characters. One pass, outside strings: every element follows a '[' or a ','; every member
+// has a ':'. Measured against the parse's peak resident growth in tests/core/resource.
+std::uint64_t jsonParseBytes(const std::string& text) {
+  std::uint64_t arrays = 0, objects = 0, members = 0, commas = 0, strings = 0, stringBytes = 0;
+  bool inString = false, escaped = false;
+  for (const char c : text) {
+    if (inString) {
+      ++stringBytes;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
+      continue;
+    }
+    switch (c) {
+      case '"': inString = true, ++strings; break;
+      case '[': ++arrays; break;
+      case '{': ++objects; break;
+      case ':': ++members; break;
+      case ',': ++commas; break;
+      default: break;
+    }
+  }
+  return 48 * (commas + arrays + 1) + 32 * arrays + 64 * objects + 96 * members + 72 * strings + stringBytes;
+}
+
 }  // namespace
 
 nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readFileBytes(path);
+  // Refused before parsing when the document would not fit: a JSON file of 2 GB is 10 to 40 GB
+  // parsed, which the out-of-memory killer would otherwise end halfway through.
+  checkFitsInMemory(path, text.size() + jsonParseBytes(text),
+                    "parsing this " + memorySizeText(text.size()) + " JSON file");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {

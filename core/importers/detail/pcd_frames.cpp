@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error/errors.h"
+#include "core/memory/memory_bound.h"
 
 namespace tof::importers {
 
@@ -274,6 +275,17 @@ PcdFrame loadPcdFrame(const std::string& path) {
   if (!rgb) rgb = findField(h, "rgba");
   if (rgb && rgb->size != 4) throw BadInputError(path, "the cloud's " + rgb->name + " field is not 4 bytes");
   const PcdField* intensity = findField(h, "intensity");
+  {
+    // What the frame will hold at once: the points as read (and unpacked, for a compressed
+    // block), the point grid, depth, colour and intensity: refused from the header when that is
+    // more than the machine has (a binary file is bounded by its size, which can be as large).
+    const double n = static_cast<double>(h.points), read = n * h.pointBytes * (h.data == "binary_compressed" ? 2 : 1);
+    const double grid = n * (12 + 4 + (rgb ? 3 : 0) + (intensity ? 4 : 0));
+    const double total = std::min(read + grid, 1.8e19);
+    checkFitsInMemory(path, static_cast<std::uint64_t>(total),
+                      "a cloud of " + std::to_string(h.width) + " x " + std::to_string(h.height) + " points of " +
+                          std::to_string(h.pointBytes) + " bytes");
+  }
   const std::vector<std::uint8_t> data = readPoints(path, h);
   const int W = h.width, H = h.height;
   const size_t step = static_cast<size_t>(h.pointBytes);
