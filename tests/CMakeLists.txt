@@ -104,6 +104,18 @@ target_compile_definitions(tof_kill_tests PRIVATE TOF_KILL_WRITER="$<TARGET_FILE
 add_dependencies(tof_kill_tests tof_kill_writer)
 gtest_discover_tests(tof_kill_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS kill TIMEOUT 180)
 
+# Resource bounds (issue 21 item 5): memory while scrubbing a long recording, headers asking for
+# more memory than the machine has, a full disk during import, export, label and model saves.
+# Each test in its own process (gtest_discover_tests), so the peak resident set is the test's own.
+# ScrubMemory decodes 20,000 frames: about 6 minutes on this machine under load, hence the timeout.
+add_executable(tof_resource_tests
+  core/resource/scrub_memory_test.cpp
+  core/resource/disk_full_test.cpp
+  core/resource/memory_bound_test.cpp
+)
+target_link_libraries(tof_resource_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main)
+gtest_discover_tests(tof_resource_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT 1800)
+
 set(CMAKE_AUTOMOC ON)
 add_executable(tof_workbench_gui_tests app/workbench_gui_test.cpp)
 target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
