@@ -2,7 +2,7 @@
 // cache's limit. The recording is cheap on disk and large in memory: 16 distinct frames of
 // 640x480 depth (float TIFF, the recording format's default: 1.2 MB a file, decoded by a copy),
 // amplitude and colour (PNG of near-constant content, a few KB each), 2.6 MiB a frame decoded,
-// hard-linked to 20,000 frames in a temporary folder: 20 MB on disk, 53 GB of frames.
+// hard-linked to 20,000 frames in a temporary folder: 20 MB on disk, 52 GiB of frames.
 //
 // Memory is the kernel's peak resident set (VmHWM in /proc/self/status), reset to the current
 // resident set after the recording is written (/proc/self/clear_refs "5"), so what is measured
