@@ -120,6 +120,11 @@ class MpiWorld final : public MpiComm {
 
  private:
   static void init() {
+    // OpenMPI busy-waits in a collective unless told to yield: on a shared or oversubscribed
+    // machine the waiting process then takes CPU from the one it waits for (docs/scale-out.md:
+    // depth first on 2 processes, 4 s of CPU a process spent polling, 0.4 s yielding). The
+    // environment's setting wins.
+    setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
     int provided = 0;
     // Funnelled: only the thread that called main talks to MPI (TBB's workers and the tasks of a
     // CollectiveBatch never do).
