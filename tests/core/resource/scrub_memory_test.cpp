@@ -94,7 +94,10 @@ double folderMiB(const fs::path& root) {
 }
 
 TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
-  constexpr int kFrames = 20000, kDistinct = 16;
+  // Every 20th frame is decoded going forward (a drag along the timeline of a long recording):
+  // 1,000 frames, six times what the cache holds, in about a minute on a loaded machine; every
+  // frame took 6 to 12 minutes at load 6 to 15, too long for the suite, with the same peak.
+  constexpr int kFrames = 20000, kDistinct = 16, kStride = 20;
   keepFreedFrameBuffers();  // as the workbench and tofcli start
   test::TempDir dir;
   const std::string folder = dir.str("long");
@@ -119,13 +122,14 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   const std::size_t limit = frameCacheBudget(processLimit, before);
   FrameCache cache(reader, limit);
 
-  // 1. Forward through every frame, waiting for each (stepping, playback).
-  for (int i = 0; i < kFrames; ++i) {
+  // 1. Forward through the recording, waiting for each frame.
+  long visited = 0;
+  for (int i = 0; i < kFrames; i += kStride, ++visited) {
     const auto f = cache.get(i);
     ASSERT_EQ(f->depth.cols, 640);
   }
   // 2. Dragging the timeline back: tryGet never waits, frames arrive in the background.
-  for (int i = kFrames - 1; i >= 0; i -= 10) (void)cache.tryGet(i);
+  for (int i = kFrames - 1; i >= 0; i -= kStride) (void)cache.tryGet(i);
   // 3. Jumps (clicks on the timeline), each shown.
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> pick(0, kFrames - 1);
@@ -150,7 +154,7 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
       reset ? ", reset before opening" : ", not resettable here: since the process started", static_cast<double>(after) / MiB,
       static_cast<double>(limit + allowance) / MiB, static_cast<double>(allowance) / MiB);
   EXPECT_LE(s.peakBytes, limit);
-  EXPECT_GT(s.evicted, kFrames - static_cast<long>(limit / one)) << "the cache must have been full and evicting";
+  EXPECT_GT(s.evicted, visited - static_cast<long>(limit / one)) << "the cache must have been full and evicting";
   EXPECT_LE(grown, limit + allowance) << "the workbench's promise: the whole process within its memory limit";
 }
 
