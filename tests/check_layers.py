@@ -18,13 +18,13 @@ import sys
 # includes that exist (the check notes declared edges no file uses).
 CORE_MODULES = {
     "error": [],
-    "memory": [],
+    "memory": ["error"],  # memory_bound: what a file may ask for, against the machine's memory
     "task": ["error"],
     "distributed": ["error"],  # the processes that train together (communicator.h; MPI in tof_mpi)
-    "serial": ["error"],
+    "serial": ["error", "memory"],
     "camera": ["error", "serial"],
     "labels": ["error", "serial"],
-    "io": ["camera", "error", "labels", "serial"],
+    "io": ["camera", "error", "labels", "memory", "serial"],
     "imaging": ["error", "labels"],
     "geometry": ["camera", "error", "memory", "task"],
     "preprocess": ["camera", "error", "geometry"],
@@ -32,7 +32,7 @@ CORE_MODULES = {
     "exporters": ["error", "serial"],
     "evaluation": ["error", "labels", "serial"],
     "calib": ["camera", "error", "geometry", "imaging", "io", "serial", "task"],
-    "importers": ["camera", "error", "io", "labels", "serial", "task"],
+    "importers": ["camera", "error", "io", "labels", "memory", "serial", "task"],
     "synth": ["camera", "error", "geometry", "io", "labels", "project", "serial", "task"],
     "project": ["error", "io", "labels", "serial", "task"],
     "features": ["camera", "error", "geometry", "io", "labels", "memory", "preprocess", "project", "task"],
