@@ -86,13 +86,7 @@ path)
   ID=$("$CLI" project list "$P" | sed -n 's/^  \([^ ]*\) \+3 frames.*Aufnahme.*/\1/p' | head -1)
   [ -z "$ID" ] && ID=$(grep -o '"id": *"[^"]*"' "$P/project.json" | head -1 | sed 's/.*"\([^"]*\)"$/\1/')
   mkdir -p "$P/labels/$ID"
-  python3 - "$P/labels/$ID/000001.png" << 'PY'
-import struct, sys, zlib
-w, h = 176, 144
-rows = b"".join(b"\0" + b"".join(struct.pack(">H", 2 if 40 <= x < 60 and 30 <= y < 40 else 0) for x in range(w)) for y in range(h))
-chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
-open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 0, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
-PY
+  python3 "$(dirname "$0")/write_label_png.py" "$P/labels/$ID/000001.png"
   check "labels of the project exported to the path" '"$CLI" labels "$P" --recording "$ID" -q -o "$D/Etiketten ö" | grep -q "1 painted frame" && grep -q cup "$D/Etiketten ö/classes.json"'
   "$APP" "$P" --screenshot "$D/Bildschirm ü.png" > /dev/null 2> "$T/err.txt"; rc=$?
   cat "$T/err.txt"

@@ -42,13 +42,7 @@ check "demo project, then info on it" '"$CLI" demo -q -d "$T/demo" > /dev/null &
 # Painted labels out of a project: one frame painted (a 16-bit label PNG as the workbench saves
 # it, class 2 in a 20 x 10 block), exported as an indexed PNG with classes.json.
 mkdir -p "$T/demo/labels/tabletop"
-python3 - "$T/demo/labels/tabletop/000003.png" <<'PY'
-import struct, sys, zlib
-w, h = 176, 144
-rows = b"".join(b"\0" + b"".join(struct.pack(">H", 2 if 40 <= x < 60 and 30 <= y < 40 else 0) for x in range(w)) for y in range(h))
-chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
-open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 0, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
-PY
+python3 "$(dirname "$0")/write_label_png.py" "$T/demo/labels/tabletop/000003.png"
 check "labels exports the painted frames as indexed PNGs with classes.json" '"$CLI" labels "$T/demo" --recording tabletop -q -o "$T/lab" | grep -q "1 painted frame" && file "$T/lab/labels/000003.png" | grep -q "colormap" && grep -q cup "$T/lab/classes.json"'
 "$CLI" labels "$T/demo" -q -o "$T/lab2" 2> "$T/err.txt"; rc=$?
 check "labels asks which recording when the project has several" '[ $rc -eq 1 ] && grep -q "tabletop, calibration" "$T/err.txt" && [ ! -e "$T/lab2" ]'
