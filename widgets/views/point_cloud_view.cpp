@@ -57,6 +57,7 @@ struct PointCloudView::Impl {
   vtkNew<vtkPolyDataMapper> markerMapper;
   vtkNew<vtkActor> marker;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> captions;
+  std::vector<cv::Vec2d> captionSizes;  // each caption's plate, display pixels (0: not measured)
   cv::Mat organized;  // the cloud as given (grid pixels), for picking
   bool paintMode = false, picking = false, picked = false;
   bool initialised = false;
@@ -248,6 +249,8 @@ void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::ve
                                  const std::vector<cv::Vec3b>& colours) {
   for (auto& c : d_->captions) d_->renderer->RemoveActor(c);
   d_->captions.clear();
+  d_->captionSizes.clear();
+  vtkTextRenderer* measure = vtkTextRenderer::GetInstance();
   for (size_t i = 0; i < at.size() && i < texts.size(); ++i) {
     auto caption = vtkSmartPointer<vtkBillboardTextActor3D>::New();
     caption->SetInput(texts[i].toUtf8().constData());
@@ -265,6 +268,9 @@ void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::ve
     t->SetVerticalJustificationToBottom();
     d_->renderer->AddActor(caption);
     d_->captions.push_back(caption);
+    int box[4];  // measured once here, not at every render (keepCaptionsInView)
+    const bool measured = measure && measure->GetBoundingBox(t, caption->GetInput(), box, d_->window->GetDPI());
+    d_->captionSizes.push_back(measured ? cv::Vec2d(box[1] - box[0] + 1, box[3] - box[2] + 1) : cv::Vec2d(0, 0));
   }
   redraw();
 }
@@ -278,13 +284,12 @@ void PointCloudView::keepCaptionsInView() {
   // view would point at nothing.
   if (d_->captions.empty()) return;
   const int* size = d_->window->GetSize();
-  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
   constexpr int kMargin = 3;
-  for (auto& c : d_->captions) {
+  for (size_t i = 0; i < d_->captions.size(); ++i) {
+    vtkBillboardTextActor3D* c = d_->captions[i];
     c->SetDisplayOffset(0, 0);
-    int box[4];
-    if (!text || !c->GetInput() || !text->GetBoundingBox(c->GetTextProperty(), c->GetInput(), box, d_->window->GetDPI())) continue;
-    const double w = box[1] - box[0] + 1, h = box[3] - box[2] + 1;
+    const double w = d_->captionSizes[i][0], h = d_->captionSizes[i][1];
+    if (w <= 0) continue;
     const double* p = c->GetPosition();
     d_->renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
     d_->renderer->WorldToDisplay();
