@@ -52,6 +52,8 @@ cv::Mat decodeImage(const void* data, size_t size, const std::string& where, con
     }
   } catch (const codecs::CodecError& e) {
     if (e.kind() == codecs::CodecError::Kind::Unsupported) throw UnsupportedFormatError(where, what + "not readable: " + e.what());
+    if (e.kind() == codecs::CodecError::Kind::TooLarge)
+      throw BadInputError(where, what + "too large for the memory available (" + e.what() + ")");
     throw BadInputError(where, what + "corrupt or not a readable image (" + e.what() + ")");
   } catch (const std::bad_alloc&) {
     // what the header declares does not fit in memory (OpenCV's allocator says so by cv::Exception)

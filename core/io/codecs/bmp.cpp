@@ -110,6 +110,7 @@ cv::Mat decodeBmp(const unsigned char* data, size_t size) {
   if (offset + stride * static_cast<size_t>(H - 1) + lastRow > size) truncated("pixel data");
   // 32-bit with colour masks keeps its fourth byte as alpha (BGRA), as OpenCV 4.6 read it
   const bool alpha = bpp == 32 && bitfields;
+  checkDecodedSize("BMP", W, H, alpha ? 4 : colour ? 3 : 1);
   cv::Mat img(H, W, alpha ? CV_8UC4 : colour ? CV_8UC3 : CV_8UC1);
   for (int r = 0; r < H; ++r) {
     const unsigned char* s = data + offset + stride * static_cast<size_t>(r);

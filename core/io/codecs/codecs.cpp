@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/io/codecs/codecs.h"
+#include "core/memory/memory_bound.h"
 
 namespace tof::codecs {
 
@@ -34,6 +35,17 @@ void checkPixelCount(const char* format, long long width, long long height) {
   if (width > INT32_MAX || height > INT32_MAX || width * height > kMaxPixels)
     throw CodecError(CodecError::Kind::Unsupported, std::string(format) + " of " + std::to_string(width) + "x" +
                                                         std::to_string(height) + " pixels is larger than the 2^30 pixels read");
+}
+
+void checkDecodedSize(const char* format, long long width, long long height, long long bytesPerPixel) {
+  checkPixelCount(format, width, height);
+  const std::uint64_t bytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
+                              static_cast<std::uint64_t>(bytesPerPixel < 1 ? 1 : bytesPerPixel),
+                      machine = machineMemoryBytes();
+  if (machine != 0 && bytes > machine)
+    throw CodecError(CodecError::Kind::TooLarge, std::string(format) + " of " + std::to_string(width) + "x" +
+                                                     std::to_string(height) + " pixels needs " + memorySizeText(bytes) +
+                                                     ", more than this machine's memory (" + memorySizeText(machine) + ")");
 }
 
 const char* formatName(Format f) {

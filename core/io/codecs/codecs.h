@@ -17,7 +17,8 @@ namespace tof::codecs {
 /// "unsupported: ...". image_io puts the file's name and the image's role around it.
 class CodecError : public std::runtime_error {
  public:
-  enum class Kind { Truncated, Corrupt, Unsupported };
+  /// TooLarge: the decoded image would need more than the machine's memory.
+  enum class Kind { Truncated, Corrupt, Unsupported, TooLarge };
   CodecError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
 
@@ -38,6 +39,12 @@ constexpr long long kMaxPixels = 1LL << 30;
 /// Every decoder's (and the OpenEXR reader's) size check, before anything is allocated:
 /// CodecError(Unsupported) "<format> of WxH pixels is larger than the 2^30 pixels read".
 void checkPixelCount(const char* format, long long width, long long height);
+/// checkPixelCount, and then the decoded size (width x height x bytesPerPixel) against the
+/// machine's memory (core/memory/memory_bound), before anything is allocated: CodecError(TooLarge)
+/// "PNG of WxH pixels needs 7.2 GiB, more than this machine's memory (7.6 GiB)". A 2^30-pixel
+/// image of 16-bit RGBA is 8 GiB: the pixel limit alone lets a smaller machine's kernel end the
+/// program halfway through the decoding.
+void checkDecodedSize(const char* format, long long width, long long height, long long bytesPerPixel);
 
 cv::Mat decodePng(const unsigned char* data, size_t size);
 cv::Mat decodeTiff(const unsigned char* data, size_t size);

@@ -132,9 +132,9 @@ cv::Mat decodeJpeg(const unsigned char* data, size_t size, bool colour) {
     if (d.err.truncated) throw CodecError(CodecError::Kind::Truncated, "truncated JPEG (the file ends in its header)");
     throw CodecError(CodecError::Kind::Corrupt, std::string("corrupt JPEG (") + d.err.message + ")");
   }
-  checkPixelCount("JPEG", h.width, h.height);
   const bool cmyk = h.components == 4;
   const bool bgr = colour || h.components > 1;
+  checkDecodedSize("JPEG", h.width, h.height, cmyk ? 4 : bgr ? 3 : 1);
   cv::Mat image(h.height, h.width, cmyk ? CV_8UC4 : bgr ? CV_8UC3 : CV_8UC1);
   std::vector<JSAMPROW> rows(static_cast<size_t>(image.rows));
   for (int y = 0; y < image.rows; ++y) rows[static_cast<size_t>(y)] = image.ptr(y);

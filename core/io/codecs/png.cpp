@@ -159,7 +159,7 @@ cv::Mat decodePng(const unsigned char* data, size_t size) {
   png_set_read_fn(s.png, &io, readFromMemory);
   PngHeader h;
   if (!readHeader(s.png, s.info, h)) fail(io, "in its header");
-  checkPixelCount("PNG", h.width, h.height);
+  checkDecodedSize("PNG", h.width, h.height, CV_ELEM_SIZE(h.type));
   cv::Mat image(static_cast<int>(h.height), static_cast<int>(h.width), h.type);
   if (png_get_rowbytes(s.png, s.info) != image.step[0])
     throw CodecError(CodecError::Kind::Unsupported, "PNG row layout not understood (colour type " +

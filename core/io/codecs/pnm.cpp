@@ -69,9 +69,9 @@ cv::Mat decodePnm(const unsigned char* data, size_t size) {
   const int maxval = bpp > 1 ? r.number("header") : 1;
   if (maxval > 65535) corrupt("maximum value " + std::to_string(maxval));
   if (width <= 0 || height <= 0 || maxval <= 0) corrupt("an image of " + std::to_string(width) + "x" + std::to_string(height));
-  checkPixelCount("PNM", width, height);
   const bool wide = maxval > 255;
   const int channels = bpp == 24 ? 3 : 1;
+  checkDecodedSize("PNM", width, height, channels * (wide ? 2 : 1));
   const int W = static_cast<int>(width), H = static_cast<int>(height);
   // The samples a row holds, in size_t (W x 3 overflows an int), and whether the rest of the file
   // can hold them, before the image is allocated: binary rows as stored, ASCII samples at least

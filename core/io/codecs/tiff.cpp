@@ -196,6 +196,9 @@ cv::Mat decodeTiff(const unsigned char* data, size_t size) {
   }
   if (!logLuv && bpp > 8 && (photometric > 2 || (ncn != 1 && ncn != 3 && ncn != 4))) bpp = 8;  // as OpenCV: through RGBA
   const int W = static_cast<int>(width), H = static_cast<int>(height);
+  // what is written: BGR(A) of 8 bits through RGBA, or the samples as stored (palettes as BGR)
+  checkDecodedSize("TIFF", W, H,
+                   std::max<int>(ncn, photometric == PHOTOMETRIC_PALETTE ? 3 : 1) * std::max(1, (bpp + 7) / 8));
 
   if (bpp <= 8) {
     if (bpp != 1 && bpp != 4 && bpp != 8) unsupported("with " + std::to_string(bpp) + " bits per sample");

@@ -30,6 +30,7 @@
 #include "core/io/codecs/codecs.h"
 #include "core/io/exr_depth.h"
 #include "core/io/image_io.h"
+#include "core/memory/memory_bound.h"
 #include "tests/support/test_support.h"
 
 namespace tof {
@@ -832,6 +833,65 @@ TEST(ImageCodecs, ImagesLargerThanMemoryAreRefusedNamingTheFile) {
     Imf::OutputFile f(exr.c_str(), h);
   }
   expectRefusedWithLittleMemory(exr, "pixels is larger than the 2^30 pixels read", [&] { readExrDepth(exr); });
+}
+
+// Issue 21 item 5: the 2^30-pixel limit alone let a header ask for up to 8 GiB (16-bit RGBA),
+// which a smaller machine's kernel answers by ending the program halfway through the decoding.
+// Every decoder now weighs the decoded size against the machine's memory before allocating. The
+// machine is made 8 MiB small (overrideMachineMemory); real 2048 x 2048 images of each format then
+// fit as 8-bit grey (4 MiB) and are refused, naming the file and both sizes, as colour (12 MiB),
+// 16-bit RGBA (32 MiB) or float (16 MiB).
+TEST(ImageCodecs, ImagesNeedingMoreThanTheMachinesMemoryAreRefusedBeforeDecoding) {
+  struct SmallMachine {
+    SmallMachine() { overrideMachineMemory(8u << 20); }
+    ~SmallMachine() { overrideMachineMemory(0); }
+  };
+  const cv::Mat grey(2048, 2048, CV_8UC1, cv::Scalar(90)), colour(2048, 2048, CV_8UC3, cv::Scalar(10, 20, 30)),
+      rgba16(2048, 2048, CV_16UC4, cv::Scalar(1000, 2000, 3000, 65535)), depth(2048, 2048, CV_32FC1, cv::Scalar(1.5));
+  struct Case {
+    const char* name;
+    Bytes fits, tooLarge;
+    const char* needs;
+  };
+  const std::vector<Case> cases = {
+      {"a.png", codecs::encodePng(grey), codecs::encodePng(rgba16), "PNG of 2048x2048 pixels needs 32.0 MiB"},
+      {"a.tif", codecs::encodeTiff(grey), codecs::encodeTiff(depth), "TIFF of 2048x2048 pixels needs 16.0 MiB"},
+      {"a.jpg", codecs::encodeJpeg(grey), codecs::encodeJpeg(colour), "JPEG of 2048x2048 pixels needs 12.0 MiB"},
+      {"a.bmp", codecs::encodeBmp(grey), codecs::encodeBmp(colour), "BMP of 2048x2048 pixels needs 12.0 MiB"},
+      {"a.ppm", codecs::encodePnm(grey, ".pgm"), codecs::encodePnm(colour, ".ppm"), "PNM of 2048x2048 pixels needs 12.0 MiB"},
+  };
+  SmallMachine small;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const cv::Mat read = decodeImage(c.fits.data(), c.fits.size(), c.name);
+    EXPECT_EQ(read.size(), grey.size());
+    EXPECT_EQ(cv::norm(read, grey, cv::NORM_INF), 0.0);
+    try {
+      decodeImage(c.tooLarge.data(), c.tooLarge.size(), c.name);
+      ADD_FAILURE() << "decoded";
+    } catch (const BadInputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(e.where(), c.name);
+      EXPECT_NE(msg.find("too large for the memory available"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(c.needs), std::string::npos) << msg;
+      EXPECT_NE(msg.find("more than this machine's memory (8.00 MiB)"), std::string::npos) << msg;
+    }
+  }
+  // an OpenEXR depth image of 2048 x 2048 float depths (16 MiB): its header alone
+  test::TempDir dir;
+  const std::string exr = dir.str("deep.exr");
+  {
+    Imf::Header h(2048, 2048);
+    h.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile f(exr.c_str(), h);
+  }
+  try {
+    readExrDepth(exr);
+    ADD_FAILURE() << "read";
+  } catch (const BadInputError& e) {
+    EXPECT_EQ(e.where(), exr);
+    EXPECT_NE(std::string(e.what()).find("depth image of 2048x2048 pixels needs 16.0 MiB"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
