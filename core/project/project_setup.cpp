@@ -9,6 +9,7 @@
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 #include "core/labels/seed_classes.h"
+#include "core/serial/folder_copy.h"
 
 namespace fs = std::filesystem;
 
@@ -240,14 +241,12 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
     if (fs::create_directory(candidate, ec)) staging = candidate;
     if (ec || attempt > 100) throw WriteError(candidate.string(), "cannot create a staging folder: " + (ec ? ec.message() : "all taken"));
   }
-  // Symbolic links are copied as links: a link back up the tree cannot make the copy endless.
-  const auto options = fs::copy_options::recursive | fs::copy_options::copy_symlinks;
   Project copy = project;
   copy.folder = staging.string();
   copy.name = name.empty() ? project.name : name;
   try {
     for (const char* sub : {"labels", "models"})
-      if (fs::exists(source / sub)) fs::copy(source / sub, staging / sub, options);
+      if (fs::exists(source / sub)) copyFolder((source / sub).string(), (staging / sub).string());
     // Recordings inside the project travel with it; the others are referred to where they are.
     for (auto* list : {&copy.recordings, &copy.removedRecordings}) {
       for (auto& r : *list) {
@@ -255,8 +254,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
         if (isInside(at, source)) {
           const fs::path rel = at.lexically_relative(source);
           if (fs::exists(at) && !fs::exists(staging / rel)) {
-            fs::create_directories((staging / rel).parent_path());
-            fs::copy(at, staging / rel, options);
+            copyFolder(at.string(), (staging / rel).string());
           }
           r.path = rel.string();
         } else {
@@ -267,6 +265,12 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
     saveProject(copy);
     if (fs::exists(target)) fs::remove(target);  // empty: whyNoNewProject checked
     fs::rename(staging, target);
+  } catch (const WriteError& e) {
+    // A full disk: the message names the copy and the file in it, not the staging folder.
+    fs::remove_all(staging, ec);
+    std::string what = e.what();
+    if (what.rfind(staging.string() + "/", 0) == 0) what.erase(0, staging.string().size() + 1);
+    throw WriteError(folder, "cannot save the project there (" + what + "); nothing was written there");
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(staging, ec);
     throw WriteError(folder, "cannot save the project there: " + e.code().message() +

@@ -32,8 +32,10 @@
 #include "core/importers/import_plan.h"
 #include "core/io/recording.h"
 #include "core/labels/class_table.h"
+#include "core/labels/label_journal.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
+#include "core/project/project_setup.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -127,6 +129,8 @@ struct Scenario {
   std::function<std::string(const fs::path& root)> named;
   rlim_t limit = 4096;
   std::size_t free = 0;
+  /// Further checks of the state after the failure, while the files are still there.
+  std::function<void(const fs::path& root)> after;
 };
 
 void runDiskFull(const Scenario& s, Fill fill) {
@@ -162,6 +166,7 @@ void runDiskFull(const Scenario& s, Fill fill) {
   if (tmpfs) fs::remove(root / kFiller);
   const std::string named = s.named(root);
   EXPECT_NE(message.find(named), std::string::npos) << "the message must name " << named << ": " << message;
+  EXPECT_EQ(message.find(".partial"), std::string::npos) << "the message must not name a hidden staging folder: " << message;
   EXPECT_NE(message.find(fill == Fill::FileSizeLimit ? "File too large" : "No space left on device"), std::string::npos)
       << "the message must say why: " << message;
   const auto after = snapshot(root);
@@ -173,6 +178,7 @@ void runDiskFull(const Scenario& s, Fill fill) {
       EXPECT_TRUE(was->second == bytes) << "changed: " << file;
   }
   for (const auto& [file, bytes] : before) EXPECT_TRUE(after.count(file)) << "lost: " << file;
+  if (s.after) s.after(root);
   std::printf("%s: %s\n", fill == Fill::FileSizeLimit ? "file size limit" : "full tmpfs", message.c_str());
 }
 
@@ -368,6 +374,111 @@ TEST(DiskFull, ImportLeavesNothingAndKeepsTheProject) { runDiskFull(import(false
 TEST(DiskFull, ImportLeavesNothingAndKeepsTheProjectOnAFullTmpfs) { runDiskFull(import(false), Fill::FullTmpfs); }
 TEST(DiskFull, ImportOverAnEarlierImportKeepsIt) { runDiskFull(import(true), Fill::FileSizeLimit); }
 TEST(DiskFull, ImportOverAnEarlierImportKeepsItOnAFullTmpfs) { runDiskFull(import(true), Fill::FullTmpfs); }
+
+// --------------------------------------------------------------------------- label journal
+
+// An edit of `runs` one-pixel runs on frame 3 of "rec" (640x480): 10 bytes a run in the journal.
+JournalEdit journalEdit(int runs, std::uint16_t value) {
+  JournalEdit e;
+  e.recordingId = "rec";
+  e.frame = 3;
+  e.width = 640;
+  e.height = 480;
+  for (int i = 0; i < runs; ++i) e.runs.push_back({static_cast<std::uint32_t>(7 * i), 1, value});
+  return e;
+}
+
+std::string journalFile(const fs::path& root) { return labelJournalPath(testProject(root).folder); }
+
+// The journal open while painting: made before the disk fills, written to when it is full.
+struct OpenJournal {
+  std::unique_ptr<LabelJournal> journal;
+};
+
+// The journal file holds the edits of `values`, whole and in order.
+void expectJournalHolds(const std::string& path, const std::vector<std::uint16_t>& values) {
+  const JournalContents c = readLabelJournal(path);
+  EXPECT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  ASSERT_EQ(c.edits.size(), values.size());
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(c.edits[i].runs.front().value, values[i]);
+}
+
+// A stroke's record that meets the full disk: append throws, the journal file keeps exactly the
+// records before it (a half record is cut off again), and the journal goes on counting from them.
+Scenario journalAppend() {
+  auto open = std::make_shared<OpenJournal>();
+  Scenario s;
+  s.prepare = [open](const fs::path& root) {
+    saveProject(testProject(root));
+    open->journal = std::make_unique<LabelJournal>(journalFile(root));
+    for (std::uint16_t v = 1; v <= 3; ++v) open->journal->append(journalEdit(40, v));
+    open->journal->sync();
+  };
+  // 2,000 runs: a 20 KB record, past the 4 KiB file size limit and the 16 KiB left on the tmpfs
+  s.act = [open](const fs::path&) { open->journal->append(journalEdit(2000, 2)); };
+  s.named = [](const fs::path& root) { return journalFile(root); };
+  s.limit = 4096;
+  s.free = 16384;
+  s.after = [open](const fs::path& root) {
+    EXPECT_EQ(open->journal->lastSequence(), 3u) << "the failed append must not take a sequence";
+    EXPECT_EQ(open->journal->recordCount(), 3u);
+    expectJournalHolds(journalFile(root), {1, 2, 3});
+    open->journal.reset();  // closed before its folder goes
+  };
+  return s;
+}
+
+TEST(DiskFull, LabelJournalAppendKeepsTheRecordsBefore) { runDiskFull(journalAppend(), Fill::FileSizeLimit); }
+TEST(DiskFull, LabelJournalAppendKeepsTheRecordsBeforeOnAFullTmpfs) { runDiskFull(journalAppend(), Fill::FullTmpfs); }
+
+// A checkpoint (the label files saved: the records they hold dropped) that meets the full disk:
+// the journal is as it was, every record still there to replay.
+Scenario journalCheckpoint() {
+  auto open = std::make_shared<OpenJournal>();
+  Scenario s;
+  s.prepare = [open](const fs::path& root) {
+    saveProject(testProject(root));
+    open->journal = std::make_unique<LabelJournal>(journalFile(root));
+    open->journal->append(journalEdit(40, 1));
+    for (std::uint16_t v = 2; v <= 3; ++v) open->journal->append(journalEdit(2000, v));  // 20 KB each
+    open->journal->sync();
+  };
+  // what is kept (two 20 KB records) is rewritten into a new file: past the limit or the space left
+  s.act = [open](const fs::path&) { open->journal->checkpoint(1); };
+  s.named = [](const fs::path& root) { return journalFile(root); };
+  s.limit = 4096;
+  s.free = 8192;
+  s.after = [open](const fs::path& root) {
+    expectJournalHolds(journalFile(root), {1, 2, 3});
+    open->journal.reset();
+  };
+  return s;
+}
+
+TEST(DiskFull, LabelJournalCheckpointKeepsEveryRecord) { runDiskFull(journalCheckpoint(), Fill::FileSizeLimit); }
+TEST(DiskFull, LabelJournalCheckpointKeepsEveryRecordOnAFullTmpfs) { runDiskFull(journalCheckpoint(), Fill::FullTmpfs); }
+
+// --------------------------------------------------------------------------- Save Project As
+
+// File > Save Project As into a new folder on the same full disk: the copy (built in a hidden
+// sibling folder) is removed, the project copied is as it was, and the message names the copy.
+Scenario saveAs() {
+  Scenario s;
+  s.prepare = [](const fs::path& root) {
+    const Project p = testProject(root);
+    saveProject(p);
+    saveLabels(p, "rec", 3, noiseLabels(1));
+    saveLabels(p, "rec", 4, noiseLabels(2));
+  };
+  s.act = [](const fs::path& root) { saveProjectAs(testProject(root), (root / "copy").string(), "the copy"); };
+  s.named = [](const fs::path& root) { return (root / "copy").string(); };
+  s.limit = 16384;  // the label PNGs are about 160 KB
+  s.free = 65536;   // room for project.json and part of one PNG
+  return s;
+}
+
+TEST(DiskFull, SaveProjectAsLeavesNoCopyAndKeepsTheProject) { runDiskFull(saveAs(), Fill::FileSizeLimit); }
+TEST(DiskFull, SaveProjectAsLeavesNoCopyAndKeepsTheProjectOnAFullTmpfs) { runDiskFull(saveAs(), Fill::FullTmpfs); }
 
 }  // namespace
 }  // namespace tof
