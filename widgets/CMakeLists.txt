@@ -19,6 +19,8 @@ add_library(tof_widgets STATIC
   common/flow_bar.cpp
   views/frame_image_view.h
   views/frame_image_view.cpp
+  views/tag_layout.h
+  views/tag_layout.cpp
   views/point_cloud_view.h
   views/point_cloud_view.cpp
   views/point_cloud_render_window.cpp

@@ -1,4 +1,5 @@
 #include "widgets/views/frame_image_view.h"
+#include "widgets/views/tag_layout.h"
 
 #include <QPolygonF>
 
@@ -171,7 +172,11 @@ void FrameImageView::paintOutlines(QPainter& painter) const {
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing);
   const QFontMetrics metrics(painter.font());
-  for (const Outline& o : outlines_) {
+  QVector<QRectF> tagged;   // the shapes with a caption (widget coordinates)
+  QVector<QSizeF> tagSize;  // their tags' sizes
+  QVector<int> taggedOutline;
+  for (int i = 0; i < outlines_.size(); ++i) {
+    const Outline& o = outlines_[i];
     QRectF bounds;
     painter.setBrush(Qt::NoBrush);
     // A halo of the opposite lightness under the line: an outline of the class colour stays
@@ -191,17 +196,19 @@ void FrameImageView::paintOutlines(QPainter& painter) const {
       bounds = bounds.isNull() ? shown.boundingRect() : bounds.united(shown.boundingRect());
     }
     if (o.caption.isEmpty() || bounds.isNull()) continue;
-    // The tag sits above the shape's top left corner, or inside it at the image's top edge.
-    const QSizeF size(metrics.horizontalAdvance(o.caption) + 8, metrics.height() + 2);
-    QPointF at(bounds.left(), bounds.top() - size.height() - 1);
-    if (at.y() < 0) at.setY(bounds.top() + 1);
-    at.setX(std::clamp(at.x(), 0.0, std::max(0.0, width() - size.width())));
-    const QRectF tag(at, size);
+    tagged << bounds;
+    tagSize << QSizeF(metrics.horizontalAdvance(o.caption) + 8, metrics.height() + 2);
+    taggedOutline << i;
+  }
+  // The tags over every outline, each beside its shape and none over another (widgets/views/tag_layout).
+  const QVector<QRectF> tags = layoutTags(tagged, tagSize, QRectF(rect()));
+  for (int k = 0; k < tags.size(); ++k) {
+    const Outline& o = outlines_[taggedOutline[k]];
     painter.setPen(Qt::NoPen);
     painter.setBrush(QColor(o.colour.red(), o.colour.green(), o.colour.blue(), 210));
-    painter.drawRoundedRect(tag, 3, 3);
+    painter.drawRoundedRect(tags[k], 3, 3);
     painter.setPen(qGray(o.colour.rgb()) > 140 ? QColor(0, 0, 0) : QColor(255, 255, 255));
-    painter.drawText(tag, Qt::AlignCenter, o.caption);
+    painter.drawText(tags[k], Qt::AlignCenter, o.caption);
   }
   painter.restore();
 }
