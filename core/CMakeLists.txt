@@ -37,6 +37,8 @@ add_library(tof_core STATIC
   project/project_setup.cpp
   project/project_lock.cpp
   project/class_edits.cpp
+  project/label_store.cpp
+  project/project_session.cpp
   edit/edit_history.cpp
   importers/import_plan.cpp
   importers/format_registry.cpp

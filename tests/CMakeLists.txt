@@ -34,6 +34,8 @@ add_executable(tof_core_tests
   core/project/project_lock_test.cpp
   core/project/manifest_bad_input_test.cpp
   core/project/class_edits_test.cpp
+  core/project/label_store_test.cpp
+  core/project/project_session_test.cpp
   core/labels/label_edit_test.cpp
   core/labels/label_journal_test.cpp
   core/imaging/colour_map_test.cpp

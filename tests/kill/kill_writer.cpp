@@ -2,10 +2,11 @@
 // uses, and says on stdout (one unbuffered line each) what it has finished writing, so the test
 // knows what must survive a kill.
 //
-//   kill_writer paint PROJECT FIRST SEED   label edits FIRST+1, FIRST+2, ... through the label journal,
-//                                          the label files and project.json saved and the journal
-//                                          checkpointed behind the painting on another thread, as the
-//                                          workbench's writing lane does: "E k ms" after edit k is journaled
+//   kill_writer paint PROJECT FIRST SEED   label edits FIRST+1, FIRST+2, ... through the project
+//                                          session's label store (core/project/label_store.h): each
+//                                          journaled, the label files and project.json written and the
+//                                          journal checkpointed behind the painting on another thread, as
+//                                          on the workbench's writing lane: "E k ms" after edit k is journaled
 //   kill_writer rig PATH FIRST             writeRig of rig FIRST+1, ...: "W i" after each
 //   kill_writer model PATH FIRST           exportModelWithCard of model FIRST+1, ...
 //   kill_writer import SOURCE DEST FIRST   importRecording over DEST of import FIRST+1, ...
@@ -15,17 +16,22 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "core/error/errors.h"
 #include "core/forest/model_history.h"
 #include "core/importers/import_plan.h"
 #include "core/labels/label_journal.h"
+#include "core/project/label_store.h"
 #include "core/project/project.h"
+#include "core/project/project_session.h"
 #include "tests/kill/kill_support.h"
 
 namespace {
@@ -40,17 +46,13 @@ std::int64_t nowMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-/// Label files (and now and then project.json) saved behind the painting, then the journal
-/// checkpointed: the workbench's writing lane in small.
-class SavingLane {
+/// The label store's writer: one thread writing in order behind the painting, the workbench's
+/// writing lane in small. The `done`s come back to the painting thread, which runs them between
+/// edits (runDone), as the workbench's GUI thread does.
+class ThreadWriter final : public project::LabelWriter {
  public:
-  struct Snapshot {
-    std::uint64_t sequence;  // every journal record up to it is in these labels
-    std::vector<std::pair<int, cv::Mat>> frames;
-    bool manifest;
-  };
-  SavingLane(Project& p, LabelJournal& j) : p_(p), j_(j), t_([this] { run(); }) {}
-  ~SavingLane() {
+  ThreadWriter() : t_([this] { run(); }) {}
+  ~ThreadWriter() override {
     {
       std::lock_guard<std::mutex> l(m_);
       stop_ = true;
@@ -58,58 +60,78 @@ class SavingLane {
     cv_.notify_all();
     t_.join();
   }
-  void post(Snapshot s) {
+  void post(std::function<void()> work, std::function<void()> done) override {
     {
       std::lock_guard<std::mutex> l(m_);
-      q_.push_back(std::move(s));
+      q_.emplace_back(std::move(work), std::move(done));
     }
     cv_.notify_all();
+  }
+  void wait() override {
+    std::unique_lock<std::mutex> l(m_);
+    cv_.wait(l, [this] { return q_.empty() && !busy_; });
+  }
+  void runDone() {
+    std::vector<std::function<void()>> done;
+    {
+      std::lock_guard<std::mutex> l(m_);
+      done.swap(done_);
+    }
+    for (auto& d : done) d();
   }
 
  private:
   void run() {
+    std::unique_lock<std::mutex> l(m_);
     for (;;) {
-      Snapshot s;
-      {
-        std::unique_lock<std::mutex> l(m_);
-        cv_.wait(l, [this] { return stop_ || !q_.empty(); });
-        if (q_.empty()) return;
-        s = std::move(q_.front());
-        q_.pop_front();
-      }
-      for (const auto& [frame, labels] : s.frames) saveLabels(p_, killtest::kRecording, frame, labels);
-      if (s.manifest) saveProject(p_);
-      j_.checkpoint(s.sequence);
+      cv_.wait(l, [this] { return stop_ || !q_.empty(); });
+      if (q_.empty()) return;
+      auto [work, done] = std::move(q_.front());
+      q_.pop_front();
+      busy_ = true;
+      l.unlock();
+      work();
+      l.lock();
+      busy_ = false;
+      done_.push_back(std::move(done));
+      cv_.notify_all();
     }
   }
-  Project& p_;
-  LabelJournal& j_;
   std::mutex m_;
   std::condition_variable cv_;
-  std::deque<Snapshot> q_;
-  bool stop_ = false;
+  std::deque<std::pair<std::function<void()>, std::function<void()>>> q_;
+  std::vector<std::function<void()>> done_;
+  bool busy_ = false, stop_ = false;
   std::thread t_;
 };
 
 int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
-  Project p = loadProject(folder);
-  std::vector<cv::Mat> frames;
-  for (int f = 0; f < killtest::kFrames; ++f) frames.push_back(loadLabels(p, killtest::kRecording, f, killtest::kGridW, killtest::kGridH));
-  LabelJournal journal(labelJournalPath(folder));
-  SavingLane lane(p, journal);
+  // Through the project session the workbench uses: its label store journals every edit, writes
+  // the label files behind the painting and cuts the journal back once they hold it.
+  ThreadWriter writer;
+  project::ProjectSession session(loadProject(folder), writer);
+  project::LabelStore& store = session.labels();
+  store.onWriteFailed([](const project::LabelStore::Key&, const std::exception_ptr& e) { std::rethrow_exception(e); });
+  const project::LabelStore::JournalOpening opened = store.openJournal();  // the test recovered it already: nothing to apply
+  if (opened.recoveryFailed) std::rethrow_exception(opened.recoveryFailed);
+  if (opened.journalFailed) std::rethrow_exception(opened.journalFailed);
+  const cv::Size grid(killtest::kGridW, killtest::kGridH);
+  std::vector<cv::Mat> frames;  // the store's images: painted in place
+  for (int f = 0; f < killtest::kFrames; ++f) frames.push_back(store.labels(killtest::kRecording, f, grid));
   say("ready");
   std::set<int> dirty;
   for (std::uint64_t k = first + 1;; ++k) {
     const LabelEdit e = killtest::paintEdit(frames, seed, k);
-    journal.append(journalEditOf(killtest::kRecording, killtest::kGridW, killtest::kGridH, e));
+    if (const std::exception_ptr problem = store.journal(killtest::kRecording, e, false, grid)) std::rethrow_exception(problem);
     say("E " + std::to_string(k) + " " + std::to_string(nowMs()));
     dirty.insert(e.frame);
-    if (k % 8 == 0) {  // a stroke finished: its frames go to the writing lane
-      SavingLane::Snapshot s{journal.lastSequence(), {}, k % 64 == 0};
-      for (int f : dirty) s.frames.emplace_back(f, frames[static_cast<std::size_t>(f)].clone());
+    if (k % 8 == 0) {  // a stroke finished: its frames go to the writer, the last one covering the journal
+      for (auto it = dirty.begin(); it != dirty.end(); ++it)
+        store.write(killtest::kRecording, *it, frames[static_cast<std::size_t>(*it)], std::next(it) == dirty.end());
       dirty.clear();
-      lane.post(std::move(s));
+      if (k % 64 == 0) store.writeAll([p = session.project()] { saveProject(p); }, nullptr);
     }
+    writer.runDone();
     std::this_thread::sleep_for(std::chrono::microseconds(700));  // the mouse's rhythm, about 1000 events a second
   }
 }

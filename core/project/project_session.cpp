@@ -1,0 +1,43 @@
+#include "core/project/project_session.h"
+
+#include <memory>
+#include <utility>
+
+#include "core/error/errors.h"
+#include "core/project/project_setup.h"
+
+namespace tof::project {
+
+ProjectSession::ProjectSession(Project project, LabelWriter& writer) : project_(std::move(project)), labels_(project_, writer) {}
+
+ProjectSession::~ProjectSession() = default;
+
+std::string ProjectSession::addRecording(const std::string& folder) { return tof::addRecording(project_, folder); }
+
+void ProjectSession::removeRecording(const std::string& id) { tof::removeRecording(project_, id); }
+
+const ProjectRecording& ProjectSession::recording(const std::string& id) const {
+  std::string ids;
+  for (const auto& r : project_.recordings) ids += (ids.empty() ? "" : ", ") + r.id;
+  for (const auto& r : project_.recordings)
+    if (r.id == id || (id.empty() && project_.recordings.size() == 1)) return r;
+  if (project_.recordings.empty()) throw InvalidArgumentError(project_.folder + ": the project has no recordings");
+  throw InvalidArgumentError(id.empty() ? "the project has several recordings; choose one with --recording (" + ids + ")"
+                                        : "the project has no recording '" + id + "' (it has " + ids + ")");
+}
+
+void ProjectSession::setClasses(const ClassTable& classes) {
+  project_.classes = classes;
+  saveProject(project_);
+}
+
+void ProjectSession::runClassEdit(std::function<ClassEdit(const Project&, const JobControl&)> edit,
+                                  std::function<void(const ClassEdit&, std::exception_ptr)> done) {
+  auto result = std::make_shared<ClassEdit>();
+  labels_.writeAll([snapshot = project_, edit = std::move(edit), result] { *result = edit(snapshot, JobControl{}); },
+                   [result, done = std::move(done)](std::exception_ptr problem) {
+                     if (done) done(*result, problem);
+                   });
+}
+
+}  // namespace tof::project
