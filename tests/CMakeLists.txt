@@ -132,38 +132,53 @@ set_tests_properties(workbench_gui_demo PROPERTIES FIXTURES_SETUP workbench_gui_
 tof_add_qtest_functions(tof_workbench_gui_tests workbench_gui app/workbench_gui_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
   PROPERTIES FIXTURES_REQUIRED workbench_gui_demo ENVIRONMENT TOF_TEST_DEMO=${tof_gui_demo})
 
+# The synthetic recordings (and object k-NN models) the GUI tests open, rendered once per run
+# (tests/app/test_recordings.h): the fixture test_recordings, which the functions below copy.
+add_executable(tof_test_recordings app/make_test_recordings.cpp)
+target_include_directories(tof_test_recordings PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(tof_test_recordings PRIVATE tof_core tof_warnings TBB::tbb)
+add_test(NAME test_recordings COMMAND tof_test_recordings ${CMAKE_CURRENT_BINARY_DIR}/test_recordings)
+set_tests_properties(test_recordings PROPERTIES FIXTURES_SETUP test_recordings LABELS gui TIMEOUT 300)
+set(tof_uses_test_recordings FIXTURES_REQUIRED test_recordings
+  ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
+
 # The Objects workspace (app/workbench/controllers/objects_controller, widgets/objects).
 add_executable(tof_objects_workspace_tests app/objects_workspace_test.cpp)
 target_compile_definitions(tof_objects_workspace_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_objects_workspace_tests PRIVATE tof_workbench_app tof_test_support Qt6::Test tof_warnings)
-tof_add_qtest_functions(tof_objects_workspace_tests objects_workspace app/objects_workspace_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_workspace_tests objects_workspace app/objects_workspace_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES ${tof_uses_test_recordings})
 # The Objects workspace's exports (app/workbench/reactions/objects_export_reactions).
 add_executable(tof_objects_export_tests app/objects_export_test.cpp)
 target_link_libraries(tof_objects_export_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgcodecs)
 target_compile_definitions(tof_objects_export_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-tof_add_qtest_functions(tof_objects_export_tests objects_export app/objects_export_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_export_tests objects_export app/objects_export_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES ${tof_uses_test_recordings})
 # Learn an object by showing it, recognise it on another recording, track it against the truth.
 add_executable(tof_objects_learn_track_tests app/objects_learn_track_test.cpp)
 target_link_libraries(tof_objects_learn_track_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings opencv_imgproc)
 target_compile_definitions(tof_objects_learn_track_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
-tof_add_qtest_functions(tof_objects_learn_track_tests objects_learn_track app/objects_learn_track_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_learn_track_tests objects_learn_track app/objects_learn_track_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES ${tof_uses_test_recordings})
 # The Objects workspace's settings kept from one session to the next.
 add_executable(tof_objects_settings_tests app/objects_settings_test.cpp)
 target_link_libraries(tof_objects_settings_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-tof_add_qtest_functions(tof_objects_settings_tests objects_settings app/objects_settings_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_objects_settings_tests objects_settings app/objects_settings_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES ${tof_uses_test_recordings})
 
 # Workspaces (app/workbench/workspaces): Ctrl+1..5, remembered arrangements, the views' share.
 add_executable(tof_workspaces_tests app/workspaces_test.cpp)
 target_compile_definitions(tof_workspaces_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_workspaces_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
-tof_add_qtest_functions(tof_workspaces_tests workspaces app/workspaces_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+tof_add_qtest_functions(tof_workspaces_tests workspaces app/workspaces_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
+  PROPERTIES ${tof_uses_test_recordings})
 # The label journal in the workbench (issue 21 item 2): a stroke recovered after a kill, a journal
 # that cannot be made.
 add_executable(tof_label_journal_gui_tests app/label_journal_gui_test.cpp)
 target_compile_definitions(tof_label_journal_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")
 target_link_libraries(tof_label_journal_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
 tof_add_qtest_functions(tof_label_journal_gui_tests label_journal_gui app/label_journal_gui_test.cpp
-  LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300)
+  LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300 PROPERTIES ${tof_uses_test_recordings})
 
 # A project the workbench cannot own (issue 21's bad input): a read-only folder, a project another
 # program holds; one CTest entry per test function.
@@ -172,7 +187,12 @@ target_link_libraries(tof_project_folder_gui_tests PRIVATE tof_workbench_app Qt6
 foreach(fn readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn projectAnotherProgramHoldsIsRefusedNamingItAndTheShownOneStays
     projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTrainsAndExports)
   add_test(NAME project_folder_gui_${fn} COMMAND ${TOF_XVFB} $<TARGET_FILE:tof_project_folder_gui_tests> ${fn})
-  set_tests_properties(project_folder_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300)
+  set_tests_properties(project_folder_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300 ${tof_uses_test_recordings})
+endforeach()
+# Building a test that copies the fixture's recordings builds the fixture too.
+foreach(t tof_objects_workspace_tests tof_objects_export_tests tof_objects_learn_track_tests tof_objects_settings_tests
+    tof_workspaces_tests tof_label_journal_gui_tests tof_project_folder_gui_tests)
+  add_dependencies(${t} tof_test_recordings)
 endforeach()
 
 # Tuning forests visually: parameter sweeps (widgets/forest/sweep_panel, controllers/sweep_controller)

@@ -15,11 +15,13 @@
 #include <QString>
 #include <QTest>
 #include <cstdint>
+#include <exception>
 #include <map>
 #include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/app/test_recordings.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/views/frame_image_view.h"
 
@@ -78,6 +80,25 @@ inline bool copyTestDemo(const QString& folder) {
   const QString made = qEnvironmentVariable("TOF_TEST_DEMO");
   return !made.isEmpty() && QFile::exists(made + "/project.json") && copyFolderTree(made, folder);
 }
+
+/// The named synthetic recording of tests/app/test_recordings.h (and, for an object-views one, its
+/// k-NN at `folder` + ".objects.json") written to `folder`: copied from the one the CTest fixture
+/// test_recordings rendered for this run ($TOF_TEST_RECORDINGS), else rendered here with the same
+/// settings. What the GUI tests' initTestCase did by hand with writeSyntheticRecording, once a
+/// function; false (with a warning naming the recording) if it could not be written.
+inline bool writeTestRecording(const QString& name, const QString& folder) {
+  try {
+    tof::test::writeTestRecording(name.toStdString(), folder.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    qWarning("test recording %s to %s: %s", qPrintable(name), qPrintable(folder), e.what());
+    return false;
+  }
+}
+
+/// An object-mix recording (two or three objects a frame): "mix-2" (2 frames, seed 1), "mix-3",
+/// "mix-2-seed21" or "mix-4-seed21" of tests/app/test_recordings.h.
+inline bool writeMixRecording(const QString& folder, const QString& name = "mix-2") { return writeTestRecording(name, folder); }
 
 /// This process's QSettings in a folder of its own, empty at the start: every test function runs
 /// as a process of its own (one CTest entry each, two at a time), so no function sees what another

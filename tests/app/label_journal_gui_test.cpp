@@ -61,10 +61,7 @@ void LabelJournalGuiTest::initTestCase() {
   tof::test::usePrivateSettings();  // every function a process of its own, two at a time
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
-  tof::synth::SynthSettings s;
-  s.kind = tof::synth::SceneKind::ObjectMix;
-  s.frames = 2;
-  tof::synth::writeSyntheticRecording(s, dir_.filePath("mix").toStdString());
+  QVERIFY(tof::test::writeMixRecording(dir_.filePath("mix"), "mix-2"));  // 2 frames; made once per run (fixture test_recordings)
   window_ = new MainWindow;
   window_->resize(1400, 900);
   window_->show();

@@ -99,16 +99,11 @@ void ObjectsExportTest::initTestCase() {
   qApp->setProperty("tof_no_dialogs", true);
   QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier session kept
   QVERIFY(dir_.isValid());
+  // An object-views recording (14 frames, seed 4) and the k-NN learnt from its truth masks, made
+  // once per run by the fixture test_recordings (tests/app/test_recordings.h).
   views_ = dir_.filePath("views");
-  tof::synth::SynthSettings s;
-  s.kind = tof::synth::SceneKind::ObjectViews;
-  s.frames = 14;
-  s.seed = 4;
-  tof::synth::writeSyntheticRecording(s, views_.toStdString());
-  const auto labelled = ob::loadLabelledViews(views_.toStdString(), {});
-  const std::vector<ob::DescriptorKind> kinds = {ob::DescriptorKind::HistogramOfDepth, ob::DescriptorKind::HuMoments,
-                                                 ob::DescriptorKind::ShapeMeasures};
-  model_ = std::make_shared<ob::ObjectModel>(ob::ObjectModel{ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, kinds, {}, nullptr, 1), {}), {}});
+  QVERIFY(tof::test::writeTestRecording("views-14-seed4", views_));
+  model_ = std::make_shared<ob::ObjectModel>(ob::readObjectModel(tof::test::knnModelPathBeside(views_.toStdString())));
 }
 
 void ObjectsExportTest::cropsOneFolderPerClassOfTheModel() {

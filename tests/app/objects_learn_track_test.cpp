@@ -47,31 +47,15 @@ namespace synth = tof::synth;
 
 namespace {
 
-constexpr int kLearnFrames = 8;    // recording A: each object shown over all of them
-constexpr int kTrackFrames = 24;   // recording B, tracked from end to end
+constexpr int kLearnFrames = tof::test::kLearnTrackLearnFrames;  // recording A: each object shown over all of them
+constexpr int kTrackFrames = tof::test::kLearnTrackTrackFrames;  // recording B, tracked from end to end
 constexpr int kMinPixels = 60;     // "well in view" at 176x144, as the core's tracking test
 
-synth::SynthSettings trackSettings(std::uint64_t seed, int frames) {
-  synth::SynthSettings s;
-  s.kind = synth::SceneKind::ObjectTrack;
-  s.frames = frames;
-  s.seed = seed;
-  s.trackObjects = 2;
-  return s;
-}
-
-/// The first seed after `after` whose two objects are `a`'s two (category and instance) in the
-/// other order: the same objects, each in the other lane, at other places and turns.
-std::uint64_t seedWithTheSameObjectsSwapped(const synth::SynthSettings& a, std::uint64_t after) {
-  const auto pa = synth::objectTrackPaths(a);
-  for (std::uint64_t seed = after + 1; seed < after + 200000; ++seed) {
-    const auto pb = synth::objectTrackPaths(trackSettings(seed, kTrackFrames));
-    if (pb[0].category == pa[1].category && pb[0].instance == pa[1].instance && pb[1].category == pa[0].category &&
-        pb[1].instance == pa[0].instance)
-      return seed;
-  }
-  return 0;
-}
+// Both recordings' settings (trackSettings, seedWithTheSameObjectsSwapped) are in
+// tests/app/test_recordings.h: the fixture test_recordings renders them once per run.
+using tof::test::objectTrackSettings;
+using tof::test::seedWithTheSameObjectsSwapped;
+synth::SynthSettings trackSettings(std::uint64_t seed, int frames) { return objectTrackSettings(seed, frames); }
 
 /// The most interior pixel of truth object `id` (its distance transform's peak) on the ToF grid.
 QPoint interiorPixel(const cv::Mat& instances, int id) {
@@ -176,8 +160,11 @@ void ObjectsLearnTrackTest::initTestCase() {
   QVERIFY(names_[0] != names_[1]);
   learnFolder_ = dir_.filePath("shown");
   trackFolder_ = dir_.filePath("again");
-  synth::writeSyntheticRecording(learnSettings_, learnFolder_.toStdString());
-  synth::writeSyntheticRecording(trackSettings_, trackFolder_.toStdString());
+  // The same settings as the fixture's recordings of these names (tests/app/test_recordings.h).
+  QCOMPARE(tof::test::findTestRecording("learn-track-shown")->settings.seed, learnSettings_.seed);
+  QCOMPARE(tof::test::findTestRecording("learn-track-again")->settings.seed, trackSettings_.seed);
+  QVERIFY(tof::test::writeTestRecording("learn-track-shown", learnFolder_));
+  QVERIFY(tof::test::writeTestRecording("learn-track-again", trackFolder_));
 
   window_ = new MainWindow;
   window_->resize(1400, 860);

@@ -60,12 +60,8 @@ void ObjectsSettingsTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
   appSettings().remove("objects");
-  tof::synth::SynthSettings mix;
-  mix.kind = tof::synth::SceneKind::ObjectMix;
-  mix.frames = 2;
-  mix.seed = 21;
   recording_ = dir_.filePath("mix");
-  tof::synth::writeSyntheticRecording(mix, recording_.toStdString());
+  QVERIFY(tof::test::writeMixRecording(recording_, "mix-2-seed21"));  // 2 frames; made once per run (fixture test_recordings)
 }
 
 MainWindow* ObjectsSettingsTest::openWindow(bool open) {

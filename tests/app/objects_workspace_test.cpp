@@ -122,14 +122,7 @@ bool ObjectsWorkspaceTest::loadModel() {
 bool ObjectsWorkspaceTest::openTrackRecording() {
   // Two objects sliding and turning on the table over 16 frames (tofcli synth --kind object-track).
   const QString folder = dir_.filePath("track");
-  if (!QFileInfo::exists(folder)) {
-    tof::synth::SynthSettings track;
-    track.kind = tof::synth::SceneKind::ObjectTrack;
-    track.frames = 16;
-    track.seed = 8;
-    track.trackObjects = 2;
-    tof::synth::writeSyntheticRecording(track, folder.toStdString());
-  }
+  if (!QFileInfo::exists(folder) && !tof::test::writeTestRecording("track-16-seed8", folder)) return false;
   QSignalSpy shown(window_, &MainWindow::frameShown);
   if (!window_->openPath(folder)) return false;
   if (shown.isEmpty() && !shown.wait(20000)) return false;
@@ -140,27 +133,15 @@ void ObjectsWorkspaceTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
   QSettings("ToFWorkbench", "tofworkbench").remove("objects");  // segmentation settings an earlier session kept
-  // The recording shown: object-mix frames (two or three objects each) of the SR4000-like rig.
-  tof::synth::SynthSettings mix;
-  mix.kind = tof::synth::SceneKind::ObjectMix;
-  mix.frames = 4;
-  mix.seed = 21;
+  // The recording shown: object-mix frames (two or three objects each) of the SR4000-like rig
+  // (4 frames, seed 21). The model: a k-NN learnt from an object-views recording's truth masks
+  // (28 frames, seed 4; 7 categories). Both made once per run by the fixture test_recordings.
   mix_ = dir_.filePath("mix");
-  tof::synth::writeSyntheticRecording(mix, mix_.toStdString());
-  // The model: a k-NN learnt from an object-views recording's truth masks (7 categories).
-  tof::synth::SynthSettings views;
-  views.kind = tof::synth::SceneKind::ObjectViews;
-  views.frames = 28;
-  views.seed = 4;
-  const std::string viewsDir = dir_.filePath("views").toStdString();
-  tof::synth::writeSyntheticRecording(views, viewsDir);
-  namespace ob = tof::objects;
-  const auto labelled = ob::loadLabelledViews(viewsDir, {});
-  const std::vector<ob::DescriptorKind> kinds = {ob::DescriptorKind::HistogramOfDepth, ob::DescriptorKind::HuMoments,
-                                                 ob::DescriptorKind::ShapeMeasures};
-  ob::ObjectModel m{ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, kinds, {}, nullptr, 1), {}), {}};
-  model_ = dir_.filePath("objects.json");
-  ob::writeObjectModel(m, model_.toStdString());
+  QVERIFY(tof::test::writeMixRecording(mix_, "mix-4-seed21"));
+  const QString views = dir_.filePath("views");
+  QVERIFY(tof::test::writeTestRecording("views-28-seed4", views));
+  model_ = QString::fromStdString(tof::test::knnModelPathBeside(views.toStdString()));
+  QVERIFY(QFileInfo::exists(model_));
 
   window_ = new MainWindow;
   window_->resize(1400, 860);

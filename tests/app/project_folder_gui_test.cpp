@@ -86,11 +86,8 @@ class ProjectFolderGuiTest : public QObject {
 void ProjectFolderGuiTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
-  tof::synth::SynthSettings s;
-  s.kind = tof::synth::SceneKind::ObjectMix;
-  s.frames = 2;
   recording_ = dir_.filePath("mix");
-  tof::synth::writeSyntheticRecording(s, recording_.toStdString());
+  QVERIFY(tof::test::writeMixRecording(recording_, "mix-2"));  // 2 frames; made once per run (fixture test_recordings)
   window_ = new MainWindow;
   window_->resize(1400, 900);
   window_->show();

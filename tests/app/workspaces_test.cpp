@@ -65,10 +65,7 @@ class WorkspacesTest : public QObject {
 void WorkspacesTest::initTestCase() {
   QVERIFY(dir_.isValid());
   qApp->setProperty("tof_no_dialogs", true);
-  tof::synth::SynthSettings s;
-  s.kind = tof::synth::SceneKind::ObjectMix;
-  s.frames = 3;
-  tof::synth::writeSyntheticRecording(s, dir_.filePath("mix").toStdString());
+  QVERIFY(tof::test::writeMixRecording(dir_.filePath("mix"), "mix-3"));  // 3 frames; made once per run (fixture test_recordings)
   QSettings("ToFWorkbench", "tofworkbench").remove("workspaces");  // no arrangement from an earlier run
   window_ = new MainWindow;
   window_->resize(1400, 900);
