@@ -448,18 +448,21 @@ struct Builder {
     for (int i = begin; i < end; ++i) ++classCount[static_cast<size_t>(data.labels[static_cast<size_t>(idx[static_cast<size_t>(i)])])];
     const int n = end - begin;
     long first = 0, nAll = n;
-    if (comm.size() > 1) {  // every process's counts: their sum, and how many examples lie before this process's
-      std::vector<std::int64_t> all(Cs * static_cast<size_t>(comm.size()));
-      comm.allgather(classCount.data(), Cs, all.data());
-      std::fill(classCount.begin(), classCount.end(), 0);
+    if (comm.size() > 1) {
+      // One sum gives the class counts over the processes and, in a slot per process, each
+      // process's examples of the node (the others add zeros there): so how many lie before this
+      // process's, without gathering every process's class counts (C + N values, not C x N).
+      const auto N = static_cast<size_t>(comm.size());
+      std::vector<std::int64_t> sums(Cs + N, 0);
+      std::copy(classCount.begin(), classCount.end(), sums.begin());
+      sums[Cs + static_cast<size_t>(comm.rank())] = n;
+      comm.allreduceSum(sums.data(), sums.size());
+      std::copy(sums.begin(), sums.begin() + static_cast<std::ptrdiff_t>(Cs), classCount.begin());
       nAll = 0;
-      for (int r = 0; r < comm.size(); ++r)
-        for (size_t c = 0; c < Cs; ++c) {
-          const std::int64_t v = all[static_cast<size_t>(r) * Cs + c];
-          classCount[c] += v;
-          nAll += v;
-          if (r < comm.rank()) first += v;
-        }
+      for (size_t r = 0; r < N; ++r) {
+        nAll += sums[Cs + r];
+        if (static_cast<int>(r) < comm.rank()) first += sums[Cs + r];
+      }
     }
     std::vector<double> hist(Cs, 0.0);
     double total = 0;
