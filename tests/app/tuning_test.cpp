@@ -185,8 +185,20 @@ void TuningTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
 
 void TuningTest::ensureSwept() {
   // Each function runs as a process of its own: one that needs a sweep's points and models first
-  // runs the first function's sweep (its checks included) in this process.
-  if (best_ < 0) twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames();
+  // runs the first function's sweep in this process, the same two depths on the same frames. Not
+  // its checks: those are that function's own entry (tuning_gui_twoDepths...), and re-evaluating
+  // the 29 held-out frames with core was a sixth of each of these three entries' time.
+  if (best_ >= 0) return;
+  auto* panel = window_->sweepPanel();
+  panel->setAxis(0, "max-depth", "1,10");
+  panel->setAxis(1, {}, {});
+  panel->setHoldOutEvery(0);
+  QVERIFY2(runAndWait(), qPrintable(window_->findChild<QLabel*>("sweepMessage")->text()));
+  QCOMPARE(panel->pointCount(), 2);
+  QCOMPARE(panel->bestPoint(), 1);  // depth 10 over depth 1, as the first function asserts
+  best_ = 1;
+  window_->workspaces()->switchTo(tof::workbench::Workspace::EvaluateAndTune);
+  window_->openSweep();
 }
 
 void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
