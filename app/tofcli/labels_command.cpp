@@ -9,6 +9,7 @@
 #include "core/io/recording.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
+#include "core/project/project_session.h"
 
 namespace tofcli {
 
@@ -29,23 +30,17 @@ void registerLabels(CLI::App& app) {
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing output folder");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->callback([o] {
-    const tof::Project project = tof::loadProject(o->project);
-    std::string ids;
-    for (const auto& r : project.recordings) ids += (ids.empty() ? "" : ", ") + r.id;
-    const tof::ProjectRecording* chosen = nullptr;
-    for (const auto& r : project.recordings)
-      if (r.id == o->recording || (o->recording.empty() && project.recordings.size() == 1)) chosen = &r;
-    if (!chosen) {
-      if (project.recordings.empty()) throw tof::InvalidArgumentError(o->project + ": the project has no recordings");
-      throw tof::InvalidArgumentError(o->recording.empty() ? "the project has several recordings; choose one with --recording (" + ids + ")"
-                                                           : "the project has no recording '" + o->recording + "' (it has " + ids + ")");
-    }
-    const tof::RecordingReader reader(project.recordingPath(*chosen));
+    // Read only: the session's writer is never given anything.
+    tof::project::InlineWriter writer;
+    const tof::project::ProjectSession session(tof::loadProject(o->project), writer);
+    const tof::Project& project = session.project();
+    const tof::ProjectRecording& chosen = session.recording(o->recording);  // or which there are
+    const tof::RecordingReader reader(project.recordingPath(chosen));
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
-    const int written = tof::exportLabelImages(project, chosen->id, reader.frameCount(), reader.rig().tof.width(),
+    const int written = tof::exportLabelImages(project, chosen.id, reader.frameCount(), reader.rig().tof.width(),
                                                reader.rig().tof.height(), o->out, o->overwrite, job);
-    std::printf("wrote the labels of %d painted frame(s) of '%s' to %s\n", written, chosen->id.c_str(), o->out.c_str());
+    std::printf("wrote the labels of %d painted frame(s) of '%s' to %s\n", written, chosen.id.c_str(), o->out.c_str());
   });
 }
 

@@ -13,6 +13,7 @@
 #include "core/io/recording.h"
 #include "core/project/project.h"
 #include "core/project/project_lock.h"
+#include "core/project/project_session.h"
 #include "core/project/project_setup.h"
 
 namespace tofcli {
@@ -96,7 +97,9 @@ void registerProject(CLI::App& app) {
   add->callback([a] {
     // Not while a workbench (or another tofcli) writes the project: ProjectInUseError names it.
     const auto lock = tof::lockProjectForWriting(a->folder, "tofcli project add");
-    tof::Project p = tof::loadProject(a->folder);
+    tof::project::InlineWriter writer;
+    tof::project::ProjectSession session(tof::loadProject(a->folder), writer);
+    const tof::Project& p = session.project();
     // Open them all first, and refuse one given twice, so that a bad list leaves the project as it was.
     std::set<std::string> seen;
     for (const auto& r : a->recordings) {
@@ -112,7 +115,7 @@ void registerProject(CLI::App& app) {
     std::string done;
     try {
       for (const auto& r : a->recordings) {
-        ids.push_back(tof::addRecording(p, r));
+        ids.push_back(session.addRecording(r));
         done += "  " + ids.back() + ": " + r + "\n";
       }
     } catch (const tof::Error& e) {
@@ -131,8 +134,10 @@ void registerProject(CLI::App& app) {
   remove->add_option("id", r->id, "Recording id (tofcli project list shows them)")->required();
   remove->callback([r] {
     const auto lock = tof::lockProjectForWriting(r->folder, "tofcli project remove");
-    tof::Project p = tof::loadProject(r->folder);
-    tof::removeRecording(p, r->id);
+    tof::project::InlineWriter writer;
+    tof::project::ProjectSession session(tof::loadProject(r->folder), writer);
+    session.removeRecording(r->id);
+    const tof::Project& p = session.project();
     std::printf("removed '%s' from '%s'; its labels stay in %s until you delete them\n", r->id.c_str(), p.name.c_str(),
                 tof::labelFolder(p, r->id).c_str());
   });

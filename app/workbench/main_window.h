@@ -99,7 +99,7 @@ class MainWindow : public QMainWindow {
   bool relocateRecording(const QString& id, const QString& folder);
   /// File > Open Recent: the last 10 projects and recordings opened, newest first.
   QStringList recentPaths() const;
-  const Project* project() const { return state_.project.get(); }
+  const Project* project() const { return state_.project; }
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
   /// File > Import Recording: the import dialog, inspecting `source` if one is given.

@@ -17,6 +17,9 @@ struct Frame;
 namespace forest {
 struct PixelModel;
 }
+namespace project {
+class ProjectSession;
+}
 namespace objects {
 struct FrameRecognition;
 struct FrameTracks;
@@ -60,7 +63,10 @@ struct WorkbenchState {
   WorkbenchState(const WorkbenchState&) = delete;
   WorkbenchState& operator=(const WorkbenchState&) = delete;
 
-  std::unique_ptr<Project> project;
+  /// The project open (core/project/project_session.h: its recordings, label store, class edits),
+  /// written by the project controller; `project` is its project, null without one.
+  std::unique_ptr<project::ProjectSession> session;
+  Project* project = nullptr;
   std::unique_ptr<RecordingReader> recording;
   std::unique_ptr<FrameCache> frameCache;  // after recording: destroyed before the reader it reads
   int recordingIndex = 0;                  // which of the project's recordings is shown

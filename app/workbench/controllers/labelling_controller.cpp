@@ -20,10 +20,11 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "core/labels/label_edit.h"
-#include "core/labels/label_journal.h"
 #include "core/project/class_edits.h"
 #include "core/project/label_recovery.h"
+#include "core/project/label_store.h"
 #include "core/project/project.h"
+#include "core/project/project_session.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/edit_command.h"
 #include "widgets/common/task_scheduler.h"
@@ -35,6 +36,37 @@ namespace tof::workbench {
 namespace {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+/// What a core call threw, for the user.
+QString errorText(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const std::exception& x) {
+    return widgets::coreErrorText(x);
+  } catch (...) {
+    return QStringLiteral("?");
+  }
+}
+
+/// The label store's writer in the workbench: the TaskScheduler's writing lane (PNG encoding and
+/// fsync off the GUI thread, one writer thread keeping the order of the edits), each `done` back
+/// on the GUI thread.
+class LaneWriter final : public project::LabelWriter {
+ public:
+  explicit LaneWriter(widgets::TaskScheduler* tasks) : tasks_(tasks) {}
+  void post(std::function<void()> work, std::function<void()> done) override {
+    tasks_->write([work = std::move(work), done = std::move(done)] {
+      work();
+      QMetaObject::invokeMethod(qApp, done, Qt::QueuedConnection);
+    });
+  }
+  void wait() override {
+    if (tasks_->pendingWrites() > 0) tasks_->drainWrites(-1);
+  }
+
+ private:
+  widgets::TaskScheduler* tasks_;
+};
 
 /// The smallest rectangle around the pixels of a label image `cols` wide (row-major indices).
 cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
@@ -51,7 +83,13 @@ cv::Rect boundsOf(const std::vector<int>& pixels, int cols) {
 
 LabellingController::LabellingController(WorkbenchState& state, FrameDisplay* display, widgets::LabelPanel* panel, QUndoStack* undo,
                                          widgets::TaskScheduler* tasks, std::function<bool()> labellingOpen, QObject* parent)
-    : QObject(parent), s_(state), display_(display), labelPanel_(panel), undo_(undo), tasks_(tasks), labellingOpen_(std::move(labellingOpen)) {
+    : QObject(parent),
+      s_(state),
+      display_(display),
+      labelPanel_(panel),
+      undo_(undo),
+      labellingOpen_(std::move(labellingOpen)),
+      writer_(std::make_unique<LaneWriter>(tasks)) {
   connect(display_->imageView(), &widgets::FrameImageView::strokePoint, this, &LabellingController::onStrokePoint);
   connect(display_->imageView(), &widgets::FrameImageView::strokeFinished, this, &LabellingController::onStrokeFinished);
   connect(display_->cloudView(), &widgets::PointCloudView::pointPicked, this, &LabellingController::onPointPicked);
@@ -109,53 +147,52 @@ void LabellingController::addPaintingKeys(QWidget* window, std::function<bool()>
     });
 }
 
-QString LabellingController::openJournal(const Project& project) {
-  // The journal of the project open before (perhaps this one, reopened) is done with first:
-  // its checkpoints run on the writing lane, after the writes posted before them.
-  if (journal_ && tasks_->pendingWrites() > 0) tasks_->drainWrites(-1);
-  journal_.reset();
-  failedWrites_ = std::make_shared<std::set<Key>>();
+QString LabellingController::sessionOpened(bool journal) {
+  project::LabelStore& store = s_.session->labels();
+  QPointer<LabellingController> self(this);
+  store.onWriteFailed([self](const project::LabelStore::Key&, const std::exception_ptr& e) {
+    // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
+    if (!self) return;
+    const QString message = errorText(e);
+    Q_EMIT self->message(tr("Labels not saved: %1").arg(message), 15000);
+    Q_EMIT self->writeFailed(message);
+  });
+  if (!journal) return {};
+  // The journal of the project open before (perhaps this one, reopened) was closed after its
+  // writes (ProjectController::openPath), so that its checkpoints ran.
+  const project::LabelStore::JournalOpening o = store.openJournal();
   QStringList said;
-  try {
-    const LabelRecovery r = recoverLabelJournal(project);
-    if (r.recovered()) {
-      QStringList where;
-      for (const auto& [id, frames] : r.frames) {
-        QStringList numbers;
-        for (std::size_t i = 0; i < frames.size() && i < 8; ++i) numbers << QString::number(frames[i]);
-        if (frames.size() > 8) numbers << QStringLiteral("...");
-        where << tr("frame(s) %1 of %2", "", static_cast<int>(frames.size())).arg(numbers.join(", "), fromStd(id));
-      }
-      said << tr("Recovered painting that was not saved when the workbench stopped: %n edit(s) on %1. It is saved now.", "",
-                 static_cast<int>(r.edits))
-                  .arg(where.join("; "));
-    }
-    if (!r.keptAside.empty())
-      said << tr("Some of the label journal could not be applied (%1); it is kept as %2.")
-                  .arg(fromStd(r.problem.empty() && !r.skipped.empty() ? r.skipped.front() : r.problem), fromStd(r.keptAside));
-  } catch (const Error& e) {
+  if (o.recoveryFailed) {
     said << tr("The label journal could not be applied: %1. It is kept as it was; the labels on disk are unchanged.")
-                .arg(widgets::coreErrorText(e));
+                .arg(errorText(o.recoveryFailed));
     return said.join(' ');  // a new journal would set it aside: it waits for the next open
   }
-  try {
-    journal_ = std::make_shared<LabelJournal>(labelJournalPath(project.folder));
-  } catch (const Error& e) {
-    said << tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(widgets::coreErrorText(e));
+  const LabelRecovery& r = o.recovery;
+  if (r.recovered()) {
+    QStringList where;
+    for (const auto& [id, frames] : r.frames) {
+      QStringList numbers;
+      for (std::size_t i = 0; i < frames.size() && i < 8; ++i) numbers << QString::number(frames[i]);
+      if (frames.size() > 8) numbers << QStringLiteral("...");
+      where << tr("frame(s) %1 of %2", "", static_cast<int>(frames.size())).arg(numbers.join(", "), fromStd(id));
+    }
+    said << tr("Recovered painting that was not saved when the workbench stopped: %n edit(s) on %1. It is saved now.", "",
+               static_cast<int>(r.edits))
+                .arg(where.join("; "));
   }
+  if (!r.keptAside.empty())
+    said << tr("Some of the label journal could not be applied (%1); it is kept as %2.")
+                .arg(fromStd(r.problem.empty() && !r.skipped.empty() ? r.skipped.front() : r.problem), fromStd(r.keptAside));
+  if (o.journalFailed)
+    said << tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(errorText(o.journalFailed));
   return said.join(' ');
 }
 
-void LabellingController::closeJournal() { journal_.reset(); }
-
 void LabellingController::journal(const LabelEdit& edit, bool undo, cv::Size grid) {
-  if (!journal_ || edit.empty() || !s_.project) return;
-  try {
-    journal_->append(journalEditOf(s_.recordingId(), grid.width, grid.height, edit, undo));
-  } catch (const Error& e) {
-    journal_.reset();  // painting goes on; each stroke is still saved when it ends
-    Q_EMIT message(tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(widgets::coreErrorText(e)), 15000);
-  }
+  if (!s_.session) return;
+  // A journal that cannot be written is off from here: painting goes on, each stroke still saved when it ends.
+  if (const std::exception_ptr e = s_.session->labels().journal(s_.recordingId(), edit, undo, grid))
+    Q_EMIT message(tr("Crash-safe labelling is off: %1. Labels are still saved after each stroke.").arg(errorText(e)), 15000);
 }
 
 void LabellingController::frameShown(int index) {
@@ -172,14 +209,11 @@ void LabellingController::frameShown(int index) {
 
 void LabellingController::releaseRecording() {
   onStrokeFinished();  // a stroke belongs to the frame it was painted on
-  labelCache_.clear();  // what is still being written is read from unwritten_ until it is on disk
+  if (s_.session) s_.session->labels().forgetAll();  // what is still being written is read from memory until it is on disk
 }
 
 bool LabellingController::hasPaintedLabels(int frame) {
-  if (!s_.project) return false;
-  if (const auto it = labelCache_.find(frame); it != labelCache_.end()) return cv::countNonZero(it->second) > 0;
-  if (const cv::Mat* u = unwrittenLabels(frame)) return cv::countNonZero(*u) > 0;
-  return hasLabels(*s_.project, s_.recordingId(), frame);
+  return s_.session && s_.session->labels().hasPainted(s_.recordingId(), frame);
 }
 
 
@@ -350,101 +384,29 @@ void LabellingController::pushEdit(LabelEdit edit) {
 }
 
 cv::Mat LabellingController::labelsOf(int frame) {
-  auto it = labelCache_.find(frame);
-  if (it != labelCache_.end()) return it->second;
-  const cv::Mat* u = unwrittenLabels(frame);
-  const cv::Mat l = u ? u->clone()  // on its way to the disk (this recording was shown a moment ago)
-                      : loadLabels(*s_.project, s_.recordingId(), frame, s_.recording->rig().tof.width(), s_.recording->rig().tof.height());
-  return labelCache_.emplace(frame, l).first->second;
-}
-
-const cv::Mat* LabellingController::unwrittenLabels(int frame) {
-  const Key key{s_.recordingId(), frame};
-  if (rewriting_.count(key)) tasks_->drainWrites(-1);  // an undo being written on the writing lane: rare, milliseconds
-  const auto u = unwritten_.find(key);
-  return u != unwritten_.end() ? &u->second : nullptr;
+  const auto& camera = s_.recording->rig().tof;
+  return s_.session->labels().labels(s_.recordingId(), frame, cv::Size(camera.width(), camera.height()));
 }
 
 void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& labels) {
-  // PNG encoding and fsync stay off the GUI thread; one writer thread keeps the order of edits.
-  const Project project = *s_.project;
-  const std::string id = s_.recordingId();
-  const cv::Mat copy = labels.clone();
-  const Key key{id, frame};
-  unwritten_[key] = copy;  // read from here, not the disk, until it is written
   // Once written, the journal's records up to here are in the label files (the frame shown holds
   // every piece of a stroke; with a stroke in progress another frame may not yet).
-  // Weak: the journal goes (and lets go of its lock) when the project closes, not with the lane.
-  const std::weak_ptr<LabelJournal> journal = journal_;
-  const std::uint64_t journaled = journal_ && !stroke_ ? journal_->lastSequence() : 0;
-  const auto failed = failedWrites_;
-  QPointer<LabellingController> self(this);
-  tasks_->write([project, key, copy, self, journal, journaled, failed] {
-    auto written = [self, key, copy] {
-      QMetaObject::invokeMethod(qApp, [self, key, copy] {
-        if (!self) return;
-        const auto it = self->unwritten_.find(key);
-        if (it != self->unwritten_.end() && it->second.data == copy.data) self->unwritten_.erase(it);
-      }, Qt::QueuedConnection);
-    };
-    try {
-      saveLabels(project, key.first, key.second, copy);
-      written();
-      failed->erase(key);
-      if (const auto j = journal.lock(); j && journaled > 0 && failed->empty()) {
-        try {
-          j->checkpoint(journaled);
-        } catch (const Error&) {
-          // The journal keeps those records a while longer; replaying them is harmless.
-        }
-      }
-    } catch (const Error& e) {
-      failed->insert(key);
-      written();
-      // The labels stay in memory (and on the undo stack); the next edit of the frame tries again.
-      const QString message = widgets::coreErrorText(e);
-      QMetaObject::invokeMethod(qApp, [self, message] {
-        if (!self) return;
-        Q_EMIT self->message(tr("Labels not saved: %1").arg(message), 15000);
-        Q_EMIT self->writeFailed(message);
-      }, Qt::QueuedConnection);
-    }
-  });
+  s_.session->labels().write(s_.recordingId(), frame, labels, !stroke_);
 }
 
 void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo) {
   // Read, changed and written on the writing lane, after every write before it: no file is read
   // on the GUI thread, and a recording that is not shown is not opened here.
-  const Project project = *s_.project;
+  const Project& project = *s_.project;
   const std::string id = recording < 0 ? project.removedRecordings[static_cast<size_t>(-1 - recording)].id
                                        : project.recordings[static_cast<size_t>(recording)].id;
-  const std::string folder = recording < 0 ? std::string() : project.recordingPath(project.recordings[static_cast<size_t>(recording)]);
-  const Key key{id, edit.frame};
-  rewriting_.insert(key);
-  unwritten_.erase(key);  // older than this edit: the lane reads the file after writing it
   QPointer<LabellingController> self(this);
-  tasks_->write([self, project, id, folder, key, edit, undo] {
-    QString problem;
-    try {
-      cv::Mat l = hasLabels(project, id, edit.frame) ? loadPaintedLabels(project, id, edit.frame) : cv::Mat();
-      if (l.empty()) {  // never painted: as big as the recording's ToF grid
-        if (folder.empty()) throw BadInputError(id, "the recording is no longer in the project");
-        const RecordingReader reader(folder);
-        l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
-      }
-      applyEdit(l, edit, undo);
-      saveLabels(project, id, edit.frame, l);
-    } catch (const std::exception& e) {
-      problem = widgets::coreErrorText(e);
-    }
-    QMetaObject::invokeMethod(qApp, [self, key, problem] {
-      if (!self) return;
-      self->rewriting_.erase(self->rewriting_.find(key));  // one of the rewrites of this frame
-      if (problem.isEmpty())
-        Q_EMIT self->message(tr("Changed the labels of frame %1").arg(key.second), 4000);
-      else
-        Q_EMIT self->message(tr("Undo failed: %1").arg(problem), 15000);
-    }, Qt::QueuedConnection);
+  s_.session->labels().editOnDisk(id, edit, undo, [self, frame = edit.frame](std::exception_ptr problem) {
+    if (!self) return;
+    if (!problem)
+      Q_EMIT self->message(tr("Changed the labels of frame %1").arg(frame), 4000);
+    else
+      Q_EMIT self->message(tr("Undo failed: %1").arg(errorText(problem)), 15000);
   });
 }
 
@@ -495,10 +457,9 @@ void LabellingController::setClassTable(const ClassTable& classes) {
     afterClassEdit_.push_back([this, classes] { setClassTable(classes); });
     return;
   }
-  if (!s_.project) return;
-  s_.project->classes = classes;
+  if (!s_.session) return;
   try {
-    saveProject(*s_.project);
+    s_.session->setClasses(classes);
   } catch (const Error& e) {
     Q_EMIT message(tr("Classes not saved: %1").arg(widgets::coreErrorText(e)), 15000);
     Q_EMIT writeFailed(widgets::coreErrorText(e));
@@ -533,39 +494,19 @@ void LabellingController::runClassEdit(const QString& title, std::function<Class
   classEditRunning_ = true;
   Q_EMIT classEditRunningChanged(true);
   updatePaintMode();
-  const Project snapshot = *s_.project;
-  auto result = std::make_shared<ClassEdit>();
-  auto problem = std::make_shared<QString>();
   QPointer<LabellingController> self(this);
-  const std::weak_ptr<LabelJournal> journal = journal_;
-  const std::uint64_t journaled = journal_ ? journal_->lastSequence() : 0;
-  tasks_->write([snapshot, edit, result, problem, journal, journaled] {
-    try {
-      *result = edit(snapshot, JobControl{});
-    } catch (const std::exception& e) {
-      *problem = widgets::coreErrorText(e);
-      return;
-    }
-    // The label files hold the relabelling now: replaying older records over them would bring
-    // the merged class back.
-    try {
-      if (const auto j = journal.lock(); j && journaled > 0) j->checkpoint(journaled);
-    } catch (const Error&) {
-      // Kept a while longer; the next written stroke checkpoints past them.
-    }
-  });
-  tasks_->afterWrites([self, title, result, problem, folder = snapshot.folder, done] {
+  s_.session->runClassEdit(std::move(edit), [self, title, folder = s_.project->folder, done](const ClassEdit& result, std::exception_ptr problem) {
     if (!self) return;
     self->classEditRunning_ = false;
     Q_EMIT self->classEditRunningChanged(false);
     if (self->s_.project && self->s_.project->folder == folder) {
-      if (problem->isEmpty())
-        done(*result);
+      if (!problem)
+        done(result);
       else
-        Q_EMIT self->failed(title, *problem);  // no file changed
+        Q_EMIT self->failed(title, errorText(problem));  // no file changed
     }
     self->updatePaintMode();
-    Q_EMIT self->classEditFinished(problem->isEmpty());
+    Q_EMIT self->classEditFinished(!problem);
     if (self->held_) return;  // the edits that waited run when the hold ends
     auto queued = std::move(self->afterClassEdit_);
     self->afterClassEdit_.clear();
@@ -586,16 +527,11 @@ void LabellingController::holdEdits(bool hold) {
 }
 
 void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) {
-  // The label files are written; the frames of the recording shown that are in memory follow.
-  const std::string shown = s_.recordingId();
+  // The label files are written; the frames in memory follow (the shown frame's s_.labels shares
+  // the store's pixels).
+  const project::LabelStore::Key shown{s_.recordingId(), s_.shownFrame};
   bool shownFrameChanged = false;
-  for (const RecordingLabelEdit& l : edit.labels) {
-    if (l.recordingId != shown) continue;
-    const auto it = labelCache_.find(l.edit.frame);
-    if (it == labelCache_.end()) continue;
-    applyEdit(it->second, l.edit, undo);  // the shown frame's s_.labels shares these pixels
-    shownFrameChanged |= l.edit.frame == s_.shownFrame;
-  }
+  for (const project::LabelStore::Key& k : s_.session->labels().applyToMemory(edit, undo)) shownFrameChanged |= k == shown;
   showClassTable(undo ? edit.before : edit.after);
   display_->refresh2D(false);
   if (shownFrameChanged && display_->cloudShowsLabels()) display_->refresh3D();

@@ -1,18 +1,17 @@
 #pragma once
 // Painting labels: the brush, eraser, fill and polygon on the 2D view (ToF grid or a colour
-// camera's image) and the brush in 3D; the painted labels of the recording shown (read once,
-// written in the background in the order of the edits); undo of label edits on any recording
-// of the project; and the class table's edits, which relabel every painted frame of the project.
+// camera's image) and the brush in 3D; undo of label edits on any recording of the project; and
+// the class table's edits, which relabel every painted frame of the project. The labels
+// themselves (read once, kept, written in the order of the edits, the journal) are the project
+// session's label store (core/project/label_store.h), written on the TaskScheduler's writing
+// lane; this controller is the Qt wiring around it and the undo stack's target.
 #include <QObject>
 #include <QPoint>
 #include <QVector>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <memory>
-#include <set>
 #include <string>
-#include <utility>
 #include <vector>
 #include <opencv2/core/mat.hpp>
 
@@ -26,8 +25,11 @@ class QWidget;
 namespace tof {
 struct Project;
 struct JobControl;
-class LabelJournal;
 }  // namespace tof
+
+namespace tof::project {
+class LabelWriter;
+}  // namespace tof::project
 
 namespace tof::widgets {
 class LabelPanel;
@@ -54,13 +56,14 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   /// Who may paint where: the Labels panel's state, the 2D view's and the 3D view's paint modes.
   void updatePaintMode();
 
-  /// A project opens: what its label journal holds that the label files do not (the workbench
-  /// stopped before they were written) is applied and saved, and a new journal takes every edit
-  /// painted from now on (core/labels/label_journal.h). Returns what to tell the user (what was
-  /// recovered, or why the journal is off), empty when there is nothing to say.
-  QString openJournal(const Project& project);
-  /// No project is open any more (a recording alone): edits are not journaled.
-  void closeJournal();
+  /// What writes the label files: the writing lane (a project session is made with it).
+  project::LabelWriter& labelWriter() { return *writer_; }
+  /// A project session is open (the state's): its failed writes are told. With `journal` what its
+  /// label journal holds that the label files do not (the workbench stopped before they were
+  /// written) is applied and saved, and a new journal takes every edit painted from now on
+  /// (core/labels/label_journal.h). Returns what to tell the user (what was recovered, or why the
+  /// journal is off), empty when there is nothing to say.
+  QString sessionOpened(bool journal);
 
   /// The state's frame is new: its painted labels (painting stays off if they cannot be read).
   void frameShown(int index);
@@ -129,8 +132,6 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   void journal(const LabelEdit& edit, bool undo, cv::Size grid);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
-  /// The labels of frame `frame` of the recording shown still on their way to the disk, or null.
-  const cv::Mat* unwrittenLabels(int frame);
   /// A label edit (or its undo) on recording `recording`, not the one shown (< 0: a removed one's).
   void rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo);
   /// A table-only edit (add, rename, recolour, move): saved and one undo step.
@@ -149,12 +150,8 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   FrameDisplay* display_;
   widgets::LabelPanel* labelPanel_;
   QUndoStack* undo_;
-  widgets::TaskScheduler* tasks_;
   std::function<bool()> labellingOpen_;
-  std::map<int, cv::Mat> labelCache_;  // labels of the recording's frames read or painted so far
-  using Key = std::pair<std::string, int>;  // recording id, frame
-  std::map<Key, cv::Mat> unwritten_;        // posted to the writing lane, not yet on disk
-  std::multiset<Key> rewriting_;            // edits of recordings not shown, being read and written on the lane
+  std::unique_ptr<project::LabelWriter> writer_;  // posts to the TaskScheduler's writing lane
   std::vector<cv::Point> strokePath_;
   std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
@@ -163,10 +160,6 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   bool held_ = false;
   bool editsWait() const { return classEditRunning_ || held_; }
   std::vector<std::function<void()>> afterClassEdit_;  // edits asked for while a class edit is written
-  std::shared_ptr<LabelJournal> journal_;  // null: no project, or its journal cannot be written
-  // Label writes that failed and have not been written since: the journal keeps everything then
-  // (touched on the writing lane only).
-  std::shared_ptr<std::set<Key>> failedWrites_ = std::make_shared<std::set<Key>>();
 };
 
 }  // namespace tof::workbench

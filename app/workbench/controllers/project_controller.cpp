@@ -29,6 +29,7 @@
 #include "core/memory/allocator.h"
 #include "core/project/project.h"
 #include "core/project/project_lock.h"
+#include "core/project/project_session.h"
 #include "core/project/project_setup.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/browser/frame_browser.h"
@@ -112,7 +113,8 @@ bool ProjectController::openPath(const QString& path) {
   QString journalNote;  // label edits recovered from the project's journal, or why it is off
   try {
     if (fs::exists(projectManifestPath(p))) {
-      auto project = std::make_unique<Project>(loadProject(p));
+      auto session = std::make_unique<project::ProjectSession>(loadProject(p), labelling_->labelWriter());
+      Project* project = &session->project();
       // One writer of a project: another window (or tofcli) that has it is named, and nothing
       // here changes. Opened again in this window, the lock held stays.
       std::error_code same;
@@ -159,13 +161,16 @@ bool ProjectController::openPath(const QString& path) {
       }
       missing = problems.join("; ");
       releaseShownRecording();  // a stroke in progress is saved into the project it was painted in
-      s_.project = std::move(project);
       if (!reopened) lock_ = std::move(lock);
       s_.projectReadOnly = lock_->outcome() == ProjectLock::Outcome::ReadOnly ? lock_->problem() : std::string();
-      if (s_.projectReadOnly.empty()) {
-        journalNote = labelling_->openJournal(*s_.project);  // before a frame's labels are read
-      } else {
-        labelling_->closeJournal();  // nothing could be written: no journal, no recovery into it
+      // The journal of the project open before (perhaps this one, reopened) is done with first:
+      // its checkpoints run on the writing lane, after the writes posted before them.
+      if (s_.session) s_.session->labels().closeJournal(s_.projectReadOnly.empty());
+      s_.session = std::move(session);
+      s_.project = project;
+      // Before a frame's labels are read; a folder that cannot be written gets no journal and no recovery into it.
+      journalNote = labelling_->sessionOpened(s_.projectReadOnly.empty());
+      if (!s_.projectReadOnly.empty()) {
         journalNote = tr("Its folder cannot be written (%1): you can look at everything, but nothing painted, no class "
                          "and no model can be saved in it. File > Save Project As makes a copy that can.")
                           .arg(fromStd(s_.projectReadOnly));
@@ -182,10 +187,10 @@ bool ProjectController::openPath(const QString& path) {
     } else if (fs::exists(fs::path(p) / recordingManifestName())) {
       auto reader = openRecordingChecked(p);
       releaseShownRecording();
-      s_.project.reset();
+      s_.project = nullptr;
+      s_.session.reset();  // its journal with it: edits of a recording alone are not journaled
       lock_.reset();
       s_.projectReadOnly.clear();
-      labelling_->closeJournal();
       s_.recordingIndex = 0;
       undo_->clear();
       training_->clearHistory();
@@ -508,7 +513,7 @@ bool ProjectController::addRecordingToProject(const QString& folder) {
     return false;
   }
   try {
-    addRecording(*s_.project, folder.toStdString());
+    s_.session->addRecording(folder.toStdString());
   } catch (const Error& e) {
     Q_EMIT failed(tr("Cannot add the recording"), widgets::coreErrorText(e));
     return false;
@@ -526,7 +531,7 @@ bool ProjectController::removeShownRecording() {
   // Its stroke and labels saved under its own id while it is still the recording shown.
   releaseShownRecording();
   try {
-    removeRecording(*s_.project, id);
+    s_.session->removeRecording(id);
   } catch (const Error& e) {
     Q_EMIT failed(tr("Remove Recording"), widgets::coreErrorText(e));
     selectRecording(removedAt);  // nothing changed: show it again
