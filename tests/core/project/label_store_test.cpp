@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <stdexcept>
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
@@ -293,6 +294,36 @@ TEST(LabelStore, AFailedWriteKeepsTheJournalUntilItIsWritten) {
   store.write("rec-b", 0, b);  // the next write with every file written cuts the journal back
   EXPECT_EQ(journalRecords(p), 0u);
   EXPECT_EQ(cv::countNonZero(loadLabels(p, "rec-a", 0, kGrid.width, kGrid.height) == 2), discPixels());
+}
+
+TEST(LabelStore, AFrameWhoseWriteFailedIsEditedInMemoryAndWrittenAgain) {
+  // An undo from another recording, or a class edit, reaching a frame whose write failed changes
+  // the labels in memory (the newest), not the older file under them.
+  test::TempDir dir;
+  const Project p = makeProject(dir);
+  InlineWriter writer;
+  LabelStore store(p, writer);
+  int failures = 0;
+  store.onWriteFailed([&](const LabelStore::Key&, const std::exception_ptr&) { ++failures; });
+  fs::create_directories(dir.str("p/labels"));
+  std::ofstream(labelFolder(p, "rec-a")) << "in the way";
+  cv::Mat l = store.labels("rec-a", 0, kGrid);
+  const LabelEdit first = paintDisc(l, 0, 10, 10, 2);
+  store.write("rec-a", 0, l);
+  cv::Mat scratch = l.clone();
+  const LabelEdit second = paintDisc(scratch, 0, 80, 80, 3);
+  store.forgetAll();  // another recording is shown now
+  std::exception_ptr undone = std::make_exception_ptr(std::runtime_error("not called"));
+  store.editOnDisk("rec-a", second, false, [&](std::exception_ptr x) { undone = x; });
+  EXPECT_FALSE(undone);
+  EXPECT_EQ(failures, 2);  // written again, and still refused
+  const cv::Mat both = store.labels("rec-a", 0, kGrid);
+  EXPECT_EQ(cv::countNonZero(both == 2), static_cast<int>(first.pixels.size()));
+  EXPECT_EQ(cv::countNonZero(both == 3), static_cast<int>(second.pixels.size()));
+  fs::remove(labelFolder(p, "rec-a"));
+  EXPECT_EQ(store.flush(), 1);
+  EXPECT_TRUE(store.unwritten().empty());
+  EXPECT_EQ(cv::countNonZero(loadLabels(p, "rec-a", 0, kGrid.width, kGrid.height) != both), 0);
 }
 
 }  // namespace
