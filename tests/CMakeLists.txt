@@ -141,6 +141,10 @@ add_test(NAME test_recordings COMMAND tof_test_recordings ${CMAKE_CURRENT_BINARY
 set_tests_properties(test_recordings PROPERTIES FIXTURES_SETUP test_recordings LABELS gui TIMEOUT 300)
 set(tof_uses_test_recordings FIXTURES_REQUIRED test_recordings
   ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
+# workbench_gui's big frames (640x480 ToF, 1280x960 colour) too.
+set_property(TEST workbench_gui_bigFramesRegisterTheirColourInTheBackground APPEND PROPERTY FIXTURES_REQUIRED test_recordings)
+set_property(TEST workbench_gui_bigFramesRegisterTheirColourInTheBackground APPEND PROPERTY
+  ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
 
 # The Objects workspace (app/workbench/controllers/objects_controller, widgets/objects).
 add_executable(tof_objects_workspace_tests app/objects_workspace_test.cpp)
@@ -190,7 +194,7 @@ foreach(fn readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACopyToPaintIn proje
   set_tests_properties(project_folder_gui_${fn} PROPERTIES LABELS gui TIMEOUT 300 ${tof_uses_test_recordings})
 endforeach()
 # Building a test that copies the fixture's recordings builds the fixture too.
-foreach(t tof_objects_workspace_tests tof_objects_export_tests tof_objects_learn_track_tests tof_objects_settings_tests
+foreach(t tof_workbench_gui_tests tof_objects_workspace_tests tof_objects_export_tests tof_objects_learn_track_tests tof_objects_settings_tests
     tof_workspaces_tests tof_label_journal_gui_tests tof_project_folder_gui_tests)
   add_dependencies(${t} tof_test_recordings)
 endforeach()

@@ -15,12 +15,14 @@
 #include <system_error>
 #include <vector>
 
+#include "core/io/recording.h"
 #include "core/objects/descriptors.h"
 #include "core/objects/labelled_views.h"
 #include "core/objects/object_classifier.h"
 #include "core/objects/object_database.h"
 #include "core/objects/object_model_file.h"
 #include "core/synth/generator.h"
+#include "core/synth/renderer.h"
 
 namespace tof::test {
 
@@ -50,10 +52,32 @@ inline std::uint64_t seedWithTheSameObjectsSwapped(const synth::SynthSettings& a
   return 0;
 }
 
+/// The synthetic rig scaled up to a 640x480 ToF camera and 1280x960 colour cameras (an Azure
+/// Kinect's proportions), for frames of `s` (workbench_gui's big frames).
+inline RecordingInfo bigRigRecordingInfo(const synth::SynthSettings& s) {
+  RecordingInfo info = synth::synthRecordingInfo(s);
+  info.rig.tof = CameraModel("tof-640", 640, 480, info.rig.colour[0].camera.intrinsics(), {});
+  for (auto& c : info.rig.colour) {
+    const auto& k = c.camera.intrinsics();
+    c.camera = CameraModel(c.camera.name(), 1280, 960, {2 * k.fx, 2 * k.fy, 2 * k.cx, 2 * k.cy}, c.camera.distortion());
+  }
+  return info;
+}
+
+/// Renders the frames of `s` with bigRigRecordingInfo's rig to `folder`.
+inline void writeBigRigRecording(const synth::SynthSettings& s, const std::string& folder) {
+  const RecordingInfo info = bigRigRecordingInfo(s);
+  const synth::Renderer renderer(info.rig);
+  RecordingWriter writer(folder, info);
+  for (int i = 0; i < s.frames; ++i) writer.addFrame(synth::renderFrame(renderer, s, i));
+  writer.commit();
+}
+
 struct TestRecording {
   std::string name;
   synth::SynthSettings settings;
   bool knn = false;  ///< an object-views recording: the k-NN learnt from it is made beside it (<name>.objects.json)
+  bool bigRig = false;  ///< rendered with bigRigRecordingInfo's rig (writeBigRigRecording)
 };
 
 /// Every named recording: what each test opened before the fixture, with the same settings.
@@ -84,6 +108,7 @@ inline std::vector<TestRecording> testRecordings() {
          synth::SynthSettings s = objectTrackSettings(8, 16);
          return s;
        }()},
+      {"big-mix-3-seed12", mix(3, 12), false, true},  // workbench_gui: 640x480 ToF, 1280x960 colour
       {"learn-track-shown", learn},  // objects_learn_track: recording A and B
       {"learn-track-again", objectTrackSettings(seedWithTheSameObjectsSwapped(learn, 100), kLearnTrackTrackFrames)},
   };
@@ -110,7 +135,10 @@ inline std::string knnModelPathBeside(const std::string& folder) { return folder
 
 /// Renders recording `r` to `folder` (and its k-NN beside it): what the fixture does for each.
 inline void renderTestRecording(const TestRecording& r, const std::string& folder) {
-  synth::writeSyntheticRecording(r.settings, folder);
+  if (r.bigRig)
+    writeBigRigRecording(r.settings, folder);
+  else
+    synth::writeSyntheticRecording(r.settings, folder);
   if (r.knn) objects::writeObjectModel(learnViewsKnn(folder), knnModelPathBeside(folder));
 }
 

@@ -1449,27 +1449,20 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   // A recording of the synthetic rig scaled up to a 640x480 ToF camera and 1280x960 colour
   // cameras (an Azure Kinect's proportions): registering its colour takes tens of milliseconds,
   // so the frame is shown first and its colour follows from the background.
+  // Rendered once per run by the fixture test_recordings (tests/app/test_recordings.h: 3 object-mix
+  // frames, seed 12; rendering them was 40 % of this entry). The truth is computed from the frames
+  // as read from the recording, which is what the workbench registers (depth and colour are
+  // written losslessly).
   QTemporaryDir dir;
   const std::string folder = dir.filePath("big").toStdString();
-  tof::synth::SynthSettings s;
-  s.kind = tof::synth::SceneKind::ObjectMix;
-  s.frames = 3;
-  s.seed = 12;
-  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
-  info.rig.tof = tof::CameraModel("tof-640", 640, 480, info.rig.colour[0].camera.intrinsics(), {});
-  for (auto& c : info.rig.colour) {
-    const auto& k = c.camera.intrinsics();
-    c.camera = tof::CameraModel(c.camera.name(), 1280, 960, {2 * k.fx, 2 * k.fy, 2 * k.cx, 2 * k.cy}, c.camera.distortion());
-  }
+  QVERIFY(tof::test::writeTestRecording("big-mix-3-seed12", QString::fromStdString(folder)));
+  const tof::RecordingInfo info = tof::test::bigRigRecordingInfo(tof::test::findTestRecording("big-mix-3-seed12")->settings);
   std::vector<tof::Frame> frames;
   {
-    const tof::synth::Renderer renderer(info.rig);
-    tof::RecordingWriter writer(folder, info);
-    for (int i = 0; i < s.frames; ++i) {
-      frames.push_back(tof::synth::renderFrame(renderer, s, i));
-      writer.addFrame(frames.back());
-    }
-    writer.commit();
+    const tof::RecordingReader reader(folder);
+    QCOMPARE(reader.frameCount(), 3);
+    QCOMPARE(reader.rig().tof.width(), 640);
+    for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(reader.readFrame(i));
   }
   auto truth = [&](int i) {
     return tof::registration::registerColour(tof::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
