@@ -141,10 +141,13 @@ add_test(NAME test_recordings COMMAND tof_test_recordings ${CMAKE_CURRENT_BINARY
 set_tests_properties(test_recordings PROPERTIES FIXTURES_SETUP test_recordings LABELS gui TIMEOUT 300)
 set(tof_uses_test_recordings FIXTURES_REQUIRED test_recordings
   ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
-# workbench_gui's big frames (640x480 ToF, 1280x960 colour) too.
-set_property(TEST workbench_gui_bigFramesRegisterTheirColourInTheBackground APPEND PROPERTY FIXTURES_REQUIRED test_recordings)
-set_property(TEST workbench_gui_bigFramesRegisterTheirColourInTheBackground APPEND PROPERTY
-  ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
+# The workbench_gui functions that open them too (beside the demo project): the big frames
+# (640x480 ToF, 1280x960 colour), a moved recording, a class merge over removed recordings.
+foreach(fn bigFramesRegisterTheirColourInTheBackground projectWithAMovedRecordingOpensAndLocatesIt
+    classMergeReachesTheLabelsOfRemovedAndMovedRecordings)
+  set_property(TEST workbench_gui_${fn} APPEND PROPERTY FIXTURES_REQUIRED test_recordings)
+  set_property(TEST workbench_gui_${fn} APPEND PROPERTY ENVIRONMENT TOF_TEST_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/test_recordings.current)
+endforeach()
 
 # The Objects workspace (app/workbench/controllers/objects_controller, widgets/objects).
 add_executable(tof_objects_workspace_tests app/objects_workspace_test.cpp)

@@ -1805,9 +1805,7 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
 
 void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QTemporaryDir dir;
-  tof::synth::SynthSettings settings;
-  settings.frames = 3;
-  for (const char* name : {"rec_a", "rec_b"}) tof::synth::writeSyntheticRecording(settings, dir.filePath(name).toStdString());
+  for (const char* name : {"rec_a", "rec_b"}) QVERIFY(tof::test::writeMixRecording(dir.filePath(name), "mix-3"));  // 3 frames (fixture test_recordings)
   tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
   tof::addRecording(p, dir.filePath("rec_a").toStdString());
   tof::addRecording(p, dir.filePath("rec_b").toStdString());
@@ -1829,8 +1827,7 @@ void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QVERIFY(window_->openPath(dir.filePath("p")));
   QCOMPARE(window_->frameCount(), 3);
   // Locating it: a recording of the wrong length is refused, the moved one is taken.
-  settings.frames = 2;
-  tof::synth::writeSyntheticRecording(settings, dir.filePath("short").toStdString());
+  QVERIFY(tof::test::writeMixRecording(dir.filePath("short"), "mix-2"));
   tof::saveLabels(*window_->project(), "rec_a", 2, cv::Mat(144, 176, CV_16UC1, cv::Scalar(1)));
   QVERIFY(!window_->relocateRecording("rec_a", dir.filePath("short")));
   QVERIFY2(window_->lastError().contains("frames"), qPrintable(window_->lastError()));
@@ -1845,9 +1842,7 @@ void WorkbenchGuiTest::classMergeReachesTheLabelsOfRemovedAndMovedRecordings() {
   // Labels kept for a removed recording (and a moved one's) must follow a class merge: re-added
   // later, they would otherwise bring back the merged class's id, which a new class may reuse.
   QTemporaryDir dir;
-  tof::synth::SynthSettings settings;
-  settings.frames = 2;
-  for (const char* name : {"shown", "removed", "moved"}) tof::synth::writeSyntheticRecording(settings, dir.filePath(name).toStdString());
+  for (const char* name : {"shown", "removed", "moved"}) QVERIFY(tof::test::writeMixRecording(dir.filePath(name), "mix-2"));  // 2 frames (fixture test_recordings)
   tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
   for (const char* name : {"shown", "removed", "moved"}) tof::addRecording(p, dir.filePath(name).toStdString());
   cv::Mat threes(144, 176, CV_16UC1, cv::Scalar(0));
