@@ -208,6 +208,7 @@ class WorkbenchGuiTest : public QObject {
   void importDialogPreviewsThenImportsIntoTheProject();
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
+  void scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsDecoding();
   void wheelOverAScrollingPanelScrollsItAndChangesNoValue();
   void brushStartsSizedForTheSensor();
   void forestPanelOffersTheHistogramThresholdSearch();
@@ -1547,6 +1548,88 @@ namespace {
 void wheelDown(QWidget* w) { tof::widgets::test::sendWheel(w, QPointF(w->width() / 2.0, w->height() / 2.0), -120); }
 
 }  // namespace
+
+void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsDecoding() {
+  // An Azure Kinect-sized recording (1280x720 depth) with a 3840x2160 colour camera: 32 MB of
+  // pixels a frame, whose 4K PNG alone takes 100-300 ms to decode. Stepping through it, the GUI
+  // thread never waits for a frame to be decoded: the request returns with the frame before
+  // still shown, the frame follows from the loading thread, and every frame asked for is shown
+  // (its number, its colour picture, drawn from a pyramid level; its cloud, built in the
+  // background). The colour is the synthetic 640x480 camera's image, cropped to 16:9 and
+  // enlarged 6x (rendering 4K frames would take a minute each), with the camera to match.
+  QTemporaryDir dir;
+  const std::string folder = dir.filePath("4k").toStdString();
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 8;
+  s.seed = 5;
+  s.tofWidth = 1280;
+  s.tofHeight = 720;
+  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  info.rig.colour.resize(1);
+  const tof::Rig rendered = info.rig;
+  {
+    const tof::CameraModel& c = rendered.colour[0].camera;
+    const tof::Intrinsics& k = c.intrinsics();
+    info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
+                                                 c.distortion());
+  }
+  {
+    const tof::synth::Renderer renderer(rendered, s.tof);
+    tof::RecordingWriter writer(folder, info);
+    for (int i = 0; i < s.frames; ++i) {
+      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
+      writer.addFrame(f);
+    }
+    writer.commit();
+  }
+  const tof::RecordingReader reader(folder);
+  QCOMPARE(reader.rig().colour[0].camera.width(), 3840);
+  window_->setStream(Stream::Colour, 0);
+  window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
+  QVERIFY(window_->openPath(QString::fromStdString(folder)));
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, 20000);
+  auto* label = window_->findChild<QLabel*>("frameLabel");
+  QVERIFY(label);
+  // Frames the cache cannot have read ahead (it reads four ahead and one behind the last one
+  // asked for), then steps one at a time.
+  const std::vector<int> order = {7, 2, 5, 6, 7, 0, 1};
+  int waited = 0;
+  for (const int i : order) {
+    const int before = window_->currentFrame();
+    QElapsedTimer t;
+    t.start();
+    window_->frameBrowser()->setCurrentFrame(i);
+    const double requestMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    const bool shownAtOnce = window_->currentFrame() == i;
+    if (!shownAtOnce) {
+      ++waited;
+      QCOMPARE(window_->currentFrame(), before);  // the frame before stays until this one is decoded
+      QVERIFY2(label->text().contains("loading"), qPrintable(label->text()));
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == i, 30000);
+    QVERIFY2(label->text().startsWith(QString("Frame %1 / 8").arg(i)), qPrintable(label->text()));
+    // The picture is this frame's colour image, pixel for pixel.
+    const tof::Frame truth = reader.readFrame(i);
+    const QImage& shown = window_->imageView()->image();
+    QCOMPARE(shown.size(), QSize(3840, 2160));
+    const QImage rgb = shown.convertToFormat(QImage::Format_RGB888);
+    const cv::Mat pixels(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()), static_cast<size_t>(rgb.bytesPerLine()));
+    cv::Mat expected;
+    cv::cvtColor(truth.colour[0], expected, cv::COLOR_BGR2RGB);
+    QCOMPARE(cv::norm(pixels, expected, cv::NORM_INF), 0.0);
+    // Fitted into the view it is drawn from a pyramid level, made in the background; the cloud
+    // too is this frame's once built.
+    QVERIFY(window_->imageView()->levelForZoom() >= 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->imageView()->pyramidPending() && window_->imageView()->pyramidLevels() > 0, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->cloudView()->cloudPending(), 20000);
+    QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(truth.depth == truth.depth));
+    qInfo("frame %d: request returned after %.1f ms, %s", i, requestMs, shownAtOnce ? "read ahead" : "shown when decoded");
+  }
+  QVERIFY(waited >= 3);  // 7, 2 and 5 were not read ahead
+  QVERIFY(window_->saveScreenshot(screenshotPath("scrub_4k_colour.png")));
+}
 
 void WorkbenchGuiTest::wheelOverAScrollingPanelScrollsItAndChangesNoValue() {
   // The Labels and Forest panel in a short window scrolls; the wheel passing over "Functions per

@@ -11,6 +11,17 @@
 // ToF size instead (the demo's tabletop settings) and scales the strokes, the brush and the
 // labelled-pixel budget to its grid. --large-frames switches the spec's large-frame geometry on
 // (FeatureSpec::largeFrames above 50,000 pixels, default spacings) whatever the preset says.
+//
+// --scrub N steps through N frames instead (issue 19 item 5): each frame asked for as the frame
+// browser's next-frame does, timed from the request to its picture drawn in the 2D view (the
+// view's paint after the frame is shown) and in the 3D view (its window's render), and to its
+// colour registered. --colour-size WxH renders the synthetic recording's colour cameras at that
+// size (3840x2160: 4K, cropped to its aspect from the rig's 640x480 cameras' field of view);
+// --from-recording DIR makes the N frames from an existing recording's frames instead (an
+// imported Azure Kinect capture), their colour resized to --colour-size if given (intrinsics
+// scaled with it); --stream depth|colour|registered chooses what the 2D view shows;
+// --write-recording DIR only writes that recording (4K synthetic frames take tens of seconds
+// each to render: make them once, then scrub them with --from-recording DIR).
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -19,6 +30,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QWindow>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +47,9 @@
 #include "core/project/project_setup.h"
 #include "core/synth/generator.h"
 #include "core/synth/objects.h"
+#include "core/synth/renderer.h"
+#include "widgets/views/point_cloud_view.h"
+#include <opencv2/imgproc.hpp>
 #include "widgets/browser/frame_browser.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
@@ -43,19 +58,72 @@ using tof::workbench::MainWindow;
 
 namespace {
 
-/// A project around a synthetic tabletop recording of `width` x `height` ToF pixels (the demo's
-/// tabletop settings, three frames), made as File > New Project and Add Recording make it.
-std::string makeLargeProject(const std::string& folder, int width, int height, int frames = 3) {
-  tof::Project p = tof::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
-                                      tof::synth::tabletopClasses());
+/// Colour camera `k` seen at `width` x `height`: the same horizontal field of view, cropped (or
+/// padded) vertically to the new aspect; pixel centres scaled as OpenCV's resize places them.
+tof::CameraModel colourCameraAt(const tof::CameraModel& k, int width, int height, bool crop) {
+  const tof::Intrinsics& in = k.intrinsics();
+  const double s = static_cast<double>(width) / k.width();
+  const double sy = crop ? s : static_cast<double>(height) / k.height();
+  const double dy = crop ? 0.5 * (k.height() - height / s) : 0.0;  // rows cut at the top
+  return tof::CameraModel(k.name(), width, height,
+                          tof::Intrinsics{in.fx * s, in.fy * sy, (in.cx + 0.5) * s - 0.5, (in.cy - dy + 0.5) * sy - 0.5}, k.distortion());
+}
+
+/// A recording of `frames` frames for scrubbing: the synthetic tabletop at a ToF size with its
+/// colour cameras rendered at `colourW` x `colourH` (0: the rig's 640x480), or the frames of
+/// `from` in turn (5 fps), their colour resized to `colourW` x `colourH` if given.
+void writeScrubRecording(const std::string& rec, const std::string& from, int tofW, int tofH, int colourW, int colourH, int frames) {
+  if (!from.empty()) {
+    const tof::RecordingReader src(from);
+    tof::RecordingInfo info = src.info();
+    if (colourW > 0)
+      for (auto& c : info.rig.colour) c.camera = colourCameraAt(c.camera, colourW, colourH, false);
+    tof::RecordingWriter writer(rec, info);
+    std::vector<tof::Frame> source;
+    for (int i = 0; i < src.frameCount(); ++i) source.push_back(src.readFrame(i));
+    for (int i = 0; i < frames; ++i) {
+      tof::Frame f = source[static_cast<size_t>(i % src.frameCount())];
+      f.tofTimestampNs = 200000000LL * i;
+      for (size_t c = 0; c < f.colour.size(); ++c) {
+        if (colourW > 0) {
+          cv::Mat big;
+          cv::resize(f.colour[c], big, cv::Size(colourW, colourH), 0, 0, cv::INTER_CUBIC);
+          f.colour[c] = big;
+        }
+        f.colourTimestampNs[c] = f.tofTimestampNs;
+      }
+      writer.addFrame(f);
+    }
+    writer.commit();
+    return;
+  }
   tof::synth::SynthSettings s;
   s.kind = tof::synth::SceneKind::ObjectMix;
   s.frames = frames;
   s.seed = 7;
-  s.tofWidth = width;
-  s.tofHeight = height;
+  s.tofWidth = tofW;
+  s.tofHeight = tofH;
+  if (colourW <= 0) {
+    tof::synth::writeSyntheticRecording(s, rec);
+    return;
+  }
+  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  for (auto& c : info.rig.colour) c.camera = colourCameraAt(c.camera, colourW, colourH, true);
+  const tof::synth::Renderer renderer(info.rig, s.tof);
+  tof::RecordingWriter writer(rec, info);
+  for (int i = 0; i < frames; ++i) writer.addFrame(tof::synth::renderFrame(renderer, s, i));
+  writer.commit();
+}
+
+/// A project around a synthetic tabletop recording of `width` x `height` ToF pixels (the demo's
+/// tabletop settings, three frames; or writeScrubRecording's), made as File > New Project and Add
+/// Recording make it.
+std::string makeLargeProject(const std::string& folder, int width, int height, int frames = 3, const std::string& from = {},
+                             int colourW = 0, int colourH = 0) {
+  tof::Project p = tof::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
+                                      tof::synth::tabletopClasses());
   const std::string rec = folder + "/recordings/tabletop";
-  tof::synth::writeSyntheticRecording(s, rec);
+  writeScrubRecording(rec, from, width, height, colourW, colourH, frames);
   tof::addRecording(p, rec);
   return folder;
 }
@@ -71,8 +139,25 @@ class TimedApplication : public QApplication {
     double longest = 0, total = 0;
   };
   std::map<std::string, Slow> slow;  // events over 15 ms, by receiver and event type
+  // When the 2D view and the 3D view's window last finished drawing (ns on `clock`).
+  QObject* imageView = nullptr;
+  QObject* cloudWindow = nullptr;
+  QElapsedTimer clock;
+  qint64 imagePainted = 0, cloudRendered = 0;
 
   bool notify(QObject* receiver, QEvent* e) override {
+    if (receiver && (receiver == imageView || receiver == cloudWindow) &&
+        (e->type() == QEvent::Paint || e->type() == QEvent::UpdateRequest || e->type() == QEvent::Expose)) {
+      const bool image = receiver == imageView;
+      const bool r = notifyTimed(receiver, e);
+      (image ? imagePainted : cloudRendered) = clock.nsecsElapsed();
+      return r;
+    }
+    return notifyTimed(receiver, e);
+  }
+
+ private:
+  bool notifyTimed(QObject* receiver, QEvent* e) {
     if (depth_ > 0 || !measuring) {
       ++depth_;
       const bool r = QApplication::notify(receiver, e);
@@ -94,8 +179,6 @@ class TimedApplication : public QApplication {
     }
     return r;
   }
-
- private:
   int depth_ = 0;
 };
 
@@ -107,13 +190,36 @@ int main(int argc, char** argv) {
   int tofWidth = 176, tofHeight = 144;
   bool largeFrames = false;
   int scrubFrames = 0;  // > 0: only time stepping through a recording of that many frames
+  int colourW = 0, colourH = 0;
+  std::string from, streamName = "depth", writeTo;  // --write-recording: only write the scrub recording there
   std::string size = std::getenv("TOF_LATENCY_TOF_SIZE") ? std::getenv("TOF_LATENCY_TOF_SIZE") : "";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tof-size") && i + 1 < argc) size = argv[++i];
     else if (!std::strcmp(argv[i], "--large-frames")) largeFrames = true;
     else if (!std::strcmp(argv[i], "--scrub") && i + 1 < argc) scrubFrames = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--colour-size") && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%dx%d", &colourW, &colourH) != 2 || colourW < 16 || colourH < 16) {
+        std::fprintf(stderr, "--colour-size '%s' is not WIDTHxHEIGHT\n", argv[i]);
+        return 2;
+      }
+    } else if (!std::strcmp(argv[i], "--from-recording") && i + 1 < argc) from = argv[++i];
+    else if (!std::strcmp(argv[i], "--write-recording") && i + 1 < argc) writeTo = argv[++i];
+    else if (!std::strcmp(argv[i], "--stream") && i + 1 < argc) streamName = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES [--colour-size WxH] "
+                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered]]\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  if (!from.empty()) {  // the ToF size is the recording's
+    try {
+      const tof::RecordingReader src(from);
+      tofWidth = src.rig().tof.width(), tofHeight = src.rig().tof.height();
+      size.clear();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cannot read --from-recording %s: %s\n", from.c_str(), e.what());
       return 2;
     }
   }
@@ -121,7 +227,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "--tof-size '%s' is not WIDTHxHEIGHT\n", size.c_str());
     return 2;
   }
-  const bool demo = tofWidth == 176 && tofHeight == 144;
+  if (!writeTo.empty()) {  // made once, scrubbed by later runs with --from-recording
+    try {
+      writeScrubRecording(writeTo, from, tofWidth, tofHeight, colourW, colourH, std::max(3, scrubFrames));
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cannot write %s: %s\n", writeTo.c_str(), e.what());
+      return 2;
+    }
+  }
+  const bool demo = tofWidth == 176 && tofHeight == 144 && from.empty() && colourW == 0;
   QTemporaryDir dir;
   qputenv("TOFWORKBENCH_DEMO_DIR", dir.filePath("demo").toUtf8());
   std::string projectFolder = dir.filePath("demo").toStdString();
@@ -129,8 +244,10 @@ int main(int argc, char** argv) {
     try {
       QElapsedTimer made;
       made.start();
-      projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames));
-      std::printf("made a %dx%d project in %.1f s\n", tofWidth, tofHeight, static_cast<double>(made.elapsed()) / 1000);
+      projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames), from, colourW, colourH);
+      std::printf("made a %dx%d project%s in %.1f s\n", tofWidth, tofHeight,
+                  colourW ? (" (colour " + std::to_string(colourW) + "x" + std::to_string(colourH) + ")").c_str() : "",
+                  static_cast<double>(made.elapsed()) / 1000);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "cannot make the %dx%d project: %s\n", tofWidth, tofHeight, e.what());
       return 2;
@@ -149,11 +266,20 @@ int main(int argc, char** argv) {
   w.selectRecording(0);
   w.setStream(tof::workbench::Stream::Depth);
   if (scrubFrames > 0) {
-    // Scrubbing: each frame in turn, timed from asking for it to its depth shown in 2D and 3D
-    // (frameShown) and to its colour registered onto the grid (colourRegistered; for large frames
-    // in the background), twice over (the second pass from the frame cache), with the longest
-    // GUI-thread stall (heartbeat every 2 ms).
-    QElapsedTimer clock;
+    // Scrubbing: each frame in turn as next-frame asks for it, timed from the request to the
+    // frame shown (frameShown), to its picture drawn in the 2D view and in the 3D view (the
+    // first paint of each after it was shown) and to its colour registered onto the grid
+    // (colourRegistered; for large frames in the background), twice over (the second pass
+    // mostly from the frame cache), with the longest GUI-thread stall (heartbeat every 2 ms).
+    if (streamName == "colour") w.setStream(tof::workbench::Stream::Colour, 0);
+    else if (streamName == "registered") w.setStream(tof::workbench::Stream::RegisteredColour);
+    else if (streamName != "depth") {
+      std::fprintf(stderr, "--stream '%s' is not depth, colour or registered\n", streamName.c_str());
+      return 2;
+    }
+    app.imageView = w.imageView();
+    app.cloudWindow = w.cloudView()->renderWindow();
+    QElapsedTimer& clock = app.clock;
     clock.start();
     qint64 last = clock.nsecsElapsed(), worst = 0;
     QTimer beat;
@@ -165,31 +291,56 @@ int main(int argc, char** argv) {
     });
     const int n = std::min(scrubFrames, w.frameCount());
     app.measuring = true;  // what the GUI thread spends more than 15 ms on
+    auto stats = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      char text[96];
+      if (v.empty()) return std::string("-");
+      std::snprintf(text, sizeof text, "median %.1f, 90%% %.1f, max %.1f", v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 9 / 10)],
+                    v.back());
+      return std::string(text);
+    };
     for (int pass = 0; pass < 2; ++pass) {
-      std::vector<double> shownMs, colourMs;
+      std::vector<double> shownMs, drawnMs, cloudMs, colourMs;
+      int over100 = 0;
       worst = 0;
       last = clock.nsecsElapsed();
       beat.start();
       for (int i = pass == 0 ? 1 : 0; i < n; ++i) {
         QSignalSpy shown(&w, &MainWindow::frameShown), colour(&w, &MainWindow::colourRegistered);
-        QElapsedTimer t;
-        t.start();
+        const qint64 t0 = clock.nsecsElapsed();
         w.frameBrowser()->setCurrentFrame(i);
-        if (shown.isEmpty() && !shown.wait(30000)) return 1;
-        shownMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+        qint64 shownAt = 0;
+        auto isShown = [&] {
+          for (const auto& args : shown)
+            if (args.front().toInt() == i) return true;
+          return false;
+        };
+        QElapsedTimer limit;
+        limit.start();
+        // Until frame i is shown and both views drew after it (the 3D view has no frame when
+        // the recording has no depth to show: then the 2D view only).
+        while (limit.elapsed() < 30000) {
+          if (!shownAt && isShown()) shownAt = clock.nsecsElapsed();
+          if (shownAt && app.imagePainted > shownAt && app.cloudRendered > shownAt) break;
+          QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+        }
+        if (!shownAt) return 1;
+        shownMs.push_back(static_cast<double>(shownAt - t0) / 1e6);
+        drawnMs.push_back(static_cast<double>(std::max(app.imagePainted, shownAt) - t0) / 1e6);
+        cloudMs.push_back(static_cast<double>(std::max(app.cloudRendered, shownAt) - t0) / 1e6);
+        if (std::max(drawnMs.back(), cloudMs.back()) > 100) ++over100;
         if (colour.isEmpty()) colour.wait(30000);
-        colourMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+        colourMs.push_back(static_cast<double>(clock.nsecsElapsed() - t0) / 1e6);
       }
       beat.stop();
-      auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v.empty() ? 0.0 : v[v.size() / 2];
-      };
-      std::printf("scrub %dx%d, %s pass: frame shown median %.1f ms (longest %.1f), colour registered median %.1f ms (longest %.1f), "
-                  "longest GUI stall %.1f ms, %zu frames\n",
-                  tofWidth, tofHeight, pass == 0 ? "first" : "second (cached)", median(shownMs),
-                  *std::max_element(shownMs.begin(), shownMs.end()), median(colourMs),
-                  *std::max_element(colourMs.begin(), colourMs.end()), static_cast<double>(worst) / 1e6, shownMs.size());
+      std::printf("scrub %dx%d%s, stream %s, %s pass, %zu frames:\n", tofWidth, tofHeight,
+                  colourW ? (" colour " + std::to_string(colourW) + "x" + std::to_string(colourH)).c_str() : "", streamName.c_str(),
+                  pass == 0 ? "first" : "second", shownMs.size());
+      std::printf("  request -> frame shown:        %s ms\n", stats(shownMs).c_str());
+      std::printf("  request -> 2D picture drawn:   %s ms\n", stats(drawnMs).c_str());
+      std::printf("  request -> 3D cloud rendered:  %s ms\n", stats(cloudMs).c_str());
+      std::printf("  request -> colour registered:  %s ms\n", stats(colourMs).c_str());
+      std::printf("  frames drawn later than 100 ms: %d; longest GUI-thread stall %.1f ms\n", over100, static_cast<double>(worst) / 1e6);
     }
     for (const auto& [what, slow] : app.slow)
       std::printf("  GUI thread over 15 ms: %s: %d time(s), longest %.1f ms, %.0f ms in all\n", what.c_str(), slow.count, slow.longest,

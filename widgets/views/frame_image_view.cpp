@@ -6,23 +6,86 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QThreadPool>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace tof::widgets {
+namespace {
 
-FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent) {
+/// The pixels of `image` as a cv::Mat header (no copy; read only unless the image is unshared),
+/// for the formats whose channels are bytes; false for the others.
+bool asMat(const QImage& image, cv::Mat& m, bool write = false) {
+  int type = -1;
+  switch (image.format()) {
+    case QImage::Format_RGB888:
+    case QImage::Format_BGR888: type = CV_8UC3; break;
+    case QImage::Format_RGB32:
+    case QImage::Format_ARGB32:
+    case QImage::Format_ARGB32_Premultiplied:
+    case QImage::Format_RGBX8888:
+    case QImage::Format_RGBA8888:
+    case QImage::Format_RGBA8888_Premultiplied: type = CV_8UC4; break;
+    case QImage::Format_Grayscale8: type = CV_8UC1; break;
+    default: return false;
+  }
+  void* bits = write ? static_cast<void*>(const_cast<QImage&>(image).bits()) : const_cast<uchar*>(image.constBits());
+  m = cv::Mat(image.height(), image.width(), type, bits, static_cast<size_t>(image.bytesPerLine()));
+  return true;
+}
+
+/// `image` at half its size (odd sides rounded up), each pixel the average of the ones it
+/// covers (cv::INTER_AREA: a 2x2 mean where the sides are even).
+QImage halfOf(const QImage& image) {
+  cv::Mat from;
+  if (!asMat(image, from)) return halfOf(image.convertToFormat(QImage::Format_RGB32));
+  QImage half((image.width() + 1) / 2, (image.height() + 1) / 2, image.format());
+  cv::Mat to;
+  asMat(half, to, true);
+  cv::resize(from, to, to.size(), 0, 0, cv::INTER_AREA);  // into the QImage's own pixels
+  return half;
+}
+
+/// Levels 1, 2, ... of `image`'s pyramid, down to about 16 pixels a side.
+std::vector<QImage> makeLevels(const QImage& image) {
+  std::vector<QImage> levels;
+  const QImage* last = &image;
+  while (std::min(last->width(), last->height()) >= 32) {
+    levels.push_back(halfOf(*last));
+    last = &levels.back();
+  }
+  return levels;
+}
+
+}  // namespace
+
+FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent), pool_(std::make_unique<QThreadPool>()) {
   setMouseTracking(true);
   setFocusPolicy(Qt::ClickFocus);
   setMinimumSize(200, 160);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setToolTip(tr("Wheel: zoom, drag: pan, double-click: fit"));
+  // A pool of its own: Qt's global one also runs the raster engine's fills, which must not
+  // wait behind a pyramid.
+  pool_->setMaxThreadCount(1);
+}
+
+FrameImageView::~FrameImageView() {
+  pool_->clear();
+  pool_->waitForDone();  // a level being made reports to this view
 }
 
 void FrameImageView::setImage(const QImage& image) {
   const bool sizeChanged = image.size() != image_.size();
   image_ = image;
+  // The levels are this image's; one being made for the image before is dropped when it ends.
+  ++pyramidGeneration_;
+  levels_.clear();
+  pyramidPending_ = false;
+  pyramidDirty_ = QRect();
+  pool_->clear();  // an older image's, not yet started
   if (sizeChanged) resetZoom();
   update();
 }
@@ -33,11 +96,88 @@ void FrameImageView::setImage(const QImage& image, const QRect& changed) {
     return;
   }
   image_ = image;
-  if (!changed.isEmpty()) update(widgetAreaOf(changed));
+  if (changed.isEmpty()) return;
+  if (pyramidPending_)
+    pyramidDirty_ |= changed;  // redone when the levels arrive
+  else
+    updatePyramid(changed);
+  update(widgetAreaOf(changed));
+}
+
+int FrameImageView::levelForZoom() const {
+  if (image_.isNull()) return 0;
+  // The smallest level still at least as large as drawn: at most 2x reduced by the painter.
+  const double s = baseScale() * zoom_ * devicePixelRatioF();
+  int k = 0;
+  for (double f = s; f <= 0.5 + 1e-9; f *= 2) ++k;
+  int available = 0;  // as makeLevels makes them
+  for (int w = image_.width(), h = image_.height(); std::min(w, h) >= 32; w = (w + 1) / 2, h = (h + 1) / 2) ++available;
+  return std::min(k, available);
+}
+
+void FrameImageView::ensurePyramid() {
+  if (pyramidPending_ || !levels_.empty() || image_.isNull()) return;
+  if (static_cast<long long>(image_.width()) * image_.height() <= kSynchronousPyramidPixels) {
+    levels_ = makeLevels(image_);
+    return;
+  }
+  pyramidPending_ = true;
+  pyramidDirty_ = QRect();
+  const int generation = pyramidGeneration_;
+  // A shared copy: setImage replaces image_ and never writes into its pixels (a caller that
+  // writes into its own copy detaches from this one).
+  const QImage source = image_;
+  pool_->start([this, source, generation] {
+    auto levels = std::make_shared<std::vector<QImage>>(makeLevels(source));
+    QMetaObject::invokeMethod(
+        this,
+        [this, levels, generation] {
+          if (generation != pyramidGeneration_) return;  // an image before the one shown
+          pyramidPending_ = false;
+          levels_ = std::move(*levels);
+          if (!pyramidDirty_.isEmpty()) updatePyramid(pyramidDirty_);
+          pyramidDirty_ = QRect();
+          update();
+          Q_EMIT pyramidReady();
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void FrameImageView::updatePyramid(const QRect& changed) {
+  if (levels_.empty()) return;
+  cv::Mat probe;
+  if (!asMat(image_, probe)) {  // made from a converted copy: all of it again
+    levels_.clear();
+    return;
+  }
+  QRect r = changed & image_.rect();
+  const QImage* before = &image_;
+  for (QImage& level : levels_) {
+    if (r.isEmpty()) break;
+    cv::Mat from, to;
+    asMat(*before, from);
+    asMat(level, to, true);
+    if (before->width() != 2 * level.width() || before->height() != 2 * level.height()) {
+      // Odd sides: each level pixel averages a fraction of its neighbours; the whole level again.
+      cv::resize(from, to, to.size(), 0, 0, cv::INTER_AREA);
+      r = level.rect();
+    } else {
+      // Even sides: 2x2 means, so the changed 2x2 blocks alone give the same pixels.
+      const int x0 = r.left() & ~1, y0 = r.top() & ~1, x1 = (r.right() + 2) & ~1, y1 = (r.bottom() + 2) & ~1;
+      const cv::Rect dst(x0 / 2, y0 / 2, (x1 - x0) / 2, (y1 - y0) / 2);
+      cv::Mat part = to(dst);
+      cv::resize(from(cv::Rect(x0, y0, x1 - x0, y1 - y0)), part, dst.size(), 0, 0, cv::INTER_AREA);
+      r = QRect(dst.x, dst.y, dst.width, dst.height);
+    }
+    before = &level;
+  }
 }
 
 QRect FrameImageView::widgetAreaOf(const QRect& pixels) const {
-  const QRect p = pixels.adjusted(-1, -1, 1, 1);
+  // Smooth scaling reads a pixel's neighbours: of the level drawn, 2^k image pixels away.
+  const int margin = 1 << levelForZoom();
+  const QRect p = pixels.adjusted(-margin, -margin, margin, margin);
   const QPointF a = imageToWidget(QPointF(p.left() - 0.5, p.top() - 0.5));
   const QPointF b = imageToWidget(QPointF(p.right() + 0.5, p.bottom() + 0.5));
   return QRectF(a, b).toAlignedRect().adjusted(-1, -1, 1, 1);
@@ -100,7 +240,14 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   const QPointF bottomRight = imageToWidget(QPointF(image_.width() - 0.5, image_.height() - 0.5));
   // Nearest-neighbour when magnified: a ToF pixel is a measurement, not something to blur.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ * baseScale() < 1.0);
-  painter.drawImage(QRectF(topLeft, bottomRight), image_);
+  // Zoomed out to half size or less: the pyramid's level at most 2x larger than drawn (the
+  // image itself until a big image's levels arrive).
+  const QImage* drawn = &image_;
+  if (const int level = levelForZoom(); level > 0) {
+    ensurePyramid();
+    if (!pyramidPending_ && static_cast<int>(levels_.size()) >= level) drawn = &levels_[static_cast<size_t>(level - 1)];
+  }
+  painter.drawImage(QRectF(topLeft, bottomRight), *drawn);
   if (!outlines_.isEmpty()) paintOutlines(painter);
   if (!polygon_.isEmpty()) {
     // The polygon so far, and the edge it would close with to the cursor.

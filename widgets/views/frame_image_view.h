@@ -1,6 +1,10 @@
 #pragma once
 // The 2D view: one image of the frame (depth, amplitude, colour, labels ...) fitted to the
 // widget, with wheel zoom about the cursor, drag to pan, and a hover cursor in image pixels.
+// Zoomed out to half size or less, it draws from a pyramid of the image (each level half the
+// one before, averaged over its pixels as cv::INTER_AREA does), made off the GUI thread for big
+// images: a 4K colour frame fitted to the view is drawn from its 960x540 level, not sampled
+// from 8 million pixels (which aliases fine texture); zoomed in, from the image itself.
 #include <QColor>
 #include <QImage>
 #include <QPolygonF>
@@ -9,8 +13,11 @@
 #include <QRect>
 #include <QVector>
 #include <QWidget>
+#include <memory>
+#include <vector>
 
 class QPainter;
+class QThreadPool;
 
 namespace tof::widgets {
 
@@ -19,6 +26,7 @@ class FrameImageView : public QWidget {
 
  public:
   explicit FrameImageView(QWidget* parent = nullptr);
+  ~FrameImageView() override;
 
   void setImage(const QImage& image);
   /// The same image with only the pixels in `changed` new: repaints only there (a brush stroke
@@ -55,6 +63,20 @@ class FrameImageView : public QWidget {
   void setOutlines(const QVector<Outline>& outlines);
   const QVector<Outline>& outlines() const { return outlines_; }
 
+  /// The pyramid of the image shown: levels made so far beyond the image itself (level k is
+  /// 1/2^k of its size; none until the view is first drawn zoomed out to half size or less).
+  int pyramidLevels() const { return static_cast<int>(levels_.size()); }
+  /// Level `k` (1..pyramidLevels()), as drawn.
+  const QImage& pyramidLevel(int k) const { return levels_.at(static_cast<size_t>(k - 1)); }
+  /// The level the view draws from at its zoom and size (0: the image itself), once it is made.
+  int levelForZoom() const;
+  /// Whether the levels of the image shown are being made in the background.
+  bool pyramidPending() const { return pyramidPending_; }
+  /// Images of up to this many pixels have their pyramid made on the GUI thread, when first
+  /// needed (640x480: about 1 ms); bigger ones in the background, drawn from the image itself
+  /// meanwhile.
+  static constexpr long long kSynchronousPyramidPixels = 1280LL * 960;
+
  Q_SIGNALS:
   /// The pixel under the mouse, or (-1, -1) when the mouse leaves the image.
   void pixelHovered(QPoint pixel);
@@ -63,6 +85,8 @@ class FrameImageView : public QWidget {
   void strokeFinished();
   /// A left click (no drag) on image pixel `pixel`, outside paint mode.
   void clicked(QPoint pixel);
+  /// The pyramid of the image shown has been made (in the background) and is drawn from.
+  void pyramidReady();
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -83,7 +107,16 @@ class FrameImageView : public QWidget {
   QRect widgetAreaOf(const QRect& pixels) const;
   /// The widget area the marker (crosshair or brush outline) at `pixel` covers.
   QRect markerArea(QPoint pixel) const;
+  /// The image's levels: made here (small images) or started in the background (big ones).
+  void ensurePyramid();
+  /// After `changed` pixels of the image changed: the same pixels of every level again.
+  void updatePyramid(const QRect& changed);
   QImage image_;
+  std::vector<QImage> levels_;  // levels_[k - 1]: pyramid level k
+  bool pyramidPending_ = false;
+  int pyramidGeneration_ = 0;  // counts images set: a background result for an older one is dropped
+  QRect pyramidDirty_;         // pixels changed while the levels were being made
+  std::unique_ptr<QThreadPool> pool_;  // one thread; the destructor waits for it
   QPoint marker_{-1, -1};
   double zoom_ = 1.0;
   QPointF pan_{0, 0};

@@ -33,6 +33,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
+#include <QThreadPool>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
@@ -64,6 +65,23 @@ struct PointCloudView::Impl {
   bool cameraSet = false;
   int points = 0, drawn = 0;
   double medianDepth = 1.0;  // where the camera orbits: the middle of the cloud
+  // A big frame's cloud is built on this pool's one thread (the destructor waits for it).
+  std::unique_ptr<QThreadPool> pool = std::make_unique<QThreadPool>();
+  int generation = 0;    // counts clouds given: a build for an older one is dropped
+  bool pending = false;  // the last cloud given is being built
+
+  /// A cloud's VTK arrays, made from the organized points (on any thread).
+  struct Built {
+    vtkSmartPointer<vtkPoints> points;
+    vtkSmartPointer<vtkUnsignedCharArray> rgb;
+    vtkSmartPointer<vtkCellArray> verts;
+    int valid = 0, drawn = 0, stride = 1;
+    double medianDepth = -1;  // none without points
+    cv::Mat organized;
+  };
+  static Built build(const cv::Mat& points, const cv::Mat& colours);
+  /// Shows a built cloud (GUI thread).
+  void install(Built& b, PointCloudView& view);
 };
 
 void setDefaultSurfaceFormatForVtk() {
@@ -79,6 +97,7 @@ void setDefaultSurfaceFormatForVtk() {
 }
 
 PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(new Impl) {
+  d_->pool->setMaxThreadCount(1);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 160);
   d_->gl = std::make_unique<RenderSurface>(this);
@@ -124,6 +143,8 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(new Impl) 
 }
 
 PointCloudView::~PointCloudView() {
+  d_->pool->clear();
+  d_->pool->waitForDone();  // a cloud being built reports to this view
   // VTK releases its GL resources in the window's context.
   if (d_->initialised) {
     d_->gl->makeCurrent();
@@ -155,7 +176,7 @@ int PointCloudView::drawStride(long pixels) {
   return s;
 }
 
-void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
+PointCloudView::Impl::Built PointCloudView::Impl::build(const cv::Mat& points, const cv::Mat& colours) {
   // Arrays sized once and written in place: at 640x480 the point-by-point inserts (and their
   // reallocations) kept the GUI thread 50-90 ms per cloud.
   const bool haveColours = colours.size() == points.size() && colours.type() == CV_8UC3;
@@ -169,11 +190,14 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
     for (int x = 0; x < points.cols; ++x)
       if (std::isfinite(p[x][2])) ++valid, n += (y % s == 0 && x % s == 0) ? 1 : 0;
   }
-  vtkNew<vtkPoints> pts;
+  Built b;
+  b.points = vtkSmartPointer<vtkPoints>::New();
+  vtkPoints* pts = b.points;
   pts->SetDataTypeToFloat();
   pts->SetNumberOfPoints(n);
   float* xyz = static_cast<vtkFloatArray*>(pts->GetData())->GetPointer(0);
-  vtkNew<vtkUnsignedCharArray> rgb;
+  b.rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  vtkUnsignedCharArray* rgb = b.rgb;
   rgb->SetNumberOfComponents(3);
   rgb->SetName("colour");
   rgb->SetNumberOfTuples(n);
@@ -199,24 +223,63 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
     }
   }
   off[n] = n;
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(offsets, connectivity);
-  d_->points = static_cast<int>(valid), d_->drawn = static_cast<int>(n);
-  // Points as wide as their spacing grew: at 3 pixels, every 2nd row left the background showing
-  // through in lines where a real Kinect frame's wall is near the camera.
-  d_->actor->GetProperty()->SetPointSize(s == 1 ? 3 : 2 * s);
-  d_->organized = points.type() == CV_32FC3 ? points.clone() : cv::Mat();
+  b.verts = vtkSmartPointer<vtkCellArray>::New();
+  b.verts->SetData(offsets, connectivity);
+  b.valid = static_cast<int>(valid), b.drawn = static_cast<int>(n), b.stride = s;
   if (!z.empty()) {
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
-    d_->medianDepth = z[z.size() / 2];
+    b.medianDepth = z[z.size() / 2];
   }
-  d_->cloud->SetPoints(pts);
-  d_->cloud->SetVerts(verts);
-  d_->cloud->GetPointData()->SetScalars(rgb);
-  d_->cloud->Modified();
-  if (!d_->cameraSet && d_->points > 0) resetCamera();
-  redraw();
+  return b;
 }
+
+void PointCloudView::Impl::install(Built& b, PointCloudView& view) {
+  points = b.valid, drawn = b.drawn;
+  // Points as wide as their spacing grew: at 3 pixels, every 2nd row left the background showing
+  // through in lines where a real Kinect frame's wall is near the camera.
+  actor->GetProperty()->SetPointSize(b.stride == 1 ? 3 : 2 * b.stride);
+  organized = b.organized;
+  if (b.medianDepth > 0) medianDepth = b.medianDepth;
+  cloud->SetPoints(b.points);
+  cloud->SetVerts(b.verts);
+  cloud->GetPointData()->SetScalars(b.rgb);
+  cloud->Modified();
+  if (!cameraSet && points > 0) view.resetCamera();
+  view.redraw();
+}
+
+void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
+  ++d_->generation;  // a cloud still being built for an earlier call is dropped
+  d_->pool->clear();
+  const bool organized = points.type() == CV_32FC3;
+  if (static_cast<long long>(points.total()) <= kSynchronousCloudPixels) {
+    d_->pending = false;
+    Impl::Built b = Impl::build(points, colours);
+    b.organized = organized ? points.clone() : cv::Mat();
+    d_->install(b, *this);
+    return;
+  }
+  // Big frames (1280x720: 0.9 million pixels): the arrays are filled on a thread of the view's
+  // own; the cloud before stays on screen (and answers picking) until they are ready.
+  d_->pending = true;
+  const int generation = d_->generation;
+  const cv::Mat p = organized ? points.clone() : cv::Mat(), c = colours.clone();  // the caller may reuse its matrices
+  d_->pool->start([this, p, c, generation] {
+    auto b = std::make_shared<Impl::Built>(Impl::build(p, c));
+    b->organized = p;
+    QMetaObject::invokeMethod(
+        this,
+        [this, b, generation] {
+          if (generation != d_->generation) return;
+          d_->pending = false;
+          d_->install(*b, *this);
+          Q_EMIT cloudReady();
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+bool PointCloudView::cloudPending() const { return d_->pending; }
 
 void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to,
                               const std::vector<cv::Vec3b>& colours) {

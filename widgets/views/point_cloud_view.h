@@ -26,7 +26,12 @@ class PointCloudView : public QWidget {
   ~PointCloudView() override;
 
   /// points: CV_32FC3 in the ToF frame (NaN: no point); colours: CV_8UC3 BGR of the same size.
+  /// Up to kSynchronousCloudPixels pixels the cloud is shown at once; a bigger one is built on
+  /// a thread of the view's own and shown when ready (cloudReady), the one before meanwhile.
   void setCloud(const cv::Mat& points, const cv::Mat& colours);
+  static constexpr long long kSynchronousCloudPixels = 640LL * 480;
+  /// The last cloud given is still being built.
+  bool cloudPending() const;
   /// Line segments drawn with the cloud (camera frusta, board outlines ...), in the same frame;
   /// `colours` BGR, one per segment. Replaces earlier lines.
   void setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to, const std::vector<cv::Vec3b>& colours);
@@ -71,6 +76,8 @@ class PointCloudView : public QWidget {
   /// A point picked in paint mode; `first` starts a new stroke.
   void pointPicked(QPoint pixel, bool first);
   void pickFinished();
+  /// A big cloud given to setCloud is built and drawn.
+  void cloudReady();
 
  protected:
   // Events reach the view from its render window (where the user's clicks land) or directly.

@@ -65,6 +65,17 @@ imaging::OverlayLooks labelLooks(const ClassTable& classes, const widgets::Label
   });
 }
 
+/// Pictures of more pixels than this (a 4K colour image: 8.3 million) are shown without a copy:
+/// the view reads the frame's own BGR pixels (converting them to RGB took 15-25 ms a frame on the
+/// GUI thread); the frame is never written, and the image holds it while shown.
+constexpr std::size_t kSharedPicturePixels = 1280 * 960;
+
+QImage sharedBgrImage(const cv::Mat& bgr) {
+  auto* keep = new cv::Mat(bgr);
+  return QImage(static_cast<const uchar*>(keep->data), keep->cols, keep->rows, static_cast<qsizetype>(keep->step), QImage::Format_BGR888,
+                [](void* m) { delete static_cast<cv::Mat*>(m); }, keep);
+}
+
 }  // namespace
 
 FrameDisplay::FrameDisplay(WorkbenchState& state, widgets::TaskScheduler* tasks, widgets::LabelPanel* labelPanel,
@@ -632,7 +643,7 @@ void FrameDisplay::refreshOverlay(const cv::Rect& changed, bool forestChanged) {
 void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   const cv::Mat& picture = basePicture_;
   if (!overlayShown()) {
-    shownImage_ = widgets::toQImage(picture);
+    shownImage_ = picture.type() == CV_8UC3 && picture.total() > kSharedPicturePixels ? sharedBgrImage(picture) : widgets::toQImage(picture);
     composed_.release();
     imageView_->setImage(shownImage_);
     return;
@@ -678,7 +689,9 @@ void FrameDisplay::refresh3D() {
       // The view keeps its cloud until the colour arrives, if that cloud is of this recording
       // (a frame before, while scrubbing); another recording's would stay on screen as this
       // one's: this one's depth colours meanwhile.
-      if (registrationPending_ && cloudOf_ == s_.recording->folder()) return;
+      // Frames whose colour takes seconds to register (4K colour, 1280x720 depth) show their
+      // points in depth colours meanwhile: while scrubbing, the cloud keeps up with the frame.
+      if (registrationPending_ && cloudOf_ == s_.recording->folder() && !slowRegistration()) return;
       colours = registeredColour_.empty() || registrationPending_ ? imaging::renderDepth(s_.frame->depth, imaging::percentileWindow(s_.frame->depth))
                                                                    : registeredColour_;
       break;
@@ -715,6 +728,14 @@ void FrameDisplay::refresh3D() {
   cloudView_->setCloud(preprocessed ? preprocessedPoints_ : s_.points, colours);
   cloudOf_ = s_.recording->folder();
   drawObjects3D();
+}
+
+bool FrameDisplay::slowRegistration() const {
+  if (!s_.recording) return false;
+  const Rig& rig = s_.recording->rig();
+  bool big = static_cast<long long>(rig.tof.width()) * rig.tof.height() > widgets::PointCloudView::kSynchronousCloudPixels;
+  for (const ColourCamera& c : rig.colour) big = big || static_cast<std::size_t>(c.camera.width()) * c.camera.height() > kSharedPicturePixels;
+  return big;
 }
 
 void FrameDisplay::onHover(QPoint pixel) {

@@ -136,6 +136,9 @@ class FrameDisplay : public QObject {
   void registerShownColour();
   void startColourRegistration();  // the background job for the shown frame, once no other runs
   void colourArrived(const cv::Mat& colour, int index);  // keeps it, redraws what shows it, says so
+  /// The rig's frames are registered in seconds rather than tens of milliseconds (1280x720 depth,
+  /// colour over 1280x960): the 3D view does not wait for their colour.
+  bool slowRegistration() const;
   /// Draws the kept picture with the overlay; inside `changed` only, if not empty.
   void showOverlaid(const cv::Rect& changed);
   bool overlayShown();  // not const: a colour camera's owners are made on first use

@@ -48,6 +48,17 @@ namespace {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
+/// Frames of more pixel bytes than this (every stream; a 4K colour image alone is 25 MB, its
+/// PNG decodes in 100-300 ms) are never waited for on the GUI thread, even when stepped through
+/// one at a time: the view keeps the frame before until the loading thread has decoded it.
+constexpr std::size_t kWaitedForFrameBytes = std::size_t(16) << 20;
+
+std::size_t framePixelBytes(const Rig& rig) {
+  std::size_t bytes = static_cast<std::size_t>(rig.tof.width()) * rig.tof.height() * (4 + 2 + 2);  // depth, amplitude, confidence
+  for (const ColourCamera& c : rig.colour) bytes += static_cast<std::size_t>(c.camera.width()) * c.camera.height() * 3;
+  return bytes;
+}
+
 constexpr int kRecentCount = 10;
 const char* const kRecentKey = "files/recent";
 
@@ -376,9 +387,10 @@ void ProjectController::showFrame(int index) {
   labelling_->onStrokeFinished();  // PageDown during a drag: the stroke so far stays with its own frame
   labelling_->cancelPolygon();     // its corners belong to the frame they were clicked on
   std::shared_ptr<const Frame> next;
-  const bool scrubbing = browser_->isScrubbing() || timeline_->isScrubbing();
+  const bool scrubbing = browser_->isScrubbing() || timeline_->isScrubbing() || framePixelBytes(s_.recording->rig()) > kWaitedForFrameBytes;
   try {
-    // While scrubbing, never wait for the disk: show what is loaded, the rest when it arrives.
+    // While scrubbing (and for big frames always), never wait for the disk: show what is
+    // loaded, the rest when it arrives.
     next = scrubbing ? s_.frameCache->tryGet(index) : s_.frameCache->get(index);
   } catch (const Error& e) {
     // The views keep the last good frame; the message names the broken file.
