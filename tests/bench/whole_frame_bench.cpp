@@ -176,6 +176,22 @@ int main(int argc, char** argv) {
   const tof::features::PixelSet grid = tof::features::gridPixels(one, spec.subsampling);
   cv::Mat fm;
   const double tFeatures = medianMs(repeats, [&] { fm = tof::features::featureMatrix(model.functions, one, grid); });
+  // The same by kind of function (unary and binary apart): what one evaluation costs.
+  std::string byKind;
+  for (const auto kind : {tof::features::FeatureKind::Texture, tof::features::FeatureKind::StandardTexture, tof::features::FeatureKind::Shape,
+                          tof::features::FeatureKind::Fpfh})
+    for (const bool binary : {false, true}) {
+      std::vector<tof::features::NodeFunction> some;
+      for (const auto& f : model.functions)
+        if (f.kind == kind && f.binary() == binary) some.push_back(f);
+      if (some.empty()) continue;
+      const double t = medianMs(repeats, [&] { tof::features::featureMatrix(some, one, grid); });
+      static const char* names[] = {"texture", "standard texture", "shape", "FPFH"};
+      char item[128];
+      std::snprintf(item, sizeof item, "%s%s %s x%zu %.1f ns", byKind.empty() ? "" : ", ", names[static_cast<int>(kind)],
+                    binary ? "binary" : "unary", some.size(), 1e6 * t / static_cast<double>(some.size() * grid.size()));
+      byKind += item;
+    }
   std::printf("%s (%s, %d threads) ", cpuClock ? "CPU time" : "wall time", size.c_str(), threads);
   std::printf("%s %s: whole frame %.2f ms (preparation %.2f + forest %.2f, timed apart: %.2f)\n", size.c_str(),
               fpfh ? "with FPFH" : "no FPFH", whole, prep, forest, prep + forest);
@@ -184,6 +200,7 @@ int main(int argc, char** argv) {
               tPre, tBack, tSurf, tFpfh, lattice, prep - tPre - tBack - tSurf - tFpfh);
   std::printf("  every one of the model's %zu functions at the %zu grid pixels (the feature matrix): %.2f ms\n", model.functions.size(),
               grid.size(), tFeatures);
+  std::printf("  one evaluation by kind (the feature matrix's time / evaluations): %s\n", byKind.c_str());
   std::printf("  digests: features %016llx, posterior %016llx, labels %016llx, entropy %016llx, classified %d\n",
               static_cast<unsigned long long>(digestOf(fm)), static_cast<unsigned long long>(digestOf(pred.posterior)),
               static_cast<unsigned long long>(digestOf(pred.label)), static_cast<unsigned long long>(digestOf(pred.entropy)),

@@ -325,12 +325,16 @@ inline void fpfhPass(const GridCloud& rows, const GridCloud& lattice, int ratio,
         ++hx, ++hy;
         lx = std::min((lx + ratio / 2) / ratio, lattice.gw - 1), ly = std::min((ly + ratio / 2) / ratio, lattice.gh - 1);
       }
+      // The sums kept in registers (the loops over them unrolled): a sum in memory made each
+      // neighbour's additions wait for the last one's store (perf: 56 % of the pass on one store).
       V acc[kRowVectors];
+#pragma GCC unroll 16
       for (V& a : acc) a = vzero();
       forEachNeighbourOf(lattice, rows.x[u], rows.y[u], rows.z[u], lx, ly, hx, hy, r2, [&](int j, float d2) {
         if (d2 == 0.0f) return;
         const V w = vset1(1.0f / d2);
         const float* h = &spfh[static_cast<size_t>(j) * kRow];
+#pragma GCC unroll 16
         for (int b = 0; b < kRowVectors; ++b) acc[b] = vadd(acc[b], vmul(vload(h + kLanes * b), w));
       });
       float a[kRow];
