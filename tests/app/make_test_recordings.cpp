@@ -3,14 +3,22 @@
 // folder of its own beside DIR, and publishes it as the link DIR.current once whole, so that a
 // test run beside this one (another ctest on the same tree) never copies a half-made or deleted
 // set; the two newest are kept (as tests/app/make_test_demo.sh does for the demo project).
+// A set is made by this program's code (the generator and the settings are linked into it) and
+// the same code makes the same files, so a set this very binary made (its digest is kept in the
+// set's made-by file) is whole and current: it is used again, and a single `ctest -R` does not
+// render everything anew. A rebuilt binary (core/synth or the settings changed) renders afresh.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -18,6 +26,26 @@
 #include "tests/app/test_recordings.h"
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// FNV-1a over this program's file: what identifies the code that renders the set.
+std::string selfDigest() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  if (!in) return {};
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) h = (h ^ static_cast<unsigned char>(*it)) * 1099511628211ull;
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+std::string readWhole(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return in ? std::string(std::istreambuf_iterator<char>(in), {}) : std::string();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -27,6 +55,12 @@ int main(int argc, char** argv) {
   const fs::path dir = argv[1];
   try {
     fs::create_directories(dir.parent_path());
+    const std::string digest = selfDigest();
+    const fs::path current = dir.string() + ".current";
+    if (!digest.empty() && readWhole(current / "made-by") == digest) {
+      std::printf("test recordings in %s, made by this build of %s: used again\n", current.c_str(), argv[0]);
+      return 0;
+    }
     std::string pattern = dir.string() + ".run-XXXXXX";
     if (!mkdtemp(pattern.data())) {
       std::perror(("cannot make a folder like " + pattern).c_str());
@@ -55,6 +89,7 @@ int main(int argc, char** argv) {
         ++failed;
       }
     if (failed) return 1;
+    std::ofstream(run / "made-by", std::ios::binary) << digest;  // last: the set is whole
     const fs::path link = dir.string() + ".current", fresh = dir.string() + ".current.new";
     fs::remove(fresh);
     fs::create_directory_symlink(run.filename(), fresh);
