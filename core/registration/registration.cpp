@@ -529,8 +529,13 @@ RegisteredColour registerColour(const cv::Mat& points, const Rig& rig, const std
       for (int x = 0; x < points.cols; ++x) {
         if (occ.at<std::uint8_t>(y, x)) out.occluded.at<std::uint8_t>(y, x) |= static_cast<std::uint8_t>(1u << c);
         if (out.valid.at<std::uint8_t>(y, x) || !p.inImage.at<std::uint8_t>(y, x) || occ.at<std::uint8_t>(y, x)) continue;
+        // The nearest colour pixel. inImage is decided on the projection in double; stored as a
+        // float, a u of 3839.49998 becomes 3839.5 at 4K and rounds to 3840, one past the image
+        // (on its last row, past the buffer: the workbench crashed registering 4K frames).
         const cv::Vec2f uv = p.uv.at<cv::Vec2f>(y, x);
-        out.colour.at<cv::Vec3b>(y, x) = img.at<cv::Vec3b>(static_cast<int>(std::lround(uv[1])), static_cast<int>(std::lround(uv[0])));
+        const int u = std::clamp(static_cast<int>(std::lround(uv[0])), 0, img.cols - 1);
+        const int v = std::clamp(static_cast<int>(std::lround(uv[1])), 0, img.rows - 1);
+        out.colour.at<cv::Vec3b>(y, x) = img.at<cv::Vec3b>(v, u);
         out.valid.at<std::uint8_t>(y, x) = 255;
         out.source.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(1 + c);
       }

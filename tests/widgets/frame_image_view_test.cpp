@@ -206,8 +206,10 @@ class FrameImageViewTest : public QObject {
     // 1600 x 1200 of one-pixel black and white stripes, fitted into 400 x 300 (a quarter size, as
     // a 4K colour image in the 2D view): each drawn pixel covers four stripes, so grey (127.5) is
     // what is there; aliasing would show black and white bands. (Measured 2026-12-24: a mean
-    // distance of 0.5 grey levels; a 3840x2160 image repaints in 800x450 in 3.4 ms, so the view
-    // needs no pyramid: one made with QImage::scaled cost 233 ms a new frame.)
+    // distance of 0.5 grey levels. A 1600x1200 image is made into levels on the GUI thread; it
+    // is drawn from level 2, 400x300, the stripes' exact average. Stripes of period 2 at a
+    // factor of 4 came out grey even when the painter sampled the image itself: the test below
+    // has the texture that sampling aliases.)
     QImage stripes(1600, 1200, QImage::Format_RGB32);
     for (int y = 0; y < stripes.height(); ++y) {
       auto* row = reinterpret_cast<QRgb*>(stripes.scanLine(y));

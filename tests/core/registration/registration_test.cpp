@@ -251,6 +251,27 @@ TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
 }
 
 
+TEST(Registration, APointOnA4KImagesLastPixelTakesThatPixel) {
+  // A point whose projection lies just inside the last column and row of a 3840x2160 image (u =
+  // 3839.4999999 in double) is in the image; stored as a float it is 3839.5, which rounds to
+  // 3840: the colour was read one past the row, and on the last row past the image's buffer
+  // (the workbench crashed registering 4K frames). It takes the last pixel's colour.
+  Rig rig;
+  rig.tof = CameraModel("tof", 8, 8, Intrinsics{10, 10, 3.5, 3.5}, {});
+  ColourCamera c;
+  c.camera = CameraModel("4k", 3840, 2160, Intrinsics{3000, 3000, 3839.4999999, 2159.4999999}, {});
+  c.colourFromTof = Eigen::Isometry3d::Identity();
+  rig.colour = {c};
+  cv::Mat points(8, 8, CV_32FC3, cv::Scalar(NAN, NAN, NAN));
+  points.at<cv::Vec3f>(2, 3) = cv::Vec3f(0, 0, 1);  // on the colour camera's axis: (cx, cy)
+  cv::Mat image(2160, 3840, CV_8UC3, cv::Scalar(10, 20, 30));
+  image.at<cv::Vec3b>(2159, 3839) = cv::Vec3b(1, 2, 3);
+  ASSERT_EQ(static_cast<float>(3839.4999999), 3839.5f);
+  const registration::RegisteredColour r = registration::registerColour(points, rig, {image});
+  EXPECT_EQ(r.valid.at<std::uint8_t>(2, 3), 255);
+  EXPECT_EQ(r.colour.at<cv::Vec3b>(2, 3), cv::Vec3b(1, 2, 3));
+}
+
 TEST(Registration, BadInputIsRefusedSayingWhat) {
   const Rig rig = synth::syntheticRig();
   cv::Mat depth(rig.tof.height(), rig.tof.width(), CV_32FC1, cv::Scalar(1.0f));
