@@ -38,7 +38,6 @@ add_library(tof_core STATIC
   project/project_lock.cpp
   project/class_edits.cpp
   project/label_store.cpp
-  project/project_session.cpp
   edit/edit_history.cpp
   importers/import_plan.cpp
   importers/format_registry.cpp
@@ -105,6 +104,7 @@ add_library(tof_core STATIC
   forest/batch_predict.cpp
   forest/sweep.cpp
   forest/model_info.cpp
+  session/project_session.cpp
   evaluation/metrics.cpp
   objects/descriptors.cpp
   objects/descriptor_json.cpp

@@ -35,7 +35,6 @@ add_executable(tof_core_tests
   core/project/manifest_bad_input_test.cpp
   core/project/class_edits_test.cpp
   core/project/label_store_test.cpp
-  core/project/project_session_test.cpp
   core/labels/label_edit_test.cpp
   core/labels/label_journal_test.cpp
   core/imaging/colour_map_test.cpp
@@ -58,6 +57,7 @@ add_executable(tof_core_tests
   core/forest/live_trainer_test.cpp
   core/forest/model_history_test.cpp
   core/forest/sweep_test.cpp
+  core/session/project_session_test.cpp
   core/geometry/surface_test.cpp
   core/geometry/fpfh_test.cpp
   core/preprocess/preprocess_test.cpp

@@ -39,6 +39,9 @@ CORE_MODULES = {
     "forest": ["distributed", "error", "evaluation", "features", "io", "labels", "memory", "serial", "task"],
     "objects": ["camera", "error", "forest", "geometry", "importers", "io", "registration", "serial", "synth", "task"],
     "edit": ["error", "labels", "project"],
+    # session: the open project the workbench and tofcli share (recordings, labels, class edits,
+    # the model history): above project and forest, as features (under forest) reads projects.
+    "session": ["error", "forest", "project", "task"],
     "experiments": ["error", "evaluation", "features", "forest", "importers", "serial", "synth", "task"],
 }
 

@@ -9,9 +9,23 @@
 #include "core/io/recording.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 
 namespace tofcli {
+namespace {
+
+/// The session's recording `id` (empty: the only one); when there are several and none was named,
+/// the session's message (which names them) with how to name one here.
+const tof::ProjectRecording& chooseRecording(const tof::session::ProjectSession& session, const std::string& id) {
+  try {
+    return session.recording(id);
+  } catch (const tof::InvalidArgumentError& e) {
+    if (!id.empty() || session.project().recordings.size() < 2) throw;
+    throw tof::InvalidArgumentError(std::string(e.what()) + "; choose one with --recording");
+  }
+}
+
+}  // namespace
 
 void registerLabels(CLI::App& app) {
   struct Options {
@@ -32,9 +46,9 @@ void registerLabels(CLI::App& app) {
   cmd->callback([o] {
     // Read only: the session's writer is never given anything.
     tof::project::InlineWriter writer;
-    const tof::project::ProjectSession session(tof::loadProject(o->project), writer);
+    const tof::session::ProjectSession session(tof::loadProject(o->project), writer);
     const tof::Project& project = session.project();
-    const tof::ProjectRecording& chosen = session.recording(o->recording);  // or which there are
+    const tof::ProjectRecording& chosen = chooseRecording(session, o->recording);
     const tof::RecordingReader reader(project.recordingPath(chosen));
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);

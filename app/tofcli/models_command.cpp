@@ -1,5 +1,6 @@
-// tofcli models: the models a project keeps (its models/ folder, as the workbench's model
-// history shows them), and a copy of one with its model card, as File > Export Model writes.
+// tofcli models: the models a project keeps (its models/ folder: the project session's model
+// history, as the workbench shows it), and a copy of one with its model card, as File > Export
+// Model writes.
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -10,7 +11,9 @@
 #include "app/tofcli/cli_common.h"
 #include "core/error/errors.h"
 #include "core/forest/model_history.h"
+#include "core/project/label_store.h"
 #include "core/project/project.h"
+#include "core/session/project_session.h"
 
 namespace fs = std::filesystem;
 
@@ -33,17 +36,19 @@ std::string classNames(const tof::forest::PixelModel& m) {
   return names;
 }
 
-/// The project's model history; FileNotFoundError unless `folder` holds a project.
-tof::forest::ModelHistory projectModels(const std::string& folder, std::string* projectName) {
+/// The project in `folder` as the workbench opens it (its models are the session's history);
+/// FileNotFoundError unless `folder` holds a project. Only read here: `writer` is never given anything.
+std::unique_ptr<tof::session::ProjectSession> openProject(const std::string& folder, tof::project::LabelWriter& writer) {
   if (!fs::is_regular_file(tof::projectManifestPath(folder)))
     throw tof::FileNotFoundError(folder, "not a project (no project.json; tofcli project new makes one)");
-  *projectName = tof::loadProject(folder).name;
-  return tof::forest::ModelHistory::load(folder);
+  return std::make_unique<tof::session::ProjectSession>(tof::loadProject(folder), writer);
 }
 
 void list(const std::string& folder) {
-  std::string name;
-  tof::forest::ModelHistory history = projectModels(folder, &name);
+  tof::project::InlineWriter writer;
+  const auto session = openProject(folder, writer);
+  const std::string& name = session->project().name;
+  tof::forest::ModelHistory& history = session->models();
   const std::string models = tof::forest::ModelHistory::modelsFolder(folder);
   if (history.empty()) {
     std::printf("project '%s' has no models yet in %s (the workbench keeps every forest it trains there)\n", name.c_str(),
@@ -89,8 +94,9 @@ int parseIndex(const std::string& text, const tof::forest::ModelHistory& history
 }
 
 void exportModel(const std::string& folder, const std::string& indexText, const std::string& out, bool overwrite) {
-  std::string name;
-  tof::forest::ModelHistory history = projectModels(folder, &name);
+  tof::project::InlineWriter writer;
+  const auto session = openProject(folder, writer);
+  tof::forest::ModelHistory& history = session->models();
   const int index = parseIndex(indexText, history, folder);
   const std::string card = out + ".md";
   for (const std::string& path : {out, card}) {

@@ -13,7 +13,7 @@
 #include "core/io/recording.h"
 #include "core/project/project.h"
 #include "core/project/project_lock.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 #include "core/project/project_setup.h"
 
 namespace tofcli {
@@ -98,7 +98,7 @@ void registerProject(CLI::App& app) {
     // Not while a workbench (or another tofcli) writes the project: ProjectInUseError names it.
     const auto lock = tof::lockProjectForWriting(a->folder, "tofcli project add");
     tof::project::InlineWriter writer;
-    tof::project::ProjectSession session(tof::loadProject(a->folder), writer);
+    tof::session::ProjectSession session(tof::loadProject(a->folder), writer);
     const tof::Project& p = session.project();
     // Open them all first, and refuse one given twice, so that a bad list leaves the project as it was.
     std::set<std::string> seen;
@@ -135,7 +135,7 @@ void registerProject(CLI::App& app) {
   remove->callback([r] {
     const auto lock = tof::lockProjectForWriting(r->folder, "tofcli project remove");
     tof::project::InlineWriter writer;
-    tof::project::ProjectSession session(tof::loadProject(r->folder), writer);
+    tof::session::ProjectSession session(tof::loadProject(r->folder), writer);
     session.removeRecording(r->id);
     const tof::Project& p = session.project();
     std::printf("removed '%s' from '%s'; its labels stay in %s until you delete them\n", r->id.c_str(), p.name.c_str(),

@@ -5,7 +5,7 @@
 #include "core/io/recording.h"
 #include "core/objects/tracking.h"
 #include "core/project/project.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 
 namespace tof::workbench {
 

@@ -17,7 +17,7 @@ struct Frame;
 namespace forest {
 struct PixelModel;
 }
-namespace project {
+namespace session {
 class ProjectSession;
 }
 namespace objects {
@@ -63,9 +63,9 @@ struct WorkbenchState {
   WorkbenchState(const WorkbenchState&) = delete;
   WorkbenchState& operator=(const WorkbenchState&) = delete;
 
-  /// The project open (core/project/project_session.h: its recordings, label store, class edits),
-  /// written by the project controller; `project` is its project, null without one.
-  std::unique_ptr<project::ProjectSession> session;
+  /// The project open (core/session/project_session.h: its recordings, label store, class edits,
+  /// model history), written by the project controller; `project` is its project, null without one.
+  std::unique_ptr<tof::session::ProjectSession> session;
   Project* project = nullptr;
   std::unique_ptr<RecordingReader> recording;
   std::unique_ptr<FrameCache> frameCache;  // after recording: destroyed before the reader it reads

@@ -31,7 +31,7 @@
 #include "core/labels/label_journal.h"
 #include "core/project/label_store.h"
 #include "core/project/project.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 #include "tests/kill/kill_support.h"
 
 namespace {
@@ -109,7 +109,7 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
   // Through the project session the workbench uses: its label store journals every edit, writes
   // the label files behind the painting and cuts the journal back once they hold it.
   ThreadWriter writer;
-  project::ProjectSession session(loadProject(folder), writer);
+  session::ProjectSession session(loadProject(folder), writer);
   project::LabelStore& store = session.labels();
   store.onWriteFailed([](const project::LabelStore::Key&, const std::exception_ptr& e) { std::rethrow_exception(e); });
   const project::LabelStore::JournalOpening opened = store.openJournal();  // the test recovered it already: nothing to apply

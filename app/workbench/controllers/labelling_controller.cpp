@@ -24,7 +24,7 @@
 #include "core/project/label_recovery.h"
 #include "core/project/label_store.h"
 #include "core/project/project.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/edit_command.h"
 #include "widgets/common/task_scheduler.h"

@@ -29,7 +29,7 @@
 #include "core/memory/allocator.h"
 #include "core/project/project.h"
 #include "core/project/project_lock.h"
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 #include "core/project/project_setup.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/browser/frame_browser.h"
@@ -124,7 +124,7 @@ bool ProjectController::openPath(const QString& path) {
   QString journalNote;  // label edits recovered from the project's journal, or why it is off
   try {
     if (fs::exists(projectManifestPath(p))) {
-      auto session = std::make_unique<project::ProjectSession>(loadProject(p), labelling_->labelWriter());
+      auto session = std::make_unique<session::ProjectSession>(loadProject(p), labelling_->labelWriter());
       Project* project = &session->project();
       // One writer of a project: another window (or tofcli) that has it is named, and nothing
       // here changes. Opened again in this window, the lock held stays.

@@ -26,6 +26,7 @@
 #include "core/io/recording.h"
 #include "core/preprocess/preprocess.h"
 #include "core/project/project.h"
+#include "core/session/project_session.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/evaluation/evaluation_panel.h"
@@ -120,14 +121,13 @@ void TrainingController::classesChanged() {
 void TrainingController::clearHistory() {
   s_.forest.model.reset();
   Q_EMIT modelChanged();
-  history_ = {};
   historyIndex_ = -1;
   showHistory();
 }
 
 QStringList TrainingController::historyLabels() const {
   QStringList names;
-  for (const auto& e : history_.entries()) names << labelOf(e);
+  for (const auto& e : history().entries()) names << labelOf(e);
   return names;
 }
 
@@ -146,7 +146,7 @@ bool TrainingController::modelFitsClasses(const forest::PixelModel& m, QString* 
 }
 
 void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, int b) {
-  const int n = history_.size();
+  const int n = history().size();
   if (!s_.project || !s_.recording || a < 0 || a >= n || b >= n) {
     panel->showMessage(tr("Choose models of the project's history (train one first)."));
     Q_EMIT evaluated(false);
@@ -176,8 +176,8 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
     std::string file;
     std::shared_ptr<const forest::PixelModel> model;
   };
-  std::vector<Job> jobs = {{history_.entry(a).file, history_.entry(a).model}};
-  if (b >= 0 && b != a) jobs.push_back({history_.entry(b).file, history_.entry(b).model});
+  std::vector<Job> jobs = {{history().entry(a).file, history().entry(a).model}};
+  if (b >= 0 && b != a) jobs.push_back({history().entry(b).file, history().entry(b).model});
   const std::string folder = s_.recording->folder();
   auto results = std::make_shared<std::vector<evaluation::ConfusionMatrix>>();
   tasks_->run(
@@ -209,8 +209,11 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
       });
 }
 
+forest::ModelHistory& TrainingController::history() { return s_.session ? s_.session->models() : noProject_; }
+
+const forest::ModelHistory& TrainingController::history() const { return s_.session ? s_.session->models() : noProject_; }
+
 void TrainingController::loadHistory() {
-  history_ = forest::ModelHistory::load(s_.project->folder);
   historyIndex_ = -1;
   s_.forest.model.reset();
   Q_EMIT modelChanged();
@@ -310,11 +313,11 @@ void TrainingController::showDecisionPath(QPoint p) {
 
 int TrainingController::adoptModels(const std::vector<std::pair<std::string, std::shared_ptr<const forest::PixelModel>>>& models,
                                     const std::vector<double>& trainMs) {
-  const std::string shown = historyIndex_ >= 0 && historyIndex_ < history_.size() ? history_.entry(historyIndex_).file : std::string();
+  const std::string shown = historyIndex_ >= 0 && historyIndex_ < history().size() ? history().entry(historyIndex_).file : std::string();
   int joined = 0;
   for (size_t i = 0; i < models.size(); ++i)
-    joined += history_.adopt(models[i].first, models[i].second, i < trainMs.size() ? trainMs[i] : NAN) ? 1 : 0;
-  if (!shown.empty()) historyIndex_ = history_.indexOf(shown);
+    joined += history().adopt(models[i].first, models[i].second, i < trainMs.size() ? trainMs[i] : NAN) ? 1 : 0;
+  if (!shown.empty()) historyIndex_ = history().indexOf(shown);
   showHistory();
   return joined;
 }
@@ -322,7 +325,7 @@ int TrainingController::adoptModels(const std::vector<std::pair<std::string, std
 double TrainingController::lastTrainingMs() const {
   double ms = NAN;
   std::int64_t newest = -1;
-  for (const auto& e : history_.entries())
+  for (const auto& e : history().entries())
     if (std::isfinite(e.trainMs) && e.trainedMs >= newest) newest = e.trainedMs, ms = e.trainMs;
   return ms;
 }
@@ -330,30 +333,27 @@ double TrainingController::lastTrainingMs() const {
 void TrainingController::showHistory() { labelPanel_->setHistory(historyLabels(), historyIndex_); }
 
 void TrainingController::addToHistory(std::shared_ptr<const forest::PixelModel> model, double ms, bool live) {
-  if (!s_.project) return;
-  // Live mode trains after every stroke: of its models only the newest ten stay on disk.
-  const forest::ModelHistory::PendingWrite write = history_.add(std::move(model), ms, live, softwareVersion());
-  historyIndex_ = history_.size() - 1;
-  showHistory();
-  // Written by the writing lane: off the GUI thread, in order with the labels, finished before closing.
+  if (!s_.session) return;
+  // Live mode trains after every stroke: of its models only the newest ten stay on disk. The
+  // session's writer is the writing lane: off the GUI thread, in order with the labels, finished
+  // before closing; what failed comes back here on the GUI thread.
   QPointer<TrainingController> self(this);
-  tasks_->write([write, self] {
+  historyIndex_ = s_.session->addModel(std::move(model), ms, live, softwareVersion(), [self](std::exception_ptr problem) {
+    if (!problem || !self) return;
     try {
-      write.run();
+      std::rethrow_exception(problem);
     } catch (const std::exception& e) {
-      const QString message = QString::fromStdString(e.what());
-      QMetaObject::invokeMethod(qApp, [self, message] {
-        if (self) Q_EMIT self->message(tr("Model not kept in the project: %1").arg(message), 15000);
-      }, Qt::QueuedConnection);
+      Q_EMIT self->message(tr("Model not kept in the project: %1").arg(QString::fromStdString(e.what())), 15000);
     }
   });
+  showHistory();
 }
 
 bool TrainingController::restoreModel(int index) {
-  if (index < 0 || index >= history_.size()) return false;
+  if (index < 0 || index >= history().size()) return false;
   std::shared_ptr<const forest::PixelModel> model;
   try {
-    model = history_.model(index);  // an entry found on disk is read now (those of this session keep theirs)
+    model = history().model(index);  // an entry found on disk is read now (those of this session keep theirs)
   } catch (const Error& e) {
     Q_EMIT failed(tr("Restore model"), widgets::coreErrorText(e));
     showHistory();
@@ -370,7 +370,7 @@ bool TrainingController::restoreModel(int index) {
   historyIndex_ = index;
   showHistory();
   clearPrediction();
-  labelPanel_->setStatus(tr("Restored %1").arg(labelOf(history_.entry(index))));
+  labelPanel_->setStatus(tr("Restored %1").arg(labelOf(history().entry(index))));
   predictShownFrame();
   rankTimer_->start();
   return true;

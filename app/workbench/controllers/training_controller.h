@@ -67,11 +67,11 @@ class TrainingController : public QObject {
   /// The class table changed: a model that knows a class no longer there is dropped.
   void classesChanged();
 
-  /// The project's models/ folder as its history (a project was opened); `clearHistory` for a
-  /// bare recording.
+  /// The open project's models (its session's history, core/session/project_session.h) are the
+  /// ones listed (a project was opened); `clearHistory` for a bare recording, which keeps none.
   void loadHistory();
   void clearHistory();
-  int historySize() const { return history_.size(); }
+  int historySize() const { return history().size(); }
   QStringList historyLabels() const;
   bool restoreModel(int index);
   /// Models a sweep wrote into the project's models/ folder join the history (with their
@@ -80,7 +80,7 @@ class TrainingController : public QObject {
   int adoptModels(const std::vector<std::pair<std::string, std::shared_ptr<const forest::PixelModel>>>& models,
                   const std::vector<double>& trainMs);
   /// The history entry of the model file `file`, or -1.
-  int historyIndexOf(const std::string& file) const { return history_.indexOf(file); }
+  int historyIndexOf(const std::string& file) const { return history().indexOf(file); }
   /// The history entry of the model shown (trained, restored), or -1.
   int shownHistoryIndex() const { return historyIndex_; }
   /// How long the newest training of this session took (ms), NaN before one.
@@ -127,7 +127,10 @@ class TrainingController : public QObject {
   bool pendingTrain_ = false;
   bool liveRun_ = false;  // the training about to start was asked for by Live mode
   std::shared_ptr<forest::LiveTrainer> trainer_;  // frames' features and the feature cache, kept across retrainings
-  forest::ModelHistory history_;  // the project's models/ folder
+  /// The session's model history (the project's models/ folder); without a project, an empty one.
+  forest::ModelHistory& history();
+  const forest::ModelHistory& history() const;
+  forest::ModelHistory noProject_;  // a bare recording's: empty, never added to
   int historyIndex_ = -1;
   /// The decision path's frame: the frame shown prepared for `explainModel_`.
   void showDecisionPath(QPoint tofPixel);

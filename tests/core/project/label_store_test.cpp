@@ -17,7 +17,7 @@
 #include "core/labels/label_journal.h"
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
-#include "core/project/project_session.h"
+#include "core/project/label_store.h"
 #include "core/synth/generator.h"
 #include "tests/support/test_support.h"
 

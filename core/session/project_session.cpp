@@ -1,4 +1,4 @@
-#include "core/project/project_session.h"
+#include "core/session/project_session.h"
 
 #include <memory>
 #include <utility>
@@ -6,9 +6,10 @@
 #include "core/error/errors.h"
 #include "core/project/project_setup.h"
 
-namespace tof::project {
+namespace tof::session {
 
-ProjectSession::ProjectSession(Project project, LabelWriter& writer) : project_(std::move(project)), labels_(project_, writer) {}
+ProjectSession::ProjectSession(Project project, project::LabelWriter& writer)
+    : project_(std::move(project)), writer_(writer), labels_(project_, writer), models_(forest::ModelHistory::load(project_.folder)) {}
 
 ProjectSession::~ProjectSession() = default;
 
@@ -22,7 +23,7 @@ const ProjectRecording& ProjectSession::recording(const std::string& id) const {
   for (const auto& r : project_.recordings)
     if (r.id == id || (id.empty() && project_.recordings.size() == 1)) return r;
   if (project_.recordings.empty()) throw InvalidArgumentError(project_.folder + ": the project has no recordings");
-  throw InvalidArgumentError(id.empty() ? "the project has several recordings; choose one with --recording (" + ids + ")"
+  throw InvalidArgumentError(id.empty() ? "the project has several recordings and none was named (" + ids + ")"
                                         : "the project has no recording '" + id + "' (it has " + ids + ")");
 }
 
@@ -40,4 +41,23 @@ void ProjectSession::runClassEdit(std::function<ClassEdit(const Project&, const 
                    });
 }
 
-}  // namespace tof::project
+int ProjectSession::addModel(std::shared_ptr<const forest::PixelModel> model, double trainMs, bool live,
+                             const std::string& software, std::function<void(std::exception_ptr)> done, std::int64_t nowMs) {
+  const forest::ModelHistory::PendingWrite write = models_.add(std::move(model), trainMs, live, software, nowMs);
+  // The work and `done` hold no reference to this session: it may be closed before they run.
+  auto problem = std::make_shared<std::exception_ptr>();
+  writer_.post(
+      [write, problem] {
+        try {
+          write.run();
+        } catch (const std::exception&) {
+          *problem = std::current_exception();
+        }
+      },
+      [problem, done = std::move(done)] {
+        if (done) done(*problem);
+      });
+  return models_.size() - 1;
+}
+
+}  // namespace tof::session
