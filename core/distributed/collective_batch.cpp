@@ -12,6 +12,32 @@
 
 #include "core/error/errors.h"
 
+// The tasks are coroutines on stacks of their own (ucontext). Under AddressSanitizer and
+// ThreadSanitizer every switch is announced, so that ASan knows which stack is in use (an
+// exception thrown on a task's stack is otherwise taken for a jump off the thread's stack, and
+// the stack-use-after-return fake frames of one task for another's) and TSan gives each task
+// its own shadow stack and orders the switches. The normal build has none of it.
+#if defined(__SANITIZE_ADDRESS__)
+#define TOF_ASAN_FIBERS 1
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define TOF_TSAN_FIBERS 1
+#endif
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TOF_ASAN_FIBERS 1
+#endif
+#if __has_feature(thread_sanitizer)
+#define TOF_TSAN_FIBERS 1
+#endif
+#endif
+#if defined(TOF_ASAN_FIBERS)
+#include <sanitizer/common_interface_defs.h>
+#endif
+#if defined(TOF_TSAN_FIBERS)
+#include <sanitizer/tsan_interface.h>
+#endif
+
 namespace tof::distributed {
 namespace {
 
@@ -24,6 +50,40 @@ constexpr size_t kStackBytes = size_t{1} << 20;
 
 /// Thrown inside the other tasks once one has failed: ends them at their next collective.
 struct Stopped {};
+
+/// What the sanitizers need to know of one side of a switch (nothing in the normal build).
+struct FiberState {
+#if defined(TOF_ASAN_FIBERS)
+  void* fakeStack = nullptr;     ///< ASan's fake frames of this side while the other runs
+  const void* bottom = nullptr;  ///< the stack this side runs on (the thread's, for the scheduler)
+  size_t size = 0;
+#endif
+#if defined(TOF_TSAN_FIBERS)
+  void* tsan = nullptr;  ///< TSan's context of this side
+#endif
+};
+
+// Both are inlined into the function that switches: TSan keeps a shadow stack of the calls of
+// each context, and a function of its own would enter on one context and return on the other.
+
+/// Called just before swapcontext from `from` to `to`. `leaving`: `from` ends with this switch
+/// (a task that returned).
+__attribute__((always_inline)) inline void beforeSwitch([[maybe_unused]] FiberState& from, [[maybe_unused]] FiberState& to, [[maybe_unused]] bool leaving) {
+#if defined(TOF_TSAN_FIBERS)
+  __tsan_switch_to_fiber(to.tsan, 0);  // 0: the switch orders what both sides did
+#endif
+#if defined(TOF_ASAN_FIBERS)
+  __sanitizer_start_switch_fiber(leaving ? nullptr : &from.fakeStack, to.bottom, to.size);
+#endif
+}
+
+/// Called first thing after a switch to `self` (`other`: the side it came from, whose stack
+/// ASan reports: the scheduler's is learnt this way).
+__attribute__((always_inline)) inline void afterSwitch([[maybe_unused]] FiberState& self, [[maybe_unused]] FiberState& other) {
+#if defined(TOF_ASAN_FIBERS)
+  __sanitizer_finish_switch_fiber(self.fakeStack, &other.bottom, &other.size);
+#endif
+}
 
 }  // namespace
 
@@ -41,16 +101,21 @@ struct CollectiveBatch::Slot {
   bool owner = true;   ///< its answer
   int level = -1;
   std::exception_ptr error;
+  FiberState fiber;
   Slot() = default;
   Slot(const Slot&) = delete;
   Slot& operator=(const Slot&) = delete;
   ~Slot() {
+#if defined(TOF_TSAN_FIBERS)
+    if (fiber.tsan) __tsan_destroy_fiber(fiber.tsan);
+#endif
     if (stack) munmap(stack, kStackBytes);
   }
 };
 
 struct CollectiveBatch::Scheduler {
   ucontext_t context{};  ///< where run() waits while a task runs
+  FiberState fiber;      ///< the thread that called run()
 };
 
 CollectiveBatch::CollectiveBatch(Communicator& world) : world_(world), mode_(gMode), scheduler_(std::make_unique<Scheduler>()) {}
@@ -117,7 +182,10 @@ bool CollectiveBatch::post(std::int64_t* data, size_t count, bool owned) {
   s.count = count;
   s.owned = owned;
   s.owner = true;
+  FiberState& scheduler = scheduler_->fiber;
+  beforeSwitch(s.fiber, scheduler, false);
   swapcontext(&s.context, &scheduler_->context);  // back when the round's collective is done
+  afterSwitch(s.fiber, scheduler);
   if (stopping_) throw Stopped{};
   return s.owner;
 }
@@ -125,6 +193,8 @@ bool CollectiveBatch::post(std::int64_t* data, size_t count, bool owned) {
 void CollectiveBatch::enter() {
   CollectiveBatch* self = tEntering;
   Slot& s = *self->slots_[static_cast<size_t>(self->current_)];
+  FiberState& scheduler = self->scheduler_->fiber;
+  afterSwitch(s.fiber, scheduler);  // the first switch to this task (no fake frames yet)
   try {
     s.fn();
   } catch (const Stopped&) {
@@ -132,7 +202,11 @@ void CollectiveBatch::enter() {
     s.error = std::current_exception();
   }
   s.done = true;
-}  // returns to the scheduler (uc_link)
+  // Back to the scheduler, never to return here. Not by returning (uc_link): under TSan the
+  // return from this function would then be taken from the scheduler's shadow stack.
+  beforeSwitch(s.fiber, scheduler, true);
+  setcontext(&self->scheduler_->context);
+}
 
 void CollectiveBatch::resume(size_t task) {
   Slot& s = *slots_[task];
@@ -148,12 +222,30 @@ void CollectiveBatch::resume(size_t task) {
     s.context.uc_stack.ss_size = kStackBytes;
     s.context.uc_link = &scheduler_->context;
     makecontext(&s.context, &CollectiveBatch::enter, 0);
+#if defined(TOF_ASAN_FIBERS)
+    s.fiber.bottom = s.stack;
+    s.fiber.size = kStackBytes;
+#endif
+#if defined(TOF_TSAN_FIBERS)
+    s.fiber.tsan = __tsan_create_fiber(0);
+#endif
     s.started = true;
   }
   current_ = static_cast<long>(task);
   tEntering = this;
+#if defined(TOF_TSAN_FIBERS)
+  scheduler_->fiber.tsan = __tsan_get_current_fiber();  // the thread that runs the batch
+#endif
+  beforeSwitch(scheduler_->fiber, s.fiber, false);
   swapcontext(&scheduler_->context, &s.context);  // until its next collective or its end
+  afterSwitch(scheduler_->fiber, s.fiber);
   current_ = -1;
+#if defined(TOF_TSAN_FIBERS)
+  if (s.done && s.fiber.tsan) {  // it has returned: its context is not needed again
+    __tsan_destroy_fiber(s.fiber.tsan);
+    s.fiber.tsan = nullptr;
+  }
+#endif
 }
 
 void CollectiveBatch::combine() {
