@@ -22,8 +22,9 @@ jobs=${SAN_JOBS:-2}
 # differently) and the Python runtime (python3 would need libasan preloaded to load our library).
 EXCLUDE='^(package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
 
-# The tests whose work runs on other threads (tests/core, tests/widgets, tests/app).
-TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export$|workbench_gui$)'
+# The tests whose work runs on other threads (tests/core, tests/widgets, tests/app); CollectiveBatch
+# and ShardedTraining also switch between ucontext tasks on one thread (annotated for TSan).
+TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|CollectiveBatch\.|ShardedTraining\.|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export_|workbench_gui_)'
 TSAN_TARGETS=(tof_core_tests tof_widget_classifier_comparison_test tof_widget_import_dialog_test tof_objects_export_tests tof_workbench_gui_tests)
 
 # The test preset's environment (sanitizer options and suppressions), exported for the build as
