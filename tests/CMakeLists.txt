@@ -64,6 +64,7 @@ add_executable(tof_core_tests
   core/features/frame_features_test.cpp
   core/features/object_mix_frames.cpp
   core/forest/pixel_forest_test.cpp
+  core/forest/pixel_predict_test.cpp
   core/forest/model_info_test.cpp
   core/distributed/collective_batch_test.cpp
   core/evaluation/metrics_test.cpp

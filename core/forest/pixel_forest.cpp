@@ -1,4 +1,5 @@
 #include "core/forest/pixel_forest.h"
+#include "core/forest/pixel_predict.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <ctime>
@@ -163,7 +165,19 @@ features::FeatureSpec predictionSpec(const PixelModel& model) {
   return spec;
 }
 
+PredictSettings PredictSettings::fromEnvironment() {
+  PredictSettings s;
+  const char* c = std::getenv("TOF_PREDICT_COARSE_TO_FINE");
+  s.coarseToFine = c && std::string(c) == "1";
+  return s;
+}
+
 PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff) {
+  static const PredictSettings fromEnvironment = PredictSettings::fromEnvironment();
+  return predictFrame(m, ff, fromEnvironment);
+}
+
+PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff, const PredictSettings& settings, int* walks) {
   const int C = m.classCount(), W = ff.width(), H = ff.height(), step = m.spec.subsampling;
   if (static_cast<int>(m.functions.size()) != m.forest.featureCount())
     throw InvalidArgumentError("the model's node functions do not match its forest");
@@ -174,54 +188,93 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
   out.entropy.create(H, W, CV_32FC1);
   std::vector<std::uint16_t> ids;
   for (const ClassInfo& c : m.classes.classes()) ids.push_back(c.id);
-  std::atomic<int> classified{0};
-  const int gh = (H + step - 1) / step;
-  tbb::parallel_for(tbb::blocked_range<int>(0, gh, 2), [&](const tbb::blocked_range<int>& rows) {
-    int n = 0;
-    std::vector<float> post(static_cast<size_t>(C));
-    std::vector<int> evaluatedAt(m.functions.size(), -1);  // pixel index each function's value is for
-    std::vector<float> value(m.functions.size());
-    for (int gy = rows.begin(); gy != rows.end(); ++gy) {
-      const int y = gy * step;
-      for (int yy = y; yy < std::min(H, y + step); ++yy) {
-        out.posterior.row(yy).setTo(0);
-        out.label.row(yy).setTo(0);
-        out.entropy.row(yy).setTo(NAN);
+  std::atomic<int> classified{0}, walked{0};
+  const int gh = (H + step - 1) / step, gw = (W + step - 1) / step;
+  const bool coarse = settings.coarseToFine;
+  // The grid pixel speaks for its cell; cell pixels without depth stay unclassified.
+  const auto fillCell = [&](int x, int y, const float* post, std::uint16_t id, float entropy) {
+    for (int yy = y; yy < std::min(H, y + step); ++yy)
+      for (int xx = x; xx < std::min(W, x + step); ++xx) {
+        if (!std::isfinite(ff.points.at<cv::Vec3f>(yy, xx)[2])) continue;
+        std::copy_n(post, C, out.posterior.ptr<float>(yy) + static_cast<size_t>(C) * xx);
+        out.label.at<std::uint16_t>(yy, xx) = id;
+        out.entropy.at<float>(yy, xx) = entropy;
       }
-      for (int x = 0; x < W; x += step) {
-        if (!std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2])) continue;
-        std::fill(post.begin(), post.end(), 0.0f);
-        // A pixel's paths through different trees often test the same node function (training
-        // picks the strongest ones again): each is evaluated once per pixel.
-        const int id = y * W + x;
-        m.forest.accumulatePosterior(
-            [&](int k) {
-              const auto i = static_cast<size_t>(k);
-              if (evaluatedAt[i] != id) evaluatedAt[i] = id, value[i] = features::evaluate(m.functions[i], ff, x, y);
-              return value[i];
-            },
-            post.data());
-        int best = 0;
-        float entropy = 0;
-        for (int c = 0; c < C; ++c) {
-          if (post[static_cast<size_t>(c)] > post[static_cast<size_t>(best)]) best = c;
-          const float p = post[static_cast<size_t>(c)];
-          if (p > 0) entropy -= p * std::log2(p);
-        }
-        ++n;
-        // The grid pixel speaks for its cell; cell pixels without depth stay unclassified.
-        for (int yy = y; yy < std::min(H, y + step); ++yy)
-          for (int xx = x; xx < std::min(W, x + step); ++xx) {
-            if (!std::isfinite(ff.points.at<cv::Vec3f>(yy, xx)[2])) continue;
-            std::copy(post.begin(), post.end(), out.posterior.ptr<float>(yy) + static_cast<size_t>(C) * xx);
-            out.label.at<std::uint16_t>(yy, xx) = ids[static_cast<size_t>(best)];
-            out.entropy.at<float>(yy, xx) = entropy;
+  };
+  // The walk of the grid pixels of grid rows `rows` that `walkHere(gx, gy)` names (pass 0: the
+  // rows are cleared first) or, coarse-to-fine's second pass, that their coarse neighbours do not
+  // decide.
+  const auto pass = [&](int which, int rowStep) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, (gh + rowStep - 1) / rowStep, 2), [&](const tbb::blocked_range<int>& rows) {
+      int n = 0, w = 0;
+      std::vector<float> post(static_cast<size_t>(C));
+      std::vector<int> evaluatedAt(m.functions.size(), -1);  // pixel index each function's value is for
+      std::vector<float> value(m.functions.size());
+      for (int r = rows.begin(); r != rows.end(); ++r) {
+        const int gy = r * rowStep, y = gy * step;
+        if (which == 0)
+          for (int yy = y; yy < std::min(H, y + step); ++yy) {
+            out.posterior.row(yy).setTo(0);
+            out.label.row(yy).setTo(0);
+            out.entropy.row(yy).setTo(NAN);
           }
+        for (int gx = 0; gx < gw; ++gx) {
+          const int x = gx * step;
+          const bool isCoarse = gx % 2 == 0 && gy % 2 == 0;
+          if (coarse && which == 0 && !isCoarse) continue;
+          if (coarse && which == 1 && isCoarse) continue;
+          if (!std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2])) continue;
+          ++n;
+          if (coarse && which == 1) {
+            // The coarse pixels around it: left and right, above and below, or the four diagonals.
+            std::uint16_t agreed = 0;
+            int fromX = -1, fromY = -1;
+            bool same = true;
+            for (int dy = -(gy % 2); dy <= gy % 2 && same; dy += 2)
+              for (int dx = -(gx % 2); dx <= gx % 2 && same; dx += 2) {
+                const int cx = gx + dx, cy = gy + dy;
+                if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
+                const std::uint16_t l = out.label.at<std::uint16_t>(cy * step, cx * step);
+                if (l == 0 || (agreed != 0 && l != agreed)) same = false;
+                if (agreed == 0) fromX = cx * step, fromY = cy * step;
+                agreed = l;
+              }
+            if (same && agreed != 0) {
+              fillCell(x, y, out.posterior.ptr<float>(fromY) + static_cast<size_t>(C) * fromX, agreed, out.entropy.at<float>(fromY, fromX));
+              continue;
+            }
+          }
+          std::fill(post.begin(), post.end(), 0.0f);
+          // A pixel's paths through different trees often test the same node function (training
+          // picks the strongest ones again): each is evaluated once per pixel.
+          const int id = y * W + x;
+          m.forest.accumulatePosterior(
+              [&](int k) {
+                const auto i = static_cast<size_t>(k);
+                if (evaluatedAt[i] != id) evaluatedAt[i] = id, value[i] = features::evaluate(m.functions[i], ff, x, y);
+                return value[i];
+              },
+              post.data());
+          ++w;
+          int best = 0;
+          float entropy = 0;
+          for (int c = 0; c < C; ++c) {
+            if (post[static_cast<size_t>(c)] > post[static_cast<size_t>(best)]) best = c;
+            const float p = post[static_cast<size_t>(c)];
+            if (p > 0) entropy -= p * std::log2(p);
+          }
+          fillCell(x, y, post.data(), ids[static_cast<size_t>(best)], entropy);
+        }
       }
-    }
-    classified += n;
-  });
+      classified += n;
+      walked += w;
+    });
+  };
+  // Pass 0 clears every row (and walks all its grid pixels, or coarse-to-fine the coarse ones).
+  pass(0, 1);
+  if (coarse) pass(1, 1);
   out.classified = classified;
+  if (walks) *walks = walked;
   return out;
 }
 

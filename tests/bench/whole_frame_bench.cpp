@@ -22,6 +22,7 @@
 #include <ctime>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@
 #include "core/features/frame_features.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
+#include "core/forest/pixel_predict.h"
 #include "core/geometry/fpfh.h"
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/surface.h"
@@ -70,6 +72,22 @@ std::uint64_t fnv(std::uint64_t h, const void* data, size_t bytes) {
 std::uint64_t digestOf(const cv::Mat& m, std::uint64_t h = 1469598103934665603ull) {
   for (int y = 0; y < m.rows; ++y) h = fnv(h, m.ptr(y), m.cols * m.elemSize());
   return h;
+}
+
+/// Class-average accuracy of a prediction's labels against the frame's ground truth, over the
+/// labelled pixels of the subsampling grid.
+double classAverage(const cv::Mat& label, const cv::Mat& truth, int s) {
+  std::map<int, std::pair<long, long>> perClass;  // right, all
+  for (int y = 0; y < truth.rows; y += s)
+    for (int x = 0; x < truth.cols; x += s) {
+      const int t = truth.at<std::uint16_t>(y, x), l = label.at<std::uint16_t>(y, x);
+      if (t == 0 || l == 0) continue;
+      perClass[t].first += l == t;
+      ++perClass[t].second;
+    }
+  double sum = 0;
+  for (const auto& [c, n] : perClass) sum += static_cast<double>(n.first) / static_cast<double>(n.second);
+  return perClass.empty() ? 0 : sum / static_cast<double>(perClass.size());
 }
 
 }  // namespace
@@ -201,6 +219,23 @@ int main(int argc, char** argv) {
   std::printf("  every one of the model's %zu functions at the %zu grid pixels (the feature matrix): %.2f ms\n", model.functions.size(),
               grid.size(), tFeatures);
   std::printf("  one evaluation by kind (the feature matrix's time / evaluations): %s\n", byKind.c_str());
+  {
+    // The coarse-to-fine walk (tof::forest::PredictSettings), against the full grid in the same run.
+    int walksFull = 0, walksCoarse = 0;
+    tof::forest::PixelPrediction full, coarse;
+    const double tFull = medianMs(repeats, [&] { full = tof::forest::predictFrame(model, ff, {}, &walksFull); });
+    const double tCoarse = medianMs(repeats, [&] { coarse = tof::forest::predictFrame(model, ff, {true}, &walksCoarse); });
+    long differ = 0, valid = 0;
+    for (int y = 0; y < ff.height(); y += spec.subsampling)
+      for (int x = 0; x < ff.width(); x += spec.subsampling) {
+        const auto a = full.label.at<std::uint16_t>(y, x), b = coarse.label.at<std::uint16_t>(y, x);
+        valid += a != 0, differ += a != b;
+      }
+    std::printf("  forest coarse-to-fine: every grid pixel %.2f ms (%d walks), coarse-to-fine %.2f ms (%d walks, %ld of %ld grid labels "
+                "differ); class-average accuracy against the frame's ground truth %.4f / %.4f\n",
+                tFull, walksFull, tCoarse, walksCoarse, differ, valid, classAverage(full.label, frame.groundTruth, spec.subsampling),
+                classAverage(coarse.label, frame.groundTruth, spec.subsampling));
+  }
   std::printf("  digests: features %016llx, posterior %016llx, labels %016llx, entropy %016llx, classified %d\n",
               static_cast<unsigned long long>(digestOf(fm)), static_cast<unsigned long long>(digestOf(pred.posterior)),
               static_cast<unsigned long long>(digestOf(pred.label)), static_cast<unsigned long long>(digestOf(pred.entropy)),

@@ -1,0 +1,24 @@
+#pragma once
+// How predictFrame (pixel_forest.h) walks a frame's grid.
+#include "core/forest/pixel_forest.h"
+
+namespace tof::forest {
+
+struct PredictSettings {
+  /// The coarse-to-fine walk (docs/forest.md, 2026-12-24): the forest at every 2nd grid pixel in
+  /// x and y first; a grid pixel between coarse pixels (two, or four diagonally) that all have the
+  /// same label takes that label, and the first of them's posterior and entropy, without a walk;
+  /// the others are walked. About a third of the walks on table-top frames; not on by default
+  /// (the accuracy rule of issue 19 decides). Every walked pixel's posterior is the full walk's.
+  bool coarseToFine = false;
+
+  /// The settings predictFrame(model, frame) uses: coarseToFine when the environment variable
+  /// TOF_PREDICT_COARSE_TO_FINE is 1 (to measure it through tofcli's experiments), else the defaults.
+  static PredictSettings fromEnvironment();
+};
+
+/// predictFrame with explicit settings; `walks` (if given) gets the number of grid pixels walked.
+PixelPrediction predictFrame(const PixelModel& model, const features::FrameFeatures& frame, const PredictSettings& settings,
+                             int* walks = nullptr);
+
+}  // namespace tof::forest
