@@ -20,6 +20,7 @@
 
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/unique_fd.h"
 
 namespace tof {
 namespace fs = std::filesystem;
@@ -203,15 +204,7 @@ JournalContents readJournal(const std::string& path, std::vector<std::uint64_t>*
   }
 }
 
-struct Fd {
-  int fd = -1;
-  explicit Fd(int f) : fd(f) {}
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-};
+using Fd = UniqueFd;
 
 std::shared_ptr<Fd> openForAppend(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);

@@ -10,28 +10,19 @@
 #include <vector>
 
 #include "core/error/errors.h"
+#include "core/serial/unique_fd.h"
 
 namespace fs = std::filesystem;
 
 namespace tof {
 namespace {
 
-struct Fd {
-  int fd = -1;
-  explicit Fd(int f) : fd(f) {}
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-};
-
 std::string errnoText() { return std::strerror(errno); }
 
 void copyFile(const fs::path& from, const fs::path& to, std::vector<char>& buffer) {
-  const Fd in(::open(from.c_str(), O_RDONLY | O_CLOEXEC));
+  const UniqueFd in(::open(from.c_str(), O_RDONLY | O_CLOEXEC));
   if (in.fd < 0) throw BadInputError(from.string(), "cannot be read: " + errnoText());
-  Fd out(::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+  UniqueFd out(::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
   if (out.fd < 0) throw WriteError(to.string(), "cannot create file: " + errnoText());
   for (;;) {
     const ssize_t n = ::read(in.fd, buffer.data(), buffer.size());

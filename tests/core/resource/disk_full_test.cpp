@@ -464,12 +464,7 @@ TEST(DiskFull, LabelJournalCheckpointKeepsEveryRecordOnAFullTmpfs) { runDiskFull
 // sibling folder) is removed, the project copied is as it was, and the message names the copy.
 Scenario saveAs() {
   Scenario s;
-  s.prepare = [](const fs::path& root) {
-    const Project p = testProject(root);
-    saveProject(p);
-    saveLabels(p, "rec", 3, noiseLabels(1));
-    saveLabels(p, "rec", 4, noiseLabels(2));
-  };
+  s.prepare = labelSave().prepare;  // a project with two frames' labels of about 160 KB each
   s.act = [](const fs::path& root) { saveProjectAs(testProject(root), (root / "copy").string(), "the copy"); };
   s.named = [](const fs::path& root) { return (root / "copy").string(); };
   s.limit = 16384;  // the label PNGs are about 160 KB
