@@ -82,20 +82,15 @@ struct TestRecording {
 
 /// Every named recording: what each test opened before the fixture, with the same settings.
 inline std::vector<TestRecording> testRecordings() {
-  auto mix = [](int frames, std::uint64_t seed) {
+  auto scene = [](synth::SceneKind kind, int frames, std::uint64_t seed) {
     synth::SynthSettings s;
-    s.kind = synth::SceneKind::ObjectMix;
+    s.kind = kind;
     s.frames = frames;
     s.seed = seed;
     return s;
   };
-  auto views = [](int frames, std::uint64_t seed) {
-    synth::SynthSettings s;
-    s.kind = synth::SceneKind::ObjectViews;
-    s.frames = frames;
-    s.seed = seed;
-    return s;
-  };
+  auto mix = [&](int frames, std::uint64_t seed) { return scene(synth::SceneKind::ObjectMix, frames, seed); };
+  auto views = [&](int frames, std::uint64_t seed) { return scene(synth::SceneKind::ObjectViews, frames, seed); };
   const synth::SynthSettings learn = objectTrackSettings(5, kLearnTrackLearnFrames);
   return {
       {"mix-2", mix(2, 1)},                  // project_folder_gui, label_journal_gui
@@ -104,10 +99,7 @@ inline std::vector<TestRecording> testRecordings() {
       {"mix-4-seed21", mix(4, 21)},          // objects_workspace: the recording shown
       {"views-28-seed4", views(28, 4), true},  // objects_workspace: its model's views
       {"views-14-seed4", views(14, 4), true},  // objects_export
-      {"track-16-seed8", [] {                // objects_workspace: tracked and exported
-         synth::SynthSettings s = objectTrackSettings(8, 16);
-         return s;
-       }()},
+      {"track-16-seed8", objectTrackSettings(8, 16)},  // objects_workspace: tracked and exported
       {"big-mix-3-seed12", mix(3, 12), false, true},  // workbench_gui: 640x480 ToF, 1280x960 colour
       {"learn-track-shown", learn},  // objects_learn_track: recording A and B
       {"learn-track-again", objectTrackSettings(seedWithTheSameObjectsSwapped(learn, 100), kLearnTrackTrackFrames)},

@@ -48,11 +48,19 @@ QImage halfOf(const QImage& image) {
   return half;
 }
 
-/// Levels 1, 2, ... of `image`'s pyramid, down to about 16 pixels a side.
+/// How many levels the pyramid of a `width` x `height` image has: halved (odd sides rounded up)
+/// while the smaller side is at least 32, down to about 16 pixels a side.
+int levelCount(int width, int height) {
+  int n = 0;
+  for (; std::min(width, height) >= 32; width = (width + 1) / 2, height = (height + 1) / 2) ++n;
+  return n;
+}
+
+/// Levels 1, 2, ... of `image`'s pyramid (levelCount of them).
 std::vector<QImage> makeLevels(const QImage& image) {
   std::vector<QImage> levels;
   const QImage* last = &image;
-  while (std::min(last->width(), last->height()) >= 32) {
+  for (int n = levelCount(image.width(), image.height()); n > 0; --n) {
     levels.push_back(halfOf(*last));
     last = &levels.back();
   }
@@ -110,9 +118,7 @@ int FrameImageView::levelForZoom() const {
   const double s = baseScale() * zoom_ * devicePixelRatioF();
   int k = 0;
   for (double f = s; f <= 0.5 + 1e-9; f *= 2) ++k;
-  int available = 0;  // as makeLevels makes them
-  for (int w = image_.width(), h = image_.height(); std::min(w, h) >= 32; w = (w + 1) / 2, h = (h + 1) / 2) ++available;
-  return std::min(k, available);
+  return std::min(k, levelCount(image_.width(), image_.height()));
 }
 
 void FrameImageView::ensurePyramid() {

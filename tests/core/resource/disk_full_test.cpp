@@ -403,17 +403,21 @@ void expectJournalHolds(const std::string& path, const std::vector<std::uint16_t
   for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(c.edits[i].runs.front().value, values[i]);
 }
 
+// Before the disk fills: the project, and its journal open with an edit of `runs[i]` runs of
+// class i + 1 for each i, on the disk.
+void openJournalHolding(OpenJournal& open, const fs::path& root, const std::vector<int>& runs) {
+  saveProject(testProject(root));
+  open.journal = std::make_unique<LabelJournal>(journalFile(root));
+  for (size_t i = 0; i < runs.size(); ++i) open.journal->append(journalEdit(runs[i], static_cast<std::uint16_t>(i + 1)));
+  open.journal->sync();
+}
+
 // A stroke's record that meets the full disk: append throws, the journal file keeps exactly the
 // records before it (a half record is cut off again), and the journal goes on counting from them.
 Scenario journalAppend() {
   auto open = std::make_shared<OpenJournal>();
   Scenario s;
-  s.prepare = [open](const fs::path& root) {
-    saveProject(testProject(root));
-    open->journal = std::make_unique<LabelJournal>(journalFile(root));
-    for (std::uint16_t v = 1; v <= 3; ++v) open->journal->append(journalEdit(40, v));
-    open->journal->sync();
-  };
+  s.prepare = [open](const fs::path& root) { openJournalHolding(*open, root, {40, 40, 40}); };
   // 2,000 runs: a 20 KB record, past the 4 KiB file size limit and the 16 KiB left on the tmpfs
   s.act = [open](const fs::path&) { open->journal->append(journalEdit(2000, 2)); };
   s.named = [](const fs::path& root) { return journalFile(root); };
@@ -436,13 +440,7 @@ TEST(DiskFull, LabelJournalAppendKeepsTheRecordsBeforeOnAFullTmpfs) { runDiskFul
 Scenario journalCheckpoint() {
   auto open = std::make_shared<OpenJournal>();
   Scenario s;
-  s.prepare = [open](const fs::path& root) {
-    saveProject(testProject(root));
-    open->journal = std::make_unique<LabelJournal>(journalFile(root));
-    open->journal->append(journalEdit(40, 1));
-    for (std::uint16_t v = 2; v <= 3; ++v) open->journal->append(journalEdit(2000, v));  // 20 KB each
-    open->journal->sync();
-  };
+  s.prepare = [open](const fs::path& root) { openJournalHolding(*open, root, {40, 2000, 2000}); };  // 20 KB each after the first
   // what is kept (two 20 KB records) is rewritten into a new file: past the limit or the space left
   s.act = [open](const fs::path&) { open->journal->checkpoint(1); };
   s.named = [](const fs::path& root) { return journalFile(root); };
