@@ -451,7 +451,7 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--object-model", o->objectModel, "tracking: an object model (tofcli objects train) to time recognition with (empty: none)");
   cmd->add_option("--large-frames", o->largeFrames,
                   "large-geometry and predict: the large-frame choice timed beside today's evaluation (parts as tofcli train "
-                  "--large-frames: on, surface[=M],fpfh[=M],fpfh-sites[=M],grid)")
+                  "--large-frames: on, surface[=M],fpfh[=M],fpfh-sites[=M],grid,coarse)")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->callback([o] {

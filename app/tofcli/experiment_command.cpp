@@ -41,7 +41,7 @@ void registerExperiment(CLI::App& app) {
   cmd->add_option("--bins", o->s.forest.histogramBins, "Quantile bins per node function for the histogram search (2..256)")
       ->capture_default_str();
   cmd->add_option("--large-frames", o->largeFrames,
-                  "real: geometry on large frames: on (default), off, or parts surface[=M],fpfh[=M],fpfh-sites[=M],grid (see tofcli train --help)");
+                  "real: geometry on large frames: on (default), off, or parts surface[=M],fpfh[=M],fpfh-sites[=M],grid,coarse (see tofcli train --help)");
   cmd->add_flag("--no-scale-test", o->noScale, "Skip the scale test");
   cmd->add_flag("--quick", o->quick, "A small run: 112 views, 8 mix frames, two configurations, small forests");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");

@@ -43,12 +43,13 @@ struct SettingsOptions {
     cmd->add_option("--subsampling", subsampling, "Classify every n-th pixel in both directions (default 2)");
     cmd->add_option("--neighbourhood", neighbourhood, "Surface neighbourhood: exact (sphere) or integral-image (fast)");
     cmd->add_option("--large-frames", largeFrames,
-                    "Geometry on frames of more than 50000 pixels (Kinect and larger): on (default: surface=0.01,fpfh-sites=0.01,grid), off "
+                    "Geometry on frames of more than 50000 pixels (Kinect and larger): on (default: surface=0.01,fpfh-sites=0.01,grid,coarse), off "
                     "(every pixel, the exact sphere, as models before 2026-12-16), or parts: surface[=M] (the sphere's window "
                     "read on a lattice of M metres, 0.01), fpfh[=M] (FPFH's neighbours from a lattice of M metres, 0.01: "
                     "about 14x faster, less accurate on depth features), fpfh-sites[=M] (FPFH's SPFHs only at the points "
                     "of a lattice of M metres, each from every grid neighbour, 0.01), grid (surface and shape queries on the classified "
-                    "grid only)");
+                    "grid only), coarse (the forest at every 2nd grid pixel first; a pixel between coarse pixels of one label "
+                    "takes it without a walk: about a third of the walks)");
     cmd->add_option("--seed", seed, forest ? "Seed of the pool and the forest (default 1)" : "Seed of the pool (default 1)");
     if (forest) {
       cmd->add_flag("--no-balance", noBalance, "Do not weight pixels by inverse class frequency");

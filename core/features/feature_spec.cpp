@@ -95,7 +95,7 @@ LargeFrameGeometry largeFramesFromParts(const std::string& parts) {
     lf.abovePixels = 0;
     return lf;
   }
-  lf.surfaceSpacing = 0, lf.fpfhSpacing = 0, lf.fpfhSpfhSites = false, lf.depthOnGrid = false;
+  lf.surfaceSpacing = 0, lf.fpfhSpacing = 0, lf.fpfhSpfhSites = false, lf.depthOnGrid = false, lf.coarseToFine = false;
   std::stringstream list(parts);
   std::string part;
   bool any = false;
@@ -117,9 +117,11 @@ LargeFrameGeometry largeFramesFromParts(const std::string& parts) {
       lf.fpfhSpfhSites = name == "fpfh-sites";
     } else if (name == "grid" && eq == std::string::npos) {
       lf.depthOnGrid = true;
+    } else if (name == "coarse" && eq == std::string::npos) {
+      lf.coarseToFine = true;
     } else {
       throw InvalidArgumentError("unknown large-frame part '" + part +
-                                 "': write off, on, or a comma list of surface[=METRES], fpfh[=METRES], fpfh-sites[=METRES] and grid");
+                                 "': write off, on, or a comma list of surface[=METRES], fpfh[=METRES], fpfh-sites[=METRES], grid and coarse");
     }
     any = true;
   }
@@ -134,6 +136,7 @@ std::string largeFrameParts(const LargeFrameGeometry& lf) {
   if (lf.surfaceSpacing > 0) s << "surface=" << lf.surfaceSpacing, sep = ",";
   if (lf.fpfhSpacing > 0) s << sep << (lf.fpfhSpfhSites ? "fpfh-sites=" : "fpfh=") << lf.fpfhSpacing, sep = ",";
   if (lf.depthOnGrid) s << sep << "grid", sep = ",";
+  if (lf.coarseToFine) s << sep << "coarse", sep = ",";
   const std::string out = s.str();
   return out.empty() ? "off" : out;
 }

@@ -63,6 +63,11 @@ struct LargeFrameGeometry {
   /// Surface geometry only on the classified (subsampling) grid, whose nearest point the shape
   /// queries read; false: every pixel, the queries searching the full-resolution cloud.
   bool depthOnGrid = true;
+  /// The forest's coarse-to-fine walk on these frames (forest::PredictSettings::coarseToFine:
+  /// every 2nd grid pixel first, the pixels between coarse pixels of one label take it without a
+  /// walk; part `coarse`). Not a feature: the frame's features are the same. Model files without
+  /// the field read as false, so that they predict as they did.
+  bool coarseToFine = true;
 
   bool appliesTo(int width, int height) const {
     return abovePixels > 0 && static_cast<long>(width) * static_cast<long>(height) > abovePixels;
@@ -70,18 +75,18 @@ struct LargeFrameGeometry {
   bool operator==(const LargeFrameGeometry& o) const {
     return abovePixels == o.abovePixels && surfaceSpacing == o.surfaceSpacing && fpfhSpacing == o.fpfhSpacing &&
            fpfhSpfhSites == o.fpfhSpfhSites &&
-           depthOnGrid == o.depthOnGrid;
+           depthOnGrid == o.depthOnGrid && coarseToFine == o.coarseToFine;
   }
 };
 
 /// A large-frame choice from its parts, as users write it (`tofcli train --large-frames`):
 /// "off"; "on" (the default choice above); or a comma list of "surface[=METRES]",
-/// "fpfh[=METRES]", "fpfh-sites[=METRES]" and "grid" (only those parts, spacings kSurfaceLatticeSpacing and
+/// "fpfh[=METRES]", "fpfh-sites[=METRES]", "grid" and "coarse" (only those parts, spacings kSurfaceLatticeSpacing and
 /// kFpfhLatticeSpacing unless given; a part not named is evaluated as on small frames), e.g.
 /// "surface,grid,fpfh=0.02". On above kLargeFrameAbovePixels. InvalidArgumentError naming the
 /// part otherwise.
 LargeFrameGeometry largeFramesFromParts(const std::string& parts);
-/// The inverse: "off", or the parts with their spacings ("surface=0.01,fpfh-sites=0.01,grid").
+/// The inverse: "off", or the parts with their spacings ("surface=0.01,fpfh-sites=0.01,grid,coarse").
 std::string largeFrameParts(const LargeFrameGeometry& lf);
 
 struct FeatureSpec {

@@ -39,7 +39,8 @@ std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const st
       << ", FPFH neighbours "
       << (lf.fpfhSpacing > 0 ? std::string(lf.fpfhSpfhSites ? "summed over SPFHs on a " : "from a ") + std::to_string(lf.fpfhSpacing) + " m lattice"
                              : "from the classified grid")
-      << ", surface and shape queries " << (lf.depthOnGrid ? "on the classified grid" : "on every pixel") << "\n";
+      << ", surface and shape queries " << (lf.depthOnGrid ? "on the classified grid" : "on every pixel") << ", the forest at "
+      << (lf.coarseToFine ? "every 2nd grid pixel first, coarse to fine" : "every grid pixel") << "\n";
   o
     << "- preprocessing: amplitude " << (m.preprocess.amplitudeFilter ? ">= " + std::to_string(static_cast<int>(m.preprocess.minAmplitude)) : "off")
     << ", median " << (m.preprocess.medianFilter ? std::to_string(m.preprocess.medianSize) + "x" + std::to_string(m.preprocess.medianSize) : "off")

@@ -81,7 +81,8 @@ json specToJson(const features::FeatureSpec& s) {
           {"fpfhRadius", s.fpfhRadius}, {"subsampling", s.subsampling}, {"poolSize", s.poolSize},
           {"seed", s.seed}, {"textureCamera", s.textureCamera},
           {"largeFrames", {{"abovePixels", s.largeFrames.abovePixels}, {"surfaceSpacing", s.largeFrames.surfaceSpacing},
-                           {"fpfhSpacing", s.largeFrames.fpfhSpacing}, {"fpfhSpfhSites", s.largeFrames.fpfhSpfhSites}, {"depthOnGrid", s.largeFrames.depthOnGrid}}}};
+                           {"fpfhSpacing", s.largeFrames.fpfhSpacing}, {"fpfhSpfhSites", s.largeFrames.fpfhSpfhSites}, {"depthOnGrid", s.largeFrames.depthOnGrid},
+                           {"coarseToFine", s.largeFrames.coarseToFine}}}};
 }
 
 // Readers fill `out` from whatever fields are present (settings files may leave any out; model
@@ -126,12 +127,14 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
   if (j.contains("largeFrames")) {
     const json& lf = j["largeFrames"];
     // Written before fpfh-sites (2026-12-23): FPFH from the grid, or the lattice as search surface.
-    s.largeFrames.fpfhSpacing = 0, s.largeFrames.fpfhSpfhSites = false;
+    // Written before the coarse-to-fine walk (2026-12-24): every grid pixel walked.
+    s.largeFrames.fpfhSpacing = 0, s.largeFrames.fpfhSpfhSites = false, s.largeFrames.coarseToFine = false;
     readIf(lf, "abovePixels", s.largeFrames.abovePixels, path);
     readIf(lf, "surfaceSpacing", s.largeFrames.surfaceSpacing, path);
     readIf(lf, "fpfhSpacing", s.largeFrames.fpfhSpacing, path);
     readIf(lf, "fpfhSpfhSites", s.largeFrames.fpfhSpfhSites, path);
     readIf(lf, "depthOnGrid", s.largeFrames.depthOnGrid, path);
+    readIf(lf, "coarseToFine", s.largeFrames.coarseToFine, path);
   }
 }
 

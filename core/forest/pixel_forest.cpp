@@ -165,16 +165,15 @@ features::FeatureSpec predictionSpec(const PixelModel& model) {
   return spec;
 }
 
-PredictSettings PredictSettings::fromEnvironment() {
+PredictSettings PredictSettings::of(const PixelModel& model, int width, int height) {
   PredictSettings s;
-  const char* c = std::getenv("TOF_PREDICT_COARSE_TO_FINE");
-  s.coarseToFine = c && std::string(c) == "1";
+  const features::LargeFrameGeometry& lf = model.spec.largeFrames;
+  s.coarseToFine = lf.coarseToFine && lf.appliesTo(width, height);
   return s;
 }
 
 PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff) {
-  static const PredictSettings fromEnvironment = PredictSettings::fromEnvironment();
-  return predictFrame(m, ff, fromEnvironment);
+  return predictFrame(m, ff, PredictSettings::of(m, ff.width(), ff.height()));
 }
 
 PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures& ff, const PredictSettings& settings, int* walks) {

@@ -84,7 +84,9 @@ evaluation::ConfusionMatrix confusionOn(const PixelModel& model, const std::vect
 features::FeatureSpec predictionSpec(const PixelModel& model);
 
 /// Posterior at every grid pixel with valid depth; other pixels of the grid's cells take the
-/// value of the cell's grid pixel (so the output has the ToF resolution). All cores.
+/// value of the cell's grid pixel (so the output has the ToF resolution). On a large frame a
+/// model of the default large-frame choice walks the grid coarse to fine (pixel_predict.h). All
+/// cores.
 PixelPrediction predictFrame(const PixelModel& model, const features::FrameFeatures& frame);
 
 }  // namespace tof::forest

@@ -18,6 +18,7 @@
 #include "core/features/frame_features.h"
 #include "core/forest/model_file.h"
 #include "core/forest/pixel_forest.h"
+#include "core/forest/pixel_predict.h"
 #include "core/geometry/fpfh.h"
 #include "core/synth/generator.h"
 #include "core/synth/synthetic_rig.h"
@@ -365,6 +366,29 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
     EXPECT_FALSE(w.spec.largeFrames.fpfhSpfhSites);
     EXPECT_DOUBLE_EQ(w.spec.largeFrames.fpfhSpacing, 0.02);
   }
+  // The walk: a new model walks a large frame coarse to fine; a file of 2026-12-23 (largeFrames
+  // without coarseToFine) every grid pixel, as it did.
+  ASSERT_TRUE(back.spec.largeFrames.coarseToFine);
+  {
+    const FrameFeatures large = analyticFeatures(spec, 320, 240, 3);
+    int walksFull = 0, walksCoarse = 0;
+    const auto full = forest::predictFrame(back, large, {}, &walksFull);
+    const auto coarse = forest::predictFrame(back, large, {true}, &walksCoarse);
+    ASSERT_LT(walksCoarse, walksFull);
+    EXPECT_TRUE(sameMat(forest::predictFrame(back, large).posterior, coarse.posterior));
+    nlohmann::json before = nlohmann::json::parse(test::fileBytes(path));
+    before["content"]["features"]["largeFrames"].erase("coarseToFine");
+    before["digest"] = detail::contentDigest(before["content"]);
+    const std::string beforePath = dir.str("before-coarse.tofforest");
+    std::ofstream(beforePath) << before.dump();
+    const forest::PixelModel b = forest::readPixelModel(beforePath);
+    EXPECT_FALSE(b.spec.largeFrames.coarseToFine);
+    EXPECT_TRUE(sameMat(forest::predictFrame(b, large).posterior, full.posterior));
+    // A small frame (176x144, under abovePixels) is walked at every grid pixel by either model.
+    const FrameFeatures sr = analyticFeatures(spec, 176, 144, 3);
+    ASSERT_FALSE(sr.largeFrame);
+    EXPECT_TRUE(sameMat(forest::predictFrame(back, sr).posterior, forest::predictFrame(back, sr, {}).posterior));
+  }
   // The same file as an old one: no largeFrames field (and the digest of that content).
   nlohmann::json doc = nlohmann::json::parse(test::fileBytes(path));
   ASSERT_TRUE(doc["content"]["features"].contains("largeFrames"));
@@ -389,8 +413,10 @@ TEST(LargeFrames, UsersNameTheChoiceByItsPartsAndBadPartsAreRefusedByName) {
   const LargeFrameGeometry on = features::largeFramesFromParts("on");
   EXPECT_EQ(on.abovePixels, features::kLargeFrameAbovePixels);
   EXPECT_TRUE(on == LargeFrameGeometry{});  // new specs have the choice on
-  EXPECT_TRUE(on.surfaceSpacing > 0 && on.fpfhSpacing > 0 && on.fpfhSpfhSites && on.depthOnGrid);
-  EXPECT_EQ(features::largeFrameParts(on), "surface=0.01,fpfh-sites=0.01,grid");
+  EXPECT_TRUE(on.surfaceSpacing > 0 && on.fpfhSpacing > 0 && on.fpfhSpfhSites && on.depthOnGrid && on.coarseToFine);
+  EXPECT_EQ(features::largeFrameParts(on), "surface=0.01,fpfh-sites=0.01,grid,coarse");
+  EXPECT_TRUE(features::largeFramesFromParts("coarse").coarseToFine);
+  EXPECT_EQ(features::largeFrameParts(features::largeFramesFromParts("grid,coarse")), "grid,coarse");
   EXPECT_DOUBLE_EQ(features::largeFramesFromParts("fpfh").fpfhSpacing, features::kFpfhLatticeSpacing);
   const LargeFrameGeometry some = features::largeFramesFromParts("surface=0.02,grid");
   EXPECT_DOUBLE_EQ(some.surfaceSpacing, 0.02);
@@ -402,9 +428,10 @@ TEST(LargeFrames, UsersNameTheChoiceByItsPartsAndBadPartsAreRefusedByName) {
   EXPECT_TRUE(sites.fpfhSpfhSites);
   EXPECT_DOUBLE_EQ(sites.fpfhSpacing, 0.015);
   EXPECT_FALSE(features::largeFramesFromParts("fpfh").fpfhSpfhSites);
+  EXPECT_FALSE(sites.coarseToFine);  // not named: every grid pixel walked
   EXPECT_EQ(features::largeFrameParts(sites), "surface=0.01,fpfh-sites=0.015,grid");
   EXPECT_FALSE(sites == features::largeFramesFromParts("surface,grid,fpfh=0.015"));
-  for (const char* bad : {"", "surface=", "surface=abc", "surface=2", "fpfh=-1", "fpfh-sites=0", "grid=1", "normals", "surface,,grid"}) {
+  for (const char* bad : {"", "surface=", "surface=abc", "surface=2", "fpfh=-1", "fpfh-sites=0", "grid=1", "coarse=2", "normals", "surface,,grid"}) {
     try {
       features::largeFramesFromParts(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

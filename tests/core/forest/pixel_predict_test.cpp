@@ -29,7 +29,7 @@ TEST(PixelPredict, CoarseToFineWalksAThirdToAHalfOfTheGridAndKeepsTheFullGridsLa
     int walksFull = 0, walksCoarse = 0;
     const forest::PixelPrediction full = forest::predictFrame(model, ff, {}, &walksFull);
     const forest::PixelPrediction coarse = forest::predictFrame(model, ff, {true}, &walksCoarse);
-    // Without settings predictFrame is the full grid's walk, bit for bit.
+    // Without settings predictFrame is the full grid's walk, bit for bit (a 176x144 frame is not a large one).
     const forest::PixelPrediction plain = forest::predictFrame(model, ff);
     ASSERT_EQ(cv::norm(plain.label, full.label, cv::NORM_INF), 0);
     ASSERT_EQ(std::memcmp(plain.posterior.data, full.posterior.data, full.posterior.total() * full.posterior.elemSize()), 0);
