@@ -11,6 +11,7 @@
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/folder_copy.h"
 
 namespace fs = std::filesystem;
 
@@ -43,9 +44,15 @@ class LabelFileSwap {
     fs::remove(f.backup, ec);  // left over from an edit that was killed
     fs::create_hard_link(target, f.backup, ec);
     if (ec) {
-      ec.clear();
-      fs::copy_file(target, f.backup, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw WriteError(f.backup, "cannot keep the old label file: " + ec.message());
+      // No hard links here (FAT, some network shares): a copy, through folder_copy's file copy,
+      // whose message on a full disk says "No space left on device" (std::filesystem::copy_file
+      // says "Input/output error" and names the source).
+      try {
+        copyFile(target, f.backup);
+      } catch (const Error& e) {
+        throw WriteError(target, std::string("cannot keep a copy of the old label file for the edit (") + e.what() +
+                                     "); no label file was changed");
+      }
     }
   }
 

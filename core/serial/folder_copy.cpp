@@ -19,11 +19,13 @@ namespace {
 
 std::string errnoText() { return std::strerror(errno); }
 
-void copyFile(const fs::path& from, const fs::path& to, std::vector<char>& buffer) {
+/// `created` is set once `to` is made here (so that a caller may remove what was written).
+void copyFile(const fs::path& from, const fs::path& to, std::vector<char>& buffer, bool& created) {
   const UniqueFd in(::open(from.c_str(), O_RDONLY | O_CLOEXEC));
   if (in.fd < 0) throw BadInputError(from.string(), "cannot be read: " + errnoText());
   UniqueFd out(::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
   if (out.fd < 0) throw WriteError(to.string(), "cannot create file: " + errnoText());
+  created = true;
   for (;;) {
     const ssize_t n = ::read(in.fd, buffer.data(), buffer.size());
     if (n < 0 && errno == EINTR) continue;
@@ -43,6 +45,18 @@ void copyFile(const fs::path& from, const fs::path& to, std::vector<char>& buffe
 }
 
 }  // namespace
+
+void copyFile(const std::string& from, const std::string& to) {
+  std::vector<char> buffer(1 << 20);
+  bool created = false;
+  try {
+    copyFile(fs::path(from), fs::path(to), buffer, created);
+  } catch (...) {
+    std::error_code ec;
+    if (created) fs::remove(to, ec);  // only the part written here, never a file that was there
+    throw;
+  }
+}
 
 void copyFolder(const std::string& fromFolder, const std::string& toFolder) {
   const fs::path from(fromFolder), to(toFolder);
@@ -64,7 +78,8 @@ void copyFolder(const std::string& fromFolder, const std::string& toFolder) {
       fs::create_directory(target, ec);
       if (ec) throw WriteError(target.string(), "cannot create the folder: " + ec.message());
     } else if (fs::is_regular_file(st)) {
-      copyFile(it->path(), target, buffer);
+      bool created = false;  // the caller removes its staging folder on failure
+      copyFile(it->path(), target, buffer, created);
     }  // sockets, pipes and devices have no place in a project and are not copied
   }
   if (ec) throw BadInputError(from.string(), "cannot be read: " + ec.message());

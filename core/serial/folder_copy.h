@@ -14,4 +14,10 @@ namespace tof {
 /// folder and remove it on failure.
 void copyFolder(const std::string& from, const std::string& to);
 
+/// Copies the file `from` to `to`, which must not exist yet, with the same messages: WriteError
+/// naming `to` and the system's reason ("No space left on device"), BadInputError naming `from`.
+/// On failure the part of `to` written is removed. (For copies std::filesystem::copy_file would
+/// make: its failure on a full disk reads "Input/output error" and names the source.)
+void copyFile(const std::string& from, const std::string& to);
+
 }  // namespace tof

@@ -8,15 +8,24 @@
 // - FullTmpfs: a small tmpfs mounted for the test and filled up to a few pages, so the write
 //   fails with ENOSPC ("No space left on device") partway. Needs mount rights (root in a
 //   container may lack them): skipped with a message where mounting fails.
+// The class edit runs where hard links are impossible too (a seccomp filter on its thread makes
+// link(2) fail as FAT does), so that it meets the full disk in its copy of the old label files.
 #include <gtest/gtest.h>
+#include <linux/audit.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstddef>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -25,6 +34,7 @@
 #include "core/io/image_io.h"
 #include <random>
 #include <string>
+#include <thread>
 
 #include "core/error/errors.h"
 #include "core/forest/model_file.h"
@@ -33,6 +43,7 @@
 #include "core/io/recording.h"
 #include "core/labels/class_table.h"
 #include "core/labels/label_journal.h"
+#include "core/project/class_edits.h"
 #include "core/project/label_export.h"
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
@@ -158,6 +169,7 @@ void runDiskFull(const Scenario& s, Fill fill) {
     }
     try {
       s.act(root);
+      if (::testing::Test::IsSkipped()) return;  // the act could not set up what it needs
       ADD_FAILURE() << "the operation succeeded on a full disk";
     } catch (const WriteError& e) {
       message = e.what();
@@ -455,6 +467,103 @@ Scenario journalCheckpoint() {
 
 TEST(DiskFull, LabelJournalCheckpointKeepsEveryRecord) { runDiskFull(journalCheckpoint(), Fill::FileSizeLimit); }
 TEST(DiskFull, LabelJournalCheckpointKeepsEveryRecordOnAFullTmpfs) { runDiskFull(journalCheckpoint(), Fill::FullTmpfs); }
+
+// --------------------------------------------------------------------------- class edit
+
+// Runs `work` on a thread of its own whose link(2) and linkat(2) fail with EPERM, as on a FAT
+// file system (a seccomp filter belongs to the thread that installs it and goes with it), and
+// rethrows what it threw. Skips the test where the filter cannot be installed.
+void withoutHardLinks(const std::function<void()>& work) {
+#if defined(__x86_64__) && defined(__NR_link)
+  std::string refused;
+  std::exception_ptr thrown;
+  std::thread([&] {
+    sock_filter filter[] = {
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, arch)),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, AUDIT_ARCH_X86_64, 1, 0),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_link, 2, 0),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_linkat, 1, 0),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | (EPERM & SECCOMP_RET_DATA)),
+    };
+    sock_fprog program{static_cast<unsigned short>(sizeof filter / sizeof filter[0]), filter};
+    if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0 || ::prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) != 0) {
+      refused = std::strerror(errno);
+      return;
+    }
+    try {
+      work();
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+  }).join();
+  if (!refused.empty()) GTEST_SKIP() << "cannot install a seccomp filter here (" << refused << ")";
+  if (thrown) std::rethrow_exception(thrown);
+#else
+  (void)work;
+  GTEST_SKIP() << "the seccomp filter refusing hard links is written for x86-64 only";
+#endif
+}
+
+// Frame 3's labels after classes 2 and 3 are merged into 1: values 0 and 1 only, so their PNG is
+// about half the size of the old one's.
+cv::Mat mergedLabels(cv::Mat labels) {
+  labels.setTo(1, labels >= 2);
+  return labels;
+}
+
+std::size_t pngBytes(const cv::Mat& labels) { return encodeImage(labels, ".png").size(); }
+
+// A class edit (classes 2 and 3 merged into 1) where hard links are impossible: the old label
+// files are kept as copies, and the disk has room for frame 3's new labels but not for the copy
+// of its old ones. The message names the label file and says why; every file is as it was
+// (both frames' labels, project.json with its three classes).
+Scenario classEdit() {
+  Scenario s;
+  s.prepare = labelSave().prepare;  // frames 3 and 4: noise of values 0 to 3, about 160 KB each
+  s.act = [](const fs::path& root) {
+    withoutHardLinks([&] { remapClasses(testProject(root), {2, 3}, 1, ClassTable{}); });
+  };
+  s.named = [](const fs::path& root) { return labelPath(testProject(root), "rec", 3); };
+  const std::size_t before = pngBytes(noiseLabels(1)), after = pngBytes(mergedLabels(noiseLabels(1)));
+  // The file size limit lets the new file through and stops the copy; the tmpfs has room for
+  // the new file (and its temporary name's page rounding) but not for the copy as well.
+  s.limit = static_cast<rlim_t>((before + after) / 2);
+  s.free = after + 16384;
+  s.after = [before, after](const fs::path& root) {
+    EXPECT_GT(before, after + 32768) << "the scenario needs the old labels to be larger than the new ones";
+    const Project p = loadProject((root / "project").string());
+    EXPECT_EQ(p.classes.size(), 3u) << "project.json keeps its class table";
+    const cv::Mat labels = loadPaintedLabels(p, "rec", 3);
+    EXPECT_EQ(cv::countNonZero(labels != noiseLabels(1)), 0) << "frame 3 keeps its labels";
+  };
+  return s;
+}
+
+TEST(DiskFull, ClassEditWithoutHardLinksKeepsEveryLabelFile) { runDiskFull(classEdit(), Fill::FileSizeLimit); }
+TEST(DiskFull, ClassEditWithoutHardLinksKeepsEveryLabelFileOnAFullTmpfs) { runDiskFull(classEdit(), Fill::FullTmpfs); }
+
+// The same edit with room to spare: without hard links the old files are copied and the edit is
+// made (the fallback itself works; the scenario above is not a failure for another reason).
+TEST(DiskFull, ClassEditWithoutHardLinksCopiesTheOldFilesWithRoomToSpare) {
+  test::TempDir dir;
+  const fs::path root = dir.path();
+  labelSave().prepare(root);
+  ClassTable after;
+  after.add(ClassInfo{1, "cup", {200, 30, 30}});
+  ClassEdit edit;
+  withoutHardLinks([&] { edit = remapClasses(testProject(root), {2, 3}, 1, after); });
+  if (::testing::Test::IsSkipped()) return;
+  const Project p = testProject(root);
+  EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, "rec", 3) != mergedLabels(noiseLabels(1))), 0);
+  EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, "rec", 4) != mergedLabels(noiseLabels(2))), 0);
+  EXPECT_EQ(loadProject(p.folder).classes.size(), 1u);
+  EXPECT_EQ(edit.labels.size(), 2u);
+  for (const auto& e : fs::directory_iterator(fs::path(labelPath(p, "rec", 3)).parent_path()))
+    EXPECT_EQ(e.path().filename().string().find(".class-edit"), std::string::npos) << "left behind: " << e.path();
+}
 
 // --------------------------------------------------------------------------- Save Project As
 
