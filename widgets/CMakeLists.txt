@@ -8,6 +8,8 @@ add_library(tof_widgets STATIC
   common/task_runner.cpp
   common/task_scheduler.h
   common/task_scheduler.cpp
+  common/latest_job.h
+  common/latest_job.cpp
   common/task_progress.h
   common/task_progress.cpp
   common/edit_command.h

@@ -31,6 +31,7 @@ tof_widget_test(wheel_guard WheelGuard)
 tof_widget_test(import_dialog ImportDialog)
 tof_widget_test(evaluation_panel EvaluationPanel)
 tof_widget_test(point_cloud_view PointCloudView)
+tof_widget_test(latest_job LatestJob)
 
 tof_widget_test(model_info_view ModelInfoView)
 target_link_libraries(tof_widget_model_info_view_test PRIVATE Qt6::Charts)

@@ -1,12 +1,12 @@
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/tag_layout.h"
+#include "widgets/common/latest_job.h"
 
 #include <QPolygonF>
 
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QThreadPool>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -69,31 +69,24 @@ std::vector<QImage> makeLevels(const QImage& image) {
 
 }  // namespace
 
-FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent), pool_(std::make_unique<QThreadPool>()) {
+FrameImageView::FrameImageView(QWidget* parent) : QWidget(parent), pyramidJob_(std::make_unique<LatestJob>()) {
   setMouseTracking(true);
   setFocusPolicy(Qt::ClickFocus);
   setMinimumSize(200, 160);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setToolTip(tr("Wheel: zoom, drag: pan, double-click: fit"));
-  // A pool of its own: Qt's global one also runs the raster engine's fills, which must not
-  // wait behind a pyramid.
-  pool_->setMaxThreadCount(1);
 }
 
-FrameImageView::~FrameImageView() {
-  pool_->clear();
-  pool_->waitForDone();  // a level being made reports to this view
-}
+FrameImageView::~FrameImageView() = default;  // pyramidJob_ waits for a level being made and drops it
 
 void FrameImageView::setImage(const QImage& image) {
   const bool sizeChanged = image.size() != image_.size();
   image_ = image;
   // The levels are this image's; one being made for the image before is dropped when it ends.
-  ++pyramidGeneration_;
+  pyramidJob_->cancel();
   levels_.clear();
-  pyramidPending_ = false;
+  pyramidFailed_ = false;
   pyramidDirty_ = QRect();
-  pool_->clear();  // an older image's, not yet started
   if (sizeChanged) resetZoom();
   update();
 }
@@ -105,7 +98,7 @@ void FrameImageView::setImage(const QImage& image, const QRect& changed) {
   }
   image_ = image;
   if (changed.isEmpty()) return;
-  if (pyramidPending_)
+  if (pyramidPending())
     pyramidDirty_ |= changed;  // redone when the levels arrive
   else
     updatePyramid(changed);
@@ -122,33 +115,31 @@ int FrameImageView::levelForZoom() const {
 }
 
 void FrameImageView::ensurePyramid() {
-  if (pyramidPending_ || !levels_.empty() || image_.isNull()) return;
+  if (pyramidPending() || pyramidFailed_ || !levels_.empty() || image_.isNull()) return;
   if (static_cast<long long>(image_.width()) * image_.height() <= kSynchronousPyramidPixels) {
     levels_ = makeLevels(image_);
     return;
   }
-  pyramidPending_ = true;
   pyramidDirty_ = QRect();
-  const int generation = pyramidGeneration_;
   // A shared copy: setImage replaces image_ and never writes into its pixels (a caller that
-  // writes into its own copy detaches from this one).
+  // writes into its own copy detaches from this one). A result for an image before the one
+  // shown is dropped (setImage cancels it).
   const QImage source = image_;
-  pool_->start([this, source, generation] {
-    auto levels = std::make_shared<std::vector<QImage>>(makeLevels(source));
-    QMetaObject::invokeMethod(
-        this,
-        [this, levels, generation] {
-          if (generation != pyramidGeneration_) return;  // an image before the one shown
-          pyramidPending_ = false;
-          levels_ = std::move(*levels);
-          if (!pyramidDirty_.isEmpty()) updatePyramid(pyramidDirty_);
-          pyramidDirty_ = QRect();
-          update();
-          Q_EMIT pyramidReady();
-        },
-        Qt::QueuedConnection);
-  });
+  pyramidJob_->submit([source] { return makeLevels(source); },
+                      [this](std::vector<QImage>& levels) {
+                        levels_ = std::move(levels);
+                        if (!pyramidDirty_.isEmpty()) updatePyramid(pyramidDirty_);
+                        pyramidDirty_ = QRect();
+                        update();
+                        Q_EMIT pyramidReady();
+                      },
+                      [this](const QString&) {  // out of memory: drawn from the image itself, not tried again
+                        pyramidFailed_ = true;
+                        pyramidDirty_ = QRect();
+                      });
 }
+
+bool FrameImageView::pyramidPending() const { return pyramidJob_->pending(); }
 
 void FrameImageView::updatePyramid(const QRect& changed) {
   if (levels_.empty()) return;
@@ -251,7 +242,7 @@ void FrameImageView::paintEvent(QPaintEvent*) {
   const QImage* drawn = &image_;
   if (const int level = levelForZoom(); level > 0) {
     ensurePyramid();
-    if (!pyramidPending_ && static_cast<int>(levels_.size()) >= level) drawn = &levels_[static_cast<size_t>(level - 1)];
+    if (!pyramidPending() && static_cast<int>(levels_.size()) >= level) drawn = &levels_[static_cast<size_t>(level - 1)];
   }
   painter.drawImage(QRectF(topLeft, bottomRight), *drawn);
   if (!outlines_.isEmpty()) paintOutlines(painter);

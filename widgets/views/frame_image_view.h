@@ -17,7 +17,10 @@
 #include <vector>
 
 class QPainter;
-class QThreadPool;
+
+namespace tof::widgets {
+class LatestJob;
+}
 
 namespace tof::widgets {
 
@@ -71,7 +74,7 @@ class FrameImageView : public QWidget {
   /// The level the view draws from at its zoom and size (0: the image itself), once it is made.
   int levelForZoom() const;
   /// Whether the levels of the image shown are being made in the background.
-  bool pyramidPending() const { return pyramidPending_; }
+  bool pyramidPending() const;
   /// Images of up to this many pixels have their pyramid made on the GUI thread, when first
   /// needed (640x480: about 1 ms); bigger ones in the background, drawn from the image itself
   /// meanwhile.
@@ -113,10 +116,9 @@ class FrameImageView : public QWidget {
   void updatePyramid(const QRect& changed);
   QImage image_;
   std::vector<QImage> levels_;  // levels_[k - 1]: pyramid level k
-  bool pyramidPending_ = false;
-  int pyramidGeneration_ = 0;  // counts images set: a background result for an older one is dropped
-  QRect pyramidDirty_;         // pixels changed while the levels were being made
-  std::unique_ptr<QThreadPool> pool_;  // one thread; the destructor waits for it
+  bool pyramidFailed_ = false;  // making this image's levels failed: drawn from the image itself
+  QRect pyramidDirty_;          // pixels changed while the levels were being made
+  std::unique_ptr<LatestJob> pyramidJob_;  // makes a big image's levels; only the newest image's are kept
   QPoint marker_{-1, -1};
   double zoom_ = 1.0;
   QPointF pan_{0, 0};

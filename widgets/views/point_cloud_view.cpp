@@ -3,6 +3,7 @@
 
 #include "widgets/views/point_cloud_view.h"
 #include "widgets/views/point_cloud_render_window.h"
+#include "widgets/common/latest_job.h"
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
@@ -33,7 +34,6 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
-#include <QThreadPool>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
@@ -65,10 +65,8 @@ struct PointCloudView::Impl {
   bool cameraSet = false;
   int points = 0, drawn = 0;
   double medianDepth = 1.0;  // where the camera orbits: the middle of the cloud
-  // A big frame's cloud is built on this pool's one thread (the destructor waits for it).
-  std::unique_ptr<QThreadPool> pool = std::make_unique<QThreadPool>();
-  int generation = 0;    // counts clouds given: a build for an older one is dropped
-  bool pending = false;  // the last cloud given is being built
+  // A big frame's cloud is built on a thread of its own; only the newest one given is shown.
+  LatestJob builder;
 
   /// A cloud's VTK arrays, made from the organized points (on any thread).
   struct Built {
@@ -97,7 +95,6 @@ void setDefaultSurfaceFormatForVtk() {
 }
 
 PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(new Impl) {
-  d_->pool->setMaxThreadCount(1);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 160);
   d_->gl = std::make_unique<RenderSurface>(this);
@@ -143,8 +140,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(new Impl) 
 }
 
 PointCloudView::~PointCloudView() {
-  d_->pool->clear();
-  d_->pool->waitForDone();  // a cloud being built reports to this view
+  // (A cloud being built is waited for by d_->builder, which drops its result.)
   // VTK releases its GL resources in the window's context.
   if (d_->initialised) {
     d_->gl->makeCurrent();
@@ -249,11 +245,9 @@ void PointCloudView::Impl::install(Built& b, PointCloudView& view) {
 }
 
 void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
-  ++d_->generation;  // a cloud still being built for an earlier call is dropped
-  d_->pool->clear();
   const bool organized = points.type() == CV_32FC3;
   if (static_cast<long long>(points.total()) <= kSynchronousCloudPixels) {
-    d_->pending = false;
+    d_->builder.cancel();  // a cloud still being built for an earlier call is dropped
     Impl::Built b = Impl::build(points, colours);
     b.organized = organized ? points.clone() : cv::Mat();
     d_->install(b, *this);
@@ -261,25 +255,20 @@ void PointCloudView::setCloud(const cv::Mat& points, const cv::Mat& colours) {
   }
   // Big frames (1280x720: 0.9 million pixels): the arrays are filled on a thread of the view's
   // own; the cloud before stays on screen (and answers picking) until they are ready.
-  d_->pending = true;
-  const int generation = d_->generation;
   const cv::Mat p = organized ? points.clone() : cv::Mat(), c = colours.clone();  // the caller may reuse its matrices
-  d_->pool->start([this, p, c, generation] {
-    auto b = std::make_shared<Impl::Built>(Impl::build(p, c));
-    b->organized = p;
-    QMetaObject::invokeMethod(
-        this,
-        [this, b, generation] {
-          if (generation != d_->generation) return;
-          d_->pending = false;
-          d_->install(*b, *this);
-          Q_EMIT cloudReady();
-        },
-        Qt::QueuedConnection);
-  });
+  d_->builder.submit(
+      [p, c] {
+        Impl::Built b = Impl::build(p, c);
+        b.organized = p;
+        return b;
+      },
+      [this](Impl::Built& b) {
+        d_->install(b, *this);
+        Q_EMIT cloudReady();
+      });
 }
 
-bool PointCloudView::cloudPending() const { return d_->pending; }
+bool PointCloudView::cloudPending() const { return d_->builder.pending(); }
 
 void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to,
                               const std::vector<cv::Vec3b>& colours) {
