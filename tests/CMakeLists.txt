@@ -130,6 +130,10 @@ set(tof_gui_demo ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo.current)  # (a l
 add_test(NAME workbench_gui_demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/make_test_demo.sh $<TARGET_FILE:tofcli>
   ${CMAKE_CURRENT_BINARY_DIR}/workbench_gui_demo)
 set_tests_properties(workbench_gui_demo PROPERTIES FIXTURES_SETUP workbench_gui_demo LABELS gui TIMEOUT 300)
+# Its cleaner removes old demo sets but none a test is copying (lock files; a stand-in for tofcli).
+add_test(NAME workbench_gui_demo_cleaner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/make_test_demo_test.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/make_test_demo.sh)
+set_tests_properties(workbench_gui_demo_cleaner PROPERTIES LABELS gui TIMEOUT 60)
 tof_add_qtest_functions(tof_workbench_gui_tests workbench_gui app/workbench_gui_test.cpp LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300
   PROPERTIES FIXTURES_REQUIRED workbench_gui_demo ENVIRONMENT TOF_TEST_DEMO=${tof_gui_demo})
 

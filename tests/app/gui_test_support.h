@@ -18,6 +18,10 @@
 #include <exception>
 #include <map>
 #include <vector>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -76,9 +80,27 @@ inline bool copyFolderTree(const QString& from, const QString& to) {
 /// The demo project made once per test run by the CTest fixture workbench_gui_demo (tofcli demo,
 /// $TOF_TEST_DEMO) copied to `folder`, so that each test function, a process of its own, starts
 /// from a fresh one without making it again; false (nothing copied) when there is none.
+/// $TOF_TEST_DEMO is a link to the newest set (tests/app/make_test_demo.sh), which another ctest
+/// run may move and whose old sets it removes: the link is resolved once, and the set's lock file
+/// is held shared for the copy, so that the fixture's cleaner skips the set; a set removed before
+/// the lock was taken (its lock file gone or another) is given up for the one the link names now.
 inline bool copyTestDemo(const QString& folder) {
   const QString made = qEnvironmentVariable("TOF_TEST_DEMO");
-  return !made.isEmpty() && QFile::exists(made + "/project.json") && copyFolderTree(made, folder);
+  if (made.isEmpty()) return false;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    const QString demo = QFileInfo(made).canonicalFilePath();
+    if (demo.isEmpty()) return false;
+    const QByteArray lock = QFile::encodeName(QFileInfo(demo).path() + "/lock");
+    const int fd = ::open(lock.constData(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;  // removed since the link was read
+    struct stat held {}, there {};
+    const bool ok = ::flock(fd, LOCK_SH) == 0 && ::fstat(fd, &held) == 0 && ::stat(lock.constData(), &there) == 0 &&
+                    held.st_ino == there.st_ino && held.st_dev == there.st_dev;
+    const bool copied = ok && QFile::exists(demo + "/project.json") && copyFolderTree(demo, folder);
+    ::close(fd);  // the lock goes with it
+    if (ok) return copied;
+  }
+  return false;
 }
 
 /// The named synthetic recording of tests/app/test_recordings.h (and, for an object-views one, its
