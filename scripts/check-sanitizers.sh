@@ -8,8 +8,11 @@
 #   the frame cache's prefetch, registration, imports and exports in the background, the widgets'
 #   task runner), built alone: TSan slows a run 5 to 15 times.
 # CTEST_REGEX narrows either run (ctest -R). Environment: SAN_JOBS (build jobs, default 2),
-# SAN_NO_BUILD=1 (run what is built). The builds run at nice 19 and do not take
-# /tmp/tofbuild.lock (that lock is for build/ci); the sanitizer options and suppressions
+# SAN_NO_BUILD=1 (run what is built), SAN_NICE (default 10: at 19 the builds got 1 to 2 % of a CPU
+# beside other builds), SAN_TIMEOUT_FACTOR (default 6 for asan, 10 for tsan: every test's CTest
+# TIMEOUT is multiplied by it, scripts/sanitizers/scale-test-timeouts.py). The builds do not take
+# /tmp/tofbuild.lock (that lock is for build/ci); the asan build makes the core test targets first,
+# so that a run cut short still has them. The sanitizer options and suppressions
 # (scripts/sanitizers/*.supp, third-party code only) come from the test presets in CMakePresets.json.
 # Writes build/<preset>/sanitizer-report.txt: build and test minutes, failures.
 set -euo pipefail
@@ -17,6 +20,8 @@ cd "$(dirname "$0")/.."
 which=${1:-both}
 regex=${2:-}
 jobs=${SAN_JOBS:-2}
+nice=${SAN_NICE:-10}
+CORE_TARGETS=(tof_core_tests tof_kill_tests tof_kill_writer tof_resource_tests)
 
 # Not run under the sanitizers: the .deb and install checks (packaging, no code of ours runs
 # differently) and the Python runtime (python3 would need libasan preloaded to load our library).
@@ -43,17 +48,20 @@ PY
 run() {
   local preset=$1 dir=build/$1 report=build/$1/sanitizer-report.txt
   eval "$(preset_env "$preset")"
-  [ -f "$dir/CMakeCache.txt" ] || nice -n 19 cmake --preset "$preset" > /dev/null
+  [ -f "$dir/CMakeCache.txt" ] || nice -n "$nice" cmake --preset "$preset" > /dev/null
   local t0 t1 t2 rc=0
   t0=$(date +%s)
   if [ "${SAN_NO_BUILD:-0}" != 1 ]; then
     if [ "$preset" = tsan ]; then
-      nice -n 19 cmake --build --preset "$preset" -j"$jobs" --target "${TSAN_TARGETS[@]}"
+      nice -n "$nice" cmake --build --preset "$preset" -j"$jobs" --target "${TSAN_TARGETS[@]}"
     else
-      nice -n 19 cmake --build --preset "$preset" -j"$jobs"
+      nice -n "$nice" cmake --build --preset "$preset" -j"$jobs" --target "${CORE_TARGETS[@]}"
+      nice -n "$nice" cmake --build --preset "$preset" -j"$jobs"
     fi
   fi
   t1=$(date +%s)
+  local factor=${SAN_TIMEOUT_FACTOR:-$([ "$preset" = tsan ] && echo 10 || echo 6)}
+  /usr/bin/python3 scripts/sanitizers/scale-test-timeouts.py "$dir" "$factor"
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ]; then args+=(-R "$TSAN_TESTS"); fi
   # TSan runs on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
@@ -62,7 +70,7 @@ run() {
   # trainers, cancellation, task runners) are what TSan checks (docs/reliability.md).
   local pin=()
   [ "$preset" = tsan ] && pin=(taskset -c 0) && args+=(-j1)
-  "${pin[@]}" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
+  "${pin[@]}" nice -n "$nice" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
   t2=$(date +%s)
   {
     echo "$preset on $(git rev-parse --short HEAD), $(date -u '+%F %H:%M UTC')"
