@@ -45,6 +45,7 @@
 #include "core/registration/registration.h"
 #include "core/synth/generator.h"
 #include "core/synth/renderer.h"
+#include "core/synth/objects.h"
 #include "core/synth/synthetic_rig.h"
 #include "core/features/frame_features.h"
 #include "core/forest/forest.h"
@@ -209,6 +210,7 @@ class WorkbenchGuiTest : public QObject {
   void importDialogReadsAnAzureKinectMkv();
   void bigFramesRegisterTheirColourInTheBackground();
   void scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsDecoding();
+  void labelsOverA4KColourImageFollowItsRegistrationWithoutStallingTheFrame();
   void wheelOverAScrollingPanelScrollsItAndChangesNoValue();
   void brushStartsSizedForTheSensor();
   void forestPanelOffersTheHistogramThresholdSearch();
@@ -1629,6 +1631,101 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   }
   QVERIFY(waited >= 3);  // 7, 2 and 5 were not read ahead
   QVERIFY(window_->saveScreenshot(screenshotPath("scrub_4k_colour.png")));
+}
+
+void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStallingTheFrame() {
+  // The labels drawn over a 4K colour image need its map to the ToF pixels, a z-buffer over 8.3
+  // million pixels: 0.7-2 s, which the GUI thread spent on every frame while scrubbing with the
+  // Labels panel open (issue 19 item 5). The frame is shown with its picture as it is, and the
+  // labels follow with the map, made with the frame's colour registration in the background;
+  // then they are over the colour pixels of the labelled ToF pixels, and nowhere else.
+  QTemporaryDir dir;
+  const std::string folder = dir.filePath("project").toStdString(), rec = folder + "/recordings/tabletop";
+  tof::synth::SynthSettings s;
+  s.kind = tof::synth::SceneKind::ObjectMix;
+  s.frames = 2;
+  s.seed = 9;
+  s.tofWidth = 640;  // registered in the background (over 2 x 176x144 pixels)
+  s.tofHeight = 480;
+  tof::Project project = tof::createProject(folder, "4k labels", tof::synth::tabletopClasses());
+  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  info.rig.colour.resize(1);
+  const tof::Rig rendered = info.rig;
+  {
+    const tof::CameraModel& c = rendered.colour[0].camera;
+    const tof::Intrinsics& k = c.intrinsics();
+    info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
+                                                 c.distortion());
+    const tof::synth::Renderer renderer(rendered, s.tof);
+    tof::RecordingWriter writer(rec, info);
+    for (int i = 0; i < s.frames; ++i) {
+      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
+      writer.addFrame(f);
+    }
+    writer.commit();
+  }
+  tof::addRecording(project, rec);
+  project = tof::loadProject(folder);
+  // Frame 1: its left half labelled with the first class.
+  const std::uint16_t classId = project.classes.classes().front().id;
+  cv::Mat labels(480, 640, CV_16UC1, cv::Scalar(0));
+  labels(cv::Rect(0, 0, 320, 480)).setTo(classId);
+  tof::saveLabels(project, project.recordings[0].id, 1, labels);
+  const tof::RecordingReader reader(rec);
+  const tof::Frame frame1 = reader.readFrame(1);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(frame1.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
+
+  window_->setStream(Stream::Colour, 0);
+  window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
+  QVERIFY(window_->openPath(QString::fromStdString(folder)));
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, 20000);
+  window_->openLabelling();
+  QVERIFY(tof::test::waitForIdle(window_));
+  // When frame 1 is shown, its picture is its colour image as it is: nothing waited for the map.
+  auto asMat = [](const QImage& image) {
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+    cv::Mat m(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()), static_cast<size_t>(rgb.bytesPerLine()));
+    cv::Mat bgr;
+    cv::cvtColor(m, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+  };
+  bool plainAtShow = false, pendingAtShow = false;
+  auto connection = connect(window_, &MainWindow::frameShown, this, [&](int i) {
+    if (i != 1) return;
+    pendingAtShow = window_->registeredColour().empty();
+    plainAtShow = cv::norm(asMat(window_->imageView()->image()), frame1.colour[0], cv::NORM_INF) == 0.0;
+  });
+  QSignalSpy registered(window_, &MainWindow::colourRegistered);
+  window_->frameBrowser()->setCurrentFrame(1);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 1, 30000);
+  disconnect(connection);
+  QVERIFY(pendingAtShow);
+  QVERIFY2(plainAtShow, "frame 1 was shown with something over its colour image");
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 1, 30000);
+  // Now with the labels: changed exactly where a colour pixel shows a labelled ToF pixel.
+  const cv::Mat shown = asMat(window_->imageView()->image());
+  QCOMPARE(shown.size(), cv::Size(3840, 2160));
+  const cv::Mat differs = shown != frame1.colour[0];  // per channel
+  cv::Mat changed;
+  cv::reduce(differs.reshape(1, shown.rows * shown.cols), changed, 1, cv::REDUCE_MAX);
+  changed = changed.reshape(1, shown.rows);
+  int labelledShown = 0, wrong = 0, unchangedLabelled = 0;
+  for (int y = 0; y < owners.rows; ++y)
+    for (int x = 0; x < owners.cols; ++x) {
+      const int o = owners.at<int>(y, x);
+      const bool labelled = o >= 0 && labels.at<std::uint16_t>(o / 640, o % 640) != 0;
+      labelledShown += labelled ? 1 : 0;
+      if (changed.at<uchar>(y, x) && !labelled) ++wrong;
+      if (labelled && !changed.at<uchar>(y, x)) ++unchangedLabelled;
+    }
+  QVERIFY2(labelledShown > 100000, qPrintable(QString("%1 colour pixels show a labelled ToF pixel").arg(labelledShown)));
+  QCOMPARE(wrong, 0);
+  // (a blend may leave a pixel of the class's own colour as it was)
+  QVERIFY2(unchangedLabelled < labelledShown / 100, qPrintable(QString("%1 of %2 labelled pixels unchanged").arg(unchangedLabelled).arg(labelledShown)));
+  QVERIFY(window_->saveScreenshot(screenshotPath("labels_over_4k_colour.png")));
+  window_->setStream(Stream::Depth);
+  QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
 void WorkbenchGuiTest::wheelOverAScrollingPanelScrollsItAndChangesNoValue() {

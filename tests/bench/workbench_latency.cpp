@@ -19,7 +19,8 @@
 // size (3840x2160: 4K, cropped to its aspect from the rig's 640x480 cameras' field of view);
 // --from-recording DIR makes the N frames from an existing recording's frames instead (an
 // imported Azure Kinect capture), their colour resized to --colour-size if given (intrinsics
-// scaled with it); --stream depth|colour|registered chooses what the 2D view shows;
+// scaled with it); --stream depth|colour|registered chooses what the 2D view shows; --labels
+// scrubs with the Labels panel open (the labels overlay composed over each frame's picture);
 // --write-recording DIR only writes that recording (4K synthetic frames take tens of seconds
 // each to render: make them once, then scrub them with --from-recording DIR).
 #include <QApplication>
@@ -192,6 +193,7 @@ int main(int argc, char** argv) {
   int scrubFrames = 0;  // > 0: only time stepping through a recording of that many frames
   int colourW = 0, colourH = 0;
   std::string from, streamName = "depth", writeTo;  // --write-recording: only write the scrub recording there
+  bool withLabels = false;  // --labels: scrub with the Labels panel open (the overlay composed over each frame)
   std::string size = std::getenv("TOF_LATENCY_TOF_SIZE") ? std::getenv("TOF_LATENCY_TOF_SIZE") : "";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tof-size") && i + 1 < argc) size = argv[++i];
@@ -205,10 +207,11 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--from-recording") && i + 1 < argc) from = argv[++i];
     else if (!std::strcmp(argv[i], "--write-recording") && i + 1 < argc) writeTo = argv[++i];
     else if (!std::strcmp(argv[i], "--stream") && i + 1 < argc) streamName = argv[++i];
+    else if (!std::strcmp(argv[i], "--labels")) withLabels = true;
     else {
       std::fprintf(stderr,
                    "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES [--colour-size WxH] "
-                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered]]\n",
+                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered] [--labels]]\n",
                    argv[0]);
       return 2;
     }
@@ -277,6 +280,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "--stream '%s' is not depth, colour or registered\n", streamName.c_str());
       return 2;
     }
+    if (withLabels) w.openLabelling();
     app.imageView = w.imageView();
     app.cloudWindow = w.cloudView()->renderWindow();
     QElapsedTimer& clock = app.clock;

@@ -1,7 +1,10 @@
 // PointCloudView's captions (the Objects workspace's class tags over each box in 3D): a tag whose
 // object is at the view's edge is drawn whole, shifted inwards, not cut at the edge (issue 23's
 // "computer mouse 92 %" tag was cut at the left edge); a tag whose object is out of view is not
-// pulled into view.
+// pulled into view. A frame without lines, tags or marker, as most frames are while scrubbing,
+// renders nothing for them (a render of a 1280x720 frame's cloud takes 60-200 ms on software GL).
+#include <QTimer>
+#include <QWindow>
 #include <QtTest/QtTest>
 #include <cmath>
 #include <opencv2/core.hpp>
@@ -55,6 +58,7 @@ class PointCloudViewTest : public QObject {
   void cleanupTestCase() { delete view_; }
   void aTagAtTheEdgeIsDrawnWhole();
   void aTagOfAnObjectOutOfViewStaysOut();
+  void noLinesTagsOrMarkerBeforeAndNoneNowRendersNothing();
 
  private:
   /// The view's plate after tagging the strip at column `column`, just over its top row.
@@ -124,6 +128,54 @@ void PointCloudViewTest::aTagOfAnObjectOutOfViewStaysOut() {
   const QString where = QString("%1 of %2 pixels, box x %3..%4").arg(out.pixels).arg(whole.pixels).arg(out.box.left()).arg(out.box.right());
   QVERIFY2(out.pixels < whole.pixels * 0.8, qPrintable(where));
   if (out.pixels) QVERIFY2(out.box.left() == 0, qPrintable(where));  // cut at the edge, where its object is
+}
+
+namespace {
+
+/// Counts the renders the view's window is asked for (its update requests).
+struct RenderCounter : QObject {
+  int renders = 0;
+  bool eventFilter(QObject*, QEvent* e) override {
+    if (e->type() == QEvent::UpdateRequest) ++renders;
+    return false;
+  }
+};
+
+/// Lets the event loop run for `ms` (a render asked for before is delivered within it: the
+/// window's update timer is a frame, 16 ms).
+bool settle(int ms) {
+  bool done = false;
+  QTimer::singleShot(ms, [&done] { done = true; });
+  return QTest::qWaitFor([&done] { return done; }, 10 * ms + 5000);
+}
+
+}  // namespace
+
+void PointCloudViewTest::noLinesTagsOrMarkerBeforeAndNoneNowRendersNothing() {
+  RenderCounter counter;
+  view_->renderWindow()->installEventFilter(&counter);
+  view_->setCaptions({}, {}, {});  // the tests before left a tag: removing it renders
+  view_->setLines({}, {}, {});
+  view_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+  QVERIFY(settle(150));
+  QVERIFY(counter.renders >= 1);
+  // Scrubbing: each frame's objects (none) and hover marker (none) are given again.
+  counter.renders = 0;
+  for (int frame = 0; frame < 3; ++frame) {
+    view_->setLines({}, {}, {});
+    view_->setCaptions({}, {}, {});
+    view_->setMarker(cv::Vec3f(NAN, NAN, NAN));
+    QVERIFY(settle(100));
+  }
+  QCOMPARE(counter.renders, 0);
+  // A line, then none again: each is a change, and renders.
+  view_->setLines({cv::Vec3f(0, 0, 1)}, {cv::Vec3f(0.1f, 0, 1)}, {cv::Vec3b(0, 255, 0)});
+  QVERIFY(settle(100));
+  QCOMPARE(counter.renders, 1);
+  view_->setLines({}, {}, {});
+  QVERIFY(settle(100));
+  QCOMPARE(counter.renders, 2);
+  view_->renderWindow()->removeEventFilter(&counter);
 }
 
 int main(int argc, char** argv) {

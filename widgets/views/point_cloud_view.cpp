@@ -272,6 +272,10 @@ bool PointCloudView::cloudPending() const { return d_->builder.pending(); }
 
 void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vector<cv::Vec3f>& to,
                               const std::vector<cv::Vec3b>& colours) {
+  // No lines before and none now (a frame without objects, while scrubbing): no render. At
+  // 1280x720 it re-rendered the cloud before, 60-200 ms on software GL, while the new frame's
+  // cloud was still being built.
+  if ((from.empty() || to.empty()) && d_->lines->GetNumberOfPoints() == 0) return;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> cells;
   vtkNew<vtkUnsignedCharArray> rgb;
@@ -299,6 +303,7 @@ void PointCloudView::setLines(const std::vector<cv::Vec3f>& from, const std::vec
 
 void PointCloudView::setCaptions(const std::vector<cv::Vec3f>& at, const std::vector<QString>& texts,
                                  const std::vector<cv::Vec3b>& colours) {
+  if ((at.empty() || texts.empty()) && d_->captions.empty()) return;  // none before, none now: no render
   for (auto& c : d_->captions) d_->renderer->RemoveActor(c);
   d_->captions.clear();
   d_->captionSizes.clear();
@@ -360,6 +365,7 @@ void PointCloudView::keepCaptionsInView() {
 
 void PointCloudView::setMarker(const cv::Vec3f& point) {
   if (!std::isfinite(point[2])) {
+    if (!d_->marker->GetVisibility()) return;  // hidden already: no render
     d_->marker->VisibilityOff();
   } else {
     d_->markerSource->SetCenter(point[0], point[1], point[2]);

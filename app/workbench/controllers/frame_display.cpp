@@ -362,6 +362,7 @@ void FrameDisplay::colourArrived(const cv::Mat& colour, int index) {
   registeredColour_ = colour;
   registrationPending_ = false;
   if (stream() == Stream::RegisteredColour) refresh2D(false);
+  else if (paintedColourCamera() >= 0 && hooks_.labellingOpen()) refreshOverlay();  // the overlay waited for the colour image's map
   // A render of the 3D view costs 30-70 ms on software GL at 1280x720: only when its points
   // show the colour.
   if (colouring() == CloudColouring::RegisteredColour) refresh3D();
@@ -620,9 +621,18 @@ void FrameDisplay::drawObjects3D() {
   cloudView_->setCaptions(tags, captions, tagColours);
 }
 
+bool FrameDisplay::colourOwnersDeferred(int camera) const {
+  // A 4K image's map took 0.7-2 s on the GUI thread (a z-buffer over 8.3 million pixels, issue 19
+  // item 5): while the frame's registration, which makes it too, is under way, it waits for that.
+  return registrationPending_ && slowRegistration() && camera >= 0 &&
+         (static_cast<size_t>(camera) >= colourOwners_.size() || colourOwners_[static_cast<size_t>(camera)].empty());
+}
+
 bool FrameDisplay::overlayShown() {
   const auto stream = static_cast<Stream>(baseStream_);
   const int colourCamera = paintedColourCamera();
+  // On a big colour image the overlay follows with its map to the ToF pixels (colourArrived).
+  if (colourCamera >= 0 && colourOwnersDeferred(colourCamera)) return false;
   return hooks_.labellingOpen() && (onToFGrid(stream) || colourCamera >= 0) && !basePicture_.empty() &&
          basePicture_.type() == CV_8UC3 && !s_.labels.empty() &&
          basePicture_.size() == (colourCamera >= 0 ? colourOwners(colourCamera).size() : s_.labels.size());
@@ -665,6 +675,14 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   const bool partial = !changed.empty() && composed_.size() == picture.size() && shownImage_.width() == picture.cols &&
                        shownImage_.height() == picture.rows && shownImage_.format() == QImage::Format_RGB888;
   if (partial && region.empty()) return;
+  if (!partial && pred.empty() && picture.total() > kSharedPicturePixels && cv::countNonZero(s_.labels) == 0) {
+    // Nothing painted, nothing predicted: a big picture is shown as it is, without composing
+    // and converting its 8.3 million pixels on the GUI thread (a frame not yet labelled).
+    shownImage_ = sharedBgrImage(picture);
+    composed_.release();
+    imageView_->setImage(shownImage_);
+    return;
+  }
   if (!partial) {
     picture.copyTo(composed_);
     imaging::composeLabelOverlay(composed_, s_.labels, pred, owners, looks, whole);
@@ -761,7 +779,10 @@ void FrameDisplay::onHover(QPoint pixel) {
     QString text = tr("colour pixel (%1, %2)  RGB %3 %4 %5").arg(pixel.x()).arg(pixel.y()).arg(c[2]).arg(c[1]).arg(c[0]);
     // With the rig's calibration: the ToF pixel shown there, its point and its label.
     cv::Vec3f marker(NAN, NAN, NAN);
-    const cv::Point under = paintedColourCamera() >= 0 ? tofPixelUnder(pixel) : cv::Point(-1, -1);
+    // Hovering waits for a big image's map (made with the frame's colour); painting does not.
+    const int painted = paintedColourCamera();
+    const bool mapReady = painted >= 0 && (imageView_->paintMode() || !colourOwnersDeferred(painted));
+    const cv::Point under = mapReady ? tofPixelUnder(pixel) : cv::Point(-1, -1);
     Q_EMIT hoveredToFPixel(QPoint(under.x, under.y));
     if (const cv::Point t = under; t.x >= 0) {
       marker = s_.points.at<cv::Vec3f>(t.y, t.x);

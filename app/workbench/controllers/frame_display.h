@@ -142,6 +142,9 @@ class FrameDisplay : public QObject {
   /// Draws the kept picture with the overlay; inside `changed` only, if not empty.
   void showOverlaid(const cv::Rect& changed);
   bool overlayShown();  // not const: a colour camera's owners are made on first use
+  /// Colour camera `camera`'s map to the ToF pixels is not made yet and comes with the shown
+  /// frame's registration, in the background (big frames): it is not made on the GUI thread.
+  bool colourOwnersDeferred(int camera) const;
   void drawObjects2D();
   void drawObjects3D();
 
