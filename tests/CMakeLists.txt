@@ -119,6 +119,14 @@ add_executable(tof_resource_tests
 target_link_libraries(tof_resource_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main)
 gtest_discover_tests(tof_resource_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT 1800)
 
+# Reads past the end of a heap buffer caught in the normal build (guard pages after operator new's
+# large blocks; tests/core/guard). It replaces operator new, which ASan and TSan replace too.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_executable(tof_guard_page_tests core/guard/guard_page_test.cpp)
+  target_link_libraries(tof_guard_page_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main)
+  gtest_discover_tests(tof_guard_page_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endif()
+
 set(CMAKE_AUTOMOC ON)
 add_executable(tof_workbench_gui_tests app/workbench_gui_test.cpp)
 target_compile_definitions(tof_workbench_gui_tests PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")

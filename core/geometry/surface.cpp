@@ -201,8 +201,13 @@ void writeGeometry(const double c[6], bool solved, double l0, const double eigen
 }
 
 /// The cloud as three planes of floats (X, Y, Z; NaN invalid), each row padded by kPlanePad
-/// NaNs: the sphere search below reads four columns at a time past a window's last column.
-constexpr int kPlanePad = 4;
+/// NaNs: the sphere searches below read four (SSE) or eight (AVX2) columns at a time from a
+/// window's column, so up to kWidestRead - 1 past its last one; on the last row that is past the
+/// plane's end unless the pad covers it (a 4-float pad: ASan's unknown-crash in
+/// latticeSphereMomentsAvx2, GuardPages.SurfaceOnALatticeReadsNothingPastItsPlanes).
+constexpr int kWidestRead = 8;
+constexpr int kPlanePad = 8;
+static_assert(kPlanePad >= kWidestRead - 1, "a row's widest read from its last column must stay in the row's pad");
 struct CloudPlanes {
   size_t stride = 0;
   std::vector<float> x, y, z;
