@@ -1636,9 +1636,10 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
 void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStallingTheFrame() {
   // The labels drawn over a 4K colour image need its map to the ToF pixels, a z-buffer over 8.3
   // million pixels: 0.7-2 s, which the GUI thread spent on every frame while scrubbing with the
-  // Labels panel open (issue 19 item 5). The frame is shown with its picture as it is, and the
-  // labels follow with the map, made with the frame's colour registration in the background;
-  // then they are over the colour pixels of the labelled ToF pixels, and nowhere else.
+  // Labels panel open (issue 19 item 5), and their composing another 150-240 ms. The frame is
+  // shown with its picture as it is, and the labels follow with the map, made with the frame's
+  // colour registration in the background, and are composed in the background; then they are
+  // over the colour pixels of the labelled ToF pixels, and nowhere else.
   QTemporaryDir dir;
   const std::string folder = dir.filePath("project").toStdString(), rec = folder + "/recordings/tabletop";
   tof::synth::SynthSettings s;
@@ -1703,7 +1704,9 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
   QVERIFY(pendingAtShow);
   QVERIFY2(plainAtShow, "frame 1 was shown with something over its colour image");
   QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 1, 30000);
-  // Now with the labels: changed exactly where a colour pixel shows a labelled ToF pixel.
+  // Then the labels, composed in the background too: changed exactly where a colour pixel shows
+  // a labelled ToF pixel.
+  QTRY_VERIFY_WITH_TIMEOUT(cv::norm(asMat(window_->imageView()->image()), frame1.colour[0], cv::NORM_INF) > 0, 30000);
   const cv::Mat shown = asMat(window_->imageView()->image());
   QCOMPARE(shown.size(), cv::Size(3840, 2160));
   const cv::Mat differs = shown != frame1.colour[0];  // per channel

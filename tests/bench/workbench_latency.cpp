@@ -20,7 +20,9 @@
 // --from-recording DIR makes the N frames from an existing recording's frames instead (an
 // imported Azure Kinect capture), their colour resized to --colour-size if given (intrinsics
 // scaled with it); --stream depth|colour|registered chooses what the 2D view shows; --labels
-// scrubs with the Labels panel open (the labels overlay composed over each frame's picture);
+// scrubs with the Labels panel open and every other frame labelled (the labels overlay composed
+// over each frame's picture);
+// --screenshot FILE saves the window after the scrub;
 // --write-recording DIR only writes that recording (4K synthetic frames take tens of seconds
 // each to render: make them once, then scrub them with --from-recording DIR).
 #include <QApplication>
@@ -194,6 +196,7 @@ int main(int argc, char** argv) {
   int colourW = 0, colourH = 0;
   std::string from, streamName = "depth", writeTo;  // --write-recording: only write the scrub recording there
   bool withLabels = false;  // --labels: scrub with the Labels panel open (the overlay composed over each frame)
+  std::string screenshot;   // --screenshot FILE: the window after the scrub, its colour registered
   std::string size = std::getenv("TOF_LATENCY_TOF_SIZE") ? std::getenv("TOF_LATENCY_TOF_SIZE") : "";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tof-size") && i + 1 < argc) size = argv[++i];
@@ -208,10 +211,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--write-recording") && i + 1 < argc) writeTo = argv[++i];
     else if (!std::strcmp(argv[i], "--stream") && i + 1 < argc) streamName = argv[++i];
     else if (!std::strcmp(argv[i], "--labels")) withLabels = true;
+    else if (!std::strcmp(argv[i], "--screenshot") && i + 1 < argc) screenshot = argv[++i];
     else {
       std::fprintf(stderr,
                    "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES [--colour-size WxH] "
-                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered] [--labels]]\n",
+                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered] [--labels] [--screenshot FILE]]\n",
                    argv[0]);
       return 2;
     }
@@ -248,6 +252,16 @@ int main(int argc, char** argv) {
       QElapsedTimer made;
       made.start();
       projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames), from, colourW, colourH);
+      if (withLabels && scrubFrames > 0) {
+        // Every other frame (and the last) labelled, as in a project being labelled: its middle third of rows
+        // with the first class, so that the overlay has pixels to compose.
+        const tof::Project p = tof::loadProject(projectFolder);
+        cv::Mat labels(tofHeight, tofWidth, CV_16UC1, cv::Scalar(0));
+        labels.rowRange(tofHeight / 3, 2 * tofHeight / 3).setTo(p.classes.classes().front().id);
+        const int frames = std::max(3, scrubFrames);
+        for (int f = 0; f < frames; f += 2) tof::saveLabels(p, p.recordings[0].id, f, labels);
+        tof::saveLabels(p, p.recordings[0].id, frames - 1, labels);  // the last one, which the screenshot shows
+      }
       std::printf("made a %dx%d project%s in %.1f s\n", tofWidth, tofHeight,
                   colourW ? (" (colour " + std::to_string(colourW) + "x" + std::to_string(colourH) + ")").c_str() : "",
                   static_cast<double>(made.elapsed()) / 1000);
@@ -349,6 +363,10 @@ int main(int argc, char** argv) {
     for (const auto& [what, slow] : app.slow)
       std::printf("  GUI thread over 15 ms: %s: %d time(s), longest %.1f ms, %.0f ms in all\n", what.c_str(), slow.count, slow.longest,
                   slow.total);
+    if (!screenshot.empty() && !w.saveScreenshot(QString::fromStdString(screenshot))) {
+      std::fprintf(stderr, "cannot write the screenshot %s\n", screenshot.c_str());
+      return 1;
+    }
     return 0;
   }
   w.openLabelling();

@@ -11,6 +11,7 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
@@ -59,6 +60,23 @@ imaging::OverlayLooks labelLooks(const ClassTable& classes, const widgets::Label
     if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
     if (!panel.hiddenClasses().count(id)) {
       const double o = panel.classOpacity(id);
+      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
+    }
+    return l;
+  });
+}
+
+/// The same looks from a copy of what they depend on, for composing off the GUI thread (the
+/// panel and the class table may change meanwhile).
+imaging::OverlayLooks labelLooksSnapshot(const ClassTable& classes, const widgets::LabelPanel& panel) {
+  std::map<std::uint16_t, double> opacity;
+  for (const ClassInfo& c : classes.classes()) opacity[c.id] = panel.classOpacity(c.id);
+  return imaging::OverlayLooks([classes, opacity, hidden = panel.hiddenClasses(), a = panel.labelOpacity()](std::uint16_t id) {
+    imaging::OverlayClassLook l;
+    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+    if (!hidden.count(id)) {
+      const auto it = opacity.find(id);
+      const double o = it == opacity.end() ? 1.0 : it->second;  // as LabelPanel::classOpacity
       l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
     }
     return l;
@@ -490,6 +508,7 @@ void FrameDisplay::refresh2D(bool recomputeWindow) {
   if (picture.empty()) Q_EMIT message(tr("This recording has no such stream"), 4000);
   // Kept for the overlay's redraws: a stroke or a new prediction changes only the overlay.
   basePicture_ = picture;
+  ++pictureSerial_;
   baseStream_ = static_cast<int>(stream);
   baseFrame_ = s_.frame.get();
   showOverlaid({});
@@ -653,7 +672,9 @@ void FrameDisplay::refreshOverlay(const cv::Rect& changed, bool forestChanged) {
 void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   const cv::Mat& picture = basePicture_;
   if (!overlayShown()) {
+    overlayJob_.cancel();
     shownImage_ = picture.type() == CV_8UC3 && picture.total() > kSharedPicturePixels ? sharedBgrImage(picture) : widgets::toQImage(picture);
+    shownOf_ = pictureSerial_;
     composed_.release();
     imageView_->setImage(shownImage_);
     return;
@@ -675,18 +696,55 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   const bool partial = !changed.empty() && composed_.size() == picture.size() && shownImage_.width() == picture.cols &&
                        shownImage_.height() == picture.rows && shownImage_.format() == QImage::Format_RGB888;
   if (partial && region.empty()) return;
-  if (!partial && pred.empty() && picture.total() > kSharedPicturePixels && cv::countNonZero(s_.labels) == 0) {
-    // Nothing painted, nothing predicted: a big picture is shown as it is, without composing
-    // and converting its 8.3 million pixels on the GUI thread (a frame not yet labelled).
-    shownImage_ = sharedBgrImage(picture);
-    composed_.release();
-    imageView_->setImage(shownImage_);
+  if (!partial && picture.total() > kSharedPicturePixels) {
+    // A big picture (4K colour): composing its 8.3 million pixels and converting them took
+    // 150-240 ms on the GUI thread. Nothing painted or predicted: shown as it is. Else composed
+    // in the background, the picture as it is (or this frame's overlay before) shown meanwhile;
+    // a stroke's region is then redrawn here (below), as on small pictures.
+    if (shownOf_ != pictureSerial_) {  // another picture shown: this one as it is, meanwhile
+      overlayJob_.cancel();
+      shownImage_ = sharedBgrImage(picture);
+      shownOf_ = pictureSerial_;
+      composed_.release();
+      imageView_->setImage(shownImage_);
+    }
+    if (pred.empty() && cv::countNonZero(s_.labels) == 0) {  // nothing to draw: the picture as it is
+      overlayJob_.cancel();
+      if (!composed_.empty()) {
+        shownImage_ = sharedBgrImage(picture);
+        composed_.release();
+        imageView_->setImage(shownImage_);
+      }
+      return;
+    }
+    const cv::Mat labels = s_.labels.clone(), predicted = pred.clone();  // strokes write into s_.labels
+    auto snapshot = std::make_shared<imaging::OverlayLooks>(labelLooksSnapshot(classes, *labelPanel_));
+    struct Composed {
+      cv::Mat bgr;
+      QImage shown;
+    };
+    overlayJob_.submit(
+        [picture, labels, predicted, owners, snapshot, whole] {
+          Composed c;
+          picture.copyTo(c.bgr);
+          imaging::composeLabelOverlay(c.bgr, labels, predicted, owners, *snapshot, whole);
+          c.shown = widgets::toQImage(c.bgr);
+          return c;
+        },
+        [this, serial = pictureSerial_](Composed& c) {
+          if (serial != pictureSerial_) return;  // another picture since
+          composed_ = c.bgr;
+          shownImage_ = c.shown;
+          imageView_->setImage(shownImage_);
+        },
+        [](const QString& why) { qWarning("the labels overlay of a big picture was not composed: %s", qPrintable(why)); });
     return;
   }
   if (!partial) {
     picture.copyTo(composed_);
     imaging::composeLabelOverlay(composed_, s_.labels, pred, owners, looks, whole);
     shownImage_ = widgets::toQImage(composed_);
+    shownOf_ = pictureSerial_;
     imageView_->setImage(shownImage_);
     return;
   }

@@ -12,6 +12,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/workbench/streams.h"
+#include "widgets/common/latest_job.h"
 
 class QAction;
 class QCheckBox;
@@ -180,6 +181,9 @@ class FrameDisplay : public QObject {
   int baseStream_ = -1;
   const Frame* baseFrame_ = nullptr;
   QImage shownImage_;
+  widgets::LatestJob overlayJob_;  // a big picture's overlay, composed off the GUI thread
+  int pictureSerial_ = 0;          // counts the pictures refresh2D made
+  int shownOf_ = -1;               // the picture (serial) shownImage_ shows, as it is or with its overlay
 
   std::string cloudOf_;  // the recording (folder) whose frame the 3D view draws now
   cv::Mat registeredColour_;  // colour on the ToF grid, occlusions filled from the other camera
