@@ -363,6 +363,14 @@ int main(int argc, char** argv) {
     for (const auto& [what, slow] : app.slow)
       std::printf("  GUI thread over 15 ms: %s: %d time(s), longest %.1f ms, %.0f ms in all\n", what.c_str(), slow.count, slow.longest,
                   slow.total);
+    if (!screenshot.empty()) {
+      // What the user sees once the last frame settled: its colour, its cloud and its overlay
+      // (composed in the background) arrived, the pyramid of what the 2D view shows made.
+      QElapsedTimer settle;
+      settle.start();
+      while (settle.elapsed() < 3000 || ((w.cloudView()->cloudPending() || w.imageView()->pyramidPending()) && settle.elapsed() < 30000))
+        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
+    }
     if (!screenshot.empty() && !w.saveScreenshot(QString::fromStdString(screenshot))) {
       std::fprintf(stderr, "cannot write the screenshot %s\n", screenshot.c_str());
       return 1;
