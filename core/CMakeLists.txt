@@ -177,6 +177,12 @@ add_library(tof_pcl_peers MODULE geometry/detail/pcl_peers_module.cpp)
 target_include_directories(tof_pcl_peers PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(tof_pcl_peers SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tof_pcl_peers PRIVATE ${PCL_DEFINITIONS})
+# Debian's PCL is built as C++14, where PCL's classes get Eigen's aligned operator new and delete
+# (malloc and free); in C++17 Eigen leaves them out (aligned new does it), so this module made
+# clouds with the global operator new that PCL's instantiations of their deleters then freed with
+# free (ASan: alloc-dealloc-mismatch at ~shared_ptr<PointCloud>, Fpfh.OrganizedSearch...). The
+# class operators PCL was built with, here too:
+target_compile_definitions(tof_pcl_peers PRIVATE EIGEN_HAS_CXX17_OVERALIGN=0)
 target_link_libraries(tof_pcl_peers PRIVATE tof_warnings opencv_core
   ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
   ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
