@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   };
   static const std::vector<Target> targets = [] {
     std::vector<Target> t;
-    for (const auto& [name, encoding] : {std::pair{"tiff", DepthEncoding::Float32Tiff}, std::pair{"png", DepthEncoding::Uint16PngMm}}) {
+    for (const auto& [name, encoding] : {std::pair{"tiff", tof::io::DepthEncoding::Float32Tiff}, std::pair{"png", tof::io::DepthEncoding::Uint16PngMm}}) {
       const std::string folder = fuzz::makeRecording(std::string("frames_") + name, encoding);
       for (const auto& [path, bytes] : fuzz::recordingFiles(folder))
         if (path.find("000000") != std::string::npos) t.push_back({folder, path, bytes});
@@ -18,11 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (size_t i = 0; i < t.size(); ++i) fuzz::dumpSeed("fixture_" + std::to_string(i), std::string(1, char(i)) + t[i].original);
     return t;
   }();
-  static const RecordingReader tiff(targets.front().folder), png(targets.back().folder);
+  static const tof::io::RecordingReader tiff(targets.front().folder), png(targets.back().folder);
   if (size == 0) return 0;
   const Target& t = targets[data[0] % targets.size()];
   fuzz::restoreFile(t.path, std::string(reinterpret_cast<const char*>(data + 1), size - 1));
-  const RecordingReader& reader = t.folder == tiff.folder() ? tiff : png;
+  const tof::io::RecordingReader& reader = t.folder == tiff.folder() ? tiff : png;
   fuzz::refusedIsFine([&] { (void)reader.readFrame(0); });
   fuzz::refusedIsFine([&] { (void)reader.readDepth(0); });
   fuzz::restoreFile(t.path, t.original);

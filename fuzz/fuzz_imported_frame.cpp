@@ -11,13 +11,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   struct Kind {
     const char* name;
     int stream;  // 0 depth, 1 colour, 2 labels
-    DepthConvention convention;
+    tof::importers::DepthConvention convention;
   };
   static const Kind kinds[] = {
-      {"d-1315166703.128-2678167974.pgm", 0, {DepthCoding::NyuDisparity, 0}},
-      {"depth/0000001.png", 0, {DepthCoding::SunBitRotated, 0.001}},
-      {"apple_1_1_1_depth.png", 0, {DepthCoding::Linear, 0.001}},
-      {"depth/1305031102.160407.png", 0, {DepthCoding::Linear, 0.0002}},
+      {"d-1315166703.128-2678167974.pgm", 0, {tof::importers::DepthCoding::NyuDisparity, 0}},
+      {"depth/0000001.png", 0, {tof::importers::DepthCoding::SunBitRotated, 0.001}},
+      {"apple_1_1_1_depth.png", 0, {tof::importers::DepthCoding::Linear, 0.001}},
+      {"depth/1305031102.160407.png", 0, {tof::importers::DepthCoding::Linear, 0.0002}},
       {"depth.tiff", 0, {}},
       {"depth.npy", 0, {}},
       {"depth.exr", 0, {}},
@@ -34,11 +34,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::refusedIsFine([&] {
     if (k.stream == 0) {
       const cv::Mat raw = importers::readRawDepth(path);
-      if (raw.type() == CV_16UC1) (void)decodeDepth(raw, k.convention);
+      if (raw.type() == CV_16UC1) (void)tof::importers::decodeDepth(raw, k.convention);
     } else if (k.stream == 1) {
       (void)importers::readColour(path);
     } else {
-      std::vector<Rgb> palette;
+      std::vector<tof::labels::Rgb> palette;
       (void)importers::readLabelImage(path, &palette);
     }
   });

@@ -6,8 +6,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tof;
-  static const Project project = [] {
-    Project p;
+  static const tof::project::Project project = [] {
+    tof::project::Project p;
     p.folder = (fuzz::scratch() / "project").string();
     p.name = "fuzz";
     p.recordings.push_back({"rec", "rec"});
@@ -15,18 +15,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cv::Mat labels(24, 32, CV_16UC1, cv::Scalar(0));
       labels(cv::Rect(4, 4, 10, 8)).setTo(1);
       labels(cv::Rect(16, 10, 12, 10)).setTo(2);
-      ClassTable classes;
+      tof::labels::ClassTable classes;
       classes.add("table", {200, 30, 30});
       classes.add("cup", {30, 200, 30});
       const std::string tmp = (fuzz::scratch() / "seed.png").string();
-      writeIndexedPng(tmp, labels, paletteOf(classes));
+      tof::io::writeIndexedPng(tmp, labels, tof::io::paletteOf(classes));
       fuzz::dumpSeed("fixture_labels.png", fuzz::readBytes(tmp));
     }
     return p;
   }();
-  const std::string path = labelPath(project, "rec", 0);
+  const std::string path = tof::project::labelPath(project, "rec", 0);
   fuzz::writeFile(std::filesystem::relative(path, fuzz::scratch()).string(), data, size);
-  fuzz::refusedIsFine([&] { (void)readIndexedPng(path); });
-  fuzz::refusedIsFine([&] { (void)loadLabels(project, "rec", 0, 32, 24); });
+  fuzz::refusedIsFine([&] { (void)tof::io::readIndexedPng(path); });
+  fuzz::refusedIsFine([&] { (void)tof::project::loadLabels(project, "rec", 0, 32, 24); });
   return 0;
 }

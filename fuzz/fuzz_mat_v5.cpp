@@ -9,6 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = fuzz::writeFile("scene-meta.mat", data, size);
   fuzz::refusedIsFine([&] { (void)importers::readMatArrays(path, {"factor_depth", "intrinsic_matrix", "depths"}); });
   fuzz::refusedIsFine([&] { (void)importers::readMatValue(path, "bboxes"); });
-  fuzz::refusedIsFine([&] { (void)readUwSceneBoxes(path); });
+  fuzz::refusedIsFine([&] { (void)tof::importers::readUwSceneBoxes(path); });
   return 0;
 }

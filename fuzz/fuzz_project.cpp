@@ -8,11 +8,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string folder = (fuzz::scratch() / "project").string();
   fuzz::writeFile("project/project.json", data, size);
   fuzz::refusedIsFine([&] {
-    const Project p = loadProject(folder);
+    const tof::project::Project p = tof::project::loadProject(folder);
     for (const auto& r : p.recordings) {
       (void)p.recordingPath(r);
       (void)p.findRecording(r.id);
-      fuzz::refusedIsFine([&] { (void)paintedFrames(p, r.id); });
+      fuzz::refusedIsFine([&] { (void)tof::project::paintedFrames(p, r.id); });
     }
   });
   return 0;

@@ -5,13 +5,13 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tof;
   static const std::string folder = [] {
-    const std::string f = fuzz::makeRecording("manifest", DepthEncoding::Float32Tiff);
+    const std::string f = fuzz::makeRecording("manifest", tof::io::DepthEncoding::Float32Tiff);
     fuzz::dumpSeed("fixture_recording.json", fuzz::readBytes(f + "/recording.json"));
     return f;
   }();
   fuzz::writeFile("manifest/recording.json", data, size);
   fuzz::refusedIsFine([&] {
-    RecordingReader reader(folder);
+    tof::io::RecordingReader reader(folder);
     if (reader.frameCount() == 0) return;
     fuzz::refusedIsFine([&] { (void)reader.readFrame(0); });
     fuzz::refusedIsFine([&] { (void)reader.readDepth(reader.frameCount() - 1); });

@@ -14,11 +14,11 @@
 
 namespace tof::fuzz {
 
-inline std::string makeRecording(const std::string& name, DepthEncoding encoding) {
+inline std::string makeRecording(const std::string& name, io::DepthEncoding encoding) {
   namespace fs = std::filesystem;
   const fs::path folder = scratch() / name;
   if (fs::exists(folder / "recording.json")) return folder.string();
-  RecordingInfo info;
+  io::RecordingInfo info;
   info.name = name;
   info.depthEncoding = encoding;
   info.hasAmplitude = true;
@@ -30,9 +30,9 @@ inline std::string makeRecording(const std::string& name, DepthEncoding encoding
   ColourCamera c;
   c.camera = CameraModel("colour", 64, 48, {60, 60, 32, 24});
   info.rig.colour.push_back(c);
-  RecordingWriter writer(folder.string(), info, true);
+  io::RecordingWriter writer(folder.string(), info, true);
   for (int i = 0; i < 2; ++i) {
-    Frame f;
+    io::Frame f;
     f.depth = cv::Mat(24, 32, CV_32FC1, cv::Scalar(1.0f + 0.1f * i));
     f.amplitude = cv::Mat(24, 32, CV_16UC1, cv::Scalar(1000));
     f.confidence = cv::Mat(24, 32, CV_16UC1, cv::Scalar(50));

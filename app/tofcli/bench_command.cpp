@@ -59,25 +59,25 @@ void subsample(const cv::Mat& points, const tof::CameraModel& cam, int step, cv:
   outCam = tof::CameraModel(cam.name(), out.cols, out.rows, {k.fx / step, k.fy / step, k.cx / step, k.cy / step}, cam.distortion());
 }
 
-std::vector<tof::Frame> renderFrames(const tof::Rig& rig, tof::synth::SceneKind kind, int n, std::uint64_t seed) {
+std::vector<tof::io::Frame> renderFrames(const tof::Rig& rig, tof::synth::SceneKind kind, int n, std::uint64_t seed) {
   tof::synth::Renderer renderer(rig);
   tof::synth::SynthSettings s;
   s.kind = kind;
   s.seed = seed;
   s.frames = n;
-  std::vector<tof::Frame> frames;
+  std::vector<tof::io::Frame> frames;
   for (int i = 0; i < n; ++i) frames.push_back(tof::synth::renderFrame(renderer, s, i));
   return frames;
 }
 
-std::vector<tof::features::FrameFeatures> prepareAll(const std::vector<tof::Frame>& frames, const tof::Rig& rig,
+std::vector<tof::features::FrameFeatures> prepareAll(const std::vector<tof::io::Frame>& frames, const tof::Rig& rig,
                                                      const tof::features::FeatureSpec& spec) {
   std::vector<tof::features::FrameFeatures> out;
-  for (const auto& f : frames) out.push_back(tof::features::prepareFrame(f, rig, spec, tof::PreprocessSettings{}));
+  for (const auto& f : frames) out.push_back(tof::features::prepareFrame(f, rig, spec, tof::preprocess::PreprocessSettings{}));
   return out;
 }
 
-std::vector<cv::Mat> truthOf(const std::vector<tof::Frame>& frames) {
+std::vector<cv::Mat> truthOf(const std::vector<tof::io::Frame>& frames) {
   std::vector<cv::Mat> out;
   for (const auto& f : frames) out.push_back(f.groundTruth);
   return out;
@@ -85,8 +85,8 @@ std::vector<cv::Mat> truthOf(const std::vector<tof::Frame>& frames) {
 
 void benchGeometry(int repeats) {
   const tof::Rig rig = tof::synth::syntheticRig();
-  const tof::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
-  const cv::Mat full = tof::backProject(frame.depth, rig.tof);
+  const tof::io::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
+  const cv::Mat full = tof::geometry::backProject(frame.depth, rig.tof);
   std::printf("\n== geometry per frame (object-mix frame, table at about 1 m), radius 0.07 m\n");
   std::printf("%-10s %-42s %9s  %s\n", "cloud", "method", "ms", "median normal angle to exact");
   for (int step : {1, 2}) {
@@ -94,27 +94,27 @@ void benchGeometry(int repeats) {
     tof::CameraModel cam;
     subsample(full, rig.tof, step, pts, cam);
     const std::string size = std::to_string(pts.cols) + "x" + std::to_string(pts.rows);
-    tof::SurfaceSettings exact, fast;
-    fast.neighbourhood = tof::Neighbourhood::IntegralImage;
-    tof::SurfaceGeometry ge, gf;
-    const double te = medianMs(repeats, [&] { ge = tof::computeSurface(pts, cam, exact); });
-    const double tf = medianMs(repeats, [&] { gf = tof::computeSurface(pts, cam, fast); });
+    tof::geometry::SurfaceSettings exact, fast;
+    fast.neighbourhood = tof::geometry::Neighbourhood::IntegralImage;
+    tof::geometry::SurfaceGeometry ge, gf;
+    const double te = medianMs(repeats, [&] { ge = tof::geometry::computeSurface(pts, cam, exact); });
+    const double tf = medianMs(repeats, [&] { gf = tof::geometry::computeSurface(pts, cam, fast); });
     cv::Mat nk, ni;
-    const double tk = medianMs(std::max(1, repeats / 2), [&] { nk = tof::pclNormals(pts, tof::PclNormalMethod::KdTreeRadius, 0.07); });
-    const double ti = medianMs(repeats, [&] { ni = tof::pclNormals(pts, tof::PclNormalMethod::IntegralImage, 0.07); });
+    const double tk = medianMs(std::max(1, repeats / 2), [&] { nk = tof::geometry::pclNormals(pts, tof::geometry::PclNormalMethod::KdTreeRadius, 0.07); });
+    const double ti = medianMs(repeats, [&] { ni = tof::geometry::pclNormals(pts, tof::geometry::PclNormalMethod::IntegralImage, 0.07); });
     std::printf("%-10s %-42s %9.2f  -\n", size.c_str(), "ours exact sphere: normals+curv+I1..I3+R", te);
     std::printf("%-10s %-42s %9.2f  %.2f deg\n", size.c_str(), "ours integral image: normals+curv+I1..I3+R", tf,
-                tof::medianNormalAngleDeg(ge.normals, gf.normals));
+                tof::geometry::medianNormalAngleDeg(ge.normals, gf.normals));
     std::printf("%-10s %-42s %9.2f  %.2f deg   (ours exact is %.1fx faster)\n", size.c_str(), "PCL NormalEstimationOMP kd-tree (normals)",
-                tk, tof::medianNormalAngleDeg(ge.normals, nk), tk / te);
+                tk, tof::geometry::medianNormalAngleDeg(ge.normals, nk), tk / te);
     std::printf("%-10s %-42s %9.2f  %.2f deg   (time ratio PCL / ours integral %.2f; PCL's gives normals only)\n", size.c_str(),
-                "PCL IntegralImageNormalEstimation (normals)", ti, tof::medianNormalAngleDeg(ge.normals, ni), ti / tf);
+                "PCL IntegralImageNormalEstimation (normals)", ti, tof::geometry::medianNormalAngleDeg(ge.normals, ni), ti / tf);
   }
-  tof::SurfaceGeometry g = tof::computeSurface(full, rig.tof, {});
+  tof::geometry::SurfaceGeometry g = tof::geometry::computeSurface(full, rig.tof, {});
   for (int step : {1, 2}) {
     cv::Mat ours, pcl;
-    const double to = medianMs(repeats, [&] { ours = tof::computeFpfh(full, g.normals, rig.tof, 0.07, step); });
-    const double tp = medianMs(std::max(1, repeats / 2), [&] { pcl = tof::computeFpfhPcl(full, g.normals, 0.07, step); });
+    const double to = medianMs(repeats, [&] { ours = tof::geometry::computeFpfh(full, g.normals, rig.tof, 0.07, step); });
+    const double tp = medianMs(std::max(1, repeats / 2), [&] { pcl = tof::geometry::computeFpfhPcl(full, g.normals, 0.07, step); });
     double diff = 0, worst = 0;
     int rows = 0;
     for (int i = 0; i < ours.rows; ++i)
@@ -163,7 +163,7 @@ double medianAngleOnGrid(const cv::Mat& a, const cv::Mat& b, int step) {
   cv::Mat sa((a.rows + step - 1) / step, (a.cols + step - 1) / step, CV_32FC3), sb(sa.size(), CV_32FC3);
   for (int y = 0; y < sa.rows; ++y)
     for (int x = 0; x < sa.cols; ++x) sa.at<cv::Vec3f>(y, x) = a.at<cv::Vec3f>(y * step, x * step), sb.at<cv::Vec3f>(y, x) = b.at<cv::Vec3f>(y * step, x * step);
-  return tof::medianNormalAngleDeg(sa, sb);
+  return tof::geometry::medianNormalAngleDeg(sa, sb);
 }
 
 /// Large frames (issue 19): the surface and FPFH as the default spec evaluates them above
@@ -186,18 +186,18 @@ void benchLargeGeometry(int repeats, const std::string& realFolder, const tof::f
   for (int width : {640, 1280}) {
     tof::Rig rig = tof::synth::syntheticRig();
     rig.tof = largeTof(rig, width);
-    const tof::Frame f = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
-    const tof::PreprocessResult pre = tof::preprocessDepth(f.depth, f.amplitude, rig.tof, {});
-    cases.push_back({"synthetic " + std::to_string(width) + "x" + std::to_string(rig.tof.height()), tof::backProject(pre.depth, rig.tof), rig.tof});
+    const tof::io::Frame f = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 2)[0];
+    const tof::preprocess::PreprocessResult pre = tof::preprocess::preprocessDepth(f.depth, f.amplitude, rig.tof, {});
+    cases.push_back({"synthetic " + std::to_string(width) + "x" + std::to_string(rig.tof.height()), tof::geometry::backProject(pre.depth, rig.tof), rig.tof});
   }
   if (!realFolder.empty()) {
     try {
-      tof::ImportOptions o;
+      tof::importers::ImportOptions o;
       o.format = "washington";
-      const tof::ImportPlan plan = tof::planImport(realFolder, o);
-      const tof::Frame f = tof::loadImportedFrame(plan, 0);
-      const tof::PreprocessResult pre = tof::preprocessDepth(f.depth, f.amplitude, plan.info.rig.tof, {});
-      cases.push_back({"real UW " + std::to_string(f.depth.cols) + "x" + std::to_string(f.depth.rows), tof::backProject(pre.depth, plan.info.rig.tof),
+      const tof::importers::ImportPlan plan = tof::importers::planImport(realFolder, o);
+      const tof::io::Frame f = tof::importers::loadImportedFrame(plan, 0);
+      const tof::preprocess::PreprocessResult pre = tof::preprocess::preprocessDepth(f.depth, f.amplitude, plan.info.rig.tof, {});
+      cases.push_back({"real UW " + std::to_string(f.depth.cols) + "x" + std::to_string(f.depth.rows), tof::geometry::backProject(pre.depth, plan.info.rig.tof),
                        plan.info.rig.tof});
     } catch (const std::exception& e) {
       std::printf("(no real frame: %s)\n", e.what());
@@ -205,22 +205,22 @@ void benchLargeGeometry(int repeats, const std::string& realFolder, const tof::f
   }
   for (const Case& c : cases) {
     const int step = spec.subsampling;
-    tof::SurfaceSettings exact = spec.surface, wide = spec.surface, integral = spec.surface;
+    tof::geometry::SurfaceSettings exact = spec.surface, wide = spec.surface, integral = spec.surface;
     wide.maxWindowHalf = 400;  // the whole sphere at any depth (the exact sphere's window is capped at 61 pixels)
-    integral.neighbourhood = tof::Neighbourhood::IntegralImage;
-    tof::SurfaceEvaluation chosen, latticeAll, referenceGrid;
+    integral.neighbourhood = tof::geometry::Neighbourhood::IntegralImage;
+    tof::geometry::SurfaceEvaluation chosen, latticeAll, referenceGrid;
     chosen.latticeSpacing = latticeAll.latticeSpacing = lf.surfaceSpacing;
     chosen.step = lf.depthOnGrid ? step : 1;
     referenceGrid.step = 4 * step;  // the references on a sparser grid (the whole sphere is slow at this size)
-    tof::SurfaceGeometry gc, ga, gi, ge, gw, gtoday;
-    const double tc = medianMs(repeats, [&] { gc = tof::computeSurface(c.points, c.camera, spec.surface, chosen); });
-    const double ta = medianMs(repeats, [&] { ga = tof::computeSurface(c.points, c.camera, spec.surface, latticeAll); });
-    const double ti = medianMs(repeats, [&] { gi = tof::computeSurface(c.points, c.camera, integral); });
-    const double tt = medianMs(1, [&] { gtoday = tof::computeSurface(c.points, c.camera, exact); });
-    ge = tof::computeSurface(c.points, c.camera, exact, referenceGrid);
-    gw = tof::computeSurface(c.points, c.camera, wide, referenceGrid);
+    tof::geometry::SurfaceGeometry gc, ga, gi, ge, gw, gtoday;
+    const double tc = medianMs(repeats, [&] { gc = tof::geometry::computeSurface(c.points, c.camera, spec.surface, chosen); });
+    const double ta = medianMs(repeats, [&] { ga = tof::geometry::computeSurface(c.points, c.camera, spec.surface, latticeAll); });
+    const double ti = medianMs(repeats, [&] { gi = tof::geometry::computeSurface(c.points, c.camera, integral); });
+    const double tt = medianMs(1, [&] { gtoday = tof::geometry::computeSurface(c.points, c.camera, exact); });
+    ge = tof::geometry::computeSurface(c.points, c.camera, exact, referenceGrid);
+    gw = tof::geometry::computeSurface(c.points, c.camera, wide, referenceGrid);
     cv::Mat np;
-    const double tp = medianMs(repeats, [&] { np = tof::pclNormals(c.points, tof::PclNormalMethod::IntegralImage, 0.07); });
+    const double tp = medianMs(repeats, [&] { np = tof::geometry::pclNormals(c.points, tof::geometry::PclNormalMethod::IntegralImage, 0.07); });
     const int r = referenceGrid.step;
     std::printf("%-20s %-58s %9.2f ms  normal angle to exact (today's window / whole sphere): median %.2f / %.2f deg\n", c.name.c_str(),
                 "surface, chosen: lattice on the classified grid", tc, medianAngleOnGrid(gc.normals, ge.normals, r),
@@ -240,14 +240,14 @@ void benchLargeGeometry(int repeats, const std::string& realFolder, const tof::f
     if (!(latticeSpec.largeFrames.fpfhSpacing > 0)) latticeSpec.largeFrames.fpfhSpacing = tof::features::kFpfhLatticeSpacing;
     const int kf = tof::features::fpfhLatticeStep(c.points, gc.normals, c.camera, latticeSpec);
     cv::Mat dense, sites, surface, pcl;
-    const double td = medianMs(std::min(repeats, 2), [&] { dense = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step); });
+    const double td = medianMs(std::min(repeats, 2), [&] { dense = tof::geometry::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step); });
     const double ts = medianMs(repeats, [&] {
-      sites = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::FpfhLattice::SpfhSites);
+      sites = tof::geometry::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::geometry::FpfhLattice::SpfhSites);
     });
     const double tl = medianMs(repeats, [&] {
-      surface = tof::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::FpfhLattice::SearchSurface);
+      surface = tof::geometry::computeFpfh(c.points, gc.normals, c.camera, spec.fpfhRadius, step, {}, kf, tof::geometry::FpfhLattice::SearchSurface);
     });
-    const double tpl = medianMs(1, [&] { pcl = tof::computeFpfhPcl(c.points, gc.normals, spec.fpfhRadius, step); });
+    const double tpl = medianMs(1, [&] { pcl = tof::geometry::computeFpfhPcl(c.points, gc.normals, spec.fpfhRadius, step); });
     const auto same = [](int i) { return i; };
     const L1Summary toPcl = fpfhL1(dense, pcl, same), sitesL1 = fpfhL1(sites, dense, same), surfaceL1 = fpfhL1(surface, dense, same);
     const std::string lattice = "every " + std::to_string(kf) + "th pixel, " + tof::features::largeFrameParts(latticeSpec.largeFrames);
@@ -285,31 +285,31 @@ void benchPredict(int repeats, const tof::features::LargeFrameGeometry& choice) 
       if (!v.fpfh) spec.groups.pop_back();
       spec.largeFrames = choice;
       if (v.today) spec.largeFrames.abovePixels = 0;
-      if (v.integral) spec.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
+      if (v.integral) spec.surface.neighbourhood = tof::geometry::Neighbourhood::IntegralImage;
       spec.poolSize = 800;
       const bool slow = v.today && !v.integral && width > 176;
       const auto prepared = prepareAll(frames, rig, spec);
       const std::vector<tof::features::FrameFeatures> train(prepared.begin(), prepared.begin() + 3);
-      const std::vector<cv::Mat> truth = truthOf(std::vector<tof::Frame>(frames.begin(), frames.begin() + 3));
-      const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+      const std::vector<cv::Mat> truth = truthOf(std::vector<tof::io::Frame>(frames.begin(), frames.begin() + 3));
+      const auto model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {});
       const int n = slow ? 1 : repeats;
       const double forest = medianMs(n, [&] { tof::forest::predictFrame(model, prepared[3]); });
-      const double prep = medianMs(n, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::PreprocessSettings{}); });
+      const double prep = medianMs(n, [&] { tof::features::prepareFrame(frames[3], rig, spec, tof::preprocess::PreprocessSettings{}); });
       std::printf("%-9s %-40s forest %7.2f ms | preparation %7.2f ms | whole frame %7.2f ms%s\n", size.c_str(), v.name, forest, prep,
                   forest + prep, slow ? " (one run)" : "");
       if (std::string(v.name) == "chosen, with FPFH") {
-        tof::PreprocessResult pre;
+        tof::preprocess::PreprocessResult pre;
         cv::Mat pts;
-        const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
-        const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
+        const double tPre = medianMs(repeats, [&] { pre = tof::preprocess::preprocessDepth(frames[3].depth, frames[3].amplitude, rig.tof, {}); });
+        const double tBack = medianMs(repeats, [&] { pts = tof::geometry::backProject(pre.depth, rig.tof); });
         const tof::features::FrameFeatures& ff = prepared[3];
-        tof::SurfaceEvaluation e;
+        tof::geometry::SurfaceEvaluation e;
         if (ff.largeFrame) e.latticeSpacing = spec.largeFrames.surfaceSpacing, e.step = spec.subsampling;
-        tof::SurfaceGeometry g;
-        const double tSurf = medianMs(repeats, [&] { g = tof::computeSurface(pts, rig.tof, spec.surface, e); });
+        tof::geometry::SurfaceGeometry g;
+        const double tSurf = medianMs(repeats, [&] { g = tof::geometry::computeSurface(pts, rig.tof, spec.surface, e); });
         const int lattice = ff.largeFrame ? tof::features::fpfhLatticeStep(pts, g.normals, rig.tof, spec) : ff.fpfhStep;
-        const auto how = spec.largeFrames.fpfhSpfhSites ? tof::FpfhLattice::SpfhSites : tof::FpfhLattice::SearchSurface;
-        const double tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
+        const auto how = spec.largeFrames.fpfhSpfhSites ? tof::geometry::FpfhLattice::SpfhSites : tof::geometry::FpfhLattice::SearchSurface;
+        const double tFpfh = medianMs(repeats, [&] { tof::geometry::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
         std::printf("%-9s   of which: preprocessing %.2f ms, back-projection %.2f ms, surface %.2f ms, FPFH (rows every %d pixels, "
                     "SPFHs every %d) %.2f ms, the rest (CIELab, packing) %.2f ms (medians of separate runs)\n", size.c_str(), tPre, tBack, tSurf,
                     ff.fpfhStep, lattice, tFpfh, prep - tPre - tBack - tSurf - tFpfh);
@@ -330,8 +330,8 @@ void benchRegistration(int repeats) {
         c.camera = tof::CameraModel(c.camera.name(), 1280, 960, {2 * k.fx, 2 * k.fy, 2 * k.cx, 2 * k.cy}, c.camera.distortion());
       }
     }
-    const tof::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 5)[0];
-    const cv::Mat pts = tof::backProject(frame.depth, rig.tof);
+    const tof::io::Frame frame = renderFrames(rig, tof::synth::SceneKind::ObjectMix, 1, 5)[0];
+    const cv::Mat pts = tof::geometry::backProject(frame.depth, rig.tof);
     const double zb = medianMs(repeats, [&] { tof::registration::registerColour(pts, rig, frame.colour, tof::registration::OcclusionMethod::ZBuffer); });
     const double so = medianMs(repeats, [&] { tof::registration::registerColour(pts, rig, frame.colour, tof::registration::OcclusionMethod::ScanOrder); });
     const double owners = medianMs(repeats, [&] { tof::registration::tofPixelsOnColour(pts, rig.tof, rig.colour[0]); });
@@ -369,7 +369,7 @@ void benchRetrain(int repeats) {
     for (int pool : {2000, 400}) {
       spec.poolSize = pool;
       const double t = medianMs(repeats, [&] {
-        tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+        tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {});
       });
       // The GUI's path: earlier strokes' features cached, a new stroke of 500 pixels added.
       double incremental = 0;
@@ -383,9 +383,9 @@ void benchRetrain(int repeats) {
         std::vector<double> times;
         for (int r = 0; r < repeats; ++r) {
           tof::features::FeatureCache cache(spec);
-          tof::forest::trainPixelModel(prepared, before, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {}, {}, &cache);
+          tof::forest::trainPixelModel(prepared, before, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {}, {}, &cache);
           times.push_back(medianMs(1, [&] {
-            tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {}, {}, &cache);
+            tof::forest::trainPixelModel(prepared, labels, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {}, {}, &cache);
           }));
         }
         std::sort(times.begin(), times.end());
@@ -407,7 +407,7 @@ void benchTrain(int frames) {
   const auto t0 = Clock::now();
   const auto prepared = prepareAll(f, rig, spec);
   const double prepS = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto model = tof::forest::trainPixelModel(prepared, truthOf(f), tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+  const auto model = tof::forest::trainPixelModel(prepared, truthOf(f), tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {});
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   const double cpu = cpuSeconds() - cpu0;
   std::printf("frames prepared in %.1f s, features + forest %.1f s (%ld pixels); total %.1f s wall, %.1f s CPU: %.2f cores busy\n",

@@ -86,7 +86,7 @@ void calibrateImages(const Options& o) {
   std::vector<tof::calib::BoardDetection> views;
   std::vector<std::string> names;
   for (const auto& f : o.images) {
-    const cv::Mat img = tof::readImageChecked(f, {0, 0, -1, "calibration"});
+    const cv::Mat img = tof::io::readImageChecked(f, {0, 0, -1, "calibration"});
     views.push_back(tof::calib::detectCheckerboard(img, spec, det));
     names.push_back(fs::path(f).filename().string());
     if (!views.back().found) std::printf("%s: %s\n", names.back().c_str(), views.back().failure.c_str());
@@ -124,7 +124,7 @@ void registerApplyRig(CLI::App& app) {
   cmd->add_option("recordings", *recordings, "recording folders")->required();
   cmd->callback([rigFile, recordings] {
     const tof::Rig rig = tof::readRig(*rigFile);
-    for (const auto& r : *recordings) tof::applyRigToRecording(rig, r);  // each checked: matching cameras
+    for (const auto& r : *recordings) tof::io::applyRigToRecording(rig, r);  // each checked: matching cameras
     std::printf("%zu recording(s) now use %s\n", recordings->size(), rigFile->c_str());
   });
 }

@@ -51,7 +51,7 @@ void registerDepthCheck(CLI::App& app) {
     for (size_t k = 0; k < r.correction.size(); ++k) std::printf(" %+.6g z^%zu", r.correction[k], k);
     std::printf("\n");
     if (!o->heatmap.empty()) {
-      tof::writeImageAtomic(o->heatmap, tof::imaging::renderDepth(r.meanResidual, {-0.02, 0.02}, cv::Vec3b(40, 40, 40)));
+      tof::io::writeImageAtomic(o->heatmap, tof::imaging::renderDepth(r.meanResidual, {-0.02, 0.02}, cv::Vec3b(40, 40, 40)));
       std::printf("wrote %s\n", o->heatmap.c_str());
     }
     if (!o->out.empty()) {

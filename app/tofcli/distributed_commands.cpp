@@ -69,7 +69,7 @@ void collectively(dist::Communicator& comm, const std::string& command, const st
     // Every process must run the same program with the same arguments: a digest of the
     // executable and the command line, compared at the start.
     const std::string exe = readWhole("/proc/self/exe"), args = readWhole("/proc/self/cmdline");
-    const std::uint64_t mine = tof::xxh3(args.data(), args.size(), tof::xxh3(exe.data(), exe.size()));
+    const std::uint64_t mine = tof::serial::xxh3(args.data(), args.size(), tof::serial::xxh3(exe.data(), exe.size()));
     const std::vector<std::int64_t> all = comm.allgather(static_cast<std::int64_t>(mine));
     std::exception_ptr differs;
     for (int r = 1; r < comm.size(); ++r)
@@ -104,7 +104,7 @@ struct Unit {
 };
 struct Plan {
   std::vector<Unit> units;
-  tof::ClassTable classes;
+  tof::labels::ClassTable classes;
   std::vector<std::string> sources;
 };
 
@@ -116,17 +116,17 @@ Plan planLabelled(const std::vector<std::string>& inputs, const std::vector<int>
   for (const std::string& in : inputs) {
     tof::features::LabelledFrames one;
     if (tof::features::isProjectInput(in)) {
-      const tof::Project project = tof::loadProject(in);
+      const tof::project::Project project = tof::project::loadProject(in);
       one.classes = project.classes;
       size_t before = plan.units.size();
-      for (const tof::ProjectRecording& r : project.recordings) {
-        const tof::RecordingReader reader(project.recordingPath(r));
+      for (const tof::project::ProjectRecording& r : project.recordings) {
+        const tof::io::RecordingReader reader(project.recordingPath(r));
         std::vector<int> chosen, candidates = frames;
         if (candidates.empty())
           for (int i = 0; i < reader.frameCount(); ++i) candidates.push_back(i);
         for (int i : candidates) {
           if (i < 0 || i >= reader.frameCount()) continue;
-          const cv::Mat l = tof::loadLabels(project, r.id, i, reader.rig().tof.width(), reader.rig().tof.height());
+          const cv::Mat l = tof::project::loadLabels(project, r.id, i, reader.rig().tof.width(), reader.rig().tof.height());
           if (cv::countNonZero(l) == 0) continue;
           chosen.push_back(i);
           plan.units.push_back({reader.folder(), i, in, r.id});
@@ -138,7 +138,7 @@ Plan planLabelled(const std::vector<std::string>& inputs, const std::vector<int>
         throw tof::InvalidArgumentError("project " + in + " has no painted labels" +
                                         (frames.empty() ? std::string() : " in frames " + tof::features::describeFrames(frames)));
     } else {
-      const tof::RecordingReader reader(in);
+      const tof::io::RecordingReader reader(in);
       std::vector<int> chosen = frames;
       if (chosen.empty())
         for (int i = 0; i < reader.frameCount(); ++i) chosen.push_back(i);
@@ -159,8 +159,8 @@ Plan planLabelled(const std::vector<std::string>& inputs, const std::vector<int>
 }
 
 /// Reads and prepares `units` (consecutive frames of one recording together), with their labels.
-tof::features::LabelledFrames prepareUnits(const std::vector<Unit>& units, const tof::ClassTable& classes,
-                                           const tof::features::FeatureSpec& spec, const tof::PreprocessSettings& pre,
+tof::features::LabelledFrames prepareUnits(const std::vector<Unit>& units, const tof::labels::ClassTable& classes,
+                                           const tof::features::FeatureSpec& spec, const tof::preprocess::PreprocessSettings& pre,
                                            const tof::JobControl& job) {
   tof::features::LabelledFrames out;
   out.classes = classes;
@@ -169,7 +169,7 @@ tof::features::LabelledFrames prepareUnits(const std::vector<Unit>& units, const
     std::vector<int> frames;
     while (b < units.size() && units[b].recording == units[a].recording && units[b].projectFolder == units[a].projectFolder)
       frames.push_back(units[b++].frame);
-    const tof::RecordingReader reader(units[a].recording);
+    const tof::io::RecordingReader reader(units[a].recording);
     tof::features::PreparedFrames p = tof::features::prepareRecording(reader, frames, spec, pre, job);
     if (units[a].projectFolder.empty()) {
       for (size_t k = 0; k < frames.size(); ++k)
@@ -178,9 +178,9 @@ tof::features::LabelledFrames prepareUnits(const std::vector<Unit>& units, const
                                           " has no ground truth; paint labels in a project to train on it");
       for (auto& l : p.groundTruth) out.labels.push_back(std::move(l));
     } else {
-      const tof::Project project = tof::loadProject(units[a].projectFolder);
+      const tof::project::Project project = tof::project::loadProject(units[a].projectFolder);
       for (int i : frames)
-        out.labels.push_back(tof::loadLabels(project, units[a].recordingId, i, reader.rig().tof.width(), reader.rig().tof.height()));
+        out.labels.push_back(tof::project::loadLabels(project, units[a].recordingId, i, reader.rig().tof.width(), reader.rig().tof.height()));
     }
     for (auto& f : p.features) out.features.push_back(std::move(f));
     a = b;
@@ -372,7 +372,7 @@ void trainMpi(const TrainRequest& r) {
         tof::forest::writePixelModel(model, r.out);
         std::printf("wrote %s\n", r.out.c_str());
         if (!r.card.empty()) {
-          tof::writeFileAtomic(r.card, tof::forest::modelCardMarkdown(model, fs::path(r.out).filename().string(), heldCm.get()));
+          tof::serial::writeFileAtomic(r.card, tof::forest::modelCardMarkdown(model, fs::path(r.out).filename().string(), heldCm.get()));
           std::printf("wrote %s\n", r.card.c_str());
         }
         std::fflush(stdout);
@@ -439,14 +439,14 @@ void predictMpi(const PredictRequest& r) {
     // gathers them into the layout one process writes and moves it into place.
     const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".mpi-partial");
     tof::forest::PixelModel model;
-    std::unique_ptr<tof::RecordingReader> reader;
+    std::unique_ptr<tof::io::RecordingReader> reader;
     std::vector<int> frames;
     std::exception_ptr failed;
     try {
       model = tof::forest::readPixelModel(r.model);
       if (fs::exists(out) && !r.overwrite) throw tof::WriteError(r.out, "exists; pass --overwrite to replace it");
       if (comm.rank() == 0) checkWritable(out.string());
-      reader = std::make_unique<tof::RecordingReader>(r.recording);
+      reader = std::make_unique<tof::io::RecordingReader>(r.recording);
       frames = parseFrameList(r.frames);
       if (frames.empty())
         for (int i = 0; i < reader->frameCount(); ++i) frames.push_back(i);
@@ -497,10 +497,10 @@ void predictMpi(const PredictRequest& r) {
         }
         // classes.json as one process writes it (batch_predict.cpp): every frame.
         nlohmann::json classes = nlohmann::json::array();
-        for (const tof::ClassInfo& c : model.classes.classes())
+        for (const tof::labels::ClassInfo& c : model.classes.classes())
           classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
-        tof::writeFileAtomic((whole / "classes.json").string(),
-                             nlohmann::json({{"posteriorChannels", classes}, {"model", r.model}, {"recording", reader->folder()},
+        tof::serial::writeFileAtomic((whole / "classes.json").string(),
+                                     nlohmann::json({{"posteriorChannels", classes}, {"model", r.model}, {"recording", reader->folder()},
                                              {"frames", frames}})
                                      .dump(2) +
                                  "\n");

@@ -89,7 +89,7 @@ void registerExperiment(CLI::App& app) {
       md = tof::experiments::runSeedExperiment(s, job).markdown(s, command);
     }
     std::printf("%s", md.c_str());
-    if (!o->out.empty()) tof::writeFileAtomic(o->out, md);
+    if (!o->out.empty()) tof::serial::writeFileAtomic(o->out, md);
   });
 }
 

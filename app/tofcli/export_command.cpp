@@ -27,13 +27,13 @@ struct ExportArgs {
 };
 
 void exportFrame(const ExportArgs& a) {
-  const tof::RecordingReader reader(a.recording);
-  const tof::Frame f = reader.readFrame(a.frame);
+  const tof::io::RecordingReader reader(a.recording);
+  const tof::io::Frame f = reader.readFrame(a.frame);
   const tof::Rig& rig = reader.rig();
   tof::exporters::CloudFields fields;
-  fields.points = tof::backProject(f.depth, rig.tof);
+  fields.points = tof::geometry::backProject(f.depth, rig.tof);
   if (!f.colour.empty()) fields.colour = tof::registration::registerColour(fields.points, rig, f.colour).colour;
-  tof::ClassTable classes = reader.info().classes;
+  tof::labels::ClassTable classes = reader.info().classes;
   fields.labels = f.groundTruth;
   if (!a.model.empty()) {
     const tof::forest::PixelModel model = tof::forest::readPixelModel(a.model);
@@ -59,25 +59,25 @@ void exportFrame(const ExportArgs& a) {
     char stem[32];
     std::snprintf(stem, sizeof stem, "%06d", a.frame);
     const std::string s(stem);
-    tof::writeImageAtomic((dir / (s + "_depth.tiff")).string(), f.depth);
-    tof::writeImageAtomic((dir / (s + "_depth_mm.png")).string(), tof::depthToMillimetres(f.depth));
-    if (!f.amplitude.empty()) tof::writeImageAtomic((dir / (s + "_amplitude.png")).string(), f.amplitude);
+    tof::io::writeImageAtomic((dir / (s + "_depth.tiff")).string(), f.depth);
+    tof::io::writeImageAtomic((dir / (s + "_depth_mm.png")).string(), tof::io::depthToMillimetres(f.depth));
+    if (!f.amplitude.empty()) tof::io::writeImageAtomic((dir / (s + "_amplitude.png")).string(), f.amplitude);
     for (size_t c = 0; c < f.colour.size(); ++c)
-      tof::writeImageAtomic((dir / (s + "_colour" + std::to_string(c) + ".png")).string(), f.colour[c]);
+      tof::io::writeImageAtomic((dir / (s + "_colour" + std::to_string(c) + ".png")).string(), f.colour[c]);
     if (!fields.labels.empty())
-      tof::writeIndexedPng((dir / (s + "_labels.png")).string(), fields.labels, tof::paletteOf(classes));
+      tof::io::writeIndexedPng((dir / (s + "_labels.png")).string(), fields.labels, tof::io::paletteOf(classes));
     std::printf("wrote the images of frame %d to %s\n", a.frame, a.images.c_str());
   }
 }
 
 void exportRecording(const ExportArgs& a) {
-  const tof::RecordingReader reader(a.recording);
+  const tof::io::RecordingReader reader(a.recording);
   std::vector<int> frames = parseFrameList(a.frames);
   if (frames.empty())
     for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(i);
   for (int i : frames) (void)reader.indexEntry(i);  // every frame exists, before anything is written
   checkWritable(fs::absolute(a.outRecording).string());
-  tof::RecordingWriter writer(a.outRecording, reader.info(), a.overwrite);
+  tof::io::RecordingWriter writer(a.outRecording, reader.info(), a.overwrite);
   const tof::JobControl job{stderrProgress(a.quiet), nullptr};
   for (size_t k = 0; k < frames.size(); ++k) {
     job.report(static_cast<long>(k), static_cast<long>(frames.size()), "exporting frames");

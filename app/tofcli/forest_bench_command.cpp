@@ -104,10 +104,10 @@ void registerForestBench(CLI::App& app) {
     const auto train = makeProblem(o->rows, o->cols, o->classes, 1), test = makeProblem(o->testRows, o->cols, o->classes, 2);
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
-      tof::writeNpy(o->out + "/train_x.npy", train.features);
-      tof::writeNpy(o->out + "/train_y.npy", std::vector<std::int32_t>(train.labels.begin(), train.labels.end()));
-      tof::writeNpy(o->out + "/test_x.npy", test.features);
-      tof::writeNpy(o->out + "/test_y.npy", std::vector<std::int32_t>(test.labels.begin(), test.labels.end()));
+      tof::io::writeNpy(o->out + "/train_x.npy", train.features);
+      tof::io::writeNpy(o->out + "/train_y.npy", std::vector<std::int32_t>(train.labels.begin(), train.labels.end()));
+      tof::io::writeNpy(o->out + "/test_x.npy", test.features);
+      tof::io::writeNpy(o->out + "/test_y.npy", std::vector<std::int32_t>(test.labels.begin(), test.labels.end()));
     }
     // Best time of the repeats; accuracy is the mean over them, each with its own seed (one
     // forest of 5 trees varies by a few points from seed to seed).

@@ -30,7 +30,7 @@ using tof::forest::TrainingSettings;
 /// Training data, built the one way the workbench's is too (forest::LiveTrainer prepares its
 /// frames with the same features::prepareRecording and trains with the same trainPixelModel).
 tof::features::LabelledFrames loadAll(const std::vector<std::string>& inputs, const std::vector<int>& frames,
-                                      const tof::features::FeatureSpec& spec, const tof::PreprocessSettings& pre,
+                                      const tof::features::FeatureSpec& spec, const tof::preprocess::PreprocessSettings& pre,
                                       const tof::JobControl& job) {
   tof::features::LabelledFrames all;
   for (const auto& in : inputs) tof::features::appendLabelled(all, tof::features::prepareLabelled(in, frames, spec, pre, job));
@@ -92,10 +92,10 @@ void registerTrain(CLI::App& app) {
     job.progress = stderrProgress(o->quiet);
     const auto start = std::chrono::steady_clock::now();
     if (!o->classes.empty()) {  // names first, before any frame is read
-      tof::ClassTable all;
+      tof::labels::ClassTable all;
       for (const auto& in : o->inputs) {
-        const tof::ClassTable classes = tof::features::classesOfInput(in);
-        for (const tof::ClassInfo& c : classes.classes())
+        const tof::labels::ClassTable classes = tof::features::classesOfInput(in);
+        for (const tof::labels::ClassInfo& c : classes.classes())
           if (!all.find(c.id)) all.add(c);
       }
       tof::features::checkClassList(all, o->classes);
@@ -133,7 +133,7 @@ void registerTrain(CLI::App& app) {
     tof::forest::writePixelModel(model, o->out);
     std::printf("wrote %s\n", o->out.c_str());
     if (!o->card.empty()) {
-      tof::writeFileAtomic(o->card, tof::forest::modelCardMarkdown(model, fs::path(o->out).filename().string(), heldCm.get()));
+      tof::serial::writeFileAtomic(o->card, tof::forest::modelCardMarkdown(model, fs::path(o->out).filename().string(), heldCm.get()));
       std::printf("wrote %s\n", o->card.c_str());
     }
   });
@@ -166,7 +166,7 @@ void registerPredict(CLI::App& app) {
     const tof::forest::PixelModel model = tof::forest::readPixelModel(o->model);
     if (fs::exists(o->out) && !o->overwrite) throw tof::WriteError(o->out, "exists; pass --overwrite to replace it");
     checkWritable(fs::absolute(o->out).string());
-    const tof::RecordingReader reader(o->recording);
+    const tof::io::RecordingReader reader(o->recording);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     std::vector<int> frames = parseFrameList(o->frames);
@@ -241,7 +241,7 @@ void registerFeatures(CLI::App& app) {
   cmd->callback([o] {
     ThreadLimit limit(o->threads);
     const TrainingSettings s = o->settings.resolve();
-    const tof::RecordingReader reader(o->recording);
+    const tof::io::RecordingReader reader(o->recording);
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
     const auto p = tof::features::prepareRecording(reader, parseFrameList(o->frames), s.features, s.preprocess, job);
@@ -264,15 +264,15 @@ void registerFeatures(CLI::App& app) {
       ys.push_back(pixels.y[i]);
     }
     const fs::path out(o->out);
-    tof::writeNpy((out / "features.npy").string(), m);
-    tof::writeNpy((out / "labels.npy").string(), lab);
-    tof::writeNpy((out / "frame.npy").string(), frame);
-    tof::writeNpy((out / "x.npy").string(), xs);
-    tof::writeNpy((out / "y.npy").string(), ys);
+    tof::io::writeNpy((out / "features.npy").string(), m);
+    tof::io::writeNpy((out / "labels.npy").string(), lab);
+    tof::io::writeNpy((out / "frame.npy").string(), frame);
+    tof::io::writeNpy((out / "x.npy").string(), xs);
+    tof::io::writeNpy((out / "y.npy").string(), ys);
     nlohmann::json cols = nlohmann::json::array();
     for (const auto& f : pool) cols.push_back(tof::features::describe(f));
-    tof::writeFileAtomic((out / "columns.json").string(),
-                         nlohmann::json({{"features", s.features.describe()}, {"columns", cols}}).dump(1) + "\n");
+    tof::serial::writeFileAtomic((out / "columns.json").string(),
+                                 nlohmann::json({{"features", s.features.describe()}, {"columns", cols}}).dump(1) + "\n");
     std::printf("%d pixels x %d node functions (%s) -> %s\n", m.rows, m.cols, s.features.describe().c_str(), o->out.c_str());
   });
 }

@@ -12,23 +12,23 @@
 namespace tofcli {
 
 struct FrameSource {
-  std::unique_ptr<tof::RecordingReader> reader;
-  std::unique_ptr<tof::ImportPlan> plan;
+  std::unique_ptr<tof::io::RecordingReader> reader;
+  std::unique_ptr<tof::importers::ImportPlan> plan;
   /// A folder with recording.json is read as a recording; with `formatOverridesRecording` only
   /// when `format` is "auto" (else it is imported as that format).
   FrameSource(const std::string& path, const std::string& format, bool formatOverridesRecording = false) {
     if ((!formatOverridesRecording || format == "auto") && std::filesystem::exists(std::filesystem::path(path) / "recording.json")) {
-      reader = std::make_unique<tof::RecordingReader>(path);
+      reader = std::make_unique<tof::io::RecordingReader>(path);
     } else {
       if (!std::filesystem::exists(path)) throw tof::FileNotFoundError(path, "no such recording or import source");
-      tof::ImportOptions options;
+      tof::importers::ImportOptions options;
       options.format = format;
-      plan = std::make_unique<tof::ImportPlan>(tof::planImport(path, options));
+      plan = std::make_unique<tof::importers::ImportPlan>(tof::importers::planImport(path, options));
     }
   }
   int count() const { return reader ? reader->frameCount() : static_cast<int>(plan->frames.size()); }
   const tof::Rig& rig() const { return reader ? reader->rig() : plan->info.rig; }
-  tof::Frame frame(int i) const { return reader ? reader->readFrame(i) : tof::loadImportedFrame(*plan, i); }
+  tof::io::Frame frame(int i) const { return reader ? reader->readFrame(i) : tof::importers::loadImportedFrame(*plan, i); }
 };
 
 }  // namespace tofcli

@@ -28,7 +28,7 @@ tof::Intrinsics parseIntrinsics(const std::string& text) {
 }
 
 void run(const ImportArgs& a) {
-  tof::ImportOptions o;
+  tof::importers::ImportOptions o;
   o.format = a.format;
   o.maxTimeGapS = a.maxGapMs / 1000.0;
   if (a.depthScale > 0) o.depthScale = a.depthScale;
@@ -45,16 +45,16 @@ void run(const ImportArgs& a) {
   o.framesPerSecond = a.fps;
   o.maxFrames = a.maxFrames;
   o.name = a.name;
-  const tof::ImportPlan plan = tof::planImport(a.source, o);
-  std::fputs(tof::describePlan(plan).c_str(), stdout);
+  const tof::importers::ImportPlan plan = tof::importers::planImport(a.source, o);
+  std::fputs(tof::importers::describePlan(plan).c_str(), stdout);
   // Decode the first frame now: a wrong convention shows before anything is written.
-  const tof::Frame first = tof::loadImportedFrame(plan, 0);
-  const int valid = tof::countValidDepth(first.depth);
+  const tof::io::Frame first = tof::importers::loadImportedFrame(plan, 0);
+  const int valid = tof::io::countValidDepth(first.depth);
   std::printf("first frame: %d of %d depth pixels valid\n", valid, first.depth.rows * first.depth.cols);
   if (a.dryRun) return;
   if (a.out.empty()) throw tof::InvalidArgumentError("give -o OUTPUT (the recording folder to write), or --dry-run");
   checkWritable(a.out);
-  tof::importRecording(plan, a.out, a.overwrite, {stderrProgress(a.quiet), nullptr});
+  tof::importers::importRecording(plan, a.out, a.overwrite, {stderrProgress(a.quiet), nullptr});
   std::printf("wrote %s (%zu frames)\n", a.out.c_str(), plan.frames.size());
 }
 
@@ -63,7 +63,7 @@ void run(const ImportArgs& a) {
 void registerImport(CLI::App& app) {
   auto a = std::make_shared<ImportArgs>();
   std::string formats, ids = "auto";
-  for (const auto& f : tof::importFormats()) {
+  for (const auto& f : tof::importers::importFormats()) {
     formats += "\n  " + f.id + ": " + f.description;
     ids += ", " + f.id;
   }

@@ -39,7 +39,7 @@ constexpr int kFrames = 500, kWidth = 640, kHeight = 480;
 /// `folder` if it holds a recording of kFrames frames at 640x480, otherwise one made there.
 std::string recordingIn(const std::string& folder) {
   try {
-    const tof::RecordingReader r(folder);
+    const tof::io::RecordingReader r(folder);
     if (r.frameCount() >= kFrames && r.rig().tof.width() == kWidth && r.rig().tof.height() == kHeight) {
       std::printf("recording: %s (%d frames, reused)\n", folder.c_str(), r.frameCount());
       return folder;
@@ -66,13 +66,13 @@ cv::Mat strokesOf(const cv::Mat& truth) {
   return l;
 }
 
-void rankOnce(const tof::RecordingReader& reader, const tof::features::FeatureSpec& spec, const char* what) {
+void rankOnce(const tof::io::RecordingReader& reader, const tof::features::FeatureSpec& spec, const char* what) {
   const std::vector<int> trainFrames = {0, kFrames / 2, kFrames - 1};
   std::vector<tof::features::FrameFeatures> prepared;
   std::vector<cv::Mat> labels;
   const auto tp = Clock::now();
   for (int f : trainFrames) {
-    const tof::Frame frame = reader.readFrame(f);
+    const tof::io::Frame frame = reader.readFrame(f);
     prepared.push_back(tof::features::prepareFrame(frame, reader.rig(), spec, {}));
     labels.push_back(strokesOf(frame.groundTruth));
   }
@@ -90,7 +90,7 @@ void rankOnce(const tof::RecordingReader& reader, const tof::features::FeatureSp
   std::vector<double> read, prep, pred;
   for (int f : {1, 101, 201, 301, 401}) {
     auto t = Clock::now();
-    const tof::Frame frame = reader.readFrame(f);
+    const tof::io::Frame frame = reader.readFrame(f);
     read.push_back(secondsSince(t));
     t = Clock::now();
     const tof::features::FrameFeatures ff = tof::features::prepareFrame(frame, reader.rig(), tof::forest::predictionSpec(model), model.preprocess);
@@ -135,7 +135,7 @@ void benchLabelNext(const std::string& folder) {
       if (!p.empty()) fs::remove_all(p, ec);
     }
   } cleanup{folder.empty() ? temp : fs::path()};
-  const tof::RecordingReader reader(recordingIn(where));
+  const tof::io::RecordingReader reader(recordingIn(where));
   tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
   const bool defaultOn = spec.largeFrames.appliesTo(kWidth, kHeight);
   rankOnce(reader, spec, defaultOn ? "default spec (large frames on)" : "default spec (large frames off)");

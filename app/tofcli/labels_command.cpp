@@ -16,7 +16,7 @@ namespace {
 
 /// The session's recording `id` (empty: the only one); when there are several and none was named,
 /// the session's message (which names them) with how to name one here.
-const tof::ProjectRecording& chooseRecording(const tof::session::ProjectSession& session, const std::string& id) {
+const tof::project::ProjectRecording& chooseRecording(const tof::session::ProjectSession& session, const std::string& id) {
   try {
     return session.recording(id);
   } catch (const tof::InvalidArgumentError& e) {
@@ -46,14 +46,14 @@ void registerLabels(CLI::App& app) {
   cmd->callback([o] {
     // Read only: the session's writer is never given anything.
     tof::project::InlineWriter writer;
-    const tof::session::ProjectSession session(tof::loadProject(o->project), writer);
-    const tof::Project& project = session.project();
-    const tof::ProjectRecording& chosen = chooseRecording(session, o->recording);
-    const tof::RecordingReader reader(project.recordingPath(chosen));
+    const tof::session::ProjectSession session(tof::project::loadProject(o->project), writer);
+    const tof::project::Project& project = session.project();
+    const tof::project::ProjectRecording& chosen = chooseRecording(session, o->recording);
+    const tof::io::RecordingReader reader(project.recordingPath(chosen));
     tof::JobControl job;
     job.progress = stderrProgress(o->quiet);
-    const int written = tof::exportLabelImages(project, chosen.id, reader.frameCount(), reader.rig().tof.width(),
-                                               reader.rig().tof.height(), o->out, o->overwrite, job);
+    const int written = tof::project::exportLabelImages(project, chosen.id, reader.frameCount(), reader.rig().tof.width(),
+                                                        reader.rig().tof.height(), o->out, o->overwrite, job);
     std::printf("wrote the labels of %d painted frame(s) of '%s' to %s\n", written, chosen.id.c_str(), o->out.c_str());
   });
 }

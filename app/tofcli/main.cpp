@@ -10,7 +10,7 @@
 #include "core/memory/allocator.h"
 
 int main(int argc, char** argv) {
-  tof::keepFreedFrameBuffers();
+  tof::memory::keepFreedFrameBuffers();
   CLI::App app{"tofcli: ToF Workbench on the command line (synthetic data, recordings, projects, calibration, forests)", "tofcli"};
   app.set_version_flag("--version", std::function<std::string()>(tofcli::versionText));
   app.require_subcommand(1);

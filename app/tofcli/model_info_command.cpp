@@ -187,11 +187,11 @@ void registerModelInfo(CLI::App& app) {
     const ModelInfo info = tof::forest::modelInfo(m);
     printText(o->model, m, info);
     if (!o->json.empty()) {
-      tof::writeFileAtomic(o->json, jsonText(o->model, m, info));
+      tof::serial::writeFileAtomic(o->json, jsonText(o->model, m, info));
       std::printf("\nwrote %s\n", o->json.c_str());
     }
     if (!o->csv.empty()) {
-      tof::writeFileAtomic(o->csv, csvText(info));
+      tof::serial::writeFileAtomic(o->csv, csvText(info));
       std::printf("%swrote %s\n", o->json.empty() ? "\n" : "", o->csv.c_str());
     }
   });

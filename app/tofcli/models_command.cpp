@@ -39,9 +39,9 @@ std::string classNames(const tof::forest::PixelModel& m) {
 /// The project in `folder` as the workbench opens it (its models are the session's history);
 /// FileNotFoundError unless `folder` holds a project. Only read here: `writer` is never given anything.
 std::unique_ptr<tof::session::ProjectSession> openProject(const std::string& folder, tof::project::LabelWriter& writer) {
-  if (!fs::is_regular_file(tof::projectManifestPath(folder)))
+  if (!fs::is_regular_file(tof::project::projectManifestPath(folder)))
     throw tof::FileNotFoundError(folder, "not a project (no project.json; tofcli project new makes one)");
-  return std::make_unique<tof::session::ProjectSession>(tof::loadProject(folder), writer);
+  return std::make_unique<tof::session::ProjectSession>(tof::project::loadProject(folder), writer);
 }
 
 void list(const std::string& folder) {

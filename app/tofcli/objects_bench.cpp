@@ -55,7 +55,7 @@ double median(std::vector<double> v) {
 struct Case {
   std::string name;
   tof::Rig rig;
-  std::vector<tof::Frame> frames;
+  std::vector<tof::io::Frame> frames;
   std::vector<cv::Mat> instances;  // synthetic: instance truth per frame
   std::vector<obj::Plane> tables;  // synthetic: the table (world z = 0) in the ToF frame
 };
@@ -100,13 +100,13 @@ void benchObjects(int repeats, const std::string& uwFolder) {
   std::vector<Case> cases;
   if (!uwFolder.empty()) {
     try {
-      tof::ImportOptions o;
+      tof::importers::ImportOptions o;
       o.format = "washington";
       o.maxFrames = 10;
-      const tof::ImportPlan plan = tof::planImport(uwFolder, o);
+      const tof::importers::ImportPlan plan = tof::importers::planImport(uwFolder, o);
       Case c;
       c.rig = plan.info.rig;
-      for (int i = 0; i < static_cast<int>(plan.frames.size()); ++i) c.frames.push_back(tof::loadImportedFrame(plan, i));
+      for (int i = 0; i < static_cast<int>(plan.frames.size()); ++i) c.frames.push_back(tof::importers::loadImportedFrame(plan, i));
       c.name = "real UW table_1 640x480 (" + std::to_string(c.frames.size()) + " frames)";
       cases.push_back(std::move(c));
     } catch (const std::exception& e) {
@@ -136,7 +136,7 @@ void benchObjects(int repeats, const std::string& uwFolder) {
     std::vector<double> tBack;
     for (const auto& f : c.frames) {
       cv::Mat pts;
-      for (int r = 0; r < repeats; ++r) tBack.push_back(msOf([&] { pts = tof::backProject(f.depth, c.rig.tof); }));
+      for (int r = 0; r < repeats; ++r) tBack.push_back(msOf([&] { pts = tof::geometry::backProject(f.depth, c.rig.tof); }));
       clouds.push_back(pts);
     }
     const double back = median(tBack);
@@ -224,7 +224,7 @@ void benchTracking(int repeats, const std::string& uwFolder, const std::string& 
   struct Frames {
     std::string name;
     tof::Rig rig;
-    std::vector<tof::Frame> frames;
+    std::vector<tof::io::Frame> frames;
   };
   std::vector<Frames> cases;
   {
@@ -240,13 +240,13 @@ void benchTracking(int repeats, const std::string& uwFolder, const std::string& 
   }
   if (!uwFolder.empty()) {
     try {
-      tof::ImportOptions o;
+      tof::importers::ImportOptions o;
       o.format = "washington";
       o.maxFrames = 30;
-      const tof::ImportPlan plan = tof::planImport(uwFolder, o);
+      const tof::importers::ImportPlan plan = tof::importers::planImport(uwFolder, o);
       Frames c;
       c.rig = plan.info.rig;
-      for (int i = 0; i < static_cast<int>(plan.frames.size()); ++i) c.frames.push_back(tof::loadImportedFrame(plan, i));
+      for (int i = 0; i < static_cast<int>(plan.frames.size()); ++i) c.frames.push_back(tof::importers::loadImportedFrame(plan, i));
       c.name = "real UW table_1 640x480 (" + std::to_string(c.frames.size()) + " frames, camera moving)";
       cases.push_back(std::move(c));
     } catch (const std::exception& e) {
@@ -264,7 +264,7 @@ void benchTracking(int repeats, const std::string& uwFolder, const std::string& 
         track.push_back(f.trackMs);
       }
       redetections = tracker.summary().redetections, lost = tracker.summary().lost, tracks = tracker.summary().tracks;
-      for (const tof::Frame& f : c.frames) {
+      for (const tof::io::Frame& f : c.frames) {
         obj::FrameObjects fo;
         segment.push_back(msOf([&] { fo = obj::segmentObjects(f, c.rig, obj::SegmentationSettings{}); }));
         if (classifier)

@@ -30,27 +30,27 @@ class FrameSource {
  public:
   FrameSource(const std::string& path, const std::string& format) {
     if (std::filesystem::exists(std::filesystem::path(path) / "recording.json")) {
-      reader_ = std::make_unique<tof::RecordingReader>(path);
+      reader_ = std::make_unique<tof::io::RecordingReader>(path);
     } else {
       if (!std::filesystem::exists(path)) throw tof::FileNotFoundError(path, "no such recording or import source");
-      tof::ImportOptions options;
+      tof::importers::ImportOptions options;
       options.format = format;
-      plan_ = std::make_unique<tof::ImportPlan>(tof::planImport(path, options));
+      plan_ = std::make_unique<tof::importers::ImportPlan>(tof::importers::planImport(path, options));
     }
   }
   int frames() const { return reader_ ? reader_->frameCount() : static_cast<int>(plan_->frames.size()); }
   const tof::Rig& rig() const { return reader_ ? reader_->rig() : plan_->info.rig; }
-  tof::Frame frame(int i) const { return reader_ ? reader_->readFrame(i) : tof::loadImportedFrame(*plan_, i); }
+  tof::io::Frame frame(int i) const { return reader_ ? reader_->readFrame(i) : tof::importers::loadImportedFrame(*plan_, i); }
   std::string describe() const { return reader_ ? "recording" : "import source (" + plan_->format + ")"; }
 
  private:
-  std::unique_ptr<tof::RecordingReader> reader_;
-  std::unique_ptr<tof::ImportPlan> plan_;
+  std::unique_ptr<tof::io::RecordingReader> reader_;
+  std::unique_ptr<tof::importers::ImportPlan> plan_;
 };
 
 /// Distinct colours for object ids (0 black): hues a golden angle apart.
-std::vector<tof::Rgb> objectPalette() {
-  std::vector<tof::Rgb> p(256);
+std::vector<tof::labels::Rgb> objectPalette() {
+  std::vector<tof::labels::Rgb> p(256);
   for (int i = 1; i < 256; ++i) {
     const double h = std::fmod(i * 137.508, 360.0) / 60.0, s = 0.75, v = i % 2 ? 1.0 : 0.8;
     const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
@@ -142,9 +142,9 @@ void registerObjects(CLI::App& app) {
     const FrameSource source(a->recording, a->format);
     const tof::ProgressSink progress = stderrProgress(a->quiet);
     const auto palette = objectPalette();
-    std::vector<std::vector<tof::LabelledBox>> truth;
+    std::vector<std::vector<tof::importers::LabelledBox>> truth;
     if (!a->truthBoxes.empty()) {
-      truth = tof::readUwSceneBoxes(a->truthBoxes);
+      truth = tof::importers::readUwSceneBoxes(a->truthBoxes);
       if (static_cast<int>(truth.size()) != source.frames())
         throw tof::BadInputError(a->truthBoxes, "has boxes for " + std::to_string(truth.size()) + " frames, the source has " +
                                                     std::to_string(source.frames()));
@@ -157,7 +157,7 @@ void registerObjects(CLI::App& app) {
     int empty = 0;
     double ms = 0;
     for (int i = 0; i < source.frames(); ++i) {
-      const tof::Frame f = source.frame(i);
+      const tof::io::Frame f = source.frame(i);
       const auto t0 = std::chrono::steady_clock::now();
       tof::objects::FrameObjects fo;
       try {
@@ -211,7 +211,7 @@ void registerObjects(CLI::App& app) {
         idx.setTo(255, fo.labels > 255);  // more than 255 objects: the rest share the last value
         char name[32];
         std::snprintf(name, sizeof name, "%06d.png", i);
-        tof::writeIndexedPng((std::filesystem::path(a->masks) / name).string(), idx, palette);
+        tof::io::writeIndexedPng((std::filesystem::path(a->masks) / name).string(), idx, palette);
       }
       if (progress) progress(i + 1, source.frames(), "frame " + std::to_string(i + 1) + " of " + std::to_string(source.frames()) + ": " +
                                            std::to_string(fo.objects.size()) + " object(s)");
@@ -248,7 +248,7 @@ void registerObjects(CLI::App& app) {
                   a->iou, a->truthMinPixels, instances.truths, instances.detections, instances.matched, instances.precision(),
                   instances.recall());
     }
-    tof::writeFileAtomic(a->json, out.dump(1) + "\n");
+    tof::serial::writeFileAtomic(a->json, out.dump(1) + "\n");
     std::printf("%d frame(s) of the %s %s: %ld object(s), %d frame(s) without any; segmentation %.2f ms a frame on average; wrote %s\n",
                 source.frames(), source.describe().c_str(), a->recording.c_str(), objects, empty,
                 source.frames() ? ms / source.frames() : 0.0, a->json.c_str());

@@ -339,8 +339,8 @@ void registerObjectModelCommands(CLI::App* objects) {
       const ob::CrossvalResult r = ob::crossValidateViews(views, ob::DescriptorSettings{}, s, job, &note);
       if (!note.empty()) notes.push_back(note);
       std::printf("%s", ob::formatCrossvalTable(r).c_str());
-      if (!a->json.empty()) tof::writeFileAtomic(a->json, ob::crossvalToJson(r));
-      if (!a->csv.empty()) tof::writeFileAtomic(a->csv, ob::crossvalToCsv(r));
+      if (!a->json.empty()) tof::serial::writeFileAtomic(a->json, ob::crossvalToJson(r));
+      if (!a->csv.empty()) tof::serial::writeFileAtomic(a->csv, ob::crossvalToCsv(r));
       if (!a->descriptorsCsv.empty()) {
         // One table for outside tools: its dense SIFT columns come from one codebook, over every view or the model's.
         const auto kinds = ob::kindsOfSets(s.sets);
@@ -409,7 +409,7 @@ void registerObjectModelCommands(CLI::App* objects) {
         }
         out["views"] = list;
         out["accuracy"] = views.empty() ? 0.0 : static_cast<double>(correct) / views.size();
-        tof::writeFileAtomic(a->json, out.dump(1) + "\n");
+        tof::serial::writeFileAtomic(a->json, out.dump(1) + "\n");
         std::printf("%d of %zu views correct (%.1f %%); wrote %s\n", correct, views.size(),
                     views.empty() ? 0.0 : 100.0 * correct / views.size(), a->json.c_str());
         if (!note.empty()) std::printf("note: %s\n", note.c_str());
@@ -419,7 +419,7 @@ void registerObjectModelCommands(CLI::App* objects) {
       nlohmann::json list = nlohmann::json::array();
       long objectsFound = 0;
       for (int i = 0; i < frames.count(); ++i) {
-        const tof::Frame f = frames.frame(i);
+        const tof::io::Frame f = frames.frame(i);
         ob::FrameObjects fo;
         try {
           fo = ob::segmentObjects(f, frames.rig(), seg);
@@ -441,7 +441,7 @@ void registerObjectModelCommands(CLI::App* objects) {
         if (progress) progress(i + 1, frames.count(), "frame " + std::to_string(i + 1));
       }
       out["frames"] = list;
-      tof::writeFileAtomic(a->json, out.dump(1) + "\n");
+      tof::serial::writeFileAtomic(a->json, out.dump(1) + "\n");
       std::printf("%d frame(s), %ld object(s) classified; wrote %s\n", frames.count(), objectsFound, a->json.c_str());
     });
   }

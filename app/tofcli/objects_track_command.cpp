@@ -88,7 +88,7 @@ void registerObjectTrackCommand(CLI::App* objects) {
     double readMs = 0;
     const auto frameAt = [&](int i) {
       const auto t0 = std::chrono::steady_clock::now();
-      tof::Frame f = frames.frame(i);
+      tof::io::Frame f = frames.frame(i);
       readMs += 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return f;
     };
@@ -98,8 +98,8 @@ void registerObjectTrackCommand(CLI::App* objects) {
     } catch (const tof::InvalidArgumentError& e) {
       throw tof::BadInputError(a->recording, e.what());
     }
-    if (!a->csv.empty()) tof::writeFileAtomic(a->csv, ob::tracksToCsv(run));
-    if (!a->json.empty()) tof::writeFileAtomic(a->json, ob::tracksToJson(run));
+    if (!a->csv.empty()) tof::serial::writeFileAtomic(a->csv, ob::tracksToCsv(run));
+    if (!a->json.empty()) tof::serial::writeFileAtomic(a->json, ob::tracksToJson(run));
     for (const ob::FrameTracks& f : run.frames)
       for (const std::string& e : f.events) std::printf("frame %d: %s\n", f.frame, e.c_str());
     const ob::TrackSummary& s = run.summary;

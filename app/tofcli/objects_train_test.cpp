@@ -44,8 +44,8 @@ void runTrainTest(const std::vector<ob::LabelledObject>& trainViews, const std::
   std::printf("%s", ob::formatTrainTestTable(names, results).c_str());
   for (size_t t = 0; t < testInputs.size(); ++t) std::printf("T%zu = %s\n", t + 1, testInputs[t].c_str());
   if (!out.json.empty())
-    tof::writeFileAtomic(out.json, nlohmann::json{{"training_views", train.entries.size()}, {"tests", tests}}.dump(1) + "\n");
-  if (!out.csv.empty()) tof::writeFileAtomic(out.csv, csv);
+    tof::serial::writeFileAtomic(out.json, nlohmann::json{{"training_views", train.entries.size()}, {"tests", tests}}.dump(1) + "\n");
+  if (!out.csv.empty()) tof::serial::writeFileAtomic(out.csv, csv);
 }
 
 }  // namespace tofcli

@@ -30,17 +30,17 @@ std::vector<std::string> splitNames(const std::string& text) {
 
 std::string presetHelp() {
   std::string h = "Class preset when --classes is not given:";
-  for (const auto& p : tof::classPresets()) h += "\n  " + p.id + ": " + p.description;
+  for (const auto& p : tof::project::classPresets()) h += "\n  " + p.id + ": " + p.description;
   return h;
 }
 
 void list(const std::string& folder) {
-  const tof::Project p = tof::loadProject(folder);
+  const tof::project::Project p = tof::project::loadProject(folder);
   std::printf("project '%s' in %s\n", p.name.c_str(), folder.c_str());
   std::printf("classes (%zu):", p.classes.size());
   for (const auto& c : p.classes.classes()) std::printf(" %u=%s", static_cast<unsigned>(c.id), c.name.c_str());
   std::printf("\n");
-  const auto status = tof::recordingStatus(p);
+  const auto status = tof::project::recordingStatus(p);
   std::printf("recordings (%zu):\n", status.size());
   int missing = 0;
   for (const auto& s : status) {
@@ -51,7 +51,7 @@ void list(const std::string& folder) {
       std::printf("  %-20s MISSING: %s (%d labelled frames kept)\n", s.id.c_str(), s.problem.c_str(), s.labelledFrames), ++missing;
   }
   for (const auto& r : p.removedRecordings)
-    std::printf("  (removed: %s, its labels kept in %s)\n", r.id.c_str(), tof::labelFolder(p, r.id).c_str());
+    std::printf("  (removed: %s, its labels kept in %s)\n", r.id.c_str(), tof::project::labelFolder(p, r.id).c_str());
   if (missing > 0)
     std::printf("%d recording(s) cannot be found: move them back, or point the project at them with\n"
                 "  tofcli project relocate %s ID NEW_FOLDER\n",
@@ -80,8 +80,8 @@ void registerProject(CLI::App& app) {
   create->add_option("--classes", n->classes, "Class names to start with, comma-separated (\"background,cup,bowl\")");
   create->add_option("--preset", n->preset, presetHelp())->capture_default_str();
   create->callback([n] {
-    const tof::ClassTable classes = n->classes.empty() ? tof::classPreset(n->preset) : tof::classesFromNames(splitNames(n->classes));
-    const tof::Project p = tof::createProject(n->folder, n->name, classes);
+    const tof::labels::ClassTable classes = n->classes.empty() ? tof::project::classPreset(n->preset) : tof::project::classesFromNames(splitNames(n->classes));
+    const tof::project::Project p = tof::project::createProject(n->folder, n->name, classes);
     std::printf("made project '%s' in %s with %zu classes\n", p.name.c_str(), n->folder.c_str(), p.classes.size());
   });
 
@@ -96,14 +96,14 @@ void registerProject(CLI::App& app) {
   add->footer("Every recording is checked before the project changes; a recording removed earlier gets its labels back.");
   add->callback([a] {
     // Not while a workbench (or another tofcli) writes the project: ProjectInUseError names it.
-    const auto lock = tof::lockProjectForWriting(a->folder, "tofcli project add");
+    const auto lock = tof::project::lockProjectForWriting(a->folder, "tofcli project add");
     tof::project::InlineWriter writer;
-    tof::session::ProjectSession session(tof::loadProject(a->folder), writer);
-    const tof::Project& p = session.project();
+    tof::session::ProjectSession session(tof::project::loadProject(a->folder), writer);
+    const tof::project::Project& p = session.project();
     // Open them all first, and refuse one given twice, so that a bad list leaves the project as it was.
     std::set<std::string> seen;
     for (const auto& r : a->recordings) {
-      (void)tof::RecordingReader(r);
+      (void)tof::io::RecordingReader(r);
       std::error_code ec;
       const std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(r), ec).string();
       if (!seen.insert(key).second) throw tof::InvalidArgumentError(r + " is given twice");
@@ -133,13 +133,13 @@ void registerProject(CLI::App& app) {
   remove->add_option("folder", r->folder, "Project folder")->required();
   remove->add_option("id", r->id, "Recording id (tofcli project list shows them)")->required();
   remove->callback([r] {
-    const auto lock = tof::lockProjectForWriting(r->folder, "tofcli project remove");
+    const auto lock = tof::project::lockProjectForWriting(r->folder, "tofcli project remove");
     tof::project::InlineWriter writer;
-    tof::session::ProjectSession session(tof::loadProject(r->folder), writer);
+    tof::session::ProjectSession session(tof::project::loadProject(r->folder), writer);
     session.removeRecording(r->id);
-    const tof::Project& p = session.project();
+    const tof::project::Project& p = session.project();
     std::printf("removed '%s' from '%s'; its labels stay in %s until you delete them\n", r->id.c_str(), p.name.c_str(),
-                tof::labelFolder(p, r->id).c_str());
+                tof::project::labelFolder(p, r->id).c_str());
   });
 
   auto m = std::make_shared<IdArgs>();
@@ -148,9 +148,9 @@ void registerProject(CLI::App& app) {
   relocate->add_option("id", m->id, "Recording id")->required();
   relocate->add_option("recording", m->to, "Where the recording is now")->required();
   relocate->callback([m] {
-    const auto lock = tof::lockProjectForWriting(m->folder, "tofcli project relocate");
-    tof::Project p = tof::loadProject(m->folder);
-    tof::relocateRecording(p, m->id, m->to);
+    const auto lock = tof::project::lockProjectForWriting(m->folder, "tofcli project relocate");
+    tof::project::Project p = tof::project::loadProject(m->folder);
+    tof::project::relocateRecording(p, m->id, m->to);
     std::printf("'%s' now reads %s\n", m->id.c_str(), m->to.c_str());
   });
 

@@ -40,10 +40,10 @@ double percentile(std::vector<double> v, double p) {
 }
 
 // A Kinect-like frame: a slanted wall, a ball that moves with the frame number, noise.
-tof::Frame makeFrame(int i, const tof::Rig& rig, std::mt19937& rng) {
+tof::io::Frame makeFrame(int i, const tof::Rig& rig, std::mt19937& rng) {
   const int W = rig.tof.width(), H = rig.tof.height();
   std::normal_distribution<float> noise(0.0f, 0.003f);
-  tof::Frame f;
+  tof::io::Frame f;
   f.depth.create(H, W, CV_32FC1);
   f.amplitude.create(H, W, CV_16UC1);
   cv::Mat colour(H, W, CV_8UC3);
@@ -65,32 +65,32 @@ tof::Frame makeFrame(int i, const tof::Rig& rig, std::mt19937& rng) {
 }
 
 void generate(const std::string& folder, int frames, int distinct) {
-  tof::RecordingInfo info;
+  tof::io::RecordingInfo info;
   info.name = "generated long recording";
   info.description = "tofcli bench recording: " + std::to_string(distinct) + " distinct frames hard-linked to " +
                      std::to_string(frames);
-  info.depthEncoding = tof::DepthEncoding::Uint16PngMm;
+  info.depthEncoding = tof::io::DepthEncoding::Uint16PngMm;
   info.rig.name = "640x480 RGB-D";
   info.rig.tof = tof::CameraModel("tof", 640, 480, {525, 525, 319.5, 239.5});
   info.rig.colour = {tof::ColourCamera{tof::CameraModel("colour", 640, 480, {525, 525, 319.5, 239.5}), Eigen::Isometry3d::Identity()}};
   std::mt19937 rng(7);
   {
-    tof::RecordingWriter w(folder, info);
+    tof::io::RecordingWriter w(folder, info);
     for (int i = 0; i < distinct; ++i) w.addFrame(makeFrame(i, info.rig, rng));
     w.commit();
   }
   // The other frames share the distinct frames' files; the index lists all of them.
   for (int i = distinct; i < frames; ++i)
     for (const auto& [sub, ext] : {std::pair<const char*, const char*>{"depth", ".png"}, {"amplitude", ".png"}, {"colour0", ".png"}})
-      fs::create_hard_link(fs::path(folder) / sub / tof::frameFileName(i % distinct, ext),
-                           fs::path(folder) / sub / tof::frameFileName(i, ext));
-  const std::string manifest = (fs::path(folder) / tof::recordingManifestName()).string();
-  nlohmann::json j = nlohmann::json::parse(tof::readFileBytes(manifest));
+      fs::create_hard_link(fs::path(folder) / sub / tof::io::frameFileName(i % distinct, ext),
+                           fs::path(folder) / sub / tof::io::frameFileName(i, ext));
+  const std::string manifest = (fs::path(folder) / tof::io::recordingManifestName()).string();
+  nlohmann::json j = nlohmann::json::parse(tof::serial::readFileBytes(manifest));
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < frames; ++i) rows.push_back({i * 33333333LL, i * 33333333LL + 1000000});
   j["frames"] = rows;
   j["frame_count"] = frames;
-  tof::writeFileAtomic(manifest, j.dump(1));
+  tof::serial::writeFileAtomic(manifest, j.dump(1));
 }
 
 }  // namespace
@@ -117,16 +117,16 @@ void benchRecording(int frames, std::size_t memoryLimit, const std::string& fold
   std::vector<double> opens;
   for (int k = 0; k < 5; ++k) {
     t = Clock::now();
-    const tof::RecordingReader r(folder.string());
+    const tof::io::RecordingReader r(folder.string());
     opens.push_back(msSince(t));
   }
-  const tof::RecordingReader reader(folder.string());
+  const tof::io::RecordingReader reader(folder.string());
   std::printf("  open (index only): median %.0f ms of 5 (target < 2000 ms)\n", percentile(opens, 0.5));
 
-  const std::size_t cacheBytes = tof::frameCacheBudget(memoryLimit, tof::residentBytes());
-  std::printf("  process holds %.0f MiB; frame cache budget %.0f MiB\n", tof::residentBytes() / 1048576.0,
+  const std::size_t cacheBytes = tof::memory::frameCacheBudget(memoryLimit, tof::memory::residentBytes());
+  std::printf("  process holds %.0f MiB; frame cache budget %.0f MiB\n", tof::memory::residentBytes() / 1048576.0,
               cacheBytes / 1048576.0);
-  tof::FrameCache cache(reader, cacheBytes);
+  tof::io::FrameCache cache(reader, cacheBytes);
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> pick(0, frames - 1);
   // Jumps as a user makes them (a click on the timeline every 100 ms), and back to back (each
@@ -159,10 +159,10 @@ void benchRecording(int frames, std::size_t memoryLimit, const std::string& fold
 
   // Fill the cache to its limit: random frames until it has evicted plenty.
   t = Clock::now();
-  const std::size_t one = tof::frameBytes(*cache.get(0));
+  const std::size_t one = tof::io::frameBytes(*cache.get(0));
   const long fill = static_cast<long>(std::min<std::size_t>(static_cast<std::size_t>(frames), cacheBytes / one + 200));
   for (long k = 0; k < fill; ++k) (void)cache.get(pick(rng));
-  const tof::FrameCacheStats s = cache.stats();
+  const tof::io::FrameCacheStats s = cache.stats();
   std::printf("  after %ld random frames (%.1f s): cache holds %d frames, %.0f MiB (peak %.0f MiB, budget %.0f MiB), %ld evicted\n",
               fill, msSince(t) / 1000.0, s.residentFrames, s.residentBytes / 1048576.0, s.peakBytes / 1048576.0,
               cacheBytes / 1048576.0, s.evicted);

@@ -24,11 +24,11 @@ void printCamera(const tof::CameraModel& c) {
 void recordingInfo(const std::string& folder);
 
 void info(const std::string& folder) {
-  if (!std::filesystem::exists(tof::projectManifestPath(folder))) {
+  if (!std::filesystem::exists(tof::project::projectManifestPath(folder))) {
     recordingInfo(folder);
     return;
   }
-  const tof::Project p = tof::loadProject(folder);
+  const tof::project::Project p = tof::project::loadProject(folder);
   std::printf("project    %s\n", folder.c_str());
   std::printf("name       %s\n", p.name.c_str());
   std::printf("classes   ");
@@ -41,7 +41,7 @@ void info(const std::string& folder) {
 }
 
 void recordingInfo(const std::string& folder) {
-  const tof::RecordingReader r(folder);
+  const tof::io::RecordingReader r(folder);
   const auto& i = r.info();
   std::printf("recording  %s\n", folder.c_str());
   std::printf("name       %s\n", i.name.c_str());
@@ -51,7 +51,7 @@ void recordingInfo(const std::string& folder) {
     const double span = (r.indexEntry(r.frameCount() - 1).tofTimestampNs - r.indexEntry(0).tofTimestampNs) * 1e-9;
     std::printf("duration   %.3f s\n", span);
   }
-  std::printf("depth      %s\n", i.depthEncoding == tof::DepthEncoding::Float32Tiff ? "32-bit float TIFF, metres"
+  std::printf("depth      %s\n", i.depthEncoding == tof::io::DepthEncoding::Float32Tiff ? "32-bit float TIFF, metres"
                                                                                     : "16-bit PNG, millimetres");
   std::printf("streams    depth%s%s%s, %zu colour\n", i.hasAmplitude ? ", amplitude" : "", i.hasConfidence ? ", confidence" : "",
               i.hasGroundTruth ? ", ground truth" : "", i.rig.colour.size());
@@ -67,11 +67,11 @@ void recordingInfo(const std::string& folder) {
     for (const auto& c : i.classes.classes()) std::printf(" %u:%s", c.id, c.name.c_str());
     std::printf("\n");
   }
-  if (const std::string w = tof::depthRangeWarning(r); !w.empty()) std::printf("warning    %s\n", w.c_str());
+  if (const std::string w = tof::io::depthRangeWarning(r); !w.empty()) std::printf("warning    %s\n", w.c_str());
 }
 
 int validate(const std::string& folder, bool quiet) {
-  const tof::RecordingReader r(folder, /*checkFrameSizes=*/false);  // every broken frame reported below
+  const tof::io::RecordingReader r(folder, /*checkFrameSizes=*/false);  // every broken frame reported below
   auto progress = stderrProgress(quiet);
   int bad = 0;
   for (int i = 0; i < r.frameCount(); ++i) {
@@ -88,8 +88,8 @@ int validate(const std::string& folder, bool quiet) {
 }
 
 void render(const std::string& folder, int frame, const std::string& stream, const std::string& out) {
-  const tof::RecordingReader r(folder);
-  const tof::Frame f = r.readFrame(frame);
+  const tof::io::RecordingReader r(folder);
+  const tof::io::Frame f = r.readFrame(frame);
   cv::Mat img;
   if (stream == "depth") {
     img = tof::imaging::renderDepth(f.depth, tof::imaging::percentileWindow(f.depth));
@@ -104,7 +104,7 @@ void render(const std::string& folder, int frame, const std::string& stream, con
     if (c >= f.colour.size()) throw tof::BadInputError(folder, "this recording has no " + stream + " stream");
     img = f.colour[c];
   }
-  tof::writeImageAtomic(out, img);
+  tof::io::writeImageAtomic(out, img);
   std::printf("wrote %s (%dx%d)\n", out.c_str(), img.cols, img.rows);
 }
 

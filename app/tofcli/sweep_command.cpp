@@ -91,12 +91,12 @@ void registerSweep(CLI::App& app) {
     options.frames = parseFrameList(o->frames);
     options.holdOutEvery = o->holdOutEvery;
     options.software = softwareVersion("sweep");
-    std::unique_ptr<tof::ProjectLock> lock;
+    std::unique_ptr<tof::project::ProjectLock> lock;
     if (o->keepModels) {
       if (!tof::features::isProjectInput(o->input))
         throw tof::InvalidArgumentError("--keep-models keeps models in a project's models/, and " + o->input + " is not a project");
       options.keepModelsIn = o->input;
-      lock = tof::lockProjectForWriting(o->input, "tofcli sweep --keep-models");  // held to the end
+      lock = tof::project::lockProjectForWriting(o->input, "tofcli sweep --keep-models");  // held to the end
     }
     for (const auto* p : {&o->csv, &o->json, &o->svg, &o->png})
       if (!p->empty()) checkWritable(*p);
@@ -144,10 +144,10 @@ void registerSweep(CLI::App& app) {
       std::printf("best class average %.3f at %s (%d held-out frames); %d setting(s) in %s\n", best->metrics.averageAccuracy,
                   spec.describe(best->index).c_str(), r.heldOutFrames, static_cast<int>(r.points.size()), minutes(r.seconds).c_str());
     if (!options.keepModelsIn.empty()) std::printf("kept %zu model(s) in %s/models\n", r.points.size(), o->input.c_str());
-    if (!o->csv.empty()) tof::writeFileAtomic(o->csv, tof::forest::sweepCsv(r)), std::printf("wrote %s\n", o->csv.c_str());
-    if (!o->json.empty()) tof::writeFileAtomic(o->json, tof::forest::sweepJson(r)), std::printf("wrote %s\n", o->json.c_str());
-    if (!o->svg.empty()) tof::writeFileAtomic(o->svg, sweepPlotSvg(r)), std::printf("wrote %s\n", o->svg.c_str());
-    if (!o->png.empty()) tof::writeImageAtomic(o->png, sweepPlotImage(r)), std::printf("wrote %s\n", o->png.c_str());
+    if (!o->csv.empty()) tof::serial::writeFileAtomic(o->csv, tof::forest::sweepCsv(r)), std::printf("wrote %s\n", o->csv.c_str());
+    if (!o->json.empty()) tof::serial::writeFileAtomic(o->json, tof::forest::sweepJson(r)), std::printf("wrote %s\n", o->json.c_str());
+    if (!o->svg.empty()) tof::serial::writeFileAtomic(o->svg, sweepPlotSvg(r)), std::printf("wrote %s\n", o->svg.c_str());
+    if (!o->png.empty()) tof::io::writeImageAtomic(o->png, sweepPlotImage(r)), std::printf("wrote %s\n", o->png.c_str());
     if (r.cancelled) {
       std::fflush(stdout);
       std::exit(130);

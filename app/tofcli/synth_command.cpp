@@ -96,7 +96,7 @@ void registerSynth(CLI::App& app) {
     s.board.innerCols = board.cols;
     s.board.innerRows = board.rows;
     s.board.square = board.square;
-    s.depthEncoding = opt->depth == "mm16" ? tof::DepthEncoding::Uint16PngMm : tof::DepthEncoding::Float32Tiff;
+    s.depthEncoding = opt->depth == "mm16" ? tof::io::DepthEncoding::Uint16PngMm : tof::io::DepthEncoding::Float32Tiff;
     s.tof.noise = !opt->noNoise;
     s.cameraDistanceMin = opt->distance[0];
     s.cameraDistanceMax = opt->distance[1];

@@ -78,8 +78,8 @@ struct SettingsOptions {
     if (noBalance) s.forest.balanceClasses = false;
     if (breadthFirst) s.forest.growth = tof::forest::Growth::BreadthFirst;
     if (!neighbourhood.empty()) {
-      if (neighbourhood == "exact") s.features.surface.neighbourhood = tof::Neighbourhood::Exact;
-      else if (neighbourhood == "integral-image") s.features.surface.neighbourhood = tof::Neighbourhood::IntegralImage;
+      if (neighbourhood == "exact") s.features.surface.neighbourhood = tof::geometry::Neighbourhood::Exact;
+      else if (neighbourhood == "integral-image") s.features.surface.neighbourhood = tof::geometry::Neighbourhood::IntegralImage;
       else throw tof::InvalidArgumentError("--neighbourhood is exact or integral-image, not '" + neighbourhood + "'");
     }
     if (!largeFrames.empty()) s.features.largeFrames = tof::features::largeFramesFromParts(largeFrames);

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
                 QT_VERSION_STR, cv::getVersionString().c_str());
     return 0;
   }
-  tof::keepFreedFrameBuffers();
+  tof::memory::keepFreedFrameBuffers();
   if (!haveDisplay() && !wantsHelpOnly(argc, argv)) {
     std::fprintf(stderr,
                  "tofworkbench: no display found (DISPLAY is not set).\n"

@@ -18,13 +18,19 @@ class QLabel;
 class QMenu;
 class QUndoStack;
 
-namespace tof {
+namespace tof::labels {
 class ClassTable;
+}  // namespace tof::labels
+namespace tof::project {
 struct Project;
+}  // namespace tof::project
+namespace tof::io {
 class RecordingReader;
 class FrameCache;
-struct Rig;
 struct Frame;
+}  // namespace tof::io
+namespace tof {
+struct Rig;
 }  // namespace tof
 
 namespace tof::widgets {
@@ -42,12 +48,12 @@ class ModelInfoView;
 class SweepPanel;
 }  // namespace tof::widgets
 
-namespace tof {
+namespace tof::labels {
 struct LabelEdit;
-namespace forest {
+}  // namespace tof::labels
+namespace tof::forest {
 struct PixelModel;
-}
-}  // namespace tof
+}  // namespace tof::forest
 
 namespace tof::workbench {
 
@@ -79,7 +85,7 @@ class MainWindow : public QMainWindow {
   void openNewProjectDialog();
   /// Makes a project in `folder` with `classes`, adds `recording` to it if given, and opens it.
   /// False, with a message, if refused (nothing written then).
-  bool newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording = {});
+  bool newProject(const QString& folder, const QString& name, const labels::ClassTable& classes, const QString& recording = {});
   /// The Labels panel's one click on a bare recording: a project beside it (RECORDING-project),
   /// with the recording's ground-truth classes or "background" and "object", opened ready to
   /// paint. Where that folder cannot be made, the New Project dialog asks.
@@ -99,7 +105,7 @@ class MainWindow : public QMainWindow {
   bool relocateRecording(const QString& id, const QString& folder);
   /// File > Open Recent: the last 10 projects and recordings opened, newest first.
   QStringList recentPaths() const;
-  const Project* project() const { return state_.project; }
+  const project::Project* project() const { return state_.project; }
   /// Opens the calibration workspace on the recording shown now.
   void openCalibration();
   /// File > Import Recording: the import dialog, inspecting `source` if one is given.
@@ -166,7 +172,7 @@ class MainWindow : public QMainWindow {
   /// File > Export Labels: the painted labels of the recording as palette PNGs and a class file.
   void exportLabels(const QString& folder);
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
-  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo);
+  void applyLabelEdit(int recording, const labels::LabelEdit& edit, bool undo);
   /// Class edits, each one undoable step; merging (or deleting, `into` 0) relabels the pixels of
   /// every frame of every recording of the project. False, with a message, if refused.
   bool addClass(const QString& name, const QColor& colour);
@@ -186,7 +192,7 @@ class MainWindow : public QMainWindow {
   bool restoreModel(int index);
   const forest::PixelModel* currentModel() const { return state_.forest.model.get(); }
   /// Makes `classes` the project's table (saved in project.json) and shows it.
-  void setClassTable(const ClassTable& classes);
+  void setClassTable(const labels::ClassTable& classes);
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
 

@@ -27,7 +27,7 @@ void MainWindow::setCloudColouring(CloudColouring c) { display_->setCloudColouri
 bool MainWindow::openPath(const QString& path) { return project_->openPath(path); }
 void MainWindow::openDemo() { reactions_->file.demoReaction->run(); }
 void MainWindow::openNewProjectDialog() { project_->openNewProjectDialog(); }
-bool MainWindow::newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording) {
+bool MainWindow::newProject(const QString& folder, const QString& name, const labels::ClassTable& classes, const QString& recording) {
   return project_->newProject(folder, name, classes, recording);
 }
 bool MainWindow::createProjectForShownRecording() { return project_->createProjectForShownRecording(); }
@@ -43,8 +43,8 @@ bool MainWindow::selectRecording(int index) { return project_->selectRecording(i
 void MainWindow::setMemoryLimitMiB(int mib) { project_->setMemoryLimitMiB(mib); }
 int MainWindow::memoryLimitMiB() const { return project_->memoryLimitMiB(); }
 bool MainWindow::saveScreenshot(const QString& file) { return ScreenshotReaction::save(this, file); }
-void MainWindow::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) { labelling_->applyLabelEdit(recording, edit, undo); }
-void MainWindow::setClassTable(const ClassTable& classes) { labelling_->setClassTable(classes); }
+void MainWindow::applyLabelEdit(int recording, const labels::LabelEdit& edit, bool undo) { labelling_->applyLabelEdit(recording, edit, undo); }
+void MainWindow::setClassTable(const labels::ClassTable& classes) { labelling_->setClassTable(classes); }
 bool MainWindow::addClass(const QString& name, const QColor& colour) { return labelling_->addClass(name, colour); }
 bool MainWindow::renameClass(std::uint16_t id, const QString& name) { return labelling_->renameClass(id, name); }
 bool MainWindow::recolourClass(std::uint16_t id, const QColor& colour) { return labelling_->recolourClass(id, colour); }

@@ -38,7 +38,7 @@ QString StreamRegistry::cliNames() {
   return names.join(", ");
 }
 
-QString StreamRegistry::whyMissing(const StreamChoice& choice, const RecordingInfo& info, int colourCameras) {
+QString StreamRegistry::whyMissing(const StreamChoice& choice, const io::RecordingInfo& info, int colourCameras) {
   switch (choice.kind) {
     case Stream::Amplitude: return info.hasAmplitude ? QString() : tr("This recording has no amplitude (IR) images");
     case Stream::Confidence: return info.hasConfidence ? QString() : tr("This recording has no confidence images");

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-namespace tof {
+namespace tof::io {
 struct RecordingInfo;
 }
 
@@ -61,7 +61,7 @@ class StreamRegistry {
   /// The names --stream takes, for its help.
   static QString cliNames();
   /// Why a recording cannot show `choice` (it has no amplitude images, ...); empty if it can.
-  static QString whyMissing(const StreamChoice& choice, const RecordingInfo& info, int colourCameras);
+  static QString whyMissing(const StreamChoice& choice, const io::RecordingInfo& info, int colourCameras);
 };
 
 }  // namespace tof::workbench

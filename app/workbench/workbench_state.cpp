@@ -17,7 +17,7 @@ std::string WorkbenchState::recordingId() const {
   return project->recordings[static_cast<size_t>(recordingIndex)].id;
 }
 
-const ClassTable& WorkbenchState::classes() const { return project ? project->classes : recording->info().classes; }
+const labels::ClassTable& WorkbenchState::classes() const { return project ? project->classes : recording->info().classes; }
 
 const objects::FrameTracks* WorkbenchState::shownTracks() const {
   if (!objects.tracks || !objects.showTracks || !recording || recording->folder() != objects.tracksOf || shownFrame < 0) return nullptr;

@@ -8,24 +8,28 @@
 #include <string>
 #include <opencv2/core/mat.hpp>
 
-namespace tof {
+namespace tof::labels {
 class ClassTable;
+}  // namespace tof::labels
+namespace tof::project {
 struct Project;
+}  // namespace tof::project
+namespace tof::io {
 class RecordingReader;
 class FrameCache;
 struct Frame;
-namespace forest {
+}  // namespace tof::io
+namespace tof::forest {
 struct PixelModel;
-}
-namespace session {
+}  // namespace tof::forest
+namespace tof::session {
 class ProjectSession;
-}
-namespace objects {
+}  // namespace tof::session
+namespace tof::objects {
 struct FrameRecognition;
 struct FrameTracks;
 struct TrackingRun;
-}
-}  // namespace tof
+}  // namespace tof::objects
 
 namespace tof::workbench {
 
@@ -43,7 +47,7 @@ struct ForestView {
 /// The Objects workspace's recognition of one frame of one of the project's recordings.
 struct ObjectsView {
   std::shared_ptr<const objects::FrameRecognition> result;
-  std::shared_ptr<const Frame> of;  ///< the frame it was made from (held: its address is never another's)
+  std::shared_ptr<const io::Frame> of;  ///< the frame it was made from (held: its address is never another's)
   int frame = -1;
   /// Tracks over the whole of the recording in folder `tracksOf` (Track Recording), shown while
   /// `showTracks`.
@@ -66,11 +70,11 @@ struct WorkbenchState {
   /// The project open (core/session/project_session.h: its recordings, label store, class edits,
   /// model history), written by the project controller; `project` is its project, null without one.
   std::unique_ptr<tof::session::ProjectSession> session;
-  Project* project = nullptr;
-  std::unique_ptr<RecordingReader> recording;
-  std::unique_ptr<FrameCache> frameCache;  // after recording: destroyed before the reader it reads
+  project::Project* project = nullptr;
+  std::unique_ptr<io::RecordingReader> recording;
+  std::unique_ptr<io::FrameCache> frameCache;  // after recording: destroyed before the reader it reads
   int recordingIndex = 0;                  // which of the project's recordings is shown
-  std::shared_ptr<const Frame> frame;
+  std::shared_ptr<const io::Frame> frame;
   int shownFrame = -1;    // the frame whose data is on screen (the browser may be ahead while scrubbing)
   int pendingFrame = -1;  // asked for while scrubbing, loading in the background
   cv::Mat points;         // organized cloud of the frame shown (ToF grid)
@@ -87,7 +91,7 @@ struct WorkbenchState {
   /// The project's id of the recording shown; empty without a project.
   std::string recordingId() const;
   /// The classes names and colours come from: the project's, else the recording's.
-  const ClassTable& classes() const;
+  const labels::ClassTable& classes() const;
   /// The forest's most likely class at each pixel of the frame shown; empty if it has none.
   /// The objects found in the frame shown; null if it has not been recognised.
   const objects::FrameRecognition* shownObjects() const {

@@ -230,7 +230,7 @@ StereoResult calibrateStereo(const std::vector<BoardDetection>& cam1, const std:
 
 RigDetections detectBoards(const std::string& recordingFolder, const CheckerboardSpec& spec, const JobControl& job) {
   spec.validate();
-  const RecordingReader reader(recordingFolder);
+  const io::RecordingReader reader(recordingFolder);
   const int n = reader.frameCount();
   const size_t cameras = 1 + reader.rig().colour.size();
   RigDetections out;
@@ -246,7 +246,7 @@ RigDetections detectBoards(const std::string& recordingFolder, const Checkerboar
       cancelled = true;
       return;
     }
-    const Frame f = reader.readFrame(i);
+    const io::Frame f = reader.readFrame(i);
     for (size_t c = 0; c < cameras; ++c) {
       out.cameras[c][static_cast<size_t>(i)] = detectCheckerboard(c == 0 ? f.amplitude : f.colour[c - 1], spec);
       job.report(++done, total, "finding the board in frame " + std::to_string(i));
@@ -279,7 +279,7 @@ RigDetections detectBoardsInImages(const std::vector<std::vector<std::string>>& 
     const size_t c = k / n, i = k % n;
     if (job.cancel && job.cancel->isCancelled()) return;
     try {
-      const cv::Mat img = readImageChecked(images[c][i], {0, 0, -1, "calibration"});
+      const cv::Mat img = io::readImageChecked(images[c][i], {0, 0, -1, "calibration"});
       {
         std::lock_guard<std::mutex> lock(sizeMutex);
         if (sizes[c].empty()) sizes[c] = img.size();
@@ -400,7 +400,7 @@ void writeOpenCvYaml(const CameraModel& camera, const std::string& path) {
   fs << "image_width" << camera.width() << "image_height" << camera.height();
   fs << "camera_matrix" << cameraMatrix(camera);
   fs << "distortion_coefficients" << distCoeffs(camera);
-  writeFileAtomic(path, fs.releaseAndGetString());
+  serial::writeFileAtomic(path, fs.releaseAndGetString());
 }
 
 void writeRosCameraInfo(const CameraModel& camera, const std::string& path) {
@@ -416,7 +416,7 @@ void writeRosCameraInfo(const CameraModel& camera, const std::string& path) {
   s << "]\nrectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
     << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << k.fx << ", 0, " << k.cx << ", 0, 0, " << k.fy << ", " << k.cy
     << ", 0, 0, 0, 1, 0]\n";
-  writeFileAtomic(path, s.str());
+  serial::writeFileAtomic(path, s.str());
 }
 
 int exportCameraYaml(const Rig& rig, const std::string& folder) {

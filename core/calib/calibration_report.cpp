@@ -53,7 +53,7 @@ void writeCalibrationReport(const RigCalibration& c, const CheckerboardSpec& spe
                             {"joint_rms_px", c.jointRmsError},
                             {"cameras", cams},
                             {"poses", poses}};
-  detail::writeJsonFile(path, j);
+  serial::writeJsonFile(path, j);
 }
 
 std::string summariseCalibration(const RigCalibration& c) {

@@ -17,9 +17,9 @@ DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& ri
   spec.validate();
   if (degree < 0 || degree > 4) throw InvalidArgumentError("the depth correction's degree must be 0..4");
   if (colourCamera >= rig.colour.size()) throw InvalidArgumentError("the rig has no colour camera " + std::to_string(colourCamera));
-  const RecordingReader reader(recordingFolder);
+  const io::RecordingReader reader(recordingFolder);
   const ColourCamera& cc = rig.colour[colourCamera];
-  const cv::Mat rays = rayMap(rig.tof);
+  const cv::Mat rays = geometry::rayMap(rig.tof);
   const Eigen::Isometry3d tofFromColour = cc.colourFromTof.inverse();
 
   std::vector<double> measured, residual, weight;
@@ -28,7 +28,7 @@ DepthCheckResult checkToFDepth(const std::string& recordingFolder, const Rig& ri
   for (int i = 0; i < reader.frameCount(); ++i) {
     job.checkCancelled();
     job.report(i + 1, reader.frameCount(), "checking depth in frame " + std::to_string(i));
-    Frame f = reader.readFrame(i);
+    io::Frame f = reader.readFrame(i);
     if (!reader.rig().tofDepthCorrection.empty()) {
       // Judge the raw sensor: undo a correction the recording's own calibration applied (to
       // first order: the correction is evaluated at the corrected depth).

@@ -24,7 +24,7 @@ std::vector<std::vector<std::string>> splitImagesByCamera(const std::vector<std:
   std::map<std::string, std::vector<std::string>> groups;
   for (const std::string& f : files) groups[cameraOfImage(f)].push_back(f);
   auto sorted = [](std::vector<std::string> l) {
-    std::sort(l.begin(), l.end(), naturalLess);
+    std::sort(l.begin(), l.end(), serial::naturalLess);
     return l;
   };
   if (groups.size() == 2 && groups.begin()->second.size() == std::next(groups.begin())->second.size())

@@ -52,8 +52,8 @@ nlohmann::json poseToJson(const Eigen::Isometry3d& T) {
 }
 
 Eigen::Isometry3d poseFromJson(const nlohmann::json& j, const std::string& path) {
-  const auto& r = detail::field(j, "rotation", path);
-  const auto& t = detail::field(j, "translation_m", path);
+  const auto& r = serial::field(j, "rotation", path);
+  const auto& t = serial::field(j, "translation_m", path);
   if (!r.is_array() || r.size() != 9 || !t.is_array() || t.size() != 3)
     throw BadInputError(path, "a pose needs a 9-number \"rotation\" (row-major) and a 3-number \"translation_m\"");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -101,11 +101,11 @@ void applyDepthCorrection(cv::Mat& depth, const std::vector<double>& correction)
 }
 
 Rig readRig(const std::string& path) try {
-  const nlohmann::json j = detail::readJsonFile(path);
-  detail::checkFormat(j, kRigFormat, kRigVersion, path);
+  const nlohmann::json j = serial::readJsonFile(path);
+  serial::checkFormat(j, kRigFormat, kRigVersion, path);
   Rig rig;
   rig.name = j.value("name", std::string());
-  rig.tof = cameraFromJson(detail::field(j, "tof", path), path);
+  rig.tof = cameraFromJson(serial::field(j, "tof", path), path);
   const auto& colour = j.value("colour", nlohmann::json::array());
   if (!colour.is_array()) throw BadInputError(path, "\"colour\" must be an array");
   if (colour.size() > 2) throw BadInputError(path, "a rig has at most two colour cameras");
@@ -119,13 +119,13 @@ Rig readRig(const std::string& path) try {
   }
   for (const auto& c : colour) {
     ColourCamera cc;
-    cc.camera = cameraFromJson(detail::field(c, "camera", path), path);
-    cc.colourFromTof = poseFromJson(detail::field(c, "colour_from_tof", path), path);
+    cc.camera = cameraFromJson(serial::field(c, "camera", path), path);
+    cc.colourFromTof = poseFromJson(serial::field(c, "colour_from_tof", path), path);
     rig.colour.push_back(cc);
   }
   return rig;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 void writeRig(const Rig& rig, const std::string& path) {
@@ -136,7 +136,7 @@ void writeRig(const Rig& rig, const std::string& path) {
   nlohmann::json j = {{"format", kRigFormat}, {"version", kRigVersion}, {"name", rig.name},
                       {"tof", cameraToJson(rig.tof)}, {"colour", colour}};
   if (!rig.tofDepthCorrection.empty()) j["tof_depth_correction"] = rig.tofDepthCorrection;
-  detail::writeJsonFile(path, j);
+  serial::writeJsonFile(path, j);
 }
 
 }  // namespace tof

@@ -18,35 +18,35 @@ class LabelEditTarget {
   virtual ~LabelEditTarget() = default;
   /// Applies (undo false) or reverts a label edit of recording `recording` (the project's index;
   /// < 0: removedRecordings[-1 - recording], whose labels are kept).
-  virtual void applyLabelEdit(int recording, const LabelEdit& edit, bool undo) = 0;
+  virtual void applyLabelEdit(int recording, const labels::LabelEdit& edit, bool undo) = 0;
   /// Makes `classes` the project's table.
-  virtual void setClassTable(const ClassTable& classes) = 0;
+  virtual void setClassTable(const labels::ClassTable& classes) = 0;
   /// Writes a relabelling back (undo) or again (redo) over the project's label files.
-  virtual void applyClassEdit(const ClassEdit& edit, bool undo) = 0;
+  virtual void applyClassEdit(const project::ClassEdit& edit, bool undo) = 0;
 };
 
 /// Pixels of one frame painted, filled or erased.
 class PaintEdit : public Edit {
  public:
-  PaintEdit(LabelEditTarget& target, int recording, LabelEdit edit, std::string text)
+  PaintEdit(LabelEditTarget& target, int recording, labels::LabelEdit edit, std::string text)
       : target_(target), recording_(recording), edit_(std::move(edit)), text_(std::move(text)) {}
   std::string text() const override { return text_; }
   void apply() override { target_.applyLabelEdit(recording_, edit_, false); }
   void revert() override { target_.applyLabelEdit(recording_, edit_, true); }
-  const LabelEdit& labels() const { return edit_; }
+  const labels::LabelEdit& labels() const { return edit_; }
   int recording() const { return recording_; }
 
  private:
   LabelEditTarget& target_;
   int recording_;
-  LabelEdit edit_;
+  labels::LabelEdit edit_;
   std::string text_;
 };
 
 /// The class table changed, no label with it (a class added, renamed, recoloured or moved).
 class ClassTableEdit : public Edit {
  public:
-  ClassTableEdit(LabelEditTarget& target, ClassTable before, ClassTable after, std::string text)
+  ClassTableEdit(LabelEditTarget& target, labels::ClassTable before, labels::ClassTable after, std::string text)
       : target_(target), before_(std::move(before)), after_(std::move(after)), text_(std::move(text)) {}
   std::string text() const override { return text_; }
   void apply() override { target_.setClassTable(after_); }
@@ -54,22 +54,22 @@ class ClassTableEdit : public Edit {
 
  private:
   LabelEditTarget& target_;
-  ClassTable before_, after_;
+  labels::ClassTable before_, after_;
   std::string text_;
 };
 
 /// A class merged into another or deleted, over every label file of the project.
 class RelabelEdit : public Edit {
  public:
-  RelabelEdit(LabelEditTarget& target, ClassEdit edit, std::string text) : target_(target), edit_(std::move(edit)), text_(std::move(text)) {}
+  RelabelEdit(LabelEditTarget& target, project::ClassEdit edit, std::string text) : target_(target), edit_(std::move(edit)), text_(std::move(text)) {}
   std::string text() const override { return text_; }
   void apply() override { target_.applyClassEdit(edit_, false); }
   void revert() override { target_.applyClassEdit(edit_, true); }
-  const ClassEdit& classEdit() const { return edit_; }
+  const project::ClassEdit& classEdit() const { return edit_; }
 
  private:
   LabelEditTarget& target_;
-  ClassEdit edit_;
+  project::ClassEdit edit_;
   std::string text_;
 };
 

@@ -13,7 +13,7 @@
 
 namespace tof::evaluation {
 
-ConfusionMatrix::ConfusionMatrix(ClassTable classes) : classes_(std::move(classes)) {
+ConfusionMatrix::ConfusionMatrix(labels::ClassTable classes) : classes_(std::move(classes)) {
   counts_.assign(static_cast<size_t>(size() * size()), 0);
   for (int i = 0; i < size(); ++i) {
     std::string n = classes_.classes()[static_cast<size_t>(i)].name;
@@ -37,7 +37,7 @@ void ConfusionMatrix::add(const cv::Mat& truth, const cv::Mat& predicted) {
   for (int y = 0; y < truth.rows; ++y)
     for (int x = 0; x < truth.cols; ++x) {
       const std::uint16_t t = truth.at<std::uint16_t>(y, x), p = predicted.at<std::uint16_t>(y, x);
-      if (t == kUnlabelled || p == kUnlabelled) continue;
+      if (t == labels::kUnlabelled || p == labels::kUnlabelled) continue;
       if (index[t] < 0 || index[p] < 0) {
         ++skipped_;
         continue;
@@ -98,7 +98,7 @@ std::string formatMetrics(const ConfusionMatrix& m, const Metrics& r) {
     << std::setw(6) << r.globalAccuracyNoBackground << "  " << std::setw(7) << r.averageAccuracyNoBackground << "\n"
     << "mean IoU         " << std::setw(6) << r.meanIou << "\n\n";
   size_t w = 5;
-  for (const ClassInfo& c : m.classes().classes()) w = std::max(w, c.name.size());
+  for (const labels::ClassInfo& c : m.classes().classes()) w = std::max(w, c.name.size());
   s << std::left << std::setw(static_cast<int>(w)) << "class" << std::right << "  accuracy     IoU   pixels\n";
   for (int t = 0; t < m.size(); ++t) {
     long row = 0;
@@ -125,14 +125,14 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 void writeMetricsJson(const std::string& path, const ConfusionMatrix& m, const Metrics& r) {
   nlohmann::json classes = nlohmann::json::array(), matrix = nlohmann::json::array();
   for (int t = 0; t < m.size(); ++t) {
-    const ClassInfo& c = m.classes().classes()[static_cast<size_t>(t)];
+    const labels::ClassInfo& c = m.classes().classes()[static_cast<size_t>(t)];
     classes.push_back({{"id", c.id}, {"name", c.name}, {"accuracy", number(r.classAccuracy[static_cast<size_t>(t)])},
                        {"iou", number(r.iou[static_cast<size_t>(t)])}});
     nlohmann::json row = nlohmann::json::array();
     for (int p = 0; p < m.size(); ++p) row.push_back(m.at(t, p));
     matrix.push_back(row);
   }
-  detail::writeJsonFile(path, {{"format", "tofworkbench.evaluation"}, {"version", 1}, {"pixels", r.pixels}, {"skipped", m.skipped()},
+  serial::writeJsonFile(path, {{"format", "tofworkbench.evaluation"}, {"version", 1}, {"pixels", r.pixels}, {"skipped", m.skipped()},
                                {"globalAccuracy", number(r.globalAccuracy)}, {"averageAccuracy", number(r.averageAccuracy)},
                                {"globalAccuracyNoBackground", number(r.globalAccuracyNoBackground)},
                                {"averageAccuracyNoBackground", number(r.averageAccuracyNoBackground)},
@@ -147,14 +147,14 @@ void writeConfusionCsv(const std::string& path, const ConfusionMatrix& m) {
   };
   std::ostringstream s;
   s << "truth\\predicted";
-  for (const ClassInfo& c : m.classes().classes()) s << ',' << quoted(c.name);
+  for (const labels::ClassInfo& c : m.classes().classes()) s << ',' << quoted(c.name);
   s << '\n';
   for (int t = 0; t < m.size(); ++t) {
     s << quoted(m.classes().classes()[static_cast<size_t>(t)].name);
     for (int p = 0; p < m.size(); ++p) s << ',' << m.at(t, p);
     s << '\n';
   }
-  writeFileAtomic(path, s.str());
+  serial::writeFileAtomic(path, s.str());
 }
 
 }  // namespace tof::evaluation

@@ -15,7 +15,7 @@ class ConfusionMatrix {
  public:
   /// Rows: true class, columns: predicted class, both in the order of `classes`. The class named
   /// "background" (case-insensitive), if any, is the one left out by the "w/o background" figures.
-  explicit ConfusionMatrix(ClassTable classes);
+  explicit ConfusionMatrix(labels::ClassTable classes);
 
   /// Counts the pixels where both images have a class of the table (CV_16UC1 ids, same size).
   /// Truth pixels of classes outside the table are counted in skipped(). Throws
@@ -23,7 +23,7 @@ class ConfusionMatrix {
   void add(const cv::Mat& truth, const cv::Mat& predicted);
   void add(int truthIndex, int predictedIndex, long n = 1);
 
-  const ClassTable& classes() const { return classes_; }
+  const labels::ClassTable& classes() const { return classes_; }
   int size() const { return static_cast<int>(classes_.size()); }
   long at(int truth, int predicted) const { return counts_[static_cast<size_t>(truth * size() + predicted)]; }
   long total() const;
@@ -31,7 +31,7 @@ class ConfusionMatrix {
   int background() const { return background_; }  ///< index, or -1
 
  private:
-  ClassTable classes_;
+  labels::ClassTable classes_;
   std::vector<long> counts_;
   long skipped_ = 0;
   int background_ = -1;

@@ -73,11 +73,11 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
     if (category.is_directory())
       for (const auto& instance : fs::directory_iterator(category.path()))
         if (instance.is_directory()) instances.push_back(instance.path().string());
-  std::sort(instances.begin(), instances.end(), naturalLess);
+  std::sort(instances.begin(), instances.end(), serial::naturalLess);
   if (instances.empty()) throw BadInputError(s.folder, "no object folders (CATEGORY/INSTANCE) inside");
 
-  ClassTable classes;
-  const std::uint16_t background = classes.add("background", Rgb{40, 40, 40});
+  labels::ClassTable classes;
+  const std::uint16_t background = classes.add("background", labels::Rgb{40, 40, 40});
   features::FeatureSpec all = features::presetSpec("all");
   all.subsampling = s.subsampling;
   all.largeFrames = s.largeFrames;
@@ -87,11 +87,11 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
   double prepareSeconds = 0;
   int prepared = 0;
   long totalViews = 0;
-  std::vector<ImportPlan> plans;
+  std::vector<importers::ImportPlan> plans;
   for (const auto& folder : instances) {
-    ImportOptions o;
+    importers::ImportOptions o;
     o.format = "washington";
-    plans.push_back(planImport(folder, o));
+    plans.push_back(importers::planImport(folder, o));
     if (!plans.back().info.hasGroundTruth) throw BadInputError(folder, "the object's frames have no masks (*_mask.png)");
     if (static_cast<int>(plans.back().frames.size()) <= s.testViews)
       throw BadInputError(folder, "needs more than " + std::to_string(s.testViews) + " views to hold some out");
@@ -100,14 +100,14 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
   for (const auto& plan : plans) {
     // The plan's classes ("background" and the object's name) onto the experiment's table.
     std::map<std::uint16_t, std::uint16_t> toShared;
-    for (const ClassInfo& c : plan.info.classes.classes()) {
+    for (const labels::ClassInfo& c : plan.info.classes.classes()) {
       const auto id = classes.idOf(c.name);
-      toShared[c.id] = id ? *id : classes.add(c.name, distinctClassColour(classes.size()));
+      toShared[c.id] = id ? *id : classes.add(c.name, labels::distinctClassColour(classes.size()));
     }
     const int n = static_cast<int>(plan.frames.size());
     for (int i = 0; i < n; ++i) {
       job.checkCancelled();
-      const Frame f = loadImportedFrame(plan, i);
+      const io::Frame f = importers::loadImportedFrame(plan, i);
       if (report.width == 0) report.width = f.depth.cols, report.height = f.depth.rows;
       cv::Mat truth(f.groundTruth.size(), CV_16UC1, cv::Scalar(0));
       for (int y = 0; y < truth.rows; ++y)
@@ -117,7 +117,7 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
         }
       const auto t0 = Clock::now();
       View v{fs::path(plan.frames[static_cast<size_t>(i)].depth).filename().string(),
-             features::prepareFrame(f, plan.info.rig, all, PreprocessSettings{}), {}};
+             features::prepareFrame(f, plan.info.rig, all, preprocess::PreprocessSettings{}), {}};
       prepareSeconds += secondsSince(t0);
       ++prepared;
       cv::Mat z;  // after preprocessing: the points the features are computed on
@@ -129,7 +129,7 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
     }
   }
   report.prepareSecondsPerFrame = prepareSeconds / std::max(1, prepared);
-  for (const ClassInfo& c : classes.classes()) report.classes.push_back(c.name);
+  for (const labels::ClassInfo& c : classes.classes()) report.classes.push_back(c.name);
 
   std::vector<features::FrameFeatures> trainFeatures, testFeatures;
   std::vector<cv::Mat> trainTruth, testTruth;
@@ -144,9 +144,9 @@ RealExperimentReport runRealExperiment(const RealExperimentSettings& s, const Jo
     spec.largeFrames = s.largeFrames;
     const JobControl quiet{{}, job.cancel};
     const auto t0 = Clock::now();
-    const auto withBg = forest::trainPixelModel(trainFeatures, trainTruth, classes, spec, PreprocessSettings{}, s.forest, quiet);
+    const auto withBg = forest::trainPixelModel(trainFeatures, trainTruth, classes, spec, preprocess::PreprocessSettings{}, s.forest, quiet);
     const auto noBg = forest::trainPixelModel(trainFeatures, detail::withoutClass(trainTruth, background), classes, spec,
-                                              PreprocessSettings{}, s.forest, quiet);
+                                              preprocess::PreprocessSettings{}, s.forest, quiet);
     row.trainSeconds = secondsSince(t0);
     evaluation::ConfusionMatrix cm(classes);
     const auto p0 = Clock::now();

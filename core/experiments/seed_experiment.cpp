@@ -31,8 +31,8 @@ FrameSet makeSet(const Rig& rig, synth::SynthSettings s, const std::vector<int>&
   FrameSet out;
   for (size_t k = 0; k < indices.size(); ++k) {
     job.checkCancelled();
-    const Frame f = synth::renderFrame(renderer, s, indices[k]);
-    out.features.push_back(features::prepareFrame(f, rig, all, PreprocessSettings{}));
+    const io::Frame f = synth::renderFrame(renderer, s, indices[k]);
+    out.features.push_back(features::prepareFrame(f, rig, all, preprocess::PreprocessSettings{}));
     // The seed segments objects from the table top they stand on: background is the table-top
     // region (0.9 x 0.7 m around the centre, up to 0.4 m high); the room beyond stays unlabelled.
     const Eigen::Isometry3d worldFromTof = synth::makeScene(s, indices[k]).worldFromTof;
@@ -59,16 +59,16 @@ Accuracies measure(const forest::PixelModel& m, const FrameSet& test) {
 }
 
 SeedExperimentRow runRow(const std::string& preset, const SeedExperimentSettings& s, const FrameSet& train, const FrameSet& test,
-                         const ClassTable& classes, std::uint16_t background, const JobControl& job) {
+                         const labels::ClassTable& classes, std::uint16_t background, const JobControl& job) {
   SeedExperimentRow row;
   row.preset = preset;
   const features::FeatureSpec spec = detail::rowSpec(preset, s.poolSize, s.subsampling, s.seed);
   const auto t0 = std::chrono::steady_clock::now();
   const JobControl quiet{{}, job.cancel};
-  const auto withBg = forest::trainPixelModel(train.features, train.truth, classes, spec, PreprocessSettings{}, s.forest, quiet);
+  const auto withBg = forest::trainPixelModel(train.features, train.truth, classes, spec, preprocess::PreprocessSettings{}, s.forest, quiet);
   row.withBackground = measure(withBg, test);
   const auto noBg = forest::trainPixelModel(train.features, detail::withoutClass(train.truth, background), classes, spec,
-                                            PreprocessSettings{}, s.forest, quiet);
+                                            preprocess::PreprocessSettings{}, s.forest, quiet);
   row.withoutBackground = measure(noBg, test);
   row.trainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return row;
@@ -83,7 +83,7 @@ SeedExperimentReport runSeedExperiment(const SeedExperimentSettings& s, const Jo
   for (const auto& p : s.presets) features::presetSpec(p);  // unknown names fail before any work
   const auto start = std::chrono::steady_clock::now();
   const Rig rig = synth::syntheticRig();
-  const ClassTable classes = synth::tabletopClasses();
+  const labels::ClassTable classes = synth::tabletopClasses();
   const std::uint16_t background = *classes.idOf("background");
   features::FeatureSpec all = features::presetSpec("all");
   all.subsampling = s.subsampling;

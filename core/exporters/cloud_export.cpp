@@ -119,7 +119,7 @@ long writeCloud(const std::string& path, const CloudFields& f) {
       for (int c = 0; c < C; ++c) put(out, ok ? post[u * C + c] : NAN);
     }
   }
-  writeFileAtomic(path, out);
+  serial::writeFileAtomic(path, out);
   return valid;
 }
 

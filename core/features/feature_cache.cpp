@@ -64,7 +64,7 @@ cv::Mat FeatureCache::rows(const std::vector<FrameFeatures>& frames, const Pixel
   }
   // Every pixel new (a first training): the computed rows are already the answer, in order.
   if (pixels.size() > 0 && fresh.size() == pixels.size()) return computed;
-  cv::Mat out = hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(F), CV_32FC1);
+  cv::Mat out = memory::hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(F), CV_32FC1);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)
       std::memcpy(out.ptr<float>(static_cast<int>(i)), values_.data() + static_cast<size_t>(rowOf[i]) * F, F * sizeof(float));

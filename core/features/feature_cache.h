@@ -35,7 +35,7 @@ class FeatureCache {
   FeatureSpec spec_;
   std::vector<NodeFunction> pool_;
   std::unordered_map<std::uint64_t, std::int64_t> index_;  ///< (frame << 32 | pixel) -> row in values_
-  std::vector<float, HugePageAllocator<float>> values_;    ///< rows of pool_.size() floats
+  std::vector<float, memory::HugePageAllocator<float>> values_;    ///< rows of pool_.size() floats
   std::mutex mutex_;
 };
 

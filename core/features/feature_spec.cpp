@@ -15,7 +15,7 @@ int channelCount(FeatureKind k) {
     case FeatureKind::Texture:
     case FeatureKind::StandardTexture: return 3;
     case FeatureKind::Shape: return 4;
-    case FeatureKind::Fpfh: return kFpfhBins;
+    case FeatureKind::Fpfh: return geometry::kFpfhBins;
   }
   return 0;
 }

@@ -91,7 +91,7 @@ std::string largeFrameParts(const LargeFrameGeometry& lf);
 
 struct FeatureSpec {
   std::vector<FeatureGroup> groups;
-  SurfaceSettings surface;     ///< neighbourhood of normals, curvature and moment invariants
+  geometry::SurfaceSettings surface;     ///< neighbourhood of normals, curvature and moment invariants
   LargeFrameGeometry largeFrames;  ///< their evaluation on frames of many pixels
   double fpfhRadius = 0.07;    ///< metres
   int subsampling = 2;         ///< pixels are classified on every n-th row and column

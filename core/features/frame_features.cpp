@@ -37,28 +37,28 @@ int fpfhLatticeStep(const cv::Mat& points, const cv::Mat& normals, const CameraM
   return s * static_cast<int>(std::clamp(multiple, 1L, 64L));
 }
 
-FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec& spec, const PreprocessSettings& pre,
+FrameFeatures prepareFrame(const io::Frame& frame, const Rig& rig, const FeatureSpec& spec, const preprocess::PreprocessSettings& pre,
                            const JobControl& job) {
   spec.validate();
   FrameFeatures ff;
   ff.tof = rig.tof;
-  PreprocessResult pr = preprocessDepth(frame.depth, frame.amplitude, rig.tof, pre);
+  preprocess::PreprocessResult pr = preprocess::preprocessDepth(frame.depth, frame.amplitude, rig.tof, pre);
   ff.removed = pr.removed;
-  ff.points = backProject(pr.depth, rig.tof);
+  ff.points = geometry::backProject(pr.depth, rig.tof);
   job.checkCancelled();
   // Large frames: the exact sphere on a metric lattice, and (depth on the grid) only the classified
   // grid's pixels, which are all that the queries and FPFH then read.
   const int W = ff.points.cols, H = ff.points.rows;
   ff.largeFrame = spec.largeFrames.appliesTo(W, H);
-  SurfaceEvaluation evaluation;
+  geometry::SurfaceEvaluation evaluation;
   if (ff.largeFrame) {
     evaluation.latticeSpacing = spec.largeFrames.surfaceSpacing;
     if (spec.largeFrames.depthOnGrid) evaluation.step = spec.subsampling;
   }
-  ff.surface = computeSurface(ff.points, rig.tof, spec.surface, evaluation);
+  ff.surface = geometry::computeSurface(ff.points, rig.tof, spec.surface, evaluation);
   int valid = 0;
   if (evaluation.step == 1) {
-    valid = countValidDepth(pr.depth);
+    valid = io::countValidDepth(pr.depth);
   } else {
     for (int y = 0; y < H; y += evaluation.step)
       for (int x = 0; x < W; x += evaluation.step) valid += std::isfinite(ff.points.at<cv::Vec3f>(y, x)[2]);
@@ -74,8 +74,8 @@ FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec
     // fpfhSpacing (fpfhLatticeStep).
     ff.fpfhStep = spec.subsampling;
     const int neighbourStep = ff.largeFrame ? fpfhLatticeStep(ff.points, ff.surface.normals, rig.tof, spec) : spec.subsampling;
-    ff.fpfh = computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job, neighbourStep,
-                          spec.largeFrames.fpfhSpfhSites ? FpfhLattice::SpfhSites : FpfhLattice::SearchSurface);
+    ff.fpfh = geometry::computeFpfh(ff.points, ff.surface.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, job, neighbourStep,
+                                    spec.largeFrames.fpfhSpfhSites ? geometry::FpfhLattice::SpfhSites : geometry::FpfhLattice::SearchSurface);
     // The grid's points, padded, for the queries' nearest-cell search.
     const int step = ff.fpfhStep, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
     const int stride = gw + 2 * kQueryPad;
@@ -502,7 +502,7 @@ float evaluate(const NodeFunction& f, const FrameFeatures& ff, int x, int y) {
 #endif
       if (f.fn != Function::ChiSquared) return combine(f.fn, hp[f.channel], hq[f.channel]);
       float chi = 0;
-      for (int k = 0; k < kFpfhBins; ++k) {
+      for (int k = 0; k < geometry::kFpfhBins; ++k) {
         const float s = hp[k] + hq[k];
         if (s > 0) chi += (hp[k] - hq[k]) * (hp[k] - hq[k]) / s;
       }
@@ -533,7 +533,7 @@ PixelSet gridPixels(const std::vector<FrameFeatures>& frames, int step, const st
 
 cv::Mat featureMatrix(const std::vector<NodeFunction>& functions, const std::vector<FrameFeatures>& frames,
                       const PixelSet& pixels, const JobControl& job) {
-  cv::Mat m = hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(functions.size()), CV_32FC1);
+  cv::Mat m = memory::hugePageMat(static_cast<int>(pixels.size()), static_cast<int>(functions.size()), CV_32FC1);
   std::atomic<long> done{0};
   const long total = static_cast<long>(pixels.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {

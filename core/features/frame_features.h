@@ -112,7 +112,7 @@ struct FrameFeatures {
   CameraModel tof;
   cv::Mat removed;   ///< CV_8UC1 Removed value per ToF pixel (from preprocessing)
   cv::Mat points;    ///< CV_32FC3 after preprocessing, NaN invalid
-  SurfaceGeometry surface;
+  geometry::SurfaceGeometry surface;
   cv::Mat fpfh;      ///< kFpfhBins columns, one row per grid pixel (step = fpfhStep); empty if unused
   int fpfhStep = 1;
   // Texture: CIELab of the texture camera and where each ToF point lands in it.
@@ -146,8 +146,8 @@ int fpfhLatticeStep(const cv::Mat& points, const cv::Mat& normals, const CameraM
 /// (its image from the frame); a rig without colour cameras but a colour image on the depth grid
 /// (already registered data) reads that image through the ToF camera. Throws BadInputError-free
 /// InvalidArgumentError with what is missing (no colour camera, no valid depth).
-FrameFeatures prepareFrame(const Frame& frame, const Rig& rig, const FeatureSpec& spec,
-                           const PreprocessSettings& preprocess, const JobControl& job = {});
+FrameFeatures prepareFrame(const io::Frame& frame, const Rig& rig, const FeatureSpec& spec,
+                           const preprocess::PreprocessSettings& preprocess, const JobControl& job = {});
 
 /// Value of one node function at ToF pixel (x, y); NaN where a query falls off the data.
 float evaluate(const NodeFunction& f, const FrameFeatures& ff, int x, int y);

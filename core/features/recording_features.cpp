@@ -18,8 +18,8 @@
 
 namespace tof::features {
 
-PreparedFrames prepareRecording(const RecordingReader& reader, const std::vector<int>& frames, const FeatureSpec& spec,
-                                const PreprocessSettings& preprocess, const JobControl& job) {
+PreparedFrames prepareRecording(const io::RecordingReader& reader, const std::vector<int>& frames, const FeatureSpec& spec,
+                                const preprocess::PreprocessSettings& preprocess, const JobControl& job) {
   spec.validate();
   preprocess.validate();
   PreparedFrames out;
@@ -38,8 +38,8 @@ PreparedFrames prepareRecording(const RecordingReader& reader, const std::vector
   std::atomic<long> done{0};
   tbb::parallel_for(size_t(0), n, [&](size_t k) {
     job.checkCancelled();
-    const Frame f = reader.readFrame(out.index[k]);
-    if (countValidDepth(f.depth) == 0)
+    const io::Frame f = reader.readFrame(out.index[k]);
+    if (io::countValidDepth(f.depth) == 0)
       throw InvalidArgumentError("frame " + std::to_string(out.index[k]) + " of " + reader.folder() + " has no valid depth");
     out.features[k] = prepareFrame(f, reader.rig(), spec, preprocess, job);
     out.groundTruth[k] = f.groundTruth;
@@ -60,20 +60,20 @@ std::string describeFrames(const std::vector<int>& frames) {
 }
 
 LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>& frames, const FeatureSpec& spec,
-                               const PreprocessSettings& preprocess, const JobControl& job) {
+                               const preprocess::PreprocessSettings& preprocess, const JobControl& job) {
   LabelledFrames out;
-  if (std::filesystem::exists(projectManifestPath(input))) {
-    const Project project = loadProject(input);
+  if (std::filesystem::exists(project::projectManifestPath(input))) {
+    const project::Project project = project::loadProject(input);
     out.classes = project.classes;
-    for (const ProjectRecording& r : project.recordings) {
-      const RecordingReader reader(project.recordingPath(r));
+    for (const project::ProjectRecording& r : project.recordings) {
+      const io::RecordingReader reader(project.recordingPath(r));
       std::vector<int> chosen, candidates = frames;
       if (candidates.empty())
         for (int i = 0; i < reader.frameCount(); ++i) candidates.push_back(i);
       std::vector<cv::Mat> labels;
       for (int i : candidates) {
         if (i < 0 || i >= reader.frameCount()) continue;
-        cv::Mat l = loadLabels(project, r.id, i, reader.rig().tof.width(), reader.rig().tof.height());
+        cv::Mat l = project::loadLabels(project, r.id, i, reader.rig().tof.width(), reader.rig().tof.height());
         if (cv::countNonZero(l) == 0) continue;
         chosen.push_back(i);
         labels.push_back(l);
@@ -89,7 +89,7 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
                                  (frames.empty() ? std::string() : " in frames " + describeFrames(frames)));
     return out;
   }
-  const RecordingReader reader(input);
+  const io::RecordingReader reader(input);
   PreparedFrames p = prepareRecording(reader, frames, spec, preprocess, job);
   for (size_t k = 0; k < p.index.size(); ++k)
     if (p.groundTruth[k].empty())
@@ -102,18 +102,18 @@ LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>&
   return out;
 }
 
-bool isProjectInput(const std::string& input) { return std::filesystem::exists(projectManifestPath(input)); }
+bool isProjectInput(const std::string& input) { return std::filesystem::exists(project::projectManifestPath(input)); }
 
 int countLabelledFrames(const std::string& input, const std::vector<int>& frames) {
   if (!isProjectInput(input)) {
-    const RecordingReader reader(input);
+    const io::RecordingReader reader(input);
     if (frames.empty()) return reader.frameCount();
     return static_cast<int>(std::count_if(frames.begin(), frames.end(), [&](int i) { return i >= 0 && i < reader.frameCount(); }));
   }
-  const Project project = loadProject(input);
+  const project::Project project = project::loadProject(input);
   int n = 0;
-  for (const ProjectRecording& r : project.recordings)
-    for (int i : paintedFrames(project, r.id))
+  for (const project::ProjectRecording& r : project.recordings)
+    for (int i : project::paintedFrames(project, r.id))
       if (frames.empty() || std::find(frames.begin(), frames.end(), i) != frames.end()) ++n;
   return n;
 }
@@ -142,16 +142,16 @@ int HeldOutFrames::count() const {
 
 HeldOutFrames unpaintedGroundTruthFrames(const std::string& input, const std::vector<int>& frames) {
   HeldOutFrames out;
-  if (!std::filesystem::exists(projectManifestPath(input))) return out;
-  const Project project = loadProject(input);
-  for (const ProjectRecording& r : project.recordings) {
-    const RecordingReader reader(project.recordingPath(r));
+  if (!std::filesystem::exists(project::projectManifestPath(input))) return out;
+  const project::Project project = project::loadProject(input);
+  for (const project::ProjectRecording& r : project.recordings) {
+    const io::RecordingReader reader(project.recordingPath(r));
     if (!reader.info().hasGroundTruth) continue;
     std::vector<int> chosen, candidates = frames;
     if (candidates.empty())
       for (int i = 0; i < reader.frameCount(); ++i) candidates.push_back(i);
     for (int i : candidates)
-      if (i >= 0 && i < reader.frameCount() && !hasLabels(project, r.id, i)) chosen.push_back(i);
+      if (i >= 0 && i < reader.frameCount() && !project::hasLabels(project, r.id, i)) chosen.push_back(i);
     if (chosen.empty()) continue;
     out.recordings.push_back(reader.folder());
     out.frames.push_back(std::move(chosen));
@@ -159,12 +159,12 @@ HeldOutFrames unpaintedGroundTruthFrames(const std::string& input, const std::ve
   return out;
 }
 
-LabelledFrames prepareHeldOut(const HeldOutFrames& held, const ClassTable& classes, const FeatureSpec& spec,
-                              const PreprocessSettings& preprocess, const JobControl& job) {
+LabelledFrames prepareHeldOut(const HeldOutFrames& held, const labels::ClassTable& classes, const FeatureSpec& spec,
+                              const preprocess::PreprocessSettings& preprocess, const JobControl& job) {
   LabelledFrames out;
   out.classes = classes;
   for (size_t r = 0; r < held.recordings.size(); ++r) {
-    const RecordingReader reader(held.recordings[r]);
+    const io::RecordingReader reader(held.recordings[r]);
     PreparedFrames p = prepareRecording(reader, held.frames[r], spec, preprocess, job);
     std::vector<int> used;
     for (size_t k = 0; k < p.index.size(); ++k) {
@@ -178,17 +178,17 @@ LabelledFrames prepareHeldOut(const HeldOutFrames& held, const ClassTable& class
   return out;
 }
 
-ClassTable classesOfInput(const std::string& input) {
-  if (std::filesystem::exists(projectManifestPath(input))) return loadProject(input).classes;
-  return RecordingReader(input).info().classes;
+labels::ClassTable classesOfInput(const std::string& input) {
+  if (std::filesystem::exists(project::projectManifestPath(input))) return project::loadProject(input).classes;
+  return io::RecordingReader(input).info().classes;
 }
 
-void checkClassList(const ClassTable& classes, const std::vector<std::string>& names) {
+void checkClassList(const labels::ClassTable& classes, const std::vector<std::string>& names) {
   std::set<std::string> seen;
   for (const std::string& name : names) {
     if (!classes.idOf(name)) {
       std::string have;
-      for (const ClassInfo& c : classes.classes()) have += (have.empty() ? "" : ", ") + c.name;
+      for (const labels::ClassInfo& c : classes.classes()) have += (have.empty() ? "" : ", ") + c.name;
       throw InvalidArgumentError("there is no class '" + name + "'; the labelled data has: " + have);
     }
     if (!seen.insert(name).second) throw InvalidArgumentError("class '" + name + "' is listed twice");
@@ -200,7 +200,7 @@ void checkClassList(const ClassTable& classes, const std::vector<std::string>& n
 void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& names, int subsampling, bool requireExamples) {
   if (subsampling < 1) throw InvalidArgumentError("subsampling must be at least 1");
   checkClassList(data.classes, names);
-  ClassTable kept;
+  labels::ClassTable kept;
   for (const std::string& name : names) kept.add(*data.classes.find(*data.classes.idOf(name)));
   if (requireExamples) {
     std::map<std::uint16_t, long> examples;
@@ -211,7 +211,7 @@ void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& nam
         for (int x = 0; x < l.cols; x += subsampling)
           if (const std::uint16_t id = l.at<std::uint16_t>(y, x); id && std::isfinite(pts.at<cv::Vec3f>(y, x)[2])) ++examples[id];
     }
-    for (const ClassInfo& c : kept.classes())
+    for (const labels::ClassInfo& c : kept.classes())
       if (!examples.count(c.id))
         throw InvalidArgumentError("class '" + c.name + "' has no labelled pixel with valid depth in the " +
                                    std::to_string(data.labels.size()) + " training frame(s) (at subsampling " +
@@ -230,8 +230,8 @@ void restrictToClasses(LabelledFrames& data, const std::vector<std::string>& nam
 }
 
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more) {
-  for (const ClassInfo& c : more.classes.classes()) {
-    const ClassInfo* have = all.classes.find(c.id);
+  for (const labels::ClassInfo& c : more.classes.classes()) {
+    const labels::ClassInfo* have = all.classes.find(c.id);
     if (!have) {
       all.classes.add(c);
     } else if (have->name != c.name) {

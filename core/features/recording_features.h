@@ -20,21 +20,21 @@ struct PreparedFrames {
 struct LabelledFrames {
   std::vector<FrameFeatures> features;
   std::vector<cv::Mat> labels;         ///< CV_16UC1 class ids, 0 unlabelled
-  ClassTable classes;
+  labels::ClassTable classes;
   std::vector<std::string> sources;    ///< "recording-folder frames 0-9", one per recording used
 };
 
 /// Reads and prepares `frames` (all frames if empty) of `reader`. Throws InvalidArgumentError for
 /// a frame number outside the recording; CancelledError if cancelled. All cores.
-PreparedFrames prepareRecording(const RecordingReader& reader, const std::vector<int>& frames, const FeatureSpec& spec,
-                                const PreprocessSettings& preprocess, const JobControl& job = {});
+PreparedFrames prepareRecording(const io::RecordingReader& reader, const std::vector<int>& frames, const FeatureSpec& spec,
+                                const preprocess::PreprocessSettings& preprocess, const JobControl& job = {});
 
 /// `input` is a recording folder (labels: its ground truth; every chosen frame must have one) or
 /// a project folder (labels: the painted ones; frames without any painted label are skipped,
 /// `frames` then selects within each recording). Throws InvalidArgumentError saying what is
 /// missing.
 LabelledFrames prepareLabelled(const std::string& input, const std::vector<int>& frames, const FeatureSpec& spec,
-                               const PreprocessSettings& preprocess, const JobControl& job = {});
+                               const preprocess::PreprocessSettings& preprocess, const JobControl& job = {});
 
 /// True if `input` is a project folder (it has project.json); otherwise inputs are recordings.
 bool isProjectInput(const std::string& input);
@@ -61,19 +61,19 @@ HeldOutFrames unpaintedGroundTruthFrames(const std::string& input, const std::ve
 
 /// Prepares `held` (frames whose ground truth is empty are skipped) as evaluation data with the
 /// classes of `classes`. CancelledError if cancelled.
-LabelledFrames prepareHeldOut(const HeldOutFrames& held, const ClassTable& classes, const FeatureSpec& spec,
-                              const PreprocessSettings& preprocess, const JobControl& job = {});
+LabelledFrames prepareHeldOut(const HeldOutFrames& held, const labels::ClassTable& classes, const FeatureSpec& spec,
+                              const preprocess::PreprocessSettings& preprocess, const JobControl& job = {});
 
 /// Appends `more` to `all`; the class tables must agree on every id they share.
 void appendLabelled(LabelledFrames& all, LabelledFrames&& more);
 
 /// The class table of an input as prepareLabelled reads it (a project's, or a recording's),
 /// without reading any frame.
-ClassTable classesOfInput(const std::string& input);
+labels::ClassTable classesOfInput(const std::string& input);
 
 /// Throws InvalidArgumentError for a name in `names` that `classes` lacks (listing the names it
 /// has), a name given twice, or fewer than two names.
-void checkClassList(const ClassTable& classes, const std::vector<std::string>& names);
+void checkClassList(const labels::ClassTable& classes, const std::vector<std::string>& names);
 
 /// Keeps the classes named in `names`, in that order (the model's class order), and makes every
 /// other label unlabelled. Throws InvalidArgumentError before anything changes for a name not in

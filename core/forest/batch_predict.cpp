@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace tof::forest {
 
-BatchPredictResult predictRecording(const PixelModel& model, const RecordingReader& reader, const std::string& folder,
+BatchPredictResult predictRecording(const PixelModel& model, const io::RecordingReader& reader, const std::string& folder,
                                     const BatchPredictOptions& o, const JobControl& job) {
   const fs::path out = fs::absolute(folder);
   if (fs::exists(out) && !o.overwrite) throw WriteError(folder, "exists; allow overwriting to replace it");
@@ -37,7 +37,7 @@ BatchPredictResult predictRecording(const PixelModel& model, const RecordingRead
       fs::create_directories(staging / sub, ec);
       if (ec) throw WriteError((staging / sub).string(), "cannot create folder: " + ec.message());
     }
-    const std::vector<Rgb> palette = paletteOf(model.classes);
+    const std::vector<labels::Rgb> palette = io::paletteOf(model.classes);
     double seconds = 0;
     for (size_t k = 0; k < frames.size(); ++k) {
       job.checkCancelled();
@@ -48,15 +48,15 @@ BatchPredictResult predictRecording(const PixelModel& model, const RecordingRead
       const auto t0 = std::chrono::steady_clock::now();
       const PixelPrediction pred = predictFrame(model, ff);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      writeIndexedPng((staging / "labels" / (std::string(name) + ".png")).string(), pred.label, palette);
-      if (o.posteriors) writeNpy((staging / "posteriors" / (std::string(name) + ".npy")).string(), pred.posterior);
-      writeNpy((staging / "entropy" / (std::string(name) + ".npy")).string(), pred.entropy);
+      io::writeIndexedPng((staging / "labels" / (std::string(name) + ".png")).string(), pred.label, palette);
+      if (o.posteriors) io::writeNpy((staging / "posteriors" / (std::string(name) + ".npy")).string(), pred.posterior);
+      io::writeNpy((staging / "entropy" / (std::string(name) + ".npy")).string(), pred.entropy);
     }
     nlohmann::json classes = nlohmann::json::array();
-    for (const ClassInfo& c : model.classes.classes())
+    for (const labels::ClassInfo& c : model.classes.classes())
       classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
-    writeFileAtomic((staging / "classes.json").string(),
-                    nlohmann::json({{"posteriorChannels", classes}, {"model", o.modelName}, {"recording", reader.folder()},
+    serial::writeFileAtomic((staging / "classes.json").string(),
+                            nlohmann::json({{"posteriorChannels", classes}, {"model", o.modelName}, {"recording", reader.folder()},
                                     {"frames", frames}})
                             .dump(2) +
                         "\n");

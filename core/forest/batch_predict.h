@@ -9,7 +9,7 @@
 
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
 }
 
@@ -30,7 +30,7 @@ struct BatchPredictResult {
 };
 
 /// WriteError if `folder` exists and overwrite is off, or cannot be written.
-BatchPredictResult predictRecording(const PixelModel& model, const RecordingReader& reader, const std::string& folder,
+BatchPredictResult predictRecording(const PixelModel& model, const io::RecordingReader& reader, const std::string& folder,
                                     const BatchPredictOptions& options = {}, const JobControl& job = {});
 
 }  // namespace tof::forest

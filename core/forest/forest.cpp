@@ -42,7 +42,7 @@ double entropy(const std::vector<double>& h, double total) {
 
 /// The features transposed (one row per feature), in blocks on all cores.
 cv::Mat transposeParallel(const cv::Mat& m) {
-  cv::Mat t = hugePageMat(m.cols, m.rows, CV_32FC1);
+  cv::Mat t = memory::hugePageMat(m.cols, m.rows, CV_32FC1);
   constexpr int kBlock = 64;
   tbb::parallel_for(tbb::blocked_range<int>(0, (m.rows + kBlock - 1) / kBlock), [&](const tbb::blocked_range<int>& r) {
     for (int b = r.begin(); b != r.end(); ++b) {

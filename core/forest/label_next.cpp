@@ -53,7 +53,7 @@ std::optional<FrameUncertainty> uncertaintyOf(int frame, const cv::Mat& e, doubl
 
 }  // namespace
 
-std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, const RecordingReader& reader,
+std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, const io::RecordingReader& reader,
                                                      std::vector<int> frames, int maxFrames, int blockSize,
                                                      const JobControl& job) {
   if (blockSize < 2) throw InvalidArgumentError("the block size must be at least 2 pixels");
@@ -70,7 +70,7 @@ std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, co
   // prepared and predicted (all cores), so the reading is hidden behind the computing.
   struct Item {
     int frame = 0;
-    std::unique_ptr<Frame> data;  // null: unreadable
+    std::unique_ptr<io::Frame> data;  // null: unreadable
     std::optional<FrameUncertainty> u;
   };
   size_t next = 0;
@@ -90,7 +90,7 @@ std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, co
             auto item = std::make_shared<Item>();
             item->frame = frames[next++];
             try {
-              item->data = std::make_unique<Frame>(reader.readFrame(item->frame));
+              item->data = std::make_unique<io::Frame>(reader.readFrame(item->frame));
             } catch (const CancelledError&) {
               throw;
             } catch (const Error&) {

@@ -6,7 +6,7 @@
 
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
 }
 
@@ -27,7 +27,7 @@ struct FrameUncertainty {
 /// over the recording) and ranks them, the most uncertain first (by mean entropy). Blocks of
 /// `blockSize` ToF pixels locate the most uncertain region of each. Progress per frame;
 /// CancelledError when cancelled. Frames that cannot be read are skipped.
-std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, const RecordingReader& reader,
+std::vector<FrameUncertainty> rankFramesForLabelling(const PixelModel& model, const io::RecordingReader& reader,
                                                      std::vector<int> frames = {}, int maxFrames = 200,
                                                      int blockSize = 16, const JobControl& job = {});
 

@@ -12,7 +12,7 @@
 
 namespace tof::forest {
 
-LiveTrainer::LiveTrainer(std::string recording, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+LiveTrainer::LiveTrainer(std::string recording, const features::FeatureSpec& spec, const preprocess::PreprocessSettings& preprocess,
                          ReaderFactory openReader)
     : recording_(std::move(recording)),
       spec_(spec),
@@ -23,21 +23,21 @@ LiveTrainer::LiveTrainer(std::string recording, const features::FeatureSpec& spe
 LiveTrainer::~LiveTrainer() = default;
 
 bool LiveTrainer::serves(const std::string& recording, const Rig& rig, const features::FeatureSpec& spec,
-                         const PreprocessSettings& preprocess) const {
+                         const preprocess::PreprocessSettings& preprocess) const {
   // Before the first training nothing was read: any rig the recording has then is served.
   return recording == recording_ && (!reader_ || reader_->rig() == rig) && cache_->serves(spec) && preprocess == preprocess_;
 }
 
-const RecordingReader& LiveTrainer::reader() {
-  if (!reader_) reader_ = openReader_ ? openReader_(recording_) : std::make_unique<RecordingReader>(recording_);
+const io::RecordingReader& LiveTrainer::reader() {
+  if (!reader_) reader_ = openReader_ ? openReader_(recording_) : std::make_unique<io::RecordingReader>(recording_);
   return *reader_;
 }
 
-LiveTraining LiveTrainer::train(const std::map<int, cv::Mat>& labelled, const ClassTable& classes, const ForestSettings& settings,
+LiveTraining LiveTrainer::train(const std::map<int, cv::Mat>& labelled, const labels::ClassTable& classes, const ForestSettings& settings,
                                 int shownFrame, bool live, long budget, const JobControl& job, const LiveTrainingMessages& messages) {
   const auto t0 = std::chrono::steady_clock::now();
   LiveTraining out;
-  const RecordingReader& reader = this->reader();
+  const io::RecordingReader& reader = this->reader();
   auto seen = [this](int frame) { return std::find(frameOrder_.begin(), frameOrder_.end(), frame) != frameOrder_.end(); };
   std::vector<int> fresh;
   for (const auto& [frame, l] : labelled)

@@ -29,8 +29,10 @@
 #include "core/labels/class_table.h"
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
+}  // namespace tof::io
+namespace tof {
 struct Rig;
 }  // namespace tof
 
@@ -55,11 +57,11 @@ struct LiveTrainingMessages {
 class LiveTrainer {
  public:
   /// How the trainer opens its recording (tests count the openings); empty: a RecordingReader.
-  using ReaderFactory = std::function<std::unique_ptr<RecordingReader>(const std::string& folder)>;
+  using ReaderFactory = std::function<std::unique_ptr<io::RecordingReader>(const std::string& folder)>;
 
   /// Training data of the recording in folder `recording`, for `spec` and `preprocess`. Reads
   /// nothing yet: the recording is opened (through `openReader`) by the first train().
-  LiveTrainer(std::string recording, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+  LiveTrainer(std::string recording, const features::FeatureSpec& spec, const preprocess::PreprocessSettings& preprocess,
               ReaderFactory openReader = {});
   ~LiveTrainer();
   LiveTrainer(const LiveTrainer&) = delete;
@@ -69,7 +71,7 @@ class LiveTrainer {
   /// with the same rig as its reader read, a spec the cache serves, same preprocessing);
   /// otherwise make a new trainer. `rig` is the recording's as the caller's reader has it now.
   bool serves(const std::string& recording, const Rig& rig, const features::FeatureSpec& spec,
-              const PreprocessSettings& preprocess) const;
+              const preprocess::PreprocessSettings& preprocess) const;
 
   /// Trains on `labelled` (frame index -> CV_16UC1 label image of the ToF grid, 0 unlabelled; an
   /// image without any label counts as not labelled): prepares the frames not seen before, aligns
@@ -80,12 +82,12 @@ class LiveTrainer {
   /// Throws what trainPixelModel and preparation throw (InvalidArgumentError for unusable labels,
   /// CancelledError through `job`); the trainer stays usable after any of them: frames prepared
   /// before the failure are kept, and the cache forgets what it did not finish.
-  LiveTraining train(const std::map<int, cv::Mat>& labelled, const ClassTable& classes, const ForestSettings& settings,
+  LiveTraining train(const std::map<int, cv::Mat>& labelled, const labels::ClassTable& classes, const ForestSettings& settings,
                      int shownFrame, bool live, long budget, const JobControl& job = {}, const LiveTrainingMessages& messages = {});
 
   const std::string& recording() const { return recording_; }
   const features::FeatureSpec& spec() const { return spec_; }
-  const PreprocessSettings& preprocess() const { return preprocess_; }
+  const preprocess::PreprocessSettings& preprocess() const { return preprocess_; }
   /// The frames prepared so far, in the order they were first labelled.
   const std::vector<int>& frameOrder() const { return frameOrder_; }
   /// Frames prepared for training over this trainer's life (each frame once).
@@ -93,13 +95,13 @@ class LiveTrainer {
   size_t cachedPixels() const { return cache_->cachedPixels(); }
 
  private:
-  const RecordingReader& reader();  ///< opened at the first call, then kept
+  const io::RecordingReader& reader();  ///< opened at the first call, then kept
 
   std::string recording_;
   features::FeatureSpec spec_;
-  PreprocessSettings preprocess_;
+  preprocess::PreprocessSettings preprocess_;
   ReaderFactory openReader_;
-  std::unique_ptr<const RecordingReader> reader_;  ///< null until the first train()
+  std::unique_ptr<const io::RecordingReader> reader_;  ///< null until the first train()
   std::vector<int> frameOrder_;
   std::vector<features::FrameFeatures> frames_;  ///< frames_[k] is frame frameOrder_[k]
   std::unique_ptr<features::FeatureCache> cache_;

@@ -21,7 +21,7 @@ std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const st
     << " on " << p.createdUtc << ". Apply it with `tofcli predict " << modelFile << " RECORDING -o OUT`.\n\n"
     << "## Classes\n\n| index | id | name | colour |\n|---|---|---|---|\n";
   for (size_t i = 0; i < m.classes.size(); ++i) {
-    const ClassInfo& c = m.classes.classes()[i];
+    const labels::ClassInfo& c = m.classes.classes()[i];
     char hex[8];
     std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c.colour.r, c.colour.g, c.colour.b);
     o << "| " << i << " | " << c.id << " | " << c.name << " | " << hex << " |\n";
@@ -29,7 +29,7 @@ std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const st
   const ForestSettings& f = m.forestSettings;
   o << "\n## Features and forest\n\n"
     << "- features: " << m.spec.describe() << "; surface neighbourhood " << m.spec.surface.radius << " m ("
-    << (m.spec.surface.neighbourhood == Neighbourhood::Exact ? "exact sphere" : "integral image") << "), subsampling "
+    << (m.spec.surface.neighbourhood == geometry::Neighbourhood::Exact ? "exact sphere" : "integral image") << "), subsampling "
     << m.spec.subsampling << ", pool of " << m.spec.poolSize << " node functions (seed " << m.spec.seed << "), "
     << m.functions.size() << " used by the trees\n";
   const auto& lf = m.spec.largeFrames;
@@ -85,7 +85,7 @@ std::string modelCardMarkdown(const PixelModel& m, const Provenance& p, const st
       o << "| " << ev->classes().classes()[static_cast<size_t>(c)].name << " | " << fmt(r.classAccuracy[static_cast<size_t>(c)]) << " | "
         << fmt(r.iou[static_cast<size_t>(c)]) << " |\n";
     o << "\nConfusion (rows: truth, columns: predicted)\n\n| |";
-    for (const ClassInfo& c : ev->classes().classes()) o << " " << c.name << " |";
+    for (const labels::ClassInfo& c : ev->classes().classes()) o << " " << c.name << " |";
     o << "\n|---|";
     for (int c = 0; c < ev->size(); ++c) o << "---|";
     o << "\n";

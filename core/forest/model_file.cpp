@@ -8,7 +8,7 @@
 #include "core/serial/json_file.h"
 #include "core/labels/class_table_json.h"
 
-namespace tof::detail {
+namespace tof::forest::detail {
 
 using nlohmann::json;
 
@@ -38,18 +38,18 @@ json treeToJson(const forest::Tree& t) {
 
 forest::Tree treeFromJson(const json& j, const std::string& path) {
   forest::Tree t;
-  t.depth = intField(j, "depth", path);
-  const json &feature = field(j, "feature", path), &threshold = field(j, "threshold", path),
-             &left = field(j, "left", path), &right = field(j, "right", path), &leaf = field(j, "leaf", path);
+  t.depth = serial::intField(j, "depth", path);
+  const json &feature = serial::field(j, "feature", path), &threshold = serial::field(j, "threshold", path),
+             &left = serial::field(j, "left", path), &right = serial::field(j, "right", path), &leaf = serial::field(j, "leaf", path);
   const size_t n = feature.size();
   if (threshold.size() != n || left.size() != n || right.size() != n || leaf.size() != n)
     throw BadInputError(path, "a tree's node arrays differ in length");
   t.nodes.resize(n);
   for (size_t i = 0; i < n; ++i)
     t.nodes[i] = forest::Node{feature[i].get<int>(), threshold[i].get<float>(), left[i].get<int>(), right[i].get<int>(), leaf[i].get<int>()};
-  for (const json& l : field(j, "leaves", path)) t.leaves.push_back(l.get<std::vector<float>>());
+  for (const json& l : serial::field(j, "leaves", path)) t.leaves.push_back(l.get<std::vector<float>>());
   if (j.contains("samples") || j.contains("gain")) {
-    const json &samples = field(j, "samples", path), &gain = field(j, "gain", path);
+    const json &samples = serial::field(j, "samples", path), &gain = serial::field(j, "gain", path);
     if (!samples.is_array() || !gain.is_array() || samples.size() != n || gain.size() != n)
       throw BadInputError(path, "a tree's node statistics (samples, gain) differ in length from its nodes");
     for (size_t i = 0; i < n; ++i) {
@@ -61,7 +61,7 @@ forest::Tree treeFromJson(const json& j, const std::string& path) {
   return t;
 }
 
-}  // namespace tof::detail
+}  // namespace tof::forest::detail
 
 namespace tof::forest {
 namespace {
@@ -70,7 +70,7 @@ using nlohmann::json;
 constexpr const char* kFormat = "tofworkbench.pixel-forest";
 constexpr int kVersion = kPixelModelFormatVersion;
 
-const char* neighbourhoodName(Neighbourhood n) { return n == Neighbourhood::Exact ? "exact" : "integral-image"; }
+const char* neighbourhoodName(geometry::Neighbourhood n) { return n == geometry::Neighbourhood::Exact ? "exact" : "integral-image"; }
 
 json specToJson(const features::FeatureSpec& s) {
   json groups = json::array();
@@ -103,8 +103,8 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
     s.groups.clear();
     for (const json& g : j["groups"]) {
       features::FeatureGroup fg;
-      fg.kind = features::kindFromName(detail::stringField(g, "kind", path));
-      fg.radius = detail::numberField(g, "radius", path);
+      fg.kind = features::kindFromName(serial::stringField(g, "kind", path));
+      fg.radius = serial::numberField(g, "radius", path);
       readIf(g, "share", fg.share, path);
       s.groups.push_back(fg);
     }
@@ -115,7 +115,7 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
     std::string n = neighbourhoodName(s.surface.neighbourhood);
     readIf(sf, "neighbourhood", n, path);
     if (n != "exact" && n != "integral-image") throw BadInputError(path, "unknown surface neighbourhood '" + n + "' (exact, integral-image)");
-    s.surface.neighbourhood = n == "exact" ? Neighbourhood::Exact : Neighbourhood::IntegralImage;
+    s.surface.neighbourhood = n == "exact" ? geometry::Neighbourhood::Exact : geometry::Neighbourhood::IntegralImage;
     readIf(sf, "minNeighbours", s.surface.minNeighbours, path);
     readIf(sf, "maxWindowHalf", s.surface.maxWindowHalf, path);
   }
@@ -138,12 +138,12 @@ void specFromJson(const json& j, features::FeatureSpec& s, const std::string& pa
   }
 }
 
-json preprocessToJson(const PreprocessSettings& pp) {
+json preprocessToJson(const preprocess::PreprocessSettings& pp) {
   return {{"amplitudeFilter", pp.amplitudeFilter}, {"minAmplitude", pp.minAmplitude}, {"medianFilter", pp.medianFilter},
           {"medianSize", pp.medianSize}, {"jumpEdgeFilter", pp.jumpEdgeFilter}, {"jumpEdgeAngleDeg", pp.jumpEdgeAngleDeg}};
 }
 
-void preprocessFromJson(const json& j, PreprocessSettings& pp, const std::string& path) {
+void preprocessFromJson(const json& j, preprocess::PreprocessSettings& pp, const std::string& path) {
   readIf(j, "amplitudeFilter", pp.amplitudeFilter, path);
   readIf(j, "minAmplitude", pp.minAmplitude, path);
   readIf(j, "medianFilter", pp.medianFilter, path);
@@ -198,16 +198,16 @@ json functionToJson(const features::NodeFunction& f) {
 
 features::NodeFunction functionFromJson(const json& j, const std::string& path) {
   features::NodeFunction f;
-  f.kind = features::kindFromName(detail::stringField(j, "kind", path));
-  const int ch = detail::intField(j, "channel", path);
+  f.kind = features::kindFromName(serial::stringField(j, "kind", path));
+  const int ch = serial::intField(j, "channel", path);
   if (ch < 0 || ch >= features::channelCount(f.kind)) throw BadInputError(path, "a node function reads a channel that does not exist");
   f.channel = static_cast<std::uint8_t>(ch);
-  f.fn = features::functionFromName(detail::stringField(j, "fn", path));
-  const json& p = detail::field(j, "p", path);
+  f.fn = features::functionFromName(serial::stringField(j, "fn", path));
+  const json& p = serial::field(j, "p", path);
   if (!p.is_array() || p.size() != 3) throw BadInputError(path, "a node function's offset p is not three numbers");
   for (int i = 0; i < 3; ++i) f.p[i] = p[static_cast<size_t>(i)].get<float>();
   if (f.binary()) {
-    const json& q = detail::field(j, "q", path);
+    const json& q = serial::field(j, "q", path);
     if (!q.is_array() || q.size() != 3) throw BadInputError(path, "a node function's offset q is not three numbers");
     for (int i = 0; i < 3; ++i) f.q[i] = q[static_cast<size_t>(i)].get<float>();
   }
@@ -226,7 +226,7 @@ json contentToJson(const PixelModel& m, const Provenance& p) {
   if (std::isfinite(p.oobAccuracy)) outOfBag["accuracy"] = p.oobAccuracy;
   if (std::isfinite(p.oobClassAverage)) outOfBag["classAverage"] = p.oobClassAverage;
   return {
-      {"classes", detail::classTableToJson(m.classes)},
+      {"classes", labels::detail::classTableToJson(m.classes)},
       {"features", specToJson(m.spec)},
       {"preprocess", preprocessToJson(m.preprocess)},
       {"forest", forestToJson(m.forestSettings)},
@@ -242,7 +242,7 @@ json contentToJson(const PixelModel& m, const Provenance& p) {
 }  // namespace
 
 TrainingSettings readTrainingSettings(const std::string& path) try {
-  const json j = detail::readJsonFile(path);
+  const json j = serial::readJsonFile(path);
   if (!j.is_object()) throw BadInputError(path, "expected a JSON object with \"features\", \"preprocess\" and \"forest\"");
   for (const auto& [key, value] : j.items())
     if (key != "features" && key != "preprocess" && key != "forest" && key != "format" && key != "version")
@@ -260,11 +260,11 @@ TrainingSettings readTrainingSettings(const std::string& path) try {
   }
   return s;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 void writeTrainingSettings(const TrainingSettings& s, const std::string& path) {
-  detail::writeJsonFile(path, {{"format", "tofworkbench.training-settings"}, {"version", 1}, {"features", specToJson(s.features)},
+  serial::writeJsonFile(path, {{"format", "tofworkbench.training-settings"}, {"version", 1}, {"features", specToJson(s.features)},
                                {"preprocess", preprocessToJson(s.preprocess)}, {"forest", forestToJson(s.forest)}});
 }
 
@@ -272,41 +272,41 @@ void writePixelModel(const PixelModel& m, const std::string& path) { writePixelM
 
 void writePixelModel(const PixelModel& m, const Provenance& provenance, const std::string& path) {
   json content = contentToJson(m, provenance);
-  json doc = {{"format", kFormat}, {"version", kVersion}, {"digest", detail::contentDigest(content)}, {"content", content}};
-  detail::writeJsonFile(path, doc);
+  json doc = {{"format", kFormat}, {"version", kVersion}, {"digest", serial::contentDigest(content)}, {"content", content}};
+  serial::writeJsonFile(path, doc);
 }
 
 PixelModel readPixelModel(const std::string& path) try {
-  const json doc = detail::readJsonFile(path);
-  detail::checkFormat(doc, kFormat, kVersion, path);
-  const json& c = detail::field(doc, "content", path);
-  if (detail::stringField(doc, "digest", path) != detail::contentDigest(c))
+  const json doc = serial::readJsonFile(path);
+  serial::checkFormat(doc, kFormat, kVersion, path);
+  const json& c = serial::field(doc, "content", path);
+  if (serial::stringField(doc, "digest", path) != serial::contentDigest(c))
     throw BadInputError(path, "the model's content does not match its digest: the file is corrupt or was edited");
   try {
     PixelModel m;
-    m.classes = detail::classTableFromJson(detail::field(c, "classes", path), path);
+    m.classes = labels::detail::classTableFromJson(serial::field(c, "classes", path), path);
     // Models written before the large-frame choice computed every frame the small frames' way.
     m.spec.largeFrames.abovePixels = 0;
-    specFromJson(detail::field(c, "features", path), m.spec, path);
-    preprocessFromJson(detail::field(c, "preprocess", path), m.preprocess, path);
-    forestFromJson(detail::field(c, "forest", path), m.forestSettings, path);
-    const json& p = detail::field(c, "provenance", path);
-    m.provenance.createdUtc = detail::stringField(p, "created", path);
-    m.provenance.software = detail::stringField(p, "software", path);
-    m.provenance.dataDigest = detail::stringField(p, "dataDigest", path);
-    m.provenance.trainingPixels = detail::field(p, "trainingPixels", path).get<long>();
-    m.provenance.trainingFrames = detail::intField(p, "trainingFrames", path);
-    m.provenance.trainingSeconds = detail::numberField(p, "trainingSeconds", path);
-    m.provenance.sources = detail::field(p, "sources", path).get<std::vector<std::string>>();
-    m.provenance.heldOut = detail::field(p, "heldOut", path).get<std::map<std::string, double>>();
+    specFromJson(serial::field(c, "features", path), m.spec, path);
+    preprocessFromJson(serial::field(c, "preprocess", path), m.preprocess, path);
+    forestFromJson(serial::field(c, "forest", path), m.forestSettings, path);
+    const json& p = serial::field(c, "provenance", path);
+    m.provenance.createdUtc = serial::stringField(p, "created", path);
+    m.provenance.software = serial::stringField(p, "software", path);
+    m.provenance.dataDigest = serial::stringField(p, "dataDigest", path);
+    m.provenance.trainingPixels = serial::field(p, "trainingPixels", path).get<long>();
+    m.provenance.trainingFrames = serial::intField(p, "trainingFrames", path);
+    m.provenance.trainingSeconds = serial::numberField(p, "trainingSeconds", path);
+    m.provenance.sources = serial::field(p, "sources", path).get<std::vector<std::string>>();
+    m.provenance.heldOut = serial::field(p, "heldOut", path).get<std::map<std::string, double>>();
     if (p.contains("outOfBag")) {  // optional: models written before it existed have none
       const json& oob = p["outOfBag"];
       m.provenance.oobAccuracy = oob.value("accuracy", static_cast<double>(NAN));
       m.provenance.oobClassAverage = oob.value("classAverage", static_cast<double>(NAN));
     }
-    for (const json& f : detail::field(c, "nodeFunctions", path)) m.functions.push_back(functionFromJson(f, path));
+    for (const json& f : serial::field(c, "nodeFunctions", path)) m.functions.push_back(functionFromJson(f, path));
     std::vector<Tree> trees;
-    for (const json& t : detail::field(c, "trees", path)) trees.push_back(detail::treeFromJson(t, path));
+    for (const json& t : serial::field(c, "trees", path)) trees.push_back(detail::treeFromJson(t, path));
     m.forest = RandomForest::fromTrees(static_cast<int>(m.classes.size()), static_cast<int>(m.functions.size()), std::move(trees));
     m.spec.validate();
     m.preprocess.validate();
@@ -318,7 +318,7 @@ PixelModel readPixelModel(const std::string& path) try {
     throw BadInputError(path, std::string("a field has the wrong type: ") + e.what());
   }
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::forest

@@ -17,7 +17,7 @@ constexpr int kPixelModelFormatVersion = 1;
 /// the same fields as a model file; any section or field left out keeps its default.
 struct TrainingSettings {
   features::FeatureSpec features = features::presetSpec("texture-depth-0.1");
-  PreprocessSettings preprocess;
+  preprocess::PreprocessSettings preprocess;
   ForestSettings forest;
 };
 TrainingSettings readTrainingSettings(const std::string& path);

@@ -197,7 +197,7 @@ void exportModelWithCard(const PixelModel& model, const Provenance& provenance, 
     }
   };
   write("the model", [&] { writePixelModel(model, provenance, newModel); });
-  write("its card", [&] { writeFileAtomic(newCard, modelCardMarkdown(model, provenance, name)); });
+  write("its card", [&] { serial::writeFileAtomic(newCard, modelCardMarkdown(model, provenance, name)); });
   fs::rename(newModel, path, ec);
   if (!ec) fs::rename(newCard, card, ec);
   if (ec) {

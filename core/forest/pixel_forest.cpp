@@ -28,7 +28,7 @@ namespace {
 /// trainPixelModel on this process's frames of `comm`'s (one process: all of them), features
 /// from `cache` when there is one (single process only).
 PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                   const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+                   const labels::ClassTable& classes, const features::FeatureSpec& spec, const preprocess::PreprocessSettings& preprocess,
                    const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache,
                    distributed::Communicator& comm, const TreeGroups& groups) {
   const auto start = std::chrono::steady_clock::now();
@@ -69,7 +69,7 @@ PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std
     }
   if (model.classes.size() < 2) {
     std::string have;
-    for (const ClassInfo& c : model.classes.classes()) have += " '" + c.name + "'";
+    for (const labels::ClassInfo& c : model.classes.classes()) have += " '" + c.name + "'";
     throw InvalidArgumentError("training needs labelled pixels (with valid depth) of at least two classes; found " +
                                std::to_string(model.classes.size()) + (have.empty() ? "" : ":" + have));
   }
@@ -112,18 +112,18 @@ PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std
   for (size_t i = 0, f = 0; f < frames.size(); ++f) {
     size_t end = i;
     while (end < pixels.size() && pixels.frame[end] == static_cast<int>(f)) ++end;
-    const std::uint64_t h = xxh3(data.labels.data() + i, (end - i) * sizeof(int));
-    const std::uint64_t d = end > i ? xxh3(data.features.ptr<float>(static_cast<int>(i)), (end - i) * static_cast<size_t>(columns) * sizeof(float), h) : h;
+    const std::uint64_t h = serial::xxh3(data.labels.data() + i, (end - i) * sizeof(int));
+    const std::uint64_t d = end > i ? serial::xxh3(data.features.ptr<float>(static_cast<int>(i)), (end - i) * static_cast<size_t>(columns) * sizeof(float), h) : h;
     std::memcpy(&frameDigest[static_cast<size_t>(firstFrame) + f], &d, sizeof d);
     i = end;
   }
   if (comm.size() > 1) comm.allreduceSum(frameDigest.data(), frameDigest.size());
 
   Provenance& p = model.provenance;
-  p.createdUtc = detail::utcNow();
+  p.createdUtc = serial::utcNow();
   p.trainingPixels = static_cast<long>(comm.sum(static_cast<std::int64_t>(pixels.size())));
   p.trainingFrames = static_cast<int>(framesAll);
-  p.dataDigest = kFrameDataDigestPrefix + hex64(xxh3(frameDigest.data(), frameDigest.size() * sizeof(std::int64_t)));
+  p.dataDigest = kFrameDataDigestPrefix + serial::hex64(serial::xxh3(frameDigest.data(), frameDigest.size() * sizeof(std::int64_t)));
   p.trainingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   p.oobAccuracy = trained.oobAccuracy;
   p.oobClassAverage = trained.oobClassAverage;
@@ -133,14 +133,14 @@ PixelModel trainOn(const std::vector<features::FrameFeatures>& frames, const std
 }  // namespace
 
 PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                           const ClassTable& classes, const features::FeatureSpec& spec, const PreprocessSettings& preprocess,
+                           const labels::ClassTable& classes, const features::FeatureSpec& spec, const preprocess::PreprocessSettings& preprocess,
                            const ForestSettings& settings, const JobControl& job, features::FeatureCache* cache) {
   return trainOn(frames, labels, classes, spec, preprocess, settings, job, cache, distributed::singleProcess(), {});
 }
 
 PixelModel trainPixelModelSharded(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                                  const ClassTable& classes, const features::FeatureSpec& spec,
-                                  const PreprocessSettings& preprocess, const ForestSettings& settings,
+                                  const labels::ClassTable& classes, const features::FeatureSpec& spec,
+                                  const preprocess::PreprocessSettings& preprocess, const ForestSettings& settings,
                                   distributed::Communicator& comm, const JobControl& job, const TreeGroups& groups) {
   return trainOn(frames, labels, classes, spec, preprocess, settings, job, nullptr, comm, groups);
 }
@@ -186,7 +186,7 @@ PixelPrediction predictFrame(const PixelModel& m, const features::FrameFeatures&
   out.label.create(H, W, CV_16UC1);
   out.entropy.create(H, W, CV_32FC1);
   std::vector<std::uint16_t> ids;
-  for (const ClassInfo& c : m.classes.classes()) ids.push_back(c.id);
+  for (const labels::ClassInfo& c : m.classes.classes()) ids.push_back(c.id);
   std::atomic<int> classified{0}, walked{0};
   const int gh = (H + step - 1) / step, gw = (W + step - 1) / step;
   const bool coarse = settings.coarseToFine;

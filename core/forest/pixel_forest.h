@@ -42,9 +42,9 @@ struct Provenance {
 
 struct PixelModel {
   features::FeatureSpec spec;
-  PreprocessSettings preprocess;
+  preprocess::PreprocessSettings preprocess;
   ForestSettings forestSettings;
-  ClassTable classes;  ///< the forest's classes in output order (index c = classes()[c])
+  labels::ClassTable classes;  ///< the forest's classes in output order (index c = classes()[c])
   std::vector<features::NodeFunction> functions;  ///< the ones the trees read (feature k = functions[k])
   RandomForest forest;
   Provenance provenance;
@@ -60,8 +60,8 @@ struct PixelModel {
 /// With a `cache` (made for `spec` and these frames) only pixels it has not seen are evaluated:
 /// the interactive path, where each stroke adds a few hundred pixels to thousands.
 PixelModel trainPixelModel(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                           const ClassTable& classes, const features::FeatureSpec& spec,
-                           const PreprocessSettings& preprocess, const ForestSettings& settings, const JobControl& job = {},
+                           const labels::ClassTable& classes, const features::FeatureSpec& spec,
+                           const preprocess::PreprocessSettings& preprocess, const ForestSettings& settings, const JobControl& job = {},
                            features::FeatureCache* cache = nullptr);
 
 struct PixelPrediction {

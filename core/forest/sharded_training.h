@@ -53,8 +53,8 @@ ShardedForest trainSharded(const TabularData& shard, int featureCount, const For
 /// and the same as trainPixelModel's on all the frames (trainingSeconds and createdUtc are this
 /// process's). A failure on any process raises SharedFailure on all. Collective.
 PixelModel trainPixelModelSharded(const std::vector<features::FrameFeatures>& frames, const std::vector<cv::Mat>& labels,
-                                  const ClassTable& classes, const features::FeatureSpec& spec,
-                                  const PreprocessSettings& preprocess, const ForestSettings& settings,
+                                  const labels::ClassTable& classes, const features::FeatureSpec& spec,
+                                  const preprocess::PreprocessSettings& preprocess, const ForestSettings& settings,
                                   distributed::Communicator& comm, const JobControl& job = {}, const TreeGroups& groups = {});
 
 }  // namespace tof::forest

@@ -76,7 +76,7 @@ std::string preparationKey(const TrainingSettings& s) {
     << (texture ? f.textureCamera : 0) << " sub " << f.subsampling << " large " << f.largeFrames.abovePixels << ' '
     << f.largeFrames.surfaceSpacing << ' ' << f.largeFrames.fpfhSpacing << ' ' << f.largeFrames.fpfhSpfhSites << ' '
     << f.largeFrames.depthOnGrid;
-  const PreprocessSettings& p = s.preprocess;
+  const preprocess::PreprocessSettings& p = s.preprocess;
   k << " pre " << p.amplitudeFilter << ' ' << p.minAmplitude << ' ' << p.medianFilter << ' ' << p.medianSize << ' '
     << p.jumpEdgeFilter << ' ' << p.jumpEdgeAngleDeg;
   return k.str();
@@ -151,8 +151,8 @@ void applySweepValue(TrainingSettings& s, const std::string& parameter, const st
       if (g.kind == features::FeatureKind::Texture) g.radius = r, any = true;
     if (!any) throw InvalidArgumentError("sweep parameter texture-radius: the feature preset has no texture group");
   } else if (p == "neighbourhood") {
-    if (v == "exact") s.features.surface.neighbourhood = Neighbourhood::Exact;
-    else if (v == "integral-image") s.features.surface.neighbourhood = Neighbourhood::IntegralImage;
+    if (v == "exact") s.features.surface.neighbourhood = geometry::Neighbourhood::Exact;
+    else if (v == "integral-image") s.features.surface.neighbourhood = geometry::Neighbourhood::IntegralImage;
     else throw InvalidArgumentError("sweep parameter neighbourhood: '" + v + "' is neither exact nor integral-image");
   }
 }

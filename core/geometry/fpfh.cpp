@@ -29,7 +29,7 @@
 #include "core/geometry/detail/pcl_peers.h"
 #include "core/geometry/surface.h"
 
-namespace tof {
+namespace tof::geometry {
 
 cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job) {
   if (points.type() != CV_32FC3 || normals.type() != CV_32FC3 || points.size() != normals.size())
@@ -189,4 +189,4 @@ cv::Mat computeFpfh(const cv::Mat& points, const cv::Mat& normals, const CameraM
   return out;
 }
 
-}  // namespace tof
+}  // namespace tof::geometry

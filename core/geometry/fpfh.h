@@ -11,7 +11,7 @@
 #include "core/camera/camera_model.h"
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::geometry {
 
 constexpr int kFpfhBins = 33;  ///< 3 angular features x 11 bins, each group summing to 100 (PCL's convention)
 
@@ -41,4 +41,4 @@ extern std::atomic<int> fpfhMaxLanes;
 }  // namespace detail
 cv::Mat computeFpfhPcl(const cv::Mat& points, const cv::Mat& normals, double radius, int step, const JobControl& job = {});
 
-}  // namespace tof
+}  // namespace tof::geometry

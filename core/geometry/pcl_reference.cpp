@@ -7,7 +7,7 @@
 #include "core/error/errors.h"
 #include "core/geometry/detail/pcl_peers.h"
 
-namespace tof {
+namespace tof::geometry {
 
 cv::Mat pclNormals(const cv::Mat& points, PclNormalMethod method, double radius, float windowPixels) {
   if (points.type() != CV_32FC3) throw InvalidArgumentError("PCL normals need an organized CV_32FC3 cloud");
@@ -17,4 +17,4 @@ cv::Mat pclNormals(const cv::Mat& points, PclNormalMethod method, double radius,
   return out;
 }
 
-}  // namespace tof
+}  // namespace tof::geometry

@@ -4,7 +4,7 @@
 // integral-image normals (IntegralImageNormalEstimation, average 3D gradient).
 #include <opencv2/core/mat.hpp>
 
-namespace tof {
+namespace tof::geometry {
 
 enum class PclNormalMethod { KdTreeRadius, IntegralImage };
 
@@ -12,4 +12,4 @@ enum class PclNormalMethod { KdTreeRadius, IntegralImage };
 /// `radius` is metres for KdTreeRadius; IntegralImage uses a fixed `windowPixels` smoothing size.
 cv::Mat pclNormals(const cv::Mat& points, PclNormalMethod method, double radius, float windowPixels = 10.0f);
 
-}  // namespace tof
+}  // namespace tof::geometry

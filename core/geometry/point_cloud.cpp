@@ -7,7 +7,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::geometry {
 
 cv::Mat rayMap(const CameraModel& camera) {
   cv::Mat rays(camera.height(), camera.width(), CV_32FC3);
@@ -60,4 +60,4 @@ cv::Mat backProject(const cv::Mat& depth, const CameraModel& camera) {
   return points;
 }
 
-}  // namespace tof
+}  // namespace tof::geometry

@@ -4,7 +4,7 @@
 
 #include "core/camera/camera_model.h"
 
-namespace tof {
+namespace tof::geometry {
 
 /// CV_32FC3 (x, y, z in metres, ToF frame) of the depth image's size, NaN where depth is
 /// invalid. Lens distortion is removed: each pixel's point lies on its true ray.
@@ -13,4 +13,4 @@ cv::Mat backProject(const cv::Mat& depth, const CameraModel& camera);
 /// Ray directions (z = 1) of every pixel of a camera, CV_32FC3; backProject multiplies by depth.
 cv::Mat rayMap(const CameraModel& camera);
 
-}  // namespace tof
+}  // namespace tof::geometry

@@ -18,7 +18,7 @@
 #include "core/error/errors.h"
 #include "core/memory/huge_pages.h"
 
-namespace tof {
+namespace tof::geometry {
 
 void SurfaceSettings::validate() const {
   if (!(radius > 0.0005 && radius < 2))
@@ -395,9 +395,9 @@ SurfaceGeometry computeSurface(const cv::Mat& points, const CameraModel& camera,
   SurfaceGeometry g;
   // Huge pages: at 640x480 the three maps are 20 MB, and their first touch 4 KiB at a time
   // took a fifth of a lattice frame in page faults.
-  g.normals = hugePageMat(H, W, CV_32FC3);
-  g.shape = hugePageMat(H, W, CV_32FC4);
-  g.rotation = hugePageMat(H, W, CV_32FC(9));
+  g.normals = memory::hugePageMat(H, W, CV_32FC3);
+  g.shape = memory::hugePageMat(H, W, CV_32FC4);
+  g.rotation = memory::hugePageMat(H, W, CV_32FC(9));
   const double fx = camera.intrinsics().fx, fy = camera.intrinsics().fy;
   // The exact sphere's test d2 < radius^2 in float, with the float threshold that accepts the
   // same float distances as the double radius^2 (the smallest float not below it).
@@ -558,4 +558,4 @@ double medianNormalAngleDeg(const cv::Mat& a, const cv::Mat& b) {
   return *mid;
 }
 
-}  // namespace tof
+}  // namespace tof::geometry

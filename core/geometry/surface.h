@@ -15,7 +15,7 @@
 
 #include "core/camera/camera_model.h"
 
-namespace tof {
+namespace tof::geometry {
 
 enum class Neighbourhood { Exact, IntegralImage };
 
@@ -86,4 +86,4 @@ void sphereWindow(double radius, double fx, double fy, double X, double Y, doubl
 /// Median angle (degrees) between the normals of two geometries where both are known.
 double medianNormalAngleDeg(const cv::Mat& normalsA, const cv::Mat& normalsB);
 
-}  // namespace tof
+}  // namespace tof::geometry

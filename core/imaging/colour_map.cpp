@@ -69,14 +69,14 @@ cv::Mat renderGrey(const cv::Mat& image, DisplayWindow w) {
   return out;
 }
 
-cv::Mat renderLabels(const cv::Mat& labels, const ClassTable& classes) {
+cv::Mat renderLabels(const cv::Mat& labels, const labels::ClassTable& classes) {
   if (labels.type() != CV_16UC1) throw InvalidArgumentError("renderLabels needs a CV_16UC1 label image");
   cv::Mat out(labels.size(), CV_8UC3, cv::Scalar(0, 0, 0));
   for (int y = 0; y < labels.rows; ++y) {
     const auto* l = labels.ptr<std::uint16_t>(y);
     auto* o = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < labels.cols; ++x)
-      if (const ClassInfo* c = l[x] ? classes.find(l[x]) : nullptr) o[x] = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+      if (const labels::ClassInfo* c = l[x] ? classes.find(l[x]) : nullptr) o[x] = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
   }
   return out;
 }

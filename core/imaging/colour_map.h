@@ -24,6 +24,6 @@ cv::Mat renderDepth(const cv::Mat& depth, DisplayWindow w, cv::Vec3b invalid = c
 cv::Mat renderGrey(const cv::Mat& image, DisplayWindow w);
 
 /// BGR8 picture of a label image, each class in its colour, 0 (unlabelled) black.
-cv::Mat renderLabels(const cv::Mat& labels, const ClassTable& classes);
+cv::Mat renderLabels(const cv::Mat& labels, const labels::ClassTable& classes);
 
 }  // namespace tof::imaging

@@ -8,7 +8,7 @@
 #include "core/error/errors.h"
 #include "core/io/image_io.h"
 
-namespace tof {
+namespace tof::importers {
 
 std::string DepthConvention::describe() const {
   switch (coding) {
@@ -28,7 +28,7 @@ std::string DepthConvention::describe() const {
 
 cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& c) {
   if (raw.type() != CV_16UC1)
-    throw InvalidArgumentError("a depth image to decode must be 16-bit, 1 channel, not " + describeImageType(raw.type()));
+    throw InvalidArgumentError("a depth image to decode must be 16-bit, 1 channel, not " + io::describeImageType(raw.type()));
   bool swap = false;
   if (c.coding == DepthCoding::NyuDisparity) {
     // Kinect disparity is 11-bit. NYU's raw dumps store the PGM little-endian against the PGM
@@ -64,4 +64,4 @@ cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& c) {
   return out;
 }
 
-}  // namespace tof
+}  // namespace tof::importers

@@ -3,7 +3,7 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-namespace tof {
+namespace tof::importers {
 
 /// How a 16-bit depth image encodes metres.
 enum class DepthCoding {
@@ -21,4 +21,4 @@ struct DepthConvention {
 /// Decodes a CV_16UC1 depth image into metres along z (CV_32FC1, NaN where invalid).
 cv::Mat decodeDepth(const cv::Mat& raw, const DepthConvention& convention);
 
-}  // namespace tof
+}  // namespace tof::importers

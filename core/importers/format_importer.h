@@ -49,7 +49,7 @@ class FormatImporter {
   virtual void planLabels(ImportPlan& plan, const ImportContext& context) const;
 
   /// Frame i of a plan this format made (i is in range).
-  virtual Frame loadFrame(const ImportPlan& plan, int i) const = 0;
+  virtual io::Frame loadFrame(const ImportPlan& plan, int i) const = 0;
 };
 
 }  // namespace tof::importers

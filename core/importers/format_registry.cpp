@@ -65,7 +65,7 @@ const FormatImporter& detectFormat(const std::string& source) {
 
 // ---------------------------------------------------------------------------- public list
 
-const std::vector<tof::ImportFormatInfo>& tof::importFormats() {
+const std::vector<tof::importers::ImportFormatInfo>& tof::importers::importFormats() {
   static const std::vector<ImportFormatInfo> formats = [] {
     std::vector<ImportFormatInfo> v;
     for (const importers::FormatImporter* f : importers::formatImporters()) v.push_back({f->id(), f->description()});

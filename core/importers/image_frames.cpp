@@ -46,12 +46,12 @@ void checkFrameSizes(const ImportPlan& plan, cv::Size depth, cv::Size colour) {
 // Amplitude or confidence: 16-bit grey on the depth grid (8-bit scaled up).
 cv::Mat readGrey16(const ImportPlan& plan, const std::string& path, const char* what) {
   const bool npy = extensionOf(path) == ".npy";
-  cv::Mat a = npy ? readNpyImage(path) : readImageChecked(path, {0, 0, -1, what});
+  cv::Mat a = npy ? io::readNpyImage(path) : io::readImageChecked(path, {0, 0, -1, what});
   if (a.type() == CV_8UC1) a.convertTo(a, CV_16U, 257.0);
   if (a.type() != CV_16UC1 && npy)
     throw BadInputError(path, std::string(what) + " array is " + npyTypeName(a.type()) + "; expected uint8 or uint16");
   if (a.type() != CV_16UC1)
-    throw BadInputError(path, std::string(what) + " image is " + describeImageType(a.type()) + "; expected 8 or 16-bit grey");
+    throw BadInputError(path, std::string(what) + " image is " + io::describeImageType(a.type()) + "; expected 8 or 16-bit grey");
   checkOnDepthGrid(plan, a, path, what);
   return a;
 }
@@ -95,21 +95,21 @@ std::string npyTypeName(int type) {
     case CV_32S: return "int32 (or int64)";
     case CV_32F: return "float32";
     case CV_64F: return "float64";
-    default: return describeImageType(type);
+    default: return io::describeImageType(type);
   }
 }
 
 cv::Size frameImageSize(const std::string& path, const std::string& role) {
   const std::string ext = extensionOf(path);
-  if (ext == ".npy") return readNpyImageSize(path);
-  if (ext == ".exr") return readExrSize(path);
-  return readImageSize(path, role);
+  if (ext == ".npy") return io::readNpyImageSize(path);
+  if (ext == ".exr") return io::readExrSize(path);
+  return io::readImageSize(path, role);
 }
 
 cv::Mat readColour(const std::string& path) {
-  cv::Mat m = readImageChecked(path, {0, 0, -1, "colour"});
+  cv::Mat m = io::readImageChecked(path, {0, 0, -1, "colour"});
   if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
-  if (m.depth() != CV_8U) throw BadInputError(path, "colour image is " + describeImageType(m.type()) + "; expected 8 bits");
+  if (m.depth() != CV_8U) throw BadInputError(path, "colour image is " + io::describeImageType(m.type()) + "; expected 8 bits");
   if (m.channels() == 1) cv::cvtColor(m, m, cv::COLOR_GRAY2BGR);
   if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
   return m;
@@ -118,7 +118,7 @@ cv::Mat readColour(const std::string& path) {
 cv::Mat readRawDepth(const std::string& path, std::string* how) {
   const std::string ext = extensionOf(path);
   if (ext == ".npy") {
-    cv::Mat m = readNpyImage(path);
+    cv::Mat m = io::readNpyImage(path);
     if (how)
       *how = "depth arrays (.npy) are " + npyTypeName(m.type()) + (m.depth() == CV_16U ? "" : ": read as metres");
     if (m.depth() == CV_64F) m.convertTo(m, CV_32F);
@@ -129,21 +129,21 @@ cv::Mat readRawDepth(const std::string& path, std::string* how) {
     return m;
   }
   if (ext == ".exr") {
-    ExrDepth d = readExrDepth(path);
+    io::ExrDepth d = io::readExrDepth(path);
     if (how) *how = "depth images are OpenEXR, channel " + d.channel + ": read as metres";
     return d.depth;
   }
-  const cv::Mat m = readImageChecked(path, {0, 0, -1, "depth"});
+  const cv::Mat m = io::readImageChecked(path, {0, 0, -1, "depth"});
   if (m.type() != CV_16UC1 && m.type() != CV_32FC1)
-    throw BadInputError(path, "depth image is " + describeImageType(m.type()) +
+    throw BadInputError(path, "depth image is " + io::describeImageType(m.type()) +
                                   "; expected 16-bit unsigned (PNG/TIFF/PGM) or 32-bit float (TIFF, metres)");
   return m;
 }
 
-cv::Mat readLabelImage(const std::string& path, std::vector<Rgb>* palette) {
+cv::Mat readLabelImage(const std::string& path, std::vector<labels::Rgb>* palette) {
   if (extensionOf(path) == ".npy") {
     // Class indices as an integer array; any integer type whose values fit 0..65535.
-    cv::Mat m = readNpyImage(path);
+    cv::Mat m = io::readNpyImage(path);
     if (m.depth() == CV_32F || m.depth() == CV_64F)
       throw BadInputError(path, "label array is " + npyTypeName(m.type()) + "; expected integer class indices");
     if (m.depth() == CV_16S || m.depth() == CV_32S) {
@@ -169,16 +169,16 @@ cv::Mat readLabelImage(const std::string& path, std::vector<Rgb>* palette) {
   in.read(sig, 8);
   if (in && std::string(sig + 1, 3) == "PNG") {
     try {
-      IndexedImage im = readIndexedPng(path);
+      io::IndexedImage im = io::readIndexedPng(path);
       if (palette) *palette = im.palette;
       return im.indices;
     } catch (const BadInputError&) {
       // not 8-bit palette/grey: a 16-bit PNG, read below
     }
   }
-  cv::Mat m = readImageChecked(path, {0, 0, -1, "label"});
+  cv::Mat m = io::readImageChecked(path, {0, 0, -1, "label"});
   if (m.type() != CV_8UC1 && m.type() != CV_16UC1)
-    throw BadInputError(path, "label image is " + describeImageType(m.type()) +
+    throw BadInputError(path, "label image is " + io::describeImageType(m.type()) +
                                   "; expected class indices (palette PNG or 8/16-bit greyscale)");
   return m;
 }
@@ -228,11 +228,11 @@ void ImageFramesImporter::planCameras(ImportPlan& plan, ImportContext& context) 
   // mixed resolutions before anything is converted.
   const ImportFrameSource& first = plan.frames.front();
   const cv::Size depthSize = frameImageSize(first.depth, "depth");
-  checkFrameSizeBound(first.depth, depthSize.width, depthSize.height, false, "depth");
+  io::checkFrameSizeBound(first.depth, depthSize.width, depthSize.height, false, "depth");
   cv::Size colourSize;
   if (!first.colour.empty()) {
     colourSize = frameImageSize(first.colour, "colour");
-    checkFrameSizeBound(first.colour, colourSize.width, colourSize.height, true, "colour");
+    io::checkFrameSizeBound(first.colour, colourSize.width, colourSize.height, true, "colour");
   }
   checkFrameSizes(plan, depthSize, colourSize);
   std::string how;
@@ -258,9 +258,9 @@ void ImageFramesImporter::planCameras(ImportPlan& plan, ImportContext& context) 
   plan.radialDistance = context.options.radialDistance;
 }
 
-Frame ImageFramesImporter::loadFrame(const ImportPlan& plan, int i) const {
+io::Frame ImageFramesImporter::loadFrame(const ImportPlan& plan, int i) const {
   const ImportFrameSource& s = plan.frames[static_cast<size_t>(i)];
-  Frame f;
+  io::Frame f;
   f.tofTimestampNs = s.tofTimestampNs;
   f.depth = depthInMetres(plan, s.depth);
   if (plan.info.hasAmplitude) {

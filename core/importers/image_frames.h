@@ -27,7 +27,7 @@ cv::Mat readRawDepth(const std::string& path, std::string* how = nullptr);
 
 /// A label image's values: a palette PNG keeps its indices (and gives its palette), .npy
 /// integer arrays, 8/16-bit grey images.
-cv::Mat readLabelImage(const std::string& path, std::vector<Rgb>* palette);
+cv::Mat readLabelImage(const std::string& path, std::vector<labels::Rgb>* palette);
 
 /// BadInputError naming the file when `m` is not on the recording's depth grid.
 void checkOnDepthGrid(const ImportPlan& plan, const cv::Mat& m, const std::string& path, const std::string& what);
@@ -41,7 +41,7 @@ void warnIfEightBitDepth(ImportPlan& plan, const cv::Mat& firstRawDepth);
 class ImageFramesImporter : public FormatImporter {
  public:
   void planCameras(ImportPlan& plan, ImportContext& context) const override;
-  Frame loadFrame(const ImportPlan& plan, int i) const override;
+  io::Frame loadFrame(const ImportPlan& plan, int i) const override;
 
  protected:
   /// How the format's 16-bit depth images encode metres (default: millimetres).

@@ -10,7 +10,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::importers {
 
 // ---------------------------------------------------------------------------- plan
 //
@@ -87,7 +87,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
 
 // ---------------------------------------------------------------------------- frames
 
-Frame loadImportedFrame(const ImportPlan& plan, int i) {
+io::Frame loadImportedFrame(const ImportPlan& plan, int i) {
   if (i < 0 || static_cast<size_t>(i) >= plan.frames.size())
     throw InvalidArgumentError("frame " + std::to_string(i) + " is outside the import's 0.." +
                                std::to_string(static_cast<long>(plan.frames.size()) - 1));
@@ -95,10 +95,10 @@ Frame loadImportedFrame(const ImportPlan& plan, int i) {
 }
 
 void importRecording(const ImportPlan& plan, const std::string& folder, bool overwrite, const JobControl& job) {
-  RecordingInfo info = plan.info;
-  info.depthEncoding = DepthEncoding::Float32Tiff;  // lossless whatever the source's scale
-  info.colourEncoding = ColourEncoding::Png;
-  RecordingWriter writer(folder, info, overwrite);  // checks the target before any work
+  io::RecordingInfo info = plan.info;
+  info.depthEncoding = io::DepthEncoding::Float32Tiff;  // lossless whatever the source's scale
+  info.colourEncoding = io::ColourEncoding::Png;
+  io::RecordingWriter writer(folder, info, overwrite);  // checks the target before any work
   const long n = static_cast<long>(plan.frames.size());
   for (long i = 0; i < n; ++i) {
     job.checkCancelled();
@@ -156,4 +156,4 @@ std::string describePlan(const ImportPlan& plan) {
   return s.str();
 }
 
-}  // namespace tof
+}  // namespace tof::importers

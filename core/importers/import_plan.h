@@ -21,7 +21,7 @@
 #include "core/io/recording.h"
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::importers {
 
 /// Formats planImport() knows, for --format and the import dialog.
 struct ImportFormatInfo {
@@ -69,7 +69,7 @@ struct ImportPlan {
   std::string source;            ///< the folder or file given
   std::string format;            ///< id of importFormats()
   std::string formatDescription; ///< what was detected, for people
-  RecordingInfo info;            ///< rig (intrinsics), streams, classes
+  io::RecordingInfo info;            ///< rig (intrinsics), streams, classes
   std::string intrinsicsSource;  ///< where the intrinsics came from (intrinsicsFrom.str())
   Text intrinsicsFrom;           ///< the same as data, for a GUI to translate (core/error/text.h)
   DepthConvention depth;
@@ -101,7 +101,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& options = 
 
 /// Reads and converts frame i of a plan (depth in metres, colour BGR, labels as class ids).
 /// Throws BadInputError naming the file for a corrupt or wrongly sized image.
-Frame loadImportedFrame(const ImportPlan& plan, int i);
+io::Frame loadImportedFrame(const ImportPlan& plan, int i);
 
 /// Converts every frame into recording format v1 at `folder` (atomically: see the file
 /// comment). Progress per frame; CancelledError leaves nothing behind.
@@ -111,4 +111,4 @@ void importRecording(const ImportPlan& plan, const std::string& folder, bool ove
 /// A few lines for people: format, frames, sizes, intrinsics and their source, notes.
 std::string describePlan(const ImportPlan& plan);
 
-}  // namespace tof
+}  // namespace tof::importers

@@ -65,7 +65,7 @@ std::string intrFileFor(const std::string& folder, int w, int h) {
   std::vector<std::pair<std::string, nlohmann::json>> intr;
   for (const auto& [k, path] : matchFiles(folder, "*.intr")) {
     try {
-      nlohmann::json j = detail::readJsonFile(path);
+      nlohmann::json j = serial::readJsonFile(path);
       if (j.is_object() && j.contains("_fx")) intr.emplace_back(path, std::move(j));
     } catch (const BadInputError&) {
     }

@@ -17,10 +17,10 @@ namespace tof::importers {
 
 std::map<int, std::string> readClassFile(const std::string& path) try {
   std::map<int, std::string> out;
-  const std::string text = readFileBytes(path);
+  const std::string text = serial::readFileBytes(path);
   const size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
-    const nlohmann::json j = detail::readJsonFile(path);
+    const nlohmann::json j = serial::readJsonFile(path);
     for (auto it = j.begin(); it != j.end(); ++it) {
       int value = 0;
       try {
@@ -56,7 +56,7 @@ std::map<int, std::string> readClassFile(const std::string& path) try {
   if (out.empty()) throw BadInputError(path, "the class file names no classes");
   return out;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 namespace {
@@ -71,14 +71,14 @@ bool meansUnlabelled(const std::string& name) {
 
 void planLabels(ImportPlan& plan, const ImportOptions& opt, const std::string& maskClassName) {
   std::map<int, std::string> names;
-  std::vector<Rgb> palette;
+  std::vector<labels::Rgb> palette;
   if (!opt.classFile.empty()) {
     names = readClassFile(opt.classFile);
   } else {
     // No class file: the values found in the label images are the classes.
     std::set<int> values;
     for (const auto& f : plan.frames) {
-      std::vector<Rgb> pal;
+      std::vector<labels::Rgb> pal;
       const cv::Mat m = readLabelImage(f.labels, &pal);
       if (palette.empty()) palette = pal;
       cv::Mat m16;
@@ -104,16 +104,16 @@ void planLabels(ImportPlan& plan, const ImportOptions& opt, const std::string& m
   std::uint16_t next = 1;
   for (const auto& [value, name] : names) {
     if (meansUnlabelled(name)) {
-      plan.labelClass[value] = kUnlabelled;
+      plan.labelClass[value] = labels::kUnlabelled;
       continue;
     }
-    const Rgb colour = static_cast<size_t>(value) < palette.size() ? palette[static_cast<size_t>(value)]
-                                                                   : distinctClassColour(next - 1u);
+    const labels::Rgb colour = static_cast<size_t>(value) < palette.size() ? palette[static_cast<size_t>(value)]
+                                                                   : labels::distinctClassColour(next - 1u);
     if (auto existing = plan.info.classes.idOf(name)) {
       plan.labelClass[value] = *existing;  // two values, one class
       continue;
     }
-    plan.info.classes.add(ClassInfo{next, name, colour});
+    plan.info.classes.add(labels::ClassInfo{next, name, colour});
     plan.labelClass[value] = next++;
   }
   plan.info.hasGroundTruth = true;

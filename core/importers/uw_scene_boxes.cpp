@@ -5,7 +5,7 @@
 #include "core/error/errors.h"
 #include "core/importers/detail/mat_v5.h"
 
-namespace tof {
+namespace tof::importers {
 
 std::vector<std::vector<LabelledBox>> readUwSceneBoxes(const std::string& path) {
   using importers::MatValue;
@@ -41,4 +41,4 @@ std::vector<std::vector<LabelledBox>> readUwSceneBoxes(const std::string& path) 
   return frames;
 }
 
-}  // namespace tof
+}  // namespace tof::importers

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::importers {
 
 struct LabelledBox {
   std::string category;
@@ -18,4 +18,4 @@ struct LabelledBox {
 /// Throws FileNotFoundError / BadInputError naming the file (no 'bboxes', or not that layout).
 std::vector<std::vector<LabelledBox>> readUwSceneBoxes(const std::string& matPath);
 
-}  // namespace tof
+}  // namespace tof::importers

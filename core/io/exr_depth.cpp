@@ -24,7 +24,7 @@
 #include "core/io/codecs/codecs.h"
 #include "core/memory/memory_bound.h"
 
-namespace tof {
+namespace tof::io {
 namespace {
 
 std::string lower(std::string s) {
@@ -208,8 +208,8 @@ ExrDepth readExrDepth(const std::string& path) {
     if (checkRgb)
       for (const char* c : {"G", "B"})
         if (channels.findChannel(c)) read.push_back(c);
-    checkFitsInMemory(path, static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * 4u * read.size(),
-                      "depth image of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
+    memory::checkFitsInMemory(path, static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * 4u * read.size(),
+                              "depth image of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
     std::vector<cv::Mat> planes;
     Imf::FrameBuffer frame;
     for (const auto& n : read) {
@@ -260,4 +260,4 @@ cv::Size readExrSize(const std::string& path) {
   }
 }
 
-}  // namespace tof
+}  // namespace tof::io

@@ -5,7 +5,7 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-namespace tof {
+namespace tof::io {
 
 struct ExrDepth {
   cv::Mat depth;        ///< CV_32FC1 of the data window, as stored (0 and other invalid values kept)
@@ -22,4 +22,4 @@ ExrDepth readExrDepth(const std::string& path);
 /// The width and height of the EXR's data window, from its header (no pixels read).
 cv::Size readExrSize(const std::string& path);
 
-}  // namespace tof
+}  // namespace tof::io

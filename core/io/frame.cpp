@@ -4,7 +4,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::io {
 
 int countValidDepth(const cv::Mat& depth) {
   int n = 0;
@@ -30,4 +30,4 @@ void checkFrameSizeBound(const std::string& where, int width, int height, bool c
   }
 }
 
-}  // namespace tof
+}  // namespace tof::io

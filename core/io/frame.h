@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::io {
 
 struct Frame {
   /// Depth in metres along the optical axis (z), CV_32FC1, NaN where invalid.
@@ -42,4 +42,4 @@ constexpr long long kMaxColourPixels = 8192LL * 6144;
 /// "colour", ...) of width x height is above the bound for its kind (`colour`: the colour one).
 void checkFrameSizeBound(const std::string& where, int width, int height, bool colour, const std::string& role);
 
-}  // namespace tof
+}  // namespace tof::io

@@ -7,7 +7,7 @@
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 
-namespace tof {
+namespace tof::io {
 
 std::size_t frameBytes(const Frame& f) {
   auto bytes = [](const cv::Mat& m) { return m.empty() ? std::size_t(0) : m.total() * m.elemSize(); };
@@ -209,4 +209,4 @@ void FrameCache::run() {
   }
 }
 
-}  // namespace tof
+}  // namespace tof::io

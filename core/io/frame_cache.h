@@ -17,7 +17,7 @@
 
 #include "core/io/frame.h"
 
-namespace tof {
+namespace tof::io {
 
 class RecordingReader;
 
@@ -97,4 +97,4 @@ class FrameCache {
   std::thread worker_;
 };
 
-}  // namespace tof
+}  // namespace tof::io

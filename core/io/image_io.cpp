@@ -17,7 +17,7 @@
 #include "core/serial/atomic_file.h"
 #include "core/io/codecs/codecs.h"
 
-namespace tof {
+namespace tof::io {
 
 std::string describeImageType(int type) {
   const int depth = CV_MAT_DEPTH(type), channels = CV_MAT_CN(type);
@@ -260,7 +260,7 @@ cv::Size readImageSize(const std::string& path, const std::string& role) {
 
 cv::Mat readImageChecked(const std::string& path, const ImageExpectation& expect) {
   if (!std::filesystem::is_regular_file(path)) throw FileNotFoundError(path, expect.role + " image not found");
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   auto wrongSize = [&](int w, int h) {
     return BadInputError(path, expect.role + " image is " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
                                    std::to_string(expect.width) + "x" + std::to_string(expect.height));
@@ -323,7 +323,7 @@ std::vector<unsigned char> encodeImage(const cv::Mat& image, const std::string& 
 
 void writeImageAtomic(const std::string& path, const cv::Mat& image) {
   if (image.empty()) throw InvalidArgumentError("refusing to write an empty image to " + path);
-  writeFileAtomic(path, encodeImage(image, std::filesystem::path(path).extension().string(), path));
+  serial::writeFileAtomic(path, encodeImage(image, std::filesystem::path(path).extension().string(), path));
 }
 
-}  // namespace tof
+}  // namespace tof::io

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::io {
 
 /// What an image on disk must be.
 struct ImageExpectation {
@@ -49,4 +49,4 @@ cv::Mat depthToMillimetres(const cv::Mat& depth);
 /// "16-bit unsigned, 1 channel" and the like, for messages.
 std::string describeImageType(int type);
 
-}  // namespace tof
+}  // namespace tof::io

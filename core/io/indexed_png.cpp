@@ -11,7 +11,7 @@
 #include "core/io/frame.h"
 #include "core/serial/atomic_file.h"
 
-namespace tof {
+namespace tof::io {
 namespace {
 
 void onPngError(png_structp png, png_const_charp message) {
@@ -40,16 +40,16 @@ void flushBytes(png_structp) {}
 
 }  // namespace
 
-std::vector<Rgb> paletteOf(const ClassTable& classes) {
+std::vector<labels::Rgb> paletteOf(const labels::ClassTable& classes) {
   int top = 0;
-  for (const ClassInfo& c : classes.classes()) top = std::max(top, static_cast<int>(c.id));
-  std::vector<Rgb> palette(static_cast<size_t>(std::min(top, 255) + 1));
-  for (const ClassInfo& c : classes.classes())
+  for (const labels::ClassInfo& c : classes.classes()) top = std::max(top, static_cast<int>(c.id));
+  std::vector<labels::Rgb> palette(static_cast<size_t>(std::min(top, 255) + 1));
+  for (const labels::ClassInfo& c : classes.classes())
     if (c.id < palette.size()) palette[c.id] = c.colour;
   return palette;
 }
 
-void writeIndexedPng(const std::string& path, const cv::Mat& indices, const std::vector<Rgb>& palette) {
+void writeIndexedPng(const std::string& path, const cv::Mat& indices, const std::vector<labels::Rgb>& palette) {
   if (indices.empty() || (indices.type() != CV_8UC1 && indices.type() != CV_16UC1))
     throw InvalidArgumentError("an indexed PNG needs a non-empty CV_8UC1 or CV_16UC1 image");
   if (palette.empty() || palette.size() > 256) throw InvalidArgumentError("a PNG palette holds 1 to 256 colours");
@@ -81,11 +81,11 @@ void writeIndexedPng(const std::string& path, const cv::Mat& indices, const std:
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   // Pixels whose index has no palette entry would be shown black by viewers; that is allowed.
-  writeFileAtomic(path, out);
+  serial::writeFileAtomic(path, out);
 }
 
 IndexedImage readIndexedPng(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     throw BadInputError(path, "not a PNG file");
   IndexedImage img;
@@ -127,10 +127,10 @@ IndexedImage readIndexedPng(const std::string& path) {
     png_colorp colours = nullptr;
     int n = 0;
     png_get_PLTE(png, info, &colours, &n);
-    for (int i = 0; i < n; ++i) img.palette.push_back(Rgb{colours[i].red, colours[i].green, colours[i].blue});
+    for (int i = 0; i < n; ++i) img.palette.push_back(labels::Rgb{colours[i].red, colours[i].green, colours[i].blue});
   }
   png_destroy_read_struct(&png, &info, nullptr);
   return img;
 }
 
-}  // namespace tof
+}  // namespace tof::io

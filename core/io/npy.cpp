@@ -11,7 +11,7 @@
 #include "core/error/errors.h"
 #include "core/serial/atomic_file.h"
 
-namespace tof {
+namespace tof::io {
 namespace {
 
 std::string header(const std::string& descr, const std::vector<long>& shape) {
@@ -102,17 +102,17 @@ void writeNpy(const std::string& path, const cv::Mat& m) {
   std::string out = header("<f4", shape);
   const cv::Mat c = m.isContinuous() ? m : m.clone();
   out.append(reinterpret_cast<const char*>(c.data), c.total() * c.elemSize());
-  writeFileAtomic(path, out);
+  serial::writeFileAtomic(path, out);
 }
 
 void writeNpy(const std::string& path, const std::vector<std::int32_t>& v) {
   std::string out = header("<i4", {static_cast<long>(v.size())});
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(std::int32_t));
-  writeFileAtomic(path, out);
+  serial::writeFileAtomic(path, out);
 }
 
 cv::Mat readNpyFloatMatrix(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   const Parsed p = parse(bytes, path);
   if (p.descr != "<f4") throw BadInputError(path, "holds " + p.descr + ", expected float32 ('<f4')");
   if (p.fortran) throw BadInputError(path, "is in Fortran order; save it in C order");
@@ -125,7 +125,7 @@ cv::Mat readNpyFloatMatrix(const std::string& path) {
 }
 
 std::vector<std::int32_t> readNpyIntVector(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   const Parsed p = parse(bytes, path);
   if (p.shape.size() != 1) throw BadInputError(path, "is not a 1D array");
   const size_t n = static_cast<size_t>(p.shape[0]);
@@ -162,7 +162,7 @@ cv::Size readNpyImageSize(const std::string& path) {
 }
 
 cv::Mat readNpyImage(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   const Parsed p = parse(bytes, path);
   const std::string name = dtypeName(p.descr);
   // The stored type, its OpenCV depth and whether its bytes need swapping on this machine.
@@ -222,4 +222,4 @@ cv::Mat readNpyImage(const std::string& path) {
   return m;
 }
 
-}  // namespace tof
+}  // namespace tof::io

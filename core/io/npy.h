@@ -7,7 +7,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace tof {
+namespace tof::io {
 
 /// Writes a CV_32FC1 matrix (rows x cols) or, for `shape3` = {H, W, C}, a CV_32FC(C) image as
 /// float32 H x W x C. Atomic.
@@ -30,4 +30,4 @@ cv::Mat readNpyImage(const std::string& path);
 /// first bytes); the same BadInputError for a shape that is not an image.
 cv::Size readNpyImageSize(const std::string& path);
 
-}  // namespace tof
+}  // namespace tof::io

@@ -25,7 +25,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::io {
 namespace {
 
 constexpr const char* kFormat = "tofworkbench.recording";
@@ -110,12 +110,12 @@ RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes
   const std::string manifest = (fs::path(folder) / kManifest).string();
   if (!fs::exists(manifest))
     throw FileNotFoundError(manifest, "not a ToF Workbench recording (no " + std::string(kManifest) + ")");
-  const nlohmann::json j = detail::readJsonFile(manifest);
-  detail::checkFormat(j, kFormat, kVersion, manifest);
+  const nlohmann::json j = serial::readJsonFile(manifest);
+  serial::checkFormat(j, kFormat, kVersion, manifest);
 
   info_.name = j.value("name", fs::path(folder).filename().string());
   info_.description = j.value("description", std::string());
-  const std::string enc = detail::stringField(j, "depth_encoding", manifest);
+  const std::string enc = serial::stringField(j, "depth_encoding", manifest);
   if (enc == "float32_tiff")
     info_.depthEncoding = DepthEncoding::Float32Tiff;
   else if (enc == "uint16_png_mm")
@@ -128,14 +128,14 @@ RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes
   info_.hasAmplitude = j.value("has_amplitude", true);
   info_.hasConfidence = j.value("has_confidence", false);
   info_.hasGroundTruth = j.value("has_ground_truth", false);
-  if (j.contains("classes")) info_.classes = detail::classTableFromJson(j["classes"], manifest);
+  if (j.contains("classes")) info_.classes = labels::detail::classTableFromJson(j["classes"], manifest);
 
-  const std::string calibration = (fs::path(folder) / detail::stringField(j, "calibration", manifest)).string();
+  const std::string calibration = (fs::path(folder) / serial::stringField(j, "calibration", manifest)).string();
   if (!fs::exists(calibration))
     throw FileNotFoundError(calibration, "the recording's calibration is missing (named in " + manifest + ")");
   info_.rig = readRig(calibration);
 
-  const auto& frames = detail::field(j, "frames", manifest);
+  const auto& frames = serial::field(j, "frames", manifest);
   if (!frames.is_array()) throw BadInputError(manifest, "\"frames\" must be an array");
   const size_t streams = 1 + info_.rig.colour.size();
   index_.reserve(frames.size());
@@ -165,14 +165,14 @@ RecordingReader::RecordingReader(const std::string& folder, bool checkFrameSizes
     const double tofPixels = static_cast<double>(info_.rig.tof.width()) * info_.rig.tof.height();
     double bytes = tofPixels * (4 + (info_.hasAmplitude ? 2 : 0) + (info_.hasConfidence ? 2 : 0) + (info_.hasGroundTruth ? 2 : 0));
     for (const auto& c : info_.rig.colour) bytes += 3.0 * c.camera.width() * c.camera.height();
-    checkFitsInMemory(calibration, static_cast<std::uint64_t>(std::min(bytes, 1.8e19)),
-                      "one frame of this recording (ToF " + std::to_string(info_.rig.tof.width()) + "x" +
+    memory::checkFitsInMemory(calibration, static_cast<std::uint64_t>(std::min(bytes, 1.8e19)),
+                              "one frame of this recording (ToF " + std::to_string(info_.rig.tof.width()) + "x" +
                           std::to_string(info_.rig.tof.height()) + ", " + std::to_string(info_.rig.colour.size()) +
                           " colour camera(s))");
   }
   if (checkFrameSizes) checkFrameSizesAgainstRig(calibration);
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError((fs::path(folder) / kManifest).string(), e);
+  serial::throwJsonContentError((fs::path(folder) / kManifest).string(), e);
 }
 
 void RecordingReader::checkFrameSizesAgainstRig(const std::string& calibration) const {
@@ -381,10 +381,10 @@ static void writeStagedIndex(const RecordingInfo& info_, const std::vector<Frame
                       {"has_amplitude", info_.hasAmplitude},
                       {"has_confidence", info_.hasConfidence},
                       {"has_ground_truth", info_.hasGroundTruth},
-                      {"classes", detail::classTableToJson(info_.classes)},
+                      {"classes", labels::detail::classTableToJson(info_.classes)},
                       {"frame_count", index_.size()},
                       {"frames", frames}};
-  detail::writeJsonFile((fs::path(staging_) / kManifest).string(), j);
+  serial::writeJsonFile((fs::path(staging_) / kManifest).string(), j);
 }
 
 void RecordingWriter::commit() {
@@ -460,9 +460,9 @@ void applyRigToRecording(const Rig& rig, const std::string& folder) {
       throw InvalidArgumentError(folder + ": its colour camera " + std::to_string(c) + " is " + size(now.colour[c].camera) +
                                  ", the calibration's " + size(rig.colour[c].camera));
   const std::string manifest = (fs::path(folder) / kManifest).string();
-  const fs::path calibration = fs::path(folder) / detail::stringField(detail::readJsonFile(manifest), "calibration", manifest);
-  writeFileAtomic((fs::path(folder) / "calibration.previous.json").string(), readFileBytes(calibration.string()));
+  const fs::path calibration = fs::path(folder) / serial::stringField(serial::readJsonFile(manifest), "calibration", manifest);
+  serial::writeFileAtomic((fs::path(folder) / "calibration.previous.json").string(), serial::readFileBytes(calibration.string()));
   writeRig(rig, calibration.string());
 }
 
-}  // namespace tof
+}  // namespace tof::io

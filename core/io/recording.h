@@ -11,7 +11,7 @@
 #include "core/io/frame.h"
 #include "core/labels/class_table.h"
 
-namespace tof {
+namespace tof::io {
 
 enum class DepthEncoding {
   Float32Tiff,  ///< depth/NNNNNN.tiff, 32-bit float metres, NaN invalid (lossless)
@@ -30,7 +30,7 @@ struct RecordingInfo {
   bool hasAmplitude = true;  ///< false for RGB-D sensors and datasets without amplitude / IR
   bool hasConfidence = false;
   bool hasGroundTruth = false;
-  ClassTable classes;  ///< the classes of the ground truth, if any
+  labels::ClassTable classes;  ///< the classes of the ground truth, if any
 };
 
 /// Per-frame entry of the index.
@@ -114,4 +114,4 @@ void applyRigToRecording(const Rig& rig, const std::string& folder);
 std::string recordingManifestName();
 std::string frameFileName(int index, const char* extension);
 
-}  // namespace tof
+}  // namespace tof::io

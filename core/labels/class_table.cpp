@@ -5,7 +5,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::labels {
 
 Rgb distinctClassColour(size_t i) {
   // Golden-angle hues: neighbours in the list look different.
@@ -83,4 +83,4 @@ void ClassTable::move(std::uint16_t id, size_t index) {
   classes_.insert(classes_.begin() + static_cast<std::ptrdiff_t>(std::min(index, classes_.size())), c);
 }
 
-}  // namespace tof
+}  // namespace tof::labels

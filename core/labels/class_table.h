@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::labels {
 
 struct Rgb {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -52,4 +52,4 @@ class ClassTable {
   std::vector<ClassInfo> classes_;
 };
 
-}  // namespace tof
+}  // namespace tof::labels

@@ -6,7 +6,7 @@
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 
-namespace tof::detail {
+namespace tof::labels::detail {
 
 nlohmann::json classTableToJson(const ClassTable& t) {
   nlohmann::json a = nlohmann::json::array();
@@ -22,14 +22,14 @@ ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path) 
   if (!j.is_array()) throw BadInputError(path, "\"classes\" must be an array");
   ClassTable t;
   for (const auto& c : j) {
-    const int id = intField(c, "id", path);
+    const int id = serial::intField(c, "id", path);
     if (id < 1 || id > 65535) throw BadInputError(path, "class id " + std::to_string(id) + " is outside 1..65535");
-    const std::string colour = stringField(c, "colour", path);
+    const std::string colour = serial::stringField(c, "colour", path);
     unsigned r = 0, g = 0, b = 0;
     if (colour.size() != 7 || std::sscanf(colour.c_str(), "#%02x%02x%02x", &r, &g, &b) != 3)
       throw BadInputError(path, "class colour '" + colour + "' is not of the form #rrggbb");
     try {
-      t.add(ClassInfo{static_cast<std::uint16_t>(id), stringField(c, "name", path),
+      t.add(ClassInfo{static_cast<std::uint16_t>(id), serial::stringField(c, "name", path),
                       Rgb{static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)}});
     } catch (const InvalidArgumentError& e) {
       throw BadInputError(path, e.what());
@@ -37,7 +37,7 @@ ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path) 
   }
   return t;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
-}  // namespace tof::detail
+}  // namespace tof::labels::detail

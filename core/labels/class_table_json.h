@@ -5,9 +5,9 @@
 
 #include "core/labels/class_table.h"
 
-namespace tof::detail {
+namespace tof::labels::detail {
 
 nlohmann::json classTableToJson(const ClassTable& t);
 ClassTable classTableFromJson(const nlohmann::json& j, const std::string& path);
 
-}  // namespace tof::detail
+}  // namespace tof::labels::detail

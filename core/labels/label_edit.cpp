@@ -9,7 +9,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::labels {
 namespace {
 
 void requireLabels(const cv::Mat& labels) {
@@ -206,4 +206,4 @@ LabelEdit remapLabels(cv::Mat& labels, const std::vector<std::uint16_t>& from, s
   return e;
 }
 
-}  // namespace tof
+}  // namespace tof::labels

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::labels {
 
 struct LabelEdit {
   int frame = -1;
@@ -56,4 +56,4 @@ void applyEdit(cv::Mat& labels, const LabelEdit& edit, bool undo = false);
 /// A class merge or deletion as an edit: every pixel with a label in `from` becomes `to`.
 LabelEdit remapLabels(cv::Mat& labels, const std::vector<std::uint16_t>& from, std::uint16_t to);
 
-}  // namespace tof
+}  // namespace tof::labels

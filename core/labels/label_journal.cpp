@@ -22,7 +22,7 @@
 #include "core/serial/atomic_file.h"
 #include "core/serial/unique_fd.h"
 
-namespace tof {
+namespace tof::labels {
 namespace fs = std::filesystem;
 namespace {
 
@@ -155,7 +155,7 @@ JournalContents readJournal(const std::string& path, std::vector<std::uint64_t>*
   JournalContents c;
   std::error_code ec;
   if (!fs::exists(path, ec)) return c;
-  const std::string bytes = readFileBytes(path);
+  const std::string bytes = serial::readFileBytes(path);
   const std::size_t size = bytes.size();
   auto stop = [&](JournalEnd end, std::string what) {
     c.end = end;
@@ -204,7 +204,7 @@ JournalContents readJournal(const std::string& path, std::vector<std::uint64_t>*
   }
 }
 
-using Fd = UniqueFd;
+using Fd = serial::UniqueFd;
 
 std::shared_ptr<Fd> openForAppend(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
@@ -354,7 +354,7 @@ LabelJournal::LabelJournal(std::string path, int syncIntervalMs) : path_(std::mo
     ends.clear();
   }
   if (c.end == JournalEnd::NoFile || c.validBytes < kHeaderBytes) {
-    writeFileAtomic(path_, header());
+    serial::writeFileAtomic(path_, header());
     c.validBytes = kHeaderBytes;
     c.edits.clear();
   } else if (c.end == JournalEnd::TornTail) {
@@ -496,4 +496,4 @@ void LabelJournal::checkpoint(std::uint64_t sequence) {
   }
 }
 
-}  // namespace tof
+}  // namespace tof::labels

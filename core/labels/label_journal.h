@@ -22,7 +22,7 @@
 
 #include "core/labels/label_edit.h"
 
-namespace tof {
+namespace tof::labels {
 
 /// Pixels of one frame of one recording set to values: a stroke's segment, a fill, an undo.
 struct JournalEdit {
@@ -131,4 +131,4 @@ class LabelJournal {
   std::unique_ptr<State> st_;
 };
 
-}  // namespace tof
+}  // namespace tof::labels

@@ -4,7 +4,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::labels {
 
 ClassTable seedClasses(int categories) {
   if (categories < 1 || categories > kSecondSeedCategories)
@@ -30,4 +30,4 @@ ClassTable seedClasses(int categories) {
   return t;
 }
 
-}  // namespace tof
+}  // namespace tof::labels

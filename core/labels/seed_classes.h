@@ -6,7 +6,7 @@
 
 #include "core/labels/class_table.h"
 
-namespace tof {
+namespace tof::labels {
 
 /// cup, apple, bin, book, computer mouse, puncher, stapler.
 constexpr int kFirstSeedCategories = 7;
@@ -18,4 +18,4 @@ constexpr std::uint16_t kSeedBackgroundClass = 1;
 /// InvalidArgumentError outside 1..kSecondSeedCategories.
 ClassTable seedClasses(int categories = kFirstSeedCategories);
 
-}  // namespace tof
+}  // namespace tof::labels

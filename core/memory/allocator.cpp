@@ -10,7 +10,7 @@
 #include <malloc.h>
 #endif
 
-namespace tof {
+namespace tof::memory {
 
 void keepFreedFrameBuffers() {
 #if defined(__GLIBC__)
@@ -37,4 +37,4 @@ std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline) {
   return std::max(floor, usable > 0 ? static_cast<std::size_t>(usable) : std::size_t(0));
 }
 
-}  // namespace tof
+}  // namespace tof::memory

@@ -2,7 +2,7 @@
 // Process-wide memory tuning for programs that process frame after frame.
 #include <cstddef>
 
-namespace tof {
+namespace tof::memory {
 
 /// Frame-sized buffers (tens of MB at 640x480) are allocated and freed for every frame. By
 /// default glibc serves them with fresh mmap'ed pages and returns them on free, so each frame
@@ -21,4 +21,4 @@ std::size_t residentBytes();
 /// cache). At least 64 MiB.
 std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline);
 
-}  // namespace tof
+}  // namespace tof::memory

@@ -7,7 +7,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace tof {
+namespace tof::memory {
 
 void adviseHugePages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -29,4 +29,4 @@ cv::Mat hugePageMat(int rows, int cols, int type) {
   return m;
 }
 
-}  // namespace tof
+}  // namespace tof::memory

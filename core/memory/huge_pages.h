@@ -9,7 +9,7 @@ namespace cv {
 class Mat;
 }
 
-namespace tof {
+namespace tof::memory {
 
 /// Asks the kernel to back the untouched 2 MiB-aligned pages of [data, data + bytes) with
 /// transparent huge pages (Linux madvise MADV_HUGEPAGE; the system's setting here is "madvise").
@@ -52,4 +52,4 @@ struct HugePageAllocator {
   static constexpr std::size_t kHugePage = std::size_t{2} << 20, kHugeBlock = 2 * kHugePage;
 };
 
-}  // namespace tof
+}  // namespace tof::memory

@@ -9,7 +9,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::memory {
 namespace {
 
 std::atomic<std::uint64_t> overridden{0};
@@ -66,4 +66,4 @@ void checkFitsInMemory(const std::string& file, std::uint64_t bytes, const std::
                                 memorySizeText(machine) + ")");
 }
 
-}  // namespace tof
+}  // namespace tof::memory

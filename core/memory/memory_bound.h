@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-namespace tof {
+namespace tof::memory {
 
 /// Physical memory (sysconf _SC_PHYS_PAGES x _SC_PAGESIZE), or the process's cgroup memory limit
 /// when that is lower (a container); 0 where neither is known (then nothing is refused).
@@ -22,4 +22,4 @@ void checkFitsInMemory(const std::string& file, std::uint64_t bytes, const std::
 /// `bytes` from now on; 0 goes back to the machine's own figure.
 void overrideMachineMemory(std::uint64_t bytes);
 
-}  // namespace tof
+}  // namespace tof::memory

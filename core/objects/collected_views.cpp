@@ -26,7 +26,7 @@ void writeList(const std::string& project, const std::vector<CollectedView>& vie
   for (const CollectedView& v : views)
     list.push_back({{"class", v.className}, {"recording", v.recording}, {"frame", v.frame}, {"source", v.source}, {"mask", v.mask}});
   fs::create_directories(fs::path(listPath(project)).parent_path());
-  detail::writeJsonFile(listPath(project), {{"format", kFormat}, {"version", kVersion}, {"views", list}});
+  serial::writeJsonFile(listPath(project), {{"format", kFormat}, {"version", kVersion}, {"views", list}});
 }
 
 }  // namespace
@@ -34,26 +34,26 @@ void writeList(const std::string& project, const std::vector<CollectedView>& vie
 std::vector<CollectedView> readCollectedViews(const std::string& projectFolder) try {
   const std::string path = listPath(projectFolder);
   if (!fs::exists(path)) return {};
-  const nlohmann::json j = detail::readJsonFile(path);
-  detail::checkFormat(j, kFormat, kVersion, path);
-  const nlohmann::json& list = detail::field(j, "views", path);
+  const nlohmann::json j = serial::readJsonFile(path);
+  serial::checkFormat(j, kFormat, kVersion, path);
+  const nlohmann::json& list = serial::field(j, "views", path);
   if (!list.is_array()) throw BadInputError(path, "\"views\" is not a list");
   std::vector<CollectedView> views;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string where = path + " view " + std::to_string(i);
     CollectedView v;
-    v.className = detail::stringField(list[i], "class", where);
-    v.recording = detail::stringField(list[i], "recording", where);
-    v.frame = detail::intField(list[i], "frame", where);
-    v.source = detail::stringField(list[i], "source", where);
-    v.mask = detail::stringField(list[i], "mask", where);
+    v.className = serial::stringField(list[i], "class", where);
+    v.recording = serial::stringField(list[i], "recording", where);
+    v.frame = serial::intField(list[i], "frame", where);
+    v.source = serial::stringField(list[i], "source", where);
+    v.mask = serial::stringField(list[i], "mask", where);
     if (v.className.empty() || v.frame < 0 || v.mask.empty() || v.mask.find('/') != std::string::npos || v.mask.find('\\') != std::string::npos)
       throw BadInputError(where, "an empty class, a negative frame or a mask file outside objects/views");
     views.push_back(std::move(v));
   }
   return views;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(listPath(projectFolder), e);
+  serial::throwJsonContentError(listPath(projectFolder), e);
 }
 
 std::vector<CollectedView> addCollectedView(const std::string& projectFolder, CollectedView view, const cv::Mat& mask) {
@@ -72,7 +72,7 @@ std::vector<CollectedView> addCollectedView(const std::string& projectFolder, Co
   view.mask = name;
   fs::create_directories(fs::path(maskPath(projectFolder, name)).parent_path());
   cv::Mat binary = mask != 0;
-  writeImageAtomic(maskPath(projectFolder, name), binary);  // first the mask, then the list that names it
+  io::writeImageAtomic(maskPath(projectFolder, name), binary);  // first the mask, then the list that names it
   views.push_back(view);
   writeList(projectFolder, views);
   return views;
@@ -91,14 +91,14 @@ std::vector<CollectedView> removeCollectedView(const std::string& projectFolder,
 }
 
 cv::Mat readCollectedMask(const std::string& projectFolder, const CollectedView& view) {
-  ImageExpectation expect;
+  io::ImageExpectation expect;
   expect.type = CV_8UC1;
   expect.role = "object mask";
-  return readImageChecked(maskPath(projectFolder, view.mask), expect);
+  return io::readImageChecked(maskPath(projectFolder, view.mask), expect);
 }
 
 std::vector<LabelledObject> loadCollectedViews(const std::string& projectFolder, const std::vector<CollectedView>& views,
-                                               const std::function<Frame(const std::string&, int)>& frameOf,
+                                               const std::function<io::Frame(const std::string&, int)>& frameOf,
                                                const std::function<Rig(const std::string&)>& rigOf,
                                                const SegmentationSettings& settings, std::string* note) {
   std::vector<LabelledObject> out;
@@ -106,7 +106,7 @@ std::vector<LabelledObject> loadCollectedViews(const std::string& projectFolder,
   std::map<std::string, int> perClass;
   for (const CollectedView& v : views) {
     try {
-      const Frame frame = frameOf(v.recording, v.frame);
+      const io::Frame frame = frameOf(v.recording, v.frame);
       const cv::Mat mask = readCollectedMask(projectFolder, v);
       if (mask.size() != frame.depth.size())
         throw BadInputError(v.mask, "the mask is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) + ", the frame " +

@@ -39,7 +39,7 @@ cv::Mat readCollectedMask(const std::string& projectFolder, const CollectedView&
 /// with its rig (`rigOf(recording)`), its object cut out by its mask (objectFromTruthMask with
 /// `settings`). Views whose recording or frame cannot be read are skipped and said in `note`.
 std::vector<LabelledObject> loadCollectedViews(const std::string& projectFolder, const std::vector<CollectedView>& views,
-                                               const std::function<Frame(const std::string&, int)>& frameOf,
+                                               const std::function<io::Frame(const std::string&, int)>& frameOf,
                                                const std::function<Rig(const std::string&)>& rigOf,
                                                const SegmentationSettings& settings, std::string* note = nullptr);
 

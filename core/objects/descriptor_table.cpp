@@ -85,11 +85,11 @@ std::string descriptorTableArff(const ObjectDatabase& db, const std::vector<int>
 }
 
 void writeDescriptorCsv(const ObjectDatabase& db, const std::string& path, const std::vector<int>& foldOf) {
-  writeFileAtomic(path, descriptorTableCsv(db, foldOf));
+  serial::writeFileAtomic(path, descriptorTableCsv(db, foldOf));
 }
 
 void writeDescriptorArff(const ObjectDatabase& db, const std::string& path, const std::vector<int>& foldOf) {
-  writeFileAtomic(path, descriptorTableArff(db, foldOf));
+  serial::writeFileAtomic(path, descriptorTableArff(db, foldOf));
 }
 
 }  // namespace tof::objects

@@ -21,7 +21,7 @@ void FeatureReliability::add(const ObjectPrediction& p) {
   }
 }
 
-FeatureReliability featureReliability(const ObjectClassifier& knn, const RecordingReader& reader, const SegmentationSettings& settings,
+FeatureReliability featureReliability(const ObjectClassifier& knn, const io::RecordingReader& reader, const SegmentationSettings& settings,
                                       const JobControl& job) {
   if (knn.kind() != ObjectClassifierKind::Knn)
     throw InvalidArgumentError("feature reliability needs a k-NN model (seed 001's reliability test); this one is a " +

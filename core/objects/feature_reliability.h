@@ -34,7 +34,7 @@ struct FeatureReliability {
 /// Every frame of `reader` segmented with `settings`, every object classified by `knn` (a k-NN:
 /// InvalidArgumentError naming the classifier otherwise, since a forest drops nothing).
 /// Segmentation's refusals name the recording and frame. Progress per frame; cancellable.
-FeatureReliability featureReliability(const ObjectClassifier& knn, const RecordingReader& reader, const SegmentationSettings& settings,
+FeatureReliability featureReliability(const ObjectClassifier& knn, const io::RecordingReader& reader, const SegmentationSettings& settings,
                                       const JobControl& job = {});
 
 }  // namespace tof::objects

@@ -26,7 +26,7 @@ std::vector<std::vector<cv::Point>> outlineOf(const cv::Mat& mask, cv::Point off
 
 }  // namespace
 
-FrameRecognition recogniseFrame(const Frame& frame, const Rig& rig, const SegmentationSettings& settings,
+FrameRecognition recogniseFrame(const io::Frame& frame, const Rig& rig, const SegmentationSettings& settings,
                                 const ObjectClassifier* classifier, const JobControl& job) {
   FrameRecognition r;
   auto t0 = std::chrono::steady_clock::now();

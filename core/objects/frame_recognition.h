@@ -26,7 +26,7 @@ struct FrameRecognition {
 /// Segments `frame` and, with a classifier, describes and classifies every object (classId is the
 /// 1-based index into classifier->classes(), 0 when it could not decide). Same refusals as
 /// segmentObjects; a cancelled job throws CancelledError.
-FrameRecognition recogniseFrame(const Frame& frame, const Rig& rig, const SegmentationSettings& settings,
+FrameRecognition recogniseFrame(const io::Frame& frame, const Rig& rig, const SegmentationSettings& settings,
                                 const ObjectClassifier* classifier = nullptr, const JobControl& job = {});
 
 /// The object's outline(s) in an image of the rig, in that image's pixels: on the depth grid for

@@ -10,7 +10,7 @@ namespace tof::objects {
 
 std::vector<LabelledObject> instanceTruthViews(const std::string& folder, const LabelledViewsOptions& o, const JobControl& job,
                                                std::map<std::string, int>& skipped) {
-  const RecordingReader reader(folder);
+  const io::RecordingReader reader(folder);
   const auto index = synth::readInstanceIndex(folder);
   const int n = reader.frameCount();
   if (static_cast<int>(index.size()) != n)
@@ -19,7 +19,7 @@ std::vector<LabelledObject> instanceTruthViews(const std::string& folder, const 
   std::vector<LabelledObject> views;
   for (int i = 0; i < n; ++i) {
     job.checkCancelled();
-    const Frame f = reader.readFrame(i);
+    const io::Frame f = reader.readFrame(i);
     const cv::Mat instances = synth::readInstanceMask(folder, i, f.depth.cols, f.depth.rows);
     FrameObjects segmented;
     if (o.objects == ViewObjects::Segment) segmented = segmentObjects(f, reader.rig(), o.segmentation);

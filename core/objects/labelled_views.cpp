@@ -30,8 +30,8 @@ ViewObjects parseViewObjects(const std::string& s) {
   throw InvalidArgumentError("unknown object source '" + s + "' (truth: the view's mask; segment: segmentObjects on the frame)");
 }
 
-SegmentedObject objectFromTruthMask(const Frame& frame, const Rig& rig, const cv::Mat& mask, const SegmentationSettings& settings) {
-  const cv::Mat points = backProject(frame.depth, rig.tof);
+SegmentedObject objectFromTruthMask(const io::Frame& frame, const Rig& rig, const cv::Mat& mask, const SegmentationSettings& settings) {
+  const cv::Mat points = geometry::backProject(frame.depth, rig.tof);
   cv::Mat labels(mask.size(), CV_32S, cv::Scalar(0));
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) {
@@ -50,7 +50,7 @@ SegmentedObject objectFromTruthMask(const Frame& frame, const Rig& rig, const cv
 namespace {
 
 /// The object for a view: the truth mask itself, or the segmented object overlapping it most.
-bool viewObject(const Frame& frame, const Rig& rig, const cv::Mat& truth, const LabelledViewsOptions& o, SegmentedObject& out,
+bool viewObject(const io::Frame& frame, const Rig& rig, const cv::Mat& truth, const LabelledViewsOptions& o, SegmentedObject& out,
                 std::string& why) {
   if (cv::countNonZero(truth) == 0) {
     why = "empty truth mask";
@@ -79,7 +79,7 @@ bool viewObject(const Frame& frame, const Rig& rig, const cv::Mat& truth, const 
 std::vector<LabelledObject> syntheticViews(const std::string& folder, const LabelledViewsOptions& o, const JobControl& job,
                                            std::map<std::string, int>& skipped) {
   if (synth::hasInstanceTruth(folder)) return instanceTruthViews(folder, o, job, skipped);  // tabletop-objects
-  const RecordingReader reader(folder);
+  const io::RecordingReader reader(folder);
   if (reader.info().description.find("scene kind object-views") == std::string::npos)
     throw BadInputError(folder, "not a synthetic object-views recording (its description is \"" + reader.info().description +
                                     "\"): labelled object views are UW RGB-D Object folders or `tofcli synth --kind object-views` or "
@@ -88,7 +88,7 @@ std::vector<LabelledObject> syntheticViews(const std::string& folder, const Labe
   const int n = reader.frameCount();
   for (int i = 0; i < n; ++i) {
     job.checkCancelled();
-    const Frame f = reader.readFrame(i);
+    const io::Frame f = reader.readFrame(i);
     if (f.groundTruth.empty()) throw BadInputError(folder, "frame " + std::to_string(i) + " has no ground truth");
     const auto cat = static_cast<synth::Category>(i % synth::kCategoryCount);
     const int instance = (i / synth::kCategoryCount) % synth::kInstancesPerCategory;
@@ -134,9 +134,9 @@ std::vector<LabelledObject> washingtonViews(const std::string& input, const Labe
     const fs::path dir = fs::absolute(instanceDirs[d]).lexically_normal();
     const std::string instance = dir.filename().string();
     const std::string category = dir.parent_path().filename().string();
-    ImportOptions io;
+    importers::ImportOptions io;
     io.format = "washington";
-    const ImportPlan plan = planImport(dir.string(), io);
+    const importers::ImportPlan plan = importers::planImport(dir.string(), io);
     for (size_t i = 0; i < plan.frames.size(); ++i) {
       job.checkCancelled();
       const std::string depthPath = plan.frames[i].depth;
@@ -147,10 +147,10 @@ std::vector<LabelledObject> washingtonViews(const std::string& input, const Labe
         ++skipped[stem + ": no mask"];
         continue;
       }
-      const Frame f = loadImportedFrame(plan, static_cast<int>(i));
-      ImageExpectation expect;
+      const io::Frame f = importers::loadImportedFrame(plan, static_cast<int>(i));
+      io::ImageExpectation expect;
       expect.width = f.depth.cols, expect.height = f.depth.rows, expect.role = "object mask";
-      const cv::Mat raw = readImageChecked(maskPath, expect);
+      const cv::Mat raw = io::readImageChecked(maskPath, expect);
       cv::Mat m(raw.size(), CV_8U, cv::Scalar(0));
       std::vector<cv::Mat> channels;
       cv::split(raw, channels);
@@ -178,10 +178,10 @@ std::vector<LabelledObject> sceneViews(const std::string& folder, const std::str
   if (o.objects != ViewObjects::Segment)
     throw InvalidArgumentError(folder + ": UW RGB-D Scenes label their objects with boxes, not masks: use the segmented objects "
                                         "(--objects segment), which are matched to the boxes");
-  const auto boxes = readUwSceneBoxes(matPath);
-  ImportOptions io;
+  const auto boxes = importers::readUwSceneBoxes(matPath);
+  importers::ImportOptions io;
   io.format = "washington";
-  const ImportPlan plan = planImport(folder, io);
+  const importers::ImportPlan plan = importers::planImport(folder, io);
   if (plan.frames.size() != boxes.size())
     throw BadInputError(matPath, "has boxes for " + std::to_string(boxes.size()) + " frames, " + folder + " holds " +
                                      std::to_string(plan.frames.size()));
@@ -191,7 +191,7 @@ std::vector<LabelledObject> sceneViews(const std::string& folder, const std::str
   const int n = static_cast<int>(plan.frames.size());
   for (int i = 0; i < n; ++i) {
     job.checkCancelled();
-    const Frame f = loadImportedFrame(plan, i);
+    const io::Frame f = importers::loadImportedFrame(plan, i);
     FrameObjects fo;
     try {
       fo = segmentObjects(f, plan.info.rig, o.segmentation);
@@ -210,7 +210,7 @@ std::vector<LabelledObject> sceneViews(const std::string& folder, const std::str
     for (const auto& p : pairs) byTruth[static_cast<size_t>(p.truth)] = &p;
     for (size_t t = 0; t < gt.size(); ++t) {
       if (!byTruth[t]) continue;
-      const LabelledBox& b = boxes[static_cast<size_t>(i)][t];
+      const importers::LabelledBox& b = boxes[static_cast<size_t>(i)][t];
       LabelledObject v;
       v.object = fo.objects[static_cast<size_t>(byTruth[t]->detection)];
       v.className = b.category;

@@ -48,6 +48,6 @@ std::vector<LabelledObject> loadLabelledViews(const std::string& input, const La
 /// The object of a truth mask (CV_8U, non-zero = object, on the depth grid) of a frame: its
 /// points, box, axes and colour crop through the rig (as segmentation builds them). An empty
 /// mask gives an object with pixelCount 0.
-SegmentedObject objectFromTruthMask(const Frame& frame, const Rig& rig, const cv::Mat& mask, const SegmentationSettings& settings);
+SegmentedObject objectFromTruthMask(const io::Frame& frame, const Rig& rig, const cv::Mat& mask, const SegmentationSettings& settings);
 
 }  // namespace tof::objects

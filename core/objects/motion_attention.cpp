@@ -42,7 +42,7 @@ void MotionSettings::validate() const {
   range("minProbability", minProbability, 0.0, 1.0);
 }
 
-MotionRegion motionAttention(const Frame& previous, const Frame& current, const Rig& rig, const MotionSettings& st) {
+MotionRegion motionAttention(const io::Frame& previous, const io::Frame& current, const Rig& rig, const MotionSettings& st) {
   st.validate();
   if (previous.depth.size() != current.depth.size() || current.depth.empty())
     throw InvalidArgumentError("motion attention: the two frames' depth images differ in size (" + std::to_string(previous.depth.cols) +
@@ -110,7 +110,7 @@ MotionRegion motionAttention(const Frame& previous, const Frame& current, const 
         candidate.at<uchar>(y, x) = 255;
     }
   if (!current.colour.empty() && !rig.colour.empty() && current.colour.size() == rig.colour.size()) {
-    const cv::Mat colour = registration::registerColour(backProject(d1, rig.tof), rig, current.colour).colour;
+    const cv::Mat colour = registration::registerColour(geometry::backProject(d1, rig.tof), rig, current.colour).colour;
     if (!colour.empty() && colour.size() == d1.size()) {
       cv::Mat hsv;
       cv::cvtColor(colour, hsv, cv::COLOR_BGR2HSV);

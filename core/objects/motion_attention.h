@@ -41,6 +41,6 @@ struct MotionRegion {
 
 /// The moving object between `previous` and `current` (frames of one recording, same depth grid);
 /// InvalidArgumentError when their depth images differ in size.
-MotionRegion motionAttention(const Frame& previous, const Frame& current, const Rig& rig, const MotionSettings& settings = {});
+MotionRegion motionAttention(const io::Frame& previous, const io::Frame& current, const Rig& rig, const MotionSettings& settings = {});
 
 }  // namespace tof::objects

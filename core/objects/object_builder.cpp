@@ -233,7 +233,7 @@ bool looksMerged(const cv::Mat& points, const SegmentedObject& o, const Segmenta
   return cv::countNonZero(filled) < st.mergedSolidity * hullPixels;
 }
 
-void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& frame, const Rig& rig,
+void buildObjects(const cv::Mat& points, const cv::Mat& labels, const io::Frame& frame, const Rig& rig,
                   const SegmentationSettings& st, FrameObjects& out) {
   const int W = labels.cols, H = labels.rows;
   double maxLabel = 0;

@@ -15,7 +15,7 @@ namespace tof::objects {
 /// `labels` CV_32SC1 (0 none). Components under settings.minPoints are dropped; the rest get ids
 /// 1..n in scan order of their first pixel, written to `out.labels` (CV_16UC1) and `out.objects`.
 /// Anything worth saying (small components dropped, crops outside the image) is appended to `out.note`.
-void buildObjects(const cv::Mat& points, const cv::Mat& labels, const Frame& frame, const Rig& rig,
+void buildObjects(const cv::Mat& points, const cv::Mat& labels, const io::Frame& frame, const Rig& rig,
                   const SegmentationSettings& settings, FrameObjects& out);
 
 /// The merged rule of SegmentationSettings::mergedSolidity on one object (exposed for tests). With

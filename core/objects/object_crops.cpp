@@ -29,7 +29,7 @@ std::string classFolderName(const std::string& className) {
 
 namespace {
 
-void writePng(const std::string& path, const cv::Mat& image) { writeImageAtomic(path, image); }
+void writePng(const std::string& path, const cv::Mat& image) { io::writeImageAtomic(path, image); }
 
 /// A sibling of `folder` that does not exist yet (where the dataset is built).
 fs::path stagingFolder(const fs::path& folder) {
@@ -57,7 +57,7 @@ struct StagingGuard {
 
 }  // namespace
 
-CropsExportSummary exportObjectCrops(const RecordingReader& reader, const std::string& folderText, const CropsExportOptions& options,
+CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const std::string& folderText, const CropsExportOptions& options,
                                      const JobControl& job) {
   const fs::path folder = fs::path(folderText).lexically_normal();
   if (folderText.empty()) throw InvalidArgumentError("object crops: no folder given");
@@ -90,7 +90,7 @@ CropsExportSummary exportObjectCrops(const RecordingReader& reader, const std::s
   const int n = reader.frameCount();
   for (int i = 0; i < n; ++i) {
     job.checkCancelled();
-    const Frame frame = reader.readFrame(i);
+    const io::Frame frame = reader.readFrame(i);
     FrameObjects found;
     try {
       found = segmentObjects(frame, reader.rig(), seg, JobControl{nullptr, job.cancel});
@@ -140,7 +140,7 @@ CropsExportSummary exportObjectCrops(const RecordingReader& reader, const std::s
     job.report(i + 1, n, "frame " + std::to_string(i + 1) + " of " + std::to_string(n) + ": " + std::to_string(summary.objects) + " object(s)");
   }
   job.checkCancelled();
-  writeFileAtomic((staging.path / "crops.csv").string(), index);
+  serial::writeFileAtomic((staging.path / "crops.csv").string(), index);
   {
     std::error_code ec;
     if (fs::exists(folder, ec)) fs::remove(folder, ec);  // empty, checked above

@@ -42,7 +42,7 @@ std::string classFolderName(const std::string& className);
 /// Writes the dataset. FOLDER must not exist or be an empty folder (BadInputError naming it
 /// otherwise: nothing of what is there is touched). Segmentation's refusals name the recording and
 /// frame. Progress per frame; cancellable between objects (CancelledError, nothing left behind).
-CropsExportSummary exportObjectCrops(const RecordingReader& reader, const std::string& folder, const CropsExportOptions& options,
+CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const std::string& folder, const CropsExportOptions& options,
                                      const JobControl& job = {});
 
 }  // namespace tof::objects

@@ -26,19 +26,19 @@ json forestSettingsJson(const forest::ForestSettings& s) {
 
 forest::ForestSettings forestSettingsFrom(const json& j, const std::string& path) {
   forest::ForestSettings s;
-  s.trees = detail::intField(j, "trees", path);
-  s.maxDepth = detail::intField(j, "maxDepth", path);
-  s.sampleFraction = detail::numberField(j, "sampleFraction", path);
-  s.candidateFeatures = detail::intField(j, "candidateFeatures", path);
-  s.thresholds = detail::intField(j, "thresholds", path);
-  s.minSamplesLeaf = detail::intField(j, "minSamplesLeaf", path);
-  s.balanceClasses = detail::field(j, "balanceClasses", path).get<bool>();
-  s.seed = detail::field(j, "seed", path).get<std::uint64_t>();
-  const std::string g = detail::stringField(j, "growth", path);
+  s.trees = serial::intField(j, "trees", path);
+  s.maxDepth = serial::intField(j, "maxDepth", path);
+  s.sampleFraction = serial::numberField(j, "sampleFraction", path);
+  s.candidateFeatures = serial::intField(j, "candidateFeatures", path);
+  s.thresholds = serial::intField(j, "thresholds", path);
+  s.minSamplesLeaf = serial::intField(j, "minSamplesLeaf", path);
+  s.balanceClasses = serial::field(j, "balanceClasses", path).get<bool>();
+  s.seed = serial::field(j, "seed", path).get<std::uint64_t>();
+  const std::string g = serial::stringField(j, "growth", path);
   if (g != "depth-first" && g != "breadth-first") throw BadInputError(path, "unknown forest growth '" + g + "'");
   s.growth = g == "depth-first" ? forest::Growth::DepthFirst : forest::Growth::BreadthFirst;
-  s.thresholdSearch = forest::thresholdSearchFromName(detail::stringField(j, "thresholdSearch", path));
-  s.histogramBins = detail::intField(j, "histogramBins", path);
+  s.thresholdSearch = forest::thresholdSearchFromName(serial::stringField(j, "thresholdSearch", path));
+  s.histogramBins = serial::intField(j, "histogramBins", path);
   s.validate();
   return s;
 }
@@ -68,7 +68,7 @@ json contentJson(const ObjectModel& m) {
     classifier["database"] = entries;
   } else {
     json trees = json::array();
-    for (const forest::Tree& t : c.forest().trees()) trees.push_back(detail::treeToJson(t));
+    for (const forest::Tree& t : c.forest().trees()) trees.push_back(forest::detail::treeToJson(t));
     json fc = json::array();
     for (int i : c.forestClasses()) fc.push_back(c.classes()[static_cast<size_t>(i)]);
     classifier["forest"] = {{"settings", forestSettingsJson(c.forestSettings())}, {"columns", c.forest().featureCount()},
@@ -81,7 +81,7 @@ json contentJson(const ObjectModel& m) {
             {"codebook", c.codebook().empty() ? json(nullptr) : codebookToJsonValue(c.codebook())}}},
           {"classifier", classifier},
           {"provenance",
-           {{"created", p.createdUtc.empty() ? detail::utcNow() : p.createdUtc}, {"software", p.software}, {"sources", p.sources},
+           {{"created", p.createdUtc.empty() ? serial::utcNow() : p.createdUtc}, {"software", p.software}, {"sources", p.sources},
             {"objects", p.objects}, {"instances", p.instances}, {"seed", p.seed}, {"dataDigest", p.dataDigest}, {"note", p.note}}}};
 }
 
@@ -95,75 +95,75 @@ int classIndexOf(const std::vector<std::string>& classes, const std::string& nam
 
 std::string objectDataDigest(const ObjectDatabase& db) {
   const cv::Mat f = db.featureMatrix();
-  std::uint64_t h = f.empty() ? 0 : xxh3(f.data, f.total() * f.elemSize());
+  std::uint64_t h = f.empty() ? 0 : serial::xxh3(f.data, f.total() * f.elemSize());
   const std::vector<int> l = db.labels();
-  if (!l.empty()) h = xxh3(l.data(), l.size() * sizeof(int), h);
-  return hex64(h);
+  if (!l.empty()) h = serial::xxh3(l.data(), l.size() * sizeof(int), h);
+  return serial::hex64(h);
 }
 
 void writeObjectModel(const ObjectModel& m, const std::string& path) {
   const json content = contentJson(m);
-  detail::writeJsonFile(path, {{"format", kFormat}, {"version", kVersion}, {"digest", detail::contentDigest(content)}, {"content", content}});
+  serial::writeJsonFile(path, {{"format", kFormat}, {"version", kVersion}, {"digest", serial::contentDigest(content)}, {"content", content}});
 }
 
 ObjectModel readObjectModel(const std::string& path) try {
-  const json doc = detail::readJsonFile(path);
-  detail::checkFormat(doc, kFormat, kVersion, path);
-  const json& c = detail::field(doc, "content", path);
-  if (detail::stringField(doc, "digest", path) != detail::contentDigest(c))
+  const json doc = serial::readJsonFile(path);
+  serial::checkFormat(doc, kFormat, kVersion, path);
+  const json& c = serial::field(doc, "content", path);
+  if (serial::stringField(doc, "digest", path) != serial::contentDigest(c))
     throw BadInputError(path, "the model's content does not match its digest: the file is corrupt or was edited");
   try {
     ObjectModel m;
-    const auto classes = detail::field(c, "classes", path).get<std::vector<std::string>>();
-    const json& d = detail::field(c, "descriptors", path);
+    const auto classes = serial::field(c, "classes", path).get<std::vector<std::string>>();
+    const json& d = serial::field(c, "descriptors", path);
     std::vector<DescriptorKind> kinds;
-    for (const json& k : detail::field(d, "kinds", path)) kinds.push_back(parseDescriptorKind(k.get<std::string>()));
+    for (const json& k : serial::field(d, "kinds", path)) kinds.push_back(parseDescriptorKind(k.get<std::string>()));
     if (kinds.empty()) throw BadInputError(path, "the model names no descriptor kinds");
-    const DescriptorSettings settings = descriptorSettingsFromJson(detail::field(d, "settings", path), path);
+    const DescriptorSettings settings = descriptorSettingsFromJson(serial::field(d, "settings", path), path);
     Codebook codebook;
-    const json& cb = detail::field(d, "codebook", path);
+    const json& cb = serial::field(d, "codebook", path);
     if (!cb.is_null()) codebook = codebookFromJsonValue(cb, path);
     const bool sift = std::find(kinds.begin(), kinds.end(), DescriptorKind::DenseSift) != kinds.end();
     if (sift && codebook.size() != settings.codebookWords)
       throw BadInputError(path, "dense SIFT needs a codebook of " + std::to_string(settings.codebookWords) + " words; the model holds " +
                                     std::to_string(codebook.size()));
-    const json& cl = detail::field(c, "classifier", path);
-    const ObjectClassifierKind kind = parseObjectClassifierKind(detail::stringField(cl, "kind", path));
-    const int trainingEntries = detail::intField(cl, "trainingEntries", path);
+    const json& cl = serial::field(c, "classifier", path);
+    const ObjectClassifierKind kind = parseObjectClassifierKind(serial::stringField(cl, "kind", path));
+    const int trainingEntries = serial::intField(cl, "trainingEntries", path);
     if (kind == ObjectClassifierKind::Knn) {
-      const json& kj = detail::field(cl, "knn", path);
+      const json& kj = serial::field(cl, "knn", path);
       KnnSettings s;
-      s.k = detail::intField(kj, "k", path);
-      s.lambdaScale = detail::numberField(kj, "lambdaScale", path);
-      s.reliabilityThreshold = detail::numberField(kj, "reliabilityThreshold", path);
-      s.maxPairs = detail::intField(kj, "maxPairs", path);
-      s.seed = detail::field(kj, "seed", path).get<std::uint64_t>();
+      s.k = serial::intField(kj, "k", path);
+      s.lambdaScale = serial::numberField(kj, "lambdaScale", path);
+      s.reliabilityThreshold = serial::numberField(kj, "reliabilityThreshold", path);
+      s.maxPairs = serial::intField(kj, "maxPairs", path);
+      s.seed = serial::field(kj, "seed", path).get<std::uint64_t>();
       std::vector<KnnFeatureStats> stats;
-      const json& features = detail::field(kj, "features", path);
+      const json& features = serial::field(kj, "features", path);
       if (features.size() != kinds.size())
         throw BadInputError(path, "the k-NN has statistics for " + std::to_string(features.size()) + " kinds, the model names " +
                                       std::to_string(kinds.size()));
       for (size_t k = 0; k < kinds.size(); ++k) {
         const json& f = features[k];
-        if (detail::stringField(f, "kind", path) != descriptorName(kinds[k]))
+        if (serial::stringField(f, "kind", path) != descriptorName(kinds[k]))
           throw BadInputError(path, "the k-NN's statistics are not in the order of the descriptor kinds");
         KnnFeatureStats st;
-        st.lambda = detail::numberField(f, "lambda", path);
-        st.meanSquaredDistance = detail::numberField(f, "meanSquaredDistance", path);
-        st.maxSquaredDistance = detail::numberField(f, "maxSquaredDistance", path);
-        st.mean = detail::field(f, "mean", path).get<std::vector<float>>();
-        st.scale = detail::field(f, "scale", path).get<std::vector<float>>();
+        st.lambda = serial::numberField(f, "lambda", path);
+        st.meanSquaredDistance = serial::numberField(f, "meanSquaredDistance", path);
+        st.maxSquaredDistance = serial::numberField(f, "maxSquaredDistance", path);
+        st.mean = serial::field(f, "mean", path).get<std::vector<float>>();
+        st.scale = serial::field(f, "scale", path).get<std::vector<float>>();
         stats.push_back(std::move(st));
       }
       ObjectDatabase db;
       db.classes = classes, db.kinds = kinds, db.settings = settings, db.codebook = codebook;
-      for (const json& e : detail::field(cl, "database", path)) {
+      for (const json& e : serial::field(cl, "database", path)) {
         ObjectEntry entry;
-        entry.classIndex = classIndexOf(classes, detail::stringField(e, "class", path), path);
-        entry.instance = detail::stringField(e, "instance", path);
-        entry.view = detail::stringField(e, "view", path);
-        entry.parts = detail::field(e, "parts", path).get<std::vector<std::vector<float>>>();
-        for (bool a : detail::field(e, "available", path).get<std::vector<bool>>()) entry.available.push_back(a ? 1 : 0);
+        entry.classIndex = classIndexOf(classes, serial::stringField(e, "class", path), path);
+        entry.instance = serial::stringField(e, "instance", path);
+        entry.view = serial::stringField(e, "view", path);
+        entry.parts = serial::field(e, "parts", path).get<std::vector<std::vector<float>>>();
+        for (bool a : serial::field(e, "available", path).get<std::vector<bool>>()) entry.available.push_back(a ? 1 : 0);
         db.entries.push_back(std::move(entry));
       }
       if (static_cast<int>(db.entries.size()) != trainingEntries)
@@ -172,25 +172,25 @@ ObjectModel readObjectModel(const std::string& path) try {
       db.validate(path);
       m.classifier = ObjectClassifier::knnFromParts(std::move(db), s, std::move(stats));
     } else {
-      const json& fj = detail::field(cl, "forest", path);
-      const forest::ForestSettings fs = forestSettingsFrom(detail::field(fj, "settings", path), path);
+      const json& fj = serial::field(cl, "forest", path);
+      const forest::ForestSettings fs = forestSettingsFrom(serial::field(fj, "settings", path), path);
       std::vector<int> forestClasses;
-      for (const json& n : detail::field(fj, "classes", path)) forestClasses.push_back(classIndexOf(classes, n.get<std::string>(), path));
+      for (const json& n : serial::field(fj, "classes", path)) forestClasses.push_back(classIndexOf(classes, n.get<std::string>(), path));
       std::vector<forest::Tree> trees;
-      for (const json& t : detail::field(fj, "trees", path)) trees.push_back(detail::treeFromJson(t, path));
-      auto rf = forest::RandomForest::fromTrees(static_cast<int>(forestClasses.size()), detail::intField(fj, "columns", path), std::move(trees));
+      for (const json& t : serial::field(fj, "trees", path)) trees.push_back(forest::detail::treeFromJson(t, path));
+      auto rf = forest::RandomForest::fromTrees(static_cast<int>(forestClasses.size()), serial::intField(fj, "columns", path), std::move(trees));
       m.classifier = ObjectClassifier::forestFromParts(classes, kinds, settings, codebook, std::move(rf), fs, std::move(forestClasses),
                                                        trainingEntries);
     }
-    const json& p = detail::field(c, "provenance", path);
-    m.provenance.createdUtc = detail::stringField(p, "created", path);
-    m.provenance.software = detail::stringField(p, "software", path);
-    m.provenance.sources = detail::field(p, "sources", path).get<std::vector<std::string>>();
-    m.provenance.objects = detail::intField(p, "objects", path);
-    m.provenance.instances = detail::intField(p, "instances", path);
-    m.provenance.seed = detail::field(p, "seed", path).get<std::uint64_t>();
-    m.provenance.dataDigest = detail::stringField(p, "dataDigest", path);
-    m.provenance.note = detail::stringField(p, "note", path);
+    const json& p = serial::field(c, "provenance", path);
+    m.provenance.createdUtc = serial::stringField(p, "created", path);
+    m.provenance.software = serial::stringField(p, "software", path);
+    m.provenance.sources = serial::field(p, "sources", path).get<std::vector<std::string>>();
+    m.provenance.objects = serial::intField(p, "objects", path);
+    m.provenance.instances = serial::intField(p, "instances", path);
+    m.provenance.seed = serial::field(p, "seed", path).get<std::uint64_t>();
+    m.provenance.dataDigest = serial::stringField(p, "dataDigest", path);
+    m.provenance.note = serial::stringField(p, "note", path);
     return m;
   } catch (const InvalidArgumentError& e) {
     throw BadInputError(path, e.what());
@@ -198,7 +198,7 @@ ObjectModel readObjectModel(const std::string& path) try {
     throw BadInputError(path, std::string("a field has the wrong type: ") + e.what());
   }
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::objects

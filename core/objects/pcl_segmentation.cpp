@@ -30,7 +30,7 @@ Plane pclRansacPlane(const cv::Mat& points, const SegmentationSettings& st, std:
   checkCloud(points);
   float c[4] = {0, 0, 0, 0};
   int inliers = 0;
-  detail::pclPeers().sacPlane(points, st.planeSampleStep, st.planeTolerance, st.planeIterations, c, inliers);
+  geometry::detail::pclPeers().sacPlane(points, st.planeSampleStep, st.planeTolerance, st.planeIterations, c, inliers);
   Plane p = planeFromCoefficients(c, inliers);
   if (!p.found()) why = "no plane found: PCL's SACSegmentation returned no model";
   return p;
@@ -38,7 +38,7 @@ Plane pclRansacPlane(const cv::Mat& points, const SegmentationSettings& st, std:
 
 PclOrganizedResult pclOrganizedSegmentation(const cv::Mat& points, const PclOrganizedSettings& s) {
   checkCloud(points);
-  detail::PclOrganizedParams prm;
+  geometry::detail::PclOrganizedParams prm;
   prm.normalSmoothing = s.normalSmoothing;
   prm.maxDepthChange = s.maxDepthChange;
   prm.minPlaneInliers = s.minPlaneInliers;
@@ -46,8 +46,8 @@ PclOrganizedResult pclOrganizedSegmentation(const cv::Mat& points, const PclOrga
   prm.planeDistance = s.planeDistance;
   prm.clusterDistance = s.clusterDistance;
   prm.minClusterPoints = s.minClusterPoints;
-  detail::PclOrganizedOutput out;
-  detail::pclPeers().organizedSegmentation(points, prm, out);
+  geometry::detail::PclOrganizedOutput out;
+  geometry::detail::pclPeers().organizedSegmentation(points, prm, out);
   PclOrganizedResult r;
   r.plane = planeFromCoefficients(out.plane, out.planeInliers);
   r.planes = out.planes;

@@ -81,7 +81,7 @@ void SegmentationSettings::validate() const {
   range("colourMargin", colourMargin, 0, 1000, " pixels");
 }
 
-FrameObjects segmentCloud(const cv::Mat& points, const Frame& frame, const Rig& rig, const SegmentationSettings& st,
+FrameObjects segmentCloud(const cv::Mat& points, const io::Frame& frame, const Rig& rig, const SegmentationSettings& st,
                           const JobControl& job) {
   st.validate();
   if (points.type() != CV_32FC3 || points.empty())
@@ -123,7 +123,7 @@ FrameObjects segmentCloud(const cv::Mat& points, const Frame& frame, const Rig& 
   return out;
 }
 
-FrameObjects segmentObjects(const Frame& frame, const Rig& rig, const SegmentationSettings& st, const JobControl& job) {
+FrameObjects segmentObjects(const io::Frame& frame, const Rig& rig, const SegmentationSettings& st, const JobControl& job) {
   st.validate();
   if (frame.depth.empty()) throw InvalidArgumentError("segmentation: the frame has no depth image");
   if (frame.depth.type() != CV_32FC1)
@@ -132,7 +132,7 @@ FrameObjects segmentObjects(const Frame& frame, const Rig& rig, const Segmentati
     throw InvalidArgumentError("segmentation: the depth image is " + std::to_string(frame.depth.cols) + "x" +
                                std::to_string(frame.depth.rows) + " but the rig's depth camera '" + rig.tof.name() + "' is " +
                                std::to_string(rig.tof.width()) + "x" + std::to_string(rig.tof.height()));
-  return segmentCloud(backProject(frame.depth, rig.tof), frame, rig, st, job);
+  return segmentCloud(geometry::backProject(frame.depth, rig.tof), frame, rig, st, job);
 }
 
 }  // namespace tof::objects

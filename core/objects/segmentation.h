@@ -76,11 +76,11 @@ struct SegmentationSettings {
 /// The objects of one frame, over the organized cloud of its depth (rig.tof). Nothing found is an
 /// outcome (FrameObjects::note says why), never an exception; bad settings or a depth image that
 /// does not match the rig throw InvalidArgumentError.
-FrameObjects segmentObjects(const Frame& frame, const Rig& rig, const SegmentationSettings& settings,
+FrameObjects segmentObjects(const io::Frame& frame, const Rig& rig, const SegmentationSettings& settings,
                             const JobControl& job = {});
 
 /// The same on an organized cloud (CV_32FC3, NaN invalid) already made from the frame's depth.
-FrameObjects segmentCloud(const cv::Mat& points, const Frame& frame, const Rig& rig, const SegmentationSettings& settings,
+FrameObjects segmentCloud(const cv::Mat& points, const io::Frame& frame, const Rig& rig, const SegmentationSettings& settings,
                           const JobControl& job = {});
 
 }  // namespace tof::objects

@@ -46,7 +46,7 @@ int colourCode(const cv::Vec3b& bgr, const TrackerSettings& s) {
 }
 
 /// The colour camera a tracker reads, or null when the rig or the frame lacks it.
-const cv::Mat* colourImage(const Frame& frame, const Rig& rig, int camera) {
+const cv::Mat* colourImage(const io::Frame& frame, const Rig& rig, int camera) {
   const auto c = static_cast<size_t>(camera);
   if (c >= rig.colour.size() || c >= frame.colour.size() || frame.colour[c].empty() || frame.colour[c].type() != CV_8UC3) return nullptr;
   return &frame.colour[c];
@@ -285,14 +285,14 @@ ObjectTracker::Track ObjectTracker::newTrack(const SegmentedObject& o, const cv:
   return t;
 }
 
-FrameTracks ObjectTracker::begin(const Frame& frame, const Rig& rig, const FrameObjects& objects, double detectMs) {
+FrameTracks ObjectTracker::begin(const io::Frame& frame, const Rig& rig, const FrameObjects& objects, double detectMs) {
   tracks_.clear();
   mergedPairs_.clear();
   started_ = true;
   frame_ = std::max(frame_, -1) + 1;
   lastDetection_ = frame_;
   plane_ = objects.plane;
-  const cv::Mat points = backProject(frame.depth, rig.tof);
+  const cv::Mat points = geometry::backProject(frame.depth, rig.tof);
   planeFraction_ = plane_.found() ? planeFraction(points, plane_, segmentation_.planeTolerance) : 0;
   const cv::Mat* colour = colourImage(frame, rig, settings_.colourCamera);
   FrameTracks out;
@@ -311,11 +311,11 @@ FrameTracks ObjectTracker::begin(const Frame& frame, const Rig& rig, const Frame
   return report(frame, std::move(out));
 }
 
-FrameTracks ObjectTracker::start(const Frame& frame, const Rig& rig, const FrameObjects& recognised) {
+FrameTracks ObjectTracker::start(const io::Frame& frame, const Rig& rig, const FrameObjects& recognised) {
   return begin(frame, rig, recognised, 0);
 }
 
-FrameTracks ObjectTracker::start(const Frame& frame, const Rig& rig, const JobControl& job) {
+FrameTracks ObjectTracker::start(const io::Frame& frame, const Rig& rig, const JobControl& job) {
   const auto t0 = Clock::now();
   FrameObjects fo = segmentObjects(frame, rig, segmentation_, job);
   if (classifier_)
@@ -478,7 +478,7 @@ void ObjectTracker::checkPairs(FrameTracks& out) {
   mergedPairs_ = now;
 }
 
-void ObjectTracker::redetect(const Frame& frame, const Rig& rig, const cv::Mat& points, FrameTracks& out, const JobControl& job) {
+void ObjectTracker::redetect(const io::Frame& frame, const Rig& rig, const cv::Mat& points, FrameTracks& out, const JobControl& job) {
   const auto t0 = Clock::now();
   FrameObjects fo = segmentCloud(points, frame, rig, segmentation_, job);
   std::vector<ObjectPrediction> predictions;
@@ -550,7 +550,7 @@ void ObjectTracker::redetect(const Frame& frame, const Rig& rig, const cv::Mat& 
   summary_.detectMs += out.detectMs;
 }
 
-FrameTracks ObjectTracker::update(const Frame& frame, const Rig& rig, const JobControl& job) {
+FrameTracks ObjectTracker::update(const io::Frame& frame, const Rig& rig, const JobControl& job) {
   if (!started_) return start(frame, rig, job);
   if (frame.depth.empty() || frame.depth.type() != CV_32FC1 || frame.depth.cols != rig.tof.width() || frame.depth.rows != rig.tof.height())
     throw InvalidArgumentError("tracking: frame " + std::to_string(frame_ + 1) + "'s depth image is not the rig's depth camera's " +
@@ -559,7 +559,7 @@ FrameTracks ObjectTracker::update(const Frame& frame, const Rig& rig, const JobC
   ++frame_;
   const auto t0 = Clock::now();
   FrameTracks out;
-  const cv::Mat points = backProject(frame.depth, rig.tof);
+  const cv::Mat points = geometry::backProject(frame.depth, rig.tof);
   checkPlane(points, out);
   const cv::Mat* colour = colourImage(frame, rig, settings_.colourCamera);
   cv::Mat codes;  // colour codes looked up once a frame for all tracks
@@ -595,14 +595,14 @@ FrameTracks ObjectTracker::update(const Frame& frame, const Rig& rig, const JobC
   return report(frame, std::move(out));
 }
 
-FrameTracks ObjectTracker::report(const Frame& frame, FrameTracks out) const {
+FrameTracks ObjectTracker::report(const io::Frame& frame, FrameTracks out) const {
   out.frame = frame_;
   out.timeS = static_cast<double>(frame.tofTimestampNs) * 1e-9;
   for (const Track& t : tracks_) out.tracks.push_back(t.last);
   return out;
 }
 
-TrackingRun trackRecording(const std::function<Frame(int)>& frameAt, int count, const Rig& rig, std::shared_ptr<const ObjectClassifier> classifier,
+TrackingRun trackRecording(const std::function<io::Frame(int)>& frameAt, int count, const Rig& rig, std::shared_ptr<const ObjectClassifier> classifier,
                            const SegmentationSettings& segmentation, const TrackerSettings& settings, const JobControl& job) {
   if (count < 1) throw InvalidArgumentError("tracking needs a recording of one frame at least");
   ObjectTracker tracker(settings, segmentation, std::move(classifier));
@@ -610,7 +610,7 @@ TrackingRun trackRecording(const std::function<Frame(int)>& frameAt, int count, 
   std::string firstNote;
   for (int i = 0; i < count; ++i) {
     job.checkCancelled();
-    const Frame frame = frameAt(i);
+    const io::Frame frame = frameAt(i);
     run.frames.push_back(i == 0 ? tracker.start(frame, rig, job) : tracker.update(frame, rig, job));
     if (i == 0 && !run.frames.back().events.empty()) firstNote = run.frames.back().events.front();
     job.report(i + 1, count, "tracking frame " + std::to_string(i + 1) + " of " + std::to_string(count));

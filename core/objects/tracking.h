@@ -128,12 +128,12 @@ class ObjectTracker {
                 std::shared_ptr<const ObjectClassifier> classifier = nullptr);
 
   /// Segments and classifies `frame` and starts a track on every object (tracks already there end).
-  FrameTracks start(const Frame& frame, const Rig& rig, const JobControl& job = {});
+  FrameTracks start(const io::Frame& frame, const Rig& rig, const JobControl& job = {});
   /// Starts from objects already segmented and classified in `frame` (the workbench's recognition;
   /// classIndex from classId - 1 when classId > 0).
-  FrameTracks start(const Frame& frame, const Rig& rig, const FrameObjects& recognised);
+  FrameTracks start(const io::Frame& frame, const Rig& rig, const FrameObjects& recognised);
   /// Follows the tracks into the next frame (start() first when never started).
-  FrameTracks update(const Frame& frame, const Rig& rig, const JobControl& job = {});
+  FrameTracks update(const io::Frame& frame, const Rig& rig, const JobControl& job = {});
 
   bool started() const { return started_; }
   int frameIndex() const { return frame_; }  ///< frames seen so far - 1
@@ -155,13 +155,13 @@ class ObjectTracker {
   };
 
  private:
-  FrameTracks begin(const Frame& frame, const Rig& rig, const FrameObjects& objects, double detectMs);
-  void redetect(const Frame& frame, const Rig& rig, const cv::Mat& points, FrameTracks& out, const JobControl& job);
+  FrameTracks begin(const io::Frame& frame, const Rig& rig, const FrameObjects& objects, double detectMs);
+  void redetect(const io::Frame& frame, const Rig& rig, const cv::Mat& points, FrameTracks& out, const JobControl& job);
   void follow(Track& track, const cv::Mat& points, const cv::Mat& colour, cv::Mat& codes, const Rig& rig, FrameTracks& out);
   Track newTrack(const SegmentedObject& object, const cv::Mat& points, const cv::Mat& colour, const Rig& rig);
   void checkPlane(const cv::Mat& points, FrameTracks& out);
   void checkPairs(FrameTracks& out);
-  FrameTracks report(const Frame& frame, FrameTracks out) const;
+  FrameTracks report(const io::Frame& frame, FrameTracks out) const;
 
   TrackerSettings settings_;
   SegmentationSettings segmentation_;
@@ -182,7 +182,7 @@ struct TrackingRun {
   TrackSummary summary;
   std::string note;  ///< "no object on the table in any frame" and the like, else ""
 };
-TrackingRun trackRecording(const std::function<Frame(int)>& frameAt, int count, const Rig& rig,
+TrackingRun trackRecording(const std::function<io::Frame(int)>& frameAt, int count, const Rig& rig,
                            std::shared_ptr<const ObjectClassifier> classifier, const SegmentationSettings& segmentation,
                            const TrackerSettings& settings, const JobControl& job = {});
 

@@ -15,7 +15,7 @@
 #include "core/error/errors.h"
 #include "core/geometry/point_cloud.h"
 
-namespace tof {
+namespace tof::preprocess {
 
 void PreprocessSettings::validate() const {
   if (amplitudeFilter && !(minAmplitude >= 0)) throw InvalidArgumentError("the minimum amplitude must be 0 or more");
@@ -217,7 +217,7 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
     // Jump edges (May et al.): the angle at p between its line of sight and the segment to a
     // neighbour q. Points on a surface seen at any sensible angle make this large; the spurious
     // points between a foreground and a background surface lie along the ray, making it small.
-    const cv::Mat points = backProject(d, camera);
+    const cv::Mat points = geometry::backProject(d, camera);
     const double cosLimit = std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0), cosLimit2 = cosLimit * cosLimit;
     cv::Mat out = d.clone();
     std::atomic<int> edges{0};
@@ -282,4 +282,4 @@ PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude,
   return r;
 }
 
-}  // namespace tof
+}  // namespace tof::preprocess

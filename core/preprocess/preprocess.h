@@ -7,7 +7,7 @@
 
 #include "core/camera/camera_model.h"
 
-namespace tof {
+namespace tof::preprocess {
 
 struct PreprocessSettings {
   bool amplitudeFilter = true;
@@ -35,4 +35,4 @@ struct PreprocessResult {
 PreprocessResult preprocessDepth(const cv::Mat& depth, const cv::Mat& amplitude, const CameraModel& camera,
                                  const PreprocessSettings& settings);
 
-}  // namespace tof
+}  // namespace tof::preprocess

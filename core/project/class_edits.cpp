@@ -15,7 +15,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::project {
 namespace {
 
 /// New label files written beside the old ones (hidden names paintedFrames ignores), swapped in
@@ -39,7 +39,7 @@ class LabelFileSwap {
     File f{target, (t.parent_path() / ("." + t.filename().string() + ".class-edit")).string(),
            (t.parent_path() / ("." + t.filename().string() + ".class-edit-old")).string()};
     files_.push_back(f);
-    writeFileAtomic(f.staged, encodeImage(labels, ".png", target));
+    serial::writeFileAtomic(f.staged, io::encodeImage(labels, ".png", target));
     std::error_code ec;
     fs::remove(f.backup, ec);  // left over from an edit that was killed
     fs::create_hard_link(target, f.backup, ec);
@@ -48,7 +48,7 @@ class LabelFileSwap {
       // whose message on a full disk says "No space left on device" (std::filesystem::copy_file
       // says "Input/output error" and names the source).
       try {
-        copyFile(target, f.backup);
+        serial::copyFile(target, f.backup);
       } catch (const Error& e) {
         throw WriteError(target, std::string("cannot keep a copy of the old label file for the edit (") + e.what() +
                                      "); no label file was changed");
@@ -107,7 +107,7 @@ struct FrameRef {
 /// Writes every changed label image (through `change`, which returns whether it changed the
 /// image it is given) and then project.json with `table`, all or nothing.
 template <class Change>
-void rewriteLabels(const Project& project, const std::vector<FrameRef>& frames, const ClassTable& table, const JobControl& job,
+void rewriteLabels(const Project& project, const std::vector<FrameRef>& frames, const labels::ClassTable& table, const JobControl& job,
                    Change change) {
   LabelFileSwap swap;
   const long total = static_cast<long>(frames.size());
@@ -131,7 +131,7 @@ void rewriteLabels(const Project& project, const std::vector<FrameRef>& frames, 
   job.report(total, total, "relabelling");
 }
 
-void checkFits(const cv::Mat& labels, const LabelEdit& e, const std::string& where) {
+void checkFits(const cv::Mat& labels, const labels::LabelEdit& e, const std::string& where) {
   const auto n = static_cast<int>(labels.total());
   for (int p : e.pixels)
     if (p < 0 || p >= n) throw BadInputError(where, "the label file no longer matches the edit (it has " + std::to_string(labels.cols) +
@@ -153,14 +153,14 @@ std::vector<std::string> labelledRecordingIds(const Project& project) {
   return ids;
 }
 
-ClassEdit remapClasses(const Project& project, const std::vector<std::uint16_t>& from, std::uint16_t into, const ClassTable& after,
+ClassEdit remapClasses(const Project& project, const std::vector<std::uint16_t>& from, std::uint16_t into, const labels::ClassTable& after,
                        const JobControl& job) {
   std::vector<FrameRef> frames;
   for (const auto& id : labelledRecordingIds(project))
     for (int f : paintedFrames(project, id)) frames.push_back({id, f});
   ClassEdit edit{project.classes, after, {}};
   rewriteLabels(project, frames, after, job, [&](size_t i, cv::Mat& labels) {
-    LabelEdit e = remapLabels(labels, from, into);
+    labels::LabelEdit e = labels::remapLabels(labels, from, into);
     if (e.empty()) return false;
     e.frame = frames[i].frame;
     edit.labels.push_back({frames[i].recordingId, std::move(e)});
@@ -170,19 +170,19 @@ ClassEdit remapClasses(const Project& project, const std::vector<std::uint16_t>&
 }
 
 ClassEdit mergeClass(const Project& project, std::uint16_t from, std::uint16_t into, const JobControl& job) {
-  const ClassInfo* source = project.classes.find(from);
+  const labels::ClassInfo* source = project.classes.find(from);
   if (!source) throw InvalidArgumentError("the project has no class with id " + std::to_string(from));
   if (from == into) throw InvalidArgumentError("cannot merge class '" + source->name + "' into itself");
-  if (into != kUnlabelled && !project.classes.find(into))
+  if (into != labels::kUnlabelled && !project.classes.find(into))
     throw InvalidArgumentError("cannot merge class '" + source->name + "' into class id " + std::to_string(into) +
                                ": the project has no such class");
-  ClassTable after = project.classes;
+  labels::ClassTable after = project.classes;
   after.remove(from);
   return remapClasses(project, {from}, into, after, job);
 }
 
 ClassEdit deleteClass(const Project& project, std::uint16_t id, const JobControl& job) {
-  return mergeClass(project, id, kUnlabelled, job);
+  return mergeClass(project, id, labels::kUnlabelled, job);
 }
 
 void applyClassEdit(const Project& project, const ClassEdit& edit, bool undo, const JobControl& job) {
@@ -191,9 +191,9 @@ void applyClassEdit(const Project& project, const ClassEdit& edit, bool undo, co
   rewriteLabels(project, frames, undo ? edit.before : edit.after, job, [&](size_t i, cv::Mat& labels) {
     const RecordingLabelEdit& l = edit.labels[i];
     checkFits(labels, l.edit, labelPath(project, l.recordingId, l.edit.frame));
-    applyEdit(labels, l.edit, undo);
+    labels::applyEdit(labels, l.edit, undo);
     return true;
   });
 }
 
-}  // namespace tof
+}  // namespace tof::project

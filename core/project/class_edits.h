@@ -17,17 +17,17 @@
 #include "core/project/project.h"
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::project {
 
 /// One frame's label change in one recording (edit.frame is the frame).
 struct RecordingLabelEdit {
   std::string recordingId;
-  LabelEdit edit;
+  labels::LabelEdit edit;
 };
 
 /// A class edit as data: the table before and after, and every label pixel it changed.
 struct ClassEdit {
-  ClassTable before, after;
+  labels::ClassTable before, after;
   std::vector<RecordingLabelEdit> labels;  ///< by recording (removed ones first), then frame
   long changedPixels() const;
 };
@@ -42,7 +42,7 @@ std::vector<std::string> labelledRecordingIds(const Project& project);
 /// when it returns. The project must not be edited meanwhile. Throws what reading or writing a
 /// label file throws (naming it), WriteError, or CancelledError; then no file has changed.
 /// Progress counts label files.
-ClassEdit remapClasses(const Project& project, const std::vector<std::uint16_t>& from, std::uint16_t into, const ClassTable& after,
+ClassEdit remapClasses(const Project& project, const std::vector<std::uint16_t>& from, std::uint16_t into, const labels::ClassTable& after,
                        const JobControl& job = {});
 
 /// Merges class `from` into `into` (kUnlabelled: deletes `from`): remapClasses with the table
@@ -57,4 +57,4 @@ ClassEdit deleteClass(const Project& project, std::uint16_t id, const JobControl
 /// set project.classes to edit.before (undo) or edit.after (redo) when it returns.
 void applyClassEdit(const Project& project, const ClassEdit& edit, bool undo, const JobControl& job = {});
 
-}  // namespace tof
+}  // namespace tof::project

@@ -12,7 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::project {
 
 int exportLabelImages(const Project& project, const std::string& recordingId, int frameCount, int width, int height,
                       const std::string& folder, bool overwrite, const JobControl& job) {
@@ -27,7 +27,7 @@ int exportLabelImages(const Project& project, const std::string& recordingId, in
   try {
     fs::create_directories(staging / "labels", ec);
     if (ec) throw WriteError((staging / "labels").string(), "cannot create folder: " + ec.message());
-    const std::vector<Rgb> palette = paletteOf(project.classes);
+    const std::vector<labels::Rgb> palette = io::paletteOf(project.classes);
     for (int i = 0; i < frameCount; ++i) {
       job.checkCancelled();
       job.report(i, frameCount, "exporting labels");
@@ -36,14 +36,14 @@ int exportLabelImages(const Project& project, const std::string& recordingId, in
       if (cv::countNonZero(l) == 0) continue;
       char name[32];
       std::snprintf(name, sizeof name, "%06d.png", i);
-      writeIndexedPng((staging / "labels" / name).string(), l, palette);
+      io::writeIndexedPng((staging / "labels" / name).string(), l, palette);
       ++written;
     }
     nlohmann::json classes = nlohmann::json::array();
-    for (const ClassInfo& c : project.classes.classes())
+    for (const labels::ClassInfo& c : project.classes.classes())
       classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
-    writeFileAtomic((staging / "classes.json").string(),
-                    nlohmann::json({{"classes", classes}, {"project", project.name}, {"recording", recordingId},
+    serial::writeFileAtomic((staging / "classes.json").string(),
+                            nlohmann::json({{"classes", classes}, {"project", project.name}, {"recording", recordingId},
                                     {"unlabelled", 0}})
                             .dump(2) +
                         "\n");
@@ -66,4 +66,4 @@ int exportLabelImages(const Project& project, const std::string& recordingId, in
   return written;
 }
 
-}  // namespace tof
+}  // namespace tof::project

@@ -6,7 +6,7 @@
 
 #include "core/task/progress.h"
 
-namespace tof {
+namespace tof::project {
 
 struct Project;
 
@@ -16,4 +16,4 @@ struct Project;
 int exportLabelImages(const Project& project, const std::string& recordingId, int frameCount, int width, int height,
                       const std::string& folder, bool overwrite = false, const JobControl& job = {});
 
-}  // namespace tof
+}  // namespace tof::project

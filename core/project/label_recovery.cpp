@@ -8,7 +8,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::project {
 namespace fs = std::filesystem;
 
 std::string LabelRecovery::summary() const {
@@ -30,17 +30,17 @@ std::string LabelRecovery::summary() const {
 
 LabelRecovery recoverLabelJournal(const Project& project) {
   LabelRecovery r;
-  const std::string path = labelJournalPath(project.folder);
+  const std::string path = labels::labelJournalPath(project.folder);
   if (!fs::exists(path)) return r;
-  const JournalLock lock(path);
+  const labels::JournalLock lock(path);
   if (!lock.held()) {
     r.inUse = true;
     return r;
   }
-  const JournalContents c = readLabelJournal(path);
+  const labels::JournalContents c = labels::readLabelJournal(path);
   r.end = c.end;
-  if (c.end == JournalEnd::NoFile) return r;
-  if (c.end != JournalEnd::Clean) r.problem = c.problem;
+  if (c.end == labels::JournalEnd::NoFile) return r;
+  if (c.end != labels::JournalEnd::Clean) r.problem = c.problem;
   r.records = c.edits.size();
 
   auto known = [&](const std::string& id) {
@@ -48,8 +48,8 @@ LabelRecovery recoverLabelJournal(const Project& project) {
     return std::any_of(project.removedRecordings.begin(), project.removedRecordings.end(), [&](const ProjectRecording& x) { return x.id == id; });
   };
   // The records of each frame, in the journal's order (the order they were painted in).
-  std::map<std::pair<std::string, int>, std::vector<const JournalEdit*>> byFrame;
-  for (const JournalEdit& e : c.edits) {
+  std::map<std::pair<std::string, int>, std::vector<const labels::JournalEdit*>> byFrame;
+  for (const labels::JournalEdit& e : c.edits) {
     if (!known(e.recordingId)) {
       r.skipped.push_back("record " + std::to_string(e.sequence) + ": the project has no recording '" + e.recordingId + "'");
       continue;
@@ -69,9 +69,9 @@ LabelRecovery recoverLabelJournal(const Project& project) {
     const cv::Mat before = labels.clone();
     std::size_t changed = 0;
     std::int64_t newest = 0;
-    for (const JournalEdit* e : edits) {
+    for (const labels::JournalEdit* e : edits) {
       try {
-        if (applyJournalEdit(labels, *e)) ++changed, newest = std::max(newest, e->timeMs);
+        if (labels::applyJournalEdit(labels, *e)) ++changed, newest = std::max(newest, e->timeMs);
       } catch (const BadInputError& bad) {
         r.skipped.push_back("record " + std::to_string(e->sequence) + ": " + bad.what());
       }
@@ -83,10 +83,10 @@ LabelRecovery recoverLabelJournal(const Project& project) {
     r.newestEditMs = std::max(r.newestEditMs, newest);
   }
   // Every whole record is in the label files now. What could not be read or applied is kept.
-  const bool keep = !r.skipped.empty() || c.end == JournalEnd::BadChecksum || c.end == JournalEnd::NewerVersion ||
-                    c.end == JournalEnd::BadRecord;
+  const bool keep = !r.skipped.empty() || c.end == labels::JournalEnd::BadChecksum || c.end == labels::JournalEnd::NewerVersion ||
+                    c.end == labels::JournalEnd::BadRecord;
   if (keep) {
-    r.keptAside = setJournalAside(path);
+    r.keptAside = labels::setJournalAside(path);
   } else {
     std::error_code ec;
     fs::remove(path, ec);
@@ -95,4 +95,4 @@ LabelRecovery recoverLabelJournal(const Project& project) {
   return r;
 }
 
-}  // namespace tof
+}  // namespace tof::project

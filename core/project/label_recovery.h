@@ -11,7 +11,7 @@
 #include "core/labels/label_journal.h"
 #include "core/project/project.h"
 
-namespace tof {
+namespace tof::project {
 
 struct LabelRecovery {
   std::size_t records = 0;  ///< records the journal held (whole ones)
@@ -19,7 +19,7 @@ struct LabelRecovery {
   /// The frames whose label files were written, per recording id, in order.
   std::map<std::string, std::vector<int>> frames;
   std::vector<std::string> skipped;  ///< records that could not be applied, and why (recording gone, damaged file)
-  JournalEnd end = JournalEnd::NoFile;
+  labels::JournalEnd end = labels::JournalEnd::NoFile;
   std::string problem;    ///< how the journal ended when not cleanly (a torn tail is the normal end of a kill)
   std::string keptAside;  ///< where the journal went when some of it could not be applied or read
   std::int64_t newestEditMs = 0;  ///< when the newest record applied was painted (ms since 1970)
@@ -38,4 +38,4 @@ struct LabelRecovery {
 /// is left alone (inUse).
 LabelRecovery recoverLabelJournal(const Project& project);
 
-}  // namespace tof
+}  // namespace tof::project

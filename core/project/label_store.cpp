@@ -58,7 +58,7 @@ void LabelStore::write(const std::string& id, int frame, const cv::Mat& labels, 
   st_->unwritten[key] = {copy, false};  // read from here, not the disk, until it is written
   // Once written, the journal's records up to here are in the label files.
   // Weak: the journal goes (and lets go of its lock) when the project closes, not with the writer.
-  const std::weak_ptr<LabelJournal> journal = journal_;
+  const std::weak_ptr<labels::LabelJournal> journal = journal_;
   const std::uint64_t journaled = journal_ && journalCovered ? journal_->lastSequence() : 0;
   const auto failed = failedOnWriter_;
   auto problem = std::make_shared<std::exception_ptr>();
@@ -94,13 +94,13 @@ void LabelStore::write(const std::string& id, int frame, const cv::Mat& labels, 
       });
 }
 
-void LabelStore::editOnDisk(const std::string& id, const LabelEdit& edit, bool undo, std::function<void(std::exception_ptr)> done) {
+void LabelStore::editOnDisk(const std::string& id, const labels::LabelEdit& edit, bool undo, std::function<void(std::exception_ptr)> done) {
   const Key key{id, edit.frame};
   if (const auto u = st_->unwritten.find(key); u != st_->unwritten.end() && u->second.failed) {
     // Its newest labels are the ones in memory.
     const auto c = st_->cache.find(key);
     cv::Mat l = c != st_->cache.end() ? c->second : u->second.labels.clone();
-    applyEdit(l, edit, undo);
+    labels::applyEdit(l, edit, undo);
     write(id, edit.frame, l, false);
     if (done) done(nullptr);
     return;
@@ -118,10 +118,10 @@ void LabelStore::editOnDisk(const std::string& id, const LabelEdit& edit, bool u
           cv::Mat l = hasLabels(project, id, edit.frame) ? loadPaintedLabels(project, id, edit.frame) : cv::Mat();
           if (l.empty()) {  // never painted: as big as the recording's ToF grid
             if (folder.empty()) throw BadInputError(id, "the recording is no longer in the project");
-            const RecordingReader reader(folder);
+            const io::RecordingReader reader(folder);
             l = cv::Mat::zeros(reader.rig().tof.height(), reader.rig().tof.width(), CV_16UC1);
           }
-          applyEdit(l, edit, undo);
+          labels::applyEdit(l, edit, undo);
           saveLabels(project, id, edit.frame, l);
         } catch (const std::exception&) {
           *problem = std::current_exception();
@@ -134,7 +134,7 @@ void LabelStore::editOnDisk(const std::string& id, const LabelEdit& edit, bool u
 }
 
 void LabelStore::writeAll(std::function<void()> work, std::function<void(std::exception_ptr)> done) {
-  const std::weak_ptr<LabelJournal> journal = journal_;
+  const std::weak_ptr<labels::LabelJournal> journal = journal_;
   const std::uint64_t journaled = journal_ ? journal_->lastSequence() : 0;
   auto problem = std::make_shared<std::exception_ptr>();
   writer_.post(
@@ -164,11 +164,11 @@ std::vector<LabelStore::Key> LabelStore::applyToMemory(const ClassEdit& edit, bo
     const Key key{l.recordingId, l.edit.frame};
     bool any = false;
     if (const auto it = st_->cache.find(key); it != st_->cache.end()) {
-      applyEdit(it->second, l.edit, undo);  // an image handed out (the frame shown) shares these pixels
+      labels::applyEdit(it->second, l.edit, undo);  // an image handed out (the frame shown) shares these pixels
       any = true;
     }
     if (const auto u = st_->unwritten.find(key); u != st_->unwritten.end() && u->second.failed) {
-      applyEdit(u->second.labels, l.edit, undo);  // a copy of its own, written again by flush()
+      labels::applyEdit(u->second.labels, l.edit, undo);  // a copy of its own, written again by flush()
       any = true;
     }
     if (any) changed.push_back(key);
@@ -206,7 +206,7 @@ LabelStore::JournalOpening LabelStore::openJournal() {
     return o;
   }
   try {
-    journal_ = std::make_shared<LabelJournal>(labelJournalPath(project_.folder));
+    journal_ = std::make_shared<labels::LabelJournal>(labels::labelJournalPath(project_.folder));
   } catch (const Error&) {
     o.journalFailed = std::current_exception();
   }
@@ -219,10 +219,10 @@ void LabelStore::closeJournal(bool afterWrites) {
   journal_.reset();
 }
 
-std::exception_ptr LabelStore::journal(const std::string& id, const LabelEdit& edit, bool undo, cv::Size grid) {
+std::exception_ptr LabelStore::journal(const std::string& id, const labels::LabelEdit& edit, bool undo, cv::Size grid) {
   if (!journal_ || edit.empty()) return nullptr;
   try {
-    journal_->append(journalEditOf(id, grid.width, grid.height, edit, undo));
+    journal_->append(labels::journalEditOf(id, grid.width, grid.height, edit, undo));
   } catch (const Error&) {
     journal_.reset();
     return std::current_exception();

@@ -26,10 +26,12 @@
 #include "core/project/label_recovery.h"
 #include "core/project/project.h"
 
-namespace tof {
+namespace tof::labels {
 class LabelJournal;
+}  // namespace tof::labels
+namespace tof::project {
 struct ClassEdit;
-}  // namespace tof
+}  // namespace tof::project
 
 namespace tof::project {
 
@@ -86,7 +88,7 @@ class LabelStore {
   /// every write before it, so nothing is read here. A frame never painted is as big as the
   /// recording's ToF grid. `done` gets what was thrown, null when it was written. A frame whose
   /// write failed is changed in memory and written again instead.
-  void editOnDisk(const std::string& id, const LabelEdit& edit, bool undo, std::function<void(std::exception_ptr)> done);
+  void editOnDisk(const std::string& id, const labels::LabelEdit& edit, bool undo, std::function<void(std::exception_ptr)> done);
   /// Work over the label files (a class edit), after every write before it; if it succeeds, the
   /// journal is cut back past every record so far (replaying them over the new files would undo
   /// it). `done` gets what `work` threw, null when it succeeded.
@@ -119,7 +121,7 @@ class LabelStore {
   /// Appends `edit` (its revert when `undo`) of frame edit.frame of recording `id`, a `grid`-sized
   /// image, to the journal. A journal that cannot be written is turned off: what it threw is
   /// returned (painting goes on, each stroke still written when it ends); null otherwise.
-  std::exception_ptr journal(const std::string& id, const LabelEdit& edit, bool undo, cv::Size grid);
+  std::exception_ptr journal(const std::string& id, const labels::LabelEdit& edit, bool undo, cv::Size grid);
 
  private:
   struct State;
@@ -127,7 +129,7 @@ class LabelStore {
   const Project& project_;
   LabelWriter& writer_;
   std::shared_ptr<State> st_;  // what the writer's `done`s touch, while the store is there
-  std::shared_ptr<LabelJournal> journal_;
+  std::shared_ptr<labels::LabelJournal> journal_;
   // Frames whose last write failed, as the writer sees them (touched by the writer's work only):
   // the journal keeps every record while there is one.
   std::shared_ptr<std::set<Key>> failedOnWriter_;

@@ -12,7 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::project {
 namespace {
 
 constexpr const char* kFormat = "tofworkbench.project";
@@ -21,7 +21,7 @@ constexpr int kVersion = 1;
 }  // namespace
 
 std::string labelPath(const Project& p, const std::string& recordingId, int frame) {
-  return (fs::path(labelFolder(p, recordingId)) / frameFileName(frame, ".png")).string();
+  return (fs::path(labelFolder(p, recordingId)) / io::frameFileName(frame, ".png")).string();
 }
 
 bool isValidRecordingId(const std::string& id) {
@@ -51,8 +51,8 @@ std::string projectManifestPath(const std::string& folder) { return (fs::path(fo
 Project loadProject(const std::string& folder) try {
   const std::string manifest = projectManifestPath(folder);
   if (!fs::exists(manifest)) throw FileNotFoundError(manifest, "not a ToF Workbench project (no project.json)");
-  const nlohmann::json j = detail::readJsonFile(manifest);
-  detail::checkFormat(j, kFormat, kVersion, manifest);
+  const nlohmann::json j = serial::readJsonFile(manifest);
+  serial::checkFormat(j, kFormat, kVersion, manifest);
   Project p;
   p.folder = folder;
   p.name = j.value("name", fs::path(folder).filename().string());
@@ -61,7 +61,7 @@ Project loadProject(const std::string& folder) try {
     if (!recs.is_array()) throw BadInputError(manifest, std::string("\"") + key + "\" must be an array");
     const bool removed = std::string(key) == "removed_recordings";
     for (const auto& r : recs) {
-      ProjectRecording pr{detail::stringField(r, "id", manifest), detail::stringField(r, "path", manifest)};
+      ProjectRecording pr{serial::stringField(r, "id", manifest), serial::stringField(r, "path", manifest)};
       if (!isValidRecordingId(pr.id)) throw BadInputError(manifest, "recording id '" + pr.id + "' is not a valid name");
       const bool twice = p.findRecording(pr.id) ||
                          std::any_of(p.removedRecordings.begin(), p.removedRecordings.end(),
@@ -70,10 +70,10 @@ Project loadProject(const std::string& folder) try {
       (removed ? p.removedRecordings : p.recordings).push_back(pr);
     }
   }
-  if (j.contains("classes")) p.classes = detail::classTableFromJson(j["classes"], manifest);
+  if (j.contains("classes")) p.classes = labels::detail::classTableFromJson(j["classes"], manifest);
   return p;
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(projectManifestPath(folder), e);
+  serial::throwJsonContentError(projectManifestPath(folder), e);
 }
 
 void saveProject(const Project& p) {
@@ -90,18 +90,18 @@ void saveProject(const Project& p) {
                       {"version", kVersion},
                       {"name", p.name},
                       {"recordings", toJson(p.recordings)},
-                      {"classes", detail::classTableToJson(p.classes)}};
+                      {"classes", labels::detail::classTableToJson(p.classes)}};
   if (!p.removedRecordings.empty()) j["removed_recordings"] = toJson(p.removedRecordings);
   std::error_code ec;
   fs::create_directories(p.folder, ec);
   if (ec) throw WriteError(p.folder, "cannot create project folder: " + ec.message());
-  detail::writeJsonFile(projectManifestPath(p.folder), j);
+  serial::writeJsonFile(projectManifestPath(p.folder), j);
 }
 
 cv::Mat loadLabels(const Project& p, const std::string& recordingId, int frame, int width, int height) {
   const std::string path = labelPath(p, recordingId, frame);
   if (!fs::exists(path)) return cv::Mat::zeros(height, width, CV_16UC1);
-  return readImageChecked(path, {width, height, CV_16UC1, "label"});
+  return io::readImageChecked(path, {width, height, CV_16UC1, "label"});
 }
 
 bool hasLabels(const Project& p, const std::string& recordingId, int frame) {
@@ -117,7 +117,7 @@ void saveLabels(const Project& p, const std::string& recordingId, int frame, con
   std::error_code ec;
   fs::create_directories(fs::path(path).parent_path(), ec);
   if (ec) throw WriteError(path, "cannot create label folder: " + ec.message());
-  writeImageAtomic(path, labels);
+  io::writeImageAtomic(path, labels);
 }
 
 std::vector<int> paintedFrames(const Project& p, const std::string& recordingId) {
@@ -128,14 +128,14 @@ std::vector<int> paintedFrames(const Project& p, const std::string& recordingId)
     if (e.path().extension() != ".png" || stem.empty() || stem.size() > 9) continue;
     if (!std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
     const int frame = std::stoi(stem);
-    if (e.path().filename().string() == frameFileName(frame, ".png")) frames.push_back(frame);  // ours, not a stray file
+    if (e.path().filename().string() == io::frameFileName(frame, ".png")) frames.push_back(frame);  // ours, not a stray file
   }
   std::sort(frames.begin(), frames.end());
   return frames;
 }
 
 cv::Mat loadPaintedLabels(const Project& p, const std::string& recordingId, int frame) {
-  return readImageChecked(labelPath(p, recordingId, frame), {0, 0, CV_16UC1, "label"});
+  return io::readImageChecked(labelPath(p, recordingId, frame), {0, 0, CV_16UC1, "label"});
 }
 
-}  // namespace tof
+}  // namespace tof::project

@@ -7,7 +7,7 @@
 
 #include "core/labels/class_table.h"
 
-namespace tof {
+namespace tof::project {
 
 struct ProjectRecording {
   std::string id;    ///< short name, unique in the project; names the label folder
@@ -21,7 +21,7 @@ struct Project {
   /// Recordings the user removed whose labels are still on disk (labels/ID): adding the same
   /// recording again gives it its id, and so its labels, back.
   std::vector<ProjectRecording> removedRecordings;
-  ClassTable classes;
+  labels::ClassTable classes;
 
   /// Absolute path of a recording of this project.
   std::string recordingPath(const ProjectRecording& r) const;
@@ -57,4 +57,4 @@ std::vector<int> paintedFrames(const Project& p, const std::string& recordingId)
 /// that must not need the recordings, such as class merges over removed or moved ones.
 cv::Mat loadPaintedLabels(const Project& p, const std::string& recordingId, int frame);
 
-}  // namespace tof
+}  // namespace tof::project

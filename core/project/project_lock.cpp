@@ -15,7 +15,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::project {
 namespace {
 
 constexpr std::size_t kMaxLockFileBytes = 4096;  // a holder's line is about 120 bytes
@@ -94,7 +94,7 @@ ProjectLock::ProjectLock(const std::string& folder, const std::string& program) 
   holder_.program = program;
   holder_.pid = static_cast<long long>(::getpid());
   holder_.host = hostName();
-  holder_.sinceUtc = detail::utcNow();
+  holder_.sinceUtc = serial::utcNow();
   const std::string text = nlohmann::json{{"program", holder_.program},
                                           {"pid", holder_.pid},
                                           {"host", holder_.host},
@@ -123,4 +123,4 @@ std::unique_ptr<ProjectLock> lockProjectForWriting(const std::string& folder, co
   return lock;
 }
 
-}  // namespace tof
+}  // namespace tof::project

@@ -12,7 +12,7 @@
 
 #include "core/error/errors.h"
 
-namespace tof {
+namespace tof::project {
 
 /// Who holds (or held) a project's lock, as its lock file says.
 struct ProjectLockHolder {
@@ -82,4 +82,4 @@ class ProjectLock {
 /// file is made.
 std::unique_ptr<ProjectLock> lockProjectForWriting(const std::string& folder, const std::string& program);
 
-}  // namespace tof
+}  // namespace tof::project

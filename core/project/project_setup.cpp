@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::project {
 namespace {
 
 bool hasId(const std::vector<ProjectRecording>& list, const std::string& id) {
@@ -76,22 +76,22 @@ const std::vector<ClassPresetInfo>& classPresets() {
   return presets;
 }
 
-ClassTable classPreset(const std::string& id) {
-  if (id == "seed") return seedClasses();
+labels::ClassTable classPreset(const std::string& id) {
+  if (id == "seed") return labels::seedClasses();
   if (id == "empty") return {};
   std::string names;
   for (const auto& p : classPresets()) names += (names.empty() ? "" : ", ") + p.id;
   throw InvalidArgumentError("no class preset '" + id + "' (there are: " + names + ")");
 }
 
-ClassTable classesFromNames(const std::vector<std::string>& names) {
-  ClassTable t;
+labels::ClassTable classesFromNames(const std::vector<std::string>& names) {
+  labels::ClassTable t;
   for (const auto& raw : names) {
     const auto b = raw.find_first_not_of(" \t"), e = raw.find_last_not_of(" \t");
     const std::string name = b == std::string::npos ? "" : raw.substr(b, e - b + 1);
     if (name.empty()) throw InvalidArgumentError("a class name is empty (in the list of class names)");
     if (t.idOf(name)) throw InvalidArgumentError("class '" + name + "' is named twice");
-    t.add(name, distinctClassColour(t.size()));
+    t.add(name, labels::distinctClassColour(t.size()));
   }
   return t;
 }
@@ -101,7 +101,7 @@ std::string whyNoNewProject(const std::string& folder) {
   const fs::path f(folder);
   std::error_code ec;
   if (fs::exists(f / "project.json", ec)) return folder + " already holds a project (project.json); open it instead";
-  if (fs::exists(f / recordingManifestName(), ec))
+  if (fs::exists(f / io::recordingManifestName(), ec))
     return folder + " is a recording; make the project in another folder and add the recording to it";
   if (fs::exists(f, ec)) {
     if (!fs::is_directory(f, ec)) return folder + " is a file, not a folder";
@@ -112,7 +112,7 @@ std::string whyNoNewProject(const std::string& folder) {
   return folderNotWritable(f);
 }
 
-Project createProject(const std::string& folder, const std::string& name, const ClassTable& classes) {
+Project createProject(const std::string& folder, const std::string& name, const labels::ClassTable& classes) {
   const std::string why = whyNoNewProject(folder);
   if (!why.empty()) throw InvalidArgumentError("cannot make a project here: " + why);
   Project p;
@@ -125,7 +125,7 @@ Project createProject(const std::string& folder, const std::string& name, const 
 
 std::string addRecording(Project& project, const std::string& recordingFolder) {
   const fs::path rec = canonicalFolder(recordingFolder);
-  const RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
+  const io::RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
   for (const auto& r : project.recordings)
     if (canonicalFolder(project.recordingPath(r)) == rec)
       throw InvalidArgumentError(rec.string() + " is already in the project (as '" + r.id + "')");
@@ -179,7 +179,7 @@ void relocateRecording(Project& project, const std::string& id, const std::strin
   const ProjectRecording* r = project.findRecording(id);
   if (!r) throw InvalidArgumentError("the project has no recording '" + id + "'");
   const fs::path rec = canonicalFolder(newFolder);
-  const RecordingReader reader(rec.string());
+  const io::RecordingReader reader(rec.string());
   for (const auto& q : project.recordings)
     if (q.id != id && canonicalFolder(project.recordingPath(q)) == rec)
       throw InvalidArgumentError(rec.string() + " is already in the project (as '" + q.id + "')");
@@ -206,11 +206,11 @@ std::vector<RecordingStatus> recordingStatus(const Project& project) {
     s.path = project.recordingPath(r);
     s.labelledFrames = countLabelFiles(project, r.id);
     std::error_code ec;
-    if (!fs::exists(fs::path(s.path) / recordingManifestName(), ec)) {
+    if (!fs::exists(fs::path(s.path) / io::recordingManifestName(), ec)) {
       s.problem = "no recording at " + s.path + " (moved or deleted?)";
     } else {
       try {
-        const RecordingReader reader(s.path);
+        const io::RecordingReader reader(s.path);
         s.found = true;
         s.frames = reader.frameCount();
         s.width = reader.rig().tof.width();
@@ -246,7 +246,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   copy.name = name.empty() ? project.name : name;
   try {
     for (const char* sub : {"labels", "models"})
-      if (fs::exists(source / sub)) copyFolder((source / sub).string(), (staging / sub).string());
+      if (fs::exists(source / sub)) serial::copyFolder((source / sub).string(), (staging / sub).string());
     // Recordings inside the project travel with it; the others are referred to where they are.
     for (auto* list : {&copy.recordings, &copy.removedRecordings}) {
       for (auto& r : *list) {
@@ -254,7 +254,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
         if (isInside(at, source)) {
           const fs::path rel = at.lexically_relative(source);
           if (fs::exists(at) && !fs::exists(staging / rel)) {
-            copyFolder(at.string(), (staging / rel).string());
+            serial::copyFolder(at.string(), (staging / rel).string());
           }
           r.path = rel.string();
         } else {
@@ -283,4 +283,4 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   return copy;
 }
 
-}  // namespace tof
+}  // namespace tof::project

@@ -9,7 +9,7 @@
 #include "core/labels/class_table.h"
 #include "core/project/project.h"
 
-namespace tof {
+namespace tof::project {
 
 /// Names of the class presets a new project can start with, for help texts and the dialog.
 struct ClassPresetInfo {
@@ -18,10 +18,10 @@ struct ClassPresetInfo {
 };
 const std::vector<ClassPresetInfo>& classPresets();
 /// The classes of preset `id`; InvalidArgumentError listing the presets for an unknown one.
-ClassTable classPreset(const std::string& id);
+labels::ClassTable classPreset(const std::string& id);
 /// Classes from names ("background,cup,apple"): ids 1, 2, ... in that order, distinct colours.
 /// InvalidArgumentError for an empty or repeated name.
-ClassTable classesFromNames(const std::vector<std::string>& names);
+labels::ClassTable classesFromNames(const std::vector<std::string>& names);
 
 /// Why `folder` cannot take a new project, or "" if it can: it already holds a project, it is a
 /// recording, it is a file, it holds other files, or it (or the nearest existing parent) is not
@@ -31,7 +31,7 @@ std::string whyNoNewProject(const std::string& folder);
 /// Creates `folder` (if needed) with a project.json naming `name` (default: the folder's name)
 /// and `classes`. Throws InvalidArgumentError / WriteError with whyNoNewProject()'s reason
 /// before writing anything.
-Project createProject(const std::string& folder, const std::string& name, const ClassTable& classes);
+Project createProject(const std::string& folder, const std::string& name, const labels::ClassTable& classes);
 
 /// Adds the recording in `recordingFolder` (opened and checked first: FileNotFoundError /
 /// BadInputError naming its files) and saves the project. Its id comes from the recording's
@@ -67,4 +67,4 @@ std::vector<RecordingStatus> recordingStatus(const Project& project);
 /// or the original's name if empty).
 Project saveProjectAs(const Project& project, const std::string& folder, const std::string& name = {});
 
-}  // namespace tof
+}  // namespace tof::project

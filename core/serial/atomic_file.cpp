@@ -13,7 +13,7 @@
 #include "core/error/errors.h"
 #include "core/memory/memory_bound.h"
 
-namespace tof {
+namespace tof::serial {
 namespace {
 
 std::string temporarySibling(const std::filesystem::path& target) {
@@ -71,7 +71,7 @@ std::string readFileBytes(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
   if (!ec && size > 0) {
-    checkFitsInMemory(path, size, "reading this file");
+    memory::checkFitsInMemory(path, size, "reading this file");
     std::string bytes(static_cast<size_t>(size), '\0');
     in.read(bytes.data(), static_cast<std::streamsize>(size));
     if (in.bad()) throw BadInputError(path, "read failed");
@@ -84,4 +84,4 @@ std::string readFileBytes(const std::string& path) {
   return ss.str();
 }
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace tof {
+namespace tof::serial {
 
 void writeFileAtomic(const std::string& path, const std::string& bytes);
 void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& bytes);
@@ -13,4 +13,4 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
 /// Reads a whole file; throws FileNotFoundError if it cannot be opened.
 std::string readFileBytes(const std::string& path);
 
-}  // namespace tof
+}  // namespace tof::serial

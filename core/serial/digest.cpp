@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-namespace tof {
+namespace tof::serial {
 
 std::uint64_t fnv1a(const void* data, size_t bytes, std::uint64_t h) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -25,4 +25,4 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace tof {
+namespace tof::serial {
 
 /// FNV-1a 64's offset basis.
 constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
@@ -22,4 +22,4 @@ std::uint64_t xxh3(const void* data, size_t bytes, std::uint64_t seed = 0);
 /// 16 lower-case hex digits.
 std::string hex64(std::uint64_t v);
 
-}  // namespace tof
+}  // namespace tof::serial

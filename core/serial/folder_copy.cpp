@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tof {
+namespace tof::serial {
 namespace {
 
 std::string errnoText() { return std::strerror(errno); }
@@ -85,4 +85,4 @@ void copyFolder(const std::string& fromFolder, const std::string& toFolder) {
   if (ec) throw BadInputError(from.string(), "cannot be read: " + ec.message());
 }
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -5,7 +5,7 @@
 // system's reason ("File too large", "No space left on device") are what the message says.
 #include <string>
 
-namespace tof {
+namespace tof::serial {
 
 /// Copies the folder `from` (its files, folders and symbolic links, links copied as links) to
 /// `to`, which must not exist yet (made here, parents included). Throws WriteError naming the
@@ -20,4 +20,4 @@ void copyFolder(const std::string& from, const std::string& to);
 /// make: its failure on a full disk reads "Input/output error" and names the source.)
 void copyFile(const std::string& from, const std::string& to);
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace tof::detail {
+namespace tof::serial {
 
 /// Throws BadInputError naming the file and what nlohmann says.
 [[noreturn]] void throwJsonContentError(const std::string& path, const nlohmann::json::exception& e);
 
-}  // namespace tof::detail
+}  // namespace tof::serial

@@ -10,7 +10,7 @@
 
 #include "core/serial/digest.h"
 
-namespace tof::detail {
+namespace tof::serial {
 
 std::string utcNow() {
   const std::time_t t = std::time(nullptr);
@@ -70,8 +70,8 @@ nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readFileBytes(path);
   // Refused before parsing when the document would not fit: a JSON file of 2 GB is 10 to 40 GB
   // parsed, which the out-of-memory killer would otherwise end halfway through.
-  checkFitsInMemory(path, text.size() + jsonParseBytes(text),
-                    "parsing this " + memorySizeText(text.size()) + " JSON file");
+  memory::checkFitsInMemory(path, text.size() + jsonParseBytes(text),
+                            "parsing this " + memory::memorySizeText(text.size()) + " JSON file");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -143,4 +143,4 @@ std::string stringField(const nlohmann::json& j, const char* key, const std::str
   return v.get<std::string>();
 }
 
-}  // namespace tof::detail
+}  // namespace tof::serial

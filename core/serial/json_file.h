@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace tof::detail {
+namespace tof::serial {
 
 /// Parses a JSON file; throws FileNotFoundError / BadInputError naming the file and the line.
 nlohmann::json readJsonFile(const std::string& path);
@@ -30,4 +30,4 @@ double numberField(const nlohmann::json& j, const char* key, const std::string& 
 int intField(const nlohmann::json& j, const char* key, const std::string& path);
 std::string stringField(const nlohmann::json& j, const char* key, const std::string& path);
 
-}  // namespace tof::detail
+}  // namespace tof::serial

@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-namespace tof {
+namespace tof::serial {
 namespace {
 
 bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
@@ -37,4 +37,4 @@ bool naturalLess(const std::string& a, const std::string& b) {
   return a < b;  // equal but for case or leading zeros: still one order
 }
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -3,7 +3,7 @@
 // errors: the label journal, folder_copy).
 #include <unistd.h>
 
-namespace tof {
+namespace tof::serial {
 
 struct UniqueFd {
   int fd = -1;
@@ -15,4 +15,4 @@ struct UniqueFd {
   UniqueFd& operator=(const UniqueFd&) = delete;
 };
 
-}  // namespace tof
+}  // namespace tof::serial

@@ -8,16 +8,16 @@
 
 namespace tof::session {
 
-ProjectSession::ProjectSession(Project project, project::LabelWriter& writer)
+ProjectSession::ProjectSession(project::Project project, project::LabelWriter& writer)
     : project_(std::move(project)), writer_(writer), labels_(project_, writer), models_(forest::ModelHistory::load(project_.folder)) {}
 
 ProjectSession::~ProjectSession() = default;
 
-std::string ProjectSession::addRecording(const std::string& folder) { return tof::addRecording(project_, folder); }
+std::string ProjectSession::addRecording(const std::string& folder) { return tof::project::addRecording(project_, folder); }
 
-void ProjectSession::removeRecording(const std::string& id) { tof::removeRecording(project_, id); }
+void ProjectSession::removeRecording(const std::string& id) { tof::project::removeRecording(project_, id); }
 
-const ProjectRecording& ProjectSession::recording(const std::string& id) const {
+const project::ProjectRecording& ProjectSession::recording(const std::string& id) const {
   std::string ids;
   for (const auto& r : project_.recordings) ids += (ids.empty() ? "" : ", ") + r.id;
   for (const auto& r : project_.recordings)
@@ -27,14 +27,14 @@ const ProjectRecording& ProjectSession::recording(const std::string& id) const {
                                         : "the project has no recording '" + id + "' (it has " + ids + ")");
 }
 
-void ProjectSession::setClasses(const ClassTable& classes) {
+void ProjectSession::setClasses(const labels::ClassTable& classes) {
   project_.classes = classes;
-  saveProject(project_);
+  project::saveProject(project_);
 }
 
-void ProjectSession::runClassEdit(std::function<ClassEdit(const Project&, const JobControl&)> edit,
-                                  std::function<void(const ClassEdit&, std::exception_ptr)> done) {
-  auto result = std::make_shared<ClassEdit>();
+void ProjectSession::runClassEdit(std::function<project::ClassEdit(const project::Project&, const JobControl&)> edit,
+                                  std::function<void(const project::ClassEdit&, std::exception_ptr)> done) {
+  auto result = std::make_shared<project::ClassEdit>();
   labels_.writeAll([snapshot = project_, edit = std::move(edit), result] { *result = edit(snapshot, JobControl{}); },
                    [result, done = std::move(done)](std::exception_ptr problem) {
                      if (done) done(*result, problem);

@@ -28,13 +28,13 @@ class ProjectSession {
  public:
   /// The project `project` (loadProject's), its label and model files written by `writer`, which
   /// outlives the session. Lists the project's models/ folder (reads no model).
-  ProjectSession(Project project, project::LabelWriter& writer);
+  ProjectSession(project::Project project, project::LabelWriter& writer);
   ~ProjectSession();
   ProjectSession(const ProjectSession&) = delete;
   ProjectSession& operator=(const ProjectSession&) = delete;
 
-  Project& project() { return project_; }
-  const Project& project() const { return project_; }
+  project::Project& project() { return project_; }
+  const project::Project& project() const { return project_; }
   project::LabelStore& labels() { return labels_; }
 
   /// Adds the recording in `folder` (checked first) and saves project.json: its id is its
@@ -46,17 +46,17 @@ class ProjectSession {
   void removeRecording(const std::string& id);
   /// The recording `id` names; with `id` empty, the project's only one. InvalidArgumentError
   /// naming the ids there are when there is no such recording, or several and none was named.
-  const ProjectRecording& recording(const std::string& id) const;
+  const project::ProjectRecording& recording(const std::string& id) const;
 
   /// Makes `classes` the project's table and saves project.json. On a WriteError (thrown) the
   /// table is the project's in memory all the same.
-  void setClasses(const ClassTable& classes);
+  void setClasses(const labels::ClassTable& classes);
   /// A class edit over every label file (`edit` gets a copy of the project and runs on the label
   /// writer, after every label write before it), all or nothing; the journal is cut back past it.
   /// `done` on the owner's thread: the edit, and what was thrown (null: written). The caller then
   /// sets the table and calls labels().applyToMemory (this session may be gone by then).
-  void runClassEdit(std::function<ClassEdit(const Project&, const JobControl&)> edit,
-                    std::function<void(const ClassEdit&, std::exception_ptr)> done);
+  void runClassEdit(std::function<project::ClassEdit(const project::Project&, const JobControl&)> edit,
+                    std::function<void(const project::ClassEdit&, std::exception_ptr)> done);
 
   /// The project's models, oldest first, as listed when the session opened plus those added or
   /// adopted since: entries, names, model(i) to read one (restore), exportTo(i, path).
@@ -72,7 +72,7 @@ class ProjectSession {
                std::function<void(std::exception_ptr)> done, std::int64_t nowMs = -1);
 
  private:
-  Project project_;
+  project::Project project_;
   project::LabelWriter& writer_;
   project::LabelStore labels_;
   forest::ModelHistory models_;

@@ -15,9 +15,9 @@ namespace {
 
 bool demoIsComplete(const std::string& folder) {
   try {
-    const Project p = loadProject(folder);
+    const project::Project p = project::loadProject(folder);
     if (p.recordings.size() != 2) return false;
-    for (const auto& r : p.recordings) RecordingReader reader(p.recordingPath(r));
+    for (const auto& r : p.recordings) io::RecordingReader reader(p.recordingPath(r));
     return true;
   } catch (const Error&) {
     return false;
@@ -54,12 +54,12 @@ std::string ensureDemoProject(const std::string& folder, const JobControl& job) 
   writeSyntheticRecording(tabletop, (root / "recordings" / "tabletop").string(), sub(0), true);
   writeSyntheticRecording(board, (root / "recordings" / "calibration").string(), sub(tabletop.frames), true);
 
-  Project p;
+  project::Project p;
   p.folder = folder;
   p.name = "ToF Workbench demo";
   p.recordings = {{"tabletop", "recordings/tabletop"}, {"calibration", "recordings/calibration"}};
   p.classes = tabletopClasses();
-  saveProject(p);
+  project::saveProject(p);
   return folder;
 }
 

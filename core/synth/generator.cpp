@@ -309,8 +309,8 @@ Scene makeScene(const SynthSettings& s, int index) {
   return scene;
 }
 
-RecordingInfo synthRecordingInfo(const SynthSettings& s) {
-  RecordingInfo info;
+io::RecordingInfo synthRecordingInfo(const SynthSettings& s) {
+  io::RecordingInfo info;
   info.name = "synthetic " + sceneKindName(s.kind);
   const bool sayLighting = s.kind == SceneKind::TabletopObjects || s.lighting != 1;
   const bool track = s.kind == SceneKind::ObjectTrack;
@@ -334,11 +334,11 @@ RecordingInfo synthRecordingInfo(const SynthSettings& s) {
   return info;
 }
 
-Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index) {
+io::Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index) {
   const Scene scene = makeScene(s, index);
   const std::uint64_t seed = s.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index);
   ToFImages tof = renderer.renderToF(scene, seed);
-  Frame f;
+  io::Frame f;
   f.depth = tof.depth;
   f.amplitude = tof.amplitude;
   f.confidence = tof.confidence;
@@ -358,9 +358,9 @@ Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index) {
 void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, const JobControl& job,
                              bool overwrite) {
   s.validate();
-  RecordingInfo info = synthRecordingInfo(s);
+  io::RecordingInfo info = synthRecordingInfo(s);
   const Renderer renderer(info.rig, s.tof);
-  RecordingWriter writer(folder, info, overwrite);
+  io::RecordingWriter writer(folder, info, overwrite);
   const bool track = s.kind == SceneKind::ObjectTrack;
   const bool instances = s.kind == SceneKind::TabletopObjects || track;
   std::vector<std::vector<TruthInstance>> index;
@@ -372,7 +372,7 @@ void writeSyntheticRecording(const SynthSettings& s, const std::string& folder, 
       const Scene scene = makeScene(s, i);
       cv::Mat hits;
       const cv::Mat mask = renderInstances(scene, info.rig.tof, track ? &hits : nullptr);
-      writeImageAtomic(instanceMaskPath(writer.stagingFolder(), i), mask);
+      io::writeImageAtomic(instanceMaskPath(writer.stagingFolder(), i), mask);
       index.push_back(track ? truthInstancesWithPoses(scene, mask, hits) : truthInstances(scene));
     }
     job.report(i + 1, s.frames, "rendering frame " + std::to_string(i + 1) + " of " + std::to_string(s.frames));

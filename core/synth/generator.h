@@ -55,7 +55,7 @@ struct SynthSettings {
   BoardSpec board;               ///< checkerboard scenes
   double boardDistanceMin = 0.7;  ///< checkerboard scenes: the board's distance from the ToF camera (m), drawn per frame
   double boardDistanceMax = 1.3;
-  DepthEncoding depthEncoding = DepthEncoding::Float32Tiff;
+  io::DepthEncoding depthEncoding = io::DepthEncoding::Float32Tiff;
   ToFSimulation tof;
   /// The ToF camera's resolution: 176x144 (the SR4000-like camera), 640x480 or 1280x720
   /// (Kinect / Azure Kinect-like depth; synth::tofCameraOfSize).
@@ -95,10 +95,10 @@ Scene makeScene(const SynthSettings& s, int index);
 Eigen::Isometry3d tofFromBoard(const SynthSettings& s, int index);
 
 /// Everything a recording of these settings holds besides its frames.
-RecordingInfo synthRecordingInfo(const SynthSettings& s);
+io::RecordingInfo synthRecordingInfo(const SynthSettings& s);
 
 /// Renders frame `index` with the renderer's rig (ground truth included).
-Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index);
+io::Frame renderFrame(const Renderer& renderer, const SynthSettings& s, int index);
 
 /// Generates and writes a whole recording (atomically: nothing at `folder` until it is done).
 /// tabletop-objects recordings also hold each frame's instance truth (instance_truth.h).

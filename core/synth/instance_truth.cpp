@@ -27,7 +27,7 @@ cv::Mat renderInstances(const Scene& scene, const CameraModel& tof, cv::Mat* hit
   std::uint16_t next = 0;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].classId != kBackgroundClass) instanceOf[i] = ++next;
-  const cv::Mat rays = rayMap(tof);
+  const cv::Mat rays = geometry::rayMap(tof);
   cv::Mat out = cv::Mat::zeros(tof.height(), tof.width(), CV_16UC1);
   if (hitPoints) hitPoints->create(tof.height(), tof.width(), CV_32FC3);
   const Eigen::Matrix3d R = scene.worldFromTof.linear();
@@ -94,7 +94,7 @@ std::vector<TruthInstance> truthInstancesWithPoses(const Scene& scene, const cv:
 }
 
 std::string instanceMaskPath(const std::string& folder, int frame) {
-  return (fs::path(folder) / "instances" / frameFileName(frame, ".png")).string();
+  return (fs::path(folder) / "instances" / io::frameFileName(frame, ".png")).string();
 }
 
 bool hasInstanceTruth(const std::string& folder) { return fs::exists(fs::path(folder) / kIndexFile); }
@@ -116,32 +116,32 @@ void writeInstanceIndex(const std::string& folder, const std::vector<std::vector
     }
     list.push_back({{"frame", f}, {"objects", objects}});
   }
-  detail::writeJsonFile((fs::path(folder) / kIndexFile).string(), {{"format", kIndexFormat}, {"version", 1}, {"frames", list}});
+  serial::writeJsonFile((fs::path(folder) / kIndexFile).string(), {{"format", kIndexFormat}, {"version", 1}, {"frames", list}});
 }
 
 std::vector<std::vector<TruthInstance>> readInstanceIndex(const std::string& folder) {
   const std::string path = (fs::path(folder) / kIndexFile).string();
-  const nlohmann::json j = detail::readJsonFile(path);
-  detail::checkFormat(j, kIndexFormat, 1, path);
-  const nlohmann::json& frames = detail::field(j, "frames", path);
+  const nlohmann::json j = serial::readJsonFile(path);
+  serial::checkFormat(j, kIndexFormat, 1, path);
+  const nlohmann::json& frames = serial::field(j, "frames", path);
   if (!frames.is_array()) throw BadInputError(path, "\"frames\" is not a list");
   std::vector<std::vector<TruthInstance>> out;
   for (const auto& jf : frames) {
     std::vector<TruthInstance> list;
-    const nlohmann::json& objects = detail::field(jf, "objects", path);
+    const nlohmann::json& objects = serial::field(jf, "objects", path);
     if (!objects.is_array()) throw BadInputError(path, "frame " + std::to_string(out.size()) + ": \"objects\" is not a list");
     for (const auto& jo : objects) {
       TruthInstance t;
-      const int id = detail::intField(jo, "id", path), classId = detail::intField(jo, "class_id", path);
+      const int id = serial::intField(jo, "id", path), classId = serial::intField(jo, "class_id", path);
       if (id < 1 || id > 65535 || classId < 0 || classId > 65535)
         throw BadInputError(path, "frame " + std::to_string(out.size()) + ": object id or class_id out of range");
       t.id = static_cast<std::uint16_t>(id);
       t.classId = static_cast<std::uint16_t>(classId);
-      t.className = detail::stringField(jo, "class", path);
-      t.instance = detail::intField(jo, "instance", path);
+      t.className = serial::stringField(jo, "class", path);
+      t.instance = serial::intField(jo, "instance", path);
       if (jo.contains("centroid")) {  // object-track recordings
         auto vec = [&](const char* name, size_t n) {
-          const nlohmann::json& v = detail::field(jo, name, path);
+          const nlohmann::json& v = serial::field(jo, name, path);
           if (!v.is_array() || v.size() != n)
             throw BadInputError(path, "frame " + std::to_string(out.size()) + ": \"" + name + "\" is not a list of " + std::to_string(n) + " numbers");
           std::vector<double> d;
@@ -153,7 +153,7 @@ std::vector<std::vector<TruthInstance>> readInstanceIndex(const std::string& fol
         };
         const auto c = vec("centroid", 3), p = vec("position", 3), r = vec("rotation", 9);
         t.hasPose = true;
-        t.pixels = detail::intField(jo, "pixels", path);
+        t.pixels = serial::intField(jo, "pixels", path);
         t.centroid = Eigen::Vector3d(c[0], c[1], c[2]);
         t.position = Eigen::Vector3d(p[0], p[1], p[2]);
         for (int i = 0; i < 9; ++i) t.rotation(i / 3, i % 3) = r[static_cast<size_t>(i)];
@@ -166,9 +166,9 @@ std::vector<std::vector<TruthInstance>> readInstanceIndex(const std::string& fol
 }
 
 cv::Mat readInstanceMask(const std::string& folder, int frame, int width, int height) {
-  ImageExpectation e;
+  io::ImageExpectation e;
   e.width = width, e.height = height, e.type = CV_16UC1, e.role = "instance mask";
-  return readImageChecked(instanceMaskPath(folder, frame), e);
+  return io::readImageChecked(instanceMaskPath(folder, frame), e);
 }
 
 }  // namespace tof::synth

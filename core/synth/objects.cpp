@@ -72,17 +72,17 @@ Vector3d rgb(int r, int g, int b) { return Vector3d(r, g, b) / 255.0; }
 std::uint16_t classIdOf(Category c) { return static_cast<std::uint16_t>(2 + static_cast<int>(c)); }
 
 std::string categoryName(Category c) {
-  static const ClassTable all = tabletopClasses(kTabletopCategoryCount);
-  const ClassInfo* info = all.find(classIdOf(c));
+  static const labels::ClassTable all = tabletopClasses(kTabletopCategoryCount);
+  const labels::ClassInfo* info = all.find(classIdOf(c));
   return info ? info->name : "?";
 }
 
-ClassTable tabletopClasses(int categories) { return seedClasses(categories); }
+labels::ClassTable tabletopClasses(int categories) { return labels::seedClasses(categories); }
 
-ClassTable checkerboardClasses() {
-  ClassTable t;
-  t.add(ClassInfo{kBackgroundClass, "background", Rgb{40, 40, 40}});
-  t.add(ClassInfo{kCheckerboardClass, "checkerboard", Rgb{250, 250, 250}});
+labels::ClassTable checkerboardClasses() {
+  labels::ClassTable t;
+  t.add(labels::ClassInfo{kBackgroundClass, "background", labels::Rgb{40, 40, 40}});
+  t.add(labels::ClassInfo{kCheckerboardClass, "checkerboard", labels::Rgb{250, 250, 250}});
   return t;
 }
 

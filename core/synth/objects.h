@@ -14,22 +14,22 @@ namespace tof::synth {
 /// The seed data sets' categories (core/labels/seed_classes.h), in the order of their class ids.
 enum class Category { Cup, Apple, Bin, Book, Mouse, Puncher, Stapler, Bowl, Bottle, Can, Ball };
 /// The first seed's seven: what object-views and object-mix scenes hold.
-constexpr int kCategoryCount = kFirstSeedCategories;
+constexpr int kCategoryCount = labels::kFirstSeedCategories;
 /// All eleven (the second seed's count): what tabletop-objects scenes hold.
-constexpr int kTabletopCategoryCount = kSecondSeedCategories;
+constexpr int kTabletopCategoryCount = labels::kSecondSeedCategories;
 constexpr int kInstancesPerCategory = 4;
 
 /// Class ids of the table-top scenes: background 1, then the categories in enum order.
-constexpr std::uint16_t kBackgroundClass = kSeedBackgroundClass;
+constexpr std::uint16_t kBackgroundClass = labels::kSeedBackgroundClass;
 std::uint16_t classIdOf(Category c);
 std::string categoryName(Category c);
 /// Background and the first `categories` categories (kCategoryCount or kTabletopCategoryCount):
 /// seedClasses(categories).
-ClassTable tabletopClasses(int categories = kCategoryCount);
+labels::ClassTable tabletopClasses(int categories = kCategoryCount);
 
 /// Class table of checkerboard scenes: background 1, checkerboard 2.
 constexpr std::uint16_t kCheckerboardClass = 2;
-ClassTable checkerboardClasses();
+labels::ClassTable checkerboardClasses();
 
 /// Half the footprint diagonal of an instance, for placing objects apart (metres).
 double footprintRadius(Category c, int instance);

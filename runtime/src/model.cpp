@@ -51,7 +51,7 @@ Model::Model(const std::string& path) : impl_(std::make_unique<Impl>()) {
     impl_->model = forest::readPixelModel(path);
     impl_->spec = forest::predictionSpec(impl_->model);
     impl_->texture = impl_->spec.uses(features::FeatureKind::Texture) || impl_->spec.uses(features::FeatureKind::StandardTexture);
-    for (const tof::ClassInfo& c : impl_->model.classes.classes())
+    for (const tof::labels::ClassInfo& c : impl_->model.classes.classes())
       impl_->classes.push_back({c.id, c.name, c.colour.r, c.colour.g, c.colour.b});
   });
 }
@@ -111,7 +111,7 @@ Prediction Model::predict(const FrameInput& in, const Calibration& calibration) 
   return translateErrors([&] {
     // The frame as a recording reader hands it to tofcli predict: invalid depth NaN, then the
     // calibration's depth correction.
-    Frame frame;
+    io::Frame frame;
     frame.depth = wrap(in.depth, CV_32FC1).clone();
     for (int y = 0; y < frame.depth.rows; ++y) {
       float* z = frame.depth.ptr<float>(y);

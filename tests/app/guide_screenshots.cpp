@@ -122,8 +122,8 @@ class GuideScreenshots : public QObject {
     window_->setStream(Stream::Depth);
     window_->openLabelling();
     onlyDocks(window_, {"framesDock", "labelDock", "timelineDock"});
-    const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
-    const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+    const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
+    const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
     const cv::Mat truth = reader.readFrame(0).groundTruth;
     QVERIFY(!truth.empty());
     const int object = largestObjectClass(truth);

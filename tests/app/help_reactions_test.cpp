@@ -122,7 +122,7 @@ class HelpReactionsTest : public QObject {
     const std::string missing = (dir.path() + "/no-such-recording").toStdString();
     QString text;
     try {
-      tof::RecordingReader reader(missing);
+      tof::io::RecordingReader reader(missing);
     } catch (const tof::Error& e) {
       text = coreErrorText(e);
     }
@@ -130,7 +130,7 @@ class HelpReactionsTest : public QObject {
     text.clear();
     const std::string unwritable = (dir.path() + "/no-such-folder/model.json").toStdString();
     try {
-      tof::writeFileAtomic(unwritable, std::string("{}"));
+      tof::serial::writeFileAtomic(unwritable, std::string("{}"));
     } catch (const tof::Error& e) {
       text = coreErrorText(e);
     }
@@ -173,9 +173,9 @@ class HelpReactionsTest : public QObject {
     QTranslator de;
     QVERIFY(de.load(":/i18n/tofworkbench_de.qm"));
     QCoreApplication::installTranslator(&de);
-    const tof::ImportPlan plan = tof::planImport(source.toStdString());
+    const tof::importers::ImportPlan plan = tof::importers::planImport(source.toStdString());
     QStringList english;
-    auto check = [&](const tof::ImportPlan& p) {
+    auto check = [&](const tof::importers::ImportPlan& p) {
       QCOMPARE(p.intrinsicsFrom.str(), p.intrinsicsSource);
       untranslated(tof::Text(p.formatDescription), english);
       untranslated(p.intrinsicsFrom, english);
@@ -188,7 +188,7 @@ class HelpReactionsTest : public QObject {
     check(plan);
     // The Azure Kinect recording too (the guide's import picture), when it is there.
     const QString mkv = QStringLiteral(TOF_SOURCE_DIR "/../shared/data/azure_kinect_pyk4a/recording.mkv");
-    if (QFileInfo::exists(mkv)) check(tof::planImport(mkv.toStdString()));
+    if (QFileInfo::exists(mkv)) check(tof::importers::planImport(mkv.toStdString()));
     QVERIFY2(english.isEmpty(), qPrintable(english.join(" | ")));
 
     tof::widgets::ImportDialog dialog({}, false);

@@ -75,7 +75,7 @@ void LabelJournalGuiTest::initTestCase() {
 
 void LabelJournalGuiTest::strokeInProgressIsRecoveredFromTheJournal() {
   QVERIFY(openProject(project_));
-  const std::string journal = tof::labelJournalPath(project_.toStdString());
+  const std::string journal = tof::labels::labelJournalPath(project_.toStdString());
   QVERIFY(fs::exists(journal));
   const std::string id = window_->project()->recordings.front().id;
   window_->labelPanel()->chooseClassRow(1);
@@ -90,9 +90,9 @@ void LabelJournalGuiTest::strokeInProgressIsRecoveredFromTheJournal() {
   const int pixels = cv::countNonZero(painted == cls);
   QVERIFY2(pixels > 50, qPrintable(QString::number(pixels)));
   // Nothing of it is in a label file yet; all of it is in the journal.
-  QVERIFY(!tof::hasLabels(*window_->project(), id, 0));
-  const tof::JournalContents c = tof::readLabelJournal(journal);
-  QCOMPARE(static_cast<int>(c.end), static_cast<int>(tof::JournalEnd::Clean));
+  QVERIFY(!tof::project::hasLabels(*window_->project(), id, 0));
+  const tof::labels::JournalContents c = tof::labels::readLabelJournal(journal);
+  QCOMPARE(static_cast<int>(c.end), static_cast<int>(tof::labels::JournalEnd::Clean));
   QVERIFY(c.edits.size() > 5);  // one record per piece of the stroke
   std::size_t journaled = 0;
   for (const auto& e : c.edits) {
@@ -112,10 +112,10 @@ void LabelJournalGuiTest::strokeInProgressIsRecoveredFromTheJournal() {
   QVERIFY2(said.contains("Recovered painting") && said.contains(QString(" 0 of %1").arg(QString::fromStdString(id))), qPrintable(said));
   QVERIFY2(said.contains(QString(": %1 edit").arg(c.edits.size())), qPrintable(said));
   QCOMPARE(cv::countNonZero(window_->labels() != painted), 0);  // shown as painted
-  const tof::Project opened = tof::loadProject(killed.toStdString());
-  QVERIFY(tof::hasLabels(opened, id, 0));  // and saved
-  QCOMPARE(cv::countNonZero(tof::loadPaintedLabels(opened, id, 0) != painted), 0);
-  QVERIFY(tof::readLabelJournal(tof::labelJournalPath(killed.toStdString())).edits.empty());
+  const tof::project::Project opened = tof::project::loadProject(killed.toStdString());
+  QVERIFY(tof::project::hasLabels(opened, id, 0));  // and saved
+  QCOMPARE(cv::countNonZero(tof::project::loadPaintedLabels(opened, id, 0) != painted), 0);
+  QVERIFY(tof::labels::readLabelJournal(tof::labels::labelJournalPath(killed.toStdString())).edits.empty());
   QVERIFY(window_->grab().save(screenshotPath("label_journal_recovered.png")));
 
   // Opened again, nothing more to recover: the usual message.
@@ -136,8 +136,8 @@ void LabelJournalGuiTest::journalThatCannotBeMadeIsSaidAndPaintingGoesOn() {
   tof::test::dragThrough(window_->imageView(), {QPoint(20, 100), QPoint(60, 104), QPoint(100, 100)});
   const std::uint16_t cls = window_->labelPanel()->currentClass();
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
-  const tof::Project p = tof::loadProject(blocked.toStdString());
-  QTRY_VERIFY_WITH_TIMEOUT(tof::hasLabels(p, id, 0) && cv::countNonZero(tof::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
+  const tof::project::Project p = tof::project::loadProject(blocked.toStdString());
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
 }
 
 void LabelJournalGuiTest::cleanupTestCase() {

@@ -78,7 +78,7 @@ class ObjectsExportTest : public QObject {
  private:
   struct Context {
     explicit Context(const QString& recording) {
-      state.recording = std::make_unique<tof::RecordingReader>(recording.toStdString());
+      state.recording = std::make_unique<tof::io::RecordingReader>(recording.toStdString());
     }
     WorkbenchState state;
     QWidget window;
@@ -121,7 +121,7 @@ void ObjectsExportTest::cropsOneFolderPerClassOfTheModel() {
   const QString core = dir_.filePath("crops-core");
   ob::CropsExportOptions o;
   o.classifier = &model_->classifier;
-  const ob::CropsExportSummary sum = ob::exportObjectCrops(tof::RecordingReader(views_.toStdString()), core.toStdString(), o);
+  const ob::CropsExportSummary sum = ob::exportObjectCrops(tof::io::RecordingReader(views_.toStdString()), core.toStdString(), o);
   const QStringList files = filesUnder(out);
   QCOMPARE(files, filesUnder(core));
   QCOMPARE(files.size(), 2 * sum.objects + 1);
@@ -197,9 +197,9 @@ void ObjectsExportTest::descriptorTableArffAndCsv() {
   const auto labelled = ob::loadLabelledViews(views_.toStdString(), {});
   const ob::ObjectDatabase db = ob::describeObjects(labelled, ob::allDescriptorKinds(), {}, nullptr, 1);
   const ob::FoldPlan plan = ob::assignFolds(db, 10, ob::FoldGrouping::Instance, 1);
-  const std::string arffText = tof::readFileBytes(arff.toStdString());
+  const std::string arffText = tof::serial::readFileBytes(arff.toStdString());
   QCOMPARE(arffText, ob::descriptorTableArff(db, plan.foldOf));
-  QCOMPARE(tof::readFileBytes(csv.toStdString()), ob::descriptorTableCsv(db, plan.foldOf));
+  QCOMPARE(tof::serial::readFileBytes(csv.toStdString()), ob::descriptorTableCsv(db, plan.foldOf));
   // The ARFF header: relation, one numeric attribute per descriptor column, then instance, fold
   // and the class, last.
   QVERIFY(QString::fromStdString(arffText).contains(QRegularExpression("^@relation .?tofworkbench-objects.?$", QRegularExpression::MultilineOption)));

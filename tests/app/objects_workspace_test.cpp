@@ -302,7 +302,7 @@ void ObjectsWorkspaceTest::trackRecordingFollowsTheObjectsAndExports() {
   // (tofcli objects track runs the same code).
   const QString csv = dir_.filePath("tracks.csv");
   QVERIFY(window_->exportTracks(csv));
-  const tof::RecordingReader reader(folder.toStdString());
+  const tof::io::RecordingReader reader(folder.toStdString());
   auto model = std::make_shared<tof::objects::ObjectModel>(tof::objects::readObjectModel(model_.toStdString()));
   const auto run = tof::objects::trackRecording([&](int i) { return reader.readFrame(i); }, reader.frameCount(), reader.rig(),
                                                 std::shared_ptr<const tof::objects::ObjectClassifier>(model, &model->classifier),
@@ -413,8 +413,8 @@ void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {
   if (data.empty() || !QDir(QString::fromStdString(source)).exists())
     QSKIP("needs ../shared/data/washington_rgbd_samples/rgbd-scenes/table/table_1 (absent here)");
   const std::string out = dir_.filePath("uw_table_1").toStdString();
-  tof::ImportOptions options;
-  tof::importRecording(tof::planImport(source, options), out);
+  tof::importers::ImportOptions options;
+  tof::importers::importRecording(tof::importers::planImport(source, options), out);
   // The synthetic model's classes mean nothing here: found, not named.
   QTest::mouseClick(window_->objectsPanel()->findChild<QPushButton*>("objectsClearModel"), Qt::LeftButton);
   QVERIFY(window_->objectsController()->modelPath().isEmpty());

@@ -66,8 +66,8 @@ class ProjectFolderGuiTest : public QObject {
   /// A project with the synthetic recording in `folder`.
   QString makeProject(const QString& name) {
     const std::string folder = dir_.filePath(name).toStdString();
-    tof::Project p = tof::createProject(folder, name.toStdString(), tof::classesFromNames({"background", "cup", "box"}));
-    tof::addRecording(p, recording_.toStdString());
+    tof::project::Project p = tof::project::createProject(folder, name.toStdString(), tof::project::classesFromNames({"background", "cup", "box"}));
+    tof::project::addRecording(p, recording_.toStdString());
     return QString::fromStdString(folder);
   }
   bool open(const QString& folder) {
@@ -130,9 +130,9 @@ void ProjectFolderGuiTest::readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACop
   const std::uint16_t cls = window_->labelPanel()->currentClass();
   tof::test::dragThrough(window_->imageView(), {QPoint(20, 60), QPoint(60, 64), QPoint(100, 60)});
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
-  const tof::Project p = tof::loadProject(copy.toStdString());
+  const tof::project::Project p = tof::project::loadProject(copy.toStdString());
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::hasLabels(p, id, 0) && cv::countNonZero(tof::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
   QVERIFY(contents(folder) == before);
 }
 
@@ -144,7 +144,7 @@ void ProjectFolderGuiTest::projectAnotherProgramHoldsIsRefusedNamingItAndTheShow
   {
     // Another program's lock: taken here, so the holder is this process under another name
     // (the lock is per open file, so this process's window is refused like any other).
-    tof::ProjectLock other(held.toStdString(), "tofcli project add");
+    tof::project::ProjectLock other(held.toStdString(), "tofcli project add");
     QVERIFY(other.held());
     QVERIFY(!window_->openPath(held));
     const QString error = window_->lastError();
@@ -159,11 +159,11 @@ void ProjectFolderGuiTest::projectAnotherProgramHoldsIsRefusedNamingItAndTheShow
   // Let go: it opens, and this window holds it now.
   QVERIFY(open(held));
   QCOMPARE(QString::fromStdString(window_->project()->folder), held);
-  tof::ProjectLock after(held.toStdString(), "tofcli project add");
-  QCOMPARE(static_cast<int>(after.outcome()), static_cast<int>(tof::ProjectLock::Outcome::InUse));
+  tof::project::ProjectLock after(held.toStdString(), "tofcli project add");
+  QCOMPARE(static_cast<int>(after.outcome()), static_cast<int>(tof::project::ProjectLock::Outcome::InUse));
   QCOMPARE(after.holder().program, std::string("tofworkbench"));
   // And "mine", given up, can be taken by another program.
-  tof::ProjectLock mineNow(mine.toStdString(), "tofcli project add");
+  tof::project::ProjectLock mineNow(mine.toStdString(), "tofcli project add");
   QVERIFY(mineNow.held());
 }
 
@@ -175,8 +175,8 @@ void ProjectFolderGuiTest::projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTr
   const std::string recording = (where / "Aufnahme é ñ").string();
   tof::synth::writeSyntheticRecording(s, recording);
   const std::string folder = (where / "Projekt à la carte").string();
-  tof::Project made = tof::createProject(folder, "Küche", tof::classesFromNames({"background", "cup", "box"}));
-  tof::addRecording(made, recording);
+  tof::project::Project made = tof::project::createProject(folder, "Küche", tof::project::classesFromNames({"background", "cup", "box"}));
+  tof::project::addRecording(made, recording);
   const QString project = QString::fromStdString(folder);
   QVERIFY(open(project));
   QVERIFY(window_->imageView()->paintMode());
@@ -186,9 +186,9 @@ void ProjectFolderGuiTest::projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTr
   tof::test::dragThrough(window_->imageView(), {QPoint(10, 10), QPoint(60, 12), QPoint(120, 10)});
   window_->labelPanel()->chooseClassRow(1);
   tof::test::dragThrough(window_->imageView(), {QPoint(10, 120), QPoint(60, 124), QPoint(120, 120)});
-  const tof::Project p = tof::loadProject(folder);
+  const tof::project::Project p = tof::project::loadProject(folder);
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::hasLabels(p, id, 0) && cv::countNonZero(tof::loadPaintedLabels(p, id, 0)) > 40, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0)) > 40, 10000);
   // Trained: the model is kept in models/ on that path, and exported beside it.
   QSignalSpy trained(window_, &MainWindow::trainingFinished);
   window_->train();

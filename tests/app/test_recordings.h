@@ -54,8 +54,8 @@ inline std::uint64_t seedWithTheSameObjectsSwapped(const synth::SynthSettings& a
 
 /// The synthetic rig scaled up to a 640x480 ToF camera and 1280x960 colour cameras (an Azure
 /// Kinect's proportions), for frames of `s` (workbench_gui's big frames).
-inline RecordingInfo bigRigRecordingInfo(const synth::SynthSettings& s) {
-  RecordingInfo info = synth::synthRecordingInfo(s);
+inline io::RecordingInfo bigRigRecordingInfo(const synth::SynthSettings& s) {
+  io::RecordingInfo info = synth::synthRecordingInfo(s);
   info.rig.tof = CameraModel("tof-640", 640, 480, info.rig.colour[0].camera.intrinsics(), {});
   for (auto& c : info.rig.colour) {
     const auto& k = c.camera.intrinsics();
@@ -66,9 +66,9 @@ inline RecordingInfo bigRigRecordingInfo(const synth::SynthSettings& s) {
 
 /// Renders the frames of `s` with bigRigRecordingInfo's rig to `folder`.
 inline void writeBigRigRecording(const synth::SynthSettings& s, const std::string& folder) {
-  const RecordingInfo info = bigRigRecordingInfo(s);
+  const io::RecordingInfo info = bigRigRecordingInfo(s);
   const synth::Renderer renderer(info.rig);
-  RecordingWriter writer(folder, info);
+  io::RecordingWriter writer(folder, info);
   for (int i = 0; i < s.frames; ++i) writer.addFrame(synth::renderFrame(renderer, s, i));
   writer.commit();
 }

@@ -102,9 +102,9 @@ void TuningTest::initTestCase() {
   tof::synth::ensureDemoProject(project_.toStdString());
   // "Painted": three frames of the tabletop recording labelled with their ground truth; its other
   // 17 and the calibration recording's 12 are the frames nobody painted that the sweep evaluates on.
-  const tof::Project p = tof::loadProject(project_.toStdString());
-  const tof::RecordingReader reader(p.recordingPath(p.recordings[0]));
-  for (int f : kPainted) tof::saveLabels(p, p.recordings[0].id, f, reader.readFrame(f).groundTruth);
+  const tof::project::Project p = tof::project::loadProject(project_.toStdString());
+  const tof::io::RecordingReader reader(p.recordingPath(p.recordings[0]));
+  for (int f : kPainted) tof::project::saveLabels(p, p.recordings[0].id, f, reader.readFrame(f).groundTruth);
 
   window_ = new MainWindow();
   window_->resize(1400, 900);
@@ -155,16 +155,16 @@ void TuningTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
   // The figures are the held-out frames' by core's own evaluation of the kept model file: every
   // ground-truth frame of the project nobody painted (17 of the tabletop recording, the 12 of the
   // calibration recording, whose background counts), none of the painted ones.
-  const tof::Project p = tof::loadProject(project_.toStdString());
+  const tof::project::Project p = tof::project::loadProject(project_.toStdString());
   const tof::forest::PixelModel model = tof::forest::readPixelModel(deep->modelFile);
   QCOMPARE(model.forest.trees().size(), size_t(3));
   tof::evaluation::ConfusionMatrix cm(model.classes);
   int heldOut = 0;
   for (const auto& r : p.recordings) {
-    const tof::RecordingReader reader(p.recordingPath(r));
+    const tof::io::RecordingReader reader(p.recordingPath(r));
     for (int i = 0; i < reader.frameCount(); ++i) {
-      if (tof::hasLabels(p, r.id, i)) continue;
-      const tof::Frame f = reader.readFrame(i);
+      if (tof::project::hasLabels(p, r.id, i)) continue;
+      const tof::io::Frame f = reader.readFrame(i);
       cm.add(f.groundTruth, tof::forest::predictFrame(model, tof::features::prepareFrame(f, reader.rig(), tof::forest::predictionSpec(model), model.preprocess)).label);
       ++heldOut;
     }
@@ -312,8 +312,8 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
   const tof::forest::PixelModel* model = window_->currentModel();
   QVERIFY(model);
   // A pixel of the tabletop's largest object (the forest's path there is the interesting one).
-  const tof::Project p = tof::loadProject(project_.toStdString());
-  const tof::RecordingReader reader(p.recordingPath(p.recordings[0]));
+  const tof::project::Project p = tof::project::loadProject(project_.toStdString());
+  const tof::io::RecordingReader reader(p.recordingPath(p.recordings[0]));
   const cv::Mat truth = reader.readFrame(window_->currentFrame()).groundTruth;
   const int object = tof::test::largestObjectClass(truth);
   QVERIFY(object > 0);
@@ -331,7 +331,7 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
   QVERIFY2(lines.filter(QRegularExpression("^ +1 .+ = .+ (<|>=) ")).size() == trees, qPrintable(text->toPlainText()));
   // The first line names the class the prediction shows at that pixel (the mean of the leaves).
   const std::uint16_t shown = predicted.at<std::uint16_t>(at.y - at.y % model->spec.subsampling, at.x - at.x % model->spec.subsampling);
-  const tof::ClassInfo* c = model->classes.find(shown);
+  const tof::labels::ClassInfo* c = model->classes.find(shown);
   QVERIFY(c);
   QVERIFY2(lines.front().contains(": " + QString::fromStdString(c->name) + " "), qPrintable(lines.front() + " vs " + QString::fromStdString(c->name)));
   // Unticked: nothing is shown.

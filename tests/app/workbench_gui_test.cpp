@@ -105,7 +105,7 @@ double drawnFraction(const QImage& img) {
 /// pixel blends its class colour at the label opacity times the class's, each unpainted pixel the
 /// predicted class at half that. -1 if hiding and showing the classes does not give the picture
 /// back. The first wrong pixel goes to `first`.
-int overlayMismatches(MainWindow* w, const tof::ClassTable& classes, QString* first) {
+int overlayMismatches(MainWindow* w, const tof::labels::ClassTable& classes, QString* first) {
   auto* panel = w->labelPanel();
   auto* view = w->imageView();
   const QImage shown = view->image().convertToFormat(QImage::Format_RGB888);
@@ -129,7 +129,7 @@ int overlayMismatches(MainWindow* w, const tof::ClassTable& classes, QString* fi
       const QColor under = base.pixelColor(x, y);
       int want[3] = {under.red(), under.green(), under.blue()};
       if (id && !hidden.count(id)) {
-        const tof::ClassInfo* c = classes.find(id);
+        const tof::labels::ClassInfo* c = classes.find(id);
         const int colour[3] = {c ? c->colour.r : 0, c ? c->colour.g : 0, c ? c->colour.b : 0};
         const double weight = a * panel->classOpacity(id) * (p ? 1.0 : 0.5);
         for (int k = 0; k < 3; ++k) want[k] = static_cast<int>((1 - weight) * want[k] + weight * colour[k] + 0.5);
@@ -146,11 +146,11 @@ int overlayMismatches(MainWindow* w, const tof::ClassTable& classes, QString* fi
 
 /// The first `frames` frames of `demo` as an RGB-D tool writes them: depth/NNNNN.png (16-bit mm,
 /// 0 where invalid) and color/NNNNN.png; their ground truth into `truth` if given.
-bool writeAsImageFolder(const tof::RecordingReader& demo, int frames, const std::string& folder, std::vector<cv::Mat>* truth = nullptr) {
+bool writeAsImageFolder(const tof::io::RecordingReader& demo, int frames, const std::string& folder, std::vector<cv::Mat>* truth = nullptr) {
   if (!QDir().mkpath(QString::fromStdString(folder + "/depth")) || !QDir().mkpath(QString::fromStdString(folder + "/color")))
     return false;
   for (int i = 0; i < frames; ++i) {
-    const tof::Frame f = demo.readFrame(i);
+    const tof::io::Frame f = demo.readFrame(i);
     cv::Mat mm;
     f.depth.convertTo(mm, CV_16U, 1000.0);
     mm.setTo(0, f.depth != f.depth);
@@ -392,7 +392,7 @@ void WorkbenchGuiTest::sixteenBitDepthThatIsEightBitIsWarnedAbout() {
   QTemporaryDir dir;
   tof::synth::SynthSettings s;
   s.frames = 3;
-  s.depthEncoding = tof::DepthEncoding::Uint16PngMm;
+  s.depthEncoding = tof::io::DepthEncoding::Uint16PngMm;
   const QString rec = dir.filePath("shallow");
   tof::synth::writeSyntheticRecording(s, rec.toStdString());
   for (int i = 0; i < 3; ++i) {
@@ -591,7 +591,7 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   // The calibrated rig used for the project's recordings (both are of the demo's rig); each
   // keeps its previous calibration, which the test puts back for what runs next.
   QTest::mouseClick(panel->findChild<QPushButton*>("applyRig"), Qt::LeftButton);
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
   for (const auto& r : project.recordings) {
     const QString folder = QString::fromStdString(project.recordingPath(r));
     QVERIFY2(QFile::exists(folder + "/calibration.previous.json"), qPrintable(folder));
@@ -685,8 +685,8 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   window_->setStream(Stream::Depth);
   window_->openLabelling();
   QTRY_VERIFY(window_->imageView()->paintMode());
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
-  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
   const cv::Mat truth = reader.readFrame(0).groundTruth;
   QVERIFY(!truth.empty());
   // The object class with most pixels, and a pixel deep inside it.
@@ -726,7 +726,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   panel->setClassVisible(static_cast<std::uint16_t>(object), true);
   QCOMPARE(view->image().pixelColor(at), withStroke);
   // Saved as they were painted (by the label writer thread, so within moments).
-  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != painted), 0);
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != painted), 0);
 
   // Train with a real click; the forest predicts the frame and the overlay shows it.
   const QImage beforeTraining = view->image();
@@ -860,7 +860,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   // Undo takes the object stroke back exactly, redo brings it again, on screen and on disk.
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
   QCOMPARE(cv::countNonZero(window_->labels() != beforeObject), 0);
-  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadLabels(project, project.recordings[0].id, 0, truth.cols, truth.rows) != beforeObject), 0);
   // (The restored model's prediction of the frame may still be on its way.)
   QTRY_VERIFY2(overlayMismatches(window_, project.classes, &wrong) == 0, qPrintable(wrong));
   QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
@@ -943,12 +943,12 @@ void WorkbenchGuiTest::evaluationComparesModelsOnFramesNobodyPainted() {
   QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 120000);
   QVERIFY(done.takeFirst().at(0).toBool());
   // The panel's global accuracy of B is the core's on the same frames (ground truth, unpainted).
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
-  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
   tof::evaluation::ConfusionMatrix cm(window_->currentModel()->classes);
   for (int i = 0; i < reader.frameCount(); ++i) {
-    if (tof::hasLabels(project, project.recordings[0].id, i)) continue;
-    const tof::Frame f = reader.readFrame(i);
+    if (tof::project::hasLabels(project, project.recordings[0].id, i)) continue;
+    const tof::io::Frame f = reader.readFrame(i);
     cm.add(f.groundTruth, tof::forest::predictFrame(*window_->currentModel(),
                                                     tof::features::prepareFrame(f, reader.rig(), window_->currentModel()->spec,
                                                                                 window_->currentModel()->preprocess)).label);
@@ -975,7 +975,7 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   window_->setStream(Stream::Depth);
   window_->openLabelling();
   QTRY_VERIFY(window_->imageView()->paintMode());
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
   const std::string id = project.recordings[0].id;
   QTRY_VERIFY(!window_->isWriting());  // what earlier tests painted is on disk before the folder moves
   // The recording's label folder replaced by a file: nothing can be written there (as a
@@ -998,8 +998,8 @@ void WorkbenchGuiTest::labelsThatCannotBeSavedAreKeptAndSavedLater() {
   QVERIFY(QFile::remove(folder));
   QVERIFY(QDir(folder + ".aside").exists() ? QDir().rename(folder + ".aside", folder) : true);
   stroke(QPoint(20, 138), QPoint(60, 138));
-  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(project, id, 1, 176, 144) != window_->labels()), 0);
-  QVERIFY(cv::countNonZero(tof::loadLabels(project, id, 1, 176, 144)) > painted);
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadLabels(project, id, 1, 176, 144) != window_->labels()), 0);
+  QVERIFY(cv::countNonZero(tof::project::loadLabels(project, id, 1, 176, 144)) > painted);
   window_->undoStack()->undo();
   window_->undoStack()->undo();
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
@@ -1015,8 +1015,8 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   window_->openLabelling();
   QTRY_VERIFY(window_->imageView()->paintMode());
   const QString folder = demoDir_.filePath("demo");
-  auto projectNow = [&] { return tof::loadProject(folder.toStdString()); };
-  const tof::ClassTable original = projectNow().classes;
+  auto projectNow = [&] { return tof::project::loadProject(folder.toStdString()); };
+  const tof::labels::ClassTable original = projectNow().classes;
   const int undoBase = window_->undoStack()->index();
   // A new class, saved in project.json, painted like any other.
   QVERIFY(window_->addClass("mug", QColor(200, 120, 40)));
@@ -1041,8 +1041,8 @@ void WorkbenchGuiTest::classesAreAddedMergedDeletedAndUndone() {
   QVERIFY(window_->imageView()->paintMode());
   QCOMPARE(cv::countNonZero(window_->labels() == 2), mugPixels + cupPixels);
   QVERIFY(!projectNow().classes.idOf("mug"));
-  const tof::Project p = projectNow();
-  QTRY_COMPARE(cv::countNonZero(tof::loadLabels(p, p.recordings[0].id, 2, 176, 144) == 2), mugPixels + cupPixels);
+  const tof::project::Project p = projectNow();
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadLabels(p, p.recordings[0].id, 2, 176, 144) == 2), mugPixels + cupPixels);
   // Undo brings the class and its pixels back exactly.
   window_->undoStack()->undo();
   QTRY_VERIFY(!window_->isEditingClasses());
@@ -1138,9 +1138,9 @@ void WorkbenchGuiTest::polygonFillAndBrushInCentimetres() {
   unit->setCurrentIndex(1);
   panel->setBrushRadius(3);
   QCOMPARE(panel->brushRadiusMetres(), 0.03);
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
-  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
-  const cv::Mat points = tof::backProject(reader.readFrame(3).depth, reader.rig().tof);
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const cv::Mat points = tof::geometry::backProject(reader.readFrame(3).depth, reader.rig().tof);
   auto dab = [&](QPoint px) {
     const cv::Mat before = window_->labels().clone();
     dragThrough(view, {px});
@@ -1179,10 +1179,10 @@ void WorkbenchGuiTest::paintingOnTheColourImageLabelsTheToFPixelsItShows() {
   QCOMPARE(view->image().width(), 640);
   QCOMPARE(cv::countNonZero(window_->labels()), 0);
   // Where the colour camera shows the frame's largest object, deep inside it.
-  const tof::Project project = tof::loadProject(demoDir_.filePath("demo").toStdString());
-  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
-  const tof::Frame f = reader.readFrame(4);
-  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
+  const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const tof::io::Frame f = reader.readFrame(4);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::geometry::backProject(f.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
   const int object = largestObjectClass(f.groundTruth);
   QVERIFY(object > 1);
   cv::Mat onColour(owners.size(), CV_8UC1, cv::Scalar(0));
@@ -1242,14 +1242,14 @@ void WorkbenchGuiTest::streamsARecordingLacksAreGreyedOut() {
   tof::synth::SynthSettings s;
   s.kind = tof::synth::SceneKind::ObjectMix;
   s.frames = 2;
-  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
   info.hasAmplitude = info.hasConfidence = info.hasGroundTruth = false;
   info.rig.colour.resize(1);
   {
     const tof::synth::Renderer renderer(info.rig);
-    tof::RecordingWriter writer(folder, info);
+    tof::io::RecordingWriter writer(folder, info);
     for (int i = 0; i < s.frames; ++i) {
-      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
       f.amplitude.release(), f.confidence.release(), f.groundTruth.release();
       f.colour.resize(1);
       writer.addFrame(f);
@@ -1375,7 +1375,7 @@ void WorkbenchGuiTest::paintingInThe3DViewLabelsThePickedPoints() {
     const QPoint px = cloud->pixelAt(QPointF(p));
     path.emplace_back(px.x(), px.y());
   }
-  tof::paintStroke(expected, path, 1, cls);
+  tof::labels::paintStroke(expected, path, 1, cls);
   QCOMPARE(cv::countNonZero(window_->labels() != expected), 0);
   for (const QPoint& t : targets) QCOMPARE(window_->labels().at<std::uint16_t>(t.y(), t.x()), cls);
   QVERIFY(window_->saveScreenshot(screenshotPath("paint_in_3d.png")));
@@ -1393,8 +1393,8 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   // three frames of the demo's table-top recording.
   QTemporaryDir dir;
   const std::string src = dir.filePath("sequence").toStdString();
-  QVERIFY(writeAsImageFolder(tof::RecordingReader(demoDir_.filePath("demo/recordings/tabletop").toStdString()), 3, src));
-  const size_t recordingsBefore = tof::loadProject(demoDir_.filePath("demo").toStdString()).recordings.size();
+  QVERIFY(writeAsImageFolder(tof::io::RecordingReader(demoDir_.filePath("demo/recordings/tabletop").toStdString()), 3, src));
+  const size_t recordingsBefore = tof::project::loadProject(demoDir_.filePath("demo").toStdString()).recordings.size();
   window_->openImport(QString::fromStdString(src));
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
   QVERIFY(dialog);
@@ -1419,15 +1419,15 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
            qPrintable(dialog->findChild<QPlainTextEdit*>("importReport")->toPlainText()));
   QCOMPARE(finished.first().first().toBool(), true);
   // Added to the project on disk and shown.
-  const tof::Project after = tof::loadProject(demoDir_.filePath("demo").toStdString());
+  const tof::project::Project after = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
   QCOMPARE(after.recordings.size(), recordingsBefore + 1);
   QCOMPARE(window_->frameCount(), 3);
   QCOMPARE(window_->imageView()->image().size(), QSize(176, 144));
   QVERIFY(window_->saveScreenshot(screenshotPath("main_window_imported.png")));
   // Leave the demo as it was for what runs next.
-  tof::Project restored = after;
+  tof::project::Project restored = after;
   restored.recordings.pop_back();
-  tof::saveProject(restored);
+  tof::project::saveProject(restored);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
@@ -1459,16 +1459,16 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QTemporaryDir dir;
   const std::string folder = dir.filePath("big").toStdString();
   QVERIFY(tof::test::writeTestRecording("big-mix-3-seed12", QString::fromStdString(folder)));
-  const tof::RecordingInfo info = tof::test::bigRigRecordingInfo(tof::test::findTestRecording("big-mix-3-seed12")->settings);
-  std::vector<tof::Frame> frames;
+  const tof::io::RecordingInfo info = tof::test::bigRigRecordingInfo(tof::test::findTestRecording("big-mix-3-seed12")->settings);
+  std::vector<tof::io::Frame> frames;
   {
-    const tof::RecordingReader reader(folder);
+    const tof::io::RecordingReader reader(folder);
     QCOMPARE(reader.frameCount(), 3);
     QCOMPARE(reader.rig().tof.width(), 640);
     for (int i = 0; i < reader.frameCount(); ++i) frames.push_back(reader.readFrame(i));
   }
   auto truth = [&](int i) {
-    return tof::registration::registerColour(tof::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
+    return tof::registration::registerColour(tof::geometry::backProject(frames[static_cast<size_t>(i)].depth, info.rig.tof), info.rig, frames[static_cast<size_t>(i)].colour).colour;
   };
   // Whether the colour was there when the frame was shown (it must not be: the GUI did not wait).
   std::vector<bool> colourAtShow;
@@ -1530,7 +1530,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
   QCOMPARE(window_->currentFrame(), 2);
   QCOMPARE(window_->imageView()->image().size(), QSize(1280, 960));
-  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::geometry::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
   const QPoint cursor = view->imageToWidget(QPointF(640, 600)).toPoint();
   const QPoint hovered = view->widgetToImage(QPointF(cursor));
   QTest::mouseMove(view, cursor);
@@ -1567,7 +1567,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   s.seed = 5;
   s.tofWidth = 1280;
   s.tofHeight = 720;
-  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
   info.rig.colour.resize(1);
   const tof::Rig rendered = info.rig;
   {
@@ -1578,15 +1578,15 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   }
   {
     const tof::synth::Renderer renderer(rendered, s.tof);
-    tof::RecordingWriter writer(folder, info);
+    tof::io::RecordingWriter writer(folder, info);
     for (int i = 0; i < s.frames; ++i) {
-      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
       cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
       writer.addFrame(f);
     }
     writer.commit();
   }
-  const tof::RecordingReader reader(folder);
+  const tof::io::RecordingReader reader(folder);
   QCOMPARE(reader.rig().colour[0].camera.width(), 3840);
   window_->setStream(Stream::Colour, 0);
   window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
@@ -1613,7 +1613,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
     QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == i, 30000);
     QVERIFY2(label->text().startsWith(QString("Frame %1 / 8").arg(i)), qPrintable(label->text()));
     // The picture is this frame's colour image, pixel for pixel.
-    const tof::Frame truth = reader.readFrame(i);
+    const tof::io::Frame truth = reader.readFrame(i);
     const QImage& shown = window_->imageView()->image();
     QCOMPARE(shown.size(), QSize(3840, 2160));
     const QImage rgb = shown.convertToFormat(QImage::Format_RGB888);
@@ -1648,8 +1648,8 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
   s.seed = 9;
   s.tofWidth = 640;  // registered in the background (over 2 x 176x144 pixels)
   s.tofHeight = 480;
-  tof::Project project = tof::createProject(folder, "4k labels", tof::synth::tabletopClasses());
-  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  tof::project::Project project = tof::project::createProject(folder, "4k labels", tof::synth::tabletopClasses());
+  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
   info.rig.colour.resize(1);
   const tof::Rig rendered = info.rig;
   {
@@ -1658,24 +1658,24 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
     info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
                                                  c.distortion());
     const tof::synth::Renderer renderer(rendered, s.tof);
-    tof::RecordingWriter writer(rec, info);
+    tof::io::RecordingWriter writer(rec, info);
     for (int i = 0; i < s.frames; ++i) {
-      tof::Frame f = tof::synth::renderFrame(renderer, s, i);
+      tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
       cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
       writer.addFrame(f);
     }
     writer.commit();
   }
-  tof::addRecording(project, rec);
-  project = tof::loadProject(folder);
+  tof::project::addRecording(project, rec);
+  project = tof::project::loadProject(folder);
   // Frame 1: its left half labelled with the first class.
   const std::uint16_t classId = project.classes.classes().front().id;
   cv::Mat labels(480, 640, CV_16UC1, cv::Scalar(0));
   labels(cv::Rect(0, 0, 320, 480)).setTo(classId);
-  tof::saveLabels(project, project.recordings[0].id, 1, labels);
-  const tof::RecordingReader reader(rec);
-  const tof::Frame frame1 = reader.readFrame(1);
-  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::backProject(frame1.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
+  tof::project::saveLabels(project, project.recordings[0].id, 1, labels);
+  const tof::io::RecordingReader reader(rec);
+  const tof::io::Frame frame1 = reader.readFrame(1);
+  const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::geometry::backProject(frame1.depth, reader.rig().tof), reader.rig().tof, reader.rig().colour[0]);
 
   window_->setStream(Stream::Colour, 0);
   window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
@@ -1820,7 +1820,7 @@ void WorkbenchGuiTest::forestPanelOffersTheHistogramThresholdSearch() {
 void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QTemporaryDir dir;
   const QString demo = demoDir_.filePath("demo");
-  const tof::Project demoProject = tof::loadProject(demo.toStdString());
+  const tof::project::Project demoProject = tof::project::loadProject(demo.toStdString());
   const QString tabletop = QString::fromStdString(demoProject.recordingPath(demoProject.recordings[0]));
   // The dialog says why a folder cannot take a project, before anything is written.
   {
@@ -1838,7 +1838,7 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
     QVERIFY(!QFileInfo::exists(dir.filePath("fresh")));
   }
   // An empty project opens with nothing shown and says how to fill it.
-  QVERIFY(window_->newProject(dir.filePath("empty"), "Empty", tof::classPreset("seed")));
+  QVERIFY(window_->newProject(dir.filePath("empty"), "Empty", tof::project::classPreset("seed")));
   QVERIFY(window_->project());
   QCOMPARE(window_->frameCount(), 0);
   QVERIFY(window_->imageView()->image().isNull());
@@ -1847,10 +1847,10 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QVERIFY(window_->labelPanel()->findChild<QPushButton*>("addClass")->isEnabled());  // classes before recordings
   QVERIFY(!window_->labelPanel()->findChild<QPushButton*>("trainButton")->isEnabled());
   QVERIFY(window_->addClass("lid", QColor(10, 20, 30)));
-  QVERIFY(tof::loadProject(dir.filePath("empty").toStdString()).classes.idOf("lid"));
+  QVERIFY(tof::project::loadProject(dir.filePath("empty").toStdString()).classes.idOf("lid"));
   // Add Recording to Project: the demo's tabletop recording joins and is shown.
   QVERIFY(window_->addRecordingToProject(tabletop));
-  QCOMPARE(window_->frameCount(), tof::RecordingReader(tabletop.toStdString()).frameCount());
+  QCOMPARE(window_->frameCount(), tof::io::RecordingReader(tabletop.toStdString()).frameCount());
   QCOMPARE(window_->project()->recordings.size(), size_t(1));
   QVERIFY(!window_->addRecordingToProject(tabletop));  // twice: refused, says so
   QVERIFY2(window_->lastError().contains("already in the project"), qPrintable(window_->lastError()));
@@ -1859,8 +1859,8 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   window_->openLabelling();
   window_->labelPanel()->chooseClassRow(1);
   dragThrough(window_->imageView(), {QPoint(30, 130), QPoint(60, 130)});
-  const tof::Project made = tof::loadProject(dir.filePath("empty").toStdString());
-  QTRY_VERIFY(tof::hasLabels(made, made.recordings[0].id, window_->currentFrame()));
+  const tof::project::Project made = tof::project::loadProject(dir.filePath("empty").toStdString());
+  QTRY_VERIFY(tof::project::hasLabels(made, made.recordings[0].id, window_->currentFrame()));
   QSignalSpy saved(window_, &MainWindow::projectSaved);
   QVERIFY(window_->saveProjectAs(dir.filePath("copy")));  // copied in the background
   QVERIFY(!window_->imageView()->paintMode());             // painting waits for the copy
@@ -1868,8 +1868,8 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QCOMPARE(saved.at(0).at(0).toBool(), true);
   QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("copy"));
   QTRY_VERIFY(window_->imageView()->paintMode());
-  const tof::Project copy = tof::loadProject(dir.filePath("copy").toStdString());
-  QVERIFY(tof::hasLabels(copy, copy.recordings[0].id, window_->currentFrame()));
+  const tof::project::Project copy = tof::project::loadProject(dir.filePath("copy").toStdString());
+  QVERIFY(tof::project::hasLabels(copy, copy.recordings[0].id, window_->currentFrame()));
   // Open Recent lists what was opened, newest first.
   const QStringList recent = window_->recentPaths();
   QVERIFY2(!recent.isEmpty() && recent.front() == QFileInfo(dir.filePath("copy")).absoluteFilePath(), qPrintable(recent.join("; ")));
@@ -1877,8 +1877,8 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   // Remove Recording: the project is empty again, the labels stay on disk.
   QVERIFY(window_->removeShownRecording());
   QCOMPARE(window_->frameCount(), 0);
-  QVERIFY(tof::loadProject(dir.filePath("copy").toStdString()).recordings.empty());
-  QVERIFY(QFileInfo::exists(QString::fromStdString(tof::labelFolder(copy, copy.recordings[0].id))));
+  QVERIFY(tof::project::loadProject(dir.filePath("copy").toStdString()).recordings.empty());
+  QVERIFY(QFileInfo::exists(QString::fromStdString(tof::project::labelFolder(copy, copy.recordings[0].id))));
   QVERIFY(window_->saveScreenshot(screenshotPath("empty_project.png")));
   // File > New Project with a bare recording shown, through the dialog as a user answers it:
   // "Add the recording shown" (ticked) puts it into the new project.
@@ -1894,7 +1894,7 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QVERIFY(window_->project());
   QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("around"));
   QCOMPARE(window_->project()->recordings.size(), size_t(1));
-  QCOMPARE(window_->frameCount(), tof::RecordingReader(tabletop.toStdString()).frameCount());
+  QCOMPARE(window_->frameCount(), tof::io::RecordingReader(tabletop.toStdString()).frameCount());
   QVERIFY(window_->openPath(demo));
 }
 
@@ -1905,7 +1905,7 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   // click, two classes painted, trained, the prediction seen.
   QTemporaryDir dir;
   const std::string src = dir.filePath("my_camera").toStdString();
-  const tof::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
+  const tof::io::RecordingReader demo(demoDir_.filePath("demo/recordings/tabletop").toStdString());
   std::vector<cv::Mat> truth;
   QVERIFY(writeAsImageFolder(demo, 4, src, &truth));
   window_->openImport(QString::fromStdString(src));
@@ -1981,17 +1981,17 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   QVERIFY2(objectRight >= 3 * paintedObject,
            qPrintable(QString("%1 object pixels predicted as the object from %2 painted").arg(objectRight).arg(paintedObject)));
   // The labels are in the new project, on disk.
-  const tof::Project made = tof::loadProject(dir.filePath("imported-project").toStdString());
-  QTRY_VERIFY(tof::hasLabels(made, made.recordings[0].id, 0));
+  const tof::project::Project made = tof::project::loadProject(dir.filePath("imported-project").toStdString());
+  QTRY_VERIFY(tof::project::hasLabels(made, made.recordings[0].id, 0));
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
 void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QTemporaryDir dir;
   for (const char* name : {"rec_a", "rec_b"}) QVERIFY(tof::test::writeMixRecording(dir.filePath(name), "mix-3"));  // 3 frames (fixture test_recordings)
-  tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
-  tof::addRecording(p, dir.filePath("rec_a").toStdString());
-  tof::addRecording(p, dir.filePath("rec_b").toStdString());
+  tof::project::Project p = tof::project::createProject(dir.filePath("p").toStdString(), "", tof::project::classPreset("seed"));
+  tof::project::addRecording(p, dir.filePath("rec_a").toStdString());
+  tof::project::addRecording(p, dir.filePath("rec_b").toStdString());
   QVERIFY(QDir().rename(dir.filePath("rec_a"), dir.filePath("moved_a")));
   // The project opens on the recording that is there and says which one is missing.
   QVERIFY(window_->openPath(dir.filePath("p")));
@@ -2005,19 +2005,19 @@ void WorkbenchGuiTest::projectWithAMovedRecordingOpensAndLocatesIt() {
   QCOMPARE(window_->frameCount(), 0);
   QVERIFY(!window_->imageView()->paintMode());
   QCOMPARE(window_->project()->recordings.size(), size_t(1));
-  tof::Project again = tof::loadProject(dir.filePath("p").toStdString());
-  tof::addRecording(again, dir.filePath("rec_b").toStdString());  // back, for what follows
+  tof::project::Project again = tof::project::loadProject(dir.filePath("p").toStdString());
+  tof::project::addRecording(again, dir.filePath("rec_b").toStdString());  // back, for what follows
   QVERIFY(window_->openPath(dir.filePath("p")));
   QCOMPARE(window_->frameCount(), 3);
   // Locating it: a recording of the wrong length is refused, the moved one is taken.
   QVERIFY(tof::test::writeMixRecording(dir.filePath("short"), "mix-2"));
-  tof::saveLabels(*window_->project(), "rec_a", 2, cv::Mat(144, 176, CV_16UC1, cv::Scalar(1)));
+  tof::project::saveLabels(*window_->project(), "rec_a", 2, cv::Mat(144, 176, CV_16UC1, cv::Scalar(1)));
   QVERIFY(!window_->relocateRecording("rec_a", dir.filePath("short")));
   QVERIFY2(window_->lastError().contains("frames"), qPrintable(window_->lastError()));
   QVERIFY(window_->relocateRecording("rec_a", dir.filePath("moved_a")));
   QCOMPARE(window_->frameCount(), 3);
-  const tof::Project back = tof::loadProject(dir.filePath("p").toStdString());
-  for (const auto& st : tof::recordingStatus(back)) QVERIFY2(st.found, st.problem.c_str());
+  const tof::project::Project back = tof::project::loadProject(dir.filePath("p").toStdString());
+  for (const auto& st : tof::project::recordingStatus(back)) QVERIFY2(st.found, st.problem.c_str());
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 
@@ -2026,28 +2026,28 @@ void WorkbenchGuiTest::classMergeReachesTheLabelsOfRemovedAndMovedRecordings() {
   // later, they would otherwise bring back the merged class's id, which a new class may reuse.
   QTemporaryDir dir;
   for (const char* name : {"shown", "removed", "moved"}) QVERIFY(tof::test::writeMixRecording(dir.filePath(name), "mix-2"));  // 2 frames (fixture test_recordings)
-  tof::Project p = tof::createProject(dir.filePath("p").toStdString(), "", tof::classPreset("seed"));
-  for (const char* name : {"shown", "removed", "moved"}) tof::addRecording(p, dir.filePath(name).toStdString());
+  tof::project::Project p = tof::project::createProject(dir.filePath("p").toStdString(), "", tof::project::classPreset("seed"));
+  for (const char* name : {"shown", "removed", "moved"}) tof::project::addRecording(p, dir.filePath(name).toStdString());
   cv::Mat threes(144, 176, CV_16UC1, cv::Scalar(0));
   threes(cv::Rect(10, 10, 20, 20)).setTo(3);
-  tof::saveLabels(p, "removed", 1, threes);
-  tof::saveLabels(p, "moved", 0, threes);
-  tof::removeRecording(p, "removed");
+  tof::project::saveLabels(p, "removed", 1, threes);
+  tof::project::saveLabels(p, "moved", 0, threes);
+  tof::project::removeRecording(p, "removed");
   QVERIFY(QDir().rename(dir.filePath("moved"), dir.filePath("elsewhere")));
   QVERIFY(window_->openPath(dir.filePath("p")));
   window_->undoStack()->clear();
   QVERIFY2(window_->mergeClass(3, 2), qPrintable(window_->lastError()));
   QTRY_VERIFY(!window_->isEditingClasses());
-  const tof::Project after = tof::loadProject(dir.filePath("p").toStdString());
+  const tof::project::Project after = tof::project::loadProject(dir.filePath("p").toStdString());
   for (const auto& [id, frame] : std::vector<std::pair<std::string, int>>{{"removed", 1}, {"moved", 0}}) {
-    const cv::Mat l = tof::loadPaintedLabels(after, id, frame);
+    const cv::Mat l = tof::project::loadPaintedLabels(after, id, frame);
     QCOMPARE(cv::countNonZero(l == 3), 0);
     QCOMPARE(cv::countNonZero(l == 2), 400);
   }
   window_->undoStack()->undo();
   // Recordings not shown are rewritten on the writing lane, off the GUI thread.
-  QTRY_COMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "removed", 1) == 3), 400);
-  QTRY_COMPARE(cv::countNonZero(tof::loadPaintedLabels(after, "moved", 0) == 3), 400);
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadPaintedLabels(after, "removed", 1) == 3), 400);
+  QTRY_COMPARE(cv::countNonZero(tof::project::loadPaintedLabels(after, "moved", 0) == 3), 400);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
 }
 

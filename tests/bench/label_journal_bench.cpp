@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   cv::Mat labels = cv::Mat::zeros(576, 640, CV_16UC1);
-  LabelJournal j(labelJournalPath(dir));
+  tof::labels::LabelJournal j(tof::labels::labelJournalPath(dir));
   using clk = std::chrono::steady_clock;
   std::vector<double> us;
   double pngMs = 0;
@@ -41,16 +41,16 @@ int main(int argc, char** argv) {
   });
   for (int s = 0; s < 40; ++s) {
     for (int k = 0; k < 40; ++k) {
-      LabelEdit e = paintStroke(labels, {{40 + k * 12, 60 + s * 12}, {46 + k * 12, 62 + s * 12}}, 8, static_cast<std::uint16_t>(1 + s % 3));
+      tof::labels::LabelEdit e = tof::labels::paintStroke(labels, {{40 + k * 12, 60 + s * 12}, {46 + k * 12, 62 + s * 12}}, 8, static_cast<std::uint16_t>(1 + s % 3));
       e.frame = 0;
-      const JournalEdit je = journalEditOf("azure", 640, 576, e);
+      const tof::labels::JournalEdit je = tof::labels::journalEditOf("azure", 640, 576, e);
       auto t0 = clk::now();
       j.append(je);
       us.push_back(std::chrono::duration<double, std::micro>(clk::now() - t0).count());
       std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
     const auto p0 = clk::now();
-    writeImageAtomic(dir + "/000000.png", labels);  // what the lane writes for the stroke
+    tof::io::writeImageAtomic(dir + "/000000.png", labels);  // what the lane writes for the stroke
     pngMs += std::chrono::duration<double, std::milli>(clk::now() - p0).count();
     ask = j.lastSequence();
   }

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   s.kind = tof::synth::SceneKind::ObjectMix;
   s.seed = 21;
   s.frames = 4;
-  std::vector<tof::Frame> frames;
+  std::vector<tof::io::Frame> frames;
   for (int i = 0; i < 4; ++i) frames.push_back(tof::synth::renderFrame(renderer, s, i));
 
   tof::features::FeatureSpec spec = tof::features::presetSpec("texture-depth-0.1");
@@ -142,18 +142,18 @@ int main(int argc, char** argv) {
     std::vector<tof::features::FrameFeatures> train;
     std::vector<cv::Mat> truth;
     for (int i = 0; i < 3; ++i) {
-      train.push_back(tof::features::prepareFrame(frames[static_cast<size_t>(i)], rig, spec, tof::PreprocessSettings{}));
+      train.push_back(tof::features::prepareFrame(frames[static_cast<size_t>(i)], rig, spec, tof::preprocess::PreprocessSettings{}));
       truth.push_back(frames[static_cast<size_t>(i)].groundTruth);
     }
-    model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, {});
+    model = tof::forest::trainPixelModel(train, truth, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, {});
     if (!modelFile.empty()) tof::forest::writePixelModel(model, modelFile);
   }
-  const tof::Frame& frame = frames[3];
+  const tof::io::Frame& frame = frames[3];
   const std::string size = std::to_string(rig.tof.width()) + "x" + std::to_string(rig.tof.height());
 
   if (loop > 0) {
     for (int i = 0; i < loop; ++i) {
-      const auto ff = tof::features::prepareFrame(frame, rig, spec, tof::PreprocessSettings{});
+      const auto ff = tof::features::prepareFrame(frame, rig, spec, tof::preprocess::PreprocessSettings{});
       const auto p = tof::forest::predictFrame(model, ff);
       if (p.classified == 0) std::printf("nothing classified\n");
     }
@@ -165,30 +165,30 @@ int main(int argc, char** argv) {
   // The whole frame timed as one, then its stages each on their own.
   // Three frames first: the first frames' large allocations are slower (the kernel finds huge
   // pages for them), as every process's are.
-  for (int i = 0; i < 3; ++i) pred = tof::forest::predictFrame(model, ff = tof::features::prepareFrame(frame, rig, spec, tof::PreprocessSettings{}));
+  for (int i = 0; i < 3; ++i) pred = tof::forest::predictFrame(model, ff = tof::features::prepareFrame(frame, rig, spec, tof::preprocess::PreprocessSettings{}));
   const double whole = medianMs(repeats, [&] {
-    ff = tof::features::prepareFrame(frame, rig, spec, tof::PreprocessSettings{});
+    ff = tof::features::prepareFrame(frame, rig, spec, tof::preprocess::PreprocessSettings{});
     pred = tof::forest::predictFrame(model, ff);
   });
-  const double prep = medianMs(repeats, [&] { ff = tof::features::prepareFrame(frame, rig, spec, tof::PreprocessSettings{}); });
+  const double prep = medianMs(repeats, [&] { ff = tof::features::prepareFrame(frame, rig, spec, tof::preprocess::PreprocessSettings{}); });
   const double forest = medianMs(repeats, [&] { pred = tof::forest::predictFrame(model, ff); });
-  tof::PreprocessResult pre;
+  tof::preprocess::PreprocessResult pre;
   cv::Mat pts;
-  const double tPre = medianMs(repeats, [&] { pre = tof::preprocessDepth(frame.depth, frame.amplitude, rig.tof, {}); });
-  const double tBack = medianMs(repeats, [&] { pts = tof::backProject(pre.depth, rig.tof); });
-  tof::SurfaceEvaluation e;
+  const double tPre = medianMs(repeats, [&] { pre = tof::preprocess::preprocessDepth(frame.depth, frame.amplitude, rig.tof, {}); });
+  const double tBack = medianMs(repeats, [&] { pts = tof::geometry::backProject(pre.depth, rig.tof); });
+  tof::geometry::SurfaceEvaluation e;
   if (ff.largeFrame) {
     e.latticeSpacing = spec.largeFrames.surfaceSpacing;
     if (spec.largeFrames.depthOnGrid) e.step = spec.subsampling;
   }
-  tof::SurfaceGeometry g;
-  const double tSurf = medianMs(repeats, [&] { g = tof::computeSurface(pts, rig.tof, spec.surface, e); });
+  tof::geometry::SurfaceGeometry g;
+  const double tSurf = medianMs(repeats, [&] { g = tof::geometry::computeSurface(pts, rig.tof, spec.surface, e); });
   double tFpfh = 0;
   int lattice = 0;
   if (fpfh) {
     lattice = ff.largeFrame ? tof::features::fpfhLatticeStep(pts, g.normals, rig.tof, spec) : ff.fpfhStep;
-    const auto how = spec.largeFrames.fpfhSpfhSites ? tof::FpfhLattice::SpfhSites : tof::FpfhLattice::SearchSurface;
-    tFpfh = medianMs(repeats, [&] { tof::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
+    const auto how = spec.largeFrames.fpfhSpfhSites ? tof::geometry::FpfhLattice::SpfhSites : tof::geometry::FpfhLattice::SearchSurface;
+    tFpfh = medianMs(repeats, [&] { tof::geometry::computeFpfh(pts, g.normals, rig.tof, spec.fpfhRadius, ff.fpfhStep, {}, lattice, how); });
   }
   const std::vector<tof::features::FrameFeatures> one = {ff};
   const tof::features::PixelSet grid = tof::features::gridPixels(one, spec.subsampling);

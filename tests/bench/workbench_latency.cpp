@@ -77,15 +77,15 @@ tof::CameraModel colourCameraAt(const tof::CameraModel& k, int width, int height
 /// `from` in turn (5 fps), their colour resized to `colourW` x `colourH` if given.
 void writeScrubRecording(const std::string& rec, const std::string& from, int tofW, int tofH, int colourW, int colourH, int frames) {
   if (!from.empty()) {
-    const tof::RecordingReader src(from);
-    tof::RecordingInfo info = src.info();
+    const tof::io::RecordingReader src(from);
+    tof::io::RecordingInfo info = src.info();
     if (colourW > 0)
       for (auto& c : info.rig.colour) c.camera = colourCameraAt(c.camera, colourW, colourH, false);
-    tof::RecordingWriter writer(rec, info);
-    std::vector<tof::Frame> source;
+    tof::io::RecordingWriter writer(rec, info);
+    std::vector<tof::io::Frame> source;
     for (int i = 0; i < src.frameCount(); ++i) source.push_back(src.readFrame(i));
     for (int i = 0; i < frames; ++i) {
-      tof::Frame f = source[static_cast<size_t>(i % src.frameCount())];
+      tof::io::Frame f = source[static_cast<size_t>(i % src.frameCount())];
       f.tofTimestampNs = 200000000LL * i;
       for (size_t c = 0; c < f.colour.size(); ++c) {
         if (colourW > 0) {
@@ -110,10 +110,10 @@ void writeScrubRecording(const std::string& rec, const std::string& from, int to
     tof::synth::writeSyntheticRecording(s, rec);
     return;
   }
-  tof::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
   for (auto& c : info.rig.colour) c.camera = colourCameraAt(c.camera, colourW, colourH, true);
   const tof::synth::Renderer renderer(info.rig, s.tof);
-  tof::RecordingWriter writer(rec, info);
+  tof::io::RecordingWriter writer(rec, info);
   for (int i = 0; i < frames; ++i) writer.addFrame(tof::synth::renderFrame(renderer, s, i));
   writer.commit();
 }
@@ -123,11 +123,11 @@ void writeScrubRecording(const std::string& rec, const std::string& from, int to
 /// Recording make it.
 std::string makeLargeProject(const std::string& folder, int width, int height, int frames = 3, const std::string& from = {},
                              int colourW = 0, int colourH = 0) {
-  tof::Project p = tof::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
-                                      tof::synth::tabletopClasses());
+  tof::project::Project p = tof::project::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
+                                                        tof::synth::tabletopClasses());
   const std::string rec = folder + "/recordings/tabletop";
   writeScrubRecording(rec, from, width, height, colourW, colourH, frames);
-  tof::addRecording(p, rec);
+  tof::project::addRecording(p, rec);
   return folder;
 }
 
@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
   }
   if (!from.empty()) {  // the ToF size is the recording's
     try {
-      const tof::RecordingReader src(from);
+      const tof::io::RecordingReader src(from);
       tofWidth = src.rig().tof.width(), tofHeight = src.rig().tof.height();
       size.clear();
     } catch (const std::exception& e) {
@@ -255,12 +255,12 @@ int main(int argc, char** argv) {
       if (withLabels && scrubFrames > 0) {
         // Every other frame (and the last) labelled, as in a project being labelled: its middle third of rows
         // with the first class, so that the overlay has pixels to compose.
-        const tof::Project p = tof::loadProject(projectFolder);
+        const tof::project::Project p = tof::project::loadProject(projectFolder);
         cv::Mat labels(tofHeight, tofWidth, CV_16UC1, cv::Scalar(0));
         labels.rowRange(tofHeight / 3, 2 * tofHeight / 3).setTo(p.classes.classes().front().id);
         const int frames = std::max(3, scrubFrames);
-        for (int f = 0; f < frames; f += 2) tof::saveLabels(p, p.recordings[0].id, f, labels);
-        tof::saveLabels(p, p.recordings[0].id, frames - 1, labels);  // the last one, which the screenshot shows
+        for (int f = 0; f < frames; f += 2) tof::project::saveLabels(p, p.recordings[0].id, f, labels);
+        tof::project::saveLabels(p, p.recordings[0].id, frames - 1, labels);  // the last one, which the screenshot shows
       }
       std::printf("made a %dx%d project%s in %.1f s\n", tofWidth, tofHeight,
                   colourW ? (" (colour " + std::to_string(colourW) + "x" + std::to_string(colourH) + ")").c_str() : "",
@@ -386,8 +386,8 @@ int main(int argc, char** argv) {
     panel->setLargeFrames(lf);
   }
   const std::string specNote = panel->featureSpec().largeFrames.appliesTo(tofWidth, tofHeight) ? "large frames on" : "large frames off";
-  const tof::Project project = tof::loadProject(projectFolder);
-  const tof::RecordingReader reader(project.recordingPath(project.recordings[0]));
+  const tof::project::Project project = tof::project::loadProject(projectFolder);
+  const tof::io::RecordingReader reader(project.recordingPath(project.recordings[0]));
   if (reader.rig().tof.width() != tofWidth || reader.rig().tof.height() != tofHeight) return 1;
   // Strokes, brush and the labelled-pixel budget scaled from the 176x144 grid.
   const double scale = tofWidth / 176.0;
@@ -482,7 +482,7 @@ int main(int argc, char** argv) {
   // Labelled pixels at each sample: count from the saved labels (all frames).
   int labelled = 0;
   for (int f = 0; f < reader.frameCount(); ++f)
-    labelled += cv::countNonZero(tof::loadLabels(project, project.recordings[0].id, f, tofWidth, tofHeight));
+    labelled += cv::countNonZero(tof::project::loadLabels(project, project.recordings[0].id, f, tofWidth, tofHeight));
   std::vector<double> ms;
   for (const auto& s : samples) ms.push_back(s.second);
   std::sort(ms.begin(), ms.end());

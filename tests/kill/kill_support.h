@@ -22,14 +22,14 @@ constexpr const char* kRecording = "r1";
 
 /// Edit k (from 1) of the painting with `seed`: a brush dab or a short stroke of one of three
 /// classes (or the eraser) on one of the frames, painted onto `frames` (kFrames label images).
-inline LabelEdit paintEdit(std::vector<cv::Mat>& frames, std::uint64_t seed, std::uint64_t k) {
+inline labels::LabelEdit paintEdit(std::vector<cv::Mat>& frames, std::uint64_t seed, std::uint64_t k) {
   std::mt19937_64 rng(seed * 1000003u + k);
   const int frame = static_cast<int>(rng() % kFrames);
   const auto value = static_cast<std::uint16_t>(rng() % 4);  // 0: the eraser
   const int radius = static_cast<int>(rng() % 4);
   const cv::Point a(static_cast<int>(rng() % kGridW), static_cast<int>(rng() % kGridH));
   const cv::Point b(a.x + static_cast<int>(rng() % 9) - 4, a.y + static_cast<int>(rng() % 9) - 4);
-  LabelEdit e = paintStroke(frames[static_cast<std::size_t>(frame)], {a, b}, radius, value);
+  labels::LabelEdit e = labels::paintStroke(frames[static_cast<std::size_t>(frame)], {a, b}, radius, value);
   e.frame = frame;
   return e;
 }
@@ -53,8 +53,8 @@ inline forest::PixelModel modelNumber(std::uint64_t i) {
   forest::PixelModel m;
   m.spec = features::presetSpec("texture-depth-0.1");
   m.forestSettings.maxDepth = 4;
-  m.classes.add(ClassInfo{1, "background", {}});
-  m.classes.add(ClassInfo{2, "cup", {}});
+  m.classes.add(labels::ClassInfo{1, "background", {}});
+  m.classes.add(labels::ClassInfo{2, "cup", {}});
   features::NodeFunction texL;
   texL.kind = features::FeatureKind::Texture, texL.channel = 0, texL.fn = features::Function::Value, texL.p[0] = 0.05f;
   features::NodeFunction shapeI1;
@@ -77,8 +77,8 @@ inline forest::PixelModel modelNumber(std::uint64_t i) {
 }
 
 /// The import of the test's image folder: 16-bit depth PNGs in millimetres, intrinsics given.
-inline ImportOptions importOptions(std::uint64_t i) {
-  ImportOptions o;
+inline importers::ImportOptions importOptions(std::uint64_t i) {
+  importers::ImportOptions o;
   o.format = "images";
   o.depthScale = 0.001;
   o.intrinsics = Intrinsics{120, 120, 79.5, 59.5};

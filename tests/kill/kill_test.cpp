@@ -128,12 +128,12 @@ int pixelsDiffering(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b
 
 TEST(LabelJournalKill, HundredKillsWhilePaintingLoseNoFinishedEdit) {
   test::TempDir dir;
-  Project p;
+  project::Project p;
   p.folder = dir.str("project");
   p.name = "kill";
   p.recordings = {{killtest::kRecording, "recordings/r1"}};
-  p.classes = classesFromNames({"background", "cup", "book"});
-  saveProject(p);
+  p.classes = project::classesFromNames({"background", "cup", "book"});
+  project::saveProject(p);
   const std::uint64_t seed = 21;
   std::mt19937 moments(2112);  // the kill moments: the same every run
   // Most kills within the first 0.4 s of painting, one in five after 1-1.6 s (edits older than
@@ -152,22 +152,22 @@ TEST(LabelJournalKill, HundredKillsWhilePaintingLoseNoFinishedEdit) {
     std::vector<std::int64_t> times;
     const std::vector<std::int64_t> said = numbersSaid(run, 'E', &times);
     for (std::size_t i = 0; i < said.size(); ++i) ASSERT_EQ(said[i], static_cast<std::int64_t>(done + 1 + i));
-    for (std::int64_t t : times) (run.killMs - t < LabelJournal::kSyncIntervalMs ? lastSecondEdits : olderEdits) += 1;
+    for (std::int64_t t : times) (run.killMs - t < labels::LabelJournal::kSyncIntervalMs ? lastSecondEdits : olderEdits) += 1;
 
     // What the workbench does on opening the project.
-    Project opened;
-    ASSERT_NO_THROW(opened = loadProject(p.folder)) << "round " << round << ": project.json does not parse";
-    LabelRecovery r;
-    ASSERT_NO_THROW(r = recoverLabelJournal(opened)) << "round " << round;
+    project::Project opened;
+    ASSERT_NO_THROW(opened = project::loadProject(p.folder)) << "round " << round << ": project.json does not parse";
+    project::LabelRecovery r;
+    ASSERT_NO_THROW(r = project::recoverLabelJournal(opened)) << "round " << round;
     EXPECT_TRUE(r.keptAside.empty()) << "round " << round << ": " << r.problem;
     EXPECT_TRUE(r.skipped.empty()) << "round " << round;
-    tornTails += r.end == JournalEnd::TornTail;
+    tornTails += r.end == labels::JournalEnd::TornTail;
     recoveries += r.recovered();
     recoveredEdits += r.edits;
     std::vector<cv::Mat> onDisk;
     for (int f = 0; f < killtest::kFrames; ++f) {
       cv::Mat l;
-      ASSERT_NO_THROW(l = loadLabels(opened, killtest::kRecording, f, killtest::kGridW, killtest::kGridH))
+      ASSERT_NO_THROW(l = project::loadLabels(opened, killtest::kRecording, f, killtest::kGridW, killtest::kGridH))
           << "round " << round << ": the label file of frame " << f << " does not decode";
       onDisk.push_back(l);
     }
@@ -268,10 +268,10 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
     cv::randu(d, cv::Scalar(600), cv::Scalar(2500));
     char name[32];
     std::snprintf(name, sizeof name, "%04d.png", i);
-    writeImageAtomic((source / "depth" / name).string(), d);
+    io::writeImageAtomic((source / "depth" / name).string(), d);
   }
   const std::string dest = dir.str("recordings/imported");
-  importRecording(planImport(source.string(), killtest::importOptions(0)), dest, true);
+  importers::importRecording(importers::planImport(source.string(), killtest::importOptions(0)), dest, true);
   std::mt19937 moments(2115);
   std::uniform_int_distribution<int> delay(5, 250);
   long long last = 0;
@@ -283,7 +283,7 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
     const long long finished = said.empty() ? last : said.back();
     ASSERT_TRUE(fs::exists(fs::path(dest) / "recording.json")) << "round " << round << ": no recording where import " << finished << " was";
     try {
-      const RecordingReader r(dest);
+      const io::RecordingReader r(dest);
       const long long n = killtest::trailingNumber(r.info().name);
       ASSERT_TRUE(n == finished || n == finished + 1) << "round " << round << ": import " << n << " after import " << finished << " finished";
       ASSERT_EQ(r.frameCount(), 12);

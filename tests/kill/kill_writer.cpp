@@ -109,7 +109,7 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
   // Through the project session the workbench uses: its label store journals every edit, writes
   // the label files behind the painting and cuts the journal back once they hold it.
   ThreadWriter writer;
-  session::ProjectSession session(loadProject(folder), writer);
+  session::ProjectSession session(tof::project::loadProject(folder), writer);
   project::LabelStore& store = session.labels();
   store.onWriteFailed([](const project::LabelStore::Key&, const std::exception_ptr& e) { std::rethrow_exception(e); });
   const project::LabelStore::JournalOpening opened = store.openJournal();  // the test recovered it already: nothing to apply
@@ -121,7 +121,7 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
   say("ready");
   std::set<int> dirty;
   for (std::uint64_t k = first + 1;; ++k) {
-    const LabelEdit e = killtest::paintEdit(frames, seed, k);
+    const tof::labels::LabelEdit e = killtest::paintEdit(frames, seed, k);
     if (const std::exception_ptr problem = store.journal(killtest::kRecording, e, false, grid)) std::rethrow_exception(problem);
     say("E " + std::to_string(k) + " " + std::to_string(nowMs()));
     dirty.insert(e.frame);
@@ -129,7 +129,7 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
       for (auto it = dirty.begin(); it != dirty.end(); ++it)
         store.write(killtest::kRecording, *it, frames[static_cast<std::size_t>(*it)], std::next(it) == dirty.end());
       dirty.clear();
-      if (k % 64 == 0) store.writeAll([p = session.project()] { saveProject(p); }, nullptr);
+      if (k % 64 == 0) store.writeAll([p = session.project()] { tof::project::saveProject(p); }, nullptr);
     }
     writer.runDone();
     std::this_thread::sleep_for(std::chrono::microseconds(700));  // the mouse's rhythm, about 1000 events a second
@@ -155,7 +155,7 @@ int models(const std::string& path, std::uint64_t first) {
 int imports(const std::string& source, const std::string& dest, std::uint64_t first) {
   say("ready");
   for (std::uint64_t i = first + 1;; ++i) {
-    importRecording(planImport(source, killtest::importOptions(i)), dest, true);
+    tof::importers::importRecording(tof::importers::planImport(source, killtest::importOptions(i)), dest, true);
     say("W " + std::to_string(i));
   }
 }

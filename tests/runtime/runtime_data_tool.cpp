@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "frame" && argc == 5) {
-      const tof::RecordingReader reader(argv[2]);
-      const tof::Frame f = reader.readFrame(std::stoi(argv[3]));
+      const tof::io::RecordingReader reader(argv[2]);
+      const tof::io::Frame f = reader.readFrame(std::stoi(argv[3]));
       const std::string dir = argv[4];
       writeNpy(dir + "/depth.npy", f.depth);
       if (!f.amplitude.empty()) writeNpy(dir + "/amplitude.npy", f.amplitude);
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     }
     if (mode == "labels" && argc == 4) {
       cv::Mat labels;
-      tof::readIndexedPng(argv[2]).indices.convertTo(labels, CV_16U);
+      tof::io::readIndexedPng(argv[2]).indices.convertTo(labels, CV_16U);
       writeNpy(argv[3], labels);
       return 0;
     }

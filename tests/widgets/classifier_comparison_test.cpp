@@ -173,7 +173,7 @@ class ClassifierComparisonTest : public QObject {
     QTest::mouseClick(w.findChild<QPushButton*>("comparisonReliabilityRun"), Qt::LeftButton);
     QVERIFY(finished.wait(60000));
     QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
-    const ob::FeatureReliability core = ob::featureReliability(m.classifier, tof::RecordingReader(views_.toStdString()), {});
+    const ob::FeatureReliability core = ob::featureReliability(m.classifier, tof::io::RecordingReader(views_.toStdString()), {});
     QVERIFY(w.reliability());
     QCOMPARE(w.reliability()->predictions, core.predictions);
     QVERIFY(core.predictions >= 28);
@@ -220,7 +220,7 @@ class ClassifierComparisonTest : public QObject {
     const auto kinds = ob::parseDescriptorSets("SH=hu,shape").front().kinds;
     const ob::ObjectClassifier knn =
         ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, kinds, {}, nullptr, w.crossvalSettings().seed), w.crossvalSettings().knn);
-    const ob::FeatureReliability core = ob::featureReliability(knn, tof::RecordingReader(views_.toStdString()), {});
+    const ob::FeatureReliability core = ob::featureReliability(knn, tof::io::RecordingReader(views_.toStdString()), {});
     QVERIFY(w.reliability());
     QCOMPARE(w.reliability()->kinds, kinds);
     QCOMPARE(w.reliability()->predictions, core.predictions);

@@ -15,8 +15,8 @@ using tof::widgets::EvaluationPanel;
 
 namespace {
 
-tof::ClassTable classes() {
-  tof::ClassTable t;
+tof::labels::ClassTable classes() {
+  tof::labels::ClassTable t;
   t.add("background", {40, 40, 40});
   t.add("cup", {230, 160, 30});
   return t;
@@ -91,7 +91,7 @@ class EvaluationPanelTest : public QObject {
   }
 
   void aClassWithoutTruthShowsADash() {
-    tof::ClassTable t = classes();
+    tof::labels::ClassTable t = classes();
     t.add("apple", {40, 200, 60});
     ConfusionMatrix m(t);
     m.add(0, 0, 10);

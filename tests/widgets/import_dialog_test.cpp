@@ -118,7 +118,7 @@ class ImportDialogTest : public QObject {
     QVERIFY(finished.wait(20000));
     QCOMPARE(finished[0][0].toBool(), true);
     QCOMPARE(d.importedFolder(), dir.filePath("imported"));
-    const tof::RecordingReader reader(dir.filePath("imported").toStdString());
+    const tof::io::RecordingReader reader(dir.filePath("imported").toStdString());
     QCOMPARE(reader.frameCount(), 3);
     QCOMPARE(reader.rig().tof.width(), 64);
     QCOMPARE(reader.rig().tof.height(), 48);

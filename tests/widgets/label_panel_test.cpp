@@ -27,7 +27,7 @@ class LabelPanelTest : public QObject {
  private Q_SLOTS:
   void classRowsAreNumberedAndChosenByRow() {
     LabelPanel p;
-    p.setClasses(tof::seedClasses());
+    p.setClasses(tof::labels::seedClasses());
     auto* list = child<QListWidget>(p, "classList");
     QCOMPARE(list->count(), 8);
     QCOMPARE(list->item(0)->text(), QString("1  background"));
@@ -40,23 +40,23 @@ class LabelPanelTest : public QObject {
     p.chooseClassRow(42);  // no such row: nothing changes
     QCOMPARE(p.currentClass(), std::uint16_t{3});
     // A new table keeps the chosen class where it still exists.
-    tof::ClassTable fewer = tof::seedClasses(3);
+    tof::labels::ClassTable fewer = tof::labels::seedClasses(3);
     p.setClasses(fewer);
     QCOMPARE(list->count(), 4);
     QCOMPARE(p.currentClass(), std::uint16_t{3});
-    p.setClasses(tof::ClassTable{});
+    p.setClasses(tof::labels::ClassTable{});
     QCOMPARE(p.currentClass(), std::uint16_t{0});
   }
 
   void untickingAClassHidesIt() {
     LabelPanel p;
-    p.setClasses(tof::seedClasses());
+    p.setClasses(tof::labels::seedClasses());
     auto* list = child<QListWidget>(p, "classList");
     QSignalSpy display(&p, &LabelPanel::displayChanged);
     list->item(1)->setCheckState(Qt::Unchecked);
     QCOMPARE(p.hiddenClasses(), (std::set<std::uint16_t>{2}));
     QCOMPARE(display.count(), 1);
-    p.setClasses(tof::seedClasses());  // rebuilt: still hidden, and no change announced
+    p.setClasses(tof::labels::seedClasses());  // rebuilt: still hidden, and no change announced
     QCOMPARE(list->item(1)->checkState(), Qt::Unchecked);
     QCOMPARE(display.count(), 1);
     p.setClassVisible(2, true);
@@ -66,7 +66,7 @@ class LabelPanelTest : public QObject {
 
   void upAndDownAskToMoveTheChosenClass() {
     LabelPanel p;
-    p.setClasses(tof::seedClasses());
+    p.setClasses(tof::labels::seedClasses());
     QSignalSpy moved(&p, &LabelPanel::moveClassRequested);
     p.chooseClassRow(2);
     child<QPushButton>(p, "classUp")->click();
@@ -203,7 +203,7 @@ class LabelPanelTest : public QObject {
 
   void withoutAProjectPaintingIsOffAndAProjectIsOffered() {
     LabelPanel p;
-    p.setClasses(tof::seedClasses());
+    p.setClasses(tof::labels::seedClasses());
     p.setEnabledForPainting(false, "Open a project to paint", true, true);
     auto* create = child<QPushButton>(p, "createProjectForRecording");
     QVERIFY(create->isVisibleTo(&p));

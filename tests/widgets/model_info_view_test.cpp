@@ -61,13 +61,13 @@ const fo::PixelModel& trainedModel() {
     std::vector<tof::features::FrameFeatures> frames;
     std::vector<cv::Mat> labels;
     for (int i = 0; i < 2; ++i) {
-      const tof::Frame f = tof::synth::renderFrame(renderer, s, i);
-      frames.push_back(tof::features::prepareFrame(f, rig, spec, tof::PreprocessSettings{}));
+      const tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
+      frames.push_back(tof::features::prepareFrame(f, rig, spec, tof::preprocess::PreprocessSettings{}));
       labels.push_back(f.groundTruth);
     }
     fo::ForestSettings fs;
     fs.candidateFeatures = 200;
-    return fo::trainPixelModel(frames, labels, tof::synth::tabletopClasses(), spec, tof::PreprocessSettings{}, fs);
+    return fo::trainPixelModel(frames, labels, tof::synth::tabletopClasses(), spec, tof::preprocess::PreprocessSettings{}, fs);
   }();
   return model;
 }

@@ -12,7 +12,7 @@
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/preprocess/preprocess_panel.h"
 
-using tof::PreprocessSettings;
+using tof::preprocess::PreprocessSettings;
 using tof::widgets::PreprocessPanel;
 
 using tof::widgets::test::child;
@@ -84,7 +84,7 @@ class PreprocessPanelTest : public QObject {
 
   void resultSaysWhatWasRemoved() {
     PreprocessPanel p;
-    tof::PreprocessResult r;
+    tof::preprocess::PreprocessResult r;
     r.lowAmplitude = 120;
     r.jumpEdges = 45;
     p.setResult(r, 25000);

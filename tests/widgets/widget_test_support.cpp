@@ -16,7 +16,7 @@ SyntheticRecording::SyntheticRecording(int frames) {
   s.seed = 3;
   const std::string folder = dir.filePath("rec").toStdString();
   synth::writeSyntheticRecording(s, folder);
-  reader = std::make_unique<RecordingReader>(folder);
+  reader = std::make_unique<io::RecordingReader>(folder);
 }
 
 void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {

@@ -19,7 +19,7 @@ namespace tof::widgets::test {
 struct SyntheticRecording {
   explicit SyntheticRecording(int frames);
   QTemporaryDir dir;
-  std::unique_ptr<RecordingReader> reader;
+  std::unique_ptr<io::RecordingReader> reader;
 };
 
 /// Sends a mouse event of `type` at widget position `at` (QTest's mouse functions send no moves

@@ -15,7 +15,7 @@ class FrameListModel : public QAbstractListModel {
  public:
   using QAbstractListModel::QAbstractListModel;
 
-  void setRecording(const RecordingReader* r) {
+  void setRecording(const io::RecordingReader* r) {
     beginResetModel();
     reader_ = r;
     endResetModel();
@@ -43,7 +43,7 @@ class FrameListModel : public QAbstractListModel {
   }
 
  private:
-  const RecordingReader* reader_ = nullptr;
+  const io::RecordingReader* reader_ = nullptr;
 };
 
 FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent), model_(new FrameListModel(this)) {
@@ -78,7 +78,7 @@ bool FrameBrowser::isScrubbing() const { return slider_->isSliderDown(); }
 
 int FrameBrowser::frameCount() const { return model_->rowCount(); }
 
-void FrameBrowser::setRecording(const RecordingReader* reader) {
+void FrameBrowser::setRecording(const io::RecordingReader* reader) {
   current_ = -1;
   reader_ = reader;
   details_->clear();

@@ -7,7 +7,7 @@ class QListView;
 class QSlider;
 class QLabel;
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
 }
 
@@ -23,7 +23,7 @@ class FrameBrowser : public QWidget {
   ~FrameBrowser() override;
 
   /// The reader must outlive the browser's use of it (until the next setRecording).
-  void setRecording(const RecordingReader* reader);
+  void setRecording(const io::RecordingReader* reader);
   int currentFrame() const { return current_; }
   /// True while the slider is being dragged.
   bool isScrubbing() const;
@@ -47,7 +47,7 @@ class FrameBrowser : public QWidget {
   QLabel* label_;
   QLabel* details_;  // the current frame's stream timestamps
   int current_ = -1;
-  const RecordingReader* reader_ = nullptr;
+  const io::RecordingReader* reader_ = nullptr;
 };
 
 }  // namespace tof::widgets

@@ -35,7 +35,7 @@ TimelineStrip::~TimelineStrip() {
   pool_->waitForDone();
 }
 
-void TimelineStrip::setRecording(const RecordingReader* reader) {
+void TimelineStrip::setRecording(const io::RecordingReader* reader) {
   pool_->clear();
   pool_->waitForDone();  // no job may read through the old reader after this
   ++*generation_;
@@ -95,7 +95,7 @@ int TimelineStrip::xOf(int frame) const {
 
 void TimelineStrip::requestThumbnails() {
   if (!reader_) return;
-  const RecordingReader* reader = reader_;
+  const io::RecordingReader* reader = reader_;
   const int generation = *generation_;
   // A few frames get slots wider than a frame: their thumbnails keep the frame's shape (they
   // were stretched to the slot, up to 5:1 with 4 frames, every object drawn flat).

@@ -12,7 +12,7 @@
 
 class QThreadPool;
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
 }
 
@@ -26,7 +26,7 @@ class TimelineStrip : public QWidget {
   ~TimelineStrip() override;
 
   /// The reader must outlive the strip's use of it (until the next setRecording).
-  void setRecording(const RecordingReader* reader);
+  void setRecording(const io::RecordingReader* reader);
   void setCurrentFrame(int index);
   bool isScrubbing() const { return scrubbing_; }
   /// Frames whose thumbnails the strip shows at its current width (for tests).
@@ -63,7 +63,7 @@ class TimelineStrip : public QWidget {
   int slotCount() const;
   void requestThumbnails();
 
-  const RecordingReader* reader_ = nullptr;
+  const io::RecordingReader* reader_ = nullptr;
   int frames_ = 0, current_ = -1;
   bool scrubbing_ = false;
   QHash<int, QImage> thumbs_;

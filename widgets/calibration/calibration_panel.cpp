@@ -515,12 +515,12 @@ void CalibrationPanel::showView(int view) {
   try {
     cv::Mat picture;
     if (!images_.empty()) {
-      const cv::Mat img = readImageChecked(images_[static_cast<size_t>(c)][static_cast<size_t>(view)], {0, 0, -1, "calibration"});
+      const cv::Mat img = io::readImageChecked(images_[static_cast<size_t>(c)][static_cast<size_t>(view)], {0, 0, -1, "calibration"});
       picture = img.depth() == CV_16U ? imaging::renderGrey(img, imaging::percentileWindow(img)) : img;
       if (picture.channels() == 1) cv::cvtColor(picture, picture, cv::COLOR_GRAY2BGR);
     } else {
-      if (!reader_) reader_ = std::make_unique<RecordingReader>(recording_.toStdString());  // index read once
-      const Frame f = reader_->readFrame(view);
+      if (!reader_) reader_ = std::make_unique<io::RecordingReader>(recording_.toStdString());  // index read once
+      const io::Frame f = reader_->readFrame(view);
       picture = c == 0 ? imaging::renderGrey(f.amplitude, imaging::percentileWindow(f.amplitude)) : f.colour[static_cast<size_t>(c - 1)];
     }
     QImage img = toQImage(picture).convertToFormat(QImage::Format_RGB32);

@@ -20,8 +20,10 @@ class QProgressBar;
 class QChartView;
 class QStackedBarSeries;
 
-namespace tof {
+namespace tof::io {
 class RecordingReader;
+}
+namespace tof {
 struct Rig;
 }
 
@@ -94,7 +96,7 @@ class CalibrationPanel : public QWidget {
 
   QString recording_;
   std::vector<std::vector<std::string>> images_;  ///< image mode: files per camera
-  std::unique_ptr<RecordingReader> reader_;  ///< for showing views; opened on first use
+  std::unique_ptr<io::RecordingReader> reader_;  ///< for showing views; opened on first use
   QSpinBox* cols_;
   QSpinBox* rows_;
   QDoubleSpinBox* square_;

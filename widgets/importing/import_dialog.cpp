@@ -40,11 +40,11 @@ QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
 
 /// How a 16-bit depth image encodes metres (DepthConvention::describe, translated).
-QString ImportDialog::depthCodingText(const DepthConvention& c) {
+QString ImportDialog::depthCodingText(const importers::DepthConvention& c) {
   switch (c.coding) {
-    case DepthCoding::SunBitRotated: return tr("SUN RGB-D millimetres, bits rotated by 3");
-    case DepthCoding::NyuDisparity: return tr("NYU raw Kinect disparity, metres = 351.3 / (1092.5 - value)");
-    case DepthCoding::Linear: break;
+    case importers::DepthCoding::SunBitRotated: return tr("SUN RGB-D millimetres, bits rotated by 3");
+    case importers::DepthCoding::NyuDisparity: return tr("NYU raw Kinect disparity, metres = 351.3 / (1092.5 - value)");
+    case importers::DepthCoding::Linear: break;
   }
   if (std::abs(c.metresPerUnit - 0.001) < 1e-12) return tr("millimetres");
   if (std::abs(c.metresPerUnit - 0.0002) < 1e-12) return tr("1/5000 m (TUM)");
@@ -55,7 +55,7 @@ QString ImportDialog::depthCodingText(const DepthConvention& c) {
 
 /// The plan for people (describePlan's lines, as tofcli import prints them), in the user's
 /// language: the labels and fixed words here, core's texts through coreText.
-QString ImportDialog::planSummary(const ImportPlan& plan) {
+QString ImportDialog::planSummary(const importers::ImportPlan& plan) {
   QStringList labels, values;
   auto row = [&](const QString& label, const QString& value) {
     labels << label;
@@ -143,7 +143,7 @@ ImportDialog::ImportDialog(const QString& defaultTargetFolder, bool canAddToProj
   format_ = new QComboBox(options);
   format_->setObjectName("importFormat");
   format_->addItem(tr("Detect automatically"), "auto");
-  for (const auto& f : importFormats()) {
+  for (const auto& f : importers::importFormats()) {
     format_->addItem(fromStd(f.id), fromStd(f.id));
     format_->setItemData(format_->count() - 1, fromStd(f.description), Qt::ToolTipRole);
   }
@@ -285,8 +285,8 @@ QString ImportDialog::target() const { return target_->text().trimmed(); }
 bool ImportDialog::addToProject() const { return addToProject_->isVisible() && addToProject_->isChecked(); }
 QString ImportDialog::planText() const { return plan_ ? report_->toPlainText() : QString(); }
 
-ImportOptions ImportDialog::options() const {
-  ImportOptions o;
+importers::ImportOptions ImportDialog::options() const {
+  importers::ImportOptions o;
   o.format = format_->currentData().toString().toStdString();
   o.depthPattern = depthPattern_->text().trimmed().toStdString();
   o.colourPattern = colourPattern_->text().trimmed().toStdString();
@@ -332,20 +332,20 @@ void ImportDialog::inspect() {
   }
   report_->setPlainText(tr("Looking at %1 ...").arg(source()));
   struct Result {
-    std::shared_ptr<ImportPlan> plan;
+    std::shared_ptr<importers::ImportPlan> plan;
     cv::Mat depth, colour;
     int valid = 0;
   };
   auto result = std::make_shared<Result>();
   const QString key = currentKey();
   const std::string src = source().toStdString();
-  const ImportOptions opt = options();
+  const importers::ImportOptions opt = options();
   tasks_->run(
       tr("Inspecting"),
       [result, src, opt](const JobControl&) {
-        result->plan = std::make_shared<ImportPlan>(planImport(src, opt));
-        const Frame f = loadImportedFrame(*result->plan, 0);  // the first frame decodes, or we say why
-        result->valid = countValidDepth(f.depth);
+        result->plan = std::make_shared<importers::ImportPlan>(importers::planImport(src, opt));
+        const io::Frame f = importers::loadImportedFrame(*result->plan, 0);  // the first frame decodes, or we say why
+        result->valid = io::countValidDepth(f.depth);
         result->depth = imaging::renderDepth(f.depth, imaging::percentileWindow(f.depth));
         if (!f.colour.empty()) result->colour = f.colour[0];
       },
@@ -392,7 +392,7 @@ void ImportDialog::startImport() {
   progress_->setRange(0, static_cast<int>(plan->frames.size()));
   progress_->setValue(0);
   tasks_->run(
-      tr("Importing"), [plan, out](const JobControl& job) { importRecording(*plan, out, false, job); },
+      tr("Importing"), [plan, out](const JobControl& job) { importers::importRecording(*plan, out, false, job); },
       [this] {
         imported_ = target();
         progress_->hide();

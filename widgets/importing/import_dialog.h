@@ -14,11 +14,11 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 
-namespace tof {
+namespace tof::importers {
 struct ImportPlan;
 struct ImportOptions;
 struct DepthConvention;
-}  // namespace tof
+}  // namespace tof::importers
 
 namespace tof::widgets {
 
@@ -45,7 +45,7 @@ class ImportDialog : public QDialog {
   QString planText() const;
   bool hasPlan() const { return plan_ != nullptr; }
   /// A plan for people, in the user's language (what the report shows; tofcli prints describePlan).
-  static QString planSummary(const ImportPlan& plan);
+  static QString planSummary(const importers::ImportPlan& plan);
 
  public Q_SLOTS:
   void inspect();
@@ -56,8 +56,8 @@ class ImportDialog : public QDialog {
   void importFinished(bool ok);
 
  private:
-  static QString depthCodingText(const DepthConvention& convention);
-  ImportOptions options() const;
+  static QString depthCodingText(const importers::DepthConvention& convention);
+  importers::ImportOptions options() const;
   void showError(const QString& message);
 
   QLineEdit* source_;
@@ -72,7 +72,7 @@ class ImportDialog : public QDialog {
   QProgressBar* progress_;
   QPushButton *inspectButton_, *importButton_, *cancelButton_;
   TaskRunner* tasks_;
-  std::shared_ptr<const ImportPlan> plan_;
+  std::shared_ptr<const importers::ImportPlan> plan_;
   QString defaultTarget_, imported_;
   QString inspectedKey_;  // source and options the plan was made with: leaving a field unchanged re-inspects nothing
   QString currentKey() const;

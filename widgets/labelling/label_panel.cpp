@@ -80,7 +80,7 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
     if (ok && !name.isEmpty()) Q_EMIT addClassRequested(name);
   });
   connect(rename, &QPushButton::clicked, this, [this] {
-    const ClassInfo* c = table_.find(currentClass());
+    const labels::ClassInfo* c = table_.find(currentClass());
     if (!c) return;
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("Rename Class"), tr("Name:"), QLineEdit::Normal,
@@ -88,17 +88,17 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
     if (ok && !name.isEmpty()) Q_EMIT renameClassRequested(c->id, name);
   });
   connect(colour, &QPushButton::clicked, this, [this] {
-    const ClassInfo* c = table_.find(currentClass());
+    const labels::ClassInfo* c = table_.find(currentClass());
     if (!c) return;
     const QColor chosen = QColorDialog::getColor(QColor(c->colour.r, c->colour.g, c->colour.b), this, tr("Class Colour"));
     if (chosen.isValid()) Q_EMIT recolourClassRequested(c->id, chosen);
   });
   connect(merge, &QPushButton::clicked, this, [this] {
-    const ClassInfo* c = table_.find(currentClass());
+    const labels::ClassInfo* c = table_.find(currentClass());
     if (!c) return;
     QStringList targets{tr("(none: delete the class, its pixels become unlabelled)")};
     std::vector<std::uint16_t> ids{0};
-    for (const ClassInfo& o : table_.classes())
+    for (const labels::ClassInfo& o : table_.classes())
       if (o.id != c->id) targets << QString::fromStdString(o.name), ids.push_back(o.id);
     bool ok = false;
     const QString into = QInputDialog::getItem(this, tr("Merge or Delete Class"),
@@ -342,13 +342,13 @@ LabelPanel::LabelPanel(QWidget* parent) : QWidget(parent) {
   connect(live_, &QCheckBox::toggled, this, &LabelPanel::liveToggled);
 }
 
-void LabelPanel::setClasses(const ClassTable& classes) {
+void LabelPanel::setClasses(const labels::ClassTable& classes) {
   table_ = classes;
   const std::uint16_t keep = currentClass();
   const QSignalBlocker block(classes_);  // rebuilding the list is no visibility change
   classes_->clear();
   int row = 0;
-  for (const ClassInfo& c : classes.classes()) {
+  for (const labels::ClassInfo& c : classes.classes()) {
     QPixmap swatch(14, 14);
     swatch.fill(QColor(c.colour.r, c.colour.g, c.colour.b));
     auto* item = new QListWidgetItem(QIcon(swatch), QString("%1  %2").arg(++row).arg(QString::fromStdString(c.name)), classes_);
@@ -530,7 +530,7 @@ void LabelPanel::setLabelNext(const std::vector<forest::FrameUncertainty>& ranke
     labelNextNote_->setText(tr("Label next: %1 of %2 frames ranked, most uncertain first").arg(ranked.size()).arg(framesInRecording));
 }
 
-void LabelPanel::setHoverPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes) {
+void LabelPanel::setHoverPosterior(const std::vector<float>& probabilities, const std::vector<labels::ClassInfo>& classes) {
   posteriorBars_->setPosterior(probabilities, classes);
 }
 

@@ -34,7 +34,7 @@ class LabelPanel : public QWidget {
  public:
   explicit LabelPanel(QWidget* parent = nullptr);
 
-  void setClasses(const ClassTable& classes);
+  void setClasses(const labels::ClassTable& classes);
   /// The class painted, 0 if none is chosen.
   std::uint16_t currentClass() const;
   /// Classes whose labels and predicted pixels the overlay leaves out (unticked in the list).
@@ -84,7 +84,7 @@ class LabelPanel : public QWidget {
   void setLabelNext(const std::vector<forest::FrameUncertainty>& ranked, int framesInRecording, const QString& note = {});
   QListWidget* labelNextList() const { return labelNext_; }
   /// The posterior under the cursor as bars (empty clears them).
-  void setHoverPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes);
+  void setHoverPosterior(const std::vector<float>& probabilities, const std::vector<labels::ClassInfo>& classes);
   class PosteriorBars* posteriorBars() const { return posteriorBars_; }
   /// "Explain the pixel under the cursor" is ticked: the decision path is wanted.
   bool explainPixel() const;
@@ -121,7 +121,7 @@ class LabelPanel : public QWidget {
   bool training_ = false;
   bool brushChosen_ = false;  // the user set the brush size: suggestBrushFor() leaves it
   QListWidget* classes_ = nullptr;
-  ClassTable table_;
+  labels::ClassTable table_;
   std::set<std::uint16_t> hidden_;
   QButtonGroup* tools_ = nullptr;
   QSpinBox* brush_ = nullptr;

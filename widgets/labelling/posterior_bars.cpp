@@ -13,7 +13,7 @@ PosteriorBars::PosteriorBars(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(2 * kRow);
 }
 
-void PosteriorBars::setPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes) {
+void PosteriorBars::setPosterior(const std::vector<float>& probabilities, const std::vector<labels::ClassInfo>& classes) {
   if (probabilities == p_ && classes.size() == classes_.size()) return;
   p_ = probabilities;
   classes_ = classes;

@@ -14,7 +14,7 @@ class PosteriorBars : public QWidget {
  public:
   explicit PosteriorBars(QWidget* parent = nullptr);
   /// One probability per class, in `classes`' order; empty clears the chart.
-  void setPosterior(const std::vector<float>& probabilities, const std::vector<ClassInfo>& classes);
+  void setPosterior(const std::vector<float>& probabilities, const std::vector<labels::ClassInfo>& classes);
   const std::vector<float>& probabilities() const { return p_; }
   QSize sizeHint() const override;
 
@@ -23,7 +23,7 @@ class PosteriorBars : public QWidget {
 
  private:
   std::vector<float> p_;
-  std::vector<ClassInfo> classes_;
+  std::vector<labels::ClassInfo> classes_;
 };
 
 }  // namespace tof::widgets

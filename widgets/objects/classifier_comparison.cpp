@@ -525,7 +525,7 @@ bool ClassifierComparison::runReliability() {
           return ob::ObjectClassifier::trainKnn(ob::describeObjects(labelled, set.kinds, {}, nullptr, seed, job), knn);
         };
         const ob::ObjectClassifier classifier = modelFile.empty() ? learn() : ob::readObjectModel(modelFile).classifier;
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         *out = std::make_shared<ob::FeatureReliability>(ob::featureReliability(classifier, reader, ob::SegmentationSettings{}, job));
       },
       [this, out, recording, learnt, set](const TaskResult& r) {

@@ -57,7 +57,7 @@ PreprocessPanel::PreprocessPanel(QWidget* parent) : QWidget(parent) {
                                "<span style='color:#ff00ff'>&#9632;</span> no depth"),
                             this);
   form->addRow(legend);
-  setSettings(PreprocessSettings{});
+  setSettings(preprocess::PreprocessSettings{});
   for (QCheckBox* b : {amplitude_, median_, jumpEdges_, show3D_}) connect(b, &QCheckBox::toggled, this, &PreprocessPanel::settingsChanged);
   for (QDoubleSpinBox* b : {minAmplitude_, jumpAngle_}) {
     b->setKeyboardTracking(false);
@@ -66,8 +66,8 @@ PreprocessPanel::PreprocessPanel(QWidget* parent) : QWidget(parent) {
   connect(medianSize_, qOverload<int>(&QComboBox::currentIndexChanged), this, &PreprocessPanel::settingsChanged);
 }
 
-PreprocessSettings PreprocessPanel::settings() const {
-  PreprocessSettings s;
+preprocess::PreprocessSettings PreprocessPanel::settings() const {
+  preprocess::PreprocessSettings s;
   s.amplitudeFilter = amplitude_->isChecked();
   s.minAmplitude = minAmplitude_->value();
   s.medianFilter = median_->isChecked();
@@ -77,7 +77,7 @@ PreprocessSettings PreprocessPanel::settings() const {
   return s;
 }
 
-void PreprocessPanel::setSettings(const PreprocessSettings& s) {
+void PreprocessPanel::setSettings(const preprocess::PreprocessSettings& s) {
   const QSignalBlocker b1(amplitude_), b2(minAmplitude_), b3(median_), b4(medianSize_), b5(jumpEdges_), b6(jumpAngle_);
   amplitude_->setChecked(s.amplitudeFilter);
   minAmplitude_->setValue(s.minAmplitude);
@@ -89,7 +89,7 @@ void PreprocessPanel::setSettings(const PreprocessSettings& s) {
 
 bool PreprocessPanel::showIn3D() const { return show3D_->isChecked(); }
 
-void PreprocessPanel::setResult(const PreprocessResult& r, int validBefore) {
+void PreprocessPanel::setResult(const preprocess::PreprocessResult& r, int validBefore) {
   summary_->setText(tr("Of %1 valid pixels: %2 below the amplitude threshold, %3 jump edges removed.")
                         .arg(validBefore)
                         .arg(r.lowAmplitude)

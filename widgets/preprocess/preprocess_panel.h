@@ -18,12 +18,12 @@ class PreprocessPanel : public QWidget {
  public:
   explicit PreprocessPanel(QWidget* parent = nullptr);
 
-  PreprocessSettings settings() const;
-  void setSettings(const PreprocessSettings& s);
+  preprocess::PreprocessSettings settings() const;
+  void setSettings(const preprocess::PreprocessSettings& s);
   /// Whether the 3D view should show the preprocessed cloud.
   bool showIn3D() const;
   /// Shows what the last run removed.
-  void setResult(const PreprocessResult& r, int validBefore);
+  void setResult(const preprocess::PreprocessResult& r, int validBefore);
 
  Q_SIGNALS:
   void settingsChanged();

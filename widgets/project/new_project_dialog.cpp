@@ -108,16 +108,16 @@ void NewProjectDialog::setClassNames(const QString& names) { classNames_->setTex
 bool NewProjectDialog::addShownRecording() const { return !addShown_->isHidden() && addShown_->isChecked(); }
 QString NewProjectDialog::problem() const { return problem_->text(); }
 
-ClassTable NewProjectDialog::classes() const {
+labels::ClassTable NewProjectDialog::classes() const {
   const QString choice = classChoice_->currentData().toString();
-  if (choice != "names") return classPreset(choice.toStdString());
+  if (choice != "names") return project::classPreset(choice.toStdString());
   std::vector<std::string> names;
   for (const QString& n : classNames_->text().split(',')) names.push_back(n.toStdString());
-  return classesFromNames(names);
+  return project::classesFromNames(names);
 }
 
 void NewProjectDialog::validate() {
-  QString why = QString::fromStdString(whyNoNewProject(folder().toStdString()));
+  QString why = QString::fromStdString(project::whyNoNewProject(folder().toStdString()));
   if (why.isEmpty() && projectName().isEmpty()) why = tr("Give the project a name.");
   if (why.isEmpty()) {
     try {

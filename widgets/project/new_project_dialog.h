@@ -29,7 +29,7 @@ class NewProjectDialog : public QDialog {
   void setClassChoice(const QString& choice);
   void setClassNames(const QString& commaSeparated);
   /// The classes chosen; InvalidArgumentError for a bad list of names (shown by problem()).
-  ClassTable classes() const;
+  labels::ClassTable classes() const;
   /// Add the recording shown to the new project.
   bool addShownRecording() const;
   /// Why OK is disabled ("" when it is not).

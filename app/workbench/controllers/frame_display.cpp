@@ -54,10 +54,10 @@ constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
 /// opacity times the class's, a predicted one at half that, hidden classes not at all. Ids
 /// outside the table are black, as renderLabels draws them. Each id is looked up once (a
 /// 640x480 frame is redrawn on every move of the brush).
-imaging::OverlayLooks labelLooks(const ClassTable& classes, const widgets::LabelPanel& panel) {
+imaging::OverlayLooks labelLooks(const labels::ClassTable& classes, const widgets::LabelPanel& panel) {
   return imaging::OverlayLooks([&classes, &panel, a = panel.labelOpacity()](std::uint16_t id) {
     imaging::OverlayClassLook l;
-    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+    if (const labels::ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
     if (!panel.hiddenClasses().count(id)) {
       const double o = panel.classOpacity(id);
       l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
@@ -68,12 +68,12 @@ imaging::OverlayLooks labelLooks(const ClassTable& classes, const widgets::Label
 
 /// The same looks from a copy of what they depend on, for composing off the GUI thread (the
 /// panel and the class table may change meanwhile).
-imaging::OverlayLooks labelLooksSnapshot(const ClassTable& classes, const widgets::LabelPanel& panel) {
+imaging::OverlayLooks labelLooksSnapshot(const labels::ClassTable& classes, const widgets::LabelPanel& panel) {
   std::map<std::uint16_t, double> opacity;
-  for (const ClassInfo& c : classes.classes()) opacity[c.id] = panel.classOpacity(c.id);
+  for (const labels::ClassInfo& c : classes.classes()) opacity[c.id] = panel.classOpacity(c.id);
   return imaging::OverlayLooks([classes, opacity, hidden = panel.hiddenClasses(), a = panel.labelOpacity()](std::uint16_t id) {
     imaging::OverlayClassLook l;
-    if (const ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+    if (const labels::ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
     if (!hidden.count(id)) {
       const auto it = opacity.find(id);
       const double o = it == opacity.end() ? 1.0 : it->second;  // as LabelPanel::classOpacity
@@ -278,11 +278,11 @@ void FrameDisplay::recomputePreprocessing() {
   preprocessedDepth_.release(), removed_.release(), preprocessedPoints_.release();
   if (!s_.frame) return;
   try {
-    const PreprocessResult r = preprocessDepth(s_.frame->depth, s_.frame->amplitude, s_.recording->rig().tof, preprocess_->settings());
+    const preprocess::PreprocessResult r = preprocess::preprocessDepth(s_.frame->depth, s_.frame->amplitude, s_.recording->rig().tof, preprocess_->settings());
     preprocessedDepth_ = r.depth;
     removed_ = r.removed;
-    preprocessedPoints_ = backProject(r.depth, s_.recording->rig().tof);
-    preprocess_->setResult(r, countValidDepth(s_.frame->depth));
+    preprocessedPoints_ = geometry::backProject(r.depth, s_.recording->rig().tof);
+    preprocess_->setResult(r, io::countValidDepth(s_.frame->depth));
   } catch (const Error& e) {
     Q_EMIT message(tr("Preprocessing: %1").arg(widgets::coreErrorText(e)), 8000);
   }
@@ -397,7 +397,7 @@ const cv::Mat& FrameDisplay::registeredColourNow() {
 
 void FrameDisplay::recordingShown() {
   if (!s_.recording) return;
-  const RecordingInfo& info = s_.recording->info();
+  const io::RecordingInfo& info = s_.recording->info();
   const int cameras = static_cast<int>(s_.recording->rig().colour.size());
   if (cameras != colourCameras_) fillStreamList(cameras);  // one colour stream per camera of the rig
   auto* items = qobject_cast<QStandardItemModel*>(streamBox_->model());
@@ -682,7 +682,7 @@ void FrameDisplay::showOverlaid(const cv::Rect& changed) {
   // Labels and the forest's prediction over any picture on the ToF grid.
   const auto stream = static_cast<Stream>(baseStream_);
   const int colourCamera = paintedColourCamera();
-  const ClassTable& classes = s_.classes();
+  const labels::ClassTable& classes = s_.classes();
   const bool forestMap = isForestMap(stream);
   cv::Mat pred = forestMap || !labelPanel_->showPrediction() ? cv::Mat() : s_.shownPrediction();  // a forest map is the forest's view itself
   if (pred.size() != s_.labels.size()) pred.release();
@@ -827,7 +827,7 @@ void FrameDisplay::onHover(QPoint pixel) {
   if (const double metres = labelPanel_->brushRadiusMetres(); metres > 0 && imageView_->paintMode() &&
                                                                labelPanel_->tool() != widgets::LabelTool::Fill &&
                                                                labelPanel_->tool() != widgets::LabelTool::Polygon) {
-    const int onTof = surfaceBrushPixels(s_.points, tofPixelUnder(pixel), metres);
+    const int onTof = labels::surfaceBrushPixels(s_.points, tofPixelUnder(pixel), metres);
     imageView_->setBrushRadius(std::max(0, static_cast<int>(std::lround(onTof * viewPixelsPerToFPixel()))));
   }
   if (!hooks_.polygonInProgress()) Q_EMIT clearMessage();  // a passing message would hide the readout
@@ -846,7 +846,7 @@ void FrameDisplay::onHover(QPoint pixel) {
       marker = s_.points.at<cv::Vec3f>(t.y, t.x);
       text += tr("  shows ToF pixel (%1, %2) at %3 m").arg(t.x).arg(t.y).arg(marker[2], 0, 'f', 3);
       if (!s_.labels.empty() && s_.labels.size() == s_.points.size())
-        if (const ClassInfo* l = s_.classes().find(s_.labels.at<std::uint16_t>(t.y, t.x)))
+        if (const labels::ClassInfo* l = s_.classes().find(s_.labels.at<std::uint16_t>(t.y, t.x)))
           text += tr("  labelled %1").arg(fromStd(l->name));
     }
     hoverLabel_->setText(text);
@@ -879,14 +879,14 @@ void FrameDisplay::onHover(QPoint pixel) {
     labelPanel_->setHoverPosterior({}, {});
   }
   if (stream == Stream::PreprocessedDepth && !removed_.empty()) {
-    switch (static_cast<Removed>(removed_.at<unsigned char>(pixel.y(), pixel.x()))) {
-      case Removed::LowAmplitude: text += tr("  removed: low amplitude"); break;
-      case Removed::JumpEdge: text += tr("  removed: jump edge"); break;
+    switch (static_cast<preprocess::Removed>(removed_.at<unsigned char>(pixel.y(), pixel.x()))) {
+      case preprocess::Removed::LowAmplitude: text += tr("  removed: low amplitude"); break;
+      case preprocess::Removed::JumpEdge: text += tr("  removed: jump edge"); break;
       default: break;
     }
   }
   if (!s_.frame->groundTruth.empty()) {
-    if (const ClassInfo* c = s_.recording->info().classes.find(s_.frame->groundTruth.at<std::uint16_t>(pixel.y(), pixel.x())))
+    if (const labels::ClassInfo* c = s_.recording->info().classes.find(s_.frame->groundTruth.at<std::uint16_t>(pixel.y(), pixel.x())))
       text += tr("  class %1").arg(fromStd(c->name));
   }
   hoverLabel_->setText(text);

@@ -23,7 +23,7 @@ class QMenu;
 class QSlider;
 class QWidget;
 
-namespace tof {
+namespace tof::io {
 struct Frame;
 }
 
@@ -179,7 +179,7 @@ class FrameDisplay : public QObject {
   // overlay (B, G, R), and as shown.
   cv::Mat basePicture_, composed_;
   int baseStream_ = -1;
-  const Frame* baseFrame_ = nullptr;
+  const io::Frame* baseFrame_ = nullptr;
   QImage shownImage_;
   widgets::LatestJob overlayJob_;  // a big picture's overlay, composed off the GUI thread
   int pictureSerial_ = 0;          // counts the pictures refresh2D made

@@ -97,7 +97,7 @@ LabellingController::LabellingController(WorkbenchState& state, FrameDisplay* di
   connect(display_, &FrameDisplay::paint3DToggled, this, &LabellingController::updatePaintMode);
   connect(labelPanel_, &widgets::LabelPanel::toolChanged, this, &LabellingController::updatePaintMode);
   connect(labelPanel_, &widgets::LabelPanel::addClassRequested, this, [this](const QString& name) {
-    const Rgb c = distinctClassColour(s_.project ? s_.project->classes.size() : 0);  // far from the others' colours
+    const labels::Rgb c = labels::distinctClassColour(s_.project ? s_.project->classes.size() : 0);  // far from the others' colours
     addClass(name, QColor(c.r, c.g, c.b));
   });
   connect(labelPanel_, &widgets::LabelPanel::renameClassRequested, this, &LabellingController::renameClass);
@@ -167,7 +167,7 @@ QString LabellingController::sessionOpened(bool journal) {
                 .arg(errorText(o.recoveryFailed));
     return said.join(' ');  // a new journal would set it aside: it waits for the next open
   }
-  const LabelRecovery& r = o.recovery;
+  const project::LabelRecovery& r = o.recovery;
   if (r.recovered()) {
     QStringList where;
     for (const auto& [id, frames] : r.frames) {
@@ -188,7 +188,7 @@ QString LabellingController::sessionOpened(bool journal) {
   return said.join(' ');
 }
 
-void LabellingController::journal(const LabelEdit& edit, bool undo, cv::Size grid) {
+void LabellingController::journal(const labels::LabelEdit& edit, bool undo, cv::Size grid) {
   if (!s_.session) return;
   // A journal that cannot be written is off from here: painting goes on, each stroke still saved when it ends.
   if (const std::exception_ptr e = s_.session->labels().journal(s_.recordingId(), edit, undo, grid))
@@ -255,8 +255,8 @@ void LabellingController::onPointPicked(QPoint tofPixel, bool first) {
 void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
   if (s_.labels.empty() || !s_.labelsReadable) return;
   const widgets::LabelTool tool = labelPanel_->tool();
-  const std::uint16_t value = tool == widgets::LabelTool::Eraser ? kUnlabelled : labelPanel_->currentClass();
-  if (tool != widgets::LabelTool::Eraser && value == kUnlabelled) {
+  const std::uint16_t value = tool == widgets::LabelTool::Eraser ? labels::kUnlabelled : labelPanel_->currentClass();
+  if (tool != widgets::LabelTool::Eraser && value == labels::kUnlabelled) {
     Q_EMIT message(tr("Choose a class to paint first"), 4000);
     return;
   }
@@ -281,7 +281,7 @@ void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
   }
   if (tool == widgets::LabelTool::Fill) {
     if (!first) return;
-    LabelEdit e = surfaceFill(s_.labels, s_.points, onTofGrid(pixel), labelPanel_->fillToleranceM(), value);
+    labels::LabelEdit e = labels::surfaceFill(s_.labels, s_.points, onTofGrid(pixel), labelPanel_->fillToleranceM(), value);
     e.frame = s_.shownFrame;
     if (e.empty()) {
       Q_EMIT message(tr("Nothing to fill here (no depth, or already this class)"), 4000);
@@ -292,23 +292,23 @@ void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
     return;
   }
   if (first || !stroke_) {
-    stroke_ = std::make_unique<LabelEdit>();
+    stroke_ = std::make_unique<labels::LabelEdit>();
     stroke_->frame = s_.shownFrame;
     strokePath_ = {p};
   }
   const std::vector<cv::Point> segment = {strokePath_.back(), p};
   strokePath_.push_back(p);
   const double metres = labelPanel_->brushRadiusMetres();
-  LabelEdit part;
+  labels::LabelEdit part;
   if (colourCamera < 0) {
-    part = metres > 0 ? paintSurfaceStroke(s_.labels, s_.points, segment, metres, value)
-                      : paintStroke(s_.labels, segment, labelPanel_->brushRadius(), value);
+    part = metres > 0 ? labels::paintSurfaceStroke(s_.labels, s_.points, segment, metres, value)
+                      : labels::paintStroke(s_.labels, segment, labelPanel_->brushRadius(), value);
   } else if (metres > 0) {
     // The ball brush around the points the colour pixels show.
     std::vector<cv::Point> onTof;
     for (const cv::Point& q : segment)
       if (const cv::Point t = onTofGrid(QPoint(q.x, q.y)); t.x >= 0) onTof.push_back(t);
-    if (!onTof.empty()) part = paintSurfaceStroke(s_.labels, s_.points, onTof, metres, value);
+    if (!onTof.empty()) part = labels::paintSurfaceStroke(s_.labels, s_.points, onTof, metres, value);
   } else {
     // The brush drawn on the colour image, at the size it has on the ToF grid.
     const cv::Mat& owners = display_->colourOwners(colourCamera);
@@ -316,7 +316,7 @@ void LabellingController::strokeAt(QPoint pixel, bool first, int colourCamera) {
     const int r = static_cast<int>(std::lround((labelPanel_->brushRadius() + 0.5) * display_->viewPixelsPerToFPixel()));
     cv::line(mask, segment.front(), segment.back(), cv::Scalar(255), 2 * r + 1);
     cv::circle(mask, segment.back(), r, cv::Scalar(255), cv::FILLED);
-    part = labelThroughOwners(s_.labels, owners, mask, value);
+    part = labels::labelThroughOwners(s_.labels, owners, mask, value);
   }
   part.frame = s_.shownFrame;
   journal(part, false, s_.labels.size());  // each piece of the stroke as it is painted
@@ -334,21 +334,21 @@ void LabellingController::closePolygon() {
     return;
   }
   const std::uint16_t value = labelPanel_->currentClass();
-  if (value == kUnlabelled) {
+  if (value == labels::kUnlabelled) {
     Q_EMIT message(tr("Choose a class to paint first"), 4000);
     return;
   }
   std::vector<cv::Point> corners;
   for (const QPoint& c : polygon_) corners.emplace_back(c.x(), c.y());
   cancelPolygon();
-  LabelEdit e;
+  labels::LabelEdit e;
   if (const int camera = display_->paintedColourCamera(); camera >= 0) {
     const cv::Mat& owners = display_->colourOwners(camera);
     cv::Mat shape(owners.size(), CV_16UC1, cv::Scalar(0));
-    fillPolygon(shape, corners, 1);
-    e = labelThroughOwners(s_.labels, owners, shape != 0, value);
+    labels::fillPolygon(shape, corners, 1);
+    e = labels::labelThroughOwners(s_.labels, owners, shape != 0, value);
   } else {
-    e = fillPolygon(s_.labels, corners, value);
+    e = labels::fillPolygon(s_.labels, corners, value);
   }
   e.frame = s_.shownFrame;
   if (e.empty()) {
@@ -367,12 +367,12 @@ void LabellingController::cancelPolygon() {
 
 void LabellingController::onStrokeFinished() {
   if (!stroke_) return;
-  LabelEdit e = std::move(*stroke_);
+  labels::LabelEdit e = std::move(*stroke_);
   stroke_.reset();
   if (!e.empty()) pushEdit(std::move(e));
 }
 
-void LabellingController::pushEdit(LabelEdit edit) {
+void LabellingController::pushEdit(labels::LabelEdit edit) {
   const QString what = labelPanel_->tool() == widgets::LabelTool::Eraser ? tr("Erase %n pixel(s)", "", static_cast<int>(edit.pixels.size()))
                                                                          : tr("Label %n pixel(s)", "", static_cast<int>(edit.pixels.size()));
   const cv::Rect changed = display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect();
@@ -394,10 +394,10 @@ void LabellingController::saveLabelsInBackground(int frame, const cv::Mat& label
   s_.session->labels().write(s_.recordingId(), frame, labels, !stroke_);
 }
 
-void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo) {
+void LabellingController::rewriteLabelsOfAnotherRecording(int recording, const labels::LabelEdit& edit, bool undo) {
   // Read, changed and written on the writing lane, after every write before it: no file is read
   // on the GUI thread, and a recording that is not shown is not opened here.
-  const Project& project = *s_.project;
+  const project::Project& project = *s_.project;
   const std::string id = recording < 0 ? project.removedRecordings[static_cast<size_t>(-1 - recording)].id
                                        : project.recordings[static_cast<size_t>(recording)].id;
   QPointer<LabellingController> self(this);
@@ -415,7 +415,7 @@ void LabellingController::saveFrameLabels() {
   saveLabelsInBackground(s_.shownFrame, s_.labels);
 }
 
-void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, bool undo) {
+void LabellingController::applyLabelEdit(int recording, const labels::LabelEdit& edit, bool undo) {
   if (editsWait()) {  // after the class edit being written (or the project copied): edits stay in their order
     afterClassEdit_.push_back([this, recording, edit, undo] { applyLabelEdit(recording, edit, undo); });
     return;
@@ -427,7 +427,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
   const bool shown = s_.recording && recording == s_.recordingIndex;
   if (shown && edit.frame == s_.shownFrame && !s_.labels.empty()) {
     journal(edit, undo, s_.labels.size());
-    applyEdit(s_.labels, edit, undo);
+    labels::applyEdit(s_.labels, edit, undo);
     saveFrameLabels();
     display_->refreshOverlay(display_->paintedColourCamera() < 0 ? boundsOf(edit.pixels, s_.labels.cols) : cv::Rect());
     if (display_->cloudShowsLabels()) display_->refresh3D();
@@ -436,7 +436,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
       if (shown) {  // another frame of this recording: its cached labels
         cv::Mat l = labelsOf(edit.frame);
         journal(edit, undo, l.size());
-        applyEdit(l, edit, undo);
+        labels::applyEdit(l, edit, undo);
         saveLabelsInBackground(edit.frame, l);
       } else {
         rewriteLabelsOfAnotherRecording(recording, edit, undo);
@@ -452,7 +452,7 @@ void LabellingController::applyLabelEdit(int recording, const LabelEdit& edit, b
   Q_EMIT labelsEdited();
 }
 
-void LabellingController::setClassTable(const ClassTable& classes) {
+void LabellingController::setClassTable(const labels::ClassTable& classes) {
   if (editsWait()) {  // an undo of a table edit after the merge being undone: in their order
     afterClassEdit_.push_back([this, classes] { setClassTable(classes); });
     return;
@@ -467,14 +467,14 @@ void LabellingController::setClassTable(const ClassTable& classes) {
   showClassTable(classes);
 }
 
-void LabellingController::showClassTable(const ClassTable& classes) {
+void LabellingController::showClassTable(const labels::ClassTable& classes) {
   s_.project->classes = classes;
   labelPanel_->setClasses(classes);
   Q_EMIT classTableChanged();
 }
 
-bool LabellingController::changeClasses(const ClassTable& table, const QString& what) {
-  const ClassTable before = s_.project->classes;
+bool LabellingController::changeClasses(const labels::ClassTable& table, const QString& what) {
+  const labels::ClassTable before = s_.project->classes;
   setClassTable(table);
   undo_->push(new widgets::EditCommand(std::make_unique<edit::ClassTableEdit>(*this, before, table, what.toStdString()), what));
   display_->refresh2D(false);
@@ -487,15 +487,15 @@ bool LabellingController::refuseWhileClassEditRuns(const QString& title) {
   return true;
 }
 
-void LabellingController::runClassEdit(const QString& title, std::function<ClassEdit(const Project&, const JobControl&)> edit,
-                                       std::function<void(const ClassEdit&)> done) {
+void LabellingController::runClassEdit(const QString& title, std::function<project::ClassEdit(const project::Project&, const JobControl&)> edit,
+                                       std::function<void(const project::ClassEdit&)> done) {
   // Off the GUI thread, on the writing lane: after every label write posted before it, and
   // before any after it. Painting is off meanwhile; edits and undos wait (afterClassEdit_).
   classEditRunning_ = true;
   Q_EMIT classEditRunningChanged(true);
   updatePaintMode();
   QPointer<LabellingController> self(this);
-  s_.session->runClassEdit(std::move(edit), [self, title, folder = s_.project->folder, done](const ClassEdit& result, std::exception_ptr problem) {
+  s_.session->runClassEdit(std::move(edit), [self, title, folder = s_.project->folder, done](const project::ClassEdit& result, std::exception_ptr problem) {
     if (!self) return;
     self->classEditRunning_ = false;
     Q_EMIT self->classEditRunningChanged(false);
@@ -526,7 +526,7 @@ void LabellingController::holdEdits(bool hold) {
   for (auto& f : queued) f();
 }
 
-void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) {
+void LabellingController::applyToCachedFrames(const project::ClassEdit& edit, bool undo) {
   // The label files are written; the frames in memory follow (the shown frame's s_.labels shares
   // the store's pixels).
   const project::LabelStore::Key shown{s_.recordingId(), s_.shownFrame};
@@ -538,23 +538,23 @@ void LabellingController::applyToCachedFrames(const ClassEdit& edit, bool undo) 
   Q_EMIT labelsEdited();
 }
 
-void LabellingController::applyClassEdit(const ClassEdit& edit, bool undo) {
+void LabellingController::applyClassEdit(const project::ClassEdit& edit, bool undo) {
   if (editsWait()) {
     afterClassEdit_.push_back([this, edit, undo] { applyClassEdit(edit, undo); });
     return;
   }
   if (!s_.project) return;
   runClassEdit(tr("Classes"),
-               [edit, undo](const Project& p, const JobControl& job) {
-                 tof::applyClassEdit(p, edit, undo, job);
+               [edit, undo](const project::Project& p, const JobControl& job) {
+                 tof::project::applyClassEdit(p, edit, undo, job);
                  return edit;
                },
-               [this, undo](const ClassEdit& e) { applyToCachedFrames(e, undo); });
+               [this, undo](const project::ClassEdit& e) { applyToCachedFrames(e, undo); });
 }
 
-bool LabellingController::editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit) {
+bool LabellingController::editClasses(const QString& title, const QString& undoText, const std::function<void(labels::ClassTable&)>& edit) {
   if (!s_.project || refuseWhileClassEditRuns(title)) return false;
-  ClassTable t = s_.project->classes;
+  labels::ClassTable t = s_.project->classes;
   try {
     edit(t);  // on a copy: a refused edit changes nothing
   } catch (const Error& e) {
@@ -565,41 +565,41 @@ bool LabellingController::editClasses(const QString& title, const QString& undoT
 }
 
 namespace {
-Rgb rgbOf(const QColor& c) {
+labels::Rgb rgbOf(const QColor& c) {
   return {static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()), static_cast<std::uint8_t>(c.blue())};
 }
 }  // namespace
 
 bool LabellingController::addClass(const QString& name, const QColor& colour) {
-  return editClasses(tr("Add class"), tr("Add class %1").arg(name), [&](ClassTable& t) { t.add(name.toStdString(), rgbOf(colour)); });
+  return editClasses(tr("Add class"), tr("Add class %1").arg(name), [&](labels::ClassTable& t) { t.add(name.toStdString(), rgbOf(colour)); });
 }
 
 bool LabellingController::renameClass(std::uint16_t id, const QString& name) {
-  return editClasses(tr("Rename class"), tr("Rename class to %1").arg(name), [&](ClassTable& t) { t.rename(id, name.toStdString()); });
+  return editClasses(tr("Rename class"), tr("Rename class to %1").arg(name), [&](labels::ClassTable& t) { t.rename(id, name.toStdString()); });
 }
 
 bool LabellingController::recolourClass(std::uint16_t id, const QColor& colour) {
-  return editClasses(tr("Class colour"), tr("Recolour class"), [&](ClassTable& t) { t.recolour(id, rgbOf(colour)); });
+  return editClasses(tr("Class colour"), tr("Recolour class"), [&](labels::ClassTable& t) { t.recolour(id, rgbOf(colour)); });
 }
 
 bool LabellingController::moveClass(std::uint16_t id, int index) {
   if (index < 0) return false;
-  return editClasses(tr("Move class"), tr("Move class"), [&](ClassTable& t) { t.move(id, static_cast<size_t>(index)); });
+  return editClasses(tr("Move class"), tr("Move class"), [&](labels::ClassTable& t) { t.move(id, static_cast<size_t>(index)); });
 }
 
 bool LabellingController::mergeClass(std::uint16_t from, std::uint16_t into) {
   if (!s_.project || refuseWhileClassEditRuns(tr("Merge classes"))) return false;
-  const ClassInfo* source = s_.project->classes.find(from);
-  if (!source || from == into || (into != kUnlabelled && !s_.project->classes.find(into))) {
+  const labels::ClassInfo* source = s_.project->classes.find(from);
+  if (!source || from == into || (into != labels::kUnlabelled && !s_.project->classes.find(into))) {
     Q_EMIT failed(tr("Merge classes"), tr("Choose two different classes of the project."));
     return false;
   }
   const QString name = fromStd(source->name);
-  const QString what = into == kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name);
+  const QString what = into == labels::kUnlabelled ? tr("Delete class %1").arg(name) : tr("Merge class %1").arg(name);
   onStrokeFinished();  // a stroke in progress is written before the files are relabelled
   runClassEdit(tr("Merge classes"),
-               [from, into](const Project& p, const JobControl& job) { return tof::mergeClass(p, from, into, job); },
-               [this, what](const ClassEdit& e) {
+               [from, into](const project::Project& p, const JobControl& job) { return tof::project::mergeClass(p, from, into, job); },
+               [this, what](const project::ClassEdit& e) {
                  applyToCachedFrames(e, false);
                  undo_->push(new widgets::EditCommand(std::make_unique<edit::RelabelEdit>(*this, e, what.toStdString()), what));
                });

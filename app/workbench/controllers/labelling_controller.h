@@ -22,8 +22,10 @@ class QColor;
 class QUndoStack;
 class QWidget;
 
-namespace tof {
+namespace tof::project {
 struct Project;
+}  // namespace tof::project
+namespace tof {
 struct JobControl;
 }  // namespace tof
 
@@ -86,9 +88,9 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   bool hasPaintedLabels(int frame);
 
   /// Applies or reverts a label edit of recording `recording` (the undo stack calls this).
-  void applyLabelEdit(int recording, const LabelEdit& edit, bool undo) override;
+  void applyLabelEdit(int recording, const labels::LabelEdit& edit, bool undo) override;
   /// Makes `classes` the project's table (saved in project.json) and shows it.
-  void setClassTable(const ClassTable& classes) override;
+  void setClassTable(const labels::ClassTable& classes) override;
   bool addClass(const QString& name, const QColor& colour);
   bool renameClass(std::uint16_t id, const QString& name);
   bool recolourClass(std::uint16_t id, const QColor& colour);
@@ -98,7 +100,7 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   /// follows; painting is off and other edits wait meanwhile.
   bool mergeClass(std::uint16_t from, std::uint16_t into);
   /// Undo (`undo`) or redo of a merge: the label files written back in the background.
-  void applyClassEdit(const ClassEdit& edit, bool undo) override;
+  void applyClassEdit(const project::ClassEdit& edit, bool undo) override;
   bool classEditRunning() const { return classEditRunning_; }
   /// While held (the project being copied), painting is off and edits and undos wait; they run,
   /// in their order, on the project open when the hold ends.
@@ -125,26 +127,26 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   /// view's image: the ToF grid, or colour camera `colourCamera`'s image (>= 0).
   void strokeAt(QPoint pixel, bool first, int colourCamera);
   void setPolygonKeys(std::vector<QAction*> keys);
-  void pushEdit(LabelEdit edit);
+  void pushEdit(labels::LabelEdit edit);
   /// Appends `edit` (its undo when `undo`) of frame edit.frame of the recording shown, a
   /// `grid`-sized label image, to the journal; a journal that cannot be written is turned off
   /// with a message, painting goes on.
-  void journal(const LabelEdit& edit, bool undo, cv::Size grid);
+  void journal(const labels::LabelEdit& edit, bool undo, cv::Size grid);
   void saveFrameLabels();
   void saveLabelsInBackground(int frame, const cv::Mat& labels);
   /// A label edit (or its undo) on recording `recording`, not the one shown (< 0: a removed one's).
-  void rewriteLabelsOfAnotherRecording(int recording, const LabelEdit& edit, bool undo);
+  void rewriteLabelsOfAnotherRecording(int recording, const labels::LabelEdit& edit, bool undo);
   /// A table-only edit (add, rename, recolour, move): saved and one undo step.
-  bool changeClasses(const ClassTable& table, const QString& what);
+  bool changeClasses(const labels::ClassTable& table, const QString& what);
   /// Shows `classes` as the project's (already in project.json).
-  void showClassTable(const ClassTable& classes);
+  void showClassTable(const labels::ClassTable& classes);
   bool refuseWhileClassEditRuns(const QString& title);
-  void runClassEdit(const QString& title, std::function<ClassEdit(const Project&, const JobControl&)> edit,
-                    std::function<void(const ClassEdit&)> done);
-  void applyToCachedFrames(const ClassEdit& edit, bool undo);
+  void runClassEdit(const QString& title, std::function<project::ClassEdit(const project::Project&, const JobControl&)> edit,
+                    std::function<void(const project::ClassEdit&)> done);
+  void applyToCachedFrames(const project::ClassEdit& edit, bool undo);
   /// Applies `edit` to a copy of the project's classes and, if it does not throw, makes it one
   /// undoable change; a refused edit is shown under `title` and changes nothing.
-  bool editClasses(const QString& title, const QString& undoText, const std::function<void(ClassTable&)>& edit);
+  bool editClasses(const QString& title, const QString& undoText, const std::function<void(labels::ClassTable&)>& edit);
 
   WorkbenchState& s_;
   FrameDisplay* display_;
@@ -153,7 +155,7 @@ class LabellingController : public QObject, public edit::LabelEditTarget {
   std::function<bool()> labellingOpen_;
   std::unique_ptr<project::LabelWriter> writer_;  // posts to the TaskScheduler's writing lane
   std::vector<cv::Point> strokePath_;
-  std::unique_ptr<LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
+  std::unique_ptr<labels::LabelEdit> stroke_;  // the stroke being painted, one undo step when finished
   QVector<QPoint> polygon_;            // corners of the polygon being drawn (polygon tool)
   std::vector<QAction*> polygonKeys_;
   bool classEditRunning_ = false;

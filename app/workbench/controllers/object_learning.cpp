@@ -164,7 +164,7 @@ void ObjectLearningController::frameRecognised(int index, bool ok) {
   tasks_->run(
       Lane::Learning, tr("Looking for the moving object"),
       [frame, folder, rig, index, out](const JobControl&) {
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         out->region = objects::motionAttention(reader.readFrame(index - 1), *frame, rig);
         if (out->region.found()) out->object = objects::objectFromTruthMask(*frame, rig, out->region.mask, {});
       },
@@ -256,7 +256,7 @@ void ObjectLearningController::retrain() {
   for (const objects::CollectedView& v : views_) classes.insert(v.className);
   // Recordings by id, as the project names them now.
   std::map<std::string, std::string> folders;
-  for (const ProjectRecording& r : s_.project->recordings) folders[r.id] = s_.project->recordingPath(r);
+  for (const project::ProjectRecording& r : s_.project->recordings) folders[r.id] = s_.project->recordingPath(r);
   const std::string project = projectFolder();
   const auto views = views_;
   struct Out {
@@ -270,13 +270,13 @@ void ObjectLearningController::retrain() {
   tasks_->run(
       Lane::Learning, tr("Learning the objects"),
       [project, views, folders, train, out](const JobControl& job) {
-        std::map<std::string, std::unique_ptr<RecordingReader>> readers;
-        auto reader = [&](const std::string& id) -> const RecordingReader& {
+        std::map<std::string, std::unique_ptr<io::RecordingReader>> readers;
+        auto reader = [&](const std::string& id) -> const io::RecordingReader& {
           auto& r = readers[id];
           if (!r) {
             const auto f = folders.find(id);
             if (f == folders.end()) throw FileNotFoundError("recording '" + id + "' (not in the project)");
-            r = std::make_unique<RecordingReader>(f->second);
+            r = std::make_unique<io::RecordingReader>(f->second);
           }
           return *r;
         };

@@ -294,7 +294,7 @@ bool ObjectsController::trackRecording() {
       Lane::Foreground, tr("Tracking objects"),
       [folder, classifier, segmentation, out](const JobControl& job) {
         // A reader of its own: the recording shown may change while this runs.
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         objects::TrackerSettings settings;
         settings.colourCamera = segmentation.colourCamera;
         *out = objects::trackRecording([&reader](int i) { return reader.readFrame(i); }, reader.frameCount(), reader.rig(), classifier,
@@ -352,7 +352,7 @@ bool ObjectsController::exportTracks(const QString& path) {
   }
   try {
     const bool csv = path.endsWith(".csv", Qt::CaseInsensitive);
-    writeFileAtomic(path.toStdString(), csv ? objects::tracksToCsv(*s_.objects.tracks) : objects::tracksToJson(*s_.objects.tracks));
+    serial::writeFileAtomic(path.toStdString(), csv ? objects::tracksToCsv(*s_.objects.tracks) : objects::tracksToJson(*s_.objects.tracks));
     Q_EMIT message(tr("Wrote %1").arg(path), 8000);
     return true;
   } catch (const Error& e) {

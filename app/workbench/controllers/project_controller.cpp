@@ -66,7 +66,7 @@ const char* const kRecentKey = "files/recent";
 QString firstFreeFolder(const QString& base) {
   for (int n = 1; n < 100; ++n) {
     const QString candidate = n == 1 ? base : QString("%1-%2").arg(base).arg(n);
-    if (whyNoNewProject(candidate.toStdString()).empty()) return candidate;
+    if (project::whyNoNewProject(candidate.toStdString()).empty()) return candidate;
   }
   return base;
 }
@@ -123,18 +123,18 @@ bool ProjectController::openPath(const QString& path) {
   QStringList missingIds;
   QString journalNote;  // label edits recovered from the project's journal, or why it is off
   try {
-    if (fs::exists(projectManifestPath(p))) {
-      auto session = std::make_unique<session::ProjectSession>(loadProject(p), labelling_->labelWriter());
-      Project* project = &session->project();
+    if (fs::exists(project::projectManifestPath(p))) {
+      auto session = std::make_unique<session::ProjectSession>(project::loadProject(p), labelling_->labelWriter());
+      project::Project* project = &session->project();
       // One writer of a project: another window (or tofcli) that has it is named, and nothing
       // here changes. Opened again in this window, the lock held stays.
       std::error_code same;
       const bool reopened = lock_ && lock_->held() && fs::equivalent(lock_->folder(), p, same);
-      std::unique_ptr<ProjectLock> lock;
+      std::unique_ptr<project::ProjectLock> lock;
       if (!reopened) {
-        lock = std::make_unique<ProjectLock>(p, "tofworkbench");
-        if (lock->outcome() == ProjectLock::Outcome::InUse) {
-          const ProjectLockHolder& h = lock->holder();
+        lock = std::make_unique<project::ProjectLock>(p, "tofworkbench");
+        if (lock->outcome() == project::ProjectLock::Outcome::InUse) {
+          const project::ProjectLockHolder& h = lock->holder();
           Q_EMIT failed(tr("Cannot open"),
                         h.known() ? tr("%1 is open in another program: %2 (pid %3 on host %4, since %5). Close it there first: "
                                        "two windows writing one project would overwrite each other's labels. Nothing was changed.")
@@ -144,17 +144,17 @@ bool ProjectController::openPath(const QString& path) {
                                   : tr("%1 is open in another program (its lock file %2 does not say which). Close it there "
                                        "first: two windows writing one project would overwrite each other's labels. Nothing "
                                        "was changed.")
-                                        .arg(path, fromStd(projectLockPath(p))));
+                                        .arg(path, fromStd(project::projectLockPath(p))));
           return false;
         }
       }
       // The first recording that opens is shown; one that moved does not keep the project shut.
-      std::unique_ptr<RecordingReader> reader;
+      std::unique_ptr<io::RecordingReader> reader;
       int index = 0;
       QStringList problems;
       std::set<std::string> reported;
       // Every recording whose manifest is not where the project says (moved or deleted).
-      for (const RecordingStatus& st : recordingStatus(*project))
+      for (const project::RecordingStatus& st : project::recordingStatus(*project))
         if (!st.found) {
           missingIds << fromStd(st.id);
           problems << fromStd(st.id + ": " + st.problem);
@@ -173,7 +173,7 @@ bool ProjectController::openPath(const QString& path) {
       missing = problems.join("; ");
       releaseShownRecording();  // a stroke in progress is saved into the project it was painted in
       if (!reopened) lock_ = std::move(lock);
-      s_.projectReadOnly = lock_->outcome() == ProjectLock::Outcome::ReadOnly ? lock_->problem() : std::string();
+      s_.projectReadOnly = lock_->outcome() == project::ProjectLock::Outcome::ReadOnly ? lock_->problem() : std::string();
       // The journal of the project open before (perhaps this one, reopened) is done with first:
       // its checkpoints run on the writing lane, after the writes posted before them.
       if (s_.session) s_.session->labels().closeJournal(s_.projectReadOnly.empty());
@@ -195,7 +195,7 @@ bool ProjectController::openPath(const QString& path) {
       else
         showNoRecording(s_.project->recordings.empty() ? tr("No recording yet: File > Add Recording to Project")
                                                      : tr("None of the project's recordings can be read"));
-    } else if (fs::exists(fs::path(p) / recordingManifestName())) {
+    } else if (fs::exists(fs::path(p) / io::recordingManifestName())) {
       auto reader = openRecordingChecked(p);
       releaseShownRecording();
       s_.project = nullptr;
@@ -256,7 +256,7 @@ int ProjectController::applyRigToProject(const Rig& rig) {
   QStringList skipped;
   for (const auto& f : folders) {
     try {
-      applyRigToRecording(rig, f);
+      io::applyRigToRecording(rig, f);
       ++applied;
     } catch (const Error& e) {
       skipped << widgets::coreErrorText(e);  // another rig's recording: left as it was
@@ -276,8 +276,8 @@ int ProjectController::applyRigToProject(const Rig& rig) {
   return applied;
 }
 
-std::unique_ptr<RecordingReader> ProjectController::openRecordingChecked(const std::string& folder) {
-  auto reader = std::make_unique<RecordingReader>(folder);
+std::unique_ptr<io::RecordingReader> ProjectController::openRecordingChecked(const std::string& folder) {
+  auto reader = std::make_unique<io::RecordingReader>(folder);
   if (reader->frameCount() == 0) throw BadInputError(folder, "the recording has no frames");
   (void)reader->readFrame(0);  // fail here, before anything on screen changes
   return reader;
@@ -295,12 +295,12 @@ void ProjectController::releaseShownRecording() {
   s_.recording.reset();
 }
 
-void ProjectController::showRecording(std::unique_ptr<RecordingReader> reader) {
+void ProjectController::showRecording(std::unique_ptr<io::RecordingReader> reader) {
   releaseShownRecording();
   s_.recording = std::move(reader);
-  s_.frameCache = std::make_unique<FrameCache>(*s_.recording, frameCacheBudget(memoryLimitBytes_, residentBytes()));
+  s_.frameCache = std::make_unique<io::FrameCache>(*s_.recording, memory::frameCacheBudget(memoryLimitBytes_, memory::residentBytes()));
   QPointer<ProjectController> self(this);
-  const RecordingReader* shownReader = s_.recording.get();
+  const io::RecordingReader* shownReader = s_.recording.get();
   s_.frameCache->setReadyCallback([self, shownReader](int index, bool) {
     // On the loader's thread: show it on the GUI thread, if still wanted.
     QMetaObject::invokeMethod(
@@ -333,7 +333,7 @@ void ProjectController::checkDepthRange() {
   auto warning = std::make_shared<std::string>();
   tasks_->run(
       widgets::TaskScheduler::Lane::Checks, tr("Checking the recording's depth"),
-      [folder, warning](const JobControl&) { *warning = depthRangeWarning(RecordingReader(folder)); },
+      [folder, warning](const JobControl&) { *warning = io::depthRangeWarning(io::RecordingReader(folder)); },
       [this, folder, warning](const widgets::TaskResult& r) {
         if (checkPending_) {
           checkDepthRange();
@@ -376,8 +376,8 @@ void ProjectController::setMemoryLimitMiB(int mib) {
   QSettings("ToFWorkbench", "tofworkbench").setValue("frames/memoryLimitMiB", mib);
   if (s_.frameCache) {
     // What the process holds besides the cached frames is the baseline.
-    const std::size_t cached = s_.frameCache->stats().residentBytes, now = residentBytes();
-    s_.frameCache->setLimitBytes(frameCacheBudget(memoryLimitBytes_, now > cached ? now - cached : 0));
+    const std::size_t cached = s_.frameCache->stats().residentBytes, now = memory::residentBytes();
+    s_.frameCache->setLimitBytes(memory::frameCacheBudget(memoryLimitBytes_, now > cached ? now - cached : 0));
   }
   Q_EMIT message(tr("Frames kept in memory: up to %1 MiB in all").arg(mib), 5000);
 }
@@ -386,7 +386,7 @@ void ProjectController::showFrame(int index) {
   if (!s_.recording || !s_.frameCache) return;
   labelling_->onStrokeFinished();  // PageDown during a drag: the stroke so far stays with its own frame
   labelling_->cancelPolygon();     // its corners belong to the frame they were clicked on
-  std::shared_ptr<const Frame> next;
+  std::shared_ptr<const io::Frame> next;
   const bool scrubbing = browser_->isScrubbing() || timeline_->isScrubbing() || framePixelBytes(s_.recording->rig()) > kWaitedForFrameBytes;
   try {
     // While scrubbing (and for big frames always), never wait for the disk: show what is
@@ -408,12 +408,12 @@ void ProjectController::showFrame(int index) {
   s_.frame = std::move(next);
   s_.shownFrame = index;
   timeline_->setCurrentFrame(index);
-  s_.points = backProject(s_.frame->depth, s_.recording->rig().tof);
+  s_.points = geometry::backProject(s_.frame->depth, s_.recording->rig().tof);
   display_->frameShown();  // its colour registered, its preprocessing
   frameLabel_->setText(tr("Frame %1 / %2   valid depth %3 %")
                            .arg(index)
                            .arg(s_.recording->frameCount())
-                           .arg(100.0 * countValidDepth(s_.frame->depth) / static_cast<double>(s_.frame->depth.total()), 0, 'f', 1));
+                           .arg(100.0 * io::countValidDepth(s_.frame->depth) / static_cast<double>(s_.frame->depth.total()), 0, 'f', 1));
   labelling_->frameShown(index);
   labelling_->updatePaintMode();
   display_->refresh2D(display_->autoWindow());
@@ -440,12 +440,12 @@ void ProjectController::openNewProjectDialog() {
   }
 }
 
-bool ProjectController::newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording) {
+bool ProjectController::newProject(const QString& folder, const QString& name, const labels::ClassTable& classes, const QString& recording) {
   try {
     // The recording is checked before the project folder exists: a bad one leaves nothing.
-    if (!recording.isEmpty()) (void)RecordingReader(recording.toStdString());
-    Project p = createProject(folder.toStdString(), name.toStdString(), classes);
-    if (!recording.isEmpty()) addRecording(p, recording.toStdString());
+    if (!recording.isEmpty()) (void)io::RecordingReader(recording.toStdString());
+    project::Project p = project::createProject(folder.toStdString(), name.toStdString(), classes);
+    if (!recording.isEmpty()) project::addRecording(p, recording.toStdString());
   } catch (const Error& e) {
     Q_EMIT failed(tr("New Project"), widgets::coreErrorText(e));
     return false;
@@ -462,15 +462,15 @@ bool ProjectController::createProjectForShownRecording() {
   if (s_.project || !s_.recording) return false;
   const QString shown = fromStd(s_.recording->folder());
   const QString folder = projectFolderBeside(shown);
-  if (!whyNoNewProject(folder.toStdString()).empty()) {
+  if (!project::whyNoNewProject(folder.toStdString()).empty()) {
     // Beside the recording cannot be written (a read-only dataset folder): ask where.
     openNewProjectDialog();
     return s_.project != nullptr;
   }
   // Painting needs at least two classes to train on: the recording's ground truth has them, or
   // the simplest pair.
-  ClassTable classes = s_.recording->info().classes;
-  if (classes.size() < 2) classes = classesFromNames({"background", "object"});
+  labels::ClassTable classes = s_.recording->info().classes;
+  if (classes.size() < 2) classes = project::classesFromNames({"background", "object"});
   return newProject(folder, QFileInfo(shown).fileName(), classes, shown);
 }
 
@@ -487,14 +487,14 @@ bool ProjectController::saveProjectAs(const QString& folder) {
   // meanwhile, then land in the copy, which is the project open from then on.
   labelling_->onStrokeFinished();
   labelling_->holdEdits(true);
-  const Project project = *s_.project;
+  const project::Project project = *s_.project;
   const std::string target = folder.toStdString();
   QPointer<ProjectController> self(this);
   tasks_->afterWrites([self, project, target, folder] {
     if (!self) return;
     self->tasks_->run(
         widgets::TaskScheduler::Lane::Foreground, tr("Saving a copy of the project"),
-        [project, target](const JobControl&) { (void)tof::saveProjectAs(project, target); },
+        [project, target](const JobControl&) { (void)tof::project::saveProjectAs(project, target); },
         [self, folder](const widgets::TaskResult& r) {
           if (!self) return;
           bool ok = r.ok();
@@ -519,7 +519,7 @@ bool ProjectController::addRecordingToProject(const QString& folder) {
     Q_EMIT failed(tr("Add Recording"), tr("No project is open: File > New Project makes one (it can add the recording shown)."));
     return false;
   }
-  if (!fs::exists(fs::path(folder.toStdString()) / recordingManifestName())) {
+  if (!fs::exists(fs::path(folder.toStdString()) / io::recordingManifestName())) {
     // Another format: the import dialog converts it, then adds it.
     openImport(folder);
     return false;
@@ -552,7 +552,7 @@ bool ProjectController::removeShownRecording() {
   undo_->clear();  // its edits belong to a recording that is gone from the project
   refreshRecordingChooser();
   updateProjectActions();
-  const QString said = tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(labelFolder(*s_.project, id)));
+  const QString said = tr("Removed '%1' from the project; its labels stay in %2").arg(fromStd(id), fromStd(project::labelFolder(*s_.project, id)));
   // The recording that took its place, else the ones before it, else the ones after: the first that opens.
   const int n = static_cast<int>(s_.project->recordings.size());
   std::vector<int> order;
@@ -578,7 +578,7 @@ bool ProjectController::removeShownRecording() {
 bool ProjectController::relocateRecording(const QString& id, const QString& folder) {
   if (!s_.project) return false;
   try {
-    tof::relocateRecording(*s_.project, id.toStdString(), folder.toStdString());
+    tof::project::relocateRecording(*s_.project, id.toStdString(), folder.toStdString());
   } catch (const Error& e) {
     Q_EMIT failed(tr("Locate Recording"), widgets::coreErrorText(e));
     return false;
@@ -591,7 +591,7 @@ bool ProjectController::relocateRecording(const QString& id, const QString& fold
 void ProjectController::offerToLocate(const QStringList& ids) {
   if (qApp->property("tof_no_dialogs").toBool()) return;  // nobody to answer (tests, screenshots)
   for (const QString& id : ids) {
-    const ProjectRecording* r = s_.project ? s_.project->findRecording(id.toStdString()) : nullptr;
+    const project::ProjectRecording* r = s_.project ? s_.project->findRecording(id.toStdString()) : nullptr;
     if (!r) continue;
     const QString where = fromStd(s_.project->recordingPath(*r));
     if (QMessageBox::question(window_, tr("Recording Not Found"),

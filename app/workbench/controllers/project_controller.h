@@ -16,10 +16,16 @@ class QMenu;
 class QUndoStack;
 class QWidget;
 
-namespace tof {
+namespace tof::labels {
 class ClassTable;
+}  // namespace tof::labels
+namespace tof::project {
 class ProjectLock;
+}  // namespace tof::project
+namespace tof::io {
 class RecordingReader;
+}  // namespace tof::io
+namespace tof {
 struct Rig;
 }  // namespace tof
 
@@ -70,7 +76,7 @@ class ProjectController : public QObject {
 
   /// File > New Project: the dialog, then newProject().
   void openNewProjectDialog();
-  bool newProject(const QString& folder, const QString& name, const ClassTable& classes, const QString& recording = {});
+  bool newProject(const QString& folder, const QString& name, const labels::ClassTable& classes, const QString& recording = {});
   bool createProjectForShownRecording();
   /// A copy of the project (labels, models, the recordings inside it) in `folder`, made in the
   /// background; it is then the project open. True if the copy started; projectSaved follows.
@@ -108,9 +114,9 @@ class ProjectController : public QObject {
   QString recordingWarning() const { return recordingWarning_; }
 
  private:
-  std::unique_ptr<RecordingReader> openRecordingChecked(const std::string& folder);
+  std::unique_ptr<io::RecordingReader> openRecordingChecked(const std::string& folder);
   void checkDepthRange();
-  void showRecording(std::unique_ptr<RecordingReader> reader);
+  void showRecording(std::unique_ptr<io::RecordingReader> reader);
   /// Lets go of the recording shown: its stroke finished, jobs for it dropped.
   void releaseShownRecording();
   /// Nothing shown: a project without (readable) recordings.
@@ -134,7 +140,7 @@ class ProjectController : public QObject {
   QLabel* frameLabel_;
   QWidget* window_;
   /// The open project's lock (core/project/project_lock.h): one writer of a project at a time.
-  std::unique_ptr<ProjectLock> lock_;
+  std::unique_ptr<project::ProjectLock> lock_;
   QComboBox* recordingBox_ = nullptr;
   QAction* recordingAction_ = nullptr;
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under

@@ -135,8 +135,8 @@ void TrainingController::clearPrediction() { s_.forest.clear(); }
 
 bool TrainingController::modelFitsClasses(const forest::PixelModel& m, QString* why) const {
   if (!s_.project) return false;
-  for (const ClassInfo& c : m.classes.classes()) {
-    const ClassInfo* now = s_.project->classes.find(c.id);
+  for (const labels::ClassInfo& c : m.classes.classes()) {
+    const labels::ClassInfo* now = s_.project->classes.find(c.id);
     if (!now || now->name != c.name) {
       if (why) *why = tr("The forest was trained with class '%1', which has changed; train again.").arg(fromStd(c.name));
       return false;
@@ -183,14 +183,14 @@ void TrainingController::evaluateModels(widgets::EvaluationPanel* panel, int a, 
   tasks_->run(
       Lane::Foreground, tr("Evaluating models"),
       [jobs, folder, frames, results](const JobControl& job) {
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         for (size_t m = 0; m < jobs.size(); ++m) {
           const auto model = jobs[m].model ? jobs[m].model : std::make_shared<const forest::PixelModel>(forest::readPixelModel(jobs[m].file));
           evaluation::ConfusionMatrix cm(model->classes);
           for (size_t k = 0; k < frames.size(); ++k) {
             job.checkCancelled();
             job.report(static_cast<long>(m * frames.size() + k), static_cast<long>(jobs.size() * frames.size()), "evaluating");
-            const Frame f = reader.readFrame(frames[k]);
+            const io::Frame f = reader.readFrame(frames[k]);
             cm.add(f.groundTruth, forest::predictFrame(*model, features::prepareFrame(f, reader.rig(), forest::predictionSpec(*model), model->preprocess, job)).label);
           }
           results->push_back(std::move(cm));
@@ -254,7 +254,7 @@ void TrainingController::explainPixel(QPoint tofPixel) {
   tasks_->run(
       Lane::Explain, tr("Preparing the decision path"),
       [model, folder, frame, out](const JobControl& job) {
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         *out = std::make_shared<const features::FrameFeatures>(
             features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
       },
@@ -392,13 +392,13 @@ void TrainingController::rankFramesForLabelling() {
   auto model = s_.forest.model;
   const std::string folder = s_.recording->folder();
   const int frames = s_.recording->frameCount();
-  const RecordingReader* shown = s_.recording.get();
+  const io::RecordingReader* shown = s_.recording.get();
   auto ranked = std::make_shared<std::vector<forest::FrameUncertainty>>();
   labelPanel_->setLabelNext({}, frames, tr("Label next: ranking the frames..."));
   tasks_->run(
       Lane::Ranking, tr("Ranking frames"),
       [model, folder, ranked](const JobControl& job) {
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         *ranked = forest::rankFramesForLabelling(*model, reader, {}, 200, 16, job);
       },
       [this, ranked, frames, shown, model](const widgets::TaskResult& r) {
@@ -451,7 +451,7 @@ void TrainingController::train() {
   }
   const features::FeatureSpec spec = labelPanel_->featureSpec();
   const forest::ForestSettings settings = labelPanel_->forestSettings();
-  const PreprocessSettings pre = preprocess_->settings();
+  const preprocess::PreprocessSettings pre = preprocess_->settings();
   const std::string folder = s_.recording->folder();
   // The reader, the frames' features and the cache carry over while recording, rig (a calibration
   // applied reopens the recording shown), features and preprocessing stay.
@@ -461,7 +461,7 @@ void TrainingController::train() {
   // The worker has the trainer to itself: the foreground lane runs one job at a time, and
   // trainer_ is replaced or used again only once this job has ended.
   auto trainer = trainer_;
-  const ClassTable classes = s_.project->classes;
+  const labels::ClassTable classes = s_.project->classes;
   const int shown = s_.shownFrame, recordingIndex = s_.recordingIndex;
   forest::LiveTrainingMessages messages;
   // Say what takes the time: a new 640x480 frame's features take a second or more.
@@ -534,7 +534,7 @@ void TrainingController::predictShownFrame() {
   tasks_->run(
       Lane::Foreground, tr("Predicting"),
       [model, out, folder, frame](const JobControl& job) {
-        const RecordingReader reader(folder);
+        const io::RecordingReader reader(folder);
         *out = forest::predictFrame(*model, features::prepareFrame(reader.readFrame(frame), reader.rig(), forest::predictionSpec(*model), model->preprocess, job));
       },
       [this, out, frame, recordingIndex, model](const widgets::TaskResult& r) {

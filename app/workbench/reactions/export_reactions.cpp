@@ -71,7 +71,7 @@ void ExportPredictionsReaction::exportTo(const QString& folder) {
   ctx_.tasks->run(
       Lane::Foreground, tr("Exporting predictions"),
       [model, recording, out, frames](const JobControl& job) {
-        const RecordingReader reader(recording);
+        const io::RecordingReader reader(recording);
         forest::BatchPredictOptions options;
         options.modelName = "workbench model of " + model->provenance.createdUtc;
         *frames = forest::predictRecording(*model, reader, out, options, job).frames;
@@ -95,12 +95,12 @@ void ExportLabelsReaction::exportTo(const QString& folder) {
     return;
   }
   if (refuseWhileBusy()) return;
-  const Project project = *s.project;
+  const project::Project project = *s.project;
   const std::string id = s.recordingId(), out = folder.toStdString();
   const int n = s.recording->frameCount(), w = s.recording->rig().tof.width(), h = s.recording->rig().tof.height();
   auto written = std::make_shared<int>(0);
   auto job = [project, id, out, n, w, h, written](const JobControl& control) {
-    *written = exportLabelImages(project, id, n, w, h, out, false, control);
+    *written = project::exportLabelImages(project, id, n, w, h, out, false, control);
   };
   auto ended = [this, folder, written](const widgets::TaskResult& r) {
     report(tr("Export labels"), r, tr("Wrote the labels of %n frame(s) to %1", nullptr, *written).arg(folder));

@@ -131,7 +131,7 @@ bool ExportObjectCropsReaction::exportTo(const QString& folder) {
   ctx_.tasks->run(
       Lane::Foreground, tr("Exporting object crops"),
       [recording, out, options, classifier, summary](const JobControl& job) {
-        const RecordingReader reader(recording);
+        const io::RecordingReader reader(recording);
         ob::CropsExportOptions o = options;
         o.classifier = classifier.get();
         *summary = ob::exportObjectCrops(reader, out, o, job);

@@ -6,10 +6,10 @@
 
 #include "core/forest/forest.h"
 
-namespace tof::detail {
+namespace tof::forest::detail {
 
 nlohmann::json treeToJson(const forest::Tree& t);
 /// BadInputError naming `path` where the arrays are missing or differ in length.
 forest::Tree treeFromJson(const nlohmann::json& j, const std::string& path);
 
-}  // namespace tof::detail
+}  // namespace tof::forest::detail

@@ -6,7 +6,7 @@
 // dlopen on the first call. Inputs are checked by the callers in core; the module only computes.
 #include <opencv2/core/mat.hpp>
 
-namespace tof::detail {
+namespace tof::geometry::detail {
 
 /// PCL's organized segmentation pipeline, as its organized_segmentation_demo runs it.
 struct PclOrganizedParams {
@@ -43,7 +43,7 @@ struct PclPeers {
 /// The module's table, loaded on first use. Throws tof::Error saying where it looked.
 const PclPeers& pclPeers();
 
-}  // namespace tof::detail
+}  // namespace tof::geometry::detail
 
 /// The module's one exported symbol.
-extern "C" const tof::detail::PclPeers* tof_pcl_peers_v1();
+extern "C" const tof::geometry::detail::PclPeers* tof_pcl_peers_v1();

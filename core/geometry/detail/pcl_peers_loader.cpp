@@ -10,7 +10,7 @@
 #include "core/error/errors.h"
 #include "core/geometry/detail/pcl_peers.h"
 
-namespace tof::detail {
+namespace tof::geometry::detail {
 namespace {
 
 constexpr const char* kModule = "libtof_pcl_peers.so";
@@ -73,4 +73,4 @@ const PclPeers& pclPeers() {
   return *peers;
 }
 
-}  // namespace tof::detail
+}  // namespace tof::geometry::detail

@@ -138,7 +138,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void organizedSegmentation(const cv::Mat& points, const tof::detail::PclOrganizedParams& prm, tof::detail::PclOrganizedOutput& out) {
+void organizedSegmentation(const cv::Mat& points, const tof::geometry::detail::PclOrganizedParams& prm, tof::geometry::detail::PclOrganizedOutput& out) {
   const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = organizedCloud(points);
   auto t0 = std::chrono::steady_clock::now();
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
@@ -200,9 +200,9 @@ void organizedSegmentation(const cv::Mat& points, const tof::detail::PclOrganize
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const tof::detail::PclPeers* tof_pcl_peers_v1() {
-  static const tof::detail::PclPeers peers = [] {
-    tof::detail::PclPeers p;
+extern "C" __attribute__((visibility("default"))) const tof::geometry::detail::PclPeers* tof_pcl_peers_v1() {
+  static const tof::geometry::detail::PclPeers peers = [] {
+    tof::geometry::detail::PclPeers p;
     p.fpfh = fpfh;
     p.normals = normals;
     p.sacPlane = sacPlane;

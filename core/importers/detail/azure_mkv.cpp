@@ -273,8 +273,8 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
     } else if (s == mkv.colour() && t == capture.colourNs && !haveColour) {
       if (layout.colourCodec == "MJPEG") {
         try {  // as cv::imdecode(IMREAD_COLOR): three channels, EXIF orientation applied
-          out.colour = codecs::decodeJpeg(pkt.p->data, static_cast<size_t>(pkt.p->size), true);
-        } catch (const codecs::CodecError& e) {
+          out.colour = io::codecs::decodeJpeg(pkt.p->data, static_cast<size_t>(pkt.p->size), true);
+        } catch (const io::codecs::CodecError& e) {
           throw BadInputError(path, "the colour image at " + seconds(t) + " is not a readable JPEG (" + e.what() + ")");
         }
       } else {

@@ -62,7 +62,7 @@ bool hasFiles(const std::string& folder, const std::string& pattern) { return !m
 bool fileContains(const std::string& path, const std::string& text) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (8u << 20)) return false;
-  return readFileBytes(path).find(text) != std::string::npos;
+  return serial::readFileBytes(path).find(text) != std::string::npos;
 }
 
 std::string extensionOf(const std::string& path) {
@@ -74,7 +74,7 @@ std::string extensionOf(const std::string& path) {
 std::vector<std::string> sortedKeys(const std::map<std::string, std::string>& files) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : files) keys.push_back(k);
-  std::sort(keys.begin(), keys.end(), naturalLess);
+  std::sort(keys.begin(), keys.end(), serial::naturalLess);
   return keys;
 }
 

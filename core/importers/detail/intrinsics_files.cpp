@@ -42,7 +42,7 @@ const AzureMode* findMode(int w, int h, bool depth) {
 }
 
 CameraModel azureCamera(const nlohmann::json& cam, int w, int h, bool depth, const std::string& path) {
-  const auto& p = detail::field(detail::field(cam, "Intrinsics", path), "ModelParameters", path);
+  const auto& p = serial::field(serial::field(cam, "Intrinsics", path), "ModelParameters", path);
   if (!p.is_array() || p.size() < 14) throw BadInputError(path, "Azure Kinect camera has fewer than 14 model parameters");
   std::vector<double> v;
   for (const auto& x : p) v.push_back(x.get<double>());
@@ -53,7 +53,7 @@ CameraModel azureCamera(const nlohmann::json& cam, int w, int h, bool depth, con
 }
 
 IntrinsicsFile readAzure(const nlohmann::json& j, const std::string& path, int dw, int dh, int cw, int ch) {
-  const auto& cams = detail::field(detail::field(j, "CalibrationInformation", path), "Cameras", path);
+  const auto& cams = serial::field(serial::field(j, "CalibrationInformation", path), "Cameras", path);
   const nlohmann::json *depthCam = nullptr, *colourCam = nullptr;
   for (const auto& c : cams) {
     const std::string purpose = c.value("Purpose", std::string());
@@ -75,9 +75,9 @@ IntrinsicsFile readAzure(const nlohmann::json& j, const std::string& path, int d
     c.camera = azureCamera(*colourCam, cw, ch, false, path);
     // The colour camera's Rt maps depth-camera points into the colour camera (metres):
     // x_colour = R x_depth + t. Checked on the pyk4a frame: depth edges fall on colour edges.
-    const auto& rt = detail::field(*colourCam, "Rt", path);
-    const auto& R = detail::field(rt, "Rotation", path);
-    const auto& t = detail::field(rt, "Translation", path);
+    const auto& rt = serial::field(*colourCam, "Rt", path);
+    const auto& R = serial::field(rt, "Rotation", path);
+    const auto& t = serial::field(rt, "Translation", path);
     if (R.size() != 9 || t.size() != 3) throw BadInputError(path, "Azure Kinect colour camera Rt is malformed");
     Eigen::Matrix3d rot;
     for (int r = 0; r < 3; ++r)
@@ -96,8 +96,8 @@ IntrinsicsFile readAzure(const nlohmann::json& j, const std::string& path, int d
 }
 
 IntrinsicsFile readOpen3d(const nlohmann::json& j, const std::string& path) {
-  const int w = detail::intField(j, "width", path), h = detail::intField(j, "height", path);
-  const auto& m = detail::field(j, "intrinsic_matrix", path);
+  const int w = serial::intField(j, "width", path), h = serial::intField(j, "height", path);
+  const auto& m = serial::field(j, "intrinsic_matrix", path);
   if (!m.is_array() || m.size() != 9) throw BadInputError(path, "\"intrinsic_matrix\" must hold 9 numbers");
   // Column-major (Eigen's layout, as Open3D writes it): fx at 0, fy at 4, cx at 6, cy at 7.
   IntrinsicsFile out;
@@ -230,14 +230,14 @@ IntrinsicsFile readAzureCalibration(const std::string& json, const std::string& 
   if (!j.contains("CalibrationInformation")) throw BadInputError(where, "the calibration has no CalibrationInformation");
   return readAzure(j, where, dw, dh, cw, ch);
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(where, e);
+  serial::throwJsonContentError(where, e);
 }
 
 IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int cw, int ch) try {
-  const std::string text = readFileBytes(path);
+  const std::string text = serial::readFileBytes(path);
   const size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
-    const nlohmann::json j = detail::readJsonFile(path);
+    const nlohmann::json j = serial::readJsonFile(path);
     if (j.contains("CalibrationInformation")) return readAzure(j, path, dw, dh, cw, ch);
     if (j.contains("intrinsic_matrix")) return readOpen3d(j, path);
     if (isPlainIntrinsics(j)) return readPlainJson(j, path);
@@ -261,7 +261,7 @@ IntrinsicsFile readIntrinsicsFile(const std::string& path, int dw, int dh, int c
   }
   return readMatrixText(text, path, dw, dh);
 } catch (const nlohmann::json::exception& e) {
-  detail::throwJsonContentError(path, e);
+  serial::throwJsonContentError(path, e);
 }
 
 }  // namespace tof::importers

@@ -282,8 +282,8 @@ PcdFrame loadPcdFrame(const std::string& path) {
     const double n = static_cast<double>(h.points), read = n * h.pointBytes * (h.data == "binary_compressed" ? 2 : 1);
     const double grid = n * (12 + 4 + (rgb ? 3 : 0) + (intensity ? 4 : 0));
     const double total = std::min(read + grid, 1.8e19);
-    checkFitsInMemory(path, static_cast<std::uint64_t>(total),
-                      "a cloud of " + std::to_string(h.width) + " x " + std::to_string(h.height) + " points of " +
+    memory::checkFitsInMemory(path, static_cast<std::uint64_t>(total),
+                              "a cloud of " + std::to_string(h.width) + " x " + std::to_string(h.height) + " points of " +
                           std::to_string(h.pointBytes) + " bytes");
   }
   const std::vector<std::uint8_t> data = readPoints(path, h);

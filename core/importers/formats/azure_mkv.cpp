@@ -33,8 +33,8 @@ class AzureMkvFormat final : public FormatImporter {
     if (!fs::is_regular_file(file)) throw BadInputError(file, "an Azure Kinect recording is one .mkv file; this is a folder");
     const MkvLayout l = scanAzureMkv(file);
     const int cw = l.hasColour ? l.colourWidth : 0, ch = l.hasColour ? l.colourHeight : 0;
-    checkFrameSizeBound(file, l.depthWidth, l.depthHeight, false, "the DEPTH track's");
-    if (l.hasColour) checkFrameSizeBound(file, cw, ch, true, "the COLOR track's");
+    io::checkFrameSizeBound(file, l.depthWidth, l.depthHeight, false, "the DEPTH track's");
+    if (l.hasColour) io::checkFrameSizeBound(file, cw, ch, true, "the COLOR track's");
     IntrinsicsFile cams;
     if (!opt.intrinsicsFile.empty()) {
       cams = readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);
@@ -87,9 +87,9 @@ class AzureMkvFormat final : public FormatImporter {
 
   void planCameras(ImportPlan&, ImportContext&) const override {}  // planned with the frames
 
-  Frame loadFrame(const ImportPlan& plan, int i) const override {
+  io::Frame loadFrame(const ImportPlan& plan, int i) const override {
     const ImportFrameSource& s = plan.frames[static_cast<size_t>(i)];
-    Frame f;
+    io::Frame f;
     f.tofTimestampNs = s.tofTimestampNs;
     const bool colour = !plan.info.rig.colour.empty();
     const MkvImages m = readAzureMkvCapture(s.depth, {s.tofTimestampNs, colour ? s.colourTimestampNs : -1});

@@ -54,7 +54,7 @@ class PcdFormat final : public FormatImporter {
     const ImportOptions& opt = context.options;
     const ImportFrameSource& first = plan.frames.front();
     const auto header = checkPcd(first.cloud);
-    checkFrameSizeBound(first.cloud, header.width, header.height, false, "the organized cloud's");
+    io::checkFrameSizeBound(first.cloud, header.width, header.height, false, "the organized cloud's");
     const PcdFrame pf = loadPcdFrame(first.cloud);
     const int w = pf.depth.cols, h = pf.depth.rows;
     const int cw = pf.colour.empty() ? 0 : w, ch = pf.colour.empty() ? 0 : h;
@@ -88,9 +88,9 @@ class PcdFormat final : public FormatImporter {
       throw InvalidArgumentError("radial distance applies to depth images; a cloud's z is already depth");
   }
 
-  Frame loadFrame(const ImportPlan& plan, int i) const override {
+  io::Frame loadFrame(const ImportPlan& plan, int i) const override {
     const ImportFrameSource& s = plan.frames[static_cast<size_t>(i)];
-    Frame f;
+    io::Frame f;
     f.tofTimestampNs = s.tofTimestampNs;
     PcdFrame pf = loadPcdFrame(s.cloud);
     checkOnDepthGrid(plan, pf.depth, s.cloud, "the cloud");

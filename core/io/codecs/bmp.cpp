@@ -11,7 +11,7 @@
 
 #include "core/io/codecs/codecs.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 namespace {
 
 std::uint32_t u32(const unsigned char* p) {
@@ -179,4 +179,4 @@ std::vector<unsigned char> encodeBmp(const cv::Mat& image) {
   return b;
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

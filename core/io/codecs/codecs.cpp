@@ -6,7 +6,7 @@
 #include "core/io/codecs/codecs.h"
 #include "core/memory/memory_bound.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 
 Format sniffFormat(const unsigned char* d, size_t n) {
   if (n >= 8 && std::memcmp(d, "\x89PNG\r\n\x1a\n", 8) == 0) return Format::Png;
@@ -41,11 +41,11 @@ void checkDecodedSize(const char* format, long long width, long long height, lon
   checkPixelCount(format, width, height);
   const std::uint64_t bytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
                               static_cast<std::uint64_t>(bytesPerPixel < 1 ? 1 : bytesPerPixel),
-                      machine = machineMemoryBytes();
+                      machine = memory::machineMemoryBytes();
   if (machine != 0 && bytes > machine)
     throw CodecError(CodecError::Kind::TooLarge, std::string(format) + " of " + std::to_string(width) + "x" +
-                                                     std::to_string(height) + " pixels needs " + memorySizeText(bytes) +
-                                                     ", more than this machine's memory (" + memorySizeText(machine) + ")");
+                                                     std::to_string(height) + " pixels needs " + memory::memorySizeText(bytes) +
+                                                     ", more than this machine's memory (" + memory::memorySizeText(machine) + ")");
 }
 
 const char* formatName(Format f) {
@@ -59,4 +59,4 @@ const char* formatName(Format f) {
   }
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 
 /// Why bytes could not be decoded (or an image encoded): "truncated: ...", "corrupt: ...",
 /// "unsupported: ...". image_io puts the file's name and the image's role around it.
@@ -65,4 +65,4 @@ int jpegExifOrientation(const unsigned char* data, size_t size);
 /// Turns an image as EXIF orientation `o` says (cv::imread's ApplyExifOrientation).
 void applyExifOrientation(int o, cv::Mat& image);
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

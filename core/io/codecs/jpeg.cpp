@@ -17,7 +17,7 @@
 
 #include "core/io/codecs/codecs.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 namespace {
 
 struct ErrorManager {
@@ -224,4 +224,4 @@ std::vector<unsigned char> encodeJpeg(const cv::Mat& input, int quality) {
   return bytes;
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

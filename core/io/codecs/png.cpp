@@ -12,7 +12,7 @@
 
 #include "core/io/codecs/codecs.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 namespace {
 
 struct PngIo {
@@ -190,4 +190,4 @@ std::vector<unsigned char> encodePng(const cv::Mat& image) {
   return bytes;
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

@@ -13,7 +13,7 @@
 
 #include "core/io/codecs/codecs.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 namespace {
 
 [[noreturn]] void truncated(const std::string& what) {
@@ -162,4 +162,4 @@ std::vector<unsigned char> encodePnm(const cv::Mat& input, const std::string& ex
   return b;
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

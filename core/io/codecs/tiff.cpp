@@ -18,7 +18,7 @@
 
 #include "core/io/codecs/codecs.h"
 
-namespace tof::codecs {
+namespace tof::io::codecs {
 namespace {
 
 struct MemoryFile {
@@ -338,4 +338,4 @@ std::vector<unsigned char> encodeTiff(const cv::Mat& input) {
   return bytes;
 }
 
-}  // namespace tof::codecs
+}  // namespace tof::io::codecs

@@ -96,7 +96,7 @@ TEST(CalibrationBadInput, APartOfABiggerBoardIsNotTakenForTheBoard) {
   const synth::Renderer renderer(synth::syntheticRig(), s.tof);
   int right = 0;
   for (int frame = 0; frame < 4; ++frame) {
-    const Frame f = synth::renderFrame(renderer, s, frame);
+    const io::Frame f = synth::renderFrame(renderer, s, frame);
     for (const auto& img : f.colour) {
       const BoardDetection wrong = detectCheckerboard(img, {9, 6, 0.03});
       EXPECT_FALSE(wrong.found) << "frame " << frame;

@@ -370,7 +370,7 @@ ImageSet synthSet(const std::string& name, const synth::SynthSettings& s, const 
   const synth::Renderer renderer(rig, s.tof);
   ImageSet set{name, {s.board.innerCols, s.board.innerRows, s.board.square}, {}};
   for (int i = 0; i < frames; ++i) {
-    const Frame f = synth::renderFrame(renderer, s, i);
+    const io::Frame f = synth::renderFrame(renderer, s, i);
     View v{"frame " + std::to_string(i), f.amplitude, projectedCorners(s, tof, i)};
     if (s.tof.amplitudeBits <= 8) v.image.convertTo(v.image, CV_8U);
     v.truth = documentedOrder(v.truth, set.spec, false);
@@ -468,7 +468,7 @@ TEST(CheckerboardDetection, ARejectedBoardSaysWhichDetectorFoundWhat) {
   const synth::Renderer renderer(synth::syntheticRig(), s.tof);
   int explained = 0;
   for (int frame = 0; frame < 2; ++frame) {
-    const Frame f = synth::renderFrame(renderer, s, frame);
+    const io::Frame f = synth::renderFrame(renderer, s, frame);
     const BoardDetection d = detectCheckerboard(f.colour[0], {9, 6, 0.03});
     EXPECT_FALSE(d.found) << "frame " << frame;
     if (d.failure.find("no usable 9x6 board") != std::string::npos) {

@@ -54,7 +54,7 @@ TEST(DepthCheck, FindsAndCorrectsADistanceDependentToFError) {
   const DepthCheckResult again = checkToFDepth(dir.str("boards"), corrected, {s.board.innerCols, s.board.innerRows, s.board.square}, 2);
   // The check judges the raw sensor (undoing the correction to first order: within 0.5 mm).
   EXPECT_NEAR(again.rmsBefore, r.rmsBefore, 5e-4);
-  EXPECT_EQ(RecordingReader(dir.str("boards")).rig().tofDepthCorrection, r.correction);
+  EXPECT_EQ(io::RecordingReader(dir.str("boards")).rig().tofDepthCorrection, r.correction);
 }
 
 TEST(DepthCheck, NeedsBoardsTheColourCameraCanSee) {

@@ -10,8 +10,8 @@
 namespace tof::evaluation {
 namespace {
 
-ClassTable threeClasses() {
-  ClassTable t;
+labels::ClassTable threeClasses() {
+  labels::ClassTable t;
   t.add({1, "background", {0, 0, 0}});
   t.add({2, "cup", {255, 0, 0}});
   t.add({3, "apple", {0, 255, 0}});

@@ -23,7 +23,7 @@ CloudFields sampleCloud(const CameraModel& cam) {
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) depth.at<float>(v, u) = (u + v) % 7 == 0 ? NAN : 1.0f + 0.002f * u + 0.001f * v;
   CloudFields f;
-  f.points = backProject(depth, cam);
+  f.points = geometry::backProject(depth, cam);
   f.colour.create(depth.size(), CV_8UC3);
   f.labels.create(depth.size(), CV_16UC1);
   f.posterior.create(depth.size(), CV_32FC2);
@@ -61,7 +61,7 @@ TEST(CloudExport, OrganizedPcdReadsBackThroughPclWithTheSameCamera) {
       }
       ASSERT_EQ(f.colour.at<cv::Vec3b>(v, u), back.colour.at<cv::Vec3b>(v, u));
     }
-  const ImportPlan plan = planImport(dir.str("frame.pcd"));
+  const importers::ImportPlan plan = importers::planImport(dir.str("frame.pcd"));
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 220.0, 1e-3);
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().fy, 221.0, 1e-3);
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().cx, 87.5, 1e-3);

@@ -162,7 +162,7 @@ TEST(NodeFunctions, FpfhQueryReadsTheNearestIn3DOfTheNineGridCellsAroundItsProje
   const FrameFeatures ff = prepareObjectMix(spec, 2, 3)[0];
   const int step = 3, gw = (ff.width() + step - 1) / step, gh = (ff.height() + step - 1) / step;
   ASSERT_EQ(ff.fpfh.rows, gw * gh);
-  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, step, tof::kFpfhBins, 11, [&](int cx, int cy, int channel) {
+  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, step, tof::geometry::kFpfhBins, 11, [&](int cx, int cy, int channel) {
     const float* h = ff.fpfh.ptr<float>(cy * gw + cx);
     return std::isfinite(h[0]) ? h[channel] : NAN;
   });
@@ -236,8 +236,8 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
   fs.trees = 2;
   fs.maxDepth = 5;
   fs.candidateFeatures = 20;
-  const auto viaCache = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs, {}, &cache);
-  const auto plain = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  const auto viaCache = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs, {}, &cache);
+  const auto plain = forest::trainPixelModel(frames, labels, synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs);
   EXPECT_EQ(viaCache.functions, plain.functions);
   EXPECT_EQ(viaCache.provenance.dataDigest, plain.provenance.dataDigest);
   // Per frame, then over the frames (what processes holding different frames compute together).
@@ -255,11 +255,11 @@ TEST(FeatureCache, ServesTheSameRowsAndComputesOnlyNewPixels) {
       l.at<std::uint16_t>(i) = static_cast<std::uint16_t>(hi);
       break;
     }
-  EXPECT_NE(forest::trainPixelModel(frames, relabelled, synth::tabletopClasses(), spec, PreprocessSettings{}, fs).provenance.dataDigest,
+  EXPECT_NE(forest::trainPixelModel(frames, relabelled, synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs).provenance.dataDigest,
             plain.provenance.dataDigest);
   FeatureSpec other = spec;
   other.seed = 99;
-  EXPECT_THROW(forest::trainPixelModel(frames, labels, synth::tabletopClasses(), other, PreprocessSettings{}, fs, {}, &cache),
+  EXPECT_THROW(forest::trainPixelModel(frames, labels, synth::tabletopClasses(), other, preprocess::PreprocessSettings{}, fs, {}, &cache),
                InvalidArgumentError);
 }
 
@@ -294,7 +294,7 @@ TEST(LargeFrames, SmallFramesAreComputedAsBeforeBitForBit) {
 /// The analytic tabletop (tests/core/geometry/analytic_scene.h) at width x height, prepared.
 FrameFeatures analyticFeatures(const FeatureSpec& spec, int width, int height, unsigned seed = 7) {
   const CameraModel cam = test::analyticCamera(width, height);
-  return features::prepareFrame(test::analyticFrame(cam, seed), test::analyticRig(cam), spec, PreprocessSettings{});
+  return features::prepareFrame(test::analyticFrame(cam, seed), test::analyticRig(cam), spec, preprocess::PreprocessSettings{});
 }
 
 TEST(LargeFrames, WithoutTheChoiceALargeFrameIsComputedTheOldWay) {
@@ -307,9 +307,9 @@ TEST(LargeFrames, WithoutTheChoiceALargeFrameIsComputedTheOldWay) {
   EXPECT_FALSE(ff.largeFrame);
   EXPECT_EQ(ff.queryStep, 1);
   EXPECT_EQ(ff.fpfhStep, old.subsampling);
-  const SurfaceGeometry g = computeSurface(ff.points, ff.tof, old.surface);
+  const geometry::SurfaceGeometry g = geometry::computeSurface(ff.points, ff.tof, old.surface);
   EXPECT_TRUE(sameMat(g.normals, ff.surface.normals) && sameMat(g.shape, ff.surface.shape) && sameMat(g.rotation, ff.surface.rotation));
-  EXPECT_TRUE(sameMat(computeFpfh(ff.points, g.normals, ff.tof, old.fpfhRadius, old.subsampling), ff.fpfh));
+  EXPECT_TRUE(sameMat(geometry::computeFpfh(ff.points, g.normals, ff.tof, old.fpfhRadius, old.subsampling), ff.fpfh));
   EXPECT_EQ(ff.queryCloud.size(), static_cast<size_t>((320 + 2 * features::kQueryPad) * (240 + 2 * features::kQueryPad)));
 }
 
@@ -325,7 +325,7 @@ TEST(LargeFrames, ShapeQueriesReadTheNearestPointOfTheClassifiedGrid) {
   // FPFH rows on the classified grid too (their neighbours from a lattice), read as on any grid.
   const int k = ff.fpfhStep, gw = (ff.width() + k - 1) / k;
   ASSERT_EQ(k, step);
-  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, k, tof::kFpfhBins, 9, [&](int cx, int cy, int channel) {
+  expectNearestCellQueries(ff, features::FeatureKind::Fpfh, k, tof::geometry::kFpfhBins, 9, [&](int cx, int cy, int channel) {
     const float* h = ff.fpfh.ptr<float>(cy * gw + cx);
     return std::isfinite(h[0]) ? h[channel] : NAN;
   });
@@ -342,14 +342,14 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
   const CameraModel cam = test::analyticCamera(320, 240);
   ASSERT_TRUE(frames[0].largeFrame);
   const std::vector<cv::Mat> labels = {test::analyticFrame(cam, 1).groundTruth, test::analyticFrame(cam, 2).groundTruth};
-  ClassTable classes;
-  classes.add("table", Rgb{200, 200, 200});
-  classes.add("ball", Rgb{200, 0, 0});
-  classes.add("box", Rgb{0, 0, 200});
+  labels::ClassTable classes;
+  classes.add("table", labels::Rgb{200, 200, 200});
+  classes.add("ball", labels::Rgb{200, 0, 0});
+  classes.add("box", labels::Rgb{0, 0, 200});
   forest::ForestSettings fs = quickForest();
   fs.trees = 2;
   fs.maxDepth = 6;
-  const forest::PixelModel model = forest::trainPixelModel(frames, labels, classes, spec, PreprocessSettings{}, fs);
+  const forest::PixelModel model = forest::trainPixelModel(frames, labels, classes, spec, preprocess::PreprocessSettings{}, fs);
   const std::string path = dir.str("new.tofforest");
   forest::writePixelModel(model, path);
   const forest::PixelModel back = forest::readPixelModel(path);
@@ -359,7 +359,7 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
   {
     nlohmann::json week = nlohmann::json::parse(test::fileBytes(path));
     week["content"]["features"]["largeFrames"].erase("fpfhSpfhSites");
-    week["digest"] = detail::contentDigest(week["content"]);
+    week["digest"] = serial::contentDigest(week["content"]);
     const std::string weekPath = dir.str("week.tofforest");
     std::ofstream(weekPath) << week.dump();
     const forest::PixelModel w = forest::readPixelModel(weekPath);
@@ -378,7 +378,7 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
     EXPECT_TRUE(sameMat(forest::predictFrame(back, large).posterior, coarse.posterior));
     nlohmann::json before = nlohmann::json::parse(test::fileBytes(path));
     before["content"]["features"]["largeFrames"].erase("coarseToFine");
-    before["digest"] = detail::contentDigest(before["content"]);
+    before["digest"] = serial::contentDigest(before["content"]);
     const std::string beforePath = dir.str("before-coarse.tofforest");
     std::ofstream(beforePath) << before.dump();
     const forest::PixelModel b = forest::readPixelModel(beforePath);
@@ -393,7 +393,7 @@ TEST(LargeFrames, ModelFilesKeepTheChoiceAndOldFilesReadWithoutIt) {
   nlohmann::json doc = nlohmann::json::parse(test::fileBytes(path));
   ASSERT_TRUE(doc["content"]["features"].contains("largeFrames"));
   doc["content"]["features"].erase("largeFrames");
-  doc["digest"] = detail::contentDigest(doc["content"]);
+  doc["digest"] = serial::contentDigest(doc["content"]);
   const std::string oldPath = dir.str("old.tofforest");
   std::ofstream(oldPath) << doc.dump();
   const forest::PixelModel old = forest::readPixelModel(oldPath);
@@ -458,13 +458,13 @@ TEST(LargeFrames, AnOldModelsFeaturesOfARealKinectFrameAreThoseOfTheCodeBeforeTh
   // the imported frame, features.npy's data).
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
-  ImportOptions o;
+  importers::ImportOptions o;
   o.format = "washington";
-  const ImportPlan plan = planImport(folder, o);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
   FeatureSpec old = features::presetSpec("texture-depth-0.1");
   old.poolSize = 60;
   old.largeFrames.abovePixels = 0;
-  const std::vector<FrameFeatures> frames = {features::prepareFrame(loadImportedFrame(plan, 0), plan.info.rig, old, PreprocessSettings{})};
+  const std::vector<FrameFeatures> frames = {features::prepareFrame(importers::loadImportedFrame(plan, 0), plan.info.rig, old, preprocess::PreprocessSettings{})};
   const cv::Mat m = allPixelFeatures(old, frames);
   EXPECT_EQ(m.rows, 60372);
   EXPECT_EQ(fnv1a(m), 18120278749865517047ull);

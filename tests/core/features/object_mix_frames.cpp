@@ -24,7 +24,7 @@ const ObjectMix& objectMix() {
 std::vector<features::FrameFeatures> prepareObjectMix(const features::FeatureSpec& spec, int begin, int end) {
   std::vector<features::FrameFeatures> out;
   for (int i = begin; i < end; ++i)
-    out.push_back(features::prepareFrame(objectMix().frames[static_cast<size_t>(i)], objectMix().rig, spec, PreprocessSettings{}));
+    out.push_back(features::prepareFrame(objectMix().frames[static_cast<size_t>(i)], objectMix().rig, spec, preprocess::PreprocessSettings{}));
   return out;
 }
 

@@ -13,7 +13,7 @@ namespace tof::test {
 
 struct ObjectMix {
   Rig rig;
-  std::vector<Frame> frames;
+  std::vector<io::Frame> frames;
 };
 
 /// The rig and its ten frames.

@@ -47,10 +47,10 @@ std::uint64_t forestDigest(const RandomForest& f) {
   for (const Tree& t : f.trees()) {
     for (const Node& n : t.nodes) {
       const std::int32_t fields[4] = {n.feature, n.left, n.right, n.leaf};
-      h = xxh3(fields, sizeof fields, h);
-      h = xxh3(&n.threshold, sizeof n.threshold, h);
+      h = serial::xxh3(fields, sizeof fields, h);
+      h = serial::xxh3(&n.threshold, sizeof n.threshold, h);
     }
-    for (const auto& leaf : t.leaves) h = xxh3(leaf.data(), leaf.size() * sizeof(float), h);
+    for (const auto& leaf : t.leaves) h = serial::xxh3(leaf.data(), leaf.size() * sizeof(float), h);
   }
   return h;
 }
@@ -468,8 +468,8 @@ TEST(ForestHistogram, ModelAndSettingsFilesKeepTheSearchAndOldFilesReadAsRandom)
   test::TempDir dir;
   PixelModel m;
   m.spec = features::presetSpec("texture-0.1");
-  m.classes.add(ClassInfo{1, "cup", {200, 30, 30}});
-  m.classes.add(ClassInfo{2, "bowl", {30, 30, 200}});
+  m.classes.add(labels::ClassInfo{1, "cup", {200, 30, 30}});
+  m.classes.add(labels::ClassInfo{2, "bowl", {30, 30, 200}});
   m.functions.resize(1);
   Tree stump;
   stump.nodes = {Node{0, 0.5f, 1, 2, -1}, Node{-1, 0, -1, -1, 0}, Node{-1, 0, -1, -1, 1}};

@@ -22,14 +22,14 @@ TEST(LabelNext, UncertainFramesAreTheOnesTheForestGetsWrong) {
   s.frames = 8;
   s.seed = 4;
   synth::writeSyntheticRecording(s, dir.str("rec"));
-  const RecordingReader reader(dir.str("rec"));
+  const io::RecordingReader reader(dir.str("rec"));
   const features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
-  const features::PreparedFrames train = features::prepareRecording(reader, {0, 1}, spec, PreprocessSettings{});
+  const features::PreparedFrames train = features::prepareRecording(reader, {0, 1}, spec, preprocess::PreprocessSettings{});
   ForestSettings fs;
   fs.trees = 4;
   fs.maxDepth = 10;
   fs.candidateFeatures = 150;
-  const PixelModel model = trainPixelModel(train.features, train.groundTruth, reader.info().classes, spec, PreprocessSettings{}, fs);
+  const PixelModel model = trainPixelModel(train.features, train.groundTruth, reader.info().classes, spec, preprocess::PreprocessSettings{}, fs);
 
   const std::vector<FrameUncertainty> ranked = rankFramesForLabelling(model, reader);
   ASSERT_EQ(ranked.size(), 8u);
@@ -37,8 +37,8 @@ TEST(LabelNext, UncertainFramesAreTheOnesTheForestGetsWrong) {
   // Where the forest is unsure it is also wrong: the frames ranked in the more uncertain half
   // have more misclassified pixels (against the ground truth) than those in the surer half.
   auto errorRate = [&](int frame) {
-    const Frame f = reader.readFrame(frame);
-    const PixelPrediction p = predictFrame(model, features::prepareFrame(f, reader.rig(), spec, PreprocessSettings{}));
+    const io::Frame f = reader.readFrame(frame);
+    const PixelPrediction p = predictFrame(model, features::prepareFrame(f, reader.rig(), spec, preprocess::PreprocessSettings{}));
     long wrong = 0, n = 0;
     for (int y = 0; y < f.groundTruth.rows; ++y)
       for (int x = 0; x < f.groundTruth.cols; ++x) {

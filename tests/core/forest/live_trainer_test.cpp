@@ -49,12 +49,12 @@ class LiveTrainerTest : public ::testing::Test {
   }
   /// The ground truth of `frames` as painted labels.
   static std::map<int, cv::Mat> truth(const std::vector<int>& frames) {
-    const RecordingReader reader(folder());
+    const io::RecordingReader reader(folder());
     std::map<int, cv::Mat> out;
     for (int f : frames) out[f] = reader.readFrame(f).groundTruth;
     return out;
   }
-  static ClassTable classes() { return RecordingReader(folder()).info().classes; }
+  static labels::ClassTable classes() { return io::RecordingReader(folder()).info().classes; }
   LiveTraining train(LiveTrainer& t, const std::vector<int>& frames, int shown = 4, bool live = false, long budget = 10000,
                      const JobControl& job = {}) {
     return t.train(truth(frames), classes(), forest(), shown, live, budget, job);
@@ -76,7 +76,7 @@ class LiveTrainerTest : public ::testing::Test {
 std::unique_ptr<test::TempDir> LiveTrainerTest::dir_;
 
 TEST_F(LiveTrainerTest, AddingAFramePreparesOnlyThatFrame) {
-  LiveTrainer t(folder(), spec(), PreprocessSettings{});
+  LiveTrainer t(folder(), spec(), preprocess::PreprocessSettings{});
   const LiveTraining first = train(t, {0, 1});
   EXPECT_EQ(first.preparedFrames, 2);
   const size_t cached = t.cachedPixels();
@@ -94,7 +94,7 @@ TEST_F(LiveTrainerTest, AddingAFramePreparesOnlyThatFrame) {
   EXPECT_EQ(third.preparedFrames, 1);
   EXPECT_EQ(t.frameOrder(), (std::vector<int>{0, 1, 3, 2}));
   // The shown frame (unlabelled here) is predicted, as it would be from its own preparation.
-  const RecordingReader reader(folder());
+  const io::RecordingReader reader(folder());
   const PixelPrediction expected = predictFrame(*third.model, features::prepareFrame(reader.readFrame(4), reader.rig(), spec(), {}));
   ASSERT_FALSE(third.prediction.label.empty());
   EXPECT_EQ(cv::countNonZero(third.prediction.label != expected.label), 0);
@@ -104,14 +104,14 @@ TEST_F(LiveTrainerTest, AddingAFramePreparesOnlyThatFrame) {
 
 TEST_F(LiveTrainerTest, ModelIsTofcliTrainsOnTheSameLabelsAndRetrainingRepeatsIt) {
   // tofcli train on a recording: prepareLabelled (its ground truth), trainPixelModel, no cache.
-  const features::LabelledFrames data = features::prepareLabelled(folder(), {0, 1, 3}, spec(), PreprocessSettings{});
-  const std::string cli = bytesOf(trainPixelModel(data.features, data.labels, data.classes, spec(), PreprocessSettings{}, forest()));
+  const features::LabelledFrames data = features::prepareLabelled(folder(), {0, 1, 3}, spec(), preprocess::PreprocessSettings{});
+  const std::string cli = bytesOf(trainPixelModel(data.features, data.labels, data.classes, spec(), preprocess::PreprocessSettings{}, forest()));
 
-  LiveTrainer incremental(folder(), spec(), PreprocessSettings{});
+  LiveTrainer incremental(folder(), spec(), preprocess::PreprocessSettings{});
   train(incremental, {0, 1});
   const LiveTraining a = train(incremental, {0, 1, 3});  // features of 0 and 1 from the cache
   const LiveTraining b = train(incremental, {0, 1, 3});  // every row from the cache
-  LiveTrainer fresh(folder(), spec(), PreprocessSettings{});
+  LiveTrainer fresh(folder(), spec(), preprocess::PreprocessSettings{});
   const LiveTraining c = train(fresh, {0, 1, 3});
   EXPECT_EQ(bytesOf(*a.model), cli);
   EXPECT_EQ(bytesOf(*b.model), cli);
@@ -119,7 +119,7 @@ TEST_F(LiveTrainerTest, ModelIsTofcliTrainsOnTheSameLabelsAndRetrainingRepeatsIt
 }
 
 TEST_F(LiveTrainerTest, LiveModeThinsToItsBudgetAndTrainDoesNot) {
-  LiveTrainer t(folder(), spec(), PreprocessSettings{});
+  LiveTrainer t(folder(), spec(), preprocess::PreprocessSettings{});
   const LiveTraining all = train(t, {0, 1}, 4, false, 1500);
   EXPECT_EQ(all.labelledOnGrid, 0);
   const LiveTraining roomy = train(t, {0, 1}, 4, true, 1000000);
@@ -138,11 +138,11 @@ TEST_F(LiveTrainerTest, LiveModeThinsToItsBudgetAndTrainDoesNot) {
 }
 
 TEST_F(LiveTrainerTest, CancelInPreparationOrInTheForestLeavesItUsable) {
-  LiveTrainer reference(folder(), spec(), PreprocessSettings{});
+  LiveTrainer reference(folder(), spec(), preprocess::PreprocessSettings{});
   const std::string expected = bytesOf(*train(reference, {0, 1, 3}).model);
   LiveTrainingMessages messages;
   messages.training = "growing";
-  LiveTrainer t(folder(), spec(), PreprocessSettings{});
+  LiveTrainer t(folder(), spec(), preprocess::PreprocessSettings{});
   {  // cancelled as the second of three frames is about to be prepared
     CancelToken cancel;
     int reports = 0;
@@ -168,29 +168,29 @@ TEST_F(LiveTrainerTest, CancelInPreparationOrInTheForestLeavesItUsable) {
 }
 
 TEST_F(LiveTrainerTest, ServesOnlyItsRecordingRigSpecAndPreprocessing) {
-  LiveTrainer t(folder(), spec(), PreprocessSettings{});
-  const Rig rig = RecordingReader(folder()).rig();
-  EXPECT_TRUE(t.serves(folder(), rig, spec(), PreprocessSettings{}));
-  EXPECT_FALSE(t.serves(folder() + "-other", rig, spec(), PreprocessSettings{}));
+  LiveTrainer t(folder(), spec(), preprocess::PreprocessSettings{});
+  const Rig rig = io::RecordingReader(folder()).rig();
+  EXPECT_TRUE(t.serves(folder(), rig, spec(), preprocess::PreprocessSettings{}));
+  EXPECT_FALSE(t.serves(folder() + "-other", rig, spec(), preprocess::PreprocessSettings{}));
   features::FeatureSpec other = spec();
   other.poolSize = 301;
-  EXPECT_FALSE(t.serves(folder(), rig, other, PreprocessSettings{}));
-  PreprocessSettings pre;
+  EXPECT_FALSE(t.serves(folder(), rig, other, preprocess::PreprocessSettings{}));
+  preprocess::PreprocessSettings pre;
   pre.minAmplitude = 700;
   EXPECT_FALSE(t.serves(folder(), rig, spec(), pre));
   Rig moved = rig;
   moved.tofDepthCorrection = {0.01};
-  EXPECT_TRUE(t.serves(folder(), moved, spec(), PreprocessSettings{}));  // nothing read yet: any rig
+  EXPECT_TRUE(t.serves(folder(), moved, spec(), preprocess::PreprocessSettings{}));  // nothing read yet: any rig
   train(t, {0});
-  EXPECT_TRUE(t.serves(folder(), rig, spec(), PreprocessSettings{}));
-  EXPECT_FALSE(t.serves(folder(), moved, spec(), PreprocessSettings{}));  // its frames were prepared with `rig`
+  EXPECT_TRUE(t.serves(folder(), rig, spec(), preprocess::PreprocessSettings{}));
+  EXPECT_FALSE(t.serves(folder(), moved, spec(), preprocess::PreprocessSettings{}));  // its frames were prepared with `rig`
 }
 
 TEST_F(LiveTrainerTest, TheRecordingIsOpenedOnceAcrossRetrainings) {
   int opened = 0;
-  LiveTrainer t(folder(), spec(), PreprocessSettings{}, [&opened](const std::string& f) {
+  LiveTrainer t(folder(), spec(), preprocess::PreprocessSettings{}, [&opened](const std::string& f) {
     ++opened;
-    return std::make_unique<RecordingReader>(f);
+    return std::make_unique<io::RecordingReader>(f);
   });
   EXPECT_EQ(opened, 0);  // made on the GUI thread: reads nothing
   train(t, {0, 1});
@@ -206,28 +206,28 @@ TEST_F(LiveTrainerTest, ARigReplacedSinceNeedsANewTrainerWhichPreparesWithIt) {
   int opened = 0;
   const LiveTrainer::ReaderFactory counting = [&opened](const std::string& f) {
     ++opened;
-    return std::make_unique<RecordingReader>(f);
+    return std::make_unique<io::RecordingReader>(f);
   };
-  LiveTrainer before(copy, spec(), PreprocessSettings{}, counting);
+  LiveTrainer before(copy, spec(), preprocess::PreprocessSettings{}, counting);
   const LiveTraining old = before.train(truth({0, 1}), classes(), forest(), 4, false, 10000);
-  const Rig rig = RecordingReader(copy).rig();
+  const Rig rig = io::RecordingReader(copy).rig();
   const Intrinsics& k = rig.tof.intrinsics();
   Rig recalibrated = rig;
   recalibrated.tof = CameraModel(rig.tof.name(), rig.tof.width(), rig.tof.height(), {k.fx * 1.25, k.fy * 1.25, k.cx, k.cy},
                                  rig.tof.distortion());
-  applyRigToRecording(recalibrated, copy);
+  io::applyRigToRecording(recalibrated, copy);
 
-  const RecordingReader shown(copy);  // the recording as the caller shows it now
+  const io::RecordingReader shown(copy);  // the recording as the caller shows it now
   ASSERT_TRUE(shown.rig() != rig);
-  EXPECT_FALSE(before.serves(copy, shown.rig(), spec(), PreprocessSettings{}));
-  LiveTrainer after(copy, spec(), PreprocessSettings{}, counting);
+  EXPECT_FALSE(before.serves(copy, shown.rig(), spec(), preprocess::PreprocessSettings{}));
+  LiveTrainer after(copy, spec(), preprocess::PreprocessSettings{}, counting);
   const LiveTraining rebuilt = after.train(truth({0, 1}), classes(), forest(), 4, false, 10000);
   EXPECT_EQ(opened, 2);
   EXPECT_EQ(rebuilt.preparedFrames, 2);
-  EXPECT_TRUE(after.serves(copy, shown.rig(), spec(), PreprocessSettings{}));
+  EXPECT_TRUE(after.serves(copy, shown.rig(), spec(), preprocess::PreprocessSettings{}));
   // The model tofcli trains on the recalibrated recording, not the one of the old rig.
-  const features::LabelledFrames data = features::prepareLabelled(copy, {0, 1}, spec(), PreprocessSettings{});
-  const std::string cli = bytesOf(trainPixelModel(data.features, data.labels, data.classes, spec(), PreprocessSettings{}, forest()));
+  const features::LabelledFrames data = features::prepareLabelled(copy, {0, 1}, spec(), preprocess::PreprocessSettings{});
+  const std::string cli = bytesOf(trainPixelModel(data.features, data.labels, data.classes, spec(), preprocess::PreprocessSettings{}, forest()));
   EXPECT_EQ(bytesOf(*rebuilt.model), cli);
   EXPECT_NE(bytesOf(*old.model), cli);
 }

@@ -24,8 +24,8 @@ constexpr std::int64_t kT0 = 1798060503042;  // 2026-12-23 21:15:03.042 UTC
 std::shared_ptr<const PixelModel> stumpModel(long pixels = 1234) {
   auto m = std::make_shared<PixelModel>();
   m->spec = features::presetSpec("texture-0.1");
-  m->classes.add(ClassInfo{1, "cup", {200, 30, 30}});
-  m->classes.add(ClassInfo{2, "bowl", {30, 30, 200}});
+  m->classes.add(labels::ClassInfo{1, "cup", {200, 30, 30}});
+  m->classes.add(labels::ClassInfo{2, "bowl", {30, 30, 200}});
   m->functions.resize(1);
   Tree stump;
   stump.nodes = {Node{0, 0.5f, 1, 2, -1}, Node{-1, 0, -1, -1, 0}, Node{-1, 0, -1, -1, 1}};

@@ -47,8 +47,8 @@ forest::PixelModel handBuiltModel() {
   forest::PixelModel m;
   m.spec = features::presetSpec("texture-depth-0.1");
   m.forestSettings.maxDepth = 4;
-  m.classes.add(ClassInfo{1, "background", {}});
-  m.classes.add(ClassInfo{2, "cup", {}});
+  m.classes.add(labels::ClassInfo{1, "background", {}});
+  m.classes.add(labels::ClassInfo{2, "cup", {}});
   features::NodeFunction texL;
   texL.kind = FeatureKind::Texture, texL.channel = 0, texL.fn = Function::Value, texL.p[0] = 0.05f;
   features::NodeFunction shapeI1;
@@ -164,7 +164,7 @@ class ModelInfoTrained : public ::testing::Test {
     forest::ForestSettings fs = test::quickForest();
     fs.maxDepth = 9;
     model_ = new forest::PixelModel(forest::trainPixelModel(train, test::objectMixTruth(2, 4), synth::tabletopClasses(), *spec_,
-                                                            PreprocessSettings{}, fs));
+                                                            preprocess::PreprocessSettings{}, fs));
   }
   static void TearDownTestSuite() {
     delete model_, delete frames_, delete spec_;

@@ -36,8 +36,8 @@ TEST(PixelForest, SegmentsHeldOutTabletopFramesWithTextureAndDepth) {
   const auto train = prepareObjectMix(spec, 0, 7), test = prepareObjectMix(spec, 7, 10);
   const auto labels = objectMixTruth(0, 7), testLabels = objectMixTruth(7, 10);
   const forest::PixelModel model =
-      forest::trainPixelModel(train, labels, objectMix().rig.colour.empty() ? ClassTable{} : synth::tabletopClasses(), spec,
-                              PreprocessSettings{}, quickForest());
+      forest::trainPixelModel(train, labels, objectMix().rig.colour.empty() ? labels::ClassTable{} : synth::tabletopClasses(), spec,
+                              preprocess::PreprocessSettings{}, quickForest());
   EXPECT_GE(model.classCount(), 4);
   EXPECT_LE(static_cast<int>(model.functions.size()), spec.poolSize);
 
@@ -66,7 +66,7 @@ TEST(PixelForest, FramePredictionEqualsTheForestOnTheFeatureMatrix) {
   const std::vector<FrameFeatures> train(frames.begin(), frames.begin() + 2), held(frames.begin() + 2, frames.end());
   forest::ForestSettings fs = quickForest();
   fs.maxDepth = 10;
-  const auto model = forest::trainPixelModel(train, objectMixTruth(2, 4), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  const auto model = forest::trainPixelModel(train, objectMixTruth(2, 4), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs);
   const features::PixelSet pixels = features::gridPixels(held, spec.subsampling);
   const cv::Mat expected = model.forest.predict(features::featureMatrix(model.functions, held, pixels));
   const auto p = forest::predictFrame(model, held[0]);
@@ -91,7 +91,7 @@ TEST(PixelForest, PredictionPreparesOnlyWhatTheTreesReadWithTheSamePosteriors) {
                                       [](const features::FeatureGroup& g) { return g.kind == features::FeatureKind::Fpfh; }),
                        without.groups.end());
   const auto train = prepareObjectMix(without, 2, 4);
-  forest::PixelModel model = forest::trainPixelModel(train, objectMixTruth(2, 4), synth::tabletopClasses(), without, PreprocessSettings{}, quickForest());
+  forest::PixelModel model = forest::trainPixelModel(train, objectMixTruth(2, 4), synth::tabletopClasses(), without, preprocess::PreprocessSettings{}, quickForest());
   model.spec = withFpfh;
   const FeatureSpec read = forest::predictionSpec(model);
   EXPECT_FALSE(read.uses(features::FeatureKind::Fpfh));
@@ -116,7 +116,7 @@ TEST(PixelForest, ModelFileRoundTripsAndRejectsDamage) {
   forest::ForestSettings fs = quickForest();
   fs.trees = 2;
   fs.maxDepth = 6;
-  forest::PixelModel model = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  forest::PixelModel model = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs);
   model.provenance.sources = {"synthetic object-mix seed 3, frames 0-1"};
   const std::string path = dir.str("model.tofforest");
   forest::writePixelModel(model, path);
@@ -181,13 +181,13 @@ TEST(PixelForest, SameSeedSameModelAndCancelledTrainingThrows) {
   forest::ForestSettings fs = quickForest();
   fs.trees = 3;
   fs.maxDepth = 6;
-  const auto a = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
-  const auto b = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs);
+  const auto a = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs);
+  const auto b = forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs);
   EXPECT_EQ(a.functions, b.functions);
   EXPECT_EQ(cv::norm(forest::predictFrame(a, frames[0]).posterior, forest::predictFrame(b, frames[0]).posterior, cv::NORM_INF), 0.0);
   CancelToken cancel;
   cancel.cancel();
-  EXPECT_THROW(forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, PreprocessSettings{}, fs,
+  EXPECT_THROW(forest::trainPixelModel(frames, objectMixTruth(0, 2), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, fs,
                                        JobControl{{}, &cancel}),
                CancelledError);
 }
@@ -196,10 +196,10 @@ TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
   FeatureSpec spec = features::presetSpec("depth-0.07");
   spec.poolSize = 50;
   const auto frames = prepareObjectMix(spec, 0, 1);
-  const ClassTable classes = synth::tabletopClasses();
+  const labels::ClassTable classes = synth::tabletopClasses();
   auto expectMessage = [&](const std::vector<cv::Mat>& labels, const forest::ForestSettings& fs, const std::string& part) {
     try {
-      forest::trainPixelModel(frames, labels, classes, spec, PreprocessSettings{}, fs);
+      forest::trainPixelModel(frames, labels, classes, spec, preprocess::PreprocessSettings{}, fs);
       FAIL() << "accepted; expected: " << part;
     } catch (const InvalidArgumentError& e) {
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
@@ -220,7 +220,7 @@ TEST(PixelForest, RefusesBadTrainingInputBeforeAnyWork) {
   FeatureSpec tiny = features::presetSpec("depth-0.07");
   tiny.surface.radius = 0.001;
   try {
-    features::prepareFrame(objectMix().frames[0], objectMix().rig, tiny, PreprocessSettings{});
+    features::prepareFrame(objectMix().frames[0], objectMix().rig, tiny, preprocess::PreprocessSettings{});
     FAIL() << "a 1 mm surface radius was accepted";
   } catch (const InvalidArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("neighbours"), std::string::npos) << e.what();

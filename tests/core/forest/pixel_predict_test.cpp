@@ -23,7 +23,7 @@ TEST(PixelPredict, CoarseToFineWalksAThirdToAHalfOfTheGridAndKeepsTheFullGridsLa
   spec.poolSize = 300;
   const auto train = test::prepareObjectMix(spec, 0, 3), held = test::prepareObjectMix(spec, 7, 10);
   const forest::PixelModel model =
-      forest::trainPixelModel(train, test::objectMixTruth(0, 3), synth::tabletopClasses(), spec, PreprocessSettings{}, test::quickForest());
+      forest::trainPixelModel(train, test::objectMixTruth(0, 3), synth::tabletopClasses(), spec, preprocess::PreprocessSettings{}, test::quickForest());
   const int C = model.classCount(), s = spec.subsampling;
   for (const auto& ff : held) {
     int walksFull = 0, walksCoarse = 0;

@@ -32,14 +32,14 @@ class SweepTest : public ::testing::Test {
     s.seed = 4;
     synth::writeSyntheticRecording(s, recording());
     // A project on it whose frames 0 and 1 are painted (with their ground truth): 2-4 are held out.
-    Project p;
+    project::Project p;
     p.folder = project();
     p.name = "sweep";
-    const RecordingReader reader(recording());
+    const io::RecordingReader reader(recording());
     p.classes = reader.info().classes;
     p.recordings.push_back({"rec", fs::absolute(recording()).string()});
-    saveProject(p);
-    for (int f : {0, 1}) saveLabels(p, "rec", f, reader.readFrame(f).groundTruth);
+    project::saveProject(p);
+    for (int f : {0, 1}) project::saveLabels(p, "rec", f, reader.readFrame(f).groundTruth);
   }
   static void TearDownTestSuite() { dir_.reset(); }
   static std::string recording() { return dir_->str("rec"); }
@@ -101,7 +101,7 @@ TEST(SweepSpec, ParsesNamesValuesAndRanges) {
   EXPECT_FALSE(d.features.uses(features::FeatureKind::Texture));
   EXPECT_TRUE(d.features.uses(features::FeatureKind::Fpfh));
   EXPECT_EQ(SweepSpec::parse({"neighbourhood=exact,integral-image"}).settingsAt(TrainingSettings{}, 1).features.surface.neighbourhood,
-            Neighbourhood::IntegralImage);
+            geometry::Neighbourhood::IntegralImage);
 }
 
 TEST(SweepSpec, RefusesBadNamesAndValuesNamingTheParameter) {
@@ -226,7 +226,7 @@ TEST_F(SweepTest, AProjectHoldsOutItsUnpaintedGroundTruthFramesAndACancelKeepsTh
   }
   // The held-out figures are those of the model on frames 2-4 (their ground truth), as Evaluate Models counts them.
   const features::LabelledFrames held = features::prepareHeldOut(features::unpaintedGroundTruthFrames(project()),
-                                                                 loadProject(project()).classes, o.base.features, o.base.preprocess);
+                                                                 project::loadProject(project()).classes, o.base.features, o.base.preprocess);
   ASSERT_EQ(held.features.size(), 3u);
   const auto m = evaluation::computeMetrics(confusionOn(*r.points[0].model, held.features, held.labels));
   EXPECT_EQ(r.points[0].metrics.globalAccuracy, m.globalAccuracy);

@@ -167,15 +167,15 @@ TEST(FuzzRegression, JsonNumberOverflowIsBadInputInEveryReader) {
     std::string file;
     std::function<void()> read;
   } readers[] = {
-      {"recording_manifest", put("rec/recording.json"), [&] { RecordingReader r(dir.str("rec")); }},
+      {"recording_manifest", put("rec/recording.json"), [&] { io::RecordingReader r(dir.str("rec")); }},
       {"rig", put("calibration.json"), [&] { (void)readRig(dir.str("calibration.json")); }},
-      {"project", put("project/project.json"), [&] { (void)loadProject(dir.str("project")); }},
+      {"project", put("project/project.json"), [&] { (void)project::loadProject(dir.str("project")); }},
       {"pixel_model", put("model.tofforest"), [&] { (void)forest::readPixelModel(dir.str("model.tofforest")); }},
       {"object_model", put("objects.json"), [&] { (void)objects::readObjectModel(dir.str("objects.json")); }},
       {"collected_views", put("views/objects/views.json"), [&] { (void)objects::readCollectedViews(dir.str("views")); }},
       {"class_file", put("classes.json"), [&] { (void)importers::readClassFile(dir.str("classes.json")); }},
       {"class_table", put("table.json"),
-       [&] { (void)detail::classTableFromJson(detail::readJsonFile(dir.str("table.json")), dir.str("table.json")); }},
+       [&] { (void)labels::detail::classTableFromJson(serial::readJsonFile(dir.str("table.json")), dir.str("table.json")); }},
       {"intrinsics_file", put("camera_intrinsic.json"),
        [&] { (void)importers::readIntrinsicsFile(dir.str("camera_intrinsic.json"), 640, 480, 0, 0); }},
   };
@@ -213,9 +213,9 @@ TEST(FuzzRegression, JsonFieldOfAnotherTypeIsBadInput) {
     std::string file;
     std::function<void()> read;
   } readers[] = {
-      {project, [&] { (void)loadProject(dir.str("project")); }},
+      {project, [&] { (void)project::loadProject(dir.str("project")); }},
       {rig, [&] { (void)readRig(rig); }},
-      {manifest, [&] { RecordingReader r(dir.str("rec")); }},
+      {manifest, [&] { io::RecordingReader r(dir.str("rec")); }},
   };
   for (const auto& r : readers) {
     SCOPED_TRACE(r.file);
@@ -252,7 +252,7 @@ TEST(FuzzRegression, LabelPngWithDamagedDataIsBadInput) {
   test::TempDir dir;
   const std::string path = writeBytes(dir, "000000.png", std::string(found, sizeof found - 1));
   try {
-    (void)readIndexedPng(path);
+    (void)io::readIndexedPng(path);
     FAIL() << "read";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -287,7 +287,7 @@ TEST(FuzzRegression, LabelPngLargerThanTheDepthGridIsRefusedFromItsHeader) {
   const std::string path = writeBytes(dir, "000000.png", png);
   const long before = peakRssMb();
   try {
-    (void)readIndexedPng(path);
+    (void)io::readIndexedPng(path);
     FAIL() << "read";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -368,9 +368,9 @@ TEST(FuzzRegression, ExrHeaderAttributeLargerThanTheFileIsRefused) {
   for (int reader = 0; reader < 2; ++reader) {
     try {
       if (reader == 0)
-        (void)readExrSize(path);
+        (void)io::readExrSize(path);
       else
-        (void)readExrDepth(path);
+        (void)io::readExrDepth(path);
       ADD_FAILURE() << "read";
     } catch (const BadInputError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -409,9 +409,9 @@ TEST(FuzzRegression, ExrChannelListRunningPastItsStatedSizeIsRefused) {
   for (int reader = 0; reader < 2; ++reader) {
     try {
       if (reader == 0)
-        (void)readExrSize(path);
+        (void)io::readExrSize(path);
       else
-        (void)readExrDepth(path);
+        (void)io::readExrDepth(path);
       ADD_FAILURE() << "read";
     } catch (const BadInputError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -476,8 +476,8 @@ TEST(FuzzRegression, ExrAttributeWalkReadsWhatOpenExrWritesAndRefusesDamagedSize
   test::TempDir dir;
   for (const bool tiled : {false, true}) {
     const std::string path = writeExrWithEveryAttributeType(dir, tiled ? "tiled.exr" : "scanlines.exr", tiled);
-    EXPECT_EQ(readExrSize(path), cv::Size(6, 4));
-    const ExrDepth depth = readExrDepth(path);
+    EXPECT_EQ(io::readExrSize(path), cv::Size(6, 4));
+    const io::ExrDepth depth = io::readExrDepth(path);
     ASSERT_EQ(depth.depth.size(), cv::Size(6, 4));
     EXPECT_FLOAT_EQ(depth.depth.at<float>(3, 5), 0.5f + 0.25f * 23);
   }
@@ -512,9 +512,9 @@ TEST(FuzzRegression, ExrAttributeWalkReadsWhatOpenExrWritesAndRefusesDamagedSize
     for (int reader = 0; reader < 2; ++reader) {
       try {
         if (reader == 0)
-          (void)readExrSize(path);
+          (void)io::readExrSize(path);
         else
-          (void)readExrDepth(path);
+          (void)io::readExrDepth(path);
         ADD_FAILURE() << d.expected << ": read";
       } catch (const BadInputError& e) {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -531,8 +531,8 @@ TEST(FuzzRegression, ExrAttributeWalkReadsClearGraspDepth) {
   int read = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dirPath)) {
     if (entry.path().extension() != ".exr") continue;
-    const ExrDepth depth = readExrDepth(entry.path().string());
-    EXPECT_EQ(depth.depth.size(), readExrSize(entry.path().string())) << entry.path();
+    const io::ExrDepth depth = io::readExrDepth(entry.path().string());
+    EXPECT_EQ(depth.depth.size(), io::readExrSize(entry.path().string())) << entry.path();
     EXPECT_GT(depth.depth.cols, 0);
     ++read;
   }
@@ -554,7 +554,7 @@ TEST(FuzzRegression, TiffDirectoryOffsetNearTwoToThe64IsBadInput) {
   test::TempDir dir;
   const std::string path = writeBytes(dir, "depth.tiff", std::string(found, sizeof found - 1));
   try {
-    (void)readImageSize(path, "depth");
+    (void)io::readImageSize(path, "depth");
     FAIL() << "read";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();

@@ -22,9 +22,9 @@ inline CameraModel analyticCamera(int width, int height) {
 }
 
 /// The scene's frame seen by `camera` (no colour camera: the colour image is on the depth grid).
-inline Frame analyticFrame(const CameraModel& camera, unsigned seed = 7) {
+inline io::Frame analyticFrame(const CameraModel& camera, unsigned seed = 7) {
   const int W = camera.width(), H = camera.height();
-  Frame f;
+  io::Frame f;
   f.depth.create(H, W, CV_32FC1);
   f.amplitude.create(H, W, CV_16UC1);
   f.groundTruth.create(H, W, CV_16UC1);

@@ -30,12 +30,12 @@ using test::tabletopCloud;
 
 TEST(Fpfh, PlaneAndSphereHistogramsDiffer) {
   const CameraModel cam = synth::syntheticRig().tof;
-  const cv::Mat plane = backProject(planeDepth(cam, Eigen::Vector3d(0, 0, 1), 1.0), cam);
-  SurfaceSettings s;
+  const cv::Mat plane = geometry::backProject(planeDepth(cam, Eigen::Vector3d(0, 0, 1), 1.0), cam);
+  geometry::SurfaceSettings s;
   s.radius = 0.05;
-  const SurfaceGeometry g = computeSurface(plane, cam, s);
-  const cv::Mat h = computeFpfh(plane, g.normals, cam, 0.05, 2);
-  ASSERT_EQ(h.cols, kFpfhBins);
+  const geometry::SurfaceGeometry g = geometry::computeSurface(plane, cam, s);
+  const cv::Mat h = geometry::computeFpfh(plane, g.normals, cam, 0.05, 2);
+  ASSERT_EQ(h.cols, geometry::kFpfhBins);
   ASSERT_EQ(h.rows, ((cam.height() + 1) / 2) * ((cam.width() + 1) / 2));
   // On a plane every pair has the same angles: each 11-bin group is one spike summing to 100.
   const float* centre = h.ptr<float>((cam.height() / 4) * ((cam.width() + 1) / 2) + cam.width() / 4);
@@ -51,9 +51,9 @@ TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
   // The tabletop frame (core/synth object-mix, seed 2, frame 0) on the 88x72 grid and whole.
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{});
+  const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, geometry::SurfaceSettings{});
   for (int step : {2, 1}) {
-    const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, step), pcl = computeFpfhPcl(points, g.normals, 0.07, step);
+    const cv::Mat ours = geometry::computeFpfh(points, g.normals, cam, 0.07, step), pcl = geometry::computeFpfhPcl(points, g.normals, 0.07, step);
     ASSERT_EQ(ours.size(), pcl.size());
     double worst = 0;
     int rows = 0;
@@ -76,16 +76,16 @@ TEST(Fpfh, OrganizedSearchGivesPclsHistograms) {
 struct LatticeFpfhFrame {
   CameraModel cam = test::analyticCamera(640, 480);
   cv::Mat points;
-  SurfaceGeometry g;
+  geometry::SurfaceGeometry g;
   int k = 0;
 };
 LatticeFpfhFrame latticeFpfhFrame() {
   LatticeFpfhFrame f;
   f.points = analyticCloud(f.cam);
-  SurfaceEvaluation e;
+  geometry::SurfaceEvaluation e;
   e.latticeSpacing = 0.01;
   e.step = 2;
-  f.g = computeSurface(f.points, f.cam, SurfaceSettings{}, e);
+  f.g = geometry::computeSurface(f.points, f.cam, geometry::SurfaceSettings{}, e);
   features::FeatureSpec spec = features::presetSpec("texture-depth-0.1");
   spec.largeFrames.fpfhSpacing = 0.01;
   f.k = features::fpfhLatticeStep(f.points, f.g.normals, f.cam, spec);
@@ -99,8 +99,8 @@ TEST(Fpfh, OnTheLatticeItIsPclsFpfhOfTheDownsampledCloud) {
   const auto [cam, points, g, k] = latticeFpfhFrame();
   EXPECT_EQ(k % 2, 0);
   EXPECT_GE(k, 4);  // about 1 cm at a metre, f = 570: every 6th pixel
-  const cv::Mat ours = computeFpfh(points, g.normals, cam, 0.07, k), pcl = computeFpfhPcl(points, g.normals, 0.07, k);
-  const cv::Mat dense = computeFpfh(points, g.normals, cam, 0.07, 2);
+  const cv::Mat ours = geometry::computeFpfh(points, g.normals, cam, 0.07, k), pcl = geometry::computeFpfhPcl(points, g.normals, 0.07, k);
+  const cv::Mat dense = geometry::computeFpfh(points, g.normals, cam, 0.07, 2);
   ASSERT_EQ(ours.size(), pcl.size());
   const int gw = (points.cols + k - 1) / k, dw = (points.cols + 1) / 2;
   double worst = 0;
@@ -128,8 +128,8 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
   // of 100) and close to the dense grid's.
   const auto [cam, points, g, k] = latticeFpfhFrame();
   ASSERT_GE(k, 4);
-  const cv::Mat mixed = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k);
-  const cv::Mat lattice = computeFpfh(points, g.normals, cam, 0.07, k), dense = computeFpfh(points, g.normals, cam, 0.07, 2);
+  const cv::Mat mixed = geometry::computeFpfh(points, g.normals, cam, 0.07, 2, {}, k);
+  const cv::Mat lattice = geometry::computeFpfh(points, g.normals, cam, 0.07, k), dense = geometry::computeFpfh(points, g.normals, cam, 0.07, 2);
   ASSERT_EQ(mixed.size(), dense.size());
   const int gw = (points.cols + 1) / 2, lw = (points.cols + k - 1) / k, m = k / 2;
   int onLattice = 0, between = 0;
@@ -140,7 +140,7 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
     if (!std::isfinite(mixed.at<float>(i, 0))) continue;
     if (gx % m == 0 && gy % m == 0) {
       const int j = (gy / m) * lw + gx / m;
-      ASSERT_EQ(std::memcmp(mixed.ptr<float>(i), lattice.ptr<float>(j), kFpfhBins * sizeof(float)), 0) << i;
+      ASSERT_EQ(std::memcmp(mixed.ptr<float>(i), lattice.ptr<float>(j), geometry::kFpfhBins * sizeof(float)), 0) << i;
       ++onLattice;
     } else {
       for (int third = 0; third < 3; ++third) {
@@ -159,7 +159,7 @@ TEST(Fpfh, WithNeighboursFromALatticeEveryGridPointGetsTheLatticesSpfhs) {
               toDense[toDense.size() / 2], toDense[toDense.size() * 9 / 10]);
   EXPECT_LT(toDense[toDense.size() / 2], 15.0);
   // A lattice step that is not a multiple of the grid's is refused.
-  EXPECT_THROW(computeFpfh(points, g.normals, cam, 0.07, 2, {}, 5), InvalidArgumentError);
+  EXPECT_THROW(geometry::computeFpfh(points, g.normals, cam, 0.07, 2, {}, 5), InvalidArgumentError);
 }
 
 TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
@@ -168,21 +168,21 @@ TEST(Fpfh, EightLanesAndFourLanesGiveTheSameHistogramsBitForBit) {
   // the same bytes. (Sixteen lanes against eight: the test below.)
   const auto [cam, points, g, k] = latticeFpfhFrame();
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the SSE kernels run";
-  detail::fpfhMaxLanes = 8;
+  geometry::detail::fpfhMaxLanes = 8;
   struct Case {
     int step, lattice;
-    FpfhLattice how;
+    geometry::FpfhLattice how;
   };
-  for (const Case& c : {Case{2, 2, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SpfhSites},
-                        Case{3, 3, FpfhLattice::SearchSurface}}) {
-    const cv::Mat wide = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
-    detail::fpfhSseOnly = true;
-    const cv::Mat narrow = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
-    detail::fpfhSseOnly = false;
+  for (const Case& c : {Case{2, 2, geometry::FpfhLattice::SearchSurface}, Case{2, 6, geometry::FpfhLattice::SearchSurface}, Case{2, 6, geometry::FpfhLattice::SpfhSites},
+                        Case{3, 3, geometry::FpfhLattice::SearchSurface}}) {
+    const cv::Mat wide = geometry::computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    geometry::detail::fpfhSseOnly = true;
+    const cv::Mat narrow = geometry::computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    geometry::detail::fpfhSseOnly = false;
     ASSERT_EQ(wide.size(), narrow.size());
     EXPECT_EQ(std::memcmp(wide.data, narrow.data, wide.total() * wide.elemSize()), 0) << c.step << " " << c.lattice;
   }
-  detail::fpfhMaxLanes = 16;
+  geometry::detail::fpfhMaxLanes = 16;
 }
 
 TEST(Fpfh, SixteenLanesAndEightLanesGiveTheSameHistogramsBitForBit) {
@@ -193,16 +193,16 @@ TEST(Fpfh, SixteenLanesAndEightLanesGiveTheSameHistogramsBitForBit) {
     GTEST_SKIP() << "this processor has no AVX-512 (F and DQ): the AVX2 and SSE kernels run";
   struct Case {
     int step, lattice;
-    FpfhLattice how;
+    geometry::FpfhLattice how;
   };
-  for (const Case& c : {Case{2, 2, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SearchSurface}, Case{2, 6, FpfhLattice::SpfhSites},
-                        Case{2, 4, FpfhLattice::SpfhSites}, Case{3, 3, FpfhLattice::SearchSurface}}) {
-    const cv::Mat sixteen = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
-    detail::fpfhMaxLanes = 8;
-    const cv::Mat eight = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
-    detail::fpfhMaxLanes = 4;
-    const cv::Mat four = computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
-    detail::fpfhMaxLanes = 16;
+  for (const Case& c : {Case{2, 2, geometry::FpfhLattice::SearchSurface}, Case{2, 6, geometry::FpfhLattice::SearchSurface}, Case{2, 6, geometry::FpfhLattice::SpfhSites},
+                        Case{2, 4, geometry::FpfhLattice::SpfhSites}, Case{3, 3, geometry::FpfhLattice::SearchSurface}}) {
+    const cv::Mat sixteen = geometry::computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    geometry::detail::fpfhMaxLanes = 8;
+    const cv::Mat eight = geometry::computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    geometry::detail::fpfhMaxLanes = 4;
+    const cv::Mat four = geometry::computeFpfh(points, g.normals, cam, 0.07, c.step, {}, c.lattice, c.how);
+    geometry::detail::fpfhMaxLanes = 16;
     ASSERT_EQ(sixteen.size(), eight.size());
     ASSERT_EQ(sixteen.size(), four.size());
     int rows = 0;
@@ -220,11 +220,11 @@ TEST(Fpfh, WithSpfhSitesOnALatticeEachSpfhPairsWithTheWholeGrid) {
   // ninth of the pairs); on a lattice that is the grid itself it is the dense FPFH bit for bit.
   const auto [cam, points, g, k] = latticeFpfhFrame();
   ASSERT_GE(k, 4);
-  const cv::Mat dense = computeFpfh(points, g.normals, cam, 0.07, 2);
-  const cv::Mat sites = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, FpfhLattice::SpfhSites);
-  const cv::Mat surface = computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, FpfhLattice::SearchSurface);
+  const cv::Mat dense = geometry::computeFpfh(points, g.normals, cam, 0.07, 2);
+  const cv::Mat sites = geometry::computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, geometry::FpfhLattice::SpfhSites);
+  const cv::Mat surface = geometry::computeFpfh(points, g.normals, cam, 0.07, 2, {}, k, geometry::FpfhLattice::SearchSurface);
   ASSERT_EQ(sites.size(), dense.size());
-  EXPECT_EQ(cv::norm(computeFpfh(points, g.normals, cam, 0.07, 2, {}, 2, FpfhLattice::SpfhSites), dense, cv::NORM_L1), 0.0);
+  EXPECT_EQ(cv::norm(geometry::computeFpfh(points, g.normals, cam, 0.07, 2, {}, 2, geometry::FpfhLattice::SpfhSites), dense, cv::NORM_L1), 0.0);
   std::vector<double> sitesToDense, surfaceToDense;
   for (int i = 0; i < dense.rows; ++i) {
     ASSERT_EQ(std::isfinite(sites.at<float>(i, 0)), std::isfinite(dense.at<float>(i, 0))) << i;

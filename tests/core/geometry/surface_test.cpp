@@ -37,12 +37,12 @@ using test::tabletopCloud;
 TEST(Surface, TiltedPlaneHasItsNormalAndNoCurvatureWithBothNeighbourhoods) {
   const CameraModel cam = synth::syntheticRig().tof;
   const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, -1).normalized();  // faces the camera
-  const cv::Mat points = backProject(planeDepth(cam, -n, 1.2), cam);
-  for (Neighbourhood method : {Neighbourhood::Exact, Neighbourhood::IntegralImage}) {
-    SurfaceSettings s;
+  const cv::Mat points = geometry::backProject(planeDepth(cam, -n, 1.2), cam);
+  for (geometry::Neighbourhood method : {geometry::Neighbourhood::Exact, geometry::Neighbourhood::IntegralImage}) {
+    geometry::SurfaceSettings s;
     s.radius = 0.05;
     s.neighbourhood = method;
-    const SurfaceGeometry g = computeSurface(points, cam, s);
+    const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, s);
     for (int y = 10; y < points.rows - 10; y += 7)
       for (int x = 10; x < points.cols - 10; x += 7) {
         const cv::Vec3f nn = g.normals.at<cv::Vec3f>(y, x);
@@ -81,7 +81,7 @@ TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
     const bool separated = es.eigenvalues()[1] - es.eigenvalues()[0] > 1e-3 * es.eigenvalues()[2];
     surfaces += separated;
     double l = 0, v[3];
-    if (!smallestEigenpair(c, l, v)) {
+    if (!geometry::smallestEigenpair(c, l, v)) {
       EXPECT_FALSE(separated) << i;
       continue;
     }
@@ -101,11 +101,11 @@ TEST(Surface, SmallestEigenpairAgreesWithEigensSolverOrDeclines) {
   const int n = static_cast<int>(all.size() / 6);
   std::vector<double> lambda(static_cast<size_t>(n), -1), v(3 * static_cast<size_t>(n), -1);
   std::vector<unsigned char> ok(static_cast<size_t>(n), 2);
-  smallestEigenpairs(n, all.data(), lambda.data(), v.data(), ok.data());
+  geometry::smallestEigenpairs(n, all.data(), lambda.data(), v.data(), ok.data());
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     double l = -1, e[3] = {-1, -1, -1};
-    const bool one = smallestEigenpair(&all[6 * k], l, e);
+    const bool one = geometry::smallestEigenpair(&all[6 * k], l, e);
     ASSERT_EQ(ok[k] != 0, one) << i;
     if (!one) continue;
     ASSERT_EQ(lambda[k], l) << i;
@@ -122,7 +122,7 @@ TEST(Surface, RotationOntoTheSurfaceIsTheShortestOneAndARotation) {
     n.normalize();
     const float nf[3] = {static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())};
     float R[9];
-    rotationOntoSurface(nf, R);
+    geometry::rotationOntoSurface(nf, R);
     Eigen::Matrix3d M;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) M(r, c) = R[r * 3 + c];
@@ -139,7 +139,7 @@ TEST(Surface, RotationOntoTheSurfaceIsTheShortestOneAndARotation) {
 TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
   // Points of a sphere of radius 0.2 m at 1 m, its near cap filling the centre of the image.
   const CameraModel cam = synth::syntheticRig().tof;
-  const cv::Mat rays = rayMap(cam);
+  const cv::Mat rays = geometry::rayMap(cam);
   const Eigen::Vector3d c(0, 0, 1.0);
   const double R = 0.2;
   cv::Mat depth(cam.height(), cam.width(), CV_32FC1, cv::Scalar(NAN));
@@ -150,10 +150,10 @@ TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
       const double b = d.dot(c), disc = b * b - c.squaredNorm() + R * R;
       if (disc > 0) depth.at<float>(y, x) = static_cast<float>((b - std::sqrt(disc)) * d.z());
     }
-  const cv::Mat points = backProject(depth, cam);
-  SurfaceSettings s;
+  const cv::Mat points = geometry::backProject(depth, cam);
+  geometry::SurfaceSettings s;
   s.radius = 0.03;
-  const SurfaceGeometry g = computeSurface(points, cam, s);
+  const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, s);
   const int x = cam.width() / 2, y = cam.height() / 2;
   const cv::Vec3f nn = g.normals.at<cv::Vec3f>(y, x);
   EXPECT_NEAR(nn[2], -1.0f, 1e-3f);
@@ -166,9 +166,9 @@ TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
   EXPECT_NEAR(g.shape.at<cv::Vec4f>(y, x)[1], 0.03 * 0.03 / 2, 0.3 * 0.03 * 0.03 / 2);
   // Where there is no depth (the image corner misses the sphere) there is no geometry at all,
   // whichever neighbourhood (the outputs are not pre-filled; each pixel writes its own).
-  for (const Neighbourhood nb : {Neighbourhood::Exact, Neighbourhood::IntegralImage}) {
+  for (const geometry::Neighbourhood nb : {geometry::Neighbourhood::Exact, geometry::Neighbourhood::IntegralImage}) {
     s.neighbourhood = nb;
-    const SurfaceGeometry h = computeSurface(points, cam, s);
+    const geometry::SurfaceGeometry h = geometry::computeSurface(points, cam, s);
     ASSERT_TRUE(std::isnan(depth.at<float>(0, 0)));
     for (int py = 0; py < depth.rows; ++py)
       for (int px = 0; px < depth.cols; ++px) {
@@ -183,40 +183,40 @@ TEST(Surface, SphereCurvatureAndInvariantsMatchTheory) {
 
 TEST(Surface, IntegralImageNormalsAgreeWithExactOnesAwayFromEdges) {
   const CameraModel cam = synth::syntheticRig().tof;
-  const cv::Mat points = backProject(planeDepth(cam, Eigen::Vector3d(-0.1, 0.4, 1).normalized(), 1.0), cam);
-  SurfaceSettings exact, fast;
-  fast.neighbourhood = Neighbourhood::IntegralImage;
-  const SurfaceGeometry a = computeSurface(points, cam, exact), b = computeSurface(points, cam, fast);
-  EXPECT_LT(medianNormalAngleDeg(a.normals, b.normals), 0.01);
+  const cv::Mat points = geometry::backProject(planeDepth(cam, Eigen::Vector3d(-0.1, 0.4, 1).normalized(), 1.0), cam);
+  geometry::SurfaceSettings exact, fast;
+  fast.neighbourhood = geometry::Neighbourhood::IntegralImage;
+  const geometry::SurfaceGeometry a = geometry::computeSurface(points, cam, exact), b = geometry::computeSurface(points, cam, fast);
+  EXPECT_LT(geometry::medianNormalAngleDeg(a.normals, b.normals), 0.01);
 }
 
 TEST(Surface, RefusesBadSettingsAndMismatchedClouds) {
   const CameraModel cam = synth::syntheticRig().tof;
-  SurfaceSettings s;
+  geometry::SurfaceSettings s;
   s.radius = 0;
-  EXPECT_THROW(computeSurface(cv::Mat(cam.height(), cam.width(), CV_32FC3), cam, s), InvalidArgumentError);
-  EXPECT_THROW(computeSurface(cv::Mat(10, 10, CV_32FC3), cam, SurfaceSettings{}), InvalidArgumentError);
+  EXPECT_THROW(geometry::computeSurface(cv::Mat(cam.height(), cam.width(), CV_32FC3), cam, s), InvalidArgumentError);
+  EXPECT_THROW(geometry::computeSurface(cv::Mat(10, 10, CV_32FC3), cam, geometry::SurfaceSettings{}), InvalidArgumentError);
 }
 
 TEST(Surface, ExactNeighbourhoodGivesPclsKdTreeNormalsOnARealisticFrame) {
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
-  const SurfaceGeometry g = computeSurface(points, cam, SurfaceSettings{});
-  const cv::Mat pcl = pclNormals(points, PclNormalMethod::KdTreeRadius, 0.07);
+  const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, geometry::SurfaceSettings{});
+  const cv::Mat pcl = geometry::pclNormals(points, geometry::PclNormalMethod::KdTreeRadius, 0.07);
   // Same sphere, same PCA: the same normals (float rounding only).
-  EXPECT_LT(medianNormalAngleDeg(g.normals, pcl), 0.01);
-  SurfaceSettings fast;
-  fast.neighbourhood = Neighbourhood::IntegralImage;
+  EXPECT_LT(geometry::medianNormalAngleDeg(g.normals, pcl), 0.01);
+  geometry::SurfaceSettings fast;
+  fast.neighbourhood = geometry::Neighbourhood::IntegralImage;
   // The box window mixes surfaces at depth edges; away from them it agrees (measured 0.98 deg).
-  EXPECT_LT(medianNormalAngleDeg(g.normals, computeSurface(points, cam, fast).normals), 2.0);
+  EXPECT_LT(geometry::medianNormalAngleDeg(g.normals, geometry::computeSurface(points, cam, fast).normals), 2.0);
 }
 
 /// The exact neighbourhood's plain definition at one pixel: the points of its (capped) window
 /// whose float squared distance is below the double radius squared, their covariance in double.
-bool plainSphereCovariance(const cv::Mat& points, const CameraModel& cam, const SurfaceSettings& s, int x, int y, double c[6]) {
+bool plainSphereCovariance(const cv::Mat& points, const CameraModel& cam, const geometry::SurfaceSettings& s, int x, int y, double c[6]) {
   const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
   int hx = 1, hy = 1;
-  sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
+  geometry::sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
   double n = 0, m[3] = {0, 0, 0}, mm[6] = {0, 0, 0, 0, 0, 0};
   for (int yy = std::max(0, y - hy); yy <= std::min(points.rows - 1, y + hy); ++yy)
     for (int xx = std::max(0, x - hx); xx <= std::min(points.cols - 1, x + hx); ++xx) {
@@ -241,9 +241,9 @@ TEST(Surface, ExactNeighbourhoodMomentsAreThoseOfAPlainSumOverTheSphere) {
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
   for (int cap : {30, 6}) {
-    SurfaceSettings s;
+    geometry::SurfaceSettings s;
     s.maxWindowHalf = cap;
-    const SurfaceGeometry g = computeSurface(points, cam, s);
+    const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, s);
     int compared = 0;
     double worstI1 = 0, worstI2 = 0;
     for (int i = 0; i < points.rows * points.cols; i += 7) {
@@ -278,7 +278,7 @@ bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
-bool sameGeometry(const SurfaceGeometry& a, const SurfaceGeometry& b) {
+bool sameGeometry(const geometry::SurfaceGeometry& a, const geometry::SurfaceGeometry& b) {
   return sameBytes(a.normals, b.normals) && sameBytes(a.shape, b.shape) && sameBytes(a.rotation, b.rotation) &&
          a.withoutNormal == b.withoutNormal;
 }
@@ -286,14 +286,14 @@ bool sameGeometry(const SurfaceGeometry& a, const SurfaceGeometry& b) {
 TEST(SurfaceLattice, StrideOneIsTheExactSphereBitForBitAndTheGridItsPixels) {
   CameraModel cam;
   const cv::Mat points = tabletopCloud(cam);
-  SurfaceSettings s;
-  const SurfaceGeometry exact = computeSurface(points, cam, s);
-  SurfaceEvaluation fine;
+  geometry::SurfaceSettings s;
+  const geometry::SurfaceGeometry exact = geometry::computeSurface(points, cam, s);
+  geometry::SurfaceEvaluation fine;
   fine.latticeSpacing = 1e-4;  // under a pixel everywhere: stride 1
-  EXPECT_TRUE(sameGeometry(exact, computeSurface(points, cam, s, fine)));
-  SurfaceEvaluation grid;
+  EXPECT_TRUE(sameGeometry(exact, geometry::computeSurface(points, cam, s, fine)));
+  geometry::SurfaceEvaluation grid;
   grid.step = 2;
-  const SurfaceGeometry g = computeSurface(points, cam, s, grid);
+  const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, s, grid);
   int onGrid = 0;
   for (int y = 0; y < points.rows; ++y)
     for (int x = 0; x < points.cols; ++x) {
@@ -311,12 +311,12 @@ TEST(SurfaceLattice, StrideOneIsTheExactSphereBitForBitAndTheGridItsPixels) {
 
 /// The lattice's plain definition at one pixel: every sample (i k, j k) of the exact sphere's window
 /// (capped at maxWindowHalf pixels) whose float squared distance is below the radius squared.
-bool plainLatticeCovariance(const cv::Mat& points, const CameraModel& cam, const SurfaceSettings& s, double spacing, int x, int y,
+bool plainLatticeCovariance(const cv::Mat& points, const CameraModel& cam, const geometry::SurfaceSettings& s, double spacing, int x, int y,
                             double c[6], int& count) {
   const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
   int hx = 1, hy = 1;
-  sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
-  const int k = latticeStride(spacing, cam.intrinsics().fx, p[2], std::min(hx, hy));
+  geometry::sphereWindow(s.radius, cam.intrinsics().fx, cam.intrinsics().fy, p[0], p[1], p[2], s.maxWindowHalf, hx, hy);
+  const int k = geometry::latticeStride(spacing, cam.intrinsics().fx, p[2], std::min(hx, hy));
   double n = 0, m[3] = {0, 0, 0}, mm[6] = {0, 0, 0, 0, 0, 0};
   for (int yy = std::max(0, y - hy); yy <= std::min(points.rows - 1, y + hy); ++yy)
     for (int xx = std::max(0, x - hx); xx <= std::min(points.cols - 1, x + hx); ++xx) {
@@ -342,10 +342,10 @@ TEST(SurfaceLattice, MomentsAreThoseOfAPlainSumOverTheSampledSphere) {
   for (int width : {640, 1280}) {
     const CameraModel cam = test::analyticCamera(width, width == 640 ? 480 : 720);
     const cv::Mat points = analyticCloud(cam);
-    SurfaceSettings s;
-    SurfaceEvaluation e;
+    geometry::SurfaceSettings s;
+    geometry::SurfaceEvaluation e;
     e.latticeSpacing = 0.01;
-    const SurfaceGeometry g = computeSurface(points, cam, s, e);
+    const geometry::SurfaceGeometry g = geometry::computeSurface(points, cam, s, e);
     int compared = 0, minCount = 1 << 30;
     double worstI1 = 0, worstI2 = 0;
     for (int i = 0; i < points.rows * points.cols; i += 61) {
@@ -377,12 +377,12 @@ struct LatticeAgreement {
   double angle = 0, curvature = 0, i1 = 0;
 };
 LatticeAgreement latticeAgreement(const cv::Mat& points, const CameraModel& cam) {
-  SurfaceEvaluation reference, lattice;
+  geometry::SurfaceEvaluation reference, lattice;
   reference.step = 8;
   lattice.latticeSpacing = 0.01;
   lattice.step = 2;
-  const SurfaceGeometry a = computeSurface(points, cam, SurfaceSettings{}, reference);
-  const SurfaceGeometry b = computeSurface(points, cam, SurfaceSettings{}, lattice);
+  const geometry::SurfaceGeometry a = geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, reference);
+  const geometry::SurfaceGeometry b = geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, lattice);
   std::vector<double> curvature, i1;
   for (int y = 0; y < points.rows; y += 8)
     for (int x = 0; x < points.cols; x += 8) {
@@ -395,7 +395,7 @@ LatticeAgreement latticeAgreement(const cv::Mat& points, const CameraModel& cam)
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
     return v[v.size() / 2];
   };
-  return {medianNormalAngleDeg(a.normals, b.normals), median(curvature), median(i1)};
+  return {geometry::medianNormalAngleDeg(a.normals, b.normals), median(curvature), median(i1)};
 }
 
 TEST(SurfaceLattice, AgreesWithTheExactSphereOnLargeFrames) {
@@ -420,12 +420,12 @@ TEST(SurfaceLattice, AgreesWithTheExactSphereOnLargeFrames) {
 TEST(SurfaceLattice, AgreesWithTheExactSphereOnARealKinectFrame) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
-  ImportOptions o;
+  importers::ImportOptions o;
   o.format = "washington";
-  const ImportPlan plan = planImport(folder, o);
-  const Frame f = loadImportedFrame(plan, 0);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   const CameraModel& cam = plan.info.rig.tof;
-  const cv::Mat points = backProject(preprocessDepth(f.depth, f.amplitude, cam, {}).depth, cam);
+  const cv::Mat points = geometry::backProject(preprocess::preprocessDepth(f.depth, f.amplitude, cam, {}).depth, cam);
   const LatticeAgreement d = latticeAgreement(points, cam);
   std::printf("[ lattice ] UW apple_1_1_1: median normal angle to the exact sphere %.3f deg, |curvature difference| %.5f, I1 %.4f\n",
               d.angle, d.curvature, d.i1);
@@ -437,15 +437,15 @@ TEST(SurfaceLattice, AgreesWithTheExactSphereOnARealKinectFrame) {
 TEST(SurfaceLattice, IsDeterministicOnAnyNumberOfThreads) {
   const CameraModel cam = test::analyticCamera(640, 480);
   const cv::Mat points = analyticCloud(cam);
-  SurfaceEvaluation e;
+  geometry::SurfaceEvaluation e;
   e.latticeSpacing = 0.01;
   e.step = 2;
-  const SurfaceGeometry a = computeSurface(points, cam, SurfaceSettings{}, e);
-  SurfaceGeometry b;
+  const geometry::SurfaceGeometry a = geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, e);
+  geometry::SurfaceGeometry b;
   tbb::task_arena one(1);
-  one.execute([&] { b = computeSurface(points, cam, SurfaceSettings{}, e); });
+  one.execute([&] { b = geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, e); });
   EXPECT_TRUE(sameGeometry(a, b));
-  EXPECT_TRUE(sameGeometry(a, computeSurface(points, cam, SurfaceSettings{}, e)));
+  EXPECT_TRUE(sameGeometry(a, geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, e)));
 }
 
 

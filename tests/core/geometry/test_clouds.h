@@ -15,7 +15,7 @@ namespace tof::test {
 
 /// Depth of the plane n . X = d seen by the camera (z along each ray).
 inline cv::Mat planeDepth(const CameraModel& cam, const Eigen::Vector3d& n, double d) {
-  const cv::Mat rays = rayMap(cam);
+  const cv::Mat rays = geometry::rayMap(cam);
   cv::Mat depth(cam.height(), cam.width(), CV_32FC1);
   for (int y = 0; y < depth.rows; ++y)
     for (int x = 0; x < depth.cols; ++x) {
@@ -32,10 +32,10 @@ inline cv::Mat tabletopCloud(CameraModel& cam) {
   synth::Renderer renderer(rig);
   synth::SynthSettings s;
   s.seed = 2;
-  return backProject(synth::renderFrame(renderer, s, 0).depth, rig.tof);
+  return geometry::backProject(synth::renderFrame(renderer, s, 0).depth, rig.tof);
 }
 
 /// The analytic tabletop seen by `cam`, back-projected.
-inline cv::Mat analyticCloud(const CameraModel& cam) { return backProject(analyticFrame(cam).depth, cam); }
+inline cv::Mat analyticCloud(const CameraModel& cam) { return geometry::backProject(analyticFrame(cam).depth, cam); }
 
 }  // namespace tof::test

@@ -118,13 +118,13 @@ TEST(GuardPages, SurfaceOnALatticeReadsNothingPastItsPlanes) {
   for (const int width : {640, 320}) {
     const CameraModel cam = test::analyticCamera(width, width * 3 / 4);
     const cv::Mat points = test::analyticCloud(cam);
-    SurfaceEvaluation e;
+    geometry::SurfaceEvaluation e;
     e.latticeSpacing = 0.01;
     e.step = 2;
-    SurfaceGeometry g;
+    geometry::SurfaceGeometry g;
     {
       GuardPages on;
-      g = computeSurface(points, cam, SurfaceSettings{}, e);
+      g = geometry::computeSurface(points, cam, geometry::SurfaceSettings{}, e);
     }
     EXPECT_GT(cv::countNonZero(g.normals.reshape(1) == g.normals.reshape(1)), 0) << width << ": no normal computed";
   }

@@ -30,8 +30,8 @@ TEST(ColourMap, InvalidDepthIsMarkedAndTheScaleRunsCoolToWarm) {
 }
 
 TEST(ColourMap, LabelsTakeTheirClassColour) {
-  ClassTable t;
-  t.add(ClassInfo{4, "cup", Rgb{10, 20, 30}});
+  labels::ClassTable t;
+  t.add(labels::ClassInfo{4, "cup", labels::Rgb{10, 20, 30}});
   cv::Mat l(1, 2, CV_16UC1, cv::Scalar(0));
   l.at<std::uint16_t>(0, 1) = 4;
   const cv::Mat img = imaging::renderLabels(l, t);

@@ -193,17 +193,17 @@ TEST(ForestMaps, RenderedOnTheDepthScaleWithTheirOwnRange) {
 
 TEST(RemovedPixels, EachReasonInItsColour) {
   // The codes are core/preprocess's (imaging does not include it).
-  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::NoDepth)), cv::Vec3b(255, 0, 255));
-  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::LowAmplitude)), cv::Vec3b(160, 60, 0));
-  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::JumpEdge)), cv::Vec3b(0, 215, 255));
-  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(Removed::Kept)), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(preprocess::Removed::NoDepth)), cv::Vec3b(255, 0, 255));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(preprocess::Removed::LowAmplitude)), cv::Vec3b(160, 60, 0));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(preprocess::Removed::JumpEdge)), cv::Vec3b(0, 215, 255));
+  EXPECT_EQ(imaging::removedColour(static_cast<unsigned char>(preprocess::Removed::Kept)), cv::Vec3b(0, 0, 0));
   EXPECT_EQ(imaging::removedColour(200), cv::Vec3b(0, 0, 0));
 }
 
 TEST(RemovedPixels, PaintedOverTheDepthPictureKeptOnesStay) {
   cv::Mat picture(1, 5, CV_8UC3, cv::Scalar(1, 2, 3));
-  const cv::Mat removed = (cv::Mat_<unsigned char>(1, 5) << 0, static_cast<unsigned char>(Removed::NoDepth),
-                           static_cast<unsigned char>(Removed::LowAmplitude), static_cast<unsigned char>(Removed::JumpEdge), 9);
+  const cv::Mat removed = (cv::Mat_<unsigned char>(1, 5) << 0, static_cast<unsigned char>(preprocess::Removed::NoDepth),
+                           static_cast<unsigned char>(preprocess::Removed::LowAmplitude), static_cast<unsigned char>(preprocess::Removed::JumpEdge), 9);
   imaging::paintRemoved(picture, removed);
   EXPECT_EQ(picture.at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));
   EXPECT_EQ(picture.at<cv::Vec3b>(0, 1), cv::Vec3b(255, 0, 255));

@@ -18,7 +18,7 @@ using test_import::writeText;
 
 TEST(ImportFormats, EachFormatHasOneIdAndTheListsComeFromTheRegistry) {
   const auto& importers = importers::formatImporters();
-  const auto& formats = importFormats();
+  const auto& formats = importers::importFormats();
   ASSERT_EQ(formats.size(), importers.size());
   std::set<std::string> ids;
   for (size_t i = 0; i < formats.size(); ++i) {

@@ -326,7 +326,7 @@ std::string ycbFolder(const test::TempDir& dir, int frames, double lastFactorDep
 TEST(Import, YcbVideoNamesAndMetaMatNeedNoPatterns) {
   test::TempDir dir;
   const std::string src = ycbFolder(dir, 3);
-  const ImportPlan plan = planImport(src);
+  const importers::ImportPlan plan = importers::planImport(src);
   EXPECT_EQ(plan.format, "images");
   ASSERT_EQ(plan.frames.size(), 3u);
   EXPECT_EQ(fs::path(plan.frames[1].depth).filename().string(), "000002-depth.png");
@@ -343,21 +343,21 @@ TEST(Import, YcbVideoNamesAndMetaMatNeedNoPatterns) {
   ASSERT_TRUE(plan.info.hasGroundTruth);
   const auto c1 = plan.info.classes.idOf("class 1"), c14 = plan.info.classes.idOf("class 14");
   ASSERT_TRUE(c1 && c14);
-  const Frame f = loadImportedFrame(plan, 1);
+  const io::Frame f = importers::loadImportedFrame(plan, 1);
   EXPECT_FLOAT_EQ(f.depth.at<float>(5, 20), (8000 + 200 + 2) * 1e-4f);
   EXPECT_TRUE(std::isnan(f.depth.at<float>(0, 0)));
   EXPECT_EQ(f.groundTruth.at<std::uint16_t>(12, 12), *c1);
   EXPECT_EQ(f.groundTruth.at<std::uint16_t>(22, 32), *c14);
-  EXPECT_EQ(f.groundTruth.at<std::uint16_t>(40, 60), kUnlabelled);
+  EXPECT_EQ(f.groundTruth.at<std::uint16_t>(40, 60), labels::kUnlabelled);
   ASSERT_EQ(f.colour.size(), 1u);
-  importRecording(plan, dir.str("out"));
-  EXPECT_EQ(RecordingReader(dir.str("out")).frameCount(), 3);
+  importers::importRecording(plan, dir.str("out"));
+  EXPECT_EQ(io::RecordingReader(dir.str("out")).frameCount(), 3);
 }
 
 TEST(ImportBadInput, YcbMetaMatWithAnotherDepthScaleIsNamed) {
   test::TempDir dir;
   const std::string src = ycbFolder(dir, 3, 5000);
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(src); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(src); });
   EXPECT_NE(msg.find("000003-meta.mat"), std::string::npos) << msg;
   EXPECT_NE(msg.find("factor_depth"), std::string::npos) << msg;
 }
@@ -368,7 +368,7 @@ TEST(ImportBadInput, MixedNamingConventionsAreRefusedNamingBothFiles) {
   fs::create_directories(dir.str("src/depth"));
   cv::imwrite(dir.str("src/000001-depth.png"), d);
   cv::imwrite(dir.str("src/depth/000002.png"), d);
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str("src")); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("src")); });
   EXPECT_NE(msg.find("mixed naming conventions"), std::string::npos) << msg;
   EXPECT_NE(msg.find("000001-depth.png"), std::string::npos) << msg;
   EXPECT_NE(msg.find("depth/000002.png"), std::string::npos) << msg;
@@ -380,7 +380,7 @@ TEST(ImportBadInput, MixedNamingConventionsAreRefusedNamingBothFiles) {
   fs::create_directories(src + "/labels");
   cv::imwrite(src + "/labels/00000.png", l);
   cv::imwrite(src + "/00001_label.png", l);
-  const std::string msg2 = expectThrow<BadInputError>([&] { planImport(src); });
+  const std::string msg2 = expectThrow<BadInputError>([&] { importers::planImport(src); });
   EXPECT_NE(msg2.find("label images named both"), std::string::npos) << msg2;
 }
 
@@ -405,16 +405,16 @@ TEST(Import, NpyDepthAmplitudeAndLabelArraysWithJsonIntrinsics) {
   }
   writeText(a + "/intrinsics.json",
             R"({"fx": 300.5, "fy": 301.5, "x_offset": 19.5, "y_offset": 14.5, "width": 40, "height": 30})");
-  ImportOptions o;
+  importers::ImportOptions o;
   o.labelPattern = "label_*.npy";
-  const ImportPlan plan = planImport(a, o);
+  const importers::ImportPlan plan = importers::planImport(a, o);
   ASSERT_EQ(plan.frames.size(), 2u);
   EXPECT_TRUE(plan.info.hasAmplitude);
   EXPECT_EQ(plan.info.rig.tof.intrinsics().fx, 300.5);
   EXPECT_EQ(plan.info.rig.tof.intrinsics().cx, 19.5);
   EXPECT_EQ(plan.info.rig.tof.intrinsics().cy, 14.5);
   EXPECT_NE(plan.intrinsicsSource.find("x_offset"), std::string::npos) << plan.intrinsicsSource;
-  const Frame f = loadImportedFrame(plan, 1);
+  const io::Frame f = importers::loadImportedFrame(plan, 1);
   EXPECT_FLOAT_EQ(f.depth.at<float>(10, 10), 1.0f);
   EXPECT_TRUE(std::isnan(f.depth.at<float>(3, 4)));
   EXPECT_EQ(f.amplitude.at<std::uint16_t>(10, 10), 20001);
@@ -426,10 +426,10 @@ TEST(Import, NpyDepthAmplitudeAndLabelArraysWithJsonIntrinsics) {
   writeNpyAsNumpy<std::uint16_t>(b + "/depth/00000.npy", mm, "<u2", false);
   writeNpyAsNumpy<std::uint8_t>(b + "/labels/00000.npy", lab, "|u1", false);
   writeText(b + "/intrinsics.json", R"({"fx": 310, "fy": 311, "cx": 20, "cy": 15})");
-  const ImportPlan pb = planImport(b);
+  const importers::ImportPlan pb = importers::planImport(b);
   EXPECT_EQ(pb.info.rig.tof.intrinsics().fy, 311.0);
   EXPECT_NE(pb.intrinsicsSource.find("cx, cy"), std::string::npos) << pb.intrinsicsSource;
-  const Frame fb = loadImportedFrame(pb, 0);
+  const io::Frame fb = importers::loadImportedFrame(pb, 0);
   EXPECT_FLOAT_EQ(fb.depth.at<float>(0, 0), 1.234f);
 
   // The same frame with a flat YAML camera file as ClearGrasp writes it (comments, xres / yres).
@@ -437,14 +437,14 @@ TEST(Import, NpyDepthAmplitudeAndLabelArraysWithJsonIntrinsics) {
   writeText(b + "/camera_intrinsics.yaml",
             "# Camera Intrinsic Parameters\ncamera_name: 'D435'\nxres: 40           # Image Width\nyres: 30\n"
             "fx: 312             # Focal length in pixels along width\nfy: 313\ncx: 21.5\ncy: 14\n");
-  const ImportPlan pc = planImport(b);
+  const importers::ImportPlan pc = importers::planImport(b);
   EXPECT_EQ(pc.info.rig.tof.intrinsics().fx, 312.0);
   EXPECT_EQ(pc.info.rig.tof.intrinsics().fy, 313.0);
   EXPECT_EQ(pc.info.rig.tof.intrinsics().cx, 21.5);
   EXPECT_NE(pc.intrinsicsSource.find("YAML"), std::string::npos) << pc.intrinsicsSource;
   // One that gives another image size than the frames' is refused, naming the file.
   writeText(b + "/camera_intrinsics.yaml", "xres: 1280\nyres: 720\nfx: 921\nfy: 921\ncx: 642\ncy: 359\n");
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(b); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(b); });
   EXPECT_NE(msg.find("camera_intrinsics.yaml"), std::string::npos) << msg;
 }
 
@@ -457,20 +457,20 @@ TEST(ImportBadInput, NpyOfWrongDtypeOrShapeIsNamedBeforeAnythingIsWritten) {
     fs::create_directories(fs::path(path).parent_path());
     std::ofstream(path, std::ios::binary)
         << npyBytes("<f4", "(30, 40, 3)", std::string(reinterpret_cast<const char*>(rgb.data), rgb.total() * 12));
-    const std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str("shape")); });
+    const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("shape")); });
     EXPECT_NE(msg.find("depth_0.npy"), std::string::npos) << msg;
     EXPECT_NE(msg.find("shape (30, 40, 3)"), std::string::npos) << msg;
   }
   writeNpyAsNumpy<std::uint8_t>(dir.str("dtype/depth_0.npy"), bytes, "|u1", false);
-  std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str("dtype")); });
+  std::string msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("dtype")); });
   EXPECT_NE(msg.find("depth_0.npy"), std::string::npos) << msg;
   EXPECT_NE(msg.find("uint8"), std::string::npos) << msg;
   // The third frame's depth is uint8: the import stops on it and leaves nothing behind.
   for (int i = 0; i < 2; ++i)
     writeNpyAsNumpy<float>(dir.str("late/depth_" + std::to_string(i) + ".npy"), ok, "<f4", true);
   writeNpyAsNumpy<std::uint8_t>(dir.str("late/depth_2.npy"), bytes, "|u1", true);
-  const ImportPlan plan = planImport(dir.str("late"));
-  msg = expectThrow<BadInputError>([&] { importRecording(plan, dir.str("out")); });
+  const importers::ImportPlan plan = importers::planImport(dir.str("late"));
+  msg = expectThrow<BadInputError>([&] { importers::importRecording(plan, dir.str("out")); });
   EXPECT_NE(msg.find("depth_2.npy"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(dir.str("out")));
   for (const auto& e : fs::directory_iterator(dir.path()))
@@ -478,9 +478,9 @@ TEST(ImportBadInput, NpyOfWrongDtypeOrShapeIsNamedBeforeAnythingIsWritten) {
   // A label array of floats.
   writeNpyAsNumpy<float>(dir.str("labels/depth_0.npy"), ok, "<f4", false);
   writeNpyAsNumpy<float>(dir.str("labels/label_0.npy"), ok, "<f4", false);
-  ImportOptions o;
+  importers::ImportOptions o;
   o.labelPattern = "label_*.npy";
-  msg = expectThrow<BadInputError>([&] { planImport(dir.str("labels"), o); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("labels"), o); });
   EXPECT_NE(msg.find("label_0.npy"), std::string::npos) << msg;
   EXPECT_NE(msg.find("integer class indices"), std::string::npos) << msg;
 }
@@ -542,25 +542,25 @@ TEST(Import, ExrDepthAsClearGraspBlenderAndOpenCvWriteIt) {
     // cv2.imwrite of a one-channel float image: channel Y.
     writeExr(dir.str("opencv/depth_" + n + ".exr"), {{"Y", d}}, Imf::FLOAT, Imf::PIZ_COMPRESSION);
   }
-  const ImportPlan cg = planImport(dir.str("cleargrasp"));
+  const importers::ImportPlan cg = importers::planImport(dir.str("cleargrasp"));
   ASSERT_EQ(cg.frames.size(), 2u);
   EXPECT_NE(
       std::find(cg.notes.begin(), cg.notes.end(), "depth images are OpenEXR, channel R (= G = B): read as metres"),
       cg.notes.end());
-  const Frame f = loadImportedFrame(cg, 0);
+  const io::Frame f = importers::loadImportedFrame(cg, 0);
   EXPECT_NEAR(f.depth.at<float>(20, 30), d.at<float>(20, 30), 0.0005);  // half float: 11 bits
   EXPECT_TRUE(std::isnan(f.depth.at<float>(6, 6)));
 
-  const ImportPlan bl = planImport(dir.str("blender"));
+  const importers::ImportPlan bl = importers::planImport(dir.str("blender"));
   EXPECT_EQ(bl.frames.size(), 2u);
-  const Frame fbl = loadImportedFrame(bl, 1);
+  const io::Frame fbl = importers::loadImportedFrame(bl, 1);
   EXPECT_FLOAT_EQ(fbl.depth.at<float>(20, 30), d.at<float>(20, 30));
   EXPECT_TRUE(std::isnan(fbl.depth.at<float>(0, 10)));  // 1e10: no surface
-  EXPECT_EQ(readExrDepth(bl.frames[0].depth).channel, "ViewLayer.Depth.Z");
+  EXPECT_EQ(io::readExrDepth(bl.frames[0].depth).channel, "ViewLayer.Depth.Z");
 
-  const ImportPlan ocv = planImport(dir.str("opencv"));
-  EXPECT_FLOAT_EQ(loadImportedFrame(ocv, 0).depth.at<float>(29, 39), d.at<float>(29, 39));
-  EXPECT_EQ(readExrDepth(ocv.frames[0].depth).channel, "Y");
+  const importers::ImportPlan ocv = importers::planImport(dir.str("opencv"));
+  EXPECT_FLOAT_EQ(importers::loadImportedFrame(ocv, 0).depth.at<float>(29, 39), d.at<float>(29, 39));
+  EXPECT_EQ(io::readExrDepth(ocv.frames[0].depth).channel, "Y");
 }
 
 TEST(ImportBadInput, ExrWithoutADepthChannelIsNamed) {
@@ -568,18 +568,18 @@ TEST(ImportBadInput, ExrWithoutADepthChannelIsNamed) {
   const cv::Mat d = slantedDepth(40, 30), other = d * 0.5;
   // Surface normals (ClearGrasp's *-normals.exr are of this kind): R, G and B differ.
   writeExr(dir.str("normals/depth/0.exr"), {{"R", d}, {"G", other}, {"B", d}}, Imf::HALF);
-  std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str("normals")); });
+  std::string msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("normals")); });
   EXPECT_NE(msg.find("depth/0.exr"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not depth"), std::string::npos) << msg;
   // Only position and alpha channels.
   writeExr(dir.str("none/depth/0.exr"), {{"A", d}, {"P.X", d}, {"P.Y", d}}, Imf::FLOAT);
-  msg = expectThrow<BadInputError>([&] { planImport(dir.str("none")); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("none")); });
   EXPECT_NE(msg.find("depth/0.exr"), std::string::npos) << msg;
   EXPECT_NE(msg.find("no depth channel (it has A, P.X, P.Y)"), std::string::npos) << msg;
   // Cut short.
   writeExr(dir.str("cut/depth/0.exr"), {{"Z", d}}, Imf::FLOAT);
   fs::resize_file(dir.str("cut/depth/0.exr"), fs::file_size(dir.str("cut/depth/0.exr")) / 2);
-  msg = expectThrow<BadInputError>([&] { planImport(dir.str("cut")); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str("cut")); });
   EXPECT_NE(msg.find("depth/0.exr"), std::string::npos) << msg;
   EXPECT_NE(msg.find("corrupt"), std::string::npos) << msg;
 }
@@ -595,17 +595,17 @@ TEST(Import, ClearGraspD435ExrFramesWithTheirMasks) {
   folder = fs::path(folder).parent_path().string();
   // The dataset's folder as it comes (frames in d435/): detected, with camera_intrinsics.yaml's
   // fx = fy = 921, cx 642, cy 359 and the masks as "transparent object", without any option.
-  const ImportPlan detected = planImport(fs::path(folder).parent_path().string());
+  const importers::ImportPlan detected = importers::planImport(fs::path(folder).parent_path().string());
   EXPECT_EQ(detected.format, "cleargrasp");
   EXPECT_EQ(detected.info.rig.tof.intrinsics().fx, 921);
   EXPECT_EQ(detected.info.rig.tof.intrinsics().cx, 642);
   EXPECT_NE(detected.intrinsicsSource.find("camera_intrinsics.yaml"), std::string::npos) << detected.intrinsicsSource;
-  EXPECT_NE(describePlan(detected).find("metres (OpenEXR float)"), std::string::npos);
-  ImportOptions o;
+  EXPECT_NE(importers::describePlan(detected).find("metres (OpenEXR float)"), std::string::npos);
+  importers::ImportOptions o;
   o.depthPattern = "*-transparent-depth-img.exr";
   o.colourPattern = "*-transparent-rgb-img.jpg";
   o.labelPattern = "*-mask.png";
-  const ImportPlan plan = planImport(folder, o);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
   ASSERT_EQ(plan.frames.size(), 4u);
   EXPECT_EQ(plan.frames.front().depth, detected.frames.front().depth);
   EXPECT_EQ(plan.info.rig.tof.width(), 1280);
@@ -614,7 +614,7 @@ TEST(Import, ClearGraspD435ExrFramesWithTheirMasks) {
   const std::uint16_t object = *plan.info.classes.idOf("transparent object");
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(plan.frames[static_cast<size_t>(i)].depth);
-    const Frame f = loadImportedFrame(plan, i);
+    const io::Frame f = importers::loadImportedFrame(plan, i);
     const DepthStats s = stats(f.depth);
     EXPECT_GT(s.validFraction, 0.51);  // at most 49 % zeros
     EXPECT_LT(s.validFraction, 0.87);  // at least 13 %
@@ -633,16 +633,16 @@ TEST(Import, ClearGraspD435ExrFramesWithTheirMasks) {
     if (viaOpenCv.type() == CV_32FC3) {
       std::vector<cv::Mat> bgr;
       cv::split(viaOpenCv, bgr);
-      EXPECT_EQ(cv::norm(bgr[2], readExrDepth(plan.frames[static_cast<size_t>(i)].depth).depth, cv::NORM_INF), 0.0);
+      EXPECT_EQ(cv::norm(bgr[2], io::readExrDepth(plan.frames[static_cast<size_t>(i)].depth).depth, cv::NORM_INF), 0.0);
     }
   }
   // The opaque replicas' depth (the same views) has far fewer holes.
   o.depthPattern = "*-opaque-depth-img.exr";
   o.colourPattern = "*-opaque-rgb-img.jpg";
-  const ImportPlan opaque = planImport(folder, o);
+  const importers::ImportPlan opaque = importers::planImport(folder, o);
   ASSERT_EQ(opaque.frames.size(), 4u);
-  EXPECT_GT(stats(loadImportedFrame(opaque, 0).depth).validFraction,
-            stats(loadImportedFrame(plan, 0).depth).validFraction);
+  EXPECT_GT(stats(importers::loadImportedFrame(opaque, 0).depth).validFraction,
+            stats(importers::loadImportedFrame(plan, 0).depth).validFraction);
 }
 
 // ../shared/data/kinect2_tof_frame_npy: depth_0.npy (float32 424x512x1 metres), ir_0.npy
@@ -652,14 +652,14 @@ TEST(Import, Kinect2NpyFrameNeedsNoPatterns) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("kinect2_tof_frame_npy/depth_0.npy", folder);
   folder = fs::path(folder).parent_path().string();
-  const ImportPlan plan = planImport(folder);
+  const importers::ImportPlan plan = importers::planImport(folder);
   ASSERT_EQ(plan.frames.size(), 1u);
   EXPECT_TRUE(plan.info.hasAmplitude);
   EXPECT_EQ(plan.info.rig.tof.width(), 512);
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 364.4201, 1e-4);
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().cy, 199.5674, 1e-4);
   EXPECT_NE(plan.intrinsicsSource.find("kinect2_overhead_ir.intr"), std::string::npos) << plan.intrinsicsSource;
-  const Frame f = loadImportedFrame(plan, 0);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   const DepthStats s = stats(f.depth);
   EXPECT_NEAR(s.validFraction, 0.915, 0.001);  // the README's 91.5 %
   EXPECT_NEAR(s.max, 1.4913, 1e-4);            // numpy: 1.491333
@@ -678,7 +678,7 @@ TEST(Import, PhoxiNpyFramesWithSegmasks) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("phoxi_clutter_npy/phoxi/depth_0.npy", folder);
   folder = fs::path(folder).parent_path().string();
-  const ImportPlan plan = planImport(folder);
+  const importers::ImportPlan plan = importers::planImport(folder);
   ASSERT_EQ(plan.frames.size(), 5u);
   EXPECT_EQ(plan.info.rig.tof.width(), 516);
   EXPECT_EQ(plan.info.rig.tof.intrinsics().fx, 552.5);
@@ -688,7 +688,7 @@ TEST(Import, PhoxiNpyFramesWithSegmasks) {
   ASSERT_TRUE(plan.info.classes.idOf("object") && plan.info.classes.idOf("background"));
   double lo = 10, hi = 0;
   for (int i = 0; i < 5; ++i) {
-    const Frame f = loadImportedFrame(plan, i);
+    const io::Frame f = importers::loadImportedFrame(plan, i);
     const DepthStats s = stats(f.depth);
     EXPECT_GT(s.validFraction, 0.676);
     EXPECT_LT(s.validFraction, 0.686);

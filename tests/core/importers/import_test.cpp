@@ -45,11 +45,11 @@ TEST(Import, PclKinectTiffsGiveThePointsOfPclsClouds) {
   TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/tiff", tiffs);
   TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pclzf/frame_20121214T142255.814212.xml", xml);
   TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pcd", pcdDir);
-  ImportOptions o;
+  importers::ImportOptions o;
   o.depthPattern = "*_depth.tiff";
   o.colourPattern = "*_rgb.tiff";
   o.intrinsicsFile = xml;
-  const ImportPlan plan = planImport(tiffs, o);
+  const importers::ImportPlan plan = importers::planImport(tiffs, o);
   ASSERT_EQ(plan.frames.size(), 3u);
   EXPECT_EQ(plan.format, "images");
   EXPECT_DOUBLE_EQ(plan.info.rig.tof.intrinsics().fx, 525.0);
@@ -60,8 +60,8 @@ TEST(Import, PclKinectTiffsGiveThePointsOfPclsClouds) {
   double worst = 0;
   long compared = 0;
   for (int i = 0; i < 3; ++i) {
-    const Frame f = loadImportedFrame(plan, i);
-    const cv::Mat points = backProject(f.depth, plan.info.rig.tof);
+    const io::Frame f = importers::loadImportedFrame(plan, i);
+    const cv::Mat points = geometry::backProject(f.depth, plan.info.rig.tof);
     const std::string pcd = (fs::path(pcdDir) / (plan.frames[static_cast<size_t>(i)].key + ".pcd")).string();
     const importers::PcdFrame ref = importers::loadPcdFrame(pcd);
     for (int v = 0; v < 480; ++v)
@@ -85,7 +85,7 @@ TEST(Import, OrganizedPcdRecoversIntrinsicsAndDepth) {
   std::string pcdDir, tiff;
   TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/pcd", pcdDir);
   TOF_REQUIRE_SHARED_DATA("pcl_testdata/grabber_sequences/tiff/frame_20121214T142255.814212_depth.tiff", tiff);
-  const ImportPlan plan = planImport(pcdDir);
+  const importers::ImportPlan plan = importers::planImport(pcdDir);
   EXPECT_EQ(plan.format, "pcd");
   ASSERT_EQ(plan.frames.size(), 3u);
   const Intrinsics k = plan.info.rig.tof.intrinsics();
@@ -94,7 +94,7 @@ TEST(Import, OrganizedPcdRecoversIntrinsicsAndDepth) {
   EXPECT_NEAR(k.cx, 320.0, 1e-3);
   EXPECT_NEAR(k.cy, 240.0, 1e-3);
   ASSERT_EQ(plan.info.rig.colour.size(), 1u);  // XYZRGBA: colour on the depth grid
-  const Frame f = loadImportedFrame(plan, 0);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   const cv::Mat mm = cv::imread(tiff, cv::IMREAD_UNCHANGED);
   ASSERT_EQ(mm.type(), CV_16UC1);
   double worst = 0;
@@ -116,7 +116,7 @@ TEST(Import, AzureKinectFrameLoadsWithFactoryCalibration) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/calibration.json", folder);
   folder = fs::path(folder).parent_path().string();
-  const ImportPlan plan = planImport(folder);
+  const importers::ImportPlan plan = importers::planImport(folder);
   EXPECT_EQ(plan.format, "azure-kinect");
   ASSERT_EQ(plan.frames.size(), 1u);
   const CameraModel& d = plan.info.rig.tof;
@@ -137,7 +137,7 @@ TEST(Import, AzureKinectFrameLoadsWithFactoryCalibration) {
   EXPECT_NEAR(c.colourFromTof.translation().z(), 0.0038837, 1e-6);
   EXPECT_NEAR(c.colourFromTof.linear()(1, 2), 0.0861603, 1e-6);
   EXPECT_FALSE(plan.colourRegisteredToDepth);
-  const Frame f = loadImportedFrame(plan, 0);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   ASSERT_FALSE(f.amplitude.empty());  // IR = active brightness = the ToF amplitude
   EXPECT_EQ(f.amplitude.size(), cv::Size(640, 576));
   const DepthStats s = stats(f.depth);
@@ -147,12 +147,12 @@ TEST(Import, AzureKinectFrameLoadsWithFactoryCalibration) {
 
   // Imported into format v1 and read back: the same frame, the same rig.
   test::TempDir dir;
-  importRecording(plan, dir.str("azure"));
-  const RecordingReader r(dir.str("azure"));
+  importers::importRecording(plan, dir.str("azure"));
+  const io::RecordingReader r(dir.str("azure"));
   ASSERT_EQ(r.frameCount(), 1);
   EXPECT_TRUE(r.info().hasAmplitude);
   EXPECT_NEAR(r.rig().colour[0].colourFromTof.translation().x(), -0.032083, 1e-6);
-  const Frame back = r.readFrame(0);
+  const io::Frame back = r.readFrame(0);
   EXPECT_EQ(cv::norm(back.amplitude, f.amplitude, cv::NORM_INF), 0.0);
   cv::Mat a = back.depth.clone(), b = f.depth.clone();
   a.setTo(-1, a != a);
@@ -169,12 +169,12 @@ TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
   std::string mkv;
   TOF_REQUIRE_SHARED_DATA("azure_kinect_pyk4a/recording.mkv", mkv);
   const std::string data = fs::path(mkv).parent_path().string();
-  const ImportPlan plan = planImport(mkv);
+  const importers::ImportPlan plan = importers::planImport(mkv);
   EXPECT_EQ(plan.format, "azure-mkv");
   ASSERT_EQ(plan.frames.size(), 1u);
   EXPECT_EQ(plan.frames[0].tofTimestampNs, 463945000);  // pts 0.463945 s
   EXPECT_NE(plan.intrinsicsSource.find("attachment"), std::string::npos) << plan.intrinsicsSource;
-  const ImportPlan folder = planImport(data);  // derived_frames/ with the separate calibration.json
+  const importers::ImportPlan folder = importers::planImport(data);  // derived_frames/ with the separate calibration.json
   const Rig &a = plan.info.rig, &b = folder.info.rig;
   EXPECT_EQ(a.tof.width(), 640);
   EXPECT_EQ(a.tof.height(), 576);
@@ -185,7 +185,7 @@ TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
   EXPECT_EQ(a.colour[0].camera.width(), 1280);
   EXPECT_EQ(a.colour[0].camera.intrinsics().fx, b.colour[0].camera.intrinsics().fx);
   EXPECT_LT((a.colour[0].colourFromTof.matrix() - b.colour[0].colourFromTof.matrix()).norm(), 1e-12);
-  const Frame f = loadImportedFrame(plan, 0);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   const cv::Mat depthMm = cv::imread(data + "/derived_frames/depth_01.png", cv::IMREAD_UNCHANGED);
   const cv::Mat ir = cv::imread(data + "/derived_frames/ir_01.png", cv::IMREAD_UNCHANGED);
   const cv::Mat colour = cv::imread(data + "/derived_frames/color_01.jpg", cv::IMREAD_COLOR);
@@ -204,10 +204,10 @@ TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
   EXPECT_NEAR(stats(f.depth).validFraction, 0.765, 0.005);
   // A capture the file does not hold (a plan made for another file): the message says which
   // image at which time, after reading at most a second past it.
-  ImportPlan wrong = plan;
+  importers::ImportPlan wrong = plan;
   wrong.frames[0].tofTimestampNs += 1000000;
   try {
-    loadImportedFrame(wrong, 0);
+    importers::loadImportedFrame(wrong, 0);
     ADD_FAILURE() << "a depth image that is not there was read";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find("depth image at 0.464945"), std::string::npos) << e.what();
@@ -225,8 +225,8 @@ TEST(Import, AzureKinectMkvRecordingGivesTheFramesAndCalibrationInsideIt) {
   std::ofstream(text) << "not a recording\n";
   for (const std::string& bad : {cut, text}) {
     try {
-      const ImportPlan p = planImport(bad);
-      importRecording(p, dir.str("out"));
+      const importers::ImportPlan p = importers::planImport(bad);
+      importers::importRecording(p, dir.str("out"));
       ADD_FAILURE() << bad << " was imported";
     } catch (const BadInputError& e) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
@@ -261,16 +261,16 @@ TEST(Import, TumFrameHasDepthsInMetresAtOneFiveThousandth) {
   }
   writeText(dir.str("depth.txt"), depth);
   writeText(dir.str("rgb.txt"), rgb);
-  const ImportPlan plan = planImport(dir.str());
+  const importers::ImportPlan plan = importers::planImport(dir.str());
   EXPECT_EQ(plan.format, "tum");
   EXPECT_EQ(plan.frames.size(), 5u);
   ASSERT_FALSE(plan.notes.empty());
   EXPECT_NE(plan.notes[0].find("1 of 6 depth"), std::string::npos) << plan.notes[0];
   EXPECT_EQ(plan.frames[0].colourTimestampNs - plan.frames[0].tofTimestampNs, -4000000);
-  ImportOptions wide;
+  importers::ImportOptions wide;
   wide.maxTimeGapS = 0.040;
-  EXPECT_EQ(planImport(dir.str(), wide).frames.size(), 6u);
-  const DepthStats s = stats(loadImportedFrame(plan, 0).depth);
+  EXPECT_EQ(importers::planImport(dir.str(), wide).frames.size(), 6u);
+  const DepthStats s = stats(importers::loadImportedFrame(plan, 0).depth);
   EXPECT_NEAR(s.min, 1.46, 0.01);
   EXPECT_NEAR(s.max, 9.33, 0.01);
   EXPECT_NEAR(s.median, 2.42, 0.01);
@@ -283,12 +283,12 @@ TEST(Import, NyuRawFrameDecodesDisparityToMetres) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/other_formats/NYU_depth.pgm", folder);
   folder = fs::path(folder).parent_path().string();
-  ImportOptions o;
+  importers::ImportOptions o;
   o.format = "nyu";
   o.depthPattern = "NYU_depth.pgm";
   o.colourPattern = "NYU_color.ppm";
-  const ImportPlan plan = planImport(folder, o);
-  const Frame f = loadImportedFrame(plan, 0);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   const DepthStats s = stats(f.depth);
   EXPECT_NEAR(s.min, 1.39, 0.01);
   EXPECT_NEAR(s.max, 6.69, 0.01);
@@ -299,7 +299,7 @@ TEST(Import, NyuRawFrameDecodesDisparityToMetres) {
 
   // The toolbox's pose (its R, t inverted into x_colour = T x_depth) must put depth edges on
   // colour edges better than the identity or the toolbox's R, t taken literally.
-  const cv::Mat points = backProject(f.depth, plan.info.rig.tof);
+  const cv::Mat points = geometry::backProject(f.depth, plan.info.rig.tof);
   cv::Mat grey, edges, distance;
   cv::cvtColor(f.colour[0], grey, cv::COLOR_BGR2GRAY);
   cv::Canny(grey, edges, 50, 150);
@@ -329,11 +329,11 @@ TEST(Import, SunFrameUndoesTheBitRotation) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/other_formats/SUN_depth.png", folder);
   folder = fs::path(folder).parent_path().string();
-  ImportOptions o;
+  importers::ImportOptions o;
   o.format = "sun";
   o.depthPattern = "SUN_depth.png";
   o.colourPattern = "SUN_color.jpg";
-  const DepthStats s = stats(loadImportedFrame(planImport(folder, o), 0).depth);
+  const DepthStats s = stats(importers::loadImportedFrame(importers::planImport(folder, o), 0).depth);
   EXPECT_NEAR(s.min, 1.057, 0.002);
   EXPECT_NEAR(s.max, 9.87, 0.01);
   EXPECT_NEAR(s.median, 2.72, 0.01);
@@ -345,12 +345,12 @@ TEST(Import, RedwoodSequenceIsPairedByItsMatchFile) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("open3d_rgbd_samples/redwood_icl_synthetic/rgbd.match", folder);
   folder = fs::path(folder).parent_path().string();
-  const ImportPlan plan = planImport(folder);
+  const importers::ImportPlan plan = importers::planImport(folder);
   ASSERT_EQ(plan.frames.size(), 5u);
   EXPECT_EQ(fs::path(plan.frames[3].colour).filename(), "00003.jpg");
   double lo = 1e9, hi = 0;
   for (int i = 0; i < 5; ++i) {
-    const DepthStats s = stats(loadImportedFrame(plan, i).depth);
+    const DepthStats s = stats(importers::loadImportedFrame(plan, i).depth);
     lo = std::min(lo, s.min);
     hi = std::max(hi, s.max);
   }
@@ -365,7 +365,7 @@ TEST(Import, RedwoodSequenceIsPairedByItsMatchFile) {
 TEST(Import, WashingtonObjectFramesLoadWithTheirMasks) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
-  const ImportPlan plan = planImport(folder);
+  const importers::ImportPlan plan = importers::planImport(folder);
   EXPECT_EQ(plan.format, "washington");
   ASSERT_EQ(plan.frames.size(), 2u);
   ASSERT_TRUE(plan.info.hasGroundTruth);
@@ -373,7 +373,7 @@ TEST(Import, WashingtonObjectFramesLoadWithTheirMasks) {
   ASSERT_TRUE(apple && background);
   EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 570.3, 1e-9);
   for (int i = 0; i < 2; ++i) {
-    const Frame f = loadImportedFrame(plan, i);
+    const io::Frame f = importers::loadImportedFrame(plan, i);
     const cv::Mat mask = cv::imread(plan.frames[static_cast<size_t>(i)].labels, cv::IMREAD_GRAYSCALE);
     EXPECT_EQ(cv::countNonZero(f.groundTruth == *apple), cv::countNonZero(mask));
     EXPECT_EQ(cv::countNonZero(f.groundTruth == *background), static_cast<int>(mask.total()) - cv::countNonZero(mask));
@@ -399,12 +399,12 @@ TEST(Import, WashingtonScenesFolderIsDetectedByItsLayout) {
   for (bool withMat : {true, false}) {
     SCOPED_TRACE(withMat ? "with table_1.mat beside" : "by the file names alone");
     const std::string folder = makeScene(withMat ? "table_1" : "kitchen_small_1", withMat);
-    const ImportPlan plan = planImport(folder);
+    const importers::ImportPlan plan = importers::planImport(folder);
     EXPECT_EQ(plan.format, "washington");
     ASSERT_EQ(plan.frames.size(), 2u);
     EXPECT_NEAR(plan.info.rig.tof.intrinsics().fx, 570.3, 1e-9);
-    EXPECT_NEAR(loadImportedFrame(plan, 1).depth.at<float>(240, 320), 1.202f, 1e-6);
-    const ImportPlan slash = planImport(folder + "/");
+    EXPECT_NEAR(importers::loadImportedFrame(plan, 1).depth.at<float>(240, 320), 1.202f, 1e-6);
+    const importers::ImportPlan slash = importers::planImport(folder + "/");
     EXPECT_EQ(slash.format, "washington");
   }
   // Depth files that do not follow NAME_K_depth.png stay a generic image folder.
@@ -412,7 +412,7 @@ TEST(Import, WashingtonScenesFolderIsDetectedByItsLayout) {
   std::filesystem::create_directories(other);
   cv::imwrite((other / "a_depth.png").string(), cv::Mat(480, 640, CV_16U, cv::Scalar(1000)));
   cv::imwrite((other / "a.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(0)));
-  EXPECT_EQ(planImport(other.string()).format, "images");
+  EXPECT_EQ(importers::planImport(other.string()).format, "images");
 }
 
 // A class file names label values; values it marks "unlabelled" become 0.
@@ -421,17 +421,17 @@ TEST(Import, LabelImagesMapValuesThroughAClassFile) {
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-uncropped-dataset/apple/apple_1", folder);
   test::TempDir dir;
   writeText(dir.str("classes.txt"), "# value name\n0 unlabelled\n1 fruit\n");
-  ImportOptions o;
+  importers::ImportOptions o;
   o.classFile = dir.str("classes.txt");
-  const ImportPlan plan = planImport(folder, o);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
   ASSERT_EQ(plan.info.classes.size(), 1u);
-  const Frame f = loadImportedFrame(plan, 0);
+  const io::Frame f = importers::loadImportedFrame(plan, 0);
   EXPECT_EQ(cv::countNonZero(f.groundTruth == 1), cv::countNonZero(cv::imread(plan.frames[0].labels, cv::IMREAD_GRAYSCALE)));
   writeText(dir.str("missing.txt"), "1 fruit\n");
   o.classFile = dir.str("missing.txt");
-  const ImportPlan bad = planImport(folder, o);
+  const importers::ImportPlan bad = importers::planImport(folder, o);
   try {
-    loadImportedFrame(bad, 0);
+    importers::loadImportedFrame(bad, 0);
     FAIL() << "label value 0 has no class";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find("label value 0"), std::string::npos) << e.what();
@@ -445,8 +445,8 @@ TEST(ImportBadInput, TruncatedDepthPngNamesTheFileAndWritesNothing) {
   const std::string src = generatedSequence(dir);
   const std::string victim = src + "/depth/00002.png";
   fs::resize_file(victim, fs::file_size(victim) / 2);
-  const ImportPlan plan = planImport(src);  // the plan reads only the first frame
-  const std::string msg = expectThrow<BadInputError>([&] { importRecording(plan, dir.str("out")); });
+  const importers::ImportPlan plan = importers::planImport(src);  // the plan reads only the first frame
+  const std::string msg = expectThrow<BadInputError>([&] { importers::importRecording(plan, dir.str("out")); });
   EXPECT_NE(msg.find("00002.png"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(dir.str("out")));
   for (const auto& e : fs::directory_iterator(dir.path()))
@@ -459,7 +459,7 @@ TEST(ImportBadInput, MismatchedImageSizesWithinOneRecording) {
   const std::string src = generatedSequence(dir);
   cv::Mat d = cv::imread(src + "/depth/00001.png", cv::IMREAD_UNCHANGED);
   cv::imwrite(src + "/depth/00001.png", d(cv::Rect(0, 0, 80, 60)).clone());
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(src); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(src); });
   for (const char* needle : {"depth/00001.png", "frame 00001's depth image is 80x60", "depth/00000.png", "160x120",
                              "mismatched image sizes"})
     EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
@@ -467,7 +467,7 @@ TEST(ImportBadInput, MismatchedImageSizesWithinOneRecording) {
   test::TempDir dir2;
   const std::string src2 = generatedSequence(dir2, 5);
   cv::imwrite(src2 + "/color/00004.png", cv::Mat(240, 320, CV_8UC3, cv::Scalar(1, 2, 3)));
-  const std::string msg2 = expectThrow<BadInputError>([&] { planImport(src2); });
+  const std::string msg2 = expectThrow<BadInputError>([&] { importers::planImport(src2); });
   for (const char* needle : {"color/00004.png", "colour image is 320x240", "color/00000.png", "160x120"})
     EXPECT_NE(msg2.find(needle), std::string::npos) << needle << " not in: " << msg2;
   EXPECT_EQ(test::listFiles(dir2.path()).size(), 10u);  // nothing written
@@ -478,7 +478,7 @@ TEST(ImportBadInput, IntrinsicsForAnotherImageSizeAreRefusedNamingBothFiles) {
   const std::string src = generatedSequence(dir);
   writeText(src + "/intrinsics.json",
             R"({"width": 640, "height": 480, "intrinsic_matrix": [525, 0, 0, 0, 525, 0, 319.5, 239.5, 1]})");
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(src); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(src); });
   for (const char* needle : {"intrinsics.json", "640x480", "160x120", "depth/00000.png"})
     EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
   // A ToF Workbench calibration with a colour camera of another size than the colour images.
@@ -487,9 +487,9 @@ TEST(ImportBadInput, IntrinsicsForAnotherImageSizeAreRefusedNamingBothFiles) {
   rig.tof = CameraModel("tof", 160, 120, {130, 130, 79.5, 59.5});
   rig.colour = {ColourCamera{CameraModel("colour", 320, 240, {260, 260, 159.5, 119.5}), Eigen::Isometry3d::Identity()}};
   writeRig(rig, dir.str("rig.json"));
-  ImportOptions o;
+  importers::ImportOptions o;
   o.intrinsicsFile = dir.str("rig.json");
-  const std::string msg2 = expectThrow<BadInputError>([&] { planImport(src, o); });
+  const std::string msg2 = expectThrow<BadInputError>([&] { importers::planImport(src, o); });
   for (const char* needle : {"rig.json", "colour intrinsics are for 320x240", "160x120", "color/00000.png"})
     EXPECT_NE(msg2.find(needle), std::string::npos) << needle << " not in: " << msg2;
 }
@@ -509,19 +509,19 @@ TEST(ImportBadInput, FramesLargerThanAnyReadAreRefusedFromTheHeaderBeforeDecodin
   test::TempDir dir;
   const std::string src = generatedSequence(dir);
   claimSize(src + "/depth/00000.png", 8192, 8192);
-  std::string msg = expectThrow<BadInputError>([&] { planImport(src); });
+  std::string msg = expectThrow<BadInputError>([&] { importers::planImport(src); });
   for (const char* needle : {"depth/00000.png", "depth image is 8192x8192", "4096x4096"})
     EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
   test::TempDir dir2;
   const std::string src2 = generatedSequence(dir2);
   claimSize(src2 + "/color/00000.png", 8192, 8192);
-  msg = expectThrow<BadInputError>([&] { planImport(src2); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(src2); });
   for (const char* needle : {"color/00000.png", "colour image is 8192x8192", "8192x6144"})
     EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
   // 4096x3072 colour (Azure Kinect's largest) is within the bound: refused for another reason
   // (the other frames' colour is 160x120), not the bound.
   claimSize(src2 + "/color/00000.png", 4096, 3072);
-  msg = expectThrow<BadInputError>([&] { planImport(src2); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(src2); });
   EXPECT_EQ(msg.find("8192x6144"), std::string::npos) << msg;
   EXPECT_EQ(test::listFiles(dir2.path()).size(), 6u);
 }
@@ -536,22 +536,22 @@ TEST(ImportBadInput, SixteenBitDepthHoldingOnlyEightBitValuesIsWarnedAboutInTheP
     mm.convertTo(mm, CV_16U, 1.0 / 10.0);  // 90..198: an 8-bit depth saved as 16-bit
     cv::imwrite(src + n, mm);
   }
-  const ImportPlan plan = planImport(src);
+  const importers::ImportPlan plan = importers::planImport(src);
   std::string warning;
   for (const auto& n : plan.notes)
     if (n.rfind("warning:", 0) == 0) warning = n;
   for (const char* needle : {"depth/00000.png", "exceeds 255", "first 3 frames", "largest is 198", "8-bit depth saved as 16-bit"})
     EXPECT_NE(warning.find(needle), std::string::npos) << needle << " not in: " << warning;
-  EXPECT_NE(describePlan(plan).find("warning:"), std::string::npos);  // what tofcli import prints before importing
+  EXPECT_NE(importers::describePlan(plan).find("warning:"), std::string::npos);  // what tofcli import prints before importing
   // A warning, not a refusal: near-range data imports.
-  EXPECT_NO_THROW(importRecording(plan, dir.str("out")));
+  EXPECT_NO_THROW(importers::importRecording(plan, dir.str("out")));
   // Centimetres, said by the user: 198 units are 1.98 m, no warning.
-  ImportOptions cm;
+  importers::ImportOptions cm;
   cm.depthScale = 0.01;
-  for (const auto& n : planImport(src, cm).notes) EXPECT_EQ(n.rfind("warning:", 0), std::string::npos) << n;
+  for (const auto& n : importers::planImport(src, cm).notes) EXPECT_EQ(n.rfind("warning:", 0), std::string::npos) << n;
   // Ordinary millimetre depth: none either.
   test::TempDir dir2;
-  for (const auto& n : planImport(generatedSequence(dir2)).notes) EXPECT_EQ(n.rfind("warning:", 0), std::string::npos) << n;
+  for (const auto& n : importers::planImport(generatedSequence(dir2)).notes) EXPECT_EQ(n.rfind("warning:", 0), std::string::npos) << n;
 }
 
 // Not run by default: the cost of reading every frame's headers at plan time, 500 frames of
@@ -572,10 +572,10 @@ TEST(ImportBadInput, DISABLED_MeasureHeaderScan) {
   }
   for (int run = 0; run < 3; ++run) {
     auto t0 = std::chrono::steady_clock::now();
-    for (const auto& f : files) (void)readImageSize(f);
+    for (const auto& f : files) (void)io::readImageSize(f);
     const double headers = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     t0 = std::chrono::steady_clock::now();
-    (void)planImport(dir.str("src"));
+    (void)importers::planImport(dir.str("src"));
     const double plan = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("500 frames: 1000 headers %.1f ms, the whole plan %.1f ms\n", headers, plan);
   }
@@ -585,7 +585,7 @@ TEST(ImportBadInput, TumTimestampsOutOfOrderNameTheLine) {
   test::TempDir dir;
   writeText(dir.str("depth.txt"), "1.000 depth/0.png\n0.900 depth/1.png\n");
   writeText(dir.str("rgb.txt"), "1.000 rgb/0.png\n");
-  const std::string msg = expectThrow<BadInputError>([&] { planImport(dir.str()); });
+  const std::string msg = expectThrow<BadInputError>([&] { importers::planImport(dir.str()); });
   EXPECT_NE(msg.find("depth.txt:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("back in time"), std::string::npos) << msg;
 }
@@ -593,7 +593,7 @@ TEST(ImportBadInput, TumTimestampsOutOfOrderNameTheLine) {
 TEST(ImportBadInput, FolderWithNoRecognisableFormat) {
   test::TempDir dir;
   writeText(dir.str("notes.txt"), "hello\n");
-  const std::string msg = expectThrow<UnsupportedFormatError>([&] { planImport(dir.str()); });
+  const std::string msg = expectThrow<UnsupportedFormatError>([&] { importers::planImport(dir.str()); });
   EXPECT_NE(msg.find("no recognisable recording"), std::string::npos) << msg;
   EXPECT_NE(msg.find(dir.str()), std::string::npos) << msg;
 }
@@ -602,7 +602,7 @@ TEST(ImportBadInput, MissingListedFileIsNamed) {
   test::TempDir dir;
   writeText(dir.str("depth.txt"), "1.000 depth/0.png\n");
   writeText(dir.str("rgb.txt"), "1.000 rgb/0.png\n");
-  const std::string msg = expectThrow<FileNotFoundError>([&] { planImport(dir.str()); });
+  const std::string msg = expectThrow<FileNotFoundError>([&] { importers::planImport(dir.str()); });
   EXPECT_NE(msg.find("depth/0.png"), std::string::npos) << msg;
 }
 
@@ -612,7 +612,7 @@ void expectTruncatedAndLyingPcdRefused(const std::string& pcd, const test::TempD
   const std::string cut = dir.str("cut/cloud.pcd");
   copyFile(pcd, cut);
   fs::resize_file(cut, fs::file_size(cut) - 5000);
-  std::string msg = expectThrow<BadInputError>([&] { planImport(cut); });
+  std::string msg = expectThrow<BadInputError>([&] { importers::planImport(cut); });
   EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cloud.pcd"), std::string::npos) << msg;
 
@@ -623,7 +623,7 @@ void expectTruncatedAndLyingPcdRefused(const std::string& pcd, const test::TempD
   const std::string liar = dir.str("liar/cloud.pcd");
   fs::create_directories(fs::path(liar).parent_path());
   std::ofstream(liar, std::ios::binary) << bytes;
-  msg = expectThrow<BadInputError>([&] { planImport(liar); });
+  msg = expectThrow<BadInputError>([&] { importers::planImport(liar); });
   EXPECT_NE(msg.find("POINTS 407200"), std::string::npos) << msg;
 }
 
@@ -633,7 +633,7 @@ TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
     const CameraModel cam("tof", 640, 480, {525.0, 525.0, 319.5, 239.5});
     cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(1.2f));
     exporters::CloudFields f;
-    f.points = backProject(depth, cam);
+    f.points = geometry::backProject(depth, cam);
     exporters::writeCloud(dir.str("written.pcd"), f);
   }
   expectTruncatedAndLyingPcdRefused(dir.str("written.pcd"), dir);
@@ -647,21 +647,21 @@ TEST(ImportBadInput, TruncatedPcdAndLyingHeader) {
 
 TEST(ImportBadInput, UnwritableTargetFailsBeforeAnyWork) {
   test::TempDir src, dir;
-  const ImportPlan plan = planImport(generatedSequence(src));
+  const importers::ImportPlan plan = importers::planImport(generatedSequence(src));
   writeText(dir.str("blocker"), "a file where the output's parent folder should be\n");
-  EXPECT_THROW(importRecording(plan, dir.str("blocker/out")), WriteError);
+  EXPECT_THROW(importers::importRecording(plan, dir.str("blocker/out")), WriteError);
   EXPECT_EQ(test::listFiles(dir.path()).size(), 1u);
 }
 
 TEST(ImportBadInput, CancelLeavesNothingBehind) {
   test::TempDir src, dir;
-  const ImportPlan plan = planImport(generatedSequence(src, 5));
+  const importers::ImportPlan plan = importers::planImport(generatedSequence(src, 5));
   CancelToken cancel;
   JobControl job{[&](long done, long, const std::string&) {
                    if (done == 2) cancel.cancel();
                  },
                  &cancel};
-  EXPECT_THROW(importRecording(plan, dir.str("out"), false, job), CancelledError);
+  EXPECT_THROW(importers::importRecording(plan, dir.str("out"), false, job), CancelledError);
   EXPECT_TRUE(test::listFiles(dir.path()).empty());
 }
 
@@ -689,21 +689,21 @@ TEST(Import, RadialDistanceImagesBecomeDepth) {
     cv::imwrite(dir.str("sr/amplitude/" + n), amp);
     cv::imwrite(dir.str("sr/confidence/" + n), conf);
   }
-  ImportOptions o;
+  importers::ImportOptions o;
   o.depthPattern = "distance/*.png";
   o.intrinsics = cam.intrinsics();
   o.radialDistance = true;
-  const ImportPlan plan = planImport(dir.str("sr"), o);
+  const importers::ImportPlan plan = importers::planImport(dir.str("sr"), o);
   EXPECT_TRUE(plan.info.hasAmplitude);
   EXPECT_TRUE(plan.info.hasConfidence);
-  const Frame f = loadImportedFrame(plan, 1);
+  const io::Frame f = importers::loadImportedFrame(plan, 1);
   double worst = 0;
   for (int v = 0; v < 144; ++v)
     for (int u = 0; u < 176; ++u) worst = std::max(worst, std::abs(f.depth.at<float>(v, u) - 1.5));
   EXPECT_LT(worst, 0.0006);  // the mm rounding of the distance
   EXPECT_EQ(f.confidence.at<std::uint16_t>(10, 10), 7);
   o.radialDistance = false;  // read as z, the corners are 10 cm too far
-  const Frame z = loadImportedFrame(planImport(dir.str("sr"), o), 0);
+  const io::Frame z = importers::loadImportedFrame(importers::planImport(dir.str("sr"), o), 0);
   EXPECT_GT(z.depth.at<float>(0, 0), 1.58);
 }
 

@@ -57,56 +57,56 @@ class BadInput : public ::testing::Test {
 };
 
 TEST_F(BadInput, MissingRecordingFolder) {
-  expectError([&] { RecordingReader r(dir_.str("nowhere")); }, {"nowhere", "not found"});
+  expectError([&] { io::RecordingReader r(dir_.str("nowhere")); }, {"nowhere", "not found"});
 }
 
 TEST_F(BadInput, CorruptManifest) {
   std::ofstream(file("recording.json"), std::ios::trunc) << "{\"format\": \"tofworkbench.recording\", \"version\": 1,";
-  expectError([&] { RecordingReader r(rec()); }, {"recording.json", "not valid JSON"});
+  expectError([&] { io::RecordingReader r(rec()); }, {"recording.json", "not valid JSON"});
 }
 
 TEST_F(BadInput, ManifestFromANewerVersion) {
   std::string text = test::fileBytes(file("recording.json"));
   text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
   std::ofstream(file("recording.json"), std::ios::trunc) << text;
-  expectError([&] { RecordingReader r(rec()); }, {"recording.json", "newer", "version 2"});
+  expectError([&] { io::RecordingReader r(rec()); }, {"recording.json", "newer", "version 2"});
 }
 
 TEST_F(BadInput, DepthImageOfTheWrongSize) {
   // Opening reads the headers of (here) every frame: refused before any work, naming the file,
   // both sizes and the calibration.
   cv::imwrite(file("depth/000001.tiff").string(), cv::Mat(100, 120, CV_32FC1, cv::Scalar(1.0f)));
-  expectError([&] { RecordingReader r(rec()); },
+  expectError([&] { io::RecordingReader r(rec()); },
               {"depth/000001.tiff", "frame 1's depth image is 120x100", "176x144", "calibration.json", "ToF camera"});
   // Opened without the check (tofcli validate), the frame itself says so when it is read.
-  const RecordingReader r(rec(), /*checkFrameSizes=*/false);
+  const io::RecordingReader r(rec(), /*checkFrameSizes=*/false);
   EXPECT_NO_THROW(r.readFrame(0));
   expectError([&] { r.readFrame(1); }, {"depth/000001.tiff", "frame 1's depth", "120x100", "expected 176x144"});
 }
 
 TEST_F(BadInput, ColourImagesOfAnotherSizeThanTheCalibrationAreRefusedAtOpen) {
-  const RecordingReader good(rec());
+  const io::RecordingReader good(rec());
   const CameraModel& cam = good.rig().colour[0].camera;
   for (int i = 0; i < 2; ++i)
-    cv::imwrite(file("colour0/" + frameFileName(i, ".png")).string(), cv::Mat(cam.height() / 2, cam.width() / 2, CV_8UC3, cv::Scalar(1, 2, 3)));
+    cv::imwrite(file("colour0/" + io::frameFileName(i, ".png")).string(), cv::Mat(cam.height() / 2, cam.width() / 2, CV_8UC3, cv::Scalar(1, 2, 3)));
   const std::string half = std::to_string(cam.width() / 2) + "x" + std::to_string(cam.height() / 2);
   const std::string full = std::to_string(cam.width()) + "x" + std::to_string(cam.height());
-  expectError([&] { RecordingReader r(rec()); },
+  expectError([&] { io::RecordingReader r(rec()); },
               {"colour0/000000.png", "colour image is " + half, full, "calibration.json", "colour camera 0"});
 }
 
 TEST_F(BadInput, CalibrationOfAFrameLargerThanAnyReadIsRefusedAtOpen) {
   // A rig whose ToF camera is 8192x8192: refused naming the calibration, the size and the bound.
-  const RecordingReader good(rec());
+  const io::RecordingReader good(rec());
   Rig rig = good.rig();
   rig.tof = CameraModel("tof", 8192, 8192, rig.tof.intrinsics());
   writeRig(rig, file("calibration.json").string());
-  expectError([&] { RecordingReader r(rec()); }, {"calibration.json", "8192x8192", "4096x4096"});
+  expectError([&] { io::RecordingReader r(rec()); }, {"calibration.json", "8192x8192", "4096x4096"});
   // Colour: 8192 a side and 8192x6144 pixels in all.
   rig = good.rig();
   rig.colour[1].camera = CameraModel("colour", 8192, 8192, rig.colour[1].camera.intrinsics());
   writeRig(rig, file("calibration.json").string());
-  expectError([&] { RecordingReader r(rec()); }, {"calibration.json", "colour camera 1", "8192x8192", "8192x6144"});
+  expectError([&] { io::RecordingReader r(rec()); }, {"calibration.json", "colour camera 1", "8192x8192", "8192x6144"});
 }
 
 TEST_F(BadInput, HugeFrameInARecordingIsRefusedFromItsHeaderWithoutDecoding) {
@@ -116,23 +116,23 @@ TEST_F(BadInput, HugeFrameInARecordingIsRefusedFromItsHeaderWithoutDecoding) {
   for (int k = 0; k < 2; ++k)
     for (int b = 0; b < 4; ++b) bytes[static_cast<size_t>(16 + 4 * k + b)] = static_cast<char>(b == 2 ? 0x20 : 0);
   std::ofstream(file("amplitude/000001.png"), std::ios::binary | std::ios::trunc) << bytes;
-  expectError([&] { RecordingReader r(rec()); }, {"amplitude/000001.png", "8192x8192", "176x144"});
-  const RecordingReader r(rec(), false);
+  expectError([&] { io::RecordingReader r(rec()); }, {"amplitude/000001.png", "8192x8192", "176x144"});
+  const io::RecordingReader r(rec(), false);
   expectError([&] { r.readFrame(1); }, {"amplitude/000001.png", "8192x8192", "expected 176x144"});
 }
 
 // A recording of `n` frames of 32x24 depth (16-bit PNG mm, `mm` everywhere) and 64x48 colour.
 void writeSmallRecording(const std::string& folder, int n, std::uint16_t mm = 1200) {
-  RecordingInfo info;
+  io::RecordingInfo info;
   info.name = "small";
   info.rig.name = "small";
   info.rig.tof = CameraModel("tof", 32, 24, {30, 30, 15.5, 11.5});
   info.rig.colour = {ColourCamera{CameraModel("colour", 64, 48, {60, 60, 31.5, 23.5}), Eigen::Isometry3d::Identity()}};
-  info.depthEncoding = DepthEncoding::Uint16PngMm;
+  info.depthEncoding = io::DepthEncoding::Uint16PngMm;
   info.hasAmplitude = false;
-  RecordingWriter w(folder, info);
+  io::RecordingWriter w(folder, info);
   for (int i = 0; i < n; ++i) {
-    Frame f;
+    io::Frame f;
     f.depth = cv::Mat(24, 32, CV_32FC1, cv::Scalar(mm / 1000.0f));
     f.colour = {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30))};
     f.tofTimestampNs = i * 33'000'000LL;
@@ -148,27 +148,27 @@ TEST_F(BadInput, MixedResolutionsAreRefusedAtOpenWhenSampledAndWhenReadOtherwise
   const std::string small = dir_.str("small");
   writeSmallRecording(small, 200);
   const fs::path depth = fs::path(small) / "depth";
-  cv::imwrite((depth / frameFileName(6, ".png")).string(), cv::Mat(12, 16, CV_16UC1, cv::Scalar(1000)));
-  expectError([&] { RecordingReader r(small); }, {"depth/000006.png", "frame 6's depth image is 16x12", "32x24", "calibration.json"});
-  cv::imwrite((depth / frameFileName(6, ".png")).string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(1000)));
-  cv::imwrite((depth / frameFileName(3, ".png")).string(), cv::Mat(12, 16, CV_16UC1, cv::Scalar(1000)));
-  const RecordingReader r(small);
+  cv::imwrite((depth / io::frameFileName(6, ".png")).string(), cv::Mat(12, 16, CV_16UC1, cv::Scalar(1000)));
+  expectError([&] { io::RecordingReader r(small); }, {"depth/000006.png", "frame 6's depth image is 16x12", "32x24", "calibration.json"});
+  cv::imwrite((depth / io::frameFileName(6, ".png")).string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(1000)));
+  cv::imwrite((depth / io::frameFileName(3, ".png")).string(), cv::Mat(12, 16, CV_16UC1, cv::Scalar(1000)));
+  const io::RecordingReader r(small);
   EXPECT_NO_THROW(r.readFrame(2));
   expectError([&] { r.readFrame(3); }, {"depth/000003.png", "frame 3's depth image is 16x12", "expected 32x24"});
   // The last frame's colour is always looked at.
-  cv::imwrite((fs::path(small) / "colour0" / frameFileName(199, ".png")).string(), cv::Mat(24, 32, CV_8UC3));
-  expectError([&] { RecordingReader r2(small); }, {"colour0/000199.png", "frame 199's colour image is 32x24", "64x48"});
+  cv::imwrite((fs::path(small) / "colour0" / io::frameFileName(199, ".png")).string(), cv::Mat(24, 32, CV_8UC3));
+  expectError([&] { io::RecordingReader r2(small); }, {"colour0/000199.png", "frame 199's colour image is 32x24", "64x48"});
 }
 
 TEST_F(BadInput, SixteenBitDepthThatIsReallyEightBitIsWarnedAbout) {
   const std::string shallow = dir_.str("shallow"), normal = dir_.str("normal");
   writeSmallRecording(shallow, 4, 200);  // 0.2 m everywhere: 8-bit values in a 16-bit PNG
   writeSmallRecording(normal, 4, 1200);
-  const std::string w = depthRangeWarning(RecordingReader(shallow));
+  const std::string w = io::depthRangeWarning(io::RecordingReader(shallow));
   for (const char* needle : {"depth/000000.png", "first 3 frames", "255", "largest is 200", "8-bit depth saved as 16-bit"})
     EXPECT_NE(w.find(needle), std::string::npos) << needle << " not in: " << w;
-  EXPECT_EQ(depthRangeWarning(RecordingReader(normal)), "");
-  EXPECT_EQ(depthRangeWarning(RecordingReader(rec())), "");  // float TIFF depth: metres, no such ambiguity
+  EXPECT_EQ(io::depthRangeWarning(io::RecordingReader(normal)), "");
+  EXPECT_EQ(io::depthRangeWarning(io::RecordingReader(rec())), "");  // float TIFF depth: metres, no such ambiguity
 }
 
 // Not run by default: the header check's cost on a 500-frame recording (every frame's headers,
@@ -176,12 +176,12 @@ TEST_F(BadInput, SixteenBitDepthThatIsReallyEightBitIsWarnedAbout) {
 TEST_F(BadInput, DISABLED_MeasureHeaderScan) {
   const std::string big = dir_.str("big");
   {
-    RecordingInfo info;
+    io::RecordingInfo info;
     info.rig.tof = CameraModel("tof", 640, 480, {525, 525, 319.5, 239.5});
     info.rig.colour = {ColourCamera{CameraModel("colour", 640, 480, {525, 525, 319.5, 239.5}), Eigen::Isometry3d::Identity()}};
-    info.depthEncoding = DepthEncoding::Uint16PngMm;
-    RecordingWriter w(big, info);
-    Frame f;
+    info.depthEncoding = io::DepthEncoding::Uint16PngMm;
+    io::RecordingWriter w(big, info);
+    io::Frame f;
     f.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(1.5f));
     f.amplitude = cv::Mat(480, 640, CV_16UC1, cv::Scalar(300));
     f.colour = {cv::Mat(480, 640, CV_8UC3, cv::Scalar(10, 20, 30))};
@@ -193,13 +193,13 @@ TEST_F(BadInput, DISABLED_MeasureHeaderScan) {
   for (int run = 0; run < 3; ++run) {
     auto t0 = std::chrono::steady_clock::now();
     for (const char* sub : {"depth", "amplitude", "colour0"})
-      for (int i = 0; i < 500; ++i) (void)readImageSize((fs::path(big) / sub / frameFileName(i, ".png")).string());
+      for (int i = 0; i < 500; ++i) (void)io::readImageSize((fs::path(big) / sub / io::frameFileName(i, ".png")).string());
     const double all = ms(t0);
     t0 = std::chrono::steady_clock::now();
-    const RecordingReader unchecked(big, false);
+    const io::RecordingReader unchecked(big, false);
     const double open = ms(t0);
     t0 = std::chrono::steady_clock::now();
-    const RecordingReader checked(big);
+    const io::RecordingReader checked(big);
     const double sampled = ms(t0);
     std::printf("500 frames x 3 streams: every header %.1f ms; open %.2f ms unchecked, %.2f ms with the sample\n", all, open,
                 sampled);
@@ -208,14 +208,14 @@ TEST_F(BadInput, DISABLED_MeasureHeaderScan) {
 
 TEST_F(BadInput, AmplitudeImageOfTheWrongBitDepth) {
   cv::imwrite(file("amplitude/000000.png").string(), cv::Mat(144, 176, CV_8UC1, cv::Scalar(9)));
-  const RecordingReader r(rec());
+  const io::RecordingReader r(rec());
   expectError([&] { r.readFrame(0); }, {"amplitude/000000.png", "8-bit unsigned", "expected 16-bit unsigned"});
 }
 
 TEST_F(BadInput, TruncatedColourImage) {
   const std::string bytes = test::fileBytes(file("colour1/000000.png"));
   std::ofstream(file("colour1/000000.png"), std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
-  const RecordingReader r(rec());
+  const io::RecordingReader r(rec());
   expectError([&] { r.readFrame(0); }, {"colour1/000000.png", "corrupt"});
 }
 
@@ -226,26 +226,26 @@ TEST_F(BadInput, SeveralBrokenStreamsOfAFrameReportTheFirstInStreamOrder) {
   std::ofstream(file("colour0/000000.png"), std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
   fs::remove(file("ground_truth/000000.png"));
   cv::imwrite(file("amplitude/000000.png").string(), cv::Mat(144, 176, CV_8UC1, cv::Scalar(9)));
-  const RecordingReader r(rec());
+  const io::RecordingReader r(rec());
   for (int run = 0; run < 20; ++run) expectError([&] { r.readFrame(0); }, {"amplitude/000000.png", "8-bit unsigned"});
   EXPECT_NO_THROW(r.readFrame(1));
 }
 
 TEST_F(BadInput, MissingCalibration) {
   fs::remove(file("calibration.json"));
-  expectError([&] { RecordingReader r(rec()); }, {"calibration.json", "calibration is missing"});
+  expectError([&] { io::RecordingReader r(rec()); }, {"calibration.json", "calibration is missing"});
 }
 
 TEST_F(BadInput, MissingFrameImage) {
   fs::remove(file("ground_truth/000001.png"));
-  const RecordingReader r(rec());
+  const io::RecordingReader r(rec());
   expectError([&] { r.readFrame(1); }, {"ground_truth/000001.png", "not found"});
 }
 
 TEST_F(BadInput, ProjectFromANewerVersion) {
   fs::create_directories(dir_.path() / "proj");
   std::ofstream(dir_.path() / "proj" / "project.json") << R"({"format": "tofworkbench.project", "version": 5})";
-  expectError([&] { loadProject(dir_.str("proj")); }, {"project.json", "newer", "version 5"});
+  expectError([&] { project::loadProject(dir_.str("proj")); }, {"project.json", "newer", "version 5"});
 }
 
 TEST_F(BadInput, RecordingWhoseParentIsAFileIsReported) {

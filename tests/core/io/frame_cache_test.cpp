@@ -42,8 +42,8 @@ double maxDiff(const cv::Mat& a, const cv::Mat& b) {
 
 TEST(FrameCache, GivesTheReadersFramesAndPrefetchesAhead) {
   test::TempDir dir;
-  const RecordingReader reader(smallRecording(dir, 12));
-  FrameCache cache(reader);
+  const io::RecordingReader reader(smallRecording(dir, 12));
+  io::FrameCache cache(reader);
   const auto f4 = cache.get(4);
   EXPECT_EQ(maxDiff(f4->depth, reader.readFrame(4).depth), 0.0);
   EXPECT_EQ(cv::norm(f4->colour[0], reader.readFrame(4).colour[0], cv::NORM_INF), 0.0);
@@ -57,12 +57,12 @@ TEST(FrameCache, GivesTheReadersFramesAndPrefetchesAhead) {
 
 TEST(FrameCache, ScrubbingTheWholeRecordingStaysWithinTheLimit) {
   test::TempDir dir;
-  const RecordingReader reader(smallRecording(dir, 20));
-  const std::size_t one = frameBytes(reader.readFrame(0));
-  FrameCache cache(reader, 3 * one + one / 2);
+  const io::RecordingReader reader(smallRecording(dir, 20));
+  const std::size_t one = io::frameBytes(reader.readFrame(0));
+  io::FrameCache cache(reader, 3 * one + one / 2);
   for (int i = 0; i < 20; ++i) (void)cache.get(i);
   for (int i = 19; i >= 0; i -= 3) (void)cache.get(i);
-  const FrameCacheStats s = cache.stats();
+  const io::FrameCacheStats s = cache.stats();
   EXPECT_LE(s.peakBytes, 3 * one + one / 2);
   EXPECT_LE(s.residentFrames, 3);
   EXPECT_GT(s.evicted, 10);
@@ -71,9 +71,9 @@ TEST(FrameCache, ScrubbingTheWholeRecordingStaysWithinTheLimit) {
 TEST(FrameCache, TryGetLoadsInTheBackgroundAndReportsBrokenFrames) {
   test::TempDir dir;
   const std::string rec = smallRecording(dir, 6);
-  std::filesystem::resize_file(rec + "/depth/" + frameFileName(5, ".tiff"), 100);
-  const RecordingReader reader(rec);
-  FrameCache cache(reader, FrameCache::kDefaultLimitBytes, 0, 0);
+  std::filesystem::resize_file(rec + "/depth/" + io::frameFileName(5, ".tiff"), 100);
+  const io::RecordingReader reader(rec);
+  io::FrameCache cache(reader, io::FrameCache::kDefaultLimitBytes, 0, 0);
   std::atomic<int> ready{-1}, failed{-1};
   cache.setReadyCallback([&](int i, bool ok) { (ok ? ready : failed) = i; });
   EXPECT_EQ(cache.tryGet(2), nullptr);

@@ -53,7 +53,7 @@ cv::Mat randomImage(int rows, int cols, int type, unsigned seed) {
 /// Same type, size and bytes (so NaN and -0 count as well).
 ::testing::AssertionResult sameImage(const cv::Mat& a, const cv::Mat& b) {
   if (a.type() != b.type())
-    return ::testing::AssertionFailure() << "types " << describeImageType(a.type()) << " vs " << describeImageType(b.type());
+    return ::testing::AssertionFailure() << "types " << io::describeImageType(a.type()) << " vs " << io::describeImageType(b.type());
   if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes " << a.size() << " vs " << b.size();
   const size_t row = static_cast<size_t>(a.cols) * a.elemSize();
   for (int y = 0; y < a.rows; ++y)
@@ -72,14 +72,14 @@ void expectAsOpenCv(const Bytes& bytes, const std::string& name) {
   ASSERT_FALSE(theirs.empty()) << "OpenCV cannot read it: not a case to compare";
   cv::Mat ours;
   try {
-    ours = decodeImage(bytes.data(), bytes.size(), name);
+    ours = io::decodeImage(bytes.data(), bytes.size(), name);
   } catch (const std::exception& e) {
     FAIL() << e.what();
   }
   EXPECT_TRUE(sameImage(ours, theirs));
   // The header alone gives the same size (readImageSize: frames refused before decoding).
   try {
-    EXPECT_EQ(imageSizeOf(bytes.data(), bytes.size(), name), ours.size()) << "header size";
+    EXPECT_EQ(io::imageSizeOf(bytes.data(), bytes.size(), name), ours.size()) << "header size";
   } catch (const std::exception& e) {
     ADD_FAILURE() << "header: " << e.what();
   }
@@ -335,7 +335,7 @@ Bytes text(const std::string& s) { return Bytes(s.begin(), s.end()); }
 
 TEST(ImageCodecs, PngAsOpenCvRead) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4})
-    expectAsOpenCv(cvEncode(".png", randomImage(37, 53, type, 7)), "imencode " + describeImageType(type));
+    expectAsOpenCv(cvEncode(".png", randomImage(37, 53, type, 7)), "imencode " + io::describeImageType(type));
   // what imencode does not write: palettes (with and without transparency, 1 to 8 bits), grey
   // with alpha, low bit depths, a transparent colour, 16-bit grey with alpha, Adam7
   expectAsOpenCv(handPng(PNG_COLOR_TYPE_PALETTE, 8, 40, 30, false, 200), "palette 8-bit");
@@ -358,7 +358,7 @@ TEST(ImageCodecs, PngAsOpenCvRead) {
 
 TEST(ImageCodecs, TiffAsOpenCvRead) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4, CV_32FC1, CV_32FC3, CV_32FC4, CV_64FC1, CV_32SC1})
-    expectAsOpenCv(cvEncode(".tiff", randomImage(37, 53, type, 8)), "imencode " + describeImageType(type));
+    expectAsOpenCv(cvEncode(".tiff", randomImage(37, 53, type, 8)), "imencode " + io::describeImageType(type));
   // float depth with NaN and infinities, as recordings hold it
   cv::Mat depth = randomImage(20, 30, CV_32FC1, 9);
   depth.at<float>(3, 4) = NAN, depth.at<float>(5, 6) = INFINITY, depth.at<float>(7, 8) = -0.0f;
@@ -384,7 +384,7 @@ TEST(ImageCodecs, TiffAsOpenCvRead) {
   expectAsOpenCv(handTiff(s, 50, 31), "8-bit palette");
   s.bits = 4;  // OpenCV 4.6 did not read 4-bit palettes; read here
   const Bytes four = handTiff(s, 50, 31);
-  EXPECT_EQ(decodeImage(four.data(), four.size(), "4-bit palette").type(), CV_8UC3);
+  EXPECT_EQ(io::decodeImage(four.data(), four.size(), "4-bit palette").type(), CV_8UC3);
   s = TiffSpec{};
   s.samples = 3, s.photometric = PHOTOMETRIC_RGB, s.planar = PLANARCONFIG_SEPARATE;
   expectAsOpenCv(handTiff(s, 50, 31), "8-bit RGB in separate planes");
@@ -430,7 +430,7 @@ TEST(ImageCodecs, DamagedStripOfAnEightBitTiffIsRefused) {
     TiffSpec s;
     if (colour) s.samples = 3, s.photometric = PHOTOMETRIC_RGB;
     const Bytes good = handTiff(s, 40, 30);  // rows per strip 10: three strips
-    ASSERT_NO_THROW(decodeImage(good.data(), good.size(), "good.tif"));
+    ASSERT_NO_THROW(io::decodeImage(good.data(), good.size(), "good.tif"));
     const std::vector<size_t> at = tiffStripOffsetPositions(good);
     ASSERT_EQ(at.size(), 3u);
     for (size_t strip : {size_t{1}, size_t{2}}) {
@@ -440,7 +440,7 @@ TEST(ImageCodecs, DamagedStripOfAnEightBitTiffIsRefused) {
       const std::uint32_t offset = static_cast<std::uint32_t>(cut.size() - 100);
       for (int k = 0; k < 4; ++k) cut[at[strip] + static_cast<size_t>(k)] = static_cast<unsigned char>(offset >> (8 * k));
       try {
-        const cv::Mat m = decodeImage(cut.data(), cut.size(), "cut.tif");
+        const cv::Mat m = io::decodeImage(cut.data(), cut.size(), "cut.tif");
         ADD_FAILURE() << "read as a " << m.cols << "x" << m.rows << " image";
       } catch (const BadInputError& e) {
         EXPECT_EQ(e.where(), "cut.tif");
@@ -456,7 +456,7 @@ TEST(ImageCodecs, DamagedStripOfAnEightBitTiffIsRefused) {
   ASSERT_EQ(at.size(), 3u);
   const size_t middle = lzw[at[1]] | lzw[at[1] + 1] << 8 | lzw[at[1] + 2] << 16;
   for (size_t k = 0; k < 40; ++k) lzw[middle + k] = 0xff;
-  EXPECT_THROW(decodeImage(lzw.data(), lzw.size(), "lzw.tif"), BadInputError);
+  EXPECT_THROW(io::decodeImage(lzw.data(), lzw.size(), "lzw.tif"), BadInputError);
 }
 
 TEST(ImageCodecs, JpegAsOpenCvRead) {
@@ -482,12 +482,12 @@ TEST(ImageCodecs, ExifRotatedJpegIsNotTurnedAsImreadUnchangedDidNot) {
     for (bool big : {false, true}) {
       const Bytes rotated = withExifOrientation(plain, o, big);
       SCOPED_TRACE("orientation " + std::to_string(o) + (big ? " (Motorola)" : " (Intel)"));
-      EXPECT_EQ(codecs::jpegExifOrientation(rotated.data(), rotated.size()), o);
+      EXPECT_EQ(io::codecs::jpegExifOrientation(rotated.data(), rotated.size()), o);
       // readImageChecked as cv::imread(IMREAD_UNCHANGED) (core, tofcli calibrate): stored orientation
       expectAsOpenCv(rotated, "EXIF");
-      EXPECT_TRUE(sameImage(decodeImage(rotated.data(), rotated.size(), "x"), cv::imdecode(plain, cv::IMREAD_UNCHANGED)));
+      EXPECT_TRUE(sameImage(io::decodeImage(rotated.data(), rotated.size(), "x"), cv::imdecode(plain, cv::IMREAD_UNCHANGED)));
       // the Azure Kinect MJPEG path as cv::imdecode(IMREAD_COLOR): turned
-      const cv::Mat turned = codecs::decodeJpeg(rotated.data(), rotated.size(), true);
+      const cv::Mat turned = io::codecs::decodeJpeg(rotated.data(), rotated.size(), true);
       EXPECT_TRUE(sameImage(turned, cv::imdecode(rotated, cv::IMREAD_COLOR)));
       if (o >= 5) {
         EXPECT_EQ(turned.size(), cv::Size(24, 40));
@@ -495,7 +495,7 @@ TEST(ImageCodecs, ExifRotatedJpegIsNotTurnedAsImreadUnchangedDidNot) {
     }
   // IMREAD_COLOR of a grey JPEG: three channels
   const Bytes grey = cvEncode(".jpg", randomImage(16, 16, CV_8UC1, 13));
-  EXPECT_TRUE(sameImage(codecs::decodeJpeg(grey.data(), grey.size(), true), cv::imdecode(grey, cv::IMREAD_COLOR)));
+  EXPECT_TRUE(sameImage(io::codecs::decodeJpeg(grey.data(), grey.size(), true), cv::imdecode(grey, cv::IMREAD_COLOR)));
 }
 
 // Review finding 3: an IFD offset near 2^32 wrapped the bounds check (uint32 arithmetic) and the
@@ -509,15 +509,15 @@ TEST(ImageCodecs, ExifOffsetsPastTheSegmentAreIgnored) {
       // the IFD offset: after FF D8, the APP1 marker and length (4), "Exif\0\0" (6) and "II*\0" (4)
       for (int i = 0; i < 4; ++i)
         b[2 + 4 + 6 + 4 + static_cast<size_t>(i)] = static_cast<unsigned char>(ifd >> (8 * (big ? 3 - i : i)));
-      EXPECT_EQ(codecs::jpegExifOrientation(b.data(), b.size()), 1);
-      EXPECT_EQ(decodeImage(b.data(), b.size(), "exif.jpg").size(), cv::Size(24, 16));
+      EXPECT_EQ(io::codecs::jpegExifOrientation(b.data(), b.size()), 1);
+      EXPECT_EQ(io::decodeImage(b.data(), b.size(), "exif.jpg").size(), cv::Size(24, 16));
     }
-  EXPECT_EQ(codecs::jpegExifOrientation(withExifOrientation(jpeg, 6, true).data(), withExifOrientation(jpeg, 6, true).size()), 6);
+  EXPECT_EQ(io::codecs::jpegExifOrientation(withExifOrientation(jpeg, 6, true).data(), withExifOrientation(jpeg, 6, true).size()), 6);
 }
 
 TEST(ImageCodecs, BmpAsOpenCvRead) {
   for (int type : {CV_8UC1, CV_8UC3, CV_8UC4})
-    expectAsOpenCv(cvEncode(".bmp", randomImage(37, 53, type, 14)), "imencode " + describeImageType(type));
+    expectAsOpenCv(cvEncode(".bmp", randomImage(37, 53, type, 14)), "imencode " + io::describeImageType(type));
   expectAsOpenCv(handBmp(1, 45, 30), "1-bit colour palette");
   expectAsOpenCv(handBmp(1, 45, 30, 0, {}, 0, true), "1-bit grey palette");
   expectAsOpenCv(handBmp(4, 45, 30), "4-bit");
@@ -562,7 +562,7 @@ TEST(ImageCodecs, RealFilesAsOpenCvRead) {
     if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (codecs::formatOfExtension(ext) == codecs::Format::Unknown) continue;
+    if (io::codecs::formatOfExtension(ext) == io::codecs::Format::Unknown) continue;
     const std::string b = test::fileBytes(e.path());
     expectAsOpenCv(Bytes(b.begin(), b.end()), e.path().string());
     ++files;
@@ -590,34 +590,34 @@ TEST(ImageCodecs, WrittenImagesReadBackInOpenCvAndHere) {
       const std::string name = std::string("img_") + std::to_string(type) + c.ext;
       SCOPED_TRACE(name);
       const cv::Mat m = randomImage(29, 31, type, static_cast<unsigned>(type) + 100);
-      writeImageAtomic(dir.str(name), m);
-      EXPECT_TRUE(sameImage(readImageChecked(dir.str(name), {}), m));
+      io::writeImageAtomic(dir.str(name), m);
+      EXPECT_TRUE(sameImage(io::readImageChecked(dir.str(name), {}), m));
       EXPECT_TRUE(sameImage(cv::imread(dir.str(name), cv::IMREAD_UNCHANGED), m));
     }
   // BGRA as BMP: 32 bits, read back (by OpenCV as by us) without the alpha channel
   const cv::Mat bgra = randomImage(9, 11, CV_8UC4, 30);
-  writeImageAtomic(dir.str("a.bmp"), bgra);
+  io::writeImageAtomic(dir.str("a.bmp"), bgra);
   cv::Mat bgr;
   cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
-  EXPECT_TRUE(sameImage(readImageChecked(dir.str("a.bmp"), {}), bgr));
+  EXPECT_TRUE(sameImage(io::readImageChecked(dir.str("a.bmp"), {}), bgr));
   EXPECT_TRUE(sameImage(cv::imread(dir.str("a.bmp"), cv::IMREAD_UNCHANGED), bgr));
   // JPEG with OpenCV's settings: the same bytes as imencode, so the same pixels
   for (int type : {CV_8UC1, CV_8UC3}) {
     const cv::Mat m = randomImage(29, 31, type, 31);
-    EXPECT_EQ(encodeImage(m, ".jpg"), cvEncode(".jpg", m)) << describeImageType(type);
+    EXPECT_EQ(io::encodeImage(m, ".jpg"), cvEncode(".jpg", m)) << io::describeImageType(type);
   }
-  EXPECT_EQ(encodeImage(bgra, ".jpeg"), cvEncode(".jpg", bgra)) << "BGRA as JPEG: alpha dropped";
+  EXPECT_EQ(io::encodeImage(bgra, ".jpeg"), cvEncode(".jpg", bgra)) << "BGRA as JPEG: alpha dropped";
   // PNG as imencode tunes it (speed, RLE): the same bytes too
   for (int type : {CV_8UC1, CV_8UC3, CV_16UC1})
-    EXPECT_EQ(encodeImage(randomImage(29, 31, type, 32), ".png"), cvEncode(".png", randomImage(29, 31, type, 32)))
-        << describeImageType(type);
+    EXPECT_EQ(io::encodeImage(randomImage(29, 31, type, 32), ".png"), cvEncode(".png", randomImage(29, 31, type, 32)))
+        << io::describeImageType(type);
 }
 
 TEST(ImageCodecs, UnwritableTypesAndExtensionsAreRefusedNamingTheFile) {
   test::TempDir dir;
   const auto refused = [&](const std::string& name, const cv::Mat& m, const std::string& says) {
     try {
-      writeImageAtomic(dir.str(name), m);
+      io::writeImageAtomic(dir.str(name), m);
       ADD_FAILURE() << name << " was written";
     } catch (const WriteError& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
@@ -661,7 +661,7 @@ TEST(ImageCodecs, TruncatedAndCorruptFilesOfEachFormatAreRefusedNamingTheFile) {
                                                             static_cast<std::streamsize>(bytes.size()));
     }
     try {
-      const cv::Mat m = readImageChecked(dir.str(name), {0, 0, -1, "colour"});
+      const cv::Mat m = io::readImageChecked(dir.str(name), {0, 0, -1, "colour"});
       ADD_FAILURE() << name << " was read as a " << m.cols << "x" << m.rows << " image";
     } catch (const BadInputError& e) {
       const std::string msg = e.what();
@@ -674,7 +674,7 @@ TEST(ImageCodecs, TruncatedAndCorruptFilesOfEachFormatAreRefusedNamingTheFile) {
   };
   for (const Good& g : good) {
     SCOPED_TRACE(g.name);
-    ASSERT_NO_THROW(decodeImage(g.bytes.data(), g.bytes.size(), g.name));
+    ASSERT_NO_THROW(io::decodeImage(g.bytes.data(), g.bytes.size(), g.name));
     // cut after the signature, in the header, in the middle, five bytes short of the end (one
     // byte may leave the pixels whole: a JPEG's EOI, a BMP row's padding, a TIFF's next-IFD link)
     for (size_t keep : {size_t{6}, size_t{30}, g.bytes.size() / 2, g.bytes.size() - 5}) {
@@ -755,7 +755,7 @@ void expectRefusedWithLittleMemory(const std::string& name, const std::string& s
 }
 
 void expectImageRefusedWithLittleMemory(const Bytes& bytes, const std::string& name, const std::string& says) {
-  expectRefusedWithLittleMemory(name, says, [&] { decodeImage(bytes.data(), bytes.size(), name); });
+  expectRefusedWithLittleMemory(name, says, [&] { io::decodeImage(bytes.data(), bytes.size(), name); });
 }
 
 /// A PNG's signature, IHDR and the start of its image data, no more.
@@ -784,8 +784,8 @@ TEST(ImageCodecs, PnmSampleCountsAreCheckedAgainstTheFileBeforeAllocating) {
   expectImageRefusedWithLittleMemory(text("P4\n30000 30000\n\xff\xff"), "big.pbm", "truncated PNM");
   // what fits is read as before: the last ASCII sample may end the file
   const Bytes fits = text("P2\n3 1\n255\n1 2 3"), short_ = text("P2\n3 1\n255\n1 2");
-  EXPECT_EQ(decodeImage(fits.data(), fits.size(), "a.pgm").cols, 3);
-  EXPECT_THROW(decodeImage(short_.data(), short_.size(), "b.pgm"), BadInputError);
+  EXPECT_EQ(io::decodeImage(fits.data(), fits.size(), "a.pgm").cols, 3);
+  EXPECT_THROW(io::decodeImage(short_.data(), short_.size(), "b.pgm"), BadInputError);
 }
 
 // Review finding 8: only CodecError was turned into BadInputError, so an allocation that failed
@@ -817,7 +817,7 @@ TEST(ImageCodecs, ImagesLargerThanMemoryAreRefusedNamingTheFile) {
   for (const char* header : {"P5\n40000 40000\n255\n", "P5\n2147483647 2147483647\n255\n"}) {
     const Bytes b = text(header);
     try {
-      decodeImage(b.data(), b.size(), "huge.pgm");
+      io::decodeImage(b.data(), b.size(), "huge.pgm");
       ADD_FAILURE() << header;
     } catch (const UnsupportedFormatError& e) {
       EXPECT_NE(std::string(e.what()).find("PNM of "), std::string::npos) << e.what();
@@ -832,7 +832,7 @@ TEST(ImageCodecs, ImagesLargerThanMemoryAreRefusedNamingTheFile) {
     h.channels().insert("Z", Imf::Channel(Imf::FLOAT));
     Imf::OutputFile f(exr.c_str(), h);
   }
-  expectRefusedWithLittleMemory(exr, "pixels is larger than the 2^30 pixels read", [&] { readExrDepth(exr); });
+  expectRefusedWithLittleMemory(exr, "pixels is larger than the 2^30 pixels read", [&] { io::readExrDepth(exr); });
 }
 
 // Issue 21 item 5: the 2^30-pixel limit alone let a header ask for up to 8 GiB (16-bit RGBA),
@@ -843,8 +843,8 @@ TEST(ImageCodecs, ImagesLargerThanMemoryAreRefusedNamingTheFile) {
 // 16-bit RGBA (32 MiB) or float (16 MiB).
 TEST(ImageCodecs, ImagesNeedingMoreThanTheMachinesMemoryAreRefusedBeforeDecoding) {
   struct SmallMachine {
-    SmallMachine() { overrideMachineMemory(8u << 20); }
-    ~SmallMachine() { overrideMachineMemory(0); }
+    SmallMachine() { memory::overrideMachineMemory(8u << 20); }
+    ~SmallMachine() { memory::overrideMachineMemory(0); }
   };
   const cv::Mat grey(2048, 2048, CV_8UC1, cv::Scalar(90)), colour(2048, 2048, CV_8UC3, cv::Scalar(10, 20, 30)),
       rgba16(2048, 2048, CV_16UC4, cv::Scalar(1000, 2000, 3000, 65535)), depth(2048, 2048, CV_32FC1, cv::Scalar(1.5));
@@ -854,20 +854,20 @@ TEST(ImageCodecs, ImagesNeedingMoreThanTheMachinesMemoryAreRefusedBeforeDecoding
     const char* needs;
   };
   const std::vector<Case> cases = {
-      {"a.png", codecs::encodePng(grey), codecs::encodePng(rgba16), "PNG of 2048x2048 pixels needs 32.0 MiB"},
-      {"a.tif", codecs::encodeTiff(grey), codecs::encodeTiff(depth), "TIFF of 2048x2048 pixels needs 16.0 MiB"},
-      {"a.jpg", codecs::encodeJpeg(grey), codecs::encodeJpeg(colour), "JPEG of 2048x2048 pixels needs 12.0 MiB"},
-      {"a.bmp", codecs::encodeBmp(grey), codecs::encodeBmp(colour), "BMP of 2048x2048 pixels needs 12.0 MiB"},
-      {"a.ppm", codecs::encodePnm(grey, ".pgm"), codecs::encodePnm(colour, ".ppm"), "PNM of 2048x2048 pixels needs 12.0 MiB"},
+      {"a.png", io::codecs::encodePng(grey), io::codecs::encodePng(rgba16), "PNG of 2048x2048 pixels needs 32.0 MiB"},
+      {"a.tif", io::codecs::encodeTiff(grey), io::codecs::encodeTiff(depth), "TIFF of 2048x2048 pixels needs 16.0 MiB"},
+      {"a.jpg", io::codecs::encodeJpeg(grey), io::codecs::encodeJpeg(colour), "JPEG of 2048x2048 pixels needs 12.0 MiB"},
+      {"a.bmp", io::codecs::encodeBmp(grey), io::codecs::encodeBmp(colour), "BMP of 2048x2048 pixels needs 12.0 MiB"},
+      {"a.ppm", io::codecs::encodePnm(grey, ".pgm"), io::codecs::encodePnm(colour, ".ppm"), "PNM of 2048x2048 pixels needs 12.0 MiB"},
   };
   SmallMachine small;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const cv::Mat read = decodeImage(c.fits.data(), c.fits.size(), c.name);
+    const cv::Mat read = io::decodeImage(c.fits.data(), c.fits.size(), c.name);
     EXPECT_EQ(read.size(), grey.size());
     EXPECT_EQ(cv::norm(read, grey, cv::NORM_INF), 0.0);
     try {
-      decodeImage(c.tooLarge.data(), c.tooLarge.size(), c.name);
+      io::decodeImage(c.tooLarge.data(), c.tooLarge.size(), c.name);
       ADD_FAILURE() << "decoded";
     } catch (const BadInputError& e) {
       const std::string msg = e.what();
@@ -886,7 +886,7 @@ TEST(ImageCodecs, ImagesNeedingMoreThanTheMachinesMemoryAreRefusedBeforeDecoding
     Imf::OutputFile f(exr.c_str(), h);
   }
   try {
-    readExrDepth(exr);
+    io::readExrDepth(exr);
     ADD_FAILURE() << "read";
   } catch (const BadInputError& e) {
     EXPECT_EQ(e.where(), exr);

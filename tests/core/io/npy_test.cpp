@@ -18,35 +18,35 @@ TEST(Npy, RoundTripAndHeaderAsNumPyWritesIt) {
   test::TempDir dir;
   cv::Mat m(3, 4, CV_32FC1);
   for (int i = 0; i < 12; ++i) m.at<float>(i / 4, i % 4) = 0.5f * i - 1;
-  writeNpy(dir.str("m.npy"), m);
+  io::writeNpy(dir.str("m.npy"), m);
   const std::string bytes = test::fileBytes(dir.path() / "m.npy");
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
   EXPECT_NE(bytes.find("{'descr': '<f4', 'fortran_order': False, 'shape': (3, 4), }"), std::string::npos);
   EXPECT_EQ((bytes.size() - 12 * 4) % 64, 0u);  // the data starts on a 64-byte boundary
-  EXPECT_EQ(cv::norm(readNpyFloatMatrix(dir.str("m.npy")), m, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(io::readNpyFloatMatrix(dir.str("m.npy")), m, cv::NORM_INF), 0.0);
   const std::vector<std::int32_t> v = {3, -1, 7};
-  writeNpy(dir.str("v.npy"), v);
+  io::writeNpy(dir.str("v.npy"), v);
   EXPECT_NE(test::fileBytes(dir.path() / "v.npy").find("'shape': (3, )"), std::string::npos);
-  EXPECT_EQ(readNpyIntVector(dir.str("v.npy")), v);
+  EXPECT_EQ(io::readNpyIntVector(dir.str("v.npy")), v);
 }
 
 TEST(Npy, BrokenFilesAreNamed) {
   test::TempDir dir;
   cv::Mat m(100, 10, CV_32FC1, cv::Scalar(1));
-  writeNpy(dir.str("m.npy"), m);
+  io::writeNpy(dir.str("m.npy"), m);
   const std::string bytes = test::fileBytes(dir.path() / "m.npy");
   std::ofstream(dir.str("short.npy"), std::ios::binary) << bytes.substr(0, bytes.size() - 100);
   try {
-    readNpyFloatMatrix(dir.str("short.npy"));
+    io::readNpyFloatMatrix(dir.str("short.npy"));
     FAIL();
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find("short.npy"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos);
   }
-  writeNpy(dir.str("ints.npy"), std::vector<std::int32_t>{1, 2});
-  EXPECT_THROW(readNpyFloatMatrix(dir.str("ints.npy")), BadInputError);
+  io::writeNpy(dir.str("ints.npy"), std::vector<std::int32_t>{1, 2});
+  EXPECT_THROW(io::readNpyFloatMatrix(dir.str("ints.npy")), BadInputError);
   std::ofstream(dir.str("text.npy")) << "hello";
-  EXPECT_THROW(readNpyFloatMatrix(dir.str("text.npy")), BadInputError);
+  EXPECT_THROW(io::readNpyFloatMatrix(dir.str("text.npy")), BadInputError);
 }
 
 }  // namespace
@@ -81,7 +81,7 @@ void writeBytes(const std::string& path, const std::string& bytes) { std::ofstre
 
 std::string readError(const std::string& path) {
   try {
-    readNpyImage(path);
+    io::readNpyImage(path);
   } catch (const BadInputError& e) {
     return e.what();
   }
@@ -114,7 +114,7 @@ TEST(NpyImage, ReadsTheDtypesAndShapesNumpyWrites) {
                                                                            {"be", CV_32FC1},
                                                                            {"fo", CV_16UC1}}) {
     SCOPED_TRACE(name);
-    const cv::Mat m = readNpyImage(dir.str(name + ".npy"));
+    const cv::Mat m = io::readNpyImage(dir.str(name + ".npy"));
     ASSERT_EQ(m.type(), type);
     ASSERT_EQ(m.rows, 2);
     ASSERT_EQ(m.cols, 3);
@@ -128,11 +128,11 @@ TEST(NpyImage, ReadsTheDtypesAndShapesNumpyWrites) {
     EXPECT_EQ(d.at<double>(0, 2), 2.0);
     EXPECT_EQ(d.at<double>(1, 0), 3.0);
   }
-  EXPECT_FLOAT_EQ(readNpyImage(dir.str("f4.npy")).at<float>(1, 2), 5.25f);
-  EXPECT_EQ(readNpyImage(dir.str("u2.npy")).at<std::uint16_t>(1, 2), 65535);
-  EXPECT_EQ(readNpyImage(dir.str("u1.npy")).at<std::uint8_t>(1, 2), 255);
-  EXPECT_EQ(readNpyImage(dir.str("i4.npy")).at<std::int32_t>(1, 2), -5);
-  EXPECT_EQ(readNpyImage(dir.str("i8.npy")).at<std::int32_t>(1, 2), 21);
+  EXPECT_FLOAT_EQ(io::readNpyImage(dir.str("f4.npy")).at<float>(1, 2), 5.25f);
+  EXPECT_EQ(io::readNpyImage(dir.str("u2.npy")).at<std::uint16_t>(1, 2), 65535);
+  EXPECT_EQ(io::readNpyImage(dir.str("u1.npy")).at<std::uint8_t>(1, 2), 255);
+  EXPECT_EQ(io::readNpyImage(dir.str("i4.npy")).at<std::int32_t>(1, 2), -5);
+  EXPECT_EQ(io::readNpyImage(dir.str("i8.npy")).at<std::int32_t>(1, 2), 21);
 }
 
 TEST(NpyImage, WrongDtypeShapeOrSizeIsNamed) {
@@ -168,7 +168,7 @@ TEST(NpyImage, Kinect2DepthAndIrAsTheReadmeDescribes) {
   std::string depthPath, irPath;
   TOF_REQUIRE_SHARED_DATA("kinect2_tof_frame_npy/depth_0.npy", depthPath);
   TOF_REQUIRE_SHARED_DATA("kinect2_tof_frame_npy/ir_0.npy", irPath);
-  const cv::Mat depth = readNpyImage(depthPath), ir = readNpyImage(irPath);
+  const cv::Mat depth = io::readNpyImage(depthPath), ir = io::readNpyImage(irPath);
   ASSERT_EQ(depth.type(), CV_32FC1);
   ASSERT_EQ(ir.type(), CV_16UC1);
   EXPECT_EQ(depth.size(), cv::Size(512, 424));
@@ -204,8 +204,8 @@ TEST(NpyImage, NegativeAndOutOfRangeShapesAreRefusedNamingTheFile) {
     writeBytes(path, npyAsNumpyWritesIt("<f4", shape, data));
     for (int reader = 0; reader < 2; ++reader) {
       try {
-        if (reader == 0) readNpyImage(path);
-        if (reader == 1) readNpyFloatMatrix(path);
+        if (reader == 0) io::readNpyImage(path);
+        if (reader == 1) io::readNpyFloatMatrix(path);
         ADD_FAILURE() << "read with shape " << shape;
       } catch (const BadInputError& e) {
         EXPECT_EQ(e.where(), path);

@@ -24,7 +24,7 @@ bool sameBits(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
-synth::SynthSettings smallSettings(DepthEncoding enc) {
+synth::SynthSettings smallSettings(io::DepthEncoding enc) {
   synth::SynthSettings s;
   s.kind = synth::SceneKind::ObjectMix;
   s.frames = 3;
@@ -35,15 +35,15 @@ synth::SynthSettings smallSettings(DepthEncoding enc) {
 
 TEST(Recording, SynthOutputReloadsBitIdentically) {
   test::TempDir dir;
-  const auto s = smallSettings(DepthEncoding::Float32Tiff);
+  const auto s = smallSettings(io::DepthEncoding::Float32Tiff);
   synth::writeSyntheticRecording(s, dir.str("rec"));
-  const RecordingReader reader(dir.str("rec"));
+  const io::RecordingReader reader(dir.str("rec"));
   ASSERT_EQ(reader.frameCount(), 3);
   EXPECT_EQ(reader.info().classes, synth::tabletopClasses());
   const synth::Renderer renderer(synth::syntheticRig(), s.tof);
   for (int i = 0; i < 3; ++i) {
-    const Frame truth = synth::renderFrame(renderer, s, i);
-    const Frame back = reader.readFrame(i);
+    const io::Frame truth = synth::renderFrame(renderer, s, i);
+    const io::Frame back = reader.readFrame(i);
     EXPECT_TRUE(sameBits(truth.depth, back.depth)) << "frame " << i;
     EXPECT_TRUE(sameBits(truth.amplitude, back.amplitude)) << "frame " << i;
     EXPECT_TRUE(sameBits(truth.confidence, back.confidence)) << "frame " << i;
@@ -56,12 +56,12 @@ TEST(Recording, SynthOutputReloadsBitIdentically) {
 }
 
 TEST(Recording, RewritingAReadRecordingGivesTheSameBytes) {
-  for (auto enc : {DepthEncoding::Float32Tiff, DepthEncoding::Uint16PngMm}) {
+  for (auto enc : {io::DepthEncoding::Float32Tiff, io::DepthEncoding::Uint16PngMm}) {
     test::TempDir dir;
     synth::writeSyntheticRecording(smallSettings(enc), dir.str("a"));
-    const RecordingReader a(dir.str("a"));
+    const io::RecordingReader a(dir.str("a"));
     {
-      RecordingWriter w(dir.str("b"), a.info());
+      io::RecordingWriter w(dir.str("b"), a.info());
       for (int i = 0; i < a.frameCount(); ++i) w.addFrame(a.readFrame(i));
       w.commit();
     }
@@ -74,21 +74,21 @@ TEST(Recording, RewritingAReadRecordingGivesTheSameBytes) {
 
 TEST(Recording, MillimetreDepthRoundsToTheMillimetreAndKeepsInvalid) {
   test::TempDir dir;
-  RecordingInfo info;
+  io::RecordingInfo info;
   info.rig = synth::syntheticRig();
   info.rig.colour.clear();
-  info.depthEncoding = DepthEncoding::Uint16PngMm;
-  Frame f;
+  info.depthEncoding = io::DepthEncoding::Uint16PngMm;
+  io::Frame f;
   f.depth = cv::Mat(144, 176, CV_32FC1, cv::Scalar(1.2344f));
   f.depth.at<float>(3, 4) = NAN;
   f.depth.at<float>(5, 6) = 70.0f;  // beyond 65.535 m: cannot be stored, becomes invalid
   f.amplitude = cv::Mat(144, 176, CV_16UC1, cv::Scalar(1000));
   {
-    RecordingWriter w(dir.str("rec"), info);
+    io::RecordingWriter w(dir.str("rec"), info);
     w.addFrame(f);
     w.commit();
   }
-  const Frame back = RecordingReader(dir.str("rec")).readFrame(0);
+  const io::Frame back = io::RecordingReader(dir.str("rec")).readFrame(0);
   EXPECT_FLOAT_EQ(back.depth.at<float>(0, 0), 1.234f);
   EXPECT_TRUE(std::isnan(back.depth.at<float>(3, 4)));
   EXPECT_TRUE(std::isnan(back.depth.at<float>(5, 6)));
@@ -97,9 +97,9 @@ TEST(Recording, MillimetreDepthRoundsToTheMillimetreAndKeepsInvalid) {
 TEST(Recording, UncommittedWriterLeavesNothingBehind) {
   test::TempDir dir;
   {
-    RecordingWriter w(dir.str("rec"), synth::synthRecordingInfo(smallSettings(DepthEncoding::Float32Tiff)));
+    io::RecordingWriter w(dir.str("rec"), synth::synthRecordingInfo(smallSettings(io::DepthEncoding::Float32Tiff)));
     const synth::Renderer r(synth::syntheticRig());
-    w.addFrame(synth::renderFrame(r, smallSettings(DepthEncoding::Float32Tiff), 0));
+    w.addFrame(synth::renderFrame(r, smallSettings(io::DepthEncoding::Float32Tiff), 0));
     // destroyed without commit(), as when a job is cancelled or fails half-way
   }
   EXPECT_TRUE(fs::is_empty(dir.path())) << "left: " << test::listFiles(dir.path()).size() << " files";
@@ -111,7 +111,7 @@ TEST(Recording, CancelledGenerationWritesNothing) {
   JobControl job;
   job.cancel = &cancel;
   job.progress = [&](long done, long, const std::string&) { if (done == 2) cancel.cancel(); };
-  auto s = smallSettings(DepthEncoding::Float32Tiff);
+  auto s = smallSettings(io::DepthEncoding::Float32Tiff);
   s.frames = 5;
   EXPECT_THROW(synth::writeSyntheticRecording(s, dir.str("rec"), job), CancelledError);
   EXPECT_TRUE(fs::is_empty(dir.path()));
@@ -119,13 +119,13 @@ TEST(Recording, CancelledGenerationWritesNothing) {
 
 TEST(Recording, WriterRefusesToOverwriteUnlessAsked) {
   test::TempDir dir;
-  const auto s = smallSettings(DepthEncoding::Float32Tiff);
+  const auto s = smallSettings(io::DepthEncoding::Float32Tiff);
   synth::writeSyntheticRecording(s, dir.str("rec"));
   EXPECT_THROW(synth::writeSyntheticRecording(s, dir.str("rec")), WriteError);
   auto s2 = s;
   s2.frames = 1;
   synth::writeSyntheticRecording(s2, dir.str("rec"), {}, /*overwrite=*/true);
-  EXPECT_EQ(RecordingReader(dir.str("rec")).frameCount(), 1);
+  EXPECT_EQ(io::RecordingReader(dir.str("rec")).frameCount(), 1);
   // A folder that is not a recording is never replaced.
   fs::create_directories(dir.path() / "photos");
   EXPECT_THROW(synth::writeSyntheticRecording(s2, dir.str("photos"), {}, true), WriteError);
@@ -133,14 +133,14 @@ TEST(Recording, WriterRefusesToOverwriteUnlessAsked) {
 
 TEST(Recording, WriterRejectsFramesThatDoNotMatchTheRig) {
   test::TempDir dir;
-  RecordingInfo info = synth::synthRecordingInfo(smallSettings(DepthEncoding::Float32Tiff));
-  RecordingWriter w(dir.str("rec"), info);
+  io::RecordingInfo info = synth::synthRecordingInfo(smallSettings(io::DepthEncoding::Float32Tiff));
+  io::RecordingWriter w(dir.str("rec"), info);
   const synth::Renderer r(synth::syntheticRig());
-  Frame f = synth::renderFrame(r, smallSettings(DepthEncoding::Float32Tiff), 0);
-  Frame small = f;
+  io::Frame f = synth::renderFrame(r, smallSettings(io::DepthEncoding::Float32Tiff), 0);
+  io::Frame small = f;
   small.depth = cv::Mat(100, 100, CV_32FC1, cv::Scalar(1.0f));
   EXPECT_THROW(w.addFrame(small), InvalidArgumentError);
-  Frame oneColour = f;
+  io::Frame oneColour = f;
   oneColour.colour.pop_back();
   EXPECT_THROW(w.addFrame(oneColour), InvalidArgumentError);
   EXPECT_NO_THROW(w.addFrame(f));
@@ -160,19 +160,19 @@ TEST(Recording, ApplyRigReplacesTheCalibrationAndKeepsThePrevious) {
   s.frames = 2;
   synth::writeSyntheticRecording(s, dir.str("rec"));
   const std::string before = test::fileBytes(dir.str("rec/calibration.json"));
-  Rig rig = RecordingReader(dir.str("rec")).rig();
+  Rig rig = io::RecordingReader(dir.str("rec")).rig();
   const Intrinsics k = rig.tof.intrinsics();
   rig.tof = CameraModel(rig.tof.name(), rig.tof.width(), rig.tof.height(), {k.fx + 1.5, k.fy + 1.5, k.cx, k.cy},
                         rig.tof.distortion());
-  applyRigToRecording(rig, dir.str("rec"));
-  EXPECT_DOUBLE_EQ(RecordingReader(dir.str("rec")).rig().tof.intrinsics().fx, k.fx + 1.5);
+  io::applyRigToRecording(rig, dir.str("rec"));
+  EXPECT_DOUBLE_EQ(io::RecordingReader(dir.str("rec")).rig().tof.intrinsics().fx, k.fx + 1.5);
   EXPECT_EQ(test::fileBytes(dir.str("rec/calibration.previous.json")), before);
 
   Rig other = rig;
   other.colour.pop_back();
   const std::string now = test::fileBytes(dir.str("rec/calibration.json"));
   try {
-    applyRigToRecording(other, dir.str("rec"));
+    io::applyRigToRecording(other, dir.str("rec"));
     FAIL() << "a rig with one colour camera fits no two-camera recording";
   } catch (const InvalidArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("colour cameras"), std::string::npos) << e.what();

@@ -25,19 +25,19 @@ namespace fs = std::filesystem;
 
 constexpr int kW = 40, kH = 30;
 
-Project makeProject(const test::TempDir& dir) {
-  Project p;
+project::Project makeProject(const test::TempDir& dir) {
+  project::Project p;
   p.folder = dir.str("proj");
   p.name = "journal";
   p.recordings = {{"r1", "recordings/r1"}, {"r2", "recordings/r2"}};
-  p.classes = classesFromNames({"background", "cup", "book"});
-  saveProject(p);
+  p.classes = project::classesFromNames({"background", "cup", "book"});
+  project::saveProject(p);
   return p;
 }
 
 /// A square of `value` at (x, y), side `side`, on frame `frame`, as the brush records it.
-JournalEdit square(const std::string& id, int frame, int x, int y, int side, std::uint16_t value) {
-  LabelEdit e;
+labels::JournalEdit square(const std::string& id, int frame, int x, int y, int side, std::uint16_t value) {
+  labels::LabelEdit e;
   e.frame = frame;
   for (int r = y; r < y + side; ++r)
     for (int c = x; c < x + side; ++c) {
@@ -45,7 +45,7 @@ JournalEdit square(const std::string& id, int frame, int x, int y, int side, std
       e.before.push_back(0);
       e.after.push_back(value);
     }
-  return journalEditOf(id, kW, kH, e);
+  return labels::journalEditOf(id, kW, kH, e);
 }
 
 std::string bytesOf(const std::string& path) { return test::fileBytes(path); }
@@ -64,15 +64,15 @@ std::size_t recordOffset(const std::string& bytes, int n) {
 
 TEST(LabelJournal, RecordsReadBackAsWrittenInRunsWithIncreasingSequence) {
   test::TempDir dir;
-  const std::string path = labelJournalPath(dir.str());
+  const std::string path = labels::labelJournalPath(dir.str());
   {
-    LabelJournal j(path);
+    labels::LabelJournal j(path);
     EXPECT_EQ(j.append(square("r1", 3, 2, 2, 4, 1)), 1u);
     EXPECT_EQ(j.append(square("r1", 3, 10, 5, 3, 2)), 2u);
     EXPECT_EQ(j.append(square("r2", 0, 0, 0, 1, 0)), 3u);
   }
-  const JournalContents c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::Clean) << c.problem;
   ASSERT_EQ(c.edits.size(), 3u);
   EXPECT_EQ(c.edits[0].recordingId, "r1");
   EXPECT_EQ(c.edits[0].frame, 3);
@@ -87,48 +87,48 @@ TEST(LabelJournal, RecordsReadBackAsWrittenInRunsWithIncreasingSequence) {
 
 TEST(LabelJournal, UndoRecordRestoresTheValuesBefore) {
   cv::Mat labels(kH, kW, CV_16UC1, cv::Scalar(2));
-  LabelEdit e = paintStroke(labels, {{5, 5}, {20, 8}}, 2, 1);
+  labels::LabelEdit e = labels::paintStroke(labels, {{5, 5}, {20, 8}}, 2, 1);
   ASSERT_FALSE(e.empty());
   cv::Mat replay(kH, kW, CV_16UC1, cv::Scalar(2));
-  EXPECT_TRUE(applyJournalEdit(replay, journalEditOf("r1", kW, kH, e)));
+  EXPECT_TRUE(labels::applyJournalEdit(replay, labels::journalEditOf("r1", kW, kH, e)));
   EXPECT_EQ(cv::countNonZero(replay != labels), 0);
-  EXPECT_TRUE(applyJournalEdit(replay, journalEditOf("r1", kW, kH, e, true)));
+  EXPECT_TRUE(labels::applyJournalEdit(replay, labels::journalEditOf("r1", kW, kH, e, true)));
   EXPECT_EQ(cv::countNonZero(replay != 2), 0);
 }
 
 TEST(LabelJournal, TornTailIsDroppedAndTheJournalGoesOnAfterTheWholeRecords) {
   test::TempDir dir;
-  const std::string path = labelJournalPath(dir.str());
+  const std::string path = labels::labelJournalPath(dir.str());
   {
-    LabelJournal j(path);
+    labels::LabelJournal j(path);
     for (int i = 0; i < 3; ++i) j.append(square("r1", 0, i * 5, 0, 4, 1));
   }
   const std::string whole = bytesOf(path);
   // A kill in the middle of the third record: every length of a cut is read the same way.
   for (std::size_t cut = recordOffset(whole, 3) + 1; cut < whole.size(); cut += 7) {
     writeBytes(path, whole.substr(0, cut));
-    const JournalContents c = readLabelJournal(path);
-    ASSERT_EQ(c.end, JournalEnd::TornTail) << cut;
+    const labels::JournalContents c = labels::readLabelJournal(path);
+    ASSERT_EQ(c.end, labels::JournalEnd::TornTail) << cut;
     EXPECT_EQ(c.edits.size(), 2u);
     EXPECT_EQ(c.validBytes, recordOffset(whole, 3));
   }
   {
-    LabelJournal j(path);  // cuts the tail, goes on from sequence 2
+    labels::LabelJournal j(path);  // cuts the tail, goes on from sequence 2
     EXPECT_EQ(j.recordCount(), 2u);
     EXPECT_EQ(j.append(square("r1", 1, 0, 0, 2, 2)), 3u);
   }
-  const JournalContents c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::Clean) << c.problem;
   ASSERT_EQ(c.edits.size(), 3u);
   EXPECT_EQ(c.edits[2].frame, 1);
 }
 
 TEST(LabelJournal, BadChecksumStopsReplayAndTheJournalIsKeptAside) {
   test::TempDir dir;
-  Project p = makeProject(dir);
-  const std::string path = labelJournalPath(p.folder);
+  project::Project p = makeProject(dir);
+  const std::string path = labels::labelJournalPath(p.folder);
   {
-    LabelJournal j(path);
+    labels::LabelJournal j(path);
     j.append(square("r1", 0, 0, 0, 4, 1));
     j.append(square("r1", 0, 10, 10, 4, 2));
     j.append(square("r1", 1, 0, 0, 4, 2));
@@ -136,18 +136,18 @@ TEST(LabelJournal, BadChecksumStopsReplayAndTheJournalIsKeptAside) {
   std::string b = bytesOf(path);
   b[recordOffset(b, 2) + 30] ^= 0x5a;  // a bit flip inside record 2's payload
   writeBytes(path, b);
-  const JournalContents c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::BadChecksum);
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::BadChecksum);
   EXPECT_EQ(c.edits.size(), 1u);
   EXPECT_NE(c.problem.find("record 2"), std::string::npos) << c.problem;
   EXPECT_NE(c.problem.find("checksum"), std::string::npos) << c.problem;
 
-  const LabelRecovery r = recoverLabelJournal(p);
+  const project::LabelRecovery r = project::recoverLabelJournal(p);
   EXPECT_EQ(r.edits, 1u);  // record 1 only; nothing after the damaged one
-  const cv::Mat l = loadPaintedLabels(p, "r1", 0);
+  const cv::Mat l = project::loadPaintedLabels(p, "r1", 0);
   EXPECT_EQ(cv::countNonZero(l == 1), 16);
   EXPECT_EQ(cv::countNonZero(l == 2), 0);
-  EXPECT_FALSE(hasLabels(p, "r1", 1));
+  EXPECT_FALSE(project::hasLabels(p, "r1", 1));
   ASSERT_FALSE(r.keptAside.empty());
   EXPECT_EQ(bytesOf(r.keptAside), b);  // the damaged journal is kept as it was
   EXPECT_FALSE(fs::exists(path));
@@ -155,10 +155,10 @@ TEST(LabelJournal, BadChecksumStopsReplayAndTheJournalIsKeptAside) {
 
 TEST(LabelJournal, RecordFromANewerVersionIsNotReadNorLost) {
   test::TempDir dir;
-  Project p = makeProject(dir);
-  const std::string path = labelJournalPath(p.folder);
+  project::Project p = makeProject(dir);
+  const std::string path = labels::labelJournalPath(p.folder);
   {
-    LabelJournal j(path);
+    labels::LabelJournal j(path);
     j.append(square("r1", 0, 0, 0, 3, 1));
     j.append(square("r1", 0, 5, 5, 3, 2));
   }
@@ -170,8 +170,8 @@ TEST(LabelJournal, RecordFromANewerVersionIsNotReadNorLost) {
   const std::uint32_t crc = static_cast<std::uint32_t>(::crc32(0, reinterpret_cast<const Bytef*>(b.data() + o + 8), len));
   std::memcpy(b.data() + o + 4, &crc, 4);
   writeBytes(path, b);
-  const JournalContents c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::NewerVersion);
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::NewerVersion);
   EXPECT_EQ(c.edits.size(), 1u);
   EXPECT_NE(c.problem.find("newer version"), std::string::npos) << c.problem;
   EXPECT_NE(c.problem.find("record version 2"), std::string::npos) << c.problem;
@@ -180,15 +180,15 @@ TEST(LabelJournal, RecordFromANewerVersionIsNotReadNorLost) {
   std::string h = b;
   h[8] = 9;
   writeBytes(path + ".v9", h);
-  const JournalContents v9 = readLabelJournal(path + ".v9");
-  EXPECT_EQ(v9.end, JournalEnd::NewerVersion);
+  const labels::JournalContents v9 = labels::readLabelJournal(path + ".v9");
+  EXPECT_EQ(v9.end, labels::JournalEnd::NewerVersion);
   EXPECT_TRUE(v9.edits.empty());
   EXPECT_NE(v9.problem.find("journal format 9"), std::string::npos) << v9.problem;
   fs::remove(path + ".v9");
 
   // Opening it for appending sets it aside with its unread record; the new journal starts empty.
   {
-    LabelJournal j(path);
+    labels::LabelJournal j(path);
     EXPECT_EQ(j.recordCount(), 0u);
   }
   int aside = 0;
@@ -202,77 +202,77 @@ TEST(LabelJournal, RecordFromANewerVersionIsNotReadNorLost) {
 
 TEST(LabelJournal, UnwritableFolderIsRefusedWithItsNameAndLabelsStillSave) {
   test::TempDir dir;
-  Project p = makeProject(dir);
+  project::Project p = makeProject(dir);
   // .journal is a file where the folder should be (root ignores permission bits; this it cannot).
   writeBytes((fs::path(p.folder) / ".journal").string(), "in the way");
   try {
-    LabelJournal j(labelJournalPath(p.folder));
+    labels::LabelJournal j(labels::labelJournalPath(p.folder));
     FAIL() << "opened a journal under a file";
   } catch (const WriteError& e) {
     EXPECT_NE(std::string(e.what()).find(".journal"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("label journal"), std::string::npos) << e.what();
   }
   cv::Mat labels(kH, kW, CV_16UC1, cv::Scalar(0));
-  paintStroke(labels, {{3, 3}}, 1, 2);
-  saveLabels(p, "r1", 0, labels);  // painting is saved as before, without the journal
-  EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, "r1", 0) != labels), 0);
-  const LabelRecovery r = recoverLabelJournal(p);  // no journal there: nothing, no error
-  EXPECT_EQ(r.end, JournalEnd::NoFile);
+  labels::paintStroke(labels, {{3, 3}}, 1, 2);
+  project::saveLabels(p, "r1", 0, labels);  // painting is saved as before, without the journal
+  EXPECT_EQ(cv::countNonZero(project::loadPaintedLabels(p, "r1", 0) != labels), 0);
+  const project::LabelRecovery r = project::recoverLabelJournal(p);  // no journal there: nothing, no error
+  EXPECT_EQ(r.end, labels::JournalEnd::NoFile);
 }
 
 TEST(LabelJournal, ASecondWriterIsRefusedAndRecoveryLeavesAHeldJournalAlone) {
   // Two workbench windows on one project: the second neither writes nor replays the first's journal.
   test::TempDir dir;
-  Project p = makeProject(dir);
-  const std::string path = labelJournalPath(p.folder);
-  LabelJournal first(path);
+  project::Project p = makeProject(dir);
+  const std::string path = labels::labelJournalPath(p.folder);
+  labels::LabelJournal first(path);
   first.append(square("r1", 0, 0, 0, 4, 1));
   try {
-    LabelJournal second(path);
+    labels::LabelJournal second(path);
     FAIL() << "a second writer opened the journal";
   } catch (const WriteError& e) {
     EXPECT_NE(std::string(e.what()).find("in use by another ToF Workbench"), std::string::npos) << e.what();
   }
-  const LabelRecovery r = recoverLabelJournal(p);
+  const project::LabelRecovery r = project::recoverLabelJournal(p);
   EXPECT_TRUE(r.inUse);
   EXPECT_FALSE(r.recovered());
-  EXPECT_FALSE(hasLabels(p, "r1", 0));
-  EXPECT_EQ(readLabelJournal(path).edits.size(), 1u);  // still the first window's
+  EXPECT_FALSE(project::hasLabels(p, "r1", 0));
+  EXPECT_EQ(labels::readLabelJournal(path).edits.size(), 1u);  // still the first window's
   first.append(square("r1", 0, 5, 5, 4, 2));
-  EXPECT_EQ(readLabelJournal(path).edits.size(), 2u);
+  EXPECT_EQ(labels::readLabelJournal(path).edits.size(), 2u);
 }
 
 TEST(LabelJournal, ReplayIsIdempotentAndGivesTheSameLabelsFromAnySavedState) {
   test::TempDir dir;
-  Project p = makeProject(dir);
-  const std::string path = labelJournalPath(p.folder);
-  std::vector<JournalEdit> edits;
+  project::Project p = makeProject(dir);
+  const std::string path = labels::labelJournalPath(p.folder);
+  std::vector<labels::JournalEdit> edits;
   for (int i = 0; i < 12; ++i) edits.push_back(square(i % 3 ? "r1" : "r2", i % 2, (i * 7) % 30, (i * 5) % 20, 6, static_cast<std::uint16_t>(1 + i % 2)));
-  edits.push_back(journalEditOf("r1", kW, kH, [] {  // an erase over earlier paint
-    LabelEdit e;
+  edits.push_back(labels::journalEditOf("r1", kW, kH, [] {  // an erase over earlier paint
+    labels::LabelEdit e;
     e.frame = 1;
     for (int i = 0; i < kW * kH; i += 3) e.pixels.push_back(i), e.before.push_back(1), e.after.push_back(0);
     return e;
   }()));
   {
-    LabelJournal j(path);
-    for (const JournalEdit& e : edits) j.append(e);
+    labels::LabelJournal j(path);
+    for (const labels::JournalEdit& e : edits) j.append(e);
   }
   const std::string journal = bytesOf(path);
   // What the painting gave, frame by frame.
   std::map<std::pair<std::string, int>, cv::Mat> expected;
-  for (const JournalEdit& e : edits) {
+  for (const labels::JournalEdit& e : edits) {
     cv::Mat& m = expected[{e.recordingId, e.frame}];
     if (m.empty()) m = cv::Mat::zeros(kH, kW, CV_16UC1);
-    applyJournalEdit(m, e);
+    labels::applyJournalEdit(m, e);
   }
   auto check = [&](const char* when) {
     for (const auto& [key, m] : expected) {
-      ASSERT_TRUE(hasLabels(p, key.first, key.second)) << when;
-      EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, key.first, key.second) != m), 0) << when << ": " << key.first << " " << key.second;
+      ASSERT_TRUE(project::hasLabels(p, key.first, key.second)) << when;
+      EXPECT_EQ(cv::countNonZero(project::loadPaintedLabels(p, key.first, key.second) != m), 0) << when << ": " << key.first << " " << key.second;
     }
   };
-  const LabelRecovery first = recoverLabelJournal(p);
+  const project::LabelRecovery first = project::recoverLabelJournal(p);
   EXPECT_EQ(first.records, edits.size());
   EXPECT_EQ(first.frames.at("r1"), (std::vector<int>{0, 1}));
   EXPECT_EQ(first.frames.at("r2"), (std::vector<int>{0, 1}));
@@ -281,51 +281,51 @@ TEST(LabelJournal, ReplayIsIdempotentAndGivesTheSameLabelsFromAnySavedState) {
   check("first replay");
 
   writeBytes(path, journal);  // the same journal again (a kill before it was emptied)
-  const LabelRecovery again = recoverLabelJournal(p);
+  const project::LabelRecovery again = project::recoverLabelJournal(p);
   EXPECT_EQ(again.edits, 0u) << again.summary();
   EXPECT_FALSE(again.recovered());
   check("second replay");
 
   // The label files as saved half way through the painting, then the whole journal.
-  for (const auto& [key, m] : expected) fs::remove(labelPath(p, key.first, key.second));
+  for (const auto& [key, m] : expected) fs::remove(project::labelPath(p, key.first, key.second));
   std::map<std::pair<std::string, int>, cv::Mat> half;
   for (std::size_t i = 0; i < edits.size() / 2; ++i) {
     cv::Mat& m = half[{edits[i].recordingId, edits[i].frame}];
     if (m.empty()) m = cv::Mat::zeros(kH, kW, CV_16UC1);
-    applyJournalEdit(m, edits[i]);
+    labels::applyJournalEdit(m, edits[i]);
   }
-  for (const auto& [key, m] : half) saveLabels(p, key.first, key.second, m);
+  for (const auto& [key, m] : half) project::saveLabels(p, key.first, key.second, m);
   writeBytes(path, journal);
-  EXPECT_TRUE(recoverLabelJournal(p).recovered());
+  EXPECT_TRUE(project::recoverLabelJournal(p).recovered());
   check("replay over a half-saved state");
 }
 
 TEST(LabelJournal, CheckpointKeepsOnlyTheRecordsAfterItAndAppendsGoOn) {
   test::TempDir dir;
-  const std::string path = labelJournalPath(dir.str());
-  LabelJournal j(path);
+  const std::string path = labels::labelJournalPath(dir.str());
+  labels::LabelJournal j(path);
   for (int i = 0; i < 5; ++i) j.append(square("r1", i, 0, 0, 2, 1));
   j.checkpoint(3);
-  JournalContents c = readLabelJournal(path);
-  ASSERT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  labels::JournalContents c = labels::readLabelJournal(path);
+  ASSERT_EQ(c.end, labels::JournalEnd::Clean) << c.problem;
   ASSERT_EQ(c.edits.size(), 2u);
   EXPECT_EQ(c.edits[0].sequence, 4u);
   EXPECT_EQ(c.edits[0].frame, 3);
   EXPECT_EQ(j.append(square("r1", 9, 0, 0, 2, 1)), 6u);
   j.checkpoint(6);
-  c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::Clean);
+  c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::Clean);
   EXPECT_TRUE(c.edits.empty());
   EXPECT_EQ(fs::file_size(path), 16u);  // the header alone
   j.append(square("r1", 2, 0, 0, 2, 1));
-  EXPECT_EQ(readLabelJournal(path).edits.size(), 1u);
+  EXPECT_EQ(labels::readLabelJournal(path).edits.size(), 1u);
 }
 
 TEST(LabelJournal, CheckpointsWhileAppendingKeepEveryLaterRecord) {
   // The writing lane checkpoints while the GUI thread paints: nothing appended meanwhile is lost.
   test::TempDir dir;
-  const std::string path = labelJournalPath(dir.str());
-  LabelJournal j(path);
+  const std::string path = labels::labelJournalPath(dir.str());
+  labels::LabelJournal j(path);
   constexpr int kAppends = 3000;
   std::thread painter([&] {
     for (int i = 0; i < kAppends; ++i) {
@@ -344,8 +344,8 @@ TEST(LabelJournal, CheckpointsWhileAppendingKeepEveryLaterRecord) {
     }
   }
   painter.join();
-  const JournalContents c = readLabelJournal(path);
-  ASSERT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  ASSERT_EQ(c.end, labels::JournalEnd::Clean) << c.problem;
   ASSERT_EQ(c.edits.size(), kAppends - last) << checkpoints << " checkpoints";
   for (std::size_t i = 0; i < c.edits.size(); ++i) ASSERT_EQ(c.edits[i].sequence, last + 1 + i);
   EXPECT_GT(checkpoints, 3);
@@ -355,7 +355,7 @@ TEST(LabelJournal, CheckpointsWhileAppendingKeepEveryLaterRecord) {
 TEST(LabelJournal, FlushesAtMostOncePerIntervalWhilePainting) {
   test::TempDir dir;
   const int interval = 100;
-  LabelJournal j(labelJournalPath(dir.str()), interval);
+  labels::LabelJournal j(labels::labelJournalPath(dir.str()), interval);
   const auto start = std::chrono::steady_clock::now();
   int appended = 0;
   while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(650)) {

@@ -46,7 +46,7 @@ TEST(HugePages, ATouchedMatrixIsBackedByHugePages) {
   if (mode.find("[never]") != std::string::npos || mode.empty())
     GTEST_SKIP() << "transparent huge pages are off here ('" << mode << "')";
   // 48 MiB, as a feature matrix of 12k pixels x 1000 functions.
-  cv::Mat m = tof::hugePageMat(12000, 1000, CV_32FC1);
+  cv::Mat m = tof::memory::hugePageMat(12000, 1000, CV_32FC1);
   ASSERT_EQ(m.rows, 12000);
   ASSERT_EQ(m.cols, 1000);
   ASSERT_EQ(m.type(), CV_32FC1);
@@ -61,20 +61,20 @@ TEST(HugePages, AGrownVectorIsBackedByHugePages) {
   if (mode.find("[never]") != std::string::npos || mode.empty())
     GTEST_SKIP() << "transparent huge pages are off here ('" << mode << "')";
   // Grown as the feature cache's store grows: by resizing, reallocating on the way.
-  std::vector<float, tof::HugePageAllocator<float>> store;
+  std::vector<float, tof::memory::HugePageAllocator<float>> store;
   for (int step = 0; step < 12; ++step) store.resize(store.size() + 1000000, static_cast<float>(step));
   EXPECT_EQ(store[11999999], 11.0f);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(store.data()) % (2u << 20), 0u);
   EXPECT_GE(hugeKbAt(store.data() + 6000000), 16 * 1024) << "THP mode: " << mode;
-  std::vector<int, tof::HugePageAllocator<int>> small(100, 3);  // from std::allocator
+  std::vector<int, tof::memory::HugePageAllocator<int>> small(100, 3);  // from std::allocator
   EXPECT_EQ(std::accumulate(small.begin(), small.end(), 0), 300);
 }
 
 TEST(HugePages, SmallAndEmptyBlocksAreLeftAlone) {
-  tof::adviseHugePages(nullptr, 0);
-  cv::Mat small = tof::hugePageMat(10, 10, CV_8UC1);
+  tof::memory::adviseHugePages(nullptr, 0);
+  cv::Mat small = tof::memory::hugePageMat(10, 10, CV_8UC1);
   small.setTo(7);
   EXPECT_EQ(cv::countNonZero(small), 100);
-  const cv::Mat empty = tof::hugePageMat(0, 0, CV_32FC1);
+  const cv::Mat empty = tof::memory::hugePageMat(0, 0, CV_32FC1);
   EXPECT_TRUE(empty.empty());
 }

@@ -218,12 +218,12 @@ TEST(ClassifierModelFile, RoundTripDigestAndVersion) {
       EXPECT_EQ(a.posterior, b.posterior);  // exact: floats round-trip
     }
     // An edit anywhere in the content is refused by the digest.
-    std::string text = readFileBytes(path);
+    std::string text = serial::readFileBytes(path);
     const size_t at = text.find("\"objects\": 36");  // the provenance: valid JSON after the edit
     ASSERT_NE(at, std::string::npos);
     std::string edited = text;
     edited.replace(at, 13, "\"objects\": 35");
-    writeFileAtomic(dir.str("edited.json"), edited);
+    serial::writeFileAtomic(dir.str("edited.json"), edited);
     try {
       readObjectModel(dir.str("edited.json"));
       FAIL() << "an edited model was accepted";
@@ -233,7 +233,7 @@ TEST(ClassifierModelFile, RoundTripDigestAndVersion) {
     // A newer version is refused as unsupported.
     std::string newer = text;
     newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 9");
-    writeFileAtomic(dir.str("newer.json"), newer);
+    serial::writeFileAtomic(dir.str("newer.json"), newer);
     EXPECT_THROW(readObjectModel(dir.str("newer.json")), UnsupportedFormatError);
   }
   EXPECT_THROW(readObjectModel(dir.str("missing.json")), FileNotFoundError);

@@ -133,7 +133,7 @@ TEST(FeatureReliability, CountsWhatTheKnnKeptAndDroppedOverARecording) {
   ks.reliabilityThreshold = 0.6;
   const ObjectClassifier knn = ObjectClassifier::trainKnn(
       describeObjects(half, {DescriptorKind::HistogramOfDepth, DescriptorKind::HuMoments, DescriptorKind::ShapeMeasures}, {}, nullptr, 1), ks);
-  const RecordingReader reader(rec);
+  const io::RecordingReader reader(rec);
   const FeatureReliability f = featureReliability(knn, reader, {});
   ASSERT_EQ(f.kinds, knn.kinds());
   ASSERT_EQ(f.frames.size(), 14u);
@@ -175,7 +175,7 @@ TEST(FeatureReliability, CountsWhatTheKnnKeptAndDroppedOverARecording) {
 
 TEST(ObjectCrops, OneFolderPerClassMasksTheCropsSizeAndAnIndex) {
   const test::TempDir tmp;
-  const RecordingReader reader(viewsRecording(tmp, 14));
+  const io::RecordingReader reader(viewsRecording(tmp, 14));
   const std::string out = tmp.str("crops");
   long reports = 0;
   JobControl job;
@@ -217,7 +217,7 @@ TEST(ObjectCrops, ClassifierNamesTheFolders) {
       describeObjects(views, {DescriptorKind::HistogramOfDepth, DescriptorKind::HuMoments, DescriptorKind::ShapeMeasures}, {}, nullptr, 1), {});
   CropsExportOptions o;
   o.classifier = &knn;
-  const CropsExportSummary sum = exportObjectCrops(RecordingReader(rec), tmp.str("crops"), o);
+  const CropsExportSummary sum = exportObjectCrops(io::RecordingReader(rec), tmp.str("crops"), o);
   EXPECT_GE(sum.perClass.size(), 5u) << "14 frames of 7 categories";
   std::set<std::string> known(knn.classes().begin(), knn.classes().end());
   known.insert("undecided");
@@ -230,7 +230,7 @@ TEST(ObjectCrops, ClassifierNamesTheFolders) {
 
 TEST(ObjectCrops, CancelledOrRefusedLeavesNothing) {
   const test::TempDir tmp;
-  const RecordingReader reader(viewsRecording(tmp, 7));
+  const io::RecordingReader reader(viewsRecording(tmp, 7));
   CancelToken cancel;
   JobControl job;
   job.cancel = &cancel;

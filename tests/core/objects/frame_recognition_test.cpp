@@ -32,7 +32,7 @@ double iou(const cv::Mat& a, const cv::Mat& b) {
 struct MixFrame {
   Rig rig = synth::syntheticRig();
   synth::SynthSettings settings;
-  Frame frame;
+  io::Frame frame;
   MixFrame(int index = 3) {
     settings.kind = synth::SceneKind::ObjectMix;
     settings.seed = 5;
@@ -160,7 +160,7 @@ TEST(FrameRecognition, ClassifiesEveryObjectWithAModel) {
   const std::vector<DescriptorKind> kinds = {DescriptorKind::HistogramOfDepth, DescriptorKind::HuMoments,
                                              DescriptorKind::ShapeMeasures};
   const ObjectClassifier knn = ObjectClassifier::trainKnn(describeObjects(views, kinds, {}, nullptr, 1), {});
-  RecordingReader reader(folder);
+  io::RecordingReader reader(folder);
   int correct = 0, objects = 0;
   for (int i = 0; i < reader.frameCount(); ++i) {
     const FrameRecognition r = recogniseFrame(reader.readFrame(i), reader.rig(), {}, &knn);

@@ -32,7 +32,7 @@ struct Sliding {
     settings.seed = 6;
     renderer = std::make_unique<synth::Renderer>(rig);
   }
-  Frame frame(int i) const { return synth::renderFrame(*renderer, settings, i); }
+  io::Frame frame(int i) const { return synth::renderFrame(*renderer, settings, i); }
   cv::Mat truth(int i) const { return synth::renderInstances(synth::makeScene(settings, i), rig.tof) > 0; }
 };
 
@@ -62,7 +62,7 @@ TEST(MotionAttention, FindsTheObjectThatMoved) {
 
 TEST(MotionAttention, NothingMovedBetweenAFrameAndItself) {
   const Sliding s;
-  const Frame f = s.frame(5);
+  const io::Frame f = s.frame(5);
   const MotionRegion r = motionAttention(f, f, s.rig);
   EXPECT_FALSE(r.found());
   EXPECT_EQ(r.note, "nothing moved");
@@ -70,7 +70,7 @@ TEST(MotionAttention, NothingMovedBetweenAFrameAndItself) {
 
 TEST(MotionAttention, RefusesFramesOfDifferentSizesAndBadSettings) {
   const Sliding s;
-  Frame a = s.frame(0), b = s.frame(1);
+  io::Frame a = s.frame(0), b = s.frame(1);
   b.depth = cv::Mat(10, 10, CV_32F, cv::Scalar(1.0f));
   EXPECT_THROW(motionAttention(a, b, s.rig), InvalidArgumentError);
   MotionSettings bad;
@@ -93,7 +93,7 @@ TEST(CollectedViews, AddedReadRemovedAndLoaded) {
   const std::string recording = tmp.str("rec");
   synth::writeSyntheticRecording(st, recording);
   const std::string project = tmp.str("project");
-  const RecordingReader reader(recording);
+  const io::RecordingReader reader(recording);
   const Sliding s;
   EXPECT_TRUE(readCollectedViews(project).empty());
   const cv::Mat m3 = synth::renderInstances(synth::makeScene(st, 3), reader.rig().tof) > 0;

@@ -44,7 +44,7 @@ std::map<int, std::vector<LabelledObject>> views(std::uint64_t seed, int frames,
     const synth::ToFImages tof = renderer.renderToF(scene, noiseSeed);
     const cv::Mat instances = synth::renderInstances(scene, rig.tof);
     for (int level : levels) {
-      Frame f;
+      io::Frame f;
       f.depth = tof.depth;
       f.amplitude = tof.amplitude;
       f.colour.push_back(renderer.renderColour(synth::makeScene(tabletop(seed, level), i), 0, noiseSeed));
@@ -104,7 +104,7 @@ TEST(ObjectsUnderLighting, SegmentationFindsTheInstances) {
   MatchCount m;
   for (int i = 0; i < 12; ++i) {
     const synth::Scene scene = synth::makeScene(tabletop(31, 1), i);
-    Frame f;
+    io::Frame f;
     const synth::ToFImages tof = renderer.renderToF(scene, 77 + static_cast<std::uint64_t>(i));
     f.depth = tof.depth;
     f.amplitude = tof.amplitude;
@@ -138,7 +138,7 @@ TEST(ObjectsUnderLighting, TabletopRecordingsAreLabelledViews) {
   const auto segmented = loadLabelledViews(dir.str("rec"), o, {}, &note);
   EXPECT_GE(segmented.size() + 1, truthViews.size()) << note;
   // A broken instance index is named.
-  writeFileAtomic(dir.str("rec") + "/instances.json", "{\"format\": \"tofworkbench.synthetic-instances\", \"version\": 1}");
+  serial::writeFileAtomic(dir.str("rec") + "/instances.json", "{\"format\": \"tofworkbench.synthetic-instances\", \"version\": 1}");
   try {
     loadLabelledViews(dir.str("rec"), {}, {}, nullptr);
     ADD_FAILURE() << "a broken instances.json was read";

@@ -67,8 +67,8 @@ TEST(ObjectsUwBoxes, ReadsCellsOfStructsFromAMatFile) {
   test::TempDir dir;
   const std::string cells = MatWriter::boxes({{10, 20, 30, 50}, {1, 480, 1, 640}}, {"cap", "bowl"}) +
                             MatWriter::matrix(6, 0, 0, "", MatWriter::element(9, "")) + MatWriter::boxes({{5, 5, 7, 9}}, {"soda_can"});
-  writeFileAtomic(dir.str("scene.mat"), MatWriter::file(MatWriter::matrix(1, 1, 3, "bboxes", cells)));
-  const auto frames = readUwSceneBoxes(dir.str("scene.mat"));
+  serial::writeFileAtomic(dir.str("scene.mat"), MatWriter::file(MatWriter::matrix(1, 1, 3, "bboxes", cells)));
+  const auto frames = importers::readUwSceneBoxes(dir.str("scene.mat"));
   ASSERT_EQ(frames.size(), 3u);
   ASSERT_EQ(frames[0].size(), 2u);
   EXPECT_EQ(frames[0][0].category, "cap");
@@ -78,23 +78,23 @@ TEST(ObjectsUwBoxes, ReadsCellsOfStructsFromAMatFile) {
   ASSERT_EQ(frames[2].size(), 1u);
   EXPECT_EQ(frames[2][0].category, "soda_can");
   // A file without 'bboxes', and one cut short: errors naming the file.
-  writeFileAtomic(dir.str("other.mat"), MatWriter::file(MatWriter::matrix(1, 1, 3, "boxes", cells)));
+  serial::writeFileAtomic(dir.str("other.mat"), MatWriter::file(MatWriter::matrix(1, 1, 3, "boxes", cells)));
   try {
-    readUwSceneBoxes(dir.str("other.mat"));
+    importers::readUwSceneBoxes(dir.str("other.mat"));
     ADD_FAILURE() << "no bboxes not refused";
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find("other.mat"), std::string::npos) << e.what();
   }
   const std::string whole = MatWriter::file(MatWriter::matrix(1, 1, 3, "bboxes", cells));
-  writeFileAtomic(dir.str("cut.mat"), whole.substr(0, whole.size() - 40));
-  EXPECT_THROW(readUwSceneBoxes(dir.str("cut.mat")), BadInputError);
+  serial::writeFileAtomic(dir.str("cut.mat"), whole.substr(0, whole.size() - 40));
+  EXPECT_THROW(importers::readUwSceneBoxes(dir.str("cut.mat")), BadInputError);
 }
 
 // table_1.mat: 'bboxes', a cell per frame of structs {category, instance, top, bottom, left, right}.
 TEST(ObjectsUwBoxes, ReadsTable1Annotations) {
   std::string mat;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-scenes/table/table_1.mat", mat);
-  const auto frames = readUwSceneBoxes(mat);
+  const auto frames = importers::readUwSceneBoxes(mat);
   ASSERT_EQ(frames.size(), 125u);
   std::map<std::string, int> perClass;
   int boxes = 0, empty = 0;
@@ -123,10 +123,10 @@ TEST(ObjectsSegmentationReal, Table1BoxesPrecisionRecall) {
   std::string folder, mat;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-scenes/table/table_1", folder);
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-scenes/table/table_1.mat", mat);
-  const auto truth = readUwSceneBoxes(mat);
-  ImportOptions o;
+  const auto truth = importers::readUwSceneBoxes(mat);
+  importers::ImportOptions o;
   o.format = "washington";
-  const ImportPlan plan = planImport(folder, o);
+  const importers::ImportPlan plan = importers::planImport(folder, o);
   ASSERT_EQ(plan.frames.size(), truth.size());
   for (PlaneMethod pm : {PlaneMethod::Ransac, PlaneMethod::Rhough}) {
     SegmentationSettings s;
@@ -138,7 +138,7 @@ TEST(ObjectsSegmentationReal, Table1BoxesPrecisionRecall) {
     for (size_t i = 0; i < plan.frames.size(); ++i) {
       // Frames come in natural order: frame i is table_1_{i+1}, the mat file's cell i.
       ASSERT_EQ(plan.frames[i].key, "table_1_" + std::to_string(i + 1));
-      const FrameObjects fo = segmentObjects(loadImportedFrame(plan, static_cast<int>(i)), plan.info.rig, s);
+      const FrameObjects fo = segmentObjects(importers::loadImportedFrame(plan, static_cast<int>(i)), plan.info.rig, s);
       planes += fo.plane.found();
       std::vector<cv::Rect> det, gt;
       for (const auto& ob : fo.objects) det.push_back(ob.box), largest.push_back(2 * ob.halfExtent.maxCoeff());
@@ -170,9 +170,9 @@ TEST(ObjectsSegmentationReal, MilkCartonMask) {
   const Intrinsics k = importers::fitPinhole(cloud.points, rms);
   Rig rig;
   rig.tof = CameraModel("kinect", 640, 480, k);
-  Frame f;
+  io::Frame f;
   f.depth = cloud.depth;
-  const IndexedImage truth = readIndexedPng(maskFile);
+  const io::IndexedImage truth = io::readIndexedPng(maskFile);
   const cv::Mat carton = truth.indices > 0;
   ASSERT_EQ(cv::countNonZero(carton), 13704);
   for (ComponentMethod c : {ComponentMethod::PlaneGrid, ComponentMethod::OrganizedComponents}) {

@@ -41,7 +41,7 @@ class Scenes {
     for (int i = 0; i < kFrames; ++i) scenes_.push_back(synth::makeScene(settings, i));
   }
   const synth::Scene& scene(size_t i) const { return scenes_[i]; }
-  const Frame& frame(size_t i) const {
+  const io::Frame& frame(size_t i) const {
     if (frames_[i].depth.empty()) {
       if (!renderer_) renderer_ = std::make_unique<synth::Renderer>(rig);
       frames_[i] = synth::renderFrame(*renderer_, settings, static_cast<int>(i));
@@ -56,7 +56,7 @@ class Scenes {
  private:
   std::vector<synth::Scene> scenes_;
   mutable std::unique_ptr<synth::Renderer> renderer_;
-  mutable std::vector<Frame> frames_;
+  mutable std::vector<io::Frame> frames_;
   mutable std::vector<cv::Mat> truth_;
 };
 
@@ -79,10 +79,10 @@ double angleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
 }
 
 /// A frame of the scene rendered with the synthetic rig's physics.
-Frame render(const Rig& rig, const synth::Scene& scene, std::uint64_t seed = 5) {
+io::Frame render(const Rig& rig, const synth::Scene& scene, std::uint64_t seed = 5) {
   const synth::Renderer renderer(rig);
   const synth::ToFImages t = renderer.renderToF(scene, seed);
-  Frame f;
+  io::Frame f;
   f.depth = t.depth;
   f.amplitude = t.amplitude;
   for (size_t c = 0; c < rig.colour.size(); ++c) f.colour.push_back(renderer.renderColour(scene, c, seed));
@@ -156,7 +156,7 @@ TEST(ObjectsSegmentation, PlaneRecoveredByRansacAndRht) {
 // PCL's SACSegmentation and its organized multi-plane segmentation find the same table.
 TEST(ObjectsSegmentation, PclPeersFindTheSameTable) {
   const Scenes& sc = objectMix();
-  const cv::Mat points = backProject(sc.frame(0).depth, sc.rig.tof);
+  const cv::Mat points = geometry::backProject(sc.frame(0).depth, sc.rig.tof);
   const Plane truth = trueTable(sc.scene(0));
   std::string why;
   const Plane sac = pclRansacPlane(points, SegmentationSettings{}, why);
@@ -225,7 +225,7 @@ synth::Scene withoutObjects(synth::Scene scene) {
 
 TEST(ObjectsSegmentation, EmptyTableGivesNoObjectAndSaysSo) {
   const Scenes& sc = objectMix();
-  const Frame f = render(sc.rig, withoutObjects(sc.scene(0)));
+  const io::Frame f = render(sc.rig, withoutObjects(sc.scene(0)));
   for (ComponentMethod c : {ComponentMethod::PlaneGrid, ComponentMethod::OrganizedComponents}) {
     SegmentationSettings s;
     s.components = c;
@@ -239,7 +239,7 @@ TEST(ObjectsSegmentation, EmptyTableGivesNoObjectAndSaysSo) {
 
 TEST(ObjectsSegmentation, NoPlaneFoundIsANoteNotACrash) {
   const Rig rig = synth::syntheticRig();
-  Frame f;
+  io::Frame f;
   f.depth = cv::Mat(rig.tof.height(), rig.tof.width(), CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   for (PlaneMethod m : {PlaneMethod::Ransac, PlaneMethod::Rhough}) {
     SegmentationSettings s;
@@ -274,10 +274,10 @@ TEST(ObjectsSegmentation, NoPlaneFoundIsANoteNotACrash) {
 // note saying so; kept as a ten-point object with finite geometry when the minimum allows it.
 TEST(ObjectsSegmentation, TenPointObject) {
   const Scenes& sc = objectMix();
-  Frame f = render(sc.rig, withoutObjects(sc.scene(0)));
+  io::Frame f = render(sc.rig, withoutObjects(sc.scene(0)));
   f.colour.clear();
   const Plane table = trueTable(sc.scene(0));
-  const cv::Mat rays = rayMap(sc.rig.tof);
+  const cv::Mat rays = geometry::rayMap(sc.rig.tof);
   for (int y = 70; y < 72; ++y)
     for (int x = 80; x < 85; ++x) {
       // z of the point 4 cm above the table along this pixel's ray: n.(z r) + d = 0.04.
@@ -328,7 +328,7 @@ TEST(ObjectsSegmentation, NearlyTouchingObjectsAreFlaggedMerged) {
     // handle pointing away from the book.
     scene.objects.push_back(synth::makeObject(synth::Category::Book, 0, -0.075, 0, 0));
     scene.objects.push_back(synth::makeObject(synth::Category::Cup, 1, 0.034 + gap, 0.0, 0));
-    const Frame f = render(sc.rig, scene);
+    const io::Frame f = render(sc.rig, scene);
     const FrameObjects fo = segmentObjects(f, sc.rig, SegmentationSettings{});
     SCOPED_TRACE("gap " + std::to_string(gap));
     if (gap < 0.01) {
@@ -362,14 +362,14 @@ TEST(ObjectsSegmentation, HollowObjectsAreNotFlaggedMerged) {
       for (int instance = 0; instance < 4; ++instance) {
         synth::Scene scene = withoutObjects(sc.scene(static_cast<size_t>(instance)));
         scene.objects.push_back(synth::makeObject(c, instance, 0.02, 0.01, 0.5 * instance));
-        Frame f;
+        io::Frame f;
         f.depth = renderer.renderToF(scene, 5).depth;  // no colour: the rule looks at depth only
         const FrameObjects fo = segmentObjects(f, rig, SegmentationSettings{});
         SCOPED_TRACE(synth::categoryName(c) + " " + std::to_string(instance) + " at " + std::to_string(width));
         ASSERT_EQ(fo.objects.size(), 1u) << fo.note;
         ++objects;
         flagged += fo.objects[0].merged;
-        flaggedWithoutTable += looksMerged(backProject(f.depth, rig.tof), fo.objects[0], SegmentationSettings{}, nullptr);
+        flaggedWithoutTable += looksMerged(geometry::backProject(f.depth, rig.tof), fo.objects[0], SegmentationSettings{}, nullptr);
       }
     std::printf("%dx%d: %d hollow objects, %d flagged merged (%d by the rule without the table)\n", rig.tof.width(), rig.tof.height(),
                 objects, flagged, flaggedWithoutTable);
@@ -390,7 +390,7 @@ TEST(ObjectsSegmentation, ObjectsAtTheBorderAreFlagged) {
   synth::Scene scene = withoutObjects(sc.scene(0));
   // Far to the side: the object is cut by the image's edge.
   scene.objects.push_back(synth::makeObject(synth::Category::Book, 0, 0.45, 0.0, 0.3));
-  const Frame f = render(sc.rig, scene);
+  const io::Frame f = render(sc.rig, scene);
   const FrameObjects fo = segmentObjects(f, sc.rig, SegmentationSettings{});
   bool any = false;
   for (const auto& o : fo.objects) any = any || o.touchesBorder;
@@ -433,7 +433,7 @@ TEST(ObjectsSegmentation, SettingsAreValidatedByName) {
   EXPECT_THROW(parsePlaneMethod("hough"), InvalidArgumentError);
   EXPECT_THROW(parseComponentMethod("grid"), InvalidArgumentError);
   // A depth image that is not the rig's size.
-  Frame small;
+  io::Frame small;
   small.depth = cv::Mat(10, 10, CV_32FC1, cv::Scalar(1.0f));
   try {
     segmentObjects(small, sc.rig, {});
@@ -500,7 +500,7 @@ TEST(ObjectsSegmentation, ClosestPointFindsTheNearestObject) {
   scene.worldFromTof = Eigen::Isometry3d::Identity();
   scene.worldFromTof.linear() = R;
   scene.worldFromTof.translation() = Eigen::Vector3d(0, 0, 0.6);
-  const Frame f = render(sc.rig, scene);
+  const io::Frame f = render(sc.rig, scene);
   const cv::Mat truth = synth::renderInstances(scene, sc.rig.tof);
   SegmentationSettings s;
   s.components = ComponentMethod::ClosestPoint;

@@ -27,7 +27,7 @@ namespace {
 
 struct TrackScene {
   Rig rig;
-  std::vector<Frame> frames;
+  std::vector<io::Frame> frames;
   std::vector<std::vector<synth::TruthInstance>> truth;
 };
 
@@ -226,7 +226,7 @@ TEST(Tracking, BadSettingsAndFramesAreNamed) {
   const TrackScene t = render(176, 2, 1, false, false);
   ObjectTracker tracker(TrackerSettings{}, SegmentationSettings{});
   tracker.start(t.frames[0], t.rig);
-  Frame wrong = t.frames[1];
+  io::Frame wrong = t.frames[1];
   cv::resize(t.frames[1].depth, wrong.depth, cv::Size(88, 72), 0, 0, cv::INTER_NEAREST);
   EXPECT_THROW(tracker.update(wrong, t.rig), InvalidArgumentError);
   EXPECT_NO_THROW(tracker.update(t.frames[1], t.rig));  // and it keeps working
@@ -235,11 +235,11 @@ TEST(Tracking, BadSettingsAndFramesAreNamed) {
 TEST(TrackingReal, UwTableSceneRunsAndReportsWhatHappened) {
   std::string folder;
   TOF_REQUIRE_SHARED_DATA("washington_rgbd_samples/rgbd-scenes/table/table_1", folder);
-  ImportOptions o;
+  importers::ImportOptions o;
   o.format = "washington";
   o.maxFrames = 30;
-  const ImportPlan plan = planImport(folder, o);
-  const TrackingRun run = trackRecording([&](int i) { return loadImportedFrame(plan, i); }, static_cast<int>(plan.frames.size()),
+  const importers::ImportPlan plan = importers::planImport(folder, o);
+  const TrackingRun run = trackRecording([&](int i) { return importers::loadImportedFrame(plan, i); }, static_cast<int>(plan.frames.size()),
                                          plan.info.rig, nullptr, SegmentationSettings{}, TrackerSettings{});
   ASSERT_EQ(run.frames.size(), plan.frames.size());
   EXPECT_GT(run.summary.tracks, 0) << "segmentation finds the table's objects in frame 0";

@@ -23,12 +23,12 @@ TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
   depth.col(cam.width() / 2).setTo(1.5f);
   cv::Mat amplitude(depth.size(), CV_16UC1, cv::Scalar(5000));
   amplitude(cv::Rect(0, 0, 10, 10)).setTo(100);
-  PreprocessSettings s;
+  preprocess::PreprocessSettings s;
   s.medianFilter = false;
-  const PreprocessResult r = preprocessDepth(depth, amplitude, cam, s);
+  const preprocess::PreprocessResult r = preprocess::preprocessDepth(depth, amplitude, cam, s);
   EXPECT_EQ(r.lowAmplitude, 100);
   EXPECT_TRUE(std::isnan(r.depth.at<float>(5, 5)));
-  EXPECT_EQ(r.removed.at<unsigned char>(5, 5), static_cast<unsigned char>(Removed::LowAmplitude));
+  EXPECT_EQ(r.removed.at<unsigned char>(5, 5), static_cast<unsigned char>(preprocess::Removed::LowAmplitude));
   // The mixed column and its neighbours on both sides are removed; the walls are kept.
   for (int y = 20; y < cam.height() - 20; ++y) {
     EXPECT_TRUE(std::isnan(r.depth.at<float>(y, cam.width() / 2))) << y;
@@ -38,14 +38,14 @@ TEST(Preprocess, RemovesJumpEdgesLowAmplitudeAndKeepsSurfaces) {
   EXPECT_GE(r.jumpEdges, 3 * (cam.height() - 2));
   EXPECT_LE(r.jumpEdges, 4 * cam.height());
   // Switched off, nothing but the missing depth is removed.
-  PreprocessSettings off;
+  preprocess::PreprocessSettings off;
   off.amplitudeFilter = off.medianFilter = off.jumpEdgeFilter = false;
-  const PreprocessResult none = preprocessDepth(depth, amplitude, cam, off);
+  const preprocess::PreprocessResult none = preprocess::preprocessDepth(depth, amplitude, cam, off);
   EXPECT_EQ(cv::countNonZero(none.removed), 0);
-  EXPECT_THROW(preprocessDepth(depth, cv::Mat(3, 3, CV_16UC1), cam, s), InvalidArgumentError);
+  EXPECT_THROW(preprocess::preprocessDepth(depth, cv::Mat(3, 3, CV_16UC1), cam, s), InvalidArgumentError);
   s.medianFilter = true;
   s.medianSize = 4;
-  EXPECT_THROW(preprocessDepth(depth, amplitude, cam, s), InvalidArgumentError);
+  EXPECT_THROW(preprocess::preprocessDepth(depth, amplitude, cam, s), InvalidArgumentError);
 }
 
 // The median filter against a plain reference (sort the valid neighbours, take the middle one;
@@ -58,10 +58,10 @@ TEST(Preprocess, MedianFilterIsTheMedianOfTheValidNeighbours) {
   rng.fill(depth, cv::RNG::UNIFORM, 0.5, 2.5);
   for (int i = 0; i < 2000; ++i) depth.at<float>(rng.uniform(0, depth.rows), rng.uniform(0, depth.cols)) = NAN;
   for (const int size : {3, 5}) {
-    PreprocessSettings s;
+    preprocess::PreprocessSettings s;
     s.amplitudeFilter = s.jumpEdgeFilter = false;
     s.medianSize = size;
-    const cv::Mat out = preprocessDepth(depth, cv::Mat(), cam, s).depth;
+    const cv::Mat out = preprocess::preprocessDepth(depth, cv::Mat(), cam, s).depth;
     int checked = 0;
     for (int y = 0; y < depth.rows; ++y)
       for (int x = 0; x < depth.cols; ++x) {
@@ -94,17 +94,17 @@ TEST(Preprocess, JumpEdgesAreThoseOfThePlainDefinition) {
       depth.at<float>(y, x) = static_cast<float>(block.uniform(0.8, 2.5) + rng.gaussian(0.002));
     }
   for (int i = 0; i < 1500; ++i) depth.at<float>(rng.uniform(0, depth.rows), rng.uniform(0, depth.cols)) = NAN;
-  PreprocessSettings s;
+  preprocess::PreprocessSettings s;
   s.amplitudeFilter = s.medianFilter = false;
-  const PreprocessResult r = preprocessDepth(depth, cv::Mat(), cam, s);
-  const cv::Mat points = backProject(depth, cam);
+  const preprocess::PreprocessResult r = preprocess::preprocessDepth(depth, cv::Mat(), cam, s);
+  const cv::Mat points = geometry::backProject(depth, cam);
   const double cos2 = std::pow(std::cos(s.jumpEdgeAngleDeg * M_PI / 180.0), 2);
   int edges = 0, kept = 0;
   for (int y = 0; y < depth.rows; ++y)
     for (int x = 0; x < depth.cols; ++x) {
       const cv::Vec3f p = points.at<cv::Vec3f>(y, x);
       if (!std::isfinite(p[2])) {
-        ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(Removed::NoDepth));
+        ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(preprocess::Removed::NoDepth));
         continue;
       }
       bool edge = false;
@@ -116,7 +116,7 @@ TEST(Preprocess, JumpEdgesAreThoseOfThePlainDefinition) {
           const double dot = p[0] * pq[0] + p[1] * pq[1] + p[2] * pq[2];
           edge = edge || dot * dot > cos2 * static_cast<double>(p.dot(p)) * pq.dot(pq);
         }
-      ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(edge ? Removed::JumpEdge : Removed::Kept)) << x << "," << y;
+      ASSERT_EQ(r.removed.at<unsigned char>(y, x), static_cast<unsigned char>(edge ? preprocess::Removed::JumpEdge : preprocess::Removed::Kept)) << x << "," << y;
       ASSERT_EQ(std::isnan(r.depth.at<float>(y, x)), edge) << x << "," << y;
       edges += edge, kept += !edge;
     }

@@ -71,8 +71,8 @@ Project makeProject(const test::TempDir& dir) {
 }
 
 /// Paints a disc of radius 5 of `value` centred at (x + 5, y + 5) into `labels`, as the brush does.
-LabelEdit paintDisc(cv::Mat& labels, int frame, int x, int y, std::uint16_t value) {
-  LabelEdit e = paintStroke(labels, {cv::Point(x + 5, y + 5)}, 5, value);
+labels::LabelEdit paintDisc(cv::Mat& labels, int frame, int x, int y, std::uint16_t value) {
+  labels::LabelEdit e = labels::paintStroke(labels, {cv::Point(x + 5, y + 5)}, 5, value);
   e.frame = frame;
   return e;
 }
@@ -83,7 +83,7 @@ int discPixels() {
   return static_cast<int>(paintDisc(blank, 0, 50, 50, 1).pixels.size());
 }
 
-std::size_t journalRecords(const Project& p) { return readLabelJournal(labelJournalPath(p.folder)).edits.size(); }
+std::size_t journalRecords(const Project& p) { return labels::readLabelJournal(labels::labelJournalPath(p.folder)).edits.size(); }
 
 TEST(LabelStore, ReadsFramesOnDemandAndKeepsThem) {
   test::TempDir dir;
@@ -212,7 +212,7 @@ TEST(LabelStore, AnEditOfAFrameNotInMemoryIsReadAndWrittenByTheWriter) {
   QueuedWriter writer;
   LabelStore store(p, writer);
   cv::Mat scratch(kGrid, CV_16UC1, cv::Scalar(0));
-  const LabelEdit e = paintDisc(scratch, 1, 40, 40, 2);
+  const labels::LabelEdit e = paintDisc(scratch, 1, 40, 40, 2);
   std::vector<std::exception_ptr> done;
   store.editOnDisk("rec-b", e, false, [&](std::exception_ptr x) { done.push_back(x); });
   EXPECT_FALSE(fs::exists(labelPath(p, "rec-b", 1)));
@@ -228,7 +228,7 @@ TEST(LabelStore, AnEditOfAFrameNotInMemoryIsReadAndWrittenByTheWriter) {
 
   // A removed recording's frame that was never painted: there is no grid to make it on.
   removeRecording(p, "rec-b");
-  store.editOnDisk("rec-b", LabelEdit{0, {5}, {0}, {2}}, false, [&](std::exception_ptr x) { done.push_back(x); });
+  store.editOnDisk("rec-b", labels::LabelEdit{0, {5}, {0}, {2}}, false, [&](std::exception_ptr x) { done.push_back(x); });
   writer.run();
   ASSERT_EQ(done.size(), 3u);
   ASSERT_TRUE(done[2]);
@@ -308,10 +308,10 @@ TEST(LabelStore, AFrameWhoseWriteFailedIsEditedInMemoryAndWrittenAgain) {
   fs::create_directories(dir.str("p/labels"));
   std::ofstream(labelFolder(p, "rec-a")) << "in the way";
   cv::Mat l = store.labels("rec-a", 0, kGrid);
-  const LabelEdit first = paintDisc(l, 0, 10, 10, 2);
+  const labels::LabelEdit first = paintDisc(l, 0, 10, 10, 2);
   store.write("rec-a", 0, l);
   cv::Mat scratch = l.clone();
-  const LabelEdit second = paintDisc(scratch, 0, 80, 80, 3);
+  const labels::LabelEdit second = paintDisc(scratch, 0, 80, 80, 3);
   store.forgetAll();  // another recording is shown now
   std::exception_ptr undone = std::make_exception_ptr(std::runtime_error("not called"));
   store.editOnDisk("rec-a", second, false, [&](std::exception_ptr x) { undone = x; });

@@ -24,8 +24,8 @@ class ManifestBadInput : public ::testing::Test {
     synth::SynthSettings s;
     s.frames = 2;
     synth::writeSyntheticRecording(s, dir_.str("rec"));
-    Project p = createProject(dir_.str("proj"), "p", classPreset("seed"));
-    addRecording(p, dir_.str("rec"));
+    project::Project p = project::createProject(dir_.str("proj"), "p", project::classPreset("seed"));
+    project::addRecording(p, dir_.str("rec"));
   }
   /// Edits a JSON file in place.
   template <typename F>
@@ -57,7 +57,7 @@ class ManifestBadInput : public ::testing::Test {
 // anything is allocated for them.
 TEST_F(ManifestBadInput, RecordingClaimingABillionFramesIsRefusedFromItsManifest) {
   edit("rec/recording.json", [](nlohmann::json& j) { j["frame_count"] = 1000000000; });
-  expectRefused([&] { RecordingReader r(dir_.str("rec")); },
+  expectRefused([&] { io::RecordingReader r(dir_.str("rec")); },
                 {"rec/recording.json", "\"frame_count\" says 1000000000 but 2 frames are listed"});
 }
 
@@ -65,7 +65,7 @@ TEST_F(ManifestBadInput, RecordingClaimingABillionFramesIsRefusedFromItsManifest
 TEST_F(ManifestBadInput, RecordingIdThatWouldLeaveTheProjectIsRefused) {
   for (const char* id : {"../x", "a/b", "", ".."}) {
     edit("proj/project.json", [&](nlohmann::json& j) { j["recordings"][0]["id"] = id; });
-    expectRefused([&] { loadProject(dir_.str("proj")); }, {"proj/project.json", std::string("recording id '") + id + "' is not a valid name"});
+    expectRefused([&] { project::loadProject(dir_.str("proj")); }, {"proj/project.json", std::string("recording id '") + id + "' is not a valid name"});
   }
 }
 
@@ -73,12 +73,12 @@ TEST_F(ManifestBadInput, ClassTableWithAnIdTwiceOrAColourThatIsNotOneIsRefused) 
   edit("proj/project.json", [](nlohmann::json& j) {
     j["classes"] = {{{"id", 1}, {"name", "a"}, {"colour", "#000000"}}, {{"id", 1}, {"name", "b"}, {"colour", "#ffffff"}}};
   });
-  expectRefused([&] { loadProject(dir_.str("proj")); }, {"proj/project.json", "class id 1 is used twice"});
+  expectRefused([&] { project::loadProject(dir_.str("proj")); }, {"proj/project.json", "class id 1 is used twice"});
   edit("proj/project.json", [](nlohmann::json& j) { j["classes"] = {{{"id", 1}, {"name", "a"}, {"colour", "red-ish"}}}; });
-  expectRefused([&] { loadProject(dir_.str("proj")); }, {"proj/project.json", "class colour 'red-ish' is not of the form #rrggbb"});
+  expectRefused([&] { project::loadProject(dir_.str("proj")); }, {"proj/project.json", "class colour 'red-ish' is not of the form #rrggbb"});
   // The same table in a recording's manifest.
   edit("rec/recording.json", [](nlohmann::json& j) { j["classes"] = {{{"id", 2}, {"name", "a"}, {"colour", "#12345"}}}; });
-  expectRefused([&] { RecordingReader r(dir_.str("rec")); }, {"rec/recording.json", "class colour '#12345' is not of the form #rrggbb"});
+  expectRefused([&] { io::RecordingReader r(dir_.str("rec")); }, {"rec/recording.json", "class colour '#12345' is not of the form #rrggbb"});
 }
 
 }  // namespace

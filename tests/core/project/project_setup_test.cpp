@@ -37,7 +37,7 @@ cv::Mat someLabels(std::uint16_t cls) {
 
 TEST(ProjectSetup, NewProjectHoldsTheChosenClassesAndNothingElse) {
   test::TempDir dir;
-  const Project p = createProject(dir.str("mine"), "", classPreset("seed"));
+  const project::Project p = project::createProject(dir.str("mine"), "", project::classPreset("seed"));
   EXPECT_EQ(p.name, "mine");
   EXPECT_EQ(p.classes.size(), 8u);
   // The preset lives in labels (project does not include synth), the same table the synthetic
@@ -45,30 +45,30 @@ TEST(ProjectSetup, NewProjectHoldsTheChosenClassesAndNothingElse) {
   EXPECT_EQ(p.classes, synth::tabletopClasses());
   ASSERT_TRUE(p.classes.idOf("background"));
   ASSERT_TRUE(p.classes.idOf("stapler"));
-  const Project back = loadProject(dir.str("mine"));
+  const project::Project back = project::loadProject(dir.str("mine"));
   EXPECT_EQ(back.classes, p.classes);
   EXPECT_TRUE(back.recordings.empty());
   EXPECT_EQ(test::listFiles(dir.str("mine")), std::vector<std::string>{"project.json"});
 
-  EXPECT_TRUE(createProject(dir.str("empty"), "Empty one", classPreset("empty")).classes.empty());
-  EXPECT_EQ(loadProject(dir.str("empty")).name, "Empty one");
+  EXPECT_TRUE(project::createProject(dir.str("empty"), "Empty one", project::classPreset("empty")).classes.empty());
+  EXPECT_EQ(project::loadProject(dir.str("empty")).name, "Empty one");
 
-  const ClassTable named = classesFromNames({"background", " cup ", "lid"});
+  const labels::ClassTable named = project::classesFromNames({"background", " cup ", "lid"});
   ASSERT_EQ(named.size(), 3u);
   EXPECT_EQ(named.classes()[1].name, "cup");
   EXPECT_EQ(named.classes()[1].id, 2);
   EXPECT_FALSE(named.classes()[0].colour == named.classes()[1].colour);
-  EXPECT_THROW(classesFromNames({"a", "a"}), InvalidArgumentError);
-  EXPECT_THROW(classesFromNames({"a", " "}), InvalidArgumentError);
-  EXPECT_THROW(classPreset("nyu40"), InvalidArgumentError);
+  EXPECT_THROW(project::classesFromNames({"a", "a"}), InvalidArgumentError);
+  EXPECT_THROW(project::classesFromNames({"a", " "}), InvalidArgumentError);
+  EXPECT_THROW(project::classPreset("nyu40"), InvalidArgumentError);
 }
 
 TEST(ProjectSetup, NewProjectRefusesFoldersThatHoldSomethingBeforeWriting) {
   test::TempDir dir;
-  createProject(dir.str("p"), "p", {});
+  project::createProject(dir.str("p"), "p", {});
   const std::string before = test::fileBytes(dir.path() / "p" / "project.json");
   try {
-    createProject(dir.str("p"), "other", classPreset("seed"));
+    project::createProject(dir.str("p"), "other", project::classPreset("seed"));
     FAIL() << "a folder holding a project was overwritten";
   } catch (const InvalidArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("already holds a project"), std::string::npos) << e.what();
@@ -77,17 +77,17 @@ TEST(ProjectSetup, NewProjectRefusesFoldersThatHoldSomethingBeforeWriting) {
 
   fs::create_directories(dir.path() / "busy");
   std::ofstream(dir.path() / "busy" / "notes.txt") << "mine";
-  EXPECT_NE(whyNoNewProject(dir.str("busy")).find("not empty"), std::string::npos);
-  EXPECT_THROW(createProject(dir.str("busy"), "", {}), InvalidArgumentError);
+  EXPECT_NE(project::whyNoNewProject(dir.str("busy")).find("not empty"), std::string::npos);
+  EXPECT_THROW(project::createProject(dir.str("busy"), "", {}), InvalidArgumentError);
   EXPECT_EQ(test::listFiles(dir.path() / "busy"), std::vector<std::string>{"notes.txt"});
 
   writeSmallRecording(dir.str("rec"), 1);
-  EXPECT_NE(whyNoNewProject(dir.str("rec")).find("is a recording"), std::string::npos);
-  EXPECT_NE(whyNoNewProject(dir.str("busy/notes.txt")).find("is a file"), std::string::npos);
+  EXPECT_NE(project::whyNoNewProject(dir.str("rec")).find("is a recording"), std::string::npos);
+  EXPECT_NE(project::whyNoNewProject(dir.str("busy/notes.txt")).find("is a file"), std::string::npos);
   // /proc refuses new folders, even to root (access() lets root pass there, so the refusal may
   // come from the write itself: still an error, still nothing written).
-  EXPECT_THROW(createProject("/proc/tofworkbench-project", "", {}), Error);
-  EXPECT_TRUE(whyNoNewProject(dir.str("new/deeper")).empty());
+  EXPECT_THROW(project::createProject("/proc/tofworkbench-project", "", {}), Error);
+  EXPECT_TRUE(project::whyNoNewProject(dir.str("new/deeper")).empty());
 }
 
 // A folder the user cannot write (a read-only disk, another user's folder): refused with the
@@ -103,9 +103,9 @@ TEST(ProjectSetup, FolderThatCannotBeWrittenIsRefusedBeforeWriting) {
                           fs::perms::others_read | fs::perms::others_exec);
   const auto attempt = [&] {
     if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) std::_Exit(3);
-    if (whyNoNewProject((ro / "p").string()).find("is not writable") == std::string::npos) std::_Exit(1);
+    if (project::whyNoNewProject((ro / "p").string()).find("is not writable") == std::string::npos) std::_Exit(1);
     try {
-      createProject((ro / "p").string(), "", classPreset("seed"));
+      project::createProject((ro / "p").string(), "", project::classPreset("seed"));
       std::_Exit(1);
     } catch (const InvalidArgumentError&) {
     }
@@ -118,23 +118,23 @@ TEST(ProjectSetup, FolderThatCannotBeWrittenIsRefusedBeforeWriting) {
 
 TEST(ProjectSetup, RecordingsGetUniqueIdsAndRelativePathsInsideTheProject) {
   test::TempDir dir;
-  Project p = createProject(dir.str("p"), "", classPreset("seed"));
+  project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
   writeSmallRecording(dir.str("p/recordings/scene"));
   writeSmallRecording(dir.str("elsewhere/scene"));
-  EXPECT_EQ(addRecording(p, dir.str("p/recordings/scene")), "scene");
-  EXPECT_EQ(addRecording(p, dir.str("elsewhere/scene")), "scene-2");
-  const Project back = loadProject(p.folder);
+  EXPECT_EQ(project::addRecording(p, dir.str("p/recordings/scene")), "scene");
+  EXPECT_EQ(project::addRecording(p, dir.str("elsewhere/scene")), "scene-2");
+  const project::Project back = project::loadProject(p.folder);
   ASSERT_EQ(back.recordings.size(), 2u);
   EXPECT_EQ(back.recordings[0].path, "recordings/scene");
   EXPECT_TRUE(fs::path(back.recordings[1].path).is_absolute()) << back.recordings[1].path;
   // The same recording again, under another spelling of its path: refused, nothing changed.
   const std::string manifest = test::fileBytes(dir.path() / "p" / "project.json");
-  EXPECT_THROW(addRecording(p, dir.str("elsewhere/../elsewhere/scene/")), InvalidArgumentError);
+  EXPECT_THROW(project::addRecording(p, dir.str("elsewhere/../elsewhere/scene/")), InvalidArgumentError);
   EXPECT_EQ(test::fileBytes(dir.path() / "p" / "project.json"), manifest);
   // Not a recording: the reader's message names the file.
   fs::create_directories(dir.path() / "nothing");
   try {
-    addRecording(p, dir.str("nothing"));
+    project::addRecording(p, dir.str("nothing"));
     FAIL();
   } catch (const FileNotFoundError& e) {
     EXPECT_NE(std::string(e.what()).find("recording.json"), std::string::npos) << e.what();
@@ -144,36 +144,36 @@ TEST(ProjectSetup, RecordingsGetUniqueIdsAndRelativePathsInsideTheProject) {
 
 TEST(ProjectSetup, RemovedRecordingKeepsItsLabelsAndGetsThemBackWhenAddedAgain) {
   test::TempDir dir;
-  Project p = createProject(dir.str("p"), "", classPreset("seed"));
+  project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
   writeSmallRecording(dir.str("rec"));
-  const std::string id = addRecording(p, dir.str("rec"));
-  saveLabels(p, id, 1, someLabels(3));
-  removeRecording(p, id);
+  const std::string id = project::addRecording(p, dir.str("rec"));
+  project::saveLabels(p, id, 1, someLabels(3));
+  project::removeRecording(p, id);
   EXPECT_TRUE(p.recordings.empty());
   EXPECT_TRUE(fs::exists(dir.path() / "p" / "labels" / id / "000001.png"));
-  EXPECT_THROW(removeRecording(p, id), InvalidArgumentError);
+  EXPECT_THROW(project::removeRecording(p, id), InvalidArgumentError);
 
   // Another recording with the same folder name must not inherit those labels.
   writeSmallRecording(dir.str("other/rec"));
-  const std::string otherId = addRecording(p, dir.str("other/rec"));
+  const std::string otherId = project::addRecording(p, dir.str("other/rec"));
   EXPECT_NE(otherId, id);
-  EXPECT_FALSE(hasLabels(p, otherId, 1));
+  EXPECT_FALSE(project::hasLabels(p, otherId, 1));
 
-  EXPECT_EQ(addRecording(p, dir.str("rec")), id);
-  const Project back = loadProject(p.folder);
+  EXPECT_EQ(project::addRecording(p, dir.str("rec")), id);
+  const project::Project back = project::loadProject(p.folder);
   EXPECT_TRUE(back.removedRecordings.empty());
-  EXPECT_EQ(cv::countNonZero(loadLabels(back, id, 1, 176, 144) != someLabels(3)), 0);
+  EXPECT_EQ(cv::countNonZero(project::loadLabels(back, id, 1, 176, 144) != someLabels(3)), 0);
 }
 
 TEST(ProjectSetup, RecordingThatMovedIsReportedAndCanBeRelocated) {
   test::TempDir dir;
-  Project p = createProject(dir.str("p"), "", classPreset("seed"));
+  project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
   writeSmallRecording(dir.str("rec"), 3);
-  const std::string id = addRecording(p, dir.str("rec"));
-  saveLabels(p, id, 2, someLabels(4));
+  const std::string id = project::addRecording(p, dir.str("rec"));
+  project::saveLabels(p, id, 2, someLabels(4));
   fs::rename(dir.path() / "rec", dir.path() / "moved");
 
-  const auto status = recordingStatus(loadProject(p.folder));
+  const auto status = project::recordingStatus(project::loadProject(p.folder));
   ASSERT_EQ(status.size(), 1u);
   EXPECT_FALSE(status[0].found);
   EXPECT_NE(status[0].problem.find("moved"), std::string::npos) << status[0].problem;
@@ -181,9 +181,9 @@ TEST(ProjectSetup, RecordingThatMovedIsReportedAndCanBeRelocated) {
 
   // A recording too short for the labels painted is refused.
   writeSmallRecording(dir.str("short"), 2);
-  EXPECT_THROW(relocateRecording(p, id, dir.str("short")), InvalidArgumentError);
-  relocateRecording(p, id, dir.str("moved"));
-  const auto after = recordingStatus(loadProject(p.folder));
+  EXPECT_THROW(project::relocateRecording(p, id, dir.str("short")), InvalidArgumentError);
+  project::relocateRecording(p, id, dir.str("moved"));
+  const auto after = project::recordingStatus(project::loadProject(p.folder));
   EXPECT_TRUE(after[0].found);
   EXPECT_EQ(after[0].frames, 3);
   EXPECT_EQ(after[0].width, 176);
@@ -192,43 +192,43 @@ TEST(ProjectSetup, RecordingThatMovedIsReportedAndCanBeRelocated) {
 TEST(ProjectSetup, TwoProjectsSharingARecordingKeepTheirOwnLabels) {
   test::TempDir dir;
   writeSmallRecording(dir.str("shared"));
-  Project a = createProject(dir.str("a"), "", classPreset("seed"));
-  Project b = createProject(dir.str("b"), "", classPreset("seed"));
-  const std::string ida = addRecording(a, dir.str("shared")), idb = addRecording(b, dir.str("shared"));
-  saveLabels(a, ida, 0, someLabels(2));
-  saveLabels(b, idb, 0, someLabels(5));
-  EXPECT_EQ(loadLabels(loadProject(a.folder), ida, 0, 176, 144).at<std::uint16_t>(15, 15), 2);
-  EXPECT_EQ(loadLabels(loadProject(b.folder), idb, 0, 176, 144).at<std::uint16_t>(15, 15), 5);
-  removeRecording(a, ida);
+  project::Project a = project::createProject(dir.str("a"), "", project::classPreset("seed"));
+  project::Project b = project::createProject(dir.str("b"), "", project::classPreset("seed"));
+  const std::string ida = project::addRecording(a, dir.str("shared")), idb = project::addRecording(b, dir.str("shared"));
+  project::saveLabels(a, ida, 0, someLabels(2));
+  project::saveLabels(b, idb, 0, someLabels(5));
+  EXPECT_EQ(project::loadLabels(project::loadProject(a.folder), ida, 0, 176, 144).at<std::uint16_t>(15, 15), 2);
+  EXPECT_EQ(project::loadLabels(project::loadProject(b.folder), idb, 0, 176, 144).at<std::uint16_t>(15, 15), 5);
+  project::removeRecording(a, ida);
   EXPECT_TRUE(fs::exists(dir.path() / "shared" / "recording.json"));
-  EXPECT_EQ(loadProject(b.folder).recordings.size(), 1u);
+  EXPECT_EQ(project::loadProject(b.folder).recordings.size(), 1u);
 }
 
 TEST(ProjectSetup, SaveAsCopiesLabelsModelsAndInnerRecordingsAtomically) {
   test::TempDir dir;
-  Project p = createProject(dir.str("p"), "first", classPreset("seed"));
+  project::Project p = project::createProject(dir.str("p"), "first", project::classPreset("seed"));
   writeSmallRecording(dir.str("p/recordings/inner"));
   writeSmallRecording(dir.str("outer"));
-  const std::string inner = addRecording(p, dir.str("p/recordings/inner"));
-  const std::string outer = addRecording(p, dir.str("outer"));
-  saveLabels(p, inner, 0, someLabels(2));
+  const std::string inner = project::addRecording(p, dir.str("p/recordings/inner"));
+  const std::string outer = project::addRecording(p, dir.str("outer"));
+  project::saveLabels(p, inner, 0, someLabels(2));
   fs::create_directories(dir.path() / "p" / "models");
   std::ofstream(dir.path() / "p" / "models" / "m.tofforest") << "model";
 
-  const Project copy = saveProjectAs(p, dir.str("copy"), "second");
+  const project::Project copy = project::saveProjectAs(p, dir.str("copy"), "second");
   EXPECT_EQ(copy.name, "second");
-  const Project back = loadProject(dir.str("copy"));
+  const project::Project back = project::loadProject(dir.str("copy"));
   EXPECT_EQ(back.recordings[0].path, "recordings/inner");
   EXPECT_EQ(fs::path(back.recordingPath(back.recordings[1])), fs::canonical(dir.path() / "outer"));
   EXPECT_TRUE(fs::exists(dir.path() / "copy" / "recordings" / "inner" / "recording.json"));
   EXPECT_TRUE(fs::exists(dir.path() / "copy" / "models" / "m.tofforest"));
-  EXPECT_EQ(cv::countNonZero(loadLabels(back, inner, 0, 176, 144) != someLabels(2)), 0);
-  for (const auto& s : recordingStatus(back)) EXPECT_TRUE(s.found) << s.problem;
+  EXPECT_EQ(cv::countNonZero(project::loadLabels(back, inner, 0, 176, 144) != someLabels(2)), 0);
+  for (const auto& s : project::recordingStatus(back)) EXPECT_TRUE(s.found) << s.problem;
   (void)outer;
 
   // Into a folder that is not empty, or inside itself: refused, nothing written.
-  EXPECT_THROW(saveProjectAs(p, dir.str("copy"), ""), InvalidArgumentError);
-  EXPECT_THROW(saveProjectAs(p, dir.str("p/labels/copy"), ""), InvalidArgumentError);
+  EXPECT_THROW(project::saveProjectAs(p, dir.str("copy"), ""), InvalidArgumentError);
+  EXPECT_THROW(project::saveProjectAs(p, dir.str("p/labels/copy"), ""), InvalidArgumentError);
   EXPECT_FALSE(fs::exists(dir.path() / "p" / "labels" / "copy"));
   // Nothing half-written beside the target after a success either.
   for (const auto& e : fs::directory_iterator(dir.path()))
@@ -242,7 +242,7 @@ TEST(ProjectSetup, ManifestWithARemovedRecordingTwiceIsRefused) {
       << R"({"format": "tofworkbench.project", "version": 1, "recordings": [{"id": "a", "path": "a"}],
             "removed_recordings": [{"id": "a", "path": "b"}]})";
   try {
-    loadProject(dir.str("p"));
+    project::loadProject(dir.str("p"));
     FAIL();
   } catch (const BadInputError& e) {
     EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();

@@ -44,7 +44,7 @@ Rig azureKinectRig(bool factoryPose) {
 /// Median distance (colour pixels) from depth discontinuities drawn onto the colour image to
 /// the nearest edge of the colour image itself.
 double medianChamfer(const cv::Mat& depthMetres, const Rig& rig, const cv::Mat& colourEdgeDistance) {
-  const cv::Mat edges = registration::depthEdgesOnColour(backProject(depthMetres, rig.tof), rig.tof, rig.colour[0], 0.05);
+  const cv::Mat edges = registration::depthEdgesOnColour(geometry::backProject(depthMetres, rig.tof), rig.tof, rig.colour[0], 0.05);
   std::vector<float> d;
   for (int v = 0; v < edges.rows; ++v)
     for (int u = 0; u < edges.cols; ++u)

@@ -86,7 +86,7 @@ TEST(Registration, OcclusionDetectionAndCompensationAgainstGroundTruth) {
     synth::Scene scene = synth::makeScene(s, frame);
     const Eigen::Vector3d target(0, 0, 0.05);
     scene.worldFromTof.translation() = target + 0.5 * (scene.worldFromTof.translation() - target);
-    const cv::Mat points = backProject(renderer.renderToF(scene, 1).depth, rig.tof);
+    const cv::Mat points = geometry::backProject(renderer.renderToF(scene, 1).depth, rig.tof);
     std::vector<cv::Mat> images;
     for (size_t c = 0; c < rig.colour.size(); ++c) images.push_back(renderer.renderColour(scene, c, 1));
     std::vector<cv::Mat> truth, inImage;
@@ -169,15 +169,15 @@ struct NoiseFreeFrame {
     return s;
   }();
   Rig rig = synth::syntheticRig();
-  Frame frame = synth::renderFrame(synth::Renderer(rig, settings.tof), settings, 2);
-  cv::Mat points = backProject(frame.depth, rig.tof);
+  io::Frame frame = synth::renderFrame(synth::Renderer(rig, settings.tof), settings, 2);
+  cv::Mat points = geometry::backProject(frame.depth, rig.tof);
 };
 
 TEST(Registration, DepthAndLabelsReachTheColourImage) {
   const NoiseFreeFrame shot;
   const synth::SynthSettings& s = shot.settings;
   const Rig& rig = shot.rig;
-  const Frame& f = shot.frame;
+  const io::Frame& f = shot.frame;
   const cv::Mat& points = shot.points;
   cv::Mat depth, labels;
   registration::mapOntoColourImage(points, rig.tof, f.groundTruth, rig.colour[0], depth, labels);
@@ -211,7 +211,7 @@ TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
   const NoiseFreeFrame shot;
   const synth::SynthSettings& s = shot.settings;
   const Rig& rig = shot.rig;
-  const Frame& f = shot.frame;
+  const io::Frame& f = shot.frame;
   const cv::Mat& points = shot.points;
   const cv::Mat owners = registration::tofPixelsOnColour(points, rig.tof, rig.colour[0]);
   ASSERT_EQ(owners.size(), cv::Size(640, 480));
@@ -233,7 +233,7 @@ TEST(Registration, PaintingOnTheColourImageLandsOnTheToFPixelsItShows) {
   for (const auto& [id, n] : area)
     if (n > area[object]) object = id;
   cv::Mat labels(points.size(), CV_16UC1, cv::Scalar(0));
-  const LabelEdit e = labelThroughOwners(labels, owners, seen == object, 7);
+  const labels::LabelEdit e = labels::labelThroughOwners(labels, owners, seen == object, 7);
   const int labelled = cv::countNonZero(labels == 7);
   ASSERT_GT(labelled, 50);
   EXPECT_EQ(static_cast<int>(e.pixels.size()), labelled);
@@ -275,7 +275,7 @@ TEST(Registration, APointOnA4KImagesLastPixelTakesThatPixel) {
 TEST(Registration, BadInputIsRefusedSayingWhat) {
   const Rig rig = synth::syntheticRig();
   cv::Mat depth(rig.tof.height(), rig.tof.width(), CV_32FC1, cv::Scalar(1.0f));
-  const cv::Mat points = backProject(depth, rig.tof);
+  const cv::Mat points = geometry::backProject(depth, rig.tof);
   const cv::Mat image(480, 640, CV_8UC3, cv::Scalar(90, 120, 150));
   auto message = [](const std::function<void()>& f) {
     try {

@@ -203,14 +203,14 @@ cv::Mat noiseLabels(unsigned seed) {
   return l;
 }
 
-Project testProject(const fs::path& root) {
-  Project p;
+project::Project testProject(const fs::path& root) {
+  project::Project p;
   p.folder = (root / "project").string();
   p.name = "disk full";
   p.recordings = {{"rec", "recordings/rec"}};
-  p.classes.add(ClassInfo{1, "cup", {200, 30, 30}});
-  p.classes.add(ClassInfo{2, "bowl", {30, 30, 200}});
-  p.classes.add(ClassInfo{3, "table", {30, 200, 30}});
+  p.classes.add(labels::ClassInfo{1, "cup", {200, 30, 30}});
+  p.classes.add(labels::ClassInfo{2, "bowl", {30, 30, 200}});
+  p.classes.add(labels::ClassInfo{3, "table", {30, 200, 30}});
   return p;
 }
 
@@ -219,13 +219,13 @@ Project testProject(const fs::path& root) {
 Scenario labelSave() {
   Scenario s;
   s.prepare = [](const fs::path& root) {
-    const Project p = testProject(root);
-    saveProject(p);
-    saveLabels(p, "rec", 3, noiseLabels(1));
-    saveLabels(p, "rec", 4, noiseLabels(2));
+    const project::Project p = testProject(root);
+    project::saveProject(p);
+    project::saveLabels(p, "rec", 3, noiseLabels(1));
+    project::saveLabels(p, "rec", 4, noiseLabels(2));
   };
-  s.act = [](const fs::path& root) { saveLabels(testProject(root), "rec", 3, noiseLabels(3)); };
-  s.named = [](const fs::path& root) { return labelPath(testProject(root), "rec", 3); };
+  s.act = [](const fs::path& root) { project::saveLabels(testProject(root), "rec", 3, noiseLabels(3)); };
+  s.named = [](const fs::path& root) { return project::labelPath(testProject(root), "rec", 3); };
   s.limit = 16384;
   s.free = 16384;
   return s;
@@ -239,8 +239,8 @@ TEST(DiskFull, LabelSaveKeepsTheFramesPreviousLabelsOnAFullTmpfs) { runDiskFull(
 std::shared_ptr<forest::PixelModel> treeModel(int depth, long pixels) {
   auto m = std::make_shared<forest::PixelModel>();
   m->spec = features::presetSpec("texture-0.1");
-  m->classes.add(ClassInfo{1, "cup", {200, 30, 30}});
-  m->classes.add(ClassInfo{2, "bowl", {30, 30, 200}});
+  m->classes.add(labels::ClassInfo{1, "cup", {200, 30, 30}});
+  m->classes.add(labels::ClassInfo{2, "bowl", {30, 30, 200}});
   m->functions.resize(1);
   // A full binary tree of `depth` levels: 2^depth - 1 nodes, the leaves alternating classes.
   forest::Tree t;
@@ -291,7 +291,7 @@ TEST(DiskFull, ModelExportKeepsThePreviousModelAndCardOnAFullTmpfs) {
 Scenario modelSaveInProject() {
   Scenario s;
   s.prepare = [](const fs::path& root) {
-    saveProject(testProject(root));
+    project::saveProject(testProject(root));
     forest::ModelHistory h = forest::ModelHistory::load((root / "project").string());
     h.add(treeModel(4, 1000), 10.0, false, "test", 1798095600000).run();
   };
@@ -314,13 +314,13 @@ TEST(DiskFull, ModelSaveInTheProjectKeepsItsModelsOnAFullTmpfs) { runDiskFull(mo
 Scenario labelExport() {
   Scenario s;
   s.prepare = [](const fs::path& root) {
-    const Project p = testProject(root);
-    saveProject(p);
-    for (int i = 0; i < 6; ++i) saveLabels(p, "rec", i, noiseLabels(10 + static_cast<unsigned>(i)));
-    exportLabelImages(p, "rec", 6, 640, 480, (root / "export").string(), false);
-    saveLabels(p, "rec", 2, noiseLabels(99));  // painted since
+    const project::Project p = testProject(root);
+    project::saveProject(p);
+    for (int i = 0; i < 6; ++i) project::saveLabels(p, "rec", i, noiseLabels(10 + static_cast<unsigned>(i)));
+    project::exportLabelImages(p, "rec", 6, 640, 480, (root / "export").string(), false);
+    project::saveLabels(p, "rec", 2, noiseLabels(99));  // painted since
   };
-  s.act = [](const fs::path& root) { exportLabelImages(testProject(root), "rec", 6, 640, 480, (root / "export").string(), true); };
+  s.act = [](const fs::path& root) { project::exportLabelImages(testProject(root), "rec", 6, 640, 480, (root / "export").string(), true); };
   s.named = [](const fs::path& root) { return (root / "export").string(); };
   s.limit = 16384;
   s.free = 3 * 160 * 1024;  // about three of the six label images
@@ -348,33 +348,33 @@ std::string writeImportSource(const fs::path& root) {
       }
     char name[32];
     std::snprintf(name, sizeof name, "%06d.png", i);
-    writeImageAtomic((src / "depth" / name).string(), depth);
-    writeImageAtomic((src / "colour" / name).string(), colour);
+    io::writeImageAtomic((src / "depth" / name).string(), depth);
+    io::writeImageAtomic((src / "colour" / name).string(), colour);
   }
   return src.string();
 }
 
-ImportPlan importPlan(const fs::path& root, int frames) {
-  ImportOptions o;
+importers::ImportPlan importPlan(const fs::path& root, int frames) {
+  importers::ImportOptions o;
   o.format = "images";
   o.depthPattern = "depth/*.png";
   o.colourPattern = "colour/*.png";
   o.intrinsics = Intrinsics{525, 525, 319.5, 239.5};
   o.depthScale = 0.001;
   o.maxFrames = frames;
-  return planImport((root / "source").string(), o);
+  return importers::planImport((root / "source").string(), o);
 }
 
 Scenario import(bool overwrite) {
   Scenario s;
   s.prepare = [](const fs::path& root) {
     writeImportSource(root);
-    saveProject(testProject(root));
+    project::saveProject(testProject(root));
     fs::create_directories(root / "project" / "recordings");
-    importRecording(importPlan(root, 2), (root / "project" / "recordings" / "rec").string());
+    importers::importRecording(importPlan(root, 2), (root / "project" / "recordings" / "rec").string());
   };
   s.act = [overwrite](const fs::path& root) {
-    importRecording(importPlan(root, 8), (root / "project" / "recordings" / (overwrite ? "rec" : "new")).string(), overwrite);
+    importers::importRecording(importPlan(root, 8), (root / "project" / "recordings" / (overwrite ? "rec" : "new")).string(), overwrite);
   };
   s.named = [overwrite](const fs::path& root) { return (root / "project" / "recordings" / (overwrite ? "rec" : "new")).string(); };
   s.limit = 65536;
@@ -390,8 +390,8 @@ TEST(DiskFull, ImportOverAnEarlierImportKeepsItOnAFullTmpfs) { runDiskFull(impor
 // --------------------------------------------------------------------------- label journal
 
 // An edit of `runs` one-pixel runs on frame 3 of "rec" (640x480): 10 bytes a run in the journal.
-JournalEdit journalEdit(int runs, std::uint16_t value) {
-  JournalEdit e;
+labels::JournalEdit journalEdit(int runs, std::uint16_t value) {
+  labels::JournalEdit e;
   e.recordingId = "rec";
   e.frame = 3;
   e.width = 640;
@@ -400,17 +400,17 @@ JournalEdit journalEdit(int runs, std::uint16_t value) {
   return e;
 }
 
-std::string journalFile(const fs::path& root) { return labelJournalPath(testProject(root).folder); }
+std::string journalFile(const fs::path& root) { return labels::labelJournalPath(testProject(root).folder); }
 
 // The journal open while painting: made before the disk fills, written to when it is full.
 struct OpenJournal {
-  std::unique_ptr<LabelJournal> journal;
+  std::unique_ptr<labels::LabelJournal> journal;
 };
 
 // The journal file holds the edits of `values`, whole and in order.
 void expectJournalHolds(const std::string& path, const std::vector<std::uint16_t>& values) {
-  const JournalContents c = readLabelJournal(path);
-  EXPECT_EQ(c.end, JournalEnd::Clean) << c.problem;
+  const labels::JournalContents c = labels::readLabelJournal(path);
+  EXPECT_EQ(c.end, labels::JournalEnd::Clean) << c.problem;
   ASSERT_EQ(c.edits.size(), values.size());
   for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(c.edits[i].runs.front().value, values[i]);
 }
@@ -418,8 +418,8 @@ void expectJournalHolds(const std::string& path, const std::vector<std::uint16_t
 // Before the disk fills: the project, and its journal open with an edit of `runs[i]` runs of
 // class i + 1 for each i, on the disk.
 void openJournalHolding(OpenJournal& open, const fs::path& root, const std::vector<int>& runs) {
-  saveProject(testProject(root));
-  open.journal = std::make_unique<LabelJournal>(journalFile(root));
+  project::saveProject(testProject(root));
+  open.journal = std::make_unique<labels::LabelJournal>(journalFile(root));
   for (size_t i = 0; i < runs.size(); ++i) open.journal->append(journalEdit(runs[i], static_cast<std::uint16_t>(i + 1)));
   open.journal->sync();
 }
@@ -514,7 +514,7 @@ cv::Mat mergedLabels(cv::Mat labels) {
   return labels;
 }
 
-std::size_t pngBytes(const cv::Mat& labels) { return encodeImage(labels, ".png").size(); }
+std::size_t pngBytes(const cv::Mat& labels) { return io::encodeImage(labels, ".png").size(); }
 
 // A class edit (classes 2 and 3 merged into 1) where hard links are impossible: the old label
 // files are kept as copies, and the disk has room for frame 3's new labels but not for the copy
@@ -524,9 +524,9 @@ Scenario classEdit() {
   Scenario s;
   s.prepare = labelSave().prepare;  // frames 3 and 4: noise of values 0 to 3, about 160 KB each
   s.act = [](const fs::path& root) {
-    withoutHardLinks([&] { remapClasses(testProject(root), {2, 3}, 1, ClassTable{}); });
+    withoutHardLinks([&] { project::remapClasses(testProject(root), {2, 3}, 1, labels::ClassTable{}); });
   };
-  s.named = [](const fs::path& root) { return labelPath(testProject(root), "rec", 3); };
+  s.named = [](const fs::path& root) { return project::labelPath(testProject(root), "rec", 3); };
   const std::size_t before = pngBytes(noiseLabels(1)), after = pngBytes(mergedLabels(noiseLabels(1)));
   // The file size limit lets the new file through and stops the copy; the tmpfs has room for
   // the new file (and its temporary name's page rounding) but not for the copy as well.
@@ -534,9 +534,9 @@ Scenario classEdit() {
   s.free = after + 16384;
   s.after = [before, after](const fs::path& root) {
     EXPECT_GT(before, after + 32768) << "the scenario needs the old labels to be larger than the new ones";
-    const Project p = loadProject((root / "project").string());
+    const project::Project p = project::loadProject((root / "project").string());
     EXPECT_EQ(p.classes.size(), 3u) << "project.json keeps its class table";
-    const cv::Mat labels = loadPaintedLabels(p, "rec", 3);
+    const cv::Mat labels = project::loadPaintedLabels(p, "rec", 3);
     EXPECT_EQ(cv::countNonZero(labels != noiseLabels(1)), 0) << "frame 3 keeps its labels";
   };
   return s;
@@ -551,17 +551,17 @@ TEST(DiskFull, ClassEditWithoutHardLinksCopiesTheOldFilesWithRoomToSpare) {
   test::TempDir dir;
   const fs::path root = dir.path();
   labelSave().prepare(root);
-  ClassTable after;
-  after.add(ClassInfo{1, "cup", {200, 30, 30}});
-  ClassEdit edit;
-  withoutHardLinks([&] { edit = remapClasses(testProject(root), {2, 3}, 1, after); });
+  labels::ClassTable after;
+  after.add(labels::ClassInfo{1, "cup", {200, 30, 30}});
+  project::ClassEdit edit;
+  withoutHardLinks([&] { edit = project::remapClasses(testProject(root), {2, 3}, 1, after); });
   if (::testing::Test::IsSkipped()) return;
-  const Project p = testProject(root);
-  EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, "rec", 3) != mergedLabels(noiseLabels(1))), 0);
-  EXPECT_EQ(cv::countNonZero(loadPaintedLabels(p, "rec", 4) != mergedLabels(noiseLabels(2))), 0);
-  EXPECT_EQ(loadProject(p.folder).classes.size(), 1u);
+  const project::Project p = testProject(root);
+  EXPECT_EQ(cv::countNonZero(project::loadPaintedLabels(p, "rec", 3) != mergedLabels(noiseLabels(1))), 0);
+  EXPECT_EQ(cv::countNonZero(project::loadPaintedLabels(p, "rec", 4) != mergedLabels(noiseLabels(2))), 0);
+  EXPECT_EQ(project::loadProject(p.folder).classes.size(), 1u);
   EXPECT_EQ(edit.labels.size(), 2u);
-  for (const auto& e : fs::directory_iterator(fs::path(labelPath(p, "rec", 3)).parent_path()))
+  for (const auto& e : fs::directory_iterator(fs::path(project::labelPath(p, "rec", 3)).parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".class-edit"), std::string::npos) << "left behind: " << e.path();
 }
 
@@ -572,7 +572,7 @@ TEST(DiskFull, ClassEditWithoutHardLinksCopiesTheOldFilesWithRoomToSpare) {
 Scenario saveAs() {
   Scenario s;
   s.prepare = labelSave().prepare;  // a project with two frames' labels of about 160 KB each
-  s.act = [](const fs::path& root) { saveProjectAs(testProject(root), (root / "copy").string(), "the copy"); };
+  s.act = [](const fs::path& root) { project::saveProjectAs(testProject(root), (root / "copy").string(), "the copy"); };
   s.named = [](const fs::path& root) { return (root / "copy").string(); };
   s.limit = 16384;  // the label PNGs are about 160 KB
   s.free = 65536;   // room for project.json and part of one PNG

@@ -36,8 +36,8 @@ namespace {
 constexpr std::uint64_t MiB = 1ULL << 20, GiB = 1ULL << 30;
 
 struct MachineMemory {  // overrideMachineMemory for the scope
-  explicit MachineMemory(std::uint64_t bytes) { overrideMachineMemory(bytes); }
-  ~MachineMemory() { overrideMachineMemory(0); }
+  explicit MachineMemory(std::uint64_t bytes) { memory::overrideMachineMemory(bytes); }
+  ~MachineMemory() { memory::overrideMachineMemory(0); }
 };
 
 // The reader throws BadInputError naming `file` and both sizes, and the process grew by less
@@ -51,7 +51,7 @@ void expectRefused(const std::function<void()>& read, const std::string& file, s
   } catch (const BadInputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(file), std::string::npos) << m;
-    EXPECT_NE(m.find("more than this machine's memory (" + memorySizeText(machineMemoryBytes()) + ")"), std::string::npos) << m;
+    EXPECT_NE(m.find("more than this machine's memory (" + memory::memorySizeText(memory::machineMemoryBytes()) + ")"), std::string::npos) << m;
     EXPECT_NE(m.find(" needs "), std::string::npos) << m;
     std::printf("refused: %s\n", m.c_str());
   }
@@ -75,7 +75,7 @@ bool sparseFile(const fs::path& p, const std::string& start, std::uint64_t bytes
 // Each reader a user hands a file to, given a (sparse) file larger than the machine's memory:
 // refused from the file's size before a byte is read into memory.
 TEST(MemoryBound, FilesLargerThanTheMachinesMemoryAreRefusedUnread) {
-  const std::uint64_t machine = machineMemoryBytes();
+  const std::uint64_t machine = memory::machineMemoryBytes();
   ASSERT_GT(machine, 0u);
   const std::uint64_t size = machine + GiB;
   test::TempDir dir;
@@ -88,11 +88,11 @@ TEST(MemoryBound, FilesLargerThanTheMachinesMemoryAreRefusedUnread) {
       {"model.tofforest", json, [](const std::string& f) { (void)forest::readPixelModel(f); }},
       {"objects.tofobjects", json, [](const std::string& f) { (void)objects::readObjectModel(f); }},
       {"calibration.json", "{\"tof\": {", [](const std::string& f) { (void)readRig(f); }},
-      {"labels.png", std::string("\x89PNG\r\n\x1a\n", 8), [](const std::string& f) { (void)readIndexedPng(f); }},
+      {"labels.png", std::string("\x89PNG\r\n\x1a\n", 8), [](const std::string& f) { (void)io::readIndexedPng(f); }},
   };
   for (const Case& c : cases) {
     const fs::path p = dir.path() / c.name;
-    if (!sparseFile(p, c.start, size)) GTEST_SKIP() << "no sparse files of " << memorySizeText(size) << " in " << dir.str();
+    if (!sparseFile(p, c.start, size)) GTEST_SKIP() << "no sparse files of " << memory::memorySizeText(size) << " in " << dir.str();
     expectRefused([&] { c.read(p.string()); }, p.string());
     fs::remove(p);
   }
@@ -101,20 +101,20 @@ TEST(MemoryBound, FilesLargerThanTheMachinesMemoryAreRefusedUnread) {
     synth::SynthSettings s;
     s.frames = 2;
     synth::writeSyntheticRecording(s, dir.str("rec"));
-    const fs::path manifest = dir.path() / "rec" / recordingManifestName();
+    const fs::path manifest = dir.path() / "rec" / io::recordingManifestName();
     ASSERT_TRUE(sparseFile(manifest, "{\"format\": \"tofworkbench.recording\", \"frames\": [", size));
-    expectRefused([&] { RecordingReader r(dir.str("rec")); }, manifest.string());
+    expectRefused([&] { io::RecordingReader r(dir.str("rec")); }, manifest.string());
     fs::create_directories(dir.path() / "project");
-    const fs::path project = projectManifestPath(dir.str("project"));
+    const fs::path project = project::projectManifestPath(dir.str("project"));
     ASSERT_TRUE(sparseFile(project, "{\"format\": \"tofworkbench.project\", \"recordings\": [", size));
-    expectRefused([&] { (void)loadProject(dir.str("project")); }, project.string());
+    expectRefused([&] { (void)project::loadProject(dir.str("project")); }, project.string());
   }
 }
 
 // A PCD cloud whose header and size promise more points than memory holds (binary data, so
 // the file's size is no bound: it is as large): refused from the header.
 TEST(MemoryBound, PcdCloudLargerThanMemoryIsRefusedFromItsHeader) {
-  const std::uint64_t machine = machineMemoryBytes();
+  const std::uint64_t machine = memory::machineMemoryBytes();
   const long width = 65536, height = static_cast<long>(machine / 16 / 65536 / 2) + 16;  // 16-byte points
   char header[512];
   std::snprintf(header, sizeof header,
@@ -178,7 +178,7 @@ TEST(MemoryBound, JsonParseEstimateIsAboveWhatParsingTakes) {
       MachineMemory m(mid);
       bool refused = false;
       try {
-        (void)detail::readJsonFile(p.string());
+        (void)serial::readJsonFile(p.string());
       } catch (const BadInputError&) {
         refused = true;
       }
@@ -190,7 +190,7 @@ TEST(MemoryBound, JsonParseEstimateIsAboveWhatParsingTakes) {
     ASSERT_TRUE(test::resetPeakResident()) << "needs /proc/self/clear_refs to measure";
     std::size_t peak = 0;
     {
-      const nlohmann::json j = detail::readJsonFile(p.string());
+      const nlohmann::json j = serial::readJsonFile(p.string());
       peak = test::statusBytes("VmHWM");
       ASSERT_EQ(j.size(), 200000u);
     }
@@ -210,27 +210,27 @@ TEST(MemoryBound, RecordingWhoseFramesWouldNotFitIsRefusedOnOpening) {
   synth::SynthSettings s;
   s.frames = 2;
   synth::writeSyntheticRecording(s, dir.str("rec"));
-  const RecordingInfo info = RecordingReader(dir.str("rec")).info();
+  const io::RecordingInfo info = io::RecordingReader(dir.str("rec")).info();
   std::uint64_t bytes = static_cast<std::uint64_t>(info.rig.tof.width()) * static_cast<std::uint64_t>(info.rig.tof.height()) *
                         (4 + (info.hasAmplitude ? 2 : 0) + (info.hasConfidence ? 2 : 0) + (info.hasGroundTruth ? 2 : 0));
   for (const auto& c : info.rig.colour) bytes += 3ULL * static_cast<std::uint64_t>(c.camera.width()) * static_cast<std::uint64_t>(c.camera.height());
   {
     MachineMemory m(bytes / 2);
-    expectRefused([&] { RecordingReader r(dir.str("rec")); }, (dir.path() / "rec" / "calibration.json").string());
+    expectRefused([&] { io::RecordingReader r(dir.str("rec")); }, (dir.path() / "rec" / "calibration.json").string());
   }
   MachineMemory m(bytes);
-  EXPECT_NO_THROW(RecordingReader r(dir.str("rec")));
+  EXPECT_NO_THROW(io::RecordingReader r(dir.str("rec")));
 }
 
 TEST(MemoryBound, MachineMemoryIsPhysicalMemoryOrTheCgroupLimit) {
   const std::uint64_t phys = static_cast<std::uint64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-  EXPECT_GT(machineMemoryBytes(), 0u);
-  EXPECT_LE(machineMemoryBytes(), phys);
-  std::printf("machine memory %s (physical %s)\n", memorySizeText(machineMemoryBytes()).c_str(), memorySizeText(phys).c_str());
-  EXPECT_EQ(memorySizeText(3 * GiB / 2), "1.50 GiB");
-  EXPECT_EQ(memorySizeText(320 * MiB), "320 MiB");
-  EXPECT_EQ(memorySizeText(47 * MiB / 2), "23.5 MiB");
-  EXPECT_EQ(memorySizeText(80), "80 bytes");
+  EXPECT_GT(memory::machineMemoryBytes(), 0u);
+  EXPECT_LE(memory::machineMemoryBytes(), phys);
+  std::printf("machine memory %s (physical %s)\n", memory::memorySizeText(memory::machineMemoryBytes()).c_str(), memory::memorySizeText(phys).c_str());
+  EXPECT_EQ(memory::memorySizeText(3 * GiB / 2), "1.50 GiB");
+  EXPECT_EQ(memory::memorySizeText(320 * MiB), "320 MiB");
+  EXPECT_EQ(memory::memorySizeText(47 * MiB / 2), "23.5 MiB");
+  EXPECT_EQ(memory::memorySizeText(80), "80 bytes");
 }
 
 }  // namespace

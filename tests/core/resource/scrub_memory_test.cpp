@@ -38,9 +38,9 @@ using test::resetPeakResident;
 using test::statusBytes;
 
 // A frame of near-constant content: a wall at 1.5 to 2.1 m, a square that moves with i.
-Frame makeFrame(int i, const Rig& rig) {
+io::Frame makeFrame(int i, const Rig& rig) {
   const int W = rig.tof.width(), H = rig.tof.height();
-  Frame f;
+  io::Frame f;
   f.depth.create(H, W, CV_32FC1);
   f.amplitude.create(H, W, CV_16UC1);
   cv::Mat colour(H, W, CV_8UC3);
@@ -59,30 +59,30 @@ Frame makeFrame(int i, const Rig& rig) {
 
 // A recording of `frames` frames whose files are hard links to `distinct` written ones.
 void writeLongRecording(const std::string& folder, int frames, int distinct) {
-  RecordingInfo info;
+  io::RecordingInfo info;
   info.name = "scrub memory";
   info.rig.name = "640x480 RGB-D";
   info.rig.tof = CameraModel("tof", 640, 480, {525, 525, 319.5, 239.5});
   info.rig.colour = {ColourCamera{CameraModel("colour", 640, 480, {525, 525, 319.5, 239.5}), Eigen::Isometry3d::Identity()}};
   {
-    RecordingWriter w(folder, info);
+    io::RecordingWriter w(folder, info);
     for (int i = 0; i < distinct; ++i) w.addFrame(makeFrame(i, info.rig));
     w.commit();
   }
   for (int i = distinct; i < frames; ++i)
     for (const auto& [sub, ext] : {std::pair<const char*, const char*>{"depth", ".tiff"}, {"amplitude", ".png"}, {"colour0", ".png"}}) {
-      const fs::path from = fs::path(folder) / sub / frameFileName(i % distinct, ext), to = fs::path(folder) / sub / frameFileName(i, ext);
+      const fs::path from = fs::path(folder) / sub / io::frameFileName(i % distinct, ext), to = fs::path(folder) / sub / io::frameFileName(i, ext);
       std::error_code ec;
       fs::create_hard_link(from, to, ec);
       if (ec) fs::copy_file(from, to);  // a file system without hard links: the files are small
     }
-  const std::string manifest = (fs::path(folder) / recordingManifestName()).string();
-  nlohmann::json j = nlohmann::json::parse(readFileBytes(manifest));
+  const std::string manifest = (fs::path(folder) / io::recordingManifestName()).string();
+  nlohmann::json j = nlohmann::json::parse(serial::readFileBytes(manifest));
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < frames; ++i) rows.push_back({i * 33333333LL, i * 33333333LL + 1000000});
   j["frames"] = rows;
   j["frame_count"] = frames;
-  writeFileAtomic(manifest, j.dump());
+  serial::writeFileAtomic(manifest, j.dump());
 }
 
 double folderMiB(const fs::path& root) {
@@ -98,7 +98,7 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   // 1,000 frames, six times what the cache holds, in about a minute on a loaded machine; every
   // frame took 6 to 12 minutes at load 6 to 15, too long for the suite, with the same peak.
   constexpr int kFrames = 20000, kDistinct = 16, kStride = 20;
-  keepFreedFrameBuffers();  // as the workbench and tofcli start
+  memory::keepFreedFrameBuffers();  // as the workbench and tofcli start
   test::TempDir dir;
   const std::string folder = dir.str("long");
   writeLongRecording(folder, kFrames, kDistinct);
@@ -112,15 +112,15 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   ASSERT_GT(before, 0u) << "no /proc/self/status here";
   const bool reset = resetPeakResident();
 
-  const RecordingReader reader(folder);
+  const io::RecordingReader reader(folder);
   ASSERT_EQ(reader.frameCount(), kFrames);
-  const std::size_t one = frameBytes(reader.readFrame(0));
+  const std::size_t one = io::frameBytes(reader.readFrame(0));
   EXPECT_GT(one, 2 * MiB) << "each decoded frame is large (depth as float, amplitude, colour)";
   // The workbench's arrangement (ProjectController::showRecording): a process limit, of which
   // the cache gets 85 % less what the process holds already.
   const std::size_t processLimit = 512 * MiB;
-  const std::size_t limit = frameCacheBudget(processLimit, before);
-  FrameCache cache(reader, limit);
+  const std::size_t limit = memory::frameCacheBudget(processLimit, before);
+  io::FrameCache cache(reader, limit);
 
   // 1. Forward through the recording, waiting for each frame.
   long visited = 0;
@@ -135,7 +135,7 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   std::uniform_int_distribution<int> pick(0, kFrames - 1);
   for (int k = 0; k < 500; ++k) (void)cache.get(pick(rng));
 
-  const FrameCacheStats s = cache.stats();
+  const io::FrameCacheStats s = cache.stats();
   const std::size_t peak = statusBytes("VmHWM"), after = statusBytes("VmRSS");
   const std::size_t grown = peak > before ? peak - before : 0;
   // Outside the cache's own count: the frame the loader is decoding and the file bytes it read,

@@ -14,39 +14,39 @@ namespace {
 using Names = std::vector<std::string>;
 
 TEST(NaturalOrder, NumbersCompareByValue) {
-  EXPECT_TRUE(naturalLess("img2", "img10"));
-  EXPECT_FALSE(naturalLess("img10", "img2"));
-  EXPECT_TRUE(naturalLess("left2.jpg", "left10.jpg"));
-  EXPECT_TRUE(naturalLess("frame9_depth", "frame10_colour"));  // the number decides before the rest
-  EXPECT_TRUE(naturalLess("1305031102.175304", "1305031102.211214"));  // TUM's timestamps
-  EXPECT_TRUE(naturalLess("a/left1.jpg", "b/left0.jpg"));  // left to right: the folder first
+  EXPECT_TRUE(serial::naturalLess("img2", "img10"));
+  EXPECT_FALSE(serial::naturalLess("img10", "img2"));
+  EXPECT_TRUE(serial::naturalLess("left2.jpg", "left10.jpg"));
+  EXPECT_TRUE(serial::naturalLess("frame9_depth", "frame10_colour"));  // the number decides before the rest
+  EXPECT_TRUE(serial::naturalLess("1305031102.175304", "1305031102.211214"));  // TUM's timestamps
+  EXPECT_TRUE(serial::naturalLess("a/left1.jpg", "b/left0.jpg"));  // left to right: the folder first
 }
 
 TEST(NaturalOrder, LeadingZerosDoNotCountButStillOrder) {
-  EXPECT_TRUE(naturalLess("left09.jpg", "left10.jpg"));
-  EXPECT_TRUE(naturalLess("img007", "img10"));
-  EXPECT_TRUE(naturalLess("img0", "img00001"));
+  EXPECT_TRUE(serial::naturalLess("left09.jpg", "left10.jpg"));
+  EXPECT_TRUE(serial::naturalLess("img007", "img10"));
+  EXPECT_TRUE(serial::naturalLess("img0", "img00001"));
   // Equal but for leading zeros: one order, either way round but not both.
-  EXPECT_NE(naturalLess("left01.jpg", "left1.jpg"), naturalLess("left1.jpg", "left01.jpg"));
+  EXPECT_NE(serial::naturalLess("left01.jpg", "left1.jpg"), serial::naturalLess("left1.jpg", "left01.jpg"));
 }
 
 TEST(NaturalOrder, CaseDoesNotDecideBeforeTheRest) {
-  EXPECT_TRUE(naturalLess("Left1.jpg", "left2.jpg"));
-  EXPECT_TRUE(naturalLess("apple_2", "Banana_1"));
-  EXPECT_TRUE(naturalLess("IMG2", "img10"));
-  EXPECT_NE(naturalLess("A1", "a1"), naturalLess("a1", "A1"));
+  EXPECT_TRUE(serial::naturalLess("Left1.jpg", "left2.jpg"));
+  EXPECT_TRUE(serial::naturalLess("apple_2", "Banana_1"));
+  EXPECT_TRUE(serial::naturalLess("IMG2", "img10"));
+  EXPECT_NE(serial::naturalLess("A1", "a1"), serial::naturalLess("a1", "A1"));
 }
 
 TEST(NaturalOrder, TheShorterFirstAndNothingBeforeItself) {
-  EXPECT_TRUE(naturalLess("left1", "left1.jpg"));
-  EXPECT_TRUE(naturalLess("", "a"));
-  EXPECT_FALSE(naturalLess("left1.jpg", "left1.jpg"));
-  EXPECT_FALSE(naturalLess("", ""));
+  EXPECT_TRUE(serial::naturalLess("left1", "left1.jpg"));
+  EXPECT_TRUE(serial::naturalLess("", "a"));
+  EXPECT_FALSE(serial::naturalLess("left1.jpg", "left1.jpg"));
+  EXPECT_FALSE(serial::naturalLess("", ""));
 }
 
 TEST(NaturalOrder, SortsAFolderAsItsFilesAreNumbered) {
   Names names = {"img10.png", "IMG1.png", "img2.png", "img002.png", "img01.png", "img100.png", "img9.png", "a.png"};
-  std::sort(names.begin(), names.end(), naturalLess);
+  std::sort(names.begin(), names.end(), serial::naturalLess);
   EXPECT_EQ(names, (Names{"a.png", "IMG1.png", "img01.png", "img002.png", "img2.png", "img9.png", "img10.png", "img100.png"}));
 }
 

@@ -58,16 +58,16 @@ TEST(ProjectSession, AddingARecordingWhoseIdIsTakenGetsANewUniqueId) {
   test::TempDir dir;
   for (const char* f : {"a/scene", "b/scene", "c/scene", "old"}) writeSmallRecording(dir.str(f));
   InlineWriter writer;
-  ProjectSession session(createProject(dir.str("p"), "p", classesFromNames({"background", "cup"})), writer);
+  ProjectSession session(project::createProject(dir.str("p"), "p", project::classesFromNames({"background", "cup"})), writer);
   EXPECT_EQ(session.addRecording(dir.str("a/scene")), "scene");
   EXPECT_EQ(session.addRecording(dir.str("b/scene")), "scene-2");
   // A label folder left on disk keeps its id too: its labels are not someone else's.
-  fs::create_directories(labelFolder(session.project(), "scene-3"));
+  fs::create_directories(project::labelFolder(session.project(), "scene-3"));
   EXPECT_EQ(session.addRecording(dir.str("c/scene")), "scene-4");
   // The same recording again is refused, and the project is as it was.
   EXPECT_THROW(session.addRecording(dir.str("b/../b/scene")), InvalidArgumentError);
   ASSERT_EQ(session.project().recordings.size(), 3u);
-  EXPECT_EQ(loadProject(dir.str("p")).recordings.size(), 3u);
+  EXPECT_EQ(project::loadProject(dir.str("p")).recordings.size(), 3u);
 
   // Removed, its id stays taken while its labels are kept, and comes back with it.
   const std::string old = session.addRecording(dir.str("old"));
@@ -79,7 +79,7 @@ TEST(ProjectSession, AddingARecordingWhoseIdIsTakenGetsANewUniqueId) {
   EXPECT_EQ(session.addRecording(dir.str("old")), old);
   session.labels().forgetAll();
   EXPECT_EQ(cv::countNonZero(session.labels().labels(old, 0, kGrid) == 2), 16);
-  const Project onDisk = loadProject(dir.str("p"));
+  const project::Project onDisk = project::loadProject(dir.str("p"));
   std::vector<std::string> ids;
   for (const auto& r : onDisk.recordings) ids.push_back(r.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"scene", "scene-2", "scene-4", "old"}));
@@ -90,7 +90,7 @@ TEST(ProjectSession, ChoosesARecordingOrSaysWhichThereAre) {
   writeSmallRecording(dir.str("one"));
   writeSmallRecording(dir.str("two"));
   InlineWriter writer;
-  ProjectSession session(createProject(dir.str("p"), "p", classesFromNames({"background", "cup"})), writer);
+  ProjectSession session(project::createProject(dir.str("p"), "p", project::classesFromNames({"background", "cup"})), writer);
   EXPECT_THROW(session.recording(""), InvalidArgumentError);  // none
   session.addRecording(dir.str("one"));
   EXPECT_EQ(session.recording("").id, "one");  // the only one
@@ -112,48 +112,48 @@ TEST(ProjectSession, AClassEditRunsAfterTheWritesBeforeItAndReachesTheFramesInMe
   test::TempDir dir;
   writeSmallRecording(dir.str("rec"));
   HeldWriter writer;
-  ProjectSession session(createProject(dir.str("p"), "p", classesFromNames({"background", "cup", "lid"})), writer);
+  ProjectSession session(project::createProject(dir.str("p"), "p", project::classesFromNames({"background", "cup", "lid"})), writer);
   const std::string id = session.addRecording(dir.str("rec"));
   ASSERT_FALSE(session.labels().openJournal().journalFailed);
   cv::Mat shown = session.labels().labels(id, 1, kGrid);  // the frame on screen shares the store's pixels
-  const LabelEdit stroke = paintStroke(shown, {cv::Point(20, 20)}, 4, 2);
-  ASSERT_FALSE(session.labels().journal(id, LabelEdit{1, stroke.pixels, stroke.before, stroke.after}, false, kGrid));
+  const labels::LabelEdit stroke = labels::paintStroke(shown, {cv::Point(20, 20)}, 4, 2);
+  ASSERT_FALSE(session.labels().journal(id, labels::LabelEdit{1, stroke.pixels, stroke.before, stroke.after}, false, kGrid));
   session.labels().write(id, 1, shown);
   // Merge cup into lid: queued behind the write of the stroke, which it must see.
-  std::vector<std::pair<ClassEdit, std::exception_ptr>> ended;
-  session.runClassEdit([](const Project& p, const JobControl& job) { return tof::mergeClass(p, 2, 3, job); },
-                       [&](const ClassEdit& e, std::exception_ptr x) { ended.emplace_back(e, x); });
+  std::vector<std::pair<project::ClassEdit, std::exception_ptr>> ended;
+  session.runClassEdit([](const project::Project& p, const JobControl& job) { return tof::project::mergeClass(p, 2, 3, job); },
+                       [&](const project::ClassEdit& e, std::exception_ptr x) { ended.emplace_back(e, x); });
   EXPECT_TRUE(ended.empty());
   EXPECT_EQ(writer.size(), 2u);
   writer.run();
   ASSERT_EQ(ended.size(), 1u);
   ASSERT_FALSE(ended[0].second);
-  const ClassEdit& merge = ended[0].first;
+  const project::ClassEdit& merge = ended[0].first;
   EXPECT_EQ(merge.changedPixels(), static_cast<long>(stroke.pixels.size()));
   session.project().classes = merge.after;
   EXPECT_EQ(session.labels().applyToMemory(merge, false), (std::vector<LabelStore::Key>{{id, 1}}));
   EXPECT_EQ(cv::countNonZero(shown == 3), static_cast<int>(stroke.pixels.size()));
   EXPECT_EQ(cv::countNonZero(shown == 2), 0);
-  const cv::Mat onDisk = loadLabels(session.project(), id, 1, kGrid.width, kGrid.height);
+  const cv::Mat onDisk = project::loadLabels(session.project(), id, 1, kGrid.width, kGrid.height);
   EXPECT_EQ(cv::countNonZero(onDisk != shown), 0);
   // The journal is cut back past the stroke: replaying it would bring the cup back.
-  EXPECT_TRUE(readLabelJournal(labelJournalPath(session.project().folder)).edits.empty());
-  EXPECT_EQ(loadProject(dir.str("p")).classes.size(), 2u);
+  EXPECT_TRUE(labels::readLabelJournal(labels::labelJournalPath(session.project().folder)).edits.empty());
+  EXPECT_EQ(project::loadProject(dir.str("p")).classes.size(), 2u);
 
   // A refused edit says why and changes nothing.
   ended.clear();
-  session.runClassEdit([](const Project& p, const JobControl& job) { return tof::mergeClass(p, 9, 3, job); },
-                       [&](const ClassEdit& e, std::exception_ptr x) { ended.emplace_back(e, x); });
+  session.runClassEdit([](const project::Project& p, const JobControl& job) { return tof::project::mergeClass(p, 9, 3, job); },
+                       [&](const project::ClassEdit& e, std::exception_ptr x) { ended.emplace_back(e, x); });
   writer.run();
   ASSERT_EQ(ended.size(), 1u);
   EXPECT_TRUE(ended[0].second);
-  EXPECT_EQ(cv::countNonZero(loadLabels(session.project(), id, 1, kGrid.width, kGrid.height) != shown), 0);
+  EXPECT_EQ(cv::countNonZero(project::loadLabels(session.project(), id, 1, kGrid.width, kGrid.height) != shown), 0);
 
   // The table alone, saved.
-  ClassTable t = session.project().classes;
+  labels::ClassTable t = session.project().classes;
   t.rename(3, "cover");
   session.setClasses(t);
-  EXPECT_EQ(loadProject(dir.str("p")).classes, t);
+  EXPECT_EQ(project::loadProject(dir.str("p")).classes, t);
 }
 
 constexpr std::int64_t kT0 = 1798060503042;  // 2026-12-23 21:15:03.042 UTC
@@ -162,7 +162,7 @@ constexpr std::int64_t kT0 = 1798060503042;  // 2026-12-23 21:15:03.042 UTC
 std::shared_ptr<const forest::PixelModel> stumpModel(long pixels) {
   auto m = std::make_shared<forest::PixelModel>();
   m->spec = features::presetSpec("texture-0.1");
-  m->classes = classesFromNames({"background", "cup"});
+  m->classes = project::classesFromNames({"background", "cup"});
   m->functions.resize(1);
   forest::Tree stump;
   stump.nodes = {forest::Node{0, 0.5f, 1, 2, -1}, forest::Node{-1, 0, -1, -1, 0}, forest::Node{-1, 0, -1, -1, 1}};
@@ -187,7 +187,7 @@ TEST(ProjectSession, ModelsAddedThroughTheSessionAreListedNamedPrunedWrittenInOr
   const std::string folder = dir.str("p");
   std::vector<std::string> names;
   {
-    ProjectSession session(createProject(folder, "p", classesFromNames({"background", "cup"})), writer);
+    ProjectSession session(project::createProject(folder, "p", project::classesFromNames({"background", "cup"})), writer);
     const std::string id = session.addRecording(dir.str("rec"));
     EXPECT_TRUE(session.models().empty());  // no models/ folder yet
     // A stroke, then a Train model and eleven of Live mode's, one a second.
@@ -215,10 +215,10 @@ TEST(ProjectSession, ModelsAddedThroughTheSessionAreListedNamedPrunedWrittenInOr
     for (const auto& e : session.models().entries()) names.push_back(e.name + ".tofforest");
     EXPECT_EQ(modelFiles(folder), names);  // the pruned file removed after its successor was written
     EXPECT_EQ(forest::readPixelModel(session.models().entry(0).file).provenance.software, "tofworkbench 9.9.9");
-    EXPECT_EQ(cv::countNonZero(loadLabels(session.project(), id, 0, kGrid.width, kGrid.height) == 2), 64);
+    EXPECT_EQ(cv::countNonZero(project::loadLabels(session.project(), id, 0, kGrid.width, kGrid.height) == 2), 64);
   }
   // Opened again: the same list, oldest first, no model read until one is restored.
-  ProjectSession again(loadProject(folder), writer);
+  ProjectSession again(project::loadProject(folder), writer);
   ASSERT_EQ(again.models().size(), 11);
   std::vector<std::string> listed;
   for (const auto& e : again.models().entries()) {
@@ -245,7 +245,7 @@ TEST(ProjectSession, AModelThatCannotBeWrittenSaysWhichFile) {
   test::TempDir dir;
   InlineWriter writer;
   const std::string folder = dir.str("p");
-  ProjectSession session(createProject(folder, "p", classesFromNames({"background", "cup"})), writer);
+  ProjectSession session(project::createProject(folder, "p", project::classesFromNames({"background", "cup"})), writer);
   { std::ofstream(fs::path(folder) / "models") << "not a folder"; }  // models/ cannot be made
   std::exception_ptr problem;
   bool ended = false;

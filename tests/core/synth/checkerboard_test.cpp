@@ -28,7 +28,7 @@ TEST(SynthCheckerboard, OpenCVFindsTheCornersWhereTheGroundTruthProjectsThem) {
   int detected = 0;
   double worst = 0;
   for (int frame = 0; frame < 6; ++frame) {
-    const Frame f = renderFrame(renderer, s, frame);
+    const io::Frame f = renderFrame(renderer, s, frame);
     for (size_t cam = 0; cam < rig.colour.size(); ++cam) {
       cv::Mat grey;
       cv::cvtColor(f.colour[cam], grey, cv::COLOR_BGR2GRAY);

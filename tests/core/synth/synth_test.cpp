@@ -270,7 +270,7 @@ TEST(SynthGenerator, SameSeedSameFramesOtherSeedOtherFrames) {
   SynthSettings s;
   s.frames = 2;
   const Renderer r(syntheticRig(), s.tof);
-  const Frame a = renderFrame(r, s, 1), b = renderFrame(r, s, 1);
+  const io::Frame a = renderFrame(r, s, 1), b = renderFrame(r, s, 1);
   EXPECT_EQ(cv::norm(a.amplitude, b.amplitude, cv::NORM_INF), 0);
   EXPECT_EQ(cv::norm(a.colour[1], b.colour[1], cv::NORM_INF), 0);
   SynthSettings other = s;
@@ -283,7 +283,7 @@ TEST(SynthGenerator, ObjectViewsShowEachCategoryInTurnWithTheirLabels) {
   s.kind = SceneKind::ObjectViews;
   const Renderer r(syntheticRig(), s.tof);
   for (int k = 0; k < kCategoryCount; ++k) {
-    const Frame f = renderFrame(r, s, k);
+    const io::Frame f = renderFrame(r, s, k);
     const std::uint16_t id = classIdOf(static_cast<Category>(k));
     const int pixels = cv::countNonZero(f.groundTruth == id);
     EXPECT_GT(pixels, 40) << categoryName(static_cast<Category>(k)) << " hardly visible";

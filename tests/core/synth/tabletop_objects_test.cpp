@@ -34,11 +34,11 @@ bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
 TEST(TabletopObjects, LightingChangesTheColourImagesOnly) {
   const Renderer r(syntheticRig(), tabletop(1).tof);
   const int frame = 5;
-  const Frame day = renderFrame(r, tabletop(1), frame);
+  const io::Frame day = renderFrame(r, tabletop(1), frame);
   const cv::Mat dayInstances = renderInstances(makeScene(tabletop(1), frame), r.rig().tof);
-  std::map<int, Frame> other;
+  std::map<int, io::Frame> other;
   for (int level : {2, 3}) {
-    const Frame& f = other[level] = renderFrame(r, tabletop(level), frame);
+    const io::Frame& f = other[level] = renderFrame(r, tabletop(level), frame);
     EXPECT_TRUE(sameBytes(day.depth, f.depth)) << "depth changed with lighting " << level;
     EXPECT_TRUE(sameBytes(day.amplitude, f.amplitude)) << "amplitude changed with lighting " << level;
     EXPECT_TRUE(sameBytes(day.confidence, f.confidence));
@@ -115,7 +115,7 @@ TEST(TabletopObjects, RecordingCarriesItsInstanceTruth) {
   s.frames = 2;
   writeSyntheticRecording(s, dir.str("rec"));
   ASSERT_TRUE(hasInstanceTruth(dir.str("rec")));
-  const RecordingReader reader(dir.str("rec"));
+  const io::RecordingReader reader(dir.str("rec"));
   EXPECT_NE(reader.info().description.find("scene kind tabletop-objects"), std::string::npos);
   EXPECT_NE(reader.info().description.find("lighting 2"), std::string::npos);
   const auto index = readInstanceIndex(dir.str("rec"));

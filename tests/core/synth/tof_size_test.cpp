@@ -24,7 +24,7 @@ TEST(SynthTofSize, Recording640x480HasFramesOfThatSizeWithGroundTruthAndItsRig) 
   s.tofWidth = 640;
   s.tofHeight = 480;
   writeSyntheticRecording(s, dir.str("rec"));
-  const RecordingReader reader(dir.str("rec"));
+  const io::RecordingReader reader(dir.str("rec"));
   ASSERT_EQ(reader.frameCount(), 2);
   const CameraModel expected = tofCameraOfSize(syntheticRig(), 640, 480);
   const CameraModel& tof = reader.rig().tof;
@@ -37,7 +37,7 @@ TEST(SynthTofSize, Recording640x480HasFramesOfThatSizeWithGroundTruthAndItsRig) 
   EXPECT_TRUE(tof.distortion().isZero());
   EXPECT_EQ(reader.rig().colour.size(), 2u);
   for (int i = 0; i < reader.frameCount(); ++i) {
-    const Frame f = reader.readFrame(i);
+    const io::Frame f = reader.readFrame(i);
     EXPECT_EQ(f.depth.cols, 640);
     EXPECT_EQ(f.depth.rows, 480);
     EXPECT_EQ(f.amplitude.size(), f.depth.size());
