@@ -275,6 +275,10 @@ add_subdirectory(widgets)
 # declared module graph (a new dependency, a cycle) fail here; the table is in the script.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 
+# A core file that opens a namespace other than its module's tof::<module> (plain tof only for the
+# vocabulary modules error, camera and task; others only to forward-declare) fails here.
+add_test(NAME core_namespaces COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_namespaces.py ${PROJECT_SOURCE_DIR})
+
 # Unfinished entries, and lupdate into a temporary copy (what the update_translations target runs:
 # qt_add_translations in app/workbench writes the project file) must change nothing.
 add_test(NAME german_translation_complete

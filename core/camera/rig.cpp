@@ -23,7 +23,10 @@ nlohmann::json cameraToJson(const CameraModel& c) {
 }
 
 CameraModel cameraFromJson(const nlohmann::json& j, const std::string& path) {
-  using namespace detail;
+  using serial::field;
+  using serial::intField;
+  using serial::numberField;
+  using serial::stringField;
   Intrinsics k{numberField(j, "fx", path), numberField(j, "fy", path), numberField(j, "cx", path),
                numberField(j, "cy", path)};
   Distortion d;
