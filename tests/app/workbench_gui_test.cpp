@@ -174,6 +174,27 @@ std::pair<int, int> paintedPredictedAsPainted(const cv::Mat& painted, const cv::
   return {right, total};
 }
 
+/// A synthetic recording of `s` at `folder` whose one colour camera is 3840x2160: the synthetic
+/// 640x480 camera's image cropped to 16:9 and enlarged 6x (rendering 4K frames would take a
+/// minute each), with the camera's intrinsics to match.
+void write4kColourRecording(const std::string& folder, const tof::synth::SynthSettings& s) {
+  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
+  info.rig.colour.resize(1);
+  const tof::Rig rendered = info.rig;
+  const tof::CameraModel& c = rendered.colour[0].camera;
+  const tof::Intrinsics& k = c.intrinsics();
+  info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
+                                               c.distortion());
+  const tof::synth::Renderer renderer(rendered, s.tof);
+  tof::io::RecordingWriter writer(folder, info);
+  for (int i = 0; i < s.frames; ++i) {
+    tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
+    cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
+    writer.addFrame(f);
+  }
+  writer.commit();
+}
+
 }  // namespace
 
 class WorkbenchGuiTest : public QObject {
@@ -1567,25 +1588,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   s.seed = 5;
   s.tofWidth = 1280;
   s.tofHeight = 720;
-  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
-  info.rig.colour.resize(1);
-  const tof::Rig rendered = info.rig;
-  {
-    const tof::CameraModel& c = rendered.colour[0].camera;
-    const tof::Intrinsics& k = c.intrinsics();
-    info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
-                                                 c.distortion());
-  }
-  {
-    const tof::synth::Renderer renderer(rendered, s.tof);
-    tof::io::RecordingWriter writer(folder, info);
-    for (int i = 0; i < s.frames; ++i) {
-      tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
-      cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
-      writer.addFrame(f);
-    }
-    writer.commit();
-  }
+  write4kColourRecording(folder, s);
   const tof::io::RecordingReader reader(folder);
   QCOMPARE(reader.rig().colour[0].camera.width(), 3840);
   window_->setStream(Stream::Colour, 0);
@@ -1649,23 +1652,7 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
   s.tofWidth = 640;  // registered in the background (over 2 x 176x144 pixels)
   s.tofHeight = 480;
   tof::project::Project project = tof::project::createProject(folder, "4k labels", tof::synth::tabletopClasses());
-  tof::io::RecordingInfo info = tof::synth::synthRecordingInfo(s);
-  info.rig.colour.resize(1);
-  const tof::Rig rendered = info.rig;
-  {
-    const tof::CameraModel& c = rendered.colour[0].camera;
-    const tof::Intrinsics& k = c.intrinsics();
-    info.rig.colour[0].camera = tof::CameraModel(c.name(), 3840, 2160, {6 * k.fx, 6 * k.fy, (k.cx + 0.5) * 6 - 0.5, (k.cy - 60 + 0.5) * 6 - 0.5},
-                                                 c.distortion());
-    const tof::synth::Renderer renderer(rendered, s.tof);
-    tof::io::RecordingWriter writer(rec, info);
-    for (int i = 0; i < s.frames; ++i) {
-      tof::io::Frame f = tof::synth::renderFrame(renderer, s, i);
-      cv::resize(f.colour[0](cv::Rect(0, 60, 640, 360)), f.colour[0], cv::Size(3840, 2160), 0, 0, cv::INTER_LINEAR);
-      writer.addFrame(f);
-    }
-    writer.commit();
-  }
+  write4kColourRecording(rec, s);
   tof::project::addRecording(project, rec);
   project = tof::project::loadProject(folder);
   // Frame 1: its left half labelled with the first class.
