@@ -50,19 +50,21 @@ using Lane = widgets::TaskScheduler::Lane;
 /// registration). Bigger frames (640x480 onto two 1280x960 cameras: ~95 ms) go to the background.
 constexpr std::size_t kSynchronousRegistrationPixels = 2 * 176 * 144;
 
-/// How the Labels panel draws each class, in 2D and 3D alike: a painted pixel at the label
-/// opacity times the class's, a predicted one at half that, hidden classes not at all. Ids
-/// outside the table are black, as renderLabels draws them. Each id is looked up once (a
-/// 640x480 frame is redrawn on every move of the brush).
+/// How the Labels panel draws class `id`, in 2D and 3D alike: a painted pixel at the label
+/// opacity `a` times the class's `o`, a predicted one at half that, hidden classes not at all.
+/// Ids outside the table are black, as renderLabels draws them.
+imaging::OverlayClassLook classLook(const labels::ClassTable& classes, std::uint16_t id, bool hidden, double a, double o) {
+  imaging::OverlayClassLook l;
+  if (const labels::ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
+  if (!hidden) l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
+  return l;
+}
+
+/// The Labels panel's looks (classLook), each id looked up once (a 640x480 frame is redrawn on
+/// every move of the brush).
 imaging::OverlayLooks labelLooks(const labels::ClassTable& classes, const widgets::LabelPanel& panel) {
   return imaging::OverlayLooks([&classes, &panel, a = panel.labelOpacity()](std::uint16_t id) {
-    imaging::OverlayClassLook l;
-    if (const labels::ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
-    if (!panel.hiddenClasses().count(id)) {
-      const double o = panel.classOpacity(id);
-      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
-    }
-    return l;
+    return classLook(classes, id, panel.hiddenClasses().count(id) > 0, a, panel.classOpacity(id));
   });
 }
 
@@ -72,14 +74,8 @@ imaging::OverlayLooks labelLooksSnapshot(const labels::ClassTable& classes, cons
   std::map<std::uint16_t, double> opacity;
   for (const labels::ClassInfo& c : classes.classes()) opacity[c.id] = panel.classOpacity(c.id);
   return imaging::OverlayLooks([classes, opacity, hidden = panel.hiddenClasses(), a = panel.labelOpacity()](std::uint16_t id) {
-    imaging::OverlayClassLook l;
-    if (const labels::ClassInfo* c = id ? classes.find(id) : nullptr) l.colour = cv::Vec3b(c->colour.b, c->colour.g, c->colour.r);
-    if (!hidden.count(id)) {
-      const auto it = opacity.find(id);
-      const double o = it == opacity.end() ? 1.0 : it->second;  // as LabelPanel::classOpacity
-      l.painted = a * o, l.predicted = id ? 0.5 * a * o : 0.0;
-    }
-    return l;
+    const auto it = opacity.find(id);
+    return classLook(classes, id, hidden.count(id) > 0, a, it == opacity.end() ? 1.0 : it->second);  // 1: as LabelPanel::classOpacity
   });
 }
 
