@@ -7,9 +7,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace tof;
   const std::string path = fuzz::writeFile("classes.json", data, size);
   fuzz::refusedIsFine([&] {
-    const nlohmann::json j = detail::readJsonFile(path);
-    (void)detail::classTableFromJson(j, path);
-    if (j.is_object() && j.contains("classes")) (void)detail::classTableFromJson(j["classes"], path);
+    const nlohmann::json j = serial::readJsonFile(path);
+    (void)labels::detail::classTableFromJson(j, path);
+    if (j.is_object() && j.contains("classes")) (void)labels::detail::classTableFromJson(j["classes"], path);
   });
   return 0;
 }
