@@ -29,11 +29,10 @@
 namespace tof::labels {
 class LabelJournal;
 }  // namespace tof::labels
-namespace tof::project {
-struct ClassEdit;
-}  // namespace tof::project
 
 namespace tof::project {
+
+struct ClassEdit;
 
 /// Who writes a store's files.
 class LabelWriter {
