@@ -71,7 +71,8 @@ struct WorkbenchState {
   /// model history), written by the project controller; `project` is its project, null without one.
   std::unique_ptr<tof::session::ProjectSession> session;
   project::Project* project = nullptr;
-  std::unique_ptr<io::RecordingReader> recording;
+  /// Shared with the timeline's thumbnail reads, which may still run on it after it is replaced.
+  std::shared_ptr<io::RecordingReader> recording;
   std::unique_ptr<io::FrameCache> frameCache;  // after recording: destroyed before the reader it reads
   int recordingIndex = 0;                  // which of the project's recordings is shown
   std::shared_ptr<const io::Frame> frame;

@@ -1,27 +1,107 @@
 // TimelineStrip: thumbnails for the frames it has room for, loaded in the background and drawn;
 // a press, drag and release along the strip asks for the frame under the cursor, with scrubbing
-// announced around it; a closed recording draws nothing and asks for nothing.
+// announced around it; a closed recording draws nothing and asks for nothing; a frame that
+// cannot be read shows red. Switching recordings, or closing the strip, while a thumbnail is being
+// read (a slow disk) does not wait for it: the read keeps its reader alive, and its thumbnail is
+// dropped, never drawn over the recording shown.
 #include <QSignalSpy>
 #include <QtTest/QtTest>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
+#include <opencv2/core/mat.hpp>
+#include <stdexcept>
+#include <thread>
 
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/browser/timeline_strip.h"
 
+using tof::io::RecordingReader;
 using tof::widgets::TimelineStrip;
 using tof::widgets::test::sendMouse;
+
+namespace {
+
+/// A depth read held on the thumbnail thread until released (a disk that takes its time).
+struct HeldRead {
+  std::mutex m;
+  std::condition_variable cv;
+  bool open = false;
+  std::atomic<bool> started{false}, ended{false}, releasedByWatchdog{false};
+  void hold() {
+    started = true;
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [this] { return open; });
+  }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      open = true;
+    }
+    cv.notify_all();
+  }
+};
+
+/// Releases the held read after `ms` if the test has not (a strip that waits for the read would
+/// otherwise wait for ever), saying so in releasedByWatchdog; and when it goes, in any case.
+class Watchdog {
+ public:
+  Watchdog(std::shared_ptr<HeldRead> held, int ms) : held_(std::move(held)) {
+    thread_ = std::thread([this, ms] {
+      std::unique_lock<std::mutex> lock(m_);
+      if (!cv_.wait_for(lock, std::chrono::milliseconds(ms), [this] { return stop_; })) {
+        held_->releasedByWatchdog = true;
+        held_->release();
+      }
+    });
+  }
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    held_->release();
+  }
+
+ private:
+  std::shared_ptr<HeldRead> held_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+constexpr QRgb kUnreadable = 0xff781e1e;  // QColor(120, 30, 30): the strip's colour of a frame that cannot be read
+constexpr QRgb kPlaceholder = 0xff3c3c3c;  // QColor(60, 60, 60): a slot whose thumbnail has not come yet
+
+/// Pixels of the strip's image of colour `rgb`.
+int pixelsOf(const QImage& shown, QRgb rgb) {
+  int n = 0;
+  for (int y = 0; y < shown.height(); ++y)
+    for (int x = 0; x < shown.width(); ++x) n += shown.pixel(x, y) == rgb;
+  return n;
+}
+
+}  // namespace
 
 class TimelineStripTest : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
-  void initTestCase() { recording_ = std::make_unique<tof::widgets::test::SyntheticRecording>(kFrames); }
+  void initTestCase() {
+    recording_ = std::make_unique<tof::widgets::test::SyntheticRecording>(kFrames);
+    other_ = std::make_unique<tof::widgets::test::SyntheticRecording>(kOtherFrames, 11);
+  }
 
   void thumbnailsSpanTheRecordingAndAreDrawn() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(recording_->reader.get());
+    strip.setRecording(recording_->reader);
     const QVector<int> frames = strip.thumbnailFrames();
     QVERIFY(frames.size() >= 3);
     QCOMPARE(frames.front(), 0);
@@ -40,7 +120,7 @@ class TimelineStripTest : public QObject {
   void aNarrowStripShowsFewerFramesStillFirstAndLast() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(recording_->reader.get());
+    strip.setRecording(recording_->reader);
     const int wide = strip.thumbnailFrames().size();
     strip.resize(150, 96);
     const QVector<int> narrow = strip.thumbnailFrames();
@@ -52,7 +132,7 @@ class TimelineStripTest : public QObject {
   void dragAsksForTheFrameUnderTheCursor() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(recording_->reader.get());
+    strip.setRecording(recording_->reader);
     QSignalSpy requested(&strip, &TimelineStrip::frameRequested);
     QSignalSpy scrubbing(&strip, &TimelineStrip::scrubbingChanged);
     // The strip maps x in [4, width - 4] linearly onto the frames.
@@ -84,7 +164,7 @@ class TimelineStripTest : public QObject {
   void cursorMarksTheCurrentFrame() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(recording_->reader.get());
+    strip.setRecording(recording_->reader);
     strip.setCurrentFrame(kFrames - 1);
     const QImage shown = strip.grab().toImage();
     // The cursor is a 2 px amber line at the last frame's x (width - 4).
@@ -96,7 +176,7 @@ class TimelineStripTest : public QObject {
   void withoutARecordingNothingIsAskedFor() {
     TimelineStrip strip;
     strip.resize(600, 96);
-    strip.setRecording(recording_->reader.get());
+    strip.setRecording(recording_->reader);
     strip.setRecording(nullptr);
     QSignalSpy requested(&strip, &TimelineStrip::frameRequested);
     sendMouse(&strip, QEvent::MouseButtonPress, QPointF(300, 40));
@@ -107,9 +187,94 @@ class TimelineStripTest : public QObject {
     QCOMPARE(strip.loadedThumbnails(), 0);
   }
 
+  void aFrameThatCannotBeReadShowsRed() {
+    TimelineStrip strip;
+    strip.resize(600, 96);
+    strip.setDepthRead([](const RecordingReader& r, int f) -> cv::Mat {
+      if (f == 0) throw std::runtime_error("depth/000000.tiff: cannot be read");
+      return r.readDepth(f);
+    });
+    strip.setRecording(recording_->reader);
+    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(strip.thumbnailFrames().size()), 10000);
+    const QImage shown = strip.grab().toImage();
+    // The first slot (about 80 x 70 pixels) is red, and nothing else.
+    const int red = pixelsOf(shown, kUnreadable);
+    QVERIFY2(red > 2000, qPrintable(QString("%1 red pixels").arg(red)));
+    for (int x = shown.width() / 2; x < shown.width(); ++x) QVERIFY(shown.pixel(x, 40) != kUnreadable);
+  }
+
+  void switchingRecordingsDoesNotWaitForAThumbnailBeingRead() {
+    // The strip shows a reader of its own of the first recording: the test lets go of it below.
+    auto first = std::make_shared<const RecordingReader>(recording_->reader->folder());
+    const std::weak_ptr<const RecordingReader> firstAlive = first;
+    const RecordingReader* firstRead = first.get();
+    auto held = std::make_shared<HeldRead>();
+    Watchdog watchdog(held, 5000);
+    TimelineStrip strip;
+    strip.resize(600, 96);
+    // The first recording's frames are read slowly, then fail: a thumbnail of it would be red.
+    strip.setDepthRead([held, firstRead](const RecordingReader& r, int f) -> cv::Mat {
+      if (&r != firstRead) return r.readDepth(f);
+      held->hold();
+      (void)r.readDepth(f);  // through the reader, after the switch: it must still be there
+      held->ended = true;
+      throw std::runtime_error("a frame of the recording before");
+    });
+    strip.setRecording(first);
+    first.reset();
+    QTRY_VERIFY(held->started.load());
+    strip.setRecording(other_->reader);
+    // setRecording came back while the read of the first recording's thumbnail still holds on.
+    QVERIFY2(!held->releasedByWatchdog, "setRecording waited for the thumbnail being read (the watchdog released it after 5 s)");
+    QVERIFY(!held->ended);
+    QVERIFY2(!firstAlive.expired(), "the read in progress must keep its reader");
+    QCOMPARE(strip.loadedThumbnails(), 0);
+    held->release();
+    // The second recording's thumbnails come, every one, and the first one's read let go of its reader.
+    const QVector<int> frames = strip.thumbnailFrames();
+    QCOMPARE(frames.back(), kOtherFrames - 1);
+    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), 10000);
+    QVERIFY(held->ended);
+    QTRY_VERIFY(firstAlive.expired());
+    QCoreApplication::sendPostedEvents();
+    const QImage shown = strip.grab().toImage();
+    // A slot is about 80 x 70 pixels: the stale (red) thumbnail was dropped and no slot waits for one
+    // (a few pixels of a depth rendering may happen to have either colour).
+    const int red = pixelsOf(shown, kUnreadable), grey = pixelsOf(shown, kPlaceholder);
+    QVERIFY2(red < 100, qPrintable(QString("%1 red pixels").arg(red)));
+    QVERIFY2(grey < 200, qPrintable(QString("%1 placeholder pixels").arg(grey)));
+  }
+
+  void closingTheStripDoesNotWaitForAThumbnailBeingRead() {
+    auto first = std::make_shared<const RecordingReader>(recording_->reader->folder());
+    const std::weak_ptr<const RecordingReader> firstAlive = first;
+    auto held = std::make_shared<HeldRead>();
+    Watchdog watchdog(held, 5000);
+    auto strip = std::make_unique<TimelineStrip>();
+    strip->resize(600, 96);
+    strip->setDepthRead([held](const RecordingReader& r, int f) -> cv::Mat {
+      held->hold();
+      cv::Mat depth = r.readDepth(f);
+      held->ended = true;
+      return depth;
+    });
+    strip->setRecording(first);
+    first.reset();
+    QTRY_VERIFY(held->started.load());
+    strip.reset();
+    QVERIFY2(!held->releasedByWatchdog, "the strip's destructor waited for the thumbnail being read (the watchdog released it after 5 s)");
+    QVERIFY(!held->ended);
+    QVERIFY(!firstAlive.expired());
+    held->release();
+    // The read ends on the thumbnail thread and lets go of the reader; its thumbnail goes nowhere.
+    QTRY_VERIFY(firstAlive.expired());
+    QVERIFY(held->ended);
+    QCoreApplication::sendPostedEvents();
+  }
+
  private:
-  static constexpr int kFrames = 12;
-  std::unique_ptr<tof::widgets::test::SyntheticRecording> recording_;
+  static constexpr int kFrames = 12, kOtherFrames = 7;
+  std::unique_ptr<tof::widgets::test::SyntheticRecording> recording_, other_;
 };
 
 QTEST_MAIN(TimelineStripTest)

@@ -8,15 +8,15 @@
 
 namespace tof::widgets::test {
 
-SyntheticRecording::SyntheticRecording(int frames) {
+SyntheticRecording::SyntheticRecording(int frames, unsigned seed) {
   if (!dir.isValid()) qFatal("cannot make a temporary folder: %s", qPrintable(dir.errorString()));
   synth::SynthSettings s;
   s.kind = synth::SceneKind::ObjectMix;
   s.frames = frames;
-  s.seed = 3;
+  s.seed = seed;
   const std::string folder = dir.filePath("rec").toStdString();
   synth::writeSyntheticRecording(s, folder);
-  reader = std::make_unique<io::RecordingReader>(folder);
+  reader = std::make_shared<io::RecordingReader>(folder);
 }
 
 void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {

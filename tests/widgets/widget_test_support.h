@@ -14,12 +14,13 @@
 namespace tof::widgets::test {
 
 /// A synthetic object-mix recording of `frames` frames (176x144 ToF and the synthetic rig's
-/// colour cameras, 0.1 s apart), written into a temporary folder and opened; removed with it.
+/// colour cameras, 0.1 s apart; `seed` makes another scene), written into a temporary folder and
+/// opened; removed with it.
 /// The test stops, naming the folder, if it cannot be written.
 struct SyntheticRecording {
-  explicit SyntheticRecording(int frames);
+  explicit SyntheticRecording(int frames, unsigned seed = 3);
   QTemporaryDir dir;
-  std::unique_ptr<io::RecordingReader> reader;
+  std::shared_ptr<io::RecordingReader> reader;
 };
 
 /// Sends a mouse event of `type` at widget position `at` (QTest's mouse functions send no moves

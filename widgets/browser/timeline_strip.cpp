@@ -1,9 +1,9 @@
 #include "widgets/browser/timeline_strip.h"
 
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPointer>
-#include <QSet>
 #include <QThreadPool>
 #include <algorithm>
 #include <cmath>
@@ -19,31 +19,49 @@ namespace {
 constexpr int kAxisHeight = 18;  // the time labels under the thumbnails
 constexpr int kMargin = 4;
 constexpr int kMaxThumbHeight = 90;  // a tall dock does not make one giant thumbnail
+
+/// The thread every strip's thumbnails are read on: one, so they never compete with the frame
+/// loader for both cores, and not Qt's global pool (the raster engine's fills run there, and a
+/// paint must never wait behind a decode). Not the strip's own either: a read still running when
+/// its strip switches recordings or goes (a slow disk) finishes here, the strip does not wait for
+/// it. The pool goes with the application, which waits then for the one read still running: the
+/// only wait, at quit, for one depth image.
+struct ThumbnailThread {
+  QThreadPool* pool;
+  QObject* receiver;  // where a read posts its thumbnail: a child of the pool, gone after the pool's wait
+};
+const ThumbnailThread& thumbnailThread() {
+  static const ThumbnailThread t = [] {
+    auto* pool = new QThreadPool(QCoreApplication::instance());
+    pool->setMaxThreadCount(1);
+    return ThumbnailThread{pool, new QObject(pool)};
+  }();
+  return t;
+}
 }  // namespace
 
 TimelineStrip::TimelineStrip(QWidget* parent)
-    : QWidget(parent), pool_(std::make_unique<QThreadPool>()), generation_(std::make_shared<int>(0)) {
-  pool_->setMaxThreadCount(1);  // thumbnails never compete with the frame loader for both cores
+    : QWidget(parent), readDepth_([](const io::RecordingReader& r, int i) { return r.readDepth(i); }) {
   setMinimumHeight(64);
   setMouseTracking(false);
   setToolTip(tr("Timeline: click or drag to move through the recording"));
   setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
-TimelineStrip::~TimelineStrip() {
-  pool_->clear();
-  pool_->waitForDone();
-}
+// A read still running keeps its reader and finds the strip gone when its thumbnail arrives.
+TimelineStrip::~TimelineStrip() = default;
 
-void TimelineStrip::setRecording(const io::RecordingReader* reader) {
-  pool_->clear();
-  pool_->waitForDone();  // no job may read through the old reader after this
-  ++*generation_;
-  reader_ = reader;
-  frames_ = reader ? reader->frameCount() : 0;
+void TimelineStrip::setDepthRead(DepthRead read) { readDepth_ = std::move(read); }
+
+void TimelineStrip::setRecording(std::shared_ptr<const io::RecordingReader> reader) {
+  ++generation_;  // a thumbnail being read now is of the recording before: dropped when it comes
+  reader_ = std::move(reader);
+  frames_ = reader_ ? reader_->frameCount() : 0;
   current_ = -1;
   thumbs_.clear();
   pending_.clear();
+  queue_.clear();
+  readingFrame_ = -1;
   lanes_.clear();
   requestThumbnails();
   update();
@@ -93,46 +111,71 @@ int TimelineStrip::xOf(int frame) const {
   return kMargin + static_cast<int>(std::lround(frame * (width() - 2.0 * kMargin) / (frames_ - 1)));
 }
 
-void TimelineStrip::requestThumbnails() {
-  if (!reader_) return;
-  const io::RecordingReader* reader = reader_;
-  const int generation = *generation_;
+QSize TimelineStrip::thumbnailSize() const {
   // A few frames get slots wider than a frame: their thumbnails keep the frame's shape (they
   // were stretched to the slot, up to 5:1 with 4 frames, every object drawn flat).
-  const QSize slot = thumbRect(0).size();
-  const QSize size = QSize(reader->rig().tof.width(), reader->rig().tof.height()).scaled(slot, Qt::KeepAspectRatio);
+  if (!reader_) return {};
+  return QSize(reader_->rig().tof.width(), reader_->rig().tof.height()).scaled(thumbRect(0).size(), Qt::KeepAspectRatio);
+}
+
+void TimelineStrip::requestThumbnails() {
+  if (!reader_) return;
+  const QSize size = thumbnailSize();
   if (size.width() < 4 || size.height() < 4) return;
   const QVector<int> wanted = thumbnailFrames();
   if (thumbs_.size() > 4 * wanted.size()) {  // resizing back and forth must not pile thumbnails up
     const QSet<int> keep(wanted.begin(), wanted.end());
     for (auto it = thumbs_.begin(); it != thumbs_.end();) it = keep.contains(it.key()) ? std::next(it) : thumbs_.erase(it);
   }
+  // Frames wanted at an earlier width and not read yet give way to the ones wanted now.
+  queue_.clear();
+  pending_.clear();
+  if (readingFrame_ >= 0) pending_.insert(readingFrame_);
   for (int f : wanted) {
     if (thumbs_.contains(f) || pending_.contains(f)) continue;
     pending_.insert(f);
-    QPointer<TimelineStrip> self(this);
-    pool_->start([self, reader, f, size, generation, gen = generation_] {
-      QImage img;
-      try {
-        const cv::Mat depth = reader->readDepth(f);
-        cv::Mat small;
-        cv::resize(imaging::renderDepth(depth, imaging::percentileWindow(depth)), small, cv::Size(size.width(), size.height()), 0, 0,
-                   cv::INTER_AREA);
-        img = toQImage(small);
-      } catch (const std::exception&) {
-        img = QImage(size, QImage::Format_RGB32);
-        img.fill(QColor(120, 30, 30));  // a frame that cannot be read shows red
-      }
-      QMetaObject::invokeMethod(
-          self, [self, f, img, generation, gen] {
-            if (!self || *gen != generation) return;
-            self->pending_.remove(f);
-            self->thumbs_.insert(f, img);
-            self->update();
-          },
-          Qt::QueuedConnection);
-    });
+    queue_.push_back(f);
   }
+  startNextThumbnail();
+}
+
+void TimelineStrip::startNextThumbnail() {
+  // One read of this strip at a time on the thumbnail thread: the queue stays here, where a
+  // switch of recording empties it without asking the thread.
+  if (reading_ || queue_.isEmpty() || !reader_) return;
+  const QSize size = thumbnailSize();
+  if (size.width() < 4 || size.height() < 4) return;
+  const int f = queue_.takeFirst();
+  reading_ = true;
+  readingFrame_ = f;
+  QPointer<TimelineStrip> self(this);
+  QObject* receiver = thumbnailThread().receiver;
+  thumbnailThread().pool->start([self, receiver, reader = reader_, read = readDepth_, f, size, generation = generation_] {
+    QImage img;
+    try {
+      const cv::Mat depth = read(*reader, f);
+      cv::Mat small;
+      cv::resize(imaging::renderDepth(depth, imaging::percentileWindow(depth)), small, cv::Size(size.width(), size.height()), 0, 0,
+                 cv::INTER_AREA);
+      img = toQImage(small);
+    } catch (const std::exception&) {
+      img = QImage(size, QImage::Format_RGB32);
+      img.fill(QColor(120, 30, 30));  // a frame that cannot be read shows red
+    }
+    QMetaObject::invokeMethod(
+        receiver, [self, f, img, generation] { if (self) self->thumbnailDone(f, img, generation); }, Qt::QueuedConnection);
+  });
+}
+
+void TimelineStrip::thumbnailDone(int frame, const QImage& image, int generation) {
+  reading_ = false;
+  if (generation == generation_) {  // else of a recording shown before: dropped
+    readingFrame_ = -1;
+    pending_.remove(frame);
+    thumbs_.insert(frame, image);
+    update();
+  }
+  startNextThumbnail();
 }
 
 void TimelineStrip::paintEvent(QPaintEvent*) {

@@ -2,16 +2,21 @@
 // The timeline: thumbnails spread over the whole recording, a time axis and a cursor on the
 // shown frame. Click or drag anywhere to scrub; thumbnails (depth only) load in the
 // background, only for the frames the strip has room to show, so a recording of any length
-// costs a handful of decoded depth images.
+// costs a handful of decoded depth images. The GUI thread never waits for a thumbnail: a job
+// holds the reader it reads through, and a thumbnail of a recording no longer shown (or of a
+// strip that is gone) is dropped when it arrives.
 #include <QColor>
 #include <QHash>
-#include <QVector>
 #include <QImage>
+#include <QSet>
+#include <QVector>
 #include <QWidget>
+#include <functional>
 #include <memory>
 
-class QThreadPool;
-
+namespace cv {
+class Mat;
+}
 namespace tof::io {
 class RecordingReader;
 }
@@ -25,8 +30,13 @@ class TimelineStrip : public QWidget {
   explicit TimelineStrip(QWidget* parent = nullptr);
   ~TimelineStrip() override;
 
-  /// The reader must outlive the strip's use of it (until the next setRecording).
-  void setRecording(const io::RecordingReader* reader);
+  /// Shows `reader`'s recording (null: none). Returns at once: a thumbnail still being read from
+  /// the recording before keeps that reader alive until it ends, and is then dropped.
+  void setRecording(std::shared_ptr<const io::RecordingReader> reader);
+  /// How a thumbnail job reads a frame's depth, on the thumbnail thread; the default is
+  /// RecordingReader::readDepth. For tests: a read that holds on, or fails.
+  using DepthRead = std::function<cv::Mat(const io::RecordingReader&, int)>;
+  void setDepthRead(DepthRead read);
   void setCurrentFrame(int index);
   bool isScrubbing() const { return scrubbing_; }
   /// Frames whose thumbnails the strip shows at its current width (for tests).
@@ -62,15 +72,21 @@ class TimelineStrip : public QWidget {
   QRect thumbRect(int slot) const;
   int slotCount() const;
   void requestThumbnails();
+  QSize thumbnailSize() const;  // a frame's shape, fitting a slot
+  void startNextThumbnail();
+  void thumbnailDone(int frame, const QImage& image, int generation);
 
-  const io::RecordingReader* reader_ = nullptr;
+  std::shared_ptr<const io::RecordingReader> reader_;
+  DepthRead readDepth_;
   int frames_ = 0, current_ = -1;
   bool scrubbing_ = false;
   QHash<int, QImage> thumbs_;
   QVector<Lane> lanes_;
-  QSet<int> pending_;
-  std::unique_ptr<QThreadPool> pool_;
-  std::shared_ptr<int> generation_;  // bumped on every setRecording: late thumbnails are dropped
+  QSet<int> pending_;      // wanted and not loaded: queued or being read
+  QVector<int> queue_;     // pending and not handed to the thumbnail thread yet
+  bool reading_ = false;   // a read of this strip is on the thumbnail thread (perhaps of a recording before)
+  int readingFrame_ = -1;  // its frame, if it is of the recording shown
+  int generation_ = 0;  // counts setRecording: a thumbnail of an earlier one is dropped
 };
 
 }  // namespace tof::widgets

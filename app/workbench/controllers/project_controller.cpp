@@ -289,7 +289,7 @@ void ProjectController::releaseShownRecording() {
   tasks_->dataChanged();
   s_.frame.reset();
   s_.shownFrame = s_.pendingFrame = -1;
-  timeline_->setRecording(nullptr);  // nothing may read through the old reader from here on
+  timeline_->setRecording(nullptr);  // a thumbnail still being read keeps its reader and is dropped
   browser_->setRecording(nullptr);
   s_.frameCache.reset();
   s_.recording.reset();
@@ -310,7 +310,7 @@ void ProjectController::showRecording(std::unique_ptr<io::RecordingReader> reade
         Qt::QueuedConnection);
   });
   browser_->setRecording(s_.recording.get());
-  timeline_->setRecording(s_.recording.get());
+  timeline_->setRecording(s_.recording);
   labelPanel_->suggestBrushFor(s_.recording->rig().tof.width(), s_.recording->rig().tof.height());
   display_->recordingShown();
   updateTitle();
