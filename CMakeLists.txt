@@ -38,6 +38,7 @@ include(TofPackaging)
 
 if(TOF_BUILD_TESTS)
   enable_testing()
+  add_subdirectory(fuzz)  # tof_fuzz_replay: the fuzz targets without libFuzzer
   add_subdirectory(tests)
   add_subdirectory(tests/package)
   add_subdirectory(tests/runtime)

@@ -5,13 +5,16 @@
 # when it is there. Everything is made or copied at run time; nothing here is committed.
 #   scripts/fuzz-corpus.sh        (after the fuzz targets are built; scripts/fuzz.sh calls it)
 # Environment: TOFCLI (default build/ci/app/tofcli/tofcli; without it the synthetic seeds are
-# skipped), TOF_SHARED_DATA (default ../shared/data).
+# skipped), TOF_SHARED_DATA (default ../shared/data), FUZZ_CORPUS_DIR (default build/fuzz/corpus;
+# the folder of seeds made from is beside it), FUZZ_REPLAY (tof_fuzz_replay of the normal build:
+# the targets that write their own seeds run through it instead of the libFuzzer programs; the
+# CTest fixture fuzz_replay_corpus sets both).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 build=build/fuzz
-corpus=$build/corpus
-src=$build/corpus-src
+corpus=${FUZZ_CORPUS_DIR:-$build/corpus}
+src=$corpus-src
 tofcli=${TOFCLI:-build/ci/app/tofcli/tofcli}
 data=${TOF_SHARED_DATA:-$root/../shared/data}
 rm -rf "$corpus" "$src"
@@ -42,7 +45,8 @@ text() {
 # The targets' own valid inputs (a recording's frame files, its manifest, a label PNG).
 for t in frame_streams recording_manifest label_png; do
   mkdir -p "$src/empty"
-  TOF_FUZZ_SEEDS=$corpus/$t "$build/fuzz/fuzz_$t" -runs=1 "$src/empty" > /dev/null 2>&1 || true
+  if [ -n "${FUZZ_REPLAY:-}" ]; then run=("$FUZZ_REPLAY" "$t"); else run=("$build/fuzz/fuzz_$t"); fi
+  TOF_FUZZ_SEEDS=$corpus/$t "${run[@]}" -runs=1 "$src/empty" > /dev/null 2>&1 || true
 done
 
 # Synthetic data from tofcli.
@@ -120,6 +124,8 @@ else
   echo "fuzz-corpus: $data not found: real-data seeds skipped" >&2
 fi
 
+# Every target has its folder, also those whose seeds come only from ../shared/data.
+mkdir -p "$corpus"/{azure_calibration,azure_mkv,mat_v5}
 chmod -R u+w "$corpus"
 for d in "$corpus"/*/; do
   printf 'fuzz-corpus: %-20s %3d seeds\n' "$(basename "$d")" "$(find "$d" -type f | wc -l)"

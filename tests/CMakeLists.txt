@@ -119,6 +119,22 @@ add_executable(tof_resource_tests
 target_link_libraries(tof_resource_tests PRIVATE tof_core tof_test_support tof_warnings GTest::gtest_main)
 gtest_discover_tests(tof_resource_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT 1800)
 
+# The fuzz targets in the normal build (fuzz/replay_main.cpp): the fixture makes the seed corpus
+# as scripts/fuzz.sh does (synthetic files from tofcli, hand-written index files, and the real
+# files of ../shared/data when it is there), then each target replays its seeds and up to 2,000
+# rounds of seeded mutations of them (at most 10 s; 0.05 to 10 s on this machine): a crash, or an
+# exception other than tof::Error escaping a reader, fails the entry.
+include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
+set(tof_fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_replay/corpus)
+add_test(NAME fuzz_replay_corpus COMMAND ${CMAKE_COMMAND} -E env TOFCLI=$<TARGET_FILE:tofcli>
+  FUZZ_REPLAY=$<TARGET_FILE:tof_fuzz_replay> FUZZ_CORPUS_DIR=${tof_fuzz_corpus}
+  ${PROJECT_SOURCE_DIR}/scripts/fuzz-corpus.sh)
+set_tests_properties(fuzz_replay_corpus PROPERTIES FIXTURES_SETUP fuzz_replay_corpus LABELS core TIMEOUT 300)
+foreach(t IN LISTS TOF_FUZZ_TARGETS)
+  add_test(NAME fuzz_replay_${t} COMMAND tof_fuzz_replay ${t} -mutations=2000 -max_total_time=10 ${tof_fuzz_corpus}/${t})
+  set_tests_properties(fuzz_replay_${t} PROPERTIES FIXTURES_REQUIRED fuzz_replay_corpus LABELS core TIMEOUT 300)
+endforeach()
+
 # Reads past the end of a heap buffer caught in the normal build (guard pages after operator new's
 # large blocks; tests/core/guard). It replaces operator new, which ASan and TSan replace too.
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
