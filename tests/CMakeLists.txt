@@ -216,6 +216,13 @@ target_link_libraries(tof_label_journal_gui_tests PRIVATE tof_workbench_app Qt6:
 tof_add_qtest_functions(tof_label_journal_gui_tests label_journal_gui app/label_journal_gui_test.cpp
   LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300 PROPERTIES ${tof_uses_test_recordings})
 
+# Switching recordings while the one before is still reading a frame (issue 22 item 3): no wait.
+add_executable(tof_recording_switch_gui_tests app/recording_switch_test.cpp)
+target_link_libraries(tof_recording_switch_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+add_dependencies(tof_recording_switch_gui_tests tof_test_recordings)
+tof_add_qtest_functions(tof_recording_switch_gui_tests recording_switch_gui app/recording_switch_test.cpp
+  LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300 PROPERTIES ${tof_uses_test_recordings})
+
 # A project the workbench cannot own (issue 21's bad input): a read-only folder, a project another
 # program holds; one CTest entry per test function.
 add_executable(tof_project_folder_gui_tests app/project_folder_gui_test.cpp)

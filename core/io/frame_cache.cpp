@@ -36,6 +36,11 @@ void FrameCache::setReadyCallback(std::function<void(int, bool)> onReady) {
   onReady_ = std::move(onReady);
 }
 
+void FrameCache::setFrameRead(FrameRead read) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  read_ = std::move(read);
+}
+
 void FrameCache::setLimitBytes(std::size_t limit) {
   std::lock_guard<std::mutex> lock(mutex_);
   limit_ = limit;
@@ -163,6 +168,7 @@ void FrameCache::run() {
   tbb::task_arena alone(1);
   for (;;) {
     int i = -1;
+    FrameRead read;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [this] { return stop_ || !queue_.empty(); });
@@ -170,10 +176,11 @@ void FrameCache::run() {
       i = queue_.front();
       queue_.pop_front();
       if (entries_.count(i)) continue;
+      read = read_;
     }
     std::shared_ptr<const Frame> f;
     try {
-      alone.execute([&] { f = std::make_shared<const Frame>(reader_.readFrame(i)); });
+      alone.execute([&] { f = std::make_shared<const Frame>(read ? read(reader_, i) : reader_.readFrame(i)); });
     } catch (const std::exception&) {
       // A broken frame is reported when it is asked for with get(); prefetch stays quiet.
       std::function<void(int, bool)> failed;

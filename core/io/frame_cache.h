@@ -53,6 +53,10 @@ class FrameCache {
   /// loaded (ok) or failed to load (get() then throws the reason); the GUI forwards it to its
   /// own thread.
   void setReadyCallback(std::function<void(int index, bool ok)> onReady);
+  /// How the loading thread reads frame i (default: RecordingReader::readFrame), for tests: a
+  /// read that holds on until released, or fails. Set it before the first get() or tryGet().
+  using FrameRead = std::function<Frame(const RecordingReader&, int)>;
+  void setFrameRead(FrameRead read);
 
   /// Whether frame i is in memory (no side effects).
   bool contains(int i) const;
@@ -93,6 +97,7 @@ class FrameCache {
   std::size_t limit_, resident_ = 0;
   FrameCacheStats stats_;
   std::function<void(int, bool)> onReady_;
+  FrameRead read_;  // null: reader_.readFrame
   bool stop_ = false;
   std::thread worker_;
 };

@@ -6,8 +6,9 @@
 
 namespace tof::widgets {
 
-TaskScheduler::TaskScheduler(QObject* parent) : QObject(parent), writer_(new QThreadPool(this)) {
+TaskScheduler::TaskScheduler(QObject* parent) : QObject(parent), writer_(new QThreadPool(this)), retirer_(new QThreadPool(this)) {
   writer_->setMaxThreadCount(1);  // one thread: files are written in the order they were asked for
+  retirer_->setMaxThreadCount(8);  // each at once: a retired frame cache's loader stops reading ahead when it is destroyed
   for (int i = 0; i < kLanes; ++i) {
     const auto lane = static_cast<Lane>(i);
     auto* r = new TaskRunner(this);
@@ -21,6 +22,9 @@ TaskScheduler::TaskScheduler(QObject* parent) : QObject(parent), writer_(new QTh
 TaskScheduler::~TaskScheduler() {
   for (TaskRunner* r : runners_) r->cancel();
   drainWrites(10000);  // what was painted reaches the disk; a stuck disk does not keep the window open
+  // A retired frame cache ends when its loading thread has read the frame it is reading: one
+  // frame's read each (they read side by side), after which nothing reads through their readers.
+  retirer_->waitForDone();
 }
 
 bool TaskScheduler::isBusy(Lane lane) const { return runner(lane)->isBusy(); }
@@ -55,6 +59,10 @@ void TaskScheduler::write(std::function<void()> write) {
       QMetaObject::invokeMethod(
           QCoreApplication::instance(), [self] { if (self) self->emitIfIdle(); }, Qt::QueuedConnection);
   });
+}
+
+void TaskScheduler::retire(std::shared_ptr<void> what) {
+  retirer_->start([what = std::move(what)]() mutable { what.reset(); });
 }
 
 void TaskScheduler::afterWrites(std::function<void()> then) {

@@ -2,8 +2,9 @@
 // The one way the workbench runs background work: named lanes, each running one job at a time
 // off the GUI thread (TaskRunner), a typed result (done / cancelled / failed / stale), the data
 // generation that decides when a result is stale, and an ordered writing lane whose flush is
-// itself asynchronous (afterWrites). The GUI thread never waits on a worker, except for a
-// bounded wait at quit (drainWrites).
+// itself asynchronous (afterWrites), and retiring threads that destroy what would wait for a
+// thread of its own (retire). The GUI thread never waits on a worker, except at quit (drainWrites,
+// and the retired objects still being destroyed).
 #include <QObject>
 #include <QString>
 #include <array>
@@ -58,6 +59,10 @@ class TaskScheduler : public QObject {
   bool drainWrites(int timeoutMs);
   /// Writes posted and not finished yet.
   int pendingWrites() const { return *pendingWrites_; }
+  /// Destroys `what` on a retiring thread instead of the GUI thread: for an object whose
+  /// destructor waits for a thread of its own (a frame cache's loading thread, inside a frame
+  /// read). The scheduler's destructor (quitting) waits for the ones still being destroyed.
+  void retire(std::shared_ptr<void> what);
   /// No lane runs a job and no write is pending.
   bool isIdle() const;
 
@@ -75,6 +80,7 @@ class TaskScheduler : public QObject {
   void emitIfIdle() { if (isIdle()) Q_EMIT idle(); }
   std::array<TaskRunner*, kLanes> runners_{};
   QThreadPool* writer_;
+  QThreadPool* retirer_;
   std::shared_ptr<std::atomic<int>> pendingWrites_ = std::make_shared<std::atomic<int>>(0);
   int generation_ = 0;
 };

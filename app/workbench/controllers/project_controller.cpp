@@ -291,7 +291,19 @@ void ProjectController::releaseShownRecording() {
   s_.shownFrame = s_.pendingFrame = -1;
   timeline_->setRecording(nullptr);  // a thumbnail still being read keeps its reader and is dropped
   browser_->setRecording(nullptr);
-  s_.frameCache.reset();
+  if (s_.frameCache) {
+    // Its loading thread may be inside a read (at 640x480 about 25 ms, with 4K colour hundreds):
+    // the cache ends on the scheduler's retiring thread, which waits for that read, holding the
+    // reader it reads through until then. Its frames go now (the next cache's budget is measured
+    // without them) and it shows nothing more.
+    s_.frameCache->setReadyCallback({});
+    s_.frameCache->clear();
+    struct Retired {
+      std::shared_ptr<io::RecordingReader> reader;
+      std::unique_ptr<io::FrameCache> cache;  // destroyed first: it reads through the reader
+    };
+    tasks_->retire(std::make_shared<Retired>(Retired{s_.recording, std::move(s_.frameCache)}));
+  }
   s_.recording.reset();
 }
 
@@ -299,13 +311,16 @@ void ProjectController::showRecording(std::unique_ptr<io::RecordingReader> reade
   releaseShownRecording();
   s_.recording = std::move(reader);
   s_.frameCache = std::make_unique<io::FrameCache>(*s_.recording, memory::frameCacheBudget(memoryLimitBytes_, memory::residentBytes()));
+  if (frameRead_) s_.frameCache->setFrameRead(frameRead_);
   QPointer<ProjectController> self(this);
-  const io::RecordingReader* shownReader = s_.recording.get();
-  s_.frameCache->setReadyCallback([self, shownReader](int index, bool) {
+  // Weak: a callback posted just before the recording was let go finds it gone, or another.
+  std::weak_ptr<io::RecordingReader> shown = s_.recording;
+  s_.frameCache->setReadyCallback([self, shown](int index, bool) {
     // On the loader's thread: show it on the GUI thread, if still wanted.
     QMetaObject::invokeMethod(
-        self, [self, shownReader, index] {
-          if (self && self->s_.recording.get() == shownReader && self->s_.pendingFrame == index) self->showFrame(index);
+        self, [self, shown, index] {
+          const auto still = shown.lock();
+          if (self && still && self->s_.recording == still && self->s_.pendingFrame == index) self->showFrame(index);
         },
         Qt::QueuedConnection);
   });

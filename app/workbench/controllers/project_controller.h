@@ -6,6 +6,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,7 @@ class ProjectLock;
 }  // namespace tof::project
 namespace tof::io {
 class RecordingReader;
+struct Frame;
 }  // namespace tof::io
 namespace tof {
 struct Rig;
@@ -94,6 +96,11 @@ class ProjectController : public QObject {
   void fillRecentMenu(QMenu* menu);
   void setMemoryLimitMiB(int mib);
   int memoryLimitMiB() const;
+  /// How the frame caches of the recordings shown from now on read a frame on their loading
+  /// thread (io::FrameCache::setFrameRead; null: the reader's readFrame). For tests: a read that
+  /// holds on until released.
+  using FrameRead = std::function<io::Frame(const io::RecordingReader&, int)>;
+  void setFrameRead(FrameRead read) { frameRead_ = std::move(read); }
 
  Q_SIGNALS:
   /// A frame has been loaded and both views updated.
@@ -146,6 +153,7 @@ class ProjectController : public QObject {
   std::size_t memoryLimitBytes_ = 0;  // resident memory the frame cache keeps the process under
   QString recordingWarning_;
   bool checkPending_ = false;  // a recording was shown while the one before was being checked
+  FrameRead frameRead_;
 };
 
 }  // namespace tof::workbench
