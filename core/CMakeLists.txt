@@ -157,6 +157,16 @@ target_compile_definitions(tof_core PRIVATE TOF_MODULE_BUILD_DIR="${CMAKE_BINARY
 set_source_files_properties(geometry/detail/pcl_peers_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS TOF_MODULE_RELATIVE_DIR="${CMAKE_INSTALL_LIBDIR}/tofworkbench")
 set_target_properties(tof_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Sanitizer builds: the synthetic scene's ray caster and renderer make the recordings most core
+# tests start from, and instrumented they are what those tests spend their time in (castRay 36 to
+# 47 times slower under ASan + UBSan at -O1 than in ci; a bad-input test on a synthetic recording,
+# 0.4 s in ci, takes 17 s, two thirds of it here). -DTOF_SANITIZE_SYNTH_RENDERER=OFF builds these
+# two files without the sanitizers so that the whole suite fits in an afternoon; the renderer's
+# own tests (Synth*, TabletopObjects) are then run from a build with it ON (docs/reliability.md).
+option(TOF_SANITIZE_SYNTH_RENDERER "Instrument core/synth/scene.cpp and renderer.cpp in sanitizer builds" ON)
+if(NOT TOF_SANITIZE_SYNTH_RENDERER AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set_source_files_properties(synth/scene.cpp synth/renderer.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+endif()
 
 # MPI behind core/distributed/communicator.h (issue 25): tof_mpi, only when FindMPI finds it;
 # tof_core never links MPI. What links tof_mpi gets TOF_HAVE_MPI.
