@@ -223,6 +223,14 @@ add_dependencies(tof_recording_switch_gui_tests tof_test_recordings)
 tof_add_qtest_functions(tof_recording_switch_gui_tests recording_switch_gui app/recording_switch_test.cpp
   LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300 PROPERTIES ${tof_uses_test_recordings})
 
+# Opening a project while a class edit is being written (issue 22 item 3): the open waits for the
+# writing lane, not the GUI thread.
+add_executable(tof_open_during_class_edit_gui_tests app/open_during_class_edit_test.cpp)
+target_link_libraries(tof_open_during_class_edit_gui_tests PRIVATE tof_workbench_app Qt6::Test tof_warnings)
+add_dependencies(tof_open_during_class_edit_gui_tests tof_test_recordings)
+tof_add_qtest_functions(tof_open_during_class_edit_gui_tests open_during_class_edit_gui app/open_during_class_edit_test.cpp
+  LAUNCHER ${TOF_XVFB} LABELS gui TIMEOUT 300 PROPERTIES ${tof_uses_test_recordings})
+
 # A project the workbench cannot own (issue 21's bad input): a read-only folder, a project another
 # program holds; one CTest entry per test function.
 add_executable(tof_project_folder_gui_tests app/project_folder_gui_test.cpp)

@@ -3786,6 +3786,14 @@ Aufnahme zum schnellen Blättern im Speicher hält (MiB):</translation>
         <source>Its folder cannot be written (%1): you can look at everything, but nothing painted, no class and no model can be saved in it. File &gt; Save Project As makes a copy that can.</source>
         <translation>Sein Ordner ist nicht beschreibbar (%1): Sie können alles ansehen, aber weder Gemaltes noch Klassen noch Modelle können darin gespeichert werden. Datei &gt; Projekt speichern unter legt eine Kopie an, in der das geht.</translation>
     </message>
+    <message>
+        <source>Finishing the class edit before opening %1...</source>
+        <translation>Die Klassenänderung wird fertig geschrieben, danach öffnet sich %1...</translation>
+    </message>
+    <message>
+        <source>%1 opens once the class edit is written; save then.</source>
+        <translation>%1 öffnet sich, sobald die Klassenänderung geschrieben ist; dann bitte speichern.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::Reaction</name>

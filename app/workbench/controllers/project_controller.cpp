@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "app/workbench/controllers/frame_display.h"
@@ -116,7 +117,42 @@ void ProjectController::updateTitle() {
   Q_EMIT titleChanged(t);
 }
 
-bool ProjectController::openPath(const QString& path) {
+bool ProjectController::openPath(const QString& path, std::function<void(bool)> opened) {
+  // The project open now is closed after the writes posted for it (its journal's checkpoints
+  // among them). A class edit being written rewrites every label file, ~20 ms a frame: the open
+  // waits for the writing lane instead of the GUI thread.
+  if (!waitingOpen_.isEmpty() || (s_.session && labelling_->classEditRunning())) {
+    const bool waiting = !waitingOpen_.isEmpty();
+    auto replaced = std::exchange(waitingOpened_, std::move(opened));
+    waitingOpen_ = path;
+    Q_EMIT message(tr("Finishing the class edit before opening %1...").arg(QFileInfo(QDir::cleanPath(path)).fileName()), 0);
+    if (replaced) replaced(false);  // the open asked for last wins
+    if (!waiting) openAfterWrites();
+    return true;
+  }
+  const bool ok = openNow(path);
+  if (opened) opened(ok);
+  return ok;
+}
+
+void ProjectController::openAfterWrites() {
+  QPointer<ProjectController> self(this);
+  // Runs after the class edit's own ending (the lane hands them to the GUI thread in order).
+  tasks_->afterWrites([self] {
+    if (!self || self->waitingOpen_.isEmpty()) return;
+    if (self->s_.session && self->labelling_->classEditRunning()) {  // an edit that waited for it started
+      self->openAfterWrites();
+      return;
+    }
+    const QString path = std::exchange(self->waitingOpen_, QString());
+    auto opened = std::exchange(self->waitingOpened_, {});
+    const bool ok = self->openNow(path);
+    if (!ok) Q_EMIT self->message(QString(), 1);  // not "Finishing ..." any more: the failure said why
+    if (opened) opened(ok);
+  });
+}
+
+bool ProjectController::openNow(const QString& path) {
   namespace fs = std::filesystem;
   const std::string p = path.toStdString();
   QString missing;  // a project's recordings that cannot be read, said in the status bar
@@ -467,10 +503,11 @@ bool ProjectController::newProject(const QString& folder, const QString& name, c
   }
   const int frame = std::max(0, s_.shownFrame);
   const bool keepFrame = !recording.isEmpty() && s_.recording && fs::path(s_.recording->folder()) == fs::path(recording.toStdString());
-  if (!openPath(folder)) return false;
-  if (keepFrame) browser_->setCurrentFrame(frame);
-  Q_EMIT message(tr("Made the project %1 in %2").arg(fromStd(s_.project->name), folder), 15000);
-  return true;
+  return openPath(folder, [this, keepFrame, frame, folder](bool ok) {
+    if (!ok) return;
+    if (keepFrame) browser_->setCurrentFrame(frame);
+    Q_EMIT message(tr("Made the project %1 in %2").arg(fromStd(s_.project->name), folder), 15000);
+  });
 }
 
 bool ProjectController::createProjectForShownRecording() {
@@ -498,6 +535,10 @@ bool ProjectController::saveProjectAs(const QString& folder) {
     Q_EMIT failed(tr("Save Project As"), tr("Busy: save again when the running job has finished."));
     return false;
   }
+  if (!waitingOpen_.isEmpty()) {  // the copy would be of the project that is about to close
+    Q_EMIT failed(tr("Save Project As"), tr("%1 opens once the class edit is written; save then.").arg(waitingOpen_));
+    return false;
+  }
   // Copied in the background once every painted label is on disk; painting and edits wait
   // meanwhile, then land in the copy, which is the project open from then on.
   labelling_->onStrokeFinished();
@@ -512,15 +553,21 @@ bool ProjectController::saveProjectAs(const QString& folder) {
         [project, target](const JobControl&) { (void)tof::project::saveProjectAs(project, target); },
         [self, folder](const widgets::TaskResult& r) {
           if (!self) return;
-          bool ok = r.ok();
+          const bool ok = r.ok();
           if (!ok) {
             Q_EMIT self->failed(tr("Save Project As"), r.message);
           } else {
             const int recording = self->s_.recordingIndex, frame = std::max(0, self->s_.shownFrame);
-            ok = self->openPath(folder);
-            if (ok && recording != self->s_.recordingIndex) self->selectRecording(recording);
-            if (ok) self->browser_->setCurrentFrame(frame);
-            if (ok) Q_EMIT self->message(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
+            // Edits are held, so no class edit runs: this open is done when openPath returns.
+            self->openPath(folder, [self, recording, frame, folder](bool opened) {
+              if (!self) return;
+              if (opened && recording != self->s_.recordingIndex) self->selectRecording(recording);
+              if (opened) self->browser_->setCurrentFrame(frame);
+              if (opened) Q_EMIT self->message(tr("Saved a copy of the project in %1; it is the project open now").arg(folder), 15000);
+              self->labelling_->holdEdits(false);
+              Q_EMIT self->projectSaved(opened);
+            });
+            return;
           }
           self->labelling_->holdEdits(false);
           Q_EMIT self->projectSaved(ok);

@@ -69,8 +69,19 @@ class ProjectController : public QObject {
   void setRecordingChooserAction(QAction* action);
 
   /// Opens a project folder (project.json) or a recording folder (recording.json). Errors are
-  /// shown to the user (and returned false); the current data stays as it was.
-  bool openPath(const QString& path);
+  /// shown to the user (and returned false); the current data stays as it was. `opened`, if
+  /// given, runs with whether it opened once it did (or did not).
+  ///
+  /// While a class edit is being written to the label files (a merge rewrites every one of
+  /// them), the open waits for the writing lane without blocking: the status bar says so,
+  /// openPath returns true at once, and the open goes on on the GUI thread when the lane is
+  /// done (TaskScheduler::afterWrites), so that the project before is closed after its writes
+  /// and their journal checkpoints. Another open asked for meanwhile replaces the waiting one
+  /// (whose `opened` gets false). Otherwise (the lane idle, or a stroke's write) it is as before:
+  /// done when openPath returns.
+  bool openPath(const QString& path, std::function<void(bool)> opened = {});
+  /// An open waits for a class edit to be written (the path it will open), or empty.
+  QString waitingOpen() const { return waitingOpen_; }
   /// Shows recording `index` of the open project; false (and a message) if it cannot be read.
   bool selectRecording(int index);
   /// Shows frame `index` of the recording (from the frame cache; while scrubbing only if loaded).
@@ -121,6 +132,10 @@ class ProjectController : public QObject {
   QString recordingWarning() const { return recordingWarning_; }
 
  private:
+  /// openPath's open itself, on the GUI thread.
+  bool openNow(const QString& path);
+  /// The waiting open, once the writes posted so far are done (again if a class edit started meanwhile).
+  void openAfterWrites();
   std::unique_ptr<io::RecordingReader> openRecordingChecked(const std::string& folder);
   void checkDepthRange();
   void showRecording(std::unique_ptr<io::RecordingReader> reader);
@@ -154,6 +169,8 @@ class ProjectController : public QObject {
   QString recordingWarning_;
   bool checkPending_ = false;  // a recording was shown while the one before was being checked
   FrameRead frameRead_;
+  QString waitingOpen_;                      // what opens once the class edit being written is done
+  std::function<void(bool)> waitingOpened_;  // its caller's continuation
 };
 
 }  // namespace tof::workbench
