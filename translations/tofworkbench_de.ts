@@ -3035,6 +3035,10 @@ Der Import wurde abgebrochen, nichts wurde geschrieben:
         <source>This project&apos;s folder cannot be written (%1): nothing painted could be saved. File &gt; Save Project As makes a copy you can paint in.</source>
         <translation>Der Ordner dieses Projekts ist nicht beschreibbar (%1): Gemaltes könnte nicht gespeichert werden. Datei &gt; Projekt speichern unter legt eine Kopie an, in der Sie malen können.</translation>
     </message>
+    <message>
+        <source>The label files are being rewritten (a class edit, or a copy of the project); painting is back when that is done.</source>
+        <translation>Die Label-Dateien werden gerade neu geschrieben (eine Klassenänderung oder eine Kopie des Projekts); danach kann wieder gemalt werden.</translation>
+    </message>
 </context>
 <context>
     <name>tof::workbench::LoadObjectModelReaction</name>

@@ -226,6 +226,8 @@ void LabellingController::updatePaintMode() {
           ? tr("This project's folder cannot be written (%1): nothing painted could be saved. File > Save Project As "
                "makes a copy you can paint in.")
                 .arg(fromStd(s_.projectReadOnly))
+      : s_.project && s_.recording && editsWait()
+          ? tr("The label files are being rewritten (a class edit, or a copy of the project); painting is back when that is done.")
       : s_.project ? (s_.recording ? tr("The labels of this frame cannot be read; see the status bar.")
                              : tr("Add a recording to the project to paint on it (File > Add Recording to Project)."))
                : tr("Labels belong to a project: make one for this recording (one click below), open a project, or File > New Project."),
