@@ -10,7 +10,11 @@
 # CTEST_REGEX narrows either run (ctest -R). Environment: SAN_JOBS (build jobs, default 2),
 # SAN_NO_BUILD=1 (run what is built), SAN_NICE (default 10: at 19 the builds got 1 to 2 % of a CPU
 # beside other builds), SAN_TIMEOUT_FACTOR (default 6 for asan, 10 for tsan: every test's CTest
-# TIMEOUT is multiplied by it, scripts/sanitizers/scale-test-timeouts.py). The builds do not take
+# TIMEOUT is multiplied by it, scripts/sanitizers/scale-test-timeouts.py), SAN_SYNTH_RENDERER=OFF
+# (the synthetic renderer, which makes most core tests' recordings, built without the sanitizers,
+# core/CMakeLists.txt: a bad-input test 17 s -> 6 s, Tracking at 640x480 317 s, unfinished after
+# 1,442 s before; run Synth*, SyntheticRig* and TabletopObjects from a build with it ON; the value
+# stays in the build tree's cache). The builds do not take
 # /tmp/tofbuild.lock (that lock is for build/ci); the asan build makes the core test targets first,
 # so that a run cut short still has them. The sanitizer options and suppressions
 # (scripts/sanitizers/*.supp, third-party code only) come from the test presets in CMakePresets.json.
@@ -49,6 +53,8 @@ run() {
   local preset=$1 dir=build/$1 report=build/$1/sanitizer-report.txt
   eval "$(preset_env "$preset")"
   [ -f "$dir/CMakeCache.txt" ] || nice -n "$nice" cmake --preset "$preset" > /dev/null
+  [ -z "${SAN_SYNTH_RENDERER:-}" ] ||
+    nice -n "$nice" cmake -S . -B "$dir" -DTOF_SANITIZE_SYNTH_RENDERER="$SAN_SYNTH_RENDERER" > /dev/null
   local t0 t1 t2 rc=0
   t0=$(date +%s)
   if [ "${SAN_NO_BUILD:-0}" != 1 ]; then
