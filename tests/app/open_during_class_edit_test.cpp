@@ -13,9 +13,7 @@
 #include <QTimer>
 #include <QtTest/QtTest>
 #include <chrono>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 #include "app/workbench/main_window.h"
@@ -23,41 +21,13 @@
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
 #include "tests/app/gui_test_support.h"
+#include "tests/support/latch.h"
 #include "widgets/common/task_scheduler.h"
 
+using tof::test::Latch;
 using tof::workbench::MainWindow;
 
 namespace {
-
-/// A write on the writing lane that holds it until release() (or a watchdog of 10 s, so that the
-/// code before, which waits for the lane on the GUI thread, ends too).
-class Latch {
- public:
-  void hold(tof::widgets::TaskScheduler* tasks, const std::shared_ptr<Latch>& self) {
-    tasks->write([self] {
-      std::unique_lock<std::mutex> lock(self->m_);
-      self->changed_.wait_for(lock, std::chrono::seconds(10), [&] { return self->released_; });
-      self->ended_ = true;
-    });
-  }
-  void release() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      released_ = true;
-    }
-    changed_.notify_all();
-  }
-  /// The held write has ended (released, or by the watchdog).
-  bool ended() const {
-    std::lock_guard<std::mutex> lock(m_);
-    return ended_;
-  }
-
- private:
-  mutable std::mutex m_;
-  std::condition_variable changed_;
-  bool released_ = false, ended_ = false;
-};
 
 constexpr int kFrames = 3;               // mix-3
 constexpr int kClass3Pixels = 40 * 30;   // painted class 3 on each frame
@@ -111,10 +81,12 @@ class OpenDuringClassEditTest : public QObject {
     return {};
   }
   tof::widgets::TaskScheduler* tasks() const { return window_->findChild<tof::widgets::TaskScheduler*>(); }
-  /// Holds the writing lane, then merges class 3 into 2 behind it.
+  /// Holds the writing lane with a write on a latch (released by the test, or after 10 s so that
+  /// the code before, which waits for the lane on the GUI thread, ends too), then merges class 3
+  /// into 2 behind it.
   std::shared_ptr<Latch> holdLaneAndMerge() {
-    auto latch = std::make_shared<Latch>();
-    latch->hold(tasks(), latch);
+    auto latch = std::make_shared<Latch>(std::chrono::seconds(10));
+    tasks()->write([latch] { latch->through([] {}); });
     if (!window_->mergeClass(3, 2)) return nullptr;
     return latch;
   }
@@ -151,7 +123,7 @@ void OpenDuringClassEditTest::openDuringAClassMergeReturnsAtOnceAndTheLastOneAsk
   clock.start();
   QVERIFY(window_->openPath(b));
   const qint64 openMs = clock.elapsed();
-  QVERIFY2(!latch->ended(), qPrintable(QString("opening b returned only after the writing lane was released (%1 ms)").arg(openMs)));
+  QVERIFY2(latch->finished() == 0, qPrintable(QString("opening b returned only after the writing lane was released (%1 ms)").arg(openMs)));
   qInfo("openPath returned after %lld ms with the merge held", static_cast<long long>(openMs));
   // a stays open, and the status bar says what the open waits for.
   QCOMPARE(QString::fromStdString(window_->project()->folder), a);
@@ -163,7 +135,7 @@ void OpenDuringClassEditTest::openDuringAClassMergeReturnsAtOnceAndTheLastOneAsk
   connect(&timer, &QTimer::timeout, [&] { ++ticks; });
   timer.start(10);
   QTRY_VERIFY_WITH_TIMEOUT(ticks >= 5, 5000);
-  QVERIFY(!latch->ended());
+  QCOMPARE(latch->finished(), 0);
 
   // Another open asked for during the wait replaces it.
   QVERIFY(window_->openPath(c));
@@ -193,7 +165,7 @@ void OpenDuringClassEditTest::reopeningTheSameProjectDuringAMergeOpensItMerged()
   const auto latch = holdLaneAndMerge();
   QVERIFY2(latch, qPrintable(window_->lastError()));
   QVERIFY(window_->openPath(a));
-  QVERIFY(!latch->ended());
+  QCOMPARE(latch->finished(), 0);
   latch->release();
   QTRY_VERIFY_WITH_TIMEOUT(!window_->isEditingClasses() && window_->statusBar()->currentMessage().startsWith("Opened"), 15000);
   QVERIFY(tof::test::waitForIdle(window_));
@@ -210,7 +182,7 @@ void OpenDuringClassEditTest::quittingWhileAnOpenWaitsWritesTheMergeWhole() {
   const auto latch = holdLaneAndMerge();
   QVERIFY2(latch, qPrintable(window_->lastError()));
   QVERIFY(window_->openPath(b));
-  QVERIFY(!latch->ended());
+  QCOMPARE(latch->finished(), 0);
   // The window goes while the lane is held: its bounded wait at quit lets the merge finish.
   std::thread releaser([latch] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -219,7 +191,7 @@ void OpenDuringClassEditTest::quittingWhileAnOpenWaitsWritesTheMergeWhole() {
   delete window_;
   window_ = nullptr;
   releaser.join();
-  QVERIFY(latch->ended());
+  QCOMPARE(latch->finished(), 1);
   QCoreApplication::processEvents();  // the waiting open's continuation finds nothing to open
   const QString merged = mergedOnDisk(a);
   QVERIFY2(merged.isEmpty(), qPrintable(merged));

@@ -11,9 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 #include <chrono>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <string>
 #include <thread>
@@ -23,6 +21,7 @@
 #include "core/io/frame.h"
 #include "core/io/recording.h"
 #include "tests/app/gui_test_support.h"
+#include "tests/support/latch.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 
@@ -31,8 +30,8 @@ using tof::workbench::ProjectController;
 
 namespace {
 
-/// Holds every read of a frame other than 0 of the recordings in `folders` until release() (or,
-/// so that the code before finishes too, a watchdog of 10 s). Frame 0 is read at once: the
+/// Holds every read of a frame other than 0 of the recordings in `folders` on a latch until
+/// release() (or, so that the code before finishes too, 10 s). Frame 0 is read at once: the
 /// workbench waits for a recording's first frame when it shows it.
 class HeldReads {
  public:
@@ -40,42 +39,17 @@ class HeldReads {
 
   ProjectController::FrameRead read(const std::shared_ptr<HeldReads>& self) const {
     return [self](const tof::io::RecordingReader& reader, int i) {
-      const bool hold = i > 0 && self->folders_.count(reader.folder()) > 0;
-      if (hold) {
-        std::unique_lock<std::mutex> lock(self->m_);
-        ++self->entered_;
-        self->changed_.wait_for(lock, std::chrono::seconds(10), [&] { return self->released_; });
-      }
-      tof::io::Frame f = reader.readFrame(i);
-      if (hold) {
-        std::lock_guard<std::mutex> lock(self->m_);
-        ++self->finished_;
-      }
-      return f;
+      if (i == 0 || self->folders_.count(reader.folder()) == 0) return reader.readFrame(i);
+      return self->latch_.through([&] { return reader.readFrame(i); });
     };
   }
-  void release() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      released_ = true;
-    }
-    changed_.notify_all();
-  }
-  int entered() const {
-    std::lock_guard<std::mutex> lock(m_);
-    return entered_;
-  }
-  int finished() const {
-    std::lock_guard<std::mutex> lock(m_);
-    return finished_;
-  }
+  void release() { latch_.release(); }
+  int entered() const { return latch_.entered(); }
+  int finished() const { return latch_.finished(); }
 
  private:
   const std::set<std::string> folders_;
-  mutable std::mutex m_;
-  std::condition_variable changed_;
-  bool released_ = false;
-  int entered_ = 0, finished_ = 0;
+  tof::test::Latch latch_{std::chrono::seconds(10)};
 };
 
 }  // namespace

@@ -6,37 +6,17 @@
 #include <QtTest/QtTest>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "tests/support/latch.h"
 #include "widgets/common/latest_job.h"
 
+using tof::test::Latch;
 using tof::widgets::LatestJob;
 
 namespace {
-
-/// A job that holds the worker until released: started() is true once it runs.
-struct Gate {
-  std::mutex m;
-  std::condition_variable cv;
-  bool open = false;
-  std::atomic<bool> started{false}, finished{false};
-  void pass() {
-    started = true;
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait(lock, [this] { return open; });
-  }
-  void release() {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      open = true;
-    }
-    cv.notify_all();
-  }
-};
 
 /// Waits (events processed) until `job` hands back a result, so that anything posted before it
 /// has been delivered or dropped by then.
@@ -61,11 +41,11 @@ class LatestJobTest : public QObject {
 
 void LatestJobTest::newestWins() {
   LatestJob job;
-  Gate gate;
+  Latch gate(std::chrono::seconds(60));  // a job that holds the worker until released
   std::atomic<int> ranB{0}, ranC{0};
   std::vector<char> delivered;
-  job.submit([&gate] { gate.pass(); return 'A'; }, [&delivered](char r) { delivered.push_back(r); });
-  QTRY_VERIFY(gate.started.load());
+  job.submit([&gate] { return gate.through([] { return 'A'; }); }, [&delivered](char r) { delivered.push_back(r); });
+  QTRY_VERIFY(gate.entered() > 0);
   // While A runs: B waits, then C replaces it.
   job.submit([&ranB] { ++ranB; return 'B'; }, [&delivered](char r) { delivered.push_back(r); });
   job.submit([&ranC] { ++ranC; return 'C'; }, [&delivered](char r) { delivered.push_back(r); });
@@ -82,10 +62,10 @@ void LatestJobTest::newestWins() {
 
 void LatestJobTest::cancelledResultIsDropped() {
   LatestJob job;
-  Gate gate;
+  Latch gate(std::chrono::seconds(60));  // a job that holds the worker until released
   bool delivered = false;
-  job.submit([&gate] { gate.pass(); return 1; }, [&delivered](int) { delivered = true; });
-  QTRY_VERIFY(gate.started.load());
+  job.submit([&gate] { return gate.through([] { return 1; }); }, [&delivered](int) { delivered = true; });
+  QTRY_VERIFY(gate.entered() > 0);
   job.cancel();  // the view now shows something else (a small frame it draws itself)
   QVERIFY(!job.pending());
   gate.release();
@@ -124,17 +104,17 @@ void LatestJobTest::failureSaysWhy() {
 
 void LatestJobTest::destructionWhileRunningWaitsAndHandsNothingBack() {
   auto job = std::make_unique<LatestJob>();
-  Gate gate;
+  Latch gate(std::chrono::seconds(60));  // a job that holds the worker until released
   bool delivered = false;
   job->submit(
       [&gate] {
-        gate.pass();
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        gate.finished = true;
-        return 1;
+        return gate.through([] {
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          return 1;
+        });
       },
       [&delivered](int) { delivered = true; });
-  QTRY_VERIFY(gate.started.load());
+  QTRY_VERIFY(gate.entered() > 0);
   // Released from another thread while the destructor waits on the GUI thread.
   std::thread releaser([&gate] {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -142,7 +122,7 @@ void LatestJobTest::destructionWhileRunningWaitsAndHandsNothingBack() {
   });
   job.reset();
   releaser.join();
-  QVERIFY(gate.finished.load());  // the destructor waited for the job
+  QCOMPARE(gate.finished(), 1);  // the destructor waited for the job
   LatestJob other;
   QVERIFY(drain(other));  // anything the gone job posted came before: it was discarded
   QVERIFY(!delivered);

@@ -6,75 +6,21 @@
 // dropped, never drawn over the recording shown.
 #include <QSignalSpy>
 #include <QtTest/QtTest>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <opencv2/core/mat.hpp>
 #include <stdexcept>
-#include <thread>
 
+#include "tests/support/latch.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/browser/timeline_strip.h"
 
 using tof::io::RecordingReader;
+using tof::test::Latch;
 using tof::widgets::TimelineStrip;
 using tof::widgets::test::sendMouse;
 
 namespace {
-
-/// A depth read held on the thumbnail thread until released (a disk that takes its time).
-struct HeldRead {
-  std::mutex m;
-  std::condition_variable cv;
-  bool open = false;
-  std::atomic<bool> started{false}, ended{false}, releasedByWatchdog{false};
-  void hold() {
-    started = true;
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait(lock, [this] { return open; });
-  }
-  void release() {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      open = true;
-    }
-    cv.notify_all();
-  }
-};
-
-/// Releases the held read after `ms` if the test has not (a strip that waits for the read would
-/// otherwise wait for ever), saying so in releasedByWatchdog; and when it goes, in any case.
-class Watchdog {
- public:
-  Watchdog(std::shared_ptr<HeldRead> held, int ms) : held_(std::move(held)) {
-    thread_ = std::thread([this, ms] {
-      std::unique_lock<std::mutex> lock(m_);
-      if (!cv_.wait_for(lock, std::chrono::milliseconds(ms), [this] { return stop_; })) {
-        held_->releasedByWatchdog = true;
-        held_->release();
-      }
-    });
-  }
-  ~Watchdog() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-    held_->release();
-  }
-
- private:
-  std::shared_ptr<HeldRead> held_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool stop_ = false;
-  std::thread thread_;
-};
 
 constexpr QRgb kUnreadable = 0xff781e1e;  // QColor(120, 30, 30): the strip's colour of a frame that cannot be read
 constexpr QRgb kPlaceholder = 0xff3c3c3c;  // QColor(60, 60, 60): a slot whose thumbnail has not come yet
@@ -208,25 +154,26 @@ class TimelineStripTest : public QObject {
     auto first = std::make_shared<const RecordingReader>(recording_->reader->folder());
     const std::weak_ptr<const RecordingReader> firstAlive = first;
     const RecordingReader* firstRead = first.get();
-    auto held = std::make_shared<HeldRead>();
-    Watchdog watchdog(held, 5000);
+    // A depth read held on the thumbnail thread (a disk that takes its time); after 5 s it goes
+    // on by itself, so that a strip that waits for it ends too, and says so.
+    auto held = std::make_shared<Latch>(std::chrono::seconds(5));
     TimelineStrip strip;
     strip.resize(600, 96);
     // The first recording's frames are read slowly, then fail: a thumbnail of it would be red.
     strip.setDepthRead([held, firstRead](const RecordingReader& r, int f) -> cv::Mat {
       if (&r != firstRead) return r.readDepth(f);
-      held->hold();
-      (void)r.readDepth(f);  // through the reader, after the switch: it must still be there
-      held->ended = true;
-      throw std::runtime_error("a frame of the recording before");
+      return held->through([&]() -> cv::Mat {
+        (void)r.readDepth(f);  // through the reader, after the switch: it must still be there
+        throw std::runtime_error("a frame of the recording before");
+      });
     });
     strip.setRecording(first);
     first.reset();
-    QTRY_VERIFY(held->started.load());
+    QTRY_VERIFY(held->entered() > 0);
     strip.setRecording(other_->reader);
     // setRecording came back while the read of the first recording's thumbnail still holds on.
-    QVERIFY2(!held->releasedByWatchdog, "setRecording waited for the thumbnail being read (the watchdog released it after 5 s)");
-    QVERIFY(!held->ended);
+    QVERIFY2(!held->timedOut(), "setRecording waited for the thumbnail being read (it went on by itself after 5 s)");
+    QCOMPARE(held->finished(), 0);
     QVERIFY2(!firstAlive.expired(), "the read in progress must keep its reader");
     QCOMPARE(strip.loadedThumbnails(), 0);
     held->release();
@@ -234,7 +181,7 @@ class TimelineStripTest : public QObject {
     const QVector<int> frames = strip.thumbnailFrames();
     QCOMPARE(frames.back(), kOtherFrames - 1);
     QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), 10000);
-    QVERIFY(held->ended);
+    QCOMPARE(held->finished(), 1);
     QTRY_VERIFY(firstAlive.expired());
     QCoreApplication::sendPostedEvents();
     const QImage shown = strip.grab().toImage();
@@ -248,27 +195,23 @@ class TimelineStripTest : public QObject {
   void closingTheStripDoesNotWaitForAThumbnailBeingRead() {
     auto first = std::make_shared<const RecordingReader>(recording_->reader->folder());
     const std::weak_ptr<const RecordingReader> firstAlive = first;
-    auto held = std::make_shared<HeldRead>();
-    Watchdog watchdog(held, 5000);
+    // A depth read held on the thumbnail thread (a disk that takes its time); after 5 s it goes
+    // on by itself, so that a strip that waits for it ends too, and says so.
+    auto held = std::make_shared<Latch>(std::chrono::seconds(5));
     auto strip = std::make_unique<TimelineStrip>();
     strip->resize(600, 96);
-    strip->setDepthRead([held](const RecordingReader& r, int f) -> cv::Mat {
-      held->hold();
-      cv::Mat depth = r.readDepth(f);
-      held->ended = true;
-      return depth;
-    });
+    strip->setDepthRead([held](const RecordingReader& r, int f) { return held->through([&] { return r.readDepth(f); }); });
     strip->setRecording(first);
     first.reset();
-    QTRY_VERIFY(held->started.load());
+    QTRY_VERIFY(held->entered() > 0);
     strip.reset();
-    QVERIFY2(!held->releasedByWatchdog, "the strip's destructor waited for the thumbnail being read (the watchdog released it after 5 s)");
-    QVERIFY(!held->ended);
+    QVERIFY2(!held->timedOut(), "the strip's destructor waited for the thumbnail being read (it went on by itself after 5 s)");
+    QCOMPARE(held->finished(), 0);
     QVERIFY(!firstAlive.expired());
     held->release();
     // The read ends on the thumbnail thread and lets go of the reader; its thumbnail goes nowhere.
     QTRY_VERIFY(firstAlive.expired());
-    QVERIFY(held->ended);
+    QCOMPARE(held->finished(), 1);
     QCoreApplication::sendPostedEvents();
   }
 
