@@ -63,6 +63,7 @@ add_library(tof_core STATIC
   importers/detail/mat_v5.cpp
   importers/uw_scene_boxes.cpp
   imaging/colour_map.cpp
+  imaging/lab.cpp
   imaging/overlay.cpp
   geometry/point_cloud.cpp
   geometry/surface.cpp

@@ -16,6 +16,7 @@
 
 #include "core/error/errors.h"
 #include "core/geometry/fpfh.h"
+#include "core/imaging/lab.h"
 #include "core/geometry/point_cloud.h"
 #include "core/memory/huge_pages.h"
 
@@ -113,16 +114,7 @@ FrameFeatures prepareFrame(const io::Frame& frame, const Rig& rig, const Feature
     }
     // 8-bit CIELab (OpenCV's table-driven conversion), a quarter of the memory of floats: the
     // texture queries land all over the image, and what fits the cache is read faster.
-    // OpenCV builds its Lab tables on the first Lab conversion behind a plain bool (initLabTabs in
-    // color_lab.cpp, OpenCV 4.6): frames prepared in parallel each built them and all but one set
-    // leaked (LeakSanitizer, SweepTest.*, 4.7 MB). A first conversion under a static's guard, once.
-    static const bool labTablesBuilt = [] {
-      cv::Mat lab;
-      cv::cvtColor(cv::Mat(1, 1, CV_8UC3, cv::Scalar::all(0)), lab, cv::COLOR_BGR2Lab);
-      return true;
-    }();
-    (void)labTablesBuilt;
-    cv::cvtColor(*image, ff.lab, cv::COLOR_BGR2Lab);
+    imaging::bgrToLab(*image, ff.lab);  // frames are prepared in parallel: see bgrToLab
     const Eigen::Matrix3d R = pose.rotation();
     for (int r = 0; r < 3; ++r) {
       textureT[r] = static_cast<float>(pose.translation()[r]);

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
+#include "core/imaging/lab.h"
 
 namespace tof::registration {
 namespace {
@@ -360,7 +361,7 @@ void refineByColour(int tofWidth, const std::vector<cv::Mat>& colourImages, cons
   const size_t n = colourImages.size();
   std::vector<cv::Mat> lab(n), band(n);
   for (size_t c = 0; c < n; ++c) {
-    cv::cvtColor(colourImages[c], lab[c], cv::COLOR_BGR2Lab);
+    imaging::bgrToLab(colourImages[c], lab[c]);  // beside training's own conversions: see bgrToLab
     band[c] = boundaryBand(occluded[c]);
   }
   auto dist2 = [](const float* a, const float* b) {
