@@ -19,6 +19,7 @@ add_executable(tof_core_tests
   core/io/frame_cache_test.cpp
   core/io/bad_input_test.cpp
   core/io/npy_test.cpp
+  core/serial/atomic_file_test.cpp
   core/serial/digest_test.cpp
   core/serial/natural_order_test.cpp
   core/io/indexed_png_test.cpp

@@ -1,12 +1,12 @@
 #include "core/serial/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -63,25 +63,44 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
 }
 
 std::string readFileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileNotFoundError(path);
-  // A regular file is read in one piece of its size, refused first if it is larger than the
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw FileNotFoundError(path);
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  auto readSome = [&](char* into, size_t n) -> size_t {
+    for (;;) {
+      const ssize_t got = ::read(fd, into, n);
+      if (got >= 0) return static_cast<size_t>(got);
+      if (errno != EINTR) throw BadInputError(path, std::string("read failed: ") + std::strerror(errno));
+    }
+  };
+  // The size is the open file's, not the path's: a file that writeFileAtomic replaced between
+  // the open and a look at the path (a label image rewritten on the writing lane while a frame
+  // is read) gave the new file's size to the read of the old one, which was cut short when the
+  // new one was smaller: "truncated PNG" of a whole file (AtomicFile.ReadBesideReplacement...).
+  // A regular file is read in one piece of that size, refused first if it is larger than the
   // machine's memory (such a file, sparse or damaged, was read into a growing buffer until an
   // allocation failed with std::bad_alloc, naming no file, or the out-of-memory killer came).
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-  if (!ec && size > 0) {
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    const auto size = static_cast<std::uintmax_t>(st.st_size);
     memory::checkFitsInMemory(path, size, "reading this file");
     std::string bytes(static_cast<size_t>(size), '\0');
-    in.read(bytes.data(), static_cast<std::streamsize>(size));
-    if (in.bad()) throw BadInputError(path, "read failed");
-    bytes.resize(static_cast<size_t>(in.gcount()));  // cut short since it was measured: what is there
+    size_t have = 0;
+    while (have < bytes.size()) {
+      const size_t got = readSome(bytes.data() + have, bytes.size() - have);
+      if (got == 0) break;  // cut short since it was measured: what is there
+      have += got;
+    }
+    bytes.resize(have);
     return bytes;
   }
-  std::ostringstream ss;  // a pipe or a file the kernel reports no size for (/proc)
-  ss << in.rdbuf();
-  if (in.bad()) throw BadInputError(path, "read failed");
-  return ss.str();
+  std::string bytes;  // a pipe or a file the kernel reports no size for (/proc)
+  char chunk[1 << 16];
+  while (const size_t got = readSome(chunk, sizeof chunk)) bytes.append(chunk, got);
+  return bytes;
 }
 
 }  // namespace tof::serial
