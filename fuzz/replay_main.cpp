@@ -17,12 +17,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "fuzz_support.h"
 #include "fuzz_replay_targets.h"  // generated: TOF_FUZZ_REPLAY_DECLARATIONS, TOF_FUZZ_REPLAY_TABLE
 
 TOF_FUZZ_REPLAY_DECLARATIONS
@@ -36,11 +36,6 @@ struct Entry {
   Target run;
 };
 const Entry kTargets[] = {TOF_FUZZ_REPLAY_TABLE};
-
-std::string readBytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // One mutation of the kind that damages real files: a flipped bit, a byte set to a boundary
 // value, a 32-bit field set to a boundary value (sizes and counts in headers), a truncation, a
@@ -139,7 +134,7 @@ int main(int argc, char** argv) {
   std::sort(inputs.begin(), inputs.end());  // the same order on every machine
 
   std::vector<std::string> seeds;
-  for (const auto& p : inputs) seeds.push_back(readBytes(p));
+  for (const auto& p : inputs) seeds.push_back(tof::fuzz::readBytes(p.string()));
   auto run = [&](const std::string& bytes) {
     target->run(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   };

@@ -16,8 +16,8 @@
 
 #include "core/error/errors.h"
 #include "core/geometry/fpfh.h"
-#include "core/imaging/lab.h"
 #include "core/geometry/point_cloud.h"
+#include "core/imaging/lab.h"
 #include "core/memory/huge_pages.h"
 
 namespace tof::features {

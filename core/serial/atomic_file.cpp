@@ -12,6 +12,7 @@
 
 #include "core/error/errors.h"
 #include "core/memory/memory_bound.h"
+#include "core/serial/unique_fd.h"
 
 namespace tof::serial {
 namespace {
@@ -63,12 +64,9 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
 }
 
 std::string readFileBytes(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const UniqueFd file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  const int fd = file.fd;
   if (fd < 0) throw FileNotFoundError(path);
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
   auto readSome = [&](char* into, size_t n) -> size_t {
     for (;;) {
       const ssize_t got = ::read(fd, into, n);
