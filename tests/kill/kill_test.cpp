@@ -12,8 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -48,25 +51,43 @@ std::int64_t nowMs() {
 struct WriterRun {
   std::vector<std::string> lines;
   std::int64_t killMs = 0;
+  double writingMs = 0;  // from "ready" to the kill
   bool ready = false;
   std::string stderrTail;
 };
 
-/// Starts kill_writer with `args`, kills it `delayMs` after it says "ready".
-WriterRun runAndKill(const std::vector<std::string>& args, int delayMs) {
+/// The command that starts the writer: TOF_KILL_WRITER_PREFIX (words split at spaces, e.g.
+/// "valgrind --tool=none -q" to check the tests against a writer several times slower, as under
+/// a sanitizer), then kill_writer and `args`.
+std::vector<std::string> writerCommand(const std::vector<std::string>& args) {
+  std::vector<std::string> cmd;
+  if (const char* prefix = std::getenv("TOF_KILL_WRITER_PREFIX")) {
+    std::istringstream words(prefix);
+    for (std::string w; words >> w;) cmd.push_back(w);
+  }
+  cmd.emplace_back(TOF_KILL_WRITER);
+  cmd.insert(cmd.end(), args.begin(), args.end());
+  return cmd;
+}
+
+/// How long the writer may take to say "ready": only a failure waits this long.
+constexpr auto kReadyTimeout = std::chrono::seconds(120);
+
+/// Starts kill_writer with `args`, kills it `delayMs` after it says "ready", or earlier once it
+/// has said `stopAfter` lines starting with `tag` (0: no such stop).
+WriterRun runAndKill(const std::vector<std::string>& args, int delayMs, char tag = 0, int stopAfter = 0) {
   WriterRun run;
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) throw std::runtime_error("pipe");
+  const std::vector<std::string> cmd = writerCommand(args);
+  std::vector<char*> argv;
+  for (const std::string& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::dup2(out[1], 1);
     ::dup2(err[1], 2);
-    std::vector<char*> argv;
-    static std::string exe = TOF_KILL_WRITER;
-    argv.push_back(exe.data());
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
+    ::execvp(argv[0], argv.data());
     std::_Exit(127);
   }
   ::close(out[1]);
@@ -82,15 +103,24 @@ WriterRun runAndKill(const std::vector<std::string>& args, int delayMs) {
     return true;
   };
   const auto start = std::chrono::steady_clock::now();
-  while (buffer.find("ready\n") == std::string::npos && std::chrono::steady_clock::now() - start < std::chrono::seconds(10))
+  while (buffer.find("ready\n") == std::string::npos && std::chrono::steady_clock::now() - start < kReadyTimeout)
     if (!readSome(100) && ::waitpid(pid, nullptr, WNOHANG) == pid) break;
   run.ready = buffer.find("ready\n") != std::string::npos;
-  const auto killAt = std::chrono::steady_clock::now() + std::chrono::milliseconds(delayMs);
-  while (run.ready && std::chrono::steady_clock::now() < killAt) {
+  const auto readyAt = std::chrono::steady_clock::now();
+  const auto killAt = readyAt + std::chrono::milliseconds(delayMs);
+  const std::string said = std::string("\n") + tag + " ";
+  auto enoughSaid = [&] {
+    if (stopAfter <= 0) return false;
+    int n = 0;
+    for (auto at = buffer.find(said); at != std::string::npos && n < stopAfter; at = buffer.find(said, at + 1)) ++n;
+    return n >= stopAfter;
+  };
+  while (run.ready && std::chrono::steady_clock::now() < killAt && !enoughSaid()) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(killAt - std::chrono::steady_clock::now()).count();
     readSome(static_cast<int>(std::max<long long>(0, left)));  // keeps the pipe from filling
   }
   run.killMs = nowMs();
+  run.writingMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - readyAt).count();
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
   while (readSome(1000)) {
@@ -120,6 +150,29 @@ std::vector<std::int64_t> numbersSaid(const WriterRun& r, char tag, std::vector<
   return v;
 }
 
+/// The writer's pace on this machine and in this build: milliseconds per write (lines it says
+/// starting with `tag`) over its first `writes` writes, the median of three runs of its own, each
+/// killed then. The first writes of a process are what the kills hit, and they are slower than
+/// its later ones (about twice, for a rig: files and code not yet in the caches). The kill
+/// tests draw their kill moments in these units, so a writer slowed 5 to 15 times (a sanitizer,
+/// valgrind, a loaded machine) is killed at the same points of its writing as in the normal
+/// build; only the test's time changes.
+double measurePace(const std::vector<std::string>& args, char tag, int writes) {
+  std::vector<double> paces;
+  for (int i = 0; i < 3; ++i) {
+    const WriterRun run = runAndKill(args, 600000, tag, writes);
+    if (!run.ready) throw std::runtime_error("the writer did not start: " + run.stderrTail);
+    const auto n = static_cast<double>(numbersSaid(run, tag).size());
+    if (n < 1) throw std::runtime_error("the writer wrote nothing in 10 minutes: " + run.stderrTail);
+    paces.push_back(run.writingMs / n);
+  }
+  std::sort(paces.begin(), paces.end());
+  return paces[1];
+}
+
+/// Kill moments in units of the writer's pace: `units` writes' time, in whole milliseconds.
+int paced(double units, double paceMs) { return std::max(1, static_cast<int>(std::lround(units * paceMs))); }
+
 int pixelsDiffering(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b) {
   int n = 0;
   for (std::size_t i = 0; i < a.size(); ++i) n += cv::countNonZero(a[i] != b[i]);
@@ -128,18 +181,38 @@ int pixelsDiffering(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b
 
 TEST(LabelJournalKill, HundredKillsWhilePaintingLoseNoFinishedEdit) {
   test::TempDir dir;
-  project::Project p;
-  p.folder = dir.str("project");
-  p.name = "kill";
-  p.recordings = {{killtest::kRecording, "recordings/r1"}};
-  p.classes = project::classesFromNames({"background", "cup", "book"});
-  project::saveProject(p);
+  auto newProject = [&](const std::string& folder) {
+    project::Project p;
+    p.folder = dir.str(folder);
+    p.name = "kill";
+    p.recordings = {{killtest::kRecording, "recordings/r1"}};
+    p.classes = project::classesFromNames({"background", "cup", "book"});
+    project::saveProject(p);
+    return p;
+  };
+  const project::Project p = newProject("project");
   const std::uint64_t seed = 21;
+  // The writer's pace (about 1 ms an edit in ci, with its 0.7 ms mouse rhythm), in a project of
+  // its own.
+  const double pace = measurePace({"paint", newProject("pace").folder, "0", std::to_string(seed)}, 'E', 100);
   std::mt19937 moments(2112);  // the kill moments: the same every run
-  // Most kills within the first 0.4 s of painting, one in five after 1-1.6 s (edits older than
-  // the journal's flush interval then).
-  std::uniform_int_distribution<int> shortRun(20, 400), longRun(1000, 1600), which(0, 4);
-  auto delay = [&](std::mt19937& g) { return which(g) == 0 ? longRun(g) : shortRun(g); };
+  // Most kills within the first 10-200 edits of painting (20-400 ms in ci); one in five after
+  // the journal's flush interval (a time, not a pace) and 0-300 edits more, so that edits older
+  // than the interval are there.
+  std::uniform_real_distribution<double> shortRun(10, 200), longRun(0, 300);
+  std::uniform_int_distribution<int> which(0, 4);
+  double editsAskedFor = 0, olderEditsAskedFor = 0;  // what the moments drawn give the writer time for
+  auto delay = [&](std::mt19937& g) {
+    if (which(g) != 0) {
+      const double units = shortRun(g);
+      editsAskedFor += units;
+      return paced(units, pace);
+    }
+    const double units = longRun(g);
+    const int interval = static_cast<int>(labels::LabelJournal::kSyncIntervalMs);
+    editsAskedFor += units + interval / pace, olderEditsAskedFor += units;
+    return interval + paced(units, pace);
+  };
   std::vector<cv::Mat> expected = killtest::blankFrames();  // the painting after `done` edits
   std::uint64_t done = 0;
   int kills = 0, tornTails = 0, recoveries = 0;
@@ -188,12 +261,14 @@ TEST(LabelJournalKill, HundredKillsWhilePaintingLoseNoFinishedEdit) {
   // Figures for docs/reliability.md.
   std::printf("LabelJournalKill: %d kills, %llu edits painted and all present (%zu finished more than 1 s before their kill, %zu "
               "within its last second), %d recoveries applied %zu edits the label files did not hold yet, %d journals ended in a torn "
-              "record; at most %lld ms between the newest edit the writer finished and its kill\n",
+              "record; at most %lld ms between the newest edit the writer finished and its kill; the writer's pace %.2f ms an edit, the kill moments gave it time for %.0f edits\n",
               kills, static_cast<unsigned long long>(done), olderEdits, lastSecondEdits, recoveries, recoveredEdits, tornTails,
-              static_cast<long long>(maxLossMs));
+              static_cast<long long>(maxLossMs), pace, editsAskedFor);
   EXPECT_EQ(kills, 100);
-  EXPECT_GT(done, 1000u);     // it did paint between the kills
-  EXPECT_GT(olderEdits, 1000u);  // and the interval the journal promises was crossed
+  // It painted between the kills at about the pace measured (a third of it at least), and the
+  // interval the journal promises was crossed.
+  EXPECT_GT(static_cast<double>(done), editsAskedFor / 3) << "the pace measured: " << pace << " ms an edit";
+  EXPECT_GT(static_cast<double>(olderEdits), olderEditsAskedFor / 3);
   EXPECT_GT(recoveries, 50);  // and most kills left edits only the journal held
 }
 
@@ -201,12 +276,16 @@ TEST(SaveRigKill, KilledWritesLeaveTheRigBeforeOrTheNewOneWhole) {
   test::TempDir dir;
   const std::string path = dir.str("rig.json");
   writeRig(killtest::rigNumber(0), path);
+  const double pace = measurePace({"rig", dir.str("pace.json"), "0"}, 'W', 3);
   std::mt19937 moments(2113);
-  std::uniform_int_distribution<int> delay(2, 120);
+  std::uniform_real_distribution<double> writes(0.3, 6.0);  // the writes' time before a kill: some kills before the first
+  double asked = 0;
   long long last = 0;
   int newer = 0;
   for (int round = 0; round < 40; ++round) {
-    const WriterRun run = runAndKill({"rig", path, std::to_string(last)}, delay(moments));
+    const double units = writes(moments);
+    asked += units;
+    const WriterRun run = runAndKill({"rig", path, std::to_string(last)}, paced(units, pace));
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -218,20 +297,26 @@ TEST(SaveRigKill, KilledWritesLeaveTheRigBeforeOrTheNewOneWhole) {
     newer += n == finished + 1;
     last = n;
   }
-  std::printf("SaveRigKill: 40 kills, %lld rigs saved, %d kills after the new rig was in place but before the writer said so\n", last, newer);
-  EXPECT_GT(last, 40);
+  std::printf("SaveRigKill: 40 kills, %lld rigs saved, %d kills after the new rig was in place but before the writer said so; the "
+              "writer's pace %.2f ms a rig, the kill moments gave it time for %.0f\n",
+              last, newer, pace, asked);
+  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms a write";  // the kills fell while it wrote
 }
 
 TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
   test::TempDir dir;
   const std::string path = dir.str("model.tofforest");
   forest::exportModelWithCard(killtest::modelNumber(0), path);
+  const double pace = measurePace({"model", dir.str("pace.tofforest"), "0"}, 'W', 3);
   std::mt19937 moments(2114);
-  std::uniform_int_distribution<int> delay(2, 150);
+  std::uniform_real_distribution<double> writes(0.3, 6.0);
+  double asked = 0;
   long long last = 0, lastCard = 0;
   int cardBehind = 0;
   for (int round = 0; round < 40; ++round) {
-    const WriterRun run = runAndKill({"model", path, std::to_string(last)}, delay(moments));
+    const double units = writes(moments);
+    asked += units;
+    const WriterRun run = runAndKill({"model", path, std::to_string(last)}, paced(units, pace));
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -253,9 +338,10 @@ TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
     lastCard = c;
     last = n;
   }
-  std::printf("ModelExportKill: 40 kills, %lld models exported, %d kills left the card of an earlier export beside the new model (each file whole)\n", last,
-              cardBehind);
-  EXPECT_GT(last, 40);
+  std::printf("ModelExportKill: 40 kills, %lld models exported, %d kills left the card of an earlier export beside the new model (each file "
+              "whole); the writer's pace %.2f ms an export, the kill moments gave it time for %.0f\n",
+              last, cardBehind, pace, asked);
+  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms a write";  // the kills fell while it wrote
 }
 
 TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
@@ -272,12 +358,16 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
   }
   const std::string dest = dir.str("recordings/imported");
   importers::importRecording(importers::planImport(source.string(), killtest::importOptions(0)), dest, true);
+  const double pace = measurePace({"import", source.string(), dir.str("pace/imported"), "0"}, 'W', 3);
   std::mt19937 moments(2115);
-  std::uniform_int_distribution<int> delay(5, 250);
+  std::uniform_real_distribution<double> writes(0.2, 6.0);
+  double asked = 0;
   long long last = 0;
   int newer = 0;
   for (int round = 0; round < 40; ++round) {
-    const WriterRun run = runAndKill({"import", source.string(), dest, std::to_string(last)}, delay(moments));
+    const double units = writes(moments);
+    asked += units;
+    const WriterRun run = runAndKill({"import", source.string(), dest, std::to_string(last)}, paced(units, pace));
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -298,9 +388,9 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
   for (const auto& f : fs::directory_iterator(fs::path(dest).parent_path()))
     partial += f.path().filename().string().find(".partial-") != std::string::npos;
   std::printf("ImportKill: 40 kills, %lld imports finished, %d kills after the new recording was in place but before the writer said so, "
-              "%d staging folders of killed imports left beside it\n",
-              last, newer, partial);
-  EXPECT_GT(last, 10);
+              "%d staging folders of killed imports left beside it; the writer's pace %.1f ms an import, the kill moments gave it time for %.0f\n",
+              last, newer, partial, pace, asked);
+  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms an import";
 }
 
 }  // namespace
