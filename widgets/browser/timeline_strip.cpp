@@ -13,6 +13,7 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/recording.h"
 #include "widgets/common/image_convert.h"
+#include "widgets/common/thread_handoff.h"
 
 namespace tof::widgets {
 namespace {
@@ -150,7 +151,7 @@ void TimelineStrip::startNextThumbnail() {
   readingFrame_ = f;
   QPointer<TimelineStrip> self(this);
   QObject* receiver = thumbnailThread().receiver;
-  thumbnailThread().pool->start([self, receiver, reader = reader_, read = readDepth_, f, size, generation = generation_] {
+  startOn(thumbnailThread().pool, [self, receiver, reader = reader_, read = readDepth_, f, size, generation = generation_] {
     QImage img;
     try {
       const cv::Mat depth = read(*reader, f);
@@ -162,8 +163,7 @@ void TimelineStrip::startNextThumbnail() {
       img = QImage(size, QImage::Format_RGB32);
       img.fill(QColor(120, 30, 30));  // a frame that cannot be read shows red
     }
-    QMetaObject::invokeMethod(
-        receiver, [self, f, img, generation] { if (self) self->thumbnailDone(f, img, generation); }, Qt::QueuedConnection);
+    postTo(receiver, [self, f, img, generation] { if (self) self->thumbnailDone(f, img, generation); });
   });
 }
 

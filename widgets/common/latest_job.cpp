@@ -1,8 +1,9 @@
 #include "widgets/common/latest_job.h"
 
-#include <QMetaObject>
 #include <QThreadPool>
 #include <exception>
+
+#include "widgets/common/thread_handoff.h"
 
 namespace tof::widgets {
 
@@ -26,7 +27,7 @@ void LatestJob::submitErased(std::function<std::function<void()>()> job, std::fu
   pending_ = true;
   pool_->clear();  // an older job not started yet: its result would be dropped anyway
   QObject* receiver = receiver_.get();
-  pool_->start([this, receiver, generation, job = std::move(job), onFailed = std::move(onFailed)]() mutable {
+  startOn(pool_.get(), [this, receiver, generation, job = std::move(job), onFailed = std::move(onFailed)]() mutable {
     std::function<void()> deliver;
     QString failure;
     try {
@@ -36,17 +37,14 @@ void LatestJob::submitErased(std::function<std::function<void()>()> job, std::fu
     } catch (...) {
       failure = QStringLiteral("unknown error");
     }
-    QMetaObject::invokeMethod(
-        receiver,
-        [this, generation, deliver = std::move(deliver), failure, onFailed = std::move(onFailed)] {
-          if (generation != generation_) return;  // a later submit or cancel came first
-          pending_ = false;
-          if (deliver)
-            deliver();
-          else if (onFailed)
-            onFailed(failure);
-        },
-        Qt::QueuedConnection);
+    postTo(receiver, [this, generation, deliver = std::move(deliver), failure, onFailed = std::move(onFailed)] {
+      if (generation != generation_) return;  // a later submit or cancel came first
+      pending_ = false;
+      if (deliver)
+        deliver();
+      else if (onFailed)
+        onFailed(failure);
+    });
   });
 }
 

@@ -12,8 +12,10 @@
 #include <cstdint>
 
 #include "core/error/errors.h"
-#include "widgets/common/core_error_text.h"
 #include "core/task/thread_priority.h"
+#include "core/task/tsan_handoff.h"
+#include "widgets/common/core_error_text.h"
+#include "widgets/common/thread_handoff.h"
 
 namespace tof::widgets {
 namespace {
@@ -29,6 +31,24 @@ QThreadPool* jobPool() {
     return p;
   }();
   return pool;
+}
+
+/// Runs the job on this pool thread and says how it ended.
+TaskResult runJob(const std::function<void(const JobControl&)>& job, const JobControl& control) {
+  lowerThisThreadPriority();  // the GUI thread comes first (pool threads only ever run jobs)
+  try {
+    // The job's parallel work in an arena of its own: OpenCV's parallel loops on the GUI thread
+    // (drawing a 640x480 frame) run on TBB too, and a thread waiting in the shared arena takes
+    // whatever task is queued there, so the GUI thread ran pieces of the training for up to a
+    // second. Arenas do not share tasks.
+    tbb::task_arena arena;
+    arena.execute([&] { job(control); });
+    return {};
+  } catch (const CancelledError&) {
+    return {TaskResult::Status::Cancelled, TaskRunner::tr("Cancelled; nothing was changed.")};
+  } catch (const std::exception& e) {
+    return {TaskResult::Status::Failed, coreErrorText(e)};  // in the user's language
+  }
 }
 
 }  // namespace
@@ -72,28 +92,25 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
     std::int64_t before = lastSent->load();
     if (d < t && (now - before < 100 || !lastSent->compare_exchange_strong(before, now))) return;
     const QString text = QString::fromStdString(what);
-    QMetaObject::invokeMethod(
-        self.data(), [self, d, t, text] { if (self) Q_EMIT self->progress(d, t, text); }, Qt::QueuedConnection);
+    postTo(self.data(), [self, d, t, text] { if (self) Q_EMIT self->progress(d, t, text); });
   };
   auto token = cancel_;  // keeps the token alive as long as the worker runs
-  QFuture<TaskResult> future = QtConcurrent::run(jobPool(), [job, control, token]() -> TaskResult {
-    lowerThisThreadPriority();  // the GUI thread comes first (pool threads only ever run jobs)
-    try {
-      // The job's parallel work in an arena of its own: OpenCV's parallel loops on the GUI thread
-      // (drawing a 640x480 frame) run on TBB too, and a thread waiting in the shared arena takes
-      // whatever task is queued there, so the GUI thread ran pieces of the training for up to a
-      // second. Arenas do not share tasks.
-      tbb::task_arena arena;
-      arena.execute([&] { job(control); });
-      return {};
-    } catch (const CancelledError&) {
-      return {TaskResult::Status::Cancelled, tr("Cancelled; nothing was changed.")};
-    } catch (const std::exception& e) {
-      return {TaskResult::Status::Failed, coreErrorText(e)};  // in the user's language
-    }
-  });
+  // The token is also the key of the hand-offs TSan is told of (core/task/tsan_handoff.h): the job
+  // to the pool thread, and what the job wrote back to `ended` on this thread.
+  tsanHandOver(token.get());
+  QFuture<TaskResult> future;
+  {
+    TsanIgnoredWrites copying;  // QtConcurrent copies the closure into its task
+    future = QtConcurrent::run(jobPool(), [job, control, token]() -> TaskResult {
+      tsanTakeOver(token.get());
+      TaskResult result = runJob(job, control);
+      tsanHandOver(token.get());
+      return result;
+    });
+  }
   watcher_ = new QFutureWatcher<TaskResult>(this);
   connect(watcher_, &QFutureWatcher<TaskResult>::finished, this, [this, ended] {
+    tsanTakeOver(cancel_.get());
     const TaskResult result = watcher_->result();
     watcher_->deleteLater();
     watcher_ = nullptr;

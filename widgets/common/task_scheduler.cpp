@@ -4,6 +4,8 @@
 #include <QPointer>
 #include <QThreadPool>
 
+#include "widgets/common/thread_handoff.h"
+
 namespace tof::widgets {
 
 TaskScheduler::TaskScheduler(QObject* parent) : QObject(parent), writer_(new QThreadPool(this)), retirer_(new QThreadPool(this)) {
@@ -53,24 +55,19 @@ void TaskScheduler::run(Lane lane, const QString& title, std::function<void(cons
 void TaskScheduler::write(std::function<void()> write) {
   ++*pendingWrites_;
   QPointer<TaskScheduler> self(this);
-  writer_->start([self, write = std::move(write), pending = pendingWrites_] {
+  startOn(writer_, [self, write = std::move(write), pending = pendingWrites_] {
     write();  // writes catch what they throw: they say themselves what failed
-    if (--*pending == 0)
-      QMetaObject::invokeMethod(
-          QCoreApplication::instance(), [self] { if (self) self->emitIfIdle(); }, Qt::QueuedConnection);
+    if (--*pending == 0) postTo(QCoreApplication::instance(), [self] { if (self) self->emitIfIdle(); });
   });
 }
 
 void TaskScheduler::retire(std::shared_ptr<void> what) {
-  retirer_->start([what = std::move(what)]() mutable { what.reset(); });
+  startOn(retirer_, [what = std::move(what)]() mutable { what.reset(); });
 }
 
 void TaskScheduler::afterWrites(std::function<void()> then) {
   QPointer<TaskScheduler> self(this);
-  writer_->start([self, then = std::move(then)] {
-    QMetaObject::invokeMethod(
-        QCoreApplication::instance(), [self, then] { if (self) then(); }, Qt::QueuedConnection);
-  });
+  startOn(writer_, [self, then = std::move(then)] { postTo(QCoreApplication::instance(), [self, then] { if (self) then(); }); });
 }
 
 bool TaskScheduler::drainWrites(int timeoutMs) { return writer_->waitForDone(timeoutMs); }

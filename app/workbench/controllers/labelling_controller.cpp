@@ -28,6 +28,7 @@
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/edit_command.h"
 #include "widgets/common/task_scheduler.h"
+#include "widgets/common/thread_handoff.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
@@ -57,7 +58,7 @@ class LaneWriter final : public project::LabelWriter {
   void post(std::function<void()> work, std::function<void()> done) override {
     tasks_->write([work = std::move(work), done = std::move(done)] {
       work();
-      QMetaObject::invokeMethod(qApp, done, Qt::QueuedConnection);
+      widgets::postTo(qApp, done);
     });
   }
   void wait() override {

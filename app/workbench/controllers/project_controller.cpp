@@ -36,6 +36,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
 #include "widgets/common/task_scheduler.h"
+#include "widgets/common/thread_handoff.h"
 #include "widgets/importing/import_dialog.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/project/new_project_dialog.h"
@@ -353,12 +354,10 @@ void ProjectController::showRecording(std::unique_ptr<io::RecordingReader> reade
   std::weak_ptr<io::RecordingReader> shown = s_.recording;
   s_.frameCache->setReadyCallback([self, shown](int index, bool) {
     // On the loader's thread: show it on the GUI thread, if still wanted.
-    QMetaObject::invokeMethod(
-        self, [self, shown, index] {
-          const auto still = shown.lock();
-          if (self && still && self->s_.recording == still && self->s_.pendingFrame == index) self->showFrame(index);
-        },
-        Qt::QueuedConnection);
+    widgets::postTo(self, [self, shown, index] {
+      const auto still = shown.lock();
+      if (self && still && self->s_.recording == still && self->s_.pendingFrame == index) self->showFrame(index);
+    });
   });
   browser_->setRecording(s_.recording.get());
   timeline_->setRecording(s_.recording);

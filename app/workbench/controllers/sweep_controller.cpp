@@ -17,6 +17,7 @@
 #include "core/project/project.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/task_scheduler.h"
+#include "widgets/common/thread_handoff.h"
 #include "widgets/forest/sweep_panel.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/preprocess/preprocess_panel.h"
@@ -144,7 +145,7 @@ void SweepController::start(std::shared_ptr<Run> r) {
       [r, result, self](const JobControl& job) {
         *result = forest::runSweep(r->input, r->spec, r->options, job, [self](const forest::SweepPoint& p, const forest::SweepProgress& g) {
           // The worker's point, drawn on the GUI thread as it arrives.
-          QMetaObject::invokeMethod(qApp, [self, p, g] {
+          widgets::postTo(qApp, [self, p, g] {
             if (!self) return;
             self->parts_.panel->addPoint(p);
             QString text = tr("%1 of %2 settings done in %3").arg(g.done).arg(g.total).arg(duration(g.elapsedSeconds));
