@@ -31,10 +31,16 @@ CORE_TARGETS=(tof_core_tests tof_kill_tests tof_kill_writer tof_resource_tests)
 # differently) and the Python runtime (python3 would need libasan preloaded to load our library).
 EXCLUDE='^(package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
 
-# The tests whose work runs on other threads (tests/core, tests/widgets, tests/app); CollectiveBatch
+# The tests whose work runs on other threads (tests/core, tests/widgets, tests/app: training and its
+# cancellation, live retraining while painting, background colour registration, exports, the label
+# store's writing lane, the thumbnail and retiring threads); CollectiveBatch
 # and ShardedTraining also switch between ucontext tasks on one thread (annotated for TSan).
-TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|CollectiveBatch\.|ShardedTraining\.|widgets_ClassifierComparison_|widgets_ImportDialog_|objects_export_|workbench_gui_)'
-TSAN_TARGETS=(tof_core_tests tof_widget_classifier_comparison_test tof_widget_import_dialog_test tof_objects_export_tests tof_workbench_gui_tests)
+TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|CollectiveBatch\.|ShardedTraining\.|widgets_ClassifierComparison_|widgets_ImportDialog_|widgets_TimelineStrip_|widgets_LatestJob_|objects_export_|workbench_gui_|label_journal_gui_|recording_switch_gui_|open_during_class_edit_gui_)'
+# The GUI tests' fixtures are made by tofcli (workbench_gui_demo) and tof_test_recordings, so they
+# are built under TSan too.
+TSAN_TARGETS=(tof_core_tests tofcli tof_test_recordings tof_widget_classifier_comparison_test tof_widget_import_dialog_test
+  tof_widget_timeline_strip_test tof_widget_latest_job_test tof_objects_export_tests tof_workbench_gui_tests tof_label_journal_gui_tests
+  tof_recording_switch_gui_tests tof_open_during_class_edit_gui_tests)
 
 # The test preset's environment (sanitizer options and suppressions), exported for the build as
 # well: gtest_discover_tests runs each test executable when it is linked.
@@ -70,13 +76,31 @@ run() {
   /usr/bin/python3 scripts/sanitizers/scale-test-timeouts.py "$dir" "$factor"
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ]; then args+=(-R "$TSAN_TESTS"); fi
-  # TSan runs on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
+  # TSan runs each test on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
   # pieces to worker threads is invisible to it and every parallel_for is reported; with one CPU
   # in the affinity mask TBB makes no workers, and the threads of ours (frame cache prefetch,
   # trainers, cancellation, task runners) are what TSan checks (docs/reliability.md).
-  local pin=()
-  [ "$preset" = tsan ] && pin=(taskset -c 0) && args+=(-j1)
-  "${pin[@]}" nice -n "$nice" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
+  # So that both CPUs work: one ctest per CPU, each pinned to its CPU and running every n-th entry
+  # (-I start,,n; the fixtures the entries need run in each, which they allow). Every report goes
+  # to a file of its own (build/tsan/tsan-reports/report.<pid>) and a test with one goes on to the
+  # end (halt_on_error=0), so that one run lists them all; it still fails (exit code 66).
+  if [ "$preset" = tsan ]; then
+    rm -rf "$dir/tsan-reports" && mkdir -p "$dir/tsan-reports"
+    # (the test preset's TSAN_OPTIONS end with $TOF_TSAN_OPTIONS, so these come last and win)
+    export TOF_TSAN_OPTIONS="halt_on_error=0:log_path=$PWD/$dir/tsan-reports/report"
+    local cpus i pids=()
+    cpus=$(nproc)
+    for ((i = 0; i < cpus; i++)); do
+      taskset -c "$i" nice -n "$nice" ctest "${args[@]}" -j1 -I "$((i + 1)),,$cpus" --output-log "$dir/sanitizer-ctest-output.$i.log" \
+        > "$dir/sanitizer-ctest.$i.log" 2>&1 &
+      pids+=($!)
+    done
+    for i in "${pids[@]}"; do wait "$i" || rc=1; done
+    cat "$dir"/sanitizer-ctest.[0-9]*.log | tee "$dir/sanitizer-ctest.log"
+    echo "TSan reports: $(ls "$dir/tsan-reports" | wc -l) files in $dir/tsan-reports" | tee -a "$dir/sanitizer-ctest.log"
+  else
+    nice -n "$nice" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
+  fi
   t2=$(date +%s)
   {
     echo "$preset on $(git rev-parse --short HEAD), $(date -u '+%F %H:%M UTC')"
