@@ -43,6 +43,17 @@ void checkFrameSizes(const ImportPlan& plan, cv::Size depth, cv::Size colour) {
   }
 }
 
+// A frame's file against the size the plan found for it, from its header, before it is decoded:
+// the plan compared every file's header with the first frame's, but a file replaced since (a
+// folder refilled, a copy still being written) is refused here too, so a header that claims
+// 30000x30000 is not decoded into 1.8 GB first (the codecs' own bound is 2^30 pixels).
+void checkStillSized(const std::string& file, const char* role, cv::Size expected) {
+  const cv::Size size = frameImageSize(file, role);
+  if (size != expected)
+    throw BadInputError(file, std::string(role) + " image is " + sizeText(size) + ", the recording's " + role + " images are " +
+                                  sizeText(expected) + ": mismatched image sizes within one recording (was it replaced after the import was planned?)");
+}
+
 // Amplitude or confidence: 16-bit grey on the depth grid (8-bit scaled up).
 cv::Mat readGrey16(const ImportPlan& plan, const std::string& path, const char* what) {
   const bool npy = extensionOf(path) == ".npy";
@@ -260,20 +271,25 @@ void ImageFramesImporter::planCameras(ImportPlan& plan, ImportContext& context) 
 
 io::Frame ImageFramesImporter::loadFrame(const ImportPlan& plan, int i) const {
   const ImportFrameSource& s = plan.frames[static_cast<size_t>(i)];
+  const cv::Size grid(plan.info.rig.tof.width(), plan.info.rig.tof.height());
   io::Frame f;
   f.tofTimestampNs = s.tofTimestampNs;
+  checkStillSized(s.depth, "depth", grid);
   f.depth = depthInMetres(plan, s.depth);
   if (plan.info.hasAmplitude) {
     if (s.amplitude.empty()) throw BadInputError(s.depth, "has no amplitude image, the first frame had one");
+    checkStillSized(s.amplitude, "amplitude", grid);
     f.amplitude = readGrey16(plan, s.amplitude, "amplitude");
   }
   if (plan.info.hasConfidence) {
     if (s.confidence.empty()) throw BadInputError(s.depth, "has no confidence image, the first frame had one");
+    checkStillSized(s.confidence, "confidence", grid);
     f.confidence = readGrey16(plan, s.confidence, "confidence");
   }
   if (!plan.info.rig.colour.empty()) {
     const CameraModel& cam = plan.info.rig.colour[0].camera;
     if (s.colour.empty()) throw BadInputError(s.depth, "has no colour image, the first frame had one");
+    checkStillSized(s.colour, "colour", cv::Size(cam.width(), cam.height()));
     cv::Mat c = readColour(s.colour);
     if (c.cols != cam.width() || c.rows != cam.height())
       throw BadInputError(s.colour, "colour image is " + std::to_string(c.cols) + "x" + std::to_string(c.rows) +
@@ -284,6 +300,7 @@ io::Frame ImageFramesImporter::loadFrame(const ImportPlan& plan, int i) const {
   }
   if (plan.info.hasGroundTruth) {
     if (s.labels.empty()) throw BadInputError(s.depth, "has no label image, the first frame had one");
+    checkStillSized(s.labels, "label", grid);
     const cv::Mat m = readLabelImage(s.labels, nullptr);
     checkOnDepthGrid(plan, m, s.labels, "label image");
     f.groundTruth = labelsAsClasses(plan, m, s.labels);

@@ -56,7 +56,10 @@ TaskResult runJob(const std::function<void(const JobControl&)>& job, const JobCo
 TaskRunner::~TaskRunner() {
   // A job still running is told to stop; its result is dropped (the watcher goes with us).
   if (cancel_) cancel_->cancel();
-  if (watcher_) watcher_->waitForFinished();
+  if (watcher_) {
+    watcher_->waitForFinished();
+    tsanTakeOver(cancel_.get());  // what the job wrote before it ended, for what goes with us now
+  }
 }
 
 void TaskRunner::cancel() {
@@ -95,23 +98,25 @@ void TaskRunner::run(const QString& title, std::function<void(const JobControl&)
     postTo(self.data(), [self, d, t, text] { if (self) Q_EMIT self->progress(d, t, text); });
   };
   auto token = cancel_;  // keeps the token alive as long as the worker runs
-  // The token is also the key of the hand-offs TSan is told of (core/task/tsan_handoff.h): the job
-  // to the pool thread, and what the job wrote back to `ended` on this thread.
+  // The job's result comes back in `outcome`, written before the job's end, not through QFuture's
+  // result store (which Qt fills after the job's last line, ordered only inside libQt6Core). The
+  // token is also the key of the hand-offs TSan is told of (core/task/tsan_handoff.h): the job to
+  // the pool thread, and what the job wrote back (its outcome, its data) to `ended` on this thread.
+  auto outcome = std::make_shared<TaskResult>();
   tsanHandOver(token.get());
-  QFuture<TaskResult> future;
+  QFuture<void> future;
   {
     TsanIgnoredWrites copying;  // QtConcurrent copies the closure into its task
-    future = QtConcurrent::run(jobPool(), [job, control, token]() -> TaskResult {
+    future = QtConcurrent::run(jobPool(), [job, control, token, outcome] {
       tsanTakeOver(token.get());
-      TaskResult result = runJob(job, control);
+      *outcome = runJob(job, control);
       tsanHandOver(token.get());
-      return result;
     });
   }
-  watcher_ = new QFutureWatcher<TaskResult>(this);
-  connect(watcher_, &QFutureWatcher<TaskResult>::finished, this, [this, ended] {
+  watcher_ = new QFutureWatcher<void>(this);
+  connect(watcher_, &QFutureWatcher<void>::finished, this, [this, ended, outcome] {
     tsanTakeOver(cancel_.get());
-    const TaskResult result = watcher_->result();
+    const TaskResult result = *outcome;
     watcher_->deleteLater();
     watcher_ = nullptr;
     busy_ = false;

@@ -54,7 +54,7 @@ class TaskRunner : public QObject {
  private:
   bool busy_ = false;
   std::shared_ptr<CancelToken> cancel_;
-  QFutureWatcher<TaskResult>* watcher_ = nullptr;
+  QFutureWatcher<void>* watcher_ = nullptr;  // the job's end; its result comes in a TaskResult of the run's own
 };
 
 }  // namespace tof::widgets

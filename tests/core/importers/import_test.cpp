@@ -1,6 +1,7 @@
 // Importing real recordings from ../shared/data (each test names the files it uses), and the
 // bad input an import must refuse without leaving anything behind.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -494,13 +495,18 @@ TEST(ImportBadInput, IntrinsicsForAnotherImageSizeAreRefusedNamingBothFiles) {
     EXPECT_NE(msg2.find(needle), std::string::npos) << needle << " not in: " << msg2;
 }
 
-// The first frame's PNG with its header patched to say width x height (its pixels unchanged).
-void claimSize(const std::string& png, std::uint32_t width, std::uint32_t height) {
+// The first frame's PNG with its header patched to say width x height (its pixels unchanged);
+// with `validCrc` the header's checksum is made right too, so libpng believes the header and
+// allocates for it before it finds the pixels short.
+void claimSize(const std::string& png, std::uint32_t width, std::uint32_t height, bool validCrc = false) {
   std::string bytes = test::fileBytes(png);
-  for (int b = 0; b < 4; ++b) {
-    bytes[static_cast<size_t>(16 + b)] = static_cast<char>((width >> (24 - 8 * b)) & 0xff);
-    bytes[static_cast<size_t>(20 + b)] = static_cast<char>((height >> (24 - 8 * b)) & 0xff);
-  }
+  auto put32 = [&](size_t at, std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) bytes[at + static_cast<size_t>(b)] = static_cast<char>((v >> (24 - 8 * b)) & 0xff);
+  };
+  put32(16, width);
+  put32(20, height);
+  if (validCrc)  // over the chunk's type and its 13 bytes of data
+    put32(29, static_cast<std::uint32_t>(::crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
   std::ofstream(png, std::ios::binary | std::ios::trunc) << bytes;
 }
 
@@ -524,6 +530,28 @@ TEST(ImportBadInput, FramesLargerThanAnyReadAreRefusedFromTheHeaderBeforeDecodin
   msg = expectThrow<BadInputError>([&] { importers::planImport(src2); });
   EXPECT_EQ(msg.find("8192x6144"), std::string::npos) << msg;
   EXPECT_EQ(test::listFiles(dir2.path()).size(), 6u);
+}
+
+TEST(ImportBadInput, AFrameReplacedAfterThePlanIsRefusedFromItsHeaderBeforeDecoding) {
+  // The plan read every header; frame 2's depth is then replaced by one whose header claims
+  // 30000x30000 (under the codecs' 2^30 pixels: decoded, it would take 1.8 GB before failing).
+  test::TempDir dir;
+  const std::string src = generatedSequence(dir);
+  const importers::ImportPlan plan = importers::planImport(src);
+  claimSize(src + "/depth/00002.png", 30000, 30000, true);
+  std::string msg = expectThrow<BadInputError>([&] { importers::importRecording(plan, dir.str("out")); });
+  for (const char* needle : {"depth/00002.png", "depth image is 30000x30000", "160x120", "replaced after the import was planned"})
+    EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
+  EXPECT_FALSE(fs::exists(dir.str("out")));
+  // The same for a colour image.
+  test::TempDir dir2;
+  const std::string src2 = generatedSequence(dir2);
+  const importers::ImportPlan plan2 = importers::planImport(src2);
+  claimSize(src2 + "/color/00001.png", 20000, 20000, true);
+  msg = expectThrow<BadInputError>([&] { importers::importRecording(plan2, dir2.str("out")); });
+  for (const char* needle : {"color/00001.png", "colour image is 20000x20000", "160x120"})
+    EXPECT_NE(msg.find(needle), std::string::npos) << needle << " not in: " << msg;
+  EXPECT_FALSE(fs::exists(dir2.str("out")));
 }
 
 TEST(ImportBadInput, SixteenBitDepthHoldingOnlyEightBitValuesIsWarnedAboutInThePlan) {
