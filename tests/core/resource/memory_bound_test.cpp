@@ -152,6 +152,12 @@ TEST(MemoryBound, JsonWhoseParsedDocumentWouldNotFitIsRefusedBeforeParsing) {
 // the project writes (numbers in arrays, as trees; objects with string fields, as manifests)
 // and the worst shapes for it (empty arrays, empty objects).
 TEST(MemoryBound, JsonParseEstimateIsAboveWhatParsingTakes) {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan's allocator puts redzones around every block and keeps freed ones in quarantine, so a
+  // parse takes more memory than with the allocator the estimate is for (measured: 25.1 MB parsed
+  // against 23.0 MB estimated). The memory bound itself is checked under ASan by the refusals above.
+  GTEST_SKIP() << "the estimate is for the normal allocator; ASan's makes every allocation larger";
+#endif
   test::TempDir dir;
   std::mt19937 rng(2);
   const std::vector<std::pair<std::string, std::function<std::string(int)>>> shapes = {
