@@ -1597,9 +1597,11 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, 20000);
   auto* label = window_->findChild<QLabel*>("frameLabel");
   QVERIFY(label);
-  // Frames the cache cannot have read ahead (it reads four ahead and one behind the last one
-  // asked for), then steps one at a time.
-  const std::vector<int> order = {7, 2, 5, 6, 7, 0, 1};
+  // Frames the cache cannot have read ahead, however fast it reads, then steps one at a time. It
+  // reads four ahead and one behind the last frame asked for: 1-4 after the open at 0, 6 after 7,
+  // so 7 and 5 are in no window it was given; the others may be there or not (under TSan the GUI
+  // thread is slowed more than the decoding, and 2 was read ahead from the open before 7 was asked for).
+  const std::vector<int> order = {7, 5, 2, 6, 7, 0, 1};
   int waited = 0;
   for (const int i : order) {
     const int before = window_->currentFrame();
@@ -1632,7 +1634,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
     QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(truth.depth == truth.depth));
     qInfo("frame %d: request returned after %.1f ms, %s", i, requestMs, shownAtOnce ? "read ahead" : "shown when decoded");
   }
-  QVERIFY(waited >= 3);  // 7, 2 and 5 were not read ahead
+  QVERIFY(waited >= 2);  // 7 and 5 cannot have been read ahead
   QVERIFY(window_->saveScreenshot(screenshotPath("scrub_4k_colour.png")));
 }
 
