@@ -46,12 +46,13 @@ TSAN_TARGETS=(tof_core_tests tofcli tof_test_recordings tof_widget_classifier_co
 # well: gtest_discover_tests runs each test executable when it is linked.
 preset_env() {
   /usr/bin/python3 - "$1" "$PWD" <<'PY'
-import json, shlex, sys
+import json, os, re, shlex, sys
 name, root = sys.argv[1], sys.argv[2]
 for p in json.load(open("CMakePresets.json"))["testPresets"]:
     if p["name"] == name:
         for k, v in p.get("environment", {}).items():
-            print(f"export {k}={shlex.quote(v.replace('${sourceDir}', root))}")
+            v = re.sub(r"\$penv\{(\w+)\}", lambda m: os.environ.get(m.group(1), ""), v.replace("${sourceDir}", root))
+            print(f"export {k}={shlex.quote(v)}")
 PY
 }
 
