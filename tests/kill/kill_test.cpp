@@ -115,14 +115,20 @@ WriterRun runAndKill(const std::vector<std::string>& args, int delayMs, char tag
     for (auto at = buffer.find(said); at != std::string::npos && n < stopAfter; at = buffer.find(said, at + 1)) ++n;
     return n >= stopAfter;
   };
+  bool exited = false;  // a writer that stopped by itself (it failed): not waited for until killAt
   while (run.ready && std::chrono::steady_clock::now() < killAt && !enoughSaid()) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(killAt - std::chrono::steady_clock::now()).count();
-    readSome(static_cast<int>(std::max<long long>(0, left)));  // keeps the pipe from filling
+    if (!readSome(static_cast<int>(std::max<long long>(0, left))) && ::waitpid(pid, nullptr, WNOHANG) == pid) {  // keeps the pipe from filling
+      exited = true;
+      break;
+    }
   }
   run.killMs = nowMs();
   run.writingMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - readyAt).count();
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  if (!exited) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
   while (readSome(1000)) {
   }
   ::close(out[0]);
@@ -163,7 +169,7 @@ double measurePace(const std::vector<std::string>& args, char tag, int writes) {
     const WriterRun run = runAndKill(args, 600000, tag, writes);
     if (!run.ready) throw std::runtime_error("the writer did not start: " + run.stderrTail);
     const auto n = static_cast<double>(numbersSaid(run, tag).size());
-    if (n < 1) throw std::runtime_error("the writer wrote nothing in 10 minutes: " + run.stderrTail);
+    if (n < 1) throw std::runtime_error("the writer wrote nothing (it stopped, or 10 minutes passed): " + run.stderrTail);
     paces.push_back(run.writingMs / n);
   }
   std::sort(paces.begin(), paces.end());
