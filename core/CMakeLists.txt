@@ -7,6 +7,7 @@ add_library(tof_core STATIC
   memory/huge_pages.cpp
   memory/memory_bound.cpp
   serial/atomic_file.cpp
+  serial/staging_folder.cpp
   serial/folder_copy.cpp
   serial/json_file.cpp
   serial/digest.cpp

@@ -21,6 +21,7 @@ add_executable(tof_core_tests
   core/io/npy_test.cpp
   core/serial/atomic_file_test.cpp
   core/serial/digest_test.cpp
+  core/serial/staging_folder_test.cpp
   core/serial/natural_order_test.cpp
   core/io/indexed_png_test.cpp
   core/io/image_codecs_test.cpp

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <functional>
 #include <opencv2/core.hpp>
-#include <random>
 #include <sstream>
 
 #include "core/error/errors.h"
@@ -20,6 +19,7 @@
 #include "core/serial/atomic_file.h"
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
+#include "core/serial/staging_folder.h"
 #include "core/io/image_io.h"
 #include "core/labels/class_table_json.h"
 
@@ -53,13 +53,6 @@ cv::Mat millimetresToDepth(const cv::Mat& mm) {
 
 std::string depthEncodingName(DepthEncoding e) {
   return e == DepthEncoding::Float32Tiff ? "float32_tiff" : "uint16_png_mm";
-}
-
-std::string randomSuffix() {
-  std::mt19937_64 rng{std::random_device{}()};
-  std::ostringstream s;
-  s << std::hex << rng();
-  return s.str();
 }
 
 // "frame 17's depth": what readImageChecked's messages call a frame's image.
@@ -306,7 +299,9 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create folder: " + ec.message());
-  staging_ = (target.parent_path() / ("." + target.filename().string() + ".partial-" + randomSuffix())).string();
+  serial::removeAbandonedStaging(target);  // what killed imports or generations to this folder left
+  stagingFolder_ = std::make_unique<serial::StagingFolder>(target);
+  staging_ = stagingFolder_->path().string();
   std::vector<std::string> subs = {"depth"};
   if (info_.hasAmplitude) subs.push_back("amplitude");
   if (info_.hasConfidence) subs.push_back("confidence");
@@ -314,20 +309,11 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   for (size_t c = 0; c < info_.rig.colour.size(); ++c) subs.push_back(colourFolder(c));
   for (const auto& s : subs) {
     fs::create_directories(fs::path(staging_) / s, ec);
-    if (ec) {
-      std::error_code ignored;
-      fs::remove_all(staging_, ignored);
-      throw WriteError(staging_, "cannot create folder: " + ec.message());
-    }
+    if (ec) throw WriteError(staging_, "cannot create folder: " + ec.message());  // the staging folder goes with it
   }
 }
 
-RecordingWriter::~RecordingWriter() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(staging_, ec);
-  }
-}
+RecordingWriter::~RecordingWriter() = default;  // the staging folder goes unless committed
 
 void RecordingWriter::addFrame(const Frame& f) {
   if (committed_) throw InvalidArgumentError("recording " + folder_ + " is already committed");
@@ -403,7 +389,8 @@ void RecordingWriter::commit() {
     // the staging folder's place.
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) == 0) {
       committed_ = true;
-      fs::remove_all(staging_, ec);
+      stagingFolder_->keep();
+      fs::remove_all(staging_, ec);  // the old recording (a kill here leaves it to the next writer to remove)
       return;
     }
     old = staging_ + ".old";
@@ -416,6 +403,7 @@ void RecordingWriter::commit() {
     throw WriteError(folder_, "cannot move the new recording into place: " + ec.message());
   }
   committed_ = true;
+  stagingFolder_->keep();
   if (!old.empty()) fs::remove_all(old, ec);
 }
 

@@ -11,6 +11,10 @@
 #include "core/io/frame.h"
 #include "core/labels/class_table.h"
 
+namespace tof::serial {
+class StagingFolder;
+}
+
 namespace tof::io {
 
 enum class DepthEncoding {
@@ -74,7 +78,9 @@ class RecordingReader {
 };
 
 /// Writes a recording into a hidden sibling folder and moves it into place on commit(), so a
-/// crash or cancel never leaves a half-written recording where a reader would look.
+/// crash or cancel never leaves a half-written recording where a reader would look. The staging
+/// folders that killed writers left beside the same folder are removed when the next one starts
+/// (serial/staging_folder.h).
 class RecordingWriter {
  public:
   /// Throws WriteError if `folder` exists and `overwrite` is false, or if it cannot be created.
@@ -94,6 +100,7 @@ class RecordingWriter {
 
  private:
   std::string folder_, staging_;
+  std::unique_ptr<serial::StagingFolder> stagingFolder_;
   RecordingInfo info_;
   bool overwrite_ = false, committed_ = false;
   std::vector<FrameIndexEntry> index_;

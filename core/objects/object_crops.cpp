@@ -1,9 +1,7 @@
 #include "core/objects/object_crops.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 #include <system_error>
 #include <vector>
 
@@ -11,6 +9,7 @@
 #include "core/io/image_io.h"
 #include "core/objects/object_classifier.h"
 #include "core/serial/atomic_file.h"
+#include "core/serial/staging_folder.h"
 
 namespace tof::objects {
 
@@ -30,30 +29,6 @@ std::string classFolderName(const std::string& className) {
 namespace {
 
 void writePng(const std::string& path, const cv::Mat& image) { io::writeImageAtomic(path, image); }
-
-/// A sibling of `folder` that does not exist yet (where the dataset is built).
-fs::path stagingFolder(const fs::path& folder) {
-  std::mt19937_64 rng(static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    char tag[32];
-    std::snprintf(tag, sizeof tag, ".partial-%08llx", static_cast<unsigned long long>(rng() & 0xffffffffULL));
-    fs::path p = folder;
-    p += tag;
-    if (!fs::exists(p)) return p;
-  }
-  throw WriteError(folder.string(), "no free name for the folder the crops are written into first");
-}
-
-/// Removes the staging folder when the export does not reach its end.
-struct StagingGuard {
-  fs::path path;
-  bool keep = false;
-  ~StagingGuard() {
-    if (keep || path.empty()) return;
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 }  // namespace
 
@@ -77,12 +52,10 @@ CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const st
     fs::create_directories(parent, ec);
     if (ec) throw WriteError(parent.string(), "could not create the folder: " + ec.message());
   }
-  StagingGuard staging{stagingFolder(folder)};
-  {
-    std::error_code ec;
-    fs::create_directory(staging.path, ec);
-    if (ec) throw WriteError(staging.path.string(), "could not create the folder: " + ec.message());
-  }
+  // Built in a staging folder of its own (removed unless the export reaches its end), after those
+  // that killed exports to the same folder left.
+  serial::removeAbandonedStaging(folder);
+  serial::StagingFolder staging(folder);
 
   CropsExportSummary summary;
   std::string index = "class,crop,mask,frame,id,confidence,colour_x,colour_y,colour_w,colour_h,depth_x,depth_y,depth_w,depth_h,pixels\n";
@@ -115,7 +88,7 @@ CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const st
       const std::string dir = classFolderName(cls);
       char stem[64];
       std::snprintf(stem, sizeof stem, "%05d_%d", i, o.id);
-      const fs::path classDir = staging.path / dir;
+      const fs::path classDir = staging.path() / dir;
       std::error_code ec;
       fs::create_directory(classDir, ec);
       if (ec) throw WriteError(classDir.string(), "could not create the folder: " + ec.message());
@@ -140,13 +113,13 @@ CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const st
     job.report(i + 1, n, "frame " + std::to_string(i + 1) + " of " + std::to_string(n) + ": " + std::to_string(summary.objects) + " object(s)");
   }
   job.checkCancelled();
-  serial::writeFileAtomic((staging.path / "crops.csv").string(), index);
+  serial::writeFileAtomic((staging.path() / "crops.csv").string(), index);
   {
     std::error_code ec;
     if (fs::exists(folder, ec)) fs::remove(folder, ec);  // empty, checked above
-    fs::rename(staging.path, folder, ec);
+    fs::rename(staging.path(), folder, ec);
     if (ec) throw WriteError(folderText, "could not move the crops into place: " + ec.message());
-    staging.keep = true;
+    staging.keep();
   }
   if (emptyFrames) summary.note += std::to_string(emptyFrames) + " frame(s) without objects";
   if (summary.withoutColour)

@@ -9,6 +9,7 @@
 #include "core/labels/class_table_json.h"
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
+#include "core/serial/staging_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -71,6 +72,9 @@ Project loadProject(const std::string& folder) try {
     }
   }
   if (j.contains("classes")) p.classes = labels::detail::classTableFromJson(j["classes"], manifest);
+  // What imports into the project that were killed left there (best effort: nothing is removed
+  // from a read-only project, and no running import's folder is touched).
+  serial::removeAbandonedStagingIn(fs::path(folder) / "recordings");
   return p;
 } catch (const nlohmann::json::exception& e) {
   serial::throwJsonContentError(projectManifestPath(folder), e);

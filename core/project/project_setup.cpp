@@ -4,12 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <random>
+#include <system_error>
 
 #include "core/error/errors.h"
 #include "core/io/recording.h"
 #include "core/labels/seed_classes.h"
 #include "core/serial/folder_copy.h"
+#include "core/serial/staging_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -232,15 +233,10 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create the folder: " + ec.message());
-  // A staging folder of our own: create_directory says whether it made it (never reuse one).
-  std::mt19937_64 rng(std::random_device{}());
-  fs::path staging;
-  for (int attempt = 0; staging.empty(); ++attempt) {
-    const fs::path candidate =
-        target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(rng() % 1000000));
-    if (fs::create_directory(candidate, ec)) staging = candidate;
-    if (ec || attempt > 100) throw WriteError(candidate.string(), "cannot create a staging folder: " + (ec ? ec.message() : "all taken"));
-  }
+  // A staging folder of our own (and away with those a killed save to the same folder left).
+  serial::removeAbandonedStaging(target);
+  serial::StagingFolder stagingFolder(target);
+  const fs::path& staging = stagingFolder.path();
   Project copy = project;
   copy.folder = staging.string();
   copy.name = name.empty() ? project.name : name;
@@ -265,19 +261,16 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
     saveProject(copy);
     if (fs::exists(target)) fs::remove(target);  // empty: whyNoNewProject checked
     fs::rename(staging, target);
+    stagingFolder.keep();
   } catch (const WriteError& e) {
-    // A full disk: the message names the copy and the file in it, not the staging folder.
-    fs::remove_all(staging, ec);
+    // A full disk: the message names the copy and the file in it, not the staging folder (which
+    // goes with stagingFolder).
     std::string what = e.what();
     if (what.rfind(staging.string() + "/", 0) == 0) what.erase(0, staging.string().size() + 1);
     throw WriteError(folder, "cannot save the project there (" + what + "); nothing was written there");
   } catch (const fs::filesystem_error& e) {
-    fs::remove_all(staging, ec);
     throw WriteError(folder, "cannot save the project there: " + e.code().message() +
                                  (e.path1().empty() ? std::string() : " (" + e.path1().string() + ")"));
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
   }
   copy.folder = folder;
   return copy;

@@ -390,13 +390,16 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
       FAIL() << "round " << round << ": the recording does not read whole: " << e.what();
     }
   }
+  // Each import removes the staging folders that the killed ones before it left (their writers'
+  // locks went with them): at most the last killed one's is there.
   int partial = 0;
   for (const auto& f : fs::directory_iterator(fs::path(dest).parent_path()))
-    partial += f.path().filename().string().find(".partial-") != std::string::npos;
+    partial += f.is_directory() && f.path().filename().string().find(".partial-") != std::string::npos;
   std::printf("ImportKill: 40 kills, %lld imports finished, %d kills after the new recording was in place but before the writer said so, "
               "%d staging folders of killed imports left beside it; the writer's pace %.1f ms an import, the kill moments gave it time for %.0f\n",
               last, newer, partial, pace, asked);
   EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms an import";
+  EXPECT_LE(partial, 1) << "staging folders of killed imports pile up beside the recording";
 }
 
 }  // namespace
