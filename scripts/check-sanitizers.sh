@@ -7,7 +7,9 @@
 # tsan: the tests that run work on other threads (training and its cancellation, the live trainer,
 #   the frame cache's prefetch, registration, imports and exports in the background, the widgets'
 #   task runner), built alone: TSan slows a run 5 to 15 times.
-# CTEST_REGEX narrows either run (ctest -R). Environment: SAN_JOBS (build jobs, default 2),
+# CTEST_REGEX narrows either run (ctest -R). Environment: SAN_TARGETS (build only these targets,
+# e.g. the GUI tests' and their programs when the core tests have run: docs/reliability.md),
+# SAN_LABELS (ctest -L, e.g. 'gui|cli|widgets|runtime'), SAN_JOBS (build jobs, default 2),
 # SAN_NO_BUILD=1 (run what is built), SAN_NICE (default 10: at 19 the builds got 1 to 2 % of a CPU
 # beside other builds), SAN_TIMEOUT_FACTOR (default 6 for asan, 10 for tsan: every test's CTest
 # TIMEOUT is multiplied by it, scripts/sanitizers/scale-test-timeouts.py), SAN_SYNTH_RENDERER=OFF
@@ -28,8 +30,9 @@ nice=${SAN_NICE:-10}
 CORE_TARGETS=(tof_core_tests tof_kill_tests tof_kill_writer tof_resource_tests)
 
 # Not run under the sanitizers: the .deb and install checks (packaging, no code of ours runs
-# differently) and the Python runtime (python3 would need libasan preloaded to load our library).
-EXCLUDE='^(package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
+# differently), runtime_links (what the shipped library links: a sanitizer build links the
+# sanitizers' runtimes by design) and the Python runtime (python3 would need libasan preloaded to load our library).
+EXCLUDE='^(runtime_links|package_deb|package_deb_install|package_deb_upgrade|install_metainfo_valid|install_desktop_file_valid|install_bash_completion|runtime_python|runtime_install_example|no_binary_links_qt5|include_layers|german_translation_complete)$'
 
 # The tests whose work runs on other threads (tests/core, tests/widgets, tests/app: training and its
 # cancellation, live retraining while painting, background colour registration, exports, the label
@@ -65,7 +68,10 @@ run() {
   local t0 t1 t2 rc=0
   t0=$(date +%s)
   if [ "${SAN_NO_BUILD:-0}" != 1 ]; then
-    if [ "$preset" = tsan ]; then
+    if [ -n "${SAN_TARGETS:-}" ]; then
+      read -r -a targets <<< "$SAN_TARGETS"
+      nice -n "$nice" cmake --build --preset "$preset" -j"$jobs" --target "${targets[@]}"
+    elif [ "$preset" = tsan ]; then
       nice -n "$nice" cmake --build --preset "$preset" -j"$jobs" --target "${TSAN_TARGETS[@]}"
     else
       nice -n "$nice" cmake --build --preset "$preset" -j"$jobs" --target "${CORE_TARGETS[@]}"
@@ -76,7 +82,8 @@ run() {
   local factor=${SAN_TIMEOUT_FACTOR:-$([ "$preset" = tsan ] && echo 10 || echo 6)}
   /usr/bin/python3 scripts/sanitizers/scale-test-timeouts.py "$dir" "$factor"
   local args=(--preset "$preset" -E "$EXCLUDE")
-  if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ]; then args+=(-R "$TSAN_TESTS"); fi
+  if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ] && [ -z "${SAN_LABELS:-}" ]; then args+=(-R "$TSAN_TESTS"); fi
+  [ -z "${SAN_LABELS:-}" ] || args+=(-L "$SAN_LABELS")
   # TSan runs each test on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
   # pieces to worker threads is invisible to it and every parallel_for is reported; with one CPU
   # in the affinity mask TBB makes no workers, and the threads of ours (frame cache prefetch,

@@ -278,7 +278,12 @@ tof_add_script_checks(tofcli_model_info app/tofcli_model_info_test.sh tofcli LAB
 # --mpi under mpirun (issue 25): skipped (77) without mpirun or a tofcli built without MPI.
 foreach(part train apply real)
   add_test(NAME tofcli_mpi_${part} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tofcli_mpi_test.sh $<TARGET_FILE:tofcli> ${part})
-  set_tests_properties(tofcli_mpi_${part} PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 180)
+  # Under ASan (the asan preset) leaks are not checked here: Open MPI's MPI_Init and MPI_Finalize
+  # leave hundreds of blocks allocated by its components, which MPI_Finalize unloads, so their
+  # stacks name no module a suppression could match (docs/reliability.md). The rest of ASan and
+  # UBSan still applies; the same training and prediction code is leak-checked in the core tests.
+  set_tests_properties(tofcli_mpi_${part} PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 180
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endforeach()
 
 add_test(NAME tofworkbench_command_line

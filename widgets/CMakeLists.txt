@@ -2,6 +2,8 @@
 set(CMAKE_AUTOMOC ON)
 add_library(tof_widgets STATIC
   common/image_convert.cpp
+  common/chart_reset.h
+  common/chart_reset.cpp
   common/core_error_text.h
   common/core_error_text.cpp
   common/task_runner.h
@@ -60,3 +62,25 @@ target_link_libraries(tof_widgets
   PUBLIC tof_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE tof_warnings Qt6::OpenGL Qt6::Charts TBB::tbb ${TOF_VTK_TARGETS})
 vtk_module_autoinit(TARGETS tof_widgets MODULES ${TOF_VTK_TARGETS})
+
+# ASan builds (the asan preset): every program with the GL views loads Mesa's driver, which keeps
+# two 56-byte blocks from its own start-up and is unloaded when the display closes; LeakSanitizer
+# then reports them with no module to suppress them by (in 82 GUI entries, docs/reliability.md).
+# Linked in (DT_NEEDED), the driver stays loaded to the end and its blocks stay reachable. The
+# driver's file name is not its SONAME (swrast_dri.so, libgallium_dri.so), and the loader looks for
+# the SONAME: a link of that name in the build tree is what is linked (its folder in the RUNPATH).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  find_file(TOF_LSAN_MESA_DRIVER swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri NO_DEFAULT_PATH)
+  if(TOF_LSAN_MESA_DRIVER)
+    execute_process(COMMAND objdump -p "${TOF_LSAN_MESA_DRIVER}" OUTPUT_VARIABLE dynamic ERROR_QUIET)
+    string(REGEX MATCH "SONAME +([^\n ]+)" soname "${dynamic}")
+    set(soname "${CMAKE_MATCH_1}")
+    if(NOT soname)
+      get_filename_component(soname "${TOF_LSAN_MESA_DRIVER}" NAME)
+    endif()
+    set(pinned "${CMAKE_BINARY_DIR}/lsan-pinned/${soname}")
+    file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/lsan-pinned")
+    file(CREATE_LINK "${TOF_LSAN_MESA_DRIVER}" "${pinned}" SYMBOLIC)
+    target_link_libraries(tof_widgets INTERFACE "-Wl,--push-state,--no-as-needed" "${pinned}" "-Wl,--pop-state")
+  endif()
+endif()

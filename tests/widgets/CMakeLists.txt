@@ -33,6 +33,9 @@ tof_widget_test(evaluation_panel EvaluationPanel)
 tof_widget_test(point_cloud_view PointCloudView)
 tof_widget_test(latest_job LatestJob)
 
+tof_widget_test(chart_reset ChartReset)
+target_link_libraries(tof_widget_chart_reset_test PRIVATE Qt6::Charts)
+
 tof_widget_test(model_info_view ModelInfoView)
 target_link_libraries(tof_widget_model_info_view_test PRIVATE Qt6::Charts)
 target_compile_definitions(tof_widget_model_info_view_test PRIVATE TOF_SCREENSHOT_DIR="${TOF_SCREENSHOT_DIR}")

@@ -35,6 +35,7 @@
 #include "core/imaging/colour_map.h"
 #include "core/io/image_io.h"
 #include "core/io/recording.h"
+#include "widgets/common/chart_reset.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/common/image_convert.h"
 #include "widgets/common/scrolling.h"
@@ -404,8 +405,7 @@ void CalibrationPanel::refresh() {
 
   // Per-view errors: used views blue, flagged outliers red, views the user rejected grey.
   QChart* chart = chart_->chart();
-  chart->removeAllSeries();
-  for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+  clearChart(chart);
   series_ = new QStackedBarSeries(chart);
   auto* used = new QBarSet(tr("used"));
   auto* outlier = new QBarSet(tr("outlier"));

@@ -15,6 +15,7 @@
 
 #include "core/forest/model_info.h"
 #include "core/forest/pixel_forest.h"
+#include "widgets/common/chart_reset.h"
 
 namespace tof::widgets {
 
@@ -33,11 +34,7 @@ QChartView* makeChartView(QWidget* parent) {
 void fill(QChartView* view, const QString& title, QAbstractBarSeries* series, const QStringList& categories,
           const QString& categoryTitle, const QString& valueTitle, bool horizontal, double largest) {
   QChart* chart = view->chart();
-  chart->removeAllSeries();
-  for (QAbstractAxis* a : chart->axes()) {
-    chart->removeAxis(a);
-    delete a;
-  }
+  clearChart(chart);
   chart->setTitle(title);
   chart->addSeries(series);
   auto* cats = new QBarCategoryAxis(chart);

@@ -27,6 +27,7 @@
 
 #include "core/evaluation/metrics.h"
 #include "core/forest/sweep.h"
+#include "widgets/common/chart_reset.h"
 #include "widgets/common/scrolling.h"
 #include "widgets/forest/sweep_heat_map.h"
 
@@ -78,14 +79,6 @@ QChartView* makeChart(QWidget* parent, const char* name) {
   view->chart()->legend()->setAlignment(Qt::AlignRight);  // a bottom dock is short: beside, not under
   view->chart()->setMargins(QMargins(4, 4, 4, 4));
   return view;
-}
-
-void clearChart(QChart* chart) {
-  chart->removeAllSeries();
-  for (QAbstractAxis* a : chart->axes()) {
-    chart->removeAxis(a);
-    delete a;
-  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "core/objects/object_model_file.h"
 #include "core/objects/object_crossval.h"
 
+#include "widgets/common/chart_reset.h"
 #include "widgets/objects/classifier_comparison.h"
 
 #include <QBarCategoryAxis>
@@ -382,8 +383,7 @@ void ClassifierComparison::clearCell(const QString& why) {
   confusion_->setRowCount(0);
   confusion_->setColumnCount(0);
   QChart* chart = chart_->chart();
-  chart->removeAllSeries();
-  for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+  clearChart(chart);
 }
 
 void ClassifierComparison::showCell(int set, int classifier) {
@@ -448,8 +448,7 @@ void ClassifierComparison::showCell(int set, int classifier) {
 void ClassifierComparison::showBars(const QString& title, const std::vector<QString>& kinds, const std::vector<int>& kept,
                                     const std::vector<int>& dropped, const std::vector<double>& meanReliability, int total) {
   QChart* chart = chart_->chart();
-  chart->removeAllSeries();
-  for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+  clearChart(chart);
   chart->setTitle(title);
   if (kinds.empty()) return;
   auto* series = new QStackedBarSeries(chart);
