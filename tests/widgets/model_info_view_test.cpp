@@ -1,7 +1,8 @@
 // ModelInfoView (widgets/forest/model_info_view): on a forest trained here on synthetic
 // object-mix frames, every chart's bars equal core's forest::modelInfo tables (channels and
 // functions as shares of split nodes and gain, split nodes per depth by feature group, leaves per
-// depth, leaves by training pixels); setModel's time is printed; clear() empties the charts. Screenshot model_info.png under TOF_SCREENSHOT_DIR.
+// depth, leaves by training pixels); setModel's time is printed; clear() empties the charts.
+// Screenshot model_info.png under TOF_SCREENSHOT_DIR.
 #include <QAbstractBarSeries>
 #include <QBarCategoryAxis>
 #include <QBarSet>

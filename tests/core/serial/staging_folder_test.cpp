@@ -73,6 +73,12 @@ TEST(StagingFolder, ARunningWritersFolderIsLeftAndAKilledOnesIsRemoved) {
     for (;;) ::pause();
   }
   ::close(ready[1]);
+  struct KillOnExit {  // a failed assertion below must not leave the writer paused forever
+    pid_t pid;
+    ~KillOnExit() {
+      if (pid > 0 && ::kill(pid, SIGKILL) == 0) ::waitpid(pid, nullptr, 0);
+    }
+  } guard{child};
   char said = 0;
   ASSERT_EQ(::read(ready[0], &said, 1), 1) << "the writer did not start";
   ::close(ready[0]);
@@ -80,8 +86,8 @@ TEST(StagingFolder, ARunningWritersFolderIsLeftAndAKilledOnesIsRemoved) {
   EXPECT_EQ(serial::removeAbandonedStagingIn(dir.path()), 0);
   EXPECT_EQ(names(dir.path()).size(), 2u) << "a running writer's folder and lock stay";
   ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  ::waitpid(child, nullptr, 0);
+  guard.pid = 0;
   EXPECT_EQ(names(dir.path()).size(), 2u) << "a killed writer leaves its folder";
   EXPECT_EQ(serial::removeAbandonedStaging(target), 1);
   EXPECT_TRUE(names(dir.path()).empty());
