@@ -10,6 +10,9 @@
 # the targets that write their own seeds run through it instead of the libFuzzer programs; the
 # CTest fixture fuzz_replay_corpus sets both).
 set -euo pipefail
+# Which command stopped it (its own output goes to /dev/null): the CTest fixture failed once in
+# a session with nothing to say why (docs/reliability.md).
+trap 'echo "fuzz-corpus: line $LINENO failed (exit $?): $BASH_COMMAND" >&2' ERR
 cd "$(dirname "$0")/.."
 root=$PWD
 build=build/fuzz
