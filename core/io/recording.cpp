@@ -299,7 +299,7 @@ RecordingWriter::RecordingWriter(const std::string& folder, RecordingInfo info, 
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create folder: " + ec.message());
-  serial::removeAbandonedStaging(target);  // what killed imports or generations to this folder left
+  // (the staging folder removes what killed imports or generations to this folder left)
   stagingFolder_ = std::make_unique<serial::StagingFolder>(target);
   staging_ = stagingFolder_->path().string();
   std::vector<std::string> subs = {"depth"};

@@ -52,9 +52,8 @@ CropsExportSummary exportObjectCrops(const io::RecordingReader& reader, const st
     fs::create_directories(parent, ec);
     if (ec) throw WriteError(parent.string(), "could not create the folder: " + ec.message());
   }
-  // Built in a staging folder of its own (removed unless the export reaches its end), after those
-  // that killed exports to the same folder left.
-  serial::removeAbandonedStaging(folder);
+  // Built in a staging folder of its own (removed unless the export reaches its end; it removes
+  // those that killed exports to the same folder left).
   serial::StagingFolder staging(folder);
 
   CropsExportSummary summary;

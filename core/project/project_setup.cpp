@@ -233,8 +233,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw WriteError(target.parent_path().string(), "cannot create the folder: " + ec.message());
-  // A staging folder of our own (and away with those a killed save to the same folder left).
-  serial::removeAbandonedStaging(target);
+  // A staging folder of our own (it removes those that a killed save to the same folder left).
   serial::StagingFolder stagingFolder(target);
   const fs::path& staging = stagingFolder.path();
   Project copy = project;

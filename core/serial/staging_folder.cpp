@@ -91,6 +91,7 @@ StagingFolder::StagingFolder(const fs::path& target) {
   const fs::path absolute = fs::absolute(target).lexically_normal();
   const fs::path parent = absolute.parent_path();
   const std::string name = absolute.filename().string();
+  clean(parent, &name);  // what writers to the same target that were killed left
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::string base = "." + name + kPartial + randomTag();
     const fs::path lock = parent / (base + kLock);

@@ -13,8 +13,9 @@ namespace tof::serial {
 
 class StagingFolder {
  public:
-  /// Creates a new `.NAME.partial-TAG` beside `target` (its parent must exist) and takes its lock;
-  /// throws WriteError naming the parent folder when it cannot.
+  /// Removes what killed writers to `target` left (removeAbandonedStaging), then creates a new
+  /// `.NAME.partial-TAG` beside `target` (its parent must exist) and takes its lock; throws
+  /// WriteError naming the parent folder when it cannot.
   explicit StagingFolder(const std::filesystem::path& target);
   /// Removes the folder (unless kept) and then the lock file.
   ~StagingFolder();

@@ -65,12 +65,16 @@ TEST(StagingFolder, ARunningWritersFolderIsLeftAndAKilledOnesIsRemoved) {
   ASSERT_EQ(::pipe(ready), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    serial::StagingFolder staging(target);
-    touch(staging.path() / "frame.png");
-    const char said = 'r';
-    (void)!::write(ready[1], &said, 1);
-    for (;;) ::pause();
+  if (child == 0) {  // never returns into the test runner: a failure ends the child
+    try {
+      serial::StagingFolder staging(target);
+      touch(staging.path() / "frame.png");
+      const char said = 'r';
+      (void)!::write(ready[1], &said, 1);
+      for (;;) ::pause();
+    } catch (...) {
+      ::_exit(1);
+    }
   }
   ::close(ready[1]);
   struct KillOnExit {  // a failed assertion below must not leave the writer paused forever
