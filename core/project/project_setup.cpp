@@ -121,6 +121,11 @@ Project createProject(const std::string& folder, const std::string& name, const 
   p.name = name.empty() ? canonicalFolder(folder).filename().string() : name;
   p.classes = classes;
   saveProject(p);
+  // Where imports into the project go (the workbench's Import and `tofcli import -o
+  // PROJECT/recordings/NAME`, which wants its folder to exist). The project is whole without
+  // it (the workbench's import makes it too), so a folder that cannot be made is not an error.
+  std::error_code ec;
+  fs::create_directory(fs::path(folder) / "recordings", ec);
   return p;
 }
 

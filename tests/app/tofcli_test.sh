@@ -53,6 +53,7 @@ mkdir -p "$T/seq"
 cp -r "$T/a/depth" "$T/a/colour0" "$T/seq/"
 check "import --dry-run writes nothing" '"$CLI" import "$T/seq" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 --dry-run > "$T/plan.txt" && grep -q "frames:      3" "$T/plan.txt" && [ ! -e "$T/imported" ]'
 check "import writes a recording info can read" '"$CLI" import "$T/seq" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 -o "$T/imported" -q > /dev/null && "$CLI" info "$T/imported" | grep -q "frames     3"'
+check "import into a new project's recordings folder, then add it" '"$CLI" project new "$T/iproj" > /dev/null && "$CLI" import "$T/seq" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 -o "$T/iproj/recordings/seq" -q > /dev/null && "$CLI" project add "$T/iproj" "$T/iproj/recordings/seq" > /dev/null && "$CLI" project list "$T/iproj" | grep -E -q "^  seq +3 frames"'
 mkdir -p "$T/empty"; echo hi > "$T/empty/readme.txt"
 "$CLI" import "$T/empty" -o "$T/nothing" 2> "$T/err.txt"; rc=$?
 check "import of an unrecognisable folder: exit 1, names it" '[ $rc -eq 1 ] && grep -q "no recognisable recording" "$T/err.txt" && grep -q "$T/empty" "$T/err.txt" && [ ! -e "$T/nothing" ]'

@@ -578,7 +578,16 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QCOMPARE(panel->viewImage()->image().size(), QSize(176, 144));
   // The 3D rig view draws the frusta and boards.
   QTRY_VERIFY(drawnFraction(panel->rigView()->grabFramebuffer()) > 0.005);
+  // The screenshot shows the error chart laid out: its RMS scale left of the bars and the legend
+  // under them (both are placed on a layout pass after the chart is filled; a screenshot taken
+  // before it showed bars over the whole chart, with neither).
+  const QRectF plotBefore = panel->errorChart()->chart()->plotArea();
   QVERIFY(window_->saveScreenshot(screenshotPath("calibration_workspace.png")));
+  const QRectF plot = panel->errorChart()->chart()->plotArea(), whole = panel->errorChart()->chart()->rect();
+  qInfo("error chart: plot area %.0f..%.0f x %.0f..%.0f of %.0fx%.0f (before the screenshot: x from %.0f)", plot.left(),
+        plot.right(), plot.top(), plot.bottom(), whole.width(), whole.height(), plotBefore.left());
+  QVERIFY2(plot.left() - whole.left() > 30, "no room left of the bars for the RMS axis");
+  QVERIFY2(whole.bottom() - plot.bottom() > 30, "no room under the bars for the view numbers and the legend");
   // Every parameter in view, each value whole (no scrolling, no elided numbers).
   QTableWidget* table = panel->parameterTable();
   QCOMPARE(table->rowCount(), 9);

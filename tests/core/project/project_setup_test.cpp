@@ -49,6 +49,7 @@ TEST(ProjectSetup, NewProjectHoldsTheChosenClassesAndNothingElse) {
   EXPECT_EQ(back.classes, p.classes);
   EXPECT_TRUE(back.recordings.empty());
   EXPECT_EQ(test::listFiles(dir.str("mine")), std::vector<std::string>{"project.json"});
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path() / "mine" / "recordings"));  // where imports go
 
   EXPECT_TRUE(project::createProject(dir.str("empty"), "Empty one", project::classPreset("empty")).classes.empty());
   EXPECT_EQ(project::loadProject(dir.str("empty")).name, "Empty one");
