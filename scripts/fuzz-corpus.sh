@@ -45,8 +45,10 @@ text() {
   seed "$1" "$f" "${4:-}"
 }
 
-# The targets' own valid inputs (a recording's frame files, its manifest, a label PNG).
-for t in frame_streams recording_manifest label_png; do
+# The targets' own valid inputs (a recording's frame files, its manifest, a label PNG), and small
+# files of the slow readers' formats (k4arecorder .mkv, PCD, the importers' images: a few hundred
+# bytes each, where the real files take milliseconds an execution).
+for t in frame_streams recording_manifest label_png azure_mkv pcd imported_frame; do
   mkdir -p "$src/empty"
   if [ -n "${FUZZ_REPLAY:-}" ]; then run=("$FUZZ_REPLAY" "$t"); else run=("$build/fuzz/fuzz_$t"); fi
   TOF_FUZZ_SEEDS=$corpus/$t "${run[@]}" -runs=1 "$src/empty" > /dev/null 2>&1 || true
@@ -83,6 +85,36 @@ if [ -x "$tofcli" ]; then
   seed label_png "$src/f32/ground_truth/000000.png"
 else
   echo "fuzz-corpus: $tofcli not found (build the ci preset): synthetic seeds skipped" >&2
+fi
+
+# MATLAB level 5 files as scipy.io.savemat writes them (as YCB-Video's tools did), plain and
+# compressed: a YCB-Video -meta.mat and UW RGB-D Scenes boxes (a cell per frame of struct arrays,
+# one cell empty). scipy comes with python3-sklearn (scripts/install-deps.sh).
+if /usr/bin/python3 -c "import scipy.io" 2> /dev/null; then
+  mkdir -p "$src/mat"
+  /usr/bin/python3 - "$src/mat" <<'PY'
+import sys
+import numpy as np
+import scipy.io as sio
+out = sys.argv[1]
+box = np.dtype([(f, "O") for f in ("category", "instance", "top", "bottom", "left", "right")])
+def boxes(n):
+    a = np.zeros((1, n), dtype=box)
+    for i in range(n):
+        a[0, i] = ("bowl" if i % 2 else "cap", float(i + 1), 10.0 + i, 40.0 + i, 20.0, 60.0 + i)
+    return a
+cells = np.empty((1, 3), dtype=object)
+cells[0, 0], cells[0, 1], cells[0, 2] = boxes(2), np.zeros((0, 0)), boxes(1)
+meta = {"factor_depth": np.array([[10000.0]]), "depths": np.array([[0.8, 1.1]], dtype=np.float32),
+        "intrinsic_matrix": np.array([[1066.778, 0, 312.9869], [0, 1067.487, 241.3109], [0, 0, 1]]),
+        "cls_indexes": np.array([[1], [4]], dtype=np.uint8)}
+for compressed in (False, True):
+    sio.savemat(f"{out}/uw_boxes_{int(compressed)}.mat", {"bboxes": cells}, do_compression=compressed)
+    sio.savemat(f"{out}/ycb_meta_{int(compressed)}.mat", meta, do_compression=compressed)
+PY
+  for f in "$src"/mat/*.mat; do seed mat_v5 "$f"; done
+else
+  echo "fuzz-corpus: scipy not found (python3-scipy): the small .mat seeds skipped" >&2
 fi
 
 # Hand-written index files.

@@ -5,7 +5,9 @@
 # allocation above the reader's bound (docs/reliability.md).
 #   scripts/fuzz.sh [SECONDS] [TARGET ...]
 # Environment: FUZZ_JOBS (targets run at once, default 1), FUZZ_NO_BUILD=1 (use the targets built),
-# FUZZ_NO_CORPUS=1 (keep build/fuzz/corpus as it is, with what earlier runs added).
+# FUZZ_NO_CORPUS=1 (keep build/fuzz/corpus as it is, with what earlier runs added), FUZZ_RUNS=N
+# (stop a target after N executions, before SECONDS if it gets there: FUZZ_RUNS=1000000 is the
+# issue's million).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -34,13 +36,28 @@ limit_mb() {
   esac
 }
 
+# The longest input, in bytes (libFuzzer's -max_len; its own default is the largest seed, at most
+# 1 MB). The readers of images, clouds and .mkv files take their whole input through per-pixel
+# code, so a 600 KB real frame runs at a hundred executions a second and holds the rest back:
+# these fuzz inputs of up to 64 KB (their small seeds, and the real files' first 64 KB: headers,
+# attachments, the first rows). The real files are read whole by the normal suite and by the
+# fuzz_replay_* entries, with mutations.
+max_len() {
+  case "$1" in
+    imported_frame|pcd|azure_mkv) echo 65536 ;;
+    *) echo 0 ;;                                      # libFuzzer's default
+  esac
+}
+
 mkdir -p "$build/logs" "$build/artifacts"
 run_one() {
-  local t=$1 log=$build/logs/$1.log
+  local t=$1 log=$build/logs/$1.log extra=()
   mkdir -p "$build/artifacts/$t" "$build/corpus/$t"
+  [ "$(max_len "$t")" = 0 ] || extra+=(-max_len="$(max_len "$t")")
+  [ -z "${FUZZ_RUNS:-}" ] || extra+=(-runs="$FUZZ_RUNS")
   nice -n 10 "$build/fuzz/fuzz_$t" "$build/corpus/$t" -max_total_time="$seconds" -print_final_stats=1 \
     -rss_limit_mb=2048 -malloc_limit_mb="$(limit_mb "$t")" -timeout=10 -artifact_prefix="$build/artifacts/$t/" \
-    > "$log" 2>&1 || true
+    "${extra[@]}" > "$log" 2>&1 || true
 }
 running=0
 for t in "${targets[@]}"; do
@@ -56,8 +73,8 @@ report=$build/report.md
   echo
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'), ${seconds} s per target, commit $(git rev-parse --short HEAD)."
   echo
-  echo "| target | executions | exec/s | seconds | corpus | malloc limit MB | peak RSS MB | result |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---|"
+  echo "| target | executions | exec/s | seconds | corpus | max input bytes | malloc limit MB | peak RSS MB | result |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---|"
   for t in "${targets[@]}"; do
     log=$build/logs/$t.log
     fstat() { grep -o "stat::$1: *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || echo "-"; }
@@ -71,7 +88,7 @@ report=$build/report.md
       what=$(grep -m1 -o "ERROR: AddressSanitizer: [a-z-]*\|ERROR: LeakSanitizer: [a-z ]*\|runtime error: .*\|out-of-memory ([a-z]*.*)\|malloc([0-9]*)\|ERROR: libFuzzer: [a-z-]*\|Timeout after [0-9]* seconds\|terminate called.*" "$log" | head -1)
       result="FOUND: ${what:-see log} ($(ls "$build/artifacts/$t" | head -1))"
     fi
-    echo "| $t | $execs | $rate | $secs | $files | $(limit_mb "$t") | $rss | $result |"
+    echo "| $t | $execs | $rate | $secs | $files | $(m=$(max_len "$t"); [ "$m" = 0 ] && echo "1 MB" || echo "$m") | $(limit_mb "$t") | $rss | $result |"
   done
   echo
   echo "Logs: $build/logs/<target>.log; crashing inputs: $build/artifacts/<target>/."

@@ -28,6 +28,7 @@ add_executable(tof_core_tests
   core/importers/pcd_reader_test.cpp
   core/memory/huge_pages_test.cpp
   core/importers/import_test.cpp
+  core/importers/azure_mkv_test.cpp
   core/importers/import_conventions_test.cpp
   core/importers/format_registry_test.cpp
   core/exporters/cloud_export_test.cpp

@@ -16,6 +16,7 @@ extern "C" {
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error/errors.h"
@@ -211,9 +212,20 @@ MkvLayout scanAzureMkv(const std::string& path) {
   std::vector<std::int64_t> depthTimes, colourTimes;
   Packet pkt(mkv.av());
   int err = 0;
+  // A time the pairing below can subtract: a packet without one (FFmpeg's AV_NOPTS_VALUE, the
+  // lowest int64) or beyond 2^62 ns (146 years) is damage (the fuzzer found the overflow).
+  const auto usableTime = [&](const char* what, size_t index) {
+    const std::int64_t t = pkt.p->pts == AV_NOPTS_VALUE && pkt.p->dts == AV_NOPTS_VALUE ? AV_NOPTS_VALUE : mkv.nanoseconds(*pkt.p);
+    constexpr std::int64_t kLimit = std::int64_t(1) << 62;
+    if (t == AV_NOPTS_VALUE || t > kLimit || t < -kLimit)
+      throw BadInputError(path, std::string("its ") + what + " image number " + std::to_string(index + 1) +
+                                    (t == AV_NOPTS_VALUE ? " has no timestamp" : " has a timestamp out of range") +
+                                    ": the file is damaged");
+    return t;
+  };
   while ((err = mkv.av().read_frame(mkv.ctx(), pkt.p)) >= 0) {
-    if (pkt.p->stream_index == mkv.depth()) depthTimes.push_back(mkv.nanoseconds(*pkt.p));
-    if (pkt.p->stream_index == mkv.colour()) colourTimes.push_back(mkv.nanoseconds(*pkt.p));
+    if (pkt.p->stream_index == mkv.depth()) depthTimes.push_back(usableTime("depth", depthTimes.size()));
+    if (pkt.p->stream_index == mkv.colour()) colourTimes.push_back(usableTime("colour", colourTimes.size()));
     pkt.unref();
   }
   if (err != AVERROR_EOF)
@@ -245,20 +257,33 @@ MkvLayout scanAzureMkv(const std::string& path) {
 }
 
 MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture) {
-  Mkv mkv(path);
-  const MkvLayout layout = tracksOf(mkv, path);
+  auto opened = std::make_unique<Mkv>(path);
+  const MkvLayout layout = tracksOf(*opened, path);
   // From the last key point before the earlier of the two images; every image is a key frame.
+  // Through the index when it has such a point. When it has none (no index, or the colour image
+  // comes before the first indexed time, as k4arecorder's colour does when it leads depth), the
+  // demuxer's seek fails or lands past the images (found with a written recording, whose first
+  // colour image was then "missing"); then from the start of a fresh open.
   const std::int64_t from = capture.colourNs >= 0 ? std::min(capture.depthNs, capture.colourNs) : capture.depthNs;
-  if (mkv.av().seek_frame(mkv.ctx(), mkv.depth(), mkv.toStream(mkv.depth(), from), AVSEEK_FLAG_BACKWARD) < 0)
-    mkv.av().seek_frame(mkv.ctx(), -1, 0, AVSEEK_FLAG_BACKWARD);  // no index: from the start
+  bool fromStart = opened->av().seek_frame(opened->ctx(), opened->depth(), opened->toStream(opened->depth(), from),
+                                           AVSEEK_FLAG_BACKWARD) < 0;
+  if (fromStart) opened = std::make_unique<Mkv>(path);
   const std::int64_t until = std::max(capture.depthNs, capture.colourNs) + 1000000000;  // one second past: give up
   MkvImages out;
-  bool haveDepth = false, haveIr = !layout.hasIr, haveColour = capture.colourNs < 0;
-  Packet pkt(mkv.av());
+  bool haveDepth = false, haveIr = !layout.hasIr, haveColour = capture.colourNs < 0, first = true;
+  Packet pkt(opened->av());
   while (!(haveDepth && haveIr && haveColour)) {
+    const Mkv& mkv = *opened;
     const int err = mkv.av().read_frame(mkv.ctx(), pkt.p);
+    const std::int64_t t = err < 0 ? 0 : mkv.nanoseconds(*pkt.p);
+    if (first && !fromStart && (err < 0 || t > from)) {  // the seek went past: start again from the start
+      if (err >= 0) pkt.unref();
+      opened = std::make_unique<Mkv>(path);
+      fromStart = true;
+      continue;
+    }
+    first = false;
     if (err < 0) break;
-    const std::int64_t t = mkv.nanoseconds(*pkt.p);
     const int s = pkt.p->stream_index;
     if (t > until) {
       pkt.unref();
