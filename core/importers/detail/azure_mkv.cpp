@@ -21,6 +21,8 @@ extern "C" {
 
 #include "core/error/errors.h"
 #include "core/io/codecs/codecs.h"
+#include "core/io/frame.h"
+#include "core/io/image_io.h"
 
 namespace tof::importers {
 namespace {
@@ -176,12 +178,16 @@ cv::Mat big16(const AVPacket& p, int w, int h, const std::string& path, const ch
   return m;
 }
 
-/// Sizes and image types from the track headers, checked against what k4arecorder writes.
+/// Sizes and image types from the track headers, checked against what k4arecorder writes and
+/// against the frame bounds (core/io/frame.h), before any image is read.
 MkvLayout tracksOf(const Mkv& mkv, const std::string& path) {
   MkvLayout l;
   const AVCodecParameters& d = mkv.params(mkv.depth());
   l.depthWidth = d.width;
   l.depthHeight = d.height;
+  if (d.width <= 0 || d.height <= 0)
+    throw BadInputError(path, "its DEPTH track gives no image size (" + std::to_string(d.width) + "x" + std::to_string(d.height) + ")");
+  io::checkFrameSizeBound(path, l.depthWidth, l.depthHeight, false, "the DEPTH track's");
   if (fourcc(d) != "b16g")
     throw BadInputError(path, "its DEPTH track holds '" + fourcc(d) + "' images; k4arecorder writes 16-bit 'b16g' depth");
   l.hasIr = mkv.ir() >= 0;
@@ -192,6 +198,9 @@ MkvLayout tracksOf(const Mkv& mkv, const std::string& path) {
     l.hasColour = true;
     l.colourWidth = c.width;
     l.colourHeight = c.height;
+    if (c.width <= 0 || c.height <= 0)
+      throw BadInputError(path, "its COLOR track gives no image size (" + std::to_string(c.width) + "x" + std::to_string(c.height) + ")");
+    io::checkFrameSizeBound(path, l.colourWidth, l.colourHeight, true, "the COLOR track's");
     if (c.codec_id == AV_CODEC_ID_MJPEG || fourcc(c) == "MJPG")
       l.colourCodec = "MJPEG";
     else if (fourcc(c) == "BGRA")
@@ -297,6 +306,24 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
       haveIr = true;
     } else if (s == mkv.colour() && t == capture.colourNs && !haveColour) {
       if (layout.colourCodec == "MJPEG") {
+        // The JPEG's own size first: one that is not the track's is refused before its pixels are
+        // allocated (the fuzzer's: a 3.7 KB packet whose header asked for 2.4 GB).
+        const auto notJpeg = [&](const std::string& why) {
+          return BadInputError(path, "the colour image at " + seconds(t) + " is not a readable JPEG (" + why + ")");
+        };
+        const auto size = static_cast<size_t>(pkt.p->size);
+        if (io::codecs::sniffFormat(pkt.p->data, size) != io::codecs::Format::Jpeg) throw notJpeg("no JPEG start marker");
+        cv::Size jpegSize;
+        try {
+          jpegSize = io::imageSizeOf(pkt.p->data, size, path, "colour");
+        } catch (const BadInputError& e) {
+          const std::string what = e.what(), prefix = e.where() + ": ";
+          throw notJpeg(what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what);  // not the path again
+        }
+        if (jpegSize != cv::Size(layout.colourWidth, layout.colourHeight))
+          throw BadInputError(path, "the colour image at " + seconds(t) + " is " + std::to_string(jpegSize.width) + "x" +
+                                        std::to_string(jpegSize.height) + ", its track says " + std::to_string(layout.colourWidth) +
+                                        "x" + std::to_string(layout.colourHeight));
         try {  // as cv::imdecode(IMREAD_COLOR): three channels, EXIF orientation applied
           out.colour = io::codecs::decodeJpeg(pkt.p->data, static_cast<size_t>(pkt.p->size), true);
         } catch (const io::codecs::CodecError& e) {

@@ -25,8 +25,9 @@ struct MkvLayout {
 };
 
 /// Reads the track headers and every packet's timestamp (not the images). BadInputError naming
-/// the file when it is not Matroska, has no DEPTH track, or a track's images are not the size
-/// and type k4arecorder writes.
+/// the file when it is not Matroska, has no DEPTH track, a track's images are not the type
+/// k4arecorder writes or larger than the frame bounds (core/io/frame.h), or a packet has no
+/// usable timestamp.
 MkvLayout scanAzureMkv(const std::string& path);
 
 struct MkvImages {
@@ -37,7 +38,8 @@ struct MkvImages {
 
 /// The images of one capture (as listed by scanAzureMkv), sized and typed by the file's own
 /// track headers. BadInputError naming the file and the time when a packet is missing, cut
-/// short or cannot be decoded.
+/// short, of another size than its track's (checked before a JPEG is decoded) or cannot be
+/// decoded.
 MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture);
 
 }  // namespace tof::importers

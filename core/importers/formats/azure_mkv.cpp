@@ -32,9 +32,7 @@ class AzureMkvFormat final : public FormatImporter {
     const std::string& file = plan.source;
     if (!fs::is_regular_file(file)) throw BadInputError(file, "an Azure Kinect recording is one .mkv file; this is a folder");
     const MkvLayout l = scanAzureMkv(file);
-    const int cw = l.hasColour ? l.colourWidth : 0, ch = l.hasColour ? l.colourHeight : 0;
-    io::checkFrameSizeBound(file, l.depthWidth, l.depthHeight, false, "the DEPTH track's");
-    if (l.hasColour) io::checkFrameSizeBound(file, cw, ch, true, "the COLOR track's");
+    const int cw = l.hasColour ? l.colourWidth : 0, ch = l.hasColour ? l.colourHeight : 0;  // within the frame bounds (scanAzureMkv)
     IntrinsicsFile cams;
     if (!opt.intrinsicsFile.empty()) {
       cams = readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);

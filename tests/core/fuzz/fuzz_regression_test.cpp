@@ -33,6 +33,8 @@
 #include <functional>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 #include "core/error/errors.h"
 #include "core/importers/detail/azure_mkv.h"
 #include "core/importers/detail/file_layout.h"
@@ -42,6 +44,7 @@
 #include "core/importers/label_classes.h"
 #include "core/camera/rig.h"
 #include "core/forest/model_file.h"
+#include "core/io/codecs/codecs.h"
 #include "core/io/exr_depth.h"
 #include "core/io/image_io.h"
 #include "core/io/indexed_png.h"
@@ -51,6 +54,7 @@
 #include "core/objects/object_model_file.h"
 #include "core/project/project.h"
 #include "core/serial/json_file.h"
+#include "tests/support/k4a_mkv.h"
 #include "tests/support/test_support.h"
 
 namespace tof {
@@ -562,35 +566,66 @@ TEST(FuzzRegression, TiffDirectoryOffsetNearTwoToThe64IsBadInput) {
   }
 }
 
-// fuzz_azure_mkv (2026-12-25, after 7,020 executions from the small k4arecorder-layout seeds;
-// minimized by libFuzzer from 9,034 to 369 bytes): a damaged cluster gives a depth packet no
-// timestamp, FFmpeg reports AV_NOPTS_VALUE (the lowest int64), and pairing colour with depth
-// subtracted from it: a signed overflow (UBSan).
+// fuzz_azure_mkv (2026-12-25, 60 s from the small k4arecorder-layout seeds, after 7,020
+// executions; UBSan): a colour block whose time relative to its cluster (-500 us) is before the
+// cluster's start (100 us) has no time; FFmpeg reports AV_NOPTS_VALUE (the lowest int64), and
+// pairing colour with depth subtracted from it: a signed overflow. (The found 9,034-byte file
+// was two seeds crossed; this is the same damage written on purpose.)
 TEST(FuzzRegression, MkvPacketWithoutATimestampIsBadInput) {
-  static const char found[] =
-    "\x1a\x45\xdf\xa3\xa3\x42\x86\x81\x01\x42\xf7\x81\x01\x42\xf2\x81\x04\x42\xf3\x81\x08\x42\x82\x88"
-    "\x6d\x61\x74\x72\x6f\x73\x6b\x61\x42\x87\x81\x04\x42\x85\x81\x02\x52\xd7\xb1\x6f\x75\x16\x54\xae"
-    "\x6b\x41\x08\xae\xd7\xd7\x81\x01\x73\xc5\x82\x10\x01\x83\x81\x01\x86\x8f\x56\x5f\x4d\x53\x2f\x56"
-    "\x46\x57\x2f\x46\x4f\x55\x52\x43\x43\x53\x6e\x85\x43\x4f\x4c\x4f\x52\x63\xa2\xa8\x28\x00\x00\x00"
-    "\x10\x00\x00\x00\x0c\x00\x00\x00\x01\x00\x18\x00\x4d\x4a\x50\x47\x40\x02\x00\x00\x00\x00\x00\x04"
-    "\x01\x31\xba\x44\x55\xfe\x7f\x00\x00\x00\x00\x00\xe0\x86\xb0\x81\x10\xba\x81\x0c\xae\xd7\xd7\x81"
-    "\x02\x73\xc5\x82\x10\x02\x83\x81\x01\x86\x8f\x56\x5f\x4d\x53\x2f\x56\x46\x57\x2f\x46\x4f\x55\x52"
-    "\x43\x43\x53\x6e\x85\x44\x45\x50\x54\x48\x63\xa2\xa8\x28\x00\x00\x00\x10\x00\x00\x00\xff\xff\x00"
-    "\x00\x01\x00\x10\x00\x62\x31\x36\x67\x00\x00\x60\x30\x00\x06\x1f\x43\xb6\x75\x41\x88\xa3\xb4\x81"
-    "\x00\x00\x80\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01"
-    "\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01\x01"
-    "\x01\x01\x01\xa3\xe4\x82\x83\x00\x00\x80\x00\x00\x01\xcb\x01\xd2\x01\xd9\x22\x02\x29\x02\x30\x02"
-    "\x37\x01\xd3\x01\xda\x01\xe1\x00\x00\x01\xef\x01\xf6\x01\xf2\x01\xf9\x00\x00\x02\x07\x02\x0e\x02"
-    "\x15\x02\x01\xe2\x01\xe9\x01\xf0\x01\xf7\x01\xfe\x02\x22\x02\x29\x00\x00\x02\x37\x02\x3e\x02\x45"
-    "\x4c\x02\x53\x02\x5a\x01\xf6\x01\xfd\x02\x04\x02\x53\x43\x52\x49\x53\x43\x52\x49\x50\x54\x20\x2a"
-    "\x2a\x2a\x2a\x2a\x2a\x2a\x2a\x02\x64";
+  test::k4a::Recording r;
+  r.depthWidth = 8, r.depthHeight = 6, r.irTrack = false;
+  r.colourFourcc = "BGRA", r.colourWidth = 4, r.colourHeight = 3;
+  const std::string depth = test::k4a::big16(cv::Mat(6, 8, CV_16UC1, cv::Scalar(900)));
+  r.captures.push_back({100, depth, "", std::string(48, '\x40'), -500});
+  r.captures.push_back({33433, depth, "", std::string(48, '\x40'), 0});
   test::TempDir dir;
-  const std::string path = writeBytes(dir, "recording.mkv", std::string(found, sizeof found - 1));
+  const std::string path = writeBytes(dir, "recording.mkv", test::k4a::write(r));
   try {
     (void)importers::scanAzureMkv(path);
     FAIL() << "scanned";
   } catch (const BadInputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": its depth image number 1 has no timestamp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ": its colour image number 1 has no timestamp"), std::string::npos) << e.what();
+  }
+  r.captures[0].colourOffsetUs = -50;  // within its cluster: read
+  EXPECT_EQ(importers::scanAzureMkv(writeBytes(dir, "whole.mkv", test::k4a::write(r))).captures.at(0).colourNs, 50000);
+}
+
+// fuzz_azure_mkv (2026-12-25, the million-execution run, after 724,805 executions;
+// out-of-memory): a 3.7 KB file whose colour packet is a JPEG with a header of 2.4 GB of pixels
+// in a 16x12 COLOR track. The JPEG was decoded (libjpeg allocates what the header says) before its
+// size was compared with the track's. Written here: the same JPEG header on a track of 16x12,
+// and a track itself larger than the colour bound.
+TEST(FuzzRegression, MkvJpegLargerThanItsTrackIsRefusedBeforeDecoding) {
+  const std::vector<unsigned char> encoded = io::codecs::encodeJpeg(cv::Mat(12, 16, CV_8UC3, cv::Scalar(30, 60, 90)), 90);
+  std::string jpeg(encoded.begin(), encoded.end());
+  const size_t sof = jpeg.find("\xff\xc0");
+  ASSERT_NE(sof, std::string::npos);
+  for (size_t at : {sof + 5, sof + 7}) jpeg[at] = static_cast<char>(28000 >> 8), jpeg[at + 1] = static_cast<char>(28000 & 0xff);
+  test::k4a::Recording r;
+  r.depthWidth = 8, r.depthHeight = 6, r.irTrack = false;
+  r.colourFourcc = "MJPG", r.colourWidth = 16, r.colourHeight = 12;
+  r.captures.push_back({1000, test::k4a::big16(cv::Mat(6, 8, CV_16UC1, cv::Scalar(800))), "", jpeg, 0});
+  test::TempDir dir;
+  const std::string path = writeBytes(dir, "recording.mkv", test::k4a::write(r));
+  const importers::MkvLayout l = importers::scanAzureMkv(path);
+  const long before = peakRssMb();
+  try {
+    (void)importers::readAzureMkvCapture(path, l.captures.at(0));
+    FAIL() << "decoded";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": the colour image at 0.001000 s is 28000x28000, its track says 16x12"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_LT(peakRssMb() - before, 64) << "the JPEG's claimed size was allocated";
+
+  r.colourWidth = 9000, r.colourHeight = 9000;  // a track above the colour bound: refused when scanned
+  const std::string big = writeBytes(dir, "big.mkv", test::k4a::write(r));
+  try {
+    (void)importers::scanAzureMkv(big);
+    FAIL() << "scanned";
+  } catch (const BadInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(big + ": the COLOR track's image is 9000x9000, larger than the colour images read"),
+              std::string::npos) << e.what();
   }
 }
 

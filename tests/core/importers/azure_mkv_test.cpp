@@ -205,7 +205,7 @@ TEST(AzureMkv, DamagedFilesAreRefusedNamingTheFileAndWhatIsWrong) {
 
   r = threeCaptures();
   r.captures[2].colour = "not a jpeg at all";
-  check("bad-jpeg", r, "the colour image at 0.266166 s is not a readable JPEG", false);
+  check("bad-jpeg", r, "the colour image at 0.266166 s is not a readable JPEG (no JPEG start marker)", false);
 
   r = threeCaptures();
   r.captures[1].ir.clear();
