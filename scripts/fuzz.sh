@@ -38,10 +38,10 @@ limit_mb() {
 
 # The longest input, in bytes (libFuzzer's -max_len; its own default is the largest seed, at most
 # 1 MB). The readers of images, clouds and .mkv files take their whole input through per-pixel
-# code, so a 600 KB real frame runs at a hundred executions a second and holds the rest back:
-# these fuzz inputs of up to 64 KB (their small seeds, and the real files' first 64 KB: headers,
-# attachments, the first rows). The real files are read whole by the normal suite and by the
-# fuzz_replay_* entries, with mutations.
+# code, so a 600 KB real frame runs at a hundred executions a second and holds the rest back.
+# These three take inputs of up to 64 KB: their small seeds, and the real files' first 64 KB
+# (headers, attachments, the first rows). The real files are read whole by the normal suite and
+# by the fuzz_replay_* entries, with mutations.
 max_len() {
   case "$1" in
     imported_frame|pcd|azure_mkv) echo 65536 ;;
@@ -80,7 +80,8 @@ report=$build/report.md
     fstat() { grep -o "stat::$1: *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || echo "-"; }
     execs=$(fstat number_of_executed_units)
     rate=$(fstat average_exec_per_sec)
-    secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -1 | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo "$seconds")
+    # (libFuzzer prints no "Done" line after a finding)
+    secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -1 | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo "-")
     rss=$(fstat peak_rss_mb)
     files=$(find "$build/corpus/$t" -type f | wc -l)
     result="clean"

@@ -270,9 +270,10 @@ MkvImages readAzureMkvCapture(const std::string& path, const MkvCapture& capture
   const MkvLayout layout = tracksOf(*opened, path);
   // From the last key point before the earlier of the two images; every image is a key frame.
   // Through the index when it has such a point. When it has none (no index, or the colour image
-  // comes before the first indexed time, as k4arecorder's colour does when it leads depth), the
-  // demuxer's seek fails or lands past the images (found with a written recording, whose first
-  // colour image was then "missing"); then from the start of a fresh open.
+  // comes before the first indexed time: colour taken before depth, as k4arecorder's
+  // --depth-delay makes it), the demuxer's seek fails or lands past the images (found with a
+  // written recording, whose first colour image was then "missing"); then from the start of a
+  // fresh open.
   const std::int64_t from = capture.colourNs >= 0 ? std::min(capture.depthNs, capture.colourNs) : capture.depthNs;
   bool fromStart = opened->av().seek_frame(opened->ctx(), opened->depth(), opened->toStream(opened->depth(), from),
                                            AVSEEK_FLAG_BACKWARD) < 0;
