@@ -94,6 +94,9 @@ class Mkv {
  public:
   explicit Mkv(const std::string& path) : path_(path), av_(ffmpeg(path)) {
     const int err = av_.open_input(&ctx_, path.c_str(), nullptr, nullptr);
+    // FFmpeg reads up to the first cluster: a file that ends before it (no capture, or cut
+    // short in its header) says only "End of file".
+    if (err == AVERROR_EOF) throw BadInputError(path, "ends before its first capture: an empty or cut-short Azure Kinect recording");
     if (err < 0) throw BadInputError(path, "cannot be read as a Matroska (Azure Kinect) recording: " + avError(av_, err));
     for (unsigned i = 0; i < ctx_->nb_streams; ++i) {
       const AVStream* s = ctx_->streams[i];

@@ -213,7 +213,7 @@ TEST(AzureMkv, DamagedFilesAreRefusedNamingTheFileAndWhatIsWrong) {
 
   r = threeCaptures();
   r.captures.clear();
-  check("no-captures", r, "cannot be read as a Matroska (Azure Kinect) recording", true);  // FFmpeg: no cluster
+  check("no-captures", r, "ends before its first capture: an empty or cut-short Azure Kinect recording", true);
 
   // Cut short in the last capture (a copy that stopped): refused when scanned or read, and an
   // import of it writes nothing.
