@@ -81,8 +81,9 @@ bool ScreenshotReaction::save(QWidget* window, const QString& file) {
   if (!out.open(QIODevice::WriteOnly)) return false;
   // Layouts changed since the last pass of the event loop (a chart just filled, whose axes and
   // legend are placed on the next LayoutRequest) are placed first, so the picture is what the
-  // window shows; only layout requests, no other queued work runs here.
-  for (int pass = 0; pass < 3; ++pass) QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  // window shows (requests posted while these run are delivered in the same call); only layout
+  // requests, no other queued work runs here.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   // The 3D views are native OpenGL windows, which a widget grab leaves blank: draw what they show.
   QPixmap shot = window->grab();
   {

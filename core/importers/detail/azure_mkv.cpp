@@ -129,9 +129,11 @@ class Mkv {
   const std::string& calibration() const { return calibration_; }
   const AVCodecParameters& params(int stream) const { return *ctx_->streams[stream]->codecpar; }
 
-  /// A packet's time in nanoseconds (its presentation time, else its decoding time).
+  /// A packet's time in nanoseconds (its presentation time, else its decoding time);
+  /// AV_NOPTS_VALUE when it has neither (rescaling that value would give a garbage time).
   std::int64_t nanoseconds(const AVPacket& p) const {
     const std::int64_t t = p.pts != AV_NOPTS_VALUE ? p.pts : p.dts;
+    if (t == AV_NOPTS_VALUE) return AV_NOPTS_VALUE;
     return av_.rescale_q(t, ctx_->streams[p.stream_index]->time_base, AVRational{1, 1000000000});
   }
   std::int64_t toStream(int stream, std::int64_t ns) const {
@@ -227,7 +229,7 @@ MkvLayout scanAzureMkv(const std::string& path) {
   // A time the pairing below can subtract: a packet without one (FFmpeg's AV_NOPTS_VALUE, the
   // lowest int64) or beyond 2^62 ns (146 years) is damage (the fuzzer found the overflow).
   const auto usableTime = [&](const char* what, size_t index) {
-    const std::int64_t t = pkt.p->pts == AV_NOPTS_VALUE && pkt.p->dts == AV_NOPTS_VALUE ? AV_NOPTS_VALUE : mkv.nanoseconds(*pkt.p);
+    const std::int64_t t = mkv.nanoseconds(*pkt.p);
     constexpr std::int64_t kLimit = std::int64_t(1) << 62;
     if (t == AV_NOPTS_VALUE || t > kLimit || t < -kLimit)
       throw BadInputError(path, std::string("its ") + what + " image number " + std::to_string(index + 1) +
