@@ -38,9 +38,17 @@ class AzureMkvFormat final : public FormatImporter {
       cams = readIntrinsicsFile(opt.intrinsicsFile, l.depthWidth, l.depthHeight, cw, ch);
       plan.setIntrinsicsSource(Text("%1, from %2", {cams.text(), Text::verbatim(opt.intrinsicsFile)}));
     } else if (!l.calibrationJson.empty()) {
-      cams = readAzureCalibration(l.calibrationJson, file + " (calibration.json attachment)", l.depthWidth,
-                                  l.depthHeight, cw, ch);
-      plan.setIntrinsicsSource(Text("%1, from the recording's calibration.json attachment", {cams.text()}));
+      try {
+        cams = readAzureCalibration(l.calibrationJson, file + " (calibration.json attachment)", l.depthWidth,
+                                    l.depthHeight, cw, ch);
+        plan.setIntrinsicsSource(Text("%1, from the recording's calibration.json attachment", {cams.text()}));
+      } catch (const BadInputError& e) {
+        // A damaged attachment stops the import only when nothing else gives the depth camera;
+        // the colour camera is known from the attachment alone, so its track is left out.
+        if (!opt.intrinsics) throw;
+        plan.note(Text("the calibration.json attachment cannot be read (%1): the depth camera is the one given",
+                       {Text::verbatim(e.what())}));
+      }
     } else if (!opt.intrinsics) {
       throw BadInputError(file, "has no calibration.json attachment; give the cameras (tofcli import --intrinsics FILE or --fx-fy-cx-cy)");
     }

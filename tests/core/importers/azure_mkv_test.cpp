@@ -174,6 +174,35 @@ TEST(AzureMkv, ImportWithoutAnAttachmentNeedsTheCamerasAndThenGivesEveryCapture)
   EXPECT_TRUE(fs::exists(dir.str("imported/recording.json")));
 }
 
+// A damaged attachment (a copy cut inside it, an editor that saved it) stops the import until the
+// user gives the depth camera; then depth and IR come in, and the colour track, whose camera only
+// the attachment knows, is left out with a note that says why.
+TEST(AzureMkv, ADamagedAttachmentGivesWayToTheDepthCameraTheUserGives) {
+  test::TempDir dir;
+  test::k4a::Recording r = threeCaptures();
+  r.calibrationJson = "{\"CalibrationInformation\": {\"Cameras\": [";  // cut short
+  const std::string path = writeFile(dir, "take.mkv", test::k4a::write(r));
+  const std::string why = refusal([&] { (void)importers::planImport(path); });
+  EXPECT_NE(why.find(path + " (calibration.json attachment)"), std::string::npos) << why;
+
+  importers::ImportOptions opt;
+  opt.intrinsics = Intrinsics{60, 60, 31.5, 23.5};
+  const importers::ImportPlan plan = importers::planImport(path, opt);
+  ASSERT_EQ(plan.frames.size(), 3u);
+  EXPECT_DOUBLE_EQ(plan.info.rig.tof.intrinsics().fx, 60.0);
+  EXPECT_TRUE(plan.info.rig.colour.empty());
+  bool saysAttachment = false, saysColour = false;
+  for (const std::string& n : plan.notes) {
+    saysAttachment |= n.find("the calibration.json attachment cannot be read (" + path) != std::string::npos;
+    saysColour |= n.find("colour track is left out") != std::string::npos;
+  }
+  EXPECT_TRUE(saysAttachment);
+  EXPECT_TRUE(saysColour);
+  const io::Frame f = importers::loadImportedFrame(plan, 1);
+  EXPECT_FLOAT_EQ(f.depth.at<float>(10, 20), 0.001f * (500 + 200 + 30 + 100));
+  EXPECT_EQ(cv::norm(f.amplitude, irImage(1), cv::NORM_INF), 0.0);
+}
+
 TEST(AzureMkv, DamagedFilesAreRefusedNamingTheFileAndWhatIsWrong) {
   test::TempDir dir;
   const auto check = [&](const std::string& name, const test::k4a::Recording& r, const std::string& expected, bool atScan) {
