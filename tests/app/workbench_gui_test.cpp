@@ -588,6 +588,21 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
         plot.right(), plot.top(), plot.bottom(), whole.width(), whole.height(), plotBefore.left());
   QVERIFY2(plot.left() - whole.left() > 30, "no room left of the bars for the RMS axis");
   QVERIFY2(whole.bottom() - plot.bottom() > 30, "no room under the bars for the view numbers and the legend");
+  // The controls column at 1400x860: nothing in it squeezed under its minimum (the settings rows
+  // overlapped when its scroll area had not yet learnt the grown summary), and the summary,
+  // one line per camera and pose, in view without scrolling.
+  auto* controls = panel->findChild<QScrollArea*>("calibrationControls");
+  QVERIFY(controls);
+  QWidget* column = controls->widget();
+  auto* summary = column->findChild<QLabel*>("calibrationStatus");
+  QVERIFY(summary && summary->text().contains("Joint refinement"));
+  qInfo("controls column: %dx%d of a %dx%d view, needs %d; the summary ends at %d", column->width(), column->height(),
+        controls->viewport()->width(), controls->viewport()->height(), column->minimumSizeHint().height(),
+        summary->geometry().bottom());
+  QVERIFY2(column->height() >= column->minimumSizeHint().height(),
+           qPrintable(QString("the column is %1 px high, its contents need %2").arg(column->height()).arg(column->minimumSizeHint().height())));
+  QCOMPARE(controls->verticalScrollBar()->maximum(), 0);
+  QVERIFY(summary->geometry().bottom() < controls->viewport()->height());
   // Every parameter in view, each value whole (no scrolling, no elided numbers).
   QTableWidget* table = panel->parameterTable();
   QCOMPARE(table->rowCount(), 9);

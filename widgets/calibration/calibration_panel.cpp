@@ -25,6 +25,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <opencv2/imgproc.hpp>
 
 #include "core/calib/calibration.h"
@@ -127,6 +128,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   cancelButton_->setEnabled(false);
   cancelButton_->setToolTip(tr("Stop the running step; the last result stays"));
   status_ = new QLabel(tr("Choose a checkerboard recording."), this);
+  status_->setObjectName("calibrationStatus");
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -168,13 +170,19 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   auto* left = new QVBoxLayout(controls);
   left->setContentsMargins(0, 0, 0, 0);
   left->addWidget(settings);
-  left->addWidget(runButton_);
-  left->addWidget(imagesButton_);
-  left->addWidget(depthButton_);
-  left->addWidget(saveButton_);
-  left->addWidget(applyButton_);
-  left->addWidget(exportButton_);
-  left->addWidget(cancelButton_);
+  // The buttons two to a row, each pair one step (calibrate two ways; check or stop; save the rig
+  // or export it), so that at 1400x860 the summary under them is in view without scrolling.
+  // Rows of their own, not a grid: a column of the column as wide as its widest button would
+  // widen the panel's minimum.
+  const auto row = [&](std::initializer_list<QPushButton*> buttons) {
+    auto* h = new QHBoxLayout;
+    for (QPushButton* b : buttons) h->addWidget(b, 1);
+    left->addLayout(h);
+  };
+  row({runButton_, imagesButton_});
+  row({depthButton_, cancelButton_});
+  row({saveButton_, exportButton_});
+  row({applyButton_});
   left->addWidget(status_, 1);
   auto* middle = new QVBoxLayout;
   middle->addWidget(camera_);

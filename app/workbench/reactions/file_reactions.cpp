@@ -80,10 +80,12 @@ bool ScreenshotReaction::save(QWidget* window, const QString& file) {
   QSaveFile out(file);  // atomic: the PNG appears whole or not at all
   if (!out.open(QIODevice::WriteOnly)) return false;
   // Layouts changed since the last pass of the event loop (a chart just filled, whose axes and
-  // legend are placed on the next LayoutRequest) are placed first, so the picture is what the
-  // window shows (requests posted while these run are delivered in the same call); only layout
-  // requests, no other queued work runs here.
-  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  // legend are placed on the next LayoutRequest; a status that grew, whose scroll area learns it
+  // a pass later) are placed first, so the picture is what the window shows. A layout placed in
+  // one pass posts its parent's request, delivered in the next (not in the same call), so the
+  // passes go down the nesting (dock, panel, scroll area, contents); passes with nothing posted
+  // do nothing. Only layout requests, no other queued work runs here.
+  for (int pass = 0; pass < 8; ++pass) QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   // The 3D views are native OpenGL windows, which a widget grab leaves blank: draw what they show.
   QPixmap shot = window->grab();
   {
