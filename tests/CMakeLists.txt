@@ -22,6 +22,7 @@ add_executable(tof_core_tests
   core/serial/atomic_file_test.cpp
   core/serial/digest_test.cpp
   core/serial/staging_folder_test.cpp
+  core/serial/json_file_test.cpp
   core/serial/natural_order_test.cpp
   core/io/indexed_png_test.cpp
   core/io/image_codecs_test.cpp

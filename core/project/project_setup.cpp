@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
@@ -10,6 +11,7 @@
 #include "core/io/recording.h"
 #include "core/labels/seed_classes.h"
 #include "core/serial/folder_copy.h"
+#include "core/serial/json_file.h"
 #include "core/serial/staging_folder.h"
 
 namespace fs = std::filesystem;
@@ -35,10 +37,49 @@ bool isInside(const fs::path& inner, const fs::path& outer) {
   return !rel.empty() && *rel.begin() != "..";
 }
 
-/// An id from a folder name: characters outside [A-Za-z0-9_.-] become '_', at most 64.
+/// The ASCII spelling of a Latin letter with a mark, U+00C0 to U+017F (Latin-1 and Latin
+/// Extended-A: German, French, Nordic, Polish, Czech, Turkish, ... names), "" for the two signs
+/// among them (U+00D7, U+00F7).
+std::string latinLetterInAscii(unsigned code) {
+  static const char* const latin1[64] = {
+      "A", "A", "A", "A", "A", "A", "AE", "C", "E", "E", "E", "E", "I", "I", "I", "I",   // U+00C0
+      "D", "N", "O", "O", "O", "O", "O", "",  "O", "U", "U", "U", "U", "Y", "TH", "ss",  // U+00D0
+      "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i", "i",   // U+00E0
+      "d", "n", "o", "o", "o", "o", "o", "",  "o", "u", "u", "u", "u", "y", "th", "y"};  // U+00F0
+  // U+0100 to U+017F, one letter each but the ligatures (U+0132/3 IJ ij, U+0152/3 OE oe).
+  static const char extendedA[] =
+      "AaAaAaCcCcCcCcDdDdEeEeEeEeEeGgGgGgGgHhHhIiIiIiIiIi__JjKkkLlLlLlLlLlNnNnNnnNnOoOoOo__RrRrRrSsSsSsSsTtTtTtUuUuUuUuUuUuWwYyYZzZzZzs";
+  if (code >= 0xC0 && code <= 0xFF) return latin1[code - 0xC0];
+  if (code == 0x132) return "IJ";
+  if (code == 0x133) return "ij";
+  if (code == 0x152) return "OE";
+  if (code == 0x153) return "oe";
+  if (code >= 0x100 && code <= 0x17F) return std::string(1, extendedA[code - 0x100]);
+  return "";
+}
+
+/// An id from a folder name: [A-Za-z0-9_.-] as they are, a Latin letter with a mark as its ASCII
+/// letter ("Küche" is "Kuche"), every other character (a space, 台) one '_'; at most 56 bytes.
 std::string idFromName(const std::string& name) {
   std::string id;
-  for (char c : name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+  for (size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x80) {
+      id += (std::isalnum(c) || c == '_' || c == '-' || c == '.') ? static_cast<char>(c) : '_';
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: its length from the lead byte, its code point from the rest; a byte
+    // that starts no whole sequence is one character of its own.
+    const size_t length = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+    unsigned code = length == 1 ? 0 : c & (0x7Fu >> length);
+    size_t n = 1;
+    for (; n < length && i + n < name.size() && (static_cast<unsigned char>(name[i + n]) & 0xC0) == 0x80; ++n)
+      code = (code << 6) | (static_cast<unsigned char>(name[i + n]) & 0x3Fu);
+    const std::string ascii = n == length && length > 1 ? latinLetterInAscii(code) : "";
+    id += ascii.empty() ? "_" : ascii;
+    i += n;
+  }
   if (id.size() > 56) id.resize(56);
   if (!isValidRecordingId(id)) id = "recording";
   return id;
@@ -131,6 +172,14 @@ Project createProject(const std::string& folder, const std::string& name, const 
 
 std::string addRecording(Project& project, const std::string& recordingFolder) {
   const fs::path rec = canonicalFolder(recordingFolder);
+  // The project stores the path as JSON text, which is UTF-8: a folder named in another encoding
+  // (Latin-1 names unpacked from an old archive) is refused before anything is read or written.
+  if (const size_t at = serial::invalidUtf8At(rec.string()); at != std::string::npos) {
+    char b[8];
+    std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(rec.string()[at]));
+    throw InvalidArgumentError(rec.string() + ": its path is not UTF-8 text (byte " + b + " at " + std::to_string(at) +
+                               "), which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
+  }
   const io::RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
   for (const auto& r : project.recordings)
     if (canonicalFolder(project.recordingPath(r)) == rec)

@@ -79,6 +79,12 @@ path)
   P="$D/Projekt à la carte"
   check "project new and add on the path" '"$CLI" project new "$P" --classes background,cup,box > /dev/null && "$CLI" project add "$P" "$R" "$D/Import ü" > "$T/add.txt" && "$CLI" project list "$P" | grep -E -q "3 frames"'
   check "the project stores the recordings relative, in UTF-8" 'grep -q "Aufnahme é ñ" "$P/project.json"'
+  check "the ids spell the marked letters in ASCII (Aufnahme_e_n, Import_u)" '"$CLI" project list "$P" | grep -q "^  Aufnahme_e_n " && "$CLI" project list "$P" | grep -q "^  Import_u "'
+  L1="$D/$(printf 'M\xfcnchen')"  # a Latin-1 name, as unpacked from an old archive
+  cp -r "$R" "$L1"
+  "$CLI" project add "$P" "$L1" > /dev/null 2> "$T/latin1.txt"; rc=$?
+  cat "$T/latin1.txt"
+  check "a folder named in Latin-1 is refused, naming the byte, and the project is kept" '[ $rc -ne 0 ] && grep -q "its path is not UTF-8 text (byte 0xFC" "$T/latin1.txt" && [ "$("$CLI" project list "$P" | grep -c " 3 frames")" -eq 2 ]'
   check "train on the recording (ground truth) to a model on the path" '"$CLI" train "$R" --frames 0-1 --pool 60 --candidates 30 --trees 2 -q -o "$D/Modell ß.tofforest" > /dev/null && test -s "$D/Modell ß.tofforest"'
   check "predict with it" '"$CLI" predict "$D/Modell ß.tofforest" "$R" --frames 2 -q -o "$D/Vorhersage ä" > /dev/null && [ -n "$(ls -A "$D/Vorhersage ä")" ]'
   check "export a cloud and images to the path" '"$CLI" export "$R" -f 1 --cloud "$D/Wolke ü.ply" > /dev/null && head -c 200 "$D/Wolke ü.ply" | grep -q "^ply" && "$CLI" export "$R" -f 2 --images "$D/Bilder aus ä" > /dev/null && test -s "$D/Bilder aus ä/000002_depth_mm.png"'

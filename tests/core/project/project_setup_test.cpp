@@ -143,6 +143,43 @@ TEST(ProjectSetup, RecordingsGetUniqueIdsAndRelativePathsInsideTheProject) {
   EXPECT_EQ(test::fileBytes(dir.path() / "p" / "project.json"), manifest);
 }
 
+// Ids are ASCII ([A-Za-z0-9_.-]): a folder named in German, Polish or French gets its letters
+// without their marks, not one '_' per UTF-8 byte ("Azure Kinect ü" was "Azure_Kinect___").
+TEST(ProjectSetup, RecordingIdsSpellLatinLettersWithMarksInAscii) {
+  test::TempDir dir;
+  project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
+  const std::pair<const char*, const char*> cases[] = {
+      {"Messungen Küche", "Messungen_Kuche"},
+      {"Straße Łódź Œuvre ĳs", "Strasse_Lodz_OEuvre_ijs"},
+      {"Café 台所 2", "Cafe____2"},  // each CJK character one '_', as each space
+      {"naïve×2", "naive_2"},         // a sign among the Latin-1 letters: '_'
+  };
+  for (const auto& [folder, expected] : cases) {
+    writeSmallRecording(dir.str(folder), 1);
+    EXPECT_EQ(project::addRecording(p, dir.str(folder)), expected) << folder;
+  }
+}
+
+// A folder whose name is not UTF-8 (Latin-1 "München" unpacked from an old archive) cannot be
+// stored in project.json, which is UTF-8: refused naming the path and the byte, the manifest as
+// it was (it used to stop on the JSON library's "invalid UTF-8 byte" from inside the save).
+TEST(ProjectSetup, AFolderNamedInLatin1IsRefusedNamingTheByteAndTheManifestIsKept) {
+  test::TempDir dir;
+  project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
+  writeSmallRecording(dir.str("M\xfcnchen"), 1);
+  const std::string manifest = test::fileBytes(dir.path() / "p" / "project.json");
+  try {
+    project::addRecording(p, dir.str("M\xfcnchen"));
+    FAIL() << "added";
+  } catch (const InvalidArgumentError& e) {
+    const std::string what = e.what();
+    for (const char* needle : {"M\xfcnchen: its path is not UTF-8 text (byte 0xFC at", "convmv"})
+      EXPECT_NE(what.find(needle), std::string::npos) << needle << " not in: " << what;
+  }
+  EXPECT_EQ(test::fileBytes(dir.path() / "p" / "project.json"), manifest);
+  EXPECT_TRUE(p.recordings.empty());
+}
+
 TEST(ProjectSetup, RemovedRecordingKeepsItsLabelsAndGetsThemBackWhenAddedAgain) {
   test::TempDir dir;
   project::Project p = project::createProject(dir.str("p"), "", project::classPreset("seed"));
