@@ -130,6 +130,7 @@ CalibrationPanel::CalibrationPanel(QWidget* parent) : QWidget(parent), tasks_(ne
   status_ = new QLabel(tr("Choose a checkerboard recording."), this);
   status_->setObjectName("calibrationStatus");
   status_->setWordWrap(true);
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);  // right under the buttons, however tall the column
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   camera_ = new QComboBox(this);
