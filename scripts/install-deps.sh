@@ -3,7 +3,8 @@
 # Safe to run again: packages already present are skipped.
 #   scripts/install-deps.sh        what the build, the tests and CI need
 #   scripts/install-deps.sh fuzz   also clang and libFuzzer, for the fuzz preset (scripts/fuzz.sh)
-#   scripts/install-deps.sh dev    also the developer tools: stress-ng (scripts/check-determinism.sh)
+#   scripts/install-deps.sh dev    also the developer tools: stress-ng (scripts/check-determinism.sh),
+#                                  xdotool and ImageMagick (driving the workbench under Xvfb, as a user)
 set -euo pipefail
 
 PACKAGES=(
@@ -26,6 +27,7 @@ if [ "${1:-}" = fuzz ]; then
 fi
 if [ "${1:-}" = dev ]; then
   PACKAGES+=(stress-ng)  # CPU load for scripts/check-determinism.sh --load
+  PACKAGES+=(xdotool imagemagick)  # clicks, keys and strokes under Xvfb; `import -window root` screenshots
 fi
 
 missing=()
