@@ -172,19 +172,21 @@ Project createProject(const std::string& folder, const std::string& name, const 
 
 std::string addRecording(Project& project, const std::string& recordingFolder) {
   const fs::path rec = canonicalFolder(recordingFolder);
-  // The project stores the path as JSON text, which is UTF-8: a folder named in another encoding
-  // (Latin-1 names unpacked from an old archive) is refused before anything is read or written.
-  if (const size_t at = serial::invalidUtf8At(rec.string()); at != std::string::npos) {
+  // The project stores the path (relative inside the project) as JSON text, which is UTF-8: a
+  // folder named in another encoding (a Latin-1 name unpacked from an old archive) is refused
+  // before anything is read or written.
+  const std::string stored = storedPath(project, rec);
+  if (const size_t at = serial::invalidUtf8At(stored); at != std::string::npos) {
     char b[8];
-    std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(rec.string()[at]));
-    throw InvalidArgumentError(rec.string() + ": its path is not UTF-8 text (byte " + b + " at " + std::to_string(at) +
+    std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(stored[at]));
+    throw InvalidArgumentError(rec.string() + ": its path is not UTF-8 text (byte " + b +
                                "), which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
   }
   const io::RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
   for (const auto& r : project.recordings)
     if (canonicalFolder(project.recordingPath(r)) == rec)
       throw InvalidArgumentError(rec.string() + " is already in the project (as '" + r.id + "')");
-  ProjectRecording added{"", storedPath(project, rec)};
+  ProjectRecording added{"", stored};
   // A recording removed earlier comes back under its id, with its labels.
   const auto old = std::find_if(project.removedRecordings.begin(), project.removedRecordings.end(),
                                 [&](const ProjectRecording& r) { return canonicalFolder(project.recordingPath(r)) == rec; });

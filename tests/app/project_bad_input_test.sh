@@ -84,7 +84,7 @@ path)
   cp -r "$R" "$L1"
   "$CLI" project add "$P" "$L1" > /dev/null 2> "$T/latin1.txt"; rc=$?
   cat "$T/latin1.txt"
-  check "a folder named in Latin-1 is refused, naming the byte, and the project is kept" '[ $rc -ne 0 ] && grep -q "its path is not UTF-8 text (byte 0xFC" "$T/latin1.txt" && [ "$("$CLI" project list "$P" | grep -c " 3 frames")" -eq 2 ]'
+  check "a folder named in Latin-1 is refused, naming the byte, and the project is kept" '[ $rc -ne 0 ] && grep -a -q "its path is not UTF-8 text (byte 0xFC)" "$T/latin1.txt" && [ "$("$CLI" project list "$P" | grep -c " 3 frames")" -eq 2 ]'
   check "train on the recording (ground truth) to a model on the path" '"$CLI" train "$R" --frames 0-1 --pool 60 --candidates 30 --trees 2 -q -o "$D/Modell ß.tofforest" > /dev/null && test -s "$D/Modell ß.tofforest"'
   check "predict with it" '"$CLI" predict "$D/Modell ß.tofforest" "$R" --frames 2 -q -o "$D/Vorhersage ä" > /dev/null && [ -n "$(ls -A "$D/Vorhersage ä")" ]'
   check "export a cloud and images to the path" '"$CLI" export "$R" -f 1 --cloud "$D/Wolke ü.ply" > /dev/null && head -c 200 "$D/Wolke ü.ply" | grep -q "^ply" && "$CLI" export "$R" -f 2 --images "$D/Bilder aus ä" > /dev/null && test -s "$D/Bilder aus ä/000002_depth_mm.png"'

@@ -173,11 +173,17 @@ TEST(ProjectSetup, AFolderNamedInLatin1IsRefusedNamingTheByteAndTheManifestIsKep
     FAIL() << "added";
   } catch (const InvalidArgumentError& e) {
     const std::string what = e.what();
-    for (const char* needle : {"M\xfcnchen: its path is not UTF-8 text (byte 0xFC at", "convmv"})
+    for (const char* needle : {"M\xfcnchen: its path is not UTF-8 text (byte 0xFC)", "convmv"})
       EXPECT_NE(what.find(needle), std::string::npos) << needle << " not in: " << what;
   }
   EXPECT_EQ(test::fileBytes(dir.path() / "p" / "project.json"), manifest);
   EXPECT_TRUE(p.recordings.empty());
+  // A project inside a Latin-1 folder stores its own recordings' paths relative, in UTF-8: those
+  // are added.
+  project::Project inner = project::createProject(dir.str("Projekte M\xfcnchen/q"), "", project::classPreset("seed"));
+  writeSmallRecording(dir.str("Projekte M\xfcnchen/q/recordings/scene"), 1);
+  EXPECT_EQ(project::addRecording(inner, dir.str("Projekte M\xfcnchen/q/recordings/scene")), "scene");
+  EXPECT_EQ(project::loadProject(inner.folder).recordings.at(0).path, "recordings/scene");
 }
 
 TEST(ProjectSetup, RemovedRecordingKeepsItsLabelsAndGetsThemBackWhenAddedAgain) {
