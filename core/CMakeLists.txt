@@ -10,6 +10,7 @@ add_library(tof_core STATIC
   serial/staging_folder.cpp
   serial/folder_copy.cpp
   serial/json_file.cpp
+  serial/utf8.cpp
   serial/digest.cpp
   serial/natural_order.cpp
   camera/camera_model.cpp

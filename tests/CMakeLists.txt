@@ -24,6 +24,7 @@ add_executable(tof_core_tests
   core/serial/staging_folder_test.cpp
   core/serial/json_file_test.cpp
   core/serial/natural_order_test.cpp
+  core/serial/utf8_test.cpp
   core/io/indexed_png_test.cpp
   core/io/image_codecs_test.cpp
   core/importers/pcd_reader_test.cpp

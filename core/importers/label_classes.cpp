@@ -12,6 +12,7 @@
 #include "core/serial/atomic_file.h"
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
+#include "core/serial/utf8.h"
 
 namespace tof::importers {
 
@@ -48,6 +49,8 @@ std::map<int, std::string> readClassFile(const std::string& path) try {
       if (!(ls >> value)) throw BadInputError(path + ":" + std::to_string(number), "expected \"value name\"");
       std::getline(ls, name);
       name.erase(0, name.find_first_not_of(" \t"));
+      if (const std::string why = serial::notUtf8(name); !why.empty())
+        throw BadInputError(path + ":" + std::to_string(number), "the class name " + why + "; save the file as UTF-8");
       out[value] = name;
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error/errors.h"
+#include "core/serial/utf8.h"
 
 namespace tof::labels {
 
@@ -22,10 +23,18 @@ Rgb distinctClassColour(size_t i) {
   return {u8(r + m), u8(g + m), u8(b + m)};
 }
 
+namespace {
+// Class names are stored as JSON text (project.json, classes.json, model files), which is UTF-8.
+void checkNameIsUtf8(const std::string& name) {
+  if (const std::string why = serial::notUtf8(name); !why.empty())
+    throw InvalidArgumentError("class name '" + name + "' " + why + "; names are stored as UTF-8 (typed in a terminal of another encoding? LANG=C.UTF-8)");
+}
+}  // namespace
 
 void ClassTable::add(const ClassInfo& c) {
   if (c.id == kUnlabelled) throw InvalidArgumentError("class id 0 is reserved for unlabelled pixels");
   if (c.name.empty()) throw InvalidArgumentError("a class needs a name");
+  checkNameIsUtf8(c.name);
   if (find(c.id)) throw InvalidArgumentError("class id " + std::to_string(c.id) + " is used twice");
   if (idOf(c.name)) throw InvalidArgumentError("class name '" + c.name + "' is used twice");
   classes_.push_back(c);
@@ -58,6 +67,7 @@ void ClassTable::rename(std::uint16_t id, const std::string& name) {
   auto it = std::find_if(classes_.begin(), classes_.end(), [&](const ClassInfo& c) { return c.id == id; });
   if (it == classes_.end()) throw InvalidArgumentError(unknown(id));
   if (name.empty()) throw InvalidArgumentError("a class needs a name");
+  checkNameIsUtf8(name);
   const auto other = idOf(name);
   if (other && *other != id) throw InvalidArgumentError("class name '" + name + "' is used twice");
   it->name = name;

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
@@ -11,7 +10,7 @@
 #include "core/io/recording.h"
 #include "core/labels/seed_classes.h"
 #include "core/serial/folder_copy.h"
-#include "core/serial/json_file.h"
+#include "core/serial/utf8.h"
 #include "core/serial/staging_folder.h"
 
 namespace fs = std::filesystem;
@@ -176,12 +175,9 @@ std::string addRecording(Project& project, const std::string& recordingFolder) {
   // folder named in another encoding (a Latin-1 name unpacked from an old archive) is refused
   // before anything is read or written.
   const std::string stored = storedPath(project, rec);
-  if (const size_t at = serial::invalidUtf8At(stored); at != std::string::npos) {
-    char b[8];
-    std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(stored[at]));
-    throw InvalidArgumentError(rec.string() + ": its path is not UTF-8 text (byte " + b +
-                               "), which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
-  }
+  if (const std::string why = serial::notUtf8(stored); !why.empty())
+    throw InvalidArgumentError(rec.string() + ": its path " + why +
+                               ", which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
   const io::RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
   for (const auto& r : project.recordings)
     if (canonicalFolder(project.recordingPath(r)) == rec)

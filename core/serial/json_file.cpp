@@ -119,29 +119,6 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j) {
   writeFileAtomic(path, text);
 }
 
-size_t invalidUtf8At(const std::string& text) {
-  const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
-  for (size_t i = 0; i < text.size();) {
-    const unsigned c = byte(i);
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    const size_t length = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
-    if (length == 0 || i + length > text.size()) return i;
-    unsigned code = c & (0x7Fu >> length);
-    for (size_t k = 1; k < length; ++k) {
-      if ((byte(i + k) & 0xC0) != 0x80) return i;
-      code = (code << 6) | (byte(i + k) & 0x3Fu);
-    }
-    // Overlong forms, UTF-16 surrogates and values past U+10FFFF are not UTF-8.
-    if ((length == 3 && code < 0x800) || (length == 4 && (code < 0x10000 || code > 0x10FFFF)) || (code >= 0xD800 && code <= 0xDFFF))
-      return i;
-    i += length;
-  }
-  return std::string::npos;
-}
-
 std::string contentDigest(const nlohmann::json& content) {
   const std::string text = content.dump();
   return hex64(fnv1a(text.data(), text.size(), kModelDigestBasis));

@@ -15,13 +15,9 @@ int checkFormat(const nlohmann::json& j, const std::string& format, int newestVe
                 const std::string& path);
 
 /// Pretty-printed, written atomically. WriteError naming `path` (nothing written) when a text in
-/// `j` is not UTF-8, the only text JSON holds (a Latin-1 folder name, a path given in a Latin-1
-/// terminal): a caller that takes such text from the user says so first (invalidUtf8At).
+/// `j` is not UTF-8, the only text JSON holds (a Latin-1 folder name, a name typed in a Latin-1
+/// terminal): a caller that takes such text from the user says so first (core/serial/utf8.h).
 void writeJsonFile(const std::string& path, const nlohmann::json& j);
-
-/// The offset of the first byte of `text` that is not part of a whole, shortest UTF-8 sequence of
-/// a Unicode scalar value, or std::string::npos when `text` is UTF-8.
-size_t invalidUtf8At(const std::string& text);
 
 /// FNV-1a 64 (hex, basis kModelDigestBasis) of the compact dump: stored beside a document's content
 /// to detect corruption.

@@ -84,6 +84,8 @@ path)
   cp -r "$R" "$L1"
   "$CLI" project add "$P" "$L1" > /dev/null 2> "$T/latin1.txt"; rc=$?
   cat "$T/latin1.txt"
+  "$CLI" project new "$D/Projekt latin1" --classes "$(printf 'background,B\xfccher')" > /dev/null 2> "$T/latin1-class.txt"; rc2=$?
+  check "a class name typed in Latin-1 is refused, naming the byte, and no project is made" '[ $rc2 -ne 0 ] && grep -a -q "is not UTF-8 text (byte 0xFC)" "$T/latin1-class.txt" && [ ! -e "$D/Projekt latin1" ]'
   check "a folder named in Latin-1 is refused, naming the byte, and the project is kept" '[ $rc -ne 0 ] && grep -a -q "its path is not UTF-8 text (byte 0xFC)" "$T/latin1.txt" && [ "$("$CLI" project list "$P" | grep -c " 3 frames")" -eq 2 ]'
   check "train on the recording (ground truth) to a model on the path" '"$CLI" train "$R" --frames 0-1 --pool 60 --candidates 30 --trees 2 -q -o "$D/Modell ß.tofforest" > /dev/null && test -s "$D/Modell ß.tofforest"'
   check "predict with it" '"$CLI" predict "$D/Modell ß.tofforest" "$R" --frames 2 -q -o "$D/Vorhersage ä" > /dev/null && [ -n "$(ls -A "$D/Vorhersage ä")" ]'

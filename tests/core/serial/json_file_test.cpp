@@ -1,5 +1,5 @@
-// JSON files and the text they hold: JSON is UTF-8, so text in another encoding (a Latin-1 name)
-// is found before it is written, and a file asked to hold it is not written.
+// JSON files and the text they hold: JSON is UTF-8, so a file asked to hold text in another
+// encoding (a Latin-1 name) is not written, and the error names the file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,17 +12,6 @@
 
 namespace fs = std::filesystem;
 using namespace tof;
-
-TEST(Utf8, InvalidSequencesAreFoundWhereTheyStart) {
-  EXPECT_EQ(serial::invalidUtf8At("plain ascii"), std::string::npos);
-  EXPECT_EQ(serial::invalidUtf8At("K\xc3\xbc" "che \xe5\x8f\xb0 \xf0\x9f\x93\xb7"), std::string::npos);  // ü, 台, a camera emoji
-  EXPECT_EQ(serial::invalidUtf8At("M\xfcnchen"), 1u);        // Latin-1
-  EXPECT_EQ(serial::invalidUtf8At("ab\xc3"), 2u);            // cut inside a sequence
-  EXPECT_EQ(serial::invalidUtf8At("\xc0\xaf"), 0u);         // overlong '/'
-  EXPECT_EQ(serial::invalidUtf8At("x\xed\xa0\x80"), 1u);   // a UTF-16 surrogate
-  EXPECT_EQ(serial::invalidUtf8At("\xf4\x90\x80\x80"), 0u);  // past U+10FFFF
-  EXPECT_EQ(serial::invalidUtf8At("a\x80"), 1u);             // a lone continuation byte
-}
 
 TEST(JsonFile, TextThatIsNotUtf8IsNotWrittenAndTheErrorNamesTheFile) {
   test::TempDir dir;

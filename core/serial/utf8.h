@@ -1,0 +1,16 @@
+#pragma once
+// UTF-8, the only text the project's files hold (JSON): text a user gives in another encoding (a
+// Latin-1 folder name, a class name typed in a Latin-1 terminal) is found before it is stored.
+#include <cstddef>
+#include <string>
+
+namespace tof::serial {
+
+/// The offset of the first byte of `text` that is not part of a whole, shortest UTF-8 sequence of
+/// a Unicode scalar value, or std::string::npos when `text` is UTF-8.
+size_t invalidUtf8At(const std::string& text);
+
+/// "" when `text` is UTF-8, else the reason to put in a message: "is not UTF-8 text (byte 0xFC)".
+std::string notUtf8(const std::string& text);
+
+}  // namespace tof::serial
