@@ -39,7 +39,7 @@ bool isInside(const fs::path& inner, const fs::path& outer) {
 /// The ASCII spelling of a Latin letter with a mark, U+00C0 to U+017F (Latin-1 and Latin
 /// Extended-A: German, French, Nordic, Polish, Czech, Turkish, ... names), "" for the two signs
 /// among them (U+00D7, U+00F7).
-std::string latinLetterInAscii(unsigned code) {
+std::string latinLetterInAscii(char32_t code) {
   static const char* const latin1[64] = {
       "A", "A", "A", "A", "A", "A", "AE", "C", "E", "E", "E", "E", "I", "I", "I", "I",   // U+00C0
       "D", "N", "O", "O", "O", "O", "O", "",  "O", "U", "U", "U", "U", "Y", "TH", "ss",  // U+00D0
@@ -62,22 +62,15 @@ std::string latinLetterInAscii(unsigned code) {
 std::string idFromName(const std::string& name) {
   std::string id;
   for (size_t i = 0; i < name.size();) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c < 0x80) {
-      id += (std::isalnum(c) || c == '_' || c == '-' || c == '.') ? static_cast<char>(c) : '_';
-      ++i;
-      continue;
+    const serial::CodePoint p = serial::codePointAt(name, i);
+    if (p.code < 0x80) {
+      const auto c = static_cast<char>(p.code);
+      id += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+    } else {
+      const std::string ascii = latinLetterInAscii(p.code);  // "" for a byte that is not UTF-8 (U+FFFD)
+      id += ascii.empty() ? "_" : ascii;
     }
-    // A UTF-8 sequence: its length from the lead byte, its code point from the rest; a byte
-    // that starts no whole sequence is one character of its own.
-    const size_t length = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
-    unsigned code = length == 1 ? 0 : c & (0x7Fu >> length);
-    size_t n = 1;
-    for (; n < length && i + n < name.size() && (static_cast<unsigned char>(name[i + n]) & 0xC0) == 0x80; ++n)
-      code = (code << 6) | (static_cast<unsigned char>(name[i + n]) & 0x3Fu);
-    const std::string ascii = n == length && length > 1 ? latinLetterInAscii(code) : "";
-    id += ascii.empty() ? "_" : ascii;
-    i += n;
+    i += p.bytes;
   }
   if (id.size() > 56) id.resize(56);
   if (!isValidRecordingId(id)) id = "recording";

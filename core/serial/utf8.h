@@ -6,6 +6,16 @@
 
 namespace tof::serial {
 
+/// One character of a UTF-8 text: its code point and its bytes.
+struct CodePoint {
+  char32_t code;
+  size_t bytes;
+  bool valid;  ///< false: the byte at the offset begins no whole, shortest sequence of a Unicode
+               ///< scalar value (code U+FFFD, bytes 1)
+};
+/// The character that begins at byte `i` (< text.size()) of `text`.
+CodePoint codePointAt(const std::string& text, size_t i);
+
 /// The offset of the first byte of `text` that is not part of a whole, shortest UTF-8 sequence of
 /// a Unicode scalar value, or std::string::npos when `text` is UTF-8.
 size_t invalidUtf8At(const std::string& text);
