@@ -12,6 +12,7 @@
 #include "core/io/indexed_png.h"
 #include "core/io/npy.h"
 #include "core/io/recording.h"
+#include "core/serial/utf8.h"
 
 namespace fs = std::filesystem;
 
@@ -56,7 +57,7 @@ BatchPredictResult predictRecording(const PixelModel& model, const io::Recording
     for (const labels::ClassInfo& c : model.classes.classes())
       classes.push_back({{"id", c.id}, {"name", c.name}, {"colour", {c.colour.r, c.colour.g, c.colour.b}}});
     serial::writeFileAtomic((staging / "classes.json").string(),
-                            nlohmann::json({{"posteriorChannels", classes}, {"model", o.modelName}, {"recording", reader.folder()},
+                            nlohmann::json({{"posteriorChannels", classes}, {"model", serial::asUtf8(o.modelName)}, {"recording", serial::asUtf8(reader.folder())},
                                     {"frames", frames}})
                             .dump(2) +
                         "\n");

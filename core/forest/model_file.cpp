@@ -7,6 +7,7 @@
 #include "core/serial/json_errors.h"
 #include "core/serial/json_file.h"
 #include "core/labels/class_table_json.h"
+#include "core/serial/utf8.h"
 
 namespace tof::forest::detail {
 
@@ -232,7 +233,7 @@ json contentToJson(const PixelModel& m, const Provenance& p) {
       {"forest", forestToJson(m.forestSettings)},
       {"provenance",
        {{"created", p.createdUtc}, {"software", p.software}, {"dataDigest", p.dataDigest}, {"trainingPixels", p.trainingPixels},
-        {"trainingFrames", p.trainingFrames}, {"trainingSeconds", p.trainingSeconds}, {"sources", p.sources},
+        {"trainingFrames", p.trainingFrames}, {"trainingSeconds", p.trainingSeconds}, {"sources", serial::asUtf8(p.sources)},
         {"heldOut", heldOut}, {"outOfBag", outOfBag}}},
       {"nodeFunctions", functions},
       {"trees", trees},

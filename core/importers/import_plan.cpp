@@ -7,6 +7,7 @@
 #include "core/importers/detail/file_layout.h"
 #include "core/importers/format_registry.h"
 #include "core/importers/image_frames.h"
+#include "core/serial/utf8.h"
 
 namespace fs = std::filesystem;
 
@@ -33,7 +34,7 @@ std::string recordingName(const std::string& source, const ImportOptions& opt) {
                      : fs::is_regular_file(source) ? absoluteSource.stem().string()
                                                    : absoluteSource.filename().string();
   if (name.empty() || name == ".") name = fs::absolute(source).lexically_normal().parent_path().filename().string();
-  return name;
+  return serial::asUtf8(name);  // a name recording.json shows: a Latin-1 folder's name in UTF-8
 }
 
 // At least one frame, at most --max-frames, and every file of every frame there.
@@ -61,7 +62,7 @@ ImportPlan planImport(const std::string& source, const ImportOptions& opt) {
   plan.format = format.id();
   plan.formatDescription = format.description();
   plan.info.name = recordingName(source, opt);
-  plan.info.description = "imported from " + source + " (" + plan.format + ")";
+  plan.info.description = "imported from " + serial::asUtf8(source) + " (" + plan.format + ")";  // shown, not looked up
   plan.info.hasAmplitude = false;
   importers::ImportContext context{source, fs::is_directory(source) ? source : fs::path(source).parent_path().string(),
                                    opt, {}};

@@ -9,6 +9,7 @@
 #include "core/serial/json_file.h"
 #include "core/serial/digest.h"
 #include "core/objects/descriptor_json.h"
+#include "core/serial/utf8.h"
 
 namespace tof::objects {
 namespace {
@@ -81,7 +82,7 @@ json contentJson(const ObjectModel& m) {
             {"codebook", c.codebook().empty() ? json(nullptr) : codebookToJsonValue(c.codebook())}}},
           {"classifier", classifier},
           {"provenance",
-           {{"created", p.createdUtc.empty() ? serial::utcNow() : p.createdUtc}, {"software", p.software}, {"sources", p.sources},
+           {{"created", p.createdUtc.empty() ? serial::utcNow() : p.createdUtc}, {"software", p.software}, {"sources", serial::asUtf8(p.sources)},
             {"objects", p.objects}, {"instances", p.instances}, {"seed", p.seed}, {"dataDigest", p.dataDigest}, {"note", p.note}}}};
 }
 

@@ -151,7 +151,7 @@ Project createProject(const std::string& folder, const std::string& name, const 
   if (!why.empty()) throw InvalidArgumentError("cannot make a project here: " + why);
   Project p;
   p.folder = folder;
-  p.name = name.empty() ? canonicalFolder(folder).filename().string() : name;
+  p.name = serial::asUtf8(name.empty() ? canonicalFolder(folder).filename().string() : name);  // shown, not looked up
   p.classes = classes;
   saveProject(p);
   // Where imports into the project go (the workbench's Import and `tofcli import -o
@@ -283,7 +283,7 @@ Project saveProjectAs(const Project& project, const std::string& folder, const s
   const fs::path& staging = stagingFolder.path();
   Project copy = project;
   copy.folder = staging.string();
-  copy.name = name.empty() ? project.name : name;
+  copy.name = name.empty() ? project.name : serial::asUtf8(name);
   try {
     for (const char* sub : {"labels", "models"})
       if (fs::exists(source / sub)) serial::copyFolder((source / sub).string(), (staging / sub).string());

@@ -30,6 +30,30 @@ size_t invalidUtf8At(const std::string& text) {
   return std::string::npos;
 }
 
+std::string asUtf8(const std::string& text) {
+  if (invalidUtf8At(text) == std::string::npos) return text;
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const CodePoint p = codePointAt(text, i);
+    if (p.valid) {
+      out.append(text, i, p.bytes);
+    } else {  // a Latin-1 byte, U+0080 to U+00FF
+      const auto b = static_cast<unsigned char>(text[i]);
+      out += static_cast<char>(0xC0 | (b >> 6));
+      out += static_cast<char>(0x80 | (b & 0x3F));
+    }
+    i += p.bytes;
+  }
+  return out;
+}
+
+std::vector<std::string> asUtf8(const std::vector<std::string>& texts) {
+  std::vector<std::string> out;
+  out.reserve(texts.size());
+  for (const std::string& t : texts) out.push_back(asUtf8(t));
+  return out;
+}
+
 std::string notUtf8(const std::string& text) {
   const size_t at = invalidUtf8At(text);
   if (at == std::string::npos) return {};

@@ -87,6 +87,10 @@ path)
   "$CLI" project new "$D/Projekt latin1" --classes "$(printf 'background,B\xfccher')" > /dev/null 2> "$T/latin1-class.txt"; rc2=$?
   check "a class name typed in Latin-1 is refused, naming the byte, and no project is made" '[ $rc2 -ne 0 ] && grep -a -q "is not UTF-8 text (byte 0xFC)" "$T/latin1-class.txt" && [ ! -e "$D/Projekt latin1" ]'
   check "a folder named in Latin-1 is refused, naming the byte, and the project is kept" '[ $rc -ne 0 ] && grep -a -q "its path is not UTF-8 text (byte 0xFC)" "$T/latin1.txt" && [ "$("$CLI" project list "$P" | grep -c " 3 frames")" -eq 2 ]'
+  check "a recording in the Latin-1 folder trains and predicts, its name shown in UTF-8" '"$CLI" train "$L1" --frames 0-1 --pool 60 --candidates 30 --trees 2 -q -o "$T/latin1.tofforest" > /dev/null && grep -q "München frames 0-1" "$T/latin1.tofforest" && "$CLI" predict "$T/latin1.tofforest" "$L1" --frames 1 -q -o "$T/latin1-pred" > /dev/null && grep -q "\"recording\": \".*München\"" "$T/latin1-pred/classes.json"'
+  L1I="$D/$(printf 'Bilder \xe9t\xe9')"
+  cp -r "$D/Bilder ø" "$L1I"
+  check "images in a Latin-1 folder import, the recording named in UTF-8" '"$CLI" import "$L1I" --colour "colour0/*.png" --fx-fy-cx-cy 220,220,87.5,71.5 -o "$T/latin1-import" -q > /dev/null && grep -q "\"name\": \"Bilder été\"" "$T/latin1-import/recording.json"'
   check "train on the recording (ground truth) to a model on the path" '"$CLI" train "$R" --frames 0-1 --pool 60 --candidates 30 --trees 2 -q -o "$D/Modell ß.tofforest" > /dev/null && test -s "$D/Modell ß.tofforest"'
   check "predict with it" '"$CLI" predict "$D/Modell ß.tofforest" "$R" --frames 2 -q -o "$D/Vorhersage ä" > /dev/null && [ -n "$(ls -A "$D/Vorhersage ä")" ]'
   check "export a cloud and images to the path" '"$CLI" export "$R" -f 1 --cloud "$D/Wolke ü.ply" > /dev/null && head -c 200 "$D/Wolke ü.ply" | grep -q "^ply" && "$CLI" export "$R" -f 2 --images "$D/Bilder aus ä" > /dev/null && test -s "$D/Bilder aus ä/000002_depth_mm.png"'

@@ -30,6 +30,17 @@ TEST(Utf8, TheReasonNamesTheFirstByteThatIsNot) {
   EXPECT_EQ(serial::notUtf8("B\xfc" "cher"), "is not UTF-8 text (byte 0xFC)");
 }
 
+// A name a file only shows (a model's sources, a recording's name and description): UTF-8 as it
+// is, each byte that is not read as its Latin-1 letter.
+TEST(Utf8, NamesThatAreNotUtf8AreShownAsLatin1) {
+  EXPECT_EQ(serial::asUtf8("plain"), "plain");
+  EXPECT_EQ(serial::asUtf8("K\xc3\xb6ln \xe5\x8f\xb0"), "K\xc3\xb6ln \xe5\x8f\xb0");  // UTF-8 kept
+  EXPECT_EQ(serial::asUtf8("M\xfc" "nchen"), "M\xc3\xbc" "nchen");                      // Latin-1 ü
+  EXPECT_EQ(serial::asUtf8("Quelle \xe9t\xe9"), "Quelle \xc3\xa9t\xc3\xa9");           // é before a letter
+  EXPECT_EQ(serial::asUtf8("\x80\xff"), "\xc2\x80\xc3\xbf");
+  EXPECT_EQ(serial::invalidUtf8At(serial::asUtf8("a\xed\xa0\x80\xc0\xaf")), std::string::npos);
+}
+
 // A class name typed in a Latin-1 terminal (tofcli project new --classes, class edits) is refused
 // when it is added or renamed to, before any file holds it; UTF-8 names of any script are kept.
 TEST(Utf8, ClassNamesThatAreNotUtf8AreRefusedNamingTheByte) {
