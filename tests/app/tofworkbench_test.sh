@@ -19,4 +19,7 @@ TOFWORKBENCH_DEMO_DIR="$T/demo" "$APP" --demo --frame 2 --screenshot "$OUT/tofwo
 check "--demo --screenshot writes a PNG" 'test -s "$OUT/tofworkbench_demo.png" && head -c 8 "$OUT/tofworkbench_demo.png" | grep -q PNG'
 "$APP" "$T/not-a-project" --screenshot "$T/never.png" 2> "$T/err.txt"; rc=$?
 check "bad path: non-zero exit, message, no PNG" '[ $rc -ne 0 ] && grep -q "not-a-project" "$T/err.txt" && [ ! -e "$T/never.png" ]'
+mkdir "$T/$(printf 'M\xfcnchen')"  # a Latin-1 name: Qt reads it as "M\uFFFDnchen", which is not there
+"$APP" "$T/$(printf 'M\xfcnchen')" --screenshot "$T/never.png" 2> "$T/err.txt"; rc=$?
+check "a folder named in Latin-1: non-zero exit, says its name is not UTF-8, no PNG" '[ $rc -ne 0 ] && grep -a -q "its name is not UTF-8 text" "$T/err.txt" && grep -a -q convmv "$T/err.txt" && [ ! -e "$T/never.png" ]'
 exit $fail

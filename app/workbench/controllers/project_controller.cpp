@@ -244,6 +244,11 @@ bool ProjectController::openNow(const QString& path) {
       training_->clearHistory();
       labelPanel_->setClasses(reader->info().classes);
       showRecording(std::move(reader));
+    } else if (path.contains(QChar::ReplacementCharacter)) {
+      // Qt reads file names as UTF-8: a folder named in another encoding (Latin-1 unpacked from
+      // an old archive) comes with U+FFFD in its name, and no such folder is there.
+      throw FileNotFoundError(p, "its name is not UTF-8 text (a byte shown as \xef\xbf\xbd), which the workbench cannot open: "
+                                 "rename it, e.g. convmv -f latin1 -t utf8 --notest");
     } else {
       throw FileNotFoundError(p, "neither a project (project.json) nor a recording (recording.json)");
     }
