@@ -24,9 +24,10 @@ size_t invalidUtf8At(const std::string& text);
 /// "" when `text` is UTF-8, else the reason to put in a message: "is not UTF-8 text (byte 0xFC)".
 std::string notUtf8(const std::string& text);
 
-/// `text` as UTF-8 for a name or a path a file only shows (a model's sources, a rig's name): UTF-8
-/// as it is, and each byte that is not as the Latin-1 letter it would be there (0xFC is "ü"), the
-/// encoding such names most often come in. Never for a path that is read back to find a file.
+/// `text` as UTF-8, for a name or a path that a file only shows (a model's sources, a rig's name):
+/// UTF-8 stays as it is, and each byte that is not UTF-8 is read as its Latin-1 letter (0xFC is
+/// "ü"), the encoding such names most often come in. Never for a path that is read back to find
+/// a file.
 std::string asUtf8(const std::string& text);
 /// asUtf8 of each.
 std::vector<std::string> asUtf8(const std::vector<std::string>& texts);
