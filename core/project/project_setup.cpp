@@ -77,10 +77,16 @@ std::string idFromName(const std::string& name) {
   return id;
 }
 
-/// The path of a recording as the project stores it.
+/// The path of a recording as the project stores it (relative inside the project). It is JSON
+/// text, which is UTF-8: a folder named in another encoding (a Latin-1 name unpacked from an old
+/// archive) is refused before anything is read or written.
 std::string storedPath(const Project& project, const fs::path& recording) {
   const fs::path projectDir = canonicalFolder(project.folder);
-  return isInside(recording, projectDir) ? recording.lexically_relative(projectDir).string() : recording.string();
+  std::string stored = isInside(recording, projectDir) ? recording.lexically_relative(projectDir).string() : recording.string();
+  if (const std::string why = serial::notUtf8(stored); !why.empty())
+    throw InvalidArgumentError(recording.string() + ": its path " + why +
+                               ", which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
+  return stored;
 }
 
 int countLabelFiles(const Project& p, const std::string& id) {
@@ -164,13 +170,7 @@ Project createProject(const std::string& folder, const std::string& name, const 
 
 std::string addRecording(Project& project, const std::string& recordingFolder) {
   const fs::path rec = canonicalFolder(recordingFolder);
-  // The project stores the path (relative inside the project) as JSON text, which is UTF-8: a
-  // folder named in another encoding (a Latin-1 name unpacked from an old archive) is refused
-  // before anything is read or written.
-  const std::string stored = storedPath(project, rec);
-  if (const std::string why = serial::notUtf8(stored); !why.empty())
-    throw InvalidArgumentError(rec.string() + ": its path " + why +
-                               ", which a project cannot store; rename the folder, e.g. convmv -f latin1 -t utf8 --notest");
+  const std::string stored = storedPath(project, rec);  // refused first if it is not UTF-8
   const io::RecordingReader reader(rec.string());  // throws, naming the file, if it is not a recording
   for (const auto& r : project.recordings)
     if (canonicalFolder(project.recordingPath(r)) == rec)
@@ -225,6 +225,7 @@ void relocateRecording(Project& project, const std::string& id, const std::strin
   const ProjectRecording* r = project.findRecording(id);
   if (!r) throw InvalidArgumentError("the project has no recording '" + id + "'");
   const fs::path rec = canonicalFolder(newFolder);
+  const std::string stored = storedPath(project, rec);  // refused first if it is not UTF-8
   const io::RecordingReader reader(rec.string());
   for (const auto& q : project.recordings)
     if (q.id != id && canonicalFolder(project.recordingPath(q)) == rec)
@@ -239,7 +240,7 @@ void relocateRecording(Project& project, const std::string& id, const std::strin
   }
   Project next = project;
   for (auto& q : next.recordings)
-    if (q.id == id) q.path = storedPath(next, rec);
+    if (q.id == id) q.path = stored;
   saveProject(next);
   project = next;
 }
