@@ -2,9 +2,10 @@
 # Runs CTest entries again and again and counts the failures: a test that fails now and then is a
 # flaky one (issue 21 item 4). Every GUI test function and every tofcli check is an entry of its own
 # (cmake/TofTestEntries.cmake), so the count names which.
-#   scripts/check-determinism.sh [-n RUNS] [-R REGEX] [-j JOBS] [--load] [--build DIR]
+#   scripts/check-determinism.sh [-n RUNS] [-R REGEX | -LE LABELS] [-j JOBS] [--load] [--build DIR]
 #     -n RUNS    how many times each entry runs (default 20)
 #     -R REGEX   which entries (default: the GUI and tofcli ones, labels gui and cli)
+#     -LE LABELS every entry except those with these labels (-LE 'gui|cli': the rest of the suite)
 #     -j JOBS    entries at a time (default 2, as the ci test preset)
 #     --load     the runs under `stress-ng --cpu 2` (installed by scripts/install-deps.sh dev)
 #     --build    the build tree (default build/ci)
@@ -13,21 +14,23 @@
 # default is the GUI and tofcli entries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=20 regex="" jobs=2 load=0 build=build/ci
+runs=20 regex="" exclude="" jobs=2 load=0 build=build/ci
 while [ $# -gt 0 ]; do
   case "$1" in
     -n) runs="$2"; shift 2 ;;
     -R) regex="$2"; shift 2 ;;
+    -LE) exclude="$2"; shift 2 ;;
     -j) jobs="$2"; shift 2 ;;
     --load) load=1; shift ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "check-determinism: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [ -f "$build/CTestTestfile.cmake" ] || { echo "check-determinism: $build is not a configured build tree" >&2; exit 2; }
 select=(-L 'gui|cli')
 [ -n "$regex" ] && select=(-R "$regex")
+[ -n "$exclude" ] && select=(-LE "$exclude")
 
 stress=""
 if [ "$load" = 1 ]; then
