@@ -6,7 +6,9 @@
 #   run under xvfb-run as in the normal suite.
 # tsan: the tests that run work on other threads (training and its cancellation, the live trainer,
 #   the frame cache's prefetch, registration, imports and exports in the background, the widgets'
-#   task runner), built alone: TSan slows a run 5 to 15 times.
+#   task runner) and the ones that run core's parallel loops, built alone: TSan slows a run 5 to
+#   15 times. They run on every CPU against Debian's oneTBB rebuilt with TSan
+#   (scripts/sanitizers/build-tbb-tsan.sh, into build/tbb-tsan, once per TBB version).
 # CTEST_REGEX narrows either run (ctest -R). Environment: SAN_TARGETS (build only these targets,
 # e.g. the GUI tests' and their programs when the core tests have run: docs/reliability.md),
 # SAN_LABELS (ctest -L, e.g. 'gui|cli|widgets|runtime'), SAN_JOBS (build jobs, default 2),
@@ -39,6 +41,12 @@ EXCLUDE='^(runtime_links|package_deb|package_deb_install|package_deb_upgrade|ins
 # store's writing lane, the thumbnail and retiring threads); CollectiveBatch
 # and ShardedTraining also switch between ucontext tasks on one thread (annotated for TSan).
 TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|LiveTrainerTest\.|FrameCache\.|Registration\.|ModelHistory\.|ImportBadInput\.CancelLeavesNothingBehind|Recording\.CancelledGeneration|ObjectCrops\.CancelledOrRefused|ClassEdits\.Cancelling|CollectiveBatch\.|ShardedTraining\.|widgets_ClassifierComparison_|widgets_ImportDialog_|widgets_TimelineStrip_|widgets_LatestJob_|objects_export_|workbench_gui_|label_journal_gui_|recording_switch_gui_|open_during_class_edit_gui_)'
+# With oneTBB built with TSan (below), the tests that run core's parallel loops (tbb::parallel_for
+# and cv::parallel_for_, whose backend here is TBB) on every CPU: at least one test per file with a
+# loop (calib, features, forest, geometry, io, objects, preprocess, registration, synth), the
+# quick ones of each suite (under TSan a test takes 5 to 15 times as long).
+TSAN_LOOP_TESTS='Surface\.|SurfaceLattice\.|Preprocess\.|AzureKinectRegistration\.|FeatureCache\.|FeatureReliability\.|Forest\.|ForestMaps\.|PixelForest\.|PixelPredict\.|LabelNext\.|ObjectsCrossvalConfusion\.Json|ObjectsSegmentation\.|ObjectsMatch\.|TabletopObjects\.|Recording\.|SynthGenerator\.|DepthCheck\.NeedsBoards|SyntheticRigCalibration\.|Tracking\.(Csv|EmptyTable|BadSettings)|ModelInfoTrained\.|ObjectCrops\.|FrameRecognition\.|CollectedViews\.|ObjectsCrossvalDenseSift\.|OpenCVSampleChessboard\.ImageLists|Fpfh\.EightLanesAndFourLanes'
+TSAN_TESTS="${TSAN_TESTS%)}|$TSAN_LOOP_TESTS)"
 # The GUI tests' fixtures are made by tofcli (workbench_gui_demo) and tof_test_recordings, so they
 # are built under TSan too.
 TSAN_TARGETS=(tof_core_tests tofcli tof_test_recordings tof_widget_classifier_comparison_test tof_widget_import_dialog_test
@@ -84,27 +92,39 @@ run() {
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ] && [ -z "${SAN_LABELS:-}" ]; then args+=(-R "$TSAN_TESTS"); fi
   [ -z "${SAN_LABELS:-}" ] || args+=(-L "$SAN_LABELS")
-  # TSan runs each test on one CPU: Debian's oneTBB is not built with TSan, so its hand-off of a loop's
-  # pieces to worker threads is invisible to it and every parallel_for is reported; with one CPU
-  # in the affinity mask TBB makes no workers, and the threads of ours (frame cache prefetch,
-  # trainers, cancellation, task runners) are what TSan checks (docs/reliability.md).
-  # So that both CPUs work: one ctest per CPU, each pinned to its CPU and running every n-th entry
-  # (-I start,,n; the fixtures the entries need run in each, which they allow). Every report goes
-  # to a file of its own (build/tsan/tsan-reports/report.<pid>) and a test with one goes on to the
-  # end (halt_on_error=0), so that one run lists them all; it still fails (exit code 66).
+  # TSan needs oneTBB built with TSan: Debian's libtbb.so.12 is not, so its hand-off of a loop's
+  # pieces to the worker threads is invisible to TSan and every parallel_for is reported.
+  # scripts/sanitizers/build-tbb-tsan.sh builds Debian's own source of it with TSan (a minute), and
+  # it goes first on LD_LIBRARY_PATH (same soname and ABI), so that the tests run on every CPU and
+  # TSan checks the loop bodies too. Where that library cannot be made (no access to Debian's
+  # archive), each test runs on one CPU instead (taskset: with one CPU in the affinity mask TBB makes
+  # no workers, and what TSan checks is the threads of ours), one ctest per CPU running every n-th
+  # entry (-I start,,n; the fixtures run in each, which they allow) (docs/reliability.md).
+  # Every report goes to a file of its own (build/tsan/tsan-reports/report.<pid>) and a test with
+  # one goes on to the end (halt_on_error=0), so that one run lists them all; it still fails (exit
+  # code 66).
   if [ "$preset" = tsan ]; then
     rm -rf "$dir/tsan-reports" && mkdir -p "$dir/tsan-reports"
     # (the test preset's TSAN_OPTIONS end with $TOF_TSAN_OPTIONS, so these come last and win)
     export TOF_TSAN_OPTIONS="halt_on_error=0:log_path=$PWD/$dir/tsan-reports/report"
     local cpus i pids=()
-    cpus=$(nproc)
-    for ((i = 0; i < cpus; i++)); do
-      taskset -c "$i" nice -n "$nice" ctest "${args[@]}" -j1 -I "$((i + 1)),,$cpus" --output-log "$dir/sanitizer-ctest-output.$i.log" \
-        > "$dir/sanitizer-ctest.$i.log" 2>&1 &
-      pids+=($!)
-    done
-    for i in "${pids[@]}"; do wait "$i" || rc=1; done
-    cat "$dir"/sanitizer-ctest.[0-9]*.log | tee "$dir/sanitizer-ctest.log"
+    if nice -n "$nice" scripts/sanitizers/build-tbb-tsan.sh build/tbb-tsan; then
+      export LD_LIBRARY_PATH="$PWD/build/tbb-tsan/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+      echo "TSan: oneTBB with TSan ($(cat build/tbb-tsan/VERSION)), tests on every CPU" | tee "$dir/sanitizer-ctest.log"
+      nice -n "$nice" ctest "${args[@]}" -j"$(nproc)" --output-log "$dir/sanitizer-ctest-output.log" 2>&1 |
+        tee -a "$dir/sanitizer-ctest.log" || rc=1
+    else
+      echo "TSan: no oneTBB with TSan (above), so each test runs on one CPU and TBB's loop bodies are not checked" |
+        tee "$dir/sanitizer-ctest.log"
+      cpus=$(nproc)
+      for ((i = 0; i < cpus; i++)); do
+        taskset -c "$i" nice -n "$nice" ctest "${args[@]}" -j1 -I "$((i + 1)),,$cpus" --output-log "$dir/sanitizer-ctest-output.$i.log" \
+          > "$dir/sanitizer-ctest.$i.log" 2>&1 &
+        pids+=($!)
+      done
+      for i in "${pids[@]}"; do wait "$i" || rc=1; done
+      cat "$dir"/sanitizer-ctest.[0-9]*.log | tee -a "$dir/sanitizer-ctest.log"
+    fi
     echo "TSan reports: $(ls "$dir/tsan-reports" | wc -l) files in $dir/tsan-reports" | tee -a "$dir/sanitizer-ctest.log"
   else
     nice -n "$nice" ctest "${args[@]}" 2>&1 | tee "$dir/sanitizer-ctest.log" || rc=1
