@@ -2,10 +2,10 @@
 # Runs CTest entries again and again and counts the failures: a test that fails now and then is a
 # flaky one (issue 21 item 4). Every GUI test function and every tofcli check is an entry of its own
 # (cmake/TofTestEntries.cmake), so the count names which.
-#   scripts/check-determinism.sh [-n RUNS] [-R REGEX | -LE LABELS] [-j JOBS] [--load] [--build DIR]
+#   scripts/check-determinism.sh [-n RUNS] [-R REGEX] [-LE LABELS] [-j JOBS] [--load] [--build DIR]
 #     -n RUNS    how many times each entry runs (default 20)
 #     -R REGEX   which entries (default: the GUI and tofcli ones, labels gui and cli)
-#     -LE LABELS every entry except those with these labels (-LE 'gui|cli': the rest of the suite)
+#     -LE LABELS leaves out the entries with these labels (-LE 'gui|cli': the rest of the suite)
 #     -j JOBS    entries at a time (default 2, as the ci test preset)
 #     --load     the runs under `stress-ng --cpu 2` (installed by scripts/install-deps.sh dev)
 #     --build    the build tree (default build/ci)
@@ -28,9 +28,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$build/CTestTestfile.cmake" ] || { echo "check-determinism: $build is not a configured build tree" >&2; exit 2; }
-select=(-L 'gui|cli')
-[ -n "$regex" ] && select=(-R "$regex")
-[ -n "$exclude" ] && select=(-LE "$exclude")
+select=()  # (-R and -LE together: the entries matching the regex but for those labels)
+[ -n "$regex" ] && select+=(-R "$regex")
+[ -n "$exclude" ] && select+=(-LE "$exclude")
+[ ${#select[@]} -gt 0 ] || select=(-L 'gui|cli')
 
 stress=""
 if [ "$load" = 1 ]; then

@@ -46,7 +46,7 @@ TSAN_TESTS='^(Forest\.Cancelling|PixelForest\.SameSeedSameModelAndCancelled|Live
 # loop (calib, features, forest, geometry, io, objects, preprocess, registration, synth), the
 # quick ones of each suite (under TSan a test takes 5 to 15 times as long).
 TSAN_LOOP_TESTS='Surface\.|SurfaceLattice\.|Preprocess\.|AzureKinectRegistration\.|FeatureCache\.|FeatureReliability\.|Forest\.|ForestMaps\.|PixelForest\.|PixelPredict\.|LabelNext\.|ObjectsCrossvalConfusion\.Json|ObjectsSegmentation\.|ObjectsMatch\.|TabletopObjects\.|Recording\.|SynthGenerator\.|DepthCheck\.NeedsBoards|SyntheticRigCalibration\.|Tracking\.(Csv|EmptyTable|BadSettings)|ModelInfoTrained\.|ObjectCrops\.|FrameRecognition\.|CollectedViews\.|ObjectsCrossvalDenseSift\.|OpenCVSampleChessboard\.ImageLists|Fpfh\.EightLanesAndFourLanes'
-TSAN_TESTS="${TSAN_TESTS%)}|$TSAN_LOOP_TESTS)"
+TSAN_ALL_TESTS="${TSAN_TESTS%)}|$TSAN_LOOP_TESTS)"
 # The GUI tests' fixtures are made by tofcli (workbench_gui_demo) and tof_test_recordings, so they
 # are built under TSan too.
 TSAN_TARGETS=(tof_core_tests tofcli tof_test_recordings tof_widget_classifier_comparison_test tof_widget_import_dialog_test
@@ -89,8 +89,16 @@ run() {
   t1=$(date +%s)
   local factor=${SAN_TIMEOUT_FACTOR:-$([ "$preset" = tsan ] && echo 10 || echo 6)}
   /usr/bin/python3 scripts/sanitizers/scale-test-timeouts.py "$dir" "$factor"
+  # (for tsan: whether oneTBB with TSan is there decides the list and how the tests run, below)
+  local tbb_tsan=0
+  if [ "$preset" = tsan ] && nice -n "$nice" scripts/sanitizers/build-tbb-tsan.sh build/tbb-tsan; then tbb_tsan=1; fi
   local args=(--preset "$preset" -E "$EXCLUDE")
-  if [ -n "$regex" ]; then args+=(-R "$regex"); elif [ "$preset" = tsan ] && [ -z "${SAN_LABELS:-}" ]; then args+=(-R "$TSAN_TESTS"); fi
+  if [ -n "$regex" ]; then
+    args+=(-R "$regex")
+  elif [ "$preset" = tsan ] && [ -z "${SAN_LABELS:-}" ]; then
+    # (the loop tests check nothing on one CPU: TBB makes no worker threads there)
+    if [ "$tbb_tsan" = 1 ]; then args+=(-R "$TSAN_ALL_TESTS"); else args+=(-R "$TSAN_TESTS"); fi
+  fi
   [ -z "${SAN_LABELS:-}" ] || args+=(-L "$SAN_LABELS")
   # TSan needs oneTBB built with TSan: Debian's libtbb.so.12 is not, so its hand-off of a loop's
   # pieces to the worker threads is invisible to TSan and every parallel_for is reported.
@@ -108,13 +116,13 @@ run() {
     # (the test preset's TSAN_OPTIONS end with $TOF_TSAN_OPTIONS, so these come last and win)
     export TOF_TSAN_OPTIONS="halt_on_error=0:log_path=$PWD/$dir/tsan-reports/report"
     local cpus i pids=()
-    if nice -n "$nice" scripts/sanitizers/build-tbb-tsan.sh build/tbb-tsan; then
+    if [ "$tbb_tsan" = 1 ]; then
       export LD_LIBRARY_PATH="$PWD/build/tbb-tsan/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
       echo "TSan: oneTBB with TSan ($(cat build/tbb-tsan/VERSION)), tests on every CPU" | tee "$dir/sanitizer-ctest.log"
       nice -n "$nice" ctest "${args[@]}" -j"$(nproc)" --output-log "$dir/sanitizer-ctest-output.log" 2>&1 |
         tee -a "$dir/sanitizer-ctest.log" || rc=1
     else
-      echo "TSan: no oneTBB with TSan (above), so each test runs on one CPU and TBB's loop bodies are not checked" |
+      echo "TSan: no oneTBB with TSan (above), so each test runs on one CPU and TBB's loop bodies are not checked (the loop tests left out)" |
         tee "$dir/sanitizer-ctest.log"
       cpus=$(nproc)
       for ((i = 0; i < cpus; i++)); do
@@ -133,7 +141,7 @@ run() {
   {
     echo "$preset on $(git rev-parse --short HEAD), $(date -u '+%F %H:%M UTC')"
     echo "build: $(( (t1 - t0) / 60 )) min $(( (t1 - t0) % 60 )) s; tests: $(( (t2 - t1) / 60 )) min $(( (t2 - t1) % 60 )) s"
-    grep -E "tests passed|tests failed|\(Failed\)|\(Timeout\)|\(Subprocess aborted\)|Exception" "$dir/sanitizer-ctest.log" || true
+    grep -E "^TSan: |tests passed|tests failed|\(Failed\)|\(Timeout\)|\(Subprocess aborted\)|Exception" "$dir/sanitizer-ctest.log" || true
   } > "$report"
   cat "$report"
   return $rc
