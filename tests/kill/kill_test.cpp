@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -51,7 +52,8 @@ std::int64_t nowMs() {
 struct WriterRun {
   std::vector<std::string> lines;
   std::int64_t killMs = 0;
-  double writingMs = 0;  // from "ready" to the kill
+  double writingMs = 0;  // from the writer's "ready" (by its clock) to the kill
+  std::int64_t readyUs = 0;  // when the writer said "ready", by its steady clock
   bool ready = false;
   std::string stderrTail;
 };
@@ -102,11 +104,26 @@ WriterRun runAndKill(const std::vector<std::string>& args, int delayMs, char tag
     buffer.append(b, static_cast<std::size_t>(n));
     return true;
   };
+  // "ready us": the writer's steady clock (the same monotonic clock as the test's), so the kill
+  // falls `delayMs` after the writer was ready, however late the test read the line (on a loaded
+  // machine it can read "ready" together with several writes' lines).
+  auto readyLine = [&]() -> std::size_t {
+    const std::size_t at = buffer.rfind("ready ", 0) == 0 ? 0 : buffer.find("\nready ");
+    if (at == std::string::npos) return std::string::npos;
+    const std::size_t from = at == 0 ? 0 : at + 1;
+    return buffer.find('\n', from) == std::string::npos ? std::string::npos : from;
+  };
   const auto start = std::chrono::steady_clock::now();
-  while (buffer.find("ready\n") == std::string::npos && std::chrono::steady_clock::now() - start < kReadyTimeout)
+  while (readyLine() == std::string::npos && std::chrono::steady_clock::now() - start < kReadyTimeout)
     if (!readSome(100) && ::waitpid(pid, nullptr, WNOHANG) == pid) break;
-  run.ready = buffer.find("ready\n") != std::string::npos;
-  const auto readyAt = std::chrono::steady_clock::now();
+  const std::size_t readyAtLine = readyLine();
+  run.ready = readyAtLine != std::string::npos;
+  auto readyAt = std::chrono::steady_clock::now();
+  if (run.ready) {
+    run.readyUs = std::atoll(buffer.c_str() + readyAtLine + 6);
+    const std::chrono::steady_clock::time_point said{std::chrono::microseconds(run.readyUs)};
+    if (run.readyUs > 0 && said <= readyAt) readyAt = said;
+  }
   const auto killAt = readyAt + std::chrono::milliseconds(delayMs);
   const std::string said = std::string("\n") + tag + " ";
   auto enoughSaid = [&] {
@@ -168,9 +185,15 @@ double measurePace(const std::vector<std::string>& args, char tag, int writes) {
   for (int i = 0; i < 3; ++i) {
     const WriterRun run = runAndKill(args, 600000, tag, writes);
     if (!run.ready) throw std::runtime_error("the writer did not start: " + run.stderrTail);
-    const auto n = static_cast<double>(numbersSaid(run, tag).size());
+    std::vector<std::int64_t> times;
+    const auto n = static_cast<double>(numbersSaid(run, tag, &times).size());
     if (n < 1) throw std::runtime_error("the writer wrote nothing (it stopped, or 10 minutes passed): " + run.stderrTail);
-    paces.push_back(run.writingMs / n);
+    // The rig, model and import writers say when each write ended by the clock their "ready" is
+    // on: their own time from ready to the last write, however late the test read the lines.
+    // (Measured from when the test read "ready", a loaded machine once made the pace ten times
+    // too short: the test read "ready" with the writes' lines, 1.24 ms an export against 12.9.)
+    const bool ownClock = tag == 'W' && run.readyUs > 0 && !times.empty() && times.back() > run.readyUs;
+    paces.push_back(ownClock ? static_cast<double>(times.back() - run.readyUs) / 1000.0 / n : run.writingMs / n);
   }
   std::sort(paces.begin(), paces.end());
   return paces[1];
@@ -178,6 +201,49 @@ double measurePace(const std::vector<std::string>& args, char tag, int writes) {
 
 /// Kill moments in units of the writer's pace: `units` writes' time, in whole milliseconds.
 int paced(double units, double paceMs) { return std::max(1, static_cast<int>(std::lround(units * paceMs))); }
+
+/// The kills of the rig, model and import tests: `rounds` rounds of one writer each, killed after
+/// `units` writes' time (drawn from `moments`) in the writer's pace. The pace is measured before
+/// the first round, but the machine can slow the writer after that (another test's threads on
+/// both CPUs), and then the kills fall before it has written much: in the 20 runs of 2026-12-25 a
+/// model export test once finished 19 exports where its moments gave it time for 114, and failed
+/// on that. So the rounds go in batches of 10, and a batch whose writers finished fewer than a
+/// third of the writes asked of them is run again, the pace measured anew, up to 3 times. The
+/// kills then fall while the writer writes whatever the machine does meanwhile; every round's
+/// kill is checked all the same, and what is asserted is a count of writes, not a time.
+struct PacedKills {
+  double pace = 0;
+  int kills = 0, batchesAgain = 0;
+  double asked = 0;     ///< writes the counted batches' moments gave time for
+  long long done = 0;   ///< writes their writers finished
+
+  /// `round(index, delayMs)` runs one writer killed `delayMs` after it is ready and checks what it
+  /// left, moving `last` (the number of the newest whole write) on.
+  void run(int rounds, std::uint32_t seed, double minUnits, double maxUnits, const std::function<double()>& measure,
+           const long long& last, const std::function<void(int, int)>& round) {
+    std::mt19937 moments(seed);
+    std::uniform_real_distribution<double> writes(minUnits, maxUnits);
+    pace = measure();
+    for (int batch = 0; batch * 10 < rounds; ++batch) {
+      for (int attempt = 0;; ++attempt) {
+        double batchAsked = 0;
+        const long long before = last;
+        for (int i = batch * 10; i < std::min(rounds, batch * 10 + 10); ++i) {
+          const double units = writes(moments);
+          batchAsked += units;
+          round(kills++, paced(units, pace));
+          if (::testing::Test::HasFatalFailure()) return;
+        }
+        if (static_cast<double>(last - before) > batchAsked / 3 || attempt == 3) {
+          asked += batchAsked, done += last - before;
+          break;
+        }
+        ++batchesAgain;
+        pace = measure();
+      }
+    }
+  }
+};
 
 int pixelsDiffering(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b) {
   int n = 0;
@@ -282,16 +348,12 @@ TEST(SaveRigKill, KilledWritesLeaveTheRigBeforeOrTheNewOneWhole) {
   test::TempDir dir;
   const std::string path = dir.str("rig.json");
   writeRig(killtest::rigNumber(0), path);
-  const double pace = measurePace({"rig", dir.str("pace.json"), "0"}, 'W', 3);
-  std::mt19937 moments(2113);
-  std::uniform_real_distribution<double> writes(0.3, 6.0);  // the writes' time before a kill: some kills before the first
-  double asked = 0;
   long long last = 0;
   int newer = 0;
-  for (int round = 0; round < 40; ++round) {
-    const double units = writes(moments);
-    asked += units;
-    const WriterRun run = runAndKill({"rig", path, std::to_string(last)}, paced(units, pace));
+  PacedKills k;
+  // (the writes' time before a kill from 0.3: some kills fall before the first)
+  k.run(40, 2113, 0.3, 6.0, [&] { return measurePace({"rig", dir.str("pace.json"), "0"}, 'W', 3); }, last, [&](int round, int delayMs) {
+    const WriterRun run = runAndKill({"rig", path, std::to_string(last)}, delayMs);
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -302,27 +364,24 @@ TEST(SaveRigKill, KilledWritesLeaveTheRigBeforeOrTheNewOneWhole) {
     EXPECT_EQ(r, killtest::rigNumber(static_cast<std::uint64_t>(n)));  // whole, to the bit
     newer += n == finished + 1;
     last = n;
-  }
-  std::printf("SaveRigKill: 40 kills, %lld rigs saved, %d kills after the new rig was in place but before the writer said so; the "
-              "writer's pace %.2f ms a rig, the kill moments gave it time for %.0f\n",
-              last, newer, pace, asked);
-  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms a write";  // the kills fell while it wrote
+  });
+  if (HasFatalFailure()) return;
+  std::printf("SaveRigKill: %d kills (%d batches of 10 again, the writer slower than its pace), %lld rigs saved, %d kills after the new "
+              "rig was in place but before the writer said so; the writer's pace %.2f ms a rig, the counted kill moments gave it time "
+              "for %.0f and it saved %lld\n",
+              k.kills, k.batchesAgain, last, newer, k.pace, k.asked, k.done);
+  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms a write";  // the kills fell while it wrote
 }
 
 TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
   test::TempDir dir;
   const std::string path = dir.str("model.tofforest");
   forest::exportModelWithCard(killtest::modelNumber(0), path);
-  const double pace = measurePace({"model", dir.str("pace.tofforest"), "0"}, 'W', 3);
-  std::mt19937 moments(2114);
-  std::uniform_real_distribution<double> writes(0.3, 6.0);
-  double asked = 0;
   long long last = 0, lastCard = 0;
   int cardBehind = 0;
-  for (int round = 0; round < 40; ++round) {
-    const double units = writes(moments);
-    asked += units;
-    const WriterRun run = runAndKill({"model", path, std::to_string(last)}, paced(units, pace));
+  PacedKills k;
+  k.run(40, 2114, 0.3, 6.0, [&] { return measurePace({"model", dir.str("pace.tofforest"), "0"}, 'W', 3); }, last, [&](int round, int delayMs) {
+    const WriterRun run = runAndKill({"model", path, std::to_string(last)}, delayMs);
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -343,11 +402,13 @@ TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
     cardBehind += c != n;
     lastCard = c;
     last = n;
-  }
-  std::printf("ModelExportKill: 40 kills, %lld models exported, %d kills left the card of an earlier export beside the new model (each file "
-              "whole); the writer's pace %.2f ms an export, the kill moments gave it time for %.0f\n",
-              last, cardBehind, pace, asked);
-  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms a write";  // the kills fell while it wrote
+  });
+  if (HasFatalFailure()) return;
+  std::printf("ModelExportKill: %d kills (%d batches of 10 again, the writer slower than its pace), %lld models exported, %d kills left "
+              "the card of an earlier export beside the new model (each file whole); the writer's pace %.2f ms an export, the counted "
+              "kill moments gave it time for %.0f and it exported %lld\n",
+              k.kills, k.batchesAgain, last, cardBehind, k.pace, k.asked, k.done);
+  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms a write";  // the kills fell while it wrote
 }
 
 TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
@@ -364,16 +425,12 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
   }
   const std::string dest = dir.str("recordings/imported");
   importers::importRecording(importers::planImport(source.string(), killtest::importOptions(0)), dest, true);
-  const double pace = measurePace({"import", source.string(), dir.str("pace/imported"), "0"}, 'W', 3);
-  std::mt19937 moments(2115);
-  std::uniform_real_distribution<double> writes(0.2, 6.0);
-  double asked = 0;
   long long last = 0;
   int newer = 0;
-  for (int round = 0; round < 40; ++round) {
-    const double units = writes(moments);
-    asked += units;
-    const WriterRun run = runAndKill({"import", source.string(), dest, std::to_string(last)}, paced(units, pace));
+  PacedKills k;
+  const auto measure = [&] { return measurePace({"import", source.string(), dir.str("pace/imported"), "0"}, 'W', 3); };
+  k.run(40, 2115, 0.2, 6.0, measure, last, [&](int round, int delayMs) {
+    const WriterRun run = runAndKill({"import", source.string(), dest, std::to_string(last)}, delayMs);
     ASSERT_TRUE(run.ready) << run.stderrTail;
     const auto said = numbersSaid(run, 'W');
     const long long finished = said.empty() ? last : said.back();
@@ -389,16 +446,18 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
     } catch (const Error& e) {
       FAIL() << "round " << round << ": the recording does not read whole: " << e.what();
     }
-  }
+  });
+  if (HasFatalFailure()) return;
   // Each import removes the staging folders that the killed ones before it left (their writers'
   // locks went with them): at most the last killed one's is there.
   int partial = 0;
   for (const auto& f : fs::directory_iterator(fs::path(dest).parent_path()))
     partial += f.is_directory() && f.path().filename().string().find(".partial-") != std::string::npos;
-  std::printf("ImportKill: 40 kills, %lld imports finished, %d kills after the new recording was in place but before the writer said so, "
-              "%d staging folders of killed imports left beside it; the writer's pace %.1f ms an import, the kill moments gave it time for %.0f\n",
-              last, newer, partial, pace, asked);
-  EXPECT_GT(static_cast<double>(last), asked / 3) << "the pace measured: " << pace << " ms an import";
+  std::printf("ImportKill: %d kills (%d batches of 10 again, the writer slower than its pace), %lld imports finished, %d kills after "
+              "the new recording was in place but before the writer said so, %d staging folders of killed imports left beside it; the "
+              "writer's pace %.1f ms an import, the counted kill moments gave it time for %.0f and it finished %lld\n",
+              k.kills, k.batchesAgain, last, newer, partial, k.pace, k.asked, k.done);
+  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms an import";
   EXPECT_LE(partial, 1) << "staging folders of killed imports pile up beside the recording";
 }
 

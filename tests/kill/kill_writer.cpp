@@ -7,9 +7,12 @@
 //                                          journaled, the label files and project.json written and the
 //                                          journal checkpointed behind the painting on another thread, as
 //                                          on the workbench's writing lane: "E k ms" after edit k is journaled
-//   kill_writer rig PATH FIRST             writeRig of rig FIRST+1, ...: "W i" after each
+//   kill_writer rig PATH FIRST             writeRig of rig FIRST+1, ...: "W i us" after each
 //   kill_writer model PATH FIRST           exportModelWithCard of model FIRST+1, ...
 //   kill_writer import SOURCE DEST FIRST   importRecording over DEST of import FIRST+1, ...
+// Each first says "ready us". `us` is the writer's own steady clock in microseconds (the system's
+// monotonic clock, the test's too), so the test's measure of the writer's pace and its kill
+// moments do not depend on when the test got round to reading the lines; `ms` is wall time.
 #include <unistd.h>
 
 #include <chrono>
@@ -44,6 +47,10 @@ void say(const std::string& line) {
 
 std::int64_t nowMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string steadyUs() {
+  return std::to_string(std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
 
 /// The label store's writer: one thread writing in order behind the painting, the workbench's
@@ -118,7 +125,7 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
   const cv::Size grid(killtest::kGridW, killtest::kGridH);
   std::vector<cv::Mat> frames;  // the store's images: painted in place
   for (int f = 0; f < killtest::kFrames; ++f) frames.push_back(store.labels(killtest::kRecording, f, grid));
-  say("ready");
+  say("ready " + steadyUs());
   std::set<int> dirty;
   for (std::uint64_t k = first + 1;; ++k) {
     const tof::labels::LabelEdit e = killtest::paintEdit(frames, seed, k);
@@ -137,26 +144,26 @@ int paint(const std::string& folder, std::uint64_t first, std::uint64_t seed) {
 }
 
 int rigs(const std::string& path, std::uint64_t first) {
-  say("ready");
+  say("ready " + steadyUs());
   for (std::uint64_t i = first + 1;; ++i) {
     writeRig(killtest::rigNumber(i), path);
-    say("W " + std::to_string(i));
+    say("W " + std::to_string(i) + " " + steadyUs());
   }
 }
 
 int models(const std::string& path, std::uint64_t first) {
-  say("ready");
+  say("ready " + steadyUs());
   for (std::uint64_t i = first + 1;; ++i) {
     forest::exportModelWithCard(killtest::modelNumber(i), path);
-    say("W " + std::to_string(i));
+    say("W " + std::to_string(i) + " " + steadyUs());
   }
 }
 
 int imports(const std::string& source, const std::string& dest, std::uint64_t first) {
-  say("ready");
+  say("ready " + steadyUs());
   for (std::uint64_t i = first + 1;; ++i) {
     tof::importers::importRecording(tof::importers::planImport(source, killtest::importOptions(i)), dest, true);
-    say("W " + std::to_string(i));
+    say("W " + std::to_string(i) + " " + steadyUs());
   }
 }
 
