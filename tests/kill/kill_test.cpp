@@ -189,9 +189,9 @@ double measurePace(const std::vector<std::string>& args, char tag, int writes) {
     const auto n = static_cast<double>(numbersSaid(run, tag, &times).size());
     if (n < 1) throw std::runtime_error("the writer wrote nothing (it stopped, or 10 minutes passed): " + run.stderrTail);
     // The rig, model and import writers say when each write ended by the clock their "ready" is
-    // on: their own time from ready to the last write, however late the test read the lines.
-    // (Measured from when the test read "ready", a loaded machine once made the pace ten times
-    // too short: the test read "ready" with the writes' lines, 1.24 ms an export against 12.9.)
+    // on: their own time from ready to the last write, however late the test read the lines (on
+    // a loaded machine it can read "ready" with several writes' lines, which made the time per
+    // write too short).
     const bool ownClock = tag == 'W' && run.readyUs > 0 && !times.empty() && times.back() > run.readyUs;
     paces.push_back(ownClock ? static_cast<double>(times.back() - run.readyUs) / 1000.0 / n : run.writingMs / n);
   }
@@ -204,13 +204,15 @@ int paced(double units, double paceMs) { return std::max(1, static_cast<int>(std
 
 /// The kills of the rig, model and import tests: `rounds` rounds of one writer each, killed after
 /// `units` writes' time (drawn from `moments`) in the writer's pace. The pace is measured before
-/// the first round, but the machine can slow the writer after that (another test's threads on
-/// both CPUs), and then the kills fall before it has written much: in the 20 runs of 2026-12-25 a
-/// model export test once finished 19 exports where its moments gave it time for 114, and failed
-/// on that. So the rounds go in batches of 10, and a batch whose writers finished fewer than a
-/// third of the writes asked of them is run again, the pace measured anew, up to 3 times. The
-/// kills then fall while the writer writes whatever the machine does meanwhile; every round's
-/// kill is checked all the same, and what is asserted is a count of writes, not a time.
+/// the first round, but the writer can slow down after that (another test's threads on both
+/// CPUs; and by its own clock its pace has two modes, the disk's fsync behind them: a model 2 to
+/// 5 ms or 9 to 18), and then the kills fall before it has written much: in the 20 runs of
+/// 2026-12-25 a model export test once finished 19 exports where its moments gave it time for
+/// 114, and failed on that. So the rounds go in batches of 10, and a batch whose writers
+/// finished fewer than a third of the writes asked of them is run again, the pace measured anew,
+/// up to 3 times. The kills then fall while the writer writes whatever the machine does
+/// meanwhile; every round's kill is checked all the same, and what is asserted is a count of
+/// writes, not a time.
 struct PacedKills {
   double pace = 0;
   int kills = 0, batchesAgain = 0;
