@@ -206,9 +206,9 @@ int paced(double units, double paceMs) { return std::max(1, static_cast<int>(std
 /// `units` writes' time (drawn from `moments`) in the writer's pace. The pace is measured before
 /// the first round, but the writer can slow down after that (another test's threads on both
 /// CPUs; and by its own clock its pace has two modes, the disk's fsync behind them: a model 2 to
-/// 5 ms or 9 to 18), and then the kills fall before it has written much: in the 20 runs of
-/// 2026-12-25 a model export test once finished 19 exports where its moments gave it time for
-/// 114, and failed on that. So the rounds go in batches of 10, and a batch whose writers
+/// 5 ms or 9 to 18), and then the kills fall before it has written much: in 3 of the 15 repeated
+/// runs of 2026-12-25 a model export test finished 19 to 32 exports where its moments gave it
+/// time for 114, and failed on that. So the rounds go in batches of 10, and a batch whose writers
 /// finished fewer than a third of the writes asked of them is run again, the pace measured anew,
 /// up to 3 times. The kills then fall while the writer writes whatever the machine does
 /// meanwhile; every round's kill is checked all the same, and what is asserted is a count of
