@@ -21,7 +21,7 @@ if [ -f "$out/VERSION" ] && [ "$(cat "$out/VERSION")" = "$source_pkg $version" ]
   exit 0
 fi
 rm -rf "$out/lib" "$out/VERSION"
-mkdir -p "$out/apt/lists/partial" "$out/apt/cache/archives/partial" "$out/src"
+mkdir -p "$out/apt/lists/partial" "$out/apt/cache/archives/partial"
 codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
 [ -n "$codename" ] || { echo "build-tbb-tsan: /etc/os-release names no VERSION_CODENAME (a Debian release)" >&2; exit 2; }
 cat > "$out/apt/sources.list" << EOF
@@ -56,12 +56,7 @@ cp "$lib" "$out/probe/lib/libtbb.so.12"
 "${CXX:-g++}" -std=c++17 -O1 -g -fsanitize=thread scripts/sanitizers/tbb_tsan_probe.cpp -o "$out/probe/tbb_tsan_probe" -ltbb ||
   { echo "build-tbb-tsan: the probe scripts/sanitizers/tbb_tsan_probe.cpp did not build" >&2; exit 1; }
 rm -f "$out"/probe/report-*
-probe() {
-  local rc=0
-  LD_LIBRARY_PATH="$out/probe/lib" TSAN_OPTIONS="exitcode=66:log_path=$out/probe/report-$1" \
-    "$out/probe/tbb_tsan_probe" "$1" > /dev/null || rc=$?
-  return $rc
-}
+probe() { LD_LIBRARY_PATH="$out/probe/lib" TSAN_OPTIONS="exitcode=66:log_path=$out/probe/report-$1" "$out/probe/tbb_tsan_probe" "$1" > /dev/null; }
 rc=0 && probe clean || rc=$?
 [ "$rc" = 0 ] || {
   echo "build-tbb-tsan: the race-free probe ended with code $rc with this library (66: TSan reported a race; see $out/probe): not used" >&2

@@ -245,6 +245,11 @@ struct PacedKills {
       }
     }
   }
+
+  /// The kills fell while it wrote: more than a third of the writes the counted moments asked.
+  void expectTheKillsFellWhileItWrote(const char* aWrite) const {
+    EXPECT_GT(static_cast<double>(done), asked / 3) << "the pace measured: " << pace << " ms " << aWrite;
+  }
 };
 
 int pixelsDiffering(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b) {
@@ -372,7 +377,7 @@ TEST(SaveRigKill, KilledWritesLeaveTheRigBeforeOrTheNewOneWhole) {
               "rig was in place but before the writer said so; the writer's pace %.2f ms a rig, the counted kill moments gave it time "
               "for %.0f and it saved %lld\n",
               k.kills, k.batchesAgain, last, newer, k.pace, k.asked, k.done);
-  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms a write";  // the kills fell while it wrote
+  k.expectTheKillsFellWhileItWrote("a write");
 }
 
 TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
@@ -410,7 +415,7 @@ TEST(ModelExportKill, KilledExportsLeaveTheModelBeforeOrTheNewOneWhole) {
               "the card of an earlier export beside the new model (each file whole); the writer's pace %.2f ms an export, the counted "
               "kill moments gave it time for %.0f and it exported %lld\n",
               k.kills, k.batchesAgain, last, cardBehind, k.pace, k.asked, k.done);
-  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms a write";  // the kills fell while it wrote
+  k.expectTheKillsFellWhileItWrote("a write");
 }
 
 TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
@@ -459,7 +464,7 @@ TEST(ImportKill, KilledImportsLeaveTheRecordingBeforeOrTheNewOneWhole) {
               "the new recording was in place but before the writer said so, %d staging folders of killed imports left beside it; the "
               "writer's pace %.1f ms an import, the counted kill moments gave it time for %.0f and it finished %lld\n",
               k.kills, k.batchesAgain, last, newer, partial, k.pace, k.asked, k.done);
-  EXPECT_GT(static_cast<double>(k.done), k.asked / 3) << "the pace measured: " << k.pace << " ms an import";
+  k.expectTheKillsFellWhileItWrote("an import");
   EXPECT_LE(partial, 1) << "staging folders of killed imports pile up beside the recording";
 }
 
