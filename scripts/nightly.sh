@@ -106,8 +106,8 @@ for s in "${steps[@]}"; do
     echo
     if [ -n "$report" ] && [ -f "$report" ]; then
       if [ "$s" = fuzz ]; then
-        echo "$(grep -c '| clean |$' "$report" || true) targets clean; $(grep -c '| FOUND' "$report" || true) found something:"
-        echo; grep '| FOUND' "$report" || true
+        echo "$(grep -c '| clean |$' "$report" || true) targets clean, $(grep -c '| FOUND' "$report" || true) found something:"
+        echo; grep '^|' "$report"
       else sed 's/^/    /' "$report"; fi
     else
       # (no report file: the step's last lines say what happened)
