@@ -20,8 +20,8 @@
 # NIGHTLY_DIR/<step>.log and its result to NIGHTLY_DIR/summary.md; a step that fails does not stop
 # the ones after it. Exits 1 if any step failed or found something, 2 on a bad argument.
 # Every step runs at the same commit: the script refuses a tree with changes to tracked files.
-# On an idle two-CPU machine with warm caches the whole night is about 6 hours (asan 2 to 3, renderer
-# 0.6, tsan 1, repeat 0.75, fuzz 0.6).
+# On an idle two-CPU machine with warm caches the whole night is about 5 hours (asan 2, renderer
+# 0.3, tsan 1 to 2, repeat 0.75, fuzz 0.6: measured on 2026-12-25, docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 all=(asan renderer tsan repeat fuzz)
@@ -30,7 +30,7 @@ steps=()
 for a in "$@"; do
   case "$a" in
     --dry-run) dry=1 ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     asan|renderer|tsan|tsan-all|repeat|fuzz) steps+=("$a") ;;
     *) echo "nightly: unknown step '$a' (steps: ${all[*]} tsan-all; see --help)" >&2; exit 2 ;;
   esac
