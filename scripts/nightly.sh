@@ -25,17 +25,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 all=(asan renderer tsan repeat fuzz)
-dry=0
-steps=()
-for a in "$@"; do
-  case "$a" in
-    --dry-run) dry=1 ;;
-    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
-    asan|renderer|tsan|tsan-all|repeat|fuzz) steps+=("$a") ;;
-    *) echo "nightly: unknown step '$a' (steps: ${all[*]} tsan-all; see --help)" >&2; exit 2 ;;
-  esac
-done
-[ ${#steps[@]} -gt 0 ] || steps=("${all[@]}")
 runs=${NIGHTLY_RUNS:-3}
 seconds=${NIGHTLY_FUZZ_SECONDS:-120}
 dir=${NIGHTLY_DIR:-build/nightly}
@@ -59,9 +48,21 @@ report_of() {
     asan|renderer) echo build/asan/sanitizer-report.txt ;;
     tsan|tsan-all) echo build/tsan/sanitizer-report.txt ;;
     fuzz) echo build/fuzz/report.md ;;
-    repeat) echo "" ;;
   esac
 }
+
+# (a step is known when it has a command)
+dry=0
+steps=()
+for a in "$@"; do
+  case "$a" in
+    --dry-run) dry=1 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    *) [ -n "$(command_of "$a")" ] || { echo "nightly: unknown step '$a' (steps: ${all[*]} tsan-all; see --help)" >&2; exit 2; }
+       steps+=("$a") ;;
+  esac
+done
+[ ${#steps[@]} -gt 0 ] || steps=("${all[@]}")
 
 if [ "$dry" = 1 ]; then
   for s in "${steps[@]}"; do echo "$s: $(command_of "$s")"; done
@@ -72,14 +73,14 @@ if ! git diff --quiet HEAD -- 2> /dev/null; then
   exit 2
 fi
 mkdir -p "$dir"
+commit=$(git rev-parse --short HEAD)
 # clang and libFuzzer for the fuzz preset, on top of what the build and the tests need
 scripts/install-deps.sh fuzz > "$dir/install-deps.log" 2>&1 ||
   { echo "nightly: scripts/install-deps.sh fuzz failed (its output: $dir/install-deps.log)" >&2; exit 1; }
 # build/ci at this commit: the repeat step runs it, the fuzz corpora take their seeds from its tofcli
 { [ -f build/ci/CMakeCache.txt ] || cmake --preset ci; } > "$dir/build-ci.log" 2>&1 && cmake --build --preset ci >> "$dir/build-ci.log" 2>&1 ||
-  { echo "nightly: build/ci does not build at $(git rev-parse --short HEAD) (its output: $dir/build-ci.log)" >&2; exit 1; }
+  { echo "nightly: build/ci does not build at $commit (its output: $dir/build-ci.log)" >&2; exit 1; }
 summary=$dir/summary.md
-commit=$(git rev-parse --short HEAD)
 {
   echo "# Nightly checks"
   echo
@@ -93,14 +94,15 @@ for s in "${steps[@]}"; do
   t0=$(date +%s)
   rc=0
   bash -c "$(command_of "$s")" > "$log" 2>&1 || rc=$?
-  t1=$(date +%s)
+  secs=$(( $(date +%s) - t0 ))
+  took="$((secs / 60)) min $((secs % 60)) s"
   result=passed
   [ "$rc" = 0 ] || result="FAILED (exit $rc)"
   # (fuzz.sh exits 0 after a finding: its report says FOUND on the target's row)
   if [ "$s" = fuzz ] && [ -f "$report" ] && grep -q "FOUND" "$report"; then result="FOUND something"; fi
   [ "$result" = passed ] || status=1
   {
-    echo "## $s: $result, $(( (t1 - t0) / 60 )) min $(( (t1 - t0) % 60 )) s"
+    echo "## $s: $result, $took"
     echo
     echo "    $(command_of "$s")"
     echo
@@ -117,7 +119,7 @@ for s in "${steps[@]}"; do
     echo "Log: $log"
     echo
   } >> "$summary"
-  echo "nightly: $s $result ($(( (t1 - t0) / 60 )) min)"
+  echo "nightly: $s $result ($took)"
 done
 echo "Finished $(date -u '+%F %H:%M UTC')." >> "$summary"
 cat "$summary"
