@@ -67,6 +67,32 @@ for p in json.load(open("CMakePresets.json"))["testPresets"]:
 PY
 }
 
+# The check of tsan.supp against OpenCV's loops (scripts/sanitizers/opencv_tsan_probe.cpp), run
+# with the oneTBB built with TSan before the tests: its `clean` run, which without the suppressions
+# gives TSan reports of the kind they are for, must give none, and its `racy` run must still report
+# the race planted in a loop body of ours, at that line. Either failing stops the run, as the
+# suppressions then hide too little (every test with an OpenCV loop would fail) or too much.
+check_tsan_supp() {
+  local out=build/tsan/supp-probe line
+  rm -rf "$out" && mkdir -p "$out"
+  "${CXX:-g++}" -std=c++17 -O1 -g -fsanitize=thread -I/usr/include/opencv4 scripts/sanitizers/opencv_tsan_probe.cpp \
+    -o "$out/opencv_tsan_probe" -lopencv_imgproc -lopencv_core ||
+    { echo "check-sanitizers: the probe scripts/sanitizers/opencv_tsan_probe.cpp did not build" >&2; return 1; }
+  line=$(grep -n 'the planted race' scripts/sanitizers/opencv_tsan_probe.cpp | cut -d: -f1)
+  probe() { TSAN_OPTIONS="$TSAN_OPTIONS:halt_on_error=0:exitcode=66:log_path=$PWD/$out/report-$1" "$out/opencv_tsan_probe" "$1" > /dev/null; }
+  local rc=0 && probe clean || rc=$?
+  [ "$rc" = 0 ] || {
+    echo "check-sanitizers: with scripts/sanitizers/tsan.supp, TSan still reports OpenCV's loops in the probe (code $rc, reports in $out): the suppressions no longer match this TBB or OpenCV" >&2
+    return 1
+  }
+  rc=0 && probe racy || rc=$?
+  [ "$rc" = 66 ] && grep -A1 -h '^  \(Read\|Write\|Previous\)' "$out"/report-racy.* | grep "opencv_tsan_probe.cpp:$line" > /dev/null || {
+    echo "check-sanitizers: with scripts/sanitizers/tsan.supp, TSan did not report the race planted in the probe at line $line (code $rc): the suppressions hide too much" >&2
+    return 1
+  }
+  echo "TSan: tsan.supp checked with $out (OpenCV's loops: no report; the planted race: reported)"
+}
+
 run() {
   local preset=$1 dir=build/$1 report=build/$1/sanitizer-report.txt
   eval "$(preset_env "$preset")"
@@ -92,6 +118,11 @@ run() {
   # (for tsan: whether oneTBB with TSan is there decides the list and how the tests run, below)
   local tbb_tsan=0
   if [ "$preset" = tsan ] && nice -n "$nice" scripts/sanitizers/build-tbb-tsan.sh build/tbb-tsan; then tbb_tsan=1; fi
+  [ "$tbb_tsan" = 0 ] || LD_LIBRARY_PATH="$PWD/build/tbb-tsan/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" check_tsan_supp || exit 1
+  # Qt Test ends a test function after 300 s on its own (QTEST_FUNCTION_TIMEOUT, in ms): scaled
+  # with the CTest timeouts, as the sanitizers slow the GUI tests as much (under TSan beside other
+  # work, the 4K scrubbing test's function ran past its 300 s and was failed for that alone)
+  export QTEST_FUNCTION_TIMEOUT=$((300000 * factor))
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then
     args+=(-R "$regex")
