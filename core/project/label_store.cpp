@@ -14,7 +14,12 @@ struct LabelStore::State {
     cv::Mat labels;  // the copy handed to the writer
     bool failed = false;
   };
-  std::map<Key, cv::Mat> cache;        // read or painted (the images handed out)
+  struct Cached {
+    cv::Mat labels;
+    std::uint64_t used = 0;  // when it was last asked for or written (the store's clock)
+  };
+  std::map<Key, Cached> cache;         // read or painted (the images handed out), cachedLabelBytes() at most
+  std::uint64_t clock = 0;
   std::map<Key, Unwritten> unwritten;  // handed to the writer and not known to be on disk
   std::multiset<Key> rewriting;        // edits of frames not in memory, being read and written by the writer
   WriteFailed failedHandler;
@@ -33,18 +38,50 @@ const cv::Mat* LabelStore::unwrittenLabels(const Key& key) {
   return u != st_->unwritten.end() ? &u->second.labels : nullptr;
 }
 
+std::size_t LabelStore::cachedLabelBytes() { return std::size_t(32) << 20; }
+
+std::size_t LabelStore::cachedBytes() const {
+  std::size_t bytes = 0;
+  for (const auto& [key, c] : st_->cache) bytes += c.labels.total() * c.labels.elemSize();
+  return bytes;
+}
+
+void LabelStore::trimCache(const Key& keep) {
+  // The frames asked for longest ago go first, but none that is handed out still (a view or a
+  // stroke holds it: a class edit must reach those pixels, and painting must land in the image
+  // kept) or not yet known to be on disk.
+  std::size_t bytes = cachedBytes();
+  while (bytes > cachedLabelBytes()) {
+    auto oldest = st_->cache.end();
+    for (auto it = st_->cache.begin(); it != st_->cache.end(); ++it) {
+      const cv::Mat& m = it->second.labels;
+      const bool heldElsewhere = m.u && m.u->refcount > 1;
+      if (it->first == keep || heldElsewhere || st_->unwritten.count(it->first)) continue;
+      if (oldest == st_->cache.end() || it->second.used < oldest->second.used) oldest = it;
+    }
+    if (oldest == st_->cache.end()) return;  // all in use: kept, over the bound, until they are not
+    bytes -= oldest->second.labels.total() * oldest->second.labels.elemSize();
+    st_->cache.erase(oldest);
+  }
+}
+
 cv::Mat LabelStore::labels(const std::string& id, int frame, cv::Size grid) {
   const Key key{id, frame};
-  if (const auto it = st_->cache.find(key); it != st_->cache.end()) return it->second;
+  if (const auto it = st_->cache.find(key); it != st_->cache.end()) {
+    it->second.used = ++st_->clock;
+    return it->second.labels;
+  }
   const cv::Mat* u = unwrittenLabels(key);
   const cv::Mat l = u ? u->clone()  // on its way to the disk (or its write failed)
                       : loadLabels(project_, id, frame, grid.width, grid.height);
-  return st_->cache.emplace(key, l).first->second;
+  st_->cache[key] = {l, ++st_->clock};
+  trimCache(key);
+  return l;
 }
 
 bool LabelStore::hasPainted(const std::string& id, int frame) {
   const Key key{id, frame};
-  if (const auto it = st_->cache.find(key); it != st_->cache.end()) return cv::countNonZero(it->second) > 0;
+  if (const auto it = st_->cache.find(key); it != st_->cache.end()) return cv::countNonZero(it->second.labels) > 0;
   if (const cv::Mat* u = unwrittenLabels(key)) return cv::countNonZero(*u) > 0;
   return hasLabels(project_, id, frame);
 }
@@ -54,8 +91,9 @@ void LabelStore::write(const std::string& id, int frame, const cv::Mat& labels, 
   const Project project = project_;
   const Key key{id, frame};
   const cv::Mat copy = labels.clone();
-  st_->cache[key] = labels;
+  st_->cache[key] = {labels, ++st_->clock};
   st_->unwritten[key] = {copy, false};  // read from here, not the disk, until it is written
+  trimCache(key);
   // Once written, the journal's records up to here are in the label files.
   // Weak: the journal goes (and lets go of its lock) when the project closes, not with the writer.
   const std::weak_ptr<labels::LabelJournal> journal = journal_;
@@ -99,7 +137,7 @@ void LabelStore::editOnDisk(const std::string& id, const labels::LabelEdit& edit
   if (const auto u = st_->unwritten.find(key); u != st_->unwritten.end() && u->second.failed) {
     // Its newest labels are the ones in memory.
     const auto c = st_->cache.find(key);
-    cv::Mat l = c != st_->cache.end() ? c->second : u->second.labels.clone();
+    cv::Mat l = c != st_->cache.end() ? c->second.labels : u->second.labels.clone();
     labels::applyEdit(l, edit, undo);
     write(id, edit.frame, l, false);
     if (done) done(nullptr);
@@ -164,7 +202,7 @@ std::vector<LabelStore::Key> LabelStore::applyToMemory(const ClassEdit& edit, bo
     const Key key{l.recordingId, l.edit.frame};
     bool any = false;
     if (const auto it = st_->cache.find(key); it != st_->cache.end()) {
-      labels::applyEdit(it->second, l.edit, undo);  // an image handed out (the frame shown) shares these pixels
+      labels::applyEdit(it->second.labels, l.edit, undo);  // an image handed out (the frame shown) shares these pixels
       any = true;
     }
     if (const auto u = st_->unwritten.find(key); u != st_->unwritten.end() && u->second.failed) {
@@ -189,7 +227,7 @@ int LabelStore::flush() {
   for (const auto& [key, u] : st_->unwritten)
     if (u.failed) {
       const auto c = st_->cache.find(key);
-      again.emplace_back(key, c != st_->cache.end() ? c->second : u.labels);
+      again.emplace_back(key, c != st_->cache.end() ? c->second.labels : u.labels);
     }
   for (const auto& [key, l] : again) write(key.first, key.second, l, false);
   return static_cast<int>(again.size());

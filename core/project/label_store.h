@@ -1,6 +1,7 @@
 #pragma once
 // The painted labels of a project's frames as a program works on them: read from the label
-// files on first use and kept, painted in memory, handed to a writer (atomic PNGs, in the order
+// files on first use and kept (up to cachedLabelBytes(), the frames asked for longest ago let go
+// first: scrubbing a 20,000-frame recording must not keep a label image of each), painted in memory, handed to a writer (atomic PNGs, in the order
 // of the edits), read from memory until they are on disk, and kept in memory when a write fails.
 // The label journal (core/labels/label_journal.h) takes every edit as it is painted and is cut
 // back once the label files hold it, so a program killed at any moment loses at most the last
@@ -97,6 +98,12 @@ class LabelStore {
 
   /// Lets go of the frames read or painted (not of those still unwritten).
   void forgetAll();
+  /// How many bytes of label images the store keeps at most: 32 MiB (54 frames of 640x480, 16 of
+  /// 1024x1024). Past it, the frames asked for longest ago are let go, save those handed out and
+  /// still held (a view, a stroke) and those not yet on disk; a frame let go is read again.
+  static std::size_t cachedLabelBytes();
+  /// The bytes of label images kept now.
+  std::size_t cachedBytes() const;
   /// The frames in memory that are not on disk: being written, or whose write failed, in order.
   std::vector<Key> unwritten() const;
   /// Hands every frame whose write failed to the writer again; returns how many.
@@ -125,6 +132,7 @@ class LabelStore {
  private:
   struct State;
   const cv::Mat* unwrittenLabels(const Key& key);
+  void trimCache(const Key& keep);
   const Project& project_;
   LabelWriter& writer_;
   std::shared_ptr<State> st_;  // what the writer's `done`s touch, while the store is there

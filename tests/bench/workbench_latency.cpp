@@ -23,6 +23,11 @@
 // scrubs with the Labels panel open and every other frame labelled (the labels overlay composed
 // over each frame's picture);
 // --screenshot FILE saves the window after the scrub;
+// --distinct K writes K frames of the scrub recording and hard-links them to the N of --scrub (a
+// long recording made in seconds: 20,000 frames of 640x480 in K frames' disk space), --every S
+// steps S frames at a time, and --memory-limit MIB sets the workbench's memory setting (Settings
+// > frames kept in memory, restored at the end) before the project opens; the scrub then also
+// prints the process's peak resident memory (VmHWM) against that limit (issue 21 item 5);
 // --write-recording DIR only writes that recording (4K synthetic frames take tens of seconds
 // each to render: make them once, then scrub them with --from-recording DIR).
 #include <QApplication>
@@ -39,6 +44,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <map>
 #include <string>
@@ -46,8 +53,10 @@
 
 #include "app/workbench/main_window.h"
 #include "core/io/recording.h"
+#include "core/memory/allocator.h"
 #include "core/project/project.h"
 #include "core/project/project_setup.h"
+#include "core/serial/atomic_file.h"
 #include "core/synth/generator.h"
 #include "core/synth/objects.h"
 #include "core/synth/renderer.h"
@@ -56,6 +65,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
+#include "tests/core/resource/resident.h"
 
 using tof::workbench::MainWindow;
 
@@ -118,15 +128,52 @@ void writeScrubRecording(const std::string& rec, const std::string& from, int to
   writer.commit();
 }
 
+/// Makes the recording at `rec` (of `distinct` frames) `frames` frames long: frame i's files are
+/// hard links to frame i % distinct's (copies where the file system has no hard links), its
+/// timestamps continue the first ones' rate.
+void lengthenRecording(const std::string& rec, int distinct, int frames) {
+  namespace fs = std::filesystem;
+  for (const auto& sub : fs::directory_iterator(rec)) {
+    if (!sub.is_directory()) continue;
+    for (int j = 0; j < distinct; ++j)
+      for (const char* ext : {".png", ".tiff", ".exr", ".jpg", ".bin"}) {
+        const fs::path from = sub.path() / tof::io::frameFileName(j, ext);
+        if (!fs::exists(from)) continue;
+        for (int i = j + distinct; i < frames; i += distinct) {
+          const fs::path to = sub.path() / tof::io::frameFileName(i, ext);
+          std::error_code ec;
+          fs::create_hard_link(from, to, ec);
+          if (ec) fs::copy_file(from, to);
+        }
+      }
+  }
+  const std::string manifest = (fs::path(rec) / tof::io::recordingManifestName()).string();
+  nlohmann::json j = nlohmann::json::parse(tof::serial::readFileBytes(manifest));
+  const nlohmann::json first = j["frames"];
+  const long long period = first.size() > 1 ? first[1][0].get<long long>() - first[0][0].get<long long>() : 33333333LL;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < frames; ++i) {
+    const nlohmann::json& like = first[static_cast<size_t>(i % distinct)];
+    nlohmann::json row = nlohmann::json::array();
+    for (const auto& t : like) row.push_back(t.get<long long>() - like[0].get<long long>() + period * i);
+    rows.push_back(row);
+  }
+  j["frames"] = rows;
+  j["frame_count"] = frames;
+  tof::serial::writeFileAtomic(manifest, j.dump());
+}
+
 /// A project around a synthetic tabletop recording of `width` x `height` ToF pixels (the demo's
 /// tabletop settings, three frames; or writeScrubRecording's), made as File > New Project and Add
 /// Recording make it.
 std::string makeLargeProject(const std::string& folder, int width, int height, int frames = 3, const std::string& from = {},
-                             int colourW = 0, int colourH = 0) {
+                             int colourW = 0, int colourH = 0, int distinct = 0) {
   tof::project::Project p = tof::project::createProject(folder, "latency " + std::to_string(width) + "x" + std::to_string(height),
                                                         tof::synth::tabletopClasses());
   const std::string rec = folder + "/recordings/tabletop";
-  writeScrubRecording(rec, from, width, height, colourW, colourH, frames);
+  const bool linked = distinct > 0 && distinct < frames;
+  writeScrubRecording(rec, from, width, height, colourW, colourH, linked ? distinct : frames);
+  if (linked) lengthenRecording(rec, distinct, frames);
   tof::project::addRecording(p, rec);
   return folder;
 }
@@ -188,6 +235,7 @@ class TimedApplication : public QApplication {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tof::memory::keepFreedFrameBuffers();  // as the workbench starts (app/tofworkbench/main.cpp)
   TimedApplication app(argc, argv);
   app.setProperty("tof_no_dialogs", true);
   int tofWidth = 176, tofHeight = 144;
@@ -197,6 +245,7 @@ int main(int argc, char** argv) {
   std::string from, streamName = "depth", writeTo;  // --write-recording: only write the scrub recording there
   bool withLabels = false;  // --labels: scrub with the Labels panel open (the overlay composed over each frame)
   std::string screenshot;   // --screenshot FILE: the window after the scrub, its colour registered
+  int distinct = 0, every = 1, memoryLimitMiB = 0;  // --distinct K, --every S, --memory-limit MIB
   std::string size = std::getenv("TOF_LATENCY_TOF_SIZE") ? std::getenv("TOF_LATENCY_TOF_SIZE") : "";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tof-size") && i + 1 < argc) size = argv[++i];
@@ -212,10 +261,14 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stream") && i + 1 < argc) streamName = argv[++i];
     else if (!std::strcmp(argv[i], "--labels")) withLabels = true;
     else if (!std::strcmp(argv[i], "--screenshot") && i + 1 < argc) screenshot = argv[++i];
+    else if (!std::strcmp(argv[i], "--distinct") && i + 1 < argc) distinct = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--every") && i + 1 < argc) every = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--memory-limit") && i + 1 < argc) memoryLimitMiB = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr,
                    "usage: %s [--tof-size 176x144|640x480|1280x720] [--large-frames] [--scrub FRAMES [--colour-size WxH] "
-                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered] [--labels] [--screenshot FILE]]\n",
+                   "[--from-recording DIR] [--write-recording DIR] [--stream depth|colour|registered] [--labels] [--screenshot FILE] "
+                   "[--distinct K] [--every S] [--memory-limit MIB]]\n",
                    argv[0]);
       return 2;
     }
@@ -229,6 +282,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot read --from-recording %s: %s\n", from.c_str(), e.what());
       return 2;
     }
+  }
+  if (distinct < 0 || every < 1 || (memoryLimitMiB != 0 && (memoryLimitMiB < 256 || memoryLimitMiB > (1 << 20)))) {
+    std::fprintf(stderr, "--distinct must be 0 or more, --every 1 or more, --memory-limit 256 to 1048576 MiB (the workbench's range)\n");
+    return 2;
   }
   if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &tofWidth, &tofHeight) != 2) {
     std::fprintf(stderr, "--tof-size '%s' is not WIDTHxHEIGHT\n", size.c_str());
@@ -251,7 +308,8 @@ int main(int argc, char** argv) {
     try {
       QElapsedTimer made;
       made.start();
-      projectFolder = makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames), from, colourW, colourH);
+      projectFolder =
+          makeLargeProject(dir.filePath("large").toStdString(), tofWidth, tofHeight, std::max(3, scrubFrames), from, colourW, colourH, distinct);
       if (withLabels && scrubFrames > 0) {
         // Every other frame (and the last) labelled, as in a project being labelled: its middle third of rows
         // with the first class, so that the overlay has pixels to compose.
@@ -274,6 +332,15 @@ int main(int argc, char** argv) {
   w.resize(1400, 860);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  // --memory-limit: the user's setting, put back however the bench ends
+  struct RestoredLimit {
+    MainWindow& w;
+    int mib;
+    ~RestoredLimit() {
+      if (mib) w.setMemoryLimitMiB(mib);
+    }
+  } restoredLimit{w, memoryLimitMiB ? w.memoryLimitMiB() : 0};
+  if (memoryLimitMiB) w.setMemoryLimitMiB(memoryLimitMiB);
   {
     QSignalSpy shown(&w, &MainWindow::frameShown);
     if (demo) w.openDemo();
@@ -308,6 +375,9 @@ int main(int argc, char** argv) {
       last = now;
     });
     const int n = std::min(scrubFrames, w.frameCount());
+    // Memory: the peak resident set (VmHWM) from here, after the open, to the end of the scrub
+    const bool peakReset = tof::test::resetPeakResident();
+    const double atOpenMiB = static_cast<double>(tof::test::statusBytes("VmRSS")) / (1 << 20);
     app.measuring = true;  // what the GUI thread spends more than 15 ms on
     auto stats = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
@@ -323,7 +393,7 @@ int main(int argc, char** argv) {
       worst = 0;
       last = clock.nsecsElapsed();
       beat.start();
-      for (int i = pass == 0 ? 1 : 0; i < n; ++i) {
+      for (int i = pass == 0 ? 1 : 0; i < n; i += every) {
         QSignalSpy shown(&w, &MainWindow::frameShown), colour(&w, &MainWindow::colourRegistered);
         const qint64 t0 = clock.nsecsElapsed();
         w.frameBrowser()->setCurrentFrame(i);
@@ -360,6 +430,11 @@ int main(int argc, char** argv) {
       std::printf("  request -> colour registered:  %s ms\n", stats(colourMs).c_str());
       std::printf("  frames drawn later than 100 ms: %d; longest GUI-thread stall %.1f ms\n", over100, static_cast<double>(worst) / 1e6);
     }
+    std::printf("memory: %d frames, every %d%s; the workbench's limit %d MiB; resident after the open %.0f MiB, peak while scrubbing "
+                "%.0f MiB (VmHWM%s), at the end %.0f MiB\n",
+                n, every, distinct > 0 && distinct < n ? (", " + std::to_string(distinct) + " distinct").c_str() : "", w.memoryLimitMiB(),
+                atOpenMiB, static_cast<double>(tof::test::statusBytes("VmHWM")) / (1 << 20), peakReset ? " since the open" : " since the start",
+                static_cast<double>(tof::test::statusBytes("VmRSS")) / (1 << 20));
     for (const auto& [what, slow] : app.slow)
       std::printf("  GUI thread over 15 ms: %s: %d time(s), longest %.1f ms, %.0f ms in all\n", what.c_str(), slow.count, slow.longest,
                   slow.total);

@@ -3,6 +3,7 @@
 // that fails, flush(), two recordings kept apart, and the journal cut back once the files hold it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -116,6 +117,47 @@ TEST(LabelStore, ReadsFramesOnDemandAndKeepsThem) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(labelPath(p, "rec-a", 1)), std::string::npos) << e.what();
   }
+}
+
+// Issue 21 item 5: stepping through a long recording kept a label image of every frame shown
+// (the workbench at 640x480 grew by 600 KB a frame, 12 GB over 20,000 frames, whatever its memory
+// setting). The store keeps cachedLabelBytes() at most, and lets go of none that is still held
+// or not yet on disk.
+TEST(LabelStore, SteppingThroughManyFramesKeepsItsBoundAndWhatIsStillInUse) {
+  test::TempDir dir;
+  const Project p = makeProject(dir);
+  const cv::Size grid(640, 480);  // 600 KB a frame: 200 frames are 117 MB
+  QueuedWriter writer;
+  LabelStore store(p, writer);
+  cv::Mat painted = store.labels("rec-a", 3, grid);
+  painted(cv::Rect(20, 30, 40, 10)).setTo(2);
+  store.write("rec-a", 3, painted);
+  writer.run();  // on disk
+  const cv::Mat onDisk = painted.clone();
+  painted.release();
+  cv::Mat unwritten = store.labels("rec-a", 5, grid);
+  unwritten(cv::Rect(0, 0, 8, 8)).setTo(3);
+  store.write("rec-a", 5, unwritten);  // still with the writer
+  const cv::Mat expectedUnwritten = unwritten.clone();
+  unwritten.release();
+  const cv::Mat held = store.labels("rec-a", 0, grid);  // the frame a view shows
+
+  std::size_t most = 0;
+  for (int f = 0; f < 200; ++f) {
+    (void)store.labels("rec-a", f, grid);
+    most = std::max(most, store.cachedBytes());
+  }
+  EXPECT_LE(most, LabelStore::cachedLabelBytes());
+  EXPECT_GE(most, LabelStore::cachedLabelBytes() - grid.area() * sizeof(std::uint16_t));  // it does keep that much
+  // The image held is still the store's, so painting and class edits reach what the view shows.
+  EXPECT_EQ(store.labels("rec-a", 0, grid).data, held.data);
+  // A frame let go is read again, with its labels: from the file, or from memory while the
+  // writer has not written it.
+  EXPECT_EQ(cv::countNonZero(store.labels("rec-a", 3, grid) != onDisk), 0);
+  EXPECT_EQ(store.unwritten(), (std::vector<LabelStore::Key>{{"rec-a", 5}}));
+  EXPECT_EQ(cv::countNonZero(store.labels("rec-a", 5, grid) != expectedUnwritten), 0);
+  writer.run();
+  EXPECT_EQ(cv::countNonZero(loadLabels(p, "rec-a", 5, grid.width, grid.height) != expectedUnwritten), 0);
 }
 
 TEST(LabelStore, EditsAreWrittenInTheirOrderAndReadFromMemoryUntilOnDisk) {
