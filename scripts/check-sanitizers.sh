@@ -123,6 +123,8 @@ run() {
   # with the CTest timeouts, as the sanitizers slow the GUI tests as much (under TSan beside other
   # work, the 4K scrubbing test's function ran past its 300 s and was failed for that alone)
   export QTEST_FUNCTION_TIMEOUT=$((300000 * factor))
+  # and so are the GUI and widget tests' own waits (tests/support/timeouts.h)
+  export TOF_TEST_TIMEOUT_FACTOR=$factor
   local args=(--preset "$preset" -E "$EXCLUDE")
   if [ -n "$regex" ]; then
     args+=(-R "$regex")

@@ -33,7 +33,8 @@ std::size_t residentBytes() {
 
 std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline) {
   const std::size_t floor = std::size_t(64) << 20;
-  const double usable = 0.85 * static_cast<double>(processLimit) - static_cast<double>(baseline);
+  const double reserve = 0.15 * static_cast<double>(processLimit) + static_cast<double>(std::size_t(160) << 20);
+  const double usable = static_cast<double>(processLimit) - reserve - static_cast<double>(baseline);
   return std::max(floor, usable > 0 ? static_cast<std::size_t>(usable) : std::size_t(0));
 }
 

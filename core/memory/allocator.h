@@ -17,8 +17,12 @@ std::size_t residentBytes();
 
 /// How much a frame cache may hold so that the whole process stays under `processLimit`
 /// bytes of resident memory: the limit less what the process holds already (`baseline`) and
-/// less 15 % for decoding buffers and the allocator's slack (measured: 118 MiB at a 1 GiB
-/// cache). At least 64 MiB.
+/// less a reserve of 15 % of the limit plus 160 MiB. The reserve is for what the process uses
+/// beside the cached frames: decoding buffers and the allocator's slack, which grow with the
+/// cache, and, in the workbench while it scrubs, colour registration's buffers, the label images
+/// it keeps and GL buffers. Measured in the workbench scrubbing 640x480 frames: 120 to 290 MiB
+/// besides a cache of 64 to 1,450 MiB (tof_workbench_latency --memory-limit, docs/reliability.md).
+/// At least 64 MiB.
 std::size_t frameCacheBudget(std::size_t processLimit, std::size_t baseline);
 
 }  // namespace tof::memory

@@ -27,6 +27,11 @@ namespace {
 class BackgroundWorkers : public tbb::task_scheduler_observer {
  public:
   BackgroundWorkers() { observe(true); }
+  // Stops the callbacks before this class is gone: TBB's own destructor runs after ours, and a
+  // worker still calling on_scheduler_entry/exit then would call into a half-destroyed object
+  // (TSan: the vptr written at exit, in this static's destructor, against a worker's exit
+  // notification). observe(false) waits for the callbacks under way.
+  ~BackgroundWorkers() override { observe(false); }
   void on_scheduler_entry(bool isWorker) override {
     if (isWorker) lowerThisThreadPriority();
   }

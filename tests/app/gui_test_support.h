@@ -26,6 +26,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/app/test_recordings.h"
+#include "tests/support/timeouts.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/views/frame_image_view.h"
 
@@ -132,9 +133,10 @@ inline void usePrivateSettings() {
 }
 
 /// Waits until the background work of `window` (its TaskScheduler: every lane's job, every
-/// pending write) has ended and the events it posted have been handled, at most `timeoutMs`;
+/// pending write) has ended and the events it posted have been handled, at most `timeoutMs`
+/// (default 30 s, scaled under the sanitizers: tests/support/timeouts.h);
 /// false if it did not. What a "nothing more happened" check waits on, never a fixed time.
-inline bool waitForIdle(QObject* window, int timeoutMs = 30000) {
+inline bool waitForIdle(QObject* window, int timeoutMs = scaledMs(30000)) {
   auto* tasks = window->findChild<tof::widgets::TaskScheduler*>();
   if (!tasks) return false;
   QElapsedTimer clock;

@@ -35,6 +35,7 @@
 #include "widgets/importing/import_dialog.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::workbench::MainWindow;
 using tof::workbench::Stream;
@@ -96,7 +97,7 @@ class GuideScreenshots : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(window_));
     QSignalSpy shown(window_, &MainWindow::frameShown);
     window_->openDemo();
-    QVERIFY2(shown.wait(180000), "the demo project did not open");
+    QVERIFY2(shown.wait(tof::test::scaledMs(180000)), "the demo project did not open");
     QTest::qWait(300);
     QVERIFY(window_->saveScreenshot(imagePath("start-demo.png")));
   }
@@ -109,7 +110,7 @@ class GuideScreenshots : public QObject {
     window_->openImport(mkv);
     auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
     QVERIFY(dialog);
-    QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), tof::test::scaledMs(20000));
     QTest::qWait(200);
     qInfo().noquote() << "import plan:\n" << dialog->planText();
     QVERIFY(dialog->grab().save(imagePath("label-import-azure.png")));
@@ -149,9 +150,9 @@ class GuideScreenshots : public QObject {
     panel->findChild<QCheckBox*>("liveTraining")->setChecked(true);
     QSignalSpy trained(window_, &MainWindow::trainingFinished);
     QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
-    QVERIFY2(trained.wait(180000), "training did not finish");
+    QVERIFY2(trained.wait(tof::test::scaledMs(180000)), "training did not finish");
     QVERIFY(trained.front().front().toBool());
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), tof::test::scaledMs(60000));
     QTest::qWait(300);
     qInfo().noquote() << "train status:" << panel->findChild<QLabel*>("trainStatus")->text();
     firstModel_ = window_->findChild<QComboBox*>("modelHistory")->count() - 1;
@@ -164,7 +165,7 @@ class GuideScreenshots : public QObject {
     QVERIFY(list);
     if (list->count() == 0) {
       QSignalSpy ranked(window_, &MainWindow::framesRanked);
-      QVERIFY2(ranked.wait(90000), "ranking did not finish");
+      QVERIFY2(ranked.wait(tof::test::scaledMs(90000)), "ranking did not finish");
     }
     QTest::qWait(200);
     for (int i = 0; i < std::min(5, list->count()); ++i) qInfo().noquote() << "label next:" << list->item(i)->text();
@@ -175,7 +176,7 @@ class GuideScreenshots : public QObject {
     const int target = list->item(0)->data(Qt::UserRole).toInt();
     Q_EMIT list->itemActivated(list->item(0));
     QTRY_COMPARE(window_->currentFrame(), target);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), tof::test::scaledMs(60000));
     QTest::qWait(300);
     qInfo().noquote() << "label next went to frame" << target;
     QVERIFY(window_->saveScreenshot(imagePath("label-next-frame.png")));
@@ -184,7 +185,7 @@ class GuideScreenshots : public QObject {
   void labelExport() {
     QSignalSpy exported(window_, &MainWindow::exportFinished);
     window_->exportLabels(out_.filePath("labels"));
-    QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, tof::test::scaledMs(60000));
     QVERIFY2(exported.takeFirst().at(0).toBool(), qPrintable(window_->lastError()));
     QDirIterator it(out_.filePath("labels"), QDir::Files, QDirIterator::Subdirectories);
     QStringList files;
@@ -203,7 +204,7 @@ class GuideScreenshots : public QObject {
     auto* panel = window_->calibrationPanel();
     QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
     panel->run();
-    QVERIFY2(done.wait(240000), "calibration did not finish");
+    QVERIFY2(done.wait(tof::test::scaledMs(240000)), "calibration did not finish");
     QVERIFY(done.takeFirst().at(0).toBool());
     QTest::qWait(300);
     printStatus(panel, "calibration status:");
@@ -212,13 +213,13 @@ class GuideScreenshots : public QObject {
     QVERIFY(window_->saveScreenshot(imagePath("calibrate-dashboard.png")));
     const QPoint bar = panel->barPosition(3);
     QTest::mouseClick(panel->errorChart()->viewport(), Qt::LeftButton, Qt::NoModifier, bar);
-    QVERIFY2(done.wait(240000), "recalibration did not finish");
+    QVERIFY2(done.wait(tof::test::scaledMs(240000)), "recalibration did not finish");
     QVERIFY(done.takeFirst().at(0).toBool());
     QTest::qWait(300);
     printStatus(panel, "after rejecting view 3:");
     QVERIFY(window_->saveScreenshot(imagePath("calibrate-rejected-view.png")));
     panel->checkDepth();
-    QVERIFY2(done.wait(240000), "depth check did not finish");
+    QVERIFY2(done.wait(tof::test::scaledMs(240000)), "depth check did not finish");
     QVERIFY(done.takeFirst().at(0).toBool());
     QTest::qWait(300);
     printStatus(panel, "depth check:");
@@ -240,7 +241,7 @@ class GuideScreenshots : public QObject {
     panel->setImages(cameras[0], cameras[1]);
     QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
     panel->run();
-    QVERIFY2(done.wait(240000), "calibration did not finish");
+    QVERIFY2(done.wait(tof::test::scaledMs(240000)), "calibration did not finish");
     QVERIFY(done.takeFirst().at(0).toBool());
     panel->showCamera(0);
     QTest::qWait(300);
@@ -269,8 +270,8 @@ class GuideScreenshots : public QObject {
     }();
     QSignalSpy trained(window_, &MainWindow::trainingFinished);
     QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
-    QVERIFY2(trained.wait(180000), "training did not finish");
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 60000);
+    QVERIFY2(trained.wait(tof::test::scaledMs(180000)), "training did not finish");
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), tof::test::scaledMs(60000));
     QTest::qWait(300);
     qInfo().noquote() << "second model:" << panel->findChild<QLabel*>("trainStatus")->text();
     scrollTo(panel->findChild<QSpinBox*>("forestTrees"));
@@ -282,7 +283,7 @@ class GuideScreenshots : public QObject {
     const int newest = window_->findChild<QComboBox*>("modelHistory")->count() - 1;
     QVERIFY(newest > firstModel_ && firstModel_ >= 0);
     window_->evaluateModels(firstModel_, newest);
-    QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 180000);
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, tof::test::scaledMs(180000));
     QVERIFY(done.takeFirst().at(0).toBool());
     QTest::qWait(300);
     auto* figures = evaluation->figures();
@@ -312,7 +313,7 @@ class GuideScreenshots : public QObject {
       const auto w = static_cast<tof::workbench::Workspace>(i);
       window_->workspaces()->switchTo(w);
       window_->resize(1400, 860);
-      if (w == tof::workbench::Workspace::Objects && recognised.isEmpty()) QVERIFY(recognised.wait(30000));
+      if (w == tof::workbench::Workspace::Objects && recognised.isEmpty()) QVERIFY(recognised.wait(tof::test::scaledMs(30000)));
       QTest::qWait(400);
       QVERIFY(window_->saveScreenshot(imagePath(QString("workspace-%1.png").arg(i + 1))));
       qInfo().noquote() << "workspace" << i + 1 << tof::workbench::Workspaces::name(w);

@@ -25,6 +25,7 @@
 #include "tof_build_info.h"
 #include "widgets/common/core_error_text.h"
 #include "widgets/importing/import_dialog.h"
+#include "tests/support/timeouts.h"
 
 namespace {
 
@@ -196,7 +197,7 @@ class HelpReactionsTest : public QObject {
     dialog.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dialog));
     dialog.setSource(source);
-    QTRY_VERIFY_WITH_TIMEOUT(dialog.hasPlan(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(dialog.hasPlan(), tof::test::scaledMs(20000));
     const QString text = dialog.planText();
     qInfo().noquote() << "the plan, in German:\n" << text;
     for (const char* want : {"Format:", "Quelle:", "Bilder:      125", "Tiefe:       640x480, Millimeter",

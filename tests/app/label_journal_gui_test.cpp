@@ -19,6 +19,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -47,7 +48,7 @@ class LabelJournalGuiTest : public QObject {
   bool openProject(const QString& folder) {
     QSignalSpy shown(window_, &MainWindow::frameShown);
     if (!window_->openPath(folder)) return false;
-    if (shown.isEmpty() && !shown.wait(20000)) return false;
+    if (shown.isEmpty() && !shown.wait(tof::test::scaledMs(20000))) return false;
     window_->frameBrowser()->setCurrentFrame(0);
     window_->openLabelling();
     return window_->imageView()->paintMode();
@@ -68,7 +69,7 @@ void LabelJournalGuiTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(dir_.filePath("mix")));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
   QVERIFY(window_->createProjectForShownRecording());
   project_ = QString::fromStdString(window_->project()->folder);
 }
@@ -137,7 +138,7 @@ void LabelJournalGuiTest::journalThatCannotBeMadeIsSaidAndPaintingGoesOn() {
   const std::uint16_t cls = window_->labelPanel()->currentClass();
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
   const tof::project::Project p = tof::project::loadProject(blocked.toStdString());
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, tof::test::scaledMs(10000));
 }
 
 void LabelJournalGuiTest::cleanupTestCase() {

@@ -39,6 +39,7 @@
 #include "widgets/common/task_runner.h"
 #include "widgets/common/task_scheduler.h"
 #include "widgets/objects/classifier_comparison.h"
+#include "tests/support/timeouts.h"
 
 using namespace tof::workbench;
 namespace ob = tof::objects;
@@ -113,7 +114,7 @@ void ObjectsExportTest::cropsOneFolderPerClassOfTheModel() {
   QSignalSpy finished(&r, &Reaction::finished);
   const QString out = dir_.filePath("crops-model");
   QVERIFY(r.exportTo(out));
-  QVERIFY(finished.wait(120000));
+  QVERIFY(finished.wait(tof::test::scaledMs(120000)));
   QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
   QVERIFY(finished.last().at(1).toString().contains(out));
 
@@ -158,14 +159,14 @@ void ObjectsExportTest::cropsWithoutAModelAndCancelled() {
   QSignalSpy finished(&r, &Reaction::finished);
   const QString out = dir_.filePath("crops-plain");
   QVERIFY(r.exportTo(out));
-  QVERIFY(finished.wait(120000));
+  QVERIFY(finished.wait(tof::test::scaledMs(120000)));
   QVERIFY(finished.last().at(0).toBool());
   for (const QString& f : filesUnder(out)) QVERIFY2(f == "crops.csv" || f.startsWith("object/"), qPrintable(f));
   QVERIFY(filesUnder(out).size() > 1);
 
   // Into a folder that has files: refused, nothing of it touched.
   QVERIFY(r.exportTo(out));
-  QVERIFY(finished.wait(30000));
+  QVERIFY(finished.wait(tof::test::scaledMs(30000)));
   QCOMPARE(finished.last().at(0).toBool(), false);
   QVERIFY2(finished.last().at(1).toString().contains("not empty"), qPrintable(finished.last().at(1).toString()));
 
@@ -174,7 +175,7 @@ void ObjectsExportTest::cropsWithoutAModelAndCancelled() {
   QVERIFY(r.exportTo(cancelled));
   QVERIFY2(!r.exportTo(dir_.filePath("crops-second")), "one export at a time");
   c.tasks.cancel(tof::widgets::TaskScheduler::Lane::Foreground);
-  QVERIFY(finished.wait(60000));
+  QVERIFY(finished.wait(tof::test::scaledMs(60000)));
   QCOMPARE(finished.last().at(0).toBool(), false);
   QVERIFY(!QFileInfo::exists(cancelled));
   QVERIFY(!QFileInfo::exists(dir_.filePath("crops-second")));
@@ -187,10 +188,10 @@ void ObjectsExportTest::descriptorTableArffAndCsv() {
   QSignalSpy finished(&r, &Reaction::finished);
   const QString arff = dir_.filePath("table.arff"), csv = dir_.filePath("table.csv");
   QVERIFY(r.exportTo(views_, arff));
-  QVERIFY(finished.wait(120000));
+  QVERIFY(finished.wait(tof::test::scaledMs(120000)));
   QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
   QVERIFY(r.exportTo(views_, csv));
-  QVERIFY(finished.wait(120000));
+  QVERIFY(finished.wait(tof::test::scaledMs(120000)));
   QVERIFY(finished.last().at(0).toBool());
 
   // Core's tables for the same views (every kind, default settings, 10 folds by instance).
@@ -230,7 +231,7 @@ void ObjectsExportTest::descriptorTableArffAndCsv() {
   const QString notViews = dir_.filePath("empty-folder");
   QDir().mkpath(notViews);
   QVERIFY(r.exportTo(notViews, dir_.filePath("t3.csv")));
-  QVERIFY(finished.wait(30000));
+  QVERIFY(finished.wait(tof::test::scaledMs(30000)));
   QCOMPARE(finished.last().at(0).toBool(), false);
   QVERIFY2(finished.last().at(1).toString().contains(notViews), qPrintable(finished.last().at(1).toString()));
   QVERIFY(!QFileInfo::exists(dir_.filePath("t3.csv")));
@@ -285,17 +286,17 @@ void ObjectsExportTest::comparisonProgressInTheStatusBar() {
   QVERIFY(!dialog->isVisible());
   QVERIFY(bar->isVisible());
   QVERIFY2(bar->format().startsWith("Comparing object classifiers"), qPrintable(bar->format()));
-  QVERIFY(progress.wait(60000) || !finished.isEmpty());
+  QVERIFY(progress.wait(tof::test::scaledMs(60000)) || !finished.isEmpty());
   if (finished.isEmpty()) {
     // A step under way: the status bar says which, the bar how far.
-    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers: ") || !finished.isEmpty(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers: ") || !finished.isEmpty(), tof::test::scaledMs(5000));
     qInfo("%s (%d of %d)", qPrintable(w.statusBar()->currentMessage()), bar->value(), bar->maximum());
     QDir().mkpath(QStringLiteral(TOF_SCREENSHOT_DIR));
     w.grab().save(QStringLiteral(TOF_SCREENSHOT_DIR "/classifier_comparison_status_bar.png"));
     QTest::mouseClick(bar, Qt::LeftButton);
     QVERIFY(dialog->isVisible());
   }
-  if (finished.isEmpty()) QVERIFY(finished.wait(120000));
+  if (finished.isEmpty()) QVERIFY(finished.wait(tof::test::scaledMs(120000)));
   QVERIFY(finished.last().at(0).toBool());
   QTRY_VERIFY(!bar->isVisible());
   QVERIFY2(w.statusBar()->currentMessage().startsWith("Classifiers compared: "), qPrintable(w.statusBar()->currentMessage()));
@@ -305,7 +306,7 @@ void ObjectsExportTest::comparisonProgressInTheStatusBar() {
   QVERIFY(dialog->isRunning());
   QVERIFY(bar->isVisible());
   dialog->cancel();
-  QVERIFY(finished.wait(60000));
+  QVERIFY(finished.wait(tof::test::scaledMs(60000)));
   QCOMPARE(finished.last().at(0).toBool(), false);
   QTRY_VERIFY(!bar->isVisible());
   QVERIFY2(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers stopped"), qPrintable(w.statusBar()->currentMessage()));
@@ -328,7 +329,7 @@ void ObjectsExportTest::comparisonInGerman() {
     w.setCheckedSets({"HOD", "3D", "SH"});
     QSignalSpy finished(&w, &tof::widgets::ClassifierComparison::finished);
     QVERIFY(w.run());
-    QVERIFY(finished.wait(120000));
+    QVERIFY(finished.wait(tof::test::scaledMs(120000)));
     QVERIFY(finished.last().at(0).toBool());
     w.showCell(2, 0);
     QCoreApplication::processEvents();  // the cell's chart laid out for the screenshot (a person looks at it)

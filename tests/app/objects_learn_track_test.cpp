@@ -40,6 +40,7 @@
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -145,7 +146,7 @@ void ObjectsLearnTrackTest::learn(const QString& name, QPoint pixel) {
 
 void ObjectsLearnTrackTest::step(int key, int frame) {
   QTest::keyClick(window_->frameBrowser(), static_cast<Qt::Key>(key));
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), frame, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), frame, tof::test::scaledMs(10000));
 }
 
 void ObjectsLearnTrackTest::initTestCase() {
@@ -172,7 +173,7 @@ void ObjectsLearnTrackTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(learnFolder_));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
   QVERIFY(window_->createProjectForShownRecording());  // the Labels panel's one click
   QVERIFY(window_->project());
   window_->activateWindow();
@@ -181,7 +182,7 @@ void ObjectsLearnTrackTest::initTestCase() {
   QTest::keyClick(window_->imageView(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);  // Tools > Objects
   QVERIFY(window_->findChild<QDockWidget*>("objectsDock")->isVisible());
   QVERIFY(waitRecognised());
-  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, tof::test::scaledMs(10000));
 }
 
 void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
@@ -194,15 +195,15 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
   QCOMPARE(views.size(), 1);
   for (int f = 1; f < kLearnFrames; ++f) {
     step(Qt::Key_PageDown, f);
-    QTRY_COMPARE_WITH_TIMEOUT(views.size(), f + 1, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(views.size(), f + 1, tof::test::scaledMs(20000));
   }
   // The second, clicked on the last frame and followed back to the first.
   truth = synth::readInstanceMask(learnFolder_.toStdString(), kLearnFrames - 1, 176, 144);
   learn(names_[1], interiorPixel(truth, 2));
-  QTRY_COMPARE_WITH_TIMEOUT(views.size(), kLearnFrames + 1, 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), kLearnFrames + 1, tof::test::scaledMs(20000));
   for (int f = kLearnFrames - 2; f >= 0; --f) {
     step(Qt::Key_PageUp, f);
-    QTRY_COMPARE_WITH_TIMEOUT(views.size(), 2 * kLearnFrames - f, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(views.size(), 2 * kLearnFrames - f, tof::test::scaledMs(20000));
   }
   QTest::mouseClick(window_->objectsPanel()->findChild<QPushButton*>("objectsLearn"), Qt::LeftButton);  // learning off
   QVERIFY(!learning->isLearning());
@@ -225,8 +226,8 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
     qInfo("%s frame %d: IoU %.3f", v.className.c_str(), v.frame, iou);
     QVERIFY2(iou > 0.5, qPrintable(QString("%1 on frame %2: IoU %3").arg(QString::fromStdString(v.className)).arg(v.frame).arg(iou)));
   }
-  QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool() && !learning->isRetraining(), 60000);
-  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool() && !learning->isRetraining(), tof::test::scaledMs(60000));
+  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), tof::test::scaledMs(10000));
   const auto* model = window_->objectsController()->model();
   QVERIFY(model);
   std::set<std::string> classes(model->classifier.classes().begin(), model->classifier.classes().end());
@@ -239,7 +240,7 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
   QVERIFY(window_->saveObjectModel(saved));
   QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
   QVERIFY(window_->loadObjectModel(saved));
-  QVERIFY(loaded.wait(30000));
+  QVERIFY(loaded.wait(tof::test::scaledMs(30000)));
   QVERIFY(loaded.last().at(0).toBool());
   QCOMPARE(window_->objectsController()->modelPath(), saved);
   QCOMPARE(window_->objectsController()->model()->classifier.kind(), tof::objects::ObjectClassifierKind::Forest);
@@ -258,11 +259,11 @@ void ObjectsLearnTrackTest::anotherRecordingOfThemIsNamedRight() {
   // File > Add Recording to Project: the second recording is shown, the learnt model kept.
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->addRecordingToProject(trackFolder_));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
   QCOMPARE(window_->currentFrame(), 0);
   QVERIFY(window_->objectsController()->model());
   QVERIFY(waitRecognised());
-  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, tof::test::scaledMs(10000));
   QVERIFY(waitRecognised());
   // Each outline's caption names the object under it: recording B's object 1 is A's object 2.
   const cv::Mat truth = synth::readInstanceMask(trackFolder_.toStdString(), 0, 176, 144);
@@ -286,12 +287,12 @@ void ObjectsLearnTrackTest::trackingItFollowsTheTruthWithin2Cm() {
   auto* button = window_->objectsPanel()->findChild<QPushButton*>("objectsTrack");
   QVERIFY(button && button->isEnabled());
   QTest::mouseClick(button, Qt::LeftButton);
-  QVERIFY(tracked.wait(120000));
+  QVERIFY(tracked.wait(tof::test::scaledMs(120000)));
   QCOMPARE(tracked.last().at(0).toBool(), true);
   QVERIFY2(window_->objectsPanel()->trackingText().startsWith(QString("2 track(s) over %1 frame(s)").arg(kTrackFrames)),
            qPrintable(window_->objectsPanel()->trackingText()));
   window_->frameBrowser()->setCurrentFrame(kTrackFrames / 2);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), kTrackFrames / 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), kTrackFrames / 2, tof::test::scaledMs(10000));
   QVERIFY(window_->saveScreenshot(screenshotPath("objects_learnt_tracked.png")));
   // The workbench's JSON export against the generator's truth.
   const QString path = dir_.filePath("tracks.json");

@@ -21,6 +21,7 @@
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::workbench::MainWindow;
 namespace ob = tof::objects;
@@ -71,7 +72,7 @@ MainWindow* ObjectsSettingsTest::openWindow(bool open) {
   if (!QTest::qWaitForWindowExposed(w) || !open) return w;
   QSignalSpy shown(w, &MainWindow::frameShown);
   w->openPath(recording_);
-  if (shown.isEmpty()) shown.wait(20000);
+  if (shown.isEmpty()) shown.wait(tof::test::scaledMs(20000));
   return w;
 }
 
@@ -79,7 +80,7 @@ void ObjectsSettingsTest::settingsSetInOneSessionAreTheNextOnes() {
   MainWindow* w = openWindow();
   w->openObjects();
   QSignalSpy recognised(w, &MainWindow::objectsRecognised);
-  QVERIFY(recognised.wait(30000));
+  QVERIFY(recognised.wait(tof::test::scaledMs(30000)));
   const ob::SegmentationSettings defaults;
   auto* panel = w->objectsPanel();
   QCOMPARE(panel->settings().bandMin, defaults.bandMin);
@@ -91,7 +92,7 @@ void ObjectsSettingsTest::settingsSetInOneSessionAreTheNextOnes() {
   type(panel->findChild<QDoubleSpinBox*>("objectsTolerance"), "1.5");
   type(panel->findChild<QDoubleSpinBox*>("objectsBandMin"), "2");
   type(panel->findChild<QSpinBox*>("objectsMinPoints"), "80");
-  QTRY_VERIFY_WITH_TIMEOUT(!w->objectsController()->isRecognising(), 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(!w->objectsController()->isRecognising(), tof::test::scaledMs(30000));
   const ob::SegmentationSettings set = panel->settings();
   QCOMPARE(set.neighbourDistance, 0.015);
   QCOMPARE(set.bandMin, 0.02);
@@ -116,8 +117,8 @@ void ObjectsSettingsTest::settingsSetInOneSessionAreTheNextOnes() {
   QCOMPARE(panel->findChild<QDoubleSpinBox*>("objectsTolerance")->value(), 1.5);
   QSignalSpy recognised2(w, &MainWindow::objectsRecognised);
   w->openObjects();
-  QVERIFY(recognised2.wait(30000));
-  QTRY_VERIFY_WITH_TIMEOUT(!w->objectsController()->isRecognising(), 30000);
+  QVERIFY(recognised2.wait(tof::test::scaledMs(30000)));
+  QTRY_VERIFY_WITH_TIMEOUT(!w->objectsController()->isRecognising(), tof::test::scaledMs(30000));
   QCOMPARE(panel->rowCount(), found);
   // Back to the grid: its cell is the one it had, not the 1.5 cm typed for the other method.
   auto* components2 = panel->findChild<QComboBox*>("objectsComponents");
@@ -152,7 +153,7 @@ void ObjectsSettingsTest::aDamagedKeptValueLeavesTheDefaultsAndSaysSo() {
   QCOMPARE(s.bandMin, defaults.bandMin);
   QCOMPARE(s.bandMax, defaults.bandMax);
   QCOMPARE(s.minPoints, defaults.minPoints);  // valid by itself, but none of a refused set is used
-  QTRY_VERIFY_WITH_TIMEOUT(w->statusBar()->currentMessage().contains("not used"), 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(w->statusBar()->currentMessage().contains("not used"), tof::test::scaledMs(5000));
   const QString said = w->statusBar()->currentMessage();
   qInfo("%s", qPrintable(said));
   QVERIFY2(said.contains("band") && said.contains(appSettings().fileName()), qPrintable(said));
@@ -165,7 +166,7 @@ void ObjectsSettingsTest::aDamagedKeptValueLeavesTheDefaultsAndSaysSo() {
   w = openWindow(false);
   QCOMPARE(w->objectsPanel()->settings().components, defaults.components);
   QCOMPARE(w->objectsPanel()->settings().bandMax, defaults.bandMax);
-  QTRY_VERIFY_WITH_TIMEOUT(w->statusBar()->currentMessage().contains("voxel-clusters"), 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(w->statusBar()->currentMessage().contains("voxel-clusters"), tof::test::scaledMs(5000));
   delete w;
   // Nothing damaged: no message.
   appSettings().remove("objects");

@@ -43,6 +43,7 @@
 #include "widgets/objects/objects_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -116,7 +117,7 @@ void ObjectsWorkspaceTest::init() {
 bool ObjectsWorkspaceTest::loadModel() {
   if (window_->objectsController()->modelPath() == model_) return true;
   QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
-  return window_->loadObjectModel(model_) && loaded.wait(30000) && loaded.last().at(0).toBool() && waitRecognised();
+  return window_->loadObjectModel(model_) && loaded.wait(tof::test::scaledMs(30000)) && loaded.last().at(0).toBool() && waitRecognised();
 }
 
 bool ObjectsWorkspaceTest::openTrackRecording() {
@@ -125,7 +126,7 @@ bool ObjectsWorkspaceTest::openTrackRecording() {
   if (!QFileInfo::exists(folder) && !tof::test::writeTestRecording("track-16-seed8", folder)) return false;
   QSignalSpy shown(window_, &MainWindow::frameShown);
   if (!window_->openPath(folder)) return false;
-  if (shown.isEmpty() && !shown.wait(20000)) return false;
+  if (shown.isEmpty() && !shown.wait(tof::test::scaledMs(20000))) return false;
   return waitRecognised();
 }
 
@@ -149,7 +150,7 @@ void ObjectsWorkspaceTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(mix_));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
 }
 
 void ObjectsWorkspaceTest::shortcutOpensTheWorkspaceAndOutlinesEveryObject() {
@@ -162,7 +163,7 @@ void ObjectsWorkspaceTest::shortcutOpensTheWorkspaceAndOutlinesEveryObject() {
   window_->imageView()->setFocus();
   QTest::keyClick(window_->imageView(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);
   QVERIFY(dock->isVisible());
-  QVERIFY(recognised.wait(30000));
+  QVERIFY(recognised.wait(tof::test::scaledMs(30000)));
   QCOMPARE(recognised.last().at(1).toBool(), true);
   auto* panel = window_->objectsPanel();
   mixObjects_ = panel->rowCount();
@@ -199,9 +200,9 @@ void ObjectsWorkspaceTest::aModelNamesTheObjects() {
   QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
   QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
   QVERIFY(window_->loadObjectModel(model_));
-  QVERIFY(loaded.wait(30000));
+  QVERIFY(loaded.wait(tof::test::scaledMs(30000)));
   QCOMPARE(loaded.last().at(0).toBool(), true);
-  if (recognised.isEmpty()) QVERIFY(recognised.wait(30000));
+  if (recognised.isEmpty()) QVERIFY(recognised.wait(tof::test::scaledMs(30000)));
   QVERIFY(waitRecognised());
   auto* table = window_->objectsPanel()->findChild<QTableWidget*>("objectsTable");
   QCOMPARE(table->rowCount(), mixObjects_);
@@ -227,7 +228,7 @@ void ObjectsWorkspaceTest::aSettingChangedFindsThemAgain() {
   maxSize->selectAll();
   QTest::keyClicks(maxSize, "2");
   QTest::keyClick(maxSize, Qt::Key_Return);
-  QVERIFY(recognised.wait(30000));
+  QVERIFY(recognised.wait(tof::test::scaledMs(30000)));
   QVERIFY(waitRecognised());
   QCOMPARE(window_->objectsPanel()->rowCount(), 0);
   QVERIFY2(window_->objectsPanel()->summary().startsWith("No objects"), qPrintable(window_->objectsPanel()->summary()));
@@ -242,8 +243,8 @@ void ObjectsWorkspaceTest::nextFrameIsRecognisedToo() {
   QSignalSpy recognised(window_, &MainWindow::objectsRecognised);
   window_->frameBrowser()->setFocus();
   QTest::keyClick(window_, Qt::Key_PageDown);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 1, 10000);
-  QVERIFY(recognised.wait(30000) || !recognised.isEmpty());
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 1, tof::test::scaledMs(10000));
+  QVERIFY(recognised.wait(tof::test::scaledMs(30000)) || !recognised.isEmpty());
   QVERIFY(waitRecognised());
   QCOMPARE(recognised.last().at(0).toInt(), 1);
   const int n = window_->objectsPanel()->rowCount();
@@ -260,7 +261,7 @@ void ObjectsWorkspaceTest::brokenModelIsRefusedAndTheOldOneKept() {
   f.close();
   QSignalSpy loaded(window_, &MainWindow::objectsModelLoaded);
   QVERIFY(window_->loadObjectModel(broken));
-  QVERIFY(loaded.wait(30000));
+  QVERIFY(loaded.wait(tof::test::scaledMs(30000)));
   QCOMPARE(loaded.last().at(0).toBool(), false);
   QVERIFY2(window_->lastError().contains("broken.json"), qPrintable(window_->lastError()));
   QCOMPARE(window_->objectsController()->modelPath(), model_);  // the model loaded before stays
@@ -286,16 +287,16 @@ void ObjectsWorkspaceTest::trackRecordingFollowsTheObjectsAndExports() {
   auto* button = window_->objectsPanel()->findChild<QPushButton*>("objectsTrack");
   QVERIFY(button && button->isEnabled());
   QTest::mouseClick(button, Qt::LeftButton);
-  QVERIFY(tracked.wait(120000));
+  QVERIFY(tracked.wait(tof::test::scaledMs(120000)));
   QCOMPARE(tracked.last().at(0).toBool(), true);
   const QString text = window_->objectsPanel()->trackingText();
   QVERIFY2(text.startsWith("2 track(s) over 16 frame(s)"), qPrintable(text));
   // A bar per track on the timeline, a window per track on the frame shown.
   QCOMPARE(window_->timeline()->laneCount(), 2);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, tof::test::scaledMs(5000));
   for (const auto& o : window_->imageView()->outlines()) QVERIFY2(o.caption.startsWith("#"), qPrintable(o.caption));
   window_->frameBrowser()->setCurrentFrame(10);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 10, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 10, tof::test::scaledMs(10000));
   QVERIFY(!window_->imageView()->outlines().isEmpty());
   QVERIFY(window_->saveScreenshot(screenshotPath("objects_tracks.png")));
   // The export is what the core's tracker writes for the same recording, model and settings
@@ -339,9 +340,9 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   auto* showTracks = panel->findChild<QCheckBox*>("objectsShowTracks");
   if (showTracks->isChecked()) showTracks->click();  // the frame's own detections, to click on
   window_->frameBrowser()->setCurrentFrame(0);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 0, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 0, tof::test::scaledMs(10000));
   QVERIFY(waitRecognised());
-  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->imageView()->outlines().size(), 2, tof::test::scaledMs(10000));
   auto* learning = window_->objectLearning();
   QListWidget* list = nullptr;
   QSignalSpy views(learning, &tof::workbench::ObjectLearningController::viewsChanged);
@@ -360,21 +361,21 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   QCOMPARE(views.size(), 1);
   for (int f = 1; f <= 3; ++f) {
     QTest::keyClick(window_->frameBrowser(), Qt::Key_PageDown);
-    QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), f, 10000);
-    QTRY_COMPARE_WITH_TIMEOUT(views.size(), f + 1, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), f, tof::test::scaledMs(10000));
+    QTRY_COMPARE_WITH_TIMEOUT(views.size(), f + 1, tof::test::scaledMs(20000));
   }
   QCOMPARE(panel->viewCount(), 4);
   QVERIFY2(panel->learningText().contains("4 view(s)"), qPrintable(panel->learningText()));
   // One class only: nothing learnt yet. The second object, on frame 3.
   QSignalSpy learnt(window_, &MainWindow::objectsLearnt);
   learn("vase", 1);
-  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 5, 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 5, tof::test::scaledMs(20000));
   QTest::keyClick(window_->frameBrowser(), Qt::Key_PageDown);
-  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 6, 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), 6, tof::test::scaledMs(20000));
   // Learnt from both: the frame's objects are named by what the user called them.
-  QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool(), 60000);
+  QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool(), tof::test::scaledMs(60000));
   QVERIFY(waitRecognised());
-  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), tof::test::scaledMs(10000));
   QVERIFY(waitRecognised());
   QStringList names;
   for (const auto& o : window_->imageView()->outlines()) names << o.caption;
@@ -382,13 +383,13 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   // The teapot shown again under another name: learnt, and the panel says the model knows it.
   const int before = views.size();
   learn("kettle", names.indexOf(QRegularExpression("^teapot.*")));
-  QTRY_COMPARE_WITH_TIMEOUT(views.size(), before + 1, 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(views.size(), before + 1, tof::test::scaledMs(20000));
   QVERIFY2(panel->learningText().contains("takes it for a teapot"), qPrintable(panel->learningText()));
   QTest::mouseClick(panel->findChild<QPushButton*>("objectsLearn"), Qt::LeftButton);  // learning off
   list = panel->findChild<QListWidget*>("objectsViews");
   list->setCurrentRow(list->count() - 1);
   QTest::mouseClick(panel->findChild<QPushButton*>("objectsRejectView"), Qt::LeftButton);  // the kettle view goes again
-  QTRY_COMPARE_WITH_TIMEOUT(panel->viewCount(), 6, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(panel->viewCount(), 6, tof::test::scaledMs(5000));
   // Every view was kept in the project as it was taken; rejecting one removes it there too.
   QCOMPARE(tof::objects::readCollectedViews(project).size(), size_t(6));
   list = panel->findChild<QListWidget*>("objectsViews");
@@ -400,7 +401,7 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   QVERIFY(window_->saveScreenshot(screenshotPath("objects_learning.png")));
   // The learnt model saved is one tofcli reads.
   const QString saved = dir_.filePath("learnt.json");
-  QTRY_VERIFY_WITH_TIMEOUT(!learning->isRetraining(), 60000);
+  QTRY_VERIFY_WITH_TIMEOUT(!learning->isRetraining(), tof::test::scaledMs(60000));
   QVERIFY(window_->saveObjectModel(saved));
   const auto m = tof::objects::readObjectModel(saved.toStdString());
   QCOMPARE(m.classifier.classes(), (std::vector<std::string>{"teapot", "vase"}));
@@ -420,14 +421,14 @@ void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {
   QVERIFY(window_->objectsController()->modelPath().isEmpty());
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(QString::fromStdString(out)));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
   // The 3D view draws this recording's cloud (283,355 valid points of 307,200 in frame 0) at
   // once, in depth colours while its colour is registered, not the last recording's 176x144 one.
   QVERIFY2(window_->cloudView()->pointCount() > 200000, qPrintable(QString::number(window_->cloudView()->pointCount())));
   // Frame 40, where the camera has turned to see the whole table.
   QSignalSpy registered(window_, &MainWindow::colourRegistered);
   window_->frameBrowser()->setCurrentFrame(40);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 40, 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 40, tof::test::scaledMs(20000));
   QVERIFY(waitRecognised());
   auto* panel = window_->objectsPanel();
   // table_1 frame 40: bowls, caps, cereal boxes, coffee mugs and soda cans on the table (the UW
@@ -436,7 +437,7 @@ void ObjectsWorkspaceTest::realKinectFrameOfTheUwTable() {
   QVERIFY(outlinesInside(window_->imageView()->outlines(), 640, 480));
   QCOMPARE(window_->imageView()->outlines().size(), panel->rowCount());
   for (const auto& o : window_->imageView()->outlines()) QVERIFY2(o.caption.startsWith("object "), qPrintable(o.caption));
-  if (window_->colourRegistrationPending()) QVERIFY(registered.wait(20000));  // the 3D view waits for it
+  if (window_->colourRegistrationPending()) QVERIFY(registered.wait(tof::test::scaledMs(20000)));  // the 3D view waits for it
   QVERIFY(window_->saveScreenshot(screenshotPath("objects_uw_table.png")));
 }
 

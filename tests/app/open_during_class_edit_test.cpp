@@ -23,6 +23,7 @@
 #include "tests/app/gui_test_support.h"
 #include "tests/support/latch.h"
 #include "widgets/common/task_scheduler.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::Latch;
 using tof::workbench::MainWindow;
@@ -65,7 +66,7 @@ class OpenDuringClassEditTest : public QObject {
   bool open(const QString& folder) {
     QSignalSpy shown(window_, &MainWindow::frameShown);
     if (!window_->openPath(folder)) return false;
-    return !shown.isEmpty() || shown.wait(20000);
+    return !shown.isEmpty() || shown.wait(tof::test::scaledMs(20000));
   }
   /// Class 3 merged into 2 in every label file of `folder`, each file whole: no pixel of 3 left,
   /// every one of them and of 2 now 2, and class 3 gone from the table.
@@ -134,7 +135,7 @@ void OpenDuringClassEditTest::openDuringAClassMergeReturnsAtOnceAndTheLastOneAsk
   QTimer timer;
   connect(&timer, &QTimer::timeout, [&] { ++ticks; });
   timer.start(10);
-  QTRY_VERIFY_WITH_TIMEOUT(ticks >= 5, 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(ticks >= 5, tof::test::scaledMs(5000));
   QCOMPARE(latch->finished(), 0);
 
   // Another open asked for during the wait replaces it.
@@ -143,7 +144,7 @@ void OpenDuringClassEditTest::openDuringAClassMergeReturnsAtOnceAndTheLastOneAsk
   QVERIFY(window_->statusBar()->currentMessage().contains("before opening c"));
 
   latch->release();
-  QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(window_->project()->folder), c, 15000);
+  QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(window_->project()->folder), c, tof::test::scaledMs(15000));
   QVERIFY(tof::test::waitForIdle(window_));
   const QString merged = mergedOnDisk(a);
   QVERIFY2(merged.isEmpty(), qPrintable(merged));
@@ -167,7 +168,7 @@ void OpenDuringClassEditTest::reopeningTheSameProjectDuringAMergeOpensItMerged()
   QVERIFY(window_->openPath(a));
   QCOMPARE(latch->finished(), 0);
   latch->release();
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->isEditingClasses() && window_->statusBar()->currentMessage().startsWith("Opened"), 15000);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isEditingClasses() && window_->statusBar()->currentMessage().startsWith("Opened"), tof::test::scaledMs(15000));
   QVERIFY(tof::test::waitForIdle(window_));
   QVERIFY(!window_->project()->classes.find(3));
   QCOMPARE(cv::countNonZero(window_->labels() == 3), 0);

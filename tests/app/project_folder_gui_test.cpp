@@ -26,6 +26,7 @@
 #include "widgets/browser/frame_browser.h"
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::workbench::MainWindow;
 namespace fs = std::filesystem;
@@ -73,7 +74,7 @@ class ProjectFolderGuiTest : public QObject {
   bool open(const QString& folder) {
     QSignalSpy shown(window_, &MainWindow::frameShown);
     if (!window_->openPath(folder)) return false;
-    if (shown.isEmpty() && !shown.wait(20000)) return false;
+    if (shown.isEmpty() && !shown.wait(tof::test::scaledMs(20000))) return false;
     window_->frameBrowser()->setCurrentFrame(0);
     window_->openLabelling();
     return true;
@@ -120,7 +121,7 @@ void ProjectFolderGuiTest::readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACop
   const QString copy = dir_.filePath("copy of read-only");
   QSignalSpy saved(window_, &MainWindow::projectSaved);
   QVERIFY(window_->saveProjectAs(copy));
-  QVERIFY(saved.wait(30000));
+  QVERIFY(saved.wait(tof::test::scaledMs(30000)));
   QVERIFY(saved.takeFirst().at(0).toBool());
   QCOMPARE(QString::fromStdString(window_->project()->folder), copy);
   window_->openLabelling();
@@ -132,7 +133,7 @@ void ProjectFolderGuiTest::readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACop
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
   const tof::project::Project p = tof::project::loadProject(copy.toStdString());
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, tof::test::scaledMs(10000));
   QVERIFY(contents(folder) == before);
 }
 
@@ -188,14 +189,14 @@ void ProjectFolderGuiTest::projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTr
   tof::test::dragThrough(window_->imageView(), {QPoint(10, 120), QPoint(60, 124), QPoint(120, 120)});
   const tof::project::Project p = tof::project::loadProject(folder);
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0)) > 40, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0)) > 40, tof::test::scaledMs(10000));
   // Trained: the model is kept in models/ on that path, and exported beside it.
   QSignalSpy trained(window_, &MainWindow::trainingFinished);
   window_->train();
-  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY2(trained.wait(tof::test::scaledMs(120000)), "training did not finish");
   QVERIFY(trained.front().front().toBool());
   const fs::path models = tof::forest::ModelHistory::modelsFolder(folder);
-  QTRY_VERIFY_WITH_TIMEOUT(fs::is_directory(models) && !fs::is_empty(models), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(fs::is_directory(models) && !fs::is_empty(models), tof::test::scaledMs(10000));
   const QString exported = QString::fromStdString((where / "Modell ß.tofforest").string());
   QVERIFY2(window_->exportModel(exported), qPrintable(window_->lastError()));
   const tof::forest::PixelModel model = tof::forest::readPixelModel(exported.toStdString());

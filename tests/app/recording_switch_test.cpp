@@ -24,6 +24,7 @@
 #include "tests/support/latch.h"
 #include "widgets/browser/frame_browser.h"
 #include "widgets/browser/timeline_strip.h"
+#include "tests/support/timeouts.h"
 
 using tof::workbench::MainWindow;
 using tof::workbench::ProjectController;
@@ -70,7 +71,7 @@ class RecordingSwitchTest : public QObject {
   bool open(const QString& folder) {
     QSignalSpy shown(window_, &MainWindow::frameShown);
     if (!window_->openPath(folder)) return false;
-    return !shown.isEmpty() || shown.wait(20000);
+    return !shown.isEmpty() || shown.wait(tof::test::scaledMs(20000));
   }
   /// The timeline pressed (scrubbing) or released at the x of frame `frame` of `frames`.
   void timelineMouse(QEvent::Type type, int frame, int frames) {
@@ -115,7 +116,7 @@ void RecordingSwitchTest::switchingRecordingsDoesNotWaitForAFrameBeingRead() {
   QVERIFY(open(a_));
   QCOMPARE(window_->frameCount(), 2);
   // A's loading thread reads ahead: frame 1, held.
-  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, tof::test::scaledMs(10000));
   // Scrubbing the timeline to frame 1 asks for it without waiting: it is shown when it arrives.
   timelineMouse(QEvent::MouseButtonPress, 1, 2);
   QVERIFY(window_->timeline()->isScrubbing());
@@ -129,7 +130,7 @@ void RecordingSwitchTest::switchingRecordingsDoesNotWaitForAFrameBeingRead() {
   // B is on screen while A's frame 1 is still being read: the switch did not wait for it.
   QVERIFY2(held_->finished() == 0, qPrintable(QString("opening B returned only after A's read had ended (%1 ms)").arg(switchMs)));
   QCOMPARE(window_->frameCount(), 3);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 0, 10000);  // while scrubbing, when it has been read
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 0, tof::test::scaledMs(10000));  // while scrubbing, when it has been read
   qInfo("opening B took %lld ms with A's frame being read", static_cast<long long>(switchMs));
   timelineMouse(QEvent::MouseButtonRelease, 0, 3);
   QVERIFY(!window_->timeline()->isScrubbing());
@@ -137,7 +138,7 @@ void RecordingSwitchTest::switchingRecordingsDoesNotWaitForAFrameBeingRead() {
   // A's read ends (on another thread): nothing of A is shown, B's frame 0 stays.
   const int shownBefore = static_cast<int>(shown.size());
   held_->release();
-  QTRY_COMPARE_WITH_TIMEOUT(held_->finished(), 1, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(held_->finished(), 1, tof::test::scaledMs(10000));
   QVERIFY(tof::test::waitForIdle(window_));
   QCoreApplication::processEvents();
   QCOMPARE(static_cast<int>(shown.size()), shownBefore);
@@ -145,13 +146,13 @@ void RecordingSwitchTest::switchingRecordingsDoesNotWaitForAFrameBeingRead() {
   QCOMPARE(window_->currentFrame(), 0);
   // B reads on as before: its frame 2, asked for now, is shown.
   window_->frameBrowser()->setCurrentFrame(2);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 2, tof::test::scaledMs(10000));
 }
 
 void RecordingSwitchTest::switchingBackAndForthQuicklyShowsTheLastOne() {
   hold({a_.toStdString(), b_.toStdString()});
   QVERIFY(open(a_));
-  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, tof::test::scaledMs(10000));
   // A, B, A, B, each opened while every recording's read-ahead is held.
   for (const QString& next : {b_, a_, b_}) {
     QElapsedTimer clock;
@@ -163,19 +164,19 @@ void RecordingSwitchTest::switchingBackAndForthQuicklyShowsTheLastOne() {
     QCOMPARE(window_->currentFrame(), 0);
   }
   held_->release();
-  QTRY_VERIFY_WITH_TIMEOUT(held_->finished() == held_->entered(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(held_->finished() == held_->entered(), tof::test::scaledMs(10000));
   QVERIFY(tof::test::waitForIdle(window_));
   QCoreApplication::processEvents();
   QCOMPARE(window_->frameCount(), 3);
   QCOMPARE(window_->currentFrame(), 0);
   window_->frameBrowser()->setCurrentFrame(2);
-  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 2, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->currentFrame(), 2, tof::test::scaledMs(10000));
 }
 
 void RecordingSwitchTest::quittingWaitsForTheFrameStillBeingRead() {
   hold({a_.toStdString()});
   QVERIFY(open(a_));
-  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(held_->entered(), 1, tof::test::scaledMs(10000));
   QVERIFY(window_->openPath(b_));
   QCOMPARE(held_->finished(), 0);
   // The window closes while A's read is held; the read is released a moment later, from another

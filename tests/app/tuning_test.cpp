@@ -45,6 +45,7 @@
 #include "widgets/forest/sweep_heat_map.h"
 #include "widgets/forest/sweep_panel.h"
 #include "widgets/labelling/label_panel.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -112,7 +113,7 @@ void TuningTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY2(window_->openPath(project_), qPrintable(window_->lastError()));
-  if (shown.isEmpty()) QVERIFY(shown.wait(60000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(60000)));
   // A small, quick forest: the sweep's points differ by the swept parameter only.
   window_->openLabelling();
   setSpin("forestTrees", 3);
@@ -144,7 +145,7 @@ void TuningTest::twoDepthsTrainTwoModelsAndTheBetterWinsOnHeldOutFrames() {
   QCOMPARE(panel->timeChart()->chart()->axes().size(), 3);
   // Both models kept in the project's history (and on disk, whole).
   QCOMPARE(window_->modelHistorySize(), historyBefore + 2);
-  QTRY_COMPARE_WITH_TIMEOUT(modelFiles(project_), window_->modelHistorySize(), 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(modelFiles(project_), window_->modelHistorySize(), tof::test::scaledMs(10000));
   // The better one: depth 10 over depth 1 (a one-split tree cannot tell five classes apart).
   const tof::forest::SweepPoint* shallow = panel->point(0);
   const tof::forest::SweepPoint* deep = panel->point(1);
@@ -230,7 +231,7 @@ void TuningTest::clickingAPointSelectsItsSettingAndShowsItsModel() {
   // Its model in Evaluate Models, beside the other.
   QSignalSpy evaluated(window_, &MainWindow::evaluated);
   QTest::mouseClick(window_->findChild<QPushButton*>("sweepShowModel"), Qt::LeftButton);
-  QVERIFY(evaluated.count() > 0 || evaluated.wait(120000));
+  QVERIFY(evaluated.count() > 0 || evaluated.wait(tof::test::scaledMs(120000)));
   QVERIFY(evaluated.takeFirst().at(0).toBool());
   auto* tabs = window_->findChild<QTabWidget*>("evaluationTabs");
   QCOMPARE(tabs->currentWidget(), static_cast<QWidget*>(window_->evaluationPanel()));
@@ -286,16 +287,16 @@ void TuningTest::aStoppedSweepKeepsItsFinishedPoints() {
   const int before = window_->modelHistorySize();
   QSignalSpy done(window_->sweep(), &SweepController::finished);
   QTest::mouseClick(window_->findChild<QPushButton*>("sweepRun"), Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(panel->pointCount() >= 1, 120000);
+  QTRY_VERIFY_WITH_TIMEOUT(panel->pointCount() >= 1, tof::test::scaledMs(120000));
   QTest::mouseClick(window_->findChild<QPushButton*>("sweepCancel"), Qt::LeftButton);
-  QVERIFY(done.count() > 0 || done.wait(120000));
+  QVERIFY(done.count() > 0 || done.wait(tof::test::scaledMs(120000)));
   QVERIFY(!done.takeFirst().at(0).toBool());
   const int finished = panel->pointCount();
   QVERIFY2(finished >= 1 && finished < 6, qPrintable(QString::number(finished)));
   QVERIFY(window_->findChild<QLabel*>("sweepProgress")->text().startsWith("Stopped"));
   // Every finished point's model joined the history; no file of a setting cut short.
   QCOMPARE(window_->modelHistorySize(), before + finished);
-  QTRY_COMPARE_WITH_TIMEOUT(modelFiles(project_), window_->modelHistorySize(), 10000);
+  QTRY_COMPARE_WITH_TIMEOUT(modelFiles(project_), window_->modelHistorySize(), tof::test::scaledMs(10000));
   QVERIFY(QDir(project_ + "/models").entryList({"*.tmp*", ".*tmp*"}, QDir::Files | QDir::Hidden).isEmpty());
 }
 
@@ -307,7 +308,7 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
   QVERIFY(index >= 0);
   window_->openLabelling();
   QVERIFY(window_->restoreModel(index));
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->prediction().empty(), 60000);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->prediction().empty(), tof::test::scaledMs(60000));
   const cv::Mat predicted = window_->prediction();
   const tof::forest::PixelModel* model = window_->currentModel();
   QVERIFY(model);
@@ -323,7 +324,7 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
   QVERIFY(text && text->isVisible());
   QTest::mouseMove(view, view->imageToWidget(QPointF(at.x, at.y)).toPoint());
   const QString lastTree = QString("tree %1 ->").arg(model->forest.trees().size());
-  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains(lastTree), 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains(lastTree), tof::test::scaledMs(30000));
   const QStringList lines = text->toPlainText().split('\n');
   // One block per tree, each with at least its root's function, value and threshold.
   const int trees = static_cast<int>(model->forest.trees().size());
@@ -340,7 +341,7 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
   QVERIFY(text->toPlainText().isEmpty());
   window_->labelPanel()->findChild<QCheckBox*>("explainPixel")->setChecked(true);
   QTest::mouseMove(view, view->imageToWidget(QPointF(at.x, at.y)).toPoint() + QPoint(1, 0));
-  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains("tree 1 ->"), 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(text->toPlainText().contains("tree 1 ->"), tof::test::scaledMs(30000));
   for (QWidget* w = text->parentWidget(); w; w = w->parentWidget())  // the Labels panel scrolled to it
     if (auto* area = qobject_cast<QScrollArea*>(w)) area->ensureWidgetVisible(text);
   QVERIFY(window_->saveScreenshot(screenshotPath("decision_path.png")));
@@ -349,7 +350,7 @@ void TuningTest::hoveringAPixelShowsItsDecisionPath() {
 void TuningTest::aRecordingAloneIsOfferedAHoldOut() {
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(project_ + "/recordings/tabletop"));
-  if (shown.isEmpty()) QVERIFY(shown.wait(60000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(60000)));
   window_->openSweep();
   auto* panel = window_->sweepPanel();
   panel->setAxis(0, "max-depth", "2,6");

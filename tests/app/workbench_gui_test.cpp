@@ -75,6 +75,7 @@
 #include "widgets/labelling/label_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -262,8 +263,8 @@ void WorkbenchGuiTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   window_->openDemo();
-  QVERIFY2(shown.wait(180000), "the demo project did not open");
-  QVERIFY2(tof::test::waitForIdle(window_, 60000), "the jobs opening the demo started did not end");
+  QVERIFY2(shown.wait(tof::test::scaledMs(180000)), "the demo project did not open");
+  QVERIFY2(tof::test::waitForIdle(window_, tof::test::scaledMs(60000)), "the jobs opening the demo started did not end");
 }
 
 void WorkbenchGuiTest::demoShowsTheFrameIn2DAnd3D() {
@@ -425,14 +426,14 @@ void WorkbenchGuiTest::sixteenBitDepthThatIsEightBitIsWarnedAbout() {
   }
   QSignalSpy checked(window_, &MainWindow::recordingChecked);
   QVERIFY(window_->openPath(rec));
-  QVERIFY(checked.wait(20000));
+  QVERIFY(checked.wait(tof::test::scaledMs(20000)));
   QCOMPARE(checked.last().at(0).toString(), window_->recordingWarning());
   QVERIFY2(window_->recordingWarning().contains("depth/000000.png") && window_->recordingWarning().contains("255"),
            qPrintable(window_->recordingWarning()));
   QVERIFY(window_->statusBar()->currentMessage().contains("Check the depth"));
   // The demo's float depth: checked, nothing to say.
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
-  QVERIFY(checked.wait(20000));
+  QVERIFY(checked.wait(tof::test::scaledMs(20000)));
   QCOMPARE(checked.last().at(0).toString(), QString());
   QVERIFY(window_->recordingWarning().isEmpty());
 }
@@ -443,7 +444,7 @@ void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {
   const int n = window_->frameCount();
   QVERIFY(n > 5);
   // Every slot the strip has room for gets its thumbnail, loaded in the background.
-  QTRY_VERIFY_WITH_TIMEOUT(timeline->loadedThumbnails() >= timeline->thumbnailFrames().size(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(timeline->loadedThumbnails() >= timeline->thumbnailFrames().size(), tof::test::scaledMs(10000));
   QVERIFY(timeline->thumbnailFrames().size() >= 3);
   QCOMPARE(timeline->thumbnailFrames().front(), 0);
   QCOMPARE(timeline->thumbnailFrames().back(), n - 1);
@@ -570,7 +571,7 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   QVERIFY(panel);
   QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
   panel->run();
-  QVERIFY2(done.wait(240000), "calibration did not finish");
+  QVERIFY2(done.wait(tof::test::scaledMs(240000)), "calibration did not finish");
   QVERIFY2(done.takeFirst().at(0).toBool(), "calibration failed");
   // The ToF camera's focal length, recovered from the demo's 12 views (truth: fx 221).
   const double fx = panel->parameterTable()->item(0, 1)->text().toDouble();
@@ -613,13 +614,13 @@ void WorkbenchGuiTest::calibrationWorkspaceCalibratesAndReactsToABarClick() {
   // Click the bar of view 3: that view is rejected and the rig calibrated again without it.
   const QPoint bar = panel->barPosition(3);
   QTest::mouseClick(panel->errorChart()->viewport(), Qt::LeftButton, Qt::NoModifier, bar);
-  QVERIFY2(done.wait(240000), "recalibration did not finish");
+  QVERIFY2(done.wait(tof::test::scaledMs(240000)), "recalibration did not finish");
   QVERIFY(done.takeFirst().at(0).toBool());
   QVERIFY(panel->result()->excluded[0][3]);
   QVERIFY(!panel->result()->tof.views[3].used);
   // The depth check runs on the calibrated rig and its correction goes into the saved rig.
   panel->checkDepth();
-  QVERIFY2(done.wait(240000), "depth check did not finish");
+  QVERIFY2(done.wait(tof::test::scaledMs(240000)), "depth check did not finish");
   QVERIFY(done.takeFirst().at(0).toBool());
   QVERIFY(panel->depthCheck());
   QVERIFY2(std::abs(panel->depthCheck()->meanBefore) < 0.003,  // the demo's ToF has no distance error
@@ -667,7 +668,7 @@ void WorkbenchGuiTest::calibrationFromImageFilesOfAStereoPair() {
   panel->setImages(cameras[0], cameras[1]);
   QSignalSpy done(panel, &tof::widgets::CalibrationPanel::calibrated);
   panel->run();
-  QVERIFY2(done.wait(240000), "calibration did not finish");
+  QVERIFY2(done.wait(tof::test::scaledMs(240000)), "calibration did not finish");
   QVERIFY2(done.takeFirst().at(0).toBool(), "calibration failed");
   // Within 1 % of OpenCV's own left_intrinsics.yml (fx 535.9); the pair's baseline 83.6 mm.
   const double fx = panel->parameterTable()->item(0, 1)->text().toDouble();
@@ -777,7 +778,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   const QImage beforeTraining = view->image();
   QSignalSpy trained(window_, &MainWindow::trainingFinished);
   QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
-  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY2(trained.wait(tof::test::scaledMs(120000)), "training did not finish");
   QVERIFY2(trained.front().front().toBool(), qPrintable(panel->findChild<QLabel*>("trainStatus")->text()));
   const cv::Mat predicted = window_->prediction();
   QVERIFY(!predicted.empty());
@@ -894,7 +895,7 @@ void WorkbenchGuiTest::paintTwoClassesTrainAndUndo() {
   QVERIFY(kept >= 1);
   panel->findChild<QSpinBox*>("forestTrees")->setValue(2);
   QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
-  QVERIFY(trained.wait(120000));
+  QVERIFY(trained.wait(tof::test::scaledMs(120000)));
   QCOMPARE(window_->modelHistorySize(), kept + 1);
   QCOMPARE(window_->currentModel()->forestSettings.trees, 2);
   QVERIFY(window_->restoreModel(kept - 1));
@@ -929,7 +930,7 @@ void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
   QVERIFY(list);
   if (list->count() == 0) {
     QSignalSpy ranked(window_, &MainWindow::framesRanked);
-    QVERIFY2(ranked.wait(60000), "ranking did not finish");
+    QVERIFY2(ranked.wait(tof::test::scaledMs(60000)), "ranking did not finish");
   }
   QCOMPARE(list->count(), window_->frameCount());
   // Most uncertain first: the bits column never grows down the list.
@@ -953,20 +954,20 @@ void WorkbenchGuiTest::labelNextRanksTheFramesAndGoesToOne() {
   // The forest's predictions for the whole recording, and the painted labels, exported.
   QTemporaryDir out;
   QSignalSpy exported(window_, &MainWindow::exportFinished);
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 30000);  // the new frame's prediction first
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), tof::test::scaledMs(30000));  // the new frame's prediction first
   window_->exportPredictions(out.filePath("predictions"));
-  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 120000);
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, tof::test::scaledMs(120000));
   QVERIFY2(exported.takeFirst().at(0).toBool(), qPrintable(window_->lastError()));
   QCOMPARE(QDir(out.filePath("predictions/labels")).entryList(QDir::Files).size(), window_->frameCount());
   QCOMPARE(QDir(out.filePath("predictions/posteriors")).entryList(QDir::Files).size(), window_->frameCount());
   QVERIFY(QFile::exists(out.filePath("predictions/classes.json")));
   window_->exportLabels(out.filePath("labels"));
-  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, tof::test::scaledMs(30000));
   QVERIFY2(exported.takeFirst().at(0).toBool(), qPrintable(window_->lastError()));
   QVERIFY(QFile::exists(out.filePath("labels/labels/000000.png")));  // painted in the test before
   QVERIFY(QFile::exists(out.filePath("labels/classes.json")));
   window_->exportLabels(out.filePath("labels"));  // exists: refused, named, nothing changed
-  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(exported.count() > 0, tof::test::scaledMs(30000));
   QVERIFY(!exported.takeFirst().at(0).toBool());
   QVERIFY(window_->lastError().contains("exists"));
 }
@@ -978,14 +979,14 @@ void WorkbenchGuiTest::evaluationComparesModelsOnFramesNobodyPainted() {
   window_->openEvaluation();
   auto* panel = window_->evaluationPanel();
   QVERIFY(panel && panel->isVisible());
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isTraining(), tof::test::scaledMs(30000));
   QSignalSpy done(window_, &MainWindow::evaluated);
   QVERIFY(panel->modelA() >= 0 && panel->modelB() >= panel->modelA());  // preselected: the two newest
   // The model shown (the history's current entry) alone, to check its figures against core's.
   const int shownModel = window_->findChild<QComboBox*>("modelHistory")->currentIndex();
   const int a = shownModel, b = shownModel;
   window_->evaluateModels(a, b);
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 120000);
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, tof::test::scaledMs(120000));
   QVERIFY(done.takeFirst().at(0).toBool());
   // The panel's global accuracy of B is the core's on the same frames (ground truth, unpainted).
   const tof::project::Project project = tof::project::loadProject(demoDir_.filePath("demo").toStdString());
@@ -1006,7 +1007,7 @@ void WorkbenchGuiTest::evaluationComparesModelsOnFramesNobodyPainted() {
   const int newest = window_->findChild<QComboBox*>("modelHistory")->count() - 1;
   QVERIFY2(newest >= 1, "the painting test trains more than one model");
   window_->evaluateModels(newest - 1, newest);
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, 120000);
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() > 0, tof::test::scaledMs(120000));
   QVERIFY(done.takeFirst().at(0).toBool());
   QVERIFY(panel->figures()->item(0, 1)->text().endsWith("%"));
   QVERIFY(!panel->figures()->item(0, 2)->text().isEmpty());
@@ -1443,7 +1444,7 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   window_->openImport(QString::fromStdString(src));
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
   QVERIFY(dialog);
-  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), tof::test::scaledMs(10000));
   QVERIFY2(dialog->planText().contains("frames:      3"), qPrintable(dialog->planText()));
   QVERIFY2(dialog->planText().contains("assumed: PrimeSense"), qPrintable(dialog->planText()));
   QVERIFY(!dialog->findChild<QLabel*>("importDepthPreview")->pixmap().isNull());
@@ -1453,14 +1454,14 @@ void WorkbenchGuiTest::importDialogPreviewsThenImportsIntoTheProject() {
   intrinsics->setText("220,220,87.5,71.5");
   QSignalSpy inspected(dialog, &tof::widgets::ImportDialog::inspected);
   dialog->inspect();
-  QVERIFY(inspected.wait(10000));
+  QVERIFY(inspected.wait(tof::test::scaledMs(10000)));
   QVERIFY2(dialog->planText().contains("fx 220.00") && dialog->planText().contains("given by the user"),
            qPrintable(dialog->planText()));
   QVERIFY(!QFileInfo::exists(dialog->target()));  // nothing written yet
   QVERIFY(dialog->grab().save(screenshotPath("import_dialog.png")));
   QSignalSpy finished(dialog, &tof::widgets::ImportDialog::importFinished);
   QTest::mouseClick(dialog->findChild<QPushButton*>("importButton"), Qt::LeftButton);
-  QVERIFY2(finished.count() > 0 || finished.wait(20000),
+  QVERIFY2(finished.count() > 0 || finished.wait(tof::test::scaledMs(20000)),
            qPrintable(dialog->findChild<QPlainTextEdit*>("importReport")->toPlainText()));
   QCOMPARE(finished.first().first().toBool(), true);
   // Added to the project on disk and shown.
@@ -1483,7 +1484,7 @@ void WorkbenchGuiTest::importDialogReadsAnAzureKinectMkv() {
   window_->openImport(mkv);
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
   QVERIFY(dialog);
-  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), tof::test::scaledMs(10000));
   QVERIFY2(dialog->planText().contains("azure-mkv") && dialog->planText().contains("frames:      1") &&
                dialog->planText().contains("calibration.json attachment"),
            qPrintable(dialog->planText()));
@@ -1528,7 +1529,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QSignalSpy registered(window_, &MainWindow::colourRegistered);
   clock.start();
   QVERIFY(window_->openPath(QString::fromStdString(folder)));
-  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), tof::test::scaledMs(10000));
   QCOMPARE(registered.last().first().toInt(), 0);
   QCOMPARE(colourAtShow, std::vector<bool>{false});
   QCOMPARE(cv::norm(window_->registeredColour(), truth(0), cv::NORM_INF), 0.0);
@@ -1544,7 +1545,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   clock.restart();
   QTest::keyClick(view, Qt::Key_PageDown);
   QTest::keyClick(view, Qt::Key_PageDown);
-  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 2, 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 2, tof::test::scaledMs(10000));
   QVERIFY(tof::test::waitForIdle(window_));  // frame 1's job, if it ran late, has ended and said nothing
   QCOMPARE(registered.last().first().toInt(), 2);
   QCOMPARE(window_->currentFrame(), 2);
@@ -1572,7 +1573,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   window_->setStream(Stream::Colour, 0);
   registered.clear();
   QTest::keyClick(view, Qt::Key_PageDown);
-  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty(), tof::test::scaledMs(10000));
   QCOMPARE(window_->currentFrame(), 2);
   QCOMPARE(window_->imageView()->image().size(), QSize(1280, 960));
   const cv::Mat owners = tof::registration::tofPixelsOnColour(tof::geometry::backProject(frames[2].depth, info.rig.tof), info.rig.tof, info.rig.colour[0]);
@@ -1583,7 +1584,7 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QVERIFY(shown >= 0);
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   const QString expected = QString("shows ToF pixel (%1, %2)").arg(shown % 640).arg(shown / 640);
-  QTRY_VERIFY2_WITH_TIMEOUT(hover->text().contains(expected), qPrintable(hover->text() + " / expected " + expected), 2000);
+  QTRY_VERIFY2_WITH_TIMEOUT(hover->text().contains(expected), qPrintable(hover->text() + " / expected " + expected), tof::test::scaledMs(2000));
   disconnect(connection);
   window_->setStream(Stream::Depth);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
@@ -1618,7 +1619,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
   window_->setStream(Stream::Colour, 0);
   window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
   QVERIFY(window_->openPath(QString::fromStdString(folder)));
-  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, 20000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, tof::test::scaledMs(20000));
   auto* label = window_->findChild<QLabel*>("frameLabel");
   QVERIFY(label);
   // Frames the cache cannot have read ahead, however fast it reads, then steps one at a time. It
@@ -1639,7 +1640,7 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
       QCOMPARE(window_->currentFrame(), before);  // the frame before stays until this one is decoded
       QVERIFY2(label->text().contains("loading"), qPrintable(label->text()));
     }
-    QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == i, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == i, tof::test::scaledMs(30000));
     QVERIFY2(label->text().startsWith(QString("Frame %1 / 8").arg(i)), qPrintable(label->text()));
     // The picture is this frame's colour image, pixel for pixel.
     const tof::io::Frame truth = reader.readFrame(i);
@@ -1653,8 +1654,8 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
     // Fitted into the view it is drawn from a pyramid level, made in the background; the cloud
     // too is this frame's once built.
     QVERIFY(window_->imageView()->levelForZoom() >= 1);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->imageView()->pyramidPending() && window_->imageView()->pyramidLevels() > 0, 20000);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->cloudView()->cloudPending(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->imageView()->pyramidPending() && window_->imageView()->pyramidLevels() > 0, tof::test::scaledMs(20000));
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->cloudView()->cloudPending(), tof::test::scaledMs(20000));
     QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(truth.depth == truth.depth));
     qInfo("frame %d: request returned after %.1f ms, %s", i, requestMs, shownAtOnce ? "read ahead" : "shown when decoded");
   }
@@ -1693,7 +1694,7 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
   window_->setStream(Stream::Colour, 0);
   window_->setCloudColouring(tof::workbench::CloudColouring::Depth);
   QVERIFY(window_->openPath(QString::fromStdString(folder)));
-  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, 20000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 0, tof::test::scaledMs(20000));
   window_->openLabelling();
   QVERIFY(tof::test::waitForIdle(window_));
   // When frame 1 is shown, its picture is its colour image as it is: nothing waited for the map.
@@ -1712,14 +1713,14 @@ void WorkbenchGuiTest::labelsOverA4KColourImageFollowItsRegistrationWithoutStall
   });
   QSignalSpy registered(window_, &MainWindow::colourRegistered);
   window_->frameBrowser()->setCurrentFrame(1);
-  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 1, 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->currentFrame() == 1, tof::test::scaledMs(30000));
   disconnect(connection);
   QVERIFY(pendingAtShow);
   QVERIFY2(plainAtShow, "frame 1 was shown with something over its colour image");
-  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 1, 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(!registered.isEmpty() && registered.last().first().toInt() == 1, tof::test::scaledMs(30000));
   // Then the labels, composed in the background too: changed exactly where a colour pixel shows
   // a labelled ToF pixel.
-  QTRY_VERIFY_WITH_TIMEOUT(cv::norm(asMat(window_->imageView()->image()), frame1.colour[0], cv::NORM_INF) > 0, 30000);
+  QTRY_VERIFY_WITH_TIMEOUT(cv::norm(asMat(window_->imageView()->image()), frame1.colour[0], cv::NORM_INF) > 0, tof::test::scaledMs(30000));
   const cv::Mat shown = asMat(window_->imageView()->image());
   QCOMPARE(shown.size(), cv::Size(3840, 2160));
   const cv::Mat differs = shown != frame1.colour[0];  // per channel
@@ -1877,7 +1878,7 @@ void WorkbenchGuiTest::newProjectsAreMadeFilledAndCopied() {
   QSignalSpy saved(window_, &MainWindow::projectSaved);
   QVERIFY(window_->saveProjectAs(dir.filePath("copy")));  // copied in the background
   QVERIFY(!window_->imageView()->paintMode());             // painting waits for the copy
-  QVERIFY(saved.wait(20000));
+  QVERIFY(saved.wait(tof::test::scaledMs(20000)));
   QCOMPARE(saved.at(0).at(0).toBool(), true);
   QCOMPARE(QString::fromStdString(window_->project()->folder), dir.filePath("copy"));
   QTRY_VERIFY(window_->imageView()->paintMode());
@@ -1924,17 +1925,17 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   window_->openImport(QString::fromStdString(src));
   auto* dialog = window_->findChild<tof::widgets::ImportDialog*>("importDialog");
   QVERIFY(dialog);
-  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->hasPlan(), tof::test::scaledMs(10000));
   dialog->findChild<QLineEdit*>("importIntrinsics")->setText("220,220,87.5,71.5");
   for (auto* box : dialog->findChildren<QCheckBox*>())
     if (box->text().contains("open project")) box->setChecked(false);  // a recording of its own
   dialog->setTarget(dir.filePath("imported"));
   QSignalSpy inspected(dialog, &tof::widgets::ImportDialog::inspected);
   dialog->inspect();
-  QVERIFY(inspected.wait(10000));
+  QVERIFY(inspected.wait(tof::test::scaledMs(10000)));
   QSignalSpy finished(dialog, &tof::widgets::ImportDialog::importFinished);
   QTest::mouseClick(dialog->findChild<QPushButton*>("importButton"), Qt::LeftButton);
-  QVERIFY(finished.count() > 0 || finished.wait(20000));
+  QVERIFY(finished.count() > 0 || finished.wait(tof::test::scaledMs(20000)));
   QCOMPARE(finished.first().first().toBool(), true);
   QTRY_COMPARE(window_->frameCount(), 4);
   QVERIFY(!window_->project());  // a bare recording: painting waits for a project
@@ -1976,7 +1977,7 @@ void WorkbenchGuiTest::ownRecordingImportedThenProjectPaintedAndTrained() {
   QVERIFY(cv::countNonZero(painted == 2) > 5);
   QSignalSpy trained(window_, &MainWindow::trainingFinished);
   QTest::mouseClick(panel->findChild<QPushButton*>("trainButton"), Qt::LeftButton);
-  QVERIFY2(trained.wait(120000), "training did not finish");
+  QVERIFY2(trained.wait(tof::test::scaledMs(120000)), "training did not finish");
   QVERIFY2(trained.front().front().toBool(), qPrintable(panel->findChild<QLabel*>("trainStatus")->text()));
   const cv::Mat predicted = window_->prediction();
   QVERIFY(!predicted.empty());

@@ -23,6 +23,7 @@
 #include "widgets/forest/sweep_panel.h"
 #include "widgets/views/frame_image_view.h"
 #include "widgets/views/point_cloud_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::test::screenshotPath;
 using tof::workbench::MainWindow;
@@ -73,7 +74,7 @@ void WorkspacesTest::initTestCase() {
   QVERIFY(QTest::qWaitForWindowExposed(window_));
   QSignalSpy shown(window_, &MainWindow::frameShown);
   QVERIFY(window_->openPath(dir_.filePath("mix")));
-  if (shown.isEmpty()) QVERIFY(shown.wait(20000));
+  if (shown.isEmpty()) QVERIFY(shown.wait(tof::test::scaledMs(20000)));
   QVERIFY(window_->createProjectForShownRecording());
 }
 

@@ -29,6 +29,7 @@
 #include "core/synth/generator.h"
 #include "widgets/objects/classifier_comparison.h"
 #include "widgets/common/task_runner.h"
+#include "tests/support/timeouts.h"
 
 using tof::widgets::ClassifierComparison;
 namespace ob = tof::objects;
@@ -94,7 +95,7 @@ class ClassifierComparisonTest : public QObject {
     QTest::mouseClick(run, Qt::LeftButton);
     QVERIFY(w.isRunning());
     QCOMPARE(run->text(), QString("Stop"));
-    QVERIFY(finished.wait(120000));
+    QVERIFY(finished.wait(tof::test::scaledMs(120000)));
     QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
     QCOMPARE(run->text(), QString("Run"));
     saveShot(&w, "classifier_comparison.png");
@@ -171,7 +172,7 @@ class ClassifierComparisonTest : public QObject {
     w.setReliabilityInputs(model, views_);
     QSignalSpy finished(&w, &ClassifierComparison::reliabilityFinished);
     QTest::mouseClick(w.findChild<QPushButton*>("comparisonReliabilityRun"), Qt::LeftButton);
-    QVERIFY(finished.wait(60000));
+    QVERIFY(finished.wait(tof::test::scaledMs(60000)));
     QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
     const ob::FeatureReliability core = ob::featureReliability(m.classifier, tof::io::RecordingReader(views_.toStdString()), {});
     QVERIFY(w.reliability());
@@ -188,7 +189,7 @@ class ClassifierComparisonTest : public QObject {
     // A model file that is not there: named.
     w.setReliabilityInputs(dir_.filePath("none.json"), views_);
     QVERIFY(w.runReliability());
-    QVERIFY(finished.wait(30000));
+    QVERIFY(finished.wait(tof::test::scaledMs(30000)));
     QCOMPARE(finished.last().at(0).toBool(), false);
     QVERIFY2(w.statusText().contains("none.json"), qPrintable(w.statusText()));
   }
@@ -207,14 +208,14 @@ class ClassifierComparisonTest : public QObject {
     w.setReliabilityInputs(QString(), views_);
     QSignalSpy ran(&w, &ClassifierComparison::finished);
     QVERIFY(w.run());
-    QVERIFY(ran.wait(120000));
+    QVERIFY(ran.wait(tof::test::scaledMs(120000)));
     QVERIFY(ran.last().at(0).toBool());
     QTest::mouseClick(w.resultsTable()->viewport(), Qt::LeftButton, {},
                       w.resultsTable()->visualItemRect(w.resultsTable()->item(1, 0)).center());
     QCOMPARE(w.shownSet(), 1);
     QSignalSpy finished(&w, &ClassifierComparison::reliabilityFinished);
     QTest::mouseClick(w.findChild<QPushButton*>("comparisonReliabilityRun"), Qt::LeftButton);
-    QVERIFY(finished.wait(60000));
+    QVERIFY(finished.wait(tof::test::scaledMs(60000)));
     QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
     const auto labelled = ob::loadLabelledViews(views_.toStdString(), w.viewsOptions());
     const auto kinds = ob::parseDescriptorSets("SH=hu,shape").front().kinds;
@@ -247,7 +248,7 @@ class ClassifierComparisonTest : public QObject {
     grouping->setCurrentIndex(grouping->findData("view"));
     QSignalSpy finished(&w, &ClassifierComparison::finished);
     QVERIFY(w.run());
-    QVERIFY(finished.wait(300000));
+    QVERIFY(finished.wait(tof::test::scaledMs(300000)));
     QVERIFY2(finished.last().at(0).toBool(), qPrintable(finished.last().at(1).toString()));
     const ob::CrossvalSettings settings = w.crossvalSettings();
     QCOMPARE(settings.sets.size(), ob::defaultDescriptorSets().size());
@@ -268,14 +269,14 @@ class ClassifierComparisonTest : public QObject {
     w.setClassifiers(true, false);
     QSignalSpy finished(&w, &ClassifierComparison::finished);
     QVERIFY(w.run());
-    QVERIFY(finished.wait(60000));
+    QVERIFY(finished.wait(tof::test::scaledMs(60000)));
     QVERIFY(finished.last().at(0).toBool());
     const double before = w.resultsTable()->item(0, 0)->data(ClassifierComparison::kAccuracyRole).toDouble();
     w.setCheckedSets({"HOD", "SD", "3D", "2D", "ALL001"});
     QVERIFY(w.run());
     QVERIFY2(!w.run(), "one run at a time");
     QTest::mouseClick(w.findChild<QPushButton*>("comparisonRun"), Qt::LeftButton);  // Stop
-    QVERIFY(finished.wait(60000));
+    QVERIFY(finished.wait(tof::test::scaledMs(60000)));
     QCOMPARE(finished.last().at(0).toBool(), false);
     QVERIFY(w.statusText().startsWith("Stopped"));
     QCOMPARE(w.resultsTable()->rowCount(), 1);
@@ -290,7 +291,7 @@ class ClassifierComparisonTest : public QObject {
     w.setSource(missing);
     QSignalSpy finished(&w, &ClassifierComparison::finished);
     QVERIFY(w.run());
-    QVERIFY(finished.wait(30000));
+    QVERIFY(finished.wait(tof::test::scaledMs(30000)));
     QCOMPARE(finished.last().at(0).toBool(), false);
     QVERIFY2(w.statusText().contains(missing), qPrintable(w.statusText()));
     w.setSource(views_);

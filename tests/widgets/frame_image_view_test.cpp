@@ -12,6 +12,7 @@
 
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/views/frame_image_view.h"
+#include "tests/support/timeouts.h"
 
 using tof::widgets::FrameImageView;
 using tof::widgets::test::sendMouse;
@@ -254,7 +255,7 @@ class FrameImageViewTest : public QObject {
     QCOMPARE(v.pyramidLevels(), 0);  // made when first drawn zoomed out
     const QImage before = v.grab().toImage();  // meanwhile: sampled from the image itself
     QVERIFY(v.pyramidPending());
-    QVERIFY(ready.wait(20000));
+    QVERIFY(ready.wait(tof::test::scaledMs(20000)));
     QVERIFY(!v.pyramidPending());
     QVERIFY(v.pyramidLevels() >= 4);
     QCOMPARE(v.pyramidLevel(1).size(), QSize(1920, 1080));

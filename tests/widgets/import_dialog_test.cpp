@@ -18,6 +18,7 @@
 #include "core/io/recording.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/importing/import_dialog.h"
+#include "tests/support/timeouts.h"
 
 using tof::widgets::ImportDialog;
 
@@ -61,7 +62,7 @@ class ImportDialogTest : public QObject {
     ImportDialog d({}, false);
     QSignalSpy inspected(&d, &ImportDialog::inspected);
     d.setSource(dir.filePath("nothing-here"));
-    QVERIFY(inspected.wait(10000));
+    QVERIFY(inspected.wait(tof::test::scaledMs(10000)));
     QCOMPARE(inspected[0][0].toBool(), false);
     const QString report = child<QPlainTextEdit>(d, "importReport")->toPlainText();
     QVERIFY2(report.startsWith("Cannot import this:") && report.contains("nothing-here"), qPrintable(report));
@@ -87,7 +88,7 @@ class ImportDialogTest : public QObject {
     QSignalSpy inspected(&d, &ImportDialog::inspected);
     child<QLineEdit>(d, "importIntrinsics")->setText("60,60,31.5,23.5");
     d.setSource(writeDepthFolder(dir.filePath("src")));
-    QVERIFY(inspected.wait(10000));
+    QVERIFY(inspected.wait(tof::test::scaledMs(10000)));
     QCOMPARE(inspected[0][0].toBool(), true);
     QVERIFY(d.hasPlan());
     QVERIFY2(d.planText().contains(QRegularExpression("frames:\\s+3\\n")), qPrintable(d.planText()));
@@ -107,7 +108,7 @@ class ImportDialogTest : public QObject {
     QSignalSpy inspected(&d, &ImportDialog::inspected);
     child<QLineEdit>(d, "importIntrinsics")->setText("60,60,31.5,23.5");
     d.setSource(writeDepthFolder(dir.filePath("src")));
-    QVERIFY(inspected.wait(10000));
+    QVERIFY(inspected.wait(tof::test::scaledMs(10000)));
     QSignalSpy finished(&d, &ImportDialog::importFinished);
     d.setTarget(dir.filePath("src"));  // exists: refused before writing
     d.startImport();
@@ -115,7 +116,7 @@ class ImportDialogTest : public QObject {
     QVERIFY(child<QPlainTextEdit>(d, "importReport")->toPlainText().contains("exists already"));
     d.setTarget(dir.filePath("imported"));
     child<QPushButton>(d, "importButton")->click();
-    QVERIFY(finished.wait(20000));
+    QVERIFY(finished.wait(tof::test::scaledMs(20000)));
     QCOMPARE(finished[0][0].toBool(), true);
     QCOMPARE(d.importedFolder(), dir.filePath("imported"));
     const tof::io::RecordingReader reader(dir.filePath("imported").toStdString());

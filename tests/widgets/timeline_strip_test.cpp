@@ -14,6 +14,7 @@
 #include "tests/support/latch.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/browser/timeline_strip.h"
+#include "tests/support/timeouts.h"
 
 using tof::io::RecordingReader;
 using tof::test::Latch;
@@ -53,7 +54,7 @@ class TimelineStripTest : public QObject {
     QCOMPARE(frames.front(), 0);
     QCOMPARE(frames.back(), kFrames - 1);
     QVERIFY(std::is_sorted(frames.begin(), frames.end()));
-    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), tof::test::scaledMs(10000));
     // The middle of the first slot shows a depth rendering, not the grey placeholder.
     const QImage shown = strip.grab().toImage();
     const QColor window = strip.palette().window().color();
@@ -141,7 +142,7 @@ class TimelineStripTest : public QObject {
       return r.readDepth(f);
     });
     strip.setRecording(recording_->reader);
-    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(strip.thumbnailFrames().size()), 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(strip.thumbnailFrames().size()), tof::test::scaledMs(10000));
     const QImage shown = strip.grab().toImage();
     // The first slot (about 80 x 70 pixels) is red, and nothing else.
     const int red = pixelsOf(shown, kUnreadable);
@@ -180,7 +181,7 @@ class TimelineStripTest : public QObject {
     // The second recording's thumbnails come, every one, and the first one's read let go of its reader.
     const QVector<int> frames = strip.thumbnailFrames();
     QCOMPARE(frames.back(), kOtherFrames - 1);
-    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(strip.loadedThumbnails(), static_cast<int>(frames.size()), tof::test::scaledMs(10000));
     QCOMPARE(held->finished(), 1);
     QTRY_VERIFY(firstAlive.expired());
     QCoreApplication::sendPostedEvents();

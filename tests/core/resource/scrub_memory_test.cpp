@@ -117,7 +117,8 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   const std::size_t one = io::frameBytes(reader.readFrame(0));
   EXPECT_GT(one, 2 * MiB) << "each decoded frame is large (depth as float, amplitude, colour)";
   // The workbench's arrangement (ProjectController::showRecording): a process limit, of which
-  // the cache gets 85 % less what the process holds already.
+  // the cache gets what is left after what the process holds already and a reserve of 15 % of
+  // the limit plus 160 MiB (frameCacheBudget).
   const std::size_t processLimit = 512 * MiB;
   const std::size_t limit = memory::frameCacheBudget(processLimit, before);
   io::FrameCache cache(reader, limit);
@@ -140,10 +141,12 @@ TEST(ScrubMemory, TwentyThousandFramesStayWithinTheFrameCacheLimit) {
   const std::size_t grown = peak > before ? peak - before : 0;
   // Outside the cache's own count: the frame the loader is decoding and the file bytes it read,
   // the frame the caller holds after it was evicted, the 20,000-entry index, and the allocator's
-  // slack (freed buffers of one size that the next of another size does not fit). The workbench
-  // keeps 15 % of its limit for them (frameCacheBudget): that reserve is the allowance. Measured:
-  // 35 MiB over a 422 MiB cache; 171 MiB when frames were decoded on TBB's workers.
-  const std::size_t allowance = processLimit - before - limit;
+  // slack (freed buffers of one size that the next of another size does not fit). Of the
+  // workbench's reserve, the 15 % of the limit is for them, and that is the allowance; the
+  // 160 MiB beside it is for what the workbench uses besides the cache (colour registration,
+  // label images, GL: docs/reliability.md), which this test does not have. Measured: 35 MiB over
+  // a 422 MiB cache; 171 MiB when frames were decoded on TBB's workers, which fails here.
+  const std::size_t allowance = processLimit * 15 / 100;
   std::printf(
       "frame %.2f MiB; cache limit %.0f MiB (process limit %.0f MiB, resident before %.0f MiB); cache peak %.0f MiB, "
       "%d frames resident, %ld misses, %ld prefetched, %ld evicted\n"
