@@ -242,6 +242,7 @@ class WorkbenchGuiTest : public QObject {
   void classMergeReachesTheLabelsOfRemovedAndMovedRecordings();
   void germanTranslationIsCompiledIn();
   void labelOverlayBlendsKnownPixels();
+  void memoryLimitHasAFloorTheWorkbenchCanKeep();
   void cleanupTestCase();
 
  private:
@@ -436,6 +437,17 @@ void WorkbenchGuiTest::sixteenBitDepthThatIsEightBitIsWarnedAbout() {
   QVERIFY(checked.wait(tof::test::scaledMs(20000)));
   QCOMPARE(checked.last().at(0).toString(), QString());
   QVERIFY(window_->recordingWarning().isEmpty());
+}
+
+void WorkbenchGuiTest::memoryLimitHasAFloorTheWorkbenchCanKeep() {
+  // Issue 21 item 5: with a project open the workbench holds about 290 MiB, and below 512 MiB it
+  // went over the limit while scrubbing (docs/reliability.md); a lower setting is raised to 512,
+  // kept, and a higher one is taken as it is.
+  window_->setMemoryLimitMiB(300);
+  QCOMPARE(window_->memoryLimitMiB(), 512);
+  QCOMPARE(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB").toInt(), 512);
+  window_->setMemoryLimitMiB(1536);
+  QCOMPARE(window_->memoryLimitMiB(), 1536);
 }
 
 void WorkbenchGuiTest::timelineShowsThumbnailsAndScrubs() {

@@ -283,8 +283,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (distinct < 0 || every < 1 || (memoryLimitMiB != 0 && (memoryLimitMiB < 256 || memoryLimitMiB > (1 << 20)))) {
-    std::fprintf(stderr, "--distinct must be 0 or more, --every 1 or more, --memory-limit 256 to 1048576 MiB (the workbench's range)\n");
+  if (distinct < 0 || every < 1 || (memoryLimitMiB != 0 && (memoryLimitMiB < 512 || memoryLimitMiB > (1 << 20)))) {
+    std::fprintf(stderr, "--distinct must be 0 or more, --every 1 or more, --memory-limit 512 to 1048576 MiB (the workbench's range)\n");
     return 2;
   }
   if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &tofWidth, &tofHeight) != 2) {

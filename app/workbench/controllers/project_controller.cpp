@@ -95,7 +95,7 @@ ProjectController::ProjectController(WorkbenchState& state, Parts parts, QObject
       frameLabel_(parts.frameLabel),
       window_(parts.window) {
   memoryLimitBytes_ = static_cast<std::size_t>(
-                          std::clamp(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB", 2048).toInt(), 256, 1 << 20))
+                          std::clamp(QSettings("ToFWorkbench", "tofworkbench").value("frames/memoryLimitMiB", 2048).toInt(), kMinMemoryLimitMiB, 1 << 20))
                       << 20;
   recordingBox_ = new QComboBox(window_);
   recordingBox_->setObjectName("recordingChooser");
@@ -426,7 +426,7 @@ bool ProjectController::selectRecording(int index) {
 int ProjectController::memoryLimitMiB() const { return static_cast<int>(memoryLimitBytes_ >> 20); }
 
 void ProjectController::setMemoryLimitMiB(int mib) {
-  mib = std::clamp(mib, 256, 1 << 20);
+  mib = std::clamp(mib, kMinMemoryLimitMiB, 1 << 20);
   memoryLimitBytes_ = static_cast<std::size_t>(mib) << 20;
   QSettings("ToFWorkbench", "tofworkbench").setValue("frames/memoryLimitMiB", mib);
   if (s_.frameCache) {

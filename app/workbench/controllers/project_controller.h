@@ -107,6 +107,10 @@ class ProjectController : public QObject {
   void fillRecentMenu(QMenu* menu);
   void setMemoryLimitMiB(int mib);
   int memoryLimitMiB() const;
+  /// The lowest memory limit taken: a workbench with a 640x480 project open holds about 290 MiB
+  /// and uses 120 MiB or more beside its frame cache while it scrubs, so below 512 MiB the limit
+  /// cannot be kept (measured: docs/reliability.md, "Memory while the workbench scrubs").
+  static constexpr int kMinMemoryLimitMiB = 512;
   /// How the frame caches of the recordings shown from now on read a frame on their loading
   /// thread (io::FrameCache::setFrameRead; null: the reader's readFrame). For tests: a read that
   /// holds on until released.

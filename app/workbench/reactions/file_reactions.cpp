@@ -110,7 +110,7 @@ void MemoryLimitReaction::onTriggered() {
   const int mib = QInputDialog::getInt(ctx_.window, tr("Frame memory limit"),
                                        tr("Resident memory the workbench stays under while it keeps frames of the\n"
                                           "recording in memory for fast browsing (MiB):"),
-                                       ctx_.project->memoryLimitMiB(), 256, 1 << 20, 256, &ok);
+                                       ctx_.project->memoryLimitMiB(), ProjectController::kMinMemoryLimitMiB, 1 << 20, 256, &ok);
   if (ok) ctx_.project->setMemoryLimitMiB(mib);
 }
 
