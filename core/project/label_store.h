@@ -1,8 +1,9 @@
 #pragma once
 // The painted labels of a project's frames as a program works on them: read from the label
 // files on first use and kept (up to cachedLabelBytes(), the frames asked for longest ago let go
-// first: scrubbing a 20,000-frame recording must not keep a label image of each), painted in memory, handed to a writer (atomic PNGs, in the order
-// of the edits), read from memory until they are on disk, and kept in memory when a write fails.
+// first: scrubbing a 20,000-frame recording must not keep a label image of each), painted in
+// memory, handed to a writer (atomic PNGs, in the order of the edits), read from memory until
+// they are on disk, and kept in memory when a write fails.
 // The label journal (core/labels/label_journal.h) takes every edit as it is painted and is cut
 // back once the label files hold it, so a program killed at any moment loses at most the last
 // second of painting.
