@@ -138,7 +138,8 @@ void LabelJournalGuiTest::journalThatCannotBeMadeIsSaidAndPaintingGoesOn() {
   const std::uint16_t cls = window_->labelPanel()->currentClass();
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
   const tof::project::Project p = tof::project::loadProject(blocked.toStdString());
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, tof::test::scaledMs(10000));
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20,
+      tof::test::scaledMs(10000));
 }
 
 void LabelJournalGuiTest::cleanupTestCase() {

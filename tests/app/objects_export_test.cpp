@@ -289,7 +289,8 @@ void ObjectsExportTest::comparisonProgressInTheStatusBar() {
   QVERIFY(progress.wait(tof::test::scaledMs(60000)) || !finished.isEmpty());
   if (finished.isEmpty()) {
     // A step under way: the status bar says which, the bar how far.
-    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers: ") || !finished.isEmpty(), tof::test::scaledMs(5000));
+    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().startsWith("Compare Object Classifiers: ") || !finished.isEmpty(),
+        tof::test::scaledMs(5000));
     qInfo("%s (%d of %d)", qPrintable(w.statusBar()->currentMessage()), bar->value(), bar->maximum());
     QDir().mkpath(QStringLiteral(TOF_SCREENSHOT_DIR));
     w.grab().save(QStringLiteral(TOF_SCREENSHOT_DIR "/classifier_comparison_status_bar.png"));

@@ -227,7 +227,8 @@ void ObjectsLearnTrackTest::learnTwoObjectsByShowingThem() {
     QVERIFY2(iou > 0.5, qPrintable(QString("%1 on frame %2: IoU %3").arg(QString::fromStdString(v.className)).arg(v.frame).arg(iou)));
   }
   QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool() && !learning->isRetraining(), tof::test::scaledMs(60000));
-  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), tof::test::scaledMs(10000));
+  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"),
+      tof::test::scaledMs(10000));
   const auto* model = window_->objectsController()->model();
   QVERIFY(model);
   std::set<std::string> classes(model->classifier.classes().begin(), model->classifier.classes().end());

@@ -375,7 +375,8 @@ void ObjectsWorkspaceTest::learningCollectsViewsAndNamesTheObjects() {
   // Learnt from both: the frame's objects are named by what the user called them.
   QTRY_VERIFY_WITH_TIMEOUT(!learnt.isEmpty() && learnt.last().at(0).toBool(), tof::test::scaledMs(60000));
   QVERIFY(waitRecognised());
-  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"), tof::test::scaledMs(10000));
+  QTRY_VERIFY_WITH_TIMEOUT(window_->objectsPanel()->findChild<QLabel*>("objectsModel")->text().contains("Learnt model"),
+      tof::test::scaledMs(10000));
   QVERIFY(waitRecognised());
   QStringList names;
   for (const auto& o : window_->imageView()->outlines()) names << o.caption;

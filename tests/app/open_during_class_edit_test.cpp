@@ -168,7 +168,8 @@ void OpenDuringClassEditTest::reopeningTheSameProjectDuringAMergeOpensItMerged()
   QVERIFY(window_->openPath(a));
   QCOMPARE(latch->finished(), 0);
   latch->release();
-  QTRY_VERIFY_WITH_TIMEOUT(!window_->isEditingClasses() && window_->statusBar()->currentMessage().startsWith("Opened"), tof::test::scaledMs(15000));
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isEditingClasses() && window_->statusBar()->currentMessage().startsWith("Opened"),
+      tof::test::scaledMs(15000));
   QVERIFY(tof::test::waitForIdle(window_));
   QVERIFY(!window_->project()->classes.find(3));
   QCOMPARE(cv::countNonZero(window_->labels() == 3), 0);

@@ -133,7 +133,8 @@ void ProjectFolderGuiTest::readOnlyProjectOpensWithPaintingOffAndSaveAsMakesACop
   QVERIFY(cv::countNonZero(window_->labels() == cls) > 20);
   const tof::project::Project p = tof::project::loadProject(copy.toStdString());
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20, tof::test::scaledMs(10000));
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0) == cls) > 20,
+      tof::test::scaledMs(10000));
   QVERIFY(contents(folder) == before);
 }
 
@@ -189,7 +190,8 @@ void ProjectFolderGuiTest::projectOnAPathWithSpacesAndNonAsciiCharactersPaintsTr
   tof::test::dragThrough(window_->imageView(), {QPoint(10, 120), QPoint(60, 124), QPoint(120, 120)});
   const tof::project::Project p = tof::project::loadProject(folder);
   const std::string id = p.recordings.front().id;
-  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0)) > 40, tof::test::scaledMs(10000));
+  QTRY_VERIFY_WITH_TIMEOUT(tof::project::hasLabels(p, id, 0) && cv::countNonZero(tof::project::loadPaintedLabels(p, id, 0)) > 40,
+      tof::test::scaledMs(10000));
   // Trained: the model is kept in models/ on that path, and exported beside it.
   QSignalSpy trained(window_, &MainWindow::trainingFinished);
   window_->train();

@@ -1596,7 +1596,8 @@ void WorkbenchGuiTest::bigFramesRegisterTheirColourInTheBackground() {
   QVERIFY(shown >= 0);
   auto* hover = window_->findChild<QLabel*>("hoverLabel");
   const QString expected = QString("shows ToF pixel (%1, %2)").arg(shown % 640).arg(shown / 640);
-  QTRY_VERIFY2_WITH_TIMEOUT(hover->text().contains(expected), qPrintable(hover->text() + " / expected " + expected), tof::test::scaledMs(2000));
+  QTRY_VERIFY2_WITH_TIMEOUT(hover->text().contains(expected), qPrintable(hover->text() + " / expected " + expected),
+      tof::test::scaledMs(2000));
   disconnect(connection);
   window_->setStream(Stream::Depth);
   QVERIFY(window_->openPath(demoDir_.filePath("demo")));
@@ -1666,7 +1667,8 @@ void WorkbenchGuiTest::scrubbingA4KRecordingShowsEveryFrameWithoutWaitingForItsD
     // Fitted into the view it is drawn from a pyramid level, made in the background; the cloud
     // too is this frame's once built.
     QVERIFY(window_->imageView()->levelForZoom() >= 1);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->imageView()->pyramidPending() && window_->imageView()->pyramidLevels() > 0, tof::test::scaledMs(20000));
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->imageView()->pyramidPending() && window_->imageView()->pyramidLevels() > 0,
+        tof::test::scaledMs(20000));
     QTRY_VERIFY_WITH_TIMEOUT(!window_->cloudView()->cloudPending(), tof::test::scaledMs(20000));
     QCOMPARE(window_->cloudView()->pointCount(), cv::countNonZero(truth.depth == truth.depth));
     qInfo("frame %d: request returned after %.1f ms, %s", i, requestMs, shownAtOnce ? "read ahead" : "shown when decoded");
